@@ -1,0 +1,1 @@
+"""Language: instructions -> primitive queries; clarification replies -> constraints."""
