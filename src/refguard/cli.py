@@ -1,0 +1,258 @@
+"""The ``refguard`` command line.
+
+Subcommands: ``parse``, ``ground``, ``bench``, ``demo``, ``run``, ``calibrate``. Each
+subcommand's options map onto a config dataclass; heavy modules (simulator, benchmarks)
+are imported only when their subcommand runs, so ``refguard parse`` and ``refguard ground``
+start fast and need only the core install.
+
+User mistakes (bad files, bad options, malformed scenes) print ``error: <field>: <reason>``
+and exit with status 2; they never print a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from typing import Any, Callable, Iterable, TextIO
+
+from .errors import RefguardError
+
+EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+
+
+class CliError(RefguardError):
+    """A user mistake on the command line."""
+
+
+def _fail(msg: str) -> int:
+    print(f"error: {msg}", file=sys.stderr)
+    return EXIT_USAGE
+
+
+def read_jsonl(path: str) -> Iterable[tuple[int, Any, str | None]]:
+    """Yield (line number, decoded value or None, error or None) for each non-blank line."""
+    try:
+        fh: TextIO = sys.stdin if path == "-" else open(path, encoding="utf-8")
+    except FileNotFoundError:
+        raise CliError(f"--batch: file not found: {path}") from None
+    except OSError as e:
+        raise CliError(f"--batch: cannot read {path}: {e.strerror}") from None
+    with fh:
+        for n, line in enumerate(fh, 1):
+            if not line.strip():
+                continue
+            try:
+                yield n, json.loads(line), None
+            except json.JSONDecodeError as e:
+                yield n, None, f"line {n}: not valid JSON: {e.msg}"
+
+
+# ----------------------------------------------------------------------------------------
+# ground
+# ----------------------------------------------------------------------------------------
+
+def _grounding_config(args) -> "Any":
+    from .grounding import GroundingConfig
+    from .policy import PolicyConfig
+    policy = PolicyConfig.load(args.config) if args.config else PolicyConfig.preset(args.policy)
+    return GroundingConfig(strategy=args.strategy, policy=policy)
+
+
+def _parse(instruction: str, parser: str):
+    from .language import parse
+    return parse(instruction, parser=parser)
+
+
+def _ground_one(scene, instruction: str, cfg, parser: str):
+    from .grounding import ground_program
+    program = _parse(instruction, parser)
+    return ground_program(scene, program, config=cfg)
+
+
+def _print_result_table(result, scene) -> None:
+    from rich.console import Console
+    from rich.table import Table
+    con = Console()
+    con.print(f"[bold]instruction:[/bold] {result.instruction}")
+    if result.error:
+        con.print(f"[red]error:[/red] {result.error}")
+        return
+    colours = {"execute": "green", "clarify": "yellow", "reobserve": "cyan", "abort": "red"}
+    for k, c in enumerate(result.primitives):
+        t = Table(title=f"primitive {k + 1}: {c.action}", show_lines=False)
+        for col in ("target", "anchors", "frame", "score", "weight"):
+            t.add_column(col, justify="right" if col in ("score", "weight") else "left")
+        for h in c.hypotheses[:10]:
+            t.add_row(h.target, ", ".join(h.anchors) or "-", h.frame, f"{h.score:.2f}", f"{h.weight:.3f}")
+        con.print(t)
+        belief = "  ".join(f"{oid} {w:.2f}" for oid, w in c.belief[:6])
+        con.print(f"belief: {belief or '(empty)'}")
+        con.print(f"p1={c.p1:.2f}  p2={c.p2:.2f}  H={c.entropy:.2f}  kappa={c.kappa:.2f}")
+        col = colours.get(c.decision, "white")
+        line = f"[bold {col}]{c.decision.upper()}[/bold {col}] ({c.reason})"
+        if c.executed:
+            line += f" target={c.target} referent={c.referent}"
+        elif c.detail:
+            line += f": {c.detail}"
+        con.print(line)
+        if c.question:
+            con.print(f"[yellow]question:[/yellow] {c.question}")
+
+
+def _interactive(scene, instruction: str, cfg, parser: str, *, ask: Callable[[str], str] = input,
+                 out: TextIO = sys.stdout, max_rounds: int = 3):
+    """Ground, and on CLARIFY put the question to the terminal, refine and re-ground."""
+    from .clarify import Rejected, Unclear, apply_answer
+    from .grounding import GroundingResult, apply_execution, ground_primitive
+    from .language import parse_reply
+    program = _parse(instruction, parser)
+    if not program.ok:
+        return GroundingResult(instruction, (), program.error)
+    done = []
+    current = scene
+    for q in program.primitives:
+        c = ground_primitive(current, q, config=cfg)
+        rounds = 0
+        while c.decision == "clarify" and c.question and rounds < max_rounds:
+            rounds += 1
+            try:
+                reply = ask(f"{c.question}\n> ")
+            except EOFError:
+                break
+            try:
+                q = apply_answer(c, parse_reply(reply, n_options=len(c.options)), current)
+            except Rejected:
+                from dataclasses import replace
+                c = replace(c, decision="abort", reason="user-rejected", question=None, target=None,
+                            referent=None)
+                break
+            except Unclear as e:
+                print(f"(sorry, I did not understand: {e})", file=out)
+                continue
+            c = ground_primitive(current, q, config=cfg)
+        done.append(c)
+        if not c.executed:
+            break
+        current = apply_execution(current, c)
+    return GroundingResult(instruction, tuple(done), None)
+
+
+def cmd_ground(args) -> int:
+    from .scene import parse_scene, load_scene
+    from .errors import SceneError
+    try:
+        cfg = _grounding_config(args)
+    except RefguardError as e:
+        return _fail(str(e))
+    if args.batch:
+        if args.scene or args.instruction:
+            return _fail("--batch takes scenes and instructions from the file; drop --scene and INSTRUCTION")
+        try:
+            for n, rec, err in read_jsonl(args.batch):
+                instruction = rec.get("instruction", "") if isinstance(rec, dict) else ""
+                if err is None and not isinstance(rec, dict):
+                    err = f"line {n}: expected a JSON object with 'scene' and 'instruction'"
+                if err is None and not isinstance(instruction, str):
+                    err = f"line {n}: instruction: expected a string"
+                if err is None and "scene" not in rec:
+                    err = f"line {n}: scene: is required"
+                if err is None:
+                    try:
+                        scene = parse_scene(rec["scene"])
+                        res = _ground_one(scene, instruction, cfg, args.parser).to_json()
+                    except SceneError as e:
+                        err = f"line {n}: scene.{e}"
+                    except RefguardError as e:
+                        err = f"line {n}: {e}"
+                if err is not None:
+                    res = {"instruction": instruction if isinstance(instruction, str) else "",
+                           "primitives": [], "error": err}
+                print(json.dumps(res), flush=True)
+        except CliError as e:
+            return _fail(str(e))
+        return EXIT_OK
+    if not args.scene:
+        return _fail("--scene: is required (or use --batch FILE.jsonl)")
+    if args.instruction is None:
+        return _fail("INSTRUCTION: is required")
+    try:
+        scene = load_scene(args.scene)
+    except SceneError as e:
+        return _fail(f"scene: {e}")
+    try:
+        if args.interactive:
+            result = _interactive(scene, args.instruction, cfg, args.parser)
+        else:
+            result = _ground_one(scene, args.instruction, cfg, args.parser)
+    except RefguardError as e:
+        return _fail(str(e))
+    if args.json:
+        print(json.dumps(result.to_json(), indent=None))
+    else:
+        _print_result_table(result, scene)
+    return EXIT_FAIL if result.error else EXIT_OK
+
+
+def add_ground(sub) -> None:
+    p = sub.add_parser("ground", help="ground an instruction against a scene file")
+    p.add_argument("instruction", nargs="?", help="the instruction to ground")
+    p.add_argument("--scene", help="refguard.scene/v1 JSON file")
+    p.add_argument("--json", action="store_true", help="print the contract JSON (interfaces.md section 4)")
+    p.add_argument("--batch", metavar="FILE.jsonl", help="lines of {\"scene\": ..., \"instruction\": ...}")
+    p.add_argument("--strategy", default="refguard", choices=["refguard", "hard-af", "early-commit"])
+    p.add_argument("--policy", default="default", choices=["default", "paper"], help="threshold preset")
+    p.add_argument("--config", help="policy thresholds JSON (e.g. written by `refguard calibrate`)")
+    p.add_argument("--parser", default="offline", choices=["offline", "llm"])
+    p.add_argument("--interactive", action="store_true", help="ask clarification questions in the terminal")
+    p.set_defaults(func=cmd_ground)
+
+
+# ----------------------------------------------------------------------------------------
+# entry point
+# ----------------------------------------------------------------------------------------
+
+def _optional(module: str, adder: str, sub) -> None:
+    """Register a subcommand whose code lives in another module (imported lazily)."""
+    import importlib
+    try:
+        mod = importlib.import_module(module)
+    except ImportError as e:  # an optional extra is missing; the core CLI still works
+        logging.getLogger(__name__).debug("subcommand module %s unavailable: %s", module, e)
+        return
+    getattr(mod, adder)(sub)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="refguard", description=__doc__.split("\n\n")[0])
+    p.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    _optional("refguard.language.cli", "add_parse_command", sub)
+    add_ground(sub)
+    _optional("refguard.bench.cli", "add_bench_command", sub)
+    _optional("refguard.sim.cli", "add_sim_commands", sub)
+    _optional("refguard.eval.cli", "add_eval_commands", sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if getattr(args, "verbose", False) else logging.WARNING,
+                        format="%(levelname)s %(name)s: %(message)s")
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return EXIT_USAGE
+    try:
+        return int(args.func(args) or 0)
+    except RefguardError as e:
+        return _fail(str(e))
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return EXIT_OK
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,224 @@
+"""The task contract T = (alpha, t_hat, H_t_hat, C, kappa, d, r_d) and clarification questions."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .frames import ROBOT, USER
+from .hypotheses import HypothesisTable
+from .language.query import PrimitiveQuery
+
+RELATION_TEXT = {
+    "near": "near", "next_to": "next to", "closest_to": "closest to", "farthest_from": "farthest from",
+    "on": "on", "in": "in", "under": "under", "left_of": "left of", "right_of": "right of",
+    "in_front_of": "in front of", "behind": "behind", "between": "between",
+}
+
+
+@dataclass(frozen=True)
+class Hypothesis:
+    """One row of the table as reported: target, anchors, frame, s_h, w_h."""
+
+    target: str
+    anchors: tuple[str, ...]
+    frame: str
+    score: float
+    weight: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {"target": self.target, "anchors": list(self.anchors), "frame": self.frame,
+                "score": round(self.score, 4), "weight": round(self.weight, 4)}
+
+
+@dataclass(frozen=True)
+class Option:
+    """One answer offered by a clarification question."""
+
+    kind: str              # "target", "anchor" or "frame"
+    value: str             # object id or frame name
+    description: str
+    anchor_index: int | None = None
+
+
+@dataclass(frozen=True)
+class TaskContract:
+    action: str
+    decision: str
+    reason: str
+    target: str | None
+    referent: str | None
+    kappa: float
+    p1: float
+    p2: float
+    entropy: float
+    belief: tuple[tuple[str, float], ...]
+    hypotheses: tuple[Hypothesis, ...]
+    constraints: tuple[str, ...]
+    question: str | None = None
+    options: tuple[Option, ...] = ()
+    detail: str = ""
+    query: PrimitiveQuery | None = field(default=None, compare=False, repr=False)
+    table: HypothesisTable | None = field(default=None, compare=False, repr=False)
+    strategy: str = "refguard"
+
+    @property
+    def executed(self) -> bool:
+        return self.decision == "execute"
+
+    @property
+    def belief_dict(self) -> dict[str, float]:
+        return dict(self.belief)
+
+    def retained_rows(self) -> list[Hypothesis]:
+        """H_t_hat: the rows that select the executed target/referent, for the planner."""
+        if self.table is None or self.referent is None or not self.table.valid:
+            return []
+        t = self.table
+        k = t.graph.index[self.referent]
+        rows = np.flatnonzero(t.rows[:, t.referent_var] == k)
+        rows = rows[np.argsort(-t.weight[rows], kind="stable")]
+        return [_hyp(t, int(r)) for r in rows]
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "action": self.action, "decision": self.decision, "reason": self.reason,
+            "target": self.target, "referent": self.referent,
+            "kappa": round(self.kappa, 4), "p1": round(self.p1, 4), "p2": round(self.p2, 4),
+            "entropy": round(self.entropy, 4),
+            "belief": {k: round(v, 4) for k, v in self.belief},
+            "hypotheses": [h.to_json() for h in self.hypotheses],
+            "constraints": list(self.constraints),
+            "question": self.question,
+        }
+
+
+def _hyp(t: HypothesisTable, r: int) -> Hypothesis:
+    ids = t.row_ids(r)
+    return Hypothesis(ids[0], ids[1:], t.frames[int(t.frame_idx[r])], float(t.score[r]), float(t.weight[r]))
+
+
+def report_rows(t: HypothesisTable, k: int = 20) -> tuple[Hypothesis, ...]:
+    return tuple(_hyp(t, int(r)) for r in t.top_rows(k))
+
+
+# ----------------------------------------------------------------------------------------
+# Clarification questions
+# ----------------------------------------------------------------------------------------
+
+def frame_phrase(frame: str, scene=None) -> str:
+    if frame == ROBOT:
+        return "from the robot's view"
+    if frame == USER:
+        return "from your view"
+    if frame == "external":
+        return "from the camera's view"
+    return f"from the {frame} camera's view"
+
+
+def _describe_set(t: HypothesisTable, obj_idx: list[int]) -> list[str]:
+    """Tell objects apart by where they are (robot's view) and their nearest landmark."""
+    g = t.graph
+    P = g.positions_in(ROBOT)[obj_idx]  # (right, forward)
+    n = len(obj_idx)
+    lat = P[:, 0]
+    dep = P[:, 1]
+    use_lateral = np.ptp(lat) >= np.ptp(dep)
+    words: list[str] = []
+    order = np.argsort(lat if use_lateral else dep)
+    rank = np.empty(n, dtype=int)
+    rank[order] = np.arange(n)
+    for k in range(n):
+        if use_lateral:
+            pos = "on the left" if rank[k] == 0 else ("on the right" if rank[k] == n - 1 else "in the middle")
+        else:
+            pos = "at the front" if rank[k] == 0 else ("at the back" if rank[k] == n - 1 else "in the middle")
+        words.append(pos)
+    # nearest landmark of another category, to make the options concrete
+    cats = {g.scene.objects[k].category for k in obj_idx}
+    for k, oi in enumerate(obj_idx):
+        others = [j for j in range(g.n) if g.scene.objects[j].category not in cats and g.ids[j] != g.scene.held]
+        if others:
+            j = min(others, key=lambda j: g.gap[oi, j])
+            if g.gap[oi, j] < 0.15:
+                words[k] += f" near the {g.scene.objects[j].category}"
+    # same wording twice (e.g. two "middle"): fall back to ids
+    if len(set(words)) < n:
+        words = [f"{w} ({g.ids[oi]})" for w, oi in zip(words, obj_idx)]
+    return words
+
+
+def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | None,
+                   *, max_options: int = 3) -> tuple[str | None, tuple[Option, ...]]:
+    """A plain-English question built from the reason code and what the top rows differ in."""
+    if not t.valid or reason not in ("target-ambiguous", "anchor-ambiguous", "frame-ambiguous"):
+        return None, ()
+    q = t.query
+    g = t.graph
+    order = t.top_rows(t.n_rows if t.n_rows < 200 else 200)
+    ref = t.referent_var
+    if q.action == "place":
+        what = f"Where should I put the {g.scene.objects[int(t.rows[order[0], 0])].category}"
+    else:
+        what = None
+    if reason == "frame-ambiguous" and len(t.frames) > 1:
+        seen: list[str] = []
+        for r in order:
+            f = t.frames[int(t.frame_idx[r])]
+            if f not in seen:
+                seen.append(f)
+            if len(seen) == max_options:
+                break
+        if len(seen) < 2:
+            seen = list(t.frames[:max_options])
+        rel_words = [a for a in q.anchors if a.relation in RELATION_TEXT and a.relation in
+                     ("left_of", "right_of", "in_front_of", "behind")]
+        if rel_words:
+            a = rel_words[0]
+            core = f"{RELATION_TEXT[a.relation]} the {a.phrase.describe()}"
+        elif q.anchor_free:
+            core = {"leftmost": "on the left", "rightmost": "on the right", "frontmost": "at the front",
+                    "backmost": "at the back", "middle": "in the middle"}.get(q.anchor_free[0], q.anchor_free[0])
+        else:
+            core = ""
+        subject = q.target.describe() if q.action == "pick" else q.anchors[0].phrase.describe()
+        phrases = [frame_phrase(f) for f in seen]
+        body = f"the one {core} {phrases[0]}" + "".join(
+            f", or {p}" if i == len(phrases) - 2 else f", {p}" for i, p in enumerate(phrases[1:]))
+        text = f"Which {subject}: {body}?" if q.action == "pick" else \
+            f"{what}: {q.anchors[0].relation.replace('_', ' ')} the {subject} {phrases[0]}" + "".join(
+                f", or {p}" for p in phrases[1:]) + "?"
+        return text, tuple(Option("frame", f, frame_phrase(f)) for f in seen)
+    # object options: which variable?
+    if reason == "anchor-ambiguous" and isinstance(ambiguous_var, int) and ambiguous_var > 0:
+        var = ambiguous_var
+    elif reason == "anchor-ambiguous" and q.action == "place":
+        var = ref
+    else:
+        var = ref if reason != "anchor-ambiguous" else next(
+            (v for v in range(1, len(t.variables)) if len(t.variables[v].candidates) > 1), ref)
+    objs: list[int] = []
+    for r in order:
+        k = int(t.rows[r, var])
+        if k not in objs:
+            objs.append(k)
+        if len(objs) == max_options:
+            break
+    if len(objs) < 2:
+        return None, ()
+    descs = _describe_set(t, objs)
+    noun = g.scene.objects[objs[0]].category
+    if var == 0:
+        noun = q.target.describe() if not q.target.is_held_ref else noun
+        kind, aidx = "target", None
+    else:
+        noun = q.anchors[var - 1].phrase.describe()
+        kind, aidx = "anchor", var - 1
+    listed = ", ".join(f"the one {d}" for d in descs[:-1]) + f", or the one {descs[-1]}"
+    if q.action == "place" and var == 1:
+        text = f"Which {noun} should I put it {RELATION_TEXT.get(q.anchors[0].relation, 'at')}: {listed}?"
+    else:
+        text = f"Which {noun} do you mean: {listed}?"
+    return text, tuple(Option(kind, g.ids[k], d, aidx) for k, d in zip(objs, descs))

@@ -1,0 +1,541 @@
+"""Joint hypothesis table over (target, anchor_1..m, frame).
+
+Each row h = (i, j_1..j_m, f) is scored
+
+    s_h = E_obj(o_i, q_t) + sum_k E_obj(o_{j_k}, q_a^k) + log pi_F(f)
+          + sum_k E_{r^k}(x_k, j_k; f) + sum_{r in R^0} E_r(i; f) + E_act(h)
+
+where x_k is the variable anchor k qualifies (the target, or an earlier anchor). Rows that
+violate a hard constraint (an object used twice, no candidate for a required phrase, an
+unavailable frame, an ungraspable pick target, a receptacle that cannot hold the object,
+a relation with p < p_impossible) are removed, and the rest are normalised
+
+    w_h = exp(s_h) / sum_{h' valid} exp(s_h').
+
+The referent belief B(i) = sum_{h: ref(h) = i} w_h marginalises the identity-critical
+variable: the target for ``pick``, the destination (anchor 0) for ``place``.
+
+The whole table is built as one broadcast numpy array of shape (F, n_0, n_1, ..., n_m);
+no Python loop runs per row.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Sequence
+
+import numpy as np
+
+from .evidence import EvidenceConfig, Matcher, object_evidence
+from .frames import ROBOT, USER
+from .graph import SceneGraph
+from .language.query import DIRECTIONAL, PrimitiveQuery
+from . import relations as rel
+
+SUPPORT_EPS = 1e-6
+
+
+@dataclass(frozen=True)
+class TableConfig:
+    """Tuning of the table and its diagnosis.
+
+    top_mass: mass of the top set H_top. nae_min_weight: rows lighter than this inside
+    H_top are ignored by the action-equivalence test. goal_tolerance: two place goals
+    closer than this (m) are the same physical goal. weak_confidence / weak_visibility:
+    below these an object in the top row is perception-weak. explicit_cue_mass: prior
+    mass an explicit frame cue puts on its frame (1.0 drops the other frames).
+    fit_margin: a receptacle holds an object whose smaller horizontal side is at most
+    fit_margin x the receptacle's smaller side.
+    """
+
+    top_mass: float = 0.90
+    nae_min_weight: float = 0.05
+    goal_tolerance: float = 0.05
+    weak_confidence: float = 0.50
+    weak_visibility: float = 0.30
+    explicit_cue_mass: float = 1.0
+    fit_margin: float = 0.95
+    max_rows: int = 3_000_000
+    evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
+    relations: rel.RelationConfig = field(default_factory=rel.RelationConfig)
+
+
+@dataclass(frozen=True)
+class FramePrior:
+    frames: tuple[str, ...]
+    log_prior: tuple[float, ...]
+    #: set when the cue names a frame the scene cannot offer
+    unavailable: str | None = None
+
+
+def frame_prior(scene, query: PrimitiveQuery, cfg: TableConfig = TableConfig()) -> FramePrior:
+    """pi_F from the cue c_F and scene availability.
+
+    Explicit cue -> its frame (``user`` reads in the user frame when a user pose is
+    known, else the external camera; ``camera`` -> the ``external`` camera, else the
+    first). Unspecified cue with a directional relation -> uniform over the viewer
+    frames the scene offers: robot, user (if posed), and the external-or-first camera.
+    No directional relation -> the single robot frame (geometry is frame-free).
+    """
+    cue = query.frame_cue
+    allowed = query.restrict_frames
+    if not query.needs_frame:
+        f = ROBOT
+        if cue == "user" and scene.human_view_frame():
+            f = scene.human_view_frame()
+        elif cue == "camera" and scene.default_camera_frame():
+            f = scene.default_camera_frame()
+        return FramePrior((f,), (0.0,))
+    if cue == "robot":
+        chosen = ROBOT
+    elif cue == "user":
+        chosen = scene.human_view_frame()
+        if chosen is None:
+            return FramePrior((), (), unavailable="user")
+    elif cue == "camera":
+        chosen = scene.default_camera_frame()
+        if chosen is None:
+            return FramePrior((), (), unavailable="camera")
+    else:
+        chosen = None
+    viewer = [ROBOT]
+    if scene.user is not None:
+        viewer.append(USER)
+    cam = scene.default_camera_frame()
+    if cam is not None:
+        viewer.append(cam)
+    if allowed is not None:
+        viewer = [f for f in viewer if f in allowed] or [f for f in scene.frames() if f in allowed]
+        if chosen is not None and chosen not in allowed:
+            chosen = viewer[0] if viewer else None
+    if not viewer:
+        return FramePrior((), (), unavailable=",".join(sorted(allowed or ())))
+    if chosen is None:
+        lp = -math.log(len(viewer))
+        return FramePrior(tuple(viewer), tuple(lp for _ in viewer))
+    m = cfg.explicit_cue_mass
+    others = [f for f in viewer if f != chosen]
+    if m >= 1.0 or not others:
+        return FramePrior((chosen,), (0.0,))
+    rest = (1.0 - m) / len(others)
+    return FramePrior((chosen, *others), (math.log(m), *(math.log(rest) for _ in others)))
+
+
+@dataclass(frozen=True)
+class Variable:
+    """One column of the table: a phrase and its candidate objects with unary scores."""
+
+    name: str            # "target" or "anchor0", ...
+    candidates: np.ndarray   # object indices into the graph
+    unary: np.ndarray        # E_obj (+ E_act unary) per candidate
+
+
+@dataclass(frozen=True)
+class HypothesisTable:
+    """The valid rows of the joint table and everything derived from them."""
+
+    query: PrimitiveQuery
+    graph: SceneGraph = field(repr=False)
+    frames: tuple[str, ...]
+    variables: tuple[Variable, ...]
+    referent_var: int
+    #: (R, V) object index per row and variable; (R,) frame index, score, weight
+    rows: np.ndarray = field(repr=False)
+    frame_idx: np.ndarray = field(repr=False)
+    score: np.ndarray = field(repr=False)
+    weight: np.ndarray = field(repr=False)
+    #: why the table is empty, when it is ("missing-target", "missing-anchor", "infeasible")
+    empty_reason: str | None = None
+    empty_detail: str = ""
+
+    @property
+    def n_rows(self) -> int:
+        return int(self.weight.shape[0])
+
+    @property
+    def valid(self) -> bool:
+        return self.n_rows > 0
+
+    def marginal(self, var: int) -> dict[str, float]:
+        """B_var(i) = sum of w_h over rows whose variable ``var`` is object i."""
+        if not self.valid:
+            return {}
+        n = self.graph.n
+        b = np.bincount(self.rows[:, var], weights=self.weight, minlength=n)
+        order = np.argsort(-b, kind="stable")
+        return {self.graph.ids[k]: float(b[k]) for k in order if b[k] > 0}
+
+    def frame_marginal(self) -> dict[str, float]:
+        if not self.valid:
+            return {}
+        b = np.bincount(self.frame_idx, weights=self.weight, minlength=len(self.frames))
+        return {self.frames[k]: float(b[k]) for k in np.argsort(-b, kind="stable") if b[k] > 0}
+
+    @property
+    def belief(self) -> dict[str, float]:
+        return self.marginal(self.referent_var)
+
+    def top_rows(self, k: int = 20) -> np.ndarray:
+        """Indices of the k highest-weight rows, heaviest first (ties by row order)."""
+        if not self.valid:
+            return np.zeros(0, dtype=int)
+        k = min(k, self.n_rows)
+        if k < self.n_rows:
+            part = np.argpartition(-self.weight, k - 1)[:k]
+        else:
+            part = np.arange(self.n_rows)
+        return part[np.lexsort((part, -self.weight[part]))]
+
+    def top_set(self, mass: float) -> np.ndarray:
+        """H_top: the smallest set of rows whose cumulative weight reaches ``mass``."""
+        if not self.valid:
+            return np.zeros(0, dtype=int)
+        order = np.lexsort((np.arange(self.n_rows), -self.weight))
+        cum = np.cumsum(self.weight[order])
+        n = int(np.searchsorted(cum, min(mass, cum[-1]) - 1e-12) + 1)
+        return order[:n]
+
+    def row_ids(self, r: int) -> tuple[str, ...]:
+        return tuple(self.graph.ids[k] for k in self.rows[r])
+
+
+# ----------------------------------------------------------------------------------------
+# Building
+# ----------------------------------------------------------------------------------------
+
+def _fit_ok(g: SceneGraph, obj: np.ndarray, rec: np.ndarray, margin: float) -> np.ndarray:
+    """(|obj|, |rec|) mask: receptacle can hold the object (smaller sides compared)."""
+    so = np.sort(g.size[obj, :2], axis=1)
+    sr = np.sort(g.size[rec, :2], axis=1)
+    return so[:, None, 0] <= margin * sr[None, :, 0] + 1e-9
+
+
+def _support_ok(g: SceneGraph, obj: np.ndarray, sup: np.ndarray) -> np.ndarray:
+    """(|obj|, |sup|) mask: the support's top is at least 30% of the object's footprint."""
+    ao = g.size[obj, 0] * g.size[obj, 1]
+    asup = g.size[sup, 0] * g.size[sup, 1]
+    return asup[None, :] >= 0.3 * ao[:, None]
+
+
+def _place_at(shape_len: int, axes: Sequence[int], arr: np.ndarray) -> np.ndarray:
+    """Reshape arr so its dims sit at ``axes`` of a ``shape_len``-dim broadcast array."""
+    shape = [1] * shape_len
+    for ax, n in zip(axes, arr.shape):
+        shape[ax] = n
+    return arr.reshape(shape)
+
+
+def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = None,
+                config: TableConfig = TableConfig(), matcher: Matcher | None = None,
+                fixed_anchors: dict[int, int] | None = None,
+                fixed_frame: str | None = None) -> HypothesisTable:
+    """Score every (target, anchors, frame) row of ``query`` on ``graph``.
+
+    ``held`` is the id of the object in the gripper (the ``{"ref": "held"}`` target of a
+    place). ``fixed_anchors`` (anchor index -> object index) and ``fixed_frame`` commit
+    variables before inference: they implement the Hard-A/F control.
+    """
+    g = graph
+    objs = g.scene.objects
+    held_idx = g.index.get(held) if held is not None else None
+    ev = config.evidence
+    rc = config.relations
+
+    def empty(reason: str, detail: str, frames=(), variables=()) -> HypothesisTable:
+        z = np.zeros(0)
+        return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
+                               np.zeros((0, 1 + len(query.anchors)), dtype=int), np.zeros(0, dtype=int),
+                               z, z, reason, detail)
+
+    # ---- frames
+    fp = frame_prior(g.scene, query, config)
+    if fp.unavailable is not None:
+        return empty("frame-unavailable", f"the scene offers no '{fp.unavailable}' frame")
+    frames = list(fp.frames)
+    log_prior = np.array(fp.log_prior)
+    if fixed_frame is not None:
+        frames, log_prior = [fixed_frame], np.zeros(1)
+    F = len(frames)
+
+    # ---- target variable
+    not_held = np.ones(g.n, dtype=bool)
+    if held_idx is not None:
+        not_held[held_idx] = False
+    tgt = query.target
+    if query.action == "place" and (tgt.is_held_ref or (
+            held_idx is not None and np.isfinite(object_evidence([objs[held_idx]], tgt, matcher=matcher,
+                                                                 config=ev)[0]))):
+        if held_idx is None:
+            return empty("missing-target", "nothing is held to place", frames)
+        t_cand, t_unary = np.array([held_idx]), np.zeros(1)
+    else:
+        if tgt.is_held_ref:
+            if held_idx is None:
+                return empty("missing-target", "'it' refers to a held object, but nothing is held", frames)
+            t_cand, t_unary = np.array([held_idx]), np.zeros(1)
+        else:
+            e = object_evidence(objs, tgt, matcher=matcher, config=ev)
+            e[~not_held] = -np.inf
+            t_cand = np.flatnonzero(np.isfinite(e))
+            if len(t_cand) == 0:
+                return empty("missing-target", f"no {tgt.describe()} in the scene", frames)
+            if query.restrict_referents is not None and query.action == "pick":
+                keep = np.array([g.ids[k] in query.restrict_referents for k in t_cand])
+                t_cand = t_cand[keep]
+                if len(t_cand) == 0:
+                    return empty("missing-target", "no candidate is left after the clarification", frames)
+            grasp = g.graspable[t_cand]
+            if not grasp.any():
+                return empty("infeasible", f"no {tgt.describe()} is graspable", frames)
+            t_cand = t_cand[grasp]
+            t_unary = e[t_cand]
+    variables = [Variable("target", t_cand, t_unary)]
+
+    # ---- anchor variables
+    restrict_a = dict(query.restrict_anchors)
+    for k, a in enumerate(query.anchors):
+        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev)
+        e[~not_held] = -np.inf
+        cand = np.flatnonzero(np.isfinite(e))
+        if query.action == "place" and k == 0 and query.restrict_referents is not None:
+            cand = np.array([c for c in cand if g.ids[c] in query.restrict_referents], dtype=int)
+        if k in restrict_a:
+            cand = np.array([c for c in cand if g.ids[c] in restrict_a[k]], dtype=int)
+        if len(cand) == 0:
+            return empty("missing-anchor", f"no {a.phrase.describe()} in the scene", frames, variables)
+        if fixed_anchors and k in fixed_anchors:
+            cand = np.array([fixed_anchors[k]])
+        variables.append(Variable(f"anchor{k}", cand, e[cand]))
+
+    V = len(variables)
+    D = V + 1  # axis 0 is the frame
+    sizes = [F] + [len(v.candidates) for v in variables]
+    n_rows = int(np.prod(sizes))
+    if n_rows > config.max_rows:
+        return empty("infeasible", f"the table would have {n_rows} rows (limit {config.max_rows})",
+                     frames, variables)
+
+    total = _place_at(D, [0], log_prior)
+    valid = np.ones([1] * D, dtype=bool)
+    for v, var in enumerate(variables):
+        total = total + _place_at(D, [v + 1], var.unary)
+
+    # distinct objects across variables
+    for v in range(V):
+        for w in range(v + 1, V):
+            neq = variables[v].candidates[:, None] != variables[w].candidates[None, :]
+            valid = valid & _place_at(D, [v + 1, w + 1], neq)
+
+    # ---- relation terms
+    is_place = query.action == "place"
+    between_k = [k for k, a in enumerate(query.anchors) if a.relation == "between"]
+    for k, a in enumerate(query.anchors):
+        vk = k + 1
+        if is_place and a.relates == "target" and k == 0:
+            # the destination relation is the goal of the motion, not a fact about the scene
+            if a.relation == "in":
+                ok = _fit_ok(g, t_cand, variables[vk].candidates, config.fit_margin) & \
+                    g.receptacle[variables[vk].candidates][None, :]
+                valid = valid & _place_at(D, [1, vk + 1], ok)
+            elif a.relation == "on":
+                ok = _support_ok(g, t_cand, variables[vk].candidates)
+                valid = valid & _place_at(D, [1, vk + 1], ok)
+            continue
+        if a.relation == "between":
+            continue
+        vr = 0 if a.relates == "target" else int(a.relates) + 1
+        if is_place and a.relates == "target":
+            vr = 1  # a further goal relation of a place qualifies the destination
+        A, B = variables[vr].candidates, variables[vk].candidates
+        if a.relation in DIRECTIONAL:
+            lp = rel.directional(g, a.relation, A, B, frames, rc)
+            axes = [0, vr + 1, vk + 1]
+        else:
+            lp = rel.topological(g, a.relation, A, B, rc)[0]
+            axes = [vr + 1, vk + 1]
+        lp_b = _place_at(D, axes, lp)
+        total = total + lp_b
+        valid = valid & (lp_b >= math.log(rc.p_impossible))
+    if len(between_k) == 2 and not (is_place and 0 in between_k):
+        k1, k2 = between_k
+        lp = rel.between(g, variables[0].candidates, variables[k1 + 1].candidates,
+                         variables[k2 + 1].candidates, rc)
+        lp_b = _place_at(D, [1, k1 + 2, k2 + 2], lp)
+        total = total + lp_b
+        valid = valid & (lp_b >= math.log(rc.p_impossible))
+    for r in query.anchor_free:
+        af_frames = frames
+        if query.answer_frame is not None and query.answer_frame in g.scene.frames():
+            af_frames = [query.answer_frame] * F
+        lp = rel.anchor_free(g, r, variables[0].candidates, af_frames, rc)
+        axes = [0, 1] if lp.shape[0] == F and r != "center" else [1]
+        lp_b = _place_at(D, axes, lp if axes == [0, 1] else lp[0])
+        total = total + lp_b
+        valid = valid & (lp_b >= math.log(rc.p_impossible))
+
+    total = np.broadcast_to(total, sizes)
+    valid = np.broadcast_to(valid, sizes) & np.isfinite(total)
+    flat = np.flatnonzero(valid.ravel())
+    if flat.size == 0:
+        return empty("infeasible", "no assignment satisfies the relations and constraints", frames, variables)
+    coords = np.unravel_index(flat, sizes)
+    score = total.ravel()[flat]
+    w = np.exp(score - score.max())
+    w /= w.sum()
+    rows = np.stack([variables[v].candidates[coords[v + 1]] for v in range(V)], axis=1)
+    return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
+                           rows, coords[0].astype(int), score, w)
+
+
+# ----------------------------------------------------------------------------------------
+# Belief statistics and diagnosis
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BeliefStats:
+    """p1, p2, H_T, normalised entropy and kappa of a belief.
+
+    kappa = 1/2 p1 + 1/2 (1 - H_bar), H_bar = H_T / log|S_T| (0 for a singleton),
+    S_T = {i : B_T(i) > SUPPORT_EPS}.
+    """
+
+    p1: float
+    p2: float
+    entropy: float
+    norm_entropy: float
+    kappa: float
+    support: int
+
+
+def belief_stats(belief: dict[str, float]) -> BeliefStats:
+    p = np.array([v for v in belief.values() if v > SUPPORT_EPS])
+    if p.size == 0:
+        return BeliefStats(0.0, 0.0, 0.0, 0.0, 0.0, 0)
+    p = np.sort(p)[::-1]
+    p1 = float(p[0])
+    p2 = float(p[1]) if p.size > 1 else 0.0
+    H = float(-(p * np.log(p)).sum())
+    Hbar = H / math.log(p.size) if p.size > 1 else 0.0
+    Hbar = min(max(Hbar, 0.0), 1.0)
+    return BeliefStats(p1, p2, H, Hbar, 0.5 * p1 + 0.5 * (1.0 - Hbar), int(p.size))
+
+
+def _entropy_of(weights: np.ndarray) -> float:
+    p = weights[weights > 0]
+    p = p / p.sum()
+    return float(-(p * np.log(p)).sum())
+
+
+def conditional_entropy(table: HypothesisTable, target_var: int, given: str | int) -> float:
+    """H(T | V) over the table's joint distribution; ``given`` is a variable index or "frame"."""
+    t = table.rows[:, target_var]
+    v = table.frame_idx if given == "frame" else table.rows[:, given]
+    key = np.stack([v, t], axis=1)
+    uniq, inv = np.unique(key, axis=0, return_inverse=True)
+    joint = np.bincount(inv.ravel(), weights=table.weight)
+    vu, vinv = np.unique(uniq[:, 0], return_inverse=True)
+    pv = np.bincount(vinv.ravel(), weights=joint)
+    return _entropy_of(joint) - _entropy_of(pv)
+
+
+@dataclass(frozen=True)
+class Diagnosis:
+    """What the top rows disagree on, and whether the evidence behind them is weak."""
+
+    ambiguity: str | None        # target-ambiguous / anchor-ambiguous / frame-ambiguous
+    ambiguous_var: str | int | None  # variable index, "frame", or None
+    action_equivalent: bool
+    nae_reason: str | None
+    nae_var: str | int | None
+    weak: bool
+    weak_detail: str
+    stale: bool
+    top_set: tuple[int, ...]
+    top_candidates_weak: bool
+
+
+def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndarray | None]:
+    """Physical goal of row r: the objects acted on and, for a directional place, the point."""
+    q = table.query
+    objs = tuple(int(x) for x in table.rows[r, :2]) if q.action == "place" else (int(table.rows[r, 0]),)
+    if q.action != "place":
+        return objs, None
+    rel0 = q.anchors[0].relation
+    g = table.graph
+    dest = int(table.rows[r, 1])
+    if rel0 in DIRECTIONAL:
+        frame = table.frames[table.frame_idx[r]]
+        M = g.scene.axes(frame).as_matrix()  # rows right, forward (world xy)
+        axis, sign = {"left_of": (0, -1.0), "right_of": (0, 1.0), "in_front_of": (1, -1.0), "behind": (1, 1.0)}[rel0]
+        direction = sign * M[axis]
+        reach = float(np.max(g.half[dest, :2]) + np.max(g.half[int(table.rows[r, 0]), :2]) + 0.04)
+        return objs, g.centre[dest, :2] + reach * direction
+    return objs, None
+
+
+def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Diagnosis:
+    g = table.graph
+    top = table.top_set(config.top_mass)
+    ref = table.referent_var
+    # -- ambiguity: which variable explains the split of the referent belief?
+    H = _entropy_of(np.bincount(table.rows[:, ref], weights=table.weight))
+    ambiguity, amb_var = None, None
+    if H > 1e-3:
+        best, best_h = None, H
+        cands: list[str | int] = ["frame"] if len(table.frames) > 1 else []
+        cands += [v for v in range(len(table.variables)) if v != ref and len(table.variables[v].candidates) > 1]
+        for v in cands:
+            h = conditional_entropy(table, ref, v)
+            if h < best_h - 1e-9:
+                best, best_h = v, h
+        if best is not None and H - best_h >= 0.5 * H:
+            amb_var = best
+            ambiguity = "frame-ambiguous" if best == "frame" else (
+                "target-ambiguous" if best == 0 else "anchor-ambiguous")
+        else:
+            ambiguity, amb_var = ("target-ambiguous" if ref == 0 else "anchor-ambiguous"), ref
+    # -- action equivalence inside H_top: rows with the same referent must share the goal
+    ae, nae_reason, nae_var = True, None, None
+    heavy = [int(r) for r in top if table.weight[r] >= config.nae_min_weight]
+    by_ref: dict[int, list[int]] = {}
+    for r in heavy:
+        by_ref.setdefault(int(table.rows[r, ref]), []).append(r)
+    for rs in by_ref.values():
+        goals = [place_goal(table, r) for r in rs]
+        o0, p0 = goals[0]
+        for (o, p), r in zip(goals[1:], rs[1:]):
+            if o != o0:
+                ae = False
+                nae_reason, nae_var = "target-ambiguous", 0
+            elif p0 is not None and p is not None and np.linalg.norm(p - p0) > config.goal_tolerance:
+                ae = False
+                if table.frame_idx[r] != table.frame_idx[rs[0]]:
+                    nae_reason, nae_var = "frame-ambiguous", "frame"
+                else:
+                    nae_reason, nae_var = "anchor-ambiguous", 1
+        if not ae:
+            break
+    # -- perception: weak or stale objects in the top row / among the top candidates
+    weak_detail = ""
+    weak = stale = False
+    top_weak = False
+    if table.valid:
+        r0 = int(top[0])
+        held = g.scene.held
+        for k in table.rows[r0]:
+            if g.ids[k] == held:
+                continue
+            if g.confidence[k] < config.weak_confidence or g.visibility[k] < config.weak_visibility:
+                weak = True
+                weak_detail = (f"{g.ids[k]}: confidence {g.confidence[k]:.2f}, "
+                               f"visibility {g.visibility[k]:.2f}")
+            if g.memory[k]:
+                stale = True
+        for r in top:
+            k = int(table.rows[r, ref])
+            if g.ids[k] != held and (g.confidence[k] < config.weak_confidence
+                                     or g.visibility[k] < config.weak_visibility):
+                top_weak = True
+    return Diagnosis(ambiguity, amb_var, ae, nae_reason, nae_var, weak, weak_detail, stale,
+                     tuple(int(r) for r in top), top_weak)

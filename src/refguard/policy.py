@@ -1,0 +1,132 @@
+"""Posterior-to-decision policy: execute, clarify, reobserve or abort, with a reason code.
+
+The paper's rules (preset ``paper``)::
+
+    abort      if H_valid is empty
+    reobserve  if perception-weak or scene-stale (regardless of B_T)
+    reobserve  if p1 < 0.50 or kappa < 0.40
+    clarify    if p1 - p2 < 0.15 or H_T > 1.50 or not action-equivalent
+    execute    otherwise
+
+The ``default`` preset keeps that structure but, when p1 or kappa is low and every
+candidate in H_top is well observed, routes to ``clarify`` with the ambiguity's reason:
+a split of mass among clearly seen objects is a question for the user, not for the
+camera. Reobserve stays for weak or stale evidence.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, fields, replace
+from pathlib import Path
+
+from .errors import ConfigError
+from .hypotheses import BeliefStats, Diagnosis, HypothesisTable
+
+DECISIONS = ("execute", "clarify", "reobserve", "abort")
+REASONS = ("confident-target", "target-ambiguous", "anchor-ambiguous", "frame-ambiguous",
+           "perception-weak", "scene-stale", "missing-target", "missing-anchor", "infeasible",
+           "frame-unavailable", "user-rejected")
+
+
+@dataclass(frozen=True)
+class PolicyConfig:
+    """Decision thresholds (paper Section II-E).
+
+    reobserve_p1, reobserve_kappa: below either, the belief is too diffuse to act on.
+    clarify_margin: p1 - p2 below this is a split. clarify_entropy: H_T (nats) above this
+    is a split. split_to_clarify: send diffuse beliefs over well-observed candidates to
+    clarify instead of reobserve (default preset True, paper preset False).
+    """
+
+    name: str = "default"
+    reobserve_p1: float = 0.50
+    reobserve_kappa: float = 0.40
+    clarify_margin: float = 0.15
+    clarify_entropy: float = 1.50
+    split_to_clarify: bool = True
+
+    def __post_init__(self):
+        for f in ("reobserve_p1", "reobserve_kappa", "clarify_margin"):
+            v = getattr(self, f)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 <= v <= 1.0:
+                raise ConfigError(f, f"must be a number in [0, 1], got {v!r}")
+        v = self.clarify_entropy
+        if not isinstance(v, (int, float)) or isinstance(v, bool) or v < 0:
+            raise ConfigError("clarify_entropy", f"must be a number >= 0, got {v!r}")
+
+    @staticmethod
+    def paper() -> "PolicyConfig":
+        return PolicyConfig(name="paper", split_to_clarify=False)
+
+    @staticmethod
+    def default() -> "PolicyConfig":
+        return PolicyConfig()
+
+    @staticmethod
+    def preset(name: str) -> "PolicyConfig":
+        if name == "paper":
+            return PolicyConfig.paper()
+        if name == "default":
+            return PolicyConfig.default()
+        raise ConfigError("policy", f"unknown preset {name!r} (use 'paper' or 'default')")
+
+    def to_json(self) -> dict:
+        return asdict(self)
+
+    @staticmethod
+    def from_json(d: dict) -> "PolicyConfig":
+        if not isinstance(d, dict):
+            raise ConfigError("policy", "expected a JSON object of thresholds")
+        base = PolicyConfig.preset(d.get("name", "default")) if isinstance(d.get("name", "default"), str) \
+            else PolicyConfig()
+        known = {f.name for f in fields(PolicyConfig)}
+        unknown = sorted(set(d) - known - {"schema", "calibration"})
+        if unknown:
+            raise ConfigError(unknown[0], f"unknown policy field (known: {', '.join(sorted(known))})")
+        return replace(base, **{k: v for k, v in d.items() if k in known})
+
+    @staticmethod
+    def load(path: str | Path) -> "PolicyConfig":
+        p = Path(path)
+        try:
+            d = json.loads(p.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise ConfigError("config", f"file not found: {p}") from None
+        except json.JSONDecodeError as e:
+            raise ConfigError("config", f"{p} is not valid JSON: {e.msg}") from None
+        if isinstance(d, dict) and "policy" in d:
+            d = d["policy"]
+        return PolicyConfig.from_json(d)
+
+
+@dataclass(frozen=True)
+class Decision:
+    decision: str
+    reason: str
+    detail: str = ""
+
+
+def decide(table: HypothesisTable, stats: BeliefStats, diag: Diagnosis,
+           config: PolicyConfig = PolicyConfig()) -> Decision:
+    """Apply the decision rules to a table, its belief statistics and its diagnosis."""
+    if not table.valid:
+        reason = table.empty_reason or "infeasible"
+        if reason == "frame-unavailable":
+            return Decision("reobserve", reason, table.empty_detail)
+        return Decision("abort", reason, table.empty_detail)
+    if diag.stale:
+        return Decision("reobserve", "scene-stale", "a top-row object is a memory node")
+    if diag.weak:
+        return Decision("reobserve", "perception-weak", diag.weak_detail)
+    ambiguity = diag.ambiguity or "target-ambiguous"
+    if stats.p1 < config.reobserve_p1 or stats.kappa < config.reobserve_kappa:
+        if config.split_to_clarify and not diag.top_candidates_weak:
+            return Decision("clarify", ambiguity, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
+        reason = "perception-weak" if diag.top_candidates_weak else ambiguity
+        return Decision("reobserve", reason, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
+    if stats.p1 - stats.p2 < config.clarify_margin or stats.entropy > config.clarify_entropy:
+        return Decision("clarify", ambiguity, f"p1-p2={stats.p1 - stats.p2:.2f}, H={stats.entropy:.2f}")
+    if not diag.action_equivalent:
+        return Decision("clarify", diag.nae_reason or ambiguity, "top rows imply different physical goals")
+    return Decision("execute", "confident-target")
