@@ -53,7 +53,7 @@ class EvidenceConfig:
     beta_vis: float = 0.5
     vis_min: float = 0.02
     attr_mismatch: float = 0.05
-    min_category: float = 0.15
+    min_category: float = 0.35
 
 
 def _singular(word: str) -> str:
