@@ -138,11 +138,15 @@ def _describe_set(t: HypothesisTable, obj_idx: list[int]) -> list[str]:
         words.append(pos)
     # nearest landmark of another category, to make the options concrete
     cats = {g.scene.objects[k].category for k in obj_idx}
-    others = [j for j in range(g.n) if g.scene.objects[j].category not in cats and g.ids[j] != g.scene.held]
-    marks: list[str] = []
-    for oi in obj_idx:
-        j = min(others, key=lambda j: g.gap[oi, j]) if others else None
-        marks.append(f" near the {g.scene.objects[j].category}" if j is not None and g.gap[oi, j] < 0.15 else "")
+    others = np.array([j for j in range(g.n) if g.scene.objects[j].category not in cats
+                       and g.ids[j] != g.scene.held], dtype=int)
+    marks: list[str] = [""] * n
+    if others.size:
+        G = g.gap_block(np.array(obj_idx), others)
+        for k in range(n):
+            j = int(np.argmin(G[k]))
+            if G[k, j] < 0.15:
+                marks[k] = f" near the {g.scene.objects[others[j]].category}"
     if len(set(marks)) == n:  # only a landmark that tells the options apart helps
         words = [w + m for w, m in zip(words, marks)]
     # same wording twice (e.g. two "middle"): fall back to ids

@@ -21,7 +21,7 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
-from typing import Iterable, Protocol, Sequence
+from typing import Protocol, Sequence
 
 import numpy as np
 
@@ -90,6 +90,8 @@ class LexiconMatcher:
     def __init__(self, lexicon: dict | None = None, *, mismatch: float = 0.05):
         lex = lexicon if lexicon is not None else _load_lexicon()
         self.mismatch = mismatch
+        self._cat_cache: dict[tuple[str, str], float] = {}
+        self._attr_cache: dict[tuple[str, str, str], float] = {}
         self._canon: dict[str, str] = {}
         self._near: dict[tuple[str, str], float] = {}
         for name, entry in (lex.get("categories") or {}).items():
@@ -133,6 +135,13 @@ class LexiconMatcher:
         return c
 
     def category_score(self, phrase: str, label: str) -> float:
+        key = (phrase, label)
+        hit = self._cat_cache.get(key)
+        if hit is None:
+            hit = self._cat_cache[key] = self._category_score(phrase, label)
+        return hit
+
+    def _category_score(self, phrase: str, label: str) -> float:
         a, b = self.canonical(phrase), self.canonical(label)
         if a == b:
             return 1.0
@@ -155,6 +164,13 @@ class LexiconMatcher:
         return frozenset(self._canon_attr(key, p) for p in parts if p)
 
     def attribute_score(self, key: str, phrase_value: str, object_value: str) -> float:
+        k = (key, phrase_value, object_value)
+        hit = self._attr_cache.get(k)
+        if hit is None:
+            hit = self._attr_cache[k] = self._attribute_score(key, phrase_value, object_value)
+        return hit
+
+    def _attribute_score(self, key: str, phrase_value: str, object_value: str) -> float:
         q, o = self._parts(key, phrase_value), self._parts(key, object_value)
         if not q or not o:
             return 1.0
@@ -205,5 +221,3 @@ def candidate_indices(evidence: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.isfinite(evidence))
 
 
-def iter_categories(objects: Iterable[ObjectNode]) -> list[str]:
-    return sorted({o.category for o in objects})

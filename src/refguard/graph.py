@@ -24,7 +24,8 @@ import numpy as np
 
 from .scene import Scene
 
-_GRID = np.linspace(-0.4, 0.4, 5)  # footprint sample grid (fractions of the half-extents x 2)
+_GRID = np.linspace(-0.4, 0.4, 5)  # footprint sample grid (fractions of the full extents)
+_GRID_X, _GRID_Y = (m.ravel() for m in np.meshgrid(_GRID, _GRID, indexing="ij"))
 
 
 class SceneGraph:
@@ -54,40 +55,97 @@ class SceneGraph:
         self.ay = np.stack([-s, c], axis=1)
         self._dir: dict[str, np.ndarray] = {}
 
-    # ------------------------------------------------------------------ E_pos (lazy)
+    # ------------------------------------------------------------------ E_pos (blocks)
+    # Each quantity is computed for a block of pairs (rows a, columns b): the table asks
+    # only for the pairs of the phrases' candidates, never for all N^2.
+
+    def gap_xy_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Horizontal surface gap (|a|, |b|) between oriented footprints.
+
+        gap = max(0, max_u |d . u| - r_a(u) - r_b(u)) over the four edge normals u of the
+        two boxes and the centre line, with r(u) = hx |u . x_box| + hy |u . y_box| the
+        box's half-projection (separating-axis lower bound on the Euclidean gap).
+        """
+        a = np.asarray(a, dtype=int)
+        b = np.asarray(b, dtype=int)
+        dx = self.centre[b, 0][None, :] - self.centre[a, 0][:, None]
+        dy = self.centre[b, 1][None, :] - self.centre[a, 1][:, None]
+        axa, aya = self.ax[a][:, None, :], self.ay[a][:, None, :]
+        axb, ayb = self.ax[b][None, :, :], self.ay[b][None, :, :]
+        hxa, hya = self.half[a, 0][:, None], self.half[a, 1][:, None]
+        hxb, hyb = self.half[b, 0][None, :], self.half[b, 1][None, :]
+        dyaw = self.yaw[a][:, None] - self.yaw[b][None, :]
+        c, s = np.abs(np.cos(dyaw)), np.abs(np.sin(dyaw))
+        da_x = np.abs(dx * axa[..., 0] + dy * axa[..., 1])
+        da_y = np.abs(dx * aya[..., 0] + dy * aya[..., 1])
+        db_x = np.abs(dx * axb[..., 0] + dy * axb[..., 1])
+        db_y = np.abs(dx * ayb[..., 0] + dy * ayb[..., 1])
+        best = da_x - hxa - (hxb * c + hyb * s)
+        np.maximum(best, da_y - hya - (hxb * s + hyb * c), out=best)
+        np.maximum(best, db_x - hxb - (hxa * c + hya * s), out=best)
+        np.maximum(best, db_y - hyb - (hxa * s + hya * c), out=best)
+        dist = np.sqrt(dx * dx + dy * dy)
+        inv = 1.0 / np.maximum(dist, 1e-9)
+        # centre line: |u . x_a| = da_x / dist etc.
+        r_a = (hxa * da_x + hya * da_y) * inv
+        r_b = (hxb * db_x + hyb * db_y) * inv
+        np.maximum(best, dist - r_a - r_b, out=best)
+        g = np.maximum(best, 0.0)
+        g[a[:, None] == b[None, :]] = 0.0
+        return g
+
+    def vgap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Vertical gap between the z intervals (|a|, |b|)."""
+        x = self.bottom[a][:, None] - self.top[b][None, :]
+        y = self.bottom[b][None, :] - self.top[a][:, None]
+        return np.maximum(0.0, np.maximum(x, y))
+
+    def gap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """3D surface gap sqrt(gap_xy^2 + vgap^2) (|a|, |b|)."""
+        return np.sqrt(self.gap_xy_block(a, b) ** 2 + self.vgap_block(a, b) ** 2)
+
+    def height_diff_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """bottom_a - top_b (|a|, |b|)."""
+        return self.bottom[a][:, None] - self.top[b][None, :]
+
+    def _local_block(self, pts: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Points (..., 2) expressed in each box b's frame: two arrays (..., |b|)."""
+        rel = pts[..., None, :] - self.centre[b, :2]
+        lx = rel[..., 0] * self.ax[b, 0] + rel[..., 1] * self.ax[b, 1]
+        ly = rel[..., 0] * self.ay[b, 0] + rel[..., 1] * self.ay[b, 1]
+        return lx, ly
+
+    def overlap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Fraction of a's footprint over b's footprint (25-point sample of a), (|a|, |b|)."""
+        a = np.asarray(a, dtype=int)
+        b = np.asarray(b, dtype=int)
+        gx, gy = _GRID_X, _GRID_Y
+        sx = self.size[a, 0:1] * gx[None, :]
+        sy = self.size[a, 1:2] * gy[None, :]
+        pts = self.centre[a, None, :2] + sx[..., None] * self.ax[a, None, :] + sy[..., None] * self.ay[a, None, :]
+        lx, ly = self._local_block(pts, b)  # (|a|, K, |b|)
+        inside = (np.abs(lx) <= self.half[b, 0]) & (np.abs(ly) <= self.half[b, 1])
+        frac = inside.mean(axis=1)
+        frac[a[:, None] == b[None, :]] = 0.0
+        return frac
+
+    def inside_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Signed distance (m) from a's centre to b's footprint boundary, > 0 inside."""
+        lx, ly = self._local_block(self.centre[a, :2], b)  # (|a|, |b|)
+        return np.minimum(self.half[b, 0] - np.abs(lx), self.half[b, 1] - np.abs(ly))
+
+    # full (N, N) matrices, for inspection and for the runtime
+    @cached_property
+    def _all(self) -> np.ndarray:
+        return np.arange(self.n)
+
     @cached_property
     def gap_xy(self) -> np.ndarray:
-        n = self.n
-        if n == 0:
-            return np.zeros((0, 0))
-        d = self.centre[None, :, :2] - self.centre[:, None, :2]  # (N, N, 2): c_j - c_i
-        dist = np.linalg.norm(d, axis=2)
-        u_c = d / np.maximum(dist, 1e-9)[..., None]
-        axes = [
-            np.broadcast_to(self.ax[:, None, :], (n, n, 2)),
-            np.broadcast_to(self.ay[:, None, :], (n, n, 2)),
-            np.broadcast_to(self.ax[None, :, :], (n, n, 2)),
-            np.broadcast_to(self.ay[None, :, :], (n, n, 2)),
-            u_c,
-        ]
-        hx, hy = self.half[:, 0], self.half[:, 1]
-        best = np.full((n, n), -np.inf)
-        for u in axes:
-            r_i = hx[:, None] * np.abs(np.sum(u * self.ax[:, None, :], axis=2)) + \
-                hy[:, None] * np.abs(np.sum(u * self.ay[:, None, :], axis=2))
-            r_j = hx[None, :] * np.abs(np.sum(u * self.ax[None, :, :], axis=2)) + \
-                hy[None, :] * np.abs(np.sum(u * self.ay[None, :, :], axis=2))
-            sep = np.abs(np.sum(u * d, axis=2)) - r_i - r_j
-            best = np.maximum(best, sep)
-        g = np.maximum(best, 0.0)
-        np.fill_diagonal(g, 0.0)
-        return g
+        return self.gap_xy_block(self._all, self._all)
 
     @cached_property
     def vgap(self) -> np.ndarray:
-        a = self.bottom[:, None] - self.top[None, :]
-        b = self.bottom[None, :] - self.top[:, None]
-        return np.maximum(0.0, np.maximum(a, b))
+        return self.vgap_block(self._all, self._all)
 
     @cached_property
     def gap(self) -> np.ndarray:
@@ -95,55 +153,34 @@ class SceneGraph:
 
     @cached_property
     def height_diff(self) -> np.ndarray:
-        """bottom_i - top_j."""
-        return self.bottom[:, None] - self.top[None, :]
-
-    def _local(self, pts: np.ndarray) -> np.ndarray:
-        """Points (N, K, 2) in world -> coordinates in every box j's frame: (N, K, N, 2)."""
-        rel = pts[:, :, None, :] - self.centre[None, None, :, :2]
-        lx = np.sum(rel * self.ax[None, None, :, :], axis=3)
-        ly = np.sum(rel * self.ay[None, None, :, :], axis=3)
-        return np.stack([lx, ly], axis=3)
+        return self.height_diff_block(self._all, self._all)
 
     @cached_property
     def overlap(self) -> np.ndarray:
-        """Fraction of i's footprint over j's footprint (25-point sample of i)."""
-        n = self.n
-        if n == 0:
-            return np.zeros((0, 0))
-        gx, gy = np.meshgrid(_GRID, _GRID, indexing="ij")
-        gx, gy = gx.ravel(), gy.ravel()  # (K,)
-        sx = self.size[:, 0:1] * gx[None, :]
-        sy = self.size[:, 1:2] * gy[None, :]
-        pts = self.centre[:, None, :2] + sx[..., None] * self.ax[:, None, :] + sy[..., None] * self.ay[:, None, :]
-        loc = self._local(pts)  # (N, K, N, 2)
-        inside = (np.abs(loc[..., 0]) <= self.half[None, None, :, 0]) & \
-            (np.abs(loc[..., 1]) <= self.half[None, None, :, 1])
-        frac = inside.mean(axis=1)
-        np.fill_diagonal(frac, 0.0)
-        return frac
+        return self.overlap_block(self._all, self._all)
 
     @cached_property
     def inside(self) -> np.ndarray:
-        """Signed distance (m) from i's centre to j's footprint boundary, > 0 inside."""
-        loc = self._local(self.centre[:, None, :2])[:, 0]  # (N, N, 2)
-        dx = self.half[None, :, 0] - np.abs(loc[..., 0])
-        dy = self.half[None, :, 1] - np.abs(loc[..., 1])
-        return np.minimum(dx, dy)
+        return self.inside_block(self._all, self._all)
 
     # ------------------------------------------------------------------ E_dir^f (lazy)
-    def directions(self, frame: str) -> np.ndarray:
-        """D_f (N, N, 2): offsets of i from j in frame f's (right, forward) axes."""
-        if frame not in self._dir:
-            M = self.scene.axes(frame).as_matrix()  # rows: right, forward
-            d = self.centre[:, None, :2] - self.centre[None, :, :2]
-            self._dir[frame] = d @ M.T
-        return self._dir[frame]
-
     def positions_in(self, frame: str) -> np.ndarray:
-        """Object centres (N, 2) in frame f's (right, forward) axes (origin irrelevant)."""
-        M = self.scene.axes(frame).as_matrix()
-        return self.centre[:, :2] @ M.T
+        """Object centres (N, 2) in frame f's (right, forward) axes (origin irrelevant).
+        Computed once per frame, only for the frames a query asks for."""
+        P = self._dir.get(frame)
+        if P is None:
+            M = self.scene.axes(frame).as_matrix()  # rows: right, forward
+            P = self._dir[frame] = self.centre[:, :2] @ M.T
+        return P
+
+    def directions_block(self, frame: str, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """D_f (|a|, |b|, 2): offsets of a from b in frame f's (right, forward) axes."""
+        P = self.positions_in(frame)
+        return P[a][:, None, :] - P[b][None, :, :]
+
+    def directions(self, frame: str) -> np.ndarray:
+        """D_f (N, N, 2) for every pair."""
+        return self.directions_block(frame, self._all, self._all)
 
     @property
     def computed_frames(self) -> tuple[str, ...]:

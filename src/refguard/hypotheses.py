@@ -428,14 +428,13 @@ def _entropy_of(weights: np.ndarray) -> float:
 
 
 def conditional_entropy(table: HypothesisTable, target_var: int, given: str | int) -> float:
-    """H(T | V) over the table's joint distribution; ``given`` is a variable index or "frame"."""
+    """H(T | V) = H(T, V) - H(V) over the table's joint distribution; ``given`` is a
+    variable index or "frame"."""
+    n = table.graph.n
     t = table.rows[:, target_var]
     v = table.frame_idx if given == "frame" else table.rows[:, given]
-    key = np.stack([v, t], axis=1)
-    uniq, inv = np.unique(key, axis=0, return_inverse=True)
-    joint = np.bincount(inv.ravel(), weights=table.weight)
-    vu, vinv = np.unique(uniq[:, 0], return_inverse=True)
-    pv = np.bincount(vinv.ravel(), weights=joint)
+    joint = np.bincount(v * n + t, weights=table.weight)
+    pv = np.bincount(v, weights=table.weight)
     return _entropy_of(joint) - _entropy_of(pv)
 
 
@@ -479,7 +478,7 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
     top = table.top_set(config.top_mass)
     ref = table.referent_var
     # -- ambiguity: which variable explains the split of the referent belief?
-    H = _entropy_of(np.bincount(table.rows[:, ref], weights=table.weight))
+    H = _entropy_of(np.bincount(table.rows[:, ref], weights=table.weight))  # H_T
     ambiguity, amb_var = None, None
     if H > 1e-3:
         best, best_h = None, H

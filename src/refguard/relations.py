@@ -64,35 +64,31 @@ def _log(p: np.ndarray) -> np.ndarray:
     return np.log(np.clip(p, P_FLOOR, 1.0))
 
 
-def _sub(M: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    return M[np.ix_(a, b)]
-
-
 def topological(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray,
                 cfg: RelationConfig = RelationConfig()) -> np.ndarray:
     """log p for a frame-independent relation, shape (1, |a|, |b|)."""
     if relation == "near":
-        p = np.exp(-_sub(g.gap, a, b) / cfg.near_scale)
+        p = np.exp(-g.gap_block(a, b) / cfg.near_scale)
     elif relation == "next_to":
-        p = np.exp(-_sub(g.gap_xy, a, b) / cfg.next_scale) * np.exp(-_sub(g.vgap, a, b) / 0.02)
+        p = np.exp(-g.gap_xy_block(a, b) / cfg.next_scale) * np.exp(-g.vgap_block(a, b) / 0.02)
         # stacked objects are not "next to" each other
-        p = p * (1.0 - 0.9 * np.maximum(_sub(g.overlap, a, b), _sub(g.overlap, b, a).T))
+        p = p * (1.0 - 0.9 * np.maximum(g.overlap_block(a, b), g.overlap_block(b, a).T))
     elif relation in ("closest_to", "farthest_from"):
-        G = _sub(g.gap, a, b)
+        G = g.gap_block(a, b)
         if relation == "closest_to":
             p = np.exp(-(G - G.min(axis=0, keepdims=True)) / cfg.superlative_scale)
         else:
             p = np.exp(-(G.max(axis=0, keepdims=True) - G) / cfg.superlative_scale)
     elif relation == "on":
-        hd = _sub(g.height_diff, a, b)
-        p = _sub(g.overlap, a, b) * np.exp(-np.abs(hd) / cfg.contact_scale)
+        hd = g.height_diff_block(a, b)
+        p = g.overlap_block(a, b) * np.exp(-np.abs(hd) / cfg.contact_scale)
     elif relation == "in":
-        ins = _sub(g.inside, a, b)
+        ins = g.inside_block(a, b)
         below_rim = _sigmoid((g.top[b][None, :] - g.bottom[a][:, None]) / cfg.contact_scale)
         above_floor = _sigmoid((g.bottom[a][:, None] - g.bottom[b][None, :] + 0.02) / cfg.contact_scale)
         p = _sigmoid(ins / cfg.inside_scale) * below_rim * above_floor
     elif relation == "under":
-        ov = np.maximum(_sub(g.overlap, b, a).T, _sub(g.overlap, a, b))
+        ov = np.maximum(g.overlap_block(b, a).T, g.overlap_block(a, b))
         p = ov * _sigmoid((g.bottom[b][None, :] - g.top[a][:, None] + 0.01) / cfg.contact_scale)
     else:
         raise ValueError(f"relation: {relation!r} is not a topological relation")
@@ -108,11 +104,11 @@ def directional(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray, fram
     if relation not in _AXIS:
         raise ValueError(f"relation: {relation!r} is not a directional relation")
     axis, sign = _AXIS[relation]
-    gap = _sub(g.gap, a, b)
+    gap = g.gap_block(a, b)
     dist_term = np.exp(-gap / cfg.dir_range)
     out = np.empty((len(frames), len(a), len(b)))
     for k, f in enumerate(frames):
-        D = g.directions(f)[np.ix_(a, b)]  # (|a|, |b|, 2)
+        D = g.directions_block(f, a, b)  # (|a|, |b|, 2)
         l = sign * D[..., axis]
         r = np.linalg.norm(D, axis=2)
         cos = l / np.maximum(r, 1e-9)
