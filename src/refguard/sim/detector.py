@@ -1,0 +1,309 @@
+"""The simulated detector: noise model, labels, scores, colour names from pixels.
+
+Perception in the simulator starts from exact instance masks; this module makes them
+look like a real RGB-D detection stack. Every knob is a field of the frozen
+:class:`NoiseConfig` (``NoiseConfig()`` realistic defaults, ``NoiseConfig.zero()`` none).
+
+Noise model (per observation)
+-----------------------------
+- **Depth**: ``z' = z + sigma(z) * n``, ``n ~ N(0, 1)`` per pixel, with the stereo error law
+  ``sigma(z) = sigma_1m * (z / 1 m)^2``. For a stereo camera ``sigma(z) = z^2 * s / (f b)``
+  (disparity noise ``s`` px, focal ``f`` px, baseline ``b``); the D435i depth stream at
+  848x480 has ``f ~ 447`` px and ``b = 50`` mm, and ``s = 0.05`` px gives the default
+  ``sigma_1m = 2.2`` mm. A fraction ``depth_dropout`` of pixels has no depth (0).
+- **Masks** are eroded by ``mask_erosion_px`` pixels (boundary pixels are where real masks
+  bleed and depth "flies"), so 3D points and colours come from the interior.
+- **Colour image**: additive Gaussian noise of ``rgb_sigma`` grey levels.
+- **Missed detections**: an object is dropped with probability ``miss_probability``, or
+  ``occluded_miss_probability`` when its visibility is below ``occluded_visibility``;
+  objects with fewer than ``min_pixels`` mask pixels in every view are never detected.
+- **Confusions**: with probability ``confusion_probability`` an object whose category has
+  look-alikes (``confusions``: cup<->mug, lemon<->lime/orange, container<->box, ...) is
+  labelled as one of them (uniformly), and its score is multiplied by
+  ``confusion_score_factor``.
+- **Score** (detector confidence)::
+
+      score = clip(score_max * min(1, nu / full_score_visibility)
+                             * min(1, n_px / full_score_pixels) * c + N(0, score_sigma^2), 0, 1)
+
+  with visibility ``nu``, largest single-view mask area ``n_px`` and ``c`` the confusion
+  factor (1 if not confused).
+- **Visibility** reported: ``clip(nu + N(0, visibility_sigma^2), 0, 1)``.
+- **Colour attribute**: named from the mask's pixels by :func:`name_color`; omitted
+  (unknown) with probability ``color_dropout``.
+
+Random draws for one object come from a generator seeded by (observation seed, object
+id), so adding an object to a scene does not change the noise drawn for the others.
+"""
+
+from __future__ import annotations
+
+import math
+import zlib
+from dataclasses import dataclass, fields, replace
+from typing import Sequence
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..scene import DEFAULT_RECEPTACLES
+
+#: Look-alike categories a detector may mix up (each key -> the labels it may become).
+DEFAULT_CONFUSIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("cup", ("mug",)),
+    ("mug", ("cup",)),
+    ("lemon", ("lime", "orange")),
+    ("lime", ("lemon",)),
+    ("orange", ("lemon", "tangerine")),
+    ("tangerine", ("orange",)),
+    ("container", ("box",)),
+    ("box", ("container",)),
+    ("bowl", ("pot",)),
+    ("plate", ("dish",)),
+    ("apple", ("tomato",)),
+    ("tomato", ("apple",)),
+)
+
+#: Categories that are not graspable by the UF850's parallel gripper in the sim (by label).
+NOT_GRASPABLE = frozenset({"tray", "basket", "bin", "pan", "pot", "bucket"})
+
+
+@dataclass(frozen=True)
+class NoiseConfig:
+    """Noise model of the simulated RGB-D detector (see the module docstring)."""
+
+    depth_sigma_1m: float = 0.0022
+    depth_dropout: float = 0.01
+    mask_erosion_px: int = 1
+    rgb_sigma: float = 2.0
+    miss_probability: float = 0.01
+    occluded_visibility: float = 0.3
+    occluded_miss_probability: float = 0.5
+    min_pixels: int = 40
+    confusion_probability: float = 0.05
+    confusion_score_factor: float = 0.8
+    confusions: tuple[tuple[str, tuple[str, ...]], ...] = DEFAULT_CONFUSIONS
+    score_max: float = 0.95
+    score_sigma: float = 0.03
+    full_score_visibility: float = 0.5
+    full_score_pixels: int = 400
+    visibility_sigma: float = 0.03
+    color_dropout: float = 0.03
+
+    def __post_init__(self):
+        probs = ("depth_dropout", "miss_probability", "occluded_visibility", "occluded_miss_probability",
+                 "confusion_probability", "confusion_score_factor", "score_max", "color_dropout")
+        for name in probs:
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
+                raise ConfigError(f"noise.{name}", f"must be a number in [0, 1], got {v!r}")
+        for name in ("depth_sigma_1m", "rgb_sigma", "score_sigma", "visibility_sigma"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ConfigError(f"noise.{name}", f"must be a finite number >= 0, got {v!r}")
+        for name in ("mask_erosion_px", "min_pixels", "full_score_pixels"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+                raise ConfigError(f"noise.{name}", f"must be an integer >= 0, got {v!r}")
+        if self.min_pixels < 1:
+            raise ConfigError("noise.min_pixels", "must be >= 1 (an empty mask is never a detection)")
+        if not 0.0 < self.full_score_visibility <= 1.0:
+            raise ConfigError("noise.full_score_visibility", f"must be in (0, 1], got {self.full_score_visibility!r}")
+        for i, entry in enumerate(self.confusions):
+            if (not isinstance(entry, tuple) or len(entry) != 2 or not isinstance(entry[0], str)
+                    or not isinstance(entry[1], tuple) or not entry[1]
+                    or not all(isinstance(x, str) and x for x in entry[1])):
+                raise ConfigError(f"noise.confusions[{i}]",
+                                  "expected (category, (look-alike, ...)) with at least one look-alike")
+
+    @classmethod
+    def zero(cls) -> "NoiseConfig":
+        """No noise: exact depth and masks, true labels, no misses, score 1 for objects at
+        least ``full_score_visibility`` visible with ``full_score_pixels`` pixels."""
+        return cls(depth_sigma_1m=0.0, depth_dropout=0.0, mask_erosion_px=0, rgb_sigma=0.0,
+                   miss_probability=0.0, occluded_miss_probability=0.0, min_pixels=1,
+                   confusion_probability=0.0, score_max=1.0, score_sigma=0.0,
+                   visibility_sigma=0.0, color_dropout=0.0)
+
+    def with_(self, **changes) -> "NoiseConfig":
+        """A copy with some fields changed (validated)."""
+        known = {f.name for f in fields(self)}
+        for k in changes:
+            if k not in known:
+                raise ConfigError(f"noise.{k}", "unknown noise setting")
+        return replace(self, **changes)
+
+    def depth_sigma(self, z: np.ndarray | float) -> np.ndarray | float:
+        """``sigma(z) = depth_sigma_1m * z^2`` (z in metres)."""
+        return self.depth_sigma_1m * np.square(z)
+
+    def look_alikes(self, category: str) -> tuple[str, ...]:
+        for k, v in self.confusions:
+            if k == category:
+                return v
+        return ()
+
+
+# ----------------------------------------------------------------------------------------
+# Category flags
+# ----------------------------------------------------------------------------------------
+
+def category_flags(category: str) -> tuple[bool, bool]:
+    """(graspable, receptacle) for a detector label, when no object spec vouches for it:
+    receptacle iff the label is in :data:`refguard.scene.DEFAULT_RECEPTACLES`; graspable
+    unless it is in :data:`NOT_GRASPABLE`."""
+    c = category.strip().lower()
+    return c not in NOT_GRASPABLE, c in DEFAULT_RECEPTACLES
+
+
+# ----------------------------------------------------------------------------------------
+# Colour naming
+# ----------------------------------------------------------------------------------------
+
+#: Hue bins (degrees, [lo, hi)) of the chromatic colour names; red wraps around 0.
+HUE_BINS: tuple[tuple[str, float, float], ...] = (
+    ("red", 345.0, 360.0), ("red", 0.0, 12.0), ("orange", 12.0, 40.0), ("yellow", 40.0, 70.0),
+    ("green", 70.0, 165.0), ("blue", 165.0, 255.0), ("purple", 255.0, 295.0), ("pink", 295.0, 345.0),
+)
+
+
+def rgb_to_hsv(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(N, 3) uint8 or [0, 1] float RGB -> hue in degrees [0, 360), saturation and value in [0, 1]."""
+    x = np.asarray(rgb, dtype=np.float64)
+    if x.size and x.max() > 1.0:
+        x = x / 255.0
+    mx, mn = x.max(axis=1), x.min(axis=1)
+    delta = mx - mn
+    s = np.where(mx > 0, delta / np.where(mx > 0, mx, 1), 0.0)
+    r, g, b = x[:, 0], x[:, 1], x[:, 2]
+    safe = np.where(delta > 0, delta, 1.0)
+    h = np.where(mx == r, ((g - b) / safe) % 6.0,
+                 np.where(mx == g, (b - r) / safe + 2.0, (r - g) / safe + 4.0)) * 60.0
+    h = np.where(delta > 0, h, 0.0) % 360.0
+    return h, s, mx
+
+
+def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_value: float = 0.15,
+               white_value: float = 0.72, black_value: float = 0.28, brown_value: float = 0.62,
+               pink_saturation: float = 0.5, min_fraction: float = 0.1, two_tone: bool = True,
+               two_tone_fraction: float = 0.25, two_tone_total: float = 0.8) -> str | None:
+    """Name the colour of an object's mask pixels, or None if there are none.
+
+    Each pixel is classified in HSV: *dark* if ``v < dark_value`` (shadowed), *achromatic*
+    if ``s < achromatic_saturation``, otherwise by hue (:data:`HUE_BINS`); a red-hued pixel
+    with ``s < pink_saturation`` and ``v > 0.7`` is pink. If dark pixels are more than 60 %
+    of the mask the object is ``black``; otherwise dark pixels are ignored. Cluster names
+    use the 75th percentile ``v75`` of the cluster's value (the lit side): the achromatic
+    cluster is ``white`` if ``v75 >= white_value``, ``gray`` if ``v75 >= black_value``, else
+    ``black``; an orange or red cluster with ``v75 < brown_value`` is ``brown``. Clusters
+    under ``min_fraction`` are dropped. The largest cluster names the object; with
+    ``two_tone``, if the second holds at least ``two_tone_fraction`` of the pixels and the
+    two together ``two_tone_total``, the name is ``"<first> and <second>"``.
+    """
+    px = np.asarray(pixels).reshape(-1, 3)
+    if px.shape[0] == 0:
+        return None
+    h, s, v = rgb_to_hsv(px)
+    dark = v < dark_value
+    if dark.mean() > 0.6:
+        return "black"
+    keep = ~dark
+    h, s, v = h[keep], s[keep], v[keep]
+    labels = np.full(len(h), "", dtype=object)
+    achrom = s < achromatic_saturation
+    for name, lo, hi in HUE_BINS:
+        labels[(~achrom) & (h >= lo) & (h < hi)] = name
+    pinkish = (labels == "red") & (s < pink_saturation) & (v > 0.7)
+    labels[pinkish] = "pink"
+    clusters: dict[str, tuple[int, float]] = {}
+    if achrom.any():
+        v75 = float(np.percentile(v[achrom], 75))
+        name = "white" if v75 >= white_value else "gray" if v75 >= black_value else "black"
+        clusters[name] = (int(achrom.sum()), v75)
+    for name in {lab for lab in labels[~achrom]}:
+        sel = labels == name
+        v75 = float(np.percentile(v[sel], 75))
+        if name in ("orange", "red") and v75 < brown_value:
+            name = "brown"
+        cnt, _ = clusters.get(name, (0, 0.0))
+        clusters[name] = (cnt + int(sel.sum()), v75)
+    total = max(1, len(h))
+    ranked = sorted(((cnt / total, name) for name, (cnt, _) in clusters.items()), key=lambda t: (-t[0], t[1]))
+    ranked = [r for r in ranked if r[0] >= min_fraction]
+    if not ranked:
+        return None
+    if two_tone and len(ranked) > 1:
+        (f1, c1), (f2, c2) = ranked[0], ranked[1]
+        if f2 >= two_tone_fraction and f1 + f2 >= two_tone_total:
+            return f"{c1} and {c2}"
+    return ranked[0][1]
+
+
+# ----------------------------------------------------------------------------------------
+# Detection
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Candidate:
+    """What the detector sees of one object (fused over views): true id and category,
+    true visibility in [0, 1], largest single-view mask area in pixels, and the colour
+    name measured from its pixels (None if unknown)."""
+
+    instance_id: str
+    category: str
+    visibility: float
+    pixels: int
+    color: str | None = None
+
+
+@dataclass(frozen=True)
+class Detection:
+    """The detector's report on one object. ``label`` may differ from ``category`` (the
+    truth) when ``confused``; ``color`` None means the attribute is unknown."""
+
+    instance_id: str
+    label: str
+    category: str
+    score: float
+    visibility: float
+    color: str | None
+    confused: bool = False
+
+
+def object_rng(seed: int | Sequence[int], instance_id: str) -> np.random.Generator:
+    """Generator for one object's draws: seeded by (seed..., crc32(instance_id))."""
+    base = [int(seed)] if isinstance(seed, (int, np.integer)) else [int(s) for s in seed]
+    return np.random.default_rng(base + [zlib.crc32(instance_id.encode("utf-8"))])
+
+
+def detect(candidates: Sequence[Candidate], noise: NoiseConfig, seed: int | Sequence[int]) -> list[Detection]:
+    """Apply the noise model to candidates; returns detections (missed ones left out).
+
+    Each candidate draws a fixed set of random numbers from :func:`object_rng` (so the
+    result for one object depends only on the seed, its id and its own evidence).
+    """
+    out = []
+    for c in candidates:
+        rng = object_rng(seed, c.instance_id)
+        u_miss, u_conf, u_pick, u_color = rng.random(4)
+        n_score, n_vis = rng.standard_normal(2)
+        if c.pixels < noise.min_pixels:
+            continue
+        p_miss = (noise.occluded_miss_probability if c.visibility < noise.occluded_visibility
+                  else noise.miss_probability)
+        if u_miss < p_miss:
+            continue
+        label, confused = c.category, False
+        alikes = noise.look_alikes(c.category)
+        if alikes and u_conf < noise.confusion_probability:
+            label = alikes[min(int(u_pick * len(alikes)), len(alikes) - 1)]
+            confused = True
+        score = (noise.score_max * min(1.0, c.visibility / noise.full_score_visibility)
+                 * min(1.0, c.pixels / max(1, noise.full_score_pixels)))
+        if confused:
+            score *= noise.confusion_score_factor
+        score = float(np.clip(score + noise.score_sigma * n_score, 0.0, 1.0))
+        vis = float(np.clip(c.visibility + noise.visibility_sigma * n_vis, 0.0, 1.0))
+        color = None if u_color < noise.color_dropout else c.color
+        out.append(Detection(c.instance_id, label, c.category, score, vis, color, confused))
+    return out

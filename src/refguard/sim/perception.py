@@ -1,0 +1,655 @@
+"""Perception from pixels: rendered RGB-D and instance masks -> a ``refguard.scene/v1`` Scene.
+
+Pipeline for one observation (:meth:`Perception.observe`):
+
+1. For each camera (``external``, ``wrist``): render RGB, depth and segmentation
+   (:mod:`refguard.sim.render`); add depth and colour noise (:class:`NoiseConfig`); map
+   each pixel's geom to its object (body ``obj_<id>``, see :mod:`refguard.sim.types`).
+2. Segment (:class:`~refguard.sim.segmenter.SimSegmenter` by default: exact instance masks
+   with their ids) and measure **visibility** per camera as
+   ``nu_c = visible pixels / unoccluded pixels``. The unoccluded count comes from rendering
+   the object *alone* (its geoms copied into an empty scene) through an off-axis frustum
+   covering only its projected bounding box, so it costs about 1 ms per object and counts
+   the part of the object that falls outside the image too (truncation lowers visibility).
+   The object's visibility is the best view's, ``nu = max_c nu_c``.
+3. Erode the masks, back-project the masked depth pixels with the intrinsics
+   (``p_c = z ((u - cx)/fx, (v - cy)/fy, 1)``, pixel centres at +0.5), transform them to
+   the world with the camera's extrinsics and **fuse** the views by concatenating the
+   points of the same instance id.
+4. The simulated detector (:func:`~refguard.sim.detector.detect`) turns each object's
+   evidence into a label, score and visibility, or drops it; the colour attribute is named
+   from the mask's pixels (:func:`~refguard.sim.detector.name_color`).
+5. **Fit a box** to each detected object's points (:func:`fit_box`): yaw from the
+   minimum-area rectangle of the points' footprint (rotating calipers over the convex hull,
+   long side = local x, yaw in (-pi/2, pi/2]), extents from trimmed quantiles along the
+   rectangle's axes, top from the highest points and bottom from the support under the
+   object, because the underside is never seen: the table (z = 0) or, when another
+   detected object's points lie inside this footprint just below it (a plate, a bowl's
+   floor), their height; an object whose lowest point floats well above any support
+   (held, lifted) keeps its lowest point as bottom.
+
+Object ids in the scene are the sim body ids (``obj_<id>`` -> ``<id>``), so perception can
+be matched to ground truth; the category is the detector's label and may be wrong.
+
+Speed (2 cores, llvmpipe, 640x480, two cameras, 6 objects): about 70 ms per observation.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import weakref
+import zlib
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+import numpy as np
+from scipy import ndimage
+from scipy.spatial import ConvexHull, QhullError
+
+from ..errors import ConfigError
+from ..frames import transform_points
+from ..scene import Camera, Intrinsics, ObjectNode, Scene
+from .camera import intrinsics_for, project, world_from_camera
+from .detector import Candidate, Detection, NoiseConfig, category_flags, detect, name_color
+from .render import CameraRenderer
+from .segmenter import Frame, InstanceMask, Segmenter, SimSegmenter
+from .types import CAMERA_HEIGHT, CAMERA_WIDTH, TABLE_TOP_Z, ObjectSpec
+
+logger = logging.getLogger(__name__)
+
+OBJECT_PREFIX = "obj_"
+
+
+# ----------------------------------------------------------------------------------------
+# Box fitting (pure functions)
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class BoxFit:
+    """A fitted object box: centre, full extents along its own axes, yaw about z."""
+
+    center: tuple[float, float, float]
+    size: tuple[float, float, float]
+    yaw: float
+
+
+def canonical_rectangle(size_xy: Sequence[float], yaw: float) -> tuple[float, float, float]:
+    """Return ``(a, b, yaw')`` with ``a >= b`` and ``yaw'`` in (-pi/2, pi/2].
+
+    A rectangle of sides (sx, sy) at yaw equals one of sides (sy, sx) at yaw + pi/2, and
+    one at yaw + pi; this picks the representative whose local x is the long side.
+    """
+    sx, sy = float(size_xy[0]), float(size_xy[1])
+    if sy > sx:
+        sx, sy, yaw = sy, sx, yaw + math.pi / 2
+    yaw = math.atan2(math.sin(yaw), math.cos(yaw))  # (-pi, pi]
+    if yaw > math.pi / 2:
+        yaw -= math.pi
+    elif yaw <= -math.pi / 2:
+        yaw += math.pi
+    return sx, sy, yaw
+
+
+def min_area_rectangle(xy: np.ndarray, *, max_points: int = 800) -> tuple[np.ndarray, np.ndarray, float]:
+    """Minimum-area rectangle enclosing 2D points: ``(center, (a, b), yaw)``, ``a >= b``.
+
+    Rotating calipers: the optimal rectangle has a side collinear with a convex-hull edge,
+    so for every hull edge direction theta the points are rotated by -theta and the
+    axis-aligned extents measured; the theta of least area wins. Degenerate input (fewer
+    than 3 points, or collinear) falls back to the principal axes. More than
+    ``max_points`` points are thinned by a regular stride first (0 = use all).
+    """
+    pts = np.asarray(xy, dtype=float).reshape(-1, 2)
+    if len(pts) == 0:
+        raise ValueError("min_area_rectangle: no points")
+    if max_points and len(pts) > max_points:
+        pts = pts[:: -(-len(pts) // max_points)]
+    hull = pts
+    if len(pts) >= 3:
+        try:
+            hull = pts[ConvexHull(pts).vertices]
+        except QhullError:
+            hull = pts
+    if len(hull) < 3:
+        return _pca_rectangle(pts)
+    edges = np.roll(hull, -1, axis=0) - hull
+    theta = np.unique(np.mod(np.arctan2(edges[:, 1], edges[:, 0]), math.pi / 2))
+    c, s = np.cos(theta), np.sin(theta)
+    # local coordinates of every hull point for every candidate angle: (A, M)
+    lx = hull[None, :, 0] * c[:, None] + hull[None, :, 1] * s[:, None]
+    ly = -hull[None, :, 0] * s[:, None] + hull[None, :, 1] * c[:, None]
+    w = lx.max(axis=1) - lx.min(axis=1)
+    h = ly.max(axis=1) - ly.min(axis=1)
+    k = int(np.argmin(w * h))
+    cxl = 0.5 * (lx[k].max() + lx[k].min())
+    cyl = 0.5 * (ly[k].max() + ly[k].min())
+    ck, sk = c[k], s[k]
+    center = np.array([cxl * ck - cyl * sk, cxl * sk + cyl * ck])
+    a, b, yaw = canonical_rectangle((w[k], h[k]), float(theta[k]))
+    return center, np.array([a, b]), yaw
+
+
+def _pca_rectangle(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
+    mean = pts.mean(axis=0)
+    d = pts - mean
+    if len(pts) < 2 or not np.any(d):
+        return mean, np.zeros(2), 0.0
+    _, _, vt = np.linalg.svd(d, full_matrices=False)
+    yaw = math.atan2(vt[0, 1], vt[0, 0])
+    c, s = math.cos(yaw), math.sin(yaw)
+    lx, ly = d @ np.array([c, s]), d @ np.array([-s, c])
+    center = mean + np.array([c, s]) * 0.5 * (lx.max() + lx.min()) + np.array([-s, c]) * 0.5 * (ly.max() + ly.min())
+    a, b, yaw = canonical_rectangle((lx.max() - lx.min(), ly.max() - ly.min()), yaw)
+    return center, np.array([a, b]), yaw
+
+
+def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: float = 0.0,
+            float_gap: float = 0.04, min_extent: float = 0.005, yaw: float | None = None) -> BoxFit:
+    """Fit an object box to its fused world points (N, 3).
+
+    yaw from :func:`min_area_rectangle` of the points' (x, y); along the rectangle's axes
+    the extents are the ``quantile`` and ``1 - quantile`` quantiles of the points'
+    coordinates (0 = min/max; a small value trims depth-noise outliers). Height:
+    ``top = Q_{1-q}(z)``, ``bottom = support_z`` unless the lowest points ``Q_q(z)`` float
+    more than ``float_gap`` above the support (a held or lifted object), then
+    ``bottom = Q_q(z)``. Every extent is at least ``min_extent``. Pass ``yaw`` to reuse a
+    rectangle already fitted to these points.
+    """
+    P = np.asarray(points, dtype=float).reshape(-1, 3)
+    if len(P) == 0:
+        raise ValueError("fit_box: no points")
+    if not 0.0 <= quantile < 0.5:
+        raise ValueError(f"fit_box: quantile must be in [0, 0.5), got {quantile}")
+    if yaw is None:
+        _, _, yaw = min_area_rectangle(P[:, :2])
+    c, s = math.cos(yaw), math.sin(yaw)
+    lx = P[:, 0] * c + P[:, 1] * s
+    ly = -P[:, 0] * s + P[:, 1] * c
+    qs = (quantile, 1.0 - quantile)
+    x0, x1 = np.quantile(lx, qs) if quantile > 0 else (lx.min(), lx.max())
+    y0, y1 = np.quantile(ly, qs) if quantile > 0 else (ly.min(), ly.max())
+    z0, z1 = np.quantile(P[:, 2], qs) if quantile > 0 else (P[:, 2].min(), P[:, 2].max())
+    bottom = float(support_z) if z0 - support_z <= float_gap else float(z0)
+    top = max(float(z1), bottom + min_extent)
+    sx, sy = max(x1 - x0, min_extent), max(y1 - y0, min_extent)
+    cl = (0.5 * (x0 + x1), 0.5 * (y0 + y1))
+    cx, cy = cl[0] * c - cl[1] * s, cl[0] * s + cl[1] * c
+    a, b, yaw2 = canonical_rectangle((sx, sy), yaw)
+    return BoxFit((float(cx), float(cy), 0.5 * (bottom + top)), (float(a), float(b), top - bottom), yaw2)
+
+
+def support_height(footprint_center: np.ndarray, footprint_size: np.ndarray, yaw: float, z_low: float,
+                   others: Sequence[np.ndarray], *, table_z: float = TABLE_TOP_Z, tolerance: float = 0.01,
+                   min_points: int = 15, shrink: float = 0.8, quantile: float = 0.9) -> float:
+    """Height of what an object rests on.
+
+    Points of other objects inside the object's footprint rectangle (scaled by ``shrink``)
+    and below ``z_low + tolerance`` support it; with at least ``min_points`` of them the
+    support is their ``quantile`` height, else the table, never below the table.
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    hx, hy = 0.5 * shrink * footprint_size[0], 0.5 * shrink * footprint_size[1]
+    reach = math.hypot(hx, hy)
+    best = table_z
+    for Q in others:
+        if len(Q) == 0:
+            continue
+        lo, hi = Q[:, :2].min(axis=0), Q[:, :2].max(axis=0)
+        if np.any(lo > footprint_center + reach) or np.any(hi < footprint_center - reach):
+            continue
+        d = Q[:, :2] - footprint_center
+        lx, ly = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+        sel = (np.abs(lx) <= hx) & (np.abs(ly) <= hy) & (Q[:, 2] < z_low + tolerance)
+        if np.count_nonzero(sel) >= min_points:
+            best = max(best, float(np.quantile(Q[sel, 2], quantile)))
+    return best
+
+
+# ----------------------------------------------------------------------------------------
+# Model bookkeeping
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class ObjectGeometry:
+    """Which geoms make up each ``obj_<id>`` body of a model.
+
+    ``ids[k]`` is the object id, ``geoms[k]`` its geom ids, ``lut`` maps a geom id (and -1
+    at the end) to the object index or -1, ``corners[k]`` the geoms' AABB corners in each
+    geom's frame with ``corner_geom[k]`` the geom each corner belongs to.
+    """
+
+    ids: tuple[str, ...]
+    bodies: tuple[int, ...]
+    geoms: tuple[np.ndarray, ...]
+    lut: np.ndarray
+    corners: tuple[np.ndarray, ...]
+    corner_geom: tuple[np.ndarray, ...]
+
+    @classmethod
+    def of(cls, model) -> "ObjectGeometry":
+        import mujoco
+
+        obj_body = {}
+        for b in range(model.nbody):
+            name = model.body(b).name
+            if name.startswith(OBJECT_PREFIX) and len(name) > len(OBJECT_PREFIX):
+                obj_body[b] = name[len(OBJECT_PREFIX):]
+        owner = np.full(model.nbody, -1, dtype=np.int64)
+        for b in range(model.nbody):  # parents precede children in MuJoCo's body order
+            if b in obj_body:
+                owner[b] = b
+            elif b > 0:
+                owner[b] = owner[model.body_parentid[b]]
+        order = sorted(obj_body, key=lambda b: obj_body[b])
+        index = {b: k for k, b in enumerate(order)}
+        lut = np.full(model.ngeom + 1, -1, dtype=np.int16)
+        geoms = [[] for _ in order]
+        for g in range(model.ngeom):
+            ob = owner[model.geom_bodyid[g]]
+            if ob >= 0:
+                geoms[index[ob]].append(g)
+                lut[g] = index[ob]
+        signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], float)
+        corners, corner_geom = [], []
+        for gs in geoms:
+            cs, cg = [], []
+            for g in gs:
+                aabb = model.geom_aabb[g]
+                if int(model.geom_type[g]) == int(mujoco.mjtGeom.mjGEOM_PLANE):
+                    continue
+                cs.append(aabb[:3] + signs * aabb[3:])
+                cg.append(np.full(8, g))
+            corners.append(np.concatenate(cs) if cs else np.zeros((0, 3)))
+            corner_geom.append(np.concatenate(cg) if cg else np.zeros(0, dtype=int))
+        return cls(tuple(obj_body[b] for b in order), tuple(order),
+                   tuple(np.array(g, dtype=np.int64) for g in geoms), lut, tuple(corners), tuple(corner_geom))
+
+    def world_corners(self, data, k: int) -> np.ndarray:
+        g = self.corner_geom[k]
+        if len(g) == 0:
+            return np.zeros((0, 3))
+        R = data.geom_xmat[g].reshape(-1, 3, 3)
+        return data.geom_xpos[g] + np.einsum("nij,nj->ni", R, self.corners[k])
+
+
+def projected_region(corners_world: np.ndarray, world_from_cam: np.ndarray, intr: Intrinsics, *,
+                     margin: int = 2, near: float = 0.02) -> tuple[int, int, int, int] | None:
+    """Pixel box ``(u0, v0, u1, v1)`` containing the projection of the given 3D corners
+    (not clipped to the image); None if the box misses the image. If a corner is behind
+    (or within ``near`` of) the camera the whole image is returned."""
+    if len(corners_world) == 0:
+        return None
+    uv, z = project(corners_world, world_from_cam, intr)
+    W, H = intr.width, intr.height
+    if np.any(z <= near):
+        return (0, 0, W, H)
+    u0 = int(math.floor(uv[:, 0].min())) - margin
+    v0 = int(math.floor(uv[:, 1].min())) - margin
+    u1 = int(math.ceil(uv[:, 0].max())) + margin
+    v1 = int(math.ceil(uv[:, 1].max())) + margin
+    if u1 <= 0 or v1 <= 0 or u0 >= W or v0 >= H:
+        return None
+    return (u0, v0, u1, v1)
+
+
+def _clip_region(r, W, H):
+    if r is None:
+        return None
+    return (max(0, r[0]), max(0, r[1]), min(W, r[2]), min(H, r[3]))
+
+
+_RENDERERS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def renderer_for(model, width: int = CAMERA_WIDTH, height: int = CAMERA_HEIGHT, **kw) -> CameraRenderer:
+    """The shared :class:`CameraRenderer` for ``(model, width, height)`` (created once)."""
+    per_model = _RENDERERS.setdefault(model, {})
+    key = (width, height, tuple(sorted(kw.items())))
+    if key not in per_model:
+        per_model[key] = CameraRenderer(model, width=width, height=height, **kw)
+    return per_model[key]
+
+
+# ----------------------------------------------------------------------------------------
+# Observation
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True, eq=False)
+class CameraView:
+    """One camera's share of an observation: the (noisy) images, the instance image
+    (``instances[i, j]`` indexes ``instance_ids``, -1 for no object), the calibration, the
+    segmenter's masks and the true per-object visibility in this view."""
+
+    name: str
+    rgb: np.ndarray
+    depth: np.ndarray
+    instances: np.ndarray
+    instance_ids: tuple[str, ...]
+    intrinsics: Intrinsics
+    world_from_camera: np.ndarray
+    masks: tuple[InstanceMask, ...]
+    visibility: Mapping[str, float]
+
+    def camera(self) -> Camera:
+        return Camera(self.name, tuple(tuple(float(x) for x in row) for row in self.world_from_camera),
+                      self.intrinsics)
+
+    def instance_mask(self, object_id: str) -> np.ndarray:
+        """Full-image boolean mask of ``object_id`` (all False if it is not seen)."""
+        if object_id not in self.instance_ids:
+            return np.zeros(self.instances.shape, dtype=bool)
+        return self.instances == self.instance_ids.index(object_id)
+
+
+@dataclass(frozen=True, eq=False)
+class Observation:
+    """One perception step: per-camera views, the detector's reports and the fused scene.
+
+    ``visibility`` is each object's true visibility (best view), detected or not.
+    """
+
+    views: tuple[CameraView, ...]
+    detections: tuple[Detection, ...]
+    scene: Scene
+    visibility: Mapping[str, float] = field(default_factory=dict)
+    seed: tuple[int, ...] = ()
+
+    def view(self, name: str) -> CameraView:
+        for v in self.views:
+            if v.name == name:
+                return v
+        raise KeyError(name)
+
+
+@dataclass
+class _Evidence:
+    points: list = field(default_factory=list)
+    colors: list = field(default_factory=list)
+    visibility: float = 0.0
+    pixels: int = 0
+    label: str | None = None
+    score: float = 0.0
+
+
+class Perception:
+    """Simulated RGB-D perception for a MuJoCo model following :mod:`refguard.sim.types`.
+
+    ``cameras`` are rendered at ``width`` x ``height``; ``noise`` is the detector noise
+    model; ``seed`` seeds every random draw (observation ``n`` of a Perception uses seed
+    ``(seed, n)`` unless ``observe(..., seed=k)`` names one). ``segmenter`` defaults to the
+    ground-truth :class:`SimSegmenter`; a segmenter that gives no instance ids (SAM 3) is
+    fused across views by label and 3D proximity, and its objects get visibility 1.0
+    (unknown) and its own scores. Tuning (keyword-only, documented defaults):
+
+    - ``box_quantile`` = 0.0 with zero depth noise, else 0.01: trimmed extents;
+    - ``points_per_view`` = 1500: masks are subsampled on a regular pixel grid to about
+      this many 3D points per object and view;
+    - ``color_samples`` = 400: pixels per object and view used to name its colour;
+    - ``association_radius`` = 0.05 m: cross-view merge distance for id-less segmenters.
+    """
+
+    def __init__(self, model, *, cameras: Sequence[str] = ("external", "wrist"),
+                 noise: NoiseConfig | None = None, seed: int = 0, width: int = CAMERA_WIDTH,
+                 height: int = CAMERA_HEIGHT, segmenter: Segmenter | None = None,
+                 renderer: CameraRenderer | None = None, box_quantile: float | None = None,
+                 points_per_view: int = 1500, color_samples: int = 400,
+                 association_radius: float = 0.05, table_z: float = TABLE_TOP_Z):
+        if not cameras:
+            raise ConfigError("cameras", "at least one camera is needed")
+        if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
+            raise ConfigError("seed", f"expected an integer, got {seed!r}")
+        self.model = model
+        self.noise = NoiseConfig() if noise is None else noise
+        if not isinstance(self.noise, NoiseConfig):
+            raise ConfigError("noise", f"expected a NoiseConfig, got {type(noise).__name__}")
+        self.cameras = tuple(cameras)
+        self.intrinsics = {c: intrinsics_for(model, c, width, height) for c in self.cameras}
+        self.seed = int(seed)
+        self.segmenter = SimSegmenter() if segmenter is None else segmenter
+        self.renderer = renderer if renderer is not None else renderer_for(model, width, height)
+        if (self.renderer.width, self.renderer.height) != (width, height):
+            raise ConfigError("renderer", f"renders {self.renderer.width}x{self.renderer.height}, "
+                              f"perception asks for {width}x{height}")
+        self.geometry = ObjectGeometry.of(model)
+        if box_quantile is None:
+            box_quantile = 0.0 if self.noise.depth_sigma_1m == 0 else 0.01
+        if not 0.0 <= box_quantile < 0.5:
+            raise ConfigError("box_quantile", f"must be in [0, 0.5), got {box_quantile}")
+        self.box_quantile = box_quantile
+        self.points_per_view = int(points_per_view)
+        self.color_samples = int(color_samples)
+        self.association_radius = float(association_radius)
+        self.table_z = float(table_z)
+        self._count = 0
+
+    # -- public ------------------------------------------------------------------------
+    def perceive(self, data, specs: Mapping[str, ObjectSpec], *, held: str | None = None,
+                 seed: int | None = None) -> Scene:
+        """The fused :class:`~refguard.scene.Scene` of :meth:`observe`."""
+        return self.observe(data, specs, held=held, seed=seed).scene
+
+    def observe(self, data, specs: Mapping[str, ObjectSpec], *, held: str | None = None,
+                seed: int | None = None) -> Observation:
+        """Render every camera, segment, fuse and fit: one :class:`Observation`.
+
+        ``specs`` maps object id -> :class:`ObjectSpec` (ground truth: categories for the
+        detector, flags). Bodies without a spec are ignored. ``held`` is the id of the
+        object in the gripper: its box is not stood on the table, and if no camera sees
+        it, it is reported from the gripper's knowledge (the body pose and spec size,
+        ``memory=True``). ``data`` must be forward-computed (``mj_forward``).
+        """
+        specs = self._check_specs(specs, held)
+        if seed is None:
+            obs_seed = (self.seed, self._count)
+            self._count += 1
+        else:
+            obs_seed = (self.seed, int(seed))
+        geo = self.geometry
+        use = [k for k, oid in enumerate(geo.ids) if oid in specs]
+        labels = tuple(specs[oid].category.strip().lower() if oid in specs else "" for oid in geo.ids)
+        prompts = tuple(sorted({labels[k] for k in use}))
+        sim_ids = isinstance(self.segmenter, SimSegmenter)
+        corners = {k: geo.world_corners(data, k) for k in use}
+        evidence: dict[str, _Evidence] = {}
+        loose: list[tuple[str, InstanceMask, np.ndarray, np.ndarray]] = []
+        views = []
+        for ci, cam in enumerate(self.cameras):
+            view = self._observe_camera(data, ci, cam, obs_seed, use, labels, prompts, corners, evidence, loose)
+            views.append(view)
+        if loose:
+            self._associate(loose, evidence)
+        truth_vis = {geo.ids[k]: evidence[geo.ids[k]].visibility if geo.ids[k] in evidence else 0.0 for k in use}
+        detections = self._detect(evidence, specs, obs_seed, sim_ids)
+        scene = self._build_scene(data, detections, evidence, specs, held, tuple(v.camera() for v in views))
+        return Observation(tuple(views), tuple(detections), scene, truth_vis, obs_seed)
+
+    # -- steps -------------------------------------------------------------------------
+    def _check_specs(self, specs, held):
+        if not isinstance(specs, Mapping):
+            raise ConfigError("specs", f"expected a mapping id -> ObjectSpec, got {type(specs).__name__}")
+        ids = set(self.geometry.ids)
+        for oid, spec in specs.items():
+            if not isinstance(spec, ObjectSpec):
+                raise ConfigError(f"specs[{oid}]", f"expected an ObjectSpec, got {type(spec).__name__}")
+            if oid not in ids:
+                raise ConfigError(f"specs[{oid}]", f"the model has no body '{OBJECT_PREFIX}{oid}'")
+        if held is not None and held not in specs:
+            raise ConfigError("held", f"'{held}' is not the id of any object spec")
+        return specs
+
+    def _observe_camera(self, data, ci, cam, obs_seed, use, labels, prompts, corners, evidence, loose):
+        geo, intr = self.geometry, self.intrinsics[cam]
+        W, H = intr.width, intr.height
+        rv = self.renderer.render(data, cam)
+        T = world_from_camera(self.model, data, cam)
+        instances = geo.lut[rv.geom_ids]
+        regions_full: list = [None] * len(geo.ids)
+        for k in use:
+            regions_full[k] = projected_region(corners[k], T, intr)
+        regions = tuple(_clip_region(r, W, H) for r in regions_full)
+        frame = Frame(cam, rv.rgb, rv.depth, instances, geo.ids, labels, regions)
+        masks = self.segmenter.segment(frame, prompts)
+        vis: dict[str, float] = {}
+        with_id = [m for m in masks if m.instance_id is not None and m.instance_id in geo.ids]
+        if with_id:
+            ks = [geo.ids.index(m.instance_id) for m in with_id]
+            counts = self.renderer.isolated_pixel_counts(data, cam, [geo.geoms[k] for k in ks],
+                                                         [regions_full[k] for k in ks])
+            for m, k, n in zip(with_id, ks, counts):
+                vis[m.instance_id] = min(1.0, m.area / n) if n > 0 else 0.0
+        for j, m in enumerate(masks):
+            key = m.instance_id if m.instance_id is not None else f"#{j}"
+            rng = np.random.default_rng([*obs_seed, 7919 + ci, zlib.crc32(key.encode("utf-8"))])
+            pts, cols = self._mask_evidence(m, rv.depth, rv.rgb, intr, T, rng)
+            if m.instance_id is not None and m.instance_id in geo.ids:
+                ev = evidence.setdefault(m.instance_id, _Evidence())
+                ev.points.append(pts)
+                ev.colors.append(cols)
+                ev.visibility = max(ev.visibility, vis.get(m.instance_id, 0.0))
+                ev.pixels = max(ev.pixels, m.area)
+                ev.label = ev.label or m.label
+                ev.score = max(ev.score, m.score)
+            else:
+                loose.append((cam, m, pts, cols))
+        return CameraView(cam, rv.rgb, rv.depth, instances, geo.ids, intr, T, tuple(masks), vis)
+
+    def _mask_evidence(self, m: InstanceMask, depth, rgb, intr, T, rng):
+        """3D points and colour samples of one mask, with the sensor noise applied to the
+        sampled pixels (the same statistics as noising whole images, at a fraction of the
+        cost): depth ``z + sigma_1m z^2 n`` with ``depth_dropout`` holes, colour
+        ``+ N(0, rgb_sigma^2)``."""
+        noise = self.noise
+        mask = m.mask
+        if noise.mask_erosion_px > 0 and min(mask.shape) > 2 * noise.mask_erosion_px:
+            eroded = ndimage.binary_erosion(mask, iterations=noise.mask_erosion_px)
+            if np.count_nonzero(eroded) >= 10:
+                mask = eroded
+        r, c = np.nonzero(mask)
+        r = r + m.bbox[1]
+        c = c + m.bbox[0]
+        n = len(r)
+        if n == 0:
+            return np.zeros((0, 3)), np.zeros((0, 3), np.uint8)
+        stride = max(1, int(math.sqrt(n / max(1, self.points_per_view))))
+        if stride > 1:
+            sel = (r % stride == 0) & (c % stride == 0)
+            rs, cs = r[sel], c[sel]
+        else:
+            rs, cs = r, c
+        z = depth[rs, cs].astype(np.float64)
+        ok = z > 0
+        if noise.depth_dropout > 0:
+            ok &= rng.random(len(z)) >= noise.depth_dropout
+        rs, cs, z = rs[ok], cs[ok], z[ok]
+        if noise.depth_sigma_1m > 0 and len(z):
+            z = z + noise.depth_sigma(z) * rng.standard_normal(len(z))
+        x = (cs + 0.5 - intr.cx) / intr.fx * z
+        y = (rs + 0.5 - intr.cy) / intr.fy * z
+        pts = transform_points(T, np.stack([x, y, z], axis=1)) if len(z) else np.zeros((0, 3))
+        step = max(1, n // max(1, self.color_samples))
+        cols = rgb[r[::step], c[::step]]
+        if noise.rgb_sigma > 0:
+            cols = np.clip(cols + noise.rgb_sigma * rng.standard_normal(cols.shape), 0, 255).astype(np.uint8)
+        return pts, cols
+
+    def _associate(self, loose, evidence):
+        """Fuse id-less masks across views: same label and centroid within the radius."""
+        groups: list[dict] = []
+        for cam, m, pts, cols in loose:
+            if len(pts) == 0:
+                continue
+            cen = np.median(pts, axis=0)
+            best = None
+            for g in groups:
+                if g["label"] == m.label and cam not in g["cams"] and \
+                        np.linalg.norm(g["center"] - cen) <= self.association_radius:
+                    best = g
+                    break
+            if best is None:
+                best = {"label": m.label or "object", "cams": set(), "center": cen, "items": []}
+                groups.append(best)
+            best["cams"].add(cam)
+            best["items"].append((m, pts, cols))
+        counters: dict[str, int] = {}
+        groups.sort(key=lambda g: (g["label"], g["center"][1], g["center"][0]))
+        for g in groups:
+            counters[g["label"]] = counters.get(g["label"], 0) + 1
+            oid = f"{g['label']}_{counters[g['label']]}"
+            while oid in evidence:
+                counters[g["label"]] += 1
+                oid = f"{g['label']}_{counters[g['label']]}"
+            ev = evidence.setdefault(oid, _Evidence(label=g["label"], visibility=1.0))
+            for m, pts, cols in g["items"]:
+                ev.points.append(pts)
+                ev.colors.append(cols)
+                ev.pixels = max(ev.pixels, m.area)
+                ev.score = max(ev.score, m.score)
+
+    def _detect(self, evidence, specs, obs_seed, sim_ids) -> list[Detection]:
+        cands, direct = [], []
+        for oid in sorted(evidence):
+            ev = evidence[oid]
+            cols = np.concatenate(ev.colors) if ev.colors else np.zeros((0, 3), np.uint8)
+            color = name_color(cols) if len(cols) else None
+            if oid in specs and sim_ids:
+                cands.append(Candidate(oid, specs[oid].category.strip().lower(), ev.visibility, ev.pixels, color))
+            else:
+                direct.append(Detection(oid, (ev.label or "object").lower(), (ev.label or "object").lower(),
+                                        float(np.clip(ev.score, 0, 1)), float(np.clip(ev.visibility, 0, 1)),
+                                        color))
+        return sorted(detect(cands, self.noise, obs_seed) + direct, key=lambda d: d.instance_id)
+
+    def _build_scene(self, data, detections, evidence, specs, held, cameras) -> Scene:
+        pts = {d.instance_id: np.concatenate(evidence[d.instance_id].points) for d in detections}
+        pts = {k: v for k, v in pts.items() if len(v) >= 3}
+        q = self.box_quantile
+        rects = {k: min_area_rectangle(P[:, :2]) for k, P in pts.items()}
+        nodes = []
+        for d in detections:
+            if d.instance_id not in pts:
+                continue
+            P = pts[d.instance_id]
+            z_low = float(np.quantile(P[:, 2], q)) if q > 0 else float(P[:, 2].min())
+            if d.instance_id == held:
+                support = z_low
+            else:
+                center, size, yaw = rects[d.instance_id]
+                others = [pts[o] for o in pts if o != d.instance_id]
+                support = support_height(center, size, yaw, z_low, others, table_z=self.table_z)
+            box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2])
+            spec = specs.get(d.instance_id)
+            if spec is not None and spec.category.strip().lower() == d.label:
+                graspable, receptacle = spec.graspable, spec.receptacle
+            else:
+                graspable, receptacle = category_flags(d.label)
+            attrs = (("color", d.color),) if d.color else ()
+            nodes.append(ObjectNode(id=d.instance_id, category=d.label, position=box.center, size=box.size,
+                                    yaw=box.yaw, attributes=attrs, confidence=d.score, visibility=d.visibility,
+                                    graspable=graspable, receptacle=receptacle))
+        if held is not None and all(n.id != held for n in nodes):
+            nodes.append(self._held_from_gripper(data, specs[held], evidence.get(held)))
+        nodes.sort(key=lambda n: n.id)
+        return Scene(objects=tuple(nodes), cameras=cameras, user=None, held=held)
+
+    def _held_from_gripper(self, data, spec: ObjectSpec, ev) -> ObjectNode:
+        """The held object when no camera reports it: body pose (origin = box centre) and
+        spec size, as the robot knows what it grasped; flagged ``memory``."""
+        b = self.geometry.bodies[self.geometry.ids.index(spec.id)]
+        pos = tuple(float(x) for x in data.xpos[b])
+        R = data.xmat[b].reshape(3, 3)
+        yaw = math.atan2(R[1, 0], R[0, 0])
+        a, bb, yaw = canonical_rectangle(spec.size[:2], yaw)
+        attrs = (("color", spec.color),) if spec.color else ()
+        return ObjectNode(id=spec.id, category=spec.category.strip().lower(), position=pos,
+                          size=(a, bb, float(spec.size[2])), yaw=yaw, attributes=attrs, confidence=1.0,
+                          visibility=float(ev.visibility) if ev else 0.0, graspable=spec.graspable,
+                          receptacle=spec.receptacle, memory=True)
+
+
+def perceive(model, data, specs: Mapping[str, ObjectSpec], *, held: str | None = None,
+             noise: NoiseConfig | None = None, seed: int = 0,
+             cameras: Sequence[str] = ("external", "wrist")) -> Scene:
+    """One-shot perception: ``Perception(model, ...).perceive(data, specs, held=held)``
+    with the shared renderer for ``model``."""
+    return Perception(model, cameras=cameras, noise=noise, seed=seed).perceive(data, specs, held=held)
