@@ -488,3 +488,39 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
         belief[r.objects[ref]] = belief.get(r.objects[ref], 0.0) + r.weight
     order = sorted(belief.items(), key=lambda kv: (-kv[1], ids.index(kv[0])))
     return ReferenceTable(tuple(frames), out, tuple((k, v) for k, v in order if v > 0), None)
+
+
+def table_differences(core, ref: ReferenceTable, *, tol: float = 1e-6) -> tuple[str, ...]:
+    """Where a core :class:`~refguard.hypotheses.HypothesisTable` and the reference differ.
+
+    Compares the empty reason, the set of valid rows keyed by (frame, object ids), s_h and
+    w_h per row (absolute tolerance ``tol``) and the referent belief. Returns one message
+    per kind of difference (empty when they agree).
+    """
+    out: list[str] = []
+    core_reason = None if core.valid else core.empty_reason
+    if core_reason != ref.empty_reason:
+        out.append(f"empty reason: core {core_reason!r}, reference {ref.empty_reason!r}")
+    rows_c = {(core.frames[int(core.frame_idx[r])], core.row_ids(r)): (float(core.score[r]), float(core.weight[r]))
+              for r in range(core.n_rows)}
+    rows_r = {(r.frame, r.objects): (r.score, r.weight) for r in ref.rows}
+    only_c, only_r = sorted(set(rows_c) - set(rows_r)), sorted(set(rows_r) - set(rows_c))
+    if only_c or only_r:
+        out.append(f"rows: {len(only_c)} only in core (e.g. {only_c[:2]}), "
+                   f"{len(only_r)} only in reference (e.g. {only_r[:2]})")
+    for key in sorted(set(rows_c) & set(rows_r)):
+        (sc, wc), (sr, wr) = rows_c[key], rows_r[key]
+        if abs(sc - sr) > tol:
+            out.append(f"score of {key}: core {sc:.9g}, reference {sr:.9g}")
+            break
+    for key in sorted(set(rows_c) & set(rows_r)):
+        (sc, wc), (sr, wr) = rows_c[key], rows_r[key]
+        if abs(wc - wr) > tol:
+            out.append(f"weight of {key}: core {wc:.9g}, reference {wr:.9g}")
+            break
+    bc, br = core.belief, dict(ref.belief)
+    keys = set(bc) | set(br)
+    worst = max((abs(bc.get(k, 0.0) - br.get(k, 0.0)) for k in keys), default=0.0)
+    if worst > tol:
+        out.append(f"belief: core {bc}, reference {br}")
+    return tuple(out)

@@ -1,0 +1,98 @@
+"""``refguard bench <benchmark>``: the benchmark subcommands.
+
+Each benchmark is one :class:`BenchCommand` in :data:`BENCHMARKS` — a help line, a
+function that adds its options to its argparse sub-parser, and a runner that takes the
+parsed arguments and returns the exit status. Runners import their benchmark module only
+when they run, so ``refguard --help`` stays fast. To add a benchmark, write its two
+functions and add one entry to the dict literal below (no import-time registration).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from dataclasses import dataclass
+from typing import Callable
+
+
+@dataclass(frozen=True)
+class BenchCommand:
+    help: str
+    add_arguments: Callable[[argparse.ArgumentParser], None]
+    run: Callable[[argparse.Namespace], int]
+
+
+# ---------------------------------------------------------------------------------- perf
+
+def add_perf_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
+    p.add_argument("--repeats", type=int, default=None,
+                   help="timed ground_primitive calls per case (default 200, --quick 15)")
+    p.add_argument("--reference-budget", type=float, default=None, metavar="SECONDS",
+                   help="wall time the reference may use per case (default 2.0, --quick 0.25)")
+    p.add_argument("--quick", action="store_true", help="two small cases, few repeats")
+    p.add_argument("--json", action="store_true",
+                   help='print {"cases": [...], "machine": {...}} instead of a table')
+
+
+def run_perf_command(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from ..errors import ConfigError
+    from .perf import PerfConfig, render_table, run_perf
+
+    base = PerfConfig.quick(seed=args.seed) if args.quick else PerfConfig(seed=args.seed)
+    changes: dict = {}
+    if args.repeats is not None:
+        changes["repeats"] = args.repeats
+    if args.reference_budget is not None:
+        changes["reference_budget_s"] = args.reference_budget
+    try:
+        config = replace(base, **changes)
+    except ConfigError as e:  # name the command-line option, not the dataclass field
+        option = {"repeats": "--repeats", "reference_budget_s": "--reference-budget"}.get(e.field, e.field)
+        raise ConfigError(option, e.reason) from None
+    progress = None
+    if not args.json and sys.stderr.isatty():
+        from rich.console import Console
+        err = Console(stderr=True)
+        progress = lambda r: err.print(  # noqa: E731
+            f"  {r.objects}x{r.anchors}x{r.frames}: p50 {r.p50_ms:.3f} ms (reference {r.reference_p50_ms:.2f} ms)")
+    report = run_perf(config, progress=progress)
+    if args.json:
+        print(json.dumps(report.to_json()))
+    else:
+        from rich.console import Console
+        con = Console() if sys.stdout.isatty() else Console(width=120)  # a pipe gets the full table
+        con.print(render_table(report))
+        g = report.goal()
+        if g is not None:
+            verdict = "[green]met[/green]" if g["met"] else "[red]not met[/red]"
+            con.print(f"goal 20x2x3: p50 {g['p50_ms']:.3f} ms (<= {g['p50_ms_max']} ms), "
+                      f"speedup {g['speedup']:.1f}x (>= {g['speedup_min']:.0f}x): {verdict}")
+    return 0 if all(c.agree for c in report.cases) else 1
+
+
+# ---------------------------------------------------------------------------------- registry
+
+BENCHMARKS: dict[str, BenchCommand] = {
+    "perf": BenchCommand("grounding latency of ground_primitive against the per-row reference",
+                         add_perf_arguments, run_perf_command),
+}
+
+
+def add_bench_command(sub) -> None:
+    """Register ``bench`` and one sub-subcommand per entry of :data:`BENCHMARKS`."""
+    p = sub.add_parser("bench", help="run a benchmark (" + ", ".join(BENCHMARKS) + ")")
+    bsub = p.add_subparsers(dest="benchmark", metavar="BENCHMARK")
+    for name, cmd in BENCHMARKS.items():
+        bp = bsub.add_parser(name, help=cmd.help, description=cmd.help)
+        cmd.add_arguments(bp)
+        bp.set_defaults(func=cmd.run)
+
+    def no_benchmark(_args: argparse.Namespace) -> int:
+        p.print_help(sys.stderr)
+        return 2
+
+    p.set_defaults(func=no_benchmark)

@@ -1,0 +1,283 @@
+"""Grounding latency: ``ground_primitive`` against the per-row reference, on one grid.
+
+For every (objects, anchors, frames) case the benchmark builds the seeded scene and query
+of :func:`refguard.bench.scenes.perf_case`, then times
+
+- ``ground_primitive(scene, query)`` — the whole primitive from a :class:`Scene`: scene
+  graph, joint table, belief statistics, diagnosis, decision, contract and question —
+  ``repeats`` times after ``warmup`` untimed calls;
+- ``build_table(SceneGraph(scene), query)`` alone — the same work the reference does (the
+  scored, pruned, normalised table and its belief), for a like-for-like ratio;
+- :func:`refguard.bench.reference.reference_table` on the same scene and query, in the same
+  process, until ``repeats`` calls or ``reference_budget_s`` seconds (at least
+  ``reference_min_repeats`` calls), since it is slow on big cases.
+
+Latencies are wall-clock (``time.perf_counter_ns``) per call, with the garbage collector
+left on. p50 and p95 use linear interpolation between order statistics; ``speedup`` is
+reference p50 / ``ground_primitive`` p50 and ``table_speedup`` reference p50 / table p50. Each case also checks that the core table and the reference give
+the same rows, scores and belief (``agree``).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import platform
+import time
+from dataclasses import asdict, dataclass, field
+from itertools import product
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..graph import SceneGraph
+from ..grounding import GroundingConfig, ground_primitive
+from ..hypotheses import build_table
+from .reference import reference_table, table_differences
+from .scenes import PERF_ANCHORS, PERF_FRAMES, PERF_OBJECTS, BenchCase, perf_case
+
+log = logging.getLogger(__name__)
+
+#: the latency goal of issue 2, item 11
+GOAL_CASE = (20, 2, 3)
+GOAL_P50_MS = 1.0
+GOAL_SPEEDUP = 50.0
+
+FULL_GRID: tuple[tuple[int, int, int], ...] = tuple(product(PERF_OBJECTS, PERF_ANCHORS, PERF_FRAMES))
+QUICK_GRID: tuple[tuple[int, int, int], ...] = ((5, 1, 2), (10, 2, 3))
+
+
+@dataclass(frozen=True)
+class PerfConfig:
+    """What ``refguard bench perf`` runs.
+
+    cases: (objects, anchors, frames) grid points (default: {5, 10, 20, 50} x {0, 1, 2} x
+    {1, 2, 3}). repeats: timed core calls per case (default 200). warmup: untimed calls
+    before timing (default 5 for the core, 1 for the reference). reference_budget_s: wall
+    time the reference may take per case (default 2 s); it runs at most ``repeats`` and at
+    least ``reference_min_repeats`` (default 3) calls. seed: scene seed.
+    """
+
+    cases: tuple[tuple[int, int, int], ...] = FULL_GRID
+    seed: int = 0
+    repeats: int = 200
+    warmup: int = 5
+    reference_budget_s: float = 2.0
+    reference_min_repeats: int = 3
+
+    def __post_init__(self):
+        for name in ("repeats", "reference_min_repeats"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+                raise ConfigError(name, f"must be an integer >= 1, got {v!r}")
+        if not isinstance(self.warmup, int) or isinstance(self.warmup, bool) or self.warmup < 0:
+            raise ConfigError("warmup", f"must be an integer >= 0, got {self.warmup!r}")
+        b = self.reference_budget_s
+        if not isinstance(b, (int, float)) or isinstance(b, bool) or not math.isfinite(b) or b <= 0:
+            raise ConfigError("reference_budget_s", f"must be a number > 0, got {b!r}")
+        if not isinstance(self.seed, int) or isinstance(self.seed, bool):
+            raise ConfigError("seed", f"must be an integer, got {self.seed!r}")
+        if not self.cases:
+            raise ConfigError("cases", "needs at least one (objects, anchors, frames) case")
+        for c in self.cases:
+            if len(c) != 3 or c[1] not in PERF_ANCHORS or c[2] not in PERF_FRAMES or c[0] < 4:
+                raise ConfigError("cases", f"bad case {c!r}: objects >= 4, anchors in {PERF_ANCHORS}, "
+                                           f"frames in {PERF_FRAMES}")
+
+    @staticmethod
+    def quick(*, seed: int = 0) -> "PerfConfig":
+        """Two small cases with few repeats, for tests and smoke runs."""
+        return PerfConfig(cases=QUICK_GRID, seed=seed, repeats=15, warmup=2, reference_budget_s=0.25)
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    """Latency figures of one case (milliseconds)."""
+
+    objects: int
+    anchors: int
+    frames: int
+    rows: int            # valid rows of the table
+    table_rows: int      # rows before pruning: F x prod(candidates)
+    p50_ms: float
+    p95_ms: float
+    table_p50_ms: float  # SceneGraph + build_table only
+    reference_p50_ms: float
+    reference_p95_ms: float
+    speedup: float
+    table_speedup: float
+    repeats: int
+    reference_repeats: int
+    decision: str
+    agree: bool
+    differences: tuple[str, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["differences"] = list(self.differences)
+        for k in ("p50_ms", "p95_ms", "table_p50_ms", "reference_p50_ms", "reference_p95_ms"):
+            d[k] = round(d[k], 4)
+        d["speedup"] = round(d["speedup"], 2)
+        d["table_speedup"] = round(d["table_speedup"], 2)
+        return d
+
+
+@dataclass(frozen=True)
+class PerfReport:
+    cases: tuple[CaseResult, ...]
+    machine: dict[str, Any]
+    config: PerfConfig = field(repr=False)
+
+    def case(self, objects: int, anchors: int, frames: int) -> CaseResult | None:
+        for c in self.cases:
+            if (c.objects, c.anchors, c.frames) == (objects, anchors, frames):
+                return c
+        return None
+
+    def goal(self) -> dict[str, Any] | None:
+        """The issue's goal (20 objects x 2 anchors x 3 frames: p50 <= 1 ms and >= 50x the
+        reference), when that case was run."""
+        c = self.case(*GOAL_CASE)
+        if c is None:
+            return None
+        return {"case": list(GOAL_CASE), "p50_ms_max": GOAL_P50_MS, "speedup_min": GOAL_SPEEDUP,
+                "p50_ms": round(c.p50_ms, 4), "speedup": round(c.speedup, 2),
+                "met": c.p50_ms <= GOAL_P50_MS and c.speedup >= GOAL_SPEEDUP}
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"cases": [c.to_json() for c in self.cases], "machine": self.machine,
+                               "seed": self.config.seed}
+        g = self.goal()
+        if g is not None:
+            out["goal"] = g
+        return out
+
+
+# ----------------------------------------------------------------------------------------
+
+def machine_info() -> dict[str, Any]:
+    """CPU model (``model name`` of /proc/cpuinfo, as ``lscpu`` shows it), logical cores,
+    Python and numpy versions, the platform string, and the 1-minute load average when the
+    report is made (other processes on the machine inflate the figures)."""
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as fh:
+            for line in fh:
+                if line.lower().startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        usable = os.cpu_count() or 1
+    try:
+        load: float | None = round(os.getloadavg()[0], 2)
+    except (AttributeError, OSError):
+        load = None
+    return {"cpu": model, "cores": os.cpu_count() or 1, "usable_cores": usable,
+            "python": platform.python_version(), "numpy": np.__version__, "platform": platform.platform(),
+            "load_average_1min": load}
+
+
+def percentile(values: Sequence[float], q: float) -> float:
+    """q-th percentile (0 <= q <= 100) by linear interpolation between order statistics:
+    x_(k) + (x_(k+1) - x_(k)) * frac with position (n - 1) q / 100."""
+    if not values:
+        raise ValueError("values: need at least one value")
+    if not 0.0 <= q <= 100.0:
+        raise ValueError(f"q: must be in [0, 100], got {q}")
+    xs = sorted(values)
+    pos = (len(xs) - 1) * q / 100.0
+    lo = math.floor(pos)
+    hi = min(lo + 1, len(xs) - 1)
+    return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
+
+
+def time_calls(fn: Callable[[], object], repeats: int, *, warmup: int = 0, budget_s: float | None = None,
+               min_repeats: int = 1) -> list[float]:
+    """Wall time (ms) of ``repeats`` calls of ``fn`` after ``warmup`` untimed ones; with
+    ``budget_s`` stop early once the timed calls have used that many seconds and at least
+    ``min_repeats`` calls ran."""
+    for _ in range(warmup):
+        fn()
+    out: list[float] = []
+    spent = 0
+    budget_ns = None if budget_s is None else int(budget_s * 1e9)
+    for _ in range(repeats):
+        t0 = time.perf_counter_ns()
+        fn()
+        dt = time.perf_counter_ns() - t0
+        out.append(dt / 1e6)
+        spent += dt
+        if budget_ns is not None and spent >= budget_ns and len(out) >= min_repeats:
+            break
+    return out
+
+
+def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
+             grounding: GroundingConfig = GroundingConfig()) -> CaseResult:
+    """Time one case and check the core against the reference on it."""
+    scene, query = case.scene, case.query
+    contract = ground_primitive(scene, query, config=grounding)
+    table = contract.table
+    assert table is not None
+    ref = reference_table(scene, query, config=grounding.table)
+    diffs = table_differences(table, ref)
+    if diffs:
+        log.warning("case %s: core and reference differ: %s", (case.objects, case.anchors, case.frames),
+                    "; ".join(diffs))
+    core_ms = time_calls(lambda: ground_primitive(scene, query, config=grounding), config.repeats,
+                         warmup=config.warmup)
+    table_ms = time_calls(lambda: build_table(SceneGraph(scene), query, held=scene.held, config=grounding.table),
+                          config.repeats, warmup=config.warmup)
+    ref_ms = time_calls(lambda: reference_table(scene, query, config=grounding.table), config.repeats,
+                        warmup=min(config.warmup, 1), budget_s=config.reference_budget_s,
+                        min_repeats=config.reference_min_repeats)
+    p50, ref_p50, tab_p50 = percentile(core_ms, 50), percentile(ref_ms, 50), percentile(table_ms, 50)
+    table_rows = len(table.frames) * math.prod(len(v.candidates) for v in table.variables) \
+        if table.variables else 0
+    return CaseResult(
+        objects=case.objects, anchors=case.anchors, frames=case.frames, rows=table.n_rows,
+        table_rows=table_rows, p50_ms=p50, p95_ms=percentile(core_ms, 95), reference_p50_ms=ref_p50,
+        table_p50_ms=tab_p50, reference_p95_ms=percentile(ref_ms, 95),
+        speedup=ref_p50 / p50 if p50 > 0 else math.inf,
+        table_speedup=ref_p50 / tab_p50 if tab_p50 > 0 else math.inf,
+        repeats=len(core_ms), reference_repeats=len(ref_ms), decision=contract.decision,
+        agree=not diffs, differences=diffs)
+
+
+def run_perf(config: PerfConfig = PerfConfig(), *, grounding: GroundingConfig = GroundingConfig(),
+             progress: Callable[[CaseResult], None] | None = None) -> PerfReport:
+    """Run every case of ``config`` in order; ``progress`` is called after each."""
+    results = []
+    for objects, anchors, frames in config.cases:
+        case = perf_case(objects, anchors, frames, seed=config.seed)
+        r = run_case(case, config, grounding=grounding)
+        log.info("perf %dx%dx%d: p50 %.3f ms, reference %.3f ms", objects, anchors, frames, r.p50_ms,
+                 r.reference_p50_ms)
+        results.append(r)
+        if progress is not None:
+            progress(r)
+    return PerfReport(tuple(results), machine_info(), config)
+
+
+def render_table(report: PerfReport):
+    """A rich Table of the report."""
+    from rich.table import Table
+    m = report.machine
+    t = Table(title="refguard bench perf: ground_primitive vs per-row reference",
+              caption=f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, numpy {m['numpy']}, "
+                      f"load {m['load_average_1min']}; seed {report.config.seed}; rows = valid/all")
+    for col in ("objects", "anchors", "frames", "rows", "p50 ms", "p95 ms", "table p50 ms", "ref p50 ms",
+                "speedup", "table speedup", "agree"):
+        t.add_column(col, justify="left" if col == "agree" else "right")
+    for c in report.cases:
+        t.add_row(str(c.objects), str(c.anchors), str(c.frames), f"{c.rows}/{c.table_rows}",
+                  f"{c.p50_ms:.3f}", f"{c.p95_ms:.3f}", f"{c.table_p50_ms:.3f}", f"{c.reference_p50_ms:.2f}",
+                  f"{c.speedup:.1f}x", f"{c.table_speedup:.1f}x",
+                  "yes" if c.agree else "[red]NO[/red]")
+    return t
