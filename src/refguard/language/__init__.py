@@ -1,1 +1,53 @@
-"""Language: instructions -> primitive queries; clarification replies -> constraints."""
+"""Language: instructions -> primitive queries; clarification replies -> constraints.
+
+Public API::
+
+    parse(instruction, *, parser="offline") -> Program
+    parse_reply(text, *, n_options=None) -> Answer
+    OfflineParser, LLMParser
+"""
+
+from __future__ import annotations
+
+from .parser import OfflineParser, parse_offline
+from .query import (AnchorFreeAnswer, AnchorPhrase, Answer, AttributeAnswer, FrameAnswer, ObjectPhrase,
+                    OptionAnswer, PrimitiveQuery, Program, RejectAnswer, RelationAnswer, UnclearAnswer)
+from .replies import parse_reply
+
+PARSERS = ("offline", "llm")
+
+
+def parse(instruction: str, *, parser: str = "offline") -> Program:
+    """Parse an instruction into a :class:`Program`.
+
+    ``parser="offline"`` (default) is the deterministic chunker of ``parser.py``; it never
+    raises on bad input. ``parser="llm"`` asks an OpenAI-compatible endpoint configured by
+    ``REFGUARD_LLM_BASE_URL`` / ``REFGUARD_LLM_MODEL`` / ``REFGUARD_LLM_API_KEY`` and
+    raises :class:`~refguard.language.llm.LLMError` when the endpoint is unreachable or
+    its reply is invalid.
+    """
+    if parser == "offline":
+        return parse_offline(instruction)
+    if parser == "llm":
+        from .llm import LLMParser
+
+        return LLMParser.from_env().parse(instruction)
+    from ..errors import ConfigError
+
+    raise ConfigError("parser", f"must be one of {', '.join(PARSERS)}, got {parser!r}")
+
+
+def __getattr__(name: str):
+    if name in ("LLMParser", "LLMError", "LLMConfig"):
+        from . import llm
+
+        return getattr(llm, name)
+    raise AttributeError(name)
+
+
+__all__ = [
+    "parse", "parse_reply", "OfflineParser", "LLMParser", "LLMError", "LLMConfig", "PARSERS",
+    "Program", "PrimitiveQuery", "ObjectPhrase", "AnchorPhrase",
+    "Answer", "FrameAnswer", "AttributeAnswer", "RelationAnswer", "AnchorFreeAnswer", "OptionAnswer",
+    "RejectAnswer", "UnclearAnswer",
+]

@@ -1,0 +1,509 @@
+"""Word knowledge of the language module: the shared lexicon and the phrase tables.
+
+Part 1 reads the shared category / colour / size / material lexicon
+(``refguard/data/lexicon.json``).
+
+The same file feeds the offline parser (normalising words into categories and attributes)
+and the object-evidence matcher (similarity between a phrase's category and a detector's
+label). This module only reads it; nothing here depends on the grounding core.
+
+File shape (``refguard.lexicon/v1``)::
+
+    {"categories": {"pepper": {"synonyms": [...], "near": {"chili": 0.3}, "kind": "produce"}, ...},
+     "colors":     {"red": {"synonyms": ["crimson", ...], "near": {"orange": 0.3}}, ...},
+     "sizes":      {"small": {"synonyms": [...], "near": {...}}, ...},
+     "materials":  {"wood": {"synonyms": ["wooden", ...], "near": {...}}, ...}}
+
+``near`` values are similarities in (0, 1); a category's ``kind`` is one of ``produce``,
+``food``, ``container``, ``support``, ``utensil``, ``tool``, ``toy``, ``object``.
+
+Part 2 holds the phrase tables of the offline parser (verbs, relations, frame cues,
+fillers). They are data (word sequences -> meaning); the parser in ``parser.py`` is a
+chunker over the tagged stream and never looks whole sentences up. Patterns use a tiny
+slot syntax expanded by :func:`expand`: words separated by spaces, ``a/b`` for
+alternatives (``+`` joins words inside one alternative), a trailing ``?`` for an optional
+slot, ``{P}`` for a possessor ("the", "my", "your", "the robot's", ...) that may carry a
+frame cue, and ``{Q}`` for only the possessors that do.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import lru_cache
+from itertools import product
+from importlib import resources
+from typing import Any, Mapping
+
+from ..errors import ConfigError
+
+#: Category kinds that make "put X to the Y" read as ``in`` / ``on``.
+CONTAINER_KIND = "container"
+SUPPORT_KIND = "support"
+
+#: Irregular plurals the suffix rules get wrong.
+_IRREGULAR_PLURALS = {
+    "knives": "knife", "shelves": "shelf", "loaves": "loaf", "leaves": "leaf", "halves": "half",
+    "wolves": "wolf", "mice": "mouse", "geese": "goose", "teeth": "tooth", "feet": "foot",
+    "children": "child", "people": "person", "men": "man", "women": "woman", "dice": "die",
+    "scarves": "scarf", "calves": "calf", "lives": "life", "wives": "wife", "thieves": "thief",
+}
+#: Words ending in "s" that are already singular (or have no singular in use).
+_NOT_PLURAL = {
+    "glass", "grass", "brass", "class", "mass", "bus", "lens", "gas", "chess", "dress", "press",
+    "hummus", "asparagus", "cactus", "octopus", "virus", "hibiscus", "citrus", "couscous",
+    "scissors", "chopsticks", "tongs", "pliers", "tweezers", "jeans", "pants",
+    "series", "species", "news", "this", "its", "his", "hers", "yours", "ours", "theirs", "is",
+    "was", "has", "does", "plus", "us", "yes", "always", "perhaps", "nevertheless",
+}
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """Read-only view of ``lexicon.json`` with the look-ups the parser needs.
+
+    ``category_words`` maps every known surface form (canonical names, synonyms, their
+    plurals) to the canonical category; ``color_words`` / ``size_words`` /
+    ``material_words`` map a surface form to the normalised attribute value.
+    """
+
+    categories: Mapping[str, Mapping[str, Any]]
+    colors: Mapping[str, Mapping[str, Any]]
+    sizes: Mapping[str, Mapping[str, Any]]
+    materials: Mapping[str, Mapping[str, Any]]
+    category_words: Mapping[str, str]
+    color_words: Mapping[str, str]
+    size_words: Mapping[str, str]
+    material_words: Mapping[str, str]
+
+    # -- categories --------------------------------------------------------------------
+    def canonical_category(self, noun: str) -> str | None:
+        """Canonical category of a surface noun (``"aubergine"`` -> ``"eggplant"``), or None."""
+        return self.category_words.get(noun)
+
+    def kind(self, noun: str | None) -> str | None:
+        """The ``kind`` of a noun's canonical category, or None when unknown."""
+        if noun is None:
+            return None
+        canon = self.category_words.get(noun)
+        if canon is None and " " in noun:  # "blue coffee mug" style compounds: try the head
+            canon = self.category_words.get(noun.rsplit(" ", 1)[1])
+        return self.categories[canon].get("kind") if canon else None
+
+    def is_container(self, noun: str | None) -> bool:
+        return self.kind(noun) == CONTAINER_KIND
+
+    def is_support(self, noun: str | None) -> bool:
+        return self.kind(noun) == SUPPORT_KIND
+
+    def similarity(self, a: str, b: str) -> float:
+        """Category similarity in [0, 1]: 1 for the same canonical category, the ``near``
+        score for listed neighbours (symmetrised by max), else 0."""
+        ca, cb = self.category_words.get(a, a), self.category_words.get(b, b)
+        if ca == cb:
+            return 1.0
+        na = self.categories.get(ca, {}).get("near", {})
+        nb = self.categories.get(cb, {}).get("near", {})
+        return float(max(na.get(cb, 0.0), nb.get(ca, 0.0), na.get(b, 0.0), nb.get(a, 0.0)))
+
+    # -- plurals -------------------------------------------------------------------------
+    def singular(self, word: str) -> str:
+        """Singular form of a noun: the lexicon first, then irregulars, then suffix rules
+        (``-ies`` -> ``-y``, ``-oes`` -> ``-o`` for known nouns, sibilant ``-es``, ``-s``)."""
+        if word in self.categories:
+            return word
+        canon = self.category_words.get(word)
+        if canon is not None and _is_plural_of(word, canon):
+            return canon
+        if word in _IRREGULAR_PLURALS:
+            return _IRREGULAR_PLURALS[word]
+        if len(word) <= 3 or word in _NOT_PLURAL or not word.endswith("s"):
+            return word
+        for cand in _singular_candidates(word):
+            if cand in self.category_words:
+                return cand
+        return _singular_candidates(word)[-1]
+
+
+def _is_plural_of(word: str, canon: str) -> bool:
+    return word != canon and word in (canon + "s", canon + "es", canon[:-1] + "ies", canon[:-1] + "ves",
+                                      canon[:-2] + "ves")
+
+
+def _singular_candidates(word: str) -> list[str]:
+    """Possible singulars of ``word``, most specific first; the last is the default."""
+    out = []
+    if word.endswith("ies") and len(word) > 4:
+        out.append(word[:-3] + "y")
+    if word.endswith("oes"):
+        out.append(word[:-2])
+    if word.endswith(("ches", "shes", "sses", "xes", "zes")):
+        out.append(word[:-2])
+    if word.endswith("ves"):
+        out.append(word[:-3] + "f")
+        out.append(word[:-3] + "fe")
+    if word.endswith("ss") or word.endswith("us") or word.endswith("is"):
+        out.append(word)
+    else:
+        out.append(word[:-1])
+    return out
+
+
+def _words(section: Mapping[str, Mapping[str, Any]], name: str) -> dict[str, str]:
+    out: dict[str, str] = {}
+    for key, entry in section.items():
+        if not isinstance(entry, Mapping):
+            raise ConfigError(f"lexicon.{name}.{key}", "expected an object")
+        out.setdefault(key, key)
+        for syn in entry.get("synonyms", ()):
+            out.setdefault(str(syn).lower().replace("-", " "), key)
+        for n, s in entry.get("near", {}).items():
+            if not 0.0 < float(s) < 1.0:
+                raise ConfigError(f"lexicon.{name}.{key}.near.{n}", f"similarity must be in (0, 1), got {s}")
+    return out
+
+
+def lexicon_from_dict(d: Mapping[str, Any]) -> Lexicon:
+    """Build a :class:`Lexicon` from the parsed JSON; raises ConfigError naming a bad field."""
+    for key in ("categories", "colors", "sizes", "materials"):
+        if not isinstance(d.get(key), Mapping):
+            raise ConfigError(f"lexicon.{key}", "expected an object")
+    cats = d["categories"]
+    cat_words = _words(cats, "categories")
+    for key in cats:  # regular plurals of canonical names
+        for plural in (key + "s", key + "es"):
+            cat_words.setdefault(plural, key)
+    return Lexicon(categories=cats, colors=d["colors"], sizes=d["sizes"], materials=d["materials"],
+                   category_words=cat_words, color_words=_words(d["colors"], "colors"),
+                   size_words=_words(d["sizes"], "sizes"), material_words=_words(d["materials"], "materials"))
+
+
+@lru_cache(maxsize=1)
+def load_lexicon() -> Lexicon:
+    """The packaged lexicon (read once, cached)."""
+    text = resources.files("refguard").joinpath("data", "lexicon.json").read_text(encoding="utf-8")
+    return lexicon_from_dict(json.loads(text))
+
+
+# ======================================================================================
+# Part 2: phrase tables of the offline parser
+# ======================================================================================
+
+# ----------------------------------------------------------------------------------------
+# Pattern expansion
+# ----------------------------------------------------------------------------------------
+
+#: Possessors that may stand in a directional phrase ("to {P} left of") and the frame
+#: cue each one states (None: no cue).
+POSSESSORS: dict[tuple[str, ...], str | None] = {
+    ("the",): None,
+    ("my",): "user", ("our",): "user", ("the", "user", "'s"): "user", ("user", "'s"): "user",
+    ("the", "human", "'s"): "user", ("the", "person", "'s"): "user", ("the", "operator", "'s"): "user",
+    ("your",): "robot", ("the", "robot", "'s"): "robot", ("robot", "'s"): "robot", ("the", "robot"): "robot",
+    ("robot",): "robot", ("its",): None,
+    ("the", "camera", "'s"): "camera", ("camera", "'s"): "camera", ("the", "camera"): "camera",
+    ("camera",): "camera", ("the", "image", "'s"): "camera", ("image",): "camera",
+}
+
+
+def expand(pattern: str) -> list[tuple[tuple[str, ...], str | None]]:
+    """All word sequences a pattern stands for, each with the frame cue of its possessor."""
+    slots: list[list[tuple[tuple[str, ...], str | None]]] = []
+    for slot in pattern.split():
+        if slot in ("{P}", "{Q}"):  # {Q}: only possessors that state a frame ("my", "your", ...)
+            slots.append([(w, c) for w, c in POSSESSORS.items() if slot == "{P}" or c is not None])
+            continue
+        optional = slot.endswith("?")
+        alts = slot.rstrip("?").split("/")
+        opts = [(tuple(a.replace("+", " ").split()), None) for a in alts]
+        if optional:
+            opts.append(((), None))
+        slots.append(opts)
+    out = []
+    for combo in product(*slots):
+        words: tuple[str, ...] = ()
+        cue = None
+        for w, c in combo:
+            words += w
+            cue = cue or c
+        if words:
+            out.append((words, cue))
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# Relations
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class RelSpec:
+    """What a relation phrase means.
+
+    ``relation``: one of the spec's relations, or None for an anchor-free phrase.
+    ``af``: an anchor-free constraint (``leftmost``...) when the phrase takes no anchor.
+    ``frame``: the frame cue the phrase itself states ("my left" -> ``user``).
+    ``dest``: a strong destination marker (into, onto, bare "to") that turns a pick verb
+    into a place. ``source``: the phrase names where the target comes from (from, out of,
+    off). ``by_kind``: the relation depends on the anchor's kind (container -> in,
+    support -> on, else ``relation``). ``drops_object``: an anchor-free phrase that still
+    consumes a noun phrase ("in the middle of the table").
+    """
+
+    relation: str | None = None
+    af: str | None = None
+    frame: str | None = None
+    dest: bool = False
+    source: bool = False
+    by_kind: bool = False
+    drops_object: bool = False
+
+
+_DIR = {"left": ("left_of", "leftmost"), "right": ("right_of", "rightmost")}
+
+#: (pattern, RelSpec) pairs; expanded into the phrase table by the parser.
+REL_PATTERNS: list[tuple[str, RelSpec]] = []
+
+
+def _rel(patterns: str | list[str], **kw) -> None:
+    for p in [patterns] if isinstance(patterns, str) else patterns:
+        REL_PATTERNS.append((p, RelSpec(**kw)))
+
+
+for _d, (_rel_name, _af) in _DIR.items():
+    _rel([f"{_d} of", f"{_d} side/hand/end of", f"{_d} hand side of", f"{_d}hand side of", f"{_d}ward/{_d}wards of",
+          f"to/on/at/towards/toward/onto/in {{P}} {_d} of",
+          f"to/on/at/towards/toward/onto/in {{P}} {_d} side/hand/end/edge of",
+          f"to/on/at/towards/toward/onto/in {{P}} {_d} hand side of",
+          f"to/on/at/towards/toward/onto/in {{P}} {_d}hand side of",
+          "{P} " + _d + " of"], relation=_rel_name)
+    _rel([f"{_d}most", f"{_d} most", f"most {_d}", f"far {_d}", f"furthest/farthest/extreme {_d}",
+          f"furthest/farthest to/on the {_d}", f"{_d}most side",
+          f"to/on/at/towards/toward/in {{P}} {_d}", f"to/on/at/towards/toward/in {{P}} {_d} side/hand/end/edge",
+          f"to/on/at/towards/toward/in {{P}} {_d} hand side", f"to/on/at/towards/toward/in {{P}} {_d}hand side",
+          f"to/on/at/in {{P}} far {_d}", f"to/on/at/in {{P}} far {_d} side/end/edge",
+          f"on/at/to {{P}} {_d}most side/end/edge", f"{_d} hand", f"{_d}hand",
+          f"{{Q}} {_d}", f"{{Q}} {_d} side/hand"], af=_af)
+
+_rel(["in front of", "in {P} front of", "at {P} front of", "to {P} front of", "ahead of",
+      "in front side of", "at the front side of", "on the front side of", "on the near side of"],
+     relation="in_front_of")
+_rel(["in front", "in {P} front", "at {P} front", "to {P} front", "frontmost", "front most", "foremost",
+      "most front", "closest to {P} front", "at the front row", "in the front row", "on the near side",
+      "at the near end"], af="frontmost")
+_rel(["nearest/closest to me/us", "nearest/closest me/us", "near/close to me/us", "next to me/us",
+      "in front of me/us", "closer to me/us", "nearer to me/us"], af="frontmost", frame="user")
+_rel(["on/at my/our side", "on/at my/our side of the table"], af="frontmost", frame="user")
+_rel(["on/at your side", "on/at your side of the table", "on/at the+robot+'s side"], af="frontmost", frame="robot")
+_rel(["behind", "at/in/to {P} back of", "in back of", "at/to {P} rear of", "at/on the back side of",
+      "on the far side of", "on the other side of", "at the far side of", "in the rear of"], relation="behind")
+_rel(["at/in/to {P} back", "at/in/to {P} rear", "backmost", "back most", "rearmost", "hindmost", "most back",
+      "at/in the back row", "at the far end", "on the far side", "farthest/furthest away",
+      "at/in the very back", "far back"], af="backmost")
+_rel(["farthest/furthest from me/us", "farthest/furthest away from me/us", "far from me/us", "far away from me/us",
+      "further/farther from me/us", "away from me/us"], af="backmost", frame="user")
+# the same superlatives read against the robot / camera viewpoint
+for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "camera"), ("camera", "camera")):
+    _w = _who.replace(" ", "+")
+    _rel([f"nearest/closest to {_w}", f"nearest/closest {_w}", f"near/close to {_w}"], af="frontmost", frame=_frame)
+    _rel([f"farthest/furthest from {_w}", f"farthest/furthest away from {_w}", f"far from {_w}"],
+         af="backmost", frame=_frame)
+
+_rel(["in/at {P} middle", "in/at {P} very middle", "middle", "midmost", "in/at {P} middle row"], af="middle")
+_rel(["in/at {P} middle of", "in/at {P} very middle of"], af="middle", drops_object=True)
+_rel(["in/at {P} center/centre", "central", "centered", "centred", "center/centre most"], af="center")
+_rel(["in/at {P} center/centre of", "in/at {P} very center/centre of"], af="center", drops_object=True)
+
+_rel(["between", "in between", "in-between", "betwixt", "midway between", "halfway between",
+      "in the middle between", "in/at the middle/center/centre of both", "somewhere between"], relation="between")
+
+_rel(["near", "near to", "nearby", "close to", "closer to", "nearer to", "nearer", "closer", "close by", "by", "around", "in the vicinity of",
+      "not far from", "in the neighborhood/neighbourhood of", "near by", "close beside/by"], relation="near")
+_rel(["towards", "toward", "over towards/toward"], relation="near", dest=True)
+_rel(["next to", "beside", "besides", "alongside", "along side", "adjacent to", "adjacent", "by the side of",
+      "at/to/on the side of", "side by side with", "neighbouring", "neighboring", "flanking",
+      "right next to", "right beside", "immediately next to", "directly next to", "just next to",
+      "next door to"], relation="next_to")
+_rel(["closest to", "nearest to", "nearest", "closest", "most near to", "the closest to", "the nearest to",
+      "closest by", "that is closest to"], relation="closest_to")
+_rel(["farthest from", "furthest from", "farthest away from", "furthest away from", "most distant from",
+      "far from", "far away from", "away from", "the farthest from", "the furthest from", "farther from",
+      "further from", "farthest", "furthest"], relation="farthest_from")
+_rel(["on", "on top of", "on the top of", "upon", "atop", "on top", "resting on", "over", "above", "on the surface of",
+      "sitting on top of"], relation="on")
+_rel(["onto", "on to", "on to the top of", "onto the top of"], relation="on", dest=True)
+_rel(["in", "inside", "inside of", "within", "in the inside of", "inside the interior of"], relation="in")
+_rel(["into", "in to", "into the inside of"], relation="in", dest=True)
+_rel(["out of", "from inside", "from inside of", "from within", "from out of", "out from", "out of the inside of"],
+     relation="in", source=True)
+_rel(["off", "off of", "from on top of", "from the top of", "from atop", "from off"], relation="on", source=True)
+_rel(["from under", "from underneath", "from beneath", "from below", "out from under"], relation="under", source=True)
+_rel(["from", "from the direction of"], relation="near", source=True, by_kind=True)
+_rel(["to", "over to", "across to", "back to", "up to", "down to", "back into/onto"], relation="near", dest=True,
+     by_kind=True)
+_rel(["under", "below", "beneath", "underneath", "under neath", "underneath of", "down under"], relation="under")
+_rel(["at"], relation="near")
+
+# ----------------------------------------------------------------------------------------
+# Frame cues (sentence-level phrases)
+# ----------------------------------------------------------------------------------------
+
+CUE_PATTERNS: list[tuple[str, str]] = []
+_VIEW = "perspective/view/viewpoint/side/angle/frame/pov/position/eyes/standpoint/vantage+point/point+of+view/end"
+for _poss, _frame in (("my/our", "user"), ("the+user+'s/the+human+'s/user+'s/human+'s/the+person+'s", "user"),
+                      ("your", "robot"), ("the+robot+'s/robot+'s/the+robots/robots/the+robot", "robot"),
+                      ("the+camera+'s/camera+'s/the+camera/the+cameras/camera", "camera")):
+    CUE_PATTERNS += [(f"from/in/through/according+to/relative+to/with+respect+to {_poss} {_VIEW}", _frame),
+                     (f"as seen from/by/in/through {_poss} {_VIEW}", _frame),
+                     (f"seen from/through {_poss} {_VIEW}", _frame),
+                     (f"looking from {_poss} {_VIEW}", _frame)]
+CUE_PATTERNS += [
+    ("from where i/we am/are/was/is standing/sitting/looking", "user"),
+    ("from where i/we stand/sit/look/am/are", "user"),
+    ("as i/we see/view it/this/them/things", "user"), ("the way i/we see/view it/this/them", "user"),
+    ("as seen by/from me/us", "user"), ("as i/we look at it/them/this/the+table/the+scene", "user"),
+    ("as i am looking at it/them/this", "user"), ("relative to me/us", "user"), ("with respect to me/us", "user"),
+    ("from me/us", "user"), ("from my/our side of the table", "user"), ("from the user", "user"),
+    ("facing me/us", "user"), ("where i/we stand/am", "user"), ("in my/our eyes", "user"),
+    ("in my/our frame", "user"), ("in the user frame", "user"), ("in the human frame", "user"),
+    ("user frame/view/perspective/side", "user"), ("human view/perspective/frame", "user"),
+    ("as you/the+robot see/sees/view/views it/this/them/things", "robot"), ("the way you see it", "robot"),
+    ("as seen by/from you/the+robot", "robot"), ("relative to you/the+robot", "robot"),
+    ("with respect to you/the+robot", "robot"), ("from the robot", "robot"), ("from you", "robot"),
+    ("in the robot frame", "robot"), ("in the robot base frame", "robot"), ("in the base frame", "robot"),
+    ("robot frame/view/perspective/side", "robot"), ("in robot frame/coordinates", "robot"),
+    ("in/from/on the image/picture/photo/photograph/screen/frame/display/footage", "camera"),
+    ("in/from/on the camera image/picture/feed/view/frame/footage/stream", "camera"),
+    ("as seen by/from/in/through the camera", "camera"), ("seen by/from/through the camera", "camera"),
+    ("as the camera sees it", "camera"), ("from the camera", "camera"), ("from the external camera", "camera"),
+    ("in/from the external camera view/frame/image", "camera"), ("camera view/perspective/frame", "camera"),
+    ("in/from the top view", "camera"), ("in camera frame/view/coordinates", "camera"),
+    ("relative to the camera", "camera"), ("with respect to the camera", "camera"),
+]
+
+# ----------------------------------------------------------------------------------------
+# Verbs
+# ----------------------------------------------------------------------------------------
+
+PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "snatch", "collect", "seize", "obtain",
+              "pluck", "select", "choose", "nab", "hold", "remove", "pull", "get", "take", "bring", "carry", "hand",
+              "give", "pass", "acquire", "raise", "scoop", "catch", "extract", "clutch", "deliver")
+PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
+               "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
+               "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
+               "release", "store", "put+away", "pile")
+WANT_VERBS = ("need", "want", "require")
+PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
+                "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
+                "pass over", "would like", "'d like", "d like", "would love", "'d love", "i ll take", "i will take",
+                "i 'll take", "go get", "go grab", "go fetch", "pick up and hold")
+PLACE_PHRASES = ("put down", "set down", "lay down", "place down", "drop off", "put back", "place back",
+                 "set back", "put away", "put it down", "drop down", "lower down")
+#: Irregular / doubled forms the suffix rules miss.
+_ING = {"put": "putting", "set": "setting", "drop": "dropping", "grab": "grabbing", "get": "getting",
+        "pop": "popping", "nab": "nabbing", "grip": "gripping", "slot": "slotting", "plop": "plopping"}
+
+
+def verb_forms(v: str) -> tuple[str, ...]:
+    """Base, third-person and -ing forms of a verb (past forms are left out on purpose:
+    "the cup placed on the plate" describes, it does not command)."""
+    if " " in v:
+        return (v,)
+    third = v + "es" if v.endswith(("s", "sh", "ch", "x", "z")) else v + "s"
+    if v in _ING:
+        ing = _ING[v]
+    elif v.endswith("ie"):
+        ing = v[:-2] + "ying"
+    elif v.endswith("e") and not v.endswith("ee"):
+        ing = v[:-1] + "ing"
+    else:
+        ing = v + "ing"
+    return (v, third, ing)
+
+
+# ----------------------------------------------------------------------------------------
+# Function words, fillers
+# ----------------------------------------------------------------------------------------
+
+#: Phrases dropped wherever they occur (politeness, hedges, discourse markers).
+FILLER_PHRASES = (
+    "please", "pls", "plz", "kindly", "could you", "can you", "would you", "will you", "could u", "can u",
+    "would you mind", "do you mind", "would you be so kind as to", "be so kind as to", "would you be so kind to",
+    "be so kind and", "would you kindly", "could you kindly", "can you please", "could you please",
+    "i need you to", "i want you to", "i would like you to", "i 'd like you to", "i d like you to",
+    "i would love for you to", "i 'd love for you to", "i would love it if you could", "i need the robot to",
+    "i want the robot to", "you should", "you need to", "you must", "you can", "you could", "you will",
+    "you have to", "you 've got to", "go ahead and", "go and", "go on and", "try to", "try and", "make sure to",
+    "make sure you", "help me", "help me to", "let us", "let 's", "lets", "hey", "hi", "hello", "yo",
+    "hey robot", "ok robot", "okay robot", "robot ,", "ok", "okay", "alright", "all right", "so", "now",
+    "just", "simply", "carefully", "gently", "quickly", "slowly", "also", "too", "as well", "again",
+    "for me", "thanks", "thank you", "cheers", "there", "here", "over there", "over here", "right away",
+    "right now", "asap", "at once", "if you can", "if you could", "if possible", "if you would", "when you can",
+    "is the one to", "is the one that you should", "is the one i want you to", "is what i want you to",
+    "is the one you should", "is the one i want", "is what i want", "is the one i need", "is what i need",
+    "for a moment", "for a second", "um", "uh", "erm", "hmm", "well", "actually", "basically", "i think",
+    "i guess", "maybe", "perhaps", "will", "shall", "i", "we", "you", "do", "does", "did", "should", "would",
+    "could", "might", "must", "it is", "colored", "coloured", "colour", "color", "looking", "what", "one more time",
+    "once more", "for us", "quick", "fast", "be careful", "with care", "it 's", "there 's", "there is",
+    "there are", "i see", "you see", "see", "who", "to be", "the robot", "robot", "again please", "if you please",
+    "so that it is", "so that it 's", "so it is", "such that it is", "so that they are", "so they are",
+    "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
+)
+#: Sequence markers: a new primitive starts after them.
+SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
+               "lastly", "subsequently", "once done", "when done", "once you are done", "when you are done",
+               "after you are done", "after you 're done", "once that is done", "once finished", "when finished",
+               "followed by", "and finally", "and lastly", "then also", "and next", "after which", "and afterwards",
+               "after doing that", "after this", "and after this", "first", "firstly", "first of all",
+               "to start", "to begin", "to begin with", "secondly", "thirdly", "last", "last of all",
+               "at the end", "in the end", "and also", "as well as", "plus", "meanwhile", "and second",
+               "and third")
+DETERMINERS = ("the", "a", "an", "some", "any", "each", "every", "all", "both", "my", "your", "his", "her",
+               "their", "our", "its", "that", "this", "these", "those", "another", "other", "said", "same")
+PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
+            "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they")
+PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
+REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
+               "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",
+               "currently", "directly", "immediately", "somewhere", "is located", "that sits", "that lies",
+               "that is sitting", "which is sitting", "that is lying", "sits", "lies", "stands", "rests",
+               "exactly", "slightly", "a bit", "a little", "that 's", "stored", "sitting there", "lying there",
+               "which is located", "that is located", "that is placed", "which is placed", "seen", "visible",
+               "laying", "sat", "left over", "that you see", "you can see", "i can see", "that i see")
+QUANTITY_NOUNS = ("bunch", "piece", "slice", "pair", "handful", "cluster", "couple", "set", "stack", "pile",
+                  "bag", "pack", "packet", "box", "carton", "bottle", "can", "jar", "cup", "bowl", "plate", "kind",
+                  "type", "sort", "one", "ones", "each", "any", "some", "all", "both", "either", "lot", "few",
+                  "group", "row", "half", "rest")
+#: Quantity nouns that are containers of their complement only loosely ("a box of cereal"
+#: is a box); the complement wins only for these.
+TRUE_QUANTITY = ("bunch", "piece", "slice", "pair", "handful", "cluster", "couple", "kind", "type", "sort",
+                 "one", "ones", "each", "any", "some", "all", "both", "either", "lot", "few", "group", "half",
+                 "rest")
+#: Generic nouns that stand for "some object".
+GENERIC_NOUNS = {"thing": "object", "things": "object", "object": "object", "objects": "object", "item": "object",
+                 "items": "object", "stuff": "object", "something": "object", "anything": "object",
+                 "everything": "object", "whatever": "object"}
+#: Adjectives other than colour / size / material, by attribute key.
+OTHER_ADJECTIVES = {
+    "state": ("ripe", "unripe", "fresh", "rotten", "clean", "dirty", "empty", "full", "open", "opened", "closed",
+              "whole", "sliced", "peeled", "washed", "wet", "dry", "hot", "cold", "warm", "new", "old", "used",
+              "broken", "filled", "upright", "upside-down", "frozen", "raw", "cooked", "sweet", "sour", "spicy"),
+    "shape": ("round", "square", "rectangular", "cylindrical", "long", "flat", "oval", "circular", "curved",
+              "triangular", "spherical", "thin", "thick", "narrow", "wide", "skinny", "fat", "cubic"),
+    "pattern": ("striped", "dotted", "spotted", "checkered", "plain", "patterned", "shiny", "matte", "transparent",
+                "clear", "opaque", "polka-dot"),
+}
+#: Shade words dropped before a colour ("dark blue" -> blue).
+SHADES = ("light", "dark", "bright", "pale", "deep", "pastel", "vivid", "neon", "bold", "lighter", "darker",
+          "brighter", "dull")
+#: Nouns naming the work surface itself: "the left side of the table" is the table's left
+#: region, i.e. an anchor-free constraint, not a relation to a table object.
+SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
+                 "surface", "scene", "picture", "image", "screen", "frame", "view", "area", "workbench", "bench",
+                 "space", "row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile")
+#: Words that end a noun phrase and are otherwise ignored.
+STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
+              "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",
+              "rather", "somewhat", "pretty", "how", "why", "where", "whose", "whom", "about", "via",
+              "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "go", "come")
+#: Number words (skipped inside noun phrases).
+NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "single", "couple")
