@@ -327,6 +327,12 @@ def test_cli_bench_perf_json(capsys):
     assert len(d["cases"]) == 2 and all(c["repeats"] == 3 for c in d["cases"])
 
 
+def test_cli_bench_perf_naive_reference(capsys):
+    assert main(["bench", "perf", "--quick", "--json", "--repeats", "2", "--naive-reference"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["reference_cache_pairs"] is False and all(c["agree"] for c in d["cases"])
+
+
 def test_cli_bench_perf_table(capsys):
     assert main(["bench", "perf", "--quick", "--repeats", "2"]) == 0
     out = capsys.readouterr().out

@@ -31,6 +31,8 @@ def add_perf_arguments(p: argparse.ArgumentParser) -> None:
                    help="timed ground_primitive calls per case (default 200, --quick 15)")
     p.add_argument("--reference-budget", type=float, default=None, metavar="SECONDS",
                    help="wall time the reference may use per case (default 2.0, --quick 0.25)")
+    p.add_argument("--naive-reference", action="store_true",
+                   help="the reference recomputes pair geometry in every row (default: memoised per pair)")
     p.add_argument("--quick", action="store_true", help="two small cases, few repeats")
     p.add_argument("--json", action="store_true",
                    help='print {"cases": [...], "machine": {...}} instead of a table')
@@ -48,6 +50,8 @@ def run_perf_command(args: argparse.Namespace) -> int:
         changes["repeats"] = args.repeats
     if args.reference_budget is not None:
         changes["reference_budget_s"] = args.reference_budget
+    if args.naive_reference:
+        changes["reference_cache_pairs"] = False
     try:
         config = replace(base, **changes)
     except ConfigError as e:  # name the command-line option, not the dataclass field

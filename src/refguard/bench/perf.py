@@ -57,7 +57,9 @@ class PerfConfig:
     {1, 2, 3}). repeats: timed core calls per case (default 200). warmup: untimed calls
     before timing (default 5 for the core, 1 for the reference). reference_budget_s: wall
     time the reference may take per case (default 2 s); it runs at most ``repeats`` and at
-    least ``reference_min_repeats`` (default 3) calls. seed: scene seed.
+    least ``reference_min_repeats`` (default 3) calls. reference_cache_pairs: let the
+    reference memoise pair geometry within a call (default True, the stronger baseline;
+    False recomputes every pair quantity in every row). seed: scene seed.
     """
 
     cases: tuple[tuple[int, int, int], ...] = FULL_GRID
@@ -66,6 +68,7 @@ class PerfConfig:
     warmup: int = 5
     reference_budget_s: float = 2.0
     reference_min_repeats: int = 3
+    reference_cache_pairs: bool = True
 
     def __post_init__(self):
         for name in ("repeats", "reference_min_repeats"):
@@ -148,7 +151,8 @@ class PerfReport:
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"cases": [c.to_json() for c in self.cases], "machine": self.machine,
-                               "seed": self.config.seed}
+                               "seed": self.config.seed,
+                               "reference_cache_pairs": self.config.reference_cache_pairs}
         g = self.goal()
         if g is not None:
             out["goal"] = g
@@ -225,7 +229,8 @@ def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
     contract = ground_primitive(scene, query, config=grounding)
     table = contract.table
     assert table is not None
-    ref = reference_table(scene, query, config=grounding.table)
+    cache = config.reference_cache_pairs
+    ref = reference_table(scene, query, config=grounding.table, cache_pairs=cache)
     diffs = table_differences(table, ref)
     if diffs:
         log.warning("case %s: core and reference differ: %s", (case.objects, case.anchors, case.frames),
@@ -234,7 +239,8 @@ def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
                          warmup=config.warmup)
     table_ms = time_calls(lambda: build_table(SceneGraph(scene), query, held=scene.held, config=grounding.table),
                           config.repeats, warmup=config.warmup)
-    ref_ms = time_calls(lambda: reference_table(scene, query, config=grounding.table), config.repeats,
+    ref_ms = time_calls(lambda: reference_table(scene, query, config=grounding.table, cache_pairs=cache),
+                        config.repeats,
                         warmup=min(config.warmup, 1), budget_s=config.reference_budget_s,
                         min_repeats=config.reference_min_repeats)
     p50, ref_p50, tab_p50 = percentile(core_ms, 50), percentile(ref_ms, 50), percentile(table_ms, 50)
@@ -271,7 +277,8 @@ def render_table(report: PerfReport):
     m = report.machine
     t = Table(title="refguard bench perf: ground_primitive vs per-row reference",
               caption=f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, numpy {m['numpy']}, "
-                      f"load {m['load_average_1min']}; seed {report.config.seed}; rows = valid/all")
+                      f"load {m['load_average_1min']}; seed {report.config.seed}; reference "
+                      f"{'memoised' if report.config.reference_cache_pairs else 'naive'}; rows = valid/all")
     for col in ("objects", "anchors", "frames", "rows", "p50 ms", "p95 ms", "table p50 ms", "ref p50 ms",
                 "speedup", "table speedup", "agree"):
         t.add_column(col, justify="left" if col == "agree" else "right")
