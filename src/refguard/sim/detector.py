@@ -183,21 +183,50 @@ def rgb_to_hsv(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return h, s, mx
 
 
-def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_value: float = 0.15,
-               white_value: float = 0.72, black_value: float = 0.28, brown_value: float = 0.62,
-               pink_saturation: float = 0.5, min_fraction: float = 0.1, two_tone: bool = True,
-               two_tone_fraction: float = 0.25, two_tone_total: float = 0.8) -> str | None:
-    """Name the colour of an object's mask pixels, or None if there are none.
+def _achromatic_name(v: np.ndarray, *, white_value: float, silver_value: float, black_value: float) -> str:
+    v75, v50 = float(np.percentile(v, 75)), float(np.median(v))
+    if v75 >= white_value:
+        return "white"
+    if v50 >= silver_value:
+        return "silver"
+    return "gray" if v75 >= black_value else "black"
 
-    Each pixel is classified in HSV: *dark* if ``v < dark_value`` (shadowed), *achromatic*
-    if ``s < achromatic_saturation``, otherwise by hue (:data:`HUE_BINS`); a red-hued pixel
-    with ``s < pink_saturation`` and ``v > 0.7`` is pink. If dark pixels are more than 60 %
-    of the mask the object is ``black``; otherwise dark pixels are ignored. Cluster names
-    use the 75th percentile ``v75`` of the cluster's value (the lit side): the achromatic
-    cluster is ``white`` if ``v75 >= white_value``, ``gray`` if ``v75 >= black_value``, else
-    ``black``; an orange or red cluster with ``v75 < brown_value`` is ``brown``. Clusters
-    under ``min_fraction`` are dropped. The largest cluster names the object; with
-    ``two_tone``, if the second holds at least ``two_tone_fraction`` of the pixels and the
+
+def _chromatic_name(hue: str, s: np.ndarray, v: np.ndarray, *, pastel_saturation: float,
+                    brown_saturation: float, brown_value: float) -> str:
+    s50, v75 = float(np.median(s)), float(np.percentile(v, 75))
+    if hue in ("red", "orange", "yellow"):
+        if s50 < pastel_saturation and v75 >= 0.7:
+            return "pink" if hue == "red" else "beige"
+        if hue in ("red", "orange") and (s50 < brown_saturation or v75 < brown_value):
+            return "brown"
+    return hue
+
+
+def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_value: float = 0.15,
+               white_value: float = 0.85, silver_value: float = 0.52, black_value: float = 0.28,
+               pastel_saturation: float = 0.5, brown_saturation: float = 0.8, brown_value: float = 0.4,
+               min_fraction: float = 0.1, two_tone: bool = True, two_tone_fraction: float = 0.25,
+               two_tone_total: float = 0.8) -> str | None:
+    """Name the colour of an object's mask pixels (N, 3), or None if there are none.
+
+    Diffuse shading scales a surface's RGB, which keeps its hue and saturation and changes
+    only its value, so the rules lean on hue and saturation and use value only where they
+    must. Each pixel is *dark* if ``v < dark_value`` (shadow), *achromatic* if
+    ``s < achromatic_saturation``, otherwise binned by hue (:data:`HUE_BINS`). More than
+    60 % dark pixels -> ``black``; otherwise dark pixels are ignored. Clusters are then
+    named from their median saturation ``s50``, median value ``v50`` and 75th-percentile
+    value ``v75`` (the lit side):
+
+    - achromatic: ``white`` if ``v75 >= white_value``, ``silver`` if ``v50 >= silver_value``,
+      ``gray`` if ``v75 >= black_value``, else ``black``;
+    - red / orange / yellow hue: pastel (``s50 < pastel_saturation`` and ``v75 >= 0.7``) ->
+      ``pink`` (red hue) or ``beige``; red or orange with ``s50 < brown_saturation`` or
+      ``v75 < brown_value`` -> ``brown`` (brown is a desaturated or dark orange);
+    - other hues keep their bin name.
+
+    Clusters under ``min_fraction`` of the pixels are dropped. The largest names the
+    object; with ``two_tone``, if the second holds at least ``two_tone_fraction`` and the
     two together ``two_tone_total``, the name is ``"<first> and <second>"``.
     """
     px = np.asarray(pixels).reshape(-1, 3)
@@ -209,26 +238,29 @@ def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_
         return "black"
     keep = ~dark
     h, s, v = h[keep], s[keep], v[keep]
-    labels = np.full(len(h), "", dtype=object)
     achrom = s < achromatic_saturation
-    for name, lo, hi in HUE_BINS:
-        labels[(~achrom) & (h >= lo) & (h < hi)] = name
-    pinkish = (labels == "red") & (s < pink_saturation) & (v > 0.7)
-    labels[pinkish] = "pink"
-    clusters: dict[str, tuple[int, float]] = {}
+    counts: dict[str, int] = {}
     if achrom.any():
-        v75 = float(np.percentile(v[achrom], 75))
-        name = "white" if v75 >= white_value else "gray" if v75 >= black_value else "black"
-        clusters[name] = (int(achrom.sum()), v75)
-    for name in {lab for lab in labels[~achrom]}:
-        sel = labels == name
-        v75 = float(np.percentile(v[sel], 75))
-        if name in ("orange", "red") and v75 < brown_value:
-            name = "brown"
-        cnt, _ = clusters.get(name, (0, 0.0))
-        clusters[name] = (cnt + int(sel.sum()), v75)
+        name = _achromatic_name(v[achrom], white_value=white_value, silver_value=silver_value,
+                                black_value=black_value)
+        counts[name] = int(achrom.sum())
+    for hue, lo, hi in HUE_BINS:
+        sel = (~achrom) & (h >= lo) & (h < hi)
+        if not sel.any():
+            continue
+        counts.setdefault(hue, 0)
+        counts[hue] += int(sel.sum())
+    named: dict[str, int] = {}
+    for hue, cnt in counts.items():
+        if hue in ("white", "silver", "gray", "black"):
+            named[hue] = named.get(hue, 0) + cnt
+            continue
+        sel = (~achrom) & _in_bin(h, hue)
+        name = _chromatic_name(hue, s[sel], v[sel], pastel_saturation=pastel_saturation,
+                               brown_saturation=brown_saturation, brown_value=brown_value)
+        named[name] = named.get(name, 0) + cnt
     total = max(1, len(h))
-    ranked = sorted(((cnt / total, name) for name, (cnt, _) in clusters.items()), key=lambda t: (-t[0], t[1]))
+    ranked = sorted(((cnt / total, name) for name, cnt in named.items()), key=lambda t: (-t[0], t[1]))
     ranked = [r for r in ranked if r[0] >= min_fraction]
     if not ranked:
         return None
@@ -237,6 +269,14 @@ def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_
         if f2 >= two_tone_fraction and f1 + f2 >= two_tone_total:
             return f"{c1} and {c2}"
     return ranked[0][1]
+
+
+def _in_bin(h: np.ndarray, hue: str) -> np.ndarray:
+    sel = np.zeros(len(h), dtype=bool)
+    for name, lo, hi in HUE_BINS:
+        if name == hue:
+            sel |= (h >= lo) & (h < hi)
+    return sel
 
 
 # ----------------------------------------------------------------------------------------

@@ -38,8 +38,8 @@ from __future__ import annotations
 
 import logging
 import math
-import weakref
 import zlib
+from collections import OrderedDict
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
@@ -299,16 +299,27 @@ def _clip_region(r, W, H):
     return (max(0, r[0]), max(0, r[1]), min(W, r[2]), min(H, r[3]))
 
 
-_RENDERERS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+_RENDERERS: "OrderedDict[tuple, CameraRenderer]" = OrderedDict()
+_RENDERER_CACHE_SIZE = 4
 
 
 def renderer_for(model, width: int = CAMERA_WIDTH, height: int = CAMERA_HEIGHT, **kw) -> CameraRenderer:
-    """The shared :class:`CameraRenderer` for ``(model, width, height)`` (created once)."""
-    per_model = _RENDERERS.setdefault(model, {})
-    key = (width, height, tuple(sorted(kw.items())))
-    if key not in per_model:
-        per_model[key] = CameraRenderer(model, width=width, height=height, **kw)
-    return per_model[key]
+    """The shared :class:`CameraRenderer` for ``(model, width, height, options)``.
+
+    Renderers are kept for the :data:`_RENDERER_CACHE_SIZE` most recently used models
+    (a world that recompiles its model gets a fresh one; the oldest is closed).
+    """
+    key = (id(model), width, height, tuple(sorted(kw.items())))
+    r = _RENDERERS.get(key)
+    if r is not None and r.model is model:
+        _RENDERERS.move_to_end(key)
+        return r
+    r = CameraRenderer(model, width=width, height=height, **kw)
+    _RENDERERS[key] = r
+    while len(_RENDERERS) > _RENDERER_CACHE_SIZE:
+        _, old = _RENDERERS.popitem(last=False)
+        old.close()
+    return r
 
 
 # ----------------------------------------------------------------------------------------
@@ -399,19 +410,20 @@ class Perception:
             raise ConfigError("cameras", "at least one camera is needed")
         if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
             raise ConfigError("seed", f"expected an integer, got {seed!r}")
-        self.model = model
         self.noise = NoiseConfig() if noise is None else noise
         if not isinstance(self.noise, NoiseConfig):
             raise ConfigError("noise", f"expected a NoiseConfig, got {type(noise).__name__}")
         self.cameras = tuple(cameras)
-        self.intrinsics = {c: intrinsics_for(model, c, width, height) for c in self.cameras}
+        self.width, self.height = int(width), int(height)
         self.seed = int(seed)
         self.segmenter = SimSegmenter() if segmenter is None else segmenter
-        self.renderer = renderer if renderer is not None else renderer_for(model, width, height)
-        if (self.renderer.width, self.renderer.height) != (width, height):
-            raise ConfigError("renderer", f"renders {self.renderer.width}x{self.renderer.height}, "
-                              f"perception asks for {width}x{height}")
-        self.geometry = ObjectGeometry.of(model)
+        if renderer is not None:
+            if renderer.model is not model:
+                raise ConfigError("renderer", "was made for another model")
+            if (renderer.width, renderer.height) != (self.width, self.height):
+                raise ConfigError("renderer", f"renders {renderer.width}x{renderer.height}, "
+                                  f"perception asks for {width}x{height}")
+        self._bind(model, renderer)
         if box_quantile is None:
             box_quantile = 0.0 if self.noise.depth_sigma_1m == 0 else 0.01
         if not 0.0 <= box_quantile < 0.5:
@@ -422,6 +434,13 @@ class Perception:
         self.association_radius = float(association_radius)
         self.table_z = float(table_z)
         self._count = 0
+
+    def _bind(self, model, renderer: CameraRenderer | None = None) -> None:
+        """Attach to ``model``: camera intrinsics, object geometry, renderer."""
+        self.model = model
+        self.intrinsics = {c: intrinsics_for(model, c, self.width, self.height) for c in self.cameras}
+        self.renderer = renderer if renderer is not None else renderer_for(model, self.width, self.height)
+        self.geometry = ObjectGeometry.of(model)
 
     # -- public ------------------------------------------------------------------------
     def perceive(self, data, specs: Mapping[str, ObjectSpec], *, held: str | None = None,
@@ -437,8 +456,13 @@ class Perception:
         detector, flags). Bodies without a spec are ignored. ``held`` is the id of the
         object in the gripper: its box is not stood on the table, and if no camera sees
         it, it is reported from the gripper's knowledge (the body pose and spec size,
-        ``memory=True``). ``data`` must be forward-computed (``mj_forward``).
+        ``memory=True``). ``data`` must be forward-computed (``mj_forward``); if it belongs
+        to another model than the one this perception was made for (a world recompiled
+        after adding or removing an object), perception re-binds to that model.
         """
+        model = getattr(data, "model", self.model)
+        if model is not self.model:  # the world recompiled (objects added or removed)
+            self._bind(model)
         specs = self._check_specs(specs, held)
         if seed is None:
             obs_seed = (self.seed, self._count)

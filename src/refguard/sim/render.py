@@ -160,7 +160,22 @@ else:
         logger.info("GL backend probe: %s; using %s",
                     "; ".join(f"{n}: {r}" for n, r in _CHOICE.tried), _CHOICE.name)
 
-import mujoco  # noqa: E402  (must follow the MUJOCO_GL decision above)
+_IMPORT_FAILURE: str | None = None
+try:
+    import mujoco  # noqa: E402  (must follow the MUJOCO_GL decision above)
+except Exception as _e:  # noqa: BLE001 - MUJOCO_GL names a backend mujoco cannot load
+    # mujoco loads its GL backend while importing; keep physics usable and report the
+    # rendering failure when a renderer is made (gl_backend raises RenderError).
+    _IMPORT_FAILURE = f"{type(_e).__name__}: {_e}"
+    _saved_gl = os.environ.get("MUJOCO_GL")
+    os.environ["MUJOCO_GL"] = "disable"
+    try:
+        import mujoco  # noqa: E402
+    finally:
+        if _saved_gl is None:
+            os.environ.pop("MUJOCO_GL", None)
+        else:
+            os.environ["MUJOCO_GL"] = _saved_gl
 import numpy as np  # noqa: E402
 
 # ----------------------------------------------------------------------------------------
@@ -177,8 +192,14 @@ _gl_backend: str | None = None
 
 def _create_context(name: str):
     module = importlib.import_module(_GL_MODULES[name])
-    ctx = module.GLContext(*_GL_MAX)
-    ctx.make_current()
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # glfw reports a missing display as warnings
+        ctx = module.GLContext(*_GL_MAX)
+        if hasattr(ctx, "_context") and not ctx._context:
+            raise RuntimeError("no GL context was created (no display for a windowed backend?)")
+        ctx.make_current()
     return ctx
 
 
@@ -199,10 +220,21 @@ def gl_backend() -> str:
     if name not in _GL_MODULES:
         raise RenderError(f"MUJOCO_GL={name!r} is not a backend refguard can use; "
                           "use egl (default) or osmesa, or unset MUJOCO_GL to auto-select")
+    probe_note = ""
+    if _CHOICE.forced and name in _PROBES:
+        reason = _PROBES[name]()
+        probe_note = f"{reason}; " if reason else ""
+    if _IMPORT_FAILURE is not None:
+        tried.append((name, f"{probe_note}importing mujoco with this backend failed ({_IMPORT_FAILURE})"))
+        detail = "; ".join(f"{n}: {r}" for n, r in tried)
+        raise RenderError(
+            f"cannot create an offscreen OpenGL context (MUJOCO_GL={name} was requested). "
+            f"Tried {detail}. Headless rendering needs EGL (libEGL with a Mesa or GPU "
+            "driver) or OSMesa (libOSMesa); unset MUJOCO_GL to auto-select.")
     try:
         _gl_context = _create_context(name)
     except Exception as e:  # noqa: BLE001 - any backend failure becomes a RenderError
-        tried.append((name, f"{type(e).__name__}: {e}".strip()))
+        tried.append((name, f"{probe_note}{type(e).__name__}: {e}".strip()))
         how = (f"MUJOCO_GL={name} was requested" if _CHOICE.forced
                else "MUJOCO_GL was unset, so egl then osmesa were tried")
         detail = "; ".join(f"{n}: {r}" for n, r in tried)
