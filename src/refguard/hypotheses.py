@@ -359,9 +359,14 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         valid = valid & (lp_b >= math.log(rc.p_impossible))
     if len(between_k) == 2 and not (is_place and 0 in between_k):
         k1, k2 = between_k
-        lp = rel.between(g, variables[0].candidates, variables[k1 + 1].candidates,
+        relates = query.anchors[k1].relates
+        # the pair qualifies the target, an earlier anchor, or (in a place) the destination
+        vr = 0 if relates == "target" else int(relates) + 1
+        if is_place and relates == "target":
+            vr = 1
+        lp = rel.between(g, variables[vr].candidates, variables[k1 + 1].candidates,
                          variables[k2 + 1].candidates, rc)
-        lp_b = _place_at(D, [1, k1 + 2, k2 + 2], lp)
+        lp_b = _place_at(D, [vr + 1, k1 + 2, k2 + 2], lp)
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
     for r in query.anchor_free:
