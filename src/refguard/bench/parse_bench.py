@@ -1,8 +1,17 @@
 """Parse benchmark: program exact match on ``refguard/data/parse_eval.jsonl``.
 
 Each line of the evaluation set holds ``{"id", "split", "instruction", "expected":
-{"primitives": [...]}}`` with ``split`` either ``dev`` (written first, used while
-building the parser) or ``test`` (written last, never tuned on; reported separately).
+{"primitives": [...]}}``. The splits, all written by hand:
+
+- ``dev`` (112): written before any parser code; used while building the parser.
+- ``test`` (32): written right after ``dev``, before any parser code; scored once when
+  the parser was first complete (32/32) and not tuned on.
+- ``test2`` (40) and ``test3`` (40): written later in deliberately different styles
+  (casual speech, typos, passives, unseen nouns), each scored once before any change:
+  35/40 and 33/40 on their first runs. Their failures were then fixed with general
+  rules, so they now count as development data; two expectations were corrected after
+  the first run (noted in the generator comments): "between the two cups" -> two
+  ``between`` anchors, and "the orange one" carries ``color: orange``.
 
 Program exact match (the paper's parsing metric) holds when the two programs have the
 same number of primitives and, primitive by primitive, agree on:
@@ -31,12 +40,13 @@ from importlib import resources
 from pathlib import Path
 from typing import Any, Sequence
 
-from ..errors import QueryError, RefguardError
+from ..errors import ConfigError, QueryError, RefguardError
 from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL
 
 log = logging.getLogger(__name__)
 
-SPLITS = ("dev", "test")
+#: Splits in reporting order; other split names in a file are reported after these.
+SPLITS = ("dev", "test", "test2", "test3")
 
 
 def _phrase_key(d: dict[str, Any]) -> tuple:
@@ -85,6 +95,12 @@ class ParseBenchResult:
     def split(self, name: str) -> tuple[ParseBenchItem, ...]:
         return tuple(i for i in self.items if i.split == name)
 
+    @property
+    def splits(self) -> tuple[str, ...]:
+        """Split names present, known ones first in :data:`SPLITS` order."""
+        present = list(dict.fromkeys(i.split for i in self.items))
+        return tuple([s for s in SPLITS if s in present] + [s for s in present if s not in SPLITS])
+
     def accuracy(self, name: str | None = None) -> float:
         """Fraction of exact matches (in one split, or overall); 0.0 on an empty split."""
         items = self.items if name is None else self.split(name)
@@ -101,9 +117,11 @@ class ParseBenchResult:
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {"parser": self.parser, "n": len(self.items),
                                "exact_match": self.accuracy(), "mean_ms": self.mean_ms, "max_ms": self.max_ms}
-        for s in SPLITS:
+        out["splits"] = {}
+        for s in self.splits:
             items = self.split(s)
-            out[s] = {"n": len(items), "correct": sum(i.match for i in items), "exact_match": self.accuracy(s)}
+            out["splits"][s] = {"n": len(items), "correct": sum(i.match for i in items),
+                                "exact_match": self.accuracy(s)}
         out["failures"] = [{"id": i.id, "instruction": i.instruction, "expected": i.expected["primitives"],
                             "got": i.got.get("primitives"), "error": i.got.get("error")}
                            for i in self.items if not i.match]
@@ -137,14 +155,29 @@ def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
     return rows
 
 
+def _warm_up(parser: str) -> None:
+    """Build the offline parser's tables before timing (one-off, ~0.1 s)."""
+    if parser == "offline":
+        from ..language import parse
+        parse("pick the cup")
+
+
 def run_parse_bench(path: str | Path | None = None, *, parser: str = "offline",
-                    splits: Sequence[str] = SPLITS) -> ParseBenchResult:
-    """Parse every instruction of the evaluation set and score program exact match."""
+                    splits: Sequence[str] | None = None) -> ParseBenchResult:
+    """Parse every instruction of the evaluation set (or of the named ``splits``) and
+    score program exact match."""
     from ..language import parse  # local: the bench sits downstream of language
 
+    _warm_up(parser)
+    rows = load_eval_set(path)
+    if splits is not None:
+        have = sorted({r["split"] for r in rows})
+        for name in splits:
+            if name not in have:
+                raise ConfigError("--split", f"no split named {name!r} in the evaluation set (have {', '.join(have)})")
     items = []
-    for row in load_eval_set(path):
-        if row["split"] not in splits:
+    for row in rows:
+        if splits is not None and row["split"] not in splits:
             continue
         t0 = time.perf_counter()
         try:
@@ -160,14 +193,13 @@ def run_parse_bench(path: str | Path | None = None, *, parser: str = "offline",
 def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> str:
     """A short human-readable report."""
     lines = [f"parse benchmark ({result.parser} parser): program exact match"]
-    for s in SPLITS:
+    for s in result.splits:
         items = result.split(s)
-        if items:
-            lines.append(f"  {s:<5} {sum(i.match for i in items):>4}/{len(items):<4} "
-                         f"{100 * result.accuracy(s):5.1f} %")
-    lines.append(f"  all   {sum(i.match for i in result.items):>4}/{len(result.items):<4} "
+        lines.append(f"  {s:<6} {sum(i.match for i in items):>4}/{len(items):<4} "
+                     f"{100 * result.accuracy(s):5.1f} %")
+    lines.append(f"  all    {sum(i.match for i in result.items):>4}/{len(result.items):<4} "
                  f"{100 * result.accuracy():5.1f} %")
-    lines.append(f"  time  mean {result.mean_ms:.3f} ms, max {result.max_ms:.3f} ms per instruction")
+    lines.append(f"  time   mean {result.mean_ms:.3f} ms, max {result.max_ms:.3f} ms per instruction")
     if show_failures:
         for i in result.items:
             if not i.match:
@@ -181,14 +213,14 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench parse``."""
     ap.add_argument("--eval-set", default=None, help="evaluation JSONL (default: the packaged parse_eval.jsonl)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
-    ap.add_argument("--split", default="all", choices=("all",) + SPLITS, help="which split to score")
+    ap.add_argument("--split", default="all", help="which split to score (dev, test, test2, test3; default all)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     ap.add_argument("--quiet", action="store_true", help="do not list the failures")
 
 
 def run(args: argparse.Namespace) -> int:
     """Run ``refguard bench parse`` from parsed arguments; returns the exit code."""
-    splits = SPLITS if args.split == "all" else (args.split,)
+    splits = None if args.split == "all" else (args.split,)
     try:
         result = run_parse_bench(args.eval_set, parser=args.parser, splits=splits)
     except RefguardError as e:

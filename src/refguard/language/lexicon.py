@@ -304,7 +304,8 @@ _rel(["farthest/furthest from me/us", "farthest/furthest away from me/us", "far 
 # the same superlatives read against the robot / camera viewpoint
 for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "camera"), ("camera", "camera")):
     _w = _who.replace(" ", "+")
-    _rel([f"nearest/closest to {_w}", f"nearest/closest {_w}", f"near/close to {_w}"], af="frontmost", frame=_frame)
+    _rel([f"nearest/closest to {_w}", f"nearest/closest {_w}", f"near/close to {_w}", f"in front of {_w}",
+          f"right in front of {_w}", f"closer/nearer to {_w}"], af="frontmost", frame=_frame)
     _rel([f"farthest/furthest from {_w}", f"farthest/furthest away from {_w}", f"far from {_w}"],
          af="backmost", frame=_frame)
 
@@ -324,7 +325,7 @@ _rel(["next to", "beside", "besides", "alongside", "along side", "adjacent to", 
       "right next to", "right beside", "immediately next to", "directly next to", "just next to",
       "next door to"], relation="next_to")
 _rel(["closest to", "nearest to", "nearest", "closest", "most near to", "the closest to", "the nearest to",
-      "closest by", "that is closest to"], relation="closest_to")
+      "closest by"], relation="closest_to")
 _rel(["farthest from", "furthest from", "farthest away from", "furthest away from", "most distant from",
       "far from", "far away from", "away from", "the farthest from", "the furthest from", "farther from",
       "further from", "farthest", "furthest"], relation="farthest_from")
@@ -386,21 +387,50 @@ CUE_PATTERNS += [
 
 PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "snatch", "collect", "seize", "obtain",
               "pluck", "select", "choose", "nab", "hold", "remove", "pull", "get", "take", "bring", "carry", "hand",
-              "give", "pass", "acquire", "raise", "scoop", "catch", "extract", "clutch", "deliver")
+              "give", "pass", "acquire", "raise", "scoop", "catch", "extract", "clutch", "deliver", "find", "locate",
+              "snag", "yank", "grasp", "procure", "secure")
 PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
-               "release", "store", "put+away", "pile")
+               "release", "store", "put+away", "pile", "stash", "stow", "drag", "nudge", "shove", "push", "dunk",
+               "dip", "go", "belong", "fit", "reposition", "replace", "center", "centre", "nest", "perch")
 WANT_VERBS = ("need", "want", "require")
 PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
                 "pass over", "would like", "'d like", "d like", "would love", "'d love", "i ll take", "i will take",
-                "i 'll take", "go get", "go grab", "go fetch", "pick up and hold")
+                "i 'll take", "go get", "go grab", "go fetch", "pick up and hold", "look for", "search for",
+                "take away", "be picked up", "be picked", "be grabbed", "be lifted", "be taken", "be fetched",
+                "be removed", "get picked up")
 PLACE_PHRASES = ("put down", "set down", "lay down", "place down", "drop off", "put back", "place back",
-                 "set back", "put away", "put it down", "drop down", "lower down")
+                 "set back", "put away", "put it down", "drop down", "lower down", "be placed", "be put", "be moved",
+                 "be set", "be dropped", "be stacked", "be positioned", "be laid", "be returned", "be transferred",
+                 "be relocated", "be stored", "be left", "be kept", "get placed", "get put", "get moved",
+                 "be sitting", "be resting", "be lying", "end up", "ends up", "go back", "goes back", "belongs")
 #: Irregular / doubled forms the suffix rules miss.
 _ING = {"put": "putting", "set": "setting", "drop": "dropping", "grab": "grabbing", "get": "getting",
         "pop": "popping", "nab": "nabbing", "grip": "gripping", "slot": "slotting", "plop": "plopping"}
+
+
+_PAST = {"take": ("took", "taken"), "get": ("got", "gotten"), "bring": ("brought",), "give": ("gave", "given"),
+         "hold": ("held",), "lay": ("laid",), "throw": ("threw", "thrown"), "choose": ("chose", "chosen"),
+         "catch": ("caught",), "seize": ("seized",), "find": ("found",), "put": (), "set": (), "hang": ("hung",),
+         "leave": (), "go": ("went", "gone"), "fit": (), "lift": ("lifted",), "drop": ("dropped",), "grab": ("grabbed",),
+         "pop": ("popped",), "nab": ("nabbed",), "grip": ("gripped",), "slot": ("slotted",), "plop": ("plopped",),
+         "stop": ("stopped",), "snag": ("snagged",)}
+
+
+def past_forms(v: str) -> tuple[str, ...]:
+    """Past / participle forms ("moved", "took"); the parser reads them as commands only
+    where they do not follow a noun ("if you moved the cup" vs "the cup moved there")."""
+    if " " in v:
+        return ()
+    if v in _PAST:
+        return _PAST[v]
+    if v.endswith("e"):
+        return (v + "d",)
+    if v.endswith("y") and len(v) > 2 and v[-2] not in "aeiou":
+        return (v[:-1] + "ied",)
+    return (v + "ed",)
 
 
 def verb_forms(v: str) -> tuple[str, ...]:
@@ -434,6 +464,8 @@ FILLER_PHRASES = (
     "i want the robot to", "you should", "you need to", "you must", "you can", "you could", "you will",
     "you have to", "you 've got to", "go ahead and", "go and", "go on and", "try to", "try and", "make sure to",
     "make sure you", "help me", "help me to", "let us", "let 's", "lets", "hey", "hi", "hello", "yo",
+    "go on", "i appreciate it if you", "i would appreciate it if you", "i 'd appreciate it if you",
+    "i would appreciate it if you could", "real quick", "like",
     "hey robot", "ok robot", "okay robot", "robot ,", "ok", "okay", "alright", "all right", "so", "now",
     "just", "simply", "carefully", "gently", "quickly", "slowly", "also", "too", "as well", "again",
     "for me", "thanks", "thank you", "cheers", "there", "here", "over there", "over here", "right away",
@@ -447,6 +479,8 @@ FILLER_PHRASES = (
     "there are", "i see", "you see", "see", "who", "to be", "the robot", "robot", "again please", "if you please",
     "so that it is", "so that it 's", "so it is", "such that it is", "so that they are", "so they are",
     "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
+    "upside down", "right side up", "the right way up", "standing up", "lying down", "on its side",
+    "needs to", "need to", "has to", "have to", "ought to", "is to", "are to", "supposed to",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
@@ -504,6 +538,6 @@ SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "des
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",
               "rather", "somewhat", "pretty", "how", "why", "where", "whose", "whom", "about", "via",
-              "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "go", "come")
+              "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "come")
 #: Number words (skipped inside noun phrases).
 NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "single", "couple")

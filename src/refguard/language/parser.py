@@ -38,7 +38,12 @@ Documented choices (where the spec is silent):
 - "from X" on a pick: ``in`` for a container, ``on`` for a support, else ``near``; "to X"
   on a place: the same rule.
 - "one" as head ("then pick the blue one") takes the category of the latest explicit
-  target; with no antecedent the instruction has no target.
+  target; with no antecedent it is the generic category ``object`` ("grab the orange one
+  next to the lemon"), which the grounder should read as "any category".
+- A negated relation ("the lemon that is not in the bowl") is not representable and is
+  dropped rather than asserted.
+- "I want / need the X on the Y" (a want-verb with an unmarked in/on phrase) is a place;
+  "I want the X that is on the Y" is a pick.
 """
 
 from __future__ import annotations
@@ -67,6 +72,8 @@ DET, ADJ, AF, NOUN, ONE, OF, WITH, AND = "det", "adj", "af", "noun", "one", "of"
 PUNCT, ME, NUM, ORD, WORD, THAT, STOP, SHADE = "punct", "me", "num", "ord", "word", "that", "stop", "shade"
 
 _MODIFIER_KINDS = (DET, ADJ, NUM, ORD, SHADE)
+#: Past forms of the action verbs (filled when the tables are built).
+_PAST_FORMS: set[str] = set()
 
 
 @dataclass(frozen=True)
@@ -211,6 +218,11 @@ def _tables() -> _Tables:
     for v in V.WANT_VERBS:
         for f in V.verb_forms(v):
             addw(f, Token(VERB, f, "want"))
+    for cls, verbs in (("pick", V.PICK_VERBS), ("place", V.PLACE_VERBS)):
+        for v in verbs:
+            for f in V.past_forms(v.replace("+", " ")):
+                addw(f, Token(VERB, f, cls))
+                _PAST_FORMS.add(f)
     for w in ("this", "that", "these", "those"):
         addw(w, Token(THAT, w))
     for w in V.DETERMINERS:
@@ -300,23 +312,38 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
 
 
 def correct_word(word: str, tables: _Tables | None = None) -> str:
+    """Spelling correction against the default tables (cached) or the given ones."""
+    if tables is None or tables is _tables():
+        return _correct_cached(word)
+    return _correct(word, tables)
+
+
+@lru_cache(maxsize=8192)
+def _correct_cached(word: str) -> str:
+    return _correct(word, _tables())
+
+
+def _correct(word: str, tables: _Tables) -> str:
     """The vocabulary word closest to an unknown ``word`` under the rules of :func:`_allowed`
-    (ties: same first letter, then alphabetical), or ``word`` itself."""
+    (ties: same first letter, then content words before function words, then the same
+    length, then alphabetical), or ``word`` itself."""
     t = tables or _tables()
     if word in t.known or not _WORD_CHARS.match(word) or len(word) < 4:
         return word
     cands: set[str] = set()
     for d in _deletes(word, 2 if len(word) >= 8 else 1) | {word}:
         cands.update(t.deletes.get(d, ()))
-    best: tuple[int, int, str] | None = None
+    best: tuple | None = None
     for c in cands:
         dist = _dl_distance(word, c)
         if not _allowed(word, c, dist):
             continue
-        key = (dist, 0 if c[0] == word[0] else 1, c)
+        tok = t.words.get(c)
+        content = 0 if tok is None or tok.kind in (VERB, NOUN, ADJ, AF) else 1
+        key = (dist, 0 if c[0] == word[0] else 1, content, abs(len(c) - len(word)), c)
         if best is None or key < best:
             best = key
-    return best[2] if best else word
+    return best[-1] if best else word
 
 
 # ----------------------------------------------------------------------------------------
@@ -383,7 +410,11 @@ def _context(toks: list[Token]) -> list[Token]:
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         after_mod = prev is not None and (prev.kind in _MODIFIER_KINDS or prev.kind == THAT
                                           or (prev.kind == AF and prev.text in _DIR_WORDS))
-        if tok.kind == VERB and after_mod and " " not in tok.text:
+        if tok.kind == VERB and tok.text in _PAST_FORMS and (
+                prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
+                or (nxt is not None and nxt.kind == REL)):
+            out.append(Token(MARKER, tok.text))  # "the cup placed on the plate": describes, not a command
+        elif tok.kind == VERB and after_mod and " " not in tok.text:
             out.append(Token(NOUN, tok.text, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
             out.append(Token(ORD, tok.text))
@@ -391,6 +422,9 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(Token(SEQ, tok.text))
         elif tok.kind == PARTICLE and tok.text == "back" and after_mod:
             out.append(Token(AF, "back", "backmost"))
+        elif tok.kind == VERB and tok.text in ("go", "goes", "going", "fit", "fits", "belong", "belongs") and not (
+                nxt is not None and nxt.kind in (REL, PARTICLE)):
+            out.append(Token(FILLER, tok.text))  # "go and pick": not "the apple goes in the bowl"
         else:
             out.append(tok)
     return out
@@ -409,6 +443,7 @@ class _NP:
     pron: bool = False
     one: bool = False
     generic: bool = False
+    plural: bool = False
 
     @property
     def empty(self) -> bool:
@@ -424,6 +459,9 @@ class _Link:
     #: The work surface named by an anchor-free phrase ("the left side of the table"):
     #: dropped from a pick, the destination of a place that has no other one.
     surface: bool = False
+    #: Preceded by a relative marker ("the cup that is on the tray"): describes, never a
+    #: destination of "I want the cup on the tray".
+    marked: bool = False
 
 
 @dataclass
@@ -444,6 +482,9 @@ class _Clause:
 
 
 _NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON)
+#: A relation to the speaker ("closest to me") is an anchor-free constraint in the user frame.
+_SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
+                   "in_front_of": "frontmost", "farthest_from": "backmost"}
 
 
 class _Chunker:
@@ -488,6 +529,8 @@ class _Chunker:
             if k in (DET, THAT, NUM, SHADE, ORD):
                 if np.head is not None and k in (DET, THAT):
                     break
+                if (k == NUM and tok.text not in ("one", "single")) or tok.text in ("both", "these", "those"):
+                    np.plural = True
                 self.i += 1
             elif k == ADJ:
                 if np.head is not None:
@@ -517,12 +560,15 @@ class _Chunker:
             elif k == NOUN:
                 np.head = tok.value
                 np.generic = tok.value == "object"
+                np.plural = np.plural or tok.text.split()[-1] != str(tok.value).split()[-1]
                 head_known = True
                 self.i += 1
             elif k == WORD:
-                if head_known:
-                    break
+                if head_known and tok.text.endswith("ly"):
+                    break  # "the cup quickly": an adverb, not a compound head
+                head_known = False  # "toy car", "coffee machine": the last noun is the head
                 np.head = tok.value
+                np.plural = np.plural or tok.text != tok.value
                 self.i += 1
             elif k == ONE:
                 np.one = True
@@ -579,8 +625,24 @@ class _Chunker:
     def chain(self, links: list[_Link], af: list[str], cues: list[str]) -> None:
         """``{[and] [marker] REL NP}*`` appended to ``links``; anchor-free phrases to ``af``."""
         conj = False
+        negated = False
         while (tok := self.peek()) is not None:
             k = tok.kind
+            if k == STOP and tok.text in ("not", "never", "no") and self._rel_ahead(1):
+                negated = True  # "the lemon that is not in the bowl": not representable, dropped
+                self.i += 1
+                continue
+            if negated and k == REL:
+                self.i += 1
+                self.skip(MARKER)
+                if tok.value.relation == "between":
+                    self.np()
+                    if self.peek() is not None and self.peek().kind == AND:
+                        self.i += 1
+                if self.np() is not None:
+                    log.debug("dropped the negated relation %r", tok.text)
+                negated = False
+                continue
             if k in (MARKER, FILLER, PARTICLE, STOP, SHADE) or (k == THAT and self._rel_ahead(1)) \
                     or (k == DET and self._rel_ahead(1)) or k == ME:
                 self.i += 1
@@ -627,12 +689,18 @@ class _Chunker:
             if k != REL:
                 break
             spec = tok.value
+            marked = self.i > 0 and self.t[self.i - 1].kind in (MARKER, THAT, STOP)
             self.i += 1
             if spec.frame:
                 cues.append(spec.frame)
             attach = "target" if not links else ("conj" if conj else "prev")
             conj = False
             self.skip(MARKER)
+            if self.peek() is not None and self.peek().kind == ME and spec.relation in _SELF_RELATIONS:
+                self.i += 1  # "(that is) closest to me": the viewer is the user
+                af.append(_SELF_RELATIONS[spec.relation])
+                cues.append("user")
+                continue
             first = self.np()
             if first is None:
                 log.debug("relation %r without an object", tok.text)
@@ -642,7 +710,9 @@ class _Chunker:
                 if self.peek() is not None and self.peek().kind == AND:
                     self.i += 1
                     second = self.np()
-                if second is None or second.pron or first.pron:
+                if second is None and first.plural and first.head is not None:
+                    links.append(_Link("between", [first, first], attach, spec))  # "between the two cups"
+                elif second is None or second.pron or first.pron:
                     links.append(_Link("near", [first], attach, spec))
                 else:
                     links.append(_Link("between", [first, second], attach, spec))
@@ -657,7 +727,7 @@ class _Chunker:
                            "behind": "backmost"}[relation])
                 self._region(first, links, conj)
                 continue
-            links.append(_Link(relation, [first], attach, spec))
+            links.append(_Link(relation, [first], attach, spec, marked=marked))
 
     def _region(self, np: _NP, links: list[_Link], conj: bool) -> None:
         """The object of a region phrase ("the left side of the table", "the middle of the
@@ -923,14 +993,14 @@ class OfflineParser:
             return ObjectPhrase(ref="held")
         head = np.head
         if head is None and np.one:
-            if last_target is None or last_target.category is None:
-                raise ParseFailure("no target object found ('one' does not name an object)")
-            head = last_target.category
+            # "then the blue one": the latest target's category; with none, a generic object
+            head = last_target.category if last_target is not None and last_target.category else "object"
         if head is None:
             raise ParseFailure("no target object found")
         return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
 
-    def _anchors(self, links: list[_Link], *, base_index: int = 0, root: str | int = "target") -> list[AnchorPhrase]:
+    def _anchors(self, links: list[_Link], *, base_index: int = 0, root: str | int = "target",
+                 one: str | None = None) -> list[AnchorPhrase]:
         """Links -> AnchorPhrases with ``relates`` indices (offset by ``base_index``).
 
         The first link relates to ``root``; a later link relates to the previous link's
@@ -952,9 +1022,10 @@ class OfflineParser:
             nps = link.nps if relation == "between" else link.nps[:1]
             first_index = base_index + len(out)
             for np in nps:
-                if np.head is None:
-                    continue
-                out.append(AnchorPhrase(ObjectPhrase(np.head, tuple(sorted(np.attrs.items()))), relation, relates))
+                head = np.head if np.head is not None else (one if np.one else None)
+                if head is None:
+                    continue  # "on top of the red one" with no category to borrow
+                out.append(AnchorPhrase(ObjectPhrase(head, tuple(sorted(np.attrs.items()))), relation, relates))
             if relation == "between":
                 between_used = True
                 if len(out) - (first_index - base_index) != 2:
@@ -987,6 +1058,9 @@ class OfflineParser:
                 af.append("frontmost" if target_np.sup == "closest_to" else "backmost")
         is_place = verb_cls == "place" or any(l.spec.dest and not l.spec.source and l.nps[0].head is not None
                                               for l in links)
+        if verb_cls == "want" and links and links[0].relation in ("in", "on") and not links[0].marked \
+                and not links[0].spec.source and target_np is not None and not target_np.pron:
+            is_place = True  # "I want the cup on the tray"
         if target_np is None or target_np.empty:
             if is_place:
                 target_np = _NP(pron=True)
@@ -1007,8 +1081,9 @@ class OfflineParser:
             target = self._phrase(target_np, last_target)
             last_target = target
         target_af = list(target_np.af)
+        one = target.category if target.category else (last_target.category if last_target else None)
         if not is_place:
-            prim = PrimitiveQuery("pick", target, tuple(self._anchors([l for l in links if not l.surface])),
+            prim = PrimitiveQuery("pick", target, tuple(self._anchors([l for l in links if not l.surface], one=one)),
                                   tuple(dict.fromkeys(target_af + af)), constraints=("graspable",))
             return [(prim, cues)], last_target
         # place: split the chain into target locatives / sources and the destination chain
@@ -1024,14 +1099,14 @@ class OfflineParser:
         dest_chain[0] = _Link(dest_chain[0].relation, dest_chain[0].nps, "target", dest_chain[0].spec)
         dest_af = [a for a in dest_chain[0].nps[0].af]
         # anchor-free phrases after the destination describe the destination region
-        anchors = tuple(self._anchors(dest_chain))
+        anchors = tuple(self._anchors(dest_chain, one=one))
         if not anchors:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         rel0 = anchors[0].relation
         constraint = "containment" if rel0 == "in" else "support" if rel0 == "on" else "placeable"
         if not target.is_held_ref and (locatives or target_af):
             locs = [_Link(l.relation, l.nps, l.attach if k else "target", l.spec) for k, l in enumerate(locatives)]
-            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs)), tuple(dict.fromkeys(target_af)),
+            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one)), tuple(dict.fromkeys(target_af)),
                                   constraints=("graspable",))
             place = PrimitiveQuery("place", ObjectPhrase(ref="held"), anchors, tuple(dict.fromkeys(dest_af + af)),
                                    constraints=(constraint,))
