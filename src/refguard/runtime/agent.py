@@ -1,0 +1,578 @@
+"""The episode runner: observe -> ground -> decide -> (clarify | reobserve | verify ->
+plan -> execute) -> scene update, primitive by primitive.
+
+:meth:`Agent.run` takes an instruction (text, parsed with :func:`refguard.language.parse`,
+or a :class:`~refguard.language.query.Program`), an :class:`~refguard.runtime.env.Env`
+and optionally a :class:`~refguard.runtime.users.User`, and returns an
+:class:`~refguard.runtime.record.EpisodeRecord`. For every primitive of the full method
+(``refguard``):
+
+1. ground the primitive on the memory's current scene (:mod:`refguard.runtime.memory`);
+2. **execute**: plan (:mod:`refguard.runtime.planner`); a planning conflict routes to
+   clarify/reobserve/abort. Then the evaluation's ``after_grounding`` hook runs (the S5
+   perturbations happen here), a fresh observation is taken and the contract is checked
+   (:mod:`refguard.runtime.verify`); only a passing check moves the robot;
+3. **clarify**: the question with the largest expected entropy reduction
+   (:mod:`refguard.runtime.questions`) is put to the user; the reply goes through the
+   reply parser, becomes a constraint (:func:`refguard.clarify.apply_answer`), and the
+   same primitive is re-grounded. No user, or the question budget spent: the primitive
+   defers;
+4. **reobserve**: the wrist camera moves to the viewpoint with the largest expected
+   visibility gain (:mod:`refguard.runtime.viewpoints`), the observation is fused, the
+   primitive is re-grounded (bounded retries);
+5. **abort**: the episode stops with the reason code.
+
+After a motion the ``between_primitives`` hook runs (post-action checkpoint), then the
+scene is observed again and the memory updated (the picked object becomes an in-gripper
+memory node, a placed object is matched near its goal). The next primitive is grounded
+afresh. The other methods of :data:`refguard.runtime.methods.METHODS` change steps 1-4
+as their configuration says.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass, field, replace
+from typing import Any, Callable, Sequence
+
+from ..clarify import Rejected, Unclear, apply_answer
+from ..contract import TaskContract
+from ..errors import ConfigError, QueryError
+from ..evidence import Matcher
+from ..grounding import GroundingConfig, apply_execution, ground_primitive
+from ..hypotheses import TableConfig
+from ..language.query import AttributeAnswer, OptionAnswer, PrimitiveQuery, Program
+from ..policy import PolicyConfig
+from ..scene import Scene
+from .env import Env, Outcome
+from .memory import MemoryConfig, SceneMemory
+from .methods import METHODS, MethodConfig, method as method_named
+from .planner import GoalRow, Plan, PlannerConfig, PlanResult, plan as make_plan, plan_pick, plan_place_goal
+from .questions import Question, choose_question, contract_with_question
+from .record import EpisodeRecord, PrimitiveResult, Recorder, classify, contract_json, episode_class, scene_summary
+from .users import EpisodeTruth, User
+from .verify import VerifyConfig, verify
+from .viewpoints import choose_viewpoint
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    """Runtime configuration: the method, the grounding thresholds and the loop budgets.
+
+    max_questions / max_reobserve: per primitive (defaults 3 / 3). max_steps: grounding
+    rounds per primitive before it defers (12). max_options: options per question (3).
+    parser: instruction parser (``offline`` or ``llm``).
+    """
+
+    method: MethodConfig = field(default_factory=lambda: METHODS["refguard"])
+    policy: PolicyConfig = field(default_factory=PolicyConfig)
+    table: TableConfig = field(default_factory=TableConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    verify: VerifyConfig = field(default_factory=VerifyConfig)
+    memory: MemoryConfig = field(default_factory=MemoryConfig)
+    max_questions: int = 3
+    max_reobserve: int = 3
+    max_steps: int = 12
+    max_options: int = 3
+    parser: str = "offline"
+
+    def __post_init__(self):
+        for name in ("max_questions", "max_reobserve", "max_steps", "max_options"):
+            v = getattr(self, name)
+            if not isinstance(v, int) or isinstance(v, bool) or v < 0:
+                raise ConfigError(name, f"must be an integer >= 0, got {v!r}")
+        if self.max_options < 2:
+            raise ConfigError("max_options", f"a question needs at least 2 options, got {self.max_options}")
+
+    @property
+    def grounding(self) -> GroundingConfig:
+        return GroundingConfig(strategy=self.method.strategy, policy=self.policy, table=self.table)
+
+    @staticmethod
+    def for_method(name: str, **kw) -> "AgentConfig":
+        return AgentConfig(method=method_named(name), **kw)
+
+
+@dataclass(frozen=True)
+class HookContext:
+    """What a hook sees: the env (to perturb it), the primitive index, the contract about
+    to be executed (after_grounding) or just executed (between_primitives), the episode
+    truth (to update intents) and the agent's current scene."""
+
+    env: Any
+    step: int
+    contract: TaskContract | None
+    truth: EpisodeTruth | None
+    scene: Scene
+    record: Callable[..., None]
+
+
+@dataclass(frozen=True)
+class Hooks:
+    """Evaluation hooks. ``after_grounding`` runs once per primitive, the first time an
+    executable plan exists, before the pre-execution check; ``between_primitives`` runs
+    after a primitive's motion, before the scene update that follows it."""
+
+    after_grounding: Callable[[HookContext], None] | None = None
+    between_primitives: Callable[[HookContext], None] | None = None
+
+
+@dataclass
+class _Counts:
+    questions: int = 0
+    reobservations: int = 0
+    motions: int = 0
+    observations: int = 0
+
+    def as_dict(self) -> dict[str, int]:
+        return {"questions": self.questions, "reobservations": self.reobservations, "motions": self.motions,
+                "observations": self.observations}
+
+
+@dataclass
+class _Final:
+    """How one primitive ended (internal)."""
+
+    decision: str
+    reason: str
+    detail: str = ""
+    contract: TaskContract | None = None
+    plan: Plan | None = None
+    outcome: Outcome | None = None
+    questions: int = 0
+    reobservations: int = 0
+    motions: int = 0
+
+
+def _attribute_option(answer, question: Question):
+    """An ordinal reply to an attribute question names an attribute value."""
+    if question.kind == "attribute" and isinstance(answer, OptionAnswer) and 0 <= answer.index < len(question.options):
+        desc = question.options[answer.index].description  # "the red one"
+        value = desc[len("the "):-len(" one")] if desc.startswith("the ") and desc.endswith(" one") else desc
+        return AttributeAnswer(question.attribute or "color", value)
+    return answer
+
+
+class Agent:
+    """Runs episodes (module docstring). Stateless between episodes."""
+
+    def __init__(self, config: AgentConfig = AgentConfig(), *, matcher: Matcher | None = None,
+                 observers: Sequence[Any] = ()):
+        self.config = config
+        self.matcher = matcher
+        self.observers = list(observers)
+
+    # ------------------------------------------------------------------ public
+    def run(self, instruction: str | Program, env: Env, user: User | None = None, *,
+            truth: EpisodeTruth | None = None, hooks: Hooks = Hooks(), seed: int | None = None) -> EpisodeRecord:
+        t0 = time.perf_counter()
+        cfg = self.config
+        m = cfg.method
+        rec = Recorder(self.observers)
+        counts = _Counts()
+        if isinstance(instruction, Program):
+            program = instruction
+        else:
+            from ..language import parse
+            try:
+                program = parse(instruction, parser=cfg.parser)
+            except QueryError as e:
+                program = Program(instruction, (), str(e))
+        text = program.instruction
+        rec.log("start", None, instruction=text, method=m.to_json(), program=program.to_json(), seed=seed,
+                truth=truth.to_json() if truth else None)
+        if not program.ok:
+            rec.log("end", None, error=program.error or "no primitives")
+            return EpisodeRecord(text, m.name, seed, type(env).__name__, program.to_json(), (), counts.as_dict(),
+                                 tuple(rec.events), None, program.error or "no primitives",
+                                 truth.to_json() if truth else None, time.perf_counter() - t0)
+        if m.oracle and truth is None:
+            raise ConfigError("truth", "the oracle method needs the episode's intents")
+        ep = _Episode(self, env, user, truth, hooks, rec, counts)
+        if m.oracle:
+            finals = ep.run_oracle(program)
+        elif m.ground_once:
+            finals = ep.run_ground_once(program)
+        elif m.locked_binding:
+            finals = ep.run_locked(program)
+        else:
+            finals = ep.run_loop(program)
+        results = ep.results(program, finals)
+        outcome = episode_class(results)
+        rec.log("end", None, outcome=outcome, counts=counts.as_dict())
+        return EpisodeRecord(text, m.name, seed, type(env).__name__, program.to_json(), tuple(results),
+                             counts.as_dict(), tuple(rec.events), outcome, None,
+                             truth.to_json() if truth else None, time.perf_counter() - t0)
+
+
+class _Episode:
+    """One episode's mutable state and the per-method loops."""
+
+    def __init__(self, agent: Agent, env: Env, user: User | None, truth: EpisodeTruth | None, hooks: Hooks,
+                 rec: Recorder, counts: _Counts):
+        self.agent = agent
+        self.cfg = agent.config
+        self.m = agent.config.method
+        self.gcfg = agent.config.grounding
+        self.env = env
+        self.user = user
+        self.truth = truth
+        self.hooks = hooks
+        self.rec = rec
+        self.counts = counts
+        self.memory = SceneMemory(config=self.cfg.memory, matcher=agent.matcher)
+        self.intents_at_motion: dict[int, Any] = {}
+        self.relations: dict[int, str] = {}
+
+    # ------------------------------------------------------------------ helpers
+    def observe(self, step: int | None, why: str, viewpoint=None) -> Scene:
+        obs = self.env.observe(viewpoint)
+        self.counts.observations += 1
+        self.rec.log("observe", step, {"scene": obs}, why=why, viewpoint=self.env.viewpoint.to_json(),
+                     scene=scene_summary(obs, viewpoint=self.env.viewpoint.name))
+        report = self.memory.update(obs)
+        self.rec.log("update", step, {"scene": self.memory.scene()}, memory=report.to_json(), held=self.memory.held)
+        return self.memory.scene()
+
+    def ground(self, step: int, scene: Scene, q: PrimitiveQuery, why: str) -> TaskContract:
+        c = ground_primitive(scene, q, config=self.gcfg, matcher=self.agent.matcher)
+        self.rec.log("ground", step, {"contract": c, "scene": scene}, why=why, contract=contract_json(c))
+        return c
+
+    def hook(self, which: str, step: int, contract: TaskContract | None, scene: Scene) -> None:
+        fn = getattr(self.hooks, which)
+        if fn is None:
+            return
+
+        def record(**data):
+            self.rec.log("perturb", step, hook=which, **data)
+
+        fn(HookContext(self.env, step, contract, self.truth, scene, record))
+
+    def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
+        self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
+        out = self.env.execute(plan)
+        if out.moved:
+            self.counts.motions += 1
+        self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
+        if out.ok:
+            if plan.kind == "pick":
+                self.memory.mark_picked(plan.object_id, out.gripper_position)
+            else:
+                self.memory.mark_placed(plan.object_id, plan.position, plan.yaw)
+        elif plan.kind == "pick" or out.moved:
+            self.memory.release()
+        return out
+
+    def after_primitive(self, step: int, contract: TaskContract, update: bool) -> None:
+        self.hook("between_primitives", step, contract, self.memory.scene())
+        if update:
+            self.observe(step, "scene-update")
+
+    def plan(self, step: int, contract: TaskContract, scene: Scene) -> PlanResult:
+        pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner)
+        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
+        return pr
+
+    # ------------------------------------------------------------------ refguard-style loop
+    def run_loop(self, program: Program) -> list[_Final]:
+        finals: list[_Final] = []
+        self.observe(None, "initial")
+        for step, q in enumerate(program.primitives):
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
+            f = self.primitive(step, q)
+            finals.append(f)
+            if f.decision != "execute" or f.outcome is None or not f.outcome.ok:
+                break
+            self.after_primitive(step, f.contract, self.m.scene_update)  # type: ignore[arg-type]
+        return finals
+
+    def primitive(self, step: int, q: PrimitiveQuery) -> _Final:
+        cfg, m = self.cfg, self.m
+        questions = reobs = 0
+        hooked = False
+        visited: list[str] = [self.env.viewpoint.name]
+        last: TaskContract | None = None
+        for _ in range(cfg.max_steps):
+            scene = self.memory.scene()
+            c = self.ground(step, scene, q, "primitive")
+            last = c
+            decision, reason, detail = c.decision, c.reason, c.detail
+            if decision == "execute":
+                pr = self.plan(step, c, scene)
+                if not pr.ok:
+                    decision, reason, detail = pr.route or "abort", pr.reason, pr.detail
+                else:
+                    plan = pr.plan
+                    if not hooked:
+                        hooked = True
+                        self.hook("after_grounding", step, c, scene)
+                    if m.post_change == "verify":
+                        fresh = self.observe(step, "verify")
+                        vr = verify(c, plan, scene, fresh, grounding=self.gcfg, config=cfg.verify,
+                                    memory=cfg.memory, planner=cfg.planner, kinematics=self.env.kinematics,
+                                    matcher=self.agent.matcher)
+                        self.rec.log("verify", step, {"result": vr}, result=vr.to_json())
+                        if not vr.ok:
+                            decision, reason = vr.route or "abort", vr.reason
+                            detail = "; ".join(f"{ch.name}: {ch.detail}" for ch in vr.checks if not ch.ok)
+                            if decision in ("reobserve", "clarify") and reason != "perception-weak":
+                                # the fresh observation is already fused: re-ground on it
+                                if decision == "reobserve":
+                                    if reobs >= cfg.max_reobserve:
+                                        return _Final("reobserve", reason, detail + "; reobservation budget spent",
+                                                      c, questions=questions, reobservations=reobs)
+                                    reobs += 1
+                                    self.counts.reobservations += 1
+                                    self.rec.log("reobserve", step, why="verify", reason=reason, detail=detail,
+                                                 viewpoint=self.env.viewpoint.to_json(), moved_camera=False)
+                                continue
+                    elif m.post_change == "reground":
+                        fresh = self.observe(step, "post-change")
+                        c2 = self.ground(step, fresh, q, "post-change")
+                        last = c = c2
+                        scene = fresh
+                        decision, reason, detail = c2.decision, c2.reason, c2.detail
+                        if decision == "execute":
+                            pr = self.plan(step, c2, fresh)
+                            if pr.ok:
+                                plan = pr.plan
+                            else:
+                                decision, reason, detail = pr.route or "abort", pr.reason, pr.detail
+                    if decision == "execute":
+                        out = self.execute(step, c, plan)  # type: ignore[arg-type]
+                        return _Final("execute", c.reason, out.detail, c, plan, out, questions, reobs)
+            if decision == "clarify":
+                if self.user is None or not m.interactive:
+                    return _Final("clarify", reason, detail or "no user to ask", c, questions=questions,
+                                  reobservations=reobs)
+                if questions >= cfg.max_questions:
+                    return _Final("clarify", reason, "question budget spent", c, questions=questions,
+                                  reobservations=reobs)
+                qn = choose_question(c, max_options=cfg.max_options, step=step)
+                if qn is None:
+                    return _Final("clarify", reason, "no question separates the hypotheses", c,
+                                  questions=questions, reobservations=reobs)
+                reply = self.user.ask(qn)
+                questions += 1
+                self.counts.questions += 1
+                from ..language import parse_reply
+                ans = _attribute_option(parse_reply(reply, n_options=len(qn.options)), qn)
+                self.rec.log("question", step, {"question": qn}, question=qn.to_json(), reason=reason)
+                self.rec.log("answer", step, reply=reply, answer={"type": type(ans).__name__, **_fields(ans)})
+                try:
+                    q = apply_answer(contract_with_question(c, qn), ans, scene)
+                except Rejected:
+                    return _Final("abort", "user-rejected", f"reply: {reply!r}", c, questions=questions,
+                                  reobservations=reobs)
+                except Unclear as e:
+                    self.rec.log("answer", step, unclear=str(e))
+                continue
+            if decision == "reobserve":
+                if reobs >= cfg.max_reobserve:
+                    return _Final("reobserve", reason, (detail + "; " if detail else "") + "reobservation budget spent",
+                                  c, questions=questions, reobservations=reobs)
+                choice = choose_viewpoint(c, scene, self.env.candidate_viewpoints(), visited=visited,
+                                          current=self.env.viewpoint)
+                reobs += 1
+                self.counts.reobservations += 1
+                self.rec.log("reobserve", step, {"choice": choice}, why="decision", reason=reason, detail=detail,
+                             choice=choice.to_json() if choice else None, moved_camera=choice is not None)
+                vp = choice.viewpoint if choice else None
+                if vp is not None:
+                    visited.append(vp.name)
+                self.observe(step, "reobserve", vp)
+                continue
+            # abort
+            return _Final("abort", reason, detail, c, questions=questions, reobservations=reobs)
+        d = last.decision if last is not None else "abort"
+        return _Final(d if d != "execute" else "abort", last.reason if last else "infeasible", "step budget spent",
+                      last, questions=questions, reobservations=reobs)
+
+    # ------------------------------------------------------------------ llm: ground once, execute blind
+    def run_ground_once(self, program: Program) -> list[_Final]:
+        scene = self.observe(None, "initial")
+        staged: list[tuple[TaskContract, Scene]] = []
+        current = scene
+        for step, q in enumerate(program.primitives):
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
+            c = self.ground(step, current, q, "ground-once")
+            staged.append((c, current))
+            if not c.executed:
+                break
+            current = apply_execution(current, c)
+        finals = []
+        for step, (c, sc) in enumerate(staged):
+            if not c.executed:
+                finals.append(_Final(c.decision, c.reason, c.detail, c))
+                break
+            pr = self.plan(step, c, sc)
+            if not pr.ok:
+                finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c))
+                break
+            self.hook("after_grounding", step, c, sc)
+            out = self.execute(step, c, pr.plan)  # type: ignore[arg-type]
+            finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out))
+            if not out.ok:
+                break
+            self.after_primitive(step, c, False)
+        return finals
+
+    # ------------------------------------------------------------------ locked binding
+    def run_locked(self, program: Program) -> list[_Final]:
+        """Ground the whole sequence at the start (with clarification and reobservation
+        on the initial scene), then execute the bound objects without re-grounding."""
+        self.observe(None, "initial")
+        bound: list[_Final] = []
+        sim_memory_held: str | None = None
+        staged_scene = self.memory.scene()
+        for step, q in enumerate(program.primitives):
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
+            f = self._bind(step, q, staged_scene)
+            bound.append(f)
+            self.rec.log("bind", step, decision=f.decision, reason=f.reason,
+                         target=f.contract.target if f.contract else None,
+                         referent=f.contract.referent if f.contract else None)
+            if f.decision != "execute":
+                break
+            staged_scene = apply_execution(staged_scene, f.contract)  # type: ignore[arg-type]
+        finals = []
+        for step, f in enumerate(bound):
+            if f.decision != "execute":
+                finals.append(f)
+                break
+            c = f.contract
+            scene = self.memory.scene()
+            if c.action == "pick":
+                pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner)  # type: ignore[arg-type]
+            else:
+                rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
+                pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,  # type: ignore
+                                     kinematics=self.env.kinematics, config=self.cfg.planner)
+            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
+            if not pr.ok:
+                finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
+                                     reobservations=f.reobservations))
+                break
+            self.hook("after_grounding", step, c, scene)
+            out = self.execute(step, c, pr.plan)  # type: ignore[arg-type]
+            finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out, f.questions, f.reobservations))
+            if not out.ok:
+                break
+            self.after_primitive(step, c, True)
+        return finals
+
+    def _bind(self, step: int, q: PrimitiveQuery, staged: Scene) -> _Final:
+        """The refguard decision loop for one primitive on the staged initial scene."""
+        cfg = self.cfg
+        questions = reobs = 0
+        last = None
+        for _ in range(cfg.max_steps):
+            c = self.ground(step, staged, q, "bind")
+            last = c
+            if c.decision == "execute":
+                return _Final("execute", c.reason, c.detail, c, questions=questions, reobservations=reobs)
+            if c.decision == "clarify" and self.user is not None and questions < cfg.max_questions:
+                qn = choose_question(c, max_options=cfg.max_options, step=step)
+                if qn is None:
+                    break
+                reply = self.user.ask(qn)
+                questions += 1
+                self.counts.questions += 1
+                from ..language import parse_reply
+                ans = _attribute_option(parse_reply(reply, n_options=len(qn.options)), qn)
+                self.rec.log("question", step, {"question": qn}, question=qn.to_json(), reason=c.reason)
+                self.rec.log("answer", step, reply=reply, answer={"type": type(ans).__name__, **_fields(ans)})
+                try:
+                    q = apply_answer(contract_with_question(c, qn), ans, staged)
+                except Rejected:
+                    return _Final("abort", "user-rejected", reply, c, questions=questions, reobservations=reobs)
+                except Unclear:
+                    pass
+                continue
+            if c.decision == "reobserve" and reobs < cfg.max_reobserve and step == 0:
+                choice = choose_viewpoint(c, staged, self.env.candidate_viewpoints(), current=self.env.viewpoint)
+                reobs += 1
+                self.counts.reobservations += 1
+                self.rec.log("reobserve", step, why="bind", reason=c.reason,
+                             choice=choice.to_json() if choice else None, moved_camera=choice is not None)
+                staged = self.observe(step, "reobserve", choice.viewpoint if choice else None)
+                continue
+            break
+        return _Final(last.decision if last else "abort", last.reason if last else "infeasible",
+                      last.detail if last else "", last, questions=questions, reobservations=reobs)
+
+    # ------------------------------------------------------------------ oracle
+    def run_oracle(self, program: Program) -> list[_Final]:
+        finals = []
+        for step, q in enumerate(program.primitives):
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
+            intent = self.truth.intent(step) if self.truth else None
+            gt = self.env.ground_truth()
+            self.hook("after_grounding", step, None, gt)
+            gt = self.env.ground_truth()
+            intent = self.truth.intent(step) if self.truth else intent
+            if intent is None or (q.action == "pick" and intent.target is None) or \
+                    (q.action == "place" and intent.referent is None):
+                finals.append(_Final("abort", "missing-target", "no intended object for this primitive"))
+                break
+            self.rec.log("ground", step, why="oracle", intent=intent.to_json())
+            if q.action == "pick":
+                pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner)
+            else:
+                frame = intent.frame or "robot"
+                rows = [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
+                pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
+                                     kinematics=self.env.kinematics, config=self.cfg.planner)
+            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
+            if not pr.ok:
+                finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))
+                break
+            fake = None
+            self.intents_at_motion[step] = intent
+            out = self.env.execute(pr.plan)
+            if out.moved:
+                self.counts.motions += 1
+            self.rec.log("motion", step, {"plan": pr.plan, "outcome": out}, plan=pr.plan.to_json(),
+                         outcome=out.to_json())
+            finals.append(_Final("execute", "oracle", out.detail, fake, pr.plan, out))
+            if not out.ok:
+                break
+            self.hook("between_primitives", step, None, self.env.ground_truth())
+        return finals
+
+    # ------------------------------------------------------------------ results
+    def results(self, program: Program, finals: list[_Final]) -> list[PrimitiveResult]:
+        out = []
+        world = self.env.ground_truth()
+        for step, q in enumerate(program.primitives):
+            if step >= len(finals):
+                out.append(PrimitiveResult(step, q.action, "not-attempted", "none", "", ""))
+                continue
+            f = finals[step]
+            intent = self.intents_at_motion.get(step, self.truth.intent(step) if self.truth else None)
+            c = f.contract
+            if f.decision == "execute" and f.outcome is not None:
+                outcome = classify(q.action, self.relations.get(step), f.outcome, intent, world)
+            else:
+                outcome = "defer"
+            pr = PrimitiveResult(step, q.action, outcome, f.decision, f.reason, f.detail,
+                                 c.target if c else None, c.referent if c else None,
+                                 f.outcome.acted_on if f.outcome else None,
+                                 f.outcome.destination if f.outcome else None,
+                                 intent.to_json() if intent else None,
+                                 f.questions, f.reobservations, 1 if f.outcome and f.outcome.moved else 0)
+            self.rec.log("outcome", step, primitive=pr.to_json())
+            out.append(pr)
+        return out
+
+
+def _fields(ans) -> dict:
+    from dataclasses import asdict, is_dataclass
+    if not is_dataclass(ans):
+        return {}
+    d = asdict(ans)
+    return {k: (v if isinstance(v, (str, int, float, type(None))) else str(v)) for k, v in d.items()}

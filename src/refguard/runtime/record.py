@@ -1,0 +1,316 @@
+"""Episode records: one JSON document per episode, schema ``refguard.episode/v1``.
+
+A record holds the instruction and parsed program, the method, every event of the loop
+in order (observation summaries, contracts, plans, verification results, questions and
+answers, motions and outcomes, memory updates, perturbations), one result per primitive,
+the counters (questions, reobservations, motions, observations) and, when the episode
+knew what the user meant, the paper's outcome classes:
+
+- per primitive: ``correct``, ``identity-switch`` (the motion acted on a different
+  physical object than intended), ``low-level-failure`` (the motion failed), ``defer``
+  (the final decision was clarify, reobserve or abort; the decision and reason are kept),
+  ``not-attempted`` (an earlier primitive ended the episode); without intents,
+  ``executed`` / ``failed`` / ``defer``;
+- per episode, C/I/F/D: I if any primitive was an identity switch, else F if any motion
+  failed, else D if a primitive deferred, else C.
+
+Top-level keys: ``schema, instruction, method, seed, env, program, error, outcome,
+outcome_class, counts, primitives, truth, events, duration_s``.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Protocol, Sequence
+
+import numpy as np
+
+from .. import relations as rel
+from ..errors import ConfigError
+from ..graph import SceneGraph
+from ..language.query import DIRECTIONAL
+from ..scene import Scene
+from .env import Outcome
+
+log = logging.getLogger(__name__)
+
+SCHEMA = "refguard.episode/v1"
+PRIMITIVE_OUTCOMES = ("correct", "identity-switch", "low-level-failure", "defer", "executed", "failed",
+                      "not-attempted")
+EPISODE_CLASSES = {"C": "correct", "I": "identity-switch", "F": "low-level-failure", "D": "defer"}
+EVENT_KINDS = ("start", "observe", "update", "ground", "plan", "verify", "question", "answer", "reobserve",
+               "perturb", "motion", "outcome", "defer", "abort", "end", "checkpoint", "bind")
+
+
+def scene_summary(scene: Scene, *, viewpoint: str | None = None) -> dict[str, Any]:
+    """A compact, JSON-ready description of a (perceived) scene."""
+    return {
+        "n": len(scene.objects),
+        "viewpoint": viewpoint if viewpoint is not None else (scene.extra or {}).get("viewpoint"),
+        "held": scene.held,
+        "objects": [{"id": o.id, "category": o.category,
+                     **({"color": o.attr("color")} if o.attr("color") else {}),
+                     "position": [round(v, 4) for v in o.position], "size": [round(v, 4) for v in o.size],
+                     "confidence": round(o.confidence, 3), "visibility": round(o.visibility, 3),
+                     **({"memory": True} if o.memory else {})} for o in scene.objects],
+    }
+
+
+def contract_json(c) -> dict[str, Any]:
+    d = c.to_json()
+    d["detail"] = c.detail
+    d["strategy"] = c.strategy
+    d["options"] = [{"kind": o.kind, "value": o.value, "description": o.description,
+                     "anchor_index": o.anchor_index} for o in c.options]
+    if c.query is not None:
+        d["query"] = c.query.to_json()
+        if c.query.restrict_referents is not None:
+            d["query"]["restrict_referents"] = sorted(c.query.restrict_referents)
+        if c.query.restrict_frames is not None:
+            d["query"]["restrict_frames"] = sorted(c.query.restrict_frames)
+        if c.query.restrict_anchors:
+            d["query"]["restrict_anchors"] = {str(k): sorted(v) for k, v in c.query.restrict_anchors}
+    return d
+
+
+class EventObserver(Protocol):
+    """Anything that wants each event as it is logged (e.g. the Rerun logger)."""
+
+    def on_event(self, event: dict[str, Any], payload: dict[str, Any]) -> None: ...
+
+
+class Recorder:
+    """Collects events in order; forwards each to the observers with its payload (the
+    Scene of an observation, the plan, ...) for loggers that want more than JSON."""
+
+    def __init__(self, observers: Sequence[EventObserver] = ()):
+        self.events: list[dict[str, Any]] = []
+        self.observers = list(observers)
+        self.t0 = time.perf_counter()
+
+    def log(self, kind: str, step: int | None, payload: dict[str, Any] | None = None, **data: Any) -> dict[str, Any]:
+        if kind not in EVENT_KINDS:
+            raise ConfigError("event.kind", f"unknown event kind {kind!r}")
+        ev = {"i": len(self.events), "kind": kind, "step": step,
+              "t": round(time.perf_counter() - self.t0, 4), **data}
+        self.events.append(ev)
+        for o in self.observers:
+            try:
+                o.on_event(ev, payload or {})
+            except Exception as e:  # a logger must never break an episode
+                log.warning("event observer %s failed: %s", type(o).__name__, e)
+        return ev
+
+
+@dataclass(frozen=True)
+class PrimitiveResult:
+    index: int
+    action: str
+    outcome: str
+    decision: str
+    reason: str
+    detail: str = ""
+    target: str | None = None
+    referent: str | None = None
+    acted_on: str | None = None
+    destination: str | None = None
+    intended: dict | None = None
+    questions: int = 0
+    reobservations: int = 0
+    motions: int = 0
+
+    def to_json(self) -> dict[str, Any]:
+        return {"index": self.index, "action": self.action, "outcome": self.outcome, "decision": self.decision,
+                "reason": self.reason, "detail": self.detail, "target": self.target, "referent": self.referent,
+                "acted_on": self.acted_on, "destination": self.destination, "intended": self.intended,
+                "questions": self.questions, "reobservations": self.reobservations, "motions": self.motions}
+
+
+@dataclass(frozen=True)
+class EpisodeRecord:
+    instruction: str
+    method: str
+    seed: int | None
+    env: str
+    program: dict | None
+    primitives: tuple[PrimitiveResult, ...]
+    counts: dict[str, int]
+    events: tuple[dict, ...]
+    outcome: str | None = None
+    error: str | None = None
+    truth: list | None = None
+    duration_s: float = 0.0
+
+    @property
+    def outcome_class(self) -> str | None:
+        return EPISODE_CLASSES.get(self.outcome) if self.outcome else None
+
+    @property
+    def questions(self) -> int:
+        return self.counts.get("questions", 0)
+
+    @property
+    def reobservations(self) -> int:
+        return self.counts.get("reobservations", 0)
+
+    @property
+    def motions(self) -> int:
+        return self.counts.get("motions", 0)
+
+    def events_of(self, kind: str) -> list[dict]:
+        return [e for e in self.events if e["kind"] == kind]
+
+    def to_json(self) -> dict[str, Any]:
+        return {"schema": SCHEMA, "instruction": self.instruction, "method": self.method, "seed": self.seed,
+                "env": self.env, "program": self.program, "error": self.error, "outcome": self.outcome,
+                "outcome_class": self.outcome_class, "counts": dict(self.counts),
+                "primitives": [p.to_json() for p in self.primitives], "truth": self.truth,
+                "events": list(self.events), "duration_s": round(self.duration_s, 4)}
+
+
+def episode_class(results: Sequence[PrimitiveResult]) -> str | None:
+    """C/I/F/D from the primitive outcomes (module docstring); None without intents."""
+    outs = [r.outcome for r in results]
+    if any(o in ("executed", "failed") for o in outs):
+        return None
+    if "identity-switch" in outs:
+        return "I"
+    if "low-level-failure" in outs:
+        return "F"
+    if "defer" in outs or not outs:
+        return "D"
+    return "C" if all(o == "correct" for o in outs) else "D"
+
+
+def relation_probability(scene: Scene, a: str, relation: str, b: str, frame: str | None = None) -> float:
+    """p of relation(a, b) on a (true) scene, under ``frame`` for directional relations."""
+    g = SceneGraph(scene)
+    if a not in g.index or b not in g.index:
+        return 0.0
+    A, B = np.array([g.index[a]]), np.array([g.index[b]])
+    if relation in DIRECTIONAL:
+        f = frame if frame in scene.frames() else "robot"
+        lp = rel.directional(g, relation, A, B, [f])[0, 0, 0]
+    elif relation in ("closest_to", "farthest_from", "between"):
+        lp = rel.topological(g, "near", A, B)[0, 0, 0]
+    else:
+        lp = rel.topological(g, relation, A, B)[0, 0, 0]
+    return float(math.exp(lp))
+
+
+def classify(action: str, relation: str | None, outcome: Outcome | None, intent, world_after: Scene, *,
+             place_threshold: float = 0.3) -> str:
+    """Outcome of one executed primitive against the intent (module docstring).
+
+    pick: correct iff the grasped object is the intended target. place: the released
+    object must be the intended one (else identity switch) and the goal relation must
+    hold with the intended destination: for ``in``/``on`` the object rests in/on it
+    (resting on another object of the same kind is an identity switch, on the table a
+    low-level failure); for other relations p(relation) >= ``place_threshold`` in the
+    intended frame (satisfied only with another same-category object: identity switch).
+    """
+    if outcome is None:
+        return "defer"
+    if intent is None:
+        return "executed" if outcome.ok else "failed"
+    if not outcome.ok:
+        return "low-level-failure"
+    if action == "pick":
+        return "correct" if outcome.acted_on == intent.target else "identity-switch"
+    if intent.target is not None and outcome.acted_on != intent.target:
+        return "identity-switch"
+    want = intent.referent
+    if relation in ("in", "on"):
+        if outcome.destination == want:
+            return "correct"
+        return "identity-switch" if outcome.destination is not None else "low-level-failure"
+    obj = outcome.acted_on
+    if obj is None or want is None:
+        return "low-level-failure"
+    p = relation_probability(world_after, obj, relation or "near", want, intent.frame)
+    if p >= place_threshold:
+        return "correct"
+    try:
+        cat = world_after.get(want).category
+    except KeyError:
+        return "low-level-failure"
+    for o in world_after.objects:
+        if o.id not in (want, obj) and o.category == cat and \
+                relation_probability(world_after, obj, relation or "near", o.id, intent.frame) >= place_threshold:
+            return "identity-switch"
+    return "low-level-failure"
+
+
+def write_record(record: EpisodeRecord, out_dir: str | Path, *, name: str | None = None) -> Path:
+    """Write ``record`` as ``<out_dir>/<name>.json`` (default ``episode-<method>-<seed>``)."""
+    d = Path(out_dir)
+    try:
+        d.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise ConfigError("out", f"cannot create {d}: {e.strerror}") from None
+    stem = name or f"episode-{record.method}-{record.seed if record.seed is not None else 'x'}"
+    p = d / f"{stem}.json"
+    p.write_text(json.dumps(record.to_json(), indent=1, default=_default), encoding="utf-8")
+    return p
+
+
+def _default(v):
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, (set, frozenset, tuple)):
+        return list(v)
+    raise TypeError(f"not JSON serialisable: {type(v).__name__}")
+
+
+REQUIRED = ("schema", "instruction", "method", "counts", "primitives", "events")
+
+
+def load_record(path: str | Path) -> dict[str, Any]:
+    """Read and check an episode record; :class:`ConfigError` naming the field otherwise."""
+    p = Path(path)
+    try:
+        d = json.loads(p.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ConfigError("record", f"file not found: {p}") from None
+    except json.JSONDecodeError as e:
+        raise ConfigError("record", f"{p} is not valid JSON: {e.msg}") from None
+    validate_record(d)
+    return d
+
+
+def validate_record(d: Any) -> None:
+    if not isinstance(d, dict):
+        raise ConfigError("record", "expected a JSON object")
+    if d.get("schema") != SCHEMA:
+        raise ConfigError("schema", f"expected \"{SCHEMA}\", got {d.get('schema')!r}")
+    for k in REQUIRED:
+        if k not in d:
+            raise ConfigError(k, "is required")
+    for i, pr in enumerate(d["primitives"]):
+        if pr.get("outcome") not in PRIMITIVE_OUTCOMES:
+            raise ConfigError(f"primitives[{i}].outcome", f"unknown outcome {pr.get('outcome')!r}")
+    if d.get("outcome") is not None and d["outcome"] not in EPISODE_CLASSES:
+        raise ConfigError("outcome", f"must be one of C, I, F, D or null, got {d['outcome']!r}")
+    for i, ev in enumerate(d["events"]):
+        if ev.get("kind") not in EVENT_KINDS:
+            raise ConfigError(f"events[{i}].kind", f"unknown event kind {ev.get('kind')!r}")
+
+
+def tally(records: Iterable[EpisodeRecord | dict]) -> dict[str, int]:
+    """C/I/F/D counts and summed counters over episodes (records or their JSON)."""
+    out = {"N": 0, "C": 0, "I": 0, "F": 0, "D": 0, "questions": 0, "reobservations": 0, "motions": 0}
+    for r in records:
+        d = r.to_json() if isinstance(r, EpisodeRecord) else r
+        out["N"] += 1
+        if d.get("outcome") in EPISODE_CLASSES:
+            out[d["outcome"]] += 1
+        for k in ("questions", "reobservations", "motions"):
+            out[k] += int(d["counts"].get(k, 0))
+    return out

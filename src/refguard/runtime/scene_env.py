@@ -1,0 +1,286 @@
+"""A pure-Python environment: a true :class:`Scene` as the world, a seeded perception-noise
+model on top, and symbolic execution. Fast (well under a millisecond per step); used by the
+evaluation's ``--fast`` mode and by most runtime tests.
+
+Perception (per observation, per camera c in {external, wrist}):
+
+- occlusion and truncation: nu_c(o) from :func:`refguard.runtime.visibility.visibility`
+  on the true boxes, multiplied by the object's own ``visibility`` field (an extra,
+  scenario-set factor; 1 by default);
+- an object is detected by camera c when nu_c(o) >= ``min_visibility`` and a uniform
+  draw exceeds ``miss_probability``;
+- detector score ``c_o = clip(conf_o * min(1, nu / full_score_visibility) + N(0, s_c))``
+  with conf_o the true ``confidence`` field (intrinsic detectability), times
+  ``confidence_drop`` with probability ``drop_probability``;
+- position ``x + N(0, position_sigma)`` per horizontal axis (``position_sigma / 2`` in z),
+  extents ``size * (1 + N(0, size_sigma))``, yaw ``+ N(0, yaw_sigma)``;
+- views are fused per object: visibility and score are the best view's, the position is
+  the visibility-weighted mean of the views' estimates.
+
+The held object is in the gripper, not on the table, and is not reported. Object ids are
+the true ids (``ids="true"``) or fresh per-observation labels (``ids="local"``: the agent
+must then track through its memory alone).
+
+Execution is by pose, not by id: a pick closes the gripper at the grasp position and lifts
+whatever object's footprint is under it (nothing -> ``nothing-grasped``); a place releases
+the held object at the goal and it comes to rest inside a receptacle or on the object
+under it, or on the table. So a plan made on a stale observation acts on whatever is at
+the stale pose now.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass, field, replace
+from typing import Sequence
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..scene import ObjectNode, Scene
+from .env import WRIST_INTRINSICS, Kinematics, Outcome, Viewpoint, WorkspaceKinematics, arc_viewpoints
+from .perturb import Perturbation
+from .planner import PickPlan, PlacePlan, PlannerConfig, box_width_along, point_box_distance
+from .visibility import visibility
+
+log = logging.getLogger(__name__)
+
+LIFT_HEIGHT = 0.25
+
+
+@dataclass(frozen=True)
+class PerceptionNoise:
+    """Noise model of :class:`SceneEnv` perception (module docstring). Defaults are mild:
+    detections are reliable when objects are in view, a few millimetres of jitter."""
+
+    position_sigma: float = 0.003
+    size_sigma: float = 0.02
+    yaw_sigma: float = 0.02
+    confidence_sigma: float = 0.02
+    drop_probability: float = 0.0
+    confidence_drop: float = 0.4
+    miss_probability: float = 0.0
+    min_visibility: float = 0.12
+    full_score_visibility: float = 0.5
+    visibility_sigma: float = 0.02
+    attribute_dropout: float = 0.0
+
+    def __post_init__(self):
+        for name in ("drop_probability", "confidence_drop", "miss_probability", "min_visibility",
+                     "attribute_dropout"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 <= v <= 1.0:
+                raise ConfigError(f"noise.{name}", f"must be a number in [0, 1], got {v!r}")
+        for name in ("position_sigma", "size_sigma", "yaw_sigma", "confidence_sigma", "visibility_sigma"):
+            v = getattr(self, name)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
+                raise ConfigError(f"noise.{name}", f"must be a finite number >= 0, got {v!r}")
+        if not 0.0 < self.full_score_visibility <= 1.0:
+            raise ConfigError("noise.full_score_visibility", f"must be in (0, 1], got {self.full_score_visibility!r}")
+
+    @classmethod
+    def zero(cls) -> "PerceptionNoise":
+        """Exact perception of everything in view."""
+        return cls(position_sigma=0.0, size_sigma=0.0, yaw_sigma=0.0, confidence_sigma=0.0,
+                   visibility_sigma=0.0)
+
+
+@dataclass(frozen=True)
+class ExecutionNoise:
+    """Low-level failures of symbolic execution: a grasp slips with ``slip_probability``;
+    a released object lands ``place_sigma`` (m, per axis) away from the goal."""
+
+    slip_probability: float = 0.0
+    place_sigma: float = 0.0
+
+
+class SceneEnv:
+    """World = a true :class:`Scene`; see the module docstring.
+
+    ``world`` must contain an ``external`` camera (or any camera: all of the world's
+    cameras are used as fixed cameras); the wrist camera starts at ``viewpoints[0]``.
+    """
+
+    def __init__(self, world: Scene, *, seed: int = 0, noise: PerceptionNoise = PerceptionNoise(),
+                 execution: ExecutionNoise = ExecutionNoise(), viewpoints: Sequence[Viewpoint] | None = None,
+                 kinematics: Kinematics = WorkspaceKinematics(), ids: str = "true",
+                 planner: PlannerConfig = PlannerConfig()):
+        if ids not in ("true", "local"):
+            raise ConfigError("ids", f"must be 'true' or 'local', got {ids!r}")
+        self._world = world
+        self._rng = np.random.default_rng(seed)
+        self.seed = seed
+        self.noise = noise
+        self.execution = execution
+        self._viewpoints = tuple(viewpoints) if viewpoints is not None else arc_viewpoints()
+        if not self._viewpoints:
+            raise ConfigError("viewpoints", "at least one wrist viewpoint is needed")
+        self._vp = self._viewpoints[0]
+        self.kinematics = kinematics
+        self.ids = ids
+        self.planner = planner
+        self.observations = 0
+        self.motions = 0
+        self.last_local_ids: dict[str, str] = {}
+
+    # ------------------------------------------------------------------ Env protocol
+    @property
+    def viewpoint(self) -> Viewpoint:
+        return self._vp
+
+    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
+        return self._viewpoints
+
+    def ground_truth(self) -> Scene:
+        return self._world
+
+    def observe(self, viewpoint: Viewpoint | None = None) -> Scene:
+        if viewpoint is not None:
+            self._vp = viewpoint
+        self.observations += 1
+        world = self._world
+        table = [o for o in world.objects if o.id != world.held]
+        wrist = self._vp.camera("wrist", WRIST_INTRINSICS)
+        cams = list(world.cameras) + [wrist]
+        nz = self.noise
+        rng = self._rng
+        vis = np.stack([visibility(table, c.world_from_camera, c.intrinsics) for c in cams], axis=0) \
+            if table else np.zeros((len(cams), 0))
+        factor = np.array([o.visibility for o in table])
+        vis = vis * factor[None, :]
+        out: list[ObjectNode] = []
+        for k, o in enumerate(table):
+            est, wts, confs, vs = [], [], [], []
+            for c in range(len(cams)):
+                v = float(vis[c, k])
+                if v < nz.min_visibility or rng.random() < nz.miss_probability:
+                    continue
+                conf = o.confidence * min(1.0, v / nz.full_score_visibility) + rng.normal(0, nz.confidence_sigma)
+                if rng.random() < nz.drop_probability:
+                    conf *= nz.confidence_drop
+                p = np.array(o.position) + rng.normal(0, 1, 3) * np.array(
+                    [nz.position_sigma, nz.position_sigma, nz.position_sigma / 2])
+                est.append(p)
+                wts.append(v)
+                confs.append(float(np.clip(conf, 0.0, 1.0)))
+                vs.append(float(np.clip(v + rng.normal(0, nz.visibility_sigma), 0.0, 1.0)))
+            if not est:
+                continue
+            w = np.array(wts)
+            pos = (np.array(est) * w[:, None]).sum(axis=0) / w.sum()
+            size = tuple(float(max(1e-3, s * (1 + rng.normal(0, nz.size_sigma)))) for s in o.size)
+            attrs = o.attributes
+            if nz.attribute_dropout and rng.random() < nz.attribute_dropout:
+                attrs = tuple((a, v) for a, v in attrs if a != "color")
+            out.append(replace(o, position=tuple(float(x) for x in pos), size=size,
+                               yaw=float(o.yaw + rng.normal(0, nz.yaw_sigma)), attributes=attrs,
+                               confidence=max(confs), visibility=max(vs), memory=False))
+        if self.ids == "local":
+            perm = rng.permutation(len(out))
+            names = {}
+            relabelled = []
+            for rank, k in enumerate(perm):
+                o = out[k]
+                new = f"det{rank}"
+                names[new] = o.id
+                relabelled.append(replace(o, id=new))
+            out = relabelled
+            self.last_local_ids = names
+        return Scene(objects=tuple(out), cameras=tuple(cams), user=world.user, held=None,
+                     extra={"viewpoint": self._vp.name})
+
+    def execute(self, plan) -> Outcome:
+        if isinstance(plan, PickPlan):
+            return self._pick(plan)
+        if isinstance(plan, PlacePlan):
+            return self._place(plan)
+        raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
+
+    # ------------------------------------------------------------------ perturbations
+    def apply(self, perturbation: Perturbation) -> None:
+        """Apply an S5 perturbation to the world (between grounding and execution)."""
+        self._world = perturbation.apply(self._world)
+        log.info("perturbation applied: %s", perturbation.to_json())
+
+    def set_world(self, world: Scene) -> None:
+        self._world = world
+
+    # ------------------------------------------------------------------ execution
+    def _gripper_at(self, xy, z) -> tuple[float, float, float]:
+        return (float(xy[0]), float(xy[1]), float(z))
+
+    def _pick(self, plan: PickPlan) -> Outcome:
+        w = self._world
+        g = plan.grasp
+        if w.held is not None:
+            return Outcome(False, "already-holding", f"the gripper holds {w.held}", moved=False)
+        if not self.kinematics.reachable(g.position, g.yaw):
+            return Outcome(False, "unreachable", f"grasp at {tuple(round(v, 3) for v in g.position)}", moved=False)
+        self.motions += 1
+        table = [o for o in w.objects if o.id != w.held]
+        p = np.array(g.position[:2])
+        under = []
+        for o in table:
+            d = point_box_distance(p, np.array([o.position[:2]]), np.array([o.size[:2]]) / 2, np.array([o.yaw]))[0]
+            if d <= 0.01 and o.top >= g.position[2] - 0.005 and o.bottom <= g.position[2] + 0.03:
+                under.append(o)
+        if not under:
+            return Outcome(False, "nothing-grasped", "the gripper closed on nothing",
+                           gripper_position=self._gripper_at(p, LIFT_HEIGHT))
+        o = max(under, key=lambda x: x.top)
+        cfg = self.planner
+        width = box_width_along(o, g.yaw)
+        if width + cfg.clearance > cfg.stroke:
+            return Outcome(False, "too-wide", f"{o.id} is {width:.3f} m across the jaws", acted_on=o.id)
+        if not o.graspable:
+            return Outcome(False, "grasp-failed", f"{o.id} cannot be grasped", acted_on=o.id)
+        # finger collision with neighbours (true boxes)
+        u = np.array([math.cos(g.yaw), math.sin(g.yaw)])
+        others = [x for x in table if x.id != o.id and x.top > g.position[2] - 0.002]
+        if others:
+            C = np.array([x.position[:2] for x in others])
+            H = np.array([x.size[:2] for x in others]) / 2
+            Y = np.array([x.yaw for x in others])
+            for sgn in (-1.0, 1.0):
+                pad = np.array(o.position[:2]) + sgn * (width / 2 + cfg.clearance / 2 + cfg.pad_radius) * u
+                if (point_box_distance(pad, C, H, Y) - cfg.pad_radius).min() < 0.0:
+                    return Outcome(False, "collision", f"a finger hits a neighbour of {o.id}", acted_on=None)
+        if self._rng.random() < self.execution.slip_probability:
+            return Outcome(False, "slipped", f"{o.id} slipped out of the gripper", acted_on=o.id)
+        lifted = replace(o, position=(o.position[0], o.position[1], LIFT_HEIGHT))
+        self._world = replace(w, objects=tuple(lifted if x.id == o.id else x for x in w.objects), held=o.id)
+        return Outcome(True, "ok", f"grasped {o.id}", acted_on=o.id,
+                       gripper_position=self._gripper_at(o.position[:2], LIFT_HEIGHT))
+
+    def _place(self, plan: PlacePlan) -> Outcome:
+        w = self._world
+        if w.held is None:
+            return Outcome(False, "not-holding", "the gripper is empty", moved=False)
+        held = w.get(w.held)
+        x, y, z = plan.position
+        if not self.kinematics.reachable((x, y, z + held.size[2] / 2), plan.yaw):
+            return Outcome(False, "unreachable", f"place at {(round(x, 3), round(y, 3))}", moved=False)
+        self.motions += 1
+        if self.execution.place_sigma:
+            x += float(self._rng.normal(0, self.execution.place_sigma))
+            y += float(self._rng.normal(0, self.execution.place_sigma))
+        table = [o for o in w.objects if o.id != held.id]
+        p = np.array([x, y])
+        support = None
+        for o in sorted(table, key=lambda o: -o.top):
+            d = point_box_distance(p, np.array([o.position[:2]]), np.array([o.size[:2]]) / 2, np.array([o.yaw]))[0]
+            if d <= 0.0:
+                support = o
+                break
+        if support is None:
+            zc = held.size[2] / 2
+        elif support.receptacle and support.size[2] > 0.03:
+            zc = support.bottom + 0.01 + held.size[2] / 2
+        else:
+            zc = support.top + held.size[2] / 2
+        placed = replace(held, position=(float(x), float(y), float(zc)), yaw=float(plan.yaw))
+        self._world = replace(w, objects=tuple(placed if o.id == held.id else o for o in w.objects), held=None)
+        return Outcome(True, "ok", f"released {held.id}" + (f" on/in {support.id}" if support else " on the table"),
+                       acted_on=held.id, destination=support.id if support else None,
+                       gripper_position=(float(x), float(y), float(zc + held.size[2] / 2)))

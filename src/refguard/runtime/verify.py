@@ -1,0 +1,228 @@
+"""Pre-execution contract check (paper Section II-F, "Pre-execution verification").
+
+Before any motion, a fresh observation is compared with the scene the contract was
+grounded on. The objects that matter are the committed target (pick) or destination
+(place) and every anchor of the high-weight retained rows. Checks, in order:
+
+1. ``visible``: each relevant object is re-detected (matched by pose and category, see
+   :func:`refguard.runtime.memory.match_nodes`) with confidence >= ``min_confidence`` and
+   visibility >= ``min_visibility``;
+2. ``pose``: each matched object is within ``pose_tolerance`` (m, horizontal) of its
+   grounded pose;
+3. ``relations``: the committed row's relations still hold on the fresh scene,
+   ``p_fresh >= max(relation_floor, relation_keep * p_grounded)`` for every anchor
+   relation (the goal relation of a place excepted: it is the motion's effect);
+4. ``unique``: re-grounding the primitive on the fresh scene still executes and selects
+   the same (matched) referent — a new candidate (an inserted distractor) or a changed
+   relation shows up here;
+5. ``feasible``: the planned motion is still feasible on the fresh scene.
+
+On failure the robot does not move. The route follows the first failing kind: weak or
+missing evidence -> ``reobserve`` (``perception-weak`` / ``scene-stale``); a changed scene
+-> whatever the fresh grounding decides (``reobserve`` with ``scene-stale`` when it can
+execute again, ``clarify`` for an ambiguity it now has, ``abort`` when nothing fits);
+an infeasible motion with no alternative -> ``abort`` (``infeasible``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from .. import relations as rel
+from ..contract import TaskContract
+from ..evidence import Matcher
+from ..graph import SceneGraph
+from ..grounding import GroundingConfig, ground_primitive
+from ..language.query import DIRECTIONAL
+from ..scene import Scene
+from .env import Kinematics, WorkspaceKinematics
+from .memory import MemoryConfig, match_nodes
+from .planner import Plan, PlannerConfig, PickPlan, heavy_rows, plan_pick, plan_place
+
+
+@dataclass(frozen=True)
+class VerifyConfig:
+    """Tolerances of the contract check (module docstring)."""
+
+    pose_tolerance: float = 0.03
+    min_visibility: float = 0.30
+    min_confidence: float = 0.50
+    relation_keep: float = 0.35
+    relation_floor: float = 0.30
+    heavy_weight: float = 0.05
+    grasp_tolerance: float = 0.02
+
+
+@dataclass(frozen=True)
+class Check:
+    name: str
+    ok: bool
+    detail: str = ""
+
+    def to_json(self) -> dict:
+        return {"name": self.name, "ok": self.ok, "detail": self.detail}
+
+
+@dataclass(frozen=True)
+class VerifyResult:
+    ok: bool
+    checks: tuple[Check, ...]
+    route: str | None = None
+    reason: str = ""
+    fresh_decision: str | None = None
+    mapping: tuple[tuple[str, str], ...] = ()
+
+    def to_json(self) -> dict:
+        return {"ok": self.ok, "route": self.route, "reason": self.reason, "fresh_decision": self.fresh_decision,
+                "checks": [c.to_json() for c in self.checks]}
+
+
+def _row_relations_p(scene: Scene, contract: TaskContract, ids: dict[str, str], frame: str,
+                     target: str, anchors: tuple[str, ...]) -> list[tuple[str, float]]:
+    """p of each non-goal anchor relation of one row on ``scene`` (ids already mapped)."""
+    q = contract.query
+    g = SceneGraph(scene)
+    out = []
+    cfg = rel.RelationConfig()
+    variables = (target,) + anchors
+    for k, a in enumerate(q.anchors):
+        if q.action == "place" and k == 0:
+            continue
+        if a.relation == "between":
+            continue
+        xa = 0 if a.relates == "target" else int(a.relates) + 1
+        if q.action == "place" and a.relates == "target":
+            xa = 1
+        try:
+            A = np.array([g.index[ids.get(variables[xa], "")]])
+            B = np.array([g.index[ids.get(variables[k + 1], "")]])
+        except KeyError:
+            out.append((f"{a.relation}({variables[xa]}, {variables[k + 1]})", 0.0))
+            continue
+        if a.relation in DIRECTIONAL:
+            lp = rel.directional(g, a.relation, A, B, [frame], cfg)[0, 0, 0]
+        elif a.relation in ("closest_to", "farthest_from"):
+            lp = rel.topological(g, "near", A, B, cfg)[0, 0, 0]
+        else:
+            lp = rel.topological(g, a.relation, A, B, cfg)[0, 0, 0]
+        out.append((f"{a.relation}({variables[xa]}, {variables[k + 1]})", float(math.exp(lp))))
+    return out
+
+
+def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
+           grounding: GroundingConfig = GroundingConfig(), config: VerifyConfig = VerifyConfig(),
+           memory: MemoryConfig = MemoryConfig(), planner: PlannerConfig = PlannerConfig(),
+           kinematics: Kinematics = WorkspaceKinematics(), matcher: Matcher | None = None) -> VerifyResult:
+    """Check ``contract`` (grounded on ``grounded``) against the ``fresh`` observation.
+
+    ``fresh`` must carry the same held object as ``grounded`` (the agent's memory scene
+    after fusing the fresh observation); ids of ``fresh`` need not equal those of
+    ``grounded``: objects are matched by pose and category.
+    """
+    checks: list[Check] = []
+    held = grounded.held
+    gobjs = [o for o in grounded.objects if o.id != held]
+    fobjs = [o for o in fresh.objects if o.id != fresh.held]
+    m = match_nodes(gobjs, fobjs, matcher=matcher, config=memory)
+    ids = {gobjs[i].id: fobjs[j].id for i, j in m.items()}
+    if held is not None and fresh.held is not None:
+        ids[held] = fresh.held
+    rows = heavy_rows(contract, min_weight=config.heavy_weight)
+    relevant: list[str] = []
+    ref = contract.referent
+    if ref is not None:
+        relevant.append(ref)
+    for r in rows:
+        for a in r.anchors:
+            if a not in relevant and a != held:
+                relevant.append(a)
+    if contract.action == "pick" and contract.target and contract.target not in relevant:
+        relevant.insert(0, contract.target)
+    # 1. visible
+    missing = [oid for oid in relevant if oid not in ids]
+    weak = []
+    for oid in relevant:
+        if oid in ids:
+            f = fresh.get(ids[oid])
+            if f.memory or f.confidence < config.min_confidence or f.visibility < config.min_visibility:
+                weak.append(f"{oid} (confidence {f.confidence:.2f}, visibility {f.visibility:.2f}"
+                            + (", memory" if f.memory else "") + ")")
+    vis_ok = not missing and not weak
+    detail = "; ".join(([f"not re-detected at its grounded pose: {', '.join(missing)}"] if missing else [])
+                       + ([f"weak: {', '.join(weak)}"] if weak else []))
+    checks.append(Check("visible", vis_ok, detail))
+    # 2. pose
+    moved = []
+    for oid in relevant:
+        if oid in ids:
+            a, b = grounded.get(oid).position, fresh.get(ids[oid]).position
+            d = math.hypot(a[0] - b[0], a[1] - b[1])
+            if d > config.pose_tolerance:
+                moved.append(f"{oid} moved {d:.3f} m")
+    checks.append(Check("pose", not moved, "; ".join(moved)))
+    # 3. relations of the committed (heaviest) row
+    rel_fail = []
+    if rows and not missing:
+        r0 = rows[0]
+        tgt = contract.target or ""
+        same_ids = {o.id: o.id for o in grounded.objects}
+        before = dict(_row_relations_p(grounded, contract, same_ids, r0.frame, tgt, r0.anchors))
+        after = dict(_row_relations_p(fresh, contract, ids, r0.frame, tgt, r0.anchors))
+        for name, p0 in before.items():
+            p1 = after.get(name, 0.0)
+            if p1 < max(config.relation_floor, config.relation_keep * p0) and p1 < p0:
+                rel_fail.append(f"{name}: p {p0:.2f} -> {p1:.2f}")
+    checks.append(Check("relations", not rel_fail, "; ".join(rel_fail)))
+    # 4. unique: the primitive re-grounded on the fresh scene
+    q = contract.query
+    fresh_c = ground_primitive(fresh, _translate_query(q, ids), config=grounding, matcher=matcher)
+    want = ids.get(ref) if ref is not None else None
+    same = fresh_c.executed and fresh_c.referent is not None and fresh_c.referent == want
+    checks.append(Check("unique", same,
+                        "" if same else f"re-grounded: {fresh_c.decision} ({fresh_c.reason}), referent "
+                        f"{fresh_c.referent} vs {want}"))
+    # 5. feasible
+    feas_ok, feas_detail = True, ""
+    if vis_ok and not moved:
+        if isinstance(plan, PickPlan):
+            pr = plan_pick(fresh, ids.get(plan.object_id, ""), kinematics=kinematics, config=planner)
+            if not pr.ok:
+                feas_ok, feas_detail = False, pr.detail
+            else:
+                g = plan.grasp
+                if not any(abs(x.position[0] - g.position[0]) < config.grasp_tolerance
+                           and abs(x.position[1] - g.position[1]) < config.grasp_tolerance
+                           and x.feasible for x in (pr.plan.grasp,) + pr.plan.alternatives):  # type: ignore[union-attr]
+                    feas_ok, feas_detail = False, "the planned grasp is no longer feasible"
+        elif same:
+            pr = plan_place(fresh, fresh_c, kinematics=kinematics, config=planner)
+            if not pr.ok:
+                feas_ok, feas_detail = False, pr.detail
+    checks.append(Check("feasible", feas_ok, feas_detail))
+    ok = all(c.ok for c in checks)
+    mapping = tuple(sorted(ids.items()))
+    if ok:
+        return VerifyResult(True, tuple(checks), None, "", fresh_c.decision, mapping)
+    if not vis_ok:
+        reason = "perception-weak" if weak and not missing else "scene-stale"
+        return VerifyResult(False, tuple(checks), "reobserve", reason, fresh_c.decision, mapping)
+    if moved or rel_fail or not same:
+        d = fresh_c.decision
+        if d == "execute":
+            return VerifyResult(False, tuple(checks), "reobserve", "scene-stale", d, mapping)
+        return VerifyResult(False, tuple(checks), d, fresh_c.reason, d, mapping)
+    return VerifyResult(False, tuple(checks), "abort", "infeasible", fresh_c.decision, mapping)
+
+
+def _translate_query(q, ids: dict[str, str]):
+    """Carry clarification restrictions (object ids) over to the fresh scene's ids."""
+    if q is None:
+        return q
+    rr = q.restrict_referents
+    if rr is not None:
+        rr = frozenset(ids.get(x, x) for x in rr)
+    ra = tuple((k, frozenset(ids.get(x, x) for x in v)) for k, v in q.restrict_anchors)
+    return replace(q, restrict_referents=rr, restrict_anchors=ra)
