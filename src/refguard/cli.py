@@ -139,6 +139,16 @@ def _interactive(scene, instruction: str, cfg, parser: str, *, ask: Callable[[st
     return GroundingResult(instruction, tuple(done), None)
 
 
+def _ask_terminal(question: str) -> str:
+    """Put a question to the person at the terminal (on stderr, so --json stdout stays clean)."""
+    sys.stderr.write(question)
+    sys.stderr.flush()
+    line = sys.stdin.readline()
+    if not line:
+        raise EOFError
+    return line.rstrip("\n")
+
+
 def cmd_ground(args) -> int:
     from .scene import parse_scene, load_scene
     from .errors import SceneError
@@ -183,7 +193,7 @@ def cmd_ground(args) -> int:
         return _fail(f"scene: {e}")
     try:
         if args.interactive:
-            result = _interactive(scene, args.instruction, cfg, args.parser)
+            result = _interactive(scene, args.instruction, cfg, args.parser, ask=_ask_terminal, out=sys.stderr)
         else:
             result = _ground_one(scene, args.instruction, cfg, args.parser)
     except RefguardError as e:

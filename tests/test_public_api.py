@@ -1,0 +1,19 @@
+"""The curated public API: every name in refguard.__all__ imports, and importing refguard
+pulls in no simulator or plotting module."""
+
+import subprocess
+import sys
+
+import refguard
+
+
+def test_every_public_name_imports():
+    for name in refguard.__all__:
+        assert getattr(refguard, name) is not None, name
+
+
+def test_import_is_light():
+    code = ("import sys, refguard; heavy = [m for m in ('mujoco', 'mink', 'matplotlib', 'PIL', 'rich', 'torch')"
+            " if m in sys.modules]; print(','.join(heavy))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == ""
