@@ -3,9 +3,9 @@
 The reference (``refguard.bench.reference``) scores every row in plain Python; the core
 (``refguard.hypotheses.build_table``) broadcasts the whole table. On seeded random scenes
 and queries they must give the same valid rows, the same s_h and w_h (1e-6) and the same
-referent belief. One class of queries is excluded from the sweep and pinned by strict
-xfail tests instead: a ``between`` pair that qualifies something other than the target
-(see ``test_core_between_pair_qualifying_the_destination``).
+referent belief. The comparison found one core bug (a ``between`` pair was always scored
+against the target, even when it qualified the destination of a place or an earlier
+anchor; fixed in b865155); ``test_between_pair_qualifying_*`` keep it fixed.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def core_table(scene: Scene, query: PrimitiveQuery):
 
 
 def between_qualifies_non_target(q: PrimitiveQuery) -> bool:
-    """The query class the core gets wrong (see the xfail tests below)."""
+    """A between pair that qualifies the destination of a place or an earlier anchor."""
     bk = [k for k, a in enumerate(q.anchors) if a.relation == "between"]
     if len(bk) != 2:
         return False
@@ -58,8 +58,6 @@ def test_reference_matches_core_on_random_scenes():
     for seed in range(N_RANDOM):
         scene = random_scene(seed)
         q = random_query(scene, seed)
-        if between_qualifies_non_target(q):
-            continue
         ref = reference_table(scene, q)
         diffs = table_differences(core_table(scene, q), ref)
         if diffs:
@@ -75,6 +73,8 @@ def test_reference_matches_core_on_random_scenes():
                 coverage[("anchor_free", r)] += 1
             if q.action == "place" and scene.held is not None:
                 coverage["place-held"] += 1
+            if between_qualifies_non_target(q):
+                coverage["between-qualifies-non-target"] += 1
             if len(ref.rows) > 1 and q.anchors and any(a.relation in ("left_of", "right_of", "in_front_of",
                                                                       "behind") for a in q.anchors):
                 coverage["directional-multi-row"] += 1
@@ -93,6 +93,7 @@ def test_reference_matches_core_on_random_scenes():
     assert coverage["place-held"] >= 40
     assert coverage["qualifies-anchor"] >= 40
     assert coverage["directional-multi-row"] >= 40
+    assert coverage["between-qualifies-non-target"] >= 5
 
 
 @pytest.mark.parametrize("objects", [5, 10, 20])
@@ -126,7 +127,7 @@ def test_table_differences_detects_a_changed_score():
     assert any(d.startswith("rows") for d in table_differences(t, fewer))
 
 
-# ---------------------------------------------------------------------------- the core bug, pinned
+# ---------------------------------------------------------------------------- the between-pair bug, kept fixed
 
 def _scene(*objs, held=None):
     data = {"schema": "refguard.scene/v1", "cameras": {}, "held": held, "objects": [
@@ -138,13 +139,11 @@ PLATE, BANANA, CUP, BOWL, APPLE = (0.18, 0.18, 0.02), (0.19, 0.05, 0.04), (0.08,
     (0.15, 0.15, 0.07), (0.08, 0.08, 0.08)
 
 
-@pytest.mark.xfail(strict=True, reason="core bug: build_table scores a between pair against the target "
-                                       "(the held object) even when the pair qualifies the destination")
-def test_core_between_pair_qualifying_the_destination():
+def test_between_pair_qualifying_the_destination():
     """'Place it on the plate between the bananas', holding cup_1: plate_1 lies between the
-    bananas, plate_2 does not. The reference reads the pair as qualifying the destination
-    (B(plate_1) = 0.99, execute); the core applies it to the cup in the gripper, which is as
-    far from the bananas for both plates, so the belief is 0.5 / 0.5 and it clarifies."""
+    bananas, plate_2 does not. The pair qualifies the destination: B(plate_1) = 0.99 and the
+    place executes. (Before b865155 the core scored the cup in the gripper against the
+    bananas, the same for both plates: B = 0.5 / 0.5, clarify.)"""
     scene = _scene(("cup_1", "cup", (0.40, 0.0, 0.35), CUP), ("banana_1", "banana", (0.55, -0.25, 0.02), BANANA),
                    ("banana_2", "banana", (0.55, 0.25, 0.02), BANANA), ("plate_1", "plate", (0.55, 0.0, 0.01), PLATE),
                    ("plate_2", "plate", (0.75, 0.30, 0.01), PLATE), held="cup_1")
@@ -158,10 +157,9 @@ def test_core_between_pair_qualifying_the_destination():
     assert table_differences(c.table, ref) == ()
 
 
-@pytest.mark.xfail(strict=True, reason="core bug: build_table ignores `relates` of a between pair")
-def test_core_between_pair_qualifying_an_anchor():
+def test_between_pair_qualifying_an_anchor():
     """'Pick the apple near the bowl that is between the cups' (the pair relates to anchor 0):
-    the core scores the apple, not the bowl, against the cups."""
+    the bowl, not the apple, is scored against the cups."""
     scene = _scene(("cup_1", "cup", (0.45, -0.25, 0.05), CUP), ("cup_2", "cup", (0.45, 0.25, 0.05), CUP),
                    ("bowl_1", "bowl", (0.45, 0.0, 0.035), BOWL), ("apple_1", "apple", (0.6, 0.0, 0.04), APPLE),
                    ("bowl_2", "bowl", (0.75, 0.35, 0.035), BOWL), ("apple_2", "apple", (0.75, 0.2, 0.04), APPLE))
@@ -339,8 +337,15 @@ def test_cli_bench_perf_table(capsys):
     assert "speedup" in out and "ref p50 ms" in out
 
 
+def test_cli_bench_perf_selected_case(capsys):
+    assert main(["bench", "perf", "--case", "5x0x1", "--case", "5x2x3", "--repeats", "2", "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert [(c["objects"], c["anchors"], c["frames"]) for c in d["cases"]] == [(5, 0, 1), (5, 2, 3)]
+
+
 @pytest.mark.parametrize("argv,option", [(["--repeats", "0"], "--repeats"),
-                                         (["--reference-budget", "0"], "--reference-budget")])
+                                         (["--reference-budget", "0"], "--reference-budget"),
+                                         (["--case", "20x2"], "--case"), (["--case", "20x5x1"], "--case")])
 def test_cli_bench_perf_bad_option(capsys, argv, option):
     assert main(["bench", "perf", "--quick", *argv]) == 2
     err = capsys.readouterr().err

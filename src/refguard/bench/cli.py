@@ -33,9 +33,23 @@ def add_perf_arguments(p: argparse.ArgumentParser) -> None:
                    help="wall time the reference may use per case (default 2.0, --quick 0.25)")
     p.add_argument("--naive-reference", action="store_true",
                    help="the reference recomputes pair geometry in every row (default: memoised per pair)")
+    p.add_argument("--case", action="append", default=None, metavar="OxAxF",
+                   help="run only this grid point, e.g. 20x2x3 (repeatable; default: the whole grid)")
     p.add_argument("--quick", action="store_true", help="two small cases, few repeats")
     p.add_argument("--json", action="store_true",
                    help='print {"cases": [...], "machine": {...}} instead of a table')
+
+
+def _parse_case(text: str) -> tuple[int, int, int]:
+    from ..errors import ConfigError
+    parts = text.lower().split("x")
+    try:
+        if len(parts) != 3:
+            raise ValueError
+        o, a, f = (int(p) for p in parts)
+    except ValueError:
+        raise ConfigError("--case", f"expected OBJECTSxANCHORSxFRAMES such as 20x2x3, got {text!r}") from None
+    return o, a, f
 
 
 def run_perf_command(args: argparse.Namespace) -> int:
@@ -52,10 +66,13 @@ def run_perf_command(args: argparse.Namespace) -> int:
         changes["reference_budget_s"] = args.reference_budget
     if args.naive_reference:
         changes["reference_cache_pairs"] = False
+    if args.case:
+        changes["cases"] = tuple(_parse_case(c) for c in args.case)
     try:
         config = replace(base, **changes)
     except ConfigError as e:  # name the command-line option, not the dataclass field
-        option = {"repeats": "--repeats", "reference_budget_s": "--reference-budget"}.get(e.field, e.field)
+        option = {"repeats": "--repeats", "reference_budget_s": "--reference-budget",
+                  "cases": "--case"}.get(e.field, e.field)
         raise ConfigError(option, e.reason) from None
     progress = None
     if not args.json and sys.stderr.isatty():
