@@ -51,7 +51,9 @@ def _config(rec: dict) -> GroundingConfig:
 
 def assert_matches(got, want, path: str = "$") -> None:
     """Deep equality with floats compared to TOL (ints and floats are both numbers)."""
-    if isinstance(want, bool) or want is None or isinstance(want, str):
+    if isinstance(want, bool) or want is None:
+        assert got is want, f"{path}: {got!r} is not {want!r}"
+    elif isinstance(want, str):
         assert got == want, f"{path}: {got!r} != {want!r}"
     elif isinstance(want, (int, float)):
         assert isinstance(got, (int, float)) and not isinstance(got, bool), f"{path}: {got!r} is not a number"
