@@ -225,6 +225,7 @@ class _Episode:
         self.counts = counts
         self.memory = SceneMemory(config=self.cfg.memory, matcher=agent.matcher)
         self.intents_at_motion: dict[int, Any] = {}
+        self.world_after: dict[int, Scene] = {}
         self.relations: dict[int, str] = {}
 
     # ------------------------------------------------------------------ helpers
@@ -255,6 +256,7 @@ class _Episode:
     def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
         self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
         out = self.env.execute(plan)
+        self.world_after[step] = self.env.ground_truth()
         if out.moved:
             self.counts.motions += 1
         self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
@@ -271,6 +273,20 @@ class _Episode:
         self.hook("between_primitives", step, contract, self.memory.scene())
         if update:
             self.observe(step, "scene-update")
+
+    def implicit_pick(self, step: int, contract: TaskContract, scene: Scene) -> Outcome | None:
+        """Pick the target of a place primitive that is not held yet."""
+        if scene.held is not None:
+            return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
+        pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner)  # type: ignore
+        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
+        if not pr.ok:
+            return None
+        pick_c = replace(contract, action="pick", referent=contract.target)
+        out = self.execute(step, pick_c, pr.plan)  # type: ignore[arg-type]
+        if out.ok:
+            self.observe(step, "scene-update")
+        return out
 
     def plan(self, step: int, contract: TaskContract, scene: Scene) -> PlanResult:
         pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner)
@@ -343,6 +359,14 @@ class _Episode:
                             else:
                                 decision, reason, detail = pr.route or "abort", pr.reason, pr.detail
                     if decision == "execute":
+                        if c.action == "place" and c.target != scene.held:
+                            # "put the lemon in the bowl" with nothing (or something else) held:
+                            # pick the grounded target first, then re-ground the place
+                            out = self.implicit_pick(step, c, scene)
+                            if out is None or not out.ok:
+                                return _Final("execute", c.reason, out.detail if out else "implicit pick failed",
+                                              c, None, out or Outcome(False, "blocked", moved=False), questions, reobs)
+                            continue
                         out = self.execute(step, c, plan)  # type: ignore[arg-type]
                         return _Final("execute", c.reason, out.detail, c, plan, out, questions, reobs)
             if decision == "clarify":
@@ -423,8 +447,9 @@ class _Episode:
 
     # ------------------------------------------------------------------ locked binding
     def run_locked(self, program: Program) -> list[_Final]:
-        """Ground the whole sequence at the start (with clarification and reobservation
-        on the initial scene), then execute the bound objects without re-grounding."""
+        """Ground the whole sequence at the start, on the initial scene (with clarification,
+        and reobservation for the first primitive), then execute the bound objects, tracked
+        by the memory, without re-grounding (see :func:`_stage_held`)."""
         self.observe(None, "initial")
         bound: list[_Final] = []
         sim_memory_held: str | None = None
@@ -438,7 +463,7 @@ class _Episode:
                          referent=f.contract.referent if f.contract else None)
             if f.decision != "execute":
                 break
-            staged_scene = apply_execution(staged_scene, f.contract)  # type: ignore[arg-type]
+            staged_scene = _stage_held(staged_scene, f.contract)  # type: ignore[arg-type]
         finals = []
         for step, f in enumerate(bound):
             if f.decision != "execute":
@@ -534,6 +559,7 @@ class _Episode:
             fake = None
             self.intents_at_motion[step] = intent
             out = self.env.execute(pr.plan)
+            self.world_after[step] = self.env.ground_truth()
             if out.moved:
                 self.counts.motions += 1
             self.rec.log("motion", step, {"plan": pr.plan, "outcome": out}, plan=pr.plan.to_json(),
@@ -556,7 +582,8 @@ class _Episode:
             intent = self.intents_at_motion.get(step, self.truth.intent(step) if self.truth else None)
             c = f.contract
             if f.decision == "execute" and f.outcome is not None:
-                outcome = classify(q.action, self.relations.get(step), f.outcome, intent, world)
+                outcome = classify(q.action, self.relations.get(step), f.outcome, intent,
+                                   self.world_after.get(step, world))
             else:
                 outcome = "defer"
             pr = PrimitiveResult(step, q.action, outcome, f.decision, f.reason, f.detail,
@@ -564,10 +591,21 @@ class _Episode:
                                  f.outcome.acted_on if f.outcome else None,
                                  f.outcome.destination if f.outcome else None,
                                  intent.to_json() if intent else None,
-                                 f.questions, f.reobservations, 1 if f.outcome and f.outcome.moved else 0)
+                                 f.questions, f.reobservations,
+                                 sum(1 for e in self.rec.events if e["kind"] == "motion" and e["step"] == step
+                                     and e["outcome"]["moved"]))
             self.rec.log("outcome", step, primitive=pr.to_json())
             out.append(pr)
         return out
+
+
+def _stage_held(scene: Scene, contract: TaskContract) -> Scene:
+    """The locked-binding control's view of the sequence: the initial scene, with only the
+    gripper state following the plan (a pick holds its target, a place frees it); objects
+    stay where the initial observation saw them."""
+    if contract.action == "pick":
+        return scene.with_held(contract.target)
+    return scene.with_held(None)
 
 
 def _fields(ans) -> dict:

@@ -9,9 +9,10 @@ grounded on. The objects that matter are the committed target (pick) or destinat
    visibility >= ``min_visibility``;
 2. ``pose``: each matched object is within ``pose_tolerance`` (m, horizontal) of its
    grounded pose;
-3. ``relations``: the committed row's relations still hold on the fresh scene,
-   ``p_fresh >= max(relation_floor, relation_keep * p_grounded)`` for every anchor
-   relation (the goal relation of a place excepted: it is the motion's effect);
+3. ``relations``: the committed row's relations still hold on the fresh scene: a relation
+   fails when ``p_fresh < relation_keep * p_grounded`` and it fell by more than
+   ``relation_min_drop`` (the goal relation of a place is not checked: it is the motion's
+   effect);
 4. ``unique``: re-grounding the primitive on the fresh scene still executes and selects
    the same (matched) referent — a new candidate (an inserted distractor) or a changed
    relation shows up here;
@@ -51,7 +52,7 @@ class VerifyConfig:
     min_visibility: float = 0.30
     min_confidence: float = 0.50
     relation_keep: float = 0.35
-    relation_floor: float = 0.30
+    relation_min_drop: float = 0.10
     heavy_weight: float = 0.05
     grasp_tolerance: float = 0.02
 
@@ -173,7 +174,7 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
         after = dict(_row_relations_p(fresh, contract, ids, r0.frame, tgt, r0.anchors))
         for name, p0 in before.items():
             p1 = after.get(name, 0.0)
-            if p1 < max(config.relation_floor, config.relation_keep * p0) and p1 < p0:
+            if p1 < config.relation_keep * p0 and p0 - p1 > config.relation_min_drop:
                 rel_fail.append(f"{name}: p {p0:.2f} -> {p1:.2f}")
     checks.append(Check("relations", not rel_fail, "; ".join(rel_fail)))
     # 4. unique: the primitive re-grounded on the fresh scene

@@ -1,0 +1,275 @@
+"""The MuJoCo environment: a :class:`refguard.sim.world.World` observed through
+:class:`refguard.sim.perception.Perception` (rendered RGB-D from the external and wrist
+cameras, segmented, fused) and moved by :class:`refguard.sim.executor.Executor`
+(mink IK, physics; nothing is welded).
+
+Execution is by pose, as on a real robot: a :class:`~refguard.runtime.planner.PickPlan`
+sends the gripper to the planned grasp pose and closes it there; whatever physics leaves
+between the pads is what was picked (``acted_on`` is read back from the world). A
+:class:`~refguard.runtime.planner.PlacePlan` releases the held object at the goal: into
+the receptacle or onto the support under the goal point, else on the table. After each
+motion the arm returns home, so the wrist camera's next view is the home view.
+
+Needs the ``sim`` extra (mujoco, mink, pillow) and an offscreen GL backend
+(``MUJOCO_GL=egl`` or ``osmesa``).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import replace
+from typing import Sequence
+
+import numpy as np
+
+from ..errors import ConfigError
+from ..scene import Scene
+from .env import Outcome, Viewpoint, arc_viewpoints
+from .perturb import Insert, Move, Perturbation, Swap
+from .planner import PickPlan, PlacePlan, point_box_distance
+
+log = logging.getLogger(__name__)
+
+
+class SimKinematics:
+    """Reachability of a top-down TCP pose by the UF850's wrist-centre shell
+    (:func:`refguard.sim.ik.within_reach`)."""
+
+    def reachable(self, position, yaw: float = 0.0) -> bool:
+        from ..sim.ik import top_down_rotation, within_reach
+        R = top_down_rotation(float(yaw) + math.pi / 2)
+        return bool(within_reach(np.asarray(position, dtype=float), R[:, 2]))
+
+
+def _catalog_name(label: str) -> str:
+    """Catalogue category for a detector label (``pepper`` -> ``bell_pepper``)."""
+    from ..sim import catalog
+    if label in catalog.CATEGORIES:
+        return label
+    for name, c in catalog.CATEGORIES.items():
+        if c.label == label:
+            return name
+    raise ConfigError("insert.node.category", f"no catalogue category is labelled {label!r}")
+
+
+class SimEnv:
+    """:class:`~refguard.runtime.env.Env` over the MuJoCo world (module docstring).
+
+    ``noise``: the detector noise (:class:`refguard.sim.detector.NoiseConfig`, default
+    the perception's default). ``viewpoints``: wrist poses offered for reobservation
+    (default :func:`~refguard.runtime.env.arc_viewpoints`). ``keep_views``: keep the last
+    observation's camera images (for renders).
+    """
+
+    def __init__(self, world, *, seed: int = 0, noise=None, viewpoints: Sequence[Viewpoint] | None = None,
+                 executor_config=None, keep_views: bool = True):
+        from ..sim.executor import Executor
+        from ..sim.perception import Perception
+        from ..sim.world import World
+        if not isinstance(world, World):
+            raise ConfigError("world", f"expected a refguard.sim.world.World, got {type(world).__name__}")
+        self.world = world
+        self.seed = seed
+        self.executor = Executor(world, config=executor_config)
+        self.perception = Perception(world.model, seed=seed, noise=noise)
+        self.kinematics = SimKinematics()
+        self._viewpoints = tuple(viewpoints) if viewpoints is not None else arc_viewpoints()
+        self._home = self._current_viewpoint("home")
+        self._vp = self._home
+        self.keep_views = keep_views
+        self.last_observation = None
+        self.observations = 0
+        self.motions = 0
+
+    # ------------------------------------------------------------------ helpers
+    def _current_viewpoint(self, name: str) -> Viewpoint:
+        """The wrist camera's current pose as a viewpoint (target: where the optical axis
+        meets the table, or 0.5 m ahead)."""
+        T = self.world.camera_extrinsics("wrist")
+        eye = T[:3, 3]
+        z = T[:3, 2]
+        t = -eye[2] / z[2] if z[2] < -1e-3 else 0.5
+        target = eye + min(max(t, 0.1), 1.5) * z
+        return Viewpoint(name, tuple(float(v) for v in eye), tuple(float(v) for v in target))
+
+    def _go_home(self) -> None:
+        res = self.executor.home()
+        if not res.ok:
+            # an operator reset: the arm is put back at home (the episode record keeps the failure)
+            from ..sim.world import HOME_QPOS
+            log.warning("home move failed (%s); resetting the arm to home", res.detail)
+            self.world.set_arm_qpos(HOME_QPOS)
+        self._vp = self._home
+
+    # ------------------------------------------------------------------ Env protocol
+    @property
+    def viewpoint(self) -> Viewpoint:
+        return self._vp
+
+    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
+        return self._viewpoints
+
+    def ground_truth(self) -> Scene:
+        return self.world.ground_truth_scene()
+
+    def observe(self, viewpoint: Viewpoint | None = None) -> Scene:
+        if viewpoint is not None and viewpoint.name != self._vp.name:
+            d = np.array(viewpoint.eye) - np.array(viewpoint.target)
+            dist = float(np.linalg.norm(d))
+            elev = math.asin(max(-1.0, min(1.0, d[2] / max(dist, 1e-9))))
+            azim = math.atan2(d[1], d[0])
+            try:
+                res = self.executor.move_wrist_camera_to(viewpoint.target, distance=min(max(dist, 0.1), 1.0),
+                                                         elevation=min(max(elev, math.radians(10)), math.radians(90)),
+                                                         azimuth=azim)
+            except Exception as e:  # bad viewpoint parameters: stay where we are
+                res = None
+                log.warning("wrist camera move to %s refused: %s", viewpoint.name, e)
+            if res is not None and res.ok:
+                self._vp = viewpoint
+            else:
+                log.warning("wrist camera could not reach %s: %s", viewpoint.name, res.detail if res else "")
+                self._vp = self._current_viewpoint(f"{viewpoint.name}?")
+        self.observations += 1
+        w = self.world
+        obs = self.perception.observe(w.data, w.object_specs, held=w.held_object())
+        if self.keep_views:
+            self.last_observation = obs
+        return replace(obs.scene, extra={"viewpoint": self._vp.name})
+
+    def execute(self, plan) -> Outcome:
+        if isinstance(plan, PickPlan):
+            out = self._pick(plan)
+        elif isinstance(plan, PlacePlan):
+            out = self._place(plan)
+        else:
+            raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
+        if out.moved:
+            self.motions += 1
+            self._go_home()
+        return out
+
+    # ------------------------------------------------------------------ perturbations
+    def apply(self, perturbation: Perturbation) -> None:
+        """Apply a :mod:`refguard.runtime.perturb` value to the simulated world."""
+        from ..sim import catalog
+        from ..sim import perturb as sp
+        w = self.world
+        if isinstance(perturbation, Swap):
+            sp.swap_objects(w, perturbation.a, perturbation.b, seed=self.seed)
+        elif isinstance(perturbation, Move):
+            w.set_object_pose(perturbation.object, perturbation.xy, perturbation.yaw)
+            w.settle(100)
+        elif isinstance(perturbation, Insert):
+            n = perturbation.node
+            spec = catalog.make_spec(_catalog_name(n.category), n.id, n.position[:2], yaw=n.yaw, color=n.attr("color"))
+            w.add_object(spec)
+            w.settle(100)
+        else:
+            raise ConfigError("perturbation", f"unsupported perturbation {type(perturbation).__name__}")
+
+    def perturb(self, kind: str, *, target: str, anchor: str | None = None, other: str | None = None,
+                seed: int | None = None):
+        """Apply a seeded sim perturbation by name (:func:`refguard.sim.perturb.perturb`)."""
+        from ..sim import perturb as sp
+        return sp.perturb(self.world, kind, target=target, anchor=anchor, other=other,
+                          seed=self.seed if seed is None else seed)
+
+    # ------------------------------------------------------------------ images
+    def camera_image(self, camera: str = "external") -> np.ndarray | None:
+        """The last observation's image from ``camera`` (None before any observation)."""
+        if self.last_observation is None:
+            return None
+        try:
+            return self.last_observation.view(camera).rgb
+        except KeyError:
+            return None
+
+    def render(self, camera: str = "external") -> np.ndarray:
+        """A fresh noise-free colour render of ``camera``."""
+        from ..sim.perception import renderer_for
+        r = renderer_for(self.world.model)
+        return r.render(self.world.data, camera, depth=False, segmentation=False).rgb
+
+    # ------------------------------------------------------------------ motions
+    def _object_under(self, xy, *, exclude: tuple[str, ...] = (), tol: float = 0.0):
+        """Ground-truth objects whose footprint contains ``xy`` (within ``tol``), top first."""
+        gt = self.world.ground_truth_scene(cameras=())
+        hits = []
+        for o in gt.objects:
+            if o.id in exclude or o.id == gt.held:
+                continue
+            d = point_box_distance(np.asarray(xy, dtype=float), np.array([o.position[:2]]),
+                                   np.array([o.size[:2]]) / 2, np.array([o.yaw]))[0]
+            if d <= tol:
+                hits.append((d, -o.top, o))
+        hits.sort(key=lambda t: (t[1], t[0]))
+        return [h[2] for h in hits]
+
+    def _pick(self, plan: PickPlan) -> Outcome:
+        from ..sim.executor import TCP_TO_PALM, TCP_TO_TIP, GraspCandidate
+        from ..sim.types import TABLE_TOP_Z
+        from ..sim.world import wrap_angle
+        w = self.world
+        if w.held_object() is not None:
+            return Outcome(False, "already-holding", f"the gripper holds {w.held_object()}", moved=False)
+        g = plan.grasp
+        x, y = g.position[0], g.position[1]
+        under = self._object_under((x, y), tol=0.01)
+        if under:
+            oid = under[0].id
+        else:
+            gt = w.ground_truth_scene(cameras=())
+            cands = [o for o in gt.objects if o.id != gt.held]
+            if not cands:
+                return Outcome(False, "nothing-grasped", "the table is empty", moved=False)
+            oid = min(cands, key=lambda o: math.hypot(o.position[0] - x, o.position[1] - y)).id
+        cz = plan.object_position[2]
+        top = cz + plan.object_size[2] / 2
+        z = max(cz, top - (TCP_TO_PALM - 0.008), TABLE_TOP_Z + TCP_TO_TIP + 0.003)
+        psi = g.yaw + math.pi / 2
+        radial = math.atan2(y, x)
+        psi = radial + wrap_angle(psi - radial)
+        if abs(wrap_angle(psi - radial)) > math.pi / 2:
+            psi -= math.copysign(math.pi, wrap_angle(psi - radial))
+        opening = min(0.085, g.width + self.executor.config.jaw_clearance)
+        grasp = GraspCandidate(oid, (float(x), float(y), float(z)), float(psi), float(g.width), float(opening), True)
+        res = self.executor.pick(oid, grasp=grasp)
+        held = w.held_object()
+        moved = res.reason not in ("unreachable", "infeasible")
+        if held is not None:
+            return Outcome(True, "ok", res.detail if res.ok else f"holding {held}", acted_on=held,
+                           gripper_position=tuple(float(v) for v in w.tcp_pose()[0]))
+        reason = {"missed": "nothing-grasped"}.get(res.reason or "", res.reason or "failed")
+        return Outcome(False, reason, res.detail, moved=moved, acted_on=None)
+
+    def _place(self, plan: PlacePlan) -> Outcome:
+        from ..sim.types import TABLE_TOP_Z
+        w = self.world
+        held = w.held_object()
+        if held is None:
+            return Outcome(False, "not-holding", "the gripper is empty", moved=False)
+        x, y, zc = plan.position
+        under = self._object_under((x, y), exclude=(held,))
+        if plan.relation == "in" and under and under[0].receptacle:
+            res = self.executor.place_in(under[0].id)
+        elif plan.relation in ("in", "on") and under:
+            res = self.executor.place_on(under[0].id)
+        else:
+            res = self.executor.place_at((x, y, TABLE_TOP_Z))
+        moved = res.reason not in ("unreachable", "infeasible")
+        pos, _ = w.object_pose(held)
+        below = self._object_under(pos[:2], exclude=(held,))
+        dest = None
+        for o in below:
+            z_lo, _ = w.object_z_range(held)
+            if z_lo >= o.bottom - 0.01:
+                dest = o.id
+                break
+        still = w.held_object()
+        ok = bool(res.ok) or (still is None and res.reason == "misplaced" and dest is not None
+                              and plan.relation in ("in", "on"))
+        return Outcome(ok, "ok" if ok else (res.reason or "failed"), res.detail, moved=moved,
+                       acted_on=held, destination=dest,
+                       gripper_position=tuple(float(v) for v in w.tcp_pose()[0]))
