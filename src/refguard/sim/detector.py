@@ -204,7 +204,7 @@ def _chromatic_name(hue: str, s: np.ndarray, v: np.ndarray, *, pastel_saturation
 
 
 def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_value: float = 0.15,
-               white_value: float = 0.85, silver_value: float = 0.52, black_value: float = 0.28,
+               white_value: float = 0.72, silver_value: float = 0.52, black_value: float = 0.28,
                pastel_saturation: float = 0.5, brown_saturation: float = 0.8, brown_value: float = 0.4,
                min_fraction: float = 0.1, two_tone: bool = True, two_tone_fraction: float = 0.25,
                two_tone_total: float = 0.8) -> str | None:
@@ -225,7 +225,10 @@ def name_color(pixels: np.ndarray, *, achromatic_saturation: float = 0.22, dark_
       ``v75 < brown_value`` -> ``brown`` (brown is a desaturated or dark orange);
     - other hues keep their bin name.
 
-    Clusters under ``min_fraction`` of the pixels are dropped. The largest names the
+    The value thresholds are calibrated on the simulator's lighting (the world's two
+    overhead lights: a white cylinder's lit side reads v ~ 0.75, a silver one ~ 0.64, a
+    grey one's median ~ 0.45); pass others for other lighting. Clusters under
+    ``min_fraction`` of the pixels are dropped. The largest names the
     object; with ``two_tone``, if the second holds at least ``two_tone_fraction`` and the
     two together ``two_tone_total``, the name is ``"<first> and <second>"``.
     """

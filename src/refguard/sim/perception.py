@@ -18,15 +18,15 @@ Pipeline for one observation (:meth:`Perception.observe`):
    points of the same instance id.
 4. The simulated detector (:func:`~refguard.sim.detector.detect`) turns each object's
    evidence into a label, score and visibility, or drops it; the colour attribute is named
-   from the mask's pixels (:func:`~refguard.sim.detector.name_color`).
+   from the mask's pixels (:func:`~refguard.sim.detector.name_color`) in the view that
+   sees the object best lit (:func:`best_lit_samples`).
 5. **Fit a box** to each detected object's points (:func:`fit_box`): yaw from the
    minimum-area rectangle of the points' footprint (rotating calipers over the convex hull,
    long side = local x, yaw in (-pi/2, pi/2]), extents from trimmed quantiles along the
    rectangle's axes, top from the highest points and bottom from the support under the
-   object, because the underside is never seen: the table (z = 0) or, when another
-   detected object's points lie inside this footprint just below it (a plate, a bowl's
-   floor), their height; an object whose lowest point floats well above any support
-   (held, lifted) keeps its lowest point as bottom.
+   object, because the underside is never seen: the table (z = 0) or, when the object
+   sits inside another detected object's footprint (a plate, a bowl), that object's
+   height around it (:func:`support_height`); the held object keeps its lowest seen point as bottom.
 
 Object ids in the scene are the sim body ids (``obj_<id>`` -> ``<id>``), so perception can
 be matched to ground truth; the category is the detector's label and may be wrong.
@@ -45,7 +45,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 from scipy import ndimage
-from scipy.spatial import ConvexHull, QhullError
+from scipy.spatial import ConvexHull, QhullError, cKDTree
 
 from ..errors import ConfigError
 from ..frames import transform_points
@@ -145,14 +145,16 @@ def _pca_rectangle(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
 
 
 def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: float = 0.0,
-            float_gap: float = 0.04, min_extent: float = 0.005, yaw: float | None = None) -> BoxFit:
+            float_gap: float = math.inf, min_extent: float = 0.005, yaw: float | None = None) -> BoxFit:
     """Fit an object box to its fused world points (N, 3).
 
     yaw from :func:`min_area_rectangle` of the points' (x, y); along the rectangle's axes
     the extents are the ``quantile`` and ``1 - quantile`` quantiles of the points'
     coordinates (0 = min/max; a small value trims depth-noise outliers). Height:
-    ``top = Q_{1-q}(z)``, ``bottom = support_z`` unless the lowest points ``Q_q(z)`` float
-    more than ``float_gap`` above the support (a held or lifted object), then
+    ``top = Q_{1-q}(z)``, ``bottom = support_z`` (the underside is never seen, so the box
+    stands on its support even when only its top is visible) unless the lowest points
+    ``Q_q(z)`` are more than ``float_gap`` above the support (off by default; perception
+    passes the held object's own lowest point as its support instead), then
     ``bottom = Q_q(z)``. Every extent is at least ``min_extent``. Pass ``yaw`` to reuse a
     rectangle already fitted to these points.
     """
@@ -179,28 +181,32 @@ def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: flo
     return BoxFit((float(cx), float(cy), 0.5 * (bottom + top)), (float(a), float(b), top - bottom), yaw2)
 
 
-def support_height(footprint_center: np.ndarray, footprint_size: np.ndarray, yaw: float, z_low: float,
-                   others: Sequence[np.ndarray], *, table_z: float = TABLE_TOP_Z, tolerance: float = 0.01,
-                   min_points: int = 15, shrink: float = 0.8, quantile: float = 0.9) -> float:
-    """Height of what an object rests on.
-
-    Points of other objects inside the object's footprint rectangle (scaled by ``shrink``)
-    and below ``z_low + tolerance`` support it; with at least ``min_points`` of them the
-    support is their ``quantile`` height, else the table, never below the table.
-    """
+def _inside_rectangle(xy: np.ndarray, center, size, yaw: float, *, margin: float = 0.0) -> np.ndarray:
     c, s = math.cos(yaw), math.sin(yaw)
-    hx, hy = 0.5 * shrink * footprint_size[0], 0.5 * shrink * footprint_size[1]
-    reach = math.hypot(hx, hy)
+    d = np.atleast_2d(xy) - np.asarray(center)
+    lx, ly = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
+    return (np.abs(lx) <= 0.5 * size[0] + margin) & (np.abs(ly) <= 0.5 * size[1] + margin)
+
+
+def support_height(center: np.ndarray, size: np.ndarray, yaw: float, z_low: float,
+                   others: Sequence[tuple[np.ndarray, tuple[np.ndarray, np.ndarray, float]]], *,
+                   table_z: float = TABLE_TOP_Z, margin: float = 0.03, tolerance: float = 0.01,
+                   min_points: int = 15, quantile: float = 0.9) -> float:
+    """Height of what an object rests on: the table, or another object under it.
+
+    ``others`` holds ``(points, (center, size, yaw))`` of the other objects. Object j can
+    support this one if this object's footprint centre lies inside j's footprint
+    rectangle (a cube on a plate, a lemon in a bowl). The surface right under the object
+    is hidden by it, so j's height is read from its points around the object: those within
+    the object's footprint grown by ``margin`` that lie below ``z_low + tolerance`` (the
+    object's lowest seen point). With at least ``min_points`` of them the support is their
+    ``quantile`` height; the result is the highest such support, never below the table.
+    """
     best = table_z
-    for Q in others:
-        if len(Q) == 0:
+    for Q, (jc, js, jy) in others:
+        if len(Q) < min_points or not _inside_rectangle(center, jc, js, jy)[0]:
             continue
-        lo, hi = Q[:, :2].min(axis=0), Q[:, :2].max(axis=0)
-        if np.any(lo > footprint_center + reach) or np.any(hi < footprint_center - reach):
-            continue
-        d = Q[:, :2] - footprint_center
-        lx, ly = d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c
-        sel = (np.abs(lx) <= hx) & (np.abs(ly) <= hy) & (Q[:, 2] < z_low + tolerance)
+        sel = _inside_rectangle(Q[:, :2], center, size, yaw, margin=margin) & (Q[:, 2] < z_low + tolerance)
         if np.count_nonzero(sel) >= min_points:
             best = max(best, float(np.quantile(Q[sel, 2], quantile)))
     return best
@@ -293,10 +299,37 @@ def projected_region(corners_world: np.ndarray, world_from_cam: np.ndarray, intr
     return (u0, v0, u1, v1)
 
 
+def best_lit_samples(per_view: Sequence[np.ndarray], *, min_samples: int = 30, keep: float = 0.75) -> np.ndarray:
+    """Colour samples of the views that see the object well lit, concatenated.
+
+    A view's lighting is ``L = Q_75(max(R, G, B))`` of its samples; views with fewer than
+    ``min_samples`` samples are ignored (unless all are), and so are views with
+    ``L < keep * max L``. Lights are overhead, so a view of an object's underside or
+    shaded flank makes a white cup look grey; colour is read where its lit side is seen.
+    """
+    views = [c for c in per_view if len(c)]
+    if not views:
+        return np.zeros((0, 3), np.uint8)
+    views = [c for c in views if len(c) >= min_samples] or views
+    light = [float(np.percentile(c.max(axis=1), 75)) for c in views]
+    best = max(light)
+    return np.concatenate([c for c, lit in zip(views, light) if lit >= keep * best])
+
+
 def _clip_region(r, W, H):
     if r is None:
         return None
     return (max(0, r[0]), max(0, r[1]), min(W, r[2]), min(H, r[3]))
+
+
+def catalog_labels() -> dict[str, str]:
+    """Catalogue name -> detector label of :mod:`refguard.sim.catalog` (``{}`` if the
+    catalogue is unavailable)."""
+    try:
+        from . import catalog
+    except ImportError:  # pragma: no cover - the catalogue ships with the sim
+        return {}
+    return {name: c.label for name, c in catalog.CATEGORIES.items()}
 
 
 _RENDERERS: "OrderedDict[tuple, CameraRenderer]" = OrderedDict()
@@ -397,7 +430,11 @@ class Perception:
     - ``points_per_view`` = 1500: masks are subsampled on a regular pixel grid to about
       this many 3D points per object and view;
     - ``color_samples`` = 400: pixels per object and view used to name its colour;
-    - ``association_radius`` = 0.05 m: cross-view merge distance for id-less segmenters.
+    - ``association_radius`` = 0.05 m and ``overlap_fraction`` = 0.2: cross-view merging
+      of masks from segmenters that give no ids (see ``_associate``);
+    - ``category_labels``: spec category -> the label a perfect detector reports
+      (default: the sim catalogue's, e.g. ``bell_pepper`` -> ``pepper``, see
+      :func:`catalog_labels`; categories not listed are their own label).
     """
 
     def __init__(self, model, *, cameras: Sequence[str] = ("external", "wrist"),
@@ -405,7 +442,8 @@ class Perception:
                  height: int = CAMERA_HEIGHT, segmenter: Segmenter | None = None,
                  renderer: CameraRenderer | None = None, box_quantile: float | None = None,
                  points_per_view: int = 1500, color_samples: int = 400,
-                 association_radius: float = 0.05, table_z: float = TABLE_TOP_Z):
+                 association_radius: float = 0.05, overlap_fraction: float = 0.2,
+                 category_labels: Mapping[str, str] | None = None, table_z: float = TABLE_TOP_Z):
         if not cameras:
             raise ConfigError("cameras", "at least one camera is needed")
         if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
@@ -432,6 +470,9 @@ class Perception:
         self.points_per_view = int(points_per_view)
         self.color_samples = int(color_samples)
         self.association_radius = float(association_radius)
+        self.overlap_fraction = float(overlap_fraction)
+        self.category_labels = {k.lower(): v.strip().lower() for k, v in
+                                (catalog_labels() if category_labels is None else category_labels).items()}
         self.table_z = float(table_z)
         self._count = 0
 
@@ -441,6 +482,12 @@ class Perception:
         self.intrinsics = {c: intrinsics_for(model, c, self.width, self.height) for c in self.cameras}
         self.renderer = renderer if renderer is not None else renderer_for(model, self.width, self.height)
         self.geometry = ObjectGeometry.of(model)
+
+    def true_label(self, spec: ObjectSpec) -> str:
+        """The label a perfect detector gives ``spec``: ``category_labels[spec.category]``
+        if listed, else the category itself (lower case)."""
+        c = spec.category.strip().lower()
+        return self.category_labels.get(c, c)
 
     # -- public ------------------------------------------------------------------------
     def perceive(self, data, specs: Mapping[str, ObjectSpec], *, held: str | None = None,
@@ -471,7 +518,7 @@ class Perception:
             obs_seed = (self.seed, int(seed))
         geo = self.geometry
         use = [k for k, oid in enumerate(geo.ids) if oid in specs]
-        labels = tuple(specs[oid].category.strip().lower() if oid in specs else "" for oid in geo.ids)
+        labels = tuple(self.true_label(specs[oid]) if oid in specs else "" for oid in geo.ids)
         prompts = tuple(sorted({labels[k] for k in use}))
         sim_ids = isinstance(self.segmenter, SimSegmenter)
         corners = {k: geo.world_corners(data, k) for k in use}
@@ -578,21 +625,34 @@ class Perception:
         return pts, cols
 
     def _associate(self, loose, evidence):
-        """Fuse id-less masks across views: same label and centroid within the radius."""
+        """Fuse id-less masks across views: a mask joins a group (an object seen in other
+        views) with the same label when at least ``overlap_fraction`` of its points lie
+        within ``association_radius / 5`` of the group's points, or when their median
+        centroids are within ``association_radius``; otherwise it starts a new object."""
         groups: list[dict] = []
+        near = self.association_radius / 5
         for cam, m, pts, cols in loose:
             if len(pts) == 0:
                 continue
             cen = np.median(pts, axis=0)
-            best = None
+            probe = pts[:: max(1, len(pts) // 300)]
+            best, best_score = None, 0.0
             for g in groups:
-                if g["label"] == m.label and cam not in g["cams"] and \
-                        np.linalg.norm(g["center"] - cen) <= self.association_radius:
-                    best = g
-                    break
+                if g["label"] != (m.label or "object") or cam in g["cams"]:
+                    continue
+                d, _ = g["tree"].query(probe, distance_upper_bound=near)
+                score = float(np.isfinite(d).mean())
+                if np.linalg.norm(g["center"] - cen) <= self.association_radius:
+                    score = max(score, 1.0)
+                if score >= self.overlap_fraction and score > best_score:
+                    best, best_score = g, score
             if best is None:
-                best = {"label": m.label or "object", "cams": set(), "center": cen, "items": []}
+                best = {"label": m.label or "object", "cams": set(), "center": cen, "items": [], "points": pts}
                 groups.append(best)
+            else:
+                best["points"] = np.vstack([best["points"], pts])
+                best["center"] = np.median(best["points"], axis=0)
+            best["tree"] = cKDTree(best["points"])
             best["cams"].add(cam)
             best["items"].append((m, pts, cols))
         counters: dict[str, int] = {}
@@ -614,10 +674,10 @@ class Perception:
         cands, direct = [], []
         for oid in sorted(evidence):
             ev = evidence[oid]
-            cols = np.concatenate(ev.colors) if ev.colors else np.zeros((0, 3), np.uint8)
+            cols = best_lit_samples(ev.colors)
             color = name_color(cols) if len(cols) else None
             if oid in specs and sim_ids:
-                cands.append(Candidate(oid, specs[oid].category.strip().lower(), ev.visibility, ev.pixels, color))
+                cands.append(Candidate(oid, self.true_label(specs[oid]), ev.visibility, ev.pixels, color))
             else:
                 direct.append(Detection(oid, (ev.label or "object").lower(), (ev.label or "object").lower(),
                                         float(np.clip(ev.score, 0, 1)), float(np.clip(ev.visibility, 0, 1)),
@@ -639,11 +699,11 @@ class Perception:
                 support = z_low
             else:
                 center, size, yaw = rects[d.instance_id]
-                others = [pts[o] for o in pts if o != d.instance_id]
+                others = [(pts[o], rects[o]) for o in pts if o != d.instance_id]
                 support = support_height(center, size, yaw, z_low, others, table_z=self.table_z)
             box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2])
             spec = specs.get(d.instance_id)
-            if spec is not None and spec.category.strip().lower() == d.label:
+            if spec is not None and self.true_label(spec) == d.label:
                 graspable, receptacle = spec.graspable, spec.receptacle
             else:
                 graspable, receptacle = category_flags(d.label)
@@ -665,7 +725,7 @@ class Perception:
         yaw = math.atan2(R[1, 0], R[0, 0])
         a, bb, yaw = canonical_rectangle(spec.size[:2], yaw)
         attrs = (("color", spec.color),) if spec.color else ()
-        return ObjectNode(id=spec.id, category=spec.category.strip().lower(), position=pos,
+        return ObjectNode(id=spec.id, category=self.true_label(spec), position=pos,
                           size=(a, bb, float(spec.size[2])), yaw=yaw, attributes=attrs, confidence=1.0,
                           visibility=float(ev.visibility) if ev else 0.0, graspable=spec.graspable,
                           receptacle=spec.receptacle, memory=True)

@@ -219,6 +219,7 @@ class Sam3Segmenter:
         image = Image.fromarray(np.ascontiguousarray(frame.rgb[..., :3]).astype(np.uint8))
         out: list[InstanceMask] = []
         for prompt in prompts:
+            prompt = prompt.strip()
             inputs = self._processor(images=image, text=prompt, return_tensors="pt")
             if hasattr(inputs, "to"):
                 inputs = inputs.to(self.device)
