@@ -138,11 +138,13 @@ def normalise(text: str) -> list[str]:
 @dataclass(frozen=True)
 class _Tables:
     phrases: dict[tuple[str, ...], Token]
-    max_len: int
+    #: first word -> lengths (>= 2) of the phrases it starts, longest first
+    starts: dict[str, tuple[int, ...]]
     words: dict[str, Token]
     known: frozenset[str]
-    deletes: dict[str, tuple[str, ...]]
     lex: Lexicon
+    #: lazily built derived data (the spelling-correction index)
+    lazy: dict = field(default_factory=dict, compare=False, repr=False)
 
 
 def _deletes(word: str, depth: int) -> set[str]:
@@ -264,17 +266,32 @@ def _tables() -> _Tables:
     for key in phrases:
         known.update(key)
     known.update(("a", "i", "'s"))
-    # correction targets: content words of 3+ letters
+    starts: dict[str, set[int]] = {}
+    for key in phrases:
+        if len(key) > 1:
+            starts.setdefault(key[0], set()).add(len(key))
+    return _Tables(phrases=phrases, starts={w: tuple(sorted(ls, reverse=True)) for w, ls in starts.items()},
+                   words=words,
+                   known=frozenset(known), lex=lex)
+
+
+def _delete_index(t: _Tables) -> dict[str, tuple[str, ...]]:
+    """Symmetric-delete index of the vocabulary (words of 3+ letters): every string one
+    deletion away (two for 7+ letters) -> the words it comes from. Built on the first
+    unknown word only."""
+    if "deletes" in t.lazy:
+        return t.lazy["deletes"]
     deletes: dict[str, list[str]] = {}
-    for w in known:
+    for w in t.known:
         if len(w) < 3 or not _WORD_CHARS.match(w):
             continue
         for d in _deletes(w, 2 if len(w) >= 7 else 1) | {w}:
             deletes.setdefault(d, []).append(w)
-    return _Tables(phrases=phrases, max_len=max(len(k) for k in phrases), words=words,
-                   known=frozenset(known), deletes={k: tuple(sorted(v)) for k, v in deletes.items()}, lex=lex)
+    t.lazy["deletes"] = {k: tuple(sorted(v)) for k, v in deletes.items()}
+    return t.lazy["deletes"]
 
 
+@lru_cache(maxsize=None)
 def _with_frame(spec: V.RelSpec, frame: str) -> V.RelSpec:
     return V.RelSpec(relation=spec.relation, af=spec.af, frame=frame, dest=spec.dest, source=spec.source,
                      by_kind=spec.by_kind, drops_object=spec.drops_object)
@@ -330,9 +347,10 @@ def _correct(word: str, tables: _Tables) -> str:
     t = tables or _tables()
     if word in t.known or not _WORD_CHARS.match(word) or len(word) < 4:
         return word
+    index = _delete_index(t)
     cands: set[str] = set()
     for d in _deletes(word, 2 if len(word) >= 8 else 1) | {word}:
-        cands.update(t.deletes.get(d, ()))
+        cands.update(index.get(d, ()))
     best: tuple | None = None
     for c in cands:
         dist = _dl_distance(word, c)
@@ -362,7 +380,9 @@ def tag(words: list[str], tables: _Tables | None = None) -> list[Token]:
             i += 1
             continue
         hit = None
-        for L in range(min(t.max_len, n - i), 1, -1):
+        for L in t.starts.get(w, ()):
+            if i + L > n:
+                continue
             key = tuple(words[i:i + L])
             if key in t.phrases:
                 cand = t.phrases[key]

@@ -1,0 +1,114 @@
+"""``refguard parse``: single instructions, batch files, exit codes, readable view."""
+
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+from argparse import Namespace
+
+import pytest
+
+from refguard.language.cli import cmd_parse, format_program, main
+from refguard.language import parse
+
+
+def run(argv: list[str]) -> tuple[int, str]:
+    out = io.StringIO()
+    from refguard.language.cli import add_arguments
+    import argparse
+    ap = argparse.ArgumentParser()
+    add_arguments(ap)
+    rc = cmd_parse(ap.parse_args(argv), out=out)
+    return rc, out.getvalue()
+
+
+def test_single_json():
+    rc, out = run(["--json", "Pick the red pepper near the cup, and place it onto the plate."])
+    assert rc == 0
+    d = json.loads(out)
+    assert d["error"] is None and [p["action"] for p in d["primitives"]] == ["pick", "place"]
+
+
+def test_single_unparseable_is_nonzero_with_error_object():
+    rc, out = run(["--json", "blorp the zib"])
+    assert rc == 1
+    assert json.loads(out) == {"instruction": "blorp the zib", "primitives": [], "error": "no action verb found"}
+
+
+def test_readable_view():
+    rc, out = run(["Place the bell pepper into the bowl near the cup from my view"])
+    assert rc == 0
+    assert "1. place bell pepper" in out and "[0] in bowl" in out and "qualifies anchor 0" in out
+    assert "frame: user" in out and "constraints: containment" in out
+    assert "error: empty instruction" in format_program(parse(""))
+
+
+def test_batch_one_line_per_input_line(tmp_path, capsys):
+    f = tmp_path / "in.jsonl"
+    f.write_text('{"instruction": "pick the cup", "id": 1}\n'
+                 'not json\n'
+                 '{"x": 1}\n'
+                 '[1, 2]\n'
+                 '\n'
+                 '{"instruction": "blah"}\n'
+                 '{"instruction": "put it in the bowl"}\n')
+    rc, out = run(["--batch", str(f), "--json"])
+    assert rc == 0
+    lines = [json.loads(x) for x in out.splitlines()]
+    assert len(lines) == 7
+    assert lines[0]["primitives"][0]["target"]["category"] == "cup"
+    assert lines[1]["error"].startswith("line 2: not valid JSON")
+    assert lines[2]["error"] == "line 3: instruction: expected a string"
+    assert lines[3]["error"] == "line 4: expected a JSON object"
+    assert lines[4]["error"] == "line 5: blank line"
+    assert lines[5] == {"instruction": "blah", "primitives": [], "error": "no action verb found"}
+    assert lines[6]["primitives"][0]["target"] == {"ref": "held"}
+
+
+def test_batch_readable(tmp_path):
+    f = tmp_path / "in.jsonl"
+    f.write_text('{"instruction": "pick the cup"}\nnope\n')
+    rc, out = run(["--batch", str(f)])
+    assert rc == 0 and "1. pick  cup" in out and "error: line 2" in out
+
+
+def test_batch_unreadable_file(tmp_path, capsys):
+    rc, _ = run(["--batch", str(tmp_path / "missing.jsonl"), "--json"])
+    assert rc == 2 and "file not found" in capsys.readouterr().err
+    d = tmp_path / "dir.jsonl"
+    d.mkdir()
+    rc, _ = run(["--batch", str(d), "--json"])
+    assert rc == 2 and "cannot read" in capsys.readouterr().err
+
+
+def test_usage_errors(capsys):
+    assert run([])[0] == 2
+    assert run(["pick the cup", "--batch", "x.jsonl"])[0] == 2
+
+
+def test_llm_without_configuration_is_a_clear_error(monkeypatch, capsys):
+    for var in ("REFGUARD_LLM_BASE_URL", "OPENAI_BASE_URL", "REFGUARD_LLM_API_KEY", "OPENAI_API_KEY"):
+        monkeypatch.delenv(var, raising=False)
+    rc, _ = run(["--json", "--parser", "llm", "pick the cup"])
+    assert rc == 2 and "REFGUARD_LLM_BASE_URL" in capsys.readouterr().err
+
+
+def test_console_script_end_to_end(tmp_path):
+    """Through the installed ``refguard`` entry point, as the spec shows it."""
+    f = tmp_path / "in.jsonl"
+    f.write_text('{"instruction": "Pick the cup to the left of the bowl from my view."}\n{"instruction": ""}\n')
+    r = subprocess.run([sys.executable, "-m", "refguard.cli", "parse", "--batch", str(f), "--json"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    a, b = (json.loads(x) for x in r.stdout.splitlines())
+    assert a["primitives"][0]["frame_cue"] == "user" and b["error"] == "empty instruction"
+    r = subprocess.run([sys.executable, "-m", "refguard.cli", "parse", "--json", ""], capture_output=True,
+                       text=True, timeout=120)
+    assert r.returncode != 0 and json.loads(r.stdout)["error"] == "empty instruction"
+
+
+def test_module_main(capsys):
+    assert main(["--json", "pick the cup"]) == 0
+    assert json.loads(capsys.readouterr().out)["primitives"][0]["action"] == "pick"

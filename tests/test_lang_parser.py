@@ -1,0 +1,481 @@
+"""Unit tests of the offline parser, one group per construction the issue names.
+
+Each test states the expected structure of a short instruction; the compositional test at
+the end builds instructions from random choices of verb, attributes, noun, relation and
+anchor (seeded) and checks the parse recovers every choice, so the parser is exercised on
+sentences no table lists.
+"""
+
+from __future__ import annotations
+
+import random
+import time
+
+import pytest
+
+from refguard.language import OfflineParser, Program, parse
+from refguard.language.query import RELATIONS
+
+
+def prims(text: str) -> list[dict]:
+    p = parse(text)
+    assert p.error is None, f"{text!r}: {p.error}"
+    return p.to_json()["primitives"]
+
+
+def one(text: str) -> dict:
+    ps = prims(text)
+    assert len(ps) == 1, ps
+    return ps[0]
+
+
+def anchors(p: dict) -> list[tuple]:
+    return [(a["category"], a["relation"], a["relates"]) for a in p["anchors"]]
+
+
+def af(p: dict) -> list[str]:
+    return [a["relation"] for a in p["anchor_free"]]
+
+
+# ---------------------------------------------------------------------------- templates S1-S6
+
+def test_s1_pick_and_place_next_to():
+    p = one("Pick the banana.")
+    assert p["action"] == "pick" and p["target"] == {"category": "banana", "attributes": {}}
+    assert p["constraints"] == ["graspable"] and p["anchors"] == [] and p["frame_cue"] == "unspecified"
+    p = one("Place the lemon next to the plate.")
+    assert p["action"] == "place" and p["target"]["category"] == "lemon"
+    assert anchors(p) == [("plate", "next_to", "target")] and p["constraints"] == ["placeable"]
+
+
+def test_s2_duplicate_target_templates():
+    assert anchors(one("Pick the carrot next to the bowl.")) == [("bowl", "next_to", "target")]
+    assert anchors(one("Pick the apple closest to the mug.")) == [("mug", "closest_to", "target")]
+
+
+def test_s3_joint_target_anchor_and_container_chain():
+    p = one("Place the bell pepper into the bowl near the cup.")
+    assert p["target"]["category"] == "bell pepper"
+    assert anchors(p) == [("bowl", "in", "target"), ("cup", "near", 0)]
+    assert p["constraints"] == ["containment"]
+
+
+def test_s4_frame_conditioned_templates():
+    p = one("Pick the pepper left of the can from the robot's perspective.")
+    assert anchors(p) == [("can", "left_of", "target")] and p["frame_cue"] == "robot"
+    p = one("Pick the pepper on my left of the can.")
+    assert anchors(p) == [("can", "left_of", "target")] and p["frame_cue"] == "user"
+    p = one("Place the tomato to the right of the plate from the camera view.")
+    assert p["action"] == "place" and anchors(p) == [("plate", "right_of", "target")] and p["frame_cue"] == "camera"
+
+
+@pytest.mark.parametrize("text, error", [
+    ("", "empty instruction"),
+    ("   ", "empty instruction"),
+    ("?!", "empty instruction"),
+    ("the red cup please", "no action verb found"),
+    ("pick up the", "no target object found"),
+    ("put", "no destination found for 'put'"),
+    ("place the cup", "no destination found for 'place'"),
+])
+def test_s6_missing_target_or_anchor_gives_error(text, error):
+    p = parse(text)
+    assert p.primitives == () and p.error == error and not p.ok
+
+
+# ---------------------------------------------------------------------------- polite forms, verbs
+
+@pytest.mark.parametrize("text", [
+    "Could you pick the cup?", "please grab the cup", "I need the cup.", "Hand me the cup, please.",
+    "Would you mind fetching the cup?", "Can you please get me the cup", "I'd like the cup.",
+    "I want you to take the cup.", "Go ahead and lift the cup.", "Bring me the cup.", "Kindly retrieve the cup.",
+])
+def test_polite_and_indirect_picks(text):
+    p = one(text)
+    assert (p["action"], p["target"]["category"]) == ("pick", "cup")
+
+
+@pytest.mark.parametrize("verb", ["pick", "pick up", "grab", "take", "get", "fetch", "lift", "grasp", "snatch",
+                                  "retrieve", "collect", "hold"])
+def test_pick_verbs(verb):
+    assert one(f"{verb} the apple")["action"] == "pick"
+
+
+@pytest.mark.parametrize("verb", ["place", "put", "drop", "set", "move", "lay", "stack", "position", "deposit",
+                                  "put down", "set down"])
+def test_place_verbs(verb):
+    p = one(f"{verb} the apple on the plate")
+    assert p["action"] == "place" and p["target"]["category"] == "apple" and anchors(p) == [("plate", "on", "target")]
+
+
+@pytest.mark.parametrize("text, relation", [("Move the cup to the bowl", "in"), ("Move the cup to the basket", "in"),
+                                            ("Move the cup to the tray", "on"), ("Move the cup to the plate", "on"),
+                                            ("Move the cup to the laptop", "near"), ("Put the cup to the mug", "in")])
+def test_move_to_uses_the_lexicon_kind(text, relation):
+    assert anchors(one(text)) == [(text.rsplit(" ", 1)[1], relation, "target")]
+
+
+def test_get_out_of_is_a_pick_with_an_in_anchor():
+    for text in ("get the apple out of the bowl", "take the apple out of the bowl", "take the apple from the bowl"):
+        p = one(text)
+        assert p["action"] == "pick" and anchors(p) == [("bowl", "in", "target")], text
+    assert anchors(one("take the apple off the plate")) == [("plate", "on", "target")]
+
+
+def test_pick_verb_with_destination_becomes_place():
+    for text in ("Take the lemon to the bowl", "Bring the cup over to the tray", "Lift the block onto the box"):
+        assert one(text)["action"] == "place", text
+
+
+def test_place_with_explicit_target_is_one_primitive():
+    p = one("Place the cup next to the plate")
+    assert p["target"] == {"category": "cup", "attributes": {}}
+
+
+def test_place_with_source_or_target_locative_expands_to_pick_and_place():
+    ps = prims("Move the yellow pepper from the plate to the basket.")
+    assert [p["action"] for p in ps] == ["pick", "place"]
+    assert anchors(ps[0]) == [("plate", "on", "target")] and ps[1]["target"] == {"ref": "held"}
+    assert anchors(ps[1]) == [("basket", "in", "target")]
+    ps = prims("Put the leftmost cup on the tray.")
+    assert af(ps[0]) == ["leftmost"] and ps[1]["target"] == {"ref": "held"} and af(ps[1]) == []
+
+
+# ---------------------------------------------------------------------------- sequences, pronouns
+
+@pytest.mark.parametrize("text", [
+    "Pick the apple and put it in the bowl.", "Pick the apple then put it in the bowl.",
+    "Pick the apple and then put it in the bowl.", "Pick the apple, after that put it in the bowl.",
+    "Pick the apple, put it in the bowl.", "Pick the apple. Put it in the bowl.",
+    "pick up the apple put it in the bowl", "First pick the apple; afterwards put it in the bowl.",
+    "Pick up the apple and put them in the bowl.",
+])
+def test_sequence_connectors_and_pronouns(text):
+    ps = prims(text)
+    assert [p["action"] for p in ps] == ["pick", "place"]
+    assert ps[0]["target"]["category"] == "apple" and ps[1]["target"] == {"ref": "held"}
+    assert anchors(ps[1]) == [("bowl", "in", "target")] and ps[1]["constraints"] == ["containment"]
+
+
+def test_long_sequence_of_six():
+    ps = prims("Take the peach, set it on the plate, grab the pear, put it on the plate too, "
+               "then pick the plum and drop it in the bowl.")
+    assert [p["action"] for p in ps] == ["pick", "place"] * 3
+    assert [p["target"].get("category") for p in ps[::2]] == ["peach", "pear", "plum"]
+
+
+def test_lists_and_gapping():
+    assert [p["target"]["category"] for p in prims("Get the apple, the pear and the orange.")] == \
+        ["apple", "pear", "orange"]
+    ps = prims("Put the lemon in the bowl and the lime on the plate.")
+    assert [(p["target"]["category"], anchors(p)[0][1]) for p in ps] == [("lemon", "in"), ("lime", "on")]
+    ps = prims("Put the apple and the pear in the bowl.")
+    assert [anchors(p) for p in ps] == [[("bowl", "in", "target")]] * 2
+
+
+def test_pronoun_after_a_place_refers_to_the_placed_object():
+    ps = prims("Move the cup to the tray, then put it next to the plate.")
+    assert ps[1]["target"] == {"category": "cup", "attributes": {}}
+
+
+def test_one_takes_the_latest_category():
+    ps = prims("Pick up the red cup, then pick up the blue one.")
+    assert ps[1]["target"] == {"category": "cup", "attributes": {"color": "blue"}}
+    ps = prims("Lift the yellow block and place it on top of the red one.")
+    assert ps[1]["anchors"][0]["category"] == "block" and ps[1]["anchors"][0]["attributes"] == {"color": "red"}
+
+
+def test_fronted_noun_phrase_is_the_antecedent():
+    assert one("The apple near the bowl - pick it up.")["target"]["category"] == "apple"
+    assert anchors(one("Hey robot, the orange closest to the bowl please, grab it.")) == \
+        [("bowl", "closest_to", "target")]
+
+
+# ---------------------------------------------------------------------------- relations
+
+@pytest.mark.parametrize("phrase, relation", [
+    ("near", "near"), ("close to", "near"), ("by", "near"), ("around", "near"),
+    ("next to", "next_to"), ("beside", "next_to"), ("alongside", "next_to"), ("adjacent to", "next_to"),
+    ("closest to", "closest_to"), ("nearest to", "closest_to"), ("nearest", "closest_to"),
+    ("farthest from", "farthest_from"), ("furthest from", "farthest_from"),
+    ("on", "on"), ("on top of", "on"), ("upon", "on"),
+    ("in", "in"), ("inside", "in"), ("within", "in"), ("out of", "in"),
+    ("under", "under"), ("below", "under"), ("beneath", "under"), ("underneath", "under"),
+    ("left of", "left_of"), ("to the left of", "left_of"), ("on the left of", "left_of"),
+    ("on the left-hand side of", "left_of"),
+    ("right of", "right_of"), ("to the right of", "right_of"), ("on the right of", "right_of"),
+    ("in front of", "in_front_of"), ("behind", "behind"), ("at the back of", "behind"), ("in back of", "behind"),
+])
+def test_relation_synonyms(phrase, relation):
+    assert anchors(one(f"pick the cup {phrase} the box")) == [("box", relation, "target")]
+
+
+def test_every_relation_is_reachable():
+    seen = set()
+    for phrase in ("near", "next to", "closest to", "farthest from", "on", "in", "under", "left of", "right of",
+                   "in front of", "behind"):
+        seen.add(one(f"pick the cup {phrase} the box")["anchors"][0]["relation"])
+    seen.add(one("pick the cup between the box and the bowl")["anchors"][0]["relation"])
+    assert seen == set(RELATIONS)
+
+
+def test_between_gives_two_anchors():
+    p = one("Pick the cup between the plate and the bowl.")
+    assert anchors(p) == [("plate", "between", "target"), ("bowl", "between", "target")]
+    p = one("please fetch the bottle in between the two cups")
+    assert anchors(p) == [("cup", "between", "target"), ("cup", "between", "target")]
+
+
+def test_anchor_chains_and_conjunctions():
+    assert anchors(one("Pick the red apple next to the bowl near the plate.")) == \
+        [("bowl", "next_to", "target"), ("plate", "near", 0)]
+    assert anchors(one("Pick the cup next to the bowl which is near the plate.")) == \
+        [("bowl", "next_to", "target"), ("plate", "near", 0)]
+    assert anchors(one("Pick the cup near the bowl and left of the plate.")) == \
+        [("bowl", "near", "target"), ("plate", "left_of", "target")]
+    assert anchors(one("place the pear into the blue bowl near the mug")) == [("bowl", "in", "target"), ("mug", "near", 0)]
+
+
+def test_negated_relation_is_dropped():
+    assert one("Pick the lemon that is not in the bowl.")["anchors"] == []
+
+
+# ---------------------------------------------------------------------------- anchor-free
+
+@pytest.mark.parametrize("text, expected, frame", [
+    ("Pick the leftmost cup.", "leftmost", "unspecified"),
+    ("Pick the left-most cup.", "leftmost", "unspecified"),
+    ("Grab the cup on my left.", "leftmost", "user"),
+    ("Pick the cup on the left.", "leftmost", "unspecified"),
+    ("pick the one on the left side", None, None),
+    ("Pick the left cup.", "leftmost", "unspecified"),
+    ("Take the mug on the right side.", "rightmost", "unspecified"),
+    ("Pick the middle bowl.", "middle", "unspecified"),
+    ("Pick up the apple in the middle.", "middle", "unspecified"),
+    ("Get the box in the center of the table.", "center", "unspecified"),
+    ("Get the box in the centre.", "center", "unspecified"),
+    ("Pick the front cup", "frontmost", "unspecified"),
+    ("Take the bottle at the back.", "backmost", "unspecified"),
+    ("Pick the block closest to me.", "frontmost", "user"),
+    ("Pick up the lime that's closest to me.", "frontmost", "user"),
+    ("Grab the cup in front of you.", "frontmost", "robot"),
+    ("Take the cup on the far right.", "rightmost", "unspecified"),
+    ("Grab the cup on your left side.", "leftmost", "robot"),
+])
+def test_anchor_free_constraints(text, expected, frame):
+    if expected is None:  # "the one ..." with no category: generic object
+        p = one(text)
+        assert p["target"]["category"] == "object" and af(p) == ["leftmost"]
+        return
+    p = one(text)
+    assert af(p) == [expected] and p["anchors"] == [] and p["frame_cue"] == frame
+
+
+def test_surface_regions_are_anchor_free():
+    assert af(one("Pick the cup on the left side of the table.")) == ["leftmost"]
+    p = one("Place the cup on the left side of the table.")
+    assert anchors(p) == [("table", "on", "target")] and af(p) == ["leftmost"]
+
+
+def test_destination_adjective_goes_to_the_place_primitive():
+    p = one("Put the spoon in the left bowl.")
+    assert anchors(p) == [("bowl", "in", "target")] and af(p) == ["leftmost"]
+
+
+# ---------------------------------------------------------------------------- attributes, nouns
+
+def test_colour_size_material_attributes():
+    assert one("Pick the small red pepper")["target"] == {"category": "pepper",
+                                                         "attributes": {"color": "red", "size": "small"}}
+    assert one("Pick the grey ball")["target"]["attributes"] == {"color": "gray"}
+    assert one("Pick the yellow and white box")["target"]["attributes"] == {"color": "yellow and white"}
+    assert one("Pick the tiny crimson tomato")["target"]["attributes"] == {"color": "red", "size": "small"}
+    assert one("Pick the big bowl")["target"]["attributes"] == {"size": "large"}
+    assert one("Pick the wooden spoon")["target"]["attributes"] == {"material": "wood"}
+    assert one("Put the glass bottle on the shelf")["target"] == {"category": "bottle",
+                                                                  "attributes": {"material": "glass"}}
+    assert one("Pick the ripe banana")["target"]["attributes"] == {"state": "ripe"}
+
+
+def test_colour_words_that_are_nouns():
+    assert one("Pick the orange")["target"] == {"category": "orange", "attributes": {}}
+    assert one("Pick the orange bowl")["target"] == {"category": "bowl", "attributes": {"color": "orange"}}
+    assert one("Pick the glass")["target"]["category"] == "glass"
+
+
+@pytest.mark.parametrize("plural, singular", [("peppers", "pepper"), ("tomatoes", "tomato"), ("knives", "knife"),
+                                              ("boxes", "box"), ("strawberries", "strawberry"), ("glasses", "glass"),
+                                              ("bell peppers", "bell pepper"), ("dishes", "dish")])
+def test_plurals_become_singular(plural, singular):
+    assert one(f"pick up the {plural}")["target"]["category"] == singular
+
+
+def test_compounds_and_unknown_nouns():
+    assert one("Pick the coffee mug")["target"]["category"] == "coffee mug"
+    assert one("Pick the cutting board")["target"]["category"] == "cutting board"
+    assert one("Pick up the stapler beside the notebook.")["target"]["category"] == "stapler"
+    assert one("Put the toy car in the box")["target"]["category"] == "car"
+    assert one("Grab the thing near the plate")["target"]["category"] == "object"
+
+
+def test_with_phrases_are_skipped():
+    p = one("Pick the cup with the blue lid near the sink.")
+    assert p["target"] == {"category": "cup", "attributes": {}} and anchors(p) == [("sink", "near", "target")]
+
+
+# ---------------------------------------------------------------------------- frame cues
+
+@pytest.mark.parametrize("cue, frame", [
+    ("from the robot's perspective", "robot"), ("from your view", "robot"), ("from the robot's side", "robot"),
+    ("from your point of view", "robot"),
+    ("from my point of view", "user"), ("from where I'm standing", "user"), ("from my side", "user"),
+    ("as I see it", "user"), ("from my perspective", "user"),
+    ("from the camera view", "camera"), ("as seen by the camera", "camera"), ("in the image", "camera"),
+    ("in the picture", "camera"), ("from the camera's perspective", "camera"),
+])
+def test_frame_cue_phrases(cue, frame):
+    for text in (f"Pick the cup left of the bowl {cue}.", f"{cue.capitalize()}, pick the cup left of the bowl."):
+        p = one(text)
+        assert p["frame_cue"] == frame and anchors(p) == [("bowl", "left_of", "target")], text
+
+
+@pytest.mark.parametrize("text, frame", [("pick the cup on your left", "robot"), ("pick the cup to my right", "user"),
+                                         ("pick the cup to your left of the bowl", "robot"),
+                                         ("pick the cup to the robot's left of the bowl", "robot"),
+                                         ("pick the cup to the camera's right of the bowl", "camera")])
+def test_inline_frame_cues(text, frame):
+    assert one(text)["frame_cue"] == frame
+
+
+def test_cue_stated_once_applies_to_every_primitive():
+    ps = prims("From my point of view, pick the cup left of the bowl, place it right of the plate, "
+               "then take the mug in front of the box.")
+    assert [p["frame_cue"] for p in ps] == ["user"] * 3
+    ps = prims("Lift the tomato behind the bowl, then place it to the left of the plate from the camera view.")
+    assert [p["frame_cue"] for p in ps] == ["camera"] * 2
+
+
+def test_no_cue_is_unspecified():
+    assert {p["frame_cue"] for p in prims("pick the cup left of the bowl and put it right of the plate")} == \
+        {"unspecified"}
+
+
+# ---------------------------------------------------------------------------- robustness, misc
+
+def test_typos_are_corrected_conservatively():
+    assert one("Put the tomatoe in the bowel.") == one("Put the tomato in the bowl.") | {}
+    assert [p["action"] for p in prims("Pikc up the blue cup and palce it on the tray.")] == ["pick", "place"]
+    assert one("grab teh banana")["target"]["category"] == "banana"
+    # a real word near a vocabulary word is left alone (no substitution on 5-letter words)
+    assert one("pick the cable")["target"]["category"] == "cable"
+
+
+def test_passive_and_want_forms():
+    p = one("The apple should go in the bowl.")
+    assert p["action"] == "place" and anchors(p) == [("bowl", "in", "target")]
+    assert one("The cup needs to be placed on the tray.")["action"] == "place"
+    assert one("I want the cup on the tray.")["action"] == "place"
+    assert one("I want the cup that is on the tray.")["action"] == "pick"
+
+
+def test_non_string_input():
+    p = OfflineParser().parse(None)  # type: ignore[arg-type]
+    assert p.primitives == () and "string" in p.error
+
+
+def test_very_long_input_is_cut_at_a_clause_boundary():
+    p = OfflineParser(max_words=60).parse(" ".join(["pick the cup and put it in the bowl"] * 30))
+    assert p.ok and all(q.action in ("pick", "place") for q in p.primitives)
+
+
+def test_max_words_is_validated():
+    with pytest.raises(ValueError, match="max_words"):
+        OfflineParser(max_words=0)
+
+
+def test_deterministic_and_json_round_trip():
+    text = "Pick the red pepper near the cup, and place it onto the plate from my view."
+    a, b = parse(text), parse(text)
+    assert a == b
+    assert Program.from_json(a.to_json()) == a
+
+
+def test_spec_example_exactly():
+    got = parse("Pick the red pepper near the cup, and place it onto the plate.").to_json()
+    assert got == {
+        "instruction": "Pick the red pepper near the cup, and place it onto the plate.",
+        "primitives": [
+            {"action": "pick", "target": {"category": "pepper", "attributes": {"color": "red"}},
+             "anchors": [{"category": "cup", "attributes": {}, "relation": "near", "relates": "target"}],
+             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["graspable"]},
+            {"action": "place", "target": {"ref": "held"},
+             "anchors": [{"category": "plate", "attributes": {}, "relation": "on", "relates": "target"}],
+             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["support"]}],
+        "error": None}
+
+
+def test_speed_well_under_a_millisecond():
+    texts = ["Pick the red pepper near the cup, and place it onto the plate.",
+             "Could you grab the carrot, and after that put it on the cutting board?",
+             "From my point of view, pick the cup left of the bowl."]
+    parse(texts[0])
+    best = float("inf")
+    for _ in range(7):  # best of several batches: other processes on the machine only add time
+        t0 = time.perf_counter()
+        for k in range(60):
+            parse(texts[k % 3])
+        best = min(best, (time.perf_counter() - t0) / 60 * 1000)
+    assert best < 1.0, f"{best:.3f} ms per instruction"
+
+
+# ---------------------------------------------------------------------------- compositional generality
+
+_VERBS_PICK = ["pick", "pick up", "grab", "take", "fetch", "lift", "get", "could you grab", "please pick up",
+               "I need you to take"]
+_VERBS_PLACE = ["put", "place", "drop", "set", "move"]
+_NOUNS = ["apple", "banana", "mug", "bowl", "bottle", "spoon", "lemon", "stapler", "toy", "block", "can", "sponge"]
+_COLOURS = [None, "red", "green", "blue", "yellow", "black", "white"]
+_RELS = {"near": "near", "next to": "next_to", "beside": "next_to", "closest to": "closest_to",
+         "farthest from": "farthest_from", "under": "under", "to the left of": "left_of",
+         "to the right of": "right_of", "in front of": "in_front_of", "behind": "behind", "on top of": "on",
+         "inside": "in"}
+_DESTS = {"into": "in", "onto": "on", "next to": "next_to", "behind": "behind", "to the left of": "left_of"}
+_CUES = {None: "unspecified", "from my point of view": "user", "from the robot's perspective": "robot",
+         "from the camera view": "camera"}
+
+
+def _np(rng: random.Random) -> tuple[str, str, str | None]:
+    noun, colour = rng.choice(_NOUNS), rng.choice(_COLOURS)
+    return (f"the {colour} {noun}" if colour else f"the {noun}"), noun, colour
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_compositions_are_recovered(seed):
+    rng = random.Random(seed)
+    for _ in range(150):
+        t_text, t_noun, t_col = _np(rng)
+        a_text, a_noun, a_col = _np(rng)
+        rel = rng.choice(list(_RELS))
+        cue = rng.choice(list(_CUES))
+        text = f"{rng.choice(_VERBS_PICK)} {t_text} {rel} {a_text}"
+        two = rng.random() < 0.5
+        if two:
+            d_text, d_noun, d_col = _np(rng)
+            dest = rng.choice(list(_DESTS))
+            text += f"{rng.choice([' and', ', then', ' and then', '. after that,'])} " \
+                    f"{rng.choice(_VERBS_PLACE)} it {dest} {d_text}"
+        if cue:
+            text += f" {cue}"
+        ps = prims(text)
+        assert len(ps) == (2 if two else 1), text
+        p = ps[0]
+        assert p["action"] == "pick" and p["target"]["category"] == t_noun, text
+        assert p["target"]["attributes"].get("color") == t_col, text
+        assert [(a["category"], a["relation"], a["attributes"].get("color")) for a in p["anchors"]] == \
+            [(a_noun, _RELS[rel], a_col)], text
+        assert p["frame_cue"] == _CUES[cue], text
+        if two:
+            q = ps[1]
+            assert q["action"] == "place" and q["target"] == {"ref": "held"}, text
+            assert [(a["category"], a["relation"]) for a in q["anchors"]] == [(d_noun, _DESTS[dest])], text
+            assert q["frame_cue"] == _CUES[cue], text
