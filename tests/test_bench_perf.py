@@ -20,7 +20,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from refguard.bench import perf as perf_mod
-from refguard.bench.perf import PerfConfig, percentile, run_perf, time_calls
+from refguard.bench.perf import PerfConfig, percentile, run_perf, time_round_robin
 from refguard.bench.reference import (Box, PairGeometry, footprint_overlap, inside_distance, reference_table,
                                       surface_gap_xy, table_differences, vertical_gap, viewer_offset)
 from refguard.bench.scenes import (PERF_ANCHORS, PERF_FRAMES, perf_case, perf_categories, random_query,
@@ -286,12 +286,15 @@ def test_percentile_matches_numpy():
         percentile([], 50)
 
 
-def test_time_calls_respects_budget_and_minimum():
-    calls = []
-    out = time_calls(lambda: calls.append(1), 1000, warmup=2, budget_s=1e-9, min_repeats=4)
-    assert len(out) == 4 and len(calls) == 6
-    assert all(v >= 0 for v in out)
-    assert len(time_calls(lambda: None, 7)) == 7
+def test_time_round_robin_counts_and_interleaving():
+    log = []
+    out = time_round_robin((lambda: log.append("a"), lambda: log.append("b")), (6, 2))
+    assert [len(x) for x in out] == [6, 2] and all(v >= 0 for x in out for v in x)
+    # b's two calls are spread over the six rounds, not bunched at the start or the end
+    assert log == ["a", "b", "a", "a", "a", "b", "a", "a"]
+    assert time_round_robin((lambda: None,), (0,)) == [[]]
+    with pytest.raises(ValueError, match="counts"):
+        time_round_robin((lambda: None,), (1, 2))
 
 
 @pytest.mark.parametrize("field,value", [("repeats", 0), ("reference_min_repeats", 0),
@@ -310,7 +313,8 @@ def test_run_perf_quick_report():
     for c in d["cases"]:
         for k in ("objects", "anchors", "frames", "rows", "p50_ms", "p95_ms", "reference_p50_ms", "speedup"):
             assert k in c
-        assert 0 < c["p50_ms"] <= c["p95_ms"]
+        assert 0 < c["min_ms"] <= c["p50_ms"] <= c["p95_ms"]
+        assert 0 < c["reference_min_ms"] <= c["reference_p50_ms"]
         assert c["rows"] >= 1 and c["agree"] is True
         assert c["speedup"] == pytest.approx(c["reference_p50_ms"] / c["p50_ms"], rel=0.02)
         assert 3 <= c["reference_repeats"] <= c["repeats"]

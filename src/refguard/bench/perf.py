@@ -9,11 +9,12 @@ of :func:`refguard.bench.scenes.perf_case`, then times
 - ``build_table(SceneGraph(scene), query)`` alone — the same work the reference does (the
   scored, pruned, normalised table and its belief), for a like-for-like ratio;
 - :func:`refguard.bench.reference.reference_table` on the same scene and query, in the same
-  process, until ``repeats`` calls or ``reference_budget_s`` seconds (at least
-  ``reference_min_repeats`` calls), since it is slow on big cases.
+  process, ``min(repeats, reference_budget_s / t_1)`` times (at least
+  ``reference_min_repeats``), t_1 being its first, untimed call: it is slow on big cases.
 
-Latencies are wall-clock (``time.perf_counter_ns``) per call, with the garbage collector
-left on. p50 and p95 use linear interpolation between order statistics; ``speedup`` is
+The three are interleaved (:func:`time_round_robin`) so that load from other processes hits
+them alike. Latencies are wall-clock (``time.perf_counter_ns``) per call, with the garbage
+collector left on; ``min_ms`` is the fastest call, the figure least disturbed by load. p50 and p95 use linear interpolation between order statistics; ``speedup`` is
 reference p50 / ``ground_primitive`` p50 and ``table_speedup`` reference p50 / table p50. Each case also checks that the core table and the reference give
 the same rows, scores and belief (``agree``).
 """
@@ -106,9 +107,11 @@ class CaseResult:
     table_rows: int      # rows before pruning: F x prod(candidates)
     p50_ms: float
     p95_ms: float
+    min_ms: float        # fastest call: the least disturbed by other processes
     table_p50_ms: float  # SceneGraph + build_table only
     reference_p50_ms: float
     reference_p95_ms: float
+    reference_min_ms: float
     speedup: float
     table_speedup: float
     repeats: int
@@ -120,7 +123,8 @@ class CaseResult:
     def to_json(self) -> dict[str, Any]:
         d = asdict(self)
         d["differences"] = list(self.differences)
-        for k in ("p50_ms", "p95_ms", "table_p50_ms", "reference_p50_ms", "reference_p95_ms"):
+        for k in ("p50_ms", "p95_ms", "min_ms", "table_p50_ms", "reference_p50_ms", "reference_p95_ms",
+                  "reference_min_ms"):
             d[k] = round(d[k], 4)
         d["speedup"] = round(d["speedup"], 2)
         d["table_speedup"] = round(d["table_speedup"], 2)
@@ -201,24 +205,27 @@ def percentile(values: Sequence[float], q: float) -> float:
     return xs[lo] + (xs[hi] - xs[lo]) * (pos - lo)
 
 
-def time_calls(fn: Callable[[], object], repeats: int, *, warmup: int = 0, budget_s: float | None = None,
-               min_repeats: int = 1) -> list[float]:
-    """Wall time (ms) of ``repeats`` calls of ``fn`` after ``warmup`` untimed ones; with
-    ``budget_s`` stop early once the timed calls have used that many seconds and at least
-    ``min_repeats`` calls ran."""
-    for _ in range(warmup):
-        fn()
-    out: list[float] = []
-    spent = 0
-    budget_ns = None if budget_s is None else int(budget_s * 1e9)
-    for _ in range(repeats):
-        t0 = time.perf_counter_ns()
-        fn()
-        dt = time.perf_counter_ns() - t0
-        out.append(dt / 1e6)
-        spent += dt
-        if budget_ns is not None and spent >= budget_ns and len(out) >= min_repeats:
-            break
+def time_round_robin(fns: Sequence[Callable[[], object]], counts: Sequence[int]) -> list[list[float]]:
+    """Wall time (ms) of ``counts[k]`` calls of ``fns[k]``, interleaved.
+
+    There are max(counts) rounds; function k runs in rounds spread evenly over them (every
+    max(counts) / counts[k] rounds), so a burst of load from other processes lands on all
+    functions alike instead of on whichever happened to be running.
+    """
+    if len(fns) != len(counts) or not fns:
+        raise ValueError("counts: need one count per function")
+    if any(c < 0 for c in counts):
+        raise ValueError(f"counts: must be >= 0, got {list(counts)}")
+    rounds = max(counts)
+    out: list[list[float]] = [[] for _ in fns]
+    due = [0.0] * len(fns)
+    for r in range(rounds):
+        for k, fn in enumerate(fns):
+            if len(out[k]) < counts[k] and r >= due[k]:
+                t0 = time.perf_counter_ns()
+                fn()
+                out[k].append((time.perf_counter_ns() - t0) / 1e6)
+                due[k] += rounds / counts[k]
     return out
 
 
@@ -235,21 +242,28 @@ def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
     if diffs:
         log.warning("case %s: core and reference differ: %s", (case.objects, case.anchors, case.frames),
                     "; ".join(diffs))
-    core_ms = time_calls(lambda: ground_primitive(scene, query, config=grounding), config.repeats,
-                         warmup=config.warmup)
-    table_ms = time_calls(lambda: build_table(SceneGraph(scene), query, held=scene.held, config=grounding.table),
-                          config.repeats, warmup=config.warmup)
-    ref_ms = time_calls(lambda: reference_table(scene, query, config=grounding.table, cache_pairs=cache),
-                        config.repeats,
-                        warmup=min(config.warmup, 1), budget_s=config.reference_budget_s,
-                        min_repeats=config.reference_min_repeats)
+    run_core = lambda: ground_primitive(scene, query, config=grounding)  # noqa: E731
+    run_table = lambda: build_table(SceneGraph(scene), query, held=scene.held,  # noqa: E731
+                                    config=grounding.table)
+    run_ref = lambda: reference_table(scene, query, config=grounding.table, cache_pairs=cache)  # noqa: E731
+    for _ in range(config.warmup):
+        run_core()
+        run_table()
+    t0 = time.perf_counter()
+    run_ref()  # warm-up, and the cost estimate that sets how often the reference runs
+    first = time.perf_counter() - t0
+    n_ref = min(config.repeats, int(config.reference_budget_s / max(first, 1e-9)))
+    n_ref = max(n_ref, config.reference_min_repeats)
+    core_ms, table_ms, ref_ms = time_round_robin((run_core, run_table, run_ref),
+                                                 (config.repeats, config.repeats, n_ref))
     p50, ref_p50, tab_p50 = percentile(core_ms, 50), percentile(ref_ms, 50), percentile(table_ms, 50)
     table_rows = len(table.frames) * math.prod(len(v.candidates) for v in table.variables) \
         if table.variables else 0
     return CaseResult(
         objects=case.objects, anchors=case.anchors, frames=case.frames, rows=table.n_rows,
-        table_rows=table_rows, p50_ms=p50, p95_ms=percentile(core_ms, 95), reference_p50_ms=ref_p50,
-        table_p50_ms=tab_p50, reference_p95_ms=percentile(ref_ms, 95),
+        table_rows=table_rows, p50_ms=p50, p95_ms=percentile(core_ms, 95), min_ms=min(core_ms),
+        reference_p50_ms=ref_p50, table_p50_ms=tab_p50, reference_p95_ms=percentile(ref_ms, 95),
+        reference_min_ms=min(ref_ms),
         speedup=ref_p50 / p50 if p50 > 0 else math.inf,
         table_speedup=ref_p50 / tab_p50 if tab_p50 > 0 else math.inf,
         repeats=len(core_ms), reference_repeats=len(ref_ms), decision=contract.decision,
