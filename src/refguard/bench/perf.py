@@ -14,9 +14,11 @@ of :func:`refguard.bench.scenes.perf_case`, then times
 
 The three are interleaved (:func:`time_round_robin`) so that load from other processes hits
 them alike. Latencies are wall-clock (``time.perf_counter_ns``) per call, with the garbage
-collector left on; ``min_ms`` is the fastest call, the figure least disturbed by load. p50 and p95 use linear interpolation between order statistics; ``speedup`` is
-reference p50 / ``ground_primitive`` p50 and ``table_speedup`` reference p50 / table p50. Each case also checks that the core table and the reference give
-the same rows, scores and belief (``agree``).
+collector left on; ``min_ms`` is the fastest call, the figure least disturbed by load. p50
+and p95 use linear interpolation between order statistics; ``speedup`` is reference p50 /
+``ground_primitive`` p50 and ``table_speedup`` reference p50 / table p50. Each case also
+checks that the core table and the reference give the same rows, scores and belief
+(``agree``).
 """
 
 from __future__ import annotations
