@@ -46,7 +46,7 @@ def test_frame_only_matters_for_directional_relations():
 
 def test_benchmark_meets_the_goal_on_every_split():
     result = run_parse_bench()
-    assert result.splits == ("dev", "test", "test2", "test3")
+    assert result.splits == ("dev", "test", "test2", "test3", "test4")
     assert len(result.items) >= 130
     for split in result.splits:
         assert result.accuracy(split) >= 0.95, format_report(result)
@@ -58,7 +58,8 @@ def test_eval_set_is_well_formed():
     rows = load_eval_set()
     assert len({r["id"] for r in rows}) == len(rows)
     lens = [len(r["expected"]["primitives"]) for r in rows]
-    assert min(lens) == 1 and max(lens) >= 6 and sum(2 <= n <= 6 for n in lens) >= 30
+    assert max(lens) >= 6 and sum(2 <= n <= 6 for n in lens) >= 30
+    assert 0 < lens.count(0) <= 5  # a few instructions that must not parse (missing target / anchor)
     rels = {a["relation"] for r in rows for p in r["expected"]["primitives"] for a in p["anchors"]}
     assert rels == {"near", "next_to", "closest_to", "farthest_from", "on", "in", "under", "between", "left_of",
                     "right_of", "in_front_of", "behind"}

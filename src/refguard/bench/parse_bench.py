@@ -10,8 +10,14 @@ Each line of the evaluation set holds ``{"id", "split", "instruction", "expected
   (casual speech, typos, passives, unseen nouns), each scored once before any change:
   35/40 and 33/40 on their first runs. Their failures were then fixed with general
   rules, so they now count as development data; two expectations were corrected after
-  the first run (noted in the generator comments): "between the two cups" -> two
-  ``between`` anchors, and "the orange one" carries ``color: orange``.
+  the first run: "between the two cups" -> two ``between`` anchors, and "the orange one"
+  carries ``color: orange``.
+- ``test4`` (40): paraphrases of the paper's S1-S6 templates and L = 2/4/6 sequences,
+  including two instructions that must fail (missing anchor / target); 37/40 on the first
+  run, then fixed the same way.
+
+An expected program with no primitives matches any produced program with no primitives
+(the error text is not compared).
 
 Program exact match (the paper's parsing metric) holds when the two programs have the
 same number of primitives and, primitive by primitive, agree on:
@@ -46,7 +52,7 @@ from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL
 log = logging.getLogger(__name__)
 
 #: Splits in reporting order; other split names in a file are reported after these.
-SPLITS = ("dev", "test", "test2", "test3")
+SPLITS = ("dev", "test", "test2", "test3", "test4")
 
 
 def _phrase_key(d: dict[str, Any]) -> tuple:

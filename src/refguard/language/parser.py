@@ -671,6 +671,17 @@ class _Chunker:
                 conj = True
                 self.i += 1
                 continue
+            if k == AND and links and self.peek(1) is not None and self.peek(1).kind in _NP_START \
+                    and self.peek(1).kind != PRON:
+                save = self.i
+                self.i += 1
+                extra = self.np()
+                if extra is not None and extra.head is not None and links[-1].relation != "between":
+                    prev = links[-1]  # "near the lemon and the lime"
+                    links.append(_Link(prev.relation, [extra], "conj", prev.spec, marked=prev.marked))
+                    continue
+                self.i = save
+                break
             if k == AF and isinstance(tok.value, str):
                 nxt = self.peek(1)
                 if tok.text in ("right", "just") and nxt is not None and nxt.kind in (REL, AF):
@@ -737,6 +748,9 @@ class _Chunker:
                 else:
                     links.append(_Link("between", [first, second], attach, spec))
                 continue
+            if first.pron and spec.relation not in (None, "between"):
+                links.append(_Link(self._resolve(spec, first), [first], attach, spec, marked=marked))
+                continue  # "next to it": resolved to the previous target when primitives are built
             if first.pron or (first.head is None and not first.one):
                 if first.af:
                     af.extend(first.af)  # "the cup from the left"
@@ -786,13 +800,15 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     in_between = False
     verb_kind: str | None = None
 
+    seen_rel = False
+
     def flush(next_boundary: str) -> None:
-        nonlocal cur, boundary, has_verb, content_after_verb, in_between, verb_kind
+        nonlocal cur, boundary, has_verb, content_after_verb, in_between, verb_kind, seen_rel
         if cur:
             clauses.append((cur, boundary))
         cur = []
         boundary = next_boundary
-        has_verb = content_after_verb = in_between = False
+        has_verb = content_after_verb = in_between = seen_rel = False
         verb_kind = None
 
     def next_sig(k: int) -> Token | None:
@@ -825,6 +841,9 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             listing = not has_verb and boundary in ("comma", "gap", "seq") and any(
                 t.kind in (NOUN, WORD) for t in cur)
             if (has_verb and content_after_verb or listing) and nxt.kind in _NP_START and nxt.kind != PRON:
+                if seen_rel and not _relation_after_np(toks, k + 1):
+                    cur.append(tok)  # "near the lemon and the lime": both anchors of one relation
+                    continue
                 flush("gap")  # "the pear and the orange" / "put the lemon in the bowl and the lime ..."
                 continue
             cur.append(tok)
@@ -836,6 +855,8 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             verb_kind = tok.value
         elif has_verb and tok.kind in (NOUN, WORD, PRON, ONE, THAT):
             content_after_verb = True
+        if tok.kind == REL and (has_verb or content_after_verb):
+            seen_rel = True
         if tok.kind == REL and tok.value.relation == "between":
             in_between = True
         if tok.kind == AF and tok.value.__class__ is V.RelSpec and tok.value.drops_object:
@@ -843,6 +864,16 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
         cur.append(tok)
     flush("end")
     return clauses
+
+
+def _relation_after_np(toks: list[Token], k: int) -> bool:
+    """Does the noun phrase starting at ``toks[k]`` run into a relation phrase?"""
+    while k < len(toks) and toks[k].kind in (DET, ADJ, NOUN, WORD, ONE, NUM, SHADE, ORD, THAT) or (
+            k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
+        k += 1
+    while k < len(toks) and toks[k].kind in (MARKER, FILLER):
+        k += 1
+    return k < len(toks) and toks[k].kind in (REL, AF)
 
 
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
@@ -946,6 +977,7 @@ class OfflineParser:
         last_target: ObjectPhrase | None = None
         pending: _Clause | None = None
         last_verb: Token | None = None
+        last_links: list[_Link] = []
         errors: list[str] = []
         any_verb = any(c.verb is not None for c in clauses)
         for idx, c in enumerate(clauses):
@@ -964,12 +996,16 @@ class OfflineParser:
                 if last_verb is not None and c.target is not None and c.target.head \
                         and c.boundary in ("seq", "comma", "and", "gap"):
                     c.verb = last_verb  # "pick the apple, then the banana"
+                    if last_links and not any(not l.spec.source for l in c.links) and (
+                            last_verb.value == "place" or any(l.spec.dest for l in last_links)):
+                        c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
                 elif c.target is not None and (c.target.head or c.target.one):
                     errors.append(f"no action verb found in '{c.text}'" if any_verb else "no action verb found")
                     continue
                 else:
                     continue
             last_verb = c.verb
+            last_links = [l for l in c.links if not l.spec.source]
             built, last_target = self._clause_prims(c, prims, pending, last_target, clauses, idx)
             pending = None
             prims.extend(built)
@@ -1020,7 +1056,7 @@ class OfflineParser:
         return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
 
     def _anchors(self, links: list[_Link], *, base_index: int = 0, root: str | int = "target",
-                 one: str | None = None) -> list[AnchorPhrase]:
+                 one: str | None = None, pron: ObjectPhrase | None = None) -> list[AnchorPhrase]:
         """Links -> AnchorPhrases with ``relates`` indices (offset by ``base_index``).
 
         The first link relates to ``root``; a later link relates to the previous link's
@@ -1042,6 +1078,10 @@ class OfflineParser:
             nps = link.nps if relation == "between" else link.nps[:1]
             first_index = base_index + len(out)
             for np in nps:
+                if np.pron:
+                    if pron is not None:  # "put the pear next to it": it = the previous target
+                        out.append(AnchorPhrase(pron, relation, relates))
+                    continue
                 head = np.head if np.head is not None else (one if np.one else None)
                 if head is None:
                     continue  # "on top of the red one" with no category to borrow
@@ -1086,6 +1126,7 @@ class OfflineParser:
                 target_np = _NP(pron=True)
             else:
                 raise ParseFailure("no target object found" if c.verb else "no action verb found")
+        previous = last_target  # antecedent of a pronoun anchor ("next to it")
         held_prev = bool(prims) and prims[-1][0].action == "pick"
         if target_np.pron:
             if is_place:
@@ -1102,8 +1143,10 @@ class OfflineParser:
             last_target = target
         target_af = list(target_np.af)
         one = target.category if target.category else (last_target.category if last_target else None)
+        # a pronoun anchor names the previous target, unless "it" already is the target
+        pron = previous if previous is not None and previous != target and not target_np.pron else None
         if not is_place:
-            prim = PrimitiveQuery("pick", target, tuple(self._anchors([l for l in links if not l.surface], one=one)),
+            prim = PrimitiveQuery("pick", target, tuple(self._anchors([l for l in links if not l.surface], one=one, pron=pron)),
                                   tuple(dict.fromkeys(target_af + af)), constraints=("graspable",))
             return [(prim, cues)], last_target
         # place: split the chain into target locatives / sources and the destination chain
@@ -1119,14 +1162,14 @@ class OfflineParser:
         dest_chain[0] = _Link(dest_chain[0].relation, dest_chain[0].nps, "target", dest_chain[0].spec)
         dest_af = [a for a in dest_chain[0].nps[0].af]
         # anchor-free phrases after the destination describe the destination region
-        anchors = tuple(self._anchors(dest_chain, one=one))
+        anchors = tuple(self._anchors(dest_chain, one=one, pron=pron))
         if not anchors:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         rel0 = anchors[0].relation
         constraint = "containment" if rel0 == "in" else "support" if rel0 == "on" else "placeable"
         if not target.is_held_ref and (locatives or target_af):
             locs = [_Link(l.relation, l.nps, l.attach if k else "target", l.spec) for k, l in enumerate(locatives)]
-            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one)), tuple(dict.fromkeys(target_af)),
+            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one, pron=pron)), tuple(dict.fromkeys(target_af)),
                                   constraints=("graspable",))
             place = PrimitiveQuery("place", ObjectPhrase(ref="held"), anchors, tuple(dict.fromkeys(dest_af + af)),
                                    constraints=(constraint,))
