@@ -82,15 +82,16 @@ class EpisodeTruth:
 class TerminalUser:
     """Asks on the terminal; ``input_fn``/``output`` are injectable for tests."""
 
-    def __init__(self, *, input_fn: Callable[[str], str] = input, output: TextIO | None = None):
+    def __init__(self, *, input_fn: Callable[[str], str] | None = None, output: TextIO | None = None):
         self.input_fn = input_fn
         self.output = output
 
     def ask(self, question: Question) -> str:
         out = self.output if self.output is not None else sys.stdout
         print(f"robot: {question.text}", file=out, flush=True)
+        read = self.input_fn if self.input_fn is not None else input
         try:
-            return self.input_fn("you> ")
+            return read("you> ")
         except EOFError:
             return "never mind"
 
