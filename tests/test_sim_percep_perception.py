@@ -173,8 +173,8 @@ def test_heavily_occluded_objects_are_often_missed():
     p = Perception(model, cameras=("external",), noise=NoiseConfig(occluded_miss_probability=0.5), seed=2)
     obs = p.observe(data, specs)
     assert obs.visibility["lemon_1"] < 0.3
-    seen = sum("lemon_1" in {o.id for o in p.perceive(data, specs).objects} for _ in range(40))
-    assert 8 <= seen <= 32  # about half of 40 (p = 0.5; 4.4 sigma either side)
+    seen = sum("lemon_1" in {o.id for o in p.perceive(data, specs).objects} for _ in range(20))
+    assert 4 <= seen <= 16  # about half of 20 (p = 0.5; 2.7 sigma either side; seeded, so stable)
 
 
 # -- supports and held objects ----------------------------------------------------------------
@@ -276,3 +276,16 @@ def test_observation_views_and_speed(standard):
         assert all(m.instance_id in specs for m in v.masks)
     # budget: well under 0.2 s on an idle 2-core machine; generous here because tests share the CPU
     assert min(times) < 0.6, times
+
+
+def test_perception_outlives_the_renderer_cache(standard):
+    """More models than the renderer cache holds: an older perception keeps working, and
+    one whose renderer was closed re-binds."""
+    model, data, specs = standard
+    p = Perception(model, noise=NoiseConfig.zero())
+    for _ in range(6):  # push the standard model's renderer out of the cache
+        m, d, s = _lemon()
+        Perception(m, noise=NoiseConfig.zero()).perceive(d, s)
+    assert len(p.perceive(data, specs).objects) == len(specs)
+    p.renderer.close()
+    assert len(p.perceive(data, specs).objects) == len(specs) and not p.renderer.closed

@@ -6,6 +6,9 @@ look like a real RGB-D detection stack. Every knob is a field of the frozen
 
 Noise model (per observation)
 -----------------------------
+Perception applies the pixel-level parts to the pixels it samples from each mask, which
+has the same per-pixel statistics as noising whole images at a fraction of the cost.
+
 - **Depth**: ``z' = z + sigma(z) * n``, ``n ~ N(0, 1)`` per pixel, with the stereo error law
   ``sigma(z) = sigma_1m * (z / 1 m)^2``. For a stereo camera ``sigma(z) = z^2 * s / (f b)``
   (disparity noise ``s`` px, focal ``f`` px, baseline ``b``); the D435i depth stream at

@@ -3,8 +3,8 @@
 Pipeline for one observation (:meth:`Perception.observe`):
 
 1. For each camera (``external``, ``wrist``): render RGB, depth and segmentation
-   (:mod:`refguard.sim.render`); add depth and colour noise (:class:`NoiseConfig`); map
-   each pixel's geom to its object (body ``obj_<id>``, see :mod:`refguard.sim.types`).
+   (:mod:`refguard.sim.render`) and map each pixel's geom to its object (body
+   ``obj_<id>``, see :mod:`refguard.sim.types`).
 2. Segment (:class:`~refguard.sim.segmenter.SimSegmenter` by default: exact instance masks
    with their ids) and measure **visibility** per camera as
    ``nu_c = visible pixels / unoccluded pixels``. The unoccluded count comes from rendering
@@ -12,7 +12,11 @@ Pipeline for one observation (:meth:`Perception.observe`):
    covering only its projected bounding box, so it costs about 1 ms per object and counts
    the part of the object that falls outside the image too (truncation lowers visibility).
    The object's visibility is the best view's, ``nu = max_c nu_c``.
-3. Erode the masks, back-project the masked depth pixels with the intrinsics
+3. Erode the masks, subsample them on a regular pixel grid, apply the sensor noise of
+   :class:`NoiseConfig` to the sampled depth and colour values (the same per-pixel
+   statistics as noising whole images, at a fraction of the cost; the images kept in the
+   :class:`Observation` are the renderer's, noise-free), back-project the depth with the
+   intrinsics
    (``p_c = z ((u - cx)/fx, (v - cy)/fy, 1)``, pixel centres at +0.5), transform them to
    the world with the camera's extrinsics and **fuse** the views by concatenating the
    points of the same instance id.
@@ -339,8 +343,9 @@ _RENDERER_CACHE_SIZE = 4
 def renderer_for(model, width: int = CAMERA_WIDTH, height: int = CAMERA_HEIGHT, **kw) -> CameraRenderer:
     """The shared :class:`CameraRenderer` for ``(model, width, height, options)``.
 
-    Renderers are kept for the :data:`_RENDERER_CACHE_SIZE` most recently used models
-    (a world that recompiles its model gets a fresh one; the oldest is closed).
+    The cache keeps the renderers of the :data:`_RENDERER_CACHE_SIZE` most recently used
+    models (a world that recompiles its model gets a fresh one); a renderer dropped from
+    the cache lives on while a :class:`Perception` still uses it.
     """
     key = (id(model), width, height, tuple(sorted(kw.items())))
     r = _RENDERERS.get(key)
@@ -350,8 +355,7 @@ def renderer_for(model, width: int = CAMERA_WIDTH, height: int = CAMERA_HEIGHT, 
     r = CameraRenderer(model, width=width, height=height, **kw)
     _RENDERERS[key] = r
     while len(_RENDERERS) > _RENDERER_CACHE_SIZE:
-        _, old = _RENDERERS.popitem(last=False)
-        old.close()
+        _RENDERERS.popitem(last=False)  # freed when its last user lets go of it
     return r
 
 
@@ -361,7 +365,7 @@ def renderer_for(model, width: int = CAMERA_WIDTH, height: int = CAMERA_HEIGHT, 
 
 @dataclass(frozen=True, eq=False)
 class CameraView:
-    """One camera's share of an observation: the (noisy) images, the instance image
+    """One camera's share of an observation: the rendered (noise-free) images, the instance image
     (``instances[i, j]`` indexes ``instance_ids``, -1 for no object), the calibration, the
     segmenter's masks and the true per-object visibility in this view."""
 
@@ -467,6 +471,12 @@ class Perception:
         if not 0.0 <= box_quantile < 0.5:
             raise ConfigError("box_quantile", f"must be in [0, 0.5), got {box_quantile}")
         self.box_quantile = box_quantile
+        for name, v in (("points_per_view", points_per_view), ("color_samples", color_samples)):
+            if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 1:
+                raise ConfigError(name, f"must be an integer >= 1, got {v!r}")
+        for name, v in (("association_radius", association_radius), ("overlap_fraction", overlap_fraction)):
+            if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
+                raise ConfigError(name, f"must be a number > 0, got {v!r}")
         self.points_per_view = int(points_per_view)
         self.color_samples = int(color_samples)
         self.association_radius = float(association_radius)
@@ -508,14 +518,16 @@ class Perception:
         after adding or removing an object), perception re-binds to that model.
         """
         model = getattr(data, "model", self.model)
-        if model is not self.model:  # the world recompiled (objects added or removed)
+        if model is not self.model or self.renderer.closed:  # the world recompiled
             self._bind(model)
         specs = self._check_specs(specs, held)
         if seed is None:
             obs_seed = (self.seed, self._count)
             self._count += 1
-        else:
+        elif isinstance(seed, (int, np.integer)) and not isinstance(seed, bool) and seed >= 0:
             obs_seed = (self.seed, int(seed))
+        else:
+            raise ConfigError("seed", f"expected a non-negative integer, got {seed!r}")
         geo = self.geometry
         use = [k for k, oid in enumerate(geo.ids) if oid in specs]
         labels = tuple(self.true_label(specs[oid]) if oid in specs else "" for oid in geo.ids)
@@ -530,7 +542,8 @@ class Perception:
             views.append(view)
         if loose:
             self._associate(loose, evidence)
-        truth_vis = {geo.ids[k]: evidence[geo.ids[k]].visibility if geo.ids[k] in evidence else 0.0 for k in use}
+        truth_vis = {geo.ids[k]: float(evidence[geo.ids[k]].visibility) if geo.ids[k] in evidence else 0.0
+                     for k in use}
         detections = self._detect(evidence, specs, obs_seed, sim_ids)
         scene = self._build_scene(data, detections, evidence, specs, held, tuple(v.camera() for v in views))
         return Observation(tuple(views), tuple(detections), scene, truth_vis, obs_seed)
@@ -568,7 +581,7 @@ class Perception:
             counts = self.renderer.isolated_pixel_counts(data, cam, [geo.geoms[k] for k in ks],
                                                          [regions_full[k] for k in ks])
             for m, k, n in zip(with_id, ks, counts):
-                vis[m.instance_id] = min(1.0, m.area / n) if n > 0 else 0.0
+                vis[m.instance_id] = float(min(1.0, m.area / n)) if n > 0 else 0.0
         for j, m in enumerate(masks):
             key = m.instance_id if m.instance_id is not None else f"#{j}"
             rng = np.random.default_rng([*obs_seed, 7919 + ci, zlib.crc32(key.encode("utf-8"))])

@@ -290,6 +290,7 @@ class CameraRenderer:
     def __init__(self, model: mujoco.MjModel, *, width: int = 640, height: int = 480,
                  shadows: bool = False, reflections: bool = False,
                  msaa_samples: int | None = 0, max_geom: int = 2000):
+        self._con = None
         if width <= 0 or height <= 0:
             raise RenderError(f"image size must be positive, got {width}x{height}")
         gl_backend()
@@ -469,7 +470,12 @@ class CameraRenderer:
         i = intrinsics_for(self.model, camera, self.width, self.height)
         return i.fx, i.fy, i.cx, i.cy
 
+    @property
+    def closed(self) -> bool:
+        return self._con is None
+
     def close(self) -> None:
+        """Free the render context (the renderer cannot be used afterwards)."""
         if self._con is not None:
             _make_current()
             self._con.free()
