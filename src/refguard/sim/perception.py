@@ -35,7 +35,9 @@ Pipeline for one observation (:meth:`Perception.observe`):
 Object ids in the scene are the sim body ids (``obj_<id>`` -> ``<id>``), so perception can
 be matched to ground truth; the category is the detector's label and may be wrong.
 
-Speed (2 cores, llvmpipe, 640x480, two cameras, 6 objects): about 70 ms per observation.
+Cost: one two-camera observation of an 8-object simulated tabletop takes about 150 ms
+of CPU time (2-core machine, llvmpipe), most of it in the rasteriser; building the
+renderer for a new model about 15 ms.
 """
 
 from __future__ import annotations

@@ -28,10 +28,13 @@ OpenGL depth buffer to metric z-depth along the optical axis; pixels with no sur
 depth 0 (the RealSense convention for "no data"). Segmentation is returned as geom ids
 (``-1`` where no geom is seen).
 
-Measured on this machine (2 cores, llvmpipe, 640x480, no MSAA, no shadows): colour+depth
-about 8 ms, segmentation about 9 ms per camera; a 120x120 isolated-object crop about
-1.5 ms. Shadows cost about 90 ms per colour frame at MuJoCo's default 4096 shadow map, so
-they are off by default (``shadows=True`` turns them on).
+Measured on the development machine (2 cores, Mesa llvmpipe, 640x480, no MSAA, no
+shadows, a small test scene, idle): about 17 ms per camera for colour + depth +
+segmentation, 1.5 ms per 120x120 isolated-object crop. Shadows cost about 90 ms per colour
+frame at MuJoCo's default 4096 shadow map and 4x MSAA about 14 ms, so both are off by
+default (``shadows=True``, ``msaa_samples=None`` restore them). llvmpipe renders with one
+thread per core (``LP_NUM_THREADS`` sets the count), so wall times grow quickly when other
+processes keep the cores busy.
 """
 
 from __future__ import annotations
@@ -243,6 +246,7 @@ def gl_backend() -> str:
             "Headless rendering needs EGL (libEGL with a Mesa or GPU driver) or OSMesa "
             "(libOSMesa); set MUJOCO_GL before Python imports mujoco.") from None
     _gl_backend = name
+    os.environ.setdefault("MUJOCO_GL", name)  # for subprocesses and mujoco.Renderer users
     logger.info("offscreen rendering with MUJOCO_GL=%s", name)
     return name
 
