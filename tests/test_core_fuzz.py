@@ -299,7 +299,7 @@ def test_odd_valid_scenes_ground_to_finite_contracts(sd, data, strategy):
 # Random instructions through ground (needs the offline parser)
 # ----------------------------------------------------------------------------------------
 
-WORDS = ["pick", "place", "put", "the", "a", "red", "cup", "bowl", "it", "on", "in", "left", "right", "of",
+WORDS = ["pick", "place", "put", "the", "a", "red", "cup", "bowl", "it", "on", "in", "left", "right", "of", "block",
          "near", "my", "from", "view", "and", "then", "between", "leftmost", "robot's", "camera", ",", ".", "!",
          "plate", "apple", "behind", "front", "no", "under", "grab", "that", "one", "?", "'", "\"", "😀", "\x00"]
 
@@ -307,14 +307,19 @@ WORDS = ["pick", "place", "put", "the", "a", "red", "cup", "bowl", "it", "on", "
 @pytest.mark.skipif(not HAVE_PARSER, reason="refguard.language.parse is not written yet")
 @FUZZ
 @given(st.one_of(st.text(max_size=80), st.lists(st.sampled_from(WORDS), max_size=14).map(" ".join)),
-       st.sampled_from(["refguard", "hard-af", "early-commit"]))
-def test_random_instructions_through_ground_never_raise(text, strategy):
+       st.one_of(st.just(base_scene()), S.scene_dicts()), st.sampled_from(["refguard", "hard-af", "early-commit"]))
+def test_random_instructions_through_ground_never_raise(text, sd, strategy):
+    """Any text on any valid scene: a finite result; an error exactly when nothing was
+    grounded; every primitive but the last executed (grounding stops at the first that is
+    not)."""
     from refguard.grounding import ground
-    scene = parse_scene(base_scene())
-    res = ground(scene, text, config=GroundingConfig(strategy=strategy))
+    res = ground(parse_scene(sd), text, config=GroundingConfig(strategy=strategy))
     out = json.loads(json.dumps(res.to_json(), allow_nan=False))
     assert out["instruction"] == text
-    assert (out["error"] is None) == bool(out["primitives"]) or out["error"] is not None
+    prims = out["primitives"]
+    assert (out["error"] is None) == bool(prims), out
+    assert all(p["decision"] == "execute" for p in prims[:-1])
+    assert all(p["decision"] in ("execute", "clarify", "reobserve", "abort") for p in prims)
 
 
 # ----------------------------------------------------------------------------------------

@@ -306,6 +306,27 @@ def test_mirror_symmetric_scene_never_executes_directional_query(msq, policy):
             assert b.get(i, 0.0) == pytest.approx(b.get(j, 0.0), abs=1e-9), (i, j, b)
 
 
+def test_mirror_scene_with_user_and_camera_never_executes_directional_query():
+    """The same symmetry with a user pose on the x axis facing the robot as well as the
+    camera: robot-left is user-right and camera-right, and "the leftmost cup" among four
+    mirror-placed cups is still ambiguous.
+
+    Known failure (core bug, reported to the lead): ``hypotheses.frame_prior`` spreads an
+    unspecified cue uniformly over robot, user *and* external camera, so two frames that
+    share one viewpoint outvote the robot 2:1; the belief becomes 0.65 / 0.33 and RefGuard
+    executes the robot's rightmost cup.
+    """
+    cups = [S.object_dict(f"cup_{k}", "cup", (0.5, y, 0.05), (0.08, 0.08, 0.10))
+            for k, y in enumerate([0.24, 0.12, -0.12, -0.24])]
+    sd = S.scene_dict(cups, cameras={"external": S.facing_camera()},
+                      user={"position": [1.3, 0.0, 0.4], "yaw": math.pi})
+    assert S.parse(sd).axes("user").right == pytest.approx((0.0, 1.0), abs=1e-12)
+    q = PrimitiveQuery("pick", ObjectPhrase("cup"), (), ("leftmost",), "unspecified", ("graspable",))
+    for policy in ("default", "paper"):
+        c = _ground(sd, q, "refguard", policy)
+        assert c.decision != "execute", c.to_json()
+
+
 @st.composite
 def duplicate_scenes(draw):
     """Two or more exact duplicates of one object (only the position differs), other objects
