@@ -46,7 +46,7 @@ def test_frame_only_matters_for_directional_relations():
 
 def test_benchmark_meets_the_goal_on_every_split():
     result = run_parse_bench()
-    assert result.splits == ("dev", "test", "test2", "test3", "test4")
+    assert result.splits == ("dev", "test", "test2", "test3", "test4", "test5")
     assert len(result.items) >= 130
     for split in result.splits:
         assert result.accuracy(split) >= 0.95, format_report(result)

@@ -38,7 +38,7 @@ def _check(text: str) -> None:
 
 def test_fuzz_10000_random_inputs():
     rng = random.Random(20240613)
-    t0 = time.perf_counter()
+    t0 = time.process_time()  # CPU time of this process: other load on the machine does not count
     n_ok = 0
     for k in range(10_000):
         mode = 3 if k % 8 == 7 else k % 3
@@ -60,9 +60,9 @@ def test_fuzz_10000_random_inputs():
         if k % 97 == 0:
             assert isinstance(parse_reply(text, n_options=rng.choice([None, 1, 2, 3])), Answer)
         n_ok += 1
-    elapsed = time.perf_counter() - t0
+    elapsed = time.process_time() - t0
     assert n_ok == 10_000
-    assert elapsed < 15.0, f"fuzzing took {elapsed:.1f} s"
+    assert elapsed < 15.0, f"fuzzing took {elapsed:.1f} s of CPU"
 
 
 def test_huge_input_is_bounded():

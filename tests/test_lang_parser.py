@@ -363,11 +363,16 @@ def test_no_cue_is_unspecified():
 # ---------------------------------------------------------------------------- robustness, misc
 
 def test_typos_are_corrected_conservatively():
-    assert one("Put the tomatoe in the bowel.") == one("Put the tomato in the bowl.") | {}
+    assert one("Put the tomatoe in the bowl.") == one("Put the tomato in the bowl.")
+    assert one("grabb the lemmon")["target"]["category"] == "lemon"
+    assert one("pick the carot")["target"]["category"] == "carrot"
+    assert one("pick the straberry")["target"]["category"] == "strawberry"
     assert [p["action"] for p in prims("Pikc up the blue cup and palce it on the tray.")] == ["pick", "place"]
     assert one("grab teh banana")["target"]["category"] == "banana"
-    # a real word near a vocabulary word is left alone (no substitution on 5-letter words)
-    assert one("pick the cable")["target"]["category"] == "cable"
+    # real words one edit from the vocabulary are left alone
+    for word in ("cable", "sauce", "bowel", "clock", "stone"):
+        assert one(f"pick the {word}")["target"]["category"] == word
+    assert one("pick up the salad dressing")["target"]["category"] == "dressing"
 
 
 def test_passive_and_want_forms():

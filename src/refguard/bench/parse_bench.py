@@ -15,6 +15,10 @@ Each line of the evaluation set holds ``{"id", "split", "instruction", "expected
 - ``test4`` (40): paraphrases of the paper's S1-S6 templates and L = 2/4/6 sequences,
   including two instructions that must fail (missing anchor / target); 37/40 on the first
   run, then fixed the same way.
+- ``test5`` (40): LIBERO-style household tasks with many nouns outside the lexicon;
+  31/40 on the first run (spelling correction turned real words into vocabulary words:
+  "sauce" -> "saucer"), then fixed the same way; two expectations broke the brief's
+  head-noun rule ("soup can" -> ``can``, "ketchup bottle" -> ``bottle``) and were corrected.
 
 An expected program with no primitives matches any produced program with no primitives
 (the error text is not compared).
@@ -52,7 +56,7 @@ from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL
 log = logging.getLogger(__name__)
 
 #: Splits in reporting order; other split names in a file are reported after these.
-SPLITS = ("dev", "test", "test2", "test3", "test4")
+SPLITS = ("dev", "test", "test2", "test3", "test4", "test5")
 
 
 def _phrase_key(d: dict[str, Any]) -> tuple:

@@ -194,13 +194,14 @@ def load_lexicon() -> Lexicon:
 # ----------------------------------------------------------------------------------------
 
 #: Possessors that may stand in a directional phrase ("to {P} left of") and the frame
-#: cue each one states (None: no cue).
+#: cue each one states (None: no cue; "its": relative to a pronoun's referent, which a
+#: primitive cannot express, so the parser drops the phrase).
 POSSESSORS: dict[tuple[str, ...], str | None] = {
     ("the",): None,
     ("my",): "user", ("our",): "user", ("the", "user", "'s"): "user", ("user", "'s"): "user",
     ("the", "human", "'s"): "user", ("the", "person", "'s"): "user", ("the", "operator", "'s"): "user",
     ("your",): "robot", ("the", "robot", "'s"): "robot", ("robot", "'s"): "robot", ("the", "robot"): "robot",
-    ("robot",): "robot", ("its",): None,
+    ("robot",): "robot", ("its",): "its", ("their",): "its",
     ("the", "camera", "'s"): "camera", ("camera", "'s"): "camera", ("the", "camera"): "camera",
     ("camera",): "camera", ("the", "image", "'s"): "camera", ("image",): "camera",
 }
@@ -211,7 +212,8 @@ def expand(pattern: str) -> list[tuple[tuple[str, ...], str | None]]:
     slots: list[list[tuple[tuple[str, ...], str | None]]] = []
     for slot in pattern.split():
         if slot in ("{P}", "{Q}"):  # {Q}: only possessors that state a frame ("my", "your", ...)
-            slots.append([(w, c) for w, c in POSSESSORS.items() if slot == "{P}" or c is not None])
+            slots.append([(w, c) for w, c in POSSESSORS.items()
+                          if slot == "{P}" or c not in (None, "its")])
             continue
         optional = slot.endswith("?")
         alts = slot.rstrip("?").split("/")

@@ -4,9 +4,8 @@ Deterministic, no network, no model. The technique is a hand-written chunker in 
 passes, each a pure function of its input:
 
 1. **normalise + tokenise**: lower case, contractions, hyphens, punctuation tokens;
-   unknown words within a small edit distance of the vocabulary are corrected
-   (conservatively: transpositions for 4-letter words, insertions/deletions for 5,
-   any single edit for 6-7, two edits from 8 letters on).
+   unknown words one edit from the vocabulary are corrected, conservatively (see
+   :func:`_allowed`: below 7 letters only swaps and doubled letters).
 2. **tag**: longest-match look-up of multi-word phrases (frame cues, relations, verbs,
    sequence markers, compound nouns, fillers) and single words (colours, sizes,
    materials, determiners, pronouns, lexicon nouns), then a context pass that fixes
@@ -102,7 +101,9 @@ _CONTRACTIONS = {
     "i've": "i have", "you've": "you have", "we've": "we have", "shouldn't": "should not",
     "wouldn't": "would not", "couldn't": "could not", "gimme": "give me", "lemme": "let me", "wanna": "want to",
     "gotta": "got to", "gonna": "going to", "pls": "please", "plz": "please", "u": "you", "ur": "your",
-    "thx": "thanks",
+    "thx": "thanks", "thats": "that is", "whats": "what is", "theres": "there is", "heres": "here is",
+    "dont": "do not", "cant": "can not", "isnt": "is not", "arent": "are not", "doesnt": "does not",
+    "didnt": "did not", "youre": "you are", "ive": "i have", "itll": "it will", "youll": "you will",
 }
 _TOKEN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:]")
 _MOST_RE = re.compile(r"\b(left|right|front|back|rear|center|centre|fore)[\s-]+most\b")
@@ -174,6 +175,9 @@ def _tables() -> _Tables:
             add(words, Token(CUE, " ".join(words), cue))
     for pattern, spec in V.REL_PATTERNS:
         for words, frame in V.expand(pattern):
+            if frame == "its":  # "to its right": relative to a pronoun's referent, dropped
+                add(words, Token(FILLER, " ".join(words)))
+                continue
             s = spec if frame is None or spec.frame else _with_frame(spec, frame)
             add(words, Token(AF if s.relation is None else REL, " ".join(words), s))
     for p in V.SEQ_PHRASES:
@@ -277,15 +281,14 @@ def _tables() -> _Tables:
 
 def _delete_index(t: _Tables) -> dict[str, tuple[str, ...]]:
     """Symmetric-delete index of the vocabulary (words of 3+ letters): every string one
-    deletion away (two for 7+ letters) -> the words it comes from. Built on the first
-    unknown word only."""
+    deletion away -> the words it comes from. Built on the first unknown word only."""
     if "deletes" in t.lazy:
         return t.lazy["deletes"]
     deletes: dict[str, list[str]] = {}
     for w in t.known:
         if len(w) < 3 or not _WORD_CHARS.match(w):
             continue
-        for d in _deletes(w, 2 if len(w) >= 7 else 1) | {w}:
+        for d in _deletes(w, 1) | {w}:
             deletes.setdefault(d, []).append(w)
     t.lazy["deletes"] = {k: tuple(sorted(v)) for k, v in deletes.items()}
     return t.lazy["deletes"]
@@ -318,14 +321,24 @@ def _dl_distance(a: str, b: str) -> int:
 
 
 def _allowed(word: str, cand: str, dist: int) -> bool:
+    """Which single edits count as typos. Real words one edit from the vocabulary are
+    common ("sauce"/"saucer", "cable"/"table"), so below 7 letters only a swap of
+    neighbours ("pikc") or a doubled / undoubled letter ("lemmon", "carot", "grabb") is
+    corrected; from 7 letters on any single edit is."""
     n = len(word)
-    if n < 4 or dist == 0:
+    if n < 4 or dist != 1:
         return False
-    if n == 4:  # only a swap of two neighbouring letters
-        return dist == 1 and len(cand) == 4 and sorted(cand) == sorted(word)
-    if n == 5:  # no substitutions: "cable" must not become "table"
-        return dist == 1 and (len(cand) != n or sorted(cand) == sorted(word))
-    return dist <= (2 if n >= 8 else 1)
+    if len(cand) == n and sorted(cand) == sorted(word):
+        return True  # a swap
+    if n >= 7:
+        return True
+    if len(cand) == n - 1:  # the typo has an extra letter: it must repeat a neighbour
+        i = next((k for k in range(len(cand)) if cand[k] != word[k]), len(cand))
+        return (i > 0 and word[i] == word[i - 1]) or (i + 1 < n and word[i] == word[i + 1])
+    if len(cand) == n + 1:  # the typo lost a letter: it must be one of a doubled pair
+        i = next((k for k in range(n) if cand[k] != word[k]), n)
+        return (i > 0 and cand[i] == cand[i - 1]) or (i + 1 < len(cand) and cand[i] == cand[i + 1])
+    return False
 
 
 def correct_word(word: str, tables: _Tables | None = None) -> str:
@@ -349,7 +362,7 @@ def _correct(word: str, tables: _Tables) -> str:
         return word
     index = _delete_index(t)
     cands: set[str] = set()
-    for d in _deletes(word, 2 if len(word) >= 8 else 1) | {word}:
+    for d in _deletes(word, 1) | {word}:
         cands.update(index.get(d, ()))
     best: tuple | None = None
     for c in cands:
@@ -553,8 +566,10 @@ class _Chunker:
                     np.plural = True
                 self.i += 1
             elif k == ADJ:
-                if np.head is not None:
+                if np.head is not None and head_known:
                     break
+                if np.head is not None:  # "the akita black bowl": the unknown word was a modifier
+                    np.head = None
                 key, val = tok.value
                 if key == "color":
                     val = self._color_conj(val)
@@ -607,6 +622,10 @@ class _Chunker:
                 break
             else:
                 break
+        if np.head is not None and not head_known and last_color_word is not None \
+                and last_color_word in self.lex.category_words and self.t[self.i - 1].kind == WORD \
+                and self.t[self.i - 2].text == last_color_word:
+            np.attrs.pop("color", None)  # "orange juice": a fruit word modifying an unknown noun
         if np.head is None and not np.one:
             # "the orange" / "the glass": a colour or material word that is also a noun
             for word, key in ((last_color_word, "color"), (last_material_word, "material")):
