@@ -401,3 +401,18 @@ def test_classify_place_relations():
     assert classify("place", "on", Outcome(False, "slipped"), i, w) == "low-level-failure"
     assert classify("pick", None, Outcome(True, acted_on="lemon_1"), Intent("lemon_1"), w) == "correct"
     assert classify("pick", None, Outcome(True, acted_on="lemon_1"), None, w) == "executed"
+
+
+# ---------------------------------------------------------------------------- package
+def test_runtime_public_names_and_light_import():
+    import subprocess
+    import sys
+
+    import refguard.runtime as rt
+    for name in rt.__all__:
+        assert getattr(rt, name) is not None, name
+    code = ("import sys, refguard.runtime, refguard.runtime.hardware; "
+            "bad = [m for m in ('mujoco', 'mink', 'rerun', 'xarm', 'pyrealsense2', 'matplotlib') if m in sys.modules]; "
+            "print(','.join(bad))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
+    assert out == ""

@@ -256,7 +256,8 @@ class _Episode:
     def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
         self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
         out = self.env.execute(plan)
-        self.world_after[step] = self.env.ground_truth()
+        if self.truth is not None:  # scoring only: the agent itself never reads ground truth
+            self.world_after[step] = self.env.ground_truth()
         if out.moved:
             self.counts.motions += 1
         self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
@@ -573,7 +574,7 @@ class _Episode:
     # ------------------------------------------------------------------ results
     def results(self, program: Program, finals: list[_Final]) -> list[PrimitiveResult]:
         out = []
-        world = self.env.ground_truth()
+        world = self.env.ground_truth() if self.truth is not None else None
         for step, q in enumerate(program.primitives):
             if step >= len(finals):
                 out.append(PrimitiveResult(step, q.action, "not-attempted", "none", "", ""))
