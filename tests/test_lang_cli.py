@@ -6,9 +6,6 @@ import io
 import json
 import subprocess
 import sys
-from argparse import Namespace
-
-import pytest
 
 from refguard.language.cli import cmd_parse, format_program, main
 from refguard.language import parse

@@ -233,7 +233,8 @@ def test_anchor_chains_and_conjunctions():
         [("bowl", "next_to", "target"), ("plate", "near", 0)]
     assert anchors(one("Pick the cup near the bowl and left of the plate.")) == \
         [("bowl", "near", "target"), ("plate", "left_of", "target")]
-    assert anchors(one("place the pear into the blue bowl near the mug")) == [("bowl", "in", "target"), ("mug", "near", 0)]
+    assert anchors(one("place the pear into the blue bowl near the mug")) == \
+        [("bowl", "in", "target"), ("mug", "near", 0)]
 
 
 def test_negated_relation_is_dropped():

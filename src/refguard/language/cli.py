@@ -31,7 +31,8 @@ def format_program(program: Program) -> str:
     if program.error:
         lines.append(f"  error: {program.error}")
     for k, p in enumerate(program.primitives, 1):
-        lines.append(f"  {k}. {p.action:<5} {p.target.describe()}" + ("  (held object)" if p.target.is_held_ref else ""))
+        held = "  (held object)" if p.target.is_held_ref else ""
+        lines.append(f"  {k}. {p.action:<5} {p.target.describe()}{held}")
         for j, a in enumerate(p.anchors):
             rel = a.relation.replace("_", " ")
             of = "" if a.relates == "target" else f"   (qualifies anchor {a.relates})"

@@ -319,7 +319,8 @@ _rel(["in/at {P} center/centre of", "in/at {P} very center/centre of"], af="cent
 _rel(["between", "in between", "in-between", "betwixt", "midway between", "halfway between",
       "in the middle between", "in/at the middle/center/centre of both", "somewhere between"], relation="between")
 
-_rel(["near", "near to", "nearby", "close to", "closer to", "nearer to", "nearer", "closer", "close by", "by", "around", "in the vicinity of",
+_rel(["near", "near to", "nearby", "close to", "closer to", "nearer to", "nearer", "closer", "close by", "by",
+      "around", "in the vicinity of",
       "not far from", "in the neighborhood/neighbourhood of", "near by", "close beside/by"], relation="near")
 _rel(["towards", "toward", "over towards/toward"], relation="near", dest=True)
 _rel(["next to", "beside", "besides", "alongside", "along side", "adjacent to", "adjacent", "by the side of",
@@ -416,7 +417,8 @@ _ING = {"put": "putting", "set": "setting", "drop": "dropping", "grab": "grabbin
 _PAST = {"take": ("took", "taken"), "get": ("got", "gotten"), "bring": ("brought",), "give": ("gave", "given"),
          "hold": ("held",), "lay": ("laid",), "throw": ("threw", "thrown"), "choose": ("chose", "chosen"),
          "catch": ("caught",), "seize": ("seized",), "find": ("found",), "put": (), "set": (), "hang": ("hung",),
-         "leave": (), "go": ("went", "gone"), "fit": (), "lift": ("lifted",), "drop": ("dropped",), "grab": ("grabbed",),
+         "leave": (), "go": ("went", "gone"), "fit": (), "lift": ("lifted",), "drop": ("dropped",),
+         "grab": ("grabbed",),
          "pop": ("popped",), "nab": ("nabbed",), "grip": ("gripped",), "slot": ("slotted",), "plop": ("plopped",),
          "stop": ("stopped",), "snag": ("snagged",)}
 

@@ -49,7 +49,6 @@ from __future__ import annotations
 
 import logging
 import re
-import time
 import unicodedata
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -66,7 +65,8 @@ log = logging.getLogger(__name__)
 # Tokens
 # ----------------------------------------------------------------------------------------
 
-CUE, REL, SEQ, VERB, PRON, FILLER, MARKER, PARTICLE = "cue", "rel", "seq", "verb", "pron", "filler", "marker", "particle"
+CUE, REL, SEQ, VERB, PRON = "cue", "rel", "seq", "verb", "pron"
+FILLER, MARKER, PARTICLE = "filler", "marker", "particle"
 DET, ADJ, AF, NOUN, ONE, OF, WITH, AND = "det", "adj", "af", "noun", "one", "of", "with", "and"
 PUNCT, ME, NUM, ORD, WORD, THAT, STOP, SHADE = "punct", "me", "num", "ord", "word", "that", "stop", "shade"
 
@@ -622,7 +622,7 @@ class _Chunker:
                 break
             else:
                 break
-        if np.head is not None and not head_known and last_color_word is not None \
+        if np.head is not None and not head_known and last_color_word is not None and self.i - start >= 2 \
                 and last_color_word in self.lex.category_words and self.t[self.i - 1].kind == WORD \
                 and self.t[self.i - 2].text == last_color_word:
             np.attrs.pop("color", None)  # "orange juice": a fruit word modifying an unknown noun
@@ -635,9 +635,9 @@ class _Chunker:
                     break
         if self.peek() is not None and self.peek().kind == WITH:
             self._skip_with()
-        if self.i == start or np.empty:
-            self.i = start if np.empty else self.i
-            return None if np.empty else np
+        if np.empty:
+            self.i = start  # only determiners / numbers: not a noun phrase
+            return None
         return np
 
     def _color_conj(self, first: str) -> str:
@@ -817,18 +817,16 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     has_verb = False
     content_after_verb = False
     in_between = False
-    verb_kind: str | None = None
 
     seen_rel = False
 
     def flush(next_boundary: str) -> None:
-        nonlocal cur, boundary, has_verb, content_after_verb, in_between, verb_kind, seen_rel
+        nonlocal cur, boundary, has_verb, content_after_verb, in_between, seen_rel
         if cur:
             clauses.append((cur, boundary))
         cur = []
         boundary = next_boundary
         has_verb = content_after_verb = in_between = seen_rel = False
-        verb_kind = None
 
     def next_sig(k: int) -> Token | None:
         while k < len(toks) and toks[k].kind in (FILLER, MARKER, PARTICLE):
@@ -871,7 +869,6 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             flush("runon")
         if tok.kind == VERB:
             has_verb = True
-            verb_kind = tok.value
         elif has_verb and tok.kind in (NOUN, WORD, PRON, ONE, THAT):
             content_after_verb = True
         if tok.kind == REL and (has_verb or content_after_verb):
@@ -934,13 +931,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
 # ----------------------------------------------------------------------------------------
 
 class ParseFailure(Exception):
-    """Internal: a clause cannot become a primitive; the message is the Program error."""
-
-
-@dataclass(frozen=True)
-class _Built:
-    prims: list[PrimitiveQuery]
-    cue: str | None
+    """Internal: the instruction cannot become a program; the message is the Program's
+    ``error``. Never escapes :meth:`OfflineParser.parse`."""
 
 
 class OfflineParser:
@@ -1128,7 +1120,8 @@ class OfflineParser:
         if verb_cls == "place" and not any(not l.spec.source for l in links):
             nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
             if nxt is not None and nxt.boundary == "gap" and nxt.links:
-                links = links + [l for l in nxt.links if not l.spec.source]  # "put the apple and the pear in the bowl"
+                # "put the apple and the pear in the bowl": the gapped clause's destination
+                links = links + [l for l in nxt.links if not l.spec.source]
         # superlative adjective: "the nearest cup to the plate" / "the farthest cup"
         if target_np is not None and target_np.sup:
             if links and links[0].spec.by_kind and len(links[0].nps) == 1:
@@ -1155,7 +1148,7 @@ class OfflineParser:
                     target = ObjectPhrase(ref="held")
             else:
                 if last_target is None:
-                    raise ParseFailure("no target object found ('%s' has nothing to refer to)" % "it")
+                    raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
                 target = last_target
         else:
             target = self._phrase(target_np, last_target)
@@ -1165,8 +1158,9 @@ class OfflineParser:
         # a pronoun anchor names the previous target, unless "it" already is the target
         pron = previous if previous is not None and previous != target and not target_np.pron else None
         if not is_place:
-            prim = PrimitiveQuery("pick", target, tuple(self._anchors([l for l in links if not l.surface], one=one, pron=pron)),
-                                  tuple(dict.fromkeys(target_af + af)), constraints=("graspable",))
+            anchors = self._anchors([l for l in links if not l.surface], one=one, pron=pron)
+            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(dict.fromkeys(target_af + af)),
+                                  constraints=("graspable",))
             return [(prim, cues)], last_target
         # place: split the chain into target locatives / sources and the destination chain
         if any(not l.surface for l in links if not l.spec.source):
@@ -1188,8 +1182,8 @@ class OfflineParser:
         constraint = "containment" if rel0 == "in" else "support" if rel0 == "on" else "placeable"
         if not target.is_held_ref and (locatives or target_af):
             locs = [_Link(l.relation, l.nps, l.attach if k else "target", l.spec) for k, l in enumerate(locatives)]
-            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one, pron=pron)), tuple(dict.fromkeys(target_af)),
-                                  constraints=("graspable",))
+            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one, pron=pron)),
+                                  tuple(dict.fromkeys(target_af)), constraints=("graspable",))
             place = PrimitiveQuery("place", ObjectPhrase(ref="held"), anchors, tuple(dict.fromkeys(dest_af + af)),
                                    constraints=(constraint,))
             return [(pick, cues), (place, cues)], last_target
@@ -1214,9 +1208,3 @@ def parse_offline(instruction: str) -> Program:
     """Parse with the shared offline parser."""
     return default_parser().parse(instruction)
 
-
-def timed_parse(instruction: str) -> tuple[Program, float]:
-    """(program, seconds) for one offline parse; used by the benchmark."""
-    t0 = time.perf_counter()
-    prog = parse_offline(instruction)
-    return prog, time.perf_counter() - t0
