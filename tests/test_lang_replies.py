@@ -50,6 +50,7 @@ def test_relation_answer_keeps_anchor_attributes():
     ("the red one", "color", "red"), ("red", "color", "red"), ("the grey one", "color", "gray"),
     ("the small one", "size", "small"), ("the big one", "size", "large"), ("the wooden one", "material", "wood"),
     ("the big red one", "color", "red"), ("the mug", "category", "mug"), ("the blue mug", "color", "blue"),
+    ("I mean the red one", "color", "red"), ("I was referring to the mug", "category", "mug"),
 ])
 def test_attribute_answers(text, key, value):
     assert parse_reply(text) == AttributeAnswer(key, value)

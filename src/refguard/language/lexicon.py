@@ -485,6 +485,10 @@ FILLER_PHRASES = (
     "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
     "upside down", "right side up", "the right way up", "standing up", "lying down", "on its side",
     "needs to", "need to", "has to", "have to", "ought to", "is to", "are to", "supposed to",
+    "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
+    "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
+    "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
+    "the right one is", "the one i mean is", "the one i want is",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",

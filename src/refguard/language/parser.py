@@ -900,6 +900,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     if v is None:
         ch = _Chunker(body, lex)
         ch.skip(FILLER, MARKER, STOP, AND, PARTICLE, ME)
+        if ch.peek() is not None and ch.peek().kind == WORD and ch.peek(1) is not None \
+                and ch.peek(1).kind in (DET, THAT, PRON):
+            ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun
         first = ch.peek()
         c.starts_with_rel = first is not None and first.kind in (REL, AF)
         c.target = ch.np()
