@@ -13,7 +13,8 @@ import numpy as np
 from .contract import Option, TaskContract
 from .frames import ROBOT
 from .graph import SceneGraph
-from .language.query import (AnchorFreeAnswer, AnchorPhrase, Answer, AttributeAnswer, FrameAnswer,
+from .relations import anchor_free
+from .language.query import (AnchorFreeAnswer, Answer, AttributeAnswer, FrameAnswer,
                              OptionAnswer, PrimitiveQuery, RejectAnswer, RelationAnswer, UnclearAnswer)
 
 
@@ -107,8 +108,8 @@ def apply_answer(contract: TaskContract, answer: Answer, scene) -> PrimitiveQuer
             k = int(np.argmax(sign * P[:, axis]))
         elif answer.relation == "middle":
             k = int(np.argmin(np.abs(P[:, 0] - np.median(P[:, 0]))))
-        else:  # center
-            c = g.centre[:, :2].mean(axis=0)
-            k = int(np.argmin(np.linalg.norm(g.centre[idx, :2] - c, axis=1)))
+        else:  # center: the same reference point as relations.anchor_free
+            lp = anchor_free(g, "center", np.array(idx), [frame])
+            k = int(np.argmax(lp[0]))
         return _restrict_to_option(q, opts[k])
     raise Unclear(f"unsupported answer {type(answer).__name__}")

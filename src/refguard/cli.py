@@ -47,6 +47,10 @@ def read_jsonl(path: str) -> Iterable[tuple[int, Any, str | None]]:
                 yield n, json.loads(line), None
             except json.JSONDecodeError as e:
                 yield n, None, f"line {n}: not valid JSON: {e.msg}"
+            except RecursionError:
+                yield n, None, f"line {n}: nested too deeply"
+            except ValueError as e:  # e.g. an integer literal with too many digits
+                yield n, None, f"line {n}: not a usable JSON value: {e}"
 
 
 # ----------------------------------------------------------------------------------------
@@ -190,7 +194,7 @@ def cmd_ground(args) -> int:
     try:
         scene = load_scene(args.scene)
     except SceneError as e:
-        return _fail(f"scene: {e}")
+        return _fail(str(e) if e.field.startswith("scene") else f"scene: {e}")
     try:
         if args.interactive:
             result = _interactive(scene, args.instruction, cfg, args.parser, ask=_ask_terminal, out=sys.stderr)

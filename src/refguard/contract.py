@@ -196,21 +196,26 @@ def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | N
             f"{what}: {q.anchors[0].relation.replace('_', ' ')} the {subject} {phrases[0]}" + "".join(
                 f", or {p}" for p in phrases[1:]) + "?"
         return text, tuple(Option("frame", f, frame_phrase(f)) for f in seen)
-    # object options: which variable?
-    if reason == "anchor-ambiguous" and isinstance(ambiguous_var, int) and ambiguous_var > 0:
-        var = ambiguous_var
-    elif reason == "anchor-ambiguous" and q.action == "place":
-        var = ref
-    else:
-        var = ref if reason != "anchor-ambiguous" else next(
-            (v for v in range(1, len(t.variables)) if len(t.variables[v].candidates) > 1), ref)
-    objs: list[int] = []
-    for r in order:
-        k = int(t.rows[r, var])
-        if k not in objs:
-            objs.append(k)
-        if len(objs) == max_options:
-            break
+    # object options: the variable the diagnosis named, else the first one the top rows split
+    def options_of(v: int) -> list[int]:
+        objs: list[int] = []
+        for r in order:
+            k = int(t.rows[r, v])
+            if k not in objs:
+                objs.append(k)
+            if len(objs) == max_options:
+                break
+        return objs
+
+    tried = [ambiguous_var] if isinstance(ambiguous_var, int) and not isinstance(ambiguous_var, bool) else []
+    tried += [ref] + [v for v in range(len(t.variables)) if v != ref]
+    var, objs = ref, []
+    for v in tried:
+        if 0 <= v < len(t.variables):
+            objs = options_of(v)
+            if len(objs) >= 2:
+                var = v
+                break
     if len(objs) < 2:
         return None, ()
     descs = _describe_set(t, objs)
@@ -222,8 +227,16 @@ def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | N
         noun = q.anchors[var - 1].phrase.describe()
         kind, aidx = "anchor", var - 1
     listed = ", ".join(f"the one {d}" for d in descs[:-1]) + f", or the one {descs[-1]}"
+    view = " (from the robot's view)" if any(w in " ".join(descs) for w in ("left", "right", "front", "back")) else ""
     if q.action == "place" and var == 1:
-        text = f"Which {noun} should I put it {RELATION_TEXT.get(q.anchors[0].relation, 'at')}: {listed}?"
+        text = f"Which {noun} should I put it {RELATION_TEXT.get(q.anchors[0].relation, 'at')}: {listed}{view}?"
     else:
-        text = f"Which {noun} do you mean: {listed}?"
+        text = f"Which {noun} do you mean: {listed}{view}?"
     return text, tuple(Option(kind, g.ids[k], d, aidx) for k, d in zip(objs, descs))
+
+
+def fallback_question(t: HypothesisTable) -> str:
+    """A question for a split the options cannot name (every top row has the same objects)."""
+    q = t.query
+    subject = q.target.describe() if q.action == "pick" or not q.target.is_held_ref else q.anchors[0].phrase.describe()
+    return f"I am not sure which {subject} you mean. Could you describe it another way?"

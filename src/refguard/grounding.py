@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .contract import TaskContract, build_question, report_rows
+from .contract import TaskContract, build_question, fallback_question, report_rows
 from .errors import QueryError
 from .evidence import Matcher, object_evidence
 from .graph import SceneGraph
@@ -106,6 +106,8 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
     if dec.decision == "clarify" and diag is not None:
         var = diag.ambiguous_var if dec.reason == diag.ambiguity else diag.nae_var
         question, options = build_question(table, dec.reason, var)
+        if question is None:
+            question = fallback_question(table)
     constraints = tuple(query.constraints) or (("graspable",) if query.action == "pick" else ())
     return TaskContract(
         action=query.action, decision=dec.decision, reason=dec.reason, target=target, referent=referent,

@@ -74,9 +74,11 @@ def frame_prior(scene, query: PrimitiveQuery, cfg: TableConfig = TableConfig()) 
 
     Explicit cue -> its frame (``user`` reads in the user frame when a user pose is
     known, else the external camera; ``camera`` -> the ``external`` camera, else the
-    first). Unspecified cue with a directional relation -> uniform over the viewer
-    frames the scene offers: robot, user (if posed), and the external-or-first camera.
-    No directional relation -> the single robot frame (geometry is frame-free).
+    first). Unspecified cue with a directional relation -> uniform over the two readings a
+    speaker can mean: the robot's view and the human view (the user frame when posed,
+    else the external camera standing in for it, as the paper does). A camera that is not
+    the human view enters only when named. No directional relation -> the single robot
+    frame (geometry is frame-free).
     """
     cue = query.frame_cue
     allowed = query.restrict_frames
@@ -100,11 +102,9 @@ def frame_prior(scene, query: PrimitiveQuery, cfg: TableConfig = TableConfig()) 
     else:
         chosen = None
     viewer = [ROBOT]
-    if scene.user is not None:
-        viewer.append(USER)
-    cam = scene.default_camera_frame()
-    if cam is not None:
-        viewer.append(cam)
+    human = scene.human_view_frame()
+    if human is not None:
+        viewer.append(human)
     if allowed is not None:
         viewer = [f for f in viewer if f in allowed] or [f for f in scene.frames() if f in allowed]
         if chosen is not None and chosen not in allowed:
@@ -420,7 +420,7 @@ def belief_stats(belief: dict[str, float]) -> BeliefStats:
     p = np.sort(p)[::-1]
     p1 = float(p[0])
     p2 = float(p[1]) if p.size > 1 else 0.0
-    H = float(-(p * np.log(p)).sum())
+    H = max(float(-(p * np.log(p)).sum()), 0.0) + 0.0  # no -0.0 in the JSON
     Hbar = H / math.log(p.size) if p.size > 1 else 0.0
     Hbar = min(max(Hbar, 0.0), 1.0)
     return BeliefStats(p1, p2, H, Hbar, 0.5 * p1 + 0.5 * (1.0 - Hbar), int(p.size))

@@ -41,6 +41,7 @@ class RelationConfig:
     between:   p = sigmoid(t / s) sigmoid((1 - t) / s) * exp(-d_perp / between_scale)
     leftmost etc.: p = exp(-(best - l_i) / extreme_scale) over the phrase's candidates
     middle:    p = exp(-|l_i - median| / extreme_scale); center: like closest, to the centroid
+               of the objects within ``reach`` of the robot base
     """
 
     near_scale: float = 0.06
@@ -53,6 +54,7 @@ class RelationConfig:
     between_scale: float = 0.05
     between_t_scale: float = 0.06
     extreme_scale: float = 0.03
+    reach: float = 0.85
     p_impossible: float = 1e-4
 
 
@@ -149,7 +151,11 @@ def anchor_free(g: SceneGraph, relation: str, a: np.ndarray, frames: Sequence[st
     if len(a) == 0:
         return out
     if relation == "center":
-        c = g.centre[:, :2].mean(axis=0) if g.n else np.zeros(2)
+        # the centre of the tabletop scene: centroid of the objects within the arm's reach
+        # (objects far off the table must not drag it), all objects if none is in reach
+        xy = g.centre[:, :2]
+        near = np.linalg.norm(xy, axis=1) <= cfg.reach
+        c = xy[near].mean(axis=0) if near.any() else xy.mean(axis=0)
         d = np.linalg.norm(g.centre[a, :2] - c, axis=1)
         out[0] = _log(np.exp(-(d - d.min()) / cfg.extreme_scale))
         return out

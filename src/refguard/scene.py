@@ -210,7 +210,12 @@ class Scene:
 # ----------------------------------------------------------------------------------------
 
 def _is_number(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+    if not isinstance(v, (int, float)) or isinstance(v, bool):
+        return False
+    try:
+        return math.isfinite(float(v))
+    except OverflowError:  # an int too large for a float
+        return False
 
 
 def _number(v: Any, field_: str, *, lo: float | None = None, hi: float | None = None,
@@ -227,14 +232,26 @@ def _number(v: Any, field_: str, *, lo: float | None = None, hi: float | None = 
     return v
 
 
-def _vector(v: Any, n: int, field_: str, *, positive: bool = False) -> tuple[float, ...]:
+#: Largest coordinate or size accepted (m): a tabletop scene lies well within it, and
+#: larger values only overflow the geometry.
+MAX_METRES = 1.0e4
+
+
+def _vector(v: Any, n: int, field_: str, *, positive: bool = False, bound: float | None = None) -> tuple[float, ...]:
     if not isinstance(v, (list, tuple)) or len(v) != n:
         raise SceneError(field_, f"expected a list of {n} numbers, got {_show(v)}")
-    return tuple(_number(x, f"{field_}[{i}]", positive=positive) for i, x in enumerate(v))
+    lo = None if bound is None else -bound
+    return tuple(_number(x, f"{field_}[{i}]", positive=positive, lo=None if positive else lo, hi=bound)
+                 for i, x in enumerate(v))
 
 
 def _show(v: Any) -> str:
-    s = json.dumps(v) if not isinstance(v, float) else repr(v)
+    try:
+        s = json.dumps(v) if not isinstance(v, float) else repr(v)
+    except (RecursionError, ValueError, TypeError):
+        s = type(v).__name__
+    if isinstance(v, int) and not isinstance(v, bool) and len(s) > 40:
+        return "an integer too large for a float"
     return s if len(s) <= 40 else s[:37] + "..."
 
 
@@ -270,8 +287,8 @@ def parse_object(d: Any, where: str) -> ObjectNode:
         if isinstance(v, bool) or not isinstance(v, (str, int, float)):
             raise SceneError(f"{where}.attributes.{k}", f"expected a string, got {_show(v)}")
         attrs.append((str(k).lower(), str(v).strip().lower()))
-    position = _vector(d["position"], 3, f"{where}.position")
-    size = _vector(d["size"], 3, f"{where}.size", positive=True)
+    position = _vector(d["position"], 3, f"{where}.position", bound=MAX_METRES)
+    size = _vector(d["size"], 3, f"{where}.size", positive=True, bound=MAX_METRES)
     yaw = _number(d.get("yaw", 0.0), f"{where}.yaw")
     conf = _number(d.get("confidence", 1.0), f"{where}.confidence", lo=0.0, hi=1.0)
     vis = _number(d.get("visibility", 1.0), f"{where}.visibility", lo=0.0, hi=1.0)
@@ -343,7 +360,7 @@ def parse_scene(data: Any) -> Scene:
             raise SceneError("user.position", "is required")
         if "yaw" not in u:
             raise SceneError("user.yaw", "is required")
-        user = UserPose(_vector(u["position"], 3, "user.position"), _number(u["yaw"], "user.yaw"))
+        user = UserPose(_vector(u["position"], 3, "user.position", bound=MAX_METRES), _number(u["yaw"], "user.yaw"))
     if "objects" not in data:
         raise SceneError("objects", "is required")
     objs_raw = data["objects"]
@@ -370,4 +387,8 @@ def load_scene(path: str | Path) -> Scene:
         data = json.loads(text)
     except json.JSONDecodeError as e:
         raise SceneError("scene", f"{p} is not valid JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
+    except RecursionError:
+        raise SceneError("scene", f"{p} is nested too deeply to be a scene") from None
+    except ValueError as e:  # e.g. an integer literal with more digits than Python converts
+        raise SceneError("scene", f"{p} is not a usable JSON document: {e}") from None
     return parse_scene(data)
