@@ -246,6 +246,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_ground(sub)
     _optional("refguard.bench.cli", "add_bench_command", sub)
     _optional("refguard.sim.cli", "add_sim_commands", sub)
+    _optional("refguard.runtime.cli", "add_run_command", sub)
     _optional("refguard.eval.cli", "add_eval_commands", sub)
     return p
 
