@@ -416,3 +416,20 @@ def test_runtime_public_names_and_light_import():
             "print(','.join(bad))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == ""
+
+
+def test_relation_question_splits_by_landmark_and_is_answered():
+    # four peppers of one colour; three options cannot name them all, landmarks can
+    w = world(o("pepper_1", "pepper", 0.40, 0.25, "red"), o("pepper_2", "pepper", 0.40, 0.14, "red"),
+              o("pepper_3", "pepper", 0.62, -0.12, "red"), o("pepper_4", "pepper", 0.62, -0.23, "red"),
+              o("plate_1", "plate", 0.40, 0.02, size=(0.12, 0.12, 0.018)), o("bowl_1", "bowl", 0.62, 0.01, size=(0.12, 0.12, 0.06)))
+    c = _contract(w, "Pick the pepper.")
+    qs = {q.kind: q for q in candidate_questions(c)}
+    rq = qs["relation"]
+    assert [op.description for op in rq.options] == ["the one near the plate", "the one near the bowl"] or \
+        [op.description for op in rq.options] == ["the one near the bowl", "the one near the plate"]
+    assert 0 < rq.gain < referent_entropy(c.table)
+    user = SimulatedUser(_GT(w), EpisodeTruth([Intent("pepper_2", "pepper_2")]))
+    assert user.ask(rq) == "the one near the plate"
+    user = SimulatedUser(_GT(w), EpisodeTruth([Intent("pepper_1", "pepper_1")]))
+    assert user.ask(rq) == "none of them"  # pepper_1 is not near either landmark

@@ -42,7 +42,8 @@ from ..errors import ConfigError, QueryError
 from ..evidence import Matcher
 from ..grounding import GroundingConfig, apply_execution, ground_primitive
 from ..hypotheses import TableConfig
-from ..language.query import AttributeAnswer, OptionAnswer, PrimitiveQuery, Program
+from ..language.query import (AnchorPhrase, AttributeAnswer, ObjectPhrase, OptionAnswer, PrimitiveQuery, Program,
+                              RelationAnswer)
 from ..policy import PolicyConfig
 from ..scene import Scene
 from .env import Env, Outcome
@@ -148,11 +149,16 @@ class _Final:
 
 
 def _attribute_option(answer, question: Question):
-    """An ordinal reply to an attribute question names an attribute value."""
-    if question.kind == "attribute" and isinstance(answer, OptionAnswer) and 0 <= answer.index < len(question.options):
-        desc = question.options[answer.index].description  # "the red one"
+    """An ordinal reply to an attribute or relation question names the value or the
+    landmark of that option ("the first one" -> "the red one" / "the one near the plate")."""
+    if not (isinstance(answer, OptionAnswer) and 0 <= answer.index < len(question.options)):
+        return answer
+    desc = question.options[answer.index].description
+    if question.kind == "attribute":  # "the red one"
         value = desc[len("the "):-len(" one")] if desc.startswith("the ") and desc.endswith(" one") else desc
         return AttributeAnswer(question.attribute or "color", value)
+    if question.kind == "relation" and desc.startswith("the one near the "):
+        return RelationAnswer(AnchorPhrase(ObjectPhrase(desc[len("the one near the "):]), "near"))
     return answer
 
 

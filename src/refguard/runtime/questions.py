@@ -2,9 +2,10 @@
 
 Every candidate question partitions the rows of the hypothesis table by what its answer
 would say: the frame (a frame question), the object of one variable (a which-target or
-which-anchor question, options from :func:`refguard.contract.build_question`), or an
-attribute value of the referent ("the red one or the yellow one?"). With w_h the row
-weights, ref(h) the referent of row h and A the answer,
+which-anchor question, options from :func:`refguard.contract.build_question`), an
+attribute value of the referent ("the red one or the yellow one?"), or the landmark the
+referent is near (a relation question: "the one near the plate or the one near the
+bowl?"). With w_h the row weights, ref(h) the referent of row h and A the answer,
 
     P(A = a)     = sum_{h in a} w_h                       (the answer is truthful)
     H(B_T | a)   = entropy of the referent marginal over the rows consistent with a
@@ -26,7 +27,7 @@ import numpy as np
 from ..contract import Option, TaskContract, build_question
 from ..hypotheses import HypothesisTable
 
-KINDS = ("frame", "target", "anchor", "attribute")
+KINDS = ("frame", "target", "anchor", "attribute", "relation")
 _REASON_KIND = {"frame-ambiguous": "frame", "target-ambiguous": "target", "anchor-ambiguous": "anchor"}
 ATTRIBUTE_KEYS = ("color", "size", "material")
 
@@ -35,7 +36,7 @@ ATTRIBUTE_KEYS = ("color", "size", "material")
 class Question:
     """A clarification question with the options it names.
 
-    ``kind``: ``frame``, ``target``, ``anchor`` or ``attribute``. ``positions``: the
+    ``kind``: ``frame``, ``target``, ``anchor``, ``attribute`` or ``relation``. ``positions``: the
     perceived position of each option's object (None for frame options), so a user
     interface can point at them. ``attribute``: the key asked about, for attribute
     questions. ``gain``: expected entropy reduction (nats); ``entropy``: H(B_T) before.
@@ -165,6 +166,55 @@ def _attribute_question(table: HypothesisTable, key: str, max_options: int):
     return text, opts, labels
 
 
+def _relation_question(table: HypothesisTable, max_options: int, *, near_gap: float = 0.10):
+    """(text, options, labels) telling the referent candidates apart by the landmark each
+    is near ("the one near the plate, or the one near the bowl?"), or None.
+
+    A landmark is an object of another category than the candidates, unique in the scene
+    (so "the plate" names it); a candidate's cell is its nearest landmark within
+    ``near_gap`` (m, surface gap)."""
+    q = table.query
+    g = table.graph
+    ref = table.referent_var
+    b = np.bincount(table.rows[:, ref], weights=table.weight, minlength=g.n)
+    order = [int(k) for k in np.argsort(-b, kind="stable") if b[k] > 0]
+    cand_cats = {g.scene.objects[k].category for k in order}
+    cats = [o.category for o in g.scene.objects]
+    marks = [j for j, o in enumerate(g.scene.objects)
+             if o.category not in cand_cats and cats.count(o.category) == 1 and o.id != g.scene.held]
+    if not marks or len(order) < 2:
+        return None
+    gap = g.gap_block(np.array(order), np.array(marks))  # (|order|, |marks|)
+    near: dict[int, int] = {}
+    for r, k in enumerate(order):
+        j = int(np.argmin(gap[r]))
+        if gap[r, j] <= near_gap:
+            near[k] = marks[j]
+    chosen: list[int] = []
+    rep: dict[int, int] = {}
+    for k in order:
+        m = near.get(k)
+        if m is not None and m not in rep:
+            rep[m] = k
+            chosen.append(m)
+        if len(chosen) == max_options:
+            break
+    if len(chosen) < 2:
+        return None
+    kind, aidx = ("target", None) if ref == 0 else ("anchor", 0)
+    words = [f"the one near the {g.scene.objects[m].category}" for m in chosen]
+    opts = tuple(Option(kind, g.ids[rep[m]], w, aidx) for m, w in zip(chosen, words))
+    phrase = q.target if ref == 0 else q.anchors[0].phrase
+    listed = ", ".join(words[:-1]) + f", or {words[-1]}"
+    if q.action == "place":
+        text = f"Which {phrase.describe()} should I put it {q.anchors[0].relation.replace('_', ' ')}: {listed}?"
+    else:
+        text = f"Which {phrase.describe()} do you mean: {listed}?"
+    mi = {m: c for c, m in enumerate(chosen)}
+    labels = np.array([mi.get(near.get(int(x), -1), -1) for x in table.rows[:, ref]], dtype=int)
+    return text, opts, labels
+
+
 def candidate_questions(contract: TaskContract, *, max_options: int = 3) -> list[Question]:
     """Every question the table supports, each with its expected gain."""
     t = contract.table
@@ -200,6 +250,11 @@ def candidate_questions(contract: TaskContract, *, max_options: int = 3) -> list
         text, opts, labels = aq
         out.append(Question(text, "attribute", opts, _positions(t, opts), expected_gain(t, labels, len(opts)), H0,
                             ref, key))
+    rq = _relation_question(t, max_options)
+    if rq is not None:
+        text, opts, labels = rq
+        out.append(Question(text, "relation", opts, _positions(t, opts), expected_gain(t, labels, len(opts)), H0,
+                            ref, "near"))
     return out
 
 

@@ -33,13 +33,44 @@ log = logging.getLogger(__name__)
 
 
 class SimKinematics:
-    """Reachability of a top-down TCP pose by the UF850's wrist-centre shell
-    (:func:`refguard.sim.ik.within_reach`)."""
+    """Reachability of a top-down TCP pose on the simulated UF850: the wrist-centre shell
+    test (:func:`refguard.sim.ik.within_reach`) first, then an inverse-kinematics solve
+    from the home posture (:class:`refguard.sim.ik.ArmIK`, ``max_iters`` iterations, 1 mm
+    and 0.01 rad tolerance). Answers are cached per 5 mm / 0.05 rad cell. ``ik=False``
+    keeps only the shell test."""
+
+    def __init__(self, *, ik: bool = True, max_iters: int = 150):
+        self.ik = ik
+        self.max_iters = max_iters
+        self._solver = None
+        self._cache: dict[tuple[int, int, int, int], bool] = {}
+        self.solves = 0
 
     def reachable(self, position, yaw: float = 0.0) -> bool:
         from ..sim.ik import top_down_rotation, within_reach
-        R = top_down_rotation(float(yaw) + math.pi / 2)
-        return bool(within_reach(np.asarray(position, dtype=float), R[:, 2]))
+        p = np.asarray(position, dtype=float)
+        tool_yaw = float(yaw) + math.pi / 2  # the jaws close along the tool y axis
+        R = top_down_rotation(tool_yaw)
+        if not within_reach(p, R[:, 2]):
+            return False
+        if not self.ik:
+            return True
+        key = (int(round(p[0] / 0.005)), int(round(p[1] / 0.005)), int(round(p[2] / 0.005)),
+               int(round((tool_yaw % math.pi) / 0.05)))
+        hit = self._cache.get(key)
+        if hit is not None:
+            return hit
+        if self._solver is None:
+            from ..sim.ik import ArmIK
+            self._solver = ArmIK()
+        from ..sim.world import HOME_QPOS
+        self.solves += 1
+        ok = bool(self._solver.solve(p, R, HOME_QPOS, max_iters=self.max_iters).ok)
+        if not ok:  # the gripper is symmetric: the same grasp with the tool turned by pi
+            ok = bool(self._solver.solve(p, top_down_rotation(tool_yaw + math.pi), HOME_QPOS,
+                                         max_iters=self.max_iters).ok)
+        self._cache[key] = ok
+        return ok
 
 
 def _catalog_name(label: str) -> str:

@@ -168,6 +168,8 @@ class SimulatedUser:
             if v is not None and f"the {v} one" in values:
                 return f"the {v} one"
             return "none of them"
+        if question.kind == "relation":
+            return self._relation_reply(question, want, gt)
         if want not in mapped:
             return "none of them"
         k = mapped.index(want)
@@ -178,6 +180,23 @@ class SimulatedUser:
         if self.order == "preference":
             return valid[0][1]
         return valid[int(self.rng.integers(len(valid)))][1]
+
+    def _relation_reply(self, question: Question, want: str, gt: Scene) -> str:
+        """Name the offered landmark the intended object is nearest to (if near one)."""
+        table = [o for o in gt.objects if o.id != gt.held]
+        g = SceneGraph(Scene(objects=tuple(table), cameras=gt.cameras, user=gt.user))
+        if want not in g.index:
+            return "none of them"
+        best = None
+        for o in question.options:
+            cat = o.description[len("the one near the "):] if o.description.startswith("the one near the ") else None
+            marks = [j for j, x in enumerate(table) if x.category == cat]
+            if not marks:
+                continue
+            gap = float(g.gap_block([g.index[want]], marks).min())
+            if gap <= self.landmark_gap and (best is None or gap < best[0]):
+                best = (gap, o.description)
+        return best[1] if best is not None else "none of them"
 
     def _wanted(self, question: Question, intent: Intent) -> str | None:
         if question.about_referent:
