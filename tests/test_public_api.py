@@ -13,7 +13,7 @@ def test_every_public_name_imports():
 
 
 def test_import_is_light():
-    code = ("import sys, refguard; heavy = [m for m in ('mujoco', 'mink', 'matplotlib', 'PIL', 'rich', 'torch')"
+    code = ("import sys, refguard; heavy = [m for m in ('numpy', 'mujoco', 'mink', 'matplotlib', 'PIL', 'rich', 'torch')"
             " if m in sys.modules]; print(','.join(heavy))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""

@@ -7,31 +7,49 @@ Ground an instruction against a scene without committing early::
     for contract in result.primitives:
         print(contract.decision, contract.reason, contract.target, contract.question)
 
-The names below are the public API; everything else is reachable through its module.
-Importing refguard loads numpy and the core only (no simulator, no global state changes).
+The names in ``__all__`` are the public API; everything else is reachable through its
+module. Names load on first use (PEP 562), so ``import refguard`` is instant, changes no
+global state, and ``refguard parse`` never loads numpy.
 """
 
-from .clarify import Rejected, Unclear, apply_answer
-from .contract import Hypothesis, Option, TaskContract
-from .errors import ConfigError, QueryError, RefguardError, SceneError
-from .evidence import EvidenceConfig, LexiconMatcher, Matcher
-from .graph import SceneGraph
-from .grounding import (STRATEGIES, GroundingConfig, GroundingResult, apply_execution, ground,
-                        ground_primitive, ground_program)
-from .hypotheses import HypothesisTable, TableConfig, build_table
-from .language import parse, parse_reply
-from .language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program
-from .policy import PolicyConfig, decide
-from .relations import RelationConfig
-from .scene import ObjectNode, Scene, load_scene, parse_scene
+from __future__ import annotations
+
+import importlib
+from typing import Any
 
 __version__ = "0.1.0"
 
-__all__ = [
-    "AnchorPhrase", "ConfigError", "EvidenceConfig", "GroundingConfig", "GroundingResult", "Hypothesis",
-    "HypothesisTable", "LexiconMatcher", "Matcher", "ObjectNode", "ObjectPhrase", "Option", "PolicyConfig",
-    "PrimitiveQuery", "Program", "QueryError", "RefguardError", "Rejected", "RelationConfig", "STRATEGIES",
-    "Scene", "SceneError", "SceneGraph", "TableConfig", "TaskContract", "Unclear", "apply_answer",
-    "apply_execution", "build_table", "decide", "ground", "ground_primitive", "ground_program", "load_scene",
-    "parse", "parse_reply", "parse_scene", "__version__",
-]
+_EXPORTS: dict[str, str] = {
+    # scene model and errors
+    "ObjectNode": "scene", "Scene": "scene", "load_scene": "scene", "parse_scene": "scene",
+    "RefguardError": "errors", "SceneError": "errors", "QueryError": "errors", "ConfigError": "errors",
+    # language
+    "parse": "language", "parse_reply": "language",
+    "AnchorPhrase": "language.query", "ObjectPhrase": "language.query", "PrimitiveQuery": "language.query",
+    "Program": "language.query",
+    # grounding core
+    "EvidenceConfig": "evidence", "LexiconMatcher": "evidence", "Matcher": "evidence",
+    "SceneGraph": "graph", "RelationConfig": "relations",
+    "HypothesisTable": "hypotheses", "TableConfig": "hypotheses", "build_table": "hypotheses",
+    "PolicyConfig": "policy", "decide": "policy",
+    "Hypothesis": "contract", "Option": "contract", "TaskContract": "contract",
+    "STRATEGIES": "grounding", "GroundingConfig": "grounding", "GroundingResult": "grounding",
+    "apply_execution": "grounding", "ground": "grounding", "ground_primitive": "grounding",
+    "ground_program": "grounding",
+    "Rejected": "clarify", "Unclear": "clarify", "apply_answer": "clarify",
+}
+
+__all__ = sorted(_EXPORTS) + ["__version__"]
+
+
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'refguard' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return __all__

@@ -71,6 +71,20 @@ def apply_answer(contract: TaskContract, answer: Answer, scene) -> PrimitiveQuer
         if answer.frame_cue == "unspecified":
             raise Unclear("no frame in the reply")
         return replace(q, frame_cue=answer.frame_cue, restrict_frames=None)
+    if isinstance(answer, AttributeAnswer) and answer.key == "category":
+        # "the mug": a new head noun for the phrase the question was about
+        def recat(ph):
+            return replace(ph, category=answer.value)
+        if asked_kind == "anchor" and opts and opts[0].anchor_index is not None:
+            k = opts[0].anchor_index
+            anchors = list(q.anchors)
+            anchors[k] = replace(anchors[k], phrase=recat(anchors[k].phrase))
+            return replace(q, anchors=tuple(anchors))
+        if q.action == "place" and (q.target.is_held_ref or asked_kind != "target"):
+            anchors = list(q.anchors)
+            anchors[0] = replace(anchors[0], phrase=recat(anchors[0].phrase))
+            return replace(q, anchors=tuple(anchors))
+        return replace(q, target=recat(q.target))
     if isinstance(answer, AttributeAnswer):
         if asked_kind == "anchor" and opts[0].anchor_index is not None:
             k = opts[0].anchor_index

@@ -30,6 +30,9 @@ from .scene import ObjectNode
 
 NEG_INF = -np.inf
 
+#: Head nouns that name no category ("the object", "that thing"): they match every label.
+GENERIC_CATEGORIES = frozenset({"object", "thing", "item", "one"})
+
 
 class Matcher(Protocol):
     """Scores a phrase's words against a detector's words, each in [0, 1]."""
@@ -142,6 +145,8 @@ class LexiconMatcher:
         return hit
 
     def _category_score(self, phrase: str, label: str) -> float:
+        if normalise_words(phrase) in GENERIC_CATEGORIES:
+            return 1.0  # "the thing", "the object": any detected object
         a, b = self.canonical(phrase), self.canonical(label)
         if a == b:
             return 1.0

@@ -369,13 +369,15 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         lp_b = _place_at(D, [vr + 1, k1 + 2, k2 + 2], lp)
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
+    # anchor-free constraints qualify the pick target, or a place's destination
+    af_var = 1 if is_place else 0
     for r in query.anchor_free:
         af_frames = frames
         if query.answer_frame is not None and query.answer_frame in g.scene.frames():
             af_frames = [query.answer_frame] * F
-        lp = rel.anchor_free(g, r, variables[0].candidates, af_frames, rc)
-        axes = [0, 1] if lp.shape[0] == F and r != "center" else [1]
-        lp_b = _place_at(D, axes, lp if axes == [0, 1] else lp[0])
+        lp = rel.anchor_free(g, r, variables[af_var].candidates, af_frames, rc)
+        axes = [0, af_var + 1] if lp.shape[0] == F and r != "center" else [af_var + 1]
+        lp_b = _place_at(D, axes, lp if len(axes) == 2 else lp[0])
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
 

@@ -97,9 +97,21 @@ def run_perf_command(args: argparse.Namespace) -> int:
 
 # ---------------------------------------------------------------------------------- registry
 
+def _add_parse_arguments(p: argparse.ArgumentParser) -> None:
+    from .parse_bench import add_arguments
+    add_arguments(p)
+
+
+def _run_parse(args: argparse.Namespace) -> int:
+    from .parse_bench import run
+    return run(args)
+
+
 BENCHMARKS: dict[str, BenchCommand] = {
     "perf": BenchCommand("grounding latency of ground_primitive against the per-row reference",
                          add_perf_arguments, run_perf_command),
+    "parse": BenchCommand("program exact match of the parser on the packaged evaluation set",
+                          _add_parse_arguments, _run_parse),
 }
 
 
