@@ -128,6 +128,24 @@ def test_isolated_counts_match_unoccluded_masks(world):
             assert n == pytest.approx(visible, rel=0.02 if max_side == 160 else 0.08), (oid, max_side)
 
 
+def test_isolated_counts_batched_equal_one_by_one(world):
+    """Several crops share one buffer read (packed on shelves, several batches when they
+    do not fit): each count equals the one from rendering that object alone."""
+    model, data, specs, r = world
+    geo = ObjectGeometry.of(model)
+    for cam in ("external", "wrist"):
+        T, intr = world_from_camera(model, data, cam), intrinsics_for(model, cam, 640, 480)
+        ks = list(range(len(geo.ids)))
+        regions = [projected_region(geo.world_corners(data, k), T, intr) for k in ks]
+        sets = [geo.geoms[k] for k in ks]
+        for max_side in (160, 400):  # 400: big crops force several batches
+            together = r.isolated_pixel_counts(data, cam, sets * 2, regions * 2, max_side=max_side)
+            alone = [r.isolated_pixel_counts(data, cam, [g], [reg], max_side=max_side)[0]
+                     for g, reg in zip(sets, regions)]
+            np.testing.assert_array_equal(together, alone * 2)
+            assert np.all(together > 0)
+
+
 def test_isolated_counts_include_the_part_outside_the_image():
     """A box half outside the image: the unoccluded count is about twice the visible one."""
     model, data, _ = build([spec("edge_1", "box", "box", (0.10, 0.10, 0.04), (0.5, 0.0, 0.02))])

@@ -288,12 +288,15 @@ class ObjectGeometry:
 def projected_region(corners_world: np.ndarray, world_from_cam: np.ndarray, intr: Intrinsics, *,
                      margin: int = 2, near: float = 0.02) -> tuple[int, int, int, int] | None:
     """Pixel box ``(u0, v0, u1, v1)`` containing the projection of the given 3D corners
-    (not clipped to the image); None if the box misses the image. If a corner is behind
-    (or within ``near`` of) the camera the whole image is returned."""
+    (not clipped to the image); None if the box misses the image or lies wholly behind
+    the camera. If only some corners are behind (or within ``near`` of) the camera the
+    whole image is returned."""
     if len(corners_world) == 0:
         return None
     uv, z = project(corners_world, world_from_cam, intr)
     W, H = intr.width, intr.height
+    if np.all(z <= near):
+        return None  # wholly behind the camera
     if np.any(z <= near):
         return (0, 0, W, H)
     u0 = int(math.floor(uv[:, 0].min())) - margin
@@ -567,13 +570,17 @@ class Perception:
     def _observe_camera(self, data, ci, cam, obs_seed, use, labels, prompts, corners, evidence, loose):
         geo, intr = self.geometry, self.intrinsics[cam]
         W, H = intr.width, intr.height
-        rv = self.renderer.render(data, cam)
         T = world_from_camera(self.model, data, cam)
-        instances = geo.lut[rv.geom_ids]
         regions_full: list = [None] * len(geo.ids)
         for k in use:
             regions_full[k] = projected_region(corners[k], T, intr)
         regions = tuple(_clip_region(r, W, H) for r in regions_full)
+        # no object projects into this view (a wrist camera looking away): skip segmentation
+        rv = self.renderer.render(data, cam, segmentation=any(r is not None for r in regions))
+        if rv.geom_ids is None:
+            instances = np.full((H, W), -1, dtype=np.int16)
+        else:
+            instances = geo.lut[rv.geom_ids]
         frame = Frame(cam, rv.rgb, rv.depth, instances, geo.ids, labels, regions)
         masks = self.segmenter.segment(frame, prompts)
         vis: dict[str, float] = {}

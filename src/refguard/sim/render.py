@@ -358,6 +358,27 @@ class CameraRenderer:
         z[raw <= 0.0] = 0.0  # cleared to the far plane: no surface
         return z
 
+    def _segment_render(self, scn: mujoco.MjvScene, rect: mujoco.MjrRect) -> None:
+        flags = scn.flags
+        flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
+        flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 1
+        try:
+            mujoco.mjr_render(rect, scn, self._con)
+        finally:
+            flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 0
+            flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = 0
+
+    def _count_batch(self, batch, counts: np.ndarray) -> None:
+        """Read back the packed crops and count each one's covered pixels / scale^2."""
+        if not batch:
+            return
+        used_h = max(y + h for _, _, y, _, h, _ in batch)
+        buf = np.empty((used_h, self.width, 3), np.uint8)
+        mujoco.mjr_readPixels(buf, None, mujoco.MjrRect(0, 0, self.width, used_h), self._con)
+        red = buf[..., 0]  # rows bottom-up, as GL stores them; ids 1..254 live in red
+        for k, x, y, w, h, scale in batch:
+            counts[k] = np.count_nonzero(red[y:y + h, x:x + w]) / (scale * scale)
+
     def _segment_pass(self, scn: mujoco.MjvScene, rect: mujoco.MjrRect, out: np.ndarray) -> None:
         flags = scn.flags
         flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = 1
@@ -427,10 +448,13 @@ class CameraRenderer:
             g = main.geoms[i]
             if g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
                 by_geom[g.objid] = i
-        intr = self.intrinsics(camera)
-        fx, fy, cx, cy = intr
+        fx, fy, cx, cy = self.intrinsics(camera)
         counts = np.zeros(len(geom_sets))
         iso = self._iso
+        # Crops are packed on shelves into the offscreen buffer and read back together, so a
+        # batch of objects costs one pixel read (the GPU sync) instead of one each.
+        batch: list[tuple[int, int, int, int, int, float]] = []  # (k, x, y, w, h, scale)
+        x = y = shelf = 0
         for k, (gset, region) in enumerate(zip(geom_sets, regions)):
             if region is None:
                 continue
@@ -440,14 +464,19 @@ class CameraRenderer:
             slots = [by_geom[g] for g in gset if g in by_geom]
             if not slots:
                 continue
-            iso.ngeom = 0
-            for j, s in enumerate(slots[: min(iso.maxgeom, 254)]):
-                _copy_geom(iso.geoms[j], main.geoms[s])
-                iso.geoms[j].segid = j
-            iso.ngeom = min(len(slots), iso.maxgeom, 254)
             scale = min(1.0, max_side / max(u1 - u0, v1 - v0))
-            w = max(1, int(round((u1 - u0) * scale)))
-            h = max(1, int(round((v1 - v0) * scale)))
+            w = min(self.width, max(1, int(round((u1 - u0) * scale))))
+            h = min(self.height, max(1, int(round((v1 - v0) * scale))))
+            if x + w > self.width:  # next shelf
+                x, y, shelf = 0, y + shelf, 0
+            if y + h > self.height:  # buffer full: read this batch back
+                self._count_batch(batch, counts)
+                batch, x, y, shelf = [], 0, 0, 0
+            n = min(len(slots), iso.maxgeom, 254)
+            for j, sl in enumerate(slots[:n]):
+                _copy_geom(iso.geoms[j], main.geoms[sl])
+                iso.geoms[j].segid = j
+            iso.ngeom = n
             for c in range(2):
                 src, dst = main.camera[c], iso.camera[c]
                 dst.pos[:] = src.pos
@@ -462,10 +491,11 @@ class CameraRenderer:
                 dst.frustum_center = 0.5 * (left + right)
                 dst.frustum_width = 0.5 * (right - left)
             iso.enabletransform = 0
-            buf = np.empty((h, w, 3), np.uint8)
-            self._segment_pass(iso, mujoco.MjrRect(0, 0, w, h), buf)
-            covered = int(np.count_nonzero(buf[..., 0]))  # ids 1..255 live in red
-            counts[k] = covered / (scale * scale)
+            self._segment_render(iso, mujoco.MjrRect(x, y, w, h))
+            batch.append((k, x, y, w, h, scale))
+            x += w
+            shelf = max(shelf, h)
+        self._count_batch(batch, counts)
         return counts
 
     def intrinsics(self, camera: str) -> tuple[float, float, float, float]:
