@@ -26,7 +26,9 @@ it does one scene update and two passes: a colour pass read back together with t
 buffer, and a segmentation pass (flat per-geom id colours). Depth is converted from the
 OpenGL depth buffer to metric z-depth along the optical axis; pixels with no surface get
 depth 0 (the RealSense convention for "no data"). Segmentation is returned as geom ids
-(``-1`` where no geom is seen).
+(``-1`` where no geom is seen). :meth:`CameraRenderer.isolated_pixel_counts` renders
+objects alone in small off-axis crops (for visibility), packed side by side in the
+framebuffer and read back together.
 
 Measured on the development machine (2 cores, Mesa llvmpipe, 640x480, no MSAA, no
 shadows, a small test scene, idle): about 17 ms per camera for colour + depth +
