@@ -92,13 +92,27 @@ def test_occluded_object_becomes_a_memory_node_and_is_replaced_when_seen_again()
     assert "det7" not in [x.id for x in s.objects]
 
 
-def test_missing_object_that_should_be_visible_is_dropped():
+def test_missing_object_that_should_be_visible_is_dropped_after_two_misses():
     w = world(o("lemon_1", "lemon", 0.42, 0.0), o("cup_1", "cup", 0.55, 0.2))
     mem = SceneMemory()
     mem.update(w)
-    rep = mem.update(Scene(objects=(w.get("cup_1"),), cameras=w.cameras))
+    gone = Scene(objects=(w.get("cup_1"),), cameras=w.cameras)
+    rep = mem.update(gone)  # one miss in plain view may be a missed detection
+    assert rep.memory == ("lemon_1",) and not rep.dropped
+    rep = mem.update(gone)
     assert rep.dropped and rep.dropped[0][0] == "lemon_1"
     assert [x.id for x in mem.scene().objects] == ["cup_1"]
+
+
+def test_a_moved_object_keeps_its_track():
+    w = world(o("lemon_1", "lemon", 0.42, 0.0), o("cup_1", "cup", 0.55, 0.2))
+    mem = SceneMemory()
+    mem.update(w)
+    moved = Scene(objects=(w.get("lemon_1"), replace(w.get("cup_1"), id="det3", position=(0.50, -0.20, 0.045))),
+                  cameras=w.cameras)
+    rep = mem.update(moved)
+    assert ("det3", "cup_1") in rep.matched and not rep.memory
+    assert mem.scene().get("cup_1").position[:2] == (0.50, -0.20)
 
 
 def test_memory_node_is_forgotten_after_max_missed():

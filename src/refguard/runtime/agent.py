@@ -65,7 +65,9 @@ class AgentConfig:
 
     max_questions / max_reobserve: per primitive (defaults 3 / 3). max_steps: grounding
     rounds per primitive before it defers (12). max_options: options per question (3).
-    parser: instruction parser (``offline`` or ``llm``).
+    parser: instruction parser (``offline`` or ``llm``). confirm_missing: before aborting
+    for ``missing-target`` / ``missing-anchor``, reobserve once (a missed detection looks
+    the same as a missing object; default True).
     """
 
     method: MethodConfig = field(default_factory=lambda: METHODS["refguard"])
@@ -79,6 +81,7 @@ class AgentConfig:
     max_steps: int = 12
     max_options: int = 3
     parser: str = "offline"
+    confirm_missing: bool = True
 
     def __post_init__(self):
         for name in ("max_questions", "max_reobserve", "max_steps", "max_options"):
@@ -316,7 +319,7 @@ class _Episode:
     def primitive(self, step: int, q: PrimitiveQuery) -> _Final:
         cfg, m = self.cfg, self.m
         questions = reobs = 0
-        hooked = False
+        hooked = confirmed = False
         visited: list[str] = [self.env.viewpoint.name]
         last: TaskContract | None = None
         for _ in range(cfg.max_steps):
@@ -376,6 +379,11 @@ class _Episode:
                             continue
                         out = self.execute(step, c, plan)  # type: ignore[arg-type]
                         return _Final("execute", c.reason, out.detail, c, plan, out, questions, reobs)
+            if decision == "abort" and reason in ("missing-target", "missing-anchor") and cfg.confirm_missing \
+                    and not confirmed and reobs < cfg.max_reobserve:
+                # a missed detection looks like a missing object: take one more look first
+                confirmed = True
+                decision, detail = "reobserve", f"{detail}; confirming with another view before aborting"
             if decision == "clarify":
                 if self.user is None or not m.interactive:
                     return _Final("clarify", reason, detail or "no user to ask", c, questions=questions,

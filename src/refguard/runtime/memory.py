@@ -12,8 +12,11 @@ Node identities in an observation are local to it (paper Section II-C); the runt
 - an unmatched track is kept as a **memory node** (``memory=True``) with confidence
   ``c * decay^k`` after k missed observations, unless (a) another detection now occupies
   its footprint, (b) the observation's cameras should have seen it (predicted visibility
-  >= ``absent_visibility`` given the current detections as occluders), or (c) it was
-  missed ``max_missed`` times: then it is dropped;
+  >= ``absent_visibility`` given the current detections as occluders) ``absent_after``
+  times in a row, or (c) it was missed ``max_missed`` times: then it is dropped;
+- a track the cameras should have seen, missing where it was while an unexplained
+  detection of the same kind appeared elsewhere, has **moved**: the track continues with
+  that detection (second assignment pass without a gate);
 - an unmatched detection starts a new track (its observation id, or a fresh one when
   that id is taken);
 - the picked object becomes an **in-gripper memory node** (``held``) and is not matched
@@ -53,7 +56,9 @@ class MemoryConfig:
     color_min: smallest colour score when both sides state a colour.
     decay: confidence factor per missed observation of a memory node.
     max_missed: a track missed this many times in a row is dropped.
-    absent_visibility: a missed track the cameras should have seen this well is dropped.
+    absent_visibility / absent_after: a track the cameras should have seen this well
+    (predicted visibility) is dropped after ``absent_after`` such misses in a row, unless
+    a compatible unexplained detection elsewhere shows that it moved.
     """
 
     gate: float = 0.06
@@ -63,6 +68,7 @@ class MemoryConfig:
     decay: float = 0.6
     max_missed: int = 3
     absent_visibility: float = 0.6
+    absent_after: int = 2
 
 
 def compatible(a: ObjectNode, b: ObjectNode, *, matcher: Matcher | None = None,
@@ -108,6 +114,7 @@ class Track:
     id: str
     node: ObjectNode
     missed: int = 0
+    visible_misses: int = 0
     held: bool = False
     expected: tuple[float, float, float] | None = None
     base_confidence: float = 1.0
@@ -190,7 +197,7 @@ class SceneMemory:
             if i in m:
                 d = dets[m[i]]
                 t.node = replace(d, id=t.id)
-                t.missed = 0
+                t.missed = t.visible_misses = 0
                 t.base_confidence = d.confidence
                 matched.append((d.id, t.id))
         unmatched_tracks = [t for i, t in enumerate(table_tracks) if i not in m]
@@ -199,23 +206,43 @@ class SceneMemory:
             C = np.array([d.position[:2] for d in dets]).reshape(-1, 2)
             H = np.array([d.size[:2] for d in dets]).reshape(-1, 2) / 2
             Y = np.array([d.yaw for d in dets])
+            free = [j for j in range(len(dets)) if j not in used]
+            visible_gone: list[tuple[Track, float]] = []
             for t, v in zip(unmatched_tracks, pred):
                 occupied = len(dets) > 0 and bool(
                     (point_box_distance(np.array(t.node.position[:2]), C, H, Y) < -0.005).any())
-                why = None
                 if occupied:
-                    why = "another object occupies its place"
+                    dropped.append((t.id, "another object occupies its place"))
+                    del self.tracks[t.id]
                 elif v >= cfg.absent_visibility:
-                    why = f"not detected although predicted visible ({v:.2f})"
+                    visible_gone.append((t, v))
                 elif t.missed + 1 >= cfg.max_missed:
-                    why = f"missed {t.missed + 1} times"
-                if why is not None:
-                    dropped.append((t.id, why))
+                    dropped.append((t.id, f"missed {t.missed + 1} times"))
                     del self.tracks[t.id]
                 else:
-                    if t.missed == 0:
-                        t.base_confidence = t.node.confidence
-                    t.missed += 1
+                    self._miss(t, visible=False)
+                    kept.append(t.id)
+            # an object that should have been seen where it was, while an unexplained
+            # detection of the same kind appeared elsewhere, has moved: continue its track
+            if visible_gone and free:
+                mm = match_nodes([t.node for t, _ in visible_gone], [dets[j] for j in free],
+                                 gates=[math.inf] * len(visible_gone), matcher=self.matcher, config=cfg)
+                for i, jj in sorted(mm.items()):
+                    t = visible_gone[i][0]
+                    d = dets[free[jj]]
+                    t.node = replace(d, id=t.id)
+                    t.missed = t.visible_misses = 0
+                    t.base_confidence = d.confidence
+                    used.add(free[jj])
+                    matched.append((d.id, t.id))
+                visible_gone = [x for i, x in enumerate(visible_gone) if i not in mm]
+            for t, v in visible_gone:
+                if t.visible_misses + 1 >= cfg.absent_after:
+                    dropped.append((t.id, f"not detected although predicted visible ({v:.2f}), "
+                                          f"{t.visible_misses + 1} times"))
+                    del self.tracks[t.id]
+                else:
+                    self._miss(t, visible=True)
                     kept.append(t.id)
         for j, d in enumerate(dets):
             if j in used:
@@ -226,6 +253,13 @@ class SceneMemory:
         report = UpdateReport(tuple(matched), tuple(new), tuple(kept), tuple(dropped))
         log.debug("memory update %d: %s", self.updates, report.to_json())
         return report
+
+    def _miss(self, t: Track, *, visible: bool) -> None:
+        if t.missed == 0:
+            t.base_confidence = t.node.confidence
+        t.missed += 1
+        if visible:
+            t.visible_misses += 1
 
     def _fresh_id(self, want: str) -> str:
         if want not in self.tracks:

@@ -51,7 +51,7 @@ class PlannerConfig:
     fingertips go this far below the object's top (at most half its height).
     min_margin: smallest allowed finger-to-neighbour distance. margin_ref: margin at
     which the clearance term saturates. yaw_offsets_deg: closing directions tried around
-    each box axis. place_min_weight: retained rows lighter than this (fraction of the
+    each box axis (min_margin absorbs a few millimetres of perception error). place_min_weight: retained rows lighter than this (fraction of the
     retained mass) are not checked. accept_p: a pose is consistent with a row when its
     goal relation has at least this probability. place_margin: required gap (m) between
     the placed object and its neighbours. workspace_x/y: table region a pose must stay in.
@@ -61,7 +61,7 @@ class PlannerConfig:
     clearance: float = 0.007
     pad_radius: float = 0.011
     grasp_depth: float = 0.02
-    min_margin: float = 0.003
+    min_margin: float = 0.005
     margin_ref: float = 0.03
     yaw_offsets_deg: tuple[float, ...] = (0.0, 15.0, -15.0, 30.0, -30.0)
     w_grasp: float = 1.0
@@ -269,7 +269,10 @@ def plan_pick(scene: Scene, object_id: str, *, kinematics: Kinematics = Workspac
             causes.append("out of reach")
         if not any(g.margin >= config.min_margin for g in grasps):
             causes.append("no collision-free finger placement")
-        return PlanResult(None, "abort", "infeasible", "; ".join(causes) or "no feasible grasp", len(grasps), 0)
+        if not causes:
+            causes.append("every grasp that fits the jaws and is reachable has a finger within "
+                          f"{config.min_margin * 1000:.0f} mm of a neighbour")
+        return PlanResult(None, "abort", "infeasible", "; ".join(causes), len(grasps), 0)
     best = feas[0]
     return PlanResult(PickPlan(object_id, node.category, node.position, node.size, best, tuple(feas[1:4])),
                       samples=len(grasps), accepted=len(feas))
