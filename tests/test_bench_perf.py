@@ -24,7 +24,7 @@ from refguard.bench.perf import PerfConfig, percentile, run_perf, time_round_rob
 from refguard.bench.reference import (Box, PairGeometry, footprint_overlap, inside_distance, reference_table,
                                       surface_gap_xy, table_differences, vertical_gap, viewer_offset)
 from refguard.bench.scenes import (PERF_ANCHORS, PERF_FRAMES, perf_case, perf_categories, random_query,
-                                   random_scene)
+                                   random_scene, table_frames)
 from refguard.cli import main
 from refguard.errors import ConfigError
 from refguard.graph import SceneGraph
@@ -71,6 +71,7 @@ def test_reference_matches_core_on_random_scenes():
                     coverage["qualifies-anchor"] += 1
             for r in q.anchor_free:
                 coverage[("anchor_free", r)] += 1
+                coverage[("anchor_free", q.action)] += 1
             if q.action == "place" and scene.held is not None:
                 coverage["place-held"] += 1
             if between_qualifies_non_target(q):
@@ -86,11 +87,12 @@ def test_reference_matches_core_on_random_scenes():
         assert coverage[("relation", r)] >= 8, (r, coverage)
     for r in ANCHOR_FREE:
         assert coverage[("anchor_free", r)] >= 8, (r, coverage)
-    for f in (1, 2, 3):
+    for f in (1, 2):   # an unspecified cue reads robot vs human view: never more than 2 frames
         assert coverage[("frames", f)] >= 20, coverage
     for reason in ("missing-target", "missing-anchor", "infeasible", "frame-unavailable"):
         assert coverage[("empty", reason)] >= 3, coverage
     assert coverage["place-held"] >= 40
+    assert coverage[("anchor_free", "place")] >= 20
     assert coverage["qualifies-anchor"] >= 40
     assert coverage["directional-multi-row"] >= 40
     assert coverage["between-qualifies-non-target"] >= 5
@@ -254,7 +256,8 @@ def test_perf_case_is_deterministic_and_shaped():
             assert len(a.scene.objects) == objects
             assert parse_scene(a.scene.to_json()) == a.scene
             t = core_table(a.scene, a.query)
-            assert len(t.frames) == frames
+            assert t.frames == table_frames(frames)
+            assert len(a.scene.frames()) == frames + (frames == 1)  # setup 1 has a camera too
             cats = perf_categories(objects)
             assert [len(v.candidates) for v in t.variables] == [cats.count("cup"), cats.count("bowl"),
                                                                 cats.count("plate")]
@@ -338,7 +341,7 @@ def test_cli_bench_perf_naive_reference(capsys):
 def test_cli_bench_perf_table(capsys):
     assert main(["bench", "perf", "--quick", "--repeats", "2"]) == 0
     out = capsys.readouterr().out
-    assert "speedup" in out and "ref p50 ms" in out
+    assert "speedup" in out and "ref p50" in out and "goal" not in out
 
 
 def test_cli_bench_perf_selected_case(capsys):

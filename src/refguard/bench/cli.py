@@ -85,7 +85,7 @@ def run_perf_command(args: argparse.Namespace) -> int:
         print(json.dumps(report.to_json()))
     else:
         from rich.console import Console
-        con = Console() if sys.stdout.isatty() else Console(width=120)  # a pipe gets the full table
+        con = Console() if sys.stdout.isatty() else Console(width=132)  # a pipe gets the full table
         con.print(render_table(report))
         g = report.goal()
         if g is not None:

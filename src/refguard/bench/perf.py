@@ -105,6 +105,7 @@ class CaseResult:
     objects: int
     anchors: int
     frames: int
+    table_frames: int    # frames in the joint table (setup 3 scores 2: robot, user)
     rows: int            # valid rows of the table
     table_rows: int      # rows before pruning: F x prod(candidates)
     p50_ms: float
@@ -262,7 +263,8 @@ def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
     table_rows = len(table.frames) * math.prod(len(v.candidates) for v in table.variables) \
         if table.variables else 0
     return CaseResult(
-        objects=case.objects, anchors=case.anchors, frames=case.frames, rows=table.n_rows,
+        objects=case.objects, anchors=case.anchors, frames=case.frames, table_frames=len(table.frames),
+        rows=table.n_rows,
         table_rows=table_rows, p50_ms=p50, p95_ms=percentile(core_ms, 95), min_ms=min(core_ms),
         reference_p50_ms=ref_p50, table_p50_ms=tab_p50, reference_p95_ms=percentile(ref_ms, 95),
         reference_min_ms=min(ref_ms),
@@ -294,12 +296,13 @@ def render_table(report: PerfReport):
     t = Table(title="refguard bench perf: ground_primitive vs per-row reference",
               caption=f"{m['cpu']}, {m['cores']} cores, Python {m['python']}, numpy {m['numpy']}, "
                       f"load {m['load_average_1min']}; seed {report.config.seed}; reference "
-                      f"{'memoised' if report.config.reference_cache_pairs else 'naive'}; rows = valid/all")
-    for col in ("objects", "anchors", "frames", "rows", "p50 ms", "p95 ms", "table p50 ms", "ref p50 ms",
-                "speedup", "table speedup", "agree"):
+                      f"{'memoised' if report.config.reference_cache_pairs else 'naive'}; times in ms; "
+                      f"rows = valid/all; table = SceneGraph + build_table only")
+    for col in ("objects", "anchors", "frames", "table F", "rows", "p50", "p95", "table p50", "ref p50",
+                "speedup", "table x", "agree"):
         t.add_column(col, justify="left" if col == "agree" else "right")
     for c in report.cases:
-        t.add_row(str(c.objects), str(c.anchors), str(c.frames), f"{c.rows}/{c.table_rows}",
+        t.add_row(str(c.objects), str(c.anchors), str(c.frames), str(c.table_frames), f"{c.rows}/{c.table_rows}",
                   f"{c.p50_ms:.3f}", f"{c.p95_ms:.3f}", f"{c.table_p50_ms:.3f}", f"{c.reference_p50_ms:.2f}",
                   f"{c.speedup:.1f}x", f"{c.table_speedup:.1f}x",
                   "yes" if c.agree else "[red]NO[/red]")

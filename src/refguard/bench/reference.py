@@ -25,6 +25,12 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
   destination is a goal too and adds no score.
 - Superlatives (``closest_to``, ``farthest_from``, ``leftmost`` ...) compare a row's object
   with every candidate of the same phrase.
+- Anchor-free constraints qualify the pick target, or a place's destination; ``center``
+  is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
+  objects if none is).
+- An unspecified frame cue spreads pi_F uniformly over the robot frame and the human view
+  (the user frame when posed, else the external-or-first camera); another camera enters
+  only when named.
 
 Clarification restrictions are not modelled except ``restrict_referents``,
 ``restrict_anchors`` and ``answer_frame``; ``restrict_frames`` is refused.
@@ -259,13 +265,13 @@ def anchor_free_p(geo: PairGeometry, relation: str, i: int, rivals: Sequence[int
     leftmost etc.: exp(-(max_r s x_r - s x_i) / extreme_scale) with x the position on the
     frame axis and s its sign; middle: exp(-|x_i - median_r x_r| / extreme_scale) on the
     right axis; center: exp(-(d_i - min_r d_r) / extreme_scale), d the distance to the
-    centroid of all scene objects.
+    centroid of the objects within ``cfg.reach`` of the robot base (all objects if none).
     """
     b = geo.boxes
     if relation == "center":
-        n = len(b)
-        cx = sum(o.cx for o in b) / n
-        cy = sum(o.cy for o in b) / n
+        pool = [o for o in b if math.hypot(o.cx, o.cy) <= cfg.reach] or list(b)
+        cx = sum(o.cx for o in pool) / len(pool)
+        cy = sum(o.cy for o in pool) / len(pool)
         d = {r: math.hypot(b[r].cx - cx, b[r].cy - cy) for r in rivals}
         return math.exp(-(d[i] - min(d.values())) / cfg.extreme_scale)
     assert axes is not None
@@ -319,7 +325,8 @@ def reference_frame_prior(scene: Scene, query: PrimitiveQuery,
     when the scene has it). Explicit cue: its frame (``user`` -> the user frame when posed,
     else the external-or-first camera; ``camera`` -> the external-or-first camera), with
     mass ``explicit_cue_mass`` and the rest spread over the other viewer frames.
-    Unspecified: uniform over robot, user (if posed), external-or-first camera.
+    Unspecified: uniform over the viewer frames, robot and the human view (user if posed,
+    else the external-or-first camera).
     """
     if query.restrict_frames is not None:
         raise ValueError("query.restrict_frames: the reference does not model frame restrictions")
@@ -331,11 +338,9 @@ def reference_frame_prior(scene: Scene, query: PrimitiveQuery,
         elif cue == "camera" and scene.default_camera_frame():
             f = scene.default_camera_frame() or ROBOT
         return ((f, 0.0),)
-    viewer = [ROBOT] + ([USER] if scene.user is not None else [])
-    cam = scene.default_camera_frame()
-    if cam is not None:
-        viewer.append(cam)
-    chosen = {"robot": ROBOT, "user": scene.human_view_frame(), "camera": cam}.get(cue)
+    human = USER if scene.user is not None else scene.default_camera_frame()
+    viewer = [ROBOT] + ([human] if human is not None else [])
+    chosen = {"robot": ROBOT, "user": human, "camera": scene.default_camera_frame()}.get(cue)
     if cue in ("user", "camera") and chosen is None:
         return cue
     if chosen is None:
@@ -424,6 +429,7 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     between_k = [k for k, a in enumerate(anchors) if a.relation == "between"]
     scored_between = len(between_k) == 2 and not (is_place and 0 in between_k)
     af_override = query.answer_frame if query.answer_frame in scene.frames() else None
+    af_var = 1 if is_place else 0   # anchor-free words qualify the target, or the destination
     frame_axes = {f: (scene.axes(f).right, scene.axes(f).forward) for f in set(frames) | {af_override or ROBOT}}
 
     rows: list[tuple[str, tuple[int, ...], float]] = []
@@ -468,7 +474,7 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
                 s += lp
             for r in query.anchor_free:
                 ax = axes_af if r in ANCHOR_FREE_DIRECTIONAL else None
-                lp = _log_p(anchor_free_p(geo, r, objs_row[0], rivals[0], ax, rc))
+                lp = _log_p(anchor_free_p(geo, r, objs_row[af_var], rivals[af_var], ax, rc))
                 if lp < log_p_imp:
                     ok = False
                     break

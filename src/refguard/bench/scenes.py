@@ -6,7 +6,8 @@ Two generators live here:
   in a jittered grid on the table, with duplicated categories so every phrase has several
   candidates (the target ``cup`` has ``max(2, N // 4)`` instances, the anchors ``bowl`` and
   ``plate`` ``max(1, N // 5)`` each, the rest are distractors of unrelated categories), and
-  a query whose table has ``frames`` frames and ``anchors`` anchor phrases.
+  a query with ``anchors`` anchor phrases under frame setup ``frames`` (see
+  :func:`perf_query`).
 - :func:`random_scene` and :func:`random_query` draw varied scenes (rotated boxes, objects
   stacked on plates and in bowls, weak detections, a held object, 0-1 cameras, an optional
   user pose) and queries over every relation, for the reference-vs-core comparison.
@@ -136,8 +137,11 @@ def perf_query(anchors: int, frames: int) -> PrimitiveQuery:
 
     anchors 0: "pick the leftmost cup"; 1: "pick the cup left of the bowl"; 2: "pick the cup
     left of the bowl that is near the plate" (the plate qualifies the bowl). Each has a
-    directional term, so the frame count comes from the cue: frames 1 -> explicit robot cue,
-    2 and 3 -> unspecified cue (the scene offers robot + camera, or robot + user + camera).
+    directional term, so the frames come from the cue and the scene: setup 1 -> explicit
+    robot cue; 2 -> unspecified cue, the scene offers robot + external camera; 3 ->
+    unspecified cue, the scene offers robot + user + external camera. Since the core reads
+    an unspecified cue as robot vs human view (b428a87), setup 3 scores two frames
+    (robot, user), not three: see :func:`table_frames`.
     """
     if anchors not in PERF_ANCHORS:
         raise ValueError(f"anchors: must be one of {PERF_ANCHORS}, got {anchors}")
@@ -151,6 +155,13 @@ def perf_query(anchors: int, frames: int) -> PrimitiveQuery:
     if anchors == 2:
         anc.append(AnchorPhrase(plate, "near", 0))
     return PrimitiveQuery("pick", cup, tuple(anc), (), cue, ("graspable",))
+
+
+def table_frames(frames: int) -> tuple[str, ...]:
+    """Frames the joint table of frame setup ``frames`` holds under the documented prior:
+    1 -> (robot,), 2 -> (robot, external), 3 -> (robot, user) (the user is the human view;
+    the external camera enters only when named)."""
+    return {1: ("robot",), 2: ("robot", "external"), 3: ("robot", "user")}[frames]
 
 
 def perf_case(objects: int, anchors: int, frames: int, *, seed: int = 0) -> BenchCase:
