@@ -467,7 +467,6 @@ class _Episode:
         by the memory, without re-grounding (see :func:`_stage_held`)."""
         self.observe(None, "initial")
         bound: list[_Final] = []
-        sim_memory_held: str | None = None
         staged_scene = self.memory.scene()
         for step, q in enumerate(program.primitives):
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
@@ -571,7 +570,6 @@ class _Episode:
             if not pr.ok:
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))
                 break
-            fake = None
             self.intents_at_motion[step] = intent
             out = self.env.execute(pr.plan)
             self.world_after[step] = self.env.ground_truth()
@@ -579,7 +577,7 @@ class _Episode:
                 self.counts.motions += 1
             self.rec.log("motion", step, {"plan": pr.plan, "outcome": out}, plan=pr.plan.to_json(),
                          outcome=out.to_json())
-            finals.append(_Final("execute", "oracle", out.detail, fake, pr.plan, out))
+            finals.append(_Final("execute", "oracle", out.detail, None, pr.plan, out))
             if not out.ok:
                 break
             self.hook("between_primitives", step, None, self.env.ground_truth())

@@ -18,13 +18,12 @@ from __future__ import annotations
 import logging
 import math
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Protocol, Sequence, TextIO, runtime_checkable
 
 import numpy as np
 
 from ..errors import ConfigError
-from ..evidence import default_matcher
 from ..frames import ROBOT, USER
 from ..graph import SceneGraph
 from ..scene import Scene

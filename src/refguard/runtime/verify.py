@@ -28,7 +28,7 @@ an infeasible motion with no alternative -> ``abort`` (``infeasible``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
