@@ -46,7 +46,9 @@ class TableConfig:
     below these an object in the top row is perception-weak. explicit_cue_mass: prior
     mass an explicit frame cue puts on its frame (1.0 drops the other frames).
     fit_margin: a receptacle holds an object whose smaller horizontal side is at most
-    fit_margin x the receptacle's smaller side.
+    fit_margin x the receptacle's smaller side. weak_relation: when even the best row fits
+    one of its relations with p below this, the evidence is weak (the intended object may
+    be unseen) and the row is not executed on.
     """
 
     top_mass: float = 0.90
@@ -56,6 +58,7 @@ class TableConfig:
     weak_visibility: float = 0.30
     explicit_cue_mass: float = 1.0
     fit_margin: float = 0.95
+    weak_relation: float = 0.05
     max_rows: int = 3_000_000
     evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     relations: rel.RelationConfig = field(default_factory=rel.RelationConfig)
@@ -148,6 +151,8 @@ class HypothesisTable:
     #: why the table is empty, when it is ("missing-target", "missing-anchor", "infeasible")
     empty_reason: str | None = None
     empty_detail: str = ""
+    #: (R,) log of each row's weakest absolute relation probability (0 with no relation)
+    relation_min: np.ndarray | None = field(default=None, repr=False)
 
     @property
     def n_rows(self) -> int:
@@ -318,6 +323,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
 
     total = _place_at(D, [0], log_prior)
     valid = np.ones([1] * D, dtype=bool)
+    # weakest absolute relation term of each row (superlatives and anchor-free terms are
+    # relative to rivals, so their best candidate always scores 1 and they are left out)
+    rel_min = np.zeros([1] * D)
     for v, var in enumerate(variables):
         total = total + _place_at(D, [v + 1], var.unary)
 
@@ -357,6 +365,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         lp_b = _place_at(D, axes, lp)
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
+        if a.relation not in ("closest_to", "farthest_from"):
+            rel_min = np.minimum(rel_min, lp_b)
     if len(between_k) == 2 and not (is_place and 0 in between_k):
         k1, k2 = between_k
         relates = query.anchors[k1].relates
@@ -369,6 +379,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         lp_b = _place_at(D, [vr + 1, k1 + 2, k2 + 2], lp)
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
+        rel_min = np.minimum(rel_min, lp_b)
     # anchor-free constraints qualify the pick target, or a place's destination
     af_var = 1 if is_place else 0
     for r in query.anchor_free:
@@ -391,8 +402,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     w = np.exp(score - score.max())
     w /= w.sum()
     rows = np.stack([variables[v].candidates[coords[v + 1]] for v in range(V)], axis=1)
+    rmin = np.broadcast_to(rel_min, sizes).ravel()[flat]
     return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
-                           rows, coords[0].astype(int), score, w)
+                           rows, coords[0].astype(int), score, w, relation_min=rmin)
 
 
 # ----------------------------------------------------------------------------------------
@@ -529,6 +541,10 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
     if table.valid:
         r0 = int(top[0])
         held = g.scene.held
+        if table.relation_min is not None and table.relation_min[r0] < math.log(config.weak_relation):
+            weak = True
+            weak_detail = (f"the best assignment fits its relation poorly (p={math.exp(table.relation_min[r0]):.3f}); "
+                           "the intended object may not be seen")
         for k in table.rows[r0]:
             if g.ids[k] == held:
                 continue
