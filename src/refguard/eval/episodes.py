@@ -97,11 +97,15 @@ class Step:
 class Intended:
     """The identity-critical answer of one primitive: ``referent`` (pick: the target; place:
     the destination), ``moved`` (the object that ends up moved: the pick target or the
-    placed object) and, for a directional place, the frame its goal is read in."""
+    placed object), ``anchors`` (the intended object per anchor phrase, None where any
+    will do), ``frame`` (the frame directional words are read in, None when immaterial)
+    and, for a directional place, the frame its goal is read in."""
 
     referent: str
     moved: str
     goal_frame: str | None = None
+    anchors: tuple[str | None, ...] = ()
+    frame: str | None = None
 
 
 @dataclass(frozen=True)
@@ -179,8 +183,8 @@ class Episode:
             "seed": self.seed, "instruction": self.instruction, "hard_negative": self.hard_negative,
             "scene": self.scene().to_json(),
             "program": self.program.to_json(),
-            "intended": [{"referent": i.referent, "moved": i.moved, "goal_frame": i.goal_frame}
-                         for i in self.intended],
+            "intended": [{"referent": i.referent, "moved": i.moved, "goal_frame": i.goal_frame,
+                          "anchors": list(i.anchors), "frame": i.frame} for i in self.intended],
             "perturbation": None if self.perturbation is None else {
                 "kind": self.perturbation.kind,
                 "moves": [list(m) for m in self.perturbation.moves],

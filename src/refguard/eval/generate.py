@@ -124,7 +124,9 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
                 t, _ = direction(rel, world.get(moved), world.get(ref), goal_frame, config)
                 if t != 1:
                     return verdicts, None, world
-        intended.append(Intended(ref, moved, goal_frame))
+        frames = [f for f, ids in v.by_frame if ids]
+        frame = frames[0] if any(c.relation in DIRECTIONAL for c in s.clauses) and frames else None
+        intended.append(Intended(ref, moved, goal_frame, v.anchors, frame))
     return verdicts, intended, world
 
 

@@ -311,6 +311,19 @@ class Verdict:
     unclear: bool
     missing: str | None
     strength: tuple[tuple[str, float], ...] = ()
+    assignments: tuple[tuple[str, ...], ...] = ()
+
+    @property
+    def anchors(self) -> tuple[str | None, ...]:
+        """Per clause, the anchor every holding assignment uses (None where they differ)."""
+        if not self.assignments:
+            return ()
+        n = len(self.assignments[0]) - 1
+        out = []
+        for k in range(n):
+            ids = {a[k + 1] for a in self.assignments}
+            out.append(next(iter(ids)) if len(ids) == 1 else None)
+        return tuple(out)
 
     @property
     def answers(self) -> frozenset[str]:
@@ -382,6 +395,7 @@ def evaluate(step: Step, objects: Sequence[ObjectSpec] | Mapping[str, ObjectSpec
     moved: set[str] = set()
     strength: dict[str, float] = {}
     unclear = False
+    holding: set[tuple[str, ...]] = set()
     for combo in itertools.product(*cands):
         if len({o.id for o in combo}) < len(combo):
             continue
@@ -393,9 +407,10 @@ def evaluate(step: Step, objects: Sequence[ObjectSpec] | Mapping[str, ObjectSpec
                 rid = combo[ref_var].id
                 by_frame[f].add(rid)
                 moved.add(combo[0].id)
+                holding.add(tuple(o.id for o in combo))
                 strength[rid] = min(strength.get(rid, math.inf), metric)
     return Verdict(tuple((f, frozenset(by_frame[f])) for f in frames), frozenset(moved), unclear, None,
-                   tuple(sorted(strength.items())))
+                   tuple(sorted(strength.items())), tuple(sorted(holding)))
 
 
 def _assignment(step: Step, combo, cands, frame: str, between_k: list[int],

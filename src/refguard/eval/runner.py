@@ -1,0 +1,221 @@
+"""Running a suite: episode specs -> (generate, run every method) in a process pool or Ray.
+
+A suite is a list of :class:`EpisodeSpec` (what to generate, with its seed). A worker
+generates the episode from its spec and runs every method on it, so generation is
+parallel too and each episode's result depends only on its spec: the outcomes are the
+same for any number of workers and either backend (tested).
+
+Engines (how a method is run on an episode):
+
+- ``grounding``: the grounding-level runner of :mod:`refguard.eval.methods` -- fast noisy
+  observations of the true layout, the methods' decision loops, symbolic execution by
+  pose. This is ``--fast``.
+- ``scene``: the runtime's :class:`~refguard.runtime.agent.Agent` on its pure-Python
+  :class:`~refguard.runtime.scene_env.SceneEnv` (occlusion-aware perception, symbolic
+  execution with grasp checks).
+- ``sim``: the runtime's Agent on :class:`~refguard.runtime.sim_env.SimEnv` (MuJoCo
+  rendering, perception and physical execution).
+
+Backends: ``process`` (a :class:`concurrent.futures.ProcessPoolExecutor`, default) and
+``ray`` (Ray tasks; needs the ``ray`` extra).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Sequence
+
+from ..errors import ConfigError
+from .episodes import Episode, Outcome
+
+log = logging.getLogger(__name__)
+
+ENGINES = ("grounding", "scene", "sim")
+BACKENDS = ("process", "ray")
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    """What to generate: ``kind`` names the generator (``stress``, ``procedural``,
+    ``sequence``, ``held-out``, ``checkpoint``), ``args`` its arguments."""
+
+    kind: str
+    args: tuple = ()
+    seed: int = 0
+    namespace: str = "eval"
+
+    def make(self) -> Episode:
+        if self.kind == "stress":
+            from .stress import stress_episode
+            setting, index = self.args
+            return stress_episode(setting, index, seed=self.seed, namespace=self.namespace)
+        if self.kind == "procedural":
+            from .procedural import procedural_episode
+            clutter, index, hn = self.args
+            return procedural_episode(clutter, index, hard_negative=hn, seed=self.seed, namespace=self.namespace)
+        if self.kind == "sequence":
+            from .sequential import sequence_episode
+            length, index = self.args
+            return sequence_episode(length, index, seed=self.seed, namespace=self.namespace)
+        if self.kind == "held-out":
+            from .sequential import held_out_episode
+            (index,) = self.args
+            return held_out_episode(index, seed=self.seed, namespace=self.namespace)
+        if self.kind == "checkpoint":
+            from .sequential import checkpoint_episode
+            (index,) = self.args
+            return checkpoint_episode(index, seed=self.seed, namespace=self.namespace)
+        raise ConfigError("spec.kind", f"unknown episode kind {self.kind!r}")
+
+
+@dataclass(frozen=True)
+class RunOptions:
+    """What every worker needs: methods, engine and the run configuration."""
+
+    methods: tuple[str, ...]
+    engine: str = "grounding"
+    config: object = None  # refguard.eval.methods.RunConfig (None: defaults)
+    user: str = "none"
+
+    def __post_init__(self):
+        if self.engine not in ENGINES:
+            raise ConfigError("engine", f"must be one of {', '.join(ENGINES)}, got {self.engine!r}")
+        if self.user not in ("none", "simulated"):
+            raise ConfigError("user", f"must be none or simulated, got {self.user!r}")
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """One episode's outcomes (one per method) and its wall time."""
+
+    index: int
+    episode_id: str
+    outcomes: tuple[Outcome, ...]
+    seconds: float
+    generation_seconds: float
+    meta: dict = field(default_factory=dict)
+
+
+def run_spec(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResult:
+    """Generate one episode and run every method on it (the unit of work of a worker)."""
+    t0 = time.perf_counter()
+    ep = spec.make()
+    t1 = time.perf_counter()
+    if options.engine == "grounding":
+        from .methods import RunConfig, run_method
+        cfg = options.config if options.config is not None else RunConfig()
+        outs = tuple(run_method(ep, m, cfg) for m in options.methods)
+    else:
+        from .agent_runner import run_runtime
+        outs = tuple(run_runtime(ep, m, engine=options.engine, config=options.config, user=options.user)
+                     for m in options.methods)
+    return EpisodeResult(index, ep.id, outs, time.perf_counter() - t0, t1 - t0)
+
+
+def _run_chunk(chunk: Sequence[tuple[int, EpisodeSpec]], options: RunOptions) -> list[EpisodeResult]:
+    return [run_spec(i, s, options) for i, s in chunk]
+
+
+def _chunks(items: list, size: int) -> list[list]:
+    return [items[k:k + size] for k in range(0, len(items), size)]
+
+
+def run_specs(specs: Sequence[EpisodeSpec], options: RunOptions, *, workers: int = 2, backend: str = "process",
+              progress: Callable[[int, int], None] | None = None, chunk_size: int | None = None,
+              ray_address: str | None = None) -> list[EpisodeResult]:
+    """Run every spec; results in spec order whatever the worker count or backend.
+
+    workers: processes (or Ray CPUs); 1 runs in this process. progress(done, total) is
+    called as results arrive.
+    """
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ConfigError("--workers", f"must be an integer >= 1, got {workers!r}")
+    if backend not in BACKENDS:
+        raise ConfigError("--backend", f"must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    items = list(enumerate(specs))
+    total = len(items)
+    results: list[EpisodeResult] = []
+    if backend == "ray":
+        results = _run_ray(items, options, workers=workers, progress=progress, address=ray_address)
+    elif workers == 1 or total <= 1:
+        for i, s in items:
+            results.append(run_spec(i, s, options))
+            if progress:
+                progress(len(results), total)
+    else:
+        size = chunk_size or max(1, min(8, total // (workers * 8) or 1))
+        import multiprocessing as mp
+        ctx = mp.get_context("spawn" if options.engine == "sim" else "fork")
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            futures = [pool.submit(_run_chunk, c, options) for c in _chunks(items, size)]
+            from concurrent.futures import as_completed
+            for f in as_completed(futures):
+                results.extend(f.result())
+                if progress:
+                    progress(len(results), total)
+    results.sort(key=lambda r: r.index)
+    return results
+
+
+def _run_ray(items, options: RunOptions, *, workers: int, progress, address: str | None) -> list[EpisodeResult]:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--backend", "ray is not installed; install the extra: pip install 'refguard[ray]'") from None
+    started = False
+    if not ray.is_initialized():
+        kw = {"address": address} if address else {"num_cpus": workers}
+        ray.init(include_dashboard=False, log_to_driver=False, ignore_reinit_error=True,
+                 configure_logging=False, **kw)
+        started = True
+    try:
+        remote = ray.remote(num_cpus=1)(_run_chunk)
+        size = max(1, min(8, len(items) // (workers * 8) or 1))
+        pending = [remote.remote(c, options) for c in _chunks(items, size)]
+        results: list[EpisodeResult] = []
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            for d in done:
+                results.extend(ray.get(d))
+            if progress:
+                progress(len(results), len(items))
+        return results
+    finally:
+        if started:
+            ray.shutdown()
+
+
+def rich_progress(label: str, enabled: bool = True):
+    """A context manager yielding a ``progress(done, total)`` callback drawing a rich bar
+    on stderr (a no-op when ``enabled`` is False)."""
+    from contextlib import contextmanager
+
+    @contextmanager
+    def cm():
+        if not enabled:
+            yield None
+            return
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, \
+            TimeRemainingColumn
+        with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                      TimeElapsedColumn(), TimeRemainingColumn(), console=Console(stderr=True),
+                      transient=False) as p:
+            task = p.add_task(label, total=None)
+
+            def update(done: int, total: int) -> None:
+                p.update(task, completed=done, total=total)
+            yield update
+    return cm()
+
+
+def outcomes_of(results: Iterable[EpisodeResult]) -> list[Outcome]:
+    return [o for r in results for o in r.outcomes]
+
+
+def default_workers() -> int:
+    return 2 if (os.cpu_count() or 2) >= 2 else 1
