@@ -489,6 +489,9 @@ def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndar
         direction = sign * M[axis]
         reach = float(np.max(g.half[dest, :2]) + np.max(g.half[int(table.rows[r, 0]), :2]) + 0.04)
         return objs, g.centre[dest, :2] + reach * direction
+    if rel0 == "between" and table.rows.shape[1] > 2:
+        ks = [k + 1 for k, a in enumerate(q.anchors) if a.relation == "between"]
+        return objs, g.centre[[int(table.rows[r, k]) for k in ks], :2].mean(axis=0)
     return objs, None
 
 

@@ -117,12 +117,16 @@ BENCHMARKS: dict[str, BenchCommand] = {
 
 def add_bench_command(sub) -> None:
     """Register ``bench`` and one sub-subcommand per entry of :data:`BENCHMARKS`."""
-    p = sub.add_parser("bench", help="run a benchmark (" + ", ".join(BENCHMARKS) + ")")
+    p = sub.add_parser("bench", help="run a benchmark (" + ", ".join(BENCHMARKS) +
+                       ", stress, procedural, sequential, all)")
     bsub = p.add_subparsers(dest="benchmark", metavar="BENCHMARK")
     for name, cmd in BENCHMARKS.items():
         bp = bsub.add_parser(name, help=cmd.help, description=cmd.help)
         cmd.add_arguments(bp)
         bp.set_defaults(func=cmd.run)
+    # the evaluation suites (refguard.eval) register their own sub-subcommands
+    from ..eval.cli import add_bench_subcommands
+    add_bench_subcommands(bsub)
 
     def no_benchmark(_args: argparse.Namespace) -> int:
         p.print_help(sys.stderr)
