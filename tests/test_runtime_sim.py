@@ -56,3 +56,18 @@ def test_sim_swapped_target_is_caught_and_recovered():
     assert k.index("motion") > k.index("verify")
     assert rec.outcome == "C" and rec.primitives[0].acted_on == "bell_pepper_1"
     assert env.ground_truth().held == "bell_pepper_1"
+
+
+def test_sim_reobserve_moves_the_wrist_camera_to_the_viewpoint():
+    import numpy as np
+    env = make_env([("lemon", "yellow", 0.50, 0.05), ("cup", "white", 0.42, -0.18)])
+    vp = env.candidate_viewpoints()[0]
+    scene = env.observe(vp)
+    assert env.viewpoint.name == vp.name and scene.extra["viewpoint"] == vp.name
+    eye = env.world.camera_extrinsics("wrist")[:3, 3]
+    assert np.linalg.norm(eye - np.array(vp.eye)) < 0.02
+    wrist = scene.camera("wrist").world_from_camera
+    axis = wrist[:3, 2]
+    to_target = np.array(vp.target) - wrist[:3, 3]
+    assert axis @ to_target / np.linalg.norm(to_target) > 0.99  # looking at the target
+    assert {o.id for o in scene.objects} == {"lemon_1", "cup_1"}
