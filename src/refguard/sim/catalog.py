@@ -480,7 +480,7 @@ CATEGORIES: Mapping[str, Category] = {c.name: c for c in (
     _cat("banana", "banana", "produce", (0.19, 0.06, 0.036), ("yellow",), 0.12),
     _cat("carrot", "carrot", "produce", (0.17, 0.034, 0.03), ("orange",), 0.07),
     _cat("bell_pepper", "pepper", "produce", (0.07, 0.07, 0.078), ("red", "green", "yellow"), 0.16),
-    _cat("lemon", "lemon", "produce", (0.074, 0.054, 0.052), ("yellow",), 0.10),
+    _cat("lemon", "lemon", "produce", (0.074, 0.054, 0.048), ("yellow",), 0.10),
     _cat("lime", "lime", "produce", (0.054, 0.048, 0.045), ("green",), 0.07),
     _cat("eggplant", "eggplant", "produce", (0.19, 0.066, 0.06), ("purple",), 0.25),
     _cat("apple", "apple", "produce", (0.07, 0.07, 0.072), ("red", "green"), 0.18),

@@ -18,8 +18,8 @@ Failures come back as :class:`ExecutionResult` values with a ``reason`` from
 
 - ``unreachable``: a goal pose is outside the arm's reach (:func:`~refguard.sim.ik.within_reach`);
 - ``ik-failed``: the IK could not track the segment within tolerance;
-- ``collision``: a robot geom other than the finger pads touched the table or an object
-  (other than the held one) while moving;
+- ``collision``: a robot geom touched an object other than the one being grasped or held,
+  or a robot geom other than the finger pads touched the table, while moving;
 - ``missed``: the gripper closed on nothing / lifted nothing, or a place was asked with
   nothing in the gripper;
 - ``slipped``: the object was between the pads at closing but was lost while lifting or
@@ -44,7 +44,7 @@ from . import catalog
 from .ik import ArmIK, look_rotation_mujoco, rotation_error, top_down_rotation, within_reach
 from .types import TABLE_TOP_Z
 from .world import (FINGER_TRAVEL, HOME_QPOS, JOINT_SPEED, TCP_SITE, WRIST_CAMERA_SITE, World,
-                    rotated_half_extent, wrap_angle, yaw_of_matrix)
+                    overlaps_any, wrap_angle, yaw_of_matrix)
 
 logger = logging.getLogger(__name__)
 
@@ -83,7 +83,8 @@ class ExecutionResult:
 class GraspCandidate:
     """A top-down grasp in the world: TCP ``position`` at closing, tool ``yaw`` (heading of
     the tool x axis; jaws close along the tool y axis), object ``width`` between the jaws,
-    jaw ``opening`` to approach with, and whether it ``fits`` the stroke."""
+    jaw ``opening`` to approach with, whether it ``fits`` the stroke and whether the open
+    gripper is ``clear`` of the neighbouring objects."""
 
     object_id: str
     position: tuple[float, float, float]
@@ -91,6 +92,7 @@ class GraspCandidate:
     width: float
     opening: float
     fits: bool
+    clear: bool = True
 
 
 @dataclass(frozen=True)
@@ -147,6 +149,31 @@ class _Abort(Exception):
     def __init__(self, reason: str, detail: str):
         super().__init__(detail)
         self.reason, self.detail = reason, detail
+
+
+def gripper_footprint_clear(tcp, yaw: float, opening: float, rects: np.ndarray, tops: np.ndarray, *,
+                            margin: float = 0.006) -> bool:
+    """True when, at TCP ``tcp`` = (x, y, z) and tool yaw ``yaw``, the two open pads
+    (centred at +-(opening / 2 + t/2) along the tool y axis, 22 mm x 13 mm) miss every
+    neighbour footprint in ``rects`` whose top is above the fingertips (z - 0.02), and the
+    palm with the camera housing (108 mm x 116 mm, centred, so either of the two yaws
+    psi, psi + pi may be used) misses every neighbour whose top is above the palm
+    (z + 0.05), each by ``margin``. ``rects`` rows are (cx, cy, yaw, hx, hy), ``tops`` their top heights."""
+    if len(rects) == 0:
+        return True
+    x, y, z = tcp
+    c, s = math.cos(yaw), math.sin(yaw)
+    ey = np.array([s, -c])  # tool y axis (closing direction) on the table
+    d = opening / 2 + PAD_THICKNESS / 2
+    pads = np.array([[x + k * d * ey[0], y + k * d * ey[1], yaw, PAD_HALF_WIDTH, PAD_THICKNESS / 2] for k in (-1, 1)])
+    palm = np.array([[x, y, yaw, 0.054, 0.058]])
+    tall_tip = tops > z - TCP_TO_TIP
+    tall_palm = tops > z + TCP_TO_PALM - 0.003
+    if tall_tip.any() and overlaps_any(pads, rects[tall_tip], margin=margin).any():
+        return False
+    if tall_palm.any() and overlaps_any(palm, rects[tall_palm], margin=margin).any():
+        return False
+    return True
 
 
 def spec_size_x_long(spec) -> bool:
@@ -208,35 +235,53 @@ class Executor:
     # Grasp candidates
     # ------------------------------------------------------------------------------
     def grasp_candidates(self, object_id: str) -> list[GraspCandidate]:
-        """Top-down grasps of an object at its current pose, those that fit first.
+        """Top-down grasps of an object at its current pose, best first.
 
-        For each :func:`catalog.local_grasps` entry: the grasp point is rotated by the
-        object's yaw, the tool yaw is psi = yaw_object + closing_yaw + pi/2 (the jaws close
-        along the tool y axis), taken modulo pi nearest the radial heading atan2(y, x) so
-        the wrist turns least. The TCP height is z = max(z_centre, z_top - 0.042,
-        TABLE_TOP_Z + 0.023): at the object's centre unless that would put the palm on the
-        object or the fingertips on the table. ``fits`` is width + clearance <= 85 mm.
+        For each :func:`catalog.local_grasps` entry the grasp point is rotated by the
+        object's yaw and the jaws close along the heading a = yaw_object + closing_yaw (for
+        round shapes, also every 15 degrees around). The tool yaw is psi = a + pi/2 (the
+        jaws close along the tool y axis), taken modulo pi nearest the radial heading
+        atan2(y, x) so the wrist turns least. The TCP height is z = max(z_centre,
+        z_top - 0.042, TABLE_TOP_Z + 0.023): at the object's centre unless that would put
+        the palm on the object or the fingertips on the table. ``fits`` is
+        width + clearance <= 85 mm; ``clear`` says the open fingers and the palm keep 6 mm
+        from every neighbour's footprint that reaches their height, at the widest of the
+        jaw openings width + (jaw_clearance, 0.6 jaw_clearance, 12 mm) for which that holds.
+        Order: fitting, then clear, then narrowest, then least wrist turn.
         """
         w = self.world
         spec = w.spec(object_id)
         pos, yaw = w.object_pose(object_id)
         z_lo, z_hi = w.object_z_range(object_id)
+        others = [o for o in w.object_ids if o != object_id]
+        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
+        tops = np.array([w.object_z_range(o)[1] for o in others])
         out = []
         c, s = math.cos(yaw), math.sin(yaw)
         for g in catalog.local_grasps(spec):
             px = pos[0] + c * g.point[0] - s * g.point[1]
             py = pos[1] + s * g.point[0] + c * g.point[1]
-            psi = yaw + g.closing_yaw + math.pi / 2
             radial = math.atan2(py, px)
-            psi = radial + wrap_angle(psi - radial)
-            if abs(wrap_angle(psi - radial)) > math.pi / 2:
-                psi -= math.copysign(math.pi, wrap_angle(psi - radial))
             z = max(float(pos[2]), z_hi - (TCP_TO_PALM - 0.008), TABLE_TOP_Z + TCP_TO_TIP + 0.003)
-            opening = min(2 * FINGER_TRAVEL, g.width + self.config.jaw_clearance)
             fits = spec.graspable and catalog.fits_gripper(g.width)
-            out.append(GraspCandidate(object_id, (float(px), float(py), float(z)), float(psi), float(g.width),
-                                      float(opening), bool(fits)))
-        out.sort(key=lambda gc: (not gc.fits, gc.width))
+            # jaw openings to try, widest first: width + clearance, down to width + 12 mm
+            openings = [min(2 * FINGER_TRAVEL, g.width + c)
+                        for c in (self.config.jaw_clearance, 0.6 * self.config.jaw_clearance, 0.012)]
+            turns = np.radians(np.arange(0, 180, 15)) if spec.shape in catalog.ROUND_SHAPES else [0.0]
+            for turn in turns:
+                psi = yaw + g.closing_yaw + turn + math.pi / 2
+                psi = radial + wrap_angle(psi - radial)
+                if abs(psi - radial) > math.pi / 2:
+                    psi -= math.copysign(math.pi, psi - radial)
+                clear, opening = False, openings[-1]
+                for o in openings:
+                    if gripper_footprint_clear((px, py, z), psi, o, rects, tops):
+                        clear, opening = True, o
+                        break
+                out.append(GraspCandidate(object_id, (float(px), float(py), float(z)), float(psi), float(g.width),
+                                          float(opening), bool(fits), bool(clear)))
+        out.sort(key=lambda gc: (not gc.fits, not gc.clear, round(gc.width, 3),
+                                 abs(wrap_angle(gc.yaw - math.atan2(gc.position[1], gc.position[0])))))
         return out
 
     # ------------------------------------------------------------------------------
@@ -254,6 +299,8 @@ class Executor:
         if grasp is None:
             cands = self.grasp_candidates(object_id)
             fitting = [g for g in cands if g.fits]
+            if fitting and not fitting[0].clear:
+                logger.info("no collision-free grasp of %s; trying the best fitting one", object_id)
             if not w.spec(object_id).graspable:
                 return self._fail("infeasible", f"{object_id} is not graspable", object_id, t0)
             if not fitting:
@@ -264,7 +311,7 @@ class Executor:
         elif grasp.object_id != object_id:
             raise SceneError("grasp.object_id", f"grasp is for {grasp.object_id!r}, not {object_id!r}")
         cfg = self.config
-        R = top_down_rotation(grasp.yaw)
+        R = top_down_rotation(self._wrist_yaw(grasp.yaw, grasp.position))
         p_grasp = np.array(grasp.position)
         p_pre = p_grasp + np.array([0, 0, cfg.pre_grasp_height])
         p_lift = p_grasp + np.array([0, 0, cfg.lift_height])
@@ -275,7 +322,7 @@ class Executor:
         try:
             self._transfer_to(p_pre, R, held=None)
             self._gripper(grasp.opening, wait=True)
-            self._line(p_grasp, R, speed=cfg.approach_speed, held=None)
+            self._line(p_grasp, R, speed=cfg.approach_speed, held=None, allow_touch=(object_id,))
             width = self._close()
             between = w.between_fingers()
             if width < 0.003:
@@ -298,7 +345,8 @@ class Executor:
     def place_at(self, position_xyz, *, yaw: float | None = None) -> ExecutionResult:
         """Put the held object down with the centre of its bottom at ``position_xyz`` (a table
         point (x, y, TABLE_TOP_Z) or a point on a surface); ``yaw`` is the object's final
-        heading (None: keep the current tool heading). Success when it rests within 3 cm."""
+        heading, modulo pi (footprints are symmetric; None: keep the current tool heading).
+        Success when it rests within 3 cm."""
         p = np.asarray(position_xyz, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise SceneError("position_xyz", f"expected three finite numbers, got {position_xyz!r}")
@@ -390,6 +438,18 @@ class Executor:
     # ------------------------------------------------------------------------------
     # Place
     # ------------------------------------------------------------------------------
+    def _wrist_yaw(self, psi: float, goal_xy) -> float:
+        """Of the two tool yaws psi and psi + pi (same jaw line), the one that leaves joint 6
+        nearest zero: with the tool pointing down its yaw is psi ~ q1 - q6 + const, so
+        q6' ~ q6 - wrap(psi' - psi_now) + wrap(phi_goal - phi_now), phi the base azimuth
+        atan2(y, x) of the TCP. Keeps the wrist away from its +-2 pi stops."""
+        p, R = self.world.tcp_pose()
+        psi_now = yaw_of_matrix(R)
+        d_phi = wrap_angle(math.atan2(goal_xy[1], goal_xy[0]) - math.atan2(p[1], p[0]))
+        q6 = float(self.world.arm_qpos[5])
+        best = min((psi, psi + math.pi), key=lambda c: abs(q6 - wrap_angle(c - psi_now) + d_phi))
+        return psi_now + wrap_angle(best - psi_now)
+
     def _held_now(self) -> str | None:
         return self.world.held_object()
 
@@ -415,7 +475,7 @@ class Executor:
         if yaw is None:
             new_tool_yaw = tool_yaw
         else:
-            new_tool_yaw = tool_yaw + wrap_angle(float(yaw) - obj_yaw)
+            new_tool_yaw = self._wrist_yaw(tool_yaw + wrap_angle(float(yaw) - obj_yaw), target_xy)
         R_new = top_down_rotation(new_tool_yaw)
         offset_tool = R_tool.T @ (obj_pos - tcp)
         z_lo, _ = w.object_z_range(held)
@@ -548,7 +608,11 @@ class Executor:
             r = self.ik.solve(p, R, q, site=site, max_iters=100 if last else cfg.ik_iters,
                               pos_tol=cfg.final_tol if last else 5e-4, rot_tol=0.01 if last else 0.005)
             tol = cfg.final_tol if last else cfg.track_tol
-            if r.position_error > tol or r.rotation_error > (0.02 if last else 0.06):
+            rot_tol = 0.02 if last else 0.06
+            if not last and (r.position_error > tol or r.rotation_error > rot_tol):
+                # fell behind (fast rotation, near a limit): iterate longer on this sample
+                r = self.ik.solve(p, R, r.q, site=site, max_iters=60, pos_tol=5e-4, rot_tol=0.005)
+            if r.position_error > tol or r.rotation_error > rot_tol:
                 raise _Abort("ik-failed", f"IK could not reach {np.round(p, 3).tolist()} "
                              f"(error {r.position_error * 1000:.1f} mm, {math.degrees(r.rotation_error):.1f} deg)")
             q = r.q
@@ -560,7 +624,9 @@ class Executor:
         w, cfg = self.world, self.config
         dt = self._nstep * w.timestep
         n = max(1, int(math.ceil(ts[-1] / dt)))
-        ignore = tuple(allow_touch) + ((held,) if held else ())
+        # objects already touching the robot when the segment starts may be moved away from
+        already = tuple(o for _, o in w.robot_collisions() if o != "table")
+        ignore = tuple(allow_touch) + ((held,) if held else ()) + already
         for k in range(1, n + 1):
             t = min(k * dt, ts[-1])
             q = np.array([np.interp(t, ts, qs[:, j]) for j in range(qs.shape[1])])

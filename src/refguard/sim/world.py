@@ -761,24 +761,23 @@ class World:
 
     def held_object(self, *, min_lift: float = 0.005) -> str | None:
         """The object in the gripper, decided by physics: it touches both finger pads, does
-        not touch the table, and its lowest box point is more than ``min_lift`` above the
-        table top. None when nothing is held."""
-        pairs = self.contact_geoms()
+        not touch the table, and either touches nothing but the robot or its lowest box
+        point is more than ``min_lift`` above the table top (resting on another object while
+        still gripped). None when nothing is held."""
         for oid in self.between_fingers():
-            k = self._obj_ids.index(oid)
-            on_table = any((a == self._table and self._geom_obj[b] == k)
-                           or (b == self._table and self._geom_obj[a] == k) for a, b in pairs)
-            if on_table:
+            touching = self.objects_touching(oid)
+            if "table" in touching:
                 continue
-            if self.object_z_range(oid)[0] > TABLE_TOP_Z + min_lift:
+            if set(touching) <= {"robot"} or self.object_z_range(oid)[0] > TABLE_TOP_Z + min_lift:
                 return oid
         return None
 
-    def robot_collisions(self, *, ignore_pads: bool = True, ignore_objects: Iterable[str] = ()
+    def robot_collisions(self, *, ignore_objects: Iterable[str] = (), ignore_pads_on_table: bool = True
                          ) -> list[tuple[str, str]]:
         """Contacts between robot geoms and the world (table or objects), as (robot geom
-        name, other) pairs. Finger-pad contacts are left out when ``ignore_pads``, and any
-        contact with an object in ``ignore_objects`` (e.g. the held one)."""
+        name, other) pairs. Left out: any contact with an object in ``ignore_objects`` (the
+        one being grasped or held) and, when ``ignore_pads_on_table``, finger pads touching
+        the table top (a low grasp may brush it)."""
         pairs = self.contact_geoms()
         if len(pairs) == 0:
             return []
@@ -790,8 +789,8 @@ class World:
         rob_side = np.where(rob[sel, 0], pairs[:, 0], pairs[:, 1])
         other = np.where(rob[sel, 0], pairs[:, 1], pairs[:, 0])
         keep = np.ones(len(pairs), dtype=bool)
-        if ignore_pads:
-            keep &= ~np.isin(rob_side, self._pad)
+        if ignore_pads_on_table:
+            keep &= ~(np.isin(rob_side, self._pad) & (other == self._table))
         skip = [self._obj_ids.index(o) for o in ignore_objects if o in self._specs]
         if skip:
             keep &= ~np.isin(self._geom_obj[other], skip)
