@@ -14,34 +14,40 @@ simulator and no SDK.
 
 from __future__ import annotations
 
-from .agent import Agent, AgentConfig, HookContext, Hooks
-from .env import Env, Kinematics, Outcome, Viewpoint, WorkspaceKinematics, arc_viewpoints
-from .memory import MemoryConfig, SceneMemory
-from .methods import METHODS, MethodConfig, method
-from .perturb import Insert, Move, Swap
-from .planner import PickPlan, PlacePlan, PlannerConfig, PlanResult
-from .questions import Question, choose_question
-from .record import EpisodeRecord, PrimitiveResult, load_record, tally, write_record
-from .scene_env import ExecutionNoise, PerceptionNoise, SceneEnv
-from .users import EpisodeTruth, Intent, ScriptedUser, SimulatedUser, TerminalUser, User
-from .verify import VerifyConfig, VerifyResult
+import importlib
+from typing import Any
 
-__all__ = [
-    "Agent", "AgentConfig", "Hooks", "HookContext",
-    "Env", "Kinematics", "Outcome", "Viewpoint", "WorkspaceKinematics", "arc_viewpoints",
-    "SceneEnv", "PerceptionNoise", "ExecutionNoise", "SimEnv",
-    "METHODS", "MethodConfig", "method",
-    "Swap", "Move", "Insert",
-    "PickPlan", "PlacePlan", "PlannerConfig", "PlanResult",
-    "Question", "choose_question",
-    "User", "TerminalUser", "ScriptedUser", "SimulatedUser", "Intent", "EpisodeTruth",
-    "EpisodeRecord", "PrimitiveResult", "write_record", "load_record", "tally",
-    "MemoryConfig", "SceneMemory", "VerifyConfig", "VerifyResult",
-]
+# name -> submodule; loaded on first use, so `refguard run --help` and the other CLI
+# commands do not pay for scipy / the agent at start-up
+_EXPORTS: dict[str, str] = {
+    "Agent": "agent", "AgentConfig": "agent", "HookContext": "agent", "Hooks": "agent",
+    "Env": "env", "Kinematics": "env", "Outcome": "env", "Viewpoint": "env", "WorkspaceKinematics": "env",
+    "arc_viewpoints": "env",
+    "MemoryConfig": "memory", "SceneMemory": "memory",
+    "METHODS": "methods", "MethodConfig": "methods", "method": "methods",
+    "Insert": "perturb", "Move": "perturb", "Swap": "perturb",
+    "PickPlan": "planner", "PlacePlan": "planner", "PlannerConfig": "planner", "PlanResult": "planner",
+    "Question": "questions", "choose_question": "questions",
+    "EpisodeRecord": "record", "PrimitiveResult": "record", "load_record": "record", "tally": "record",
+    "write_record": "record",
+    "ExecutionNoise": "scene_env", "PerceptionNoise": "scene_env", "SceneEnv": "scene_env",
+    "EpisodeTruth": "users", "Intent": "users", "ScriptedUser": "users", "SimulatedUser": "users",
+    "TerminalUser": "users", "User": "users",
+    "VerifyConfig": "verify", "VerifyResult": "verify",
+    "SimEnv": "sim_env",  # needs the sim extra (mujoco)
+}
+
+__all__ = sorted(_EXPORTS)
 
 
-def __getattr__(name: str):
-    if name == "SimEnv":  # needs the sim extra (mujoco)
-        from .sim_env import SimEnv
-        return SimEnv
-    raise AttributeError(name)
+def __getattr__(name: str) -> Any:
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module 'refguard.runtime' has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"{__name__}.{module}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return __all__
