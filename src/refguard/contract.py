@@ -101,7 +101,19 @@ def _hyp(t: HypothesisTable, r: int) -> Hypothesis:
 
 
 def report_rows(t: HypothesisTable, k: int = 20) -> tuple[Hypothesis, ...]:
-    return tuple(_hyp(t, int(r)) for r in t.top_rows(k))
+    """The k heaviest rows as :class:`Hypothesis` values (one bulk conversion, no per-row numpy)."""
+    top = t.top_rows(k)
+    ids = t.graph.ids
+    frames = t.frames
+    rows = t.rows[top].tolist()
+    fr = t.frame_idx[top].tolist()
+    sc = t.score[top].tolist()
+    wt = t.weight[top].tolist()
+    out = []
+    for row, f, s_, w in zip(rows, fr, sc, wt):
+        names = [ids[k] for k in row]
+        out.append(Hypothesis(names[0], tuple(names[1:]), frames[f], s_, w))
+    return tuple(out)
 
 
 # ----------------------------------------------------------------------------------------

@@ -198,28 +198,47 @@ def default_matcher() -> LexiconMatcher:
     return LexiconMatcher()
 
 
+def perception_term(confidence: np.ndarray, visibility: np.ndarray, *,
+                    config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
+    """beta_c log c + beta_v log max(nu, nu_min), per object."""
+    c = np.maximum(np.asarray(confidence, dtype=float), 1e-6)
+    v = np.maximum(np.asarray(visibility, dtype=float), config.vis_min)
+    return config.beta_conf * np.log(c) + config.beta_vis * np.log(v)
+
+
 def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                     matcher: Matcher | None = None,
-                    config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
-    """E_obj(o, q) for every object (log domain); -inf for non-candidates."""
+                    config: EvidenceConfig = EvidenceConfig(),
+                    perception: np.ndarray | None = None) -> np.ndarray:
+    """E_obj(o, q) for every object (log domain); -inf for non-candidates.
+
+    ``perception`` may pass the precomputed :func:`perception_term` of the objects.
+    """
     m = matcher if matcher is not None else default_matcher()
-    out = np.full(len(objects), NEG_INF)
-    if phrase.category is None:
+    n = len(objects)
+    out = np.full(n, NEG_INF)
+    if phrase.category is None or n == 0:
         return out
+    if perception is None:
+        perception = perception_term([o.confidence for o in objects], [o.visibility for o in objects],
+                                     config=config)
+    cat = phrase.category
+    by_label: dict[str, float] = {}
     for k, o in enumerate(objects):
-        s = m.category_score(phrase.category, o.category)
+        s = by_label.get(o.category)
+        if s is None:
+            s = by_label[o.category] = m.category_score(cat, o.category)
         if s < config.min_category:
             continue
         e = math.log(s)
-        for key, qv in phrase.attributes:
-            ov = o.attr(key)
-            if ov is None:
-                continue  # unknown on the object: omitted, never penalised
-            e += math.log(max(m.attribute_score(key, qv, ov), 1e-6))
-        e += config.beta_conf * math.log(max(o.confidence, 1e-6))
-        e += config.beta_vis * math.log(max(o.visibility, config.vis_min))
+        if phrase.attributes and o.attributes:
+            for key, qv in phrase.attributes:
+                ov = o.attr(key)
+                if ov is None:
+                    continue  # unknown on the object: omitted, never penalised
+                e += math.log(max(m.attribute_score(key, qv, ov), 1e-6))
         out[k] = e
-    return out
+    return out + perception
 
 
 def candidate_indices(evidence: np.ndarray) -> np.ndarray:

@@ -38,17 +38,19 @@ class SceneGraph:
         self.index: dict[str, int] = {oid: k for k, oid in enumerate(self.ids)}
         n = len(objs)
         self.n = n
-        self.centre = np.array([o.position for o in objs], dtype=float).reshape(n, 3)
-        self.size = np.array([o.size for o in objs], dtype=float).reshape(n, 3)
-        self.yaw = np.array([o.yaw for o in objs], dtype=float).reshape(n)
+        # one array build for every numeric field: x y z sx sy sz yaw confidence visibility
+        num = np.array([(*o.position, *o.size, o.yaw, o.confidence, o.visibility) for o in objs],
+                       dtype=float).reshape(n, 9)
+        self.centre = num[:, 0:3]
+        self.size = num[:, 3:6]
+        self.yaw = num[:, 6]
+        self.confidence = num[:, 7]
+        self.visibility = num[:, 8]
         self.half = self.size / 2
         self.bottom = self.centre[:, 2] - self.half[:, 2]
         self.top = self.centre[:, 2] + self.half[:, 2]
-        self.confidence = np.array([o.confidence for o in objs], dtype=float).reshape(n)
-        self.visibility = np.array([o.visibility for o in objs], dtype=float).reshape(n)
-        self.memory = np.array([o.memory for o in objs], dtype=bool).reshape(n)
-        self.receptacle = np.array([o.receptacle for o in objs], dtype=bool).reshape(n)
-        self.graspable = np.array([o.graspable for o in objs], dtype=bool).reshape(n)
+        flags = np.array([(o.memory, o.receptacle, o.graspable) for o in objs], dtype=bool).reshape(n, 3)
+        self.memory, self.receptacle, self.graspable = flags[:, 0], flags[:, 1], flags[:, 2]
         c, s = np.cos(self.yaw), np.sin(self.yaw)
         # local x and y axes of each footprint, (N, 2)
         self.ax = np.stack([c, s], axis=1)
@@ -56,8 +58,9 @@ class SceneGraph:
         self._dir: dict[str, np.ndarray] = {}
 
     # ------------------------------------------------------------------ E_pos (blocks)
-    # Each quantity is computed for a block of pairs (rows a, columns b): the table asks
-    # only for the pairs of the phrases' candidates, never for all N^2.
+    # Each quantity can be computed for a block of pairs (rows a, columns b). The gaps,
+    # which every relation uses, are computed once for all pairs and indexed: for tabletop
+    # sizes (N <= ~100) one N x N pass costs less than repeated block passes.
 
     def gap_xy_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Horizontal surface gap (|a|, |b|) between oriented footprints.
@@ -101,8 +104,16 @@ class SceneGraph:
         return np.maximum(0.0, np.maximum(x, y))
 
     def gap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """3D surface gap sqrt(gap_xy^2 + vgap^2) (|a|, |b|)."""
-        return np.sqrt(self.gap_xy_block(a, b) ** 2 + self.vgap_block(a, b) ** 2)
+        """3D surface gap sqrt(gap_xy^2 + vgap^2) (|a|, |b|), from the cached N x N matrix."""
+        return self.gap[np.ix_(a, b)]
+
+    def gap_xy_of(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Horizontal gap (|a|, |b|) from the cached N x N matrix."""
+        return self.gap_xy[np.ix_(a, b)]
+
+    def vgap_of(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Vertical gap (|a|, |b|) from the cached N x N matrix."""
+        return self.vgap[np.ix_(a, b)]
 
     def height_diff_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """bottom_a - top_b (|a|, |b|)."""

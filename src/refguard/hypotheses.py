@@ -27,7 +27,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .evidence import EvidenceConfig, Matcher, object_evidence
+from .evidence import EvidenceConfig, Matcher, object_evidence, perception_term
 from .frames import ROBOT, USER
 from .graph import SceneGraph
 from .language.query import DIRECTIONAL, PrimitiveQuery
@@ -202,7 +202,8 @@ class HypothesisTable:
         return order[:n]
 
     def row_ids(self, r: int) -> tuple[str, ...]:
-        return tuple(self.graph.ids[k] for k in self.rows[r])
+        ids = self.graph.ids
+        return tuple(ids[k] for k in self.rows[r].tolist())
 
 
 # ----------------------------------------------------------------------------------------
@@ -246,6 +247,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     held_idx = g.index.get(held) if held is not None else None
     ev = config.evidence
     rc = config.relations
+    perc = perception_term(g.confidence, g.visibility, config=ev)
 
     def empty(reason: str, detail: str, frames=(), variables=()) -> HypothesisTable:
         z = np.zeros(0)
@@ -280,7 +282,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
                 return empty("missing-target", "'it' refers to a held object, but nothing is held", frames)
             t_cand, t_unary = np.array([held_idx]), np.zeros(1)
         else:
-            e = object_evidence(objs, tgt, matcher=matcher, config=ev)
+            e = object_evidence(objs, tgt, matcher=matcher, config=ev, perception=perc)
             e[~not_held] = -np.inf
             t_cand = np.flatnonzero(np.isfinite(e))
             if len(t_cand) == 0:
@@ -300,7 +302,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     # ---- anchor variables
     restrict_a = dict(query.restrict_anchors)
     for k, a in enumerate(query.anchors):
-        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev)
+        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev, perception=perc)
         e[~not_held] = -np.inf
         cand = np.flatnonzero(np.isfinite(e))
         if query.action == "place" and k == 0 and query.restrict_referents is not None:
@@ -557,10 +559,10 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                                f"visibility {g.visibility[k]:.2f}")
             if g.memory[k]:
                 stale = True
-        for r in top:
-            k = int(table.rows[r, ref])
-            if g.ids[k] != held and (g.confidence[k] < config.weak_confidence
-                                     or g.visibility[k] < config.weak_visibility):
-                top_weak = True
+        ks = table.rows[top, ref]
+        bad = (g.confidence[ks] < config.weak_confidence) | (g.visibility[ks] < config.weak_visibility)
+        if held is not None and held in g.index:
+            bad &= ks != g.index[held]
+        top_weak = bool(bad.any())
     return Diagnosis(ambiguity, amb_var, ae, nae_reason, nae_var, weak, weak_detail, stale,
                      tuple(int(r) for r in top), top_weak)

@@ -72,7 +72,7 @@ def topological(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray,
     if relation == "near":
         p = np.exp(-g.gap_block(a, b) / cfg.near_scale)
     elif relation == "next_to":
-        p = np.exp(-g.gap_xy_block(a, b) / cfg.next_scale) * np.exp(-g.vgap_block(a, b) / 0.02)
+        p = np.exp(-g.gap_xy_of(a, b) / cfg.next_scale) * np.exp(-g.vgap_of(a, b) / 0.02)
         # stacked objects are not "next to" each other
         p = p * (1.0 - 0.9 * np.maximum(g.overlap_block(a, b), g.overlap_block(b, a).T))
     elif relation in ("closest_to", "farthest_from"):
