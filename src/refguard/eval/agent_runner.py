@@ -84,7 +84,7 @@ def hooks_of(ep: Episode, flags: dict):
                 ctx.env.apply(Insert(spec_to_node(spec)))
         if ctx.truth is not None and not ep.hard_negative:
             ctx.truth.set(0, _intent(ep.intended[0]))
-        ctx.record(kind=p.kind)
+        ctx.record(perturbation=p.kind)
 
     def between(ctx) -> None:
         nxt = ctx.step + 1
@@ -107,8 +107,8 @@ def make_env(ep: Episode, engine: str, *, noise=None):
     """The environment of an episode for the ``scene`` or ``sim`` engine."""
     seed = int(ep.seed & 0x7FFFFFFF)
     if engine == "scene":
-        from ..runtime.scene_env import PerceptionNoise, SceneEnv
-        return SceneEnv(ep.scene(), seed=seed, noise=noise if noise is not None else SCENE_NOISE)
+        from ..runtime.scene_env import SceneEnv
+        return SceneEnv(ep.scene(), seed=seed, noise=noise if noise is not None else scene_noise())
     if engine == "sim":
         import os
         os.environ.setdefault("MUJOCO_GL", "egl")
@@ -122,24 +122,19 @@ def make_env(ep: Episode, engine: str, *, noise=None):
     raise ConfigError("engine", f"no runtime environment for engine {engine!r}")
 
 
-def _scene_noise():
+def scene_noise():
+    """SceneEnv noise at the grounding engine's magnitudes: ~1 cm position jitter, 5 %
+    size jitter, confidence drops (3 %), misses (1 %), colour dropout (3 %)."""
     from ..runtime.scene_env import PerceptionNoise
-    # the grounding engine's magnitudes: ~1 cm jitter, rare misses, confidence drops, colour dropout
     return PerceptionNoise(position_sigma=0.01, size_sigma=0.05, yaw_sigma=0.05, confidence_sigma=0.03,
                            drop_probability=0.03, miss_probability=0.01, attribute_dropout=0.03)
 
 
-SCENE_NOISE = None  # built lazily (importing the runtime at module import is avoided)
-
-
 def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None, user: str = "none") -> Outcome:
     """Run one method on one episode through the runtime agent."""
-    global SCENE_NOISE
     from ..runtime.agent import Agent, AgentConfig
     from ..runtime.users import SimulatedUser
     from .methods import RunConfig
-    if SCENE_NOISE is None:
-        SCENE_NOISE = _scene_noise()
     cfg = config if config is not None else RunConfig()
     t0 = time.perf_counter()
     env = make_env(ep, engine)

@@ -129,16 +129,78 @@ PHASE_GROUND, PHASE_CHECK = 0, 1
 
 
 class _Observer:
-    """Observation keys (seed, primitive, phase, k) with a per-(primitive, phase) counter."""
+    """Observation keys (seed, primitive, phase, k) with a per-(primitive, phase) counter;
+    ``backend(world, key)`` makes the scene (default: the fast noise model)."""
 
-    def __init__(self, seed: int, noise: ObservationNoise):
+    def __init__(self, seed: int, noise: ObservationNoise, backend=None):
         self.seed, self.noise = int(seed), noise
+        self.backend = backend
         self._k: dict[tuple[int, int], int] = {}
 
     def __call__(self, world: TableWorld, step: int, phase: int = PHASE_GROUND) -> Scene:
         k = self._k.get((step, phase), 0)
         self._k[(step, phase)] = k + 1
-        return observe(world, (self.seed & 0x7FFFFFFF, self.seed >> 31, step, phase, k), self.noise)
+        key = (self.seed & 0x7FFFFFFF, self.seed >> 31, step, phase, k)
+        if self.backend is not None:
+            return self.backend(world, key)
+        return observe(world, key, self.noise)
+
+
+class RenderedObservations:
+    """Observations rendered and perceived in MuJoCo (:class:`refguard.sim.perception.Perception`)
+    for the grounding engine's ``render`` mode: the true layout is built once as a simulated
+    world, object poses follow the symbolic world by teleporting bodies (no physics), and
+    each observation key renders and perceives once -- methods asking for the same key on
+    the same world state share the rendered scene. ``cameras``: the cameras rendered
+    (default the external camera only; the wrist view doubles the cost).
+    """
+
+    def __init__(self, ep: Episode, *, cameras: Sequence[str] = ("external",), noise=None):
+        import os
+        os.environ.setdefault("MUJOCO_GL", "egl")
+        try:
+            from ..sim.perception import Perception
+            from ..sim.world import World
+        except ImportError as e:
+            raise ConfigError("engine", f"the render engine needs the 'sim' extra (mujoco): {e}") from None
+        self.world = World.build(ep.objects, seed=int(ep.seed & 0x7FFFFFFF), settle_steps=0)
+        self.perception = Perception(self.world.model, cameras=tuple(cameras), noise=noise,
+                                     seed=int(ep.seed & 0x7FFFFFFF))
+        self._poses = {o.id: (tuple(o.position), o.yaw) for o in ep.objects}
+        self._cache: dict = {}
+        self.renders = 0
+
+    def _sync(self, world: TableWorld) -> None:
+        from ..sim.types import ObjectSpec  # noqa: F401  (type only)
+        for o in world.objects:
+            pose = (tuple(o.position), o.yaw)
+            if o.id not in self._poses:
+                self.world.add_object(o)
+                self._poses[o.id] = pose
+                continue
+            target = ((2.0, 0.0, 0.5), o.yaw) if o.id == world.held else pose
+            if self._poses[o.id] != target:
+                self.world.set_object_pose(o.id, target[0], target[1])
+                self._poses[o.id] = target
+
+    def __call__(self, world: TableWorld, key) -> Scene:
+        state = (tuple((o.id, o.position, o.yaw) for o in world.objects), world.held, tuple(key))
+        hit = self._cache.get(state)
+        if hit is not None:
+            return hit
+        self._sync(world)
+        specs = {o.id: o for o in world.objects if o.id != world.held}
+        import mujoco
+        mujoco.mj_forward(self.world.model, self.world.data)
+        seed = int(sum(int(k) * 1000003 ** j for j, k in enumerate(key)) % (2 ** 31))
+        scene = self.perception.perceive(self.world.data, specs, seed=seed)
+        self.renders += 1
+        if world.held is not None:
+            from .episodes import spec_to_node
+            held = spec_to_node(world.get(world.held))
+            scene = Scene(objects=scene.objects + (held,), cameras=scene.cameras, user=scene.user, held=held.id)
+        self._cache[state] = scene
+        return scene
 
 
 # ----------------------------------------------------------------------------------------
@@ -299,12 +361,17 @@ def _record(bound: _Bound | None, acted: str | None, cls: str, intended: Intende
                            intended.referent if intended else None, cls, bound.questions, bound.reobservations)
 
 
-def run_method(ep: Episode, method: MethodSpec | str, cfg: RunConfig = RunConfig()) -> Outcome:
-    """Run one method on one episode (grounding level, symbolic execution)."""
+def run_method(ep: Episode, method: MethodSpec | str, cfg: RunConfig = RunConfig(), *,
+               observations=None) -> Outcome:
+    """Run one method on one episode (grounding level, symbolic execution).
+
+    ``observations``: a scene backend shared by the methods of an episode (e.g.
+    :class:`RenderedObservations`); default the fast noise model.
+    """
     m = METHODS[method] if isinstance(method, str) else method
     t0 = time.perf_counter()
     world = TableWorld(ep.objects)
-    obs = _Observer(ep.seed, cfg.noise)
+    obs = _Observer(ep.seed, cfg.noise, observations)
     records: list[PrimitiveRecord] = []
     if m.strategy == "oracle":
         records = _run_oracle(ep, world)

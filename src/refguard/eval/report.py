@@ -366,14 +366,18 @@ def plot_clutter(res: dict[str, Any], path: str | Path) -> Path:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    ours = {m: palette[k % len(palette)] for k, m in enumerate(res["methods"])}
+    inverse = {v: k for k, v in paper.PAPER_NAME.items()}
     for m, d in res["methods"].items():
         xs = sorted(int(k) for k in d["by_clutter"])
         ys = [d["by_clutter"][str(x)]["CE"] for x in xs]
-        ax.plot(xs, [100 * (y or 0) for y in ys], marker="o", label=f"{m} (ours)")
-    for name, row in paper.TABLE_IV.items():
+        ax.plot(xs, [100 * (y or 0) for y in ys], marker="o", color=ours[m], label=f"{m} (ours)")
+    for k, (name, row) in enumerate(paper.TABLE_IV.items()):
         xs = [5, 10, 15, 20]
+        color = ours.get(inverse.get(name, ""), palette[(len(ours) + k) % len(palette)])
         ax.plot(xs, [100 * row[f"CE@{x}"][0] / row[f"CE@{x}"][1] for x in xs], linestyle="--", marker="x",
-                label=f"{name} (paper)")
+                color=color, label=f"{name} (paper)")
     ax.set_xlabel("objects per scene")
     ax.set_ylabel("correct execution on solvable episodes (%)")
     ax.set_xticks([5, 10, 15, 20])

@@ -10,6 +10,8 @@ Engines (how a method is run on an episode):
 - ``grounding``: the grounding-level runner of :mod:`refguard.eval.methods` -- fast noisy
   observations of the true layout, the methods' decision loops, symbolic execution by
   pose. This is ``--fast``.
+- ``render``: the same runner, but every observation is rendered and perceived in MuJoCo
+  (:class:`~refguard.eval.methods.RenderedObservations`); execution stays symbolic.
 - ``scene``: the runtime's :class:`~refguard.runtime.agent.Agent` on its pure-Python
   :class:`~refguard.runtime.scene_env.SceneEnv` (occlusion-aware perception, symbolic
   execution with grasp checks).
@@ -34,7 +36,7 @@ from .episodes import Episode, Outcome
 
 log = logging.getLogger(__name__)
 
-ENGINES = ("grounding", "scene", "sim")
+ENGINES = ("grounding", "render", "scene", "sim")
 BACKENDS = ("process", "ray")
 
 
@@ -105,10 +107,11 @@ def run_spec(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResul
     t0 = time.perf_counter()
     ep = spec.make()
     t1 = time.perf_counter()
-    if options.engine == "grounding":
-        from .methods import RunConfig, run_method
+    if options.engine in ("grounding", "render"):
+        from .methods import RenderedObservations, RunConfig, run_method
         cfg = options.config if options.config is not None else RunConfig()
-        outs = tuple(run_method(ep, m, cfg) for m in options.methods)
+        backend = RenderedObservations(ep) if options.engine == "render" else None
+        outs = tuple(run_method(ep, m, cfg, observations=backend) for m in options.methods)
     else:
         from .agent_runner import run_runtime
         outs = tuple(run_runtime(ep, m, engine=options.engine, config=options.config, user=options.user)
@@ -149,7 +152,7 @@ def run_specs(specs: Sequence[EpisodeSpec], options: RunOptions, *, workers: int
     else:
         size = chunk_size or max(1, min(8, total // (workers * 8) or 1))
         import multiprocessing as mp
-        ctx = mp.get_context("spawn" if options.engine == "sim" else "fork")
+        ctx = mp.get_context("spawn" if options.engine in ("sim", "render") else "fork")
         with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
             futures = [pool.submit(_run_chunk, c, options) for c in _chunks(items, size)]
             from concurrent.futures import as_completed
