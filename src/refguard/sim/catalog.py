@@ -273,9 +273,11 @@ def _carrot(size, rgba):
     leaf = 0.22 * size[0]
     body = Part("ellipsoid", (hx - leaf / 2, hy, hz), (-leaf / 2, 0.0, 0.0))
     x0 = hx - leaf - 0.004
+    # light leaves, kept 6 mm off the table: the root's centre stays the centre of mass, so
+    # the ellipsoid rests exactly on its lowest point
     leaves = [segment("capsule", 0.004, (x0, 0.0, 0.0), (hx - 0.004, dy, -hz + 0.004 + dz), _LEAF,
-                      volume_weight=0.3)
-              for dy, dz in ((0.0, 0.01), (0.008, 0.004), (-0.008, 0.004))]
+                      volume_weight=0.02)
+              for dy, dz in ((0.0, 0.012), (0.008, 0.006), (-0.008, 0.006))]
     return [body, *leaves]
 
 
@@ -319,9 +321,10 @@ def _eggplant(size, rgba):
     stem = 0.2 * size[0]
     body = Part("ellipsoid", (hx - stem / 2, hy, hz), (-stem / 2, 0.0, 0.0))
     cap_x = hx - stem
+    # light calyx and stalk: the body's centre stays the centre of mass (rests without rocking)
     calyx = segment("cylinder", 0.55 * hz, (cap_x - 0.01, 0, 0), (cap_x + 0.006, 0, 0), _STEM,
-                    volume_weight=0.5)
-    stalk = segment("capsule", 0.006, (cap_x + 0.006, 0, 0), (hx - 0.006, 0, 0), _STEM, volume_weight=0.5)
+                    volume_weight=0.02)
+    stalk = segment("capsule", 0.006, (cap_x + 0.006, 0, 0), (hx - 0.006, 0, 0), _STEM, volume_weight=0.02)
     return [body, calyx, stalk]
 
 

@@ -242,8 +242,9 @@ class Executor:
         round shapes, also every 15 degrees around). The tool yaw is psi = a + pi/2 (the
         jaws close along the tool y axis), taken modulo pi nearest the radial heading
         atan2(y, x) so the wrist turns least. The TCP height is z = max(z_centre,
-        z_top - 0.042, TABLE_TOP_Z + 0.023): at the object's centre unless that would put
-        the palm on the object or the fingertips on the table. ``fits`` is
+        z_top - 0.042, max(z_bottom, TABLE_TOP_Z) + 0.023): at the object's centre unless
+        that would put the palm on the object or the fingertips below its bottom (on the
+        table, or on the plate it lies on). ``fits`` is
         width + clearance <= 85 mm; ``clear`` says the open fingers and the palm keep 6 mm
         from every neighbour's footprint that reaches their height, at the widest of the
         jaw openings width + (jaw_clearance, 0.6 jaw_clearance, 12 mm) for which that holds.
@@ -262,7 +263,7 @@ class Executor:
             px = pos[0] + c * g.point[0] - s * g.point[1]
             py = pos[1] + s * g.point[0] + c * g.point[1]
             radial = math.atan2(py, px)
-            z = max(float(pos[2]), z_hi - (TCP_TO_PALM - 0.008), TABLE_TOP_Z + TCP_TO_TIP + 0.003)
+            z = max(float(pos[2]), z_hi - (TCP_TO_PALM - 0.008), max(z_lo, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)
             fits = spec.graspable and catalog.fits_gripper(g.width)
             # jaw openings to try, widest first: width + clearance, down to width + 12 mm
             openings = [min(2 * FINGER_TRAVEL, g.width + c)
@@ -322,7 +323,7 @@ class Executor:
         try:
             self._transfer_to(p_pre, R, held=None)
             self._gripper(grasp.opening, wait=True)
-            self._line(p_grasp, R, speed=cfg.approach_speed, held=None, allow_touch=(object_id,))
+            self._line(p_grasp, R, speed=cfg.approach_speed, held=None, pad_touch=(object_id,))
             width = self._close()
             between = w.between_fingers()
             if width < 0.003:
@@ -572,7 +573,7 @@ class Executor:
             self._line(p_goal, R_goal, speed=cfg.linear_speed, held=held, site=site)
 
     def _line(self, p_goal, R_goal, *, speed: float, held: str | None, site: str = TCP_SITE,
-              allow_touch=()) -> None:
+              allow_touch=(), pad_touch=()) -> None:
         """Plan and execute one straight Cartesian segment of ``site`` (see module doc)."""
         cfg = self.config
         p0, R0 = self.world.site_pose(site)
@@ -591,7 +592,7 @@ class Executor:
         else:
             raise _Abort("ik-failed", f"segment to {np.round(p_goal, 3).tolist()} needs joint speed "
                          f"{peak:.2f} rad/s (limit {cfg.joint_speed:.2f}): near a singularity")
-        self._run(qs, ts, held=held, allow_touch=allow_touch)
+        self._run(qs, ts, held=held, allow_touch=allow_touch, pad_touch=pad_touch)
         self._settle_arm(qs[-1])
 
     def _plan(self, p0, R0, p1, R1, q_start, T: float, site: str) -> tuple[np.ndarray, np.ndarray]:
@@ -619,8 +620,10 @@ class Executor:
             qs.append(q)
         return np.array(qs), ts
 
-    def _run(self, qs: np.ndarray, ts: np.ndarray, *, held: str | None, allow_touch=()) -> None:
-        """Stream a timed joint path to the servos, checking collisions and the held object."""
+    def _run(self, qs: np.ndarray, ts: np.ndarray, *, held: str | None, allow_touch=(), pad_touch=()) -> None:
+        """Stream a timed joint path to the servos, checking collisions and the held object.
+        Any robot geom may touch ``allow_touch`` objects and the held one; only the pads
+        may touch ``pad_touch`` objects."""
         w, cfg = self.world, self.config
         dt = self._nstep * w.timestep
         n = max(1, int(math.ceil(ts[-1] / dt)))
@@ -632,7 +635,7 @@ class Executor:
             q = np.array([np.interp(t, ts, qs[:, j]) for j in range(qs.shape[1])])
             w.set_arm_ctrl(q)
             self._step(self._nstep)
-            hits = w.robot_collisions(ignore_objects=ignore)
+            hits = w.robot_collisions(ignore_objects=ignore, pad_objects=pad_touch)
             if hits:
                 w.set_arm_ctrl(w.arm_qpos)
                 raise _Abort("collision", f"{hits[0][0]} hit {hits[0][1]}")

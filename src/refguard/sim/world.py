@@ -772,12 +772,13 @@ class World:
                 return oid
         return None
 
-    def robot_collisions(self, *, ignore_objects: Iterable[str] = (), ignore_pads_on_table: bool = True
-                         ) -> list[tuple[str, str]]:
+    def robot_collisions(self, *, ignore_objects: Iterable[str] = (), pad_objects: Iterable[str] = (),
+                         ignore_pads_on_table: bool = True) -> list[tuple[str, str]]:
         """Contacts between robot geoms and the world (table or objects), as (robot geom
         name, other) pairs. Left out: any contact with an object in ``ignore_objects`` (the
-        one being grasped or held) and, when ``ignore_pads_on_table``, finger pads touching
-        the table top (a low grasp may brush it)."""
+        held one), finger-pad contacts with an object in ``pad_objects`` (the one being
+        grasped) and, when ``ignore_pads_on_table``, finger pads touching the table top (a
+        low grasp may brush it)."""
         pairs = self.contact_geoms()
         if len(pairs) == 0:
             return []
@@ -794,6 +795,9 @@ class World:
         skip = [self._obj_ids.index(o) for o in ignore_objects if o in self._specs]
         if skip:
             keep &= ~np.isin(self._geom_obj[other], skip)
+        pad_ok = [self._obj_ids.index(o) for o in pad_objects if o in self._specs]
+        if pad_ok:
+            keep &= ~(np.isin(rob_side, self._pad) & np.isin(self._geom_obj[other], pad_ok))
         out = []
         m = self._model
         for g, h in zip(rob_side[keep], other[keep]):
