@@ -359,6 +359,12 @@ def test_cli_bench_perf_bad_option(capsys, argv, option):
     assert err.startswith(f"error: {option}:") and "Traceback" not in err
 
 
+def test_cli_bench_perf_profile(capsys):
+    assert main(["bench", "perf", "--profile", "tottime", "--case", "5x1x2", "--repeats", "3"]) == 0
+    out = capsys.readouterr().out
+    assert "5x1x2" in out and "build_table" in out and "tottime" in out
+
+
 def test_cli_bench_without_benchmark_shows_help(capsys):
     assert main(["bench"]) == 2
     assert "perf" in capsys.readouterr().err

@@ -36,6 +36,9 @@ def add_perf_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--case", action="append", default=None, metavar="OxAxF",
                    help="run only this grid point, e.g. 20x2x3 (repeatable; default: the whole grid)")
     p.add_argument("--quick", action="store_true", help="two small cases, few repeats")
+    p.add_argument("--profile", choices=["tottime", "cumulative"], default=None,
+                   help="print a cProfile of ground_primitive on the selected cases (default 20x2x3) "
+                        "sorted this way, instead of timing")
     p.add_argument("--json", action="store_true",
                    help='print {"cases": [...], "machine": {...}} instead of a table')
 
@@ -74,6 +77,13 @@ def run_perf_command(args: argparse.Namespace) -> int:
         option = {"repeats": "--repeats", "reference_budget_s": "--reference-budget",
                   "cases": "--case"}.get(e.field, e.field)
         raise ConfigError(option, e.reason) from None
+    if args.profile:
+        from .perf import GOAL_CASE, profile_case
+        from .scenes import perf_case
+        for o, a, f in (config.cases if args.case else (GOAL_CASE,)):
+            print(f"# ground_primitive on {o}x{a}x{f} (seed {config.seed}), {config.repeats} calls")
+            print(profile_case(perf_case(o, a, f, seed=config.seed), repeats=config.repeats, sort=args.profile))
+        return 0
     progress = None
     if not args.json and sys.stderr.isatty():
         from rich.console import Console

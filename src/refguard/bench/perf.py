@@ -289,6 +289,31 @@ def run_perf(config: PerfConfig = PerfConfig(), *, grounding: GroundingConfig = 
     return PerfReport(tuple(results), machine_info(), config)
 
 
+def profile_case(case: BenchCase, *, repeats: int = 300, top: int = 25, sort: str = "tottime",
+                 grounding: GroundingConfig = GroundingConfig()) -> str:
+    """cProfile of ``repeats`` calls of ``ground_primitive`` on ``case``: the ``top``
+    functions by ``sort`` (``tottime`` or ``cumulative``), as pstats prints them.
+
+    cProfile adds a fixed cost per Python call, so it overstates code made of many small
+    calls; use it to see where the calls go, and the timings of :func:`run_case` for how
+    long they take."""
+    import cProfile
+    import io
+    import pstats
+    if sort not in ("tottime", "cumulative"):
+        raise ConfigError("sort", f"must be 'tottime' or 'cumulative', got {sort!r}")
+    for _ in range(5):
+        ground_primitive(case.scene, case.query, config=grounding)
+    prof = cProfile.Profile()
+    prof.enable()
+    for _ in range(repeats):
+        ground_primitive(case.scene, case.query, config=grounding)
+    prof.disable()
+    buf = io.StringIO()
+    pstats.Stats(prof, stream=buf).strip_dirs().sort_stats(sort).print_stats(top)
+    return buf.getvalue()
+
+
 def render_table(report: PerfReport):
     """A rich Table of the report."""
     from rich.table import Table
