@@ -17,3 +17,13 @@ def test_import_is_light():
             " if m in sys.modules]; print(','.join(heavy))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == ""
+
+
+def test_sim_and_runtime_exports_import():
+    import pytest
+    pytest.importorskip("mujoco")
+    import refguard.runtime as rt
+    import refguard.sim as sim
+    for mod in (sim, rt):
+        for name in mod.__all__:
+            assert getattr(mod, name) is not None, (mod.__name__, name)

@@ -258,7 +258,10 @@ class SimEnv:
             oid = min(cands, key=lambda o: math.hypot(o.position[0] - x, o.position[1] - y)).id
         cz = plan.object_position[2]
         top = cz + plan.object_size[2] / 2
-        z = max(cz, top - (TCP_TO_PALM - 0.008), TABLE_TOP_Z + TCP_TO_TIP + 0.003)
+        bottom = cz - plan.object_size[2] / 2
+        # same height rule as Executor.grasp_candidates: fingertips above the object's own
+        # bottom (it may rest on a plate), palm clear of its top
+        z = max(cz, top - (TCP_TO_PALM - 0.008), max(bottom, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)
         psi = g.yaw + math.pi / 2
         radial = math.atan2(y, x)
         psi = radial + wrap_angle(psi - radial)
