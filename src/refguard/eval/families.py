@@ -29,7 +29,7 @@ from .layout import LayoutBuilder, LayoutError, make_object, palette
 from .rules import fits_in
 
 #: Ranges (m) the families draw from.
-TOUCH = (0.005, 0.025)      # a "next to" gap
+TOUCH = (0.012, 0.032)      # a "next to" gap (room for the gripper pads)
 FAR = 0.135                 # competitors keep at least this surface gap (rules: > 0.12)
 SPREAD = 0.18               # two duplicate anchors / containers keep at least this gap
 AXIAL_GAP = (0.02, 0.06)    # surface gap along a directional relation's axis
@@ -337,7 +337,7 @@ def s5_insert_distractor(b: LayoutBuilder, pools: Pools) -> Draft:
     new = b.new(tc, color=col)
 
     def change(bb: LayoutBuilder) -> Perturbation:
-        placed = bb.place_gap(new, a, float(bb.rng.uniform(0.005, 0.02)), away_from=_away(t1, gap=0.03))
+        placed = bb.place_gap(new, a, float(bb.rng.uniform(0.012, 0.025)), away_from=_away(t1, gap=0.03))
         bb.objects = [o for o in bb.objects if o.id != placed.id]
         return Perturbation("insert-distractor", inserts=(placed,))
     return Draft((_pick(_ph(t1), Clause("closest_to", _ph(a))),), "insert-distractor", expect=(t1.id,),

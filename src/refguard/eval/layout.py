@@ -122,10 +122,11 @@ def points_to_polygon(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
 class LayoutBuilder:
     """Objects placed so far plus seeded placement helpers.
 
-    margin: minimum footprint gap between any two objects (default 0.015 m).
+    margin: minimum footprint gap between any two objects (default 0.02 m, room for the
+    gripper pads).
     """
 
-    def __init__(self, rng: np.random.Generator, *, region=STRESS_REGION, margin: float = 0.015):
+    def __init__(self, rng: np.random.Generator, *, region=STRESS_REGION, margin: float = 0.02):
         self.rng = rng
         self.region = region
         self.margin = margin

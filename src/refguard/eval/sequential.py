@@ -64,11 +64,13 @@ def _pair(b: LayoutBuilder, pools: Pools, used: set[str], dests: list, *, target
     used |= set(d.avoid)
     pick_step = d.steps[0]
     tcat = pick_step.target.category
-    kind = DESTINATIONS[int(b.rng.integers(len(DESTINATIONS)))]
-    reusable = [o for o, k in dests if k == kind and k != "in"]
-    if reusable and b.rng.random() < 0.4:
-        dest = reusable[int(b.rng.integers(len(reusable)))]
-    else:
+    kinds = [DESTINATIONS[i] for i in b.rng.permutation(len(DESTINATIONS))]
+    dest, kind = None, None
+    for kind in kinds:
+        reusable = [o for o, k in dests if k == kind == "next_to"]  # nothing is stacked on a placed object
+        if reusable and b.rng.random() < 0.4:
+            dest = reusable[int(b.rng.integers(len(reusable)))]
+            break
         if kind == "in":
             options = [c for c in pools.containers if c not in used
                        and fits_in(make_object(tcat, "probe"), make_object(c, "probe")) == 1]
@@ -77,11 +79,17 @@ def _pair(b: LayoutBuilder, pools: Pools, used: set[str], dests: list, *, target
         else:
             options = [c for c in pools.anchors if c not in used and c != tcat]
         if not options:
-            raise LayoutError("no destination category left")
+            continue
         c = options[int(b.rng.integers(len(options)))]
-        dest = b.place_free(b.new(c), away_from=[(o, 0.06) for o in b.objects])
+        try:
+            dest = b.place_free(b.new(c), away_from=[(o, 0.06) for o in b.objects])
+        except LayoutError:
+            continue
         used.add(c)
         dests.append((dest, kind))
+        break
+    if dest is None:
+        raise LayoutError("no destination fits")
     place_step = Step("place", Phrase(held=True), (Clause(kind, Phrase(dest.category)),))
     return pick_step, place_step
 
@@ -138,9 +146,9 @@ def checkpoint_moved_anchor(b: LayoutBuilder, pools: Pools) -> Draft:
     used.add(tc)
     a = b.place_free(b.new(ac))
     col = fam._color(b, tc)
-    t1 = b.place_gap(b.new(tc, color=col), a, float(b.rng.uniform(0.005, 0.02)))
+    t1 = b.place_gap(b.new(tc, color=col), a, float(b.rng.uniform(0.012, 0.025)))
     bowl = _container(b, pools, used, ac, away=[(a, 0.20), (t1, 0.20)])
-    b.place_gap(b.new(tc, color=col), bowl, float(b.rng.uniform(0.005, 0.015)), away_from=[(a, 0.16), (t1, 0.16)])
+    b.place_gap(b.new(tc, color=col), bowl, float(b.rng.uniform(0.012, 0.02)), away_from=[(a, 0.16), (t1, 0.16)])
     steps = (Step("pick", Phrase(ac)), Step("place", Phrase(held=True), (Clause("in", Phrase(bowl.category)),)),
              Step("pick", Phrase(tc), (Clause("closest_to", Phrase(ac)),)))
     return Draft(steps, "moved-anchor", avoid=frozenset(used | {ac, tc}),
@@ -157,7 +165,7 @@ def checkpoint_removed_target(b: LayoutBuilder, pools: Pools) -> Draft:
     used.add(cc)
     anchor = b.place_free(b.new(cc))
     col = fam._color(b, tc)
-    g1 = float(b.rng.uniform(0.005, 0.02))
+    g1 = float(b.rng.uniform(0.012, 0.025))
     t1 = b.place_gap(b.new(tc, color=col), anchor, g1)
     g2 = g1 + float(b.rng.uniform(0.10, 0.12))
     b.place_gap(b.new(tc, color=col), anchor, g2, away_from=[(t1, 0.05)])
