@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Sequence
 
 import numpy as np
@@ -177,8 +178,9 @@ class HypothesisTable:
         b = np.bincount(self.frame_idx, weights=self.weight, minlength=len(self.frames))
         return {self.frames[k]: float(b[k]) for k in np.argsort(-b, kind="stable") if b[k] > 0}
 
-    @property
+    @cached_property
     def belief(self) -> dict[str, float]:
+        """B_T over the referent variable, heaviest first (computed once)."""
         return self.marginal(self.referent_var)
 
     def top_rows(self, k: int = 20) -> np.ndarray:
@@ -331,9 +333,12 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     for v, var in enumerate(variables):
         total = total + _place_at(D, [v + 1], var.unary)
 
-    # distinct objects across variables
+    # distinct objects across variables (only where two candidate sets share objects)
+    cand_sets = [set(v.candidates.tolist()) for v in variables]
     for v in range(V):
         for w in range(v + 1, V):
+            if cand_sets[v].isdisjoint(cand_sets[w]):
+                continue
             neq = variables[v].candidates[:, None] != variables[w].candidates[None, :]
             valid = valid & _place_at(D, [v + 1, w + 1], neq)
 
@@ -394,17 +399,16 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         total = total + lp_b
         valid = valid & (lp_b >= math.log(rc.p_impossible))
 
-    total = np.broadcast_to(total, sizes)
-    valid = np.broadcast_to(valid, sizes) & np.isfinite(total)
-    flat = np.flatnonzero(valid.ravel())
-    if flat.size == 0:
+    # every term is finite (unaries only for candidates, log-probabilities clipped), so the
+    # valid rows are exactly the True cells of the broadcast mask
+    coords = np.nonzero(np.broadcast_to(valid, sizes))
+    if coords[0].size == 0:
         return empty("infeasible", "no assignment satisfies the relations and constraints", frames, variables)
-    coords = np.unravel_index(flat, sizes)
-    score = total.ravel()[flat]
+    score = np.broadcast_to(total, sizes)[coords]
     w = np.exp(score - score.max())
     w /= w.sum()
     rows = np.stack([variables[v].candidates[coords[v + 1]] for v in range(V)], axis=1)
-    rmin = np.broadcast_to(rel_min, sizes).ravel()[flat]
+    rmin = np.broadcast_to(rel_min, sizes)[coords]
     return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
                            rows, coords[0].astype(int), score, w, relation_min=rmin)
 

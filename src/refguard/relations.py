@@ -106,17 +106,14 @@ def directional(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray, fram
     if relation not in _AXIS:
         raise ValueError(f"relation: {relation!r} is not a directional relation")
     axis, sign = _AXIS[relation]
-    gap = g.gap_block(a, b)
-    dist_term = np.exp(-gap / cfg.dir_range)
-    out = np.empty((len(frames), len(a), len(b)))
-    for k, f in enumerate(frames):
-        D = g.directions_block(f, a, b)  # (|a|, |b|, 2)
-        l = sign * D[..., axis]
-        r = np.linalg.norm(D, axis=2)
-        cos = l / np.maximum(r, 1e-9)
-        p = _sigmoid(l / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 2 * dist_term
-        out[k] = _log(p)
-    return out
+    dist_term = np.exp(-g.gap_block(a, b) / cfg.dir_range)
+    P = np.stack([g.positions_in(f) for f in frames])  # (F, N, 2), all frames at once
+    D = P[:, a, None, :] - P[:, None, b, :]               # (F, |a|, |b|, 2)
+    l = sign * D[..., axis]
+    r = np.sqrt(D[..., 0] ** 2 + D[..., 1] ** 2)
+    cos = l / np.maximum(r, 1e-9)
+    p = _sigmoid(l / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 2 * dist_term[None]
+    return _log(p)
 
 
 def between(g: SceneGraph, a: np.ndarray, b1: np.ndarray, b2: np.ndarray,

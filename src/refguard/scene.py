@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Mapping
 
@@ -24,6 +25,11 @@ SCHEMA = "refguard.scene/v1"
 #: Categories that are receptacles when a scene file does not say (documented default).
 DEFAULT_RECEPTACLES = frozenset({"bowl", "cup", "mug", "container", "box", "basket", "pot",
                                  "pan", "tray", "bin", "jar", "bucket", "plate", "dish"})
+
+
+@lru_cache(maxsize=256)
+def _camera_axes(name: str, extrinsics: tuple[tuple[float, ...], ...]) -> ViewerAxes:
+    return axes_from_extrinsics(name, np.array(extrinsics, dtype=float))
 
 
 @dataclass(frozen=True)
@@ -50,7 +56,7 @@ class Camera:
         return np.array(self.extrinsics, dtype=float)
 
     def axes(self) -> ViewerAxes:
-        return axes_from_extrinsics(self.name, self.world_from_camera)
+        return _camera_axes(self.name, self.extrinsics)
 
 
 @dataclass(frozen=True)
