@@ -130,20 +130,50 @@ PHASE_GROUND, PHASE_CHECK = 0, 1
 
 class _Observer:
     """Observation keys (seed, primitive, phase, k) with a per-(primitive, phase) counter;
-    ``backend(world, key)`` makes the scene (default: the fast noise model)."""
+    ``backend(world, key)`` makes the scene (default: the fast noise model).
 
-    def __init__(self, seed: int, noise: ObservationNoise, backend=None):
+    A short memory bridges missed detections: an object seen in the last ``memory_span``
+    observations but not in this one is kept as a memory node (``memory=True``, confidence
+    times ``memory_confidence``), so a grounding that relies on it is ``scene-stale`` and
+    reobserves instead of treating the object as gone (paper Section II-F). Held objects
+    and objects re-detected are never memory nodes.
+    """
+
+    def __init__(self, seed: int, noise: ObservationNoise, backend=None, *, memory_span: int = 2,
+                 memory_confidence: float = 0.6):
         self.seed, self.noise = int(seed), noise
         self.backend = backend
+        self.memory_span = memory_span
+        self.memory_confidence = memory_confidence
         self._k: dict[tuple[int, int], int] = {}
+        self._seen: dict[str, tuple] = {}  # id -> (node, observations since last seen)
 
     def __call__(self, world: TableWorld, step: int, phase: int = PHASE_GROUND) -> Scene:
         k = self._k.get((step, phase), 0)
         self._k[(step, phase)] = k + 1
         key = (self.seed & 0x7FFFFFFF, self.seed >> 31, step, phase, k)
-        if self.backend is not None:
-            return self.backend(world, key)
-        return observe(world, key, self.noise)
+        raw = self.backend(world, key) if self.backend is not None else observe(world, key, self.noise)
+        return self._remember(raw, world)
+
+    def _remember(self, scene: Scene, world: TableWorld) -> Scene:
+        from dataclasses import replace as _replace
+        present = {o.id for o in scene.objects}
+        true_ids = set(world.ids())
+        kept = []
+        seen: dict[str, tuple] = {o.id: (o, 0) for o in scene.objects if not o.memory}
+        for oid, (node, age) in self._seen.items():
+            if oid in present or oid == world.held or oid == scene.held or age + 1 > self.memory_span:
+                continue
+            if oid not in true_ids:
+                continue
+            mem = _replace(node, memory=True, confidence=node.confidence * self.memory_confidence)
+            kept.append(mem)
+            seen[oid] = (node, age + 1)
+        self._seen = seen
+        if not kept:
+            return scene
+        return Scene(objects=scene.objects + tuple(kept), cameras=scene.cameras, user=scene.user, held=scene.held,
+                     extra=scene.extra)
 
 
 class RenderedObservations:
@@ -264,7 +294,7 @@ def _phrase_candidates(scene: Scene, query: PrimitiveQuery) -> list[list[tuple[f
             continue
         e = object_evidence(scene.objects, p)
         out.append(sorted((o.position[0], o.position[1]) for o, v in zip(scene.objects, e)
-                          if np.isfinite(v) and o.id != scene.held))
+                          if np.isfinite(v) and o.id != scene.held and not o.memory))
     return out
 
 
@@ -295,7 +325,7 @@ def contract_holds(bound: _Bound, fresh: Scene, *, tolerance: float, evidence_dr
         if oid == bound.scene.held:
             continue
         o = bound.scene.get(oid)
-        near = [f for f in fresh.objects if f.id != fresh.held and f.category == o.category
+        near = [f for f in fresh.objects if f.id != fresh.held and not f.memory and f.category == o.category
                 and np.hypot(f.position[0] - o.position[0], f.position[1] - o.position[1]) <= tolerance]
         if not near:
             return False
