@@ -36,7 +36,8 @@ class RelationConfig:
     on:        p = overlap(i over j) * exp(-|bottom_i - top_j| / contact_scale)
     in:        p = sigmoid(inside / inside_scale) * [bottom_i below j's rim]
     under:     p = overlap(j over i) * sigmoid((bottom_j - top_i + contact) / contact_scale)
-    left_of etc.: p = sigmoid(l / lateral_scale) * ((1 + cos theta) / 2)^2 * exp(-gap / dir_range)
+    left_of etc.: p = sigmoid((l - lateral_margin) / lateral_scale) * ((1 + cos theta) / 2)^4
+               * exp(-gap / dir_range)
                with l the offset along the relation's axis and theta its angle to the axis
     between:   p = sigmoid(t / s) sigmoid((1 - t) / s) * exp(-d_perp / between_scale)
     leftmost etc.: p = exp(-(best - l_i) / extreme_scale) over the phrase's candidates
@@ -50,6 +51,7 @@ class RelationConfig:
     contact_scale: float = 0.015
     inside_scale: float = 0.01
     lateral_scale: float = 0.015
+    lateral_margin: float = 0.02
     dir_range: float = 0.30
     between_scale: float = 0.05
     between_t_scale: float = 0.06
@@ -112,7 +114,7 @@ def directional(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray, fram
     l = sign * D[..., axis]
     r = np.sqrt(D[..., 0] ** 2 + D[..., 1] ** 2)
     cos = l / np.maximum(r, 1e-9)
-    p = _sigmoid(l / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 2 * dist_term[None]
+    p = _sigmoid((l - cfg.lateral_margin) / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 4 * dist_term[None]
     return _log(p)
 
 

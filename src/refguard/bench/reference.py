@@ -239,7 +239,7 @@ def relation_p(geo: PairGeometry, relation: str, i: int, j: int, rivals: Sequenc
         off = viewer_offset(b[i], b[j], *axes)
         l = sign * off[axis]
         cos = l / max(math.hypot(off[0], off[1]), 1e-9)
-        return (_sigmoid(l / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 2
+        return (_sigmoid((l - cfg.lateral_margin) / cfg.lateral_scale) * ((1.0 + cos) / 2.0) ** 4
                 * math.exp(-geo.gap(i, j) / cfg.dir_range))
     raise ValueError(f"relation: {relation!r} is not a pairwise relation")
 
