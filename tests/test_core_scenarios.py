@@ -234,3 +234,12 @@ def test_place_it_with_nothing_held_is_missing_target():
     sc = scene(obj("bowl_1", "bowl", 0.60, 0.0))
     c = g(sc, place("it", ("bowl", "in")))
     assert (c.decision, c.reason) == ("abort", "missing-target")
+
+
+def test_near_category_yields_to_an_exact_match():
+    sc = scene(obj("cup_1", "cup", 0.45, 0.15), obj("mug_1", "mug", 0.45, -0.15), obj("mug_2", "mug", 0.60, 0.0))
+    c = g(sc, pick("cup"))
+    assert (c.decision, c.target) == ("execute", "cup_1")
+    only_mugs = scene(obj("mug_1", "mug", 0.45, -0.15), obj("bowl_1", "bowl", 0.60, 0.0))
+    c = g(only_mugs, pick("cup"))
+    assert (c.decision, c.target) == ("execute", "mug_1")  # a look-alike stands in when nothing matches

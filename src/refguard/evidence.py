@@ -49,7 +49,9 @@ class EvidenceConfig:
     beta_conf: exponent on detector confidence (log weight). beta_vis: exponent on
     visibility. vis_min: visibility floor inside the log. attr_mismatch: score of a
     clearly different attribute value. min_category: below this category score an object
-    is not a candidate.
+    is not a candidate. min_category_beside_exact: when some object matches the phrase's
+    category exactly, a near-category object must score at least this to stay a candidate
+    ("the cup" with a cup and two mugs on the table means the cup; with only mugs, a mug).
     """
 
     beta_conf: float = 1.0
@@ -57,6 +59,7 @@ class EvidenceConfig:
     vis_min: float = 0.02
     attr_mismatch: float = 0.05
     min_category: float = 0.35
+    min_category_beside_exact: float = 0.6
 
 
 def _singular(word: str) -> str:
@@ -209,10 +212,13 @@ def perception_term(confidence: np.ndarray, visibility: np.ndarray, *,
 def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                     matcher: Matcher | None = None,
                     config: EvidenceConfig = EvidenceConfig(),
-                    perception: np.ndarray | None = None) -> np.ndarray:
+                    perception: np.ndarray | None = None,
+                    eligible: np.ndarray | None = None) -> np.ndarray:
     """E_obj(o, q) for every object (log domain); -inf for non-candidates.
 
-    ``perception`` may pass the precomputed :func:`perception_term` of the objects.
+    ``perception`` may pass the precomputed :func:`perception_term` of the objects;
+    ``eligible`` (bool per object) marks the objects that may fill the phrase at all (not
+    the held object, say): only they count when looking for an exact category match.
     """
     m = matcher if matcher is not None else default_matcher()
     n = len(objects)
@@ -224,11 +230,19 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                                      config=config)
     cat = phrase.category
     by_label: dict[str, float] = {}
+    for o in objects:
+        if o.category not in by_label:
+            by_label[o.category] = m.category_score(cat, o.category)
+    floor = config.min_category
+    exact = any(by_label[o.category] >= 0.999 for k, o in enumerate(objects)
+                if eligible is None or eligible[k])
+    if exact:
+        floor = max(floor, config.min_category_beside_exact)
     for k, o in enumerate(objects):
-        s = by_label.get(o.category)
-        if s is None:
-            s = by_label[o.category] = m.category_score(cat, o.category)
-        if s < config.min_category:
+        if eligible is not None and not eligible[k]:
+            continue
+        s = by_label[o.category]
+        if s < floor and s < 0.999:
             continue
         e = math.log(s)
         if phrase.attributes and o.attributes:

@@ -284,7 +284,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
                 return empty("missing-target", "'it' refers to a held object, but nothing is held", frames)
             t_cand, t_unary = np.array([held_idx]), np.zeros(1)
         else:
-            e = object_evidence(objs, tgt, matcher=matcher, config=ev, perception=perc)
+            e = object_evidence(objs, tgt, matcher=matcher, config=ev, perception=perc, eligible=not_held)
             e[~not_held] = -np.inf
             t_cand = np.flatnonzero(np.isfinite(e))
             if len(t_cand) == 0:
@@ -304,7 +304,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     # ---- anchor variables
     restrict_a = dict(query.restrict_anchors)
     for k, a in enumerate(query.anchors):
-        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev, perception=perc)
+        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev, perception=perc, eligible=not_held)
         e[~not_held] = -np.inf
         cand = np.flatnonzero(np.isfinite(e))
         if query.action == "place" and k == 0 and query.restrict_referents is not None:

@@ -375,12 +375,15 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     frames = [f for f, _ in prior]
 
     # ---- candidates and unaries: list of (object index, E_obj)
-    def evidence(phrase) -> list[float]:
-        return [float(x) for x in object_evidence(objs, phrase, matcher=matcher, config=ev)]
+    eligible = [k != held_idx for k in range(len(objs))]  # the held object fills no phrase
+
+    def evidence(phrase, only_eligible: bool = True) -> list[float]:
+        mask = eligible if only_eligible else None
+        return [float(x) for x in object_evidence(objs, phrase, matcher=matcher, config=ev, eligible=mask)]
 
     tgt = query.target
     held_matches = (held_idx is not None and not tgt.is_held_ref
-                    and math.isfinite(evidence(tgt)[held_idx]))
+                    and math.isfinite(object_evidence([objs[held_idx]], tgt, matcher=matcher, config=ev)[0]))
     target: list[tuple[int, float]]
     if tgt.is_held_ref or (query.action == "place" and held_matches):
         if held_idx is None:
