@@ -213,16 +213,13 @@ def test_reference_geometry_matches_graph_arrays():
     geo = PairGeometry(scene)
     checked = 0
     for name in ("gap", "gap_xy", "vgap", "overlap", "inside"):
-        M = getattr(g, name, None)
-        if not isinstance(M, np.ndarray):   # the core may drop its all-pairs arrays
-            continue
+        M = getattr(g, name)
         checked += 1
         for i in range(g.n):
             for j in range(g.n):
                 if i != j:
                     assert getattr(geo, name)(i, j) == pytest.approx(float(M[i, j]), abs=1e-9), (name, i, j)
-    if not checked:
-        pytest.skip("SceneGraph exposes no all-pairs arrays to compare with")
+    assert checked == 5
 
 
 @settings(max_examples=60, deadline=None)

@@ -33,11 +33,6 @@ import strategies as S
 FUZZ = settings(max_examples=int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "200")), deadline=None,
                 suppress_health_check=[HealthCheck.too_slow])
 
-try:  # the offline parser is written in parallel; the instruction fuzz waits for it
-    from refguard.language import parse as _parse  # noqa: F401
-    HAVE_PARSER = True
-except ImportError:
-    HAVE_PARSER = False
 
 
 def base_scene() -> dict:
@@ -304,7 +299,6 @@ WORDS = ["pick", "place", "put", "the", "a", "red", "cup", "bowl", "it", "on", "
          "plate", "apple", "behind", "front", "no", "under", "grab", "that", "one", "?", "'", "\"", "😀", "\x00"]
 
 
-@pytest.mark.skipif(not HAVE_PARSER, reason="refguard.language.parse is not written yet")
 @FUZZ
 @given(st.one_of(st.text(max_size=80), st.lists(st.sampled_from(WORDS), max_size=14).map(" ".join)),
        st.one_of(st.just(base_scene()), S.scene_dicts()), st.sampled_from(["refguard", "hard-af", "early-commit"]))
@@ -358,8 +352,7 @@ BAD_BATCH_LINES = [
 def test_cli_batch_reports_each_malformed_line_and_goes_on(tmp_path):
     lines = [ln for ln, _ in BAD_BATCH_LINES]
     valid = json.dumps({"scene": base_scene(), "instruction": "pick the red cup", "id": 7})
-    if HAVE_PARSER:
-        lines.insert(3, valid)
+    lines.insert(3, valid)  # one valid line among the bad ones
     f = tmp_path / "batch.jsonl"
     f.write_text("\n".join(lines) + "\n\n", encoding="utf-8")
     p = _run(["ground", "--batch", str(f), "--json"])
@@ -368,9 +361,8 @@ def test_cli_batch_reports_each_malformed_line_and_goes_on(tmp_path):
     out = [json.loads(x) for x in p.stdout.splitlines()]
     assert len(out) == len(lines)
     expected = [fld for _, fld in BAD_BATCH_LINES]
-    if HAVE_PARSER:
-        good = out.pop(3)
-        assert good["instruction"] == "pick the red cup" and good["error"] is None and good["primitives"]
+    good = out.pop(3)
+    assert good["instruction"] == "pick the red cup" and good["error"] is None and good["primitives"]
     for res, fld in zip(out, expected):
         assert res["primitives"] == [] and isinstance(res["error"], str), res
         assert fld in res["error"], (fld, res["error"])

@@ -82,12 +82,11 @@ def test_unparseable_instruction_exits_1(tmp_path, capsys):
     assert "error:" in capsys.readouterr().out
 
 
-def test_refguard_cli_offers_run_once_wired():
+def test_refguard_cli_offers_run():
     from refguard import cli
     p = cli.build_parser()
     sub = next(a for a in p._actions if isinstance(a, argparse._SubParsersAction))
-    if "run" not in sub.choices:
-        pytest.skip("refguard.cli does not register refguard.runtime.cli.add_run_command yet")
+    assert "run" in sub.choices
     a = p.parse_args(["run", "--instruction", "Pick the lemon."])
     assert a.func is run_cli.cmd_run
 
