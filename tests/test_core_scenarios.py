@@ -242,4 +242,17 @@ def test_near_category_yields_to_an_exact_match():
     assert (c.decision, c.target) == ("execute", "cup_1")
     only_mugs = scene(obj("mug_1", "mug", 0.45, -0.15), obj("bowl_1", "bowl", 0.60, 0.0))
     c = g(only_mugs, pick("cup"))
-    assert (c.decision, c.target) == ("execute", "mug_1")  # a look-alike stands in when nothing matches
+    assert (c.decision, c.reason) == ("clarify", "missing-target")  # a look-alike: ask first
+
+
+def test_only_a_lookalike_asks_before_acting():
+    from refguard.clarify import apply_answer
+    from refguard.language import parse_reply
+    sc = scene(obj("cup_1", "cup", 0.45, 0.15, attributes={"color": "white"}), obj("bowl_1", "bowl", 0.60, 0.0))
+    c = g(sc, pick("mug"))
+    assert (c.decision, c.reason) == ("clarify", "missing-target")
+    assert c.question == "I see no mug. Do you mean the white cup (cup_1)?"
+    q = apply_answer(c, parse_reply("yes", n_options=len(c.options)), sc)
+    c2 = g(sc, q)
+    assert (c2.decision, c2.target) == ("execute", "cup_1")
+    assert g(sc, pick("mug"), EARLY).decision == "execute"

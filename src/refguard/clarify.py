@@ -18,6 +18,15 @@ from .language.query import (AnchorFreeAnswer, Answer, AttributeAnswer, FrameAns
                              OptionAnswer, PrimitiveQuery, RejectAnswer, RelationAnswer, UnclearAnswer)
 
 
+_YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "correct", "right", "exactly", "ok", "okay",
+                  "affirmative", "indeed", "that's right", "that is right", "yes please"})
+
+
+def _is_yes(text: str) -> bool:
+    t = text.strip().lower().rstrip(".!")
+    return t in _YES or t.split(",")[0].strip() in _YES
+
+
 class Rejected(Exception):
     """The user rejected every option ("neither"): the primitive is aborted."""
 
@@ -62,6 +71,9 @@ def apply_answer(contract: TaskContract, answer: Answer, scene) -> PrimitiveQuer
     if isinstance(answer, RejectAnswer):
         raise Rejected("the user rejected the options")
     if isinstance(answer, UnclearAnswer):
+        # a plain "yes" to a question that offered a single option takes that option
+        if len(opts) == 1 and _is_yes(answer.text):
+            return _restrict_to_option(q, opts[0])
         raise Unclear(answer.reason)
     if isinstance(answer, OptionAnswer):
         if not 0 <= answer.index < len(opts):

@@ -252,3 +252,15 @@ def fallback_question(t: HypothesisTable) -> str:
     q = t.query
     subject = q.target.describe() if q.action == "pick" or not q.target.is_held_ref else q.anchors[0].phrase.describe()
     return f"I am not sure which {subject} you mean. Could you describe it another way?"
+
+
+def stand_in_question(t: HypothesisTable, var: int, obj: int) -> tuple[str, tuple[Option, ...]]:
+    """"I see no mug. Do you mean the cup?" when only a look-alike fills a phrase."""
+    q = t.query
+    phrase = q.target if var == 0 else q.anchors[var - 1].phrase
+    o = t.graph.scene.objects[obj]
+    colour = o.attr("color")
+    name = f"{colour} {o.category}" if colour else o.category
+    kind, aidx = ("target", None) if var == 0 else ("anchor", var - 1)
+    return (f"I see no {phrase.describe()}. Do you mean the {name} ({o.id})?",
+            (Option(kind, o.id, f"the {name}", aidx),))

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from .contract import TaskContract, build_question, fallback_question, report_rows
+from .contract import TaskContract, build_question, fallback_question, report_rows, stand_in_question
 from .errors import QueryError
 from .evidence import Matcher, object_evidence
 from .graph import SceneGraph
@@ -103,7 +103,10 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
                 tb = np.bincount(table.rows[sel, 0], weights=table.weight[sel], minlength=graph.n)
                 target = graph.ids[int(np.argmax(tb))]
     question, options = None, ()
-    if dec.decision == "clarify" and diag is not None:
+    if dec.decision == "clarify" and diag is not None and diag.stand_in is not None and \
+            dec.reason in ("missing-target", "missing-anchor"):
+        question, options = stand_in_question(table, *diag.stand_in)
+    elif dec.decision == "clarify" and diag is not None:
         var = diag.ambiguous_var if dec.reason == diag.ambiguity else diag.nae_var
         question, options = build_question(table, dec.reason, var)
         if question is None:

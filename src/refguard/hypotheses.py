@@ -28,7 +28,7 @@ from typing import Sequence
 
 import numpy as np
 
-from .evidence import EvidenceConfig, Matcher, object_evidence, perception_term
+from .evidence import EvidenceConfig, Matcher, default_matcher, object_evidence, perception_term
 from .frames import ROBOT, USER
 from .graph import SceneGraph
 from .language.query import DIRECTIONAL, PrimitiveQuery
@@ -133,6 +133,8 @@ class Variable:
     name: str            # "target" or "anchor0", ...
     candidates: np.ndarray   # object indices into the graph
     unary: np.ndarray        # E_obj (+ E_act unary) per candidate
+    #: per candidate: its category matches the phrase only as a look-alike (cup for "mug")
+    lookalike: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -299,7 +301,20 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
                 return empty("infeasible", f"no {tgt.describe()} is graspable", frames)
             t_cand = t_cand[grasp]
             t_unary = e[t_cand]
-    variables = [Variable("target", t_cand, t_unary)]
+    m = matcher if matcher is not None else default_matcher()
+
+    def lookalike(phrase, cand: np.ndarray) -> np.ndarray:
+        if phrase.category is None:
+            return np.zeros(len(cand), dtype=bool)
+        return np.array([m.category_score(phrase.category, objs[k].category) < 0.999 for k in cand.tolist()],
+                        dtype=bool)
+
+    held_target = len(t_cand) == 1 and held_idx is not None and int(t_cand[0]) == held_idx
+    # a restriction comes from the user's own answer: a confirmed look-alike is no stand-in
+    confirmed_t = query.restrict_referents is not None and query.action == "pick"
+    variables = [Variable("target", t_cand, t_unary,
+                          np.zeros(len(t_cand), dtype=bool) if held_target or confirmed_t
+                          else lookalike(tgt, t_cand))]
 
     # ---- anchor variables
     restrict_a = dict(query.restrict_anchors)
@@ -315,7 +330,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             return empty("missing-anchor", f"no {a.phrase.describe()} in the scene", frames, variables)
         if fixed_anchors and k in fixed_anchors:
             cand = np.array([fixed_anchors[k]])
-        variables.append(Variable(f"anchor{k}", cand, e[cand]))
+        confirmed = k in restrict_a or (query.action == "place" and k == 0 and query.restrict_referents is not None)
+        variables.append(Variable(f"anchor{k}", cand, e[cand],
+                                  np.zeros(len(cand), dtype=bool) if confirmed else lookalike(a.phrase, cand)))
 
     V = len(variables)
     D = V + 1  # axis 0 is the frame
@@ -477,6 +494,8 @@ class Diagnosis:
     stale: bool
     top_set: tuple[int, ...]
     top_candidates_weak: bool
+    #: (variable, object index) when the top row fills a phrase only with a look-alike
+    stand_in: tuple[int, int] | None = None
 
 
 def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndarray | None]:
@@ -568,5 +587,30 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
         if held is not None and held in g.index:
             bad &= ks != g.index[held]
         top_weak = bool(bad.any())
+        # a rival referent that carries real mass but is barely seen: its low weight may be
+        # the perception's doing, not the language's, so look again before committing
+        # (the rival referent itself or an anchor its row relies on)
+        heavy = np.flatnonzero(table.weight >= config.nae_min_weight)
+        heavy_rival = table.rows[heavy, ref] != table.rows[r0, ref]
+        if not weak and heavy_rival.any():
+            objs = table.rows[heavy[heavy_rival]].ravel()
+            poor = (g.confidence[objs] < config.weak_confidence) | (g.visibility[objs] < config.weak_visibility)
+            if held is not None and held in g.index:
+                poor &= objs != g.index[held]
+            if poor.any():
+                k = int(objs[np.flatnonzero(poor)[0]])
+                weak = True
+                weak_detail = (f"a rival reading rests on {g.ids[k]}, barely seen (confidence "
+                               f"{g.confidence[k]:.2f}, visibility {g.visibility[k]:.2f})")
+    stand_in = None
+    if table.valid:
+        for v, var in enumerate(table.variables):
+            if var.lookalike is None or not var.lookalike.any():
+                continue
+            k = int(table.rows[int(top[0]), v])
+            pos = np.flatnonzero(var.candidates == k)
+            if pos.size and var.lookalike[pos[0]]:
+                stand_in = (v, k)
+                break
     return Diagnosis(ambiguity, amb_var, ae, nae_reason, nae_var, weak, weak_detail, stale,
-                     tuple(int(r) for r in top), top_weak)
+                     tuple(int(r) for r in top), top_weak, stand_in)

@@ -129,4 +129,9 @@ def decide(table: HypothesisTable, stats: BeliefStats, diag: Diagnosis,
         return Decision("clarify", ambiguity, f"p1-p2={stats.p1 - stats.p2:.2f}, H={stats.entropy:.2f}")
     if not diag.action_equivalent:
         return Decision("clarify", diag.nae_reason or ambiguity, "top rows imply different physical goals")
+    if diag.stand_in is not None:
+        # nothing of the named category is seen; a look-alike is: ask before acting on it
+        v, k = diag.stand_in
+        reason = "missing-target" if v == 0 else "missing-anchor"
+        return Decision("clarify", reason, f"only a look-alike ({table.graph.ids[k]}) fills the phrase")
     return Decision("execute", "confident-target")
