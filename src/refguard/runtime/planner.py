@@ -54,7 +54,8 @@ class PlannerConfig:
     each box axis (min_margin absorbs a few millimetres of perception error). place_min_weight: retained rows lighter than this (fraction of the
     retained mass) are not checked. accept_p: a pose is consistent with a row when its
     goal relation has at least this probability. place_margin: required gap (m) between
-    the placed object and its neighbours. workspace_x/y: table region a pose must stay in.
+    the placed object and its neighbours; finger_margin: the larger gap a placement beside
+    (not in / on) an object needs, so the open finger pads clear it. workspace_x/y: table region a pose must stay in.
     """
 
     stroke: float = 0.085
@@ -72,7 +73,8 @@ class PlannerConfig:
     accept_p: float = 0.5
     place_margin: float = 0.008
     place_grid: int = 5
-    place_offsets: tuple[float, ...] = (0.015, 0.035, 0.06)
+    place_offsets: tuple[float, ...] = (0.015, 0.026, 0.029, 0.035, 0.06)
+    finger_margin: float = 0.025
     workspace_x: tuple[float, float] = (0.20, 0.80)
     workspace_y: tuple[float, float] = (-0.42, 0.42)
     max_place_hypotheses: int = 20
@@ -372,7 +374,7 @@ def place_samples(scene: Scene, dest: ObjectNode, obj: ObjectNode, relation: str
         xy = np.array([m + t * d + q * perp for t in (0.0, -0.02, 0.02) for q in (0.0, -0.02, 0.02)])
         z = h / 2
     else:  # near, next_to, closest_to, farthest_from
-        xy = _ring(dest, obj, config.place_offsets[:2])
+        xy = _ring(dest, obj, config.place_offsets[:4])
         z = h / 2
     return np.concatenate([xy, np.full((len(xy), 1), z)], axis=1)
 
@@ -450,7 +452,10 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
     in_ws = ((pts[:, 0] >= config.workspace_x[0]) & (pts[:, 0] <= config.workspace_x[1])
              & (pts[:, 1] >= config.workspace_y[0]) & (pts[:, 1] <= config.workspace_y[1]))
     reach = np.array([kinematics.reachable((p[0], p[1], p[2] + obj.size[2] / 2), obj.yaw) for p in pts])
-    feasible = (clear >= config.place_margin) & in_ws & reach
+    # beside another object the open fingers reach past the object's own footprint: keep
+    # room for the pads (in / on lowers the object into or onto its destination instead)
+    need = config.place_margin if relation in ("in", "on") else max(config.place_margin, config.finger_margin)
+    feasible = (clear >= need) & in_ws & reach
     bidx = (g.index[between_ids[0]], g.index[between_ids[1]]) if between is not None else None
     P = np.stack([_relation_p(g, relation, S, D, r.frame, bidx) for r in rows], axis=0)  # (R, K)
     w = np.array([r.weight for r in rows])
@@ -478,7 +483,7 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
             why.append("outside the workspace")
         if not reach.any():
             why.append("out of reach")
-        if not (clear >= config.place_margin).any():
+        if not (clear >= need).any():
             why.append("no free space")
         return PlanResult(None, "abort", "infeasible",
                           f"no feasible placement {relation} {dest.id}: {', '.join(why) or 'blocked'}", K, 0)

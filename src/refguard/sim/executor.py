@@ -44,7 +44,7 @@ from . import catalog
 from .ik import ArmIK, look_rotation_mujoco, rotation_error, top_down_rotation, within_reach
 from .types import TABLE_TOP_Z
 from .world import (FINGER_TRAVEL, HOME_QPOS, JOINT_SPEED, TCP_SITE, WRIST_CAMERA_SITE, World,
-                    overlaps_any, wrap_angle, yaw_of_matrix)
+                    overlaps_any, spec_rect, wrap_angle, yaw_of_matrix)
 
 logger = logging.getLogger(__name__)
 
@@ -351,7 +351,45 @@ class Executor:
         p = np.asarray(position_xyz, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise SceneError("position_xyz", f"expected three finite numbers, got {position_xyz!r}")
+        if yaw is None:
+            yaw = self._clear_release_yaw(p)
         return self._place(p[:2], float(p[2]), yaw=yaw, check=("point", p))
+
+    def _clear_release_yaw(self, p: np.ndarray) -> float | None:
+        """A final object yaw at which both the object and the open fingers clear the
+        neighbours when the object is put down at ``p``: the current heading, else the
+        heading turned by 90 / 45 / -45 degrees (the jaw line turns with it), else None
+        (keep the heading; the motion's own collision check has the last word)."""
+        w = self.world
+        held = w.held_object()
+        if held is None:
+            return None
+        tcp, R_tool = w.tcp_pose()
+        obj_pos, obj_yaw = w.object_pose(held)
+        tool_yaw = yaw_of_matrix(R_tool)
+        others = [o for o in w.object_ids if o != held]
+        if not others:
+            return None
+        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
+        tops = np.array([w.object_z_range(o)[1] for o in others])
+        spec = w.spec(held)
+        z_lo, _ = w.object_z_range(held)
+        opening = min(2 * FINGER_TRAVEL, w.gripper_opening() + 0.025)  # the jaws open on release
+        offset_tool = R_tool.T @ (obj_pos - tcp)
+        z_tcp = float(p[2]) + self.config.release_clearance + float(tcp[2] - z_lo)
+        for turn in (0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
+            new_tool = tool_yaw + turn
+            obj_off = top_down_rotation(new_tool) @ offset_tool
+            tcp_xy = (float(p[0] - obj_off[0]), float(p[1] - obj_off[1]))
+            body = spec_rect(spec, xy=(float(p[0]), float(p[1])), yaw=obj_yaw + turn)
+            if overlaps_any(np.array([body]), rects, margin=0.004).any():
+                continue
+            if gripper_footprint_clear((tcp_xy[0], tcp_xy[1], z_tcp), new_tool, opening, rects, tops):
+                logger.debug("release of %s at %s: turn %.0f deg keeps the fingers clear", held,
+                            np.round(p, 3).tolist(), math.degrees(turn))
+                return None if turn == 0.0 else float(obj_yaw + turn)
+        logger.debug("release of %s at %s: no heading keeps the fingers clear", held, np.round(p, 3).tolist())
+        return None
 
     def place_in(self, receptacle_id: str) -> ExecutionResult:
         """Lower the held object into a receptacle (bowl, cup, container, ...) and release it
