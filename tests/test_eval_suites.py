@@ -107,3 +107,21 @@ def test_every_method_runs_on_every_kind_of_episode():
             assert o.outcome in "CIFD"
             if ep.hard_negative and m in ("refguard", "oracle"):
                 assert o.outcome == "D"
+
+
+def test_a_worker_crash_is_survived_and_recorded(monkeypatch):
+    import os
+
+    from refguard.eval import runner
+    real = runner.run_spec
+
+    def fragile(index, spec, options):
+        if index == 2:
+            os._exit(3)  # a simulator segfault, as seen by the pool
+        return real(index, spec, options)
+    monkeypatch.setattr(runner, "run_spec", fragile)
+    specs = [EpisodeSpec("stress", ("S1", i), 4) for i in range(4)]
+    res = run_specs(specs, RunOptions(("refguard",)), workers=2, chunk_size=1)
+    assert [r.index for r in res] == [0, 1, 2, 3]
+    assert res[2].meta.get("crashed") and res[2].outcomes[0].outcome == "D"
+    assert all(r.outcomes[0].outcome == "C" for r in res if r.index != 2)

@@ -151,17 +151,87 @@ def run_specs(specs: Sequence[EpisodeSpec], options: RunOptions, *, workers: int
                 progress(len(results), total)
     else:
         size = chunk_size or max(1, min(8, total // (workers * 8) or 1))
-        import multiprocessing as mp
-        ctx = mp.get_context("spawn" if options.engine in ("sim", "render") else "fork")
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-            futures = [pool.submit(_run_chunk, c, options) for c in _chunks(items, size)]
-            from concurrent.futures import as_completed
-            for f in as_completed(futures):
-                results.extend(f.result())
-                if progress:
-                    progress(len(results), total)
+        results = _run_pool(items, options, workers=workers, size=size, progress=progress)
     results.sort(key=lambda r: r.index)
     return results
+
+
+def _run_pool(items, options: RunOptions, *, workers: int, size: int, progress) -> list[EpisodeResult]:
+    """The process pool, surviving a worker that dies (a simulator crash). After a crash the
+    unfinished specs run one at a time in ``workers`` single-process lanes, so a crash names
+    its spec; a spec that kills its worker twice gets one ``crashed`` deferral per method
+    (logged, and counted in the run's meta)."""
+    import multiprocessing as mp
+    from concurrent.futures import as_completed
+    from concurrent.futures.process import BrokenProcessPool
+    ctx = mp.get_context("spawn" if options.engine in ("sim", "render") else "fork")
+    total = len(items)
+    results: list[EpisodeResult] = []
+    done_idx: set[int] = set()
+    try:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            for f in as_completed([pool.submit(_run_chunk, c, options) for c in _chunks(items, size)]):
+                part = f.result()
+                results.extend(part)
+                done_idx.update(r.index for r in part)
+                if progress:
+                    progress(len(results), total)
+        return results
+    except BrokenProcessPool:
+        left = [(i, s) for i, s in items if i not in done_idx]
+        log.warning("a worker died; running the %d unfinished episode(s) one by one", len(left))
+    return results + _run_lanes(left, options, ctx, workers=workers, done=len(results), total=total,
+                                progress=progress)
+
+
+def _run_lanes(left, options: RunOptions, ctx, *, workers: int, done: int, total: int, progress
+               ) -> list[EpisodeResult]:
+    from collections import deque
+    from concurrent.futures import FIRST_COMPLETED, wait
+    from concurrent.futures.process import BrokenProcessPool
+    queue = deque(left)
+    strikes: dict[int, int] = {}
+    lanes = [ProcessPoolExecutor(max_workers=1, mp_context=ctx) for _ in range(workers)]
+    busy: dict = {}  # future -> (lane index, item)
+    out: list[EpisodeResult] = []
+    try:
+        while queue or busy:
+            used = {lane for lane, _ in busy.values()}
+            for k in range(len(lanes)):
+                if k not in used and queue:
+                    item = queue.popleft()
+                    busy[lanes[k].submit(_run_chunk, [item], options)] = (k, item)
+            finished, _ = wait(list(busy), return_when=FIRST_COMPLETED)
+            for f in finished:
+                k, (i, s) = busy.pop(f)
+                try:
+                    out.extend(f.result())
+                except BrokenProcessPool:
+                    lanes[k].shutdown(wait=False, cancel_futures=True)
+                    lanes[k] = ProcessPoolExecutor(max_workers=1, mp_context=ctx)
+                    strikes[i] = strikes.get(i, 0) + 1
+                    if strikes[i] >= 2:
+                        log.error("episode %d (%s %s) crashed its worker twice; recorded as a deferral",
+                                  i, s.kind, s.args)
+                        out.append(_crashed(i, s, options))
+                    else:
+                        queue.append((i, s))
+                        continue
+                if progress:
+                    progress(done + len(out), total)
+    finally:
+        for p in lanes:
+            p.shutdown(wait=True)
+    return out
+
+
+def _crashed(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResult:
+    from .episodes import PrimitiveRecord
+    ep = spec.make()
+    outs = tuple(Outcome(ep.id, ep.suite, ep.setting, ep.condition, m, ep.hard_negative, ep.clutter, "D",
+                         (PrimitiveRecord(ep.steps[0].action, "abort", "crashed", None, None, None, "D"),),
+                         ep.n_primitives) for m in options.methods)
+    return EpisodeResult(index, ep.id, outs, 0.0, 0.0, {"crashed": True})
 
 
 def _run_ray(items, options: RunOptions, *, workers: int, progress, address: str | None) -> list[EpisodeResult]:
