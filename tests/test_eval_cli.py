@@ -51,6 +51,8 @@ def test_bad_options_name_the_option(tmp_path):
         bench(["stress", "--fast", "--methods", "refguard,gpt5", "--out", str(tmp_path)])
     with pytest.raises(ConfigError, match="--levels"):
         bench(["procedural", "--fast", "--levels", "5,x", "--out", str(tmp_path)])
+    with pytest.raises(ConfigError, match="--user"):
+        bench(["stress", "--fast", "--user", "simulated", "--out", str(tmp_path)])
     with pytest.raises(RefguardError, match="settings"):
         bench(["stress", "--fast", "--settings", "S9", "--out", str(tmp_path)])
 

@@ -95,6 +95,8 @@ def suite_config(args, suite: str, *, out: Path | None = None):
     engine = "grounding" if args.fast else (args.engine or DEFAULT_ENGINE[suite])
     if args.fast and args.engine not in (None, "grounding"):
         raise ConfigError("--engine", "--fast means the grounding engine; drop one of them")
+    if args.user == "simulated" and engine not in ("scene", "sim"):
+        raise ConfigError("--user", f"a simulated user needs the runtime (--engine scene or sim), not {engine!r}")
     methods = parse_methods(args.methods) if args.methods else ()
     kw = {}
     if suite == "stress" and getattr(args, "settings", None):

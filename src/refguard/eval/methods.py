@@ -201,7 +201,6 @@ class RenderedObservations:
         self.renders = 0
 
     def _sync(self, world: TableWorld) -> None:
-        from ..sim.types import ObjectSpec  # noqa: F401  (type only)
         for o in world.objects:
             pose = (tuple(o.position), o.yaw)
             if o.id not in self._poses:
