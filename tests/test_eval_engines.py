@@ -34,6 +34,9 @@ def test_scene_engine_sequence_rereads_later_intents():
     o = run_spec(0, EpisodeSpec("checkpoint", (0,), 3), RunOptions(("refguard", "locked-binding"), engine="scene"))
     by = {x.method: x for x in o.outcomes}
     assert by["refguard"].n_primitives == 3
+    for x in o.outcomes:  # primitives after the one that ended the episode are not recorded
+        assert all(p.decision != "none" for p in x.primitives)
+        assert sum(p.outcome != "C" for p in x.primitives) <= 1
     assert by["locked-binding"].outcome in ("I", "F", "D")  # the changed checkpoint is not right when locked
 
 

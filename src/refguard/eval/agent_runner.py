@@ -17,7 +17,9 @@ What the runtime gets from an episode:
   there, the generator's intent is kept and the episode is marked ``intent-fallback``.
 
 The record's classes (correct / identity-switch / low-level-failure / defer) map to
-C / I / F / D.
+C / I / F / D; primitives after the first one that is not correct are not scored (the
+runtime carries on after an identity switch; the grounding engine and the metrics stop
+there), and ``not-attempted`` primitives are left out.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from .rules import evaluate
 log = logging.getLogger(__name__)
 
 _CLASS = {"correct": "C", "identity-switch": "I", "low-level-failure": "F", "defer": "D",
-          "executed": "I", "failed": "F", "not-attempted": "D"}
+          "executed": "I", "failed": "F"}
 
 
 def _intent(i: Intended | None):
@@ -148,6 +150,8 @@ def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None,
                                seed=int(ep.seed & 0x7FFFFFFF))
     prims = []
     for k, r in enumerate(rec.primitives):
+        if r.outcome == "not-attempted":  # an earlier primitive ended the episode
+            break
         want = None if ep.hard_negative or k >= len(ep.intended) else (r.intended or {}).get("referent")
         cls = _CLASS.get(r.outcome, "D")
         if ep.hard_negative and r.outcome == "correct":
@@ -155,6 +159,8 @@ def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None,
         acted = r.destination if r.action == "place" else r.acted_on
         prims.append(PrimitiveRecord(r.action, r.decision, r.reason, r.referent, acted, want, cls,
                                      r.questions, r.reobservations))
+        if cls != "C":  # scored like the grounding engine: a sequence stops at its first miss
+            break
     if rec.outcome is not None:
         episode_cls = rec.outcome
     else:
