@@ -453,6 +453,14 @@ class _Episode:
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c))
                 break
             self.hook("after_grounding", step, c, sc)
+            if c.action == "place" and c.target is not None and c.target != sc.held:
+                # "put the lemon in the bowl" with nothing held: pick the committed target first
+                # (the place is still executed from the initial binding, never re-grounded)
+                pick_out = self.implicit_pick(step, c, sc)
+                if pick_out is None or not pick_out.ok:
+                    finals.append(_Final("execute", c.reason, pick_out.detail if pick_out else "implicit pick failed",
+                                         c, None, pick_out or Outcome(False, "blocked", moved=False)))
+                    break
             out = self.execute(step, c, pr.plan)  # type: ignore[arg-type]
             finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out))
             if not out.ok:
@@ -562,6 +570,22 @@ class _Episode:
             if q.action == "pick":
                 pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner)
             else:
+                if gt.held is None and intent.target is not None:
+                    # the object to place is not held yet: pick the intended one first
+                    pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner)
+                    self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
+                    if not pk.ok:
+                        finals.append(_Final(pk.route or "abort", pk.reason, pk.detail))
+                        break
+                    pout = self.env.execute(pk.plan)
+                    if pout.moved:
+                        self.counts.motions += 1
+                    self.rec.log("motion", step, {"plan": pk.plan, "outcome": pout}, plan=pk.plan.to_json(),
+                                 outcome=pout.to_json())
+                    if not pout.ok:
+                        finals.append(_Final("execute", "oracle", pout.detail, None, pk.plan, pout))
+                        break
+                    gt = self.env.ground_truth()
                 frame = intent.frame or "robot"
                 rows = [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
                 pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
