@@ -132,13 +132,43 @@ def _execute(executor, contract, world) -> dict[str, Any]:
             rows = np.flatnonzero(t.rows[:, 1] == t.graph.index[contract.referent])
             r = int(rows[np.argmax(t.weight[rows])])
             _, p = place_goal(t, r)
+            dest = t.graph.centre[t.graph.index[contract.referent], :2]
             if p is None:  # near / next_to: beside the anchor, on the side facing the robot
-                dest = t.graph.centre[t.graph.index[contract.referent]]
-                p = dest[:2] - np.array([0.12, 0.0])
+                p = dest - np.array([0.12, 0.0])
+            p = _free_point(world, contract.target, dest, np.asarray(p, dtype=float))
+            if p is None:
+                return {"ok": False, "motion": f"place {contract.target} {rel0} {contract.referent}",
+                        "reason": "infeasible", "detail": "no free spot on that side of the anchor",
+                        "seconds": round(time.perf_counter() - t0, 2)}
             res = executor.place_at((float(p[0]), float(p[1]), 0.0))
             what = f"place {contract.target} at ({p[0]:.2f}, {p[1]:.2f})"
     return {"ok": bool(res.ok), "motion": what, "reason": res.reason, "detail": res.detail,
             "seconds": round(time.perf_counter() - t0, 2)}
+
+
+def _free_point(world, held: str, anchor_xy: np.ndarray, goal_xy: np.ndarray, *,
+                margin: float = 0.025) -> np.ndarray | None:
+    """The point nearest ``goal_xy`` on the anchor's side where the held object's footprint
+    keeps ``margin`` (room for the finger pads) from every other object: candidates step
+    outward along the anchor-to-goal direction and sideways from it."""
+    from .world import overlaps_any, spec_rect
+    others = [o for o in world.object_ids if o != held]
+    rects = np.array([world.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
+    spec = world.spec(held)
+    _, yaw = world.object_pose(held)
+    d = goal_xy - anchor_xy
+    r0 = float(np.linalg.norm(d))
+    if r0 < 1e-6:
+        return goal_xy
+    u = d / r0
+    side = np.array([-u[1], u[0]])
+    for extra in (0.0, 0.02, 0.04, 0.06, 0.09):
+        for lateral in (0.0, 0.03, -0.03, 0.06, -0.06):
+            q = anchor_xy + (r0 + extra) * u + lateral * side
+            rect = spec_rect(spec, xy=(float(q[0]), float(q[1])), yaw=yaw)
+            if not len(rects) or not overlaps_any(np.array([rect]), rects, margin=margin).any():
+                return q
+    return None
 
 
 def run_demo(config: DemoConfig = DemoConfig(), *, echo=print) -> DemoReport:
