@@ -16,7 +16,6 @@ camera. Reobserve stays for weak or stale evidence.
 
 from __future__ import annotations
 
-import json
 from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
@@ -88,13 +87,8 @@ class PolicyConfig:
 
     @staticmethod
     def load(path: str | Path) -> "PolicyConfig":
-        p = Path(path)
-        try:
-            d = json.loads(p.read_text(encoding="utf-8"))
-        except FileNotFoundError:
-            raise ConfigError("config", f"file not found: {p}") from None
-        except json.JSONDecodeError as e:
-            raise ConfigError("config", f"{p} is not valid JSON: {e.msg}") from None
+        from .jsonio import read_json_file
+        d = read_json_file(path, "config")
         if isinstance(d, dict) and "policy" in d:
             d = d["policy"]
         return PolicyConfig.from_json(d)

@@ -274,13 +274,8 @@ REQUIRED = ("schema", "instruction", "method", "counts", "primitives", "events")
 
 def load_record(path: str | Path) -> dict[str, Any]:
     """Read and check an episode record; :class:`ConfigError` naming the field otherwise."""
-    p = Path(path)
-    try:
-        d = json.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ConfigError("record", f"file not found: {p}") from None
-    except json.JSONDecodeError as e:
-        raise ConfigError("record", f"{p} is not valid JSON: {e.msg}") from None
+    from ..jsonio import read_json_file
+    d = read_json_file(path, "record")
     validate_record(d)
     return d
 

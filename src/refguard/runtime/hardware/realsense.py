@@ -25,7 +25,6 @@ module that records the calls.
 from __future__ import annotations
 
 import importlib
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -96,13 +95,8 @@ def parse_calibration(data: Any) -> dict[str, CameraCalibration]:
 
 
 def load_calibration(path: str | Path) -> dict[str, CameraCalibration]:
-    p = Path(path)
-    try:
-        data = json.loads(p.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise ConfigError("calibration", f"file not found: {p}") from None
-    except json.JSONDecodeError as e:
-        raise ConfigError("calibration", f"{p} is not valid JSON: {e.msg}") from None
+    from ...jsonio import read_json_file
+    data = read_json_file(path, "calibration")
     return parse_calibration(data)
 
 
