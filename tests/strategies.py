@@ -19,8 +19,13 @@ import numpy as np
 from hypothesis import strategies as st
 
 from refguard.frames import look_at
-from refguard.language.query import (ANCHOR_FREE, AnchorPhrase, FRAME_CUES, ObjectPhrase, PrimitiveQuery,
-                                     RELATIONS)
+from refguard.language.query import (ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, FRAME_CUES, TOPOLOGICAL, AnchorPhrase,
+                                     ObjectPhrase, PrimitiveQuery)
+
+# The relation and anchor-free sets the drawn queries use (the classic ones; the newer
+# ranked / comparative constructs have their own tests).
+RELATIONS = TOPOLOGICAL + DIRECTIONAL
+ANCHOR_FREE = ANCHOR_FREE_DIRECTIONAL + ("center",)
 from refguard.scene import SCHEMA, Scene, parse_scene
 
 #: Categories the drawn scenes and queries use (no two are near-categories of each other,

@@ -30,7 +30,12 @@ from refguard.errors import ConfigError
 from refguard.graph import SceneGraph
 from refguard.grounding import ground_primitive
 from refguard.hypotheses import build_table
-from refguard.language.query import ANCHOR_FREE, RELATIONS, AnchorPhrase, ObjectPhrase, PrimitiveQuery
+from refguard.language.query import (ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, TOPOLOGICAL, AnchorPhrase, ObjectPhrase,
+                                     PrimitiveQuery)
+
+# the relations the per-row reference implements
+RELATIONS = TOPOLOGICAL + DIRECTIONAL
+ANCHOR_FREE = ANCHOR_FREE_DIRECTIONAL + ("center",)
 from refguard.scene import ObjectNode, Scene, parse_scene
 
 N_RANDOM = 700

@@ -31,7 +31,9 @@ def test_single_json():
 def test_single_unparseable_is_nonzero_with_error_object():
     rc, out = run(["--json", "blorp the zib"])
     assert rc == 1
-    assert json.loads(out) == {"instruction": "blorp the zib", "primitives": [], "error": "no action verb found"}
+    got = json.loads(out)
+    assert {k: got[k] for k in ("instruction", "primitives", "error")} == {
+        "instruction": "blorp the zib", "primitives": [], "error": "no action verb found"}
 
 
 def test_readable_view():
@@ -60,7 +62,8 @@ def test_batch_one_line_per_input_line(tmp_path, capsys):
     assert lines[2]["error"] == "line 3: instruction: expected a string"
     assert lines[3]["error"] == "line 4: expected a JSON object"
     assert lines[4]["error"] == "line 5: blank line"
-    assert lines[5] == {"instruction": "blah", "primitives": [], "error": "no action verb found"}
+    assert {k: lines[5][k] for k in ("instruction", "primitives", "error")} == {
+        "instruction": "blah", "primitives": [], "error": "no action verb found"}
     assert lines[6]["primitives"][0]["target"] == {"ref": "held"}
 
 

@@ -413,11 +413,11 @@ def test_spec_example_exactly():
         "primitives": [
             {"action": "pick", "target": {"category": "pepper", "attributes": {"color": "red"}},
              "anchors": [{"category": "cup", "attributes": {}, "relation": "near", "relates": "target"}],
-             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["graspable"]},
+             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["graspable"], "unparsed": []},
             {"action": "place", "target": {"ref": "held"},
              "anchors": [{"category": "plate", "attributes": {}, "relation": "on", "relates": "target"}],
-             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["support"]}],
-        "error": None}
+             "anchor_free": [], "frame_cue": "unspecified", "constraints": ["support"], "unparsed": []}],
+        "error": None, "unparsed": []}
 
 
 def test_speed_well_under_a_millisecond():

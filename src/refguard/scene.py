@@ -89,6 +89,10 @@ class ObjectNode:
     graspable: bool = True
     receptacle: bool = False
     memory: bool = False
+    #: Optional part fields: the id of the parent object and the part's name on it
+    #: ("top drawer", "back compartment", "front burner").
+    part_of: str | None = None
+    part: str | None = None
 
     def attr(self, key: str) -> str | None:
         for k, v in self.attributes:
@@ -123,6 +127,8 @@ class ObjectNode:
             "position": list(self.position), "size": list(self.size), "yaw": self.yaw,
             "confidence": self.confidence, "visibility": self.visibility,
             "graspable": self.graspable, "receptacle": self.receptacle,
+            **({"part_of": self.part_of} if self.part_of is not None else {}),
+            **({"part": self.part} if self.part is not None else {}),
         }
 
 
@@ -141,6 +147,13 @@ class Scene:
             raise SceneError("objects", f"duplicate object id(s): {', '.join(dup)}")
         if self.held is not None and self.held not in ids:
             raise SceneError("held", f"'{self.held}' is not the id of any object")
+        known = set(ids)
+        for i, o in enumerate(self.objects):
+            if o.part_of is not None:
+                if o.part_of not in known:
+                    raise SceneError(f"objects[{i}].part_of", f"'{o.part_of}' is not the id of any object")
+                if o.part_of == o.id:
+                    raise SceneError(f"objects[{i}].part_of", "an object cannot be a part of itself")
 
     # -- look-ups --------------------------------------------------------------------
     def get(self, object_id: str) -> ObjectNode:
@@ -300,9 +313,15 @@ def parse_object(d: Any, where: str) -> ObjectNode:
     vis = _number(d.get("visibility", 1.0), f"{where}.visibility", lo=0.0, hi=1.0)
     graspable = _bool(d.get("graspable", True), f"{where}.graspable")
     receptacle = _bool(d.get("receptacle", cat in DEFAULT_RECEPTACLES), f"{where}.receptacle")
+    part_of = d.get("part_of")
+    if part_of is not None:
+        part_of = _string(part_of, f"{where}.part_of")
+    part = d.get("part")
+    if part is not None:
+        part = " ".join(_string(part, f"{where}.part").lower().split())
     return ObjectNode(id=oid, category=cat, position=position, size=size, yaw=yaw,
                       attributes=tuple(sorted(attrs)), confidence=conf, visibility=vis,
-                      graspable=graspable, receptacle=receptacle)
+                      graspable=graspable, receptacle=receptacle, part_of=part_of, part=part)
 
 
 def _parse_camera(name: str, d: Any) -> Camera:

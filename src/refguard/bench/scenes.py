@@ -24,7 +24,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from ..frames import look_at
-from ..language.query import (ANCHOR_FREE, DIRECTIONAL, TOPOLOGICAL, AnchorPhrase, ObjectPhrase,
+from ..language.query import (ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, TOPOLOGICAL, AnchorPhrase, ObjectPhrase,
                               PrimitiveQuery)
 from ..scene import Scene, parse_scene
 
@@ -323,7 +323,7 @@ def random_query(scene: Scene, seed: int) -> PrimitiveQuery:
         anchors.append(AnchorPhrase(ph, rel, relates))
     anchor_free: tuple[str, ...] = ()
     if rng.random() < 0.35:
-        anchor_free = (rng.choice(ANCHOR_FREE),)
+        anchor_free = (rng.choice(ANCHOR_FREE_DIRECTIONAL + ("center",)),)
     cue = rng.choice(("unspecified", "unspecified", "robot", "user", "camera"))
     constraints = ("graspable",) if action == "pick" else ()
     return PrimitiveQuery(action, target, tuple(anchors), anchor_free, cue, constraints)
