@@ -12,7 +12,7 @@ export MUJOCO_GL ?= egl
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[sim,dev]'
+	$(PY) -m pip install --quiet -e '.[sim,dev,ray,rerun]'
 	touch $(STAMP)
 
 venv: $(STAMP)
