@@ -19,11 +19,12 @@ from refguard.runtime.methods import METHODS
 from refguard.runtime.perturb import Move
 from refguard.runtime.questions import expected_gain, referent_entropy
 from refguard.runtime.record import EPISODE_CLASSES, validate_record
-from refguard.runtime.scene_env import ExecutionNoise, PerceptionNoise, SceneEnv
+from refguard.runtime.scene_env import ExecutionNoise, SceneEnv
+from refguard.sim.detector import NoiseConfig
 
 from test_runtime_kit import intents, o, run, world
 
-NOISE = PerceptionNoise(position_sigma=0.005, miss_probability=0.05, drop_probability=0.05)
+NOISE = NoiseConfig.scene().with_(position_sigma=0.005, miss_probability=0.05, drop_probability=0.05)
 
 
 def scenario(k: int):

@@ -5,7 +5,8 @@ from __future__ import annotations
 
 from refguard.frames import look_at
 from refguard.runtime.agent import Agent, AgentConfig, Hooks
-from refguard.runtime.scene_env import PerceptionNoise, SceneEnv
+from refguard.runtime.scene_env import SceneEnv
+from refguard.sim.detector import NoiseConfig
 from refguard.runtime.users import EpisodeTruth, Intent, SimulatedUser
 from refguard.scene import parse_scene
 
@@ -41,8 +42,8 @@ def world(*objects: dict, user=None):
     return parse_scene(data)
 
 
-def env_for(w, *, seed: int = 0, noise: PerceptionNoise | None = None, **kw) -> SceneEnv:
-    return SceneEnv(w, seed=seed, noise=noise if noise is not None else PerceptionNoise(), **kw)
+def env_for(w, *, seed: int = 0, noise: NoiseConfig | None = None, **kw) -> SceneEnv:
+    return SceneEnv(w, seed=seed, noise=noise if noise is not None else NoiseConfig.scene(), **kw)
 
 
 def intents(*items) -> EpisodeTruth:

@@ -23,7 +23,8 @@ from refguard.runtime.planner import (GoalRow, PlannerConfig, plan_pick, plan_pl
 from refguard.runtime.questions import candidate_questions, choose_question, expected_gain, referent_entropy
 from refguard.runtime.record import (EPISODE_CLASSES, PrimitiveResult, classify, episode_class, load_record,
                                      tally, validate_record, write_record)
-from refguard.runtime.scene_env import PerceptionNoise, SceneEnv
+from refguard.runtime.scene_env import SceneEnv
+from refguard.sim.detector import NoiseConfig
 from refguard.runtime.users import EpisodeTruth, Intent, ScriptedUser, SimulatedUser, TerminalUser, frame_words
 from refguard.runtime.visibility import visibility
 from refguard.scene import Scene
@@ -308,7 +309,7 @@ def test_terminal_and_scripted_users():
 # ---------------------------------------------------------------------------- SceneEnv
 def test_scene_env_is_deterministic_under_a_seed():
     w = world(o("lemon_1", "lemon", 0.42, 0.0), o("cup_1", "cup", 0.55, 0.2))
-    noise = PerceptionNoise(miss_probability=0.3, drop_probability=0.3)
+    noise = NoiseConfig.scene().with_(miss_probability=0.3, drop_probability=0.3)
     a = [SceneEnv(w, seed=3, noise=noise).observe() for _ in range(1)]
     b = [SceneEnv(w, seed=3, noise=noise).observe() for _ in range(1)]
     assert a == b
@@ -320,18 +321,18 @@ def test_scene_env_is_deterministic_under_a_seed():
 
 def test_scene_env_zero_noise_is_exact_and_misses_can_be_total():
     w = world(o("lemon_1", "lemon", 0.42, 0.0), o("cup_1", "cup", 0.55, 0.2))
-    obs = SceneEnv(w, noise=PerceptionNoise.zero()).observe()
+    obs = SceneEnv(w, noise=NoiseConfig.zero()).observe()
     assert [x.position for x in obs.objects] == [x.position for x in w.objects]
-    assert SceneEnv(w, noise=PerceptionNoise(miss_probability=1.0)).observe().objects == ()
+    assert SceneEnv(w, noise=NoiseConfig.scene().with_(miss_probability=1.0)).observe().objects == ()
     with pytest.raises(ConfigError, match="noise.miss_probability"):
-        PerceptionNoise(miss_probability=1.5)
+        NoiseConfig(miss_probability=1.5)
     with pytest.raises(ConfigError, match="ids"):
         SceneEnv(w, ids="random")
 
 
 def test_scene_env_executes_by_pose():
     w = world(o("lemon_1", "lemon", 0.42, 0.0), o("cup_1", "cup", 0.55, 0.2))
-    env = SceneEnv(w, noise=PerceptionNoise.zero())
+    env = SceneEnv(w, noise=NoiseConfig.zero())
     stale = plan_pick(env.observe(), "lemon_1").plan
     env.set_world(world(o("lemon_1", "lemon", 0.42, 0.15), o("cup_1", "cup", 0.55, 0.2)))
     out = env.execute(stale)

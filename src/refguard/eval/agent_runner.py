@@ -128,8 +128,8 @@ def scene_noise():
     """SceneEnv's own default perception noise (a few millimetres of jitter, occlusion-aware
     visibility). The runtime's verification is tuned to it; the grounding engine's harsher
     1 cm jitter makes its pose check fail on noise alone."""
-    from ..runtime.scene_env import PerceptionNoise
-    return PerceptionNoise()
+    from ..sim.detector import NoiseConfig
+    return NoiseConfig.scene()
 
 
 def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None, user: str = "none") -> Outcome:

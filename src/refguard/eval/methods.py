@@ -44,7 +44,8 @@ from ..contract import TaskContract
 from ..policy import PolicyConfig
 from ..scene import Scene
 from .episodes import Episode, Intended, Outcome, PrimitiveRecord, episode_class
-from .observe import ObservationNoise, observe
+from ..sim.detector import NoiseConfig
+from .observe import observe
 from .rules import DIRECTIONAL, direction
 from .tabletop import TableWorld, perturb, pick, place, resolve
 
@@ -104,7 +105,7 @@ class RunConfig:
     """
 
     policy: PolicyConfig = field(default_factory=PolicyConfig)
-    noise: ObservationNoise = field(default_factory=ObservationNoise)
+    noise: NoiseConfig = field(default_factory=NoiseConfig.symbolic)
     max_reobservations: int = 2
     max_check_failures: int = 2
     pose_tolerance: float = 0.05
@@ -139,7 +140,7 @@ class _Observer:
     and objects re-detected are never memory nodes.
     """
 
-    def __init__(self, seed: int, noise: ObservationNoise, backend=None, *, memory_span: int = 2,
+    def __init__(self, seed: int, noise: NoiseConfig, backend=None, *, memory_span: int = 2,
                  memory_confidence: float = 0.6):
         self.seed, self.noise = int(seed), noise
         self.backend = backend

@@ -29,7 +29,7 @@ _EXPORTS: dict[str, str] = {
     "Question": "questions", "choose_question": "questions",
     "EpisodeRecord": "record", "PrimitiveResult": "record", "load_record": "record", "tally": "record",
     "write_record": "record",
-    "ExecutionNoise": "scene_env", "PerceptionNoise": "scene_env", "SceneEnv": "scene_env",
+    "ExecutionNoise": "scene_env", "NoiseConfig": "scene_env", "SceneEnv": "scene_env",
     "EpisodeTruth": "users", "Intent": "users", "ScriptedUser": "users", "SimulatedUser": "users",
     "TerminalUser": "users", "User": "users",
     "VerifyConfig": "verify", "VerifyResult": "verify",

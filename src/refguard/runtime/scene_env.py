@@ -2,7 +2,8 @@
 model on top, and symbolic execution. Fast (well under a millisecond per step); used by the
 evaluation's ``--fast`` mode and by most runtime tests.
 
-Perception (per observation, per camera c in {external, wrist}):
+Perception (per observation, per camera c in {external, wrist}; the noise is the one
+:class:`refguard.sim.detector.NoiseConfig`, default :meth:`~refguard.sim.detector.NoiseConfig.scene`):
 
 - occlusion and truncation: nu_c(o) from :func:`refguard.runtime.visibility.visibility`
   on the true boxes, multiplied by the object's own ``visibility`` field (an extra,
@@ -11,11 +12,13 @@ Perception (per observation, per camera c in {external, wrist}):
   draw exceeds ``miss_probability``;
 - detector score ``c_o = clip(conf_o * min(1, nu / full_score_visibility) + N(0, s_c))``
   with conf_o the true ``confidence`` field (intrinsic detectability), times
-  ``confidence_drop`` with probability ``drop_probability``;
-- position ``x + N(0, position_sigma)`` per horizontal axis (``position_sigma / 2`` in z),
+  ``confidence_drop`` with probability ``drop_probability``; ``s_c`` = ``score_sigma``;
+- position ``x + N(0, position_sigma)`` per horizontal axis (``height_sigma`` in z),
   extents ``size * (1 + N(0, size_sigma))``, yaw ``+ N(0, yaw_sigma)``;
 - views are fused per object: visibility and score are the best view's, the position is
-  the visibility-weighted mean of the views' estimates.
+  the visibility-weighted mean of the views' estimates;
+- the colour is dropped with ``color_dropout``; the label becomes a look-alike from the
+  one confusion table with ``confusion_probability`` (score times ``confusion_score_factor``).
 
 The held object is in the gripper, not on the table, and is not reported. Object ids are
 the true ids (``ids="true"``) or fresh per-observation labels (``ids="local"``: the agent
@@ -39,6 +42,7 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..scene import ObjectNode, Scene
+from ..sim.detector import NoiseConfig
 from .env import WRIST_INTRINSICS, Kinematics, Outcome, Viewpoint, WorkspaceKinematics, arc_viewpoints
 from .perturb import Perturbation
 from .planner import PickPlan, PlacePlan, PlannerConfig, box_width_along, point_box_distance
@@ -47,43 +51,6 @@ from .visibility import visibility
 log = logging.getLogger(__name__)
 
 LIFT_HEIGHT = 0.25
-
-
-@dataclass(frozen=True)
-class PerceptionNoise:
-    """Noise model of :class:`SceneEnv` perception (module docstring). Defaults are mild:
-    detections are reliable when objects are in view, a few millimetres of jitter."""
-
-    position_sigma: float = 0.003
-    size_sigma: float = 0.02
-    yaw_sigma: float = 0.02
-    confidence_sigma: float = 0.02
-    drop_probability: float = 0.0
-    confidence_drop: float = 0.4
-    miss_probability: float = 0.0
-    min_visibility: float = 0.12
-    full_score_visibility: float = 0.5
-    visibility_sigma: float = 0.02
-    attribute_dropout: float = 0.0
-
-    def __post_init__(self):
-        for name in ("drop_probability", "confidence_drop", "miss_probability", "min_visibility",
-                     "attribute_dropout"):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 <= v <= 1.0:
-                raise ConfigError(f"noise.{name}", f"must be a number in [0, 1], got {v!r}")
-        for name in ("position_sigma", "size_sigma", "yaw_sigma", "confidence_sigma", "visibility_sigma"):
-            v = getattr(self, name)
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v) or v < 0:
-                raise ConfigError(f"noise.{name}", f"must be a finite number >= 0, got {v!r}")
-        if not 0.0 < self.full_score_visibility <= 1.0:
-            raise ConfigError("noise.full_score_visibility", f"must be in (0, 1], got {self.full_score_visibility!r}")
-
-    @classmethod
-    def zero(cls) -> "PerceptionNoise":
-        """Exact perception of everything in view."""
-        return cls(position_sigma=0.0, size_sigma=0.0, yaw_sigma=0.0, confidence_sigma=0.0,
-                   visibility_sigma=0.0)
 
 
 @dataclass(frozen=True)
@@ -102,7 +69,7 @@ class SceneEnv:
     cameras are used as fixed cameras); the wrist camera starts at ``viewpoints[0]``.
     """
 
-    def __init__(self, world: Scene, *, seed: int = 0, noise: PerceptionNoise = PerceptionNoise(),
+    def __init__(self, world: Scene, *, seed: int = 0, noise: NoiseConfig | None = None,
                  execution: ExecutionNoise = ExecutionNoise(), viewpoints: Sequence[Viewpoint] | None = None,
                  kinematics: Kinematics = WorkspaceKinematics(), ids: str = "true",
                  planner: PlannerConfig = PlannerConfig()):
@@ -111,7 +78,9 @@ class SceneEnv:
         self._world = world
         self._rng = np.random.default_rng(seed)
         self.seed = seed
-        self.noise = noise
+        self.noise = NoiseConfig.scene() if noise is None else noise
+        if not isinstance(self.noise, NoiseConfig):
+            raise ConfigError("noise", f"expected a NoiseConfig, got {type(noise).__name__}")
         self.execution = execution
         self._viewpoints = tuple(viewpoints) if viewpoints is not None else arc_viewpoints()
         if not self._viewpoints:
@@ -156,11 +125,11 @@ class SceneEnv:
                 v = float(vis[c, k])
                 if v < nz.min_visibility or rng.random() < nz.miss_probability:
                     continue
-                conf = o.confidence * min(1.0, v / nz.full_score_visibility) + rng.normal(0, nz.confidence_sigma)
+                conf = o.confidence * min(1.0, v / nz.full_score_visibility) + rng.normal(0, nz.score_sigma)
                 if rng.random() < nz.drop_probability:
                     conf *= nz.confidence_drop
                 p = np.array(o.position) + rng.normal(0, 1, 3) * np.array(
-                    [nz.position_sigma, nz.position_sigma, nz.position_sigma / 2])
+                    [nz.position_sigma, nz.position_sigma, nz.height_sigma])
                 est.append(p)
                 wts.append(v)
                 confs.append(float(np.clip(conf, 0.0, 1.0)))
@@ -171,11 +140,16 @@ class SceneEnv:
             pos = (np.array(est) * w[:, None]).sum(axis=0) / w.sum()
             size = tuple(float(max(1e-3, s * (1 + rng.normal(0, nz.size_sigma)))) for s in o.size)
             attrs = o.attributes
-            if nz.attribute_dropout and rng.random() < nz.attribute_dropout:
+            if nz.color_dropout and rng.random() < nz.color_dropout:
                 attrs = tuple((a, v) for a, v in attrs if a != "color")
-            out.append(replace(o, position=tuple(float(x) for x in pos), size=size,
+            label, score = o.category, max(confs)
+            alikes = nz.look_alikes(label) if nz.confusion_probability else ()
+            if alikes and rng.random() < nz.confusion_probability:
+                label = alikes[int(rng.integers(len(alikes)))]
+                score *= nz.confusion_score_factor
+            out.append(replace(o, category=label, position=tuple(float(x) for x in pos), size=size,
                                yaw=float(o.yaw + rng.normal(0, nz.yaw_sigma)), attributes=attrs,
-                               confidence=max(confs), visibility=max(vs), memory=False))
+                               confidence=score, visibility=max(vs), memory=False))
         if self.ids == "local":
             perm = rng.permutation(len(out))
             names = {}

@@ -51,7 +51,9 @@ import numpy as np
 from ..errors import ConfigError
 from ..scene import DEFAULT_RECEPTACLES
 
-#: Look-alike categories a detector may mix up (each key -> the labels it may become).
+#: The one confusion table: look-alike categories a detector may mix up (each detector
+#: label -> the labels it may become). Every environment that simulates perception draws
+#: label confusions from it (symbolic, SceneEnv, the rendered detector).
 DEFAULT_CONFUSIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("cup", ("mug",)),
     ("mug", ("cup",)),
@@ -65,15 +67,53 @@ DEFAULT_CONFUSIONS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("plate", ("dish",)),
     ("apple", ("tomato",)),
     ("tomato", ("apple",)),
+    ("peach", ("apple",)),
+    ("potato", ("onion",)),
+    ("onion", ("potato",)),
+)
+
+#: Colour name -> neighbouring names a colour classifier may report instead.
+NEAR_COLORS: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("red", ("orange", "pink")), ("orange", ("red", "yellow")), ("yellow", ("orange",)),
+    ("green", ("dark green",)), ("dark green", ("green",)), ("blue", ("purple",)), ("purple", ("blue",)),
+    ("white", ("gray", "beige")), ("black", ("gray",)), ("gray", ("silver", "white")), ("silver", ("gray",)),
+    ("brown", ("beige",)), ("beige", ("brown", "white")), ("pink", ("red",)),
 )
 
 #: Categories that are not graspable by the UF850's parallel gripper in the sim (by label).
 NOT_GRASPABLE = frozenset({"tray", "basket", "bin", "pan", "pot", "bucket"})
 
+_PROBABILITIES = ("depth_dropout", "miss_probability", "occluded_visibility", "occluded_miss_probability",
+                  "min_visibility", "occlusion_probability", "confusion_probability", "confusion_score_factor",
+                  "score_max", "drop_probability", "confidence_drop", "color_dropout",
+                  "color_confusion_probability")
+_MAGNITUDES = ("depth_sigma_1m", "rgb_sigma", "score_sigma", "visibility_sigma", "position_sigma", "height_sigma",
+               "size_sigma", "yaw_sigma")
+
 
 @dataclass(frozen=True)
 class NoiseConfig:
-    """Noise model of the simulated RGB-D detector (see the module docstring)."""
+    """The one perception noise model (module docstring for the rendered detector's use of
+    it). Every environment that simulates perception takes a ``NoiseConfig`` and reads the
+    fields that apply to how it perceives:
+
+    - all: ``miss_probability``, ``confusion_probability`` / ``confusion_score_factor`` /
+      ``confusions`` (the one confusion table), ``score_sigma``, ``visibility_sigma``,
+      ``color_dropout``;
+    - rendered detector (``sim.perception``): depth, mask, rgb, pixel counts,
+      ``score_max``, ``full_score_visibility``, ``occluded_visibility`` /
+      ``occluded_miss_probability``;
+    - pure-Python ``SceneEnv`` (visibility from the true boxes): ``position_sigma``,
+      ``height_sigma``, ``size_sigma``, ``yaw_sigma``, ``min_visibility``,
+      ``full_score_visibility``, ``drop_probability`` / ``confidence_drop``;
+    - symbolic env (no geometry of occlusion): the pose sigmas, ``score_max`` as the
+      mean score, ``occlusion_probability`` / ``occluded_visibility_range`` (random partial
+      occlusion), ``color_confusion_probability`` / ``near_colors``.
+
+    Presets: ``NoiseConfig()`` the rendered detector's realistic defaults,
+    :meth:`symbolic` and :meth:`scene` the magnitudes the symbolic and scene environments
+    were measured with, :meth:`zero` no noise at all (any environment).
+    """
 
     depth_sigma_1m: float = 0.0022
     depth_dropout: float = 0.01
@@ -92,17 +132,29 @@ class NoiseConfig:
     full_score_pixels: int = 400
     visibility_sigma: float = 0.03
     color_dropout: float = 0.03
+    # pose noise (symbolic and scene environments; the rendered detector gets pose noise from depth)
+    position_sigma: float = 0.01
+    height_sigma: float = 0.003
+    size_sigma: float = 0.05
+    yaw_sigma: float = 0.05
+    # scene environment: detection threshold and score drops
+    min_visibility: float = 0.12
+    drop_probability: float = 0.0
+    confidence_drop: float = 0.4
+    # symbolic environment: random partial occlusion and colour confusions
+    occlusion_probability: float = 0.03
+    occluded_visibility_range: tuple[float, float] = (0.10, 0.40)
+    color_confusion_probability: float = 0.02
+    near_colors: tuple[tuple[str, tuple[str, ...]], ...] = NEAR_COLORS
 
     def __post_init__(self):
-        probs = ("depth_dropout", "miss_probability", "occluded_visibility", "occluded_miss_probability",
-                 "confusion_probability", "confusion_score_factor", "score_max", "color_dropout")
-        for name in probs:
+        for name in _PROBABILITIES:
             v = getattr(self, name)
-            if not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0.0 <= v <= 1.0:
                 raise ConfigError(f"noise.{name}", f"must be a number in [0, 1], got {v!r}")
-        for name in ("depth_sigma_1m", "rgb_sigma", "score_sigma", "visibility_sigma"):
+        for name in _MAGNITUDES:
             v = getattr(self, name)
-            if not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
                 raise ConfigError(f"noise.{name}", f"must be a finite number >= 0, got {v!r}")
         for name in ("mask_erosion_px", "min_pixels", "full_score_pixels"):
             v = getattr(self, name)
@@ -112,21 +164,44 @@ class NoiseConfig:
             raise ConfigError("noise.min_pixels", "must be >= 1 (an empty mask is never a detection)")
         if not 0.0 < self.full_score_visibility <= 1.0:
             raise ConfigError("noise.full_score_visibility", f"must be in (0, 1], got {self.full_score_visibility!r}")
-        for i, entry in enumerate(self.confusions):
-            if (not isinstance(entry, tuple) or len(entry) != 2 or not isinstance(entry[0], str)
-                    or not isinstance(entry[1], tuple) or not entry[1]
-                    or not all(isinstance(x, str) and x for x in entry[1])):
-                raise ConfigError(f"noise.confusions[{i}]",
-                                  "expected (category, (look-alike, ...)) with at least one look-alike")
+        r = self.occluded_visibility_range
+        if not (isinstance(r, tuple) and len(r) == 2 and all(isinstance(x, (int, float)) for x in r)
+                and 0.0 <= r[0] <= r[1] <= 1.0):
+            raise ConfigError("noise.occluded_visibility_range", f"expected (lo, hi) in [0, 1], got {r!r}")
+        for table in ("confusions", "near_colors"):
+            for i, entry in enumerate(getattr(self, table)):
+                if (not isinstance(entry, tuple) or len(entry) != 2 or not isinstance(entry[0], str)
+                        or not isinstance(entry[1], tuple) or not entry[1]
+                        or not all(isinstance(x, str) and x for x in entry[1])):
+                    raise ConfigError(f"noise.{table}[{i}]",
+                                      "expected (name, (alternative, ...)) with at least one alternative")
 
     @classmethod
     def zero(cls) -> "NoiseConfig":
-        """No noise: exact depth and masks, true labels, no misses, score 1 for objects at
-        least ``full_score_visibility`` visible with ``full_score_pixels`` pixels."""
+        """No noise in any environment: exact depth, masks, poses and sizes, true labels
+        and colours, no misses or drops, score 1 for objects at least
+        ``full_score_visibility`` visible with ``full_score_pixels`` pixels."""
         return cls(depth_sigma_1m=0.0, depth_dropout=0.0, mask_erosion_px=0, rgb_sigma=0.0,
                    miss_probability=0.0, occluded_miss_probability=0.0, min_pixels=1,
                    confusion_probability=0.0, score_max=1.0, score_sigma=0.0,
-                   visibility_sigma=0.0, color_dropout=0.0)
+                   visibility_sigma=0.0, color_dropout=0.0, position_sigma=0.0, height_sigma=0.0,
+                   size_sigma=0.0, yaw_sigma=0.0, drop_probability=0.0, occlusion_probability=0.0,
+                   color_confusion_probability=0.0)
+
+    @classmethod
+    def symbolic(cls) -> "NoiseConfig":
+        """The symbolic environment's default magnitudes (the fast engine's: 1 cm position
+        jitter, 3 mm in height, 5 % size, score 0.93 +- 0.03, 3 % partial occlusions, 1 %
+        misses, 2 % look-alike labels, 3 % colour dropout, 2 % neighbouring colours)."""
+        return cls(score_max=0.93, confusion_probability=0.02)
+
+    @classmethod
+    def scene(cls) -> "NoiseConfig":
+        """``SceneEnv``'s default magnitudes: a few millimetres of jitter, occlusion from
+        the true boxes, no misses, confusions or colour dropout."""
+        return cls(position_sigma=0.003, height_sigma=0.0015, size_sigma=0.02, yaw_sigma=0.02, score_sigma=0.02,
+                   miss_probability=0.0, confusion_probability=0.0, visibility_sigma=0.02, color_dropout=0.0,
+                   drop_probability=0.0, color_confusion_probability=0.0, occlusion_probability=0.0)
 
     def with_(self, **changes) -> "NoiseConfig":
         """A copy with some fields changed (validated)."""
@@ -136,6 +211,18 @@ class NoiseConfig:
                 raise ConfigError(f"noise.{k}", "unknown noise setting")
         return replace(self, **changes)
 
+    def scaled(self, factor: float) -> "NoiseConfig":
+        """Every noise magnitude and probability times ``factor`` (the score maximum moves
+        towards 1 accordingly); ``factor`` 0 removes all random noise."""
+        if isinstance(factor, bool) or not isinstance(factor, (int, float)) or not factor >= 0:
+            raise ConfigError("noise.factor", f"must be a number >= 0, got {factor!r}")
+        changes = {name: min(getattr(self, name) * factor, 1.0) for name in
+                   ("depth_dropout", "miss_probability", "occluded_miss_probability", "occlusion_probability",
+                    "confusion_probability", "drop_probability", "color_dropout", "color_confusion_probability")}
+        changes.update({name: getattr(self, name) * factor for name in _MAGNITUDES})
+        changes["score_max"] = 1.0 - (1.0 - self.score_max) * factor
+        return replace(self, **changes)
+
     def depth_sigma(self, z: np.ndarray | float) -> np.ndarray | float:
         """``sigma(z) = depth_sigma_1m * z^2`` (z in metres)."""
         return self.depth_sigma_1m * np.square(z)
@@ -143,6 +230,12 @@ class NoiseConfig:
     def look_alikes(self, category: str) -> tuple[str, ...]:
         for k, v in self.confusions:
             if k == category:
+                return v
+        return ()
+
+    def near_colors_of(self, color: str) -> tuple[str, ...]:
+        for k, v in self.near_colors:
+            if k == color:
                 return v
         return ()
 
