@@ -1,0 +1,618 @@
+"""The "no word silently dropped" checker: instruction + program -> the content words lost.
+
+Written independently of the parser's internals (it reads only the instruction text, the
+:class:`~refguard.language.query.Program` and the shared lexicon data), so that it can
+catch what the parser drops. The rule (issue 9, item 1):
+
+    every content word of the instruction is either inside one of the program's
+    ``unparsed`` spans (character offsets), or *explained* by the program.
+
+**Content words.** The instruction is split into word tokens (letters, with ``'s`` /
+``n't`` / ``'m``... split off; ordinals such as ``2nd`` and bare numbers are kept; a
+hyphen separates words). Politeness, filler and manner phrases ("could you", "for me",
+"thank you", "carefully", "real quick"...) are removed first, then every token in
+:data:`STOP_WORDS` (determiners, prepositions, auxiliaries, conjunctions, generic heads
+such as "one" / "thing") is skipped. What remains are the content words.
+
+**Explained.** The program supplies a set of meaning keys (:func:`program_keys`):
+
+- ``w:<word>`` for every word of every category, part name and attribute value at any
+  depth (targets, anchors, ``exclude`` entries, ``part_of``), in singular form, plus the
+  words of the lexicon synonyms of those categories;
+- ``color:<v>`` / ``size:<v>`` / ``<key>:<v>`` per attribute; ``rel:<relation>`` per
+  anchor; ``af:<relation>`` per anchor-free constraint; ``rank:<k>`` for every rank k;
+  ``neg`` per exclude entry or negated anchor; ``other``; ``count:<n>``; ``ref:held`` /
+  ``ref:destination``; ``region:<r>``; ``cue:<c>`` for the frame cue and every
+  ``frame_conflict`` cue; ``act:pick`` / ``act:place``;
+- meta keys: ``anyrel`` (some anchor), ``anyaf`` (some anchor-free constraint), ``anycue``
+  (a cue stated), ``anydir`` (anything read along a side: directional relation or
+  anchor-free constraint, non-centre region, cue), ``anyregion``, ``multi`` (two or more
+  primitives: a pronoun may have been resolved to its antecedent).
+
+Each content word maps to candidate keys (:func:`word_keys`: the tables in this module
+plus the lexicon's colour / size / material / category words); it is explained when one
+candidate is supplied. Misspellings one edit away (words of 4+ letters) from a supplied
+word are explained too. Words whose meaning decides *which* object is meant are counted,
+not just looked up (:data:`COUNTED`): colours, materials, sizes, ordinals, negations. The
+k-th occurrence of such a word needs k supplying phrases ("the red cup on the red plate"
+needs two red phrases; a ``{"ref": "held"}`` re-supplies the attributes of the object
+picked before it).
+
+Spans are checked too: a span whose ``text`` is not ``instruction[start:end]`` or whose
+offsets fall outside the instruction is reported in ``bad_spans``.
+
+API: :func:`check` (one instruction) and :func:`check_corpus` / :class:`CorpusCoverage`
+(many; used by tests and ``refguard bench parse``).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Mapping
+
+from .lexicon import Lexicon, load_lexicon
+from .query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, SUPERLATIVE, ObjectPhrase, Program, Span
+
+# ----------------------------------------------------------------------------------------
+# Word classes (defined here, independently of the parser's tables)
+# ----------------------------------------------------------------------------------------
+
+#: Multi-word politeness / filler / manner phrases removed before the word check (regexes
+#: over the lower-cased text; word boundaries are added).
+FILLER_PHRASES = (
+    r"(?:could|can|would|will|do) you(?: please| kindly)?(?: mind)?",
+    r"would you be so kind (?:as )?to", r"be so kind (?:as to|and|to)",
+    r"i(?:'d| would) (?:like|love) (?:for )?you to", r"i (?:need|want) (?:you|the robot) to",
+    r"(?:i(?:'d| would) )?appreciate it if you(?: could)?", r"i(?:'d| would) like to",
+    r"you (?:should|need to|must|can|could|will|have to)", r"thank you", r"for me", r"for us",
+    r"real quick", r"right (?:now|away)", r"at once", r"as well", r"if (?:you can|you could|possibly|possible)",
+    r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
+    r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
+    r"i mean", r"i meant", r"i think", r"i guess", r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
+    r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"as i see it", r"the way i see it", r"looking at it",
+    r"after (?:that|this)", r"once (?:that is|that's|you are|you're) done", r"when (?:that is|that's) done",
+)
+_FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
+
+#: Single words that carry no referent information: determiners, prepositions,
+#: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,
+#: fillers and manner words.
+STOP_WORDS = frozenset("""
+a an the this that these those some any each its their his her our
+of to from at with by in on into onto for as about up down out off away over across around
+and or nor so yet if when while because then afterwards afterward finally also too again next
+is are was were be been being am do does did done has have had will would shall should can
+could may might must need needs want wants like would let lets
+i we he she they who what which where there here whose whom
+one ones thing things object objects item items stuff piece whichever whatever anything something
+yeah yep yup sure alright
+thats whats theres heres its
+please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
+carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
+simply really very actually basically well um uh erm hmm maybe perhaps please also
+most more s m re ll ve d t
+located sitting sits sit lying lies resting rests situated positioned found seen see looking
+is isn placed kept
+""".split())
+
+#: Word -> meaning keys it may express. ``*`` keys are meta keys (see the module doc).
+_TABLE: dict[str, tuple[str, ...]] = {}
+
+
+def _add(words: str, *keys: str) -> None:
+    for w in words.split():
+        _TABLE[w] = tuple(dict.fromkeys(_TABLE.get(w, ()) + keys))
+
+
+# relations and anchor-free constraints
+_add("near nearby close closer", "rel:near", "rel:next_to", "rel:closest_to", "af:frontmost")
+_add("beside besides adjacent alongside neighbouring neighboring next", "rel:next_to", "rel:near")
+_add("closest nearest", "rel:closest_to", "af:frontmost")
+_add("farthest furthest far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
+_add("top atop upon above", "rel:on", "rel:behind", "anyregion")
+_add("inside within", "rel:in")
+_add("under underneath below beneath bottom", "rel:under", "af:frontmost")
+_add("between among amid amidst", "rel:between", "af:middle")
+_add("left", "rel:left_of", "af:leftmost", "region:left", "region:front_left", "region:back_left")
+_add("leftmost", "af:leftmost")
+_add("right", "rel:right_of", "af:rightmost", "region:right", "region:front_right", "region:back_right")
+_add("rightmost", "af:rightmost")
+_add("front ahead before", "rel:in_front_of", "af:frontmost", "region:front", "region:front_left",
+     "region:front_right")
+_add("frontmost foremost", "af:frontmost")
+_add("behind back rear beyond", "rel:behind", "af:backmost", "region:back", "region:back_left",
+     "region:back_right")
+_add("backmost rearmost hindmost", "af:backmost")
+_add("middle mid center centre central", "af:middle", "af:center", "region:center", "rel:between")
+_add("side sides edge end hand", "anydir", "anyregion", "anycue")
+_add("corner", "region:front_left", "region:front_right", "region:back_left", "region:back_right")
+_add("bigger larger greater", "rel:larger_than", "af:largest")
+_add("biggest largest greatest", "af:largest")
+_add("smaller littler lesser", "rel:smaller_than", "af:smallest")
+_add("smallest littlest tiniest", "af:smallest")
+_add("taller higher", "rel:taller_than", "af:tallest")
+_add("tallest highest", "af:tallest")
+_add("shorter lower", "rel:shorter_than", "af:shortest")
+_add("shortest lowest", "af:shortest")
+_add("than", "rel:larger_than", "rel:smaller_than", "rel:taller_than", "rel:shorter_than", "neg")
+# ranks
+_add("first 1st", "af:first", "anyaf", "rel:closest_to", "rel:farthest_from")
+_add("last final", "af:last", "anyaf")
+for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th", 6: "sixth 6th",
+                7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
+    _add(_ws, f"rank:{_k}")
+# negation / exclusion / other
+_add("not no never except excluding but without", "neg")
+_add("other another else", "other", "neg")
+# counts
+_add("both pair", "count:2", "multi")
+_add("all every each", "count:all", "anycount")
+for _k, _ws in {2: "two 2", 3: "three 3", 4: "four 4", 5: "five 5", 6: "six 6"}.items():
+    _add(_ws, f"count:{_k}", "rel:between", "af:largest", "af:smallest", "af:tallest", "af:shortest", "anyaf")
+# refs
+_add("it them they", "ref:held", "ref:destination", "multi", "act:pick", "act:place")
+_add("held holding hold grasped grasping gripped gripping gripper carrying carried grabbed picked "
+     "hand hands", "ref:held")
+# frame cues
+_add("robot robots robotic your yours you", "cue:robot", "ref:held")
+_add("me", "act:pick", "act:place")
+_add("my me mine user human person operator our us myself", "cue:user")
+_add("standing", "cue:user", "cue:robot", "anyrel")
+_add("camera cameras image picture photo screen", "cue:camera")
+_add("view perspective viewpoint point standpoint vantage angle eyes pov frame using", "anycue")
+# regions and surfaces
+_add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
+     "af:center", "af:middle")
+# actions (base forms; inflections are derived in _verb_base)
+_PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch "
+               "remove raise hold give pass go find choose select")
+_PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate "
+                "shift leave pop stick toss throw rest store keep load bring give hand go")
+_add(_PICK_VERBS, "act:pick")
+_add(_PLACE_VERBS, "act:place")
+_add("back", "act:place")  # "put it back"
+
+#: Words counted (the k-th occurrence needs k supplying phrases / constraints).
+COUNTED_CLASSES = ("color", "size", "material", "rank", "neg")
+
+_IRREGULAR_VERBS = {"took": "take", "taken": "take", "got": "get", "gotten": "get", "brought": "bring",
+                    "gave": "give", "given": "give", "held": "hold", "set": "set", "put": "put", "laid": "lay",
+                    "left": "left", "found": "find", "chose": "choose", "threw": "throw", "thrown": "throw",
+                    "kept": "keep", "went": "go"}
+
+
+# ----------------------------------------------------------------------------------------
+# Reports
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class CoverageReport:
+    """Result of :func:`check`. ``lost``: (word, start, end) content words neither
+    represented nor reported; ``bad_spans``: (span text, start, end, reason) for spans
+    that do not match the instruction; ``words``: every content word examined;
+    ``classes``: a class name per lost word (``negation``, ``rank``, ``attribute``,
+    ``relation``, ``action``, ``frame``, ``count``, ``ref``, ``region``, ``word``)."""
+
+    instruction: str
+    lost: tuple[tuple[str, int, int], ...] = ()
+    bad_spans: tuple[tuple[str, int, int, str], ...] = ()
+    words: tuple[tuple[str, int, int], ...] = ()
+    classes: tuple[str, ...] = ()
+    #: True when the program is an error (no primitives): nothing executes, so no word is
+    #: required; ``lost`` is then empty and only the spans are checked.
+    error: bool = False
+
+    @property
+    def ok(self) -> bool:
+        return not self.lost and not self.bad_spans
+
+    def describe(self) -> str:
+        if self.ok:
+            return "ok"
+        parts = [f"lost {w!r} at {s}-{e} ({c})" for (w, s, e), c in zip(self.lost, self.classes)]
+        parts += [f"bad span {t!r} {s}-{e}: {r}" for t, s, e, r in self.bad_spans]
+        return "; ".join(parts)
+
+
+@dataclass(frozen=True)
+class CorpusCoverage:
+    """Summary over many instructions (:func:`check_corpus`): ``n`` instructions, ``n_lost``
+    of them losing at least one word (or having a bad span), ``n_error`` error programs (not
+    checked for words), ``by_class`` / ``by_word`` counts of lost words, ``failures`` =
+    (id, report) of every failing instruction."""
+
+    n: int
+    n_lost: int
+    n_error: int = 0
+    by_class: Mapping[str, int] = field(default_factory=dict)
+    by_word: Mapping[str, int] = field(default_factory=dict)
+    failures: tuple[tuple[str, CoverageReport], ...] = ()
+
+    @property
+    def rate_lost(self) -> float:
+        return self.n_lost / self.n if self.n else 0.0
+
+    def to_json(self) -> dict[str, Any]:
+        return {"n": self.n, "n_lost": self.n_lost, "n_error": self.n_error, "rate_lost": round(self.rate_lost, 4),
+                "by_class": dict(self.by_class), "by_word": dict(self.by_word),
+                "failures": [{"id": i, "instruction": r.instruction, "lost": [list(x) for x in r.lost],
+                              "bad_spans": [list(x) for x in r.bad_spans]} for i, r in self.failures]}
+
+
+# ----------------------------------------------------------------------------------------
+# Tokens
+# ----------------------------------------------------------------------------------------
+
+_TOKEN_RE = re.compile(r"[a-z]+|\d+(?:st|nd|rd|th)?")
+
+
+def content_words(instruction: str) -> list[tuple[str, int, int]]:
+    """(word, start, end) of the content words of ``instruction`` (lower case; offsets
+    into the original text). ``n't`` yields the word ``not`` at its own offsets."""
+    text = _fold(instruction)
+    masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), text)
+    out: list[tuple[str, int, int]] = []
+    for m in _TOKEN_RE.finditer(masked):
+        w, s, e = m.group(0), m.start(), m.end()
+        if w == "t" and s >= 2 and text[s - 1] == "'" and text[s - 2] == "n":  # is|n't
+            out.append(("not", s - 2, e))
+            continue
+        if w.endswith("n") and text[e:e + 2] == "'t":
+            continue  # the auxiliary of "isn't", "can't", "won't" (its "t" yields "not")
+        if w == "cannot":
+            out.append(("not", s + 3, e))
+            continue
+        if w in STOP_WORDS or _stop_typo(w):
+            continue
+        after = masked[e:]
+        if w == "right" and re.match(r"\s+(?:next|behind|beside|by|on|under|above|over|near|between|against|up|"
+                                     r"there|here|away|now|in\s+front|at)\b", after):
+            continue  # "right next to": an intensifier
+        if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])):
+            continue  # "First take the lemon, then ...": a sequence marker
+        if w == "next" and not re.match(r"\s+to\b", masked[e:]):
+            continue  # "next, pick ..." is a sequence marker; "next to" is a relation
+        if w == "back" and re.match(r"\s+(?:on|in|into|onto|to)\b", masked[e:]) and \
+                not re.match(r"\s+(?:of|side|corner|left|right|half|row|edge|end)\b", masked[e:]):
+            continue  # "put it back on the plate": a particle
+        out.append((w, s, e))
+    return out
+
+
+def _fold(text: str) -> str:
+    """Lower case with the same length as the input (offsets stay valid)."""
+    t = unicodedata.normalize("NFC", text)
+    if len(t) != len(text):
+        t = text
+    out = []
+    for ch in t:
+        lo = ch.lower()
+        if ch in "\u2019\u2018`":
+            lo = "'"
+        out.append(lo if len(lo) == 1 else ch)
+    return "".join(out)
+
+
+def _stop_typo(w: str) -> bool:
+    """A swapped-letter spelling of a stop word of 3+ letters ("teh", "adn") that is no
+    word of the tables or the lexicon."""
+    if len(w) < 3 or w in _TABLE:
+        return False
+    for i in range(len(w) - 1):
+        t = w[:i] + w[i + 1] + w[i] + w[i + 2:]
+        if t != w and t in STOP_WORDS:
+            lex = load_lexicon()
+            return not (w in lex.category_words or w in lex.color_words)
+    return False
+
+
+def _is_verb(w: str) -> bool:
+    return any(k.startswith("act:") for b in _verb_base(w) for k in _TABLE.get(b, ()))
+
+
+def _verb_base(w: str) -> list[str]:
+    """Possible base forms of an inflected verb ("picking" -> pick, "dropped" -> drop)."""
+    out = [w]
+    if w in _IRREGULAR_VERBS:
+        out.append(_IRREGULAR_VERBS[w])
+    for suf in ("ing", "ed", "es", "s"):
+        if w.endswith(suf) and len(w) > len(suf) + 2:
+            stem = w[:-len(suf)]
+            out += [stem, stem + "e"]
+            if len(stem) > 2 and stem[-1] == stem[-2]:
+                out.append(stem[:-1])
+    return out
+
+
+# ----------------------------------------------------------------------------------------
+# Keys supplied by a program
+# ----------------------------------------------------------------------------------------
+
+def _phrase_words(text: str | None) -> list[str]:
+    return re.findall(r"[a-z]+", (text or "").lower())
+
+
+def _phrase_keys(ph: ObjectPhrase, lex: Lexicon, keys: Counter, *, held: ObjectPhrase | None = None,
+                 dest: ObjectPhrase | None = None) -> None:
+    if ph.ref == "held":
+        keys["ref:held"] += 1
+        if held is not None:
+            _phrase_keys(held, lex, keys)
+        return
+    if ph.ref == "destination":
+        keys["ref:destination"] += 1
+        if dest is not None:
+            _phrase_keys(dest, lex, keys)
+        return
+    for text in (ph.category, ph.part):
+        for w in _phrase_words(text):
+            for v in _noun_forms(w, lex):
+                keys["w:" + v] += 1
+        if text:
+            for v in _synonym_words(text, lex):
+                keys["w:" + v] += 1
+    for k, v in ph.attributes:
+        keys[f"{k}:{v}"] += 1
+        if k == "color":
+            keys["color:*"] += 1
+        for w in _phrase_words(v):
+            if w != v:
+                keys[f"{k}:{w}"] += 1
+            if k not in ("color", "size", "material"):
+                keys["w:" + w] += 1  # state / shape / pattern words are plain words
+    for e in ph.exclude:
+        keys["neg"] += 1
+        _phrase_keys(e, lex, keys)
+    if ph.other:
+        keys["other"] += 1
+    if ph.part_of is not None:
+        _phrase_keys(ph.part_of, lex, keys)
+    if ph.region is not None:
+        keys["region:" + ph.region] += 1
+        keys["anyregion"] += 1
+        keys["w:table"] += 1
+        if ph.region != "center":
+            keys["anydir"] += 1
+    if ph.count is not None:
+        keys[f"count:{ph.count}"] += 1
+        keys["anycount"] += 1
+
+
+def _noun_forms(w: str, lex: Lexicon) -> set[str]:
+    out = {w, lex.singular(w)}
+    return out
+
+
+def _synonym_words(category: str, lex: Lexicon) -> set[str]:
+    """Words of the lexicon synonyms of a category (of the whole phrase and of its head)."""
+    out: set[str] = set()
+    head = category.split()[-1] if category.split() else category
+    for name in {category, head}:
+        canon = lex.canonical_category(name)
+        if canon is None:
+            continue
+        out.update(_phrase_words(canon))
+        for syn in lex.categories.get(canon, {}).get("synonyms", ()):
+            out.update(lex.singular(x) for x in _phrase_words(str(syn)))
+    return out
+
+
+def program_keys(program: Program, lex: Lexicon | None = None) -> Counter:
+    """The multiset of meaning keys a program supplies (see the module docstring)."""
+    lex = lex or load_lexicon()
+    keys: Counter = Counter()
+    held: ObjectPhrase | None = None
+    dest: ObjectPhrase | None = None
+    if len(program.primitives) >= 2:
+        keys["multi"] += 1
+    for p in program.primitives:
+        keys["act:" + p.action] += 1
+        _phrase_keys(p.target, lex, keys, held=held, dest=dest)
+        for k, a in enumerate(p.anchors):
+            keys["rel:" + a.relation] += 1
+            keys["anyrel"] += 1
+            if a.relation in DIRECTIONAL:
+                keys["anydir"] += 1
+            if a.negated:
+                keys["neg"] += 1
+            if a.relation in SUPERLATIVE:
+                keys[f"rank:{a.rank}"] += 1
+            _phrase_keys(a.phrase, lex, keys, held=held, dest=dest)
+        for r, n in p.anchor_free_items:
+            keys["af:" + r] += 1
+            keys["anyaf"] += 1
+            keys[f"rank:{n}"] += 1
+            if r in ANCHOR_FREE_DIRECTIONAL or r in ("first", "last"):
+                keys["anydir"] += 1
+        cues = [p.frame_cue] if p.frame_cue != "unspecified" else []
+        cues += list(p.frame_conflict)
+        for c in cues:
+            keys["cue:" + c] += 1
+            keys["anycue"] += 1
+            keys["anydir"] += 1
+        if p.action == "pick" and not p.target.is_held_ref and not p.target.is_destination_ref:
+            held = p.target
+        if p.action == "place" and p.anchors:
+            dest = p.anchors[0].phrase
+    return keys
+
+
+# ----------------------------------------------------------------------------------------
+# Word -> candidate keys
+# ----------------------------------------------------------------------------------------
+
+def word_keys(word: str, lex: Lexicon | None = None) -> tuple[list[str], str]:
+    """Candidate keys of one content word and its class (the class of its first table
+    hit; ``word`` when it is only a lexical word)."""
+    lex = lex or load_lexicon()
+    keys: dict[str, None] = {}
+    cls = None
+    for f in (word, lex.singular(word)):
+        keys["w:" + f] = None
+    for base in _verb_base(word):
+        for k in _TABLE.get(base, ()):
+            if k.startswith("act:"):
+                keys[k] = None
+                cls = cls or "action"
+    for k in _TABLE.get(word, ()) + _TABLE.get(lex.singular(word), ()):
+        keys[k] = None
+        cls = cls or _class_of(k)
+    for kind, table in (("color", lex.color_words), ("size", lex.size_words), ("material", lex.material_words)):
+        v = table.get(word)
+        if v is not None:
+            keys[f"{kind}:{v}"] = None
+            cls = cls or kind
+            if kind == "size":
+                keys.update(dict.fromkeys(
+                    ("af:largest", "af:tallest", "rel:larger_than", "rel:taller_than") if v == "large"
+                    else ("af:smallest", "af:shortest", "rel:smaller_than", "rel:shorter_than")
+                    if v == "small" else ()))
+    if word in _SHADES:
+        keys["color:*"] = None
+        cls = cls or "color"
+    canon = lex.canonical_category(word) or lex.canonical_category(lex.singular(word))
+    if canon is not None:
+        keys.update(dict.fromkeys("w:" + x for x in _phrase_words(canon)))
+    return list(keys), cls or "word"
+
+
+_SHADES = frozenset("light dark bright pale deep pastel vivid neon lighter darker navy".split())
+
+
+def _class_of(key: str) -> str:
+    head = key.split(":", 1)[0]
+    return {"rel": "relation", "af": "relation", "rank": "rank", "neg": "negation", "other": "negation",
+            "count": "count", "ref": "ref", "cue": "frame", "anycue": "frame", "region": "region",
+            "anyregion": "region", "anydir": "relation", "act": "action", "multi": "ref", "anyaf": "relation",
+            "w": "word"}.get(head, head)
+
+
+def _counted(cls: str) -> bool:
+    return cls in COUNTED_CLASSES
+
+
+def _spelling_vocabulary(supplied_words: Iterable[str], lex: Lexicon) -> list[str]:
+    return sorted(set(supplied_words) | set(_TABLE) | set(lex.color_words) | set(lex.size_words)
+                  | set(lex.material_words))
+
+
+def _near_spelling(w: str, t: str) -> bool:
+    """One edit apart; with a 3-letter word only an inserted or dropped letter counts
+    ("cupp" ~ "cup", "pik" ~ "pick", but not "cap" ~ "cup")."""
+    if w == t or min(len(w), len(t)) < 3:
+        return False
+    if min(len(w), len(t)) == 3 and len(w) == len(t):
+        return False
+    return _edit1(w, t)
+
+
+def _edit1(a: str, b: str) -> bool:
+    """Damerau-Levenshtein distance <= 1 (one insertion, deletion, substitution or swap)."""
+    if a == b:
+        return True
+    la, lb = len(a), len(b)
+    if abs(la - lb) > 1:
+        return False
+    if la == lb:
+        diff = [i for i in range(la) if a[i] != b[i]]
+        return len(diff) == 1 or (len(diff) == 2 and diff[1] == diff[0] + 1
+                                  and a[diff[0]] == b[diff[1]] and a[diff[1]] == b[diff[0]])
+    if la > lb:
+        a, b = b, a
+    i = 0
+    while i < len(a) and a[i] == b[i]:
+        i += 1
+    return a[i:] == b[i + 1:]
+
+
+# ----------------------------------------------------------------------------------------
+# The check
+# ----------------------------------------------------------------------------------------
+
+def _all_spans(program: Program) -> list[Span]:
+    spans = list(program.unparsed)
+    for p in program.primitives:
+        spans.extend(p.unparsed)
+    return spans
+
+
+def check_spans(instruction: str, spans: Iterable[Span]) -> list[tuple[str, int, int, str]]:
+    """Spans whose offsets fall outside ``instruction`` or whose text differs from the slice."""
+    bad = []
+    for sp in spans:
+        if sp.start < 0 or sp.end > len(instruction) or sp.end < sp.start:
+            bad.append((sp.text, sp.start, sp.end, f"offsets outside the instruction (length {len(instruction)})"))
+        elif instruction[sp.start:sp.end] != sp.text:
+            bad.append((sp.text, sp.start, sp.end,
+                        f"text differs from the instruction slice {instruction[sp.start:sp.end]!r}"))
+    return bad
+
+
+def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Lexicon | None = None) -> CoverageReport:
+    """Check that every content word of ``instruction`` is represented by ``program`` (a
+    :class:`Program` or its JSON) or inside one of its ``unparsed`` spans. See the module
+    docstring for the rule; returns a :class:`CoverageReport`."""
+    lex = lexicon or load_lexicon()
+    prog = program if isinstance(program, Program) else Program.from_json(dict(program))
+    spans = _all_spans(prog)
+    bad = check_spans(instruction, spans)
+    if not prog.primitives:
+        return CoverageReport(instruction, (), tuple(bad), tuple(content_words(instruction)), (), error=True)
+    supply = program_keys(prog, lex)
+    supplied_words = [k[2:] for k in supply if k.startswith("w:")]
+    used: Counter = Counter()
+    words = content_words(instruction)
+    lost, classes = [], []
+    for w, s, e in words:
+        if any(sp.start <= s and e <= sp.end for sp in spans):
+            continue
+        keys, cls = word_keys(w, lex)
+        hits = [k for k in keys if supply.get(k, 0) > 0]
+        if not hits:  # a misspelling of a word the program supplies ("cupp", "yelow", "pik")
+            for t in _spelling_vocabulary(supplied_words, lex):
+                if _near_spelling(w, t):
+                    tkeys, tcls = word_keys(t, lex)
+                    hits += [k for k in tkeys if supply.get(k, 0) > 0]
+                    cls = tcls if hits else cls
+        if hits and _counted(cls):
+            counted = [k for k in hits if not k.startswith("w:") or cls == "color"]
+            free = [k for k in counted if used[k] < supply[k]]
+            if free:
+                used[free[0]] += 1
+            elif counted:
+                hits = []
+        if not hits:
+            lost.append((w, s, e))
+            classes.append(cls)
+    return CoverageReport(instruction, tuple(lost), tuple(bad), tuple(words), tuple(classes))
+
+
+def check_corpus(items: Iterable[tuple[str, str, Program | Mapping[str, Any]]], *,
+                 lexicon: Lexicon | None = None) -> CorpusCoverage:
+    """Run :func:`check` over ``(id, instruction, program)`` triples and summarise.
+
+    This is the helper ``refguard bench parse`` calls: e.g.
+    ``check_corpus((r["id"], r["instruction"], parse(r["instruction"])) for r in rows)``."""
+    lex = lexicon or load_lexicon()
+    n, n_error, failures = 0, 0, []
+    by_class: Counter = Counter()
+    by_word: Counter = Counter()
+    for ident, instruction, program in items:
+        n += 1
+        rep = check(instruction, program, lexicon=lex)
+        n_error += rep.error
+        if not rep.ok:
+            failures.append((str(ident), rep))
+            by_class.update(rep.classes)
+            by_word.update(w for w, _, _ in rep.lost)
+            if rep.bad_spans:
+                by_class["bad-span"] += len(rep.bad_spans)
+    return CorpusCoverage(n, len(failures), n_error, dict(sorted(by_class.items())), dict(by_word.most_common()),
+                          tuple(failures))
+
+
+__all__ = ["CoverageReport", "CorpusCoverage", "STOP_WORDS", "FILLER_PHRASES", "check", "check_corpus",
+           "check_spans", "content_words", "program_keys", "word_keys"]

@@ -1,0 +1,241 @@
+"""The "no word silently dropped" checker (refguard.language.coverage).
+
+Two parts: unit tests of the checker with hand-made programs (it must catch a dropped
+negation / ordinal / colour, accept a reported span, not require fillers), and a run over
+every instruction corpus of the project with the offline parser.
+"""
+
+from __future__ import annotations
+
+import json
+from importlib import resources
+from pathlib import Path
+
+import pytest
+
+from refguard.language import parse
+from refguard.language.coverage import check, check_corpus, content_words
+from refguard.language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program, Span
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _pick(instr, target, anchors=(), af=(), ranks=(), cue="unspecified", unparsed=()):
+    p = PrimitiveQuery("pick", target, tuple(anchors), tuple(af), cue, ("graspable",), tuple(ranks),
+                       tuple(unparsed))
+    return Program(instr, (p,), None, tuple(unparsed))
+
+
+def _span(instr, text):
+    s = instr.index(text)
+    return Span(text, s, s + len(text))
+
+
+CUP = ObjectPhrase("cup")
+RED = (("color", "red"),)
+
+
+# ---- the checker itself -------------------------------------------------------------------
+
+def test_a_dropped_negation_is_caught():
+    instr = "take the cup, not the red one"
+    rep = check(instr, _pick(instr, ObjectPhrase("cup", RED)))  # negation inverted into "red"
+    assert not rep.ok and [w for w, _, _ in rep.lost] == ["not"] and rep.classes == ("negation",)
+    ok = _pick(instr, ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)))
+    assert check(instr, ok).ok
+
+
+def test_a_negated_anchor_and_a_contraction():
+    instr = "Pick the lemon that isn't in the bowl."
+    lost = check(instr, _pick(instr, ObjectPhrase("lemon"), [AnchorPhrase(ObjectPhrase("bowl"), "in")])).lost
+    assert [(w, instr[s:e]) for w, s, e in lost] == [("not", "n't")]
+    assert check(instr, _pick(instr, ObjectPhrase("lemon"),
+                              [AnchorPhrase(ObjectPhrase("bowl"), "in", negated=True)])).ok
+
+
+def test_a_dropped_ordinal_is_caught():
+    instr = "pick the second cup from the left"
+    rep = check(instr, _pick(instr, CUP, af=["leftmost"]))  # ordinal turned into the superlative
+    assert [w for w, _, _ in rep.lost] == ["second"] and rep.classes == ("rank",)
+    assert check(instr, _pick(instr, CUP, af=["leftmost"], ranks=[2])).ok
+    # a rank on an anchor ("the second closest cup to the plate")
+    instr = "pick the second closest cup to the plate"
+    assert not check(instr, _pick(instr, CUP, [AnchorPhrase(ObjectPhrase("plate"), "closest_to")])).ok
+    assert check(instr, _pick(instr, CUP, [AnchorPhrase(ObjectPhrase("plate"), "closest_to", rank=2)])).ok
+
+
+def test_a_dropped_colour_is_counted_per_phrase():
+    instr = "put the red cup on the red plate"
+    place = PrimitiveQuery("place", ObjectPhrase("cup", RED), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
+                           constraints=("support",))
+    rep = check(instr, Program(instr, (place,)))
+    assert [(w, s) for w, s, _ in rep.lost] == [("red", 23)]
+    place = PrimitiveQuery("place", ObjectPhrase("cup", RED), (AnchorPhrase(ObjectPhrase("plate", RED), "on"),),
+                           constraints=("support",))
+    assert check(instr, Program(instr, (place,))).ok
+
+
+def test_held_ref_re_supplies_the_picked_phrase():
+    instr = "pick up the red cup and put the red cup in the bowl"
+    pick = PrimitiveQuery("pick", ObjectPhrase("cup", RED), constraints=("graspable",))
+    place = PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("bowl"), "in"),),
+                           constraints=("containment",))
+    assert check(instr, Program(instr, (pick, place))).ok
+
+
+def test_a_reported_span_is_accepted():
+    instr = "put the cup upside down on the rack"
+    place = PrimitiveQuery("place", CUP, (AnchorPhrase(ObjectPhrase("rack"), "on"),), constraints=("support",))
+    rep = check(instr, Program(instr, (place,)))
+    assert [w for w, _, _ in rep.lost] == ["upside"]
+    sp = _span(instr, "upside down")
+    from dataclasses import replace
+    assert check(instr, Program(instr, (replace(place, unparsed=(sp,)),), None, (sp,))).ok
+    # a span on the program only (a word outside any primitive) counts too
+    assert check(instr, Program(instr, (place,), None, (sp,))).ok
+
+
+def test_bad_spans_are_reported():
+    instr = "put the cup upside down on the rack"
+    place = PrimitiveQuery("place", CUP, (AnchorPhrase(ObjectPhrase("rack"), "on"),), constraints=("support",))
+    rep = check(instr, Program(instr, (place,), None, (Span("upside down", 0, 11),)))
+    assert not rep.ok and "differs" in rep.bad_spans[0][3]
+    rep = check(instr, Program(instr, (place,), None, (Span("x", 30, 99),)))
+    assert not rep.ok and "outside" in rep.bad_spans[0][3]
+
+
+@pytest.mark.parametrize("instr", [
+    "Could you please carefully pick up the cup for me, thanks!",
+    "Hey robot, gently grab the cup now.",
+    "I want you to quickly take the cup real quick",
+    "Um, can you like, pick up the cup?",
+    "Would you be so kind as to fetch the cup",
+    "Grab teh cup",
+])
+def test_fillers_are_not_required(instr):
+    assert check(instr, _pick(instr, CUP)).ok, check(instr, _pick(instr, CUP)).describe()
+
+
+def test_words_are_explained_by_their_constructs():
+    cases = [
+        ("pick the cup closest to you", _pick("", CUP, af=["frontmost"], cue="robot")),
+        ("pick the cup on my left", _pick("", CUP, af=["leftmost"], cue="user")),
+        ("grab the crimson mug", _pick("", ObjectPhrase("mug", RED))),
+        ("grab the bigger of the two bowls", _pick("", ObjectPhrase("bowl"), af=["largest"])),
+        ("take the other cup", _pick("", ObjectPhrase("cup", other=True))),
+        ("take any cup except the blue one", _pick("", ObjectPhrase(
+            "cup", exclude=(ObjectPhrase(None, (("color", "blue"),)),)))),
+        ("pick the bowl from the table center", _pick("", ObjectPhrase("bowl"), [AnchorPhrase(
+            ObjectPhrase("table", region="center"), "on")])),
+        ("pick the last bowl", _pick("", ObjectPhrase("bowl"), af=["last"])),
+        ("pick up the aubergine", _pick("", ObjectPhrase("eggplant"))),
+        ("pick up the apples", _pick("", ObjectPhrase("apple"))),
+    ]
+    for instr, prog in cases:
+        if prog is None:
+            continue
+        rep = check(instr, prog)
+        assert rep.ok, (instr, rep.describe())
+
+
+def test_drawer_part_and_plural_count():
+    instr = "put all the red blocks in the top drawer of the wooden cabinet"
+    drawer = ObjectPhrase("drawer", part="top drawer", part_of=ObjectPhrase("cabinet", (("material", "wood"),)))
+    pick = PrimitiveQuery("pick", ObjectPhrase("block", RED, count="all"), constraints=("graspable",))
+    place = PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(drawer, "in"),),
+                           constraints=("containment",))
+    assert check(instr, Program(instr, (pick, place))).ok
+    # without the part: "top" and "cabinet" and "wooden" are lost
+    place2 = PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("drawer"), "in"),),
+                            constraints=("containment",))
+    rep = check(instr, Program(instr, (pick, place2)))
+    assert {w for w, _, _ in rep.lost} == {"top", "wooden", "cabinet"}
+
+
+def test_frame_conflict_supplies_both_cues():
+    instr = "pick the cup from my left, from the robot's view"
+    p = PrimitiveQuery("pick", CUP, (), ("leftmost",), "unspecified", ("graspable",), frame_conflict=("user", "robot"))
+    assert check(instr, Program(instr, (p,))).ok
+    assert [w for w, _, _ in check(instr, _pick(instr, CUP, af=["leftmost"], cue="user")).lost] == ["robot"]
+
+
+def test_error_programs_need_no_words_and_json_input_works():
+    assert check("the cup", Program("the cup", (), "no action verb found")).ok
+    instr = "pick the cup"
+    assert check(instr, _pick(instr, CUP).to_json()).ok
+    assert not check(instr, Program(instr, (PrimitiveQuery("pick", ObjectPhrase("mug"), constraints=("graspable",)),))).ok
+
+
+@pytest.mark.parametrize("instr, prog", [
+    ("pik up the red cupp", _pick("", ObjectPhrase("cup", RED))),
+    ("pick the yelow block", _pick("", ObjectPhrase("block", (("color", "yellow"),)))),
+    ("grab the leftmost mugg", _pick("", ObjectPhrase("mug"), af=["leftmost"])),
+])
+def test_misspellings_of_supplied_words_are_explained(instr, prog):
+    assert check(instr, prog).ok
+
+
+def test_a_misspelling_is_not_a_different_short_word():
+    instr = "pick the cap"
+    assert not check(instr, _pick(instr, CUP)).ok
+
+
+def test_content_words_offsets():
+    instr = "Could you grab the robot's Yellow-White mug?"
+    words = content_words(instr)
+    assert [w for w, _, _ in words] == ["grab", "robot", "yellow", "white", "mug"]
+    assert all(instr[s:e].lower() == w for w, s, e in words)
+
+
+# ---- every corpus the project has ---------------------------------------------------------
+
+def _corpora():
+    out = {}
+    text = resources.files("refguard").joinpath("data", "parse_eval.jsonl").read_text(encoding="utf-8")
+    out["parse_eval"] = [(r["id"], r["instruction"]) for r in map(json.loads, text.splitlines()) if r]
+    corpus_dir = resources.files("refguard").joinpath("data", "corpus")
+    if corpus_dir.is_dir():
+        for f in sorted(corpus_dir.iterdir(), key=lambda x: x.name):
+            if f.name.endswith(".jsonl"):
+                rows = [json.loads(l) for l in f.read_text(encoding="utf-8").splitlines() if l.strip()]
+                out["corpus/" + f.name] = [(str(r.get("id", i)), r["instruction"]) for i, r in enumerate(rows)
+                                           if isinstance(r.get("instruction"), str)]
+    for f in sorted((ROOT / "tests" / "golden" / "parse").glob("*.jsonl")):
+        rows = [json.loads(l) for l in f.read_text(encoding="utf-8").splitlines() if l.strip()]
+        out["golden/" + f.name] = [(r["id"], r["program"]["instruction"]) for r in rows]
+    out["templates"] = _template_instructions()
+    return out
+
+
+def _template_instructions():
+    """Every relation / cue / action shape the instruction templates render."""
+    from refguard.eval.episodes import Phrase, Step
+    from refguard.eval.templates import PICK_WORDS, PLACE_WORDS, clause, instruction
+    rows = []
+    for cue in ("unspecified", "robot", "user", "camera"):
+        for rel in PICK_WORDS:
+            if rel == "between":  # no generator family renders it (two clauses would repeat the word)
+                continue
+            rows.append(instruction([Step("pick", Phrase("apple", "green"), (clause(rel, "cup", "red"),), cue),
+                                     Step("place", Phrase(None, held=True), (clause("in", "bowl"),), cue)]))
+        for rel in PLACE_WORDS:
+            rows.append(instruction([Step("place", Phrase("lemon"), (clause(rel, "bowl", "blue"),
+                                                                     clause("near", "mug", relates=0)), cue)]))
+    return [(f"tpl-{i}", t) for i, t in enumerate(rows)]
+
+
+#: Instructions the offline parser currently loses a word on, by id (strict: an id that
+#: starts passing must be removed). Empty once the parser rewrite (issue 9) lands.
+KNOWN_LOST: dict[str, frozenset[str]] = {}
+
+
+@pytest.mark.parametrize("name", sorted(_corpora()))
+def test_no_word_is_lost_on_any_corpus(name):
+    rows = _corpora()[name]
+    res = check_corpus((i, t, parse(t)) for i, t in rows)
+    known = KNOWN_LOST.get(name, frozenset())
+    failing = {i for i, _ in res.failures}
+    unexpected = {i: r.describe() for i, r in res.failures if i not in known}
+    assert not unexpected, f"{len(unexpected)} of {res.n} instructions lose words: " + json.dumps(unexpected)[:3000]
+    fixed = known - failing
+    assert not fixed, f"now passing, remove from KNOWN_LOST[{name!r}]: {sorted(fixed)}"
