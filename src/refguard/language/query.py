@@ -459,10 +459,12 @@ class RelationAnswer(Answer):
 
 @dataclass(frozen=True)
 class AnchorFreeAnswer(Answer):
-    """"the left one" -> anchor-free ``leftmost`` among the competing options."""
+    """"the left one" -> anchor-free ``leftmost`` among the competing options; "the second
+    one from the left" -> ``leftmost`` rank 2; "the bigger one" -> ``largest``."""
 
     relation: str
     frame_cue: str = "unspecified"
+    rank: int = 1
 
 
 @dataclass(frozen=True)
@@ -470,6 +472,17 @@ class OptionAnswer(Answer):
     """"the first one" -> option index (0-based) of those named in the question."""
 
     index: int
+
+
+@dataclass(frozen=True)
+class ExcludeAnswer(Answer):
+    """"not that one" / "the other one" (``inner`` None: not the option the question
+    proposed); "not the red one" (``inner`` = AttributeAnswer color red), "not the second
+    one" (OptionAnswer 1), "not the one on the left" (AnchorFreeAnswer leftmost), "not the
+    one near the plate" (RelationAnswer): the referent is any option *except* those the
+    inner answer selects."""
+
+    inner: Answer | None = None
 
 
 @dataclass(frozen=True)
