@@ -3,12 +3,13 @@ SceneEnv around them, intents and a one-call episode runner."""
 
 from __future__ import annotations
 
+from refguard.eval.rules import judge
 from refguard.frames import look_at
 from refguard.runtime.agent import Agent, AgentConfig, Hooks
 from refguard.runtime.scene_env import SceneEnv
-from refguard.sim.detector import NoiseConfig
 from refguard.runtime.users import EpisodeTruth, Intent, SimulatedUser
 from refguard.scene import parse_scene
+from refguard.sim.detector import NoiseConfig
 
 EXTERNAL = look_at((1.25, 0.0, 0.65), (0.48, 0.0, 0.0)).tolist()
 INTR = {"fx": 615.0, "fy": 615.0, "cx": 320.0, "cy": 240.0, "width": 640, "height": 480}
@@ -65,4 +66,4 @@ def run(instruction, w_or_env, truth=None, *, method: str = "refguard", user="si
         kw = {"styles": styles} if styles else {}
         user = SimulatedUser(env, truth, seed=seed, **kw) if truth is not None else None
     agent = Agent(AgentConfig.for_method(method, **agent_kw))
-    return agent.run(instruction, env, user, truth=truth, hooks=hooks, seed=seed), env
+    return agent.run(instruction, env, user, truth=truth, hooks=hooks, seed=seed, judge=judge), env

@@ -7,6 +7,7 @@ import types
 
 import pytest
 
+from refguard.eval.rules import judge
 from refguard.runtime.agent import Agent
 from refguard.runtime.rerun_log import RerunLogger
 
@@ -63,7 +64,7 @@ def test_logger_failure_never_breaks_an_episode():
             raise RuntimeError("viewer went away")
 
     w = world(o("lemon_1", "lemon", 0.42, 0.15))
-    rec = Agent(observers=[Broken()]).run("Pick the lemon.", env_for(w), truth=intents(("lemon_1",)))
+    rec = Agent(observers=[Broken()]).run("Pick the lemon.", env_for(w), truth=intents(("lemon_1",)), judge=judge)
     assert rec.outcome == "C"
 
 

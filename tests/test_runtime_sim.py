@@ -7,6 +7,7 @@ import pytest
 
 pytest.importorskip("mujoco")
 
+from refguard.eval.rules import judge
 from refguard.runtime.agent import Agent, AgentConfig, Hooks
 from refguard.runtime.perturb import Swap
 from refguard.runtime.users import EpisodeTruth, Intent, SimulatedUser
@@ -23,7 +24,7 @@ def make_env(layout, seed=0):
 def episode(text, env, intents, *, method="refguard", hooks=Hooks(), styles=("attribute", "ordinal")):
     truth = EpisodeTruth(intents)
     user = SimulatedUser(env, truth, styles=styles, order="preference")
-    return Agent(AgentConfig.for_method(method)).run(text, env, user, truth=truth, hooks=hooks)
+    return Agent(AgentConfig.for_method(method)).run(text, env, user, truth=truth, hooks=hooks, judge=judge)
 
 
 def test_sim_two_primitives_with_it():

@@ -21,7 +21,7 @@ from refguard.runtime.memory import MemoryConfig, SceneMemory, compatible, match
 from refguard.runtime.methods import METHODS, MethodConfig, method
 from refguard.runtime.planner import (GoalRow, PlannerConfig, plan_pick, plan_place, plan_place_goal, sample_grasps)
 from refguard.runtime.questions import candidate_questions, choose_question, expected_gain, referent_entropy
-from refguard.runtime.record import (EPISODE_CLASSES, PrimitiveResult, classify, episode_class, load_record,
+from refguard.runtime.record import (EPISODE_CLASSES, PrimitiveResult, episode_class, load_record,
                                      tally, validate_record, write_record)
 from refguard.runtime.scene_env import SceneEnv
 from refguard.sim.detector import NoiseConfig
@@ -406,16 +406,23 @@ def test_episode_classes(outs, cls):
     assert cls is None or cls in EPISODE_CLASSES
 
 
-def test_classify_place_relations():
-    w = world(o("lemon_1", "lemon", 0.42, 0.15), o("plate_1", "plate", 0.55, -0.05), o("plate_2", "plate", 0.55, 0.25))
+def test_judge_reads_only_the_ground_truth():
+    from refguard.eval.rules import judge
+    lemon = o("lemon_1", "lemon", 0.55, -0.05)
+    lemon["position"][2] = 0.018 + 0.026 + 0.003  # resting on plate_1
+    before = world(o("lemon_1", "lemon", 0.42, 0.15), o("plate_1", "plate", 0.55, -0.05),
+                   o("plate_2", "plate", 0.55, 0.25)).with_held("lemon_1")
+    on_1 = world(lemon, o("plate_1", "plate", 0.55, -0.05), o("plate_2", "plate", 0.55, 0.25))
     i = Intent("lemon_1", "plate_1")
-    ok = Outcome(True, acted_on="lemon_1", destination="plate_1")
-    assert classify("place", "on", ok, i, w) == "correct"
-    assert classify("place", "on", replace(ok, destination="plate_2"), i, w) == "identity-switch"
-    assert classify("place", "on", replace(ok, destination=None), i, w) == "low-level-failure"
-    assert classify("place", "on", Outcome(False, "slipped"), i, w) == "low-level-failure"
-    assert classify("pick", None, Outcome(True, acted_on="lemon_1"), Intent("lemon_1"), w) == "correct"
-    assert classify("pick", None, Outcome(True, acted_on="lemon_1"), None, w) == "executed"
+    assert judge("place", "on", i, before, on_1) == "correct"
+    assert judge("place", "on", Intent("lemon_1", "plate_2"), before, on_1) == "identity-switch"
+    on_table = world(o("lemon_1", "lemon", 0.42, 0.0), o("plate_1", "plate", 0.55, -0.05),
+                     o("plate_2", "plate", 0.55, 0.25))
+    assert judge("place", "on", i, before, on_table) == "low-level-failure"
+    assert judge("place", "on", i, before, before) == "low-level-failure"  # never released
+    assert judge("pick", None, Intent("lemon_1"), on_table, before) == "correct"
+    assert judge("pick", None, Intent("plate_1"), on_table, before) == "identity-switch"
+    assert judge("pick", None, Intent("lemon_1"), on_table, on_table) == "low-level-failure"
 
 
 # ---------------------------------------------------------------------------- package

@@ -30,7 +30,7 @@ from dataclasses import replace
 
 from ..errors import ConfigError
 from .episodes import Episode, Intended, Outcome, PrimitiveRecord, spec_to_node
-from .rules import evaluate
+from .rules import evaluate, judge
 
 log = logging.getLogger(__name__)
 
@@ -147,7 +147,7 @@ def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None,
     who = SimulatedUser(env, truth, seed=int(ep.seed & 0x7FFFFFFF)) if user == "simulated" else None
     instruction = ep.program if cfg.parser == "gold" else ep.instruction
     rec = Agent(agent_cfg).run(instruction, env, who, truth=truth, hooks=hooks_of(ep, flags),
-                               seed=int(ep.seed & 0x7FFFFFFF))
+                               seed=int(ep.seed & 0x7FFFFFFF), judge=judge)
     prims = []
     for k, r in enumerate(rec.primitives):
         if r.outcome == "not-attempted":  # an earlier primitive ended the episode

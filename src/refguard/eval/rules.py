@@ -471,3 +471,75 @@ def _superlative(relation: str, subject: ObjectSpec, anchor: ObjectSpec, rivals:
     if g - cfg.superlative_margin >= best:
         return HOLDS, -g
     return (FAILS, -g) if g <= best - cfg.superlative_margin else (UNCLEAR, -g)
+
+
+# ----------------------------------------------------------------------------------------
+# The judge: did an executed primitive do what the user meant?
+# ----------------------------------------------------------------------------------------
+
+#: Primitive outcome classes the judge returns.
+CORRECT, IDENTITY_SWITCH, LOW_LEVEL_FAILURE = "correct", "identity-switch", "low-level-failure"
+
+
+def _rule_frame(frame: str | None) -> str:
+    """A scene frame name as the rules' frame: the robot base, else the external camera
+    (the rules track no user pose, so a user frame reads in the camera frame)."""
+    return ROBOT_FRAME if frame in (None, ROBOT_FRAME) else CAMERA_FRAME
+
+
+def place_holds(relation: str, a, b, frame: str | None = None, cfg: RuleConfig = RuleConfig()) -> bool:
+    """The crisp goal test of a place: ``a`` (the placed object, at rest) stands in
+    ``relation`` to ``b``. in: a rests in b and b is a receptacle; on: a rests on b;
+    directional: :func:`direction` holds in ``frame``; next_to / near and the rest (closest
+    to, farthest from, between: "put it by the anchor"): :func:`proximity` holds."""
+    if relation == "in":
+        return bool(b.receptacle) and rests_in_or_on(a, b)
+    if relation == "on":
+        return rests_in_or_on(a, b)
+    if relation in DIRECTIONAL:
+        return direction(relation, a, b, _rule_frame(frame), cfg)[0] == HOLDS
+    return proximity(a, b, cfg)[0] == HOLDS
+
+
+def judge(action: str, relation: str | None, intent, before, after, cfg: RuleConfig = RuleConfig()) -> str:
+    """The one success judge of an executed primitive, on the environment's ground truth.
+
+    ``before`` / ``after``: the true scenes (:class:`~refguard.scene.Scene`, ids are the
+    world's) just before the primitive's last motion and after the world has settled;
+    ``intent``: what the user meant (``target``: the object to move; ``referent``: pick:
+    the target, place: the destination; ``frame``). Nothing the grounder or the executor
+    reports is read.
+
+    pick: the object in the gripper afterwards is the intended target -> ``correct``; another
+    object -> ``identity-switch``; nothing -> ``low-level-failure``.
+    place: the object held before the motion must have been released (else
+    ``low-level-failure``) and be the intended one (else ``identity-switch``); then
+    :func:`place_holds` with the intended destination -> ``correct``; else it holds with
+    another object (in / on: rests in or on any other object; otherwise another object of
+    the destination's category) -> ``identity-switch``; else ``low-level-failure``.
+    """
+    if action == "pick":
+        if after.held is None:
+            return LOW_LEVEL_FAILURE
+        return CORRECT if after.held == intent.target else IDENTITY_SWITCH
+    placed = before.held
+    now = {o.id: o for o in after.objects}
+    if placed is None or after.held == placed or placed not in now:
+        return LOW_LEVEL_FAILURE
+    if intent.target is not None and placed != intent.target:
+        return IDENTITY_SWITCH
+    rel = relation or "near"
+    a = now[placed]
+    want = intent.referent
+    if want in now and place_holds(rel, a, now[want], intent.frame, cfg):
+        return CORRECT
+    cat = now[want].category if want in now else None
+    for o in after.objects:
+        if o.id in (placed, want):
+            continue
+        if rel in ("in", "on"):
+            if rests_in_or_on(a, o):
+                return IDENTITY_SWITCH
+        elif o.category == cat and place_holds(rel, a, o, intent.frame, cfg):
+            return IDENTITY_SWITCH
+    return LOW_LEVEL_FAILURE

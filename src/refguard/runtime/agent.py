@@ -51,7 +51,7 @@ from .memory import MemoryConfig, SceneMemory
 from .methods import METHODS, MethodConfig, method as method_named
 from .planner import GoalRow, Plan, PlannerConfig, PlanResult, plan as make_plan, plan_pick, plan_place_goal
 from .questions import Question, choose_question, contract_with_question
-from .record import EpisodeRecord, PrimitiveResult, Recorder, classify, contract_json, episode_class, scene_summary
+from .record import EpisodeRecord, Judge, PrimitiveResult, Recorder, contract_json, episode_class, scene_summary
 from .users import EpisodeTruth, User
 from .verify import VerifyConfig, verify
 from .viewpoints import choose_viewpoint
@@ -176,7 +176,12 @@ class Agent:
 
     # ------------------------------------------------------------------ public
     def run(self, instruction: str | Program, env: Env, user: User | None = None, *,
-            truth: EpisodeTruth | None = None, hooks: Hooks = Hooks(), seed: int | None = None) -> EpisodeRecord:
+            truth: EpisodeTruth | None = None, hooks: Hooks = Hooks(), seed: int | None = None,
+            judge: Judge | None = None) -> EpisodeRecord:
+        """Run one episode. ``truth`` (the intents) and ``judge`` (the success test, e.g.
+        :func:`refguard.eval.rules.judge`) are for scoring only: the agent never reads them
+        to decide. Without both, executed primitives are recorded ``executed`` /
+        ``failed`` and the episode has no class."""
         t0 = time.perf_counter()
         cfg = self.config
         m = cfg.method
@@ -200,7 +205,7 @@ class Agent:
                                  truth.to_json() if truth else None, time.perf_counter() - t0)
         if m.oracle and truth is None:
             raise ConfigError("truth", "the oracle method needs the episode's intents")
-        ep = _Episode(self, env, user, truth, hooks, rec, counts)
+        ep = _Episode(self, env, user, truth, hooks, rec, counts, judge)
         if m.oracle:
             finals = ep.run_oracle(program)
         elif m.ground_once:
@@ -221,8 +226,9 @@ class _Episode:
     """One episode's mutable state and the per-method loops."""
 
     def __init__(self, agent: Agent, env: Env, user: User | None, truth: EpisodeTruth | None, hooks: Hooks,
-                 rec: Recorder, counts: _Counts):
+                 rec: Recorder, counts: _Counts, judge: Judge | None = None):
         self.agent = agent
+        self.judge = judge
         self.cfg = agent.config
         self.m = agent.config.method
         self.gcfg = agent.config.grounding
@@ -234,6 +240,7 @@ class _Episode:
         self.counts = counts
         self.memory = SceneMemory(config=self.cfg.memory, matcher=agent.matcher)
         self.intents_at_motion: dict[int, Any] = {}
+        self.world_before: dict[int, Scene] = {}
         self.world_after: dict[int, Scene] = {}
         self.relations: dict[int, str] = {}
 
@@ -264,9 +271,7 @@ class _Episode:
 
     def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
         self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
-        out = self.env.execute(plan)
-        if self.truth is not None:  # scoring only: the agent itself never reads ground truth
-            self.world_after[step] = self.env.ground_truth()
+        out = self.env_execute(step, plan)
         if out.moved:
             self.counts.motions += 1
         self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
@@ -277,6 +282,16 @@ class _Episode:
                 self.memory.mark_placed(plan.object_id, plan.position, plan.yaw)
         elif plan.kind == "pick" or out.moved:
             self.memory.release()
+        return out
+
+    def env_execute(self, step: int, plan: Plan) -> Outcome:
+        """``env.execute`` with the true world kept before and after (scoring only: the
+        agent itself never reads ground truth)."""
+        if self.truth is not None:
+            self.world_before[step] = self.env.ground_truth()
+        out = self.env.execute(plan)
+        if self.truth is not None:
+            self.world_after[step] = self.env.ground_truth()
         return out
 
     def after_primitive(self, step: int, contract: TaskContract, update: bool) -> None:
@@ -577,7 +592,7 @@ class _Episode:
                     if not pk.ok:
                         finals.append(_Final(pk.route or "abort", pk.reason, pk.detail))
                         break
-                    pout = self.env.execute(pk.plan)
+                    pout = self.env_execute(step, pk.plan)
                     if pout.moved:
                         self.counts.motions += 1
                     self.rec.log("motion", step, {"plan": pk.plan, "outcome": pout}, plan=pk.plan.to_json(),
@@ -595,8 +610,7 @@ class _Episode:
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))
                 break
             self.intents_at_motion[step] = intent
-            out = self.env.execute(pr.plan)
-            self.world_after[step] = self.env.ground_truth()
+            out = self.env_execute(step, pr.plan)
             if out.moved:
                 self.counts.motions += 1
             self.rec.log("motion", step, {"plan": pr.plan, "outcome": out}, plan=pr.plan.to_json(),
@@ -619,8 +633,11 @@ class _Episode:
             intent = self.intents_at_motion.get(step, self.truth.intent(step) if self.truth else None)
             c = f.contract
             if f.decision == "execute" and f.outcome is not None:
-                outcome = classify(q.action, self.relations.get(step), f.outcome, intent,
-                                   self.world_after.get(step, world))
+                if intent is None or self.judge is None or step not in self.world_before:
+                    outcome = "executed" if f.outcome.ok else "failed"
+                else:
+                    outcome = self.judge(q.action, self.relations.get(step), intent, self.world_before[step],
+                                         self.world_after.get(step, world))
             else:
                 outcome = "defer"
             pr = PrimitiveResult(step, q.action, outcome, f.decision, f.reason, f.detail,

@@ -6,10 +6,12 @@ answers, motions and outcomes, memory updates, perturbations), one result per pr
 the counters (questions, reobservations, motions, observations) and, when the episode
 knew what the user meant, the paper's outcome classes:
 
-- per primitive: ``correct``, ``identity-switch`` (the motion acted on a different
-  physical object than intended), ``low-level-failure`` (the motion failed), ``defer``
+- per primitive, as decided by the judge (:class:`Judge`, the crisp rules of
+  :mod:`refguard.eval.rules` on the environment's ground truth): ``correct``,
+  ``identity-switch`` (the motion acted on a different physical object than intended),
+  ``low-level-failure`` (the motion did not achieve the goal), ``defer``
   (the final decision was clarify, reobserve or abort; the decision and reason are kept),
-  ``not-attempted`` (an earlier primitive ended the episode); without intents,
+  ``not-attempted`` (an earlier primitive ended the episode); without intents or a judge,
   ``executed`` / ``failed`` / ``defer``;
 - per episode, C/I/F/D: I if any primitive was an identity switch, else F if any motion
   failed, else D if a primitive deferred, else C.
@@ -22,7 +24,6 @@ from __future__ import annotations
 
 import json
 import logging
-import math
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -30,12 +31,8 @@ from typing import Any, Iterable, Protocol, Sequence
 
 import numpy as np
 
-from .. import relations as rel
 from ..errors import ConfigError
-from ..graph import SceneGraph
-from ..language.query import DIRECTIONAL
 from ..scene import Scene
-from .env import Outcome
 
 log = logging.getLogger(__name__)
 
@@ -76,6 +73,16 @@ def contract_json(c) -> dict[str, Any]:
         if c.query.restrict_anchors:
             d["query"]["restrict_anchors"] = {str(k): sorted(v) for k, v in c.query.restrict_anchors}
     return d
+
+
+class Judge(Protocol):
+    """The success test of an executed primitive, on the environment's ground truth:
+    ``judge(action, relation, intent, before, after) -> "correct" | "identity-switch" |
+    "low-level-failure"`` with the true scenes just before the primitive's last motion and
+    after the world settled. The one implementation is :func:`refguard.eval.rules.judge`
+    (the crisp rules, independent of the grounder); the runtime never grades itself."""
+
+    def __call__(self, action: str, relation: str | None, intent: Any, before: Scene, after: Scene) -> str: ...
 
 
 class EventObserver(Protocol):
@@ -185,65 +192,6 @@ def episode_class(results: Sequence[PrimitiveResult]) -> str | None:
     if "defer" in outs or not outs:
         return "D"
     return "C" if all(o == "correct" for o in outs) else "D"
-
-
-def relation_probability(scene: Scene, a: str, relation: str, b: str, frame: str | None = None) -> float:
-    """p of relation(a, b) on a (true) scene, under ``frame`` for directional relations."""
-    g = SceneGraph(scene)
-    if a not in g.index or b not in g.index:
-        return 0.0
-    A, B = np.array([g.index[a]]), np.array([g.index[b]])
-    if relation in DIRECTIONAL:
-        f = frame if frame in scene.frames() else "robot"
-        lp = rel.directional(g, relation, A, B, [f])[0, 0, 0]
-    elif relation in ("closest_to", "farthest_from", "between"):
-        lp = rel.topological(g, "near", A, B)[0, 0, 0]
-    else:
-        lp = rel.topological(g, relation, A, B)[0, 0, 0]
-    return float(math.exp(lp))
-
-
-def classify(action: str, relation: str | None, outcome: Outcome | None, intent, world_after: Scene, *,
-             place_threshold: float = 0.3) -> str:
-    """Outcome of one executed primitive against the intent (module docstring).
-
-    pick: correct iff the grasped object is the intended target. place: the released
-    object must be the intended one (else identity switch) and the goal relation must
-    hold with the intended destination: for ``in``/``on`` the object rests in/on it
-    (resting on another object of the same kind is an identity switch, on the table a
-    low-level failure); for other relations p(relation) >= ``place_threshold`` in the
-    intended frame (satisfied only with another same-category object: identity switch).
-    """
-    if outcome is None:
-        return "defer"
-    if intent is None:
-        return "executed" if outcome.ok else "failed"
-    if not outcome.ok:
-        return "low-level-failure"
-    if action == "pick":
-        return "correct" if outcome.acted_on == intent.target else "identity-switch"
-    if intent.target is not None and outcome.acted_on != intent.target:
-        return "identity-switch"
-    want = intent.referent
-    if relation in ("in", "on"):
-        if outcome.destination == want:
-            return "correct"
-        return "identity-switch" if outcome.destination is not None else "low-level-failure"
-    obj = outcome.acted_on
-    if obj is None or want is None:
-        return "low-level-failure"
-    p = relation_probability(world_after, obj, relation or "near", want, intent.frame)
-    if p >= place_threshold:
-        return "correct"
-    try:
-        cat = world_after.get(want).category
-    except KeyError:
-        return "low-level-failure"
-    for o in world_after.objects:
-        if o.id not in (want, obj) and o.category == cat and \
-                relation_probability(world_after, obj, relation or "near", o.id, intent.frame) >= place_threshold:
-            return "identity-switch"
-    return "low-level-failure"
 
 
 def write_record(record: EpisodeRecord, out_dir: str | Path, *, name: str | None = None) -> Path:

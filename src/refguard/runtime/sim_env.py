@@ -301,9 +301,7 @@ class SimEnv:
             if z_lo >= o.bottom - 0.01:
                 dest = o.id
                 break
-        still = w.held_object()
-        ok = bool(res.ok) or (still is None and res.reason == "misplaced" and dest is not None
-                              and plan.relation in ("in", "on"))
+        ok = bool(res.ok)  # the executor's own verdict; success is judged on the ground truth elsewhere
         return Outcome(ok, "ok" if ok else (res.reason or "failed"), res.detail, moved=moved,
                        acted_on=held, destination=dest,
                        gripper_position=tuple(float(v) for v in w.tcp_pose()[0]))
