@@ -6,27 +6,78 @@
   target, then the same table over the target and the same policy (the paper's Hard-A/F).
 - ``early-commit``: the top-1 row of the joint table, always executed (the LLM-based
   pipeline's grounding: one hard assignment, no defer interface).
+
+Language checks before the policy (every strategy with a defer interface, i.e.
+``refguard`` and ``hard-af``), in this order:
+
+1. ``unparsed-words``: a primitive whose ``unparsed`` is non-empty never executes; the
+   decision is ``clarify`` with a question that quotes the words and offers the referent's
+   candidates (:func:`refguard.contract.unparsed_question`). The table is still built so
+   the question can name them. ``early-commit`` has no defer interface (paper): it executes
+   its top-1 row regardless of unparsed words -- that is the control's point -- and the
+   evaluation scores what it did against the intended object like any other execution.
+2. ``frame_conflict`` (contradictory cues, on a primitive that reads a frame): ``clarify``
+   / ``frame-ambiguous``, asking which view (:func:`refguard.contract.frame_conflict_question`).
+3. Nothing fits a phrase (empty table, ``missing-target`` / ``missing-anchor``): when an
+   object of the phrase's category (or a look-alike) is there but clashes with a stated
+   attribute, ``clarify`` naming that nearest fit ("I see no black bowl; do you mean the
+   blue bowl?"); with no such object, ``abort`` as before.
+4. Plural referents (``count``): see :func:`plural_members`; a count the scene does not
+   bear out clarifies, a match is expanded by :func:`ground_program` into one pick/place
+   pair per member.
+
+Program context (:class:`GroundingContext`): ``{"ref": "destination"}`` resolves to the
+previous executed place's destination; ``other: true`` excludes the earlier referents of
+the same category and the options the user rejected.
 """
 
 from __future__ import annotations
 
+import inspect
 import logging
 from dataclasses import dataclass, field, replace
+from typing import Callable
 
 import numpy as np
 
-from .contract import TaskContract, build_question, fallback_question, report_rows, stand_in_question
+from .contract import (TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
+                       nearest_fit_question, report_rows, stand_in_question, unparsed_question)
 from .errors import QueryError
-from .evidence import Matcher, object_evidence
+from .evidence import Matcher, default_matcher, object_evidence
 from .graph import SceneGraph
-from .hypotheses import BeliefStats, TableConfig, belief_stats, build_table, diagnose, frame_prior
-from .language.query import PrimitiveQuery, Program
-from .policy import PolicyConfig, decide
+from .hypotheses import BeliefStats, HypothesisTable, TableConfig, belief_stats, build_table, diagnose, frame_prior
+from .language.query import ObjectPhrase, PrimitiveQuery, Program
+from .policy import Decision, PolicyConfig, decide
 from .scene import Scene
 
 log = logging.getLogger(__name__)
 
 STRATEGIES = ("refguard", "hard-af", "early-commit")
+#: strategies with a defer interface: they may clarify, reobserve or abort
+DEFERRING = ("refguard", "hard-af")
+
+
+@dataclass(frozen=True)
+class PluralConfig:
+    """The count check of a plural referent.
+
+    With B the referent belief of the phrase read as singular and B_max its largest value,
+    a candidate i is *clear* when B(i) >= clear_ratio * B_max and *doubtful* when
+    doubt_ratio * B_max <= B(i) < clear_ratio * B_max (an uncertain colour, a weak
+    detection, a weaker relation); below that it is not one of them.
+    """
+
+    clear_ratio: float = 0.5
+    doubt_ratio: float = 0.05
+
+    def __post_init__(self):
+        from .errors import ConfigError
+        for f in ("clear_ratio", "doubt_ratio"):
+            v = getattr(self, f)
+            if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 < v <= 1.0:
+                raise ConfigError(f, f"must be a number in (0, 1], got {v!r}")
+        if self.doubt_ratio > self.clear_ratio:
+            raise ConfigError("doubt_ratio", "must not exceed clear_ratio")
 
 
 @dataclass(frozen=True)
@@ -37,6 +88,7 @@ class GroundingConfig:
     policy: PolicyConfig = field(default_factory=PolicyConfig)
     table: TableConfig = field(default_factory=TableConfig)
     max_hypotheses: int = 20
+    plural: PluralConfig = field(default_factory=PluralConfig)
 
     def __post_init__(self):
         if self.strategy not in STRATEGIES:
@@ -44,15 +96,44 @@ class GroundingConfig:
             raise ConfigError("strategy", f"must be one of {', '.join(STRATEGIES)}, got {self.strategy!r}")
 
 
+@dataclass(frozen=True)
+class GroundingContext:
+    """What the earlier primitives of a program (and the dialogue) tell the current one.
+
+    instruction: the instruction as said (questions quote it). destination: the id of the
+    previous executed place's destination (``{"ref": "destination"}``). referents: ids of
+    the objects earlier executed primitives acted on and referred to, in order (``other``
+    excludes those of the phrase's category). rejected: option ids the user turned down.
+    """
+
+    instruction: str = ""
+    destination: str | None = None
+    referents: tuple[str, ...] = ()
+    rejected: frozenset[str] = frozenset()
+
+    def after(self, contract: TaskContract) -> "GroundingContext":
+        """The context for the next primitive once ``contract`` was executed."""
+        if not contract.executed:
+            return self
+        refs = tuple(dict.fromkeys(self.referents + tuple(x for x in (contract.target, contract.referent) if x)))
+        dest = contract.referent if contract.action == "place" else self.destination
+        return replace(self, destination=dest, referents=refs)
+
+
 def _commit_hard_af(graph: SceneGraph, query: PrimitiveQuery, held: str | None,
                     cfg: GroundingConfig, matcher: Matcher | None) -> tuple[dict[int, int], str | None]:
     """Hard-A/F: best anchor per phrase by E_obj alone, best frame by prior alone."""
     fixed: dict[int, int] = {}
     objs = graph.scene.objects
+    restrict = dict(query.restrict_anchors)
     for k, a in enumerate(query.anchors):
         e = object_evidence(objs, a.phrase, matcher=matcher, config=cfg.table.evidence)
         if held is not None and held in graph.index:
             e[graph.index[held]] = -np.inf
+        if k in restrict:  # a resolved reference / an answer restricts the anchor
+            for j, oid in enumerate(graph.ids):
+                if oid not in restrict[k]:
+                    e[j] = -np.inf
         taken = set(fixed.values())
         for j in taken:
             e[j] = -np.inf
@@ -63,26 +144,307 @@ def _commit_hard_af(graph: SceneGraph, query: PrimitiveQuery, held: str | None,
     return fixed, frame
 
 
-def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
-                     config: GroundingConfig = GroundingConfig(),
-                     matcher: Matcher | None = None) -> TaskContract:
-    """Ground one primitive query against a scene and decide what to do with it."""
-    graph = scene if isinstance(scene, SceneGraph) else SceneGraph(scene)
-    held = graph.scene.held
+# ----------------------------------------------------------------------------------------
+# Program context: references and "other"
+# ----------------------------------------------------------------------------------------
+
+def _label_phrase(obj) -> ObjectPhrase:
+    return ObjectPhrase(obj.category)
+
+
+def resolve_references(graph: SceneGraph, query: PrimitiveQuery,
+                       context: GroundingContext) -> tuple[PrimitiveQuery, str | None, str]:
+    """Replace ``{"ref": "destination"}`` phrases by the previous destination (its label as
+    the phrase, the id as the only allowed object). Returns (query, failure reason or None,
+    detail); the failure is ``missing-anchor`` / ``missing-target`` when there is no
+    previous destination in the scene."""
+    dest = context.destination
+    ok = dest is not None and dest in graph.index
+    ra = dict(query.restrict_anchors)
+    anchors = list(query.anchors)
+    changed = False
+    for k, a in enumerate(anchors):
+        if a.phrase.is_destination_ref:
+            if not ok:
+                return query, "missing-anchor", "'the previous destination': no earlier place in this program"
+            anchors[k] = replace(a, phrase=_label_phrase(graph.scene.get(dest)))
+            ra[k] = frozenset({dest})
+            changed = True
+    q = query
+    if changed:
+        q = replace(q, anchors=tuple(anchors), restrict_anchors=tuple(sorted(ra.items())))
+    if q.target.is_destination_ref:
+        if not ok:
+            return query, "missing-target", "'the previous destination': no earlier place in this program"
+        q = replace(q, target=_label_phrase(graph.scene.get(dest)), restrict_referents=frozenset({dest})
+                    if q.action == "pick" else q.restrict_referents)
+    return q, None, ""
+
+
+def other_ids(graph: SceneGraph, phrase: ObjectPhrase, context: GroundingContext,
+              matcher: Matcher | None = None) -> frozenset[str]:
+    """The ids an ``other: true`` phrase excludes: earlier referents whose label is of the
+    phrase's category (category score >= 0.999) plus the options the user rejected."""
+    if not phrase.other:
+        return frozenset()
+    m = matcher if matcher is not None else default_matcher()
+    out = set(context.rejected)
+    for oid in context.referents:
+        if oid in graph.index and phrase.category is not None and \
+                m.category_score(phrase.category, graph.scene.get(oid).category) >= 0.999:
+            out.add(oid)
+    return frozenset(x for x in out if x in graph.index)
+
+
+def _build_table_kw() -> str | None:
+    """The keyword build_table takes for the ids ``other`` excludes, if it has one."""
+    params = inspect.signature(build_table).parameters
+    for name in ("other_ids", "exclude_ids", "excluded_ids", "other"):
+        if name in params:
+            return name
+    return None
+
+
+def drop_objects(table: HypothesisTable, var: int, ids: frozenset[str], reason: str) -> HypothesisTable:
+    """The table without the rows whose variable ``var`` is one of ``ids`` (renormalised);
+    empty with ``reason`` when nothing is left."""
+    if not table.valid or not ids:
+        return table
+    bad = np.array([table.graph.index[i] for i in ids if i in table.graph.index], dtype=int)
+    keep = ~np.isin(table.rows[:, var], bad)
+    if keep.all():
+        return table
+    noun = (table.query.target if var == 0 else table.query.anchors[var - 1].phrase).describe()
+    if not keep.any():
+        z = np.zeros(0)
+        return replace(table, rows=table.rows[:0], frame_idx=table.frame_idx[:0], score=z, weight=z,
+                       empty_reason=reason, empty_detail=f"no other {noun} in the scene",
+                       relation_min=None if table.relation_min is None else table.relation_min[:0])
+    w = table.weight[keep]
+    return HypothesisTable(table.query, table.graph, table.frames, table.variables, table.referent_var,
+                           table.rows[keep], table.frame_idx[keep], table.score[keep], w / w.sum(),
+                           relation_min=None if table.relation_min is None else table.relation_min[keep])
+
+
+# ----------------------------------------------------------------------------------------
+# Nothing fits / plural
+# ----------------------------------------------------------------------------------------
+
+def nearest_fit(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher | None = None,
+                config: TableConfig = TableConfig()) -> int | None:
+    """The object that comes closest to a phrase nothing fits, or None.
+
+    Candidates are the objects that fit the phrase's category alone (exact, synonym or
+    look-alike; never the held object); the best scores the phrase's attributes softly
+    (log of each attribute score, floored at 1e-3) on top of E_obj of the category. A
+    phrase with a ``part`` or ``region`` has no nearest fit (a missing part is named, not
+    guessed). G1's evidence module may supply ``nearest_fit_index`` with the same contract;
+    it is used when present.
+    """
+    if phrase.category is None or phrase.part is not None or phrase.region is not None or phrase.ref is not None:
+        return None
+    from . import evidence as ev_mod
+    objs = graph.scene.objects
+    eligible = np.array([o.id != graph.scene.held for o in objs], dtype=bool)
+    g1 = getattr(ev_mod, "nearest_fit_index", None)
+    if callable(g1):
+        try:
+            k = g1(objs, phrase, matcher=matcher, config=config.evidence, eligible=eligible)
+            return None if k is None else int(k)
+        except TypeError:  # a different signature while G1's work is in progress
+            pass
+    m = matcher if matcher is not None else default_matcher()
+    e = object_evidence(objs, ObjectPhrase(phrase.category), matcher=m, config=config.evidence, eligible=eligible)
+    e[~eligible] = -np.inf
+    cand = np.flatnonzero(np.isfinite(e))
+    if cand.size == 0:
+        return None
+    best, best_s = None, -np.inf
+    for k in cand.tolist():
+        s = float(e[k])
+        for key, qv in phrase.attributes:
+            ov = objs[k].attr(key)
+            if ov is not None:
+                s += float(np.log(max(m.attribute_score(key, qv, ov), 1e-3)))
+        if s > best_s:
+            best, best_s = k, s
+    return best
+
+
+@dataclass(frozen=True)
+class PluralCheck:
+    """Result of the count check of a plural phrase: ``ok`` when the clear candidates bear
+    the stated count out; ``members`` = the clear candidates, nearest the robot first."""
+
+    ok: bool
+    members: tuple[str, ...]
+    clear: tuple[int, ...]
+    doubtful: tuple[int, ...]
+
+
+def plural_members(table: HypothesisTable, phrase: ObjectPhrase, cfg: PluralConfig = PluralConfig()) -> PluralCheck:
+    """Count check of a plural phrase on the table of the phrase read as singular.
+
+    Clear / doubtful candidates as in :class:`PluralConfig`. ``count`` an int N: exactly
+    N clear candidates and no doubtful one. ``count`` "all": at least one clear candidate
+    and no doubtful one (a lone match is "all" of them). Members are ordered nearest the
+    robot first (distance of the object centre from the robot base at the world origin,
+    ties in scene order).
+    """
+    g = table.graph
+    if not table.valid:
+        return PluralCheck(False, (), (), ())
+    b = np.bincount(table.rows[:, 0], weights=table.weight, minlength=g.n)
+    bmax = float(b.max())
+    clear = [k for k in range(g.n) if b[k] >= cfg.clear_ratio * bmax and b[k] > 0]
+    doubt = [k for k in range(g.n) if cfg.doubt_ratio * bmax <= b[k] < cfg.clear_ratio * bmax]
+    dist = np.linalg.norm(g.centre[:, :2], axis=1)
+    clear.sort(key=lambda k: (round(float(dist[k]), 6), k))
+    doubt.sort(key=lambda k: (round(float(dist[k]), 6), k))
+    if phrase.count == "all":
+        ok = len(clear) >= 1 and not doubt
+    else:
+        ok = len(clear) == int(phrase.count) and not doubt  # type: ignore[arg-type]
+    return PluralCheck(ok, tuple(g.ids[k] for k in clear), tuple(clear), tuple(doubt))
+
+
+def _singular(phrase: ObjectPhrase) -> ObjectPhrase:
+    return replace(phrase, count=None)
+
+
+# ----------------------------------------------------------------------------------------
+# One primitive
+# ----------------------------------------------------------------------------------------
+
+def _contract(query: PrimitiveQuery, table: HypothesisTable | None, dec: Decision, config: GroundingConfig, *,
+              stats: BeliefStats | None = None, target=None, referent=None, question=None, options=(),
+              plural=()) -> TaskContract:
+    stats = stats or BeliefStats(0, 0, 0, 0, 0, 0)
+    constraints = tuple(query.constraints) or (("graspable",) if query.action == "pick" else ())
+    return TaskContract(
+        action=query.action, decision=dec.decision, reason=dec.reason, target=target, referent=referent,
+        kappa=stats.kappa, p1=stats.p1, p2=stats.p2, entropy=stats.entropy,
+        belief=tuple(table.belief.items()) if table is not None else (),
+        hypotheses=report_rows(table, config.max_hypotheses) if table is not None else (),
+        constraints=constraints, question=question, options=tuple(options), detail=dec.detail,
+        query=query, table=table, strategy=config.strategy, plural=tuple(plural))
+
+
+def _table(graph: SceneGraph, query: PrimitiveQuery, held, config: GroundingConfig, matcher,
+           context: GroundingContext) -> HypothesisTable:
+    """build_table with the strategy's commitments and the ``other`` exclusions."""
+    excl = {v: other_ids(graph, ph, context, matcher) for v, ph in enumerate(query.phrases()) if ph.other}
+    excl = {v: ids for v, ids in excl.items() if ids}
+    kw = {}
+    name = _build_table_kw() if excl else None
+    if name is not None:
+        kw[name] = frozenset().union(*excl.values())
     if config.strategy == "hard-af":
         fixed, frame = _commit_hard_af(graph, query, held, config, matcher)
         table = build_table(graph, query, held=held, config=config.table, matcher=matcher,
-                            fixed_anchors=fixed, fixed_frame=frame)
+                            fixed_anchors=fixed, fixed_frame=frame, **kw)
     else:
-        table = build_table(graph, query, held=held, config=config.table, matcher=matcher)
+        table = build_table(graph, query, held=held, config=config.table, matcher=matcher, **kw)
+    if name is None:
+        for v, ids in excl.items():
+            table = drop_objects(table, v, ids, "missing-target" if v == 0 else "missing-anchor")
+    return table
+
+
+def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
+                     config: GroundingConfig = GroundingConfig(),
+                     matcher: Matcher | None = None,
+                     context: GroundingContext | None = None) -> TaskContract:
+    """Ground one primitive query against a scene and decide what to do with it.
+
+    ``context`` carries what earlier primitives established (previous destination, earlier
+    referents, rejected options, the instruction); without it a ``{"ref": "destination"}``
+    has nothing to resolve to (``missing-anchor``). A plural phrase is count-checked
+    (:func:`plural_members`); on a match a pick executes its first member and reports all
+    of them in ``plural`` (:func:`ground_program` expands the rest).
+    """
+    graph = scene if isinstance(scene, SceneGraph) else SceneGraph(scene)
+    ctx = context or GroundingContext()
+    held = graph.scene.held
+    deferring = config.strategy in DEFERRING
+    original = query
+    query, fail, why = resolve_references(graph, query, ctx)
+    if fail is not None:
+        return _contract(original, None, Decision("abort", fail, why), config)
+    plural_phrase = query.target if query.target.is_plural else None
+    if plural_phrase is not None:
+        query = replace(query, target=_singular(plural_phrase))
+    table = _table(graph, query, held, config, matcher, ctx)
     stats = belief_stats(table.belief) if table.valid else BeliefStats(0, 0, 0, 0, 0, 0)
     diag = diagnose(table, config.table) if table.valid else None
+
+    # ---- 1. unparsed words: never execute
+    if deferring and query.unparsed:
+        text, opts = unparsed_question(table, query.unparsed, instruction=ctx.instruction)
+        words = ", ".join(repr(s.text) for s in query.unparsed)
+        return _contract(original, table, Decision("clarify", "unparsed-words", f"not understood: {words}"),
+                         config, stats=stats, question=text, options=opts)
+    # ---- 2. contradictory frame cues
+    if deferring and query.frame_conflict and query.needs_frame:
+        text, opts = frame_conflict_question(query, graph.scene)
+        return _contract(original, table, Decision("clarify", "frame-ambiguous",
+                                                   "contradictory frame cues: " + ", ".join(query.frame_conflict)),
+                         config, stats=stats, question=text, options=opts)
+    # ---- 3. nothing fits
+    if not table.valid:
+        dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
+        if deferring and dec.reason in ("missing-target", "missing-anchor"):
+            var = 0 if dec.reason == "missing-target" else len(table.variables) - 1
+            restricted = (var == 0 and query.restrict_referents is not None) or \
+                (var >= 1 and (var - 1) in dict(query.restrict_anchors)) or \
+                (query.action == "place" and var == 1 and query.restrict_referents is not None)
+            phrase = query.target if var == 0 else (query.anchors[var - 1].phrase if var - 1 < len(query.anchors)
+                                                    else None)
+            k = None if restricted or phrase is None else nearest_fit(graph, phrase, matcher=matcher,
+                                                                     config=config.table)
+            if k is not None:
+                text, opts = nearest_fit_question(phrase, graph.scene.objects[k], var)
+                dec = Decision("clarify", dec.reason, f"{dec.detail}; nearest fit {graph.ids[k]}")
+                return _contract(original, table, dec, config, question=text, options=opts)
+        return _contract(original, table, dec, config)
+    # ---- 4. plural count
+    members: tuple[str, ...] = ()
+    if plural_phrase is not None and query.action == "pick" or \
+            plural_phrase is not None and not query.target.is_held_ref:
+        check = plural_members(table, plural_phrase, config.plural) if query.action == "pick" else None
+        if query.action == "place":
+            # a place cannot be restricted to one member: ground_program expands it into
+            # pick + place pairs; alone, the primitive asks (one object at a time)
+            pick_q = replace(query, action="pick", anchors=(), anchor_free=(), constraints=("graspable",))
+            pt = _table(graph, pick_q, held, config, matcher, ctx)
+            check = plural_members(pt, plural_phrase, config.plural)
+        if deferring:
+            pre = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
+            if pre.decision in ("reobserve", "abort"):
+                return _contract(original, table, pre, config, stats=stats)
+            if not check.ok:
+                t_for_q = table if query.action == "pick" else pt
+                text, opts = count_question(t_for_q, plural_phrase, list(check.clear), list(check.doubtful))
+                return _contract(original, table, Decision(
+                    "clarify", "target-ambiguous",
+                    f"count {plural_phrase.count}: {len(check.clear)} clear, {len(check.doubtful)} doubtful"),
+                    config, stats=stats, question=text, options=opts, plural=check.members)
+        members = check.members if check.members else tuple(graph.ids[k] for k in check.doubtful)
+        if query.action == "place":
+            return _contract(original, table, Decision(
+                "clarify", "target-ambiguous", "a plural place is grounded one member at a time by ground_program"),
+                config, stats=stats, question=f"I can move one {query.target.describe()} at a time. "
+                                              f"Should I start with the {members[0]}?" if members else None,
+                plural=members)
+        if members:
+            query = replace(query, restrict_referents=frozenset({members[0]}))
+            table = _table(graph, query, held, config, matcher, ctx)
+            stats = belief_stats(table.belief) if table.valid else BeliefStats(0, 0, 0, 0, 0, 0)
+            diag = diagnose(table, config.table) if table.valid else None
+    # ---- 5. the policy
     if config.strategy == "early-commit":
-        if table.valid:
-            from .policy import Decision
-            dec = Decision("execute", "confident-target", "early commit: top-1 row")
-        else:
-            dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
+        dec = Decision("execute", "confident-target", "early commit: top-1 row") if table.valid else \
+            decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
     else:
         dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
     target = referent = None
@@ -111,13 +473,9 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
         question, options = build_question(table, dec.reason, var)
         if question is None:
             question = fallback_question(table)
-    constraints = tuple(query.constraints) or (("graspable",) if query.action == "pick" else ())
-    return TaskContract(
-        action=query.action, decision=dec.decision, reason=dec.reason, target=target, referent=referent,
-        kappa=stats.kappa, p1=stats.p1, p2=stats.p2, entropy=stats.entropy,
-        belief=tuple(table.belief.items()), hypotheses=report_rows(table, config.max_hypotheses),
-        constraints=constraints, question=question, options=options, detail=dec.detail,
-        query=query, table=table, strategy=config.strategy)
+    out_query = query if members else original
+    return _contract(out_query, table, dec, config, stats=stats, target=target, referent=referent,
+                     question=question, options=options, plural=members)
 
 
 def apply_execution(scene: Scene, contract: TaskContract) -> Scene:
@@ -130,12 +488,14 @@ def apply_execution(scene: Scene, contract: TaskContract) -> Scene:
     obj = scene.get(contract.target) if contract.target else None
     if obj is None or contract.referent is None or contract.table is None:
         return scene.with_held(None)
-    dest = scene.get(contract.referent)
+    # a table region's destination may be the table the grounder synthesised
+    region = contract.query is not None and contract.query.anchors[0].phrase.is_region
+    dest = (contract.table.graph.scene if region else scene).get(contract.referent)
     rel0 = contract.query.anchors[0].relation if contract.query else "on"
     x, y = dest.position[0], dest.position[1]
-    if rel0 == "in":
+    if rel0 == "in" and not region:
         z = dest.bottom + 0.01 + obj.size[2] / 2
-    elif rel0 == "on":
+    elif rel0 == "on" and not region:
         z = dest.top + obj.size[2] / 2
     else:
         from .hypotheses import place_goal
@@ -145,7 +505,7 @@ def apply_execution(scene: Scene, contract: TaskContract) -> Scene:
         _, p = place_goal(t, r)
         if p is not None:
             x, y = float(p[0]), float(p[1])
-        z = obj.size[2] / 2
+        z = (dest.top if region else 0.0) + obj.size[2] / 2
     moved = replace(obj, position=(float(x), float(y), float(z)))
     objs = tuple(moved if o.id == obj.id else o for o in scene.objects)
     return replace(scene, objects=objs, held=None)

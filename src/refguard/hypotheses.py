@@ -22,16 +22,18 @@ no Python loop runs per row.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cached_property
 from typing import Sequence
 
 import numpy as np
 
-from .evidence import EvidenceConfig, Matcher, default_matcher, object_evidence, perception_term
+from .evidence import (EvidenceConfig, Matcher, default_matcher, normalise_words, object_evidence,
+                       perception_term)
 from .frames import ROBOT, USER
 from .graph import SceneGraph
-from .language.query import DIRECTIONAL, PrimitiveQuery
+from .language.query import DIRECTIONAL, SUPERLATIVE, ObjectPhrase, PrimitiveQuery
+from .scene import ObjectNode
 from . import relations as rel
 
 SUPPORT_EPS = 1e-6
@@ -82,10 +84,13 @@ def frame_prior(scene, query: PrimitiveQuery, cfg: TableConfig = TableConfig()) 
     speaker can mean: the robot's view and the human view (the user frame when posed,
     else the external camera standing in for it, as the paper does). A camera that is not
     the human view enters only when named. No directional relation -> the single robot
-    frame (geometry is frame-free).
+    frame (geometry is frame-free). Contradictory cues (``frame_conflict``, the cue itself
+    unspecified) -> uniform over the frames of the cues stated.
     """
     cue = query.frame_cue
     allowed = query.restrict_frames
+    if query.frame_conflict and cue == "unspecified" and query.needs_frame:
+        return _conflict_prior(scene, query)
     if not query.needs_frame:
         f = ROBOT
         if cue == "user" and scene.human_view_frame():
@@ -126,6 +131,36 @@ def frame_prior(scene, query: PrimitiveQuery, cfg: TableConfig = TableConfig()) 
     return FramePrior((chosen, *others), (math.log(m), *(math.log(rest) for _ in others)))
 
 
+def _cue_frame(scene, cue: str) -> str | None:
+    if cue == "robot":
+        return ROBOT
+    if cue == "user":
+        return scene.human_view_frame()
+    if cue == "camera":
+        return scene.default_camera_frame()
+    return None
+
+
+def _conflict_prior(scene, query: PrimitiveQuery) -> FramePrior:
+    """Contradictory cues ("from my left, from the robot's view"): the frames of the cues
+    stated, each with equal prior (a clarification then restricts them). A stated cue whose
+    frame the scene cannot offer makes the prior unavailable, as that cue alone would."""
+    frames: list[str] = []
+    for c in query.frame_conflict:
+        f = _cue_frame(scene, c)
+        if f is None:
+            return FramePrior((), (), unavailable=c)
+        if f not in frames:
+            frames.append(f)
+    if query.restrict_frames is not None:
+        frames = [f for f in frames if f in query.restrict_frames] or \
+            [f for f in scene.frames() if f in query.restrict_frames]
+    if not frames:
+        return FramePrior((), (), unavailable=",".join(sorted(query.restrict_frames or ())))
+    lp = -math.log(len(frames))
+    return FramePrior(tuple(frames), tuple(lp for _ in frames))
+
+
 @dataclass(frozen=True)
 class Variable:
     """One column of the table: a phrase and its candidate objects with unary scores."""
@@ -156,6 +191,9 @@ class HypothesisTable:
     empty_detail: str = ""
     #: (R,) log of each row's weakest absolute relation probability (0 with no relation)
     relation_min: np.ndarray | None = field(default=None, repr=False)
+    #: ids of objects the table added that the scene does not hold (the synthetic table
+    #: a region phrase refers to when the scene has no table object)
+    synthetic: tuple[str, ...] = ()
 
     @property
     def n_rows(self) -> int:
@@ -236,28 +274,210 @@ def _place_at(shape_len: int, axes: Sequence[int], arr: np.ndarray) -> np.ndarra
     return arr.reshape(shape)
 
 
+def _excluded_fit(objs, ex: ObjectPhrase, m: Matcher) -> np.ndarray:
+    """How well each object fits an ``exclude`` description, in [0, 1].
+
+    fit = m_cat(ex, o) (1 when the entry names no category) x prod over the entry's
+    attributes of m_a (0.5 when the object does not state the attribute: unknown). An
+    object whose detection or colour is uncertain (confidence or ``color_confidence`` below
+    0.5) fits at most 0.9, so it is penalised, never removed. (Local rule until the evidence
+    module offers one.)"""
+    out = np.ones(len(objs))
+    for k, o in enumerate(objs):
+        s = m.category_score(ex.category, o.category) if ex.category is not None else 1.0
+        for key, qv in ex.attributes:
+            ov = o.attr(key)
+            s *= 0.5 if ov is None else m.attribute_score(key, qv, ov)
+        cc = o.attr("color_confidence")
+        try:
+            unsure = o.confidence < 0.5 or (cc is not None and float(cc) < 0.5)
+        except ValueError:
+            unsure = o.confidence < 0.5
+        out[k] = min(s, 0.9) if unsure else s
+    return out
+
+
+def _part_score(said: str, declared: str | None) -> float:
+    """1 for the same part name (normalised words), 0.8 when the said words are a subset of
+    the declared name ("drawer" ~ "top drawer" is not enough: the said part must carry at
+    least two words or equal it), else 0."""
+    if declared is None:
+        return 0.0
+    a, b = normalise_words(said), normalise_words(declared)
+    if a == b:
+        return 1.0
+    wa, wb = set(a.split()), set(b.split())
+    return 0.8 if len(wa) >= 2 and wa < wb else 0.0
+
+
+def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher | None = None,
+                    config: TableConfig = TableConfig(), perception: np.ndarray | None = None,
+                    eligible: np.ndarray | None = None) -> np.ndarray:
+    """E_obj of every object for ``phrase`` with the phrase-level constructs applied
+    (log domain, -inf for non-candidates):
+
+    - ``part``: the candidates are the objects that declare a matching ``part`` (and, with
+      ``part_of``, whose parent fits that phrase at any depth); E = log m_part + attribute
+      terms + perception;
+    - ``exclude``: an object that clearly fits an entry (fit >= 0.999, see
+      :func:`_excluded_fit`) is removed; any other gets log(1 - fit).
+
+    Everything else is :func:`refguard.evidence.object_evidence`.
+    """
+    g = graph
+    objs = g.scene.objects
+    ev = config.evidence
+    m = matcher if matcher is not None else default_matcher()
+    if perception is None:
+        perception = perception_term(g.confidence, g.visibility, config=ev)
+    if phrase.part is not None:
+        e = np.full(g.n, -np.inf)
+        parent_e = None
+        if phrase.part_of is not None:
+            parent_e = phrase_evidence(g, phrase.part_of, matcher=matcher, config=config, perception=perception)
+        for k, o in enumerate(objs):
+            if eligible is not None and not eligible[k]:
+                continue
+            s = _part_score(phrase.part, o.part)
+            if s <= 0.0:
+                continue
+            if parent_e is not None:
+                pk = g.index.get(o.part_of) if o.part_of is not None else None
+                if pk is None or not np.isfinite(parent_e[pk]):
+                    continue
+            v = math.log(s)
+            for key, qv in phrase.attributes:
+                ov = o.attr(key)
+                if ov is not None:
+                    v += math.log(max(m.attribute_score(key, qv, ov), 1e-6))
+            e[k] = v + perception[k]
+    else:
+        e = object_evidence(objs, phrase, matcher=matcher, config=ev, perception=perception, eligible=eligible)
+        if eligible is not None:
+            e[~eligible] = -np.inf
+    for ex in phrase.exclude:
+        fit = _excluded_fit(objs, ex, m)
+        e = np.where(fit >= 0.999, -np.inf, e + np.log(np.clip(1.0 - fit, 1e-9, 1.0)))
+    return e
+
+
+def clear_candidates(graph: SceneGraph, phrase: ObjectPhrase, *, held: str | None = None,
+                     matcher: Matcher | None = None, config: TableConfig = TableConfig(),
+                     excluded: frozenset[str] | None = None, min_fit: float = 0.5) -> tuple[str, ...]:
+    """Ids of the objects that clearly fit ``phrase`` (for a plural count check): the
+    phrase's candidates (:func:`phrase_evidence`, the held object and ``excluded`` left
+    out) whose category matches exactly (no look-alike) and whose evidence without the
+    perception term is at least log(min_fit) (no contradicted attribute). Scene order."""
+    g = graph
+    m = matcher if matcher is not None else default_matcher()
+    elig = np.ones(g.n, dtype=bool)
+    if held is not None and held in g.index:
+        elig[g.index[held]] = False
+    for oid in excluded or ():
+        if oid in g.index:
+            elig[g.index[oid]] = False
+    perc = perception_term(g.confidence, g.visibility, config=config.evidence)
+    e = phrase_evidence(g, phrase, matcher=m, config=config, perception=perc, eligible=elig)
+    out = []
+    for k in np.flatnonzero(np.isfinite(e)).tolist():
+        if phrase.category is not None and phrase.part is None and \
+                m.category_score(phrase.category, g.scene.objects[k].category) < 0.999:
+            continue
+        if e[k] - perc[k] >= math.log(min_fit) - 1e-12:
+            out.append(g.ids[k])
+    return tuple(out)
+
+
+#: id given to the synthetic table (the objects' extent) when the scene has none
+SYNTHETIC_TABLE = "table"
+
+
+def table_object(graph: SceneGraph, *, matcher: Matcher | None = None,
+                 config: TableConfig = TableConfig()) -> tuple[SceneGraph, int, bool]:
+    """(graph, index, synthetic) of the table the regions refer to.
+
+    The scene's object labelled "table" (exact category match, the highest confidence
+    first) when there is one; else a synthetic, ungraspable table whose footprint is the
+    axis-aligned bounding box of every object footprint except the held one, grown by
+    ``RelationConfig.table_margin``, with its top at the lowest object bottom. The
+    synthetic table is appended to a copy of the scene (id ``table``, or ``table_2``...
+    when taken) and the returned graph is built on that copy."""
+    g = graph
+    m = matcher if matcher is not None else default_matcher()
+    objs = g.scene.objects
+    best = None
+    for k, o in enumerate(objs):
+        if m.category_score("table", o.category) >= 0.999 and (best is None or o.confidence > objs[best].confidence):
+            best = k
+    if best is not None:
+        return g, best, False
+    keep = [k for k, o in enumerate(objs) if o.id != g.scene.held]
+    if not keep:
+        keep = list(range(g.n))
+    if keep:
+        c, s = g.ax[keep], g.ay[keep]
+        hx, hy = g.half[keep, 0:1], g.half[keep, 1:2]
+        ext = np.abs(c) * hx + np.abs(s) * hy  # half extents of each footprint along world x, y
+        lo = (g.centre[keep, :2] - ext).min(axis=0) - config.relations.table_margin
+        hi = (g.centre[keep, :2] + ext).max(axis=0) + config.relations.table_margin
+        z = float(g.bottom[keep].min())
+    else:
+        lo, hi, z = np.array([0.2, -0.4]), np.array([0.8, 0.4]), 0.0
+    oid, n = SYNTHETIC_TABLE, 1
+    while oid in g.index:
+        n += 1
+        oid = f"{SYNTHETIC_TABLE}_{n}"
+    node = ObjectNode(id=oid, category="table", position=(float((lo[0] + hi[0]) / 2), float((lo[1] + hi[1]) / 2),
+                                                          z - 0.01),
+                      size=(float(hi[0] - lo[0]), float(hi[1] - lo[1]), 0.02), graspable=False, receptacle=False)
+    g2 = SceneGraph(replace(g.scene, objects=tuple(objs) + (node,)))
+    return g2, g2.n - 1, True
+
+
 def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = None,
                 config: TableConfig = TableConfig(), matcher: Matcher | None = None,
                 fixed_anchors: dict[int, int] | None = None,
-                fixed_frame: str | None = None) -> HypothesisTable:
+                fixed_frame: str | None = None, excluded: frozenset[str] | None = None) -> HypothesisTable:
     """Score every (target, anchors, frame) row of ``query`` on ``graph``.
 
     ``held`` is the id of the object in the gripper (the ``{"ref": "held"}`` target of a
     place). ``fixed_anchors`` (anchor index -> object index) and ``fixed_frame`` commit
-    variables before inference: they implement the Hard-A/F control.
+    variables before inference: they implement the Hard-A/F control. ``excluded``: ids of
+    objects the grounding context rules out (earlier referents, a rejected option): they
+    leave the candidates of every phrase marked ``other``, or of the referent phrase (the
+    pick target, the place destination) when no phrase is marked.
+
+    Constructs (see ``docs/grounding.md``): ranks, middle, first / last and the size
+    superlatives are anchor-free terms (:func:`refguard.relations.anchor_free`); ranked
+    closest_to / farthest_from and the comparatives are pairwise terms; a negated anchor
+    scores log(1 - p_R) per row; a region phrase is a one-candidate variable holding the
+    table (a synthetic one when the scene has none, :func:`table_object`): as a qualifier
+    it scores region membership in frame f, as a place destination its goal is the
+    region's free spot nearest the region's aim, and a row whose region has no free spot
+    is invalid.
     """
     g = graph
-    objs = g.scene.objects
-    held_idx = g.index.get(held) if held is not None else None
+    m = matcher if matcher is not None else default_matcher()
     ev = config.evidence
     rc = config.relations
-    perc = perception_term(g.confidence, g.visibility, config=ev)
+    is_place = query.action == "place"
+    ref_var = 1 if is_place else 0
 
     def empty(reason: str, detail: str, frames=(), variables=()) -> HypothesisTable:
         z = np.zeros(0)
-        return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
+        return HypothesisTable(query, g, tuple(frames), tuple(variables), ref_var,
                                np.zeros((0, 1 + len(query.anchors)), dtype=int), np.zeros(0, dtype=int),
                                z, z, reason, detail)
+
+    if query.target.is_region:
+        return empty("missing-target", f"{query.target.describe()} is a place on the table, not an object")
+    # a region phrase refers to the table (a synthetic one when the scene has none)
+    table_idx, synthetic = None, False
+    if any(a.phrase.is_region for a in query.anchors):
+        g, table_idx, synthetic = table_object(graph, matcher=matcher, config=config)
+    objs = g.scene.objects
+    held_idx = g.index.get(held) if held is not None else None
+    perc = perception_term(g.confidence, g.visibility, config=ev)
 
     # ---- frames
     fp = frame_prior(g.scene, query, config)
@@ -269,12 +489,27 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         frames, log_prior = [fixed_frame], np.zeros(1)
     F = len(frames)
 
-    # ---- target variable
+    # ---- who may fill a phrase
     not_held = np.ones(g.n, dtype=bool)
     if held_idx is not None:
         not_held[held_idx] = False
+    if synthetic:
+        not_held[table_idx] = False  # the synthetic table fills region phrases only
+    ex_idx = [g.index[x] for x in (excluded or ()) if x in g.index]
+    marked = [p.other for p in query.phrases()]
+    if not any(marked):
+        marked[ref_var if ref_var < len(marked) else 0] = True
+
+    def eligible_for(v: int) -> np.ndarray:
+        if not ex_idx or not marked[v]:
+            return not_held
+        el = not_held.copy()
+        el[ex_idx] = False
+        return el
+
+    # ---- target variable
     tgt = query.target
-    if query.action == "place" and (tgt.is_held_ref or (
+    if is_place and (tgt.is_held_ref or (
             held_idx is not None and np.isfinite(object_evidence([objs[held_idx]], tgt, matcher=matcher,
                                                                  config=ev)[0]))):
         if held_idx is None:
@@ -286,8 +521,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
                 return empty("missing-target", "'it' refers to a held object, but nothing is held", frames)
             t_cand, t_unary = np.array([held_idx]), np.zeros(1)
         else:
-            e = object_evidence(objs, tgt, matcher=matcher, config=ev, perception=perc, eligible=not_held)
-            e[~not_held] = -np.inf
+            el = eligible_for(0)
+            e = phrase_evidence(g, tgt, matcher=matcher, config=config, perception=perc, eligible=el)
             t_cand = np.flatnonzero(np.isfinite(e))
             if len(t_cand) == 0:
                 return empty("missing-target", f"no {tgt.describe()} in the scene", frames)
@@ -301,10 +536,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
                 return empty("infeasible", f"no {tgt.describe()} is graspable", frames)
             t_cand = t_cand[grasp]
             t_unary = e[t_cand]
-    m = matcher if matcher is not None else default_matcher()
 
     def lookalike(phrase, cand: np.ndarray) -> np.ndarray:
-        if phrase.category is None:
+        if phrase.category is None or phrase.part is not None or phrase.is_region:
             return np.zeros(len(cand), dtype=bool)
         return np.array([m.category_score(phrase.category, objs[k].category) < 0.999 for k in cand.tolist()],
                         dtype=bool)
@@ -319,8 +553,11 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     # ---- anchor variables
     restrict_a = dict(query.restrict_anchors)
     for k, a in enumerate(query.anchors):
-        e = object_evidence(objs, a.phrase, matcher=matcher, config=ev, perception=perc, eligible=not_held)
-        e[~not_held] = -np.inf
+        if a.phrase.is_region:
+            variables.append(Variable(f"anchor{k}", np.array([table_idx]), np.zeros(1), np.zeros(1, dtype=bool)))
+            continue
+        e = phrase_evidence(g, a.phrase, matcher=matcher, config=config, perception=perc,
+                            eligible=eligible_for(k + 1))
         cand = np.flatnonzero(np.isfinite(e))
         if query.action == "place" and k == 0 and query.restrict_referents is not None:
             cand = np.array([c for c in cand if g.ids[c] in query.restrict_referents], dtype=int)
@@ -333,6 +570,24 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         confirmed = k in restrict_a or (query.action == "place" and k == 0 and query.restrict_referents is not None)
         variables.append(Variable(f"anchor{k}", cand, e[cand],
                                   np.zeros(len(cand), dtype=bool) if confirmed else lookalike(a.phrase, cand)))
+
+    # ---- ranks beyond the candidates ("the third cup" with two cups)
+    af_var = 1 if is_place else 0
+    for r, n in query.anchor_free_items:
+        have = len(variables[af_var].candidates)
+        if n > have:
+            what = query.phrases()[af_var].describe()
+            return empty("missing-target" if af_var == 0 else "missing-anchor",
+                         f"rank {n} ({r}) asked, but only {have} {what} candidate(s)", frames, variables)
+    for k, a in enumerate(query.anchors):
+        if a.rank > 1:
+            vr = 0 if a.relates == "target" else int(a.relates) + 1
+            if is_place and a.relates == "target":
+                vr = 1
+            have = len(variables[vr].candidates)
+            if a.rank > have:
+                return empty("missing-target" if vr == 0 else "missing-anchor",
+                             f"rank {a.rank} ({a.relation}) asked, but only {have} candidate(s)", frames, variables)
 
     V = len(variables)
     D = V + 1  # axis 0 is the frame
@@ -359,14 +614,23 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             neq = variables[v].candidates[:, None] != variables[w].candidates[None, :]
             valid = valid & _place_at(D, [v + 1, w + 1], neq)
 
+    log_imp = math.log(rc.p_impossible)
+
+    def negate(lp: np.ndarray) -> np.ndarray:
+        return np.log(np.clip(1.0 - np.exp(lp), rel.P_FLOOR, 1.0))
+
     # ---- relation terms
-    is_place = query.action == "place"
     between_k = [k for k, a in enumerate(query.anchors) if a.relation == "between"]
     for k, a in enumerate(query.anchors):
         vk = k + 1
         if is_place and a.relates == "target" and k == 0:
             # the destination relation is the goal of the motion, not a fact about the scene
-            if a.relation == "in":
+            if a.phrase.is_region:
+                ok = np.array([[rel.region_free_spot(g, table_idx, a.phrase.region, f, int(t), rc,
+                                                     within=not synthetic) is not None
+                                for t in t_cand.tolist()] for f in frames], dtype=bool)
+                valid = valid & _place_at(D, [0, 1], ok)
+            elif a.relation == "in":
                 ok = _fit_ok(g, t_cand, variables[vk].candidates, config.fit_margin) & \
                     g.receptacle[variables[vk].candidates][None, :]
                 valid = valid & _place_at(D, [1, vk + 1], ok)
@@ -380,16 +644,23 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         if is_place and a.relates == "target":
             vr = 1  # a further goal relation of a place qualifies the destination
         A, B = variables[vr].candidates, variables[vk].candidates
-        if a.relation in DIRECTIONAL:
+        if a.phrase.is_region:
+            lp = rel.region_membership(g, table_idx, a.phrase.region, A, frames, rc)[..., None]
+            axes = [0, vr + 1, vk + 1] if a.phrase.region != "center" else [vr + 1, vk + 1]
+            if len(axes) == 2:
+                lp = lp[0]
+        elif a.relation in DIRECTIONAL:
             lp = rel.directional(g, a.relation, A, B, frames, rc)
             axes = [0, vr + 1, vk + 1]
         else:
-            lp = rel.topological(g, a.relation, A, B, rc)[0]
+            lp = rel.topological(g, a.relation, A, B, rc, rank=a.rank)[0]
             axes = [vr + 1, vk + 1]
+        if a.negated:
+            lp = negate(lp)
         lp_b = _place_at(D, axes, lp)
         total = total + lp_b
-        valid = valid & (lp_b >= math.log(rc.p_impossible))
-        if a.relation not in ("closest_to", "farthest_from"):
+        valid = valid & (lp_b >= log_imp)
+        if a.relation not in SUPERLATIVE:
             rel_min = np.minimum(rel_min, lp_b)
     if len(between_k) == 2 and not (is_place and 0 in between_k):
         k1, k2 = between_k
@@ -400,21 +671,22 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             vr = 1
         lp = rel.between(g, variables[vr].candidates, variables[k1 + 1].candidates,
                          variables[k2 + 1].candidates, rc)
+        if query.anchors[k1].negated or query.anchors[k2].negated:
+            lp = negate(lp)
         lp_b = _place_at(D, [vr + 1, k1 + 2, k2 + 2], lp)
         total = total + lp_b
-        valid = valid & (lp_b >= math.log(rc.p_impossible))
+        valid = valid & (lp_b >= log_imp)
         rel_min = np.minimum(rel_min, lp_b)
     # anchor-free constraints qualify the pick target, or a place's destination
-    af_var = 1 if is_place else 0
-    for r in query.anchor_free:
+    for r, n in query.anchor_free_items:
         af_frames = frames
         if query.answer_frame is not None and query.answer_frame in g.scene.frames():
             af_frames = [query.answer_frame] * F
-        lp = rel.anchor_free(g, r, variables[af_var].candidates, af_frames, rc)
-        axes = [0, af_var + 1] if lp.shape[0] == F and r != "center" else [af_var + 1]
+        lp = rel.anchor_free(g, r, variables[af_var].candidates, af_frames, rc, rank=n)
+        axes = [0, af_var + 1] if lp.shape[0] == F and rel.is_directional(r) else [af_var + 1]
         lp_b = _place_at(D, axes, lp if len(axes) == 2 else lp[0])
         total = total + lp_b
-        valid = valid & (lp_b >= math.log(rc.p_impossible))
+        valid = valid & (lp_b >= log_imp)
 
     # every term is finite (unaries only for candidates, log-probabilities clipped), so the
     # valid rows are exactly the True cells of the broadcast mask
@@ -426,8 +698,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     w /= w.sum()
     rows = np.stack([variables[v].candidates[coords[v + 1]] for v in range(V)], axis=1)
     rmin = np.broadcast_to(rel_min, sizes)[coords]
-    return HypothesisTable(query, g, tuple(frames), tuple(variables), 0 if query.action == "pick" else 1,
-                           rows, coords[0].astype(int), score, w, relation_min=rmin)
+    return HypothesisTable(query, g, tuple(frames), tuple(variables), ref_var,
+                           rows, coords[0].astype(int), score, w, relation_min=rmin,
+                           synthetic=(g.ids[table_idx],) if synthetic else ())
 
 
 # ----------------------------------------------------------------------------------------
@@ -499,7 +772,9 @@ class Diagnosis:
 
 
 def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndarray | None]:
-    """Physical goal of row r: the objects acted on and, for a directional place, the point."""
+    """Physical goal of row r: the objects acted on and, for a directional place or a place
+    into a table region, the point (world x, y). A region's point is its free spot nearest
+    the region's aim (:func:`refguard.relations.region_free_spot`) in the row's frame."""
     q = table.query
     objs = tuple(int(x) for x in table.rows[r, :2]) if q.action == "place" else (int(table.rows[r, 0]),)
     if q.action != "place":
@@ -507,6 +782,11 @@ def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndar
     rel0 = q.anchors[0].relation
     g = table.graph
     dest = int(table.rows[r, 1])
+    if q.anchors[0].phrase.is_region:
+        frame = table.frames[table.frame_idx[r]]
+        p = rel.region_free_spot(g, dest, q.anchors[0].phrase.region, frame, int(table.rows[r, 0]),
+                                 within=g.ids[dest] not in table.synthetic)
+        return objs, (p if p is not None else g.centre[dest, :2].copy())
     if rel0 in DIRECTIONAL:
         frame = table.frames[table.frame_idx[r]]
         M = g.scene.axes(frame).as_matrix()  # rows right, forward (world xy)
@@ -541,6 +821,10 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                 "target-ambiguous" if best == 0 else "anchor-ambiguous")
         else:
             ambiguity, amb_var = ("target-ambiguous" if ref == 0 else "anchor-ambiguous"), ref
+    # -- contradictory frame cues: the frames the cues name are both readings; ask which
+    conflict = bool(table.query.frame_conflict) and len(table.frames) > 1
+    if conflict:
+        ambiguity, amb_var = "frame-ambiguous", "frame"
     # -- action equivalence inside H_top: rows with the same referent must share the goal
     ae, nae_reason, nae_var = True, None, None
     heavy = [int(r) for r in top if table.weight[r] >= config.nae_min_weight]
@@ -562,6 +846,8 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                     nae_reason, nae_var = "anchor-ambiguous", 1
         if not ae:
             break
+    if conflict:
+        ae, nae_reason, nae_var = False, "frame-ambiguous", "frame"
     # -- perception: weak or stale objects in the top row / among the top candidates
     weak_detail = ""
     weak = stale = False

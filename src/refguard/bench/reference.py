@@ -24,7 +24,8 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
   object's footprint, and it adds no score; a ``between`` pair that includes the
   destination is a goal too and adds no score.
 - Superlatives (``closest_to``, ``farthest_from``, ``leftmost`` ...) compare a row's object
-  with every candidate of the same phrase.
+  with every candidate of the same phrase (for closest_to / farthest_from, except the
+  anchor object itself).
 - Anchor-free constraints qualify the pick target, or a place's destination; ``center``
   is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
   objects if none is).
@@ -219,10 +220,11 @@ def relation_p(geo: PairGeometry, relation: str, i: int, j: int, rivals: Sequenc
         return (math.exp(-geo.gap_xy(i, j) / cfg.next_scale) * math.exp(-geo.vgap(i, j) / 0.02)
                 * (1.0 - 0.9 * stacked))
     if relation == "closest_to":
-        best = min(geo.gap(r, j) for r in rivals)
+        # the anchor object is no rival of its own
+        best = min(geo.gap(r, j) for r in rivals if r != j)
         return math.exp(-(geo.gap(i, j) - best) / cfg.superlative_scale)
     if relation == "farthest_from":
-        best = max(geo.gap(r, j) for r in rivals)
+        best = max(geo.gap(r, j) for r in rivals if r != j)
         return math.exp(-(best - geo.gap(i, j)) / cfg.superlative_scale)
     if relation == "on":
         return geo.overlap(i, j) * math.exp(-abs(b[i].bottom - b[j].top) / cfg.contact_scale)
@@ -263,8 +265,8 @@ def anchor_free_p(geo: PairGeometry, relation: str, i: int, rivals: Sequence[int
     """p of an anchor-free constraint on i among its phrase's candidates ``rivals``.
 
     leftmost etc.: exp(-(max_r s x_r - s x_i) / extreme_scale) with x the position on the
-    frame axis and s its sign; middle: exp(-|x_i - median_r x_r| / extreme_scale) on the
-    right axis; center: exp(-(d_i - min_r d_r) / extreme_scale), d the distance to the
+    frame axis and s its sign; middle: sum_a w_a exp(-|x_a,i - median_r x_a,r| / extreme_scale)
+    over the right and forward axes, w_a from the rivals' spreads; center: exp(-(d_i - min_r d_r) / extreme_scale), d the distance to the
     centroid of the objects within ``cfg.reach`` of the robot base (all objects if none).
     """
     b = geo.boxes
@@ -281,10 +283,28 @@ def anchor_free_p(geo: PairGeometry, relation: str, i: int, rivals: Sequence[int
         return _dot(right, (b[r].cx, b[r].cy)), _dot(forward, (b[r].cx, b[r].cy))
 
     if relation == "middle":
-        xs = sorted(pos(r)[0] for r in rivals)
-        n = len(xs)
-        med = xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
-        return math.exp(-abs(pos(i)[0] - med) / cfg.extreme_scale)
+        # each axis (right, forward) is a reading, weighted by the candidates' spread along
+        # it relative to the larger spread: w = clip((rho - lo) / (hi - lo), 0, 1), the
+        # larger axis 1, normalised
+        spreads = [max(pos(r)[ax] for r in rivals) - min(pos(r)[ax] for r in rivals) for ax in (0, 1)]
+        top = max(spreads)
+        if top <= 1e-9:
+            w = [1.0, 0.0]
+        else:
+            major = 0 if spreads[0] >= spreads[1] else 1
+            w = [1.0 if ax == major else min(max((spreads[ax] / top - cfg.axis_ratio_lo)
+                                                 / max(cfg.axis_ratio_hi - cfg.axis_ratio_lo, 1e-9), 0.0), 1.0)
+                 for ax in (0, 1)]
+        total = sum(w)
+        p = 0.0
+        for ax in (0, 1):
+            if w[ax] <= 0:
+                continue
+            xs = sorted(pos(r)[ax] for r in rivals)
+            n = len(xs)
+            med = xs[n // 2] if n % 2 else 0.5 * (xs[n // 2 - 1] + xs[n // 2])
+            p += (w[ax] / total) * math.exp(-abs(pos(i)[ax] - med) / cfg.extreme_scale)
+        return p
     axis, sign = _EXTREME[relation]
     best = max(sign * pos(r)[axis] for r in rivals)
     return math.exp(-(best - sign * pos(i)[axis]) / cfg.extreme_scale)
