@@ -9,6 +9,7 @@ import pytest
 from refguard.errors import ConfigError
 from refguard.language import (AnchorFreeAnswer, AnchorPhrase, AttributeAnswer, FrameAnswer, ObjectPhrase,
                                OptionAnswer, RejectAnswer, RelationAnswer, UnclearAnswer, parse_reply)
+from refguard.language.query import ExcludeAnswer
 
 
 @pytest.mark.parametrize("text, relation, frame", [
@@ -93,7 +94,8 @@ def test_reject_answers(text):
 
 
 @pytest.mark.parametrize("text", ["", "   ", "asdf", "yes", "either is fine", "any of them",
-                                  "the one between the cup and the plate", "the third one from the left"])
+                                  "the one between the cup and the plate", "the cup upside down",
+                                  "not not the red one"])
 def test_unclear_answers(text):
     a = parse_reply(text)
     assert isinstance(a, UnclearAnswer) and a.reason
@@ -117,3 +119,80 @@ def test_random_replies_never_raise():
         text = " ".join(rng.choice(words) for _ in range(rng.randint(0, 8)))
         for n in (None, 1, 3):
             assert parse_reply(text, n_options=n) is not None
+
+
+# ---- replies to questions with many candidates (issue 9, item 10) ------------------------
+
+@pytest.mark.parametrize("text, relation, rank, frame", [
+    ("the second one from the left", "leftmost", 2, "unspecified"),
+    ("second from the left", "leftmost", 2, "unspecified"),
+    ("The 2nd one from the right, please", "rightmost", 2, "unspecified"),
+    ("the third cup from the left", "leftmost", 3, "unspecified"),
+    ("the third one from the left", "leftmost", 3, "unspecified"),
+    ("the second one from my left", "leftmost", 2, "user"),
+    ("the first one from your right", "rightmost", 1, "robot"),
+    ("the last one on the right", "leftmost", 1, "unspecified"),
+    ("the second from the front", "frontmost", 2, "unspecified"),
+    ("the leftmost", "leftmost", 1, "unspecified"), ("the leftmost one", "leftmost", 1, "unspecified"),
+    ("the bigger one", "largest", 1, "unspecified"), ("the biggest", "largest", 1, "unspecified"),
+    ("the smaller one", "smallest", 1, "unspecified"), ("the taller of the two", "tallest", 1, "unspecified"),
+    ("the shorter one", "shortest", 1, "unspecified"), ("uh, the larger one", "largest", 1, "unspecified"),
+])
+def test_ranked_and_size_answers(text, relation, rank, frame):
+    assert parse_reply(text, n_options=5) == AnchorFreeAnswer(relation, frame_cue=frame, rank=rank)
+
+
+@pytest.mark.parametrize("text", ["not that one", "Not that one.", "no, not that one", "not this one", "not it",
+                                  "the other one", "the other", "the other one please", "no, the other one",
+                                  "another one", "a different one", "nope, not that", "wrong one"])
+def test_not_the_proposed_option(text):
+    assert parse_reply(text, n_options=1) == ExcludeAnswer(None)
+
+
+@pytest.mark.parametrize("text, inner", [
+    ("not the red one", AttributeAnswer("color", "red")),
+    ("no, not the red one", AttributeAnswer("color", "red")),
+    ("Not the blue one!", AttributeAnswer("color", "blue")),
+    ("anything but the mug", AttributeAnswer("category", "mug")),
+    ("any except the green one", AttributeAnswer("color", "green")),
+    ("not the wooden one", AttributeAnswer("material", "wood")),
+    ("not the second one", OptionAnswer(1)),
+    ("not the one on the left", AnchorFreeAnswer("leftmost")),
+    ("not the bigger one", AnchorFreeAnswer("largest")),
+    ("not the one near the plate", RelationAnswer(AnchorPhrase(ObjectPhrase("plate"), "near", "target"))),
+])
+def test_exclusion_answers(text, inner):
+    assert parse_reply(text, n_options=3) == ExcludeAnswer(inner)
+
+
+def test_a_negated_colour_is_never_read_as_that_colour():
+    for text in ("not the red one", "the one that is not red", "not red", "anything but red", "any but the red"):
+        a = parse_reply(text, n_options=3)
+        assert a != AttributeAnswer("color", "red"), text
+        assert isinstance(a, (ExcludeAnswer, UnclearAnswer)), (text, a)
+
+
+@pytest.mark.parametrize("text, answer", [
+    ("the blue one", AttributeAnswer("color", "blue")),
+    ("blue", AttributeAnswer("color", "blue")),
+    ("the one that is blue", AttributeAnswer("color", "blue")),
+    ("the one next to the plate", RelationAnswer(AnchorPhrase(ObjectPhrase("plate"), "next_to", "target"))),
+    ("it's the one beside the plate", RelationAnswer(AnchorPhrase(ObjectPhrase("plate"), "next_to", "target"))),
+    ("the one on the left", AnchorFreeAnswer("leftmost")),
+    ("the one on the far left", AnchorFreeAnswer("leftmost")),
+    ("the second one", OptionAnswer(1)),
+    ("neither", RejectAnswer()), ("neither of those", RejectAnswer()), ("none of these", RejectAnswer()),
+])
+def test_varied_human_phrasing(text, answer):
+    assert parse_reply(text, n_options=4) == answer
+
+
+@pytest.mark.parametrize("text", ["yes", "Yes.", "yeah", "ok", "correct", "yes please", "that one"])
+def test_yes_keeps_the_text_for_the_single_option_rule(text):
+    a = parse_reply(text, n_options=1)
+    assert isinstance(a, UnclearAnswer) and a.text == text
+
+
+def test_unknown_words_in_a_description_are_not_guessed():
+    a = parse_reply("the one with the chipped handle", n_options=3)
+    assert isinstance(a, UnclearAnswer)

@@ -71,7 +71,7 @@ FILLER_PHRASES = (
     r"real quick", r"right (?:now|away)", r"at once", r"as well", r"if (?:you can|you could|possibly|possible)",
     r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
     r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
-    r"i mean", r"i meant", r"i think", r"i guess", r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
+    r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)", r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
     r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"as i see it", r"the way i see it", r"looking at it",
     r"after (?:that|this)", r"once (?:that is|that's|you are|you're) done", r"when (?:that is|that's) done",
 )
