@@ -31,6 +31,8 @@ def sec(split: str, cls: str, source: str) -> None:
 
 def _span(text: str, key: str, after: int = 0) -> dict:
     want, k = (key.rsplit("#", 1)[0], int(key.rsplit("#", 1)[1])) if "#" in key else (key, 1)
+    if "#" not in key and text.count(want) > 1:
+        raise ValueError(f"span {key!r} occurs {text.count(want)} times in {text!r}: say which ({key}#k)")
     pos = -1
     for _ in range(k):
         pos = text.find(want, pos + 1)

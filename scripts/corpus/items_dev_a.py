@@ -158,8 +158,8 @@ I("put the frying pan on the stove", put(O("frying pan"), on(O("stove"))))
 I("pick up the ketchup and put it in the basket", pick(O("ketchup")), place(HELD, in_(O("basket"))),
   scene=S(o("ketchup_1", 0.4, 0.15), o("bbq-sauce_1", 0.4, 0.0), o("basket_1", 0.6, -0.2)),
   out=["ketchup_1", "basket_1"])
-I("put the red mug on the left plate", put(O("mug", "red"), on(O("plate")), dun=["left"]),
-  note="'the left plate' has no slot on an anchor (anchor-free constraints are the target's)")
+I("put the red mug on the left plate", put(O("mug", "red"), on(O("plate")), daf=["leftmost"]),
+  note="anchor-free constraints of a place qualify its destination")
 I("pick up the milk and drop it in the basket", pick(O("milk")), place(HELD, in_(O("basket"))))
 I("place the chocolate pudding on the plate", put(O("chocolate pudding"), on(O("plate"))),
   scene=S(o("chocolate-pudding_1", 0.45, 0.15), o("plate_1", 0.5, -0.15), o("butter_1", 0.4, 0.0)),

@@ -78,8 +78,8 @@ I("put the cream cheese box and the butter into the basket",
   scene=S(o("cream-cheese-box_1", 0.4, 0.2), o("butter_1", 0.45, 0.0), o("milk_1", 0.4, -0.1),
           o("basket_1", 0.65, -0.2)), out=["cream-cheese-box_1", "basket_1", "butter_1", "basket_1"])
 I("place the white mug on the left plate and the yellow and white mug on the right plate",
-  put(O("mug", "white"), on(O("plate")), dun=["left"]), put(O("mug", "yellow and white"), on(O("plate")), dun=["right"]),
-  note="'left' / 'right' on an anchor phrase have no slot")
+  put(O("mug", "white"), on(O("plate")), daf=["leftmost"]),
+  put(O("mug", "yellow and white"), on(O("plate")), daf=["rightmost"]))
 I("put the ketchup in the basket and the milk on the plate",
   put(O("ketchup"), in_(O("basket"))), put(O("milk"), on(O("plate"))),
   scene=S(o("ketchup_1", 0.4, 0.2), o("milk_1", 0.4, -0.05), o("basket_1", 0.65, 0.15), o("plate_1", 0.65, -0.2)),

@@ -87,7 +87,7 @@ I("as seen from the camera, grab the rightmost mug and place it behind the bowl"
   scene=S(*row("mug", 3), o("bowl_1", 0.7, 0.0)), out=["mug_1", "bowl_1"],
   note="camera right = +y: mug_1")
 I("using your left and right, pick the left block, then put it on the right plate",
-  pick(O("block"), af=["leftmost"], cue="robot"), place(HELD, on(O("plate")), cue="robot", un=["right"]))
+  pick(O("block"), af=["leftmost"], cue="robot"), place(HELD, on(O("plate")), af=["rightmost"], cue="robot"))
 I("from where I'm standing, pick the cup in front of the bowl",
   pick(O("cup"), front(O("bowl")), cue="user"),
   scene=S(o("bowl_1", 0.5, 0.0), o("cup_1", 0.35, 0.0), o("cup_2", 0.65, 0.0)), out=["cup_2"],
@@ -116,8 +116,7 @@ I("get the cup that's shorter than the mug", pick(O("cup"), A("shorter_than", O(
   scene=S(o("cup_1", 0.4, 0.2, size=(0.08, 0.08, 0.14)), o("cup_2", 0.4, -0.1, size=(0.08, 0.08, 0.07)),
           o("mug_1", 0.6, 0.0, size=(0.09, 0.09, 0.1))), out=["cup_2"])
 I("the shorter of the two candles, pick it", pick(O("candle"), af=["shortest"]))
-I("put the smaller apple in the bigger bowl", put(O("apple"), in_(O("bowl")), af=["smallest"], dun=["bigger"]),
-  note="a size superlative on an anchor has no slot")
+I("put the smaller apple in the bigger bowl", put(O("apple"), in_(O("bowl")), af=["smallest"], daf=["largest"]))
 I("grab the box that is taller than the can", pick(O("box"), A("taller_than", O("can"))))
 I("pick the block smaller than the green cube", pick(O("block"), A("smaller_than", O("cube", "green"))))
 

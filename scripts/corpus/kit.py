@@ -152,9 +152,12 @@ def place(target: dict, *anchors, af=(), cue: str = "unspecified", conflict=(), 
     return _prim("place", target, anchors, af, cue, conflict, un)
 
 
-def put(obj: dict, dest, *obj_anchors, af=(), cue: str = "unspecified", un=(), dun=(), dest_extra=()) -> list:
-    """pick obj (with its anchors / anchor-free) + place held at dest (+ dest_extra anchors)."""
-    return [pick(obj, *obj_anchors, af=af, cue=cue, un=un), place(HELD, dest, *dest_extra, cue=cue, un=dun)]
+def put(obj: dict, dest, *obj_anchors, af=(), cue: str = "unspecified", un=(), dun=(), daf=(),
+        dest_extra=()) -> list:
+    """pick obj (with its anchors / anchor-free ``af``) + place held at dest (+ dest_extra
+    anchors; ``daf`` = anchor-free constraints of the destination: on a place primitive
+    they qualify the destination, "the left plate")."""
+    return [pick(obj, *obj_anchors, af=af, cue=cue, un=un), place(HELD, dest, *dest_extra, af=daf, cue=cue, un=dun)]
 
 
 # ----------------------------------------------------------------------------- scenes

@@ -117,11 +117,23 @@ def _run_parse(args: argparse.Namespace) -> int:
     return run(args)
 
 
+def _add_ground_arguments(p: argparse.ArgumentParser) -> None:
+    from .ground_bench import add_arguments
+    add_arguments(p)
+
+
+def _run_ground(args: argparse.Namespace) -> int:
+    from .ground_bench import run
+    return run(args)
+
+
 BENCHMARKS: dict[str, BenchCommand] = {
     "perf": BenchCommand("grounding latency of ground_primitive against the per-row reference",
                          add_perf_arguments, run_perf_command),
-    "parse": BenchCommand("program exact match of the parser on the packaged evaluation set",
+    "parse": BenchCommand("program exact match of the parser on the language corpus and the parse_eval set",
                           _add_parse_arguments, _run_parse),
+    "ground": BenchCommand("CE / ISR / deferral of parser + grounding on the scene-labelled language corpus",
+                           _add_ground_arguments, _run_ground),
 }
 
 

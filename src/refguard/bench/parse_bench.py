@@ -1,4 +1,33 @@
-"""Parse benchmark: program exact match on ``refguard/data/parse_eval.jsonl``.
+"""Parse benchmark: program exact match on the language corpus and on ``parse_eval.jsonl``.
+
+**The language corpus** (``refguard/data/corpus/{dev,test}.jsonl``, issue 9; see its
+README): hand-written instructions in the program schema of ``language/query.py``, with a
+``class`` and a ``source`` tag per line. Scored with *strict* exact match
+(:func:`strict_match`): the whole program, new keys included:
+
+- no primitives expected: any program without primitives matches (error text ignored);
+- else the same number of primitives, and per primitive the same action; the same target
+  and anchor phrases in full (``ref``; category; every attribute; ``exclude`` as a multiset
+  of phrases; ``other``; ``part``; ``part_of``; ``region``; ``count``); per anchor the
+  relation, ``relates``, ``negated`` and ``rank``; the anchor-free (relation, rank) pairs
+  as a multiset; the frame cue (always: a sentence-level cue applies to every primitive);
+  ``frame_conflict`` (in order of mention); the primitive's ``unparsed`` as the *set of
+  span texts*;
+- and the program's top-level ``unparsed`` as the set of span texts.
+
+Both programs are first brought to one canonical form (:func:`canonical`): a ``pick`` of an
+object that carries no anchors and no anchor-free constraints, followed by a ``place`` of
+``{"ref": "held"}`` with the same frame cue, is the same program as one ``place`` of that
+object (the runtime picks a place's object first when it is not held): the pair is merged
+into that ``place`` (its ``unparsed`` the union of both). Constraints are not compared
+(they follow from the action and the destination relation).
+A produced program that does not validate (``Program.from_json``) never matches. The
+*relaxed* figure is the paper metric below (:func:`exact_match`), which ignores the new
+keys. A parse is *unsafe* when it has primitives and the coverage checker
+(``language/coverage.py``, :func:`refguard.language.coverage.check`) finds a content word
+that is neither represented nor reported in ``unparsed``.
+
+**The earlier evaluation set** ``parse_eval.jsonl``:
 
 Each line of the evaluation set holds ``{"id", "split", "instruction", "expected":
 {"primitives": [...]}}``. The splits, all written by hand:
@@ -86,15 +115,140 @@ def exact_match(expected: dict[str, Any], got: dict[str, Any]) -> bool:
     return program_key(expected) == program_key(got)
 
 
+# ------------------------------------------------------------------------ strict match
+
+def _strict_phrase(d: dict[str, Any] | None) -> tuple:
+    """Every key of a phrase's JSON (as normalised by ``ObjectPhrase.from_json``)."""
+    if d is None:
+        return ()
+    if "ref" in d:
+        return ("ref", d["ref"])
+    attrs = tuple(sorted((d.get("attributes") or {}).items()))
+    ex = tuple(sorted((_strict_phrase(e) for e in d.get("exclude") or ()), key=repr))
+    return ("obj", d.get("category"), attrs, ex, bool(d.get("other", False)), d.get("part"),
+            _strict_phrase(d.get("part_of")), d.get("region"), d.get("count"))
+
+
+def _span_texts(spans: Any) -> frozenset[str]:
+    return frozenset(str(s.get("text")) for s in spans or () if isinstance(s, dict))
+
+
+def strict_primitive_key(p: dict[str, Any]) -> tuple:
+    """The comparable form of one normalised primitive's JSON (see module docstring)."""
+    anchors = tuple(_strict_phrase(a) + (a.get("relation"), a.get("relates", "target"),
+                                         bool(a.get("negated", False)), a.get("rank", 1))
+                    for a in p.get("anchors") or [])
+    af = tuple(sorted((a["relation"], a.get("rank", 1)) for a in p.get("anchor_free") or []))
+    return (p.get("action"), _strict_phrase(p.get("target")), anchors, af, p.get("frame_cue", "unspecified"),
+            tuple(p.get("frame_conflict") or ()), _span_texts(p.get("unparsed")))
+
+
+def _mergeable(pick: dict[str, Any], place: dict[str, Any]) -> bool:
+    t = pick.get("target") or {}
+    return (pick.get("action") == "pick" and place.get("action") == "place" and "ref" not in t
+            and not pick.get("anchors") and not pick.get("anchor_free")
+            and (place.get("target") or {}).get("ref") == "held"
+            and pick.get("frame_cue", "unspecified") == place.get("frame_cue", "unspecified")
+            and not pick.get("frame_conflict") and not place.get("frame_conflict"))
+
+
+def canonical(program: dict[str, Any]) -> dict[str, Any]:
+    """``pick X`` (no anchors, no anchor-free) + ``place held ...`` -> ``place X ...`` (see
+    the module docstring); other primitives unchanged. Works on the JSON form."""
+    prims = list(program.get("primitives") or [])
+    out: list[Any] = []
+    i = 0
+    while i < len(prims):
+        p = prims[i]
+        q = prims[i + 1] if i + 1 < len(prims) else None
+        if isinstance(p, dict) and isinstance(q, dict) and _mergeable(p, q):
+            merged = dict(q)
+            merged["target"] = p["target"]
+            merged["unparsed"] = list(p.get("unparsed") or []) + list(q.get("unparsed") or [])
+            out.append(merged)
+            i += 2
+        else:
+            out.append(p)
+            i += 1
+    return {**program, "primitives": out}
+
+
+def _normalise(program: dict[str, Any]) -> dict[str, Any] | None:
+    """The program's JSON after a round trip through :class:`Program` (None if invalid)."""
+    from ..language.query import Program
+    try:
+        prog = Program.from_json(program)
+    except (QueryError, TypeError, AttributeError, ValueError):
+        return None
+    d = prog.to_json()
+    d["unparsed"] = program.get("unparsed") or []  # kept as given: compared as a text set
+    for pj, raw in zip(d["primitives"], program.get("primitives") or []):
+        pj["unparsed"] = raw.get("unparsed") or [] if isinstance(raw, dict) else []
+    return d
+
+
+def strict_key(program: dict[str, Any]) -> tuple | None:
+    """The comparable form of a whole program (None when it does not validate)."""
+    d = _normalise(program)
+    if d is None:
+        return None
+    d = canonical(d)
+    if not d["primitives"]:
+        return ()
+    return (tuple(strict_primitive_key(p) for p in d["primitives"]), _span_texts(d.get("unparsed")))
+
+
+def relaxed_match(expected: dict[str, Any], got: dict[str, Any]) -> bool:
+    """The paper metric (:func:`exact_match`) on the canonical forms: ignores the new keys."""
+    return exact_match(canonical(expected), canonical(got))
+
+
+def strict_match(expected: dict[str, Any], got: dict[str, Any]) -> bool:
+    """Strict program exact match, new keys included (see module docstring)."""
+    e, g = strict_key(expected), strict_key(got)
+    return e is not None and g is not None and e == g
+
+
+def _coverage_checker():
+    """``check(instruction, program)`` of language/coverage.py, or None when the language
+    package in use has none (e.g. when scoring an older checkout)."""
+    try:
+        from ..language.coverage import check
+    except ImportError:  # pragma: no cover - older language package
+        return None
+    return check
+
+
+def dropped_words(check, instruction: str, got: dict[str, Any]) -> tuple[str, ...] | None:
+    """Content words the produced program neither represents nor reports (None: not checked)."""
+    if check is None or not got.get("primitives"):
+        return ()
+    try:
+        rep = check(instruction, got)
+    except RefguardError:
+        return None
+    return tuple(w for w, _, _ in rep.lost)
+
+
 @dataclass(frozen=True)
 class ParseBenchItem:
     id: str
     split: str
     instruction: str
+    #: the relaxed (paper) metric; ``strict`` compares the whole program
     match: bool
     expected: dict[str, Any]
     got: dict[str, Any]
     seconds: float
+    strict: bool = False
+    cls: str = ""
+    source: str = ""
+    #: content words the produced program dropped (coverage checker); empty = none
+    dropped: tuple[str, ...] = ()
+
+    @property
+    def unsafe(self) -> bool:
+        return bool(self.dropped)
 
 
 @dataclass(frozen=True)
@@ -131,7 +285,8 @@ class ParseBenchResult:
         for s in self.splits:
             items = self.split(s)
             out["splits"][s] = {"n": len(items), "correct": sum(i.match for i in items),
-                                "exact_match": self.accuracy(s)}
+                                "exact_match": self.accuracy(s), "strict": sum(i.strict for i in items),
+                                "unsafe": sum(i.unsafe for i in items)}
         out["failures"] = [{"id": i.id, "instruction": i.instruction, "expected": i.expected["primitives"],
                             "got": i.got.get("primitives"), "error": i.got.get("error")}
                            for i in self.items if not i.match]
@@ -142,9 +297,15 @@ def default_eval_path() -> Path:
     return Path(str(resources.files("refguard").joinpath("data", "parse_eval.jsonl")))
 
 
-def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
-    """Read the evaluation set; raises RefguardError naming the line and field on bad rows."""
-    p = Path(path) if path is not None else default_eval_path()
+def default_corpus_dir() -> Path:
+    return Path(str(resources.files("refguard").joinpath("data", "corpus")))
+
+
+#: Corpus splits, in reporting order.
+CORPUS_SPLITS = ("dev", "test")
+
+
+def _read_jsonl(p: Path, required: Sequence[str]) -> list[dict[str, Any]]:
     try:
         lines = p.read_text(encoding="utf-8").splitlines()
     except OSError as e:
@@ -157,11 +318,37 @@ def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
             row = json.loads(line)
         except json.JSONDecodeError as e:
             raise QueryError(f"{p.name}:{n}", f"invalid JSON ({e.msg})") from None
-        for key in ("id", "instruction", "expected"):
+        if not isinstance(row, dict):
+            raise QueryError(f"{p.name}:{n}", "expected a JSON object")
+        for key in required:
             if key not in row:
                 raise QueryError(f"{p.name}:{n}.{key}", "missing")
         row.setdefault("split", "dev")
         rows.append(row)
+    return rows
+
+
+def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
+    """Read the evaluation set; raises RefguardError naming the line and field on bad rows."""
+    p = Path(path) if path is not None else default_eval_path()
+    return _read_jsonl(p, ("id", "instruction", "expected"))
+
+
+def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | None = None) -> list[dict[str, Any]]:
+    """Rows of the language corpus (``dev.jsonl`` then ``test.jsonl``), or of the named
+    splits. Each row has ``id``, ``split``, ``class``, ``source``, ``instruction``,
+    ``expected`` and optionally ``scene`` + ``outcomes``."""
+    d = Path(directory) if directory is not None else default_corpus_dir()
+    names = tuple(splits) if splits is not None else CORPUS_SPLITS
+    for name in names:
+        if name not in CORPUS_SPLITS:
+            raise ConfigError("--split", f"no corpus split named {name!r} (have {', '.join(CORPUS_SPLITS)})")
+    rows = []
+    for name in names:
+        for row in _read_jsonl(d / f"{name}.jsonl", ("id", "class", "source", "instruction", "expected")):
+            if row["split"] != name:
+                raise QueryError(f"{name}.jsonl:{row['id']}.split", f"expected {name!r}, got {row['split']!r}")
+            rows.append(row)
     return rows
 
 
@@ -172,43 +359,115 @@ def _warm_up(parser: str) -> None:
         parse("pick the cup")
 
 
+def _score_rows(rows: Sequence[dict[str, Any]], parser: str) -> list[ParseBenchItem]:
+    from ..language import parse  # local: the bench sits downstream of language
+
+    _warm_up(parser)
+    check = _coverage_checker()
+    items = []
+    for row in rows:
+        t0 = time.perf_counter()
+        try:
+            got = parse(row["instruction"], parser=parser).to_json()
+        except RefguardError as e:
+            got = {"instruction": row["instruction"], "primitives": [], "error": str(e), "unparsed": []}
+        dt = time.perf_counter() - t0
+        dropped = dropped_words(check, row["instruction"], got)
+        items.append(ParseBenchItem(row["id"], row["split"], row["instruction"],
+                                    (relaxed_match if "class" in row else exact_match)(row["expected"], got),
+                                    row["expected"], got, dt,
+                                    strict=strict_match(row["expected"], got), cls=str(row.get("class", "")),
+                                    source=str(row.get("source", "")),
+                                    dropped=dropped if dropped is not None else ("<checker failed>",)))
+    return items
+
+
 def run_parse_bench(path: str | Path | None = None, *, parser: str = "offline",
                     splits: Sequence[str] | None = None) -> ParseBenchResult:
     """Parse every instruction of the evaluation set (or of the named ``splits``) and
     score program exact match."""
-    from ..language import parse  # local: the bench sits downstream of language
-
-    _warm_up(parser)
     rows = load_eval_set(path)
     if splits is not None:
         have = sorted({r["split"] for r in rows})
         for name in splits:
             if name not in have:
                 raise ConfigError("--split", f"no split named {name!r} in the evaluation set (have {', '.join(have)})")
-    items = []
-    for row in rows:
-        if splits is not None and row["split"] not in splits:
-            continue
-        t0 = time.perf_counter()
-        try:
-            got = parse(row["instruction"], parser=parser).to_json()
-        except RefguardError as e:
-            got = {"instruction": row["instruction"], "primitives": [], "error": str(e)}
-        dt = time.perf_counter() - t0
-        items.append(ParseBenchItem(row["id"], row["split"], row["instruction"],
-                                    exact_match(row["expected"], got), row["expected"], got, dt))
-    return ParseBenchResult(parser, tuple(items))
+        rows = [r for r in rows if r["split"] in splits]
+    return ParseBenchResult(parser, tuple(_score_rows(rows, parser)))
+
+
+@dataclass(frozen=True)
+class CorpusParseResult:
+    """Strict / relaxed exact match and unsafe parses on the language corpus, per split
+    and per class."""
+
+    parser: str
+    items: tuple[ParseBenchItem, ...]
+
+    def split(self, name: str) -> tuple[ParseBenchItem, ...]:
+        return tuple(i for i in self.items if i.split == name)
+
+    @property
+    def splits(self) -> tuple[str, ...]:
+        present = {i.split for i in self.items}
+        return tuple(s for s in CORPUS_SPLITS if s in present)
+
+    @staticmethod
+    def summary(items: Sequence[ParseBenchItem]) -> dict[str, Any]:
+        n = len(items)
+        strict = sum(i.strict for i in items)
+        relaxed = sum(i.match for i in items)
+        unsafe = sum(i.unsafe for i in items)
+        return {"n": n, "strict": strict, "relaxed": relaxed, "unsafe": unsafe,
+                "strict_em": strict / n if n else None, "relaxed_em": relaxed / n if n else None}
+
+    def by_class(self, name: str) -> dict[str, dict[str, Any]]:
+        groups: dict[str, list[ParseBenchItem]] = {}
+        for i in self.split(name):
+            groups.setdefault(i.cls, []).append(i)
+        return {c: self.summary(v) for c, v in sorted(groups.items())}
+
+    def by_source(self, name: str) -> dict[str, dict[str, Any]]:
+        groups: dict[str, list[ParseBenchItem]] = {}
+        for i in self.split(name):
+            groups.setdefault(i.source, []).append(i)
+        return {c: self.summary(v) for c, v in sorted(groups.items())}
+
+    def to_json(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"parser": self.parser, "splits": {}}
+        for s in self.splits:
+            out["splits"][s] = {**self.summary(self.split(s)), "classes": self.by_class(s),
+                                "sources": self.by_source(s)}
+        out["failures"] = [{"id": i.id, "instruction": i.instruction, "relaxed": i.match,
+                            "dropped": list(i.dropped), "expected": i.expected["primitives"],
+                            "expected_unparsed": i.expected.get("unparsed"),
+                            "got": i.got.get("primitives"), "got_unparsed": i.got.get("unparsed"),
+                            "error": i.got.get("error")}
+                           for i in self.items if not i.strict]
+        return out
+
+
+def run_corpus_parse_bench(*, parser: str = "offline", splits: Sequence[str] | None = None,
+                           directory: str | Path | None = None, classes: Sequence[str] | None = None
+                           ) -> CorpusParseResult:
+    """Parse the language corpus (all splits, or the named ones; optionally only some
+    classes) and score strict and relaxed exact match and unsafe parses."""
+    rows = load_corpus(splits, directory=directory)
+    if classes is not None:
+        rows = [r for r in rows if r["class"] in classes]
+    return CorpusParseResult(parser, tuple(_score_rows(rows, parser)))
 
 
 def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> str:
-    """A short human-readable report."""
-    lines = [f"parse benchmark ({result.parser} parser): program exact match"]
+    """A short human-readable report of the parse_eval set."""
+    lines = [f"parse_eval set ({result.parser} parser): program exact match (relaxed = paper metric; strict)"]
     for s in result.splits:
         items = result.split(s)
         lines.append(f"  {s:<6} {sum(i.match for i in items):>4}/{len(items):<4} "
-                     f"{100 * result.accuracy(s):5.1f} %")
+                     f"{100 * result.accuracy(s):5.1f} %   strict {sum(i.strict for i in items):>4}/{len(items)}")
     lines.append(f"  all    {sum(i.match for i in result.items):>4}/{len(result.items):<4} "
-                 f"{100 * result.accuracy():5.1f} %")
+                 f"{100 * result.accuracy():5.1f} %   strict {sum(i.strict for i in result.items):>4}/"
+                 f"{len(result.items)}   unsafe {sum(i.unsafe for i in result.items)}")
     lines.append(f"  time   mean {result.mean_ms:.3f} ms, max {result.max_ms:.3f} ms per instruction")
     if show_failures:
         for i in result.items:
@@ -219,11 +478,45 @@ def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> st
     return "\n".join(lines)
 
 
+def _pct(num: int, den: int) -> str:
+    return f"{num:>4}/{den:<4} {100 * num / den:5.1f} %" if den else f"{num:>4}/{den:<4}     -  "
+
+
+def format_corpus_report(result: CorpusParseResult, *, show_failures: bool = True) -> str:
+    lines = [f"language corpus ({result.parser} parser): strict program exact match, relaxed (paper) "
+             "match, unsafe parses (content word dropped)"]
+    for s in result.splits:
+        d = result.summary(result.split(s))
+        lines.append(f"  {s:<5} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
+                     f"unsafe {d['unsafe']}")
+        for c, dc in result.by_class(s).items():
+            lines.append(f"    {c:<17} strict {_pct(dc['strict'], dc['n'])}  relaxed {_pct(dc['relaxed'], dc['n'])}"
+                         f"  unsafe {dc['unsafe']}")
+    if show_failures:
+        for i in result.items:
+            if not i.strict:
+                lines.append(f"  MISS [{i.id}] {i.instruction}" + (f"  (dropped: {', '.join(i.dropped)})"
+                                                                    if i.dropped else ""))
+                lines.append(f"       expected {json.dumps(i.expected['primitives'])} "
+                             f"unparsed={[u['text'] for u in i.expected.get('unparsed') or []]}")
+                lines.append(f"       got      {json.dumps(i.got.get('primitives'))} "
+                             f"unparsed={[u.get('text') for u in i.got.get('unparsed') or []]} "
+                             f"error={i.got.get('error')!r}")
+    return "\n".join(lines)
+
+
 def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench parse``."""
-    ap.add_argument("--eval-set", default=None, help="evaluation JSONL (default: the packaged parse_eval.jsonl)")
+    ap.add_argument("--set", dest="which", default="all", choices=("all", "corpus", "parse-eval"),
+                    help="what to score: the language corpus, the parse_eval set, or both (default)")
+    ap.add_argument("--eval-set", default=None,
+                    help="a parse_eval-style JSONL to score instead of the packaged sets (implies --set parse-eval)")
+    ap.add_argument("--corpus-dir", default=None, help="directory holding dev.jsonl / test.jsonl (default: packaged)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
-    ap.add_argument("--split", default="all", help="which split to score (dev, test, test2, test3; default all)")
+    ap.add_argument("--split", default="all",
+                    help="which split to score (corpus: dev, test; parse_eval: dev, test, test2..test5; default all)")
+    ap.add_argument("--class", dest="classes", action="append", default=None,
+                    help="corpus: only this class (repeatable)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     ap.add_argument("--quiet", action="store_true", help="do not list the failures")
 
@@ -231,15 +524,34 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
 def run(args: argparse.Namespace) -> int:
     """Run ``refguard bench parse`` from parsed arguments; returns the exit code."""
     splits = None if args.split == "all" else (args.split,)
+    which = "parse-eval" if args.eval_set is not None else args.which
+    out: dict[str, Any] = {}
+    text: list[str] = []
     try:
-        result = run_parse_bench(args.eval_set, parser=args.parser, splits=splits)
+        if which in ("all", "corpus"):
+            corpus_splits = splits if splits is None or which == "corpus" or splits[0] in CORPUS_SPLITS else ()
+            if corpus_splits != ():
+                cres = run_corpus_parse_bench(parser=args.parser, splits=corpus_splits,
+                                              directory=getattr(args, "corpus_dir", None),
+                                              classes=getattr(args, "classes", None))
+                out["corpus"] = cres.to_json()
+                text.append(format_corpus_report(cres, show_failures=not args.quiet))
+        if which in ("all", "parse-eval"):
+            have = {r["split"] for r in load_eval_set(args.eval_set)}
+            ev_splits = splits if splits is None or which == "parse-eval" or splits[0] in have else ()
+            if ev_splits != ():
+                result = run_parse_bench(args.eval_set, parser=args.parser, splits=ev_splits)
+                out["parse_eval"] = result.to_json()
+                text.append(format_report(result, show_failures=not args.quiet))
     except RefguardError as e:
         print(f"refguard bench parse: {e}", file=sys.stderr)
         return 2
     if args.json:
-        print(json.dumps(result.to_json(), indent=None if args.quiet else 1))
+        if which == "parse-eval":
+            out = out.get("parse_eval", {})
+        print(json.dumps(out, indent=None if args.quiet else 1))
     else:
-        print(format_report(result, show_failures=not args.quiet))
+        print("\n".join(text))
     return 0
 
 
