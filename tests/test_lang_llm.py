@@ -16,19 +16,45 @@ import pytest
 
 from refguard.errors import ConfigError
 from refguard.language import parse
-from refguard.language.llm import (PROGRAM_SCHEMA, LLMConfig, LLMError, LLMParser, program_from_reply,
-                                   validate_schema)
+from refguard.language.llm import (PROGRAM_SCHEMA, SYSTEM_PROMPT, LLMConfig, LLMError, LLMParser,
+                                   program_from_reply, validate_schema)
+from refguard.language.query import Program
 
+NO_ATTRS = {"color": None, "size": None, "material": None, "state": None, "shape": None, "pattern": None}
+
+
+def attrs(**kw) -> dict:
+    return {**NO_ATTRS, **kw}
+
+
+def phrase(category, **kw) -> dict:
+    """A phrase with every key the strict schema requires (unset = null / false / [])."""
+    d = {"category": category, "attributes": attrs(), "exclude": [], "other": False, "part": None,
+         "part_of": None, "region": None, "count": None}
+    d.update(kw)
+    return d
+
+
+def anchor(category, relation, relates="target", negated=False, rank=None, **kw) -> dict:
+    return {**phrase(category, **kw), "relation": relation, "relates": relates, "negated": negated, "rank": rank}
+
+
+def simple(category=None, **a) -> dict:
+    return {"category": category, "attributes": attrs(**a)}
+
+
+def prim(action, target, anchors=(), af=(), cue="unspecified", constraints=(), unparsed=(), conflict=()) -> dict:
+    return {"action": action, "target": target, "anchors": list(anchors),
+            "anchor_free": [{"relation": r, "rank": n} for r, n in af], "frame_cue": cue,
+            "frame_conflict": list(conflict), "constraints": list(constraints), "unparsed": list(unparsed)}
+
+
+HELD = {"ref": "held"}
 GOOD = {"primitives": [
-    {"action": "pick", "target": {"category": "pepper", "attributes": {"color": "red", "size": None, "material": None}},
-     "anchors": [{"category": "cup", "attributes": {"color": None, "size": None, "material": None},
-                  "relation": "near", "relates": "target"}],
-     "anchor_free": [], "frame_cue": "unspecified", "constraints": ["graspable"]},
-    {"action": "place", "target": {"ref": "held"},
-     "anchors": [{"category": "plate", "attributes": {"color": None, "size": None, "material": None},
-                  "relation": "on", "relates": "target"}],
-     "anchor_free": [], "frame_cue": "unspecified", "constraints": ["support"]}],
-    "error": None}
+    prim("pick", phrase("pepper", attributes=attrs(color="red")), [anchor("cup", "near")],
+         constraints=["graspable"]),
+    prim("place", HELD, [anchor("plate", "on")], constraints=["support"])],
+    "error": None, "unparsed": []}
 
 
 def completion(content: str) -> dict:
@@ -114,7 +140,15 @@ def test_non_json_http_body(server):
 
 @pytest.mark.parametrize("mutate, where", [
     (lambda d: d["primitives"][0].update(action="push"), "reply.content.primitives[0].action"),
-    (lambda d: d["primitives"][0]["anchors"][0].update(relation="atop"), "reply.content.primitives[0].anchors[0]"),
+    (lambda d: d["primitives"][0]["anchors"][0].update(relation="atop"),
+     "reply.content.primitives[0].anchors[0].relation"),
+    (lambda d: d["primitives"][0]["target"].update(count="many"), "reply.content.primitives[0].target.count"),
+    (lambda d: d["primitives"][0]["target"].update(region="middle"), "reply.content.primitives[0].target.region"),
+    (lambda d: d["primitives"][0]["target"].pop("other"), "reply.content.primitives[0].target"),
+    (lambda d: d["primitives"][0].update(frame_conflict=["mine"]), "reply.content.primitives[0].frame_conflict[0]"),
+    (lambda d: d["primitives"][0].update(unparsed=[{"text": "x", "start": "0", "end": 1}]),
+     "reply.content.primitives[0].unparsed[0].start"),
+    (lambda d: d.pop("unparsed"), "reply.content.unparsed"),
     (lambda d: d.pop("error"), "reply.content.error"),
     (lambda d: d["primitives"][0].update(extra=1), "reply.content.primitives[0].extra"),
     (lambda d: d["primitives"][0].update(frame_cue="mine"), "reply.content.primitives[0].frame_cue"),
@@ -164,7 +198,8 @@ def test_unreachable_endpoint():
 
 
 def test_error_program_passes_through(server):
-    server.replies.append((200, completion(json.dumps({"primitives": [], "error": "no action verb found"}))))
+    server.replies.append((200, completion(json.dumps({"primitives": [], "error": "no action verb found",
+                                                       "unparsed": []}))))
     prog = _parser(server).parse("the cup")
     assert prog.primitives == () and prog.error == "no action verb found"
 
@@ -217,3 +252,196 @@ def test_validator_subset():
         validate_schema(True, {"type": "integer"})
     with pytest.raises(LLMError):
         program_from_reply("x", ["not", "an", "object"])
+
+
+# ---- the new constructs (issue 9): the LLM produces the same program schema ---------------
+
+def _reply_program(server, instruction, prims, unparsed=(), **kw):
+    server.replies.append((200, completion(json.dumps({"primitives": prims, "error": None,
+                                                       "unparsed": list(unparsed)}))))
+    return _parser(server, **kw).parse(instruction)
+
+
+def _strip(d):
+    """The program JSON without the instruction (for comparisons)."""
+    return {k: v for k, v in d.items() if k != "instruction"}
+
+
+CONSTRUCTS = [
+    ("take the cup, not the red one",
+     [prim("pick", phrase("cup", exclude=[simple(None, color="red")]))],
+     {"category": "cup", "attributes": {}, "exclude": [{"category": None, "attributes": {"color": "red"}}]}),
+    ("any fruit except the lemon",
+     [prim("pick", phrase("fruit", exclude=[simple("lemon")]))],
+     {"category": "fruit", "attributes": {}, "exclude": [{"category": "lemon", "attributes": {}}]}),
+    ("grab the other cup", [prim("pick", phrase("cup", other=True))],
+     {"category": "cup", "attributes": {}, "other": True}),
+    ("pick the pudding from the top drawer of the wooden cabinet",
+     [prim("pick", phrase("pudding"), [anchor("drawer", "in", part="top drawer",
+                                              part_of=simple("cabinet", material="wood"))])],
+     None),
+    ("put all the red blocks in the bowl",
+     [prim("pick", phrase("block", attributes=attrs(color="red"), count="all")),
+      prim("place", HELD, [anchor("bowl", "in")])],
+     {"category": "block", "attributes": {"color": "red"}, "count": "all"}),
+    ("place both moka pots on the stove",
+     [prim("pick", phrase("moka pot", count=2)), prim("place", HELD, [anchor("stove", "on")])],
+     {"category": "moka pot", "attributes": {}, "count": 2}),
+]
+
+
+@pytest.mark.parametrize("instruction, prims, target", CONSTRUCTS)
+def test_new_phrase_constructs(server, instruction, prims, target):
+    prog = _reply_program(server, instruction, prims)
+    assert prog.ok and not prog.unparsed, prog.to_json()
+    if target is not None:
+        assert prog.to_json()["primitives"][0]["target"] == target
+    # the JSON round-trips through the schema's own reader
+    assert Program.from_json(prog.to_json()) == prog
+
+
+def test_part_region_and_destination_anchors(server):
+    prog = _reply_program(server, "pick the pudding from the top drawer of the wooden cabinet",
+                          [prim("pick", phrase("pudding"), [anchor("drawer", "in", part="top drawer",
+                                                                   part_of=simple("cabinet", material="wood"))])])
+    a = prog.to_json()["primitives"][0]["anchors"][0]
+    assert a == {"category": "drawer", "attributes": {}, "part": "top drawer",
+                 "part_of": {"category": "cabinet", "attributes": {"material": "wood"}},
+                 "relation": "in", "relates": "target"}
+    prog = _reply_program(server, "pick up the black bowl from the table center and place it on the plate",
+                          [prim("pick", phrase("bowl", attributes=attrs(color="black")),
+                                [anchor("table", "on", region="center")]),
+                           prim("place", HELD, [anchor("plate", "on")])])
+    assert prog.primitives[0].anchors[0].phrase.region == "center"
+    dest = {"ref": "destination", "relation": "right_of", "relates": "target", "negated": False, "rank": None}
+    prog = _reply_program(server, "put the mug on the plate and the pudding to its right",
+                          [prim("pick", phrase("mug")), prim("place", HELD, [anchor("plate", "on")]),
+                           prim("pick", phrase("pudding")), prim("place", HELD, [dest])])
+    assert prog.ok and prog.primitives[3].anchors[0].phrase.is_destination_ref
+    assert prog.to_json()["primitives"][3]["anchors"][0] == {"ref": "destination", "relation": "right_of",
+                                                            "relates": "target"}
+    assert prog.primitives[3].constraints == ("placeable",)
+
+
+def test_ranks_negation_comparatives(server):
+    prog = _reply_program(server, "pick the second cup from the left",
+                          [prim("pick", phrase("cup"), af=[("leftmost", 2)])])
+    assert prog.primitives[0].anchor_free_items == (("leftmost", 2),)
+    prog = _reply_program(server, "pick the third blue block from your right",
+                          [prim("pick", phrase("block", attributes=attrs(color="blue")), af=[("rightmost", 3)],
+                                cue="robot")])
+    assert prog.to_json()["primitives"][0]["anchor_free"] == [{"relation": "rightmost", "rank": 3}]
+    prog = _reply_program(server, "pick the second closest cup to the plate",
+                          [prim("pick", phrase("cup"), [anchor("plate", "closest_to", rank=2)])])
+    assert prog.primitives[0].anchors[0].rank == 2
+    prog = _reply_program(server, "pick the cup that is not in the bowl",
+                          [prim("pick", phrase("cup"), [anchor("bowl", "in", negated=True)])])
+    assert prog.primitives[0].anchors[0].negated and prog.to_json()["primitives"][0]["anchors"][0]["negated"]
+    prog = _reply_program(server, "pick the bowl that is bigger than the plate",
+                          [prim("pick", phrase("bowl"), [anchor("plate", "larger_than")])])
+    assert prog.primitives[0].anchors[0].relation == "larger_than"
+    prog = _reply_program(server, "grab the bigger of the two bowls",
+                          [prim("pick", phrase("bowl"), af=[("largest", None)])])
+    assert prog.ok and not prog.unparsed and prog.primitives[0].anchor_free == ("largest",)
+    prog = _reply_program(server, "pick the last bowl", [prim("pick", phrase("bowl"), af=[("last", None)])])
+    assert prog.primitives[0].anchor_free == ("last",)
+
+
+def test_frame_conflict(server):
+    instr = "pick the cup from my left, from the robot's view"
+    prog = _reply_program(server, instr, [prim("pick", phrase("cup"), af=[("leftmost", None)], cue="user",
+                                               conflict=["user", "robot"])])
+    p = prog.primitives[0]
+    assert p.frame_conflict == ("user", "robot") and p.frame_cue == "unspecified"  # a conflict has no cue
+    assert prog.to_json()["primitives"][0]["frame_conflict"] == ["user", "robot"]
+    server.replies.append((200, completion(json.dumps({"primitives": [prim("pick", phrase("cup"), conflict=["user"])],
+                                                       "error": None, "unparsed": []}))))
+    with pytest.raises(LLMError) as e:
+        _parser(server).parse(instr)
+    assert e.value.field == "reply.content.primitives[0].frame_conflict"
+
+
+@pytest.mark.parametrize("mutate, field", [
+    (lambda p: p["anchors"][0].update(rank=2), "reply.content.primitives[0].anchors[0].rank"),
+    (lambda p: p["target"].update(count=1), "reply.content.primitives[0].target.count"),
+    (lambda p: p["anchors"][0].update(relation="closest_to", negated=True),
+     "reply.content.primitives[0].anchors[0].negated"),
+    (lambda p: p["anchor_free"].append({"relation": "middle", "rank": 2}),
+     "reply.content.primitives[0].anchor_free[0].rank"),
+    (lambda p: p["target"].update(part_of={"category": None, "attributes": attrs()}),
+     "reply.content.primitives[0].target.part_of.category"),
+])
+def test_inconsistent_new_constructs_name_the_field(server, mutate, field):
+    p = prim("pick", phrase("cup"), [anchor("plate", "near")])
+    mutate(p)
+    server.replies.append((200, completion(json.dumps({"primitives": [p], "error": None, "unparsed": []}))))
+    with pytest.raises(LLMError) as e:
+        _parser(server).parse("pick the cup near the plate")
+    assert e.value.field == field, e.value
+
+
+def test_unparsed_spans_are_validated_and_relocated(server):
+    instr = "Put the cup upside down on the rack"
+    good = {"text": "upside down", "start": 12, "end": 23}
+    prog = _reply_program(server, instr, [prim("pick", phrase("cup")),
+                                          prim("place", HELD, [anchor("rack", "on")], unparsed=[good])], [good])
+    assert [s.to_json() for s in prog.primitives[1].unparsed] == [good]
+    assert [s.to_json() for s in prog.unparsed] == [good]
+    # wrong offsets: the text is found again; the program-level list is the union
+    prog = _reply_program(server, instr, [prim("pick", phrase("cup")),
+                                          prim("place", HELD, [anchor("rack", "on")],
+                                               unparsed=[{"text": "upside down", "start": 3, "end": 9}])])
+    assert [s.to_json() for s in prog.primitives[1].unparsed] == [good]
+    assert [s.to_json() for s in prog.unparsed] == [good]
+    # offsets past the end, and a case difference
+    prog = _reply_program(server, instr, [prim("pick", phrase("cup")),
+                                          prim("place", HELD, [anchor("rack", "on")],
+                                               unparsed=[{"text": "UPSIDE down", "start": 90, "end": 101}])])
+    assert [s.to_json() for s in prog.unparsed] == [good]
+    # text that is not in the instruction
+    bad = prim("place", HELD, [anchor("rack", "on")], unparsed=[{"text": "sideways", "start": 12, "end": 20}])
+    server.replies.append((200, completion(json.dumps({"primitives": [prim("pick", phrase("cup")), bad],
+                                                       "error": None, "unparsed": []}))))
+    with pytest.raises(LLMError) as e:
+        _parser(server).parse(instr)
+    assert e.value.field == "reply.content.primitives[1].unparsed[0]" and "sideways" in e.value.reason
+    server.replies.append((200, completion(json.dumps({"primitives": [prim("pick", phrase("cup"))], "error": None,
+                                                       "unparsed": [{"text": " ", "start": 3, "end": 4}]}))))
+    with pytest.raises(LLMError) as e:
+        _parser(server).parse(instr)
+    assert e.value.field == "reply.content.unparsed[0].text"
+
+
+def test_coverage_guard_reports_words_the_model_dropped(server):
+    instr = "take the cup, not the red one"
+    dropped = [prim("pick", phrase("cup", attributes=attrs(color="red")))]  # the negation is lost
+    prog = _reply_program(server, instr, dropped)
+    assert [s.to_json() for s in prog.primitives[0].unparsed] == [{"text": "not", "start": 14, "end": 17}]
+    assert [s.text for s in prog.unparsed] == ["not"]
+    prog = _reply_program(server, instr, dropped, coverage_guard=False)
+    assert prog.unparsed == () and prog.primitives[0].unparsed == ()
+
+
+def test_schema_is_strict_mode_shaped():
+    """Every object in the schema lists all its properties as required and forbids others
+    (OpenAI strict structured outputs), and the new keys are present."""
+    def walk(node):
+        if isinstance(node, dict):
+            if node.get("type") == "object" and "properties" in node:
+                assert set(node["required"]) == set(node["properties"]) and node["additionalProperties"] is False
+            for v in node.values():
+                walk(v)
+        elif isinstance(node, list):
+            for v in node:
+                walk(v)
+    walk(PROGRAM_SCHEMA)
+    prim_props = PROGRAM_SCHEMA["properties"]["primitives"]["items"]["properties"]
+    assert {"unparsed", "frame_conflict"} <= set(prim_props)
+    phrase_props = prim_props["target"]["anyOf"][1]["properties"]
+    assert {"exclude", "other", "part", "part_of", "region", "count"} <= set(phrase_props)
+    anchor_alts = prim_props["anchors"]["items"]["anyOf"]
+    assert any(a["properties"].get("ref", {}).get("enum") == ["destination"] for a in anchor_alts)
+    assert {"negated", "rank"} <= set(anchor_alts[1]["properties"])
+    for word in ("unparsed", "exclude", "part_of", "region", "count", "destination", "frame_conflict", "rank",
+                 "larger_than", "negated"):
+        assert word in SYSTEM_PROMPT

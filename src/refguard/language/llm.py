@@ -2,9 +2,15 @@
 
 The paper uses GPT-4o as a structured parser; this module asks any endpoint that speaks
 the OpenAI ``POST {base}/chat/completions`` protocol for the same program structure,
-through a JSON schema (``response_format = {"type": "json_schema", ...}``), then
-validates the reply twice: against the schema (:func:`validate_schema`), and through
-:meth:`Program.from_json` (relations, ``relates`` indices, between pairs).
+through a JSON schema (``response_format = {"type": "json_schema", ...}``) that carries
+every construct of the program schema (``unparsed`` spans, ``exclude``, ``other``,
+``part`` / ``part_of``, ``region``, ``count``, ``{"ref": "destination"}`` anchors,
+``negated`` / ``rank`` on anchors, ranks on anchor-free constraints, the comparative
+relations, ``frame_conflict``), then validates the reply: against the schema
+(:func:`validate_schema`), each span against the instruction text (:func:`locate_span`),
+and through :meth:`Program.from_json` (relations, ``relates`` indices, between pairs,
+ranks). Content words the model neither represents nor reports are added as
+``unparsed`` spans (the coverage guard, :mod:`refguard.language.coverage`).
 
 Configuration comes from the environment (:meth:`LLMConfig.from_env`):
 
@@ -37,7 +43,7 @@ from dataclasses import dataclass, field
 from typing import Any, Mapping
 
 from ..errors import ConfigError, QueryError, RefguardError
-from .query import ANCHOR_FREE, CONSTRAINTS, FRAME_CUES, RELATIONS, PrimitiveQuery, Program
+from .query import ANCHOR_FREE, CONSTRAINTS, FRAME_CUES, REGIONS, RELATIONS, PrimitiveQuery, Program, Span
 
 log = logging.getLogger(__name__)
 
@@ -60,61 +66,124 @@ class LLMError(RefguardError):
 # ----------------------------------------------------------------------------------------
 
 _NULLABLE_STR = {"type": ["string", "null"]}
-_ATTRS = {"type": "object",
-          "properties": {"color": _NULLABLE_STR, "size": _NULLABLE_STR, "material": _NULLABLE_STR},
-          "required": ["color", "size", "material"], "additionalProperties": False}
-_OBJECT = {"type": "object", "properties": {"category": {"type": "string"}, "attributes": _ATTRS},
+#: Attribute keys the LLM may fill (null when unsaid); the same keys the offline parser uses.
+ATTRIBUTE_KEYS = ("color", "size", "material", "state", "shape", "pattern")
+_ATTRS = {"type": "object", "properties": {k: _NULLABLE_STR for k in ATTRIBUTE_KEYS},
+          "required": list(ATTRIBUTE_KEYS), "additionalProperties": False}
+#: A description without further structure: an ``exclude`` entry (category may be null:
+#: "not the red one") or a ``part_of`` parent.
+_SIMPLE = {"type": "object", "properties": {"category": _NULLABLE_STR, "attributes": _ATTRS},
            "required": ["category", "attributes"], "additionalProperties": False}
+_COUNT = {"anyOf": [{"type": "integer"}, {"type": "string", "enum": ["all"]}, {"type": "null"}]}
+_PHRASE_PROPS = {"category": {"type": "string"}, "attributes": _ATTRS,
+                 "exclude": {"type": "array", "items": _SIMPLE},
+                 "other": {"type": "boolean"},
+                 "part": _NULLABLE_STR,
+                 "part_of": {"anyOf": [_SIMPLE, {"type": "null"}]},
+                 "region": {"anyOf": [{"type": "string", "enum": list(REGIONS)}, {"type": "null"}]},
+                 "count": _COUNT}
+_OBJECT = {"type": "object", "properties": _PHRASE_PROPS, "required": list(_PHRASE_PROPS),
+           "additionalProperties": False}
 _HELD = {"type": "object", "properties": {"ref": {"type": "string", "enum": ["held"]}},
          "required": ["ref"], "additionalProperties": False}
-_ANCHOR = {"type": "object",
-           "properties": {"category": {"type": "string"}, "attributes": _ATTRS,
-                          "relation": {"type": "string", "enum": list(RELATIONS)},
-                          "relates": {"anyOf": [{"type": "string", "enum": ["target"]}, {"type": "integer"}]}},
-           "required": ["category", "attributes", "relation", "relates"], "additionalProperties": False}
+_RELATION_PROPS = {"relation": {"type": "string", "enum": list(RELATIONS)},
+                   "relates": {"anyOf": [{"type": "string", "enum": ["target"]}, {"type": "integer"}]},
+                   "negated": {"type": "boolean"},
+                   "rank": {"type": ["integer", "null"]}}
+_ANCHOR = {"type": "object", "properties": {**_PHRASE_PROPS, **_RELATION_PROPS},
+           "required": list(_PHRASE_PROPS) + list(_RELATION_PROPS), "additionalProperties": False}
+#: An anchor that is the previous place primitive's destination ("... and the pudding to its right").
+_DEST_ANCHOR = {"type": "object",
+                "properties": {"ref": {"type": "string", "enum": ["destination"]}, **_RELATION_PROPS},
+                "required": ["ref"] + list(_RELATION_PROPS), "additionalProperties": False}
+_SPAN = {"type": "object",
+         "properties": {"text": {"type": "string"}, "start": {"type": "integer"}, "end": {"type": "integer"}},
+         "required": ["text", "start", "end"], "additionalProperties": False}
 _PRIMITIVE = {"type": "object",
               "properties": {"action": {"type": "string", "enum": ["pick", "place"]},
                              "target": {"anyOf": [_HELD, _OBJECT]},
-                             "anchors": {"type": "array", "items": _ANCHOR},
+                             "anchors": {"type": "array", "items": {"anyOf": [_DEST_ANCHOR, _ANCHOR]}},
                              "anchor_free": {"type": "array", "items": {
                                  "type": "object",
-                                 "properties": {"relation": {"type": "string", "enum": list(ANCHOR_FREE)}},
-                                 "required": ["relation"], "additionalProperties": False}},
+                                 "properties": {"relation": {"type": "string", "enum": list(ANCHOR_FREE)},
+                                                "rank": {"type": ["integer", "null"]}},
+                                 "required": ["relation", "rank"], "additionalProperties": False}},
                              "frame_cue": {"type": "string", "enum": list(FRAME_CUES)},
+                             "frame_conflict": {"type": "array", "items": {
+                                 "type": "string", "enum": [c for c in FRAME_CUES if c != "unspecified"]}},
                              "constraints": {"type": "array",
-                                             "items": {"type": "string", "enum": list(CONSTRAINTS)}}},
-              "required": ["action", "target", "anchors", "anchor_free", "frame_cue", "constraints"],
+                                             "items": {"type": "string", "enum": list(CONSTRAINTS)}},
+                             "unparsed": {"type": "array", "items": _SPAN}},
+              "required": ["action", "target", "anchors", "anchor_free", "frame_cue", "frame_conflict",
+                           "constraints", "unparsed"],
               "additionalProperties": False}
-#: The JSON schema the endpoint is asked to follow (OpenAI strict-mode compatible).
+#: The JSON schema the endpoint is asked to follow (OpenAI strict-mode compatible: every
+#: key is required, unset values are null / false / empty lists).
 PROGRAM_SCHEMA: dict[str, Any] = {
     "type": "object",
-    "properties": {"primitives": {"type": "array", "items": _PRIMITIVE}, "error": _NULLABLE_STR},
-    "required": ["primitives", "error"], "additionalProperties": False}
+    "properties": {"primitives": {"type": "array", "items": _PRIMITIVE}, "error": _NULLABLE_STR,
+                   "unparsed": {"type": "array", "items": _SPAN}},
+    "required": ["primitives", "error", "unparsed"], "additionalProperties": False}
 
 SYSTEM_PROMPT = """You parse a robot manipulation instruction into a symbolic program. Do not ground \
-objects: only transcribe what the words say.
-Output JSON with "primitives" (ordered) and "error" (null, or why nothing could be parsed).
-Each primitive: action "pick" or "place"; target {"category", "attributes"} or {"ref": "held"} when a \
-pronoun ("it", "them") points at an object picked earlier; anchors (each with category, attributes, \
-relation, relates); anchor_free; frame_cue; constraints.
+objects: only transcribe what the words say, and never drop a word that matters.
+Output JSON with "primitives" (ordered), "error" (null, or why nothing could be parsed) and "unparsed".
+Each primitive: action "pick" or "place"; target (a phrase, or {"ref": "held"} when a pronoun or "the \
+grasped object" / "the one you are holding" points at the object in the gripper); anchors; anchor_free; \
+frame_cue; frame_conflict; constraints; unparsed.
+A phrase has every key: category, attributes, exclude, other, part, part_of, region, count (null / false / \
+[] when unsaid).
 Rules:
-- category: singular lower-case head noun ("the small red peppers" -> "pepper" with color red, size small); \
-keep compound nouns ("bell pepper", "cutting board").
-- attributes: color, size (small/medium/large), material (metal, plastic, wood, glass, ...), null if unsaid.
-- relations: near, next_to, closest_to, farthest_from, on, in, under, left_of, right_of, in_front_of, \
-behind, between (two anchors, both "between"). "out of"/"from" a container -> in.
-- relates: "target", or the index of the anchor it qualifies ("into the bowl near the cup": bowl in -> \
-target, cup near -> 0).
-- a place primitive's first anchor is the destination ("put X on the plate" -> plate, relation on).
-- "pick X and put it in Y" -> pick X, then place {"ref": "held"} in Y. "Place X next to Y" (no pronoun) \
--> one place primitive with target X.
-- anchor_free: leftmost, rightmost, frontmost, backmost, middle, center ("the cup on my left" -> leftmost \
-with frame_cue user; "closest to me" -> frontmost, user).
+- category: the noun phrase as said, lower case, singular head, without determiners, colour / size / \
+material words, ordinals or relations: "alphabet soup", "cream cheese box", "pepper shaker", "bell pepper", \
+"moka pot", "bbq sauce", "wine bottle". Name modifiers stay in the category ("pepper shaker" is not a pepper).
+- attributes: color ("the yellow and white mug" -> "yellow and white"), size (small/medium/large), material \
+(metal, plastic, wood, glass, ...: "wooden" -> wood), state ("ripe"), shape, pattern; null if unsaid.
+- exclude: descriptions the referent must NOT fit: "the cup, not the red one" -> target cup, exclude \
+[{"category": null, "attributes": {color red}}]; "any cup except the blue one"; "the fruit that isn't a lemon" \
+-> exclude [{"category": "lemon"}]. other: true for "the other cup".
+- part / part_of: "the top drawer of the wooden cabinet" -> category "drawer", part "top drawer", part_of \
+{"category": "cabinet", attributes material wood}; "the back compartment" -> category "compartment", part \
+"back compartment"; "the stove's front burner" -> category "burner", part "front burner", part_of stove.
+- region: a table region (category "table"): center, left, right, front, back, front_left, front_right, \
+back_left, back_right. "the table center" / "the middle of the table" -> center; "the left side of the \
+table" -> left. "the back corner" (no side said) -> report "corner" in unparsed.
+- count: plural referents only: "both moka pots" -> 2, "the two bowls" -> 2, "all the red blocks" -> "all". \
+"put all the red blocks in the bowl" -> pick {block, red, count "all"}, then place {"ref": "held"} in bowl.
+- relations: near, next_to, closest_to, farthest_from, on, in, under, between (two anchors, both \
+"between"), left_of, right_of, in_front_of, behind, larger_than, smaller_than, taller_than, shorter_than \
+("the bowl that is bigger than the plate"). "out of"/"from" a container -> in.
+- anchor keys: the phrase keys plus relation, relates ("target", or the index of the anchor it qualifies: \
+"into the bowl near the cup": bowl in -> target, cup near -> 0), negated (true for "the cup that is not in \
+the bowl"), rank (k-th closest / farthest, only with closest_to / farthest_from: "the second closest cup to \
+the plate" -> closest_to rank 2; else null). An anchor {"ref": "destination", relation, relates, negated, \
+rank} is the previous place primitive's destination: "put the mug on the plate and the pudding to its \
+right" -> ..., pick pudding, place {"ref": "held"} right_of {"ref": "destination"}.
+- a place primitive's first anchor is the destination ("put X on the plate" -> plate, relation on). As a \
+source or destination a region is an anchor with relation "on" ("pick the bowl from the table center").
+- "pick X and put it in Y" -> pick X, then place {"ref": "held"} in Y. "put X in Y" (X not held) -> pick X, \
+place {"ref": "held"} in Y. Coordination is expanded: "put the soup and the cream cheese in the basket" -> \
+pick soup, place in basket, pick cream cheese, place in basket.
+- verbs: pick / lift / grab / take / get / fetch / bring / hand me / pick up -> pick; put / place / set / \
+drop / move / slide / stack -> place. "go to the red block and pick it up" -> one pick of the red block.
+- anchor_free: {"relation", "rank"} with relation leftmost, rightmost, frontmost, backmost, middle, center, \
+largest, smallest, tallest, shortest, first, last; rank k for the k-th (null = 1). "the second cup from the \
+left" -> leftmost rank 2; "the third blue block from your right" -> rightmost rank 3, frame_cue robot; "the \
+third closest yellow block" -> frontmost rank 3; "closest to you" -> frontmost, robot; "closest to me" -> \
+frontmost, user; "the last bowl" -> last; "the first cup" -> first; "the middle bowl" -> middle; "the bigger \
+of the two bowls" -> largest (the word "two" needs nothing else).
 - frame_cue: robot ("from the robot's perspective", "your left"), user ("my left", "from my view", \
 "from where I'm standing"), camera ("from the camera view", "in the image"), else unspecified. A cue \
-stated once applies to every primitive.
+stated once applies to every primitive. Contradictory cues in one phrase ("from my left, from the robot's \
+view") -> frame_cue "unspecified" and frame_conflict ["user", "robot"] in order of mention; else [].
 - constraints: pick -> ["graspable"]; place in -> ["containment"]; place on -> ["support"]; other place \
 -> ["placeable"].
+- unparsed: every content word you cannot represent (an unknown modifier, "corner" without a side, "upside \
+down", "halfway", an unknown verb) as {"text", "start", "end"}: the exact substring of the instruction and \
+its character offsets (end exclusive). Put it on the primitive of the clause it falls in, and list every \
+span again in the top-level "unparsed" (plus words outside any primitive). Politeness, fillers and manner \
+words ("please", "could you", "carefully", "for me", "now", "then", "thanks") are not reported. When in \
+doubt, report.
 - If there is no action or no target, return "primitives": [] and an error such as "no action verb found"."""
 
 
@@ -133,20 +202,41 @@ def _is_type(value: Any, t: str) -> bool:
     return isinstance(value, _TYPES[t])
 
 
+def _shape_fits(value: Any, schema: Mapping[str, Any]) -> bool:
+    """True when ``value`` has the outer shape of ``schema``: its type, and for an object
+    all required keys and no unexpected ones (the values themselves may still be wrong)."""
+    types = schema.get("type")
+    if types is not None:
+        types = [types] if isinstance(types, str) else list(types)
+        if not any(_is_type(value, t) for t in types):
+            return False
+    if isinstance(value, dict) and "properties" in schema:
+        if not set(schema.get("required", ())) <= set(value):
+            return False
+        if schema.get("additionalProperties") is False and not set(value) <= set(schema["properties"]):
+            return False
+    return True
+
+
 def validate_schema(value: Any, schema: Mapping[str, Any], where: str = "reply") -> None:
     """Raise :class:`LLMError` at the first place ``value`` breaks ``schema``.
 
     Supports ``type`` (one or a list), ``enum``, ``properties``, ``required``,
-    ``additionalProperties: false``, ``items`` and ``anyOf``."""
+    ``additionalProperties: false``, ``items`` and ``anyOf`` (when the value has the keys
+    of exactly one alternative, that alternative's error is the one reported)."""
     if "anyOf" in schema:
-        errors = []
+        errors: list[LLMError] = []
         for sub in schema["anyOf"]:
             try:
                 validate_schema(value, sub, where)
                 return
             except LLMError as e:
-                errors.append(e.reason)
-        raise LLMError(where, "matches none of the allowed shapes (" + "; ".join(errors) + ")")
+                errors.append(e)
+        meant = [e for sub, e in zip(schema["anyOf"], errors) if _shape_fits(value, sub)]
+        if len(meant) == 1:
+            raise meant[0]  # the one shape the value has the keys of, and where it breaks it
+        raise LLMError(where, "matches none of the allowed shapes ("
+                       + "; ".join(f"{e.field}: {e.reason}" for e in errors) + ")")
     types = schema.get("type")
     if types is not None:
         types = [types] if isinstance(types, str) else list(types)
@@ -178,14 +268,16 @@ def validate_schema(value: Any, schema: Mapping[str, Any], where: str = "reply")
 @dataclass(frozen=True)
 class LLMConfig:
     """Endpoint settings. ``timeout_s`` (default 30 s) bounds each HTTP request;
-    ``temperature`` (default 0) and ``max_tokens`` (default 1500) go into the request."""
+    ``temperature`` (default 0) and ``max_tokens`` (default 3000) go into the request;
+    ``coverage_guard`` (default True): see :func:`program_from_reply`."""
 
     base_url: str
     model: str = DEFAULT_MODEL
     api_key: str | None = field(default=None, repr=False)
     timeout_s: float = 30.0
     temperature: float = 0.0
-    max_tokens: int = 1500
+    max_tokens: int = 3000
+    coverage_guard: bool = True
 
     def __post_init__(self):
         if not isinstance(self.base_url, str) or not self.base_url.startswith(("http://", "https://")):
@@ -239,8 +331,48 @@ def _constraints(p: PrimitiveQuery) -> tuple[str, ...]:
     return ("containment",) if rel == "in" else ("support",) if rel == "on" else ("placeable",)
 
 
-def program_from_reply(instruction: str, reply: Any) -> Program:
-    """Validate a decoded chat-completions response and turn it into a Program."""
+def locate_span(instruction: str, span: Any, where: str) -> dict[str, Any]:
+    """Check one ``{"text", "start", "end"}`` span against the instruction.
+
+    Kept when ``0 <= start <= end <= len(instruction)`` and ``instruction[start:end] ==
+    text``. Otherwise the text is re-located: the occurrence of ``text`` in the instruction
+    (exact, else case-insensitive) whose start is nearest the given ``start``. A span whose
+    text does not occur raises :class:`LLMError` naming ``where``."""
+    text, start, end = span["text"], span["start"], span["end"]
+    if not isinstance(text, str) or not text.strip():
+        raise LLMError(f"{where}.text", "expected the non-empty substring of the instruction")
+    if 0 <= start <= end <= len(instruction) and instruction[start:end] == text:
+        return {"text": text, "start": start, "end": end}
+    for hay, needle in ((instruction, text), (instruction.lower(), text.lower())):
+        hits, k = [], hay.find(needle)
+        while k >= 0:
+            hits.append(k)
+            k = hay.find(needle, k + 1)
+        if hits:
+            s0 = min(hits, key=lambda h: (abs(h - start), h))
+            log.debug("%s: span %r re-located from %d to %d", where, text, start, s0)
+            return {"text": instruction[s0:s0 + len(text)], "start": s0, "end": s0 + len(text)}
+    raise LLMError(where, f"span text {text!r} does not occur in the instruction (offsets {start}-{end})")
+
+
+def _sorted_spans(spans) -> tuple[Span, ...]:
+    return tuple(sorted(set(spans), key=lambda x: (x.start, x.end, x.text)))
+
+
+def program_from_reply(instruction: str, reply: Any, *, coverage_guard: bool = True) -> Program:
+    """Validate a decoded chat-completions response and turn it into a Program.
+
+    Checks, in order: the response envelope; the content is JSON; the JSON schema
+    (:data:`PROGRAM_SCHEMA`); every ``unparsed`` span against the instruction
+    (:func:`locate_span`); the program's own consistency (:meth:`Program.from_json`).
+    Then constraints are recomputed from action and destination, a ``frame_conflict``
+    forces ``frame_cue`` "unspecified", and the program-level ``unparsed`` becomes the
+    union of its own and the primitives' spans.
+
+    ``coverage_guard`` (keyword-only, default True): content words the program neither
+    represents nor reports (:func:`refguard.language.coverage.check`) are added as spans
+    to every primitive and to the program, so a word the model dropped makes the
+    primitives clarify instead of executing. Raises :class:`LLMError` naming the field."""
     if not isinstance(reply, dict):
         raise LLMError("reply", "expected a JSON object")
     choices = reply.get("choices")
@@ -259,16 +391,44 @@ def program_from_reply(instruction: str, reply: Any) -> Program:
     except json.JSONDecodeError as e:
         raise LLMError("reply.content", f"not valid JSON ({e.msg} at position {e.pos})") from None
     validate_schema(data, PROGRAM_SCHEMA, "reply.content")
+    data = dict(data)
+    data["unparsed"] = [locate_span(instruction, sp, f"reply.content.unparsed[{k}]")
+                        for k, sp in enumerate(data["unparsed"])]
+    prims = []
+    for i, p in enumerate(data["primitives"]):
+        p = dict(p)
+        p["unparsed"] = [locate_span(instruction, sp, f"reply.content.primitives[{i}].unparsed[{k}]")
+                         for k, sp in enumerate(p["unparsed"])]
+        if p["frame_conflict"]:
+            if len(set(p["frame_conflict"])) < 2:
+                raise LLMError(f"reply.content.primitives[{i}].frame_conflict",
+                               "needs at least two different cues, or [] when the cues agree")
+            p["frame_cue"] = "unspecified"
+        prims.append(p)
+    data["primitives"] = prims
     try:
         prog = Program.from_json({"instruction": instruction, **data})
     except QueryError as e:
         raise LLMError(f"reply.content.{e.field}", e.reason) from None
-    prims = tuple(PrimitiveQuery(p.action, p.target, p.anchors, p.anchor_free, p.frame_cue, _constraints(p))
-                  for p in prog.primitives)
+    from dataclasses import replace
+
+    prims_q = tuple(replace(p, constraints=_constraints(p)) for p in prog.primitives)
     error = data.get("error")
-    if not prims and not error:
+    if not prims_q and not error:
         error = "the LLM returned no primitives"
-    return Program(instruction, prims, error if not prims else None)
+    spans = list(prog.unparsed) + [s for p in prims_q for s in p.unparsed]
+    out = Program(instruction, prims_q, error if not prims_q else None, _sorted_spans(spans))
+    if coverage_guard and prims_q:
+        from .coverage import check
+
+        rep = check(instruction, out)
+        if rep.lost:
+            lost = tuple(Span(instruction[s:e], s, e) for _, s, e in rep.lost)
+            log.info("LLM program leaves %s unrepresented: reported as unparsed",
+                     ", ".join(repr(x.text) for x in lost))
+            prims_q = tuple(replace(p, unparsed=_sorted_spans(p.unparsed + lost)) for p in prims_q)
+            out = Program(instruction, prims_q, None, _sorted_spans(spans + list(lost)))
+    return out
 
 
 class LLMParser:
@@ -289,7 +449,7 @@ class LLMParser:
         if not instruction.strip():
             return Program(instruction, (), "empty instruction")
         reply = self._post(request_body(self.config, instruction))
-        return program_from_reply(instruction, reply)
+        return program_from_reply(instruction, reply, coverage_guard=self.config.coverage_guard)
 
     def _post(self, body: dict[str, Any]) -> Any:
         cfg = self.config
@@ -321,5 +481,5 @@ class LLMParser:
             raise LLMError("reply", f"{cfg.url} did not return JSON") from None
 
 
-__all__ = ["LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "program_from_reply",
-           "request_body", "validate_schema"]
+__all__ = ["LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "locate_span",
+           "program_from_reply", "request_body", "validate_schema"]
