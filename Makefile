@@ -7,12 +7,12 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 export MUJOCO_GL ?= egl
 
-.PHONY: demo test test-all bench venv clean
+.PHONY: demo test test-all bench serve venv clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[sim,dev,ray,rerun]'
+	$(PY) -m pip install --quiet -e '.[sim,dev,ray,rerun,serve]'
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -28,6 +28,9 @@ test-all: $(STAMP)
 
 bench: $(STAMP)
 	$(VENV)/bin/refguard bench perf
+
+serve: $(STAMP)
+	$(VENV)/bin/refguard serve
 
 clean:
 	rm -rf $(VENV) out .pytest_cache

@@ -248,6 +248,7 @@ def build_parser() -> argparse.ArgumentParser:
     _optional("refguard.sim.cli", "add_sim_commands", sub)
     _optional("refguard.runtime.cli", "add_run_command", sub)
     _optional("refguard.eval.cli", "add_eval_commands", sub)
+    _optional("refguard.serve.cli", "add_serve_command", sub)
     return p
 
 
