@@ -112,3 +112,30 @@ def test_console_script_end_to_end(tmp_path):
 def test_module_main(capsys):
     assert main(["--json", "pick the cup"]) == 0
     assert json.loads(capsys.readouterr().out)["primitives"][0]["action"] == "pick"
+
+
+def test_readable_view_shows_new_constructs_and_unparsed_spans():
+    from refguard.language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program, Span
+
+    instr = "put all the red blocks upside down in the top drawer of the wooden cabinet"
+    sp = Span("upside down", 23, 34)
+    pick = PrimitiveQuery("pick", ObjectPhrase("block", (("color", "red"),), count="all",
+                                               exclude=(ObjectPhrase(None, (("color", "blue"),)),)),
+                          (AnchorPhrase(ObjectPhrase("plate"), "closest_to", rank=2),
+                           AnchorPhrase(ObjectPhrase("bowl"), "in", negated=True)),
+                          ("leftmost",), "unspecified", ("graspable",), (3,), (sp,), ("user", "robot"))
+    drawer = ObjectPhrase("drawer", part="top drawer", part_of=ObjectPhrase("cabinet", (("material", "wood"),)))
+    place = PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(drawer, "in"),
+                                                              AnchorPhrase(ObjectPhrase(ref="destination"), "near")),
+                           constraints=("containment",))
+    extra = Span("zz", 0, 2)
+    out = format_program(Program(instr, (pick, place), None, (sp, extra)))
+    for piece in ("all red block, not blue", "2nd closest to plate", "not in bowl", "leftmost (rank 3: 3rd)",
+                  "frame: conflict between user and robot", "unparsed: 'upside down' (23-34)",
+                  "in top drawer of the wood cabinet", "near the previous destination", "it (held object)",
+                  "  unparsed: 'zz' (0-2)"):
+        assert piece in out, (piece, out)
+    assert out.count("'upside down'") == 1  # a primitive's span is not listed again
+    other = PrimitiveQuery("pick", ObjectPhrase("cup", other=True), (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),))
+    assert "other cup" in format_program(Program("x", (other,))) and "table region back left" in format_program(
+        Program("x", (other,)))

@@ -8,7 +8,10 @@
   line, in order. A line that is not valid JSON, or has no string ``instruction``, gives
   an error object for that line and processing continues. The exit status is 0 unless
   the file itself cannot be read (then a message on stderr and status 2).
-- Without ``--json`` a readable view is printed instead.
+- Without ``--json`` a readable view is printed instead (:func:`format_program`): every
+  construct of the program (exclusions, "other", parts, regions, counts, negated and
+  ranked anchors, ranked anchor-free constraints, frame conflicts) and the ``unparsed``
+  spans with their offsets.
 - ``--parser llm`` uses the OpenAI-compatible endpoint of :mod:`refguard.language.llm`.
 """
 
@@ -20,33 +23,92 @@ import sys
 from typing import Any, Sequence, TextIO
 
 from ..errors import RefguardError
-from .query import Program
+from .query import ObjectPhrase, Program
 
 EXIT_OK, EXIT_UNPARSED, EXIT_USAGE = 0, 1, 2
 
 
+_ORD = {1: "1st", 2: "2nd", 3: "3rd"}
+
+
+def _ordinal(k: int) -> str:
+    return _ORD.get(k, f"{k}th") if not 10 < k % 100 < 14 else f"{k}th"
+
+
+def _attr_words(ph: ObjectPhrase) -> list[str]:
+    order = ("size", "color", "material")
+    d = dict(ph.attributes)
+    return [d[k] for k in order if k in d] + [v for k, v in ph.attributes if k not in order]
+
+
+def format_phrase(ph: ObjectPhrase) -> str:
+    """A readable description of a phrase with every construct it carries:
+    ``all red block``, ``other cup``, ``cup, not red``, ``top drawer of the wood cabinet``,
+    ``table region center``, ``it (held object)``, ``the previous destination``."""
+    if ph.is_held_ref:
+        return "it (held object)"
+    if ph.is_destination_ref:
+        return "the previous destination"
+    if ph.is_region:
+        return f"{ph.category or 'table'} region {ph.region.replace('_', ' ')}"
+    words = []
+    if ph.count is not None:
+        words.append("all" if ph.count == "all" else str(ph.count))
+    if ph.other:
+        words.append("other")
+    words += _attr_words(ph)
+    words.append(ph.part or ph.category or "(any)")
+    text = " ".join(words)
+    if ph.part is not None and ph.category and ph.category not in ph.part:
+        text += f" [{ph.category}]"
+    if ph.part_of is not None:
+        text += f" of the {format_phrase(ph.part_of)}"
+    for e in ph.exclude:
+        text += ", not " + (" ".join(_attr_words(e) + ([e.category] if e.category else [])) or "(any)")
+    return text
+
+
+def _spans(spans) -> str:
+    return ", ".join(f"'{s.text}' ({s.start}-{s.end})" for s in spans)
+
+
 def format_program(program: Program) -> str:
-    """A readable, indented view of a program."""
+    """A readable, indented view of a program: per primitive the action and target, then
+    its anchors (``not`` for a negated one, the rank of a superlative), anchor-free
+    constraints with their ranks, the frame cue or the conflicting cues, constraints and
+    the unparsed words; words outside any primitive are listed last."""
     lines = [program.instruction]
     if program.error:
         lines.append(f"  error: {program.error}")
+    inside = set()
     for k, p in enumerate(program.primitives, 1):
-        held = "  (held object)" if p.target.is_held_ref else ""
-        lines.append(f"  {k}. {p.action:<5} {p.target.describe()}{held}")
+        lines.append(f"  {k}. {p.action:<5} {format_phrase(p.target)}")
         for j, a in enumerate(p.anchors):
             rel = a.relation.replace("_", " ")
+            if a.rank != 1:
+                rel = f"{_ordinal(a.rank)} {rel}"
+            if a.negated:
+                rel = f"not {rel}"
             of = "" if a.relates == "target" else f"   (qualifies anchor {a.relates})"
-            lines.append(f"       [{j}] {rel} {a.phrase.describe()}{of}")
-        for r in p.anchor_free:
-            lines.append(f"       {r}")
-        if p.frame_cue != "unspecified":
+            lines.append(f"       [{j}] {rel} {format_phrase(a.phrase)}{of}")
+        for r, n in p.anchor_free_items:
+            lines.append(f"       {r}" + (f" (rank {n}: {_ordinal(n)})" if n != 1 else ""))
+        if p.frame_conflict:
+            lines.append(f"       frame: conflict between {' and '.join(p.frame_conflict)} (to clarify)")
+        elif p.frame_cue != "unspecified":
             lines.append(f"       frame: {p.frame_cue}")
         lines.append(f"       constraints: {', '.join(p.constraints) or '-'}")
+        if p.unparsed:
+            lines.append(f"       unparsed: {_spans(p.unparsed)}  (will not execute)")
+            inside.update(p.unparsed)
+    rest = [s for s in program.unparsed if s not in inside]
+    if rest:
+        lines.append(f"  unparsed: {_spans(rest)}")
     return "\n".join(lines)
 
 
 def _error_object(error: str, instruction: Any = None) -> dict[str, Any]:
-    return {"instruction": instruction, "primitives": [], "error": error}
+    return {"instruction": instruction, "primitives": [], "error": error, "unparsed": []}
 
 
 def _parse_one(instruction: str, parser: str) -> Program:
