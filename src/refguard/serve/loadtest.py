@@ -1,10 +1,11 @@
 """A bounded loopback load test of ``POST /v1/ground``, checked against the CLI.
 
-``python -m refguard.serve.loadtest [--requests 2000] [--threads 8]`` starts the service
-in-process on a free 127.0.0.1 port, computes the expected JSON of every case once with
+``python -m refguard.serve.loadtest [--requests 2000] [--threads 8]`` starts ``refguard
+serve`` in a subprocess on a free 127.0.0.1 port, computes the expected JSON of every case once with
 ``refguard ground --batch FILE --json`` (a subprocess: the CLI itself), then sends
 ``requests`` ground requests round-robin over the cases from ``threads`` client threads
-(one keep-alive connection each) and reports throughput and latency percentiles. A
+(one keep-alive connection each; every case is sent once untimed first, to warm up)
+and reports throughput and latency percentiles. A
 response counts as an error when its status is not 200 or its JSON differs from the CLI's.
 Latency percentiles are nearest-rank over all requests.
 """
@@ -98,6 +99,9 @@ def run_load(url: str, cases: Sequence[dict[str, Any]], expected: Sequence[dict[
     errs = [0] * threads
     bad = [0] * threads
     start = threading.Barrier(threads + 1)
+    for k, b in enumerate(bodies):  # warm-up, untimed: imports, lexicon, caches
+        client.request_raw("POST", "/v1/ground", b)
+    client.close()
 
     def worker(w: int) -> None:
         start.wait()
@@ -129,9 +133,47 @@ def run_load(url: str, cases: Sequence[dict[str, Any]], expected: Sequence[dict[
                       percentile(ms, 0.50), percentile(ms, 0.99), ms[-1] if ms else float("nan"))
 
 
+class ServerProcess:
+    """``refguard serve`` in a subprocess on a free 127.0.0.1 port (its own interpreter, so
+    the client threads do not share its GIL); stopped with SIGTERM."""
+
+    def __init__(self, *args: str):
+        from .app import free_port
+        self.port = free_port()
+        self.url = f"http://127.0.0.1:{self.port}"
+        self.args = args
+        self.proc: subprocess.Popen | None = None
+
+    def __enter__(self) -> "ServerProcess":
+        from ..client import Client
+        self.proc = subprocess.Popen([sys.executable, "-m", "refguard.cli", "serve", "--port", str(self.port),
+                                      *self.args], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        c = Client(self.url, timeout=5)
+        t0 = time.monotonic()
+        while True:
+            try:
+                c.health()
+                break
+            except ConnectionError:
+                if self.proc.poll() is not None or time.monotonic() - t0 > 60:
+                    self.__exit__()
+                    raise RuntimeError(f"refguard serve did not start on {self.url}") from None
+                time.sleep(0.1)
+        c.close()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self.proc is not None and self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.communicate(timeout=30)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.communicate()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    from .app import ThreadedServer, default_scenes_dir
-    from .core import ServeConfig
+    from .app import default_scenes_dir
     ap = argparse.ArgumentParser(prog="python -m refguard.serve.loadtest", description=__doc__.split("\n\n")[0])
     ap.add_argument("--requests", type=int, default=2000)
     ap.add_argument("--threads", type=int, default=8)
@@ -143,10 +185,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     cases = default_cases(scenes)
     expected = cli_expected(cases)
-    with ThreadedServer(ServeConfig(port=0)) as srv:
+    with ServerProcess() as srv:
         report = run_load(srv.url, cases, expected, requests=args.requests, threads=args.threads)
+    try:
+        load = "load average %.1f %.1f %.1f" % os.getloadavg()
+    except OSError:
+        load = "load average unknown"
     print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}; {len(cases)} distinct cases")
+          f"Python {platform.python_version()}, {load}; {len(cases)} distinct cases, server in a subprocess")
     print(report.line())
     return 0 if report.errors == 0 and report.mismatches == 0 else 1
 

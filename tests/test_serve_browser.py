@@ -1,0 +1,145 @@
+"""The page at / in headless Chromium (Debian's ``chromium`` + ``chromium-driver``, driven
+with selenium): load an example scene, type an ambiguous instruction, see the question,
+click an option, see the execute decision; a screenshot goes to the test's tmp folder
+(the question, then the execute decision; the question's copy goes to
+docs/img/serve_page.png when REFGUARD_UPDATE_SCREENSHOT=1).
+
+Chromium is installed by this test's setup when it is missing and we are root with
+apt-get (``apt-get update && apt-get install -y chromium chromium-driver``, once, under a
+file lock so parallel workers do not race); the test skips, saying why, only where that
+is impossible (not root, no apt-get, or the install failed).
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("fastapi", reason="the serve extra (fastapi, uvicorn) is not installed")
+webdriver = pytest.importorskip("selenium.webdriver", reason="selenium (dev extra) is not installed")
+
+from refguard.serve import ServeConfig  # noqa: E402
+from refguard.serve.app import ThreadedServer  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _binaries() -> tuple[str | None, str | None]:
+    return shutil.which("chromium"), shutil.which("chromedriver")
+
+
+def ensure_chromium() -> tuple[str, str]:
+    """Paths of chromium and chromedriver, installing Debian's packages when root."""
+    browser, driver = _binaries()
+    if browser and driver:
+        return browser, driver
+    if not hasattr(os, "geteuid") or os.geteuid() != 0:
+        pytest.skip("Chromium is not installed and this user cannot install it: run "
+                    "`apt-get install chromium chromium-driver` as root")
+    if shutil.which("apt-get") is None:
+        pytest.skip("Chromium is not installed and there is no apt-get to install it with")
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    with open("/tmp/refguard-chromium-install.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # one xdist worker installs, the other waits
+        browser, driver = _binaries()
+        if not (browser and driver):
+            for cmd in (["apt-get", "update", "-qq"],
+                        ["apt-get", "install", "-y", "-qq", "--no-install-recommends", "chromium",
+                         "chromium-driver"]):
+                r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=1200)
+                if r.returncode != 0:
+                    pytest.skip(f"Chromium could not be installed: `{' '.join(cmd)}` failed: "
+                                f"{(r.stderr or r.stdout).strip()[-300:]}")
+        browser, driver = _binaries()
+    if not (browser and driver):
+        pytest.skip("Chromium could not be installed (apt-get finished but chromium / chromedriver are missing)")
+    return browser, driver
+
+
+@pytest.fixture(scope="module")
+def browser():
+    path, driver_path = ensure_chromium()
+    from selenium.webdriver.chrome.service import Service
+    opts = webdriver.ChromeOptions()
+    opts.binary_location = path
+    for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+              "--window-size=1500,1000", "--no-first-run", "--disable-extensions"):
+        opts.add_argument(a)
+    drv = webdriver.Chrome(service=Service(executable_path=driver_path), options=opts)
+    drv.set_page_load_timeout(60)
+    yield drv
+    drv.quit()
+
+
+@pytest.fixture(scope="module")
+def server():
+    with ThreadedServer(ServeConfig(port=0)) as srv:
+        yield srv
+
+
+def test_page_clarify_then_execute(browser, server, tmp_path):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as EC
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+    wait = WebDriverWait(browser, 30)
+    browser.get(server.url + "/")
+    wait.until(lambda d: d.execute_script("return document.body.dataset.ready") == "1")
+    assert not browser.find_element(By.ID, "error").text
+    Select(browser.find_element(By.ID, "scene-select")).select_by_value("eggplants_frames")
+    wait.until(lambda d: d.find_element(By.ID, "scene-select").get_attribute("data-loaded") == "eggplants_frames")
+    # the top-down plot draws every object of the scene
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#topdown-svg polygon")) == 4
+    box = browser.find_element(By.ID, "instruction")
+    box.clear()
+    box.send_keys("pick the eggplant left of the can")
+    browser.find_element(By.ID, "ground-btn").click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "clarify"))
+    question = browser.find_element(By.ID, "question").text
+    assert question.startswith("Which eggplant") and "robot's view" in question
+    options = browser.find_elements(By.CSS_SELECTOR, "#options .option-btn")
+    assert [o.text for o in options] == ["1. from the robot's view", "2. from the camera's view"]
+    wait.until(lambda d: d.execute_script(
+        "const i = document.querySelector('#views img'); return !!i && i.complete && i.naturalWidth > 0"))
+    asked = tmp_path / "serve_page_question.png"
+    assert browser.save_screenshot(str(asked)) and asked.stat().st_size > 10_000
+    options[0].click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "execute"))
+    assert "eggplant_1" in browser.find_element(By.ID, "reason").text
+    assert browser.find_element(By.ID, "question-box").get_attribute("hidden") is not None
+    # the camera view (overlay code) loaded, and the history shows the loop
+    wait.until(lambda d: d.execute_script(
+        "const i = document.querySelector('#views img'); return !!i && i.complete && i.naturalWidth > 0"))
+    wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#history li")) == 2)
+    hist = [li.text for li in browser.find_elements(By.CSS_SELECTOR, "#history li")]
+    assert hist[0].endswith("create -> clarify") and hist[1].endswith("answer option 1 -> execute")
+    shot = tmp_path / "serve_page.png"
+    assert browser.save_screenshot(str(shot)) and shot.stat().st_size > 10_000
+    if os.environ.get("REFGUARD_UPDATE_SCREENSHOT") == "1":
+        dest = ROOT / "docs" / "img" / "serve_page.png"
+        dest.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(asked, dest)  # the README shows the question being asked
+
+
+def test_page_free_text_reply(browser, server):
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+    from selenium.webdriver.support import expected_conditions as EC
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+    wait = WebDriverWait(browser, 30)
+    browser.get(server.url + "/")
+    wait.until(lambda d: d.execute_script("return document.body.dataset.ready") == "1")
+    Select(browser.find_element(By.ID, "scene-select")).select_by_value("eggplants_frames")
+    wait.until(lambda d: d.find_element(By.ID, "scene-select").get_attribute("data-loaded") == "eggplants_frames")
+    browser.find_element(By.ID, "instruction").send_keys("pick the eggplant left of the can" + Keys.ENTER)
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "clarify"))
+    browser.find_element(By.ID, "reply").send_keys("hmm")
+    browser.find_element(By.ID, "reply-btn").click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "notice"), "did not understand"))
+    browser.find_element(By.ID, "reply").send_keys("from the camera's view" + Keys.ENTER)
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "execute"))
+    assert "eggplant_2" in browser.find_element(By.ID, "reason").text
