@@ -96,7 +96,7 @@ I("from where I'm standing, pick the cup in front of the bowl",
 sec("dev", "frame-conflict", "crowd")
 I("pick the cup on my left, from the robot's view", pick(O("cup"), af=["leftmost"], conflict=["user", "robot"]),
   scene=S(*row("cup", 2)), out=["defer"])
-I("take the mug to your left as I see it", pick(O("mug"), af=["leftmost"], conflict=["robot", "user"]),
+I("take the mug to your left, from my point of view", pick(O("mug"), af=["leftmost"], conflict=["robot", "user"]),
   scene=S(*row("mug", 2)), out=["defer"])
 I("from the camera's view, grab the block on your right", pick(O("block"), af=["rightmost"], conflict=["camera", "robot"]))
 I("grab the apple on my right from your perspective", pick(O("apple"), af=["rightmost"], conflict=["user", "robot"]),

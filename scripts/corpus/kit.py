@@ -212,6 +212,8 @@ def o(oid: str, x: float, y: float, color: str | None = None, *, cat: str | None
     for k in ("material", "shape"):
         if k in kw:
             d["attributes"][k] = kw.pop(k)
+    if "size_attr" in kw:  # the detector's size word ("large"), not the box extents
+        d["attributes"]["size"] = kw.pop("size_attr")
     if category in SUPPORTS and "receptacle" not in kw:
         d["receptacle"] = True
     d.update(kw)
