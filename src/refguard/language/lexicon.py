@@ -361,6 +361,8 @@ for _poss, _frame in (("my/our", "user"), ("the+user+'s/the+human+'s/user+'s/hum
                      (f"seen from/through {_poss} {_VIEW}", _frame),
                      (f"looking from {_poss} {_VIEW}", _frame)]
 CUE_PATTERNS += [
+    ("using/with/by your left and right", "robot"), ("using/with/by my left and right", "user"),
+    ("using/with/by the robot+'s left and right", "robot"), ("your left and right", "robot"),
     ("from where i/we am/are/was/is standing/sitting/looking", "user"),
     ("from where i/we stand/sit/look/am/are", "user"),
     ("as i/we see/view it/this/them/things", "user"), ("the way i/we see/view it/this/them", "user"),
@@ -395,8 +397,7 @@ PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "sna
 PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
-               "release", "store", "put+away", "pile", "stash", "stow", "drag", "nudge", "shove", "push", "dunk",
-               "dip", "go", "belong", "fit", "reposition", "replace", "center", "centre", "nest", "perch")
+               "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit", "reposition", "replace", "center", "centre", "nest", "perch")
 WANT_VERBS = ("need", "want", "require")
 PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
@@ -483,9 +484,8 @@ FILLER_PHRASES = (
     "there are", "i see", "you see", "see", "who", "to be", "the robot", "robot", "again please", "if you please",
     "so that it is", "so that it 's", "so it is", "such that it is", "so that they are", "so they are",
     "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
-    "upside down", "right side up", "the right way up", "standing up", "lying down", "on its side",
     "needs to", "need to", "has to", "have to", "ought to", "is to", "are to", "supposed to",
-    "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
+    "yeah", "yes", "yep", "looking at it", "looking at this", "looking at the table", "looking at them", "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
     "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
     "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
     "the right one is", "the one i mean is", "the one i want is",
@@ -500,9 +500,30 @@ SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards",
                "at the end", "in the end", "and also", "as well as", "plus", "meanwhile", "and second",
                "and third")
 DETERMINERS = ("the", "a", "an", "some", "any", "each", "every", "all", "both", "my", "your", "his", "her",
-               "their", "our", "its", "that", "this", "these", "those", "another", "other", "said", "same")
+               "their", "our", "its", "that", "this", "these", "those", "another", "other", "said", "same", "whichever")
+#: Phrases naming the object in the gripper ({"ref": "held"}).
+HELD_PHRASES = tuple(f"{d} {a} {n}" for d in ("the", "that") for a in ("grasped", "held", "picked", "gripped",
+                                                                      "lifted", "carried")
+                     for n in ("object", "item", "thing", "one")) + tuple(
+    f"{w} you {v}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever")
+    for v in ("are holding", "have", "are carrying", "have in your hand", "have in the gripper",
+              "are holding now", "just picked up", "just picked", "picked up", "grabbed", "picked")) + tuple(
+    f"{w} {p} {g}" for w in ("the one", "the object", "the item", "the thing", "whatever is", "what is")
+    for p in ("in your", "in the") for g in ("gripper", "hand", "hands", "grip", "grasp"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
-            "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they")
+            "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they") \
+    + HELD_PHRASES
+#: Modifiers the program cannot carry: tagged as one unit and reported as unparsed.
+UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing up", "lying down",
+                   "on its side", "halfway", "half way", "sideways", "diagonally", "tilted", "rotated",
+                   "vertically", "horizontally", "at an angle")
+#: Object parts a scene may declare ("the top drawer", "the back compartment").
+PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
+              "section", "slot", "tier", "level", "bin", "cubby")
+#: Names whose first word is also a colour word: one noun, not a colour + noun.
+NAME_COMPOUNDS = ("cream cheese", "orange juice", "red wine", "white wine", "green tea", "black tea",
+                  "black pepper", "white bread", "brown sugar", "brown bread", "white board", "red bull",
+                  "green beans", "black beans", "white chocolate")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",
@@ -542,6 +563,9 @@ SHADES = ("light", "dark", "bright", "pale", "deep", "pastel", "vivid", "neon", 
 SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
                  "surface", "scene", "picture", "image", "screen", "frame", "view", "area", "workbench", "bench",
                  "space", "row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile")
+#: The work surface whose regions can be named ("the table center", "the left side of the table").
+TABLE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
+               "surface", "workbench")
 #: Words that end a noun phrase and are otherwise ignored.
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",

@@ -50,14 +50,14 @@ from __future__ import annotations
 import logging
 import re
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Iterable
 
 from ..errors import QueryError
 from . import lexicon as V
 from .lexicon import Lexicon, load_lexicon
-from .query import DIRECTIONAL, AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program
+from .query import DIRECTIONAL, RANKED, SUPERLATIVE, AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program, Span
 
 log = logging.getLogger(__name__)
 
@@ -69,6 +69,7 @@ CUE, REL, SEQ, VERB, PRON = "cue", "rel", "seq", "verb", "pron"
 FILLER, MARKER, PARTICLE = "filler", "marker", "particle"
 DET, ADJ, AF, NOUN, ONE, OF, WITH, AND = "det", "adj", "af", "noun", "one", "of", "with", "and"
 PUNCT, ME, NUM, ORD, WORD, THAT, STOP, SHADE = "punct", "me", "num", "ord", "word", "that", "stop", "shade"
+POSS, ITS, UNREP = "poss", "its", "unrep"
 
 _MODIFIER_KINDS = (DET, ADJ, NUM, ORD, SHADE)
 #: Past forms of the action verbs (filled when the tables are built).
@@ -84,6 +85,15 @@ class Token:
     kind: str
     text: str
     value: object = None
+    #: character offsets into the original instruction (-1 when built from bare words)
+    start: int = field(default=-1, compare=False)
+    end: int = field(default=-1, compare=False)
+    #: position in the tagged stream of one parse (-1 outside a parse)
+    idx: int = field(default=-1, compare=False)
+
+    def again(self, kind: str, value: object = None) -> "Token":
+        """The same stretch of text re-tagged as ``kind``."""
+        return Token(kind, self.text, value, self.start, self.end, self.idx)
 
 
 _DIR_WORDS = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "rear": "backmost",
@@ -103,33 +113,70 @@ _CONTRACTIONS = {
     "gotta": "got to", "gonna": "going to", "pls": "please", "plz": "please", "u": "you", "ur": "your",
     "thx": "thanks", "thats": "that is", "whats": "what is", "theres": "there is", "heres": "here is",
     "dont": "do not", "cant": "can not", "isnt": "is not", "arent": "are not", "doesnt": "does not",
-    "didnt": "did not", "youre": "you are", "ive": "i have", "itll": "it will", "youll": "you will",
+    "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick", "ive": "i have", "itll": "it will", "youll": "you will",
 }
-_TOKEN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:]")
-_MOST_RE = re.compile(r"\b(left|right|front|back|rear|center|centre|fore)[\s-]+most\b")
+_TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:&]")
+_MOST_HEADS = ("left", "right", "front", "back", "rear", "center", "centre", "fore")
 _WORD_CHARS = re.compile(r"^[a-z]+$")
 
 
 def normalise(text: str) -> list[str]:
     """Lower-cased word and punctuation tokens with contractions expanded and possessive
     ``'s`` split off ("robot's" -> ``robot 's``)."""
-    t = unicodedata.normalize("NFKC", text).lower()
-    t = t.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'")
-    t = _MOST_RE.sub(lambda m: m.group(1) + "most", t)
-    t = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", t)
-    t = re.sub(r"\s[-\u2013\u2014]+\s|[\u2013\u2014]", " , ", t)  # a dash between words breaks the clause
-    t = t.replace("&", " and ").replace("/", " ").replace("+", " ")
-    out: list[str] = []
-    for w in _TOKEN_RE.findall(t):
-        if w in _CONTRACTIONS:
-            out.extend(_CONTRACTIONS[w].split())
-        elif w.endswith("'s"):
-            out.extend((w[:-2], "'s"))
-        elif "'" in w:
-            out.append(w.split("'", 1)[0])
+    return [w for w, _, _ in normalise_spans(text)]
+
+
+def normalise_spans(text: str) -> list[tuple[str, int, int]]:
+    """:func:`normalise` with each word's ``(start, end)`` character offsets into the
+    original ``text``. Every rewrite keeps the offsets: a contraction's words share its
+    span ("don't" -> ``do``, ``not`` both on "don't"), a possessive splits its word's span
+    ("robot's" -> ``robot`` + ``'s``), "left most" joins into one ``leftmost`` over both
+    words, a typo correction (done later) keeps the span of the typed word."""
+    # character-level normalisation with an origin index per output character
+    chars: list[str] = []
+    origin: list[int] = []
+    for i, ch in enumerate(text):
+        if ord(ch) > 127:  # "café" -> "cafe", "ｃｕｐ" -> "cup"
+            n = "".join(c for c in unicodedata.normalize("NFKD", ch) if not unicodedata.combining(c)).lower()
         else:
-            out.append(w)
-    return [w for w in out if w]
+            n = ch.lower()
+        for c in n:
+            chars.append(c)
+            origin.append(i)
+    s = "".join(chars)
+    trans = {"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",", "\u2014": ","}
+    s = "".join(trans.get(c, c) for c in s)
+    s = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", s)
+    s = re.sub(r"(?<=\s)-+(?=\s)", lambda m: "," * len(m.group(0)), s)  # a dash between words breaks the clause
+
+    def span(a: int, b: int) -> tuple[int, int]:
+        return (origin[a], origin[b - 1] + 1) if b > a else (origin[a], origin[a])
+
+    raw: list[tuple[str, int, int]] = []
+    for m in _TOKEN_SPAN_RE.finditer(s):
+        w = m.group(0)
+        a, b = span(m.start(), m.end())
+        if w == "&":
+            raw.append(("and", a, b))
+        elif w in _CONTRACTIONS:
+            raw.extend((x, a, b) for x in _CONTRACTIONS[w].split())
+        elif w.endswith("'s") and len(w) > 2:
+            raw.append((w[:-2], a, origin[m.end() - 3] + 1))
+            raw.append(("'s", origin[m.end() - 2], b))
+        elif "'" in w:
+            head = w.split("'", 1)[0]
+            if head:
+                raw.append((head, a, origin[m.start() + len(head) - 1] + 1))
+        else:
+            raw.append((w, a, b))
+    out: list[tuple[str, int, int]] = []
+    for w, a, b in raw:  # "left most" / "left-most" -> "leftmost"
+        if w == "most" and out and out[-1][0] in _MOST_HEADS:
+            pw, pa, _ = out.pop()
+            out.append((pw + "most", pa, b))
+        else:
+            out.append((w, a, b))
+    return [t for t in out if t[0]]
 
 
 # ----------------------------------------------------------------------------------------
@@ -175,8 +222,10 @@ def _tables() -> _Tables:
             add(words, Token(CUE, " ".join(words), cue))
     for pattern, spec in V.REL_PATTERNS:
         for words, frame in V.expand(pattern):
-            if frame == "its":  # "to its right": relative to a pronoun's referent, dropped
-                add(words, Token(FILLER, " ".join(words)))
+            if frame == "its":  # "to its right": beside the previous destination / referent
+                rel = spec.relation or _AF_TO_REL.get(spec.af or "")
+                if rel is not None:
+                    add(words, Token(ITS, " ".join(words), rel))
                 continue
             s = spec if frame is None or spec.frame else _with_frame(spec, frame)
             add(words, Token(AF if s.relation is None else REL, " ".join(words), s))
@@ -203,6 +252,10 @@ def _tables() -> _Tables:
                 add(w.split(), Token(ADJ, w, (key, v)))
     for p in V.FILLER_PHRASES:
         add(p.split(), Token(FILLER, p))
+    for p in V.UNREPRESENTABLE:
+        add(p.split(), Token(UNREP, p))
+    for p in V.NAME_COMPOUNDS:
+        add(p.split(), Token(NOUN, p, p))
     for p in V.REL_MARKERS:
         add(p.split(), Token(MARKER, p))
     for p in V.PARTICLES:
@@ -381,15 +434,25 @@ def _correct(word: str, tables: _Tables) -> str:
 # Tagging
 # ----------------------------------------------------------------------------------------
 
-def tag(words: list[str], tables: _Tables | None = None) -> list[Token]:
-    """Longest-match phrase tagging followed by a context pass (see module docstring)."""
+def tag(words: list[str], tables: _Tables | None = None,
+        spans: list[tuple[int, int]] | None = None) -> list[Token]:
+    """Longest-match phrase tagging followed by a context pass (see module docstring).
+
+    ``spans`` (one ``(start, end)`` per word) gives each token the character offsets of
+    the words it covers; every token gets its position in the stream as ``idx``."""
     t = tables or _tables()
     toks: list[Token] = []
     i, n = 0, len(words)
+
+    def put(tok: Token, a: int, b: int) -> None:
+        if spans is not None:
+            tok = Token(tok.kind, tok.text, tok.value, spans[a][0], spans[b - 1][1])
+        toks.append(tok)
+
     while i < n:
         w = words[i]
         if w in ",;.!?:":
-            toks.append(Token(PUNCT, w))
+            put(Token(PUNCT, w), i, i + 1)
             i += 1
             continue
         hit = None
@@ -399,7 +462,10 @@ def tag(words: list[str], tables: _Tables | None = None) -> list[Token]:
             key = tuple(words[i:i + L])
             if key in t.phrases:
                 cand = t.phrases[key]
-                if cand.kind == AF and i + L < n and _noun_like(words[i + L], t):
+                if cand.kind == AF and i + L < n and (
+                        _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS
+                        or (words[i + L] in _DIR_WORDS and i + L + 1 < n
+                            and (words[i + L + 1] in _REGION_NOUNS or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
                 hit = (cand, L)
                 break
@@ -412,19 +478,20 @@ def tag(words: list[str], tables: _Tables | None = None) -> list[Token]:
             if wt.kind not in (NOUN, VERB, ADJ, AF, ORD, THAT, DET):
                 hit = (t.phrases[(w,)], 1)
         if hit is not None:
-            toks.append(hit[0])
+            put(hit[0], i, i + hit[1])
             i += hit[1]
             continue
         if w in t.words:
-            toks.append(t.words[w])
+            put(t.words[w], i, i + 1)
         elif w == "'s":
-            pass
+            put(Token(POSS, w), i, i + 1)
         elif w.isdigit():
-            toks.append(Token(NUM, w))
+            put(Token(NUM, w), i, i + 1)
         else:
-            toks.append(Token(WORD, w, t.lex.singular(w)))
+            put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    return _context(toks)
+    out = _context(toks)
+    return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
 def _noun_like(w: str, t: _Tables) -> bool:
@@ -446,18 +513,24 @@ def _context(toks: list[Token]) -> list[Token]:
         if tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
-            out.append(Token(MARKER, tok.text))  # "the cup placed on the plate": describes, not a command
+            out.append(tok.again(MARKER))  # "the cup placed on the plate": describes, not a command
+        elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
+                and prev.kind in (NOUN, WORD, DET, POSS):
+            out.append(tok.again(AF, "center"))  # "the table center"
         elif tok.kind == VERB and after_mod and " " not in tok.text:
-            out.append(Token(NOUN, tok.text, _tables().lex.singular(tok.text)))
+            out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
-            out.append(Token(ORD, tok.text))
+            out.append(tok.again(ORD))
+        elif tok.kind in (SEQ, ORD) and tok.text == "last" and prev is not None and (
+                prev.kind == ORD or (prev.kind == REL and prev.text == "to" and len(out) > 1 and out[-2].kind == ORD)):
+            out.append(tok.again(ORD))  # "second to last", "second last"
         elif tok.kind == ORD and tok.text in ("first", "next", "last") and not after_mod:
-            out.append(Token(SEQ, tok.text))
+            out.append(tok.again(SEQ))
         elif tok.kind == PARTICLE and tok.text == "back" and after_mod:
-            out.append(Token(AF, "back", "backmost"))
+            out.append(tok.again(AF, "backmost"))
         elif tok.kind == VERB and tok.text in ("go", "goes", "going", "fit", "fits", "belong", "belongs") and not (
                 nxt is not None and nxt.kind in (REL, PARTICLE)):
-            out.append(Token(FILLER, tok.text))  # "go and pick": not "the apple goes in the bowl"
+            out.append(tok.again(FILLER))  # "go and pick": not "the apple goes in the bowl"
         else:
             out.append(tok)
     return out
@@ -477,10 +550,41 @@ class _NP:
     one: bool = False
     generic: bool = False
     plural: bool = False
+    #: token positions this phrase represents once it is in the program (head words,
+    #: attribute words, ordinals...); ``af_idx``: those of its anchor-free words
+    idx: list[int] = field(default_factory=list)
+    af_idx: list[int] = field(default_factory=list)
+    #: ordinal: ``rank`` k ("the second cup"), ``from_end`` for "last" / "second to last"
+    rank: int | None = None
+    from_end: bool = False
+    rank_idx: list[int] = field(default_factory=list)
+    #: plural referent: int >= 2 or "all"
+    count: int | str | None = None
+    other: bool = False
+    part: str | None = None
+    part_of: "_NP | None" = None
+    region: str | None = None
+    #: descriptions the referent must not fit ("not the red one")
+    exclude: list["_NP"] = field(default_factory=list)
+    #: "held" ("the grasped object") / "destination" ("to its right")
+    ref: str | None = None
+    pron_text: str | None = None
+    #: a determiner was said ("the cup"): a bare unknown word ("blah") is no phrase on its own
+    det: bool = False
 
     @property
     def empty(self) -> bool:
-        return self.head is None and not self.pron and not self.one and not self.attrs and not self.af
+        return self.head is None and not self.pron and not self.one and not self.attrs and not self.af \
+            and self.ref is None and self.rank is None and not self.exclude
+
+    def all_idx(self) -> list[int]:
+        """Every token position the phrase stands for (with its parent / exclusions)."""
+        out = list(self.idx) + list(self.rank_idx)
+        if self.part_of is not None:
+            out += self.part_of.all_idx()
+        for e in self.exclude:
+            out += e.all_idx()
+        return out
 
 
 @dataclass
@@ -495,6 +599,10 @@ class _Link:
     #: Preceded by a relative marker ("the cup that is on the tray"): describes, never a
     #: destination of "I want the cup on the tray".
     marked: bool = False
+    #: token positions of the relation words (and a negation)
+    idx: list[int] = field(default_factory=list)
+    negated: bool = False
+    rank: int = 1
 
 
 @dataclass
@@ -508,6 +616,15 @@ class _Clause:
     cues: list[str] = field(default_factory=list)
     gapped_verb: Token | None = None
     starts_with_rel: bool = False
+    #: token positions represented whenever the clause yields a primitive (verb, frame
+    #: cues, clause-level anchor-free words)
+    idx: list[int] = field(default_factory=list)
+    #: a verbless clause opened by a negation ("..., not the red one")
+    negated: bool = False
+    #: a further description in a verbless instruction ("uh the second one. the cup")
+    fragment: bool = False
+    #: opened by an unknown word before a determiner ("blorp the banana")
+    unknown_verb: bool = False
 
     @property
     def text(self) -> str:
@@ -518,6 +635,52 @@ _NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON)
 #: A relation to the speaker ("closest to me") is an anchor-free constraint in the user frame.
 _SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
                    "in_front_of": "frontmost", "farthest_from": "backmost"}
+_ORDINAL_RANK = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
+                 "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+_NUMBER_VALUE = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+                 "ten": 10, "couple": 2}
+#: Size superlatives and comparatives ("the bigger of the two" = the biggest of them).
+_SIZE_SUPERLATIVE = {"biggest": "largest", "largest": "largest", "smallest": "smallest", "tiniest": "smallest",
+                     "littlest": "smallest", "tallest": "tallest", "shortest": "shortest", "highest": "tallest",
+                     "lowest": "shortest"}
+_SIZE_COMPARATIVE = {"bigger": "larger_than", "larger": "larger_than", "smaller": "smaller_than",
+                     "tinier": "smaller_than", "littler": "smaller_than", "taller": "taller_than",
+                     "shorter": "shorter_than", "higher": "taller_than", "lower": "shorter_than"}
+_COMPARATIVE_SUPERLATIVE = {"larger_than": "largest", "smaller_than": "smallest", "taller_than": "tallest",
+                            "shorter_than": "shortest"}
+#: Position words that name an object part ("the top drawer", "the back compartment").
+_PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centre", "front", "back", "rear",
+                   "left", "right", "inner", "outer", "first", "second", "third", "near", "far")
+#: Table regions by their words; "corner" alone is ambiguous (reported).
+_REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "left": "left", "right": "right",
+                 "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
+                 "frontmost": "front", "backmost": "back"}
+_REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+_NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
+
+
+def _phrase_like(np: _NP, lex: Lexicon) -> bool:
+    """Does a verbless ``np`` read as a referring phrase (a determiner, a modifier or a
+    lexicon noun), not a stray word ("blah")?"""
+    return bool(np.det or np.attrs or np.af or np.rank is not None or np.count or np.one or np.ref
+                or np.sup or np.exclude or (np.head and np.head.split()[-1] in lex.category_words))
+
+
+def _is_table(head: str | None) -> bool:
+    """The work surface itself ("the table", "the countertop"): its regions are phrases."""
+    return head is not None and (head in V.TABLE_NOUNS or head.split()[-1] in V.TABLE_NOUNS)
+
+
+def _region_name(words: list[str]) -> str | None:
+    """``["back", "left"]`` -> ``back_left``; None when the words name no region."""
+    vals = [_REGION_WORDS[w] for w in words if w in _REGION_WORDS]
+    if not vals:
+        return None
+    fb = next((v for v in vals if v in ("front", "back")), None)
+    lr = next((v for v in vals if v in ("left", "right")), None)
+    if fb and lr:
+        return f"{fb}_{lr}"
+    return fb or lr or "center"
 
 
 class _Chunker:
@@ -537,8 +700,15 @@ class _Chunker:
             self.i += 1
 
     # -- noun phrases ----------------------------------------------------------------------
-    def np(self) -> _NP | None:
-        """``[det] {modifier} head [of NP] [with ...]`` or a pronoun; None if nothing fits."""
+    def np(self, *, allow_of: bool = True) -> _NP | None:
+        """``[det] {modifier} head-words [of NP] [with ...]`` or a pronoun; None if nothing fits.
+
+        The category is the run of noun words as said, singular last word ("alphabet
+        soup", "cream cheese box"); colour / size / material words before it become
+        attributes, consecutive colours join ("yellow white" -> "yellow and white"); an
+        ordinal gives ``rank``; "both" / "all" / a number with a plural head give
+        ``count``; "other" / "another" set ``other``; position words before a part noun
+        make a ``part`` ("the top drawer"), "of NP" after it the ``part_of``."""
         start = self.i
         np = _NP()
         tok = self.peek()
@@ -546,7 +716,11 @@ class _Chunker:
             return None
         if tok.kind == PRON:
             self.i += 1
+            if tok.text in V.HELD_PHRASES:
+                np.ref = "held"
+                np.idx.append(tok.idx)
             np.pron = True
+            np.pron_text = tok.text
             return np
         if tok.kind == THAT:
             nxt = self.peek(1)
@@ -554,85 +728,209 @@ class _Chunker:
                 self.i += 1
                 np.pron = True
                 return np
+        head_toks: list[Token] = []  # the noun words of the category, in order
+        pos_toks: list[Token] = []   # position words that may name a part
         head_known = False
-        last_color_word: str | None = None
-        last_material_word: str | None = None
+        last_color: Token | None = None
+        last_material: Token | None = None
+        number: tuple[int, int] | None = None  # (value, token idx)
+        name: str | None = None  # "box of cereal" -> "cereal box"
+        partitive = False  # "the bigger of the two bowls": the number is the comparison set
+        quant: Token | None = None  # "both" / "all" / "every" / "each"
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k in (DET, THAT, NUM, SHADE, ORD):
-                if np.head is not None and k in (DET, THAT):
+                if head_toks and k in (DET, THAT):
                     break
-                if (k == NUM and tok.text not in ("one", "single")) or tok.text in ("both", "these", "those"):
+                np.det = np.det or k in (DET, THAT)
+                if k == NUM and head_toks:
+                    break
+                if k == NUM and (tok.text in _NUMBER_VALUE or tok.text.isdigit()):
+                    number = (int(tok.text) if tok.text.isdigit() else _NUMBER_VALUE[tok.text], tok.idx)
                     np.plural = True
+                elif k == NUM:
+                    np.idx.append(tok.idx)  # "a single cup"
+                elif tok.text in ("both", "all", "every", "each"):
+                    quant = tok  # a count only with a plural head ("both moka pots", not "both the soup and")
+                elif tok.text in ("other", "another"):
+                    np.other = True
+                    np.idx.append(tok.idx)
+                elif tok.text in ("these", "those"):
+                    np.plural = True
+                elif k == ORD:
+                    self._ordinal(np, tok)
+                elif k == SHADE:
+                    nxt = self.peek(1)
+                    if nxt is not None and nxt.kind == ADJ and nxt.value[0] == "color":
+                        np.idx.append(tok.idx)  # "dark blue": the shade refines the colour
                 self.i += 1
             elif k == ADJ:
-                if np.head is not None and head_known:
+                if head_toks and head_known:
                     break
-                if np.head is not None:  # "the akita black bowl": the unknown word was a modifier
-                    np.head = None
+                if tok.text in _SIZE_SUPERLATIVE:
+                    np.af.append(_SIZE_SUPERLATIVE[tok.text])
+                    np.af_idx.append(tok.idx)
+                    self.i += 1
+                    continue
+                if tok.text in _SIZE_COMPARATIVE:
+                    nxt = self.peek(1)
+                    if nxt is not None and nxt.kind == STOP and nxt.text == "than":
+                        break  # "bigger than the plate": a relation (read by the chain)
+                    np.af.append(_COMPARATIVE_SUPERLATIVE[_SIZE_COMPARATIVE[tok.text]])
+                    np.af_idx.append(tok.idx)  # "the bigger bowl": the bigger of them
+                    self.i += 1
+                    continue
+                if head_toks:  # "the akita black bowl": the unknown words were modifiers (reported)
+                    head_toks = []
                 key, val = tok.value
+                np.idx.append(tok.idx)
                 if key == "color":
-                    val = self._color_conj(val)
-                    last_color_word = tok.text
+                    prev = self.t[self.i - 1] if self.i > 0 else None
+                    if "color" in np.attrs and prev is not None and prev.kind == ADJ and prev.value[0] == "color":
+                        val = np.attrs["color"] + " and " + val  # "yellow white mug", "yellow-white mug"
+                    val = self._color_conj(val, np)
+                    last_color = tok
                 elif key == "material":
-                    last_material_word = tok.text
+                    last_material = tok
                 np.attrs[key] = val
                 self.i += 1
             elif k == AF:
-                if np.head is not None or np.one:
+                if head_toks or np.one:
+                    if head_toks and head_toks[-1].text in V.TABLE_NOUNS and self._region_after_head(np):
+                        continue  # "the table center"
                     break
                 if isinstance(tok.value, str):
                     np.af.append(tok.value)
+                    np.af_idx.append(tok.idx)
+                    pos_toks.append(tok)
                 elif " " not in tok.text and not tok.value.drops_object:
                     np.af.append(tok.value.af)  # "the leftmost cup"
+                    np.af_idx.append(tok.idx)
+                    pos_toks.append(tok)
                 else:
                     break  # "on the left": a chain phrase, not a modifier
                 self.i += 1
-            elif k == REL and np.head is None and tok.value.relation in ("closest_to", "farthest_from") \
+            elif k == REL and not head_toks and tok.value.relation in ("closest_to", "farthest_from") \
                     and " " not in tok.text:
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
+                np.af_idx.append(tok.idx)
                 self.i += 1
             elif k == NOUN:
-                np.head = tok.value
-                np.generic = tok.value == "object"
-                np.plural = np.plural or tok.text.split()[-1] != str(tok.value).split()[-1]
+                head_toks.append(tok)
                 head_known = True
                 self.i += 1
             elif k == WORD:
                 if head_known and tok.text.endswith("ly"):
                     break  # "the cup quickly": an adverb, not a compound head
-                head_known = False  # "toy car", "coffee machine": the last noun is the head
-                np.head = tok.value
-                np.plural = np.plural or tok.text != tok.value
+                if tok.text in _PART_POSITIONS and not head_toks:
+                    pos_toks.append(tok)  # "top" / "bottom": only inside a part name
+                    self.i += 1
+                    continue
+                head_known = False  # "toy car", "coffee machine": the noun words are the name
+                head_toks.append(tok)
                 self.i += 1
             elif k == ONE:
                 np.one = True
-                np.head = None
+                head_toks = []
+                np.idx.append(tok.idx)
                 self.i += 1
             elif k == OF:
-                if np.one or np.head in V.TRUE_QUANTITY or np.head is None:
+                nxt = self.peek(1)
+                if head_toks and head_toks[-1].text in _REGION_NOUNS and allow_of \
+                        and _region_name([t.text for t in pos_toks]) is not None:
+                    save = self.i
                     self.i += 1
-                    np.one = False
-                    np.head, head_known = None, False
-                    continue
-                if np.head in V.QUANTITY_NOUNS:  # "a box of cereal": keep box, drop the complement
-                    self.i += 1
-                    self.np()
+                    parent = self.np(allow_of=False)
+                    if parent is not None and _is_table(parent.head):
+                        np.part_of = parent  # "the left half of the table" (read as a region below)
+                    else:
+                        self.i = save
                     break
+                if not head_toks and (np.af or np.rank is not None or np.sup) and not np.one:
+                    self.i += 1  # "the second of the cups", "the biggest of the bowls"
+                    partitive = True
+                    continue
+                if np.one or not head_toks or head_toks[-1].value in V.TRUE_QUANTITY:
+                    self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
+                    np.one = False
+                    head_toks, head_known = [], False
+                    continue
+                if head_toks[-1].value in V.PART_NOUNS or (pos_toks and self._part_words(pos_toks)):
+                    if allow_of:
+                        self.i += 1
+                        parent = self.np(allow_of=False)
+                        if parent is not None and parent.head is not None:
+                            np.part_of = parent
+                        else:
+                            self.i -= 1
+                    break
+                if head_toks[-1].value in V.QUANTITY_NOUNS and allow_of and nxt is not None:
+                    save = self.i
+                    self.i += 1
+                    inner = self.np(allow_of=False)
+                    if inner is not None and inner.head is not None and not inner.one:
+                        # "a box of cereal" -> "cereal box"; the complement names the contents
+                        name = inner.head + " " + self._head_text(head_toks)
+                        np.idx += inner.idx
+                        for key, v in inner.attrs.items():
+                            np.attrs.setdefault(key, v)
+                        break
+                    self.i = save
+                break
+            elif k == POSS and head_toks:
+                # "the cabinet's middle drawer": a possessor that owns a part
+                save = self.i
+                self.i += 1
+                owned = self.np(allow_of=False)
+                if owned is not None and owned.head is not None and owned.head.split()[-1] in V.PART_NOUNS:
+                    parent = _NP(head=self._head_text(head_toks), attrs=dict(np.attrs),
+                                 idx=list(np.idx) + [t.idx for t in head_toks])
+                    owned.part_of = parent
+                    owned.part = owned.part or owned.head
+                    return owned
+                self.i = save + 1
+                if head_toks[-1].text in V.TABLE_NOUNS and self._region_after_head(np):
+                    continue  # "the table's center"
+                self.i = save
                 break
             else:
                 break
-        if np.head is not None and not head_known and last_color_word is not None and self.i - start >= 2 \
-                and last_color_word in self.lex.category_words and self.t[self.i - 1].kind == WORD \
-                and self.t[self.i - 2].text == last_color_word:
-            np.attrs.pop("color", None)  # "orange juice": a fruit word modifying an unknown noun
-        if np.head is None and not np.one:
+        # "orange juice": a colour word that is also a noun, directly before an unknown noun
+        if head_toks and not head_known and last_color is not None and head_toks[0].kind == WORD \
+                and last_color.text in self.lex.category_words and last_color.idx + 1 == head_toks[0].idx \
+                and " and " not in np.attrs.get("color", " and "):
+            np.attrs.pop("color", None)
+            np.idx.remove(last_color.idx)
+            head_toks.insert(0, last_color)
+        if not head_toks and not np.one:
             # "the orange" / "the glass": a colour or material word that is also a noun
-            for word, key in ((last_color_word, "color"), (last_material_word, "material")):
-                if word is not None and word in self.lex.category_words:
-                    np.head = self.lex.singular(word)
+            for word, key in ((last_color, "color"), (last_material, "material")):
+                if word is not None and word.text in self.lex.category_words and key in np.attrs \
+                        and " and " not in np.attrs[key]:
+                    head_toks = [word.again(NOUN, self.lex.singular(word.text))]
                     np.attrs.pop(key, None)
                     break
+        if head_toks:
+            np.head = name or self._head_text(head_toks)
+            np.generic = np.head == "object"
+            last = head_toks[-1]
+            np.plural = np.plural or last.text.split()[-1] != str(last.value).split()[-1]
+            np.idx += [t.idx for t in head_toks if t.idx >= 0]
+            self._part(np, pos_toks)
+            self._table_region(np, pos_toks, head_toks)
+        if number is not None:
+            if np.plural and (np.head is not None or np.one):
+                np.count = number[0] if number[0] >= 2 and not partitive else None
+                np.idx.append(number[1])
+        if quant is not None and (np.plural or quant.text in ("every", "each")) and (np.head or np.one) \
+                and np.count is None and not partitive:
+            np.count = 2 if quant.text == "both" else "all"
+            np.idx.append(quant.idx)
+        elif quant is not None and quant.text in ("all", "both") and not np.plural:
+            np.idx.append(quant.idx)  # "both the soup and the sauce": coordination (read by the clauses)
+        if partitive and np.count == 2:
+            np.count = None  # "the bigger of both bowls"
+
         if self.peek() is not None and self.peek().kind == WITH:
             self._skip_with()
         if np.empty:
@@ -640,20 +938,129 @@ class _Chunker:
             return None
         return np
 
-    def _color_conj(self, first: str) -> str:
+    def _head_text(self, head_toks: list[Token]) -> str:
+        words = [t.text for t in head_toks[:-1]] + [str(head_toks[-1].value)]
+        if len(words) > 1 and words[-1] == "object":
+            words[-1] = head_toks[-1].text  # "toy thing"
+        return " ".join(words)
+
+    def _ordinal(self, np: _NP, tok: Token) -> None:
+        """``first`` .. ``tenth`` -> rank; "last" -> rank 1 from the end; "second to
+        last" / "second last" -> rank 2 from the end."""
+        if tok.text in _ORDINAL_RANK:
+            nxt = self.peek(1)
+            if nxt is not None and nxt.text == "last" and np.rank is None:
+                np.rank, np.from_end = _ORDINAL_RANK[tok.text], True  # "second last"
+                np.rank_idx += [tok.idx, nxt.idx]
+                self.i += 1
+                return
+            if nxt is not None and nxt.kind == REL and nxt.text == "to" and self.peek(2) is not None \
+                    and self.peek(2).text == "last":
+                np.rank, np.from_end = _ORDINAL_RANK[tok.text], True  # "second to last"
+                np.rank_idx += [tok.idx, nxt.idx, self.peek(2).idx]
+                self.i += 2
+                return
+            np.rank = _ORDINAL_RANK[tok.text]
+            np.rank_idx.append(tok.idx)
+        elif tok.text == "last":
+            np.rank, np.from_end = 1, True
+            np.rank_idx.append(tok.idx)
+
+    def _part_words(self, pos_toks: list[Token]) -> bool:
+        return any(t.text in _PART_POSITIONS for t in pos_toks)
+
+    def _part(self, np: _NP, pos_toks: list[Token]) -> None:
+        """A head that is a part noun: position words before it join the part name and
+        leave ``af`` ("the top drawer" -> part "top drawer", category "drawer")."""
+        last = np.head.split()[-1] if np.head else None
+        if last not in V.PART_NOUNS:
+            return
+        pos = [t for t in pos_toks if t.text in _PART_POSITIONS]
+        if not pos and np.part_of is None:
+            return
+        for t in pos:
+            if t.idx in np.af_idx:
+                k = np.af_idx.index(t.idx)
+                np.af_idx.pop(k)
+                np.af.pop(k)
+            np.idx.append(t.idx)
+        np.part = " ".join([t.text for t in pos] + [np.head])
+        np.head = last
+
+    def _table_region(self, np: _NP, pos_toks: list[Token], head_toks: list[Token]) -> None:
+        """"the middle of the table", "the back left corner (of the table)", "the left half
+        of the table": a table region phrase (category ``table``). "corner" without both a
+        side and an end stays unrepresented ("the back corner" -> region back, "corner"
+        reported)."""
+        words = [t.text for t in pos_toks]
+        region = _region_name(words)
+        last = head_toks[-1].text if head_toks else None
+        if region is None or len(head_toks) != 1:
+            return
+        if _is_table(np.head):
+            pass  # "the middle of the table" (partitive "of" skipped)
+        elif last in _REGION_NOUNS and np.part_of is not None:
+            if not _is_table(np.part_of.head):
+                return
+            np.idx += np.part_of.all_idx()  # "the back left corner of the table"
+            np.part_of = None
+            if last == "corner" and "_" not in region:
+                np.idx.remove(head_toks[0].idx)
+        elif last in _REGION_NOUNS:
+            nxt, nxt2 = self.peek(), self.peek(1)
+            if nxt is not None and nxt.kind == OF:
+                save = self.i
+                self.i += 1
+                parent = self.np(allow_of=False)
+                if parent is None or not _is_table(parent.head):
+                    self.i = save
+                    return
+                np.idx += parent.idx
+            if last == "corner" and "_" not in region:
+                np.idx.remove(head_toks[0].idx)  # "the back corner": which back corner?
+        else:
+            return
+        for t in pos_toks:
+            if t.idx in np.af_idx:
+                k = np.af_idx.index(t.idx)
+                np.af_idx.pop(k)
+                np.af.pop(k)
+            if t.idx not in np.idx:
+                np.idx.append(t.idx)
+        np.head, np.region = "table", region
+
+    def _region_after_head(self, np: _NP) -> bool:
+        """"the table center", "the table's left side": region words after a surface noun."""
+        words: list[Token] = []
+        j = self.i
+        while j < len(self.t) and (self.t[j].kind == AF and isinstance(self.t[j].value, str)
+                                   or self.t[j].text in _REGION_NOUNS):
+            words.append(self.t[j])
+            j += 1
+        region = _region_name([t.text for t in words])
+        if region is None:
+            return False
+        np.region = region
+        np.idx += [t.idx for t in words if t.text != "corner" or "_" in region]
+        self.i = j
+        return True
+
+    def _color_conj(self, first: str, np: _NP) -> str:
         """``yellow and white`` stays one colour value."""
         vals = [first]
         while True:
             a, b = self.peek(1), self.peek(2)
             if a is not None and a.kind == AND and b is not None and b.kind == ADJ and b.value[0] == "color":
                 vals.append(b.value[1])
+                np.idx.append(b.idx)
                 self.i += 2
             else:
                 break
         return " and ".join(vals)
 
     def _skip_with(self) -> None:
-        """Skip a ``with ...`` phrase ("the mug with the red handle")."""
+        """Skip a ``with ...`` phrase ("the mug with the red handle"); its words are not
+        represented (they are reported as unparsed)."""
         self.i += 1
         while (tok := self.peek()) is not None and tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT):
             if tok.kind == AND and (self.peek(1) is None or self.peek(1).kind not in (ADJ, NOUN, WORD)):
@@ -661,28 +1068,78 @@ class _Chunker:
             self.i += 1
 
     # -- relation chains ------------------------------------------------------------------
-    def chain(self, links: list[_Link], af: list[str], cues: list[str]) -> None:
-        """``{[and] [marker] REL NP}*`` appended to ``links``; anchor-free phrases to ``af``."""
+    def chain(self, links: list[_Link], af: list[str], cues: list[str], owner: _NP | None = None,
+              used: list[int] | None = None) -> None:
+        """``{[and] [marker] [not] REL NP}*`` appended to ``links``; anchor-free phrases to
+        ``af``. ``owner`` (the phrase the chain describes) takes predicate adjectives ("the
+        cup that is red"), exclusions ("that is not red", "except the blue one", "that isn't
+        a lemon") and size comparatives ("bigger than the plate" is a link). ``used``
+        collects the positions of the words represented at clause level (anchor-free
+        words, frame-cue words)."""
+        used = used if used is not None else []
         conj = False
-        negated = False
+        neg: Token | None = None
         while (tok := self.peek()) is not None:
             k = tok.kind
-            if k == STOP and tok.text in ("not", "never", "no") and self._rel_ahead(1):
-                negated = True  # "the lemon that is not in the bowl": not representable, dropped
+            if k == STOP and tok.text in _NEGATIONS or (k == STOP and tok.text == "but" and self._neg_ahead(1)):
+                if tok.text == "but":
+                    self.i += 1
+                    continue
+                neg = tok  # the next relation / adjective / phrase is negated
                 self.i += 1
                 continue
-            if negated and k == REL:
+            if k == STOP and tok.text == "but" and owner is not None and self.peek(1) is not None \
+                    and self.peek(1).kind in (DET, ADJ, ONE, NOUN):
+                neg = tok  # "any block but the green one"
                 self.i += 1
-                self.skip(MARKER)
-                if tok.value.relation == "between":
-                    self.np()
-                    if self.peek() is not None and self.peek().kind == AND:
-                        self.i += 1
-                if self.np() is not None:
-                    log.debug("dropped the negated relation %r", tok.text)
-                negated = False
                 continue
-            if k in (MARKER, FILLER, PARTICLE, STOP, SHADE) or (k == THAT and self._rel_ahead(1)) \
+            if k == DET and tok.text == "other" and self.peek(1) is not None and self.peek(1).text == "than":
+                neg = tok  # "other than the red one"
+                owner_extra = self.peek(1).idx
+                if owner is not None:
+                    owner.idx.append(owner_extra)
+                self.i += 2
+                continue
+            if neg is not None and owner is not None and k in (ADJ, DET, NOUN, WORD, ONE, SHADE) \
+                    and not self._rel_ahead(0):
+                save = self.i
+                if k == ADJ and tok.text in _SIZE_COMPARATIVE:
+                    pass  # "not bigger than": handled as a negated relation below
+                else:
+                    ex = self.np()
+                    if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron:
+                        ex.idx.append(neg.idx)
+                        owner.exclude.append(ex)
+                        neg = None
+                        continue
+                    self.i = save
+            if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.peek(1) is not None \
+                    and self.peek(1).text == "than":
+                spec = V.RelSpec(relation=_SIZE_COMPARATIVE[tok.text])
+                self.i += 2
+                first = self.np()
+                if first is None or first.head is None and not first.one:
+                    continue
+                attach = "target" if not links else ("conj" if conj else "prev")
+                conj = False
+                link = _Link(spec.relation, [first], attach, spec, idx=[tok.idx, self._than_idx(tok)])
+                if neg is not None:
+                    link.negated = True
+                    link.idx.append(neg.idx)
+                    neg = None
+                links.append(link)
+                continue
+            if k == ADJ and owner is not None and self.i > 0 and self.t[self.i - 1].kind in (MARKER, STOP, THAT):
+                key, val = tok.value  # "the cup that is red": a predicate adjective
+                self.i += 1
+                if neg is not None:
+                    owner.exclude.append(_NP(attrs={key: val}, idx=[tok.idx, neg.idx]))
+                    neg = None
+                else:
+                    owner.attrs.setdefault(key, val)
+                    owner.idx.append(tok.idx)
+                continue
+            if k in (MARKER, FILLER, PARTICLE, STOP, SHADE, POSS, UNREP) or (k == THAT and self._rel_ahead(1)) \
                     or (k == DET and self._rel_ahead(1)) or k == ME:
                 self.i += 1
                 continue
@@ -695,26 +1152,35 @@ class _Chunker:
                 save = self.i
                 self.i += 1
                 extra = self.np()
-                if extra is not None and extra.head is not None and links[-1].relation != "between":
+                after = self.peek()
+                if extra is not None and extra.head is not None and links[-1].relation != "between" \
+                        and not (after is not None and after.kind in (PRON, DET) and not extra.attrs):
                     prev = links[-1]  # "near the lemon and the lime"
-                    links.append(_Link(prev.relation, [extra], "conj", prev.spec, marked=prev.marked))
+                    links.append(_Link(prev.relation, [extra], "conj", prev.spec, marked=prev.marked,
+                                       idx=list(prev.idx), negated=prev.negated))
                     continue
                 self.i = save
                 break
             if k == AF and isinstance(tok.value, str):
                 nxt = self.peek(1)
                 if tok.text in ("right", "just") and nxt is not None and nxt.kind in (REL, AF):
+                    used.append(tok.idx)
                     self.i += 1  # "right next to": intensifier
                     continue
                 af.append(tok.value)
+                used.append(tok.idx)
                 self.i += 1
+                continue
+            if k == ITS:  # "to its right": relative to the previous destination / referent
+                self.i += 1
+                attach = "target" if not links else ("conj" if conj else "prev")
+                conj = False
+                links.append(_Link(tok.value, [_NP(ref="destination", idx=[tok.idx])], attach,
+                                   V.RelSpec(relation=tok.value), idx=[tok.idx]))
                 continue
             if k == AF:  # anchor-free phrase (RelSpec)
                 spec: V.RelSpec = tok.value
                 self.i += 1
-                if spec.frame:
-                    cues.append(spec.frame)
-                af.append(spec.af)
                 if spec.drops_object:
                     save = self.i
                     first = self.np()
@@ -722,16 +1188,24 @@ class _Chunker:
                         self.i += 1
                         second = self.np()
                         if second is not None and first.head and second.head:
-                            af.pop()  # "in the middle of the bowl and the plate": between
+                            # "in the middle of the bowl and the plate": between
                             links.append(_Link("between", [first, second], "conj" if conj or links else "target",
-                                               V.RelSpec(relation="between")))
+                                               V.RelSpec(relation="between"), idx=[tok.idx]))
                             continue
                         self.i = save
                         first = self.np()
                     if first is None:
                         self.i = save
                     elif first.head is not None and not first.pron:
-                        self._region(first, links, conj)
+                        if _is_table(first.head):
+                            first.region = first.region or _region_name([spec.af])
+                            self._region(first, links, conj, [tok.idx], used)
+                            continue
+                        self._region(first, links, conj, [tok.idx], used)
+                if spec.frame:
+                    cues.append(spec.frame)
+                af.append(spec.af)
+                used.append(tok.idx)
                 continue
             if k == WITH:
                 self._skip_with()
@@ -741,63 +1215,112 @@ class _Chunker:
             spec = tok.value
             marked = self.i > 0 and self.t[self.i - 1].kind in (MARKER, THAT, STOP)
             self.i += 1
-            if spec.frame:
-                cues.append(spec.frame)
             attach = "target" if not links else ("conj" if conj else "prev")
             conj = False
             self.skip(MARKER)
             if self.peek() is not None and self.peek().kind == ME and spec.relation in _SELF_RELATIONS:
+                used += [tok.idx, self.peek().idx]
                 self.i += 1  # "(that is) closest to me": the viewer is the user
                 af.append(_SELF_RELATIONS[spec.relation])
                 cues.append("user")
                 continue
             first = self.np()
             if first is None:
+                if self.peek() is not None and self.peek().kind == AF and spec.source:
+                    used.append(tok.idx)  # "from your right": the anchor-free phrase follows
                 log.debug("relation %r without an object", tok.text)
                 continue
+            lidx = [tok.idx] + ([neg.idx] if neg is not None else [])
+            negated = neg is not None
+            neg = None
             if spec.relation == "between":
                 second = None
                 if self.peek() is not None and self.peek().kind == AND:
                     self.i += 1
                     second = self.np()
                 if second is None and first.plural and first.head is not None:
-                    links.append(_Link("between", [first, first], attach, spec))  # "between the two cups"
+                    if first.count == 2:
+                        first.count = None
+                    links.append(_Link("between", [first, first], attach, spec, idx=lidx))  # "between the two cups"
                 elif second is None or second.pron or first.pron:
-                    links.append(_Link("near", [first], attach, spec))
+                    links.append(_Link("near", [first], attach, spec, idx=[]))
                 else:
-                    links.append(_Link("between", [first, second], attach, spec))
+                    links.append(_Link("between", [first, second], attach, spec, idx=lidx))
+                self._frame(spec, cues, used, tok)
                 continue
             if first.pron and spec.relation not in (None, "between"):
-                links.append(_Link(self._resolve(spec, first), [first], attach, spec, marked=marked))
+                links.append(_Link(self._resolve(spec, first), [first], attach, spec, marked=marked, idx=lidx,
+                                   negated=negated))
+                self._frame(spec, cues, used, tok)
                 continue  # "next to it": resolved to the previous target when primitives are built
             if first.pron or (first.head is None and not first.one):
-                if first.af:
-                    af.extend(first.af)  # "the cup from the left"
+                if first.af and owner is not None and spec.source:
+                    owner.af.extend(first.af)  # "the second cup from the left": the target's end
+                    owner.af_idx.extend(first.af_idx + [tok.idx])
+                    self._frame(spec, cues, used, tok)
+                elif first.af:
+                    af.extend(first.af)  # "the cup on the left"
+                    used += first.af_idx + [tok.idx]
+                    self._frame(spec, cues, used, tok)
                 continue
             relation = self._resolve(spec, first)
+            if relation in DIRECTIONAL and _is_table(first.head) and not first.attrs:
+                # "on the left side of the table": the table's left region
+                first.region = first.region or {"left_of": "left", "right_of": "right", "in_front_of": "front",
+                                                 "behind": "back"}[relation]
+                self._region(first, links, conj, lidx, used)
+                self._frame(spec, cues, used, tok)
+                continue
             if relation in DIRECTIONAL and first.head in V.SURFACE_NOUNS and not first.attrs:
                 af.append({"left_of": "leftmost", "right_of": "rightmost", "in_front_of": "frontmost",
-                           "behind": "backmost"}[relation])
-                self._region(first, links, conj)
+                           "behind": "backmost"}[relation])  # "the left of the row" (the row is reported)
+                used.append(tok.idx)
+                self._frame(spec, cues, used, tok)
+                self._region(first, links, conj, [], used)
                 continue
-            links.append(_Link(relation, [first], attach, spec, marked=marked))
+            if _is_table(first.head) and first.region is not None and not spec.source:
+                relation = "on"  # "at the table center"
+            links.append(_Link(relation, [first], attach, spec, marked=marked, idx=lidx, negated=negated))
+            self._frame(spec, cues, used, tok)
 
-    def _region(self, np: _NP, links: list[_Link], conj: bool) -> None:
+    def _frame(self, spec: V.RelSpec, cues: list[str], used: list[int], tok: Token) -> None:
+        if spec.frame:
+            cues.append(spec.frame)
+
+    def _than_idx(self, tok: Token) -> int:
+        j = self.i - 1
+        while j >= 0 and self.t[j].text != "than":
+            j -= 1
+        return self.t[j].idx if j >= 0 else tok.idx
+
+    def _neg_ahead(self, k: int) -> bool:
+        tok = self.peek(k)
+        return tok is not None and tok.kind == STOP and tok.text in _NEGATIONS
+
+    def _region(self, np: _NP, links: list[_Link], conj: bool, idx: list[int], used: list[int]) -> None:
         """The object of a region phrase ("the left side of the table", "the middle of the
-        tray"): a surface link when it is the work surface, else an in/on/near anchor."""
+        tray"): a table region anchor (relation ``on``) when it is the work surface, else
+        an in/on/near anchor."""
         attach = "target" if not links else ("conj" if conj else "prev")
         by_kind = V.RelSpec(relation="on", by_kind=True)
-        if np.head in V.SURFACE_NOUNS:
+        if _is_table(np.head):
+            if np.region is None:
+                np.region = "center"
+            np.head = "table"
+            links.append(_Link("on", [np], attach, by_kind, idx=idx))
+        elif np.head in V.SURFACE_NOUNS:
             links.append(_Link("on", [np], attach, by_kind, surface=True))
         else:
-            links.append(_Link(self._resolve(V.RelSpec(relation="near", by_kind=True), np), [np], attach, by_kind))
+            links.append(_Link(self._resolve(V.RelSpec(relation="near", by_kind=True), np), [np], attach, by_kind,
+                               idx=idx))
+
 
     def _rel_ahead(self, k: int) -> bool:
         tok = self.peek(k)
         while tok is not None and tok.kind in (MARKER, DET, THAT):
             k += 1
             tok = self.peek(k)
-        return tok is not None and tok.kind in (REL, AF) and not (tok.kind == AF and tok.text in _DIR_WORDS
+        return tok is not None and tok.kind in (REL, AF, ITS) and not (tok.kind == AF and tok.text in _DIR_WORDS
                                                                   and tok.text not in ("right", "left"))
 
     def _resolve(self, spec: V.RelSpec, np: _NP) -> str:
@@ -835,6 +1358,9 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
 
     for k, tok in enumerate(toks):
         if tok.kind == PUNCT:
+            last_sig = next((t for t in reversed(cur) if t.kind != FILLER), None)
+            if tok.text == "," and last_sig is not None and last_sig.kind == DET:
+                continue  # "grab the, um, third mug": a hesitation, not a clause boundary
             flush("comma" if tok.text in ",:" else "stop")
             continue
         if tok.kind == SEQ:
@@ -851,6 +1377,11 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                 continue
             if nxt.kind in (VERB, SEQ):
                 flush("and")
+                continue
+            j = k + 1
+            if nxt.kind == WORD and has_verb and j + 1 < len(toks) and toks[j].kind == WORD \
+                    and toks[j + 1].kind in (PRON, DET, PARTICLE, THAT):
+                flush("and")  # "... and close it": an action verb the parser does not know
                 continue
             if prev is not None and prev.kind == ADJ and nxt.kind == ADJ:
                 cur.append(tok)  # "yellow and white"
@@ -885,47 +1416,57 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
 def _relation_after_np(toks: list[Token], k: int) -> bool:
     """Does the noun phrase starting at ``toks[k]`` run into a relation phrase?"""
     while k < len(toks) and toks[k].kind in (DET, ADJ, NOUN, WORD, ONE, NUM, SHADE, ORD, THAT) or (
+            k + 1 < len(toks) and toks[k].kind == AND and toks[k - 1].kind == ADJ and toks[k + 1].kind == ADJ) or (
             k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
         k += 1
     while k < len(toks) and toks[k].kind in (MARKER, FILLER):
         k += 1
-    return k < len(toks) and toks[k].kind in (REL, AF)
+    return k < len(toks) and toks[k].kind in (REL, AF, ITS)
 
 
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c = _Clause(toks=toks, boundary=boundary)
     body = [t for t in toks if t.kind != CUE]
     c.cues = [t.value for t in toks if t.kind == CUE]
+    c.idx = [t.idx for t in toks if t.kind == CUE]
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
-        ch.skip(FILLER, MARKER, STOP, AND, PARTICLE, ME)
+        while ch.peek() is not None and ch.peek().kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME):
+            if ch.peek().kind == STOP and ch.peek().text in _NEGATIONS:
+                c.negated = True  # "..., not the red one" / "except the blue one"
+                c.idx.append(ch.peek().idx)
+            ch.i += 1
         if ch.peek() is not None and ch.peek().kind == WORD and ch.peek(1) is not None \
-                and ch.peek(1).kind in (DET, THAT, PRON):
-            ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun
+                and ch.peek(1).kind in (DET, THAT, PRON, PARTICLE):
+            c.unknown_verb = True
+            ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
         c.starts_with_rel = first is not None and first.kind in (REL, AF)
         c.target = ch.np()
-        ch.chain(c.links, c.af, c.cues)
+        ch.chain(c.links, c.af, c.cues, c.target, c.idx)
         return c
     c.verb = body[v]
+    c.idx.append(body[v].idx)
     pre = _Chunker(body[:v], lex)
     pre.skip(FILLER, MARKER, STOP, ME, PARTICLE)
     pre_np = pre.np()
     pre_links: list[_Link] = []
     pre_af: list[str] = []
+    pre_idx: list[int] = []
     if pre_np is not None:
-        pre.chain(pre_links, pre_af, c.cues)
+        pre.chain(pre_links, pre_af, c.cues, pre_np, pre_idx)
     ch = _Chunker(body[v + 1:], lex)
     ch.skip(PARTICLE, ME, FILLER, STOP)
     c.target = ch.np()
     ch.skip(PARTICLE, ME)
     if c.target is not None and c.target.pron and ch.peek() is not None and ch.peek().kind == PARTICLE:
         ch.i += 1
-    ch.chain(c.links, c.af, c.cues)
+    ch.chain(c.links, c.af, c.cues, c.target, c.idx)
     if pre_np is not None and not pre_np.pron and (c.target is None or c.target.empty or c.target.pron):
         # "the lemon right of the cup is the one to pick" / "the apple near the bowl, pick it up"
         c.target, c.links, c.af = pre_np, pre_links + c.links, pre_af + c.af
+        c.idx += pre_idx
     return c
 
 
@@ -968,49 +1509,71 @@ class OfflineParser:
 
     def tokens(self, instruction: str) -> list[Token]:
         """The tagged token stream (for debugging and the readable CLI view)."""
-        return tag(self._words(instruction), self._t)
+        words, spans = self._words(instruction)
+        return tag(words, self._t, spans)
 
     # -- internals ------------------------------------------------------------------------
-    def _words(self, instruction: str) -> list[str]:
-        words = normalise(instruction)
-        if len(words) > self.max_words:
-            cut = max((k for k in range(self.max_words) if words[k] in (",", ".", ";", "!", "?", "and", "then")),
-                      default=self.max_words)
-            log.warning("instruction has %d words; reading the first %d", len(words), cut)
-            words = words[:cut]
-        return [correct_word(w, self._t) for w in words]
+    def _words(self, instruction: str) -> tuple[list[str], list[tuple[int, int]]]:
+        items = normalise_spans(instruction)
+        if len(items) > self.max_words:
+            cut = max((k for k in range(self.max_words)
+                       if items[k][0] in (",", ".", ";", "!", "?", "and", "then")), default=self.max_words)
+            log.warning("instruction has %d words; reading the first %d", len(items), cut)
+            items = items[:cut]
+        return [correct_word(w, self._t) for w, _, _ in items], [(a, b) for _, a, b in items]
 
     def _parse(self, instruction: str) -> Program:
-        words = self._words(instruction)
+        words, spans = self._words(instruction)
         if not [w for w in words if w not in ",;.!?:"]:
             raise ParseFailure("empty instruction")
-        toks = tag(words, self._t)
-        clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in _clause_tokens(toks)]
+        toks = tag(words, self._t, spans)
+        raw_clauses = _clause_tokens(toks)
+        clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
+        any_verb = any(c.verb is not None for c in clauses)
+        if not any_verb:
+            clauses = self._fragment(clauses)
+        used: set[int] = set()
         prims: list[tuple[PrimitiveQuery, list[str]]] = []
+        owner: dict[int, list[int]] = {}  # clause position -> indices of the primitives it gave
+        distribute: set[int] = set()  # place primitives of "... and put them in the basket"
+        order = {id(c): k for k, c in enumerate(clauses)}
         sentence_cue = next((cue for c in clauses for cue in c.cues), None)
+        global_cues: list[str] = []
         last_target: ObjectPhrase | None = None
         pending: _Clause | None = None
         last_verb: Token | None = None
         last_links: list[_Link] = []
         errors: list[str] = []
-        any_verb = any(c.verb is not None for c in clauses)
         for idx, c in enumerate(clauses):
             if c.verb is None:
+                if c.cues and sentence_cue is not None:
+                    used.update(t.idx for t in c.toks if t.kind == CUE)  # a sentence-level cue
                 if c.target is None and not c.links and not c.af:
+                    global_cues += c.cues
                     continue  # cue-only / filler-only clause
                 nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
-                if c.target is not None and c.target.head and not c.target.one and nxt is not None \
-                        and nxt.verb is not None and nxt.target is not None and nxt.target.pron:
+                if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
+                        and nxt.verb is not None and nxt.target is not None and nxt.target.pron \
+                        and nxt.target.ref is None and not c.negated:
                     pending = c  # "the orange near the bowl, grab it"
                     continue
-                if prims and (c.starts_with_rel or (c.target is not None and c.target.one)
+                if prims and (c.starts_with_rel or c.negated or c.fragment
+                              or (c.target is not None and c.target.one and c.boundary != "gap")
                               or (c.target is None and (c.links or c.af))):
-                    prims[-1] = (self._append(prims[-1][0], c), prims[-1][1] + c.cues)
+                    prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
+                    owner[order[id(c)]] = [len(prims) - 1]
                     continue
-                if last_verb is not None and c.target is not None and c.target.head \
+                if last_verb is not None and c.target is not None and (c.target.head or c.target.one) \
                         and c.boundary in ("seq", "comma", "and", "gap"):
                     c.verb = last_verb  # "pick the apple, then the banana"
-                    if last_links and not any(not l.spec.source for l in c.links) and (
+                    prev_place = bool(prims) and prims[-1][0].action == "place"
+                    dirs = [r for r in c.af if r in _AF_TO_REL]
+                    if prev_place and dirs and not c.links:
+                        # "put the cup on the plate and the spoon to the left": beside the destination
+                        c.af = [r for r in c.af if r != dirs[0]]
+                        c.links = [_Link(_AF_TO_REL[dirs[0]], [_NP(ref="destination")], "target",
+                                         V.RelSpec(relation=_AF_TO_REL[dirs[0]], dest=True))]
+                    elif last_links and not any(not l.spec.source for l in c.links) and (
                             last_verb.value == "place" or any(l.spec.dest for l in last_links)):
                         c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
                 elif c.target is not None and (c.target.head or c.target.one):
@@ -1018,47 +1581,174 @@ class OfflineParser:
                     continue
                 else:
                     continue
+            if c.verb.text in ("go", "head", "walk", "move", "navigate") and c.target is None and c.links \
+                    and idx + 1 < len(clauses) and clauses[idx + 1].verb is not None \
+                    and clauses[idx + 1].target is not None and clauses[idx + 1].target.pron \
+                    and clauses[idx + 1].target.ref is None:
+                # "go to the red block and pick it up": the place you go to is the referent
+                first = c.links[0]
+                c.target, c.links = first.nps[0], c.links[1:]
+                c.idx += first.idx
+                c.verb = None
+                pending = c
+                continue
             last_verb = c.verb
             last_links = [l for l in c.links if not l.spec.source]
-            built, last_target = self._clause_prims(c, prims, pending, last_target, clauses, idx)
+            n0 = len(prims)
+            built, last_target = self._clause_prims(c, prims, pending, last_target, clauses, idx, used)
+            owner[order[id(c)]] = list(range(n0, n0 + len(built)))
+            if pending is not None:
+                owner[order[id(pending)]] = owner[order[id(c)]]
             pending = None
             prims.extend(built)
+            if c.target is not None and c.target.pron and c.target.pron_text in _PLURAL_PRONOUNS \
+                    and len(built) == 1 and built[0][0].action == "place" and built[0][0].target.is_held_ref:
+                distribute.add(len(prims) - 1)
         if errors:
             raise ParseFailure(errors[0])
         if not prims:
             if not any_verb:
                 raise ParseFailure("no action verb found")
             raise ParseFailure("no target object found")
-        out = []
-        for p, cues in prims:
-            cue = next(iter(cues), None) or sentence_cue or "unspecified"
-            out.append(_replace(p, frame_cue=cue))
-        return Program(instruction, tuple(out), None)
+        # unparsed spans: runs of content tokens no primitive represents, by clause
+        clause_of: dict[int, int] = {}
+        for ci, c in enumerate(clauses):
+            for t in c.toks:
+                clause_of.setdefault(t.idx, ci)
+        runs: list[list[Token]] = []
+        cur: list[Token] = []
+        for t in toks:
+            brk = t.idx in used or t.kind == PUNCT or t.start < 0 or (
+                cur and clause_of.get(t.idx, -1) != clause_of.get(cur[-1].idx, -1))
+            if brk:
+                if cur:
+                    runs.append(cur)
+                cur = [] if (t.idx in used or t.kind == PUNCT or t.start < 0) else [t]
+            else:
+                cur.append(t)
+        if cur:
+            runs.append(cur)
+        per_prim: list[list[Span]] = [[] for _ in prims]
+        all_spans: list[Span] = []
+        for run in runs:
+            first = next((j for j, t in enumerate(run) if not _silent(t)), None)
+            if first is None:
+                continue
+            last = max(j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL)
+            a, b = run[first].start, run[last].end
+            sp = Span(instruction[a:b], a, b)
+            all_spans.append(sp)
+            for k in owner.get(clause_of.get(run[first].idx, -1), ()):  # a clause of no primitive: top level
+                per_prim[k].append(sp)
+        # frame cues: a primitive's own cues plus the sentence-level ones; in conflict when they differ
+        pos: dict[str, int] = {}
+        for t in toks:
+            cue = t.value if t.kind == CUE else (t.value.frame if t.kind in (REL, AF) and isinstance(
+                t.value, V.RelSpec) and t.value.frame else ("user" if t.kind == ME else None))
+            if cue is not None:
+                pos.setdefault(cue, t.idx)
+        out: list[PrimitiveQuery] = []
+        for k, (p, cues) in enumerate(prims):
+            distinct = list(dict.fromkeys(cues + global_cues))
+            conflict: tuple[str, ...] = ()
+            if len(distinct) > 1:
+                cue, conflict = "unspecified", tuple(sorted(distinct, key=lambda c: pos.get(c, 1 << 30)))
+            else:
+                cue = next(iter(distinct), None) or sentence_cue or "unspecified"
+            out.append(_replace(p, frame_cue=cue, frame_conflict=conflict,
+                                unparsed=tuple(sorted(set(per_prim[k]), key=lambda s: (s.start, s.end)))))
+        out = _distribute(out, distribute)
+        return Program(instruction, tuple(out), None, tuple(sorted(set(all_spans), key=lambda s: (s.start, s.end))))
 
-    def _append(self, prim: PrimitiveQuery, c: _Clause) -> PrimitiveQuery:
+    def _fragment(self, clauses: list[_Clause]) -> list[_Clause]:
+        """An instruction without any verb ("the second mug from my right please", "not
+        the red cup, the other one") names the object to pick: the first positive phrase
+        is the target of a ``pick``, every other clause describes it (negated ones as
+        exclusions). Starting with an unknown word before a determiner ("blorp the
+        banana") it is an unknown verb instead: no program."""
+        body = [c for c in clauses if c.target is not None or c.links or c.af]
+        first = next((c for c in body if not c.negated and c.target is not None
+                      and (c.target.head or c.target.one or c.target.ref) and not c.unknown_verb
+                      and _phrase_like(c.target, self._t.lex)), None)
+        if first is None or any(c.unknown_verb for c in body):
+            return clauses
+        first.verb = Token(VERB, "", "pick")
+        rest = [c for c in clauses if c is not first]
+        for c in rest:
+            c.fragment = True
+        k = clauses.index(first)
+        before = [c for c in clauses[:k] if c.target is None and not c.links and not c.af]
+        return before + [first] + [c for c in rest if c not in before]
+
+    def _append(self, prim: PrimitiveQuery, c: _Clause, used: set[int]) -> PrimitiveQuery:
         """An appositive clause ("..., the red one near the plate") adds to the previous
-        primitive's referent: the target of a pick, the destination of a place."""
-        extra_attrs = dict(c.target.attrs) if c.target is not None else {}
-        af = tuple(prim.anchor_free) + tuple(c.af) + (tuple(c.target.af) if c.target else ())
+        primitive's referent: the target of a pick, the destination of a place. A negated
+        one ("..., not the red one") adds an exclusion instead."""
+        used.update(c.idx)
+        np = c.target
+        af = list(prim.anchor_free)
+        ranks = list(prim.anchor_free_rank) or [1] * len(af)
         anchors = list(prim.anchors)
-        if prim.action == "place" and anchors:
+        place = prim.action == "place" and anchors
+        phrase = anchors[0].phrase if place else prim.target
+        if np is not None and not phrase.is_held_ref and phrase.ref is None:
+            if c.negated:
+                ex = self._exclusion(np, phrase.category)
+                if ex is not None:
+                    # "the other bowl, not the black one": "other" only marks the contrast
+                    phrase = replace(phrase, exclude=phrase.exclude + (ex,), other=False)
+                    if phrase.category == "object" and ex.category:
+                        phrase = replace(phrase, category=ex.category)  # "not the red cup, the other one"
+                    used.update(np.all_idx())
+            else:
+                if np.head is not None and not np.generic and phrase.category in ("object", None):
+                    phrase = replace(phrase, category=np.head)  # "uh the second one from the left. the cup"
+                if np.ref is not None and c.fragment:
+                    phrase = ObjectPhrase(ref=np.ref)
+                for k, v in np.attrs.items():
+                    phrase = phrase.with_attribute(k, v)
+                if np.exclude:
+                    phrase = replace(phrase, exclude=phrase.exclude + tuple(
+                        e for e in (self._exclusion(x, phrase.category) for x in np.exclude) if e is not None))
+                if np.other:
+                    phrase = replace(phrase, other=True)
+                used.update(np.all_idx())
+                a2, r2 = self._ranked(list(np.af), np, used)
+                used.update(np.af_idx)
+                for r, n in zip(a2, r2):
+                    if r not in af:
+                        af.append(r)
+                        ranks.append(n)
+        for r in c.af:
+            if r not in af:
+                af.append(r)
+                ranks.append(1)
+        if place:
             dest = anchors[0]
-            phrase = dest.phrase
-            for k, v in extra_attrs.items():
-                phrase = phrase.with_attribute(k, v)
-            anchors[0] = AnchorPhrase(phrase, dest.relation, dest.relates)
-            new = self._anchors(c.links, base_index=len(anchors), root=0)
+            anchors[0] = AnchorPhrase(phrase, dest.relation, dest.relates, dest.negated, dest.rank)
+            new = self._anchors(c.links, used, base_index=len(anchors), root=0)
         else:
-            target = prim.target
-            if not target.is_held_ref:
-                for k, v in extra_attrs.items():
-                    target = target.with_attribute(k, v)
-            prim = _replace(prim, target=target)
-            new = self._anchors(c.links, base_index=len(anchors), root="target")
+            prim = _replace(prim, target=phrase)
+            new = self._anchors(c.links, used, base_index=len(anchors), root="target")
         anchors.extend(new)
-        return _replace(prim, anchors=tuple(anchors), anchor_free=tuple(dict.fromkeys(af)))
+        return _replace(prim, anchors=tuple(anchors), anchor_free=tuple(af),
+                        anchor_free_rank=tuple(ranks) if any(n != 1 for n in ranks) else ())
 
-    def _phrase(self, np: _NP, last_target: ObjectPhrase | None) -> ObjectPhrase:
+    def _exclusion(self, np: _NP, category: str | None) -> ObjectPhrase | None:
+        """An exclusion entry: category only when it names something ("not the lemon"),
+        None for "one" ("not the red one")."""
+        if np.pron or np.ref is not None:
+            return None
+        head = np.head if np.head is not None and not np.generic else None
+        if head is None and not np.attrs:
+            return None
+        return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
+
+    def _phrase(self, np: _NP, last_target: ObjectPhrase | None, used: set[int] | None = None) -> ObjectPhrase:
+        if np.ref is not None:
+            if used is not None:
+                used.update(np.idx)
+            return ObjectPhrase(ref=np.ref)
         if np.pron:
             return ObjectPhrase(ref="held")
         head = np.head
@@ -1067,14 +1757,48 @@ class OfflineParser:
             head = last_target.category if last_target is not None and last_target.category else "object"
         if head is None:
             raise ParseFailure("no target object found")
-        return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
+        excl = tuple(e for e in (self._exclusion(x, head) for x in np.exclude) if e is not None)
+        part_of = None
+        if np.part_of is not None and np.part_of.head is not None:
+            part_of = ObjectPhrase(np.part_of.head, tuple(sorted(np.part_of.attrs.items())))
+        count = np.count if np.count == "all" or (isinstance(np.count, int) and np.count >= 2) else None
+        if used is not None:
+            used.update(np.all_idx())
+        return ObjectPhrase(head, tuple(sorted(np.attrs.items())), exclude=excl, other=np.other, part=np.part,
+                            part_of=part_of, region=np.region, count=count)
 
-    def _anchors(self, links: list[_Link], *, base_index: int = 0, root: str | int = "target",
-                 one: str | None = None, pron: ObjectPhrase | None = None) -> list[AnchorPhrase]:
+    def _ranked(self, af: list[str], np: _NP | None, used: set[int]) -> tuple[list[str], list[int]]:
+        """Anchor-free relations with the phrase's ordinal applied: "the second cup from
+        the left" -> leftmost rank 2; with no end named, ``first`` / ``last`` rank k."""
+        af = list(dict.fromkeys(af))
+        ranks = [1] * len(af)
+        if np is None or np.rank is None:
+            return af, ranks
+        k = next((j for j, r in enumerate(af) if r in RANKED), None)
+        if np.from_end:
+            if k is not None and af[k] in ("leftmost", "rightmost", "frontmost", "backmost"):
+                ranks[k] = np.rank  # "the second to last cup on the right": 2nd from the right end
+            elif k is not None:
+                return af, ranks  # "the last biggest": not representable (reported)
+            else:
+                af.append("last")
+                ranks.append(np.rank)
+        elif k is not None:
+            ranks[k] = np.rank
+        else:
+            af.append("first")
+            ranks.append(np.rank)
+        used.update(np.rank_idx)
+        return af, ranks
+
+    def _anchors(self, links: list[_Link], used: set[int], *, base_index: int = 0, root: str | int = "target",
+                 one: str | None = None, pron: ObjectPhrase | None = None,
+                 has_dest: bool = False, pron_dest: bool = False) -> list[AnchorPhrase]:
         """Links -> AnchorPhrases with ``relates`` indices (offset by ``base_index``).
 
         The first link relates to ``root``; a later link relates to the previous link's
-        first anchor, or, when joined by "and", to whatever the previous link relates to."""
+        first anchor, or, when joined by "and", to whatever the previous link relates to.
+        The words of each link that becomes an anchor are marked in ``used``."""
         out: list[AnchorPhrase] = []
         prev_index: int | None = None
         prev_relates: str | int = root
@@ -1090,35 +1814,59 @@ class OfflineParser:
             if relation == "between" and between_used:
                 relation = "near"
             nps = link.nps if relation == "between" else link.nps[:1]
+            negated = link.negated and relation not in SUPERLATIVE
+            if link.negated and not negated:
+                continue  # "not the closest": not representable (reported)
+            rank = link.rank if relation in SUPERLATIVE else 1
             first_index = base_index + len(out)
+            marks: list[int] = []
             for np in nps:
+                if np.ref == "destination":
+                    if has_dest:
+                        out.append(AnchorPhrase(ObjectPhrase(ref="destination"), relation, relates, negated, rank))
+                    elif pron is not None:
+                        out.append(AnchorPhrase(pron, relation, relates, negated, rank))
+                    else:
+                        continue
+                    marks += np.idx
+                    continue
                 if np.pron:
-                    if pron is not None:  # "put the pear next to it": it = the previous target
-                        out.append(AnchorPhrase(pron, relation, relates))
+                    if pron_dest and has_dest:  # "set the red block on the tray and the blue one beside it"
+                        out.append(AnchorPhrase(ObjectPhrase(ref="destination"), relation, relates, negated, rank))
+                    elif pron is not None:  # "put the pear next to it": it = the previous target
+                        out.append(AnchorPhrase(pron, relation, relates, negated, rank))
                     continue
                 head = np.head if np.head is not None else (one if np.one else None)
                 if head is None:
                     continue  # "on top of the red one" with no category to borrow
-                out.append(AnchorPhrase(ObjectPhrase(head, tuple(sorted(np.attrs.items()))), relation, relates))
+                phrase = self._phrase(replace(np, head=head, one=False, pron=False), None)
+                out.append(AnchorPhrase(phrase, relation, relates, negated, rank))
+                marks += np.all_idx()
             if relation == "between":
                 between_used = True
                 if len(out) - (first_index - base_index) != 2:
                     del out[first_index - base_index:]
                     continue
+            if len(out) > first_index - base_index:
+                used.update(marks)
+                used.update(link.idx)
             prev_index, prev_relates = first_index, relates
         return out
 
     def _clause_prims(self, c: _Clause, prims: list, pending: _Clause | None, last_target: ObjectPhrase | None,
-                      clauses: list[_Clause], idx: int):
-        """One clause -> one or two primitives (pick + place when a place has a source or a
-        target locative). Returns (list of (primitive, clause cues), latest explicit target)."""
+                      clauses: list[_Clause], idx: int, used: set[int]):
+        """One clause -> one or two primitives (pick + place when a place has a source, a
+        target locative or a plural target). Returns (list of (primitive, clause cues),
+        latest explicit target)."""
         verb_cls = c.verb.value
         target_np, links, af = c.target, list(c.links), list(c.af)
-        if target_np is not None and target_np.pron and pending is not None:
+        used.update(c.idx)
+        if target_np is not None and target_np.pron and target_np.ref is None and pending is not None:
             target_np = pending.target
             links = pending.links + links
             af = pending.af + af
             c.cues = pending.cues + c.cues
+            used.update(pending.idx)
         cues = c.cues
         if verb_cls == "place" and not any(not l.spec.source for l in links):
             nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
@@ -1128,9 +1876,17 @@ class OfflineParser:
         # superlative adjective: "the nearest cup to the plate" / "the farthest cup"
         if target_np is not None and target_np.sup:
             if links and links[0].spec.by_kind and len(links[0].nps) == 1:
-                links[0] = _Link(target_np.sup, links[0].nps, links[0].attach, V.RelSpec(relation=target_np.sup))
+                l0 = links[0]
+                rank = target_np.rank or 1
+                links[0] = _Link(target_np.sup, l0.nps, l0.attach, V.RelSpec(relation=target_np.sup),
+                                 idx=l0.idx + target_np.af_idx + (target_np.rank_idx if not target_np.from_end
+                                                                  else []), rank=rank if not target_np.from_end
+                                 else 1)
+                if not target_np.from_end:
+                    target_np = replace(target_np, rank=None)
             else:
-                af.append("frontmost" if target_np.sup == "closest_to" else "backmost")
+                target_np = replace(target_np, af=target_np.af + [
+                    "frontmost" if target_np.sup == "closest_to" else "backmost"])
         is_place = verb_cls == "place" or any(l.spec.dest and not l.spec.source and l.nps[0].head is not None
                                               for l in links)
         if verb_cls == "want" and links and links[0].relation in ("in", "on") and not links[0].marked \
@@ -1143,7 +1899,10 @@ class OfflineParser:
                 raise ParseFailure("no target object found" if c.verb else "no action verb found")
         previous = last_target  # antecedent of a pronoun anchor ("next to it")
         held_prev = bool(prims) and prims[-1][0].action == "pick"
-        if target_np.pron:
+        has_dest = any(p.action == "place" for p, _ in prims)
+        if target_np.ref is not None:
+            target = self._phrase(target_np, last_target, used)
+        elif target_np.pron:
             if is_place:
                 if not held_prev and prims and not prims[-1][0].target.is_held_ref:
                     target = prims[-1][0].target  # "move the cup to the tray, then put it by the plate"
@@ -1154,16 +1913,20 @@ class OfflineParser:
                     raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
                 target = last_target
         else:
-            target = self._phrase(target_np, last_target)
+            target = self._phrase(target_np, last_target, used)
             last_target = target
-        target_af = list(target_np.af)
+        target_af, target_rank = self._ranked(list(target_np.af) + ([] if is_place else af), target_np, used)
+        used.update(target_np.af_idx)
         one = target.category if target.category else (last_target.category if last_target else None)
         # a pronoun anchor names the previous target, unless "it" already is the target
         pron = previous if previous is not None and previous != target and not target_np.pron else None
+        after_place = bool(prims) and prims[-1][0].action == "place"
         if not is_place:
-            anchors = self._anchors([l for l in links if not l.surface], one=one, pron=pron)
-            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(dict.fromkeys(target_af + af)),
-                                  constraints=("graspable",))
+            anchors = self._anchors([l for l in links if not l.surface], used, one=one, pron=pron,
+                                    has_dest=has_dest)
+            af_all, ranks = _merge_af(target_af, target_rank, af)
+            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(af_all), constraints=("graspable",),
+                                  anchor_free_rank=ranks)
             return [(prim, cues)], last_target
         # place: split the chain into target locatives / sources and the destination chain
         if any(not l.surface for l in links if not l.spec.source):
@@ -1171,32 +1934,111 @@ class OfflineParser:
         dest_i = next((k for k, l in enumerate(links) if l.spec.dest and not l.spec.source), None)
         if dest_i is None:
             dest_i = next((k for k, l in enumerate(links) if not l.spec.source), None)
+        if dest_i is None and af and has_dest and any(r in _AF_TO_REL for r in af):
+            # "... and the pudding to the right": beside the previous destination
+            r = next(r for r in af if r in _AF_TO_REL)
+            af.remove(r)
+            links.append(_Link(_AF_TO_REL[r], [_NP(ref="destination")], "target", V.RelSpec(relation=_AF_TO_REL[r])))
+            dest_i = len(links) - 1
         if dest_i is None:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         locatives = [l for k, l in enumerate(links) if k < dest_i or l.spec.source]
         dest_chain = [l for k, l in enumerate(links) if k >= dest_i and not l.spec.source]
-        dest_chain[0] = _Link(dest_chain[0].relation, dest_chain[0].nps, "target", dest_chain[0].spec)
-        dest_af = [a for a in dest_chain[0].nps[0].af]
+        dest_chain[0] = _Link(dest_chain[0].relation, dest_chain[0].nps, "target", dest_chain[0].spec,
+                              idx=dest_chain[0].idx, negated=dest_chain[0].negated, rank=dest_chain[0].rank)
+        dest_np = dest_chain[0].nps[0]
+        dest_af, dest_rank = self._ranked(list(dest_np.af), dest_np, used)
         # anchor-free phrases after the destination describe the destination region
-        anchors = tuple(self._anchors(dest_chain, one=one, pron=pron))
+        anchors = tuple(self._anchors(dest_chain, used, one=one, pron=pron, has_dest=has_dest,
+                                      pron_dest=after_place))
         if not anchors:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
+        used.update(dest_np.af_idx)
         rel0 = anchors[0].relation
         constraint = "containment" if rel0 == "in" else "support" if rel0 == "on" else "placeable"
-        if not target.is_held_ref and (locatives or target_af):
-            locs = [_Link(l.relation, l.nps, l.attach if k else "target", l.spec) for k, l in enumerate(locatives)]
-            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, one=one, pron=pron)),
-                                  tuple(dict.fromkeys(target_af)), constraints=("graspable",))
-            place = PrimitiveQuery("place", ObjectPhrase(ref="held"), anchors, tuple(dict.fromkeys(dest_af + af)),
-                                   constraints=(constraint,))
+        if not target.is_held_ref and (locatives or target_af or target.is_plural):
+            locs = [_Link(l.relation, l.nps, l.attach if k else "target", l.spec, idx=l.idx, negated=l.negated,
+                          rank=l.rank) for k, l in enumerate(locatives)]
+            pick = PrimitiveQuery("pick", target, tuple(self._anchors(locs, used, one=one, pron=pron)),
+                                  tuple(target_af), constraints=("graspable",),
+                                  anchor_free_rank=tuple(target_rank) if any(n != 1 for n in target_rank) else ())
+            d_af, d_rank = _merge_af(dest_af, dest_rank, af)
+            place = PrimitiveQuery("place", ObjectPhrase(ref="held"), anchors, tuple(d_af),
+                                   constraints=(constraint,), anchor_free_rank=d_rank)
             return [(pick, cues), (place, cues)], last_target
-        place = PrimitiveQuery("place", target, anchors, tuple(dict.fromkeys(dest_af + af)), constraints=(constraint,))
+        d_af, d_rank = _merge_af(dest_af, dest_rank, af)
+        place = PrimitiveQuery("place", target, anchors, tuple(d_af), constraints=(constraint,),
+                               anchor_free_rank=d_rank)
         return [(place, cues)], last_target
+
+
+_PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "these ones", "those ones")
+#: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
+_NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
+
+
+def _distribute(prims: list[PrimitiveQuery], places: set[int]) -> list[PrimitiveQuery]:
+    """"pick up the sauce and the dressing and put them in the basket": the place after a
+    run of two or more picks is repeated after each of them."""
+    if not places:
+        return prims
+    out: list[PrimitiveQuery] = []
+    for k, p in enumerate(prims):
+        if k not in places:
+            out.append(p)
+            continue
+        j = len(out)
+        while j > 0 and out[j - 1].action == "pick":
+            j -= 1
+        picks = out[j:]
+        if len(picks) < 2:
+            out.append(p)
+            continue
+        del out[j:]
+        for q in picks:
+            out += [q, p]
+    return out
+
+
+_OPPOSITE = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost",
+             "largest": "smallest", "smallest": "largest", "tallest": "shortest", "shortest": "tallest",
+             "first": "last", "last": "first"}
+_AF_TO_REL = {"leftmost": "left_of", "rightmost": "right_of", "frontmost": "in_front_of", "backmost": "behind"}
+#: Token kinds that carry no content of their own (consumed silently when unused).
+_SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON, ME, POSS, ONE, WITH)
+
+
+def _silent(t: Token) -> bool:
+    """Function words, fillers and politeness: never reported as unparsed."""
+    if t.kind in _SILENT_KINDS:
+        return True
+    if t.kind == STOP:
+        return t.text not in _NEGATIONS and t.text not in ("than", "without", "but")
+    if t.kind == NUM:
+        return t.text in ("one", "single")
+    if t.kind == REL:
+        return t.text in ("to",)
+    return False
+
+
+def _represented_between(toks: list[Token], a: int, b: int, used: set[int]) -> bool:
+    """Is a represented token (or punctuation) between positions ``a`` and ``b``?"""
+    return any(toks[j].idx in used or toks[j].kind == PUNCT for j in range(a + 1, b))
+
+
+def _merge_af(af: list[str], ranks: list[int], extra: list[str]) -> tuple[list[str], tuple[int, ...]]:
+    out, rk = list(af), list(ranks)
+    for r in extra:
+        if r not in out:
+            out.append(r)
+            rk.append(1)
+    return out, tuple(rk) if any(n != 1 for n in rk) else ()
 
 
 def _replace(p: PrimitiveQuery, **kw) -> PrimitiveQuery:
     d = dict(action=p.action, target=p.target, anchors=p.anchors, anchor_free=p.anchor_free, frame_cue=p.frame_cue,
-             constraints=p.constraints)
+             constraints=p.constraints, anchor_free_rank=p.anchor_free_rank, unparsed=p.unparsed,
+             frame_conflict=p.frame_conflict)
     d.update(kw)
     return PrimitiveQuery(**d)
 
@@ -1210,4 +2052,3 @@ def default_parser() -> OfflineParser:
 def parse_offline(instruction: str) -> Program:
     """Parse with the shared offline parser."""
     return default_parser().parse(instruction)
-
