@@ -19,14 +19,17 @@ import numpy as np
 from hypothesis import strategies as st
 
 from refguard.frames import look_at
-from refguard.language.query import (ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, FRAME_CUES, TOPOLOGICAL, AnchorPhrase,
-                                     ObjectPhrase, PrimitiveQuery)
-
-# The relation and anchor-free sets the drawn queries use (the classic ones; the newer
-# ranked / comparative constructs have their own tests).
-RELATIONS = TOPOLOGICAL + DIRECTIONAL
-ANCHOR_FREE = ANCHOR_FREE_DIRECTIONAL + ("center",)
+from refguard.language.query import (ANCHOR_FREE, ANCHOR_FREE_DIRECTIONAL, COMPARATIVE, DIRECTIONAL, FRAME_CUES,
+                                     RANKED, REGIONS, SUPERLATIVE, TOPOLOGICAL, AnchorPhrase, ObjectPhrase,
+                                     PrimitiveQuery)
 from refguard.scene import SCHEMA, Scene, parse_scene
+
+# The relation and anchor-free sets the drawn queries use: every relation the table
+# implements (ranks, negation, exclusion, comparatives, size superlatives, first / last
+# are drawn too; regions only when asked, since the synthetic table follows every object).
+RELATIONS = TOPOLOGICAL + DIRECTIONAL + COMPARATIVE
+CLASSIC_RELATIONS = TOPOLOGICAL + DIRECTIONAL
+CLASSIC_ANCHOR_FREE = ANCHOR_FREE_DIRECTIONAL + ("center",)
 
 #: Categories the drawn scenes and queries use (no two are near-categories of each other,
 #: so a phrase's candidates are exactly the objects of its category).
@@ -171,10 +174,13 @@ def phrases(draw, categories) -> ObjectPhrase:
 
 @st.composite
 def queries(draw, scene: dict, *, relations=RELATIONS, anchor_free=ANCHOR_FREE, cues=FRAME_CUES,
-            max_anchors: int = 2, action: str | None = None) -> PrimitiveQuery:
+            max_anchors: int = 2, action: str | None = None, constructs: bool = True,
+            regions: bool = False) -> PrimitiveQuery:
     """A primitive query about ``scene``: its target and anchors mostly name categories that
     are present (sometimes absent ones), with 0..max_anchors anchors and 0..1 anchor-free
-    constraints."""
+    constraints. With ``constructs``: ranks 1..3 on the relations that take one, negated
+    anchors, an ``exclude`` colour on the target, sometimes contradictory frame cues; with
+    ``regions``: a table-region anchor (a pick source or a place destination)."""
     present = sorted({o["category"] for o in scene["objects"] if o["category"] in CATEGORIES}) or list(CATEGORIES)
     pool = CATEGORIES if draw(st.integers(0, 5)) == 0 else present
     if action is None:
@@ -199,13 +205,33 @@ def queries(draw, scene: dict, *, relations=RELATIONS, anchor_free=ANCHOR_FREE, 
         relates: str | int = "target"
         if k > 0 and draw(st.integers(0, 2)) == 0:
             relates = draw(st.integers(0, k - 1))
-        anchors.append(AnchorPhrase(ph, draw(st.sampled_from(rels)), relates))
+        r = draw(st.sampled_from(rels))
+        negated = constructs and r not in SUPERLATIVE and draw(st.integers(0, 4)) == 0 and not (
+            action == "place" and k == 0)
+        rank = draw(st.integers(1, 3)) if constructs and r in SUPERLATIVE and draw(st.booleans()) else 1
+        anchors.append(AnchorPhrase(ph, r, relates, negated, rank))
+    if regions and draw(st.booleans()):
+        reg = ObjectPhrase("table", region=draw(st.sampled_from(REGIONS)))
+        if action == "place":
+            anchors = [AnchorPhrase(reg, "on")] + [a for a in anchors[1:] if a.relates == "target"]
+        elif not any(a.relation == "between" for a in anchors):
+            anchors.append(AnchorPhrase(reg, "on"))
     af: tuple[str, ...] = ()
+    af_rank: tuple[int, ...] = ()
     if anchor_free and draw(st.integers(0, 2)) == 0:
         af = (draw(st.sampled_from(tuple(anchor_free))),)
+        if constructs and af[0] in RANKED and draw(st.booleans()):
+            af_rank = (draw(st.integers(1, 3)),)
+    if constructs and not target.is_held_ref and draw(st.integers(0, 5)) == 0:
+        target = ObjectPhrase(target.category, target.attributes,
+                              exclude=(ObjectPhrase(None, (("color", draw(st.sampled_from(COLORS))),)),))
     cue = draw(st.sampled_from(tuple(cues)))
+    conflict: tuple[str, ...] = ()
+    if constructs and cue == "unspecified" and draw(st.integers(0, 7)) == 0:
+        conflict = tuple(draw(st.permutations(["robot", "user", "camera"]))[:2])
     constraints = ("graspable",) if action == "pick" else ()
-    return PrimitiveQuery(action, target, tuple(anchors), af, cue, constraints)
+    return PrimitiveQuery(action, target, tuple(anchors), af, cue, constraints, anchor_free_rank=af_rank,
+                          frame_conflict=conflict)
 
 
 @st.composite

@@ -26,9 +26,7 @@ from refguard.evidence import default_matcher, object_evidence
 from refguard.grounding import GroundingConfig, ground_primitive
 from refguard.hypotheses import belief_stats
 from refguard.graph import SceneGraph
-from refguard.language.query import ANCHOR_FREE_DIRECTIONAL, AnchorPhrase, ObjectPhrase, PrimitiveQuery
-
-ANCHOR_FREE = ANCHOR_FREE_DIRECTIONAL + ("center",)
+from refguard.language.query import ANCHOR_FREE, AnchorPhrase, ObjectPhrase, PrimitiveQuery
 from refguard.policy import PolicyConfig
 
 import strategies as S

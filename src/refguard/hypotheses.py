@@ -318,7 +318,7 @@ def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher
 
     - ``part``: the candidates are the objects that declare a matching ``part`` (and, with
       ``part_of``, whose parent fits that phrase at any depth); E = log m_part + attribute
-      terms + perception;
+      terms + perception (+ the parent's E without its perception term);
     - ``exclude``: an object that clearly fits an entry (fit >= 0.999, see
       :func:`_excluded_fit`) is removed; any other gets log(1 - fit).
 
@@ -341,11 +341,12 @@ def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher
             s = _part_score(phrase.part, o.part)
             if s <= 0.0:
                 continue
+            v = math.log(s)
             if parent_e is not None:
                 pk = g.index.get(o.part_of) if o.part_of is not None else None
                 if pk is None or not np.isfinite(parent_e[pk]):
                     continue
-            v = math.log(s)
+                v += parent_e[pk] - perception[pk]  # how well the parent fits its phrase
             for key, qv in phrase.attributes:
                 ov = o.attr(key)
                 if ov is not None:
