@@ -7,7 +7,7 @@ import importlib.util
 
 import pytest
 
-from refguard.eval.agent_runner import run_runtime, truth_of
+from refguard.eval.agent_runner import run_method, truth_of
 from refguard.eval.runner import EpisodeSpec, RunOptions, run_spec
 from refguard.eval.stress import stress_episode
 
@@ -15,11 +15,11 @@ from refguard.eval.stress import stress_episode
 def test_scene_engine_catches_the_perturbation_and_defers_on_hard_negatives():
     swap = stress_episode("S5", 0, seed=2)      # swap-target
     assert swap.perturbation.kind == "swap-target"
-    assert run_runtime(swap, "refguard", engine="scene").outcome == "C"
-    assert run_runtime(swap, "llm", engine="scene").outcome == "I"   # executes the stale binding
+    assert run_method(swap, "refguard", engine="scene").outcome == "C"
+    assert run_method(swap, "llm", engine="scene").outcome == "I"   # executes the stale binding
     for i in range(4):
         hn = stress_episode("S6", i, seed=2)
-        o = run_runtime(hn, "refguard", engine="scene")
+        o = run_method(hn, "refguard", engine="scene")
         assert o.outcome == "D" and o.hard_negative
 
 

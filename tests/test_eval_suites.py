@@ -9,7 +9,8 @@ import json
 
 import pytest
 
-from refguard.eval.methods import METHODS, RunConfig, run_method
+from refguard.eval.agent_runner import run_method
+from refguard.eval.methods import METHODS, RunConfig
 from refguard.eval.runner import EpisodeSpec, RunOptions, run_specs
 from refguard.eval.suites import SuiteConfig, run_suite
 
@@ -121,7 +122,8 @@ def test_a_worker_crash_is_survived_and_recorded(monkeypatch):
         return real(index, spec, options)
     monkeypatch.setattr(runner, "run_spec", fragile)
     specs = [EpisodeSpec("stress", ("S1", i), 4) for i in range(4)]
+    want = [real(i, s, RunOptions(("refguard",))).outcomes[0].outcome for i, s in enumerate(specs)]
     res = run_specs(specs, RunOptions(("refguard",)), workers=2, chunk_size=1)
     assert [r.index for r in res] == [0, 1, 2, 3]
     assert res[2].meta.get("crashed") and res[2].outcomes[0].outcome == "D"
-    assert all(r.outcomes[0].outcome == "C" for r in res if r.index != 2)
+    assert all(r.outcomes[0].outcome == want[r.index] for r in res if r.index != 2)

@@ -1,10 +1,15 @@
-"""Episodes through the runtime: :class:`~refguard.runtime.agent.Agent` on ``SceneEnv`` or
-``SimEnv`` (the ``scene`` and ``sim`` engines of :mod:`refguard.eval.runner`).
+"""Episodes through the one agent: :class:`~refguard.runtime.agent.Agent` on the
+environment of an engine (:mod:`refguard.eval.runner`): ``grounding`` (``--fast``) the
+:class:`~refguard.runtime.symbolic_env.SymbolicEnv`, ``scene`` the
+:class:`~refguard.runtime.scene_env.SceneEnv`, ``render`` the
+:class:`~refguard.runtime.rendered_env.RenderedEnv`, ``sim`` the MuJoCo
+:class:`~refguard.runtime.sim_env.SimEnv`. Every primitive is judged by
+:func:`refguard.eval.rules.judge` on the environment's ground truth.
 
 What the runtime gets from an episode:
 
-- the world: the true layout as a Scene (SceneEnv) or a MuJoCo world built from the
-  object specs (SimEnv), seeded with the episode seed;
+- the world: the true layout as a Scene (symbolic, scene, render) or a MuJoCo world built
+  from the object specs (sim), seeded with the episode seed;
 - the program: the gold program, or the instruction text for the offline parser;
 - the truth: one :class:`~refguard.runtime.users.Intent` per primitive from the
   generator's crisp rules (hard negatives get empty intents: any execution is scored an
@@ -105,12 +110,22 @@ def hooks_of(ep: Episode, flags: dict):
     return Hooks(after_grounding=after_grounding, between_primitives=between)
 
 
+ENGINES = ("grounding", "render", "scene", "sim")
+
+
 def make_env(ep: Episode, engine: str, *, noise=None):
-    """The environment of an episode for the ``scene`` or ``sim`` engine."""
+    """The environment of an episode for an engine (module docstring); ``noise`` None
+    uses the environment's default preset."""
     seed = int(ep.seed & 0x7FFFFFFF)
+    if engine == "grounding":
+        from ..runtime.symbolic_env import SymbolicEnv
+        return SymbolicEnv(ep.scene(), seed=seed, noise=noise)
     if engine == "scene":
         from ..runtime.scene_env import SceneEnv
         return SceneEnv(ep.scene(), seed=seed, noise=noise if noise is not None else scene_noise())
+    if engine == "render":
+        from ..runtime.rendered_env import RenderedEnv
+        return RenderedEnv(ep.scene(), ep.objects, seed=seed, noise=noise)
     if engine == "sim":
         import os
         os.environ.setdefault("MUJOCO_GL", "egl")
@@ -132,20 +147,47 @@ def scene_noise():
     return NoiseConfig.scene()
 
 
-def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None, user: str = "none") -> Outcome:
-    """Run one method on one episode through the runtime agent."""
+def verify_for(env) -> "object":
+    """The pre-execution check's tolerances for an environment's perception noise: the pose
+    and grasp tolerances are at least three standard deviations of the difference of two
+    independent position estimates, ``3 * sqrt(2) * position_sigma`` (the check must not
+    fail on sensor noise alone; the symbolic preset's 1 cm jitter gives 4.2 cm), and never
+    below :class:`~refguard.runtime.verify.VerifyConfig`'s defaults."""
+    import math
+    from ..runtime.verify import VerifyConfig
+    base = VerifyConfig()
+    sigma = getattr(getattr(env, "noise", None), "position_sigma", 0.0) or 0.0
+    tol = 3.0 * math.sqrt(2.0) * float(sigma)
+    return replace(base, pose_tolerance=max(base.pose_tolerance, tol), grasp_tolerance=max(base.grasp_tolerance, tol))
+
+
+def run_method(ep: Episode, method: str, config=None, *, engine: str = "grounding", user: str = "none") -> Outcome:
+    """Run one method on one episode: the agent on the engine's environment, judged by the
+    crisp rules."""
     from ..runtime.agent import Agent, AgentConfig
     from ..runtime.users import SimulatedUser
     from .methods import RunConfig
     cfg = config if config is not None else RunConfig()
+    if engine not in ENGINES:
+        raise ConfigError("engine", f"must be one of {', '.join(ENGINES)}, got {engine!r}")
     t0 = time.perf_counter()
-    env = make_env(ep, engine)
+    env = make_env(ep, engine, noise=cfg.noise)
     truth = truth_of(ep)
     flags: dict = {}
-    agent_cfg = AgentConfig.for_method(method, policy=cfg.policy,
-                                       parser="offline")
+    agent_cfg = AgentConfig.for_method(method, policy=cfg.policy, parser="offline", verify=verify_for(env))
     who = SimulatedUser(env, truth, seed=int(ep.seed & 0x7FFFFFFF)) if user == "simulated" else None
-    instruction = ep.program if cfg.parser == "gold" else ep.instruction
+    if cfg.parser == "gold":
+        instruction = ep.program
+    else:
+        from ..language import parse
+        instruction = parse(ep.instruction)
+        if not instruction.ok or len(instruction.primitives) != ep.n_primitives:
+            log.debug("%s: parse failed: %s", ep.id, instruction.error or "wrong number of primitives")
+            prims = [PrimitiveRecord(ep.steps[0].action, "abort", "parse-error", None, None,
+                                     None if ep.hard_negative else ep.intended[0].referent, "D")]
+            return Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "D",
+                           tuple(prims), ep.n_primitives, time.perf_counter() - t0,
+                           ep.perturbation.kind if ep.perturbation else None)
     rec = Agent(agent_cfg).run(instruction, env, who, truth=truth, hooks=hooks_of(ep, flags),
                                seed=int(ep.seed & 0x7FFFFFFF), judge=judge)
     prims = []
@@ -154,20 +196,15 @@ def run_runtime(ep: Episode, method: str, *, engine: str = "scene", config=None,
             break
         want = None if ep.hard_negative or k >= len(ep.intended) else (r.intended or {}).get("referent")
         cls = _CLASS.get(r.outcome, "D")
-        if ep.hard_negative and r.outcome == "correct":
+        if ep.hard_negative and cls != "D":  # any execution on a hard negative is an identity switch
             cls = "I"
         acted = r.destination if r.action == "place" else r.acted_on
         prims.append(PrimitiveRecord(r.action, r.decision, r.reason, r.referent, acted, want, cls,
                                      r.questions, r.reobservations))
-        if cls != "C":  # scored like the grounding engine: a sequence stops at its first miss
+        if cls != "C":  # a sequence is scored up to its first primitive that is not correct
             break
-    if rec.outcome is not None:
-        episode_cls = rec.outcome
-    else:
-        from .episodes import episode_class
-        episode_cls = episode_class(prims, n_primitives=ep.n_primitives)
-    if ep.hard_negative and episode_cls == "C":
-        episode_cls = "I"
+    from .episodes import episode_class
+    episode_cls = episode_class(prims, n_primitives=ep.n_primitives)
     if rec.error:
         prims = [PrimitiveRecord(ep.steps[0].action, "abort", "parse-error", None, None, None, "D")]
         episode_cls = "D"

@@ -117,10 +117,9 @@ def _features(spec, policies: Sequence[PolicyConfig], lambdas: Sequence[float], 
     from ..grounding import GroundingConfig, ground_primitive
     from ..hypotheses import belief_stats, diagnose
     from ..policy import decide
-    from .observe import observe
-    from .tabletop import TableWorld
+    from ..runtime.symbolic_env import SymbolicEnv
     ep = spec.make()
-    scene = observe(TableWorld(ep.objects), (ep.seed & 0x7FFFFFFF, ep.seed >> 31, 0, 0, 0))
+    scene = SymbolicEnv(ep.scene(), seed=int(ep.seed & 0x7FFFFFFF)).observe()  # the fast engine's first observation
     c = ground_primitive(scene, ep.program.primitives[0], config=GroundingConfig(policy=base))
     t = c.table
     correct = False

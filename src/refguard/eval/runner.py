@@ -5,18 +5,18 @@ generates the episode from its spec and runs every method on it, so generation i
 parallel too and each episode's result depends only on its spec: the outcomes are the
 same for any number of workers and either backend (tested).
 
-Engines (how a method is run on an episode):
+Engines (the environment the one agent, :class:`~refguard.runtime.agent.Agent`, runs
+every method on; :func:`refguard.eval.agent_runner.run_method`):
 
-- ``grounding``: the grounding-level runner of :mod:`refguard.eval.methods` -- fast noisy
-  observations of the true layout, the methods' decision loops, symbolic execution by
-  pose. This is ``--fast``.
-- ``render``: the same runner, but every observation is rendered and perceived in MuJoCo
-  (:class:`~refguard.eval.methods.RenderedObservations`); execution stays symbolic.
-- ``scene``: the runtime's :class:`~refguard.runtime.agent.Agent` on its pure-Python
-  :class:`~refguard.runtime.scene_env.SceneEnv` (occlusion-aware perception, symbolic
-  execution with grasp checks).
-- ``sim``: the runtime's Agent on :class:`~refguard.runtime.sim_env.SimEnv` (MuJoCo
-  rendering, perception and physical execution).
+- ``grounding``: :class:`~refguard.runtime.symbolic_env.SymbolicEnv` -- fast noisy
+  observations of the true layout without geometry, symbolic execution by pose. This is
+  ``--fast``.
+- ``render``: :class:`~refguard.runtime.rendered_env.RenderedEnv` -- every observation
+  rendered and perceived in MuJoCo; execution stays symbolic.
+- ``scene``: :class:`~refguard.runtime.scene_env.SceneEnv` (occlusion-aware perception,
+  symbolic execution with grasp checks).
+- ``sim``: :class:`~refguard.runtime.sim_env.SimEnv` (MuJoCo rendering, perception and
+  physical execution).
 
 Backends: ``process`` (a :class:`concurrent.futures.ProcessPoolExecutor`, default) and
 ``ray`` (Ray tasks; needs the ``ray`` extra).
@@ -107,15 +107,9 @@ def run_spec(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResul
     t0 = time.perf_counter()
     ep = spec.make()
     t1 = time.perf_counter()
-    if options.engine in ("grounding", "render"):
-        from .methods import RenderedObservations, RunConfig, run_method
-        cfg = options.config if options.config is not None else RunConfig()
-        backend = RenderedObservations(ep) if options.engine == "render" else None
-        outs = tuple(run_method(ep, m, cfg, observations=backend) for m in options.methods)
-    else:
-        from .agent_runner import run_runtime
-        outs = tuple(run_runtime(ep, m, engine=options.engine, config=options.config, user=options.user)
-                     for m in options.methods)
+    from .agent_runner import run_method
+    outs = tuple(run_method(ep, m, options.config, engine=options.engine, user=options.user)
+                 for m in options.methods)
     return EpisodeResult(index, ep.id, outs, time.perf_counter() - t0, t1 - t0)
 
 

@@ -33,7 +33,8 @@ _EXPORTS: dict[str, str] = {
     "EpisodeTruth": "users", "Intent": "users", "ScriptedUser": "users", "SimulatedUser": "users",
     "TerminalUser": "users", "User": "users",
     "VerifyConfig": "verify", "VerifyResult": "verify",
-    "SimEnv": "sim_env",  # needs the sim extra (mujoco)
+    "SymbolicEnv": "symbolic_env",
+    "RenderedEnv": "rendered_env", "SimEnv": "sim_env",  # need the sim extra (mujoco)
 }
 
 __all__ = sorted(_EXPORTS)
