@@ -175,6 +175,38 @@ def test_misspellings_of_supplied_words_are_explained(instr, prog):
     assert check(instr, prog).ok
 
 
+@pytest.mark.parametrize("instr, prog", [
+    ("could u grab the cup pls thx", _pick("", CUP)),
+    ("you should pick the cup", _pick("", CUP)),
+    ("the robot should pick up the cup", _pick("", CUP)),
+    ("the cup, you pick it up", _pick("", CUP)),
+    ("grab the cup that isnt red", _pick("", ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)))),
+    ("grab the cup, but not the red one", _pick("", ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)))),
+    ("take the block which is not red color", _pick("", ObjectPhrase("block", exclude=(ObjectPhrase(None, RED),)))),
+])
+def test_chat_spellings_and_subjects(instr, prog):
+    assert check(instr, prog).ok, check(instr, prog).describe()
+
+
+def test_the_addressee_is_content_when_it_states_a_cue_or_the_held_object():
+    instr = "pick the cup closest to you"
+    assert [w for w, _, _ in check(instr, _pick(instr, CUP, af=["frontmost"])).lost] == ["you"]
+    instr = "put the one you are holding on the plate"
+    place = PrimitiveQuery("place", ObjectPhrase("object"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
+                           constraints=("support",))
+    assert {w for w, _, _ in check(instr, Program(instr, (place,))).lost} == {"you", "holding"}
+
+
+def test_but_not_is_one_negation_and_both_needs_a_count():
+    instr = "grab the cup, but not the one on the plate"
+    assert [w for w, _, _ in check(instr, _pick(instr, CUP, [AnchorPhrase(ObjectPhrase("plate"), "on")])).lost] \
+        == ["not"]
+    instr = "place both moka pots on the stove"
+    place = PrimitiveQuery("place", ObjectPhrase("moka pot"), (AnchorPhrase(ObjectPhrase("stove"), "on"),),
+                           constraints=("support",))
+    assert [w for w, _, _ in check(instr, Program(instr, (place,))).lost] == ["both"]
+
+
 def test_a_misspelling_is_not_a_different_short_word():
     instr = "pick the cap"
     assert not check(instr, _pick(instr, CUP)).ok

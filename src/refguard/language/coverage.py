@@ -63,11 +63,11 @@ from .query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, SUPERLATIVE, ObjectPhra
 #: Multi-word politeness / filler / manner phrases removed before the word check (regexes
 #: over the lower-cased text; word boundaries are added).
 FILLER_PHRASES = (
-    r"(?:could|can|would|will|do) you(?: please| kindly)?(?: mind)?",
+    r"(?:could|can|would|will|do) (?:you|u|ya)(?: please| pls| plz| kindly)?(?: mind)?",
     r"would you be so kind (?:as )?to", r"be so kind (?:as to|and|to)",
     r"i(?:'d| would) (?:like|love) (?:for )?you to", r"i (?:need|want) (?:you|the robot) to",
     r"(?:i(?:'d| would) )?appreciate it if you(?: could)?", r"i(?:'d| would) like to",
-    r"you (?:should|need to|must|can|could|will|have to)", r"thank you", r"for me", r"for us",
+    r"you (?:should|need to|must|can|could|will|have to)", r"thank you", r"for me", r"for us", r"for (?:you|u)(?=\s*[.!?]*\s*$)",
     r"real quick", r"right (?:now|away)", r"at once", r"as well", r"if (?:you can|you could|possibly|possible)",
     r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
     r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
@@ -88,13 +88,13 @@ is are was were be been being am do does did done has have had will would shall 
 could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
 one ones thing things object objects item items stuff piece whichever whatever anything something
-yeah yep yup sure alright
+yeah yep yup sure alright wait somewhere anywhere
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
 simply really very actually basically well um uh erm hmm maybe perhaps please also
 most more s m re ll ve d t
-located sitting sits sit lying lies resting rests situated positioned found seen see looking
+located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
 """.split())
 
@@ -137,6 +137,7 @@ _add("taller higher", "rel:taller_than", "af:tallest")
 _add("tallest highest", "af:tallest")
 _add("shorter lower", "rel:shorter_than", "af:shortest")
 _add("shortest lowest", "af:shortest")
+_add("color colour colored coloured", "color:*")
 _add("than", "rel:larger_than", "rel:smaller_than", "rel:taller_than", "rel:shorter_than", "neg")
 # ranks
 _add("first 1st", "af:first", "anyaf", "rel:closest_to", "rel:farthest_from")
@@ -154,6 +155,7 @@ for _k, _ws in {2: "two 2", 3: "three 3", 4: "four 4", 5: "five 5", 6: "six 6"}.
     _add(_ws, f"count:{_k}", "rel:between", "af:largest", "af:smallest", "af:tallest", "af:shortest", "anyaf")
 # refs
 _add("it them they", "ref:held", "ref:destination", "multi", "act:pick", "act:place")
+_add("got have", "ref:held")
 _add("held holding hold grasped grasping gripped gripping gripper carrying carried grabbed picked "
      "hand hands", "ref:held")
 # frame cues
@@ -162,14 +164,16 @@ _add("me", "act:pick", "act:place")
 _add("my me mine user human person operator our us myself", "cue:user")
 _add("standing", "cue:user", "cue:robot", "anyrel")
 _add("camera cameras image picture photo screen", "cue:camera")
-_add("view perspective viewpoint point standpoint vantage angle eyes pov frame using", "anycue")
+_add("view perspective viewpoint point standpoint vantage angle eyes pov frame using stand stands sees "
+     "sitting seated", "anycue", "anyrel")
+_add("number counting counted", "anyaf", "anycount")
 # regions and surfaces
 _add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
-_PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch "
+_PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come head "
                "remove raise hold give pass go find choose select")
-_PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate "
+_PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
@@ -265,6 +269,11 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w == "cannot":
             out.append(("not", s + 3, e))
             continue
+        if w in _CHAT:
+            w = _CHAT[w]
+            if w == "not":
+                out.append((w, s, e))
+                continue
         if w in STOP_WORDS or _stop_typo(w):
             continue
         after = masked[e:]
@@ -273,6 +282,15 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "right next to": an intensifier
         if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])):
             continue  # "First take the lemon, then ...": a sequence marker
+        if w == "but" and re.match(r"\s+(?:not|never)\b", after):
+            continue  # "but not the one on the plate": one negation
+        if w in ("you", "u", "robot") and re.match(
+                r"\s+(?:should|must|can|could|will|would|need|needs|have|has|shall|may|might|are going|is going|"
+                r"gotta|wanna|please)\b", after):
+            continue  # the addressee as subject: "you should put ...", "the robot should place ..."
+        if w in ("you", "u") and _is_verb(re.match(r"\s*([a-z]*)", after)[1]) and not re.match(
+                r"\s+(?:hold|holding|held|have|got|grasped|grabbed|picked|carry|carrying)\b", after):
+            continue  # "you put it inside the bowl" (but "the one you are holding" is a ref)
         if w == "next" and not re.match(r"\s+to\b", masked[e:]):
             continue  # "next, pick ..." is a sequence marker; "next to" is a relation
         if w == "back" and re.match(r"\s+(?:on|in|into|onto|to)\b", masked[e:]) and \
@@ -294,6 +312,13 @@ def _fold(text: str) -> str:
             lo = "'"
         out.append(lo if len(lo) == 1 else ch)
     return "".join(out)
+
+
+#: Chat spellings read as the word they stand for ("ur" = your, "n" = and, "isnt" = not).
+_CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "n": "and", "w": "with",
+         "frm": "from", "btwn": "between", "nxt": "next", "abt": "about", "bc": "because", "cuz": "because",
+         "1": "one", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
+         "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please"}
 
 
 def _stop_typo(w: str) -> bool:
@@ -319,7 +344,7 @@ def _verb_base(w: str) -> list[str]:
     if w in _IRREGULAR_VERBS:
         out.append(_IRREGULAR_VERBS[w])
     for suf in ("ing", "ed", "es", "s"):
-        if w.endswith(suf) and len(w) > len(suf) + 2:
+        if w.endswith(suf) and len(w) >= len(suf) + 2:
             stem = w[:-len(suf)]
             out += [stem, stem + "e"]
             if len(stem) > 2 and stem[-1] == stem[-2]:
@@ -368,6 +393,7 @@ def _phrase_keys(ph: ObjectPhrase, lex: Lexicon, keys: Counter, *, held: ObjectP
         _phrase_keys(e, lex, keys)
     if ph.other:
         keys["other"] += 1
+        keys["neg"] += 1  # "not that bowl, the other one": one negation word goes with "other"
     if ph.part_of is not None:
         _phrase_keys(ph.part_of, lex, keys)
     if ph.region is not None:
