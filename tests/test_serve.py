@@ -408,3 +408,28 @@ def test_serve_command_refuses_bad_options():
     r = subprocess.run([sys.executable, "-m", "refguard.cli", "serve", "--scenes", "/nonexistent"], cwd=ROOT,
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and "--scenes" in r.stderr
+
+
+def test_readme_client_example_prints_what_it_says(server):
+    """The README's client block, pointed at this test's server, prints what its comments say."""
+    import contextlib
+    import io
+    import re
+    readme = (ROOT / "README.md").read_text()
+    start = readme.index("## Service and browser page")
+    code = re.search(r"```python\n(.*?)```", readme[start:], re.S).group(1)
+    assert "http://127.0.0.1:8000" in code
+    code = code.replace("http://127.0.0.1:8000", server.url)
+    out = io.StringIO()
+    cwd = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        with contextlib.redirect_stdout(out):
+            exec(compile(code, "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+    said = [line.split("# ", 1)[1] for line in code.splitlines() if line.startswith("print(") and "# " in line]
+    got = out.getvalue().splitlines()
+    assert len(got) == len(said)
+    for g, s in zip(got, said):
+        assert g.startswith(s.split("...")[0]), (g, s)
