@@ -52,7 +52,8 @@ I("put the cup on the plate, and the saucer behind it", put(O("cup"), on(O("plat
 I("move the apple to the bowl and the pear to the left of it", put(O("apple"), in_(O("bowl"))),
   pick(O("pear")), place(HELD, left(DEST)),
   scene=S(o("apple_1", 0.35, 0.2), o("pear_1", 0.35, -0.2), o("bowl_1", 0.6, 0.0), cam=False),
-  out=["apple_1", "bowl_1", "pear_1", "bowl_1"])
+  out=["apple_1", "bowl_1", "pear_1", ["bowl_1", "apple_1"]],
+  note="'it' = the bowl or the apple now in it: either anchor is the same place")
 I("place the spoon next to the plate and the fork on its other side", put(O("spoon"), nxt(O("plate"))),
   pick(O("fork")), place(HELD, nxt(DEST), un=["other side"]),
   note="'its other side' has no slot")

@@ -69,7 +69,8 @@ sec("test", "ellipsis", "typed")
 I("put the cup on the plate and the spoon next to it", put(O("cup"), on(O("plate"))), pick(O("spoon")),
   place(HELD, nxt(DEST)),
   scene=S(o("cup_1", 0.35, 0.2), o("spoon_1", 0.35, -0.2), o("plate_1", 0.6, 0.0)),
-  out=["cup_1", "plate_1", "spoon_1", "plate_1"])
+  out=["cup_1", "plate_1", "spoon_1", ["plate_1", "cup_1"]],
+  note="'it' = the plate or the cup now on it")
 I("put the mug in the basket and the milk too", put(O("mug"), in_(O("basket"))), pick(O("milk")),
   place(HELD, in_(DEST)),
   scene=S(o("mug_1", 0.35, 0.2), o("milk_1", 0.35, -0.2), o("basket_1", 0.65, 0.0)),

@@ -46,7 +46,7 @@ from typing import Any, Sequence
 
 from ..errors import ConfigError, RefguardError
 from ..eval.metrics import Rate
-from .parse_bench import CORPUS_SPLITS, load_corpus
+from .parse_bench import CORPUS_SPLITS, load_corpus, novel_ids
 
 OUTCOME_CLASSES = ("C", "I", "F", "D", "CD")
 
@@ -190,18 +190,26 @@ class GroundBenchResult:
     parser: str
     strategy: str
     items: tuple[GroundBenchItem, ...]
+    #: ids of the test rows whose (class, source) pair never occurs in dev
+    novel: frozenset[str] = frozenset()
 
     def split(self, name: str) -> tuple[GroundBenchItem, ...]:
+        if name == "test-novel":
+            return tuple(i for i in self.items if i.id in self.novel)
         return tuple(i for i in self.items if i.split == name)
 
     @property
     def splits(self) -> tuple[str, ...]:
+        """Splits present; ``test-novel`` (a subset of test) follows test."""
         present = {i.split for i in self.items}
-        return tuple(s for s in CORPUS_SPLITS if s in present)
+        out = [s for s in CORPUS_SPLITS if s in present]
+        if "test" in out and any(i.id in self.novel for i in self.items):
+            out.append("test-novel")
+        return tuple(out)
 
     def summary(self, split: str | None = None, cls: str | None = None) -> GroundSummary:
-        items = [i for i in self.items if (split is None or i.split == split) and (cls is None or i.cls == cls)]
-        return GroundSummary.of(items)
+        pool = self.items if split is None else self.split(split)
+        return GroundSummary.of([i for i in pool if cls is None or i.cls == cls])
 
     def classes(self, split: str) -> tuple[str, ...]:
         return tuple(sorted({i.cls for i in self.split(split)}))
@@ -211,6 +219,7 @@ class GroundBenchResult:
         for s in self.splits:
             out["splits"][s] = {**self.summary(s).to_json(),
                                 "classes": {c: self.summary(s, c).to_json() for c in self.classes(s)}}
+        out["splits"].get("test-novel", {}).pop("classes", None)
         out["misses"] = [i.to_json() for i in self.items if i.outcome not in ("C", "CD")]
         return out
 
@@ -224,7 +233,8 @@ def run_ground_bench(*, parser: str = "offline", strategy: str = "refguard", spl
     for r in rows:
         if "outcomes" not in r or not isinstance(r["outcomes"], list) or not r["outcomes"]:
             raise ConfigError(f"{r['id']}.outcomes", "a scene item needs a non-empty list of outcomes")
-    return GroundBenchResult(parser, strategy, tuple(ground_item(r, parser=parser, strategy=strategy) for r in rows))
+    return GroundBenchResult(parser, strategy, tuple(ground_item(r, parser=parser, strategy=strategy) for r in rows),
+                             novel_ids(directory))
 
 
 def _line(name: str, s: GroundSummary) -> str:
@@ -236,6 +246,8 @@ def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str
     lines = [f"ground benchmark ({result.parser} parser, {result.strategy} grounding) on the scene-labelled corpus"]
     for s in result.splits:
         lines.append(_line(s, result.summary(s)))
+        if s == "test-novel":
+            continue
         for c in result.classes(s):
             lines.append("  " + _line(c, result.summary(s, c)))
     if show_misses:

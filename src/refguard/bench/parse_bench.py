@@ -352,6 +352,14 @@ def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | 
     return rows
 
 
+def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
+    """Ids of the test rows whose (class, source) pair never occurs in dev: the part of the
+    held-out split whose voice *and* construct are both unseen in development."""
+    rows = load_corpus(directory=directory)
+    seen = {(r["class"], r["source"]) for r in rows if r["split"] == "dev"}
+    return frozenset(r["id"] for r in rows if r["split"] == "test" and (r["class"], r["source"]) not in seen)
+
+
 def _warm_up(parser: str) -> None:
     """Build the offline parser's tables before timing (one-off, ~0.1 s)."""
     if parser == "offline":
@@ -403,14 +411,22 @@ class CorpusParseResult:
 
     parser: str
     items: tuple[ParseBenchItem, ...]
+    #: ids of the test rows whose (class, source) pair never occurs in dev
+    novel: frozenset[str] = frozenset()
 
     def split(self, name: str) -> tuple[ParseBenchItem, ...]:
+        if name == "test-novel":
+            return tuple(i for i in self.items if i.id in self.novel)
         return tuple(i for i in self.items if i.split == name)
 
     @property
     def splits(self) -> tuple[str, ...]:
+        """Splits present; ``test-novel`` (a subset of test) follows test."""
         present = {i.split for i in self.items}
-        return tuple(s for s in CORPUS_SPLITS if s in present)
+        out = [s for s in CORPUS_SPLITS if s in present]
+        if "test" in out and any(i.id in self.novel for i in self.items):
+            out.append("test-novel")
+        return tuple(out)
 
     @staticmethod
     def summary(items: Sequence[ParseBenchItem]) -> dict[str, Any]:
@@ -455,7 +471,7 @@ def run_corpus_parse_bench(*, parser: str = "offline", splits: Sequence[str] | N
     rows = load_corpus(splits, directory=directory)
     if classes is not None:
         rows = [r for r in rows if r["class"] in classes]
-    return CorpusParseResult(parser, tuple(_score_rows(rows, parser)))
+    return CorpusParseResult(parser, tuple(_score_rows(rows, parser)), novel_ids(directory))
 
 
 def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> str:
@@ -487,10 +503,12 @@ def format_corpus_report(result: CorpusParseResult, *, show_failures: bool = Tru
              "match, unsafe parses (content word dropped)"]
     for s in result.splits:
         d = result.summary(result.split(s))
-        lines.append(f"  {s:<5} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
+        lines.append(f"  {s:<10} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
                      f"unsafe {d['unsafe']}")
+        if s == "test-novel":
+            continue
         for c, dc in result.by_class(s).items():
-            lines.append(f"    {c:<17} strict {_pct(dc['strict'], dc['n'])}  relaxed {_pct(dc['relaxed'], dc['n'])}"
+            lines.append(f"    {c:<22} strict {_pct(dc['strict'], dc['n'])}  relaxed {_pct(dc['relaxed'], dc['n'])}"
                          f"  unsafe {dc['unsafe']}")
     if show_failures:
         for i in result.items:
