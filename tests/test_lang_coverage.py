@@ -138,6 +138,45 @@ def test_words_are_explained_by_their_constructs():
         assert rep.ok, (instr, rep.describe())
 
 
+@pytest.mark.parametrize("instr, good, bad, word", [
+    ("take the other cup", ObjectPhrase("cup", other=True), ObjectPhrase("cup"), "other"),
+    ("grab all the red blocks", ObjectPhrase("block", RED, count="all"), ObjectPhrase("block", RED), "all"),
+    ("grab both mugs", ObjectPhrase("mug", count=2), ObjectPhrase("mug"), "both"),
+    ("grab the cup except the red one", ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)), ObjectPhrase("cup"),
+     "except"),
+])
+def test_each_phrase_construct_is_required(instr, good, bad, word):
+    assert check(instr, _pick(instr, good)).ok
+    assert word in [w for w, _, _ in check(instr, _pick(instr, bad)).lost]
+
+
+@pytest.mark.parametrize("instr, good_af, bad_af, word", [
+    ("pick the third closest block", [("frontmost", 3)], [("frontmost", 1)], "third"),
+    ("pick the middle bowl", [("middle", 1)], [], "middle"),
+    ("pick the last bowl", [("last", 1)], [], "last"),
+    ("pick the first bowl", [("first", 1)], [], "first"),
+    ("grab the taller of the two bottles", [("tallest", 1)], [], "taller"),
+])
+def test_each_anchor_free_construct_is_required(instr, good_af, bad_af, word):
+    tgt = ObjectPhrase(instr.split()[-1].rstrip("s").replace("bottle", "bottle"))
+    def prog(items):
+        return _pick(instr, tgt, af=[r for r, _ in items], ranks=[n for _, n in items] if any(
+            n != 1 for _, n in items) else [])
+    assert check(instr, prog(good_af)).ok, check(instr, prog(good_af)).describe()
+    assert word in [w for w, _, _ in check(instr, prog(bad_af)).lost]
+
+
+def test_region_and_comparative_are_required():
+    instr = "pick the bowl from the table center"
+    good = _pick(instr, ObjectPhrase("bowl"), [AnchorPhrase(ObjectPhrase("table", region="center"), "on")])
+    bad = _pick(instr, ObjectPhrase("bowl"), [AnchorPhrase(ObjectPhrase("table"), "on")])
+    assert check(instr, good).ok and [w for w, _, _ in check(instr, bad).lost] == ["center"]
+    instr = "pick the bowl that is bigger than the plate"
+    good = _pick(instr, ObjectPhrase("bowl"), [AnchorPhrase(ObjectPhrase("plate"), "larger_than")])
+    bad = _pick(instr, ObjectPhrase("bowl"), [AnchorPhrase(ObjectPhrase("plate"), "near")])
+    assert check(instr, good).ok and {w for w, _, _ in check(instr, bad).lost} == {"bigger", "than"}
+
+
 def test_drawer_part_and_plural_count():
     instr = "put all the red blocks in the top drawer of the wooden cabinet"
     drawer = ObjectPhrase("drawer", part="top drawer", part_of=ObjectPhrase("cabinet", (("material", "wood"),)))
@@ -254,6 +293,64 @@ def _template_instructions():
             rows.append(instruction([Step("place", Phrase("lemon"), (clause(rel, "bowl", "blue"),
                                                                      clause("near", "mug", relates=0)), cue)]))
     return [(f"tpl-{i}", t) for i, t in enumerate(rows)]
+
+
+def _template_programs():
+    """(instruction, gold program) for every template shape (the gold program is the
+    generator's own, so it represents every word)."""
+    from refguard.eval.episodes import Phrase, Step
+    from refguard.eval.templates import PICK_WORDS, PLACE_WORDS, clause, instruction, program
+    out = []
+    for cue in ("unspecified", "robot", "user", "camera"):
+        for rel in PICK_WORDS:
+            if rel == "between":
+                continue
+            steps = [Step("pick", Phrase("apple", "green"), (clause(rel, "cup", "red"),), cue),
+                     Step("place", Phrase(None, held=True), (clause("in", "bowl"),), cue)]
+            out.append((instruction(steps), program(steps, instruction(steps))))
+        for rel in PLACE_WORDS:
+            steps = [Step("place", Phrase("lemon"), (clause(rel, "bowl", "blue"), clause("near", "mug", relates=0)),
+                          cue)]
+            out.append((instruction(steps), program(steps, instruction(steps))))
+    return out
+
+
+_SWAP = {"left_of": "right_of", "right_of": "left_of", "in_front_of": "behind", "behind": "in_front_of"}
+
+
+def _mutations(prog: Program):
+    """Programs that each drop or change one thing the instruction says."""
+    from dataclasses import replace
+    for i, p in enumerate(prog.primitives):
+        def put(q, i=i):
+            return replace(prog, primitives=prog.primitives[:i] + (q,) + prog.primitives[i + 1:])
+        if p.target.attributes:
+            yield "target colour", put(replace(p, target=replace(p.target, attributes=())))
+        for k, a in enumerate(p.anchors):
+            anchors = list(p.anchors)
+            if a.phrase.attributes:
+                anchors[k] = replace(a, phrase=replace(a.phrase, attributes=()))
+                yield f"anchor {k} colour", put(replace(p, anchors=tuple(anchors)))
+            if a.relation in _SWAP:
+                anchors = list(p.anchors)
+                anchors[k] = replace(a, relation=_SWAP[a.relation])
+                yield f"anchor {k} relation", put(replace(p, anchors=tuple(anchors)))
+            if k > 0 and a.relates == "target" or (k == len(p.anchors) - 1 and k > 0):
+                yield f"anchor {k} dropped", put(replace(p, anchors=p.anchors[:k]))
+        if p.frame_cue != "unspecified":
+            yield "frame cue", replace(prog, primitives=tuple(replace(q, frame_cue="unspecified")
+                                                              for q in prog.primitives))
+
+
+def test_gold_template_programs_lose_nothing_and_every_mutation_is_caught():
+    n_mut = 0
+    for instr, prog in _template_programs():
+        rep = check(instr, prog)
+        assert rep.ok, (instr, rep.describe())
+        for what, bad in _mutations(prog):
+            n_mut += 1
+            assert not check(instr, bad).ok, f"{what} dropped from {instr!r} was not caught"
+    assert n_mut > 100
 
 
 #: Instructions the offline parser currently loses a word on, by id (strict: an id that

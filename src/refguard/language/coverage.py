@@ -159,7 +159,7 @@ _add("got have", "ref:held")
 _add("held holding hold grasped grasping gripped gripping gripper carrying carried grabbed picked "
      "hand hands", "ref:held")
 # frame cues
-_add("robot robots robotic your yours you", "cue:robot", "ref:held")
+_add("robot robots robotic your yours you", "cue:robot")
 _add("me", "act:pick", "act:place")
 _add("my me mine user human person operator our us myself", "cue:user")
 _add("standing", "cue:user", "cue:robot", "anyrel")
@@ -520,6 +520,18 @@ def _counted(cls: str) -> bool:
     return cls in COUNTED_CLASSES
 
 
+_HOLDING_AFTER = re.compile(r"(?:\W+[a-z']+){0,2}?\W+(?:holding|hold|held|have|has|got|grasped|gripping|"
+                            r"gripper|grip|hand|hands|carrying|carry|grabbed|picked|lifted)\b")
+
+
+def _known_word(w: str, lex: Lexicon) -> bool:
+    """A word of this module's tables or of the lexicon is never read as a misspelling
+    ("left" is not "lift")."""
+    return w in _TABLE or any(b in _TABLE for b in _verb_base(w)) or w in lex.category_words \
+        or lex.singular(w) in lex.category_words or w in lex.color_words or w in lex.size_words \
+        or w in lex.material_words
+
+
 def _spelling_vocabulary(supplied_words: Iterable[str], lex: Lexicon) -> list[str]:
     return sorted(set(supplied_words) | set(_TABLE) | set(lex.color_words) | set(lex.size_words)
                   | set(lex.material_words))
@@ -596,8 +608,10 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
         if any(sp.start <= s and e <= sp.end for sp in spans):
             continue
         keys, cls = word_keys(w, lex)
+        if w in ("you", "your", "yours") and _HOLDING_AFTER.match(instruction[e:].lower()):
+            keys, cls = ["ref:held"], "ref"  # "the one you are holding", "what's in your gripper"
         hits = [k for k in keys if supply.get(k, 0) > 0]
-        if not hits:  # a misspelling of a word the program supplies ("cupp", "yelow", "pik")
+        if not hits and not _known_word(w, lex):  # a misspelling of a supplied word ("cupp", "yelow", "pik")
             for t in _spelling_vocabulary(supplied_words, lex):
                 if _near_spelling(w, t):
                     tkeys, tcls = word_keys(t, lex)
