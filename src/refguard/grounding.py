@@ -16,12 +16,13 @@ Language checks before the policy (every strategy with a defer interface, i.e.
    the question can name them. ``early-commit`` has no defer interface (paper): it executes
    its top-1 row regardless of unparsed words -- that is the control's point -- and the
    evaluation scores what it did against the intended object like any other execution.
-2. ``frame_conflict`` (contradictory cues, on a primitive that reads a frame): ``clarify``
-   / ``frame-ambiguous``, asking which view (:func:`refguard.contract.frame_conflict_question`).
-3. Nothing fits a phrase (empty table, ``missing-target`` / ``missing-anchor``): when an
-   object of the phrase's category (or a look-alike) is there but clashes with a stated
-   attribute, ``clarify`` naming that nearest fit ("I see no black bowl; do you mean the
-   blue bowl?"); with no such object, ``abort`` as before.
+2. Nothing fits a phrase (empty table, ``missing-target`` / ``missing-anchor``): when an
+   object comes close (:func:`nearest_fit`: of the phrase's category but clashing with a
+   stated attribute, say), ``clarify`` naming that nearest fit ("I see no black bowl; do
+   you mean the blue bowl?"); with no such object, ``abort`` as before.
+3. ``frame_conflict`` (contradictory cues, on a primitive that reads a frame, frames not
+   yet restricted by an answer): ``clarify`` / ``frame-ambiguous``, asking which view
+   (:func:`refguard.contract.frame_conflict_question`).
 4. Plural referents (``count``): see :func:`plural_members`; a count the scene does not
    bear out clarifies, a match is expanded by :func:`ground_program` into one pick/place
    pair per member.
@@ -33,7 +34,6 @@ the same category and the options the user rejected.
 
 from __future__ import annotations
 
-import inspect
 import logging
 from dataclasses import dataclass, field, replace
 from typing import Callable
@@ -53,6 +53,9 @@ from .scene import Scene
 log = logging.getLogger(__name__)
 
 STRATEGIES = ("refguard", "hard-af", "early-commit")
+#: detail of the contract of a plural place that passed its count check: one member at a
+#: time (ground_program expands it into pick + place pairs)
+PLURAL_PLACE_DETAIL = "a plural place is grounded one member at a time (pick + place per member)"
 #: strategies with a defer interface: they may clarify, reobserve or abort
 DEFERRING = ("refguard", "hard-af")
 
@@ -196,71 +199,37 @@ def other_ids(graph: SceneGraph, phrase: ObjectPhrase, context: GroundingContext
     return frozenset(x for x in out if x in graph.index)
 
 
-def _build_table_kw() -> str | None:
-    """The keyword build_table takes for the ids ``other`` excludes, if it has one."""
-    params = inspect.signature(build_table).parameters
-    for name in ("other_ids", "exclude_ids", "excluded_ids", "other"):
-        if name in params:
-            return name
-    return None
-
-
-def drop_objects(table: HypothesisTable, var: int, ids: frozenset[str], reason: str) -> HypothesisTable:
-    """The table without the rows whose variable ``var`` is one of ``ids`` (renormalised);
-    empty with ``reason`` when nothing is left."""
-    if not table.valid or not ids:
-        return table
-    bad = np.array([table.graph.index[i] for i in ids if i in table.graph.index], dtype=int)
-    keep = ~np.isin(table.rows[:, var], bad)
-    if keep.all():
-        return table
-    noun = (table.query.target if var == 0 else table.query.anchors[var - 1].phrase).describe()
-    if not keep.any():
-        z = np.zeros(0)
-        return replace(table, rows=table.rows[:0], frame_idx=table.frame_idx[:0], score=z, weight=z,
-                       empty_reason=reason, empty_detail=f"no other {noun} in the scene",
-                       relation_min=None if table.relation_min is None else table.relation_min[:0])
-    w = table.weight[keep]
-    return HypothesisTable(table.query, table.graph, table.frames, table.variables, table.referent_var,
-                           table.rows[keep], table.frame_idx[keep], table.score[keep], w / w.sum(),
-                           relation_min=None if table.relation_min is None else table.relation_min[keep])
-
-
 # ----------------------------------------------------------------------------------------
 # Nothing fits / plural
 # ----------------------------------------------------------------------------------------
 
 def nearest_fit(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher | None = None,
                 config: TableConfig = TableConfig()) -> int | None:
-    """The object that comes closest to a phrase nothing fits, or None.
+    """The object that comes closest to a phrase nothing fits (object index), or None.
 
-    Candidates are the objects that fit the phrase's category alone (exact, synonym or
-    look-alike; never the held object); the best scores the phrase's attributes softly
-    (log of each attribute score, floored at 1e-3) on top of E_obj of the category. A
-    phrase with a ``part`` or ``region`` has no nearest fit (a missing part is named, not
-    guessed). G1's evidence module may supply ``nearest_fit_index`` with the same contract;
-    it is used when present.
+    G1's :func:`refguard.evidence.match_phrase` decides when it is available: the best
+    object by category alone (attributes and excludes ignored), else the best object
+    stating every attribute of the phrase. The local stand-in (an older evidence module)
+    takes the best object by category alone, scoring the stated attributes softly. Never
+    the held object; a phrase with a ``part``, ``region`` or ``ref`` has no nearest fit (a
+    missing part is named, not guessed).
     """
     if phrase.category is None or phrase.part is not None or phrase.region is not None or phrase.ref is not None:
         return None
     from . import evidence as ev_mod
     objs = graph.scene.objects
     eligible = np.array([o.id != graph.scene.held for o in objs], dtype=bool)
-    g1 = getattr(ev_mod, "nearest_fit_index", None)
-    if callable(g1):
-        try:
-            k = g1(objs, phrase, matcher=matcher, config=config.evidence, eligible=eligible)
-            return None if k is None else int(k)
-        except TypeError:  # a different signature while G1's work is in progress
-            pass
     m = matcher if matcher is not None else default_matcher()
+    match_phrase = getattr(ev_mod, "match_phrase", None)
+    if callable(match_phrase):
+        pm = match_phrase(objs, phrase, matcher=m, config=config.evidence, eligible=eligible)
+        if not pm.empty:
+            return None  # something fits: not a nothing-fits case
+        return None if pm.nearest is None else int(pm.nearest.index)
     e = object_evidence(objs, ObjectPhrase(phrase.category), matcher=m, config=config.evidence, eligible=eligible)
     e[~eligible] = -np.inf
-    cand = np.flatnonzero(np.isfinite(e))
-    if cand.size == 0:
-        return None
     best, best_s = None, -np.inf
-    for k in cand.tolist():
+    for k in np.flatnonzero(np.isfinite(e)).tolist():
         s = float(e[k])
         for key, qv in phrase.attributes:
             ov = objs[k].attr(key)
@@ -269,6 +238,24 @@ def nearest_fit(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher | N
         if s > best_s:
             best, best_s = k, s
     return best
+
+
+def _missing_phrase(graph: SceneGraph, query: PrimitiveQuery, reason: str, matcher, config: TableConfig):
+    """(variable, phrase) of the phrase nothing fits for a missing-target / missing-anchor
+    table: the target, or the first anchor without a candidate (held object excluded)."""
+    if reason == "missing-target":
+        return 0, query.target
+    held = graph.scene.held
+    eligible = np.array([o.id != held for o in graph.scene.objects], dtype=bool)
+    for k, a in enumerate(query.anchors):
+        if a.phrase.ref is not None or a.phrase.region is not None:
+            continue
+        e = object_evidence(graph.scene.objects, a.phrase, matcher=matcher, config=config.evidence,
+                            eligible=eligible)
+        e[~eligible] = -np.inf
+        if not np.isfinite(e).any():
+            return k + 1, a.phrase
+    return None, None
 
 
 @dataclass(frozen=True)
@@ -332,23 +319,18 @@ def _contract(query: PrimitiveQuery, table: HypothesisTable | None, dec: Decisio
 
 def _table(graph: SceneGraph, query: PrimitiveQuery, held, config: GroundingConfig, matcher,
            context: GroundingContext) -> HypothesisTable:
-    """build_table with the strategy's commitments and the ``other`` exclusions."""
-    excl = {v: other_ids(graph, ph, context, matcher) for v, ph in enumerate(query.phrases()) if ph.other}
-    excl = {v: ids for v, ids in excl.items() if ids}
-    kw = {}
-    name = _build_table_kw() if excl else None
-    if name is not None:
-        kw[name] = frozenset().union(*excl.values())
+    """build_table with the strategy's commitments and the ids ``other`` phrases exclude
+    (build_table's ``excluded``: every phrase marked ``other`` loses them)."""
+    ids: set[str] = set()
+    for ph in query.phrases():
+        if ph.other:
+            ids |= other_ids(graph, ph, context, matcher)
+    kw = {"excluded": frozenset(ids)} if ids else {}
     if config.strategy == "hard-af":
         fixed, frame = _commit_hard_af(graph, query, held, config, matcher)
-        table = build_table(graph, query, held=held, config=config.table, matcher=matcher,
-                            fixed_anchors=fixed, fixed_frame=frame, **kw)
-    else:
-        table = build_table(graph, query, held=held, config=config.table, matcher=matcher, **kw)
-    if name is None:
-        for v, ids in excl.items():
-            table = drop_objects(table, v, ids, "missing-target" if v == 0 else "missing-anchor")
-    return table
+        return build_table(graph, query, held=held, config=config.table, matcher=matcher,
+                           fixed_anchors=fixed, fixed_frame=frame, **kw)
+    return build_table(graph, query, held=held, config=config.table, matcher=matcher, **kw)
 
 
 def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
@@ -384,33 +366,29 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
         words = ", ".join(repr(s.text) for s in query.unparsed)
         return _contract(original, table, Decision("clarify", "unparsed-words", f"not understood: {words}"),
                          config, stats=stats, question=text, options=opts)
-    # ---- 2. contradictory frame cues
-    if deferring and query.frame_conflict and query.needs_frame:
-        text, opts = frame_conflict_question(query, graph.scene)
-        return _contract(original, table, Decision("clarify", "frame-ambiguous",
-                                                   "contradictory frame cues: " + ", ".join(query.frame_conflict)),
-                         config, stats=stats, question=text, options=opts)
-    # ---- 3. nothing fits
+    # ---- 2. nothing fits
     if not table.valid:
         dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
-        if deferring and dec.reason in ("missing-target", "missing-anchor"):
-            var = 0 if dec.reason == "missing-target" else len(table.variables) - 1
-            restricted = (var == 0 and query.restrict_referents is not None) or \
+        if deferring and dec.reason in ("missing-target", "missing-anchor") and dec.decision == "abort":
+            var, phrase = _missing_phrase(graph, query, dec.reason, matcher, config.table)
+            restricted = var is None or (var == 0 and query.restrict_referents is not None) or \
                 (var >= 1 and (var - 1) in dict(query.restrict_anchors)) or \
                 (query.action == "place" and var == 1 and query.restrict_referents is not None)
-            phrase = query.target if var == 0 else (query.anchors[var - 1].phrase if var - 1 < len(query.anchors)
-                                                    else None)
-            k = None if restricted or phrase is None else nearest_fit(graph, phrase, matcher=matcher,
-                                                                     config=config.table)
+            k = None if restricted else nearest_fit(graph, phrase, matcher=matcher, config=config.table)
             if k is not None:
                 text, opts = nearest_fit_question(phrase, graph.scene.objects[k], var)
                 dec = Decision("clarify", dec.reason, f"{dec.detail}; nearest fit {graph.ids[k]}")
                 return _contract(original, table, dec, config, question=text, options=opts)
         return _contract(original, table, dec, config)
+    # ---- 3. contradictory frame cues (an answer restricting the frames settles them)
+    if deferring and query.frame_conflict and query.needs_frame and query.restrict_frames is None:
+        text, opts = frame_conflict_question(query, graph.scene)
+        return _contract(original, table, Decision("clarify", "frame-ambiguous",
+                                                   "contradictory frame cues: " + ", ".join(query.frame_conflict)),
+                         config, stats=stats, question=text, options=opts)
     # ---- 4. plural count
     members: tuple[str, ...] = ()
-    if plural_phrase is not None and query.action == "pick" or \
-            plural_phrase is not None and not query.target.is_held_ref:
+    if plural_phrase is not None:
         check = plural_members(table, plural_phrase, config.plural) if query.action == "pick" else None
         if query.action == "place":
             # a place cannot be restricted to one member: ground_program expands it into
@@ -431,8 +409,7 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
                     config, stats=stats, question=text, options=opts, plural=check.members)
         members = check.members if check.members else tuple(graph.ids[k] for k in check.doubtful)
         if query.action == "place":
-            return _contract(original, table, Decision(
-                "clarify", "target-ambiguous", "a plural place is grounded one member at a time by ground_program"),
+            return _contract(original, table, Decision("clarify", "target-ambiguous", PLURAL_PLACE_DETAIL),
                 config, stats=stats, question=f"I can move one {query.target.describe()} at a time. "
                                               f"Should I start with the {members[0]}?" if members else None,
                 plural=members)
@@ -460,10 +437,11 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             if query.action == "pick":
                 target = referent
             else:
-                k = graph.index[referent]
+                tg = table.graph  # a region's destination may be the table build_table synthesised
+                k = tg.index[referent]
                 sel = table.rows[:, 1] == k
-                tb = np.bincount(table.rows[sel, 0], weights=table.weight[sel], minlength=graph.n)
-                target = graph.ids[int(np.argmax(tb))]
+                tb = np.bincount(table.rows[sel, 0], weights=table.weight[sel], minlength=tg.n)
+                target = tg.ids[int(np.argmax(tb))]
     question, options = None, ()
     if dec.decision == "clarify" and diag is not None and diag.stand_in is not None and \
             dec.reason in ("missing-target", "missing-anchor"):
@@ -522,20 +500,88 @@ class GroundingResult:
                 "error": self.error}
 
 
+#: on_clarify hook of :func:`ground_program`: given the clarify contract, the scene and the
+#: context, return a refined query (re-ground it), a final contract (e.g. user-rejected), or
+#: None (stop at the question)
+ClarifyHook = Callable[[TaskContract, Scene, GroundingContext], "PrimitiveQuery | TaskContract | None"]
+
+
+def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
+                  follow: PrimitiveQuery | None) -> tuple[tuple[PrimitiveQuery, ...], bool]:
+    """One pick (and place) per member of a plural referent, in the members' order.
+
+    A plural pick followed by a place of the held object ("pick up both cups and put them
+    in the bowl") becomes pick m1, place, pick m2, place, ...; a place with a plural target
+    ("put all the red blocks in the bowl") becomes the same pairs with the place's
+    destination. Each pick keeps the phrase (singular) and is restricted to its member.
+    Returns (primitives, whether ``follow`` was consumed). A plural pick with no place
+    after it stays a single pick of the first member (one gripper holds one object).
+    """
+    tgt = _singular(query.target)
+    if query.action == "place":
+        pick = PrimitiveQuery("pick", tgt, constraints=("graspable",), frame_cue=query.frame_cue,
+                              unparsed=query.unparsed)
+        place = replace(query, target=ObjectPhrase(ref="held"), restrict_referents=None)
+        out = []
+        for m in members:
+            out += [replace(pick, restrict_referents=frozenset({m})), place]
+        return tuple(out), False
+    pick = replace(query, target=tgt)
+    if follow is not None and follow.action == "place" and follow.target.is_held_ref:
+        out = []
+        for m in members:
+            out += [replace(pick, restrict_referents=frozenset({m})), follow]
+        return tuple(out), True
+    return (replace(pick, restrict_referents=frozenset({members[0]})),), False
+
+
 def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = GroundingConfig(),
-                   matcher: Matcher | None = None) -> GroundingResult:
-    """Ground primitives in order; after an executed pick the object counts as held.
-    Grounding stops at the first primitive that is not executed."""
+                   matcher: Matcher | None = None, on_clarify: ClarifyHook | None = None,
+                   max_rounds: int = 3) -> GroundingResult:
+    """Ground primitives in order; after an executed pick the object counts as held, after
+    an executed place the destination is the one ``{"ref": "destination"}`` names.
+    Grounding stops at the first primitive that is not executed.
+
+    A plural primitive that passes its count check is replaced by :func:`expand_plural`'s
+    pairs (its contract is then the first member's pick, with ``plural`` listing every
+    member). ``on_clarify`` (optional) is asked at most ``max_rounds`` times per primitive
+    when a primitive clarifies (see :data:`ClarifyHook`)."""
     if program.error or not program.primitives:
         return GroundingResult(program.instruction, (), program.error or "no primitives to ground")
     out: list[TaskContract] = []
     current = scene
-    for q in program.primitives:
-        c = ground_primitive(current, q, config=config, matcher=matcher)
+    ctx = GroundingContext(instruction=program.instruction)
+    queue = list(program.primitives)
+    while queue:
+        q = queue.pop(0)
+        c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)
+        rounds = 0
+        while c.decision == "clarify" and c.detail != PLURAL_PLACE_DETAIL and on_clarify is not None \
+                and rounds < max_rounds:
+            rounds += 1
+            nxt = on_clarify(c, current, ctx)
+            if nxt is None:
+                break
+            if isinstance(nxt, TaskContract):
+                c = nxt
+                break
+            q = nxt
+            c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)
+        if c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL):
+            follow = queue[0] if queue else None
+            prims, used = expand_plural(q, c.plural, follow)
+            if used:
+                queue.pop(0)
+            queue = list(prims[1:]) + queue
+            if not c.executed:  # a plural place: the pairs start with the first member's pick
+                c = ground_primitive(current, prims[0], config=config, matcher=matcher, context=ctx)
+            c = replace(c, plural=tuple(next(iter(x.restrict_referents)) for x in prims
+                                        if x.action == "pick" and x.restrict_referents))
         out.append(c)
         if not c.executed:
             break
         current = apply_execution(current, c)
+        ctx = ctx.after(c)
     return GroundingResult(program.instruction, tuple(out), None)
 
 

@@ -12,6 +12,13 @@ The ``default`` preset keeps that structure but, when p1 or kappa is low and eve
 candidate in H_top is well observed, routes to ``clarify`` with the ambiguity's reason:
 a split of mass among clearly seen objects is a question for the user, not for the
 camera. Reobserve stays for weak or stale evidence.
+
+Language checks run before these rules in :func:`refguard.grounding.ground_primitive`
+(strategies with a defer interface): ``clarify`` / ``unparsed-words`` when the primitive
+carries words the program does not represent (never ``execute``), ``clarify`` /
+``frame-ambiguous`` on contradictory frame cues, ``clarify`` / ``missing-target`` or
+``missing-anchor`` naming the nearest fit when nothing fits a phrase, and the count check
+of a plural referent.
 """
 
 from __future__ import annotations
@@ -25,7 +32,7 @@ from .hypotheses import BeliefStats, Diagnosis, HypothesisTable
 DECISIONS = ("execute", "clarify", "reobserve", "abort")
 REASONS = ("confident-target", "target-ambiguous", "anchor-ambiguous", "frame-ambiguous",
            "perception-weak", "scene-stale", "missing-target", "missing-anchor", "infeasible",
-           "frame-unavailable", "user-rejected")
+           "frame-unavailable", "user-rejected", "unparsed-words")
 
 
 @dataclass(frozen=True)
