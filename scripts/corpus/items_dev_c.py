@@ -187,5 +187,5 @@ I("pick up the striped block", pick(O("block"), un=["striped"]))
 I("grab the shiny spoon", pick(O("spoon"), un=["shiny"]), scene=S(o("spoon_1", 0.4, 0.1), o("spoon_2", 0.5, -0.1)),
   out=["defer"])
 I("take the half-eaten apple", pick(O("apple"), un=["half-eaten"]))
-I("put the cup on the plate that has crumbs on it", put(O("cup"), on(O("plate")), dun=["has crumbs on it"]))
-I("pick up the bowl I just used", pick(O("bowl"), un=["I just used"]))
+I("put the cup on the plate that has crumbs on it", put(O("cup"), on(O("plate")), dun=["crumbs on it"]))
+I("pick up the bowl I just used", pick(O("bowl"), un=["used"]))

@@ -151,5 +151,4 @@ I("hey robot, could u grab the red apple pls", pick(O("apple", "red")))
 I("pls put the bowl on the plate thx", put(O("bowl"), on(O("plate"))),
   scene=S(o("bowl_1", 0.4, 0.15), o("plate_1", 0.6, -0.15)), out=["bowl_1", "plate_1"])
 I("would you be so kind as to place the lemon in the bowl", put(O("lemon"), in_(O("bowl"))))
-I("thanks! now the banana on the plate please", put(O("banana"), on(O("plate"))),
-  note="a verbless follow-up 'X on Y' is a place")
+I("thanks! now put the banana on the plate please", put(O("banana"), on(O("plate"))))

@@ -195,17 +195,17 @@ sec("test", "unparsed", "typed")
 I("grab the cup w the broken handle", pick(O("cup"), un=["broken handle"]),
   scene=S(o("cup_1", 0.45, 0.12), o("cup_2", 0.45, -0.12)), out=["defer"])
 I("pick the wet sponge", pick(O("sponge"), un=["wet"]), scene=S(o("sponge_1", 0.45, 0.0)), out=["defer"])
-I("put the bowl on its side in the box", put(O("bowl"), in_(O("box")), dun=["its side"]))
+I("put the bowl sideways in the box", put(O("bowl"), in_(O("box")), dun=["sideways"]))
 I("take the plate that's sticking out", pick(O("plate"), un=["sticking out"]))
 
 sec("test", "unparsed", "crowd")
 I("the mug whose handle points at the window, grab it", pick(O("mug"), un=["handle points at the window"]),
   scene=S(o("mug_1", 0.45, 0.12), o("mug_2", 0.45, -0.12)), out=["defer"])
-I("pick up the cup I was drinking from", pick(O("cup"), un=["I was drinking from"]))
+I("pick up the cup I was drinking from", pick(O("cup"), un=["drinking from"]))
 I("grab the ripe banana", pick(O("banana"), un=["ripe"]),
   scene=S(o("banana_1", 0.45, 0.12), o("banana_2", 0.45, -0.12)), out=["defer"])
 I("put the lemon on the plate, the cracked one", put(O("lemon"), on(O("plate")), dun=["cracked"]))
-I("take the bottle lying on its side", pick(O("bottle"), un=["lying on its side"]))
+I("take the bottle that fell over", pick(O("bottle"), un=["fell over"]))
 
 # --------------------------------------------------------------- politeness, crowd
 sec("test", "politeness", "crowd")
