@@ -445,3 +445,35 @@ def test_schema_is_strict_mode_shaped():
     for word in ("unparsed", "exclude", "part_of", "region", "count", "destination", "frame_conflict", "rank",
                  "larger_than", "negated"):
         assert word in SYSTEM_PROMPT
+
+
+def _all_instructions():
+    from importlib import resources
+    rows = []
+    text = resources.files("refguard").joinpath("data", "parse_eval.jsonl").read_text(encoding="utf-8")
+    rows += [json.loads(x)["instruction"] for x in text.splitlines() if x.strip()]
+    corpus = resources.files("refguard").joinpath("data", "corpus")
+    if corpus.is_dir():
+        for f in sorted(corpus.iterdir(), key=lambda x: x.name):
+            if f.name.endswith(".jsonl"):
+                rows += [json.loads(x)["instruction"] for x in f.read_text(encoding="utf-8").splitlines()
+                         if x.strip()]
+    return rows
+
+
+def test_the_schema_expresses_every_offline_program():
+    """Every program the offline parser produces on the project's corpora, answered by a
+    model in the strict schema's form, comes back as the same program: the LLM path can
+    carry every construct, span and rank the offline parser uses."""
+    from refguard.language.llm import strict_json
+    n = 0
+    for instr in _all_instructions():
+        prog = parse(instr)
+        if not prog.ok:
+            continue
+        content = strict_json(prog)
+        validate_schema(content, PROGRAM_SCHEMA, "strict")
+        back = program_from_reply(instr, completion(json.dumps(content)), coverage_guard=False)
+        assert back.to_json() == prog.to_json(), instr
+        n += 1
+    assert n > 300

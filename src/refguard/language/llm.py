@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 from typing import Any, Mapping
 
 from ..errors import ConfigError, QueryError, RefguardError
-from .query import ANCHOR_FREE, CONSTRAINTS, FRAME_CUES, REGIONS, RELATIONS, PrimitiveQuery, Program, Span
+from .query import ANCHOR_FREE, CONSTRAINTS, FRAME_CUES, REGIONS, RELATIONS, ObjectPhrase, PrimitiveQuery, Program, Span
 
 log = logging.getLogger(__name__)
 
@@ -331,6 +331,53 @@ def _constraints(p: PrimitiveQuery) -> tuple[str, ...]:
     return ("containment",) if rel == "in" else ("support",) if rel == "on" else ("placeable",)
 
 
+def _strict_attrs(ph) -> dict[str, Any]:
+    d = dict(ph.attributes)
+    extra = sorted(set(d) - set(ATTRIBUTE_KEYS))
+    if extra:
+        raise LLMError(f"attributes.{extra[0]}", f"the LLM schema has no attribute key {extra[0]!r}")
+    return {k: d.get(k) for k in ATTRIBUTE_KEYS}
+
+
+def _strict_simple(ph) -> dict[str, Any]:
+    return {"category": ph.category, "attributes": _strict_attrs(ph)}
+
+
+def _strict_phrase(ph) -> dict[str, Any]:
+    if ph.ref is not None:
+        return {"ref": ph.ref}
+    return {"category": ph.category, "attributes": _strict_attrs(ph),
+            "exclude": [_strict_simple(e) for e in ph.exclude], "other": ph.other, "part": ph.part,
+            "part_of": _strict_simple(ph.part_of) if ph.part_of is not None else None,
+            "region": ph.region, "count": ph.count}
+
+
+def strict_json(program: Program) -> dict[str, Any]:
+    """A program in the strict schema's form (every key present, unset = null / false /
+    []): what a model following :data:`PROGRAM_SCHEMA` answers. Used for few-shot
+    examples and by the contract tests (offline program -> strict JSON -> the same
+    program). Raises :class:`LLMError` for a program the schema cannot express (an
+    attribute key outside :data:`ATTRIBUTE_KEYS`, an exclude entry or parent with
+    structure of its own)."""
+    prims = []
+    for p in program.primitives:
+        anchors = []
+        for a in p.anchors:
+            rel = {"relation": a.relation, "relates": a.relates, "negated": a.negated,
+                   "rank": a.rank if a.rank != 1 else None}
+            anchors.append({**_strict_phrase(a.phrase), **rel})
+        for ph in [p.target] + [a.phrase for a in p.anchors]:
+            for sub in list(ph.exclude) + ([ph.part_of] if ph.part_of is not None else []):
+                if sub != ObjectPhrase(sub.category, sub.attributes):
+                    raise LLMError("exclude", "the LLM schema takes only category and attributes in an exclude "
+                                              "entry or a part_of parent")
+        prims.append({"action": p.action, "target": _strict_phrase(p.target), "anchors": anchors,
+                      "anchor_free": [{"relation": r, "rank": n if n != 1 else None} for r, n in p.anchor_free_items],
+                      "frame_cue": p.frame_cue, "frame_conflict": list(p.frame_conflict),
+                      "constraints": list(p.constraints), "unparsed": [u.to_json() for u in p.unparsed]})
+    return {"primitives": prims, "error": program.error, "unparsed": [u.to_json() for u in program.unparsed]}
+
+
 def locate_span(instruction: str, span: Any, where: str) -> dict[str, Any]:
     """Check one ``{"text", "start", "end"}`` span against the instruction.
 
@@ -481,5 +528,6 @@ class LLMParser:
             raise LLMError("reply", f"{cfg.url} did not return JSON") from None
 
 
-__all__ = ["LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "locate_span",
+__all__ = ["ATTRIBUTE_KEYS", "LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "locate_span",
+           "strict_json",
            "program_from_reply", "request_body", "validate_schema"]
