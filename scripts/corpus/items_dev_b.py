@@ -175,9 +175,11 @@ I("put the black bowl in the top drawer of the wooden cabinet",
   scene=S(o("bowl_1", 0.4, 0.15, "black"), *cab), out=["bowl_1", "drawer_1"])
 I("pick up the book and place it in the back compartment of the caddy",
   pick(O("book")), place(HELD, in_(O("compartment", part="back compartment", of=O("caddy")))),
-  scene=S(o("book_1", 0.4, 0.2), o("caddy_1", 0.6, -0.2, graspable=False),
-          o("compartment_1", 0.66, -0.2, part="back compartment", part_of="caddy_1", graspable=False, receptacle=True),
-          o("compartment_2", 0.54, -0.2, part="front compartment", part_of="caddy_1", graspable=False, receptacle=True)),
+  scene=S(o("book_1", 0.4, 0.2), o("caddy_1", 0.6, -0.2, size=(0.46, 0.3, 0.1), graspable=False),
+          o("compartment_1", 0.71, -0.2, size=(0.22, 0.3, 0.1), part="back compartment", part_of="caddy_1",
+            graspable=False, receptacle=True),
+          o("compartment_2", 0.49, -0.2, size=(0.22, 0.3, 0.1), part="front compartment", part_of="caddy_1",
+            graspable=False, receptacle=True)),
   out=["book_1", "compartment_1"])
 I("put the moka pot on the stove's front burner",
   put(O("moka pot"), on(O("burner", part="front burner", of=O("stove")))))

@@ -111,7 +111,8 @@ I("take the taller bottle", pick(O("bottle"), af=["tallest"]),
   scene=S(o("bottle_1", 0.45, 0.1, size=(0.07, 0.07, 0.2)), o("bottle_2", 0.45, -0.1, size=(0.07, 0.07, 0.28))),
   out=["bottle_2"])
 I("pick up the bowl that is bigger than the plate", pick(O("bowl"), A("larger_than", O("plate"))),
-  scene=S(*two_bowls, o("plate_1", 0.65, 0.0, size=(0.14, 0.14, 0.02))), out=["bowl_2"])
+  scene=S(*two_bowls, o("plate_1", 0.65, 0.0)), out=["bowl_2"],
+  note="volumes: bowl_1 0.5 l, plate 0.8 l, bowl_2 2.3 l")
 I("get the cup that's shorter than the mug", pick(O("cup"), A("shorter_than", O("mug"))),
   scene=S(o("cup_1", 0.4, 0.2, size=(0.08, 0.08, 0.14)), o("cup_2", 0.4, -0.1, size=(0.08, 0.08, 0.07)),
           o("mug_1", 0.6, 0.0, size=(0.09, 0.09, 0.1))), out=["cup_2"])

@@ -12,7 +12,7 @@ I("grab the third cup from my left", pick(O("cup"), af=[("leftmost", 3)], cue="u
 I("pick the second green apple from the left", pick(O("apple", "green"), af=[("leftmost", 2)]),
   scene=S(*row("apple", 4, colors=["green", "red", "green", "green"]), cam=False), out=["apple_3"])
 I("the second cup from the front, grab it", pick(O("cup"), af=[("frontmost", 2)]),
-  scene=S(*col("cup", 3)), out=["defer"], note="front from the robot or from the camera")
+  scene=S(*col("cup", 3)), out=["cup_2"], note="three in a column: second from either end is the same cup")
 I("take the second mug from the back from your view", pick(O("mug"), af=[("backmost", 2)], cue="robot"),
   scene=S(*col("mug", 4, dx=0.1)), out=["mug_3"])
 I("pick the third apple from the right from the camera's perspective",

@@ -153,9 +153,11 @@ I("grab the mug behind the bowl", pick(O("mug"), behind(O("bowl"))),
 sec("test", "plain", "benchmark-paraphrase")
 I("place the book in the caddy's left compartment", put(O("book"), in_(O("compartment", part="left compartment",
                                                                           of=O("caddy")))),
-  scene=S(o("book_1", 0.4, 0.2), o("caddy_1", 0.6, -0.2, graspable=False),
-          o("compartment_1", 0.6, -0.1, part="left compartment", part_of="caddy_1", graspable=False, receptacle=True),
-          o("compartment_2", 0.6, -0.3, part="right compartment", part_of="caddy_1", graspable=False, receptacle=True)),
+  scene=S(o("book_1", 0.4, 0.2), o("caddy_1", 0.6, -0.15, size=(0.3, 0.5, 0.1), graspable=False),
+          o("compartment_1", 0.6, -0.03, size=(0.3, 0.24, 0.1), part="left compartment", part_of="caddy_1",
+            graspable=False, receptacle=True),
+          o("compartment_2", 0.6, -0.27, size=(0.3, 0.24, 0.1), part="right compartment", part_of="caddy_1",
+            graspable=False, receptacle=True)),
   out=["book_1", "compartment_1"], cls="part")
 I("pick up the book and put it on the shelf", pick(O("book")), place(HELD, on(O("shelf"))))
 I("put the red mug on the plate", put(O("mug", "red"), on(O("plate"))),
