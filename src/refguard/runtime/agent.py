@@ -493,7 +493,7 @@ class _Episode:
         staged_scene = self.memory.scene()
         for step, q in enumerate(program.primitives):
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
-            f = self._bind(step, q, staged_scene)
+            f, staged_scene = self._bind(step, q, staged_scene)  # the scene the binding was made on
             bound.append(f)
             self.rec.log("bind", step, decision=f.decision, reason=f.reason,
                          target=f.contract.target if f.contract else None,
@@ -527,8 +527,10 @@ class _Episode:
             self.after_primitive(step, c, True)
         return finals
 
-    def _bind(self, step: int, q: PrimitiveQuery, staged: Scene) -> _Final:
-        """The refguard decision loop for one primitive on the staged initial scene."""
+    def _bind(self, step: int, q: PrimitiveQuery, staged: Scene) -> tuple[_Final, Scene]:
+        """The refguard decision loop for one primitive on the staged initial scene; returns
+        how it ended and the scene it was bound on (a reobservation replaces the staged
+        scene, and the next primitive is staged on that one)."""
         cfg = self.cfg
         questions = reobs = 0
         last = None
@@ -536,7 +538,7 @@ class _Episode:
             c = self.ground(step, staged, q, "bind")
             last = c
             if c.decision == "execute":
-                return _Final("execute", c.reason, c.detail, c, questions=questions, reobservations=reobs)
+                return _Final("execute", c.reason, c.detail, c, questions=questions, reobservations=reobs), staged
             if c.decision == "clarify" and self.user is not None and questions < cfg.max_questions:
                 qn = choose_question(c, max_options=cfg.max_options, step=step)
                 if qn is None:
@@ -551,7 +553,7 @@ class _Episode:
                 try:
                     q = apply_answer(contract_with_question(c, qn), ans, staged)
                 except Rejected:
-                    return _Final("abort", "user-rejected", reply, c, questions=questions, reobservations=reobs)
+                    return _Final("abort", "user-rejected", reply, c, questions=questions, reobservations=reobs), staged
                 except Unclear:
                     pass
                 continue
@@ -565,7 +567,7 @@ class _Episode:
                 continue
             break
         return _Final(last.decision if last else "abort", last.reason if last else "infeasible",
-                      last.detail if last else "", last, questions=questions, reobservations=reobs)
+                      last.detail if last else "", last, questions=questions, reobservations=reobs), staged
 
     # ------------------------------------------------------------------ oracle
     def run_oracle(self, program: Program) -> list[_Final]:
