@@ -143,3 +143,26 @@ def test_page_free_text_reply(browser, server):
     browser.find_element(By.ID, "reply").send_keys("from the camera's view" + Keys.ENTER)
     wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "execute"))
     assert "eggplant_2" in browser.find_element(By.ID, "reason").text
+
+
+def test_page_simulated_episode(browser, server):
+    """Start a (fast, scene-env) simulated episode from the page, answer its question on the
+    stream, see the execution and the finished episode."""
+    pytest.importorskip("mujoco", reason="simulated episodes need the sim extra")
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as EC
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+    wait = WebDriverWait(browser, 90)
+    browser.get(server.url + "/")
+    wait.until(lambda d: d.execute_script("return document.body.dataset.ready") == "1")
+    assert browser.find_element(By.ID, "sim-box").is_displayed()
+    Select(browser.find_element(By.ID, "sim-env")).select_by_value("scene")
+    browser.find_element(By.ID, "sim-btn").click()
+    wait.until(EC.element_to_be_clickable((By.CSS_SELECTOR, "#sim-options .sim-option")))
+    assert browser.find_element(By.ID, "sim-question").text.startswith("Which eggplant")
+    browser.find_element(By.CSS_SELECTOR, "#sim-options .sim-option").click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "sim-status"), "finished"))
+    types = [li.get_attribute("data-type") for li in browser.find_elements(By.CSS_SELECTOR, "#sim-events li")]
+    assert "answer" in types and "execution" in types and types[-1] == "end"
+    wait.until(lambda d: d.execute_script(
+        "const i = document.querySelector('#views img'); return !!i && i.complete && i.naturalWidth > 0"))

@@ -216,6 +216,54 @@ function drawTopDown(scene, belief, chosen) {
   box.append(svg);
 }
 
+// -- simulated episodes (server-sent events) ------------------------------------------------
+let simSource = null;
+
+async function startEpisode() {
+  showError("");
+  const seed = parseInt($("sim-seed").value, 10);
+  const body = { instruction: $("sim-instruction").value.trim(), seed: isNaN(seed) ? 0 : seed, env: $("sim-env").value };
+  let ep;
+  try { ep = await api("POST", "/v1/sim/episodes", body); } catch (e) { showError(e.message); return; }
+  if (simSource) simSource.close();
+  $("sim-events").innerHTML = ""; $("sim-events-box").hidden = false; $("views").innerHTML = "";
+  setSimStatus("running");
+  simSource = new EventSource(ep.events_url + authQuery());
+  const on = (type, fn) => simSource.addEventListener(type, (m) => fn(JSON.parse(m.data)));
+  const show = (type, d) => {
+    let text = type;
+    if (type === "contract" && d.contract) text += `: ${d.contract.action} ${d.contract.decision} (${d.contract.reason})` + (d.contract.referent ? " " + d.contract.referent : "");
+    if (type === "observation") text += ` (${d.why})`;
+    if (type === "answer" && d.reply) text += `: "${d.reply}"`;
+    if (type === "execution" && d.outcome) text += `: ${d.outcome.ok ? "ok" : "failed"} ${d.outcome.acted_on || ""}`;
+    if (type === "outcome" && d.primitive) text += `: ${d.primitive.action} ${d.primitive.outcome} (${d.primitive.detail || d.primitive.reason})`;
+    $("sim-events").append(el("li", { text, "data-type": type }));
+    if (d.frames && d.frames.length) {
+      const box = $("views"); box.innerHTML = "";
+      for (const f of d.frames) box.append(el("img", { src: f + authQuery(), alt: "episode view" }));
+    }
+  };
+  for (const t of ["start", "observation", "update", "contract", "plan", "verify", "question", "answer", "reobserve",
+                   "execution", "outcome", "defer", "abort", "end", "error"]) on(t, (d) => show(t, d));
+  on("awaiting-answer", (d) => {
+    setSimStatus("awaiting-answer");
+    $("sim-question-box").hidden = false;
+    $("sim-question").textContent = d.question.text;
+    const opts = $("sim-options"); opts.innerHTML = "";
+    d.question.options.forEach((o, i) => {
+      const b = el("button", { type: "button", class: "option-btn sim-option", text: `${i + 1}. ${o.description}` });
+      b.addEventListener("click", async () => {
+        $("sim-question-box").hidden = true; setSimStatus("running");
+        try { await api("POST", "/v1/sim/episodes/" + encodeURIComponent(ep.id) + "/answer", { option: i }); } catch (e) { showError(e.message); }
+      });
+      opts.append(b);
+    });
+  });
+  on("close", (d) => { setSimStatus(d.status); simSource.close(); if (d.error) showError(d.error); });
+}
+
+function setSimStatus(s) { const e = $("sim-status"); e.textContent = s; e.dataset.status = s === "finished" ? "done" : s === "failed" ? "error" : s === "awaiting-answer" ? "clarify" : ""; }
+
 // -- wiring -----------------------------------------------------------------------------------
 async function init() {
   $("scene-select").addEventListener("change", (e) => selectScene(e.target.value).catch((x) => showError(x.message)));
@@ -231,6 +279,8 @@ async function init() {
   try {
     state.health = await api("GET", "/v1/health");
     $("health").textContent = `refguard ${state.health.version}` + (state.health.views ? "" : " (no camera views: Pillow missing)");
+    $("sim-box").hidden = !state.health.sim;
+    $("sim-btn").addEventListener("click", startEpisode);
     await loadExamples();
   } catch (e) { showError(e.message); }
   document.body.dataset.ready = "1";

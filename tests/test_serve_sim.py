@@ -1,0 +1,119 @@
+"""refguard serve: simulated episodes streamed as server-sent events (sim extra)."""
+
+from __future__ import annotations
+
+import http.client
+import json
+import threading
+
+import pytest
+
+pytest.importorskip("fastapi", reason="the serve extra (fastapi, uvicorn) is not installed")
+pytest.importorskip("mujoco", reason="simulated episodes need the sim extra")
+
+from refguard.client import Client, ServiceError  # noqa: E402
+from refguard.serve import ServeConfig  # noqa: E402
+from refguard.serve.app import ThreadedServer  # noqa: E402
+
+pytestmark = pytest.mark.sim
+
+
+@pytest.fixture(scope="module")
+def server():
+    with ThreadedServer(ServeConfig(port=0)) as srv:
+        yield srv
+
+
+def stream(server, ep_id: str, *, answer=None, last_event_id: int | None = None, timeout: float = 300):
+    """Read the event stream to its close; ``answer(question) -> body`` replies to questions."""
+    h = http.client.HTTPConnection("127.0.0.1", server.config.port, timeout=timeout)
+    headers = {} if last_event_id is None else {"Last-Event-ID": str(last_event_id)}
+    h.request("GET", f"/v1/sim/episodes/{ep_id}/events", headers=headers)
+    r = h.getresponse()
+    assert r.status == 200 and r.getheader("content-type").startswith("text/event-stream")
+    events, cur = [], {}
+    c = Client(server.url)
+    while True:
+        line = r.fp.readline().decode()
+        if not line:
+            break
+        line = line.rstrip("\n")
+        if not line:
+            if cur:
+                events.append(cur)
+                if cur["event"] == "awaiting-answer" and answer is not None:
+                    body = answer(cur["data"]["question"])
+                    threading.Thread(target=c.request, args=("POST", f"/v1/sim/episodes/{ep_id}/answer", body)).start()
+                if cur["event"] == "close":
+                    break
+            cur = {}
+            continue
+        key, _, val = line.partition(": ")
+        if key == "id":
+            cur["id"] = int(val)
+        elif key == "event":
+            cur["event"] = val
+        elif key == "data":
+            cur["data"] = json.loads(val)
+    h.close()
+    return events
+
+
+@pytest.mark.parametrize("env", ["scene", "sim"])
+def test_episode_streams_question_answer_execution(server, env):
+    c = Client(server.url)
+    ep = c.request("POST", "/v1/sim/episodes", {"instruction": "pick the eggplant left of the can", "seed": 1,
+                                                "env": env})
+    assert ep["status"] in ("starting", "running") and ep["events_url"].endswith("/events")
+    events = stream(server, ep["id"], answer=lambda q: {"option": 0})
+    types = [e["event"] for e in events]
+    for t in ("start", "observation", "contract", "awaiting-answer", "question", "answer", "execution", "outcome",
+              "end", "close"):
+        assert t in types, (t, types)
+    assert types.index("awaiting-answer") < types.index("answer") < types.index("execution")
+    assert [e["id"] for e in events] == list(range(len(events)))
+    asked = next(e for e in events if e["event"] == "awaiting-answer")["data"]["question"]
+    assert asked["text"] and len(asked["options"]) >= 2
+    out = next(e for e in events if e["event"] == "outcome")["data"]["primitive"]
+    assert out["outcome"] == "executed" and out["target"] == asked["options"][0]["value"]
+    assert events[-1]["data"]["status"] == "finished"
+    frames = [f for e in events for f in e["data"].get("frames", [])]
+    assert frames
+    status, png, ctype = c.request_raw("GET", frames[-1])
+    assert status == 200 and ctype == "image/png" and png[:4] == b"\x89PNG"
+    if env == "sim":  # both cameras' rendered images at each grounding
+        assert len(next(e for e in events if e["event"] == "contract")["data"]["frames"]) == 2
+    # resume after an event id: the rest of the stream only
+    rest = stream(server, ep["id"], last_event_id=events[-3]["id"])
+    assert [e["id"] for e in rest] == [e["id"] for e in events[-2:]]
+    snap = c.request("GET", f"/v1/sim/episodes/{ep['id']}")
+    assert snap["status"] == "finished" and snap["n_events"] == len(events)
+
+
+def test_one_episode_at_a_time_timeout_and_bad_input(server):
+    c = Client(server.url)
+    ep = c.request("POST", "/v1/sim/episodes", {"instruction": "pick the eggplant left of the can", "seed": 1,
+                                                "env": "scene", "answer_timeout_s": 1.0})
+    with pytest.raises(ServiceError) as e:
+        c.request("POST", "/v1/sim/episodes", {"instruction": "pick the can", "env": "scene"})
+    assert (e.value.status, e.value.field) == (429, "episodes")
+    events = stream(server, ep["id"])  # nobody answers: "never mind" after 1 s
+    ans = next(e for e in events if e["event"] == "answer")["data"]
+    assert ans["reply"] == "never mind"
+    out = next(e for e in events if e["event"] == "outcome")["data"]["primitive"]
+    assert out["reason"] == "user-rejected"
+    with pytest.raises(ServiceError) as e:
+        c.request("POST", f"/v1/sim/episodes/{ep['id']}/answer", {"option": 0})
+    assert (e.value.status, e.value.field) == (409, "episode")
+    for body, field in (({"instruction": "pick the can", "env": "real"}, "env"),
+                        ({"instruction": "pick the can", "seed": -1}, "seed"),
+                        ({"instruction": "pick the can", "objects": {"dragon": 1}}, "objects"),
+                        ({"instruction": "pick the can", "objects": []}, "objects"),
+                        ({"instruction": "pick the can", "answer_timeout_s": 0}, "answer_timeout_s"),
+                        ({"seed": 1}, "instruction")):
+        with pytest.raises(ServiceError) as e:
+            c.request("POST", "/v1/sim/episodes", body)
+        assert (e.value.status, e.value.field) == (422, field)
+    with pytest.raises(ServiceError) as e:
+        c.request("GET", "/v1/sim/episodes/nope/events")
+    assert e.value.status == 404
