@@ -196,3 +196,29 @@ def test_yes_keeps_the_text_for_the_single_option_rule(text):
 def test_unknown_words_in_a_description_are_not_guessed():
     a = parse_reply("the one with the chipped handle", n_options=3)
     assert isinstance(a, UnclearAnswer)
+
+
+@pytest.mark.parametrize("text, answer", [
+    ("I want the green one please", AttributeAnswer("color", "green")),
+    ("oops, the blue one", AttributeAnswer("color", "blue")),
+    ("yes, the blue one", AttributeAnswer("color", "blue")),
+    ("it is the second one", OptionAnswer(1)),
+    ("let's go with the leftmost", AnchorFreeAnswer("leftmost")),
+    ("that one on the right", AnchorFreeAnswer("rightmost")),
+    ("the red one thanks", AttributeAnswer("color", "red")),
+    ("the blue one, not the red one", AttributeAnswer("color", "blue")),
+    ("the mug, not the cup", AttributeAnswer("category", "mug")),
+    ("the one that is not red", ExcludeAnswer(AttributeAnswer("color", "red"))),
+    ("the one that isn't in the bowl", ExcludeAnswer(RelationAnswer(AnchorPhrase(ObjectPhrase("bowl"), "in",
+                                                                                   "target")))),
+    ("the one that is not the mug", ExcludeAnswer(AttributeAnswer("category", "mug"))),
+    ("I mean not the red one", ExcludeAnswer(AttributeAnswer("color", "red"))),
+    ("ok, not that one", ExcludeAnswer(None)),
+])
+def test_lead_ins_corrections_and_relative_clauses(text, answer):
+    assert parse_reply(text, n_options=4) == answer
+
+
+def test_a_bare_side_word_is_never_an_option_index():
+    assert parse_reply("right one", n_options=3) == AnchorFreeAnswer("rightmost")
+    assert not isinstance(parse_reply("right", n_options=3), OptionAnswer)

@@ -69,7 +69,7 @@ _LAST = ("last", "latter", "final")
 _OPEN_CHOICE = {"any", "either", "whichever", "both", "all", "whatever", "dunno", "unsure", "maybe",
                 "matter", "care"}
 _YES_NO = {"yes", "yeah", "yep", "yup", "sure", "ok", "okay", "correct", "exactly", "indeed", "no", "please",
-           "right", "affirmative", "that", "is", "it", "s", "one", "this"}
+           "affirmative", "that", "is", "it", "s", "one", "this"}
 #: Bare frame words a reply may consist of ("mine", "yours", "the camera").
 _FRAME_WORDS = {"me": "user", "mine": "user", "my": "user", "user": "user", "human": "user", "person": "user",
                 "you": "robot", "yours": "robot", "your": "robot", "robot": "robot", "robots": "robot",
@@ -103,7 +103,14 @@ _EXCLUDE_PREFIX = re.compile(
 _CONTRACTIONS = {"that's": "that is", "it's": "it is", "isn't": "is not", "don't": "do not", "i'm": "i am",
                  "doesn't": "does not", "not't": "not", "you're": "you are", "thats": "that is"}
 _LEAD_FILLERS = {"uh", "um", "umm", "uhm", "er", "erm", "hmm", "hm", "well", "oh", "ah", "so", "like", "please",
-                 "sorry", "actually", "hmmm"}
+                 "sorry", "actually", "hmmm", "oops", "whoops", "wait", "ok", "okay", "alright", "yes", "yeah", "yep",
+                 "sure", "oh", "hey", "ahh", "ehm", "em", "uhh", "ummm"}
+_LEAD_IN = re.compile(
+    r"^(?:i (?:want|need|mean|meant|would like|d like|would say|d say|will take|ll take|choose|pick|prefer)|"
+    r"i am (?:talking about|referring to)|give me|let us go with|lets go with|go with|how about|"
+    r"it is|it s|that is|that s|its|i think|i guess|probably|definitely|obviously|hmm|maybe|"
+    r"(?:please )?(?:pick|take|grab|use|choose|select|get)(?= the| that| this| a | an ))\s+")
+_CORRECTION = re.compile(r"^(?P<a>(?!not |no |never ).+?) (?:and |but )?not (?P<b>(?:the|that|this|a|an) .+)$")
 _ATTR_ORDER = ("color", "size", "material", "state", "shape", "pattern")
 _GENERIC = {None, "object", "one", "thing", "item"}
 
@@ -133,12 +140,44 @@ def parse_reply(text: str, *, n_options: int | None = None) -> Answer:
         raise ConfigError("n_options", f"must be a positive integer or None, got {n_options!r}")
     if not isinstance(text, str):
         return UnclearAnswer(str(text), "reply must be a string")
-    words = _words(text)
-    while len(words) > 1 and words[0] in _LEAD_FILLERS:  # "uh, the larger one"
-        words = words[1:]
+    words = _strip_lead_ins(_words(text))
     if not words:
         return UnclearAnswer(text, "empty reply")
+    flat = " ".join(words)
+    m = _CORRECTION.match(flat)
+    if m and not _EXCLUDE_PREFIX.match(flat) and not _EXCLUDE_PROPOSED.match(flat) \
+            and not re.search(r"\b(?:that|which|who|is|are)$", m.group("a")):
+        # "the blue one, not the red one": the positive part selects; the negative part must
+        # be readable too, else the reply is unclear
+        pos = _answer(text, m.group("a").split(), n_options, allow_exclude=False)
+        neg = _answer(text, m.group("b").split(), n_options, allow_exclude=False)
+        if not isinstance(pos, (UnclearAnswer, RejectAnswer, ExcludeAnswer)) and \
+                not isinstance(neg, (UnclearAnswer, RejectAnswer, ExcludeAnswer)):
+            return pos
+        return UnclearAnswer(text, "could not read both parts of the correction")
     return _answer(text, words, n_options, allow_exclude=True)
+
+
+def _strip_lead_ins(words: list[str]) -> list[str]:
+    """Drop fillers ("uh", "oops", "yes,") and lead-ins ("I want", "I mean", "give me",
+    "let's go with", "it is") before the reply proper, and "please" / "thanks" after it."""
+    changed = True
+    while changed and len(words) > 1:
+        changed = False
+        if words[0] in _LEAD_FILLERS:
+            words, changed = words[1:], True
+            continue
+        j = " ".join(words)
+        m = _LEAD_IN.match(j)
+        if m and m.end() < len(j):
+            words, changed = j[m.end():].split(), True
+    while len(words) > 1 and words[-1] in ("please", "thanks", "thx", "pls", "plz"):
+        words = words[:-1]
+    if len(words) > 2 and words[-2:] == ["thank", "you"]:
+        words = words[:-2]
+    if len(words) >= 2 and words[0] in ("that", "this") and words[1] == "one":
+        words = ["the"] + words[1:]  # "that one on the right"
+    return words
 
 
 def _answer(text: str, words: list[str], n_options: int | None, *, allow_exclude: bool) -> Answer:
@@ -305,8 +344,23 @@ def _from_program(prog: Program, lex, *, n_words: int) -> Answer | None:
     frame = p.frame_cue
     if tgt.ref is not None:
         return None
-    if tgt.exclude or tgt.other:
-        return None  # a negation the exclusion rules did not read: never invert it
+    if tgt.other:
+        return None  # "the other cup" without "not": left to the exclusion rules
+    negs = [a for a in p.anchors if a.negated]
+    if tgt.exclude or negs:
+        # "the one that is not red", "the one that isn't in the bowl": one negated thing only
+        if len(tgt.exclude) + len(negs) != 1 or len(p.anchors) != len(negs) or p.anchor_free or tgt.attributes:
+            return None
+        if negs:
+            a = negs[0]
+            return ExcludeAnswer(RelationAnswer(AnchorPhrase(a.phrase, a.relation, "target"), frame_cue=frame))
+        e = tgt.exclude[0]
+        if e.attributes and e.category is None and len(e.attributes) == 1:
+            k, v = e.attributes[0]
+            return ExcludeAnswer(AttributeAnswer(k, v))
+        if e.category is not None and not e.attributes:
+            return ExcludeAnswer(AttributeAnswer("category", e.category))
+        return None
     for a in p.anchors:
         if a.relation == "between":
             return None
