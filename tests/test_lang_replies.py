@@ -222,3 +222,21 @@ def test_lead_ins_corrections_and_relative_clauses(text, answer):
 def test_a_bare_side_word_is_never_an_option_index():
     assert parse_reply("right one", n_options=3) == AnchorFreeAnswer("rightmost")
     assert not isinstance(parse_reply("right", n_options=3), OptionAnswer)
+
+
+def test_a_negated_attribute_is_never_selected():
+    """Property: whatever surrounds it, a reply that negates a colour never comes back as
+    that colour (nor as a relation / rank that silently drops the negation)."""
+    rng = random.Random(11)
+    colours = ["red", "blue", "green", "yellow", "white", "black"]
+    shapes = ["not the {c} one", "not {c}", "anything but the {c} one", "any except the {c}", "the one that isn't {c}",
+              "the one that is not {c}", "no, not the {c} one", "{lead} not the {c} one {tail}",
+              "not the {c} one, {lead}", "the {c} one? no", "nope not {c}"]
+    leads = ["", "uh", "hmm", "well", "sorry", "I mean", "ok"]
+    tails = ["", "please", "thanks", "!"]
+    for _ in range(300):
+        c = rng.choice(colours)
+        text = rng.choice(shapes).format(c=c, lead=rng.choice(leads), tail=rng.choice(tails))
+        a = parse_reply(text, n_options=rng.choice([None, 2, 4]))
+        assert a != AttributeAnswer("color", c), text
+        assert isinstance(a, (ExcludeAnswer, UnclearAnswer, RejectAnswer)), (text, a)
