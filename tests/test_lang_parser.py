@@ -305,7 +305,9 @@ def test_colour_size_material_attributes():
     assert one("Pick the wooden spoon")["target"]["attributes"] == {"material": "wood"}
     assert one("Put the glass bottle on the shelf")["target"] == {"category": "bottle",
                                                                   "attributes": {"material": "glass"}}
-    assert one("Pick the ripe banana")["target"]["attributes"] == {"state": "ripe"}
+    # schema (issue 9): only colour / size / material are attributes; other modifiers are reported
+    p = parse("Pick the ripe banana")
+    assert p.primitives[0].target.attributes == () and [u.text for u in p.unparsed] == ["ripe"]
 
 
 def test_colour_words_that_are_nouns():

@@ -369,7 +369,8 @@ CUE_PATTERNS += [
     ("as seen by/from me/us", "user"), ("as i/we look at it/them/this/the+table/the+scene", "user"),
     ("as i am looking at it/them/this", "user"), ("relative to me/us", "user"), ("with respect to me/us", "user"),
     ("from me/us", "user"), ("from my/our side of the table", "user"), ("from the user", "user"),
-    ("facing me/us", "user"), ("where i/we stand/am", "user"), ("in my/our eyes", "user"),
+    ("where i/we stand/am", "user"), ("from where you stand/are/sit/look", "robot"),
+    ("where you stand/are", "robot"), ("in my/our eyes", "user"),
     ("in my/our frame", "user"), ("in the user frame", "user"), ("in the human frame", "user"),
     ("user frame/view/perspective/side", "user"), ("human view/perspective/frame", "user"),
     ("as you/the+robot see/sees/view/views it/this/them/things", "robot"), ("the way you see it", "robot"),
@@ -443,7 +444,7 @@ def verb_forms(v: str) -> tuple[str, ...]:
     "the cup placed on the plate" describes, it does not command)."""
     if " " in v:
         return (v,)
-    third = v + "es" if v.endswith(("s", "sh", "ch", "x", "z")) else v + "s"
+    third = v + "es" if v.endswith(("s", "sh", "ch", "x", "z", "o")) else v + "s"
     if v in _ING:
         ing = _ING[v]
     elif v.endswith("ie"):
@@ -507,7 +508,10 @@ HELD_PHRASES = tuple(f"{d} {a} {n}" for d in ("the", "that") for a in ("grasped"
                      for n in ("object", "item", "thing", "one")) + tuple(
     f"{w} you {v}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever")
     for v in ("are holding", "have", "are carrying", "have in your hand", "have in the gripper",
-              "are holding now", "just picked up", "just picked", "picked up", "grabbed", "picked")) + tuple(
+              "are holding now", "just picked up", "just picked", "picked up", "grabbed", "picked", "have got",
+              "got", "are gripping")) + tuple(
+    f"{w} your {v}" for w in ("the one", "the object", "the thing", "what", "whatever")
+    for v in ("holding", "carrying", "gripping")) + tuple(
     f"{w} {p} {g}" for w in ("the one", "the object", "the item", "the thing", "whatever is", "what is")
     for p in ("in your", "in the") for g in ("gripper", "hand", "hands", "grip", "grasp"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
@@ -566,6 +570,12 @@ SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "des
 #: The work surface whose regions can be named ("the table center", "the left side of the table").
 TABLE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
                "surface", "workbench")
+#: Words that name a group of objects, not an object ("the last cup in the row"): never an anchor.
+GROUP_NOUNS = ("row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile", "picture", "image",
+               "screen", "frame", "view", "scene", "area", "space", "lineup", "stack", "cluster", "bunch")
+#: Chat abbreviations read as the word they stand for.
+ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt": "about", "nxt": "next",
+                 "bttm": "bottom", "lft": "left", "rght": "right", "rite": "right", "plz": "please"}
 #: Words that end a noun phrase and are otherwise ignored.
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",

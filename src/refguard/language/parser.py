@@ -160,6 +160,8 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
             raw.append(("and", a, b))
         elif w in _CONTRACTIONS:
             raw.extend((x, a, b) for x in _CONTRACTIONS[w].split())
+        elif w in V.ABBREVIATIONS:
+            raw.append((V.ABBREVIATIONS[w], a, b))
         elif w.endswith("'s") and len(w) > 2:
             raw.append((w[:-2], a, origin[m.end() - 3] + 1))
             raw.append(("'s", origin[m.end() - 2], b))
@@ -245,7 +247,7 @@ def _tables() -> _Tables:
             sing = " ".join(parts[:-1] + [lex.singular(parts[-1])])
             add(parts, Token(NOUN, w, sing))
             for pl in (parts[-1] + "s", parts[-1] + "es"):
-                add(parts[:-1] + [pl], Token(NOUN, w, sing))
+                add(parts[:-1] + [pl], Token(NOUN, " ".join(parts[:-1] + [pl]), sing))
     for table, key in ((lex.color_words, "color"), (lex.size_words, "size"), (lex.material_words, "material")):
         for w, v in table.items():
             if " " in w:
@@ -381,6 +383,8 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     n = len(word)
     if n < 4 or dist != 1:
         return False
+    if len(cand) == n and cand[0] != word[0] and cand[1:] == word[1:]:
+        return False  # a different first letter is a different word ("toaster" / "coaster")
     if len(cand) == n and sorted(cand) == sorted(word):
         return True  # a swap
     if n >= 7:
@@ -424,7 +428,8 @@ def _correct(word: str, tables: _Tables) -> str:
             continue
         tok = t.words.get(c)
         content = 0 if tok is None or tok.kind in (VERB, NOUN, ADJ, AF) else 1
-        key = (dist, 0 if c[0] == word[0] else 1, content, abs(len(c) - len(word)), c)
+        plural = 0 if t.lex.singular(c) == c else 1  # "tomatoe" -> "tomato", not "tomatos"
+        key = (dist, 0 if c[0] == word[0] else 1, content, plural, abs(len(c) - len(word)), c)
         if best is None or key < best:
             best = key
     return best[-1] if best else word
@@ -508,12 +513,14 @@ def _context(toks: list[Token]) -> list[Token]:
     for k, tok in enumerate(toks):
         prev = out[-1] if out else None
         nxt = toks[k + 1] if k + 1 < len(toks) else None
-        after_mod = prev is not None and (prev.kind in _MODIFIER_KINDS or prev.kind == THAT
+        after_mod = prev is not None and (prev.kind in _MODIFIER_KINDS or prev.kind in (THAT, POSS)
                                           or (prev.kind == AF and prev.text in _DIR_WORDS))
         if tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
             out.append(tok.again(MARKER))  # "the cup placed on the plate": describes, not a command
+        elif tok.kind == NUM and tok.text == "1" and prev is not None and prev.kind in (ADJ, SHADE):
+            out.append(tok.again(ONE))  # "the white 1"
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
                 and prev.kind in (NOUN, WORD, DET, POSS):
             out.append(tok.again(AF, "center"))  # "the table center"
@@ -571,6 +578,8 @@ class _NP:
     pron_text: str | None = None
     #: a determiner was said ("the cup"): a bare unknown word ("blah") is no phrase on its own
     det: bool = False
+    #: one member of a plural ("one of the cups", "the bigger of the two bowls")
+    single: bool = False
 
     @property
     def empty(self) -> bool:
@@ -625,6 +634,11 @@ class _Clause:
     fragment: bool = False
     #: opened by an unknown word before a determiner ("blorp the banana")
     unknown_verb: bool = False
+    #: "the orange too" / "as well" / "also": an ellipsis of the previous action
+    too: bool = False
+    #: first token of the destination when the clause gave pick + place (spans before it
+    #: belong to the pick)
+    split_at: int | None = None
 
     @property
     def text(self) -> str:
@@ -657,6 +671,30 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "frontmost": "front", "backmost": "back"}
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
 _NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
+
+
+_ADJ_SUFFIXES = ("ed", "ful", "ous", "less", "ish", "able", "ible", "ive")
+
+
+def _adjective_like(w: str) -> bool:
+    """An unknown word shaped like an adjective or participle ("chipped", "soggy",
+    "eaten", "broken", "rusty"), as opposed to a name modifier ("alphabet", "bbq")."""
+    if len(w) < 4:
+        return False
+    if w.endswith(_ADJ_SUFFIXES) and not w.endswith("eed"):
+        return True
+    if w.endswith(("eaten", "broken", "fallen", "bitten", "stolen", "hidden")):
+        return True
+    return len(w) >= 5 and w.endswith("y") and w[-2] not in "aeiouy"  # soggy, rusty, dirty
+
+
+def _aside(c: _Clause) -> bool:
+    """A clause that neither names nor acts: a cue or filler only, or a bare "that one"."""
+    if c.verb is not None:
+        return False
+    if c.target is None:
+        return not c.links and not c.af
+    return c.target.pron and c.target.ref is None and not c.links and not c.af
 
 
 def _phrase_like(np: _NP, lex: Lexicon) -> bool:
@@ -783,6 +821,9 @@ class _Chunker:
                 if head_toks:  # "the akita black bowl": the unknown words were modifiers (reported)
                     head_toks = []
                 key, val = tok.value
+                if key not in ("color", "size", "material"):
+                    self.i += 1  # "the dirty plate", "the striped block": not carried (reported)
+                    continue
                 np.idx.append(tok.idx)
                 if key == "color":
                     prev = self.t[self.i - 1] if self.i > 0 else None
@@ -850,8 +891,14 @@ class _Chunker:
                     self.i += 1  # "the second of the cups", "the biggest of the bowls"
                     partitive = True
                     continue
+                if head_toks and head_toks[-1].text in ("each", "all", "both", "any", "either"):
+                    self.i += 1
+                    partitive = head_toks[-1].text in ("any", "either")
+                    head_toks = []
+                    continue
                 if np.one or not head_toks or head_toks[-1].value in V.TRUE_QUANTITY:
                     self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
+                    partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one)
                     np.one = False
                     head_toks, head_known = [], False
                     continue
@@ -910,6 +957,12 @@ class _Chunker:
                     head_toks = [word.again(NOUN, self.lex.singular(word.text))]
                     np.attrs.pop(key, None)
                     break
+        if len(head_toks) > 1:
+            # "the chipped mug", "the half-eaten apple": an unknown modifier with an adjective
+            # ending is no part of the name (reported), unlike "alphabet soup" / "bbq sauce"
+            cut = max((j + 1 for j, t in enumerate(head_toks[:-1]) if t.kind == WORD and _adjective_like(t.text)),
+                      default=0)
+            head_toks = head_toks[cut:]
         if head_toks:
             np.head = name or self._head_text(head_toks)
             np.generic = np.head == "object"
@@ -930,6 +983,7 @@ class _Chunker:
             np.idx.append(quant.idx)  # "both the soup and the sauce": coordination (read by the clauses)
         if partitive and np.count == 2:
             np.count = None  # "the bigger of both bowls"
+        np.single = partitive
 
         if self.peek() is not None and self.peek().kind == WITH:
             self._skip_with()
@@ -1062,7 +1116,9 @@ class _Chunker:
         """Skip a ``with ...`` phrase ("the mug with the red handle"); its words are not
         represented (they are reported as unparsed)."""
         self.i += 1
-        while (tok := self.peek()) is not None and tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT):
+        while (tok := self.peek()) is not None and (
+                tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT, UNREP, ME)
+                or (tok.kind == AF and isinstance(tok.value, str) and self.t[self.i - 1].kind == WORD)):
             if tok.kind == AND and (self.peek(1) is None or self.peek(1).kind not in (ADJ, NOUN, WORD)):
                 break
             self.i += 1
@@ -1110,7 +1166,13 @@ class _Chunker:
                     if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron:
                         ex.idx.append(neg.idx)
                         owner.exclude.append(ex)
-                        neg = None
+                        nxt = self.peek()
+                        if nxt is not None and nxt.kind == STOP and nxt.text in ("or", "nor") \
+                                and self.peek(1) is not None and self.peek(1).kind in (ADJ, DET, NOUN, ONE):
+                            neg = nxt  # "that isn't blue or green": both excluded
+                            self.i += 1
+                        else:
+                            neg = None
                         continue
                     self.i = save
             if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.peek(1) is not None \
@@ -1129,12 +1191,18 @@ class _Chunker:
                     neg = None
                 links.append(link)
                 continue
-            if k == ADJ and owner is not None and self.i > 0 and self.t[self.i - 1].kind in (MARKER, STOP, THAT):
+            if k == ADJ and owner is not None and self.i > 0 and self.t[self.i - 1].kind in (MARKER, STOP, THAT) \
+                    and tok.value[0] in ("color", "size", "material"):
                 key, val = tok.value  # "the cup that is red": a predicate adjective
                 self.i += 1
                 if neg is not None:
                     owner.exclude.append(_NP(attrs={key: val}, idx=[tok.idx, neg.idx]))
-                    neg = None
+                    nxt = self.peek()
+                    if nxt is not None and nxt.kind == STOP and nxt.text in ("or", "nor"):
+                        neg = nxt
+                        self.i += 1
+                    else:
+                        neg = None
                 else:
                     owner.attrs.setdefault(key, val)
                     owner.idx.append(tok.idx)
@@ -1167,8 +1235,12 @@ class _Chunker:
                     used.append(tok.idx)
                     self.i += 1  # "right next to": intensifier
                     continue
-                af.append(tok.value)
-                used.append(tok.idx)
+                if owner is not None and not links and not owner.pron and owner.ref is None:
+                    owner.af.append(tok.value)
+                    owner.af_idx.append(tok.idx)
+                else:
+                    af.append(tok.value)
+                    used.append(tok.idx)
                 self.i += 1
                 continue
             if k == ITS:  # "to its right": relative to the previous destination / referent
@@ -1204,8 +1276,12 @@ class _Chunker:
                         self._region(first, links, conj, [tok.idx], used)
                 if spec.frame:
                     cues.append(spec.frame)
-                af.append(spec.af)
-                used.append(tok.idx)
+                if owner is not None and not links and not owner.pron and owner.ref is None:
+                    owner.af.append(spec.af)  # "the black bowl at the front (on the ...)": the target's
+                    owner.af_idx.append(tok.idx)
+                else:
+                    af.append(spec.af)
+                    used.append(tok.idx)
                 continue
             if k == WITH:
                 self._skip_with()
@@ -1262,6 +1338,9 @@ class _Chunker:
                     af.extend(first.af)  # "the cup on the left"
                     used += first.af_idx + [tok.idx]
                     self._frame(spec, cues, used, tok)
+                continue
+            if first.head in V.GROUP_NOUNS and not first.attrs:
+                used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
                 continue
             relation = self._resolve(spec, first)
             if relation in DIRECTIONAL and _is_table(first.head) and not first.attrs:
@@ -1359,7 +1438,9 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     for k, tok in enumerate(toks):
         if tok.kind == PUNCT:
             last_sig = next((t for t in reversed(cur) if t.kind != FILLER), None)
-            if tok.text == "," and last_sig is not None and last_sig.kind == DET:
+            after = next((t for t in toks[k + 1:] if t.kind not in (FILLER, PUNCT)), None)
+            if tok.text == "," and (last_sig is not None and last_sig.kind == DET
+                                    or after is not None and after.kind == ITS and cur):
                 continue  # "grab the, um, third mug": a hesitation, not a clause boundary
             flush("comma" if tok.text in ",:" else "stop")
             continue
@@ -1419,7 +1500,7 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
             k + 1 < len(toks) and toks[k].kind == AND and toks[k - 1].kind == ADJ and toks[k + 1].kind == ADJ) or (
             k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
         k += 1
-    while k < len(toks) and toks[k].kind in (MARKER, FILLER):
+    while k < len(toks) and (toks[k].kind in (MARKER, FILLER) or toks[k].text == ","):
         k += 1
     return k < len(toks) and toks[k].kind in (REL, AF, ITS)
 
@@ -1429,6 +1510,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     body = [t for t in toks if t.kind != CUE]
     c.cues = [t.value for t in toks if t.kind == CUE]
     c.idx = [t.idx for t in toks if t.kind == CUE]
+    c.too = any(t.kind == FILLER and t.text in ("too", "as well", "also") for t in toks)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
@@ -1437,8 +1519,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 c.negated = True  # "..., not the red one" / "except the blue one"
                 c.idx.append(ch.peek().idx)
             ch.i += 1
-        if ch.peek() is not None and ch.peek().kind == WORD and ch.peek(1) is not None \
-                and ch.peek(1).kind in (DET, THAT, PRON, PARTICLE):
+        if ch.peek() is not None and (ch.peek().kind == WORD or (
+                ch.peek().kind == ADJ and ch.peek().value[0] not in ("color", "size", "material"))) \
+                and ch.peek(1) is not None and ch.peek(1).kind in (DET, THAT, PRON, PARTICLE):
             c.unknown_verb = True
             ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
@@ -1536,6 +1619,7 @@ class OfflineParser:
         prims: list[tuple[PrimitiveQuery, list[str]]] = []
         owner: dict[int, list[int]] = {}  # clause position -> indices of the primitives it gave
         distribute: set[int] = set()  # place primitives of "... and put them in the basket"
+        merged_into: dict[int, int] = {}  # clause position -> the clause that took its phrase
         order = {id(c): k for k, c in enumerate(clauses)}
         sentence_cue = next((cue for c in clauses for cue in c.cues), None)
         global_cues: list[str] = []
@@ -1551,10 +1635,13 @@ class OfflineParser:
                 if c.target is None and not c.links and not c.af:
                     global_cues += c.cues
                     continue  # cue-only / filler-only clause
-                nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
+                if c.target is not None and c.target.pron and c.target.ref is None and not c.links and not c.af \
+                        and pending is not None:
+                    continue  # "the apple on the plate, yeah that one, pick it up"
+                nxt = next((d for d in clauses[idx + 1:] if not _aside(d)), None)
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
                         and nxt.verb is not None and nxt.target is not None and nxt.target.pron \
-                        and nxt.target.ref is None and not c.negated:
+                        and nxt.target.ref is None and not c.negated and c.boundary != "gap":
                     pending = c  # "the orange near the bowl, grab it"
                     continue
                 if prims and (c.starts_with_rel or c.negated or c.fragment
@@ -1564,15 +1651,23 @@ class OfflineParser:
                     owner[order[id(c)]] = [len(prims) - 1]
                     continue
                 if last_verb is not None and c.target is not None and (c.target.head or c.target.one) \
-                        and c.boundary in ("seq", "comma", "and", "gap"):
+                        and (c.boundary in ("seq", "comma", "and", "gap") or c.too):
                     c.verb = last_verb  # "pick the apple, then the banana"
                     prev_place = bool(prims) and prims[-1][0].action == "place"
-                    dirs = [r for r in c.af if r in _AF_TO_REL]
+                    dirs = [r for r in c.af + c.target.af if r in _AF_TO_REL]
                     if prev_place and dirs and not c.links:
                         # "put the cup on the plate and the spoon to the left": beside the destination
                         c.af = [r for r in c.af if r != dirs[0]]
+                        if dirs[0] in c.target.af:
+                            k = c.target.af.index(dirs[0])
+                            c.target.af.pop(k)
+                            c.idx.append(c.target.af_idx.pop(k))
                         c.links = [_Link(_AF_TO_REL[dirs[0]], [_NP(ref="destination")], "target",
                                          V.RelSpec(relation=_AF_TO_REL[dirs[0]], dest=True))]
+                    elif prev_place and c.too and not c.links and last_links:
+                        # "put the apple in the bowl. the orange too": the same relation to the destination
+                        rel = prims[-1][0].anchors[0].relation
+                        c.links = [_Link(rel, [_NP(ref="destination")], "target", V.RelSpec(relation=rel, dest=True))]
                     elif last_links and not any(not l.spec.source for l in c.links) and (
                             last_verb.value == "place" or any(l.spec.dest for l in last_links)):
                         c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
@@ -1592,6 +1687,17 @@ class OfflineParser:
                 c.verb = None
                 pending = c
                 continue
+            nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
+            if c.target is not None and c.target.pron and c.target.ref is None and last_target is None \
+                    and pending is None and nxt is not None and nxt.verb is None and nxt.target is not None \
+                    and nxt.target.head and not nxt.negated:
+                # "grab that, the lemon": the pronoun points forward
+                c.target, c.links, c.af = nxt.target, c.links + nxt.links, c.af + nxt.af
+                c.idx += nxt.idx
+                c.cues += nxt.cues
+                nxt.target, nxt.links, nxt.af, nxt.cues = None, [], [], []
+                owner[order[id(nxt)]] = []
+                merged_into[order[id(nxt)]] = order[id(c)]
             last_verb = c.verb
             last_links = [l for l in c.links if not l.spec.source]
             n0 = len(prims)
@@ -1604,6 +1710,8 @@ class OfflineParser:
             if c.target is not None and c.target.pron and c.target.pron_text in _PLURAL_PRONOUNS \
                     and len(built) == 1 and built[0][0].action == "place" and built[0][0].target.is_held_ref:
                 distribute.add(len(prims) - 1)
+        for a, b in merged_into.items():
+            owner[a] = owner.get(b, [])
         if errors:
             raise ParseFailure(errors[0])
         if not prims:
@@ -1638,7 +1746,11 @@ class OfflineParser:
             a, b = run[first].start, run[last].end
             sp = Span(instruction[a:b], a, b)
             all_spans.append(sp)
-            for k in owner.get(clause_of.get(run[first].idx, -1), ()):  # a clause of no primitive: top level
+            ci = clause_of.get(run[first].idx, -1)
+            targets = owner.get(ci, [])  # a clause of no primitive: top level only
+            if len(targets) == 2 and clauses[ci].split_at is not None:
+                targets = targets[:1] if run[first].idx < clauses[ci].split_at else targets[1:]
+            for k in targets:
                 per_prim[k].append(sp)
         # frame cues: a primitive's own cues plus the sentence-level ones; in conflict when they differ
         pos: dict[str, int] = {}
@@ -1694,6 +1806,12 @@ class OfflineParser:
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
             if c.negated:
                 ex = self._exclusion(np, phrase.category)
+                if ex is not None and not ex.attributes and ex.category in (phrase.category, None, "object") \
+                        and phrase.category in (ex.category, "object") and np.pron_text is None \
+                        and (np.det or np.one):
+                    phrase = replace(phrase, other=True, category=ex.category or phrase.category)  # "not that bowl, the other one"
+                    used.update(np.all_idx())
+                    ex = None
                 if ex is not None:
                     # "the other bowl, not the black one": "other" only marks the contrast
                     phrase = replace(phrase, exclude=phrase.exclude + (ex,), other=False)
@@ -1913,6 +2031,9 @@ class OfflineParser:
                     raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
                 target = last_target
         else:
+            if target_np.plural and target_np.count is None and target_np.head and not target_np.single \
+                    and not target_np.generic:
+                target_np = replace(target_np, count="all")  # "put the apples in the basket": all of them
             target = self._phrase(target_np, last_target, used)
             last_target = target
         target_af, target_rank = self._ranked(list(target_np.af) + ([] if is_place else af), target_np, used)
@@ -1946,6 +2067,8 @@ class OfflineParser:
         dest_chain = [l for k, l in enumerate(links) if k >= dest_i and not l.spec.source]
         dest_chain[0] = _Link(dest_chain[0].relation, dest_chain[0].nps, "target", dest_chain[0].spec,
                               idx=dest_chain[0].idx, negated=dest_chain[0].negated, rank=dest_chain[0].rank)
+        starts = dest_chain[0].idx + dest_chain[0].nps[0].idx
+        c.split_at = min(starts) if starts else None
         dest_np = dest_chain[0].nps[0]
         dest_af, dest_rank = self._ranked(list(dest_np.af), dest_np, used)
         # anchor-free phrases after the destination describe the destination region
@@ -2013,7 +2136,7 @@ def _silent(t: Token) -> bool:
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:
-        return t.text not in _NEGATIONS and t.text not in ("than", "without", "but")
+        return t.text not in _NEGATIONS and t.text not in ("than", "without", "but", "has", "have", "had")
     if t.kind == NUM:
         return t.text in ("one", "single")
     if t.kind == REL:
