@@ -17,6 +17,28 @@ variable: the target for ``pick``, the destination (anchor 0) for ``place``.
 
 The whole table is built as one broadcast numpy array of shape (F, n_0, n_1, ..., n_m);
 no Python loop runs per row.
+
+Constructs of the program schema and how they enter the table:
+
+- ranks (``leftmost`` rank k = "the k-th from the left", size superlatives, ranked
+  ``closest_to`` / ``farthest_from``): p = exp(-|x_(k) - x_i| / scale) over the phrase's
+  candidates (``relations._rank_score``); rank 1 is the superlative exactly. A rank beyond
+  the number of candidates empties the table (missing-target / missing-anchor).
+- ``middle``: per frame, a mixture over the two axis readings weighted by the candidates'
+  spreads (``relations.axis_weights``): a row reads along its axis, comparable spreads
+  make the axis latent, so readings that disagree split the belief and the policy asks.
+- ``first`` / ``last`` (end not named): the end is latent; the term is the mean over the
+  ends of the spread axes of the rank-k score, so it is confident only when every end
+  agrees (an average, not a table axis: the disagreement shows as a target split).
+- negated anchors: log(1 - p_R) per row (clipped like every relation term).
+- ``exclude``: objects that clearly fit an entry leave the candidates, others are
+  penalised by log(1 - fit); ``other``: ``build_table(excluded=...)`` ids leave the
+  phrases marked ``other`` (the referent phrase when none is marked).
+- regions: a one-candidate variable holding the table (:func:`table_object`); membership
+  in frame f as a qualifier, a free spot as a place goal (:func:`place_goal`).
+- parts: candidates are the objects declaring the part (:func:`phrase_evidence`).
+- ``frame_conflict``: the frames of the contradictory cues, uniform prior, and
+  :func:`diagnose` reports frame-ambiguous while more than one frame remains.
 """
 
 from __future__ import annotations
@@ -30,6 +52,7 @@ import numpy as np
 
 from .evidence import (EvidenceConfig, Matcher, default_matcher, normalise_words, object_evidence,
                        perception_term)
+from . import evidence as _evidence
 from .frames import ROBOT, USER
 from .graph import SceneGraph
 from .language.query import DIRECTIONAL, SUPERLATIVE, ObjectPhrase, PrimitiveQuery
@@ -274,6 +297,12 @@ def _place_at(shape_len: int, axes: Sequence[int], arr: np.ndarray) -> np.ndarra
     return arr.reshape(shape)
 
 
+# The evidence module's own part matching and exclude rule, when it offers them (then
+# object_evidence handles ``part`` itself); the local rules below stand in until then.
+_EVIDENCE_PARTS = hasattr(_evidence, "part_fits")
+_EVIDENCE_EXCLUDES = getattr(_evidence, "apply_excludes", None)
+
+
 def _excluded_fit(objs, ex: ObjectPhrase, m: Matcher) -> np.ndarray:
     """How well each object fits an ``exclude`` description, in [0, 1].
 
@@ -322,7 +351,9 @@ def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher
     - ``exclude``: an object that clearly fits an entry (fit >= 0.999, see
       :func:`_excluded_fit`) is removed; any other gets log(1 - fit).
 
-    Everything else is :func:`refguard.evidence.object_evidence`.
+    Everything else is :func:`refguard.evidence.object_evidence`. When the evidence module
+    offers its own part matching (``part_fits``) and exclude rule (``apply_excludes``),
+    those are used instead of the local rules.
     """
     g = graph
     objs = g.scene.objects
@@ -330,7 +361,7 @@ def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher
     m = matcher if matcher is not None else default_matcher()
     if perception is None:
         perception = perception_term(g.confidence, g.visibility, config=ev)
-    if phrase.part is not None:
+    if phrase.part is not None and not _EVIDENCE_PARTS:
         e = np.full(g.n, -np.inf)
         parent_e = None
         if phrase.part_of is not None:
@@ -353,9 +384,10 @@ def phrase_evidence(graph: SceneGraph, phrase: ObjectPhrase, *, matcher: Matcher
                     v += math.log(max(m.attribute_score(key, qv, ov), 1e-6))
             e[k] = v + perception[k]
     else:
+        # object_evidence leaves ineligible objects at -inf
         e = object_evidence(objs, phrase, matcher=matcher, config=ev, perception=perception, eligible=eligible)
-        if eligible is not None:
-            e[~eligible] = -np.inf
+    if phrase.exclude and _EVIDENCE_EXCLUDES is not None:
+        return _EVIDENCE_EXCLUDES(e, objs, phrase, matcher=m, config=ev)
     for ex in phrase.exclude:
         fit = _excluded_fit(objs, ex, m)
         e = np.where(fit >= 0.999, -np.inf, e + np.log(np.clip(1.0 - fit, 1e-9, 1.0)))
