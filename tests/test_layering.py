@@ -10,9 +10,20 @@ import pytest
 SRC = Path(__file__).resolve().parents[1] / "src" / "refguard"
 CORE = ["frames", "scene", "errors", "evidence", "graph", "relations", "hypotheses", "policy", "contract",
         "grounding", "clarify", "language"]
-# layer -> packages it must not import
-FORBIDDEN = {**{c: ("sim", "runtime", "eval", "bench") for c in CORE},
-             "sim": ("runtime", "eval", "bench"), "runtime": ("eval", "bench")}
+GROUNDER = ("evidence", "graph", "relations", "hypotheses", "policy", "contract", "grounding", "clarify")
+APPS = ("serve", "cli", "client")
+# layer -> packages it must not import. Downstream order: core < sim < runtime < eval < bench < serve / cli.
+FORBIDDEN = {**{c: ("sim", "runtime", "eval", "bench") + APPS for c in CORE},
+             "sim": ("runtime", "eval", "bench") + APPS, "runtime": ("eval", "bench") + APPS,
+             "eval": ("bench",) + APPS, "bench": APPS}
+# module -> packages it must not import on top of its layer's rule: the judge (the crisp
+# rules) stays independent of the grounder it grades
+MODULE_FORBIDDEN = {"eval/rules.py": GROUNDER}
+# (module, package) imports allowed against the layer rule, each with its reason
+ALLOWED = {
+    # the sequential suite reports the parse benchmark's exact match beside its figures
+    ("eval/sequential.py", "bench"),
+}
 
 
 def _imports(path: Path) -> set[str]:
@@ -48,5 +59,12 @@ def _layer(path: Path) -> str:
 @pytest.mark.parametrize("path", sorted(SRC.rglob("*.py")), ids=lambda p: str(p.relative_to(SRC)))
 def test_module_imports_only_upstream(path):
     layer = _layer(path)
-    bad = _imports(path) & set(FORBIDDEN.get(layer, ()))
-    assert not bad, f"{path.relative_to(SRC)} ({layer}) imports downstream {sorted(bad)}"
+    rel = str(path.relative_to(SRC))
+    bad = _imports(path) & (set(FORBIDDEN.get(layer, ())) | set(MODULE_FORBIDDEN.get(rel, ())))
+    bad = {b for b in bad if (rel, b) not in ALLOWED}
+    assert not bad, f"{rel} ({layer}) imports downstream {sorted(bad)}"
+
+
+def test_the_allowances_are_still_needed():
+    for rel, pkg in ALLOWED:
+        assert pkg in _imports(SRC / rel), f"{rel} no longer imports {pkg}: drop it from ALLOWED"
