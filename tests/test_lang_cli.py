@@ -139,3 +139,13 @@ def test_readable_view_shows_new_constructs_and_unparsed_spans():
     other = PrimitiveQuery("pick", ObjectPhrase("cup", other=True), (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),))
     assert "other cup" in format_program(Program("x", (other,))) and "table region back left" in format_program(
         Program("x", (other,)))
+
+
+def test_readable_view_names_words_the_program_drops():
+    from refguard.language.query import ObjectPhrase, PrimitiveQuery, Program
+
+    instr = "take the cup, not the red one"
+    prog = Program(instr, (PrimitiveQuery("pick", ObjectPhrase("cup", (("color", "red"),)), constraints=("graspable",)),))
+    out = format_program(prog)
+    assert "coverage: not represented and not reported: 'not' (14-17)" in out
+    assert "coverage" not in format_program(prog, coverage=False)

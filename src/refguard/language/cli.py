@@ -72,11 +72,13 @@ def _spans(spans) -> str:
     return ", ".join(f"'{s.text}' ({s.start}-{s.end})" for s in spans)
 
 
-def format_program(program: Program) -> str:
+def format_program(program: Program, *, coverage: bool = True) -> str:
     """A readable, indented view of a program: per primitive the action and target, then
     its anchors (``not`` for a negated one, the rank of a superlative), anchor-free
     constraints with their ranks, the frame cue or the conflicting cues, constraints and
-    the unparsed words; words outside any primitive are listed last."""
+    the unparsed words; words outside any primitive are listed last. With ``coverage``
+    (keyword-only, default True) a last line names the content words the program neither
+    represents nor reports (:func:`refguard.language.coverage.check`), if any."""
     lines = [program.instruction]
     if program.error:
         lines.append(f"  error: {program.error}")
@@ -104,6 +106,15 @@ def format_program(program: Program) -> str:
     rest = [s for s in program.unparsed if s not in inside]
     if rest:
         lines.append(f"  unparsed: {_spans(rest)}")
+    if coverage and program.primitives:
+        from .coverage import check
+
+        rep = check(program.instruction, program)
+        if rep.lost:
+            lines.append("  coverage: not represented and not reported: "
+                         + ", ".join(f"'{w}' ({s}-{e})" for w, s, e in rep.lost))
+        for t, s0, e0, why in rep.bad_spans:
+            lines.append(f"  coverage: bad span '{t}' ({s0}-{e0}): {why}")
     return "\n".join(lines)
 
 
