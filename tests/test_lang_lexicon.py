@@ -81,3 +81,32 @@ def test_pattern_expansion():
     assert dict(expand("a b? c")) == {("a", "b", "c"): None, ("a", "c"): None}
     assert all(c is not None for _, c in expand("{Q} left"))
     assert len(expand("{P} x")) == len(POSSESSORS)
+
+
+def test_benchmark_categories_present_with_kinds():
+    """Categories people use in benchmark task language, each with honest synonyms only."""
+    want = {"alphabet soup": "food", "cream cheese": "food", "tomato sauce": "food", "ketchup": "food",
+            "bbq sauce": "food", "salad dressing": "food", "butter": "food", "milk": "food",
+            "orange juice": "food", "chocolate pudding": "food", "moka pot": "object", "wine bottle": "object",
+            "basket": "container", "caddy": "container", "stove": "support", "cabinet": "container",
+            "drawer": "container", "microwave": "container", "mug": "container", "plate": "support",
+            "bowl": "container", "book": "object", "block": "toy", "salt shaker": "object", "pepper shaker": "object"}
+    for name, kind in want.items():
+        assert RAW["categories"][name]["kind"] == kind, name
+    lex = load_lexicon()
+    assert lex.similarity("bbq sauce", "barbecue sauce") == 1.0
+    assert lex.similarity("cream cheese", "cream cheese box") == 1.0
+    assert lex.similarity("block", "cube") == 1.0
+    # named modifiers are not synonyms of their head: these stay different things
+    assert lex.similarity("bbq sauce", "tomato sauce") == 0.0
+    assert lex.similarity("salt shaker", "pepper shaker") == 0.0
+    assert lex.similarity("pepper shaker", "pepper") == 0.0
+
+
+def test_category_synonyms_are_unique():
+    """A surface form maps to one category (else matching would depend on file order)."""
+    seen: dict[str, str] = {}
+    for name, entry in RAW["categories"].items():
+        for form in [name, *entry["synonyms"]]:
+            f = form.lower().replace("-", " ")
+            assert seen.setdefault(f, name) == name, (form, seen[f], name)

@@ -3,14 +3,43 @@
     E_obj(o, q) = log m_cat(q, o) + sum_{a in attrs(q) & attrs(o)} log m_a(q, o)
                   + beta_c log c_o + beta_v log max(nu_o, nu_min)
 
-m_cat comes from a category lexicon of synonyms and near-categories (shipped as data,
-``refguard/data/lexicon.json``); an attribute enters only when both the phrase and the
-object state it (a missing attribute is omitted, never penalised); c_o is detector
-confidence and nu_o visibility. Objects whose category score is below
-``min_category`` are not candidates for the phrase (E_obj = -inf).
+Category m_cat (the phrase is the noun phrase as said, the label free text from an
+open-vocabulary detector), by level:
 
-The matcher is behind the :class:`Matcher` protocol so an embedding matcher can replace
-the lexicon.
+- ``exact`` 1.0: the same normalised phrase (case, whitespace, plural, hyphen, possessive)
+  or lexicon synonyms ("bell pepper" ~ "capsicum"; "bell pepper" ~ "pepper" only because
+  the lexicon lists it);
+- ``general`` 1.0: the phrase names a less specific head of the label ("soup" for a label
+  "alphabet soup", "box" for "cream cheese box");
+- ``look-alike`` s: the lexicon lists the two as near categories (cup ~ mug 0.4), or, with
+  the embedding matcher, a phrase whose words the lexicon lacks is similar to the label;
+- ``weak-head`` ``EvidenceConfig``/matcher ``weak_head`` (0.5): the phrase is MORE specific
+  than the label ("bbq sauce" for a label "sauce"): a candidate that must be unique;
+- none 0: different modifiers on both sides ("bbq sauce" / "tomato sauce"), different
+  heads ("pepper shaker" is not a pepper, "cream cheese box" is not cheese).
+
+Colour words inside a label ("yellow and white mug", "black bowl") are the label's colour
+when the object has no colour attribute.
+
+Attributes (colour, material, size) that the object states and that clearly contradict the
+phrase remove the object (E_obj = -inf), unless the detector's attribute is uncertain:
+``<key>_confidence`` < 0.5 on the object, object confidence < 0.5, or the two values are a
+lexicon near pair (red ~ orange) or differ only in shade ("dark green" ~ "green"); then
+they enter as a soft factor. A missing attribute is unknown: omitted, never penalised.
+
+Look-alikes stay rivals beside an exact match: their factor is the lexicon's rate for the
+pair (``confusions`` section when listed, else the ``near`` similarity) times
+``lookalike_weight``, so a duplicate mislabelled as its look-alike keeps mass.
+
+Parts: a phrase with ``part`` matches only objects whose ``part`` names the same position
+(top/upper, bottom/lower, front, back/rear, left, right, middle/center) and, with
+``part_of``, whose parent object fits the parent phrase. ``exclude`` entries are applied
+by :func:`apply_excludes` / :func:`match_phrase` (an object that clearly fits one is
+removed, an unknown fit is penalised by log(1 - fit)).
+
+The matcher is behind the :class:`Matcher` protocol; :class:`LexiconMatcher` is the
+default and ``refguard.embedding.EmbeddingMatcher`` (``embed`` extra) adds an embedding
+fallback for words the lexicon lacks.
 """
 
 from __future__ import annotations
@@ -18,10 +47,11 @@ from __future__ import annotations
 import json
 import math
 import re
+import weakref
 from dataclasses import dataclass
 from functools import lru_cache
 from importlib import resources
-from typing import Protocol, Sequence
+from typing import Callable, Protocol, Sequence
 
 import numpy as np
 
@@ -33,6 +63,19 @@ NEG_INF = -np.inf
 #: Head nouns that name no category ("the object", "that thing"): they match every label.
 GENERIC_CATEGORIES = frozenset({"object", "thing", "item", "one"})
 
+#: Category match levels (best first); ``None`` = no match.
+EXACT, GENERAL, LOOKALIKE, WEAK_HEAD = "exact", "general", "look-alike", "weak-head"
+LEVELS = (EXACT, GENERAL, LOOKALIKE, WEAK_HEAD)
+#: Attribute keys whose clear contradiction removes an object.
+HARD_ATTRIBUTES = ("color", "material", "size")
+#: Shade words before a colour ("dark green"): the same hue, a soft difference.
+SHADES = frozenset({"dark", "light", "pale", "bright", "deep", "pastel", "neon", "dull", "muted"})
+#: Part position words and their normal form.
+PART_WORDS = {"top": "top", "upper": "top", "uppermost": "top", "topmost": "top",
+              "bottom": "bottom", "lower": "bottom", "lowest": "bottom", "bottommost": "bottom",
+              "front": "front", "back": "back", "rear": "back", "left": "left", "right": "right",
+              "middle": "middle", "center": "middle", "centre": "middle", "central": "middle"}
+
 
 class Matcher(Protocol):
     """Scores a phrase's words against a detector's words, each in [0, 1]."""
@@ -43,15 +86,39 @@ class Matcher(Protocol):
 
 
 @dataclass(frozen=True)
+class CategoryMatch:
+    """A category comparison: score in [0, 1] and its level (None = no match)."""
+
+    score: float
+    level: str | None
+
+
+@dataclass(frozen=True)
+class AttributeMatch:
+    """An attribute comparison: ``score`` in [0, 1]; ``relation`` is ``same``, ``partial``
+    (multi-colour overlap), ``near`` (listed neighbours, shades), ``contradict`` (clearly
+    different, every word known) or ``other`` (unknown words: a soft mismatch)."""
+
+    score: float
+    relation: str
+
+
+@dataclass(frozen=True)
 class EvidenceConfig:
     """Tuning of E_obj.
 
     beta_conf: exponent on detector confidence (log weight). beta_vis: exponent on
-    visibility. vis_min: visibility floor inside the log. attr_mismatch: score of a
-    clearly different attribute value. min_category: below this category score an object
-    is not a candidate. min_category_beside_exact: when some object matches the phrase's
-    category exactly, a near-category object must score at least this to stay a candidate
-    ("the cup" with a cup and two mugs on the table means the cup; with only mugs, a mug).
+    visibility. vis_min: visibility floor inside the log. attr_mismatch: factor of a
+    different attribute value that does not remove the object (uncertain detector, unknown
+    words). min_category: below this category score an object is not a candidate.
+    min_category_beside_exact: kept for configuration files; look-alikes are no longer
+    dropped beside an exact match (see ``lookalike_weight``). lookalike_weight: a
+    look-alike's factor is rate(pair) x lookalike_weight (rate = the lexicon's
+    ``confusions`` entry, else its ``near`` similarity). uncertain_below: an attribute
+    whose ``<key>_confidence`` or whose object's confidence is below this is uncertain
+    (soft). hard_attributes: False turns every attribute into a soft factor (old
+    behaviour). exclude_unknown: fit of an exclude entry's attribute the object does not
+    state. exclude_floor: smallest factor an exclude entry's penalty applies.
     """
 
     beta_conf: float = 1.0
@@ -60,20 +127,46 @@ class EvidenceConfig:
     attr_mismatch: float = 0.05
     min_category: float = 0.35
     min_category_beside_exact: float = 0.6
+    lookalike_weight: float = 1.0
+    uncertain_below: float = 0.5
+    hard_attributes: bool = True
+    exclude_unknown: float = 0.5
+    exclude_floor: float = 0.05
+
+
+# ----------------------------------------------------------------------------------------
+# Normalisation
+# ----------------------------------------------------------------------------------------
+
+_IRREGULAR = {"knives": "knife", "shelves": "shelf", "loaves": "loaf", "leaves": "leaf", "halves": "half",
+              "mice": "mouse", "geese": "goose", "teeth": "tooth", "feet": "foot", "dice": "die"}
+_NOT_PLURAL = frozenset({"glass", "grass", "brass", "class", "bus", "lens", "gas", "dress", "hummus",
+                         "asparagus", "cactus", "octopus", "citrus", "couscous", "scissors", "chopsticks",
+                         "tongs", "pliers", "tweezers", "jeans", "pants", "species", "series", "molasses",
+                         "swiss", "its", "this", "is", "has", "was", "us", "plus", "bbq"})
 
 
 def _singular(word: str) -> str:
     w = word
-    for suf, rep in (("ies", "y"), ("oes", "o"), ("ches", "ch"), ("shes", "sh"), ("xes", "x"), ("ses", "s")):
+    if w in _IRREGULAR:
+        return _IRREGULAR[w]
+    if w in _NOT_PLURAL or len(w) <= 3:
+        return w
+    for suf, rep in (("ies", "y"), ("oes", "o"), ("ches", "ch"), ("shes", "sh"), ("xes", "x"), ("sses", "ss"),
+                     ("zes", "z")):
         if w.endswith(suf) and len(w) > len(suf) + 1:
             return w[: -len(suf)] + rep
-    if w.endswith("s") and not w.endswith("ss") and len(w) > 3:
+    if w.endswith("s") and not w.endswith(("ss", "us", "is")):
         return w[:-1]
     return w
 
 
 def normalise_words(text: str) -> str:
-    words = re.findall(r"[a-z]+", text.lower().replace("_", " "))
+    """Lower case, possessives dropped ("stove's" -> "stove"), hyphens / underscores /
+    punctuation as spaces, every word singular: "Yellow-White Mugs" -> "yellow white mug"."""
+    t = (text or "").lower().replace("\u2019", "'")
+    t = re.sub(r"'s\b|s'(?=\s|$)", lambda m: "" if m.group(0) == "'s" else "s", t)
+    words = re.findall(r"[a-z0-9]+", t.replace("_", " "))
     return " ".join(_singular(w) for w in words)
 
 
@@ -83,36 +176,74 @@ def _load_lexicon() -> dict:
     return json.loads(text)
 
 
-class LexiconMatcher:
-    """Category and attribute matching through the shipped lexicon.
+def _is_number(v: str) -> float | None:
+    try:
+        return float(v)
+    except (TypeError, ValueError):
+        return None
 
-    Category: 1 when both sides map to the same canonical category (synonyms, plurals,
-    compound heads such as "bell pepper" -> "pepper"), the lexicon's near-category
-    similarity when they are listed as near (cup ~ mug), 0 otherwise. Colour: 1 for the
-    same colour, the near-colour similarity for listed neighbours, a partial score for
-    multi-colour values ("yellow and white" vs "yellow": 0.8), ``mismatch`` otherwise.
+
+# ----------------------------------------------------------------------------------------
+# The lexicon matcher
+# ----------------------------------------------------------------------------------------
+
+class LexiconMatcher:
+    """Category and attribute matching through the shipped lexicon (levels in the module
+    docstring). ``fallback``: optional ``(phrase, label) -> similarity`` used only when the
+    heads differ and one of them is a word the lexicon lacks (the embedding matcher); its
+    score is capped at ``fallback_cap`` (below the exact / synonym levels) and counts from
+    ``fallback_min`` on.
+
+    Colour: 1 for the same colour, the near-colour similarity for listed neighbours (a
+    ``near`` relation, soft, from ``near_min`` = 0.25 on: red ~ orange 0.3; yellow ~ green
+    0.1 is a contradiction), 0.7 for the same hue in another shade, a partial score for
+    multi-colour values ("yellow and white" vs "yellow": 0.75), ``mismatch`` otherwise.
     """
 
-    def __init__(self, lexicon: dict | None = None, *, mismatch: float = 0.05):
+    def __init__(self, lexicon: dict | None = None, *, mismatch: float = 0.05, weak_head: float = 0.5,
+                 shade: float = 0.7, near_min: float = 0.25, fallback: Callable[[str, str], float] | None = None,
+                 fallback_min: float = 0.75, fallback_cap: float = 0.9):
         lex = lexicon if lexicon is not None else _load_lexicon()
         self.mismatch = mismatch
-        self._cat_cache: dict[tuple[str, str], float] = {}
-        self._attr_cache: dict[tuple[str, str, str], float] = {}
+        self.weak_head = weak_head
+        self.shade = shade
+        self.near_min = near_min
+        self.fallback = fallback
+        self.fallback_min = fallback_min
+        self.fallback_cap = fallback_cap
+        self._cat_cache: dict[tuple[str, str], CategoryMatch] = {}
+        self._attr_cache: dict[tuple[str, str, str], AttributeMatch] = {}
+        self._split_cache: dict[str, tuple[str, str | None]] = {}
+        self._canonical_cache: dict[str, str] = {}
+        self._rate_cache: dict[tuple[str, str], float] = {}
         self._canon: dict[str, str] = {}
         self._near: dict[tuple[str, str], float] = {}
-        for name, entry in (lex.get("categories") or {}).items():
+        self._rate: dict[tuple[str, str], float] = {}
+        cats = lex.get("categories") or {}
+        for name in cats:
             c = normalise_words(name)
             self._canon.setdefault(c, c)
+        for name, entry in cats.items():
+            c = normalise_words(name)
             for syn in entry.get("synonyms", []) or []:
                 self._canon.setdefault(normalise_words(syn), c)
-        for name, entry in (lex.get("categories") or {}).items():
+        for name, entry in cats.items():
             c = normalise_words(name)
             for other, s in (entry.get("near") or {}).items():
-                o = self.canonical(other)
+                o = self._canonical_exact(other)
                 key = (min(c, o), max(c, o))
                 self._near[key] = max(self._near.get(key, 0.0), float(s))
-        self._color_canon: dict[str, str] = {}
-        self._color_near: dict[tuple[str, str], float] = {}
+        for name, entry in (lex.get("confusions") or {}).items():
+            if not isinstance(entry, dict):
+                continue
+            c = self._canonical_exact(name)
+            for other, s in entry.items():
+                o = self._canonical_exact(other)
+                key = (min(c, o), max(c, o))
+                self._rate[key] = max(self._rate.get(key, 0.0), float(s))
+        #: every single word the category vocabulary uses (for "the lexicon lacks it")
+        self._vocab = frozenset(w for k in self._canon for w in k.split())
+        self._attr_near: dict[tuple[str, str, str], float] = {}
         self._attr_canon: dict[str, dict[str, str]] = {}
         for group, key in (("colors", "color"), ("sizes", "size"), ("materials", "material")):
             table: dict[str, str] = {}
@@ -122,44 +253,109 @@ class LexiconMatcher:
                 entry = entry or {}
                 for syn in entry.get("synonyms", []) or []:
                     table.setdefault(syn.lower(), n)
+                    table.setdefault(syn.lower().replace("-", " "), n)
                 for other, s in (entry.get("near") or {}).items():
                     k = (key, min(n, other.lower()), max(n, other.lower()))
-                    self._color_near[k] = max(self._color_near.get(k, 0.0), float(s))  # type: ignore[index]
+                    self._attr_near[k] = max(self._attr_near.get(k, 0.0), float(s))
             self._attr_canon[key] = table
+        self._colour_words = frozenset(self._attr_canon.get("color", {})) | SHADES
 
     # -- categories ------------------------------------------------------------------
-    def canonical(self, category: str) -> str:
+    def _canonical_exact(self, category: str) -> str:
         c = normalise_words(category)
-        if c in self._canon:
-            return self._canon[c]
-        words = c.split()
-        # compound head: "bell pepper" -> "pepper", "coffee mug" -> "mug"
-        for k in range(1, len(words)):
-            tail = " ".join(words[k:])
-            if tail in self._canon:
-                return self._canon[tail]
-        return c
+        return self._canon.get(c, c)
+
+    def canonical(self, category: str) -> str:
+        """Canonical category of a phrase: the lexicon entry its whole normalised text (colour
+        words stripped as for a label) names, else the normalised text itself. No head
+        fallback: "bell pepper" is "pepper" only because the lexicon lists it."""
+        hit = self._canonical_cache.get(category)
+        if hit is None:
+            hit = self._canonical_cache[category] = self._canonical_exact(self.split_label(category)[0])
+        return hit
+
+    def knows(self, category: str) -> bool:
+        """True when the lexicon lists the category (canonically or as a synonym)."""
+        return self.canonical(category) in self._canon
+
+    def split_label(self, label: str) -> tuple[str, str | None]:
+        """(core, colour) of a label: leading colour words ("yellow and white mug" ->
+        ("mug", "yellow and white")) are the label's colour. A label that the lexicon lists
+        whole ("orange juice") or that would be left empty ("orange") keeps its words."""
+        hit = self._split_cache.get(label)
+        if hit is not None:
+            return hit
+        norm = normalise_words(label)
+        out: tuple[str, str | None] = (norm, None)
+        if norm not in self._canon:
+            words = norm.split()
+            k = 0
+            while k < len(words) - 1 and (words[k] in self._colour_words or words[k] in ("and", "with")):
+                k += 1
+            while k > 0 and words[k - 1] in ("and", "with"):
+                k -= 1
+            if 0 < k < len(words) and any(w in self._attr_canon.get("color", {}) for w in words[:k]):
+                out = (" ".join(words[k:]), " ".join(words[:k]))
+        self._split_cache[label] = out
+        return out
+
+    def label_colour(self, label: str) -> str | None:
+        return self.split_label(label)[1]
 
     def category_score(self, phrase: str, label: str) -> float:
+        return self.category_match(phrase, label).score
+
+    def category_match(self, phrase: str, label: str) -> CategoryMatch:
         key = (phrase, label)
         hit = self._cat_cache.get(key)
         if hit is None:
-            hit = self._cat_cache[key] = self._category_score(phrase, label)
+            hit = self._cat_cache[key] = self._category_match(phrase, label)
         return hit
 
-    def _category_score(self, phrase: str, label: str) -> float:
+    def lookalike_rate(self, phrase: str, label: str) -> float:
+        """How often the detector confuses the two categories: the lexicon's ``confusions``
+        rate when listed, else the ``near`` similarity (0 when neither lists them)."""
+        hit = self._rate_cache.get((phrase, label))
+        if hit is None:
+            a, b = self.canonical(phrase), self.canonical(label)
+            key = (min(a, b), max(a, b))
+            hit = self._rate[key] if key in self._rate else self._near.get(key, 0.0)
+            self._rate_cache[(phrase, label)] = hit
+        return hit
+
+    def _category_match(self, phrase: str, label: str) -> CategoryMatch:
         if normalise_words(phrase) in GENERIC_CATEGORIES:
-            return 1.0  # "the thing", "the object": any detected object
+            return CategoryMatch(1.0, EXACT)  # "the thing", "the object": any detected object
         a, b = self.canonical(phrase), self.canonical(label)
+        if not a or not b:
+            return CategoryMatch(0.0, None)
         if a == b:
-            return 1.0
+            return CategoryMatch(1.0, EXACT)
         key = (min(a, b), max(a, b))
         if key in self._near:
-            return self._near[key]
-        # unknown words: share the head noun
-        if a.split()[-1:] == b.split()[-1:] and a and b:
-            return 0.8
-        return 0.0
+            return CategoryMatch(self._near[key], LOOKALIKE)
+        # head rules on the words as said / detected (a synonym's canonical name is not
+        # the head: "cream cheese box" names a box, not cheese)
+        pw, lw = self.split_label(phrase)[0].split(), self.split_label(label)[0].split()
+        # a side whose words carry their own modifiers ("water bottle", a synonym of
+        # bottle) is not a bare head: "wine bottle" vs "water bottle" differ on both sides
+        bare_p = len(pw) == 1 or " ".join(pw) == a
+        bare_l = len(lw) == 1 or " ".join(lw) == b
+        # the phrase is a less specific head of the label: "soup" ~ "alphabet soup"
+        for k in range(1, len(lw)):
+            if self._canonical_exact(" ".join(lw[k:])) == a and (bare_p or pw == lw[k:]):
+                return CategoryMatch(1.0, GENERAL)
+        # the phrase is more specific than the label: "bbq sauce" ~ "sauce" (weak)
+        for k in range(1, len(pw)):
+            if self._canonical_exact(" ".join(pw[k:])) == b and (bare_l or lw == pw[k:]):
+                return CategoryMatch(self.weak_head, WEAK_HEAD)
+        if self._canonical_exact(pw[-1]) == self._canonical_exact(lw[-1]):
+            return CategoryMatch(0.0, None)  # same head, different modifiers: not the same thing
+        if self.fallback is not None and (pw[-1] not in self._vocab or lw[-1] not in self._vocab):
+            s = float(self.fallback(a, b))
+            if s >= self.fallback_min:
+                return CategoryMatch(min(s, self.fallback_cap), LOOKALIKE)
+        return CategoryMatch(0.0, None)
 
     # -- attributes ------------------------------------------------------------------
     def _canon_attr(self, key: str, value: str) -> str:
@@ -167,39 +363,201 @@ class LexiconMatcher:
         v = value.strip().lower()
         return table.get(v, v)
 
-    def _parts(self, key: str, value: str) -> frozenset[str]:
-        parts = re.split(r"\s*(?:\band\b|&|/|,|-)\s*", value.lower())
-        return frozenset(self._canon_attr(key, p) for p in parts if p)
+    def _parts(self, key: str, value: str) -> tuple[frozenset[tuple[str, str]], bool]:
+        """({(value, shade)}, all words known) of an attribute value; "yellow and white" ->
+        {(yellow, ''), (white, '')}; "dark green" -> {(green, 'dark')}."""
+        table = self._attr_canon.get(key, {})
+        v = value.strip().lower()
+        if v in table:
+            return frozenset({(table[v], "")}), True
+        v2 = v.replace("-", " ")
+        if v2 in table:
+            return frozenset({(table[v2], "")}), True
+        out, known, shade = set(), True, ""
+        for w in re.split(r"[\s,/&-]+|\band\b|\bwith\b", v):
+            w = w.strip()
+            if not w or w in ("and", "with"):
+                continue
+            if key == "color" and w in SHADES:
+                shade = w
+                continue
+            if w not in table:
+                known = False
+            out.add((table.get(w, w), shade))
+            shade = ""
+        return frozenset(out), known
 
     def attribute_score(self, key: str, phrase_value: str, object_value: str) -> float:
+        return self.attribute_match(key, phrase_value, object_value).score
+
+    def attribute_match(self, key: str, phrase_value: str, object_value: str) -> AttributeMatch:
         k = (key, phrase_value, object_value)
         hit = self._attr_cache.get(k)
         if hit is None:
-            hit = self._attr_cache[k] = self._attribute_score(key, phrase_value, object_value)
+            hit = self._attr_cache[k] = self._attribute_match(key, phrase_value, object_value)
         return hit
 
-    def _attribute_score(self, key: str, phrase_value: str, object_value: str) -> float:
-        q, o = self._parts(key, phrase_value), self._parts(key, object_value)
+    def _attribute_match(self, key: str, phrase_value: str, object_value: str) -> AttributeMatch:
+        (q, qk), (o, ok) = self._parts(key, phrase_value), self._parts(key, object_value)
         if not q or not o:
-            return 1.0
+            return AttributeMatch(1.0, "same")
         if q == o:
-            return 1.0
-        inter = q & o
+            return AttributeMatch(1.0, "same")
+        qb, ob = {v for v, _ in q}, {v for v, _ in o}
+        if qb == ob:
+            return AttributeMatch(self.shade, "near")  # same hues, another shade
+        inter = qb & ob
         if inter:
             # partial overlap of multi-colour values
-            return 0.5 + 0.5 * len(inter) / max(len(q), len(o))
+            return AttributeMatch(0.5 + 0.5 * len(inter) / max(len(qb), len(ob)), "partial")
         best = 0.0
-        for a in q:
-            for b in o:
-                k = (key, min(a, b), max(a, b))
-                best = max(best, self._color_near.get(k, 0.0))  # type: ignore[arg-type]
-        return max(best, self.mismatch)
+        for a in qb:
+            for b in ob:
+                best = max(best, self._attr_near.get((key, min(a, b), max(a, b)), 0.0))
+        if best >= self.near_min:
+            return AttributeMatch(max(best, self.mismatch), "near")
+        if best > 0.0:
+            return AttributeMatch(max(best, self.mismatch), "contradict" if qk and ok else "other")
+        return AttributeMatch(self.mismatch, "contradict" if qk and ok else "other")
 
 
 @lru_cache(maxsize=1)
 def default_matcher() -> LexiconMatcher:
     return LexiconMatcher()
 
+
+def category_match(matcher: Matcher, phrase: str, label: str) -> CategoryMatch:
+    """The level-aware comparison of any matcher: its own ``category_match`` when it has
+    one, else derived from the score (1 = exact, > 0 = look-alike)."""
+    f = getattr(matcher, "category_match", None)
+    if f is not None:
+        return f(phrase, label)
+    s = float(matcher.category_score(phrase, label))
+    return CategoryMatch(s, EXACT if s >= 0.999 else (LOOKALIKE if s > 0 else None))
+
+
+def category_level(phrase: str, label: str, matcher: Matcher | None = None) -> str | None:
+    """``exact`` / ``general`` / ``look-alike`` / ``weak-head`` / None for a phrase and a label
+    (for the table's look-alike flags: only ``look-alike`` is a stand-in)."""
+    return category_match(matcher if matcher is not None else default_matcher(), phrase, label).level
+
+
+def _attribute_match(m: Matcher, key: str, qv: str, ov: str, config: EvidenceConfig) -> AttributeMatch:
+    f = getattr(m, "attribute_match", None)
+    if f is not None:
+        return f(key, qv, ov)
+    s = float(m.attribute_score(key, qv, ov))
+    if s >= 0.999:
+        return AttributeMatch(1.0, "same")
+    return AttributeMatch(s, "contradict" if s <= config.attr_mismatch + 1e-9 else "near")
+
+
+def object_value(o: ObjectNode, key: str, m: Matcher) -> str | None:
+    """The object's value of an attribute: its own, else (colour) the colour words of its
+    label ("yellow and white mug")."""
+    v = o.attr(key)
+    if v is None and key == "color":
+        split = getattr(m, "split_label", None)
+        if split is not None:
+            v = split(o.category)[1]
+    return v
+
+
+def attribute_uncertain(o: ObjectNode, key: str, config: EvidenceConfig = EvidenceConfig()) -> bool:
+    """The detector's attribute is uncertain: the object's confidence, or its
+    ``<key>_confidence`` attribute, is below ``uncertain_below`` (an unreadable confidence
+    counts as uncertain)."""
+    if o.confidence < config.uncertain_below:
+        return True
+    c = o.attr(f"{key}_confidence")
+    if c is None:
+        return False
+    v = _is_number(c)
+    return v is None or v < config.uncertain_below
+
+
+def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
+                   config: EvidenceConfig = EvidenceConfig()) -> float:
+    """sum over the phrase's attributes of log m_a; -inf when one clearly contradicts (a
+    hard key, every word known, the detector certain); unknown values are omitted."""
+    e = 0.0
+    for key, qv in phrase.attributes:
+        if key.endswith("_confidence"):
+            continue
+        ov = object_value(o, key, m)
+        if ov is None:
+            continue  # unknown on the object: omitted, never penalised
+        am = _attribute_match(m, key, qv, ov, config)
+        if am.relation == "same":
+            continue
+        if am.relation == "contradict" and config.hard_attributes and key in HARD_ATTRIBUTES \
+                and not attribute_uncertain(o, key, config):
+            return NEG_INF
+        e += math.log(max(am.score, 1e-6))
+    return e
+
+
+# ----------------------------------------------------------------------------------------
+# Parts
+# ----------------------------------------------------------------------------------------
+
+def _part_words(name: str) -> tuple[frozenset[str], str]:
+    """(position words, remaining noun) of a part name: "upper drawer" -> ({top}, "drawer")."""
+    pos, rest = set(), []
+    for w in normalise_words(name).split():
+        if w in PART_WORDS:
+            pos.add(PART_WORDS[w])
+        elif w not in ("the", "of", "one", "side", "part"):
+            rest.append(w)
+    return frozenset(pos), " ".join(rest)
+
+
+def part_score(said: str, declared: str | None, *, category: str | None = None,
+               matcher: Matcher | None = None) -> float:
+    """1 when a said part name fits a declared one, else 0.
+
+    The said position words (normalised: top/upper, bottom/lower, back/rear,
+    middle/center) must all be among the declared ones; the nouns, when both name one,
+    must match as categories (the declared part's noun defaults to the object's
+    ``category``): "top drawer" fits "upper drawer", a drawer declared as part "top", and
+    "top left drawer" (so two top drawers make it ambiguous); "top drawer" does not fit
+    "bottom drawer"; "drawer" (no position) fits every drawer."""
+    if declared is None:
+        return 0.0
+    m = matcher if matcher is not None else default_matcher()
+    pa, na = _part_words(said)
+    pb, nb = _part_words(declared)
+    if not pa <= pb:
+        return 0.0
+    nb = nb or (category or "")
+    if na and nb and m.category_score(na, nb) < 0.999:
+        return 0.0
+    return 1.0
+
+
+def part_fits(objects: Sequence[ObjectNode], k: int, phrase: ObjectPhrase, *, matcher: Matcher | None = None,
+              config: EvidenceConfig = EvidenceConfig(), depth: int = 0) -> bool | None:
+    """Does object k fit the phrase's ``part`` / ``part_of``? True / False, or None when the
+    parent is not among ``objects`` (unknown). A phrase without either always fits."""
+    o = objects[k]
+    m = matcher if matcher is not None else default_matcher()
+    if phrase.part is not None and part_score(phrase.part, o.part, category=o.category, matcher=m) <= 0.0:
+        return False
+    if phrase.part_of is None:
+        return True
+    if o.part_of is None:
+        return False
+    parent = next((j for j, p in enumerate(objects) if p.id == o.part_of), None)
+    if parent is None:
+        return None
+    if depth > 8:
+        return False
+    return bool(np.isfinite(_core_evidence(objects, parent, phrase.part_of, m, config, depth + 1)))
+
+
+# ----------------------------------------------------------------------------------------
+# E_obj
+# ----------------------------------------------------------------------------------------
 
 def perception_term(confidence: np.ndarray, visibility: np.ndarray, *,
                     config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
@@ -209,6 +567,60 @@ def perception_term(confidence: np.ndarray, visibility: np.ndarray, *,
     return config.beta_conf * np.log(c) + config.beta_vis * np.log(v)
 
 
+def _phrase_core(phrase: ObjectPhrase, m: Matcher) -> ObjectPhrase:
+    """Colour words left inside a phrase's category ("yellow-white mug") become its colour
+    when it states none."""
+    if phrase.category is None or phrase.attr("color") is not None:
+        return phrase
+    split = getattr(m, "split_label", None)
+    if split is None:
+        return phrase
+    core, colour = split(phrase.category)
+    if colour is None:
+        return phrase
+    from dataclasses import replace
+    return replace(phrase, category=core).with_attribute("color", colour)
+
+
+def _category_factor(phrase: ObjectPhrase, label: str, m: Matcher, config: EvidenceConfig,
+                     exact_present: bool) -> tuple[float, str | None]:
+    cm = category_match(m, phrase.category, label)
+    if cm.level is None or cm.score <= 0.0:
+        return 0.0, None
+    if cm.level == LOOKALIKE:
+        if cm.score < config.min_category:
+            return 0.0, None
+        if exact_present:
+            rate_f = getattr(m, "lookalike_rate", None)
+            rate = rate_f(phrase.category, label) if rate_f is not None else cm.score
+            rate = (rate or cm.score) * config.lookalike_weight
+            if rate <= 0.0:
+                return 0.0, None
+            return min(rate, cm.score), LOOKALIKE
+    elif cm.score < config.min_category and cm.score < 0.999:
+        return 0.0, None
+    return cm.score, cm.level
+
+
+def _core_evidence(objects: Sequence[ObjectNode], k: int, phrase: ObjectPhrase, m: Matcher,
+                   config: EvidenceConfig, depth: int = 0, exact_present: bool = False) -> float:
+    """Category, attribute and part terms of one object (no perception term)."""
+    o = objects[k]
+    if phrase.category is None:
+        s, e = 1.0, 0.0
+    else:
+        s, _ = _category_factor(phrase, o.category, m, config, exact_present)
+        if s <= 0.0:
+            return NEG_INF
+        e = math.log(s)
+    if phrase.part is not None or phrase.part_of is not None:
+        fit = part_fits(objects, k, phrase, matcher=m, config=config, depth=depth)
+        if fit is False:
+            return NEG_INF
+    e += attribute_term(o, phrase, m, config)
+    return e
+
+
 def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                     matcher: Matcher | None = None,
                     config: EvidenceConfig = EvidenceConfig(),
@@ -216,46 +628,243 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                     eligible: np.ndarray | None = None) -> np.ndarray:
     """E_obj(o, q) for every object (log domain); -inf for non-candidates.
 
-    ``perception`` may pass the precomputed :func:`perception_term` of the objects;
-    ``eligible`` (bool per object) marks the objects that may fill the phrase at all (not
-    the held object, say): only they count when looking for an exact category match.
+    Category, attributes and parts as in the module docstring (``exclude`` is applied by
+    :func:`apply_excludes` / :func:`match_phrase`). ``perception`` may pass the precomputed
+    :func:`perception_term` of the objects; ``eligible`` (bool per object) marks the
+    objects that may fill the phrase at all (not the held object, say): only they count
+    when looking for an exact category match (beside which a look-alike scores its
+    confusion rate rather than its similarity).
     """
     m = matcher if matcher is not None else default_matcher()
     n = len(objects)
     out = np.full(n, NEG_INF)
-    if phrase.category is None or n == 0:
+    if n == 0 or phrase.category is None and phrase.part is None:
         return out
+    phrase = _phrase_core(phrase, m)
     if perception is None:
         perception = perception_term([o.confidence for o in objects], [o.visibility for o in objects],
                                      config=config)
-    cat = phrase.category
-    by_label: dict[str, float] = {}
-    for o in objects:
-        if o.category not in by_label:
-            by_label[o.category] = m.category_score(cat, o.category)
-    floor = config.min_category
-    exact = any(by_label[o.category] >= 0.999 for k, o in enumerate(objects)
-                if eligible is None or eligible[k])
-    if exact:
-        floor = max(floor, config.min_category_beside_exact)
+    exact = False
+    if phrase.category is not None:
+        levels: dict[str, str | None] = {}
+        for k, o in enumerate(objects):
+            if eligible is not None and not eligible[k]:
+                continue
+            lv = levels.get(o.category, "?")
+            if lv == "?":
+                lv = levels[o.category] = category_match(m, phrase.category, o.category).level
+            if lv in (EXACT, GENERAL):
+                exact = True
+                break
+    parts = phrase.part is not None or phrase.part_of is not None
+    memo = _memo_for(m)
     for k, o in enumerate(objects):
         if eligible is not None and not eligible[k]:
             continue
-        s = by_label[o.category]
-        if s < floor and s < 0.999:
+        if parts:
+            out[k] = _core_evidence(objects, k, phrase, m, config, exact_present=exact)
             continue
-        e = math.log(s)
-        if phrase.attributes and o.attributes:
-            for key, qv in phrase.attributes:
-                ov = o.attr(key)
-                if ov is None:
-                    continue  # unknown on the object: omitted, never penalised
-                e += math.log(max(m.attribute_score(key, qv, ov), 1e-6))
-        out[k] = e
+        # the same label, attributes and certainty score the same (memoised per matcher)
+        key = (phrase, config, exact, o.category, o.attributes, o.confidence < config.uncertain_below)
+        v = memo.get(key)
+        if v is None:
+            if len(memo) > _MEMO_MAX:
+                memo.clear()
+            v = memo[key] = _core_evidence(objects, k, phrase, m, config, exact_present=exact)
+        out[k] = v
     return out + perception
+
+
+_MEMO_MAX = 200_000
+_MEMOS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+_NO_WEAKREF: dict = {}
+
+
+def _memo_for(m: Matcher) -> dict:
+    try:
+        memo = _MEMOS.get(m)
+        if memo is None:
+            memo = _MEMOS[m] = {}
+        return memo
+    except TypeError:  # a matcher that takes no weak reference: no memo across calls
+        _NO_WEAKREF.clear()
+        return _NO_WEAKREF
 
 
 def candidate_indices(evidence: np.ndarray) -> np.ndarray:
     return np.flatnonzero(np.isfinite(evidence))
 
 
+# ----------------------------------------------------------------------------------------
+# Exclusion
+# ----------------------------------------------------------------------------------------
+
+def exclude_fit(objects: Sequence[ObjectNode], entry: ObjectPhrase, *, matcher: Matcher | None = None,
+                config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
+    """How well each object fits an ``exclude`` entry, in [0, 1] (1 = clearly fits).
+
+    fit = c x prod_a f_a, with c = 1 when the entry names no category or the category
+    matches exactly / generally, the look-alike or weak score otherwise (0 = no match);
+    f_a = 1 for the same value stated with certainty, ``exclude_unknown`` (0.5) when the
+    object does not state it, the attribute score for a near / partial / uncertain value,
+    0 for a clear contradiction. Parts of the entry must fit too. An object whose detection
+    is uncertain (confidence below ``uncertain_below``) fits at most 0.9: penalised, never
+    removed."""
+    m = matcher if matcher is not None else default_matcher()
+    entry = _phrase_core(entry, m)
+    out = np.zeros(len(objects))
+    for k, o in enumerate(objects):
+        if entry.category is not None:
+            cm = category_match(m, entry.category, o.category)
+            c = 1.0 if cm.level in (EXACT, GENERAL) else (cm.score if cm.level is not None else 0.0)
+        else:
+            c = 1.0
+        if c > 0.0 and (entry.part is not None or entry.part_of is not None):
+            fit = part_fits(objects, k, entry, matcher=m, config=config)
+            c = 0.0 if fit is False else (c if fit else 0.5 * c)
+        for key, qv in entry.attributes:
+            if c <= 0.0:
+                break
+            ov = object_value(o, key, m)
+            if ov is None:
+                c *= config.exclude_unknown
+                continue
+            am = _attribute_match(m, key, qv, ov, config)
+            unsure = attribute_uncertain(o, key, config)
+            if am.relation == "same":
+                c *= 0.5 if unsure else 1.0
+            elif am.relation == "contradict" and not unsure:
+                c = 0.0
+            else:
+                c *= max(am.score, 0.5 if unsure else 0.0)
+        if o.confidence < config.uncertain_below:
+            c = min(c, 0.9)
+        out[k] = c
+    return out
+
+
+def apply_excludes(evidence: np.ndarray, objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
+                   matcher: Matcher | None = None, config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
+    """E_obj with the phrase's ``exclude`` entries applied: an object that clearly fits an
+    entry (fit >= 0.999) is removed; any other gets log(max(1 - fit, exclude_floor))."""
+    e = np.asarray(evidence, dtype=float).copy()
+    for entry in phrase.exclude:
+        fit = exclude_fit(objects, entry, matcher=matcher, config=config)
+        pen = np.log(np.maximum(1.0 - fit, config.exclude_floor))
+        e = np.where(fit >= 0.999, NEG_INF, e + np.where(fit > 0.0, pen, 0.0))
+    return e
+
+
+# ----------------------------------------------------------------------------------------
+# Candidates with levels, and the nearest fit when none
+# ----------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PhraseCandidate:
+    """One object that may fill a phrase: its index, id, category level and E_obj."""
+
+    index: int
+    id: str
+    level: str
+    evidence: float
+
+    @property
+    def weak(self) -> bool:
+        """A weak-head or look-alike match: must be unique, or asked about."""
+        return self.level in (WEAK_HEAD, LOOKALIKE)
+
+
+@dataclass(frozen=True)
+class NearestFit:
+    """The best object for a phrase nothing fits: ``by`` = ``category`` (fits the category,
+    an attribute contradicts: ``contradicted`` names the keys) or ``attribute`` (fits the
+    stated attributes, another category); ``description`` reads "blue bowl"."""
+
+    index: int
+    id: str
+    by: str
+    description: str
+    contradicted: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class PhraseMatch:
+    """The candidates of a phrase (best evidence first) and, when none, the nearest fit."""
+
+    phrase: ObjectPhrase
+    evidence: np.ndarray
+    candidates: tuple[PhraseCandidate, ...]
+    nearest: NearestFit | None = None
+
+    @property
+    def ids(self) -> tuple[str, ...]:
+        return tuple(c.id for c in self.candidates)
+
+    @property
+    def empty(self) -> bool:
+        return not self.candidates
+
+    @property
+    def weak_only(self) -> bool:
+        """Every candidate is a weak-head or look-alike match."""
+        return bool(self.candidates) and all(c.weak for c in self.candidates)
+
+
+def describe_object(o: ObjectNode, m: Matcher | None = None) -> str:
+    """"blue bowl" from an object's colour and label (label colour words kept once)."""
+    m = m if m is not None else default_matcher()
+    split = getattr(m, "split_label", None)
+    core, lc = split(o.category) if split is not None else (o.category, None)
+    colour = o.attr("color") or lc
+    words = [v for v in (o.attr("size"), colour, o.attr("material")) if v]
+    return " ".join(words + [core.replace("_", " ")])
+
+
+def match_phrase(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *, matcher: Matcher | None = None,
+                 config: EvidenceConfig = EvidenceConfig(), perception: np.ndarray | None = None,
+                 eligible: np.ndarray | None = None) -> PhraseMatch:
+    """E_obj with excludes applied, the candidates with their match level, and (when no
+    object fits) the nearest fit: first the best object by category alone (attributes and
+    excludes ignored: "I see no black bowl; do you mean the blue bowl?"), else the best
+    object by the stated attributes alone (any category)."""
+    m = matcher if matcher is not None else default_matcher()
+    e = object_evidence(objects, phrase, matcher=m, config=config, perception=perception, eligible=eligible)
+    if phrase.exclude:
+        e = apply_excludes(e, objects, phrase, matcher=m, config=config)
+    core = _phrase_core(phrase, m)
+    cands = []
+    for k in np.flatnonzero(np.isfinite(e)).tolist():
+        level = EXACT if core.category is None else category_match(m, core.category, objects[k].category).level
+        cands.append(PhraseCandidate(k, objects[k].id, level or LOOKALIKE, float(e[k])))
+    cands.sort(key=lambda c: (-c.evidence, c.index))
+    nearest = None
+    if not cands and objects:
+        nearest = _nearest_fit(objects, core, m, config, eligible)
+    return PhraseMatch(phrase, e, tuple(cands), nearest)
+
+
+def _nearest_fit(objects, phrase: ObjectPhrase, m: Matcher, config: EvidenceConfig, eligible) -> NearestFit | None:
+    from dataclasses import replace
+    perc = perception_term([o.confidence for o in objects], [o.visibility for o in objects], config=config)
+    ok = np.ones(len(objects), dtype=bool) if eligible is None else np.asarray(eligible, dtype=bool)
+    if phrase.category is not None:
+        bare = replace(phrase, attributes=(), exclude=())
+        e = object_evidence(objects, bare, matcher=m, config=config, perception=perc, eligible=ok)
+        if np.isfinite(e).any():
+            k = int(np.argmax(e))
+            o = objects[k]
+            bad = tuple(key for key, qv in phrase.attributes if (ov := object_value(o, key, m)) is not None
+                        and _attribute_match(m, key, qv, ov, config).relation != "same")
+            return NearestFit(k, o.id, "category", describe_object(o, m), bad)
+    if phrase.attributes:
+        anyc = replace(phrase, category="object", part=None, part_of=None, exclude=())
+        e = object_evidence(objects, anyc, matcher=m, config=config, perception=perc, eligible=ok)
+        # only objects that state every attribute of the phrase, and state it the same
+        for k, o in enumerate(objects):
+            if np.isfinite(e[k]) and any(object_value(o, key, m) is None or _attribute_match(
+                    m, key, qv, object_value(o, key, m), config).relation != "same" for key, qv in phrase.attributes):
+                e[k] = NEG_INF
+        if np.isfinite(e).any():
+            k = int(np.argmax(e))
+            return NearestFit(k, objects[k].id, "attribute", describe_object(objects[k], m))
+    return None
