@@ -538,6 +538,19 @@ def test_place_in_a_full_region_is_infeasible():
     assert c.decision == "execute"
 
 
+def test_closest_to_the_table_center():
+    # both bowls lie inside the central third; "closest to the center" still chooses
+    objs = [obj("bowl_1", "bowl", 0.48, 0.03), obj("bowl_2", "bowl", 0.40, -0.08), obj("cup_1", "cup", 0.75, -0.35),
+            obj("cup_2", "cup", 0.20, 0.35)]
+    sc = scene(*objs)
+    q = PrimitiveQuery("pick", ObjectPhrase("bowl"), (region_anchor("center", "closest_to"),), (), "unspecified",
+                       ("graspable",))
+    c = ground(sc, q)
+    assert (c.decision, c.target) == ("execute", "bowl_1"), c.to_json()
+    c = ground(sc, replace(q, anchors=(region_anchor("center"),)))
+    assert c.decision != "execute"  # membership alone: both are in the centre
+
+
 def test_region_as_a_target_is_refused():
     sc = scene(obj("bowl_1", "bowl", 0.45, 0.0))
     c = ground(sc, PrimitiveQuery("pick", ObjectPhrase("table", region="center"), constraints=("graspable",)))

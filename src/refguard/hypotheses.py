@@ -35,7 +35,8 @@ Constructs of the program schema and how they enter the table:
   penalised by log(1 - fit); ``other``: ``build_table(excluded=...)`` ids leave the
   phrases marked ``other`` (the referent phrase when none is marked).
 - regions: a one-candidate variable holding the table (:func:`table_object`); membership
-  in frame f as a qualifier, a free spot as a place goal (:func:`place_goal`).
+  in frame f as a qualifier (closest_to / farthest_from: the rank of the distance to the
+  region's aim point), a free spot as a place goal (:func:`place_goal`).
 - parts: candidates are the objects declaring the part (:func:`phrase_evidence`).
 - ``frame_conflict``: the frames of the contradictory cues, uniform prior, and
   :func:`diagnose` reports frame-ambiguous while more than one frame remains.
@@ -678,7 +679,11 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             vr = 1  # a further goal relation of a place qualifies the destination
         A, B = variables[vr].candidates, variables[vk].candidates
         if a.phrase.is_region:
-            lp = rel.region_membership(g, table_idx, a.phrase.region, A, frames, rc)[..., None]
+            if a.relation in SUPERLATIVE:
+                lp = rel.region_distance_rank(g, table_idx, a.phrase.region, a.relation, A, frames, rc,
+                                              rank=a.rank)[..., None]
+            else:
+                lp = rel.region_membership(g, table_idx, a.phrase.region, A, frames, rc)[..., None]
             axes = [0, vr + 1, vk + 1] if a.phrase.region != "center" else [vr + 1, vk + 1]
             if len(axes) == 2:
                 lp = lp[0]

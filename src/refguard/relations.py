@@ -353,6 +353,24 @@ def region_membership(g: SceneGraph, table: int, region: str, a: np.ndarray, fra
     return out
 
 
+def region_distance_rank(g: SceneGraph, table: int, region: str, relation: str, a: np.ndarray,
+                         frames: Sequence[str], cfg: RelationConfig = RelationConfig(), *,
+                         rank: int = 1) -> np.ndarray:
+    """log p of "closest to / farthest from the table region" ("the bowl closest to the
+    table center"), shape (F, |a|) (one row for ``center``): the rank score
+    (``_rank_score``, scale ``superlative_scale``) of the candidates' distances to the
+    region's aim point (``REGION_AIM``) in frame f."""
+    F = 1 if region == "center" else len(frames)
+    out = np.zeros((F, len(a)))
+    for k, f in enumerate(frames[:F]):
+        c, half, M = table_extent(g, table, region, f)
+        aim = c + (np.array(REGION_AIM[region]) * half) @ M
+        d = np.linalg.norm(g.centre[a, :2] - aim, axis=1)
+        x = -d if relation == "closest_to" else d
+        out[k] = _log(_rank_score(x, rank, cfg.superlative_scale))
+    return out
+
+
 def region_free_spot(g: SceneGraph, table: int, region: str, frame: str, moving: int,
                      cfg: RelationConfig = RelationConfig(), *, clearance: float = 0.01,
                      step: float = 0.02, ignore: Sequence[int] = (), within: bool = True) -> np.ndarray | None:
