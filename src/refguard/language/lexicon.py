@@ -506,7 +506,8 @@ DETERMINERS = ("the", "a", "an", "some", "any", "each", "every", "all", "both", 
 HELD_PHRASES = tuple(f"{d} {a} {n}" for d in ("the", "that") for a in ("grasped", "held", "picked", "gripped",
                                                                       "lifted", "carried")
                      for n in ("object", "item", "thing", "one")) + tuple(
-    f"{w} you {v}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever")
+    f"{w} you {v}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever", "that one",
+                             "this one")
     for v in ("are holding", "have", "are carrying", "have in your hand", "have in the gripper",
               "are holding now", "just picked up", "just picked", "picked up", "grabbed", "picked", "have got",
               "got", "are gripping")) + tuple(

@@ -870,6 +870,10 @@ class _Chunker:
                 head_known = False  # "toy car", "coffee machine": the noun words are the name
                 head_toks.append(tok)
                 self.i += 1
+            elif k == FILLER and not head_toks and np.det:
+                self.i += 1  # "the, um, third mug"
+            elif k == UNREP and not head_toks:
+                self.i += 1  # "the upside down cup": not carried (reported)
             elif k == ONE:
                 np.one = True
                 head_toks = []
@@ -1156,7 +1160,7 @@ class _Chunker:
                     owner.idx.append(owner_extra)
                 self.i += 2
                 continue
-            if neg is not None and owner is not None and k in (ADJ, DET, NOUN, WORD, ONE, SHADE) \
+            if neg is not None and owner is not None and k in (ADJ, DET, NOUN, WORD, ONE, SHADE, THAT) \
                     and not self._rel_ahead(0):
                 save = self.i
                 if k == ADJ and tok.text in _SIZE_COMPARATIVE:
@@ -1521,7 +1525,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             ch.i += 1
         if ch.peek() is not None and (ch.peek().kind == WORD or (
                 ch.peek().kind == ADJ and ch.peek().value[0] not in ("color", "size", "material"))) \
-                and ch.peek(1) is not None and ch.peek(1).kind in (DET, THAT, PRON, PARTICLE):
+                and ch.peek(1) is not None and (ch.peek(1).kind in (DET, THAT, PRON, PARTICLE) or (
+                    ch.peek(1).kind == REL and ch.peek(1).text in ("off", "on", "up", "down", "out", "over")
+                    and ch.i == 0 and boundary in ("seq", "and", "runon"))):
             c.unknown_verb = True
             ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
@@ -1629,7 +1635,14 @@ class OfflineParser:
         last_links: list[_Link] = []
         errors: list[str] = []
         for idx, c in enumerate(clauses):
+            if c.verb is None and c.unknown_verb:
+                if not prims:
+                    raise ParseFailure("no action verb found" if not any_verb
+                                       else f"no action verb found in '{c.text}'")
+                continue  # "... and then turn off the stove": an action the parser does not know
             if c.verb is None:
+                if c.negated and c.target is None and not c.links and not c.af:
+                    used.update(c.idx)  # "no, not the green one": an interjection
                 if c.cues and sentence_cue is not None:
                     used.update(t.idx for t in c.toks if t.kind == CUE)  # a sentence-level cue
                 if c.target is None and not c.links and not c.af:
@@ -1806,7 +1819,7 @@ class OfflineParser:
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
             if c.negated:
                 ex = self._exclusion(np, phrase.category)
-                if ex is not None and not ex.attributes and ex.category in (phrase.category, None, "object") \
+                if ex is not None and not ex.attributes and ex.category is not None \
                         and phrase.category in (ex.category, "object") and np.pron_text is None \
                         and (np.det or np.one):
                     phrase = replace(phrase, other=True, category=ex.category or phrase.category)  # "not that bowl, the other one"
@@ -2136,7 +2149,7 @@ def _silent(t: Token) -> bool:
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:
-        return t.text not in _NEGATIONS and t.text not in ("than", "without", "but", "has", "have", "had")
+        return t.text not in _NEGATIONS and t.text not in ("than", "without", "but")
     if t.kind == NUM:
         return t.text in ("one", "single")
     if t.kind == REL:
