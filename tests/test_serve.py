@@ -401,13 +401,14 @@ def test_serve_command_token_from_env_and_clean_sigterm():
     assert "token required" in out and "Shutting down" in out and "Traceback" not in out
 
 
-def test_serve_command_refuses_bad_options():
-    r = subprocess.run([sys.executable, "-m", "refguard.cli", "serve", "--port", "99999"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=60)
-    assert r.returncode == 2 and r.stderr.startswith("error: port:")
-    r = subprocess.run([sys.executable, "-m", "refguard.cli", "serve", "--scenes", "/nonexistent"], cwd=ROOT,
-                       capture_output=True, text=True, timeout=60)
-    assert r.returncode == 2 and "--scenes" in r.stderr
+def test_serve_command_refuses_bad_options(capsys):
+    from refguard.cli import main
+    assert main(["serve", "--port", "99999"]) == 2
+    assert capsys.readouterr().err.startswith("error: port:")
+    assert main(["serve", "--scenes", "/nonexistent"]) == 2
+    assert "--scenes: not a directory" in capsys.readouterr().err
+    assert main(["serve", "--max-objects", "0"]) == 2
+    assert capsys.readouterr().err.startswith("error: max_objects:")
 
 
 def test_readme_client_example_prints_what_it_says(server):
@@ -433,3 +434,35 @@ def test_readme_client_example_prints_what_it_says(server):
     assert len(got) == len(said)
     for g, s in zip(got, said):
         assert g.startswith(s.split("...")[0]), (g, s)
+
+
+def test_shutdown_finishes_requests_in_flight(monkeypatch):
+    """Stopping the server (what SIGTERM does) lets a request that is being handled finish."""
+    from refguard.serve import core
+    started, real = threading.Event(), core.handle_ground
+
+    def slow(body, config):
+        started.set()
+        time.sleep(1.0)
+        return real(body, config)
+
+    monkeypatch.setattr(core, "handle_ground", slow)
+    srv = ThreadedServer(ServeConfig(port=0)).start()
+    got = {}
+
+    def call():
+        try:
+            got["r"] = Client(srv.url, timeout=30).ground(EGG, "pick the can")
+        except Exception as e:  # asserted below
+            got["r"] = e
+
+    t = threading.Thread(target=call)
+    t.start()
+    assert started.wait(20)
+    t0 = time.monotonic()
+    srv.stop()
+    t.join(30)
+    assert isinstance(got["r"], dict) and got["r"]["primitives"][0]["target"] == "can_1"
+    assert time.monotonic() - t0 >= 0.5  # the stop waited for the request
+    with pytest.raises(ConnectionError):
+        Client(srv.url, timeout=2).health()

@@ -43,6 +43,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.requests import ClientDisconnect
 
 from .. import __version__
+from ..errors import RefguardError
 from . import core, views
 from .core import ServeConfig, ServiceError
 from .sessions import SessionStore
@@ -144,6 +145,13 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
     @app.exception_handler(ServiceError)
     async def _service_error(request: Request, e: ServiceError):
         return JSONResponse(e.to_json(), status_code=e.status)
+
+    @app.exception_handler(RefguardError)
+    async def _refguard_error(request: Request, e: RefguardError):
+        # the library refused an input (a query, a config) below the request checks
+        field = getattr(e, "field", "") or "request"
+        reason = getattr(e, "reason", None) or str(e)
+        return JSONResponse(ServiceError(422, field, reason).to_json(), status_code=422)
 
     @app.exception_handler(StarletteHTTPException)
     async def _http_error(request: Request, e: StarletteHTTPException):
