@@ -120,3 +120,52 @@ def test_interactive_cli_over_stdin():
     out = json.loads(r.stdout.strip().splitlines()[-1])
     assert [p["decision"] for p in out["primitives"]] == ["execute", "execute"]
     assert out["primitives"][0]["target"] == "pepper_1"
+
+
+def _two_cups(tmp_path, **extra) -> Path:
+    objs = [{"id": "cup_1", "category": "cup", "position": [0.45, 0.12, 0.05], "size": [0.08, 0.08, 0.1],
+             "attributes": {"color": "red"}},
+            {"id": "cup_2", "category": "cup", "position": [0.45, -0.12, 0.05], "size": [0.08, 0.08, 0.1],
+             "attributes": {"color": "blue"}},
+            {"id": "plate_1", "category": "plate", "position": [0.6, 0.0, 0.01], "size": [0.22, 0.22, 0.02]}]
+    f = tmp_path / "cups.json"
+    f.write_text(json.dumps({"schema": "refguard.scene/v1", "objects": objs, **extra}))
+    return f
+
+
+def test_json_unparsed_words_clarifies_with_the_spec_keys(tmp_path, capsys):
+    rc = main(["ground", "--scene", str(_two_cups(tmp_path)), "--json", "pick the cup upside down"])
+    out = json.loads(capsys.readouterr().out)
+    assert rc == 0 and set(out) == {"instruction", "primitives", "error"}
+    (p,) = out["primitives"]
+    assert set(p) == KEYS
+    assert (p["decision"], p["reason"], p["target"], p["referent"]) == ("clarify", "unparsed-words", None, None)
+    assert p["question"].startswith("I did not understand 'upside down'.") and "cup_1" in p["question"]
+
+
+def test_readable_table_shows_unparsed_words_and_the_reason(tmp_path):
+    r = run_cli("ground", "--scene", str(_two_cups(tmp_path)), "pick the cup upside down")
+    assert r.returncode == 0, r.stderr
+    assert "unparsed: 'upside down' (13-24)" in r.stdout
+    assert "CLARIFY" in r.stdout and "unparsed-words" in r.stdout and "question:" in r.stdout
+
+
+def test_interactive_answer_settles_unparsed_words_and_the_program_goes_on(tmp_path):
+    scene = load_scene(_two_cups(tmp_path))
+    asked = []
+
+    def ask(q):
+        asked.append(q)
+        return "the blue one"
+
+    res = _interactive(scene, "pick the cup upside down and put it on the plate", GroundingConfig(), "offline",
+                       ask=ask)
+    assert len(asked) == 1 and "upside down" in asked[0]
+    assert [(c.decision, c.target) for c in res.primitives] == [("execute", "cup_2"), ("execute", "cup_2")]
+
+
+def test_interactive_other_after_a_place(tmp_path):
+    scene = load_scene(_two_cups(tmp_path))
+    res = _interactive(scene, "put the red cup on the plate, then pick up the other cup", GroundingConfig(),
+                       "offline", ask=lambda q: pytest.fail(f"unexpected question: {q}"))
+    assert [c.target for c in res.primitives][-1] == "cup_2" and all(c.executed for c in res.primitives)

@@ -77,11 +77,12 @@ def _ground_one(scene, instruction: str, cfg, parser: str):
 
 def _print_result_table(result, scene) -> None:
     from rich.console import Console
+    from rich.markup import escape
     from rich.table import Table
     con = Console()
-    con.print(f"[bold]instruction:[/bold] {result.instruction}")
+    con.print(f"[bold]instruction:[/bold] {escape(result.instruction)}")
     if result.error:
-        con.print(f"[red]error:[/red] {result.error}")
+        con.print(f"[red]error:[/red] {escape(result.error)}")
         return
     colours = {"execute": "green", "clarify": "yellow", "reobserve": "cyan", "abort": "red"}
     for k, c in enumerate(result.primitives):
@@ -94,53 +95,52 @@ def _print_result_table(result, scene) -> None:
         belief = "  ".join(f"{oid} {w:.2f}" for oid, w in c.belief[:6])
         con.print(f"belief: {belief or '(empty)'}")
         con.print(f"p1={c.p1:.2f}  p2={c.p2:.2f}  H={c.entropy:.2f}  kappa={c.kappa:.2f}")
+        spans = c.query.unparsed if c.query is not None else ()
+        if spans:
+            words = ", ".join(f"'{escape(s.text)}' ({s.start}-{s.end})" for s in spans)
+            con.print(f"[magenta]unparsed:[/magenta] {words}")
+        if c.plural:
+            con.print(f"plural: {', '.join(c.plural)} (one pick/place per member, in this order)")
         col = colours.get(c.decision, "white")
         line = f"[bold {col}]{c.decision.upper()}[/bold {col}] ({c.reason})"
         if c.executed:
             line += f" target={c.target} referent={c.referent}"
         elif c.detail:
-            line += f": {c.detail}"
+            line += f": {escape(c.detail)}"
         con.print(line)
         if c.question:
-            con.print(f"[yellow]question:[/yellow] {c.question}")
+            con.print(f"[yellow]question:[/yellow] {escape(c.question)}")
 
 
 def _interactive(scene, instruction: str, cfg, parser: str, *, ask: Callable[[str], str] = input,
                  out: TextIO = sys.stdout, max_rounds: int = 3):
-    """Ground, and on CLARIFY put the question to the terminal, refine and re-ground."""
+    """Ground, and on CLARIFY put the question to the terminal, refine and re-ground
+    (through ground_program, so references to earlier primitives, 'other' and plural
+    expansion work as in the non-interactive run)."""
+    from dataclasses import replace
     from .clarify import Rejected, Unclear, apply_answer
-    from .grounding import GroundingResult, apply_execution, ground_primitive
+    from .grounding import GroundingResult, ground_program
     from .language import parse_reply
     program = _parse(instruction, parser)
     if not program.ok:
         return GroundingResult(instruction, (), program.error)
-    done = []
-    current = scene
-    for q in program.primitives:
-        c = ground_primitive(current, q, config=cfg)
-        rounds = 0
-        while c.decision == "clarify" and c.question and rounds < max_rounds:
-            rounds += 1
-            try:
-                reply = ask(f"{c.question}\n> ")
-            except EOFError:
-                break
-            try:
-                q = apply_answer(c, parse_reply(reply, n_options=len(c.options)), current)
-            except Rejected:
-                from dataclasses import replace
-                c = replace(c, decision="abort", reason="user-rejected", question=None, target=None,
-                            referent=None)
-                break
-            except Unclear as e:
-                print(f"(sorry, I did not understand: {e})", file=out)
-                continue
-            c = ground_primitive(current, q, config=cfg)
-        done.append(c)
-        if not c.executed:
-            break
-        current = apply_execution(current, c)
-    return GroundingResult(instruction, tuple(done), None)
+
+    def on_clarify(c, current, ctx):
+        if not c.question:
+            return None
+        try:
+            reply = ask(f"{c.question}\n> ")
+        except EOFError:
+            return None
+        try:
+            return apply_answer(c, parse_reply(reply, n_options=len(c.options) or None), current)
+        except Rejected:
+            return replace(c, decision="abort", reason="user-rejected", question=None, target=None, referent=None)
+        except Unclear as e:
+            print(f"(sorry, I did not understand: {e})", file=out)
+            return c.query  # ask again (counts as a round)
+
+    return ground_program(scene, program, config=cfg, on_clarify=on_clarify, max_rounds=max_rounds)
 
 
 def _ask_terminal(question: str) -> str:

@@ -330,12 +330,13 @@ def many_question(t: HypothesisTable, var: int, objs: list[int], *, max_listed: 
 
 
 def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | None,
-                   *, max_options: int = 3, many: bool = True) -> tuple[str | None, tuple[Option, ...]]:
+                   *, max_options: int = 3, many: bool = False) -> tuple[str | None, tuple[Option, ...]]:
     """A plain-English question built from the reason code and what the top rows differ in.
 
     Positions are described in :func:`question_frame` and the view words follow the
-    primitive's cue. With ``many`` and more than ``max_options`` candidates carrying mass
-    (>= 1 %), the question names the property that splits them (:func:`many_question`).
+    primitive's cue. With ``many`` (what :func:`refguard.grounding.ground_primitive` asks
+    for) and more than ``max_options`` candidates carrying mass (>= 1 %), the question
+    names the property that splits them (:func:`many_question`).
     """
     if not t.valid or reason not in ("target-ambiguous", "anchor-ambiguous", "frame-ambiguous"):
         return None, ()

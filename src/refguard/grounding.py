@@ -448,7 +448,7 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
         question, options = stand_in_question(table, *diag.stand_in)
     elif dec.decision == "clarify" and diag is not None:
         var = diag.ambiguous_var if dec.reason == diag.ambiguity else diag.nae_var
-        question, options = build_question(table, dec.reason, var)
+        question, options = build_question(table, dec.reason, var, many=True)
         if question is None:
             question = fallback_question(table)
     out_query = query if members else original
@@ -540,7 +540,9 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
                    max_rounds: int = 3) -> GroundingResult:
     """Ground primitives in order; after an executed pick the object counts as held, after
     an executed place the destination is the one ``{"ref": "destination"}`` names.
-    Grounding stops at the first primitive that is not executed.
+    Grounding stops at the first primitive that is not executed. Unparsed words of the
+    program that no primitive carries are added to the first primitive (nothing moves
+    before they are settled).
 
     A plural primitive that passes its count check is replaced by :func:`expand_plural`'s
     pairs (its contract is then the first member's pick, with ``plural`` listing every
@@ -552,6 +554,11 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
     current = scene
     ctx = GroundingContext(instruction=program.instruction)
     queue = list(program.primitives)
+    # words outside every primitive block the program before its first motion
+    carried = {(u.start, u.end) for p in queue for u in p.unparsed}
+    orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried)
+    if orphans:
+        queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
     while queue:
         q = queue.pop(0)
         c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)
