@@ -466,3 +466,47 @@ def test_shutdown_finishes_requests_in_flight(monkeypatch):
     assert time.monotonic() - t0 >= 0.5  # the stop waited for the request
     with pytest.raises(ConnectionError):
         Client(srv.url, timeout=2).health()
+
+
+def test_fuzzed_bodies_never_500(server):
+    """Seeded mutations of a valid ground body (values replaced by other JSON types, keys
+    dropped): the answer is 200 or a 4xx with 'field: reason', never a 500."""
+    import random
+    rng = random.Random(13)
+    junk = [None, True, 0, -1, 1e308, "", "x" * 50, [], [1, 2], {}, {"a": 1}, [[0] * 4] * 4, float("nan")]
+    c = Client(server.url)
+
+    def paths(v, prefix=()):
+        yield prefix
+        if isinstance(v, dict):
+            for k, x in v.items():
+                yield from paths(x, prefix + (k,))
+        elif isinstance(v, list):
+            for i, x in enumerate(v):
+                yield from paths(x, prefix + (i,))
+
+    base = {"scene": EGG, "instruction": AMBIGUOUS}
+    all_paths = [p for p in paths(base) if p]
+    for _ in range(120):
+        body = copy.deepcopy(base)
+        for _k in range(rng.randint(1, 3)):
+            p = rng.choice(all_paths)
+            parent = body
+            try:
+                for key in p[:-1]:
+                    parent = parent[key]
+                if rng.random() < 0.2 and isinstance(parent, dict):
+                    parent.pop(p[-1], None)
+                else:
+                    parent[p[-1]] = rng.choice(junk)
+            except (KeyError, IndexError, TypeError):
+                continue
+        try:
+            status, payload, _ = c.request_raw("POST", "/v1/ground", body)
+        except ValueError:  # NaN is not JSON the client can send: skip that draw
+            continue
+        data = json.loads(payload)
+        assert status in (200, 400, 413, 422), (status, data)
+        if status != 200:
+            assert data["error"] == f"{data['field']}: {data['reason']}" and data["field"]
+    c.close()
