@@ -483,3 +483,321 @@ def test_random_compositions_are_recovered(seed):
             assert q["action"] == "place" and q["target"] == {"ref": "held"}, text
             assert [(a["category"], a["relation"]) for a in q["anchors"]] == [(d_noun, _DESTS[dest])], text
             assert q["frame_cue"] == _CUES[cue], text
+
+
+# ============================================================================ issue 9 classes
+# Each test below names the class of language it covers; instructions are written in varied
+# human phrasing (fragments, fillers, typos), not only in template form.
+
+def spans(text: str) -> list[str]:
+    return [u.text for u in parse(text).unparsed]
+
+
+def afr(p: dict) -> list[tuple[str, int]]:
+    return [(a["relation"], a.get("rank", 1)) for a in p["anchor_free"]]
+
+
+# ---------------------------------------------------------------------------- 1. spans, unparsed
+
+def test_spans_point_into_the_original_text_through_normalisation():
+    text = "Don't grab the robot's LEFT-most cup, it's the yellow-white one \u2014 please!"
+    from refguard.language.parser import normalise_spans
+    for w, a, b in normalise_spans(text):
+        assert 0 <= a <= b <= len(text)
+        piece = text[a:b].lower()
+        assert w in piece or piece in ("don't", "it's", "\u2014") or w == "leftmost", (w, piece)
+    p = parse("Pikc the cup wiht the chiped rim")  # typos keep the typed word's span
+    for u in p.unparsed:
+        assert p.instruction[u.start:u.end] == u.text
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("could you please carefully pick up the cup for me, thanks", []),
+    ("hey robot, now gently put the apple in the bowl", []),
+    ("pick the cup upside down", ["upside down"]),
+    ("pick up the mug with the handle facing me", ["handle facing me"]),
+    ("take the chipped mug", ["chipped"]),
+    ("grab the dirty plate please", ["dirty"]),
+    ("put the bowl in the back corner", ["corner"]),
+    ("put the mug in the microwave and close it", ["close it"]),
+])
+def test_unparsed_words_are_reported_and_fillers_consumed(text, expected):
+    p = parse(text)
+    assert p.ok, p.error
+    assert [u.text for u in p.unparsed] == expected
+    for u in p.unparsed:
+        assert text[u.start:u.end] == u.text
+
+
+def test_unparsed_span_sits_on_the_primitive_of_its_clause():
+    p = parse("pick up the striped block and put it on the plate")
+    assert [u.text for u in p.primitives[0].unparsed] == ["striped"] and p.primitives[1].unparsed == ()
+    p = parse("put the cup on the plate that has crumbs on it")
+    assert [u.text for u in p.primitives[-1].unparsed] == ["crumbs on it"]
+    # an action the parser does not know, after a supported one: a top-level span only
+    p = parse("put the bowl on the plate and then turn off the stove")
+    assert all(q.unparsed == () for q in p.primitives) and spans(p.instruction) == ["turn off the stove"]
+
+
+def test_unknown_verb_alone_is_still_an_error():
+    for text in ("blorp the banana", "open the top drawer of the cabinet", "can you open the microwave for me",
+                 "wipe the table and put the cup in the bowl"):
+        p = parse(text)
+        assert p.primitives == () and p.error and "no action verb found" in p.error, text
+
+
+# ---------------------------------------------------------------------------- 2. open noun phrases
+
+@pytest.mark.parametrize("text, category, attrs", [
+    ("pick up the alphabet soup", "alphabet soup", {}),
+    ("grab the cream cheese box please", "cream cheese box", {}),
+    ("put the bbq sauce in the basket", "bbq sauce", {}),
+    ("take the salad dressing", "salad dressing", {}),
+    ("hand me the salt shaker", "salt shaker", {}),
+    ("get the pepper shaker", "pepper shaker", {}),
+    ("lift the moka pot", "moka pot", {}),
+    ("pick up the wine bottle", "wine bottle", {}),
+    ("pick the red bell pepper", "bell pepper", {"color": "red"}),
+    ("grab the yellow and white mug", "mug", {"color": "yellow and white"}),
+    ("grab the yellow-white mug", "mug", {"color": "yellow and white"}),
+    ("the wooden cabinet, grab it", "cabinet", {"material": "wood"}),
+    ("pick up the zorblax", "zorblax", {}),  # open vocabulary: unknown nouns are nouns
+    ("take the flurble widget near the cup", "flurble widget", {}),
+    ("pick up a box of cereal", "cereal box", {}),
+])
+def test_open_noun_phrases(text, category, attrs):
+    p = prims(text)[0]
+    assert p["target"]["category"] == category and p["target"]["attributes"] == attrs, p
+    assert parse(text).unparsed == ()
+
+
+# ---------------------------------------------------------------------------- 3. ordinals, ranks
+
+@pytest.mark.parametrize("text, expected, frame", [
+    ("pick the second cup from the left", [("leftmost", 2)], "unspecified"),
+    ("grab the, um, third mug from the right", [("rightmost", 3)], "unspecified"),
+    ("the third blue block from your right, grab it", [("rightmost", 3)], "robot"),
+    ("second mug from my right please", [("rightmost", 2)], "user"),
+    ("pick up the third closest yellow block", [("frontmost", 3)], "unspecified"),
+    ("take the last bowl", [("last", 1)], "unspecified"),
+    ("the first cup", [("first", 1)], "unspecified"),
+    ("grab the second cup", [("first", 2)], "unspecified"),
+    ("pick up the second to last cup on the right", [("rightmost", 2)], "unspecified"),
+    ("take the 2nd leftmost apple", [("leftmost", 2)], "unspecified"),
+    ("pick the middle bowl", [("middle", 1)], "unspecified"),
+    ("get the, uh, biggest apple", [("largest", 1)], "unspecified"),
+    ("the bigger of the two bowls, pick it", [("largest", 1)], "unspecified"),
+    ("take the smaller of the cups", [("smallest", 1)], "unspecified"),
+    ("the taller one of the two cups", [("tallest", 1)], "unspecified"),
+])
+def test_ordinals_ranks_middle_and_size_superlatives(text, expected, frame):
+    p = one(text)
+    assert afr(p) == expected and p["frame_cue"] == frame, p
+    assert "count" not in p["target"]
+
+
+def test_ranked_relational_superlative_and_comparatives():
+    p = one("grab the second closest apple to the bowl")
+    assert p["anchors"] == [{"category": "bowl", "attributes": {}, "relation": "closest_to", "relates": "target",
+                             "rank": 2}]
+    p = one("Pick up the orange block that is closest to you")
+    assert p["target"] == {"category": "block", "attributes": {"color": "orange"}} and afr(p) == [("frontmost", 1)]
+    assert p["frame_cue"] == "robot"
+    p = one("pick the blue block closest to the orange block")
+    assert p["target"]["attributes"] == {"color": "blue"} and p["anchors"][0]["attributes"] == {"color": "orange"}
+    p = one("take the bowl that's bigger than the plate")
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("plate", "larger_than")]
+
+
+# ---------------------------------------------------------------------------- 4. negation, exclusion
+
+@pytest.mark.parametrize("text, target", [
+    ("take the cup, not the red one", {"category": "cup", "attributes": {},
+                                       "exclude": [{"category": None, "attributes": {"color": "red"}}]}),
+    ("any cup except the blue one", {"category": "cup", "attributes": {},
+                                     "exclude": [{"category": None, "attributes": {"color": "blue"}}]}),
+    ("pick the fruit that isn't a lemon", {"category": "fruit", "attributes": {},
+                                           "exclude": [{"category": "lemon", "attributes": {}}]}),
+    ("grab a bowl other than the black one", {"category": "bowl", "attributes": {},
+                                              "exclude": [{"category": None, "attributes": {"color": "black"}}]}),
+    ("pick any block but the green one", {"category": "block", "attributes": {},
+                                          "exclude": [{"category": None, "attributes": {"color": "green"}}]}),
+    ("no no, not the red one, the blue cup", {"category": "cup", "attributes": {"color": "blue"},
+                                              "exclude": [{"category": None, "attributes": {"color": "red"}}]}),
+    ("grab the other cup", {"category": "cup", "attributes": {}, "other": True}),
+    ("not that bowl, the other one", {"category": "bowl", "attributes": {}, "other": True}),
+])
+def test_negation_and_exclusion(text, target):
+    p = one(text)
+    assert p["target"] == target, p
+    assert parse(text).unparsed == ()
+
+
+def test_negated_anchor():
+    p = one("the cup that is not in the bowl, grab it")
+    assert p["anchors"] == [{"category": "bowl", "attributes": {}, "relation": "in", "relates": "target",
+                             "negated": True}]
+
+
+# ---------------------------------------------------------------------------- 5. coordination, plurals
+
+def _acts(ps: list[dict]) -> list[tuple]:
+    return [(p["action"], p["target"].get("category") or p["target"].get("ref"), p["target"].get("count"))
+            for p in ps]
+
+
+def test_coordination_plurals_and_ellipsis():
+    ps = prims("put the alphabet soup and the cream cheese in the basket")
+    assert [(p["target"]["category"], p["anchors"][0]["category"]) for p in ps] == \
+        [("alphabet soup", "basket"), ("cream cheese", "basket")]
+    ps = prims("place the white mug on the left plate and the yellow-white mug on the right plate")
+    assert [(p["target"]["attributes"]["color"], afr(p)) for p in ps] == \
+        [("white", [("leftmost", 1)]), ("yellow and white", [("rightmost", 1)])]
+    assert _acts(prims("place both moka pots on the stove")) == [("pick", "moka pot", 2), ("place", "held", None)]
+    assert _acts(prims("put all the red blocks in the bowl")) == [("pick", "block", "all"), ("place", "held", None)]
+    assert _acts(prims("put the two black bowls on the tray"))[0] == ("pick", "bowl", 2)
+    assert _acts(prims("pick up the apples and put them in the basket"))[0] == ("pick", "apple", "all")
+    ps = prims("put the mug on the plate and the pudding to its right")
+    assert ps[1]["anchors"] == [{"ref": "destination", "relation": "right_of", "relates": "target"}]
+    ps = prims("put the cup on the plate, and the spoon to the left")
+    assert ps[1]["anchors"] == [{"ref": "destination", "relation": "left_of", "relates": "target"}]
+    ps = prims("put the apple in the bowl. the orange too")
+    assert ps[1]["anchors"] == [{"ref": "destination", "relation": "in", "relates": "target"}]
+    ps = prims("pick up the bbq sauce and the salad dressing and put them in the basket")
+    assert _acts(ps) == [("pick", "bbq sauce", None), ("place", "held", None),
+                         ("pick", "salad dressing", None), ("place", "held", None)]
+
+
+# ---------------------------------------------------------------------------- 6. regions, parts, verbs
+
+def test_parts():
+    p = one("put the cup in the top drawer of the wooden cabinet")
+    assert p["anchors"][0] == {"category": "drawer", "attributes": {}, "part": "top drawer",
+                               "part_of": {"category": "cabinet", "attributes": {"material": "wood"}},
+                               "relation": "in", "relates": "target"}
+    p = prims("pick the book up and put it in the caddy's back compartment")[1]
+    assert p["anchors"][0]["part"] == "back compartment" and p["anchors"][0]["part_of"]["category"] == "caddy"
+    p = one("place the kettle on the stove's front burner")
+    assert (p["anchors"][0]["part"], p["anchors"][0]["part_of"]["category"]) == ("front burner", "stove")
+
+
+@pytest.mark.parametrize("text", [
+    "place the grasped object in the drawer", "put the one you're holding in the drawer",
+    "drop what you're holding in the drawer", "put the thing in your gripper in the drawer",
+    "set it in the drawer",
+])
+def test_held_object_phrases(text):
+    p = one(text)
+    assert p["action"] == "place" and p["target"] == {"ref": "held"} and p["anchors"][0]["category"] == "drawer"
+    assert parse(text).unparsed == ()
+
+
+@pytest.mark.parametrize("verb", ["lift", "grab", "take", "get", "fetch", "bring me", "hand me", "pick up"])
+def test_pick_verbs_people_use(verb):
+    assert one(f"{verb} the red block")["action"] == "pick"
+
+
+@pytest.mark.parametrize("verb", ["set", "drop", "move", "slide", "stack", "put", "place"])
+def test_place_verbs_people_use(verb):
+    ps = prims(f"{verb} the red block on the green block")
+    assert ps[-1]["action"] == "place" and ps[-1]["anchors"][0]["attributes"] == {"color": "green"}
+
+
+def test_go_to_and_pick_it_up_is_one_pick():
+    assert _acts(prims("go to the red block and pick it up")) == [("pick", "block", None)]
+
+
+def test_sentence_cue_scope_and_frame_conflicts():
+    ps = prims("from the camera's view, pick the left cup and put it on the plate to the right of the bowl")
+    assert {p["frame_cue"] for p in ps} == {"camera"} and not any("frame_conflict" in p for p in ps)
+    for text, conflict in (("pick the cup on my left, from the robot's view", ["user", "robot"]),
+                           ("take the mug to your left as I see it", ["robot", "user"]),
+                           ("from the camera's view, grab the block on your right", ["camera", "robot"])):
+        p = one(text)
+        assert p["frame_cue"] == "unspecified" and p["frame_conflict"] == conflict, text
+
+
+# ---------------------------------------------------------------------------- properties (hypothesis)
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_ORD_WORDS = {2: "second", 3: "third", 4: "fourth", 5: "fifth"}
+_END = {"left": "leftmost", "right": "rightmost"}
+_COLOURS_H = ["red", "blue", "green", "yellow", "white", "black"]
+_NOUNS_H = ["cup", "mug", "bowl", "block", "apple", "bottle", "plate"]
+_UNKNOWN = st.text(alphabet="bcdfghjklmnpqrstvwxz", min_size=5, max_size=8).map(lambda w: "zo" + w)
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(k=st.integers(2, 5), noun=st.sampled_from(_NOUNS_H), end=st.sampled_from(sorted(_END)),
+       shape=st.integers(0, 3), col=st.sampled_from([None] + _COLOURS_H))
+def test_property_an_ordinal_never_equals_the_superlative(k, noun, end, shape, col):
+    np_ = f"{col} {noun}" if col else noun
+    text = [f"pick the {_ORD_WORDS[k]} {np_} from the {end}",
+            f"the {_ORD_WORDS[k]} {np_} from the {end}, grab it",
+            f"grab the {_ORD_WORDS[k]} closest {np_} to the plate",
+            f"could you take the {_ORD_WORDS[k]} {np_}"][shape]
+    p = one(text)
+    items = afr(p) + [(a["relation"], a.get("rank", 1)) for a in p["anchors"] if a["relation"] == "closest_to"]
+    assert items and all(n == k for _, n in items), (text, p)
+    assert all(n != 1 for _, n in items)
+
+
+@settings(max_examples=60, deadline=None, derandomize=True)
+@given(noun=st.sampled_from(_NOUNS_H), col=st.sampled_from(_COLOURS_H), shape=st.integers(0, 5),
+       verb=st.sampled_from(["take", "grab", "pick up", "get"]))
+def test_property_a_negated_attribute_is_never_positive(noun, col, shape, verb):
+    text = [f"{verb} the {noun}, not the {col} one", f"{verb} any {noun} except the {col} one",
+            f"{verb} the {noun} that is not {col}", f"{verb} a {noun} other than the {col} one",
+            f"not the {col} {noun}, the other one", f"{verb} any {noun} but the {col} one"][shape]
+    p = one(text)
+    target = p["target"]
+    assert target["attributes"].get("color") != col, (text, p)
+    assert any(e["attributes"].get("color") == col for e in target.get("exclude", [])), (text, p)
+
+
+def _inline_lost(text: str, program) -> list[str]:
+    """A simple stand-alone checker: every unknown word of the input is inside an
+    unparsed span or is a word of a category / part the program names."""
+    inside = [(u.start, u.end) for u in program.unparsed]
+    named: set[str] = set()
+
+    def words_of(ph):
+        if ph is None:
+            return
+        for w in (ph.category or "").split() + (ph.part or "").split():
+            named.add(w)
+        words_of(ph.part_of)
+        for e in ph.exclude:
+            words_of(e)
+
+    for q in program.primitives:
+        for ph in q.phrases():
+            words_of(ph)
+    import re
+    lost = []
+    for m in re.finditer(r"zo[a-z]+", text):
+        if m.group(0) not in named and m.group(0).rstrip("s") not in named \
+                and not any(a <= m.start() and m.end() <= b for a, b in inside):
+            lost.append(m.group(0))
+    return lost
+
+
+@settings(max_examples=120, deadline=None, derandomize=True)
+@given(unk=_UNKNOWN, unk2=_UNKNOWN, noun=st.sampled_from(_NOUNS_H), col=st.sampled_from(_COLOURS_H),
+       shape=st.integers(0, 9))
+def test_property_no_content_word_is_lost(unk, unk2, noun, col, shape):
+    from refguard.language.coverage import check
+
+    text = [f"pick the {unk} {noun}", f"put the {col} {noun} {unk} in the bowl",
+            f"grab the {noun} with the {unk} {unk2}", f"pick up the {noun} and {unk} it",
+            f"take the {unk} near the {col} {noun}", f"put the {noun} on the {unk2} and then {unk} the {noun}",
+            f"the {unk} {noun} on the left, grab it please", f"{unk} the {noun}",
+            f"move the {col} {noun} {unk}ly to the {unk2}", f"pick the {noun} that is {unk}"][shape]
+    p = parse(text)
+    if not p.ok:
+        assert p.error and p.primitives == ()
+        return
+    rep = check(text, p)
+    assert rep.lost == () and rep.bad_spans == (), (text, p.to_json(), rep)
+    assert _inline_lost(text, p) == [], (text, p.to_json())

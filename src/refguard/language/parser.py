@@ -52,7 +52,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
-from typing import Iterable
+from typing import Iterable, Sequence
 
 from ..errors import QueryError
 from . import lexicon as V
@@ -116,6 +116,8 @@ _CONTRACTIONS = {
     "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick", "ive": "i have", "itll": "it will", "youll": "you will",
 }
 _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:&]")
+_CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
+                           "\u2014": ","})
 _MOST_HEADS = ("left", "right", "front", "back", "rear", "center", "centre", "fore")
 _WORD_CHARS = re.compile(r"^[a-z]+$")
 
@@ -133,19 +135,22 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
     ("robot's" -> ``robot`` + ``'s``), "left most" joins into one ``leftmost`` over both
     words, a typo correction (done later) keeps the span of the typed word."""
     # character-level normalisation with an origin index per output character
-    chars: list[str] = []
-    origin: list[int] = []
-    for i, ch in enumerate(text):
-        if ord(ch) > 127:  # "café" -> "cafe", "ｃｕｐ" -> "cup"
-            n = "".join(c for c in unicodedata.normalize("NFKD", ch) if not unicodedata.combining(c)).lower()
-        else:
-            n = ch.lower()
-        for c in n:
-            chars.append(c)
-            origin.append(i)
-    s = "".join(chars)
-    trans = {"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",", "\u2014": ","}
-    s = "".join(trans.get(c, c) for c in s)
+    if text.isascii():
+        s = text.lower()
+        origin: Sequence[int] = range(len(s))
+    else:
+        chars: list[str] = []
+        origin = []
+        for i, ch in enumerate(text):
+            if ord(ch) > 127:  # "café" -> "cafe", "ｃｕｐ" -> "cup"
+                n = "".join(c for c in unicodedata.normalize("NFKD", ch) if not unicodedata.combining(c)).lower()
+            else:
+                n = ch.lower()
+            for c in n:
+                chars.append(c)
+                origin.append(i)
+        s = "".join(chars)
+    s = s.translate(_CHAR_MAP)
     s = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", s)
     s = re.sub(r"(?<=\s)-+(?=\s)", lambda m: "," * len(m.group(0)), s)  # a dash between words breaks the clause
 
