@@ -271,9 +271,22 @@ def test_the_anchor_is_no_rival_of_its_own():
     assert p[1] == pytest.approx(1.0)  # block_b1 is the closest, not the anchor itself
     c = ground(sc, pick("blue block", ("orange block", "closest_to")))
     assert (c.decision, c.target) == ("execute", "block_b1")
-    # a yellow anchor does not stand in for the orange one
-    c = ground(sc, pick("blue block", ("orange block", "closest_to")))
-    assert all(h.anchors[0] != "block_y" for h in c.hypotheses[:1])
+    # the yellow block does not win as the anchor, even with a blue block right beside it
+    # (how much mass it keeps is the evidence's near-colour rule: orange ~ yellow is soft)
+    assert c.hypotheses[0].anchors[0] == "block_o"
+
+
+@pytest.mark.parametrize("cue,expected", [("robot", "block_o1"), ("user", "block_o2")])
+def test_the_orange_block_closest_to_you(cue, expected):
+    """"Pick up the orange block that is closest to you": frontmost among the orange blocks,
+    not the blue block nearest the viewer."""
+    orange, blue = {"color": "orange"}, {"color": "blue"}
+    sc = scene(obj("block_b", "block", 0.28, 0.0, size=BLOCK, attributes=blue),
+               obj("block_o1", "block", 0.40, 0.10, size=BLOCK, attributes=orange),
+               obj("block_o2", "block", 0.62, -0.10, size=BLOCK, attributes=orange),
+               obj("block_b3", "block", 0.75, 0.05, size=BLOCK, attributes=blue))
+    c = ground(sc, pick("orange block", anchor_free=("frontmost",), cue=cue))
+    assert (c.decision, c.target) == ("execute", expected), c.to_json()
 
 
 # ---------------------------------------------------------------------------- size
