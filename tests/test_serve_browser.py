@@ -166,3 +166,36 @@ def test_page_simulated_episode(browser, server):
     assert "answer" in types and "execution" in types and types[-1] == "end"
     wait.until(lambda d: d.execute_script(
         "const i = document.querySelector('#views img'); return !!i && i.complete && i.naturalWidth > 0"))
+
+
+def _fake_bin(d: Path, name: str, body: str) -> None:
+    p = d / name
+    p.write_text("#!/bin/sh\n" + body + "\n")
+    p.chmod(0o755)
+
+
+def test_ensure_chromium_installs_with_apt_get_when_missing(tmp_path, monkeypatch):
+    """The setup path CI does not take on a machine that has Chromium: a fake apt-get on an
+    otherwise empty PATH 'installs' the two binaries; a failing one makes the test skip
+    with apt-get's message; without root it skips saying how to install."""
+    bindir, tools = tmp_path / "bin", tmp_path / "tools"
+    bindir.mkdir()
+    tools.mkdir()
+    log = tmp_path / "apt.log"
+    cp, chmod = shutil.which("cp"), shutil.which("chmod")
+    _fake_bin(tools, "apt-get", f'echo "$@" >> {log}\n'
+                                f'[ "$1" = install ] && {{ printf "#!/bin/sh\\n" > {bindir}/chromium; '
+                                f'{cp} {bindir}/chromium {bindir}/chromedriver; {chmod} +x {bindir}/*; }}\nexit 0')
+    monkeypatch.setenv("PATH", f"{bindir}:{tools}")
+    monkeypatch.setattr(os, "geteuid", lambda: 0)
+    assert ensure_chromium() == (str(bindir / "chromium"), str(bindir / "chromedriver"))
+    calls = log.read_text().splitlines()
+    assert calls[0].startswith("update") and calls[1].startswith("install") and "chromium-driver" in calls[1]
+    for f in bindir.iterdir():
+        f.unlink()
+    _fake_bin(tools, "apt-get", 'echo "E: Unable to locate package chromium" >&2; exit 100')
+    with pytest.raises(pytest.skip.Exception, match="Unable to locate package chromium"):
+        ensure_chromium()
+    monkeypatch.setattr(os, "geteuid", lambda: 1000)
+    with pytest.raises(pytest.skip.Exception, match="cannot install it"):
+        ensure_chromium()
