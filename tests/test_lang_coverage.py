@@ -75,6 +75,22 @@ def test_a_dropped_colour_is_counted_per_phrase():
     assert check(instr, Program(instr, (place,))).ok
 
 
+def test_side_words_are_counted():
+    instr = "put the middle mug on the middle plate"
+    def place(af_target, af_dest):
+        return Program(instr, (PrimitiveQuery("pick", ObjectPhrase("mug"), (), af_target, constraints=("graspable",)),
+                               PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
+                                              af_dest, constraints=("support",))))
+    assert check(instr, place(("middle",), ("middle",))).ok
+    assert [(w, s) for w, s, _ in check(instr, place(("middle",), ())).lost] == [("middle", 27)]
+    instr = "move the mug to the back left corner of the table"
+    p = PrimitiveQuery("place", ObjectPhrase("mug"), (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),),
+                       constraints=("support",))
+    assert check(instr, Program(instr, (p,))).ok
+    instr = "pick up the second-to-last cup from the left"
+    assert check(instr, _pick(instr, CUP, af=["rightmost"], ranks=[2])).ok
+
+
 def test_held_ref_re_supplies_the_picked_phrase():
     instr = "pick up the red cup and put the red cup in the bowl"
     pick = PrimitiveQuery("pick", ObjectPhrase("cup", RED), constraints=("graspable",))

@@ -33,10 +33,22 @@ Each content word maps to candidate keys (:func:`word_keys`: the tables in this 
 plus the lexicon's colour / size / material / category words); it is explained when one
 candidate is supplied. Misspellings one edit away (words of 4+ letters) from a supplied
 word are explained too. Words whose meaning decides *which* object is meant are counted,
-not just looked up (:data:`COUNTED`): colours, materials, sizes, ordinals, negations. The
-k-th occurrence of such a word needs k supplying phrases ("the red cup on the red plate"
-needs two red phrases; a ``{"ref": "held"}`` re-supplies the attributes of the object
-picked before it).
+not just looked up (:data:`COUNTED_CLASSES` and the side words): colours, materials,
+sizes, ordinals, negations, and left / right / front / back / middle / center. The k-th
+occurrence of such a word needs k supplying constructs ("the red cup on the red plate"
+needs two red phrases, "the middle mug on the middle plate" two ``middle``; a
+``{"ref": "held"}`` re-supplies the attributes of the object picked before it; a region
+such as ``back_left`` supplies both its words; a ``frame_conflict`` lets a side be restated
+once: "left of the bowl, my left, from your view").
+
+Context rules (each in :func:`content_words` or :func:`check`): "next" is a relation only
+before "to"; "right next to", "farthest to the left", "the far left" take their meaning
+from the side word; "first, ..." before a verb is a sequence marker; "but not" is one
+negation; "put it back" is a particle; "you" / "the robot" as the subject of a verb is
+not a cue; "you" / "your" before holding / have / got / gripper is the held object; "me"
+after a giving verb ("hand me") is the action, else the user's viewpoint; "as I see it"
+and "from where I stand" state the user cue; "on top of" is ``on``; "last ... from the
+left" accepts the opposite extreme.
 
 Spans are checked too: a span whose ``text`` is not ``instruction[start:end]`` or whose
 offsets fall outside the instruction is reported in ``bad_spans``.
@@ -72,7 +84,7 @@ FILLER_PHRASES = (
     r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
     r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
     r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)", r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
-    r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"as i see it", r"the way i see it", r"looking at it",
+    r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"looking at it",
     r"after (?:that|this)", r"once (?:that is|that's|you are|you're) done", r"when (?:that is|that's) done",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
@@ -111,8 +123,10 @@ def _add(words: str, *keys: str) -> None:
 _add("near nearby close closer", "rel:near", "rel:next_to", "rel:closest_to", "af:frontmost")
 _add("beside besides adjacent alongside neighbouring neighboring next", "rel:next_to", "rel:near")
 _add("closest nearest", "rel:closest_to", "af:frontmost")
-_add("farthest furthest far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
-_add("top atop upon above", "rel:on", "rel:behind", "anyregion")
+_add("farthest furthest", "rel:farthest_from", "af:backmost")
+_add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
+_add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
+_add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
 _add("under underneath below beneath bottom", "rel:under", "af:frontmost")
 _add("between among amid amidst", "rel:between", "af:middle")
@@ -177,7 +191,10 @@ _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert
                 "shift leave pop stick toss throw rest store keep load bring give hand go")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
-_add("back", "act:place")  # "put it back"
+#: Phrases that state the user's viewpoint without a cue word of their own.
+_USER_VIEW_RE = re.compile(r"\b(?:as i see it|the way i see it|(?:from )?where i(?:'m| am)? (?:stand|standing|sit|"
+                           r"sitting|am)|from where i (?:stand|sit|am)|as seen by me|as i look at it)\b")
+_add("as-i-see-it", "cue:user")
 
 #: Words counted (the k-th occurrence needs k supplying phrases / constraints).
 COUNTED_CLASSES = ("color", "size", "material", "rank", "neg")
@@ -257,8 +274,10 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     """(word, start, end) of the content words of ``instruction`` (lower case; offsets
     into the original text). ``n't`` yields the word ``not`` at its own offsets."""
     text = _fold(instruction)
-    masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), text)
-    out: list[tuple[str, int, int]] = []
+    cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
+    masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text)
+    masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
     for m in _TOKEN_RE.finditer(masked):
         w, s, e = m.group(0), m.start(), m.end()
         if w == "t" and s >= 2 and text[s - 1] == "'" and text[s - 2] == "n":  # is|n't
@@ -282,6 +301,13 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "right next to": an intensifier
         if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])):
             continue  # "First take the lemon, then ...": a sequence marker
+        if w in ("farthest", "furthest", "far", "farther", "further", "extreme", "very") and re.match(
+                r"\s+(?:(?:to|on|at|towards?)\s+)?(?:the\s+|my\s+|your\s+)?(?:left|right|front|back)\b", after):
+            continue  # "farthest to the left", "the far left": the side word carries it
+        if w == "top" and re.search(r"\b(?:on|onto|at)\s+(?:the\s+)?$", masked[max(0, s - 10):s]) and \
+                re.match(r"\s+of\b", after):
+            out.append(("on-top-of", s, e))
+            continue
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):
             continue  # "but not the one on the plate": one negation
         if w in ("you", "u", "robot") and re.match(
@@ -296,7 +322,14 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w == "back" and re.match(r"\s+(?:on|in|into|onto|to)\b", masked[e:]) and \
                 not re.match(r"\s+(?:of|side|corner|left|right|half|row|edge|end)\b", masked[e:]):
             continue  # "put it back on the plate": a particle
+        if w == "back" and re.match(r"\s*(?:[.,;!?]|$|(?:and|then)\b)", after) and not re.search(
+                r"\b(?:the|a|my|your|its|their|far)\s+$", masked[max(0, s - 8):s]):
+            continue  # "put it back": a particle
+        if w in ("standing", "sitting", "stands", "sits", "stand", "sit") and not re.search(
+                r"\b(?:i|i'm|i am|we|we're|we are|you|you're|you are|u)\s*$", masked[max(0, s - 12):s]):
+            continue  # "the bottle standing next to the cup": a relation marker
         out.append((w, s, e))
+    out.sort(key=lambda x: x[1])
     return out
 
 
@@ -397,7 +430,7 @@ def _phrase_keys(ph: ObjectPhrase, lex: Lexicon, keys: Counter, *, held: ObjectP
     if ph.part_of is not None:
         _phrase_keys(ph.part_of, lex, keys)
     if ph.region is not None:
-        keys["region:" + ph.region] += 1
+        keys["region:" + ph.region] += len(ph.region.split("_"))  # "back left corner": two side words
         keys["anyregion"] += 1
         keys["w:table"] += 1
         if ph.region != "center":
@@ -455,6 +488,8 @@ def program_keys(program: Program, lex: Lexicon | None = None) -> Counter:
                 keys["anydir"] += 1
         cues = [p.frame_cue] if p.frame_cue != "unspecified" else []
         cues += list(p.frame_conflict)
+        if len(p.frame_conflict) > 1:  # "left of the bowl, my left, from your view": the side is restated
+            keys["anyside"] += len(p.frame_conflict) - 1
         for c in cues:
             keys["cue:" + c] += 1
             keys["anycue"] += 1
@@ -516,8 +551,16 @@ def _class_of(key: str) -> str:
             "w": "word"}.get(head, head)
 
 
-def _counted(cls: str) -> bool:
-    return cls in COUNTED_CLASSES
+def _counted(cls: str, word: str = "") -> bool:
+    return cls in COUNTED_CLASSES or word in _COUNTED_SIDES
+
+
+_OPPOSITE = {"left": "af:rightmost", "right": "af:leftmost", "front": "af:backmost", "back": "af:frontmost"}
+
+#: Side and position words, counted like colours ("the middle mug on the middle plate"
+#: needs two middle constraints).
+_COUNTED_SIDES = frozenset("left right leftmost rightmost middle center centre front frontmost back backmost "
+                           "rear".split())
 
 
 _HOLDING_AFTER = re.compile(r"(?:\W+[a-z']+){0,2}?\W+(?:holding|hold|held|have|has|got|grasped|gripping|"
@@ -608,16 +651,28 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
         if any(sp.start <= s and e <= sp.end for sp in spans):
             continue
         keys, cls = word_keys(w, lex)
+        if w in _COUNTED_SIDES:
+            keys = keys + ["anyside"]
+            if w in _OPPOSITE and re.search(r"\blast\b[\w\s-]{0,24}$", instruction[:s].lower()):
+                keys = keys + [_OPPOSITE[w]]  # "the second-to-last cup from the left" = 2nd from the right
+        if w == "me":
+            before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
+            giving = bool(before) and any(b in ("hand", "give", "bring", "get", "fetch", "pass", "grab", "find",
+                                                "pick", "take", "show", "toss", "throw")
+                                          for b in _verb_base(before[0]))
+            keys = [k for k in keys if not k.startswith("act:")] if not giving else keys
         if w in ("you", "your", "yours") and _HOLDING_AFTER.match(instruction[e:].lower()):
             keys, cls = ["ref:held"], "ref"  # "the one you are holding", "what's in your gripper"
         hits = [k for k in keys if supply.get(k, 0) > 0]
+        if hits == ["anyside"]:
+            hits = []  # a restated side needs the side itself to be represented
         if not hits and not _known_word(w, lex):  # a misspelling of a supplied word ("cupp", "yelow", "pik")
             for t in _spelling_vocabulary(supplied_words, lex):
                 if _near_spelling(w, t):
                     tkeys, tcls = word_keys(t, lex)
                     hits += [k for k in tkeys if supply.get(k, 0) > 0]
                     cls = tcls if hits else cls
-        if hits and _counted(cls):
+        if hits and _counted(cls, w):
             counted = [k for k in hits if not k.startswith("w:") or cls == "color"]
             free = [k for k in counted if used[k] < supply[k]]
             if free:
