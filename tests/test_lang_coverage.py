@@ -82,7 +82,7 @@ def test_side_words_are_counted():
                                PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
                                               af_dest, constraints=("support",))))
     assert check(instr, place(("middle",), ("middle",))).ok
-    assert [(w, s) for w, s, _ in check(instr, place(("middle",), ())).lost] == [("middle", 27)]
+    assert [(w, s) for w, s, _ in check(instr, place(("middle",), ())).lost] == [("middle", 26)]
     instr = "move the mug to the back left corner of the table"
     p = PrimitiveQuery("place", ObjectPhrase("mug"), (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),),
                        constraints=("support",))
