@@ -67,6 +67,7 @@ PLATE = (0.22, 0.22, 0.02)
 PEPPER = (0.08, 0.08, 0.09)
 APPLE = (0.08, 0.08, 0.08)
 LEMON = (0.07, 0.05, 0.05)
+BLOCK = (0.04, 0.04, 0.04)
 
 
 def case(name: str, description: str, intends: tuple[str, str], scene_: dict, instruction: str, **kw) -> dict:
@@ -165,6 +166,46 @@ def build_cases() -> list[dict]:
              scene(obj("plate_1", "plate", 0.40, 0.28, PLATE), obj("cup_1", "cup", 0.40, 0.12, CUP),
                    obj("plate_2", "plate", 0.40, -0.28, PLATE), obj("cup_2", "cup", 0.40, -0.12, CUP)),
              "Pick the cup near the plate.", strategy="hard-af"),
+        # ---- language constructs (issue 9)
+        case("unparsed_words", "words the parser did not understand: never executed; the question quotes them "
+             "and offers the candidates", ("clarify", "unparsed-words"),
+             scene(obj("cup_1", "cup", 0.45, 0.12, CUP, attributes={"color": "red"}),
+                   obj("cup_2", "cup", 0.45, -0.12, CUP, attributes={"color": "blue"})),
+             "Pick the cup upside down."),
+        case("nothing_fits", "the only bowl is blue: ask about the nearest fit instead of taking it",
+             ("clarify", "missing-target"),
+             scene(obj("bowl_1", "bowl", 0.45, 0.12, BOWL, attributes={"color": "blue"}),
+                   obj("cup_1", "cup", 0.45, -0.12, CUP)),
+             "Pick up the black bowl."),
+        case("plural_all", "all three red blocks, one pick/place pair each, nearest the robot first",
+             ("execute", "confident-target"),
+             scene(*[obj(f"block_red_{k}", "block", 0.32 + 0.08 * k, 0.15, BLOCK, attributes={"color": "red"})
+                     for k in range(3)],
+                   obj("block_blue", "block", 0.40, -0.15, BLOCK, attributes={"color": "blue"}),
+                   obj("bowl_1", "bowl", 0.55, 0.0, BOWL)),
+             "Put all the red blocks in the bowl."),
+        case("plural_count_mismatch", "'both' red blocks, but three are on the table", ("clarify", "target-ambiguous"),
+             scene(*[obj(f"block_red_{k}", "block", 0.32 + 0.08 * k, 0.15, BLOCK, attributes={"color": "red"})
+                     for k in range(3)],
+                   obj("bowl_1", "bowl", 0.55, 0.0, BOWL)),
+             "Put both red blocks in the bowl."),
+        case("destination_ref", "'to its right': the anchor is the previous place's destination",
+             ("execute", "confident-target"),
+             scene(obj("mug_1", "mug", 0.35, 0.25, CUP), obj("plate_1", "plate", 0.50, 0.0, PLATE),
+                   obj("pudding_1", "pudding", 0.35, -0.25, (0.06, 0.06, 0.05))),
+             "Put the mug on the plate and the pudding to its right from the robot's view."),
+        case("frame_conflict", "contradictory cues in one phrase: ask which view", ("clarify", "frame-ambiguous"),
+             scene(obj("cup_1", "cup", 0.45, 0.16, CUP), obj("cup_2", "cup", 0.45, -0.16, CUP), user=True),
+             "Pick the cup on my left, from the robot's view."),
+        case("camera_cue_question", "the question's frame words follow the cue (the camera's view)",
+             ("clarify", "target-ambiguous"),
+             scene(obj("cup_1", "cup", 0.45, 0.16, CUP), obj("cup_2", "cup", 0.45, -0.16, CUP)),
+             "From the camera view, pick up the cup."),
+        case("many_candidates_colour", "five blocks: the question names the property that splits them (colour)",
+             ("clarify", "target-ambiguous"),
+             scene(*[obj(f"block_{k}", "block", 0.45, 0.24 - 0.12 * k, BLOCK, attributes={"color": c})
+                     for k, c in enumerate(("red", "blue", "yellow", "red", "blue"))]),
+             "Pick up a block."),
     ]
 
 

@@ -105,7 +105,7 @@ def test_golden_set_covers_every_decision_and_reason():
     reasons = {r for _, r in seen}
     assert decisions == set(DECISIONS)
     wanted = {"confident-target", "target-ambiguous", "anchor-ambiguous", "frame-ambiguous", "perception-weak",
-              "scene-stale", "missing-target", "missing-anchor", "infeasible", "frame-unavailable"}
+              "scene-stale", "missing-target", "missing-anchor", "infeasible", "frame-unavailable", "unparsed-words"}
     assert wanted <= reasons, wanted - reasons
 
 

@@ -247,7 +247,12 @@ def _describe_set(t: HypothesisTable, obj_idx: list[int], frame: str = ROBOT) ->
 
 
 def _name(obj, phrase=None) -> str:
-    """"the red cup": the object's colour (or material, size) and label."""
+    """"red cup": the object's colour (or material, size) and label (G1's
+    ``describe_object`` when the evidence module has it: label colour words kept once)."""
+    from . import evidence
+    describe = getattr(evidence, "describe_object", None)
+    if callable(describe):
+        return describe(obj)
     words = [obj.attr(k) for k in ("color", "material", "size") if obj.attr(k)]
     return " ".join(words[:1] + [obj.category]) if words else obj.category
 
