@@ -199,3 +199,14 @@ def test_ensure_chromium_installs_with_apt_get_when_missing(tmp_path, monkeypatc
     monkeypatch.setattr(os, "geteuid", lambda: 1000)
     with pytest.raises(pytest.skip.Exception, match="cannot install it"):
         ensure_chromium()
+
+
+def test_api_docs_render_offline(browser, server):
+    """/docs draws every route from the packaged Swagger UI assets (no CDN)."""
+    pytest.importorskip("swagger_ui_bundle", reason="swagger-ui-bundle-v2 (serve extra) is not installed")
+    from selenium.webdriver.support.ui import WebDriverWait
+    browser.get(server.url + "/docs")
+    WebDriverWait(browser, 30).until(
+        lambda d: d.execute_script("return document.querySelectorAll('.opblock').length") >= 10)
+    srcs = browser.execute_script("return [...document.scripts].map(s => s.src).filter(Boolean)")
+    assert srcs and all(s.startswith(server.url) for s in srcs)

@@ -133,9 +133,25 @@ _OPTS = {"strategy": {"type": "string", "enum": ["refguard", "hard-af", "early-c
 
 def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
     """The application for ``config`` (its own session store: nothing is module-global)."""
-    app = FastAPI(title="refguard", version=__version__,
+    try:  # Swagger UI's assets from a package, so /docs works offline too
+        from swagger_ui_bundle import swagger_ui_path
+    except ImportError:
+        swagger_ui_path = None
+    app = FastAPI(title="refguard", version=__version__, docs_url=None if swagger_ui_path else "/docs",
                   description="Grounding service: parse, ground, and the clarification loop as sessions. "
                               "Errors are {\"error\": \"field: reason\"}.")
+    if swagger_ui_path:
+        from fastapi.openapi.docs import get_swagger_ui_html
+        app.mount("/docs-assets", StaticFiles(directory=swagger_ui_path), name="docs-assets")
+
+        @app.get("/docs", include_in_schema=False)
+        async def docs(request: Request):
+            tok = request.query_params.get("access_token")
+            q = "?access_token=" + quote(tok, safe="") if tok else ""
+            return get_swagger_ui_html(openapi_url="/openapi.json" + q, title="refguard - API",
+                                       swagger_js_url="/docs-assets/swagger-ui-bundle.js" + q,
+                                       swagger_css_url="/docs-assets/swagger-ui.css" + q,
+                                       swagger_favicon_url="/docs-assets/favicon-32x32.png" + q)
     store = SessionStore(ttl_s=config.session_ttl_s, max_sessions=config.max_sessions,
                          max_history=config.max_history)
     app.state.config = config
