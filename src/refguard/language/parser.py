@@ -585,6 +585,9 @@ class _NP:
     det: bool = False
     #: one member of a plural ("one of the cups", "the bigger of the two bowls")
     single: bool = False
+    #: anchor-free phrases said after the noun ("the cup on the right"): on a place with no
+    #: other destination they name the table region
+    phrase_af: list[str] = field(default_factory=list)
 
     @property
     def empty(self) -> bool:
@@ -678,19 +681,18 @@ _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "secti
 _NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
 
 
-_ADJ_SUFFIXES = ("ed", "ful", "ous", "less", "ish", "able", "ible", "ive")
+_ADJ_SUFFIXES = ("ful", "less", "ous")
+_PARTICIPLES = ("eaten", "broken", "fallen", "bitten", "stolen", "hidden", "torn", "worn")
 
 
 def _adjective_like(w: str) -> bool:
-    """An unknown word shaped like an adjective or participle ("chipped", "soggy",
-    "eaten", "broken", "rusty"), as opposed to a name modifier ("alphabet", "bbq")."""
-    if len(w) < 4:
-        return False
-    if w.endswith(_ADJ_SUFFIXES) and not w.endswith("eed"):
+    """An unknown word shaped like a participle or adjective ("chipped", "dented",
+    "half-eaten", "useless"), as opposed to a name modifier ("alphabet", "bbq", "teddy",
+    "candy"). Deliberately narrow: a name modifier read as an adjective is reported
+    (safe), an adjective read as a name modifier is only a weaker category match."""
+    if len(w) >= 5 and w.endswith("ed") and not w.endswith("eed"):
         return True
-    if w.endswith(("eaten", "broken", "fallen", "bitten", "stolen", "hidden")):
-        return True
-    return len(w) >= 5 and w.endswith("y") and w[-2] not in "aeiouy"  # soggy, rusty, dirty
+    return (len(w) >= 6 and w.endswith(_ADJ_SUFFIXES)) or w.endswith(_PARTICIPLES)
 
 
 def _aside(c: _Clause) -> bool:
@@ -1144,10 +1146,12 @@ class _Chunker:
         used = used if used is not None else []
         conj = False
         neg: Token | None = None
+        but_idx: int | None = None
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k == STOP and tok.text in _NEGATIONS or (k == STOP and tok.text == "but" and self._neg_ahead(1)):
                 if tok.text == "but":
+                    but_idx = tok.idx  # "but not the red one"
                     self.i += 1
                     continue
                 neg = tok  # the next relation / adjective / phrase is negated
@@ -1174,7 +1178,15 @@ class _Chunker:
                     ex = self.np()
                     if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron:
                         ex.idx.append(neg.idx)
-                        owner.exclude.append(ex)
+                        if but_idx is not None:
+                            ex.idx.append(but_idx)
+                            but_idx = None
+                        last_np = links[-1].nps[-1] if links else None
+                        if last_np is not None and ex.head is not None and ex.head == last_np.head \
+                                and ex.head != owner.head:
+                            last_np.exclude.append(ex)  # "on the plate but not the red plate"
+                        else:
+                            owner.exclude.append(ex)
                         nxt = self.peek()
                         if nxt is not None and nxt.kind == STOP and nxt.text in ("or", "nor") \
                                 and self.peek(1) is not None and self.peek(1).kind in (ADJ, DET, NOUN, ONE):
@@ -1288,6 +1300,7 @@ class _Chunker:
                 if owner is not None and not links and not owner.pron and owner.ref is None:
                     owner.af.append(spec.af)  # "the black bowl at the front (on the ...)": the target's
                     owner.af_idx.append(tok.idx)
+                    owner.phrase_af.append(spec.af)
                 else:
                     af.append(spec.af)
                     used.append(tok.idx)
@@ -1339,9 +1352,10 @@ class _Chunker:
                 self._frame(spec, cues, used, tok)
                 continue  # "next to it": resolved to the previous target when primitives are built
             if first.pron or (first.head is None and not first.one):
-                if first.af and owner is not None and spec.source:
-                    owner.af.extend(first.af)  # "the second cup from the left": the target's end
-                    owner.af_idx.extend(first.af_idx + [tok.idx])
+                host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
+                if first.af and host is not None and spec.source and host.ref is None:
+                    host.af.extend(first.af)  # "the second cup from the left": the end of that phrase
+                    host.af_idx.extend(first.af_idx + [tok.idx])
                     self._frame(spec, cues, used, tok)
                 elif first.af:
                     af.extend(first.af)  # "the cup on the left"
@@ -1663,7 +1677,7 @@ class OfflineParser:
                     pending = c  # "the orange near the bowl, grab it"
                     continue
                 if prims and (c.starts_with_rel or c.negated or c.fragment
-                              or (c.target is not None and c.target.one and c.boundary != "gap")
+                              or (c.target is not None and c.target.one and c.boundary in ("comma", "stop"))
                               or (c.target is None and (c.links or c.af))):
                     prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
                     owner[order[id(c)]] = [len(prims) - 1]
@@ -2079,6 +2093,19 @@ class OfflineParser:
             af.remove(r)
             links.append(_Link(_AF_TO_REL[r], [_NP(ref="destination")], "target", V.RelSpec(relation=_AF_TO_REL[r])))
             dest_i = len(links) - 1
+        spoken = af + [r for r in target_np.phrase_af if r in target_af]
+        if dest_i is None and any(r in _AF_REGION for r in spoken):
+            # "put the cup in front of you", "set it on the left": that region of the table
+            r = [r for r in spoken if r in _AF_REGION][-1]
+            if r in af:
+                af.remove(r)
+            else:
+                k = target_af.index(r)
+                target_af.pop(k)
+                target_rank.pop(k)
+            links.append(_Link("on", [_NP(head="table", region=_AF_REGION[r])], "target",
+                               V.RelSpec(relation="on", dest=True)))
+            dest_i = len(links) - 1
         if dest_i is None:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         locatives = [l for k, l in enumerate(links) if k < dest_i or l.spec.source]
@@ -2144,6 +2171,8 @@ def _distribute(prims: list[PrimitiveQuery], places: set[int]) -> list[Primitive
 _OPPOSITE = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost",
              "largest": "smallest", "smallest": "largest", "tallest": "shortest", "shortest": "tallest",
              "first": "last", "last": "first"}
+_AF_REGION = {"leftmost": "left", "rightmost": "right", "frontmost": "front", "backmost": "back",
+              "center": "center", "middle": "center"}
 _AF_TO_REL = {"leftmost": "left_of", "rightmost": "right_of", "frontmost": "in_front_of", "backmost": "behind"}
 #: Token kinds that carry no content of their own (consumed silently when unused).
 _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON, ME, POSS, ONE, WITH)
