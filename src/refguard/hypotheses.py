@@ -468,6 +468,38 @@ def table_object(graph: SceneGraph, *, matcher: Matcher | None = None,
     return g2, g2.n - 1, True
 
 
+def _anchor_free_term(g: SceneGraph, relation: str, rank: int, var: Variable, frames: Sequence[str],
+                      rc: rel.RelationConfig) -> np.ndarray:
+    """log p of an anchor-free constraint over a variable's candidates, with look-alike
+    candidates as uncertain members of the set the ranking runs over.
+
+    Without look-alikes (or with only look-alikes) this is
+    :func:`refguard.relations.anchor_free` over the candidates. With both, a look-alike may
+    be a mislabelled member or another kind of object, so the order is read both ways:
+    for an exact-match candidate p = (1 - rho) p_exact + rho p_all, with p_exact ranked
+    among the exact matches only, p_all among all candidates, and rho = max over the
+    look-alikes of exp(E_j - max_exact E) (their evidence relative to the best exact match,
+    at most 1); a look-alike keeps p_all (its own evidence already carries its rate). When
+    the exact matches are fewer than the rank, only p_all applies. "The second cup from the
+    left" with a mug further left then does not silently count the mug."""
+    cand = var.candidates
+    lp_all = rel.anchor_free(g, relation, cand, frames, rc, rank=rank)
+    la = var.lookalike
+    if la is None or not la.any() or la.all() or relation == "center":
+        return lp_all
+    exact = ~la
+    if rank > int(exact.sum()):
+        return lp_all
+    rho = float(min(1.0, np.exp(var.unary[la] - var.unary[exact].max()).max()))
+    p_all = np.exp(lp_all)
+    p_ex = np.exp(rel.anchor_free(g, relation, cand[exact], frames, rc, rank=rank))
+    if p_ex.shape[0] != p_all.shape[0]:
+        p_ex = np.broadcast_to(p_ex, (p_all.shape[0], p_ex.shape[1]))
+    p = p_all.copy()
+    p[:, exact] = (1.0 - rho) * p_ex + rho * p_all[:, exact]
+    return np.log(np.clip(p, rel.P_FLOOR, 1.0))
+
+
 def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = None,
                 config: TableConfig = TableConfig(), matcher: Matcher | None = None,
                 fixed_anchors: dict[int, int] | None = None,
@@ -720,7 +752,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         af_frames = frames
         if query.answer_frame is not None and query.answer_frame in g.scene.frames():
             af_frames = [query.answer_frame] * F
-        lp = rel.anchor_free(g, r, variables[af_var].candidates, af_frames, rc, rank=n)
+        lp = _anchor_free_term(g, r, n, variables[af_var], af_frames, rc)
         axes = [0, af_var + 1] if lp.shape[0] == F and rel.is_directional(r) else [af_var + 1]
         lp_b = _place_at(D, axes, lp if len(axes) == 2 else lp[0])
         total = total + lp_b

@@ -26,7 +26,10 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
 - Superlatives (``closest_to``, ``farthest_from``, ``leftmost`` ...) compare a row's object
   with every candidate of the same phrase (for closest_to / farthest_from, except the
   anchor object itself).
-- Anchor-free constraints qualify the pick target, or a place's destination; ``center``
+- Anchor-free constraints qualify the pick target, or a place's destination. When that
+  phrase's candidates mix exact category matches and look-alikes, an exact match's p is
+  (1 - rho) p(among the exact matches) + rho p(among all), rho = max over the look-alikes
+  of exp(E_j - max exact E) capped at 1; a look-alike keeps p(among all). ``center``
   is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
   objects if none is).
 - An unspecified frame cue spreads pi_F uniformly over the robot frame and the human view
@@ -44,7 +47,7 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from ..evidence import Matcher, object_evidence
+from ..evidence import Matcher, default_matcher, object_evidence
 from ..frames import ROBOT, USER
 from ..hypotheses import TableConfig
 from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, PrimitiveQuery
@@ -437,6 +440,23 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     if n_rows > config.max_rows:
         return empty("infeasible", frames)
 
+    # look-alike candidates of the variable the anchor-free words qualify (a category that
+    # matches the phrase only as a near-category): uncertain members of the ranking
+    af_var0 = 1 if query.action == "place" else 0
+    m = matcher if matcher is not None else default_matcher()
+    af_phrase = query.phrases()[af_var0]
+    confirmed = (af_var0 == 0 and query.restrict_referents is not None) or (
+        af_var0 == 1 and (query.restrict_referents is not None or 0 in restrict_a))
+    held_only = len(variables[af_var0]) == 1 and variables[af_var0][0][0] == held_idx
+    la = {k: (not confirmed and not held_only and af_phrase.category is not None
+              and m.category_score(af_phrase.category, objs[k].category) < 0.999) for k, _ in variables[af_var0]}
+    exact_rivals = [k for k, _ in variables[af_var0] if not la[k]]
+    mix = bool(query.anchor_free) and any(la.values()) and bool(exact_rivals)
+    rho = 0.0
+    if mix:
+        best_exact = max(u for k, u in variables[af_var0] if not la[k])
+        rho = min(1.0, max(math.exp(u - best_exact) for k, u in variables[af_var0] if la[k]))
+
     geo = PairGeometry(scene, cache=cache_pairs)
     is_place = query.action == "place"
     anchors = query.anchors
@@ -497,7 +517,12 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
                 s += lp
             for r in query.anchor_free:
                 ax = axes_af if r in ANCHOR_FREE_DIRECTIONAL else None
-                lp = _log_p(anchor_free_p(geo, r, objs_row[af_var], rivals[af_var], ax, rc))
+                i = objs_row[af_var]
+                p = anchor_free_p(geo, r, i, rivals[af_var], ax, rc)
+                if mix and r != "center" and not la[i]:
+                    # read among the exact matches, or with the look-alikes as members
+                    p = (1.0 - rho) * anchor_free_p(geo, r, i, exact_rivals, ax, rc) + rho * p
+                lp = _log_p(p)
                 if lp < log_p_imp:
                     ok = False
                     break
