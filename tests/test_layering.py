@@ -23,6 +23,8 @@ MODULE_FORBIDDEN = {"eval/rules.py": GROUNDER}
 ALLOWED = {
     # the sequential suite reports the parse benchmark's exact match beside its figures
     ("eval/sequential.py", "bench"),
+    # the demo is an application of the one agent on the simulator (nothing in sim imports it)
+    ("sim/demo.py", "runtime"),
 }
 
 

@@ -46,10 +46,11 @@ from ..language.query import (AnchorPhrase, AttributeAnswer, ObjectPhrase, Optio
                               RelationAnswer)
 from ..policy import PolicyConfig
 from ..scene import Scene
-from .env import Env, Outcome
+from .env import Env
 from .memory import MemoryConfig, SceneMemory
 from .methods import METHODS, MethodConfig, method as method_named
-from .planner import GoalRow, Plan, PlannerConfig, PlanResult, plan as make_plan, plan_pick, plan_place_goal
+from .motion import Outcome, Plan
+from .planner import GoalRow, PlannerConfig, PlanResult, plan as make_plan, plan_pick, plan_place_goal
 from .questions import Question, choose_question, contract_with_question
 from .record import EpisodeRecord, Judge, PrimitiveResult, Recorder, contract_json, episode_class, scene_summary
 from .users import EpisodeTruth, User
@@ -299,14 +300,15 @@ class _Episode:
         if update:
             self.observe(step, "scene-update")
 
-    def implicit_pick(self, step: int, contract: TaskContract, scene: Scene) -> Outcome | None:
-        """Pick the target of a place primitive that is not held yet."""
+    def implicit_pick(self, step: int, contract: TaskContract, scene: Scene) -> Outcome | PlanResult:
+        """Pick the target of a place primitive that is not held yet: the motion's outcome,
+        or the failed plan when no pick is feasible (nothing moves then)."""
         if scene.held is not None:
             return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
         pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner)  # type: ignore
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
         if not pr.ok:
-            return None
+            return pr
         pick_c = replace(contract, action="pick", referent=contract.target)
         out = self.execute(step, pick_c, pr.plan)  # type: ignore[arg-type]
         if out.ok:
@@ -388,9 +390,12 @@ class _Episode:
                             # "put the lemon in the bowl" with nothing (or something else) held:
                             # pick the grounded target first, then re-ground the place
                             out = self.implicit_pick(step, c, scene)
-                            if out is None or not out.ok:
-                                return _Final("execute", c.reason, out.detail if out else "implicit pick failed",
-                                              c, None, out or Outcome(False, "blocked", moved=False), questions, reobs)
+                            if isinstance(out, PlanResult):  # no feasible pick: route like a planning failure
+                                return _Final(out.route or "abort", out.reason,
+                                              f"the object to place cannot be picked: {out.detail}", c,
+                                              questions=questions, reobservations=reobs)
+                            if not out.ok:
+                                return _Final("execute", c.reason, out.detail, c, None, out, questions, reobs)
                             continue
                         out = self.execute(step, c, plan)  # type: ignore[arg-type]
                         return _Final("execute", c.reason, out.detail, c, plan, out, questions, reobs)
@@ -472,9 +477,12 @@ class _Episode:
                 # "put the lemon in the bowl" with nothing held: pick the committed target first
                 # (the place is still executed from the initial binding, never re-grounded)
                 pick_out = self.implicit_pick(step, c, sc)
-                if pick_out is None or not pick_out.ok:
-                    finals.append(_Final("execute", c.reason, pick_out.detail if pick_out else "implicit pick failed",
-                                         c, None, pick_out or Outcome(False, "blocked", moved=False)))
+                if isinstance(pick_out, PlanResult):  # no feasible pick: route like a planning failure
+                    finals.append(_Final(pick_out.route or "abort", pick_out.reason,
+                                         f"the object to place cannot be picked: {pick_out.detail}", c))
+                    break
+                if not pick_out.ok:
+                    finals.append(_Final("execute", c.reason, pick_out.detail, c, None, pick_out))
                     break
             out = self.execute(step, c, pr.plan)  # type: ignore[arg-type]
             finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out))

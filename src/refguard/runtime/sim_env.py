@@ -25,9 +25,9 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..scene import Scene
-from .env import Outcome, Viewpoint, arc_viewpoints
+from .env import EnvBase, Viewpoint, arc_viewpoints
+from .motion import Outcome, PickPlan, PlacePlan, point_box_distance
 from .perturb import Insert, Move, Perturbation, Swap
-from .planner import PickPlan, PlacePlan, point_box_distance
 
 log = logging.getLogger(__name__)
 
@@ -84,17 +84,18 @@ def _catalog_name(label: str) -> str:
     raise ConfigError("insert.node.category", f"no catalogue category is labelled {label!r}")
 
 
-class SimEnv:
+class SimEnv(EnvBase):
     """:class:`~refguard.runtime.env.Env` over the MuJoCo world (module docstring).
 
     ``noise``: the detector noise (:class:`refguard.sim.detector.NoiseConfig`, default
     the perception's default). ``viewpoints``: wrist poses offered for reobservation
     (default :func:`~refguard.runtime.env.arc_viewpoints`). ``keep_views``: keep the last
-    observation's camera images (for renders).
+    observation's camera images (for renders). ``on_frame`` / ``record_every``: the
+    executor's animation callback (every ``record_every`` physics steps).
     """
 
     def __init__(self, world, *, seed: int = 0, noise=None, viewpoints: Sequence[Viewpoint] | None = None,
-                 executor_config=None, keep_views: bool = True):
+                 executor_config=None, keep_views: bool = True, on_frame=None, record_every: int = 0):
         from ..sim.executor import Executor
         from ..sim.perception import Perception
         from ..sim.world import World
@@ -102,16 +103,13 @@ class SimEnv:
             raise ConfigError("world", f"expected a refguard.sim.world.World, got {type(world).__name__}")
         self.world = world
         self.seed = seed
-        self.executor = Executor(world, config=executor_config)
+        self.executor = Executor(world, config=executor_config, on_frame=on_frame, record_every=record_every)
         self.perception = Perception(world.model, seed=seed, noise=noise)
         self.kinematics = SimKinematics()
-        self._viewpoints = tuple(viewpoints) if viewpoints is not None else arc_viewpoints()
         self._home = self._current_viewpoint("home")
-        self._vp = self._home
+        super().__init__(tuple(viewpoints) if viewpoints is not None else arc_viewpoints(), current=self._home)
         self.keep_views = keep_views
         self.last_observation = None
-        self.observations = 0
-        self.motions = 0
 
     # ------------------------------------------------------------------ helpers
     def _current_viewpoint(self, name: str) -> Viewpoint:
@@ -134,13 +132,6 @@ class SimEnv:
         self._vp = self._home
 
     # ------------------------------------------------------------------ Env protocol
-    @property
-    def viewpoint(self) -> Viewpoint:
-        return self._vp
-
-    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
-        return self._viewpoints
-
     def ground_truth(self) -> Scene:
         return self.world.ground_truth_scene()
 
@@ -169,17 +160,10 @@ class SimEnv:
             self.last_observation = obs
         return replace(obs.scene, extra={"viewpoint": self._vp.name})
 
-    def execute(self, plan) -> Outcome:
-        if isinstance(plan, PickPlan):
-            out = self._pick(plan)
-        elif isinstance(plan, PlacePlan):
-            out = self._place(plan)
-        else:
-            raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
+    def _after_motion(self, out: Outcome) -> None:
         if out.moved:
             self.motions += 1
             self._go_home()
-        return out
 
     # ------------------------------------------------------------------ perturbations
     def apply(self, perturbation: Perturbation) -> None:

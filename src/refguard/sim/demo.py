@@ -1,8 +1,11 @@
 """``refguard demo``: one instruction, end to end, in the simulated UF850 tabletop.
 
-A cluttered layout with duplicate targets and duplicate anchors is built in MuJoCo, both
-RGB-D cameras are rendered and perceived from pixels into a ``refguard.scene/v1`` scene,
-each primitive is grounded by the core engine against a fresh observation, and executed
+A cluttered layout with duplicate targets and duplicate anchors is built in MuJoCo and run
+by the one agent (:class:`refguard.runtime.agent.Agent`, method ``refguard``) on the MuJoCo
+environment (:class:`refguard.runtime.sim_env.SimEnv`): both RGB-D cameras are rendered and
+perceived from pixels into a ``refguard.scene/v1`` scene, each primitive is grounded,
+re-observed when the evidence is weak, checked against a fresh observation before any
+motion, planned (grasps, placement poses: :mod:`refguard.runtime.planner`) and executed
 physically (mink IK, joint-position control, grasps decided by physics). The output folder
 gets, per primitive, both camera views with every candidate's box and belief drawn on,
 an animated GIF of the motion seen by the external camera, and the contracts as JSON.
@@ -108,93 +111,94 @@ def demo_layout(seed: int, jitter: float) -> list[tuple]:
     return out
 
 
-def _execute(executor, contract, world) -> dict[str, Any]:
-    """Run the motion a contract asks for; returns the execution result as JSON."""
-    from ..hypotheses import place_goal
+class _DemoObserver:
+    """Turns the agent's events into the demo's account, pictures and steps: every
+    grounding draws both camera views of the observation it used (the last grounding of a
+    primitive wins), every motion becomes the primitive's execution."""
 
-    t0 = time.perf_counter()
-    if contract.action == "pick":
-        res = executor.pick(contract.target)
-        what = f"pick {contract.target}"
-    else:
-        rel0 = contract.query.anchors[0].relation
-        if world.held_object() != contract.target:
-            pre = executor.pick(contract.target)  # a place whose object is not held yet
-            if not pre.ok:
-                return {"ok": False, "motion": f"pick {contract.target}", "reason": pre.reason,
-                        "detail": pre.detail, "seconds": round(time.perf_counter() - t0, 2)}
-        if rel0 == "in":
-            res, what = executor.place_in(contract.referent), f"place {contract.target} in {contract.referent}"
-        elif rel0 == "on":
-            res, what = executor.place_on(contract.referent), f"place {contract.target} on {contract.referent}"
+    def __init__(self, env, program, out: Path, echo):
+        self.env, self.program, self.out, self.echo = env, program, out, echo
+        self.steps: dict[int, DemoStep] = {}
+        self.files: dict[str, None] = {}
+        self.t_plan = time.perf_counter()
+
+    def _step(self, k: int) -> DemoStep:
+        if k not in self.steps:
+            self.steps[k] = DemoStep(k + 1, self.program.primitives[k].action, {})
+        return self.steps[k]
+
+    def on_event(self, event: dict, payload: dict) -> None:
+        kind, k = event["kind"], event["step"]
+        if k is None:
+            return
+        if kind == "ground":
+            self._ground(k, payload["contract"], payload["scene"])
+        elif kind == "reobserve":
+            self.echo(f"[{k + 1}] {self._step(k).action}: REOBSERVE ({event.get('reason')}); "
+                      f"{'move the wrist camera' if event.get('moved_camera') else 'look again'}")
+        elif kind in ("plan", "verify"):
+            self.t_plan = time.perf_counter() if kind == "plan" else self.t_plan
+        elif kind == "motion":
+            self._motion(k, payload["plan"], payload["outcome"])
+
+    def _ground(self, k: int, contract, scene) -> None:
+        from .overlay import caption, draw_candidates, save_png
+        step = self._step(k)
+        step.contract = contract.to_json()
+        obs = self.env.last_observation
+        weights = dict(contract.belief)
+        step.images = []
+        for view in (obs.views if obs is not None else ()):
+            img = draw_candidates(view.rgb, scene, view.name, weights,
+                                  chosen=contract.referent if contract.executed else None)
+            img = caption(img, f"{k + 1}. {step.action}: {contract.decision} ({contract.reason})")
+            path = self.out / f"step{k + 1}_{step.action}_{view.name}.png"
+            save_png(img, path)
+            step.images.append(path.name)
+            self.files[str(path)] = None
+        best = ", ".join(f"{oid} {w:.2f}" for oid, w in contract.belief[:3])
+        self.echo(f"[{k + 1}] {step.action}: perceived {len(scene.objects)} objects; belief {best or '-'}; "
+                  f"{contract.decision.upper()} ({contract.reason})")
+        if not contract.executed and contract.question:
+            self.echo(f"    question for the user: {contract.question}")
+
+    def _motion(self, k: int, plan, outcome) -> None:
+        step = self._step(k)
+        if plan.kind == "pick":
+            what = f"pick {plan.object_id}"
         else:
-            t = contract.table
-            rows = np.flatnonzero(t.rows[:, 1] == t.graph.index[contract.referent])
-            r = int(rows[np.argmax(t.weight[rows])])
-            _, p = place_goal(t, r)
-            dest = t.graph.centre[t.graph.index[contract.referent], :2]
-            if p is None:  # near / next_to: beside the anchor, on the side facing the robot
-                p = dest - np.array([0.12, 0.0])
-            p = _free_point(world, contract.target, dest, np.asarray(p, dtype=float))
-            if p is None:
-                return {"ok": False, "motion": f"place {contract.target} {rel0} {contract.referent}",
-                        "reason": "infeasible", "detail": "no free spot on that side of the anchor",
-                        "seconds": round(time.perf_counter() - t0, 2)}
-            res = executor.place_at((float(p[0]), float(p[1]), 0.0))
-            what = f"place {contract.target} at ({p[0]:.2f}, {p[1]:.2f})"
-    return {"ok": bool(res.ok), "motion": what, "reason": res.reason, "detail": res.detail,
-            "seconds": round(time.perf_counter() - t0, 2)}
-
-
-def _free_point(world, held: str, anchor_xy: np.ndarray, goal_xy: np.ndarray, *,
-                margin: float = 0.025) -> np.ndarray | None:
-    """The point nearest ``goal_xy`` on the anchor's side where the held object's footprint
-    keeps ``margin`` (room for the finger pads) from every other object: candidates step
-    outward along the anchor-to-goal direction and sideways from it."""
-    from .world import overlaps_any, spec_rect
-    others = [o for o in world.object_ids if o != held]
-    rects = np.array([world.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
-    spec = world.spec(held)
-    _, yaw = world.object_pose(held)
-    d = goal_xy - anchor_xy
-    r0 = float(np.linalg.norm(d))
-    if r0 < 1e-6:
-        return goal_xy
-    u = d / r0
-    side = np.array([-u[1], u[0]])
-    for extra in (0.0, 0.02, 0.04, 0.06, 0.09):
-        for lateral in (0.0, 0.03, -0.03, 0.06, -0.06):
-            q = anchor_xy + (r0 + extra) * u + lateral * side
-            rect = spec_rect(spec, xy=(float(q[0]), float(q[1])), yaw=yaw)
-            if not len(rects) or not overlaps_any(np.array([rect]), rects, margin=margin).any():
-                return q
-    return None
+            what = f"place {plan.object_id} {plan.relation} {plan.destination} at ({plan.position[0]:.2f}, " \
+                   f"{plan.position[1]:.2f})"
+        step.execution = {"ok": bool(outcome.ok), "motion": what, "reason": outcome.reason, "detail": outcome.detail,
+                          "seconds": round(time.perf_counter() - self.t_plan, 2)}
+        self.echo(f"    {what}: {'ok' if outcome.ok else 'FAILED (' + str(outcome.reason) + ')'} "
+                  f"in {step.execution['seconds']} s")
 
 
 def run_demo(config: DemoConfig = DemoConfig(), *, echo=print) -> DemoReport:
-    """Build, perceive, ground, execute; write images, GIF and JSON to ``config.out``."""
-    from ..grounding import ground_primitive
+    """Build, perceive, ground, execute -- the runtime agent (:class:`refguard.runtime.agent.Agent`,
+    method ``refguard``: grounding, reobservation, pre-execution check, planning, scene
+    update) on the MuJoCo :class:`~refguard.runtime.sim_env.SimEnv`; write images, GIF and
+    JSON to ``config.out``."""
     from ..language import parse
+    from ..runtime.agent import Agent, AgentConfig
+    from ..runtime.sim_env import SimEnv
     from .detector import NoiseConfig
-    from .executor import Executor
-    from .overlay import caption, draw_candidates, save_png, write_gif
+    from .overlay import caption, save_png, write_gif
     from PIL import Image
 
-    from .perception import Perception, renderer_for
+    from .perception import renderer_for
     from .world import World
 
     t_start = time.perf_counter()
     out = Path(config.out)
     out.mkdir(parents=True, exist_ok=True)
-    files: list[str] = []
     program = parse(config.instruction)
     if not program.ok:
         echo(f"could not parse the instruction: {program.error}")
         return DemoReport(config.instruction, config.seed, [], [], time.perf_counter() - t_start, program.error)
 
     world = World.from_layout(demo_layout(config.seed, config.jitter), seed=config.seed)
-    perception = Perception(world.model, noise=NoiseConfig() if config.noise else NoiseConfig.zero(),
-                            seed=config.seed)
     frames: list[np.ndarray] = []
     # one renderer per model: the animation reuses perception's (a second GL renderer of another
     # size in the same process corrupted the first one's external view here)
@@ -205,59 +209,19 @@ def run_demo(config: DemoConfig = DemoConfig(), *, echo=print) -> DemoReport:
             rgb = gif_renderer.render(data, "external", depth=False, segmentation=False).rgb
             frames.append(np.asarray(Image.fromarray(rgb).resize(config.gif_size, Image.BILINEAR)))
 
-    executor = Executor(world, on_frame=on_frame if config.gif else None, record_every=config.frame_every)
+    env = SimEnv(world, seed=config.seed, noise=NoiseConfig() if config.noise else NoiseConfig.zero(),
+                 keep_views=True, on_frame=on_frame if config.gif else None, record_every=config.frame_every)
     echo(f"scene: {len(world.object_ids)} objects ({', '.join(world.object_ids)})")
     echo(f"instruction: {config.instruction!r} -> {len(program.primitives)} primitive(s)")
-    steps: list[DemoStep] = []
-    for k, q in enumerate(program.primitives, 1):
-        held = world.held_object()
-        obs = perception.observe(world.data, world.object_specs, held=held)
-        scene = obs.scene
-        contract = ground_primitive(scene, q)
-        looks = 0
-        while contract.decision == "reobserve" and looks < config.max_reobserve:
-            # weak or stale evidence: look again with the wrist camera, from above the candidates
-            looks += 1
-            ids = [oid for oid, _ in contract.belief[:3]] or [o.id for o in scene.objects]
-            pts = np.array([scene.get(i).position for i in ids if i != held] or [[0.5, 0.0, 0.0]])
-            centre = pts.mean(axis=0)
-            executor.move_wrist_camera_to((float(centre[0]), float(centre[1]), 0.0), distance=0.45,
-                                          azimuth=float(np.pi + (0.6 if looks % 2 else -0.6)))
-            echo(f"[{k}] {q.action}: REOBSERVE ({contract.reason}); look {looks} from the wrist camera")
-            obs = perception.observe(world.data, world.object_specs, held=held)
-            scene = obs.scene
-            contract = ground_primitive(scene, q)
-        step = DemoStep(k, q.action, contract.to_json())
-        weights = dict(contract.belief)
-        for view in obs.views:
-            img = draw_candidates(view.rgb, scene, view.name, weights,
-                                  chosen=contract.referent if contract.executed else None)
-            img = caption(img, f"{k}. {q.action}: {contract.decision} ({contract.reason})")
-            path = out / f"step{k}_{q.action}_{view.name}.png"
-            save_png(img, path)
-            step.images.append(path.name)
-            files.append(str(path))
-        best = ", ".join(f"{oid} {w:.2f}" for oid, w in contract.belief[:3])
-        echo(f"[{k}] {q.action}: perceived {len(scene.objects)} objects; belief {best or '-'}; "
-             f"{contract.decision.upper()} ({contract.reason})")
-        if not contract.executed:
-            if contract.question:
-                echo(f"    question for the user: {contract.question}")
-            steps.append(step)
-            break
-        step.execution = _execute(executor, contract, world)
-        ex = step.execution
-        echo(f"    {ex['motion']}: {'ok' if ex['ok'] else 'FAILED (' + str(ex['reason']) + ')'} "
-             f"in {ex['seconds']} s")
-        steps.append(step)
-        if not ex["ok"]:
-            break
-    if steps and steps[-1].execution is not None and steps[-1].execution.get("ok") and steps[-1].action == "place":
-        executor.home()
-    final = perception.observe(world.data, world.object_specs, held=world.held_object())
-    ext = final.view("external")
+    observer = _DemoObserver(env, program, out, echo)
+    agent = Agent(AgentConfig.for_method("refguard", max_reobserve=config.max_reobserve), observers=[observer])
+    agent.run(program, env, None, seed=config.seed)
+    steps = [observer.steps[k] for k in sorted(observer.steps)]
+    files = list(observer.files)
+    final = env.observe()
+    ext = env.last_observation.view("external") if env.last_observation is not None else None
     path = out / "final_external.png"
-    save_png(caption(ext.rgb, "final scene"), path)
+    save_png(caption(ext.rgb if ext is not None else env.render("external"), "final scene"), path)
     files.append(str(path))
     if frames:
         gif = out / "motion.gif"
@@ -267,9 +231,8 @@ def run_demo(config: DemoConfig = DemoConfig(), *, echo=print) -> DemoReport:
     contract_path = out / "contracts.json"
     report.files.append(str(contract_path))
     contract_path.write_text(json.dumps(report.to_json(), indent=1))
-    for oid in world.object_ids:
-        pos, _ = world.object_pose(oid)
-        log.debug("final pose %s %s", oid, np.round(pos, 3))
+    for o in final.objects:
+        log.debug("final pose %s %s", o.id, np.round(o.position, 3))
     echo(f"{'done' if report.succeeded else 'stopped'} in {report.wall_time_s:.1f} s; wrote {len(report.files)} "
          f"files to {out}/")
     return report
