@@ -68,7 +68,10 @@ def test_weights_sum_to_one(sq, strategy):
         assert ws == sorted(ws, reverse=True)
         assert math.isclose(ws[0], float(t.weight.max()), abs_tol=1e-12)
     else:
-        assert c.belief == () and c.hypotheses == () and c.decision in ("abort", "reobserve")
+        assert c.belief == () and c.hypotheses == ()
+        # nothing fits: abort / reobserve, or (a defer interface) a question naming the nearest fit
+        assert c.decision in ("abort", "reobserve") or (
+            c.decision == "clarify" and c.reason in ("missing-target", "missing-anchor") and c.question)
     # the same input grounds to the same contract
     assert _ground(sd, q, strategy).to_json() == c.to_json()
 
@@ -119,7 +122,8 @@ def test_clarify_always_carries_a_question(sq, strategy):
     c = _ground(sd, q, strategy)
     if c.decision == "clarify":
         assert isinstance(c.question, str) and c.question.strip(), c.to_json()
-        assert len(c.options) >= 2
+        # a yes/no question ("I see no black bowl; do you mean the blue bowl?") offers one option
+        assert len(c.options) >= 2 or (len(c.options) == 1 and c.question.rstrip("?").count(" or ") == 0)
 
 
 @settings(max_examples=100, deadline=None)
@@ -443,7 +447,8 @@ def test_early_commit_executes_whenever_a_row_is_valid(sq):
     if ref.table.valid:
         assert early.decision == "execute" and early.reason == "confident-target"
         assert early.target == ref.hypotheses[0].target
-    else:
-        assert (early.decision, early.reason) == (ref.decision, ref.reason)
+    else:  # same reason; only a defer interface turns a nothing-fits abort into a question
+        assert early.reason == ref.reason
+        assert early.decision == ref.decision or (ref.decision, early.decision) == ("clarify", "abort")
         assert early.target is None
 
