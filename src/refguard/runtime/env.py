@@ -14,15 +14,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Protocol, runtime_checkable
+from typing import Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
+from ..errors import ConfigError
 from ..frames import look_at
 from ..scene import Camera, Intrinsics, Scene
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .planner import Plan
+from .motion import Kinematics, Outcome, PickPlan, PlacePlan, Plan, WorkspaceKinematics  # noqa: F401
 
 #: D435i-like colour stream used for the wrist camera when an env does not say otherwise.
 WRIST_INTRINSICS = Intrinsics(fx=615.0, fy=615.0, cx=320.0, cy=240.0, width=640, height=480)
@@ -71,62 +70,6 @@ def arc_viewpoints(center=(0.50, 0.0, 0.0), *, radius: float = 0.32, height: flo
     return tuple(out)
 
 
-@dataclass(frozen=True)
-class Outcome:
-    """What a motion did.
-
-    ``ok``: the primitive's physical effect happened (object grasped / released at the
-    goal). ``reason``: ``ok`` or a failure code (``nothing-grasped``, ``too-wide``,
-    ``unreachable``, ``collision``, ``slipped``, ``not-holding``, ``blocked``, ``e-stop``,
-    ``sdk-error`` ...). ``moved``: whether the arm moved at all (a refused motion does
-    not). ``acted_on``: ground-truth id of the object grasped or released, when the env
-    can tell (sim and SceneEnv can; hardware cannot). ``destination``: ground-truth id of
-    the object the released object rests in or on, if any.
-    """
-
-    ok: bool
-    reason: str = "ok"
-    detail: str = ""
-    moved: bool = True
-    acted_on: str | None = None
-    destination: str | None = None
-    gripper_position: tuple[float, float, float] | None = None
-
-    def to_json(self) -> dict:
-        return {"ok": self.ok, "reason": self.reason, "detail": self.detail, "moved": self.moved,
-                "acted_on": self.acted_on, "destination": self.destination,
-                "gripper_position": None if self.gripper_position is None
-                else [round(v, 4) for v in self.gripper_position]}
-
-
-@runtime_checkable
-class Kinematics(Protocol):
-    """Reachability of a top-down gripper pose (TCP position, closing yaw)."""
-
-    def reachable(self, position, yaw: float) -> bool: ...
-
-
-@dataclass(frozen=True)
-class WorkspaceKinematics:
-    """Reachability by workspace bounds, a stand-in for IK where none is available.
-
-    A TCP position is reachable when its horizontal distance from the base axis is in
-    ``[min_radius, max_radius]`` and its height in ``[min_z, max_z]``. Defaults suit a
-    UF850 (850 mm reach) working top-down over a table at z = 0: the wrist and the
-    vertical tool eat about 10 cm of the nominal reach.
-    """
-
-    min_radius: float = 0.18
-    max_radius: float = 0.78
-    min_z: float = -0.005
-    max_z: float = 0.65
-
-    def reachable(self, position, yaw: float = 0.0) -> bool:
-        x, y, z = (float(v) for v in position)
-        r = math.hypot(x, y)
-        return self.min_radius <= r <= self.max_radius and self.min_z <= z <= self.max_z
-
-
 @runtime_checkable
 class Env(Protocol):
     """What the agent needs from an environment.
@@ -134,8 +77,8 @@ class Env(Protocol):
     - ``observe(viewpoint)``: move the wrist camera to ``viewpoint`` (None: stay) and
       return the fused perceived scene (external + wrist). Ids are local to the
       observation as far as the agent is concerned.
-    - ``execute(plan)``: carry out a :class:`~refguard.runtime.planner.PickPlan` or
-      :class:`~refguard.runtime.planner.PlacePlan`; never raises for a physical failure,
+    - ``execute(plan)``: carry out a :class:`~refguard.runtime.motion.PickPlan` or
+      :class:`~refguard.runtime.motion.PlacePlan`; never raises for a physical failure,
       returns an :class:`Outcome` instead.
     - ``candidate_viewpoints()``: wrist poses the agent may ask for when it reobserves.
     - ``ground_truth()``: the true scene (simulated user, evaluation).
@@ -147,7 +90,7 @@ class Env(Protocol):
 
     def observe(self, viewpoint: Viewpoint | None = None) -> Scene: ...
 
-    def execute(self, plan: "Plan") -> Outcome: ...
+    def execute(self, plan: Plan) -> Outcome: ...
 
     def candidate_viewpoints(self) -> tuple[Viewpoint, ...]: ...
 
@@ -155,3 +98,47 @@ class Env(Protocol):
 
     @property
     def viewpoint(self) -> Viewpoint: ...
+
+
+class EnvBase:
+    """What every environment shares: the wrist viewpoints (``viewpoint``,
+    ``candidate_viewpoints``), the observation and motion counters, and ``execute``'s
+    dispatch to ``_pick`` / ``_place`` (an unknown plan type is a :class:`ConfigError`),
+    followed by ``_after_motion`` (e.g. the arm returns home). Subclasses implement
+    ``observe``, ``_pick``, ``_place`` and ``ground_truth`` and set ``kinematics``."""
+
+    kinematics: Kinematics
+
+    def __init__(self, viewpoints: Sequence[Viewpoint], *, current: Viewpoint | None = None):
+        self._viewpoints = tuple(viewpoints)
+        if not self._viewpoints:
+            raise ConfigError("viewpoints", "at least one wrist viewpoint is needed")
+        self._vp = current if current is not None else self._viewpoints[0]
+        self.observations = 0
+        self.motions = 0
+
+    @property
+    def viewpoint(self) -> Viewpoint:
+        return self._vp
+
+    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
+        return self._viewpoints
+
+    def execute(self, plan: Plan) -> Outcome:
+        if isinstance(plan, PickPlan):
+            out = self._pick(plan)
+        elif isinstance(plan, PlacePlan):
+            out = self._place(plan)
+        else:
+            raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
+        self._after_motion(out)
+        return out
+
+    def _pick(self, plan: PickPlan) -> Outcome:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _place(self, plan: PlacePlan) -> Outcome:  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def _after_motion(self, outcome: Outcome) -> None:
+        """Hook after every motion (default: nothing)."""

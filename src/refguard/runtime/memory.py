@@ -38,7 +38,7 @@ from scipy.optimize import linear_sum_assignment
 
 from ..evidence import Matcher, default_matcher
 from ..scene import ObjectNode, Scene
-from .planner import point_box_distance
+from .motion import point_box_distance
 from .visibility import visibility
 
 log = logging.getLogger(__name__)

@@ -37,7 +37,8 @@ from ..contract import TaskContract
 from ..graph import SceneGraph
 from ..language.query import DIRECTIONAL
 from ..scene import ObjectNode, Scene
-from .env import Kinematics, WorkspaceKinematics
+from .motion import (Grasp, Kinematics, PickPlan, Plan, PlacePlan, WorkspaceKinematics, box_width_along,  # noqa: F401
+                     point_box_distance)
 
 _AXIS = {"left_of": (0, -1.0), "right_of": (0, 1.0), "in_front_of": (1, -1.0), "behind": (1, 1.0)}
 
@@ -81,78 +82,6 @@ class PlannerConfig:
 
 
 @dataclass(frozen=True)
-class Grasp:
-    """A top-down grasp: TCP at ``position``, jaws closing along world yaw ``yaw``."""
-
-    position: tuple[float, float, float]
-    yaw: float
-    width: float
-    score: float
-    graspability: float
-    margin: float
-    alignment: float
-    reach: float
-    feasible: bool
-
-    def to_json(self) -> dict:
-        return {"position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
-                "width": round(self.width, 4), "score": round(self.score, 4),
-                "graspability": round(self.graspability, 4), "margin": round(self.margin, 4),
-                "alignment": round(self.alignment, 4), "reach": round(self.reach, 4), "feasible": self.feasible}
-
-
-@dataclass(frozen=True)
-class PickPlan:
-    """Pick ``object_id`` (an id of the scene it was planned on) with ``grasp``."""
-
-    object_id: str
-    category: str
-    object_position: tuple[float, float, float]
-    object_size: tuple[float, float, float]
-    grasp: Grasp
-    alternatives: tuple[Grasp, ...] = ()
-    kind: str = "pick"
-
-    def to_json(self) -> dict:
-        return {"kind": self.kind, "object": self.object_id, "category": self.category,
-                "object_position": [round(v, 4) for v in self.object_position],
-                "grasp": self.grasp.to_json(), "alternatives": len(self.alternatives)}
-
-
-@dataclass(frozen=True)
-class PlacePlan:
-    """Release the held ``object_id`` with its box centre at ``position`` (yaw ``yaw``).
-
-    ``destination`` and ``relation`` are the committed referent and goal relation;
-    ``consistency`` is min_h p_h over the heavy retained rows; ``frames`` the frames
-    those rows use.
-    """
-
-    object_id: str
-    category: str
-    destination: str
-    relation: str
-    position: tuple[float, float, float]
-    yaw: float
-    object_size: tuple[float, float, float]
-    score: float
-    consistency: float
-    frames: tuple[str, ...] = ()
-    rows_checked: int = 0
-    kind: str = "place"
-
-    def to_json(self) -> dict:
-        return {"kind": self.kind, "object": self.object_id, "category": self.category,
-                "destination": self.destination, "relation": self.relation,
-                "position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
-                "score": round(self.score, 4), "consistency": round(self.consistency, 4),
-                "frames": list(self.frames), "rows_checked": self.rows_checked}
-
-
-Plan = PickPlan | PlacePlan
-
-
-@dataclass(frozen=True)
 class PlanResult:
     """A plan, or where to route instead (``clarify`` / ``reobserve`` / ``abort``)."""
 
@@ -176,25 +105,6 @@ class PlanResult:
 # ----------------------------------------------------------------------------------------
 # Pick
 # ----------------------------------------------------------------------------------------
-
-def box_width_along(node: ObjectNode, phi: float) -> float:
-    """Extent of the box along world direction phi: |sx cos(phi - yaw)| + |sy sin(phi - yaw)|."""
-    d = phi - node.yaw
-    return abs(node.size[0] * math.cos(d)) + abs(node.size[1] * math.sin(d))
-
-
-def point_box_distance(p: np.ndarray, centres: np.ndarray, halves: np.ndarray, yaws: np.ndarray) -> np.ndarray:
-    """Signed horizontal distance from point p (2,) to each oriented footprint (< 0 inside)."""
-    if len(centres) == 0:
-        return np.zeros(0)
-    d = p[None, :] - centres
-    c, s = np.cos(yaws), np.sin(yaws)
-    lx = np.abs(c * d[:, 0] + s * d[:, 1]) - halves[:, 0]
-    ly = np.abs(-s * d[:, 0] + c * d[:, 1]) - halves[:, 1]
-    outside = np.sqrt(np.maximum(lx, 0) ** 2 + np.maximum(ly, 0) ** 2)
-    inside = np.minimum(np.maximum(lx, ly), 0.0)
-    return outside + inside
-
 
 def _reach_score(kin: Kinematics, p) -> float:
     if isinstance(kin, WorkspaceKinematics):

@@ -43,9 +43,10 @@ import numpy as np
 from ..errors import ConfigError
 from ..scene import ObjectNode, Scene
 from ..sim.detector import NoiseConfig
-from .env import WRIST_INTRINSICS, Kinematics, Outcome, Viewpoint, WorkspaceKinematics, arc_viewpoints
+from .env import WRIST_INTRINSICS, EnvBase, Kinematics, Viewpoint, WorkspaceKinematics, arc_viewpoints
+from .motion import Outcome, PickPlan, PlacePlan, box_width_along, point_box_distance
 from .perturb import Perturbation
-from .planner import PickPlan, PlacePlan, PlannerConfig, box_width_along, point_box_distance
+from .planner import PlannerConfig
 from .visibility import visibility
 
 log = logging.getLogger(__name__)
@@ -62,7 +63,7 @@ class ExecutionNoise:
     place_sigma: float = 0.0
 
 
-class SceneEnv:
+class SceneEnv(EnvBase):
     """World = a true :class:`Scene`; see the module docstring.
 
     ``world`` must contain an ``external`` camera (or any camera: all of the world's
@@ -82,25 +83,13 @@ class SceneEnv:
         if not isinstance(self.noise, NoiseConfig):
             raise ConfigError("noise", f"expected a NoiseConfig, got {type(noise).__name__}")
         self.execution = execution
-        self._viewpoints = tuple(viewpoints) if viewpoints is not None else arc_viewpoints()
-        if not self._viewpoints:
-            raise ConfigError("viewpoints", "at least one wrist viewpoint is needed")
-        self._vp = self._viewpoints[0]
+        super().__init__(tuple(viewpoints) if viewpoints is not None else arc_viewpoints())
         self.kinematics = kinematics
         self.ids = ids
         self.planner = planner
-        self.observations = 0
-        self.motions = 0
         self.last_local_ids: dict[str, str] = {}
 
     # ------------------------------------------------------------------ Env protocol
-    @property
-    def viewpoint(self) -> Viewpoint:
-        return self._vp
-
-    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
-        return self._viewpoints
-
     def ground_truth(self) -> Scene:
         return self._world
 
@@ -163,13 +152,6 @@ class SceneEnv:
             self.last_local_ids = names
         return Scene(objects=tuple(out), cameras=tuple(cams), user=world.user, held=None,
                      extra={"viewpoint": self._vp.name})
-
-    def execute(self, plan) -> Outcome:
-        if isinstance(plan, PickPlan):
-            return self._pick(plan)
-        if isinstance(plan, PlacePlan):
-            return self._place(plan)
-        raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
 
     # ------------------------------------------------------------------ perturbations
     def apply(self, perturbation: Perturbation) -> None:

@@ -39,9 +39,9 @@ from ..graph import SceneGraph
 from ..grounding import GroundingConfig, ground_primitive
 from ..language.query import DIRECTIONAL
 from ..scene import Scene
-from .env import Kinematics, WorkspaceKinematics
+from .motion import Kinematics, Plan, PickPlan, WorkspaceKinematics
 from .memory import MemoryConfig, match_nodes
-from .planner import Plan, PlannerConfig, PickPlan, heavy_rows, plan_pick, plan_place
+from .planner import PlannerConfig, heavy_rows, plan_pick, plan_place
 
 
 @dataclass(frozen=True)

@@ -22,15 +22,15 @@ from typing import Callable, Mapping, Sequence
 
 from ...errors import ConfigError
 from ...scene import Scene
-from ..env import Kinematics, Outcome, Viewpoint, WorkspaceKinematics
-from ..planner import PickPlan, PlacePlan
+from ..env import EnvBase, Viewpoint
+from ..motion import Kinematics, Outcome, PickPlan, PlacePlan, WorkspaceKinematics
 from .realsense import RealSenseSource, RGBDFrame
 from .xarm import XArmExecutor
 
 log = logging.getLogger(__name__)
 
 
-class HardwareEnv:
+class HardwareEnv(EnvBase):
     def __init__(self, executor: XArmExecutor, sources: Mapping[str, RealSenseSource],
                  perceive: Callable[[Sequence[RGBDFrame]], Scene], *, viewpoints: Sequence[Viewpoint] = (),
                  kinematics: Kinematics | None = None):
@@ -41,17 +41,9 @@ class HardwareEnv:
         self.perceive = perceive
         x, y, z, _ = executor.config.home
         self._home = Viewpoint("home", (x, y, z), (x, y, 0.0))
-        self._vp = self._home
-        self._viewpoints = tuple(viewpoints) or (self._home,)
+        super().__init__(tuple(viewpoints) or (self._home,), current=self._home)
         self.kinematics = kinematics or WorkspaceKinematics()
         self.last_frames: tuple[RGBDFrame, ...] = ()
-
-    @property
-    def viewpoint(self) -> Viewpoint:
-        return self._vp
-
-    def candidate_viewpoints(self) -> tuple[Viewpoint, ...]:
-        return self._viewpoints
 
     def ground_truth(self) -> Scene:
         raise ConfigError("ground_truth", "a real robot has no ground truth; use a TerminalUser and no evaluation")
@@ -69,18 +61,17 @@ class HardwareEnv:
         cams = tuple(f.scene_camera() for f in frames)
         return replace(scene, cameras=cams, extra={"viewpoint": self._vp.name})
 
-    def execute(self, plan) -> Outcome:
-        if isinstance(plan, PickPlan):
-            g = plan.grasp
-            bottom = plan.object_position[2] - plan.object_size[2] / 2
-            out = self.executor.pick(g.position, g.yaw, g.width, object_bottom=bottom)
-        elif isinstance(plan, PlacePlan):
-            out = self.executor.place_at(plan.position, plan.yaw, object_height=plan.object_size[2])
-        else:
-            raise ConfigError("plan", f"unsupported plan type {type(plan).__name__}")
+    def _pick(self, plan: PickPlan) -> Outcome:
+        g = plan.grasp
+        bottom = plan.object_position[2] - plan.object_size[2] / 2
+        return self.executor.pick(g.position, g.yaw, g.width, object_bottom=bottom)
+
+    def _place(self, plan: PlacePlan) -> Outcome:
+        return self.executor.place_at(plan.position, plan.yaw, object_height=plan.object_size[2])
+
+    def _after_motion(self, out: Outcome) -> None:
         if out.moved and out.reason != "e-stop":
             home = self.executor.home()
             if not home.ok:
                 log.warning("could not return home: %s", home.detail)
             self._vp = self._home
-        return out

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ...errors import ConfigError
-from ..env import Outcome
+from ..motion import Outcome
 
 log = logging.getLogger(__name__)
 

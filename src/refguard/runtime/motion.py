@@ -1,0 +1,176 @@
+"""Motions as values: plans, their outcomes, failure codes and the gripper's kinematics.
+
+A leaf module (it imports nothing from the planner, the agent or any environment), so the
+environment protocol (:mod:`refguard.runtime.env`), the planner, the pre-execution check
+and every environment share these types without importing each other:
+
+- :class:`PickPlan` / :class:`PlacePlan` (= :data:`Plan`) with their :class:`Grasp`: what
+  the planner hands an environment;
+- :class:`Outcome`: what a motion did, with a failure code from :data:`FAILURE_CODES`;
+- :class:`Kinematics` (reachability protocol) and :class:`WorkspaceKinematics`;
+- :func:`box_width_along` and :func:`point_box_distance`: the gripper-side geometry of
+  oriented boxes the planner and the symbolic executors share.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+import numpy as np
+
+from ..scene import ObjectNode
+
+#: Failure codes an :class:`Outcome` may carry (``ok`` on success). Environments may add
+#: their own detail text, not new codes.
+FAILURE_CODES = ("nothing-grasped", "too-wide", "grasp-failed", "unreachable", "collision", "slipped",
+                 "not-holding", "already-holding", "blocked", "misplaced", "dropped", "infeasible", "missed",
+                 "e-stop", "sdk-error", "failed")
+
+
+@dataclass(frozen=True)
+class Grasp:
+    """A top-down grasp: TCP at ``position``, jaws closing along world yaw ``yaw``."""
+
+    position: tuple[float, float, float]
+    yaw: float
+    width: float
+    score: float
+    graspability: float
+    margin: float
+    alignment: float
+    reach: float
+    feasible: bool
+
+    def to_json(self) -> dict:
+        return {"position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
+                "width": round(self.width, 4), "score": round(self.score, 4),
+                "graspability": round(self.graspability, 4), "margin": round(self.margin, 4),
+                "alignment": round(self.alignment, 4), "reach": round(self.reach, 4), "feasible": self.feasible}
+
+
+@dataclass(frozen=True)
+class PickPlan:
+    """Pick ``object_id`` (an id of the scene it was planned on) with ``grasp``."""
+
+    object_id: str
+    category: str
+    object_position: tuple[float, float, float]
+    object_size: tuple[float, float, float]
+    grasp: Grasp
+    alternatives: tuple[Grasp, ...] = ()
+    kind: str = "pick"
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "object": self.object_id, "category": self.category,
+                "object_position": [round(v, 4) for v in self.object_position],
+                "grasp": self.grasp.to_json(), "alternatives": len(self.alternatives)}
+
+
+@dataclass(frozen=True)
+class PlacePlan:
+    """Release the held ``object_id`` with its box centre at ``position`` (yaw ``yaw``).
+
+    ``destination`` and ``relation`` are the committed referent and goal relation;
+    ``consistency`` is min_h p_h over the heavy retained rows; ``frames`` the frames
+    those rows use.
+    """
+
+    object_id: str
+    category: str
+    destination: str
+    relation: str
+    position: tuple[float, float, float]
+    yaw: float
+    object_size: tuple[float, float, float]
+    score: float
+    consistency: float
+    frames: tuple[str, ...] = ()
+    rows_checked: int = 0
+    kind: str = "place"
+
+    def to_json(self) -> dict:
+        return {"kind": self.kind, "object": self.object_id, "category": self.category,
+                "destination": self.destination, "relation": self.relation,
+                "position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
+                "score": round(self.score, 4), "consistency": round(self.consistency, 4),
+                "frames": list(self.frames), "rows_checked": self.rows_checked}
+
+
+Plan = PickPlan | PlacePlan
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a motion did.
+
+    ``ok``: the primitive's physical effect happened (object grasped / released at the
+    goal). ``reason``: ``ok`` or a failure code (``nothing-grasped``, ``too-wide``,
+    ``unreachable``, ``collision``, ``slipped``, ``not-holding``, ``blocked``, ``e-stop``,
+    ``sdk-error`` ...). ``moved``: whether the arm moved at all (a refused motion does
+    not). ``acted_on``: ground-truth id of the object grasped or released, when the env
+    can tell (sim and SceneEnv can; hardware cannot). ``destination``: ground-truth id of
+    the object the released object rests in or on, if any.
+    """
+
+    ok: bool
+    reason: str = "ok"
+    detail: str = ""
+    moved: bool = True
+    acted_on: str | None = None
+    destination: str | None = None
+    gripper_position: tuple[float, float, float] | None = None
+
+    def to_json(self) -> dict:
+        return {"ok": self.ok, "reason": self.reason, "detail": self.detail, "moved": self.moved,
+                "acted_on": self.acted_on, "destination": self.destination,
+                "gripper_position": None if self.gripper_position is None
+                else [round(v, 4) for v in self.gripper_position]}
+
+
+@runtime_checkable
+class Kinematics(Protocol):
+    """Reachability of a top-down gripper pose (TCP position, closing yaw)."""
+
+    def reachable(self, position, yaw: float) -> bool: ...
+
+
+@dataclass(frozen=True)
+class WorkspaceKinematics:
+    """Reachability by workspace bounds, a stand-in for IK where none is available.
+
+    A TCP position is reachable when its horizontal distance from the base axis is in
+    ``[min_radius, max_radius]`` and its height in ``[min_z, max_z]``. Defaults suit a
+    UF850 (850 mm reach) working top-down over a table at z = 0: the wrist and the
+    vertical tool eat about 10 cm of the nominal reach.
+    """
+
+    min_radius: float = 0.18
+    max_radius: float = 0.78
+    min_z: float = -0.005
+    max_z: float = 0.65
+
+    def reachable(self, position, yaw: float = 0.0) -> bool:
+        x, y, z = (float(v) for v in position)
+        r = math.hypot(x, y)
+        return self.min_radius <= r <= self.max_radius and self.min_z <= z <= self.max_z
+
+
+def box_width_along(node: ObjectNode, phi: float) -> float:
+    """Extent of the box along world direction phi: |sx cos(phi - yaw)| + |sy sin(phi - yaw)|."""
+    d = phi - node.yaw
+    return abs(node.size[0] * math.cos(d)) + abs(node.size[1] * math.sin(d))
+
+
+def point_box_distance(p: np.ndarray, centres: np.ndarray, halves: np.ndarray, yaws: np.ndarray) -> np.ndarray:
+    """Signed horizontal distance from point p (2,) to each oriented footprint (< 0 inside)."""
+    if len(centres) == 0:
+        return np.zeros(0)
+    d = p[None, :] - centres
+    c, s = np.cos(yaws), np.sin(yaws)
+    lx = np.abs(c * d[:, 0] + s * d[:, 1]) - halves[:, 0]
+    ly = np.abs(-s * d[:, 0] + c * d[:, 1]) - halves[:, 1]
+    outside = np.sqrt(np.maximum(lx, 0) ** 2 + np.maximum(ly, 0) ** 2)
+    inside = np.minimum(np.maximum(lx, ly), 0.0)
+    return outside + inside
