@@ -286,3 +286,9 @@ def test_words_outside_every_primitive_block_the_first_motion():
     prog = Program(ins, (pick("cup", (("color", "red"),)),), unparsed=(Span("wiggle", 26, 32),))
     c = ground_program(sc, prog).primitives[0]
     assert (c.decision, c.reason) == ("clarify", "unparsed-words") and "'wiggle'" in c.question
+
+
+def test_plural_filled_only_by_look_alikes_asks_first():
+    sc = scene(o("mug_1", "mug", 0.45, 0.12), o("mug_2", "mug", 0.45, -0.12), o("bowl_1", "bowl", 0.6, 0.0, BOWL))
+    c = ground_primitive(sc, pick("cup", count=2))
+    assert c.decision == "clarify" and c.reason == "missing-target", c.to_json()

@@ -400,6 +400,13 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             pre = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
             if pre.decision in ("reobserve", "abort"):
                 return _contract(original, table, pre, config, stats=stats)
+            if diag is not None and diag.stand_in is not None:  # only look-alikes fill the phrase
+                v, k = diag.stand_in
+                text, opts = stand_in_question(table, v, k)
+                return _contract(original, table, Decision(
+                    "clarify", "missing-target" if v == 0 else "missing-anchor",
+                    f"only a look-alike ({table.graph.ids[k]}) fills the phrase"),
+                    config, stats=stats, question=text, options=opts)
             if not check.ok:
                 t_for_q = table if query.action == "pick" else pt
                 text, opts = count_question(t_for_q, plural_phrase, list(check.clear), list(check.doubtful))
