@@ -398,7 +398,8 @@ PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "sna
 PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
-               "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit", "reposition", "replace", "center", "centre", "nest", "perch")
+               "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
+               "reposition", "replace", "center", "centre", "nest", "perch")
 WANT_VERBS = ("need", "want", "require")
 PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
@@ -486,7 +487,8 @@ FILLER_PHRASES = (
     "so that it is", "so that it 's", "so it is", "such that it is", "so that they are", "so they are",
     "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
     "needs to", "need to", "has to", "have to", "ought to", "is to", "are to", "supposed to",
-    "yeah", "yes", "yep", "looking at it", "looking at this", "looking at the table", "looking at them", "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
+    "yeah", "yes", "yep", "looking at it", "looking at this", "looking at the table", "looking at them",
+    "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
     "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
     "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
     "the right one is", "the one i mean is", "the one i want is",

@@ -3,44 +3,81 @@
 Deterministic, no network, no model. The technique is a hand-written chunker in four
 passes, each a pure function of its input:
 
-1. **normalise + tokenise**: lower case, contractions, hyphens, punctuation tokens;
-   unknown words one edit from the vocabulary are corrected, conservatively (see
-   :func:`_allowed`: below 7 letters only swaps and doubled letters).
+1. **normalise + tokenise** (:func:`normalise_spans`): lower case, contractions, hyphens,
+   punctuation tokens, each word with its ``(start, end)`` offsets into the *original*
+   instruction; unknown words one edit from the vocabulary are corrected, conservatively
+   (see :func:`_allowed`: below 7 letters only swaps and doubled letters; never a
+   different first letter), keeping the typed word's span.
 2. **tag**: longest-match look-up of multi-word phrases (frame cues, relations, verbs,
-   sequence markers, compound nouns, fillers) and single words (colours, sizes,
-   materials, determiners, pronouns, lexicon nouns), then a context pass that fixes
-   part-of-speech ambiguities ("the can" is a noun; "the first cup" is an ordinal).
+   sequence markers, compound nouns, fillers, held-object phrases) and single words
+   (colours, sizes, materials, determiners, pronouns, lexicon nouns), then a context pass
+   that fixes part-of-speech ambiguities ("the can" is a noun; "the first cup" is an
+   ordinal; "second to last"). Every token keeps its span and its position ``idx``.
 3. **segment** the tag stream into clauses at sequence markers, punctuation, "and"
-   before a verb, a verb after a complete clause, and gapped lists ("put the lemon in the
-   bowl and the lime on the plate").
-4. **chunk** each clause as ``[pre-NP] VERB [particle] NP {REL NP}*`` into a target
-   phrase and a chain of anchor links (a link qualifies the previous anchor unless
-   joined by "and": "the bowl near the cup" gives ``relates: 0``), then resolve verbs
-   into pick/place primitives, pronouns into ``{"ref": "held"}`` or their antecedent,
-   and the sentence-level frame cue onto every primitive.
+   before a verb (or before an unknown verb + object: "... and close it"), a verb after a
+   complete clause, and gapped lists ("put the lemon in the bowl and the lime on the plate").
+4. **chunk** each clause as ``[pre-NP] VERB [particle] NP {[not] REL NP}*`` into a target
+   phrase and a chain of anchor links (a link qualifies the previous anchor unless joined
+   by "and": "the bowl near the cup" gives ``relates: 0``), then resolve verbs into
+   pick/place primitives, pronouns into ``{"ref": "held"}`` or their antecedent, and the
+   sentence-level frame cue onto every primitive.
+
+**No word is silently dropped.** Every phrase, link and anchor-free word records the
+token positions it stands for; they are marked as represented only when the program
+actually carries them. Every other token that is not a filler / politeness / function
+word (:func:`_silent`) is reported in ``unparsed``: a run of unrepresented tokens becomes
+one span from its first content word to its last word ("with the handle facing me" ->
+``handle facing me``), on the primitive of its clause (on the pick or the place half of a
+pick + place by position); a clause that gives no primitive (an unknown action after a
+supported one: "... and then turn off the stove") is a top-level span only.
 
 Nothing is looked up by whole sentence. Bad input never raises: it yields a Program with
 ``primitives=()`` and an ``error`` saying what was missing.
 
+Noun phrases (:meth:`_Chunker.np`): the category is the run of noun words as said, with a
+singular last word ("alphabet soup", "cream cheese box", "toy car"; "a box of cereal" ->
+"cereal box"); an unknown word in noun position is a noun. Colour / size / material words
+are attributes (consecutive colours join: "yellow-white" -> "yellow and white"); other
+adjectives ("dirty", "striped") and unknown modifiers shaped like participles
+("chipped", "half-eaten") are reported. Ordinals give a rank applied to the phrase's
+anchor-free end ("the second cup from the left" -> ``leftmost`` rank 2; with no end named
+``first`` / ``last`` rank k; "third closest" -> ``frontmost`` rank 3; "second closest X to
+Y" -> ``closest_to`` rank 2). Size superlatives and comparatives ("the biggest", "the
+bigger of the two") are ``largest`` / ``smallest`` / ``tallest`` / ``shortest``; "bigger
+than Y" is a ``larger_than`` link. "both" / "all" / a number with a plural head, or a bare
+plural target, give ``count``. Position words before a part noun make a ``part``
+("the top drawer of the wooden cabinet", "the stove's front burner"); region words on the
+work surface make a region phrase ("the table center", "the back left corner").
+
 Documented choices (where the spec is silent):
 
 - ``place`` with an explicit target that carries its own locative ("put the apple near
-  the cup in the bowl"), a source ("move the apple from the bowl to the plate") or an
-  anchor-free constraint ("put the leftmost cup on the tray") becomes pick + place, since
-  a ``place`` primitive's anchors describe the destination only.
+  the cup in the bowl"), a source ("move the apple from the bowl to the plate"), an
+  anchor-free constraint ("put the leftmost cup on the tray") or a plural count becomes
+  pick + place, since a ``place`` primitive's anchors describe the destination only.
+  A plain explicit target stays one ``place`` (the runtime picks it first).
 - Anchor-free words on a ``place`` destination ("put it in the left bowl") go into the
-  place primitive's ``anchor_free``; they then describe the destination (the referent of
-  a place primitive). On a ``pick`` anchor they are dropped (not representable).
-- "closest to me" -> ``frontmost`` + user cue; "farthest from me" -> ``backmost``.
-- A directional relation to the work surface ("the left side of the table") is an
-  anchor-free constraint, not a relation to a table object.
+  place primitive's ``anchor_free``; on a ``pick`` anchor they are not representable and
+  are reported.
+- "closest to me" -> ``frontmost`` + user cue; "closest to you" -> ``frontmost`` + robot.
+- A place whose only destination is an anchor-free phrase ("set it on the left", "put the
+  cup in front of you") goes to that table region.
 - "from X" on a pick: ``in`` for a container, ``on`` for a support, else ``near``; "to X"
   on a place: the same rule.
 - "one" as head ("then pick the blue one") takes the category of the latest explicit
-  target; with no antecedent it is the generic category ``object`` ("grab the orange one
-  next to the lemon"), which the grounder should read as "any category".
-- A negated relation ("the lemon that is not in the bowl") is not representable and is
-  dropped rather than asserted.
+  target; with no antecedent it is the generic category ``object``.
+- Negation: "not the red one" / "except" / "but" / "other than" / "that isn't a lemon"
+  -> ``exclude`` entries; "not in the bowl" -> a negated anchor; "not that bowl, the other
+  one" -> ``other``; "the other bowl, not the black one" keeps only the exclusion.
+- Ellipsis after a place: "... and the spoon to the left" / "to its right" / "beside it"
+  / "the orange too" -> the previous destination ``{"ref": "destination"}``; "... and put
+  them in the basket" after a list of picks repeats the place after each pick.
+- A verbless instruction ("second mug from my right please", "not the red cup, the other
+  one") is a pick of the phrase it names; one starting with an unknown word before a
+  determiner ("blorp the banana", "open the drawer") is an unknown verb: no program.
+- Contradicting frame cues for one primitive (its own, or its own against a
+  sentence-level cue clause) -> ``frame_cue`` unspecified + ``frame_conflict`` in order
+  of mention.
 - "I want / need the X on the Y" (a want-verb with an unmarked in/on phrase) is a place;
   "I want the X that is on the Y" is a pick.
 """
@@ -113,7 +150,8 @@ _CONTRACTIONS = {
     "gotta": "got to", "gonna": "going to", "pls": "please", "plz": "please", "u": "you", "ur": "your",
     "thx": "thanks", "thats": "that is", "whats": "what is", "theres": "there is", "heres": "here is",
     "dont": "do not", "cant": "can not", "isnt": "is not", "arent": "are not", "doesnt": "does not",
-    "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick", "ive": "i have", "itll": "it will", "youll": "you will",
+    "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick",
+    "ive": "i have", "itll": "it will", "youll": "you will",
 }
 _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:&]")
 _CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
@@ -1072,7 +1110,7 @@ class _Chunker:
             if last == "corner" and "_" not in region:
                 np.idx.remove(head_toks[0].idx)
         elif last in _REGION_NOUNS:
-            nxt, nxt2 = self.peek(), self.peek(1)
+            nxt = self.peek()
             if nxt is not None and nxt.kind == OF:
                 save = self.i
                 self.i += 1
@@ -1841,7 +1879,8 @@ class OfflineParser:
                 if ex is not None and not ex.attributes and ex.category is not None \
                         and phrase.category in (ex.category, "object") and np.pron_text is None \
                         and (np.det or np.one):
-                    phrase = replace(phrase, other=True, category=ex.category or phrase.category)  # "not that bowl, the other one"
+                    # "not that bowl, the other one"
+                    phrase = replace(phrase, other=True, category=ex.category or phrase.category)
                     used.update(np.all_idx())
                     ex = None
                 if ex is not None:
@@ -2168,9 +2207,6 @@ def _distribute(prims: list[PrimitiveQuery], places: set[int]) -> list[Primitive
     return out
 
 
-_OPPOSITE = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost",
-             "largest": "smallest", "smallest": "largest", "tallest": "shortest", "shortest": "tallest",
-             "first": "last", "last": "first"}
 _AF_REGION = {"leftmost": "left", "rightmost": "right", "frontmost": "front", "backmost": "back",
               "center": "center", "middle": "center"}
 _AF_TO_REL = {"leftmost": "left_of", "rightmost": "right_of", "frontmost": "in_front_of", "backmost": "behind"}
@@ -2189,11 +2225,6 @@ def _silent(t: Token) -> bool:
     if t.kind == REL:
         return t.text in ("to",)
     return False
-
-
-def _represented_between(toks: list[Token], a: int, b: int, used: set[int]) -> bool:
-    """Is a represented token (or punctuation) between positions ``a`` and ``b``?"""
-    return any(toks[j].idx in used or toks[j].kind == PUNCT for j in range(a + 1, b))
 
 
 def _merge_af(af: list[str], ranks: list[int], extra: list[str]) -> tuple[list[str], tuple[int, ...]]:
