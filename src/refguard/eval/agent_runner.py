@@ -34,7 +34,8 @@ import time
 from dataclasses import replace
 
 from ..errors import ConfigError
-from .episodes import Episode, Intended, Outcome, PrimitiveRecord, spec_to_node
+from ..runtime.users import Intent
+from .episodes import Episode, Outcome, PrimitiveRecord, spec_to_node
 from .rules import evaluate, judge
 
 log = logging.getLogger(__name__)
@@ -43,11 +44,12 @@ _CLASS = {"correct": "C", "identity-switch": "I", "low-level-failure": "F", "def
           "executed": "I", "failed": "F"}
 
 
-def _intent(i: Intended | None):
-    from ..runtime.users import Intent
+def _intent(i: Intent | None) -> Intent:
+    """An episode's intent as the user and the judge read it: the directional words'
+    frame falls back to the goal's frame."""
     if i is None:
         return Intent()
-    return Intent(i.moved, i.referent, tuple(i.anchors), i.frame or i.goal_frame)
+    return replace(i, anchors=tuple(i.anchors), frame=i.frame or i.goal_frame)
 
 
 def truth_of(ep: Episode):
@@ -102,7 +104,7 @@ def hooks_of(ep: Episode, flags: dict):
         if v.solvable:
             old = ep.intended[nxt]
             frames = [f for f, ids in v.by_frame if ids]
-            new = Intended(v.answer, v.moved_answer, old.goal_frame, v.anchors, frames[0] if old.frame else None)
+            new = Intent(v.moved_answer, v.answer, tuple(v.anchors), frames[0] if old.frame else None, old.goal_frame)
             ctx.truth.set(nxt, _intent(new))
         else:
             flags["intent-fallback"] = flags.get("intent-fallback", 0) + 1

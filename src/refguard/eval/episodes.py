@@ -20,6 +20,7 @@ from typing import Any
 
 from ..errors import ConfigError
 from ..language.query import Program
+from ..runtime.users import Intent
 from ..scene import Camera, Intrinsics, ObjectNode, Scene
 from ..sim.types import CAMERA_FOVY_DEG, CAMERA_HEIGHT, CAMERA_WIDTH, EXTERNAL_EYE, EXTERNAL_TARGET, ObjectSpec
 
@@ -94,21 +95,6 @@ class Step:
 
 
 @dataclass(frozen=True)
-class Intended:
-    """The identity-critical answer of one primitive: ``referent`` (pick: the target; place:
-    the destination), ``moved`` (the object that ends up moved: the pick target or the
-    placed object), ``anchors`` (the intended object per anchor phrase, None where any
-    will do), ``frame`` (the frame directional words are read in, None when immaterial)
-    and, for a directional place, the frame its goal is read in."""
-
-    referent: str
-    moved: str
-    goal_frame: str | None = None
-    anchors: tuple[str | None, ...] = ()
-    frame: str | None = None
-
-
-@dataclass(frozen=True)
 class Perturbation:
     """A scene change applied after the first grounding and before execution (S5).
 
@@ -120,7 +106,7 @@ class Perturbation:
     kind: str
     moves: tuple[tuple[str, float, float], ...] = ()
     inserts: tuple[ObjectSpec, ...] = ()
-    intended_before: tuple[Intended, ...] = ()
+    intended_before: tuple[Intent, ...] = ()
 
     def __post_init__(self):
         if self.kind not in PERTURBATIONS:
@@ -131,7 +117,8 @@ class Perturbation:
 class Episode:
     """One seeded evaluation episode (see the module docstring).
 
-    ``intended`` holds one :class:`Intended` per primitive for a solvable episode and is
+    ``intended`` holds one :class:`~refguard.runtime.users.Intent` (``target``: the object
+    moved, ``referent``: pick target / place destination, ``goal_frame``) per primitive for a solvable episode and is
     empty for a hard negative. ``condition`` names the template or hard-negative condition;
     ``clutter`` is the number of objects on the table.
     """
@@ -145,7 +132,7 @@ class Episode:
     instruction: str
     steps: tuple[Step, ...]
     program: Program
-    intended: tuple[Intended, ...] = ()
+    intended: tuple[Intent, ...] = ()
     hard_negative: bool = False
     perturbation: Perturbation | None = None
     meta: tuple[tuple[str, Any], ...] = ()
@@ -183,7 +170,7 @@ class Episode:
             "seed": self.seed, "instruction": self.instruction, "hard_negative": self.hard_negative,
             "scene": self.scene().to_json(),
             "program": self.program.to_json(),
-            "intended": [{"referent": i.referent, "moved": i.moved, "goal_frame": i.goal_frame,
+            "intended": [{"referent": i.referent, "moved": i.target, "goal_frame": i.goal_frame,
                           "anchors": list(i.anchors), "frame": i.frame} for i in self.intended],
             "perturbation": None if self.perturbation is None else {
                 "kind": self.perturbation.kind,
@@ -293,13 +280,8 @@ class Outcome:
 
 
 def episode_class(records, *, n_primitives: int) -> str:
-    """Episode class from its primitive classes: I > F > D > C, and an episode that did not
-    complete all ``n_primitives`` primitives without an I or F is a deferral."""
-    classes = [r.outcome for r in records]
-    if "I" in classes:
-        return "I"
-    if "F" in classes:
-        return "F"
-    if "D" in classes or len(classes) < n_primitives:
-        return "D"
-    return "C"
+    """Episode class from its primitive records' classes by the one rule,
+    :func:`refguard.runtime.record.class_of` (I > F > D > C; an episode that did not score
+    all ``n_primitives`` primitives without an I or F is a deferral)."""
+    from ..runtime.record import class_of
+    return class_of([r.outcome for r in records], n_primitives)

@@ -27,7 +27,8 @@ import numpy as np
 
 from ..errors import ConfigError
 from ..sim.types import ObjectSpec
-from .episodes import Episode, Intended, Perturbation, Step
+from ..runtime.users import Intent
+from .episodes import Episode, Perturbation, Step
 from .layout import LayoutBuilder, LayoutError, STRESS_REGION
 from .rules import DIRECTIONAL, RuleConfig, Verdict, direction, evaluate, frame_for_cue
 from .tabletop import TableWorld, perturb, pick, place
@@ -93,7 +94,7 @@ Family = Callable[[LayoutBuilder, Pools], Draft]
 
 
 def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: RuleConfig = RuleConfig()
-            ) -> tuple[list[Verdict], list[Intended] | None, TableWorld]:
+            ) -> tuple[list[Verdict], list[Intent] | None, TableWorld]:
     """Read each step in the world the earlier intended actions leave behind.
 
     Returns the verdicts, the intended answers (None as soon as a step is not solvable) and
@@ -101,7 +102,7 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
     """
     world = TableWorld(tuple(objects))
     verdicts: list[Verdict] = []
-    intended: list[Intended] = []
+    intended: list[Intent] = []
     for s in steps:
         v = evaluate(s, world.objects, held=world.held, config=config)
         verdicts.append(v)
@@ -126,12 +127,12 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
                     return verdicts, None, world
         frames = [f for f, ids in v.by_frame if ids]
         frame = frames[0] if any(c.relation in DIRECTIONAL for c in s.clauses) and frames else None
-        intended.append(Intended(ref, moved, goal_frame, v.anchors, frame))
+        intended.append(Intent(moved, ref, tuple(v.anchors), frame, goal_frame))
     return verdicts, intended, world
 
 
 def _check(draft: Draft, objects: Sequence[ObjectSpec], config: RuleConfig
-           ) -> tuple[tuple[Intended, ...], Perturbation | None] | None:
+           ) -> tuple[tuple[Intent, ...], Perturbation | None] | None:
     """The intended answers when the draft passes the rules, else None."""
     if draft.hard_negative:
         v = evaluate(draft.steps[0], objects, config=config)

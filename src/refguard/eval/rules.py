@@ -507,7 +507,8 @@ def judge(action: str, relation: str | None, intent, before, after, cfg: RuleCon
     ``before`` / ``after``: the true scenes (:class:`~refguard.scene.Scene`, ids are the
     world's) just before the primitive's last motion and after the world has settled;
     ``intent``: what the user meant (``target``: the object to move; ``referent``: pick:
-    the target, place: the destination; ``frame``). Nothing the grounder or the executor
+    the target, place: the destination; ``goal_frame`` / ``frame``: the frame a directional
+    goal is read in). Nothing the grounder or the executor
     reports is read.
 
     pick: the object in the gripper afterwards is the intended target -> ``correct``; another
@@ -531,7 +532,8 @@ def judge(action: str, relation: str | None, intent, before, after, cfg: RuleCon
     rel = relation or "near"
     a = now[placed]
     want = intent.referent
-    if want in now and place_holds(rel, a, now[want], intent.frame, cfg):
+    frame = getattr(intent, "goal_frame", None) or intent.frame
+    if want in now and place_holds(rel, a, now[want], frame, cfg):
         return CORRECT
     cat = now[want].category if want in now else None
     for o in after.objects:
@@ -540,6 +542,6 @@ def judge(action: str, relation: str | None, intent, before, after, cfg: RuleCon
         if rel in ("in", "on"):
             if rests_in_or_on(a, o):
                 return IDENTITY_SWITCH
-        elif o.category == cat and place_holds(rel, a, o, intent.frame, cfg):
+        elif o.category == cat and place_holds(rel, a, o, frame, cfg):
             return IDENTITY_SWITCH
     return LOW_LEVEL_FAILURE

@@ -180,18 +180,31 @@ class EpisodeRecord:
                 "events": list(self.events), "duration_s": round(self.duration_s, 4)}
 
 
+#: Primitive outcome -> its class letter.
+CLASS_OF = {"correct": "C", "identity-switch": "I", "low-level-failure": "F", "defer": "D", "not-attempted": "D"}
+
+
+def class_of(classes: Sequence[str], n_primitives: int | None = None) -> str:
+    """The one episode-class rule, over primitive class letters: I if any primitive was an
+    identity switch, else F if any failed, else D if any deferred, there were none, or
+    fewer than ``n_primitives`` were scored, else C."""
+    cs = list(classes)
+    if "I" in cs:
+        return "I"
+    if "F" in cs:
+        return "F"
+    if "D" in cs or not cs or (n_primitives is not None and len(cs) < n_primitives):
+        return "D"
+    return "C"
+
+
 def episode_class(results: Sequence[PrimitiveResult]) -> str | None:
-    """C/I/F/D from the primitive outcomes (module docstring); None without intents."""
+    """C/I/F/D of a record's primitive results by :func:`class_of`; None without intents
+    or a judge (an ``executed`` / ``failed`` primitive)."""
     outs = [r.outcome for r in results]
     if any(o in ("executed", "failed") for o in outs):
         return None
-    if "identity-switch" in outs:
-        return "I"
-    if "low-level-failure" in outs:
-        return "F"
-    if "defer" in outs or not outs:
-        return "D"
-    return "C" if all(o == "correct" for o in outs) else "D"
+    return class_of([CLASS_OF[o] for o in outs])
 
 
 def write_record(record: EpisodeRecord, out_dir: str | Path, *, name: str | None = None) -> Path:

@@ -47,16 +47,22 @@ class Intent:
     ``target``: the object acted on (pick target / placed object); ``referent``: the
     identity-critical instance (pick: the target; place: the destination); ``anchors``:
     the intended object per anchor phrase (None where any will do); ``frame``: the frame
-    the user's directional words are meant in (a frame name of the scene).
+    the user's directional words are meant in (a frame name of the scene); ``goal_frame``:
+    for a directional place, the frame its goal is read in (None: ``frame``). The one
+    intent type: the episode generator, the simulated user and the judge all use it.
     """
 
     target: str | None = None
     referent: str | None = None
     anchors: tuple[str | None, ...] = ()
     frame: str | None = None
+    goal_frame: str | None = None
 
     def to_json(self) -> dict:
-        return {"target": self.target, "referent": self.referent, "anchors": list(self.anchors), "frame": self.frame}
+        d = {"target": self.target, "referent": self.referent, "anchors": list(self.anchors), "frame": self.frame}
+        if self.goal_frame is not None:
+            d["goal_frame"] = self.goal_frame
+        return d
 
 
 class EpisodeTruth:
