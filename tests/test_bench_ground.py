@@ -164,3 +164,26 @@ def test_cli(capsys, tmp_path):
 def test_packaged_corpus_dir_exists():
     assert (default_corpus_dir() / "dev.jsonl").is_file() and (default_corpus_dir() / "test.jsonl").is_file()
     assert ground_bench.OUTCOME_CLASSES == ("C", "I", "F", "D", "CD")
+
+
+def test_a_bad_scene_names_the_item(tmp_path, capsys):
+    row = dict(next(r for r in ROWS if r["id"] == "dev-verb-001"))
+    row["scene"] = {**row["scene"], "objects": [{"id": "x", "category": "cup", "position": [0, 0], "size": [1, 1, 1]}]}
+    (tmp_path / "dev.jsonl").write_text(json.dumps(row) + "\n")
+    (tmp_path / "test.jsonl").write_text("")
+    assert main(["--corpus-dir", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "dev-verb-001.scene.objects[0].position" in err and "Traceback" not in err
+
+
+def test_a_crash_in_grounding_is_scored_and_reported(tmp_path, monkeypatch):
+    d = _tmp_corpus(tmp_path, ("dev-verb-001",))
+    import refguard.grounding as grounding
+
+    def boom(*a, **k):
+        raise KeyError("oops")
+
+    monkeypatch.setattr(grounding, "ground_program", boom)
+    res = run_ground_bench(directory=str(d))
+    assert [i.outcome for i in res.items] == ["D"] and res.items[0].error.startswith("crash: KeyError")
+    assert res.summary("dev").errors == 1

@@ -31,7 +31,8 @@ pick step).
 hold no ``"defer"`` (solvable) and H = the others: CE = C / |S|; ISR = I / (C + I) over all
 items (wrong executions among executions); DR = D / |S| (deferrals where an execution was
 expected); CDR = CD / |H| (correct deferrals on items whose expected outcome is defer);
-errors = items whose instruction gave no program or whose grounding raised, over all
+errors = items whose instruction gave no program or whose grounding raised (a crash of
+the code under test is scored as nothing executed and reported with its message), over all
 items. Per split and per class. No randomness is involved: the same corpus and code give
 the same figures (items are scored independently, in file order).
 """
@@ -40,13 +41,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import sys
 from dataclasses import dataclass
 from typing import Any, Sequence
 
-from ..errors import ConfigError, RefguardError
+from ..errors import ConfigError, RefguardError, SceneError
 from ..eval.metrics import Rate
 from .parse_bench import CORPUS_SPLITS, load_corpus, novel_ids
+
+log = logging.getLogger(__name__)
 
 OUTCOME_CLASSES = ("C", "I", "F", "D", "CD")
 
@@ -124,12 +128,19 @@ def ground_item(row: dict[str, Any], *, parser: str = "offline", strategy: str =
     expected = tuple(row["outcomes"])
     base = dict(id=row["id"], split=row["split"], cls=row["class"], source=row.get("source", ""),
                 instruction=row["instruction"], expected=expected)
-    scene = parse_scene(row["scene"])
+    try:
+        scene = parse_scene(row["scene"])
+    except SceneError as e:
+        raise SceneError(f"{row['id']}.scene.{e.field}", e.reason) from None
     try:
         program = parse(row["instruction"], parser=parser)
     except RefguardError as e:
         return GroundBenchItem(**base, outcome="CD" if "defer" in expected[:1] else "D", steps=(),
                                error=f"parse: {e}")
+    except Exception as e:  # a crash of the parser under test: nothing executes; reported
+        log.warning("%s: the parser raised %s: %s", row["id"], type(e).__name__, e)
+        return GroundBenchItem(**base, outcome="CD" if "defer" in expected[:1] else "D", steps=(),
+                               error=f"crash: parse: {type(e).__name__}: {e}")
     if not program.ok:
         return GroundBenchItem(**base, outcome="CD" if expected[:1] == ("defer",) else "D", steps=(),
                                error=f"parse: {program.error or 'no primitives'}")
@@ -138,6 +149,10 @@ def ground_item(row: dict[str, Any], *, parser: str = "offline", strategy: str =
     except RefguardError as e:
         return GroundBenchItem(**base, outcome="CD" if expected[:1] == ("defer",) else "D", steps=(),
                                error=f"ground: {e}")
+    except Exception as e:  # a crash in the code under test is scored (nothing executed) and reported
+        log.warning("%s: grounding raised %s: %s", row["id"], type(e).__name__, e)
+        return GroundBenchItem(**base, outcome="CD" if expected[:1] == ("defer",) else "D", steps=(),
+                               error=f"crash: {type(e).__name__}: {e}")
     if result.error:
         return GroundBenchItem(**base, outcome="CD" if expected[:1] == ("defer",) else "D", steps=(),
                                error=f"ground: {result.error}")

@@ -364,7 +364,10 @@ def _warm_up(parser: str) -> None:
     """Build the offline parser's tables before timing (one-off, ~0.1 s)."""
     if parser == "offline":
         from ..language import parse
-        parse("pick the cup")
+        try:
+            parse("pick the cup")
+        except Exception:  # noqa: BLE001 - a broken parser is scored item by item, not here
+            pass
 
 
 def _score_rows(rows: Sequence[dict[str, Any]], parser: str) -> list[ParseBenchItem]:
@@ -379,6 +382,10 @@ def _score_rows(rows: Sequence[dict[str, Any]], parser: str) -> list[ParseBenchI
             got = parse(row["instruction"], parser=parser).to_json()
         except RefguardError as e:
             got = {"instruction": row["instruction"], "primitives": [], "error": str(e), "unparsed": []}
+        except Exception as e:  # a crash of the parser under test is a miss, reported, not fatal
+            log.warning("%s: the parser raised %s: %s", row["id"], type(e).__name__, e)
+            got = {"instruction": row["instruction"], "primitives": [], "unparsed": [],
+                   "error": f"crash: {type(e).__name__}: {e}"}
         dt = time.perf_counter() - t0
         dropped = dropped_words(check, row["instruction"], got)
         items.append(ParseBenchItem(row["id"], row["split"], row["instruction"],
