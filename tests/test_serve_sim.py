@@ -24,6 +24,27 @@ def server():
         yield srv
 
 
+class _Proc:
+    """A subprocess server with the attributes ``stream`` reads (``url``, ``config.port``)."""
+
+    def __init__(self, p):
+        self.url, self.port = p.url, p.port
+
+    @property
+    def config(self):
+        return self
+
+
+@pytest.fixture(scope="module")
+def sim_server():
+    """The MuJoCo episodes run in a server process of their own: the simulator's GL context
+    is process-wide, and this test process may already hold it on another thread (the
+    other sim tests render on the main thread)."""
+    from refguard.serve.loadtest import ServerProcess
+    with ServerProcess() as p:
+        yield _Proc(p)
+
+
 def stream(server, ep_id: str, *, answer=None, last_event_id: int | None = None, timeout: float = 300):
     """Read the event stream to its close; ``answer(question) -> body`` replies to questions."""
     h = http.client.HTTPConnection("127.0.0.1", server.config.port, timeout=timeout)
@@ -59,8 +80,10 @@ def stream(server, ep_id: str, *, answer=None, last_event_id: int | None = None,
     return events
 
 
-@pytest.mark.parametrize("env", ["scene", "sim"])
-def test_episode_streams_question_answer_execution(server, env):
+@pytest.mark.parametrize("env", ["scene", "sim", "sim-again"])
+def test_episode_streams_question_answer_execution(request, env):
+    server = request.getfixturevalue("sim_server" if env.startswith("sim") else "server")
+    env = env.split("-")[0]  # a second MuJoCo episode in the same server renders too
     c = Client(server.url)
     ep = c.request("POST", "/v1/sim/episodes", {"instruction": "pick the eggplant left of the can", "seed": 1,
                                                 "env": env})

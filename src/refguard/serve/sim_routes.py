@@ -16,7 +16,10 @@ No answer within ``answer_timeout_s`` (default 300 s) is taken as "never mind" (
 primitive aborts). The stream ends with ``event: close``. ``Last-Event-ID`` resumes.
 
 One episode runs at a time (the simulator is CPU-heavy): a second start while one runs is
-a 429. Finished episodes are kept for ``session_ttl_s``, at most 16.
+a 429. Finished episodes are kept for ``session_ttl_s``, at most 16. Episodes run on one
+long-lived worker thread per process: the simulator's GL context is process-wide and an EGL
+context is current in at most one live thread (a process whose main thread already rendered
+cannot render episodes: run the server in its own process, as ``refguard serve`` does).
 """
 
 from __future__ import annotations
@@ -44,6 +47,19 @@ log = logging.getLogger("refguard.serve")
 TYPES = {"observe": "observation", "ground": "contract", "motion": "execution"}
 DEFAULT_OBJECTS = {"eggplant": 2, "can": 1, "bowl": 1}
 MAX_KEPT = 16
+
+_WORKER = None
+_WORKER_LOCK = threading.Lock()
+
+
+def _worker():
+    """The process's single episode thread (see the module docstring)."""
+    global _WORKER
+    with _WORKER_LOCK:
+        if _WORKER is None:
+            from concurrent.futures import ThreadPoolExecutor
+            _WORKER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="refguard-episodes")
+        return _WORKER
 
 
 def _jsonable(v: Any) -> Any:
@@ -236,8 +252,7 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
         ep = Episode(secrets.token_urlsafe(12), instruction, seed, env_kind, float(timeout))
         with store_lock:
             episodes[ep.id] = ep
-        threading.Thread(target=_run_episode, args=(ep, objects, gate), name=f"episode-{ep.id}",
-                         daemon=True).start()
+        _worker().submit(_run_episode, ep, objects, gate)
         return ep.snapshot()
 
     @app.post("/v1/sim/episodes", status_code=201, openapi_extra={"requestBody": {"required": True, "content": {
