@@ -187,3 +187,20 @@ def test_a_crash_in_grounding_is_scored_and_reported(tmp_path, monkeypatch):
     res = run_ground_bench(directory=str(d))
     assert [i.outcome for i in res.items] == ["D"] and res.items[0].error.startswith("crash: KeyError")
     assert res.summary("dev").errors == 1
+
+
+def test_spans_start_at_a_content_word():
+    """README convention: leading function words (the coverage checker's STOP_WORDS) are
+    not part of a span."""
+    from refguard.language.coverage import STOP_WORDS
+    bad = [(r["id"], s["text"]) for r in ROWS for s in r["expected"]["unparsed"]
+           if s["text"].split()[0].lower() in STOP_WORDS]
+    assert not bad
+
+
+def test_bench_ground_is_a_refguard_subcommand(capsys):
+    from refguard.cli import main as refguard_main
+    with pytest.raises(SystemExit) as e:
+        refguard_main(["bench", "ground", "--help"])
+    assert e.value.code == 0
+    assert "--strategy" in capsys.readouterr().out
