@@ -140,3 +140,30 @@ def test_one_episode_at_a_time_timeout_and_bad_input(server):
     with pytest.raises(ServiceError) as e:
         c.request("GET", "/v1/sim/episodes/nope/events")
     assert e.value.status == 404
+
+
+def test_shutdown_ends_streams_and_waiting_episodes_promptly():
+    """A stream is open and the robot waits for an answer (300 s timeout): stopping the
+    server ends the stream and the wait at once instead of holding the shutdown."""
+    srv = ThreadedServer(ServeConfig(port=0)).start()
+    c = Client(srv.url)
+    ep = c.request("POST", "/v1/sim/episodes", {"instruction": "pick the eggplant left of the can", "seed": 1,
+                                                "env": "scene"})
+    got = {}
+
+    def read():
+        got["events"] = stream(srv, ep["id"], timeout=60)
+
+    t = threading.Thread(target=read)
+    t.start()
+    import time
+    t_wait = time.monotonic()
+    while c.request("GET", f"/v1/sim/episodes/{ep['id']}")["status"] != "awaiting-answer":
+        assert time.monotonic() - t_wait < 60
+        time.sleep(0.05)
+    t0 = time.monotonic()
+    srv.stop()
+    t.join(30)
+    assert time.monotonic() - t0 < 5.0
+    events = got["events"]
+    assert events[-1]["event"] == "close" and events[-1]["data"]["status"] in ("server-shutdown", "finished")

@@ -30,6 +30,7 @@ from __future__ import annotations
 import hmac
 import json
 import logging
+import threading
 from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs, quote
@@ -156,6 +157,7 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
                          max_history=config.max_history)
     app.state.config = config
     app.state.store = store
+    app.state.closing = threading.Event()  # set when shutdown starts (streams end, waits stop)
     scenes_dir = Path(config.scenes_dir) if config.scenes_dir else default_scenes_dir()
 
     @app.exception_handler(ServiceError)
@@ -343,6 +345,20 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
     return app
 
 
+def _server(app: FastAPI, ucfg):
+    """A uvicorn Server that tells the app when shutdown starts (SIGINT / SIGTERM), so event
+    streams end and a simulated episode stops waiting for an answer, instead of holding the
+    graceful shutdown for its whole timeout."""
+    import uvicorn
+
+    class _Server(uvicorn.Server):
+        def handle_exit(self, sig, frame):
+            app.state.closing.set()
+            super().handle_exit(sig, frame)
+
+    return _Server(ucfg)
+
+
 def run(config: ServeConfig = ServeConfig(), *, log_level: str = "info") -> None:
     """Serve ``config`` with uvicorn until SIGINT / SIGTERM (requests in flight finish)."""
     import uvicorn
@@ -353,7 +369,7 @@ def run(config: ServeConfig = ServeConfig(), *, log_level: str = "info") -> None
     app = create_app(config)
     ucfg = uvicorn.Config(app, host=config.host, port=config.port, log_level=log_level,
                           timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False)
-    uvicorn.Server(ucfg).run()
+    _server(app, ucfg).run()
 
 
 def free_port(host: str = "127.0.0.1") -> int:
@@ -376,9 +392,10 @@ class ThreadedServer:
             config = replace(config, port=free_port(config.host))
         self.config = config
         self.url = f"http://{config.host}:{config.port}"
-        ucfg = uvicorn.Config(create_app(config), host=config.host, port=config.port, log_level=log_level,
+        self.app = create_app(config)
+        ucfg = uvicorn.Config(self.app, host=config.host, port=config.port, log_level=log_level,
                               timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False)
-        self.server = uvicorn.Server(ucfg)
+        self.server = _server(self.app, ucfg)
         self._thread = None
 
     def start(self, timeout: float = 20.0) -> "ThreadedServer":
@@ -394,6 +411,7 @@ class ThreadedServer:
         return self
 
     def stop(self, timeout: float = 20.0) -> None:
+        self.app.state.closing.set()
         self.server.should_exit = True
         if self._thread is not None:
             self._thread.join(timeout)

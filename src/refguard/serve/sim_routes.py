@@ -12,8 +12,9 @@ of the external and wrist views at that moment, candidates drawn with their beli
 ``verify``, ``question``, ``answer``, ``reobserve``, ``execution`` (motion), ``outcome``,
 ``defer``, ``abort``, ``end``; and ``awaiting-answer`` when the robot asks and waits for the
 person: answer with ``POST /v1/sim/episodes/{id}/answer`` (``{"reply"}`` or ``{"option"}``).
-No answer within ``answer_timeout_s`` (default 300 s) is taken as "never mind" (the
-primitive aborts). The stream ends with ``event: close``. ``Last-Event-ID`` resumes.
+No answer within ``answer_timeout_s`` (default 300 s), or the server shutting down, is taken
+as "never mind" (the primitive aborts). The stream ends with ``event: close`` (``status``
+``server-shutdown`` when the server stops first). ``Last-Event-ID`` resumes.
 
 One episode runs at a time (the simulator is CPU-heavy): a second start while one runs is
 a 429. Finished episodes are kept for ``session_ttl_s``, at most 16. Episodes run on one
@@ -150,10 +151,12 @@ class _Streamer:
 
 
 class _PageUser:
-    """The person at the page: ``ask`` streams the question and waits for the answer."""
+    """The person at the page: ``ask`` streams the question and waits for the answer
+    (until ``answer_timeout_s``, or the server's shutdown: then "never mind")."""
 
-    def __init__(self, ep: Episode):
+    def __init__(self, ep: Episode, closing: threading.Event):
         self.ep = ep
+        self.closing = closing
 
     def ask(self, question) -> str:
         q = _jsonable(question.to_json())
@@ -161,10 +164,14 @@ class _PageUser:
             self.ep.question = q
             self.ep.status = "awaiting-answer"
         self.ep.emit("awaiting-answer", {"question": q})
-        try:
-            reply = self.ep.answers.get(timeout=self.ep.answer_timeout_s)
-        except queue.Empty:
-            reply = "never mind"
+        deadline = time.monotonic() + self.ep.answer_timeout_s
+        reply = "never mind"
+        while not self.closing.is_set() and time.monotonic() < deadline:
+            try:
+                reply = self.ep.answers.get(timeout=min(0.2, max(0.0, deadline - time.monotonic())))
+                break
+            except queue.Empty:
+                continue
         with self.ep.lock:
             self.ep.question = None
             self.ep.status = "running"
@@ -176,7 +183,7 @@ def _world(seed: int, objects: dict[str, int]):
     return World.random(counts=objects, seed=seed)
 
 
-def _run_episode(ep: Episode, objects: dict[str, int], gate: threading.Semaphore) -> None:
+def _run_episode(ep: Episode, objects: dict[str, int], gate: threading.Semaphore, closing: threading.Event) -> None:
     try:
         from ..runtime import Agent, AgentConfig
         world = _world(ep.seed, objects)
@@ -189,7 +196,7 @@ def _run_episode(ep: Episode, objects: dict[str, int], gate: threading.Semaphore
         with ep.lock:
             ep.status = "running"
         rec = Agent(AgentConfig.for_method("refguard"), observers=[_Streamer(ep, env)]).run(
-            ep.instruction, env, _PageUser(ep), seed=ep.seed)
+            ep.instruction, env, _PageUser(ep, closing), seed=ep.seed)
         with ep.lock:
             ep.outcome, ep.error, ep.status = rec.outcome, rec.error, "finished"
     except Exception as e:  # reported on the stream, never a silent thread death
@@ -209,6 +216,7 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
     episodes: dict[str, Episode] = {}
     store_lock = threading.Lock()
     gate = threading.Semaphore(1)
+    closing: threading.Event = app.state.closing
 
     def _get(eid: str) -> Episode:
         with store_lock:
@@ -252,7 +260,7 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
         ep = Episode(secrets.token_urlsafe(12), instruction, seed, env_kind, float(timeout))
         with store_lock:
             episodes[ep.id] = ep
-        _worker().submit(_run_episode, ep, objects, gate)
+        _worker().submit(_run_episode, ep, objects, gate, closing)
         return ep.snapshot()
 
     @app.post("/v1/sim/episodes", status_code=201, openapi_extra={"requestBody": {"required": True, "content": {
@@ -321,6 +329,9 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
                     if ev["type"] == "close":
                         return
                 if await request.is_disconnected():
+                    return
+                if closing.is_set():  # the server is stopping: end the stream (the client may reconnect)
+                    yield 'event: close\ndata: {"status": "server-shutdown"}\n\n'
                     return
                 if time.monotonic() - last_beat > 15:
                     last_beat = time.monotonic()
