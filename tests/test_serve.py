@@ -510,3 +510,15 @@ def test_fuzzed_bodies_never_500(server):
         if status != 200:
             assert data["error"] == f"{data['field']}: {data['reason']}" and data["field"]
     c.close()
+
+
+def test_llm_parser_failure_is_a_502_naming_the_parser(client, monkeypatch):
+    for k in list(os.environ):
+        if k.startswith("REFGUARD_LLM_"):
+            monkeypatch.delenv(k)
+    monkeypatch.setenv("REFGUARD_LLM_BASE_URL", f"http://127.0.0.1:{free_port()}/v1")
+    monkeypatch.setenv("REFGUARD_LLM_MODEL", "none")
+    e = error_of(client.parse, "pick the can", parser="llm")
+    assert (e.status, e.field) == (502, "parser") and e.reason
+    e = error_of(client.ground, EGG, "pick the can", parser="llm")
+    assert (e.status, e.field) == (502, "parser")
