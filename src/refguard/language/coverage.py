@@ -100,7 +100,7 @@ is are was were be been being am do does did done has have had will would shall 
 could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
 one ones thing things object objects item items stuff piece whichever whatever anything something
-yeah yep yup sure alright wait somewhere anywhere
+yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
@@ -160,7 +160,8 @@ for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th"
                 7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
     _add(_ws, f"rank:{_k}")
 # negation / exclusion / other
-_add("not no never except excluding but without", "neg")
+_add("not no never except excluding but without rather instead", "neg")
+_add("same", "multi", "ref:destination")
 _add("other another else", "other", "neg")
 # counts
 _add("both pair", "count:2", "multi")
