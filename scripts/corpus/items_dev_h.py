@@ -117,8 +117,7 @@ I("pick the mug on the right from my side and from yours", pick(O("mug"), af=["r
 
 sec("dev", "unparsed", "crowd")
 I("pick the cup that's still warm", pick(O("cup"), un=["warm"]))
-I("grab the mug next to where the plate was", pick(O("mug"), un=["where the plate was"]),
-  note="a past location has no slot")
+I("grab the mug that smells of coffee", pick(O("mug"), un=["smells of coffee"]))
 
 sec("dev", "pronoun", "crowd")
 I("place what you grabbed on the tray", place(HELD, on(O("tray"))),
