@@ -522,3 +522,24 @@ def test_llm_parser_failure_is_a_502_naming_the_parser(client, monkeypatch):
     assert (e.status, e.field) == (502, "parser") and e.reason
     e = error_of(client.ground, EGG, "pick the can", parser="llm")
     assert (e.status, e.field) == (502, "parser")
+
+
+def test_every_route_is_known_to_these_tests():
+    """A new route must be added here, and exercised above (or in test_serve_sim.py)."""
+    from refguard.serve.app import create_app
+    app = create_app(ServeConfig())
+    got = {(m, r.path) for r in app.routes for m in (getattr(r, "methods", None) or {"MOUNT"})
+           if m not in ("HEAD", "OPTIONS")}
+    want = {("GET", "/v1/health"), ("POST", "/v1/parse"), ("POST", "/v1/ground"), ("POST", "/v1/sessions"),
+            ("GET", "/v1/sessions/{session_id}"), ("POST", "/v1/sessions/{session_id}/answer"),
+            ("POST", "/v1/sessions/{session_id}/scene"), ("GET", "/v1/sessions/{session_id}/scene"),
+            ("GET", "/v1/sessions/{session_id}/views/{camera}.png"), ("DELETE", "/v1/sessions/{session_id}"),
+            ("GET", "/v1/examples"), ("GET", "/v1/examples/{name}"), ("GET", "/"), ("MOUNT", "/static"),
+            ("GET", "/openapi.json"), ("GET", "/docs"), ("GET", "/docs/oauth2-redirect"),
+            ("MOUNT", "/docs-assets"),
+            ("POST", "/v1/sim/episodes"), ("GET", "/v1/sim/episodes/{eid}"),
+            ("POST", "/v1/sim/episodes/{eid}/answer"), ("GET", "/v1/sim/episodes/{eid}/frames/{n}.png"),
+            ("GET", "/v1/sim/episodes/{eid}/events")}
+    assert got <= want, sorted(got - want)
+    assert {p for p in want if p[0] != "MOUNT" and "docs" not in p[1]} - got <= {
+        p for p in want if "/sim/" in p[1]}  # the sim routes need the runtime to import

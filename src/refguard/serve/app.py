@@ -138,7 +138,8 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
         from swagger_ui_bundle import swagger_ui_path
     except ImportError:
         swagger_ui_path = None
-    app = FastAPI(title="refguard", version=__version__, docs_url=None if swagger_ui_path else "/docs",
+    app = FastAPI(title="refguard", version=__version__, redoc_url=None,
+                  docs_url=None if swagger_ui_path else "/docs",
                   description="Grounding service: parse, ground, and the clarification loop as sessions. "
                               "Errors are {\"error\": \"field: reason\"}.")
     if swagger_ui_path:
