@@ -1,0 +1,91 @@
+"""Independent recomputation of the expected outcome of simple scene items (a cross-check of
+the hand labels, written without the grounder): single picks whose only constraint is one
+directional anchor-free rank, one size superlative, one closest / farthest anchor with a
+unique anchor, or nothing (attributes / exclusions only). Exact category match; robot frame
+left = +y, front = nearer the robot; every camera / user here stands across the table, so
+its left is -y and its front is +x; unspecified cue = both frames, disagreement = defer.
+Prints mismatches; plurals, head-noun matches and place-step deferrals are out of scope.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from pathlib import Path
+
+CORPUS = Path(__file__).resolve().parents[2] / "src" / "refguard" / "data" / "corpus"
+
+
+def _fits(o, t):
+    if t.get("category") not in (None, "object") and o["category"] != t["category"]:
+        return False
+    if any(o["attributes"].get(k) != v for k, v in (t.get("attributes") or {}).items()):
+        return False
+    for ex in t.get("exclude") or []:
+        if ex.get("category") in (None, o["category"]) and all(o["attributes"].get(k) == v
+                                                               for k, v in ex["attributes"].items()):
+            return False
+    return not o.get("part")
+
+
+def expected_first(row):
+    p = row["expected"]["primitives"][0]
+    sc = row["scene"]
+    objs = [o for o in sc["objects"] if o["id"] != sc.get("held")]
+    cs = [o for o in objs if _fits(o, p["target"])]
+    af, an = p["anchor_free"], p["anchors"]
+    if not an and len(af) == 1 and af[0]["relation"] in ("leftmost", "rightmost", "frontmost", "backmost"):
+        rel, k = af[0]["relation"], af[0].get("rank", 1)
+        frames = {"robot": ["robot"], "user": ["across"], "camera": ["across"]}.get(
+            p["frame_cue"], ["robot"] + (["across"] if sc["cameras"] or sc.get("user") else []))
+        answers = set()
+        for f in frames:
+            s = 1 if f == "robot" else -1
+            key = {"leftmost": lambda o: -s * o["position"][1], "rightmost": lambda o: s * o["position"][1],
+                   "frontmost": lambda o: s * o["position"][0], "backmost": lambda o: -s * o["position"][0]}[rel]
+            srt = sorted(cs, key=key)
+            answers.add(srt[k - 1]["id"] if len(srt) >= k else None)
+        return answers.pop() if len(answers) == 1 else "defer"
+    if not an and len(af) == 1 and af[0]["relation"] in ("largest", "smallest", "tallest", "shortest"):
+        vol = lambda o: o["size"][0] * o["size"][1] * o["size"][2]  # noqa: E731
+        key = {"largest": lambda o: -vol(o), "smallest": vol, "tallest": lambda o: -o["size"][2],
+               "shortest": lambda o: o["size"][2]}[af[0]["relation"]]
+        return sorted(cs, key=key)[0]["id"]
+    if len(an) == 1 and not af and an[0]["relation"] in ("closest_to", "farthest_from"):
+        anc = [o for o in objs if _fits(o, an[0])]
+        if len(anc) != 1:
+            return None
+        d = lambda o: math.dist(o["position"][:2], anc[0]["position"][:2])  # noqa: E731
+        srt = sorted(cs, key=d, reverse=an[0]["relation"] == "farthest_from")
+        return srt[an[0].get("rank", 1) - 1]["id"]
+    if not an and not af:
+        return cs[0]["id"] if len(cs) == 1 else "defer"
+    return None
+
+
+def main() -> int:
+    n = bad = 0
+    for split in ("dev", "test"):
+        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
+            r = json.loads(line)
+            ps = r["expected"]["primitives"]
+            if "scene" not in r or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
+                    or ps[0].get("frame_conflict") or "count" in ps[0]["target"] or "ref" in ps[0]["target"]:
+                continue
+            want = expected_first(r)
+            if want is None:
+                continue
+            first = r["outcomes"][0]
+            if isinstance(first, list):
+                continue
+            n += 1
+            if first != want and not (want == "defer" and len(r["outcomes"]) == 1 and first == "defer"):
+                bad += 1
+                print(f"{r['id']}: {r['instruction']!r} label {first} recomputed {want}")
+    print(f"{n} items recomputed, {bad} differ")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
