@@ -396,3 +396,34 @@ def test_no_word_is_lost_on_any_corpus(name):
     assert not unexpected, f"{len(unexpected)} of {res.n} instructions lose words: " + json.dumps(unexpected)[:3000]
     fixed = known - failing
     assert not fixed, f"now passing, remove from KNOWN_LOST[{name!r}]: {sorted(fixed)}"
+
+
+def test_property_random_compositions_lose_no_word():
+    """Property (seeded): instructions composed at random from the constructs of issue 9
+    (verbs, ordinals and superlatives, colours, multi-word names, relations incl. negated
+    and comparative ones, cues, exclusions, a place clause) lose no content word with the
+    offline parser: each is represented or reported."""
+    import random
+    rng = random.Random(20261214)
+    verbs = ["pick up", "grab", "take", "lift", "fetch", "get"]
+    nouns = ["cup", "bowl", "mug", "block", "apple", "plate", "bottle", "moka pot", "cream cheese box",
+             "alphabet soup", "bbq sauce"]
+    colours = ["", "red ", "blue ", "green ", "yellow ", "black "]
+    ords = ["", "", "second ", "third ", "last ", "first ", "middle ", "leftmost ", "biggest ", "smaller "]
+    rels = ["", "", " next to the {c}{n}", " near the {c}{n}", " left of the {c}{n}", " behind the {c}{n}",
+            " closest to the {c}{n}", " that is not in the {c}{n}", " on the {c}{n}", " in front of the {c}{n}",
+            " bigger than the {c}{n}"]
+    cues = ["", "", " from my view", " from the robot's perspective", " from the camera view", " on my left",
+            " on your right"]
+    negs = ["", "", "", ", not the {k}one", ", except the {k}one"]
+    places = ["", "", " and put it in the {c}{n}", " and place it on the {c}{n}", " and set it to the left of the {c}{n}"]
+    bad = {}
+    for _ in range(300):
+        def f(s):
+            return s.format(c=rng.choice(colours), n=rng.choice(nouns), k=rng.choice(colours[1:]))
+        t = (f"{rng.choice(verbs)} the {rng.choice(ords)}{rng.choice(colours)}{rng.choice(nouns)}"
+             + f(rng.choice(rels)) + rng.choice(cues) + f(rng.choice(negs)) + f(rng.choice(places)))
+        rep = check(t, parse(t))
+        if not rep.ok:
+            bad[t] = rep.describe()
+    assert not bad, json.dumps(bad, indent=1)[:3000]

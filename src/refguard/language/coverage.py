@@ -39,7 +39,8 @@ occurrence of such a word needs k supplying constructs ("the red cup on the red 
 needs two red phrases, "the middle mug on the middle plate" two ``middle``; a
 ``{"ref": "held"}`` re-supplies the attributes of the object picked before it; a region
 such as ``back_left`` supplies both its words; a ``frame_conflict`` lets a side be restated
-once: "left of the bowl, my left, from your view").
+once: "left of the bowl, my left, from your view"; a side after a possessive cue word is
+not counted: "the leftmost cup on my left" states one side).
 
 Context rules (each in :func:`content_words` or :func:`check`): "next" is a relation only
 before "to"; "right next to", "farthest to the left", "the far left" take their meaning
@@ -673,7 +674,9 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
                     tkeys, tcls = word_keys(t, lex)
                     hits += [k for k in tkeys if supply.get(k, 0) > 0]
                     cls = tcls if hits else cls
-        if hits and _counted(cls, w):
+        restated = w in _COUNTED_SIDES and re.search(r"\b(?:my|your|ur|our|robot's|robots|camera's|user's)\s+$",
+                                                     instruction[max(0, s - 10):s].lower())
+        if hits and _counted(cls, w) and not restated:  # "the leftmost cup on my left" states one side
             counted = [k for k in hits if not k.startswith("w:") or cls == "color"]
             free = [k for k in counted if used[k] < supply[k]]
             if free:
