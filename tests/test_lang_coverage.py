@@ -267,6 +267,16 @@ def test_a_misspelling_is_not_a_different_short_word():
     assert not check(instr, _pick(instr, CUP)).ok
 
 
+def test_bad_input_names_the_field():
+    from refguard.errors import QueryError
+    with pytest.raises(QueryError, match="instruction"):
+        check(None, _pick("", CUP))  # type: ignore[arg-type]
+    with pytest.raises(QueryError, match="program"):
+        check("pick the cup", ["not", "a", "program"])  # type: ignore[arg-type]
+    with pytest.raises(QueryError, match=r"primitives\[0\]\.action"):
+        check("pick the cup", {"primitives": [{"action": "push", "target": {"category": "cup"}}]})
+
+
 def test_content_words_offsets():
     instr = "Could you grab the robot's Yellow-White mug?"
     words = content_words(instr)

@@ -66,6 +66,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any, Iterable, Mapping
 
+from ..errors import QueryError
 from .lexicon import Lexicon, load_lexicon
 from .query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, SUPERLATIVE, ObjectPhrase, Program, Span
 
@@ -638,8 +639,15 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
     """Check that every content word of ``instruction`` is represented by ``program`` (a
     :class:`Program` or its JSON) or inside one of its ``unparsed`` spans. See the module
     docstring for the rule; returns a :class:`CoverageReport`."""
+    if not isinstance(instruction, str):
+        raise QueryError("instruction", f"expected a string, got {type(instruction).__name__}")
     lex = lexicon or load_lexicon()
-    prog = program if isinstance(program, Program) else Program.from_json(dict(program))
+    if isinstance(program, Program):
+        prog = program
+    elif isinstance(program, Mapping):
+        prog = Program.from_json(dict(program))  # QueryError naming the bad field
+    else:
+        raise QueryError("program", f"expected a Program or its JSON object, got {type(program).__name__}")
     spans = _all_spans(prog)
     bad = check_spans(instruction, spans)
     if not prog.primitives:
