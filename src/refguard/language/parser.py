@@ -1817,7 +1817,12 @@ class OfflineParser:
             sp = Span(instruction[a:b], a, b)
             all_spans.append(sp)
             ci = clause_of.get(run[first].idx, -1)
-            targets = owner.get(ci, [])  # a clause of no primitive: top level only
+            targets = owner.get(ci, [])
+            if not targets and not (0 <= ci < len(clauses) and clauses[ci].unknown_verb):
+                # a describing clause that gave nothing ("..., with the chipped rim"): it belongs
+                # to the primitive before it (else the first); only an unknown action stays top level
+                before = [owner[k] for k in sorted(owner) if k < ci and owner[k]]
+                targets = before[-1][-1:] if before else [0]
             if len(targets) == 2 and clauses[ci].split_at is not None:
                 targets = targets[:1] if run[first].idx < clauses[ci].split_at else targets[1:]
             for k in targets:
