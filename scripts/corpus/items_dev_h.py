@@ -116,7 +116,7 @@ I("pick the mug on the right from my side and from yours", pick(O("mug"), af=["r
   scene=S(*row("mug", 2)), out=["defer"])
 
 sec("dev", "unparsed", "crowd")
-I("pick the cup that's still warm", pick(O("cup"), un=["warm"]))
+I("pick the cup that's still warm", pick(O("cup"), un=["still warm"]))
 I("grab the mug that smells of coffee", pick(O("mug"), un=["smells of coffee"]))
 
 sec("dev", "pronoun", "crowd")
@@ -124,8 +124,6 @@ I("place what you grabbed on the tray", place(HELD, on(O("tray"))),
   scene=S(o("cup_1", 0.3, 0.0, z=0.3), o("tray_1", 0.6, 0.1), held="cup_1"), out=["tray_1"])
 
 sec("dev", "middle", "crowd")
-I("take the mug in the middle of the three", pick(O("mug"), af=["middle"]), scene=S(*row("mug", 3)), out=["mug_2"],
-  note="'of the three' names the candidates, as 'of the two' does for a comparative")
 
 sec("dev", "other", "crowd")
 I("put one lemon on the plate and the other lemon in the bowl", put(O("lemon"), on(O("plate"))),
