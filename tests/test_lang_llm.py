@@ -113,7 +113,7 @@ def test_success_and_request_shape(server):
     assert req["headers"]["Authorization"] == "Bearer sk-test"
     body = req["body"]
     assert body["model"] == "test-model" and body["temperature"] == 0
-    assert body["messages"][0]["role"] == "system" and body["messages"][1]["content"].startswith("Pick the red")
+    assert body["messages"][0]["role"] == "system" and body["messages"][-1]["content"].startswith("Pick the red")
     assert body["response_format"]["type"] == "json_schema"
     assert body["response_format"]["json_schema"]["schema"] == PROGRAM_SCHEMA
 
@@ -477,3 +477,19 @@ def test_the_schema_expresses_every_offline_program():
         assert back.to_json() == prog.to_json(), instr
         n += 1
     assert n > 300
+
+
+def test_worked_examples_are_valid_programs_in_the_strict_form():
+    """The few-shot examples follow the schema, their spans match their instructions, they
+    lose no word, and each comes back unchanged through the reply path."""
+    from refguard.language.coverage import check
+    from refguard.language.llm import example_programs, request_body, strict_json
+    body = request_body(LLMConfig(base_url="http://127.0.0.1:9/v1"), "pick the cup")
+    msgs = body["messages"]
+    assert [m["role"] for m in msgs] == ["system"] + ["user", "assistant"] * len(example_programs()) + ["user"]
+    for ex in example_programs():
+        content = strict_json(ex)
+        validate_schema(content, PROGRAM_SCHEMA, "example")
+        assert check(ex.instruction, ex).ok, check(ex.instruction, ex).describe()
+        back = program_from_reply(ex.instruction, completion(json.dumps(content)))
+        assert back == ex

@@ -312,10 +312,46 @@ class LLMConfig:
                          timeout_s=t)
 
 
+def _span(instruction: str, text: str) -> Span:
+    k = instruction.index(text)
+    return Span(text, k, k + len(text))
+
+
+def example_programs() -> tuple[Program, ...]:
+    """The worked examples sent before each instruction (user / assistant message pairs):
+    an exclusion; a region destination, an unparsed span and a destination anchor; a
+    rank with contradictory cues."""
+    from .query import AnchorPhrase
+
+    out = []
+    t = "take the cup, not the red one"
+    out.append(Program(t, (PrimitiveQuery("pick", ObjectPhrase("cup", exclude=(ObjectPhrase(None, (("color", "red"),)),)),
+                                          constraints=("graspable",)),)))
+    t = "Please put the mug upside down on the left side of the table, then the pudding to its right"
+    up = _span(t, "upside down")
+    held = ObjectPhrase(ref="held")
+    out.append(Program(t, (
+        PrimitiveQuery("pick", ObjectPhrase("mug"), constraints=("graspable",)),
+        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase("table", region="left"), "on"),),
+                       constraints=("support",), unparsed=(up,)),
+        PrimitiveQuery("pick", ObjectPhrase("pudding"), constraints=("graspable",)),
+        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase(ref="destination"), "right_of"),),
+                       constraints=("placeable",))), None, (up,)))
+    t = "grab the second bowl from my left, from the robot's view"
+    out.append(Program(t, (PrimitiveQuery("pick", ObjectPhrase("bowl"), (), ("leftmost",), "unspecified",
+                                          ("graspable",), (2,), frame_conflict=("user", "robot")),)))
+    return tuple(out)
+
+
 def request_body(config: LLMConfig, instruction: str) -> dict[str, Any]:
-    """The chat-completions request for one instruction."""
+    """The chat-completions request for one instruction: the system prompt, the worked
+    examples (:func:`example_programs`, in the strict schema's form), then the instruction."""
+    shots = []
+    for ex in example_programs():
+        shots += [{"role": "user", "content": ex.instruction},
+                  {"role": "assistant", "content": json.dumps(strict_json(ex))}]
     return {"model": config.model,
-            "messages": [{"role": "system", "content": SYSTEM_PROMPT},
+            "messages": [{"role": "system", "content": SYSTEM_PROMPT}, *shots,
                          {"role": "user", "content": instruction}],
             "temperature": config.temperature,
             "max_tokens": config.max_tokens,
@@ -529,5 +565,5 @@ class LLMParser:
 
 
 __all__ = ["ATTRIBUTE_KEYS", "LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "locate_span",
-           "strict_json",
+           "strict_json", "example_programs",
            "program_from_reply", "request_body", "validate_schema"]
