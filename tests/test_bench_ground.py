@@ -204,3 +204,31 @@ def test_bench_ground_is_a_refguard_subcommand(capsys):
         refguard_main(["bench", "ground", "--help"])
     assert e.value.code == 0
     assert "--strategy" in capsys.readouterr().out
+
+
+def test_simple_scene_labels_agree_with_an_independent_recomputation():
+    """scripts/corpus/check_labels.py recomputes single-constraint picks from geometry alone;
+    it may differ only on the cases outside its scope (head-noun matches, place-step
+    deferrals), listed here by id."""
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "scripts" / "corpus" / "check_labels.py"
+    spec = importlib.util.spec_from_file_location("check_labels", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    out_of_scope = {"dev-multiword-005", "dev-relation-013", "dev-coordination-015", "test-multiword-009",
+                    "test-multiword-010", "test-coordination-008"}
+    checked = differ = 0
+    for r in SCENE_ROWS:
+        ps = r["expected"]["primitives"]
+        if not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] or ps[0].get("frame_conflict") \
+                or "count" in ps[0]["target"] or "ref" in ps[0]["target"] or isinstance(r["outcomes"][0], list):
+            continue
+        want = mod.expected_first(r)
+        if want is None:
+            continue
+        checked += 1
+        if r["outcomes"][0] != want:
+            differ += 1
+            assert r["id"] in out_of_scope, (r["id"], r["outcomes"][0], want)
+    assert checked >= 300 and differ <= len(out_of_scope)
