@@ -109,3 +109,14 @@ def test_project_errors_survive_pickling():
         e = pickle.loads(pickle.dumps(E("held", "'x' is not the id of any object")))
         assert type(e) is E and (e.field, e.reason) == ("held", "'x' is not the id of any object")
         assert str(e) == "held: 'x' is not the id of any object"
+
+
+def test_vocabularies_keep_their_json_strings():
+    from refguard.eval.agent_runner import ENGINES, Engine
+    from refguard.runtime.methods import Method, PostChange
+    from refguard.runtime.motion import FAILURE_CODES, FailureCode, Outcome
+    assert json.dumps([Method.HARD_AF_UPDATE, Engine.GROUNDING, PostChange.REGROUND]) == \
+        '["hard-af+update", "grounding", "reground"]'
+    assert ENGINES == ("grounding", "render", "scene", "sim") and "e-stop" in FAILURE_CODES
+    assert Outcome(False, FailureCode.TOO_WIDE).to_json()["reason"] == "too-wide"
+    assert {m.value for m in Method} == set(METHODS)

@@ -32,6 +32,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import replace
+from enum import StrEnum
 
 from ..errors import ConfigError
 from ..runtime.users import Intent
@@ -112,7 +113,16 @@ def hooks_of(ep: Episode, flags: dict):
     return Hooks(after_grounding=after_grounding, between_primitives=between)
 
 
-ENGINES = ("grounding", "render", "scene", "sim")
+class Engine(StrEnum):
+    """The engines: which environment the agent runs in (the JSON strings are the values)."""
+
+    GROUNDING = "grounding"  # SymbolicEnv, --fast
+    RENDER = "render"        # RenderedEnv
+    SCENE = "scene"          # SceneEnv
+    SIM = "sim"              # SimEnv
+
+
+ENGINES = tuple(e.value for e in Engine)
 
 
 def make_env(ep: Episode, engine: str, *, noise=None):

@@ -32,11 +32,11 @@ from dataclasses import dataclass, field
 from typing import Callable, Iterable, Sequence
 
 from ..errors import ConfigError
+from .agent_runner import ENGINES
 from .episodes import Episode, Outcome
 
 log = logging.getLogger(__name__)
 
-ENGINES = ("grounding", "render", "scene", "sim")
 BACKENDS = ("process", "ray")
 
 

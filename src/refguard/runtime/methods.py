@@ -26,10 +26,31 @@ name               grounding     loop
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import StrEnum
 
 from ..errors import ConfigError
 
-POST_CHANGE = ("verify", "reground", "none")
+class Method(StrEnum):
+    """The method names (the JSON strings are the values)."""
+
+    REFGUARD = "refguard"
+    HARD_AF = "hard-af"
+    HARD_AF_UPDATE = "hard-af+update"
+    LLM = "llm"
+    LLM_UPDATE = "llm+update"
+    LOCKED_BINDING = "locked-binding"
+    ORACLE = "oracle"
+
+
+class PostChange(StrEnum):
+    """What a method does between grounding and motion."""
+
+    VERIFY = "verify"
+    REGROUND = "reground"
+    NONE = "none"
+
+
+POST_CHANGE = tuple(p.value for p in PostChange)
 
 
 @dataclass(frozen=True)
@@ -84,6 +105,7 @@ METHODS: dict[str, MethodConfig] = {m.name: m for m in (
     MethodConfig("oracle", "refguard", post_change="none", oracle=True, interactive=False,
                  description="ground-truth referents"),
 )}
+assert set(METHODS) == {m.value for m in Method}
 
 
 def method(name: str) -> MethodConfig:

@@ -16,17 +16,37 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Protocol, runtime_checkable
 
 import numpy as np
 
 from ..scene import ObjectNode
 
-#: Failure codes an :class:`Outcome` may carry (``ok`` on success). Environments may add
-#: their own detail text, not new codes.
-FAILURE_CODES = ("nothing-grasped", "too-wide", "grasp-failed", "unreachable", "collision", "slipped",
-                 "not-holding", "already-holding", "blocked", "misplaced", "dropped", "infeasible", "missed",
-                 "e-stop", "sdk-error", "failed")
+class FailureCode(StrEnum):
+    """Why a motion failed (``Outcome.reason``; the JSON strings are the values).
+    Environments may add their own detail text, not new codes."""
+
+    NOTHING_GRASPED = "nothing-grasped"
+    TOO_WIDE = "too-wide"
+    GRASP_FAILED = "grasp-failed"
+    UNREACHABLE = "unreachable"
+    COLLISION = "collision"
+    SLIPPED = "slipped"
+    NOT_HOLDING = "not-holding"
+    ALREADY_HOLDING = "already-holding"
+    BLOCKED = "blocked"
+    MISPLACED = "misplaced"
+    DROPPED = "dropped"
+    INFEASIBLE = "infeasible"
+    MISSED = "missed"
+    E_STOP = "e-stop"
+    SDK_ERROR = "sdk-error"
+    FAILED = "failed"
+
+
+#: The failure codes as strings (``ok`` on success is not one).
+FAILURE_CODES = tuple(c.value for c in FailureCode)
 
 
 @dataclass(frozen=True)
