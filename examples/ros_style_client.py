@@ -9,7 +9,7 @@ for your subscriber, action client and operator interface; the service calls sta
 
     python examples/ros_style_client.py                # starts a local server itself
     refguard serve &                                   # or: make serve
-    python examples/ros_style_client.py --url http://127.0.0.1:8000
+    python examples/ros_style_client.py --url http://127.0.0.1:8000 --page   # answer at the page
 """
 
 from __future__ import annotations
@@ -62,8 +62,16 @@ def ask_person(question: dict) -> str:
     return reply
 
 
+def wait_for_page(client: Client, session) -> None:
+    """Leave the question to the person at the browser page: poll until someone answers."""
+    print(f"  robot asks: {session.question['text']}\n  answer it at {client.base_url}/?session={session.id}")
+    while session.status == "clarify":
+        time.sleep(0.5)
+        session.refresh()
+
+
 def spin(client: Client, instruction: str, camera: FakeCamera, robot: FakeRobot, *, rate_hz: float = 10.0,
-         max_cycles: int = 50) -> str:
+         max_cycles: int = 50, page: bool = False) -> str:
     """The node's loop; returns the final status."""
     session = client.session(camera.latest(), instruction)
     period = 1.0 / rate_hz
@@ -73,6 +81,8 @@ def spin(client: Client, instruction: str, camera: FakeCamera, robot: FakeRobot,
         if status == "execute":
             robot.execute(session.cleared[0])        # one primitive, then observe again
             session.push_scene(camera.latest(), executed=1)
+        elif status == "clarify" and page:
+            wait_for_page(client, session)
         elif status == "clarify":
             session.answer(ask_person(session.question))
         elif status == "reobserve":
@@ -89,6 +99,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--url", default=None, help="a running refguard serve (default: start one here)")
     ap.add_argument("--token", default=None)
+    ap.add_argument("--page", action="store_true", help="wait for a person to answer at the browser page")
     ap.add_argument("--instruction", default="pick the eggplant left of the can and put it in the bowl")
     args = ap.parse_args()
     server = None
@@ -103,7 +114,8 @@ def main() -> int:
         args.url = server.url
     try:
         camera = FakeCamera(SCENE)
-        status = spin(Client(args.url, token=args.token), args.instruction, camera, FakeRobot(camera))
+        status = spin(Client(args.url, token=args.token), args.instruction, camera, FakeRobot(camera),
+                      page=args.page)
     except (ConnectionError, ServiceError) as e:
         print(f"error: {e}")
         return 1

@@ -228,6 +228,9 @@ def test_session_loop_clarify_answer_execute_scene_done(client):
     ins = "pick the eggplant left of the can and put it in the bowl"
     s = client.session(EGG, ins)
     assert s.status == "clarify" and s.state["n_primitives"] == 2
+    listed = {x["id"]: x for x in client.request("GET", "/v1/sessions")["sessions"]}
+    assert listed[s.id]["status"] == "clarify" and listed[s.id]["instruction"] == ins
+    assert client.attach(s.id).question == s.question
     q = s.question
     assert q["primitive"] == 0 and q["reason"] == "frame-ambiguous"
     assert [o["value"] for o in q["options"]] == ["robot", "external"]
@@ -531,6 +534,7 @@ def test_every_route_is_known_to_these_tests():
     got = {(m, r.path) for r in app.routes for m in (getattr(r, "methods", None) or {"MOUNT"})
            if m not in ("HEAD", "OPTIONS")}
     want = {("GET", "/v1/health"), ("POST", "/v1/parse"), ("POST", "/v1/ground"), ("POST", "/v1/sessions"),
+            ("GET", "/v1/sessions"),
             ("GET", "/v1/sessions/{session_id}"), ("POST", "/v1/sessions/{session_id}/answer"),
             ("POST", "/v1/sessions/{session_id}/scene"), ("GET", "/v1/sessions/{session_id}/scene"),
             ("GET", "/v1/sessions/{session_id}/views/{camera}.png"), ("DELETE", "/v1/sessions/{session_id}"),

@@ -210,3 +210,38 @@ def test_api_docs_render_offline(browser, server):
         lambda d: d.execute_script("return document.querySelectorAll('.opblock').length") >= 10)
     srcs = browser.execute_script("return [...document.scripts].map(s => s.src).filter(Boolean)")
     assert srcs and all(s.startswith(server.url) for s in srcs)
+
+
+def test_page_answers_a_session_a_robot_started(browser, server):
+    """The robot (this test, through the client) opens a session; the page attaches to it
+    from the open-sessions list, the person clicks an option, the robot sees execute, acts,
+    pushes its next observation, and the page follows."""
+    import copy
+    import json
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.support import expected_conditions as EC
+    from selenium.webdriver.support.ui import Select, WebDriverWait
+    from refguard.client import Client
+    scene = json.loads((ROOT / "examples" / "scenes" / "eggplants_frames.json").read_text())
+    robot = Client(server.url)
+    session = robot.session(scene, "pick the eggplant left of the can and put it in the bowl")
+    assert session.status == "clarify"
+    wait = WebDriverWait(browser, 30)
+    browser.get(server.url + "/")
+    wait.until(lambda d: d.execute_script("return document.body.dataset.ready") == "1")
+    wait.until(lambda d: any(o.get_attribute("value") == session.id
+                             for o in d.find_elements(By.CSS_SELECTOR, "#session-select option")))
+    Select(browser.find_element(By.ID, "session-select")).select_by_value(session.id)
+    browser.find_element(By.ID, "attach-btn").click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "clarify"))
+    assert browser.find_element(By.ID, "instruction").get_attribute("value").startswith("pick the eggplant")
+    browser.find_elements(By.CSS_SELECTOR, "#options .option-btn")[0].click()
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "execute"))
+    session.refresh()
+    assert session.status == "execute" and session.cleared[0]["target"] == "eggplant_1"
+    session.push_scene(dict(copy.deepcopy(scene), held="eggplant_1"), executed=1)  # the robot picked
+    wait.until(lambda d: len(d.find_elements(By.CSS_SELECTOR, "#history li")) == 3)  # create, answer, scene
+    assert "place 2 of 2" in browser.find_element(By.ID, "reason").text
+    session.push_scene(scene, executed=1)
+    wait.until(EC.text_to_be_present_in_element((By.ID, "status"), "done"))
+    session.close()

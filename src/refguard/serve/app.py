@@ -7,6 +7,7 @@ Routes (JSON in and out; every error is ``{"error": "field: reason", "field", "r
 ``POST /v1/ground``                         ``{"scene", "instruction", "strategy"?, "policy"?}``
                                             -> ``refguard ground --json``
 ``POST /v1/sessions``                       ``{"scene", "instruction", ...}`` -> the session (201)
+``GET /v1/sessions``                        the open sessions (id, instruction, status)
 ``GET /v1/sessions/{id}``                   the session and its history
 ``POST /v1/sessions/{id}/answer``           ``{"reply": "the left one"}`` or ``{"option": 0}``
 ``POST /v1/sessions/{id}/scene``            ``{"scene", "executed": k}``: a new observation
@@ -232,6 +233,11 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
     async def create_session(request: Request):
         body = await read_json(request, config)
         return await run_in_threadpool(_create, body)
+
+    @app.get("/v1/sessions")
+    async def list_sessions():
+        """The open sessions, e.g. for the page to attach to one a robot started."""
+        return {"sessions": store.summaries()}
 
     @app.get("/v1/sessions/{session_id}")
     async def get_session(session_id: str):

@@ -233,3 +233,14 @@ class SessionStore:
         with self._lock:
             self._purge(self._clock())
             return list(self._sessions)
+
+    def summaries(self) -> list[dict[str, Any]]:
+        """``{"id", "instruction", "status", "events"}`` of every open session, oldest first."""
+        with self._lock:
+            self._purge(self._clock())
+            sessions = sorted(self._sessions.values(), key=lambda s: s.created)
+        out = []
+        for s in sessions:
+            with s.lock:
+                out.append({"id": s.id, "instruction": s.instruction, "status": s.status, "events": s.seq})
+        return out

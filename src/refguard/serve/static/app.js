@@ -91,6 +91,7 @@ function focusContract(v) {
 
 async function render(v) {
   state.session = v;
+  startPolling();
   const st = $("status");
   st.textContent = v.status; st.dataset.status = v.status;
   const f = focusContract(v);
@@ -216,6 +217,48 @@ function drawTopDown(scene, belief, chosen) {
   box.append(svg);
 }
 
+// -- sessions another process (a robot) drives ---------------------------------------------
+let pollTimer = null;
+
+function startPolling() {
+  if (pollTimer) return;
+  pollTimer = setInterval(async () => {
+    if (!state.session || document.hidden) return;
+    try {
+      const v = await api("GET", "/v1/sessions/" + encodeURIComponent(state.session.id));
+      if (v.events !== state.session.events) {   // the robot pushed a scene or someone answered
+        state.scene = await api("GET", "/v1/sessions/" + encodeURIComponent(v.id) + "/scene");
+        await render(v);
+      }
+    } catch (e) { clearInterval(pollTimer); pollTimer = null; showError(e.message); }
+  }, 1500);
+}
+
+let lastSessions = "";
+async function refreshSessions() {
+  try {
+    const list = (await api("GET", "/v1/sessions")).sessions;
+    const key = JSON.stringify(list);
+    if (key === lastSessions) return;   // do not rebuild (and close) an open dropdown for nothing
+    lastSessions = key;
+    const sel = $("session-select"); const keep = sel.value; sel.innerHTML = "";
+    if (!list.length) sel.append(el("option", { value: "", text: "(no open sessions)" }));
+    for (const s of list) sel.append(el("option", { value: s.id, text: `${s.status}: ${s.instruction}` }));
+    if (keep) sel.value = keep;
+  } catch (e) { /* the list is a convenience */ }
+}
+
+async function attach(id) {
+  showError("");
+  if (!id) return;
+  try {
+    const v = await api("GET", "/v1/sessions/" + encodeURIComponent(id));
+    state.scene = await api("GET", "/v1/sessions/" + encodeURIComponent(id) + "/scene");
+    $("instruction").value = v.instruction;
+    await render(v);
+  } catch (e) { showError(e.message); }
+}
+
 // -- simulated episodes (server-sent events) ------------------------------------------------
 let simSource = null;
 
@@ -280,8 +323,12 @@ async function init() {
     state.health = await api("GET", "/v1/health");
     $("health").textContent = `refguard ${state.health.version}` + (state.health.views ? "" : " (no camera views: Pillow missing)");
     $("sim-box").hidden = !state.health.sim;
+    $("attach-btn").addEventListener("click", () => attach($("session-select").value));
+    await refreshSessions();
+    setInterval(refreshSessions, 5000);
     $("sim-btn").addEventListener("click", startEpisode);
     await loadExamples();
+    if (params.get("session")) await attach(params.get("session"));
   } catch (e) { showError(e.message); }
   document.body.dataset.ready = "1";
 }
