@@ -161,9 +161,12 @@ rank} is the previous place primitive's destination: "put the mug on the plate a
 right" -> ..., pick pudding, place {"ref": "held"} right_of {"ref": "destination"}.
 - a place primitive's first anchor is the destination ("put X on the plate" -> plate, relation on). As a \
 source or destination a region is an anchor with relation "on" ("pick the bowl from the table center").
-- "pick X and put it in Y" -> pick X, then place {"ref": "held"} in Y. "put X in Y" (X not held) -> pick X, \
-place {"ref": "held"} in Y. Coordination is expanded: "put the soup and the cream cheese in the basket" -> \
-pick soup, place in basket, pick cream cheese, place in basket.
+- "pick X and put it in Y" -> pick X, then place {"ref": "held"} in Y. "put X in Y" with a plain X -> one \
+place primitive with target X. When X carries its own qualifiers (a relation, an anchor-free constraint, a \
+source "from the bowl", a count) -> pick X with them, then place {"ref": "held"} in Y ("put all the red \
+blocks in the bowl", "put the leftmost cup on the tray", "move the apple from the bowl to the plate"). \
+Coordination is expanded: "put the soup and the cream cheese in the basket" -> place soup in basket, place \
+cream cheese in basket.
 - verbs: pick / lift / grab / take / get / fetch / bring / hand me / pick up -> pick; put / place / set / \
 drop / move / slide / stack -> place. "go to the red block and pick it up" -> one pick of the red block.
 - anchor_free: {"relation", "rank"} with relation leftmost, rightmost, frontmost, backmost, middle, center, \
@@ -320,7 +323,9 @@ def _span(instruction: str, text: str) -> Span:
 def example_programs() -> tuple[Program, ...]:
     """The worked examples sent before each instruction (user / assistant message pairs):
     an exclusion; a region destination, an unparsed span and a destination anchor; a
-    rank with contradictory cues."""
+    plural pick and a held-object place; a rank with contradictory cues. They equal the
+    offline parser's programs for these instructions (checked when written, not by a test,
+    so the parser may change its conventions freely)."""
     from .query import AnchorPhrase
 
     out = []
@@ -331,12 +336,14 @@ def example_programs() -> tuple[Program, ...]:
     up = _span(t, "upside down")
     held = ObjectPhrase(ref="held")
     out.append(Program(t, (
-        PrimitiveQuery("pick", ObjectPhrase("mug"), constraints=("graspable",)),
-        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase("table", region="left"), "on"),),
+        PrimitiveQuery("place", ObjectPhrase("mug"), (AnchorPhrase(ObjectPhrase("table", region="left"), "on"),),
                        constraints=("support",), unparsed=(up,)),
-        PrimitiveQuery("pick", ObjectPhrase("pudding"), constraints=("graspable",)),
-        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase(ref="destination"), "right_of"),),
+        PrimitiveQuery("place", ObjectPhrase("pudding"), (AnchorPhrase(ObjectPhrase(ref="destination"), "right_of"),),
                        constraints=("placeable",))), None, (up,)))
+    t = "pick up all the red blocks and put them in the bowl"
+    out.append(Program(t, (
+        PrimitiveQuery("pick", ObjectPhrase("block", (("color", "red"),), count="all"), constraints=("graspable",)),
+        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase("bowl"), "in"),), constraints=("containment",)))))
     t = "grab the second bowl from my left, from the robot's view"
     out.append(Program(t, (PrimitiveQuery("pick", ObjectPhrase("bowl"), (), ("leftmost",), "unspecified",
                                           ("graspable",), (2,), frame_conflict=("user", "robot")),)))
