@@ -361,6 +361,7 @@ for _poss, _frame in (("my/our", "user"), ("the+user+'s/the+human+'s/user+'s/hum
                      (f"seen from/through {_poss} {_VIEW}", _frame),
                      (f"looking from {_poss} {_VIEW}", _frame)]
 CUE_PATTERNS += [
+    ("from yours", "robot"), ("from your side", "robot"), ("from mine", "user"), ("as seen from yours", "robot"),
     ("using/with/by your left and right", "robot"), ("using/with/by my left and right", "user"),
     ("using/with/by the robot+'s left and right", "robot"), ("your left and right", "robot"),
     ("from where i/we am/are/was/is standing/sitting/looking", "user"),

@@ -106,7 +106,7 @@ CUE, REL, SEQ, VERB, PRON = "cue", "rel", "seq", "verb", "pron"
 FILLER, MARKER, PARTICLE = "filler", "marker", "particle"
 DET, ADJ, AF, NOUN, ONE, OF, WITH, AND = "det", "adj", "af", "noun", "one", "of", "with", "and"
 PUNCT, ME, NUM, ORD, WORD, THAT, STOP, SHADE = "punct", "me", "num", "ord", "word", "that", "stop", "shade"
-POSS, ITS, UNREP = "poss", "its", "unrep"
+POSS, ITS, UNREP, REGION = "poss", "its", "unrep", "region"
 
 _MODIFIER_KINDS = (DET, ADJ, NUM, ORD, SHADE)
 #: Past forms of the action verbs (filled when the tables are built).
@@ -262,6 +262,11 @@ def _tables() -> _Tables:
         if key and key not in phrases:
             phrases[key] = tok
 
+    for fb in ("front", "back", "rear", "near", "far"):
+        for lr in ("left", "right"):
+            region = f"{'back' if fb in ('back', 'rear', 'far') else 'front'}_{lr}"
+            add((fb, lr), Token(REGION, f"{fb} {lr}", region))
+            add((lr, fb), Token(REGION, f"{lr} {fb}", region))
     for pattern, cue in V.CUE_PATTERNS:
         for words, _ in V.expand(pattern):
             add(words, Token(CUE, " ".join(words), cue))
@@ -513,7 +518,8 @@ def tag(words: list[str], tables: _Tables | None = None,
                 if cand.kind == AF and i + L < n and (
                         _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS
                         or (words[i + L] in _DIR_WORDS and i + L + 1 < n
-                            and (words[i + L + 1] in _REGION_NOUNS or _noun_like(words[i + L + 1], t)))):
+                            and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
+                                 or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
                 hit = (cand, L)
                 break
@@ -691,7 +697,7 @@ class _Clause:
         return " ".join(t.text for t in self.toks if t.kind != PUNCT)
 
 
-_NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON)
+_NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON, REGION)
 #: A relation to the speaker ("closest to me") is an anchor-free constraint in the user frame.
 _SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
                    "in_front_of": "frontmost", "farthest_from": "backmost"}
@@ -915,6 +921,9 @@ class _Chunker:
                 head_known = False  # "toy car", "coffee machine": the noun words are the name
                 head_toks.append(tok)
                 self.i += 1
+            elif k == REGION and not head_toks:
+                pos_toks.append(tok)  # "the front left corner", "the back right burner"
+                self.i += 1
             elif k == FILLER and not head_toks and np.det:
                 self.i += 1  # "the, um, third mug"
             elif k == UNREP and not head_toks:
@@ -927,7 +936,8 @@ class _Chunker:
             elif k == OF:
                 nxt = self.peek(1)
                 if head_toks and head_toks[-1].text in _REGION_NOUNS and allow_of \
-                        and _region_name([t.text for t in pos_toks]) is not None:
+                        and (_region_name([t.text for t in pos_toks]) is not None
+                             or any(t.kind == REGION for t in pos_toks)):
                     save = self.i
                     self.i += 1
                     parent = self.np(allow_of=False)
@@ -936,7 +946,8 @@ class _Chunker:
                     else:
                         self.i = save
                     break
-                if not head_toks and (np.af or np.rank is not None or np.sup) and not np.one:
+                if not head_toks and (np.af or np.rank is not None or np.sup
+                                      or any(t.kind == REGION for t in pos_toks)) and not np.one:
                     self.i += 1  # "the second of the cups", "the biggest of the bowls"
                     partitive = True
                     continue
@@ -1020,6 +1031,10 @@ class _Chunker:
             np.idx += [t.idx for t in head_toks if t.idx >= 0]
             self._part(np, pos_toks)
             self._table_region(np, pos_toks, head_toks)
+        reg = next((t for t in pos_toks if t.kind == REGION), None)
+        if reg is not None and np.head is None and not np.one:
+            np.head, np.region = "table", reg.value  # "at the back left": a table region
+            np.idx.append(reg.idx)
         if number is not None:
             if np.plural and (np.head is not None or np.one):
                 np.count = number[0] if number[0] >= 2 and not partitive else None
@@ -1070,7 +1085,7 @@ class _Chunker:
             np.rank_idx.append(tok.idx)
 
     def _part_words(self, pos_toks: list[Token]) -> bool:
-        return any(t.text in _PART_POSITIONS for t in pos_toks)
+        return any(t.text in _PART_POSITIONS or t.kind == REGION for t in pos_toks)
 
     def _part(self, np: _NP, pos_toks: list[Token]) -> None:
         """A head that is a part noun: position words before it join the part name and
@@ -1078,7 +1093,7 @@ class _Chunker:
         last = np.head.split()[-1] if np.head else None
         if last not in V.PART_NOUNS:
             return
-        pos = [t for t in pos_toks if t.text in _PART_POSITIONS]
+        pos = [t for t in pos_toks if t.text in _PART_POSITIONS or t.kind == REGION]
         if not pos and np.part_of is None:
             return
         for t in pos:
@@ -1095,8 +1110,8 @@ class _Chunker:
         of the table": a table region phrase (category ``table``). "corner" without both a
         side and an end stays unrepresented ("the back corner" -> region back, "corner"
         reported)."""
-        words = [t.text for t in pos_toks]
-        region = _region_name(words)
+        words = [t.text for t in pos_toks if t.kind != REGION]
+        region = next((t.value for t in pos_toks if t.kind == REGION), None) or _region_name(words)
         last = head_toks[-1].text if head_toks else None
         if region is None or len(head_toks) != 1:
             return
@@ -1542,7 +1557,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             flush("runon")
         if tok.kind == VERB:
             has_verb = True
-        elif has_verb and tok.kind in (NOUN, WORD, PRON, ONE, THAT):
+        elif has_verb and tok.kind in (NOUN, WORD, PRON, ONE, THAT, ADJ):
             content_after_verb = True
         if tok.kind == REL and (has_verb or content_after_verb):
             seen_rel = True
@@ -1556,11 +1571,14 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
 
 
 def _relation_after_np(toks: list[Token], k: int) -> bool:
-    """Does the noun phrase starting at ``toks[k]`` run into a relation phrase?"""
+    """Does the noun phrase starting at ``toks[k]`` run into a relation phrase (or end
+    the clause as an ellipsis: "... and the apple too")?"""
     while k < len(toks) and toks[k].kind in (DET, ADJ, NOUN, WORD, ONE, NUM, SHADE, ORD, THAT) or (
             k + 1 < len(toks) and toks[k].kind == AND and toks[k - 1].kind == ADJ and toks[k + 1].kind == ADJ) or (
             k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
         k += 1
+    if k < len(toks) and toks[k].kind == FILLER and toks[k].text in ("too", "as well", "also"):
+        return True
     while k < len(toks) and (toks[k].kind in (MARKER, FILLER) or toks[k].text == ","):
         k += 1
     return k < len(toks) and toks[k].kind in (REL, AF, ITS)
