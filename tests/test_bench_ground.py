@@ -232,3 +232,29 @@ def test_simple_scene_labels_agree_with_an_independent_recomputation():
             differ += 1
             assert r["id"] in out_of_scope, (r["id"], r["outcomes"][0], want)
     assert checked >= 300 and differ <= len(out_of_scope)
+
+
+def test_bad_corpus_files_name_the_line_and_field(tmp_path):
+    from refguard.errors import QueryError
+    (tmp_path / "test.jsonl").write_text("")
+    (tmp_path / "dev.jsonl").write_text('{"id": "a", "split": "dev", "instruction": "pick the cup"}\n')
+    with pytest.raises(QueryError, match=r"dev.jsonl:1.class"):
+        load_corpus(directory=tmp_path)
+    row = {"id": "a", "split": "test", "class": "plain", "source": "crowd", "instruction": "x", "expected": {}}
+    (tmp_path / "dev.jsonl").write_text(json.dumps(row) + "\n")
+    with pytest.raises(QueryError, match=r"dev.jsonl:a.split"):
+        load_corpus(directory=tmp_path)
+    row.update(split="dev", scene=ROWS[0].get("scene") or SCENE_ROWS[0]["scene"], outcomes=[])
+    (tmp_path / "dev.jsonl").write_text(json.dumps(row) + "\n")
+    with pytest.raises(ConfigError, match=r"a.outcomes"):
+        run_ground_bench(directory=str(tmp_path))
+
+
+def test_step_counts():
+    from refguard.bench.ground_bench import step_counts
+    ok = [("pick", "a", "execute", ""), ("place", "p", "execute", "")]
+    assert step_counts(["a", "p"], ok) == (2, 0)
+    assert step_counts(["a", "q"], ok) == (2, 1)
+    assert step_counts(["a", "defer"], ok) == (2, 1)
+    assert step_counts(["a", "p"], ok[:1] + [("place", None, "clarify", "")]) == (1, 0)
+    assert step_counts(["a"], ok) == (2, 1)

@@ -27,7 +27,8 @@ pick step).
 - else ``F`` (incomplete): everything executed correctly but fewer steps than expected
   (the program dropped a part of the task).
 
-**Rates** (:class:`~refguard.eval.metrics.Rate`, num/den): with S = items whose outcomes
+**Rates** (:class:`~refguard.eval.metrics.Rate`, num/den; ``step_ISR`` = wrong executed
+primitives / executed primitives, the per-primitive view, in the JSON): with S = items whose outcomes
 hold no ``"defer"`` (solvable) and H = the others: CE = C / |S|; ISR = I / (C + I) over all
 items (wrong executions among executions); DR = D / |S| (deferrals where an execution was
 expected); CDR = CD / |H| (correct deferrals on items whose expected outcome is defer);
@@ -70,6 +71,11 @@ class GroundBenchItem:
     @property
     def expects_defer(self) -> bool:
         return bool(self.expected) and self.expected[-1] == "defer"
+
+    @property
+    def step_counts(self) -> tuple[int, int]:
+        """(executed steps, wrong executed steps) of this item."""
+        return step_counts(self.expected, self.steps)
 
     def to_json(self) -> dict[str, Any]:
         return {"id": self.id, "split": self.split, "class": self.cls, "instruction": self.instruction,
@@ -117,6 +123,21 @@ def classify(expected: Sequence[Any], steps: Sequence[tuple]) -> str:
     if len(steps) < len(expected):
         return "CD" if expected[len(steps)] == "defer" else "F"
     return "C"
+
+
+def step_counts(expected: Sequence[Any], steps: Sequence[tuple]) -> tuple[int, int]:
+    """(executed steps, wrong executed steps): the per-primitive view of one item. A step is
+    wrong when its referent is not an expected one, it should have deferred, or it lies
+    beyond the expected steps."""
+    executed = wrong = 0
+    for k, st in enumerate(steps):
+        if st[1] is None:
+            break
+        executed += 1
+        want = expected[k] if k < len(expected) else "defer"
+        if want == "defer" or st[1] not in (set(want) if isinstance(want, list) else {want}):
+            wrong += 1
+    return executed, wrong
 
 
 def ground_item(row: dict[str, Any], *, parser: str = "offline", strategy: str = "refguard") -> GroundBenchItem:
@@ -167,12 +188,22 @@ class GroundSummary:
     solvable: int
     defer_items: int
     errors: int
+    #: executed primitives (steps) over all items, and the wrong ones among them
+    steps_executed: int = 0
+    steps_wrong: int = 0
 
     @staticmethod
     def of(items: Sequence[GroundBenchItem]) -> "GroundSummary":
         counts = {k: sum(i.outcome == k for i in items) for k in OUTCOME_CLASSES}
         h = sum(i.expects_defer for i in items)
-        return GroundSummary(len(items), counts, len(items) - h, h, sum(i.error is not None for i in items))
+        sc = [i.step_counts for i in items]
+        return GroundSummary(len(items), counts, len(items) - h, h, sum(i.error is not None for i in items),
+                             sum(e for e, _ in sc), sum(w for _, w in sc))
+
+    @property
+    def step_isr(self) -> Rate:
+        """Wrong executed primitives / executed primitives (the per-primitive view)."""
+        return Rate(self.steps_wrong, self.steps_executed)
 
     @property
     def ce(self) -> Rate:
@@ -197,7 +228,7 @@ class GroundSummary:
     def to_json(self) -> dict[str, Any]:
         return {"n": self.n, "solvable": self.solvable, "defer_items": self.defer_items, "counts": dict(self.counts),
                 "CE": self.ce.to_json(), "ISR": self.isr.to_json(), "DR": self.dr.to_json(),
-                "CDR": self.cdr.to_json(), "errors": self.error_rate.to_json()}
+                "CDR": self.cdr.to_json(), "errors": self.error_rate.to_json(), "step_ISR": self.step_isr.to_json()}
 
 
 @dataclass(frozen=True)
