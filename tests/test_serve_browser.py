@@ -164,6 +164,9 @@ def test_page_simulated_episode(browser, server):
     wait.until(EC.text_to_be_present_in_element((By.ID, "sim-status"), "finished"))
     types = [li.get_attribute("data-type") for li in browser.find_elements(By.CSS_SELECTOR, "#sim-events li")]
     assert "answer" in types and "execution" in types and types[-1] == "end"
+    # the last grounding's top hypotheses, as for a session
+    assert "execute" in browser.find_element(By.ID, "primitives").text
+    assert len(browser.find_elements(By.CSS_SELECTOR, "#primitives table tr")) >= 2
     wait.until(lambda d: d.execute_script(
         "const i = document.querySelector('#views img'); return !!i && i.complete && i.naturalWidth > 0"))
 

@@ -281,6 +281,9 @@ async function startEpisode() {
     if (type === "execution" && d.outcome) text += `: ${d.outcome.ok ? "ok" : "failed"} ${d.outcome.acted_on || ""}`;
     if (type === "outcome" && d.primitive) text += `: ${d.primitive.action} ${d.primitive.outcome} (${d.primitive.detail || d.primitive.reason})`;
     $("sim-events").append(el("li", { text, "data-type": type }));
+    if (type === "contract" && d.contract && d.contract.hypotheses) {   // the top hypotheses, as for a session
+      renderPrimitives({ step: d.step || 0, status: "", result: { primitives: [d.contract], error: null } });
+    }
     if (d.frames && d.frames.length) {
       const box = $("views"); box.innerHTML = "";
       for (const f of d.frames) box.append(el("img", { src: f + authQuery(), alt: "episode view" }));
