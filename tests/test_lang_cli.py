@@ -136,7 +136,8 @@ def test_readable_view_shows_new_constructs_and_unparsed_spans():
                   "  unparsed: 'zz' (0-2)"):
         assert piece in out, (piece, out)
     assert out.count("'upside down'") == 1  # a primitive's span is not listed again
-    other = PrimitiveQuery("pick", ObjectPhrase("cup", other=True), (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),))
+    other = PrimitiveQuery("pick", ObjectPhrase("cup", other=True),
+                           (AnchorPhrase(ObjectPhrase("table", region="back_left"), "on"),))
     assert "other cup" in format_program(Program("x", (other,))) and "table region back left" in format_program(
         Program("x", (other,)))
 
@@ -145,7 +146,8 @@ def test_readable_view_names_words_the_program_drops():
     from refguard.language.query import ObjectPhrase, PrimitiveQuery, Program
 
     instr = "take the cup, not the red one"
-    prog = Program(instr, (PrimitiveQuery("pick", ObjectPhrase("cup", (("color", "red"),)), constraints=("graspable",)),))
+    red_cup = PrimitiveQuery("pick", ObjectPhrase("cup", (("color", "red"),)), constraints=("graspable",))
+    prog = Program(instr, (red_cup,))
     out = format_program(prog)
     assert "coverage: not represented and not reported: 'not' (14-17)" in out
     assert "coverage" not in format_program(prog, coverage=False)

@@ -79,8 +79,9 @@ def test_side_words_are_counted():
     instr = "put the middle mug on the middle plate"
     def place(af_target, af_dest):
         return Program(instr, (PrimitiveQuery("pick", ObjectPhrase("mug"), (), af_target, constraints=("graspable",)),
-                               PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
-                                              af_dest, constraints=("support",))))
+                               PrimitiveQuery("place", ObjectPhrase(ref="held"),
+                                              (AnchorPhrase(ObjectPhrase("plate"), "on"),), af_dest,
+                                              constraints=("support",))))
     assert check(instr, place(("middle",), ("middle",))).ok
     assert [(w, s) for w, s, _ in check(instr, place(("middle",), ())).lost] == [("middle", 26)]
     instr = "move the mug to the back left corner of the table"
@@ -218,7 +219,8 @@ def test_error_programs_need_no_words_and_json_input_works():
     assert check("the cup", Program("the cup", (), "no action verb found")).ok
     instr = "pick the cup"
     assert check(instr, _pick(instr, CUP).to_json()).ok
-    assert not check(instr, Program(instr, (PrimitiveQuery("pick", ObjectPhrase("mug"), constraints=("graspable",)),))).ok
+    mug = PrimitiveQuery("pick", ObjectPhrase("mug"), constraints=("graspable",))
+    assert not check(instr, Program(instr, (mug,))).ok
 
 
 @pytest.mark.parametrize("instr, prog", [
@@ -426,7 +428,8 @@ def test_property_random_compositions_lose_no_word():
     cues = ["", "", " from my view", " from the robot's perspective", " from the camera view", " on my left",
             " on your right"]
     negs = ["", "", "", ", not the {k}one", ", except the {k}one"]
-    places = ["", "", " and put it in the {c}{n}", " and place it on the {c}{n}", " and set it to the left of the {c}{n}"]
+    places = ["", "", " and put it in the {c}{n}", " and place it on the {c}{n}",
+              " and set it to the left of the {c}{n}"]
     bad = {}
     for _ in range(300):
         def f(s):

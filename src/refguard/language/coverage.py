@@ -81,11 +81,13 @@ FILLER_PHRASES = (
     r"would you be so kind (?:as )?to", r"be so kind (?:as to|and|to)",
     r"i(?:'d| would) (?:like|love) (?:for )?you to", r"i (?:need|want) (?:you|the robot) to",
     r"(?:i(?:'d| would) )?appreciate it if you(?: could)?", r"i(?:'d| would) like to",
-    r"you (?:should|need to|must|can|could|will|have to)", r"thank you", r"for me", r"for us", r"for (?:you|u)(?=\s*[.!?]*\s*$)",
+    r"you (?:should|need to|must|can|could|will|have to)", r"thank you", r"for me", r"for us",
+    r"for (?:you|u)(?=\s*[.!?]*\s*$)",
     r"real quick", r"right (?:now|away)", r"at once", r"as well", r"if (?:you can|you could|possibly|possible)",
     r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
     r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
-    r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)", r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
+    r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)",
+    r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
     r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"looking at it",
     r"after (?:that|this)", r"once (?:that is|that's|you are|you're) done", r"when (?:that is|that's) done",
 )
@@ -188,7 +190,8 @@ _add("number counting counted", "anyaf", "anycount")
 _add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
-_PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come head "
+_PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
+               "head "
                "remove raise hold give pass go find choose select")
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go")

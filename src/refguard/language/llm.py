@@ -330,7 +330,8 @@ def example_programs() -> tuple[Program, ...]:
 
     out = []
     t = "take the cup, not the red one"
-    out.append(Program(t, (PrimitiveQuery("pick", ObjectPhrase("cup", exclude=(ObjectPhrase(None, (("color", "red"),)),)),
+    not_red = ObjectPhrase(None, (("color", "red"),))
+    out.append(Program(t, (PrimitiveQuery("pick", ObjectPhrase("cup", exclude=(not_red,)),
                                           constraints=("graspable",)),)))
     t = "Please put the mug upside down on the left side of the table, then the pudding to its right"
     up = _span(t, "upside down")

@@ -51,7 +51,7 @@ import unicodedata
 from ..errors import ConfigError
 from .lexicon import load_lexicon
 from .query import (AnchorFreeAnswer, AnchorPhrase, Answer, AttributeAnswer, ExcludeAnswer, FrameAnswer,
-                    ObjectPhrase, OptionAnswer, Program, RejectAnswer, RelationAnswer, UnclearAnswer)
+                    OptionAnswer, Program, RejectAnswer, RelationAnswer, UnclearAnswer)
 
 _REJECT_WORDS = {"neither", "none", "nevermind", "cancel", "abort", "stop", "nothing", "quit", "nope", "nah",
                  "noone", "halt"}
