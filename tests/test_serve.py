@@ -547,3 +547,12 @@ def test_every_route_is_known_to_these_tests():
     assert got <= want, sorted(got - want)
     assert {p for p in want if p[0] != "MOUNT" and "docs" not in p[1]} - got <= {
         p for p in want if "/sim/" in p[1]}  # the sim routes need the runtime to import
+
+
+def test_client_reconnects_after_the_servers_idle_timeout():
+    with ThreadedServer(ServeConfig(port=0), keep_alive_s=0.3) as srv:
+        c = Client(srv.url)
+        assert c.health()["status"] == "ok"
+        time.sleep(0.8)  # the server closed the idle keep-alive connection
+        assert c.ground(EGG, "pick the can")["primitives"][0]["target"] == "can_1"
+        c.close()

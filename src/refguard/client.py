@@ -91,8 +91,8 @@ class Client:
             self._local.conn = None
 
     def request_raw(self, method: str, path: str, body: Any = None) -> tuple[int, bytes, str]:
-        """One request; returns (status, body bytes, content type). Retries once on a
-        connection the server closed (keep-alive timeout)."""
+        """One request; returns (status, body bytes, content type). Retries once when a
+        kept-alive connection turns out closed by the server (its idle timeout)."""
         data = None if body is None else json.dumps(body).encode("utf-8")
         headers = {"Accept": "application/json"}
         if data is not None:
@@ -100,6 +100,7 @@ class Client:
         if self.token:
             headers["Authorization"] = f"Bearer {self.token}"
         for attempt in (0, 1):
+            reused = getattr(self._local, "conn", None) is not None
             conn = self._conn()
             try:
                 conn.request(method, self._prefix + path, body=data, headers=headers)
@@ -111,7 +112,9 @@ class Client:
             except (http.client.RemoteDisconnected, BrokenPipeError, ConnectionResetError,
                     http.client.CannotSendRequest, http.client.ResponseNotReady):
                 self.close()
-                if attempt:
+                # only a kept-alive connection the server closed while idle is retried (once);
+                # a fresh connection that fails is reported, so a POST is never sent twice
+                if attempt or not reused:
                     raise ConnectionError(f"{self.base_url}: the connection was closed") from None
             except OSError as e:
                 self.close()

@@ -392,7 +392,8 @@ class ThreadedServer:
     ThreadedServer(config) as srv: Client(srv.url)...``; leaving the block shuts it down
     the same way SIGTERM does (requests in flight finish)."""
 
-    def __init__(self, config: ServeConfig = ServeConfig(), *, log_level: str = "warning"):
+    def __init__(self, config: ServeConfig = ServeConfig(), *, log_level: str = "warning",
+                 keep_alive_s: float = 5.0):
         import uvicorn
         if config.port == 0:
             from dataclasses import replace
@@ -401,7 +402,8 @@ class ThreadedServer:
         self.url = f"http://{config.host}:{config.port}"
         self.app = create_app(config)
         ucfg = uvicorn.Config(self.app, host=config.host, port=config.port, log_level=log_level,
-                              timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False)
+                              timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False,
+                              timeout_keep_alive=keep_alive_s)
         self.server = _server(self.app, ucfg)
         self._thread = None
 
