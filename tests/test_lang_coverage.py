@@ -119,6 +119,10 @@ def test_bad_spans_are_reported():
     assert not rep.ok and "differs" in rep.bad_spans[0][3]
     rep = check(instr, Program(instr, (place,), None, (Span("x", 30, 99),)))
     assert not rep.ok and "outside" in rep.bad_spans[0][3]
+    from dataclasses import replace
+    sp = _span(instr, "upside down")
+    rep = check(instr, Program(instr, (replace(place, unparsed=(sp,)),)))  # not in the program's union
+    assert not rep.ok and "missing from the program's unparsed" in rep.bad_spans[0][3]
 
 
 @pytest.mark.parametrize("instr", [

@@ -51,8 +51,9 @@ after a giving verb ("hand me") is the action, else the user's viewpoint; "as I 
 and "from where I stand" state the user cue; "on top of" is ``on``; "last ... from the
 left" accepts the opposite extreme.
 
-Spans are checked too: a span whose ``text`` is not ``instruction[start:end]`` or whose
-offsets fall outside the instruction is reported in ``bad_spans``.
+Spans are checked too: a span whose ``text`` is not ``instruction[start:end]``, whose
+offsets fall outside the instruction, or that a primitive carries but the program-level
+``unparsed`` (the union) lacks, is reported in ``bad_spans``.
 
 API: :func:`check` (one instruction) and :func:`check_corpus` / :class:`CorpusCoverage`
 (many; used by tests and ``refguard bench parse``).
@@ -653,6 +654,12 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
         raise QueryError("program", f"expected a Program or its JSON object, got {type(program).__name__}")
     spans = _all_spans(prog)
     bad = check_spans(instruction, spans)
+    top = set(prog.unparsed)
+    for k, p in enumerate(prog.primitives):
+        for sp in p.unparsed:
+            if sp not in top:
+                bad.append((sp.text, sp.start, sp.end,
+                            f"span of primitive {k} is missing from the program's unparsed (their union)"))
     if not prog.primitives:
         return CoverageReport(instruction, (), tuple(bad), tuple(content_words(instruction)), (), error=True)
     supply = program_keys(prog, lex)
