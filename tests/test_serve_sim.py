@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import http.client
-import json
 import threading
 
 import pytest
@@ -11,7 +9,7 @@ import pytest
 pytest.importorskip("fastapi", reason="the serve extra (fastapi, uvicorn) is not installed")
 pytest.importorskip("mujoco", reason="simulated episodes need the sim extra")
 
-from refguard.client import Client, ServiceError  # noqa: E402
+from refguard.client import Client, Episode, ServiceError  # noqa: E402
 from refguard.serve import ServeConfig  # noqa: E402
 from refguard.serve.app import ThreadedServer  # noqa: E402
 
@@ -46,37 +44,15 @@ def sim_server():
 
 
 def stream(server, ep_id: str, *, answer=None, last_event_id: int | None = None, timeout: float = 300):
-    """Read the event stream to its close; ``answer(question) -> body`` replies to questions."""
-    h = http.client.HTTPConnection("127.0.0.1", server.config.port, timeout=timeout)
-    headers = {} if last_event_id is None else {"Last-Event-ID": str(last_event_id)}
-    h.request("GET", f"/v1/sim/episodes/{ep_id}/events", headers=headers)
-    r = h.getresponse()
-    assert r.status == 200 and r.getheader("content-type").startswith("text/event-stream")
-    events, cur = [], {}
+    """Read the event stream to its close with the client; ``answer(question) -> body``
+    replies to questions. Returns ``[{"id", "event", "data"}]``."""
     c = Client(server.url)
-    while True:
-        line = r.fp.readline().decode()
-        if not line:
-            break
-        line = line.rstrip("\n")
-        if not line:
-            if cur:
-                events.append(cur)
-                if cur["event"] == "awaiting-answer" and answer is not None:
-                    body = answer(cur["data"]["question"])
-                    threading.Thread(target=c.request, args=("POST", f"/v1/sim/episodes/{ep_id}/answer", body)).start()
-                if cur["event"] == "close":
-                    break
-            cur = {}
-            continue
-        key, _, val = line.partition(": ")
-        if key == "id":
-            cur["id"] = int(val)
-        elif key == "event":
-            cur["event"] = val
-        elif key == "data":
-            cur["data"] = json.loads(val)
-    h.close()
+    ep = Episode(c, {"id": ep_id})
+    events = []
+    for eid, kind, data in ep.events(last_event_id=last_event_id, timeout=timeout):
+        events.append({"id": eid, "event": kind, "data": data})
+        if kind == "awaiting-answer" and answer is not None:
+            ep.answer(**answer(data["question"]))
     return events
 
 
@@ -85,8 +61,8 @@ def test_episode_streams_question_answer_execution(request, env):
     server = request.getfixturevalue("sim_server" if env.startswith("sim") else "server")
     env = env.split("-")[0]  # a second MuJoCo episode in the same server renders too
     c = Client(server.url)
-    ep = c.request("POST", "/v1/sim/episodes", {"instruction": "pick the eggplant left of the can", "seed": 1,
-                                                "env": env})
+    handle = c.episode("pick the eggplant left of the can", seed=1, env=env)
+    ep = handle.state
     assert ep["status"] in ("starting", "running") and ep["events_url"].endswith("/events")
     events = stream(server, ep["id"], answer=lambda q: {"option": 0})
     types = [e["event"] for e in events]

@@ -14,6 +14,13 @@ and the clarification loop::
     if session.status == "execute": ...                          # act, then
     session.push_scene(new_scene, executed=1)                    # the next observation
 
+and a simulated episode's event stream (a server with the sim extra)::
+
+    ep = client.episode("pick the eggplant left of the can", seed=1)
+    for _id, kind, data in ep.events():
+        if kind == "awaiting-answer":
+            ep.answer(option=0)
+
 ``scene`` is a ``refguard.scene/v1`` dict, a :class:`refguard.scene.Scene`, or a path to a
 scene file. Results are the service's JSON (dicts). An HTTP error raises
 :class:`ServiceError` with the server's ``field`` and ``reason``; an unreachable server
@@ -154,6 +161,15 @@ class Client:
                                                       "strategy": strategy, "policy": policy, "parser": parser})
         return Session(self, state)
 
+    def episode(self, instruction: str, *, seed: int = 0, env: str = "sim", objects: dict | None = None,
+                answer_timeout_s: float = 300.0) -> "Episode":
+        """Start a simulated episode (server with the sim extra); read it with ``.events()``."""
+        body: dict[str, Any] = {"instruction": instruction, "seed": seed, "env": env,
+                                "answer_timeout_s": answer_timeout_s}
+        if objects is not None:
+            body["objects"] = objects
+        return Episode(self, self.request("POST", "/v1/sim/episodes", body))
+
     def attach(self, session_id: str) -> "Session":
         """A handle on an open session (e.g. one the browser page started)."""
         return Session(self, self.request("GET", f"/v1/sessions/{quote(session_id, safe='')}"))
@@ -214,4 +230,65 @@ class Session:
         self.client.request("DELETE", self._path())
 
 
-__all__ = ["Client", "Session", "ServiceError"]
+class Episode:
+    """A simulated episode's handle; ``state`` is its last snapshot."""
+
+    def __init__(self, client: Client, state: dict[str, Any]):
+        self.client = client
+        self.state = state
+        self.id: str = state["id"]
+
+    def events(self, *, last_event_id: int | None = None, timeout: float = 600.0):
+        """Yield ``(id, type, data)`` for each server-sent event until ``close`` (included).
+        Reads on a connection of its own, so ``answer`` may be called from the loop."""
+        c = self.client
+        cls = http.client.HTTPSConnection if c._https else http.client.HTTPConnection
+        conn = cls(c._host, c._port, timeout=timeout)
+        headers = {"Accept": "text/event-stream"}
+        if c.token:
+            headers["Authorization"] = f"Bearer {c.token}"
+        if last_event_id is not None:
+            headers["Last-Event-ID"] = str(last_event_id)
+        try:
+            conn.request("GET", f"{c._prefix}/v1/sim/episodes/{quote(self.id, safe='')}/events", headers=headers)
+            resp = conn.getresponse()
+            if resp.status != 200:
+                data = json.loads(resp.read() or b"{}")
+                raise ServiceError(resp.status, data.get("field", ""), data.get("reason", str(data)))
+            eid, etype, lines = None, "message", []
+            while True:
+                raw = resp.fp.readline()
+                if not raw:
+                    return
+                line = raw.decode("utf-8").rstrip("\r\n")
+                if line.startswith(":"):
+                    continue
+                if line:
+                    key, _, val = line.partition(":")
+                    val = val[1:] if val.startswith(" ") else val
+                    if key == "id":
+                        eid = int(val)
+                    elif key == "event":
+                        etype = val
+                    elif key == "data":
+                        lines.append(val)
+                    continue
+                if lines:
+                    yield eid, etype, json.loads("\n".join(lines))
+                    if etype == "close":
+                        return
+                eid, etype, lines = None, "message", []
+        finally:
+            conn.close()
+
+    def answer(self, reply: str | None = None, *, option: int | None = None) -> dict[str, Any]:
+        """Answer the question the robot is waiting on."""
+        body = {"option": option} if option is not None else {"reply": reply}
+        return self.client.request("POST", f"/v1/sim/episodes/{quote(self.id, safe='')}/answer", body)
+
+    def refresh(self) -> dict[str, Any]:
+        self.state = self.client.request("GET", f"/v1/sim/episodes/{quote(self.id, safe='')}")
+        return self.state
+
+
+__all__ = ["Client", "Session", "Episode", "ServiceError"]
