@@ -105,7 +105,7 @@ is are was were be been being am do does did done has have had will would shall 
 could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
 one ones thing things object objects item items stuff piece whichever whatever anything something
-yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile
+yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile after own
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
@@ -165,7 +165,8 @@ for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th"
                 7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
     _add(_ws, f"rank:{_k}")
 # negation / exclusion / other
-_add("not no never except excluding but without rather instead", "neg")
+_add("not no never except excluding but without rather instead exception excepting", "neg")
+_add("but however whereas", "anyconflict")  # "on my left side but for you the left": contrasted cues
 _add("same", "multi", "ref:destination")
 _add("other another else", "other", "neg")
 # counts
@@ -186,6 +187,7 @@ _add("standing", "cue:user", "cue:robot", "anyrel")
 _add("camera cameras image picture photo screen", "cue:camera")
 _add("view perspective viewpoint point standpoint vantage angle eyes pov frame using stand stands sees "
      "sitting seated", "anycue", "anyrel")
+_add("viewed viewing seen", "anycue")
 _add("number counting counted", "anyaf", "anycount")
 # regions and surfaces
 _add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
@@ -497,6 +499,7 @@ def program_keys(program: Program, lex: Lexicon | None = None) -> Counter:
         cues += list(p.frame_conflict)
         if len(p.frame_conflict) > 1:  # "left of the bowl, my left, from your view": the side is restated
             keys["anyside"] += len(p.frame_conflict) - 1
+            keys["anyconflict"] += len(p.frame_conflict) - 1
         for c in cues:
             keys["cue:" + c] += 1
             keys["anycue"] += 1
