@@ -444,3 +444,14 @@ def test_property_random_compositions_lose_no_word():
         if not rep.ok:
             bad[t] = rep.describe()
     assert not bad, json.dumps(bad, indent=1)[:3000]
+
+
+def test_report_lost_adds_the_lost_words_as_spans():
+    from refguard.language.coverage import report_lost
+    instr = "take the cup, not the red one"
+    prog = _pick(instr, ObjectPhrase("cup", RED))
+    out = report_lost(prog)
+    assert [s.to_json() for s in out.unparsed] == [{"text": "not", "start": 14, "end": 17}]
+    assert out.primitives[0].unparsed == out.unparsed and check(instr, out).ok
+    ok = _pick(instr, ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)))
+    assert report_lost(ok) is ok

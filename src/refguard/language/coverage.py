@@ -710,6 +710,27 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
     return CoverageReport(instruction, tuple(lost), tuple(bad), tuple(words), tuple(classes))
 
 
+def report_lost(program: Program, *, lexicon: Lexicon | None = None) -> Program:
+    """The program with every lost content word (:func:`check`) added as an ``unparsed``
+    span to every primitive and to the program, so that no primitive executes on a
+    dropped word. Programs without primitives, or without lost words, come back as they
+    are. (The LLM parser's coverage guard; a parser may use it as a last-resort net, at
+    the price of the checker no longer being an independent test of that parser.)"""
+    if not program.primitives:
+        return program
+    rep = check(program.instruction, program, lexicon=lexicon)
+    if not rep.lost:
+        return program
+    from dataclasses import replace
+
+    lost = tuple(Span(program.instruction[s:e], s, e) for _, s, e in rep.lost)
+
+    def merged(spans):
+        return tuple(sorted(set(spans) | set(lost), key=lambda x: (x.start, x.end, x.text)))
+    return replace(program, primitives=tuple(replace(p, unparsed=merged(p.unparsed)) for p in program.primitives),
+                   unparsed=merged(program.unparsed))
+
+
 def check_corpus(items: Iterable[tuple[str, str, Program | Mapping[str, Any]]], *,
                  lexicon: Lexicon | None = None) -> CorpusCoverage:
     """Run :func:`check` over ``(id, instruction, program)`` triples and summarise.
@@ -735,4 +756,4 @@ def check_corpus(items: Iterable[tuple[str, str, Program | Mapping[str, Any]]], 
 
 
 __all__ = ["CoverageReport", "CorpusCoverage", "STOP_WORDS", "FILLER_PHRASES", "check", "check_corpus",
-           "check_spans", "content_words", "program_keys", "word_keys"]
+           "check_spans", "content_words", "program_keys", "report_lost", "word_keys"]

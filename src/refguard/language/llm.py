@@ -510,15 +510,13 @@ def program_from_reply(instruction: str, reply: Any, *, coverage_guard: bool = T
     spans = list(prog.unparsed) + [s for p in prims_q for s in p.unparsed]
     out = Program(instruction, prims_q, error if not prims_q else None, _sorted_spans(spans))
     if coverage_guard and prims_q:
-        from .coverage import check
+        from .coverage import report_lost
 
-        rep = check(instruction, out)
-        if rep.lost:
-            lost = tuple(Span(instruction[s:e], s, e) for _, s, e in rep.lost)
+        guarded = report_lost(out)
+        if guarded != out:
             log.info("LLM program leaves %s unrepresented: reported as unparsed",
-                     ", ".join(repr(x.text) for x in lost))
-            prims_q = tuple(replace(p, unparsed=_sorted_spans(p.unparsed + lost)) for p in prims_q)
-            out = Program(instruction, prims_q, None, _sorted_spans(spans + list(lost)))
+                     ", ".join(repr(x.text) for x in set(guarded.unparsed) - set(out.unparsed)))
+        out = guarded
     return out
 
 
