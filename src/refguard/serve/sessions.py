@@ -77,7 +77,9 @@ class Session:
             if not c.executed:
                 break
             current = apply_execution(current, c)
-        self.contracts = tuple(out)
+        # the hypothesis tables are not needed once grounded (answers refine the query, not
+        # the table): dropping them bounds a session's memory to its reported rows
+        self.contracts = tuple(replace(c, table=None) for c in out)
 
     @property
     def status(self) -> str:
