@@ -529,9 +529,7 @@ UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
               "section", "slot", "tier", "level", "bin", "cubby")
 #: Names whose first word is also a colour word: one noun, not a colour + noun.
-NAME_COMPOUNDS = ("cream cheese", "orange juice", "red wine", "white wine", "green tea", "black tea",
-                  "black pepper", "white bread", "brown sugar", "brown bread", "white board", "red bull",
-                  "green beans", "black beans", "white chocolate")
+NAME_COMPOUNDS = ("cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",

@@ -640,7 +640,7 @@ class _NP:
 
     def all_idx(self) -> list[int]:
         """Every token position the phrase stands for (with its parent / exclusions)."""
-        out = list(self.idx) + list(self.rank_idx)
+        out = list(self.idx)  # an ordinal (rank_idx) is marked only where a rank carries it
         if self.part_of is not None:
             out += self.part_of.all_idx()
         for e in self.exclude:
@@ -874,18 +874,27 @@ class _Chunker:
                 key, val = tok.value
                 if key not in ("color", "size", "material"):
                     self.i += 1  # "the dirty plate", "the striped block": not carried (reported)
+                    a, b = self.peek(), self.peek(1)
+                    if a is not None and a.kind == AND and b is not None and b.kind in (ADJ, SHADE):
+                        self.i += 1  # "the dirty and wooden ketchup"
                     continue
                 np.idx.append(tok.idx)
+                prev = self.t[self.i - 1] if self.i > 0 else None
                 if key == "color":
-                    prev = self.t[self.i - 1] if self.i > 0 else None
                     if "color" in np.attrs and prev is not None and prev.kind == ADJ and prev.value[0] == "color":
                         val = np.attrs["color"] + " and " + val  # "yellow white mug", "yellow-white mug"
                     val = self._color_conj(val, np)
                     last_color = tok
-                elif key == "material":
-                    last_material = tok
+                else:
+                    if key in np.attrs and prev is not None and prev.kind == AND:
+                        val = np.attrs[key] + " and " + val  # "the plastic and ceramic bowl"
+                    if key == "material":
+                        last_material = tok
                 np.attrs[key] = val
                 self.i += 1
+                a, b = self.peek(), self.peek(1)
+                if a is not None and a.kind == AND and b is not None and b.kind in (ADJ, SHADE) and not head_toks:
+                    self.i += 1  # "the tiny and black mug"
             elif k == AF:
                 if head_toks or np.one:
                     if head_toks and head_toks[-1].text in V.TABLE_NOUNS and self._region_after_head(np):
@@ -1167,11 +1176,16 @@ class _Chunker:
         """``yellow and white`` stays one colour value."""
         vals = [first]
         while True:
-            a, b = self.peek(1), self.peek(2)
+            a, b, c = self.peek(1), self.peek(2), self.peek(3)
             if a is not None and a.kind == AND and b is not None and b.kind == ADJ and b.value[0] == "color":
                 vals.append(b.value[1])
                 np.idx.append(b.idx)
                 self.i += 2
+            elif a is not None and a.kind == AND and b is not None and b.kind == SHADE and c is not None \
+                    and c.kind == ADJ and c.value[0] == "color":
+                vals.append(c.value[1])  # "blue and light blue"
+                np.idx += [b.idx, c.idx]
+                self.i += 3
             else:
                 break
         return " and ".join(vals)
@@ -1540,8 +1554,8 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                     and toks[j + 1].kind in (PRON, DET, PARTICLE, THAT):
                 flush("and")  # "... and close it": an action verb the parser does not know
                 continue
-            if prev is not None and prev.kind == ADJ and nxt.kind == ADJ:
-                cur.append(tok)  # "yellow and white"
+            if prev is not None and prev.kind in (ADJ, SHADE) and nxt.kind in (ADJ, SHADE):
+                cur.append(tok)  # "yellow and white", "blue and light blue"
                 continue
             listing = not has_verb and boundary in ("comma", "gap", "seq") and any(
                 t.kind in (NOUN, WORD) for t in cur)
@@ -1670,6 +1684,9 @@ class OfflineParser:
             return Program(instruction, (), f"could not build a valid primitive: {e}")
         except RecursionError:  # pragma: no cover - defensive
             return Program(instruction, (), "instruction too complex to parse")
+        except Exception as e:  # pragma: no cover - a parser bug must not crash the caller
+            log.error("offline parser failed on %r: %r", instruction[:200], e)
+            return Program(instruction, (), f"internal parser error ({type(e).__name__}); please rephrase")
 
     def tokens(self, instruction: str) -> list[Token]:
         """The tagged token stream (for debugging and the readable CLI view)."""
@@ -1726,7 +1743,14 @@ class OfflineParser:
                 if c.target is not None and c.target.pron and c.target.ref is None and not c.links and not c.af \
                         and pending is not None:
                     continue  # "the apple on the plate, yeah that one, pick it up"
-                nxt = next((d for d in clauses[idx + 1:] if not _aside(d)), None)
+                if c.negated and pending is not None and c.target is not None and not c.links:
+                    pending.target.exclude.append(c.target)  # "the blorpus, not the black one, grab it"
+                    pending.idx += c.idx
+                    owner[order[id(c)]] = []
+                    merged_into[order[id(c)]] = order[id(pending)]
+                    continue
+                nxt = next((d for d in clauses[idx + 1:] if not _aside(d)
+                            and not (d.verb is None and d.negated and not d.links)), None)
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
                         and nxt.verb is not None and nxt.target is not None and nxt.target.pron \
                         and nxt.target.ref is None and not c.negated and c.boundary != "gap":
@@ -1775,6 +1799,29 @@ class OfflineParser:
                 c.verb = None
                 pending = c
                 continue
+            if c.verb.value != "pick" and c.target is not None and not c.target.pron \
+                    and not any(not l.spec.source for l in c.links):
+                # "put the cup, not the red one, next to the plate": the destination follows the aside
+                for j in range(idx + 1, len(clauses)):
+                    d = clauses[j]
+                    apposition = d.target is not None and d.target.one and not d.target.head \
+                        and d.boundary == "comma" and not d.negated
+                    if d.verb is not None or not (d.negated or apposition
+                                                  or (d.target is None and d.starts_with_rel)):
+                        break
+                    if d.negated and d.target is not None:
+                        c.target.exclude.append(d.target)
+                    elif apposition:  # "put the cup, the red one, on the plate"
+                        for k2, v2 in d.target.attrs.items():
+                            c.target.attrs.setdefault(k2, v2)
+                        c.target.idx += d.target.idx
+                        c.target.af += d.target.af
+                        c.target.af_idx += d.target.af_idx
+                    c.links, c.af, c.cues, c.idx = c.links + d.links, c.af + d.af, c.cues + d.cues, c.idx + d.idx
+                    d.target, d.links, d.af, d.cues, d.negated, d.starts_with_rel = None, [], [], [], False, False
+                    merged_into[order[id(d)]] = order[id(c)]
+                    if any(not l.spec.source for l in c.links):
+                        break
             nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
             if c.target is not None and c.target.pron and c.target.ref is None and last_target is None \
                     and pending is None and nxt is not None and nxt.verb is None and nxt.target is not None \
