@@ -45,7 +45,7 @@ def server():
 def small():
     """Tight limits and a short session life."""
     cfg = ServeConfig(port=0, max_body_bytes=20_000, max_objects=4, max_instruction_chars=60,
-                      max_reply_chars=30, session_ttl_s=1.5, max_sessions=2)
+                      max_reply_chars=30, session_ttl_s=3.0, max_sessions=2)
     with ThreadedServer(cfg) as srv:
         yield srv
 
@@ -185,7 +185,7 @@ def test_sessions_expire_and_are_bounded(small):
     assert (e.status, e.field) == (429, "sessions")
     s2.close()
     s3 = c.session(EGG, AMBIGUOUS)  # room again
-    time.sleep(1.7)
+    time.sleep(3.3)
     for s in (s1, s3):
         e = error_of(s.refresh)
         assert (e.status, e.field) == (404, "session") and "expired" in e.reason
