@@ -26,12 +26,12 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..errors import ConfigError
-from ..sim.types import ObjectSpec
 from ..runtime.users import Intent
+from ..sim.types import ObjectSpec
 from .episodes import Episode, Perturbation, Step
 from .layout import LayoutBuilder, LayoutError, STRESS_REGION
-from .rules import DIRECTIONAL, RuleConfig, Verdict, direction, evaluate, frame_for_cue
-from .tabletop import TableWorld, perturb, pick, place
+from .rules import DIRECTIONAL, RuleConfig, Verdict, evaluate, frame_for_cue, place_holds
+from .tabletop import TableWorld, perturb, pick, pickable, place
 from .templates import instruction as render_instruction
 from .templates import program as render_program
 
@@ -98,7 +98,10 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
     """Read each step in the world the earlier intended actions leave behind.
 
     Returns the verdicts, the intended answers (None as soon as a step is not solvable) and
-    the final world. Execution is the symbolic tabletop's (:mod:`refguard.eval.tabletop`).
+    the final world. Execution is the symbolic tabletop's (:mod:`refguard.eval.tabletop`):
+    a step is also not solvable when the runtime planner finds no grasp of the object to
+    move or no place goal, or when the judge's rule (:func:`~refguard.eval.rules.place_holds`)
+    rejects the planned goal -- so every generated episode can be done by the oracle.
     """
     world = TableWorld(tuple(objects))
     verdicts: list[Verdict] = []
@@ -111,20 +114,22 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
         ref, moved = v.answer, v.moved_answer
         goal_frame = None
         if s.action == "pick":
+            if not pickable(world, ref):  # the planner finds no grasp: not an episode
+                return verdicts, None, world
             world = pick(world, ref)
         else:
             if world.held != moved:
-                if world.held is not None:
+                if world.held is not None or not pickable(world, moved):
                     return verdicts, None, world
                 world = pick(world, moved)
             rel = s.clauses[0].relation
             if rel in DIRECTIONAL:
                 goal_frame = frame_for_cue(s.cue) or "robot"
-            world = place(world, ref, rel, goal_frame)
-            if rel in DIRECTIONAL:
-                t, _ = direction(rel, world.get(moved), world.get(ref), goal_frame, config)
-                if t != 1:
-                    return verdicts, None, world
+            placed = place(world, ref, rel, goal_frame)
+            # the planner must find a goal, and the judge must accept it (one sampler, one judge)
+            if placed is None or not place_holds(rel, placed.get(moved), placed.get(ref), goal_frame, config):
+                return verdicts, None, world
+            world = placed
         frames = [f for f, ids in v.by_frame if ids]
         frame = frames[0] if any(c.relation in DIRECTIONAL for c in s.clauses) and frames else None
         intended.append(Intent(moved, ref, tuple(v.anchors), frame, goal_frame))

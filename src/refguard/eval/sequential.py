@@ -112,8 +112,9 @@ def sequence_family(length: int, *, held_out: bool = False):
 
 def sequence_episode(length: int, index: int, *, seed: int = 0, namespace: str = "eval") -> Episode:
     s = episode_seed(namespace, "sequential", f"L={length}", seed, index)
+    # long sequences need more layouts: every place must also be plannable and pass the judge's rule
     return build_episode(sequence_family(length), suite="sequential", setting=f"L={length}", index=index, seed=s,
-                         pools=PROCEDURAL_POOLS, region=CLUTTER_REGION, max_large=3)
+                         pools=PROCEDURAL_POOLS, region=CLUTTER_REGION, max_large=3, max_tries=200 * max(1, length // 2))
 
 
 def held_out_episode(index: int, *, seed: int = 0, namespace: str = "eval") -> Episode:
