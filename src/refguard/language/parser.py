@@ -1295,6 +1295,19 @@ class _Chunker:
                     owner.attrs.setdefault(key, val)
                     owner.idx.append(tok.idx)
                 continue
+            if k == STOP and tok.text == "than":
+                break  # "closer to the bowl than to the plate": a comparison the program cannot carry
+            if k == DET and owner is not None and owner.rank is None and not links \
+                    and self.peek(1) is not None and self.peek(1).kind == ORD and self.i > 0 \
+                    and self.t[self.i - 1].kind in (MARKER, THAT):
+                self.i += 1  # "that's the third from the left"
+                continue
+            before = [t.kind for t in self.t[max(0, self.i - 2):self.i]]
+            if k == ORD and owner is not None and owner.rank is None and not links and before and (
+                    before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])):
+                self._ordinal(owner, tok)  # "the cup that is second from the right"
+                self.i += 1
+                continue
             if k in (MARKER, FILLER, PARTICLE, STOP, SHADE, POSS, UNREP) or (k == THAT and self._rel_ahead(1)) \
                     or (k == DET and self._rel_ahead(1)) or k == ME:
                 self.i += 1
