@@ -292,3 +292,20 @@ def test_plural_filled_only_by_look_alikes_asks_first():
     sc = scene(o("mug_1", "mug", 0.45, 0.12), o("mug_2", "mug", 0.45, -0.12), o("bowl_1", "bowl", 0.6, 0.0, BOWL))
     c = ground_primitive(sc, pick("cup", count=2))
     assert c.decision == "clarify" and c.reason == "missing-target", c.to_json()
+
+
+def test_plural_mismatch_answered_by_excluding_one():
+    """"I see three red blocks; you said two. Which two?" -- "not the middle one": the
+    other two are picked and placed, one pair each."""
+    sc = _blocks(3)
+    prog = Program("put two red blocks in the bowl", (pick("block", (("color", "red"),), count=2), place_held("bowl")))
+    replies = iter(["not the middle one"])
+
+    def hook(c, cur, ctx):
+        r = next(replies, None)
+        return None if r is None else apply_answer(c, parse_reply(r, n_options=len(c.options)), cur)
+
+    res = ground_program(sc, prog, on_clarify=hook)
+    assert [(c.action, c.target) for c in res.primitives] == [("pick", "red_0"), ("place", "red_0"),
+                                                              ("pick", "red_2"), ("place", "red_2")]
+    assert all(c.executed for c in res.primitives)

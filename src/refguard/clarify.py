@@ -138,8 +138,9 @@ def _spatial_option(contract: TaskContract, answer: AnchorFreeAnswer, scene) -> 
         if rank > len(order):
             raise Unclear(f"there are only {len(order)} options")
         k = int(order[rank - 1])
-    elif answer.relation == "middle":
-        k = int(np.argmin(np.abs(P[:, 0] - np.median(P[:, 0]))))
+    elif answer.relation == "middle":  # along the axis the options spread along most
+        ax = 0 if np.ptp(P[:, 0]) >= np.ptp(P[:, 1]) else 1
+        k = int(np.argmin(np.abs(P[:, ax] - np.median(P[:, ax]))))
     elif answer.relation == "center":  # the same reference point as relations.anchor_free
         lp = anchor_free(g, "center", np.array(idx), [frame])
         k = int(np.argmax(lp[0]))
