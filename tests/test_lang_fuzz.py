@@ -34,6 +34,9 @@ def _check(text: str) -> None:
         assert Program.from_json(p.to_json()) == p, text
     else:
         assert p.primitives == () and isinstance(p.error, str) and p.error, text
+        assert not p.error.startswith("internal parser error"), (text, p.error)  # a bug, caught defensively
+    for u in p.unparsed:
+        assert text[u.start:u.end] == u.text, (text, u)
 
 
 def test_fuzz_10000_random_inputs():

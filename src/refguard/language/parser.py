@@ -568,6 +568,10 @@ def _context(toks: list[Token]) -> list[Token]:
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
             out.append(tok.again(MARKER))  # "the cup placed on the plate": describes, not a command
+        elif tok.kind == FILLER and tok.text in ("here", "there", "over there", "over here", "right there",
+                                                 "right here") and prev is not None \
+                and prev.kind in (NOUN, WORD, ONE) and (nxt is None or nxt.kind in (PUNCT, FILLER, AND, SEQ)):
+            out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
         elif tok.kind == NUM and tok.text == "1" and prev is not None and prev.kind in (ADJ, SHADE):
             out.append(tok.again(ONE))  # "the white 1"
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
@@ -1890,7 +1894,7 @@ class OfflineParser:
             first = next((j for j, t in enumerate(run) if not _silent(t)), None)
             if first is None:
                 continue
-            last = max(j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL)
+            last = max((j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL), default=first)
             a, b = run[first].start, run[last].end
             sp = Span(instruction[a:b], a, b)
             all_spans.append(sp)
@@ -2299,6 +2303,8 @@ _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON,
 
 def _silent(t: Token) -> bool:
     """Function words, fillers and politeness: never reported as unparsed."""
+    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our"):
+        return False  # "my mug": ownership the program cannot carry (reported)
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:
