@@ -556,3 +556,42 @@ def test_client_reconnects_after_the_servers_idle_timeout():
         time.sleep(0.8)  # the server closed the idle keep-alive connection
         assert c.ground(EGG, "pick the can")["primitives"][0]["target"] == "can_1"
         c.close()
+
+
+PROGRAM_CASES = (
+    "put both eggplants in the bowl",
+    "pick up all the eggplants and put them in the bowl",
+    "pick the eggplant and put it in the bowl, then put the can to its right",
+    "pick the eggplant upside down",
+    "pick the other eggplant",
+    "put the can in the bowl and the eggplant next to it",
+)
+
+
+def test_a_new_session_grounds_exactly_as_ground_program(client):
+    """Without answers a session's result is /v1/ground's (= the CLI's) on every load-test
+    case and on programs with plural expansion, destination references and unparsed words."""
+    from refguard.serve.loadtest import INSTRUCTIONS
+    for scene in (EGG, PEPPERS):
+        for ins in INSTRUCTIONS + PROGRAM_CASES:
+            s = client.session(scene, ins)
+            assert s.result == client.ground(scene, ins), (ins, s.result)
+            s.close()
+
+
+def test_session_plural_program_runs_member_by_member(client):
+    """'put both eggplants in the bowl': pick/place per member; the robot reports each."""
+    s = client.session(EGG, "put both eggplants in the bowl")
+    assert s.result == client.ground(EGG, "put both eggplants in the bowl")
+    done = []
+    world = copy.deepcopy(EGG)
+    for _ in range(8):
+        if s.status != "execute":
+            break
+        c = s.cleared[0]
+        done.append((c["action"], c["target"]))
+        world["held"] = c["target"] if c["action"] == "pick" else None
+        s.push_scene(world, executed=1)
+    assert s.status == "done", (s.status, done, s.result)
+    assert [a for a, _ in done] == ["pick", "place", "pick", "place"]
+    assert {t for a, t in done if a == "pick"} == {"eggplant_1", "eggplant_2"}

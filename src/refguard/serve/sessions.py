@@ -1,10 +1,14 @@
 """The clarification loop as a session, and the locked session store.
 
-A session holds one instruction's program, the latest scene and, per primitive, the
-query as refined by the person's answers. Grounding is the same as ``ground_program``:
-the primitives from ``step`` on are grounded in order against the scene (an executed
-pick makes its object held for the next primitive) and grounding stops at the first
-primitive that is not executed. The session's ``status`` is then
+A session holds one instruction's program, the latest scene, the primitives still to
+ground (``queue``, with the program context of the executed ones) and the person's
+answers as refinements of the primitives they answered. Grounding follows
+``grounding.ground_program`` step for step (orphan unparsed words on the first primitive,
+the program context for ``{"ref": "destination"}`` and ``other``, plural expansion, an
+executed pick makes its object held for the next primitive, stop at the first primitive
+that is not executed), with the answers applied where ``ground_program`` calls its
+``on_clarify`` hook; without answers the result is ``ground_program``'s (a test checks it
+on every example). The session's ``status`` is then
 
 - ``execute``: every remaining primitive is cleared (the robot may run them);
 - ``clarify`` / ``reobserve`` / ``abort``: the decision of the first primitive that is not;
@@ -34,10 +38,14 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
 from ..contract import TaskContract
-from ..grounding import GroundingConfig, apply_execution, ground_primitive
-from ..language.query import Program
+from ..grounding import (PLURAL_PLACE_DETAIL, GroundingConfig, GroundingContext, apply_execution, expand_plural,
+                         ground_primitive)
+from ..language.query import PrimitiveQuery, Program
 from ..scene import Scene
 from .core import ServiceError
+
+#: marks a primitive whose question the person rejected ("neither")
+REJECTED = "rejected"
 
 
 def option_json(o) -> dict[str, Any]:
@@ -56,10 +64,13 @@ class Session:
     created: float
     touched: float
     max_history: int = 100
-    queries: list = field(default_factory=list)
+    queue: list = field(default_factory=list)
+    context: GroundingContext = field(default_factory=GroundingContext)
+    refinements: dict = field(default_factory=dict)
     step: int = 0
     contracts: tuple[TaskContract, ...] = ()
-    rejected: bool = False
+    after: list = field(default_factory=list)
+    open_question: tuple | None = None
     history: list[dict[str, Any]] = field(default_factory=list)
     dropped: int = 0
     seq: int = 0
@@ -67,35 +78,82 @@ class Session:
     lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     # -- grounding ----------------------------------------------------------------------
+    def start(self) -> None:
+        """The queue of a new session: the program's primitives, with the unparsed words no
+        primitive carries added to the first one (``ground_program``'s rule)."""
+        queue = list(self.program.primitives)
+        if queue:
+            carried = {(u.start, u.end) for p in queue for u in p.unparsed}
+            orphans = tuple(u for u in self.program.unparsed if (u.start, u.end) not in carried)
+            if orphans:
+                queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
+        self.queue = queue
+        self.context = GroundingContext(instruction=self.program.instruction)
+        self.reground()
+
+    def _refined(self, q: PrimitiveQuery) -> PrimitiveQuery:
+        r = self.refinements.get(q)
+        return r if isinstance(r, PrimitiveQuery) else q
+
+    def _answered(self, key: PrimitiveQuery, c: TaskContract, current: Scene) -> TaskContract:
+        """A clarify contract after the person's say: aborted if rejected, else left open."""
+        if self.refinements.get(key) == REJECTED:
+            return replace(c, decision="abort", reason="user-rejected", question=None, options=(), target=None,
+                           referent=None)
+        self.open_question = (key, c, current)
+        return c
+
     def reground(self) -> None:
-        """Ground ``queries[step:]`` in order on ``scene`` (``ground_program``'s rule)."""
+        """Ground the queue on ``scene`` the way ``ground_program`` does (module docstring);
+        keep, after each contract, the queue and context the next primitive would start from."""
+        cfg = self.config
         out: list[TaskContract] = []
-        current = self.scene
-        for q in self.queries[self.step:]:
-            c = ground_primitive(current, q, config=self.config)
-            out.append(c)
+        after: list[tuple[list, GroundingContext]] = []
+        current, ctx = self.scene, self.context
+        queue = list(self.queue)
+        self.open_question = None
+        while queue:
+            key = queue.pop(0)
+            q = self._refined(key)
+            c = ground_primitive(current, q, config=cfg, context=ctx)
+            if c.decision == "clarify" and c.detail != PLURAL_PLACE_DETAIL:
+                c = self._answered(key, c, current)
+            if c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL):
+                follow = queue[0] if queue else None
+                prims, used = expand_plural(q, c.plural, follow)
+                if used:
+                    queue.pop(0)
+                queue = list(prims[1:]) + queue
+                if not c.executed:  # a plural place: the pairs start with the first member's pick
+                    c = ground_primitive(current, self._refined(prims[0]), config=cfg, context=ctx)
+                    if c.decision == "clarify":
+                        c = self._answered(prims[0], c, current)
+                c = replace(c, plural=tuple(next(iter(x.restrict_referents)) for x in prims
+                                            if x.action == "pick" and x.restrict_referents))
+            # the hypothesis tables are not kept (answers refine the query, not the table):
+            # a session's memory stays bounded by its reported rows
+            out.append(replace(c, table=None))
             if not c.executed:
                 break
             current = apply_execution(current, c)
-        # the hypothesis tables are not needed once grounded (answers refine the query, not
-        # the table): dropping them bounds a session's memory to its reported rows
-        self.contracts = tuple(replace(c, table=None) for c in out)
+            ctx = ctx.after(c)
+            after.append((list(queue), ctx))
+        self.contracts = tuple(out)
+        self.after = after
 
     @property
     def status(self) -> str:
         if self.program.error or not self.program.primitives:
             return "error"
-        if self.step >= len(self.queries):
-            return "done"
         if not self.contracts:
-            return "error"
+            return "done" if not self.queue else "error"
         last = self.contracts[-1]
         return "execute" if last.executed else last.decision
 
     @property
     def pending(self) -> tuple[int, TaskContract] | None:
         """(absolute primitive index, contract) of the open question, if any."""
-        if self.status == "clarify" and not self.rejected:
+        if self.status == "clarify" and self.open_question is not None:
             return self.step + len(self.contracts) - 1, self.contracts[-1]
         return None
 
@@ -114,7 +172,7 @@ class Session:
             question = {"primitive": k, "text": c.question, "reason": c.reason,
                         "options": [option_json(o) for o in c.options]}
         return {"id": self.id, "instruction": self.instruction, "status": self.status, "step": self.step,
-                "n_primitives": len(self.queries), "actions": [q.action for q in self.queries],
+                "n_primitives": self.step + len(self.queue), "remaining": [q.action for q in self.queue],
                 "result": self.result_json(), "question": question, "notice": notice,
                 "held": self.scene.held, "events": self.seq,
                 "expires_in_s": round(max(0.0, self.touched + ttl_s - self.clock()), 1)}
@@ -147,13 +205,12 @@ class Session:
         else:
             ans = parse_reply(reply or "", n_options=len(c.options) or None)
         notice = None
+        key, open_contract, at_scene = self.open_question
         try:
-            self.queries[k] = apply_answer(c, ans, self.scene)
+            self.refinements[key] = apply_answer(open_contract, ans, at_scene)
         except Rejected:
-            self.rejected = True
-            self.contracts = self.contracts[:-1] + (replace(c, decision="abort", reason="user-rejected",
-                                                            question=None, options=(), target=None,
-                                                            referent=None),)
+            self.refinements[key] = REJECTED
+            self.reground()
         except Unclear as e:
             notice = f"sorry, I did not understand: {e}"
         else:
@@ -163,12 +220,14 @@ class Session:
 
     def push_scene(self, scene: Scene, executed: int) -> None:
         """A new observation after ``executed`` cleared primitives were carried out."""
-        if self.status in ("done", "error") or self.rejected:
+        if self.status in ("done", "error", "abort"):
             raise ServiceError(409, "session", f"is finished (status {self.status})")
-        cleared = sum(1 for c in self.contracts if c.executed)
+        cleared = len(self.after)
         if executed > cleared:
             raise ServiceError(422, "executed", f"only {cleared} primitive(s) were cleared to execute, "
                                                 f"got {executed}")
+        if executed:
+            self.queue, self.context = self.after[executed - 1]
         self.step += executed
         self.scene = scene
         self.reground()
@@ -202,11 +261,10 @@ class SessionStore:
     def create(self, instruction: str, program: Program, scene: Scene, config: GroundingConfig) -> Session:
         now = self._clock()
         s = Session(id=secrets.token_urlsafe(12), instruction=instruction, program=program, config=config,
-                    scene=scene, created=now, touched=now, max_history=self.max_history, clock=self._clock,
-                    queries=list(program.primitives))
+                    scene=scene, created=now, touched=now, max_history=self.max_history, clock=self._clock)
         with s.lock:
-            if program.ok and program.primitives:
-                s.reground()
+            if not program.error and program.primitives:
+                s.start()
             s.record("create", n_objects=len(scene.objects))
         with self._lock:
             self._purge(now)
