@@ -258,3 +258,16 @@ def test_step_counts():
     assert step_counts(["a", "defer"], ok) == (2, 1)
     assert step_counts(["a", "p"], ok[:1] + [("place", None, "clarify", "")]) == (1, 0)
     assert step_counts(["a"], ok) == (2, 1)
+
+
+def test_no_test_split_instruction_is_written_into_the_language_code():
+    """A guard against tuning on the held-out split: no test instruction of five or more
+    words occurs verbatim in the parser, its lexicon, or the LLM prompt's examples."""
+    from pathlib import Path
+    src = Path(__file__).resolve().parents[1] / "src" / "refguard"
+    files = [src / "language" / n for n in ("parser.py", "lexicon.py", "llm.py", "replies.py")] + \
+        [src / "data" / "lexicon.json"]
+    text = " ".join(" ".join(f.read_text(encoding="utf-8").lower().split()) for f in files if f.is_file())
+    seen = [r["id"] for r in ROWS if r["split"] == "test" and len(r["instruction"].split()) >= 5
+            and " ".join(r["instruction"].lower().split()) in text]
+    assert not seen
