@@ -1785,14 +1785,19 @@ class OfflineParser:
                     prev_place = bool(prims) and prims[-1][0].action == "place"
                     dirs = [r for r in c.af + c.target.af if r in _AF_TO_REL]
                     if prev_place and dirs and not c.links:
-                        # "put the cup on the plate and the spoon to the left": beside the destination
+                        # "put the cup on the plate and the spoon to the left": beside the destination;
+                        # "put the cup on the left and the plate on the right": the other table region
                         c.af = [r for r in c.af if r != dirs[0]]
                         if dirs[0] in c.target.af:
                             k = c.target.af.index(dirs[0])
                             c.target.af.pop(k)
                             c.idx.append(c.target.af_idx.pop(k))
-                        c.links = [_Link(_AF_TO_REL[dirs[0]], [_NP(ref="destination")], "target",
-                                         V.RelSpec(relation=_AF_TO_REL[dirs[0]], dest=True))]
+                        if prims[-1][0].anchors[0].phrase.is_region:
+                            c.links = [_Link("on", [_NP(head="table", region=_AF_REGION[dirs[0]])], "target",
+                                             V.RelSpec(relation="on", dest=True))]
+                        else:
+                            c.links = [_Link(_AF_TO_REL[dirs[0]], [_NP(ref="destination")], "target",
+                                             V.RelSpec(relation=_AF_TO_REL[dirs[0]], dest=True))]
                     elif prev_place and c.too and not c.links and last_links:
                         # "put the apple in the bowl. the orange too": the same relation to the destination
                         rel = prims[-1][0].anchors[0].relation
@@ -1927,6 +1932,10 @@ class OfflineParser:
             out.append(_replace(p, frame_cue=cue, frame_conflict=conflict,
                                 unparsed=tuple(sorted(set(per_prim[k]), key=lambda s: (s.start, s.end)))))
         out = _distribute(out, distribute)
+        # "grab what you're holding and drop it in the bin": nothing to pick before the place
+        out = [q for k, q in enumerate(out) if not (q.action == "pick" and q.target.is_held_ref and k + 1 < len(out)
+                                                    and out[k + 1].action == "place" and out[k + 1].target.is_held_ref)
+               or q.unparsed]
         return Program(instruction, tuple(out), None, tuple(sorted(set(all_spans), key=lambda s: (s.start, s.end))))
 
     def _fragment(self, clauses: list[_Clause]) -> list[_Clause]:
