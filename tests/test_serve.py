@@ -595,3 +595,30 @@ def test_session_plural_program_runs_member_by_member(client):
     assert s.status == "done", (s.status, done, s.result)
     assert [a for a, _ in done] == ["pick", "place", "pick", "place"]
     assert {t for a, t in done if a == "pick"} == {"eggplant_1", "eggplant_2"}
+
+
+def test_cross_site_requests_are_refused(server):
+    """A web page elsewhere cannot drive the service: a POST must be application/json (a form
+    or a no-preflight fetch is not), and on loopback the Host header must be loopback (DNS
+    rebinding)."""
+    import http.client
+    body = json.dumps({"scene": EGG, "instruction": "pick the can"})
+    for ctype in ("text/plain", "application/x-www-form-urlencoded", None):
+        h = http.client.HTTPConnection("127.0.0.1", server.config.port, timeout=10)
+        h.request("POST", "/v1/sessions", body=body, headers={"Content-Type": ctype} if ctype else {})
+        r = h.getresponse()
+        data = json.loads(r.read())
+        assert (r.status, data["field"]) == (415, "content-type"), ctype
+        h.close()
+    for host, status in (("evil.example:8000", 403), ("127.0.0.1.nip.io", 403), ("localhost:1234", 200),
+                         ("[::1]:8000", 200), ("127.0.0.1", 200)):
+        h = http.client.HTTPConnection("127.0.0.1", server.config.port, timeout=10)
+        h.putrequest("GET", "/v1/health", skip_host=True)
+        h.putheader("Host", host)
+        h.endheaders()
+        r = h.getresponse()
+        data = json.loads(r.read())
+        assert r.status == status, (host, data)
+        if status == 403:
+            assert data["field"] == "host"
+        h.close()

@@ -47,7 +47,7 @@ from starlette.requests import ClientDisconnect
 from .. import __version__
 from ..errors import RefguardError
 from . import core, views
-from .core import ServeConfig, ServiceError
+from .core import LOOPBACK_HOSTS, ServeConfig, ServiceError
 from .sessions import SessionStore
 
 log = logging.getLogger("refguard.serve")
@@ -68,8 +68,9 @@ def _error(status: int, field: str, reason: str, headers: dict | None = None) ->
 
 
 class Guard:
-    """ASGI middleware: the bearer token (when set) and the declared body size, before
-    any route runs (a body declared too large is refused without reading it)."""
+    """ASGI middleware, before any route runs: the Host header on loopback (403), JSON bodies
+    only (415), the bearer token when set (401), the declared body size (413, refused
+    without reading it)."""
 
     def __init__(self, app, config: ServeConfig):
         self.app = app
@@ -87,9 +88,31 @@ class Guard:
         qs = parse_qs(scope.get("query_string", b"").decode("latin-1"))
         return any(hmac.compare_digest(t.encode(), self._token) for t in qs.get("access_token", ()))
 
+    def _host_ok(self, scope) -> bool:
+        """On loopback, the Host header must name loopback too: a web page elsewhere cannot
+        reach the service through DNS rebinding (a name that resolves to 127.0.0.1)."""
+        if not self.config.loopback:
+            return True
+        for k, v in scope.get("headers", ()):
+            if k == b"host":
+                host = v.decode("latin-1").strip().lower()
+                host = host[1:host.index("]")] if host.startswith("[") and "]" in host else host.split(":")[0]
+                return host in LOOPBACK_HOSTS
+        return True  # HTTP/1.0 without Host: a local tool
+
     async def __call__(self, scope, receive, send):
         if scope["type"] != "http":
             return await self.app(scope, receive, send)
+        if not self._host_ok(scope):
+            return await _error(403, "host", "this service answers only to a loopback Host header "
+                                             "(127.0.0.1, localhost, ::1)")(scope, receive, send)
+        if scope.get("method") in ("POST", "PUT", "PATCH"):
+            ctype = dict(scope.get("headers", ())).get(b"content-type", b"").split(b";")[0].strip().lower()
+            if ctype != b"application/json":
+                # also what stops a cross-site form or a no-preflight fetch from driving a session
+                return await _error(415, "content-type", "expected application/json, got "
+                                                         f"{ctype.decode('latin-1') or 'none'}")(scope, receive,
+                                                                                                 send)
         if not self._authorised(scope):
             resp = _error(401, "authorization", "a valid bearer token is required "
                                                 "(Authorization: Bearer <token>)",
