@@ -233,17 +233,18 @@ def test_a_lookalike_stays_a_rival_in_proportion_to_its_rate():
     objs = [node("cup", "cup"), node("mug", "mug")]
     e = object_evidence(objs, P("cup"))
     assert np.isfinite(e).all()
-    assert e[1] - e[0] == pytest.approx(math.log(M.lookalike_rate("cup", "mug")))
+    w = EvidenceConfig().lookalike_weight
+    assert e[1] - e[0] == pytest.approx(math.log(M.lookalike_rate("cup", "mug") * w))
     lex = {"categories": {"cup": {"synonyms": [], "near": {"mug": 0.4}, "kind": "container"},
                           "mug": {"synonyms": [], "near": {}, "kind": "container"}},
            "confusions": {"cup": {"mug": 0.1}}, "colors": {}, "sizes": {}, "materials": {}}
     m = LexiconMatcher(lex)
-    e = object_evidence(objs, P("cup"), matcher=m)
+    e = object_evidence(objs, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=1.0))
     assert e[1] - e[0] == pytest.approx(math.log(0.1))  # the confusion table beside an exact match
     e = object_evidence([objs[1]], P("cup"), matcher=m)
     assert e[0] == pytest.approx(math.log(0.4))  # alone: its similarity
-    e = object_evidence(objs, P("cup"), config=EvidenceConfig(lookalike_weight=0.25))
-    assert e[1] - e[0] == pytest.approx(math.log(0.1))
+    e = object_evidence(objs, P("cup"), config=EvidenceConfig(lookalike_weight=0.5))
+    assert e[1] - e[0] == pytest.approx(math.log(0.2))
 
 
 # ----------------------------------------------------------------------------------------
