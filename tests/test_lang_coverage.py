@@ -395,9 +395,9 @@ KNOWN_LOST: dict[str, frozenset[str]] = {
     }),
     'corpus/test.jsonl': frozenset({
         'test-coordination-008', 'test-ellipsis-003', 'test-exclusion-002', 'test-frame-conflict-004',
-        'test-frame-conflict-005', 'test-frame-conflict-006', 'test-multiword-012', 'test-negation-007',
-        'test-ordinal-012', 'test-plain-014', 'test-plural-008', 'test-pronoun-008', 'test-region-011',
-        'test-relation-002', 'test-superlative-015', 'test-superlative-016', 'test-verb-008',
+        'test-frame-conflict-006', 'test-multiword-012', 'test-negation-007', 'test-ordinal-012',
+        'test-plain-014', 'test-plural-008', 'test-pronoun-008', 'test-region-011', 'test-relation-002',
+        'test-superlative-015', 'test-superlative-016', 'test-verb-008',
     }),
 }
 
