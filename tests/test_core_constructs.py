@@ -350,6 +350,14 @@ def test_the_cup_that_is_not_in_the_bowl():
     assert (c.decision, c.target) == ("execute", "cup_2"), c.to_json()
 
 
+def test_a_negated_destination_is_refused():
+    sc = scene(obj("bowl_1", "bowl", 0.45, 0.15), obj("cup_1", "cup", 0.45, -0.15, z=0.3), held="cup_1")
+    q = PrimitiveQuery("place", ObjectPhrase(ref="held"), (AnchorPhrase(ObjectPhrase("bowl"), "in", negated=True),),
+                       (), "unspecified", ("containment",))
+    c = ground(sc, q)
+    assert c.decision == "abort" and c.reason == "infeasible"
+
+
 @pytest.mark.parametrize("cue,expected", [("robot", "apple_2"), ("camera", "apple_1")])
 def test_negated_directional_in_each_frame(cue, expected):
     # "the apple that is not left of the can"
@@ -668,3 +676,20 @@ def test_a_lookalike_is_an_uncertain_member_of_the_ranking():
     sc2 = scene(obj("cup_a", "cup", 0.45, 0.20), obj("cup_b", "cup", 0.45, 0.0), obj("cup_c", "cup", 0.45, -0.20))
     c2 = ground(sc2, ranked(pick("cup", anchor_free=("leftmost",), cue="robot"), 2))
     assert (c2.decision, c2.target) == ("execute", "cup_b")
+
+
+def test_a_rank_counts_only_full_matches():
+    """"the second yellow block" with one yellow block and an orange one (a near colour,
+    kept as a soft candidate): there is no second yellow block."""
+    sc = scene(obj("block_y", "block", 0.45, 0.10, size=BLOCK, attributes={"color": "yellow"}),
+               obj("block_o", "block", 0.45, -0.10, size=BLOCK, attributes={"color": "orange"}),
+               obj("block_b", "block", 0.45, 0.25, size=BLOCK, attributes={"color": "blue"}))
+    for r in ("first", "leftmost"):
+        c = ground(sc, ranked(pick("yellow block", anchor_free=(r,), cue="robot"), 2))
+        assert c.decision == "abort" and c.reason == "missing-target", (r, c.to_json())
+        assert "only 1" in c.table.empty_detail
+    # an unknown colour is no mismatch: a block without a colour counts fully
+    sc = scene(obj("block_y", "block", 0.45, 0.10, size=BLOCK, attributes={"color": "yellow"}),
+               obj("block_u", "block", 0.45, -0.10, size=BLOCK))
+    c = ground(sc, ranked(pick("yellow block", anchor_free=("leftmost",), cue="robot"), 2))
+    assert (c.decision, c.target) == ("execute", "block_u")

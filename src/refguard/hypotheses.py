@@ -468,35 +468,31 @@ def table_object(graph: SceneGraph, *, matcher: Matcher | None = None,
     return g2, g2.n - 1, True
 
 
-def _anchor_free_term(g: SceneGraph, relation: str, rank: int, var: Variable, frames: Sequence[str],
-                      rc: rel.RelationConfig) -> np.ndarray:
-    """log p of an anchor-free constraint over a variable's candidates, with look-alike
-    candidates as uncertain members of the set the ranking runs over.
+def _anchor_free_term(g: SceneGraph, relation: str, rank: int, cand: np.ndarray, fit: np.ndarray,
+                      frames: Sequence[str], rc: rel.RelationConfig) -> np.ndarray:
+    """log p of an anchor-free constraint over a phrase's candidates, with the candidates
+    that fit the phrase only partly as uncertain members of the set the ranking runs over.
 
-    Without look-alikes (or with only look-alikes) this is
-    :func:`refguard.relations.anchor_free` over the candidates. With both, a look-alike may
-    be a mislabelled member or another kind of object, so the order is read both ways:
-    for an exact-match candidate p = (1 - rho) p_exact + rho p_all, with p_exact ranked
-    among the exact matches only, p_all among all candidates, and rho = max over the
-    look-alikes of exp(E_j - max_exact E) (their evidence relative to the best exact match,
-    at most 1); a look-alike keeps p_all (its own evidence already carries its rate). When
-    the exact matches are fewer than the rank, only p_all applies. "The second cup from the
-    left" with a mug further left then does not silently count the mug."""
-    cand = var.candidates
+    ``fit`` is each candidate's evidence without the perception term, exp(E - perception)
+    in [0, 1]: 1 for a full match (an unknown attribute is no mismatch), below 1 for a
+    look-alike category, a near colour, a weak head. Without uncertain members (or with
+    only those) this is :func:`refguard.relations.anchor_free` over the candidates. With
+    both, the order is read both ways: for a full match p = (1 - rho) p_sure + rho p_all,
+    p_sure ranked among the full matches only, p_all among all candidates, rho = max fit
+    of the uncertain members; an uncertain member keeps p_all (its own evidence already
+    carries its fit). "The second cup from the left" with a mug further left then does not
+    silently count the mug. (The table refuses a rank beyond the full matches.)"""
     lp_all = rel.anchor_free(g, relation, cand, frames, rc, rank=rank)
-    la = var.lookalike
-    if la is None or not la.any() or la.all() or relation == "center":
+    sure = fit >= 0.999
+    if sure.all() or not sure.any() or relation == "center" or rank > int(sure.sum()):
         return lp_all
-    exact = ~la
-    if rank > int(exact.sum()):
-        return lp_all
-    rho = float(min(1.0, np.exp(var.unary[la] - var.unary[exact].max()).max()))
+    rho = float(fit[~sure].max())
     p_all = np.exp(lp_all)
-    p_ex = np.exp(rel.anchor_free(g, relation, cand[exact], frames, rc, rank=rank))
-    if p_ex.shape[0] != p_all.shape[0]:
-        p_ex = np.broadcast_to(p_ex, (p_all.shape[0], p_ex.shape[1]))
+    p_sure = np.exp(rel.anchor_free(g, relation, cand[sure], frames, rc, rank=rank))
+    if p_sure.shape[0] != p_all.shape[0]:
+        p_sure = np.broadcast_to(p_sure, (p_all.shape[0], p_sure.shape[1]))
     p = p_all.copy()
-    p[:, exact] = (1.0 - rho) * p_ex + rho * p_all[:, exact]
+    p[:, sure] = (1.0 - rho) * p_sure + rho * p_all[:, sure]
     return np.log(np.clip(p, rel.P_FLOOR, 1.0))
 
 
@@ -537,6 +533,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
 
     if query.target.is_region:
         return empty("missing-target", f"{query.target.describe()} is a place on the table, not an object")
+    if is_place and query.anchors and query.anchors[0].negated:
+        return empty("infeasible", f"the destination says where not to put it (not {query.anchors[0].relation} "
+                                   f"the {query.anchors[0].phrase.describe()}): no goal to place at")
     # a region phrase refers to the table (a synthetic one when the scene has none)
     table_idx, synthetic = None, False
     if any(a.phrase.is_region for a in query.anchors):
@@ -637,14 +636,24 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         variables.append(Variable(f"anchor{k}", cand, e[cand],
                                   np.zeros(len(cand), dtype=bool) if confirmed else lookalike(a.phrase, cand)))
 
-    # ---- ranks beyond the candidates ("the third cup" with two cups)
+    # ---- how fully each candidate of the anchor-free phrase fits it (1 = a full match;
+    # a candidate the user confirmed, the held object, the table of a region count fully)
     af_var = 1 if is_place else 0
+    af_cand = variables[af_var].candidates
+    if (af_var == 0 and (held_target or confirmed_t)) or (af_var == 1 and (
+            query.restrict_referents is not None or 0 in restrict_a or query.anchors[0].phrase.is_region)):
+        af_fit = np.ones(len(af_cand))
+    else:
+        af_fit = np.minimum(np.exp(variables[af_var].unary - perc[af_cand]), 1.0)
+    # ---- ranks beyond the candidates ("the third cup" with two cups; "the second yellow
+    # block" with one yellow block and an orange one that fits only as a near colour)
     for r, n in query.anchor_free_items:
-        have = len(variables[af_var].candidates)
+        sure = int((af_fit >= 0.999).sum())
+        have = sure if sure > 0 else len(af_cand)
         if n > have:
             what = query.phrases()[af_var].describe()
             return empty("missing-target" if af_var == 0 else "missing-anchor",
-                         f"rank {n} ({r}) asked, but only {have} {what} candidate(s)", frames, variables)
+                         f"rank {n} ({r}) asked, but only {have} {what} fit(s) the phrase", frames, variables)
     for k, a in enumerate(query.anchors):
         if a.rank > 1:
             vr = 0 if a.relates == "target" else int(a.relates) + 1
@@ -752,7 +761,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         af_frames = frames
         if query.answer_frame is not None and query.answer_frame in g.scene.frames():
             af_frames = [query.answer_frame] * F
-        lp = _anchor_free_term(g, r, n, variables[af_var], af_frames, rc)
+        lp = _anchor_free_term(g, r, n, af_cand, af_fit, af_frames, rc)
         axes = [0, af_var + 1] if lp.shape[0] == F and rel.is_directional(r) else [af_var + 1]
         lp_b = _place_at(D, axes, lp if len(axes) == 2 else lp[0])
         total = total + lp_b

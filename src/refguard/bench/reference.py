@@ -27,9 +27,10 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
   with every candidate of the same phrase (for closest_to / farthest_from, except the
   anchor object itself).
 - Anchor-free constraints qualify the pick target, or a place's destination. When that
-  phrase's candidates mix exact category matches and look-alikes, an exact match's p is
-  (1 - rho) p(among the exact matches) + rho p(among all), rho = max over the look-alikes
-  of exp(E_j - max exact E) capped at 1; a look-alike keeps p(among all). ``center``
+  phrase's candidates mix full matches and partial ones (fit = exp(E_obj - perception) <
+  0.999: a look-alike, a near colour), a full match's p is (1 - rho) p(among the full
+  matches) + rho p(among all), rho = the largest partial fit; a partial one keeps
+  p(among all). ``center``
   is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
   objects if none is).
 - An unspecified frame cue spreads pi_F uniformly over the robot frame and the human view
@@ -47,7 +48,7 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from ..evidence import Matcher, default_matcher, object_evidence
+from ..evidence import Matcher, object_evidence, perception_term
 from ..frames import ROBOT, USER
 from ..hypotheses import TableConfig
 from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, PrimitiveQuery
@@ -440,22 +441,19 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     if n_rows > config.max_rows:
         return empty("infeasible", frames)
 
-    # look-alike candidates of the variable the anchor-free words qualify (a category that
-    # matches the phrase only as a near-category): uncertain members of the ranking
+    # candidates of the variable the anchor-free words qualify that fit the phrase only
+    # partly (fit = exp(E_obj - perception term) < 0.999: a look-alike, a near colour):
+    # uncertain members of the ranking
     af_var0 = 1 if query.action == "place" else 0
-    m = matcher if matcher is not None else default_matcher()
-    af_phrase = query.phrases()[af_var0]
     confirmed = (af_var0 == 0 and query.restrict_referents is not None) or (
         af_var0 == 1 and (query.restrict_referents is not None or 0 in restrict_a))
     held_only = len(variables[af_var0]) == 1 and variables[af_var0][0][0] == held_idx
-    la = {k: (not confirmed and not held_only and af_phrase.category is not None
-              and m.category_score(af_phrase.category, objs[k].category) < 0.999) for k, _ in variables[af_var0]}
+    perc = perception_term([o.confidence for o in objs], [o.visibility for o in objs], config=ev)
+    fit = {k: 1.0 if confirmed or held_only else min(1.0, math.exp(u - float(perc[k]))) for k, u in variables[af_var0]}
+    la = {k: f < 0.999 for k, f in fit.items()}
     exact_rivals = [k for k, _ in variables[af_var0] if not la[k]]
     mix = bool(query.anchor_free) and any(la.values()) and bool(exact_rivals)
-    rho = 0.0
-    if mix:
-        best_exact = max(u for k, u in variables[af_var0] if not la[k])
-        rho = min(1.0, max(math.exp(u - best_exact) for k, u in variables[af_var0] if la[k]))
+    rho = max((f for k, f in fit.items() if la[k]), default=0.0)
 
     geo = PairGeometry(scene, cache=cache_pairs)
     is_place = query.action == "place"
