@@ -801,3 +801,17 @@ def test_property_no_content_word_is_lost(unk, unk2, noun, col, shape):
     rep = check(text, p)
     assert rep.lost == () and rep.bad_spans == (), (text, p.to_json(), rep)
     assert _inline_lost(text, p) == [], (text, p.to_json())
+
+
+def test_fronted_destination_with_there_and_held_pick_dropped():
+    p = one("the blue bowl, put the apple in there")
+    assert p["action"] == "place" and p["anchors"][0]["category"] == "bowl" and p["anchors"][0]["relation"] == "in"
+    assert _acts(prims("grab whatever you're holding and drop it in the bin")) == [("place", "held", None)]
+    ps = prims("from my point of view, put the cup on the left and the plate on the right")
+    assert [p["anchors"][0].get("region") for p in ps] == ["left", "right"]
+
+
+def test_pointing_and_ownership_words_are_reported():
+    assert spans("grab the cup over there") == ["over there"]
+    assert spans("pick up my mug") == ["my"]
+    assert spans("pick the cup that is closer to the bowl than to the plate") == ["than to the plate"]

@@ -692,6 +692,8 @@ class _Clause:
     unknown_verb: bool = False
     #: "the orange too" / "as well" / "also": an ellipsis of the previous action
     too: bool = False
+    #: position of a deictic "there" / "here" ("put the kettle there")
+    there: int | None = None
     #: first token of the destination when the clause gave pick + place (spans before it
     #: belong to the pick)
     split_at: int | None = None
@@ -1621,6 +1623,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.cues = [t.value for t in toks if t.kind == CUE]
     c.idx = [t.idx for t in toks if t.kind == CUE]
     c.too = any(t.kind == FILLER and t.text in ("too", "as well", "also") for t in toks)
+    c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP) and t.text in ("there", "here", "in there",
+                                                                                     "over there", "over here")),
+                   None)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
@@ -1768,6 +1773,15 @@ class OfflineParser:
                     continue
                 nxt = next((d for d in clauses[idx + 1:] if not _aside(d)
                             and not (d.verb is None and d.negated and not d.links)), None)
+                if c.target is not None and c.target.head and not c.negated and nxt is not None \
+                        and nxt.verb is not None and nxt.verb.value == "place" and nxt.there is not None \
+                        and nxt.target is not None and not any(not l.spec.source for l in nxt.links):
+                    # "the back burner, put the kettle there": the fronted phrase is the destination
+                    nxt.links = nxt.links + [_Link("on", [c.target], "target", V.RelSpec(relation="on", by_kind=True),
+                                                   idx=[nxt.there] + c.idx)]
+                    nxt.links[-1].relation = "in" if self._t.lex.is_container(c.target.head) else "on"
+                    merged_into[order[id(c)]] = order[id(nxt)]
+                    continue
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
                         and nxt.verb is not None and nxt.target is not None and nxt.target.pron \
                         and nxt.target.ref is None and not c.negated and c.boundary != "gap":
