@@ -523,7 +523,8 @@ PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that on
     + HELD_PHRASES
 #: Modifiers the program cannot carry: tagged as one unit and reported as unparsed.
 UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing up", "lying down",
-                   "on its side", "halfway", "half way", "sideways", "diagonally", "tilted", "rotated",
+                   "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
+                   "diagonally", "tilted", "rotated",
                    "vertically", "horizontally", "at an angle")
 #: Object parts a scene may declare ("the top drawer", "the back compartment").
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",

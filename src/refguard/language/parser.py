@@ -781,10 +781,12 @@ def _region_name(words: list[str]) -> str | None:
 class _Chunker:
     """Walks one clause's tokens; state is local to a single parse call."""
 
-    def __init__(self, toks: list[Token], lex: Lexicon):
+    def __init__(self, toks: list[Token], lex: Lexicon, *, placing: bool = False):
         self.t = toks
         self.i = 0
         self.lex = lex
+        #: the clause's verb places: its first relation may be the destination
+        self.placing = placing
 
     def peek(self, k: int = 0) -> Token | None:
         j = self.i + k
@@ -1301,6 +1303,12 @@ class _Chunker:
                     owner.attrs.setdefault(key, val)
                     owner.idx.append(tok.idx)
                 continue
+            if k == UNREP and tok.text in _HEDGES and self.peek(1) is not None and self.peek(1).kind == REL \
+                    and not (self.placing and not links) and not self.peek(1).value.dest:
+                self.i += 2  # "halfway off the edge": a hedged relation is not the relation (reported)
+                self.skip(MARKER)
+                self.np()
+                continue
             if k == STOP and tok.text == "than":
                 break  # "closer to the bowl than to the plate": a comparison the program cannot carry
             if k == DET and owner is not None and owner.rank is None and not links \
@@ -1623,9 +1631,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.cues = [t.value for t in toks if t.kind == CUE]
     c.idx = [t.idx for t in toks if t.kind == CUE]
     c.too = any(t.kind == FILLER and t.text in ("too", "as well", "also") for t in toks)
-    c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP) and t.text in ("there", "here", "in there",
-                                                                                     "over there", "over here")),
-                   None)
+    c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP)
+                    and t.text in ("there", "here", "in there", "over there", "over here")), None)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
@@ -1656,7 +1663,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     pre_idx: list[int] = []
     if pre_np is not None:
         pre.chain(pre_links, pre_af, c.cues, pre_np, pre_idx)
-    ch = _Chunker(body[v + 1:], lex)
+    ch = _Chunker(body[v + 1:], lex, placing=c.verb.value == "place")
     ch.skip(PARTICLE, ME, FILLER, STOP)
     c.target = ch.np()
     ch.skip(PARTICLE, ME)
@@ -2289,6 +2296,8 @@ class OfflineParser:
         return [(place, cues)], last_target
 
 
+#: Words that hedge the relation after them ("halfway off the edge", "partly behind").
+_HEDGES = ("halfway", "half way", "partly", "partially", "almost", "nearly")
 _PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "these ones", "those ones")
 #: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
 _NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
