@@ -262,9 +262,9 @@ def _tables() -> _Tables:
         if key and key not in phrases:
             phrases[key] = tok
 
-    for fb in ("front", "back", "rear", "near", "far"):
+    for fb in ("front", "back", "rear"):
         for lr in ("left", "right"):
-            region = f"{'back' if fb in ('back', 'rear', 'far') else 'front'}_{lr}"
+            region = f"{'back' if fb in ('back', 'rear') else 'front'}_{lr}"
             add((fb, lr), Token(REGION, f"{fb} {lr}", region))
             add((lr, fb), Token(REGION, f"{lr} {fb}", region))
     for pattern, cue in V.CUE_PATTERNS:
@@ -518,6 +518,7 @@ def tag(words: list[str], tables: _Tables | None = None,
                 if cand.kind == AF and i + L < n and (
                         _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS
                         or (words[i + L] in _DIR_WORDS and i + L + 1 < n
+                            and (words[i + L - 1] in _DIR_WORDS or words[i + L - 1] == "back")
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
