@@ -1457,6 +1457,8 @@ class _Chunker:
                     used += first.af_idx + [tok.idx]
                     self._frame(spec, cues, used, tok)
                 continue
+            if first.head in _REGION_NOUNS and first.region is None and first.part is None:
+                continue  # "on its other side", "at the edge": a place on something unnamed (reported)
             if first.head in V.GROUP_NOUNS and not first.attrs:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
                 continue
