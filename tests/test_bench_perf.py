@@ -321,7 +321,8 @@ def test_run_perf_quick_report():
         assert 0 < c["min_ms"] <= c["p50_ms"] <= c["p95_ms"]
         assert 0 < c["reference_min_ms"] <= c["reference_p50_ms"]
         assert c["rows"] >= 1 and c["agree"] is True
-        assert c["speedup"] == pytest.approx(c["reference_p50_ms"] / c["p50_ms"], rel=0.02)
+        # the JSON rounds the speedup to 2 decimals (and the times to 4): compare at that resolution
+        assert c["speedup"] == pytest.approx(c["reference_p50_ms"] / c["p50_ms"], rel=0.02, abs=0.006)
         assert 3 <= c["reference_repeats"] <= c["repeats"]
     for k in ("cpu", "cores", "python", "numpy"):
         assert k in d["machine"]
