@@ -3,12 +3,16 @@ execute -> scene update (paper Sections II-E and II-F).
 
 Public API::
 
-    Agent(AgentConfig.for_method("refguard")).run(instruction, env, user, truth=..., hooks=...)
+    Agent(AgentConfig.for_method("refguard")).run(instruction, env, user, truth=..., hooks=...,
+                                                  judge=refguard.eval.rules.judge)
         -> EpisodeRecord (refguard.episode/v1)
 
-Environments: :class:`SceneEnv` (pure Python, fast), ``SimEnv`` (MuJoCo; imported on
-first use), ``refguard.runtime.hardware.env.HardwareEnv`` (UF850 + RealSense, extras).
-Methods compared by the evaluation: :data:`METHODS`. Importing this package imports no
+The one agent for every method (:data:`METHODS`, the one registry). Environments, all
+behind :class:`~refguard.runtime.env.Env` with the shared base ``EnvBase``:
+:class:`SymbolicEnv` (the fast engine), :class:`SceneEnv` (pure Python, occlusion-aware),
+``RenderedEnv`` and ``SimEnv`` (MuJoCo; imported on first use),
+``refguard.runtime.hardware.env.HardwareEnv`` (UF850 + RealSense, extras). Plans, outcomes
+and failure codes: :mod:`refguard.runtime.motion`. Importing this package imports no
 simulator and no SDK.
 """
 
