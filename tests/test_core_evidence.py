@@ -243,8 +243,8 @@ def test_a_lookalike_stays_a_rival_in_proportion_to_its_rate():
     assert e[1] - e[0] == pytest.approx(math.log(0.1))  # the confusion table beside an exact match
     e = object_evidence([objs[1]], P("cup"), matcher=m)
     assert e[0] == pytest.approx(math.log(0.4))  # alone: its similarity
-    e = object_evidence(objs, P("cup"), config=EvidenceConfig(lookalike_weight=0.5))
-    assert e[1] - e[0] == pytest.approx(math.log(0.2))
+    e = object_evidence(objs, P("cup"), config=EvidenceConfig(lookalike_weight=0.25))
+    assert e[1] - e[0] == pytest.approx(math.log(0.1))
 
 
 # ----------------------------------------------------------------------------------------

@@ -29,7 +29,7 @@ they enter as a soft factor. A missing attribute is unknown: omitted, never pena
 
 Look-alikes stay rivals beside an exact match: their factor is the lexicon's rate for the
 pair (``confusions`` section when listed, else the ``near`` similarity) times
-``lookalike_weight`` (0.25), so a duplicate mislabelled as its look-alike keeps mass.
+``lookalike_weight`` (0.5), so a duplicate mislabelled as its look-alike keeps mass.
 
 Parts: a phrase with ``part`` matches only objects whose ``part`` names the same position
 (top/upper, bottom/lower, front, back/rear, left, right, middle/center) and, with
@@ -114,8 +114,9 @@ class EvidenceConfig:
     min_category_beside_exact: kept for configuration files; look-alikes are no longer
     dropped beside an exact match (see ``lookalike_weight``). lookalike_weight: a
     look-alike's factor beside an exact match is rate(pair) x lookalike_weight (rate = the
-    lexicon's ``confusions`` entry, else its ``near`` similarity: cup ~ mug 0.4 x 0.25 =
-    0.1); with no exact match it scores its similarity (a stand-in to ask about). uncertain_below: an attribute
+    lexicon's ``confusions`` entry, else its ``near`` similarity: cup ~ mug 0.4 x 0.5 =
+    0.2); with no exact match it scores its similarity (a stand-in to ask about).
+    uncertain_below: an attribute
     whose ``<key>_confidence`` or whose object's confidence is below this is uncertain
     (soft). hard_attributes: False turns every attribute into a soft factor (old
     behaviour). exclude_unknown: fit of an exclude entry's attribute the object does not
@@ -128,7 +129,7 @@ class EvidenceConfig:
     attr_mismatch: float = 0.05
     min_category: float = 0.35
     min_category_beside_exact: float = 0.6
-    lookalike_weight: float = 0.25
+    lookalike_weight: float = 0.5
     uncertain_below: float = 0.5
     hard_attributes: bool = True
     exclude_unknown: float = 0.5
