@@ -61,6 +61,10 @@ from .scene import ObjectNode
 from . import relations as rel
 
 SUPPORT_EPS = 1e-6
+#: Mass a referent needs to count in |S_T|, the normaliser of H_bar. Negligible rivals
+#: (a look-alike at 1 %) must not make a 58/40 split look concentrated: with them in S_T,
+#: log|S_T| grows and kappa rises (0.31 -> 0.49 for 0.58 / 0.38 / 0.02 / 0.02).
+SUPPORT_MASS = 0.05
 
 
 @dataclass(frozen=True)
@@ -790,8 +794,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
 class BeliefStats:
     """p1, p2, H_T, normalised entropy and kappa of a belief.
 
-    kappa = 1/2 p1 + 1/2 (1 - H_bar), H_bar = H_T / log|S_T| (0 for a singleton),
-    S_T = {i : B_T(i) > SUPPORT_EPS}.
+    kappa = 1/2 p1 + 1/2 (1 - H_bar), H_bar = min(H_T / log|S_T|, 1) (0 for a singleton),
+    H_T over every referent with B_T(i) > SUPPORT_EPS, S_T = {i : B_T(i) >= SUPPORT_MASS}
+    (the paper's support B_T > 0, read as the referents with non-negligible mass).
     """
 
     p1: float
@@ -810,7 +815,12 @@ def belief_stats(belief: dict[str, float]) -> BeliefStats:
     p1 = float(p[0])
     p2 = float(p[1]) if p.size > 1 else 0.0
     H = max(float(-(p * np.log(p)).sum()), 0.0) + 0.0  # no -0.0 in the JSON
-    Hbar = H / math.log(p.size) if p.size > 1 else 0.0
+    support = max(int((p >= SUPPORT_MASS).sum()), 1)
+    if support > 1:
+        Hbar = H / math.log(support)
+    else:
+        # one referent holds all real mass: normalise the residual entropy by the full support
+        Hbar = H / math.log(p.size) if p.size > 1 else 0.0
     Hbar = min(max(Hbar, 0.0), 1.0)
     return BeliefStats(p1, p2, H, Hbar, 0.5 * p1 + 0.5 * (1.0 - Hbar), int(p.size))
 
