@@ -455,3 +455,15 @@ def test_relation_question_splits_by_landmark_and_is_answered():
     assert user.ask(rq) == "the one near the plate"
     user = SimulatedUser(_GT(w), EpisodeTruth([Intent("pepper_1", "pepper_1")]))
     assert user.ask(rq) == "none of them"  # pepper_1 is not near either landmark
+
+
+def test_unparsed_words_question_is_the_contracts_own():
+    """The runtime asks the question that quotes the words the program could not carry."""
+    from refguard import ground, load_scene
+    from refguard.runtime.questions import choose_question
+    scene = load_scene("examples/scenes/peppers_and_cups.json")
+    c = ground(scene, "pick the cup that is kinda tilted").primitives[0]
+    assert c.decision == "clarify" and c.reason == "unparsed-words"
+    q = choose_question(c)
+    assert q is not None and q.text == c.question and "tilted" in q.text
+    assert {o.value for o in q.options} == {o.value for o in c.options}

@@ -399,8 +399,9 @@ class _Episode:
                             continue
                         out = self.execute(step, c, plan)  # type: ignore[arg-type]
                         return _Final("execute", c.reason, out.detail, c, plan, out, questions, reobs)
-            if decision == "abort" and reason in ("missing-target", "missing-anchor") and cfg.confirm_missing \
-                    and not confirmed and reobs < cfg.max_reobserve:
+            if decision in ("abort", "clarify") and reason in ("missing-target", "missing-anchor") \
+                    and cfg.confirm_missing and not confirmed and reobs < cfg.max_reobserve:
+                # (a nothing-fits question "I see no X; do you mean Y?" also looks again first)
                 # a missed detection looks like a missing object: take one more look first
                 confirmed = True
                 decision, detail = "reobserve", f"{detail}; confirming with another view before aborting"

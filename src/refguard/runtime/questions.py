@@ -262,6 +262,8 @@ def choose_question(contract: TaskContract, *, max_options: int = 3, step: int =
                     tie: float = 1e-6) -> Question | None:
     """The candidate question with the largest expected gain (module docstring)."""
     cands = candidate_questions(contract, max_options=max_options)
+    if contract.reason == "unparsed-words" and contract.question:
+        cands = []  # the contract's own question quotes the words the program could not carry
     if not cands:
         if contract.question and contract.options:
             k = contract.options[0].kind
