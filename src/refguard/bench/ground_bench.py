@@ -49,7 +49,7 @@ from typing import Any, Sequence
 
 from ..errors import ConfigError, RefguardError, SceneError
 from ..eval.metrics import Rate
-from .parse_bench import CORPUS_SPLITS, load_corpus, novel_ids
+from .parse_bench import CorpusSplits, load_corpus, novel_ids
 
 log = logging.getLogger(__name__)
 
@@ -232,26 +232,13 @@ class GroundSummary:
 
 
 @dataclass(frozen=True)
-class GroundBenchResult:
+class GroundBenchResult(CorpusSplits):
     parser: str
     strategy: str
     items: tuple[GroundBenchItem, ...]
     #: ids of the test rows whose (class, source) pair never occurs in dev
     novel: frozenset[str] = frozenset()
 
-    def split(self, name: str) -> tuple[GroundBenchItem, ...]:
-        if name == "test-novel":
-            return tuple(i for i in self.items if i.id in self.novel)
-        return tuple(i for i in self.items if i.split == name)
-
-    @property
-    def splits(self) -> tuple[str, ...]:
-        """Splits present; ``test-novel`` (a subset of test) follows test."""
-        present = {i.split for i in self.items}
-        out = [s for s in CORPUS_SPLITS if s in present]
-        if "test" in out and any(i.id in self.novel for i in self.items):
-            out.append("test-novel")
-        return tuple(out)
 
     def summary(self, split: str | None = None, cls: str | None = None) -> GroundSummary:
         pool = self.items if split is None else self.split(split)

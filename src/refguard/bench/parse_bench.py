@@ -305,6 +305,28 @@ def default_corpus_dir() -> Path:
 CORPUS_SPLITS = ("dev", "test")
 
 
+class CorpusSplits:
+    """Split views shared by the corpus benches' results: ``items`` (each with ``id`` and
+    ``split``) and ``novel`` (ids of test rows whose (class, source) never occurs in dev)."""
+
+    items: tuple
+    novel: frozenset
+
+    def split(self, name: str) -> tuple:
+        if name == "test-novel":
+            return tuple(i for i in self.items if i.id in self.novel)
+        return tuple(i for i in self.items if i.split == name)
+
+    @property
+    def splits(self) -> tuple[str, ...]:
+        """Splits present; ``test-novel`` (a subset of test) follows test."""
+        present = {i.split for i in self.items}
+        out = [s for s in CORPUS_SPLITS if s in present]
+        if "test" in out and any(i.id in self.novel for i in self.items):
+            out.append("test-novel")
+        return tuple(out)
+
+
 def _read_jsonl(p: Path, required: Sequence[str]) -> list[dict[str, Any]]:
     try:
         lines = p.read_text(encoding="utf-8").splitlines()
@@ -412,7 +434,7 @@ def run_parse_bench(path: str | Path | None = None, *, parser: str = "offline",
 
 
 @dataclass(frozen=True)
-class CorpusParseResult:
+class CorpusParseResult(CorpusSplits):
     """Strict / relaxed exact match and unsafe parses on the language corpus, per split
     and per class."""
 
@@ -421,19 +443,6 @@ class CorpusParseResult:
     #: ids of the test rows whose (class, source) pair never occurs in dev
     novel: frozenset[str] = frozenset()
 
-    def split(self, name: str) -> tuple[ParseBenchItem, ...]:
-        if name == "test-novel":
-            return tuple(i for i in self.items if i.id in self.novel)
-        return tuple(i for i in self.items if i.split == name)
-
-    @property
-    def splits(self) -> tuple[str, ...]:
-        """Splits present; ``test-novel`` (a subset of test) follows test."""
-        present = {i.split for i in self.items}
-        out = [s for s in CORPUS_SPLITS if s in present]
-        if "test" in out and any(i.id in self.novel for i in self.items):
-            out.append("test-novel")
-        return tuple(out)
 
     @staticmethod
     def summary(items: Sequence[ParseBenchItem]) -> dict[str, Any]:
