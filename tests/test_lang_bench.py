@@ -156,7 +156,7 @@ def test_corpus_parse_bench_smoke_and_a_broken_parser_is_a_miss(monkeypatch, tmp
     import refguard.language as language
     from refguard.language.query import Program
 
-    def broken(text, *, parser="offline"):  # a parser that forgets ranks and unparsed words
+    def broken(text, *, parser="offline", guard=True):  # a parser that forgets ranks and unparsed words
         return Program.from_json({"instruction": text, "error": None, "unparsed": [], "primitives": [
             {"action": "pick", "target": {"category": "cup", "attributes": {}}, "anchors": [],
              "anchor_free": [{"relation": "leftmost"}] if "second" in text else [], "frame_cue": "unspecified",

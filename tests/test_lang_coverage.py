@@ -405,7 +405,7 @@ KNOWN_LOST: dict[str, frozenset[str]] = {
 @pytest.mark.parametrize("name", sorted(_corpora()))
 def test_no_word_is_lost_on_any_corpus(name):
     rows = _corpora()[name]
-    res = check_corpus((i, t, parse(t)) for i, t in rows)
+    res = check_corpus((i, t, parse(t, guard=False)) for i, t in rows)
     known = KNOWN_LOST.get(name, frozenset())
     failing = {i for i, _ in res.failures}
     unexpected = {i: r.describe() for i, r in res.failures if i not in known}
@@ -440,7 +440,7 @@ def test_property_random_compositions_lose_no_word():
             return s.format(c=rng.choice(colours), n=rng.choice(nouns), k=rng.choice(colours[1:]))
         t = (f"{rng.choice(verbs)} the {rng.choice(ords)}{rng.choice(colours)}{rng.choice(nouns)}"
              + f(rng.choice(rels)) + rng.choice(cues) + f(rng.choice(negs)) + f(rng.choice(places)))
-        rep = check(t, parse(t))
+        rep = check(t, parse(t, guard=False))
         if not rep.ok:
             bad[t] = rep.describe()
     assert not bad, json.dumps(bad, indent=1)[:3000]
@@ -455,3 +455,22 @@ def test_report_lost_adds_the_lost_words_as_spans():
     assert out.primitives[0].unparsed == out.unparsed and check(instr, out).ok
     ok = _pick(instr, ObjectPhrase("cup", exclude=(ObjectPhrase(None, RED),)))
     assert report_lost(ok) is ok
+
+
+def test_parse_guard_reports_a_word_the_parser_dropped(monkeypatch):
+    """language.parse runs the checker over the parser's program: a dropped word becomes an
+    unparsed span on the primitive (so it cannot execute); guard=False gives the raw program."""
+    import refguard.language as L
+    from refguard.language.query import ObjectPhrase, PrimitiveQuery, Program
+
+    text = "pick the red cup"
+    dropped = Program(text, (PrimitiveQuery("pick", ObjectPhrase("cup"), constraints=("graspable",)),))
+    monkeypatch.setattr(L, "parse_offline", lambda _t: dropped)
+    raw = L.parse(text, guard=False)
+    assert raw.unparsed == () and raw.primitives[0].unparsed == ()
+    got = L.parse(text)
+    assert [u.text for u in got.primitives[0].unparsed] == ["red"]
+    assert [(u.start, u.end) for u in got.unparsed] == [(9, 12)]
+    # a program that loses nothing comes back unchanged
+    monkeypatch.undo()
+    assert L.parse("pick the red cup") == L.parse("pick the red cup", guard=False)

@@ -401,7 +401,9 @@ def _score_rows(rows: Sequence[dict[str, Any]], parser: str) -> list[ParseBenchI
     for row in rows:
         t0 = time.perf_counter()
         try:
-            got = parse(row["instruction"], parser=parser).to_json()
+            # the parser's own program: the coverage net of language.parse would hide its drops
+            got = (parse(row["instruction"], parser=parser, guard=False) if parser == "offline"
+                   else parse(row["instruction"], parser=parser)).to_json()
         except RefguardError as e:
             got = {"instruction": row["instruction"], "primitives": [], "error": str(e), "unparsed": []}
         except Exception as e:  # a crash of the parser under test is a miss, reported, not fatal

@@ -17,7 +17,7 @@ from .replies import parse_reply
 PARSERS = ("offline", "llm")
 
 
-def parse(instruction: str, *, parser: str = "offline") -> Program:
+def parse(instruction: str, *, parser: str = "offline", guard: bool = True) -> Program:
     """Parse an instruction into a :class:`Program`.
 
     ``parser="offline"`` (default) is the deterministic chunker of ``parser.py``; it never
@@ -25,9 +25,21 @@ def parse(instruction: str, *, parser: str = "offline") -> Program:
     ``REFGUARD_LLM_BASE_URL`` / ``REFGUARD_LLM_MODEL`` / ``REFGUARD_LLM_API_KEY`` and
     raises :class:`~refguard.language.llm.LLMError` when the endpoint is unreachable or
     its reply is invalid.
+
+    ``guard`` (default on) runs the independent coverage checker (``coverage.py``) over the
+    offline parser's program and reports every content word it finds neither represented
+    nor reported as an ``unparsed`` span on every primitive, so a word the parser dropped
+    blocks execution instead of being lost: two independent accounts of the sentence must
+    agree before the robot moves. ``guard=False`` gives the parser's own program (what
+    ``refguard bench parse`` and the coverage tests score). The LLM parser always guards.
     """
     if parser == "offline":
-        return parse_offline(instruction)
+        program = parse_offline(instruction)
+        if guard:
+            from .coverage import report_lost
+
+            program = report_lost(program)
+        return program
     if parser == "llm":
         from .llm import LLMParser
 
