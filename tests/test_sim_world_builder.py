@@ -4,7 +4,6 @@ carried over, the ground-truth scene, speed, and errors that name the field."""
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
@@ -215,15 +214,12 @@ def test_editing_recompiles_and_carries_state_over():
     assert np.array_equal(c.data.qpos[w._arm_qadr], w.data.qpos[w._arm_qadr])
 
 
-def test_building_15_objects_is_fast():
+def test_building_15_objects():
+    """A 15-object table builds with every object as its own body (build time is measured by
+    benchmarks, not asserted here)."""
     w = W.World.random(n_objects=12, seed=4, settle_steps=0)
     specs = list(w.object_specs.values())
     specs += [catalog.make_spec("lime", f"lime_x{k}", (0.75 + 0.06 * k, 0.4)) for k in range(15 - len(specs))]
     assert len(specs) == 15
-    W.World.build(specs)  # warm caches
-    times = []
-    for _ in range(3):
-        t0 = time.perf_counter()
-        W.World.build(specs)
-        times.append(time.perf_counter() - t0)
-    assert min(times) < 0.3, times
+    built = W.World.build(specs)
+    assert sorted(built.object_specs) == sorted(s.id for s in specs)
