@@ -17,6 +17,12 @@ Usage::
 
     .venv/bin/python scripts/regen_ground_golden.py            # rewrite the files
     .venv/bin/python scripts/regen_ground_golden.py --check    # exit 1 if any file would change
+    .venv/bin/python scripts/regen_ground_golden.py --allow-truth-change   # see below
+
+The script refuses to rewrite a golden whose *truth* changes -- the decision, target or
+referent of any primitive, or the number of primitives -- and names what would change;
+floats, questions and hypothesis rows may change freely. Pass ``--allow-truth-change``
+after checking by eye that the new truth is the right one (say why in the commit).
 """
 
 from __future__ import annotations
@@ -254,22 +260,44 @@ def dumps(record: dict) -> str:
     return _FLAT_LIST.sub(lambda m: json.dumps(json.loads(m.group(0))), text) + "\n"
 
 
+def truth_changes(old: dict, new: dict) -> list[str]:
+    """What a regeneration would change in a golden's truth: the number of primitives, or any
+    primitive's decision, target or referent (``expected`` of the golden file)."""
+    a = (old.get("expected") or {}).get("primitives") or []
+    b = (new.get("expected") or {}).get("primitives") or []
+    out = []
+    if len(a) != len(b):
+        out.append(f"{len(a)} -> {len(b)} primitives")
+    for k, (pa, pb) in enumerate(zip(a, b)):
+        for key in ("decision", "target", "referent"):
+            if pa.get(key) != pb.get(key):
+                out.append(f"primitive {k} {key}: {pa.get(key)!r} -> {pb.get(key)!r}")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--check", action="store_true", help="do not write; exit 1 if any file would change")
+    ap.add_argument("--allow-truth-change", action="store_true",
+                    help="rewrite goldens even when a primitive's decision, target or referent changes")
     args = ap.parse_args(argv)
     GOLDEN_DIR.mkdir(parents=True, exist_ok=True)
     cases = build_cases()
     names = [c["name"] for c in cases]
     if len(set(names)) != len(names):
         raise SystemExit("duplicate case names")
-    changed = []
+    changed, refused = [], []
     for c in cases:
         path = GOLDEN_DIR / f"{c['name']}.json"
-        text = dumps(render(c))
+        new = render(c)
+        text = dumps(new)
         old = path.read_text(encoding="utf-8") if path.exists() else None
         if old != text:
             changed.append(path.name)
+            moved = truth_changes(json.loads(old), new) if old is not None else []
+            if moved and not args.allow_truth_change:
+                refused.append(f"{path.name}: " + "; ".join(moved))
+                continue
             if not args.check:
                 path.write_text(text, encoding="utf-8")
     stale = sorted(p for p in GOLDEN_DIR.glob("*.json") if p.stem not in names)
@@ -277,13 +305,19 @@ def main(argv: list[str] | None = None) -> int:
         changed.append(f"{p.name} (stale)")
         if not args.check:
             p.unlink()
+    if refused:
+        print("refused (the truth would change; check by eye, then --allow-truth-change):\n  "
+              + "\n  ".join(refused))
+        if not args.check:
+            return 1
     if args.check:
         if changed:
             print("would change: " + ", ".join(changed))
             return 1
         print(f"{len(cases)} golden files up to date")
         return 0
-    print(f"wrote {len(cases)} cases to {GOLDEN_DIR.relative_to(ROOT)}; changed: {', '.join(changed) or 'none'}")
+    where = GOLDEN_DIR.relative_to(ROOT) if GOLDEN_DIR.is_relative_to(ROOT) else GOLDEN_DIR
+    print(f"wrote {len(cases)} cases to {where}; changed: {', '.join(changed) or 'none'}")
     return 0
 
 

@@ -151,3 +151,36 @@ def test_comparison_tolerates_1e_3_only_on_numbers():
                 {"ids": ["a", "b"], "p1": 0.5, "q": None, "ok": True}):
         with pytest.raises(AssertionError):
             assert_matches(bad, want)
+
+
+def _regen_module():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("regen_ground_golden", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_regeneration_refuses_a_truth_change_without_the_flag(tmp_path, monkeypatch, capsys):
+    """scripts/regen_ground_golden.py will not silently rewrite a golden whose decision,
+    target or referent changes; --allow-truth-change does."""
+    import shutil
+    mod = _regen_module()
+    for p in GOLDEN.glob("*.json"):
+        shutil.copy(p, tmp_path / p.name)
+    victim = tmp_path / "confident_unique.json"
+    d = json.loads(victim.read_text())
+    d["expected"]["primitives"][0]["decision"] = "abort"
+    d["expected"]["primitives"][0]["target"] = "someone_else"
+    tampered = json.dumps(d)
+    victim.write_text(tampered)
+    monkeypatch.setattr(mod, "GOLDEN_DIR", tmp_path)
+    assert mod.main([]) == 1
+    out = capsys.readouterr().out
+    assert "confident_unique.json" in out and "decision: 'abort' -> 'execute'" in out
+    assert victim.read_text() == tampered                      # nothing written
+    assert mod.main(["--allow-truth-change"]) == 0
+    assert json.loads(victim.read_text())["expected"]["primitives"][0]["decision"] == "execute"
+    # floats alone may change freely
+    assert mod.truth_changes({"expected": {"primitives": [{"decision": "execute", "kappa": 0.1}]}},
+                             {"expected": {"primitives": [{"decision": "execute", "kappa": 0.9}]}}) == []

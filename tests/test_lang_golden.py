@@ -39,6 +39,12 @@ def test_parser_output_matches_golden(row):
     assert got == _golden()[row["id"]], f"run {REGEN.relative_to(ROOT)} if this change is intended"
 
 
+#: Evaluation ids whose golden program is known not to match the hand-written expectation
+#: (each with its reason). Empty today: every golden matches. A new miss fails the test
+#: until it is fixed or listed here with a reason; a listed id that matches again fails too.
+KNOWN_MISSES: dict[str, str] = {}
+
+
 def test_golden_programs_are_valid_and_match_expectations():
     golden = _golden()
     misses = []
@@ -47,4 +53,6 @@ def test_golden_programs_are_valid_and_match_expectations():
         Program.from_json(prog)  # valid against the query types
         if not exact_match(row["expected"], prog):
             misses.append(row["id"])
-    assert len(misses) <= 0.05 * len(golden), misses
+    assert sorted(misses) == sorted(KNOWN_MISSES), (
+        f"new misses: {sorted(set(misses) - set(KNOWN_MISSES))}; "
+        f"listed but matching now: {sorted(set(KNOWN_MISSES) - set(misses))}")
