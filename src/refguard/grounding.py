@@ -581,22 +581,32 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
                 break
             q = nxt
             c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)
-        if c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL):
-            follow = queue[0] if queue else None
-            prims, used = expand_plural(q, c.plural, follow)
-            if used:
-                queue.pop(0)
-            queue = list(prims[1:]) + queue
-            if not c.executed:  # a plural place: the pairs start with the first member's pick
-                c = ground_primitive(current, prims[0], config=config, matcher=matcher, context=ctx)
-            c = replace(c, plural=tuple(next(iter(x.restrict_referents)) for x in prims
-                                        if x.action == "pick" and x.restrict_referents))
+        c, queue = plural_step(q, c, queue, lambda prim: ground_primitive(
+            current, prim, config=config, matcher=matcher, context=ctx))
         out.append(c)
         if not c.executed:
             break
         current = apply_execution(current, c)
         ctx = ctx.after(c)
     return GroundingResult(program.instruction, tuple(out), None)
+
+
+def plural_step(q: PrimitiveQuery, c: TaskContract, queue: list,
+                reground: Callable[[PrimitiveQuery], TaskContract]) -> tuple[TaskContract, list]:
+    """After grounding ``q`` to ``c``: when ``c`` found the members of a plural referent,
+    expand ``q`` (and the place that follows it in ``queue``) into one pick/place pair per
+    member and return the contract to report with the queue that remains. A plural place
+    restarts at the first member's pick, grounded by ``reground``. Otherwise ``(c, queue)``."""
+    if not (c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL)):
+        return c, queue
+    follow = queue[0] if queue else None
+    prims, used = expand_plural(q, c.plural, follow)
+    rest = queue[1:] if used else queue
+    queue = list(prims[1:]) + list(rest)
+    if not c.executed:  # a plural place: the pairs start with the first member's pick
+        c = reground(prims[0])
+    return replace(c, plural=tuple(next(iter(x.restrict_referents)) for x in prims
+                                   if x.action == "pick" and x.restrict_referents)), queue
 
 
 def ground(scene: Scene, instruction: str, *, config: GroundingConfig = GroundingConfig(),

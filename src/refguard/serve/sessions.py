@@ -38,8 +38,8 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Callable
 
 from ..contract import TaskContract
-from ..grounding import (PLURAL_PLACE_DETAIL, GroundingConfig, GroundingContext, apply_execution, expand_plural,
-                         ground_primitive)
+from ..grounding import (PLURAL_PLACE_DETAIL, GroundingConfig, GroundingContext, apply_execution,
+                         ground_primitive, plural_step)
 from ..language.query import PrimitiveQuery, Program
 from ..scene import Scene
 from .core import ServiceError
@@ -118,18 +118,10 @@ class Session:
             c = ground_primitive(current, q, config=cfg, context=ctx)
             if c.decision == "clarify" and c.detail != PLURAL_PLACE_DETAIL:
                 c = self._answered(key, c, current)
-            if c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL):
-                follow = queue[0] if queue else None
-                prims, used = expand_plural(q, c.plural, follow)
-                if used:
-                    queue.pop(0)
-                queue = list(prims[1:]) + queue
-                if not c.executed:  # a plural place: the pairs start with the first member's pick
-                    c = ground_primitive(current, self._refined(prims[0]), config=cfg, context=ctx)
-                    if c.decision == "clarify":
-                        c = self._answered(prims[0], c, current)
-                c = replace(c, plural=tuple(next(iter(x.restrict_referents)) for x in prims
-                                            if x.action == "pick" and x.restrict_referents))
+            def first_pick(prim, current=current, ctx=ctx):
+                c0 = ground_primitive(current, self._refined(prim), config=cfg, context=ctx)
+                return self._answered(prim, c0, current) if c0.decision == "clarify" else c0
+            c, queue = plural_step(q, c, queue, first_pick)
             # the hypothesis tables are not kept (answers refine the query, not the table):
             # a session's memory stays bounded by its reported rows
             out.append(replace(c, table=None))
