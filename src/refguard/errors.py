@@ -4,20 +4,32 @@ from __future__ import annotations
 
 
 class RefguardError(Exception):
-    """Base class for all errors refguard raises on purpose."""
+    """Base class for all errors refguard raises on purpose.
+
+    Every subclass survives pickling (errors cross process-pool and Ray boundaries) whatever
+    its constructor takes: it is rebuilt from its class, its message and its attributes, not
+    by calling ``__init__`` again."""
+
+    def __reduce__(self):
+        return (_rebuild, (type(self), self.args, dict(self.__dict__)))
+
+
+def _rebuild(cls, args, state):
+    """Unpickle a :class:`RefguardError`: a new instance with the same args and attributes."""
+    e = cls.__new__(cls)
+    Exception.__init__(e, *args)
+    e.__dict__.update(state)
+    return e
 
 
 class _FieldError(RefguardError):
-    """An error naming a ``field`` and a ``reason``; picklable (it crosses process-pool
-    boundaries), which a plain two-argument exception is not."""
+    """An error naming a ``field`` and a ``reason`` (picklable like every
+    :class:`RefguardError`)."""
 
     def __init__(self, field: str, reason: str):
         self.field = field
         self.reason = reason
         super().__init__(f"{field}: {reason}" if field else reason)
-
-    def __reduce__(self):
-        return (type(self), (self.field, self.reason))
 
 
 class SceneError(_FieldError, ValueError):
