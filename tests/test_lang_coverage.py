@@ -299,7 +299,7 @@ def _corpora():
     corpus_dir = resources.files("refguard").joinpath("data", "corpus")
     if corpus_dir.is_dir():
         for f in sorted(corpus_dir.iterdir(), key=lambda x: x.name):
-            if f.name.endswith(".jsonl"):
+            if f.name.endswith(".jsonl") and f.name != "heldout.jsonl":  # held out: never parsed in tests
                 rows = [json.loads(l) for l in f.read_text(encoding="utf-8").splitlines() if l.strip()]
                 out["corpus/" + f.name] = [(str(r.get("id", i)), r["instruction"]) for i, r in enumerate(rows)
                                            if isinstance(r.get("instruction"), str)]

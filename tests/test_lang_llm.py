@@ -455,7 +455,7 @@ def _all_instructions():
     corpus = resources.files("refguard").joinpath("data", "corpus")
     if corpus.is_dir():
         for f in sorted(corpus.iterdir(), key=lambda x: x.name):
-            if f.name.endswith(".jsonl"):
+            if f.name.endswith(".jsonl") and f.name != "heldout.jsonl":  # held out: never parsed in tests
                 rows += [json.loads(x)["instruction"] for x in f.read_text(encoding="utf-8").splitlines()
                          if x.strip()]
     return rows

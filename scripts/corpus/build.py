@@ -1,10 +1,13 @@
-"""Write src/refguard/data/corpus/{dev,test}.jsonl from the hand-written items_*.py files.
+"""Write src/refguard/data/corpus/{dev,test,heldout}.jsonl from the hand-written items_*.py files.
 
 Each items file calls :func:`sec` (split, class, source) and :func:`I` (one instruction
 with its hand-written expected program, optionally a scene and the expected outcome per
 primitive: the referent id of a correct execution, a list of acceptable ids, or "defer").
 Span texts are located in the instruction here (``"word#2"`` = second occurrence), so the
 offsets always recompute from the text.
+
+``heldout`` (``items_heldout_*.py``) is the untouched split written in session 3: nobody but
+its author reads those files or the heldout.jsonl they build, and no change is tuned on it.
 """
 
 from __future__ import annotations
@@ -22,10 +25,12 @@ sys.path.insert(0, str(HERE))
 ITEMS: list[dict] = []
 _CUR = {"split": None, "class": None, "source": None}
 _COUNT: Counter = Counter()
+#: Splits written, in order (see data/corpus/README.md).
+SPLITS = ("dev", "test", "heldout")
 
 
 def sec(split: str, cls: str, source: str) -> None:
-    assert split in ("dev", "test"), split
+    assert split in SPLITS, split
     _CUR.update(split=split, **{"class": cls}, source=source)
 
 
@@ -76,7 +81,7 @@ def main() -> int:
     for f in sorted(HERE.glob("items_*.py")):
         importlib.import_module(f.stem)
     OUT.mkdir(parents=True, exist_ok=True)
-    for split in ("dev", "test"):
+    for split in SPLITS:
         rows = [r for r in ITEMS if r["split"] == split]
         with open(OUT / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
