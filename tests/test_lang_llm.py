@@ -63,12 +63,29 @@ def completion(content: str) -> dict:
 
 
 class _Handler(BaseHTTPRequestHandler):
+    def do_GET(self):  # noqa: N802 (http.server API): only a followed redirect would GET
+        srv = self.server
+        srv.requests.append({"method": "GET", "path": self.path, "headers": dict(self.headers), "body": None})
+        data = json.dumps(completion(json.dumps(GOOD))).encode()
+        self.send_response(200)
+        self.send_header("Content-Type", "application/json")
+        self.send_header("Content-Length", str(len(data)))
+        self.end_headers()
+        self.wfile.write(data)
+
     def do_POST(self):  # noqa: N802 (http.server API)
         length = int(self.headers.get("Content-Length", 0))
         body = self.rfile.read(length)
         srv = self.server
-        srv.requests.append({"path": self.path, "headers": dict(self.headers), "body": json.loads(body)})
+        srv.requests.append({"method": "POST", "path": self.path, "headers": dict(self.headers),
+                             "body": json.loads(body)})
         status, payload = srv.replies.pop(0) if srv.replies else (500, b'{"error": "no reply queued"}')
+        if callable(payload):  # a hostile server: the test writes the whole answer
+            try:
+                payload(self)
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            return
         data = payload if isinstance(payload, bytes) else json.dumps(payload).encode()
         self.send_response(status)
         self.send_header("Content-Type", "application/json")
@@ -493,3 +510,181 @@ def test_worked_examples_are_valid_programs_in_the_strict_form():
         assert check(ex.instruction, ex).ok, check(ex.instruction, ex).describe()
         back = program_from_reply(ex.instruction, completion(json.dumps(content)))
         assert back == ex
+
+
+# ---- a hostile endpoint (issue 12, item 3): every case failed on the client before it ----
+
+def _send(handler, data: bytes, *, status=200, length=True, headers=()):
+    handler.send_response(status)
+    handler.send_header("Content-Type", "application/json")
+    for k, v in headers:
+        handler.send_header(k, v)
+    if length:
+        handler.send_header("Content-Length", str(len(data)))
+    handler.end_headers()
+    handler.wfile.write(data)
+    handler.wfile.flush()
+
+
+def test_the_timeout_is_a_total_deadline_not_a_per_read_one(server):
+    """The reply comes in 10 pieces 0.3 s apart: every read is well within the 1 s timeout,
+    the whole reply is not. The call fails with a timeout instead of waiting it out."""
+    import time
+    data = json.dumps(completion(json.dumps(GOOD))).encode()
+
+    def trickle(h):
+        h.send_response(200)
+        h.send_header("Content-Length", str(len(data)))
+        h.end_headers()
+        step = len(data) // 10 + 1
+        for k in range(0, len(data), step):
+            h.wfile.write(data[k:k + step])
+            h.wfile.flush()
+            time.sleep(0.3)
+
+    server.replies.append((200, trickle))
+    p = _parser(server)
+    p = LLMParser(LLMConfig(base_url=p.config.base_url, model="test-model", timeout_s=1.0))
+    with pytest.raises(LLMError, match="did not answer within 1 s") as e:
+        p.parse("Pick the red pepper near the cup, and place it onto the plate.")
+    assert e.value.field == "endpoint"
+
+
+def test_a_reply_larger_than_the_cap_is_refused(server):
+    big = json.dumps(completion(json.dumps(GOOD) + " " * 200_000)).encode()  # valid JSON, 200 kB
+    instr = "Pick the red pepper near the cup, and place it onto the plate."
+    server.replies.append((200, lambda h: _send(h, big)))  # announced by Content-Length
+    with pytest.raises(LLMError, match="announced a reply of") as e:
+        _parser(server, max_reply_bytes=50_000).parse(instr)
+    assert e.value.field == "reply"
+    server.replies.append((200, lambda h: _send(h, big, length=False)))  # no length: read up to the cap
+    with pytest.raises(LLMError, match="longer than 50000 bytes"):
+        _parser(server, max_reply_bytes=50_000).parse(instr)
+    server.replies.append((200, lambda h: _send(h, big, length=False)))  # under the default cap: fine
+    assert _parser(server).parse(instr).ok
+
+
+def test_a_redirect_is_refused_and_the_key_goes_nowhere_else(server):
+    def redirect(h):
+        _send(h, b"", status=302, headers=[("Location", "/elsewhere/chat/completions")])
+
+    server.replies.append((302, redirect))
+    with pytest.raises(LLMError, match="HTTP 302") as e:
+        _parser(server).parse("pick the cup")
+    assert "redirects are not followed" in e.value.reason
+    assert [r["method"] for r in server.requests] == ["POST"]  # no second request, no key forwarded
+
+
+@pytest.mark.parametrize("content, match", [
+    ("[" * 100_000 + "]" * 100_000, "nested deeper"),
+    ('{"primitives": [], "error": ' + "[" * 70 + "]" * 70 + ', "unparsed": []}', "nested deeper"),
+    ('{"primitives": [], "error": null, "unparsed": [{"text": "cup", "start": ' + "9" * 5000 + ', "end": 3}]}',
+     "5000 digits"),
+    ('{"primitives": [], "error": null, "unparsed": [], "x": NaN}', "NaN is not JSON"),
+    ('{"primitives": [], "error": null, "unparsed": [{"text": "cup", "start": 1e999, "end": 3}]}', "out of range"),
+])
+def test_strict_json_limits_in_the_content(server, content, match):
+    server.replies.append((200, completion(content)))
+    with pytest.raises(LLMError, match=match) as e:
+        _parser(server).parse("pick the cup")
+    assert e.value.field == "reply.content"
+
+
+@pytest.mark.parametrize("body", [b"[" * 100_000 + b"]" * 100_000,
+                                  b'{"choices": [], "n": ' + b"7" * 5000 + b"}",
+                                  b"\xff\xfe not utf-8"])
+def test_strict_json_limits_in_the_body(server, body):
+    server.replies.append((200, body))
+    with pytest.raises(LLMError, match="did not return JSON") as e:
+        _parser(server).parse("pick the cup")
+    assert e.value.field == "reply"
+
+
+@pytest.mark.parametrize("env, name", [
+    ({"REFGUARD_LLM_TIMEOUT": "inf"}, "REFGUARD_LLM_TIMEOUT"),
+    ({"REFGUARD_LLM_TIMEOUT": "nan"}, "REFGUARD_LLM_TIMEOUT"),
+    ({"REFGUARD_LLM_TIMEOUT": "-3"}, "REFGUARD_LLM_TIMEOUT"),
+    ({"REFGUARD_LLM_TIMEOUT": "1e9"}, "REFGUARD_LLM_TIMEOUT"),
+    ({"REFGUARD_LLM_BASE_URL": "http://[::1"}, "REFGUARD_LLM_BASE_URL"),
+    ({"REFGUARD_LLM_BASE_URL": "http://127.0.0.1:99999/v1"}, "REFGUARD_LLM_BASE_URL"),
+    ({"REFGUARD_LLM_BASE_URL": "http:///v1"}, "REFGUARD_LLM_BASE_URL"),
+    ({"REFGUARD_LLM_BASE_URL": "http://host/v1\r\nX: y"}, "REFGUARD_LLM_BASE_URL"),
+    ({"REFGUARD_LLM_BASE_URL": "http://user:pw@host/v1"}, "REFGUARD_LLM_BASE_URL"),
+    ({"REFGUARD_LLM_API_KEY": "sk-abc\r\nX-Injected: 1"}, "REFGUARD_LLM_API_KEY"),
+    ({"REFGUARD_LLM_API_KEY": "sk abc"}, "REFGUARD_LLM_API_KEY"),
+    ({"OPENAI_API_KEY": "sk-\u00e9"}, "OPENAI_API_KEY"),
+    ({"REFGUARD_LLM_MODEL": "gpt\n4o"}, "REFGUARD_LLM_MODEL"),
+])
+def test_every_setting_is_validated_and_named(env, name):
+    base = {"REFGUARD_LLM_BASE_URL": "http://127.0.0.1:9/v1"}
+    with pytest.raises(ConfigError) as e:
+        LLMConfig.from_env({**base, **env})
+    assert e.value.field == name
+    for v in env.values():
+        if "sk" in v:
+            assert v not in str(e.value)  # the key is never echoed
+
+
+@pytest.mark.parametrize("kw, field", [({"timeout_s": float("inf")}, "timeout_s"), ({"timeout_s": True}, "timeout_s"),
+                                       ({"max_tokens": 0}, "max_tokens"), ({"max_reply_bytes": 2.5}, "max_reply_bytes"),
+                                       ({"temperature": float("nan")}, "temperature"),
+                                       ({"coverage_guard": "yes"}, "coverage_guard")])
+def test_config_fields_are_validated(kw, field):
+    with pytest.raises(ConfigError) as e:
+        LLMConfig(base_url="http://127.0.0.1:9/v1", **kw)
+    assert e.value.field == field
+
+
+HALLUCINATED = [
+    # an anchor the instruction never mentions
+    ("pick the cup", [prim("pick", phrase("cup"), [anchor("plate", "near")])], "plate"),
+    # a relation no word says
+    ("pick the cup near the bowl", [prim("pick", phrase("cup"), [anchor("bowl", "left_of")])], "left_of"),
+    # a view nobody named
+    ("pick the leftmost cup", [prim("pick", phrase("cup"), af=[("leftmost", None)], cue="camera")], "camera"),
+    # a colour nobody said
+    ("pick the cup", [prim("pick", phrase("cup", attributes=attrs(color="red")))], "color"),
+    # another object altogether
+    ("pick the cup", [prim("pick", phrase("knife"))], "knife"),
+    # an anchor-free constraint nobody said
+    ("pick the cup", [prim("pick", phrase("cup"), af=[("rightmost", None)])], "rightmost"),
+]
+
+
+@pytest.mark.parametrize("instruction, prims, named", HALLUCINATED)
+def test_a_program_naming_what_the_instruction_never_said_falls_back_to_the_offline_parser(
+        server, instruction, prims, named):
+    prog = _reply_program(server, instruction, prims)
+    offline = parse(instruction)
+    assert prog.primitives == offline.primitives and prog.unparsed == offline.unparsed
+    assert len(prog.notes) == 1 and "parsed offline" in prog.notes[0] and named in prog.notes[0]
+    assert prog.to_json()["notes"] == list(prog.notes)  # said in the parse JSON (an additive key)
+    assert Program.from_json(prog.to_json()) == prog
+
+
+def test_the_cross_check_accepts_synonyms_misspellings_and_generic_heads(server):
+    from refguard.language.llm import cross_check
+    ok = [("pick the aubergine", [prim("pick", phrase("eggplant"))]),
+          ("pick the red cupp", [prim("pick", phrase("cup", attributes=attrs(color="red")))]),
+          ("grab the wooden bowl", [prim("pick", phrase("bowl", attributes=attrs(material="wood")))]),
+          ("grab the green one", [prim("pick", phrase("object", attributes=attrs(color="green")))]),
+          ("put the cup in the middle of the table",
+           [prim("place", phrase("cup"), [anchor("table", "on", region="center")])]),
+          ("pick the cup on my left", [prim("pick", phrase("cup"), af=[("leftmost", None)], cue="user")])]
+    for instruction, prims in ok:
+        prog = _reply_program(server, instruction, prims)
+        assert not prog.notes, (instruction, prog.notes)
+        assert cross_check(instruction, prog) == ()
+
+
+def test_the_cross_check_accepts_every_offline_program():
+    """The offline parser names only what it reads: its program for every corpus
+    instruction passes the cross-check (so the check does not set aside good programs)."""
+    from refguard.language.llm import cross_check
+    n = 0
+    for instr in _all_instructions():
+        prog = parse(instr)
+        if prog.primitives:
+            assert cross_check(instr, prog) == (), instr
+            n += 1
+    assert n > 300

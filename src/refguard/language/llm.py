@@ -33,13 +33,20 @@ the offline parser uses, so both parsers agree on them.
 
 from __future__ import annotations
 
+import http.client
 import json
 import logging
+import math
 import os
+import re
 import socket
-import urllib.error
+import ssl
+import threading
+import time
+import urllib.parse
 import urllib.request
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Any, Mapping
 
 from ..errors import ConfigError, QueryError, RefguardError
@@ -191,10 +198,99 @@ doubt, report.
 
 
 # ----------------------------------------------------------------------------------------
+# Strict JSON (replies are untrusted input)
+# ----------------------------------------------------------------------------------------
+
+def _reject_constant(name: str) -> Any:
+    raise ValueError(f"{name} is not JSON")
+
+
+def _bounded_int(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_INT_DIGITS:
+        raise ValueError(f"an integer of {len(text.lstrip('-'))} digits (at most {MAX_INT_DIGITS})")
+    return int(text)
+
+
+def _finite_float(text: str) -> float:
+    if len(text) > 64:
+        raise ValueError(f"a number literal of {len(text)} characters")
+    v = float(text)
+    if not math.isfinite(v):
+        raise ValueError(f"the number {text[:20]} is out of range")
+    return v
+
+
+def json_depth(value: Any) -> int:
+    """Nesting depth of decoded JSON (a scalar is 0, ``[]`` is 1), without recursion."""
+    depth, stack = 0, [(value, 1)]
+    while stack:
+        v, d = stack.pop()
+        if isinstance(v, dict):
+            depth = max(depth, d)
+            stack.extend((x, d + 1) for x in v.values())
+        elif isinstance(v, list):
+            depth = max(depth, d)
+            stack.extend((x, d + 1) for x in v)
+    return depth
+
+
+def strict_loads(text: str | bytes, where: str) -> Any:
+    """Decode untrusted JSON: UTF-8 only; no NaN / Infinity; integers of at most
+    :data:`MAX_INT_DIGITS` digits; finite floats; nesting at most :data:`MAX_JSON_DEPTH`
+    levels. Anything else raises :class:`LLMError` naming ``where`` (never a RecursionError
+    or a ValueError from the decoder)."""
+    if isinstance(text, bytes):
+        try:
+            text = text.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise LLMError(where, f"not UTF-8 (byte {e.start})") from None
+    # a cheap bound first: the decoder recurses once per bracket
+    if text.count("[") + text.count("{") > MAX_JSON_DEPTH and _bracket_depth(text) > MAX_JSON_DEPTH:
+        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels")
+    try:
+        value = json.loads(text, parse_int=_bounded_int, parse_float=_finite_float, parse_constant=_reject_constant)
+    except json.JSONDecodeError as e:
+        raise LLMError(where, f"not valid JSON ({e.msg} at position {e.pos})") from None
+    except RecursionError:
+        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels") from None
+    except ValueError as e:
+        raise LLMError(where, f"not accepted JSON: {e}") from None
+    if json_depth(value) > MAX_JSON_DEPTH:
+        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels")
+    return value
+
+
+def _bracket_depth(text: str) -> int:
+    """Deepest bracket nesting outside strings (a linear scan; only run when the text
+    holds more brackets than the depth limit)."""
+    depth = best = 0
+    in_str = esc = False
+    for ch in text:
+        if in_str:
+            if esc:
+                esc = False
+            elif ch == "\\":
+                esc = True
+            elif ch == '"':
+                in_str = False
+        elif ch == '"':
+            in_str = True
+        elif ch in "[{":
+            depth += 1
+            if depth > best:
+                best = depth
+                if best > MAX_JSON_DEPTH:
+                    return best
+        elif ch in "]}":
+            depth -= 1
+    return best
+
+
+# ----------------------------------------------------------------------------------------
 # A minimal JSON-schema validator (the subset PROGRAM_SCHEMA uses)
 # ----------------------------------------------------------------------------------------
 
-_TYPES = {"object": dict, "array": list, "string": str, "null": type(None), "boolean": bool}
+_TYPES: dict[str, type] = {"object": dict, "array": list, "string": str, "null": type(None), "boolean": bool}
 
 
 def _is_type(value: Any, t: str) -> bool:
@@ -268,11 +364,69 @@ def validate_schema(value: Any, schema: Mapping[str, Any], where: str = "reply")
 # Client
 # ----------------------------------------------------------------------------------------
 
+#: Longest reply body read from the endpoint (bytes); a program reply is a few kB.
+MAX_REPLY_BYTES = 2_000_000
+#: Deepest JSON nesting accepted in a reply (the program schema needs about 10 levels).
+MAX_JSON_DEPTH = 64
+#: Longest integer literal accepted in a reply (digits); offsets and ranks are small.
+MAX_INT_DIGITS = 12
+#: Most primitives / spans accepted in one reply.
+MAX_PRIMITIVES = 64
+MAX_SPANS = 256
+#: Longest total deadline accepted for one call (seconds).
+MAX_TIMEOUT_S = 3600.0
+
+#: Environment variable of each setting (errors from :meth:`LLMConfig.from_env` name it).
+ENV_NAMES = {"base_url": "REFGUARD_LLM_BASE_URL", "model": "REFGUARD_LLM_MODEL", "api_key": "REFGUARD_LLM_API_KEY",
+             "timeout_s": "REFGUARD_LLM_TIMEOUT"}
+
+
+def _printable(text: str) -> bool:
+    """No control characters (CR, LF, NUL, ESC...), no whitespace other than a plain space."""
+    return all(ch.isprintable() for ch in text)
+
+
+def check_base_url(url: Any, name: str = "base_url") -> str:
+    """The rule for the endpoint's base URL: a string of at most 2,000 printable characters
+    without spaces, scheme ``http`` or ``https``, a host name, a port in 1..65535 if given,
+    no user name or password (send the key as ``REFGUARD_LLM_API_KEY``), no query string
+    or fragment. Returns it; raises :class:`ConfigError` naming ``name``."""
+    if not isinstance(url, str) or not url:
+        raise ConfigError(name, f"must be an http:// or https:// URL, got {url!r}")
+    if len(url) > 2000 or not _printable(url) or " " in url:
+        raise ConfigError(name, "must be a URL of at most 2,000 printable characters without spaces")
+    try:
+        parts = urllib.parse.urlsplit(url)
+        port = parts.port
+        host = parts.hostname
+    except ValueError as e:
+        raise ConfigError(name, f"is not a valid URL ({e}): {url!r}") from None
+    if parts.scheme not in ("http", "https"):
+        raise ConfigError(name, f"must be an http:// or https:// URL, got {url!r}")
+    if not host:
+        raise ConfigError(name, f"has no host name: {url!r}")
+    if port is not None and not 1 <= port <= 65535:
+        raise ConfigError(name, f"port must be in 1..65535, got {port}")
+    if parts.username is not None or parts.password is not None:
+        raise ConfigError(name, "must not carry a user name or password (give the key as REFGUARD_LLM_API_KEY)")
+    if parts.query or parts.fragment:
+        raise ConfigError(name, f"must not have a query string or fragment: {url!r}")
+    return url
+
+
 @dataclass(frozen=True)
 class LLMConfig:
-    """Endpoint settings. ``timeout_s`` (default 30 s) bounds each HTTP request;
-    ``temperature`` (default 0) and ``max_tokens`` (default 3000) go into the request;
-    ``coverage_guard`` (default True): see :func:`program_from_reply`."""
+    """Endpoint settings, each validated on construction (:class:`ConfigError` naming it).
+
+    ``base_url``: see :func:`check_base_url`. ``model``: 1..200 printable characters.
+    ``api_key``: optional; printable ASCII without spaces, at most 4,096 characters (it
+    goes into an HTTP header, so CR / LF are refused; the key itself is never echoed).
+    ``timeout_s`` (default 30 s): the **total** deadline of one call -- connecting,
+    sending, waiting and reading the whole reply -- finite, in (0, 3600].
+    ``max_reply_bytes`` (default 2 MB): a longer reply body is refused unread.
+    ``temperature`` (default 0, in [0, 2]) and ``max_tokens`` (default 3000, 1..1,000,000)
+    go into the request; ``coverage_guard`` (default True): see :func:`program_from_reply`;
+    ``cross_check`` (default True): see :func:`cross_check`."""
 
     base_url: str
     model: str = DEFAULT_MODEL
@@ -281,16 +435,32 @@ class LLMConfig:
     temperature: float = 0.0
     max_tokens: int = 3000
     coverage_guard: bool = True
+    max_reply_bytes: int = MAX_REPLY_BYTES
+    cross_check: bool = True
 
     def __post_init__(self):
-        if not isinstance(self.base_url, str) or not self.base_url.startswith(("http://", "https://")):
-            raise ConfigError("base_url", f"must be an http:// or https:// URL, got {self.base_url!r}")
-        if not self.model:
-            raise ConfigError("model", "must be a non-empty string")
-        if not self.timeout_s > 0:
-            raise ConfigError("timeout_s", f"must be positive, got {self.timeout_s}")
-        if self.max_tokens < 1:
-            raise ConfigError("max_tokens", f"must be at least 1, got {self.max_tokens}")
+        check_base_url(self.base_url)
+        if not isinstance(self.model, str) or not self.model or len(self.model) > 200 or not _printable(self.model):
+            raise ConfigError("model", "must be a non-empty string of at most 200 printable characters")
+        if self.api_key is not None:
+            k = self.api_key
+            if not isinstance(k, str) or not k or len(k) > 4096 or not k.isascii() or not k.isprintable() or " " in k:
+                raise ConfigError("api_key", "must be printable ASCII without spaces or line breaks, at most 4,096 "
+                                             "characters (the key is not shown)")
+        t = self.timeout_s
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not math.isfinite(t) or \
+                not 0 < t <= MAX_TIMEOUT_S:
+            raise ConfigError("timeout_s", f"must be a finite number of seconds in (0, {MAX_TIMEOUT_S:g}], got {t!r}")
+        tp = self.temperature
+        if isinstance(tp, bool) or not isinstance(tp, (int, float)) or not 0 <= tp <= 2:
+            raise ConfigError("temperature", f"must be a number in [0, 2], got {tp!r}")
+        for name, v, hi in (("max_tokens", self.max_tokens, 1_000_000),
+                            ("max_reply_bytes", self.max_reply_bytes, 1 << 31)):
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= hi:
+                raise ConfigError(name, f"must be an integer in 1..{hi}, got {v!r}")
+        for name in ("coverage_guard", "cross_check"):
+            if not isinstance(getattr(self, name), bool):
+                raise ConfigError(name, f"must be true or false, got {getattr(self, name)!r}")
 
     @property
     def url(self) -> str:
@@ -298,7 +468,8 @@ class LLMConfig:
 
     @staticmethod
     def from_env(environ: Mapping[str, str] | None = None) -> "LLMConfig":
-        """Read ``REFGUARD_LLM_*`` (falling back to ``OPENAI_*``) from the environment."""
+        """Read ``REFGUARD_LLM_*`` (falling back to ``OPENAI_*``) from the environment; an
+        invalid value raises :class:`ConfigError` naming the variable."""
         env = os.environ if environ is None else environ
         key = env.get("REFGUARD_LLM_API_KEY") or env.get("OPENAI_API_KEY") or None
         base = env.get("REFGUARD_LLM_BASE_URL") or env.get("OPENAI_BASE_URL") or (OPENAI_URL if key else None)
@@ -311,8 +482,16 @@ class LLMConfig:
             t = float(timeout) if timeout else 30.0
         except ValueError:
             raise ConfigError("REFGUARD_LLM_TIMEOUT", f"must be a number of seconds, got {timeout!r}") from None
-        return LLMConfig(base_url=base, model=env.get("REFGUARD_LLM_MODEL") or DEFAULT_MODEL, api_key=key,
-                         timeout_s=t)
+        try:
+            return LLMConfig(base_url=base, model=env.get("REFGUARD_LLM_MODEL") or DEFAULT_MODEL, api_key=key,
+                             timeout_s=t)
+        except ConfigError as e:
+            name = ENV_NAMES.get(e.field, e.field)
+            if e.field == "base_url" and not env.get("REFGUARD_LLM_BASE_URL") and env.get("OPENAI_BASE_URL"):
+                name = "OPENAI_BASE_URL"
+            if e.field == "api_key" and not env.get("REFGUARD_LLM_API_KEY"):
+                name = "OPENAI_API_KEY"
+            raise ConfigError(name, e.reason) from None
 
 
 def _span(instruction: str, text: str) -> Span:
@@ -477,11 +656,13 @@ def program_from_reply(instruction: str, reply: Any, *, coverage_guard: bool = T
     content = message.get("content")
     if not isinstance(content, str) or not content.strip():
         raise LLMError("reply.choices[0].message.content", "missing or empty")
-    try:
-        data = json.loads(content)
-    except json.JSONDecodeError as e:
-        raise LLMError("reply.content", f"not valid JSON ({e.msg} at position {e.pos})") from None
+    data = strict_loads(content, "reply.content")
     validate_schema(data, PROGRAM_SCHEMA, "reply.content")
+    if len(data["primitives"]) > MAX_PRIMITIVES:
+        raise LLMError("reply.content.primitives", f"{len(data['primitives'])} primitives (at most {MAX_PRIMITIVES})")
+    n_spans = len(data["unparsed"]) + sum(len(p["unparsed"]) for p in data["primitives"])
+    if n_spans > MAX_SPANS:
+        raise LLMError("reply.content.unparsed", f"{n_spans} spans (at most {MAX_SPANS})")
     data = dict(data)
     data["unparsed"] = [locate_span(instruction, sp, f"reply.content.unparsed[{k}]")
                         for k, sp in enumerate(data["unparsed"])]
@@ -501,8 +682,6 @@ def program_from_reply(instruction: str, reply: Any, *, coverage_guard: bool = T
         prog = Program.from_json({"instruction": instruction, **data})
     except QueryError as e:
         raise LLMError(f"reply.content.{e.field}", e.reason) from None
-    from dataclasses import replace
-
     prims_q = tuple(replace(p, constraints=_constraints(p)) for p in prog.primitives)
     error = data.get("error")
     if not prims_q and not error:
@@ -518,6 +697,127 @@ def program_from_reply(instruction: str, reply: Any, *, coverage_guard: bool = T
                      ", ".join(repr(x.text) for x in set(guarded.unparsed) - set(out.unparsed)))
         out = guarded
     return out
+
+
+# ----------------------------------------------------------------------------------------
+# Cross-check: the program names only what the instruction says
+# ----------------------------------------------------------------------------------------
+
+_WORD_RE = re.compile(r"[a-z0-9]+")
+#: Words too generic to witness a relation on their own (they occur in most patterns).
+_GENERIC = frozenset("the a an of my your our its their his her me us you i".split())
+#: Category heads that name no kind of object ("the red one", "that thing").
+_GENERIC_HEADS = frozenset("object thing item one".split())
+
+
+@lru_cache(maxsize=1)
+def _relation_words() -> dict[str, frozenset[str]]:
+    """Relation / anchor-free name -> the words of the lexicon's phrase patterns for it
+    (a by-kind pattern such as "to" / "from" witnesses ``in`` and ``on`` too)."""
+    from .lexicon import REL_PATTERNS
+
+    out: dict[str, set[str]] = {}
+    for pattern, spec in REL_PATTERNS:
+        words = {w for slot in pattern.split() if not slot.startswith("{")
+                 for alt in slot.rstrip("?").split("/") for w in _WORD_RE.findall(alt.replace("+", " "))}
+        words -= _GENERIC
+        names = [n for n in (spec.relation, spec.af) if n]
+        if spec.by_kind:
+            names += ["in", "on"]
+        for n in names:
+            out.setdefault(n, set()).update(words)
+    return {k: frozenset(v) for k, v in out.items()}
+
+
+def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
+    """What ``program`` names that ``instruction`` does not say: one line per problem,
+    empty when every name is witnessed by the instruction's words.
+
+    The rule: every word of every category and part name (target, anchors, ``exclude``,
+    ``part_of``, at any depth) is a word of the instruction (case, plural and a one-letter
+    misspelling of a 4+ letter word aside), or a word of the lexicon category (or one of
+    its synonyms) that an instruction word or phrase of up to three words names ("aubergine"
+    witnesses "eggplant"); the table of a region phrase needs no word; every attribute value
+    is witnessed by its words or by the lexicon's colour / size / material words; every
+    relation and anchor-free constraint by a word of its lexicon phrase patterns or of the
+    coverage checker's word table (:mod:`refguard.language.coverage`); every frame cue
+    (``frame_cue`` and ``frame_conflict``) by a cue word ("my", "your", "robot", "camera",
+    "from where I stand"...). A schema-valid program that names a plate, a relation or a
+    view the user never mentioned is a hallucination: :meth:`LLMParser.parse` then parses
+    offline instead and says so."""
+    from .coverage import _fold, _near_spelling, content_words, word_keys
+    from .lexicon import load_lexicon
+
+    lex = load_lexicon()
+    tokens = _WORD_RE.findall(_fold(instruction))
+    words = set(tokens) | {lex.singular(t) for t in tokens}
+    keys: set[str] = set()
+    for t in set(tokens) | {w for w, _, _ in content_words(instruction)}:
+        keys.update(word_keys(t, lex)[0])
+    named: set[str] = set()  # words of lexicon categories the instruction names
+    for n in (1, 2, 3):
+        for k in range(len(tokens) - n + 1):
+            gram = tokens[k:k + n]
+            for cand in (" ".join(gram), " ".join(gram[:-1] + [lex.singular(gram[-1])])):
+                canon = lex.canonical_category(cand)
+                if canon is None:
+                    continue
+                named.update(_WORD_RE.findall(canon))
+                for syn in lex.categories.get(canon, {}).get("synonyms", ()):
+                    named.update(lex.singular(w) for w in _WORD_RE.findall(str(syn).lower()))
+    rel_words = _relation_words()
+
+    def spelled(w: str) -> bool:  # a misspelling in the instruction ("cupp", "rigthmost")
+        return any(_near_spelling(t, w) for t in words)
+
+    def word_ok(w: str) -> bool:
+        w1 = lex.singular(w)
+        return w in words or w1 in words or w in named or w1 in named or spelled(w)
+
+    def relation_ok(name: str, kind: str) -> bool:
+        said = rel_words.get(name, frozenset())
+        if f"{kind}:{name}" in keys or said & words:
+            return True
+        if kind == "af" and name in ("first", "last") and any(k.startswith("rank:") for k in keys):
+            return True  # "the second cup": a rank counted from the first
+        return any(spelled(w) for w in said if len(w) >= 4)
+
+    problems: list[str] = []
+
+    def check_phrase(ph: ObjectPhrase, where: str) -> None:
+        if ph.ref is not None:
+            return
+        generic = ph.category in _GENERIC_HEADS or (ph.is_region and ph.category == "table")
+        texts = [] if generic else [("category", ph.category)]
+        for what, text in texts + [("part", ph.part)]:
+            bad = [w for w in _WORD_RE.findall((text or "").lower()) if not word_ok(w)]
+            if bad:
+                problems.append(f"{where}.{what} {text!r}: the instruction does not say {bad[0]!r}")
+        for key, value in ph.attributes:
+            vwords = [w for w in _WORD_RE.findall(str(value).lower()) if w not in ("and", "or")]
+            ok = f"{key}:{value}" in keys or all(word_ok(w) or f"{key}:{w}" in keys for w in vwords)
+            if not ok:
+                problems.append(f"{where}.attributes.{key} {value!r}: the instruction does not say it")
+        for k, e in enumerate(ph.exclude):
+            check_phrase(e, f"{where}.exclude[{k}]")
+        if ph.part_of is not None:
+            check_phrase(ph.part_of, f"{where}.part_of")
+
+    for i, p in enumerate(program.primitives):
+        where = f"primitives[{i}]"
+        check_phrase(p.target, f"{where}.target")
+        for k, a in enumerate(p.anchors):
+            check_phrase(a.phrase, f"{where}.anchors[{k}]")
+            if not (a.phrase.is_region and a.relation in ("on", "in")) and not relation_ok(a.relation, "rel"):
+                problems.append(f"{where}.anchors[{k}].relation {a.relation!r}: no word of the instruction says it")
+        for k, r in enumerate(p.anchor_free):
+            if not relation_ok(r, "af"):
+                problems.append(f"{where}.anchor_free[{k}] {r!r}: no word of the instruction says it")
+        cues = ([p.frame_cue] if p.frame_cue != "unspecified" else []) + list(p.frame_conflict)
+        for c in cues:
+            if f"cue:{c}" not in keys:
+                problems.append(f"{where}.frame_cue {c!r}: no word of the instruction names that view")
+    return tuple(dict.fromkeys(problems))
 
 
 class LLMParser:
@@ -538,38 +838,152 @@ class LLMParser:
         if not instruction.strip():
             return Program(instruction, (), "empty instruction")
         reply = self._post(request_body(self.config, instruction))
-        return program_from_reply(instruction, reply, coverage_guard=self.config.coverage_guard)
+        program = program_from_reply(instruction, reply, coverage_guard=self.config.coverage_guard)
+        if self.config.cross_check and program.primitives:
+            problems = cross_check(instruction, program)
+            if problems:
+                return offline_fallback(instruction, problems)
+        return program
+
 
     def _post(self, body: dict[str, Any]) -> Any:
+        """POST the request and decode the reply under the client's rules: one total
+        deadline (``timeout_s``) for connecting, sending, waiting and reading, enforced by
+        a watchdog that closes the socket (a server trickling one byte a second cannot
+        stretch the call); no redirects (a 3xx answer is an error: the key is never sent
+        anywhere but ``base_url``); a reply body longer than ``max_reply_bytes`` is refused
+        (by its Content-Length before reading, else once the cap is passed); the body is
+        decoded with :func:`strict_loads`. Proxies from the environment (``https_proxy``,
+        ``http_proxy``, ``no_proxy``) are honoured: HTTPS through a CONNECT tunnel, so the
+        proxy sees no key."""
         cfg = self.config
-        headers = {"Content-Type": "application/json", "Accept": "application/json"}
+        url = cfg.url
+        parts = urllib.parse.urlsplit(url)
+        https = parts.scheme == "https"
+        host = parts.hostname or ""
+        port = parts.port or (443 if https else 80)
+        path = (parts.path or "/") + (f"?{parts.query}" if parts.query else "")
+        headers = {"Content-Type": "application/json", "Accept": "application/json", "Host": parts.netloc}
         if cfg.api_key:
             headers["Authorization"] = f"Bearer {cfg.api_key}"
-        req = urllib.request.Request(cfg.url, data=json.dumps(body).encode("utf-8"), headers=headers, method="POST")
-        log.debug("POST %s (model %s)", cfg.url, cfg.model)
+        data = json.dumps(body).encode("utf-8")
+        deadline = time.monotonic() + cfg.timeout_s
+        expired = threading.Event()
+        conn = _connection(https, host, port, cfg.timeout_s)
+        if conn.host != host and not https:
+            path = url  # a plain-HTTP proxy takes the absolute URL
+
+        def expire() -> None:
+            expired.set()
+            sock = conn.sock
+            if sock is not None:
+                try:
+                    sock.shutdown(socket.SHUT_RDWR)
+                except OSError:
+                    pass
+
+        def left() -> float:
+            rest = deadline - time.monotonic()
+            if rest <= 0 or expired.is_set():
+                raise TimeoutError
+            return rest
+
+        watchdog = threading.Timer(cfg.timeout_s, expire)
+        watchdog.daemon = True
+        log.debug("POST %s (model %s)", url, cfg.model)
         try:
-            with urllib.request.urlopen(req, timeout=cfg.timeout_s) as resp:
-                raw = resp.read()
-        except urllib.error.HTTPError as e:
-            detail = ""
+            watchdog.start()
             try:
-                detail = e.read().decode("utf-8", "replace")[:300]
-            except OSError:
-                pass
-            raise LLMError("endpoint", f"{cfg.url} answered HTTP {e.code} {e.reason}" +
-                           (f": {detail}" if detail else "")) from None
-        except urllib.error.URLError as e:
-            raise LLMError("endpoint", f"cannot reach {cfg.url}: {e.reason}") from None
-        except (socket.timeout, TimeoutError):
-            raise LLMError("endpoint", f"{cfg.url} did not answer within {cfg.timeout_s:g} s") from None
-        except (ConnectionError, OSError) as e:
-            raise LLMError("endpoint", f"cannot reach {cfg.url}: {e}") from None
+                conn.request("POST", path, body=data, headers=headers)
+                if conn.sock is not None:
+                    conn.sock.settimeout(left())
+                resp = conn.getresponse()
+                status, reason = resp.status, resp.reason
+                if 300 <= status < 400:
+                    where = resp.getheader("Location") or "nowhere"
+                    raise LLMError("endpoint", f"{url} answered HTTP {status} {reason} (a redirect to "
+                                               f"{_short(where)}): redirects are not followed, so the key is not "
+                                               "sent elsewhere; set REFGUARD_LLM_BASE_URL to the final address")
+                cap = cfg.max_reply_bytes if status < 400 else 4096
+                length = resp.getheader("Content-Length")
+                if status < 400 and length is not None and length.strip().isdigit() and int(length) > cap:
+                    raise LLMError("reply", f"{url} announced a reply of {int(length)} bytes (at most {cap} are read; "
+                                            "see LLMConfig.max_reply_bytes)")
+                chunks, n = [], 0
+                while True:
+                    if conn.sock is not None:
+                        conn.sock.settimeout(left())
+                    chunk = resp.read(min(65536, cap + 1 - n))
+                    if not chunk:
+                        break
+                    chunks.append(chunk)
+                    n += len(chunk)
+                    if n > cap:
+                        if status >= 400:
+                            break
+                        raise LLMError("reply", f"{url} sent a reply longer than {cap} bytes (see "
+                                                "LLMConfig.max_reply_bytes)")
+                left()
+                raw = b"".join(chunks)
+            except LLMError:
+                raise
+            except (socket.timeout, TimeoutError):
+                raise LLMError("endpoint", f"{url} did not answer within {cfg.timeout_s:g} s") from None
+            except (http.client.HTTPException, ConnectionError, OSError, ValueError) as e:
+                if expired.is_set():
+                    raise LLMError("endpoint", f"{url} did not answer within {cfg.timeout_s:g} s") from None
+                raise LLMError("endpoint", f"cannot reach {url}: {_short(str(e) or type(e).__name__)}") from None
+        finally:
+            watchdog.cancel()
+            conn.close()
+        if status >= 400:
+            detail = raw[:300].decode("utf-8", "replace")
+            raise LLMError("endpoint", f"{url} answered HTTP {status} {reason}" + (f": {detail}" if detail else ""))
         try:
-            return json.loads(raw.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError):
-            raise LLMError("reply", f"{cfg.url} did not return JSON") from None
+            return strict_loads(raw, "reply")
+        except LLMError as e:
+            raise LLMError("reply", f"{url} did not return JSON: {e.reason}") from None
+
+
+def offline_fallback(instruction: str, problems: tuple[str, ...]) -> Program:
+    """The offline parser's (guarded) program for ``instruction``, with a note saying
+    that the LLM's program was set aside and why (``notes`` in the parse JSON)."""
+    from . import parse
+
+    log.warning("LLM program set aside (%s): parsed offline", "; ".join(problems))
+    program = parse(instruction, parser="offline")
+    note = "llm program not used, parsed offline instead: " + "; ".join(problems[:5]) + \
+        (f" (+{len(problems) - 5} more)" if len(problems) > 5 else "")
+    return replace(program, notes=program.notes + (note,))
+
+def _short(text: str, n: int = 200) -> str:
+    """One line of at most ``n`` characters, control characters escaped (for messages
+    that quote what a server sent)."""
+    text = text.encode("unicode_escape").decode("ascii") if not text.isprintable() else text
+    return text if len(text) <= n else text[:n] + "..."
+
+
+def _connection(https: bool, host: str, port: int, timeout: float) -> http.client.HTTPConnection:
+    """A connection to ``host:port``, through the environment's proxy unless ``no_proxy``
+    exempts the host (HTTPS tunnels with CONNECT; certificates are verified)."""
+    proxies = urllib.request.getproxies()
+    proxy = proxies.get("https" if https else "http")
+    if proxy and urllib.request.proxy_bypass(host):
+        proxy = None
+    target_cls = http.client.HTTPSConnection if https else http.client.HTTPConnection
+    kw: dict[str, Any] = {"context": ssl.create_default_context()} if https else {}
+    if not proxy:
+        return target_cls(host, port, timeout=timeout, **kw)
+    pp = urllib.parse.urlsplit(proxy if "://" in proxy else f"http://{proxy}")
+    p_host, p_port = pp.hostname or "", pp.port or 8080
+    if https:
+        conn = http.client.HTTPSConnection(p_host, p_port, timeout=timeout, **kw)
+        conn.set_tunnel(host, port)
+        return conn
+    return http.client.HTTPConnection(p_host, p_port, timeout=timeout)
 
 
 __all__ = ["ATTRIBUTE_KEYS", "LLMConfig", "LLMError", "LLMParser", "PROGRAM_SCHEMA", "SYSTEM_PROMPT", "locate_span",
+           "check_base_url", "cross_check", "offline_fallback", "strict_loads",
            "strict_json", "example_programs",
            "program_from_reply", "request_body", "validate_schema"]

@@ -404,16 +404,22 @@ class Program:
     #: Every content word of the instruction that the program does not represent (the
     #: union of the primitives' ``unparsed``, plus words outside any primitive).
     unparsed: tuple[Span, ...] = ()
+    #: What the parser wants the user to know about how this program was made (e.g. the
+    #: LLM parser's fallback to the offline parser); in the JSON only when non-empty.
+    notes: tuple[str, ...] = ()
 
     @property
     def ok(self) -> bool:
         return self.error is None and bool(self.primitives)
 
     def to_json(self) -> dict[str, Any]:
-        return {"instruction": self.instruction,
-                "primitives": [p.to_json() for p in self.primitives],
-                "error": self.error,
-                "unparsed": [u.to_json() for u in self.unparsed]}
+        out = {"instruction": self.instruction,
+               "primitives": [p.to_json() for p in self.primitives],
+               "error": self.error,
+               "unparsed": [u.to_json() for u in self.unparsed]}
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
 
     @staticmethod
     def from_json(d: Any) -> "Program":
@@ -421,8 +427,11 @@ class Program:
             raise QueryError("program", "expected an object")
         prims = tuple(PrimitiveQuery.from_json(p, f"primitives[{i}]")
                       for i, p in enumerate(d.get("primitives") or []))
+        notes = d.get("notes") or []
+        if not isinstance(notes, list) or not all(isinstance(n, str) for n in notes):
+            raise QueryError("notes", "expected a list of strings")
         return Program(str(d.get("instruction", "")), prims, d.get("error"),
-                       _spans_from_json(d.get("unparsed"), "unparsed"))
+                       _spans_from_json(d.get("unparsed"), "unparsed"), tuple(notes))
 
 
 # ----------------------------------------------------------------------------------------
