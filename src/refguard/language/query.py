@@ -413,10 +413,10 @@ class Program:
         return self.error is None and bool(self.primitives)
 
     def to_json(self) -> dict[str, Any]:
-        out = {"instruction": self.instruction,
-               "primitives": [p.to_json() for p in self.primitives],
-               "error": self.error,
-               "unparsed": [u.to_json() for u in self.unparsed]}
+        out: dict[str, Any] = {"instruction": self.instruction,
+                               "primitives": [p.to_json() for p in self.primitives],
+                               "error": self.error,
+                               "unparsed": [u.to_json() for u in self.unparsed]}
         if self.notes:
             out["notes"] = list(self.notes)
         return out
