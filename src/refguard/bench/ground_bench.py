@@ -49,7 +49,8 @@ from typing import Any, Sequence
 
 from ..errors import ConfigError, RefguardError, SceneError
 from ..eval.metrics import Rate
-from .parse_bench import CorpusSplits, load_corpus, novel_ids
+from .parse_bench import (HELDOUT, HELDOUT_BANNER, HELDOUT_NOT_SCORED, NOVEL_VIEWS, CorpusSplits, heldout_miss,
+                          load_corpus, novel_ids)
 
 log = logging.getLogger(__name__)
 
@@ -236,7 +237,7 @@ class GroundBenchResult(CorpusSplits):
     parser: str
     strategy: str
     items: tuple[GroundBenchItem, ...]
-    #: ids of the test rows whose (class, source) pair never occurs in dev
+    #: ids of the rows of the novel views (``parse_bench.novel_ids``)
     novel: frozenset[str] = frozenset()
 
 
@@ -252,8 +253,10 @@ class GroundBenchResult(CorpusSplits):
         for s in self.splits:
             out["splits"][s] = {**self.summary(s).to_json(),
                                 "classes": {c: self.summary(s, c).to_json() for c in self.classes(s)}}
-        out["splits"].get("test-novel", {}).pop("classes", None)
-        out["misses"] = [i.to_json() for i in self.items if i.outcome not in ("C", "CD")]
+        for view in NOVEL_VIEWS.values():
+            out["splits"].get(view, {}).pop("classes", None)
+        out["misses"] = [{**heldout_miss(i), "outcome": i.outcome} if i.split == HELDOUT else i.to_json()
+                         for i in self.items if i.outcome not in ("C", "CD")]
         return out
 
 
@@ -278,14 +281,20 @@ def _line(name: str, s: GroundSummary) -> str:
 def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str:
     lines = [f"ground benchmark ({result.parser} parser, {result.strategy} grounding) on the scene-labelled corpus"]
     for s in result.splits:
+        if s == HELDOUT:
+            lines.append(HELDOUT_BANNER)
         lines.append(_line(s, result.summary(s)))
-        if s == "test-novel":
+        if s in NOVEL_VIEWS.values():
             continue
         for c in result.classes(s):
             lines.append("  " + _line(c, result.summary(s, c)))
+    if HELDOUT not in result.splits:
+        lines.append(HELDOUT_NOT_SCORED)
     if show_misses:
         for i in result.items:
-            if i.outcome not in ("C", "CD"):
+            if i.outcome not in ("C", "CD") and i.split == HELDOUT:
+                lines.append(f"  {i.outcome:<2} [{i.id}] ({i.cls}, {i.source})")
+            elif i.outcome not in ("C", "CD"):
                 lines.append(f"  {i.outcome:<2} [{i.id}] {i.instruction}")
                 lines.append(f"       expected {list(i.expected)}  got {[list(s) for s in i.steps]}"
                              + (f"  {i.error}" if i.error else ""))
@@ -294,12 +303,14 @@ def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str
 
 def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench ground``."""
-    ap.add_argument("--split", default="all", help="corpus split: dev, test or all (default)")
+    ap.add_argument("--split", default="all",
+                    help="corpus split: dev, test, heldout, or all (default: dev + test; heldout only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None, help="only this class (repeatable)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to use")
     ap.add_argument("--strategy", default="refguard", choices=("refguard", "hard-af", "early-commit"),
                     help="grounding strategy (default refguard)")
-    ap.add_argument("--corpus-dir", default=None, help="directory holding dev.jsonl / test.jsonl (default: packaged)")
+    ap.add_argument("--corpus-dir", default=None,
+                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl (default: packaged)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     ap.add_argument("--quiet", action="store_true", help="do not list the misses")
 

@@ -1,7 +1,7 @@
 """Parse benchmark: program exact match on the language corpus and on ``parse_eval.jsonl``.
 
-**The language corpus** (``refguard/data/corpus/{dev,test}.jsonl``, issue 9; see its
-README): hand-written instructions in the program schema of ``language/query.py``, with a
+**The language corpus** (``refguard/data/corpus/{dev,test,heldout}.jsonl``, issue 9; see
+its README): hand-written instructions in the program schema of ``language/query.py``, with a
 ``class`` and a ``source`` tag per line. Scored with *strict* exact match
 (:func:`strict_match`): the whole program, new keys included:
 
@@ -301,29 +301,46 @@ def default_corpus_dir() -> Path:
     return Path(str(resources.files("refguard").joinpath("data", "corpus")))
 
 
-#: Corpus splits, in reporting order.
-CORPUS_SPLITS = ("dev", "test")
+#: Corpus splits, in reporting order: ``dev`` (tuned on), ``test`` (seen and tuned on since
+#: session 3), ``heldout`` (untouched: written in session 3, read by nobody but its author).
+CORPUS_SPLITS = ("dev", "test", "heldout")
+#: The splits scored when none is named: ``heldout`` is scored only when asked for by name
+#: (``--split heldout``), so a routine bench run never shows its figures.
+DEFAULT_CORPUS_SPLITS = ("dev", "test")
+#: The untouched split: its misses are reported by id, class and source only (no text, no
+#: programs), so reading a bench report does not reveal the split.
+HELDOUT = "heldout"
+#: Derived views: the rows of a split whose (class, source) pair the earlier splits never
+#: use (test: not in dev; heldout: in neither dev nor test).
+NOVEL_VIEWS = {"test": "test-novel", "heldout": "heldout-novel"}
 
 
 class CorpusSplits:
     """Split views shared by the corpus benches' results: ``items`` (each with ``id`` and
-    ``split``) and ``novel`` (ids of test rows whose (class, source) never occurs in dev)."""
+    ``split``) and ``novel`` (ids of the test rows whose (class, source) never occurs in dev
+    and of the heldout rows whose (class, source) occurs in neither dev nor test)."""
 
     items: tuple
     novel: frozenset
 
     def split(self, name: str) -> tuple:
-        if name == "test-novel":
-            return tuple(i for i in self.items if i.id in self.novel)
+        for base, view in NOVEL_VIEWS.items():
+            if name == view:
+                return tuple(i for i in self.items if i.split == base and i.id in self.novel)
         return tuple(i for i in self.items if i.split == name)
 
     @property
     def splits(self) -> tuple[str, ...]:
-        """Splits present; ``test-novel`` (a subset of test) follows test."""
+        """Splits present, in :data:`CORPUS_SPLITS` order; each novel view (a subset of its
+        split) follows its split."""
         present = {i.split for i in self.items}
-        out = [s for s in CORPUS_SPLITS if s in present]
-        if "test" in out and any(i.id in self.novel for i in self.items):
-            out.append("test-novel")
+        out = []
+        for s in CORPUS_SPLITS:
+            if s not in present:
+                continue
+            out.append(s)
+            if s in NOVEL_VIEWS and any(i.split == s and i.id in self.novel for i in self.items):
+                out.append(NOVEL_VIEWS[s])
         return tuple(out)
 
 
@@ -357,11 +374,12 @@ def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
 
 
 def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | None = None) -> list[dict[str, Any]]:
-    """Rows of the language corpus (``dev.jsonl`` then ``test.jsonl``), or of the named
-    splits. Each row has ``id``, ``split``, ``class``, ``source``, ``instruction``,
-    ``expected`` and optionally ``scene`` + ``outcomes``."""
+    """Rows of the language corpus (``dev.jsonl`` then ``test.jsonl``: the
+    :data:`DEFAULT_CORPUS_SPLITS`), or of the named splits (``heldout`` only when named).
+    Each row has ``id``, ``split``, ``class``, ``source``, ``instruction``, ``expected`` and
+    optionally ``scene`` + ``outcomes``."""
     d = Path(directory) if directory is not None else default_corpus_dir()
-    names = tuple(splits) if splits is not None else CORPUS_SPLITS
+    names = tuple(splits) if splits is not None else DEFAULT_CORPUS_SPLITS
     for name in names:
         if name not in CORPUS_SPLITS:
             raise ConfigError("--split", f"no corpus split named {name!r} (have {', '.join(CORPUS_SPLITS)})")
@@ -375,11 +393,26 @@ def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | 
 
 
 def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
-    """Ids of the test rows whose (class, source) pair never occurs in dev: the part of the
-    held-out split whose voice *and* construct are both unseen in development."""
-    rows = load_corpus(directory=directory)
-    seen = {(r["class"], r["source"]) for r in rows if r["split"] == "dev"}
-    return frozenset(r["id"] for r in rows if r["split"] == "test" and (r["class"], r["source"]) not in seen)
+    """Ids of the test rows whose (class, source) pair never occurs in dev, and of the
+    heldout rows (when the directory has heldout.jsonl) whose pair occurs in neither dev
+    nor test: the part of a split whose voice *and* construct are both new to it."""
+    d = Path(directory) if directory is not None else default_corpus_dir()
+    rows = load_corpus(directory=d)
+    if (d / f"{HELDOUT}.jsonl").is_file():
+        rows += load_corpus((HELDOUT,), directory=d)
+    out: set[str] = set()
+    seen: set[tuple[str, str]] = set()
+    for name in CORPUS_SPLITS:
+        here = [r for r in rows if r["split"] == name]
+        if name in NOVEL_VIEWS:
+            out.update(r["id"] for r in here if (r["class"], r["source"]) not in seen)
+        seen.update((r["class"], r["source"]) for r in here)
+    return frozenset(out)
+
+
+def heldout_miss(item: Any) -> dict[str, Any]:
+    """What a report shows of a missed heldout item: its id, class and source only."""
+    return {"id": item.id, "split": item.split, "class": item.cls, "source": item.source, "heldout": True}
 
 
 def _warm_up(parser: str) -> None:
@@ -442,7 +475,7 @@ class CorpusParseResult(CorpusSplits):
 
     parser: str
     items: tuple[ParseBenchItem, ...]
-    #: ids of the test rows whose (class, source) pair never occurs in dev
+    #: ids of the rows of the novel views (:func:`novel_ids`)
     novel: frozenset[str] = frozenset()
 
 
@@ -472,7 +505,8 @@ class CorpusParseResult(CorpusSplits):
         for s in self.splits:
             out["splits"][s] = {**self.summary(self.split(s)), "classes": self.by_class(s),
                                 "sources": self.by_source(s)}
-        out["failures"] = [{"id": i.id, "instruction": i.instruction, "relaxed": i.match,
+        out["failures"] = [heldout_miss(i) if i.split == HELDOUT else
+                           {"id": i.id, "instruction": i.instruction, "relaxed": i.match,
                             "dropped": list(i.dropped), "expected": i.expected["primitives"],
                             "expected_unparsed": i.expected.get("unparsed"),
                             "got": i.got.get("primitives"), "got_unparsed": i.got.get("unparsed"),
@@ -512,6 +546,13 @@ def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> st
     return "\n".join(lines)
 
 
+#: The line that opens the heldout part of a corpus report.
+HELDOUT_BANNER = ("  ---- heldout: the untouched split (written in session 3; never tuned on; misses listed by "
+                  "id only) ----")
+#: The line a report ends with when the heldout split was not scored.
+HELDOUT_NOT_SCORED = "  (heldout: not scored; it is scored only when named: --split heldout)"
+
+
 def _pct(num: int, den: int) -> str:
     return f"{num:>4}/{den:<4} {100 * num / den:5.1f} %" if den else f"{num:>4}/{den:<4}     -  "
 
@@ -520,17 +561,23 @@ def format_corpus_report(result: CorpusParseResult, *, show_failures: bool = Tru
     lines = [f"language corpus ({result.parser} parser): strict program exact match, relaxed (paper) "
              "match, unsafe parses (content word dropped)"]
     for s in result.splits:
+        if s == HELDOUT:
+            lines.append(HELDOUT_BANNER)
         d = result.summary(result.split(s))
-        lines.append(f"  {s:<10} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
+        lines.append(f"  {s:<13} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
                      f"unsafe {d['unsafe']}")
-        if s == "test-novel":
+        if s in NOVEL_VIEWS.values():
             continue
         for c, dc in result.by_class(s).items():
             lines.append(f"    {c:<22} strict {_pct(dc['strict'], dc['n'])}  relaxed {_pct(dc['relaxed'], dc['n'])}"
                          f"  unsafe {dc['unsafe']}")
+    if HELDOUT not in result.splits:
+        lines.append(HELDOUT_NOT_SCORED)
     if show_failures:
         for i in result.items:
-            if not i.strict:
+            if not i.strict and i.split == HELDOUT:
+                lines.append(f"  MISS [{i.id}] ({i.cls}, {i.source})")
+            elif not i.strict:
                 lines.append(f"  MISS [{i.id}] {i.instruction}" + (f"  (dropped: {', '.join(i.dropped)})"
                                                                     if i.dropped else ""))
                 lines.append(f"       expected {json.dumps(i.expected['primitives'])} "
@@ -547,10 +594,12 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
                     help="what to score: the language corpus, the parse_eval set, or both (default)")
     ap.add_argument("--eval-set", default=None,
                     help="a parse_eval-style JSONL to score instead of the packaged sets (implies --set parse-eval)")
-    ap.add_argument("--corpus-dir", default=None, help="directory holding dev.jsonl / test.jsonl (default: packaged)")
+    ap.add_argument("--corpus-dir", default=None,
+                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl (default: packaged)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
     ap.add_argument("--split", default="all",
-                    help="which split to score (corpus: dev, test; parse_eval: dev, test, test2..test5; default all)")
+                    help="which split to score (corpus: dev, test, heldout; parse_eval: dev, test, test2..test5; "
+                         "default all = corpus dev + test and every parse_eval split; heldout only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None,
                     help="corpus: only this class (repeatable)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
