@@ -542,6 +542,19 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
     return (replace(pick, restrict_referents=frozenset({members[0]})),), False
 
 
+def program_queue(program: Program) -> list[PrimitiveQuery]:
+    """The primitives to ground, in order: the program's, with the unparsed words that no
+    primitive carries added to the first one (words outside every primitive block the
+    program before its first motion). Used by :func:`ground_program` and the runtime agent."""
+    queue = list(program.primitives)
+    if queue:
+        carried = {(u.start, u.end) for p in queue for u in p.unparsed}
+        orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried)
+        if orphans:
+            queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
+    return queue
+
+
 def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = GroundingConfig(),
                    matcher: Matcher | None = None, on_clarify: ClarifyHook | None = None,
                    max_rounds: int = 3) -> GroundingResult:
@@ -560,12 +573,7 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
     out: list[TaskContract] = []
     current = scene
     ctx = GroundingContext(instruction=program.instruction)
-    queue = list(program.primitives)
-    # words outside every primitive block the program before its first motion
-    carried = {(u.start, u.end) for p in queue for u in p.unparsed}
-    orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried)
-    if orphans:
-        queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
+    queue = program_queue(program)
     while queue:
         q = queue.pop(0)
         c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)

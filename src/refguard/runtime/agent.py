@@ -40,7 +40,8 @@ from ..clarify import Rejected, Unclear, apply_answer
 from ..contract import TaskContract
 from ..errors import ConfigError, QueryError
 from ..evidence import Matcher
-from ..grounding import GroundingConfig, apply_execution, ground_primitive
+from ..grounding import (PLURAL_PLACE_DETAIL, GroundingConfig, GroundingContext, apply_execution,
+                         ground_primitive, plural_step, program_queue)
 from ..hypotheses import TableConfig
 from ..language.query import (AnchorPhrase, AttributeAnswer, ObjectPhrase, OptionAnswer, PrimitiveQuery, Program,
                               RelationAnswer)
@@ -152,6 +153,55 @@ class _Final:
     motions: int = 0
 
 
+@dataclass
+class _Program:
+    """The primitives of an episode as they are grounded (internal).
+
+    ``queue``: what is left to ground (:func:`refguard.grounding.program_queue`).
+    ``context``: the :class:`~refguard.grounding.GroundingContext` the next primitive starts
+    from (previous destination for ``{"ref": "destination"}``, earlier referents for
+    ``other``), advanced by :meth:`executed` after every executed primitive. ``steps``: the
+    primitive attempted at each step; a plural referent's primitive is replaced by the
+    first member's pick, the rest of its pick/place pairs go to the front of ``queue``
+    (:func:`refguard.grounding.plural_step`, the same expansion ``ground_program`` and the
+    serve sessions use).
+    """
+
+    queue: list[PrimitiveQuery]
+    context: GroundingContext
+    steps: list[PrimitiveQuery] = field(default_factory=list)
+
+    @staticmethod
+    def of(program: Program) -> "_Program":
+        return _Program(program_queue(program), GroundingContext(instruction=program.instruction))
+
+    def next(self) -> PrimitiveQuery | None:
+        if not self.queue:
+            return None
+        q = self.queue.pop(0)
+        self.steps.append(q)
+        return q
+
+    def expand(self, q: PrimitiveQuery, c: TaskContract,
+               reground: Callable[[PrimitiveQuery], TaskContract]) -> tuple[PrimitiveQuery, TaskContract]:
+        """After grounding the current step's ``q`` to ``c``: when ``c`` found the members of
+        a plural referent (count checked), expand it; returns the step's primitive and
+        contract from then on (the first member's pick), else ``(q, c)`` unchanged."""
+        if not (q.target.is_plural and c.plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL)):
+            return q, c
+        c, self.queue = plural_step(q, c, self.queue, reground)
+        q = c.query if c.query is not None else q
+        self.steps[-1] = q
+        return q, c
+
+    def executed(self, c: TaskContract) -> None:
+        self.context = self.context.after(c)
+
+    def all_steps(self) -> list[PrimitiveQuery]:
+        """Attempted primitives, then those never reached."""
+        return self.steps + self.queue
+
+
 def _attribute_option(answer, question: Question):
     """An ordinal reply to an attribute or relation question names the value or the
     landmark of that option ("the first one" -> "the red one" / "the one near the plate")."""
@@ -244,6 +294,7 @@ class _Episode:
         self.world_before: dict[int, Scene] = {}
         self.world_after: dict[int, Scene] = {}
         self.relations: dict[int, str] = {}
+        self.program: _Program | None = None  # set by each loop (grounding context, plural expansion)
 
     # ------------------------------------------------------------------ helpers
     def observe(self, step: int | None, why: str, viewpoint=None) -> Scene:
@@ -256,7 +307,8 @@ class _Episode:
         return self.memory.scene()
 
     def ground(self, step: int, scene: Scene, q: PrimitiveQuery, why: str) -> TaskContract:
-        c = ground_primitive(scene, q, config=self.gcfg, matcher=self.agent.matcher)
+        ctx = self.program.context if self.program is not None else None
+        c = ground_primitive(scene, q, config=self.gcfg, matcher=self.agent.matcher, context=ctx)
         self.rec.log("ground", step, {"contract": c, "scene": scene}, why=why, contract=contract_json(c))
         return c
 
@@ -324,13 +376,17 @@ class _Episode:
     def run_loop(self, program: Program) -> list[_Final]:
         finals: list[_Final] = []
         self.observe(None, "initial")
-        for step, q in enumerate(program.primitives):
+        self.program = prog = _Program.of(program)
+        step = 0
+        while (q := prog.next()) is not None:
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
             f = self.primitive(step, q)
             finals.append(f)
             if f.decision != "execute" or f.outcome is None or not f.outcome.ok:
                 break
+            prog.executed(f.contract)  # type: ignore[arg-type]
             self.after_primitive(step, f.contract, self.m.scene_update)  # type: ignore[arg-type]
+            step += 1
         return finals
 
     def primitive(self, step: int, q: PrimitiveQuery) -> _Final:
@@ -342,6 +398,9 @@ class _Episode:
         for _ in range(cfg.max_steps):
             scene = self.memory.scene()
             c = self.ground(step, scene, q, "primitive")
+            if self.program is not None:  # a plural referent: one pick/place pair per member
+                q, c = self.program.expand(q, c, lambda prim, sc=scene: self.ground(step, sc, prim, "plural"))
+                self.relations[step] = q.anchors[0].relation if q.anchors else ""
             last = c
             decision, reason, detail = c.decision, c.reason, c.detail
             if decision == "execute":
@@ -357,7 +416,8 @@ class _Episode:
                         fresh = self.observe(step, "verify")
                         vr = verify(c, plan, scene, fresh, grounding=self.gcfg, config=cfg.verify,
                                     memory=cfg.memory, planner=cfg.planner, kinematics=self.env.kinematics,
-                                    matcher=self.agent.matcher)
+                                    matcher=self.agent.matcher,
+                                    context=self.program.context if self.program is not None else None)
                         self.rec.log("verify", step, {"result": vr}, result=vr.to_json())
                         if not vr.ok:
                             decision, reason = vr.route or "abort", vr.reason
@@ -457,13 +517,18 @@ class _Episode:
         scene = self.observe(None, "initial")
         staged: list[tuple[TaskContract, Scene]] = []
         current = scene
-        for step, q in enumerate(program.primitives):
-            self.relations[step] = q.anchors[0].relation if q.anchors else ""
+        self.program = prog = _Program.of(program)
+        step = 0
+        while (q := prog.next()) is not None:
             c = self.ground(step, current, q, "ground-once")
+            q, c = prog.expand(q, c, lambda prim, sc=current: self.ground(step, sc, prim, "plural"))
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
             staged.append((c, current))
             if not c.executed:
                 break
+            prog.executed(c)
             current = apply_execution(current, c)
+            step += 1
         finals = []
         for step, (c, sc) in enumerate(staged):
             if not c.executed:
@@ -500,16 +565,22 @@ class _Episode:
         self.observe(None, "initial")
         bound: list[_Final] = []
         staged_scene = self.memory.scene()
-        for step, q in enumerate(program.primitives):
+        self.program = prog = _Program.of(program)
+        step = 0
+        while (q := prog.next()) is not None:
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
             f, staged_scene = self._bind(step, q, staged_scene)  # the scene the binding was made on
+            q = prog.steps[-1]
+            self.relations[step] = q.anchors[0].relation if q.anchors else ""
             bound.append(f)
             self.rec.log("bind", step, decision=f.decision, reason=f.reason,
                          target=f.contract.target if f.contract else None,
                          referent=f.contract.referent if f.contract else None)
             if f.decision != "execute":
                 break
+            prog.executed(f.contract)  # type: ignore[arg-type]
             staged_scene = _stage_held(staged_scene, f.contract)  # type: ignore[arg-type]
+            step += 1
         finals = []
         for step, f in enumerate(bound):
             if f.decision != "execute":
@@ -545,6 +616,8 @@ class _Episode:
         last = None
         for _ in range(cfg.max_steps):
             c = self.ground(step, staged, q, "bind")
+            if self.program is not None:
+                q, c = self.program.expand(q, c, lambda prim, sc=staged: self.ground(step, sc, prim, "plural"))
             last = c
             if c.decision == "execute":
                 return _Final("execute", c.reason, c.detail, c, questions=questions, reobservations=reobs), staged
@@ -636,7 +709,8 @@ class _Episode:
     def results(self, program: Program, finals: list[_Final]) -> list[PrimitiveResult]:
         out = []
         world = self.env.ground_truth() if self.truth is not None else None
-        for step, q in enumerate(program.primitives):
+        steps = self.program.all_steps() if self.program is not None else list(program.primitives)
+        for step, q in enumerate(steps):
             if step >= len(finals):
                 out.append(PrimitiveResult(step, q.action, "not-attempted", "none", "", ""))
                 continue

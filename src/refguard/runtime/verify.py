@@ -36,7 +36,7 @@ from .. import relations as rel
 from ..contract import TaskContract
 from ..evidence import Matcher
 from ..graph import SceneGraph
-from ..grounding import GroundingConfig, ground_primitive
+from ..grounding import GroundingConfig, GroundingContext, ground_primitive
 from ..language.query import DIRECTIONAL
 from ..scene import Scene
 from .motion import Kinematics, Plan, PickPlan, WorkspaceKinematics
@@ -116,12 +116,15 @@ def _row_relations_p(scene: Scene, contract: TaskContract, ids: dict[str, str], 
 def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
            grounding: GroundingConfig = GroundingConfig(), config: VerifyConfig = VerifyConfig(),
            memory: MemoryConfig = MemoryConfig(), planner: PlannerConfig = PlannerConfig(),
-           kinematics: Kinematics = WorkspaceKinematics(), matcher: Matcher | None = None) -> VerifyResult:
+           kinematics: Kinematics = WorkspaceKinematics(), matcher: Matcher | None = None,
+           context: GroundingContext | None = None) -> VerifyResult:
     """Check ``contract`` (grounded on ``grounded``) against the ``fresh`` observation.
 
     ``fresh`` must carry the same held object as ``grounded`` (the agent's memory scene
     after fusing the fresh observation); ids of ``fresh`` need not equal those of
-    ``grounded``: objects are matched by pose and category.
+    ``grounded``: objects are matched by pose and category. ``context``: the program
+    context the contract was grounded with (previous destination, earlier referents), used
+    by the re-grounding of check 4 with its ids carried over to the fresh scene.
     """
     checks: list[Check] = []
     held = grounded.held
@@ -179,7 +182,8 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
     checks.append(Check("relations", not rel_fail, "; ".join(rel_fail)))
     # 4. unique: the primitive re-grounded on the fresh scene
     q = contract.query
-    fresh_c = ground_primitive(fresh, _translate_query(q, ids), config=grounding, matcher=matcher)
+    fresh_c = ground_primitive(fresh, _translate_query(q, ids), config=grounding, matcher=matcher,
+                               context=_translate_context(context, ids))
     want = ids.get(ref) if ref is not None else None
     same = fresh_c.executed and fresh_c.referent is not None and fresh_c.referent == want
     checks.append(Check("unique", same,
@@ -216,6 +220,15 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
             return VerifyResult(False, tuple(checks), "reobserve", "scene-stale", d, mapping)
         return VerifyResult(False, tuple(checks), d, fresh_c.reason, d, mapping)
     return VerifyResult(False, tuple(checks), "abort", "infeasible", fresh_c.decision, mapping)
+
+
+def _translate_context(ctx: GroundingContext | None, ids: dict[str, str]) -> GroundingContext | None:
+    """Carry the program context's object ids over to the fresh scene's ids."""
+    if ctx is None:
+        return None
+    return replace(ctx, destination=ids.get(ctx.destination, ctx.destination) if ctx.destination else None,
+                   referents=tuple(ids.get(x, x) for x in ctx.referents),
+                   rejected=frozenset(ids.get(x, x) for x in ctx.rejected))
 
 
 def _translate_query(q, ids: dict[str, str]):
