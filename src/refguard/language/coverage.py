@@ -360,7 +360,11 @@ def _fold(text: str) -> str:
 _CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "n": "and", "w": "with",
          "frm": "from", "btwn": "between", "nxt": "next", "abt": "about", "bc": "because", "cuz": "because",
          "1": "one", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
-         "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please"}
+         "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please",
+         "btw": "between", "bw": "between", "blu": "blue", "grn": "green", "blk": "black", "wht": "white",
+         "ylw": "yellow", "yllw": "yellow", "frnt": "front", "bck": "back", "nr": "near", "tbl": "table",
+         "obj": "object", "ctr": "center", "cntr": "center", "sec": "second", "thrd": "third", "frst": "first",
+         "lft": "left", "rght": "right", "rite": "right", "bttm": "bottom"}
 
 
 def _stop_typo(w: str) -> bool:

@@ -493,6 +493,8 @@ FILLER_PHRASES = (
     "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
     "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
     "the right one is", "the one i mean is", "the one i want is",
+    "wait", "no wait", "sorry", "oops", "oh", "ah", "hold on", "scratch that", "my bad", "correction", "or rather",
+    "i mean it", "nope", "no no", "i said",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
@@ -576,9 +578,24 @@ TABLE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk"
 #: Words that name a group of objects, not an object ("the last cup in the row"): never an anchor.
 GROUP_NOUNS = ("row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile", "picture", "image",
                "screen", "frame", "view", "scene", "area", "space", "lineup", "stack", "cluster", "bunch")
+#: Multi-word exclusions, each read as one "except" ("any cup with the exception of the
+#: green one", "the tomato sauce rather than the ketchup").
+NEGATION_PHRASES = ("with the exception of", "except for", "apart from", "aside from", "rather than",
+                    "instead of", "save for", "but not", "not including", "leaving out", "excluding",
+                    "except", "other than", "but never")
+#: Actions the robot does not perform (a clause they open is no pick / place: "drawer.
+#: open", "turn on the stove", "knock over the cup", "wipe table").
+UNSUPPORTED_VERBS = ("open", "close", "shut", "turn", "switch", "flip", "rotate", "spin", "twist", "wipe", "clean",
+                     "wash", "rinse", "push", "pour", "knock", "press", "poke", "shake", "stir", "cut", "slice",
+                     "chop", "peel", "fold", "unfold", "unplug", "boil", "kick", "squeeze", "unlock", "unscrew",
+                     "sweep", "mop", "scrub", "smash", "crush", "flatten")
 #: Chat abbreviations read as the word they stand for.
 ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt": "about", "nxt": "next",
-                 "bttm": "bottom", "lft": "left", "rght": "right", "rite": "right", "plz": "please"}
+                 "bttm": "bottom", "lft": "left", "rght": "right", "rite": "right", "plz": "please",
+                 "btwn": "between", "btw": "between", "bw": "between", "blu": "blue", "grn": "green",
+                 "blk": "black", "wht": "white", "ylw": "yellow", "yllw": "yellow", "frnt": "front",
+                 "bck": "back", "nr": "near", "tbl": "table", "obj": "object", "pls": "please", "ctr": "center",
+                 "cntr": "center", "sec": "second", "thrd": "third", "frst": "first"}
 #: Words that end a noun phrase and are otherwise ignored.
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",

@@ -92,6 +92,7 @@ from functools import lru_cache
 from typing import Iterable, Sequence
 
 from ..errors import QueryError
+from ..limits import MAX_WORD_CHARS
 from . import lexicon as V
 from .lexicon import Lexicon, load_lexicon
 from .query import DIRECTIONAL, RANKED, SUPERLATIVE, AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program, Span
@@ -157,6 +158,13 @@ _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:&]")
 _CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
                            "\u2014": ","})
 _MOST_HEADS = ("left", "right", "front", "back", "rear", "center", "centre", "fore")
+#: Analytic superlatives / comparatives ("most near", "more big"), as said by non-native
+#: speakers: adjective -> (superlative, comparative).
+_PERIPHRASTIC = {"near": ("nearest", "nearer"), "close": ("closest", "closer"), "far": ("farthest", "farther"),
+                 "big": ("biggest", "bigger"), "large": ("largest", "larger"), "small": ("smallest", "smaller"),
+                 "little": ("smallest", "smaller"), "tiny": ("tiniest", "tinier"), "tall": ("tallest", "taller"),
+                 "short": ("shortest", "shorter"), "high": ("highest", "higher"), "low": ("lowest", "lower"),
+                 "distant": ("farthest", "farther")}
 _WORD_CHARS = re.compile(r"^[a-z]+$")
 
 
@@ -219,6 +227,10 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
         if w == "most" and out and out[-1][0] in _MOST_HEADS:
             pw, pa, _ = out.pop()
             out.append((pw + "most", pa, b))
+        elif out and out[-1][0] in ("most", "more") and w in _PERIPHRASTIC:
+            # "the most near cup", "more big than": the analytic form is the suffix form
+            pw, pa, _ = out.pop()
+            out.append((_PERIPHRASTIC[w][0 if pw == "most" else 1], pa, b))
         else:
             out.append((w, a, b))
     return [t for t in out if t[0]]
@@ -304,6 +316,8 @@ def _tables() -> _Tables:
         add(p.split(), Token(FILLER, p))
     for p in V.UNREPRESENTABLE:
         add(p.split(), Token(UNREP, p))
+    for p in V.NEGATION_PHRASES:  # "with the exception of", "rather than": one "except"
+        add(p.split(), Token(STOP, "except"))
     for p in V.NAME_COMPOUNDS:
         add(p.split(), Token(NOUN, p, p))
     for p in V.REL_MARKERS:
@@ -372,7 +386,7 @@ def _tables() -> _Tables:
     known = set(words)
     for key in phrases:
         known.update(key)
-    known.update(("a", "i", "'s"))
+    known.update(("a", "i", "'s", "number") + _COUNTING_WORDS)
     starts: dict[str, set[int]] = {}
     for key in phrases:
         if len(key) > 1:
@@ -463,7 +477,9 @@ def _correct(word: str, tables: _Tables) -> str:
     (ties: same first letter, then content words before function words, then the same
     length, then alphabetical), or ``word`` itself."""
     t = tables or _tables()
-    if word in t.known or not _WORD_CHARS.match(word) or len(word) < 4:
+    # a word past MAX_WORD_CHARS is longer than any vocabulary word plus one edit: it has
+    # no correction, and its deletes would cost the square of its length (H1, issue 12)
+    if word in t.known or len(word) < 4 or len(word) > MAX_WORD_CHARS or not _WORD_CHARS.match(word):
         return word
     index = _delete_index(t)
     cands: set[str] = set()
@@ -545,8 +561,67 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _context(toks)
+    out = _context(_counting(toks))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
+
+
+#: Words that say an ordinal is counted ("counting from the right", "as counted from the
+#: left", "starting from the front"): the end follows, the word itself adds nothing.
+_COUNTING_WORDS = ("counting", "counted", "count", "starting", "started", "beginning", "going", "reading",
+                   "numbering", "numbered", "start")
+_SIDE_AF = {"leftmost", "rightmost", "frontmost", "backmost"}
+
+
+def _side_ahead(toks: list[Token], k: int) -> bool:
+    """Does ``toks[k:]`` start with "from [the / my / your] <side>" ("from the left",
+    "from your right", "from left side")?"""
+    if k < len(toks) and toks[k].kind == CUE and toks[k].text.startswith("from "):
+        pass  # "from the robot's left": the cue phrase holds the "from"
+    elif k >= len(toks) or not (toks[k].kind == REL and isinstance(toks[k].value, V.RelSpec)
+                                and toks[k].value.source):
+        return False
+    k += 1
+    while k < len(toks) and toks[k].kind in (DET, POSS):
+        k += 1
+    if k >= len(toks):
+        return False
+    t = toks[k]
+    if t.kind == AF:
+        v = t.value if isinstance(t.value, str) else t.value.af
+        return v in _SIDE_AF
+    return t.kind == REGION
+
+
+def _counting(toks: list[Token]) -> list[Token]:
+    """Ordinals said as numbers: "cup number two from the left", "no. 3", "the mug three
+    from the right" (a cardinal before "from <side>" counts from that end) become ordinal
+    tokens whose value is the rank; "counting" / "counted" / "starting" before "from" is a
+    filler ("the third bowl counting from the right")."""
+    out: list[Token] = []
+    for k, tok in enumerate(toks):
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        val = _NUMBER_VALUE.get(tok.text) if tok.text != "couple" else None
+        if val is None and tok.kind == NUM and tok.text.isdigit() and 0 < int(tok.text) <= 20:
+            val = int(tok.text)
+        if tok.kind == WORD and tok.text in ("number", "no", "num", "nr") and nxt is not None and nxt.kind == NUM \
+                and (nxt.text.isdigit() or nxt.text in _NUMBER_VALUE or nxt.text == "one"):
+            out.append(tok.again(FILLER))  # "number two": the number is the rank
+            continue
+        if tok.kind == NUM and (val is not None or tok.text == "one") and out and out[-1].kind == FILLER \
+                and out[-1].text in ("number", "no", "num", "nr"):
+            out.append(tok.again(ORD, val or 1))
+            continue
+        if tok.kind == NUM and val is not None and _side_ahead(toks, k + 1):
+            out.append(tok.again(ORD, val))  # "the mug three from the right"
+            continue
+        if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
+            out.append(tok.again(FILLER))
+            continue
+        if tok.kind in (FILLER, STOP) and tok.text == "as" and nxt is not None and nxt.text in _COUNTING_WORDS:
+            out.append(tok.again(FILLER))
+            continue
+        out.append(tok)
+    return out
 
 
 def _noun_like(w: str, t: _Tables) -> bool:
@@ -573,8 +648,13 @@ def _context(toks: list[Token]) -> list[Token]:
                                                  "right here") and prev is not None \
                 and prev.kind in (NOUN, WORD, ONE) and (nxt is None or nxt.kind in (PUNCT, FILLER, AND, SEQ)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
-        elif tok.kind == NUM and tok.text == "1" and prev is not None and prev.kind in (ADJ, SHADE):
-            out.append(tok.again(ONE))  # "the white 1"
+        elif tok.kind == NUM and tok.text == "1" and prev is not None and (
+                prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
+                                                                                  "this", "same"))):
+            out.append(tok.again(ONE))  # "the white 1", "the other 1"
+        elif tok.kind == NOUN and tok.text in ("whatever", "whichever") and nxt is not None \
+                and nxt.kind in (NOUN, WORD, ADJ, SHADE, AF, ORD):
+            out.append(tok.again(DET))  # "whatever fruit isn't the banana"
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
                 and prev.kind in (NOUN, WORD, DET, POSS):
             out.append(tok.again(AF, "center"))  # "the table center"
@@ -637,6 +717,8 @@ class _NP:
     #: anchor-free phrases said after the noun ("the cup on the right"): on a place with no
     #: other destination they name the table region
     phrase_af: list[str] = field(default_factory=list)
+    #: a table region named by a region noun alone ("the left side", no table said)
+    bare_region: bool = False
 
     @property
     def empty(self) -> bool:
@@ -706,6 +788,8 @@ class _Clause:
 
 _NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON, REGION)
 #: A relation to the speaker ("closest to me") is an anchor-free constraint in the user frame.
+#: The addressee said as a relation's object ("the nearest cup to you"): the robot's viewpoint.
+_ADDRESSEE = ("you", "the robot", "robot", "yourself")
 _SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
                    "in_front_of": "frontmost", "farthest_from": "backmost"}
 _ORDINAL_RANK = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
@@ -729,6 +813,8 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back"}
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+_REGION_AF = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "back": "backmost"}
+_OPPOSITE_END = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost"}
 _NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
 
 
@@ -1083,7 +1169,10 @@ class _Chunker:
     def _ordinal(self, np: _NP, tok: Token) -> None:
         """``first`` .. ``tenth`` -> rank; "last" -> rank 1 from the end; "second to
         last" / "second last" -> rank 2 from the end."""
-        if tok.text in _ORDINAL_RANK:
+        if isinstance(tok.value, int):  # "number two", "three from the right"
+            np.rank = tok.value
+            np.rank_idx.append(tok.idx)
+        elif tok.text in _ORDINAL_RANK:
             nxt = self.peek(1)
             if nxt is not None and nxt.text == "last" and np.rank is None:
                 np.rank, np.from_end = _ORDINAL_RANK[tok.text], True  # "second last"
@@ -1144,6 +1233,7 @@ class _Chunker:
                 np.idx.remove(head_toks[0].idx)
         elif last in _REGION_NOUNS:
             nxt = self.peek()
+            np.bare_region = not (nxt is not None and nxt.kind == OF)
             if nxt is not None and nxt.kind == OF:
                 save = self.i
                 self.i += 1
@@ -1319,7 +1409,8 @@ class _Chunker:
                 continue
             before = [t.kind for t in self.t[max(0, self.i - 2):self.i]]
             if k == ORD and owner is not None and owner.rank is None and not links and before and (
-                    before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])):
+                    before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])
+                    or _side_ahead(self.t, self.i + 1)):
                 self._ordinal(owner, tok)  # "the cup that is second from the right"
                 self.i += 1
                 continue
@@ -1411,11 +1502,13 @@ class _Chunker:
             attach = "target" if not links else ("conj" if conj else "prev")
             conj = False
             self.skip(MARKER)
-            if self.peek() is not None and self.peek().kind == ME and spec.relation in _SELF_RELATIONS:
+            if self.peek() is not None and spec.relation in _SELF_RELATIONS and (
+                    self.peek().kind == ME or (self.peek().kind == FILLER and self.peek().text in _ADDRESSEE)):
+                viewer = "user" if self.peek().kind == ME else "robot"
                 used += [tok.idx, self.peek().idx]
-                self.i += 1  # "(that is) closest to me": the viewer is the user
+                self.i += 1  # "(that is) closest to me" / "the nearest cup to you": the viewer
                 af.append(_SELF_RELATIONS[spec.relation])
-                cues.append("user")
+                cues.append(viewer)
                 continue
             first = self.np()
             if first is None:
@@ -1449,13 +1542,30 @@ class _Chunker:
             if first.pron or (first.head is None and not first.one):
                 host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
                 if first.af and host is not None and spec.source and host.ref is None:
-                    host.af.extend(first.af)  # "the second cup from the left": the end of that phrase
+                    ends = first.af
+                    if host.from_end and host.rank is not None:
+                        # "the second to last cup from the left": counted from the left, the
+                        # second to last is the second from the right
+                        ends = [_OPPOSITE_END.get(r, r) for r in ends]
+                        host.from_end = False
+                    host.af.extend(ends)  # "the second cup from the left": the end of that phrase
                     host.af_idx.extend(first.af_idx + [tok.idx])
                     self._frame(spec, cues, used, tok)
                 elif first.af:
                     af.extend(first.af)  # "the cup on the left"
                     used += first.af_idx + [tok.idx]
                     self._frame(spec, cues, used, tok)
+                continue
+            host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
+            if spec.source and first.bare_region and first.region in _REGION_AF and host is not None \
+                    and host.rank is not None and host.ref is None and not any(r in _SIDE_AF for r in host.af):
+                # "the cup which is second from the left side": the end the ordinal counts from
+                end = _REGION_AF[first.region]
+                if host.from_end:
+                    end, host.from_end = _OPPOSITE_END[end], False
+                host.af.append(end)
+                host.af_idx.extend(first.idx + [tok.idx])
+                self._frame(spec, cues, used, tok)
                 continue
             if first.head in _REGION_NOUNS and first.region is None and first.part is None:
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
@@ -1541,6 +1651,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     in_between = False
 
     seen_rel = False
+    verbs = any(t.kind == VERB for t in toks)
 
     def flush(next_boundary: str) -> None:
         nonlocal cur, boundary, has_verb, content_after_verb, in_between, seen_rel
@@ -1587,8 +1698,8 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             if prev is not None and prev.kind in (ADJ, SHADE) and nxt.kind in (ADJ, SHADE):
                 cur.append(tok)  # "yellow and white", "blue and light blue"
                 continue
-            listing = not has_verb and boundary in ("comma", "gap", "seq") and any(
-                t.kind in (NOUN, WORD) for t in cur)
+            listing = not has_verb and (boundary in ("comma", "gap", "seq") or (boundary == "start" and not verbs)) \
+                and any(t.kind in (NOUN, WORD) for t in cur)
             if (has_verb and content_after_verb or listing) and nxt.kind in _NP_START and nxt.kind != PRON:
                 if seen_rel and not _relation_after_np(toks, k + 1):
                     cur.append(tok)  # "near the lemon and the lime": both anchors of one relation
@@ -1612,6 +1723,20 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
         cur.append(tok)
     flush("end")
     return clauses
+
+
+def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
+    """"put the apple, the pear and the lemon in the bowl": the destination of a list of
+    objects is said once, after the last; the links of the first later clause in the list
+    (verbless clauses opened by "and" or a comma, each naming an object) that has one."""
+    for d in clauses[idx + 1:]:
+        if d.boundary not in ("gap", "comma") or d.target is None or d.target.pron or d.negated \
+                or (d.verb is not None and d.verb.text):
+            return []
+        dest = [l for l in d.links if not l.spec.source]
+        if dest:
+            return dest
+    return []
 
 
 def _relation_after_np(toks: list[Token], k: int) -> bool:
@@ -1639,16 +1764,25 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
-        while ch.peek() is not None and ch.peek().kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME):
-            if ch.peek().kind == STOP and ch.peek().text in _NEGATIONS:
-                c.negated = True  # "..., not the red one" / "except the blue one"
-                c.idx.append(ch.peek().idx)
+        while ch.peek() is not None and (ch.peek().kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME) or (
+                ch.peek().kind == DET and ch.peek().text in ("any", "all")
+                and ch.peek(1) is not None and ch.peek(1).kind == STOP and ch.peek(1).text in _NEGATIONS + ("but",))):
+            t0 = ch.peek()
+            if t0.kind == STOP and (t0.text in _NEGATIONS or (t0.text == "but" and (
+                    ch._neg_ahead(1) or (ch.i > 0 and body[ch.i - 1].text in ("any", "all"))))):
+                c.negated = True  # "..., not the red one" / "except the blue one" / "any but black"
+                c.idx.append(t0.idx)
             ch.i += 1
-        if ch.peek() is not None and (ch.peek().kind == WORD or (
-                ch.peek().kind == ADJ and ch.peek().value[0] not in ("color", "size", "material"))) \
-                and ch.peek(1) is not None and (ch.peek(1).kind in (DET, THAT, PRON, PARTICLE) or (
+        head = ch.peek()
+        if head is not None and (head.kind == WORD or (
+                head.kind == ADJ and head.value[0] not in ("color", "size", "material"))) \
+                and ((ch.peek(1) is not None and (ch.peek(1).kind in (DET, THAT, PRON, PARTICLE) or (
                     ch.peek(1).kind == REL and ch.peek(1).text in ("off", "on", "up", "down", "out", "over")
-                    and ch.i == 0 and boundary in ("seq", "and", "runon"))):
+                    and (ch.i == 0 and boundary in ("seq", "and", "runon") or head.text in V.UNSUPPORTED_VERBS))))
+                     or (head.text in V.UNSUPPORTED_VERBS and all(
+                         t.kind in (PUNCT, FILLER, NOUN, WORD, ADJ, PRON) for t in body[ch.i + 1:])
+                         and (ch.i + 1 >= len(body) or body[ch.i + 1].kind in (NOUN, WORD, PRON, FILLER))
+                         and boundary in ("start", "stop", "seq", "and", "comma"))):
             c.unknown_verb = True
             ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
@@ -1793,9 +1927,11 @@ class OfflineParser:
                     merged_into[order[id(c)]] = order[id(nxt)]
                     continue
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
-                        and nxt.verb is not None and nxt.target is not None and nxt.target.pron \
-                        and nxt.target.ref is None and not c.negated and c.boundary != "gap":
-                    pending = c  # "the orange near the bowl, grab it"
+                        and nxt.verb is not None and (
+                            (nxt.target is not None and nxt.target.pron and nxt.target.ref is None)
+                            or (nxt.target is None and not nxt.links and not nxt.af)) \
+                        and not c.negated and c.boundary != "gap":
+                    pending = c  # "the orange near the bowl, grab it" / "mug three from right. grab"
                     continue
                 if prims and (c.starts_with_rel or c.negated or c.fragment
                               or (c.target is not None and c.target.one and c.boundary in ("comma", "stop"))
@@ -1969,18 +2105,78 @@ class OfflineParser:
         exclusions). Starting with an unknown word before a determiner ("blorp the
         banana") it is an unknown verb instead: no program."""
         body = [c for c in clauses if c.target is not None or c.links or c.af]
-        first = next((c for c in body if not c.negated and c.target is not None
-                      and (c.target.head or c.target.one or c.target.ref) and not c.unknown_verb
-                      and _phrase_like(c.target, self._t.lex)), None)
-        if first is None or any(c.unknown_verb for c in body):
+
+        def names(k: int) -> bool:
+            c = clauses[k]
+            if c.negated or c.target is None or c.unknown_verb or not (c.target.head or c.target.one or c.target.ref):
+                return False
+            if _phrase_like(c.target, self._t.lex) or c.links:
+                return True
+            # "soup and cream cheese, basket": a word coordinated with a phrase is a noun too
+            return k + 1 < len(clauses) and clauses[k + 1].boundary == "gap" and names(k + 1)
+        first = next((c for k, c in enumerate(clauses) if c in body and names(k)), None)
+        if first is None or any(c.unknown_verb for c in clauses):
             return clauses
         first.verb = Token(VERB, "", "pick")
+        if self._terse_place(first, clauses):
+            first.verb = Token(VERB, "", "place")
+        for c in clauses[clauses.index(first) + 1:]:
+            if c.boundary != "gap" or c.target is None or c.target.head is None or c.negated:
+                break
+            c.verb = first.verb  # "soup and cream cheese, basket": each into the basket
         rest = [c for c in clauses if c is not first]
         for c in rest:
-            c.fragment = True
+            # after a telegraphic place, "then the saucer in front of it" is the next action
+            c.fragment = c.verb is None and not (first.verb.value == "place" and c.boundary == "seq")
         k = clauses.index(first)
         before = [c for c in clauses[:k] if c.target is None and not c.links and not c.af]
         return before + [first] + [c for c in rest if c not in before]
+
+    def _terse_place(self, first: _Clause, clauses: list[_Clause]) -> bool:
+        """Telegraphic style (no verb, no article on the object): "lemon in basket", "cup on
+        the tray" (an in / on / into / onto phrase) and "apple, bowl" / "biggest apple.
+        basket" / "mug, back left corner" (a later bare receptacle, support or table region
+        in its own clause) say where the object goes: a place. A later destination clause
+        becomes the place's destination link (and leaves the clause list's reading)."""
+        t = first.target
+        if t is None or t.det or t.head is None or first.negated:
+            return False
+        k = clauses.index(first) + 1
+        while not first.links and k < len(clauses) and clauses[k].boundary == "gap" \
+                and clauses[k].target is not None and not clauses[k].target.det:
+            if clauses[k].links:  # "apple and pear in bowl"
+                first = clauses[k]
+                break
+            k += 1
+        if first.links:
+            l0 = first.links[0]
+            return l0.attach == "target" and not l0.marked and not l0.negated and not l0.spec.source \
+                and (l0.relation in ("in", "on") or l0.spec.dest) and l0.nps[0].head is not None
+        k = clauses.index(first) + 1
+        while k < len(clauses) and clauses[k].boundary == "gap" and clauses[k].target is not None \
+                and not clauses[k].links:
+            k += 1
+        if k >= len(clauses):
+            return False
+        d = clauses[k]
+        dt = d.target
+        if d.boundary not in ("comma", "stop") or dt is None or d.links or d.af or d.negated or dt.det \
+                or dt.pron or dt.one or dt.ref is not None or dt.head is None or dt.head == t.head:
+            return False
+        if dt.region is not None:
+            rel = "on"
+        elif self._t.lex.is_container(dt.head):
+            rel = "in"
+        elif self._t.lex.is_support(dt.head):
+            rel = "on"
+        else:
+            return False
+        link = _Link(rel, [dt], "target", V.RelSpec(relation=rel, dest=True), idx=list(d.idx))
+        for c in clauses[clauses.index(first):k]:
+            c.links.append(link)  # every object of the list goes there
+        first.cues += d.cues
+        d.target, d.cues = None, []
+        return True
 
     def _append(self, prim: PrimitiveQuery, c: _Clause, used: set[int]) -> PrimitiveQuery:
         """An appositive clause ("..., the red one near the plate") adds to the previous
@@ -1993,6 +2189,17 @@ class OfflineParser:
         anchors = list(prim.anchors)
         place = prim.action == "place" and anchors
         phrase = anchors[0].phrase if place else prim.target
+        if c.negated and c.links and (np is None or (not np.attrs and np.head is None and (np.one or np.pron))):
+            # "grab the cup, but not the one on the plate": the relation must not hold
+            first = c.links[0]
+            if first.relation not in SUPERLATIVE:
+                first.negated = True
+            np = None
+        elif c.negated and np is not None and np.pron and np.ref is None and not np.attrs and not c.links \
+                and not phrase.is_held_ref and phrase.ref is None:
+            # "not that one, the blue cup": not the object just indicated
+            phrase = replace(phrase, other=True)
+            np = None
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
             if c.negated:
                 ex = self._exclusion(np, phrase.category)
@@ -2025,13 +2232,9 @@ class OfflineParser:
                 a2, r2 = self._ranked(list(np.af), np, used)
                 used.update(np.af_idx)
                 for r, n in zip(a2, r2):
-                    if r not in af:
-                        af.append(r)
-                        ranks.append(n)
+                    _add_af(af, ranks, r, n)
         for r in c.af:
-            if r not in af:
-                af.append(r)
-                ranks.append(1)
+            _add_af(af, ranks, r, 1)
         if place:
             dest = anchors[0]
             anchors[0] = AnchorPhrase(phrase, dest.relation, dest.relates, dest.negated, dest.rank)
@@ -2170,7 +2373,7 @@ class OfflineParser:
         verb_cls = c.verb.value
         target_np, links, af = c.target, list(c.links), list(c.af)
         used.update(c.idx)
-        if target_np is not None and target_np.pron and target_np.ref is None and pending is not None:
+        if pending is not None and (target_np is None or (target_np.pron and target_np.ref is None)):
             target_np = pending.target
             links = pending.links + links
             af = pending.af + af
@@ -2178,10 +2381,7 @@ class OfflineParser:
             used.update(pending.idx)
         cues = c.cues
         if verb_cls == "place" and not any(not l.spec.source for l in links):
-            nxt = clauses[idx + 1] if idx + 1 < len(clauses) else None
-            if nxt is not None and nxt.boundary == "gap" and nxt.links:
-                # "put the apple and the pear in the bowl": the gapped clause's destination
-                links = links + [l for l in nxt.links if not l.spec.source]
+            links = links + _gapped_destination(clauses, idx)
         # superlative adjective: "the nearest cup to the plate" / "the farthest cup"
         if target_np is not None and target_np.sup:
             if links and links[0].spec.by_kind and len(links[0].nps) == 1:
@@ -2349,6 +2549,19 @@ def _silent(t: Token) -> bool:
     if t.kind == REL:
         return t.text in ("to",)
     return False
+
+
+def _add_af(af: list[str], ranks: list[int], r: str, n: int) -> None:
+    """Add anchor-free ``r`` (rank ``n``) in place. A side said after an unanchored rank
+    ("second cup, left") names the end that rank counts from: ``first`` / ``last`` rank k
+    becomes that side rank k."""
+    if r in _SIDE_AF and n == 1 and any(x in ("first", "last") for x in af):
+        j = next(j for j, x in enumerate(af) if x in ("first", "last"))
+        af[j] = r
+        return
+    if r not in af:
+        af.append(r)
+        ranks.append(n)
 
 
 def _merge_af(af: list[str], ranks: list[int], extra: list[str]) -> tuple[list[str], tuple[int, ...]]:
