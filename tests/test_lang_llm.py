@@ -527,20 +527,24 @@ def _send(handler, data: bytes, *, status=200, length=True, headers=()):
 
 
 def test_the_timeout_is_a_total_deadline_not_a_per_read_one(server):
-    """The reply comes in 10 pieces 0.3 s apart: every read is well within the 1 s timeout,
-    the whole reply is not. The call fails with a timeout instead of waiting it out."""
+    """The reply comes in 30 pieces 0.3 s apart: every read is well within the 1 s timeout,
+    the whole reply (9 s) is not. The call fails with a timeout and hangs up: the server
+    does not get to send the whole reply."""
     import time
     data = json.dumps(completion(json.dumps(GOOD))).encode()
+    sent = []
 
     def trickle(h):
         h.send_response(200)
         h.send_header("Content-Length", str(len(data)))
         h.end_headers()
-        step = len(data) // 10 + 1
+        step = len(data) // 30 + 1
         for k in range(0, len(data), step):
             h.wfile.write(data[k:k + step])
             h.wfile.flush()
+            sent.append(k)
             time.sleep(0.3)
+        sent.append("all")
 
     server.replies.append((200, trickle))
     p = _parser(server)
@@ -548,6 +552,8 @@ def test_the_timeout_is_a_total_deadline_not_a_per_read_one(server):
     with pytest.raises(LLMError, match="did not answer within 1 s") as e:
         p.parse("Pick the red pepper near the cup, and place it onto the plate.")
     assert e.value.field == "endpoint"
+    time.sleep(0.7)  # let the server notice the hang-up
+    assert "all" not in sent
 
 
 def test_a_reply_larger_than_the_cap_is_refused(server):

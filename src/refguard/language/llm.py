@@ -33,6 +33,7 @@ the offline parser uses, so both parsers agree on them.
 
 from __future__ import annotations
 
+import contextlib
 import http.client
 import json
 import logging
@@ -737,12 +738,14 @@ def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
     ``part_of``, at any depth) is a word of the instruction (case, plural and a one-letter
     misspelling of a 4+ letter word aside), or a word of the lexicon category (or one of
     its synonyms) that an instruction word or phrase of up to three words names ("aubergine"
-    witnesses "eggplant"); the table of a region phrase needs no word; every attribute value
+    witnesses "eggplant"); the table of a region phrase and a generic head ("the green one":
+    ``object``) need no word; every attribute value
     is witnessed by its words or by the lexicon's colour / size / material words; every
     relation and anchor-free constraint by a word of its lexicon phrase patterns or of the
     coverage checker's word table (:mod:`refguard.language.coverage`); every frame cue
     (``frame_cue`` and ``frame_conflict``) by a cue word ("my", "your", "robot", "camera",
-    "from where I stand"...). A schema-valid program that names a plate, a relation or a
+    "from where I stand"...). ``in`` / ``on`` need no word for a region or for a place's
+    destination ("apple, bowl. go": the receptacle implies it). A schema-valid program that names a plate, a relation or a
     view the user never mentioned is a hallucination: :meth:`LLMParser.parse` then parses
     offline instead and says so."""
     from .coverage import _fold, _near_spelling, content_words, word_keys
@@ -808,7 +811,8 @@ def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
         check_phrase(p.target, f"{where}.target")
         for k, a in enumerate(p.anchors):
             check_phrase(a.phrase, f"{where}.anchors[{k}]")
-            if not (a.phrase.is_region and a.relation in ("on", "in")) and not relation_ok(a.relation, "rel"):
+            implied = a.relation in ("on", "in") and (a.phrase.is_region or (p.action == "place" and k == 0))
+            if not implied and not relation_ok(a.relation, "rel"):
                 problems.append(f"{where}.anchors[{k}].relation {a.relation!r}: no word of the instruction says it")
         for k, r in enumerate(p.anchor_free):
             if not relation_ok(r, "af"):
@@ -873,12 +877,13 @@ class LLMParser:
         if conn.host != host and not https:
             path = url  # a plain-HTTP proxy takes the absolute URL
 
+        sock: list[socket.socket] = []  # the connected socket (the response keeps it after conn.close())
+
         def expire() -> None:
             expired.set()
-            sock = conn.sock
-            if sock is not None:
+            for s_ in sock:
                 try:
-                    sock.shutdown(socket.SHUT_RDWR)
+                    s_.shutdown(socket.SHUT_RDWR)
                 except OSError:
                     pass
 
@@ -894,9 +899,14 @@ class LLMParser:
         try:
             watchdog.start()
             try:
-                conn.request("POST", path, body=data, headers=headers)
+                conn.connect()
                 if conn.sock is not None:
-                    conn.sock.settimeout(left())
+                    sock.append(conn.sock)
+                if expired.is_set():  # the watchdog fired while connecting
+                    raise TimeoutError
+                conn.request("POST", path, body=data, headers=headers)
+                for s_ in sock:
+                    s_.settimeout(left())
                 resp = conn.getresponse()
                 status, reason = resp.status, resp.reason
                 if 300 <= status < 400:
@@ -911,8 +921,12 @@ class LLMParser:
                                             "see LLMConfig.max_reply_bytes)")
                 chunks, n = [], 0
                 while True:
-                    if conn.sock is not None:
-                        conn.sock.settimeout(left())
+                    if resp.isclosed():  # the whole body is read (the socket may be gone)
+                        break
+                    rest = left()
+                    for s_ in sock:
+                        with contextlib.suppress(OSError):
+                            s_.settimeout(rest)
                     chunk = resp.read(min(65536, cap + 1 - n))
                     if not chunk:
                         break
