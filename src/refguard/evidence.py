@@ -325,6 +325,16 @@ class LexiconMatcher:
             self._rate_cache[(phrase, label)] = hit
         return hit
 
+    def _tail_start(self, words: list[str], other: str) -> int:
+        """First k >= 1 whose tail ``words[k:]`` can canonicalise to ``other``: a tail
+        longer than the longest lexicon entry and than ``other`` cannot, so a huge label
+        costs linear work, not one join per tail (H1, issue 12: bounded cost)."""
+        longest = self.__dict__.get("_longest_entry")
+        if longest is None:
+            longest = self.__dict__["_longest_entry"] = max((len(normalise_words(c).split()) for c in self._canon),
+                                                            default=1)
+        return max(1, len(words) - max(longest, len(other.split())))
+
     def _category_match(self, phrase: str, label: str) -> CategoryMatch:
         if normalise_words(phrase) in GENERIC_CATEGORIES:
             return CategoryMatch(1.0, EXACT)  # "the thing", "the object": any detected object
@@ -344,11 +354,11 @@ class LexiconMatcher:
         bare_p = len(pw) == 1 or " ".join(pw) == a
         bare_l = len(lw) == 1 or " ".join(lw) == b
         # the phrase is a less specific head of the label: "soup" ~ "alphabet soup"
-        for k in range(1, len(lw)):
+        for k in range(self._tail_start(lw, a), len(lw)):
             if self._canonical_exact(" ".join(lw[k:])) == a and (bare_p or pw == lw[k:]):
                 return CategoryMatch(1.0, GENERAL)
         # the phrase is more specific than the label: "bbq sauce" ~ "sauce" (weak)
-        for k in range(1, len(pw)):
+        for k in range(self._tail_start(pw, b), len(pw)):
             if self._canonical_exact(" ".join(pw[k:])) == b and (bare_l or lw == pw[k:]):
                 return CategoryMatch(self.weak_head, WEAK_HEAD)
         if self._canonical_exact(pw[-1]) == self._canonical_exact(lw[-1]):

@@ -56,6 +56,7 @@ from .evidence import (EvidenceConfig, Matcher, default_matcher, normalise_words
 from . import evidence as _evidence
 from .frames import ROBOT, USER
 from .graph import SceneGraph
+from .limits import MAX_TABLE_ROWS
 from .language.query import DIRECTIONAL, SUPERLATIVE, ObjectPhrase, PrimitiveQuery
 from .scene import ObjectNode
 from . import relations as rel
@@ -79,7 +80,9 @@ class TableConfig:
     fit_margin: a receptacle holds an object whose smaller horizontal side is at most
     fit_margin x the receptacle's smaller side. weak_relation: when even the best row fits
     one of its relations with p below this, the evidence is weak (the intended object may
-    be unseen) and the row is not executed on.
+    be unseen) and the row is not executed on. max_rows: a table of more rows (frames x
+    candidates of every phrase) is not built: the primitive aborts with reason
+    ``table-too-large`` (default :data:`refguard.limits.MAX_TABLE_ROWS`).
     """
 
     top_mass: float = 0.90
@@ -90,7 +93,7 @@ class TableConfig:
     explicit_cue_mass: float = 1.0
     fit_margin: float = 0.95
     weak_relation: float = 0.05
-    max_rows: int = 3_000_000
+    max_rows: int = MAX_TABLE_ROWS
     evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     relations: rel.RelationConfig = field(default_factory=rel.RelationConfig)
 
@@ -672,9 +675,10 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     D = V + 1  # axis 0 is the frame
     sizes = [F] + [len(v.candidates) for v in variables]
     n_rows = int(np.prod(sizes))
-    if n_rows > config.max_rows:
-        return empty("infeasible", f"the table would have {n_rows} rows (limit {config.max_rows})",
-                     frames, variables)
+    if n_rows > config.max_rows:  # a cost limit, not a property of the scene: its own reason (H1)
+        return empty("table-too-large", f"the phrases fit too many objects: the table would have {n_rows:,} "
+                                        f"rows, more than max_rows = {config.max_rows:,} (MAX_TABLE_ROWS); "
+                                        f"name the objects more precisely", frames, variables)
 
     total = _place_at(D, [0], log_prior)
     valid = np.ones([1] * D, dtype=bool)

@@ -32,7 +32,7 @@ from .hypotheses import BeliefStats, Diagnosis, HypothesisTable
 DECISIONS = ("execute", "clarify", "reobserve", "abort")
 REASONS = ("confident-target", "target-ambiguous", "anchor-ambiguous", "frame-ambiguous",
            "perception-weak", "scene-stale", "missing-target", "missing-anchor", "infeasible",
-           "frame-unavailable", "user-rejected", "unparsed-words")
+           "frame-unavailable", "user-rejected", "unparsed-words", "table-too-large")
 
 
 @dataclass(frozen=True)

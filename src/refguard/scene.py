@@ -18,6 +18,9 @@ from typing import Any, Mapping
 import numpy as np
 
 from .errors import SceneError
+from .limits import JSONLimitError, loads as json_loads
+from .limits import (MAX_ATTRIBUTES, MAX_CAMERAS, MAX_IMAGE_PIXELS, MAX_METRES, MAX_OBJECTS, MAX_STRING_CHARS,
+                     MIN_SIZE_METRES)
 from .frames import ROBOT, USER, ViewerAxes, axes_from_extrinsics, axes_from_yaw, robot_axes
 
 SCHEMA = "refguard.scene/v1"
@@ -141,17 +144,18 @@ class Scene:
     extra: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
     def __post_init__(self):
-        ids = [o.id for o in self.objects]
-        if len(set(ids)) != len(ids):
-            dup = sorted({i for i in ids if ids.count(i) > 1})
-            raise SceneError("objects", f"duplicate object id(s): {', '.join(dup)}")
-        if self.held is not None and self.held not in ids:
-            raise SceneError("held", f"'{self.held}' is not the id of any object")
-        known = set(ids)
+        first: dict[str, int] = {}
+        for i, o in enumerate(self.objects):  # linear: one dict look-up per object
+            j = first.setdefault(o.id, i)
+            if j != i:
+                raise SceneError("objects", f"duplicate object id {_show(o.id)}: objects[{j}] and objects[{i}]")
+        if self.held is not None and self.held not in first:
+            raise SceneError("held", f"{_show(self.held)} is not the id of any object")
+        known = first
         for i, o in enumerate(self.objects):
             if o.part_of is not None:
                 if o.part_of not in known:
-                    raise SceneError(f"objects[{i}].part_of", f"'{o.part_of}' is not the id of any object")
+                    raise SceneError(f"objects[{i}].part_of", f"{_show(o.part_of)} is not the id of any object")
                 if o.part_of == o.id:
                     raise SceneError(f"objects[{i}].part_of", "an object cannot be a part of itself")
 
@@ -238,12 +242,14 @@ def _is_number(v: Any) -> bool:
 
 
 def _number(v: Any, field_: str, *, lo: float | None = None, hi: float | None = None,
-            positive: bool = False) -> float:
+            positive: bool = False, minimum: float | None = None) -> float:
     if not _is_number(v):
         raise SceneError(field_, f"expected a finite number, got {_show(v)}")
     v = float(v)
     if positive and v <= 0:
         raise SceneError(field_, f"must be > 0, got {v:g}")
+    if minimum is not None and v < minimum:
+        raise SceneError(field_, f"must be >= {minimum:g} (MIN_SIZE_METRES), got {v:g}")
     if lo is not None and v < lo:
         raise SceneError(field_, f"must be >= {lo:g}, got {v:g}")
     if hi is not None and v > hi:
@@ -251,20 +257,25 @@ def _number(v: Any, field_: str, *, lo: float | None = None, hi: float | None = 
     return v
 
 
-#: Largest coordinate or size accepted (m): a tabletop scene lies well within it, and
-#: larger values only overflow the geometry.
-MAX_METRES = 1.0e4
+# MAX_METRES (largest coordinate or size, m) and the other input limits live in
+# refguard.limits; MAX_METRES stays importable from here.
 
 
-def _vector(v: Any, n: int, field_: str, *, positive: bool = False, bound: float | None = None) -> tuple[float, ...]:
+def _vector(v: Any, n: int, field_: str, *, positive: bool = False, bound: float | None = None,
+            minimum: float | None = None) -> tuple[float, ...]:
     if not isinstance(v, (list, tuple)) or len(v) != n:
         raise SceneError(field_, f"expected a list of {n} numbers, got {_show(v)}")
     lo = None if bound is None else -bound
-    return tuple(_number(x, f"{field_}[{i}]", positive=positive, lo=None if positive else lo, hi=bound)
+    return tuple(_number(x, f"{field_}[{i}]", positive=positive, lo=None if positive else lo, hi=bound,
+                         minimum=minimum)
                  for i, x in enumerate(v))
 
 
 def _show(v: Any) -> str:
+    """A short, printable rendering of a value for an error message (JSON with non-ASCII
+    and control characters escaped, at most 40 characters)."""
+    if isinstance(v, str) and len(v) > 200:
+        v = v[:200]
     try:
         s = json.dumps(v) if not isinstance(v, float) else repr(v)
     except (RecursionError, ValueError, TypeError):
@@ -272,6 +283,14 @@ def _show(v: Any) -> str:
     if isinstance(v, int) and not isinstance(v, bool) and len(s) > 40:
         return "an integer too large for a float"
     return s if len(s) <= 40 else s[:37] + "..."
+
+
+def _field_name(key: Any) -> str:
+    """A dict key as it appears in an error's field: printable, at most 40 characters."""
+    k = str(key)
+    if k and k.isprintable() and len(k) <= 40:
+        return k
+    return _show(k)
 
 
 def _bool(v: Any, field_: str) -> bool:
@@ -283,6 +302,9 @@ def _bool(v: Any, field_: str) -> bool:
 def _string(v: Any, field_: str) -> str:
     if not isinstance(v, str) or not v.strip():
         raise SceneError(field_, f"expected a non-empty string, got {_show(v)}")
+    if len(v) > MAX_STRING_CHARS:
+        raise SceneError(field_, f"{len(v):,} characters, more than the limit of {MAX_STRING_CHARS} "
+                                 f"(MAX_STRING_CHARS)")
     return v
 
 
@@ -299,15 +321,23 @@ def parse_object(d: Any, where: str) -> ObjectNode:
         attrs_raw = {}
     if not isinstance(attrs_raw, dict):
         raise SceneError(f"{where}.attributes", f"expected an object, got {_show(attrs_raw)}")
+    if len(attrs_raw) > MAX_ATTRIBUTES:
+        raise SceneError(f"{where}.attributes", f"{len(attrs_raw)} attributes, more than the limit of "
+                                                f"{MAX_ATTRIBUTES} (MAX_ATTRIBUTES)")
     attrs = []
     for k, v in attrs_raw.items():
+        key_field = f"{where}.attributes.{_field_name(k)}"
         if v is None:
             continue  # unknown
-        if isinstance(v, bool) or not isinstance(v, (str, int, float)):
-            raise SceneError(f"{where}.attributes.{k}", f"expected a string, got {_show(v)}")
+        _string(k, f"{where}.attributes (a key)")
+        if isinstance(v, bool) or not isinstance(v, (str, int, float)) or \
+                (not isinstance(v, str) and not _is_number(v)):
+            raise SceneError(key_field, f"expected a string (or a finite number), got {_show(v)}")
+        if isinstance(v, str):
+            _string(v, key_field)
         attrs.append((str(k).lower(), str(v).strip().lower()))
     position = _vector(d["position"], 3, f"{where}.position", bound=MAX_METRES)
-    size = _vector(d["size"], 3, f"{where}.size", positive=True, bound=MAX_METRES)
+    size = _vector(d["size"], 3, f"{where}.size", positive=True, bound=MAX_METRES, minimum=MIN_SIZE_METRES)
     yaw = _number(d.get("yaw", 0.0), f"{where}.yaw")
     conf = _number(d.get("confidence", 1.0), f"{where}.confidence", lo=0.0, hi=1.0)
     vis = _number(d.get("visibility", 1.0), f"{where}.visibility", lo=0.0, hi=1.0)
@@ -325,7 +355,7 @@ def parse_object(d: Any, where: str) -> ObjectNode:
 
 
 def _parse_camera(name: str, d: Any) -> Camera:
-    where = f"cameras.{name}"
+    where = f"cameras.{_field_name(name)}"
     if not isinstance(d, dict):
         raise SceneError(where, f"expected an object, got {_show(d)}")
     if "extrinsics" not in d:
@@ -333,7 +363,7 @@ def _parse_camera(name: str, d: Any) -> Camera:
     E = d["extrinsics"]
     if not isinstance(E, (list, tuple)) or len(E) != 4:
         raise SceneError(f"{where}.extrinsics", "expected a 4x4 matrix (4 rows of 4 numbers)")
-    rows = tuple(_vector(r, 4, f"{where}.extrinsics[{i}]") for i, r in enumerate(E))
+    rows = tuple(_vector(r, 4, f"{where}.extrinsics[{i}]", bound=MAX_METRES) for i, r in enumerate(E))
     M = np.array(rows)
     if not np.allclose(M[3], [0, 0, 0, 1], atol=1e-6):
         raise SceneError(f"{where}.extrinsics[3]", "last row must be [0, 0, 0, 1]")
@@ -349,8 +379,12 @@ def _parse_camera(name: str, d: Any) -> Camera:
         for k in ("fx", "fy", "cx", "cy", "width", "height"):
             if k not in di:
                 raise SceneError(f"{where}.intrinsics.{k}", "is required")
-            vals[k] = _number(di[k], f"{where}.intrinsics.{k}",
-                              positive=k in ("fx", "fy", "width", "height"))
+            vals[k] = _number(di[k], f"{where}.intrinsics.{k}", positive=k in ("fx", "fy", "width", "height"),
+                              lo=-MAX_IMAGE_PIXELS * 1000.0, hi=MAX_IMAGE_PIXELS * 1000.0)
+        for k in ("width", "height"):  # whole pixels
+            if vals[k] != int(vals[k]) or vals[k] > MAX_IMAGE_PIXELS:
+                raise SceneError(f"{where}.intrinsics.{k}", f"expected a whole number of pixels from 1 to "
+                                                            f"{MAX_IMAGE_PIXELS} (MAX_IMAGE_PIXELS), got {vals[k]:g}")
         intr = Intrinsics(vals["fx"], vals["fy"], vals["cx"], vals["cy"],
                           int(vals["width"]), int(vals["height"]))
     return Camera(name=name, extrinsics=rows, intrinsics=intr)
@@ -371,8 +405,11 @@ def parse_scene(data: Any) -> Scene:
         cams_raw = {}
     if not isinstance(cams_raw, dict):
         raise SceneError("cameras", f"expected an object keyed by camera name, got {_show(cams_raw)}")
+    if len(cams_raw) > MAX_CAMERAS:
+        raise SceneError("cameras", f"{len(cams_raw)} cameras, more than the limit of {MAX_CAMERAS} (MAX_CAMERAS)")
     cameras = []
     for name, c in cams_raw.items():
+        _string(name, f"cameras.{_field_name(name)}")
         if name in (ROBOT, USER):
             raise SceneError(f"cameras.{name}", f"'{name}' is a reserved frame name")
         cameras.append(_parse_camera(name, c))
@@ -391,10 +428,15 @@ def parse_scene(data: Any) -> Scene:
     objs_raw = data["objects"]
     if not isinstance(objs_raw, list):
         raise SceneError("objects", f"expected a list, got {_show(objs_raw)}")
+    if len(objs_raw) > MAX_OBJECTS:
+        raise SceneError("objects", f"{len(objs_raw):,} objects, more than the limit of {MAX_OBJECTS:,} "
+                                    f"(MAX_OBJECTS)")
     objects = tuple(parse_object(o, f"objects[{i}]") for i, o in enumerate(objs_raw))
     held = data.get("held")
     if held is not None and not isinstance(held, str):
         raise SceneError("held", f"expected an object id or null, got {_show(held)}")
+    if held is not None:
+        _string(held, "held")
     extra = {k: v for k, v in data.items() if k not in ("schema", "cameras", "user", "objects", "held")}
     return Scene(objects=objects, cameras=tuple(cameras), user=user, held=held, extra=extra)
 
@@ -409,11 +451,7 @@ def load_scene(path: str | Path) -> Scene:
     except (OSError, UnicodeDecodeError) as e:
         raise SceneError("scene", f"cannot read {p}: {e}") from None
     try:
-        data = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise SceneError("scene", f"{p} is not valid JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
-    except RecursionError:
-        raise SceneError("scene", f"{p} is nested too deeply to be a scene") from None
-    except ValueError as e:  # e.g. an integer literal with more digits than Python converts
-        raise SceneError("scene", f"{p} is not a usable JSON document: {e}") from None
+        data = json_loads(text)
+    except JSONLimitError as e:  # invalid JSON, too deep, a huge integer, NaN / Infinity
+        raise SceneError("scene", f"{p}: {e}") from None
     return parse_scene(data)

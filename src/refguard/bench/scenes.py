@@ -171,6 +171,69 @@ def perf_case(objects: int, anchors: int, frames: int, *, seed: int = 0) -> Benc
 
 
 # ----------------------------------------------------------------------------------------
+# Large scenes (bounded cost: grounding time linear in the objects a query does not name)
+# ----------------------------------------------------------------------------------------
+
+LARGE_OBJECTS = (500, 2_000, 10_000)
+#: the large-scene queries, as a user types them: name -> instruction
+LARGE_QUERIES: dict[str, str] = {
+    "simple": "pick the red pepper",
+    "relational": "pick the red pepper left of the black bowl",
+    "between": "pick the pepper between the white bowl and the white plate",
+}
+#: the few named objects of a large scene, (category, colour), in one row of adjacent cells
+#: from the robot's left to its right; the rest are distractors of :data:`DISTRACTORS`
+LARGE_NAMED: tuple[tuple[str, str], ...] = (("bowl", "white"), ("pepper", "red"), ("plate", "white"),
+                                             ("pepper", "green"), ("bowl", "blue"), ("pepper", "red"),
+                                             ("plate", "blue"), ("bowl", "black"))
+
+
+def large_scene(n_objects: int, *, seed: int = 0) -> Scene:
+    """A large flat scene: ``n_objects`` on a jittered grid of :data:`_CELL` metre cells
+    (about 1.5 N cells, so 10,000 objects cover some 24 m x 24 m), an external camera,
+    the :data:`LARGE_NAMED` objects (two red peppers, a green one, three bowls, two
+    plates) in one row of adjacent cells at a random place, scattered through the scene
+    order, and distractors everywhere else. Every query of :data:`LARGE_QUERIES` names
+    only those few objects, so the phrases match few of the objects while the scene is
+    big: grounding time should grow linearly with N."""
+    if n_objects < len(LARGE_NAMED):
+        raise ValueError(f"objects: a large scene needs at least {len(LARGE_NAMED)} objects, got {n_objects}")
+    rng = random.Random(f"large-scene/{n_objects}/{seed}")
+    n_cells = math.ceil(1.5 * n_objects)
+    cols = max(len(LARGE_NAMED), math.ceil(math.sqrt(n_cells)))
+    rows = math.ceil(n_cells / cols)
+    r0, c0 = rng.randrange(rows), rng.randrange(cols - len(LARGE_NAMED) + 1)
+    row = [(r0, c0 + j) for j in range(len(LARGE_NAMED))]
+    cells = [(r, c) for r in range(rows) for c in range(cols) if (r, c) not in row]
+    rng.shuffle(cells)
+    slots = sorted(rng.sample(range(n_objects), len(LARGE_NAMED)))
+    named = dict(zip(slots, LARGE_NAMED))
+    for k, cell in zip(slots, row):
+        cells.insert(k, cell)
+    sizes = dict(SIZES, pepper=(0.08, 0.08, 0.09))
+    objects = []
+    counts: dict[str, int] = {}
+    for k in range(n_objects):
+        cat, colour = named.get(k, (DISTRACTORS[k % len(DISTRACTORS)], ""))
+        colour = colour or rng.choice(COLOURS)
+        r, c = cells[k]
+        x = _TABLE_X0 + (r + 0.5) * _CELL + rng.uniform(-_JITTER, _JITTER)
+        y = ((cols - 1) / 2 - c) * _CELL + rng.uniform(-_JITTER, _JITTER)
+        counts[cat] = counts.get(cat, 0) + 1
+        s = sizes[cat]
+        objects.append({"id": f"{cat}_{counts[cat]}", "category": cat,
+                        "position": [round(x, 4), round(y, 4), s[2] / 2], "size": list(s),
+                        "yaw": round(rng.uniform(-0.3, 0.3), 4), "attributes": {"color": colour},
+                        "confidence": round(rng.uniform(0.8, 1.0), 3),
+                        "visibility": round(rng.uniform(0.7, 1.0), 3)})
+    data: dict[str, Any] = {"schema": "refguard.scene/v1",
+                            "cameras": {"external": {"extrinsics": _external_camera(rng),
+                                                     "intrinsics": _INTRINSICS}},
+                            "objects": objects, "held": None}
+    return parse_scene(data)
+
+
+# ----------------------------------------------------------------------------------------
 # Random scenes and queries (correctness comparison)
 # ----------------------------------------------------------------------------------------
 

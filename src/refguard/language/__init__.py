@@ -32,7 +32,15 @@ def parse(instruction: str, *, parser: str = "offline", guard: bool = True) -> P
     blocks execution instead of being lost: two independent accounts of the sentence must
     agree before the robot moves. ``guard=False`` gives the parser's own program (what
     ``refguard bench parse`` and the coverage tests score). The LLM parser always guards.
+
+    An instruction longer than :data:`refguard.limits.MAX_INSTRUCTION_CHARS` is not parsed
+    by either parser: the program has no primitives and an ``error`` naming the limit.
     """
+    from ..limits import MAX_INSTRUCTION_CHARS
+
+    if isinstance(instruction, str) and len(instruction) > MAX_INSTRUCTION_CHARS:
+        return Program(instruction, (), f"instruction: {len(instruction):,} characters, more than the limit "
+                                        f"of {MAX_INSTRUCTION_CHARS:,} (MAX_INSTRUCTION_CHARS)")
     if parser == "offline":
         program = parse_offline(instruction)
         if guard:
