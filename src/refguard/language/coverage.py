@@ -195,7 +195,7 @@ _add("table tabletop counter countertop desk surface workspace worktop", "w:tabl
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
                "head "
-               "remove raise hold give pass go find choose select")
+               "remove raise hold give pass go find choose select reach deposit")
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go")
 _add(_PICK_VERBS, "act:pick")
@@ -317,6 +317,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                 re.match(r"\s+of\b", after):
             out.append(("on-top-of", s, e))
             continue
+        if w == "all" and re.search(r"\bof\s+(?:them|these|those|the\s+\w+)\s+$", masked[max(0, s - 24):s]):
+            continue  # "the biggest of them all": the set a superlative ranks, not a count
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):
             continue  # "but not the one on the plate": one negation
         if w in ("you", "u", "robot") and re.match(

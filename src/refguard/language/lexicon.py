@@ -277,7 +277,7 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"to/on/at/towards/toward/onto/in {{P}} {_d} side/hand/end/edge of",
           f"to/on/at/towards/toward/onto/in {{P}} {_d} hand side of",
           f"to/on/at/towards/toward/onto/in {{P}} {_d}hand side of",
-          "{P} " + _d + " of"], relation=_rel_name)
+          "{P} " + _d + " of", f"to/on/at/towards/toward/onto/in {_d} side/hand/end? of"], relation=_rel_name)
     _rel([f"{_d}most", f"{_d} most", f"most {_d}", f"far {_d}", f"furthest/farthest/extreme {_d}",
           f"furthest/farthest to/on the {_d}", f"{_d}most side",
           f"to/on/at/towards/toward/in {{P}} {_d}", f"to/on/at/towards/toward/in {{P}} {_d} side/hand/end/edge",
@@ -356,11 +356,16 @@ _VIEW = "perspective/view/viewpoint/side/angle/frame/pov/position/eyes/standpoin
 for _poss, _frame in (("my/our", "user"), ("the+user+'s/the+human+'s/user+'s/human+'s/the+person+'s", "user"),
                       ("your", "robot"), ("the+robot+'s/robot+'s/the+robots/robots/the+robot", "robot"),
                       ("the+camera+'s/camera+'s/the+camera/the+cameras/camera", "camera")):
-    CUE_PATTERNS += [(f"from/in/through/according+to/relative+to/with+respect+to {_poss} {_VIEW}", _frame),
+    CUE_PATTERNS += [(f"from/in/through/according+to/relative+to/with+respect+to {_poss} own? {_VIEW}", _frame),
                      (f"as seen from/by/in/through {_poss} {_VIEW}", _frame),
                      (f"seen from/through {_poss} {_VIEW}", _frame),
                      (f"looking from {_poss} {_VIEW}", _frame)]
+# "as viewed by the robot", "when seen from the camera", "as observed from me"
+for _who, _frame in (("me/us/the+user/the+human/the+person", "user"), ("you/the+robot/the+robots", "robot"),
+                     ("the+camera/camera/the+external+camera", "camera")):
+    CUE_PATTERNS += [(f"as/when? viewed/seen/observed/looked+at by/from/through {_who}", _frame)]
 CUE_PATTERNS += [
+    ("for you", "robot"), ("for the robot", "robot"), ("for the camera", "camera"),
     ("from yours", "robot"), ("from your side", "robot"), ("from mine", "user"), ("as seen from yours", "robot"),
     ("using/with/by your left and right", "robot"), ("using/with/by my left and right", "user"),
     ("using/with/by the robot+'s left and right", "robot"), ("your left and right", "robot"),
@@ -402,11 +407,13 @@ PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "p
                "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
                "reposition", "replace", "center", "centre", "nest", "perch")
 WANT_VERBS = ("need", "want", "require")
+#: Verbs of moving oneself to a place ("walk over to the blue block and grab it").
+MOTION_VERBS = ("walk", "head", "navigate", "proceed", "travel", "drive", "approach")
 PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
                 "pass over", "would like", "'d like", "d like", "would love", "'d love", "i ll take", "i will take",
                 "i 'll take", "go get", "go grab", "go fetch", "pick up and hold", "look for", "search for",
-                "take away", "be picked up", "be picked", "be grabbed", "be lifted", "be taken", "be fetched",
+                "take away", "reach for", "reach out for", "reach over for", "be picked up", "be picked", "be grabbed", "be lifted", "be taken", "be fetched",
                 "be removed", "get picked up")
 PLACE_PHRASES = ("put down", "set down", "lay down", "place down", "drop off", "put back", "place back",
                  "set back", "put away", "put it down", "drop down", "lower down", "be placed", "be put", "be moved",
@@ -520,6 +527,11 @@ HELD_PHRASES = tuple(f"{d} {a} {n}" for d in ("the", "that") for a in ("grasped"
     for v in ("holding", "carrying", "gripping")) + tuple(
     f"{w} {p} {g}" for w in ("the one", "the object", "the item", "the thing", "whatever is", "what is")
     for p in ("in your", "in the") for g in ("gripper", "hand", "hands", "grip", "grasp"))
+HELD_PHRASES = HELD_PHRASES + tuple(
+    f"{d} {n} {a}{v}" for d in ("the", "that") for n in ("object", "item", "thing", "one")
+    for a in ("", "currently ", "now ", "being ", "that is ", "which is ", "that is currently ", "which is currently ",
+              "that is being ", "you have ", "i gave you ")
+    for v in ("held", "grasped", "gripped", "carried", "in hand", "in your hand", "in the gripper", "in your gripper"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
             "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they") \
     + HELD_PHRASES

@@ -305,6 +305,8 @@ def _tables() -> _Tables:
         if " " in w:
             parts = w.split()
             sing = " ".join(parts[:-1] + [lex.singular(parts[-1])])
+            if "of" in parts[1:-1]:
+                sing = lex.category_words[w]  # "the bottle of ketchup" is the ketchup (a lexicon name)
             add(parts, Token(NOUN, w, sing))
             for pl in (parts[-1] + "s", parts[-1] + "es"):
                 add(parts[:-1] + [pl], Token(NOUN, " ".join(parts[:-1] + [pl]), sing))
@@ -341,6 +343,9 @@ def _tables() -> _Tables:
     for v in V.WANT_VERBS:
         for f in V.verb_forms(v):
             addw(f, Token(VERB, f, "want"))
+    for v in V.MOTION_VERBS:
+        for f in V.verb_forms(v):
+            addw(f, Token(VERB, f, "place"))
     for cls, verbs in (("pick", V.PICK_VERBS), ("place", V.PLACE_VERBS)):
         for v in verbs:
             for f in V.past_forms(v.replace("+", " ")):
@@ -565,6 +570,9 @@ def tag(words: list[str], tables: _Tables | None = None,
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
+#: Forms of the verbs of moving oneself ("walk over to the blue block and grab it"): a
+#: filler unless a place phrase follows.
+_MOTION_FORMS = frozenset(f for v in V.MOTION_VERBS for f in V.verb_forms(v))
 #: Words that say an ordinal is counted ("counting from the right", "as counted from the
 #: left", "starting from the front"): the end follows, the word itself adds nothing.
 _COUNTING_WORDS = ("counting", "counted", "count", "starting", "started", "beginning", "going", "reading",
@@ -640,7 +648,11 @@ def _context(toks: list[Token]) -> list[Token]:
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         after_mod = prev is not None and (prev.kind in _MODIFIER_KINDS or prev.kind in (THAT, POSS)
                                           or (prev.kind == AF and prev.text in _DIR_WORDS))
-        if tok.kind == VERB and tok.text in _PAST_FORMS and (
+        if tok.kind == VERB and tok.text.endswith("ing") and " " not in tok.text and prev is not None \
+                and (prev.kind == MARKER or prev.kind == THAT) and prev.text not in ("which", "what") \
+                and not (nxt is not None and nxt.kind in (DET, PRON, THAT)):
+            out.append(tok.again(WORD, tok.text))  # "the plate that's sticking out": describes (reported)
+        elif tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
             out.append(tok.again(MARKER))  # "the cup placed on the plate": describes, not a command
@@ -652,6 +664,9 @@ def _context(toks: list[Token]) -> list[Token]:
                 prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
                                                                                   "this", "same"))):
             out.append(tok.again(ONE))  # "the white 1", "the other 1"
+        elif tok.kind == PRON and tok.text in ("the same", "same") and nxt is not None \
+                and nxt.kind in (NOUN, WORD, ADJ, SHADE):
+            out.append(tok.again(DET))  # "on the same plate"
         elif tok.kind == NOUN and tok.text in ("whatever", "whichever") and nxt is not None \
                 and nxt.kind in (NOUN, WORD, ADJ, SHADE, AF, ORD):
             out.append(tok.again(DET))  # "whatever fruit isn't the banana"
@@ -667,9 +682,13 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(ORD))  # "second to last", "second last"
         elif tok.kind == ORD and tok.text in ("first", "next", "last") and not after_mod:
             out.append(tok.again(SEQ))
+        elif tok.text in ("after", "later", "afterwards", "thereafter") and tok.kind in (WORD, STOP, FILLER) \
+                and nxt is not None and nxt.kind == VERB:
+            out.append(tok.again(SEQ))  # "first put ..., after put the other apple in the basket"
         elif tok.kind == PARTICLE and tok.text == "back" and after_mod:
             out.append(tok.again(AF, "backmost"))
-        elif tok.kind == VERB and tok.text in ("go", "goes", "going", "fit", "fits", "belong", "belongs") and not (
+        elif tok.kind == VERB and (tok.text in ("go", "goes", "going", "fit", "fits", "belong", "belongs")
+                                   or tok.text in _MOTION_FORMS) and not (
                 nxt is not None and nxt.kind in (REL, PARTICLE)):
             out.append(tok.again(FILLER))  # "go and pick": not "the apple goes in the bowl"
         else:
@@ -921,11 +940,13 @@ class _Chunker:
         name: str | None = None  # "box of cereal" -> "cereal box"
         partitive = False  # "the bigger of the two bowls": the number is the comparison set
         quant: Token | None = None  # "both" / "all" / "every" / "each"
+        quant_det = False
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k in (DET, THAT, NUM, SHADE, ORD):
                 if head_toks and k in (DET, THAT):
                     break
+                had_det = np.det
                 np.det = np.det or k in (DET, THAT)
                 if k == NUM and head_toks:
                     break
@@ -935,6 +956,7 @@ class _Chunker:
                 elif k == NUM:
                     np.idx.append(tok.idx)  # "a single cup"
                 elif tok.text in ("both", "all", "every", "each"):
+                    quant_det = had_det  # "the both apple" (not "both the soup and ...")
                     quant = tok  # a count only with a plural head ("both moka pots", not "both the soup and")
                 elif tok.text in ("other", "another"):
                     np.other = True
@@ -1060,9 +1082,13 @@ class _Chunker:
                     partitive = head_toks[-1].text in ("any", "either")
                     head_toks = []
                     continue
+                if head_toks and (np.af or np.rank is not None or np.sup) and self._comparison_set(np, 1):
+                    continue  # "the smaller cup of the two": the set the superlative ranks
                 if np.one or not head_toks or head_toks[-1].value in V.TRUE_QUANTITY:
                     self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
-                    partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one)
+                    partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one) or (
+                        not head_toks and self.i >= 2 and self.t[self.i - 2].kind == DET
+                        and self.t[self.i - 2].text in ("whichever", "which", "either"))  # "whichever of the two"
                     np.one = False
                     head_toks, head_known = [], False
                     continue
@@ -1147,6 +1173,11 @@ class _Chunker:
                 and np.count is None and not partitive:
             np.count = 2 if quant.text == "both" else "all"
             np.idx.append(quant.idx)
+        elif quant is not None and quant.text == "both" and not np.plural and (np.head or np.one) \
+                and np.count is None and not partitive and quant_det and not (
+                    self.peek() is not None and self.peek().kind == AND):
+            np.count = 2  # "put the both apple in the basket": a plural said with a singular noun
+            np.idx.append(quant.idx)
         elif quant is not None and quant.text in ("all", "both") and not np.plural:
             np.idx.append(quant.idx)  # "both the soup and the sauce": coordination (read by the clauses)
         if partitive and np.count == 2:
@@ -1159,6 +1190,27 @@ class _Chunker:
             self.i = start  # only determiners / numbers: not a noun phrase
             return None
         return np
+
+    def _comparison_set(self, np: _NP, k: int) -> bool:
+        """At ``of``: "of the two", "of both", "of the three", "of them", "of all" closing the
+        phrase is the set a superlative or ordinal ranks ("the smaller cup of the two"): consumed
+        (its words are represented by the superlative) and True; else nothing moves."""
+        j = self.i + k
+        toks = self.t
+        while j < len(toks) and toks[j].kind == DET and toks[j].text in ("the", "these", "those"):
+            j += 1
+        if j >= len(toks) or not (toks[j].kind in (NUM, PRON) or toks[j].text in ("both", "all")):
+            return False
+        if toks[j].kind == PRON and toks[j].text not in ("them", "these", "those"):
+            return False
+        end = j + 1
+        if end < len(toks) and (toks[end].kind == ONE or toks[end].text == "all"):
+            end += 1  # "of the two ones", "of them all"
+        if end < len(toks) and toks[end].kind not in (PUNCT, REL, AF, FILLER, AND, SEQ, VERB, STOP, MARKER):
+            return False
+        np.idx += [t.idx for t in toks[self.i:end]]
+        self.i = end
+        return True
 
     def _head_text(self, head_toks: list[Token]) -> str:
         words = [t.text for t in head_toks[:-1]] + [str(head_toks[-1].value)]
@@ -1378,6 +1430,20 @@ class _Chunker:
                     neg = None
                 links.append(link)
                 continue
+            if k == DET and tok.text == "the" and owner is not None and self.i > 0 \
+                    and self.t[self.i - 1].kind in (MARKER, THAT) and self.peek(1) is not None \
+                    and self.peek(1).text in _SIZE_SUPERLATIVE and (self.peek(2) is None or self.peek(2).kind != NOUN):
+                self.i += 1  # "the bowl which is the biggest"
+                continue
+            if k == ADJ and owner is not None and self.i > 0 and (self.t[self.i - 1].kind in (MARKER, THAT) or (
+                    self.i > 1 and self.t[self.i - 1].text == "the" and self.t[self.i - 2].kind in (MARKER, THAT))) \
+                    and neg is None and (tok.text in _SIZE_SUPERLATIVE or (
+                        tok.text in _SIZE_COMPARATIVE and not (self.peek(1) is not None and self.peek(1).text == "than"))):
+                # "whichever of the two bottles is taller", "the bowl that is the biggest": ranks the set
+                owner.af.append(_SIZE_SUPERLATIVE.get(tok.text) or _COMPARATIVE_SUPERLATIVE[_SIZE_COMPARATIVE[tok.text]])
+                owner.af_idx.append(tok.idx)
+                self.i += 1
+                continue
             if k == ADJ and owner is not None and self.i > 0 and self.t[self.i - 1].kind in (MARKER, STOP, THAT) \
                     and tok.value[0] in ("color", "size", "material"):
                 key, val = tok.value  # "the cup that is red": a predicate adjective
@@ -1568,6 +1634,17 @@ class _Chunker:
                 self._frame(spec, cues, used, tok)
                 continue
             if first.head in _REGION_NOUNS and first.region is None and first.part is None:
+                if self.peek() is not None and self.peek().kind == OF:
+                    save = self.i
+                    self.i += 1
+                    surface = self.np(allow_of=False)
+                    if surface is not None and _is_table(surface.head):
+                        # "in the corner of the table": on the table; which corner is reported
+                        surface.head = "table"
+                        links.append(_Link("on", [surface], attach, V.RelSpec(relation="on", by_kind=True),
+                                           idx=lidx))
+                        continue
+                    self.i = save
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
             if first.head in V.GROUP_NOUNS and not first.attrs:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
@@ -1746,6 +1823,10 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
             k + 1 < len(toks) and toks[k].kind == AND and toks[k - 1].kind == ADJ and toks[k + 1].kind == ADJ) or (
             k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
         k += 1
+    if toks[k - 1].text in _SAME_WORDS:
+        return True  # "... and also the pear same"
+    while k < len(toks) and toks[k].text in ("there", "here"):
+        k += 1  # "... and the spoon there too"
     if k < len(toks) and toks[k].kind == FILLER and toks[k].text in ("too", "as well", "also"):
         return True
     while k < len(toks) and (toks[k].kind in (MARKER, FILLER) or toks[k].text == ","):
@@ -1753,12 +1834,22 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
     return k < len(toks) and toks[k].kind in (REL, AF, ITS)
 
 
+#: Words closing an elliptic clause that repeat the previous destination.
+_SAME_WORDS = ("same", "similarly", "likewise")
+
+
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c = _Clause(toks=toks, boundary=boundary)
     body = [t for t in toks if t.kind != CUE]
     c.cues = [t.value for t in toks if t.kind == CUE]
     c.idx = [t.idx for t in toks if t.kind == CUE]
+    # "on my left side but for you the left": the contrast of two viewpoints is their conflict
+    c.idx += [t.idx for t, u in zip(toks, toks[1:]) if t.kind == STOP and t.text in ("but", "whereas") and u.kind == CUE]
     c.too = any(t.kind == FILLER and t.text in ("too", "as well", "also") for t in toks)
+    content = [t for t in toks if t.kind not in (PUNCT, FILLER)]
+    if len(content) > 1 and content[-1].text in _SAME_WORDS and content[-2].kind in (NOUN, WORD, DET):
+        c.too = True  # "... and also the pear same", "the pear the same way": the same destination
+        c.idx += [t.idx for t in content[-2:] if t.text in ("same", "the") or t.text in _SAME_WORDS]
     c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP)
                     and t.text in ("there", "here", "in there", "over there", "over here")), None)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
@@ -1876,6 +1967,12 @@ class OfflineParser:
         toks = tag(words, self._t, spans)
         raw_clauses = _clause_tokens(toks)
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
+        for c, (ct, _) in zip(clauses, raw_clauses):
+            k = ct[0].idx - 1  # "put the apple in the bowl and also the pear": "also" repeats the place
+            while k >= 0 and toks[k].kind in (PUNCT, FILLER) and toks[k].text not in ("also", "too"):
+                k -= 1
+            if k >= 0 and (toks[k].kind == SEQ or toks[k].kind == FILLER) and "also" in toks[k].text.split():
+                c.too = True
         any_verb = any(c.verb is not None for c in clauses)
         if not any_verb:
             clauses = self._fragment(clauses)
@@ -1926,6 +2023,17 @@ class OfflineParser:
                     nxt.links[-1].relation = "in" if self._t.lex.is_container(c.target.head) else "on"
                     merged_into[order[id(c)]] = order[id(nxt)]
                     continue
+                back = next((l for l in (nxt.links if nxt is not None and nxt.verb is not None
+                                         and nxt.verb.value == "place" else [])
+                             if not l.spec.source and l.nps[0].pron and l.nps[0].ref is None
+                             and l.nps[0].pron_text in (None, "that", "this", "it", "that one", "this one")), None)
+                if c.target is not None and c.target.head and not c.negated and back is not None \
+                        and nxt.target is not None and not nxt.target.pron and not c.links:
+                    # "uh the smaller plate, put the apple on that": the pronoun points back at it
+                    back.nps = [c.target] + back.nps[1:]
+                    back.idx = back.idx + c.idx
+                    merged_into[order[id(c)]] = order[id(nxt)]
+                    continue
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
                         and nxt.verb is not None and (
                             (nxt.target is not None and nxt.target.pron and nxt.target.ref is None)
@@ -1933,8 +2041,14 @@ class OfflineParser:
                         and not c.negated and c.boundary != "gap":
                     pending = c  # "the orange near the bowl, grab it" / "mug three from right. grab"
                     continue
+                named = prims[-1][0].anchors[0].phrase if prims and prims[-1][0].action == "place" \
+                    and prims[-1][0].anchors else (prims[-1][0].target if prims else None)
                 if prims and (c.starts_with_rel or c.negated or c.fragment
                               or (c.target is not None and c.target.one and c.boundary in ("comma", "stop"))
+                              or (c.target is not None and c.target.head and not c.target.generic
+                                  and c.boundary in ("comma", "stop") and not c.links and not c.af
+                                  and named is not None and named.category == "object" and not c.too
+                                  and not c.target.pron and c.target.ref is None)
                               or (c.target is None and (c.links or c.af))):
                     prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
                     owner[order[id(c)]] = [len(prims) - 1]
@@ -1943,6 +2057,16 @@ class OfflineParser:
                         and (c.boundary in ("seq", "comma", "and", "gap") or c.too):
                     c.verb = last_verb  # "pick the apple, then the banana"
                     prev_place = bool(prims) and prims[-1][0].action == "place"
+                    for j in range(idx + 1, len(clauses)):
+                        d = clauses[j]  # "... and the pudding, uh, to the right of it": its destination follows
+                        if _aside(d) and not d.cues:
+                            continue
+                        if c.links or d.verb is not None or d.target is not None or not d.starts_with_rel \
+                                or d.boundary != "comma" or not (d.links or d.af):
+                            break
+                        c.links, c.af, c.cues, c.idx = c.links + d.links, c.af + d.af, c.cues + d.cues, c.idx + d.idx
+                        d.links, d.af, d.cues, d.starts_with_rel = [], [], [], False
+                        merged_into[order[id(d)]] = order[id(c)]
                     dirs = [r for r in c.af + c.target.af if r in _AF_TO_REL]
                     if prev_place and dirs and not c.links:
                         # "put the cup on the plate and the spoon to the left": beside the destination;
@@ -1962,6 +2086,8 @@ class OfflineParser:
                         # "put the apple in the bowl. the orange too": the same relation to the destination
                         rel = prims[-1][0].anchors[0].relation
                         c.links = [_Link(rel, [_NP(ref="destination")], "target", V.RelSpec(relation=rel, dest=True))]
+                        if c.there is not None:
+                            c.idx.append(c.there)  # "and the spoon there too"
                     elif last_links and not any(not l.spec.source for l in c.links) and (
                             last_verb.value == "place" or any(l.spec.dest for l in last_links)):
                         c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
@@ -1970,7 +2096,7 @@ class OfflineParser:
                     continue
                 else:
                     continue
-            if c.verb.text in ("go", "head", "walk", "move", "navigate") and c.target is None and c.links \
+            if (c.verb.text in ("go", "move") or c.verb.text in _MOTION_FORMS) and c.target is None and c.links \
                     and idx + 1 < len(clauses) and clauses[idx + 1].verb is not None \
                     and clauses[idx + 1].target is not None and clauses[idx + 1].target.pron \
                     and clauses[idx + 1].target.ref is None:
@@ -2233,7 +2359,10 @@ class OfflineParser:
                 used.update(np.af_idx)
                 for r, n in zip(a2, r2):
                     _add_af(af, ranks, r, n)
+        restating = c.target is None and not c.links
         for r in c.af:
+            if restating and _AF_TO_REL.get(r) in {a.relation for a in anchors}:
+                continue  # "the block left of the bowl, my left, ...": the relation's side, restated
             _add_af(af, ranks, r, 1)
         if place:
             dest = anchors[0]
@@ -2538,8 +2667,8 @@ _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON,
 
 def _silent(t: Token) -> bool:
     """Function words, fillers and politeness: never reported as unparsed."""
-    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our"):
-        return False  # "my mug": ownership the program cannot carry (reported)
+    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our", "same", "the same"):
+        return False  # "my mug": ownership the program cannot carry; "the same plate" (reported)
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:
