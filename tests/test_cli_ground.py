@@ -74,7 +74,7 @@ def test_batch_keeps_order_and_survives_bad_lines(tmp_path):
     f = tmp_path / "b.jsonl"
     f.write_text("\n".join(lines) + "\n")
     r = run_cli("ground", "--batch", str(f), "--json")
-    assert r.returncode == 0, r.stderr
+    assert r.returncode == 1, r.stderr  # some lines failed (issue 12: the exit status says so)
     outs = [json.loads(x) for x in r.stdout.splitlines()]
     assert len(outs) == 6
     assert outs[0]["primitives"][0]["target"] == "pepper_3"

@@ -357,8 +357,10 @@ def test_cli_batch_reports_each_malformed_line_and_goes_on(tmp_path):
     f.write_text("\n".join(lines) + "\n\n", encoding="utf-8")
     p = _run(["ground", "--batch", str(f), "--json"])
     assert "Traceback" not in p.stderr, p.stderr
-    assert p.returncode == 0, p.stderr
+    assert p.returncode == 1, p.stderr  # lines failed: the exit status says so (issue 12)
     out = [json.loads(x) for x in p.stdout.splitlines()]
+    # the blank line at the end is a line too: it gets its error object (issue 12)
+    assert out.pop()["error"] == f"line {len(lines) + 1}: blank line"
     assert len(out) == len(lines)
     expected = [fld for _, fld in BAD_BATCH_LINES]
     good = out.pop(3)

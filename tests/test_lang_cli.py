@@ -54,7 +54,7 @@ def test_batch_one_line_per_input_line(tmp_path, capsys):
                  '{"instruction": "blah"}\n'
                  '{"instruction": "put it in the bowl"}\n')
     rc, out = run(["--batch", str(f), "--json"])
-    assert rc == 0
+    assert rc == 1  # some lines failed (issue 12: the exit status says so)
     lines = [json.loads(x) for x in out.splitlines()]
     assert len(lines) == 7
     assert lines[0]["primitives"][0]["target"]["category"] == "cup"
@@ -71,7 +71,7 @@ def test_batch_readable(tmp_path):
     f = tmp_path / "in.jsonl"
     f.write_text('{"instruction": "pick the cup"}\nnope\n')
     rc, out = run(["--batch", str(f)])
-    assert rc == 0 and "1. pick  cup" in out and "error: line 2" in out
+    assert rc == 1 and "1. pick  cup" in out and "error: line 2" in out
 
 
 def test_batch_unreadable_file(tmp_path, capsys):
@@ -101,7 +101,7 @@ def test_console_script_end_to_end(tmp_path):
     f.write_text('{"instruction": "Pick the cup to the left of the bowl from my view."}\n{"instruction": ""}\n')
     r = subprocess.run([sys.executable, "-m", "refguard.cli", "parse", "--batch", str(f), "--json"],
                        capture_output=True, text=True, timeout=120)
-    assert r.returncode == 0, r.stderr
+    assert r.returncode == 1, r.stderr  # the empty instruction failed
     a, b = (json.loads(x) for x in r.stdout.splitlines())
     assert a["primitives"][0]["frame_cue"] == "user" and b["error"] == "empty instruction"
     r = subprocess.run([sys.executable, "-m", "refguard.cli", "parse", "--json", ""], capture_output=True,

@@ -15,6 +15,7 @@ import argparse
 import json
 import logging
 import sys
+import traceback
 from typing import Any, Callable, Iterable, TextIO
 
 from .errors import RefguardError
@@ -31,26 +32,11 @@ def _fail(msg: str) -> int:
     return EXIT_USAGE
 
 
-def read_jsonl(path: str) -> Iterable[tuple[int, Any, str | None]]:
-    """Yield (line number, decoded value or None, error or None) for each non-blank line."""
-    try:
-        fh: TextIO = sys.stdin if path == "-" else open(path, encoding="utf-8")
-    except FileNotFoundError:
-        raise CliError(f"--batch: file not found: {path}") from None
-    except OSError as e:
-        raise CliError(f"--batch: cannot read {path}: {e.strerror}") from None
-    with fh:
-        for n, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            try:
-                yield n, json.loads(line), None
-            except json.JSONDecodeError as e:
-                yield n, None, f"line {n}: not valid JSON: {e.msg}"
-            except RecursionError:
-                yield n, None, f"line {n}: nested too deeply"
-            except ValueError as e:  # e.g. an integer literal with too many digits
-                yield n, None, f"line {n}: not a usable JSON value: {e}"
+def scene_error_text(e: "Any") -> str:
+    """A :class:`SceneError` as a batch line reports it: its field under ``scene``
+    (``scene.objects[2].size: ...``); a field that already is the scene itself stays
+    ``scene: ...`` (never ``scene.scene``)."""
+    return str(e) if e.field == "scene" or e.field.startswith("scene.") else f"scene.{e}"
 
 
 # ----------------------------------------------------------------------------------------
@@ -153,6 +139,58 @@ def _ask_terminal(question: str) -> str:
     return line.rstrip("\n")
 
 
+def _ground_batch(path: str, cfg, parser: str, *, debug: bool = False) -> int:
+    """``ground --batch``: one JSON result per input line, in order (the line rules of
+    :func:`refguard.jsonio.read_batch`, shared with ``parse --batch``). A bad line gives
+    ``{"instruction", "primitives": [], "error": "line N: <reason>"}`` and the next line is
+    read; an unexpected failure on one line is reported on that line too. Exit status 0
+    when every line grounded without an error, 1 when any line has one, 2 when the file
+    cannot be read."""
+    from .jsonio import read_batch
+    from .scene import parse_scene
+    from .errors import SceneError
+    failed = False
+    for line in read_batch(path):
+        n, rec, err = line.number, line.value, line.error
+        instruction = rec.get("instruction", "") if isinstance(rec, dict) else ""
+        if err is None and not isinstance(rec, dict):
+            err = f"line {n}: expected a JSON object with 'scene' and 'instruction'"
+        if err is None and "instruction" not in rec:
+            err = f"line {n}: instruction: is required"
+        if err is None and not isinstance(instruction, str):
+            err = f"line {n}: instruction: expected a string"
+        if err is None and "scene" not in rec:
+            err = f"line {n}: scene: is required"
+        res: dict[str, Any] = {}
+        if err is None:
+            try:
+                scene = parse_scene(rec["scene"])
+                res = _ground_one(scene, instruction, cfg, parser).to_json()
+            except SceneError as e:
+                err = f"line {n}: {scene_error_text(e)}"
+            except RefguardError as e:
+                err = f"line {n}: {e}"
+            except (KeyboardInterrupt, BrokenPipeError):
+                raise
+            except Exception as e:  # noqa: BLE001 -- one line's failure must not lose the rest
+                if debug:
+                    traceback.print_exc()
+                err = f"line {n}: {internal_error_text(e)}"
+        if err is not None:
+            res = {"instruction": instruction if isinstance(instruction, str) else "",
+                   "primitives": [], "error": err}
+        failed = failed or bool(res.get("error"))
+        print(json.dumps(res), flush=True)
+    return EXIT_FAIL if failed else EXIT_OK
+
+
+def internal_error_text(e: BaseException) -> str:
+    """One line for an unexpected exception (a bug, not a user mistake): its type and
+    message, and where to see the traceback."""
+    msg = " ".join(str(e).split())[:200]
+    return f"internal error: {type(e).__name__}{': ' + msg if msg else ''} (run with --debug for the traceback)"
+
+
 def cmd_ground(args) -> int:
     from .scene import parse_scene, load_scene
     from .errors import SceneError
@@ -163,30 +201,7 @@ def cmd_ground(args) -> int:
     if args.batch:
         if args.scene or args.instruction:
             return _fail("--batch takes scenes and instructions from the file; drop --scene and INSTRUCTION")
-        try:
-            for n, rec, err in read_jsonl(args.batch):
-                instruction = rec.get("instruction", "") if isinstance(rec, dict) else ""
-                if err is None and not isinstance(rec, dict):
-                    err = f"line {n}: expected a JSON object with 'scene' and 'instruction'"
-                if err is None and not isinstance(instruction, str):
-                    err = f"line {n}: instruction: expected a string"
-                if err is None and "scene" not in rec:
-                    err = f"line {n}: scene: is required"
-                if err is None:
-                    try:
-                        scene = parse_scene(rec["scene"])
-                        res = _ground_one(scene, instruction, cfg, args.parser).to_json()
-                    except SceneError as e:
-                        err = f"line {n}: scene.{e}"
-                    except RefguardError as e:
-                        err = f"line {n}: {e}"
-                if err is not None:
-                    res = {"instruction": instruction if isinstance(instruction, str) else "",
-                           "primitives": [], "error": err}
-                print(json.dumps(res), flush=True)
-        except CliError as e:
-            return _fail(str(e))
-        return EXIT_OK
+        return _ground_batch(args.batch, cfg, args.parser, debug=getattr(args, "debug", False))
     if not args.scene:
         return _fail("--scene: is required (or use --batch FILE.jsonl)")
     if args.instruction is None:

@@ -76,28 +76,24 @@ def _parse_int(text: str) -> int:
     return int(text)
 
 
-def json_depth_exceeds(text: str, limit: int = MAX_JSON_DEPTH) -> bool:
-    """True when ``text`` opens more than ``limit`` nested arrays / objects (brackets inside
-    strings do not count). Linear in the text, no recursion."""
-    depth = 0
-    in_str = esc = False
-    for ch in text:
-        if in_str:
-            if esc:
-                esc = False
-            elif ch == "\\":
-                esc = True
-            elif ch == '"':
-                in_str = False
-        elif ch == '"':
-            in_str = True
-        elif ch in "[{":
-            depth += 1
-            if depth > limit:
-                return True
-        elif ch in "]}":
-            depth -= 1
-    return False
+def json_depth(value: Any, limit: int = MAX_JSON_DEPTH) -> int:
+    """Nesting depth of a decoded JSON value (a scalar is 0, ``[]`` is 1), counted without
+    recursion and only up to ``limit + 1``. Visits the containers only."""
+    deepest = 0
+    stack: list[tuple[Any, int]] = [(value, 0)]
+    while stack:
+        v, d = stack.pop()
+        if isinstance(v, dict):
+            v = v.values()
+        elif not isinstance(v, list):
+            continue
+        d += 1
+        if d > deepest:
+            deepest = d
+            if d > limit:
+                return d
+        stack.extend((x, d) for x in v if isinstance(x, (dict, list)))
+    return deepest
 
 
 def loads(text: str) -> Any:
@@ -105,10 +101,11 @@ def loads(text: str) -> Any:
     integers of at most :data:`MAX_INT_DIGITS` digits. ``NaN`` / ``Infinity`` literals decode
     as Python's ``json`` does, so the field that holds one is named by its validator. Raises :class:`JSONLimitError` (a ``ValueError``) with a readable reason on any
     failure, including invalid JSON (``not valid JSON: <msg> at line L column C``)."""
-    if json_depth_exceeds(text):
-        raise JSONLimitError(f"nested more than {MAX_JSON_DEPTH} levels deep (MAX_JSON_DEPTH)")
     try:
-        return json.loads(text, parse_int=_parse_int)
+        value = json.loads(text, parse_int=_parse_int)
+        if json_depth(value) > MAX_JSON_DEPTH:
+            raise JSONLimitError(f"nested more than {MAX_JSON_DEPTH} levels deep (MAX_JSON_DEPTH)")
+        return value
     except JSONLimitError:
         raise
     except json.JSONDecodeError as e:

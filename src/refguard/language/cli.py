@@ -5,9 +5,11 @@
   ``error``), 0 otherwise.
 - ``refguard parse --batch FILE.jsonl --json`` reads lines holding ``{"instruction": ...}``
   (other keys ignored; ``-`` reads standard input) and prints one JSON object per input
-  line, in order. A line that is not valid JSON, or has no string ``instruction``, gives
-  an error object for that line and processing continues. The exit status is 0 unless
-  the file itself cannot be read (then a message on stderr and status 2).
+  line, in order. A line that is blank, not UTF-8, not valid JSON, too deep, too big, or
+  has no string ``instruction`` gives an error object naming its line number and the
+  reason, and processing continues (the rules of :func:`refguard.jsonio.read_batch`,
+  shared with ``ground --batch``). The exit status is 0 when every line parsed, 1 when
+  any line has an error, 2 when the file itself cannot be read.
 - Without ``--json`` a readable view is printed instead (:func:`format_program`): every
   construct of the program (exclusions, "other", parts, regions, counts, negated and
   ranked anchors, ranked anchor-free constraints, frame conflicts) and the ``unparsed``
@@ -129,46 +131,41 @@ def _parse_one(instruction: str, parser: str) -> Program:
 
 
 def _batch(path: str, parser: str, as_json: bool, out: TextIO) -> int:
+    """``parse --batch``: one result per input line, in order, under the line rules of
+    :func:`refguard.jsonio.read_batch` (shared with ``ground --batch``). Exit status 0 when
+    every line parsed, 1 when any line has an error, 2 when the file cannot be read."""
+    from ..jsonio import read_batch
+
+    failed = False
     try:
-        fh: TextIO = sys.stdin if path == "-" else open(path, encoding="utf-8")
-        with fh:
-            lines = fh.read().splitlines()
-    except FileNotFoundError:
-        print(f"error: --batch: file not found: {path}", file=sys.stderr)
+        for line in read_batch(path):
+            n, rec = line.number, line.value
+            result: dict[str, Any]
+            if line.error is not None:
+                result = _error_object(line.error)
+            elif not isinstance(rec, dict):
+                result = _error_object(f"line {n}: expected a JSON object")
+            elif not isinstance(rec.get("instruction"), str):
+                instruction = rec.get("instruction")
+                result = _error_object(f"line {n}: instruction: expected a string",
+                                       instruction if isinstance(instruction, (int, float, bool)) else None)
+            else:
+                try:
+                    result = _parse_one(rec["instruction"], parser).to_json()
+                except RefguardError as e:
+                    result = _error_object(f"line {n}: {e}", rec["instruction"])
+            failed = failed or bool(result.get("error"))
+            if as_json:
+                out.write(json.dumps(result) + "\n")
+            else:
+                prog = Program(str(result.get("instruction")), (), result.get("error")) if result.get("error") and \
+                    not result.get("primitives") else Program.from_json(result)
+                out.write(format_program(prog) + "\n")
+            out.flush()
+    except RefguardError as e:  # the file itself cannot be read
+        print(f"error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    except (OSError, UnicodeDecodeError) as e:
-        reason = getattr(e, "strerror", None) or str(e)
-        print(f"error: --batch: cannot read {path}: {reason}", file=sys.stderr)
-        return EXIT_USAGE
-    for n, line in enumerate(lines, 1):
-        result: dict[str, Any]
-        if not line.strip():
-            result = _error_object(f"line {n}: blank line")
-        else:
-            try:
-                rec = json.loads(line)
-            except json.JSONDecodeError as e:
-                rec = None
-                result = _error_object(f"line {n}: not valid JSON: {e.msg}")
-            if rec is not None or line.strip() == "null":
-                instruction = rec.get("instruction") if isinstance(rec, dict) else None
-                if not isinstance(rec, dict):
-                    result = _error_object(f"line {n}: expected a JSON object")
-                elif not isinstance(instruction, str):
-                    result = _error_object(f"line {n}: instruction: expected a string", instruction)
-                else:
-                    try:
-                        result = _parse_one(instruction, parser).to_json()
-                    except RefguardError as e:
-                        result = _error_object(f"line {n}: {e}", instruction)
-        if as_json:
-            out.write(json.dumps(result) + "\n")
-        else:
-            prog = Program(str(result.get("instruction")), (), result.get("error")) if result.get("error") and \
-                not result.get("primitives") else Program.from_json(result)
-            out.write(format_program(prog) + "\n")
-    out.flush()
-    return EXIT_OK
+    return EXIT_UNPARSED if failed else EXIT_OK
 
 
 def cmd_parse(args: argparse.Namespace, *, out: TextIO | None = None) -> int:
