@@ -51,12 +51,14 @@ def expected_first(row):
         vol = lambda o: o["size"][0] * o["size"][1] * o["size"][2]  # noqa: E731
         key = {"largest": lambda o: -vol(o), "smallest": vol, "tallest": lambda o: -o["size"][2],
                "shortest": lambda o: o["size"][2]}[af[0]["relation"]]
-        return sorted(cs, key=key)[0]["id"]
+        k = af[0].get("rank", 1)
+        return sorted(cs, key=key)[k - 1]["id"] if len(cs) >= k else None
     if len(an) == 1 and not af and an[0]["relation"] in ("closest_to", "farthest_from"):
         anc = [o for o in objs if _fits(o, an[0])]
         if len(anc) != 1:
             return None
         d = lambda o: math.dist(o["position"][:2], anc[0]["position"][:2])  # noqa: E731
+        cs = [o for o in cs if o["id"] != anc[0]["id"]]  # one object cannot fill two roles
         srt = sorted(cs, key=d, reverse=an[0]["relation"] == "farthest_from")
         return srt[an[0].get("rank", 1) - 1]["id"]
     if not an and not af:
@@ -64,9 +66,11 @@ def expected_first(row):
     return None
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    """Recompute dev and test (default), or the splits named on the command line
+    (``check_labels.py heldout``)."""
     n = bad = 0
-    for split in ("dev", "test"):
+    for split in (argv or ["dev", "test"]):
         for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
             r = json.loads(line)
             ps = r["expected"]["primitives"]
@@ -88,4 +92,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
