@@ -154,3 +154,17 @@ def test_bench_parse_cli_knows_the_split(capsys):
     assert "heldout" in ap.format_help()
     counts = Counter(r["class"] for r in HELD)
     assert min(counts.values()) >= 3, counts
+
+
+def test_no_heldout_instruction_is_written_into_the_code():
+    """A guard against tuning on the untouched split: no heldout instruction of four or more
+    words occurs verbatim in the package's code or data outside data/corpus (failures name
+    ids only, never the text)."""
+    from pathlib import Path
+    src = Path(__file__).resolve().parents[1] / "src" / "refguard"
+    files = [f for f in src.rglob("*") if f.suffix in (".py", ".json", ".jsonl", ".md", ".txt")
+             and "corpus" not in f.relative_to(src).parts]
+    text = " ".join(" ".join(f.read_text(encoding="utf-8", errors="replace").lower().split()) for f in files)
+    seen = [r["id"] for r in HELD if len(r["instruction"].split()) >= 4
+            and " ".join(r["instruction"].lower().split()) in text]
+    assert not seen, f"heldout instructions found verbatim in src/refguard: {seen}"

@@ -14,7 +14,7 @@ I("grab the third glass from the right, robot's side", pick(O("glass"), af=[("ri
   scene=S(*row("glass", 5, dy=-0.12)), out=["glass_3"], note="robot right = -y: glass_5, 4, 3")
 I("the apple fourth from the left", pick(O("apple"), af=[("leftmost", 4)]),
   scene=S(*row("apple", 5, dy=-0.12), cam=False), out=["apple_4"])
-I("second yellow block from the right", pick(O("block", "yellow"), af=[("rightmost", 2)]),
+I("of the yellow blocks, the one second from the right", pick(O("block", "yellow"), af=[("rightmost", 2)]),
   scene=S(*row("block", 5, dy=-0.12, colors=["yellow", "red", "yellow", "yellow", "red"]), cam=False),
   out=["block_3"], note="yellow blocks from the robot's right: 4, 3, 1")
 I("the very last cup on the right", pick(O("cup"), af=["rightmost"]),

@@ -72,7 +72,7 @@ I("just the tomato please", pick(O("tomato")),
 I("put the cream cheese box on top of the butter", put(O("cream cheese box"), on(O("butter"))),
   scene=S(o("cream-cheese-box_1", 0.4, 0.2), o("butter_1", 0.55, -0.15), o("milk_1", 0.35, -0.3)),
   out=["cream-cheese-box_1", "butter_1"])
-I("the sauce", pick(O("sauce")),
+I("the sauce, pass it over", pick(O("sauce")),
   scene=S(o("hot-sauce_1", 0.45, 0.2), o("soy-sauce_1", 0.45, 0.0), o("bread_1", 0.45, -0.2)), out=["defer"],
   note="two different sauces for the head noun")
 

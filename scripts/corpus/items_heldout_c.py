@@ -140,7 +140,7 @@ sec("heldout", "pronoun", "typed")
 I("drop teh thing ur holding into the basket", place(HELD, in_(O("basket"))),
   scene=S(o("lemon_1", 0.3, 0.0, z=0.3), o("basket_1", 0.6, 0.1), o("bowl_1", 0.55, -0.2), held="lemon_1"),
   out=["basket_1"])
-I("put it on the left plate", place(HELD, on(O("plate")), af=["leftmost"]),
+I("now set it down on whichever plate is on the left", place(HELD, on(O("plate")), af=["leftmost"]),
   scene=S(o("apple_1", 0.3, 0.0, z=0.3), *row("plate", 2, x=0.62, y0=0.22, dy=-0.44), held="apple_1", cam=False),
   out=["plate_1"])
 I("put whats in ur gripper on the tray", place(HELD, on(O("tray"))), scene=S(*held_cup, held="cup_1"),

@@ -39,7 +39,7 @@ I("the littlest car", pick(O("car"), af=["smallest"]),
   scene=S(o("car_1", 0.45, 0.2, size=(0.1, 0.05, 0.04)), o("car_2", 0.45, 0.0, size=(0.06, 0.03, 0.03)),
           o("car_3", 0.45, -0.2, size=(0.14, 0.07, 0.05))), out=["car_2"])
 sec("heldout", "plural", "child")
-I("put all the blocks in the toy box", pick(O("block", n="all")), place(HELD, in_(O("toy box"))),
+I("all of the blocks back into the toy box please", pick(O("block", n="all")), place(HELD, in_(O("toy box"))),
   scene=S(o("block_1", 0.4, 0.25, "red"), o("block_2", 0.4, 0.1, "blue"), o("block_3", 0.4, -0.05, "green"),
           o("toy-box_1", 0.65, -0.2, size=(0.3, 0.25, 0.15), receptacle=True)),
   out=[["block_1", "block_2", "block_3"], "toy-box_1"] * 3)
@@ -197,7 +197,8 @@ sec("heldout", "multiword", "question")
 I("where's the salt shaker? grab it", pick(O("salt shaker")),
   scene=S(o("pepper-shaker_1", 0.45, 0.15), o("salt-shaker_1", 0.45, -0.15)), out=["salt-shaker_1"])
 sec("heldout", "region", "question")
-I("can you put the cup in the middle of the table?", put(O("cup"), on(T("center"))))
+I("can you leave the teapot right in the middle of the table?", put(O("teapot"), on(T("center"))),
+  note="'right in the middle': 'right' is an intensifier, not a side")
 sec("heldout", "part", "question")
 unit = [o("shelf_1", 0.65, 0.0, size=(0.25, 0.6, 0.5), graspable=False),
         o("shelf_2", 0.65, 0.0, cat="shelf", part="top shelf", part_of="shelf_1", z=0.45, size=(0.25, 0.6, 0.02),

@@ -174,11 +174,11 @@ I("the middle mug in that column", pick(O("mug"), af=["middle"], un=["column"]),
 
 # --------------------------------------------------------------- ellipsis
 sec("heldout", "ellipsis", "crowd")
-I("put the cup on the saucer and the spoon beside it", put(O("cup"), on(O("saucer"))), pick(O("spoon")),
+I("cup onto the saucer, and then lay the teaspoon beside it", put(O("cup"), on(O("saucer"))), pick(O("teaspoon")),
   place(HELD, nxt(DEST)),
-  scene=S(o("cup_1", 0.35, 0.2), o("spoon_1", 0.35, -0.15), o("saucer_1", 0.62, 0.0, size=(0.14, 0.14, 0.02),
+  scene=S(o("cup_1", 0.35, 0.2), o("teaspoon_1", 0.35, -0.15, size=(0.12, 0.025, 0.015)), o("saucer_1", 0.62, 0.0, size=(0.14, 0.14, 0.02),
                                                                   receptacle=True)),
-  out=["cup_1", "saucer_1", "spoon_1", ["saucer_1", "cup_1"]], note="'it' = the saucer or the cup now on it")
+  out=["cup_1", "saucer_1", "teaspoon_1", ["saucer_1", "cup_1"]], note="'it' = the saucer or the cup now on it")
 sec("heldout", "ellipsis", "formal")
 I("Place the bowl on the mat, and subsequently the plate in front of it.", put(O("bowl"), on(O("mat"))),
   pick(O("plate")), place(HELD, front(DEST)),
@@ -262,11 +262,11 @@ I("Pick up a spoon which is not on the napkin.", pick(O("spoon"), on(O("napkin")
 
 # --------------------------------------------------------------- regions, politeness, typos, plain
 sec("heldout", "region", "crowd")
-I("the cup at the front of the table, grab that one", pick(O("cup"), on(T("front"))),
-  scene=S(o("cup_1", 0.3, 0.05), o("cup_2", 0.7, -0.05)), out=["defer"],
+I("grab the tumbler toward the front of the table", pick(O("tumbler"), on(T("front"))),
+  scene=S(o("tumbler_1", 0.3, 0.05), o("tumbler_2", 0.7, -0.05)), out=["defer"],
   note="front of the table: the robot's front is the camera's back")
 sec("heldout", "region", "typed")
-I("move the bowl 2 the back left of the table", put(O("bowl"), on(T("back_left"))), note="'2' = to")
+I("bowl 2 back left corner of the table pls", put(O("bowl"), on(T("back_left"))), note="'2' = to")
 sec("heldout", "politeness", "caregiver")
 I("when you can, could you put the glass on the nightstand, thank you", put(O("glass"), on(O("nightstand"))),
   scene=S(o("glass_1", 0.4, 0.15), o("nightstand_1", 0.62, -0.2, size=(0.3, 0.3, 0.3), graspable=False, receptacle=True)),
