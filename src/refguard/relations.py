@@ -19,6 +19,7 @@ from typing import Sequence
 
 import numpy as np
 
+from .geometry import RELATION_AXIS
 from .graph import SceneGraph
 from .language.query import (ANCHOR_FREE_DIRECTIONAL, ANCHOR_FREE_SIZE, ANCHOR_FREE_UNANCHORED, COMPARATIVE,
                              DIRECTIONAL)
@@ -145,7 +146,7 @@ def topological(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray,
     return _log(p)[None]
 
 
-_AXIS = {"left_of": (0, -1.0), "right_of": (0, 1.0), "in_front_of": (1, -1.0), "behind": (1, 1.0)}
+_AXIS = RELATION_AXIS  # relation -> (frame axis, sign): refguard.geometry
 
 
 def directional(g: SceneGraph, relation: str, a: np.ndarray, b: np.ndarray, frames: Sequence[str],

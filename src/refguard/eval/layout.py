@@ -6,11 +6,14 @@ always keeping ``margin`` between footprints. Placement draws a batch of candida
 at once and tests them together:
 
 - *clearance* between footprints uses the separating-axis test on rectangles grown by
-  ``m / 2`` on every side, which implies a true gap >= m (conservative);
+  ``m / 2`` on every side, which implies a true gap >= m (conservative;
+  :func:`refguard.geometry.rects_overlap`);
 - a *gap placement* puts the object's centre on a ray from the anchor's centre where the
   exact distance between the two footprints equals the gap: that distance is the distance
   from the centre offset to the Minkowski difference A - B of the two footprints (a convex
   polygon), found by vectorised bisection over the whole batch of directions.
+
+The geometry itself (footprints, overlap tests, hulls) is :mod:`refguard.geometry`.
 
 Every draw comes from the builder's generator, so a seed fixes the layout.
 """
@@ -23,8 +26,9 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
+from ..geometry import aabb_half_extents, convex_hull, rect_corners, rects_overlap
 from ..sim.types import TABLE_TOP_Z, WORKSPACE_X, WORKSPACE_Y, ObjectSpec
-from .rules import footprint, frame_axes
+from .rules import frame_axes
 
 #: Region of the stress-suite layouts (the simulator's reachable workspace).
 STRESS_REGION = (WORKSPACE_X, WORKSPACE_Y)
@@ -55,64 +59,9 @@ def palette(category: str) -> tuple[str, ...]:
     return cat(category).colors
 
 
-# ----------------------------------------------------------------------------------------
-# Vectorised geometry
-# ----------------------------------------------------------------------------------------
-
 def rect_of(spec: ObjectSpec) -> tuple[float, float, float, float, float]:
     """(cx, cy, yaw, hx, hy) of a spec's footprint."""
     return (spec.position[0], spec.position[1], spec.yaw, spec.size[0] / 2, spec.size[1] / 2)
-
-
-def rects_overlap(cands: np.ndarray, rects: np.ndarray, margin) -> np.ndarray:
-    """(K, N) True where candidate rectangle k and placed rectangle n, both grown by
-    m_n / 2 (``margin``: a number or one per placed rectangle), overlap.
-
-    Rows are ``(cx, cy, yaw, hx, hy)``; every candidate must share one yaw and size (one
-    object at K positions). Separating-axis test on the four edge normals: on axis u a
-    rectangle projects to c.u +- (hx |e_x.u| + hy |e_y.u|), which for the relative yaw
-    dyaw = yaw_n - yaw_k is (hx |cos dyaw| + hy |sin dyaw|) on the other's first axis and
-    (hx |sin dyaw| + hy |cos dyaw|) on its second.
-    """
-    A = np.atleast_2d(cands)
-    B = np.atleast_2d(rects)
-    if B.shape[0] == 0 or A.shape[0] == 0:
-        return np.zeros((A.shape[0], B.shape[0]), dtype=bool)
-    m = np.broadcast_to(np.asarray(margin, dtype=float), (B.shape[0],)) / 2
-    ya, hxa, hya = float(A[0, 2]), float(A[0, 3]), float(A[0, 4])
-    ca, sa = math.cos(ya), math.sin(ya)
-    yb, hxb, hyb = B[:, 2], B[:, 3] + m, B[:, 4] + m
-    cb, sb = np.cos(yb), np.sin(yb)
-    cd, sd = np.abs(np.cos(yb - ya)), np.abs(np.sin(yb - ya))
-    hxa_m, hya_m = hxa + m, hya + m  # (N,) candidate grown per pair
-    dx = B[None, :, 0] - A[:, 0:1]
-    dy = B[None, :, 1] - A[:, 1:2]
-    # candidate axes
-    sep = np.abs(dx * ca + dy * sa) >= hxa_m + hxb * cd + hyb * sd
-    sep |= np.abs(-dx * sa + dy * ca) >= hya_m + hxb * sd + hyb * cd
-    # placed-rectangle axes
-    sep |= np.abs(dx * cb + dy * sb) >= hxb + hxa_m * cd + hya_m * sd
-    sep |= np.abs(-dx * sb + dy * cb) >= hyb + hxa_m * sd + hya_m * cd
-    return ~sep
-
-
-def convex_hull(points: np.ndarray) -> np.ndarray:
-    """Counter-clockwise convex hull of 2D points (scipy's Qhull)."""
-    from scipy.spatial import ConvexHull
-    return np.asarray(points)[ConvexHull(points).vertices]
-
-
-def points_to_polygon(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """(K,) distance from each point to a convex counter-clockwise polygon (0 inside)."""
-    A = poly
-    AB = np.roll(poly, -1, axis=0) - A
-    AP = points[:, None, :] - A[None, :, :]
-    cross = AB[None, :, 0] * AP[..., 1] - AB[None, :, 1] * AP[..., 0]
-    inside = (cross >= 0).all(axis=1)
-    t = np.clip((AP * AB[None]).sum(-1) / np.maximum((AB * AB).sum(-1), 1e-18)[None], 0.0, 1.0)
-    d = AP - t[..., None] * AB[None]
-    dist = np.sqrt((d * d).sum(-1)).min(axis=1)
-    return np.where(inside, 0.0, dist)
 
 
 # ----------------------------------------------------------------------------------------
@@ -154,9 +103,7 @@ class LayoutBuilder:
 
     def _inside(self, spec: ObjectSpec, xy: np.ndarray) -> np.ndarray:
         (x0, x1), (y0, y1) = self.region
-        c, s = abs(math.cos(spec.yaw)), abs(math.sin(spec.yaw))
-        hx, hy = spec.size[0] / 2, spec.size[1] / 2
-        ex, ey = hx * c + hy * s, hx * s + hy * c
+        ex, ey = aabb_half_extents(np.array(spec.size[:2]) / 2, spec.yaw)
         return (xy[:, 0] - ex >= x0) & (xy[:, 0] + ex <= x1) & (xy[:, 1] - ey >= y0) & (xy[:, 1] + ey <= y1)
 
     def free_mask(self, spec: ObjectSpec, xy: np.ndarray, *, ignore: Iterable[str] = (),
@@ -229,7 +176,8 @@ class LayoutBuilder:
         the footprints are ``gap`` apart: the exit of the ray from the Minkowski difference
         A - B grown by a 16-gon that circumscribes the disk of radius ``gap`` (so the true
         gap is in [gap, 1.02 gap])."""
-        A, B = footprint(anchor), footprint(spec, (0.0, 0.0))
+        A = rect_corners(anchor.position, (anchor.size[0] / 2, anchor.size[1] / 2), anchor.yaw)
+        B = rect_corners((0.0, 0.0), (spec.size[0] / 2, spec.size[1] / 2), spec.yaw)
         k = np.arange(16) * (2 * math.pi / 16)
         disk = (gap / math.cos(math.pi / 16)) * np.column_stack([np.cos(k), np.sin(k)])
         pts = (A[:, None, None, :] - B[None, :, None, :] + disk[None, None, :, :]).reshape(-1, 2)

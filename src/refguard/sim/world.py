@@ -34,6 +34,8 @@ import numpy as np
 
 from ..errors import ConfigError, SceneError
 from ..frames import look_at
+from ..geometry import rect_corners
+from ..geometry import rects_overlap as _rects_overlap
 from ..scene import Camera, Intrinsics, ObjectNode, Scene
 from . import catalog
 from .types import (CAMERA_FOVY_DEG, CAMERA_HEIGHT, CAMERA_WIDTH, EXTERNAL_EYE, EXTERNAL_TARGET,
@@ -111,26 +113,16 @@ def intrinsics_from_fovy(fovy_deg: float, width: int, height: int) -> Intrinsics
     return Intrinsics(fx=f, fy=f, cx=width / 2.0, cy=height / 2.0, width=width, height=height)
 
 
-def footprint_corners(center_xy, half_xy, yaw: float) -> np.ndarray:
-    """(4, 2) corners of a rectangle with half extents ``half_xy`` rotated by ``yaw``."""
-    c, s = math.cos(yaw), math.sin(yaw)
-    hx, hy = half_xy
-    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-    return local @ np.array([[c, -s], [s, c]]).T + np.asarray(center_xy, dtype=float)
+#: (4, 2) corners of a rectangle ``(center_xy, half_xy, yaw)``, counter-clockwise
+#: (:func:`refguard.geometry.rect_corners`).
+footprint_corners = rect_corners
 
 
 def rects_overlap(a, b, *, margin: float = 0.0) -> bool:
     """Separating-axis test for two oriented rectangles ``(cx, cy, yaw, hx, hy)``: True when
     they overlap after each is grown by ``margin / 2`` on every side (so False means their
-    gap is at least ``margin`` along some separating axis)."""
-    ca = footprint_corners(a[:2], (a[3] + margin / 2, a[4] + margin / 2), a[2])
-    cb = footprint_corners(b[:2], (b[3] + margin / 2, b[4] + margin / 2), b[2])
-    for yaw in (a[2], b[2]):
-        for axis in (np.array([math.cos(yaw), math.sin(yaw)]), np.array([-math.sin(yaw), math.cos(yaw)])):
-            pa, pb = ca @ axis, cb @ axis
-            if pa.max() <= pb.min() or pb.max() <= pa.min():
-                return False
-    return True
+    gap is at least ``margin`` along some separating axis); :func:`refguard.geometry.rects_overlap`."""
+    return bool(_rects_overlap(np.asarray([a], dtype=float), np.asarray([b], dtype=float), margin)[0, 0])
 
 
 def rotated_half_extent(R: np.ndarray, half) -> np.ndarray:
@@ -339,29 +331,8 @@ def spec_rect(spec: ObjectSpec, xy=None, yaw=None) -> tuple[float, float, float,
 def overlaps_any(cands: np.ndarray, rects: np.ndarray, *, margin: float = 0.0) -> np.ndarray:
     """Vectorised :func:`rects_overlap`: for K candidate rectangles and N placed ones (rows
     ``(cx, cy, yaw, hx, hy)``) return a (K,) bool, True where a candidate overlaps any placed
-    rectangle grown by ``margin``. Separating axes are the four edge normals; on axis u a
-    rectangle projects to c.u +- (hx |e_x.u| + hy |e_y.u|)."""
-    cands = np.atleast_2d(np.asarray(cands, dtype=float))
-    rects = np.asarray(rects, dtype=float).reshape(-1, 5)
-    if rects.shape[0] == 0:
-        return np.zeros(cands.shape[0], dtype=bool)
-    A = cands[:, None, :]
-    B = rects[None, :, :]
-    ha = A[..., 3:5] + margin / 2
-    hb = B[..., 3:5] + margin / 2
-    ea = np.stack([np.stack([np.cos(A[..., 2]), np.sin(A[..., 2])], -1),
-                   np.stack([-np.sin(A[..., 2]), np.cos(A[..., 2])], -1)], -2)  # (K,1,2,2)
-    eb = np.stack([np.stack([np.cos(B[..., 2]), np.sin(B[..., 2])], -1),
-                   np.stack([-np.sin(B[..., 2]), np.cos(B[..., 2])], -1)], -2)  # (1,N,2,2)
-    d = B[..., :2] - A[..., :2]  # (K,N,2)
-    separated = np.zeros(np.broadcast_shapes(A.shape[:2], B.shape[:2]), dtype=bool)
-    for axes in (ea, eb):
-        for i in range(2):
-            u = axes[..., i, :]  # (.,.,2)
-            ra = ha[..., 0] * np.abs((ea[..., 0, :] * u).sum(-1)) + ha[..., 1] * np.abs((ea[..., 1, :] * u).sum(-1))
-            rb = hb[..., 0] * np.abs((eb[..., 0, :] * u).sum(-1)) + hb[..., 1] * np.abs((eb[..., 1, :] * u).sum(-1))
-            separated |= np.abs((d * u).sum(-1)) >= ra + rb
-    return ~separated.all(axis=1) if separated.shape[1] else np.zeros(cands.shape[0], dtype=bool)
+    rectangle, both grown by ``margin / 2`` (:func:`refguard.geometry.rects_overlap`)."""
+    return _rects_overlap(np.asarray(cands, dtype=float), np.asarray(rects, dtype=float), margin).any(axis=1)
 
 
 def sample_free_position(size_xy, rects: Sequence[tuple], rng: np.random.Generator, *,
