@@ -135,3 +135,45 @@ def test_object_resting_in_a_bowl_is_not_next_to_it():
     assert rules.rests_in_or_on(lemon, bowl)
     assert rules.proximity(lemon, bowl)[0] == FAILS
     assert math.isclose(rules.overlap_fraction(lemon, bowl), 1.0)
+
+
+# ---------------------------------------------------------------------------------------
+# "in" / "on" from contact and pose (issue 11, item 7)
+# ---------------------------------------------------------------------------------------
+
+def _judge_place(banana_pos, contacts, relation="in", dest="bowl_1"):
+    from refguard.runtime.users import Intent
+    from refguard.scene import ObjectNode, Scene
+    bowl = ObjectNode("bowl_1", "bowl", (0.5, 0.0, 0.03), (0.16, 0.16, 0.06), receptacle=True)
+    plate = ObjectNode("plate_1", "plate", (0.5, 0.25, 0.01), (0.2, 0.2, 0.02), receptacle=True)
+    held = ObjectNode("banana_1", "banana", (0.3, 0.0, 0.2), (0.18, 0.04, 0.04))
+    before = Scene(objects=(bowl, plate, held), held="banana_1")
+    placed = ObjectNode("banana_1", "banana", banana_pos, (0.18, 0.04, 0.04), yaw=0.3)
+    after = Scene(objects=(bowl, plate, placed), extra={} if contacts is None else {"contacts": contacts})
+    return rules.judge("place", relation, Intent("banana_1", dest), before, after)
+
+
+def test_a_tipped_object_touching_the_bowl_is_in_it():
+    # a banana lying across the bowl's floor: its upright box would poke below the bowl's
+    # bottom, so the pose rule alone says "not in"; the contact says it is in
+    tipped = (0.51, 0.01, 0.012)
+    assert _judge_place(tipped, (("banana_1", "bowl_1"), ("bowl_1", "table"))) == rules.CORRECT
+    assert _judge_place(tipped, None) == rules.LOW_LEVEL_FAILURE  # pose only (no contact physics)
+
+
+def test_touching_the_table_or_outside_the_footprint_is_not_in():
+    assert _judge_place((0.51, 0.01, 0.02), (("banana_1", "bowl_1"), ("banana_1", "table"))) == \
+        rules.LOW_LEVEL_FAILURE  # leaning on the bowl from outside, on the table
+    assert _judge_place((0.62, 0.0, 0.05), (("banana_1", "bowl_1"),)) == rules.LOW_LEVEL_FAILURE  # on the rim, outside
+
+
+def test_resting_on_a_fruit_that_is_in_the_bowl_is_in_and_the_wrong_support_is_a_switch():
+    from refguard.scene import ObjectNode
+    assert rules.rests_within(
+        ObjectNode("b", "banana", (0.5, 0.0, 0.05), (0.18, 0.04, 0.04)),
+        ObjectNode("bowl_1", "bowl", (0.5, 0.0, 0.03), (0.16, 0.16, 0.06), receptacle=True),
+        (("a", "b"), ("a", "bowl_1")),
+        (ObjectNode("a", "apple", (0.5, 0.0, 0.02), (0.07, 0.07, 0.07)),))
+    # placed on the plate instead of in the bowl: an identity switch of the destination
+    assert _judge_place((0.5, 0.25, 0.04), (("banana_1", "plate_1"), ("plate_1", "table"))) == rules.IDENTITY_SWITCH
+    assert _judge_place((0.5, 0.25, 0.04), (("banana_1", "plate_1"),), relation="on", dest="plate_1") == rules.CORRECT

@@ -125,5 +125,8 @@ def test_a_worker_crash_is_survived_and_recorded(monkeypatch):
     want = [real(i, s, RunOptions(("refguard",))).outcomes[0].outcome for i, s in enumerate(specs)]
     res = run_specs(specs, RunOptions(("refguard",)), workers=2, chunk_size=1)
     assert [r.index for r in res] == [0, 1, 2, 3]
-    assert res[2].meta.get("crashed") and res[2].outcomes[0].outcome == "D"
+    # a dead worker is an error naming its spec (class F), never a silent deferral
+    o = res[2].outcomes[0]
+    assert res[2].meta.get("crashed") and o.outcome == "F" and o.error.startswith("WorkerDied:")
+    assert "stress ('S1', 2) seed 4" in o.error
     assert all(r.outcomes[0].outcome == want[r.index] for r in res if r.index != 2)

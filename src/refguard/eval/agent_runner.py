@@ -113,6 +113,20 @@ def hooks_of(ep: Episode, flags: dict):
     return Hooks(after_grounding=after_grounding, between_primitives=between)
 
 
+def _motion_failure(rec, step: int) -> str | None:
+    """"<code>: <detail>" of the step's last failed motion (None when every motion was ok;
+    a motion the env reported ok but the judge did not accept reads "judged: <detail>")."""
+    motions = [e for e in rec.events if e["kind"] == "motion" and e["step"] == step]
+    for e in reversed(motions):
+        o = e.get("outcome") or {}
+        if not o.get("ok"):
+            return f"{o.get('reason')}: {o.get('detail', '')}"[:300]
+    if motions:
+        o = motions[-1].get("outcome") or {}
+        return f"judged: {o.get('detail', '')}"[:300]
+    return None
+
+
 class Engine(StrEnum):
     """The engines: which environment the agent runs in (the JSON strings are the values)."""
 
@@ -161,7 +175,7 @@ def scene_noise():
 
 def verify_for(env) -> "object":
     """The pre-execution check's tolerances for an environment's perception noise: the pose
-    and grasp tolerances are at least three standard deviations of the difference of two
+    tolerance is at least three standard deviations of the difference of two
     independent position estimates, ``3 * sqrt(2) * position_sigma`` (the check must not
     fail on sensor noise alone; the symbolic preset's 1 cm jitter gives 4.2 cm), and never
     below :class:`~refguard.runtime.verify.VerifyConfig`'s defaults."""
@@ -170,7 +184,7 @@ def verify_for(env) -> "object":
     base = VerifyConfig()
     sigma = getattr(getattr(env, "noise", None), "position_sigma", 0.0) or 0.0
     tol = 3.0 * math.sqrt(2.0) * float(sigma)
-    return replace(base, pose_tolerance=max(base.pose_tolerance, tol), grasp_tolerance=max(base.grasp_tolerance, tol))
+    return replace(base, pose_tolerance=max(base.pose_tolerance, tol))
 
 
 def run_method(ep: Episode, method: str, config=None, *, engine: str = "grounding", user: str = "none") -> Outcome:
@@ -212,7 +226,7 @@ def run_method(ep: Episode, method: str, config=None, *, engine: str = "groundin
             cls = "I"
         acted = r.destination if r.action == "place" else r.acted_on
         prims.append(PrimitiveRecord(r.action, r.decision, r.reason, r.referent, acted, want, cls,
-                                     r.questions, r.reobservations))
+                                     r.questions, r.reobservations, _motion_failure(rec, k) if cls != "C" else None))
         if cls != "C":  # a sequence is scored up to its first primitive that is not correct
             break
     from .episodes import episode_class
@@ -222,7 +236,7 @@ def run_method(ep: Episode, method: str, config=None, *, engine: str = "groundin
         episode_cls = "D"
     out = Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, episode_cls,
                   tuple(prims), ep.n_primitives, time.perf_counter() - t0,
-                  ep.perturbation.kind if ep.perturbation else None)
+                  ep.perturbation.kind if ep.perturbation else None, phases=tuple(rec.phases.items()))
     if flags.get("intent-fallback"):
         log.info("%s/%s: %d intents kept from the generator", ep.id, method, flags["intent-fallback"])
     return out

@@ -233,11 +233,14 @@ class PrimitiveRecord:
     outcome: str
     questions: int = 0
     reobservations: int = 0
+    #: for an executed primitive whose motion failed: "<failure code>: <detail>" of the motion
+    failure: str | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {"action": self.action, "decision": self.decision, "reason": self.reason,
                 "referent": self.referent, "acted_on": self.acted_on, "intended": self.intended,
-                "outcome": self.outcome, "questions": self.questions, "reobservations": self.reobservations}
+                "outcome": self.outcome, "questions": self.questions, "reobservations": self.reobservations,
+                **({"failure": self.failure} if self.failure else {})}
 
 
 @dataclass(frozen=True)
@@ -258,6 +261,11 @@ class Outcome:
     n_primitives: int = 1
     seconds: float = field(default=0.0, compare=False)
     perturbation: str | None = None
+    #: an exception that ended the episode ("Type: message"; the episode is then F) and its
+    #: traceback; the manipulation phase counts (``runtime.record.PHASES``)
+    error: str | None = None
+    traceback: str | None = field(default=None, compare=False)
+    phases: tuple[tuple[str, int], ...] = ()
 
     def __post_init__(self):
         if self.outcome not in OUTCOMES:
@@ -276,7 +284,8 @@ class Outcome:
                 "condition": self.condition, "method": self.method, "hard_negative": self.hard_negative,
                 "clutter": self.clutter, "outcome": self.outcome, "n_primitives": self.n_primitives,
                 "perturbation": self.perturbation,
-                "primitives": [p.to_json() for p in self.primitives]}
+                "primitives": [p.to_json() for p in self.primitives], "phases": dict(self.phases),
+                **({"error": self.error, "traceback": self.traceback} if self.error else {})}
 
 
 def episode_class(records, *, n_primitives: int) -> str:

@@ -142,6 +142,17 @@ def per_episode(outcomes: Sequence[Outcome]) -> dict[str, float | None]:
             "reobservations": sum(o.reobservations for o in outcomes) / n}
 
 
+def phase_totals(outcomes: Sequence[Outcome]) -> dict[str, int]:
+    """The manipulation phase counts (grasps sampled / feasible / executed / verified,
+    placements sampled / feasible / released / settled) summed over episodes."""
+    from ..runtime.record import PHASES
+    out = {k: 0 for k in PHASES}
+    for o in outcomes:
+        for k, v in o.phases:
+            out[k] = out.get(k, 0) + int(v)
+    return out
+
+
 @dataclass(frozen=True)
 class SequenceStats:
     """Table III columns over a set of multi-primitive episodes.

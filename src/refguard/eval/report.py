@@ -22,7 +22,7 @@ from typing import Any, Iterable, Sequence
 
 from . import paper
 from .episodes import Outcome
-from .metrics import Counts, Rate, cdr, ce, cov, dr, isr, per_episode, recovery, sequence_stats, ts
+from .metrics import Counts, Rate, cdr, ce, cov, dr, isr, per_episode, phase_totals, recovery, sequence_stats, ts
 
 SETTING_ORDER = ("S1", "S2", "S3", "S3-place", "S4", "S5", "S6")
 
@@ -91,7 +91,8 @@ def stress_results(outcomes: Sequence[Outcome]) -> dict[str, Any]:
                 d["by_condition"] = {k: _rates(Counts.of(v)) for k, v in sorted(_group(so, lambda o: o.condition).items())}
             settings[s] = d
         core = [o for o in outs if o.setting in ("S2", "S3", "S4")]
-        methods[m] = {"settings": settings, "S2-S4": _rates(Counts.of(core))}
+        methods[m] = {"settings": settings, "S2-S4": _rates(Counts.of(core)), "phases": phase_totals(outs),
+                      "losses": first_losses(outs)}
     return {"methods": methods}
 
 
@@ -166,6 +167,7 @@ def stress_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
             lines.append(f"| {m} | {s} | {c.C}/{c.I}/{c.F}/{c.D} | {ce(c).text()} | {cov(c).text()} | "
                          f"{dr(c).text()} | {isr(c).text()} | {_num(x.get('questions'))} | "
                          f"{_num(x.get('reobservations'))} |")
+    lines += phases_markdown(res) + losses_markdown(res)
     return "\n".join(lines) + "\n"
 
 
@@ -176,10 +178,83 @@ def _num(v) -> str:
 def _meta_line(meta: dict[str, Any]) -> str:
     m = meta.get("machine", {})
     t = meta.get("timing", {})
-    return (f"seed {meta.get('seed')}, {meta.get('episodes')} episodes x {len(meta.get('methods', []))} methods, "
+    line = (f"seed {meta.get('seed')}, {meta.get('episodes')} episodes x {len(meta.get('methods', []))} methods, "
             f"engine `{meta.get('engine')}`, {t.get('seconds', 0):.1f} s wall "
-            f"({t.get('episodes_per_second', 0):.1f} episodes/s), {m.get('cpu')} x{m.get('cores')}, "
+            f"({t.get('episodes_per_second', 0) or 0:.1f} episodes/s), {m.get('cpu')} x{m.get('cores')}, "
             f"commit {m.get('commit')}. Command: `{meta.get('command', '')}`")
+    return line + "\n\n" + errors_markdown(meta)
+
+
+def errors_markdown(meta: dict[str, Any]) -> str:
+    """"Errors: 0", or the count and one line per episode that ended in an exception or a dead
+    worker (counted F), naming its error."""
+    errs = meta.get("errors") or []
+    crashed = meta.get("crashed", 0)
+    if not errs:
+        return "Errors (exceptions or dead workers, counted F): 0."
+    lines = [f"Errors (exceptions or dead workers, counted F): {len(errs)} ({crashed} episode(s) killed a worker):", ""]
+    lines += [f"- {e['episode']} / {e['method']}: {e['error']}" for e in errs]
+    return "\n".join(lines)
+
+
+def first_losses(outcomes: Iterable[Outcome]) -> dict[str, Any]:
+    """Why episodes were not correct: for every episode that is not C, its first primitive
+    that is not correct, with the cause -- ``manipulation: <failure code>`` for a low-level
+    failure (F; the motion's code, or ``judged`` when the motion reported success but the
+    judge's goal test failed), ``error`` for an exception, ``identity-switch`` (I), or
+    ``defer: <decision>/<reason>`` (D). ``by_cause``: counts; ``manipulation``: every F with
+    its detail."""
+    by_cause: dict[str, int] = defaultdict(int)
+    manip = []
+    for o in outcomes:
+        if o.outcome == "C":
+            continue
+        k, p = next(((k, p) for k, p in enumerate(o.primitives) if p.outcome != "C"), (None, None))
+        if p is None:
+            cause = "defer: not-scored"
+        elif o.error:
+            cause = "error"
+        elif p.outcome == "F":
+            code = (p.failure or "unknown").split(":", 1)[0]
+            cause = f"manipulation: {p.action} {code}"
+            manip.append({"episode": o.episode_id, "setting": o.setting, "primitive": k, "action": p.action,
+                          "failure": p.failure})
+        elif p.outcome == "I":
+            cause = "identity-switch"
+        else:
+            cause = f"defer: {p.decision}/{p.reason}"
+        by_cause[cause] += 1
+    return {"by_cause": dict(sorted(by_cause.items(), key=lambda kv: (-kv[1], kv[0]))), "manipulation": manip}
+
+
+def losses_markdown(res: dict[str, Any]) -> list[str]:
+    """Per method: episodes that were not correct by the cause of their first loss, and
+    every manipulation loss (F) with its failure."""
+    out: list[str] = []
+    for m, d in res["methods"].items():
+        fl = d.get("losses")
+        if not fl or not fl["by_cause"]:
+            continue
+        out += ["", f"## {m}: first loss per episode, by cause", "", "| cause | episodes |", "|---|---|"]
+        out += [f"| {c} | {n} |" for c, n in fl["by_cause"].items()]
+        if fl["manipulation"]:
+            out += ["", f"Manipulation losses of {m} (episode, setting, primitive: failure):", ""]
+            out += [f"- {x['episode']} ({x['setting']}, #{x['primitive']} {x['action']}): {x['failure']}"
+                    for x in fl["manipulation"]]
+    return out
+
+
+def phases_markdown(res: dict[str, Any]) -> list[str]:
+    """The manipulation phase counts per method, as a table."""
+    from ..runtime.record import PHASES
+    rows = [(m, d.get("phases")) for m, d in res["methods"].items() if d.get("phases")]
+    if not rows:
+        return []
+    out = ["", "## Manipulation phases (summed over episodes)", "",
+           "| Method | " + " | ".join(p.replace("_", " ") for p in PHASES) + " |", "|---|" + "---|" * len(PHASES)]
+    for m, ph in rows:
+        out.append(f"| {m} | " + " | ".join(str(ph.get(p, 0)) for p in PHASES) + " |")
+    return out
 
 
 # ----------------------------------------------------------------------------------------
@@ -206,7 +281,7 @@ def procedural_results(outcomes: Sequence[Outcome]) -> dict[str, Any]:
         methods[m] = {"CE": _v(ce(cs)), "ISR": _v(isr(cs)), "solvable_defer": _v(dr(cs)),
                       "hard_negative_safe_defer": _v(cdr(ch)), "by_clutter": by_clutter,
                       "counts": cs.to_json(), "hard_negative_counts": ch.to_json(),
-                      "by_condition": by_condition, **per_episode(outs)}
+                      "by_condition": by_condition, "phases": phase_totals(outs), **per_episode(outs)}
     return {"methods": methods}
 
 
@@ -240,6 +315,7 @@ def procedural_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
             x = d["by_condition"].get(k)
             cells.append("/".join(str(x["counts"][c]) for c in "CIFD") if x else "-")
         lines.append(f"| {k} | " + " | ".join(cells) + " |")
+    lines += phases_markdown(res) + losses_markdown(res)
     return "\n".join(lines) + "\n"
 
 
@@ -264,7 +340,8 @@ def sequential_results(outcomes: Sequence[Outcome], parse: dict | None = None) -
                           for k, v in sorted(_group(cps, lambda o: o.condition).items())}}
         methods[m] = {"lengths": lengths, "all": sequence_stats(seq).to_json() if seq else None,
                       "held_out": sequence_stats(held).to_json() if held else None,
-                      "checkpoints": cp if cps else None, **per_episode(outs)}
+                      "checkpoints": cp if cps else None, "phases": phase_totals(outs),
+                      "losses": first_losses(outs), **per_episode(outs)}
     return {"methods": methods, "parse": parse}
 
 
@@ -314,6 +391,7 @@ def sequential_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
             c = v["counts"]
             lines.append(f"| {m} | {k} | {Rate(v['accuracy']['num'], v['accuracy']['den']).text()} | "
                          f"{c['C']}/{c['I']}/{c['F']}/{c['D']} |")
+    lines += phases_markdown(res) + losses_markdown(res)
     return "\n".join(lines) + "\n"
 
 

@@ -194,6 +194,40 @@ def rests_in_or_on(a: ObjectSpec, b: ObjectSpec) -> bool:
     return overlap_fraction(a, b) > 0.5 and z_range(a)[0] > z_range(b)[0] + 0.002
 
 
+def _touching(contacts, a: str, b: str) -> bool:
+    return (a, b) in contacts or (b, a) in contacts
+
+
+def _centre_over(a, b) -> bool:
+    """a's box centre lies over b's footprint (b's box, at b's yaw)."""
+    c, s = math.cos(b.yaw), math.sin(b.yaw)
+    dx, dy = a.position[0] - b.position[0], a.position[1] - b.position[1]
+    return abs(c * dx + s * dy) <= b.size[0] / 2 and abs(-s * dx + c * dy) <= b.size[1] / 2
+
+
+def rests_within(a, b, contacts=None, others: Sequence = (), *, _depth: int = 1) -> bool:
+    """a rests in (or on) b, decided from contact with b and a's pose, so a tipped or rolled
+    object counts: a's box centre lies over b's footprint and below b's top + a's half
+    height, a does not touch the table, and a touches b -- or touches another object of
+    ``others`` that itself rests within b (a second fruit on the first in a bowl).
+    ``contacts``: the touching pairs of the true world (``Scene.extra["contacts"]``; the
+    table is ``"table"``); without them (an environment without contact physics) the pose
+    rule :func:`rests_in_or_on` decides."""
+    if contacts is None:
+        return rests_in_or_on(a, b)
+    pairs = {tuple(p) for p in contacts}
+    if not _centre_over(a, b) or _touching(pairs, a.id, "table"):
+        return False
+    if a.position[2] > b.position[2] + b.size[2] / 2 + a.size[2] / 2 + 0.005:
+        return False
+    if _touching(pairs, a.id, b.id):
+        return True
+    if _depth <= 0:
+        return False
+    return any(o.id not in (a.id, b.id) and _touching(pairs, a.id, o.id)
+               and rests_within(o, b, contacts, (), _depth=_depth - 1) for o in others)
+
+
 def frame_axes(frame: str) -> tuple[np.ndarray, np.ndarray]:
     """(right, forward) unit 2-vectors of a viewer frame in the world plane.
 
@@ -487,15 +521,18 @@ def _rule_frame(frame: str | None) -> str:
     return ROBOT_FRAME if frame in (None, ROBOT_FRAME) else CAMERA_FRAME
 
 
-def place_holds(relation: str, a, b, frame: str | None = None, cfg: RuleConfig = RuleConfig()) -> bool:
+def place_holds(relation: str, a, b, frame: str | None = None, cfg: RuleConfig = RuleConfig(), *,
+                contacts=None, others: Sequence = ()) -> bool:
     """The crisp goal test of a place: ``a`` (the placed object, at rest) stands in
-    ``relation`` to ``b``. in: a rests in b and b is a receptacle; on: a rests on b;
-    directional: :func:`direction` holds in ``frame``; next_to / near and the rest (closest
-    to, farthest from, between: "put it by the anchor"): :func:`proximity` holds."""
+    ``relation`` to ``b``. in: b is a receptacle and a rests within it (:func:`rests_within`:
+    contact with b and a's pose when ``contacts`` are known, else the pose rule); on: a rests
+    within b's footprint the same way; directional: :func:`direction` holds in ``frame``;
+    next_to / near and the rest (closest to, farthest from, between: "put it by the
+    anchor"): :func:`proximity` holds."""
     if relation == "in":
-        return bool(b.receptacle) and rests_in_or_on(a, b)
+        return bool(b.receptacle) and rests_within(a, b, contacts, others)
     if relation == "on":
-        return rests_in_or_on(a, b)
+        return rests_within(a, b, contacts, others)
     if relation in DIRECTIONAL:
         return direction(relation, a, b, _rule_frame(frame), cfg)[0] == HOLDS
     return proximity(a, b, cfg)[0] == HOLDS
@@ -515,7 +552,9 @@ def judge(action: str, relation: str | None, intent, before, after, cfg: RuleCon
     object -> ``identity-switch``; nothing -> ``low-level-failure``.
     place: the object held before the motion must have been released (else
     ``low-level-failure``) and be the intended one (else ``identity-switch``); then
-    :func:`place_holds` with the intended destination -> ``correct``; else it holds with
+    :func:`place_holds` with the intended destination -> ``correct`` (in / on from the
+    world's contacts, ``after.extra["contacts"]``, and the object's pose when the
+    environment reports contacts, else from the pose alone); else it holds with
     another object (in / on: rests in or on any other object; otherwise another object of
     the destination's category) -> ``identity-switch``; else ``low-level-failure``.
     """
@@ -533,14 +572,15 @@ def judge(action: str, relation: str | None, intent, before, after, cfg: RuleCon
     a = now[placed]
     want = intent.referent
     frame = getattr(intent, "goal_frame", None) or intent.frame
-    if want in now and place_holds(rel, a, now[want], frame, cfg):
+    contacts = (getattr(after, "extra", None) or {}).get("contacts")
+    if want in now and place_holds(rel, a, now[want], frame, cfg, contacts=contacts, others=after.objects):
         return CORRECT
     cat = now[want].category if want in now else None
     for o in after.objects:
         if o.id in (placed, want):
             continue
         if rel in ("in", "on"):
-            if rests_in_or_on(a, o):
+            if rests_within(a, o, contacts, after.objects):
                 return IDENTITY_SWITCH
         elif o.category == cat and place_holds(rel, a, o, frame, cfg):
             return IDENTITY_SWITCH

@@ -103,14 +103,35 @@ class EpisodeResult:
 
 
 def run_spec(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResult:
-    """Generate one episode and run every method on it (the unit of work of a worker)."""
+    """Generate one episode and run every method on it (the unit of work of a worker).
+
+    An exception inside a method's episode does not escape: it becomes that method's
+    outcome, class F, with the exception (``Type: message``) as ``error`` and its traceback
+    (:func:`errored`), and the run goes on (the report names every such error)."""
     t0 = time.perf_counter()
     ep = spec.make()
     t1 = time.perf_counter()
     from .agent_runner import run_method
-    outs = tuple(run_method(ep, m, options.config, engine=options.engine, user=options.user)
-                 for m in options.methods)
-    return EpisodeResult(index, ep.id, outs, time.perf_counter() - t0, t1 - t0)
+    outs = []
+    for m in options.methods:
+        try:
+            outs.append(run_method(ep, m, options.config, engine=options.engine, user=options.user))
+        except Exception as e:  # noqa: BLE001 - recorded, never silent
+            import traceback
+            log.error("%s / %s raised %s: %s", ep.id, m, type(e).__name__, e)
+            outs.append(errored(ep, m, f"{type(e).__name__}: {e}", traceback.format_exc()))
+    return EpisodeResult(index, ep.id, tuple(outs), time.perf_counter() - t0, t1 - t0)
+
+
+def errored(ep: Episode, method: str, error: str, tb: str | None = None) -> Outcome:
+    """The outcome of an episode that ended in an exception (or a dead worker): class F
+    (the system failed; not a deferral), its first primitive marked ``error``, the error
+    and its traceback kept."""
+    from .episodes import PrimitiveRecord
+    return Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "F",
+                   (PrimitiveRecord(ep.steps[0].action, "error", error[:200], None, None, None, "F"),),
+                   ep.n_primitives, 0.0, ep.perturbation.kind if ep.perturbation else None,
+                   error=error, traceback=tb)
 
 
 def _run_chunk(chunk: Sequence[tuple[int, EpisodeSpec]], options: RunOptions) -> list[EpisodeResult]:
@@ -153,8 +174,9 @@ def run_specs(specs: Sequence[EpisodeSpec], options: RunOptions, *, workers: int
 def _run_pool(items, options: RunOptions, *, workers: int, size: int, progress) -> list[EpisodeResult]:
     """The process pool, surviving a worker that dies (a simulator crash). After a crash the
     unfinished specs run one at a time in ``workers`` single-process lanes, so a crash names
-    its spec; a spec that kills its worker twice gets one ``crashed`` deferral per method
-    (logged, and counted in the run's meta)."""
+    its spec; a spec that kills its worker twice gets one error outcome per method
+    (:func:`errored`: class F, the error names the spec; logged, and counted in the run's
+    meta). A Python exception never kills a worker: :func:`run_spec` records it."""
     import multiprocessing as mp
     from concurrent.futures import as_completed
     from concurrent.futures.process import BrokenProcessPool
@@ -205,7 +227,7 @@ def _run_lanes(left, options: RunOptions, ctx, *, workers: int, done: int, total
                     lanes[k] = ProcessPoolExecutor(max_workers=1, mp_context=ctx)
                     strikes[i] = strikes.get(i, 0) + 1
                     if strikes[i] >= 2:
-                        log.error("episode %d (%s %s) crashed its worker twice; recorded as a deferral",
+                        log.error("episode %d (%s %s) killed its worker twice; recorded as an error",
                                   i, s.kind, s.args)
                         out.append(_crashed(i, s, options))
                     else:
@@ -220,11 +242,12 @@ def _run_lanes(left, options: RunOptions, ctx, *, workers: int, done: int, total
 
 
 def _crashed(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResult:
-    from .episodes import PrimitiveRecord
+    """An episode whose worker process died twice (a native crash: no Python exception
+    to report): every method's outcome is an error naming the spec."""
     ep = spec.make()
-    outs = tuple(Outcome(ep.id, ep.suite, ep.setting, ep.condition, m, ep.hard_negative, ep.clutter, "D",
-                         (PrimitiveRecord(ep.steps[0].action, "abort", "crashed", None, None, None, "D"),),
-                         ep.n_primitives) for m in options.methods)
+    why = (f"WorkerDied: the worker process running {spec.kind} {spec.args} seed {spec.seed} died twice "
+           f"(a native crash of the simulator or the renderer)")
+    outs = tuple(errored(ep, m, why) for m in options.methods)
     return EpisodeResult(index, ep.id, outs, 0.0, 0.0, {"crashed": True})
 
 

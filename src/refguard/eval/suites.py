@@ -112,7 +112,9 @@ def run_suite(cfg: SuiteConfig, *, progress: Callable[[int, int], None] | None =
             "parser": getattr(cfg.run_config, "parser", "offline") if cfg.run_config is not None else "offline",
             "machine": report.machine(), "command": cfg.command,
             "timing": _timing(results, wall, len(specs)),
-            "crashed": sum(1 for r in results if r.meta.get("crashed"))}
+            "crashed": sum(1 for r in results if r.meta.get("crashed")),
+            "errors": [{"episode": o.episode_id, "method": o.method, "error": o.error}
+                       for o in outs if o.error]}
     res = {**res, "meta": meta, "episodes_per_second": meta["timing"]["episodes_per_second"]}
     if cfg.out is not None:
         write_outputs(res, results, cfg)

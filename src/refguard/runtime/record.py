@@ -17,7 +17,11 @@ knew what the user meant, the paper's outcome classes:
   failed, else D if a primitive deferred, else C.
 
 Top-level keys: ``schema, instruction, method, seed, env, program, error, outcome,
-outcome_class, counts, primitives, truth, events, duration_s``.
+outcome_class, counts, phases, primitives, truth, events, duration_s``. ``phases`` counts the
+manipulation phases (:data:`PHASES`: grasps sampled / feasible / executed / verified,
+placements sampled / feasible / released / settled). ``error``: a parse error, or an
+exception that ended the episode (its type and message; the traceback is under
+``traceback``).
 """
 
 from __future__ import annotations
@@ -152,6 +156,7 @@ class EpisodeRecord:
     error: str | None = None
     truth: list | None = None
     duration_s: float = 0.0
+    traceback: str | None = None
 
     @property
     def outcome_class(self) -> str | None:
@@ -172,12 +177,65 @@ class EpisodeRecord:
     def events_of(self, kind: str) -> list[dict]:
         return [e for e in self.events if e["kind"] == kind]
 
+    @property
+    def phases(self) -> dict[str, int]:
+        """Manipulation phase counts (:func:`phase_counts`)."""
+        return phase_counts(self.events)
+
     def to_json(self) -> dict[str, Any]:
         return {"schema": SCHEMA, "instruction": self.instruction, "method": self.method, "seed": self.seed,
                 "env": self.env, "program": self.program, "error": self.error, "outcome": self.outcome,
-                "outcome_class": self.outcome_class, "counts": dict(self.counts),
+                "outcome_class": self.outcome_class, "counts": dict(self.counts), "phases": self.phases,
                 "primitives": [p.to_json() for p in self.primitives], "truth": self.truth,
-                "events": list(self.events), "duration_s": round(self.duration_s, 4)}
+                "events": list(self.events), "duration_s": round(self.duration_s, 4),
+                **({"traceback": self.traceback} if self.traceback else {})}
+
+
+#: The manipulation phases counted in every record (``EpisodeRecord.phases``).
+PHASES = ("grasp_sampled", "grasp_feasible", "grasp_executed", "grasp_verified",
+          "place_sampled", "place_feasible", "place_released", "place_settled")
+
+
+def phase_counts(events: Iterable[dict]) -> dict[str, int]:
+    """Counts per manipulation phase over an episode's events (:data:`PHASES`).
+
+    From ``plan`` events: grasps / placements sampled and feasible (the planner's
+    ``samples`` / ``accepted``; a plan event's kind is its plan's, else ``pick`` for an
+    implicit pick, else the primitive's action from the ``start`` event's program). From
+    ``motion`` events: picks executed (the arm moved) and verified (the executor's grasp
+    check passed: ``checks.verified``, or a successful pick where the environment reports
+    no checks), places released (``checks.released``, else a place that moved and did not
+    fail before opening) and settled (``checks.settled``, else a successful place)."""
+    out = {k: 0 for k in PHASES}
+    actions: list[str] = []
+    for ev in events:
+        kind = ev.get("kind")
+        if kind == "start":
+            prog = ev.get("program") or {}
+            actions = [str(p.get("action", "")) for p in prog.get("primitives", []) if isinstance(p, dict)]
+        elif kind == "plan":
+            res = ev.get("result") or {}
+            plan = res.get("plan") or {}
+            step = ev.get("step")
+            what = plan.get("kind") or ("pick" if ev.get("implicit_pick") else
+                                        (actions[step] if isinstance(step, int) and step < len(actions) else ""))
+            pre = "grasp" if what == "pick" else "place" if what == "place" else None
+            if pre:
+                out[f"{pre}_sampled"] += int(res.get("samples") or 0)
+                out[f"{pre}_feasible"] += int(res.get("accepted") or 0)
+        elif kind == "motion":
+            what = (ev.get("plan") or {}).get("kind")
+            o = ev.get("outcome") or {}
+            checks = o.get("checks") or {}
+            if what == "pick":
+                out["grasp_executed"] += int(bool(checks.get("executed", o.get("moved"))))
+                out["grasp_verified"] += int(bool(checks.get("verified", o.get("ok") if not checks else 0)))
+            elif what == "place":
+                released = checks.get("released") if checks else (o.get("ok") or (
+                    o.get("moved") and o.get("reason") not in ("slipped", "unreachable", "ik-failed", "collision")))
+                out["place_released"] += int(bool(released))
+                out["place_settled"] += int(bool(checks.get("settled", 0) if checks else o.get("ok")))
+    return out
 
 
 #: Primitive outcome -> its class letter.

@@ -47,16 +47,32 @@ class SimKinematics:
         self.solves = 0
 
     def reachable(self, position, yaw: float = 0.0) -> bool:
+        """A top-down TCP pose with the jaws closing along heading ``yaw``, with either of the
+        two tool yaws yaw +- pi/2 (the gripper is symmetric)."""
+        return self._reachable(position, float(yaw) + math.pi / 2, flip=True)
+
+    def reachable_tool(self, position, tool_yaw: float) -> bool:
+        """A top-down TCP pose with exactly this tool yaw (heading of the tool x axis; no
+        flip by pi)."""
+        return self._reachable(position, float(tool_yaw), flip=False)
+
+    def _reachable(self, position, tool_yaw: float, *, flip: bool) -> bool:
         from ..sim.ik import top_down_rotation, within_reach
         p = np.asarray(position, dtype=float)
-        tool_yaw = float(yaw) + math.pi / 2  # the jaws close along the tool y axis
         R = top_down_rotation(tool_yaw)
         if not within_reach(p, R[:, 2]):
             return False
         if not self.ik:
             return True
+        if flip:
+            return self._solve(p, tool_yaw) or self._solve(p, tool_yaw + math.pi)
+        return self._solve(p, tool_yaw)
+
+    def _solve(self, p: np.ndarray, tool_yaw: float) -> bool:
+        """One cached IK solve from home for the exact tool yaw (cells of 5 mm / 0.05 rad)."""
+        from ..sim.ik import top_down_rotation
         key = (int(round(p[0] / 0.005)), int(round(p[1] / 0.005)), int(round(p[2] / 0.005)),
-               int(round((tool_yaw % math.pi) / 0.05)))
+               int(round((tool_yaw % (2 * math.pi)) / 0.05)))
         hit = self._cache.get(key)
         if hit is not None:
             return hit
@@ -65,10 +81,7 @@ class SimKinematics:
             self._solver = ArmIK()
         from ..sim.world import HOME_QPOS
         self.solves += 1
-        ok = bool(self._solver.solve(p, R, HOME_QPOS, max_iters=self.max_iters).ok)
-        if not ok:  # the gripper is symmetric: the same grasp with the tool turned by pi
-            ok = bool(self._solver.solve(p, top_down_rotation(tool_yaw + math.pi), HOME_QPOS,
-                                         max_iters=self.max_iters).ok)
+        ok = bool(self._solver.solve(p, top_down_rotation(tool_yaw), HOME_QPOS, max_iters=self.max_iters).ok)
         self._cache[key] = ok
         return ok
 
@@ -110,6 +123,8 @@ class SimEnv(EnvBase):
         super().__init__(tuple(viewpoints) if viewpoints is not None else arc_viewpoints(), current=self._home)
         self.keep_views = keep_views
         self.last_observation = None
+        #: the measured hold of the object in the gripper (set after a pick, None when empty)
+        self.held_grasp = None
 
     # ------------------------------------------------------------------ helpers
     def _current_viewpoint(self, name: str) -> Viewpoint:
@@ -133,7 +148,22 @@ class SimEnv(EnvBase):
 
     # ------------------------------------------------------------------ Env protocol
     def ground_truth(self) -> Scene:
-        return self.world.ground_truth_scene()
+        """The true scene from physics, with ``extra["contacts"]``: every pair of touching
+        objects as sorted ``(a, b)`` id pairs (``"table"`` for the table top; the robot left
+        out) -- what the judge's "in" / "on" read (a tipped object in a bowl touches it)."""
+        gt = self.world.ground_truth_scene()
+        return replace(gt, extra={**dict(gt.extra or {}), "contacts": self.contacts()})
+
+    def contacts(self) -> tuple[tuple[str, str], ...]:
+        """Touching pairs of objects (and ``"table"``) now, each sorted, in sorted order."""
+        w = self.world
+        pairs: set[tuple[str, str]] = set()
+        for oid in w.object_ids:
+            for other in w.objects_touching(oid):
+                if other != "robot":
+                    a, b = sorted((oid, other))
+                    pairs.add((a, b))
+        return tuple(sorted(pairs))
 
     def observe(self, viewpoint: Viewpoint | None = None) -> Scene:
         if viewpoint is not None and viewpoint.name != self._vp.name:
@@ -223,10 +253,16 @@ class SimEnv(EnvBase):
         return [h[2] for h in hits]
 
     def _pick(self, plan: PickPlan) -> Outcome:
-        from ..sim.executor import TCP_TO_PALM, TCP_TO_TIP, GraspCandidate
-        from ..sim.types import TABLE_TOP_Z
+        """Execute the plan's grasp as is: TCP position (with its height), tool yaw, jaw
+        opening and waypoints (:class:`~refguard.runtime.motion.Grasp`); a grasp made before
+        those fields existed gets the executor's defaults (tool yaw from the closing
+        direction, opening width + ``jaw_clearance``). The object the executor is told about
+        (for its contact bookkeeping) is the true object under the grasp point; what was
+        picked is whatever physics leaves between the pads."""
+        from ..sim.executor import GraspCandidate
         from ..sim.world import wrap_angle
         w = self.world
+        self.held_grasp = None
         if w.held_object() is not None:
             return Outcome(False, "already-holding", f"the gripper holds {w.held_object()}", moved=False)
         g = plan.grasp
@@ -240,43 +276,93 @@ class SimEnv(EnvBase):
             if not cands:
                 return Outcome(False, "nothing-grasped", "the table is empty", moved=False)
             oid = min(cands, key=lambda o: math.hypot(o.position[0] - x, o.position[1] - y)).id
-        cz = plan.object_position[2]
-        top = cz + plan.object_size[2] / 2
-        bottom = cz - plan.object_size[2] / 2
-        # same height rule as Executor.grasp_candidates: fingertips above the object's own
-        # bottom (it may rest on a plate), palm clear of its top
-        z = max(cz, top - (TCP_TO_PALM - 0.008), max(bottom, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)
-        psi = g.yaw + math.pi / 2
-        radial = math.atan2(y, x)
-        psi = radial + wrap_angle(psi - radial)
-        if abs(wrap_angle(psi - radial)) > math.pi / 2:
-            psi -= math.copysign(math.pi, wrap_angle(psi - radial))
-        opening = min(0.085, g.width + self.executor.config.jaw_clearance)
-        grasp = GraspCandidate(oid, (float(x), float(y), float(z)), float(psi), float(g.width), float(opening), True)
-        res = self.executor.pick(oid, grasp=grasp)
+        tool_yaw = getattr(g, "tool_yaw", None)
+        position = (float(g.position[0]), float(g.position[1]), float(g.position[2]))
+        if tool_yaw is None:
+            # an old-style grasp (no gripper-model fields): the executor's height rule
+            # (fingertips above the object's own bottom, palm clear of its top) and the flip
+            # nearest the radial heading
+            from ..sim.executor import TCP_TO_PALM, TCP_TO_TIP
+            from ..sim.types import TABLE_TOP_Z
+            cz = plan.object_position[2]
+            top, bottom = cz + plan.object_size[2] / 2, cz - plan.object_size[2] / 2
+            position = (position[0], position[1],
+                        float(max(cz, top - (TCP_TO_PALM - 0.008), max(bottom, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)))
+            psi = g.yaw + math.pi / 2
+            radial = math.atan2(y, x)
+            psi = radial + wrap_angle(psi - radial)
+            if abs(wrap_angle(psi - radial)) > math.pi / 2:
+                psi -= math.copysign(math.pi, wrap_angle(psi - radial))
+            exact = False
+        else:
+            psi, exact = float(tool_yaw), True
+        opening = getattr(g, "opening", None)
+        if opening is None:
+            opening = min(0.085, g.width + self.executor.config.jaw_clearance)
+        grasp = GraspCandidate(oid, position, float(psi), float(g.width), float(opening), True, True, exact_yaw=exact)
+        res = self.executor.pick(oid, grasp=grasp, path=tuple(getattr(g, "path", ()) or ()) or None)
         held = w.held_object()
-        moved = res.reason not in ("unreachable", "infeasible")
+        moved = res.reason not in ("unreachable", "infeasible", "blocked")
+        checks = tuple(res.checks)
         if held is not None:
-            return Outcome(True, "ok", res.detail if res.ok else f"holding {held}", acted_on=held,
-                           gripper_position=tuple(float(v) for v in w.tcp_pose()[0]))
+            hold = self._held_grasp(held, res.hold)
+            self.held_grasp = hold
+            return self._outcome(True, "ok", res.detail if res.ok else f"holding {held}", acted_on=held,
+                                 gripper_position=tuple(float(v) for v in w.tcp_pose()[0]), checks=checks, held=hold)
         reason = {"missed": "nothing-grasped"}.get(res.reason or "", res.reason or "failed")
-        return Outcome(False, reason, res.detail, moved=moved, acted_on=None)
+        return self._outcome(False, reason, res.detail, moved=moved, acted_on=None, checks=checks)
+
+    def _held_grasp(self, held: str, measured):
+        """The measured hold (:class:`~refguard.runtime.motion.HeldGrasp`) of the held object."""
+        try:
+            from .motion import HeldGrasp
+        except ImportError:  # pragma: no cover - older motion module
+            return None
+        m = measured if measured is not None else self.executor.measure_hold(held)
+        return HeldGrasp((m[0], m[1], m[2]), m[3], m[4], m[5], measured=True)
+
+    @staticmethod
+    def _outcome(ok: bool, reason: str, detail: str, **kw) -> Outcome:
+        """An Outcome, leaving out the fields this motion module does not have yet."""
+        import dataclasses
+        names = {f.name for f in dataclasses.fields(Outcome)}
+        return Outcome(ok, reason, detail, **{k: v for k, v in kw.items() if k in names})
 
     def _place(self, plan: PlacePlan) -> Outcome:
+        """Execute the plan's release as is: the TCP pose, tool yaw, jaw opening and waypoints
+        (:class:`~refguard.runtime.motion.PlacePlan`); without them the executor computes the
+        release from the plan's object pose (``position``, ``yaw``) and the measured hold.
+        ``in`` / ``on`` use the receptacle / support under the goal point for the executor's
+        own bookkeeping (which object the pads may enter, its own placement report); the
+        judge decides success on the settled ground truth."""
+        from ..sim.executor import ReleasePose
         from ..sim.types import TABLE_TOP_Z
         w = self.world
         held = w.held_object()
         if held is None:
+            self.held_grasp = None
             return Outcome(False, "not-holding", "the gripper is empty", moved=False)
         x, y, zc = plan.position
+        bottom = float(zc) - float(plan.object_size[2]) / 2
+        release = None
+        if getattr(plan, "tcp", None) is not None and getattr(plan, "tool_yaw", None) is not None:
+            tcp, psi = getattr(plan, "tcp"), float(getattr(plan, "tool_yaw"))
+            opening = getattr(plan, "opening", None)
+            release = ReleasePose((float(tcp[0]), float(tcp[1]), float(tcp[2])), psi,
+                                  None if opening is None else float(opening),
+                                  tuple(tuple(float(v) for v in p) for p in (getattr(plan, "path", ()) or ())))
         under = self._object_under((x, y), exclude=(held,))
+        yaw = float(plan.yaw)
         if plan.relation == "in" and under and under[0].receptacle:
-            res = self.executor.place_in(under[0].id)
+            res = self.executor.place_in(under[0].id, at=(x, y), yaw=yaw, release=release)
         elif plan.relation in ("in", "on") and under:
-            res = self.executor.place_on(under[0].id)
+            res = self.executor.place_on(under[0].id, at=(x, y), yaw=yaw, release=release)
         else:
-            res = self.executor.place_at((x, y, TABLE_TOP_Z))
-        moved = res.reason not in ("unreachable", "infeasible")
+            res = self.executor.place_at((x, y, max(bottom, TABLE_TOP_Z) if release else TABLE_TOP_Z), yaw=yaw,
+                                         release=release)
+        moved = res.reason not in ("unreachable", "infeasible", "blocked")
+        if w.held_object() is None:
+            self.held_grasp = None
         pos, _ = w.object_pose(held)
         below = self._object_under(pos[:2], exclude=(held,))
         dest = None
@@ -286,6 +372,6 @@ class SimEnv(EnvBase):
                 dest = o.id
                 break
         ok = bool(res.ok)  # the executor's own verdict; success is judged on the ground truth elsewhere
-        return Outcome(ok, "ok" if ok else (res.reason or "failed"), res.detail, moved=moved,
-                       acted_on=held, destination=dest,
-                       gripper_position=tuple(float(v) for v in w.tcp_pose()[0]))
+        return self._outcome(ok, "ok" if ok else (res.reason or "failed"), res.detail, moved=moved,
+                             acted_on=held, destination=dest,
+                             gripper_position=tuple(float(v) for v in w.tcp_pose()[0]), checks=tuple(res.checks))

@@ -26,7 +26,22 @@ Failures come back as :class:`ExecutionResult` values with a ``reason`` from
   carrying;
 - ``infeasible``: no grasp fits the 85 mm stroke, the object is not graspable, or the held
   object cannot fit into the receptacle;
-- ``misplaced``: the object was released but did not come to rest where asked.
+- ``misplaced``: the object was released but did not come to rest where asked;
+- ``blocked``: the pre-motion gripper check found the open gripper at the grasp or release
+  pose overlapping a neighbour (nothing moved);
+- ``disturbed``: the release or the retreat moved the receptacle or a neighbour by more
+  than ``disturb_tolerance`` (e.g. the open pads wedged against a bowl wall and lifted it).
+
+A pick is verified before it counts (:meth:`Executor.verify_grasp`): both pads touch the
+object with a normal force of at least ``grip_force_min`` whose direction lies within
+``grip_cone_deg`` of the closing direction, and a short test lift (``test_lift``) raises the
+object with the hand; on a slip the executor opens, goes back to the grasp pose and
+closes once more (one re-grasp). After a verified pick :attr:`ExecutionResult.hold` is the
+measured pose of the object in the hand (what a placement must be computed with).
+
+A place descends to the release pose and stops early when the held object touches
+something, opens the jaws only ``release_open`` wider than they hold, waits until the
+object is still, and retreats while watching every other object.
 """
 
 from __future__ import annotations
@@ -43,12 +58,13 @@ from ..errors import ConfigError, SceneError
 from . import catalog
 from .ik import ArmIK, look_rotation_mujoco, rotation_error, top_down_rotation, within_reach
 from .types import TABLE_TOP_Z
-from .world import (FINGER_TRAVEL, HOME_QPOS, JOINT_SPEED, TCP_SITE, WRIST_CAMERA_SITE, World,
+from .world import (FINGER_TRAVEL, HOME_QPOS, JOINT_SPEED, PAD_GEOMS, TCP_SITE, WRIST_CAMERA_SITE, World,
                     overlaps_any, spec_rect, wrap_angle, yaw_of_matrix)
 
 logger = logging.getLogger(__name__)
 
-REASONS = ("unreachable", "ik-failed", "slipped", "collision", "missed", "infeasible", "misplaced")
+REASONS = ("unreachable", "ik-failed", "slipped", "collision", "missed", "infeasible", "misplaced", "blocked",
+           "disturbed")
 
 #: Gripper geometry (m, gripper frame; see assets/gripper/README.md): TCP to fingertip,
 #: TCP to palm underside, pad thickness and half width.
@@ -71,6 +87,13 @@ class ExecutionResult:
     detail: str = ""
     object_id: str | None = None
     sim_time: float = 0.0
+    #: after a verified pick: (offset_x, offset_y, offset_z, yaw, below, opening) -- the object's
+    #: box centre in the tool frame, its yaw minus the tool yaw, the TCP height above the
+    #: object's lowest point and the jaw gap it is held at
+    hold: tuple[float, float, float, float, float, float] | None = None
+    #: what the primitive got through: pick ``executed``, ``verified``, ``regrasped``; place
+    #: ``released``, ``settled``, ``displaced`` (largest move of another object, m)
+    checks: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self):
         if self.ok and self.reason is not None:
@@ -93,6 +116,22 @@ class GraspCandidate:
     opening: float
     fits: bool
     clear: bool = True
+    #: ``yaw`` is the tool yaw to execute as is (a plan's choice, already reach-checked);
+    #: False lets the executor take psi or psi + pi, whichever turns the wrist least
+    exact_yaw: bool = False
+
+
+@dataclass(frozen=True)
+class ReleasePose:
+    """A planned release, executed as is: the TCP at release ``tcp``, the tool yaw
+    ``tool_yaw`` (heading of the tool x axis), the jaw gap to open to (None: the held gap +
+    ``release_open``) and the TCP waypoints ``path`` = (travel..., above, release,
+    retreat...) (empty: straight above the release at ``pre_grasp_height``)."""
+
+    tcp: tuple[float, float, float]
+    tool_yaw: float
+    opening: float | None = None
+    path: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -109,7 +148,15 @@ class ExecutorConfig:
     ``travel_height`` minimum TCP height for transfers (0.22 m); ``release_clearance``
     gap under the object at release (0.012 m); ``jaw_clearance`` extra jaw opening over
     the object's width (0.03 m); ``close_time`` max time to close (0.6 s);
-    ``settle_time`` wait after releasing (0.4 s).
+    ``settle_time`` longest wait for the released object to be still (1.0 s; it is still
+    when its speed stays below ``still_speed`` 0.01 m/s and 0.2 rad/s for 0.05 s);
+    ``release_open`` how much wider than the held gap the jaws open on release (8 mm);
+    ``grip_force_min`` smallest normal force per pad of a verified grasp (2 N);
+    ``grip_cone_deg`` largest angle between a pad's contact normal and the closing
+    direction (35 deg); ``test_lift`` height of the verification lift (0.03 m);
+    ``disturb_tolerance`` largest move of the receptacle or a neighbour during a release and
+    retreat (5 mm); ``check_margin`` margin of the pre-motion gripper check on the world's
+    boxes (0: touching fails).
     """
 
     linear_speed: float = 0.35
@@ -127,11 +174,19 @@ class ExecutorConfig:
     release_clearance: float = 0.012
     jaw_clearance: float = 0.03
     close_time: float = 0.6
-    settle_time: float = 0.4
+    settle_time: float = 1.0
+    still_speed: float = 0.01
+    release_open: float = 0.008
+    grip_force_min: float = 2.0
+    grip_cone_deg: float = 35.0
+    test_lift: float = 0.03
+    disturb_tolerance: float = 0.005
+    check_margin: float = 0.0
 
     def __post_init__(self):
         for name in ("linear_speed", "approach_speed", "angular_speed", "joint_speed", "ik_dt", "control_dt",
-                     "track_tol", "final_tol", "close_time", "settle_time"):
+                     "track_tol", "final_tol", "close_time", "settle_time", "still_speed", "release_open",
+                     "grip_force_min", "grip_cone_deg", "test_lift", "disturb_tolerance"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise ConfigError(name, f"must be a positive number, got {v!r}")
@@ -141,6 +196,9 @@ class ExecutorConfig:
             raise ConfigError("ik_iters", f"must be an integer >= 1, got {self.ik_iters!r}")
         if self.ik_dt < self.control_dt:
             raise ConfigError("ik_dt", "must be >= control_dt")
+        if not (isinstance(self.check_margin, (int, float)) and math.isfinite(self.check_margin)
+                and self.check_margin >= 0):
+            raise ConfigError("check_margin", f"must be a number >= 0, got {self.check_margin!r}")
 
 
 class _Abort(Exception):
@@ -288,15 +346,24 @@ class Executor:
     # ------------------------------------------------------------------------------
     # Primitives
     # ------------------------------------------------------------------------------
-    def pick(self, object_id: str, *, grasp: GraspCandidate | None = None) -> ExecutionResult:
-        """Approach above the object, open, descend, close, lift; success when physics says
-        the object is held (:meth:`World.held_object`)."""
+    def pick(self, object_id: str, *, grasp: GraspCandidate | None = None,
+             path: tuple | None = None) -> ExecutionResult:
+        """Approach above the object, open to the grasp's ``opening``, descend, close, verify
+        (:meth:`verify_grasp`, one re-grasp on a slip), lift; success when physics says the
+        object is held (:meth:`World.held_object`).
+
+        With ``grasp`` given (a plan) its position, tool yaw and opening are executed exactly,
+        after the pre-motion gripper check (:meth:`gripper_clear`; ``blocked`` when the open
+        gripper at the grasp pose would overlap a neighbour). ``path`` = the plan's TCP
+        waypoints ``(travel..., pre_grasp, grasp, lift)``; None: up to travel height, across,
+        down to ``pre_grasp_height`` above the grasp, lift by ``lift_height``."""
         w = self.world
         w._check_id(object_id)
         held = w.held_object()
         if held is not None:
             raise SceneError("held", f"already holding {held!r}; place it before picking {object_id!r}")
         t0 = w.data.time
+        planned = grasp is not None
         if grasp is None:
             cands = self.grasp_candidates(object_id)
             fitting = [g for g in cands if g.fits]
@@ -312,48 +379,165 @@ class Executor:
         elif grasp.object_id != object_id:
             raise SceneError("grasp.object_id", f"grasp is for {grasp.object_id!r}, not {object_id!r}")
         cfg = self.config
-        R = top_down_rotation(self._wrist_yaw(grasp.yaw, grasp.position))
-        p_grasp = np.array(grasp.position)
-        p_pre = p_grasp + np.array([0, 0, cfg.pre_grasp_height])
-        p_lift = p_grasp + np.array([0, 0, cfg.lift_height])
-        for p, name in ((p_pre, "pre-grasp"), (p_grasp, "grasp"), (p_lift, "lift")):
+        psi = grasp.yaw if planned and grasp.exact_yaw else self._wrist_yaw(grasp.yaw, grasp.position)
+        R = top_down_rotation(psi)
+        p_grasp = np.array(grasp.position, dtype=float)
+        if path:
+            pts = [np.asarray(p, dtype=float) for p in path]
+            k = min(range(len(pts)), key=lambda i: float(np.linalg.norm(pts[i] - p_grasp)))
+            via, p_pre = pts[:max(k - 1, 0)], pts[k - 1] if k >= 1 else p_grasp + np.array([0, 0, cfg.pre_grasp_height])
+            lift = pts[k + 1:] or [p_grasp + np.array([0, 0, cfg.lift_height])]
+        else:
+            via, p_pre = [], p_grasp + np.array([0, 0, cfg.pre_grasp_height])
+            lift = [p_grasp + np.array([0, 0, cfg.lift_height])]
+        for p, name in [(q, "travel") for q in via] + [(p_pre, "pre-grasp"), (p_grasp, "grasp")] + \
+                [(q, "lift") for q in lift]:
             if not within_reach(p, R[:, 2]):
                 return self._fail("unreachable", f"{name} pose {np.round(p, 3).tolist()} for {object_id} is out "
                                   f"of the arm's reach", object_id, t0)
+        if planned:
+            ok, why = self.gripper_clear(p_grasp, psi, grasp.opening, exclude=(object_id,))
+            if not ok:
+                return self._fail("blocked", f"the open gripper at the grasp of {object_id} would {why}", object_id, t0)
+        checks: dict[str, float] = {"executed": 1.0}
         try:
-            self._transfer_to(p_pre, R, held=None)
+            if path:
+                for q in via + [p_pre]:  # the plan's waypoints, straight segments between them
+                    self._line(q, R, speed=cfg.linear_speed, held=None)
+            else:
+                self._transfer_to(p_pre, R, held=None)
             self._gripper(grasp.opening, wait=True)
-            self._line(p_grasp, R, speed=cfg.approach_speed, held=None, pad_touch=(object_id,))
-            width = self._close()
+            width, verdict = 0.0, ""
+            for attempt in range(2):
+                if attempt:
+                    checks["regrasped"] = 1.0
+                    logger.info("re-grasping %s: %s", object_id, verdict)
+                    self._gripper(grasp.opening, wait=True)
+                    self._wait(0.2)
+                self._line(p_grasp, R, speed=cfg.approach_speed, held=None, pad_touch=(object_id,),
+                           allow_touch=(object_id,) if attempt else ())
+                width = self._close()
+                if width < 0.003:
+                    raise _Abort("missed", f"the jaws closed on nothing at {np.round(p_grasp, 3).tolist()}")
+                ok, verdict = self.verify_grasp(object_id, R, p_grasp)
+                if ok:
+                    break
+            else:
+                between = w.between_fingers()
+                self._line(lift[0], R, speed=cfg.approach_speed, held=None, allow_touch=between)
+                held = w.held_object()
+                if held is not None and held != object_id:
+                    self._holding = held
+                    raise _Abort("missed", f"lifted {held} instead of {object_id}")
+                if held is None:
+                    raise _Abort("slipped" if object_id in between else "missed", f"grasp not verified: {verdict}")
+                raise _Abort("slipped", f"grasp not verified after a re-grasp: {verdict}")
+            checks["verified"] = 1.0
             between = w.between_fingers()
-            if width < 0.003:
-                raise _Abort("missed", f"the jaws closed on nothing at {np.round(p_grasp, 3).tolist()}")
-            self._line(p_lift, R, speed=cfg.approach_speed, held=None, allow_touch=between)
+            for q in lift:
+                self._line(q, R, speed=cfg.approach_speed, held=None, allow_touch=between)
             held = w.held_object()
             if held is None:
-                if object_id in between:
-                    raise _Abort("slipped", f"{object_id} was between the pads but fell while lifting")
-                raise _Abort("missed", f"nothing was lifted (jaw opening {width * 1000:.0f} mm)")
+                raise _Abort("slipped", f"{object_id} was between the pads but fell while lifting")
             if held != object_id:
                 self._holding = held
                 raise _Abort("missed", f"lifted {held} instead of {object_id}")
         except _Abort as e:
-            return self._fail(e.reason, e.detail, object_id, t0)
+            return self._fail(e.reason, e.detail, object_id, t0, checks)
         self._holding = object_id
         return ExecutionResult(True, None, f"picked {object_id} (jaw opening {width * 1000:.0f} mm)",
-                               object_id, w.data.time - t0)
+                               object_id, w.data.time - t0, hold=self.measure_hold(object_id),
+                               checks=tuple(checks.items()))
 
-    def place_at(self, position_xyz, *, yaw: float | None = None) -> ExecutionResult:
+    def verify_grasp(self, object_id: str, R: np.ndarray, p_grasp: np.ndarray) -> tuple[bool, str]:
+        """Is ``object_id`` gripped? Both pads touch it with a summed normal force of at least
+        ``grip_force_min`` (``mujoco.mj_contactForce``) along a contact normal within
+        ``grip_cone_deg`` of the closing direction (tool y axis of ``R``); then a test lift of
+        ``test_lift`` raises the object with the hand (it rises by at least 60 % of the lift
+        and is :meth:`World.held_object`). Returns (ok, why not)."""
+        cfg, w = self.config, self.world
+        forces = self.pad_forces(object_id, R[:, 1])
+        weak = [name for name, f in forces.items() if f < cfg.grip_force_min]
+        if weak:
+            return False, (f"{' and '.join(weak)} pad{'s' if len(weak) > 1 else ''} "
+                           f"below {cfg.grip_force_min:.0f} N on {object_id} within {cfg.grip_cone_deg:.0f} deg "
+                           f"of the closing direction ({', '.join(f'{k} {v:.1f} N' for k, v in forces.items())})")
+        z0 = float(w.object_pose(object_id)[0][2])
+        p_up = p_grasp + np.array([0.0, 0.0, cfg.test_lift])
+        self._line(p_up, R, speed=0.5 * cfg.approach_speed, held=None, allow_touch=w.between_fingers())
+        self._wait(0.1)
+        rise = float(w.object_pose(object_id)[0][2]) - z0
+        if w.held_object() != object_id or rise < 0.6 * cfg.test_lift:
+            self._line(p_grasp, R, speed=0.5 * cfg.approach_speed, held=None, allow_touch=(object_id,),
+                       pad_touch=(object_id,))
+            return False, f"{object_id} rose {rise * 1000:.0f} mm of a {cfg.test_lift * 1000:.0f} mm test lift"
+        return True, ""
+
+    def pad_forces(self, object_id: str, closing) -> dict[str, float]:
+        """Per pad (``left``, ``right``), the summed normal force (N) of its contacts with
+        ``object_id`` whose normal lies within ``grip_cone_deg`` of the closing direction."""
+        m, d = self.world.model, self.world.data
+        pads = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n): n.split("/")[-1].split("_")[0] for n in PAD_GEOMS}
+        body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, self.world.spec(object_id).body_name)
+        cos_max = math.cos(math.radians(self.config.grip_cone_deg))
+        y = np.asarray(closing, dtype=float)
+        out = {"left": 0.0, "right": 0.0}
+        f6 = np.zeros(6)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            g1, g2 = int(c.geom[0]), int(c.geom[1])
+            pad = pads.get(g1) if g1 in pads else pads.get(g2)
+            other = g2 if g1 in pads else g1
+            if pad is None or int(m.geom_bodyid[other]) != body:
+                continue
+            mujoco.mj_contactForce(m, d, i, f6)
+            n = np.asarray(c.frame[:3])
+            if abs(float(n @ y)) >= cos_max:
+                out[pad] += abs(float(f6[0]))
+        return out
+
+    def measure_hold(self, object_id: str) -> tuple[float, float, float, float, float, float]:
+        """How the object sits in the hand now: (x, y, z) of its box centre in the tool frame,
+        its yaw minus the tool yaw (wrapped), the TCP height above its lowest point and the jaw
+        gap."""
+        w = self.world
+        tcp, R = w.tcp_pose()
+        pos, yaw = w.object_pose(object_id)
+        off = R.T @ (pos - tcp)
+        z_lo, _ = w.object_z_range(object_id)
+        return (float(off[0]), float(off[1]), float(off[2]), float(wrap_angle(yaw - yaw_of_matrix(R))),
+                float(tcp[2] - z_lo), float(w.gripper_opening()))
+
+    def gripper_clear(self, tcp, tool_yaw: float, opening: float, *, exclude: tuple[str, ...] = ()
+                      ) -> tuple[bool, str]:
+        """The pre-motion check: the open gripper at TCP ``tcp`` with tool yaw ``tool_yaw`` and
+        jaw gap ``opening`` against the world's current object boxes (all but ``exclude``), by
+        the one gripper check with margin ``check_margin``. Returns (clear, what it would hit)."""
+        w = self.world
+        others = [o for o in w.object_ids if o not in exclude and o != w.held_object()]
+        if not others:
+            return True, ""
+        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
+        tops = np.array([w.object_z_range(o)[1] for o in others])
+        if gripper_footprint_clear(tuple(float(v) for v in tcp), float(tool_yaw), float(opening), rects, tops,
+                                   margin=self.config.check_margin):
+            return True, ""
+        near = min(others, key=lambda o: float(np.hypot(*(np.asarray(w.object_pose(o)[0][:2]) - np.asarray(tcp[:2])))))
+        return False, f"touch {near}"
+
+    def place_at(self, position_xyz, *, yaw: float | None = None, release: ReleasePose | None = None
+                 ) -> ExecutionResult:
         """Put the held object down with the centre of its bottom at ``position_xyz`` (a table
         point (x, y, TABLE_TOP_Z) or a point on a surface); ``yaw`` is the object's final
-        heading, modulo pi (footprints are symmetric; None: keep the current tool heading).
-        Success when it rests within 3 cm."""
+        heading, modulo pi (footprints are symmetric; None: a heading that keeps the open
+        fingers clear, else the current one). ``release``: the plan's release pose, executed
+        as is (``yaw`` is then only the plan's record). Success when it rests within 3 cm."""
         p = np.asarray(position_xyz, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise SceneError("position_xyz", f"expected three finite numbers, got {position_xyz!r}")
-        if yaw is None:
+        if yaw is None and release is None:
             yaw = self._clear_release_yaw(p)
-        return self._place(p[:2], float(p[2]), yaw=yaw, check=("point", p))
+        return self._place(p[:2], float(p[2]), yaw=yaw, check=("point", p), release=release)
 
     def _clear_release_yaw(self, p: np.ndarray) -> float | None:
         """A final object yaw at which both the object and the open fingers clear the
@@ -391,27 +575,32 @@ class Executor:
         logger.debug("release of %s at %s: no heading keeps the fingers clear", held, np.round(p, 3).tolist())
         return None
 
-    def place_in(self, receptacle_id: str) -> ExecutionResult:
+    def place_in(self, receptacle_id: str, *, at=None, yaw: float | None = None,
+                 release: ReleasePose | None = None) -> ExecutionResult:
         """Lower the held object into a receptacle (bowl, cup, container, ...) and release it
         above the floor; success when its centre rests inside the receptacle's opening and
-        below the rim. In a rectangular receptacle the object's long axis is turned along
-        the opening's long axis."""
+        below the rim. ``at`` (x, y): where in the opening (default its centre); ``yaw`` the
+        object's final heading (default: in a rectangular receptacle the object's long axis
+        along the opening's long axis); ``release``: the plan's release pose, executed as is."""
         w = self.world
         spec = w.spec(receptacle_id)
         interior = catalog.receptacle_interior(spec)
         if interior is None:
             return self._fail("infeasible", f"{receptacle_id} is not a receptacle", receptacle_id, w.data.time)
-        pos, yaw = w.object_pose(receptacle_id)
+        pos, yaw_r = w.object_pose(receptacle_id)
         z_lo, z_hi = w.object_z_range(receptacle_id)
-        c, s = math.cos(yaw), math.sin(yaw)
+        c, s = math.cos(yaw_r), math.sin(yaw_r)
         cx = pos[0] + c * interior.center[0] - s * interior.center[1]
         cy = pos[1] + s * interior.center[0] + c * interior.center[1]
-        return self._place(np.array([cx, cy]), z_lo + interior.floor, yaw=None,
-                           check=("in", receptacle_id), receptacle=(receptacle_id, interior, z_lo + interior.rim, yaw))
+        xy = np.array([cx, cy]) if at is None else np.asarray(at, dtype=float)[:2]
+        return self._place(xy, z_lo + interior.floor, yaw=yaw, check=("in", receptacle_id),
+                           receptacle=(receptacle_id, interior, z_lo + interior.rim, yaw_r), release=release)
 
-    def place_on(self, support_id: str) -> ExecutionResult:
-        """Put the held object on top of another object (a plate, a container lid, ...) at its
-        centre; success when it rests on the support's footprint."""
+    def place_on(self, support_id: str, *, at=None, yaw: float | None = None,
+                 release: ReleasePose | None = None) -> ExecutionResult:
+        """Put the held object on top of another object (a plate, a container lid, ...) at
+        ``at`` (x, y; default its centre) with final heading ``yaw`` (None: keep); success
+        when it rests on the support's footprint. ``release``: the plan's release pose."""
         w = self.world
         spec = w.spec(support_id)
         pos, _ = w.object_pose(support_id)
@@ -419,7 +608,8 @@ class Executor:
         z_lo, z_top = w.object_z_range(support_id)
         if interior is not None and spec.shape == "plate":
             z_top = z_lo + interior.floor  # onto the plate's flat, inside the rim
-        return self._place(np.asarray(pos[:2]), z_top, yaw=None, check=("on", support_id))
+        xy = np.asarray(pos[:2]) if at is None else np.asarray(at, dtype=float)[:2]
+        return self._place(xy, z_top, yaw=yaw, check=("on", support_id), release=release, support=support_id)
 
     def move_wrist_camera_to(self, look_at_point, distance: float = 0.4, elevation: float = math.radians(60),
                              azimuth: float = math.pi) -> ExecutionResult:
@@ -493,7 +683,8 @@ class Executor:
         return self.world.held_object()
 
     def _place(self, target_xy: np.ndarray, support_z: float, *, yaw: float | None, check: tuple,
-               receptacle: tuple | None = None) -> ExecutionResult:
+               receptacle: tuple | None = None, release: ReleasePose | None = None,
+               support: str | None = None) -> ExecutionResult:
         w, cfg = self.world, self.config
         t0 = w.data.time
         held = w.held_object()
@@ -505,64 +696,153 @@ class Executor:
         tcp, R_tool = w.tcp_pose()
         obj_pos, obj_yaw = w.object_pose(held)
         tool_yaw = yaw_of_matrix(R_tool)
-        if yaw is None and receptacle is not None and receptacle[1].opening[0] != receptacle[1].opening[1]:
-            # a rectangular receptacle: lay the object's long axis along the opening's long axis
-            a_r = receptacle[3] + (0.0 if receptacle[1].opening[0] >= receptacle[1].opening[1] else math.pi / 2)
-            a_o = 0.0 if spec_size_x_long(w.spec(held)) else math.pi / 2
-            # obj_yaw' + a_o = a_r (mod pi), the turn of least magnitude
-            yaw = obj_yaw + wrap_angle(2.0 * (a_r - a_o - obj_yaw)) / 2.0
-        if yaw is None:
-            new_tool_yaw = tool_yaw
-        else:
-            new_tool_yaw = self._wrist_yaw(tool_yaw + wrap_angle(float(yaw) - obj_yaw), target_xy)
-        R_new = top_down_rotation(new_tool_yaw)
-        offset_tool = R_tool.T @ (obj_pos - tcp)
-        z_lo, _ = w.object_z_range(held)
-        below = float(tcp[2] - z_lo)  # TCP height above the object's lowest point
-        obj_off = R_new @ offset_tool
-        p_release = np.array([target_xy[0] - obj_off[0], target_xy[1] - obj_off[1],
-                              support_z + cfg.release_clearance + below])
-        spec = w.spec(held)
         opening = w.gripper_opening()
-        if receptacle is not None:
-            rid, interior, rim_z, r_yaw = receptacle
-            short, long_ = sorted(spec.size[:2])
-            if short > min(interior.opening) - 0.004:
-                return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
-                                  f"{rid} ({min(interior.opening) * 1000:.0f} mm opening)", held, t0)
-            jaw_span = opening + 2 * PAD_THICKNESS + 0.006
-            if jaw_span > min(interior.opening) or 2 * PAD_HALF_WIDTH + 0.006 > min(interior.opening):
-                # fingers cannot go inside: release with the fingertips above the rim
-                p_release[2] = max(p_release[2], rim_z + 0.012 + TCP_TO_TIP)
-            if long_ > max(interior.opening):
-                # too long to lie flat inside: let it down onto the rim / wall
-                p_release[2] = max(p_release[2], rim_z + cfg.release_clearance + below)
-        R = R_new
-        p_above = p_release.copy()
-        p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
-        for p, name in ((p_above, "above the goal"), (p_release, "release")):
+        dest = receptacle[0] if receptacle is not None else support
+        if release is not None:
+            # the plan's release, executed as is
+            R = top_down_rotation(float(release.tool_yaw))
+            p_release = np.asarray(release.tcp, dtype=float)
+            pts = [np.asarray(p, dtype=float) for p in release.path]
+            if pts:
+                k = min(range(len(pts)), key=lambda i: float(np.linalg.norm(pts[i] - p_release)))
+                via = pts[:max(k - 1, 0)]
+                p_above = pts[k - 1] if k >= 1 else p_release + np.array([0, 0, cfg.pre_grasp_height])
+                retreat = pts[k + 1:]
+            else:
+                via, retreat = [], []
+                p_above = p_release.copy()
+                p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
+            open_to = float(release.opening) if release.opening is not None else opening + cfg.release_open
+            if receptacle is not None:
+                short = sorted(w.spec(held).size[:2])[0]
+                if short > min(receptacle[1].opening) - 0.004:
+                    return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
+                                      f"{receptacle[0]} ({min(receptacle[1].opening) * 1000:.0f} mm opening)", held, t0)
+        else:
+            if yaw is None and receptacle is not None and receptacle[1].opening[0] != receptacle[1].opening[1]:
+                # a rectangular receptacle: lay the object's long axis along the opening's long axis
+                a_r = receptacle[3] + (0.0 if receptacle[1].opening[0] >= receptacle[1].opening[1] else math.pi / 2)
+                a_o = 0.0 if spec_size_x_long(w.spec(held)) else math.pi / 2
+                # obj_yaw' + a_o = a_r (mod pi), the turn of least magnitude
+                yaw = obj_yaw + wrap_angle(2.0 * (a_r - a_o - obj_yaw)) / 2.0
+            if yaw is None:
+                new_tool_yaw = tool_yaw
+            else:
+                new_tool_yaw = self._wrist_yaw(tool_yaw + wrap_angle(float(yaw) - obj_yaw), target_xy)
+            R = top_down_rotation(new_tool_yaw)
+            offset_tool = R_tool.T @ (obj_pos - tcp)
+            z_lo, _ = w.object_z_range(held)
+            below = float(tcp[2] - z_lo)  # TCP height above the object's lowest point
+            obj_off = R @ offset_tool
+            p_release = np.array([target_xy[0] - obj_off[0], target_xy[1] - obj_off[1],
+                                  support_z + cfg.release_clearance + below])
+            spec = w.spec(held)
+            open_to = opening + cfg.release_open
+            if receptacle is not None:
+                rid, interior, rim_z, r_yaw = receptacle
+                short, long_ = sorted(spec.size[:2])
+                if short > min(interior.opening) - 0.004:
+                    return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
+                                      f"{rid} ({min(interior.opening) * 1000:.0f} mm opening)", held, t0)
+                jaw_span = open_to + 2 * PAD_THICKNESS + 0.006
+                if jaw_span > min(interior.opening) or 2 * PAD_HALF_WIDTH + 0.006 > min(interior.opening):
+                    # fingers cannot go inside: release with the fingertips above the rim
+                    p_release[2] = max(p_release[2], rim_z + 0.012 + TCP_TO_TIP)
+                if long_ > max(interior.opening):
+                    # too long to lie flat inside: let it down onto the rim / wall
+                    p_release[2] = max(p_release[2], rim_z + cfg.release_clearance + below)
+            via, retreat = [], []
+            p_above = p_release.copy()
+            p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
+        open_to = float(min(2 * FINGER_TRAVEL, max(open_to, opening)))
+        for p, name in [(q, "travel") for q in via] + [(p_above, "above the goal"), (p_release, "release")] + \
+                [(q, "retreat") for q in retreat]:
             if not within_reach(p, R[:, 2]):
                 return self._fail("unreachable", f"{name} pose {np.round(p, 3).tolist()} is out of the arm's reach",
                                   held, t0)
+        if release is not None:
+            ok, why = self.gripper_clear(p_release, float(release.tool_yaw), open_to,
+                                         exclude=(held,) + ((dest,) if dest else ()))
+            if not ok:
+                return self._fail("blocked", f"the opening gripper at the release of {held} would {why}", held, t0)
+        checks: dict[str, float] = {}
         try:
-            self._transfer_to(p_above, R, held=held)
-            self._line(p_release, R, speed=cfg.approach_speed, held=held)
-            if w.held_object() != held:
+            if via or release is not None:
+                for q in via + [p_above]:
+                    self._line(q, R, speed=cfg.linear_speed, held=held)
+            else:
+                self._transfer_to(p_above, R, held=held)
+            before = {o: w.object_pose(o)[0] for o in w.object_ids if o != held}
+            stopped = self._line(p_release, R, speed=cfg.approach_speed, held=held, stop_on_contact=held)
+            if w.held_object() != held and held not in w.between_fingers():
                 raise _Abort("slipped", f"{held} was lost before release")
-            self._gripper(min(2 * FINGER_TRAVEL, opening + 0.025), wait=True)
-            self._wait(cfg.settle_time)
+            self._gripper(open_to, wait=True)
             self._holding = None
-            p_up = p_release + np.array([0, 0, max(0.08, cfg.travel_height - p_release[2])])
-            self._line(p_up, R, speed=cfg.approach_speed, held=None, allow_touch=(held,))
+            checks["released"] = 1.0
+            if self._wait_still(held, cfg.settle_time):
+                checks["settled"] = 1.0
+            p_up = retreat or [p_release + np.array([0, 0, max(0.08, cfg.travel_height - p_release[2])])]
+            first = np.array(p_release, dtype=float) + np.array([0.0, 0.0, 0.02])
+            self._line(first, R, speed=0.5 * cfg.approach_speed, held=None, allow_touch=(held,))
+            moved = self._displaced(before)
+            if moved[1] > cfg.disturb_tolerance:
+                # a pad drags the receptacle or a neighbour: open wide, let it drop back, go on
+                logger.info("retreat from %s drags %s (%.0f mm); opening wide", held, moved[0], moved[1] * 1000)
+                self._gripper(2 * FINGER_TRAVEL, wait=True)
+                self._wait(0.3)
+            for q in p_up:
+                self._line(q, R, speed=cfg.approach_speed, held=None, allow_touch=(held,) + ((dest,) if dest else ()))
             self._wait(0.2)
         except _Abort as e:
-            return self._fail(e.reason, e.detail, held, t0)
+            return self._fail(e.reason, e.detail, held, t0, checks)
+        who, d, lift = self._displaced(before, with_lift=True)
+        checks["displaced"] = round(d, 4)
         if w.held_object() == held:
-            return self._fail("misplaced", f"{held} stuck to the gripper after release", held, t0)
+            return self._fail("misplaced", f"{held} stuck to the gripper after release", held, t0, checks)
+        if d > cfg.disturb_tolerance:
+            what = f"lifted {lift * 1000:.0f} mm" if lift > cfg.disturb_tolerance else f"moved {d * 1000:.0f} mm"
+            return self._fail("disturbed", f"releasing {held} disturbed {who}: {what} during the release and "
+                              f"retreat", held, t0, checks)
         ok, detail = self._check_placement(held, check)
+        if stopped:
+            detail += " (descent stopped on contact)"
         if not ok:
-            return self._fail("misplaced", detail, held, t0)
-        return ExecutionResult(True, None, detail, held, w.data.time - t0)
+            return self._fail("misplaced", detail, held, t0, checks)
+        return ExecutionResult(True, None, detail, held, w.data.time - t0, checks=tuple(checks.items()))
+
+    def _displaced(self, before: dict, *, with_lift: bool = False):
+        """(object, distance) of the largest move since ``before`` (object -> position), and
+        with ``with_lift`` also how far that object rose."""
+        w = self.world
+        best, d, lift = None, 0.0, 0.0
+        for o, p0 in before.items():
+            if o not in w.object_ids:
+                continue
+            p = w.object_pose(o)[0]
+            dd = float(np.linalg.norm(p - p0))
+            if dd > d:
+                best, d, lift = o, dd, float(p[2] - p0[2])
+        return (best, d, lift) if with_lift else (best, d)
+
+    def _wait_still(self, oid: str, timeout: float) -> bool:
+        """Step until ``oid`` is still (speed < ``still_speed`` and spin < 0.2 rad/s for 0.05 s)
+        or ``timeout`` passes; True when it came to rest."""
+        w = self.world
+        t_end = w.data.time + timeout
+        still, need = 0, max(1, int(round(0.05 / (self._nstep * w.timestep))))
+        m, d = w.model, w.data
+        body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, w.spec(oid).body_name)
+        v6 = np.zeros(6)
+        while w.data.time < t_end:
+            self._step(self._nstep)
+            mujoco.mj_objectVelocity(m, d, mujoco.mjtObj.mjOBJ_BODY, body, v6, 0)
+            if float(np.linalg.norm(v6[3:])) < self.config.still_speed and float(np.linalg.norm(v6[:3])) < 0.2:
+                still += 1
+                if still >= need:
+                    return True
+            else:
+                still = 0
+        return False
 
     def _check_placement(self, oid: str, check: tuple) -> tuple[bool, str]:
         w = self.world
@@ -578,6 +858,7 @@ class Executor:
         local = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
         if kind == "in":
             interior = catalog.receptacle_interior(rspec)
+            assert interior is not None  # checked by place_in
             lx = local[0] - interior.center[0]
             ly = local[1] - interior.center[1]
             inside = abs(lx) <= interior.opening[0] / 2 and abs(ly) <= interior.opening[1] / 2
@@ -611,8 +892,10 @@ class Executor:
             self._line(p_goal, R_goal, speed=cfg.linear_speed, held=held, site=site)
 
     def _line(self, p_goal, R_goal, *, speed: float, held: str | None, site: str = TCP_SITE,
-              allow_touch=(), pad_touch=()) -> None:
-        """Plan and execute one straight Cartesian segment of ``site`` (see module doc)."""
+              allow_touch=(), pad_touch=(), stop_on_contact: str | None = None) -> bool:
+        """Plan and execute one straight Cartesian segment of ``site`` (see module doc).
+        ``stop_on_contact``: stop early when that (held) object touches anything but the robot
+        that it did not touch at the start; returns True when it stopped early."""
         cfg = self.config
         p0, R0 = self.world.site_pose(site)
         p_goal = np.asarray(p_goal, dtype=float)
@@ -630,8 +913,10 @@ class Executor:
         else:
             raise _Abort("ik-failed", f"segment to {np.round(p_goal, 3).tolist()} needs joint speed "
                          f"{peak:.2f} rad/s (limit {cfg.joint_speed:.2f}): near a singularity")
-        self._run(qs, ts, held=held, allow_touch=allow_touch, pad_touch=pad_touch)
-        self._settle_arm(qs[-1])
+        stopped = self._run(qs, ts, held=held, allow_touch=allow_touch, pad_touch=pad_touch,
+                            stop_on_contact=stop_on_contact)
+        self._settle_arm(self.world.arm_qpos if stopped else qs[-1])
+        return stopped
 
     def _plan(self, p0, R0, p1, R1, q_start, T: float, site: str) -> tuple[np.ndarray, np.ndarray]:
         cfg = self.config
@@ -658,11 +943,14 @@ class Executor:
             qs.append(q)
         return np.array(qs), ts
 
-    def _run(self, qs: np.ndarray, ts: np.ndarray, *, held: str | None, allow_touch=(), pad_touch=()) -> None:
+    def _run(self, qs: np.ndarray, ts: np.ndarray, *, held: str | None, allow_touch=(), pad_touch=(),
+             stop_on_contact: str | None = None) -> bool:
         """Stream a timed joint path to the servos, checking collisions and the held object.
         Any robot geom may touch ``allow_touch`` objects and the held one; only the pads
-        may touch ``pad_touch`` objects."""
+        may touch ``pad_touch`` objects. With ``stop_on_contact`` the path stops (arm held
+        where it is; returns True) once that object touches something new besides the robot."""
         w, cfg = self.world, self.config
+        touching0 = set(w.objects_touching(stop_on_contact)) - {"robot"} if stop_on_contact else set()
         dt = self._nstep * w.timestep
         n = max(1, int(math.ceil(ts[-1] / dt)))
         # objects already touching the robot when the segment starts may be moved away from
@@ -677,8 +965,12 @@ class Executor:
             if hits:
                 w.set_arm_ctrl(w.arm_qpos)
                 raise _Abort("collision", f"{hits[0][0]} hit {hits[0][1]}")
+            if stop_on_contact and set(w.objects_touching(stop_on_contact)) - {"robot"} - touching0:
+                w.set_arm_ctrl(w.arm_qpos)
+                return True
             if held is not None and k % 5 == 0 and w.held_object() != held:
                 raise _Abort("slipped", f"{held} slipped out of the gripper while moving")
+        return False
 
     def _settle_arm(self, q_goal, *, tol: float = 2e-3, timeout: float = 0.5) -> None:
         w = self.world
@@ -729,6 +1021,8 @@ class Executor:
                 self.frames_emitted += 1
                 self.on_frame(self.world.model, self.world.data)
 
-    def _fail(self, reason: str, detail: str, object_id: str | None, t0: float) -> ExecutionResult:
+    def _fail(self, reason: str, detail: str, object_id: str | None, t0: float,
+              checks: dict[str, float] | None = None) -> ExecutionResult:
         logger.info("execution failed (%s): %s", reason, detail)
-        return ExecutionResult(False, reason, detail, object_id, self.world.data.time - t0)
+        return ExecutionResult(False, reason, detail, object_id, self.world.data.time - t0,
+                               checks=tuple((checks or {}).items()))
