@@ -117,6 +117,10 @@ def test_default_runs_leave_heldout_out_and_say_so(tmp_path):
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "heldout", "outcome"} for m in js["misses"])
     assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
+    assert pres.splits == ("heldout",) and "---- heldout" in parse_bench.format_corpus_report(pres)
+    assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
