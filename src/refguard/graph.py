@@ -22,10 +22,14 @@ from functools import cached_property
 
 import numpy as np
 
+from .geometry import footprint_gaps, inside_depth, overlap_fraction_sampled, to_local
 from .scene import Scene
 
-_GRID = np.linspace(-0.4, 0.4, 5)  # footprint sample grid (fractions of the full extents)
-_GRID_X, _GRID_Y = (m.ravel() for m in np.meshgrid(_GRID, _GRID, indexing="ij"))
+#: Up to this many objects the gaps are computed once for all pairs and indexed (one N x N
+#: pass costs less than repeated block passes at tabletop sizes); above it each requested
+#: block is computed on its own, so a query whose phrases match few of many objects does
+#: pairwise work on those only: time and memory linear in N, not quadratic.
+DENSE_MAX = 256
 
 
 class SceneGraph:
@@ -63,7 +67,8 @@ class SceneGraph:
     # sizes (N <= ~100) one N x N pass costs less than repeated block passes.
 
     def gap_xy_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Horizontal surface gap (|a|, |b|) between oriented footprints.
+        """Horizontal surface gap (|a|, |b|) between oriented footprints
+        (:func:`refguard.geometry.footprint_gaps`):
 
         gap = max(0, max_u |d . u| - r_a(u) - r_b(u)) over the four edge normals u of the
         two boxes and the centre line, with r(u) = hx |u . x_box| + hy |u . y_box| the
@@ -71,29 +76,8 @@ class SceneGraph:
         """
         a = np.asarray(a, dtype=int)
         b = np.asarray(b, dtype=int)
-        dx = self.centre[b, 0][None, :] - self.centre[a, 0][:, None]
-        dy = self.centre[b, 1][None, :] - self.centre[a, 1][:, None]
-        axa, aya = self.ax[a][:, None, :], self.ay[a][:, None, :]
-        axb, ayb = self.ax[b][None, :, :], self.ay[b][None, :, :]
-        hxa, hya = self.half[a, 0][:, None], self.half[a, 1][:, None]
-        hxb, hyb = self.half[b, 0][None, :], self.half[b, 1][None, :]
-        dyaw = self.yaw[a][:, None] - self.yaw[b][None, :]
-        c, s = np.abs(np.cos(dyaw)), np.abs(np.sin(dyaw))
-        da_x = np.abs(dx * axa[..., 0] + dy * axa[..., 1])
-        da_y = np.abs(dx * aya[..., 0] + dy * aya[..., 1])
-        db_x = np.abs(dx * axb[..., 0] + dy * axb[..., 1])
-        db_y = np.abs(dx * ayb[..., 0] + dy * ayb[..., 1])
-        best = da_x - hxa - (hxb * c + hyb * s)
-        np.maximum(best, da_y - hya - (hxb * s + hyb * c), out=best)
-        np.maximum(best, db_x - hxb - (hxa * c + hya * s), out=best)
-        np.maximum(best, db_y - hyb - (hxa * s + hya * c), out=best)
-        dist = np.sqrt(dx * dx + dy * dy)
-        inv = 1.0 / np.maximum(dist, 1e-9)
-        # centre line: |u . x_a| = da_x / dist etc.
-        r_a = (hxa * da_x + hya * da_y) * inv
-        r_b = (hxb * db_x + hyb * db_y) * inv
-        np.maximum(best, dist - r_a - r_b, out=best)
-        g = np.maximum(best, 0.0)
+        g = footprint_gaps(self.centre[a, :2], self.half[a, :2], self.yaw[a],
+                           self.centre[b, :2], self.half[b, :2], self.yaw[b])
         g[a[:, None] == b[None, :]] = 0.0
         return g
 
@@ -103,47 +87,53 @@ class SceneGraph:
         y = self.bottom[b][None, :] - self.top[a][:, None]
         return np.maximum(0.0, np.maximum(x, y))
 
+    def _dense(self, name: str) -> bool:
+        """Index the cached N x N matrix ``name`` (small scenes, or already computed)?"""
+        return self.n <= DENSE_MAX or name in self.__dict__
+
     def gap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """3D surface gap sqrt(gap_xy^2 + vgap^2) (|a|, |b|), from the cached N x N matrix."""
-        return self.gap[np.ix_(a, b)]
+        """3D surface gap sqrt(gap_xy^2 + vgap^2) (|a|, |b|): from the cached N x N matrix
+        up to :data:`DENSE_MAX` objects, else computed for the block alone."""
+        if self._dense("gap"):
+            return self.gap[np.ix_(a, b)]
+        a, b = np.asarray(a, dtype=int), np.asarray(b, dtype=int)
+        return np.sqrt(self.gap_xy_block(a, b) ** 2 + self.vgap_block(a, b) ** 2)
 
     def gap_xy_of(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Horizontal gap (|a|, |b|) from the cached N x N matrix."""
-        return self.gap_xy[np.ix_(a, b)]
+        """Horizontal gap (|a|, |b|) (cached N x N matrix up to :data:`DENSE_MAX` objects)."""
+        if self._dense("gap_xy"):
+            return self.gap_xy[np.ix_(a, b)]
+        return self.gap_xy_block(np.asarray(a, dtype=int), np.asarray(b, dtype=int))
 
     def vgap_of(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Vertical gap (|a|, |b|) from the cached N x N matrix."""
-        return self.vgap[np.ix_(a, b)]
+        """Vertical gap (|a|, |b|) (cached N x N matrix up to :data:`DENSE_MAX` objects)."""
+        if self._dense("vgap"):
+            return self.vgap[np.ix_(a, b)]
+        return self.vgap_block(np.asarray(a, dtype=int), np.asarray(b, dtype=int))
 
     def height_diff_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """bottom_a - top_b (|a|, |b|)."""
         return self.bottom[a][:, None] - self.top[b][None, :]
 
     def _local_block(self, pts: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Points (..., 2) expressed in each box b's frame: two arrays (..., |b|)."""
-        rel = pts[..., None, :] - self.centre[b, :2]
-        lx = rel[..., 0] * self.ax[b, 0] + rel[..., 1] * self.ax[b, 1]
-        ly = rel[..., 0] * self.ay[b, 0] + rel[..., 1] * self.ay[b, 1]
-        return lx, ly
+        """Points (..., 2) expressed in each box b's frame: two arrays (..., |b|)
+        (:func:`refguard.geometry.to_local`)."""
+        return to_local(pts, self.centre[b, :2], self.yaw[b])
 
     def overlap_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Fraction of a's footprint over b's footprint (25-point sample of a), (|a|, |b|)."""
+        """Fraction of a's footprint over b's footprint (25-point sample of a), (|a|, |b|)
+        (:func:`refguard.geometry.overlap_fraction_sampled`)."""
         a = np.asarray(a, dtype=int)
         b = np.asarray(b, dtype=int)
-        gx, gy = _GRID_X, _GRID_Y
-        sx = self.size[a, 0:1] * gx[None, :]
-        sy = self.size[a, 1:2] * gy[None, :]
-        pts = self.centre[a, None, :2] + sx[..., None] * self.ax[a, None, :] + sy[..., None] * self.ay[a, None, :]
-        lx, ly = self._local_block(pts, b)  # (|a|, K, |b|)
-        inside = (np.abs(lx) <= self.half[b, 0]) & (np.abs(ly) <= self.half[b, 1])
-        frac = inside.mean(axis=1)
+        frac = overlap_fraction_sampled(self.centre[a, :2], self.size[a, :2], self.yaw[a],
+                                        self.centre[b, :2], self.half[b, :2], self.yaw[b])
         frac[a[:, None] == b[None, :]] = 0.0
         return frac
 
     def inside_block(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """Signed distance (m) from a's centre to b's footprint boundary, > 0 inside."""
-        lx, ly = self._local_block(self.centre[a, :2], b)  # (|a|, |b|)
-        return np.minimum(self.half[b, 0] - np.abs(lx), self.half[b, 1] - np.abs(ly))
+        """Signed distance (m) from a's centre to b's footprint boundary, > 0 inside
+        (:func:`refguard.geometry.inside_depth`)."""
+        return inside_depth(self.centre[a, :2], self.centre[b, :2], self.half[b, :2], self.yaw[b])
 
     # full (N, N) matrices, for inspection and for the runtime
     @cached_property
