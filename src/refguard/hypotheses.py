@@ -503,6 +503,23 @@ def _anchor_free_term(g: SceneGraph, relation: str, rank: int, cand: np.ndarray,
     return np.log(np.clip(p, rel.P_FLOOR, 1.0))
 
 
+def holding_detail(held: ObjectNode, query: PrimitiveQuery, *, matcher: Matcher | None = None,
+                   config: EvidenceConfig = EvidenceConfig()) -> str:
+    """Why ``query`` cannot run while ``held`` is in the gripper (the ``infeasible`` detail):
+    a pick needs an empty gripper, and so does a place of another object. When the held
+    object itself fits the pick's phrase, the detail says so: it is one of the candidates
+    ("pick the red pepper" while holding a red pepper is not a pick of the other one)."""
+    what = query.target.describe() if query.target.ref is None else "object"
+    fits = query.target.is_held_ref or (query.target.ref is None and np.isfinite(
+        object_evidence([held], query.target, matcher=matcher, config=config)[0]))
+    if query.action == "pick" and fits:
+        return (f"the gripper already holds {held.id}, a {what} itself: place it before picking "
+                f"{'it' if query.target.is_held_ref else 'another ' + what}")
+    if query.action == "pick":
+        return f"the gripper already holds {held.id} ({held.category}): place it before picking the {what}"
+    return f"the gripper holds {held.id} ({held.category}), not the {what}: place it before moving the {what}"
+
+
 def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = None,
                 config: TableConfig = TableConfig(), matcher: Matcher | None = None,
                 fixed_anchors: dict[int, int] | None = None,
@@ -561,10 +578,16 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         frames, log_prior = [fixed_frame], np.zeros(1)
     F = len(frames)
 
-    # ---- who may fill a phrase
+    # ---- one gripper holds one object (issue 12): a pick, or a place of an object that is
+    # not the held one (it needs a pick first), is impossible while something is held
+    if held_idx is not None and (not is_place or not (query.target.is_held_ref or np.isfinite(
+            object_evidence([objs[held_idx]], query.target, matcher=matcher, config=ev)[0]))):
+        return empty("infeasible", holding_detail(objs[held_idx], query, matcher=matcher, config=ev), frames)
+
+    # ---- who may fill a phrase (the held object stays a candidate of every anchor phrase:
+    # "next to the red pepper" while holding one still sees both; the distinct-objects mask
+    # keeps it out of the rows where it is the target)
     not_held = np.ones(g.n, dtype=bool)
-    if held_idx is not None:
-        not_held[held_idx] = False
     if synthetic:
         not_held[table_idx] = False  # the synthetic table fills region phrases only
     ex_idx = [g.index[x] for x in (excluded or ()) if x in g.index]
@@ -637,6 +660,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             cand = np.array([c for c in cand if g.ids[c] in restrict_a[k]], dtype=int)
         if len(cand) == 0:
             return empty("missing-anchor", f"no {a.phrase.describe()} in the scene", frames, variables)
+        if held_target and cand.tolist() == [held_idx]:
+            return empty("missing-anchor", f"the only {a.phrase.describe()} is {g.ids[held_idx]}, the object "
+                                           "being placed", frames, variables)
         if fixed_anchors and k in fixed_anchors:
             cand = np.array([fixed_anchors[k]])
         confirmed = k in restrict_a or (query.action == "place" and k == 0 and query.restrict_referents is not None)

@@ -398,16 +398,21 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
         return empty("frame-unavailable")
     frames = [f for f, _ in prior]
 
-    # ---- candidates and unaries: list of (object index, E_obj)
-    eligible = [k != held_idx for k in range(len(objs))]  # the held object fills no phrase
+    # ---- one gripper: a pick, or a place of another object, while holding is infeasible
+    tgt = query.target
+    held_matches = (held_idx is not None and not tgt.is_held_ref
+                    and math.isfinite(object_evidence([objs[held_idx]], tgt, matcher=matcher, config=ev)[0]))
+    if held_idx is not None and (query.action == "pick" or not (tgt.is_held_ref or held_matches)):
+        return empty("infeasible", frames)
+
+    # ---- candidates and unaries: list of (object index, E_obj); the held object stays a
+    # candidate of the anchor phrases (rows where it is also the target are invalid)
+    eligible = [True] * len(objs)
 
     def evidence(phrase, only_eligible: bool = True) -> list[float]:
         mask = eligible if only_eligible else None
         return [float(x) for x in object_evidence(objs, phrase, matcher=matcher, config=ev, eligible=mask)]
 
-    tgt = query.target
-    held_matches = (held_idx is not None and not tgt.is_held_ref
-                    and math.isfinite(object_evidence([objs[held_idx]], tgt, matcher=matcher, config=ev)[0]))
     target: list[tuple[int, float]]
     if tgt.is_held_ref or (query.action == "place" and held_matches):
         if held_idx is None:
@@ -429,12 +434,12 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     restrict_a = dict(query.restrict_anchors)
     for k, a in enumerate(query.anchors):
         e = evidence(a.phrase)
-        cand = [(j, e[j]) for j in range(len(objs)) if j != held_idx and math.isfinite(e[j])]
+        cand = [(j, e[j]) for j in range(len(objs)) if math.isfinite(e[j])]
         if query.action == "place" and k == 0 and query.restrict_referents is not None:
             cand = [(j, s) for j, s in cand if ids[j] in query.restrict_referents]
         if k in restrict_a:
             cand = [(j, s) for j, s in cand if ids[j] in restrict_a[k]]
-        if not cand:
+        if not cand or (target == [(held_idx, 0.0)] and [j for j, _ in cand] == [held_idx]):
             return empty("missing-anchor", frames)
         variables.append(cand)
     n_rows = len(frames) * math.prod(len(v) for v in variables)
