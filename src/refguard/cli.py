@@ -6,7 +6,11 @@ are imported only when their subcommand runs, so ``refguard parse`` and ``refgua
 start fast and need only the core install.
 
 User mistakes (bad files, bad options, malformed scenes) print ``error: <field>: <reason>``
-and exit with status 2; they never print a traceback.
+and exit with status 2; they never print a traceback. An unexpected exception (a bug) prints
+one line, ``error: internal error: <type>: <message> (run with --debug for the traceback)``,
+and exits with status 3; ``--debug`` (anywhere on the command line) shows the traceback.
+Terminal output escapes control characters and survives any Unicode
+(:func:`refguard.terminal.terminal_text`).
 """
 
 from __future__ import annotations
@@ -20,7 +24,7 @@ from typing import Any, Callable, Iterable, TextIO
 
 from .errors import RefguardError
 
-EXIT_OK, EXIT_FAIL, EXIT_USAGE = 0, 1, 2
+EXIT_OK, EXIT_FAIL, EXIT_USAGE, EXIT_INTERNAL = 0, 1, 2, 3
 
 
 class CliError(RefguardError):
@@ -28,7 +32,8 @@ class CliError(RefguardError):
 
 
 def _fail(msg: str) -> int:
-    print(f"error: {msg}", file=sys.stderr)
+    from .terminal import terminal_text
+    print(f"error: {terminal_text(msg)}", file=sys.stderr)
     return EXIT_USAGE
 
 
@@ -63,8 +68,13 @@ def _ground_one(scene, instruction: str, cfg, parser: str):
 
 def _print_result_table(result, scene) -> None:
     from rich.console import Console
-    from rich.markup import escape
+    from rich.markup import escape as _markup
     from rich.table import Table
+    from .terminal import terminal_text
+
+    def escape(text: object) -> str:  # rich markup escaped, control characters made visible
+        return _markup(terminal_text(text))
+
     con = Console()
     con.print(f"[bold]instruction:[/bold] {escape(result.instruction)}")
     if result.error:
@@ -76,9 +86,10 @@ def _print_result_table(result, scene) -> None:
         for col in ("target", "anchors", "frame", "score", "weight"):
             t.add_column(col, justify="right" if col in ("score", "weight") else "left")
         for h in c.hypotheses[:10]:
-            t.add_row(h.target, ", ".join(h.anchors) or "-", h.frame, f"{h.score:.2f}", f"{h.weight:.3f}")
+            t.add_row(escape(h.target), escape(", ".join(h.anchors) or "-"), escape(h.frame), f"{h.score:.2f}",
+                      f"{h.weight:.3f}")
         con.print(t)
-        belief = "  ".join(f"{oid} {w:.2f}" for oid, w in c.belief[:6])
+        belief = "  ".join(f"{escape(oid)} {w:.2f}" for oid, w in c.belief[:6])
         con.print(f"belief: {belief or '(empty)'}")
         con.print(f"p1={c.p1:.2f}  p2={c.p2:.2f}  H={c.entropy:.2f}  kappa={c.kappa:.2f}")
         spans = c.query.unparsed if c.query is not None else ()
@@ -86,11 +97,11 @@ def _print_result_table(result, scene) -> None:
             words = ", ".join(f"'{escape(s.text)}' ({s.start}-{s.end})" for s in spans)
             con.print(f"[magenta]unparsed:[/magenta] {words}")
         if c.plural:
-            con.print(f"plural: {', '.join(c.plural)} (one pick/place per member, in this order)")
+            con.print(f"plural: {escape(', '.join(c.plural))} (one pick/place per member, in this order)")
         col = colours.get(c.decision, "white")
         line = f"[bold {col}]{c.decision.upper()}[/bold {col}] ({c.reason})"
         if c.executed:
-            line += f" target={c.target} referent={c.referent}"
+            line += f" target={escape(c.target)} referent={escape(c.referent)}"
         elif c.detail:
             line += f": {escape(c.detail)}"
         con.print(line)
@@ -256,6 +267,8 @@ def _optional(module: str, adder: str, sub) -> None:
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="refguard", description=__doc__.split("\n\n")[0])
     p.add_argument("-v", "--verbose", action="store_true", help="log at INFO level")
+    p.add_argument("--debug", action="store_true",
+                   help="show the traceback of an unexpected error (may also follow the subcommand)")
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
     _optional("refguard.language.cli", "add_parse_command", sub)
     add_ground(sub)
@@ -267,9 +280,33 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _take_debug(argv: list[str]) -> tuple[list[str], bool]:
+    """(argv without ``--debug``, whether it was given): the flag may stand anywhere
+    before a ``--`` separator, so ``refguard ground ... --debug`` works too."""
+    stop = argv.index("--") if "--" in argv else len(argv)
+    if "--debug" not in argv[:stop]:
+        return argv, False
+    return [a for k, a in enumerate(argv) if not (a == "--debug" and k < stop)], True
+
+
+def _survive_any_text() -> None:
+    """Text the terminal's encoding cannot carry (a lone surrogate, any character on an
+    ASCII terminal) is written as a backslash escape instead of raising."""
+    for stream in (sys.stdout, sys.stderr):
+        reconfigure = getattr(stream, "reconfigure", None)
+        if reconfigure is not None:
+            try:
+                reconfigure(errors="backslashreplace")
+            except (ValueError, OSError):  # a stream that cannot change (closed, detached)
+                pass
+
+
 def main(argv: list[str] | None = None) -> int:
+    argv, debug = _take_debug(list(sys.argv[1:] if argv is None else argv))
+    _survive_any_text()
     parser = build_parser()
     args = parser.parse_args(argv)
+    args.debug = debug
     logging.basicConfig(level=logging.INFO if getattr(args, "verbose", False) else logging.WARNING,
                         format="%(levelname)s %(name)s: %(message)s")
     if not getattr(args, "func", None):
@@ -283,6 +320,11 @@ def main(argv: list[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return EXIT_OK
+    except Exception as e:  # noqa: BLE001 -- a bug: one line, the traceback only with --debug
+        if debug:
+            traceback.print_exc()
+        print(f"error: {internal_error_text(e)}", file=sys.stderr)
+        return EXIT_INTERNAL
 
 
 if __name__ == "__main__":

@@ -114,3 +114,21 @@ def loads(text: str) -> Any:
         raise JSONLimitError(f"nested more than {MAX_JSON_DEPTH} levels deep (MAX_JSON_DEPTH)") from None
     except ValueError as e:
         raise JSONLimitError(f"not a usable JSON document: {e}") from None
+
+
+#: Largest seed a command-line ``--seed`` takes (numpy's seed range, 32 bits).
+MAX_SEED = 2**32 - 1
+
+
+def seed_option(text: str) -> int:
+    """argparse ``type`` of a ``--seed`` option: a whole number from 0 to :data:`MAX_SEED`;
+    anything else is a usage error naming the option (exit 2), never a traceback."""
+    import argparse
+
+    try:
+        v = int(text, 10)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number from 0 to {MAX_SEED}, got {text!r}") from None
+    if not 0 <= v <= MAX_SEED:
+        raise argparse.ArgumentTypeError(f"must be from 0 to {MAX_SEED}, got {v}")
+    return v

@@ -58,8 +58,12 @@ class PolicyConfig:
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 <= v <= 1.0:
                 raise ConfigError(f, f"must be a number in [0, 1], got {v!r}")
         v = self.clarify_entropy
-        if not isinstance(v, (int, float)) or isinstance(v, bool) or v < 0:
-            raise ConfigError("clarify_entropy", f"must be a number >= 0, got {v!r}")
+        if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0 <= v < float("inf"):
+            raise ConfigError("clarify_entropy", f"must be a finite number >= 0, got {v!r}")
+        if not isinstance(self.split_to_clarify, bool):
+            raise ConfigError("split_to_clarify", f"must be true or false, got {self.split_to_clarify!r}")
+        if not isinstance(self.name, str) or not self.name.strip():
+            raise ConfigError("name", f"must be a non-empty string, got {self.name!r}")
 
     @staticmethod
     def paper() -> "PolicyConfig":

@@ -25,6 +25,7 @@ import sys
 from typing import Any, Sequence, TextIO
 
 from ..errors import RefguardError
+from ..terminal import terminal_text
 from .query import ObjectPhrase, Program
 
 EXIT_OK, EXIT_UNPARSED, EXIT_USAGE = 0, 1, 2
@@ -160,7 +161,7 @@ def _batch(path: str, parser: str, as_json: bool, out: TextIO) -> int:
             else:
                 prog = Program(str(result.get("instruction")), (), result.get("error")) if result.get("error") and \
                     not result.get("primitives") else Program.from_json(result)
-                out.write(format_program(prog) + "\n")
+                out.write(terminal_text(format_program(prog), keep_newlines=True) + "\n")
             out.flush()
     except RefguardError as e:  # the file itself cannot be read
         print(f"error: {e}", file=sys.stderr)
@@ -184,7 +185,8 @@ def cmd_parse(args: argparse.Namespace, *, out: TextIO | None = None) -> int:
     except RefguardError as e:
         print(f"error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    out.write((json.dumps(program.to_json()) if args.json else format_program(program)) + "\n")
+    out.write((json.dumps(program.to_json()) if args.json
+               else terminal_text(format_program(program), keep_newlines=True)) + "\n")
     return EXIT_OK if program.ok else EXIT_UNPARSED
 
 

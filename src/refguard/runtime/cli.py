@@ -23,6 +23,7 @@ import logging
 import sys
 
 from ..errors import ConfigError
+from ..limits import seed_option
 
 log = logging.getLogger(__name__)
 
@@ -73,6 +74,10 @@ def cmd_run(args) -> int:
 
     if args.instruction is None or not args.instruction.strip():
         raise ConfigError("--instruction", "is required")
+    try:  # before the world is built (issue 12: an output folder that cannot exist is named)
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise ConfigError("--out", f"cannot create the folder {args.out}: {e.strerror or e}") from None
     m = method_named(args.method)
     if m.oracle:
         raise ConfigError("--method", "the oracle needs the episode's intended objects; use it from the evaluation")
@@ -120,7 +125,8 @@ def add_run_command(sub) -> None:
     p = sub.add_parser("run", help="run one episode in the simulator (record + renders)",
                        description=__doc__.split("\n\n")[0])
     p.add_argument("--instruction", "-i", help="the instruction, e.g. 'Pick the red pepper near the cup.'")
-    p.add_argument("--seed", type=int, default=0, help="seed of the tabletop layout and of perception (default 0)")
+    p.add_argument("--seed", type=seed_option, default=0,
+                   help="seed of the tabletop layout and of perception, 0 to 2**32-1 (default 0)")
     p.add_argument("--interactive", action="store_true", help="ask clarification questions in the terminal")
     p.add_argument("--out", default="runs", help="output folder for the record and renders (default runs/)")
     from .methods import METHODS
