@@ -387,19 +387,8 @@ def test_gold_template_programs_lose_nothing_and_every_mutation_is_caught():
 
 #: Instructions the offline parser loses a word on (measured at the commit that wrote this
 #: list), by corpus and id. Strict: an id that starts passing must be removed, a new one
-#: fails the test. Each is a real loss of the parser (or of the corpus item, for
-#: dev-cue-scope-005, whose expected program drops "left"/"right" too), not of the checker.
-KNOWN_LOST: dict[str, frozenset[str]] = {
-    'corpus/dev.jsonl': frozenset({
-        'dev-cue-scope-005',
-    }),
-    'corpus/test.jsonl': frozenset({
-        'test-coordination-008', 'test-ellipsis-003', 'test-exclusion-002', 'test-frame-conflict-004',
-        'test-frame-conflict-006', 'test-multiword-012', 'test-negation-007', 'test-ordinal-012',
-        'test-plain-014', 'test-plural-008', 'test-pronoun-008', 'test-region-011', 'test-relation-002',
-        'test-superlative-015', 'test-superlative-016', 'test-verb-008',
-    }),
-}
+#: fails the test. Empty since session 3 (dev, old test and parse_eval lose no word).
+KNOWN_LOST: dict[str, frozenset[str]] = {}
 
 
 @pytest.mark.parametrize("name", sorted(_corpora()))

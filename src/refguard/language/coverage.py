@@ -161,6 +161,7 @@ _add("than", "rel:larger_than", "rel:smaller_than", "rel:taller_than", "rel:shor
 # ranks
 _add("first 1st", "af:first", "anyaf", "rel:closest_to", "rel:farthest_from")
 _add("last final", "af:last", "anyaf")
+_add("penultimate antepenultimate", "af:last", "anyaf", "rank:2", "rank:3")
 for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th", 6: "sixth 6th",
                 7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
     _add(_ws, f"rank:{_k}")
@@ -319,6 +320,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue
         if w == "all" and re.search(r"\bof\s+(?:them|these|those|the\s+\w+)\s+$", masked[max(0, s - 24):s]):
             continue  # "the biggest of them all": the set a superlative ranks, not a count
+        if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
+            continue  # "the last but one": an ordinal
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):
             continue  # "but not the one on the plate": one negation
         if w in ("you", "u", "robot") and re.match(
@@ -676,13 +679,27 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
     used: Counter = Counter()
     words = content_words(instruction)
     lost, classes = [], []
+    prev_color: tuple[str | None, int] = (None, -1)  # the attribute word just before, and its end
     for w, s, e in words:
         if any(sp.start <= s and e <= sp.end for sp in spans):
             continue
         keys, cls = word_keys(w, lex)
+        color = next((f"{kind}:{table[w]}" for kind, table in (("color", lex.color_words), ("size", lex.size_words),
+                                                                ("material", lex.material_words)) if w in table), None)
+        if color is not None and color == prev_color[0] and not instruction[prev_color[1]:s].strip(" -"):
+            continue  # "navy blue", "stainless steel": one attribute said in two words
+        prev_color = (color, e)
+        nxt = re.match(r"[\s-]+([a-z]+)", instruction[e:].lower())
+        if nxt is not None:  # "royal blue", "stainless steel": a two-word attribute word
+            pair = w + " " + nxt.group(1)
+            for kind, table in (("color", lex.color_words), ("size", lex.size_words),
+                                ("material", lex.material_words)):
+                if pair in table and w not in table:
+                    keys, cls = [f"{kind}:{table[pair]}"], kind
+                    prev_color = (f"{kind}:{table[pair]}", e + nxt.end())
         if w in _COUNTED_SIDES:
             keys = keys + ["anyside"]
-            if w in _OPPOSITE and re.search(r"\blast\b[\w\s-]{0,24}$", instruction[:s].lower()):
+            if w in _OPPOSITE and re.search(r"\b(?:last|penultimate)\b[\w\s-]{0,24}$", instruction[:s].lower()):
                 keys = keys + [_OPPOSITE[w]]  # "the second-to-last cup from the left" = 2nd from the right
         if w == "me":
             before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
@@ -701,8 +718,9 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
                     tkeys, tcls = word_keys(t, lex)
                     hits += [k for k in tkeys if supply.get(k, 0) > 0]
                     cls = tcls if hits else cls
-        restated = w in _COUNTED_SIDES and re.search(r"\b(?:my|your|ur|our|robot's|robots|camera's|user's)\s+$",
-                                                     instruction[max(0, s - 10):s].lower())
+        restated = w in _COUNTED_SIDES and re.search(
+            r"\b(?:my|your|ur|our|robot's|robots|camera's|user's)\s+(?:(?:left|right|front|back)\s+and\s+)?$",
+            instruction[max(0, s - 24):s].lower())  # "using your left and right": the cue's own words
         if hits and _counted(cls, w) and not restated:  # "the leftmost cup on my left" states one side
             counted = [k for k in hits if not k.startswith("w:") or cls == "color"]
             free = [k for k in counted if used[k] < supply[k]]

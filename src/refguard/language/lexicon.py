@@ -544,7 +544,10 @@ UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
               "section", "slot", "tier", "level", "bin", "cubby")
 #: Names whose first word is also a colour word: one noun, not a colour + noun.
-NAME_COMPOUNDS = ("cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull")
+NAME_COMPOUNDS = ("cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull",
+                  "ice cream", "sour cream", "whipped cream", "cream soda", "hand cream", "shaving cream",
+                  "red wine", "white wine", "brown rice", "white rice", "black tea", "blue cheese",
+                  "white chocolate", "green beans", "black beans", "red onion", "white board", "black board")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",
@@ -570,7 +573,14 @@ GENERIC_NOUNS = {"thing": "object", "things": "object", "object": "object", "obj
 OTHER_ADJECTIVES = {
     "state": ("ripe", "unripe", "fresh", "rotten", "clean", "dirty", "empty", "full", "open", "opened", "closed",
               "whole", "sliced", "peeled", "washed", "wet", "dry", "hot", "cold", "warm", "new", "old", "used",
-              "broken", "filled", "upright", "upside-down", "frozen", "raw", "cooked", "sweet", "sour", "spicy"),
+              "broken", "filled", "upright", "upside-down", "frozen", "raw", "cooked", "sweet", "sour", "spicy",
+              "soggy", "stale", "sticky", "dusty", "greasy", "moldy", "mouldy", "burnt", "burned", "crumpled",
+              "crushed", "dented", "cracked", "chipped", "scratched", "stained", "damp", "soaked", "rusty", "melted",
+              "spilled", "unopened", "sealed", "wrapped", "unwrapped", "folded", "bent", "twisted", "favorite",
+              "favourite", "spare", "extra", "leftover", "messy", "tidy", "fancy", "cheap", "expensive", "heavy",
+              "soft", "hard", "smooth", "rough", "fuzzy", "fluffy", "squishy", "half-full", "half-empty", "fake",
+              "real", "plastic-wrapped", "lidded", "capped", "uncapped", "labelled", "labeled", "unlabelled",
+              "unlabeled", "decorated", "painted", "sliced-up", "ugly", "pretty", "nice", "lucky", "funny"),
     "shape": ("round", "square", "rectangular", "cylindrical", "long", "flat", "oval", "circular", "curved",
               "triangular", "spherical", "thin", "thick", "narrow", "wide", "skinny", "fat", "cubic"),
     "pattern": ("striped", "dotted", "spotted", "checkered", "plain", "patterned", "shiny", "matte", "transparent",

@@ -139,7 +139,8 @@ _DIR_WORDS = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "r
               "backmost": "backmost", "rearmost": "backmost", "middle": "middle", "center": "center",
               "centre": "center", "central": "center"}
 _ORDINALS = ("first", "second", "third", "fourth", "fifth", "sixth", "seventh", "eighth", "ninth", "tenth",
-             "last", "next", "former", "latter", "1st", "2nd", "3rd", "4th", "5th")
+             "last", "next", "former", "latter", "1st", "2nd", "3rd", "4th", "5th", "6th", "7th", "8th", "9th",
+             "10th", "penultimate", "antepenultimate")
 _CONTRACTIONS = {
     "that's": "that is", "what's": "what is", "there's": "there is", "here's": "here is", "where's": "where is",
     "it's": "it is", "i'm": "i am", "im": "i am", "you're": "you are", "we're": "we are", "they're": "they are",
@@ -446,7 +447,8 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     """Which single edits count as typos. Real words one edit from the vocabulary are
     common ("sauce"/"saucer", "cable"/"table"), so below 7 letters only a swap of
     neighbours ("pikc") or a doubled / undoubled letter ("lemmon", "carot", "grabb") is
-    corrected; from 7 letters on any single edit is."""
+    corrected, and from 5 letters on a letter lost inside the word ("baskt"; never the last
+    letter: "sauce" is no "saucer"); from 7 letters on any single edit is."""
     n = len(word)
     if n < 4 or dist != 1:
         return False
@@ -459,8 +461,10 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     if len(cand) == n - 1:  # the typo has an extra letter: it must repeat a neighbour
         i = next((k for k in range(len(cand)) if cand[k] != word[k]), len(cand))
         return (i > 0 and word[i] == word[i - 1]) or (i + 1 < n and word[i] == word[i + 1])
-    if len(cand) == n + 1:  # the typo lost a letter: it must be one of a doubled pair
+    if len(cand) == n + 1:  # the typo lost a letter: one of a doubled pair, or (5+ letters) inside the word
         i = next((k for k in range(n) if cand[k] != word[k]), n)
+        if n >= 5 and 0 < i < n:
+            return True  # "baskt" -> "basket", "alphabt" -> "alphabet" (never a lost last letter: "sauce")
         return (i > 0 and cand[i] == cand[i - 1]) or (i + 1 < len(cand) and cand[i] == cand[i + 1])
     return False
 
@@ -496,6 +500,10 @@ def _correct(word: str, tables: _Tables) -> str:
         if not _allowed(word, c, dist):
             continue
         tok = t.words.get(c)
+        if c in _PAST_FORMS or (tok is not None and tok.kind in (FILLER, MARKER, STOP, PARTICLE) and (
+                len(c) != len(word) or sorted(c) != sorted(word))) or (
+                tok is not None and tok.kind == ADJ and tok.value[0] not in ("color", "size", "material")):
+            continue  # never into a word read silently or reported anyway ("sticker", "cracker")
         content = 0 if tok is None or tok.kind in (VERB, NOUN, ADJ, AF) else 1
         plural = 0 if t.lex.singular(c) == c else 1  # "tomatoe" -> "tomato", not "tomatos"
         key = (dist, 0 if c[0] == word[0] else 1, content, plural, abs(len(c) - len(word)), c)
@@ -606,8 +614,16 @@ def _counting(toks: list[Token]) -> list[Token]:
     tokens whose value is the rank; "counting" / "counted" / "starting" before "from" is a
     filler ("the third bowl counting from the right")."""
     out: list[Token] = []
+    skip = False
     for k, tok in enumerate(toks):
         nxt = toks[k + 1] if k + 1 < len(toks) else None
+        if skip:
+            skip = False
+            continue
+        if tok.text == "next to" and nxt is not None and nxt.text == "last" and out and out[-1].kind in (DET, POSS):
+            out.append(Token(ORD, "penultimate", None, tok.start, nxt.end))  # "the next-to-last bowl"
+            skip = True
+            continue
         val = _NUMBER_VALUE.get(tok.text) if tok.text != "couple" else None
         if val is None and tok.kind == NUM and tok.text.isdigit() and 0 < int(tok.text) <= 20:
             val = int(tok.text)
@@ -624,6 +640,13 @@ def _counting(toks: list[Token]) -> list[Token]:
             continue
         if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
             out.append(tok.again(FILLER))
+            continue
+        if tok.kind == REL and out and out[-1].kind == ORD and nxt is not None and nxt.kind == AF \
+                and isinstance(nxt.value, str) and nxt.value in _SIDE_AF and k + 2 < len(toks) \
+                and toks[k + 2].kind in (NOUN, WORD, ADJ, SHADE, ONE) and toks[k + 2].text not in _REGION_NOUNS \
+                and isinstance(tok.value, V.RelSpec) \
+                and tok.value.source:
+            out.append(tok.again(FILLER))  # "the second-from-left cup": the end before the noun
             continue
         if tok.kind in (FILLER, STOP) and tok.text == "as" and nxt is not None and nxt.text in _COUNTING_WORDS:
             out.append(tok.again(FILLER))
@@ -738,6 +761,8 @@ class _NP:
     phrase_af: list[str] = field(default_factory=list)
     #: a table region named by a region noun alone ("the left side", no table said)
     bare_region: bool = False
+    #: position of a possessive "its" / "their" ("on its other side")
+    its: int | None = None
 
     @property
     def empty(self) -> bool:
@@ -812,7 +837,8 @@ _ADDRESSEE = ("you", "the robot", "robot", "yourself")
 _SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
                    "in_front_of": "frontmost", "farthest_from": "backmost"}
 _ORDINAL_RANK = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
-                 "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5}
+                 "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5,
+                 "6th": 6, "7th": 7, "8th": 8, "9th": 9, "10th": 10}
 _NUMBER_VALUE = {"two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
                  "ten": 10, "couple": 2}
 #: Size superlatives and comparatives ("the bigger of the two" = the biggest of them).
@@ -832,6 +858,9 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back"}
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+#: Parts of an object's own surface: "with the chip on the rim" stays inside the with-phrase.
+_OBJECT_SURFACES = ("rim", "lip", "edge", "handle", "lid", "top", "bottom", "base", "side", "sides", "front",
+                    "back", "inside", "outside", "spout", "neck", "cap", "label", "surface", "corner")
 _REGION_AF = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "back": "backmost"}
 _OPPOSITE_END = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost"}
 _NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
@@ -963,6 +992,8 @@ class _Chunker:
                     np.idx.append(tok.idx)
                 elif tok.text in ("these", "those"):
                     np.plural = True
+                elif tok.text in ("its", "their"):
+                    np.its = tok.idx
                 elif k == ORD:
                     self._ordinal(np, tok)
                 elif k == SHADE:
@@ -999,7 +1030,8 @@ class _Chunker:
                 prev = self.t[self.i - 1] if self.i > 0 else None
                 if key == "color":
                     if "color" in np.attrs and prev is not None and prev.kind == ADJ and prev.value[0] == "color":
-                        val = np.attrs["color"] + " and " + val  # "yellow white mug", "yellow-white mug"
+                        if val != np.attrs["color"]:  # "navy blue" is one blue
+                            val = np.attrs["color"] + " and " + val  # "yellow white mug", "yellow-white mug"
                     val = self._color_conj(val, np)
                     last_color = tok
                 else:
@@ -1142,8 +1174,9 @@ class _Chunker:
         if not head_toks and not np.one:
             # "the orange" / "the glass": a colour or material word that is also a noun
             for word, key in ((last_color, "color"), (last_material, "material")):
-                if word is not None and word.text in self.lex.category_words and key in np.attrs \
-                        and " and " not in np.attrs[key]:
+                if word is not None and (word.text in self.lex.category_words or (
+                        key == "material" and word.text == np.attrs.get(key))) and key in np.attrs \
+                        and " and " not in np.attrs[key]:  # "the glass", "the stone"
                     head_toks = [word.again(NOUN, self.lex.singular(word.text))]
                     np.attrs.pop(key, None)
                     break
@@ -1239,9 +1272,17 @@ class _Chunker:
                 return
             np.rank = _ORDINAL_RANK[tok.text]
             np.rank_idx.append(tok.idx)
+        elif tok.text in ("penultimate", "antepenultimate"):
+            np.rank, np.from_end = (2 if tok.text == "penultimate" else 3), True
+            np.rank_idx.append(tok.idx)
         elif tok.text == "last":
             np.rank, np.from_end = 1, True
             np.rank_idx.append(tok.idx)
+            nxt, nxt2 = self.peek(1), self.peek(2)
+            if nxt is not None and nxt2 is not None and nxt.text == "but" and nxt2.text == "one":
+                np.rank = 2  # "the last but one cup"
+                np.rank_idx += [nxt.idx, nxt2.idx]
+                self.i += 2
 
     def _part_words(self, pos_toks: list[Token]) -> bool:
         return any(t.text in _PART_POSITIONS or t.kind == REGION for t in pos_toks)
@@ -1343,14 +1384,26 @@ class _Chunker:
 
     def _skip_with(self) -> None:
         """Skip a ``with ...`` phrase ("the mug with the red handle"); its words are not
-        represented (they are reported as unparsed)."""
+        represented (they are reported as unparsed). A place on the object's own surface
+        continues it ("with the chip on the rim", "with a sticker on the lid")."""
         self.i += 1
-        while (tok := self.peek()) is not None and (
-                tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT, UNREP, ME)
-                or (tok.kind == AF and isinstance(tok.value, str) and self.t[self.i - 1].kind == WORD)):
-            if tok.kind == AND and (self.peek(1) is None or self.peek(1).kind not in (ADJ, NOUN, WORD)):
-                break
-            self.i += 1
+        while True:
+            while (tok := self.peek()) is not None and (
+                    tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT, UNREP, ME)
+                    or (tok.kind == AF and isinstance(tok.value, str) and self.t[self.i - 1].kind == WORD)):
+                if tok.kind == AND and (self.peek(1) is None or self.peek(1).kind not in (ADJ, NOUN, WORD)):
+                    break
+                self.i += 1
+            tok = self.peek()
+            if tok is None or tok.kind != REL or tok.value.relation not in ("on", "in", "near", "next_to") \
+                    or tok.value.dest or tok.value.source:
+                return
+            j = self.i + 1
+            while j < len(self.t) and self.t[j].kind in (DET, ADJ, SHADE):
+                j += 1
+            if j >= len(self.t) or self.t[j].text not in _OBJECT_SURFACES:
+                return
+            self.i = j + 1
 
     # -- relation chains ------------------------------------------------------------------
     def chain(self, links: list[_Link], af: list[str], cues: list[str], owner: _NP | None = None,
@@ -1634,6 +1687,12 @@ class _Chunker:
                 self._frame(spec, cues, used, tok)
                 continue
             if first.head in _REGION_NOUNS and first.region is None and first.part is None:
+                if first.its is not None and first.head in ("side", "end", "edge") and not first.attrs:
+                    # "... and the fork on its other side": beside the previous destination; what
+                    # "other side" adds is reported
+                    links.append(_Link("next_to", [_NP(ref="destination", idx=[first.its])], attach,
+                                       V.RelSpec(relation="next_to"), idx=lidx))
+                    continue
                 if self.peek() is not None and self.peek().kind == OF:
                     save = self.i
                     self.i += 1
@@ -2667,7 +2726,8 @@ _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON,
 
 def _silent(t: Token) -> bool:
     """Function words, fillers and politeness: never reported as unparsed."""
-    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our", "same", "the same"):
+    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our", "same", "the same", "other",
+                                    "another"):
         return False  # "my mug": ownership the program cannot carry; "the same plate" (reported)
     if t.kind in _SILENT_KINDS:
         return True
