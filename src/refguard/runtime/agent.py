@@ -51,7 +51,8 @@ from .env import Env
 from .memory import MemoryConfig, SceneMemory
 from .methods import METHODS, MethodConfig, method as method_named
 from .motion import Outcome, Plan
-from .planner import GoalRow, PlannerConfig, PlanResult, plan as make_plan, plan_pick, plan_place_goal
+from .planner import (GoalRow, PlannerConfig, PlanningState, PlanResult, plan as make_plan, plan_pick, plan_place_goal,
+                      planning_state)
 from .questions import Question, choose_question, contract_with_question
 from .record import EpisodeRecord, Judge, PrimitiveResult, Recorder, contract_json, episode_class, scene_summary
 from .users import EpisodeTruth, User
@@ -337,6 +338,10 @@ class _Episode:
             self.memory.release()
         return out
 
+    def _oracle_state(self) -> PlanningState:
+        """The oracle plans on the true poses: the env's hold, no perception noise."""
+        return PlanningState(planning_state(self.env).held, 0.0)
+
     def env_execute(self, step: int, plan: Plan) -> Outcome:
         """``env.execute`` with the true world kept before and after (scoring only: the
         agent itself never reads ground truth)."""
@@ -357,7 +362,8 @@ class _Episode:
         or the failed plan when no pick is feasible (nothing moves then)."""
         if scene.held is not None:
             return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
-        pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner)  # type: ignore
+        pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                     state=planning_state(self.env))  # type: ignore
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
         if not pr.ok:
             return pr
@@ -368,7 +374,8 @@ class _Episode:
         return out
 
     def plan(self, step: int, contract: TaskContract, scene: Scene) -> PlanResult:
-        pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner)
+        pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner,
+                     state=planning_state(self.env))
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
         return pr
 
@@ -416,6 +423,7 @@ class _Episode:
                         fresh = self.observe(step, "verify")
                         vr = verify(c, plan, scene, fresh, grounding=self.gcfg, config=cfg.verify,
                                     memory=cfg.memory, planner=cfg.planner, kinematics=self.env.kinematics,
+                                    state=planning_state(self.env),
                                     matcher=self.agent.matcher,
                                     context=self.program.context if self.program is not None else None)
                         self.rec.log("verify", step, {"result": vr}, result=vr.to_json())
@@ -589,11 +597,13 @@ class _Episode:
             c = f.contract
             scene = self.memory.scene()
             if c.action == "pick":
-                pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner)  # type: ignore[arg-type]
+                pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                     state=planning_state(self.env))  # type: ignore[arg-type]
             else:
                 rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
                 pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,  # type: ignore
-                                     kinematics=self.env.kinematics, config=self.cfg.planner)
+                                     kinematics=self.env.kinematics, config=self.cfg.planner,
+                                     state=planning_state(self.env))
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
             if not pr.ok:
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
@@ -667,11 +677,13 @@ class _Episode:
                 break
             self.rec.log("ground", step, why="oracle", intent=intent.to_json())
             if q.action == "pick":
-                pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner)
+                pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                                  state=self._oracle_state())
             else:
                 if gt.held is None and intent.target is not None:
                     # the object to place is not held yet: pick the intended one first
-                    pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner)
+                    pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                                  state=self._oracle_state())
                     self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
                     if not pk.ok:
                         finals.append(_Final(pk.route or "abort", pk.reason, pk.detail))
@@ -688,7 +700,8 @@ class _Episode:
                 frame = intent.frame or "robot"
                 rows = [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
                 pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
-                                     kinematics=self.env.kinematics, config=self.cfg.planner)
+                                     kinematics=self.env.kinematics, config=self.cfg.planner,
+                                     state=self._oracle_state())
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
             if not pr.ok:
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))

@@ -21,7 +21,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..frames import look_at
 from ..scene import Camera, Intrinsics, Scene
-from .motion import Kinematics, Outcome, PickPlan, PlacePlan, Plan, WorkspaceKinematics  # noqa: F401
+from .motion import HeldGrasp, Kinematics, Outcome, PickPlan, PlacePlan, Plan, WorkspaceKinematics  # noqa: F401
 
 #: D435i-like colour stream used for the wrist camera when an env does not say otherwise.
 WRIST_INTRINSICS = Intrinsics(fx=615.0, fy=615.0, cx=320.0, cy=240.0, width=640, height=480)
@@ -105,9 +105,16 @@ class EnvBase:
     ``candidate_viewpoints``), the observation and motion counters, and ``execute``'s
     dispatch to ``_pick`` / ``_place`` (an unknown plan type is a :class:`ConfigError`),
     followed by ``_after_motion`` (e.g. the arm returns home). Subclasses implement
-    ``observe``, ``_pick``, ``_place`` and ``ground_truth`` and set ``kinematics``."""
+    ``observe``, ``_pick``, ``_place`` and ``ground_truth`` and set ``kinematics``.
+
+    What the planner reads besides ``kinematics`` (:func:`refguard.runtime.planner.planning_state`):
+    ``held_grasp``, how the held object sits in the hand (set after a pick, None when the
+    gripper is empty or the env cannot tell), and ``position_sigma``, the perception's
+    position noise (m; None when unknown)."""
 
     kinematics: Kinematics
+    held_grasp: HeldGrasp | None = None
+    position_sigma: float | None = None
 
     def __init__(self, viewpoints: Sequence[Viewpoint], *, current: Viewpoint | None = None):
         self._viewpoints = tuple(viewpoints)

@@ -37,6 +37,7 @@ class FailureCode(StrEnum):
     ALREADY_HOLDING = "already-holding"
     BLOCKED = "blocked"
     MISPLACED = "misplaced"
+    DISTURBED = "disturbed"
     DROPPED = "dropped"
     INFEASIBLE = "infeasible"
     MISSED = "missed"
@@ -49,11 +50,26 @@ class FailureCode(StrEnum):
 FAILURE_CODES = tuple(c.value for c in FailureCode)
 
 
+Point = tuple[float, float, float]
+
+
+def _pts(path) -> list:
+    return [[round(v, 4) for v in p] for p in path]
+
+
 @dataclass(frozen=True)
 class Grasp:
-    """A top-down grasp: TCP at ``position``, jaws closing along world yaw ``yaw``."""
+    """A top-down grasp: TCP at ``position`` when the jaws close, jaws closing along world
+    heading ``yaw`` (phi). ``width``: the object's cross-section between the pads.
 
-    position: tuple[float, float, float]
+    What the executor runs exactly (:mod:`refguard.runtime.gripper` conventions):
+    ``tool_yaw`` psi (heading of the tool x axis, phi + pi/2 or phi - pi/2, the flip the
+    planner checked), ``opening`` (jaw gap to open to before the descent and keep on it),
+    ``path`` the TCP waypoints ``(travel, pre_grasp, grasp, lift)``, each reach-checked with
+    ``tool_yaw``. ``margin``: the open gripper's smallest gap to a neighbour (m). None /
+    empty for grasps made before these fields existed (an executor then chooses)."""
+
+    position: Point
     yaw: float
     width: float
     score: float
@@ -62,12 +78,55 @@ class Grasp:
     alignment: float
     reach: float
     feasible: bool
+    tool_yaw: float | None = None
+    opening: float | None = None
+    path: tuple[Point, ...] = ()
 
     def to_json(self) -> dict:
         return {"position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
                 "width": round(self.width, 4), "score": round(self.score, 4),
                 "graspability": round(self.graspability, 4), "margin": round(self.margin, 4),
-                "alignment": round(self.alignment, 4), "reach": round(self.reach, 4), "feasible": self.feasible}
+                "alignment": round(self.alignment, 4), "reach": round(self.reach, 4), "feasible": self.feasible,
+                "tool_yaw": None if self.tool_yaw is None else round(self.tool_yaw, 4),
+                "opening": None if self.opening is None else round(self.opening, 4), "path": _pts(self.path)}
+
+
+@dataclass(frozen=True)
+class HeldGrasp:
+    """How the held object sits in the hand, in the executor's tool frame (x at heading
+    ``tool_yaw``, y the closing direction, z down the approach axis; see
+    :mod:`refguard.runtime.gripper`):
+
+    ``offset = R_tool^T (c_object - p_tcp)`` (object box centre from the TCP), ``yaw =
+    yaw_object - tool_yaw``, ``below = z_tcp - z_object_lowest`` and the jaw ``opening``
+    while holding. ``measured``: read from the robot after the pick (False: assumed from
+    the planned grasp). With the tool at (p, psi') the object is at
+    ``p + R(psi') offset`` with yaw ``psi' + yaw``."""
+
+    offset: Point
+    yaw: float
+    below: float
+    opening: float
+    measured: bool = False
+
+    def object_pose(self, tcp, tool_yaw: float) -> tuple[Point, float]:
+        """(object box centre, object yaw) with the TCP at ``tcp`` and tool yaw ``tool_yaw``."""
+        c, s = math.cos(tool_yaw), math.sin(tool_yaw)
+        ox, oy, oz = self.offset
+        return ((float(tcp[0] + c * ox + s * oy), float(tcp[1] + s * ox - c * oy), float(tcp[2] - oz)),
+                float(tool_yaw + self.yaw))
+
+    def tcp_for(self, centre, object_yaw: float, flip: int = 0) -> tuple[Point, float]:
+        """(TCP, tool yaw) that puts the object's box centre at ``centre`` with yaw
+        ``object_yaw + flip * pi`` (a box is the same at yaw + pi; the tool is not)."""
+        psi = float(object_yaw + flip * math.pi - self.yaw)
+        c, s = math.cos(psi), math.sin(psi)
+        ox, oy, oz = self.offset
+        return ((float(centre[0] - c * ox - s * oy), float(centre[1] - s * ox + c * oy), float(centre[2] + oz)), psi)
+
+    def to_json(self) -> dict:
+        return {"offset": [round(v, 4) for v in self.offset], "yaw": round(self.yaw, 4),
+                "below": round(self.below, 4), "opening": round(self.opening, 4), "measured": self.measured}
 
 
 @dataclass(frozen=True)
@@ -95,6 +154,12 @@ class PlacePlan:
     ``destination`` and ``relation`` are the committed referent and goal relation;
     ``consistency`` is min_h p_h over the heavy retained rows; ``frames`` the frames
     those rows use.
+
+    What the executor runs exactly: the TCP at ``tcp`` with tool yaw ``tool_yaw`` at
+    release (from ``position`` / ``yaw`` and the ``held`` grasp), the jaws opened to
+    ``opening`` there, the TCP waypoints ``path`` = ``(travel, above, release, retreat)``.
+    ``clearance``: the placed object's smallest gap to a neighbour; ``gap``: its gap to the
+    destination for proximity / directional relations.
     """
 
     object_id: str
@@ -109,13 +174,26 @@ class PlacePlan:
     frames: tuple[str, ...] = ()
     rows_checked: int = 0
     kind: str = "place"
+    tcp: Point | None = None
+    tool_yaw: float | None = None
+    opening: float | None = None
+    path: tuple[Point, ...] = ()
+    held: HeldGrasp | None = None
+    clearance: float | None = None
+    gap: float | None = None
 
     def to_json(self) -> dict:
         return {"kind": self.kind, "object": self.object_id, "category": self.category,
                 "destination": self.destination, "relation": self.relation,
                 "position": [round(v, 4) for v in self.position], "yaw": round(self.yaw, 4),
                 "score": round(self.score, 4), "consistency": round(self.consistency, 4),
-                "frames": list(self.frames), "rows_checked": self.rows_checked}
+                "frames": list(self.frames), "rows_checked": self.rows_checked,
+                "tcp": None if self.tcp is None else [round(v, 4) for v in self.tcp],
+                "tool_yaw": None if self.tool_yaw is None else round(self.tool_yaw, 4),
+                "opening": None if self.opening is None else round(self.opening, 4), "path": _pts(self.path),
+                "held": None if self.held is None else self.held.to_json(),
+                "clearance": None if self.clearance is None else round(self.clearance, 4),
+                "gap": None if self.gap is None else round(self.gap, 4)}
 
 
 Plan = PickPlan | PlacePlan
@@ -131,7 +209,10 @@ class Outcome:
     ``sdk-error`` ...). ``moved``: whether the arm moved at all (a refused motion does
     not). ``acted_on``: ground-truth id of the object grasped or released, when the env
     can tell (sim and SceneEnv can; hardware cannot). ``destination``: ground-truth id of
-    the object the released object rests in or on, if any.
+    the object the released object rests in or on, if any. ``checks``: the executor's
+    phases of this motion as (name, value) pairs (pick: executed, verified, regrasped;
+    place: released, settled, displaced in m). ``held``: after a pick, how the object sits
+    in the hand (:class:`HeldGrasp`).
     """
 
     ok: bool
@@ -141,12 +222,15 @@ class Outcome:
     acted_on: str | None = None
     destination: str | None = None
     gripper_position: tuple[float, float, float] | None = None
+    checks: tuple[tuple[str, float], ...] = ()
+    held: HeldGrasp | None = None
 
     def to_json(self) -> dict:
         return {"ok": self.ok, "reason": self.reason, "detail": self.detail, "moved": self.moved,
                 "acted_on": self.acted_on, "destination": self.destination,
                 "gripper_position": None if self.gripper_position is None
-                else [round(v, 4) for v in self.gripper_position]}
+                else [round(v, 4) for v in self.gripper_position],
+                "checks": dict(self.checks), "held": None if self.held is None else self.held.to_json()}
 
 
 @runtime_checkable

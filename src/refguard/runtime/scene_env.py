@@ -88,6 +88,8 @@ class SceneEnv(EnvBase):
         self.ids = ids
         self.planner = planner
         self.last_local_ids: dict[str, str] = {}
+        self.position_sigma = float(self.noise.position_sigma)  # the planner's noise margins
+        self.held_grasp = None
 
     # ------------------------------------------------------------------ Env protocol
     def ground_truth(self) -> Scene:
@@ -166,62 +168,94 @@ class SceneEnv(EnvBase):
     def _gripper_at(self, xy, z) -> tuple[float, float, float]:
         return (float(xy[0]), float(xy[1]), float(z))
 
+    def _reach(self, points, psi: float) -> bool:
+        from .planner import _reach
+        return all(_reach(self.kinematics, p, psi) for p in points)
+
     def _pick(self, plan: PickPlan) -> Outcome:
+        """Descend with the jaws open at the planned tool pose; the open gripper must not
+        touch any true object (the one gripper model, margin 0), then whatever the pads'
+        band covers is grasped, centred between the pads and lifted."""
+        from .gripper import gripper_clearance, gripper_model, obstacle_boxes, tool_yaw_of
+        from .planner import chord, hold_after
         w = self._world
         g = plan.grasp
         if w.held is not None:
             return Outcome(False, "already-holding", f"the gripper holds {w.held}", moved=False)
-        if not self.kinematics.reachable(g.position, g.yaw):
+        model = gripper_model()
+        psi = g.tool_yaw if g.tool_yaw is not None else tool_yaw_of(g.yaw, g.position)
+        opening = g.opening if g.opening is not None else min(g.width + 0.03, model.max_opening)
+        if not self._reach(g.path or (g.position,), psi):
             return Outcome(False, "unreachable", f"grasp at {tuple(round(v, 3) for v in g.position)}", moved=False)
         self.motions += 1
         table = [o for o in w.objects if o.id != w.held]
         p = np.array(g.position[:2])
-        under = []
+        obst, names = obstacle_boxes(table, wall=self.planner.receptacle_wall, floor=self.planner.receptacle_floor)
+        cl = gripper_clearance(model, g.position, psi, opening, obst, margin=0.0, z_margin=0.0, table_z=0.0)
+        if not cl.free[0]:
+            hit = int(cl.obstacle[0])
+            return Outcome(False, "collision", f"{model.parts[int(cl.part[0])].name} hits "
+                           + ("the table" if hit < 0 else names[hit]), acted_on=None)
+        phi = psi - math.pi / 2
+        z_lo, z_hi = g.position[2] - model.tip_below_tcp, g.position[2] + model.palm_above_tcp
+        between = []
         for o in table:
-            d = point_box_distance(p, np.array([o.position[:2]]), np.array([o.size[:2]]) / 2, np.array([o.yaw]))[0]
-            if d <= 0.01 and o.top >= g.position[2] - 0.005 and o.bottom <= g.position[2] + 0.03:
-                under.append(o)
-        if not under:
+            if o.top <= z_lo or o.bottom >= z_hi:
+                continue
+            ch = chord(o, g.position, phi, model.pad_half_width)
+            if ch is not None and ch[1] > -opening / 2 and ch[0] < opening / 2:
+                between.append((ch[1] - ch[0], o))
+        if not between:
             return Outcome(False, "nothing-grasped", "the gripper closed on nothing",
                            gripper_position=self._gripper_at(p, LIFT_HEIGHT))
-        o = max(under, key=lambda x: x.top)
-        cfg = self.planner
-        width = box_width_along(o, g.yaw)
-        if width + cfg.clearance > cfg.stroke:
-            return Outcome(False, "too-wide", f"{o.id} is {width:.3f} m across the jaws", acted_on=o.id)
+        o = max(between, key=lambda t: (t[0], t[1].top))[1]
         if not o.graspable:
             return Outcome(False, "grasp-failed", f"{o.id} cannot be grasped", acted_on=o.id)
-        # finger collision with neighbours (true boxes)
-        u = np.array([math.cos(g.yaw), math.sin(g.yaw)])
-        others = [x for x in table if x.id != o.id and x.top > g.position[2] - 0.002]
-        if others:
-            C = np.array([x.position[:2] for x in others])
-            H = np.array([x.size[:2] for x in others]) / 2
-            Y = np.array([x.yaw for x in others])
-            for sgn in (-1.0, 1.0):
-                pad = np.array(o.position[:2]) + sgn * (width / 2 + cfg.clearance / 2 + cfg.pad_radius) * u
-                if (point_box_distance(pad, C, H, Y) - cfg.pad_radius).min() < 0.0:
-                    return Outcome(False, "collision", f"a finger hits a neighbour of {o.id}", acted_on=None)
         if self._rng.random() < self.execution.slip_probability:
             return Outcome(False, "slipped", f"{o.id} slipped out of the gripper", acted_on=o.id)
-        lifted = replace(o, position=(o.position[0], o.position[1], LIFT_HEIGHT))
+        hold = hold_after(g, o, model=model)
+        lifted_tcp = (g.position[0], g.position[1], g.position[2] + (LIFT_HEIGHT - o.position[2]))
+        centre, _ = hold.object_pose(lifted_tcp, psi)
+        lifted = replace(o, position=centre)
         self._world = replace(w, objects=tuple(lifted if x.id == o.id else x for x in w.objects), held=o.id)
-        return Outcome(True, "ok", f"grasped {o.id}", acted_on=o.id,
+        self.held_grasp = hold
+        return Outcome(True, "ok", f"grasped {o.id}", acted_on=o.id, held=hold,
                        gripper_position=self._gripper_at(o.position[:2], LIFT_HEIGHT))
 
     def _place(self, plan: PlacePlan) -> Outcome:
+        """Release the held object: with a planned tool pose (``tcp``, ``tool_yaw``) and a
+        known hold, the object comes down where the hold puts it under that tool pose and the
+        open gripper must not touch any true object there; else at ``position`` / ``yaw``.
+        It comes to rest inside a receptacle or on the object under it, or on the table."""
+        from .gripper import gripper_clearance, gripper_model, obstacle_boxes
         w = self._world
         if w.held is None:
             return Outcome(False, "not-holding", "the gripper is empty", moved=False)
         held = w.get(w.held)
+        hold = self.held_grasp
         x, y, z = plan.position
-        if not self.kinematics.reachable((x, y, z + held.size[2] / 2), plan.yaw):
-            return Outcome(False, "unreachable", f"place at {(round(x, 3), round(y, 3))}", moved=False)
-        self.motions += 1
+        yaw = float(plan.yaw)
+        table = [o for o in w.objects if o.id != held.id]
+        if plan.tcp is not None and plan.tool_yaw is not None and hold is not None:
+            if not self._reach(plan.path or (plan.tcp,), plan.tool_yaw):
+                return Outcome(False, "unreachable", f"release at {tuple(round(v, 3) for v in plan.tcp)}", moved=False)
+            self.motions += 1
+            model = gripper_model()
+            opening = plan.opening if plan.opening is not None else min(hold.opening + 0.01, model.max_opening)
+            obst, names = obstacle_boxes(table, wall=self.planner.receptacle_wall, floor=self.planner.receptacle_floor)
+            cl = gripper_clearance(model, plan.tcp, plan.tool_yaw, opening, obst, margin=0.0, z_margin=0.0, table_z=0.0)
+            if not cl.free[0]:
+                hit = int(cl.obstacle[0])
+                return Outcome(False, "collision", f"{model.parts[int(cl.part[0])].name} hits "
+                               + ("the table" if hit < 0 else names[hit]) + " at release", acted_on=held.id)
+            (x, y, _), yaw = hold.object_pose(plan.tcp, plan.tool_yaw)
+        else:
+            if not self.kinematics.reachable((x, y, z + held.size[2] / 2), plan.yaw):
+                return Outcome(False, "unreachable", f"place at {(round(x, 3), round(y, 3))}", moved=False)
+            self.motions += 1
         if self.execution.place_sigma:
             x += float(self._rng.normal(0, self.execution.place_sigma))
             y += float(self._rng.normal(0, self.execution.place_sigma))
-        table = [o for o in w.objects if o.id != held.id]
         p = np.array([x, y])
         support = None
         for o in sorted(table, key=lambda o: -o.top):
@@ -235,8 +269,9 @@ class SceneEnv(EnvBase):
             zc = support.bottom + 0.01 + held.size[2] / 2
         else:
             zc = support.top + held.size[2] / 2
-        placed = replace(held, position=(float(x), float(y), float(zc)), yaw=float(plan.yaw))
+        placed = replace(held, position=(float(x), float(y), float(zc)), yaw=float(yaw))
         self._world = replace(w, objects=tuple(placed if o.id == held.id else o for o in w.objects), held=None)
+        self.held_grasp = None
         return Outcome(True, "ok", f"released {held.id}" + (f" on/in {support.id}" if support else " on the table"),
                        acted_on=held.id, destination=support.id if support else None,
                        gripper_position=(float(x), float(y), float(zc + held.size[2] / 2)))

@@ -16,13 +16,17 @@ grounded on. The objects that matter are the committed target (pick) or destinat
 4. ``unique``: re-grounding the primitive on the fresh scene still executes and selects
    the same (matched) referent — a new candidate (an inserted distractor) or a changed
    relation shows up here;
-5. ``feasible``: the planned motion is still feasible on the fresh scene.
+5. ``feasible``: the planned motion -- its exact tool pose and jaw opening -- is still
+   feasible on the fresh scene by the planner's own rules (:func:`~refguard.runtime.planner.check_grasp`,
+   :func:`~refguard.runtime.planner.check_place`, the same gripper model, zero-noise margins);
+   for a place the goal is also re-planned on the fresh grounding.
 
 On failure the robot does not move. The route follows the first failing kind: weak or
 missing evidence -> ``reobserve`` (``perception-weak`` / ``scene-stale``); a changed scene
 -> whatever the fresh grounding decides (``reobserve`` with ``scene-stale`` when it can
 execute again, ``clarify`` for an ambiguity it now has, ``abort`` when nothing fits);
-an infeasible motion with no alternative -> ``abort`` (``infeasible``).
+an infeasible motion -> ``reobserve`` (``scene-stale``) when a fresh plan exists, else
+``abort`` (``infeasible``).
 """
 
 from __future__ import annotations
@@ -41,7 +45,7 @@ from ..language.query import DIRECTIONAL
 from ..scene import Scene
 from .motion import Kinematics, Plan, PickPlan, WorkspaceKinematics
 from .memory import MemoryConfig, match_nodes
-from .planner import PlannerConfig, heavy_rows, plan_pick, plan_place
+from .planner import PlannerConfig, PlanningState, check_grasp, check_place, heavy_rows, plan_pick, plan_place
 
 
 @dataclass(frozen=True)
@@ -54,7 +58,6 @@ class VerifyConfig:
     relation_keep: float = 0.35
     relation_min_drop: float = 0.10
     heavy_weight: float = 0.05
-    grasp_tolerance: float = 0.02
 
 
 @dataclass(frozen=True)
@@ -117,7 +120,7 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
            grounding: GroundingConfig = GroundingConfig(), config: VerifyConfig = VerifyConfig(),
            memory: MemoryConfig = MemoryConfig(), planner: PlannerConfig = PlannerConfig(),
            kinematics: Kinematics = WorkspaceKinematics(), matcher: Matcher | None = None,
-           context: GroundingContext | None = None) -> VerifyResult:
+           context: GroundingContext | None = None, state: PlanningState = PlanningState()) -> VerifyResult:
     """Check ``contract`` (grounded on ``grounded``) against the ``fresh`` observation.
 
     ``fresh`` must carry the same held object as ``grounded`` (the agent's memory scene
@@ -189,23 +192,31 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
     checks.append(Check("unique", same,
                         "" if same else f"re-grounded: {fresh_c.decision} ({fresh_c.reason}), referent "
                         f"{fresh_c.referent} vs {want}"))
-    # 5. feasible
-    feas_ok, feas_detail = True, ""
+    # 5. feasible: the plan about to run (its exact tool pose and opening) on the fresh
+    # scene by the planner's own rules at zero noise, carried along with the object it is
+    # relative to (the target of a pick, the destination of a place: their own jitter is
+    # the pose check's business, the room around them is this check's); when it fails
+    # but a fresh plan exists, the primitive is re-grounded (scene-stale)
+    feas_ok, feas_detail, replan_ok = True, "", False
     if vis_ok and not moved:
         if isinstance(plan, PickPlan):
-            pr = plan_pick(fresh, ids.get(plan.object_id, ""), kinematics=kinematics, config=planner)
-            if not pr.ok:
-                feas_ok, feas_detail = False, pr.detail
-            else:
-                g = plan.grasp
-                if not any(abs(x.position[0] - g.position[0]) < config.grasp_tolerance
-                           and abs(x.position[1] - g.position[1]) < config.grasp_tolerance
-                           and x.feasible for x in (pr.plan.grasp,) + pr.plan.alternatives):  # type: ignore[union-attr]
-                    feas_ok, feas_detail = False, "the planned grasp is no longer feasible"
+            tid = ids.get(plan.object_id, "")
+            shift = _displacement(grounded, fresh, plan.object_id, tid)
+            shifted = replace(plan.grasp, position=_add(plan.grasp.position, shift))
+            feas_ok, feas_detail = check_grasp(fresh, tid, shifted, config=planner)
+            if not feas_ok:
+                replan_ok = plan_pick(fresh, tid, kinematics=kinematics, config=planner, state=state).ok
         elif same:
-            pr = plan_place(fresh, fresh_c, kinematics=kinematics, config=planner)
-            if not pr.ok:
+            did = ids.get(plan.destination, plan.destination)
+            shift = _displacement(grounded, fresh, plan.destination, did)
+            mapped = replace(plan, object_id=ids.get(plan.object_id, plan.object_id), destination=did,
+                             position=_add(plan.position, shift),
+                             tcp=None if plan.tcp is None else _add(plan.tcp, shift))
+            feas_ok, feas_detail = check_place(fresh, mapped, config=planner)
+            pr = plan_place(fresh, fresh_c, kinematics=kinematics, config=planner, state=state)
+            if feas_ok and not pr.ok:
                 feas_ok, feas_detail = False, pr.detail
+            replan_ok = pr.ok
     checks.append(Check("feasible", feas_ok, feas_detail))
     ok = all(c.ok for c in checks)
     mapping = tuple(sorted(ids.items()))
@@ -219,7 +230,22 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
         if d == "execute":
             return VerifyResult(False, tuple(checks), "reobserve", "scene-stale", d, mapping)
         return VerifyResult(False, tuple(checks), d, fresh_c.reason, d, mapping)
+    if replan_ok:
+        return VerifyResult(False, tuple(checks), "reobserve", "scene-stale", fresh_c.decision, mapping)
     return VerifyResult(False, tuple(checks), "abort", "infeasible", fresh_c.decision, mapping)
+
+
+def _displacement(grounded: Scene, fresh: Scene, gid: str, fid: str) -> tuple[float, float, float]:
+    """Fresh minus grounded box centre of one matched object ((0, 0, 0) if either is missing)."""
+    try:
+        a, b = grounded.get(gid).position, fresh.get(fid).position
+    except KeyError:
+        return (0.0, 0.0, 0.0)
+    return (b[0] - a[0], b[1] - a[1], b[2] - a[2])
+
+
+def _add(p, d) -> tuple[float, float, float]:
+    return (float(p[0] + d[0]), float(p[1] + d[1]), float(p[2] + d[2]))
 
 
 def _translate_context(ctx: GroundingContext | None, ids: dict[str, str]) -> GroundingContext | None:
