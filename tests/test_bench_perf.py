@@ -307,7 +307,7 @@ def test_time_round_robin_counts_and_interleaving():
                                          ("cases", ((5, 4, 1),)), ("cases", ())])
 def test_perf_config_rejects_bad_values(field, value):
     with pytest.raises(ConfigError) as e:
-        PerfConfig(**{field: value})
+        PerfConfig(**{field: value, "large": ()})  # no case at all: an empty grid needs large cases
     assert e.value.field == field
 
 

@@ -35,7 +35,13 @@ def add_perf_arguments(p: argparse.ArgumentParser) -> None:
                    help="the reference recomputes pair geometry in every row (default: memoised per pair)")
     p.add_argument("--case", action="append", default=None, metavar="OxAxF",
                    help="run only this grid point, e.g. 20x2x3 (repeatable; default: the whole grid)")
-    p.add_argument("--quick", action="store_true", help="two small cases, few repeats")
+    p.add_argument("--quick", action="store_true", help="two small cases, few repeats, no large scenes")
+    p.add_argument("--large", default=None, metavar="N[,N...]",
+                   help="object counts of the large-scene cases (default 500,2000,10000 on a full run; none "
+                        "with --quick or --case unless given)")
+    p.add_argument("--large-only", action="store_true", help="run only the large-scene cases, not the grid")
+    p.add_argument("--no-large", action="store_true", help="skip the large-scene cases")
+    p.add_argument("--large-repeats", type=int, default=None, help="timed calls per large case (default 10)")
     p.add_argument("--profile", choices=["tottime", "cumulative"], default=None,
                    help="print a cProfile of ground_primitive on the selected cases (default 20x2x3) "
                         "sorted this way, instead of timing")
@@ -71,11 +77,26 @@ def run_perf_command(args: argparse.Namespace) -> int:
         changes["reference_cache_pairs"] = False
     if args.case:
         changes["cases"] = tuple(_parse_case(c) for c in args.case)
+        changes["large"] = ()
+    if args.large is not None:
+        try:
+            changes["large"] = tuple(int(x) for x in args.large.replace(" ", "").split(",") if x)
+        except ValueError:
+            raise ConfigError("--large", f"expected object counts such as 500,2000, got {args.large!r}") from None
+    if args.no_large:
+        changes["large"] = ()
+    if args.large_only:
+        changes["cases"] = ()
+        if not changes.get("large", base.large):
+            from .scenes import LARGE_OBJECTS
+            changes["large"] = LARGE_OBJECTS
+    if args.large_repeats is not None:
+        changes["large_repeats"] = args.large_repeats
     try:
         config = replace(base, **changes)
     except ConfigError as e:  # name the command-line option, not the dataclass field
         option = {"repeats": "--repeats", "reference_budget_s": "--reference-budget",
-                  "cases": "--case"}.get(e.field, e.field)
+                  "cases": "--case", "large": "--large", "large_repeats": "--large-repeats"}.get(e.field, e.field)
         raise ConfigError(option, e.reason) from None
     if args.profile:
         from .perf import GOAL_CASE, profile_case
@@ -90,19 +111,32 @@ def run_perf_command(args: argparse.Namespace) -> int:
         err = Console(stderr=True)
         progress = lambda r: err.print(  # noqa: E731
             f"  {r.objects}x{r.anchors}x{r.frames}: p50 {r.p50_ms:.3f} ms (reference {r.reference_p50_ms:.2f} ms)")
-    report = run_perf(config, progress=progress)
+    large_progress = None
+    if progress is not None:
+        large_progress = lambda r: err.print(  # noqa: E731
+            f"  large {r.objects} {r.query}: p50 {r.p50_ms:.2f} ms, peak {r.peak_mb:.1f} MB")
+    report = run_perf(config, progress=progress, large_progress=large_progress)
     if args.json:
         print(json.dumps(report.to_json()))
     else:
         from rich.console import Console
+        from .perf import render_large_table
         con = Console() if sys.stdout.isatty() else Console(width=132)  # a pipe gets the full table
-        con.print(render_table(report))
+        if report.cases:
+            con.print(render_table(report))
         g = report.goal()
         if g is not None:
             verdict = "[green]met[/green]" if g["met"] else "[red]not met[/red]"
             con.print(f"goal 20x2x3: p50 {g['p50_ms']:.3f} ms (<= {g['p50_ms_max']} ms), "
                       f"speedup {g['speedup']:.1f}x (>= {g['speedup_min']:.0f}x): {verdict}")
-    return 0 if all(c.agree for c in report.cases) else 1
+        if report.large:
+            con.print(render_large_table(report))
+            for lg in report.large_goals():
+                verdict = "[green]met[/green]" if lg["met"] else "[red]not met[/red]"
+                mem = f", peak {lg['peak_mb']:.1f} MB (<= {lg['peak_mb_max']:.0f} MB)" if lg["peak_mb_max"] else ""
+                con.print(f"goal {lg['objects']:,} objects '{lg['query']}': p50 {lg['p50_ms']:.2f} ms "
+                          f"(<= {lg['p50_ms_max']:.0f} ms){mem}: {verdict}")
+    return 0 if all(c.agree for c in report.cases) and all(c.agree for c in report.large) else 1
 
 
 # ---------------------------------------------------------------------------------- registry

@@ -19,6 +19,16 @@ and p95 use linear interpolation between order statistics; ``speedup`` is refere
 ``ground_primitive`` p50 and ``table_speedup`` reference p50 / table p50. Each case also
 checks that the core table and the reference give the same rows, scores and belief
 (``agree``).
+
+Large scenes (issue 12): :func:`run_large_case` grounds the instructions of
+:data:`refguard.bench.scenes.LARGE_QUERIES` (parsed by the offline parser, as a user types
+them) on :func:`refguard.bench.scenes.large_scene` scenes of 500 / 2,000 / 10,000 objects,
+of which the instruction names only a few, and reports the latency of ``ground_primitive``
+(p50 / p95 / min of warm calls, and the first, cold call), its peak memory (tracemalloc
+peak of one warm call: every Python and numpy allocation it makes), the time to validate
+the scene (``parse_scene`` of its JSON), and the reference's latency and ratio on the same
+scene. Goals: "pick the red pepper" (``simple``) p50 <= 50 ms at 2,000 objects and <= 300 ms
+and <= 500 MB at 10,000.
 """
 
 from __future__ import annotations
@@ -28,6 +38,7 @@ import math
 import os
 import platform
 import time
+import tracemalloc
 from dataclasses import asdict, dataclass, field
 from itertools import product
 from typing import Any, Callable, Sequence
@@ -39,7 +50,8 @@ from ..graph import SceneGraph
 from ..grounding import GroundingConfig, ground_primitive
 from ..hypotheses import build_table
 from .reference import reference_table, table_differences
-from .scenes import PERF_ANCHORS, PERF_FRAMES, PERF_OBJECTS, BenchCase, perf_case
+from .scenes import (LARGE_NAMED, LARGE_OBJECTS, LARGE_QUERIES, PERF_ANCHORS, PERF_FRAMES, PERF_OBJECTS, BenchCase,
+                     large_scene, perf_case)
 
 log = logging.getLogger(__name__)
 
@@ -47,6 +59,10 @@ log = logging.getLogger(__name__)
 GOAL_CASE = (20, 2, 3)
 GOAL_P50_MS = 1.0
 GOAL_SPEEDUP = 50.0
+
+#: the large-scene goals of issue 12 ("pick the red pepper"): objects -> (p50 ms, peak MB or None)
+LARGE_GOALS: dict[int, tuple[float, float | None]] = {2_000: (50.0, None), 10_000: (300.0, 500.0)}
+LARGE_GOAL_QUERY = "simple"
 
 FULL_GRID: tuple[tuple[int, int, int], ...] = tuple(product(PERF_OBJECTS, PERF_ANCHORS, PERF_FRAMES))
 QUICK_GRID: tuple[tuple[int, int, int], ...] = ((5, 1, 2), (10, 2, 3))
@@ -62,10 +78,17 @@ class PerfConfig:
     time the reference may take per case (default 2 s); it runs at most ``repeats`` and at
     least ``reference_min_repeats`` (default 3) calls. reference_cache_pairs: let the
     reference memoise pair geometry within a call (default True, the stronger baseline;
-    False recomputes every pair quantity in every row). seed: scene seed.
+    False recomputes every pair quantity in every row). seed: scene seed. large: object
+    counts of the large-scene cases (default 500, 2,000, 10,000; empty to skip them),
+    each run with every query of ``large_queries`` (default all of
+    :data:`refguard.bench.scenes.LARGE_QUERIES`); large_repeats: timed calls per large
+    case (default 10; the reference runs within ``reference_budget_s`` as above).
     """
 
     cases: tuple[tuple[int, int, int], ...] = FULL_GRID
+    large: tuple[int, ...] = LARGE_OBJECTS
+    large_queries: tuple[str, ...] = tuple(LARGE_QUERIES)
+    large_repeats: int = 10
     seed: int = 0
     repeats: int = 200
     warmup: int = 5
@@ -74,7 +97,7 @@ class PerfConfig:
     reference_cache_pairs: bool = True
 
     def __post_init__(self):
-        for name in ("repeats", "reference_min_repeats"):
+        for name in ("repeats", "reference_min_repeats", "large_repeats"):
             v = getattr(self, name)
             if not isinstance(v, int) or isinstance(v, bool) or v < 1:
                 raise ConfigError(name, f"must be an integer >= 1, got {v!r}")
@@ -85,8 +108,16 @@ class PerfConfig:
             raise ConfigError("reference_budget_s", f"must be a number > 0, got {b!r}")
         if not isinstance(self.seed, int) or isinstance(self.seed, bool):
             raise ConfigError("seed", f"must be an integer, got {self.seed!r}")
-        if not self.cases:
-            raise ConfigError("cases", "needs at least one (objects, anchors, frames) case")
+        if not self.cases and not self.large:
+            raise ConfigError("cases", "needs at least one (objects, anchors, frames) case or large case")
+        from ..limits import MAX_OBJECTS
+        for n in self.large:
+            if not isinstance(n, int) or isinstance(n, bool) or not len(LARGE_NAMED) <= n <= MAX_OBJECTS:
+                raise ConfigError("large", f"object counts must be integers from {len(LARGE_NAMED)} to "
+                                           f"{MAX_OBJECTS}, got {n!r}")
+        for q in self.large_queries:
+            if q not in LARGE_QUERIES:
+                raise ConfigError("large_queries", f"unknown query {q!r} (known: {', '.join(LARGE_QUERIES)})")
         for c in self.cases:
             if len(c) != 3 or c[1] not in PERF_ANCHORS or c[2] not in PERF_FRAMES or c[0] < 4:
                 raise ConfigError("cases", f"bad case {c!r}: objects >= 4, anchors in {PERF_ANCHORS}, "
@@ -95,7 +126,7 @@ class PerfConfig:
     @staticmethod
     def quick(*, seed: int = 0) -> "PerfConfig":
         """Two small cases with few repeats, for tests and smoke runs."""
-        return PerfConfig(cases=QUICK_GRID, seed=seed, repeats=15, warmup=2, reference_budget_s=0.25)
+        return PerfConfig(cases=QUICK_GRID, seed=seed, repeats=15, warmup=2, reference_budget_s=0.25, large=())
 
 
 @dataclass(frozen=True)
@@ -135,10 +166,63 @@ class CaseResult:
 
 
 @dataclass(frozen=True)
+class LargeCaseResult:
+    """Figures of one large-scene case: latency (ms), peak memory (MB) and the reference."""
+
+    objects: int
+    query: str            # key of LARGE_QUERIES
+    instruction: str
+    decision: str
+    reason: str
+    rows: int             # valid rows of the table
+    p50_ms: float
+    p95_ms: float
+    min_ms: float
+    first_ms: float       # the first call on the scene (cold caches)
+    repeats: int
+    peak_mb: float        # tracemalloc peak of one warm ground_primitive call
+    validate_ms: float    # parse_scene of the scene's JSON (what the CLI pays on top)
+    reference_p50_ms: float
+    reference_repeats: int
+    speedup: float        # reference p50 / ground_primitive p50
+    agree: bool
+    differences: tuple[str, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["differences"] = list(self.differences)
+        for k in ("p50_ms", "p95_ms", "min_ms", "first_ms", "validate_ms", "reference_p50_ms"):
+            d[k] = round(d[k], 3)
+        d["peak_mb"] = round(d["peak_mb"], 2)
+        d["speedup"] = round(d["speedup"], 2)
+        return d
+
+
+@dataclass(frozen=True)
 class PerfReport:
     cases: tuple[CaseResult, ...]
     machine: dict[str, Any]
     config: PerfConfig = field(repr=False)
+    large: tuple[LargeCaseResult, ...] = ()
+
+    def large_case(self, objects: int, query: str) -> LargeCaseResult | None:
+        for c in self.large:
+            if (c.objects, c.query) == (objects, query):
+                return c
+        return None
+
+    def large_goals(self) -> list[dict[str, Any]]:
+        """The large-scene goals of issue 12 for the cases that were run."""
+        out = []
+        for n, (ms, mb) in LARGE_GOALS.items():
+            c = self.large_case(n, LARGE_GOAL_QUERY)
+            if c is None:
+                continue
+            met = c.p50_ms <= ms and (mb is None or c.peak_mb <= mb)
+            out.append({"objects": n, "query": LARGE_QUERIES[LARGE_GOAL_QUERY], "p50_ms_max": ms,
+                        "peak_mb_max": mb, "p50_ms": round(c.p50_ms, 3), "peak_mb": round(c.peak_mb, 2),
+                        "met": met})
+        return out
 
     def case(self, objects: int, anchors: int, frames: int) -> CaseResult | None:
         for c in self.cases:
@@ -163,6 +247,9 @@ class PerfReport:
         g = self.goal()
         if g is not None:
             out["goal"] = g
+        if self.large:
+            out["large"] = [c.to_json() for c in self.large]
+            out["large_goals"] = self.large_goals()
         return out
 
 
@@ -274,9 +361,60 @@ def run_case(case: BenchCase, config: PerfConfig = PerfConfig(), *,
         agree=not diffs, differences=diffs)
 
 
+def run_large_case(objects: int, query: str, config: PerfConfig = PerfConfig(), *,
+                   grounding: GroundingConfig = GroundingConfig()) -> LargeCaseResult:
+    """Time one large-scene case (module docstring): ``config.large_repeats`` warm calls
+    of ``ground_primitive`` interleaved with the reference, one traced call for the peak
+    memory, and the core table checked against the reference."""
+    from ..language import parse
+    from ..scene import parse_scene
+
+    scene = large_scene(objects, seed=config.seed)
+    data = scene.to_json()
+    t0 = time.perf_counter()
+    parse_scene(data)
+    validate_ms = (time.perf_counter() - t0) * 1e3
+    text = LARGE_QUERIES[query]
+    program = parse(text)
+    if not program.primitives:
+        raise ConfigError("large_queries", f"{text!r} does not parse: {program.error}")
+    q = program.primitives[0]
+    t0 = time.perf_counter()
+    contract = ground_primitive(scene, q, config=grounding)
+    first_ms = (time.perf_counter() - t0) * 1e3
+    assert contract.table is not None
+    cache = config.reference_cache_pairs
+    run_core = lambda: ground_primitive(scene, q, config=grounding)  # noqa: E731
+    run_ref = lambda: reference_table(scene, q, config=grounding.table, cache_pairs=cache)  # noqa: E731
+    t0 = time.perf_counter()
+    ref = run_ref()
+    ref_first = time.perf_counter() - t0
+    diffs = table_differences(contract.table, ref)
+    if diffs:
+        log.warning("large case %d/%s: core and reference differ: %s", objects, query, "; ".join(diffs))
+    tracemalloc.start()
+    try:
+        run_core()
+        peak_mb = tracemalloc.get_traced_memory()[1] / 1e6
+    finally:
+        tracemalloc.stop()
+    n_ref = max(min(config.large_repeats, int(config.reference_budget_s / max(ref_first, 1e-9))),
+                config.reference_min_repeats)
+    core_ms, ref_ms = time_round_robin((run_core, run_ref), (config.large_repeats, n_ref))
+    p50, ref_p50 = percentile(core_ms, 50), percentile(ref_ms, 50)
+    return LargeCaseResult(objects=objects, query=query, instruction=text, decision=contract.decision,
+                           reason=contract.reason, rows=contract.table.n_rows, p50_ms=p50,
+                           p95_ms=percentile(core_ms, 95), min_ms=min(core_ms), first_ms=first_ms,
+                           repeats=len(core_ms), peak_mb=peak_mb, validate_ms=validate_ms,
+                           reference_p50_ms=ref_p50, reference_repeats=len(ref_ms),
+                           speedup=ref_p50 / p50 if p50 > 0 else math.inf, agree=not diffs, differences=diffs)
+
+
 def run_perf(config: PerfConfig = PerfConfig(), *, grounding: GroundingConfig = GroundingConfig(),
-             progress: Callable[[CaseResult], None] | None = None) -> PerfReport:
-    """Run every case of ``config`` in order; ``progress`` is called after each."""
+             progress: Callable[[CaseResult], None] | None = None,
+             large_progress: Callable[[LargeCaseResult], None] | None = None) -> PerfReport:
+    """Run every case of ``config`` in order, then the large-scene cases; ``progress`` /
+    ``large_progress`` are called after each."""
     results = []
     for objects, anchors, frames in config.cases:
         case = perf_case(objects, anchors, frames, seed=config.seed)
@@ -286,7 +424,15 @@ def run_perf(config: PerfConfig = PerfConfig(), *, grounding: GroundingConfig = 
         results.append(r)
         if progress is not None:
             progress(r)
-    return PerfReport(tuple(results), machine_info(), config)
+    large = []
+    for n in config.large:
+        for query in config.large_queries:
+            lr = run_large_case(n, query, config, grounding=grounding)
+            log.info("perf large %d %s: p50 %.2f ms, peak %.1f MB", n, query, lr.p50_ms, lr.peak_mb)
+            large.append(lr)
+            if large_progress is not None:
+                large_progress(lr)
+    return PerfReport(tuple(results), machine_info(), config, tuple(large))
 
 
 def profile_case(case: BenchCase, *, repeats: int = 300, top: int = 25, sort: str = "tottime",
@@ -331,4 +477,20 @@ def render_table(report: PerfReport):
                   f"{c.p50_ms:.3f}", f"{c.p95_ms:.3f}", f"{c.table_p50_ms:.3f}", f"{c.reference_p50_ms:.2f}",
                   f"{c.speedup:.1f}x", f"{c.table_speedup:.1f}x",
                   "yes" if c.agree else "[red]NO[/red]")
+    return t
+
+
+def render_large_table(report: PerfReport):
+    """A rich Table of the large-scene cases of the report."""
+    from rich.table import Table
+    t = Table(title="large scenes: ground_primitive on N objects, the instruction names a few",
+              caption="times in ms (p50 / p95 / first = cold caches); peak = tracemalloc peak of one call; "
+                      "validate = parse_scene of the scene JSON; ref = per-row reference, same scene")
+    for col in ("objects", "query", "decision", "rows", "p50", "p95", "first", "peak MB", "validate",
+                "ref p50", "speedup", "agree"):
+        t.add_column(col, justify="left" if col in ("query", "decision", "agree") else "right")
+    for c in report.large:
+        t.add_row(f"{c.objects:,}", c.query, f"{c.decision} ({c.reason})", str(c.rows), f"{c.p50_ms:.2f}",
+                  f"{c.p95_ms:.2f}", f"{c.first_ms:.1f}", f"{c.peak_mb:.1f}", f"{c.validate_ms:.1f}",
+                  f"{c.reference_p50_ms:.1f}", f"{c.speedup:.1f}x", "yes" if c.agree else "[red]NO[/red]")
     return t
