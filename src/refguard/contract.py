@@ -11,6 +11,7 @@ import numpy as np
 from .frames import ROBOT, USER
 from .hypotheses import HypothesisTable
 from .language.query import ObjectPhrase, PrimitiveQuery, Span
+from .vocab import DecisionCode
 
 RELATION_TEXT = {
     "near": "near", "next_to": "next to", "closest_to": "closest to", "farthest_from": "farthest from",
@@ -53,7 +54,9 @@ class Option:
 @dataclass(frozen=True)
 class TaskContract:
     action: str
+    #: a :class:`~refguard.vocab.DecisionCode` value, kept as its plain JSON string
     decision: str
+    #: a :class:`~refguard.vocab.ReasonCode` value, kept as its plain JSON string
     reason: str
     target: str | None
     referent: str | None
@@ -76,7 +79,7 @@ class TaskContract:
 
     @property
     def executed(self) -> bool:
-        return self.decision == "execute"
+        return self.decision == DecisionCode.EXECUTE
 
     @property
     def belief_dict(self) -> dict[str, float]:

@@ -49,6 +49,7 @@ from .hypotheses import BeliefStats, HypothesisTable, TableConfig, belief_stats,
 from .language.query import ObjectPhrase, PrimitiveQuery, Program
 from .policy import Decision, PolicyConfig, decide
 from .scene import Scene
+from .vocab import DecisionCode, ReasonCode
 
 log = logging.getLogger(__name__)
 
@@ -309,7 +310,7 @@ def _contract(query: PrimitiveQuery, table: HypothesisTable | None, dec: Decisio
     stats = stats or BeliefStats(0, 0, 0, 0, 0, 0)
     constraints = tuple(query.constraints) or (("graspable",) if query.action == "pick" else ())
     return TaskContract(
-        action=query.action, decision=dec.decision, reason=dec.reason, target=target, referent=referent,
+        action=query.action, decision=str(dec.decision), reason=str(dec.reason), target=target, referent=referent,
         kappa=stats.kappa, p1=stats.p1, p2=stats.p2, entropy=stats.entropy,
         belief=tuple(table.belief.items()) if table is not None else (),
         hypotheses=report_rows(table, config.max_hypotheses) if table is not None else (),
@@ -352,7 +353,7 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
     original = query
     query, fail, why = resolve_references(graph, query, ctx)
     if fail is not None:
-        return _contract(original, None, Decision("abort", fail, why), config)
+        return _contract(original, None, Decision(DecisionCode.ABORT, fail, why), config)
     plural_phrase = query.target if query.target.is_plural else None
     if plural_phrase is not None:
         query = replace(query, target=_singular(plural_phrase))
@@ -364,12 +365,13 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
     if deferring and query.unparsed:
         text, opts = unparsed_question(table, query.unparsed, instruction=ctx.instruction)
         words = ", ".join(repr(s.text) for s in query.unparsed)
-        return _contract(original, table, Decision("clarify", "unparsed-words", f"not understood: {words}"),
+        return _contract(original, table, Decision(DecisionCode.CLARIFY, ReasonCode.UNPARSED_WORDS, f"not understood: {words}"),
                          config, stats=stats, question=text, options=opts)
     # ---- 2. nothing fits
     if not table.valid:
         dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
-        if deferring and dec.reason in ("missing-target", "missing-anchor") and dec.decision == "abort":
+        if deferring and dec.reason in (ReasonCode.MISSING_TARGET, ReasonCode.MISSING_ANCHOR) \
+                and dec.decision == DecisionCode.ABORT:
             var, phrase = _missing_phrase(graph, query, dec.reason, matcher, config.table)
             restricted = var is None or (var == 0 and query.restrict_referents is not None) or \
                 (var >= 1 and (var - 1) in dict(query.restrict_anchors)) or \
@@ -377,13 +379,13 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             k = None if restricted else nearest_fit(graph, phrase, matcher=matcher, config=config.table)
             if k is not None:
                 text, opts = nearest_fit_question(phrase, graph.scene.objects[k], var)
-                dec = Decision("clarify", dec.reason, f"{dec.detail}; nearest fit {graph.ids[k]}")
+                dec = Decision(DecisionCode.CLARIFY, dec.reason, f"{dec.detail}; nearest fit {graph.ids[k]}")
                 return _contract(original, table, dec, config, question=text, options=opts)
         return _contract(original, table, dec, config)
     # ---- 3. contradictory frame cues (an answer restricting the frames settles them)
     if deferring and query.frame_conflict and query.needs_frame and query.restrict_frames is None:
         text, opts = frame_conflict_question(query, graph.scene)
-        return _contract(original, table, Decision("clarify", "frame-ambiguous",
+        return _contract(original, table, Decision(DecisionCode.CLARIFY, ReasonCode.FRAME_AMBIGUOUS,
                                                    "contradictory frame cues: " + ", ".join(query.frame_conflict)),
                          config, stats=stats, question=text, options=opts)
     # ---- 4. plural count
@@ -398,25 +400,25 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             check = plural_members(pt, plural_phrase, config.plural)
         if deferring:
             pre = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
-            if pre.decision in ("reobserve", "abort"):
+            if pre.decision in (DecisionCode.REOBSERVE, DecisionCode.ABORT):
                 return _contract(original, table, pre, config, stats=stats)
             if diag is not None and diag.stand_in is not None:  # only look-alikes fill the phrase
                 v, k = diag.stand_in
                 text, opts = stand_in_question(table, v, k)
                 return _contract(original, table, Decision(
-                    "clarify", "missing-target" if v == 0 else "missing-anchor",
+                    DecisionCode.CLARIFY, ReasonCode.MISSING_TARGET if v == 0 else ReasonCode.MISSING_ANCHOR,
                     f"only a look-alike ({table.graph.ids[k]}) fills the phrase"),
                     config, stats=stats, question=text, options=opts)
             if not check.ok:
                 t_for_q = table if query.action == "pick" else pt
                 text, opts = count_question(t_for_q, plural_phrase, list(check.clear), list(check.doubtful))
                 return _contract(original, table, Decision(
-                    "clarify", "target-ambiguous",
+                    DecisionCode.CLARIFY, ReasonCode.TARGET_AMBIGUOUS,
                     f"count {plural_phrase.count}: {len(check.clear)} clear, {len(check.doubtful)} doubtful"),
                     config, stats=stats, question=text, options=opts, plural=check.members)
         members = check.members if check.members else tuple(graph.ids[k] for k in check.doubtful)
         if query.action == "place":
-            return _contract(original, table, Decision("clarify", "target-ambiguous", PLURAL_PLACE_DETAIL),
+            return _contract(original, table, Decision(DecisionCode.CLARIFY, ReasonCode.TARGET_AMBIGUOUS, PLURAL_PLACE_DETAIL),
                 config, stats=stats, question=f"I can move one {query.target.describe()} at a time. "
                                               f"Should I start with the {members[0]}?" if members else None,
                 plural=members)
@@ -427,12 +429,12 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             diag = diagnose(table, config.table) if table.valid else None
     # ---- 5. the policy
     if config.strategy == "early-commit":
-        dec = Decision("execute", "confident-target", "early commit: top-1 row") if table.valid else \
+        dec = Decision(DecisionCode.EXECUTE, ReasonCode.CONFIDENT_TARGET, "early commit: top-1 row") if table.valid else \
             decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
     else:
         dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
     target = referent = None
-    if dec.decision == "execute":
+    if dec.decision == DecisionCode.EXECUTE:
         r0 = int(table.top_rows(1)[0])
         if config.strategy == "early-commit":
             ids = table.row_ids(r0)

@@ -29,10 +29,7 @@ from pathlib import Path
 from .errors import ConfigError
 from .hypotheses import BeliefStats, Diagnosis, HypothesisTable
 
-DECISIONS = ("execute", "clarify", "reobserve", "abort")
-REASONS = ("confident-target", "target-ambiguous", "anchor-ambiguous", "frame-ambiguous",
-           "perception-weak", "scene-stale", "missing-target", "missing-anchor", "infeasible",
-           "frame-unavailable", "user-rejected", "unparsed-words", "table-too-large")
+from .vocab import DECISIONS, REASONS, DecisionCode, ReasonCode  # noqa: F401  (the vocabularies, re-exported)
 
 
 @dataclass(frozen=True)
@@ -107,36 +104,48 @@ class PolicyConfig:
 
 @dataclass(frozen=True)
 class Decision:
+    """A decision (:class:`~refguard.vocab.DecisionCode`), its reason
+    (:class:`~refguard.vocab.ReasonCode`) and a free-text detail. Both codes are stored as
+    the enum members (equal to their JSON strings); an unknown one is a ``ValueError``."""
+
     decision: str
     reason: str
     detail: str = ""
+
+    def __post_init__(self):
+        if self.decision not in DECISIONS:
+            raise ValueError(f"decision: must be one of {', '.join(DECISIONS)}, got {self.decision!r}")
+        if self.reason not in REASONS:
+            raise ValueError(f"reason: must be one of {', '.join(REASONS)}, got {self.reason!r}")
+        object.__setattr__(self, "decision", DecisionCode(self.decision))
+        object.__setattr__(self, "reason", ReasonCode(self.reason))
 
 
 def decide(table: HypothesisTable, stats: BeliefStats, diag: Diagnosis,
            config: PolicyConfig = PolicyConfig()) -> Decision:
     """Apply the decision rules to a table, its belief statistics and its diagnosis."""
     if not table.valid:
-        reason = table.empty_reason or "infeasible"
-        if reason == "frame-unavailable":
-            return Decision("reobserve", reason, table.empty_detail)
-        return Decision("abort", reason, table.empty_detail)
+        reason = table.empty_reason or ReasonCode.INFEASIBLE
+        if reason == ReasonCode.FRAME_UNAVAILABLE:
+            return Decision(DecisionCode.REOBSERVE, reason, table.empty_detail)
+        return Decision(DecisionCode.ABORT, reason, table.empty_detail)
     if diag.stale:
-        return Decision("reobserve", "scene-stale", "a top-row object is a memory node")
+        return Decision(DecisionCode.REOBSERVE, ReasonCode.SCENE_STALE, "a top-row object is a memory node")
     if diag.weak:
-        return Decision("reobserve", "perception-weak", diag.weak_detail)
-    ambiguity = diag.ambiguity or "target-ambiguous"
+        return Decision(DecisionCode.REOBSERVE, ReasonCode.PERCEPTION_WEAK, diag.weak_detail)
+    ambiguity = diag.ambiguity or ReasonCode.TARGET_AMBIGUOUS
     if stats.p1 < config.reobserve_p1 or stats.kappa < config.reobserve_kappa:
         if config.split_to_clarify and not diag.top_candidates_weak:
-            return Decision("clarify", ambiguity, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
-        reason = "perception-weak" if diag.top_candidates_weak else ambiguity
-        return Decision("reobserve", reason, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
+            return Decision(DecisionCode.CLARIFY, ambiguity, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
+        reason = ReasonCode.PERCEPTION_WEAK if diag.top_candidates_weak else ambiguity
+        return Decision(DecisionCode.REOBSERVE, reason, f"p1={stats.p1:.2f}, kappa={stats.kappa:.2f}")
     if stats.p1 - stats.p2 < config.clarify_margin or stats.entropy > config.clarify_entropy:
-        return Decision("clarify", ambiguity, f"p1-p2={stats.p1 - stats.p2:.2f}, H={stats.entropy:.2f}")
+        return Decision(DecisionCode.CLARIFY, ambiguity, f"p1-p2={stats.p1 - stats.p2:.2f}, H={stats.entropy:.2f}")
     if not diag.action_equivalent:
-        return Decision("clarify", diag.nae_reason or ambiguity, "top rows imply different physical goals")
+        return Decision(DecisionCode.CLARIFY, diag.nae_reason or ambiguity, "top rows imply different physical goals")
     if diag.stand_in is not None:
         # nothing of the named category is seen; a look-alike is: ask before acting on it
         v, k = diag.stand_in
-        reason = "missing-target" if v == 0 else "missing-anchor"
-        return Decision("clarify", reason, f"only a look-alike ({table.graph.ids[k]}) fills the phrase")
-    return Decision("execute", "confident-target")
+        reason = ReasonCode.MISSING_TARGET if v == 0 else ReasonCode.MISSING_ANCHOR
+        return Decision(DecisionCode.CLARIFY, reason, f"only a look-alike ({table.graph.ids[k]}) fills the phrase")
+    return Decision(DecisionCode.EXECUTE, ReasonCode.CONFIDENT_TARGET)
