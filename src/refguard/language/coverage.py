@@ -91,8 +91,20 @@ FILLER_PHRASES = (
     r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
     r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"looking at it",
     r"after (?:that|this)", r"once (?:that is|that's|you are|you're) done", r"when (?:that is|that's) done",
+    r"you are (?:kindly )?(?:requested|asked|required|instructed) to", r"you are to",
+    r"the robot (?:is (?:requested )?to|should|must|will|shall)", r"(?:please |kindly )?proceed to",
+    r"(?:please )?ensure that you", r"it is required that you", r"it would be (?:great|nice) if you could",
+    r"i (?:request that you|would ask you to|ask you to)", r"may i ask you to", r"be sure to", r"remember to",
+    r"(?:don't|do not) forget to", r"(?:your|the) task is to", r"^\s*(?:hey |ok |okay )?robot\b",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
+#: A spoken self-correction: the words of the phrase before the marker are retracted
+#: ("pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
+#: no, the blue block"); the phrase after it must then be represented.
+_CORRECTION_RE = re.compile(
+    r"\b(?:the|a|an|that|this)\s+(?P<old>(?:(?!(?:the|a|an)\b)[a-z'-]+\s+){0,3}?[a-z'-]+)"
+    r"(?P<marker>\s*[,;.!?\u2014\u2013-]+\s*(?:no(?:\s+wait)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|wait|"
+    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)\s*[,;.!?\u2014\u2013-]*\s*)(?=(?:the|a|an)\b)")
 
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,
@@ -166,7 +178,7 @@ for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th"
                 7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
     _add(_ws, f"rank:{_k}")
 # negation / exclusion / other
-_add("not no never except excluding but without rather instead exception excepting", "neg")
+_add("not no never neither except excluding but without rather instead exception excepting apart aside", "neg")
 _add("but however whereas", "anyconflict")  # "on my left side but for you the left": contrasted cues
 _add("same", "multi", "ref:destination")
 _add("other another else", "other", "neg")
@@ -285,7 +297,10 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     into the original text). ``n't`` yields the word ``not`` at its own offsets."""
     text = _fold(instruction)
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
-    masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text)
+    text_c = _CORRECTION_RE.sub(lambda m: m.group(0)[:m.start("old") - m.start()]
+                                + " " * (m.end("marker") - m.start("old")) + m.group(0)[m.end("marker") - m.start():],
+                                text)  # a self-corrected phrase is retracted: "the red cup, I mean the blue one"
+    masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
     for m in _TOKEN_RE.finditer(masked):
@@ -320,6 +335,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue
         if w == "all" and re.search(r"\bof\s+(?:them|these|those|the\s+\w+)\s+$", masked[max(0, s - 24):s]):
             continue  # "the biggest of them all": the set a superlative ranks, not a count
+        if w in ("exact", "dead", "smack", "true", "very") and re.match(r"\s+(?:middle|center|centre)\b", after):
+            continue  # "in the exact middle": the middle itself
         if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
             continue  # "the last but one": an ordinal
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):

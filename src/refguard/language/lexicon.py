@@ -311,9 +311,11 @@ for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "c
     _rel([f"farthest/furthest from {_w}", f"farthest/furthest away from {_w}", f"far from {_w}"],
          af="backmost", frame=_frame)
 
-_rel(["in/at {P} middle", "in/at {P} very middle", "middle", "midmost", "in/at {P} middle row"], af="middle")
-_rel(["in/at {P} middle of", "in/at {P} very middle of"], af="middle", drops_object=True)
-_rel(["in/at {P} center/centre", "central", "centered", "centred", "center/centre most"], af="center")
+_rel(["in/at {P} middle", "in/at {P} very/exact/dead/true middle", "middle", "midmost", "in/at {P} middle row",
+      "right/smack/dead in the middle"], af="middle")
+_rel(["in/at {P} middle of", "in/at {P} very/exact/dead/true middle of"], af="middle", drops_object=True)
+_rel(["in/at {P} center/centre", "in/at {P} very/exact/dead/true center/centre", "central", "centered", "centred",
+      "center/centre most", "dead center/centre"], af="center")
 _rel(["in/at {P} center/centre of", "in/at {P} very center/centre of"], af="center", drops_object=True)
 
 _rel(["between", "in between", "in-between", "betwixt", "midway between", "halfway between",
@@ -502,6 +504,12 @@ FILLER_PHRASES = (
     "the right one is", "the one i mean is", "the one i want is",
     "wait", "no wait", "sorry", "oops", "oh", "ah", "hold on", "scratch that", "my bad", "correction", "or rather",
     "i mean it", "nope", "no no", "i said",
+    "you are requested to", "you are asked to", "you are kindly asked to", "you are required to",
+    "you are instructed to", "you are to", "the robot is to", "the robot is requested to", "the robot should",
+    "the robot must", "the robot will", "the robot shall", "it is required that you", "it would be great if you could",
+    "it would be nice if you could", "please proceed to", "proceed to", "please ensure that you", "ensure that you",
+    "i request that you", "i would ask you to", "may i ask you to", "i ask you to", "be sure to", "remember to",
+    "don't forget to", "do not forget to", "kindly proceed to", "your task is to", "the task is to", "task:",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
@@ -619,7 +627,7 @@ ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt
                  "bck": "back", "nr": "near", "tbl": "table", "obj": "object", "pls": "please", "ctr": "center",
                  "cntr": "center", "sec": "second", "thrd": "third", "frst": "first"}
 #: Words that end a noun phrase and are otherwise ignored.
-STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "yet", "without", "except",
+STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "neither", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",
               "rather", "somewhat", "pretty", "how", "why", "where", "whose", "whom", "about", "via",
               "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "come")

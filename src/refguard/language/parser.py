@@ -813,6 +813,8 @@ class _Clause:
     idx: list[int] = field(default_factory=list)
     #: a verbless clause opened by a negation ("..., not the red one")
     negated: bool = False
+    #: opened by "no" before a phrase ("..., no the blue one"): a self-correction
+    correction: bool = False
     #: a further description in a verbless instruction ("uh the second one. the cup")
     fragment: bool = False
     #: opened by an unknown word before a determiner ("blorp the banana")
@@ -863,7 +865,7 @@ _OBJECT_SURFACES = ("rim", "lip", "edge", "handle", "lid", "top", "bottom", "bas
                     "back", "inside", "outside", "spout", "neck", "cap", "label", "surface", "corner")
 _REGION_AF = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "back": "backmost"}
 _OPPOSITE_END = {"leftmost": "rightmost", "rightmost": "leftmost", "frontmost": "backmost", "backmost": "frontmost"}
-_NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor")
+_NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor", "neither")
 
 
 _ADJ_SUFFIXES = ("ful", "less", "ous")
@@ -1003,6 +1005,14 @@ class _Chunker:
                 self.i += 1
             elif k == ADJ:
                 if head_toks and head_known:
+                    nxt = self.peek(1)
+                    if tok.value[0] in ("color", "material") and tok.value[1] not in np.attrs.values() \
+                            and tok.value[0] not in np.attrs and not np.det and (
+                            nxt is None or nxt.kind in (PUNCT, VERB, AND, SEQ, FILLER)):
+                        # "cup blue, take": an attribute said after the noun (telegraphic)
+                        np.attrs[tok.value[0]] = tok.value[1]
+                        np.idx.append(tok.idx)
+                        self.i += 1
                     break
                 if tok.text in _SIZE_SUPERLATIVE:
                     np.af.append(_SIZE_SUPERLATIVE[tok.text])
@@ -1561,13 +1571,20 @@ class _Chunker:
                     used.append(tok.idx)
                     self.i += 1  # "right next to": intensifier
                     continue
+                side = nxt is not None and nxt.kind in (WORD, NOUN) and nxt.text in ("side", "end", "edge", "hand") \
+                    and tok.value in _SIDE_AF  # "from the robot's right side"
                 if owner is not None and not links and not owner.pron and owner.ref is None:
                     owner.af.append(tok.value)
                     owner.af_idx.append(tok.idx)
+                    if side:
+                        owner.af.append(tok.value)
+                        owner.af_idx.append(nxt.idx)
                 else:
                     af.append(tok.value)
                     used.append(tok.idx)
-                self.i += 1
+                    if side:
+                        used.append(nxt.idx)
+                self.i += 2 if side else 1
                 continue
             if k == ITS:  # "to its right": relative to the previous destination / referent
                 self.i += 1
@@ -1669,6 +1686,11 @@ class _Chunker:
                         host.from_end = False
                     host.af.extend(ends)  # "the second cup from the left": the end of that phrase
                     host.af_idx.extend(first.af_idx + [tok.idx])
+                    if self.peek() is not None and self.peek().text in ("side", "end", "edge", "hand") \
+                            and self.peek().kind in (WORD, NOUN):
+                        host.af_idx.append(self.peek().idx)  # "from the robot's right side"
+                        host.af.append(ends[-1])
+                        self.i += 1
                     self._frame(spec, cues, used, tok)
                 elif first.af:
                     af.extend(first.af)  # "the cup on the left"
@@ -1861,6 +1883,70 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     return clauses
 
 
+#: Spoken self-corrections: the phrase after one replaces the phrase before it.
+_CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait", "wait", "correction",
+                "scratch that", "my bad", "make that", "i said", "oops")
+
+
+def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]:
+    """"pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
+    no, the blue block", "put it in the bowl, actually the basket": a verbless clause opened by
+    a correction word (or after a lone "no") restates the phrase said last (the destination
+    when the clause before has one and the new noun is not the target's, else the target).
+    A new noun replaces the old phrase; a "one" keeps its noun and replaces the attributes
+    and anchor-free words it names. The corrected words count as said (retracted); the
+    clauses merge into the corrected one."""
+    out: list[_Clause] = []
+    k = 0
+    while k < len(clauses):
+        d = clauses[k]
+        lead = []
+        for t in d.toks:
+            if t.kind not in (FILLER, PUNCT):
+                break
+            lead.append(t)
+        marker = d.correction or any(t.kind == FILLER and t.text in _CORRECTIONS for t in lead)
+        prev = out[-1] if out else None
+        no = None
+        if prev is not None and prev.verb is None and prev.target is None and not prev.links and not prev.af \
+                and (prev.negated or any(t.kind == FILLER and t.text in _CORRECTIONS for t in prev.toks)) \
+                and len(out) >= 2 and d.boundary in ("comma", "stop"):
+            no, prev = prev, out[-2]  # "grab the red, no, the blue block", "get the mug, sorry, the cup"
+        u = d.target
+        if prev is None or not (marker or no is not None) or d.verb is not None or d.negated or u is None \
+                or u.pron or u.ref is not None or not (u.head or u.one or u.attrs) or prev.target is None or d.links:
+            out.append(d)
+            k += 1
+            continue
+        t = prev.target
+        dest = prev.links[-1] if prev.links and not prev.links[-1].spec.source else None
+        on_dest = dest is not None and not (u.head is not None and u.head == t.head)
+        if t.pron and not on_dest:
+            out.append(d)
+            k += 1
+            continue
+        old = dest.nps[0] if on_dest and dest is not None else t
+        if u.head is None:
+            u.head = old.head
+            for key, v in old.attrs.items():
+                u.attrs.setdefault(key, v)  # "the big red cup, I mean the blue one": still big
+            if not u.af:
+                u.af, u.af_idx, u.rank, u.rank_idx = old.af, old.af_idx, old.rank, old.rank_idx
+        prev.idx += old.all_idx() + old.af_idx + old.rank_idx + (no.idx if no is not None else []) + d.idx
+        if on_dest and dest is not None:
+            dest.nps = [u] + dest.nps[1:]
+            if dest.spec.by_kind:
+                dest.relation = "in" if lex.is_container(u.head) else "on" if lex.is_support(u.head) else dest.relation
+        else:
+            prev.target = u
+            prev.af += d.af
+        prev.toks = prev.toks + ((no.toks if no is not None else []) + d.toks)
+        if no is not None:
+            out.pop()  # the lone "no" is part of the correction
+        k += 1
+    return out
+
+
 def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
     """"put the apple, the pear and the lemon in the bowl": the destination of a list of
     objects is said once, after the last; the links of the first later clause in the list
@@ -1918,7 +2004,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 ch.peek().kind == DET and ch.peek().text in ("any", "all")
                 and ch.peek(1) is not None and ch.peek(1).kind == STOP and ch.peek(1).text in _NEGATIONS + ("but",))):
             t0 = ch.peek()
-            if t0.kind == STOP and (t0.text in _NEGATIONS or (t0.text == "but" and (
+            if t0.text == "no" and boundary in ("comma", "stop") and ch.peek(1) is not None \
+                    and ch.peek(1).kind == DET and ch.peek(1).text in ("the", "a", "an"):
+                c.correction = True  # "pick the red cup, no the blue one"
+                c.idx.append(t0.idx)
+            elif t0.kind == STOP and (t0.text in _NEGATIONS or (t0.text == "but" and (
                     ch._neg_ahead(1) or (ch.i > 0 and body[ch.i - 1].text in ("any", "all"))))):
                 c.negated = True  # "..., not the red one" / "except the blue one" / "any but black"
                 c.idx.append(t0.idx)
@@ -2026,6 +2116,12 @@ class OfflineParser:
         toks = tag(words, self._t, spans)
         raw_clauses = _clause_tokens(toks)
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
+        clauses = _self_corrections(clauses, self._t.lex)
+        for c, d in zip(clauses, clauses[1:]):
+            t, u = c.target, d.target
+            if d.boundary == "gap" and t is not None and u is not None and t.head is None and not t.one \
+                    and not t.pron and t.ref is None and (t.attrs or t.af) and u.head is not None and not u.generic:
+                t.head = u.head  # "put the red and the blue block in the box": the noun is said once
         for c, (ct, _) in zip(clauses, raw_clauses):
             k = ct[0].idx - 1  # "put the apple in the bowl and also the pear": "also" repeats the place
             while k >= 0 and toks[k].kind in (PUNCT, FILLER) and toks[k].text not in ("also", "too"):
@@ -2065,6 +2161,14 @@ class OfflineParser:
                 if c.target is not None and c.target.pron and c.target.ref is None and not c.links and not c.af \
                         and pending is not None:
                     continue  # "the apple on the plate, yeah that one, pick it up"
+                if pending is not None and (c.target is None or (c.target.pron and c.target.ref is None)) \
+                        and (c.links or c.af) and not c.negated:
+                    # "the bottle, it is on the left, take it": a further description of the phrase
+                    pending.links, pending.af = pending.links + c.links, pending.af + c.af
+                    pending.idx += c.idx
+                    pending.cues += c.cues
+                    merged_into[order[id(c)]] = order[id(pending)]
+                    continue
                 if c.negated and pending is not None and c.target is not None and not c.links:
                     pending.target.exclude.append(c.target)  # "the blorpus, not the black one, grab it"
                     pending.idx += c.idx
@@ -2072,7 +2176,9 @@ class OfflineParser:
                     merged_into[order[id(c)]] = order[id(pending)]
                     continue
                 nxt = next((d for d in clauses[idx + 1:] if not _aside(d)
-                            and not (d.verb is None and d.negated and not d.links)), None)
+                            and not (d.verb is None and d.negated and not d.links)
+                            and not (d.verb is None and (d.target is None or (d.target.pron and d.target.ref is None))
+                                     and (d.links or d.af) and d.boundary in ("comma", "stop"))), None)
                 if c.target is not None and c.target.head and not c.negated and nxt is not None \
                         and nxt.verb is not None and nxt.verb.value == "place" and nxt.there is not None \
                         and nxt.target is not None and not any(not l.spec.source for l in nxt.links):
