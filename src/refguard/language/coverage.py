@@ -208,9 +208,12 @@ _add("table tabletop counter countertop desk surface workspace worktop", "w:tabl
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
                "head "
-               "remove raise hold give pass go find choose select reach deposit")
+               "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
+               "scoop clutch grasp procure secure acquire catch snatch")
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
-                "shift leave pop stick toss throw rest store keep load bring give hand go")
+                "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
+                "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
+                "release pile drag deposit")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.

@@ -548,11 +548,22 @@ UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
                    "diagonally", "tilted", "rotated",
                    "vertically", "horizontally", "at an angle")
+#: Destinations no program can carry (a remembered pose, a purpose): a place naming only
+#: one of these keeps its pick and reports the words ("put the cup back where it was").
+UNREPRESENTABLE_PLACES = tuple(f"{b}{w}" for b in ("", "back ") for w in (
+    "where it was", "where it was before", "where it came from", "where you found it", "where you got it",
+    "where it belongs", "where it goes", "where it should be", "where they were", "where they belong",
+    "in its place", "in its original place", "in its original position", "in its usual place", "in place",
+    "to its place", "to its original place", "to its original position", "to its usual place", "to its spot",
+    "to where it was", "to where it belongs", "to where you found it", "to where it came from",
+    "somewhere else", "out of the way", "away"))
+UNREPRESENTABLE = UNREPRESENTABLE + tuple(p for p in UNREPRESENTABLE_PLACES if p not in ("away", "back away"))
 #: Object parts a scene may declare ("the top drawer", "the back compartment").
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
               "section", "slot", "tier", "level", "bin", "cubby")
 #: Names whose first word is also a colour word: one noun, not a colour + noun.
-NAME_COMPOUNDS = ("cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull",
+NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper", "plastic wrap", "aluminum foil",
+                  "aluminium foil", "tin foil", "cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull",
                   "ice cream", "sour cream", "whipped cream", "cream soda", "hand cream", "shaving cream",
                   "red wine", "white wine", "brown rice", "white rice", "black tea", "blue cheese",
                   "white chocolate", "green beans", "black beans", "red onion", "white board", "black board")

@@ -2759,6 +2759,14 @@ class OfflineParser:
             links.append(_Link("on", [_NP(head="table", region=_AF_REGION[r])], "target",
                                V.RelSpec(relation="on", dest=True)))
             dest_i = len(links) - 1
+        if dest_i is None and any(t.kind == UNREP and t.text in V.UNREPRESENTABLE_PLACES for t in c.toks):
+            # "put the cup back where it was": a destination the program cannot carry; the pick
+            # is kept and the place words are reported, so nothing executes on a guess
+            anchors = self._anchors([l for l in links if not l.surface], used, one=None, pron=None)
+            used.discard(c.verb.idx)  # the place itself is not represented: its verb is reported too
+            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(target_af), constraints=("graspable",),
+                                  anchor_free_rank=tuple(target_rank) if any(n != 1 for n in target_rank) else ())
+            return [(prim, cues)], last_target
         if dest_i is None:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         locatives = [l for k, l in enumerate(links) if k < dest_i or l.spec.source]
