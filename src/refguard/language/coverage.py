@@ -201,7 +201,8 @@ _add("camera cameras image picture photo screen", "cue:camera")
 _add("view perspective viewpoint point standpoint vantage angle eyes pov frame using stand stands sees "
      "sitting seated", "anycue", "anyrel")
 _add("viewed viewing seen", "anycue")
-_add("number counting counted", "anyaf", "anycount")
+_add("number counting counted starting beginning numbering", "anyaf", "anycount")
+_add("likewise similarly", "ref:destination", "multi")
 # regions and surfaces
 _add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
      "af:center", "af:middle")
@@ -209,7 +210,7 @@ _add("table tabletop counter countertop desk surface workspace worktop", "w:tabl
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
                "head "
                "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
-               "scoop clutch grasp procure secure acquire catch snatch")
+               "scoop clutch grasp procure secure acquire catch snatch navigate proceed travel drive approach")
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "

@@ -1972,7 +1972,7 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
         return True  # "... and also the pear same"
     while k < len(toks) and toks[k].text in ("there", "here"):
         k += 1  # "... and the spoon there too"
-    if k < len(toks) and toks[k].kind == FILLER and toks[k].text in ("too", "as well", "also"):
+    if k < len(toks) and toks[k].kind == FILLER and toks[k].text in _TOO_WORDS:
         return True
     while k < len(toks) and (toks[k].kind in (MARKER, FILLER) or toks[k].text == ","):
         k += 1
@@ -1981,6 +1981,7 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
 
 #: Words closing an elliptic clause that repeat the previous destination.
 _SAME_WORDS = ("same", "similarly", "likewise")
+_TOO_WORDS = ("too", "as well", "also", "likewise", "similarly", "the same way", "in the same way")
 
 
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
@@ -1990,7 +1991,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.idx = [t.idx for t in toks if t.kind == CUE]
     # "on my left side but for you the left": the contrast of two viewpoints is their conflict
     c.idx += [t.idx for t, u in zip(toks, toks[1:]) if t.kind == STOP and t.text in ("but", "whereas") and u.kind == CUE]
-    c.too = any(t.kind == FILLER and t.text in ("too", "as well", "also") for t in toks)
+    c.too = any(t.kind == FILLER and t.text in _TOO_WORDS for t in toks)
     content = [t for t in toks if t.kind not in (PUNCT, FILLER)]
     if len(content) > 1 and content[-1].text in _SAME_WORDS and content[-2].kind in (NOUN, WORD, DET):
         c.too = True  # "... and also the pear same", "the pear the same way": the same destination
