@@ -24,14 +24,14 @@ I("can you, uh, get the bowl that's, like, left of the plate? from where you are
 I("uhh take that one there, the bottle, by the sink", pick(O("bottle"), near(O("sink"))),
   scene=S(o("sink_1", 0.55, 0.3, **sink), o("bottle_1", 0.55, 0.1), o("bottle_2", 0.4, -0.3)), out=["bottle_1"])
 
-sec("heldout", "exclusion", "spoken")
+sec("heldout", "plain", "spoken")
 I("grab the lemon, I mean the lime", pick(O("lime")),
   scene=S(o("lemon_1", 0.45, 0.12), o("lime_1", 0.45, -0.12)), out=["lime_1"],
   note="self-correction: the later phrase replaces the retracted one (README convention)")
 I("put the fork, no wait, the spoon, in the mug", put(O("spoon"), in_(O("mug"))),
   scene=S(o("fork_1", 0.4, 0.2), o("spoon_1", 0.4, 0.0), o("mug_1", 0.65, -0.2)), out=["spoon_1", "mug_1"],
   note="self-correction")
-I("the red, sorry, the blue block", pick(O("block", "blue")),
+I("the red, sorry, the blue block", pick(O("block", "blue")), cls="attribute",
   scene=S(o("block_1", 0.45, 0.12, "red"), o("block_2", 0.45, -0.12, "blue")), out=["block_2"],
   note="self-correction of a colour: only the later colour counts")
 
