@@ -265,6 +265,14 @@ def _vector(v: Any, n: int, field_: str, *, positive: bool = False, bound: float
             minimum: float | None = None) -> tuple[float, ...]:
     if not isinstance(v, (list, tuple)) or len(v) != n:
         raise SceneError(field_, f"expected a list of {n} numbers, got {_show(v)}")
+    # fast path (the common case: plain floats well inside the bounds); anything else goes
+    # through the per-number checks below, which name the offending entry
+    if all(type(x) is float for x in v):
+        lo_ = -bound if bound is not None and not positive else -math.inf
+        hi_ = bound if bound is not None else math.inf
+        mn = minimum if minimum is not None else -math.inf
+        if all(math.isfinite(x) and lo_ <= x <= hi_ and x >= mn and (x > 0.0 or not positive) for x in v):
+            return tuple(v)
     lo = None if bound is None else -bound
     return tuple(_number(x, f"{field_}[{i}]", positive=positive, lo=None if positive else lo, hi=bound,
                          minimum=minimum)
