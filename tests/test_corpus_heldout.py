@@ -172,3 +172,11 @@ def test_no_heldout_instruction_is_written_into_the_code():
     seen = [r["id"] for r in HELD if len(r["instruction"].split()) >= 4
             and " ".join(r["instruction"].lower().split()) in text]
     assert not seen, f"heldout instructions found verbatim in src/refguard: {seen}"
+
+
+def test_spans_start_at_a_content_word():
+    """README convention: leading function words (the coverage checker's STOP_WORDS) are
+    not part of a span."""
+    from refguard.language.coverage import STOP_WORDS
+    bad = [r["id"] for r in HELD for s in _spans(r["expected"]) if s["text"].split()[0].lower() in STOP_WORDS]
+    assert not bad

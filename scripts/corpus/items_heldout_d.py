@@ -136,7 +136,7 @@ sec("heldout", "unparsed", "caregiver")
 I("the mug she left half full, take it away", pick(O("mug"), un=["left half full"]),
   scene=S(o("mug_1", 0.45, 0.15), o("mug_2", 0.45, -0.15)), out=["defer"],
   note="'left' is a verb here, not a direction")
-I("bring the cup that has her name on it", pick(O("cup"), un=["her name on it"]))
+I("bring the cup that has her name on it", pick(O("cup"), un=["name on it"]))
 
 # --------------------------------------------------------------- indirect requests
 sec("heldout", "attribute", "indirect")
