@@ -372,7 +372,8 @@ def gripper_clearance(model: GripperModel, tcp, tool_yaw, opening, obstacles: Bo
 
     For part p and obstacle n with horizontal gap ``g_xy`` and vertical gap ``g_z``
     (:func:`footprint_and_vertical_gaps`), the pair counts when ``g_z < z_margin`` (the part
-    reaches the obstacle's height band, grown by ``z_margin``); the pose's gap is the
+    reaches the obstacle's height band, grown by ``z_margin``; with ``z_margin`` 0, when the
+    z intervals overlap or touch); the pose's gap is the
     smallest ``g_xy`` over counting pairs (inf when none), and the pose is ``free`` when it is
     at least ``margin`` (a number or (K,)). With ``table_z`` the lowest part must also stay
     ``z_margin`` above the table (else gap = that height minus ``table_z``, obstacle -1).
@@ -388,7 +389,7 @@ def gripper_clearance(model: GripperModel, tcp, tool_yaw, opening, obstacles: Bo
     k = int(np.prod(K))
     if n:
         gxy, gz = footprint_and_vertical_gaps(gb, obstacles)
-        d = np.where(gz < z_margin, gxy, np.inf).reshape(k, P * n)
+        d = np.where(gz < max(z_margin, 1e-9), gxy, np.inf).reshape(k, P * n)
         j = np.argmin(d, axis=1)
         gap = d[np.arange(k), j]
         part, obst = j // n, j % n

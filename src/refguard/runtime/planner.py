@@ -112,7 +112,7 @@ class PlannerConfig:
 
     default_sigma: float = 0.003
     position_sigma: float | None = None
-    noise_k: float = 1.0
+    noise_k: float = 0.5
     grip_margin: float = 0.003
     object_margin: float = 0.004
     z_margin: float = 0.003
