@@ -180,3 +180,28 @@ def test_spans_start_at_a_content_word():
     from refguard.language.coverage import STOP_WORDS
     bad = [r["id"] for r in HELD for s in _spans(r["expected"]) if s["text"].split()[0].lower() in STOP_WORDS]
     assert not bad
+
+
+def test_simple_scene_labels_agree_with_an_independent_recomputation():
+    """scripts/corpus/check_labels.py recomputes single-constraint picks from geometry alone
+    (no parser, no grounder); on heldout it agrees with every hand label it can recompute."""
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parents[1] / "scripts" / "corpus" / "check_labels.py"
+    spec = importlib.util.spec_from_file_location("check_labels", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    checked, differ = 0, []
+    for r in HELD:
+        ps = r["expected"]["primitives"]
+        if "scene" not in r or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
+                or ps[0].get("frame_conflict") or "count" in ps[0]["target"] or "ref" in ps[0]["target"] \
+                or isinstance(r["outcomes"][0], list):
+            continue
+        want = mod.expected_first(r)
+        if want is None:
+            continue
+        checked += 1
+        if r["outcomes"][0] != want:
+            differ.append(r["id"])
+    assert checked >= 150 and not differ, differ
