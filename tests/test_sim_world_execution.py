@@ -226,3 +226,77 @@ def test_result_and_config_validation():
         Executor(w, record_every=-1)
     with pytest.raises(SceneError):
         Executor(w).move_wrist_camera_to((0.5, 0.0, 0.0), distance=5.0)
+
+
+# ---------------------------------------------------------------------------------------
+# Issue 11: plans executed exactly, verified grasps, verified releases
+# ---------------------------------------------------------------------------------------
+
+def test_a_pick_is_verified_and_reports_the_measured_hold():
+    w = World.from_layout([("lemon", None, 0.45, 0.10, 0.3), ("cup", "blue", 0.40, -0.12)])
+    ex = Executor(w)
+    r = ex.pick("lemon_1")
+    assert r.ok, r
+    checks = dict(r.checks)
+    assert checks["executed"] == 1.0 and checks["verified"] == 1.0 and "regrasped" not in checks
+    # both pads squeeze the lemon along the closing direction (tool y)
+    _, R = w.tcp_pose()
+    f = ex.pad_forces("lemon_1", R[:, 1])
+    assert f["left"] >= ex.config.grip_force_min and f["right"] >= ex.config.grip_force_min
+    # the hold: the lemon's centre in the tool frame, the TCP above its lowest point, the jaw gap
+    ox, oy, oz, dyaw, below, opening = r.hold
+    tcp, R = w.tcp_pose()
+    pos, _ = w.object_pose("lemon_1")
+    assert np.allclose(tcp + R @ np.array([ox, oy, oz]), pos, atol=1e-6)
+    assert below == pytest.approx(tcp[2] - w.object_z_range("lemon_1")[0], abs=1e-6)
+    assert opening == pytest.approx(w.gripper_opening(), abs=1e-6) and 0.03 < opening < 0.08
+
+
+def test_a_planned_grasp_is_executed_as_is_and_checked_before_moving():
+    w = World.from_layout([("lemon", None, 0.45, 0.10, 0.0), ("sponge", None, 0.45, 0.175, 0.0)])
+    ex = Executor(w)
+    g = ex.grasp_candidates("lemon_1")[0]
+    # the jaws closing along y reach the sponge: the pre-motion check refuses without moving
+    bad = replace(g, yaw=0.0, opening=0.085, exact_yaw=True)
+    q0 = w.arm_qpos
+    r = ex.pick("lemon_1", grasp=bad)
+    assert not r.ok and r.reason == "blocked" and "sponge_1" in r.detail, r
+    assert np.allclose(w.arm_qpos, q0)
+    # an exact tool yaw and opening are what the arm does
+    good = replace(g, yaw=math.pi / 2, opening=0.07, exact_yaw=True)
+    r = ex.pick("lemon_1", grasp=good)
+    assert r.ok, r
+    _, R = w.tcp_pose()
+    assert abs(math.sin(math.atan2(R[1, 0], R[0, 0]) - math.pi / 2)) < 0.05
+
+
+def test_a_release_opens_a_little_waits_until_still_and_watches_the_neighbours():
+    w = World.from_layout([("lemon", None, 0.42, 0.16, 0.4), ("bowl", "white", 0.52, -0.14, 0.0)])
+    ex = Executor(w)
+    assert ex.pick("lemon_1").ok
+    held_gap = w.gripper_opening()
+    r = ex.place_in("bowl_1")
+    assert r.ok, r
+    checks = dict(r.checks)
+    assert checks["released"] == 1.0 and checks["settled"] == 1.0
+    assert checks["displaced"] <= ex.config.disturb_tolerance
+    assert w.gripper_opening() <= held_gap + ex.config.release_open + 0.003  # opened only a little
+    assert w.held_object() is None and "bowl_1" in w.objects_touching("lemon_1")
+
+
+def test_a_neighbour_dragged_on_the_retreat_is_reported_disturbed():
+    from refguard.sim import executor as E
+    w = World.from_layout([("lemon", None, 0.42, 0.16, 0.4), ("bowl", "white", 0.52, -0.14, 0.0),
+                           ("can", "red", 0.40, -0.10)])
+    ex = Executor(w)
+    assert ex.pick("lemon_1").ok
+    real = ex._displaced
+
+    def dragged(before, with_lift=False):  # the bowl rose with the pads by 16 cm
+        if with_lift:
+            return ("bowl_1", 0.16, 0.16)
+        return real(before)
+    ex._displaced = dragged  # type: ignore[method-assign]
+    r = ex.place_in("bowl_1")
+    assert not r.ok and r.reason == "disturbed" and "bowl_1" in r.detail and "lifted 160 mm" in r.detail, r
+    assert "disturbed" in E.REASONS

@@ -32,6 +32,14 @@ from .perturb import Insert, Move, Perturbation, Swap
 log = logging.getLogger(__name__)
 
 
+#: How far a perceived box edge lies from the true one in this environment (m), what the
+#: planner's gripper and object margins grow with. Measured on the sim perception (rendered
+#: RGB-D, segmentation, box fit) over 6 stress S1 layouts, 26 detections: box centres off by
+#: 4.7 mm on average (median 2.6, p90 10.3, max 13.4 mm), and boxes fitted 3-8 mm per side
+#: too small (eroded masks); edge error ~8 mm.
+SIM_POSITION_SIGMA = 0.008
+
+
 class SimKinematics:
     """Reachability of a top-down TCP pose on the simulated UF850: the wrist-centre shell
     test (:func:`refguard.sim.ik.within_reach`) first, then an inverse-kinematics solve
@@ -116,7 +124,8 @@ class SimEnv(EnvBase):
             raise ConfigError("world", f"expected a refguard.sim.world.World, got {type(world).__name__}")
         self.world = world
         self.seed = seed
-        self.executor = Executor(world, config=executor_config, on_frame=on_frame, record_every=record_every)
+        self.executor = Executor(world, config=executor_config, on_frame=on_frame, record_every=record_every,
+                                 gripper_check=self._gripper_check)
         self.perception = Perception(world.model, seed=seed, noise=noise)
         self.kinematics = SimKinematics()
         self._home = self._current_viewpoint("home")
@@ -125,8 +134,27 @@ class SimEnv(EnvBase):
         self.last_observation = None
         #: the measured hold of the object in the gripper (set after a pick, None when empty)
         self.held_grasp = None
+        #: the planner's margins grow with this (see :data:`SIM_POSITION_SIGMA`)
+        self.position_sigma = SIM_POSITION_SIGMA
 
     # ------------------------------------------------------------------ helpers
+    def _gripper_check(self, tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
+        """The executor's pre-motion check: the planner's gripper model and clearance test
+        (:mod:`refguard.runtime.gripper`) on the world's true objects, margin 0 (touching
+        fails): a plan the planner accepted on what it saw is refused (``blocked``) only if
+        the open gripper would really overlap a neighbour."""
+        from . import gripper as gm
+        nodes = [o for o in self.world.ground_truth_scene(cameras=()).objects if o.id not in exclude]
+        if not nodes:
+            return True, ""
+        boxes, names = gm.obstacle_boxes(nodes)
+        model = gm.gripper_model()
+        c = gm.gripper_clearance(model, np.asarray(tcp, dtype=float), float(tool_yaw), float(opening), boxes,
+                                 margin=0.0, z_margin=0.001)
+        if bool(c.free[0]):
+            return True, ""
+        return False, f"put the {c.what(0, model, names)}"
+
     def _current_viewpoint(self, name: str) -> Viewpoint:
         """The wrist camera's current pose as a viewpoint (target: where the optical axis
         meets the table, or 0.5 m ahead)."""

@@ -40,8 +40,9 @@ closes once more (one re-grasp). After a verified pick :attr:`ExecutionResult.ho
 measured pose of the object in the hand (what a placement must be computed with).
 
 A place descends to the release pose and stops early when the held object touches
-something, opens the jaws only ``release_open`` wider than they hold, waits until the
-object is still, and retreats while watching every other object.
+something (a neighbour more than ``contact_band`` above the release pose is a collision),
+opens the jaws only ``release_open`` wider than they hold, waits until the object is
+still, and retreats while watching every other object.
 """
 
 from __future__ import annotations
@@ -74,6 +75,12 @@ PAD_THICKNESS = 0.013
 PAD_HALF_WIDTH = 0.011
 
 FrameCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
+#: The pre-motion gripper check an environment can give the executor:
+#: ``check(tcp, tool_yaw, opening, exclude) -> (clear, what it would hit)`` on the world's
+#: current objects (all but the ids in ``exclude``). SimEnv passes the planner's own check
+#: (:func:`refguard.runtime.gripper.gripper_clearance`), so a plan is checked before it
+#: moves with the same gripper model it was made with.
+GripperCheck = Callable[[tuple, float, float, tuple], tuple[bool, str]]
 
 
 @dataclass(frozen=True)
@@ -156,7 +163,9 @@ class ExecutorConfig:
     direction (35 deg); ``test_lift`` height of the verification lift (0.03 m);
     ``disturb_tolerance`` largest move of the receptacle or a neighbour during a release and
     retreat (5 mm); ``check_margin`` margin of the pre-motion gripper check on the world's
-    boxes (0: touching fails).
+    boxes (0: touching fails); ``contact_band`` how far above the release pose a descent
+    may stop on a neighbour (not the table or the destination) and still release (12 mm;
+    higher up it is a collision and the object is kept).
     """
 
     linear_speed: float = 0.35
@@ -182,6 +191,7 @@ class ExecutorConfig:
     test_lift: float = 0.03
     disturb_tolerance: float = 0.005
     check_margin: float = 0.0
+    contact_band: float = 0.012
 
     def __post_init__(self):
         for name in ("linear_speed", "approach_speed", "angular_speed", "joint_speed", "ik_dt", "control_dt",
@@ -273,7 +283,8 @@ class Executor:
     """
 
     def __init__(self, world: World, *, config: ExecutorConfig | None = None,
-                 on_frame: FrameCallback | None = None, record_every: int = 0, ik: ArmIK | None = None):
+                 on_frame: FrameCallback | None = None, record_every: int = 0, ik: ArmIK | None = None,
+                 gripper_check: GripperCheck | None = None):
         if not isinstance(world, World):
             raise ConfigError("world", f"expected a World, got {type(world).__name__}")
         if isinstance(record_every, bool) or not isinstance(record_every, int) or record_every < 0:
@@ -283,6 +294,9 @@ class Executor:
         self.on_frame = on_frame
         self.record_every = record_every
         self.ik = ik or ArmIK()
+        self.gripper_check = gripper_check
+        #: what the held object touched when the last descent stopped early
+        self.stopped_on: tuple[str, ...] = ()
         self._holding: str | None = None
         self._steps_since_frame = 0
         self.frames_emitted = 0
@@ -511,9 +525,16 @@ class Executor:
     def gripper_clear(self, tcp, tool_yaw: float, opening: float, *, exclude: tuple[str, ...] = ()
                       ) -> tuple[bool, str]:
         """The pre-motion check: the open gripper at TCP ``tcp`` with tool yaw ``tool_yaw`` and
-        jaw gap ``opening`` against the world's current object boxes (all but ``exclude``), by
-        the one gripper check with margin ``check_margin``. Returns (clear, what it would hit)."""
+        jaw gap ``opening`` against the world's current object boxes (all but ``exclude`` and
+        the held object): the environment's ``gripper_check`` (the planner's gripper model),
+        else this executor's own footprint test (:func:`gripper_footprint_clear`, for an
+        executor driven without a planner) with margin ``check_margin``. Returns (clear, what
+        it would hit)."""
         w = self.world
+        held = w.held_object()
+        if self.gripper_check is not None:
+            return self.gripper_check(tuple(float(v) for v in tcp), float(tool_yaw), float(opening),
+                                      tuple(exclude) + ((held,) if held else ()))
         others = [o for o in w.object_ids if o not in exclude and o != w.held_object()]
         if not others:
             return True, ""
@@ -774,6 +795,15 @@ class Executor:
                 self._transfer_to(p_above, R, held=held)
             before = {o: w.object_pose(o)[0] for o in w.object_ids if o != held}
             stopped = self._line(p_release, R, speed=cfg.approach_speed, held=held, stop_on_contact=held)
+            if stopped:
+                # arrived on its support (the table, or the receptacle / support it goes in or on)?
+                # touching anything else higher up than ``contact_band`` above the release pose is an
+                # unplanned contact: keep the object and report the collision
+                other = [o for o in self.stopped_on if o != "table" and o != dest]
+                high = float(w.tcp_pose()[0][2] - p_release[2])
+                if other and high > cfg.contact_band:
+                    raise _Abort("collision", f"{held} touched {', '.join(other)} on the way down, "
+                                 f"{high * 1000:.0f} mm above the release pose")
             if w.held_object() != held and held not in w.between_fingers():
                 raise _Abort("slipped", f"{held} was lost before release")
             self._gripper(open_to, wait=True)
@@ -805,7 +835,7 @@ class Executor:
                               f"retreat", held, t0, checks)
         ok, detail = self._check_placement(held, check)
         if stopped:
-            detail += " (descent stopped on contact)"
+            detail += f" (descent stopped on contact with {', '.join(self.stopped_on)})"
         if not ok:
             return self._fail("misplaced", detail, held, t0, checks)
         return ExecutionResult(True, None, detail, held, w.data.time - t0, checks=tuple(checks.items()))
@@ -965,9 +995,12 @@ class Executor:
             if hits:
                 w.set_arm_ctrl(w.arm_qpos)
                 raise _Abort("collision", f"{hits[0][0]} hit {hits[0][1]}")
-            if stop_on_contact and set(w.objects_touching(stop_on_contact)) - {"robot"} - touching0:
-                w.set_arm_ctrl(w.arm_qpos)
-                return True
+            if stop_on_contact:
+                new = set(w.objects_touching(stop_on_contact)) - {"robot"} - touching0
+                if new:
+                    w.set_arm_ctrl(w.arm_qpos)
+                    self.stopped_on = tuple(sorted(new))
+                    return True
             if held is not None and k % 5 == 0 and w.held_object() != held:
                 raise _Abort("slipped", f"{held} slipped out of the gripper while moving")
         return False
