@@ -694,3 +694,27 @@ def test_the_cross_check_accepts_every_offline_program():
             assert cross_check(instr, prog) == (), instr
             n += 1
     assert n > 300
+
+
+def test_cli_parse_llm_says_it_fell_back_and_refuses_bad_settings(server, monkeypatch, capsys):
+    """Through `refguard parse --parser llm`: the fallback note is in the JSON; a bad
+    setting is one error line naming the variable (exit 2), never a traceback."""
+    from refguard.cli import main
+    host, port = server.server_address[:2]
+    monkeypatch.setenv("REFGUARD_LLM_BASE_URL", f"http://{host}:{port}/v1")
+    monkeypatch.delenv("REFGUARD_LLM_API_KEY", raising=False)
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    monkeypatch.delenv("REFGUARD_LLM_TIMEOUT", raising=False)
+    d = {"primitives": [prim("pick", phrase("cup"), [anchor("plate", "near")])], "error": None, "unparsed": []}
+    server.replies.append((200, completion(json.dumps(d))))
+    assert main(["parse", "--parser", "llm", "--json", "pick the cup"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["primitives"][0]["anchors"] == [] and "plate" in out["notes"][0]
+    for name, value in (("REFGUARD_LLM_TIMEOUT", "inf"), ("REFGUARD_LLM_BASE_URL", "http://[::1"),
+                        ("REFGUARD_LLM_API_KEY", "sk-1\r\nX: y")):
+        monkeypatch.setenv(name, value)
+        assert main(["parse", "--parser", "llm", "--json", "pick the cup"]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith(f"error: {name}: ") and "Traceback" not in err and "sk-1" not in err
+        monkeypatch.delenv(name)
+        monkeypatch.setenv("REFGUARD_LLM_BASE_URL", f"http://{host}:{port}/v1")

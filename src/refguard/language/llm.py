@@ -977,12 +977,25 @@ def _short(text: str, n: int = 200) -> str:
     return text if len(text) <= n else text[:n] + "..."
 
 
+def _loopback(host: str) -> bool:
+    """A local endpoint (localhost, 127.0.0.0/8, ::1): never sent through a proxy."""
+    import ipaddress
+
+    if host.lower() in ("localhost", "localhost."):
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
 def _connection(https: bool, host: str, port: int, timeout: float) -> http.client.HTTPConnection:
     """A connection to ``host:port``, through the environment's proxy unless ``no_proxy``
-    exempts the host (HTTPS tunnels with CONNECT; certificates are verified)."""
+    or the host is a loopback address exempts it (HTTPS tunnels with CONNECT; certificates
+    are verified)."""
     proxies = urllib.request.getproxies()
     proxy = proxies.get("https" if https else "http")
-    if proxy and urllib.request.proxy_bypass(host):
+    if proxy and (_loopback(host) or urllib.request.proxy_bypass(host)):
         proxy = None
     target_cls = http.client.HTTPSConnection if https else http.client.HTTPConnection
     kw: dict[str, Any] = {"context": ssl.create_default_context()} if https else {}
