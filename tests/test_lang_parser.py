@@ -815,3 +815,290 @@ def test_pointing_and_ownership_words_are_reported():
     assert spans("grab the cup over there") == ["over there"]
     assert spans("pick up my mug") == ["my"]
     assert spans("pick the cup that is closer to the bowl than to the plate") == ["than to the plate"]
+
+
+# ---------------------------------------------------------------------------- session 3: classes of language
+# Each test is a class (a phenomenon), said in several ways; none is a corpus sentence.
+
+def _raw(text: str) -> Program:
+    """The parser's own program (no coverage guard): what these class tests are about."""
+    return parse(text, guard=False)
+
+
+def _brief(p: dict) -> tuple:
+    t = p["target"]
+    return (p["action"], t.get("category") or t.get("ref"), tuple(sorted(t.get("attributes", {}).items())),
+            tuple(afr(p)), tuple((a.get("category") or a.get("ref"), a["relation"], a.get("negated", False))
+                                 for a in p["anchors"]), p["frame_cue"])
+
+
+@pytest.mark.parametrize("text, rel, rank, cue", [
+    ("grab cup number two from the left", "leftmost", 2, "unspecified"),
+    ("take the bowl number 3 from the right", "rightmost", 3, "unspecified"),
+    ("the mug four from the left, take it", "leftmost", 4, "unspecified"),
+    ("get the third jar counting from the right", "rightmost", 3, "unspecified"),
+    ("the second plate as counted from the robot's left", "leftmost", 2, "robot"),
+    ("take the cup that is second starting from my right", "rightmost", 2, "user"),
+    ("pick the 2nd-from-left bottle", "leftmost", 2, "unspecified"),
+    ("grab the fourth-from-right can", "rightmost", 4, "unspecified"),
+    ("take the second to last mug from the left", "rightmost", 2, "unspecified"),
+    ("take the next-to-last mug from the right", "leftmost", 2, "unspecified"),
+    ("grab the penultimate cup on the right", "rightmost", 2, "unspecified"),
+    ("second bowl, left", "leftmost", 2, "unspecified"),
+    ("the third cup, from the right", "rightmost", 3, "unspecified"),
+    ("the cup which is third from the left side", "leftmost", 3, "unspecified"),
+    ("fetch the fourth bottle from the robot's right side", "rightmost", 4, "robot"),
+    ("grab the 6th block from the left", "leftmost", 6, "unspecified"),
+])
+def test_ordinal_spellings_and_counting_ends(text, rel, rank, cue):
+    p = one(text)
+    assert afr(p) == [(rel, rank)], (text, p)
+    assert p["frame_cue"] == cue and p["unparsed"] == []
+
+
+def test_ordinal_without_an_end_stays_unanchored():
+    assert afr(one("pick up the last but one bowl")) == [("last", 2)]
+    assert afr(one("grab the 2nd cup")) == [("first", 2)]
+    assert spans("pick the next cup") == ["next"]  # "next" alone is no rank (reported)
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("take the most near cup to you", [("frontmost", 1)]),
+    ("the most big apple, pick it up", [("largest", 1)]),
+    ("give me the more small cup of the two", [("smallest", 1)]),
+    ("grab the taller bottle of the two", [("tallest", 1)]),
+    ("take the biggest apple of them all", [("largest", 1)]),
+    ("Retrieve whichever of the two jars is taller.", [("tallest", 1)]),
+    ("pick the bowl which is the biggest", [("largest", 1)]),
+])
+def test_analytic_and_predicate_superlatives(text, expected):
+    p = one(text)
+    assert afr(p) == expected and p["unparsed"] == [] and p["target"].get("count") is None, (text, p)
+
+
+def test_analytic_comparative_is_a_comparative_anchor():
+    assert anchors(one("take the bowl which is more big than the plate")) == [("plate", "larger_than", "target")]
+    assert anchors(one("pick the cup more small than the mug")) == [("mug", "smaller_than", "target")]
+
+
+@pytest.mark.parametrize("phrase", ["with the exception of the green one", "except for the green one",
+                                    "apart from the green one", "aside from the green one", "but not the green one",
+                                    "other than the green one", "excluding the green one"])
+def test_multiword_exclusions(phrase):
+    p = one(f"grab any cup {phrase}")
+    assert p["target"]["category"] == "cup" and p["target"]["exclude"] == [{"category": None,
+                                                                            "attributes": {"color": "green"}}]
+
+
+def test_exclusion_forms_of_other_voices():
+    assert one("bowl, any but black")["target"]["exclude"] == [{"category": None, "attributes": {"color": "black"}}]
+    assert one("block not blue. grab")["target"]["exclude"] == [{"category": None, "attributes": {"color": "blue"}}]
+    assert one("take the plate rather than the bowl")["target"]["exclude"] == [{"category": "bowl", "attributes": {}}]
+    assert one("get the knife instead of the fork")["target"]["exclude"] == [{"category": "fork", "attributes": {}}]
+    assert [e["attributes"]["color"] for e in one("the cup that is neither red nor blue")["target"]["exclude"]] \
+        == ["red", "blue"]
+    assert one("take whatever fruit isn't the lemon")["target"]["category"] == "fruit"
+    p = one("grab the mug, but not the one on the tray")
+    assert p["anchors"] == [{"category": "tray", "attributes": {}, "relation": "on", "relates": "target",
+                             "negated": True}]
+    assert one("not that one, the green bowl")["target"] == {"category": "bowl", "attributes": {"color": "green"},
+                                                             "other": True}
+    assert one("not the red bowl, the other 1")["target"]["exclude"] == [{"category": "bowl",
+                                                                         "attributes": {"color": "red"}}]
+
+
+@pytest.mark.parametrize("text, cats", [
+    ("put the apple, the pear and the lemon in the bowl", ["apple", "pear", "lemon"]),
+    ("put the cup and the plate and the fork on the tray", ["cup", "plate", "fork"]),
+    ("place the salt shaker, the pepper shaker, the bbq sauce on the tray", ["salt shaker", "pepper shaker",
+                                                                             "bbq sauce"]),
+])
+def test_a_list_of_objects_shares_its_destination(text, cats):
+    ps = prims(text)
+    assert [p["target"]["category"] for p in ps] == cats
+    assert len({(a["category"], a["relation"]) for p in ps for a in p["anchors"]}) == 1
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("lemon in basket", [("place", "lemon", "basket")]),
+    ("apple, bowl. go", [("place", "apple", "bowl")]),
+    ("biggest pear. basket", [("pick", "pear", None), ("place", "held", "basket")]),
+    ("soup and crackers, box", [("place", "soup", "box"), ("pick", "cracker", None), ("place", "held", "box")]),
+    ("mug, back left corner", [("place", "mug", "table")]),
+    ("cup on the tray, then the saucer next to it", [("place", "cup", "tray"), ("place", "saucer", "destination")]),
+])
+def test_telegraphic_style_says_where_things_go(text, expected):
+    got = [(p["action"], p["target"].get("category") or p["target"].get("ref"),
+            (p["anchors"][0].get("category") or p["anchors"][0].get("ref")) if p["anchors"] else None)
+           for p in prims(text)]
+    assert got == expected, (text, got)
+
+
+def test_telegraphic_verb_after_the_phrase_and_unsupported_verbs():
+    assert afr(one("mug three from right. grab")) == [("rightmost", 3)]
+    assert one("cup blue, take")["target"] == {"category": "cup", "attributes": {"color": "blue"}}
+    for text in ("drawer. open", "turn on the lamp", "knock over the red cup", "wipe table", "open drawer"):
+        p = parse(text)
+        assert p.primitives == () and p.error, text
+    assert one("the cup on the tray")["action"] == "pick"  # an article: a referring phrase, not telegraphic
+
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("pick the red cup, I mean the blue one", "cup", {"color": "blue"}),
+    ("get the mug, sorry, the cup", "cup", {}),
+    ("take the lemon, actually the lime", "lime", {}),
+    ("grab the red, no, the blue block", "block", {"color": "blue"}),
+    ("grab the red— no, the blue block", "block", {"color": "blue"}),
+    ("pick the big spoon, no, the small one", "spoon", {"size": "small"}),
+    ("hand me the fork, no the knife", "knife", {}),
+])
+def test_spoken_self_correction_keeps_the_later_phrase(text, cat, attrs):
+    p = one(text)
+    assert p["target"]["category"] == cat and p["target"]["attributes"] == attrs and p["unparsed"] == [], (text, p)
+
+
+def test_self_correction_of_a_destination():
+    p = one("put it in the bowl, actually the basket")
+    assert p["target"] == {"ref": "held"} and anchors(p) == [("basket", "in", "target")]
+
+
+def test_viewpoint_cues_of_other_voices():
+    assert one("From my perspective, pick the leftmost cup as viewed by the robot.")["frame_conflict"] == ["user",
+                                                                                                         "robot"]
+    assert one("take the plate right of the bowl, from your own view")["frame_cue"] == "robot"
+    assert one("take the cup what is on left of the plate for you")["frame_cue"] == "robot"
+    p = one("take the block left of the bowl, my left, from your perspective")
+    assert afr(p) == [] and p["frame_conflict"] == ["user", "robot"]  # the side restated, not a new constraint
+    p = one("take the cup on my left side but for you the left")
+    assert afr(p) == [("leftmost", 1)] and p["frame_conflict"] == ["user", "robot"] and p["unparsed"] == []
+
+
+def test_verbs_of_moving_oneself_and_held_object_after_the_noun():
+    for text in ("walk over to the blue block and grab it", "head to the blue block and pick it up",
+                 "navigate to the blue block and lift it"):
+        assert _brief(one(text))[:3] == ("pick", "block", (("color", "blue"),)), text
+    assert one("reach for the mug")["action"] == "pick"
+    for text in ("Deposit the object currently held in the basket.", "put the item being gripped in the basket",
+                 "place the thing that is held in the basket"):
+        p = one(text)
+        assert p["target"] == {"ref": "held"} and anchors(p) == [("basket", "in", "target")], text
+
+
+def test_formal_and_instructed_openers_are_consumed():
+    for text in ("You are requested to pick up the smallest cup.", "Your task is to pick up the smallest cup.",
+                 "Kindly proceed to pick up the smallest cup.", "Remember to pick up the smallest cup."):
+        p = one(text)
+        assert afr(p) == [("smallest", 1)] and p["unparsed"] == [], text
+
+
+def test_ellipsis_repeats_the_previous_destination():
+    for text in ("put the apple in the bowl and also the pear", "put the apple in the bowl and the pear same",
+                 "put the apple in the bowl and the pear likewise", "put the apple in the bowl and the pear there too",
+                 "ok the apple goes in the bowl, and the pear, uh, inside it"):
+        ps = prims(text)
+        assert ps[-1]["anchors"][0].get("ref") == "destination", (text, ps)
+    ps = prims("place the spoon next to the plate and the fork on its other side")
+    assert ps[-1]["anchors"][0] == {"ref": "destination", "relation": "next_to", "relates": "target"}
+    assert [u["text"] for u in ps[-1]["unparsed"]] == ["other side"]
+
+
+def test_destinations_the_program_cannot_carry_are_reported():
+    for text, words in (("put the cup back where it was", ["put", "back where it was"]),
+                        ("return the mug to where you found it", ["return", "to where you found it"]),
+                        ("put it back in its place", ["put it back in its place"])):
+        p = _raw(text)
+        assert [q.action for q in p.primitives] == ["pick"] and [u.text for u in p.unparsed] == words, text
+    assert _raw("put it in the corner of the table").to_json()["primitives"][0]["anchors"][0]["category"] == "table"
+    assert spans("put it in the corner of the table") == ["corner"]
+
+
+@pytest.mark.parametrize("text, key, value", [
+    ("grab the navy blue mug", "color", "blue"), ("pick up the cream bowl", "color", "white"),
+    ("take the maroon towel", "color", "maroon"), ("get the turquoise cup", "color", "teal"),
+    ("pick the lavender sponge", "color", "purple"), ("grab the beige box", "color", "beige"),
+    ("grab the royal blue cup", "color", "blue"), ("the mint green plate", "color", "green"),
+    ("take the wicker basket", "material", "wicker"), ("pick up the stainless steel pot", "material", "metal"),
+    ("grab the leather bag", "material", "leather"), ("get the miniature car", "size", "small"),
+    ("get the massive pot", "size", "large"),
+])
+def test_colour_shade_material_and_size_words(text, key, value):
+    p = one(text)
+    assert p["target"]["attributes"] == {key: value} and p["unparsed"] == [], (text, p)
+
+
+def test_names_with_a_colour_or_material_word_stay_names():
+    for name in ("ice cream", "red wine", "paper towel", "cream cheese"):
+        assert one(f"grab the {name}")["target"] == {"category": name, "attributes": {}}
+    assert one("Please retrieve the bottle of ketchup.")["target"]["category"] == "ketchup"
+
+
+def test_typo_correction_inside_longer_words_only():
+    assert one("put the alphabt soup in the baskt")["anchors"][0]["category"] == "basket"
+    assert one("grab the spatla")["target"]["category"] == "spatula"
+    for word in ("sauce", "cracker", "sticker"):  # real words are left alone, never turned into silent words
+        assert one(f"pick the {word}")["target"]["category"] == word
+    assert spans("grab the soggy cracker") == ["soggy"]
+
+
+def test_with_phrase_runs_over_a_place_on_the_object():
+    assert spans("the mug with the chip on the rim, pick that") == ["chip on the rim"]
+    p = one("grab the mug with the red handle next to the plate")
+    assert anchors(p) == [("plate", "next_to", "target")] and [u["text"] for u in p["unparsed"]] == ["red handle"]
+
+
+_ORD_SPELL = {2: ["second", "2nd", "number two", "number 2"], 3: ["third", "3rd", "number three"],
+              4: ["fourth", "4th", "number four"]}
+
+
+@settings(max_examples=80, deadline=None, derandomize=True)
+@given(k=st.integers(2, 4), j=st.integers(0, 3), noun=st.sampled_from(_NOUNS_H), end=st.sampled_from(sorted(_END)),
+       shape=st.integers(0, 4))
+def test_property_an_ordinal_spelling_never_equals_the_superlative(k, j, noun, end, shape):
+    """Property: however the rank is spelled and wherever the end is said, the rank is k, never 1."""
+    w = _ORD_SPELL[k][j % len(_ORD_SPELL[k])]
+    before = not w.startswith("number")
+    text = [f"pick the {w} {noun} from the {end}" if before else f"pick the {noun} {w} from the {end}",
+            f"grab the {noun} that is {w} counting from the {end}",
+            f"{w} {noun}, {end}" if before else f"{noun} {w}, {end}",
+            f"the {noun} {w} from the {end}, take it",
+            f"take the {w}-from-{end} {noun}" if before else f"take the {noun} {w} from the {end}"][shape]
+    p = one(text)
+    assert afr(p) == [(_END[end], k)], (text, p)
+
+
+@settings(max_examples=80, deadline=None, derandomize=True)
+@given(noun=st.sampled_from(_NOUNS_H), c1=st.sampled_from(_COLOURS_H), c2=st.sampled_from(_COLOURS_H),
+       marker=st.sampled_from(["I mean", "sorry,", "actually", "no,", "or rather"]), verb=st.sampled_from(
+           ["grab", "pick up", "take"]))
+def test_property_a_corrected_attribute_is_never_kept(noun, c1, c2, marker, verb):
+    """Property: "grab the C1 X, <correction> the C2 one" asks for C2, and no word is lost."""
+    from refguard.language.coverage import check
+
+    if c1 == c2:
+        return
+    text = f"{verb} the {c1} {noun}, {marker} the {c2} one"
+    p = parse(text, guard=False)
+    assert [q.target.attr("color") for q in p.primitives] == [c2], (text, p.to_json())
+    assert check(text, p).lost == ()
+
+
+@settings(max_examples=150, deadline=None, derandomize=True)
+@given(noun=st.sampled_from(_NOUNS_H), n2=st.sampled_from(["bowl", "basket", "tray", "plate", "box"]),
+       col=st.sampled_from(_COLOURS_H + ["navy", "maroon", "teal", "cream", "royal blue"]), unk=_UNKNOWN,
+       shape=st.integers(0, 11))
+def test_property_other_voices_lose_no_content_word(noun, n2, col, unk, shape):
+    """Property (coverage.check on generated sentences of the classes above): every content
+    word of telegraphic, non-native, formal, spoken-correction and exclusion phrasings is
+    represented or reported."""
+    from refguard.language.coverage import check
+
+    text = [f"{noun} {col}, {n2}", f"{col} {noun} in {n2}", f"{noun} number two from left. grab",
+            f"take the {noun} with the exception of the {col} one", f"grab the {noun} what is on left of {n2}",
+            f"You are asked to place the {col} {noun} into the {n2}.", f"the {unk} {noun}, I mean the {col} one",
+            f"put the {noun} in the {n2}, and the {unk} likewise", f"put the {noun} back where it was",
+            f"the most near {noun} to you", f"{noun} not {col}. take", f"the {col} {noun}, sorry, the {unk}"][shape]
+    p = parse(text, guard=False)
+    if not p.ok:
+        return
+    rep = check(text, p)
+    assert rep.lost == () and rep.bad_spans == (), (text, p.to_json(), rep)

@@ -591,6 +591,8 @@ _SIDE_AF = {"leftmost", "rightmost", "frontmost", "backmost"}
 def _side_ahead(toks: list[Token], k: int) -> bool:
     """Does ``toks[k:]`` start with "from [the / my / your] <side>" ("from the left",
     "from your right", "from left side")?"""
+    while k < len(toks) and toks[k].kind == FILLER:
+        k += 1  # "number two counting from the left"
     if k < len(toks) and toks[k].kind == CUE and toks[k].text.startswith("from "):
         pass  # "from the robot's left": the cue phrase holds the "from"
     elif k >= len(toks) or not (toks[k].kind == REL and isinstance(toks[k].value, V.RelSpec)
@@ -1536,10 +1538,10 @@ class _Chunker:
                     and self.t[self.i - 1].kind in (MARKER, THAT):
                 self.i += 1  # "that's the third from the left"
                 continue
-            before = [t.kind for t in self.t[max(0, self.i - 2):self.i]]
+            before = [t.kind for t in self.t[max(0, self.i - 3):self.i] if t.kind != FILLER][-2:]
             if k == ORD and owner is not None and owner.rank is None and not links and before and (
                     before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])
-                    or _side_ahead(self.t, self.i + 1)):
+                    or _side_ahead(self.t, self.i + 1) or isinstance(tok.value, int)):  # "cup number two, left"
                 self._ordinal(owner, tok)  # "the cup that is second from the right"
                 self.i += 1
                 continue
@@ -2404,8 +2406,10 @@ class OfflineParser:
                 return False
             if _phrase_like(c.target, self._t.lex) or c.links:
                 return True
-            # "soup and cream cheese, basket": a word coordinated with a phrase is a noun too
-            return k + 1 < len(clauses) and clauses[k + 1].boundary == "gap" and names(k + 1)
+            # "soup and cream cheese, basket" / "soup and crackers": words coordinated with "and" are nouns
+            nxt_c = clauses[k + 1] if k + 1 < len(clauses) else None
+            return nxt_c is not None and nxt_c.boundary == "gap" and nxt_c.target is not None \
+                and nxt_c.target.head is not None and not nxt_c.negated and not nxt_c.unknown_verb
         first = next((c for k, c in enumerate(clauses) if c in body and names(k)), None)
         if first is None or any(c.unknown_verb for c in clauses):
             return clauses
