@@ -8,6 +8,7 @@ give the same verdict on a loaded machine.
 
 from __future__ import annotations
 
+import json
 import tracemalloc
 
 import pytest
@@ -56,6 +57,30 @@ def test_instruction_longer_than_the_limit_is_refused_with_the_limit_named():
     assert p.primitives == ()
     assert p.error is not None and "instruction" in p.error
     assert str(limits.MAX_INSTRUCTION_CHARS) in p.error.replace(",", "")
+
+
+def test_a_clarification_reply_longer_than_the_limit_is_unclear_at_once():
+    from refguard.language import parse_reply
+    from refguard.language.query import UnclearAnswer
+    reply = ("abcdefghijklmnopqrstuvwxyz" * 4000)[:100_000]  # took 43 s before the limit
+    r = parse_reply(reply, n_options=2)
+    assert isinstance(r, UnclearAnswer) and "MAX_INSTRUCTION_CHARS" in r.reason
+    assert len(r.text) <= limits.MAX_INSTRUCTION_CHARS
+
+
+def test_scene_and_config_files_over_the_size_limit_are_refused_before_reading(tmp_path, monkeypatch):
+    from refguard.errors import ConfigError
+    from refguard.jsonio import read_json_file
+    from refguard.scene import load_scene
+    monkeypatch.setattr(limits, "MAX_FILE_BYTES", 100)
+    f = tmp_path / "big.json"
+    f.write_text(json.dumps({"schema": "refguard.scene/v1", "objects": [], "pad": "x" * 200}))
+    with pytest.raises(SceneError) as ei:
+        load_scene(f)
+    assert ei.value.field == "scene" and "MAX_FILE_BYTES" in ei.value.reason
+    with pytest.raises(ConfigError) as ec:
+        read_json_file(f, "config")
+    assert ec.value.field == "config" and "MAX_FILE_BYTES" in ec.value.reason
 
 
 # ---------------------------------------------------------------------------- evidence

@@ -53,6 +53,10 @@ MAX_IMAGE_PIXELS = 100_000
 #: grounder builds. Past it the primitive aborts with reason ``table-too-large``.
 MAX_TABLE_ROWS = 3_000_000
 
+#: Bytes of a scene, config or calibration file refguard reads whole (a 20,000-object scene
+#: is about 6 MB of JSON).
+MAX_FILE_BYTES = 64 * 1024 * 1024
+
 #: Bytes of one line of a ``--batch`` file (a 10,000-object scene is about 3 MB of JSON).
 MAX_LINE_BYTES = 32 * 1024 * 1024
 

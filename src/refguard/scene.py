@@ -18,6 +18,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .errors import SceneError
+from . import limits as _limits
 from .limits import JSONLimitError, loads as json_loads
 from .limits import (MAX_ATTRIBUTES, MAX_CAMERAS, MAX_IMAGE_PIXELS, MAX_METRES, MAX_OBJECTS, MAX_STRING_CHARS,
                      MIN_SIZE_METRES)
@@ -453,6 +454,10 @@ def load_scene(path: str | Path) -> Scene:
     """Read and validate a scene file. Raises :class:`SceneError` on any problem."""
     p = Path(path)
     try:
+        size = p.stat().st_size
+        if size > _limits.MAX_FILE_BYTES:
+            raise SceneError("scene", f"{p} has {size:,} bytes, more than the limit of {_limits.MAX_FILE_BYTES:,} "
+                                      f"(MAX_FILE_BYTES)")
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise SceneError("scene", f"file not found: {p}") from None

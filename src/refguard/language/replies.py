@@ -140,6 +140,10 @@ def parse_reply(text: str, *, n_options: int | None = None) -> Answer:
         raise ConfigError("n_options", f"must be a positive integer or None, got {n_options!r}")
     if not isinstance(text, str):
         return UnclearAnswer(str(text), "reply must be a string")
+    from ..limits import MAX_INSTRUCTION_CHARS
+    if len(text) > MAX_INSTRUCTION_CHARS:  # bounded cost (H1, issue 12): a 100k-letter reply took 43 s
+        return UnclearAnswer(text[:MAX_INSTRUCTION_CHARS], f"reply of {len(text):,} characters, more than the limit "
+                                                           f"of {MAX_INSTRUCTION_CHARS:,} (MAX_INSTRUCTION_CHARS)")
     words = _strip_lead_ins(_words(text))
     if not words:
         return UnclearAnswer(text, "empty reply")
