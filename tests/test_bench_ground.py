@@ -261,8 +261,10 @@ def test_step_counts():
 
 
 def test_no_test_split_instruction_is_written_into_the_language_code():
-    """A guard against tuning on the held-out split: no test instruction of five or more
-    words occurs verbatim in the parser, its lexicon, or the LLM prompt's examples."""
+    """A guard against tuning to cases: no test instruction of five or more words occurs
+    verbatim in the parser, its lexicon, or the LLM prompt's examples. The test split has been
+    read since session 3 (no longer held out; ``heldout`` is, see test_corpus_heldout), but a
+    sentence of it quoted in the parser is still the mark of a fix made for one case."""
     from pathlib import Path
     src = Path(__file__).resolve().parents[1] / "src" / "refguard"
     files = [src / "language" / n for n in ("parser.py", "lexicon.py", "llm.py", "replies.py")] + \
