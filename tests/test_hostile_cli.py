@@ -193,3 +193,15 @@ def test_debug_shows_the_traceback(monkeypatch, capsys, tmp_path):
         assert main(argv) == cli_mod.EXIT_INTERNAL
         err = capsys.readouterr().err
         assert "Traceback" in err and "ZeroDivisionError: deliberate" in err
+
+
+def test_interactive_reply_of_any_length_is_bounded_and_the_next_reply_read():
+    from pathlib import Path
+    scene = Path(__file__).resolve().parents[1] / "examples" / "scenes" / "eggplants_frames.json"
+    reply = "x" * 200_000 + "\nfrom the robot's view\n"
+    r = subprocess.run([sys.executable, "-m", "refguard.cli", "ground", "--scene", str(scene), "--interactive",
+                        "--json", "pick the eggplant left of the can"], input=reply.encode(), capture_output=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr.decode()[-500:]
+    assert json.loads(r.stdout)["primitives"][0]["target"] == "eggplant_1"
+    assert b"MAX_INSTRUCTION_CHARS" in r.stderr  # the long reply was called unclear, then asked again

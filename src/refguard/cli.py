@@ -141,12 +141,20 @@ def _interactive(scene, instruction: str, cfg, parser: str, *, ask: Callable[[st
 
 
 def _ask_terminal(question: str) -> str:
-    """Put a question to the person at the terminal (on stderr, so --json stdout stays clean)."""
-    sys.stderr.write(question)
+    """Put a question to the person at the terminal (on stderr, so --json stdout stays
+    clean); a reply is read up to MAX_INSTRUCTION_CHARS + 1 characters (the rest of a longer
+    line is dropped)."""
+    from .terminal import terminal_text
+    from .limits import MAX_INSTRUCTION_CHARS
+    sys.stderr.write(terminal_text(question, keep_newlines=True))
     sys.stderr.flush()
-    line = sys.stdin.readline()
+    line = sys.stdin.readline(MAX_INSTRUCTION_CHARS + 1)
     if not line:
         raise EOFError
+    if len(line) > MAX_INSTRUCTION_CHARS and not line.endswith("\n"):
+        rest = line
+        while rest and not rest.endswith("\n"):  # the reply parser calls it unclear; drop the rest
+            rest = sys.stdin.readline(1 << 16)
     return line.rstrip("\n")
 
 
