@@ -205,3 +205,9 @@ def test_interactive_reply_of_any_length_is_bounded_and_the_next_reply_read():
     assert r.returncode == 0, r.stderr.decode()[-500:]
     assert json.loads(r.stdout)["primitives"][0]["target"] == "eggplant_1"
     assert b"MAX_INSTRUCTION_CHARS" in r.stderr  # the long reply was called unclear, then asked again
+
+
+def test_run_objects_count_is_bounded(capsys):
+    assert main(["run", "--env", "scene", "--objects", "cup:100000000", "-i", "pick the cup"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --objects: ") and "100,000,000" in err

@@ -28,6 +28,8 @@ from ..limits import seed_option
 log = logging.getLogger(__name__)
 
 DEFAULT_OBJECTS = "bell_pepper:2,cup:2,bowl,plate,lemon,banana"
+#: Most objects ``--objects`` may ask for (the simulated table cannot place more than a few tens).
+MAX_RUN_OBJECTS = 100
 
 
 def parse_objects(spec: str) -> dict[str, int]:
@@ -47,6 +49,8 @@ def parse_objects(spec: str) -> dict[str, int]:
         out[name] = out.get(name, 0) + k
     if not out:
         raise ConfigError("--objects", "names no objects")
+    if sum(out.values()) > MAX_RUN_OBJECTS:  # bounded cost (H1, issue 12): the table holds tens
+        raise ConfigError("--objects", f"asks for {sum(out.values()):,} objects, more than {MAX_RUN_OBJECTS}")
     return out
 
 
