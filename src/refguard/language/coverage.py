@@ -65,6 +65,7 @@ import re
 import unicodedata
 from collections import Counter
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Any, Iterable, Mapping
 
 from ..errors import QueryError
@@ -370,6 +371,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
 
 def _fold(text: str) -> str:
     """Lower case with the same length as the input (offsets stay valid)."""
+    if text.isascii():
+        return text.lower().replace("`", "'")
     t = unicodedata.normalize("NFC", text)
     if len(t) != len(text):
         t = text
@@ -548,7 +551,19 @@ def program_keys(program: Program, lex: Lexicon | None = None) -> Counter:
 def word_keys(word: str, lex: Lexicon | None = None) -> tuple[list[str], str]:
     """Candidate keys of one content word and its class (the class of its first table
     hit; ``word`` when it is only a lexical word)."""
-    lex = lex or load_lexicon()
+    if lex is None or lex is load_lexicon():
+        keys, cls = _word_keys_default(word)
+        return list(keys), cls
+    return _word_keys(word, lex)
+
+
+@lru_cache(maxsize=8192)
+def _word_keys_default(word: str) -> tuple[tuple[str, ...], str]:
+    keys, cls = _word_keys(word, load_lexicon())
+    return tuple(keys), cls
+
+
+def _word_keys(word: str, lex: Lexicon) -> tuple[list[str], str]:
     keys: dict[str, None] = {}
     cls = None
     for f in (word, lex.singular(word)):
@@ -616,8 +631,19 @@ def _known_word(w: str, lex: Lexicon) -> bool:
 
 
 def _spelling_vocabulary(supplied_words: Iterable[str], lex: Lexicon) -> list[str]:
-    return sorted(set(supplied_words) | set(_TABLE) | set(lex.color_words) | set(lex.size_words)
-                  | set(lex.material_words))
+    return sorted(set(supplied_words) | _static_vocabulary(lex))
+
+
+_STATIC_VOCAB: dict[int, frozenset[str]] = {}
+
+
+def _static_vocabulary(lex: Lexicon) -> frozenset[str]:
+    """The table and attribute words (built once per lexicon)."""
+    got = _STATIC_VOCAB.get(id(lex))
+    if got is None:
+        got = frozenset(set(_TABLE) | set(lex.color_words) | set(lex.size_words) | set(lex.material_words))
+        _STATIC_VOCAB[id(lex)] = got
+    return got
 
 
 def _near_spelling(w: str, t: str) -> bool:
