@@ -211,3 +211,9 @@ def test_run_objects_count_is_bounded(capsys):
     assert main(["run", "--env", "scene", "--objects", "cup:100000000", "-i", "pick the cup"]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: --objects: ") and "100,000,000" in err
+
+
+def test_a_scene_that_never_ends_is_refused_at_the_size_limit(monkeypatch, capsys):
+    monkeypatch.setattr(limits, "MAX_FILE_BYTES", 1_000_000)
+    assert main(["ground", "--scene", "/dev/zero", "pick the cup"]) == 2
+    assert "MAX_FILE_BYTES" in capsys.readouterr().err

@@ -454,11 +454,11 @@ def load_scene(path: str | Path) -> Scene:
     """Read and validate a scene file. Raises :class:`SceneError` on any problem."""
     p = Path(path)
     try:
-        size = p.stat().st_size
-        if size > _limits.MAX_FILE_BYTES:
-            raise SceneError("scene", f"{p} has {size:,} bytes, more than the limit of {_limits.MAX_FILE_BYTES:,} "
-                                      f"(MAX_FILE_BYTES)")
-        text = p.read_text(encoding="utf-8")
+        with p.open("rb") as fh:  # bounded read: a huge file (or /dev/zero) stops at the limit
+            raw = fh.read(_limits.MAX_FILE_BYTES + 1)
+        if len(raw) > _limits.MAX_FILE_BYTES:
+            raise SceneError("scene", f"{p} has more than {_limits.MAX_FILE_BYTES:,} bytes (MAX_FILE_BYTES)")
+        text = raw.decode("utf-8")
     except FileNotFoundError:
         raise SceneError("scene", f"file not found: {p}") from None
     except (OSError, UnicodeDecodeError) as e:
