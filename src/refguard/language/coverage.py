@@ -122,7 +122,7 @@ yeah yep yup sure alright wait somewhere anywhere subsequently currently present
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
-simply really very actually basically well um uh erm hmm maybe perhaps please also
+simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm maybe perhaps please also
 most more s m re ll ve d t
 located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
@@ -184,7 +184,7 @@ _add("but however whereas", "anyconflict")  # "on my left side but for you the l
 _add("same", "multi", "ref:destination")
 _add("other another else", "other", "neg")
 # counts
-_add("both pair", "count:2", "multi")
+_add("both pair couple", "count:2", "multi")
 _add("all every each", "count:all", "anycount")
 for _k, _ws in {2: "two 2", 3: "three 3", 4: "four 4", 5: "five 5", 6: "six 6"}.items():
     _add(_ws, f"count:{_k}", "rel:between", "af:largest", "af:smallest", "af:tallest", "af:shortest", "anyaf")
@@ -393,7 +393,8 @@ _CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks",
          "btw": "between", "bw": "between", "blu": "blue", "grn": "green", "blk": "black", "wht": "white",
          "ylw": "yellow", "yllw": "yellow", "frnt": "front", "bck": "back", "nr": "near", "tbl": "table",
          "obj": "object", "ctr": "center", "cntr": "center", "sec": "second", "thrd": "third", "frst": "first",
-         "lft": "left", "rght": "right", "rite": "right", "bttm": "bottom"}
+         "lft": "left", "rght": "right", "rite": "right", "bttm": "bottom", "da": "the", "tha": "the",
+         "dat": "that", "dis": "this", "gimme": "give", "lemme": "let"}
 
 
 def _stop_typo(w: str) -> bool:

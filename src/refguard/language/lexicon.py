@@ -505,7 +505,7 @@ FILLER_PHRASES = (
     "the right one is", "the one i mean is", "the one i want is",
     "wait", "no wait", "sorry", "oops", "oh", "ah", "hold on", "scratch that", "my bad", "correction", "or rather",
     "i mean it", "nope", "no no", "i said",
-    "you are requested to", "you are asked to", "you are kindly asked to", "you are required to",
+    "umm", "ummm", "uhh", "uhm", "ehm", "er", "hm", "mmm", "you are requested to", "you are asked to", "you are kindly asked to", "you are required to",
     "you are instructed to", "you are to", "the robot is to", "the robot is requested to", "the robot should",
     "the robot must", "the robot will", "the robot shall", "it is required that you", "it would be great if you could",
     "it would be nice if you could", "please proceed to", "proceed to", "please ensure that you", "ensure that you",
@@ -637,7 +637,8 @@ ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt
                  "btwn": "between", "btw": "between", "bw": "between", "blu": "blue", "grn": "green",
                  "blk": "black", "wht": "white", "ylw": "yellow", "yllw": "yellow", "frnt": "front",
                  "bck": "back", "nr": "near", "tbl": "table", "obj": "object", "pls": "please", "ctr": "center",
-                 "cntr": "center", "sec": "second", "thrd": "third", "frst": "first"}
+                 "cntr": "center", "sec": "second", "thrd": "third", "frst": "first", "da": "the",
+                 "tha": "the", "dat": "that", "dis": "this", "anotha": "another"}
 #: Words that end a noun phrase and are otherwise ignored.
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "neither", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",

@@ -1198,6 +1198,10 @@ class _Chunker:
             cut = max((j + 1 for j, t in enumerate(head_toks[:-1]) if t.kind == WORD and _adjective_like(t.text)),
                       default=0)
             head_toks = head_toks[cut:]
+        if len(head_toks) > 1 and head_toks[-1].kind == NOUN and head_toks[-1].value == "object" \
+                and head_toks[-2].kind == NOUN and head_toks[-1].text in ("thing", "object", "item", "one"):
+            np.idx.append(head_toks[-1].idx)  # "the red mug thing": the mug
+            head_toks = head_toks[:-1]
         if head_toks:
             np.head = name or self._head_text(head_toks)
             np.generic = np.head == "object"
@@ -1717,7 +1721,8 @@ class _Chunker:
                     links.append(_Link("next_to", [_NP(ref="destination", idx=[first.its])], attach,
                                        V.RelSpec(relation="next_to"), idx=lidx))
                     continue
-                if self.peek() is not None and self.peek().kind == OF:
+                if self.peek() is not None and self.peek().kind == OF and (
+                        spec.by_kind or spec.relation in ("on", "in", "near")):
                     save = self.i
                     self.i += 1
                     surface = self.np(allow_of=False)
@@ -1749,7 +1754,13 @@ class _Chunker:
                 continue
             if _is_table(first.head) and first.region is not None and not spec.source:
                 relation = "on"  # "at the table center"
-            links.append(_Link(relation, [first], attach, spec, marked=marked, idx=lidx, negated=negated))
+            link = _Link(relation, [first], attach, spec, marked=marked, idx=lidx, negated=negated)
+            if relation in SUPERLATIVE and owner is not None and owner.rank is not None and not owner.from_end \
+                    and not links and not any(r in _SIDE_AF for r in owner.af):
+                # "the bottle that is second nearest to the sink": the rank is the superlative's
+                link.rank, owner.rank = owner.rank, None
+                link.idx += owner.rank_idx
+            links.append(link)
             self._frame(spec, cues, used, tok)
 
     def _frame(self, spec: V.RelSpec, cues: list[str], used: list[int], tok: Token) -> None:
@@ -2764,7 +2775,8 @@ class OfflineParser:
             links.append(_Link("on", [_NP(head="table", region=_AF_REGION[r])], "target",
                                V.RelSpec(relation="on", dest=True)))
             dest_i = len(links) - 1
-        if dest_i is None and any(t.kind == UNREP and t.text in V.UNREPRESENTABLE_PLACES for t in c.toks):
+        if dest_i is None and (any(t.kind == UNREP and t.text in V.UNREPRESENTABLE_PLACES for t in c.toks)
+                               or c.there is not None):
             # "put the cup back where it was": a destination the program cannot carry; the pick
             # is kept and the place words are reported, so nothing executes on a guess
             anchors = self._anchors([l for l in links if not l.surface], used, one=None, pron=None)
