@@ -131,7 +131,8 @@ def test_margin_grows_with_perception_noise():
     cfg = PlannerConfig(noise_k=1.0)
     assert plan_pick(w, "l", config=cfg, state=PlanningState(None, 0.0)).ok
     tight = plan_pick(w, "l", config=cfg, state=PlanningState(None, 0.03))
-    assert not tight.ok and tight.reason == "infeasible"
+    # room only within the noise margin: look again rather than give up
+    assert not tight.ok and (tight.route, tight.reason) == ("reobserve", "perception-weak")
 
 
 def test_palm_is_checked_against_tall_neighbours():
@@ -180,7 +181,9 @@ def test_next_to_takes_the_tightest_gap_that_passes():
     w = _held(world(o("l", "lemon", 0.35, 0.2), o("c", "cup", 0.55, -0.05)), "l")
     r = plan_place_goal(w, "l", "c", "next_to", [GoalRow(1.0, "robot", ("c",))], state=EXACT)
     assert r.ok and r.plan.gap is not None
-    assert r.plan.gap < 0.01  # no blanket finger margin on the anchor
+    cfg = PlannerConfig()
+    # no blanket 25 mm finger margin on the anchor: the tightest gap with the settling slack
+    assert r.plan.gap == pytest.approx(cfg.object_margin + cfg.place_slack, abs=1e-6)
     assert check_place(w, r.plan)[0]
 
 

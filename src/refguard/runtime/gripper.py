@@ -388,8 +388,29 @@ def gripper_clearance(model: GripperModel, tcp, tool_yaw, opening, obstacles: Bo
     n = len(obstacles)
     k = int(np.prod(K))
     if n:
-        gxy, gz = footprint_and_vertical_gaps(gb, obstacles)
-        d = np.where(gz < max(z_margin, 1e-9), gxy, np.inf).reshape(k, P * n)
+        d = np.full((k, P, n), np.inf)
+        C = gb.centres.reshape(k, P, 3)
+        H = gb.halves.reshape(k, P, 3)
+        Y = gb.yaws.reshape(k, P)
+        oc, oh = obstacles.centres.reshape(-1, 3), obstacles.halves.reshape(-1, 3)
+        o_lo, o_hi = oc[:, 2] - oh[:, 2], oc[:, 2] + oh[:, 2]
+        o_r = np.hypot(oh[:, 0], oh[:, 1])
+        zm = max(z_margin, 1e-9)
+        for q in range(P):  # per part, only the obstacles it can reach (height band, 5 cm around)
+            lo, hi = C[:, q, 2] - H[:, q, 2], C[:, q, 2] + H[:, q, 2]
+            r = float(np.hypot(H[0, q, 0], H[0, q, 1]))
+            xy0, xy1 = C[:, q, :2].min(axis=0), C[:, q, :2].max(axis=0)
+            reach = r + o_r + 0.05
+            near = ((o_hi > lo.min() - zm) & (o_lo < hi.max() + zm)
+                    & (oc[:, 0] > xy0[0] - reach) & (oc[:, 0] < xy1[0] + reach)
+                    & (oc[:, 1] > xy0[1] - reach) & (oc[:, 1] < xy1[1] + reach))
+            j = np.flatnonzero(near)
+            if len(j) == 0:
+                continue
+            sub = Boxes(obstacles.centres.reshape(-1, 3)[j], oh[j], obstacles.yaws.reshape(-1)[j])
+            gxy, gz = footprint_and_vertical_gaps(Boxes(C[:, q], H[:, q], Y[:, q]), sub)
+            d[:, q, j] = np.where(gz < zm, gxy, np.inf)
+        d = d.reshape(k, P * n)
         j = np.argmin(d, axis=1)
         gap = d[np.arange(k), j]
         part, obst = j // n, j % n

@@ -100,14 +100,16 @@ class HeldGrasp:
     ``offset = R_tool^T (c_object - p_tcp)`` (object box centre from the TCP), ``yaw =
     yaw_object - tool_yaw``, ``below = z_tcp - z_object_lowest`` and the jaw ``opening``
     while holding. ``measured``: read from the robot after the pick (False: assumed from
-    the planned grasp). With the tool at (p, psi') the object is at
-    ``p + R(psi') offset`` with yaw ``psi' + yaw``."""
+    the planned grasp). ``size``: the object's box as perceived when it was picked (the
+    pick plan's ``object_size``; a view of it in the hand is partial), None if unknown.
+    With the tool at (p, psi') the object is at ``p + R(psi') offset`` with yaw ``psi' + yaw``."""
 
     offset: Point
     yaw: float
     below: float
     opening: float
     measured: bool = False
+    size: Point | None = None
 
     def object_pose(self, tcp, tool_yaw: float) -> tuple[Point, float]:
         """(object box centre, object yaw) with the TCP at ``tcp`` and tool yaw ``tool_yaw``."""
@@ -126,7 +128,8 @@ class HeldGrasp:
 
     def to_json(self) -> dict:
         return {"offset": [round(v, 4) for v in self.offset], "yaw": round(self.yaw, 4),
-                "below": round(self.below, 4), "opening": round(self.opening, 4), "measured": self.measured}
+                "below": round(self.below, 4), "opening": round(self.opening, 4), "measured": self.measured,
+                "size": None if self.size is None else [round(v, 4) for v in self.size]}
 
 
 @dataclass(frozen=True)

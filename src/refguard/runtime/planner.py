@@ -22,7 +22,9 @@ really is); the TCP goes to the middle of that chord. The TCP height is
 (at the centre unless the palm would touch the top or the fingertips the support). A
 candidate is feasible when ``o - width >= min_slack``, the open gripper at that pose keeps
 ``m_g`` from every neighbour (a descent is vertical, so the lowest pose is the worst), and
-every waypoint of its path (travel, pre-grasp, grasp, lift) is reachable. Score:
+every waypoint of its path (travel, pre-grasp, grasp, lift) is reachable. When the fingers
+fit only at the zero-noise margin, planning routes to ``reobserve`` (``perception-weak``): a
+fresh look may show the room. Score:
 
     score = w_centre (1 - |t| / t_max) + w_clear min(gap / margin_ref, 1)
             + w_width min((o - width) / 2 / slack_ref, 1) + w_align cos^2(phi - phi_minor) + w_reach R
@@ -44,7 +46,8 @@ one the nominal grasp of :func:`nominal_hold`). A pose is accepted when the obje
 workspace, every heavy retained row h (weight >= ``place_min_weight`` of the retained mass)
 satisfies the goal relation, ``min_h p_h(x) >= accept_p`` (the posterior-aware test), and
 the whole path (travel, above, release, retreat) is reachable. Among accepted poses the
-tightest gap wins, then the largest ``sum_h w_h log p_h(x) + 0.5 min(clear, 0.05) - 0.02 |turn|``.
+tightest gap of at least ``m_o + place_slack`` wins (tighter ones only when nothing wider
+passes), then the largest ``sum_h w_h log p_h(x) + 0.5 min(clear, 0.05) - 0.02 |turn|``.
 When poses satisfy some heavy rows but none all, the rows imply conflicting goals:
 ``clarify`` (``reobserve`` when those rows rest on weak or stale objects); no feasible pose
 at all: ``abort`` (``infeasible``).
@@ -95,6 +98,8 @@ class PlannerConfig:
 
     Placement: ``place_min_weight``, ``accept_p`` (posterior-aware test); ``place_gaps``
     contour gaps (m, beyond ``m_o``; the relation's probability bounds them from above);
+    ``place_slack``: gaps under ``m_o + place_slack`` are used only when no wider one passes
+    (a released object settles a few mm off);
     ``place_directions`` directions on a contour; ``place_yaws_deg`` object yaws tried
     around its current heading; ``place_grid`` grid per side inside a receptacle / on a
     support; ``receptacle_wall`` / ``receptacle_floor`` a receptacle's wall thickness and
@@ -135,6 +140,7 @@ class PlannerConfig:
     place_min_weight: float = 0.05
     accept_p: float = 0.5
     place_gaps: tuple[float, ...] = (0.0, 0.004, 0.008, 0.013, 0.02, 0.03, 0.045, 0.07, 0.1)
+    place_slack: float = 0.008
     place_directions: int = 24
     place_yaws_deg: tuple[float, ...] = (0.0, 90.0, 45.0, 135.0)
     place_grid: int = 7
@@ -429,8 +435,8 @@ def _grasp_set(scene: Scene, object_id: str, kinematics: Kinematics, config: Pla
                          float(R[i]) if feasible else 0.0, feasible, float(psi), float(o), path or ()))
     out.sort(key=lambda g: (not g.feasible, -g.score))
     blocker = ""
-    if not free.any():
-        k = int(np.argmax(cl.gap))
+    if fits.any() and not geo.any():
+        k = int(np.argmax(np.where(fits, cl.gap, -np.inf)))
         blocker = cl.what(k, model, obst_names)
     return _GraspSet(out, K, int(fits.sum()), int(geo.sum()), checked, reachable, blocker)
 
@@ -456,6 +462,13 @@ def plan_pick(scene: Scene, object_id: str, *, kinematics: Kinematics = Workspac
     counts = {"grasp_sampled": gs.sampled, "grasp_fits": gs.fits, "grasp_clear": gs.clear,
               "grasp_reach_checked": gs.reach_checked, "grasp_feasible": len(feas)}
     if not feas:
+        if gs.fits and gs.clear == 0 and config.sigma(state.position_sigma) > 0:
+            exact = _grasp_set(scene, object_id, kinematics, replace(config, position_sigma=0.0), state)
+            if any(g.feasible for g in exact.grasps):
+                # room for the fingers only within the perception noise: look again
+                return PlanResult(None, "reobserve", "perception-weak",
+                                  "the fingers fit beside the neighbours only within the perception noise margin"
+                                  + (f" (best: {gs.blocker})" if gs.blocker else ""), gs.sampled, 0, counts)
         causes = []
         if gs.fits == 0:
             w = min((g.width for g in gs.grasps), default=float("nan"))
@@ -538,11 +551,13 @@ def check_place(scene: Scene, plan: PlacePlan, *, config: PlannerConfig = Planne
     return True, ""
 
 
-def hold_after(grasp: Grasp, obj: ObjectNode, *, model: GripperModel | None = None) -> HeldGrasp:
+def hold_after(grasp: Grasp, obj: ObjectNode, *, model: GripperModel | None = None,
+               size: Point | None = None) -> HeldGrasp:
     """The hold that closing ``grasp`` on ``obj`` (the object as it really is) gives: the
     jaws centre the chord the pads see (:func:`chord`) on the TCP, so the object moves by
     the chord's middle along the closing direction; then ``offset = R_tool^T (c - p_tcp)``,
-    ``yaw = theta - psi``, ``below = z_tcp - z_bottom``, opening = the chord's width."""
+    ``yaw = theta - psi``, ``below = z_tcp - z_bottom``, opening = the chord's width;
+    ``size`` the box as perceived when planning the pick."""
     m = model or gripper_model()
     psi = grasp.tool_yaw if grasp.tool_yaw is not None else tool_yaw_of(grasp.yaw, grasp.position)
     phi = psi - math.pi / 2
@@ -553,7 +568,7 @@ def hold_after(grasp: Grasp, obj: ObjectNode, *, model: GripperModel | None = No
     ex = np.array([math.cos(psi), math.sin(psi)])
     ey = np.array([math.sin(psi), -math.cos(psi)])
     return HeldGrasp((float(c @ ex), float(c @ ey), float(grasp.position[2] - obj.position[2])), float(obj.yaw - psi),
-                     float(grasp.position[2] - obj.bottom), float(width), measured=True)
+                     float(grasp.position[2] - obj.bottom), float(width), measured=True, size=size)
 
 
 # ----------------------------------------------------------------------------------------
@@ -727,6 +742,8 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
     sigma = cfg.sigma(state.position_sigma)
     m_o, m_g = cfg.object_margin_for(sigma), cfg.grip_margin_for(sigma)
     held = state.held if state.held is not None else nominal_hold(obj, cfg, model)
+    if held.size is not None:  # the box perceived at the pick, not a partial view in the hand
+        obj = replace(obj, size=held.size)
     cands = _candidates(scene, dest, obj, relation, frames, cfg, m_o, between)
     K = len(cands)
     if K == 0:
@@ -805,7 +822,9 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
         util = util - 0.5 * np.hypot(pts[:, 0] - dest.position[0], pts[:, 1] - dest.position[1])
     low = max(held.below, model.tip_below_tcp)
     if ok.any():
-        order = sorted(np.flatnonzero(ok).tolist(), key=lambda k: (round(float(gaps[k]), 4), -float(util[k])))
+        roomy = m_o + cfg.place_slack - 1e-9
+        order = sorted(np.flatnonzero(ok).tolist(),
+                       key=lambda k: (bool(0 < gaps[k] < roomy), round(float(gaps[k]), 4), -float(util[k])))
         checked = 0
         for k in order:
             for f in sorted((0, 1), key=lambda f: -float(grip_gap[k, f])):

@@ -213,7 +213,7 @@ class SceneEnv(EnvBase):
             return Outcome(False, "grasp-failed", f"{o.id} cannot be grasped", acted_on=o.id)
         if self._rng.random() < self.execution.slip_probability:
             return Outcome(False, "slipped", f"{o.id} slipped out of the gripper", acted_on=o.id)
-        hold = hold_after(g, o, model=model)
+        hold = hold_after(g, o, model=model, size=plan.object_size)
         lifted_tcp = (g.position[0], g.position[1], g.position[2] + (LIFT_HEIGHT - o.position[2]))
         centre, _ = hold.object_pose(lifted_tcp, psi)
         lifted = replace(o, position=centre)
