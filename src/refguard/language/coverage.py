@@ -754,6 +754,9 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
             giving = bool(before) and any(b in ("hand", "give", "bring", "get", "fetch", "pass", "grab", "find",
                                                 "pick", "take", "show", "toss", "throw")
                                           for b in _verb_base(before[0]))
+            if before == ["to"] and re.search(r"\b(?:hand|handed|give|gave|bring|brought|pass|deliver|fetch|take|get)"
+                                              r"\b(?:\W+\w+){0,6}\W+to\s*$", instruction[:s].lower()):
+                giving = True  # "bring the cup to me": the recipient
             keys = [k for k in keys if not k.startswith("act:")] if not giving else keys
         if w in ("you", "your", "yours") and _HOLDING_AFTER.match(instruction[e:].lower()):
             keys, cls = ["ref:held"], "ref"  # "the one you are holding", "what's in your gripper"

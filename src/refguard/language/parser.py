@@ -698,7 +698,9 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
                 and prev.kind in (NOUN, WORD, DET, POSS):
             out.append(tok.again(AF, "center"))  # "the table center"
-        elif tok.kind == VERB and after_mod and " " not in tok.text:
+        elif tok.kind == VERB and after_mod and " " not in tok.text and not (
+                prev is not None and prev.kind == ADJ and len(out) > 1 and out[-2].kind in (NOUN, WORD)
+                and prev.value[0] in ("color", "material")):  # "the cup red take": a postposed colour
             out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
             out.append(tok.again(ORD))
@@ -817,6 +819,8 @@ class _Clause:
     negated: bool = False
     #: opened by "no" before a phrase ("..., no the blue one"): a self-correction
     correction: bool = False
+    #: a pronoun subject before the verb ("the cup, it must go to the tray")
+    subject_pron: bool = False
     #: a further description in a verbless instruction ("uh the second one. the cup")
     fragment: bool = False
     #: opened by an unknown word before a determiner ("blorp the banana")
@@ -1009,8 +1013,8 @@ class _Chunker:
                 if head_toks and head_known:
                     nxt = self.peek(1)
                     if tok.value[0] in ("color", "material") and tok.value[1] not in np.attrs.values() \
-                            and tok.value[0] not in np.attrs and not np.det and (
-                            nxt is None or nxt.kind in (PUNCT, VERB, AND, SEQ, FILLER)):
+                            and tok.value[0] not in np.attrs and (
+                            nxt is None or nxt.kind in (PUNCT, VERB) or (not np.det and nxt.kind in (AND, SEQ, FILLER))):
                         # "cup blue, take": an attribute said after the noun (telegraphic)
                         np.attrs[tok.value[0]] = tok.value[1]
                         np.idx.append(tok.idx)
@@ -1644,6 +1648,11 @@ class _Chunker:
             attach = "target" if not links else ("conj" if conj else "prev")
             conj = False
             self.skip(MARKER)
+            if self.peek() is not None and self.peek().kind == ME and tok.text in ("to", "over to", "back to") \
+                    and spec.dest:
+                used += [tok.idx, self.peek().idx]
+                self.i += 1  # "bring the cup to me": the recipient of a giving verb, not a place
+                continue
             if self.peek() is not None and spec.relation in _SELF_RELATIONS and (
                     self.peek().kind == ME or (self.peek().kind == FILLER and self.peek().text in _ADDRESSEE)):
                 viewer = "user" if self.peek().kind == ME else "robot"
@@ -2056,11 +2065,21 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         pre.chain(pre_links, pre_af, c.cues, pre_np, pre_idx)
     ch = _Chunker(body[v + 1:], lex, placing=c.verb.value == "place")
     ch.skip(PARTICLE, ME, FILLER, STOP)
+    if ch.peek() is not None and ch.peek().kind == REL and ch.peek().text == "to" and ch.peek(1) is not None \
+            and ch.peek(1).kind == ME:
+        c.idx += [ch.peek().idx, ch.peek(1).idx]
+        ch.i += 2  # "give to me the bottle"
+    c.subject_pron = pre_np is not None and pre_np.pron and pre_np.ref is None
     c.target = ch.np()
     ch.skip(PARTICLE, ME)
     if c.target is not None and c.target.pron and ch.peek() is not None and ch.peek().kind == PARTICLE:
         ch.i += 1
     ch.chain(c.links, c.af, c.cues, c.target, c.idx)
+    if c.target is None and c.links and ch.peek() is not None and ch.peek().kind in (DET, ADJ, NOUN, SHADE) \
+            and c.verb.value == "place":
+        late = ch.np()  # "put in the basket the apple": the object said after its destination
+        if late is not None and late.head is not None and not late.pron:
+            c.target = late
     if pre_np is not None and not pre_np.pron and (c.target is None or c.target.empty or c.target.pron):
         # "the lemon right of the cup is the one to pick" / "the apple near the bowl, pick it up"
         c.target, c.links, c.af = pre_np, pre_links + c.links, pre_af + c.af
@@ -2216,7 +2235,8 @@ class OfflineParser:
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
                         and nxt.verb is not None and (
                             (nxt.target is not None and nxt.target.pron and nxt.target.ref is None)
-                            or (nxt.target is None and not nxt.links and not nxt.af)) \
+                            or (nxt.target is None and not nxt.links and not nxt.af)
+                            or (nxt.target is None and nxt.subject_pron)) \
                         and not c.negated and c.boundary != "gap":
                     pending = c  # "the orange near the bowl, grab it" / "mug three from right. grab"
                     continue
