@@ -152,3 +152,24 @@ I("fetch the bottle of tomato sauce", pick(O("tomato sauce")), note="a lexicon n
 sec("dev", "relation", "typed")
 I("take the cup on left of the plate", pick(O("cup"), left(O("plate"))), note="no article before 'left'")
 I("get the fork what is next to the plate", pick(O("fork"), nxt(O("plate"))))
+
+# --------------------------------------------------------------- word order of other speakers, recipients
+sec("dev", "plain", "typed")
+I("the plate white take please", pick(O("plate", "white")), note="the colour after the noun, the verb last")
+I("mug green put on the tray", put(O("mug", "green"), on(O("tray"))))
+I("place on the shelf the blue box", put(O("box", "blue"), on(O("shelf"))), note="the object after its destination")
+I("the apple, it should go in the bowl", put(O("apple"), in_(O("bowl"))))
+I("take the spoon of the right", pick(O("spoon"), af=["rightmost"]), note="'of the right' for 'on the right'")
+
+sec("dev", "verb", "spoken")
+I("bring the remote to me", pick(O("remote")), note="'to me' after a giving verb is the recipient")
+I("could you pass to me the salt shaker", pick(O("salt shaker")))
+
+sec("dev", "superlative", "crowd")
+I("the can that is third nearest to the plate", pick(O("can"), closest(O("plate"), rank=3)))
+I("grab the green bottle thing", pick(O("bottle", "green")), note="'thing' after a noun adds nothing")
+
+sec("dev", "unparsed", "typed")
+I("put the jar over there", pick(O("jar"), un=["put", "over there"]), note="a pointing has no slot")
+I("the plate closest to the edge of the table", pick(O("plate"), un=["closest to the edge of the table"]),
+  note="closest to an unnamed part of the table: reported, not a place on the table")
