@@ -1922,16 +1922,16 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
     k = 0
     while k < len(clauses):
         d = clauses[k]
-        lead = []
-        for t in d.toks:
-            if t.kind not in (FILLER, PUNCT):
+        lead: list[Token] = []
+        for tk in d.toks:
+            if tk.kind not in (FILLER, PUNCT):
                 break
-            lead.append(t)
-        marker = d.correction or any(t.kind == FILLER and t.text in _CORRECTIONS for t in lead)
+            lead.append(tk)
+        marker = d.correction or any(tk.kind == FILLER and tk.text in _CORRECTIONS for tk in lead)
         prev = out[-1] if out else None
         no = None
         if prev is not None and prev.verb is None and prev.target is None and not prev.links and not prev.af \
-                and (prev.negated or any(t.kind == FILLER and t.text in _CORRECTIONS for t in prev.toks)) \
+                and (prev.negated or any(tk.kind == FILLER and tk.text in _CORRECTIONS for tk in prev.toks)) \
                 and len(out) >= 2 and d.boundary in ("comma", "stop"):
             no, prev = prev, out[-2]  # "grab the red, no, the blue block", "get the mug, sorry, the cup"
         u = d.target
@@ -1940,14 +1940,14 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             out.append(d)
             k += 1
             continue
-        t = prev.target
+        old_t = prev.target
         dest = prev.links[-1] if prev.links and not prev.links[-1].spec.source else None
-        on_dest = dest is not None and not (u.head is not None and u.head == t.head)
-        if t.pron and not on_dest:
+        on_dest = dest is not None and not (u.head is not None and u.head == old_t.head)
+        if old_t.pron and not on_dest:
             out.append(d)
             k += 1
             continue
-        old = dest.nps[0] if on_dest and dest is not None else t
+        old = dest.nps[0] if on_dest and dest is not None else old_t
         if u.head is None:
             u.head = old.head
             for key, v in old.attrs.items():
