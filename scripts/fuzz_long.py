@@ -68,9 +68,10 @@ def main(argv: list[str] | None = None) -> int:
 
     def ground_t():
         @settings(**cfg)
-        @given(sd=S.scene_dicts(max_objects=7, categories=S.CATEGORIES + S.UNRELATED[:1]),
-               instruction=F.instructions(), strategy=st.sampled_from(["refguard", "hard-af", "early-commit"]))
-        def run(sd, instruction, strategy):
+        @given(case=F.scenes_and_instructions(max_objects=7, categories=S.CATEGORIES + S.UNRELATED[:1], held=False),
+               strategy=st.sampled_from(["refguard", "refguard", "hard-af", "early-commit"]))
+        def run(case, strategy):
+            sd, instruction = case
             record("ground", F.ground_problems(sd, instruction, strategy=strategy))
         return run
 
@@ -83,8 +84,9 @@ def main(argv: list[str] | None = None) -> int:
 
     def held_t():
         @settings(**cfg)
-        @given(sd=S.scene_dicts(min_objects=2, max_objects=6, held=True), instruction=F.template_instructions())
-        def run(sd, instruction):
+        @given(case=F.scenes_and_instructions(min_objects=2, max_objects=6, held=True))
+        def run(case):
+            sd, instruction = case
             probs = F.ground_problems(sd, instruction)
             from refguard.grounding import ground
             from refguard.scene import parse_scene

@@ -50,7 +50,9 @@ ANCHOR_FREE_WORDS = ("leftmost", "rightmost", "frontmost", "backmost", "middle",
                      "first", "biggest", "smallest", "other")
 CUE_WORDS = ("from my view", "from your left", "from the camera view", "from the robot's perspective",
              "on my left", "", "", "")
-VERBS = ("pick", "pick up", "grab", "take", "put", "place", "move", "set", "lift", "hand me", "drop", "push")
+PICK_VERBS = ("pick", "pick up", "grab", "take", "lift", "hand me", "fetch")
+PLACE_VERBS = ("put", "place", "move", "set", "drop")
+VERBS = PICK_VERBS + PLACE_VERBS + ("push", "wiggle")
 FILLERS = ("please", "could you", "now", "then", "and", "carefully", "uh", "the", "it", "them", ",", ".", "not",
            "all", "both", "two", "except")
 
@@ -70,28 +72,49 @@ class Problem:
 # ----------------------------------------------------------------------------------------
 
 @st.composite
-def template_instructions(draw) -> str:
-    """'<verb> the <colour> <category> <relation> the <category> <cue>', and a second clause."""
-    def np_(draw) -> str:
-        col = draw(st.sampled_from(("",) + COLORS))
-        af = draw(st.sampled_from(("",) * 4 + ANCHOR_FREE_WORDS))
-        return " ".join(w for w in ("the", af, col, draw(st.sampled_from(CATEGORIES))) if w)
+def template_instructions(draw, scene: dict | None = None) -> str:
+    """'<verb> the <colour> <category> <relation> the <category> <cue>', and a second clause.
+    With ``scene``, the categories and colours are mostly the scene's own (so many
+    instructions can execute and the invariants on executions are exercised)."""
+    cats, cols = CATEGORIES, ("",) + COLORS
+    if scene is not None and scene.get("objects"):
+        objs = [o for o in scene["objects"] if isinstance(o, dict) and isinstance(o.get("category"), str)]
+        if objs:
+            cats = tuple(o["category"] for o in objs) * 4 + CATEGORIES
+            cols = ("", "") + tuple(str((o.get("attributes") or {}).get("color", "")) for o in objs
+                                    if isinstance(o.get("attributes"), dict)) + COLORS
 
-    parts = [draw(st.sampled_from(VERBS)), np_(draw)]
-    if draw(st.booleans()):
-        parts += [draw(st.sampled_from(RELATION_WORDS)), np_(draw)]
-    if draw(st.integers(0, 4)) == 0:
-        parts += ["and", np_(draw)]
+    def np_(draw) -> str:
+        col = draw(st.sampled_from(cols))
+        af = draw(st.sampled_from(("",) * 4 + ANCHOR_FREE_WORDS))
+        return " ".join(w for w in ("the", af, col, draw(st.sampled_from(cats))) if w)
+
+    form = draw(st.integers(0, 5))
+    rel = lambda: draw(st.sampled_from(RELATION_WORDS))  # noqa: E731
+    if form <= 1:  # pick NP [REL NP]
+        parts = [draw(st.sampled_from(PICK_VERBS)), np_(draw)] + ([rel(), np_(draw)] if form == 1 else [])
+    elif form == 2:  # put NP REL NP
+        parts = [draw(st.sampled_from(PLACE_VERBS)), np_(draw), rel(), np_(draw)]
+    elif form == 3:  # pick NP [REL NP] and put it REL NP
+        parts = [draw(st.sampled_from(PICK_VERBS)), np_(draw)] + ([rel(), np_(draw)] if draw(st.booleans()) else [])
+        parts += [draw(st.sampled_from(("and", "and then", ", then"))), draw(st.sampled_from(PLACE_VERBS)), "it",
+                  rel(), np_(draw)]
+    elif form == 4:  # two clauses of any verbs
+        parts = [draw(st.sampled_from(VERBS)), np_(draw), draw(st.sampled_from(("and then", ", then", "and"))),
+                 draw(st.sampled_from(VERBS)), draw(st.sampled_from(("it", np_(draw)))), rel(), np_(draw)]
+    else:  # anything in template order
+        parts = [draw(st.sampled_from(VERBS)), np_(draw)]
+        if draw(st.booleans()):
+            parts += [rel(), np_(draw)]
+        if draw(st.integers(0, 4)) == 0:
+            parts += ["and", np_(draw)]
     parts.append(draw(st.sampled_from(CUE_WORDS)))
-    if draw(st.booleans()):
-        parts += [draw(st.sampled_from(("and then", ", then", "and"))), draw(st.sampled_from(VERBS)),
-                  draw(st.sampled_from(("it", np_(draw)))), draw(st.sampled_from(RELATION_WORDS)), np_(draw)]
     return " ".join(p for p in parts if p)
 
 
 def word_soup() -> st.SearchStrategy[str]:
     vocab = VERBS + CATEGORIES + COLORS + RELATION_WORDS + ANCHOR_FREE_WORDS + FILLERS + CUE_WORDS
-    return st.lists(st.sampled_from(vocab), min_size=0, max_size=14).map(" ".join)
+    return st.lists(st.sampled_from(vocab), min_size=1, max_size=14).map(" ".join)
 
 
 def mangled(base: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
@@ -117,11 +140,21 @@ def mangled(base: st.SearchStrategy[str]) -> st.SearchStrategy[str]:
     return build()
 
 
-def instructions() -> st.SearchStrategy[str]:
-    """Every kind of instruction text, mostly short, sometimes with one very long word."""
+def instructions(scene: dict | None = None) -> st.SearchStrategy[str]:
+    """Every kind of instruction text, mostly short, sometimes with one very long word;
+    with ``scene``, templates mostly about the scene's own objects."""
     long_word = st.integers(200, 5000).map(lambda n: "pick the " + "x" * n)
-    return st.one_of(template_instructions(), template_instructions(), mangled(template_instructions()),
-                     word_soup(), st.text(max_size=60), long_word)
+    t = template_instructions(scene)
+    kinds = [t] * 6 + [mangled(t), mangled(t), word_soup(), st.one_of(st.text(max_size=60), long_word)]
+    # a weighted choice (one_of draws its branches evenly)
+    return st.integers(0, len(kinds) - 1).flatmap(lambda k: kinds[k])
+
+
+@st.composite
+def scenes_and_instructions(draw, **scene_kw) -> tuple[dict, str]:
+    """A scene (:func:`strategies.scene_dicts`) and an instruction mostly about it."""
+    sd = draw(S.scene_dicts(**scene_kw))
+    return sd, draw(instructions(sd))
 
 
 JUNK_VALUES = (None, "", "x" * 300, -1, 0, 5e-324, 1e308, float("nan"), float("inf"), True, [], {}, [[[]]],
@@ -344,11 +377,10 @@ def batch_lines(draw, kind: str) -> bytes:
     """One line of a ``ground`` (kind "ground") or ``parse`` batch file, good or hostile."""
     choice = draw(st.integers(0, 11))
     if choice <= 4:
-        instr = draw(instructions())
         if kind == "ground":
-            sd = draw(S.scene_dicts(max_objects=5))
+            sd, instr = draw(scenes_and_instructions(max_objects=5))
             return json.dumps({"scene": sd, "instruction": instr}).encode()
-        return json.dumps({"instruction": instr, "extra": [1, 2]}).encode()
+        return json.dumps({"instruction": draw(instructions()), "extra": [1, 2]}).encode()
     return draw(st.sampled_from([
         b"", b"   ", b"\xff\xfe\xfa", b"[" * 50_000 + b"]" * 50_000,
         b'{"instruction": "pick the cup", "n": ' + b"9" * 5000 + b"}",

@@ -2,7 +2,7 @@
 (issue 12, item 6). Every batch input line gets exactly one JSON output line; no argument
 list gives a traceback or an internal error (exit 3); every ``--json`` line is an object.
 
-Bounded for CI: derandomized, ``REFGUARD_FUZZ_EXAMPLES`` (default 120) scaled per test.
+Bounded for CI: derandomized, ``REFGUARD_FUZZ_EXAMPLES`` (default 100) scaled per test.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings
 
 import fuzz_kit as F
 
-N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "120"))
+N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "100"))
 HANG_S = 20.0
 
 

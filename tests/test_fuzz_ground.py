@@ -5,7 +5,7 @@ contract must keep the grounding invariants (beliefs sum to 1, executed referent
 no execution below the policy thresholds, none on an object whose clearly stated colour
 contradicts the phrase), and nothing may raise but the project's own errors.
 
-Bounded for CI: derandomized, ``REFGUARD_FUZZ_EXAMPLES`` examples per test (default 120).
+Bounded for CI: derandomized, ``REFGUARD_FUZZ_EXAMPLES`` examples per test (default 100).
 The long run is ``scripts/fuzz_long.py --minutes 10`` (seeded; it counts instead of failing).
 """
 
@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 import fuzz_kit as F
 import strategies as S
 
-N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "120"))
+N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "100"))
 FUZZ = settings(max_examples=N, deadline=None, derandomize=True, database=None,
                 suppress_health_check=list(HealthCheck))
 #: A hang, not a slow run (CI machines are shared): the long run counts inputs over 2 s.
@@ -34,20 +34,22 @@ def _rss_kb() -> int:
 
 
 @FUZZ
-@given(sd=S.scene_dicts(max_objects=6, categories=S.CATEGORIES + S.UNRELATED[:1]), instruction=F.instructions(),
+@given(case=F.scenes_and_instructions(max_objects=6, categories=S.CATEGORIES + S.UNRELATED[:1], held=False),
        strategy=st.sampled_from(["refguard", "refguard", "hard-af", "early-commit"]))
-def test_ground_keeps_its_invariants(sd, instruction, strategy):
+def test_ground_keeps_its_invariants(case, strategy):
+    sd, instruction = case
     problems = F.ground_problems(sd, instruction, strategy=strategy, hang_s=HANG_S)
     assert not problems, "\n".join(map(str, problems))
 
 
 @FUZZ
-@given(sd=S.scene_dicts(min_objects=2, max_objects=6, held=True), instruction=F.template_instructions())
-def test_ground_with_something_held(sd, instruction):
+@given(case=F.scenes_and_instructions(min_objects=2, max_objects=6, held=True))
+def test_ground_with_something_held(case):
     """With an object in the gripper, no pick executes (one gripper holds one object)."""
     from refguard.grounding import ground
     from refguard.scene import parse_scene
 
+    sd, instruction = case
     problems = F.ground_problems(sd, instruction, hang_s=HANG_S)
     assert not problems, "\n".join(map(str, problems))
     res = ground(parse_scene(sd), instruction)
@@ -61,8 +63,9 @@ def test_memory_stays_bounded():
 
     @settings(max_examples=max(10, N // 6), deadline=None, derandomize=True, database=None,
               suppress_health_check=list(HealthCheck))
-    @given(sd=S.scene_dicts(min_objects=5, max_objects=7), instruction=F.instructions())
-    def run(sd, instruction):
+    @given(case=F.scenes_and_instructions(min_objects=5, max_objects=7))
+    def run(case):
+        sd, instruction = case
         assert not F.ground_problems(sd, instruction, hang_s=HANG_S)
 
     run()

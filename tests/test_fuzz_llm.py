@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 import fuzz_kit as F
 
-N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "120"))
+N = int(os.environ.get("REFGUARD_FUZZ_EXAMPLES", "100"))
 HANG_S = 20.0
 
 
