@@ -718,3 +718,19 @@ def test_cli_parse_llm_says_it_fell_back_and_refuses_bad_settings(server, monkey
         assert err.startswith(f"error: {name}: ") and "Traceback" not in err and "sk-1" not in err
         monkeypatch.delenv(name)
         monkeypatch.setenv("REFGUARD_LLM_BASE_URL", f"http://{host}:{port}/v1")
+
+
+def test_ground_with_the_llm_parser_carries_the_fallback_note(server, monkeypatch):
+    """`ground` (and `refguard ground --parser llm`) says so too: the result JSON has the
+    program's notes (an additive key, present only when there is a note)."""
+    from refguard.grounding import ground
+    from refguard.scene import parse_scene
+    host, port = server.server_address[:2]
+    monkeypatch.setenv("REFGUARD_LLM_BASE_URL", f"http://{host}:{port}/v1")
+    sc = parse_scene({"schema": "refguard.scene/v1", "cameras": {}, "objects": [
+        {"id": "cup_1", "category": "cup", "position": [0.45, 0.0, 0.05], "size": [0.08, 0.08, 0.1]}]})
+    d = {"primitives": [prim("pick", phrase("cup"), [anchor("plate", "near")])], "error": None, "unparsed": []}
+    server.replies.append((200, completion(json.dumps(d))))
+    res = ground(sc, "pick the cup", parser="llm")
+    assert res.primitives[0].target == "cup_1" and "plate" in res.to_json()["notes"][0]
+    assert "notes" not in ground(sc, "pick the cup").to_json()

@@ -503,10 +503,16 @@ class GroundingResult:
     instruction: str
     primitives: tuple[TaskContract, ...]
     error: str | None = None
+    #: the program's notes (e.g. the LLM parser's fallback to the offline parser); in the
+    #: JSON only when non-empty
+    notes: tuple[str, ...] = ()
 
     def to_json(self) -> dict:
-        return {"instruction": self.instruction, "primitives": [c.to_json() for c in self.primitives],
-                "error": self.error}
+        out: dict = {"instruction": self.instruction, "primitives": [c.to_json() for c in self.primitives],
+                     "error": self.error}
+        if self.notes:
+            out["notes"] = list(self.notes)
+        return out
 
 
 #: on_clarify hook of :func:`ground_program`: given the clarify contract, the scene and the
@@ -571,7 +577,8 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
     member). ``on_clarify`` (optional) is asked at most ``max_rounds`` times per primitive
     when a primitive clarifies (see :data:`ClarifyHook`)."""
     if program.error or not program.primitives:
-        return GroundingResult(program.instruction, (), program.error or "no primitives to ground")
+        return GroundingResult(program.instruction, (), program.error or "no primitives to ground",
+                               program.notes)
     out: list[TaskContract] = []
     current = scene
     ctx = GroundingContext(instruction=program.instruction)
@@ -598,7 +605,7 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
             break
         current = apply_execution(current, c)
         ctx = ctx.after(c)
-    return GroundingResult(program.instruction, tuple(out), None)
+    return GroundingResult(program.instruction, tuple(out), None, program.notes)
 
 
 def plural_step(q: PrimitiveQuery, c: TaskContract, queue: list,
