@@ -354,6 +354,10 @@ def cli_problems(argv: list[str], *, stdin: str = "", expect_lines: int | None =
         probs.append(Problem("traceback", where, f"exit {code}: {err.strip().splitlines()[-1][:200] if err else ''}"))
     if code not in (0, 1, 2, 3):
         probs.append(Problem("traceback", where, f"exit code {code}"))
+    if "--json" not in argv and code in (0, 1):
+        raw = [ch for ch in out + err if (ord(ch) < 32 and ch not in "\n\t") or ord(ch) == 127]
+        if raw:
+            probs.append(Problem("output", where, f"raw control characters reach the terminal: {raw[:5]!r}"))
     if "--json" in argv and code in (0, 1):
         lines = out.splitlines()
         for ln in lines:
@@ -446,7 +450,10 @@ def cli_argvs(draw, files: dict[str, str]) -> list[str]:
 
 def cli_files(d: str) -> dict[str, str]:
     """The files :func:`cli_argvs` points at, written into directory ``d``."""
+    ansi = S.scene_dict([S.object_dict("\x1b[31mcup\x1b[0m", "cup", (0.45, 0.1, 0.05), (0.08, 0.08, 0.1)),
+                         S.object_dict("cup\ud800\r\x07", "cup\x1b]0;x\x07", (0.45, -0.1, 0.05), (0.08, 0.08, 0.1))])
     files = {"scene": GOOD_SCENE, "scene_bad": {"schema": "refguard.scene/v1", "objects": [{"id": 5}]},
+             "scene_ansi": ansi,
              "config_good": {"clarify_margin": 0.2},
              "config_bad": {"clarify_entropy": "Infinity", "split_to_clarify": "yes", "name": 5},
              "batch_parse": None, "batch_ground": None}
