@@ -17,12 +17,26 @@ Configuration comes from the environment (:meth:`LLMConfig.from_env`):
 - ``REFGUARD_LLM_BASE_URL`` (else ``OPENAI_BASE_URL``; else ``https://api.openai.com/v1``
   when an API key is set), e.g. ``http://127.0.0.1:8000/v1`` for a local server;
 - ``REFGUARD_LLM_MODEL`` (default ``gpt-4o``);
-- ``REFGUARD_LLM_API_KEY`` (else ``OPENAI_API_KEY``; optional for local servers).
+- ``REFGUARD_LLM_API_KEY`` (else ``OPENAI_API_KEY``; optional for local servers);
+- ``REFGUARD_LLM_TIMEOUT`` (seconds, default 30): the total deadline of one call.
 
-HTTP uses only the standard library (``urllib``). Failures raise :class:`LLMError`
+Every setting is validated (:class:`LLMConfig`): a bad one raises
+:class:`~refguard.errors.ConfigError` naming the variable (the key itself is never shown).
+
+The endpoint is untrusted (:meth:`LLMParser._post`): one total deadline per call (a
+watchdog closes the socket, so a server trickling bytes cannot stretch it); a reply body
+over ``max_reply_bytes`` (2 MB) is refused; redirects are refused, so the key goes to
+``base_url`` only; the JSON is decoded strictly (:func:`strict_loads`: depth, integer
+digits, finite numbers). A schema-valid program is then cross-checked against the
+instruction (:func:`cross_check`): a category, attribute, relation or frame cue that no word
+of the instruction (or a lexicon synonym of one) says is a hallucination, and the offline
+parser's program is returned instead, with a note saying why (``notes`` in the parse and
+ground JSON).
+
+HTTP uses only the standard library (``http.client``). Failures raise :class:`LLMError`
 (a :class:`~refguard.errors.RefguardError`) naming what failed: the configuration, the
-endpoint (unreachable, HTTP error, timeout) or the reply (not JSON, wrong shape, schema
-violation, invalid program).
+endpoint (unreachable, HTTP error or redirect, timeout) or the reply (too large, not JSON,
+wrong shape, schema violation, invalid program).
 
 Status: contract-tested against a local loopback server that speaks the protocol
 (``tests/test_lang_llm.py``); it has **not** been run against a hosted model here (no
