@@ -161,6 +161,22 @@ JUNK_VALUES = (None, "", "x" * 300, -1, 0, 5e-324, 1e308, float("nan"), float("i
                "\ud800", "\x1b[2J", 10**40, [0.1, 0.2], {"color": None}, "nan", "pepper")
 
 
+def slots(value: Any) -> list[tuple[Any, Any]]:
+    """Every (container, key) pair inside nested dicts and lists (the places a mutation
+    can replace or delete)."""
+    out: list[tuple[Any, Any]] = []
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, dict):
+            out += [(v, k) for k in v]
+            stack += list(v.values())
+        elif isinstance(v, list):
+            out += [(v, k) for k in range(len(v))]
+            stack += v
+    return out
+
+
 @st.composite
 def mutated_scenes(draw, **kw) -> dict:
     """A valid scene dict (:func:`strategies.scene_dicts`) with 0..3 values replaced by junk
@@ -169,16 +185,7 @@ def mutated_scenes(draw, **kw) -> dict:
 
     sd = copy.deepcopy(draw(S.scene_dicts(**kw)))
     for _ in range(draw(st.integers(0, 3))):
-        nodes: list = []
-        stack: list = [sd]
-        while stack:
-            v = stack.pop()
-            if isinstance(v, dict):
-                nodes += [(v, k) for k in v]
-                stack += list(v.values())
-            elif isinstance(v, list):
-                nodes += [(v, k) for k in range(len(v))]
-                stack += v
+        nodes = slots(sd)
         if not nodes:
             break
         parent, key = draw(st.sampled_from(nodes))
@@ -562,16 +569,7 @@ def mutated_programs(draw, instruction: str) -> Any:
     except LLMError:
         data = {"primitives": [], "error": "x", "unparsed": []}
     for _ in range(draw(st.integers(0, 3))):
-        nodes: list = []
-        stack = [data]
-        while stack:
-            v = stack.pop()
-            if isinstance(v, dict):
-                nodes += [(v, k) for k in v]
-                stack += list(v.values())
-            elif isinstance(v, list):
-                nodes += [(v, k) for k in range(len(v))]
-                stack += v
+        nodes = slots(data)
         if not nodes:
             break
         parent, key = draw(st.sampled_from(nodes))
