@@ -3,7 +3,8 @@ counting instead of failing.
 
     .venv/bin/python scripts/fuzz_long.py --minutes 10 --seed 0 [--out fuzz.json]
 
-Targets, in rotation: ``ground`` (scenes x instructions, every strategy),
+Targets, in rotation: ``ground`` (scenes x instructions, every strategy, each grounded
+twice: the second run must give the same JSON),
 ``ground-hostile-scene`` (junk values at any depth of a scene), ``ground-held``
 (an object in the gripper), ``ground-batch`` and ``parse-batch`` (hostile batch files
 through ``refguard.cli.main``), ``cli`` (argument lists for ``parse`` / ``ground``) and
@@ -72,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
                strategy=st.sampled_from(["refguard", "refguard", "hard-af", "early-commit"]))
         def run(case, strategy):
             sd, instruction = case
-            record("ground", F.ground_problems(sd, instruction, strategy=strategy))
+            record("ground", F.ground_problems(sd, instruction, strategy=strategy, repeat=True))
         return run
 
     def scene_t():

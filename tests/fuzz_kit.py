@@ -14,7 +14,7 @@ Every check returns a list of :class:`Problem` (empty = fine), each with a ``kin
 - ``hang``: one input took longer than :data:`HANG_S` (the long run counts these; the
   tests use a generous bound so a loaded CI machine does not fail them);
 - ``output``: not exactly one output per input (batch lines, ``--json`` objects);
-- ``invariant``: a grounding invariant broke -- beliefs do not sum to 1, an executed
+- ``invariant``: a grounding invariant broke -- a second run differs, beliefs do not sum to 1, an executed
   target / referent is not in the scene, an execution below the policy thresholds, an
   execution on an object whose clearly stated colour contradicts the phrase (or fits one
   of its ``exclude`` entries), a returned LLM program that names what the instruction
@@ -298,8 +298,9 @@ def timed(kind_where: str, fn: Callable[[], Any], hang_s: float = HANG_S) -> tup
 
 
 def ground_problems(scene_d: dict, instruction: str, *, strategy: str = "refguard",
-                    hang_s: float = HANG_S) -> list[Problem]:
-    """Parse the scene, ground the instruction, check every contract."""
+                    hang_s: float = HANG_S, repeat: bool = False) -> list[Problem]:
+    """Parse the scene, ground the instruction, check every contract; with ``repeat``,
+    ground again on a fresh parse of the scene and require the same JSON (determinism)."""
     from refguard.grounding import GroundingConfig, ground
     from refguard.scene import parse_scene
 
@@ -318,9 +319,16 @@ def ground_problems(scene_d: dict, instruction: str, *, strategy: str = "refguar
             if c.executed:
                 cur = apply_execution(cur, c)
         try:
-            json.dumps(result.to_json(), allow_nan=False)
+            first = json.dumps(result.to_json(), allow_nan=False)
         except (TypeError, ValueError) as e:
             probs.append(Problem("invariant", where, f"result JSON: {e}"))
+            first = None
+        if repeat and first is not None:
+            again, more = timed(where, lambda: ground(parse_scene(scene_d), instruction,
+                                                      config=GroundingConfig(strategy=strategy)), hang_s)
+            probs += more
+            if again is not None and json.dumps(again.to_json(), allow_nan=False) != first:
+                probs.append(Problem("invariant", where, "a second run gave a different result"))
     return probs
 
 

@@ -38,7 +38,7 @@ def _rss_kb() -> int:
        strategy=st.sampled_from(["refguard", "refguard", "hard-af", "early-commit"]))
 def test_ground_keeps_its_invariants(case, strategy):
     sd, instruction = case
-    problems = F.ground_problems(sd, instruction, strategy=strategy, hang_s=HANG_S)
+    problems = F.ground_problems(sd, instruction, strategy=strategy, hang_s=HANG_S, repeat=True)
     assert not problems, "\n".join(map(str, problems))
 
 
