@@ -8,8 +8,8 @@ from pathlib import Path
 import pytest
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "refguard"
-CORE = ["frames", "scene", "errors", "evidence", "graph", "relations", "hypotheses", "policy", "contract",
-        "grounding", "clarify", "language"]
+CORE = ["frames", "scene", "errors", "geometry", "vocab", "evidence", "graph", "relations", "hypotheses", "policy",
+        "contract", "grounding", "clarify", "language"]
 GROUNDER = ("evidence", "graph", "relations", "hypotheses", "policy", "contract", "grounding", "clarify")
 APPS = ("serve", "cli", "client")
 # layer -> packages it must not import. Downstream order: core < sim < runtime < eval < bench < serve / cli.
@@ -17,8 +17,10 @@ FORBIDDEN = {**{c: ("sim", "runtime", "eval", "bench") + APPS for c in CORE},
              "sim": ("runtime", "eval", "bench") + APPS, "runtime": ("eval", "bench") + APPS,
              "eval": ("bench",) + APPS, "bench": APPS}
 # module -> packages it must not import on top of its layer's rule: the judge (the crisp
-# rules) stays independent of the grounder it grades
-MODULE_FORBIDDEN = {"eval/rules.py": GROUNDER}
+# rules) stays independent of the grounder it grades, and of the geometry the grounder
+# shares (it keeps its own polygon code); the geometry and the vocabularies are leaves
+MODULE_FORBIDDEN = {"eval/rules.py": GROUNDER + ("geometry",), "geometry.py": GROUNDER + ("scene", "language"),
+                    "vocab.py": GROUNDER + ("scene", "language")}
 # (module, package) imports allowed against the layer rule, each with its reason
 ALLOWED = {
     # the sequential suite reports the parse benchmark's exact match beside its figures
