@@ -127,7 +127,8 @@ I("put the bottle back where you found it", pick(O("bottle"), un=["put", "back w
   note="a remembered place has no slot: the pick stays, the place is reported")
 I("take the mug with the crack on the handle", pick(O("mug"), un=["crack on the handle"]))
 I("grab the dusty jar", pick(O("jar"), un=["dusty"]))
-I("place the cup in its usual place", pick(O("cup"), un=["place#1", "in its usual place"]))
+I("place the cup in its usual place", pick(O("cup"), un=["place#1", "usual place"]),
+  note="spans start at a content word (corpus README)")
 
 # --------------------------------------------------------------- colour, shade and material words
 sec("dev", "attribute", "crowd")
@@ -170,6 +171,7 @@ I("the can that is third nearest to the plate", pick(O("can"), closest(O("plate"
 I("grab the green bottle thing", pick(O("bottle", "green")), note="'thing' after a noun adds nothing")
 
 sec("dev", "unparsed", "typed")
-I("put the jar over there", pick(O("jar"), un=["put", "over there"]), note="a pointing has no slot")
+I("put the jar back where it came from", pick(O("jar"), un=["put", "back where it came from"]),
+  note="a remembered place has no slot")
 I("the plate closest to the edge of the table", pick(O("plate"), un=["closest to the edge of the table"]),
   note="closest to an unnamed part of the table: reported, not a place on the table")

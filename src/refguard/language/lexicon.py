@@ -410,7 +410,7 @@ PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "p
                "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
                "reposition", "replace", "center", "centre", "nest", "perch")
 WANT_VERBS = ("need", "want", "require")
-#: Verbs of moving oneself to a place ("walk over to the blue block and grab it").
+#: Verbs of moving oneself to a place ("head over to the red cup and lift it").
 MOTION_VERBS = ("walk", "head", "navigate", "proceed", "travel", "drive", "approach")
 PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get out", "lift up", "lift out",
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",

@@ -94,6 +94,7 @@ from typing import Iterable, Sequence
 from ..errors import QueryError
 from ..limits import MAX_WORD_CHARS
 from . import lexicon as V
+from .coverage import STOP_WORDS as _SPAN_LEAD_WORDS  # the corpus convention: spans start at a content word
 from .lexicon import Lexicon, load_lexicon
 from .query import DIRECTIONAL, RANKED, SUPERLATIVE, AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program, Span
 
@@ -578,7 +579,7 @@ def tag(words: list[str], tables: _Tables | None = None,
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
-#: Forms of the verbs of moving oneself ("walk over to the blue block and grab it"): a
+#: Forms of the verbs of moving oneself ("head over to the red cup and lift it"): a
 #: filler unless a place phrase follows.
 _MOTION_FORMS = frozenset(f for v in V.MOTION_VERBS for f in V.verb_forms(v))
 #: Words that say an ordinal is counted ("counting from the right", "as counted from the
@@ -1229,7 +1230,7 @@ class _Chunker:
         elif quant is not None and quant.text == "both" and not np.plural and (np.head or np.one) \
                 and np.count is None and not partitive and quant_det and not (
                     self.peek() is not None and self.peek().kind == AND):
-            np.count = 2  # "put the both apple in the basket": a plural said with a singular noun
+            np.count = 2  # "take the both cup": a plural said with a singular noun
             np.idx.append(quant.idx)
         elif quant is not None and quant.text in ("all", "both") and not np.plural:
             np.idx.append(quant.idx)  # "both the soup and the sauce": coordination (read by the clauses)
@@ -1970,7 +1971,7 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
 
 
 def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
-    """"put the apple, the pear and the lemon in the bowl": the destination of a list of
+    """"put the fork, the knife and the spoon in the drawer": the destination of a list of
     objects is said once, after the last; the links of the first later clause in the list
     (verbless clauses opened by "and" or a comma, each naming an object) that has one."""
     for d in clauses[idx + 1:]:
@@ -2227,7 +2228,7 @@ class OfflineParser:
                              and l.nps[0].pron_text in (None, "that", "this", "it", "that one", "this one")), None)
                 if c.target is not None and c.target.head and not c.negated and back is not None \
                         and nxt.target is not None and not nxt.target.pron and not c.links:
-                    # "uh the smaller plate, put the apple on that": the pronoun points back at it
+                    # "the big tray, set the mug on that": the pronoun points back at it
                     back.nps = [c.target] + back.nps[1:]
                     back.idx = back.idx + c.idx
                     merged_into[order[id(c)]] = order[id(nxt)]
@@ -2238,7 +2239,7 @@ class OfflineParser:
                             or (nxt.target is None and not nxt.links and not nxt.af)
                             or (nxt.target is None and nxt.subject_pron)) \
                         and not c.negated and c.boundary != "gap":
-                    pending = c  # "the orange near the bowl, grab it" / "mug three from right. grab"
+                    pending = c  # "the orange near the bowl, grab it" / "bowl two from left. take"
                     continue
                 named = prims[-1][0].anchors[0].phrase if prims and prims[-1][0].action == "place" \
                     and prims[-1][0].anchors else (prims[-1][0].target if prims else None)
@@ -2381,11 +2382,12 @@ class OfflineParser:
         per_prim: list[list[Span]] = [[] for _ in prims]
         all_spans: list[Span] = []
         for run in runs:
-            first = next((j for j, t in enumerate(run) if not _silent(t)), None)
+            first = next((j for j, t in enumerate(run) if not _silent(t) and _lead(instruction, t) is not None),
+                         None)
             if first is None:
                 continue
             last = max((j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL), default=first)
-            a, b = run[first].start, run[last].end
+            a, b = _lead(instruction, run[first]) or run[first].start, run[last].end
             sp = Span(instruction[a:b], a, b)
             all_spans.append(sp)
             ci = clause_of.get(run[first].idx, -1)
@@ -2437,7 +2439,7 @@ class OfflineParser:
                 return False
             if _phrase_like(c.target, self._t.lex) or c.links:
                 return True
-            # "soup and cream cheese, basket" / "soup and crackers": words coordinated with "and" are nouns
+            # "jam and crackers, box": words coordinated with "and" are nouns
             nxt_c = clauses[k + 1] if k + 1 < len(clauses) else None
             return nxt_c is not None and nxt_c.boundary == "gap" and nxt_c.target is not None \
                 and nxt_c.target.head is not None and not nxt_c.negated and not nxt_c.unknown_verb
@@ -2450,7 +2452,7 @@ class OfflineParser:
         for c in clauses[clauses.index(first) + 1:]:
             if c.boundary != "gap" or c.target is None or c.target.head is None or c.negated:
                 break
-            c.verb = first.verb  # "soup and cream cheese, basket": each into the basket
+            c.verb = first.verb  # "jam and crackers, box": each into the box
         rest = [c for c in clauses if c is not first]
         for c in rest:
             # after a telegraphic place, "then the saucer in front of it" is the next action
@@ -2517,14 +2519,14 @@ class OfflineParser:
         place = prim.action == "place" and anchors
         phrase = anchors[0].phrase if place else prim.target
         if c.negated and c.links and (np is None or (not np.attrs and np.head is None and (np.one or np.pron))):
-            # "grab the cup, but not the one on the plate": the relation must not hold
+            # "take a fork, but not the one in the drawer": the relation must not hold
             first = c.links[0]
             if first.relation not in SUPERLATIVE:
                 first.negated = True
             np = None
         elif c.negated and np is not None and np.pron and np.ref is None and not np.attrs and not c.links \
                 and not phrase.is_held_ref and phrase.ref is None:
-            # "not that one, the blue cup": not the object just indicated
+            # "not this one, the red mug": not the object just indicated
             phrase = replace(phrase, other=True)
             np = None
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
@@ -2873,6 +2875,18 @@ _AF_REGION = {"leftmost": "left", "rightmost": "right", "frontmost": "front", "b
 _AF_TO_REL = {"leftmost": "left_of", "rightmost": "right_of", "frontmost": "in_front_of", "backmost": "behind"}
 #: Token kinds that carry no content of their own (consumed silently when unused).
 _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON, ME, POSS, ONE, WITH)
+
+
+def _lead(instruction: str, t: Token) -> int | None:
+    """Where the content of an unrepresentable destination starts: its leading function
+    words (the coverage checker's stop words) are no part of a span ("in its usual place" ->
+    "usual place"); None when it has no content word at all."""
+    if t.kind != UNREP or " " not in t.text or t.text not in V.UNREPRESENTABLE_PLACES:
+        return t.start
+    for m in re.finditer(r"[A-Za-z']+", instruction[t.start:t.end]):
+        if m.group(0).lower() not in _SPAN_LEAD_WORDS:
+            return t.start + m.start()
+    return None
 
 
 def _silent(t: Token) -> bool:
