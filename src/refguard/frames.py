@@ -43,7 +43,8 @@ def axes_from_yaw(name: str, origin, yaw: float) -> ViewerAxes:
     """Viewer looking along ``(cos yaw, sin yaw)``; right is that direction turned -90 deg."""
     fwd = (float(np.cos(yaw)), float(np.sin(yaw)))
     right = (fwd[1], -fwd[0])
-    return ViewerAxes(name, tuple(float(v) for v in origin), right, fwd)
+    ox, oy, oz = (float(v) for v in origin)
+    return ViewerAxes(name, (ox, oy, oz), right, fwd)
 
 
 def robot_axes() -> ViewerAxes:
@@ -69,7 +70,7 @@ def axes_from_extrinsics(name: str, world_from_camera: np.ndarray) -> ViewerAxes
     # forward turned by -90 deg; building it that way keeps the pair orthonormal even for
     # a rolled camera.
     right = np.array([fwd[1], -fwd[0]])
-    return ViewerAxes(name, tuple(float(v) for v in T[:3, 3]), (float(right[0]), float(right[1])),
+    return ViewerAxes(name, (float(T[0, 3]), float(T[1, 3]), float(T[2, 3])), (float(right[0]), float(right[1])),
                       (float(fwd[0]), float(fwd[1])))
 
 

@@ -37,7 +37,7 @@ import numpy as np
 from scipy.optimize import linear_sum_assignment
 
 from ..evidence import Matcher, default_matcher
-from ..scene import ObjectNode, Scene
+from ..scene import Camera, ObjectNode, Scene, UserPose
 from .motion import point_box_distance
 from .visibility import visibility
 
@@ -97,7 +97,8 @@ def match_nodes(prev: Sequence[ObjectNode], new: Sequence[ObjectNode], *, gates:
         return {}
     cost = np.full((P, N), _BIG)
     for i, a in enumerate(prev):
-        ref = expected[i] if expected is not None and expected[i] is not None else a.position[:2]
+        exp_i = expected[i] if expected is not None else None
+        ref = exp_i if exp_i is not None else a.position[:2]
         gate = gates[i] if gates is not None else config.gate
         for j, b in enumerate(new):
             d = math.hypot(ref[0] - b.position[0], ref[1] - b.position[1])
@@ -146,8 +147,8 @@ class SceneMemory:
         self.config = config
         self.matcher = matcher
         self.tracks: dict[str, Track] = {}
-        self._cameras: tuple = ()
-        self._user = None
+        self._cameras: tuple[Camera, ...] = ()
+        self._user: UserPose | None = None
         self.updates = 0
 
     # ------------------------------------------------------------------ queries
@@ -293,13 +294,15 @@ class SceneMemory:
         t.held = True
         t.missed = 0
         if gripper_position is not None:
-            t.node = replace(t.node, position=tuple(float(v) for v in gripper_position))
+            gx, gy, gz = (float(v) for v in gripper_position)
+            t.node = replace(t.node, position=(gx, gy, gz))
 
     def mark_placed(self, track_id: str, position: tuple[float, float, float], yaw: float | None = None) -> None:
         """The released object is expected near ``position`` (matched there next time)."""
         t = self.tracks[track_id]
         t.held = False
-        t.expected = tuple(float(v) for v in position)
+        px, py, pz = (float(v) for v in position)
+        t.expected = (px, py, pz)
         t.node = replace(t.node, position=t.expected, yaw=t.node.yaw if yaw is None else float(yaw))
 
     def release(self) -> None:

@@ -121,13 +121,15 @@ def _labels_for_frames(table: HypothesisTable, options: tuple[Option, ...]) -> n
     return np.array([idx.get(table.frames[int(f)], -1) for f in table.frame_idx], dtype=int)
 
 
-def _positions(table: HypothesisTable, options: tuple[Option, ...]):
-    out = []
+def _positions(table: HypothesisTable,
+               options: tuple[Option, ...]) -> tuple[tuple[float, float, float] | None, ...]:
+    out: list[tuple[float, float, float] | None] = []
     for o in options:
         if o.kind == "frame" or o.value not in table.graph.index:
             out.append(None)
         else:
-            out.append(tuple(float(v) for v in table.graph.centre[table.graph.index[o.value]]))
+            x, y, z = (float(v) for v in table.graph.centre[table.graph.index[o.value]])
+            out.append((x, y, z))
     return tuple(out)
 
 

@@ -129,7 +129,8 @@ class SceneEnv(EnvBase):
                 continue
             w = np.array(wts)
             pos = (np.array(est) * w[:, None]).sum(axis=0) / w.sum()
-            size = tuple(float(max(1e-3, s * (1 + rng.normal(0, nz.size_sigma)))) for s in o.size)
+            sx, sy, sz = (float(max(1e-3, s * (1 + rng.normal(0, nz.size_sigma)))) for s in o.size)
+            size = (sx, sy, sz)
             attrs = o.attributes
             if nz.color_dropout and rng.random() < nz.color_dropout:
                 attrs = tuple((a, v) for a, v in attrs if a != "color")
@@ -138,7 +139,7 @@ class SceneEnv(EnvBase):
             if alikes and rng.random() < nz.confusion_probability:
                 label = alikes[int(rng.integers(len(alikes)))]
                 score *= nz.confusion_score_factor
-            out.append(replace(o, category=label, position=tuple(float(x) for x in pos), size=size,
+            out.append(replace(o, category=label, position=(float(pos[0]), float(pos[1]), float(pos[2])), size=size,
                                yaw=float(o.yaw + rng.normal(0, nz.yaw_sigma)), attributes=attrs,
                                confidence=score, visibility=max(vs), memory=False))
         if self.ids == "local":

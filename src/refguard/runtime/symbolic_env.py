@@ -77,10 +77,10 @@ def perceive(world: Scene, key: Sequence[int], noise: NoiseConfig) -> tuple[Obje
         x = o.position[0] + noise.position_sigma * n[2]
         y = o.position[1] + noise.position_sigma * n[3]
         z = o.position[2] + noise.height_sigma * n[4]
-        size = tuple(max(0.5, 1.0 + noise.size_sigma * n[5 + k] * (1.0 if k < 2 else 0.5)) * s
-                     for k, s in enumerate(o.size))
+        sx, sy, sz = (float(max(0.5, 1.0 + noise.size_sigma * n[5 + k] * (1.0 if k < 2 else 0.5)) * s)
+                      for k, s in enumerate(o.size))
         nodes.append(replace(o, category=label, position=(float(x), float(y), float(z)),
-                             size=tuple(float(s) for s in size), yaw=float(o.yaw + noise.yaw_sigma * n[8]),
+                             size=(sx, sy, sz), yaw=float(o.yaw + noise.yaw_sigma * n[8]),
                              attributes=attrs, confidence=float(np.clip(score, 0.0, 1.0)),
                              visibility=float(np.clip(vis, 0.0, 1.0)), memory=False))
     order = np.random.default_rng([int(k) for k in key] + [7]).permutation(len(nodes))

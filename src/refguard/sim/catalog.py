@@ -537,7 +537,8 @@ def make_spec(category_name: str, object_id: str, xy, *, yaw: float = 0.0, color
         raise SceneError("color", f"unknown colour {color!r} for {category_name}")
     if not (0.5 <= scale <= 2.0):
         raise SceneError("scale", f"must be in [0.5, 2], got {scale:g}")
-    size = tuple(float(v) * scale for v in cat.size)
+    sx, sy, sz = (float(v) * scale for v in cat.size)
+    size = (sx, sy, sz)
     zc = TABLE_TOP_Z + size[2] / 2.0 if z is None else float(z)
     return ObjectSpec(id=object_id, category=cat.name, shape=cat.name, size=size,
                       position=(float(xy[0]), float(xy[1]), zc), yaw=float(yaw), color=color,

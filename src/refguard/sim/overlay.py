@@ -146,7 +146,7 @@ def caption(image: np.ndarray, text: str, *, font_size: int = 16) -> np.ndarray:
     font = _font(font_size)
     d0 = ImageDraw.Draw(img)
     l, t, r, b = d0.textbbox((0, 0), text or " ", font=font)
-    bar = b - t + 12
+    bar = math.ceil(b - t) + 12  # textbbox may give float extents
     out = Image.new("RGB", (img.width, img.height + bar), LABEL_BG)
     out.paste(img, (0, 0))
     ImageDraw.Draw(out).text((8 - l, img.height + 6 - t), text, fill=TEXT_COLOR, font=font)

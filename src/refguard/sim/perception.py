@@ -256,7 +256,7 @@ class ObjectGeometry:
         order = sorted(obj_body, key=lambda b: obj_body[b])
         index = {b: k for k, b in enumerate(order)}
         lut = np.full(model.ngeom + 1, -1, dtype=np.int16)
-        geoms = [[] for _ in order]
+        geoms: list[list[int]] = [[] for _ in order]
         for g in range(model.ngeom):
             ob = owner[model.geom_bodyid[g]]
             if ob >= 0:
@@ -479,9 +479,9 @@ class Perception:
         for name, v in (("points_per_view", points_per_view), ("color_samples", color_samples)):
             if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 1:
                 raise ConfigError(name, f"must be an integer >= 1, got {v!r}")
-        for name, v in (("association_radius", association_radius), ("overlap_fraction", overlap_fraction)):
-            if not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                raise ConfigError(name, f"must be a number > 0, got {v!r}")
+        for name, x in (("association_radius", association_radius), ("overlap_fraction", overlap_fraction)):
+            if not isinstance(x, (int, float)) or not math.isfinite(x) or x <= 0:
+                raise ConfigError(name, f"must be a number > 0, got {x!r}")
         self.points_per_view = int(points_per_view)
         self.color_samples = int(color_samples)
         self.association_radius = float(association_radius)
@@ -742,7 +742,8 @@ class Perception:
         """The held object when no camera reports it: body pose (origin = box centre) and
         spec size, as the robot knows what it grasped; flagged ``memory``."""
         b = self.geometry.bodies[self.geometry.ids.index(spec.id)]
-        pos = tuple(float(x) for x in data.xpos[b])
+        px, py, pz = (float(x) for x in data.xpos[b])
+        pos = (px, py, pz)
         R = data.xmat[b].reshape(3, 3)
         yaw = math.atan2(R[1, 0], R[0, 0])
         a, bb, yaw = canonical_rectangle(spec.size[:2], yaw)

@@ -145,7 +145,7 @@ def choose_backend(environ=os.environ, *, probes=None) -> BackendChoice:
     requested = environ.get("MUJOCO_GL", "").strip().lower()
     if requested:
         return BackendChoice(requested, True)
-    tried = []
+    tried: list[tuple[str, str]] = []
     for name in _AUTO_ORDER:
         reason = probes[name]()
         if reason is None:

@@ -177,7 +177,9 @@ class Sam3Segmenter:
         self.threshold, self.mask_threshold = threshold, mask_threshold
         self.local_files_only = local_files_only
         self._tf, self._torch = transformers_module, torch_module
-        self._model = self._processor = None
+        # objects of the untyped transformers module, loaded on first use
+        self._model: Any = None
+        self._processor: Any = None
 
     def _load(self) -> None:
         if self._model is not None:

@@ -223,6 +223,7 @@ def add_object_body(parent: Any, spec: ObjectSpec, *, friction=OBJECT_FRICTION) 
     body = parent.add_body(name=spec.body_name, pos=list(spec.position), quat=list(yaw_quat(spec.yaw)))
     body.add_freejoint(name=spec.body_name)
     for k, (p, m) in enumerate(zip(parts, masses)):
+        assert p.rgba is not None  # catalog.object_parts gives every part a colour
         size = list(p.size) + [0.0] * (3 - len(p.size))
         body.add_geom(name=f"{spec.body_name}/{k}", type=_GEOM_TYPES[p.kind], size=size,
                       pos=list(p.pos), quat=list(p.quat), rgba=list(p.rgba), mass=float(m),
@@ -332,7 +333,8 @@ def overlaps_any(cands: np.ndarray, rects: np.ndarray, *, margin: float = 0.0) -
     """Vectorised :func:`rects_overlap`: for K candidate rectangles and N placed ones (rows
     ``(cx, cy, yaw, hx, hy)``) return a (K,) bool, True where a candidate overlaps any placed
     rectangle, both grown by ``margin / 2`` (:func:`refguard.geometry.rects_overlap`)."""
-    return _rects_overlap(np.asarray(cands, dtype=float), np.asarray(rects, dtype=float), margin).any(axis=1)
+    return np.asarray(_rects_overlap(np.asarray(cands, dtype=float), np.asarray(rects, dtype=float),
+                                     margin).any(axis=1))
 
 
 def sample_free_position(size_xy, rects: Sequence[tuple], rng: np.random.Generator, *,
@@ -602,7 +604,7 @@ class World:
         """The object's spec with its current pose."""
         self._check_id(object_id)
         pos, yaw = self.object_pose(object_id)
-        return replace(self._specs[object_id], position=tuple(float(v) for v in pos), yaw=yaw)
+        return replace(self._specs[object_id], position=(float(pos[0]), float(pos[1]), float(pos[2])), yaw=yaw)
 
     @property
     def object_specs(self) -> dict[str, ObjectSpec]:
@@ -699,7 +701,7 @@ class World:
 
     def _touching(self, pairs: np.ndarray, geom_id: int) -> set[int]:
         """Indices of objects in contact with ``geom_id``."""
-        out = set()
+        out: set[int] = set()
         for col, other in ((0, 1), (1, 0)):
             sel = pairs[pairs[:, col] == geom_id, other]
             out.update(int(k) for k in self._geom_obj[sel] if k >= 0)
@@ -874,7 +876,8 @@ class World:
             pos, yaw = self.object_pose(oid)
             attrs = (("color", s.color),) if s.color else ()
             nodes.append(ObjectNode(id=oid, category=catalog.scene_label(s.category),
-                                    position=tuple(float(v) for v in pos), size=tuple(float(v) for v in s.size),
+                                    position=(float(pos[0]), float(pos[1]), float(pos[2])),
+                                    size=(float(s.size[0]), float(s.size[1]), float(s.size[2])),
                                     yaw=float(yaw), attributes=attrs, graspable=s.graspable,
                                     receptacle=s.receptacle))
         return Scene(objects=tuple(nodes), cameras=tuple(self.scene_camera(c) for c in cameras),
