@@ -43,3 +43,17 @@ def test_llm_replies_never_trace_back(server):
         assert not problems, "\n".join(map(str, problems))
 
     run()
+
+
+@settings(max_examples=max(20, N), deadline=None, derandomize=True, database=None,
+          suppress_health_check=list(HealthCheck))
+@given(instruction=F.instructions())
+def test_the_cross_check_accepts_the_offline_program_of_fuzzed_instructions(instruction):
+    """The cross-check sets aside only hallucinations: the offline parser's program for any
+    instruction (typos, case, fullwidth letters, degenerate 'between') passes it."""
+    from refguard.language import parse
+    from refguard.language.llm import cross_check
+
+    prog = parse(instruction)
+    if prog.primitives:
+        assert cross_check(instruction, prog) == (), prog.to_json()

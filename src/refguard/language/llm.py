@@ -58,6 +58,7 @@ import socket
 import ssl
 import threading
 import time
+import unicodedata
 import urllib.parse
 import urllib.request
 from dataclasses import dataclass, field, replace
@@ -741,6 +742,8 @@ def _relation_words() -> dict[str, frozenset[str]]:
             names += ["in", "on"]
         for n in names:
             out.setdefault(n, set()).update(words)
+    # "between" with one anchor is read as proximity ("put it between the cup": near it)
+    out.setdefault("near", set()).update(out.get("between", ()))
     return {k: frozenset(v) for k, v in out.items()}
 
 
@@ -758,18 +761,20 @@ def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
     relation and anchor-free constraint by a word of its lexicon phrase patterns or of the
     coverage checker's word table (:mod:`refguard.language.coverage`); every frame cue
     (``frame_cue`` and ``frame_conflict``) by a cue word ("my", "your", "robot", "camera",
-    "from where I stand"...). ``in`` / ``on`` need no word for a region or for a place's
+    "from where I stand"...; a 4+ letter one may be misspelt). ``in`` / ``on`` need no word for a region or for a place's
     destination ("apple, bowl. go": the receptacle implies it). A schema-valid program that names a plate, a relation or a
     view the user never mentioned is a hallucination: :meth:`LLMParser.parse` then parses
     offline instead and says so."""
-    from .coverage import _fold, _near_spelling, content_words, word_keys
+    from .coverage import _TABLE, _fold, _near_spelling, content_words, word_keys
     from .lexicon import load_lexicon
 
     lex = load_lexicon()
-    tokens = _WORD_RE.findall(_fold(instruction))
-    words = set(tokens) | {lex.singular(t) for t in tokens}
+    # the words as written and with compatibility forms folded ("ＰＩＣＫ" -> "pick")
+    tokens = _WORD_RE.findall(unicodedata.normalize("NFKC", _fold(instruction)).lower())
+    words = set(tokens) | set(_WORD_RE.findall(_fold(instruction)))
+    words |= {lex.singular(t) for t in words}
     keys: set[str] = set()
-    for t in set(tokens) | {w for w, _, _ in content_words(instruction)}:
+    for t in words | {w for w, _, _ in content_words(instruction)}:
         keys.update(word_keys(t, lex)[0])
     named: set[str] = set()  # words of lexicon categories the instruction names
     for n in (1, 2, 3):
@@ -783,6 +788,11 @@ def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
                 for syn in lex.categories.get(canon, {}).get("synonyms", ()):
                     named.update(lex.singular(w) for w in _WORD_RE.findall(str(syn).lower()))
     rel_words = _relation_words()
+    cue_words: dict[str, list[str]] = {}
+    for w, meanings in _TABLE.items():
+        for meaning in meanings:
+            if meaning.startswith("cue:"):
+                cue_words.setdefault(meaning[4:], []).append(w)
 
     def spelled(w: str) -> bool:  # a misspelling in the instruction ("cupp", "rigthmost")
         return any(_near_spelling(t, w) for t in words)
@@ -833,7 +843,7 @@ def cross_check(instruction: str, program: Program) -> tuple[str, ...]:
                 problems.append(f"{where}.anchor_free[{k}] {r!r}: no word of the instruction says it")
         cues = ([p.frame_cue] if p.frame_cue != "unspecified" else []) + list(p.frame_conflict)
         for c in cues:
-            if f"cue:{c}" not in keys:
+            if f"cue:{c}" not in keys and not any(spelled(w) for w in cue_words.get(c, ()) if len(w) >= 4):
                 problems.append(f"{where}.frame_cue {c!r}: no word of the instruction names that view")
     return tuple(dict.fromkeys(problems))
 
