@@ -47,7 +47,8 @@ workspace, every heavy retained row h (weight >= ``place_min_weight`` of the ret
 satisfies the goal relation, ``min_h p_h(x) >= accept_p`` (the posterior-aware test), and
 the whole path (travel, above, release, retreat) is reachable. Among accepted poses the
 tightest gap of at least ``m_o + place_slack`` wins (tighter ones only when nothing wider
-passes), then the largest ``sum_h w_h log p_h(x) + 0.5 min(clear, 0.05) - 0.02 |turn|``.
+passes), then the largest ``sum_h w_h log p_h(x) + 0.5 min(clear, 0.05) - 0.02 |turn|``
+(minus half the distance to the destination's centre for in / on and proximity relations).
 When poses satisfy some heavy rows but none all, the rows imply conflicting goals:
 ``clarify`` (``reobserve`` when those rows rest on weak or stale objects); no feasible pose
 at all: ``abort`` (``infeasible``).
@@ -818,7 +819,9 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
     util = (w[:, None] * np.log(np.maximum(P, 1e-12))).sum(axis=0) + 0.5 * np.minimum(clear, 0.05)
     turn = np.abs((thetas - obj.yaw + math.pi / 2) % math.pi - math.pi / 2)
     util = util - 0.02 * turn
-    if inside_dest:  # inside / on a destination: nearer its middle
+    if inside_dest or relation in ("near", "next_to", "closest_to"):
+        # inside / on a destination: nearer its middle; beside it: beside its middle (a long
+        # anchor's ends are where a short perceived box misleads most)
         util = util - 0.5 * np.hypot(pts[:, 0] - dest.position[0], pts[:, 1] - dest.position[1])
     low = max(held.below, model.tip_below_tcp)
     if ok.any():
