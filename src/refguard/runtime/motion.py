@@ -8,8 +8,9 @@ and every environment share these types without importing each other:
   the planner hands an environment;
 - :class:`Outcome`: what a motion did, with a failure code from :data:`FAILURE_CODES`;
 - :class:`Kinematics` (reachability protocol) and :class:`WorkspaceKinematics`;
-- :func:`box_width_along` and :func:`point_box_distance`: the gripper-side geometry of
-  oriented boxes the planner and the symbolic executors share.
+- :func:`box_width_along` and :func:`point_box_distance`: the gripper-side names for
+  :mod:`refguard.geometry`'s oriented-box width and point distance, which the planner and
+  the symbolic executors share.
 """
 
 from __future__ import annotations
@@ -19,8 +20,7 @@ from dataclasses import dataclass
 from enum import StrEnum
 from typing import Protocol, runtime_checkable
 
-import numpy as np
-
+from ..geometry import point_rect_distance, width_along
 from ..scene import ObjectNode
 
 class FailureCode(StrEnum):
@@ -265,19 +265,11 @@ class WorkspaceKinematics:
 
 
 def box_width_along(node: ObjectNode, phi: float) -> float:
-    """Extent of the box along world direction phi: |sx cos(phi - yaw)| + |sy sin(phi - yaw)|."""
-    d = phi - node.yaw
-    return abs(node.size[0] * math.cos(d)) + abs(node.size[1] * math.sin(d))
+    """Extent of the box along world direction phi: |sx cos(phi - yaw)| + |sy sin(phi - yaw)|
+    (:func:`refguard.geometry.width_along`)."""
+    return width_along(node.size, node.yaw, phi)
 
 
-def point_box_distance(p: np.ndarray, centres: np.ndarray, halves: np.ndarray, yaws: np.ndarray) -> np.ndarray:
-    """Signed horizontal distance from point p (2,) to each oriented footprint (< 0 inside)."""
-    if len(centres) == 0:
-        return np.zeros(0)
-    d = p[None, :] - centres
-    c, s = np.cos(yaws), np.sin(yaws)
-    lx = np.abs(c * d[:, 0] + s * d[:, 1]) - halves[:, 0]
-    ly = np.abs(-s * d[:, 0] + c * d[:, 1]) - halves[:, 1]
-    outside = np.sqrt(np.maximum(lx, 0) ** 2 + np.maximum(ly, 0) ** 2)
-    inside = np.minimum(np.maximum(lx, ly), 0.0)
-    return outside + inside
+#: Signed horizontal distance from a point (2,) to each oriented footprint (< 0 inside):
+#: :func:`refguard.geometry.point_rect_distance`.
+point_box_distance = point_rect_distance
