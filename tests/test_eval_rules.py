@@ -161,10 +161,14 @@ def test_a_tipped_object_touching_the_bowl_is_in_it():
     assert _judge_place(tipped, None) == rules.LOW_LEVEL_FAILURE  # pose only (no contact physics)
 
 
-def test_touching_the_table_or_outside_the_footprint_is_not_in():
-    assert _judge_place((0.51, 0.01, 0.02), (("banana_1", "bowl_1"), ("banana_1", "table"))) == \
-        rules.LOW_LEVEL_FAILURE  # leaning on the bowl from outside, on the table
+def test_leaning_on_the_outside_or_beside_the_footprint_is_not_in():
+    # leaning on the bowl from outside, on the table: the centre is not inside the bowl
+    assert _judge_place((0.58, 0.0, 0.02), (("banana_1", "bowl_1"), ("banana_1", "table"))) == \
+        rules.LOW_LEVEL_FAILURE
     assert _judge_place((0.62, 0.0, 0.05), (("banana_1", "bowl_1"),)) == rules.LOW_LEVEL_FAILURE  # on the rim, outside
+    # in the bowl with a thin part through its floor onto the table (a physics artifact): in
+    assert _judge_place((0.51, 0.01, 0.02), (("banana_1", "bowl_1"), ("banana_1", "table"))) == rules.CORRECT
+    assert _judge_place((0.51, 0.01, 0.02), (("banana_1", "table"),)) == rules.LOW_LEVEL_FAILURE  # no bowl contact
 
 
 def test_resting_on_a_fruit_that_is_in_the_bowl_is_in_and_the_wrong_support_is_a_switch():

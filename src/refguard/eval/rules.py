@@ -198,25 +198,32 @@ def _touching(contacts, a: str, b: str) -> bool:
     return (a, b) in contacts or (b, a) in contacts
 
 
-def _centre_over(a, b) -> bool:
-    """a's box centre lies over b's footprint (b's box, at b's yaw)."""
+def _centre_over(a, b, inset: float = 0.0) -> bool:
+    """a's box centre lies over b's footprint (b's box, at b's yaw) shrunk by ``inset``."""
     c, s = math.cos(b.yaw), math.sin(b.yaw)
     dx, dy = a.position[0] - b.position[0], a.position[1] - b.position[1]
-    return abs(c * dx + s * dy) <= b.size[0] / 2 and abs(-s * dx + c * dy) <= b.size[1] / 2
+    return (abs(c * dx + s * dy) <= b.size[0] / 2 - inset) and (abs(-s * dx + c * dy) <= b.size[1] / 2 - inset)
+
+
+#: How far inside a receptacle's footprint the centre of an object resting in it lies at
+#: least (m): past the wall, so an object leaning on the outside of the wall is not in.
+IN_INSET = 0.01
 
 
 def rests_within(a, b, contacts=None, others: Sequence = (), *, _depth: int = 1) -> bool:
     """a rests in (or on) b, decided from contact with b and a's pose, so a tipped or rolled
-    object counts: a's box centre lies over b's footprint and below b's top + a's half
-    height, a does not touch the table, and a touches b -- or touches another object of
-    ``others`` that itself rests within b (a second fruit on the first in a bowl).
-    ``contacts``: the touching pairs of the true world (``Scene.extra["contacts"]``; the
-    table is ``"table"``); without them (an environment without contact physics) the pose
-    rule :func:`rests_in_or_on` decides."""
+    object counts: a's box centre lies over b's footprint at least :data:`IN_INSET` inside
+    its edges and below b's top + a's half height, and a touches b -- or touches another
+    object of ``others`` that itself rests within b (a second fruit on the first in a bowl).
+    A contact of a with the table does not undo it (a long object poking past a low rim, a
+    thin part through a thin floor); leaning on b from outside does not count, the centre is
+    then outside. ``contacts``: the touching pairs of the true world
+    (``Scene.extra["contacts"]``; the table is ``"table"``); without them (an environment
+    without contact physics) the pose rule :func:`rests_in_or_on` decides."""
     if contacts is None:
         return rests_in_or_on(a, b)
     pairs = {tuple(p) for p in contacts}
-    if not _centre_over(a, b) or _touching(pairs, a.id, "table"):
+    if not _centre_over(a, b, IN_INSET):
         return False
     if a.position[2] > b.position[2] + b.size[2] / 2 + a.size[2] / 2 + 0.005:
         return False

@@ -19,7 +19,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import replace
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
@@ -28,6 +28,10 @@ from ..scene import Scene
 from .env import EnvBase, Viewpoint, arc_viewpoints
 from .motion import Outcome, PickPlan, PlacePlan, point_box_distance
 from .perturb import Insert, Move, Perturbation, Swap
+
+if TYPE_CHECKING:  # the sim modules are imported lazily (they need the sim extra)
+    from ..sim.ik import ArmIK
+    from ..sim.perception import Observation
 
 log = logging.getLogger(__name__)
 
@@ -50,7 +54,7 @@ class SimKinematics:
     def __init__(self, *, ik: bool = True, max_iters: int = 150):
         self.ik = ik
         self.max_iters = max_iters
-        self._solver = None
+        self._solver: ArmIK | None = None
         self._cache: dict[tuple[int, int, int, int], bool] = {}
         self.solves = 0
 
@@ -131,7 +135,7 @@ class SimEnv(EnvBase):
         self._home = self._current_viewpoint("home")
         super().__init__(tuple(viewpoints) if viewpoints is not None else arc_viewpoints(), current=self._home)
         self.keep_views = keep_views
-        self.last_observation = None
+        self.last_observation: Observation | None = None
         #: the measured hold of the object in the gripper (set after a pick, None when empty)
         self.held_grasp = None
         #: the planner's margins grow with this (see :data:`SIM_POSITION_SIGMA`)
@@ -163,7 +167,8 @@ class SimEnv(EnvBase):
         z = T[:3, 2]
         t = -eye[2] / z[2] if z[2] < -1e-3 else 0.5
         target = eye + min(max(t, 0.1), 1.5) * z
-        return Viewpoint(name, tuple(float(v) for v in eye), tuple(float(v) for v in target))
+        return Viewpoint(name, (float(eye[0]), float(eye[1]), float(eye[2])),
+                         (float(target[0]), float(target[1]), float(target[2])))
 
     def _go_home(self) -> None:
         res = self.executor.home()
@@ -263,7 +268,9 @@ class SimEnv(EnvBase):
         """A fresh noise-free colour render of ``camera``."""
         from ..sim.perception import renderer_for
         r = renderer_for(self.world.model)
-        return r.render(self.world.data, camera, depth=False, segmentation=False).rgb
+        rgb = r.render(self.world.data, camera, depth=False, segmentation=False).rgb
+        assert rgb is not None  # rendered with rgb=True (the default)
+        return rgb
 
     # ------------------------------------------------------------------ motions
     def _object_under(self, xy, *, exclude: tuple[str, ...] = (), tol: float = 0.0):
@@ -333,21 +340,21 @@ class SimEnv(EnvBase):
         moved = res.reason not in ("unreachable", "infeasible", "blocked")
         checks = tuple(res.checks)
         if held is not None:
-            hold = self._held_grasp(held, res.hold)
+            hold = self._held_grasp(held, res.hold, plan.object_size)
             self.held_grasp = hold
             return self._outcome(True, "ok", res.detail if res.ok else f"holding {held}", acted_on=held,
                                  gripper_position=tuple(float(v) for v in w.tcp_pose()[0]), checks=checks, held=hold)
         reason = {"missed": "nothing-grasped"}.get(res.reason or "", res.reason or "failed")
         return self._outcome(False, reason, res.detail, moved=moved, acted_on=None, checks=checks)
 
-    def _held_grasp(self, held: str, measured):
-        """The measured hold (:class:`~refguard.runtime.motion.HeldGrasp`) of the held object."""
-        try:
-            from .motion import HeldGrasp
-        except ImportError:  # pragma: no cover - older motion module
-            return None
+    def _held_grasp(self, held: str, measured, size=None):
+        """The measured hold (:class:`~refguard.runtime.motion.HeldGrasp`) of the held object,
+        with ``size`` the object's box as perceived when the pick was planned (a view of the
+        object in the hand is partial)."""
+        from .motion import HeldGrasp
         m = measured if measured is not None else self.executor.measure_hold(held)
-        return HeldGrasp((m[0], m[1], m[2]), m[3], m[4], m[5], measured=True)
+        sz = None if size is None else (float(size[0]), float(size[1]), float(size[2]))
+        return HeldGrasp((m[0], m[1], m[2]), m[3], m[4], m[5], measured=True, size=sz)
 
     @staticmethod
     def _outcome(ok: bool, reason: str, detail: str, **kw) -> Outcome:

@@ -40,7 +40,8 @@ closes once more (one re-grasp). After a verified pick :attr:`ExecutionResult.ho
 measured pose of the object in the hand (what a placement must be computed with).
 
 A place descends to the release pose and stops early when the held object touches
-something (a neighbour more than ``contact_band`` above the release pose is a collision),
+something (a neighbour touched more than ``contact_band`` above the release pose: it backs
+off along the contact normal and tries again, twice, else a collision, the object kept),
 opens the jaws only ``release_open`` wider than they hold, waits until the object is
 still, and retreats while watching every other object.
 """
@@ -99,7 +100,8 @@ class ExecutionResult:
     #: object's lowest point and the jaw gap it is held at
     hold: tuple[float, float, float, float, float, float] | None = None
     #: what the primitive got through: pick ``executed``, ``verified``, ``regrasped``; place
-    #: ``released``, ``settled``, ``displaced`` (largest move of another object, m)
+    #: ``released``, ``settled``, ``nudged`` (guarded back-offs from a neighbour),
+    #: ``displaced`` (largest move of another object, m)
     checks: tuple[tuple[str, float], ...] = ()
 
     def __post_init__(self):
@@ -165,7 +167,9 @@ class ExecutorConfig:
     retreat (5 mm); ``check_margin`` margin of the pre-motion gripper check on the world's
     boxes (0: touching fails); ``contact_band`` how far above the release pose a descent
     may stop on a neighbour (not the table or the destination) and still release (12 mm;
-    higher up it is a collision and the object is kept).
+    higher up it is a contact with a neighbour); then the descent backs off along the contact
+    normal by ``nudge_step`` (8 mm) and goes down again, at most ``nudges`` (2) times, before
+    it is a collision and the object is kept.
     """
 
     linear_speed: float = 0.35
@@ -192,6 +196,8 @@ class ExecutorConfig:
     disturb_tolerance: float = 0.005
     check_margin: float = 0.0
     contact_band: float = 0.012
+    nudges: int = 2
+    nudge_step: float = 0.008
 
     def __post_init__(self):
         for name in ("linear_speed", "approach_speed", "angular_speed", "joint_speed", "ik_dt", "control_dt",
@@ -801,6 +807,25 @@ class Executor:
                 # unplanned contact: keep the object and report the collision
                 other = [o for o in self.stopped_on if o != "table" and o != dest]
                 high = float(w.tcp_pose()[0][2] - p_release[2])
+                shift = np.zeros(3)
+                for _ in range(cfg.nudges):
+                    if not (other and high > cfg.contact_band):
+                        break
+                    # a guarded move: back off the neighbour along the contact normal, go down again
+                    away = self._away_from(held, other)
+                    if away is None:
+                        break
+                    shift = shift + cfg.nudge_step * np.array([away[0], away[1], 0.0])
+                    checks["nudged"] = checks.get("nudged", 0.0) + 1.0
+                    p_now = w.tcp_pose()[0]
+                    self._line(p_now + np.array([0.0, 0.0, 0.006]), R, speed=0.5 * cfg.approach_speed, held=held,
+                               allow_touch=tuple(other))
+                    self._line(np.array([p_release[0] + shift[0], p_release[1] + shift[1], p_now[2] + 0.006]), R,
+                               speed=0.5 * cfg.approach_speed, held=held, allow_touch=tuple(other))
+                    stopped = self._line(p_release + shift, R, speed=cfg.approach_speed, held=held,
+                                         stop_on_contact=held)
+                    other = [o for o in self.stopped_on if o != "table" and o != dest] if stopped else []
+                    high = float(w.tcp_pose()[0][2] - p_release[2])
                 if other and high > cfg.contact_band:
                     raise _Abort("collision", f"{held} touched {', '.join(other)} on the way down, "
                                  f"{high * 1000:.0f} mm above the release pose")
@@ -839,6 +864,34 @@ class Executor:
         if not ok:
             return self._fail("misplaced", detail, held, t0, checks)
         return ExecutionResult(True, None, detail, held, w.data.time - t0, checks=tuple(checks.items()))
+
+    def _away_from(self, oid: str, others) -> np.ndarray | None:
+        """Unit horizontal direction pushing ``oid`` away from its contacts with ``others``
+        (sum of the contact normals), None when there is none."""
+        w = self.world
+        m, d = w.model, w.data
+        body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, w.spec(oid).body_name)
+        bodies = {mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, w.spec(o).body_name) for o in others
+                  if o in w.object_ids}
+        v = np.zeros(2)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            b1, b2 = int(m.geom_bodyid[int(c.geom[0])]), int(m.geom_bodyid[int(c.geom[1])])
+            n = np.asarray(c.frame[:2], dtype=float)  # from geom 0 to geom 1
+            if b1 == body and b2 in bodies:
+                v -= n
+            elif b2 == body and b1 in bodies:
+                v += n
+        if float(np.linalg.norm(v)) < 1e-6:
+            # no live contact (it bounced off): away from the nearest of them
+            p = w.object_pose(oid)[0][:2]
+            near = min((o for o in others if o in w.object_ids),
+                       key=lambda o: float(np.linalg.norm(w.object_pose(o)[0][:2] - p)), default=None)
+            if near is None:
+                return None
+            v = p - w.object_pose(near)[0][:2]
+        nv = float(np.linalg.norm(v))
+        return v / nv if nv > 1e-9 else None
 
     def _displaced(self, before: dict, *, with_lift: bool = False):
         """(object, distance) of the largest move since ``before`` (object -> position), and
