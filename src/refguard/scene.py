@@ -18,6 +18,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .errors import SceneError
+from .geometry import rect_corners
 from . import limits as _limits
 from .limits import JSONLimitError, loads as json_loads
 from .limits import (MAX_ATTRIBUTES, MAX_CAMERAS, MAX_IMAGE_PIXELS, MAX_METRES, MAX_OBJECTS, MAX_STRING_CHARS,
@@ -117,12 +118,9 @@ class ObjectNode:
         return self.position[2] + self.size[2] / 2
 
     def footprint(self) -> np.ndarray:
-        """The 4 corners (x, y) of the object's box footprint, counter-clockwise."""
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        hx, hy = self.size[0] / 2, self.size[1] / 2
-        local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-        R = np.array([[c, -s], [s, c]])
-        return local @ R.T + np.array(self.position[:2])
+        """The 4 corners (x, y) of the object's box footprint, counter-clockwise
+        (:func:`refguard.geometry.rect_corners`)."""
+        return rect_corners(self.position, (self.size[0] / 2, self.size[1] / 2), self.yaw)
 
     def to_json(self) -> dict[str, Any]:
         return {
