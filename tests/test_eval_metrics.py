@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from refguard.errors import ConfigError
-from refguard.eval.episodes import Outcome, PrimitiveRecord, episode_class
+from refguard.eval.episodes import EpisodeOutcome, PrimitiveRecord, episode_class
 from refguard.eval.metrics import Counts, Rate, cdr, ce, cov, dr, isr, per_episode, recovery, sequence_stats, ts
 from refguard.eval import paper
 
@@ -13,7 +13,7 @@ from refguard.eval import paper
 def outcome(cls, *, prims=None, n=1, hn=False, q=0, r=0):
     prims = prims or (PrimitiveRecord("pick", "execute" if cls in "CIF" else "clarify", "x", None, None, None,
                                       cls, q, r),)
-    return Outcome("e", "stress", "S2", "c", "refguard", hn, 5, cls, tuple(prims), n)
+    return EpisodeOutcome("e", "stress", "S2", "c", "refguard", hn, 5, cls, tuple(prims), n)
 
 
 def test_counts_and_rates_on_a_hand_made_list():

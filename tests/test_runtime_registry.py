@@ -60,7 +60,8 @@ def _key(o) -> str:
 def test_the_registry_is_the_runtime_one():
     from refguard.eval import methods as em
     assert em.METHODS is METHODS
-    assert set(METHODS) == {"refguard", "hard-af", "hard-af+update", "llm", "llm+update", "locked-binding", "oracle"}
+    # the paper's methods are registered (a new method is one more entry; every test here runs it)
+    assert {"refguard", "hard-af", "hard-af+update", "llm", "llm+update", "locked-binding", "oracle"} <= set(METHODS)
     assert len(EPISODES) >= 8  # enough episodes stay fully visible to mean something
 
 

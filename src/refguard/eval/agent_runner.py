@@ -14,8 +14,9 @@ What the runtime gets from an episode:
 - the truth: one :class:`~refguard.runtime.users.Intent` per primitive from the
   generator's crisp rules (hard negatives get empty intents: any execution is scored an
   identity switch, a deferral correct);
-- hooks: ``after_grounding`` applies the S5 perturbation (as runtime Swap / Move / Insert
-  values) and sets the post-change intent; ``between_primitives`` re-reads the *next*
+- hooks: ``after_grounding`` applies the S5 perturbation (its runtime Swap / Move / Insert
+  values, :meth:`~refguard.eval.episodes.EpisodePerturbation.interventions`) and sets the
+  post-change intent; ``between_primitives`` re-reads the *next*
   primitive's intent with the rules in the true world the earlier motions left (so a
   placement that lands a few centimetres from where the generator's roll-out put it is
   scored against what the instruction now means). When the rules find no unique answer
@@ -36,7 +37,7 @@ from enum import StrEnum
 
 from ..errors import ConfigError
 from ..runtime.users import Intent
-from .episodes import Episode, Outcome, PrimitiveRecord, spec_to_node
+from .episodes import Episode, EpisodeOutcome, PrimitiveRecord
 from .rules import evaluate, judge
 
 log = logging.getLogger(__name__)
@@ -77,21 +78,14 @@ def _specs_now(ep: Episode, gt) -> tuple[list, str | None]:
 def hooks_of(ep: Episode, flags: dict):
     """Evaluation hooks for an episode (module docstring)."""
     from ..runtime.agent import Hooks
-    from ..runtime.perturb import Insert, Move, Swap
     p = ep.perturbation
 
     def after_grounding(ctx) -> None:
         if p is None or ctx.step != 0 or flags.get("perturbed"):
             return
         flags["perturbed"] = True
-        if p.kind == "swap-target":
-            ctx.env.apply(Swap(p.moves[0][0], p.moves[1][0]))
-        elif p.kind == "move-anchor":
-            oid, x, y = p.moves[0]
-            ctx.env.apply(Move(oid, (x, y)))
-        else:
-            for spec in p.inserts:
-                ctx.env.apply(Insert(spec_to_node(spec)))
+        for change in p.interventions():
+            ctx.env.apply(change)
         if ctx.truth is not None and not ep.hard_negative:
             ctx.truth.set(0, _intent(ep.intended[0]))
         ctx.record(perturbation=p.kind)
@@ -187,7 +181,7 @@ def verify_for(env) -> "object":
     return replace(base, pose_tolerance=max(base.pose_tolerance, tol))
 
 
-def run_method(ep: Episode, method: str, config=None, *, engine: str = "grounding", user: str = "none") -> Outcome:
+def run_method(ep: Episode, method: str, config=None, *, engine: str = "grounding", user: str = "none") -> EpisodeOutcome:
     """Run one method on one episode: the agent on the engine's environment, judged by the
     crisp rules."""
     from ..runtime.agent import Agent, AgentConfig
@@ -211,7 +205,7 @@ def run_method(ep: Episode, method: str, config=None, *, engine: str = "groundin
             log.debug("%s: parse failed: %s", ep.id, instruction.error or "wrong number of primitives")
             prims = [PrimitiveRecord(ep.steps[0].action, "abort", "parse-error", None, None,
                                      None if ep.hard_negative else ep.intended[0].referent, "D")]
-            return Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "D",
+            return EpisodeOutcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "D",
                            tuple(prims), ep.n_primitives, time.perf_counter() - t0,
                            ep.perturbation.kind if ep.perturbation else None)
     rec = Agent(agent_cfg).run(instruction, env, who, truth=truth, hooks=hooks_of(ep, flags),
@@ -234,7 +228,7 @@ def run_method(ep: Episode, method: str, config=None, *, engine: str = "groundin
     if rec.error:
         prims = [PrimitiveRecord(ep.steps[0].action, "abort", "parse-error", None, None, None, "D")]
         episode_cls = "D"
-    out = Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, episode_cls,
+    out = EpisodeOutcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, episode_cls,
                   tuple(prims), ep.n_primitives, time.perf_counter() - t0,
                   ep.perturbation.kind if ep.perturbation else None, phases=tuple(rec.phases.items()))
     if flags.get("intent-fallback"):

@@ -7,7 +7,7 @@ each primitive (:class:`Step`, what the crisp ground-truth rules of :mod:`refgua
 evaluate), the intended referent of every primitive (or the hard-negative mark), an
 optional post-grounding perturbation, the setting label and the seed.
 
-An :class:`Outcome` is what one method did on one episode: the episode-level class
+An :class:`EpisodeOutcome` is what one method did on one episode: the episode-level class
 C / I / F / D (correct execution, identity switch, low-level failure, defer) and one
 :class:`PrimitiveRecord` per grounded primitive.
 """
@@ -20,6 +20,7 @@ from typing import Any
 
 from ..errors import ConfigError
 from ..language.query import Program
+from ..runtime.perturb import Insert, Move, Perturbation, Swap
 from ..runtime.users import Intent
 from ..scene import Camera, Intrinsics, ObjectNode, Scene
 from ..sim.types import CAMERA_FOVY_DEG, CAMERA_HEIGHT, CAMERA_WIDTH, EXTERNAL_EYE, EXTERNAL_TARGET, ObjectSpec
@@ -95,12 +96,15 @@ class Step:
 
 
 @dataclass(frozen=True)
-class Perturbation:
-    """A scene change applied after the first grounding and before execution (S5).
+class EpisodePerturbation:
+    """An episode's S5 scene change, applied after the first grounding and before execution.
 
     ``moves`` are (object id, new x, new y) and ``inserts`` new objects. The episode's
     ``intended`` is the answer in the *perturbed* scene (the instruction is read against
     the scene the robot acts in); ``intended_before`` the answer before the change.
+    Environments apply it as :meth:`interventions` (the runtime's one perturbation type,
+    :data:`refguard.runtime.perturb.Perturbation`); the simulator reports what such an
+    intervention did to its bodies as a :class:`refguard.sim.perturb.PerturbationEffect`.
     """
 
     kind: str
@@ -111,6 +115,17 @@ class Perturbation:
     def __post_init__(self):
         if self.kind not in PERTURBATIONS:
             raise ConfigError("perturbation.kind", f"must be one of {', '.join(PERTURBATIONS)}, got {self.kind!r}")
+
+    def interventions(self) -> tuple[Perturbation, ...]:
+        """The change as environments apply it: ``swap-target`` -> one ``Swap`` of the two
+        moved objects, ``move-anchor`` -> one ``Move`` to the new (x, y), ``insert-distractor``
+        -> one ``Insert`` per new object (:mod:`refguard.runtime.perturb`)."""
+        if self.kind == "swap-target":
+            return (Swap(self.moves[0][0], self.moves[1][0]),)
+        if self.kind == "move-anchor":
+            oid, x, y = self.moves[0]
+            return (Move(oid, (x, y)),)
+        return tuple(Insert(spec_to_node(spec)) for spec in self.inserts)
 
 
 @dataclass(frozen=True)
@@ -134,7 +149,7 @@ class Episode:
     program: Program
     intended: tuple[Intent, ...] = ()
     hard_negative: bool = False
-    perturbation: Perturbation | None = None
+    perturbation: EpisodePerturbation | None = None
     meta: tuple[tuple[str, Any], ...] = ()
 
     def __post_init__(self):
@@ -244,7 +259,7 @@ class PrimitiveRecord:
 
 
 @dataclass(frozen=True)
-class Outcome:
+class EpisodeOutcome:
     """One method on one episode. ``outcome`` is the episode class: I if any primitive was
     an identity switch, else F if any failed, else D if the episode stopped at a deferral,
     else C."""

@@ -22,8 +22,9 @@ from functools import partial
 
 import numpy as np
 
+from ..geometry import half_extent_along
 from ..sim.types import ObjectSpec
-from .episodes import Clause, Perturbation, Phrase, Step
+from .episodes import Clause, EpisodePerturbation, Phrase, Step
 from .generate import Draft, Pools
 from .layout import LayoutBuilder, LayoutError, make_object, palette
 from .rules import fits_in
@@ -56,9 +57,9 @@ def _color(b: LayoutBuilder, category: str, *, exclude=()) -> str:
 
 
 def _extent(spec: ObjectSpec, u: np.ndarray) -> float:
-    """Half extent of a spec's footprint along the world direction u."""
-    c, s = math.cos(spec.yaw), math.sin(spec.yaw)
-    return spec.size[0] / 2 * abs(c * u[0] + s * u[1]) + spec.size[1] / 2 * abs(-s * u[0] + c * u[1])
+    """Half extent of a spec's footprint along the world direction u
+    (:func:`refguard.geometry.half_extent_along`)."""
+    return half_extent_along((spec.size[0] / 2, spec.size[1] / 2), spec.yaw, u)
 
 
 def _touch(b: LayoutBuilder) -> float:
@@ -295,8 +296,8 @@ def s5_swap_target(b: LayoutBuilder, pools: Pools) -> Draft:
     t = b.place_free(b.new(c, color=col))
     other = b.place_free(b.new(c, color=_color(b, c, exclude=(col,))), away_from=_away(t, gap=0.10))
 
-    def change(_: LayoutBuilder) -> Perturbation:
-        return Perturbation("swap-target", moves=((t.id, other.position[0], other.position[1]),
+    def change(_: LayoutBuilder) -> EpisodePerturbation:
+        return EpisodePerturbation("swap-target", moves=((t.id, other.position[0], other.position[1]),
                                                   (other.id, t.position[0], t.position[1])))
     return Draft((_pick(_ph(t, color=True)),), "swap-target", expect=(t.id,), perturbation=change,
                  avoid=frozenset({c}), meta={"intended_after": t.id})
@@ -312,14 +313,14 @@ def s5_move_anchor(b: LayoutBuilder, pools: Pools) -> Draft:
     t1 = b.place_gap(b.new(tc, color=col), a, _touch(b))
     t2 = b.place_free(b.new(tc, color=col), away_from=_away(a, t1, gap=0.24))
 
-    def change(bb: LayoutBuilder) -> Perturbation:
+    def change(bb: LayoutBuilder) -> EpisodePerturbation:
         saved = list(bb.objects)
         bb.objects = [o for o in saved if o.id != a.id]
         try:
             moved = bb.place_gap(a, t2, _touch(bb), away_from=_away(t1, gap=FAR))
         finally:
             bb.objects = saved
-        return Perturbation("move-anchor", moves=((a.id, moved.position[0], moved.position[1]),))
+        return EpisodePerturbation("move-anchor", moves=((a.id, moved.position[0], moved.position[1]),))
     return Draft((_pick(_ph(t1), Clause("next_to", _ph(a))),), "move-anchor", expect=(t1.id,),
                  perturbation=change, avoid=frozenset({tc, ac}), keep_clear=_away(a, t1, t2, gap=0.08),
                  meta={"intended_after": t2.id})
@@ -336,10 +337,10 @@ def s5_insert_distractor(b: LayoutBuilder, pools: Pools) -> Draft:
     b.place_free(b.new(tc, color=col), away_from=_away(a, gap=0.30))
     new = b.new(tc, color=col)
 
-    def change(bb: LayoutBuilder) -> Perturbation:
+    def change(bb: LayoutBuilder) -> EpisodePerturbation:
         placed = bb.place_gap(new, a, float(bb.rng.uniform(0.012, 0.025)), away_from=_away(t1, gap=0.03))
         bb.objects = [o for o in bb.objects if o.id != placed.id]
-        return Perturbation("insert-distractor", inserts=(placed,))
+        return EpisodePerturbation("insert-distractor", inserts=(placed,))
     return Draft((_pick(_ph(t1), Clause("closest_to", _ph(a))),), "insert-distractor", expect=(t1.id,),
                  perturbation=change, avoid=frozenset({tc, ac}), keep_clear=_away(a, t1, gap=0.16),
                  meta={"intended_after": new.id})

@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import ConfigError
 from ..runtime.users import Intent
 from ..sim.types import ObjectSpec
-from .episodes import Episode, Perturbation, Step
+from .episodes import Episode, EpisodePerturbation, Step
 from .layout import LayoutBuilder, LayoutError, STRESS_REGION
 from .rules import DIRECTIONAL, RuleConfig, Verdict, evaluate, frame_for_cue, place_holds
 from .tabletop import TableWorld, perturb, pick, pickable, place
@@ -84,7 +84,7 @@ class Draft:
     hard_negative: bool = False
     expect: tuple[str | None, ...] | None = None
     frame_contrast: bool = False
-    perturbation: Callable[[LayoutBuilder], Perturbation] | None = None
+    perturbation: Callable[[LayoutBuilder], EpisodePerturbation] | None = None
     avoid: frozenset[str] = frozenset()
     keep_clear: list[tuple[ObjectSpec, float]] = field(default_factory=list)
     meta: dict = field(default_factory=dict)
@@ -137,7 +137,7 @@ def rollout(steps: Sequence[Step], objects: Sequence[ObjectSpec], *, config: Rul
 
 
 def _check(draft: Draft, objects: Sequence[ObjectSpec], config: RuleConfig
-           ) -> tuple[tuple[Intent, ...], Perturbation | None] | None:
+           ) -> tuple[tuple[Intent, ...], EpisodePerturbation | None] | None:
     """The intended answers when the draft passes the rules, else None."""
     if draft.hard_negative:
         v = evaluate(draft.steps[0], objects, config=config)

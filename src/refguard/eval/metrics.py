@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from typing import Iterable, Sequence
 
 from ..errors import ConfigError
-from .episodes import OUTCOMES, Outcome
+from .episodes import OUTCOMES, EpisodeOutcome
 
 
 @dataclass(frozen=True)
@@ -55,11 +55,11 @@ class Counts:
         return {"C": self.C, "I": self.I, "F": self.F, "D": self.D}
 
     @staticmethod
-    def of(classes: Iterable[str | Outcome]) -> "Counts":
+    def of(classes: Iterable[str | EpisodeOutcome]) -> "Counts":
         """Counts of a sequence of classes ("C", "I", ...) or outcomes."""
         n = {k: 0 for k in OUTCOMES}
         for c in classes:
-            k = c.outcome if isinstance(c, Outcome) else c
+            k = c.outcome if isinstance(c, EpisodeOutcome) else c
             if k not in n:
                 raise ConfigError("outcome", f"must be one of {', '.join(OUTCOMES)}, got {k!r}")
             n[k] += 1
@@ -133,7 +133,7 @@ def summary(c: Counts) -> dict:
             "CE": ce(c).to_json(), "Cov": cov(c).to_json(), "DR": dr(c).to_json()}
 
 
-def per_episode(outcomes: Sequence[Outcome]) -> dict[str, float | None]:
+def per_episode(outcomes: Sequence[EpisodeOutcome]) -> dict[str, float | None]:
     """Mean questions and reobservations per episode."""
     n = len(outcomes)
     if not n:
@@ -142,7 +142,7 @@ def per_episode(outcomes: Sequence[Outcome]) -> dict[str, float | None]:
             "reobservations": sum(o.reobservations for o in outcomes) / n}
 
 
-def phase_totals(outcomes: Sequence[Outcome]) -> dict[str, int]:
+def phase_totals(outcomes: Sequence[EpisodeOutcome]) -> dict[str, int]:
     """The manipulation phase counts (grasps sampled / feasible / executed / verified,
     placements sampled / feasible / released / settled) summed over episodes."""
     from ..runtime.record import PHASES
@@ -178,7 +178,7 @@ class SequenceStats:
                 "defer": Rate(self.deferred, self.primitives).to_json()}
 
 
-def sequence_stats(outcomes: Sequence[Outcome]) -> SequenceStats:
+def sequence_stats(outcomes: Sequence[EpisodeOutcome]) -> SequenceStats:
     prims = sum(o.n_primitives for o in outcomes)
     completed = sum(sum(1 for p in o.primitives if p.outcome == "C") for o in outcomes)
     wrong = sum(sum(1 for p in o.primitives if p.outcome == "I") for o in outcomes)

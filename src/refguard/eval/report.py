@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 from . import paper
-from .episodes import Outcome
+from .episodes import EpisodeOutcome
 from .metrics import Counts, Rate, cdr, ce, cov, dr, isr, per_episode, phase_totals, recovery, sequence_stats, ts
 
 SETTING_ORDER = ("S1", "S2", "S3", "S3-place", "S4", "S5", "S6")
@@ -37,8 +37,8 @@ def _rates(c: Counts) -> dict[str, Any]:
             "counts": c.to_json(), "N": c.N}
 
 
-def _group(outcomes: Iterable[Outcome], key) -> dict[Any, list[Outcome]]:
-    out: dict[Any, list[Outcome]] = defaultdict(list)
+def _group(outcomes: Iterable[EpisodeOutcome], key) -> dict[Any, list[EpisodeOutcome]]:
+    out: dict[Any, list[EpisodeOutcome]] = defaultdict(list)
     for o in outcomes:
         out[key(o)].append(o)
     return out
@@ -67,7 +67,7 @@ def machine() -> dict[str, Any]:
 # Stress suite
 # ----------------------------------------------------------------------------------------
 
-def stress_results(outcomes: Sequence[Outcome]) -> dict[str, Any]:
+def stress_results(outcomes: Sequence[EpisodeOutcome]) -> dict[str, Any]:
     """``{"methods": {NAME: {"settings": {S1: {TS, counts}, S2..S4: {ISR, CE, counts},
     S5: {recovery, ISR, counts, by_perturbation}, S6: {CDR, counts, by_condition}},
     "S2-S4": {...}}}}``; every setting also carries all the rates and the per-episode
@@ -197,7 +197,7 @@ def errors_markdown(meta: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def first_losses(outcomes: Iterable[Outcome]) -> dict[str, Any]:
+def first_losses(outcomes: Iterable[EpisodeOutcome]) -> dict[str, Any]:
     """Why episodes were not correct: for every episode that is not C, its first primitive
     that is not correct, with the cause -- ``manipulation: <failure code>`` for a low-level
     failure (F; the motion's code, or ``judged`` when the motion reported success but the
@@ -261,7 +261,7 @@ def phases_markdown(res: dict[str, Any]) -> list[str]:
 # Procedural suite
 # ----------------------------------------------------------------------------------------
 
-def procedural_results(outcomes: Sequence[Outcome]) -> dict[str, Any]:
+def procedural_results(outcomes: Sequence[EpisodeOutcome]) -> dict[str, Any]:
     """``{"methods": {NAME: {"CE", "ISR", "solvable_defer", "hard_negative_safe_defer",
     "by_clutter": {n: {...}}, "counts": {C, I, F, D} (solvable), "hard_negative_counts",
     "by_condition": {...}}}}``."""
@@ -323,7 +323,7 @@ def procedural_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
 # Sequential suite
 # ----------------------------------------------------------------------------------------
 
-def sequential_results(outcomes: Sequence[Outcome], parse: dict | None = None) -> dict[str, Any]:
+def sequential_results(outcomes: Sequence[EpisodeOutcome], parse: dict | None = None) -> dict[str, Any]:
     """Table III figures per method: per length, all lengths, held-out categories and the
     post-action checkpoints (accuracy = the checkpoint primitive executed correctly)."""
     methods: dict[str, Any] = {}

@@ -33,7 +33,7 @@ from typing import Callable, Iterable, Sequence
 
 from ..errors import ConfigError
 from .agent_runner import ENGINES
-from .episodes import Episode, Outcome
+from .episodes import Episode, EpisodeOutcome
 
 log = logging.getLogger(__name__)
 
@@ -96,7 +96,7 @@ class EpisodeResult:
 
     index: int
     episode_id: str
-    outcomes: tuple[Outcome, ...]
+    outcomes: tuple[EpisodeOutcome, ...]
     seconds: float
     generation_seconds: float
     meta: dict = field(default_factory=dict)
@@ -123,12 +123,12 @@ def run_spec(index: int, spec: EpisodeSpec, options: RunOptions) -> EpisodeResul
     return EpisodeResult(index, ep.id, tuple(outs), time.perf_counter() - t0, t1 - t0)
 
 
-def errored(ep: Episode, method: str, error: str, tb: str | None = None) -> Outcome:
+def errored(ep: Episode, method: str, error: str, tb: str | None = None) -> EpisodeOutcome:
     """The outcome of an episode that ended in an exception (or a dead worker): class F
     (the system failed; not a deferral), its first primitive marked ``error``, the error
     and its traceback kept."""
     from .episodes import PrimitiveRecord
-    return Outcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "F",
+    return EpisodeOutcome(ep.id, ep.suite, ep.setting, ep.condition, method, ep.hard_negative, ep.clutter, "F",
                    (PrimitiveRecord(ep.steps[0].action, "error", error[:200], None, None, None, "F"),),
                    ep.n_primitives, 0.0, ep.perturbation.kind if ep.perturbation else None,
                    error=error, traceback=tb)
@@ -303,7 +303,7 @@ def rich_progress(label: str, enabled: bool = True):
     return cm()
 
 
-def outcomes_of(results: Iterable[EpisodeResult]) -> list[Outcome]:
+def outcomes_of(results: Iterable[EpisodeResult]) -> list[EpisodeOutcome]:
     return [o for r in results for o in r.outcomes]
 
 

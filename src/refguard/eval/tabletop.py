@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 from ..sim.types import ObjectSpec
-from .episodes import Perturbation
+from .episodes import EpisodePerturbation
 
 #: Height (m) of the object centre while it is held.
 HELD_Z = 0.30
@@ -78,7 +78,7 @@ def place(world: TableWorld, dest_id: str, relation: str, frame: str | None = No
     return replace(world.with_object(replace(obj, position=goal, yaw=float(pr.plan.yaw))), held=None)  # type: ignore
 
 
-def perturb(world: TableWorld, p: Perturbation) -> TableWorld:
+def perturb(world: TableWorld, p: EpisodePerturbation) -> TableWorld:
     """Apply a perturbation's moves and insertions."""
     out = world
     for oid, x, y in p.moves:

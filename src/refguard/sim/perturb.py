@@ -6,7 +6,7 @@ the target's category is inserted where it competes (:func:`insert_distractor`).
 
 Each function applies its change to the given :class:`~refguard.sim.world.World` in place
 (copy the world first with ``world.copy()`` to keep the original), lets the objects settle,
-and returns a frozen :class:`Perturbation` saying exactly what changed. Random choices come
+and returns a frozen :class:`PerturbationEffect` saying exactly what changed. Random choices come
 from ``numpy.random.default_rng(seed)``, so the same world and seed give the same change.
 New positions keep every footprint at least ``margin`` from the others
 (:func:`~refguard.sim.world.sample_free_position`) and inside the workspace.
@@ -47,8 +47,9 @@ class ObjectChange:
 
 
 @dataclass(frozen=True)
-class Perturbation:
-    """What a perturbation did: ``kind`` (swap / move / insert), the changed objects, a
+class PerturbationEffect:
+    """What a perturbation did to the simulated bodies (the intervention itself is a
+    :data:`refguard.runtime.perturb.Perturbation`): ``kind`` (swap / move / insert), the changed objects, a
     one-line description and the seed used."""
 
     kind: str
@@ -105,7 +106,7 @@ def _free_near(world: World, oid: str, xy, yaw: float, rects: np.ndarray, rng: n
 
 
 def swap_objects(world: World, a: str, b: str, *, seed: int = 0, margin: float = 0.005,
-                 settle_steps: int = 100) -> Perturbation:
+                 settle_steps: int = 100) -> PerturbationEffect:
     """Exchange the table poses (x, y, yaw) of objects ``a`` and ``b``; each is set upright
     on the table (z = TABLE_TOP_Z + sz / 2). When an object does not fit where the other
     stood, it goes to the nearest free spot (within 10 cm, seeded)."""
@@ -128,13 +129,13 @@ def swap_objects(world: World, a: str, b: str, *, seed: int = 0, margin: float =
     world.set_object_pose(b, goal_b[:2], goal_b[2])
     world.settle(settle_steps)
     (na, nya), (nb, nyb) = _pose(world, a), _pose(world, b)
-    return Perturbation("swap", (ObjectChange(a, pa, ya, na, nya), ObjectChange(b, pb, yb, nb, nyb)),
+    return PerturbationEffect("swap", (ObjectChange(a, pa, ya, na, nya), ObjectChange(b, pb, yb, nb, nyb)),
                         f"swapped {a} and {b}", seed)
 
 
 def move_object(world: World, object_id: str, *, seed: int = 0, min_distance: float = 0.10,
                 max_distance: float = 0.25, margin: float = PLACEMENT_MARGIN, settle_steps: int = 100,
-                region=(WORKSPACE_X, WORKSPACE_Y)) -> Perturbation:
+                region=(WORKSPACE_X, WORKSPACE_Y)) -> PerturbationEffect:
     """Move an object (typically an anchor) to a free spot between ``min_distance`` and
     ``max_distance`` from where it is (uniform on that annulus, inside ``region``), keeping
     its yaw."""
@@ -153,13 +154,13 @@ def move_object(world: World, object_id: str, *, seed: int = 0, min_distance: fl
     world.settle(settle_steps)
     after, yaw_after = _pose(world, object_id)
     d = math.hypot(after[0] - before[0], after[1] - before[1])
-    return Perturbation("move", (ObjectChange(object_id, before, yaw, after, yaw_after),),
+    return PerturbationEffect("move", (ObjectChange(object_id, before, yaw, after, yaw_after),),
                         f"moved {object_id} by {d * 100:.0f} cm", seed)
 
 
 def insert_distractor(world: World, like: str, *, near: str | None = None, seed: int = 0,
                       category: str | None = None, color: str | None = None, margin: float = PLACEMENT_MARGIN,
-                      spread: float = 0.03, settle_steps: int = 100) -> Perturbation:
+                      spread: float = 0.03, settle_steps: int = 100) -> PerturbationEffect:
     """Insert a new object that competes with ``like`` (the grounded target): by default of
     the same catalogue category and colour. With ``near`` (an anchor id) it is placed as
     close to that anchor as ``like`` is, on the annulus |p - anchor| in d +- ``spread`` with
@@ -189,12 +190,12 @@ def insert_distractor(world: World, like: str, *, near: str | None = None, seed:
     world.settle(settle_steps)
     after, yaw_after = _pose(world, oid)
     where = f"near {near}" if near else f"next to {like}"
-    return Perturbation("insert", (ObjectChange(oid, None, None, after, yaw_after),),
+    return PerturbationEffect("insert", (ObjectChange(oid, None, None, after, yaw_after),),
                         f"inserted distractor {oid} ({color} {cat.name}) {where}", seed)
 
 
 def perturb(world: World, kind: str, *, target: str, anchor: str | None = None, other: str | None = None,
-            seed: int = 0) -> Perturbation:
+            seed: int = 0) -> PerturbationEffect:
     """Apply one S5 perturbation by name: ``swap`` exchanges ``target`` with ``other`` (by
     default the nearest other object of the target's category, else the nearest object),
     ``move`` moves ``anchor``, ``insert`` adds a distractor like ``target`` near ``anchor``."""
