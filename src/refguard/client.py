@@ -136,7 +136,8 @@ class Client:
             data = None
         if status >= 400:
             if isinstance(data, dict) and "error" in data:
-                raise ServiceError(status, data.get("field", ""), data.get("reason", data["error"]))
+                reason = data["reason"] if "reason" in data else data["error"]
+                raise ServiceError(status, data.get("field", ""), reason)
             raise ServiceError(status, "", payload[:200].decode("utf-8", "replace"))
         return data
 

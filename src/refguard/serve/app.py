@@ -209,7 +209,7 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
         errs = e.errors()
         first = errs[0] if errs else {"loc": ("request",), "msg": "invalid"}
         field = ".".join(str(x) for x in first.get("loc", ())[1:]) or "request"
-        return JSONResponse(ServiceError(422, field, first.get("msg", "invalid")).to_json(), status_code=422)
+        return JSONResponse(ServiceError(422, field, str(first.get("msg", "invalid"))).to_json(), status_code=422)
 
     @app.exception_handler(Exception)
     async def _internal(request: Request, e: Exception):
@@ -397,8 +397,10 @@ def run(config: ServeConfig = ServeConfig(), *, log_level: str = "info") -> None
                     "" if config.token else "; anyone who can reach it can use it: set --token "
                                             "(or REFGUARD_SERVE_TOKEN)")
     app = create_app(config)
+    # uvicorn annotates the shutdown timeout as int but uses it as an asyncio timeout (float seconds)
     ucfg = uvicorn.Config(app, host=config.host, port=config.port, log_level=log_level,
-                          timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False)
+                          timeout_graceful_shutdown=config.graceful_shutdown_s,  # type: ignore[arg-type]
+                          access_log=False)
     _server(app, ucfg).run()
 
 
@@ -424,11 +426,13 @@ class ThreadedServer:
         self.config = config
         self.url = f"http://{config.host}:{config.port}"
         self.app = create_app(config)
+        # uvicorn annotates both timeouts as int but uses them as float seconds (asyncio timeouts)
         ucfg = uvicorn.Config(self.app, host=config.host, port=config.port, log_level=log_level,
-                              timeout_graceful_shutdown=config.graceful_shutdown_s, access_log=False,
-                              timeout_keep_alive=keep_alive_s)
+                              timeout_graceful_shutdown=config.graceful_shutdown_s,  # type: ignore[arg-type]
+                              access_log=False,
+                              timeout_keep_alive=keep_alive_s)  # type: ignore[arg-type]
         self.server = _server(self.app, ucfg)
-        self._thread = None
+        self._thread: threading.Thread | None = None
 
     def start(self, timeout: float = 20.0) -> "ThreadedServer":
         import threading

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal, overload
 
 from ..errors import ConfigError, RefguardError, SceneError
 
@@ -108,6 +108,12 @@ def decode_body(raw: bytes, config: ServeConfig) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise ServiceError(422, "body", f"expected a JSON object, got {_show(data)}")
     return data
+
+
+@overload
+def text_field(body: dict[str, Any], name: str, limit: int, *, required: Literal[True] = True) -> str: ...
+@overload
+def text_field(body: dict[str, Any], name: str, limit: int, *, required: bool) -> str | None: ...
 
 
 def text_field(body: dict[str, Any], name: str, limit: int, *, required: bool = True) -> str | None:

@@ -70,7 +70,7 @@ class Session:
     step: int = 0
     contracts: tuple[TaskContract, ...] = ()
     after: list = field(default_factory=list)
-    open_question: tuple | None = None
+    open_question: tuple[PrimitiveQuery, TaskContract, Scene] | None = None
     history: list[dict[str, Any]] = field(default_factory=list)
     dropped: int = 0
     seq: int = 0
@@ -183,7 +183,7 @@ class Session:
         """Apply the person's reply to the pending question; returns a notice or None."""
         from ..clarify import Rejected, Unclear, apply_answer
         from ..language import parse_reply
-        from ..language.query import OptionAnswer
+        from ..language.query import Answer, OptionAnswer
         pend = self.pending
         if pend is None:
             raise ServiceError(409, "session", f"no question is pending (status {self.status})")
@@ -193,10 +193,11 @@ class Session:
                 raise ServiceError(422, "option", f"must be an index 0..{len(c.options) - 1} of the offered "
                                                   f"options, got {option}" if c.options else
                                    "the question offered no options; send a reply")
-            ans = OptionAnswer(option)
+            ans: Answer = OptionAnswer(option)
         else:
             ans = parse_reply(reply or "", n_options=len(c.options) or None)
         notice = None
+        assert self.open_question is not None  # a pending question is the open one
         key, open_contract, at_scene = self.open_question
         try:
             self.refinements[key] = apply_answer(open_contract, ans, at_scene)

@@ -34,7 +34,7 @@ import secrets
 import threading
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
 
 from fastapi import FastAPI, Request
 from fastapi.responses import Response, StreamingResponse
@@ -84,7 +84,7 @@ class Episode:
     answers: "queue.Queue[str]" = field(default_factory=queue.Queue)
     lock: threading.Lock = field(default_factory=threading.Lock)
 
-    def emit(self, etype: str, data: dict[str, Any], frames: list[bytes] = ()) -> None:
+    def emit(self, etype: str, data: dict[str, Any], frames: Sequence[bytes] = ()) -> None:
         with self.lock:
             if frames:
                 n0 = len(self.frames)
@@ -228,9 +228,10 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
     def _purge() -> None:
         now = time.monotonic()
         with store_lock:
-            done = sorted((e for e in episodes.values() if e.finished_at is not None), key=lambda e: e.finished_at)
-            for e in done:
-                if now - e.finished_at > config.session_ttl_s or len(episodes) > MAX_KEPT:
+            done = sorted(((e.finished_at, e) for e in episodes.values() if e.finished_at is not None),
+                          key=lambda te: te[0])
+            for finished_at, e in done:
+                if now - finished_at > config.session_ttl_s or len(episodes) > MAX_KEPT:
                     del episodes[e.id]
 
     def _start(body: dict[str, Any]) -> dict[str, Any]:
@@ -297,6 +298,7 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
             if not 0 <= option < len(q["options"]):
                 raise ServiceError(422, "option", f"must be an index 0..{len(q['options']) - 1}, got {option}")
             reply = f"option {option + 1}"
+        assert reply is not None  # exactly one of reply / option was given
         ep.answers.put(reply)
         return {"id": ep.id, "status": "answered", "reply": reply}
 

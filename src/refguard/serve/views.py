@@ -73,13 +73,13 @@ def render_view(scene: Scene, camera: str, belief: Mapping[str, float], *, chose
         for o in objs:
             if o.id in belief:
                 continue
-            uv = project_box(o, cam)
-            if uv is None:
+            box_uv = project_box(o, cam)
+            if box_uv is None:
                 continue
             for i, j in BOX_EDGES:
-                draw.line([tuple(uv[i]), tuple(uv[j])], fill=OTHER, width=1)
-            top = uv[np.argmin(uv[:, 1])]
-            draw.text((float(top[0]) - 10, float(uv[:, 1].min()) - 12), o.id, fill=OTHER)
+                draw.line([tuple(box_uv[i]), tuple(box_uv[j])], fill=OTHER, width=1)
+            top = box_uv[np.argmin(box_uv[:, 1])]
+            draw.text((float(top[0]) - 10, float(box_uv[:, 1].min()) - 12), o.id, fill=OTHER)
     weights = {k: float(v) for k, v in belief.items() if any(o.id == k for o in objs)}
     arr = draw_candidates(np.asarray(img), scene, camera, weights,
                           chosen=chosen if chosen in weights or chosen is None else None)
