@@ -334,8 +334,8 @@ def parse_object(d: Any, where: str) -> ObjectNode:
     attrs = []
     for k, v in attrs_raw.items():
         key_field = f"{where}.attributes.{_field_name(k)}"
-        if v is None:
-            continue  # unknown
+        if v is None or (isinstance(v, str) and not v.strip()):
+            continue  # unknown (null or an empty string)
         _string(k, f"{where}.attributes (a key)")
         if isinstance(v, bool) or not isinstance(v, (str, int, float)) or \
                 (not isinstance(v, str) and not _is_number(v)):
