@@ -70,6 +70,7 @@ def cmd_run(args) -> int:
     from pathlib import Path
 
     from .agent import Agent, AgentConfig
+    from .env import EnvBase
     from .methods import method as method_named
     from .record import write_record
     from .snapshots import SnapshotWriter
@@ -86,6 +87,7 @@ def cmd_run(args) -> int:
     if m.oracle:
         raise ConfigError("--method", "the oracle needs the episode's intended objects; use it from the evaluation")
     world = build_world(args.seed, args.objects)
+    env: EnvBase
     if args.env == "sim":
         from .sim_env import SimEnv
         env = SimEnv(world, seed=args.seed)

@@ -198,7 +198,7 @@ class SimulatedUser:
             marks = [j for j, x in enumerate(table) if x.category == cat]
             if not marks:
                 continue
-            gap = float(g.gap_block([g.index[want]], marks).min())
+            gap = float(g.gap_block(np.array([g.index[want]]), np.array(marks)).min())
             if gap <= self.landmark_gap and (best is None or gap < best[0]):
                 best = (gap, o.description)
         return best[1] if best is not None else "none of them"
@@ -224,6 +224,7 @@ class SimulatedUser:
 
     def _say(self, style: str, k: int, mapped: list[str | None], gt: Scene) -> str | None:
         want = mapped[k]
+        assert want is not None  # _answer found the wanted object at option k
         others = [m for i, m in enumerate(mapped) if i != k and m is not None]
         o = gt.get(want)
         if style == "ordinal":
@@ -251,10 +252,10 @@ class SimulatedUser:
         for j, lm in enumerate(table):
             if lm.category == table[wi].category or cats.count(lm.category) != 1 or j == wi:
                 continue
-            gap = float(g.gap_block([wi], [j])[0, 0])
+            gap = float(g.gap_block(np.array([wi]), np.array([j]))[0, 0])
             if gap > self.landmark_gap:
                 continue
-            rivals = g.gap_block(oi, [j])[:, 0] if oi else np.array([np.inf])
+            rivals = g.gap_block(np.array(oi), np.array([j]))[:, 0] if oi else np.array([np.inf])
             if np.all(rivals > gap + 0.05) and (best is None or gap < best[0]):
                 best = (gap, lm.category)
         return None if best is None else f"the one near the {best[1]}"

@@ -88,6 +88,7 @@ def _row_relations_p(scene: Scene, contract: TaskContract, ids: dict[str, str], 
                      target: str, anchors: tuple[str, ...]) -> list[tuple[str, float]]:
     """p of each non-goal anchor relation of one row on ``scene`` (ids already mapped)."""
     q = contract.query
+    assert q is not None  # a contract with hypothesis rows was grounded from its query
     g = SceneGraph(scene)
     out = []
     cfg = rel.RelationConfig()
@@ -165,10 +166,10 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
     moved = []
     for oid in relevant:
         if oid in ids:
-            a, b = grounded.get(oid).position, fresh.get(ids[oid]).position
-            d = math.hypot(a[0] - b[0], a[1] - b[1])
-            if d > config.pose_tolerance:
-                moved.append(f"{oid} moved {d:.3f} m")
+            pa, pb = grounded.get(oid).position, fresh.get(ids[oid]).position
+            dist = math.hypot(pa[0] - pb[0], pa[1] - pb[1])
+            if dist > config.pose_tolerance:
+                moved.append(f"{oid} moved {dist:.3f} m")
     checks.append(Check("pose", not moved, "; ".join(moved)))
     # 3. relations of the committed (heaviest) row
     rel_fail = []

@@ -52,7 +52,8 @@ def focus_weights(contract: TaskContract | None, scene: Scene) -> dict[str, floa
         for o in scene.objects:
             if o.id != scene.held:
                 w[o.id] = 1.0
-    w.pop(scene.held, None)
+    if scene.held is not None:
+        w.pop(scene.held, None)
     return w
 
 

@@ -120,7 +120,8 @@ def visibility(objects: Sequence[ObjectNode], world_from_cam: np.ndarray, intr: 
         others = np.array([j for j in range(N) if j != k], dtype=int)
         blocked = np.zeros(len(pts), dtype=bool)
         if len(others):
-            blocked = _segment_hits_boxes(eye, pts, centres[others], halves[others], yaws[others]).any(axis=1)
+            blocked = np.asarray(_segment_hits_boxes(eye, pts, centres[others], halves[others],
+                                                     yaws[others]).any(axis=1))
         seen = facing & ~blocked & in_image(pts, T, intr)
         out[k] = seen.sum() / denom
     return out
