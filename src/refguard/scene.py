@@ -278,6 +278,11 @@ def _vector(v: Any, n: int, field_: str, *, positive: bool = False, bound: float
                  for i, x in enumerate(v))
 
 
+def _xyz(v: tuple[float, ...]) -> tuple[float, float, float]:
+    """A validated 3-vector as the 3-tuple type the nodes declare."""
+    return (v[0], v[1], v[2])
+
+
 def _show(v: Any) -> str:
     """A short, printable rendering of a value for an error message (JSON with non-ASCII
     and control characters escaped, at most 40 characters)."""
@@ -356,7 +361,7 @@ def parse_object(d: Any, where: str) -> ObjectNode:
     part = d.get("part")
     if part is not None:
         part = " ".join(_string(part, f"{where}.part").lower().split())
-    return ObjectNode(id=oid, category=cat, position=position, size=size, yaw=yaw,
+    return ObjectNode(id=oid, category=cat, position=_xyz(position), size=_xyz(size), yaw=yaw,
                       attributes=tuple(sorted(attrs)), confidence=conf, visibility=vis,
                       graspable=graspable, receptacle=receptacle, part_of=part_of, part=part)
 
@@ -429,7 +434,8 @@ def parse_scene(data: Any) -> Scene:
             raise SceneError("user.position", "is required")
         if "yaw" not in u:
             raise SceneError("user.yaw", "is required")
-        user = UserPose(_vector(u["position"], 3, "user.position", bound=MAX_METRES), _number(u["yaw"], "user.yaw"))
+        user = UserPose(_xyz(_vector(u["position"], 3, "user.position", bound=MAX_METRES)),
+                        _number(u["yaw"], "user.yaw"))
     if "objects" not in data:
         raise SceneError("objects", "is required")
     objs_raw = data["objects"]

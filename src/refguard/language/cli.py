@@ -53,7 +53,7 @@ def format_phrase(ph: ObjectPhrase) -> str:
     if ph.is_destination_ref:
         return "the previous destination"
     if ph.is_region:
-        return f"{ph.category or 'table'} region {ph.region.replace('_', ' ')}"
+        return f"{ph.category or 'table'} region {(ph.region or '').replace('_', ' ')}"
     words = []
     if ph.count is not None:
         words.append("all" if ph.count == "all" else str(ph.count))
@@ -85,7 +85,7 @@ def format_program(program: Program, *, coverage: bool = True) -> str:
     lines = [program.instruction]
     if program.error:
         lines.append(f"  error: {program.error}")
-    inside = set()
+    inside: set = set()
     for k, p in enumerate(program.primitives, 1):
         lines.append(f"  {k}. {p.action:<5} {format_phrase(p.target)}")
         for j, a in enumerate(p.anchors):
