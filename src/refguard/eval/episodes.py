@@ -61,7 +61,7 @@ class Phrase:
             raise ConfigError("phrase.category", "a phrase needs a category unless it is the held object")
 
     def words(self) -> str:
-        if self.held:
+        if self.held or self.category is None:  # a phrase without a category is the held object
             return "it"
         return f"{self.color} {category_text(self.category)}" if self.color else category_text(self.category)
 
@@ -218,8 +218,9 @@ def detector_label(category: str) -> str:
 
 def spec_to_node(spec: ObjectSpec, *, confidence: float = 1.0, visibility: float = 1.0) -> ObjectNode:
     attrs = (("color", spec.color),) if spec.color else ()
-    return ObjectNode(id=spec.id, category=detector_label(spec.category), position=tuple(spec.position),
-                      size=tuple(spec.size), yaw=float(spec.yaw), attributes=attrs,
+    (x, y, z), (sx, sy, sz) = spec.position, spec.size
+    return ObjectNode(id=spec.id, category=detector_label(spec.category), position=(x, y, z),
+                      size=(sx, sy, sz), yaw=float(spec.yaw), attributes=attrs,
                       confidence=confidence, visibility=visibility, graspable=spec.graspable,
                       receptacle=spec.receptacle)
 

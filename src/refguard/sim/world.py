@@ -337,7 +337,7 @@ def overlaps_any(cands: np.ndarray, rects: np.ndarray, *, margin: float = 0.0) -
                                      margin).any(axis=1))
 
 
-def sample_free_position(size_xy, rects: Sequence[tuple], rng: np.random.Generator, *,
+def sample_free_position(size_xy, rects: Sequence[tuple] | np.ndarray, rng: np.random.Generator, *,
                          region=(WORKSPACE_X, WORKSPACE_Y), yaw: float | None = None,
                          near: tuple[float, float] | None = None, ring: tuple[float, float] | None = None,
                          margin: float = PLACEMENT_MARGIN, attempts: int = 256, round_: bool = False,
