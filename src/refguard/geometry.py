@@ -134,8 +134,8 @@ def footprint_gaps(ca: np.ndarray, ha: np.ndarray, ya: np.ndarray,
     over the four edge normals u of the two boxes and the centre line u = d / |d|
     (d = c_b - c_a, r the half-projection). The gap is 0 exactly when the footprints touch
     or overlap, symmetric in a and b, invariant under rigid motions of the plane, and a
-    lower bound on the Euclidean distance :func:`polygon_distance` (equal to it when the
-    closest features are parallel edges, or a corner facing an edge along its normal).
+    lower bound on the Euclidean distance :func:`polygon_distance` (equal to it, e.g., when
+    two parallel edges face each other; smaller for corner-to-corner neighbours).
     """
     ca = np.asarray(ca, dtype=float)
     cb = np.asarray(cb, dtype=float)
