@@ -153,7 +153,7 @@ class PlannerConfig:
     workspace_x: tuple[float, float] = (0.20, 0.80)
     workspace_y: tuple[float, float] = (-0.42, 0.42)
     max_place_hypotheses: int = 20
-    max_place_eval: int = 400
+    max_place_eval: int = 240
     pre_grasp_height: float = 0.10
     lift_height: float = 0.12
     retreat_height: float = 0.08
