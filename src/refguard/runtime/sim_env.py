@@ -383,9 +383,15 @@ class SimEnv(EnvBase):
         if getattr(plan, "tcp", None) is not None and getattr(plan, "tool_yaw", None) is not None:
             tcp, psi = getattr(plan, "tcp"), float(getattr(plan, "tool_yaw"))
             opening = getattr(plan, "opening", None)
+            held_plan = getattr(plan, "held", None)
+            size = getattr(held_plan, "size", None) or plan.object_size
+            phi = psi - math.pi / 2 - float(plan.yaw)  # the closing direction in the object's frame
+            # perceived boxes run up to position_sigma small per side
+            width = abs(float(size[0]) * math.cos(phi)) + abs(float(size[1]) * math.sin(phi)) + 2 * self.position_sigma
             release = ReleasePose((float(tcp[0]), float(tcp[1]), float(tcp[2])), psi,
                                   None if opening is None else float(opening),
-                                  tuple(tuple(float(v) for v in p) for p in (getattr(plan, "path", ()) or ())))
+                                  tuple(tuple(float(v) for v in p) for p in (getattr(plan, "path", ()) or ())),
+                                  object_width=width)
         under = self._object_under((x, y), exclude=(held,))
         yaw = float(plan.yaw)
         if plan.relation == "in" and under and under[0].receptacle:

@@ -141,6 +141,10 @@ class ReleasePose:
     tool_yaw: float
     opening: float | None = None
     path: tuple = ()
+    #: the held object's width across the jaws as the plan saw it (m; None: unknown): on
+    #: release the jaws open to at least this + ``release_open`` where the gripper check
+    #: allows, so the object's widest part, settling between the pads, is not wedged
+    object_width: float | None = None
 
 
 @dataclass(frozen=True)
@@ -169,7 +173,9 @@ class ExecutorConfig:
     may stop on a neighbour (not the table or the destination) and still release (12 mm;
     higher up it is a contact with a neighbour); then the descent backs off along the contact
     normal by ``nudge_step`` (8 mm) and goes down again, at most ``nudges`` (2) times, before
-    it is a collision and the object is kept.
+    it is a collision and the object is kept; ``release_extra`` how much further below a
+    planned release pose the descent may go on, slowly, until the held object touches down
+    (20 mm; only when the object hangs below the fingertips, which then touch down after it).
     """
 
     linear_speed: float = 0.35
@@ -196,6 +202,7 @@ class ExecutorConfig:
     disturb_tolerance: float = 0.005
     check_margin: float = 0.0
     contact_band: float = 0.012
+    release_extra: float = 0.02
     nudges: int = 2
     nudge_step: float = 0.008
 
@@ -782,6 +789,11 @@ class Executor:
             p_above = p_release.copy()
             p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
         open_to = float(min(2 * FINGER_TRAVEL, max(open_to, opening)))
+        if release is not None and release.object_width is not None:
+            wide = float(min(2 * FINGER_TRAVEL, release.object_width + cfg.release_open))
+            if wide > open_to and self.gripper_clear(p_release, float(release.tool_yaw), wide,
+                                                     exclude=(held,) + ((dest,) if dest else ()))[0]:
+                open_to = wide
         for p, name in [(q, "travel") for q in via] + [(p_above, "above the goal"), (p_release, "release")] + \
                 [(q, "retreat") for q in retreat]:
             if not within_reach(p, R[:, 2]):
@@ -801,6 +813,16 @@ class Executor:
                 self._transfer_to(p_above, R, held=held)
             before = {o: w.object_pose(o)[0] for o in w.object_ids if o != held}
             stopped = self._line(p_release, R, speed=cfg.approach_speed, held=held, stop_on_contact=held)
+            if not stopped and release is not None:
+                # at the planned height and still in the air (the plan's box bottom is conservative):
+                # go on down slowly until it touches down (only if it hangs below the fingertips)
+                below_now = float(w.tcp_pose()[0][2] - w.object_z_range(held)[0])
+                extra = cfg.release_extra if below_now > TCP_TO_TIP + 0.003 else 0.0
+                if extra > 0.002:
+                    stopped = self._line(p_release - np.array([0.0, 0.0, extra]), R, speed=0.5 * cfg.approach_speed,
+                                         held=held, stop_on_contact=held)
+                    checks["lowered"] = round(float(p_release[2] - w.tcp_pose()[0][2]), 4)
+                    p_release = w.tcp_pose()[0].copy() if stopped else p_release - np.array([0.0, 0.0, extra])
             if stopped:
                 # arrived on its support (the table, or the receptacle / support it goes in or on)?
                 # touching anything else higher up than ``contact_band`` above the release pose is an
