@@ -97,6 +97,7 @@ FILLER_PHRASES = (
     r"(?:please )?ensure that you", r"it is required that you", r"it would be (?:great|nice) if you could",
     r"i (?:request that you|would ask you to|ask you to)", r"may i ask you to", r"be sure to", r"remember to",
     r"(?:don't|do not) forget to", r"(?:your|the) task is to", r"^\s*(?:hey |ok |okay )?robot\b",
+    r"all the way(?= (?:(?:to|on|at) )?(?:the |my |your )?(?:left|right|front|back)\b)",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted

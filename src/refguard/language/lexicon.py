@@ -283,7 +283,8 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"furthest/farthest to/on the {_d}", f"{_d}most side",
           f"to/on/at/towards/toward/in {{P}} {_d}", f"to/on/at/towards/toward/in {{P}} {_d} side/hand/end/edge",
           f"to/on/at/towards/toward/in {{P}} {_d} hand side", f"to/on/at/towards/toward/in {{P}} {_d}hand side",
-          f"to/on/at/in {{P}} far {_d}", f"to/on/at/in {{P}} far {_d} side/end/edge",
+          f"to/on/at/in {{P}} far/very/extreme {_d}", f"to/on/at/in {{P}} far/very/extreme {_d} side/end/edge",
+          f"all the way to/on/at {{P}} {_d}", f"all the way {_d}", f"way to/on {{P}} {_d}",
           f"on/at/to {{P}} {_d}most side/end/edge", f"{_d} hand", f"{_d}hand",
           f"{{Q}} {_d}", f"{{Q}} {_d} side/hand"], af=_af)
 

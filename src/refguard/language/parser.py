@@ -1067,6 +1067,9 @@ class _Chunker:
                         continue  # "the table center"
                     break
                 if isinstance(tok.value, str):
+                    if np.sup is not None and self.i > 0 and self.t[self.i - 1].kind == REL \
+                            and tok.value in _SIDE_AF:
+                        np.sup = None  # "the farthest left cup": the superlative word intensifies the side
                     np.af.append(tok.value)
                     np.af_idx.append(tok.idx)
                     pos_toks.append(tok)
@@ -1143,12 +1146,13 @@ class _Chunker:
                     continue
                 if head_toks[-1].value in V.PART_NOUNS or (pos_toks and self._part_words(pos_toks)):
                     if allow_of:
+                        save = self.i
                         self.i += 1
                         parent = self.np(allow_of=False)
-                        if parent is not None and parent.head is not None:
+                        if parent is not None and parent.head is not None and parent.head not in V.GROUP_NOUNS:
                             np.part_of = parent
                         else:
-                            self.i -= 1
+                            self.i = save  # "the middle cup of the row": no part of a row (reported)
                     break
                 if head_toks[-1].value in V.QUANTITY_NOUNS and allow_of and nxt is not None:
                     save = self.i
