@@ -210,3 +210,29 @@ def test_row_cap_is_its_own_reason_not_infeasible():
 
 def test_default_row_cap_is_the_named_limit():
     assert TableConfig().max_rows == limits.MAX_TABLE_ROWS
+
+
+# ---------------------------------------------------------------------------- plural members
+
+def test_all_of_too_many_objects_is_one_abort_not_a_pick_and_place_per_member():
+    from refguard.grounding import ground_program
+    objs = [_obj(k, category="apple", position=[0.3 + 0.1 * (k % 10), -0.5 + 0.1 * (k // 10), 0.04],
+                 size=[0.07, 0.07, 0.07]) for k in range(limits.MAX_PLURAL_MEMBERS + 8)]
+    objs.append({"id": "bowl_1", "category": "bowl", "position": [0.2, 0.6, 0.03], "size": [0.3, 0.3, 0.06]})
+    scene = parse_scene(_scene(objs))
+    r = ground_program(scene, parse("put all the apples in the bowl"))
+    # before the limit: 2 x 40 primitives, each grounded against the whole scene
+    assert len(r.primitives) == 1
+    c = r.primitives[0]
+    assert (c.decision, c.reason) == ("abort", "too-many-referents")
+    assert "MAX_PLURAL_MEMBERS" in c.detail and str(limits.MAX_PLURAL_MEMBERS + 8) in c.detail
+    assert c.target is None and c.referent is None
+
+
+def test_all_of_a_few_objects_still_expands():
+    from refguard.grounding import ground_program
+    objs = [_obj(k, category="apple", position=[0.3 + 0.1 * k, -0.2, 0.04], size=[0.07, 0.07, 0.07])
+            for k in range(3)]
+    objs.append({"id": "bowl_1", "category": "bowl", "position": [0.4, 0.3, 0.03], "size": [0.3, 0.3, 0.06]})
+    r = ground_program(parse_scene(_scene(objs)), parse("put all the apples in the bowl"))
+    assert len(r.primitives) == 6 and all(c.decision == "execute" for c in r.primitives)

@@ -53,6 +53,11 @@ MAX_IMAGE_PIXELS = 100_000
 #: grounder builds. Past it the primitive aborts with reason ``table-too-large``.
 MAX_TABLE_ROWS = 3_000_000
 
+#: Objects one plural referent ("put all the apples in the bowl") expands to: one pick and
+#: one place each, every one grounded against the whole scene. Past it the primitive aborts
+#: with reason ``too-many-referents`` instead of expanding.
+MAX_PLURAL_MEMBERS = 32
+
 #: Bytes of a scene, config or calibration file refguard reads whole (a 20,000-object scene
 #: is about 6 MB of JSON).
 MAX_FILE_BYTES = 64 * 1024 * 1024

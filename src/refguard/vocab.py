@@ -31,7 +31,8 @@ class ReasonCode(StrEnum):
     infeasible: no valid row, or no feasible motion. frame-unavailable: the frame the query
     needs (the user's) is not known. user-rejected: the user declined. unparsed-words: the
     instruction carries words the program does not represent. table-too-large: the joint
-    table would pass its row cap.
+    table would pass its row cap. too-many-referents: a plural ("all the apples") names more
+    objects than one instruction acts on (``refguard.limits.MAX_PLURAL_MEMBERS``).
     """
 
     CONFIDENT_TARGET = "confident-target"
@@ -47,6 +48,7 @@ class ReasonCode(StrEnum):
     USER_REJECTED = "user-rejected"
     UNPARSED_WORDS = "unparsed-words"
     TABLE_TOO_LARGE = "table-too-large"
+    TOO_MANY_REFERENTS = "too-many-referents"
 
 
 #: The decisions as strings, in policy order.
