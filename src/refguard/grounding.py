@@ -616,6 +616,13 @@ def plural_step(q: PrimitiveQuery, c: TaskContract, queue: list,
     restarts at the first member's pick, grounded by ``reground``. Otherwise ``(c, queue)``."""
     if not (c.plural and q.target.is_plural and (c.executed or c.detail == PLURAL_PLACE_DETAIL)):
         return c, queue
+    from .limits import MAX_PLURAL_MEMBERS
+    if len(c.plural) > MAX_PLURAL_MEMBERS:  # bounded cost (H1, issue 12): 2 primitives per member
+        return replace(c, decision=DecisionCode.ABORT, reason=ReasonCode.TOO_MANY_REFERENTS, target=None,
+                       referent=None, question=None, options=(), plural=(),
+                       detail=f"{q.target.describe()}: {len(c.plural)} objects, more than the limit of "
+                              f"{MAX_PLURAL_MEMBERS} one instruction acts on (MAX_PLURAL_MEMBERS); "
+                              f"name fewer"), []
     follow = queue[0] if queue else None
     prims, used = expand_plural(q, c.plural, follow)
     rest = queue[1:] if used else queue
