@@ -406,7 +406,7 @@ def evaluate(step: Step, objects: Sequence[ObjectSpec] | Mapping[str, ObjectSpec
     by_id = {o.id: o for o in objs}
     on_table = [o for o in objs if o.id != held]
     frames = frames_for(step)
-    empty = tuple((f, frozenset()) for f in frames)
+    empty: tuple[tuple[str, frozenset[str]], ...] = tuple((f, frozenset()) for f in frames)
 
     # candidates per variable: 0 = target, k+1 = clause k's anchor
     if step.target.held:

@@ -139,7 +139,7 @@ class SimEnv(EnvBase):
         #: the measured hold of the object in the gripper (set after a pick, None when empty)
         self.held_grasp = None
         #: the planner's margins grow with this (see :data:`SIM_POSITION_SIGMA`)
-        self.position_sigma = SIM_POSITION_SIGMA
+        self.position_sigma: float = SIM_POSITION_SIGMA
 
     # ------------------------------------------------------------------ helpers
     def _gripper_check(self, tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
