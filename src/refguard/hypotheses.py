@@ -55,6 +55,7 @@ from .evidence import (EvidenceConfig, Matcher, default_matcher, normalise_words
                        perception_term)
 from . import evidence as _evidence
 from .frames import ROBOT, USER
+from .geometry import aabb_half_extents
 from .graph import SceneGraph
 from .limits import MAX_TABLE_ROWS
 from .language.query import DIRECTIONAL, SUPERLATIVE, ObjectPhrase, PrimitiveQuery
@@ -456,9 +457,7 @@ def table_object(graph: SceneGraph, *, matcher: Matcher | None = None,
     if not keep:
         keep = list(range(g.n))
     if keep:
-        c, s = g.ax[keep], g.ay[keep]
-        hx, hy = g.half[keep, 0:1], g.half[keep, 1:2]
-        ext = np.abs(c) * hx + np.abs(s) * hy  # half extents of each footprint along world x, y
+        ext = aabb_half_extents(g.half[keep, :2], g.yaw[keep])  # each footprint's half extents along world x, y
         lo = (g.centre[keep, :2] - ext).min(axis=0) - config.relations.table_margin
         hi = (g.centre[keep, :2] + ext).max(axis=0) + config.relations.table_margin
         z = float(g.bottom[keep].min())
