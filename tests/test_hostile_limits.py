@@ -236,3 +236,13 @@ def test_all_of_a_few_objects_still_expands():
     objs.append({"id": "bowl_1", "category": "bowl", "position": [0.4, 0.3, 0.03], "size": [0.3, 0.3, 0.06]})
     r = ground_program(parse_scene(_scene(objs)), parse("put all the apples in the bowl"))
     assert len(r.primitives) == 6 and all(c.decision == "execute" for c in r.primitives)
+
+
+def test_an_instruction_of_more_steps_than_the_limit_is_refused_naming_it():
+    text = ("pick the cup and put it in the bowl, then " * 20).rstrip(", then ")
+    assert len(text) <= limits.MAX_INSTRUCTION_CHARS
+    p = parse(text)
+    assert p.primitives == () and p.error is not None
+    assert "MAX_PRIMITIVES" in p.error and "40" in p.error
+    ok = parse(("pick the cup and put it in the bowl, then " * 3).rstrip(", then "))
+    assert ok.error is None and len(ok.primitives) == 6

@@ -19,6 +19,10 @@ from typing import Any
 #: 300 characters; a paragraph of several steps fits in 2,000.
 MAX_INSTRUCTION_CHARS = 2_000
 
+#: Primitives (pick / place steps) of one instruction. The language corpus needs at most 6;
+#: each step is grounded against the whole scene.
+MAX_PRIMITIVES = 32
+
 #: Characters of a word the spelling corrector looks at. No vocabulary word is longer than
 #: 30 characters and a correction is one edit away, so a longer word can never be corrected;
 #: the corrector's cost grows with the square of the word's length.

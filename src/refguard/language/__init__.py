@@ -34,7 +34,9 @@ def parse(instruction: str, *, parser: str = "offline", guard: bool = True) -> P
     ``refguard bench parse`` and the coverage tests score). The LLM parser always guards.
 
     An instruction longer than :data:`refguard.limits.MAX_INSTRUCTION_CHARS` is not parsed
-    by either parser: the program has no primitives and an ``error`` naming the limit.
+    by either parser, and a program of more than :data:`refguard.limits.MAX_PRIMITIVES`
+    primitives is not returned: the program has no primitives and an ``error`` naming the
+    limit.
     """
     from ..limits import MAX_INSTRUCTION_CHARS
 
@@ -47,14 +49,25 @@ def parse(instruction: str, *, parser: str = "offline", guard: bool = True) -> P
             from .coverage import report_lost
 
             program = report_lost(program)
-        return program
+        return _within_step_limit(program)
     if parser == "llm":
         from .llm import LLMParser
 
-        return LLMParser.from_env().parse(instruction)
+        return _within_step_limit(LLMParser.from_env().parse(instruction))
     from ..errors import ConfigError
 
     raise ConfigError("parser", f"must be one of {', '.join(PARSERS)}, got {parser!r}")
+
+
+def _within_step_limit(program: Program) -> Program:
+    """``program``, or an error program when it has more primitives than MAX_PRIMITIVES."""
+    from ..limits import MAX_PRIMITIVES
+
+    n = len(program.primitives)
+    if n <= MAX_PRIMITIVES:
+        return program
+    return Program(program.instruction, (), f"instruction: {n} steps, more than the limit of {MAX_PRIMITIVES} "
+                                            f"(MAX_PRIMITIVES)")
 
 
 def __getattr__(name: str):
