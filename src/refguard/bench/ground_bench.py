@@ -87,7 +87,7 @@ class GroundBenchItem:
 def contract_steps(contracts: Sequence[Any]) -> list[tuple[str, str | None, str, str]]:
     """Flatten grounded contracts into steps ``(kind, referent, decision, reason)`` (see the
     module docstring); ``referent`` is None for a step that was not executed."""
-    steps = []
+    steps: list[tuple[str, str | None, str, str]] = []
     for c in contracts:
         q = getattr(c, "query", None)
         explicit_place = c.action == "place" and q is not None and not q.target.is_held_ref

@@ -541,8 +541,8 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     out = tuple(ReferenceRow(f, tuple(ids[k] for k in o), s, e / z) for (f, o, s), e in zip(rows, ex))
     ref = 1 if is_place else 0
     belief: dict[str, float] = {}
-    for r in out:
-        belief[r.objects[ref]] = belief.get(r.objects[ref], 0.0) + r.weight
+    for row in out:
+        belief[row.objects[ref]] = belief.get(row.objects[ref], 0.0) + row.weight
     order = sorted(belief.items(), key=lambda kv: (-kv[1], ids.index(kv[0])))
     return ReferenceTable(tuple(frames), out, tuple((k, v) for k, v in order if v > 0), None)
 

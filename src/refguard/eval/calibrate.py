@@ -108,7 +108,11 @@ def dev_specs(n: int, seed: int):
 
 def grid_policies(base: PolicyConfig) -> list[PolicyConfig]:
     keys = list(GRID)
-    return [replace(base, **dict(zip(keys, vals))) for vals in itertools.product(*(GRID[k] for k in keys))]
+    out: list[PolicyConfig] = []
+    for vals in itertools.product(*(GRID[k] for k in keys)):
+        fields: dict[str, Any] = dict(zip(keys, vals))  # PolicyConfig threshold names -> values
+        out.append(replace(base, **fields))
+    return out
 
 
 def _features(spec, policies: Sequence[PolicyConfig], lambdas: Sequence[float], base: PolicyConfig) -> dict:

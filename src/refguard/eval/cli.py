@@ -15,6 +15,7 @@ import json
 import shlex
 import sys
 from pathlib import Path
+from typing import Any
 
 from ..errors import ConfigError
 
@@ -98,7 +99,7 @@ def suite_config(args, suite: str, *, out: Path | None = None):
     if args.user == "simulated" and engine not in ("scene", "sim"):
         raise ConfigError("--user", f"a simulated user needs the runtime (--engine scene or sim), not {engine!r}")
     methods = parse_methods(args.methods) if args.methods else ()
-    kw = {}
+    kw: dict[str, Any] = {}  # the suite-specific SuiteConfig fields
     if suite == "stress" and getattr(args, "settings", None):
         kw["settings"] = tuple(s.strip() for s in args.settings.split(",") if s.strip())
     if suite == "procedural" and getattr(args, "levels", None):

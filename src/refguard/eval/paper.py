@@ -7,9 +7,11 @@ used to compute a result.
 
 from __future__ import annotations
 
+from typing import TypedDict
+
 #: Table I: real-robot results, 30 trials per method and setting. S1 TS, S2-S4 ISR
 #: (execution-conditional), S5 recovery, S6 CDR (None: N/A in the paper).
-TABLE_I = {
+TABLE_I: dict[str, dict[str, tuple[int, int] | None]] = {
     "GR00T": {"S1": (25, 30), "S2": (13, 25), "S3": (10, 25), "S4": (7, 25), "S5": (12, 30), "S6": None},
     "pi0.5": {"S1": (27, 30), "S2": (11, 26), "S3": (9, 25), "S4": (16, 27), "S5": (14, 30), "S6": None},
     "LLM-based": {"S1": (27, 30), "S2": (12, 29), "S3": (12, 27), "S4": (17, 30), "S5": (0, 30), "S6": None},
@@ -43,9 +45,20 @@ TABLE_II_S5 = {
                  "recovery": (26, 30), "ISR": (0, 26)},
 }
 
+class SequentialRow(TypedDict):
+    """One row of Table III (top): counts, and (numerator, denominator) fractions."""
+
+    episodes: int
+    primitives: int
+    completion: tuple[int, int]
+    success: tuple[int, int]
+    wrong_id: tuple[int, int]
+    defer: tuple[int, int]
+
+
 #: Table III (top): sequential composition. Columns: episodes, primitives, primitive
 #: completion, sequence success, wrong-ID primitives, deferred primitives.
-TABLE_III = {
+TABLE_III: dict[str, SequentialRow] = {
     "L=2": {"episodes": 10, "primitives": 20, "completion": (20, 20), "success": (10, 10),
             "wrong_id": (0, 20), "defer": (0, 20)},
     "L=4": {"episodes": 10, "primitives": 40, "completion": (38, 40), "success": (8, 10),

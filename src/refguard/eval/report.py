@@ -118,8 +118,8 @@ def stress_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
     for m, d in res["methods"].items():
         st = d["settings"]
         lines.append(f"| {m} (ours) | " + " | ".join(_cell(s, st.get(s)) for s in SETTING_ORDER) + " |")
-    for name, row in paper.TABLE_I.items():
-        cells = [paper.pct(row.get(s)) if s != "S3-place" else "-" for s in SETTING_ORDER]
+    for name, table_i_row in paper.TABLE_I.items():
+        cells = [paper.pct(table_i_row.get(s)) if s != "S3-place" else "-" for s in SETTING_ORDER]
         lines.append(f"| {name} (paper) | " + " | ".join(cells) + " |")
     lines += ["", "## Fig. 4 layout: C/I/F/D over S2-S4", "", "| Method | C | I | F | D | N | CE | ISR |",
               "|---|---|---|---|---|---|---|---|"]

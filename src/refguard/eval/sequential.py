@@ -34,6 +34,7 @@ from .episodes import Clause, Episode, Phrase, Step
 from .generate import Draft, Pools, build_episode, episode_seed
 from .layout import CLUTTER_REGION, LayoutBuilder, LayoutError, make_object
 from .rules import fits_in
+from ..sim.types import ObjectSpec
 
 LENGTHS = (2, 4, 6, 10)
 EPISODES_PER_LENGTH = 10
@@ -64,8 +65,10 @@ def _pair(b: LayoutBuilder, pools: Pools, used: set[str], dests: list, *, target
     used |= set(d.avoid)
     pick_step = d.steps[0]
     tcat = pick_step.target.category
+    assert tcat is not None  # the pick families name the target's category
     kinds = [DESTINATIONS[i] for i in b.rng.permutation(len(DESTINATIONS))]
-    dest, kind = None, None
+    dest: ObjectSpec | None = None
+    kind = kinds[0]
     for kind in kinds:
         reusable = [o for o, k in dests if k == kind == "next_to"]  # nothing is stacked on a placed object
         if reusable and b.rng.random() < 0.4:
@@ -127,7 +130,7 @@ def held_out_episode(index: int, *, seed: int = 0, namespace: str = "eval") -> E
 # Post-action checkpoints
 # ----------------------------------------------------------------------------------------
 
-def _container(b: LayoutBuilder, pools: Pools, used: set[str], obj_cat: str, *, away) -> object:
+def _container(b: LayoutBuilder, pools: Pools, used: set[str], obj_cat: str, *, away) -> ObjectSpec:
     options = [c for c in pools.containers if c not in used
                and fits_in(make_object(obj_cat, "probe"), make_object(c, "probe")) == 1]
     if not options:

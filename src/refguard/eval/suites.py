@@ -107,7 +107,7 @@ def run_suite(cfg: SuiteConfig, *, progress: Callable[[int, int], None] | None =
         res = report.procedural_results(outs)
     else:
         res = report.sequential_results(outs, parse=_parse_eval())
-    meta = {"suite": cfg.suite, "seed": cfg.seed, "episodes": len(specs), "methods": list(methods),
+    meta: dict[str, Any] = {"suite": cfg.suite, "seed": cfg.seed, "episodes": len(specs), "methods": list(methods),
             "engine": cfg.engine, "backend": cfg.backend, "workers": cfg.workers, "user": cfg.user,
             "parser": getattr(cfg.run_config, "parser", "offline") if cfg.run_config is not None else "offline",
             "machine": report.machine(), "command": cfg.command,
@@ -121,7 +121,7 @@ def run_suite(cfg: SuiteConfig, *, progress: Callable[[int, int], None] | None =
     return res
 
 
-def _timing(results: Sequence[EpisodeResult], wall: float, n: int) -> dict[str, float]:
+def _timing(results: Sequence[EpisodeResult], wall: float, n: int) -> dict[str, float | None]:
     return {"seconds": round(wall, 3), "episodes_per_second": round(n / wall, 2) if wall > 0 else None,
             "generation_seconds": round(sum(r.generation_seconds for r in results), 3),
             "worker_seconds": round(sum(r.seconds for r in results), 3)}

@@ -34,6 +34,7 @@ USER_SIDE = {"left_of": "on my left of", "right_of": "on my right of"}
 def phrase_query(p: Phrase) -> ObjectPhrase:
     if p.held:
         return ObjectPhrase(ref="held")
+    assert p.category is not None  # Phrase refuses a non-held phrase without a category
     return ObjectPhrase(category_text(p.category), (("color", p.color),) if p.color else ())
 
 
