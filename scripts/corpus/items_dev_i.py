@@ -175,3 +175,12 @@ I("put the jar back where it came from", pick(O("jar"), un=["put", "back where i
   note="a remembered place has no slot")
 I("the plate closest to the edge of the table", pick(O("plate"), un=["closest to the edge of the table"]),
   note="closest to an unnamed part of the table: reported, not a place on the table")
+
+# --------------------------------------------------------------- fragments: appositions, verbless sequences, generic plurals
+sec("dev", "plain", "spoken")
+I("the jar, the small one, the one by the sink, lift it", pick(O("jar", s="small"), near(O("sink"))),
+  note="appositions between the phrase and the verb describe it")
+I("first the plate then the cup", pick(O("plate")), pick(O("cup")), note="a verbless sequence: a pick each")
+I("the green cup, the yellow one", pick(O("cup", "green"), un=["yellow one"]),
+  note="a clashing colour is not merged into the phrase: reported")
+I("take everything on the tray", pick(O("object", n="all"), on(O("tray"))))

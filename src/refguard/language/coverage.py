@@ -186,7 +186,7 @@ _add("same", "multi", "ref:destination")
 _add("other another else", "other", "neg")
 # counts
 _add("both pair couple", "count:2", "multi")
-_add("all every each", "count:all", "anycount")
+_add("all every each everything", "count:all", "anycount")
 for _k, _ws in {2: "two 2", 3: "three 3", 4: "four 4", 5: "five 5", 6: "six 6"}.items():
     _add(_ws, f"count:{_k}", "rel:between", "af:largest", "af:smallest", "af:tallest", "af:shortest", "anyaf")
 # refs
@@ -330,8 +330,10 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w == "right" and re.match(r"\s+(?:next|behind|beside|by|on|under|above|over|near|between|against|up|"
                                      r"there|here|away|now|in\s+front|at)\b", after):
             continue  # "right next to": an intensifier
-        if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])):
-            continue  # "First take the lemon, then ...": a sequence marker
+        if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])
+                                          or (re.match(r"\s+(?:the|a|an)\b", after)
+                                              and not masked[:s].strip(" ,.;:!?"))):
+            continue  # "First take the lemon, then ...", "first the cup, then ...": a sequence marker
         if w in ("farthest", "furthest", "far", "farther", "further", "extreme", "very") and re.match(
                 r"\s+(?:(?:to|on|at|towards?)\s+)?(?:the\s+|my\s+|your\s+)?(?:left|right|front|back)\b", after):
             continue  # "farthest to the left", "the far left": the side word carries it

@@ -591,6 +591,8 @@ TRUE_QUANTITY = ("bunch", "piece", "slice", "pair", "handful", "cluster", "coupl
 GENERIC_NOUNS = {"thing": "object", "things": "object", "object": "object", "objects": "object", "item": "object",
                  "items": "object", "stuff": "object", "something": "object", "anything": "object",
                  "everything": "object", "whatever": "object"}
+#: Generic nouns that are plural ("everything on the tray", "the things in the box").
+GENERIC_PLURALS = ("things", "objects", "items", "everything")
 #: Adjectives other than colour / size / material, by attribute key.
 OTHER_ADJECTIVES = {
     "state": ("ripe", "unripe", "fresh", "rotten", "clean", "dirty", "empty", "full", "open", "opened", "closed",

@@ -1215,7 +1215,8 @@ class _Chunker:
             np.head = name or self._head_text(head_toks)
             np.generic = np.head == "object"
             last = head_toks[-1]
-            np.plural = np.plural or last.text.split()[-1] != str(last.value).split()[-1]
+            np.plural = np.plural or (last.text in V.GENERIC_PLURALS if np.generic
+                                      else last.text.split()[-1] != str(last.value).split()[-1])
             np.idx += [t.idx for t in head_toks if t.idx >= 0]
             self._part(np, pos_toks)
             self._table_region(np, pos_toks, head_toks)
@@ -2199,6 +2200,19 @@ class OfflineParser:
                 if c.target is not None and c.target.pron and c.target.ref is None and not c.links and not c.af \
                         and pending is not None:
                     continue  # "the apple on the plate, yeah that one, pick it up"
+                if pending is not None and pending.target is not None and c.target is not None and c.target.one \
+                        and not c.target.head and not c.negated and c.boundary == "comma" and not any(
+                            k in pending.target.attrs and pending.target.attrs[k] != v for k, v in c.target.attrs.items()):
+                    # "the cup, the red one, the one near the plate, grab it": appositions describe it
+                    for k2, v2 in c.target.attrs.items():
+                        pending.target.attrs.setdefault(k2, v2)
+                    pending.target.idx += c.target.idx
+                    pending.target.af += c.target.af
+                    pending.target.af_idx += c.target.af_idx
+                    pending.links, pending.af = pending.links + c.links, pending.af + c.af
+                    pending.idx += c.idx
+                    merged_into[order[id(c)]] = order[id(pending)]
+                    continue
                 if pending is not None and (c.target is None or (c.target.pron and c.target.ref is None)) \
                         and (c.links or c.af) and not c.negated:
                     # "the bottle, it is on the left, take it": a further description of the phrase
@@ -2216,7 +2230,9 @@ class OfflineParser:
                 nxt = next((d for d in clauses[idx + 1:] if not _aside(d)
                             and not (d.verb is None and d.negated and not d.links)
                             and not (d.verb is None and (d.target is None or (d.target.pron and d.target.ref is None))
-                                     and (d.links or d.af) and d.boundary in ("comma", "stop"))), None)
+                                     and (d.links or d.af) and d.boundary in ("comma", "stop"))
+                            and not (d.verb is None and d.target is not None and d.target.one and not d.target.head
+                                     and not d.negated and d.boundary == "comma")), None)
                 if c.target is not None and c.target.head and not c.negated and nxt is not None \
                         and nxt.verb is not None and nxt.verb.value == "place" and nxt.there is not None \
                         and nxt.target is not None and not any(not l.spec.source for l in nxt.links):
@@ -2454,7 +2470,7 @@ class OfflineParser:
         if self._terse_place(first, clauses):
             first.verb = Token(VERB, "", "place")
         for c in clauses[clauses.index(first) + 1:]:
-            if c.boundary != "gap" or c.target is None or c.target.head is None or c.negated:
+            if c.boundary not in ("gap", "seq") or c.target is None or c.target.head is None or c.negated:
                 break
             c.verb = first.verb  # "jam and crackers, box": each into the box
         rest = [c for c in clauses if c is not first]
@@ -2550,6 +2566,11 @@ class OfflineParser:
                         phrase = replace(phrase, category=ex.category)  # "not the red cup, the other one"
                     used.update(np.all_idx())
             else:
+                said = dict(phrase.attributes)
+                if (np.head is not None and not np.generic and phrase.category not in ("object", None)
+                        and np.head != phrase.category and np.head.split()[-1] != phrase.category.split()[-1]) \
+                        or any(k in said and said[k] != v for k, v in np.attrs.items()):
+                    return prim  # another object, or a clashing colour: not merged (its words are reported)
                 if np.head is not None and not np.generic and phrase.category in ("object", None):
                     phrase = replace(phrase, category=np.head)  # "uh the second one from the left. the cup"
                 if np.ref is not None and c.fragment:
@@ -2759,7 +2780,7 @@ class OfflineParser:
                 target = last_target
         else:
             if target_np.plural and target_np.count is None and target_np.head and not target_np.single \
-                    and not target_np.generic:
+                    and (not target_np.generic or target_np.idx and not target_np.one):
                 target_np = replace(target_np, count="all")  # "put the apples in the basket": all of them
             target = self._phrase(target_np, last_target, used)
             last_target = target
