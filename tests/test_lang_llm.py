@@ -582,11 +582,11 @@ def test_a_redirect_is_refused_and_the_key_goes_nowhere_else(server):
 
 
 @pytest.mark.parametrize("content, match", [
-    ("[" * 100_000 + "]" * 100_000, "nested deeper"),
-    ('{"primitives": [], "error": ' + "[" * 70 + "]" * 70 + ', "unparsed": []}', "nested deeper"),
+    ("[" * 100_000 + "]" * 100_000, "nested more than 64 levels"),
+    ('{"primitives": [], "error": ' + "[" * 70 + "]" * 70 + ', "unparsed": []}', "nested more than 64 levels"),
     ('{"primitives": [], "error": null, "unparsed": [{"text": "cup", "start": ' + "9" * 5000 + ', "end": 3}]}',
      "5000 digits"),
-    ('{"primitives": [], "error": null, "unparsed": [], "x": NaN}', "NaN is not JSON"),
+    ('{"primitives": [], "error": null, "unparsed": [], "x": NaN}', "is not accepted"),
     ('{"primitives": [], "error": null, "unparsed": [{"text": "cup", "start": 1e999, "end": 3}]}', "out of range"),
 ])
 def test_strict_json_limits_in_the_content(server, content, match):

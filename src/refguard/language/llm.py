@@ -66,6 +66,8 @@ from functools import lru_cache
 from typing import Any, Mapping
 
 from ..errors import ConfigError, QueryError, RefguardError
+from ..limits import MAX_PRIMITIVES, JSONLimitError
+from ..limits import loads as limited_loads
 from .query import ANCHOR_FREE, CONSTRAINTS, FRAME_CUES, REGIONS, RELATIONS, ObjectPhrase, PrimitiveQuery, Program, Span
 
 log = logging.getLogger(__name__)
@@ -217,89 +219,31 @@ doubt, report.
 # Strict JSON (replies are untrusted input)
 # ----------------------------------------------------------------------------------------
 
-def _reject_constant(name: str) -> Any:
-    raise ValueError(f"{name} is not JSON")
-
-
-def _bounded_int(text: str) -> int:
-    if len(text.lstrip("-")) > MAX_INT_DIGITS:
-        raise ValueError(f"an integer of {len(text.lstrip('-'))} digits (at most {MAX_INT_DIGITS})")
-    return int(text)
-
-
-def _finite_float(text: str) -> float:
-    if len(text) > 64:
-        raise ValueError(f"a number literal of {len(text)} characters")
-    v = float(text)
-    if not math.isfinite(v):
-        raise ValueError(f"the number {text[:20]} is out of range")
-    return v
-
-
-def json_depth(value: Any) -> int:
-    """Nesting depth of decoded JSON (a scalar is 0, ``[]`` is 1), without recursion."""
-    depth, stack = 0, [(value, 1)]
-    while stack:
-        v, d = stack.pop()
-        if isinstance(v, dict):
-            depth = max(depth, d)
-            stack.extend((x, d + 1) for x in v.values())
-        elif isinstance(v, list):
-            depth = max(depth, d)
-            stack.extend((x, d + 1) for x in v)
-    return depth
-
-
 def strict_loads(text: str | bytes, where: str) -> Any:
-    """Decode untrusted JSON: UTF-8 only; no NaN / Infinity; integers of at most
-    :data:`MAX_INT_DIGITS` digits; finite floats; nesting at most :data:`MAX_JSON_DEPTH`
-    levels. Anything else raises :class:`LLMError` naming ``where`` (never a RecursionError
-    or a ValueError from the decoder)."""
+    """Decode untrusted JSON: UTF-8 only, within the project's JSON limits
+    (:func:`refguard.limits.loads`: nesting depth, integer digits), and no ``NaN`` /
+    ``Infinity`` / out-of-range numbers (a reply has no use for them). Anything else
+    raises :class:`LLMError` naming ``where`` (never a RecursionError or a ValueError from
+    the decoder)."""
     if isinstance(text, bytes):
         try:
             text = text.decode("utf-8")
         except UnicodeDecodeError as e:
             raise LLMError(where, f"not UTF-8 (byte {e.start})") from None
-    # a cheap bound first: the decoder recurses once per bracket
-    if text.count("[") + text.count("{") > MAX_JSON_DEPTH and _bracket_depth(text) > MAX_JSON_DEPTH:
-        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels")
     try:
-        value = json.loads(text, parse_int=_bounded_int, parse_float=_finite_float, parse_constant=_reject_constant)
-    except json.JSONDecodeError as e:
-        raise LLMError(where, f"not valid JSON ({e.msg} at position {e.pos})") from None
-    except RecursionError:
-        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels") from None
-    except ValueError as e:
-        raise LLMError(where, f"not accepted JSON: {e}") from None
-    if json_depth(value) > MAX_JSON_DEPTH:
-        raise LLMError(where, f"JSON nested deeper than {MAX_JSON_DEPTH} levels")
+        value = limited_loads(text)
+    except JSONLimitError as e:
+        raise LLMError(where, str(e)) from None
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, float) and not math.isfinite(v):
+            raise LLMError(where, f"the number {v} (NaN, Infinity or out of range) is not accepted")
+        if isinstance(v, dict):
+            stack.extend(v.values())
+        elif isinstance(v, list):
+            stack.extend(v)
     return value
-
-
-def _bracket_depth(text: str) -> int:
-    """Deepest bracket nesting outside strings (a linear scan; only run when the text
-    holds more brackets than the depth limit)."""
-    depth = best = 0
-    in_str = esc = False
-    for ch in text:
-        if in_str:
-            if esc:
-                esc = False
-            elif ch == "\\":
-                esc = True
-            elif ch == '"':
-                in_str = False
-        elif ch == '"':
-            in_str = True
-        elif ch in "[{":
-            depth += 1
-            if depth > best:
-                best = depth
-                if best > MAX_JSON_DEPTH:
-                    return best
-        elif ch in "]}":
-            depth -= 1
-    return best
 
 
 # ----------------------------------------------------------------------------------------
@@ -382,12 +326,7 @@ def validate_schema(value: Any, schema: Mapping[str, Any], where: str = "reply")
 
 #: Longest reply body read from the endpoint (bytes); a program reply is a few kB.
 MAX_REPLY_BYTES = 2_000_000
-#: Deepest JSON nesting accepted in a reply (the program schema needs about 10 levels).
-MAX_JSON_DEPTH = 64
-#: Longest integer literal accepted in a reply (digits); offsets and ranks are small.
-MAX_INT_DIGITS = 12
-#: Most primitives / spans accepted in one reply.
-MAX_PRIMITIVES = 64
+#: Most ``unparsed`` spans accepted in one reply (primitives: :data:`refguard.limits.MAX_PRIMITIVES`).
 MAX_SPANS = 256
 #: Longest total deadline accepted for one call (seconds).
 MAX_TIMEOUT_S = 3600.0
