@@ -362,8 +362,9 @@ class _Episode:
         or the failed plan when no pick is feasible (nothing moves then)."""
         if scene.held is not None:
             return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
+        assert contract.target is not None  # an executing place names the object it places
         pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                     state=planning_state(self.env))  # type: ignore
+                       state=planning_state(self.env))
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
         if not pr.ok:
             return pr
@@ -406,7 +407,9 @@ class _Episode:
             scene = self.memory.scene()
             c = self.ground(step, scene, q, "primitive")
             if self.program is not None:  # a plural referent: one pick/place pair per member
-                q, c = self.program.expand(q, c, lambda prim, sc=scene: self.ground(step, sc, prim, "plural"))
+                def reground(prim: PrimitiveQuery, sc: Scene = scene) -> TaskContract:
+                    return self.ground(step, sc, prim, "plural")
+                q, c = self.program.expand(q, c, reground)
                 self.relations[step] = q.anchors[0].relation if q.anchors else ""
             last = c
             decision, reason, detail = c.decision, c.reason, c.detail
@@ -416,6 +419,7 @@ class _Episode:
                     decision, reason, detail = pr.route or "abort", pr.reason, pr.detail
                 else:
                     plan = pr.plan
+                    assert plan is not None  # pr.ok
                     if not hooked:
                         hooked = True
                         self.hook("after_grounding", step, c, scene)
@@ -529,7 +533,9 @@ class _Episode:
         step = 0
         while (q := prog.next()) is not None:
             c = self.ground(step, current, q, "ground-once")
-            q, c = prog.expand(q, c, lambda prim, sc=current: self.ground(step, sc, prim, "plural"))
+            def reground(prim: PrimitiveQuery, sc: Scene = current) -> TaskContract:
+                return self.ground(step, sc, prim, "plural")
+            q, c = prog.expand(q, c, reground)
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
             staged.append((c, current))
             if not c.executed:
@@ -595,13 +601,15 @@ class _Episode:
                 finals.append(f)
                 break
             c = f.contract
+            assert c is not None and c.target is not None  # a bound (execute) primitive names its target
             scene = self.memory.scene()
             if c.action == "pick":
                 pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                     state=planning_state(self.env))  # type: ignore[arg-type]
+                               state=planning_state(self.env))
             else:
                 rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
-                pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,  # type: ignore
+                assert c.referent is not None and c.query is not None  # a bound place has its destination
+                pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,
                                      kinematics=self.env.kinematics, config=self.cfg.planner,
                                      state=planning_state(self.env))
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
@@ -627,7 +635,9 @@ class _Episode:
         for _ in range(cfg.max_steps):
             c = self.ground(step, staged, q, "bind")
             if self.program is not None:
-                q, c = self.program.expand(q, c, lambda prim, sc=staged: self.ground(step, sc, prim, "plural"))
+                def reground(prim: PrimitiveQuery, sc: Scene = staged) -> TaskContract:
+                    return self.ground(step, sc, prim, "plural")
+                q, c = self.program.expand(q, c, reground)
             last = c
             if c.decision == "execute":
                 return _Final("execute", c.reason, c.detail, c, questions=questions, reobservations=reobs), staged
@@ -677,15 +687,16 @@ class _Episode:
                 break
             self.rec.log("ground", step, why="oracle", intent=intent.to_json())
             if q.action == "pick":
+                assert intent.target is not None  # checked above
                 pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                                  state=self._oracle_state())
+                               state=self._oracle_state())
             else:
                 if gt.held is None and intent.target is not None:
                     # the object to place is not held yet: pick the intended one first
                     pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
                                   state=self._oracle_state())
                     self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
-                    if not pk.ok:
+                    if pk.plan is None:  # = not pk.ok
                         finals.append(_Final(pk.route or "abort", pk.reason, pk.detail))
                         break
                     pout = self.env_execute(step, pk.plan)
@@ -699,11 +710,12 @@ class _Episode:
                     gt = self.env.ground_truth()
                 frame = intent.frame or "robot"
                 rows = [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
+                assert intent.referent is not None  # checked above
                 pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
                                      kinematics=self.env.kinematics, config=self.cfg.planner,
                                      state=self._oracle_state())
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
-            if not pr.ok:
+            if pr.plan is None:  # = not pr.ok
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))
                 break
             self.intents_at_motion[step] = intent
@@ -734,8 +746,9 @@ class _Episode:
                 if intent is None or self.judge is None or step not in self.world_before:
                     outcome = "executed" if f.outcome.ok else "failed"
                 else:
-                    outcome = self.judge(q.action, self.relations.get(step), intent, self.world_before[step],
-                                         self.world_after.get(step, world))
+                    after = self.world_after.get(step, world)
+                    assert after is not None  # an intent comes with the truth, so the world is known
+                    outcome = self.judge(q.action, self.relations.get(step), intent, self.world_before[step], after)
             else:
                 outcome = "defer"
             pr = PrimitiveResult(step, q.action, outcome, f.decision, f.reason, f.detail,
@@ -762,7 +775,7 @@ def _stage_held(scene: Scene, contract: TaskContract) -> Scene:
 
 def _fields(ans) -> dict:
     from dataclasses import asdict, is_dataclass
-    if not is_dataclass(ans):
+    if not is_dataclass(ans) or isinstance(ans, type):  # an answer instance, not a class
         return {}
     d = asdict(ans)
     return {k: (v if isinstance(v, (str, int, float, type(None))) else str(v)) for k, v in d.items()}

@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from enum import StrEnum
-from typing import Protocol, runtime_checkable
+from typing import Literal, Protocol, runtime_checkable
 
 from ..geometry import point_rect_distance, width_along
 from ..scene import ObjectNode
@@ -142,7 +142,7 @@ class PickPlan:
     object_size: tuple[float, float, float]
     grasp: Grasp
     alternatives: tuple[Grasp, ...] = ()
-    kind: str = "pick"
+    kind: Literal["pick"] = "pick"
 
     def to_json(self) -> dict:
         return {"kind": self.kind, "object": self.object_id, "category": self.category,
@@ -176,7 +176,7 @@ class PlacePlan:
     consistency: float
     frames: tuple[str, ...] = ()
     rows_checked: int = 0
-    kind: str = "place"
+    kind: Literal["place"] = "place"
     tcp: Point | None = None
     tool_yaw: float | None = None
     opening: float | None = None
