@@ -19,7 +19,8 @@ from refguard.language import parse
 from refguard.runtime.env import Outcome, Viewpoint, WorkspaceKinematics, arc_viewpoints
 from refguard.runtime.memory import MemoryConfig, SceneMemory, compatible, match_nodes
 from refguard.runtime.methods import METHODS, MethodConfig, method
-from refguard.runtime.planner import (GoalRow, PlannerConfig, plan_pick, plan_place, plan_place_goal, sample_grasps)
+from refguard.runtime.planner import (GoalRow, PlannerConfig, PlanningState, plan_pick, plan_place, plan_place_goal,
+                                      sample_grasps)
 from refguard.runtime.questions import candidate_questions, choose_question, expected_gain, referent_entropy
 from refguard.runtime.record import (EPISODE_CLASSES, PrimitiveResult, episode_class, load_record,
                                      tally, validate_record, write_record)
@@ -165,8 +166,10 @@ def test_grasp_scores_and_feasibility():
 def test_neighbour_too_close_blocks_the_fingers():
     w = world(o("lemon_1", "lemon", 0.45, 0.0, yaw=math.pi / 2), o("can_1", "can", 0.45, 0.083),
               o("can_2", "can", 0.45, -0.083), o("can_3", "can", 0.535, 0.0), o("can_4", "can", 0.365, 0.0))
-    r = plan_pick(w, "lemon_1")
+    r = plan_pick(w, "lemon_1", state=PlanningState(None, 0.0))  # exact poses: no room at all
     assert not r.ok and r.route == "abort" and "collision" in r.detail
+    noisy = plan_pick(w, "lemon_1")  # perceived poses: look again before giving up
+    assert not noisy.ok and (noisy.route, noisy.reason) == ("reobserve", "perception-weak")
 
 
 def test_unreachable_pick():

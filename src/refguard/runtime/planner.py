@@ -22,9 +22,10 @@ really is); the TCP goes to the middle of that chord. The TCP height is
 (at the centre unless the palm would touch the top or the fingertips the support). A
 candidate is feasible when ``o - width >= min_slack``, the open gripper at that pose keeps
 ``m_g`` from every neighbour (a descent is vertical, so the lowest pose is the worst), and
-every waypoint of its path (travel, pre-grasp, grasp, lift) is reachable. When the fingers
-fit only at the zero-noise margin, planning routes to ``reobserve`` (``perception-weak``): a
-fresh look may show the room. Score:
+every waypoint of its path (travel, pre-grasp, grasp, lift) is reachable. When the jaws fit
+the object but no placement of the fingers clears the neighbours as perceived (and poses
+are noisy), planning routes to ``reobserve`` (``perception-weak``): a fresh look may show
+the room. Score:
 
     score = w_centre (1 - |t| / t_max) + w_clear min(gap / margin_ref, 1)
             + w_width min((o - width) / 2 / slack_ref, 1) + w_align cos^2(phi - phi_minor) + w_reach R
@@ -464,12 +465,11 @@ def plan_pick(scene: Scene, object_id: str, *, kinematics: Kinematics = Workspac
               "grasp_reach_checked": gs.reach_checked, "grasp_feasible": len(feas)}
     if not feas:
         if gs.fits and gs.clear == 0 and config.sigma(state.position_sigma) > 0:
-            exact = _grasp_set(scene, object_id, kinematics, replace(config, position_sigma=0.0), state)
-            if any(g.feasible for g in exact.grasps):
-                # room for the fingers only within the perception noise: look again
-                return PlanResult(None, "reobserve", "perception-weak",
-                                  "the fingers fit beside the neighbours only within the perception noise margin"
-                                  + (f" (best: {gs.blocker})" if gs.blocker else ""), gs.sampled, 0, counts)
+            # the fingers fit the object but not beside its neighbours as perceived: with noisy
+            # poses, look again before giving up (the agent's reobservation budget bounds it)
+            return PlanResult(None, "reobserve", "perception-weak",
+                              "no collision-free finger placement on this view"
+                              + (f" (best: {gs.blocker})" if gs.blocker else ""), gs.sampled, 0, counts)
         causes = []
         if gs.fits == 0:
             w = min((g.width for g in gs.grasps), default=float("nan"))
@@ -534,7 +534,9 @@ def check_place(scene: Scene, plan: PlacePlan, *, config: PlannerConfig = Planne
     except KeyError:
         obj = None
     if obj is not None:
-        placed = replace(obj, id="__placed", position=plan.position, yaw=plan.yaw, memory=False)
+        # the planned box (the size perceived at the pick; a view of the object in the hand is partial)
+        placed = replace(obj, id="__placed", position=plan.position, yaw=plan.yaw, size=plan.object_size,
+                         memory=False)
         near = [o for o in rest if not (inside and (o.id == dest.id or _resting_in(o, dest)))]
         if near:
             g = SceneGraph(Scene(objects=tuple(near) + (placed,), cameras=scene.cameras, user=scene.user))

@@ -25,8 +25,9 @@ On failure the robot does not move. The route follows the first failing kind: we
 missing evidence -> ``reobserve`` (``perception-weak`` / ``scene-stale``); a changed scene
 -> whatever the fresh grounding decides (``reobserve`` with ``scene-stale`` when it can
 execute again, ``clarify`` for an ambiguity it now has, ``abort`` when nothing fits);
-an infeasible motion -> ``reobserve`` (``scene-stale``) when a fresh plan exists, else
-``abort`` (``infeasible``).
+an infeasible motion -> ``reobserve``: ``scene-stale`` (re-ground on the fresh view) when a
+fresh plan exists, else ``perception-weak`` (another viewpoint: the plan fitted on the
+grounded view, so the views disagree about the room).
 """
 
 from __future__ import annotations
@@ -233,7 +234,9 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
         return VerifyResult(False, tuple(checks), d, fresh_c.reason, d, mapping)
     if replan_ok:
         return VerifyResult(False, tuple(checks), "reobserve", "scene-stale", fresh_c.decision, mapping)
-    return VerifyResult(False, tuple(checks), "abort", "infeasible", fresh_c.decision, mapping)
+    # neither the plan nor a fresh one fits on this view, though the plan fitted on the last:
+    # the two views disagree about the room around the object -- take another look
+    return VerifyResult(False, tuple(checks), "reobserve", "perception-weak", fresh_c.decision, mapping)
 
 
 def _displacement(grounded: Scene, fresh: Scene, gid: str, fid: str) -> tuple[float, float, float]:
