@@ -184,3 +184,8 @@ I("first the plate then the cup", pick(O("plate")), pick(O("cup")), note="a verb
 I("the green cup, the yellow one", pick(O("cup", "green"), un=["yellow one"]),
   note="a clashing colour is not merged into the phrase: reported")
 I("take everything on the tray", pick(O("object", n="all"), on(O("tray"))))
+
+sec("dev", "politeness", "benchmark-paraphrase")
+I("It is requested that the green bowl be placed upon the tray.", put(O("bowl", "green"), on(O("tray"))),
+  note="formal passive with a that-clause opener")
+I("Please ensure that the spoon is put in the drawer.", put(O("spoon"), in_(O("drawer"))))

@@ -98,6 +98,8 @@ FILLER_PHRASES = (
     r"i (?:request that you|would ask you to|ask you to)", r"may i ask you to", r"be sure to", r"remember to",
     r"(?:don't|do not) forget to", r"(?:your|the) task is to", r"^\s*(?:hey |ok |okay )?robot\b",
     r"all the way(?= (?:(?:to|on|at) )?(?:the |my |your )?(?:left|right|front|back)\b)",
+    r"it is (?:requested|required|necessary) that", r"(?:please )?see to it that", r"make sure that",
+    r"(?:please )?ensure that", r"i would like it if",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted
@@ -161,6 +163,7 @@ _add("behind back rear beyond", "rel:behind", "af:backmost", "region:back", "reg
 _add("backmost rearmost hindmost", "af:backmost")
 _add("middle mid center centre central", "af:middle", "af:center", "region:center", "rel:between")
 _add("side sides edge end hand", "anydir", "anyregion", "anycue")
+_add("half part area section portion region", "anyregion")
 _add("corner", "region:front_left", "region:front_right", "region:back_left", "region:back_right")
 _add("bigger larger greater", "rel:larger_than", "af:largest")
 _add("biggest largest greatest", "af:largest")

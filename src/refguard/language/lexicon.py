@@ -513,6 +513,8 @@ FILLER_PHRASES = (
     "it would be nice if you could", "please proceed to", "proceed to", "please ensure that you", "ensure that you",
     "i request that you", "i would ask you to", "may i ask you to", "i ask you to", "be sure to", "remember to",
     "don't forget to", "do not forget to", "kindly proceed to", "your task is to", "the task is to", "task:",
+    "it is requested that", "it is required that", "it is necessary that", "i request that", "see to it that",
+    "please see to it that", "make sure that", "ensure that", "please ensure that", "i would like it if",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
