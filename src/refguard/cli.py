@@ -20,7 +20,7 @@ import json
 import logging
 import sys
 import traceback
-from typing import Any, Callable, Iterable, TextIO
+from typing import Any, Callable, TextIO
 
 from .errors import RefguardError
 
