@@ -5,7 +5,8 @@ counting instead of failing.
 
 Targets, in rotation: ``ground`` (scenes x instructions, every strategy, each grounded
 twice: the second run must give the same JSON),
-``ground-hostile-scene`` (junk values at any depth of a scene), ``ground-held``
+``ground-hostile-scene`` (junk values at any depth of a scene; ``ground-scene-file`` the same
+through ``refguard ground --scene``), ``ground-held``
 (an object in the gripper), ``ground-batch`` and ``parse-batch`` (hostile batch files
 through ``refguard.cli.main``), ``cli`` (argument lists for ``parse`` / ``ground``) and
 ``llm`` (replies from a local 127.0.0.1 server). Each round runs one target for a chunk of
@@ -83,6 +84,13 @@ def main(argv: list[str] | None = None) -> int:
             record("ground-hostile-scene", F.ground_problems(sd, instruction))
         return run
 
+    def scene_file_t():
+        @settings(**{**cfg, "max_examples": max(5, CHUNK // 2)})
+        @given(sd=F.mutated_scenes(max_objects=5), instruction=F.template_instructions())
+        def run(sd, instruction):
+            record("ground-scene-file", F.scene_file_problems(sd, instruction))
+        return run
+
     def held_t():
         @settings(**cfg)
         @given(case=F.scenes_and_instructions(min_objects=2, max_objects=6, held=True))
@@ -130,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
             record("llm", F.llm_problems(server, *case))
         return run
 
-    targets = [ground_t, scene_t, held_t, ground_t, batch_t("ground"), batch_t("parse"), cli_t, llm_t]
+    targets = [ground_t, scene_t, held_t, ground_t, scene_file_t, batch_t("ground"), batch_t("parse"), cli_t, llm_t]
     t_end = time.monotonic() + args.minutes * 60
     rounds = 0
     t0 = time.monotonic()

@@ -649,3 +649,13 @@ def llm_problems(server: LLMServer, instruction: str, reply: tuple, *, hang_s: f
         except (TypeError, ValueError) as e:
             probs.append(Problem("invariant", where, f"program JSON: {e}"))
     return probs
+
+
+def scene_file_problems(scene_d: Any, instruction: str, *, hang_s: float = HANG_S) -> list[Problem]:
+    """``refguard ground --scene FILE --json INSTRUCTION`` on a (hostile) scene file: exit
+    0 / 1 / 2, one JSON object when it grounds, never a traceback."""
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "scene.json")
+        with open(path, "w", encoding="utf-8") as f:
+            json.dump(scene_d, f)  # NaN / Infinity written as JSON's extensions
+        return cli_problems(["ground", "--scene", path, "--json", instruction], expect_lines=1, hang_s=hang_s)

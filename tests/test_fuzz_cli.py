@@ -46,3 +46,10 @@ FILES = F.cli_files(_DIR.name)
 def test_cli_options_never_trace_back(argv):
     problems = F.cli_problems(argv, hang_s=HANG_S)
     assert not problems, "\n".join(map(str, problems))
+
+
+@fuzz(N // 3)
+@given(sd=F.mutated_scenes(max_objects=5), instruction=F.template_instructions())
+def test_ground_scene_file_never_traces_back(sd, instruction):
+    problems = F.scene_file_problems(sd, instruction, hang_s=HANG_S)
+    assert not problems, "\n".join(map(str, problems))
