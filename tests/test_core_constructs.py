@@ -664,14 +664,20 @@ def test_frame_conflict_with_an_unavailable_frame():
 
 # ---------------------------------------------------------------------------- look-alikes in a ranking
 def test_a_lookalike_is_an_uncertain_member_of_the_ranking():
-    """"the second cup from the left" with a mug further left: the mug may be a mislabelled
-    cup or a mug; counting it silently would take the first cup."""
-    sc = scene(obj("mug_1", "mug", 0.45, 0.36), obj("cup_a", "cup", 0.45, 0.20), obj("cup_b", "cup", 0.45, 0.0),
-               obj("cup_c", "cup", 0.45, -0.20))
+    """"the second cup from the left" with a mug further left that the detector is unsure
+    of: the mug may be a mislabelled cup; counting it silently would take the first cup.
+    (RL, issue 9: a look-alike label keeps rival mass through its label's doubt; a mug
+    labelled as surely as the cups is a mug -- see the plain ranking below.)"""
+    sc = scene(obj("mug_1", "mug", 0.45, 0.36, confidence=0.8), obj("cup_a", "cup", 0.45, 0.20),
+               obj("cup_b", "cup", 0.45, 0.0), obj("cup_c", "cup", 0.45, -0.20))
     c = ground(sc, ranked(pick("cup", anchor_free=("leftmost",), cue="robot"), 2))
     b = c.belief_dict
     assert b.get("cup_b", 0) > b.get("cup_a", 0)  # the reading among the cups weighs most
     assert b.get("cup_a", 0) > 0.05                # the mug-as-cup reading keeps mass
+    sure = scene(obj("mug_1", "mug", 0.45, 0.36), obj("cup_a", "cup", 0.45, 0.20), obj("cup_b", "cup", 0.45, 0.0),
+                 obj("cup_c", "cup", 0.45, -0.20))
+    c = ground(sure, ranked(pick("cup", anchor_free=("leftmost",), cue="robot"), 2))
+    assert (c.decision, c.target) == ("execute", "cup_b")
     # without the mug the ranking is plain
     sc2 = scene(obj("cup_a", "cup", 0.45, 0.20), obj("cup_b", "cup", 0.45, 0.0), obj("cup_c", "cup", 0.45, -0.20))
     c2 = ground(sc2, ranked(pick("cup", anchor_free=("leftmost",), cue="robot"), 2))

@@ -222,6 +222,9 @@ def test_match_levels_per_candidate():
     pm = match_phrase(objs, P("bbq sauce"))
     assert [(c.id, c.level, c.weak) for c in pm.candidates] == [("s", WEAK_HEAD, True)] and pm.weak_only
     pm = match_phrase(objs, P("cup"))
+    assert [(c.id, c.level) for c in pm.candidates] == [("cup", EXACT)]  # a sure mug is no cup
+    doubtful = [node("s", "sauce"), node("cup", "cup"), node("mug", "mug", conf=0.6), node("b", "bowl")]
+    pm = match_phrase(doubtful, P("cup"))
     assert [(c.id, c.level) for c in pm.candidates] == [("cup", EXACT), ("mug", LOOKALIKE)]
 
 
@@ -230,21 +233,34 @@ def test_match_levels_per_candidate():
 # ----------------------------------------------------------------------------------------
 
 def test_a_lookalike_stays_a_rival_in_proportion_to_its_rate():
-    objs = [node("cup", "cup"), node("mug", "mug")]
+    # a look-alike the detector confuses (lexicon confusions: mug -> cup) carries the doubt
+    # of its label: (1 - c / c_typ) x share, c_typ the observation's median confidence; a
+    # label as sure as the rest is no rival (RL, issue 9: was rate x lookalike_weight at any
+    # confidence)
+    objs = [node("cup", "cup"), node("mug", "mug", conf=0.6), node("b", "bowl")]
     e = object_evidence(objs, P("cup"))
-    assert np.isfinite(e).all()
-    w = EvidenceConfig().lookalike_weight
-    assert e[1] - e[0] == pytest.approx(math.log(M.lookalike_rate("cup", "mug") * w))
+    assert np.isfinite(e[:2]).all()
+    assert e[1] - e[0] == pytest.approx(math.log((1 - 0.6) * M.lookalike_share("cup", "mug")))
+    assert not np.isfinite(object_evidence([node("cup", "cup"), node("mug", "mug")], P("cup"))[1])
+    # a near pair the lexicon does not list as a confusion keeps the rate factor beside an
+    # exact match (rate = its confusions number when given, else its near similarity)
     lex = {"categories": {"cup": {"synonyms": [], "near": {"mug": 0.4}, "kind": "container"},
                           "mug": {"synonyms": [], "near": {}, "kind": "container"}},
-           "confusions": {"cup": {"mug": 0.1}}, "colors": {}, "sizes": {}, "materials": {}}
+           "colors": {}, "sizes": {}, "materials": {}}
     m = LexiconMatcher(lex)
-    e = object_evidence(objs, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=1.0))
-    assert e[1] - e[0] == pytest.approx(math.log(0.1))  # the confusion table beside an exact match
-    e = object_evidence([objs[1]], P("cup"), matcher=m)
+    sure = [node("cup", "cup"), node("mug", "mug")]
+    e = object_evidence(sure, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=1.0))
+    assert e[1] - e[0] == pytest.approx(math.log(0.4))
+    e = object_evidence([sure[1]], P("cup"), matcher=m)
     assert e[0] == pytest.approx(math.log(0.4))  # alone: its similarity
-    e = object_evidence(objs, P("cup"), config=EvidenceConfig(lookalike_weight=0.25))
+    e = object_evidence(sure, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=0.25))
     assert e[1] - e[0] == pytest.approx(math.log(0.1))
+    # a numeric confusions entry sets the pair's rate; the share is over the label's entries
+    lex["confusions"] = {"mug": {"cup": 0.1, "glass": 0.3}}
+    m = LexiconMatcher(lex)
+    assert m.lookalike_rate("cup", "mug") == pytest.approx(0.1)
+    assert m.lookalike_share("cup", "mug") == pytest.approx(0.25) and m.confusable("cup", "mug")
+    assert not m.confusable("mug", "cup")
 
 
 # ----------------------------------------------------------------------------------------

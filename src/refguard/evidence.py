@@ -235,14 +235,23 @@ class LexiconMatcher:
                 o = self._canonical_exact(other)
                 key = (min(c, o), max(c, o))
                 self._near[key] = max(self._near.get(key, 0.0), float(s))
+        #: label -> {category it may really be: rate} (the ``confusions`` section; a list
+        #: entry takes the pair's ``near`` similarity as its rate)
+        self._confusable: dict[str, dict[str, float]] = {}
         for name, entry in (lex.get("confusions") or {}).items():
+            if isinstance(entry, list):
+                entry = {x: None for x in entry if isinstance(x, str)}
             if not isinstance(entry, dict):
                 continue
             c = self._canonical_exact(name)
             for other, s in entry.items():
                 o = self._canonical_exact(other)
                 key = (min(c, o), max(c, o))
-                self._rate[key] = max(self._rate.get(key, 0.0), float(s))
+                r = float(s) if isinstance(s, (int, float)) and not isinstance(s, bool) else self._near.get(key, 0.0)
+                if r <= 0.0:
+                    continue
+                self._rate[key] = max(self._rate.get(key, 0.0), r)
+                self._confusable.setdefault(c, {})[o] = r
         #: every single word the category vocabulary uses (for "the lexicon lacks it")
         self._vocab = frozenset(w for k in self._canon for w in k.split())
         self._attr_near: dict[tuple[str, str, str], float] = {}
@@ -324,6 +333,19 @@ class LexiconMatcher:
             hit = self._rate[key] if key in self._rate else self._near.get(key, 0.0)
             self._rate_cache[(phrase, label)] = hit
         return hit
+
+    def confusable(self, phrase: str, label: str) -> bool:
+        """True when the lexicon's ``confusions`` say a detector may label a ``phrase``
+        object as ``label``: a duplicate so mislabelled stays a rival of the phrase."""
+        return self.canonical(phrase) in self._confusable.get(self.canonical(label), {})
+
+    def lookalike_share(self, phrase: str, label: str) -> float:
+        """P(the object is a ``phrase`` | the detector's label ``label`` is wrong): the
+        pair's rate over the rates of every category ``label`` may really be (the
+        ``confusions`` entry of the label; 0 when the pair is not listed)."""
+        alts = self._confusable.get(self.canonical(label), {})
+        r = alts.get(self.canonical(phrase), 0.0)
+        return r / sum(alts.values()) if r > 0.0 else 0.0
 
     def _tail_start(self, words: list[str], other: str) -> int:
         """First k >= 1 whose tail ``words[k:]`` can canonicalise to ``other``: a tail
@@ -489,9 +511,15 @@ def attribute_uncertain(o: ObjectNode, key: str, config: EvidenceConfig = Eviden
 
 
 def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
-                   config: EvidenceConfig = EvidenceConfig()) -> float:
+                   config: EvidenceConfig = EvidenceConfig(), full: frozenset[str] = frozenset()) -> float:
     """sum over the phrase's attributes of log m_a; -inf when one clearly contradicts (a
-    hard key, every word known, the detector certain); unknown values are omitted."""
+    hard key, every word known, the detector certain); unknown values are omitted.
+
+    ``full``: attribute keys for which another candidate states the phrase's value wholly.
+    Beside such a candidate a partial multi-colour fit ("the white mug" for a yellow and
+    white mug) scores its partial score x ``lookalike_weight``: a speaker who sees a white
+    mug beside a yellow and white one calls the latter by both colours (the benchmark
+    language does: "the white mug" / "the yellow and white mug" in one scene)."""
     e = 0.0
     for key, qv in phrase.attributes:
         if key.endswith("_confidence"):
@@ -505,8 +533,30 @@ def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
         if am.relation == "contradict" and config.hard_attributes and key in HARD_ATTRIBUTES \
                 and not attribute_uncertain(o, key, config):
             return NEG_INF
-        e += math.log(max(am.score, 1e-6))
+        score = am.score * config.lookalike_weight if am.relation == "partial" and key in full else am.score
+        e += math.log(max(score, 1e-6))
     return e
+
+
+def _full_keys(objects: Sequence[ObjectNode], phrase: ObjectPhrase, m: Matcher, config: EvidenceConfig,
+               eligible: np.ndarray | None) -> frozenset[str]:
+    """Attribute keys of the phrase that some eligible object of the phrase's category
+    (exact or general level) states wholly (relation ``same``); see :func:`attribute_term`."""
+    keys = [(k, v) for k, v in phrase.attributes if not k.endswith("_confidence")]
+    if not keys:
+        return frozenset()
+    out = set()
+    for key, qv in keys:
+        for i, o in enumerate(objects):
+            if eligible is not None and not eligible[i]:
+                continue
+            if phrase.category is not None and category_match(m, phrase.category, o.category).level not in (EXACT, GENERAL):
+                continue
+            ov = object_value(o, key, m)
+            if ov is not None and _attribute_match(m, key, qv, ov, config).relation == "same":
+                out.add(key)
+                break
+    return frozenset(out)
 
 
 # ----------------------------------------------------------------------------------------
@@ -600,7 +650,9 @@ def _category_factor(phrase: ObjectPhrase, label: str, m: Matcher, config: Evide
     if cm.level is None or cm.score <= 0.0:
         return 0.0, None
     if cm.level == LOOKALIKE:
-        if cm.score < config.min_category:
+        conf_f = getattr(m, "confusable", None)
+        rival = exact_present and conf_f is not None and bool(conf_f(phrase.category, label))
+        if cm.score < config.min_category and not rival:
             return 0.0, None
         if exact_present:
             rate_f = getattr(m, "lookalike_rate", None)
@@ -615,7 +667,8 @@ def _category_factor(phrase: ObjectPhrase, label: str, m: Matcher, config: Evide
 
 
 def _core_evidence(objects: Sequence[ObjectNode], k: int, phrase: ObjectPhrase, m: Matcher,
-                   config: EvidenceConfig, depth: int = 0, exact_present: bool = False) -> float:
+                   config: EvidenceConfig, depth: int = 0, exact_present: bool = False,
+                   full: frozenset[str] = frozenset()) -> float:
     """Category, attribute and part terms of one object (no perception term)."""
     o = objects[k]
     if phrase.category is None:
@@ -629,7 +682,7 @@ def _core_evidence(objects: Sequence[ObjectNode], k: int, phrase: ObjectPhrase, 
         fit = part_fits(objects, k, phrase, matcher=m, config=config, depth=depth)
         if fit is False:
             return NEG_INF
-    e += attribute_term(o, phrase, m, config)
+    e += attribute_term(o, phrase, m, config, full)
     return e
 
 
@@ -670,24 +723,85 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                 break
     parts = phrase.part is not None or phrase.part_of is not None
     memo = _memo_for(m)
+    # the phrase, config and exactness are hashed once per call, not once per object (H1,
+    # issue 12: per-object cost on large scenes); objects key the memo by a small int for them
+    pids = memo.setdefault(_PHRASE_IDS, {})
+    full = _full_keys(objects, phrase, m, config, eligible) if phrase.attributes else frozenset()
+    pid = pids.setdefault((phrase, config, exact, full), len(pids))
+    below = config.uncertain_below
     for k, o in enumerate(objects):
         if eligible is not None and not eligible[k]:
             continue
         if parts:
-            out[k] = _core_evidence(objects, k, phrase, m, config, exact_present=exact)
+            out[k] = _core_evidence(objects, k, phrase, m, config, exact_present=exact, full=full)
             continue
         # the same label, attributes and certainty score the same (memoised per matcher)
-        key = (phrase, config, exact, o.category, o.attributes, o.confidence < config.uncertain_below)
+        key = (pid, o.category, o.attributes, o.confidence < below)
         v = memo.get(key)
         if v is None:
             if len(memo) > _MEMO_MAX:
                 memo.clear()
-            v = memo[key] = _core_evidence(objects, k, phrase, m, config, exact_present=exact)
+                pids = memo.setdefault(_PHRASE_IDS, {})
+                pid = pids.setdefault((phrase, config, exact, full), len(pids))
+                key = (pid, o.category, o.attributes, o.confidence < below)
+            v = memo[key] = _core_evidence(objects, k, phrase, m, config, exact_present=exact, full=full)
         out[k] = v
-    return out + perception
+    out = out + perception
+    if exact:
+        _lookalike_confidence(out, objects, phrase, m, config, eligible)
+    return out
+
+
+def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase: ObjectPhrase, m: Matcher,
+                          config: EvidenceConfig, eligible: np.ndarray | None) -> None:
+    """A look-alike rival beside an exact match carries the mass its own label's doubt gives it.
+
+    For an object labelled L that the phrase names only as a look-alike the detector
+    confuses with the phrase's category (the lexicon's ``confusions``: a lime read as a
+    lemon), the category-times-confidence factor is
+
+        doubt(c) x share(phrase | L),   doubt(c) = max(0, 1 - c / c_typ)
+
+    where share = P(the object is the phrase's category | L is wrong)
+    (:meth:`LexiconMatcher.lookalike_share`) and c_typ is the median detector confidence of
+    the observation's objects: detector scores are not calibrated probabilities (a clean,
+    correct detection need not score 1), so a label's doubt is its confidence's shortfall
+    from what this detector gives a clear detection in the same observation. A look-alike
+    label the detector is as sure of as of the rest is no rival; a doubtful one (a
+    duplicate mislabelled as its look-alike, a barely seen one) stays a rival in proportion
+    to how often the two are confused, and gains mass as its confidence falls instead of
+    losing it. Other look-alikes (near pairs the detector does not confuse) keep their
+    rate factor. In place, on ``out`` (log domain)."""
+    share_f = getattr(m, "lookalike_share", None)
+    if share_f is None or phrase.category is None:
+        return
+    per_label: dict[str, tuple[float, float] | None] = {}
+    c_typ: float | None = None
+    for k, o in enumerate(objects):
+        if (eligible is not None and not eligible[k]) or not np.isfinite(out[k]):
+            continue
+        if o.category not in per_label:
+            found = None
+            if category_match(m, phrase.category, o.category).level == LOOKALIKE:
+                r, _ = _category_factor(phrase, o.category, m, config, True)
+                s = float(share_f(phrase.category, o.category))
+                found = (r, s) if r > 0.0 and s > 0.0 else None
+            per_label[o.category] = found
+        hit = per_label[o.category]
+        if hit is None:
+            continue
+        if c_typ is None:
+            c_typ = float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
+        r, s = hit
+        c = min(max(float(o.confidence), 1e-6), 1.0)
+        base = r * c ** config.beta_conf
+        alt = max(0.0, 1.0 - c / c_typ) * s
+        out[k] = out[k] + math.log(alt) - math.log(base) if alt > 0.0 else NEG_INF
 
 
 _MEMO_MAX = 200_000
+#: memo key of the (phrase, config, exact) -> small int table of :func:`object_evidence`
+_PHRASE_IDS = "__phrase_ids__"
 _MEMOS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 _NO_WEAKREF: dict = {}
 

@@ -68,15 +68,19 @@ class PluralConfig:
     With B the referent belief of the phrase read as singular and B_max its largest value,
     a candidate i is *clear* when B(i) >= clear_ratio * B_max and *doubtful* when
     doubt_ratio * B_max <= B(i) < clear_ratio * B_max (an uncertain colour, a weak
-    detection, a weaker relation); below that it is not one of them.
+    detection, a weaker relation); below that it is not one of them. A candidate the
+    phrase names only as a look-alike (a lime for "lemons") keeps its rival mass, but it is
+    doubtful for the count only when its own label is doubtful (detector confidence below
+    ``lookalike_doubt_below``): a confidently labelled lime is not one of "both lemons".
     """
 
     clear_ratio: float = 0.5
     doubt_ratio: float = 0.05
+    lookalike_doubt_below: float = 0.5
 
     def __post_init__(self):
         from .errors import ConfigError
-        for f in ("clear_ratio", "doubt_ratio"):
+        for f in ("clear_ratio", "doubt_ratio", "lookalike_doubt_below"):
             v = getattr(self, f)
             if not isinstance(v, (int, float)) or isinstance(v, bool) or not 0.0 < v <= 1.0:
                 raise ConfigError(f, f"must be a number in (0, 1], got {v!r}")
@@ -285,7 +289,13 @@ def plural_members(table: HypothesisTable, phrase: ObjectPhrase, cfg: PluralConf
     b = np.bincount(table.rows[:, 0], weights=table.weight, minlength=g.n)
     bmax = float(b.max())
     clear = [k for k in range(g.n) if b[k] >= cfg.clear_ratio * bmax and b[k] > 0]
-    doubt = [k for k in range(g.n) if cfg.doubt_ratio * bmax <= b[k] < cfg.clear_ratio * bmax]
+    var = table.variables[0]
+    confident_alike = set()
+    if var.lookalike is not None:
+        confident_alike = {int(k) for k, la in zip(var.candidates.tolist(), var.lookalike.tolist())
+                           if la and g.confidence[k] >= cfg.lookalike_doubt_below}
+    doubt = [k for k in range(g.n) if cfg.doubt_ratio * bmax <= b[k] < cfg.clear_ratio * bmax
+             and k not in confident_alike]
     dist = np.linalg.norm(g.centre[:, :2], axis=1)
     clear.sort(key=lambda k: (round(float(dist[k]), 6), k))
     doubt.sort(key=lambda k: (round(float(dist[k]), 6), k))

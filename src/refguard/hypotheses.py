@@ -84,10 +84,24 @@ class TableConfig:
     be unseen) and the row is not executed on. max_rows: a table of more rows (frames x
     candidates of every phrase) is not built: the primitive aborts with reason
     ``table-too-large`` (default :data:`refguard.limits.MAX_TABLE_ROWS`).
+    nae_across_referents: the action-equivalence test also compares rows of H_top that
+    name different referents: when such a row differs from the top row in an anchor or
+    the frame, competing anchor / frame hypotheses imply different physical goals and the
+    rows are not action-equivalent, even if the referent marginal is concentrated (paper
+    Section II-E). Rows that differ in the referent alone are a target split, left to the
+    margin and entropy rules. False (default): only rows with the same referent are
+    compared. doubtful_label_is_weak: a rival reading of weight >= nae_min_weight (another
+    referent, or for a place another object to move) that rests on an object filling its
+    phrase only as a look-alike the detector confuses with it (lexicon ``confusions``: a
+    lime read as a lemon) is perception-weak: its mass is its label's doubt, so the robot
+    looks again instead of committing (paper Section II-D: low detector confidence yields
+    perception-weak).
     """
 
     top_mass: float = 0.90
     nae_min_weight: float = 0.05
+    nae_across_referents: bool = False
+    doubtful_label_is_weak: bool = True
     goal_tolerance: float = 0.05
     weak_confidence: float = 0.50
     weak_visibility: float = 0.30
@@ -918,6 +932,32 @@ def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndar
     return objs, None
 
 
+def _doubtful_label(table: HypothesisTable, rows: np.ndarray) -> tuple[int, str] | None:
+    """(object index, phrase category) of the first object in ``rows`` that fills its
+    phrase only as a look-alike the detector confuses with the phrase's category (the
+    lexicon's ``confusions``), or None. Such a filler carries mass only through the doubt
+    of its label (:func:`refguard.evidence.object_evidence`)."""
+    if rows.size == 0:
+        return None
+    m = default_matcher()
+    confusable = getattr(m, "confusable", None)
+    if confusable is None:
+        return None
+    phrases = (table.query.target,) + tuple(a.phrase for a in table.query.anchors)
+    objs = table.graph.scene.objects
+    for r in rows.tolist():
+        for v, k in enumerate(table.rows[r].tolist()):
+            if v >= len(phrases) or v >= len(table.variables):
+                continue
+            var, ph = table.variables[v], phrases[v]
+            if var.lookalike is None or ph.category is None or var.lookalike.all():
+                continue  # only look-alikes fill the phrase: a stand-in (its own question)
+            pos = np.flatnonzero(var.candidates == k)
+            if pos.size and var.lookalike[pos[0]] and confusable(ph.category, objs[k].category):
+                return int(k), ph.category
+    return None
+
+
 def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Diagnosis:
     g = table.graph
     top = table.top_set(config.top_mass)
@@ -964,6 +1004,23 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                     nae_reason, nae_var = "anchor-ambiguous", 1
         if not ae:
             break
+    if ae and config.nae_across_referents and len(heavy) > 1:
+        # competing anchor / frame hypotheses that lead to another referent (paper: "even if
+        # the target marginal itself is concentrated")
+        r0 = heavy[0]
+        others = [v for v in range(table.rows.shape[1]) if v != ref]
+        for r in heavy[1:]:
+            if table.rows[r, ref] == table.rows[r0, ref]:
+                continue
+            diff = [v for v in others if table.rows[r, v] != table.rows[r0, v]]
+            if diff:
+                ae = False
+                anchors = [v for v in diff if v != 0]
+                nae_reason, nae_var = ("anchor-ambiguous", anchors[0]) if anchors else ("target-ambiguous", 0)
+                break
+            if table.frame_idx[r] != table.frame_idx[r0]:
+                ae, nae_reason, nae_var = False, "frame-ambiguous", "frame"
+                break
     if conflict:
         ae, nae_reason, nae_var = False, "frame-ambiguous", "frame"
     # -- perception: weak or stale objects in the top row / among the top candidates
@@ -1006,6 +1063,18 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                 weak = True
                 weak_detail = (f"a rival reading rests on {g.ids[k]}, barely seen (confidence "
                                f"{g.confidence[k]:.2f}, visibility {g.visibility[k]:.2f})")
+        # a rival reading (another referent, or for a place another object to move) that
+        # rests on a label the detector may have confused with the phrase's category (a lime
+        # read as a lemon for "the lime"): its mass is the label's doubt, so look again
+        if not weak and config.doubtful_label_is_weak:
+            rival = heavy[(table.rows[heavy, ref] != table.rows[r0, ref])
+                          | ((table.rows[heavy, 0] != table.rows[r0, 0]) if ref != 0 else False)]
+            hit = _doubtful_label(table, rival)
+            if hit is not None:
+                k, said = hit
+                weak = True
+                weak_detail = (f"a rival reading rests on {g.ids[k]}, labelled {g.scene.objects[k].category!r} "
+                               f"(confidence {g.confidence[k]:.2f}): it may be the {said}")
     stand_in = None
     if table.valid:
         for v, var in enumerate(table.variables):
