@@ -14,11 +14,11 @@ Every check returns a list of :class:`Problem` (empty = fine), each with a ``kin
 - ``hang``: one input took longer than :data:`HANG_S` (the long run counts these; the
   tests use a generous bound so a loaded CI machine does not fail them);
 - ``output``: not exactly one output per input (batch lines, ``--json`` objects);
-- ``invariant``: a grounding invariant broke -- a second run differs, beliefs do not sum to 1, an executed
-  target / referent is not in the scene, an execution below the policy thresholds, an
-  execution on an object whose clearly stated colour contradicts the phrase (or fits one
-  of its ``exclude`` entries), a returned LLM program that names what the instruction
-  never says without a note.
+- ``invariant``: a grounding invariant broke -- a second run differs, beliefs do not sum
+  to 1, an executed target / referent is not in the scene, an execution below the policy
+  thresholds, an execution on an object whose clearly stated colour contradicts the phrase
+  (or fits one of its ``exclude`` entries), a pick executed while something is held, a
+  returned LLM program that names what the instruction never says without a note.
 """
 
 from __future__ import annotations
@@ -316,6 +316,9 @@ def ground_problems(scene_d: dict, instruction: str, *, strategy: str = "refguar
         from refguard.grounding import apply_execution
         for k, c in enumerate(result.primitives):
             probs += contract_problems(cur, c, where=f"{where} primitive {k}")
+            if c.executed and c.action == "pick" and cur.held is not None:
+                probs.append(Problem("invariant", f"{where} primitive {k}",
+                                     f"a pick of {c.target} executed while holding {cur.held}"))
             if c.executed:
                 cur = apply_execution(cur, c)
         try:
