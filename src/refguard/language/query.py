@@ -68,6 +68,7 @@ class Span:
         for name, v in (("start", start), ("end", end)):
             if not isinstance(v, int) or isinstance(v, bool) or v < 0:
                 raise QueryError(f"{where}.{name}", "expected a non-negative integer")
+        assert isinstance(start, int) and isinstance(end, int)  # checked just above
         if end < start:
             raise QueryError(f"{where}.end", f"must not be before start ({start}), got {end}")
         return Span(text, start, end)
@@ -162,7 +163,7 @@ class ObjectPhrase:
             return "it"
         if self.is_destination_ref:
             return "the previous destination"
-        if self.is_region:
+        if self.region is not None:  # = self.is_region
             return f"the {self.region.replace('_', ' ')} of the table" if self.region != "center" \
                 else "the table center"
         words = [v for k, v in self.attributes if k in ("color", "size", "material")]

@@ -380,7 +380,7 @@ def _from_program(prog: Program, lex, *, n_words: int) -> Answer | None:
     if frame != "unspecified":
         return FrameAnswer(frame)
     cat = tgt.part or tgt.category
-    if cat in _GENERIC or cat in _FRAME_WORDS:
+    if cat is None or cat in _GENERIC or cat in _FRAME_WORDS:
         return None
     if cat in lex.category_words or lex.singular(cat.split()[-1]) in lex.category_words or n_words > 1:
         return AttributeAnswer("category", cat)  # "the mug"; a lone unknown word is not enough

@@ -388,7 +388,7 @@ def gripper_clearance(model: GripperModel, tcp, tool_yaw, opening, obstacles: Bo
     n = len(obstacles)
     k = int(np.prod(K))
     if n:
-        d = np.full((k, P, n), np.inf)
+        d: np.ndarray = np.full((k, P, n), np.inf)  # (k, P, n), then flattened to (k, P n)
         C = gb.centres.reshape(k, P, 3)
         H = gb.halves.reshape(k, P, 3)
         Y = gb.yaws.reshape(k, P)
