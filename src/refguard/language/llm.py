@@ -822,7 +822,8 @@ class LLMParser:
         (by its Content-Length before reading, else once the cap is passed); the body is
         decoded with :func:`strict_loads`. Proxies from the environment (``https_proxy``,
         ``http_proxy``, ``no_proxy``) are honoured: HTTPS through a CONNECT tunnel, so the
-        proxy sees no key."""
+        proxy sees no key. Not covered by the deadline: the host name look-up (the
+        system resolver), and a proxy's CONNECT answer is bounded per read only."""
         cfg = self.config
         url = cfg.url
         parts = urllib.parse.urlsplit(url)
@@ -914,7 +915,7 @@ class LLMParser:
             watchdog.cancel()
             conn.close()
         if status >= 400:
-            detail = raw[:300].decode("utf-8", "replace")
+            detail = _short(raw[:300].decode("utf-8", "replace"), 300)
             raise LLMError("endpoint", f"{url} answered HTTP {status} {reason}" + (f": {detail}" if detail else ""))
         try:
             return strict_loads(raw, "reply")
@@ -932,6 +933,7 @@ def offline_fallback(instruction: str, problems: tuple[str, ...]) -> Program:
     note = "llm program not used, parsed offline instead: " + "; ".join(problems[:5]) + \
         (f" (+{len(problems) - 5} more)" if len(problems) > 5 else "")
     return replace(program, notes=program.notes + (note,))
+
 
 def _short(text: str, n: int = 200) -> str:
     """One line of at most ``n`` characters, control characters escaped (for messages
