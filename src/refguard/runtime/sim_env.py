@@ -144,9 +144,10 @@ class SimEnv(EnvBase):
     # ------------------------------------------------------------------ helpers
     def _gripper_check(self, tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
         """The executor's pre-motion check: the planner's gripper model and clearance test
-        (:mod:`refguard.runtime.gripper`) on the world's true objects, margin 0 (touching
-        fails): a plan the planner accepted on what it saw is refused (``blocked``) only if
-        the open gripper would really overlap a neighbour."""
+        (:mod:`refguard.runtime.gripper`) on the world's true objects, margin 0.1 mm (the
+        clearance is 0 for touching and overlapping boxes alike, so touching fails): a plan
+        the planner accepted on what it saw is refused (``blocked``) only if the open gripper
+        would really touch a neighbour."""
         from . import gripper as gm
         nodes = [o for o in self.world.ground_truth_scene(cameras=()).objects if o.id not in exclude]
         if not nodes:
@@ -154,7 +155,7 @@ class SimEnv(EnvBase):
         boxes, names = gm.obstacle_boxes(nodes)
         model = gm.gripper_model()
         c = gm.gripper_clearance(model, np.asarray(tcp, dtype=float), float(tool_yaw), float(opening), boxes,
-                                 margin=0.0, z_margin=0.001)
+                                 margin=1e-4, z_margin=0.001)
         if bool(c.free[0]):
             return True, ""
         return False, f"put the {c.what(0, model, names)}"

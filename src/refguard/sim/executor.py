@@ -175,7 +175,8 @@ class ExecutorConfig:
     normal by ``nudge_step`` (8 mm) and goes down again, at most ``nudges`` (2) times, before
     it is a collision and the object is kept; ``release_extra`` how much further below a
     planned release pose the descent may go on, slowly, until the held object touches down
-    (20 mm; only when the object hangs below the fingertips, which then touch down after it).
+    (20 mm, else 10 or 5 mm, as far as the gripper check at the lower pose allows; only when
+    the object hangs below the fingertips, which then touch down after it).
     """
 
     linear_speed: float = 0.35
@@ -817,7 +818,17 @@ class Executor:
                 # at the planned height and still in the air (the plan's box bottom is conservative):
                 # go on down slowly until it touches down (only if it hangs below the fingertips)
                 below_now = float(w.tcp_pose()[0][2] - w.object_z_range(held)[0])
-                extra = cfg.release_extra if below_now > TCP_TO_TIP + 0.003 else 0.0
+                extra = 0.0
+                if below_now > TCP_TO_TIP + 0.003:
+                    # as far down as the gripper check allows, held and opened (the plan checked
+                    # only the planned pose)
+                    for e in (cfg.release_extra, cfg.release_extra / 2, cfg.release_extra / 4):
+                        low = p_release - np.array([0.0, 0.0, e])
+                        if all(self.gripper_clear(low, float(release.tool_yaw), g,
+                                                  exclude=(held,) + ((dest,) if dest else ()))[0]
+                               for g in (w.gripper_opening(), open_to)):
+                            extra = e
+                            break
                 if extra > 0.002:
                     stopped = self._line(p_release - np.array([0.0, 0.0, extra]), R, speed=0.5 * cfg.approach_speed,
                                          held=held, stop_on_contact=held)
