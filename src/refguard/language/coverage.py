@@ -107,8 +107,9 @@ _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: no, the blue block"); the phrase after it must then be represented.
 _CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:(?!(?:the|a|an)\b)[a-z'-]+\s+){0,3}?[a-z'-]+)"
-    r"(?P<marker>\s*[,;.!?\u2014\u2013-]+\s*(?:no(?:\s+wait)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|wait|"
-    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)\s*[,;.!?\u2014\u2013-]*\s*)(?=(?:the|a|an)\b)")
+    r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*(?:no(?:\s+wait)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|wait|"
+    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+(?:i\s+mean|i\s+meant|or\s+rather|sorry))"
+    r"\s*[,;.!?\u2014\u2013-]*\s*)(?=(?:the|a|an)\b)")
 
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,

@@ -1043,8 +1043,11 @@ class _Chunker:
                     if a is not None and a.kind == AND and b is not None and b.kind in (ADJ, SHADE):
                         self.i += 1  # "the dirty and wooden ketchup"
                     continue
-                np.idx.append(tok.idx)
                 prev = self.t[self.i - 1] if self.i > 0 else None
+                if key in np.attrs and np.attrs[key] != val and not (
+                        prev is not None and (prev.kind == AND or (prev.kind == ADJ and prev.value[0] == key))):
+                    break  # "the blue, um, the green one": a second value is no part of this phrase (reported)
+                np.idx.append(tok.idx)
                 if key == "color":
                     if "color" in np.attrs and prev is not None and prev.kind == ADJ and prev.value[0] == "color":
                         if val != np.attrs["color"]:  # "navy blue" is one blue
@@ -1860,6 +1863,11 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                                     or after is not None and after.kind == ITS and cur):
                 continue  # "grab the, um, third mug": a hesitation, not a clause boundary
             flush("comma" if tok.text in ",:" else "stop")
+            continue
+        if tok.kind == FILLER and tok.text in _CORRECTIONS and cur and k + 1 < len(toks) \
+                and toks[k + 1].kind in (DET, ADJ, SHADE, NOUN):
+            flush("comma")  # "grab the blue I mean the green one": a self-correction opens a clause
+            cur.append(tok)
             continue
         if tok.kind == SEQ:
             flush("seq")
