@@ -304,7 +304,7 @@ def many_question(t: HypothesisTable, var: int, objs: list[int], *, max_listed: 
         values: list[str] = []
         rep: dict[str, int] = {}
         for c, k in zip(colours, objs):
-            if c not in rep:
+            if c is not None and c not in rep:  # (every colour is known here: all(colours))
                 rep[c] = k
                 values.append(c)
         values = values[:max_options]
@@ -569,7 +569,7 @@ def frame_conflict_question(q: PrimitiveQuery, scene) -> tuple[str, tuple[Option
     """Contradictory frame cues in one phrase ("from my left, from the robot's view"):
     "You named two points of view. Which do you mean: from your view, or from the robot's
     view?" with one frame option per cue the scene can offer."""
-    opts = []
+    opts: list[Option] = []
     for cue in q.frame_conflict:
         f = cue_frame(cue, scene)
         if cue != "robot" and f == ROBOT:

@@ -54,6 +54,7 @@ from importlib import resources
 from typing import Callable, Protocol, Sequence
 
 import numpy as np
+import numpy.typing as npt
 
 from .language.query import ObjectPhrase
 from .scene import ObjectNode
@@ -256,7 +257,7 @@ class LexiconMatcher:
         self._vocab = frozenset(w for k in self._canon for w in k.split())
         self._attr_near: dict[tuple[str, str, str], float] = {}
         self._attr_canon: dict[str, dict[str, str]] = {}
-        for group, key in (("colors", "color"), ("sizes", "size"), ("materials", "material")):
+        for group, attr_key in (("colors", "color"), ("sizes", "size"), ("materials", "material")):
             table: dict[str, str] = {}
             for name, entry in (lex.get(group) or {}).items():
                 n = name.lower()
@@ -266,9 +267,9 @@ class LexiconMatcher:
                     table.setdefault(syn.lower(), n)
                     table.setdefault(syn.lower().replace("-", " "), n)
                 for other, s in (entry.get("near") or {}).items():
-                    k = (key, min(n, other.lower()), max(n, other.lower()))
+                    k = (attr_key, min(n, other.lower()), max(n, other.lower()))
                     self._attr_near[k] = max(self._attr_near.get(k, 0.0), float(s))
-            self._attr_canon[key] = table
+            self._attr_canon[attr_key] = table
         self._colour_words = frozenset(self._attr_canon.get("color", {})) | SHADES
 
     # -- categories ------------------------------------------------------------------
@@ -539,7 +540,7 @@ def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
 
 
 def _full_keys(objects: Sequence[ObjectNode], phrase: ObjectPhrase, m: Matcher, config: EvidenceConfig,
-               eligible: np.ndarray | None) -> frozenset[str]:
+               eligible: Sequence[bool] | np.ndarray | None) -> frozenset[str]:
     """Attribute keys of the phrase that some eligible object of the phrase's category
     (exact or general level) states wholly (relation ``same``); see :func:`attribute_term`."""
     keys = [(k, v) for k, v in phrase.attributes if not k.endswith("_confidence")]
@@ -621,7 +622,7 @@ def part_fits(objects: Sequence[ObjectNode], k: int, phrase: ObjectPhrase, *, ma
 # E_obj
 # ----------------------------------------------------------------------------------------
 
-def perception_term(confidence: np.ndarray, visibility: np.ndarray, *,
+def perception_term(confidence: npt.ArrayLike, visibility: npt.ArrayLike, *,
                     config: EvidenceConfig = EvidenceConfig()) -> np.ndarray:
     """beta_c log c + beta_v log max(nu, nu_min), per object."""
     c = np.maximum(np.asarray(confidence, dtype=float), 1e-6)
@@ -646,6 +647,7 @@ def _phrase_core(phrase: ObjectPhrase, m: Matcher) -> ObjectPhrase:
 
 def _category_factor(phrase: ObjectPhrase, label: str, m: Matcher, config: EvidenceConfig,
                      exact_present: bool) -> tuple[float, str | None]:
+    assert phrase.category is not None  # callers score a category only when the phrase has one
     cm = category_match(m, phrase.category, label)
     if cm.level is None or cm.score <= 0.0:
         return 0.0, None
@@ -690,7 +692,7 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
                     matcher: Matcher | None = None,
                     config: EvidenceConfig = EvidenceConfig(),
                     perception: np.ndarray | None = None,
-                    eligible: np.ndarray | None = None) -> np.ndarray:
+                    eligible: Sequence[bool] | np.ndarray | None = None) -> np.ndarray:
     """E_obj(o, q) for every object (log domain); -inf for non-candidates.
 
     Category, attributes and parts as in the module docstring (``exclude`` is applied by
@@ -753,7 +755,7 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
 
 
 def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase: ObjectPhrase, m: Matcher,
-                          config: EvidenceConfig, eligible: np.ndarray | None) -> None:
+                          config: EvidenceConfig, eligible: Sequence[bool] | np.ndarray | None) -> None:
     """A look-alike rival beside an exact match carries the mass its own label's doubt gives it.
 
     For an object labelled L that the phrase names only as a look-alike the detector
@@ -987,8 +989,8 @@ def _nearest_fit(objects, phrase: ObjectPhrase, m: Matcher, config: EvidenceConf
         e = object_evidence(objects, anyc, matcher=m, config=config, perception=perc, eligible=ok)
         # only objects that state every attribute of the phrase, and state it the same
         for k, o in enumerate(objects):
-            if np.isfinite(e[k]) and any(object_value(o, key, m) is None or _attribute_match(
-                    m, key, qv, object_value(o, key, m), config).relation != "same" for key, qv in phrase.attributes):
+            if np.isfinite(e[k]) and any((ov := object_value(o, key, m)) is None or _attribute_match(
+                    m, key, qv, ov, config).relation != "same" for key, qv in phrase.attributes):
                 e[k] = NEG_INF
         if np.isfinite(e).any():
             k = int(np.argmax(e))
