@@ -40,7 +40,7 @@ from typing import Callable
 
 import numpy as np
 
-from .contract import (TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
+from .contract import (Option, TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
                        nearest_fit_question, report_rows, stand_in_question, unparsed_question)
 from .errors import QueryError
 from .evidence import Matcher, default_matcher, object_evidence
@@ -175,6 +175,7 @@ def resolve_references(graph: SceneGraph, query: PrimitiveQuery,
         if a.phrase.is_destination_ref:
             if not ok:
                 return query, "missing-anchor", "'the previous destination': no earlier place in this program"
+            assert dest is not None  # = ok
             anchors[k] = replace(a, phrase=_label_phrase(graph.scene.get(dest)))
             ra[k] = frozenset({dest})
             changed = True
@@ -184,6 +185,7 @@ def resolve_references(graph: SceneGraph, query: PrimitiveQuery,
     if q.target.is_destination_ref:
         if not ok:
             return query, "missing-target", "'the previous destination': no earlier place in this program"
+        assert dest is not None  # = ok
         q = replace(q, target=_label_phrase(graph.scene.get(dest)), restrict_referents=frozenset({dest})
                     if q.action == "pick" else q.restrict_referents)
     return q, None, ""
@@ -336,12 +338,12 @@ def _table(graph: SceneGraph, query: PrimitiveQuery, held, config: GroundingConf
     for ph in query.phrases():
         if ph.other:
             ids |= other_ids(graph, ph, context, matcher)
-    kw = {"excluded": frozenset(ids)} if ids else {}
+    excluded = frozenset(ids) if ids else None  # None = build_table's default
     if config.strategy == "hard-af":
         fixed, frame = _commit_hard_af(graph, query, held, config, matcher)
         return build_table(graph, query, held=held, config=config.table, matcher=matcher,
-                           fixed_anchors=fixed, fixed_frame=frame, **kw)
-    return build_table(graph, query, held=held, config=config.table, matcher=matcher, **kw)
+                           fixed_anchors=fixed, fixed_frame=frame, excluded=excluded)
+    return build_table(graph, query, held=held, config=config.table, matcher=matcher, excluded=excluded)
 
 
 def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
@@ -408,6 +410,7 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
             pick_q = replace(query, action="pick", anchors=(), anchor_free=(), constraints=("graspable",))
             pt = _table(graph, pick_q, held, config, matcher, ctx)
             check = plural_members(pt, plural_phrase, config.plural)
+        assert check is not None  # set for a pick and for a place
         if deferring:
             pre = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]
             if pre.decision in (DecisionCode.REOBSERVE, DecisionCode.ABORT):
@@ -461,7 +464,8 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
                 sel = table.rows[:, 1] == k
                 tb = np.bincount(table.rows[sel, 0], weights=table.weight[sel], minlength=tg.n)
                 target = tg.ids[int(np.argmax(tb))]
-    question, options = None, ()
+    question: str | None = None
+    options: tuple[Option, ...] = ()
     if dec.decision == "clarify" and diag is not None and diag.stand_in is not None and \
             dec.reason in ("missing-target", "missing-anchor"):
         question, options = stand_in_question(table, *diag.stand_in)

@@ -673,7 +673,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
             cand = np.array([c for c in cand if g.ids[c] in restrict_a[k]], dtype=int)
         if len(cand) == 0:
             return empty("missing-anchor", f"no {a.phrase.describe()} in the scene", frames, variables)
-        if held_target and cand.tolist() == [held_idx]:
+        if held_target and held_idx is not None and cand.tolist() == [held_idx]:
             return empty("missing-anchor", f"the only {a.phrase.describe()} is {g.ids[held_idx]}, the object "
                                            "being placed", frames, variables)
         if fixed_anchors and k in fixed_anchors:
@@ -747,7 +747,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         vk = k + 1
         if is_place and a.relates == "target" and k == 0:
             # the destination relation is the goal of the motion, not a fact about the scene
-            if a.phrase.is_region:
+            if a.phrase.region is not None:  # = is_region
+                assert table_idx is not None  # found above for every region phrase
                 ok = np.array([[rel.region_free_spot(g, table_idx, a.phrase.region, f, int(t), rc,
                                                      within=not synthetic) is not None
                                 for t in t_cand.tolist()] for f in frames], dtype=bool)
@@ -766,7 +767,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         if is_place and a.relates == "target":
             vr = 1  # a further goal relation of a place qualifies the destination
         A, B = variables[vr].candidates, variables[vk].candidates
-        if a.phrase.is_region:
+        if a.phrase.region is not None:  # = is_region
+            assert table_idx is not None  # found above for every region phrase
             if a.relation in SUPERLATIVE:
                 lp = rel.region_distance_rank(g, table_idx, a.phrase.region, a.relation, A, frames, rc,
                                               rank=a.rank)[..., None]
@@ -826,7 +828,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     rmin = np.broadcast_to(rel_min, sizes)[coords]
     return HypothesisTable(query, g, tuple(frames), tuple(variables), ref_var,
                            rows, coords[0].astype(int), score, w, relation_min=rmin,
-                           synthetic=(g.ids[table_idx],) if synthetic else ())
+                           synthetic=(g.ids[table_idx],) if synthetic and table_idx is not None else ())
 
 
 # ----------------------------------------------------------------------------------------
@@ -879,7 +881,7 @@ def conditional_entropy(table: HypothesisTable, target_var: int, given: str | in
     variable index or "frame"."""
     n = table.graph.n
     t = table.rows[:, target_var]
-    v = table.frame_idx if given == "frame" else table.rows[:, given]
+    v = table.frame_idx if given == "frame" else table.rows[:, int(given)]
     joint = np.bincount(v * n + t, weights=table.weight)
     pv = np.bincount(v, weights=table.weight)
     return _entropy_of(joint) - _entropy_of(pv)
@@ -914,7 +916,7 @@ def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndar
     rel0 = q.anchors[0].relation
     g = table.graph
     dest = int(table.rows[r, 1])
-    if q.anchors[0].phrase.is_region:
+    if q.anchors[0].phrase.region is not None:  # = is_region
         frame = table.frames[table.frame_idx[r]]
         p = rel.region_free_spot(g, dest, q.anchors[0].phrase.region, frame, int(table.rows[r, 0]),
                                  within=g.ids[dest] not in table.synthetic)
@@ -984,7 +986,9 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
     if conflict:
         ambiguity, amb_var = "frame-ambiguous", "frame"
     # -- action equivalence inside H_top: rows with the same referent must share the goal
-    ae, nae_reason, nae_var = True, None, None
+    ae = True
+    nae_reason: str | None = None
+    nae_var: str | int | None = None
     heavy = [int(r) for r in top if table.weight[r] >= config.nae_min_weight]
     by_ref: dict[int, list[int]] = {}
     for r in heavy:
@@ -1051,10 +1055,10 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
         # a rival referent that carries real mass but is barely seen: its low weight may be
         # the perception's doing, not the language's, so look again before committing
         # (the rival referent itself or an anchor its row relies on)
-        heavy = np.flatnonzero(table.weight >= config.nae_min_weight)
-        heavy_rival = table.rows[heavy, ref] != table.rows[r0, ref]
+        heavy_rows = np.flatnonzero(table.weight >= config.nae_min_weight)
+        heavy_rival = table.rows[heavy_rows, ref] != table.rows[r0, ref]
         if not weak and heavy_rival.any():
-            objs = table.rows[heavy[heavy_rival]].ravel()
+            objs = table.rows[heavy_rows[heavy_rival]].ravel()
             poor = (g.confidence[objs] < config.weak_confidence) | (g.visibility[objs] < config.weak_visibility)
             if held is not None and held in g.index:
                 poor &= objs != g.index[held]
@@ -1067,8 +1071,8 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
         # rests on a label the detector may have confused with the phrase's category (a lime
         # read as a lemon for "the lime"): its mass is the label's doubt, so look again
         if not weak and config.doubtful_label_is_weak:
-            rival = heavy[(table.rows[heavy, ref] != table.rows[r0, ref])
-                          | ((table.rows[heavy, 0] != table.rows[r0, 0]) if ref != 0 else False)]
+            rival = heavy_rows[(table.rows[heavy_rows, ref] != table.rows[r0, ref])
+                               | ((table.rows[heavy_rows, 0] != table.rows[r0, 0]) if ref != 0 else False)]
             hit = _doubtful_label(table, rival)
             if hit is not None:
                 k, said = hit
