@@ -106,10 +106,10 @@ _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: ("pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
 #: no, the blue block"); the phrase after it must then be represented.
 _CORRECTION_RE = re.compile(
-    r"\b(?:the|a|an|that|this)\s+(?P<old>(?:(?!(?:the|a|an)\b)[a-z'-]+\s+){0,3}?[a-z'-]+)"
+    r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*(?:no(?:\s+wait)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|wait|"
     r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+(?:i\s+mean|i\s+meant|or\s+rather|sorry))"
-    r"\s*[,;.!?\u2014\u2013-]*\s*)(?=(?:the|a|an)\b)")
+    r"\s*[,;.!?\u2014\u2013-]*\s*)(?P<new>(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,
@@ -307,9 +307,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     into the original text). ``n't`` yields the word ``not`` at its own offsets."""
     text = _fold(instruction)
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
-    text_c = _CORRECTION_RE.sub(lambda m: m.group(0)[:m.start("old") - m.start()]
-                                + " " * (m.end("marker") - m.start("old")) + m.group(0)[m.end("marker") - m.start():],
-                                text)  # a self-corrected phrase is retracted: "the red cup, I mean the blue one"
+    text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
@@ -374,6 +372,36 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         out.append((w, s, e))
     out.sort(key=lambda x: x[1])
     return out
+
+
+def _word_class(w: str) -> str | None:
+    """The class a correction can replace: an attribute kind, an ordinal, or a noun."""
+    lex = load_lexicon()
+    for kind, table in (("color", lex.color_words), ("size", lex.size_words), ("material", lex.material_words)):
+        if w in table:
+            return kind
+    if any(k.startswith("rank:") or k == "af:first" or k == "af:last" for k in _TABLE.get(w, ())):
+        return "rank"
+    if w in STOP_WORDS or w in _TABLE:
+        return None
+    return "noun"
+
+
+def _retract(m: re.Match) -> str:
+    """Blank the words of a self-corrected phrase that the correction replaces: all of them
+    when the new phrase names a noun ("the red mug, sorry, the cup"), else those of a class
+    it names again ("the third bottle from my left, I mean the fourth": only "third"); the
+    marker itself always."""
+    new = {_word_class(w) for w in re.findall(r"[a-z0-9'-]+", m.group("new"))} - {None}
+    out = list(m.group(0))
+    base = m.start()
+    for w in re.finditer(r"[a-z0-9'-]+", m.group("old")):
+        if "noun" in new or _word_class(w.group(0)) in new:  # a new noun: a new phrase altogether
+            for i in range(m.start("old") + w.start() - base, m.start("old") + w.end() - base):
+                out[i] = " "
+    for i in range(m.start("marker") - base, m.end("marker") - base):
+        out[i] = " "
+    return "".join(out)
 
 
 def _fold(text: str) -> str:

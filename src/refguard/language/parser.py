@@ -89,7 +89,7 @@ import re
 import unicodedata
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
-from typing import Iterable, Sequence
+from typing import Any, Iterable, Sequence
 
 from ..errors import QueryError
 from ..limits import MAX_WORD_CHARS
@@ -123,7 +123,8 @@ class Token:
 
     kind: str
     text: str
-    value: object = None
+    #: the payload's type depends on ``kind`` (a tagged union the type checker cannot follow)
+    value: Any = None
     #: character offsets into the original instruction (-1 when built from bare words)
     start: int = field(default=-1, compare=False)
     end: int = field(default=-1, compare=False)
@@ -282,17 +283,17 @@ def _tables() -> _Tables:
             add((fb, lr), Token(REGION, f"{fb} {lr}", region))
             add((lr, fb), Token(REGION, f"{lr} {fb}", region))
     for pattern, cue in V.CUE_PATTERNS:
-        for words, _ in V.expand(pattern):
-            add(words, Token(CUE, " ".join(words), cue))
+        for seq, _ in V.expand(pattern):
+            add(seq, Token(CUE, " ".join(seq), cue))
     for pattern, spec in V.REL_PATTERNS:
-        for words, frame in V.expand(pattern):
+        for seq, frame in V.expand(pattern):
             if frame == "its":  # "to its right": beside the previous destination / referent
                 rel = spec.relation or _AF_TO_REL.get(spec.af or "")
                 if rel is not None:
-                    add(words, Token(ITS, " ".join(words), rel))
+                    add(seq, Token(ITS, " ".join(seq), rel))
                 continue
             s = spec if frame is None or spec.frame else _with_frame(spec, frame)
-            add(words, Token(AF if s.relation is None else REL, " ".join(words), s))
+            add(seq, Token(AF if s.relation is None else REL, " ".join(seq), s))
     for p in V.SEQ_PHRASES:
         add(p.split(), Token(SEQ, p))
     for p in V.PICK_PHRASES:
@@ -936,8 +937,13 @@ class _Chunker:
         j = self.i + k
         return self.t[j] if j < len(self.t) else None
 
+    def at(self, *kinds: str, k: int = 0) -> bool:
+        """True when the token ``k`` ahead exists and has one of ``kinds``."""
+        t = self.peek(k)
+        return t is not None and t.kind in kinds
+
     def skip(self, *kinds: str) -> None:
-        while self.peek() is not None and self.peek().kind in kinds:
+        while self.at(*kinds):
             self.i += 1
 
     # -- noun phrases ----------------------------------------------------------------------
@@ -1236,8 +1242,7 @@ class _Chunker:
             np.count = 2 if quant.text == "both" else "all"
             np.idx.append(quant.idx)
         elif quant is not None and quant.text == "both" and not np.plural and (np.head or np.one) \
-                and np.count is None and not partitive and quant_det and not (
-                    self.peek() is not None and self.peek().kind == AND):
+                and np.count is None and not partitive and quant_det and not self.at(AND):
             np.count = 2  # "take the both cup": a plural said with a singular noun
             np.idx.append(quant.idx)
         elif quant is not None and quant.text in ("all", "both") and not np.plural:
@@ -1246,7 +1251,7 @@ class _Chunker:
             np.count = None  # "the bigger of both bowls"
         np.single = partitive
 
-        if self.peek() is not None and self.peek().kind == WITH:
+        if self.at(WITH):
             self._skip_with()
         if np.empty:
             self.i = start  # only determiners / numbers: not a noun phrase
@@ -1618,7 +1623,7 @@ class _Chunker:
                 if spec.drops_object:
                     save = self.i
                     first = self.np()
-                    if first is not None and self.peek() is not None and self.peek().kind == AND:
+                    if first is not None and self.at(AND):
                         self.i += 1
                         second = self.np()
                         if second is not None and first.head and second.head:
@@ -1657,22 +1662,23 @@ class _Chunker:
             attach = "target" if not links else ("conj" if conj else "prev")
             conj = False
             self.skip(MARKER)
-            if self.peek() is not None and self.peek().kind == ME and tok.text in ("to", "over to", "back to") \
+            nxt_tok = self.peek()
+            if nxt_tok is not None and nxt_tok.kind == ME and tok.text in ("to", "over to", "back to") \
                     and spec.dest:
-                used += [tok.idx, self.peek().idx]
+                used += [tok.idx, nxt_tok.idx]
                 self.i += 1  # "bring the cup to me": the recipient of a giving verb, not a place
                 continue
-            if self.peek() is not None and spec.relation in _SELF_RELATIONS and (
-                    self.peek().kind == ME or (self.peek().kind == FILLER and self.peek().text in _ADDRESSEE)):
-                viewer = "user" if self.peek().kind == ME else "robot"
-                used += [tok.idx, self.peek().idx]
+            if nxt_tok is not None and spec.relation in _SELF_RELATIONS and (
+                    nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)):
+                viewer = "user" if nxt_tok.kind == ME else "robot"
+                used += [tok.idx, nxt_tok.idx]
                 self.i += 1  # "(that is) closest to me" / "the nearest cup to you": the viewer
                 af.append(_SELF_RELATIONS[spec.relation])
                 cues.append(viewer)
                 continue
             first = self.np()
             if first is None:
-                if self.peek() is not None and self.peek().kind == AF and spec.source:
+                if self.at(AF) and spec.source:
                     used.append(tok.idx)  # "from your right": the anchor-free phrase follows
                 log.debug("relation %r without an object", tok.text)
                 continue
@@ -1681,7 +1687,7 @@ class _Chunker:
             neg = None
             if spec.relation == "between":
                 second = None
-                if self.peek() is not None and self.peek().kind == AND:
+                if self.at(AND):
                     self.i += 1
                     second = self.np()
                 if second is None and first.plural and first.head is not None:
@@ -1739,7 +1745,7 @@ class _Chunker:
                     links.append(_Link("next_to", [_NP(ref="destination", idx=[first.its])], attach,
                                        V.RelSpec(relation="next_to"), idx=lidx))
                     continue
-                if self.peek() is not None and self.peek().kind == OF and (
+                if self.at(OF) and (
                         spec.by_kind or spec.relation in ("on", "in", "near")):
                     save = self.i
                     self.i += 1
@@ -1950,7 +1956,8 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             no, prev = prev, out[-2]  # "grab the red, no, the blue block", "get the mug, sorry, the cup"
         u = d.target
         if prev is None or not (marker or no is not None) or d.verb is not None or d.negated or u is None \
-                or u.pron or u.ref is not None or not (u.head or u.one or u.attrs) or prev.target is None or d.links:
+                or u.pron or u.ref is not None or not (u.head or u.one or u.attrs or u.rank is not None) \
+                or prev.target is None or d.links:
             out.append(d)
             k += 1
             continue
@@ -1967,7 +1974,9 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             for key, v in old.attrs.items():
                 u.attrs.setdefault(key, v)  # "the big red cup, I mean the blue one": still big
             if not u.af:
-                u.af, u.af_idx, u.rank, u.rank_idx = old.af, old.af_idx, old.rank, old.rank_idx
+                u.af, u.af_idx = old.af, old.af_idx  # "the third bottle from my left, I mean the fourth"
+            if u.rank is None:
+                u.rank, u.rank_idx, u.from_end = old.rank, old.rank_idx, old.from_end
         prev.idx += old.all_idx() + old.af_idx + old.rank_idx + (no.idx if no is not None else []) + d.idx
         if on_dest and dest is not None:
             dest.nps = [u] + dest.nps[1:]
@@ -2329,9 +2338,9 @@ class OfflineParser:
                     and clauses[idx + 1].target is not None and clauses[idx + 1].target.pron \
                     and clauses[idx + 1].target.ref is None:
                 # "go to the red block and pick it up": the place you go to is the referent
-                first = c.links[0]
-                c.target, c.links = first.nps[0], c.links[1:]
-                c.idx += first.idx
+                first_link = c.links[0]
+                c.target, c.links = first_link.nps[0], c.links[1:]
+                c.idx += first_link.idx
                 c.verb = None
                 pending = c
                 continue
@@ -2392,19 +2401,19 @@ class OfflineParser:
         # unparsed spans: runs of content tokens no primitive represents, by clause
         clause_of: dict[int, int] = {}
         for ci, c in enumerate(clauses):
-            for t in c.toks:
-                clause_of.setdefault(t.idx, ci)
+            for tk in c.toks:
+                clause_of.setdefault(tk.idx, ci)
         runs: list[list[Token]] = []
         cur: list[Token] = []
-        for t in toks:
-            brk = t.idx in used or t.kind == PUNCT or t.start < 0 or (
-                cur and clause_of.get(t.idx, -1) != clause_of.get(cur[-1].idx, -1))
+        for tk in toks:
+            brk = tk.idx in used or tk.kind == PUNCT or tk.start < 0 or (
+                cur and clause_of.get(tk.idx, -1) != clause_of.get(cur[-1].idx, -1))
             if brk:
                 if cur:
                     runs.append(cur)
-                cur = [] if (t.idx in used or t.kind == PUNCT or t.start < 0) else [t]
+                cur = [] if (tk.idx in used or tk.kind == PUNCT or tk.start < 0) else [tk]
             else:
-                cur.append(t)
+                cur.append(tk)
         if cur:
             runs.append(cur)
         per_prim: list[list[Span]] = [[] for _ in prims]
@@ -2431,11 +2440,11 @@ class OfflineParser:
                 per_prim[k].append(sp)
         # frame cues: a primitive's own cues plus the sentence-level ones; in conflict when they differ
         pos: dict[str, int] = {}
-        for t in toks:
-            cue = t.value if t.kind == CUE else (t.value.frame if t.kind in (REL, AF) and isinstance(
-                t.value, V.RelSpec) and t.value.frame else ("user" if t.kind == ME else None))
+        for tk in toks:
+            cue = tk.value if tk.kind == CUE else (tk.value.frame if tk.kind in (REL, AF) and isinstance(
+                tk.value, V.RelSpec) and tk.value.frame else ("user" if tk.kind == ME else None))
             if cue is not None:
-                pos.setdefault(cue, t.idx)
+                pos.setdefault(cue, tk.idx)
         out: list[PrimitiveQuery] = []
         for k, (p, cues) in enumerate(prims):
             distinct = list(dict.fromkeys(cues + global_cues))
@@ -2799,10 +2808,10 @@ class OfflineParser:
         pron = previous if previous is not None and previous != target and not target_np.pron else None
         after_place = bool(prims) and prims[-1][0].action == "place"
         if not is_place:
-            anchors = self._anchors([l for l in links if not l.surface], used, one=one, pron=pron,
-                                    has_dest=has_dest)
+            pick_anchors = self._anchors([l for l in links if not l.surface], used, one=one, pron=pron,
+                                         has_dest=has_dest)
             af_all, ranks = _merge_af(target_af, target_rank, af)
-            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(af_all), constraints=("graspable",),
+            prim = PrimitiveQuery("pick", target, tuple(pick_anchors), tuple(af_all), constraints=("graspable",),
                                   anchor_free_rank=ranks)
             return [(prim, cues)], last_target
         # place: split the chain into target locatives / sources and the destination chain
@@ -2834,9 +2843,9 @@ class OfflineParser:
                                or c.there is not None):
             # "put the cup back where it was": a destination the program cannot carry; the pick
             # is kept and the place words are reported, so nothing executes on a guess
-            anchors = self._anchors([l for l in links if not l.surface], used, one=None, pron=None)
+            pick_anchors = self._anchors([l for l in links if not l.surface], used, one=None, pron=None)
             used.discard(c.verb.idx)  # the place itself is not represented: its verb is reported too
-            prim = PrimitiveQuery("pick", target, tuple(anchors), tuple(target_af), constraints=("graspable",),
+            prim = PrimitiveQuery("pick", target, tuple(pick_anchors), tuple(target_af), constraints=("graspable",),
                                   anchor_free_rank=tuple(target_rank) if any(n != 1 for n in target_rank) else ())
             return [(prim, cues)], last_target
         if dest_i is None:
@@ -2961,9 +2970,9 @@ def _merge_af(af: list[str], ranks: list[int], extra: list[str]) -> tuple[list[s
 
 
 def _replace(p: PrimitiveQuery, **kw) -> PrimitiveQuery:
-    d = dict(action=p.action, target=p.target, anchors=p.anchors, anchor_free=p.anchor_free, frame_cue=p.frame_cue,
-             constraints=p.constraints, anchor_free_rank=p.anchor_free_rank, unparsed=p.unparsed,
-             frame_conflict=p.frame_conflict)
+    d: dict[str, Any] = dict(action=p.action, target=p.target, anchors=p.anchors, anchor_free=p.anchor_free,
+                             frame_cue=p.frame_cue, constraints=p.constraints, anchor_free_rank=p.anchor_free_rank,
+                             unparsed=p.unparsed, frame_conflict=p.frame_conflict)  # PrimitiveQuery fields
     d.update(kw)
     return PrimitiveQuery(**d)
 
