@@ -392,13 +392,13 @@ def _tables() -> _Tables:
         addw(w, Token(STOP, w))
 
     known = set(words)
-    for key in phrases:
-        known.update(key)
+    for seq in phrases:
+        known.update(seq)
     known.update(("a", "i", "'s", "number") + _COUNTING_WORDS)
     starts: dict[str, set[int]] = {}
-    for key in phrases:
-        if len(key) > 1:
-            starts.setdefault(key[0], set()).add(len(key))
+    for seq in phrases:
+        if len(seq) > 1:
+            starts.setdefault(seq[0], set()).add(len(seq))
     return _Tables(phrases=phrases, starts={w: tuple(sorted(ls, reverse=True)) for w, ls in starts.items()},
                    words=words,
                    known=frozenset(known), lex=lex)
@@ -942,6 +942,11 @@ class _Chunker:
         t = self.peek(k)
         return t is not None and t.kind in kinds
 
+    def text_at(self, k: int = 0) -> str | None:
+        """The text of the token ``k`` ahead (None past the end)."""
+        t = self.peek(k)
+        return None if t is None else t.text
+
     def skip(self, *kinds: str) -> None:
         while self.at(*kinds):
             self.i += 1
@@ -1298,10 +1303,10 @@ class _Chunker:
                 np.rank_idx += [tok.idx, nxt.idx]
                 self.i += 1
                 return
-            if nxt is not None and nxt.kind == REL and nxt.text == "to" and self.peek(2) is not None \
-                    and self.peek(2).text == "last":
+            if nxt is not None and nxt.kind == REL and nxt.text == "to" and (nxt2 := self.peek(2)) is not None \
+                    and nxt2.text == "last":
                 np.rank, np.from_end = _ORDINAL_RANK[tok.text], True  # "second to last"
-                np.rank_idx += [tok.idx, nxt.idx, self.peek(2).idx]
+                np.rank_idx += [tok.idx, nxt.idx, nxt2.idx]
                 self.i += 2
                 return
             np.rank = _ORDINAL_RANK[tok.text]
@@ -1425,7 +1430,7 @@ class _Chunker:
             while (tok := self.peek()) is not None and (
                     tok.kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, ONE, AND, THAT, UNREP, ME)
                     or (tok.kind == AF and isinstance(tok.value, str) and self.t[self.i - 1].kind == WORD)):
-                if tok.kind == AND and (self.peek(1) is None or self.peek(1).kind not in (ADJ, NOUN, WORD)):
+                if tok.kind == AND and not self.at(ADJ, NOUN, WORD, k=1):
                     break
                 self.i += 1
             tok = self.peek()
@@ -1462,14 +1467,13 @@ class _Chunker:
                 neg = tok  # the next relation / adjective / phrase is negated
                 self.i += 1
                 continue
-            if k == STOP and tok.text == "but" and owner is not None and self.peek(1) is not None \
-                    and self.peek(1).kind in (DET, ADJ, ONE, NOUN):
+            if k == STOP and tok.text == "but" and owner is not None and self.at(DET, ADJ, ONE, NOUN, k=1):
                 neg = tok  # "any block but the green one"
                 self.i += 1
                 continue
-            if k == DET and tok.text == "other" and self.peek(1) is not None and self.peek(1).text == "than":
+            if k == DET and tok.text == "other" and (than_tok := self.peek(1)) is not None and than_tok.text == "than":
                 neg = tok  # "other than the red one"
-                owner_extra = self.peek(1).idx
+                owner_extra = than_tok.idx
                 if owner is not None:
                     owner.idx.append(owner_extra)
                 self.i += 2
@@ -1494,23 +1498,23 @@ class _Chunker:
                             owner.exclude.append(ex)
                         nxt = self.peek()
                         if nxt is not None and nxt.kind == STOP and nxt.text in ("or", "nor") \
-                                and self.peek(1) is not None and self.peek(1).kind in (ADJ, DET, NOUN, ONE):
+                                and self.at(ADJ, DET, NOUN, ONE, k=1):
                             neg = nxt  # "that isn't blue or green": both excluded
                             self.i += 1
                         else:
                             neg = None
                         continue
                     self.i = save
-            if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.peek(1) is not None \
-                    and self.peek(1).text == "than":
-                spec = V.RelSpec(relation=_SIZE_COMPARATIVE[tok.text])
+            if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.text_at(1) == "than":
+                comparative = _SIZE_COMPARATIVE[tok.text]
+                spec = V.RelSpec(relation=comparative)
                 self.i += 2
                 first = self.np()
                 if first is None or first.head is None and not first.one:
                     continue
                 attach = "target" if not links else ("conj" if conj else "prev")
                 conj = False
-                link = _Link(spec.relation, [first], attach, spec, idx=[tok.idx, self._than_idx(tok)])
+                link = _Link(comparative, [first], attach, spec, idx=[tok.idx, self._than_idx(tok)])
                 if neg is not None:
                     link.negated = True
                     link.idx.append(neg.idx)
@@ -1518,14 +1522,14 @@ class _Chunker:
                 links.append(link)
                 continue
             if k == DET and tok.text == "the" and owner is not None and self.i > 0 \
-                    and self.t[self.i - 1].kind in (MARKER, THAT) and self.peek(1) is not None \
-                    and self.peek(1).text in _SIZE_SUPERLATIVE and (self.peek(2) is None or self.peek(2).kind != NOUN):
+                    and self.t[self.i - 1].kind in (MARKER, THAT) \
+                    and self.text_at(1) in _SIZE_SUPERLATIVE and not self.at(NOUN, k=2):
                 self.i += 1  # "the bowl which is the biggest"
                 continue
             if k == ADJ and owner is not None and self.i > 0 and (self.t[self.i - 1].kind in (MARKER, THAT) or (
                     self.i > 1 and self.t[self.i - 1].text == "the" and self.t[self.i - 2].kind in (MARKER, THAT))) \
                     and neg is None and (tok.text in _SIZE_SUPERLATIVE or (
-                        tok.text in _SIZE_COMPARATIVE and not (self.peek(1) is not None and self.peek(1).text == "than"))):
+                        tok.text in _SIZE_COMPARATIVE and self.text_at(1) != "than")):
                 # "whichever of the two bottles is taller", "the bowl that is the biggest": ranks the set
                 owner.af.append(_SIZE_SUPERLATIVE.get(tok.text) or _COMPARATIVE_SUPERLATIVE[_SIZE_COMPARATIVE[tok.text]])
                 owner.af_idx.append(tok.idx)
@@ -1547,8 +1551,8 @@ class _Chunker:
                     owner.attrs.setdefault(key, val)
                     owner.idx.append(tok.idx)
                 continue
-            if k == UNREP and tok.text in _HEDGES and self.peek(1) is not None and self.peek(1).kind == REL \
-                    and not (self.placing and not links) and not self.peek(1).value.dest:
+            if k == UNREP and tok.text in _HEDGES and (rel_tok := self.peek(1)) is not None and rel_tok.kind == REL \
+                    and not (self.placing and not links) and not rel_tok.value.dest:
                 self.i += 2  # "halfway off the edge": a hedged relation is not the relation (reported)
                 self.skip(MARKER)
                 self.np()
@@ -1556,7 +1560,7 @@ class _Chunker:
             if k == STOP and tok.text == "than":
                 break  # "closer to the bowl than to the plate": a comparison the program cannot carry
             if k == DET and owner is not None and owner.rank is None and not links \
-                    and self.peek(1) is not None and self.peek(1).kind == ORD and self.i > 0 \
+                    and self.at(ORD, k=1) and self.i > 0 \
                     and self.t[self.i - 1].kind in (MARKER, THAT):
                 self.i += 1  # "that's the third from the left"
                 continue
@@ -1575,8 +1579,7 @@ class _Chunker:
                 conj = True
                 self.i += 1
                 continue
-            if k == AND and links and self.peek(1) is not None and self.peek(1).kind in _NP_START \
-                    and self.peek(1).kind != PRON:
+            if k == AND and links and self.at(*_NP_START, k=1) and not self.at(PRON, k=1):
                 save = self.i
                 self.i += 1
                 extra = self.np()
@@ -1600,13 +1603,13 @@ class _Chunker:
                 if owner is not None and not links and not owner.pron and owner.ref is None:
                     owner.af.append(tok.value)
                     owner.af_idx.append(tok.idx)
-                    if side:
+                    if side and nxt is not None:  # (side implies nxt)
                         owner.af.append(tok.value)
                         owner.af_idx.append(nxt.idx)
                 else:
                     af.append(tok.value)
                     used.append(tok.idx)
-                    if side:
+                    if side and nxt is not None:  # (side implies nxt)
                         used.append(nxt.idx)
                 self.i += 2 if side else 1
                 continue
@@ -1618,7 +1621,8 @@ class _Chunker:
                                    V.RelSpec(relation=tok.value), idx=[tok.idx]))
                 continue
             if k == AF:  # anchor-free phrase (RelSpec)
-                spec: V.RelSpec = tok.value
+                spec = tok.value
+                assert isinstance(spec, V.RelSpec)  # a str-valued AF token was handled just above
                 self.i += 1
                 if spec.drops_object:
                     save = self.i
@@ -1716,9 +1720,9 @@ class _Chunker:
                         host.from_end = False
                     host.af.extend(ends)  # "the second cup from the left": the end of that phrase
                     host.af_idx.extend(first.af_idx + [tok.idx])
-                    if self.peek() is not None and self.peek().text in ("side", "end", "edge", "hand") \
-                            and self.peek().kind in (WORD, NOUN):
-                        host.af_idx.append(self.peek().idx)  # "from the robot's right side"
+                    if (side_tok := self.peek()) is not None and side_tok.text in ("side", "end", "edge", "hand") \
+                            and side_tok.kind in (WORD, NOUN):
+                        host.af_idx.append(side_tok.idx)  # "from the robot's right side"
                         host.af.append(ends[-1])
                         self.i += 1
                     self._frame(spec, cues, used, tok)
@@ -2046,12 +2050,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
     if v is None:
         ch = _Chunker(body, lex)
-        while ch.peek() is not None and (ch.peek().kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME) or (
-                ch.peek().kind == DET and ch.peek().text in ("any", "all")
-                and ch.peek(1) is not None and ch.peek(1).kind == STOP and ch.peek(1).text in _NEGATIONS + ("but",))):
-            t0 = ch.peek()
-            if t0.text == "no" and boundary in ("comma", "stop") and ch.peek(1) is not None \
-                    and ch.peek(1).kind == DET and ch.peek(1).text in ("the", "a", "an"):
+        while (t0 := ch.peek()) is not None and (t0.kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME) or (
+                t0.kind == DET and t0.text in ("any", "all")
+                and (t1 := ch.peek(1)) is not None and t1.kind == STOP and t1.text in _NEGATIONS + ("but",))):
+            if t0.text == "no" and boundary in ("comma", "stop") and (t1 := ch.peek(1)) is not None \
+                    and t1.kind == DET and t1.text in ("the", "a", "an"):
                 c.correction = True  # "pick the red cup, no the blue one"
                 c.idx.append(t0.idx)
             elif t0.kind == STOP and (t0.text in _NEGATIONS or (t0.text == "but" and (
@@ -2062,8 +2065,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         head = ch.peek()
         if head is not None and (head.kind == WORD or (
                 head.kind == ADJ and head.value[0] not in ("color", "size", "material"))) \
-                and ((ch.peek(1) is not None and (ch.peek(1).kind in (DET, THAT, PRON, PARTICLE) or (
-                    ch.peek(1).kind == REL and ch.peek(1).text in ("off", "on", "up", "down", "out", "over")
+                and (((h1 := ch.peek(1)) is not None and (h1.kind in (DET, THAT, PRON, PARTICLE) or (
+                    h1.kind == REL and h1.text in ("off", "on", "up", "down", "out", "over")
                     and (ch.i == 0 and boundary in ("seq", "and", "runon") or head.text in V.UNSUPPORTED_VERBS))))
                      or (head.text in V.UNSUPPORTED_VERBS and all(
                          t.kind in (PUNCT, FILLER, NOUN, WORD, ADJ, PRON) for t in body[ch.i + 1:])
@@ -2088,17 +2091,18 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         pre.chain(pre_links, pre_af, c.cues, pre_np, pre_idx)
     ch = _Chunker(body[v + 1:], lex, placing=c.verb.value == "place")
     ch.skip(PARTICLE, ME, FILLER, STOP)
-    if ch.peek() is not None and ch.peek().kind == REL and ch.peek().text == "to" and ch.peek(1) is not None \
-            and ch.peek(1).kind == ME:
-        c.idx += [ch.peek().idx, ch.peek(1).idx]
+    to_tok, me_tok = ch.peek(), ch.peek(1)
+    if to_tok is not None and to_tok.kind == REL and to_tok.text == "to" and me_tok is not None \
+            and me_tok.kind == ME:
+        c.idx += [to_tok.idx, me_tok.idx]
         ch.i += 2  # "give to me the bottle"
     c.subject_pron = pre_np is not None and pre_np.pron and pre_np.ref is None
     c.target = ch.np()
     ch.skip(PARTICLE, ME)
-    if c.target is not None and c.target.pron and ch.peek() is not None and ch.peek().kind == PARTICLE:
+    if c.target is not None and c.target.pron and ch.at(PARTICLE):
         ch.i += 1
     ch.chain(c.links, c.af, c.cues, c.target, c.idx)
-    if c.target is None and c.links and ch.peek() is not None and ch.peek().kind in (DET, ADJ, NOUN, SHADE) \
+    if c.target is None and c.links and ch.at(DET, ADJ, NOUN, SHADE) \
             and c.verb.value == "place":
         late = ch.np()  # "put in the basket the apple": the object said after its destination
         if late is not None and late.head is not None and not late.pron:
@@ -2744,6 +2748,7 @@ class OfflineParser:
         """One clause -> one or two primitives (pick + place when a place has a source, a
         target locative or a plural target). Returns (list of (primitive, clause cues),
         latest explicit target)."""
+        assert c.verb is not None  # _parse hands over clauses that have their verb
         verb_cls = c.verb.value
         target_np, links, af = c.target, list(c.links), list(c.af)
         used.update(c.idx)
