@@ -13,15 +13,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
 from mypy import api
 
 ROOT = Path(__file__).resolve().parents[1]
-
-# TEMPORARY (engineer T, session 3): src/ is not yet at zero errors, so a remaining count is
-# reported as an xfail carrying the count instead of failing make test. Set to True (and delete
-# this comment) once mypy reports zero.
-ENFORCE = False
 
 
 def run_mypy() -> tuple[list[str], str, int]:
@@ -45,7 +39,14 @@ def test_mypy_reports_no_errors_on_src() -> None:
     errors, report, status = run_mypy()
     # status 2 = mypy itself failed (bad config, crash): never a pass.
     assert status != 2, f"mypy did not run:\n{report}"
-    if errors and not ENFORCE:
-        pytest.xfail(f"{len(errors)} mypy errors remain in src/refguard (not enforced yet)")
     assert not errors, f"mypy found {len(errors)} type errors in src/refguard:\n" + "\n".join(errors)
     assert status == 0, report
+
+
+def test_every_anchor_free_relation_pattern_names_its_constraint() -> None:
+    """The parser asserts that an AF token's RelSpec has ``af`` set (its anchor-free
+    constraint): every pattern the lexicon tags AF (no relation) must name one."""
+    from refguard.language import lexicon
+
+    missing = [s for _, s in lexicon.REL_PATTERNS if s.relation is None and s.af is None]
+    assert not missing, missing

@@ -332,7 +332,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w == "right" and re.match(r"\s+(?:next|behind|beside|by|on|under|above|over|near|between|against|up|"
                                      r"there|here|away|now|in\s+front|at)\b", after):
             continue  # "right next to": an intensifier
-        if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(re.match(r"\s*([a-z]*)", after)[1])
+        if w in ("first", "firstly") and (re.match(r"\s*,", after) or _is_verb(_next_word(after))
                                           or (re.match(r"\s+(?:the|a|an)\b", after)
                                               and not masked[:s].strip(" ,.;:!?"))):
             continue  # "First take the lemon, then ...", "first the cup, then ...": a sequence marker
@@ -355,7 +355,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                 r"\s+(?:should|must|can|could|will|would|need|needs|have|has|shall|may|might|are going|is going|"
                 r"gotta|wanna|please)\b", after):
             continue  # the addressee as subject: "you should put ...", "the robot should place ..."
-        if w in ("you", "u") and _is_verb(re.match(r"\s*([a-z]*)", after)[1]) and not re.match(
+        if w in ("you", "u") and _is_verb(_next_word(after)) and not re.match(
                 r"\s+(?:hold|holding|held|have|got|grasped|grabbed|picked|carry|carrying)\b", after):
             continue  # "you put it inside the bowl" (but "the one you are holding" is a ref)
         if w == "next" and not re.match(r"\s+to\b", masked[e:]):
@@ -447,6 +447,12 @@ def _stop_typo(w: str) -> bool:
 
 def _is_verb(w: str) -> bool:
     return any(k.startswith("act:") for b in _verb_base(w) for k in _TABLE.get(b, ()))
+
+
+def _next_word(after: str) -> str:
+    """The letters after optional spaces at the start of ``after`` (may be empty)."""
+    m = re.match(r"\s*([a-z]*)", after)  # always matches
+    return m[1] if m else ""
 
 
 def _verb_base(w: str) -> list[str]:

@@ -217,7 +217,7 @@ def expand(pattern: str) -> list[tuple[tuple[str, ...], str | None]]:
             continue
         optional = slot.endswith("?")
         alts = slot.rstrip("?").split("/")
-        opts = [(tuple(a.replace("+", " ").split()), None) for a in alts]
+        opts: list[tuple[tuple[str, ...], str | None]] = [(tuple(a.replace("+", " ").split()), None) for a in alts]
         if optional:
             opts.append(((), None))
         slots.append(opts)
@@ -549,7 +549,7 @@ PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that on
             "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they") \
     + HELD_PHRASES
 #: Modifiers the program cannot carry: tagged as one unit and reported as unparsed.
-UNREPRESENTABLE = ("upside down", "right side up", "the right way up", "standing up", "lying down",
+UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
                    "diagonally", "tilted", "rotated",
                    "vertically", "horizontally", "at an angle")

@@ -1341,6 +1341,7 @@ class _Chunker:
                 np.af_idx.pop(k)
                 np.af.pop(k)
             np.idx.append(t.idx)
+        assert np.head is not None  # its last word is a part noun
         np.part = " ".join([t.text for t in pos] + [np.head])
         np.head = last
 
@@ -1622,7 +1623,9 @@ class _Chunker:
                 continue
             if k == AF:  # anchor-free phrase (RelSpec)
                 spec = tok.value
-                assert isinstance(spec, V.RelSpec)  # a str-valued AF token was handled just above
+                # a str-valued AF token was handled just above; an anchor-free RelSpec names its
+                # constraint (tests/test_typecheck.py checks that of lexicon.REL_PATTERNS)
+                assert isinstance(spec, V.RelSpec) and spec.af is not None
                 self.i += 1
                 if spec.drops_object:
                     save = self.i
@@ -2243,6 +2246,7 @@ class OfflineParser:
                     merged_into[order[id(c)]] = order[id(pending)]
                     continue
                 if c.negated and pending is not None and c.target is not None and not c.links:
+                    assert pending.target is not None  # a clause is made pending with its target
                     pending.target.exclude.append(c.target)  # "the blorpus, not the black one, grab it"
                     pending.idx += c.idx
                     owner[order[id(c)]] = []
@@ -2268,7 +2272,7 @@ class OfflineParser:
                              if not l.spec.source and l.nps[0].pron and l.nps[0].ref is None
                              and l.nps[0].pron_text in (None, "that", "this", "it", "that one", "this one")), None)
                 if c.target is not None and c.target.head and not c.negated and back is not None \
-                        and nxt.target is not None and not nxt.target.pron and not c.links:
+                        and nxt is not None and nxt.target is not None and not nxt.target.pron and not c.links:
                     # "the big tray, set the mug on that": the pronoun points back at it
                     back.nps = [c.target] + back.nps[1:]
                     back.idx = back.idx + c.idx
@@ -2339,8 +2343,8 @@ class OfflineParser:
                     continue
             if (c.verb.text in ("go", "move") or c.verb.text in _MOTION_FORMS) and c.target is None and c.links \
                     and idx + 1 < len(clauses) and clauses[idx + 1].verb is not None \
-                    and clauses[idx + 1].target is not None and clauses[idx + 1].target.pron \
-                    and clauses[idx + 1].target.ref is None:
+                    and (next_target := clauses[idx + 1].target) is not None and next_target.pron \
+                    and next_target.ref is None:
                 # "go to the red block and pick it up": the place you go to is the referent
                 first_link = c.links[0]
                 c.target, c.links = first_link.nps[0], c.links[1:]
@@ -2360,7 +2364,7 @@ class OfflineParser:
                         break
                     if d.negated and d.target is not None:
                         c.target.exclude.append(d.target)
-                    elif apposition:  # "put the cup, the red one, on the plate"
+                    elif apposition and d.target is not None:  # "put the cup, the red one, on the plate"
                         for k2, v2 in d.target.attrs.items():
                             c.target.attrs.setdefault(k2, v2)
                         c.target.idx += d.target.idx
@@ -2438,8 +2442,8 @@ class OfflineParser:
                 # to the primitive before it (else the first); only an unknown action stays top level
                 before = [owner[k] for k in sorted(owner) if k < ci and owner[k]]
                 targets = before[-1][-1:] if before else [0]
-            if len(targets) == 2 and clauses[ci].split_at is not None:
-                targets = targets[:1] if run[first].idx < clauses[ci].split_at else targets[1:]
+            if len(targets) == 2 and (split_at := clauses[ci].split_at) is not None:
+                targets = targets[:1] if run[first].idx < split_at else targets[1:]
             for k in targets:
                 per_prim[k].append(sp)
         # frame cues: a primitive's own cues plus the sentence-level ones; in conflict when they differ
@@ -2513,7 +2517,7 @@ class OfflineParser:
             return False
         k = clauses.index(first) + 1
         while not first.links and k < len(clauses) and clauses[k].boundary == "gap" \
-                and clauses[k].target is not None and not clauses[k].target.det:
+                and (k_target := clauses[k].target) is not None and not k_target.det:
             if clauses[k].links:  # "apple and pear in bowl"
                 first = clauses[k]
                 break
