@@ -133,6 +133,12 @@ def test_margin_grows_with_perception_noise():
     tight = plan_pick(w, "l", config=cfg, state=PlanningState(None, 0.03))
     # room only within the noise margin: look again rather than give up
     assert not tight.ok and (tight.route, tight.reason) == ("reobserve", "perception-weak")
+    # boxes the perception fits 1 cm a side too small: the neighbours are grown for the check
+    grown = plan_pick(w, "l", config=cfg, state=PlanningState(None, 0.0, box_inflation=0.01))
+    assert grown.ok and check_grasp(w, "l", grown.plan.grasp, config=cfg, inflation=0.01)[0]
+    big = world(lemon, o("c1", "can", 0.5, 0.027 + 0.008 + 0.033 + 0.03, size=(0.086, 0.086, 0.12)),
+                o("c2", "can", 0.5, -(0.027 + 0.008 + 0.033 + 0.03), size=(0.086, 0.086, 0.12)))
+    assert check_grasp(big, "l", grown.plan.grasp, config=cfg)[0]  # the same cans 1 cm a side bigger
 
 
 def test_palm_is_checked_against_tall_neighbours():

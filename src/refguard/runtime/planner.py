@@ -178,18 +178,32 @@ class PlannerConfig:
 
 @dataclass(frozen=True)
 class PlanningState:
-    """What the planner knows about the robot beyond the scene: how the held object sits
-    in the hand (None: unknown, the nominal grasp is assumed) and the perception noise
-    sigma (m; None: unknown). :func:`planning_state` reads both off an env."""
+    """What the planner knows about the robot and its perception beyond the scene: how the
+    held object sits in the hand (None: unknown, the nominal grasp is assumed), the
+    perception noise sigma (m; None: unknown) and ``box_inflation``, how much too small
+    (m per side) the perception fits object footprints (a bias, not noise: the neighbours'
+    boxes, the destination and the held object are grown by it before clearances are
+    measured; a pick target is not -- its fit between the jaws has its own slack).
+    :func:`planning_state` reads them off an env."""
 
     held: HeldGrasp | None = None
     position_sigma: float | None = None
+    box_inflation: float = 0.0
 
 
 def planning_state(env) -> PlanningState:
-    """The env's :class:`PlanningState`: its ``held_grasp`` and ``position_sigma``
-    attributes (None where it has none)."""
-    return PlanningState(getattr(env, "held_grasp", None), getattr(env, "position_sigma", None))
+    """The env's :class:`PlanningState`: its ``held_grasp``, ``position_sigma`` and
+    ``box_inflation`` attributes (None / 0 where it has none)."""
+    return PlanningState(getattr(env, "held_grasp", None), getattr(env, "position_sigma", None),
+                         float(getattr(env, "box_inflation", 0.0) or 0.0))
+
+
+def inflated(scene: Scene, d: float) -> Scene:
+    """``scene`` with every object's footprint grown by ``d`` on each side (d <= 0: as is)."""
+    if d <= 0:
+        return scene
+    return replace(scene, objects=tuple(replace(o, size=(o.size[0] + 2 * d, o.size[1] + 2 * d, o.size[2]))
+                                        for o in scene.objects))
 
 
 @dataclass(frozen=True)
@@ -360,8 +374,8 @@ def _grasp_set(scene: Scene, object_id: str, kinematics: Kinematics, config: Pla
                state: PlanningState) -> _GraspSet:
     cfg = config
     model = gripper_model()
-    node = scene.get(object_id)
-    others = [o for o in scene.objects if o.id != object_id and o.id != scene.held]
+    node = scene.get(object_id)  # the target as perceived: its fit in the jaws has its own slack
+    others = [o for o in inflated(scene, state.box_inflation).objects if o.id != object_id and o.id != scene.held]
     sup = _supports(node, others)
     obst, obst_names = obstacle_boxes([o for o in others if o.id not in sup], wall=cfg.receptacle_wall,
                                       floor=cfg.receptacle_floor)
@@ -485,17 +499,19 @@ def plan_pick(scene: Scene, object_id: str, *, kinematics: Kinematics = Workspac
 
 
 def check_grasp(scene: Scene, object_id: str, grasp: Grasp, *, config: PlannerConfig = PlannerConfig(),
-                sigma: float = 0.0, slack: float = 0.0) -> tuple[bool, str]:
+                sigma: float = 0.0, slack: float = 0.0, inflation: float = 0.0) -> tuple[bool, str]:
     """Whether ``grasp`` (its exact TCP, tool yaw and opening) is still a feasible grasp of
     ``object_id`` on ``scene`` by the planner's rules: the pads' chord of the object lies
     between the open jaws with ``slack / 2`` to spare on each side (the planner itself
     requires ``min_slack``), and the open gripper keeps the noise margin for ``sigma`` from
-    every neighbour. Reach is not re-checked (same pose)."""
+    every neighbour (their boxes grown by ``inflation``). Reach is not re-checked (same pose)."""
     model = gripper_model()
     try:
         node = scene.get(object_id)
     except KeyError:
         return False, f"{object_id} is not in the scene"
+    scene = replace(inflated(scene, inflation), objects=tuple(
+        node if x.id == object_id else x for x in inflated(scene, inflation).objects))
     psi = grasp.tool_yaw if grasp.tool_yaw is not None else tool_yaw_of(grasp.yaw, grasp.position)
     o = grasp.opening if grasp.opening is not None else min(grasp.width + config.jaw_slack[0], model.max_opening)
     ch = chord(node, grasp.position, psi - math.pi / 2, model.pad_half_width)
@@ -517,12 +533,14 @@ def check_grasp(scene: Scene, object_id: str, grasp: Grasp, *, config: PlannerCo
 
 
 def check_place(scene: Scene, plan: PlacePlan, *, config: PlannerConfig = PlannerConfig(),
-                sigma: float = 0.0) -> tuple[bool, str]:
+                sigma: float = 0.0, inflation: float = 0.0) -> tuple[bool, str]:
     """Whether the placement ``plan`` (object pose, tool pose, opening) is still free on
     ``scene`` by the planner's rules: the object keeps the object margin for ``sigma`` from
     every other object (except the destination and its contents for in / on) and the
-    gripper at release keeps the gripper margin. Plans without a tool pose check the object only."""
+    gripper at release keeps the gripper margin (boxes grown by ``inflation``; the plan's own
+    box already is). Plans without a tool pose check the object only."""
     model = gripper_model()
+    scene = inflated(scene, inflation)
     rest = [o for o in scene.objects if o.id != plan.object_id]
     inside = plan.relation in ("in", "on")
     try:
@@ -741,12 +759,18 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
             between = None
     if relation == "under":
         return PlanResult(None, "abort", "infeasible", "placing under an object is not supported")
+    if state.box_inflation > 0:
+        scene = inflated(scene, state.box_inflation)
+        obj, dest = scene.get(object_id), scene.get(destination)
+        if between is not None:
+            between = (scene.get(between[0].id), scene.get(between[1].id))
     model = gripper_model()
     sigma = cfg.sigma(state.position_sigma)
     m_o, m_g = cfg.object_margin_for(sigma), cfg.grip_margin_for(sigma)
     held = state.held if state.held is not None else nominal_hold(obj, cfg, model)
     if held.size is not None:  # the box perceived at the pick, not a partial view in the hand
-        obj = replace(obj, size=held.size)
+        b = state.box_inflation
+        obj = replace(obj, size=(held.size[0] + 2 * b, held.size[1] + 2 * b, held.size[2]))
     cands = _candidates(scene, dest, obj, relation, frames, cfg, m_o, between)
     K = len(cands)
     if K == 0:

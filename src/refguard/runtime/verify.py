@@ -205,7 +205,7 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
             tid = ids.get(plan.object_id, "")
             shift = _displacement(grounded, fresh, plan.object_id, tid)
             shifted = replace(plan.grasp, position=_add(plan.grasp.position, shift))
-            feas_ok, feas_detail = check_grasp(fresh, tid, shifted, config=planner)
+            feas_ok, feas_detail = check_grasp(fresh, tid, shifted, config=planner, inflation=state.box_inflation)
             if not feas_ok:
                 replan_ok = plan_pick(fresh, tid, kinematics=kinematics, config=planner, state=state).ok
         elif same:
@@ -214,7 +214,7 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
             mapped = replace(plan, object_id=ids.get(plan.object_id, plan.object_id), destination=did,
                              position=_add(plan.position, shift),
                              tcp=None if plan.tcp is None else _add(plan.tcp, shift))
-            feas_ok, feas_detail = check_place(fresh, mapped, config=planner)
+            feas_ok, feas_detail = check_place(fresh, mapped, config=planner, inflation=state.box_inflation)
             pr = plan_place(fresh, fresh_c, kinematics=kinematics, config=planner, state=state)
             if feas_ok and not pr.ok:
                 feas_ok, feas_detail = False, pr.detail
