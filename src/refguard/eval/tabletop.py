@@ -72,10 +72,11 @@ def place(world: TableWorld, dest_id: str, relation: str, frame: str | None = No
         raise ValueError("held: nothing is held to place")
     obj = world.get(world.held)
     pr = plan_place_goal(_true_scene(world), obj.id, dest_id, relation, [GoalRow(1.0, frame or "robot", ())])
-    if not pr.ok:
+    plan = pr.plan
+    if plan is None or plan.kind != "place":  # = not pr.ok (plan_place_goal plans a place or nothing)
         return None
-    goal = tuple(float(v) for v in pr.plan.position)  # type: ignore[union-attr]
-    return replace(world.with_object(replace(obj, position=goal, yaw=float(pr.plan.yaw))), held=None)  # type: ignore
+    gx, gy, gz = (float(v) for v in plan.position)
+    return replace(world.with_object(replace(obj, position=(gx, gy, gz), yaw=float(plan.yaw))), held=None)
 
 
 def perturb(world: TableWorld, p: EpisodePerturbation) -> TableWorld:

@@ -366,10 +366,10 @@ class _Episode:
         pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner,
                        state=planning_state(self.env))
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
-        if not pr.ok:
+        if pr.plan is None:  # = not pr.ok
             return pr
         pick_c = replace(contract, action="pick", referent=contract.target)
-        out = self.execute(step, pick_c, pr.plan)  # type: ignore[arg-type]
+        out = self.execute(step, pick_c, pr.plan)
         if out.ok:
             self.observe(step, "scene-update")
         return out
@@ -613,12 +613,12 @@ class _Episode:
                                      kinematics=self.env.kinematics, config=self.cfg.planner,
                                      state=planning_state(self.env))
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
-            if not pr.ok:
+            if pr.plan is None:  # = not pr.ok
                 finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
                                      reobservations=f.reobservations))
                 break
             self.hook("after_grounding", step, c, scene)
-            out = self.execute(step, c, pr.plan)  # type: ignore[arg-type]
+            out = self.execute(step, c, pr.plan)
             finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out, f.questions, f.reobservations))
             if not out.ok:
                 break
