@@ -1102,3 +1102,53 @@ def test_property_other_voices_lose_no_content_word(noun, n2, col, unk, shape):
         return
     rep = check(text, p)
     assert rep.lost == () and rep.bad_spans == (), (text, p.to_json(), rep)
+
+
+# ---------------------------------------------------------------------------- P2: fresh-eyes classes
+@pytest.mark.parametrize("text,rank,end", [
+    ("fetch the fourth plate from the right hand side", 4, "rightmost"),
+    ("take bottle number 2 from the left-hand side", 2, "leftmost"),
+    ("the sponge at the very left-hand side", None, "leftmost"),
+    ("lift the bowl on the extreme right hand side", None, "rightmost"),
+])
+def test_hand_side_names_an_end_not_a_noun(text, rank, end):
+    """"left hand side" / "left-hand side" says the same as "left side": an end (with a rank,
+    the end an ordinal counts from), never a landmark called "hand side"."""
+    p = parse(text, guard=False)
+    assert p.error is None and len(p.primitives) == 1, p.to_json()
+    d = p.to_json()["primitives"][0]
+    assert d["anchors"] == [] and d["unparsed"] == [] and p.to_json()["unparsed"] == [], d
+    want = {"relation": end} if rank is None else {"relation": end, "rank": rank}
+    assert d["anchor_free"] == [want], d
+
+
+@pytest.mark.parametrize("text,action,noun", [
+    ("is it possible for you to drop the lemon into the pot", "place", "lemon"),
+    ("I'd love it if you would fetch the sponge", "pick", "sponge"),
+    ("grab the spoon, that'd be lovely", "pick", "spoon"),
+    ("let me see... probably the fork", "pick", "fork"),
+    ("I reckon the pear, take it", "pick", "pear"),
+    ("do the needful and lift the kettle", "pick", "kettle"),
+])
+def test_request_frames_and_hedges_are_consumed(text, action, noun):
+    """Request frames ("is it possible for you to"), appreciations ("that'd be lovely") and
+    hedges ("probably", "I reckon", "let me see") ask for nothing and set no frame cue: the
+    action is the one stated, nothing is reported, and the coverage guard agrees."""
+    p = parse(text)
+    assert p.error is None, p.error
+    d = p.to_json()
+    assert d["primitives"][0]["action"] == action and d["primitives"][0]["target"]["category"] == noun, d
+    assert all(q["frame_cue"] == "unspecified" for q in d["primitives"]), d
+    assert d["unparsed"] == [], d
+
+
+@pytest.mark.parametrize("text,noun,rel,dest", [
+    ("please keep the spoon on the plate", "spoon", "on", "plate"),
+    ("chuck the banana peel in the bin", "banana peel", "in", "bin"),
+    ("bung the sponge in the sink", "sponge", "in", "sink"),
+])
+def test_colloquial_place_verbs(text, noun, rel, dest):
+    """"keep X in Y" (Indian English), "chuck" / "bung" (British) are place verbs."""
+    p = one(text)
+    assert p["action"] == "place" and p["target"]["category"] == noun, p
+    assert anchors(p) == [(dest, rel, "target")], p

@@ -100,6 +100,9 @@ FILLER_PHRASES = (
     r"all the way(?= (?:(?:to|on|at) )?(?:the |my |your )?(?:left|right|front|back)\b)",
     r"it is (?:requested|required|necessary) that", r"(?:please )?see to it that", r"make sure that",
     r"(?:please )?ensure that", r"i would like it if",
+    r"(?:would|is) it (?:be )?possible (?:for (?:you|u) )?to", r"i(?:'d| would) love it if you (?:could|would)",
+    r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
+    r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted

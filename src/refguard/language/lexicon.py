@@ -285,6 +285,7 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"to/on/at/towards/toward/in {{P}} {_d} hand side", f"to/on/at/towards/toward/in {{P}} {_d}hand side",
           f"to/on/at/in {{P}} far/very/extreme {_d}", f"to/on/at/in {{P}} far/very/extreme {_d} side/end/edge",
           f"all the way to/on/at {{P}} {_d}", f"all the way {_d}", f"way to/on {{P}} {_d}",
+          f"to/on/at/in {{P}} far/very/extreme {_d} hand side", f"to/on/at/in {{P}} far/very/extreme {_d}hand side",
           f"on/at/to {{P}} {_d}most side/end/edge", f"{_d} hand", f"{_d}hand",
           f"{{Q}} {_d}", f"{{Q}} {_d} side/hand"], af=_af)
 
@@ -409,7 +410,8 @@ PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "p
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
                "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
-               "reposition", "replace", "center", "centre", "nest", "perch")
+               "reposition", "replace", "center", "centre", "nest", "perch",
+               "keep", "chuck", "bung")  # "kindly keep the tumbler in the bowl" (Indian English), "chuck it in the bin"
 WANT_VERBS = ("need", "want", "require")
 #: Verbs of moving oneself to a place ("head over to the red cup and lift it").
 MOTION_VERBS = ("walk", "head", "navigate", "proceed", "travel", "drive", "approach")
@@ -435,7 +437,7 @@ _PAST = {"take": ("took", "taken"), "get": ("got", "gotten"), "bring": ("brought
          "leave": (), "go": ("went", "gone"), "fit": (), "lift": ("lifted",), "drop": ("dropped",),
          "grab": ("grabbed",),
          "pop": ("popped",), "nab": ("nabbed",), "grip": ("gripped",), "slot": ("slotted",), "plop": ("plopped",),
-         "stop": ("stopped",), "snag": ("snagged",)}
+         "stop": ("stopped",), "snag": ("snagged",), "keep": ("kept",)}
 
 
 def past_forms(v: str) -> tuple[str, ...]:
@@ -515,6 +517,15 @@ FILLER_PHRASES = (
     "don't forget to", "do not forget to", "kindly proceed to", "your task is to", "the task is to", "task:",
     "it is requested that", "it is required that", "it is necessary that", "i request that", "see to it that",
     "please see to it that", "make sure that", "ensure that", "please ensure that", "i would like it if",
+    # request frames and hedges of everyday speech: "would it be possible for you to ...", "I'd love it if
+    # you could ...", "... that would be brilliant", "let me think", "probably", Indian English "do the needful"
+    "would it be possible for you to", "would it be possible to", "is it possible for you to", "is it possible to",
+    "would it be possible for you to please", "i 'd love it if you could", "i d love it if you could",
+    "i would love it if you would", "i 'd love it if you would", "i d love it if you would",
+    *(f"{lead} {adj}" for lead in ("that would be", "that 'd be", "that d be", "that be")  # "that'd" -> "that be"
+      for adj in ("brilliant", "great", "lovely", "perfect", "wonderful", "fantastic", "awesome", "amazing")),
+    "let me think", "let me see", "probably", "i suppose", "i reckon", "i believe",
+    "do the needful and", "do the needful",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",

@@ -1712,6 +1712,12 @@ class _Chunker:
                                    negated=negated))
                 self._frame(spec, cues, used, tok)
                 continue  # "next to it": resolved to the previous target when primitives are built
+            if first.head in ("side", "hand side") and first.af and all(a in _SIDE_AF for a in first.af) and not first.attrs \
+                    and first.region is None and first.part is None and first.rank is None and not first.plural:
+                # "the third tin from the left hand side": "left hand" is the end, "side" says
+                # nothing more, as in "from the left side"
+                first.af_idx = first.af_idx + first.idx
+                first.head = None
             if first.pron or (first.head is None and not first.one):
                 host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
                 if first.af and host is not None and spec.source and host.ref is None:
@@ -1728,6 +1734,11 @@ class _Chunker:
                         host.af_idx.append(side_tok.idx)  # "from the robot's right side"
                         host.af.append(ends[-1])
                         self.i += 1
+                        if side_tok.text == "hand" and (s2 := self.peek()) is not None and s2.text == "side" \
+                                and s2.kind in (WORD, NOUN):
+                            host.af_idx.append(s2.idx)  # "from the left hand side"
+                            host.af.append(ends[-1])
+                            self.i += 1
                     self._frame(spec, cues, used, tok)
                 elif first.af:
                     af.extend(first.af)  # "the cup on the left"
