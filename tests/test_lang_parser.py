@@ -1152,3 +1152,24 @@ def test_colloquial_place_verbs(text, noun, rel, dest):
     p = one(text)
     assert p["action"] == "place" and p["target"]["category"] == noun, p
     assert anchors(p) == [(dest, rel, "target")], p
+
+
+@pytest.mark.parametrize("text", [
+    "please do not lift the kettle",
+    "never put the scissors in the drawer",
+    "Don't move the plate onto the tray.",
+    "kindly don't pick the lemon, grab the lime",
+])
+def test_a_prohibition_is_refused_not_executed(text):
+    """A negated command asks for no action: no primitive at all, an error naming the
+    negation (never the forbidden pick / place with "not" merely reported)."""
+    p = parse(text, guard=False)
+    assert p.primitives == () and p.error is not None and "prohibition" in p.error, p.to_json()
+
+
+@pytest.mark.parametrize("text", ["don't forget to put the fork on the tray", "grab the bowl not sitting on the plate",
+                                  "not the fork, the spoon"])
+def test_negation_that_is_not_a_prohibition_still_parses(text):
+    """"don't forget to" is a filler, a negated reduced relative and a corrective "not the X" are
+    not commands forbidding an action."""
+    assert parse(text, guard=False).primitives, text

@@ -2137,6 +2137,27 @@ class ParseFailure(Exception):
     ``error``. Never escapes :meth:`OfflineParser.parse`."""
 
 
+#: Words that, right before a verb (fillers between allowed), forbid its action.
+_PROHIBITING = ("not", "never", "dont")
+
+
+def _refuse_prohibitions(toks: list[Token]) -> None:
+    """A negated command ("do not put the knife in the sink", "don't grab the red mug",
+    "never drop the glass") asks for no action: the instruction is refused with an error
+    naming the words, never parsed into the action it forbids. This holds also when another
+    clause asks for something ("don't take the red cup, take the blue one"): the contrast it
+    draws is not carried, and executing the forbidden clause would be the worst reading.
+    ("don't forget to ..." is a filler phrase, so it never gets here.)"""
+    for k, tok in enumerate(toks):
+        if tok.kind != VERB:
+            continue
+        j = k - 1
+        while j >= 0 and toks[j].kind == FILLER:
+            j -= 1
+        if j >= 0 and toks[j].text in _PROHIBITING and toks[j].kind in (STOP, WORD, FILLER):
+            raise ParseFailure(f"a prohibition asks for no action: {toks[j].text!r} before {tok.text!r}")
+
+
 class OfflineParser:
     """The default parser: deterministic, offline, well under a millisecond per typical
     instruction.
@@ -2188,6 +2209,7 @@ class OfflineParser:
         if not [w for w in words if w not in ",;.!?:"]:
             raise ParseFailure("empty instruction")
         toks = tag(words, self._t, spans)
+        _refuse_prohibitions(toks)
         raw_clauses = _clause_tokens(toks)
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
         clauses = _self_corrections(clauses, self._t.lex)
