@@ -1173,3 +1173,18 @@ def test_negation_that_is_not_a_prohibition_still_parses(text):
     """"don't forget to" is a filler, a negated reduced relative and a corrective "not the X" are
     not commands forbidding an action."""
     assert parse(text, guard=False).primitives, text
+
+
+@pytest.mark.parametrize("text,span", [
+    ("take the jug opposite the toaster", "opposite the toaster"),
+    ("lift the bowl across from the kettle", "across from the kettle"),
+    ("fetch the pear diagonal to the banana", "diagonal to the banana"),
+    ("grab the sponge beyond the sink", "beyond the sink"),
+])
+def test_spatial_words_without_a_relation_are_reported_with_their_landmark(text, span):
+    """"opposite", "across from", "diagonal to", "beyond" name no relation of the schema: the
+    phrase is reported whole, the noun stays the noun (not "jug opposite"), and no anchor
+    (not "on the kettle" from the "from") is invented."""
+    p = one(text)
+    assert p["action"] == "pick" and " " not in p["target"]["category"] and p["anchors"] == [], p
+    assert [u["text"] for u in p["unparsed"]] == [span], p

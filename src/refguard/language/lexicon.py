@@ -563,7 +563,11 @@ PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that on
 UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
                    "diagonally", "tilted", "rotated",
-                   "vertically", "horizontally", "at an angle")
+                   "vertically", "horizontally", "at an angle",
+                   # spatial words no relation of the schema carries: reported with their landmark
+                   # ("the mug opposite the plate"), never glued to the noun ("mug opposite")
+                   "opposite", "opposite to", "opposite of", "across from", "across", "diagonal to",
+                   "diagonal from", "diagonal", "past", "beyond")
 #: Destinations no program can carry (a remembered pose, a purpose): a place naming only
 #: one of these keeps its pick and reports the words ("put the cup back where it was").
 UNREPRESENTABLE_PLACES = tuple(f"{b}{w}" for b in ("", "back ") for w in (
