@@ -176,7 +176,8 @@ class ExecutorConfig:
     it is a collision and the object is kept; ``release_extra`` how much further below a
     planned release pose the descent may go on, slowly, until the held object touches down
     (20 mm, else 10 or 5 mm, as far as the gripper check at the lower pose allows; only when
-    the object hangs below the fingertips, which then touch down after it).
+    the object hangs below the fingertips, which then touch down after it, and never into a
+    receptacle).
     """
 
     linear_speed: float = 0.35
@@ -793,7 +794,7 @@ class Executor:
         if release is not None and release.object_width is not None:
             wide = float(min(2 * FINGER_TRAVEL, release.object_width + cfg.release_open))
             if wide > open_to and self.gripper_clear(p_release, float(release.tool_yaw), wide,
-                                                     exclude=(held,) + ((dest,) if dest else ()))[0]:
+                                                     exclude=(held,))[0]:
                 open_to = wide
         for p, name in [(q, "travel") for q in via] + [(p_above, "above the goal"), (p_release, "release")] + \
                 [(q, "retreat") for q in retreat]:
@@ -802,7 +803,7 @@ class Executor:
                                   held, t0)
         if release is not None:
             ok, why = self.gripper_clear(p_release, float(release.tool_yaw), open_to,
-                                         exclude=(held,) + ((dest,) if dest else ()))
+                                         exclude=(held,))
             if not ok:
                 return self._fail("blocked", f"the opening gripper at the release of {held} would {why}", held, t0)
         checks: dict[str, float] = {}
@@ -814,9 +815,10 @@ class Executor:
                 self._transfer_to(p_above, R, held=held)
             before = {o: w.object_pose(o)[0] for o in w.object_ids if o != held}
             stopped = self._line(p_release, R, speed=cfg.approach_speed, held=held, stop_on_contact=held)
-            if not stopped and release is not None:
+            if not stopped and release is not None and receptacle is None:
                 # at the planned height and still in the air (the plan's box bottom is conservative):
-                # go on down slowly until it touches down (only if it hangs below the fingertips)
+                # go on down slowly until it touches down (only if it hangs below the fingertips;
+                # never into a receptacle, whose flared walls the box model does not follow)
                 below_now = float(w.tcp_pose()[0][2] - w.object_z_range(held)[0])
                 extra = 0.0
                 if below_now > TCP_TO_TIP + 0.003:
@@ -825,7 +827,7 @@ class Executor:
                     for e in (cfg.release_extra, cfg.release_extra / 2, cfg.release_extra / 4):
                         low = p_release - np.array([0.0, 0.0, e])
                         if all(self.gripper_clear(low, float(release.tool_yaw), g,
-                                                  exclude=(held,) + ((dest,) if dest else ()))[0]
+                                                  exclude=(held,))[0]
                                for g in (w.gripper_opening(), open_to)):
                             extra = e
                             break
