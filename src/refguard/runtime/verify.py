@@ -203,8 +203,12 @@ def verify(contract: TaskContract, plan: Plan, grounded: Scene, fresh: Scene, *,
     if vis_ok and not moved:
         if isinstance(plan, PickPlan):
             tid = ids.get(plan.object_id, "")
-            shift = _displacement(grounded, fresh, plan.object_id, tid)
-            shifted = replace(plan.grasp, position=_add(plan.grasp.position, shift))
+            # horizontally only: the grasp height is planned against the table and the
+            # object's top, and a vertical jitter of the perceived box is not a motion of an
+            # object resting on the table (carried along, it put the pads "3 mm from the
+            # table" on a fresh view and looped reobserve until the look budget ran out)
+            dx, dy, _ = _displacement(grounded, fresh, plan.object_id, tid)
+            shifted = replace(plan.grasp, position=_add(plan.grasp.position, (dx, dy, 0.0)))
             feas_ok, feas_detail = check_grasp(fresh, tid, shifted, config=planner, inflation=state.box_inflation)
             if not feas_ok:
                 replan_ok = plan_pick(fresh, tid, kinematics=kinematics, config=planner, state=state).ok
