@@ -176,3 +176,13 @@ def test_corpus_cli(capsys):
     assert set(data) == {"corpus"} and set(data["corpus"]["splits"]) == {"dev"}
     assert set(data["corpus"]["splits"]["dev"]["classes"]) == {"ordinal"}
     assert main(["--set", "corpus", "--split", "nope"]) == 2
+
+
+def test_a_split_no_set_has_is_an_error_not_an_empty_report(capsys):
+    """`bench parse --split nope` named a split neither the corpus nor parse_eval has: it used
+    to print a blank line and exit 0 (scoring nothing); now exit 2 naming the known splits."""
+    assert main(["--split", "nope", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "--split" in err and "'nope'" in err and "dev" in err and "test2" in err
+    assert main(["--set", "corpus", "--split", "nope"]) == 2
+    assert "heldout" in capsys.readouterr().err

@@ -628,6 +628,12 @@ def run(args: argparse.Namespace) -> int:
                 result = run_parse_bench(args.eval_set, parser=args.parser, splits=ev_splits)
                 out["parse_eval"] = result.to_json()
                 text.append(format_report(result, show_failures=not args.quiet))
+        if splits is not None and not out:
+            # a split named by neither set: say so instead of scoring nothing
+            known = list(CORPUS_SPLITS) if which in ("all", "corpus") else []
+            if which in ("all", "parse-eval"):
+                known += sorted({r["split"] for r in load_eval_set(args.eval_set)} - set(known))
+            raise ConfigError("--split", f"no split named {splits[0]!r} (have {', '.join(known)})")
     except RefguardError as e:
         print(f"refguard bench parse: {e}", file=sys.stderr)
         return 2
