@@ -193,10 +193,7 @@ def test_simple_scene_labels_agree_with_an_independent_recomputation():
     spec.loader.exec_module(mod)
     checked, differ = 0, []
     for r in HELD:
-        ps = r["expected"]["primitives"]
-        if "scene" not in r or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
-                or ps[0].get("frame_conflict") or "count" in ps[0]["target"] or "ref" in ps[0]["target"] \
-                or isinstance(r["outcomes"][0], list):
+        if not mod.recomputable(r):
             continue
         want = mod.expected_first(r)
         if want is None:

@@ -29,6 +29,16 @@ def _fits(o, t):
     return not o.get("part")
 
 
+def recomputable(row) -> bool:
+    """A scene row whose first primitive is a pick this script can recompute: no unparsed
+    words, no frame conflict, no plural or held-object target, a single expected outcome."""
+    ps = row["expected"]["primitives"]
+    if "scene" not in row or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
+            or ps[0].get("frame_conflict") or "count" in ps[0]["target"] or "ref" in ps[0]["target"]:
+        return False
+    return not isinstance(row["outcomes"][0], list)
+
+
 def expected_first(row):
     p = row["expected"]["primitives"][0]
     sc = row["scene"]
@@ -73,16 +83,12 @@ def main(argv: list[str] | None = None) -> int:
     for split in (argv or ["dev", "test"]):
         for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
             r = json.loads(line)
-            ps = r["expected"]["primitives"]
-            if "scene" not in r or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
-                    or ps[0].get("frame_conflict") or "count" in ps[0]["target"] or "ref" in ps[0]["target"]:
+            if not recomputable(r):
                 continue
             want = expected_first(r)
             if want is None:
                 continue
             first = r["outcomes"][0]
-            if isinstance(first, list):
-                continue
             n += 1
             if first != want and not (want == "defer" and len(r["outcomes"]) == 1 and first == "defer"):
                 bad += 1
