@@ -69,7 +69,7 @@ def test_logger_failure_never_breaks_an_episode():
 
 
 def test_real_rerun_recording(tmp_path, caplog):
-    pytest.importorskip("rerun")
+    pytest.importorskip("rerun", reason="the rerun extra (rerun-sdk) is not installed")
     path = tmp_path / "episode.rrd"
     logger = RerunLogger(save_path=str(path), recording_id="test")
     w = world(o("lemon_1", "lemon", 0.42, 0.15), o("bowl_1", "bowl", 0.60, -0.10))

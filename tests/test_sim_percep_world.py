@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-pytest.importorskip("mujoco")
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 world_mod = pytest.importorskip("refguard.sim.world")
 
 from refguard.sim import catalog  # noqa: E402
