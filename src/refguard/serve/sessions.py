@@ -39,7 +39,7 @@ from typing import Any, Callable
 
 from ..contract import TaskContract
 from ..grounding import (PLURAL_PLACE_DETAIL, GroundingConfig, GroundingContext, apply_execution,
-                         ground_primitive, plural_step)
+                         ground_primitive, plural_step, program_queue)
 from ..language.query import PrimitiveQuery, Program
 from ..scene import Scene
 from .core import ServiceError
@@ -81,13 +81,7 @@ class Session:
     def start(self) -> None:
         """The queue of a new session: the program's primitives, with the unparsed words no
         primitive carries added to the first one (``ground_program``'s rule)."""
-        queue = list(self.program.primitives)
-        if queue:
-            carried = {(u.start, u.end) for p in queue for u in p.unparsed}
-            orphans = tuple(u for u in self.program.unparsed if (u.start, u.end) not in carried)
-            if orphans:
-                queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
-        self.queue = queue
+        self.queue = program_queue(self.program)
         self.context = GroundingContext(instruction=self.program.instruction)
         self.reground()
 
