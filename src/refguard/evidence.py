@@ -29,7 +29,10 @@ they enter as a soft factor. A missing attribute is unknown: omitted, never pena
 
 Look-alikes stay rivals beside an exact match: their factor is the lexicon's rate for the
 pair (``confusions`` section when listed, else the ``near`` similarity) times
-``lookalike_weight`` (0.5), so a duplicate mislabelled as its look-alike keeps mass.
+``lookalike_weight`` (0.5), so a duplicate mislabelled as its look-alike keeps mass. For a
+pair the detector confuses (``confusions``), :func:`_lookalike_confidence` then replaces the
+category-times-confidence factor by doubt(c) x share: a label as sure as the rest of the
+observation is no rival, a doubtful one is.
 
 Parts: a phrase with ``part`` matches only objects whose ``part`` names the same position
 (top/upper, bottom/lower, front, back/rear, left, right, middle/center) and, with
