@@ -106,7 +106,9 @@ def test_policy_config_file_with_infinity_is_a_clear_cli_error(tmp_path, capsys)
 # ---------------------------------------------------------------------------- options
 
 @pytest.mark.parametrize("argv", [["run", "--seed", "-1", "--instruction", "pick the cup"],
-                                  ["demo", "--seed", "-1"], ["run", "--seed", "1e3", "-i", "pick the cup"]])
+                                  ["demo", "--seed", "-1"], ["run", "--seed", "1e3", "-i", "pick the cup"],
+                                  ["bench", "perf", "--quick", "--seed", "-1"], ["bench", "stress", "--seed", "x"],
+                                  ["calibrate", "--seed", "4294967296"]])
 def test_negative_or_malformed_seed_is_a_clear_usage_error(argv, capsys):
     with pytest.raises(SystemExit) as ei:
         main(argv)

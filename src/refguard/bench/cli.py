@@ -15,6 +15,8 @@ import sys
 from dataclasses import dataclass
 from typing import Callable
 
+from ..limits import seed_option
+
 
 @dataclass(frozen=True)
 class BenchCommand:
@@ -26,7 +28,7 @@ class BenchCommand:
 # ---------------------------------------------------------------------------------- perf
 
 def add_perf_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
+    p.add_argument("--seed", type=seed_option, default=0, help="scene seed (default 0)")
     p.add_argument("--repeats", type=int, default=None,
                    help="timed ground_primitive calls per case (default 200, --quick 15)")
     p.add_argument("--reference-budget", type=float, default=None, metavar="SECONDS",

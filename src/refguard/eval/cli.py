@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ConfigError
+from ..limits import seed_option
 
 ENGINE_HELP = ("grounding: fast noisy observations of the true layout and symbolic execution (= --fast); "
                "scene: the runtime agent on SceneEnv; sim: the runtime agent on the MuJoCo SimEnv "
@@ -34,7 +35,7 @@ def _ints(text: str, option: str) -> tuple[int, ...]:
 
 
 def _common(p: argparse.ArgumentParser, suite: str) -> None:
-    p.add_argument("--seed", type=int, default=0, help="base seed of the episodes (default 0)")
+    p.add_argument("--seed", type=seed_option, default=0, help="base seed of the episodes (default 0)")
     p.add_argument("--episodes", type=int, default=None,
                    help={"stress": "episodes per setting (default 30)",
                          "procedural": "episodes per clutter level, 3:1 solvable:hard-negative (default 800)",
@@ -215,7 +216,7 @@ def add_eval_commands(sub) -> None:
                    help="crc: the identity-switch risk to control (default 0.05)")
     p.add_argument("--episodes", type=int, default=None,
                    help="development episodes (default: 30 for grid, as in the paper; 300 for crc)")
-    p.add_argument("--seed", type=int, default=0, help="development seed (episodes use the dev namespace, "
+    p.add_argument("--seed", type=seed_option, default=0, help="development seed (episodes use the dev namespace, "
                                                        "disjoint from every evaluation seed)")
     p.add_argument("--base", default="default", choices=["default", "paper"], help="preset the fit starts from")
     p.add_argument("--out", default="out/calibration/policy.json", help="thresholds file to write")
