@@ -108,3 +108,17 @@ def test_a_line_that_is_not_an_object_or_lacks_the_instruction(capsys, tmp_path,
     assert [r["error"].split(":")[0] for r in rows] == ["line 1", "line 2", "line 3", "line 4"]
     assert "instruction" in rows[1]["error"]
     assert "not valid JSON" in rows[3]["error"]
+
+
+def test_an_error_object_holds_a_string_instruction_in_both_commands(capsys, tmp_path):
+    """A line without a usable instruction gives ``"instruction": ""`` in both batch commands
+    (the field is a string in the parse and ground JSON), never null or the raw value."""
+    got = {}
+    for command in ("ground", "parse"):
+        bad = [b"not json", b"[1]", json.dumps({"scene": SCENE, "instruction": 7}).encode(),
+               json.dumps({"scene": SCENE}).encode()]
+        code, rows, _ = _run(capsys, tmp_path, command, bad)
+        assert code == 1 and len(rows) == 4
+        assert all(r["instruction"] == "" and r["primitives"] == [] and r["error"] for r in rows)
+        got[command] = [r["error"].split(":")[0] for r in rows]
+    assert got["ground"] == got["parse"]

@@ -59,7 +59,7 @@ def test_batch_one_line_per_input_line(tmp_path, capsys):
     assert len(lines) == 7
     assert lines[0]["primitives"][0]["target"]["category"] == "cup"
     assert lines[1]["error"].startswith("line 2: not valid JSON")
-    assert lines[2]["error"] == "line 3: instruction: expected a string"
+    assert lines[2]["error"] == "line 3: instruction: is required"
     assert lines[3]["error"] == "line 4: expected a JSON object"
     assert lines[4]["error"] == "line 5: blank line"
     assert {k: lines[5][k] for k in ("instruction", "primitives", "error")} == {

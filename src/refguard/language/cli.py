@@ -121,7 +121,10 @@ def format_program(program: Program, *, coverage: bool = True) -> str:
     return "\n".join(lines)
 
 
-def _error_object(error: str, instruction: Any = None) -> dict[str, Any]:
+def _error_object(error: str, instruction: str = "") -> dict[str, Any]:
+    """The parse JSON of a line or instruction that gave no program: ``instruction`` is the
+    line's text when it had one, else ``""`` (the field is always a string, as in
+    ``ground --batch``'s error objects)."""
     return {"instruction": instruction, "primitives": [], "error": error, "unparsed": []}
 
 
@@ -146,10 +149,10 @@ def _batch(path: str, parser: str, as_json: bool, out: TextIO) -> int:
                 result = _error_object(line.error)
             elif not isinstance(rec, dict):
                 result = _error_object(f"line {n}: expected a JSON object")
-            elif not isinstance(rec.get("instruction"), str):
-                instruction = rec.get("instruction")
-                result = _error_object(f"line {n}: instruction: expected a string",
-                                       instruction if isinstance(instruction, (int, float, bool)) else None)
+            elif "instruction" not in rec:
+                result = _error_object(f"line {n}: instruction: is required")
+            elif not isinstance(rec["instruction"], str):
+                result = _error_object(f"line {n}: instruction: expected a string")
             else:
                 try:
                     result = _parse_one(rec["instruction"], parser).to_json()
