@@ -357,14 +357,21 @@ _rel(["at"], relation="near")
 # ----------------------------------------------------------------------------------------
 
 CUE_PATTERNS: list[tuple[str, str]] = []
-_VIEW = "perspective/view/viewpoint/side/angle/frame/pov/position/eyes/standpoint/vantage+point/point+of+view/end"
+#: Nouns of a viewpoint that say nothing else ("view", "pov", "frame of reference"); with "side",
+#: "position" and "end", which also name places, they make ``_VIEW``.
+_PURE_VIEW = ("perspective/view/viewpoint/angle/frame/pov/eyes/standpoint/vantage+point/point+of+view"
+              "/frame+of+reference/reference+frame/point+of+reference")
+_VIEW = _PURE_VIEW + "/side/position/end"
 for _poss, _frame in (("my/our", "user"), ("the+user+'s/the+human+'s/user+'s/human+'s/the+person+'s", "user"),
                       ("your", "robot"), ("the+robot+'s/robot+'s/the+robots/robots/the+robot", "robot"),
                       ("the+camera+'s/camera+'s/the+camera/the+cameras/camera", "camera")):
     CUE_PATTERNS += [(f"from/in/through/according+to/relative+to/with+respect+to {_poss} own? {_VIEW}", _frame),
                      (f"as seen from/by/in/through {_poss} {_VIEW}", _frame),
                      (f"seen from/through {_poss} {_VIEW}", _frame),
-                     (f"looking from {_poss} {_VIEW}", _frame)]
+                     (f"looking from {_poss} {_VIEW}", _frame),
+                     # said bare, as a heading or an aside: "camera pov: ...", "..., my point of view"
+                     (f"{_poss} own? {_PURE_VIEW}", _frame)]
+CUE_PATTERNS += [(f"robot {_PURE_VIEW}", "robot"), (f"user/human {_PURE_VIEW}", "user")]  # "robot pov: ..."
 # "as viewed by the robot", "when seen from the camera", "as observed from me"
 for _who, _frame in (("me/us/the+user/the+human/the+person", "user"), ("you/the+robot/the+robots", "robot"),
                      ("the+camera/camera/the+external+camera", "camera")):
@@ -381,6 +388,8 @@ CUE_PATTERNS += [
     ("as i am looking at it/them/this", "user"), ("relative to me/us", "user"), ("with respect to me/us", "user"),
     ("from me/us", "user"), ("from my/our side of the table", "user"), ("from the user", "user"),
     ("where i/we stand/am", "user"), ("from where you stand/are/sit/look", "robot"),
+    ("from where the+robot/robot is/stands/sits/looks/sees", "robot"),
+    ("from where the+camera/camera is/stands/sits/looks/sees/hangs/points", "camera"),
     ("where you stand/are", "robot"), ("in my/our eyes", "user"),
     ("in my/our frame", "user"), ("in the user frame", "user"), ("in the human frame", "user"),
     ("user frame/view/perspective/side", "user"), ("human view/perspective/frame", "user"),

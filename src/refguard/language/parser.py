@@ -576,7 +576,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _context(_counting(toks))
+    out = _viewpoints(_context(_counting(toks)))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -725,6 +725,79 @@ def _context(toks: list[Token]) -> list[Token]:
     return out
 
 
+#: A viewer named without a view noun after a first viewpoint ("from your view and mine",
+#: "from my side as well as yours", "... and the robot's too"): its words -> the frame cue.
+_VIEWER_WORDS: dict[tuple[str, ...], str] = {
+    ("mine",): "user", ("ours",): "user", ("me",): "user", ("yours",): "robot", ("you",): "robot",
+    ("the", "robot", "'s"): "robot", ("robot", "'s"): "robot", ("the", "robot"): "robot", ("robot",): "robot",
+    ("the", "camera", "'s"): "camera", ("camera", "'s"): "camera", ("the", "camera"): "camera",
+    ("camera",): "camera"}
+#: A named viewer's bare "side", said as an aside ("the third glass from the right, robot's side").
+_SIDE_OWNERS: dict[tuple[str, ...], str] = {
+    ("the", "robot", "'s"): "robot", ("robot", "'s"): "robot", ("the", "camera", "'s"): "camera",
+    ("camera", "'s"): "camera", ("the", "user", "'s"): "user", ("user", "'s"): "user",
+    ("the", "human", "'s"): "user", ("human", "'s"): "user"}
+#: Words joining a second viewer to a first ("and", "as well as", "or").
+_CUE_JOINERS = ("and", "as well as", "and also", "or", "plus", "but also")
+#: Words that may close a joined viewer ("... and yours too").
+_CUE_CLOSERS = ("too", "also", "as well", "both")
+
+
+def _words_at(toks: list[Token], k: int, table: dict[tuple[str, ...], str]) -> tuple[int, str | None]:
+    """The longest key of ``table`` spelled by the token texts from ``toks[k]``: (length, cue)."""
+    for n in (3, 2, 1):
+        if k + n <= len(toks):
+            key = tuple(w for t in toks[k:k + n] for w in t.text.split())  # "the robot" is one token
+            if key in table:
+                return n, table[key]
+    return 0, None
+
+
+def _states_frame(t: Token) -> bool:
+    """A frame cue token, or a relation / anchor-free phrase that states its own viewer ("my left")."""
+    return t.kind == CUE or (t.kind in (REL, AF) and isinstance(t.value, V.RelSpec) and t.value.frame is not None)
+
+
+def _viewpoints(toks: list[Token]) -> list[Token]:
+    """Viewpoints the phrase tables cannot see alone: a named viewer's bare "side" between
+    clause boundaries ("..., robot's side") is a frame cue; a viewer joined to a stated
+    viewpoint ("from your view and, um, mine", "from my side as well as yours") is a second
+    cue (they conflict when they differ), its joining word a filler."""
+    out: list[Token] = []
+    k = 0
+    while k < len(toks):
+        tok = toks[k]
+        n, cue = _words_at(toks, k, _SIDE_OWNERS)
+        if cue is not None and k + n < len(toks) and toks[k + n].text == "side" \
+                and (not out or out[-1].kind == PUNCT) \
+                and (k + n + 1 >= len(toks) or toks[k + n + 1].kind == PUNCT):
+            last = toks[k + n]
+            out.append(Token(CUE, " ".join(t.text for t in toks[k:k + n + 1]), cue, tok.start, last.end))
+            k += n + 1
+            continue
+        prev = next((t for t in reversed(out) if t.kind not in (FILLER, PUNCT)), None)
+        if tok.text in _CUE_JOINERS and tok.kind in (AND, SEQ, STOP) and prev is not None and _states_frame(prev):
+            j = k + 1
+            while j < len(toks) and toks[j].kind in (FILLER, PUNCT) and toks[j].text not in _CUE_CLOSERS \
+                    and _words_at(toks, j, _VIEWER_WORDS)[1] is None:
+                j += 1  # "and, um, mine"; "the robot" is a filler token too
+            n, cue = _words_at(toks, j, _VIEWER_WORDS)
+            e = j + n
+            while cue is not None and e < len(toks) and toks[e].kind == FILLER and toks[e].text in _CUE_CLOSERS:
+                e += 1
+            if cue is not None and (e >= len(toks) or toks[e].kind == PUNCT):
+                out.append(tok.again(FILLER))
+                out.extend(toks[k + 1:j])
+                out.append(Token(CUE, " ".join(t.text for t in toks[j:j + n]), cue, toks[j].start,
+                                 toks[j + n - 1].end))
+                out.extend(t.again(FILLER) for t in toks[j + n:e])
+                k = e
+                continue
+        out.append(tok)
+        k += 1
+    return out
+
+
 # ----------------------------------------------------------------------------------------
 # Chunking
 # ----------------------------------------------------------------------------------------
@@ -845,7 +918,9 @@ _NP_START = (DET, ADJ, NOUN, WORD, ONE, THAT, NUM, ORD, SHADE, PRON, REGION)
 #: The addressee said as a relation's object ("the nearest cup to you"): the robot's viewpoint.
 _ADDRESSEE = ("you", "the robot", "robot", "yourself")
 _SELF_RELATIONS = {"closest_to": "frontmost", "near": "frontmost", "next_to": "frontmost",
-                   "in_front_of": "frontmost", "farthest_from": "backmost"}
+                   "in_front_of": "frontmost", "farthest_from": "backmost",
+                   # "the glass on the left of me" is the one on my left
+                   "left_of": "leftmost", "right_of": "rightmost"}
 _ORDINAL_RANK = {"first": 1, "second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "seventh": 7,
                  "eighth": 8, "ninth": 9, "tenth": 10, "1st": 1, "2nd": 2, "3rd": 3, "4th": 4, "5th": 5,
                  "6th": 6, "7th": 7, "8th": 8, "9th": 9, "10th": 10}
@@ -2075,6 +2150,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                     ch._neg_ahead(1) or (ch.i > 0 and body[ch.i - 1].text in ("any", "all"))))):
                 c.negated = True  # "..., not the red one" / "except the blue one" / "any but black"
                 c.idx.append(t0.idx)
+            elif t0.kind == STOP and t0.text == "but" and ch.at(REL, AF, k=1):
+                c.idx.append(t0.idx)  # "the cup on my left, but on your left too": one more constraint
             ch.i += 1
         head = ch.peek()
         if head is not None and (head.kind == WORD or (

@@ -1,0 +1,116 @@
+"""Offline parser: positions and constraints (ordinals, superlatives, middle, comparatives,
+relation phrases, regions and parts, frame cues and their conflicts, negation, exclusion,
+"other"). Every sentence here is written for this file; none is a corpus line.
+
+Each group states the program a construct must give, and where natural a property that must
+hold over many generated sentences of that construct (seeded)."""
+
+from __future__ import annotations
+
+import itertools
+
+import pytest
+
+from refguard.language import parse
+
+
+def prims(text: str) -> list[dict]:
+    p = parse(text)
+    assert p.error is None, f"{text!r}: {p.error}"
+    return p.to_json()["primitives"]
+
+
+def one(text: str) -> dict:
+    ps = prims(text)
+    assert len(ps) == 1, ps
+    return ps[0]
+
+
+def af(p: dict) -> list[tuple[str, int]]:
+    return [(a["relation"], a.get("rank", 1)) for a in p["anchor_free"]]
+
+
+def spans(p: dict) -> list[str]:
+    return [s["text"] for s in p.get("unparsed") or []]
+
+
+# ------------------------------------------------------------------------------ frame cues
+
+@pytest.mark.parametrize("text, cue", [
+    ("robot pov: grab the left bowl", "robot"),
+    ("my point of view: pick the cup on the right", "user"),
+    ("camera perspective, take the leftmost block", "camera"),
+    ("your viewpoint - the front mug", "robot"),
+])
+def test_a_bare_viewpoint_heading_is_the_sentence_cue(text, cue):
+    p = one(text)
+    assert p["frame_cue"] == cue and not spans(p) and not p.get("frame_conflict")
+
+
+@pytest.mark.parametrize("text, cue", [
+    ("take the fourth plate from the left, camera's side", "camera"),
+    ("lift the second tin from the right, the robot's side", "robot"),
+    ("the leftmost jar, user's side", "user"),
+])
+def test_a_named_viewers_bare_side_said_as_an_aside_is_a_cue(text, cue):
+    p = one(text)
+    assert p["frame_cue"] == cue and not spans(p)
+
+
+def test_a_side_after_a_relation_word_is_no_viewpoint():
+    # "to the robot's side" names a place; it must not turn into a frame cue that hides the place
+    p = parse("move the cup to the robot's side")
+    assert p.error is not None or any(spans(q) for q in p.to_json()["primitives"]) \
+        or p.to_json()["primitives"][-1]["anchors"]
+
+
+@pytest.mark.parametrize("text, cue", [
+    ("from where the robot stands, pick the left mug", "robot"),
+    ("looking from where the camera is, grab the rightmost can", "camera"),
+])
+def test_viewpoint_clauses_name_their_viewer(text, cue):
+    ps = prims(text)
+    assert all(p["frame_cue"] == cue for p in ps) and not any(spans(p) for p in ps)
+
+
+@pytest.mark.parametrize("text, conflict", [
+    ("from the camera's view and yours, grab the right cup", ["camera", "robot"]),
+    ("on my right as well as yours: the block", ["user", "robot"]),
+    ("from your perspective or, uh, the camera's, the left mug", ["robot", "camera"]),
+    ("take the glass to the left of the jar from my view and the robot's too", ["user", "robot"]),
+])
+def test_a_viewer_joined_to_a_viewpoint_is_a_second_cue_in_conflict(text, conflict):
+    p = one(text)
+    assert p["frame_cue"] == "unspecified" and p["frame_conflict"] == conflict and not spans(p)
+
+
+def test_a_joined_viewer_that_agrees_is_no_conflict():
+    for first, second, cue in (("from my view", "mine too", "user"), ("from your side", "yours", "robot")):
+        p = one(f"{first} and {second}, pick the left bowl")
+        assert p["frame_cue"] == cue and not p.get("frame_conflict") and not spans(p)
+
+
+@pytest.mark.parametrize("text, rel, cue", [
+    ("pick the plate to the right of me", "rightmost", "user"),
+    ("grab the bottle on the left of you", "leftmost", "robot"),
+    ("the mug to the right of the robot", "rightmost", "robot"),
+])
+def test_a_side_of_the_speaker_or_the_robot_is_anchor_free_in_their_frame(text, rel, cue):
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["frame_cue"] == cue and p["anchors"] == [] and not spans(p)
+
+
+def test_a_side_restated_for_a_second_viewer_conflicts():
+    p = one("pick the bowl on the right of me, but on the right of the robot too")
+    assert af(p) == [("rightmost", 1)] and p["frame_conflict"] == ["user", "robot"] and not spans(p)
+
+
+def test_property_two_different_viewers_always_conflict_one_never_does():
+    viewers = {"user": ("from my view", "mine"), "robot": ("from your view", "yours"),
+               "camera": ("from the camera's view", "the camera's")}
+    for (a, (cue_a, _)), (b, (_, word_b)) in itertools.product(viewers.items(), repeat=2):
+        p = one(f"{cue_a} and {word_b}, grab the cup on the left")
+        if a == b:
+            assert p["frame_cue"] == a and not p.get("frame_conflict"), (a, b)
+        else:
+            assert p["frame_cue"] == "unspecified" and p["frame_conflict"] == [a, b], (a, b)
