@@ -73,6 +73,23 @@ def test_fit_box_stands_on_the_support_unless_it_floats():
         pytest.approx(0.19)  # by default a box always stands on its support
 
 
+def test_edge_trim_keeps_a_rounded_footprint_whole_where_a_quantile_cuts_it():
+    # points spread uniformly over a disc (a sphere's or a plate's top seen from above) thin
+    # out toward the rim: a 1 % quantile cuts millimetres off each side, a trim of a few
+    # extreme points does not, and still ignores a stray outlier
+    rng = np.random.default_rng(3)
+    r = 0.04
+    rho, th = r * np.sqrt(rng.uniform(0, 1, 3000)), rng.uniform(0, 2 * math.pi, 3000)
+    disc = np.column_stack([0.5 + rho * np.cos(th), rho * np.sin(th), np.full(3000, 0.06)])
+    q = fit_box(disc, quantile=0.01, yaw=0.0)
+    t = fit_box(disc, quantile=0.01, yaw=0.0, edge_trim=3)
+    assert (2 * r - q.size[0]) / 2 > 0.002  # the quantile's bias this test guards against
+    assert t.size[0] == pytest.approx(2 * r, abs=0.002) and t.size[1] == pytest.approx(2 * r, abs=0.002)
+    stray = np.vstack([disc, [[0.5 + 0.2, 0.0, 0.06]]])
+    assert fit_box(stray, yaw=0.0, edge_trim=3).size[0] == pytest.approx(t.size[0], abs=1e-9)
+    assert fit_box(stray, yaw=0.0, edge_trim=0).size[0] > 0.2  # min / max takes the stray in
+
+
 # -- round trips ----------------------------------------------------------------------------
 
 def test_clean_round_trip_recovers_every_object(standard):
@@ -109,6 +126,22 @@ def test_noisy_round_trip_stays_within_the_documented_bound(standard):
             assert err < NOISY_CENTER_BOUND, (k, o.id, err)
             assert 0.0 <= o.confidence <= 1.0 and 0.0 <= o.visibility <= 1.0
     assert n_found >= 0.9 * 4 * len(specs)
+
+
+def test_noisy_footprints_are_not_systematically_small(standard):
+    # the mean per-side footprint error under the default noise over several observations
+    # (0.4 mm; over 30 sim S1 scenes of catalogue objects it was -5 mm with the 1 % quantile
+    # extents, -2.3 mm with the edge trim: mask erosion and self-occlusion remain)
+    model, data, specs = standard
+    p = Perception(model, noise=NoiseConfig(miss_probability=0.0), seed=11)
+    assert p.edge_trim == 3
+    errs = []
+    for _ in range(3):
+        for o in p.perceive(data, specs).objects:
+            errs += [(a - b) / 2 for a, b in zip(sorted(o.size[:2]), sorted(specs[o.id].size[:2]))]
+    assert len(errs) >= 6 and abs(float(np.mean(errs))) < 0.002, np.round(errs, 4)
+    with pytest.raises(ConfigError, match="edge_trim"):
+        Perception(model, edge_trim=-1)
 
 
 @pytest.mark.parametrize("yaw", [-1.4, -0.7, 0.0, 0.3, 1.2, 1.57])

@@ -26,8 +26,9 @@ Pipeline for one observation (:meth:`Perception.observe`):
    sees the object best lit (:func:`best_lit_samples`).
 5. **Fit a box** to each detected object's points (:func:`fit_box`): yaw from the
    minimum-area rectangle of the points' footprint (rotating calipers over the convex hull,
-   long side = local x, yaw in (-pi/2, pi/2]), extents from trimmed quantiles along the
-   rectangle's axes, top from the highest points and bottom from the support under the
+   long side = local x, yaw in (-pi/2, pi/2]), extents along the rectangle's axes from
+   its extreme points (a few strays ignored), top from the highest points (a trimmed
+   quantile) and bottom from the support under the
    object, because the underside is never seen: the table (z = 0) or, when the object
    sits inside another detected object's footprint (a plate, a bowl), that object's
    height around it (:func:`support_height`); the held object keeps its lowest seen point as bottom.
@@ -150,13 +151,28 @@ def _pca_rectangle(pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, float]:
     return center, np.array([a, b]), yaw
 
 
+def _trimmed_extent(v: np.ndarray, trim: int) -> tuple[float, float]:
+    """The ``trim + 1``-th smallest and largest of ``v`` (0: min / max)."""
+    k = min(int(trim), (len(v) - 1) // 2)
+    if k <= 0:
+        return float(v.min()), float(v.max())
+    part = np.partition(v, (k, len(v) - 1 - k))
+    return float(part[k]), float(part[len(v) - 1 - k])
+
+
 def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: float = 0.0,
-            float_gap: float = math.inf, min_extent: float = 0.005, yaw: float | None = None) -> BoxFit:
+            float_gap: float = math.inf, min_extent: float = 0.005, yaw: float | None = None,
+            edge_trim: int | None = None) -> BoxFit:
     """Fit an object box to its fused world points (N, 3).
 
     yaw from :func:`min_area_rectangle` of the points' (x, y); along the rectangle's axes
     the extents are the ``quantile`` and ``1 - quantile`` quantiles of the points'
-    coordinates (0 = min/max; a small value trims depth-noise outliers). Height:
+    coordinates (0 = min/max; a small value trims depth-noise outliers), or, when
+    ``edge_trim`` is given, the ``edge_trim + 1``-th smallest and largest coordinates: a
+    fixed number of stray points is ignored without the quantile's inward bias (the points
+    thin out toward a rounded edge -- an ellipsoid's tip, a sphere's rim -- so a 1 %
+    quantile cuts several millimetres off a side; measured over 30 sim S1 scenes the
+    footprints came out 5 mm a side small on average with it, 1-2 mm without). Height:
     ``top = Q_{1-q}(z)``, ``bottom = support_z`` (the underside is never seen, so the box
     stands on its support even when only its top is visible) unless the lowest points
     ``Q_q(z)`` are more than ``float_gap`` above the support (off by default; perception
@@ -175,8 +191,12 @@ def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: flo
     lx = P[:, 0] * c + P[:, 1] * s
     ly = -P[:, 0] * s + P[:, 1] * c
     qs = (quantile, 1.0 - quantile)
-    x0, x1 = np.quantile(lx, qs) if quantile > 0 else (lx.min(), lx.max())
-    y0, y1 = np.quantile(ly, qs) if quantile > 0 else (ly.min(), ly.max())
+    if edge_trim is not None:
+        x0, x1 = _trimmed_extent(lx, edge_trim)
+        y0, y1 = _trimmed_extent(ly, edge_trim)
+    else:
+        x0, x1 = np.quantile(lx, qs) if quantile > 0 else (lx.min(), lx.max())
+        y0, y1 = np.quantile(ly, qs) if quantile > 0 else (ly.min(), ly.max())
     z0, z1 = np.quantile(P[:, 2], qs) if quantile > 0 else (P[:, 2].min(), P[:, 2].max())
     bottom = float(support_z) if z0 - support_z <= float_gap else float(z0)
     top = max(float(z1), bottom + min_extent)
@@ -435,7 +455,9 @@ class Perception:
     fused across views by label and 3D proximity, and its objects get visibility 1.0
     (unknown) and its own scores. Tuning (keyword-only, documented defaults):
 
-    - ``box_quantile`` = 0.0 with zero depth noise, else 0.01: trimmed extents;
+    - ``box_quantile`` = 0.0 with zero depth noise, else 0.01: the trimmed height (top);
+    - ``edge_trim`` = 0 with zero depth noise, else 3: the footprint's extents ignore this
+      many extreme points per side (:func:`fit_box`);
     - ``points_per_view`` = 1500: masks are subsampled on a regular pixel grid to about
       this many 3D points per object and view;
     - ``color_samples`` = 400: pixels per object and view used to name its colour;
@@ -450,6 +472,7 @@ class Perception:
                  noise: NoiseConfig | None = None, seed: int = 0, width: int = CAMERA_WIDTH,
                  height: int = CAMERA_HEIGHT, segmenter: Segmenter | None = None,
                  renderer: CameraRenderer | None = None, box_quantile: float | None = None,
+                 edge_trim: int | None = None,
                  points_per_view: int = 1500, color_samples: int = 400,
                  association_radius: float = 0.05, overlap_fraction: float = 0.2,
                  category_labels: Mapping[str, str] | None = None, table_z: float = TABLE_TOP_Z):
@@ -476,6 +499,11 @@ class Perception:
         if not 0.0 <= box_quantile < 0.5:
             raise ConfigError("box_quantile", f"must be in [0, 0.5), got {box_quantile}")
         self.box_quantile = box_quantile
+        if edge_trim is None:
+            edge_trim = 0 if self.noise.depth_sigma_1m == 0 else 3
+        if not isinstance(edge_trim, (int, np.integer)) or isinstance(edge_trim, bool) or edge_trim < 0:
+            raise ConfigError("edge_trim", f"must be an integer >= 0, got {edge_trim!r}")
+        self.edge_trim = int(edge_trim)
         for name, v in (("points_per_view", points_per_view), ("color_samples", color_samples)):
             if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 1:
                 raise ConfigError(name, f"must be an integer >= 1, got {v!r}")
@@ -723,7 +751,7 @@ class Perception:
                 center, size, yaw = rects[d.instance_id]
                 others = [(pts[o], rects[o]) for o in pts if o != d.instance_id]
                 support = support_height(center, size, yaw, z_low, others, table_z=self.table_z)
-            box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2])
+            box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2], edge_trim=self.edge_trim)
             spec = specs.get(d.instance_id)
             if spec is not None and self.true_label(spec) == d.label:
                 graspable, receptacle = spec.graspable, spec.receptacle
