@@ -56,7 +56,13 @@ def test_phase_counts_from_plan_and_motion_events():
     ]
     assert phase_counts(events) == {"grasp_sampled": 24, "grasp_feasible": 9, "grasp_executed": 1,
                                     "grasp_verified": 1, "place_sampled": 140, "place_feasible": 12,
-                                    "place_released": 1, "place_settled": 0}
+                                    "place_released": 1, "place_settled": 0, "motion_failed": 1,
+                                    "recovered_in_view": 0, "retried": 0, "recovered_by_retry": 0}
+    # the recovery counts come from the recover events that follow a failed motion
+    rec = events + [{"kind": "recover", "step": 1, "verdict": "done"}, {"kind": "recover", "step": 1, "verdict": "retry"},
+                    {"kind": "recover", "step": 1, "verdict": "recovered"}, {"kind": "recover", "step": 1, "verdict": "stop"}]
+    c = phase_counts(rec)
+    assert (c["motion_failed"], c["recovered_in_view"], c["retried"], c["recovered_by_retry"]) == (1, 1, 1, 1)
     # an environment without executor checks: ok picks count as verified, ok places as settled
     plain = [{"kind": "motion", "step": 0, "plan": {"kind": "pick"}, "outcome": {"ok": True, "moved": True}},
              {"kind": "motion", "step": 1, "plan": {"kind": "place"}, "outcome": {"ok": True, "moved": True}}]

@@ -202,16 +202,21 @@ def first_losses(outcomes: Iterable[EpisodeOutcome]) -> dict[str, Any]:
     that is not correct, with the cause -- ``manipulation: <failure code>`` for a low-level
     failure (F; the motion's code, or ``judged`` when the motion reported success but the
     judge's goal test failed), ``error`` for an exception, ``identity-switch`` (I), or
-    ``defer: <decision>/<reason>`` (D). ``by_cause``: counts; ``manipulation``: every F with
-    its detail."""
+    ``defer: <decision>/<reason>`` (D), ``defer: not-scored`` when every scored primitive was
+    correct but the episode stopped before the last one. ``by_cause``: counts;
+    ``manipulation``: every F with its detail; ``not_scored``: those episodes with the number
+    of primitives scored."""
     by_cause: dict[str, int] = defaultdict(int)
     manip = []
+    not_scored = []
     for o in outcomes:
         if o.outcome == "C":
             continue
         k, p = next(((k, p) for k, p in enumerate(o.primitives) if p.outcome != "C"), (None, None))
         if p is None:
             cause = "defer: not-scored"
+            not_scored.append({"episode": o.episode_id, "setting": o.setting, "scored": len(o.primitives),
+                               "of": o.n_primitives})
         elif o.error:
             cause = "error"
         elif p.outcome == "F":
@@ -224,7 +229,8 @@ def first_losses(outcomes: Iterable[EpisodeOutcome]) -> dict[str, Any]:
         else:
             cause = f"defer: {p.decision}/{p.reason}"
         by_cause[cause] += 1
-    return {"by_cause": dict(sorted(by_cause.items(), key=lambda kv: (-kv[1], kv[0]))), "manipulation": manip}
+    return {"by_cause": dict(sorted(by_cause.items(), key=lambda kv: (-kv[1], kv[0]))), "manipulation": manip,
+            "not_scored": not_scored}
 
 
 def losses_markdown(res: dict[str, Any]) -> list[str]:
@@ -241,19 +247,31 @@ def losses_markdown(res: dict[str, Any]) -> list[str]:
             out += ["", f"Manipulation losses of {m} (episode, setting, primitive: failure):", ""]
             out += [f"- {x['episode']} ({x['setting']}, #{x['primitive']} {x['action']}): {x['failure']}"
                     for x in fl["manipulation"]]
+        if fl.get("not_scored"):
+            out += ["", f"Not scored to the end ({m}: every scored primitive correct, the episode stopped earlier):", ""]
+            out += [f"- {x['episode']} ({x['setting']}): {x['scored']} of {x['of']} primitives scored"
+                    for x in fl["not_scored"]]
     return out
 
 
 def phases_markdown(res: dict[str, Any]) -> list[str]:
-    """The manipulation phase counts per method, as a table."""
-    from ..runtime.record import PHASES
+    """The manipulation phase counts per method, as a table, and the recovery after failed
+    motions (:data:`refguard.runtime.record.RECOVERY`: motions the environment reported
+    failed, those whose goal held on the fresh observation, retries, retries that succeeded)."""
+    from ..runtime.record import PHASES, RECOVERY
     rows = [(m, d.get("phases")) for m, d in res["methods"].items() if d.get("phases")]
     if not rows:
         return []
+    manip = [p for p in PHASES if p not in RECOVERY]
     out = ["", "## Manipulation phases (summed over episodes)", "",
-           "| Method | " + " | ".join(p.replace("_", " ") for p in PHASES) + " |", "|---|" + "---|" * len(PHASES)]
+           "| Method | " + " | ".join(p.replace("_", " ") for p in manip) + " |", "|---|" + "---|" * len(manip)]
     for m, ph in rows:
-        out.append(f"| {m} | " + " | ".join(str(ph.get(p, 0)) for p in PHASES) + " |")
+        out.append(f"| {m} | " + " | ".join(str(ph.get(p, 0)) for p in manip) + " |")
+    out += ["", "## Recovery after a failed motion (summed over episodes)", "",
+            "| Method | motions reported failed | goal held on the fresh view (done) | retried | retry succeeded |",
+            "|---|---|---|---|---|"]
+    for m, ph in rows:
+        out.append(f"| {m} | " + " | ".join(str(ph.get(p, 0)) for p in RECOVERY) + " |")
     return out
 
 

@@ -51,10 +51,11 @@ from .env import Env
 from .memory import MemoryConfig, SceneMemory
 from .methods import METHODS, MethodConfig, method as method_named
 from .motion import Outcome, Plan
-from .planner import (GoalRow, PlannerConfig, PlanningState, PlanResult, plan as make_plan, plan_pick, plan_place_goal,
-                      planning_state)
+from .planner import (GoalRow, PlannerConfig, PlanningState, PlanResult, heavy_rows, plan as make_plan, plan_pick,
+                      plan_place_goal, planning_state)
 from .questions import Question, choose_question, contract_with_question
 from .record import EpisodeRecord, Judge, PrimitiveResult, Recorder, contract_json, episode_class, scene_summary
+from .recovery import Assessment, RecoveryConfig, assess
 from .users import EpisodeTruth, User
 from .verify import VerifyConfig, verify
 from .viewpoints import choose_viewpoint
@@ -70,7 +71,9 @@ class AgentConfig:
     rounds per primitive before it defers (12). max_options: options per question (3).
     parser: instruction parser (``offline`` or ``llm``). confirm_missing: before aborting
     for ``missing-target`` / ``missing-anchor``, reobserve once (a missed detection looks
-    the same as a missing object; default True).
+    the same as a missing object; default True). recovery: what follows a motion the
+    environment reports as failed (:mod:`refguard.runtime.recovery`: re-observe; the goal
+    holds -> done; recoverable -> one retry from the fresh view; else stop).
     """
 
     method: MethodConfig = field(default_factory=lambda: METHODS["refguard"])
@@ -85,6 +88,7 @@ class AgentConfig:
     max_options: int = 3
     parser: str = "offline"
     confirm_missing: bool = True
+    recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
 
     def __post_init__(self):
         for name in ("max_questions", "max_reobserve", "max_steps", "max_options"):
@@ -152,6 +156,15 @@ class _Final:
     questions: int = 0
     reobservations: int = 0
     motions: int = 0
+    #: after a failed motion: the assessments of the fresh observation (runtime.recovery), in order
+    recovery: tuple[Assessment, ...] = ()
+    #: the failed motion's goal was found to hold on the fresh observation
+    recovered: bool = False
+
+    @property
+    def done(self) -> bool:
+        """The primitive's motion succeeded, or its goal held on the view after a failure."""
+        return self.decision == "execute" and self.outcome is not None and (self.outcome.ok or self.recovered)
 
 
 @dataclass
@@ -296,6 +309,7 @@ class _Episode:
         self.world_after: dict[int, Scene] = {}
         self.relations: dict[int, str] = {}
         self.program: _Program | None = None  # set by each loop (grounding context, plural expansion)
+        self.last_plan: Plan | None = None  # the plan of the last motion (an implicit pick's too)
 
     # ------------------------------------------------------------------ helpers
     def observe(self, step: int | None, why: str, viewpoint=None) -> Scene:
@@ -325,6 +339,7 @@ class _Episode:
 
     def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
         self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
+        self.last_plan = plan
         out = self.env_execute(step, plan)
         if out.moved:
             self.counts.motions += 1
@@ -380,6 +395,96 @@ class _Episode:
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
         return pr
 
+    # ------------------------------------------------------------------ after a failed motion
+    def after_failure(self, step: int, plan: Plan, out: Outcome, contract: TaskContract | None, *,
+                      retries_left: int) -> Assessment:
+        """Re-observe after the failed motion ``out`` of ``plan`` and assess the fresh scene
+        (:func:`refguard.runtime.recovery.assess`). The gripper's own report (the env's
+        ``held_grasp``: set while it holds an object) says whether the object is in the hand;
+        the memory follows it before the observation is fused (a released object is expected
+        near the release pose)."""
+        holding = getattr(self.env, "held_grasp", None) is not None
+        mem = self.memory
+        if holding:
+            if mem.held is None and plan.object_id in mem.tracks:
+                mem.mark_picked(plan.object_id)
+        else:
+            if mem.held is not None:
+                mem.release()
+            if plan.kind == "place" and out.moved and plan.object_id in mem.tracks:
+                mem.mark_placed(plan.object_id, plan.position, plan.yaw)
+        scene = self.observe(step, "after-failure")
+        rows, between = self._goal_rows(contract)
+        a = assess(plan, out, scene, holding=holding, rows=rows, accept_p=self._accept_p(), retries_left=retries_left,
+                   between_ids=between)
+        self.rec.log("recover", step, attempt=self.cfg.recovery.retries - retries_left, plan_kind=plan.kind,
+                     **a.to_json())
+        return a
+
+    def _accept_p(self) -> float:
+        r = self.cfg.recovery.accept_p
+        return float(self.cfg.planner.accept_p if r is None else r)
+
+    def _goal_rows(self, contract: TaskContract | None) -> tuple[list[GoalRow], tuple[str, str] | None]:
+        """A place contract's heavy rows and its ``between`` anchors, as the planner took them."""
+        if contract is None or contract.action != "place" or contract.query is None:
+            return [], None
+        pc = self.cfg.planner
+        rows = heavy_rows(contract, min_weight=pc.place_min_weight, limit=pc.max_place_hypotheses)
+        q = contract.query
+        bk = [k for k, a in enumerate(q.anchors) if a.relation == "between"]
+        between = (rows[0].anchors[bk[0]], rows[0].anchors[bk[1]]) \
+            if q.anchors and q.anchors[0].relation == "between" and len(bk) == 2 and rows \
+            and len(rows[0].anchors) > max(bk) else None
+        return rows, between
+
+    def recover(self, step: int, q: PrimitiveQuery, f: _Final) -> _Final:
+        """After the failed motion of primitive ``q`` (module :mod:`refguard.runtime.recovery`):
+        done when the fresh view shows its goal; else, when recoverable, one retry from the
+        fresh view (a place whose object fell is picked up again first, by its memory track);
+        a retry that fails again gets the goal check only. The returned final keeps every
+        assessment, the failed outcome of a primitive whose goal held, and the questions and
+        reobservations of both attempts."""
+        plan = f.plan if f.plan is not None else self.last_plan
+        assert f.outcome is not None  # called on a failed motion
+        if plan is None:
+            return f
+        budget = self.cfg.recovery.retries
+        a = self.after_failure(step, plan, f.outcome, f.contract, retries_left=budget)
+        if a.verdict == "done" and plan.kind == q.action:
+            return replace(f, recovery=(a,), recovered=True)
+        if a.verdict == "stop" or (a.verdict == "done" and budget <= 0):
+            return replace(f, recovery=(a,))
+        # retry (an implicit pick that held after all continues with the place)
+        if f.contract is not None and plan.kind == "place" and self.memory.held != plan.object_id:
+            scene = self.memory.scene()
+            pr = plan_pick(scene, plan.object_id, kinematics=self.env.kinematics, config=self.cfg.planner,
+                           state=planning_state(self.env))
+            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True, recovery=True)
+            if pr.plan is None:
+                a2 = Assessment("stop", a.failure, f"no feasible grasp to pick {plan.object_id} up again: {pr.detail}")
+                self.rec.log("recover", step, attempt=budget, plan_kind="pick", **a2.to_json())
+                return replace(f, recovery=(a, a2))
+            pick_c = replace(f.contract, action="pick", referent=plan.object_id, target=plan.object_id)
+            out = self.execute(step, pick_c, pr.plan)
+            if not out.ok:
+                a2 = self.after_failure(step, pr.plan, out, pick_c, retries_left=0)
+                return _Final("execute", f.reason, out.detail, f.contract, None, out, f.questions, f.reobservations,
+                              recovery=(a, a2))
+            self.observe(step, "scene-update")
+        f2 = self.primitive(step, q, retry=True)
+        f2 = replace(f2, questions=f.questions + f2.questions, reobservations=f.reobservations + f2.reobservations,
+                     recovery=(a,))
+        if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
+            p2 = f2.plan if f2.plan is not None else self.last_plan
+            if p2 is not None:
+                a2 = self.after_failure(step, p2, f2.outcome, f2.contract, retries_left=0)
+                f2 = replace(f2, recovery=(a, a2), recovered=a2.verdict == "done" and p2.kind == q.action)
+        elif f2.done:
+            self.rec.log("recover", step, attempt=budget, plan_kind=q.action, verdict="recovered", failure=a.failure,
+                         detail="the retry succeeded")
+        return f2
+
     # ------------------------------------------------------------------ refguard-style loop
     def run_loop(self, program: Program) -> list[_Final]:
         finals: list[_Final] = []
@@ -389,18 +494,23 @@ class _Episode:
         while (q := prog.next()) is not None:
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
             f = self.primitive(step, q)
+            if f.decision == "execute" and f.outcome is not None and not f.outcome.ok:
+                f = self.recover(step, prog.steps[-1], f)
             finals.append(f)
-            if f.decision != "execute" or f.outcome is None or not f.outcome.ok:
+            if not f.done:
                 break
             prog.executed(f.contract)  # type: ignore[arg-type]
             self.after_primitive(step, f.contract, self.m.scene_update)  # type: ignore[arg-type]
             step += 1
         return finals
 
-    def primitive(self, step: int, q: PrimitiveQuery) -> _Final:
+    def primitive(self, step: int, q: PrimitiveQuery, *, retry: bool = False) -> _Final:
+        """One primitive of the refguard-style loop; ``retry``: a second attempt after a failed
+        motion (the ``after_grounding`` hook already ran for this primitive)."""
         cfg, m = self.cfg, self.m
         questions = reobs = 0
-        hooked = confirmed = False
+        confirmed = False
+        hooked = retry
         visited: list[str] = [self.env.viewpoint.name]
         last: TaskContract | None = None
         for _ in range(cfg.max_steps):
@@ -673,62 +783,105 @@ class _Episode:
 
     # ------------------------------------------------------------------ oracle
     def run_oracle(self, program: Program) -> list[_Final]:
+        """The intended objects from the truth, planned and executed on the true poses; after a
+        failed motion the true world is the oracle's fresh view (:meth:`_oracle_recover`)."""
         finals = []
         for step, q in enumerate(program.primitives):
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
-            intent = self.truth.intent(step) if self.truth else None
-            gt = self.env.ground_truth()
-            self.hook("after_grounding", step, None, gt)
-            gt = self.env.ground_truth()
-            intent = self.truth.intent(step) if self.truth else intent
-            if intent is None or (q.action == "pick" and intent.target is None) or \
-                    (q.action == "place" and intent.referent is None):
-                finals.append(_Final("abort", "missing-target", "no intended object for this primitive"))
-                break
-            self.rec.log("ground", step, why="oracle", intent=intent.to_json())
-            if q.action == "pick":
-                assert intent.target is not None  # checked above
-                pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                               state=self._oracle_state())
-            else:
-                if gt.held is None and intent.target is not None:
-                    # the object to place is not held yet: pick the intended one first
-                    pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                                  state=self._oracle_state())
-                    self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
-                    if pk.plan is None:  # = not pk.ok
-                        finals.append(_Final(pk.route or "abort", pk.reason, pk.detail))
-                        break
-                    pout = self.env_execute(step, pk.plan)
-                    if pout.moved:
-                        self.counts.motions += 1
-                    self.rec.log("motion", step, {"plan": pk.plan, "outcome": pout}, plan=pk.plan.to_json(),
-                                 outcome=pout.to_json())
-                    if not pout.ok:
-                        finals.append(_Final("execute", "oracle", pout.detail, None, pk.plan, pout))
-                        break
-                    gt = self.env.ground_truth()
-                frame = intent.frame or "robot"
-                rows = [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
-                assert intent.referent is not None  # checked above
-                pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
-                                     kinematics=self.env.kinematics, config=self.cfg.planner,
-                                     state=self._oracle_state())
-            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
-            if pr.plan is None:  # = not pr.ok
-                finals.append(_Final(pr.route or "abort", pr.reason, pr.detail))
-                break
-            self.intents_at_motion[step] = intent
-            out = self.env_execute(step, pr.plan)
-            if out.moved:
-                self.counts.motions += 1
-            self.rec.log("motion", step, {"plan": pr.plan, "outcome": out}, plan=pr.plan.to_json(),
-                         outcome=out.to_json())
-            finals.append(_Final("execute", "oracle", out.detail, None, pr.plan, out))
-            if not out.ok:
+            f = self._oracle_step(step, q, hook=True)
+            if f.decision == "execute" and f.outcome is not None and not f.outcome.ok:
+                f = self._oracle_recover(step, q, f)
+            finals.append(f)
+            if not f.done:
                 break
             self.hook("between_primitives", step, None, self.env.ground_truth())
         return finals
+
+    def _oracle_step(self, step: int, q: PrimitiveQuery, *, hook: bool) -> _Final:
+        intent = self.truth.intent(step) if self.truth else None
+        gt = self.env.ground_truth()
+        if hook:
+            self.hook("after_grounding", step, None, gt)
+        gt = self.env.ground_truth()
+        intent = self.truth.intent(step) if self.truth else intent
+        if intent is None or (q.action == "pick" and intent.target is None) or \
+                (q.action == "place" and intent.referent is None):
+            return _Final("abort", "missing-target", "no intended object for this primitive")
+        self.rec.log("ground", step, why="oracle", intent=intent.to_json())
+        if q.action == "pick":
+            assert intent.target is not None  # checked above
+            pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                           state=self._oracle_state())
+        else:
+            if gt.held is None and intent.target is not None:
+                # the object to place is not held yet: pick the intended one first
+                pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                               state=self._oracle_state())
+                self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
+                if pk.plan is None:  # = not pk.ok
+                    return _Final(pk.route or "abort", pk.reason, pk.detail)
+                pout = self._oracle_motion(step, pk.plan)
+                if not pout.ok:
+                    return _Final("execute", "oracle", pout.detail, None, pk.plan, pout)
+                gt = self.env.ground_truth()
+            rows = self._oracle_rows(intent, gt)
+            assert intent.referent is not None  # checked above
+            pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
+                                 kinematics=self.env.kinematics, config=self.cfg.planner,
+                                 state=self._oracle_state())
+        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
+        if pr.plan is None:  # = not pr.ok
+            return _Final(pr.route or "abort", pr.reason, pr.detail)
+        self.intents_at_motion[step] = intent
+        out = self._oracle_motion(step, pr.plan)
+        return _Final("execute", "oracle", out.detail, None, pr.plan, out)
+
+    @staticmethod
+    def _oracle_rows(intent, gt: Scene) -> list[GoalRow]:
+        frame = intent.frame or "robot"
+        return [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
+
+    def _oracle_motion(self, step: int, plan: Plan) -> Outcome:
+        out = self.env_execute(step, plan)
+        self.last_plan = plan
+        if out.moved:
+            self.counts.motions += 1
+        self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
+        return out
+
+    def _oracle_assess(self, step: int, q: PrimitiveQuery, plan: Plan, out: Outcome, retries_left: int) -> Assessment:
+        gt = self.env.ground_truth()
+        intent = self.truth.intent(step) if self.truth else None
+        rows = self._oracle_rows(intent, gt) if intent is not None else []
+        a = assess(plan, out, gt, holding=gt.held is not None, rows=rows, accept_p=self._accept_p(),
+                   retries_left=retries_left)
+        self.rec.log("recover", step, attempt=self.cfg.recovery.retries - retries_left, plan_kind=plan.kind,
+                     oracle=True, **a.to_json())
+        return a
+
+    def _oracle_recover(self, step: int, q: PrimitiveQuery, f: _Final) -> _Final:
+        """The oracle's recovery (as :meth:`recover`, on the true world): done when the goal
+        holds there, else one retry of the whole primitive when the failure is recoverable."""
+        plan = f.plan if f.plan is not None else self.last_plan
+        assert f.outcome is not None  # called on a failed motion
+        if plan is None:
+            return f
+        budget = self.cfg.recovery.retries
+        a = self._oracle_assess(step, q, plan, f.outcome, budget)
+        if a.verdict == "done" and plan.kind == q.action:
+            return replace(f, recovery=(a,), recovered=True)
+        if a.verdict == "stop" or (a.verdict == "done" and budget <= 0):
+            return replace(f, recovery=(a,))
+        f2 = replace(self._oracle_step(step, q, hook=False), recovery=(a,))
+        if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
+            p2 = f2.plan if f2.plan is not None else self.last_plan
+            if p2 is not None:
+                a2 = self._oracle_assess(step, q, p2, f2.outcome, 0)
+                f2 = replace(f2, recovery=(a, a2), recovered=a2.verdict == "done" and p2.kind == q.action)
+        elif f2.done:
+            self.rec.log("recover", step, attempt=budget, plan_kind=q.action, oracle=True, verdict="recovered",
+                         failure=a.failure, detail="the retry succeeded")
+        return f2
 
     # ------------------------------------------------------------------ results
     def results(self, program: Program, finals: list[_Final]) -> list[PrimitiveResult]:
@@ -744,7 +897,7 @@ class _Episode:
             c = f.contract
             if f.decision == "execute" and f.outcome is not None:
                 if intent is None or self.judge is None or step not in self.world_before:
-                    outcome = "executed" if f.outcome.ok else "failed"
+                    outcome = "executed" if f.done else "failed"
                 else:
                     after = self.world_after.get(step, world)
                     assert after is not None  # an intent comes with the truth, so the world is known
@@ -758,7 +911,8 @@ class _Episode:
                                  intent.to_json() if intent else None,
                                  f.questions, f.reobservations,
                                  sum(1 for e in self.rec.events if e["kind"] == "motion" and e["step"] == step
-                                     and e["outcome"]["moved"]))
+                                     and e["outcome"]["moved"]),
+                                 tuple(x.to_json() for x in f.recovery))
             self.rec.log("outcome", step, primitive=pr.to_json())
             out.append(pr)
         return out

@@ -45,7 +45,7 @@ PRIMITIVE_OUTCOMES = ("correct", "identity-switch", "low-level-failure", "defer"
                       "not-attempted")
 EPISODE_CLASSES = {"C": "correct", "I": "identity-switch", "F": "low-level-failure", "D": "defer"}
 EVENT_KINDS = ("start", "observe", "update", "ground", "plan", "verify", "question", "answer", "reobserve",
-               "perturb", "motion", "outcome", "defer", "abort", "end", "checkpoint", "bind")
+               "perturb", "motion", "outcome", "defer", "abort", "end", "checkpoint", "bind", "recover")
 
 
 def scene_summary(scene: Scene, *, viewpoint: str | None = None) -> dict[str, Any]:
@@ -134,12 +134,15 @@ class PrimitiveResult:
     questions: int = 0
     reobservations: int = 0
     motions: int = 0
+    #: after a failed motion, what each fresh observation showed (runtime.recovery.Assessment JSON)
+    recovery: tuple[dict, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {"index": self.index, "action": self.action, "outcome": self.outcome, "decision": self.decision,
                 "reason": self.reason, "detail": self.detail, "target": self.target, "referent": self.referent,
                 "acted_on": self.acted_on, "destination": self.destination, "intended": self.intended,
-                "questions": self.questions, "reobservations": self.reobservations, "motions": self.motions}
+                "questions": self.questions, "reobservations": self.reobservations, "motions": self.motions,
+                **({"recovery": list(self.recovery)} if self.recovery else {})}
 
 
 @dataclass(frozen=True)
@@ -191,9 +194,14 @@ class EpisodeRecord:
                 **({"traceback": self.traceback} if self.traceback else {})}
 
 
-#: The manipulation phases counted in every record (``EpisodeRecord.phases``).
+#: The recovery counts: motions the environment reported failed, and from the ``recover``
+#: events (:mod:`refguard.runtime.recovery`) those whose goal held on the fresh observation
+#: (counted done), retries made, and retries that succeeded.
+RECOVERY = ("motion_failed", "recovered_in_view", "retried", "recovered_by_retry")
+
+#: The manipulation phases counted in every record (``EpisodeRecord.phases``), then :data:`RECOVERY`.
 PHASES = ("grasp_sampled", "grasp_feasible", "grasp_executed", "grasp_verified",
-          "place_sampled", "place_feasible", "place_released", "place_settled")
+          "place_sampled", "place_feasible", "place_released", "place_settled") + RECOVERY
 
 
 def phase_counts(events: Iterable[dict]) -> dict[str, int]:
@@ -205,7 +213,10 @@ def phase_counts(events: Iterable[dict]) -> dict[str, int]:
     ``motion`` events: picks executed (the arm moved) and verified (the executor's grasp
     check passed: ``checks.verified``, or a successful pick where the environment reports
     no checks), places released (``checks.released``, else a place that moved and did not
-    fail before opening) and settled (``checks.settled``, else a successful place)."""
+    fail before opening) and settled (``checks.settled``, else a successful place). From
+    ``motion`` events also: motions reported failed (:data:`RECOVERY`); from ``recover``
+    events: verdict ``done`` (the goal held in view), ``retry`` (a retry) and ``recovered``
+    (a retry that succeeded)."""
     out = {k: 0 for k in PHASES}
     actions: list[str] = []
     for ev in events:
@@ -227,6 +238,7 @@ def phase_counts(events: Iterable[dict]) -> dict[str, int]:
             what = (ev.get("plan") or {}).get("kind")
             o = ev.get("outcome") or {}
             checks = o.get("checks") or {}
+            out["motion_failed"] += int(o.get("ok") is False)
             if what == "pick":
                 out["grasp_executed"] += int(bool(checks.get("executed", o.get("moved"))))
                 out["grasp_verified"] += int(bool(checks.get("verified", o.get("ok") if not checks else 0)))
@@ -235,6 +247,14 @@ def phase_counts(events: Iterable[dict]) -> dict[str, int]:
                     o.get("moved") and o.get("reason") not in ("slipped", "unreachable", "ik-failed", "collision")))
                 out["place_released"] += int(bool(released))
                 out["place_settled"] += int(bool(checks.get("settled", 0) if checks else o.get("ok")))
+        elif kind == "recover":
+            verdict = ev.get("verdict")
+            if verdict == "done":
+                out["recovered_in_view"] += 1
+            elif verdict == "retry":
+                out["retried"] += 1
+            elif verdict == "recovered":
+                out["recovered_by_retry"] += 1
     return out
 
 
