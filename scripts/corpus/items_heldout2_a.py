@@ -70,7 +70,7 @@ I("Please give me the bowl which is third from right.", pick(O("bowl"), af=[("ri
 I("From left the second apple, take it please.", pick(O("apple"), af=[("leftmost", 2)]),
   scene=S(*row("apple", 4)), out=["defer"],
   note="no cue: robot gives apple_2, the camera (across) gives apple_3")
-I("The first glass on the right side, this one I want.", pick(O("glass"), af=["rightmost"]),
+I("The first glass on the right, this one I want.", pick(O("glass"), af=["rightmost"]),
   note="fronted object, 'I want' = pick")
 
 sec(H, "ordinal", "lab-tech")

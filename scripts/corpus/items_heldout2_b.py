@@ -154,7 +154,7 @@ I("The green apple take, then the other apple take.", pick(O("apple", "green")),
 
 # --------------------------------------------------------------- plurals
 sec(H, "plural", "asr")
-I("put both apples in the bowl", pick(O("apple", n=2)), place(HELD, in_(O("bowl"))),
+I("put both of the apples in the bowl", pick(O("apple", n=2)), place(HELD, in_(O("bowl"))),
   scene=S(o("apple_1", 0.4, 0.2), o("apple_2", 0.4, 0.0), o("bowl_1", 0.65, -0.2)),
   out=[["apple_1", "apple_2"], "bowl_1", ["apple_1", "apple_2"], "bowl_1"], note="exactly two apples")
 I("put the too blocks on the tray", pick(O("block", n=2)), place(HELD, on(O("tray"))),

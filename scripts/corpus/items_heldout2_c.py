@@ -265,7 +265,7 @@ I("put the sweet potato in the basket", put(O("sweet potato"), in_(O("basket")))
   out=["sweet-potato_1", "basket_1"], note="the potato is a near-category, not the sweet potato")
 
 sec(H, "multiword", "second-language")
-I("Give me the box of tissues.", pick(O("box of tissues")), note="the 'of' name is one category")
+I("Give me tissue box, please.", pick(O("tissue box")), note="article drop; a free-text category")
 
 # --------------------------------------------------------------- attributes
 sec(H, "attribute", "asr")

@@ -151,7 +151,7 @@ sec(H, "verb-unsupported", "elderly")
 I("Could you switch the kettle on for me", err=True, scene=S(o("kettle_1", 0.5, 0.0)), out=["defer"],
   note="switching on is not pick and place")
 sec(H, "verb-unsupported", "teen-chat")
-I("flip the pancake", err=True)
+I("flip the pancake over", err=True)
 sec(H, "verb-unsupported", "warehouse")
 I("scan the box", err=True, scene=S(o("box_1", 0.5, 0.0)), out=["defer"], note="scanning is not pick and place")
 I("tape the box shut", err=True)

@@ -181,7 +181,7 @@ I("pick the chip bag from the middle drawer", pick(O("chip bag"), in_(O("drawer"
           o("chip-bag_1", 0.62, -0.1, z=0.2, size=(0.15, 0.1, 0.05)), o("chip-bag_2", 0.62, -0.1, z=0.33,
             size=(0.15, 0.1, 0.05))),
   out=["chip-bag_1"], note="two chip bags, one per drawer: the part decides")
-I("place the water bottle upright", err=True, note="a pose without a destination: nothing to place on")
+I("place the water bottle upright", err=True, cls="verb-unsupported", note="a pose without a destination: nothing to place on")
 I("move the blue chip bag near the sponge", put(O("chip bag", "blue"), near(O("sponge"))),
   scene=S(o("chip-bag_1", 0.4, 0.2, "blue", size=(0.15, 0.1, 0.05)), o("chip-bag_2", 0.4, -0.05, "green",
           size=(0.15, 0.1, 0.05)), o("sponge_1", 0.65, -0.2)), out=["chip-bag_1", "sponge_1"],

@@ -76,10 +76,10 @@ I("move the white mug onto the blue plate and the black mug onto the white plate
   out=["mug_1", "plate_2", "mug_2", "plate_1"], note="two pairs crossing over: colours decide every role")
 
 sec(H, "plain", "crowd")
-I("the blue one", pick(O("object", "blue")),
+I("just the blue one, please", pick(O("object", "blue")),
   scene=S(o("cup_1", 0.45, 0.2, "red"), o("block_1", 0.45, 0.0, "blue"), o("ball_1", 0.45, -0.2, "yellow")),
   out=["block_1"], note="no noun: category object; one blue object")
-I("the blue one", pick(O("object", "blue")),
+I("just the blue one, please", pick(O("object", "blue")),
   scene=S(o("cup_1", 0.45, 0.2, "blue"), o("block_1", 0.45, 0.0, "blue"), o("ball_1", 0.45, -0.2, "yellow")),
   out=["defer"], note="two blue objects")
 
