@@ -15,7 +15,8 @@ from refguard.language import parse
 
 
 def prims(text: str) -> list[dict]:
-    p = parse(text)
+    # the parser's own program (as `refguard bench parse` scores it), without the coverage net
+    p = parse(text, guard=False)
     assert p.error is None, f"{text!r}: {p.error}"
     return p.to_json()["primitives"]
 
@@ -59,13 +60,15 @@ def test_a_named_viewers_bare_side_said_as_an_aside_is_a_cue(text, cue):
 
 def test_a_side_after_a_relation_word_is_no_viewpoint():
     # "to the robot's side" names a place; it must not turn into a frame cue that hides the place
-    p = parse("move the cup to the robot's side")
+    p = parse("move the cup to the robot's side", guard=False)
     assert p.error is not None or any(spans(q) for q in p.to_json()["primitives"]) \
         or p.to_json()["primitives"][-1]["anchors"]
 
 
 @pytest.mark.parametrize("text, cue", [
     ("from where the robot stands, pick the left mug", "robot"),
+    ("in my frame of reference, take the front cup", "user"),
+    ("in the camera's reference frame, pick the left apple", "camera"),
     ("looking from where the camera is, grab the rightmost can", "camera"),
 ])
 def test_viewpoint_clauses_name_their_viewer(text, cue):
@@ -114,3 +117,77 @@ def test_property_two_different_viewers_always_conflict_one_never_does():
             assert p["frame_cue"] == a and not p.get("frame_conflict"), (a, b)
         else:
             assert p["frame_cue"] == "unspecified" and p["frame_conflict"] == [a, b], (a, b)
+
+
+# ------------------------------------------------------------------------------ ordinals
+
+_ORD = {"second": 2, "third": 3, "fourth": 4, "fifth": 5}
+_ENDS = {"left": "leftmost", "right": "rightmost", "front": "frontmost", "back": "backmost"}
+
+
+@pytest.mark.parametrize("text, want", [
+    ("take the third jar from the end", [("last", 3)]),
+    ("the fourth block counting from the end", [("last", 4)]),
+    ("grab the plate two from the end", [("last", 2)]),
+    ("the second-from-the-end spoon", [("last", 2)]),
+    ("pick the third from last bowl", [("last", 3)]),
+    ("the tin second from last", [("last", 2)]),
+    ("the second-from-the-front glass", [("frontmost", 2)]),
+    ("lift the third-from-the-left can", [("leftmost", 3)]),
+])
+def test_counting_from_an_end_not_named_is_a_rank_of_last(text, want):
+    p = one(text)
+    assert af(p) == want and not spans(p)
+
+
+def test_an_end_that_is_already_last_is_not_counted_twice():
+    # "the last cup from the end" says nothing a rank can carry twice: the extra words are reported
+    p = one("pick the last cup from the end")
+    assert af(p) == [("last", 1)] and spans(p)
+
+
+def test_property_an_ordinal_from_a_side_is_that_rank_never_the_superlative():
+    forms = ("the {o} {n} from the {e}", "the {o}-from-the-{e} {n}", "the {n} {o} from the {e}",
+             "the {o} {n} counting from the {e}", "the {n} that is {o} from the {e}")
+    for (o, k), (e, rel), form, n in itertools.product(_ORD.items(), _ENDS.items(), forms, ("cup", "bowl")):
+        text = form.format(o=o, e=e, n=n)
+        p = one("pick " + text)
+        assert p["target"]["category"] == n, text
+        assert af(p) == [(rel, k)], text  # rank k >= 2: never the plain superlative (rank 1)
+        assert not spans(p), text
+
+
+# ------------------------------------------------------------------------------ the set a rank ranks
+
+@pytest.mark.parametrize("text, cat, color, rel", [
+    ("the largest cup among the blue ones", "cup", "blue", ("largest", 1)),
+    ("grab the tallest bottle amongst the green ones", "bottle", "green", ("tallest", 1)),
+    ("the smallest plate of the white plates", "plate", "white", ("smallest", 1)),
+    ("the second mug of the red ones", "mug", "red", ("first", 2)),
+    ("the can in the middle of the yellow ones", "can", "yellow", ("middle", 1)),
+    ("pick the bowl in the middle of the black bowls", "bowl", "black", ("middle", 1)),
+])
+def test_a_set_named_by_its_attributes_gives_them_to_the_ranked_phrase(text, cat, color, rel):
+    p = one(text)
+    assert p["target"]["category"] == cat and p["target"]["attributes"] == {"color": color}
+    assert af(p) == [rel] and not spans(p) and "count" not in p["target"]
+
+
+def test_a_set_that_clashes_or_names_other_objects_is_reported_not_merged():
+    p = one("the biggest cup among the plates")
+    assert p["target"]["attributes"] == {} and spans(p) == ["among the plates"]
+    p = one("the blue ball among the red ones")  # no superlative: "among" ranks nothing here
+    assert p["target"]["attributes"].get("color") != "red" and spans(p)
+
+
+def test_the_middle_of_the_table_is_still_a_region():
+    p = one("grab the cup in the middle of the table")
+    assert p["anchors"][0]["region"] == "center" and af(p) == []
+
+
+@pytest.mark.parametrize("word", ["right", "smack", "dead", "just", "exactly"])
+def test_an_intensifier_before_the_middle_of_a_surface_keeps_the_region(word):
+    p = one(f"set the kettle {word} in the middle of the table")
+    assert p["action"] == "place" and p["anchors"][0]["region"] == "center" and not spans(p)
+    p = one(f"put the lamp {word} at the centre of the tray")
+    assert p["anchors"][0]["category"] == "tray" and af(p) == [("center", 1)] and not spans(p)

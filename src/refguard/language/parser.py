@@ -609,7 +609,8 @@ def _side_ahead(toks: list[Token], k: int) -> bool:
     if t.kind == AF:
         v = t.value if isinstance(t.value, str) else t.value.af
         return v in _SIDE_AF
-    return t.kind == REGION
+    return t.kind == REGION or (t.kind in (WORD, NOUN) and t.text == "end") \
+        or (t.kind == PARTICLE and t.text == "back")  # "counting from the end", "from the back" (pre-context)
 
 
 def _counting(toks: list[Token]) -> list[Token]:
@@ -619,10 +620,14 @@ def _counting(toks: list[Token]) -> list[Token]:
     filler ("the third bowl counting from the right")."""
     out: list[Token] = []
     skip = False
+    as_last: set[int] = set()  # "end" of "the second-from-the-end cup": counted from the end
     for k, tok in enumerate(toks):
         nxt = toks[k + 1] if k + 1 < len(toks) else None
         if skip:
             skip = False
+            continue
+        if k in as_last:
+            out.append(Token(ORD, "last", None, tok.start, tok.end, tok.idx))
             continue
         if tok.text == "next to" and nxt is not None and nxt.text == "last" and out and out[-1].kind in (DET, POSS):
             out.append(Token(ORD, "penultimate", None, tok.start, nxt.end))  # "the next-to-last bowl"
@@ -645,12 +650,20 @@ def _counting(toks: list[Token]) -> list[Token]:
         if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
             out.append(tok.again(FILLER))
             continue
-        if tok.kind == REL and out and out[-1].kind == ORD and nxt is not None and nxt.kind == AF \
-                and isinstance(nxt.value, str) and nxt.value in _SIDE_AF and k + 2 < len(toks) \
-                and toks[k + 2].kind in (NOUN, WORD, ADJ, SHADE, ONE) and toks[k + 2].text not in _REGION_NOUNS \
+        j = k + 1
+        while j < len(toks) and toks[j].kind in (DET, POSS):
+            j += 1  # "the second-from-the-back mug"
+        end = toks[j] if j < len(toks) else None
+        if tok.kind == REL and out and out[-1].kind == ORD and end is not None and (
+                (end.kind == AF and isinstance(end.value, str) and end.value in _SIDE_AF)
+                or (end.kind == PARTICLE and end.text == "back")  # (an AF only after the context pass)
+                or (end.kind == WORD and end.text == "end")) and j + 1 < len(toks) \
+                and toks[j + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE) and toks[j + 1].text not in _REGION_NOUNS \
                 and isinstance(tok.value, V.RelSpec) \
                 and tok.value.source:
             out.append(tok.again(FILLER))  # "the second-from-left cup": the end before the noun
+            if end.kind == WORD:
+                as_last.add(j)  # read as "last": the rank is counted from the end
             continue
         if tok.kind in (FILLER, STOP) and tok.text == "as" and nxt is not None and nxt.text in _COUNTING_WORDS:
             out.append(tok.again(FILLER))
@@ -707,8 +720,9 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
             out.append(tok.again(ORD))
         elif tok.kind in (SEQ, ORD) and tok.text == "last" and prev is not None and (
-                prev.kind == ORD or (prev.kind == REL and prev.text == "to" and len(out) > 1 and out[-2].kind == ORD)):
-            out.append(tok.again(ORD))  # "second to last", "second last"
+                prev.kind == ORD or (prev.kind == REL and prev.text in ("to", "from") and len(out) > 1
+                                     and out[-2].kind == ORD)):
+            out.append(tok.again(ORD))  # "second to last", "second last", "second from last"
         elif tok.kind == ORD and tok.text in ("first", "next", "last") and not after_mod:
             out.append(tok.again(SEQ))
         elif tok.text in ("after", "later", "afterwards", "thereafter") and tok.kind in (WORD, STOP, FILLER) \
@@ -935,6 +949,8 @@ _SIZE_COMPARATIVE = {"bigger": "larger_than", "larger": "larger_than", "smaller"
                      "shorter": "shorter_than", "higher": "taller_than", "lower": "shorter_than"}
 _COMPARATIVE_SUPERLATIVE = {"larger_than": "largest", "smaller_than": "smallest", "taller_than": "tallest",
                             "shorter_than": "shortest"}
+#: Words that name the set a superlative ranks when no "of" is said ("the smallest among the red ones").
+_SET_WORDS = ("among", "amongst")
 #: Position words that name an object part ("the top drawer", "the back compartment").
 _PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centre", "front", "back", "rear",
                    "left", "right", "inner", "outer", "first", "second", "third", "near", "far")
@@ -1169,6 +1185,11 @@ class _Chunker:
                 else:
                     break  # "on the left": a chain phrase, not a modifier
                 self.i += 1
+            elif k == WORD and tok.text in _SET_WORDS and head_toks and (np.af or np.rank is not None or np.sup):
+                # "the smallest ball among the red ones": the set; "the biggest cup among the plates": no
+                # set the phrase can carry (its words are reported)
+                self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1)
+                break
             elif k == REL and not head_toks and tok.value.relation in ("closest_to", "farthest_from") \
                     and " " not in tok.text:
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
@@ -1225,6 +1246,9 @@ class _Chunker:
                     continue
                 if head_toks and (np.af or np.rank is not None or np.sup) and self._comparison_set(np, 1):
                     continue  # "the smaller cup of the two": the set the superlative ranks
+                if head_toks and (np.af or np.rank is not None or np.sup) \
+                        and self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1):
+                    break  # "the smallest ball of the red ones": the set, by its attributes
                 if np.one or not head_toks or head_toks[-1].value in V.TRUE_QUANTITY:
                     self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
                     partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one) or (
@@ -1359,6 +1383,31 @@ class _Chunker:
         self.i = end
         return True
 
+    def _attribute_set(self, np: _NP, head: str | None, k: int) -> bool:
+        """At ``of`` / ``among`` (``k`` tokens ahead of it) after a ranked phrase: "the smallest
+        ball among the red ones", "the block in the middle of the green ones", "the second cup
+        of the blue cups" name the set the superlative / ordinal / middle ranks by its
+        attributes, and those are the phrase's own. The set is "ones" or the phrase's own noun
+        (``head``), plural; an attribute that clashes with the phrase's, or anything the set
+        cannot carry (a rank, a side, a part...), is no set: nothing moves and False."""
+        save = self.i
+        marker = self.peek(k - 1) if k else None
+        self.i += k
+        inner = self.np(allow_of=False)
+        ok = inner is not None and not inner.pron and inner.ref is None and inner.rank is None and not inner.af \
+            and not inner.sup and not inner.exclude and inner.part is None and inner.part_of is None \
+            and inner.region is None and not inner.other and (
+                (inner.one and inner.head is None and inner.attrs)
+                or (inner.head is not None and inner.plural and head is not None and inner.head == head)) \
+            and not any(key in np.attrs and np.attrs[key] != v for key, v in inner.attrs.items())
+        if not ok or inner is None:
+            self.i = save
+            return False
+        for key, v in inner.attrs.items():
+            np.attrs.setdefault(key, v)
+        np.idx += inner.all_idx() + ([marker.idx] if marker is not None else [])
+        return True
+
     def _head_text(self, head_toks: list[Token]) -> str:
         words = [t.text for t in head_toks[:-1]] + [str(head_toks[-1].value)]
         if len(words) > 1 and words[-1] == "object":
@@ -1378,7 +1427,7 @@ class _Chunker:
                 np.rank_idx += [tok.idx, nxt.idx]
                 self.i += 1
                 return
-            if nxt is not None and nxt.kind == REL and nxt.text == "to" and (nxt2 := self.peek(2)) is not None \
+            if nxt is not None and nxt.kind == REL and nxt.text in ("to", "from") and (nxt2 := self.peek(2)) is not None \
                     and nxt2.text == "last":
                 np.rank, np.from_end = _ORDINAL_RANK[tok.text], True  # "second to last"
                 np.rank_idx += [tok.idx, nxt.idx, nxt2.idx]
@@ -1388,6 +1437,9 @@ class _Chunker:
             np.rank_idx.append(tok.idx)
         elif tok.text in ("penultimate", "antepenultimate"):
             np.rank, np.from_end = (2 if tok.text == "penultimate" else 3), True
+            np.rank_idx.append(tok.idx)
+        elif tok.text == "last" and np.rank is not None and not np.from_end:
+            np.from_end = True  # "the second-from-the-end cup": the rank counts from the end
             np.rank_idx.append(tok.idx)
         elif tok.text == "last":
             np.rank, np.from_end = 1, True
@@ -1715,6 +1767,14 @@ class _Chunker:
                             continue
                         self.i = save
                         first = self.np()
+                    if first is not None and spec.af == "middle" and owner is not None and not links \
+                            and owner.head is not None:
+                        set_end, self.i = self.i, save  # "the block in the middle of the green ones": its set
+                        if self._attribute_set(owner, owner.head, 0):
+                            owner.af.append(spec.af)
+                            owner.af_idx.append(tok.idx)
+                            continue
+                        self.i = set_end
                     if first is None:
                         self.i = save
                     elif first.head is not None and not first.pron:
@@ -1821,6 +1881,13 @@ class _Chunker:
                     self._frame(spec, cues, used, tok)
                 continue
             host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
+            if spec.source and first.head == "end" and not first.attrs and not first.af and first.rank is None \
+                    and first.part_of is None and host is not None and host.rank is not None \
+                    and host.ref is None and not host.from_end and not any(r in _SIDE_AF for r in host.af):
+                # "the second cup from the end": an end not named, counted from the end (rank k of last)
+                host.from_end = True
+                host.rank_idx.extend(first.idx + [tok.idx])
+                continue
             if spec.source and first.bare_region and first.region in _REGION_AF and host is not None \
                     and host.rank is not None and host.ref is None and not any(r in _SIDE_AF for r in host.af):
                 # "the cup which is second from the left side": the end the ordinal counts from
