@@ -103,6 +103,10 @@ FILLER_PHRASES = (
     r"(?:would|is) it (?:be )?possible (?:for (?:you|u) )?to", r"i(?:'d| would) love it if you (?:could|would)",
     r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
+    r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
+    r"(?:would you )?be good enough to",
+    r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
+    r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted
@@ -155,6 +159,7 @@ _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
 _add("under underneath below beneath bottom", "rel:under", "af:frontmost")
 _add("between among amid amidst", "rel:between", "af:middle")
+_add("among amongst", "anyaf")  # "the largest cup among the blue ones": the set a superlative ranks
 _add("left", "rel:left_of", "af:leftmost", "region:left", "region:front_left", "region:back_left")
 _add("leftmost", "af:leftmost")
 _add("right", "rel:right_of", "af:rightmost", "region:right", "region:front_right", "region:back_right")
@@ -190,14 +195,14 @@ for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th"
 _add("not no never neither except excluding but without rather instead exception excepting apart aside", "neg")
 _add("but however whereas", "anyconflict")  # "on my left side but for you the left": contrasted cues
 _add("same", "multi", "ref:destination")
-_add("other another else", "other", "neg")
+_add("other another else different", "other", "neg")
 # counts
 _add("both pair couple", "count:2", "multi")
 _add("all every each everything", "count:all", "anycount")
 for _k, _ws in {2: "two 2", 3: "three 3", 4: "four 4", 5: "five 5", 6: "six 6"}.items():
     _add(_ws, f"count:{_k}", "rel:between", "af:largest", "af:smallest", "af:tallest", "af:shortest", "anyaf")
 # refs
-_add("it them they", "ref:held", "ref:destination", "multi", "act:pick", "act:place")
+_add("it them they him", "ref:held", "ref:destination", "multi", "act:pick", "act:place")
 _add("got have", "ref:held")
 _add("held holding hold grasped grasping gripped gripping gripper carrying carried grabbed picked "
      "hand hands", "ref:held")
@@ -207,7 +212,7 @@ _add("me", "act:pick", "act:place")
 _add("my me mine user human person operator our us myself", "cue:user")
 _add("standing", "cue:user", "cue:robot", "anyrel")
 _add("camera cameras image picture photo screen", "cue:camera")
-_add("view perspective viewpoint point standpoint vantage angle eyes pov frame using stand stands sees "
+_add("view perspective viewpoint point standpoint vantage angle eyes pov frame reference using stand stands sees "
      "sitting seated", "anycue", "anyrel")
 _add("viewed viewing seen", "anycue")
 _add("number counting counted starting beginning numbering", "anyaf", "anycount")
@@ -219,11 +224,12 @@ _add("table tabletop counter countertop desk surface workspace worktop", "w:tabl
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
                "head "
                "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
-               "scoop clutch grasp procure secure acquire catch snatch navigate proceed travel drive approach")
+               "scoop clutch grasp procure secure acquire catch snatch navigate proceed travel drive approach "
+               "carry locate")
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
-                "release pile drag deposit")
+                "release pile drag deposit get carry belong fit end-up")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
@@ -350,6 +356,9 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "the biggest of them all": the set a superlative ranks, not a count
         if w in ("exact", "dead", "smack", "true", "very") and re.match(r"\s+(?:middle|center|centre)\b", after):
             continue  # "in the exact middle": the middle itself
+        if w in ("right", "smack", "dead", "exactly", "bang", "slap") and re.match(
+                r"\s+(?:in|at)\s+(?:the\s+)?(?:very\s+|exact\s+)?(?:middle|center|centre)\b", after):
+            continue  # "right in the middle of the table": an intensifier, no side
         if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
             continue  # "the last but one": an ordinal
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):
@@ -363,12 +372,15 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "you put it inside the bowl" (but "the one you are holding" is a ref)
         if w == "next" and not re.match(r"\s+to\b", masked[e:]):
             continue  # "next, pick ..." is a sequence marker; "next to" is a relation
-        if w == "back" and re.match(r"\s+(?:on|in|into|onto|to)\b", masked[e:]) and \
+        if w == "back" and re.match(r"\s+(?:(?:down|up|over)\s+)?(?:on|in|into|onto|to)\b", masked[e:]) and \
                 not re.match(r"\s+(?:of|side|corner|left|right|half|row|edge|end)\b", masked[e:]):
             continue  # "put it back on the plate": a particle
         if w == "back" and re.match(r"\s*(?:[.,;!?]|$|(?:and|then)\b)", after) and not re.search(
                 r"\b(?:the|a|my|your|its|their|far)\s+$", masked[max(0, s - 8):s]):
             continue  # "put it back": a particle
+        if w in ("end", "ends", "ended", "ending") and re.match(r"\s+up\b", after):
+            out.append(("end-up", s, e))  # "the cups should all end up in the basket": the place itself
+            continue
         if w in ("standing", "sitting", "stands", "sits", "stand", "sit") and not re.search(
                 r"\b(?:i|i'm|i am|we|we're|we are|you|you're|you are|u)\s*$", masked[max(0, s - 12):s]):
             continue  # "the bottle standing next to the cup": a relation marker

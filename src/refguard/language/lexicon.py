@@ -436,7 +436,8 @@ PLACE_PHRASES = ("put down", "set down", "lay down", "place down", "drop off", "
                  "set back", "put away", "put it down", "drop down", "lower down", "be placed", "be put", "be moved",
                  "be set", "be dropped", "be stacked", "be positioned", "be laid", "be returned", "be transferred",
                  "be relocated", "be stored", "be left", "be kept", "get placed", "get put", "get moved",
-                 "be sitting", "be resting", "be lying", "end up", "ends up", "go back", "goes back", "belongs")
+                 "be sitting", "be resting", "be lying", "end up", "ends up", "go back", "goes back", "belongs",
+                 "ended up", "ending up")
 #: Irregular / doubled forms the suffix rules miss.
 _ING = {"put": "putting", "set": "setting", "drop": "dropping", "grab": "grabbing", "get": "getting",
         "pop": "popping", "nab": "nabbing", "grip": "gripping", "slot": "slotting", "plop": "plopping"}
@@ -537,6 +538,15 @@ FILLER_PHRASES = (
       for adj in ("brilliant", "great", "lovely", "perfect", "wonderful", "fantastic", "awesome", "amazing")),
     "let me think", "let me see", "probably", "i suppose", "i reckon", "i believe",
     "do the needful and", "do the needful",
+    # ability questions, formal requests and wishes that ask for the action after them: "would you be
+    # able to ...", "would you be so good as to ...", "it would be great if the bowl ended up ...",
+    # "what I want is the mug ...", non-native "I want that you put ..."
+    "would you be able to", "could you be able to", "will you be able to", "are you able to", "be able to",
+    "would you be so good as to", "be so good as to", "would you be good enough to", "be good enough to",
+    *(f"it would {adj} if" for adj in ("be great", "be nice", "be lovely", "be helpful", "be wonderful",
+                                       "be good", "be ideal", "help")),
+    "what i want is", "what i need is", "what i would like is", "what i 'd like is", "what i d like is",
+    "i want that you", "i would like that you", "i wish that you",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
@@ -548,7 +558,8 @@ SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards",
                "at the end", "in the end", "and also", "as well as", "plus", "meanwhile", "and second",
                "and third")
 DETERMINERS = ("the", "a", "an", "some", "any", "each", "every", "all", "both", "my", "your", "his", "her",
-               "their", "our", "its", "that", "this", "these", "those", "another", "other", "said", "same", "whichever")
+               "their", "our", "its", "that", "this", "these", "those", "another", "other", "said", "same", "whichever",
+               "different")
 #: Phrases naming the object in the gripper ({"ref": "held"}).
 HELD_PHRASES = tuple(f"{d} {a} {n}" for d in ("the", "that") for a in ("grasped", "held", "picked", "gripped",
                                                                       "lifted", "carried")
@@ -568,7 +579,7 @@ HELD_PHRASES = HELD_PHRASES + tuple(
               "that is being ", "you have ", "i gave you ")
     for v in ("held", "grasped", "gripped", "carried", "in hand", "in your hand", "in the gripper", "in your gripper"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
-            "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they") \
+            "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they", "him") \
     + HELD_PHRASES
 #: Modifiers the program cannot carry: tagged as one unit and reported as unparsed.
 UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
@@ -592,12 +603,16 @@ UNREPRESENTABLE = UNREPRESENTABLE + tuple(p for p in UNREPRESENTABLE_PLACES if p
 #: Object parts a scene may declare ("the top drawer", "the back compartment").
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
               "section", "slot", "tier", "level", "bin", "cubby")
-#: Names whose first word is also a colour word: one noun, not a colour + noun.
+#: Names whose first word is also an attribute word (a colour, a material, a state): one noun, not
+#: an attribute + noun ("hot sauce" is no hot sauce).
 NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper", "plastic wrap", "aluminum foil",
                   "aluminium foil", "tin foil", "cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull",
                   "ice cream", "sour cream", "whipped cream", "cream soda", "hand cream", "shaving cream",
                   "red wine", "white wine", "brown rice", "white rice", "black tea", "blue cheese",
-                  "white chocolate", "green beans", "black beans", "red onion", "white board", "black board")
+                  "white chocolate", "green beans", "black beans", "red onion", "white board", "black board",
+                  "hot sauce", "hot dog", "hot chocolate", "hot water bottle", "hot pad", "sweet potato",
+                  "sweet corn", "soft drink", "hard drive", "hard hat", "dry erase marker", "wet wipe", "wet wipes",
+                  "cold pack")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",
@@ -633,11 +648,19 @@ OTHER_ADJECTIVES = {
               "soft", "hard", "smooth", "rough", "fuzzy", "fluffy", "squishy", "half-full", "half-empty", "fake",
               "real", "plastic-wrapped", "lidded", "capped", "uncapped", "labelled", "labeled", "unlabelled",
               "unlabeled", "decorated", "painted", "sliced-up", "ugly", "pretty", "nice", "lucky", "funny",
-              "topmost", "uppermost", "bottommost", "lowermost"),
+              "topmost", "uppermost", "bottommost", "lowermost",
+              # evaluative and condition words ("the yucky banana", "the smelly sock"): no attribute key
+              "yucky", "icky", "gross", "stinky", "smelly", "mushy", "bruised", "wilted", "grimy", "filthy",
+              "spotless", "brand new", "worn out", "beat up", "banged up", "half eaten", "half full",
+              "half empty", "weird", "strange", "odd"),
     "shape": ("round", "square", "rectangular", "cylindrical", "long", "flat", "oval", "circular", "curved",
               "triangular", "spherical", "thin", "thick", "narrow", "wide", "skinny", "fat", "cubic"),
     "pattern": ("striped", "dotted", "spotted", "checkered", "plain", "patterned", "shiny", "matte", "transparent",
-                "clear", "opaque", "polka-dot"),
+                "clear", "opaque", "polka dot", "polka dotted", "polka dots", "swirl", "swirly", "swirled",
+                "swirling", "zigzag", "zig zag", "plaid", "tartan", "checked", "chequered", "floral", "flowery",
+                "paisley", "marbled", "marble patterned", "speckled", "spotty", "stripy", "stripey", "dotty",
+                "glittery", "sparkly", "glossy", "textured", "ribbed", "wavy", "squiggly", "star patterned",
+                "camouflage", "tie dye", "tie dyed", "two tone"),
 }
 #: Shade words dropped before a colour ("dark blue" -> blue).
 SHADES = ("light", "dark", "bright", "pale", "deep", "pastel", "vivid", "neon", "bold", "lighter", "darker",
@@ -646,13 +669,15 @@ SHADES = ("light", "dark", "bright", "pale", "deep", "pastel", "vivid", "neon", 
 #: region, i.e. an anchor-free constraint, not a relation to a table object.
 SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
                  "surface", "scene", "picture", "image", "screen", "frame", "view", "area", "workbench", "bench",
-                 "space", "row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile")
+                 "space", "row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile", "column",
+                 "grid")
 #: The work surface whose regions can be named ("the table center", "the left side of the table").
 TABLE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
                "surface", "workbench")
 #: Words that name a group of objects, not an object ("the last cup in the row"): never an anchor.
 GROUP_NOUNS = ("row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile", "picture", "image",
-               "screen", "frame", "view", "scene", "area", "space", "lineup", "stack", "cluster", "bunch")
+               "screen", "frame", "view", "scene", "area", "space", "lineup", "stack", "cluster", "bunch", "column",
+               "grid")
 #: Multi-word exclusions, each read as one "except" ("any cup with the exception of the
 #: green one", "the tomato sauce rather than the ketchup").
 NEGATION_PHRASES = ("with the exception of", "except for", "apart from", "aside from", "rather than",
@@ -676,6 +701,7 @@ ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt
 STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "neither", "yet", "without", "except",
               "for", "as", "like", "than", "not", "no", "never", "ever", "only", "very", "really", "quite",
               "rather", "somewhat", "pretty", "how", "why", "where", "whose", "whom", "about", "via",
-              "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "come")
+              "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "come",
+              "he", "she")
 #: Number words (skipped inside noun phrases).
 NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "single", "couple")

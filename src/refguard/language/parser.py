@@ -369,7 +369,11 @@ def _tables() -> _Tables:
                 addw(w, Token(ADJ, w, (key, v)))
     for key, ws in V.OTHER_ADJECTIVES.items():
         for w in ws:
-            addw(w, Token(ADJ, w, (key, w)))
+            parts = w.replace("-", " ").split()  # the words as normalised ("polka-dot" -> polka dot)
+            if len(parts) > 1:
+                add(parts, Token(ADJ, " ".join(parts), (key, " ".join(parts))))
+            else:
+                addw(w, Token(ADJ, w, (key, w)))
     for w in V.SHADES:
         addw(w, Token(SHADE, w))
     for w, af in _DIR_WORDS.items():
@@ -465,8 +469,10 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
         return (i > 0 and word[i] == word[i - 1]) or (i + 1 < n and word[i] == word[i + 1])
     if len(cand) == n + 1:  # the typo lost a letter: one of a doubled pair, or (5+ letters) inside the word
         i = next((k for k in range(n) if cand[k] != word[k]), n)
-        if n >= 5 and 0 < i < n:
-            return True  # "baskt" -> "basket", "alphabt" -> "alphabet" (never a lost last letter: "sauce")
+        if n >= 5 and 0 < i < n and not word.endswith("er"):
+            # "baskt" -> "basket", "alphabt" -> "alphabet" (never a lost last letter: "sauce"); an
+            # -er word is most often a real one, a tool's name ("sorter" is no "shorter")
+            return True
         return (i > 0 and cand[i] == cand[i - 1]) or (i + 1 < len(cand) and cand[i] == cand[i + 1])
     return False
 
@@ -692,6 +698,13 @@ def _context(toks: list[Token]) -> list[Token]:
                 and (prev.kind == MARKER or prev.kind == THAT) and prev.text not in ("which", "what") \
                 and not (nxt is not None and nxt.kind in (DET, PRON, THAT)):
             out.append(tok.again(WORD, tok.text))  # "the plate that's sticking out": describes (reported)
+        elif tok.kind == VERB and tok.text.endswith("ing") and " " not in tok.text and prev is not None \
+                and prev.kind in (NOUN, WORD) and len(out) > 1 and out[-2].kind in (DET, ADJ, SHADE, NOUN, WORD) \
+                and not (nxt is not None and nxt.kind in (DET, PRON, THAT)):
+            out.append(tok.again(WORD, tok.text))  # "the knife sticking out of the drawer": describes (reported)
+        elif tok.kind == VERB and tok.text in _PAST_FORMS and prev is not None and prev.kind == FILLER \
+                and prev.text.split()[-1] in ("is", "are", "be") and not (nxt is not None and nxt.kind == REL):
+            out.append(tok.again(WORD))  # "so that it is centred": a resulting state, not a command (reported)
         elif tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
@@ -700,6 +713,9 @@ def _context(toks: list[Token]) -> list[Token]:
                                                  "right here") and prev is not None \
                 and prev.kind in (NOUN, WORD, ONE) and (nxt is None or nxt.kind in (PUNCT, FILLER, AND, SEQ)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
+        elif tok.kind == DET and tok.text == "her" and (nxt is None or nxt.kind in (
+                REL, PUNCT, AND, SEQ, PARTICLE, ME, FILLER, AF, CUE)):
+            out.append(tok.again(PRON))  # "give her to me" (the doll): an object pronoun, not a possessive
         elif tok.kind == NUM and tok.text == "1" and prev is not None and (
                 prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
                                                                                   "this", "same"))):
@@ -921,6 +937,9 @@ class _Clause:
     #: first token of the destination when the clause gave pick + place (spans before it
     #: belong to the pick)
     split_at: int | None = None
+    #: a verbless absolute phrase on how the object ends up ("..., mesh side up", "..., label
+    #: facing outward"): no object of its own; its words are reported on the primitive before
+    absolute: bool = False
 
     @property
     def text(self) -> str:
@@ -949,6 +968,9 @@ _SIZE_COMPARATIVE = {"bigger": "larger_than", "larger": "larger_than", "smaller"
                      "shorter": "shorter_than", "higher": "taller_than", "lower": "shorter_than"}
 _COMPARATIVE_SUPERLATIVE = {"larger_than": "largest", "smaller_than": "smallest", "taller_than": "tallest",
                             "shorter_than": "shortest"}
+#: Comparatives of "near" ("the bowl closer to the plate", "more near to"): describing a referent they
+#: pick the one of the candidates that is closer (``closest_to``); as a destination they say "near".
+_NEARER = ("closer to", "nearer to", "closer", "nearer")
 #: Words that name the set a superlative ranks when no "of" is said ("the smallest among the red ones").
 _SET_WORDS = ("among", "amongst")
 #: Position words that name an object part ("the top drawer", "the back compartment").
@@ -969,6 +991,49 @@ _NEGATIONS = ("not", "no", "never", "except", "excluding", "besides", "nor", "ne
 
 _ADJ_SUFFIXES = ("ful", "less", "ous")
 _PARTICIPLES = ("eaten", "broken", "fallen", "bitten", "stolen", "hidden", "torn", "worn")
+#: Participles of pose and orientation ("the cup facing me", "handle pointing left"): after a
+#: noun they open a description, never continue the name.
+_POSE_PARTICIPLES = ("facing", "pointing", "showing", "looking", "sticking", "hanging", "leaning", "tipping",
+                     "tilting", "turning", "poking", "lying", "standing", "sitting", "resting", "propped")
+#: Orientation words that end an absolute phrase ("..., mesh side up", "..., label facing outward").
+_ORIENTATION_WORDS = ("up", "down", "upward", "upwards", "downward", "downwards", "outward", "outwards", "inward",
+                      "inwards", "forward", "forwards", "backward", "backwards", "sideways", "upright", "out",
+                      "away", "outside", "inside", "in", "front", "first", "toward", "towards",
+                      "upside down", "right side up", "the right way up", "on its side", "vertically",
+                      "horizontally", "diagonally", "tilted", "rotated", "at an angle")
+#: Prepositions said without an object at the end of a clause ("hand it over", "bring the cup
+#: over", "take it out"): particles of the verb, which carry nothing the program needs.
+_STRANDED = ("over", "up", "down", "out", "along", "around", "across")
+#: States an action leaves its object in that no pick / place makes ("pull the drawer open",
+#: "slide the door shut"): the clause is an unsupported action.
+_RESULT_STATES = ("open", "opened", "closed", "shut", "ajar")
+#: Subject pronouns that open a reduced relative clause after a noun ("the mug she left on the
+#: tray"): its verb is not one the parser knows, so the clause is reported whole.
+_CLAUSE_SUBJECTS = ("she", "he")
+
+
+def _participle_after_head(tok: Token, nxt: Token | None) -> bool:
+    """Is the unknown word ``tok``, said right after a noun, a participle that describes the
+    noun rather than a further word of its name? A pose participle always is ("the label
+    facing outward"); another -ing word when an orientation, pronoun or determiner follows
+    ("the end sticking out"), an -ed word always ("the mug turned on its side"; "alphabet
+    soup", "salad dressing" keep their words)."""
+    w = tok.text
+    if w in _POSE_PARTICIPLES or w in _RESULT_STATES:
+        return True
+    if len(w) >= 5 and w.endswith("ing"):
+        return nxt is not None and (nxt.kind in (PARTICLE, ME, DET, PRON, THAT, ITS, UNREP)
+                                    or nxt.text in _ORIENTATION_WORDS)
+    return len(w) >= 5 and w.endswith("ed") and not w.endswith("eed")
+
+
+def _absolute_tail(toks: list[Token]) -> bool:
+    """Do the words after a bare noun say how it is turned ("side up", "facing outward",
+    "pointing at the wall")? A pose participle first, or orientation words only."""
+    tail = [t for t in toks if t.kind not in (PUNCT, FILLER)]
+    if not tail:
+        return False
+    return tail[0].text in _POSE_PARTICIPLES or all(t.text in _ORIENTATION_WORDS for t in tail)
 
 
 def _adjective_like(w: str) -> bool:
@@ -1098,7 +1163,7 @@ class _Chunker:
                 elif tok.text in ("both", "all", "every", "each"):
                     quant_det = had_det  # "the both apple" (not "both the soup and ...")
                     quant = tok  # a count only with a plural head ("both moka pots", not "both the soup and")
-                elif tok.text in ("other", "another"):
+                elif tok.text in ("other", "another", "different"):
                     np.other = True
                     np.idx.append(tok.idx)
                 elif tok.text in ("these", "those"):
@@ -1202,6 +1267,8 @@ class _Chunker:
             elif k == WORD:
                 if head_known and tok.text.endswith("ly"):
                     break  # "the cup quickly": an adverb, not a compound head
+                if head_toks and _participle_after_head(tok, self.peek(1)):
+                    break  # "the mug turned on its side", "the label facing out": describes (reported)
                 if tok.text in _PART_POSITIONS and not head_toks:
                     pos_toks.append(tok)  # "top" / "bottom": only inside a part name
                     self.i += 1
@@ -1587,6 +1654,8 @@ class _Chunker:
         but_idx: int | None = None
         while (tok := self.peek()) is not None:
             k = tok.kind
+            if k == STOP and tok.text in _CLAUSE_SUBJECTS and owner is not None:
+                break  # "the mug she left half full": a relative clause with a verb of its own (reported)
             if k == STOP and tok.text in _NEGATIONS or (k == STOP and tok.text == "but" and self._neg_ahead(1)):
                 if tok.text == "but":
                     but_idx = tok.idx  # "but not the red one"
@@ -1822,6 +1891,12 @@ class _Chunker:
             if first is None:
                 if self.at(AF) and spec.source:
                     used.append(tok.idx)  # "from your right": the anchor-free phrase follows
+                elif tok.text in _STRANDED and (self.peek() is None or self.at(PUNCT, AND, SEQ, FILLER)) \
+                        and self.i >= 2 and (self.t[self.i - 2].kind == PRON or (
+                            owner is not None and owner.det and self.t[self.i - 2].idx in owner.idx)):
+                    used.append(tok.idx)  # "hand the apple over", "pass it over": a particle of the verb
+                elif spec.dest and self._rel_ahead(0):
+                    used.append(tok.idx)  # "over to the left side of the table": the phrase after says where
                 log.debug("relation %r without an object", tok.text)
                 continue
             lidx = [tok.idx] + ([neg.idx] if neg is not None else [])
@@ -1922,6 +1997,8 @@ class _Chunker:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
                 continue
             relation = self._resolve(spec, first)
+            if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
+                relation = "closest_to"  # "the bowl nearer to the plate": the one of them closer to it
             if relation in DIRECTIONAL and _is_table(first.head) and not first.attrs:
                 # "on the left side of the table": the table's left region
                 first.region = first.region or {"left_of": "left", "right_of": "right", "in_front_of": "front",
@@ -2221,7 +2298,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 c.idx.append(t0.idx)  # "the cup on my left, but on your left too": one more constraint
             ch.i += 1
         head = ch.peek()
-        if head is not None and (head.kind == WORD or (
+        pose = head is not None and head.kind == WORD and boundary == "comma" \
+            and head.text not in V.UNSUPPORTED_VERBS and _absolute_tail(body[ch.i + 1:])
+        if head is not None and not pose and (head.kind == WORD or (
                 head.kind == ADJ and head.value[0] not in ("color", "size", "material"))) \
                 and (((h1 := ch.peek(1)) is not None and (h1.kind in (DET, THAT, PRON, PARTICLE) or (
                     h1.kind == REL and h1.text in ("off", "on", "up", "down", "out", "over")
@@ -2234,6 +2313,18 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
         c.starts_with_rel = first is not None and first.kind in (REL, AF)
+        c.target = ch.np()
+        np_end = ch.i
+        ch.chain(c.links, c.af, c.cues, c.target, c.idx)
+        c.absolute = boundary == "comma" and c.target is not None and not c.target.det and not c.links \
+            and c.target.head is not None and _absolute_tail(body[np_end:])
+        return c
+    neg = next((t for t in reversed(body[:v]) if t.kind != FILLER), None)
+    if body[v].value == "want" and neg is not None and neg.kind == STOP and neg.text in _PROHIBITING:
+        # "I don't want the red one, give me ...": a rejected description, as "not the red one"
+        ch = _Chunker(body[v + 1:], lex)
+        c.negated = True
+        c.idx += [neg.idx, body[v].idx]
         c.target = ch.np()
         ch.chain(c.links, c.af, c.cues, c.target, c.idx)
         return c
@@ -2265,6 +2356,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         late = ch.np()  # "put in the basket the apple": the object said after its destination
         if late is not None and late.head is not None and not late.pron:
             c.target = late
+    rest = [t for t in ch.t[ch.i:] if t.kind not in (PUNCT, FILLER)]
+    if c.target is not None and not c.links and len(rest) == 1 and rest[0].text in _RESULT_STATES:
+        # "pull the drawer open", "push the lid shut": the action is opening / closing, not a pick
+        c.verb, c.unknown_verb = None, True
+        return c
     if pre_np is not None and not pre_np.pron and (c.target is None or c.target.empty or c.target.pron):
         # "the lemon right of the cup is the one to pick" / "the apple near the bowl, pick it up"
         c.target, c.links, c.af = pre_np, pre_links + c.links, pre_af + c.af
@@ -2298,6 +2394,8 @@ def _refuse_prohibitions(toks: list[Token]) -> None:
         j = k - 1
         while j >= 0 and toks[j].kind == FILLER:
             j -= 1
+        if tok.value == "want":
+            continue  # "I don't want the red one, ...": a rejected object, no forbidden action
         if j >= 0 and toks[j].text in _PROHIBITING and toks[j].kind in (STOP, WORD, FILLER):
             raise ParseFailure(f"a prohibition asks for no action: {toks[j].text!r} before {tok.text!r}")
 
@@ -2390,6 +2488,8 @@ class OfflineParser:
                     raise ParseFailure("no action verb found" if not any_verb
                                        else f"no action verb found in '{c.text}'")
                 continue  # "... and then turn off the stove": an action the parser does not know
+            if c.verb is None and c.absolute and prims:
+                continue  # "..., label facing outward": how it ends up (reported on the primitive before)
             if c.verb is None:
                 if c.negated and c.target is None and not c.links and not c.af:
                     used.update(c.idx)  # "no, not the green one": an interjection
@@ -2428,6 +2528,18 @@ class OfflineParser:
                     pending.idx += c.idx
                     owner[order[id(c)]] = []
                     merged_into[order[id(c)]] = order[id(pending)]
+                    continue
+                later = next((d for d in clauses[idx + 1:] if d.verb is not None), None)
+                if c.negated and not prims and c.target is not None and not c.links and not c.target.pron \
+                        and (c.target.head or c.target.attrs or c.target.one) and later is not None \
+                        and later.target is not None and not later.target.pron and later.target.ref is None:
+                    # "not the red one, give me the blue cup", "I don't want the red one, give me a
+                    # different cup": an exclusion of the object asked for next; its contrast word
+                    # ("different", "other") only marks the contrast
+                    later.target.exclude.append(c.target)
+                    later.target.other = False
+                    later.idx += c.idx
+                    merged_into[order[id(c)]] = order[id(later)]
                     continue
                 nxt = next((d for d in clauses[idx + 1:] if not _aside(d)
                             and not (d.verb is None and d.negated and not d.links)
@@ -2740,11 +2852,17 @@ class OfflineParser:
         anchors = list(prim.anchors)
         place = prim.action == "place" and anchors
         phrase = anchors[0].phrase if place else prim.target
-        if c.negated and c.links and (np is None or (not np.attrs and np.head is None and (np.one or np.pron))):
-            # "take a fork, but not the one in the drawer": the relation must not hold
-            first = c.links[0]
-            if first.relation not in SUPERLATIVE:
-                first.negated = True
+        if c.negated and c.links and not phrase.is_held_ref and phrase.ref is None and (np is None or (
+                not np.attrs and not np.exclude and np.rank is None and not np.af
+                and (np.one or np.pron or (np.head is not None and np.head == phrase.category)))):
+            # "take a fork, but not the one in the drawer", "not the cup on the plate, the other cup":
+            # the relation must not hold; the contrast word "other" adds nothing then. A negated
+            # superlative ("not the one closest to the plate") is not representable: the link stays
+            # negated, so it is reported, never added as a positive anchor.
+            c.links[0].negated = True
+            if np is not None and np.head is not None:
+                used.update(np.all_idx())
+            phrase = replace(phrase, other=False)
             np = None
         elif c.negated and np is not None and np.pron and np.ref is None and not np.attrs and not c.links \
                 and not phrase.is_held_ref and phrase.ref is None:
@@ -2755,16 +2873,16 @@ class OfflineParser:
             if c.negated:
                 ex = self._exclusion(np, phrase.category)
                 if ex is not None and not ex.attributes and ex.category is not None \
-                        and phrase.category in (ex.category, "object") and np.pron_text is None \
-                        and (np.det or np.one):
-                    # "not that bowl, the other one"
+                        and (phrase.category == ex.category or (phrase.category == "object" and phrase.other)) \
+                        and np.pron_text is None and (np.det or np.one):
+                    # "not that bowl, the other one" ("one item, excluding the bottle" is an exclusion)
                     phrase = replace(phrase, other=True, category=ex.category or phrase.category)
                     used.update(np.all_idx())
                     ex = None
                 if ex is not None:
                     # "the other bowl, not the black one": "other" only marks the contrast
                     phrase = replace(phrase, exclude=phrase.exclude + (ex,), other=False)
-                    if phrase.category == "object" and ex.category:
+                    if phrase.category == "object" and ex.category and ex.attributes:
                         phrase = replace(phrase, category=ex.category)  # "not the red cup, the other one"
                     used.update(np.all_idx())
             else:
@@ -2956,8 +3074,14 @@ class OfflineParser:
             else:
                 target_np = replace(target_np, af=target_np.af + [
                     "frontmost" if target_np.sup == "closest_to" else "backmost"])
-        is_place = verb_cls == "place" or any(l.spec.dest and not l.spec.source and l.nps[0].head is not None
-                                              for l in links)
+        # "grab the tumbler toward the front of the table": after a pick verb, "toward(s)" a table region
+        # says where the object is (as "towards the left side of the table" does), not where it goes
+        toward = {t.idx for t in c.toks if t.kind == REL and t.text.split()[-1] in ("toward", "towards")}
+        is_place = verb_cls == "place" or any(
+            l.spec.dest and not l.spec.source and l.nps[0].head is not None
+            and not (verb_cls == "pick" and l.idx[:1] and l.idx[0] in toward and _is_table(l.nps[0].head)
+                     and l.nps[0].region is not None)
+            for l in links)
         if verb_cls == "want" and links and links[0].relation in ("in", "on") and not links[0].marked \
                 and not links[0].spec.source and target_np is not None and not target_np.pron:
             is_place = True  # "I want the cup on the tray"
@@ -2980,6 +3104,11 @@ class OfflineParser:
             else:
                 if last_target is None:
                     raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
+                if held_prev and not links and not af and not target_np.af and target_np.rank is None:
+                    # "pick up the doll and give it to me", "locate the jar and remove it": the
+                    # object just picked is in the gripper; a second pick of "it" would re-ground
+                    # the bare category (another jar) instead of keeping the one picked
+                    return [], last_target
                 target = last_target
         else:
             if target_np.plural and target_np.count is None and target_np.head and not target_np.single \
@@ -3119,9 +3248,8 @@ def _lead(instruction: str, t: Token) -> int | None:
 
 def _silent(t: Token) -> bool:
     """Function words, fillers and politeness: never reported as unparsed."""
-    if t.kind == DET and t.text in ("my", "your", "his", "her", "their", "our", "same", "the same", "other",
-                                    "another"):
-        return False  # "my mug": ownership the program cannot carry; "the same plate" (reported)
+    if t.kind == DET and t.text in ("my", "your", "same", "the same", "other", "another", "different"):
+        return False  # "my mug": the speaker's or the robot's, not carried; "the same plate" (reported)
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:

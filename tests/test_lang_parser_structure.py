@@ -1,0 +1,233 @@
+"""The offline parser on words and structure (issue 9): what a phrase's words are, where a
+clause ends, what is reported instead of guessed.
+
+Every sentence here is written for this file (none is a corpus line). The property tests
+combine the words of one class at random (seeded) and check, with the independent coverage
+checker of ``language/coverage.py``, that no content word is lost: each one is represented in
+the program or inside an ``unparsed`` span.
+"""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from refguard.language import parse
+from refguard.language.coverage import check
+
+
+def prog(text: str) -> dict:
+    return parse(text).to_json()
+
+
+def prims(text: str) -> list[dict]:
+    p = parse(text)
+    assert p.error is None, f"{text!r}: {p.error}"
+    return p.to_json()["primitives"]
+
+
+def one(text: str) -> dict:
+    ps = prims(text)
+    assert len(ps) == 1, ps
+    return ps[0]
+
+
+def spans(d: dict) -> list[str]:
+    return [s["text"] for s in d.get("unparsed") or []]
+
+
+def lossless(text: str) -> None:
+    rep = check(text, parse(text))
+    assert rep.ok, f"{text!r}: {rep.describe()}"
+
+
+# ------------------------------------------------------------- modifiers no attribute carries
+
+@pytest.mark.parametrize("text, noun, span", [
+    ("take the plaid mug", "mug", "plaid"),
+    ("put the speckled egg in the carton", "egg", "speckled"),
+    ("hand me the smelly sock", "sock", "smelly"),
+    ("grab the polka-dot scarf", "scarf", "polka-dot"),
+    ("fetch the zig zag cushion", "cushion", "zig zag"),
+])
+def test_pattern_and_evaluative_words_are_reported_not_part_of_the_name(text, noun, span):
+    p = prims(text)[0]
+    assert p["target"]["category"] == noun
+    assert spans(p) == [span] and spans(prog(text)) == [span]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, noun, span", [
+    ("pick the spoon pointing at the wall", "spoon", "pointing at the wall"),
+    ("grab the knife sticking out of the drawer", "knife", "sticking out of the drawer"),
+    ("the spoon hanging off the rack, grab it", "spoon", "hanging off the rack"),
+    ("the cup knocked over, pick it up", "cup", "knocked over"),
+])
+def test_a_participle_after_the_noun_describes_it_and_is_reported(text, noun, span):
+    p = one(text)
+    assert p["action"] == "pick" and p["target"]["category"] == noun and not p["anchors"]
+    assert spans(p) == [span]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, dest, span", [
+    ("set the book on the shelf, spine facing out", "shelf", "spine facing out"),
+    ("put the mug in the sink, handle down", "sink", "handle down"),
+    ("lay the knife on the board, blade pointing away", "board", "blade pointing away"),
+])
+def test_an_absolute_phrase_after_a_place_is_reported_on_that_place(text, dest, span):
+    p = one(text)  # not a second place of an object named "spine" / "handle"
+    assert p["action"] == "place" and p["anchors"][0]["category"] == dest
+    assert spans(p) == [span]
+    lossless(text)
+
+
+def test_a_result_state_after_so_that_is_reported():
+    p = one("put the bowl on the tray so that it is stacked")
+    assert p["action"] == "place" and p["anchors"][0]["category"] == "tray"
+    assert spans(p) == ["stacked"]
+
+
+def test_a_relative_clause_with_its_own_subject_is_reported_whole():
+    p = one("the plate he used for lunch, bring it over")
+    assert p["target"]["category"] == "plate" and spans(p) == ["used for lunch"]
+    p = one("grab the towel she folded on the chair")
+    assert p["target"]["category"] == "towel" and not p["anchors"]  # not "on the chair": her act
+    assert spans(p) == ["folded on the chair"]
+
+
+# ----------------------------------------------------------------------------------- verbs
+
+@pytest.mark.parametrize("text", ["slide the lid shut", "pull the cupboard door open",
+                                  "push the drawer closed"])
+def test_opening_or_closing_by_a_result_state_is_an_unsupported_action(text):
+    p = parse(text)
+    assert p.primitives == () and p.error
+
+
+def test_a_result_state_clause_after_a_supported_one_is_a_top_level_span():
+    d = prog("put the apple in the bowl and pull the drawer open")
+    assert [q["action"] for q in d["primitives"]] == ["place"] and spans(d["primitives"][0]) == []
+    assert spans(d) == ["pull the drawer open"]
+
+
+@pytest.mark.parametrize("text, noun", [
+    ("grab the blue cup and give it to me", "cup"),
+    ("pick up the teddy and hand him to me", "teddy"),
+    ("take the doll and pass her over", "doll"),
+    ("find the second spoon from the right and lift it", "spoon"),
+])
+def test_a_second_pick_of_it_is_the_same_pick(text, noun):
+    p = one(text)  # a second pick would ground the bare category again (another spoon)
+    assert p["action"] == "pick" and p["target"]["category"] == noun and spans(p) == []
+    lossless(text)
+
+
+def test_the_second_pick_keeps_the_rank_of_the_first():
+    p = one("find the second spoon from the right and lift it")
+    assert p["anchor_free"] == [{"relation": "rightmost", "rank": 2}]
+
+
+@pytest.mark.parametrize("text", ["pass the salt over", "hand the pear over", "take the cup and hand it over"])
+def test_a_stranded_particle_of_the_verb_is_consumed(text):
+    assert spans(one(text)) == []
+    lossless(text)
+
+
+def test_a_destination_marker_before_a_region_phrase_is_consumed():
+    p = one("slide the tray over to the right side of the table")
+    assert p["anchors"][0]["region"] == "right" and spans(p) == []
+
+
+# -------------------------------------------------------------------------------- pronouns
+
+def test_third_person_possessives_are_function_words():
+    p = one("put his mug on her tray")
+    assert p["target"]["category"] == "mug" and p["anchors"][0]["category"] == "tray" and spans(p) == []
+    lossless("put his mug on her tray")
+
+
+def test_the_speakers_possessive_is_still_reported():
+    assert spans(one("take my mug")) == ["my"]
+
+
+# ------------------------------------------------------------------------------ properties
+
+_MODIFIERS = ("plaid", "speckled", "smelly", "swirly", "floral", "grimy", "wavy", "glittery")
+_NOUNS = ("mug", "bowl", "sock", "egg", "plate", "cup", "bottle")
+_DESTS = ("tray", "basket", "box", "shelf")
+_TAILS = ("facing out", "pointing left", "side up", "upside down", "facing the wall", "down")
+
+
+def test_property_reported_modifiers_never_enter_the_category_and_nothing_is_lost():
+    rng = random.Random(9)
+    for _ in range(60):
+        mod, noun, dest = rng.choice(_MODIFIERS), rng.choice(_NOUNS), rng.choice(_DESTS)
+        text = f"{rng.choice(('put', 'place', 'set'))} the {mod} {noun} on the {dest}"
+        p = one(text)
+        assert p["target"]["category"] == noun, text
+        assert spans(p) == [mod], text
+        lossless(text)
+
+
+def test_property_a_tail_after_a_place_never_becomes_a_second_object():
+    rng = random.Random(11)
+    for _ in range(40):
+        noun, dest, tail = rng.choice(_NOUNS), rng.choice(_DESTS), rng.choice(_TAILS)
+        lead = rng.choice(("label", "lid", "spine", "base"))
+        text = f"put the {noun} on the {dest}, {lead} {tail}"
+        d = prog(text)
+        assert [q["action"] for q in d["primitives"]] == ["place"], text
+        assert d["primitives"][0]["target"]["category"] == noun, text
+        assert spans(d["primitives"][0]) == [f"{lead} {tail}"], text
+        lossless(text)
+
+
+# --------------------------------------------------------------- politeness, request frames
+
+@pytest.mark.parametrize("text, noun", [
+    ("would you be able to pass me the stapler?", "stapler"),
+    ("could you be so good as to fetch the ladle", "ladle"),
+    ("would you be good enough to grab the whisk", "whisk"),
+    ("what I need is the colander", "colander"),
+])
+def test_ability_questions_and_request_frames_are_consumed(text, noun):
+    p = one(text)
+    assert p["action"] == "pick" and p["target"]["category"] == noun and spans(p) == []
+    lossless(text)
+
+
+def test_a_wish_about_where_an_object_ends_up_is_the_place():
+    for text in ("it would be nice if the jar ended up on the shelf",
+                 "it would help if the kettle ends up on the tray"):
+        p = one(text)
+        assert p["action"] == "place" and p["anchors"][0]["category"] in ("shelf", "tray") and spans(p) == []
+        lossless(text)
+
+
+def test_a_non_native_want_that_frame_is_consumed():
+    p = one("i want that you put the ladle in the pot")
+    assert p["action"] == "place" and p["target"]["category"] == "ladle" and spans(p) == []
+
+
+def test_a_rejected_object_before_the_request_is_an_exclusion_not_a_prohibition():
+    p = one("I don't want the green one, hand me a different mug")
+    assert p["action"] == "pick" and p["target"]["category"] == "mug"
+    assert p["target"]["exclude"] == [{"category": None, "attributes": {"color": "green"}}]
+    assert not p["target"].get("other")  # the contrast word of the same request adds no "other"
+    p = one("not the spoon, give me the fork")
+    assert p["target"]["category"] == "fork" and p["target"]["exclude"][0]["category"] == "spoon"
+    assert parse("don't take the green mug").primitives == ()  # a forbidden action stays refused
+
+
+def test_different_alone_is_a_contrast_with_an_earlier_referent():
+    p = one("give me a different bowl")
+    assert p["target"]["category"] == "bowl" and p["target"].get("other") is True
+
+
+@pytest.mark.parametrize("text, name", [("grab the hot sauce", "hot sauce"), ("take the sweet potato", "sweet potato"),
+                                        ("fetch the hot water bottle", "hot water bottle")])
+def test_names_that_start_with_a_state_word_are_one_noun(text, name):
+    p = one(text)
+    assert p["target"]["category"] == name and p["target"]["attributes"] == {} and spans(p) == []
