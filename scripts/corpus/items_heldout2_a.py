@@ -5,6 +5,31 @@ kitchen, warehouse, second-language; plus crowd descriptions of duplicates. Ever
 program is written from the schema's meaning and data/corpus/README.md's conventions, never
 from a parser run. Scene frames: robot left = +y, front = nearer the robot (small x); the
 standard camera and the user stand across the table (their left = -y, their front = large x).
+
+Conventions applied here beyond data/corpus/README.md (each consistent with it; to be moved
+into the README once the lead has scored the split):
+
+- ASR homophones are corrected like typos ("write" = right, "blew" = blue, "read" = red,
+  "too" = two); chat spellings: "u" / "ur" = you / your, "1" = one, "thats" / "isnt" =
+  that's / isn't, "gimme" = give me, "plz" = please.
+- Politeness also covers vocatives and set phrases: "dear", "be a love and", "would you be
+  a dear and", "would you be so kind as to", "if it's no trouble", "if you would", "oh",
+  "okay", "hey robot".
+- "X goes in / on Y" = put X in / on Y; relocate, transfer, carry ... over to, stick X into,
+  pack X into, toss X in = put; fetch me, pass me, hand X over = pick.
+- "the last X on the right" = rightmost (like "the first X on the left" = leftmost);
+  "counting from my left" = from my left; "most big" = largest, "more tall" (no "than") =
+  tallest, "most near to Y" = closest_to Y, "most far from you" = backmost + robot cue;
+  "nearest to the robot base" = nearest the robot.
+- "every X" = count all; "besides the X" = except the X.
+- A relative clause on a destination ("the pot that's in the sink") is an anchor of that
+  anchor (relates = its index).
+- A cue inside a put's phrase ("the second pipette from your left goes in the rack") is on
+  both of its primitives, as dev's "put the lemon on my left side of the table".
+- A colour that describes contents or a part ("the flask with the blue liquid", "the
+  spectacles with the gold frame") is reported with its noun, not an attribute.
+- An unsupported clause after a supported one is a top-level span; the supported put still
+  executes when it does not depend on it ("put the pot on the stove and turn the burner on").
 """
 # flake8: noqa
 from build import I, sec
