@@ -1,10 +1,13 @@
-"""The held-out split of the language corpus (data/corpus/heldout.jsonl) and its plumbing.
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl, heldout2.jsonl)
+and their plumbing.
 
-These tests check the split's *shape* only: ids, split names, classes and sources, that
-every expected program and every scene loads, that spans sit inside the text and outcomes
-name objects of their scene. They never parse or ground a heldout instruction (no parser
-output for the split may be seen: it is the untouched split). The bench plumbing is
-exercised on a temporary corpus whose heldout.jsonl is made of dev rows.
+``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` is the
+untouched split written in session 4. These tests check the splits' *shape* only: ids,
+split names, classes and sources, that every expected program and every scene loads, that
+spans sit inside the text and outcomes name objects of their scene. They never parse or
+ground a heldout2 instruction (no parser output for it may be seen: it is the untouched
+split). The bench plumbing is exercised on a temporary corpus whose heldout.jsonl and
+heldout2.jsonl are made of dev rows, and on synthetic bench items.
 """
 
 from __future__ import annotations
@@ -15,13 +18,17 @@ from collections import Counter
 import pytest
 
 from refguard.bench import ground_bench, parse_bench
-from refguard.bench.parse_bench import (CORPUS_SPLITS, DEFAULT_CORPUS_SPLITS, HELDOUT_NOT_SCORED, CorpusParseResult,
-                                        ParseBenchItem, format_corpus_report, load_corpus, novel_ids)
+from refguard.bench.ground_bench import GroundBenchItem, GroundBenchResult
+from refguard.bench.parse_bench import (CORPUS_SPLITS, DEFAULT_CORPUS_SPLITS, NAMED_ONLY_SPLITS, SPLIT_BANNERS,
+                                        UNTOUCHED_SPLITS, CorpusParseResult, ParseBenchItem, format_corpus_report,
+                                        load_corpus, not_scored_note, novel_ids)
 from refguard.errors import ConfigError
 from refguard.language.query import Program
 from refguard.scene import parse_scene
 
 HELD = load_corpus(("heldout",))
+HELD2 = load_corpus(("heldout2",))
+SPLITS = {"heldout": HELD, "heldout2": HELD2}
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -29,6 +36,9 @@ CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other",
            "comparative", "multiword", "politeness", "typo", "unparsed", "plain", "relation", "attribute"}
 SOURCES = {"crowd", "benchmark-paraphrase", "spoken", "typed", "terse", "non-native", "formal",
            "child", "manual", "caregiver", "indirect", "question"}
+#: heldout2's voices (data/corpus/README.md): crowd plus eight that no earlier split uses.
+SOURCES2 = {"crowd", "asr", "elderly", "teen-chat", "lab-tech", "kitchen", "warehouse", "second-language",
+            "benchmark-paraphrase-2"}
 
 
 def _spans(expected):
@@ -50,22 +60,45 @@ def test_split_size_classes_and_sources():
     assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD) >= 40
 
 
-def test_ids_unique_and_split_names():
-    ids = [r["id"] for r in HELD]
+def test_heldout2_size_classes_and_sources():
+    assert "heldout2" in CORPUS_SPLITS and "heldout2" not in DEFAULT_CORPUS_SPLITS
+    assert "heldout2" in UNTOUCHED_SPLITS and "heldout" not in UNTOUCHED_SPLITS
+    assert len(HELD2) >= 300
+    assert sum("scene" in r for r in HELD2) >= 170
+    # every class of the README (plus the self-corrections dev also tags)
+    assert CLASSES <= {r["class"] for r in HELD2} <= CLASSES | {"correction"}
+    assert {r["source"] for r in HELD2} == SOURCES2
+    earlier = {r["source"] for s in ("dev", "test", "heldout") for r in load_corpus((s,))}
+    assert not (SOURCES2 - {"crowd"}) & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD2) >= 25
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD2) >= 50
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD2) >= 100
+    # every scene item says why its outcome is what it is
+    assert not [r["id"] for r in HELD2 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD2)
+    assert min(counts.values()) >= 3, counts
+
+
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_ids_unique_and_split_names(split):
+    rows = SPLITS[split]
+    ids = [r["id"] for r in rows]
     assert len(set(ids)) == len(ids)
-    every = {r["id"] for r in load_corpus()}
-    assert not every & set(ids)
-    for r in HELD:
-        assert r["split"] == "heldout" and r["id"].startswith("heldout-" + r["class"] + "-")
+    others = {r["id"] for s in CORPUS_SPLITS if s != split for r in load_corpus((s,))}
+    assert not others & set(ids)
+    for r in rows:
+        assert r["split"] == split and r["id"].startswith(f"{split}-" + r["class"] + "-")
         assert r["expected"]["instruction"] == r["instruction"]
 
 
-def test_no_instruction_repeats_dev_or_test():
-    seen = {r["instruction"].lower().strip() for r in load_corpus()}
-    assert not [r["id"] for r in HELD if r["instruction"].lower().strip() in seen]
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_no_instruction_repeats_an_earlier_split(split):
+    earlier = CORPUS_SPLITS[:CORPUS_SPLITS.index(split)]
+    seen = {r["instruction"].lower().strip() for s in earlier for r in load_corpus((s,))}
+    assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -93,56 +126,114 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
         assert outs == ["defer"]
 
 
-def test_default_runs_leave_heldout_out_and_say_so(tmp_path):
-    # a temporary corpus whose heldout.jsonl holds dev rows renamed (no heldout text is parsed)
-    dev = [r for r in load_corpus(("dev",)) if "scene" in r][:3]
-    for split, rows in (("dev", dev), ("test", []), ("heldout", dev)):
+def _temp_corpus(tmp_path, n=3):
+    """A corpus directory whose dev, heldout and heldout2 files hold the same dev rows,
+    renamed (no heldout2 text is ever parsed); test.jsonl is empty."""
+    dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
+    for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
                 fh.write(json.dumps(r) + "\n")
+    return dev
+
+
+def test_default_runs_leave_both_heldout_splits_out_and_say_so(tmp_path):
+    _temp_corpus(tmp_path)
     assert {r["split"] for r in load_corpus(directory=tmp_path)} == {"dev"}
-    assert {r["split"] for r in load_corpus(("heldout",), directory=tmp_path)} == {"heldout"}
-    # every heldout row's (class, source) is in dev here: no heldout-novel rows
-    assert not {i for i in novel_ids(tmp_path) if i.startswith("heldout-")}
+    for name in NAMED_ONLY_SPLITS:
+        assert {r["split"] for r in load_corpus((name,), directory=tmp_path)} == {name}
+    # every heldout / heldout2 row's (class, source) is in dev here: no novel rows
+    assert not {i for i in novel_ids(tmp_path) if i.startswith("heldout")}
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
-    assert HELDOUT_NOT_SCORED in ground_bench.format_report(default)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
-    assert named.splits == ("heldout",) and len(named.items) == 3
-    report = ground_bench.format_report(named)
-    assert "---- heldout" in report and HELDOUT_NOT_SCORED not in report
-    for i in named.items:  # the report never shows a heldout instruction
-        assert i.instruction not in report
-    js = named.to_json()
-    assert all(set(m) <= {"id", "split", "class", "source", "heldout", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
-    assert pres.splits == ("heldout",) and "---- heldout" in parse_bench.format_corpus_report(pres)
+    report = ground_bench.format_report(default)
+    assert not_scored_note(("dev",)) in report and "heldout, heldout2: not scored" in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
+    assert "heldout, heldout2: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
+        directory=tmp_path, classes=("plain",)))
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_parse_report_separates_heldout_and_hides_its_texts():
-    def item(iid, split, ok):
-        exp = {"instruction": f"secret {iid}", "primitives": [], "error": "x", "unparsed": []}
-        return ParseBenchItem(iid, split, f"secret {iid}", ok, exp, exp if ok else {"primitives": []}, 0.0,
-                              strict=ok, cls="plain", source="crowd")
-    items = (item("dev-plain-001", "dev", False), item("heldout-plain-001", "heldout", False),
-             item("heldout-plain-002", "heldout", True))
-    res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002"}))
-    assert res.splits == ("dev", "heldout", "heldout-novel")
-    assert [i.id for i in res.split("heldout-novel")] == ["heldout-plain-002"]
+def test_heldout2_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+    _temp_corpus(tmp_path)
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
+    assert named.splits == ("heldout2",) and len(named.items) == 3
+    report = ground_bench.format_report(named)
+    assert SPLIT_BANNERS["heldout2"] in report and "untouched: written in session 4" in report
+    assert "heldout2: not scored" not in report and "heldout: not scored" in report
+    for i in named.items:  # the report never shows a heldout2 instruction
+        assert i.instruction not in report
+    js = named.to_json()
+    assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout2", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout2", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
+    assert pres.splits == ("heldout2",)
+    text = parse_bench.format_corpus_report(pres)
+    assert SPLIT_BANNERS["heldout2"] in text
+    for i in pres.items:
+        assert i.instruction not in text
+    assert all("instruction" not in f for f in pres.to_json()["failures"])
+
+
+def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
+    _temp_corpus(tmp_path)
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
+    report = ground_bench.format_report(named)
+    assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
+    assert "heldout2: not scored" in report
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
+    assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
+
+
+def _pitem(iid, split, ok):
+    exp = {"instruction": f"secret {iid}", "primitives": [], "error": "x", "unparsed": []}
+    return ParseBenchItem(iid, split, f"secret {iid}", ok, exp, exp if ok else {"primitives": []}, 0.0,
+                          strict=ok, cls="plain", source="crowd")
+
+
+def test_parse_report_lists_heldout_misses_in_full_and_hides_heldout2_texts():
+    items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
+             _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
+             _pitem("heldout2-plain-002", "heldout2", True))
+    res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002"}))
+    assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel")
+    assert [i.id for i in res.split("heldout2-novel")] == ["heldout2-plain-002"]
     text = format_corpus_report(res)
-    assert "secret dev-plain-001" in text and "secret heldout" not in text
-    assert "---- heldout" in text and HELDOUT_NOT_SCORED not in text
-    fails = res.to_json()["failures"]
-    assert {f["id"] for f in fails} == {"dev-plain-001", "heldout-plain-001"}
-    assert all("instruction" not in f for f in fails if f["id"].startswith("heldout-"))
+    assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
+    assert "secret heldout2" not in text and "MISS [heldout2-plain-001] (plain, crowd)" in text
+    assert SPLIT_BANNERS["heldout"] in text and SPLIT_BANNERS["heldout2"] in text and "not scored" not in text
+    fails = {f["id"]: f for f in res.to_json()["failures"]}
+    assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001"}
+    assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
+    assert set(fails["heldout2-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
-    assert HELDOUT_NOT_SCORED in format_corpus_report(dev_only)
+    assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
+
+
+def test_ground_report_lists_heldout_misses_in_full_and_hides_heldout2_texts():
+    def gitem(iid, split, outcome):
+        return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
+                               (("pick", "cup_2", "execute", "ok"),))
+    items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
+             gitem("heldout2-plain-002", "heldout2", "C"))
+    res = GroundBenchResult("offline", "refguard", items, frozenset())
+    text = ground_bench.format_report(res)
+    assert "secret heldout-plain-001" in text and "secret heldout2" not in text
+    assert "[heldout2-plain-001] (plain, crowd)" in text and "not scored" not in text
+    misses = {m["id"]: m for m in res.to_json()["misses"]}
+    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001"}
+    assert misses["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
+    assert set(misses["heldout2-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+
+
+def test_not_scored_note_names_exactly_the_left_out_splits():
+    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2: not scored; scored only when named: "
+                                               "--split heldout / --split heldout2)")
+    assert "heldout2: not scored" in not_scored_note(("heldout",)) and "heldout," not in not_scored_note(("heldout",))
+    assert not_scored_note(("heldout", "heldout2")) is None
 
 
 def test_heldout_novel_ids_are_new_to_dev_and_test():
@@ -152,47 +243,72 @@ def test_heldout_novel_ids_are_new_to_dev_and_test():
     assert all((r["class"], r["source"]) in seen for r in HELD if r["id"] not in novel)
 
 
-def test_bench_parse_cli_knows_the_split(capsys):
-    ap = __import__("argparse").ArgumentParser()
-    parse_bench.add_arguments(ap)
-    assert "heldout" in ap.format_help()
+def test_heldout2_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD}
+    novel = {i for i in novel_ids() if i.startswith("heldout2-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD2 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD2 if r["id"] not in novel)
+
+
+def test_bench_cli_knows_the_splits():
+    for mod in (parse_bench, ground_bench):
+        ap = __import__("argparse").ArgumentParser()
+        mod.add_arguments(ap)
+        assert "heldout" in ap.format_help() and "heldout2" in ap.format_help()
     counts = Counter(r["class"] for r in HELD)
     assert min(counts.values()) >= 3, counts
 
 
-def test_no_heldout_instruction_is_written_into_the_code():
-    """A guard against tuning on the untouched split: no heldout instruction of four or more
-    words occurs verbatim in the package's code or data outside data/corpus (failures name
-    ids only, never the text)."""
+def _code_text(paths):
+    return " ".join(" ".join(f.read_text(encoding="utf-8", errors="replace").lower().split()) for f in paths)
+
+
+# heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
+# status; the one below guards heldout2, the untouched split now.
+
+
+def test_no_heldout2_instruction_is_written_into_the_language_code_or_lexicon():
+    """The untouched split's guard: no heldout2 instruction (of any length) occurs verbatim
+    in ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none
+    of four or more words anywhere in the package outside data/corpus (ids only on failure)."""
     from pathlib import Path
     src = Path(__file__).resolve().parents[1] / "src" / "refguard"
+    near = sorted(src.joinpath("language").rglob("*.py")) + sorted(src.glob("*.py")) \
+        + [src / "data" / "lexicon.json"]
+    text = _code_text(near)
+    seen = [r["id"] for r in HELD2 if " ".join(r["instruction"].lower().split()) in text]
+    assert not seen, f"heldout2 instructions found verbatim in the language code / lexicon: {seen}"
     files = [f for f in src.rglob("*") if f.suffix in (".py", ".json", ".jsonl", ".md", ".txt")
              and "corpus" not in f.relative_to(src).parts]
-    text = " ".join(" ".join(f.read_text(encoding="utf-8", errors="replace").lower().split()) for f in files)
-    seen = [r["id"] for r in HELD if len(r["instruction"].split()) >= 4
+    text = _code_text(files)
+    seen = [r["id"] for r in HELD2 if len(r["instruction"].split()) >= 4
             and " ".join(r["instruction"].lower().split()) in text]
-    assert not seen, f"heldout instructions found verbatim in src/refguard: {seen}"
+    assert not seen, f"heldout2 instructions found verbatim in src/refguard: {seen}"
 
 
-def test_spans_start_at_a_content_word():
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_spans_start_at_a_content_word(split):
     """README convention: leading function words (the coverage checker's STOP_WORDS) are
     not part of a span."""
     from refguard.language.coverage import STOP_WORDS
-    bad = [r["id"] for r in HELD for s in _spans(r["expected"]) if s["text"].split()[0].lower() in STOP_WORDS]
+    bad = [r["id"] for r in SPLITS[split] for s in _spans(r["expected"]) if s["text"].split()[0].lower() in STOP_WORDS]
     assert not bad
 
 
-def test_simple_scene_labels_agree_with_an_independent_recomputation():
-    """scripts/corpus/check_labels.py recomputes single-constraint picks from geometry alone
-    (no parser, no grounder); on heldout it agrees with every hand label it can recompute."""
+def _check_labels():
     import importlib.util
     from pathlib import Path
     path = Path(__file__).resolve().parents[1] / "scripts" / "corpus" / "check_labels.py"
     spec = importlib.util.spec_from_file_location("check_labels", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
+    return mod
+
+
+def _recompute(rows):
+    mod = _check_labels()
     checked, differ = 0, []
-    for r in HELD:
+    for r in rows:
         if not mod.recomputable(r):
             continue
         want = mod.expected_first(r)
@@ -200,5 +316,24 @@ def test_simple_scene_labels_agree_with_an_independent_recomputation():
             continue
         checked += 1
         if r["outcomes"][0] != want:
-            differ.append(r["id"])
-    assert checked >= 150 and not differ, differ
+            differ.append(r)
+    return checked, differ
+
+
+def test_simple_scene_labels_agree_with_an_independent_recomputation():
+    """scripts/corpus/check_labels.py recomputes single-constraint picks from geometry alone
+    (no parser, no grounder); on heldout it agrees with every hand label it can recompute."""
+    checked, differ = _recompute(HELD)
+    assert checked >= 150 and not differ, [r["id"] for r in differ]
+
+
+def test_heldout2_scene_labels_agree_with_an_independent_recomputation():
+    """The same recomputation on heldout2. It matches categories exactly, so it cannot follow
+    a lexicon synonym ("skillet" for a pan): the only rows allowed to differ are those whose
+    target category names no object of the scene (and the script then says defer)."""
+    checked, differ = _recompute(HELD2)
+    assert checked >= 150
+    for r in differ:
+        cat = r["expected"]["primitives"][0]["target"]["category"]
+        assert cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
+    assert len(differ) <= 5, [r["id"] for r in differ]

@@ -49,8 +49,8 @@ from typing import Any, Sequence
 
 from ..errors import ConfigError, RefguardError, SceneError
 from ..eval.metrics import Rate
-from .parse_bench import (HELDOUT, HELDOUT_BANNER, HELDOUT_NOT_SCORED, NOVEL_VIEWS, CorpusSplits, heldout_miss,
-                          load_corpus, novel_ids)
+from .parse_bench import (NOVEL_VIEWS, SPLIT_BANNERS, UNTOUCHED_SPLITS, CorpusSplits, load_corpus, not_scored_note,
+                          novel_ids, untouched_miss)
 
 log = logging.getLogger(__name__)
 
@@ -255,7 +255,7 @@ class GroundBenchResult(CorpusSplits):
                                 "classes": {c: self.summary(s, c).to_json() for c in self.classes(s)}}
         for view in NOVEL_VIEWS.values():
             out["splits"].get(view, {}).pop("classes", None)
-        out["misses"] = [{**heldout_miss(i), "outcome": i.outcome} if i.split == HELDOUT else i.to_json()
+        out["misses"] = [{**untouched_miss(i), "outcome": i.outcome} if i.split in UNTOUCHED_SPLITS else i.to_json()
                          for i in self.items if i.outcome not in ("C", "CD")]
         return out
 
@@ -281,18 +281,19 @@ def _line(name: str, s: GroundSummary) -> str:
 def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str:
     lines = [f"ground benchmark ({result.parser} parser, {result.strategy} grounding) on the scene-labelled corpus"]
     for s in result.splits:
-        if s == HELDOUT:
-            lines.append(HELDOUT_BANNER)
+        if s in SPLIT_BANNERS:
+            lines.append(SPLIT_BANNERS[s])
         lines.append(_line(s, result.summary(s)))
         if s in NOVEL_VIEWS.values():
             continue
         for c in result.classes(s):
             lines.append("  " + _line(c, result.summary(s, c)))
-    if HELDOUT not in result.splits:
-        lines.append(HELDOUT_NOT_SCORED)
+    note = not_scored_note(result.splits)
+    if note is not None:
+        lines.append(note)
     if show_misses:
         for i in result.items:
-            if i.outcome not in ("C", "CD") and i.split == HELDOUT:
+            if i.outcome not in ("C", "CD") and i.split in UNTOUCHED_SPLITS:
                 lines.append(f"  {i.outcome:<2} [{i.id}] ({i.cls}, {i.source})")
             elif i.outcome not in ("C", "CD"):
                 lines.append(f"  {i.outcome:<2} [{i.id}] {i.instruction}")
@@ -304,13 +305,15 @@ def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str
 def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench ground``."""
     ap.add_argument("--split", default="all",
-                    help="corpus split: dev, test, heldout, or all (default: dev + test; heldout only when named)")
+                    help="corpus split: dev, test, heldout, heldout2, or all (default: dev + test; heldout and "
+                         "heldout2 only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None, help="only this class (repeatable)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to use")
     ap.add_argument("--strategy", default="refguard", choices=("refguard", "hard-af", "early-commit"),
                     help="grounding strategy (default refguard)")
     ap.add_argument("--corpus-dir", default=None,
-                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl (default: packaged)")
+                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl / heldout2.jsonl "
+                         "(default: packaged)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     ap.add_argument("--quiet", action="store_true", help="do not list the misses")
 

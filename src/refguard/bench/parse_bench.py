@@ -1,6 +1,6 @@
 """Parse benchmark: program exact match on the language corpus and on ``parse_eval.jsonl``.
 
-**The language corpus** (``refguard/data/corpus/{dev,test,heldout}.jsonl``, issue 9; see
+**The language corpus** (``refguard/data/corpus/{dev,test,heldout,heldout2}.jsonl``, issue 9; see
 its README): hand-written instructions in the program schema of ``language/query.py``, with a
 ``class`` and a ``source`` tag per line. Scored with *strict* exact match
 (:func:`strict_match`): the whole program, new keys included:
@@ -302,23 +302,28 @@ def default_corpus_dir() -> Path:
 
 
 #: Corpus splits, in reporting order: ``dev`` (tuned on), ``test`` (seen and tuned on since
-#: session 3), ``heldout`` (untouched: written in session 3, read by nobody but its author).
-CORPUS_SPLITS = ("dev", "test", "heldout")
-#: The splits scored when none is named: ``heldout`` is scored only when asked for by name
-#: (``--split heldout``), so a routine bench run never shows its figures.
+#: session 3), ``heldout`` (written in session 3, tuned on from session 4), ``heldout2``
+#: (untouched: written in session 4, read by nobody but its author).
+CORPUS_SPLITS = ("dev", "test", "heldout", "heldout2")
+#: The splits scored when none is named: ``heldout`` and ``heldout2`` are scored only when
+#: asked for by name (``--split heldout2``), so a routine bench run never shows their figures.
 DEFAULT_CORPUS_SPLITS = ("dev", "test")
-#: The untouched split: its misses are reported by id, class and source only (no text, no
-#: programs), so reading a bench report does not reveal the split.
+#: Scored only when named (in :data:`CORPUS_SPLITS` order).
+NAMED_ONLY_SPLITS = ("heldout", "heldout2")
 HELDOUT = "heldout"
+HELDOUT2 = "heldout2"
+#: The untouched splits: their misses are reported by id, class and source only (no text,
+#: no programs), so reading a bench report does not reveal them. ``heldout`` left this set
+#: in session 4 (it is tuned on since): its misses are listed in full like dev's.
+UNTOUCHED_SPLITS = frozenset({HELDOUT2})
 #: Derived views: the rows of a split whose (class, source) pair the earlier splits never
-#: use (test: not in dev; heldout: in neither dev nor test).
-NOVEL_VIEWS = {"test": "test-novel", "heldout": "heldout-novel"}
+#: use (test: not in dev; heldout: in neither dev nor test; heldout2: in no other split).
+NOVEL_VIEWS = {"test": "test-novel", "heldout": "heldout-novel", "heldout2": "heldout2-novel"}
 
 
 class CorpusSplits:
     """Split views shared by the corpus benches' results: ``items`` (each with ``id`` and
-    ``split``) and ``novel`` (ids of the test rows whose (class, source) never occurs in dev
-    and of the heldout rows whose (class, source) occurs in neither dev nor test)."""
+    ``split``) and ``novel`` (ids of the rows of the novel views, :func:`novel_ids`)."""
 
     items: tuple
     novel: frozenset
@@ -375,7 +380,8 @@ def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
 
 def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | None = None) -> list[dict[str, Any]]:
     """Rows of the language corpus (``dev.jsonl`` then ``test.jsonl``: the
-    :data:`DEFAULT_CORPUS_SPLITS`), or of the named splits (``heldout`` only when named).
+    :data:`DEFAULT_CORPUS_SPLITS`), or of the named splits (``heldout`` and ``heldout2``
+    only when named).
     Each row has ``id``, ``split``, ``class``, ``source``, ``instruction``, ``expected`` and
     optionally ``scene`` + ``outcomes``."""
     d = Path(directory) if directory is not None else default_corpus_dir()
@@ -393,13 +399,16 @@ def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | 
 
 
 def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
-    """Ids of the test rows whose (class, source) pair never occurs in dev, and of the
-    heldout rows (when the directory has heldout.jsonl) whose pair occurs in neither dev
-    nor test: the part of a split whose voice *and* construct are both new to it."""
+    """Ids of the test rows whose (class, source) pair never occurs in dev, of the heldout
+    rows whose pair occurs in neither dev nor test, and of the heldout2 rows whose pair
+    occurs in no other split (dev, test, heldout): the part of a split whose voice *and*
+    construct are both new to it. A named-only split whose file the directory lacks is
+    skipped (it then also counts as having no pairs)."""
     d = Path(directory) if directory is not None else default_corpus_dir()
     rows = load_corpus(directory=d)
-    if (d / f"{HELDOUT}.jsonl").is_file():
-        rows += load_corpus((HELDOUT,), directory=d)
+    for name in NAMED_ONLY_SPLITS:
+        if (d / f"{name}.jsonl").is_file():
+            rows += load_corpus((name,), directory=d)
     out: set[str] = set()
     seen: set[tuple[str, str]] = set()
     for name in CORPUS_SPLITS:
@@ -410,9 +419,10 @@ def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
     return frozenset(out)
 
 
-def heldout_miss(item: Any) -> dict[str, Any]:
-    """What a report shows of a missed heldout item: its id, class and source only."""
-    return {"id": item.id, "split": item.split, "class": item.cls, "source": item.source, "heldout": True}
+def untouched_miss(item: Any) -> dict[str, Any]:
+    """What a report shows of a missed item of an untouched split (:data:`UNTOUCHED_SPLITS`):
+    its id, class and source only."""
+    return {"id": item.id, "split": item.split, "class": item.cls, "source": item.source, "untouched": True}
 
 
 def _warm_up(parser: str) -> None:
@@ -505,7 +515,7 @@ class CorpusParseResult(CorpusSplits):
         for s in self.splits:
             out["splits"][s] = {**self.summary(self.split(s)), "classes": self.by_class(s),
                                 "sources": self.by_source(s)}
-        out["failures"] = [heldout_miss(i) if i.split == HELDOUT else
+        out["failures"] = [untouched_miss(i) if i.split in UNTOUCHED_SPLITS else
                            {"id": i.id, "instruction": i.instruction, "relaxed": i.match,
                             "dropped": list(i.dropped), "expected": i.expected["primitives"],
                             "expected_unparsed": i.expected.get("unparsed"),
@@ -546,11 +556,23 @@ def format_report(result: ParseBenchResult, *, show_failures: bool = True) -> st
     return "\n".join(lines)
 
 
-#: The line that opens the heldout part of a corpus report.
-HELDOUT_BANNER = ("  ---- heldout: the untouched split (written in session 3; never tuned on; misses listed by "
-                  "id only) ----")
-#: The line a report ends with when the heldout split was not scored.
-HELDOUT_NOT_SCORED = "  (heldout: not scored; it is scored only when named: --split heldout)"
+#: The line that opens the part of a corpus report of each named-only split.
+SPLIT_BANNERS = {
+    HELDOUT: "  ---- heldout: written in session 3, tuned on from session 4 (misses listed in full) ----",
+    HELDOUT2: ("  ---- heldout2: untouched: written in session 4, never tuned on (misses listed by id, "
+               "class and source only) ----"),
+}
+
+
+def not_scored_note(scored: Sequence[str]) -> str | None:
+    """The line a corpus report ends with, naming the named-only splits it did not score
+    (None when it scored them all)."""
+    left = [s for s in NAMED_ONLY_SPLITS if s not in scored]
+    if not left:
+        return None
+    how = " / ".join(f"--split {s}" for s in left)
+    return f"  ({', '.join(left)}: not scored; scored only when named: {how})"
+
 
 
 def _pct(num: int, den: int) -> str:
@@ -561,8 +583,8 @@ def format_corpus_report(result: CorpusParseResult, *, show_failures: bool = Tru
     lines = [f"language corpus ({result.parser} parser): strict program exact match, relaxed (paper) "
              "match, unsafe parses (content word dropped)"]
     for s in result.splits:
-        if s == HELDOUT:
-            lines.append(HELDOUT_BANNER)
+        if s in SPLIT_BANNERS:
+            lines.append(SPLIT_BANNERS[s])
         d = result.summary(result.split(s))
         lines.append(f"  {s:<13} strict {_pct(d['strict'], d['n'])}  relaxed {_pct(d['relaxed'], d['n'])}  "
                      f"unsafe {d['unsafe']}")
@@ -571,11 +593,12 @@ def format_corpus_report(result: CorpusParseResult, *, show_failures: bool = Tru
         for c, dc in result.by_class(s).items():
             lines.append(f"    {c:<22} strict {_pct(dc['strict'], dc['n'])}  relaxed {_pct(dc['relaxed'], dc['n'])}"
                          f"  unsafe {dc['unsafe']}")
-    if HELDOUT not in result.splits:
-        lines.append(HELDOUT_NOT_SCORED)
+    note = not_scored_note(result.splits)
+    if note is not None:
+        lines.append(note)
     if show_failures:
         for i in result.items:
-            if not i.strict and i.split == HELDOUT:
+            if not i.strict and i.split in UNTOUCHED_SPLITS:
                 lines.append(f"  MISS [{i.id}] ({i.cls}, {i.source})")
             elif not i.strict:
                 lines.append(f"  MISS [{i.id}] {i.instruction}" + (f"  (dropped: {', '.join(i.dropped)})"
@@ -595,11 +618,13 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--eval-set", default=None,
                     help="a parse_eval-style JSONL to score instead of the packaged sets (implies --set parse-eval)")
     ap.add_argument("--corpus-dir", default=None,
-                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl (default: packaged)")
+                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl / heldout2.jsonl "
+                         "(default: packaged)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
     ap.add_argument("--split", default="all",
-                    help="which split to score (corpus: dev, test, heldout; parse_eval: dev, test, test2..test5; "
-                         "default all = corpus dev + test and every parse_eval split; heldout only when named)")
+                    help="which split to score (corpus: dev, test, heldout, heldout2; parse_eval: dev, test, "
+                         "test2..test5; default all = corpus dev + test and every parse_eval split; heldout and "
+                         "heldout2 only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None,
                     help="corpus: only this class (repeatable)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
