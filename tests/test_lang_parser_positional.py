@@ -191,3 +191,101 @@ def test_an_intensifier_before_the_middle_of_a_surface_keeps_the_region(word):
     assert p["action"] == "place" and p["anchors"][0]["region"] == "center" and not spans(p)
     p = one(f"put the lamp {word} at the centre of the tray")
     assert p["anchors"][0]["category"] == "tray" and af(p) == [("center", 1)] and not spans(p)
+
+
+# ------------------------------------------------------------------------------ negation, exclusion, other
+
+def test_a_negated_superlative_is_reported_never_made_positive():
+    # "not the one closest to the plate" must not become "closest to the plate"
+    for text in ("grab a mug, but not the one nearest the kettle", "take a fork, not the one farthest from the tray"):
+        p = one(text)
+        assert all(a["relation"] not in ("closest_to", "farthest_from") or a.get("negated") for a in p["anchors"])
+        assert spans(p), text
+
+
+@pytest.mark.parametrize("text, cat, rel, anchor", [
+    ("not the mug on the tray, the other mug", "mug", "on", "tray"),
+    ("the other bottle, not the one next to the sink", "bottle", "next_to", "sink"),
+    ("no, not the spoon in the drawer, the other spoon", "spoon", "in", "drawer"),
+])
+def test_a_negated_relation_contrasted_with_other_is_a_negated_anchor(text, cat, rel, anchor):
+    p = one(text)
+    assert p["target"]["category"] == cat and not p["target"].get("other")
+    assert [(a["category"], a["relation"], a.get("negated")) for a in p["anchors"]] == [(anchor, rel, True)]
+    assert not spans(p)
+
+
+@pytest.mark.parametrize("text, cat, excluded", [
+    ("fetch one thing, excluding the knife", "object", "knife"),
+    ("grab any item except the lemon", "object", "lemon"),
+    ("bring me an object other than the cup", "object", "cup"),
+])
+def test_a_generic_referent_minus_a_named_category_stays_generic(text, cat, excluded):
+    p = one(text)
+    assert p["target"]["category"] == cat and not p["target"].get("other")
+    assert [e["category"] for e in p["target"]["exclude"]] == [excluded]
+
+
+def test_not_that_x_the_other_one_is_still_the_other_x():
+    p = one("not that plate, the other one")
+    assert p["target"]["category"] == "plate" and p["target"]["other"] is True
+
+
+def test_property_a_negated_colour_is_never_the_targets_colour():
+    colours = ("red", "blue", "green", "yellow", "white", "black")
+    forms = ("grab the {n}, not the {c} one", "any {n} except the {c} one", "pick the {n} that is not {c}",
+             "the {n} that isn't {c}", "take a {n} other than the {c} one", "not the {c} {n}, the other one",
+             "the {n}, but not the {c} one")
+    for c, n, form in itertools.product(colours, ("cup", "block"), forms):
+        text = form.format(c=c, n=n)
+        p = one(text)
+        assert p["target"]["attributes"].get("color") != c, text
+        assert any(e["attributes"].get("color") == c for e in p["target"]["exclude"]), text
+
+
+def test_property_a_negated_colour_never_grounds_on_an_object_that_has_it():
+    from scene_kit import obj, scene
+
+    from refguard.grounding import ground_primitive
+    from refguard.language.query import PrimitiveQuery
+
+    colours = ("red", "blue", "green")
+    forms = ("grab the cup, not the {c} one", "any cup except the {c} one", "the cup that isn't {c}")
+    for negated, other, form in itertools.product(colours, colours, forms):
+        if other == negated:
+            continue
+        for k in range(3):  # two cups have the negated colour, one (at position k) the other colour
+            cols = [other if j == k else negated for j in range(3)]
+            sc = scene(*(obj(f"cup_{j}", "cup", 0.45, 0.2 - 0.2 * j, attributes={"color": col})
+                         for j, col in enumerate(cols)))
+            con = ground_primitive(sc, PrimitiveQuery.from_json(one(form.format(c=negated))))
+            assert con.executed and con.target == f"cup_{k}", (form, cols, con.decision, con.target)
+
+
+# ------------------------------------------------------------------------------ comparatives of near
+
+@pytest.mark.parametrize("text", ["pick the jar closer to the sink", "grab the bowl which is nearer to the plate",
+                                  "take the mug more near to the kettle", "the apple nearer the basket"])
+def test_a_comparative_of_near_describing_a_referent_is_closest_to(text):
+    p = one(text)
+    assert [a["relation"] for a in p["anchors"]] == ["closest_to"]
+
+
+def test_a_comparative_of_near_as_a_destination_is_near():
+    p = prims("move the jar closer to the sink")
+    assert p[-1]["action"] == "place" and [a["relation"] for a in p[-1]["anchors"]] == ["near"]
+
+
+# ------------------------------------------------------------------------------ groups, regions as locations
+
+@pytest.mark.parametrize("noun", ["column", "row", "grid"])
+def test_a_group_noun_is_reported_never_an_anchor(noun):
+    p = one(f"the middle cup in that {noun}")
+    assert p["anchors"] == [] and af(p) == [("middle", 1)] and spans(p) == [noun]
+
+
+def test_toward_a_table_region_after_a_pick_verb_says_where_the_object_is():
+    p = one("grab the jug toward the back of the table")
+    assert p["action"] == "pick" and p["anchors"][0]["region"] == "back"
+    ps = prims("slide the jug toward the back of the table")
+    assert ps[-1]["action"] == "place" and ps[-1]["anchors"][0]["region"] == "back"
