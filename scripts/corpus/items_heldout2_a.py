@@ -131,7 +131,7 @@ I("pick up the second green block from the left", pick(O("block", "green"), af=[
   scene=S(*row("block", 5, dy=-0.13, colors=["green", "green", "yellow", "green", "green"])),
   out=["defer"], note="camera across: green from the robot's left 1, 2, 4, 5 (block_2), from the camera's 5, 4 (block_4)")
 I("the third red bowl counting from the front", pick(O("bowl", "red"), af=[("frontmost", 3)]),
-  scene=S(*col("bowl", 5, dx=0.1, colors=["red", "red", "white", "red", "red"]), cam=False), out=["bowl_4"],
+  scene=S(*col("bowl", 5, x0=0.28, dx=0.11, colors=["red", "red", "white", "red", "red"], size=(0.1, 0.1, 0.05)), cam=False), out=["bowl_4"],
   note="red bowls from the robot's front: 1, 2, 4, 5")
 
 # --------------------------------------------------------------- superlatives
@@ -190,8 +190,8 @@ I("pick up the smallest carton on the shelf", pick(O("carton"), on(O("shelf")), 
   note="carton_3 is the smallest overall but lies on the table, not on the shelf")
 I("the box closest to the pallet, grab it", pick(O("box"), closest(O("pallet"))),
   scene=S(o("pallet_1", 0.6, -0.25, size=(0.3, 0.3, 0.03), receptacle=True), o("box_1", 0.4, 0.25),
-          o("box_2", 0.55, 0.0), o("tote_1", 0.6, -0.05)), out=["box_2"],
-  note="the tote is nearer the pallet but is not a box; box_2 .25 m vs box_1 .54 m")
+          o("box_2", 0.5, 0.0), o("tote_1", 0.62, -0.06)), out=["box_2"],
+  note="the tote is nearer the pallet but is not a box; box_2 .27 m vs box_1 .54 m")
 
 sec(H, "superlative", "second-language")
 I("Give me the most big bowl.", pick(O("bowl"), af=["largest"]),
@@ -201,7 +201,7 @@ I("Take the cup most near to the plate.", pick(O("cup"), closest(O("plate"))),
   scene=S(o("plate_1", 0.5, 0.3), o("cup_1", 0.5, 0.12), o("cup_2", 0.5, -0.2)), out=["cup_1"],
   note="'most near' = closest; cup_1 .18 m, cup_2 .5 m")
 I("Bring me banana most far from you.", pick(O("banana"), af=["backmost"], cue="robot"),
-  scene=S(*col("banana", 3, dx=0.15)), out=["banana_3"], note="'most far from you' = farthest from the robot")
+  scene=S(*col("banana", 3, dx=0.2)), out=["banana_3"], note="'most far from you' = farthest from the robot")
 
 sec(H, "superlative", "lab-tech")
 I("grab the pipette closest to the rack", pick(O("pipette"), closest(O("rack"))),
@@ -209,7 +209,7 @@ I("grab the pipette closest to the rack", pick(O("pipette"), closest(O("rack")))
           o("pipette_2", 0.45, -0.2, size=(0.15, 0.01, 0.01))), out=["pipette_1"],
   note="pipette_1 .16 m from the rack, pipette_2 .46 m")
 I("get the screwdriver farthest from you", pick(O("screwdriver"), af=["backmost"], cue="robot"),
-  scene=S(*col("screwdriver", 3, x0=0.35, dx=0.14, size=(0.18, 0.03, 0.03))), out=["screwdriver_3"],
+  scene=S(*col("screwdriver", 3, x0=0.35, dx=0.14, size=(0.03, 0.18, 0.03))), out=["screwdriver_3"],
   note="'farthest from you' = backmost in the robot frame")
 I("hand me the smallest wrench", pick(O("wrench"), af=["smallest"]),
   scene=S(o("wrench_1", 0.4, 0.1, size=(0.2, 0.05, 0.02)), o("wrench_2", 0.5, -0.1, size=(0.12, 0.03, 0.01)),
@@ -218,8 +218,8 @@ I("hand me the smallest wrench", pick(O("wrench"), af=["smallest"]),
 
 sec(H, "superlative", "kitchen")
 I("hand me the biggest of the mixing bowls", pick(O("mixing bowl"), af=["largest"]),
-  scene=S(o("mixing-bowl_1", 0.45, 0.2, size=(0.2, 0.2, 0.1)), o("mixing-bowl_2", 0.45, -0.1, size=(0.26, 0.26, 0.12)),
-          o("bowl_1", 0.65, 0.0, size=(0.3, 0.3, 0.12))), out=["mixing-bowl_2"],
+  scene=S(o("mixing-bowl_1", 0.42, 0.2, size=(0.2, 0.2, 0.1)), o("mixing-bowl_2", 0.4, -0.12, size=(0.26, 0.26, 0.12)),
+          o("bowl_1", 0.7, -0.1, size=(0.3, 0.3, 0.12))), out=["mixing-bowl_2"],
   note="the plain bowl is bigger, but it is not a mixing bowl")
 I("grab the onion closest to the cutting board", pick(O("onion"), closest(O("cutting board"))),
   scene=S(o("cutting-board_1", 0.5, -0.2, size=(0.3, 0.2, 0.02), receptacle=True), o("onion_1", 0.5, 0.25),
@@ -275,7 +275,7 @@ I("the middle clamp, hand it over", pick(O("clamp"), af=["middle"]),
 
 sec(H, "middle", "kitchen")
 I("put the middle egg in the pan", put(O("egg"), in_(O("pan")), af=["middle"]),
-  scene=S(*row("egg", 3, x=0.4, dy=-0.1, size=(0.05, 0.05, 0.06)), o("pan_1", 0.68, 0.0)),
+  scene=S(*row("egg", 3, x=0.4, dy=-0.1, size=(0.05, 0.05, 0.06)), o("pan_1", 0.68, 0.0, size=(0.25, 0.25, 0.05))),
   out=["egg_2", "pan_1"],
   note="three eggs in a row: egg_2; a pan is a container: in")
 

@@ -133,7 +133,7 @@ I("move one box to the pallet then the other box to the shelf",
 sec(H, "other", "elderly")
 I("Put the blue cup on the saucer, and the other cup next to the kettle",
   put(O("cup", "blue"), on(O("saucer"))), put(O("cup", other=True), nxt(O("kettle"))),
-  scene=S(o("cup_1", 0.4, 0.2, "blue"), o("cup_2", 0.4, -0.1, "white"), o("saucer_1", 0.6, 0.2, receptacle=True),
+  scene=S(o("cup_1", 0.4, 0.2, "blue"), o("cup_2", 0.4, -0.1, "white"), o("saucer_1", 0.6, 0.2, size=(0.14, 0.14, 0.02), receptacle=True),
           o("kettle_1", 0.65, -0.2)), out=["cup_1", "saucer_1", "cup_2", "kettle_1"],
   note="'the other cup' = the one not moved first")
 
@@ -172,12 +172,12 @@ I("stack both totes on the cart", pick(O("tote", n=2)), place(HELD, on(O("cart")
 
 sec(H, "plural", "teen-chat")
 I("put all 3 cans in the bin", pick(O("can", n=3)), place(HELD, in_(O("bin"))),
-  scene=S(o("can_1", 0.4, 0.25), o("can_2", 0.4, 0.05), o("can_3", 0.4, -0.15), o("bin_1", 0.7, -0.2)),
+  scene=S(o("can_1", 0.4, 0.25), o("can_2", 0.4, 0.05), o("can_3", 0.4, -0.15), o("bin_1", 0.7, -0.2, size=(0.3, 0.25, 0.2))),
   out=[["can_1", "can_2", "can_3"], "bin_1", ["can_1", "can_2", "can_3"], "bin_1", ["can_1", "can_2", "can_3"], "bin_1"],
   note="'all 3' = count 3, three cans")
 I("put all 3 cans in the bin", pick(O("can", n=3)), place(HELD, in_(O("bin"))),
   scene=S(o("can_1", 0.4, 0.25), o("can_2", 0.4, 0.05), o("can_3", 0.4, -0.15), o("can_4", 0.55, 0.2),
-          o("bin_1", 0.7, -0.2)), out=["defer"], note="four cans for 'all 3'")
+          o("bin_1", 0.7, -0.2, size=(0.3, 0.25, 0.2))), out=["defer"], note="four cans for 'all 3'")
 
 sec(H, "plural", "elderly")
 I("Would you put the two teacups in the sink for me", pick(O("teacup", n=2)), place(HELD, in_(O("sink"))),
@@ -253,7 +253,7 @@ I("Apple put in bowl, banana put on plate.", put(O("apple"), in_(O("bowl"))), pu
 sec(H, "coordination", "lab-tech")
 I("put the beaker on the hot plate and the thermometer in the beaker", put(O("beaker"), on(O("hot plate"))),
   put(O("thermometer"), in_(O("beaker"))),
-  scene=S(o("beaker_1", 0.4, 0.2), o("thermometer_1", 0.4, -0.1, size=(0.15, 0.02, 0.02)),
+  scene=S(o("beaker_1", 0.4, 0.2, receptacle=True), o("thermometer_1", 0.4, -0.1, size=(0.15, 0.02, 0.02)),
           o("hot-plate_1", 0.68, 0.0, size=(0.2, 0.2, 0.06), receptacle=True, graspable=False)),
   out=["beaker_1", "hot-plate_1", "thermometer_1", "beaker_1"], note="the second destination is the beaker just moved")
 

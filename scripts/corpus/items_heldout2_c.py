@@ -133,7 +133,7 @@ I("put the screwdriver in the top tray of the toolbox",
           graspable=False),
           o("tray_1", 0.62, -0.2, cat="tray", part="top tray", part_of="toolbox_1", z=0.19, size=(0.38, 0.18, 0.03),
             graspable=False, receptacle=True),
-          o("tray_2", 0.5, 0.25)), out=["screwdriver_1", "tray_1"],
+          o("tray_2", 0.3, 0.35)), out=["screwdriver_1", "tray_1"],
   note="tray_2 is a loose tray; the toolbox's part is tray_1")
 
 sec(H, "part", "teen-chat")
@@ -228,7 +228,7 @@ sec(H, "multiword", "warehouse")
 I("grab the tape gun", pick(O("tape gun")),
   scene=S(o("tape-gun_1", 0.45, 0.15), o("tape_1", 0.45, -0.15)), out=["tape-gun_1"], note="not the tape")
 I("put the bubble wrap in the tote", put(O("bubble wrap"), in_(O("tote"))),
-  scene=S(o("bubble-wrap_1", 0.4, 0.2), o("tote_1", 0.65, -0.15)), out=["bubble-wrap_1", "tote_1"],
+  scene=S(o("bubble-wrap_1", 0.4, 0.2), o("tote_1", 0.65, -0.15, size=(0.3, 0.2, 0.15), receptacle=True)), out=["bubble-wrap_1", "tote_1"],
   note="free-text category")
 I("grab the label printer", pick(O("label printer")))
 

@@ -168,7 +168,7 @@ sec(H, "verb-unsupported", "crowd")
 I("wipe the spill next to the mug", err=True)
 
 # --------------------------------------------------------------- pronouns / held
-held_b = [o("beaker_1", 0.3, 0.0, z=0.3), o("tray_1", 0.6, 0.2), o("bin_1", 0.6, -0.2)]
+held_b = [o("beaker_1", 0.3, 0.0, z=0.3), o("tray_1", 0.6, 0.2), o("bin_1", 0.6, -0.2, size=(0.3, 0.25, 0.2))]
 sec(H, "pronoun", "asr")
 I("put it in the bin", place(HELD, in_(O("bin"))), scene=S(*held_b, held="beaker_1"), out=["bin_1"],
   note="'it' = the held beaker")
@@ -279,8 +279,8 @@ I("Pass me the bigger of the two jugs", pick(O("jug"), af=["largest"]),
   out=["jug_2"], note="the bigger of two = largest")
 sec(H, "comparative", "warehouse")
 I("grab the box that's smaller than the tote", pick(O("box"), A("smaller_than", O("tote"))),
-  scene=S(o("tote_1", 0.65, 0.0, size=(0.4, 0.3, 0.25)), o("box_1", 0.4, 0.15, size=(0.2, 0.15, 0.1)),
-          o("box_2", 0.4, -0.15, size=(0.6, 0.4, 0.3))), out=["box_1"], note="volumes: box_1 3 l, tote 30 l, box_2 72 l")
+  scene=S(o("tote_1", 0.7, 0.15, size=(0.4, 0.3, 0.25)), o("box_1", 0.35, 0.2, size=(0.2, 0.15, 0.1)),
+          o("box_2", 0.35, -0.25, size=(0.45, 0.35, 0.3))), out=["box_1"], note="volumes: box_1 3 l, tote 30 l, box_2 47 l")
 sec(H, "comparative", "kitchen")
 I("grab the pot that is taller than the kettle", pick(O("pot"), A("taller_than", O("kettle"))),
   scene=S(o("kettle_1", 0.65, 0.0, size=(0.15, 0.15, 0.2)), o("pot_1", 0.4, 0.15, size=(0.2, 0.2, 0.12)),

@@ -27,7 +27,7 @@ I("drop the cloth onto the left side of the table", put(O("cloth"), on(T("left")
 sec(H, "relation", B)
 I("move the corn into the pot that's in the sink", pick(O("corn")), place(HELD, in_(O("pot")), in_(O("sink"), 0)),
   scene=S(o("corn_1", 0.4, 0.25, size=(0.15, 0.04, 0.04)), o("sink_1", 0.62, -0.15, **SINK),
-          o("pot_1", 0.62, -0.15, z=0.08), o("pot_2", 0.45, 0.0)), out=["corn_1", "pot_1"],
+          o("pot_1", 0.62, -0.15, z=0.08), o("pot_2", 0.35, 0.1)), out=["corn_1", "pot_1"],
   note="the sink qualifies the pot (relates to anchor 0): pot_1 is the one in the sink")
 I("take the sushi out of the pan and set it on the cloth", pick(O("sushi"), in_(O("pan"))), place(HELD, on(O("cloth"))),
   scene=S(o("pan_1", 0.45, 0.2, size=(0.25, 0.25, 0.05)), o("sushi_1", 0.45, 0.2, z=0.04, size=(0.06, 0.03, 0.03)),
@@ -89,7 +89,7 @@ I("put all the bowls into the cabinet", pick(O("bowl", n="all")), place(HELD, in
           o("cabinet_1", 0.7, -0.2, graspable=False, receptacle=True)),
   out=[["bowl_1", "bowl_2"], "cabinet_1", ["bowl_1", "bowl_2"], "cabinet_1"], note="bare 'all the bowls'; the plate stays")
 I("put both apples in the paper bag", pick(O("apple", n=2)), place(HELD, in_(O("paper bag"))),
-  scene=S(o("apple_1", 0.4, 0.2), o("apple_2", 0.4, 0.0), o("paper-bag_1", 0.68, -0.2, receptacle=True)),
+  scene=S(o("apple_1", 0.4, 0.2), o("apple_2", 0.4, 0.0), o("paper-bag_1", 0.68, -0.2, size=(0.25, 0.15, 0.3), receptacle=True)),
   out=[["apple_1", "apple_2"], "paper-bag_1", ["apple_1", "apple_2"], "paper-bag_1"], note="exactly two apples")
 
 sec(H, "unparsed", B)
@@ -116,7 +116,7 @@ I("pick the cucumber from the counter and place it in the sink", pick(O("cucumbe
           o("sink_1", 0.65, -0.2, **SINK), o("cucumber_2", 0.65, -0.2, z=0.05, size=(0.18, 0.04, 0.04))),
   out=["cucumber_1", "sink_1"], note="two cucumbers: the one on the counter (the other already lies in the sink)")
 I("move the mug from the sink to the counter", pick(O("mug"), in_(O("sink"))), place(HELD, on(O("counter"))),
-  scene=S(o("sink_1", 0.6, -0.2, **SINK), o("mug_1", 0.6, -0.2, z=0.07), o("mug_2", 0.4, 0.25),
+  scene=S(o("sink_1", 0.6, -0.2, **SINK), o("mug_1", 0.6, -0.2, z=0.07), o("mug_2", 0.3, -0.3),
           o("counter_1", 0.45, 0.2, **COUNTER)), out=["mug_1", "counter_1"],
   note="'from' a container = in: the mug in the sink")
 I("grab the bowl from the cabinet and set it on the counter", pick(O("bowl"), in_(O("cabinet"))),
