@@ -23,8 +23,8 @@ I("The cup with the little flowers on it", pick(O("cup"), un=["little flowers on
 I("Could you fetch the spectacles with the gold frame", pick(O("spectacles"), un=["gold frame"]),
   scene=S(o("spectacles_1", 0.45, 0.12), o("spectacles_2", 0.45, -0.12)), out=["defer"],
   note="'gold' describes the frame, not the object's colour: reported with it")
-I("The mug my grandson gave me, please", pick(O("mug"), un=["grandson gave me"]),
-  note="a history has no slot; 'my' is a function word before the span")
+I("The mug my grandson gave me, please", pick(O("mug"), un=["my grandson gave me"]),
+  note="a history has no slot; the reduced relative clause is reported whole (from 'my', not a stop word)")
 
 sec(H, "unparsed", "teen-chat")
 I("grab the cup w the straw", pick(O("cup"), un=["straw"]), scene=S(*two_cups), out=["defer"], note="'w' = with")
