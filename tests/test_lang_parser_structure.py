@@ -231,3 +231,94 @@ def test_different_alone_is_a_contrast_with_an_earlier_referent():
 def test_names_that_start_with_a_state_word_are_one_noun(text, name):
     p = one(text)
     assert p["target"]["category"] == name and p["target"]["attributes"] == {} and spans(p) == []
+
+
+# ----------------------------------------------------------------- chat and manual spellings
+
+@pytest.mark.parametrize("text, noun, dest, rel", [
+    ("red mug -> sink", "mug", "sink", None), ("the 3 green pens -> cup", "pen", "cup", "in"),
+    ("spoon 2 tray", "spoon", "tray", "on"), ("lemon => basket", "lemon", "basket", "in"),
+])
+def test_chat_arrows_and_2_are_to(text, noun, dest, rel):
+    d = prog(text)
+    place = d["primitives"][-1]
+    assert place["action"] == "place" and place["anchors"][0]["category"] == dest, d
+    if rel is not None:
+        assert place["anchors"][0]["relation"] == rel
+    target = d["primitives"][0]["target"]
+    assert target["category"] == noun and spans(d) == []
+    lossless(text)
+
+
+def test_a_number_before_its_noun_stays_a_count():
+    p = prims("put the 2 spoons in the cup")
+    assert p[0]["target"]["count"] == 2
+
+
+def test_a_manual_step_label_is_formatting():
+    for text in ("Step 3: Take the whisk from the drawer.", "Step two. Put the lid on the pot."):
+        d = prog(text)
+        assert d["primitives"] and spans(d) == [], d
+        lossless(text)
+
+
+# ------------------------------------------------------------------------- plurals, counts
+
+@pytest.mark.parametrize("text, noun, attrs", [
+    ("of the green cups, the one second from the left", "cup", {"color": "green"}),
+    ("of the pears, the one closest to me", "pear", {}),
+])
+def test_a_fronted_partitive_names_the_set_not_a_plural_referent(text, noun, attrs):
+    p = one(text)
+    assert p["target"]["category"] == noun and p["target"]["attributes"] == attrs
+    assert "count" not in p["target"] and p["anchor_free"]
+
+
+def test_any_of_the_plural_is_one_member():
+    p = one("any of the spoons except the silver one")
+    assert p["target"]["category"] == "spoon" and "count" not in p["target"] and p["target"]["exclude"]
+    assert one("all of the spoons")["target"]["count"] == "all"
+
+
+@pytest.mark.parametrize("text, count, dest", [
+    ("all the pencils, uh, into the mug", "all", "mug"), ("both of the plates, okay, on the rack", 2, "rack"),
+    ("all knives, drawer", "all", "drawer"), ("the pear, into the bowl", None, "bowl"),
+])
+def test_a_destination_said_in_its_own_clause_makes_a_verbless_phrase_a_place(text, count, dest):
+    d = prog(text)
+    assert d["primitives"][-1]["action"] == "place" and d["primitives"][-1]["anchors"][0]["category"] == dest, d
+    assert d["primitives"][0]["target"].get("count") == count and spans(d) == []
+
+
+def test_a_singular_phrase_with_an_in_phrase_after_a_pause_stays_a_described_pick():
+    p = one("the pear, in the bowl")  # "the pear, the one in the bowl": no strong destination word
+    assert p["action"] == "pick"
+
+
+# ------------------------------------------------------------------- coordination, ellipsis
+
+def test_a_comma_list_of_telegraphic_places_gives_a_place_each():
+    d = prog("jam onto the tray, bread into the box")
+    assert [(q["action"], q["target"]["category"], q["anchors"][0]["category"]) for q in d["primitives"]] == [
+        ("place", "jam", "tray"), ("place", "bread", "box")]
+
+
+def test_a_telegraphic_place_with_a_directional_to_phrase():
+    p = one("fork to right of plate")
+    assert p["action"] == "place" and p["anchors"][0]["relation"] == "right_of"
+    d = prog("cup on the saucer, spoon to the left of it")
+    assert d["primitives"][1]["anchors"][0] == {"ref": "destination", "relation": "left_of", "relates": "target"}
+
+
+@pytest.mark.parametrize("text", ["put the pen in the cup, then the pencil into the same cup",
+                                  "first the pen into the cup, then the pencil, same cup"])
+def test_the_same_noun_as_the_previous_destination_is_that_destination(text):
+    d = prog(text)
+    assert d["primitives"][1]["target"]["category"] == "pencil"
+    assert d["primitives"][1]["anchors"][0]["ref"] == "destination" and spans(d) == []
+    lossless(text)
+
+
+def test_the_same_other_noun_is_still_reported():
+    d = prog("put the pen in the cup and the pencil on the same tray")
+    assert d["primitives"][1]["anchors"][0]["category"] == "tray" and spans(d) == ["the same"]

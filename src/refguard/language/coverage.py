@@ -107,6 +107,7 @@ FILLER_PHRASES = (
     r"(?:would you )?be good enough to",
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
+    r"(?:^|(?<=[.;!?]))\s*step\s+(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?=[:.)])",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted
@@ -330,6 +331,10 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w == "cannot":
             out.append(("not", s + 3, e))
             continue
+        if w == "2" and re.search(r"[a-z]\s+$", masked[:s]) and not re.search(
+                r"\b(?:the|a|an|these|those|my|your|all|both|of|and|or|\d+)\s+$", masked[max(0, s - 8):s]) \
+                and re.match(r"\s+(?!from\b|of\b|and\b|or\b)[a-z]", masked[e:]):
+            continue  # chat "cup 2 sink": "to" (a count comes before its noun)
         if w in _CHAT:
             w = _CHAT[w]
             if w == "not":

@@ -157,7 +157,7 @@ _CONTRACTIONS = {
     "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick",
     "ive": "i have", "itll": "it will", "youll": "you will",
 }
-_TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|[,;.!?:&]")
+_TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|->|=>|[,;.!?:&]")
 _CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
                            "\u2014": ","})
 _MOST_HEADS = ("left", "right", "front", "back", "rear", "center", "centre", "fore")
@@ -212,6 +212,8 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
         a, b = span(m.start(), m.end())
         if w == "&":
             raw.append(("and", a, b))
+        elif w in ("->", "=>"):
+            raw.append(("to", a, b))  # chat "apple -> basket": a destination, read by kind as "to"
         elif w in _CONTRACTIONS:
             raw.extend((x, a, b) for x in _CONTRACTIONS[w].split())
         elif w in V.ABBREVIATIONS:
@@ -716,6 +718,19 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == DET and tok.text == "her" and (nxt is None or nxt.kind in (
                 REL, PUNCT, AND, SEQ, PARTICLE, ME, FILLER, AF, CUE)):
             out.append(tok.again(PRON))  # "give her to me" (the doll): an object pronoun, not a possessive
+        elif tok.text == "step" and tok.kind in (WORD, NOUN) and (prev is None or prev.kind == PUNCT) \
+                and nxt is not None and nxt.kind == NUM and k + 2 < len(toks) and toks[k + 2].kind == PUNCT \
+                and toks[k + 2].text in (":", "."):
+            out.append(tok.again(FILLER))  # a manual's "Step 1:": formatting (its number follows)
+        elif tok.kind == NUM and prev is not None and prev.kind == FILLER and prev.text == "step" \
+                and nxt is not None and nxt.kind == PUNCT:
+            out.append(tok.again(FILLER))
+        elif tok.kind == NUM and tok.text == "2" and prev is not None and prev.kind in (NOUN, WORD) \
+                and nxt is not None and (nxt.kind in (DET, NOUN, WORD, REGION, ADJ, SHADE)
+                                         or (nxt.kind == AF and isinstance(nxt.value, str))) \
+                and not (len(out) > 1 and out[-2].kind in (DET, NUM)):
+            out.append(Token(REL, tok.text, _tables().phrases[("to",)].value, tok.start, tok.end, tok.idx))
+            # chat "bowl 2 back left corner", "cup 2 sink": "to", not a count (one comes before its noun)
         elif tok.kind == NUM and tok.text == "1" and prev is not None and (
                 prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
                                                                                   "this", "same"))):
@@ -726,6 +741,9 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == NOUN and tok.text in ("whatever", "whichever") and nxt is not None \
                 and nxt.kind in (NOUN, WORD, ADJ, SHADE, AF, ORD):
             out.append(tok.again(DET))  # "whatever fruit isn't the banana"
+        elif tok.kind == VERB and tok.text in _POSITION_NOUNS and prev is not None and prev.kind == REL \
+                and prev.text in ("in", "at", "on"):
+            out.append(tok.again(NOUN, tok.text))  # "the mug at position 2": a place in an order
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
                 and prev.kind in (NOUN, WORD, DET, POSS):
             out.append(tok.again(AF, "center"))  # "the table center"
@@ -863,6 +881,9 @@ class _NP:
     pron_text: str | None = None
     #: a determiner was said ("the cup"): a bare unknown word ("blah") is no phrase on its own
     det: bool = False
+    #: an article or demonstrative was said ("the", "a", "that"), not only a quantifier ("all
+    #: forks", "both mugs"): telegraphic style has none
+    article: bool = False
     #: one member of a plural ("one of the cups", "the bigger of the two bowls")
     single: bool = False
     #: anchor-free phrases said after the noun ("the cup on the right"): on a place with no
@@ -872,6 +893,9 @@ class _NP:
     bare_region: bool = False
     #: position of a possessive "its" / "their" ("on its other side")
     its: int | None = None
+    #: position of "same" / "the same" before the noun ("into the same box"): the previous
+    #: destination when it names that noun
+    same: int | None = None
 
     @property
     def empty(self) -> bool:
@@ -973,6 +997,8 @@ _COMPARATIVE_SUPERLATIVE = {"larger_than": "largest", "smaller_than": "smallest"
 _NEARER = ("closer to", "nearer to", "closer", "nearer")
 #: Words that name the set a superlative ranks when no "of" is said ("the smallest among the red ones").
 _SET_WORDS = ("among", "amongst")
+#: Nouns of a place in an order ("the cup in second position", "the mug at position 3").
+_POSITION_NOUNS = ("position", "place", "spot")
 #: Position words that name an object part ("the top drawer", "the back compartment").
 _PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centre", "front", "back", "rear",
                    "left", "right", "inner", "outer", "first", "second", "third", "near", "far")
@@ -1153,6 +1179,7 @@ class _Chunker:
                     break
                 had_det = np.det
                 np.det = np.det or k in (DET, THAT)
+                np.article = np.article or (k in (DET, THAT) and tok.text not in ("all", "both", "every", "each"))
                 if k == NUM and head_toks:
                     break
                 if k == NUM and (tok.text in _NUMBER_VALUE or tok.text.isdigit()):
@@ -1166,6 +1193,8 @@ class _Chunker:
                 elif tok.text in ("other", "another", "different"):
                     np.other = True
                     np.idx.append(tok.idx)
+                elif tok.text in ("same", "the same"):
+                    np.same = tok.idx
                 elif tok.text in ("these", "those"):
                     np.plural = True
                 elif tok.text in ("its", "their"):
@@ -1283,6 +1312,8 @@ class _Chunker:
                 self.i += 1  # "the, um, third mug"
             elif k == UNREP and not head_toks:
                 self.i += 1  # "the upside down cup": not carried (reported)
+            elif k == ONE and head_toks and head_toks[-1].text in _POSITION_NOUNS:
+                break  # "in position one": the number of the position
             elif k == ONE:
                 np.one = True
                 head_toks = []
@@ -1320,7 +1351,8 @@ class _Chunker:
                     self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
                     partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one) or (
                         not head_toks and self.i >= 2 and self.t[self.i - 2].kind == DET
-                        and self.t[self.i - 2].text in ("whichever", "which", "either"))  # "whichever of the two"
+                        and self.t[self.i - 2].text in ("whichever", "which", "either", "any")) or (
+                        self.i - 1 == start)  # "whichever of the two", "any of the fruits", "of the lemons, ..."
                     np.one = False
                     head_toks, head_known = [], False
                     continue
@@ -1956,6 +1988,28 @@ class _Chunker:
                     self._frame(spec, cues, used, tok)
                 continue
             host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
+            if first.head in _POSITION_NOUNS and not first.attrs and not first.af and first.part_of is None \
+                    and not spec.source and spec.relation in ("in", "near", "on") and host is not None \
+                    and host.rank is None and host.ref is None and not host.pron:
+                # "the cup in (the) second position (from the left)", "the mug at position 3": the rank
+                rank, ridx = first.rank, list(first.rank_idx)
+                j = self.i
+                while j < len(self.t) and self.t[j].kind == FILLER and self.t[j].text in ("number", "no", "num", "nr"):
+                    j += 1  # "in position number three"
+                num = self.t[j] if j < len(self.t) else None
+                if rank is None and num is not None and (
+                        (num.kind == ORD and isinstance(num.value, int)) or (num.kind in (NUM, ONE) and (
+                            num.text.isdigit() or num.text in _NUMBER_VALUE or num.text == "one"))):
+                    rank = num.value if num.kind == ORD else (
+                        int(num.text) if num.text.isdigit() else _NUMBER_VALUE.get(num.text, 1))
+                    ridx += [t.idx for t in self.t[self.i:j + 1]]
+                    self.i = j + 1
+                if rank is not None and rank >= 1:
+                    host.rank, host.from_end = rank, first.from_end
+                    host.rank_idx += ridx + first.idx + [tok.idx]
+                    continue
+                if rank is None and first.head == "position":
+                    continue  # "put the cup in position": no place the program can carry (reported)
             if spec.source and first.head == "end" and not first.attrs and not first.af and first.rank is None \
                     and first.part_of is None and host is not None and host.rank is not None \
                     and host.ref is None and not host.from_end and not any(r in _SIDE_AF for r in host.af):
@@ -1995,6 +2049,10 @@ class _Chunker:
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
             if first.head in V.GROUP_NOUNS and not first.attrs:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
+                if spec.relation in ("left_of", "right_of"):
+                    # "the apple at the left end of the row": the side is the phrase's, in its own frame
+                    af.append("leftmost" if spec.relation == "left_of" else "rightmost")
+                    self._frame(spec, cues, used, tok)
                 continue
             relation = self._resolve(spec, first)
             if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
@@ -2241,6 +2299,41 @@ def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
         if dest:
             return dest
     return []
+
+
+def _destination_link(c: "_Clause") -> bool:
+    """Does a verbless clause's first link say where its object goes: an unmarked in / on /
+    into / onto / to phrase ("cup on the tray", "milk into the basket", "spoon to left of
+    bowl": a directional relation said with "to")?"""
+    if not c.links:
+        return False
+    l0 = c.links[0]
+    if l0.attach != "target" or l0.marked or l0.negated or l0.spec.source or not l0.nps or l0.nps[0].head is None \
+            and l0.nps[0].ref is None and not l0.nps[0].pron:
+        return False
+    said = next((t.text for t in c.toks if l0.idx and t.idx == l0.idx[0]), "")
+    return l0.relation in ("in", "on") or l0.spec.dest or (l0.relation in DIRECTIONAL and said.startswith("to "))
+
+
+def _fronted_place(first: "_Clause", clauses: list["_Clause"]) -> bool:
+    """"all the spoons, um, into the cup", "both of the mugs, yeah, on the tray": a verbless
+    phrase followed, in a clause of its own, by only a destination phrase (a strong one:
+    into / onto / to; or in / on after a plural) is a place, not a pick described by it."""
+    t = first.target
+    if t is None or first.links or first.negated or t.head is None:
+        return False
+    k = clauses.index(first) + 1
+    while k < len(clauses) and _aside(clauses[k]) and not clauses[k].cues:
+        k += 1
+    if k >= len(clauses):
+        return False
+    d = clauses[k]
+    if d.boundary != "comma" or d.verb is not None or d.target is not None or not d.starts_with_rel or not d.links:
+        return False
+    l0 = d.links[0]
+    if l0.spec.source or l0.negated or not l0.nps or l0.nps[0].head is None:
+        return False
+    return l0.spec.dest or (l0.relation in ("in", "on") and (t.count is not None or t.plural))
 
 
 def _relation_after_np(toks: list[Token], k: int) -> bool:
@@ -2595,6 +2688,18 @@ class OfflineParser:
                         d = clauses[j]  # "... and the pudding, uh, to the right of it": its destination follows
                         if _aside(d) and not d.cues:
                             continue
+                        dt = d.target
+                        if not c.links and d.verb is None and dt is not None and dt.same is not None \
+                                and dt.head is not None and not dt.attrs and not d.links and d.boundary == "comma" \
+                                and prims and prims[-1][0].action == "place" and prims[-1][0].anchors \
+                                and (prims[-1][0].anchors[0].phrase.category or "").split()[-1:] \
+                                == dt.head.split()[-1:]:
+                            # "... then the orange, same bowl": the previous destination again
+                            c.too = True
+                            c.idx += dt.all_idx() + [dt.same]
+                            d.target = None
+                            merged_into[order[id(d)]] = order[id(c)]
+                            break
                         if c.links or d.verb is not None or d.target is not None or not d.starts_with_rel \
                                 or d.boundary != "comma" or not (d.links or d.af):
                             break
@@ -2646,6 +2751,8 @@ class OfflineParser:
                 # "put the cup, not the red one, next to the plate": the destination follows the aside
                 for j in range(idx + 1, len(clauses)):
                     d = clauses[j]
+                    if _aside(d) and not d.cues and not d.negated:
+                        continue  # "all the spoons, um, into the cup"
                     apposition = d.target is not None and d.target.one and not d.target.head \
                         and d.boundary == "comma" and not d.negated
                     if d.verb is not None or not (d.negated or apposition
@@ -2781,11 +2888,18 @@ class OfflineParser:
         if first is None or any(c.unknown_verb for c in clauses):
             return clauses
         first.verb = Token(VERB, "", "pick")
-        if self._terse_place(first, clauses):
+        if self._terse_place(first, clauses) or _fronted_place(first, clauses) or any(
+                l.spec.dest and not l.spec.source and l.attach == "target" for l in first.links):
             first.verb = Token(VERB, "", "place")
         for c in clauses[clauses.index(first) + 1:]:
+            if first.verb.value == "place" and c.boundary == "comma" and c.target is not None \
+                    and c.target.head is not None and not c.target.article and not c.negated and _destination_link(c):
+                c.verb = first.verb  # "butter onto the plate, milk into the basket": a list of places
+                continue
             if c.boundary not in ("gap", "seq") or c.target is None or c.target.head is None or c.negated:
                 break
+            if first.verb.value == "place" and not c.links:
+                continue  # "the apple into the bowl, then the orange": it takes the destination said before
             c.verb = first.verb  # "jam and crackers, box": each into the box
         rest = [c for c in clauses if c is not first]
         for c in rest:
@@ -2802,19 +2916,17 @@ class OfflineParser:
         in its own clause) say where the object goes: a place. A later destination clause
         becomes the place's destination link (and leaves the clause list's reading)."""
         t = first.target
-        if t is None or t.det or t.head is None or first.negated:
+        if t is None or t.article or t.head is None or first.negated:
             return False
         k = clauses.index(first) + 1
         while not first.links and k < len(clauses) and clauses[k].boundary == "gap" \
-                and (k_target := clauses[k].target) is not None and not k_target.det:
+                and (k_target := clauses[k].target) is not None and not k_target.article:
             if clauses[k].links:  # "apple and pear in bowl"
                 first = clauses[k]
                 break
             k += 1
         if first.links:
-            l0 = first.links[0]
-            return l0.attach == "target" and not l0.marked and not l0.negated and not l0.spec.source \
-                and (l0.relation in ("in", "on") or l0.spec.dest) and l0.nps[0].head is not None
+            return _destination_link(first)
         k = clauses.index(first) + 1
         while k < len(clauses) and clauses[k].boundary == "gap" and clauses[k].target is not None \
                 and not clauses[k].links:
@@ -2982,8 +3094,12 @@ class OfflineParser:
 
     def _anchors(self, links: list[_Link], used: set[int], *, base_index: int = 0, root: str | int = "target",
                  one: str | None = None, pron: ObjectPhrase | None = None,
-                 has_dest: bool = False, pron_dest: bool = False) -> list[AnchorPhrase]:
+                 has_dest: bool = False, pron_dest: bool = False,
+                 same_dest: str | None = None) -> list[AnchorPhrase]:
         """Links -> AnchorPhrases with ``relates`` indices (offset by ``base_index``).
+
+        ``same_dest``: the category of the previous place's destination; "the same <that
+        noun>" is that destination again (``{"ref": "destination"}``).
 
         The first link relates to ``root``; a later link relates to the previous link's
         first anchor, or, when joined by "and", to whatever the previous link relates to.
@@ -3024,6 +3140,12 @@ class OfflineParser:
                         out.append(AnchorPhrase(ObjectPhrase(ref="destination"), relation, relates, negated, rank))
                     elif pron is not None:  # "put the pear next to it": it = the previous target
                         out.append(AnchorPhrase(pron, relation, relates, negated, rank))
+                    continue
+                if np.same is not None and has_dest and same_dest is not None and np.head is not None \
+                        and not np.attrs and np.head.split()[-1] == same_dest.split()[-1]:
+                    # "put the cross in the box, then the ring into the same box"
+                    out.append(AnchorPhrase(ObjectPhrase(ref="destination"), relation, relates, negated, rank))
+                    marks += np.all_idx() + [np.same]
                     continue
                 head = np.head if np.head is not None else (one if np.one else None)
                 if head is None:
@@ -3174,8 +3296,11 @@ class OfflineParser:
         dest_np = dest_chain[0].nps[0]
         dest_af, dest_rank = self._ranked(list(dest_np.af), dest_np, used)
         # anchor-free phrases after the destination describe the destination region
+        prev_dest = next((p.anchors[0].phrase for p, _ in reversed(prims) if p.action == "place" and p.anchors
+                          and p.anchors[0].phrase.category), None)
         anchors = tuple(self._anchors(dest_chain, used, one=one, pron=pron, has_dest=has_dest,
-                                      pron_dest=after_place))
+                                      pron_dest=after_place,
+                                      same_dest=prev_dest.category if prev_dest is not None else None))
         if not anchors:
             raise ParseFailure(f"no destination found for '{c.verb.text}'")
         used.update(dest_np.af_idx)
