@@ -242,19 +242,23 @@ def test_a_lookalike_stays_a_rival_in_proportion_to_its_rate():
     assert np.isfinite(e[:2]).all()
     assert e[1] - e[0] == pytest.approx(math.log((1 - 0.6) * M.lookalike_share("cup", "mug")))
     assert not np.isfinite(object_evidence([node("cup", "cup"), node("mug", "mug")], P("cup"))[1])
-    # a near pair the lexicon does not list as a confusion keeps the rate factor beside an
-    # exact match (rate = its confusions number when given, else its near similarity)
+    # a near pair the lexicon does not list as a confusion (ketchup ~ tomato sauce) beside
+    # an exact match: doubt(c) x its rate factor (rate = its near similarity x
+    # lookalike_weight), so a label as sure as the rest is no rival (RL, session 4: it kept
+    # the rate factor at any confidence, and a sure tomato sauce split "the ketchup")
     lex = {"categories": {"cup": {"synonyms": [], "near": {"mug": 0.4}, "kind": "container"},
                           "mug": {"synonyms": [], "near": {}, "kind": "container"}},
            "colors": {}, "sizes": {}, "materials": {}}
     m = LexiconMatcher(lex)
     sure = [node("cup", "cup"), node("mug", "mug")]
     e = object_evidence(sure, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=1.0))
-    assert e[1] - e[0] == pytest.approx(math.log(0.4))
+    assert not np.isfinite(e[1]) and np.isfinite(e[0])
     e = object_evidence([sure[1]], P("cup"), matcher=m)
     assert e[0] == pytest.approx(math.log(0.4))  # alone: its similarity
-    e = object_evidence(sure, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=0.25))
-    assert e[1] - e[0] == pytest.approx(math.log(0.1))
+    doubtful = [node("cup", "cup"), node("mug", "mug", conf=0.6), node("b", "bowl")]
+    for w in (1.0, 0.25):
+        e = object_evidence(doubtful, P("cup"), matcher=m, config=EvidenceConfig(lookalike_weight=w))
+        assert e[1] - e[0] == pytest.approx(math.log((1 - 0.6) * 0.4 * w))
     # a numeric confusions entry sets the pair's rate; the share is over the label's entries
     lex["confusions"] = {"mug": {"cup": 0.1, "glass": 0.3}}
     m = LexiconMatcher(lex)

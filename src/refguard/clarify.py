@@ -10,7 +10,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from .contract import Option, TaskContract, question_frame
+from .contract import OTHER_UNCONTRASTED, Option, TaskContract, question_frame
 from .frames import ROBOT
 from .graph import SceneGraph
 from .relations import anchor_free
@@ -159,7 +159,9 @@ def apply_answer(contract: TaskContract, answer: Answer, scene) -> PrimitiveQuer
 
     An answer to an ``unparsed-words`` question settles the words the parser did not
     understand (the user has been told and has chosen): the refined query has no
-    ``unparsed`` spans. A frame answer settles a ``frame_conflict``.
+    ``unparsed`` spans. A frame answer settles a ``frame_conflict``. An answer to the
+    question of an "other" phrase with nothing to contrast (``OTHER_UNCONTRASTED`` in the
+    detail) settles the phrase: the refined query marks no phrase ``other``.
     """
     q = contract.query
     if q is None:
@@ -167,6 +169,9 @@ def apply_answer(contract: TaskContract, answer: Answer, scene) -> PrimitiveQuer
     out = _apply(contract, answer, scene)
     if contract.reason == "unparsed-words":
         out = replace(out, unparsed=())
+    if OTHER_UNCONTRASTED in contract.detail:  # the answer supplied what "other" lacked
+        out = replace(out, target=replace(out.target, other=False),
+                      anchors=tuple(replace(a, phrase=replace(a.phrase, other=False)) for a in out.anchors))
     return out
 
 

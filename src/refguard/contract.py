@@ -421,7 +421,11 @@ def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | N
     else:
         noun = q.anchors[var - 1].phrase.describe()
         kind, aidx = "anchor", var - 1
-    listed = ", ".join(f"the one {d}" for d in descs[:-1]) + f", or the one {descs[-1]}"
+    # options of different labels or colours ("measuring cup" beside "cup") are named by
+    # them: "the one on the left" would describe both as the phrase said
+    names = [_name(g.scene.objects[k]) for k in objs]
+    heads = [f"the {n}" for n in names] if len(set(names)) > 1 else ["the one"] * len(objs)
+    listed = ", ".join(f"{h} {d}" for h, d in zip(heads[:-1], descs[:-1])) + f", or {heads[-1]} {descs[-1]}"
     view = f" ({view_phrase(frame, q.frame_cue)})" \
         if any(w in " ".join(descs) for w in ("left", "right", "front", "back")) else ""
     if q.action == "place" and var == 1:
@@ -429,6 +433,35 @@ def build_question(t: HypothesisTable, reason: str, ambiguous_var: str | int | N
     else:
         text = f"Which {noun} do you mean: {listed}{view}?"
     return text, tuple(Option(kind, g.ids[k], d, aidx) for k, d in zip(objs, descs))
+
+
+#: detail words of the clarification of an "other" phrase with nothing to contrast
+#: (:func:`refguard.grounding.uncontrasted_other`); :func:`refguard.clarify.apply_answer` reads them
+OTHER_UNCONTRASTED = "nothing earlier to contrast 'other' with"
+
+
+def other_question(t: HypothesisTable, var: int, phrase: ObjectPhrase) -> tuple[str, tuple[Option, ...]]:
+    """The question of an "other" phrase with nothing to contrast with ("grab the other
+    mug" as a first request): say so and offer the phrase's candidates, told apart as in
+    :func:`build_question` ("'The other mug': other than which? Which mug do you mean: the
+    one on the left, or the one on the right?"); one candidate: "do you mean the mug (mug_1)?"."""
+    what = phrase.describe()
+    lead = f"'The other {what}': other than which one?"
+    kind, aidx = ("target", None) if var == 0 else ("anchor", var - 1)
+    objs = _candidates_by_mass(t, var) if t.valid else []
+    if len(objs) >= 2:
+        ambiguity = "target-ambiguous" if var in (0, t.referent_var) else "anchor-ambiguous"
+        text, opts = build_question(t, ambiguity, var, many=True)
+        if text is not None and all(o.kind == kind for o in opts):
+            return f"{lead} {text}", opts
+        shown = objs[:3]
+        descs = _describe_set(t, shown, question_frame(t))
+        return (f"{lead} Which {what} do you mean: " + _or_list([f"the one {d}" for d in descs]) + "?",
+                tuple(Option(kind, t.graph.ids[k], d, aidx) for k, d in zip(shown, descs)))
+    if len(objs) == 1:
+        o = t.graph.scene.objects[objs[0]]
+        return f"{lead} I see one: do you mean the {_name(o)} ({o.id})?", (Option(kind, o.id, f"the {_name(o)}", aidx),)
+    return f"{lead} Could you say which {what} you mean?", ()
 
 
 def fallback_question(t: HypothesisTable) -> str:
@@ -499,7 +532,9 @@ def unparsed_question(t: HypothesisTable, spans: tuple[Span, ...], *, instructio
     referent's candidates (the target of a pick, the destination of a place).
 
     - two or more candidates: "I did not understand 'upside down'. Which cup do you mean:
-      the red cup (cup_1) or the blue cup (cup_2)?" (the heaviest ``max_options``);
+      the red cup (cup_1) or the blue cup (cup_2)?" (the heaviest ``max_options``; names
+      that repeat are told apart by position: "the jar on the left (jar_1), the jar in the
+      middle (jar_2), ...");
     - one: "I did not understand 'upside down' in 'the cup upside down'; do you mean the
       red cup (cup_1)?";
     - none (the table is empty): "I did not understand 'X', and I see no cup. Could you
@@ -524,12 +559,19 @@ def unparsed_question(t: HypothesisTable, spans: tuple[Span, ...], *, instructio
                 (Option(kind, o.id, f"the {_name(o)}", aidx),))
     shown = objs[:max_options]
     names = [_name(g.scene.objects[k]) for k in shown]
-    descs = [f"the {n} ({g.ids[k]})" for n, k in zip(names, shown)]
+    view = ""
+    if len(set(names)) < len(names):  # the same name twice: tell them apart by position
+        frame = question_frame(t)
+        spots = _describe_set(t, shown, frame)
+        descs = [f"the {n} {w}" + ("" if g.ids[k] in w else f" ({g.ids[k]})") for n, w, k in zip(names, spots, shown)]
+        view = f" ({view_phrase(frame, q.frame_cue)})"
+    else:
+        descs = [f"the {n} ({g.ids[k]})" for n, k in zip(names, shown)]
     more = len(objs) - len(shown)
     listed = _or_list(descs) if not more else ", ".join(descs) + f", or one of the {number_word(more)} others"
     noun = _var_noun(t, ref, shown[0])
     verb = f"should I put it {RELATION_TEXT.get(q.anchors[0].relation, 'at')}" if ref == 1 else "do you mean"
-    return (f"I did not understand {words}. Which {noun} {verb}: {listed}?",
+    return (f"I did not understand {words}. Which {noun} {verb}: {listed}{view}?",
             tuple(Option(kind, g.ids[k], f"the {n}", aidx) for k, n in zip(shown, names)))
 
 

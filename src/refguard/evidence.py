@@ -14,7 +14,9 @@ open-vocabulary detector), by level:
 - ``look-alike`` s: the lexicon lists the two as near categories (cup ~ mug 0.4), or, with
   the embedding matcher, a phrase whose words the lexicon lacks is similar to the label;
 - ``weak-head`` ``EvidenceConfig``/matcher ``weak_head`` (0.5): the phrase is MORE specific
-  than the label ("bbq sauce" for a label "sauce"): a candidate that must be unique;
+  than the label ("bbq sauce" for a label "sauce"): a candidate that must be unique; beside
+  an exact match it is a rival only as far as its label is in doubt (the look-alike doubt
+  rule below);
 - none 0: different modifiers on both sides ("bbq sauce" / "tomato sauce"), different
   heads ("pepper shaker" is not a pepper, "cream cheese box" is not cheese).
 
@@ -27,12 +29,13 @@ phrase remove the object (E_obj = -inf), unless the detector's attribute is unce
 lexicon near pair (red ~ orange) or differ only in shade ("dark green" ~ "green"); then
 they enter as a soft factor. A missing attribute is unknown: omitted, never penalised.
 
-Look-alikes stay rivals beside an exact match: their factor is the lexicon's rate for the
-pair (``confusions`` section when listed, else the ``near`` similarity) times
-``lookalike_weight`` (0.5), so a duplicate mislabelled as its look-alike keeps mass. For a
-pair the detector confuses (``confusions``), :func:`_lookalike_confidence` then replaces the
-category-times-confidence factor by doubt(c) x share: a label as sure as the rest of the
-observation is no rival, a doubtful one is.
+Look-alikes beside an exact match: their factor is the lexicon's rate for the pair
+(``confusions`` section when listed, else the ``near`` similarity) times
+``lookalike_weight`` (0.5); :func:`_lookalike_confidence` then replaces the
+category-times-confidence factor by doubt(c) x share (share: for a pair the detector
+confuses, ``confusions``, P(the phrase's category | the label is wrong); for another near
+pair, the rate factor itself): a label as sure as the rest of the observation is no
+rival, a doubtful one is, so a duplicate mislabelled as its look-alike keeps mass.
 
 Parts: a phrase with ``part`` matches only objects whose ``part`` names the same position
 (top/upper, bottom/lower, front, back/rear, left, right, middle/center) and, with
@@ -775,8 +778,16 @@ def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase
     label the detector is as sure of as of the rest is no rival; a doubtful one (a
     duplicate mislabelled as its look-alike, a barely seen one) stays a rival in proportion
     to how often the two are confused, and gains mass as its confidence falls instead of
-    losing it. Other look-alikes (near pairs the detector does not confuse) keep their
-    rate factor. In place, on ``out`` (log domain)."""
+    losing it. Other look-alikes (near pairs the detector does not confuse: ketchup ~
+    tomato sauce, glass ~ cup) take share = their rate factor: a detector that tells the
+    two apart labelled this one otherwise, so only its doubt makes it a rival.
+
+    A weak-head label beside an exact match (the phrase is more specific than the label:
+    "measuring cup" said, one object labelled "measuring cup", another "cup") follows the
+    same rule with share = the weak-head score: the detector that named one object by the
+    specific category would have named this one so too unless its label is in doubt, so a
+    label as sure as the rest is no rival, a doubtful one keeps doubt(c) x weak_head. In
+    place, on ``out`` (log domain)."""
     share_f = getattr(m, "lookalike_share", None)
     if share_f is None or phrase.category is None:
         return
@@ -787,10 +798,16 @@ def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase
             continue
         if o.category not in per_label:
             found = None
-            if category_match(m, phrase.category, o.category).level == LOOKALIKE:
+            level = category_match(m, phrase.category, o.category).level
+            if level == LOOKALIKE:
                 r, _ = _category_factor(phrase, o.category, m, config, True)
                 s = float(share_f(phrase.category, o.category))
+                if s <= 0.0:  # a near pair the detector does not confuse: share = its rate factor
+                    s = r
                 found = (r, s) if r > 0.0 and s > 0.0 else None
+            elif level == WEAK_HEAD:  # a less specific label ("cup" beside "measuring cup")
+                r, _ = _category_factor(phrase, o.category, m, config, True)
+                found = (r, r) if r > 0.0 else None
             per_label[o.category] = found
         hit = per_label[o.category]
         if hit is None:

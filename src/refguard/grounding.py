@@ -16,6 +16,11 @@ Language checks before the policy (every strategy with a defer interface, i.e.
    the question can name them. ``early-commit`` has no defer interface (paper): it executes
    its top-1 row regardless of unparsed words -- that is the control's point -- and the
    evaluation scores what it did against the intended object like any other execution.
+1b. ``other: true`` with nothing to contrast (:func:`uncontrasted_other`: no earlier
+   referent of the phrase's category, no rejected option, no such held object): "grab
+   the other mug" as a first request means no mug in particular, so ``clarify`` (target /
+   anchor ambiguous) saying so and offering the candidates
+   (:func:`refguard.contract.other_question`).
 2. Nothing fits a phrase (empty table, ``missing-target`` / ``missing-anchor``): when an
    object comes close (:func:`nearest_fit`: of the phrase's category but clashing with a
    stated attribute, say), ``clarify`` naming that nearest fit ("I see no black bowl; do
@@ -40,8 +45,8 @@ from typing import Callable
 
 import numpy as np
 
-from .contract import (Option, TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
-                       nearest_fit_question, report_rows, stand_in_question, unparsed_question)
+from .contract import (OTHER_UNCONTRASTED, Option, TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
+                       nearest_fit_question, other_question, report_rows, stand_in_question, unparsed_question)
 from .errors import QueryError
 from .evidence import Matcher, default_matcher, object_evidence
 from .graph import SceneGraph
@@ -204,6 +209,34 @@ def other_ids(graph: SceneGraph, phrase: ObjectPhrase, context: GroundingContext
                 m.category_score(phrase.category, graph.scene.get(oid).category) >= 0.999:
             out.add(oid)
     return frozenset(x for x in out if x in graph.index)
+
+
+def uncontrasted_other(graph: SceneGraph, query: PrimitiveQuery, context: GroundingContext,
+                       matcher: Matcher | None = None) -> tuple[int, ObjectPhrase] | None:
+    """(table variable, phrase) of the first ``other: true`` phrase of ``query`` that has
+    nothing to contrast with, else None.
+
+    "The other cup" presupposes a cup already in the discourse: an earlier referent of the
+    program of the phrase's category, an option the user turned down, or the held object
+    of that category. Without one the phrase is not understood -- executing it would pick
+    some cup, any cup -- so the primitive clarifies (``ground_primitive``, check 1b). A
+    phrase an answer already restricted (``restrict_referents`` / ``restrict_anchors``)
+    needs no contrast."""
+    m = matcher if matcher is not None else default_matcher()
+    held = graph.scene.held
+    answered = {k + 1 for k in dict(query.restrict_anchors)}
+    if query.restrict_referents is not None:
+        answered |= {0, 1} if query.action == "place" else {0}
+    for var, ph in enumerate(query.phrases()):
+        if not ph.other or var in answered:  # an answer already named the object
+            continue
+        if other_ids(graph, ph, context, m):
+            continue
+        if held is not None and held in graph.index and ph.category is not None and \
+                m.category_score(ph.category, graph.scene.get(held).category) >= 0.999:
+            continue
+        return var, ph
+    return None
 
 
 # ----------------------------------------------------------------------------------------
@@ -379,6 +412,17 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
         words = ", ".join(repr(s.text) for s in query.unparsed)
         return _contract(original, table, Decision(DecisionCode.CLARIFY, ReasonCode.UNPARSED_WORDS, f"not understood: {words}"),
                          config, stats=stats, question=text, options=opts)
+    # ---- 1b. "the other X" with nothing to contrast: never a guess
+    if deferring and table.valid:
+        uncontrasted = uncontrasted_other(graph, query, ctx, matcher)
+        if uncontrasted is not None:
+            ovar, ophrase = uncontrasted
+            text, opts = other_question(table, ovar, ophrase)
+            reason = ReasonCode.TARGET_AMBIGUOUS if ovar in (0, table.referent_var) else ReasonCode.ANCHOR_AMBIGUOUS
+            return _contract(original, table, Decision(
+                DecisionCode.CLARIFY, reason,
+                f"'the other {ophrase.describe()}': {OTHER_UNCONTRASTED}"),
+                config, stats=stats, question=text, options=opts)
     # ---- 2. nothing fits
     if not table.valid:
         dec = decide(table, stats, diag, config.policy)  # type: ignore[arg-type]

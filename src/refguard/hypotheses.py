@@ -30,7 +30,13 @@ Constructs of the program schema and how they enter the table:
 - ``first`` / ``last`` (end not named): the end is latent; the term is the mean over the
   ends of the spread axes of the rank-k score, so it is confident only when every end
   agrees (an average, not a table axis: the disagreement shows as a target split).
-- negated anchors: log(1 - p_R) per row (clipped like every relation term).
+- negated anchors: log(1 - p_c) per row (clipped like every relation term), with p_c the
+  contrastive reading of p_R (:func:`contrast`): "the mug not next to the kettle"
+  contrasts the mugs with the one the relation fits best, so p_R moves toward p_R over
+  its maximum among the constrained phrase's candidates (per anchor object and frame;
+  floor ``TableConfig.negation_contrast``, 0.25) as far as the candidates differ: the mug
+  5 cm from the kettle is "the one next to it" beside a mug 40 cm away, while two apples
+  about equally near a bowl, or two mugs both far from the kettle, stay a split.
 - ``exclude``: objects that clearly fit an entry leave the candidates, others are
   penalised by log(1 - fit); ``other``: ``build_table(excluded=...)`` ids leave the
   phrases marked ``other`` (the referent phrase when none is marked).
@@ -84,7 +90,8 @@ class TableConfig:
     be unseen) and the row is not executed on. max_rows: a table of more rows (frames x
     candidates of every phrase) is not built: the primitive aborts with reason
     ``table-too-large`` (default :data:`refguard.limits.MAX_TABLE_ROWS`).
-    nae_across_referents: the action-equivalence test also compares rows of H_top that
+    negation_contrast: the floor of the contrastive reading of a negated relation (see the
+    module docstring, :func:`contrast`). nae_across_referents: the action-equivalence test also compares rows of H_top that
     name different referents: when such a row differs from the top row in an anchor or
     the frame, competing anchor / frame hypotheses imply different physical goals and the
     rows are not action-equivalent, even if the referent marginal is concentrated (paper
@@ -108,6 +115,7 @@ class TableConfig:
     explicit_cue_mass: float = 1.0
     fit_margin: float = 0.95
     weak_relation: float = 0.05
+    negation_contrast: float = 0.25
     max_rows: int = MAX_TABLE_ROWS
     evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     relations: rel.RelationConfig = field(default_factory=rel.RelationConfig)
@@ -310,6 +318,24 @@ def _support_ok(g: SceneGraph, obj: np.ndarray, sup: np.ndarray) -> np.ndarray:
     ao = g.size[obj, 0] * g.size[obj, 1]
     asup = g.size[sup, 0] * g.size[sup, 1]
     return asup[None, :] >= 0.3 * ao[:, None]
+
+
+def contrast(p: np.ndarray, axis: int, floor: float) -> np.ndarray:
+    """The contrastive reading of a relation's probabilities ``p`` for its negation, in
+    [0, 1], along ``axis`` (the constrained phrase's candidates):
+
+        p_c = p + w (p / top - p),   top = max(max p, floor),   w = 1 - min p / top
+
+    The candidate the relation fits best is the one a negation sets apart ("the mug not
+    next to the kettle": the mug 5 cm from it, p 0.33, reads as fully next to it beside a
+    mug 40 cm away, p ~ 0), in proportion to the contrast the candidates show: when they
+    all fit it about equally (w ~ 0) nothing changes and a near tie stays a split; when
+    none fits it at ``floor`` or better, nothing is scaled up beyond 1 / floor."""
+    if p.size == 0:
+        return p
+    top = np.maximum(p.max(axis=axis, keepdims=True), floor)
+    w = np.clip(1.0 - p.min(axis=axis, keepdims=True) / top, 0.0, 1.0)
+    return np.clip(p + w * (p / top - p), 0.0, 1.0)
 
 
 def _place_at(shape_len: int, axes: Sequence[int], arr: np.ndarray) -> np.ndarray:
@@ -738,8 +764,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
 
     log_imp = math.log(rc.p_impossible)
 
-    def negate(lp: np.ndarray) -> np.ndarray:
-        return np.log(np.clip(1.0 - np.exp(lp), rel.P_FLOOR, 1.0))
+    def negate(lp: np.ndarray, axis: int) -> np.ndarray:
+        return np.log(np.clip(1.0 - contrast(np.exp(lp), axis, config.negation_contrast), rel.P_FLOOR, 1.0))
 
     # ---- relation terms
     between_k = [k for k, a in enumerate(query.anchors) if a.relation == "between"]
@@ -783,8 +809,9 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         else:
             lp = rel.topological(g, a.relation, A, B, rc, rank=a.rank)[0]
             axes = [vr + 1, vk + 1]
-        if a.negated:
-            lp = negate(lp)
+        if a.negated:  # the constrained phrase's candidates are lp's second-to-last axis
+            lp = negate(lp, -2) if a.relation not in SUPERLATIVE else np.log(np.clip(
+                1.0 - np.exp(lp), rel.P_FLOOR, 1.0))
         lp_b = _place_at(D, axes, lp)
         total = total + lp_b
         valid = valid & (lp_b >= log_imp)
@@ -800,7 +827,7 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         lp = rel.between(g, variables[vr].candidates, variables[k1 + 1].candidates,
                          variables[k2 + 1].candidates, rc)
         if query.anchors[k1].negated or query.anchors[k2].negated:
-            lp = negate(lp)
+            lp = negate(lp, -3)  # (candidates, first anchor, second anchor)
         lp_b = _place_at(D, [vr + 1, k1 + 2, k2 + 2], lp)
         total = total + lp_b
         valid = valid & (lp_b >= log_imp)

@@ -32,6 +32,17 @@ DEFAULT_RECEPTACLES = frozenset({"bowl", "cup", "mug", "container", "box", "bask
                                  "pan", "tray", "bin", "jar", "bucket", "plate", "dish"})
 
 
+def default_receptacle(category: str) -> bool:
+    """Whether a category is a receptacle when a scene file does not say: the category or
+    its head noun (its last word: an open-vocabulary label "fruit bowl", "storage-box" is
+    a bowl, a box) is in :data:`DEFAULT_RECEPTACLES`."""
+    c = category.strip().lower()
+    if c in DEFAULT_RECEPTACLES:
+        return True
+    words = c.replace("-", " ").split()
+    return len(words) > 1 and words[-1] in DEFAULT_RECEPTACLES
+
+
 @lru_cache(maxsize=256)
 def _camera_axes(name: str, extrinsics: tuple[tuple[float, ...], ...]) -> ViewerAxes:
     return axes_from_extrinsics(name, np.array(extrinsics, dtype=float))
@@ -354,7 +365,7 @@ def parse_object(d: Any, where: str) -> ObjectNode:
     conf = _number(d.get("confidence", 1.0), f"{where}.confidence", lo=0.0, hi=1.0)
     vis = _number(d.get("visibility", 1.0), f"{where}.visibility", lo=0.0, hi=1.0)
     graspable = _bool(d.get("graspable", True), f"{where}.graspable")
-    receptacle = _bool(d.get("receptacle", cat in DEFAULT_RECEPTACLES), f"{where}.receptacle")
+    receptacle = _bool(d.get("receptacle", default_receptacle(cat)), f"{where}.receptacle")
     part_of = d.get("part_of")
     if part_of is not None:
         part_of = _string(part_of, f"{where}.part_of")
