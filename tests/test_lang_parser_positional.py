@@ -289,3 +289,67 @@ def test_toward_a_table_region_after_a_pick_verb_says_where_the_object_is():
     assert p["action"] == "pick" and p["anchors"][0]["region"] == "back"
     ps = prims("slide the jug toward the back of the table")
     assert ps[-1]["action"] == "place" and ps[-1]["anchors"][0]["region"] == "back"
+
+
+# ------------------------------------------------------------------------------ positions, ends of groups, predicates
+
+@pytest.mark.parametrize("text, want", [
+    ("pick the jar in third position from the right", [("rightmost", 3)]),
+    ("the mug at position 4 from the left", [("leftmost", 4)]),
+    ("grab the bowl in position number two counting from the left", [("leftmost", 2)]),
+    ("the tin in the second spot", [("first", 2)]),
+    ("the cup in position one from the right", [("rightmost", 1)]),
+])
+def test_a_numbered_position_is_a_rank_never_an_anchor(text, want):
+    p = one(text)
+    assert af(p) == want and p["anchors"] == [] and not spans(p)
+
+
+@pytest.mark.parametrize("text, rel, group", [
+    ("the pear on the left of the row", "leftmost", "row"),
+    ("the jar at the right end of the line", "rightmost", "line"),
+    ("the spoon at the far end of the row", "backmost", "row"),
+    ("the bottle on the right side of that column", "rightmost", "column"),
+])
+def test_the_side_of_a_group_is_kept_and_the_group_reported(text, rel, group):
+    # the side word must never vanish with the group noun it is said of
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["anchors"] == [] and spans(p) == [group]
+
+
+def test_outside_a_group_is_not_its_end():
+    p = one("the mug behind the row")
+    assert af(p) == [] and spans(p) == ["row"]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the plate farthest to the back", "backmost"), ("the mug furthest toward the front", "frontmost"),
+])
+def test_farthest_toward_an_end_is_that_extreme(text, want):
+    p = one(text)
+    assert af(p) == [(want, 1)] and not spans(p)
+
+
+@pytest.mark.parametrize("text, region", [
+    ("grab the cup at the far end of the table", "back"), ("the bowl at the near end of the counter", "front"),
+])
+def test_the_far_and_near_ends_of_the_table_are_its_regions(text, region):
+    p = one(text)
+    assert p["anchors"][0]["region"] == region and not spans(p)
+
+
+@pytest.mark.parametrize("text", ["the cup that's left", "grab the plate which is right", "the one that is left"])
+def test_a_bare_side_as_a_predicate_is_reported_not_guessed(text):
+    # "the cup that's left" may be the remaining one: neither reading is guessed
+    p = one(text)
+    assert af(p) == [] and spans(p) in (["left"], ["right"])
+
+
+def test_a_side_predicate_with_its_landmark_or_preposition_is_read():
+    assert af(one("the cup that is on the left")) == [("leftmost", 1)]
+    assert one("the cup that's left of the bowl")["anchors"][0]["relation"] == "left_of"
+
+
+def test_remaining_is_the_other_referent():
+    ps = prims("put the blue mug on the tray and the remaining mug in the sink")
+    assert ps[-1]["target"] == {"category": "mug", "attributes": {}, "other": True}

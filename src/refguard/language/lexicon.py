@@ -294,16 +294,18 @@ _rel(["in front of", "in {P} front of", "at {P} front of", "to {P} front of", "a
      relation="in_front_of")
 _rel(["in front", "in {P} front", "at {P} front", "to {P} front", "frontmost", "front most", "foremost",
       "most front", "closest to {P} front", "at the front row", "in the front row", "on the near side",
-      "at the near end"], af="frontmost")
+      "at the near end", "furthest/farthest to/at/in/toward/towards the front"], af="frontmost")
+_rel(["at/on/to the near end of", "at the near side of"], relation="in_front_of")
 _rel(["nearest/closest to me/us", "nearest/closest me/us", "near/close to me/us", "next to me/us",
       "in front of me/us", "closer to me/us", "nearer to me/us"], af="frontmost", frame="user")
 _rel(["on/at my/our side", "on/at my/our side of the table"], af="frontmost", frame="user")
 _rel(["on/at your side", "on/at your side of the table", "on/at the+robot+'s side"], af="frontmost", frame="robot")
 _rel(["behind", "at/in/to {P} back of", "in back of", "at/to {P} rear of", "at/on the back side of",
-      "on the far side of", "on the other side of", "at the far side of", "in the rear of"], relation="behind")
+      "on the far side of", "on the other side of", "at the far side of", "in the rear of",
+      "at/on/to the far end of"], relation="behind")
 _rel(["at/in/to {P} back", "at/in/to {P} rear", "backmost", "back most", "rearmost", "hindmost", "most back",
       "at/in the back row", "at the far end", "on the far side", "farthest/furthest away",
-      "at/in the very back", "far back"], af="backmost")
+      "at/in the very back", "far back", "furthest/farthest to/at/in/toward/towards the back/rear"], af="backmost")
 _rel(["farthest/furthest from me/us", "farthest/furthest away from me/us", "far from me/us", "far away from me/us",
       "further/farther from me/us", "away from me/us"], af="backmost", frame="user")
 # the same superlatives read against the robot / camera viewpoint

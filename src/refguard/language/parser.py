@@ -1279,6 +1279,10 @@ class _Chunker:
                 else:
                     break  # "on the left": a chain phrase, not a modifier
                 self.i += 1
+            elif k == WORD and tok.text == "remaining" and not head_toks:
+                np.other = True  # "the remaining cup": the one not yet named, as "the other cup"
+                np.idx.append(tok.idx)
+                self.i += 1
             elif k == WORD and tok.text in _SET_WORDS and head_toks and (np.af or np.rank is not None or np.sup):
                 # "the smallest ball among the red ones": the set; "the biggest cup among the plates": no
                 # set the phrase can carry (its words are reported)
@@ -1821,6 +1825,11 @@ class _Chunker:
                     continue
                 self.i = save
                 break
+            if k == AF and isinstance(tok.value, str) and tok.text in ("left", "right") and owner is not None \
+                    and not links and self.i > 0 and self.t[self.i - 1].kind in (MARKER, THAT) \
+                    and (self.peek(1) is None or self.at(PUNCT, AND, SEQ, k=1)):
+                self.i += 1  # "the cup that's left": the remaining one or the one on the left? (reported)
+                continue
             if k == AF and isinstance(tok.value, str):
                 nxt = self.peek(1)
                 if tok.text in ("right", "just") and nxt is not None and nxt.kind in (REL, AF):
@@ -2049,9 +2058,12 @@ class _Chunker:
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
             if first.head in V.GROUP_NOUNS and not first.attrs:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
-                if spec.relation in ("left_of", "right_of"):
-                    # "the apple at the left end of the row": the side is the phrase's, in its own frame
-                    af.append("leftmost" if spec.relation == "left_of" else "rightmost")
+                if spec.relation in ("left_of", "right_of") or (spec.relation in ("behind", "in_front_of")
+                                                                  and "end" in tok.text.split()):
+                    # "the apple at the left end of the row", "at the far end of the line": the end of
+                    # the group is the phrase's extreme, in its own frame
+                    af.append({"left_of": "leftmost", "right_of": "rightmost", "behind": "backmost",
+                               "in_front_of": "frontmost"}[spec.relation])
                     self._frame(spec, cues, used, tok)
                 continue
             relation = self._resolve(spec, first)
