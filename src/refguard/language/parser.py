@@ -660,7 +660,7 @@ def _counting(toks: list[Token]) -> list[Token]:
             continue
         j = k + 1
         while j < len(toks) and toks[j].kind in (DET, POSS):
-            j += 1  # "the second-from-the-back mug"
+            j += 1  # "the third-from-the-front jar"
         end = toks[j] if j < len(toks) else None
         if tok.kind == REL and out and out[-1].kind == ORD and end is not None and (
                 (end.kind == AF and isinstance(end.value, str) and end.value in _SIDE_AF)
@@ -1284,7 +1284,7 @@ class _Chunker:
                 np.idx.append(tok.idx)
                 self.i += 1
             elif k == WORD and tok.text in _SET_WORDS and head_toks and (np.af or np.rank is not None or np.sup):
-                # "the smallest ball among the red ones": the set; "the biggest cup among the plates": no
+                # "the tallest vase among the white ones": the set; "the biggest cup among the plates": no
                 # set the phrase can carry (its words are reported)
                 self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1)
                 break
@@ -1488,7 +1488,7 @@ class _Chunker:
 
     def _attribute_set(self, np: _NP, head: str | None, k: int) -> bool:
         """At ``of`` / ``among`` (``k`` tokens ahead of it) after a ranked phrase: "the smallest
-        ball among the red ones", "the block in the middle of the green ones", "the second cup
+        vase among the white ones", "the can in the middle of the yellow ones", "the second cup
         of the blue cups" name the set the superlative / ordinal / middle ranks by its
         attributes, and those are the phrase's own. The set is "ones" or the phrase's own noun
         (``head``), plural; an attribute that clashes with the phrase's, or anything the set
@@ -1879,7 +1879,7 @@ class _Chunker:
                         first = self.np()
                     if first is not None and spec.af == "middle" and owner is not None and not links \
                             and owner.head is not None:
-                        set_end, self.i = self.i, save  # "the block in the middle of the green ones": its set
+                        set_end, self.i = self.i, save  # "the jar in the middle of the blue ones": its set
                         if self._attribute_set(owner, owner.head, 0):
                             owner.af.append(spec.af)
                             owner.af_idx.append(tok.idx)
@@ -2979,7 +2979,7 @@ class OfflineParser:
         if c.negated and c.links and not phrase.is_held_ref and phrase.ref is None and (np is None or (
                 not np.attrs and not np.exclude and np.rank is None and not np.af
                 and (np.one or np.pron or (np.head is not None and np.head == phrase.category)))):
-            # "take a fork, but not the one in the drawer", "not the cup on the plate, the other cup":
+            # "take a fork, but not the one in the drawer", "not the mug on the tray, the other mug":
             # the relation must not hold; the contrast word "other" adds nothing then. A negated
             # superlative ("not the one closest to the plate") is not representable: the link stays
             # negated, so it is reported, never added as a positive anchor.
@@ -3208,7 +3208,7 @@ class OfflineParser:
             else:
                 target_np = replace(target_np, af=target_np.af + [
                     "frontmost" if target_np.sup == "closest_to" else "backmost"])
-        # "grab the tumbler toward the front of the table": after a pick verb, "toward(s)" a table region
+        # "lift the jug towards the back of the table": after a pick verb, "toward(s)" a table region
         # says where the object is (as "towards the left side of the table" does), not where it goes
         toward = {t.idx for t in c.toks if t.kind == REL and t.text.split()[-1] in ("toward", "towards")}
         is_place = verb_cls == "place" or any(
