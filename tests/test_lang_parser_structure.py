@@ -322,3 +322,60 @@ def test_the_same_noun_as_the_previous_destination_is_that_destination(text):
 def test_the_same_other_noun_is_still_reported():
     d = prog("put the pen in the cup and the pencil on the same tray")
     assert d["primitives"][1]["anchors"][0]["category"] == "tray" and spans(d) == ["the same"]
+
+
+def test_a_frog_in_there_too_is_the_previous_destination():
+    d = prog("put the pen in the mug and the pencil in there too")
+    assert [q["target"]["category"] for q in d["primitives"]] == ["pen", "pencil"]
+    assert d["primitives"][1]["anchors"][0] == {"ref": "destination", "relation": "in", "relates": "target"}
+
+
+def test_a_subject_with_its_own_verb_after_and_is_a_new_clause():
+    d = prog("the cup goes on the saucer and the spoon goes right next to it")
+    assert [q["target"]["category"] for q in d["primitives"]] == ["cup", "spoon"]
+    assert d["primitives"][1]["anchors"][0]["ref"] == "destination" and spans(d) == []
+
+
+@pytest.mark.parametrize("text", ["the jam and the honey both go in the basket",
+                                  "the jam, the butter and the honey go in the basket"])
+def test_coordinated_subjects_share_the_verb_and_its_destination(text):
+    d = prog(text)
+    assert all(q["action"] == "place" and q["anchors"][0]["category"] == "basket" for q in d["primitives"]), d
+    assert len(d["primitives"]) == text.count(",") + 2 and spans(d) == []
+    lossless(text)
+
+
+def test_the_subjects_own_locative_is_not_its_destination():
+    d = prog("the mug by the kettle has to go on the tray")
+    assert [q["action"] for q in d["primitives"]] == ["pick", "place"]
+    assert d["primitives"][0]["anchors"][0]["category"] == "kettle"
+    assert d["primitives"][1]["anchors"][0]["category"] == "tray"
+
+
+def test_and_the_other_one_on_y_is_a_second_place_not_an_apposition():
+    d = prog("the green apple goes in the bowl, and the other one on the plate")
+    assert [q["action"] for q in d["primitives"]] == ["place", "place"]
+    second = d["primitives"][1]
+    assert second["target"]["category"] == "apple" and second["target"]["other"] is True
+    assert second["anchors"][0]["category"] == "plate"
+
+
+def test_a_held_phrase_in_your_hand():
+    p = one("whatever you have in your hand, set it on the tray")
+    assert p["target"] == {"ref": "held"} and spans(p) == []
+
+
+def test_a_colour_said_as_of_colour_after_the_noun():
+    assert one("hand me the bowl of green colour")["target"]["attributes"] == {"color": "green"}
+
+
+def test_a_degree_before_a_reported_state_is_no_size():
+    p = one("take the pear which is little bit bruised")
+    assert p["target"]["attributes"] == {} and spans(p) == ["little bit bruised"]
+
+
+def test_a_partial_hedge_keeps_its_relation_and_is_reported():
+    p = one("the fork that is partly in the cup")
+    assert p["anchors"][0]["category"] == "cup" and p["anchors"][0]["relation"] == "in" and spans(p) == ["partly"]
+    p = one("the fork that is almost in the cup")  # not in the cup: the relation is reported
+    assert p["anchors"] == [] and spans(p) == ["almost in the cup"]

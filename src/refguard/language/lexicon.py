@@ -287,14 +287,19 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"all the way to/on/at {{P}} {_d}", f"all the way {_d}", f"way to/on {{P}} {_d}",
           f"to/on/at/in {{P}} far/very/extreme {_d} hand side", f"to/on/at/in {{P}} far/very/extreme {_d}hand side",
           f"on/at/to {{P}} {_d}most side/end/edge", f"{_d} hand", f"{_d}hand",
-          f"{{Q}} {_d}", f"{{Q}} {_d} side/hand"], af=_af)
+          f"{{Q}} {_d}", f"{{Q}} {_d} side/hand",
+          # comparatives of a side describe the one of them further that way ("the cup more left")
+          f"more/further/farther {_d}", f"more/further/farther to/on/towards/toward the {_d}",
+          f"more/further/farther to/on the {_d} side"], af=_af)
 
 _rel(["in front of", "in {P} front of", "at {P} front of", "to {P} front of", "ahead of",
       "in front side of", "at the front side of", "on the front side of", "on the near side of"],
      relation="in_front_of")
 _rel(["in front", "in {P} front", "at {P} front", "to {P} front", "frontmost", "front most", "foremost",
       "most front", "closest to {P} front", "at the front row", "in the front row", "on the near side",
-      "at the near end", "furthest/farthest to/at/in/toward/towards the front"], af="frontmost")
+      "at the near end", "furthest/farthest to/at/in/toward/towards the front",
+      "more/further/farther to/towards/toward the front", "more/further/farther forward", "more in front"],
+     af="frontmost")
 _rel(["at/on/to the near end of", "at the near side of"], relation="in_front_of")
 _rel(["nearest/closest to me/us", "nearest/closest me/us", "near/close to me/us", "next to me/us",
       "in front of me/us", "closer to me/us", "nearer to me/us"], af="frontmost", frame="user")
@@ -305,7 +310,8 @@ _rel(["behind", "at/in/to {P} back of", "in back of", "at/to {P} rear of", "at/o
       "at/on/to the far end of"], relation="behind")
 _rel(["at/in/to {P} back", "at/in/to {P} rear", "backmost", "back most", "rearmost", "hindmost", "most back",
       "at/in the back row", "at the far end", "on the far side", "farthest/furthest away",
-      "at/in the very back", "far back", "furthest/farthest to/at/in/toward/towards the back/rear"], af="backmost")
+      "at/in the very back", "far back", "furthest/farthest to/at/in/toward/towards the back/rear",
+      "more/further/farther to/towards/toward the back/rear", "more/further/farther back"], af="backmost")
 _rel(["farthest/furthest from me/us", "farthest/furthest away from me/us", "far from me/us", "far away from me/us",
       "further/farther from me/us", "away from me/us"], af="backmost", frame="user")
 # the same superlatives read against the robot / camera viewpoint
@@ -580,6 +586,10 @@ HELD_PHRASES = HELD_PHRASES + tuple(
     for a in ("", "currently ", "now ", "being ", "that is ", "which is ", "that is currently ", "which is currently ",
               "that is being ", "you have ", "i gave you ")
     for v in ("held", "grasped", "gripped", "carried", "in hand", "in your hand", "in the gripper", "in your gripper"))
+HELD_PHRASES = HELD_PHRASES + tuple(  # "whatever you've got in your hand"
+    f"{w} you {v} in your {g}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever",
+                                         "that one", "this one")
+    for v in ("have", "have got", "got", "are holding", "hold", "are carrying") for g in ("hand", "hands", "gripper"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
             "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they", "him") \
     + HELD_PHRASES
@@ -587,6 +597,8 @@ PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that on
 UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
                    "diagonally", "tilted", "rotated",
+                   # a degree before a reported state ("which is little bit rotten"): never a size
+                   "little bit", "tiny bit",
                    "vertically", "horizontally", "at an angle",
                    # spatial words no relation of the schema carries: reported with their landmark
                    # ("the mug opposite the plate"), never glued to the noun ("mug opposite")

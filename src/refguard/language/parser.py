@@ -561,6 +561,8 @@ def tag(words: list[str], tables: _Tables | None = None,
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
+                if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
+                    continue  # "needs to go on the plate": "go" + "on the plate", not the filler "go on"
                 hit = (cand, L)
                 break
         if hit is None and (w,) in t.phrases and w not in t.words:
@@ -749,7 +751,10 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(AF, "center"))  # "the table center"
         elif tok.kind == VERB and after_mod and " " not in tok.text and not (
                 prev is not None and prev.kind == ADJ and len(out) > 1 and out[-2].kind in (NOUN, WORD)
-                and prev.value[0] in ("color", "material")):  # "the cup red take": a postposed colour
+                and prev.value[0] in ("color", "material")) and not (  # "the cup red take": a postposed colour
+                prev is not None and prev.text in ("both", "all", "each") and len(out) > 1
+                and out[-2].kind in (NOUN, WORD) and nxt is not None and nxt.kind in (REL, PARTICLE)):
+            # ("the soup and the ketchup both go in the basket": a floating quantifier, then the verb)
             out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
             out.append(tok.again(ORD))
@@ -961,6 +966,12 @@ class _Clause:
     #: first token of the destination when the clause gave pick + place (spans before it
     #: belong to the pick)
     split_at: int | None = None
+    #: the target was said before the verb ("the bowl by the ramekin needs to go on the plate"):
+    #: the first ``pre_links`` links describe it (never its destination)
+    subject: bool = False
+    pre_links: int = 0
+    #: relation words said without an object at the clause end ("... and the banana also inside")
+    stranded: list[Token] = field(default_factory=list)
     #: a verbless absolute phrase on how the object ends up ("..., mesh side up", "..., label
     #: facing outward"): no object of its own; its words are reported on the primitive before
     absolute: bool = False
@@ -1001,11 +1012,13 @@ _SET_WORDS = ("among", "amongst")
 _POSITION_NOUNS = ("position", "place", "spot")
 #: Position words that name an object part ("the top drawer", "the back compartment").
 _PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centre", "front", "back", "rear",
-                   "left", "right", "inner", "outer", "first", "second", "third", "near", "far")
+                   "left", "right", "inner", "outer", "first", "second", "third", "near", "far", "fourth", "fifth",
+                   "1st", "2nd", "3rd", "4th", "5th", "topmost", "uppermost", "highest", "lowest", "bottommost",
+                   "lowermost")
 #: Table regions by their words; "corner" alone is ambiguous (reported).
 _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "left": "left", "right": "right",
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
-                 "frontmost": "front", "backmost": "back"}
+                 "frontmost": "front", "backmost": "back", "far": "back"}  # "far" as in "on the far side of"
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
 #: Parts of an object's own surface: "with the chip on the rim" stays inside the with-phrase.
 _OBJECT_SURFACES = ("rim", "lip", "edge", "handle", "lid", "top", "bottom", "base", "side", "sides", "front",
@@ -1201,6 +1214,8 @@ class _Chunker:
                     np.its = tok.idx
                 elif k == ORD:
                     self._ordinal(np, tok)
+                    if tok.text in _PART_POSITIONS and not head_toks:
+                        pos_toks.append(tok)  # "the second shelf": a part's name when a part noun follows
                 elif k == SHADE:
                     nxt = self.peek(1)
                     if nxt is not None and nxt.kind == ADJ and nxt.value[0] == "color":
@@ -1233,6 +1248,10 @@ class _Chunker:
                 if head_toks:  # "the akita black bowl": the unknown words were modifiers (reported)
                     head_toks = []
                 key, val = tok.value
+                if tok.text in _PART_POSITIONS and not head_toks:
+                    pos_toks.append(tok)  # "the topmost shelf": only inside a part name (else reported)
+                    self.i += 1
+                    continue
                 if key not in ("color", "size", "material"):
                     self.i += 1  # "the dirty plate", "the striped block": not carried (reported)
                     a, b = self.peek(), self.peek(1)
@@ -1325,6 +1344,15 @@ class _Chunker:
                 self.i += 1
             elif k == OF:
                 nxt = self.peek(1)
+                j = 2 if nxt is not None and nxt.kind == DET and nxt.text in ("a", "an") else 1
+                col, noun = self.peek(j), self.peek(j + 1)
+                if head_toks and col is not None and col.kind == ADJ and col.value[0] == "color" \
+                        and "color" not in np.attrs and noun is not None \
+                        and noun.text in ("color", "colour", "colored", "coloured"):
+                    np.attrs["color"] = col.value[1]  # "the cup of red color", "a mug of a blue colour"
+                    np.idx += [col.idx, noun.idx]
+                    self.i += j + 2
+                    break
                 if head_toks and head_toks[-1].text in _REGION_NOUNS and allow_of \
                         and (_region_name([t.text for t in pos_toks]) is not None
                              or any(t.kind == REGION for t in pos_toks)):
@@ -1570,6 +1598,8 @@ class _Chunker:
                 k = np.af_idx.index(t.idx)
                 np.af_idx.pop(k)
                 np.af.pop(k)
+            if t.idx in np.rank_idx:  # "the second shelf" names a part; it is no rank among shelves
+                np.rank, np.rank_idx, np.from_end = None, [], False
             np.idx.append(t.idx)
         assert np.head is not None  # its last word is a part noun
         np.part = " ".join([t.text for t in pos] + [np.head])
@@ -1786,6 +1816,16 @@ class _Chunker:
                 continue
             if k == UNREP and tok.text in _HEDGES and (rel_tok := self.peek(1)) is not None and rel_tok.kind == REL \
                     and not (self.placing and not links) and not rel_tok.value.dest:
+                if tok.text in _PARTIAL_HEDGES and rel_tok.value.relation in ("in", "on") and not rel_tok.value.source:
+                    save = self.i
+                    self.i += 2
+                    self.skip(MARKER)
+                    obj = self.np()
+                    self.i = save + 1
+                    if obj is not None and obj.head is not None and not obj.pron and obj.head not in _REGION_NOUNS \
+                            and obj.head not in V.SURFACE_NOUNS and not _is_table(obj.head):
+                        continue  # "halfway in the jar": it is in the jar, partly (the hedge is reported)
+                    self.i = save
                 self.i += 2  # "halfway off the edge": a hedged relation is not the relation (reported)
                 self.skip(MARKER)
                 self.np()
@@ -1864,6 +1904,8 @@ class _Chunker:
                 # constraint (tests/test_typecheck.py checks that of lexicon.REL_PATTERNS)
                 assert isinstance(spec, V.RelSpec) and spec.af is not None
                 self.i += 1
+                if self.placing and tok.text.split()[0] in ("more", "further", "farther"):
+                    continue  # "put the cup further left": a move from where it is, not carried (reported)
                 if spec.drops_object:
                     save = self.i
                     first = self.np()
@@ -2205,6 +2247,9 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             if prev is not None and prev.kind in (ADJ, SHADE) and nxt.kind in (ADJ, SHADE):
                 cur.append(tok)  # "yellow and white", "blue and light blue"
                 continue
+            if not has_verb and any(t.kind in (NOUN, WORD) for t in cur) and _subject_ahead(toks, k + 1):
+                flush("gap")  # "the soup and the ketchup (both) go in the basket": coordinated subjects
+                continue
             listing = not has_verb and (boundary in ("comma", "gap", "seq") or (boundary == "start" and not verbs)) \
                 and any(t.kind in (NOUN, WORD) for t in cur)
             if (has_verb and content_after_verb or listing) and nxt.kind in _NP_START and nxt.kind != PRON:
@@ -2313,6 +2358,44 @@ def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
     return []
 
 
+def _opens_with_and(c: "_Clause") -> bool:
+    """Is the clause's first word a coordinating "and" ("..., and the other one on the plate"):
+    a further action, not an apposition?"""
+    first = next((t for t in c.toks if t.kind not in (PUNCT, FILLER)), None)
+    return first is not None and first.kind == AND
+
+
+def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None":
+    """The clause whose verb a verbless clause ``idx`` shares as a coordinated subject ("the
+    soup, the jam and the ketchup go in the basket"): the first later clause with a verb,
+    opened by "and" after only verbless subject phrases, with its subject before the verb."""
+    for d in clauses[idx + 1:]:
+        if d.verb is None:
+            if d.boundary in ("gap", "comma") and d.target is not None and d.target.head and not d.links \
+                    and not d.negated:
+                continue
+            return None
+        if d.boundary == "gap" and d.subject and d.verb.value == "place":
+            return d
+        return None
+    return None
+
+
+def _subject_ahead(toks: list[Token], k: int) -> bool:
+    """Does a noun phrase start at ``toks[k]`` and run into a verb (a floating "both" / "all"
+    between allowed): the subject of its own clause?"""
+    j = k
+    while j < len(toks) and toks[j].kind in (DET, ADJ, NOUN, WORD, SHADE, NUM, FILLER):
+        if toks[j].kind == DET and toks[j].text in ("both", "all", "each") and j > k:
+            break
+        j += 1
+    if j == k or not any(t.kind in (NOUN, WORD) for t in toks[k:j]):
+        return False
+    if j < len(toks) and toks[j].kind == DET and toks[j].text in ("both", "all", "each"):
+        j += 1
+    return j < len(toks) and toks[j].kind == VERB and toks[j].value == "place"
+
+
 def _destination_link(c: "_Clause") -> bool:
     """Does a verbless clause's first link say where its object goes: an unmarked in / on /
     into / onto / to phrase ("cup on the tray", "milk into the basket", "spoon to left of
@@ -2357,9 +2440,14 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
         k += 1
     if toks[k - 1].text in _SAME_WORDS:
         return True  # "... and also the pear same"
-    while k < len(toks) and toks[k].text in ("there", "here"):
-        k += 1  # "... and the spoon there too"
+    if k < len(toks) and toks[k].kind == VERB:
+        return True  # "... and the spoon goes next to it": the phrase is the subject of its own clause
+    there = k
+    while k < len(toks) and toks[k].text in ("there", "here", "in there", "in here", "over there", "over here"):
+        k += 1  # "... and the spoon there too", "... and the frog in there"
     if k < len(toks) and toks[k].kind == FILLER and toks[k].text in _TOO_WORDS:
+        return True
+    if k > there and (k >= len(toks) or toks[k].kind in (PUNCT, AND, SEQ)):
         return True
     while k < len(toks) and (toks[k].kind in (MARKER, FILLER) or toks[k].text == ","):
         k += 1
@@ -2470,6 +2558,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         # "the lemon right of the cup is the one to pick" / "the apple near the bowl, pick it up"
         c.target, c.links, c.af = pre_np, pre_links + c.links, pre_af + c.af
         c.idx += pre_idx
+        c.subject, c.pre_links = True, len(pre_links)
+        if (q := pre.peek()) is not None and q.kind == DET and q.text in ("both", "all", "each"):
+            c.idx.append(q.idx)  # "the soup and the ketchup both go in the basket": a floating quantifier
     return c
 
 
@@ -2682,8 +2773,16 @@ class OfflineParser:
                     continue
                 named = prims[-1][0].anchors[0].phrase if prims and prims[-1][0].action == "place" \
                     and prims[-1][0].anchors else (prims[-1][0].target if prims else None)
-                if prims and (c.starts_with_rel or c.negated or c.fragment
-                              or (c.target is not None and c.target.one and c.boundary in ("comma", "stop"))
+                subj = _coordinated_subject(clauses, idx)
+                if subj is not None and c.target is not None and c.target.head and not c.links:
+                    # "the soup and the ketchup both go in the basket": each subject goes there
+                    shared = subj.verb
+                    assert shared is not None  # _coordinated_subject returns a clause with a verb
+                    c.verb = shared
+                    c.links = [l for l in subj.links[subj.pre_links:] if not l.spec.source]
+                elif prims and (c.starts_with_rel or c.negated or c.fragment
+                              or (c.target is not None and c.target.one and c.boundary in ("comma", "stop")
+                                  and not _opens_with_and(c))
                               or (c.target is not None and c.target.head and not c.target.generic
                                   and c.boundary in ("comma", "stop") and not c.links and not c.af
                                   and named is not None and named.category == "object" and not c.too
@@ -2692,7 +2791,7 @@ class OfflineParser:
                     prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
                     owner[order[id(c)]] = [len(prims) - 1]
                     continue
-                if last_verb is not None and c.target is not None and (c.target.head or c.target.one) \
+                elif last_verb is not None and c.target is not None and (c.target.head or c.target.one) \
                         and (c.boundary in ("seq", "comma", "and", "gap") or c.too):
                     c.verb = last_verb  # "pick the apple, then the banana"
                     prev_place = bool(prims) and prims[-1][0].action == "place"
@@ -3266,9 +3365,10 @@ class OfflineParser:
         # place: split the chain into target locatives / sources and the destination chain
         if any(not l.surface for l in links if not l.spec.source):
             links = [l for l in links if not l.surface]
-        dest_i = next((k for k, l in enumerate(links) if l.spec.dest and not l.spec.source), None)
+        skip = c.pre_links if target_np is c.target else 0  # "the bowl by the ramekin needs to go on the plate"
+        dest_i = next((k for k, l in enumerate(links) if l.spec.dest and not l.spec.source and k >= skip), None)
         if dest_i is None:
-            dest_i = next((k for k, l in enumerate(links) if not l.spec.source), None)
+            dest_i = next((k for k, l in enumerate(links) if not l.spec.source and k >= skip), None)
         if dest_i is None and af and has_dest and any(r in _AF_TO_REL for r in af):
             # "... and the pudding to the right": beside the previous destination
             r = next(r for r in af if r in _AF_TO_REL)
@@ -3336,6 +3436,9 @@ class OfflineParser:
 
 #: Words that hedge the relation after them ("halfway off the edge", "partly behind").
 _HEDGES = ("halfway", "half way", "partly", "partially", "almost", "nearly")
+#: Hedges that still assert their relation, in part ("halfway in the jar" is in the jar; "almost
+#: in the jar" is not).
+_PARTIAL_HEDGES = ("halfway", "half way", "partly", "partially")
 _PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "these ones", "those ones")
 #: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
 _NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
