@@ -353,3 +353,50 @@ def test_a_side_predicate_with_its_landmark_or_preposition_is_read():
 def test_remaining_is_the_other_referent():
     ps = prims("put the blue mug on the tray and the remaining mug in the sink")
     assert ps[-1]["target"] == {"category": "mug", "attributes": {}, "other": True}
+
+
+# ------------------------------------------------------------------------------ parts named by rank or extreme
+
+@pytest.mark.parametrize("text, part", [
+    ("set the jar on the second shelf", "second shelf"),
+    ("put the apple on the lowest shelf", "lowest shelf"),
+    ("take the cup from the topmost shelf", "topmost shelf"),
+    ("drop the key in the first compartment", "first compartment"),
+])
+def test_a_rank_or_extreme_before_a_part_noun_names_the_part(text, part):
+    ps = prims(text)
+    anchor = next(a for q in ps for a in q["anchors"] if a.get("part"))
+    assert anchor["part"] == part and all(not q["anchor_free"] for q in ps)  # never a rank among shelves
+
+
+def test_an_extreme_without_a_part_noun_is_reported():
+    p = one("grab the topmost cup")
+    assert spans(p) == ["topmost"] and af(p) == []
+
+
+def test_the_far_corner_is_the_back_with_which_corner_reported():
+    p = prims("move the lamp to the far corner of the table")[-1]
+    assert p["anchors"][0]["region"] == "back" and spans(p) == ["corner"]
+    p = one("the cup in the far right corner of the table")
+    assert p["anchors"][0]["region"] == "back_right" and not spans(p)
+
+
+# ------------------------------------------------------------------------------ comparatives of a side
+
+@pytest.mark.parametrize("text, rel", [
+    ("the vase more left", "leftmost"), ("grab the mug which is more to the right", "rightmost"),
+    ("the bottle further back", "backmost"), ("take the can more to the front", "frontmost"),
+])
+def test_a_comparative_side_describing_a_referent_is_that_extreme(text, rel):
+    p = one(text)
+    assert af(p) == [(rel, 1)] and not spans(p)
+
+
+@pytest.mark.parametrize("text", ["put the cup a bit further left", "move the bowl more to the back",
+                                  "put the cup on the plate more to the left"])
+def test_a_comparative_side_on_a_place_is_a_move_never_a_region(text):
+    # "further left" from where it stands: no program carries it, so it must not become the left region
+    p = parse(text, guard=False)
+    for q in p.to_json()["primitives"]:
+        assert all(a.get("region") in (None, "center") for a in q["anchors"]) and not q["anchor_free"]
+    assert p.error is not None or any(spans(q) for q in p.to_json()["primitives"])
