@@ -13,7 +13,6 @@ pytest.importorskip("mink")
 
 from refguard.errors import SceneError  # noqa: E402
 from refguard.sim import perturb as P  # noqa: E402
-from refguard.sim.executor import Executor  # noqa: E402
 from refguard.sim.world import PLACEMENT_MARGIN, World, rects_overlap  # noqa: E402
 
 LAYOUT = [("bell_pepper", "red", 0.40, 0.10), ("bell_pepper", "red", 0.58, -0.12), ("cup", "white", 0.45, 0.24),
@@ -93,7 +92,8 @@ def test_perturb_dispatch_and_json():
 
 def test_held_objects_are_not_perturbed():
     w = World.from_layout([("lime", None, 0.45, 0.1), ("lemon", None, 0.55, -0.1)])
-    assert Executor(w).pick("lime_1").ok
+    from test_sim_world_execution import executor, pick  # a planned grasp (the executor samples none)
+    assert pick(executor(w), "lime_1").ok
     with pytest.raises(SceneError):
         P.swap_objects(w, "lime_1", "lemon_1")
     with pytest.raises(SceneError):

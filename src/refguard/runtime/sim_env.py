@@ -44,6 +44,69 @@ log = logging.getLogger(__name__)
 SIM_POSITION_SIGMA = 0.008
 
 
+def world_gripper_check(world, *, margin: float = 1e-4, z_margin: float = 0.001):
+    """The executor's pre-motion check on ``world``: the planner's gripper model and
+    clearance test (:mod:`refguard.runtime.gripper`) on the world's true objects, margin
+    0.1 mm (the clearance is 0 for touching and overlapping boxes alike, so touching fails):
+    a plan the planner accepted on what it saw is refused (``blocked``) only if the open
+    gripper would really touch a neighbour. The obstacles are the planner's for the same
+    motion: every object but the ones acted on (``exclude``: the pick target, the held
+    object) and what those rest on (a plate under the target: the fingertips stay above its
+    top by the grasp height rule, :func:`refguard.runtime.planner._supports`). Returns
+    ``check(tcp, tool_yaw, opening, exclude) -> (clear, what it would hit)``
+    (:data:`refguard.sim.executor.GripperCheck`)."""
+    from . import gripper as gm
+    from .planner import _supports
+
+    def check(tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
+        gt = world.ground_truth_scene(cameras=())
+        nodes = [o for o in gt.objects if o.id not in exclude]
+        acted = [o for o in gt.objects if o.id in exclude]
+        sup = set().union(*(_supports(o, nodes) for o in acted)) if acted else set()
+        nodes = [o for o in nodes if o.id not in sup]
+        if not nodes:
+            return True, ""
+        boxes, names = gm.obstacle_boxes(nodes)
+        model = gm.gripper_model()
+        c = gm.gripper_clearance(model, np.asarray(tcp, dtype=float), float(tool_yaw), float(opening), boxes,
+                                 margin=margin, z_margin=z_margin)
+        if bool(c.free[0]):
+            return True, ""
+        return False, f"put the {c.what(0, model, names)}"
+
+    return check
+
+
+def grasp_candidate(plan: PickPlan, object_id: str):
+    """The executor's :class:`~refguard.sim.executor.GraspCandidate` for a planned grasp,
+    executed as is (TCP position with its height, tool yaw, jaw opening); None when the
+    plan's grasp lacks the tool yaw or the opening (a grasp made without the gripper model:
+    the executor chooses neither)."""
+    from ..sim.executor import GraspCandidate
+    g = plan.grasp
+    if g.tool_yaw is None or g.opening is None:
+        return None
+    return GraspCandidate(object_id, (float(g.position[0]), float(g.position[1]), float(g.position[2])),
+                          float(g.tool_yaw), float(g.width), float(g.opening), True, True, exact_yaw=True)
+
+
+def release_pose(plan: PlacePlan, *, position_sigma: float = 0.0):
+    """The executor's :class:`~refguard.sim.executor.ReleasePose` for a planned release
+    (TCP, tool yaw, opening, waypoints), with the held object's width across the jaws as
+    the plan saw it plus ``2 position_sigma`` (perceived boxes run up to that small per
+    side); None when the plan has no tool pose."""
+    from ..sim.executor import ReleasePose
+    if plan.tcp is None or plan.tool_yaw is None:
+        return None
+    psi = float(plan.tool_yaw)
+    size = plan.held.size if plan.held is not None and plan.held.size is not None else plan.object_size
+    phi = psi - math.pi / 2 - float(plan.yaw)  # the closing direction in the object's frame
+    width = abs(float(size[0]) * math.cos(phi)) + abs(float(size[1]) * math.sin(phi)) + 2 * position_sigma
+    return ReleasePose((float(plan.tcp[0]), float(plan.tcp[1]), float(plan.tcp[2])), psi,
+                       None if plan.opening is None else float(plan.opening),
+                       tuple(tuple(float(v) for v in p) for p in plan.path), object_width=width)
+
+
 class SimKinematics:
     """Reachability of a top-down TCP pose on the simulated UF850: the wrist-centre shell
     test (:func:`refguard.sim.ik.within_reach`) first, then an inverse-kinematics solve
@@ -129,7 +192,7 @@ class SimEnv(EnvBase):
         self.world = world
         self.seed = seed
         self.executor = Executor(world, config=executor_config, on_frame=on_frame, record_every=record_every,
-                                 gripper_check=self._gripper_check)
+                                 gripper_check=world_gripper_check(world))
         self.perception = Perception(world.model, seed=seed, noise=noise)
         self.kinematics = SimKinematics()
         self._home = self._current_viewpoint("home")
@@ -142,24 +205,6 @@ class SimEnv(EnvBase):
         self.position_sigma: float = SIM_POSITION_SIGMA
 
     # ------------------------------------------------------------------ helpers
-    def _gripper_check(self, tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
-        """The executor's pre-motion check: the planner's gripper model and clearance test
-        (:mod:`refguard.runtime.gripper`) on the world's true objects, margin 0.1 mm (the
-        clearance is 0 for touching and overlapping boxes alike, so touching fails): a plan
-        the planner accepted on what it saw is refused (``blocked``) only if the open gripper
-        would really touch a neighbour."""
-        from . import gripper as gm
-        nodes = [o for o in self.world.ground_truth_scene(cameras=()).objects if o.id not in exclude]
-        if not nodes:
-            return True, ""
-        boxes, names = gm.obstacle_boxes(nodes)
-        model = gm.gripper_model()
-        c = gm.gripper_clearance(model, np.asarray(tcp, dtype=float), float(tool_yaw), float(opening), boxes,
-                                 margin=1e-4, z_margin=0.001)
-        if bool(c.free[0]):
-            return True, ""
-        return False, f"put the {c.what(0, model, names)}"
-
     def _current_viewpoint(self, name: str) -> Viewpoint:
         """The wrist camera's current pose as a viewpoint (target: where the optical axis
         meets the table, or 0.5 m ahead)."""
@@ -290,13 +335,11 @@ class SimEnv(EnvBase):
 
     def _pick(self, plan: PickPlan) -> Outcome:
         """Execute the plan's grasp as is: TCP position (with its height), tool yaw, jaw
-        opening and waypoints (:class:`~refguard.runtime.motion.Grasp`); a grasp made before
-        those fields existed gets the executor's defaults (tool yaw from the closing
-        direction, opening width + ``jaw_clearance``). The object the executor is told about
+        opening and waypoints (:class:`~refguard.runtime.motion.Grasp`, :func:`grasp_candidate`);
+        a grasp without a tool yaw or an opening is refused (``infeasible``, nothing moves:
+        the executor chooses no grasp of its own). The object the executor is told about
         (for its contact bookkeeping) is the true object under the grasp point; what was
         picked is whatever physics leaves between the pads."""
-        from ..sim.executor import GraspCandidate
-        from ..sim.world import wrap_angle
         w = self.world
         self.held_grasp = None
         if w.held_object() is not None:
@@ -312,31 +355,11 @@ class SimEnv(EnvBase):
             if not cands:
                 return Outcome(False, "nothing-grasped", "the table is empty", moved=False)
             oid = min(cands, key=lambda o: math.hypot(o.position[0] - x, o.position[1] - y)).id
-        tool_yaw = getattr(g, "tool_yaw", None)
-        position = (float(g.position[0]), float(g.position[1]), float(g.position[2]))
-        if tool_yaw is None:
-            # an old-style grasp (no gripper-model fields): the executor's height rule
-            # (fingertips above the object's own bottom, palm clear of its top) and the flip
-            # nearest the radial heading
-            from ..sim.executor import TCP_TO_PALM, TCP_TO_TIP
-            from ..sim.types import TABLE_TOP_Z
-            cz = plan.object_position[2]
-            top, bottom = cz + plan.object_size[2] / 2, cz - plan.object_size[2] / 2
-            position = (position[0], position[1],
-                        float(max(cz, top - (TCP_TO_PALM - 0.008), max(bottom, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)))
-            psi = g.yaw + math.pi / 2
-            radial = math.atan2(y, x)
-            psi = radial + wrap_angle(psi - radial)
-            if abs(wrap_angle(psi - radial)) > math.pi / 2:
-                psi -= math.copysign(math.pi, wrap_angle(psi - radial))
-            exact = False
-        else:
-            psi, exact = float(tool_yaw), True
-        opening = getattr(g, "opening", None)
-        if opening is None:
-            opening = min(0.085, g.width + self.executor.config.jaw_clearance)
-        grasp = GraspCandidate(oid, position, float(psi), float(g.width), float(opening), True, True, exact_yaw=exact)
-        res = self.executor.pick(oid, grasp=grasp, path=tuple(getattr(g, "path", ()) or ()) or None)
+        grasp = grasp_candidate(plan, oid)
+        if grasp is None:
+            return Outcome(False, "infeasible", "the plan's grasp has no tool yaw / jaw opening (plan.grasp.tool_yaw, "
+                           "plan.grasp.opening): the sim executes planned grasps only", moved=False)
+        res = self.executor.pick(oid, grasp=grasp, path=tuple(g.path) or None)
         held = w.held_object()
         moved = res.reason not in ("unreachable", "infeasible", "blocked")
         checks = tuple(res.checks)
@@ -366,12 +389,11 @@ class SimEnv(EnvBase):
 
     def _place(self, plan: PlacePlan) -> Outcome:
         """Execute the plan's release as is: the TCP pose, tool yaw, jaw opening and waypoints
-        (:class:`~refguard.runtime.motion.PlacePlan`); without them the executor computes the
-        release from the plan's object pose (``position``, ``yaw``) and the measured hold.
-        ``in`` / ``on`` use the receptacle / support under the goal point for the executor's
-        own bookkeeping (which object the pads may enter, its own placement report); the
-        judge decides success on the settled ground truth."""
-        from ..sim.executor import ReleasePose
+        (:class:`~refguard.runtime.motion.PlacePlan`, :func:`release_pose`); a plan without a
+        tool pose is refused (``infeasible``, nothing moves). ``in`` / ``on`` use the
+        receptacle / support under the goal point for the executor's own bookkeeping (which
+        object the pads may enter, its own placement report); the judge decides success on
+        the settled ground truth."""
         from ..sim.types import TABLE_TOP_Z
         w = self.world
         held = w.held_object()
@@ -380,28 +402,17 @@ class SimEnv(EnvBase):
             return Outcome(False, "not-holding", "the gripper is empty", moved=False)
         x, y, zc = plan.position
         bottom = float(zc) - float(plan.object_size[2]) / 2
-        release = None
-        if getattr(plan, "tcp", None) is not None and getattr(plan, "tool_yaw", None) is not None:
-            tcp, psi = getattr(plan, "tcp"), float(getattr(plan, "tool_yaw"))
-            opening = getattr(plan, "opening", None)
-            held_plan = getattr(plan, "held", None)
-            size = getattr(held_plan, "size", None) or plan.object_size
-            phi = psi - math.pi / 2 - float(plan.yaw)  # the closing direction in the object's frame
-            # perceived boxes run up to position_sigma small per side
-            width = abs(float(size[0]) * math.cos(phi)) + abs(float(size[1]) * math.sin(phi)) + 2 * self.position_sigma
-            release = ReleasePose((float(tcp[0]), float(tcp[1]), float(tcp[2])), psi,
-                                  None if opening is None else float(opening),
-                                  tuple(tuple(float(v) for v in p) for p in (getattr(plan, "path", ()) or ())),
-                                  object_width=width)
+        release = release_pose(plan, position_sigma=self.position_sigma)
+        if release is None:
+            return Outcome(False, "infeasible", "the plan has no release pose (plan.tcp, plan.tool_yaw): the sim "
+                           "executes planned releases only", moved=False, acted_on=held)
         under = self._object_under((x, y), exclude=(held,))
-        yaw = float(plan.yaw)
         if plan.relation == "in" and under and under[0].receptacle:
-            res = self.executor.place_in(under[0].id, at=(x, y), yaw=yaw, release=release)
+            res = self.executor.place_in(under[0].id, at=(x, y), release=release)
         elif plan.relation in ("in", "on") and under:
-            res = self.executor.place_on(under[0].id, at=(x, y), yaw=yaw, release=release)
+            res = self.executor.place_on(under[0].id, at=(x, y), release=release)
         else:
-            res = self.executor.place_at((x, y, max(bottom, TABLE_TOP_Z) if release else TABLE_TOP_Z), yaw=yaw,
-                                         release=release)
+            res = self.executor.place_at((x, y, max(bottom, TABLE_TOP_Z)), release=release)
         moved = res.reason not in ("unreachable", "infeasible", "blocked")
         if w.held_object() is None:
             self.held_grasp = None

@@ -59,28 +59,21 @@ import numpy as np
 from ..errors import ConfigError, SceneError
 from . import catalog
 from .ik import ArmIK, look_rotation_mujoco, rotation_error, top_down_rotation, within_reach
-from .types import TABLE_TOP_Z
 from .world import (FINGER_TRAVEL, HOME_QPOS, JOINT_SPEED, PAD_GEOMS, TCP_SITE, WRIST_CAMERA_SITE, World,
-                    overlaps_any, spec_rect, wrap_angle, yaw_of_matrix)
+                    wrap_angle, yaw_of_matrix)
 
 logger = logging.getLogger(__name__)
 
 REASONS = ("unreachable", "ik-failed", "slipped", "collision", "missed", "infeasible", "misplaced", "blocked",
            "disturbed")
 
-#: Gripper geometry (m, gripper frame; see assets/gripper/README.md): TCP to fingertip,
-#: TCP to palm underside, pad thickness and half width.
-TCP_TO_TIP = 0.02
-TCP_TO_PALM = 0.05
-PAD_THICKNESS = 0.013
-PAD_HALF_WIDTH = 0.011
-
 FrameCallback = Callable[[mujoco.MjModel, mujoco.MjData], None]
-#: The pre-motion gripper check an environment can give the executor:
-#: ``check(tcp, tool_yaw, opening, exclude) -> (clear, what it would hit)`` on the world's
-#: current objects (all but the ids in ``exclude``). SimEnv passes the planner's own check
-#: (:func:`refguard.runtime.gripper.gripper_clearance`), so a plan is checked before it
-#: moves with the same gripper model it was made with.
+#: The pre-motion gripper check the environment gives the executor (required for a pick or
+#: a place): ``check(tcp, tool_yaw, opening, exclude) -> (clear, what it would hit)`` on the
+#: world's current objects (all but the ids in ``exclude``). SimEnv passes the planner's own
+#: check (:func:`refguard.runtime.gripper.gripper_clearance`), so a plan is checked before it
+#: moves with the same gripper model it was made with; the executor has no gripper model of
+#: its own.
 GripperCheck = Callable[[tuple, float, float, tuple], tuple[bool, str]]
 
 
@@ -158,9 +151,8 @@ class ExecutorConfig:
     (0.01 s); ``ik_iters`` IK iterations per sample (4); ``track_tol`` largest tracking
     error accepted on a sample (4 mm) and ``final_tol`` at a segment's end (1.5 mm);
     ``pre_grasp_height`` (0.10 m) above the grasp; ``lift_height`` (0.12 m);
-    ``travel_height`` minimum TCP height for transfers (0.22 m); ``release_clearance``
-    gap under the object at release (0.012 m); ``jaw_clearance`` extra jaw opening over
-    the object's width (0.03 m); ``close_time`` max time to close (0.6 s);
+    ``travel_height`` minimum TCP height for transfers (0.22 m); ``close_time`` max time
+    to close (0.6 s);
     ``settle_time`` longest wait for the released object to be still (1.0 s; it is still
     when its speed stays below ``still_speed`` 0.01 m/s and 0.2 rad/s for 0.05 s);
     ``release_open`` how much wider than the held gap the jaws open on release (8 mm);
@@ -168,8 +160,7 @@ class ExecutorConfig:
     ``grip_cone_deg`` largest angle between a pad's contact normal and the closing
     direction (35 deg); ``test_lift`` height of the verification lift (0.03 m);
     ``disturb_tolerance`` largest move of the receptacle or a neighbour during a release and
-    retreat (5 mm); ``check_margin`` margin of the pre-motion gripper check on the world's
-    boxes (0: touching fails); ``contact_band`` how far above the release pose a descent
+    retreat (5 mm); ``contact_band`` how far above the release pose a descent
     may stop on a neighbour (not the table or the destination) and still release (12 mm;
     higher up it is a contact with a neighbour); then the descent backs off along the contact
     normal by ``nudge_step`` (8 mm) and goes down again, at most ``nudges`` (2) times, before
@@ -192,8 +183,6 @@ class ExecutorConfig:
     pre_grasp_height: float = 0.10
     lift_height: float = 0.12
     travel_height: float = 0.22
-    release_clearance: float = 0.012
-    jaw_clearance: float = 0.03
     close_time: float = 0.6
     settle_time: float = 1.0
     still_speed: float = 0.01
@@ -202,7 +191,6 @@ class ExecutorConfig:
     grip_cone_deg: float = 35.0
     test_lift: float = 0.03
     disturb_tolerance: float = 0.005
-    check_margin: float = 0.0
     contact_band: float = 0.012
     release_extra: float = 0.02
     nudges: int = 2
@@ -221,9 +209,6 @@ class ExecutorConfig:
             raise ConfigError("ik_iters", f"must be an integer >= 1, got {self.ik_iters!r}")
         if self.ik_dt < self.control_dt:
             raise ConfigError("ik_dt", "must be >= control_dt")
-        if not (isinstance(self.check_margin, (int, float)) and math.isfinite(self.check_margin)
-                and self.check_margin >= 0):
-            raise ConfigError("check_margin", f"must be a number >= 0, got {self.check_margin!r}")
 
 
 class _Abort(Exception):
@@ -232,36 +217,6 @@ class _Abort(Exception):
     def __init__(self, reason: str, detail: str):
         super().__init__(detail)
         self.reason, self.detail = reason, detail
-
-
-def gripper_footprint_clear(tcp, yaw: float, opening: float, rects: np.ndarray, tops: np.ndarray, *,
-                            margin: float = 0.006) -> bool:
-    """True when, at TCP ``tcp`` = (x, y, z) and tool yaw ``yaw``, the two open pads
-    (centred at +-(opening / 2 + t/2) along the tool y axis, 22 mm x 13 mm) miss every
-    neighbour footprint in ``rects`` whose top is above the fingertips (z - 0.02), and the
-    palm with the camera housing (108 mm x 116 mm, centred, so either of the two yaws
-    psi, psi + pi may be used) misses every neighbour whose top is above the palm
-    (z + 0.05), each by ``margin``. ``rects`` rows are (cx, cy, yaw, hx, hy), ``tops`` their top heights."""
-    if len(rects) == 0:
-        return True
-    x, y, z = tcp
-    c, s = math.cos(yaw), math.sin(yaw)
-    ey = np.array([s, -c])  # tool y axis (closing direction) on the table
-    d = opening / 2 + PAD_THICKNESS / 2
-    pads = np.array([[x + k * d * ey[0], y + k * d * ey[1], yaw, PAD_HALF_WIDTH, PAD_THICKNESS / 2] for k in (-1, 1)])
-    palm = np.array([[x, y, yaw, 0.054, 0.058]])
-    tall_tip = tops > z - TCP_TO_TIP
-    tall_palm = tops > z + TCP_TO_PALM - 0.003
-    if tall_tip.any() and overlaps_any(pads, rects[tall_tip], margin=margin).any():
-        return False
-    if tall_palm.any() and overlaps_any(palm, rects[tall_palm], margin=margin).any():
-        return False
-    return True
-
-
-def spec_size_x_long(spec) -> bool:
-    """True when the object's x extent is its longer horizontal side."""
-    return spec.size[0] >= spec.size[1]
 
 
 def min_jerk(tau: np.ndarray) -> np.ndarray:
@@ -319,96 +274,33 @@ class Executor:
         self._nstep = max(1, int(round(n)))
 
     # ------------------------------------------------------------------------------
-    # Grasp candidates
-    # ------------------------------------------------------------------------------
-    def grasp_candidates(self, object_id: str) -> list[GraspCandidate]:
-        """Top-down grasps of an object at its current pose, best first.
-
-        For each :func:`catalog.local_grasps` entry the grasp point is rotated by the
-        object's yaw and the jaws close along the heading a = yaw_object + closing_yaw (for
-        round shapes, also every 15 degrees around). The tool yaw is psi = a + pi/2 (the
-        jaws close along the tool y axis), taken modulo pi nearest the radial heading
-        atan2(y, x) so the wrist turns least. The TCP height is z = max(z_centre,
-        z_top - 0.042, max(z_bottom, TABLE_TOP_Z) + 0.023): at the object's centre unless
-        that would put the palm on the object or the fingertips below its bottom (on the
-        table, or on the plate it lies on). ``fits`` is
-        width + clearance <= 85 mm; ``clear`` says the open fingers and the palm keep 6 mm
-        from every neighbour's footprint that reaches their height, at the widest of the
-        jaw openings width + (jaw_clearance, 0.6 jaw_clearance, 12 mm) for which that holds.
-        Order: fitting, then clear, then narrowest, then least wrist turn.
-        """
-        w = self.world
-        spec = w.spec(object_id)
-        pos, yaw = w.object_pose(object_id)
-        z_lo, z_hi = w.object_z_range(object_id)
-        others = [o for o in w.object_ids if o != object_id]
-        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
-        tops = np.array([w.object_z_range(o)[1] for o in others])
-        out = []
-        c, s = math.cos(yaw), math.sin(yaw)
-        for g in catalog.local_grasps(spec):
-            px = pos[0] + c * g.point[0] - s * g.point[1]
-            py = pos[1] + s * g.point[0] + c * g.point[1]
-            radial = math.atan2(py, px)
-            z = max(float(pos[2]), z_hi - (TCP_TO_PALM - 0.008), max(z_lo, TABLE_TOP_Z) + TCP_TO_TIP + 0.003)
-            fits = spec.graspable and catalog.fits_gripper(g.width)
-            # jaw openings to try, widest first: width + clearance, down to width + 12 mm
-            openings = [min(2 * FINGER_TRAVEL, g.width + c)
-                        for c in (self.config.jaw_clearance, 0.6 * self.config.jaw_clearance, 0.012)]
-            turns = np.radians(np.arange(0, 180, 15)) if spec.shape in catalog.ROUND_SHAPES else [0.0]
-            for turn in turns:
-                psi = yaw + g.closing_yaw + turn + math.pi / 2
-                psi = radial + wrap_angle(psi - radial)
-                if abs(psi - radial) > math.pi / 2:
-                    psi -= math.copysign(math.pi, psi - radial)
-                clear, opening = False, openings[-1]
-                for o in openings:
-                    if gripper_footprint_clear((px, py, z), psi, o, rects, tops):
-                        clear, opening = True, o
-                        break
-                out.append(GraspCandidate(object_id, (float(px), float(py), float(z)), float(psi), float(g.width),
-                                          float(opening), bool(fits), bool(clear)))
-        out.sort(key=lambda gc: (not gc.fits, not gc.clear, round(gc.width, 3),
-                                 abs(wrap_angle(gc.yaw - math.atan2(gc.position[1], gc.position[0])))))
-        return out
-
-    # ------------------------------------------------------------------------------
     # Primitives
     # ------------------------------------------------------------------------------
-    def pick(self, object_id: str, *, grasp: GraspCandidate | None = None,
-             path: tuple | None = None) -> ExecutionResult:
-        """Approach above the object, open to the grasp's ``opening``, descend, close, verify
-        (:meth:`verify_grasp`, one re-grasp on a slip), lift; success when physics says the
-        object is held (:meth:`World.held_object`).
+    def pick(self, object_id: str, *, grasp: GraspCandidate, path: tuple | None = None) -> ExecutionResult:
+        """Execute a planned grasp: approach above the object, open to the grasp's
+        ``opening``, descend, close, verify (:meth:`verify_grasp`, one re-grasp on a slip),
+        lift; success when physics says the object is held (:meth:`World.held_object`).
 
-        With ``grasp`` given (a plan) its position, tool yaw and opening are executed exactly,
-        after the pre-motion gripper check (:meth:`gripper_clear`; ``blocked`` when the open
-        gripper at the grasp pose would overlap a neighbour). ``path`` = the plan's TCP
-        waypoints ``(travel..., pre_grasp, grasp, lift)``; None: up to travel height, across,
-        down to ``pre_grasp_height`` above the grasp, lift by ``lift_height``."""
+        The grasp's position, tool yaw and opening are executed exactly, after the pre-motion
+        gripper check (:meth:`gripper_clear`; ``blocked`` when the open gripper at the grasp
+        pose would overlap a neighbour). The executor samples no grasps of its own: the one
+        grasp sampler is the planner's (:mod:`refguard.runtime.planner`). ``path`` = the
+        plan's TCP waypoints ``(travel..., pre_grasp, grasp, lift)``; None: up to travel
+        height, across, down to ``pre_grasp_height`` above the grasp, lift by ``lift_height``."""
         w = self.world
         w._check_id(object_id)
         held = w.held_object()
         if held is not None:
             raise SceneError("held", f"already holding {held!r}; place it before picking {object_id!r}")
         t0 = w.data.time
-        planned = grasp is not None
-        if grasp is None:
-            cands = self.grasp_candidates(object_id)
-            fitting = [g for g in cands if g.fits]
-            if fitting and not fitting[0].clear:
-                logger.info("no collision-free grasp of %s; trying the best fitting one", object_id)
-            if not w.spec(object_id).graspable:
-                return self._fail("infeasible", f"{object_id} is not graspable", object_id, t0)
-            if not fitting:
-                widest = min(g.width for g in cands)
-                return self._fail("infeasible", f"{object_id} is {widest * 1000:.0f} mm across at its narrowest "
-                                  f"grasp; the jaws open 85 mm", object_id, t0)
-            grasp = fitting[0]
-        elif grasp.object_id != object_id:
+        if not isinstance(grasp, GraspCandidate):
+            raise ConfigError("grasp", f"expected a GraspCandidate (a planned grasp), got {type(grasp).__name__}")
+        if grasp.object_id != object_id:
             raise SceneError("grasp.object_id", f"grasp is for {grasp.object_id!r}, not {object_id!r}")
+        if not w.spec(object_id).graspable:
+            return self._fail("infeasible", f"{object_id} is not graspable", object_id, t0)
         cfg = self.config
-        psi = grasp.yaw if planned and grasp.exact_yaw else self._wrist_yaw(grasp.yaw, grasp.position)
+        psi = grasp.yaw if grasp.exact_yaw else self._wrist_yaw(grasp.yaw, grasp.position)
         R = top_down_rotation(psi)
         p_grasp = np.array(grasp.position, dtype=float)
         if path:
@@ -424,10 +316,9 @@ class Executor:
             if not within_reach(p, R[:, 2]):
                 return self._fail("unreachable", f"{name} pose {np.round(p, 3).tolist()} for {object_id} is out "
                                   f"of the arm's reach", object_id, t0)
-        if planned:
-            ok, why = self.gripper_clear(p_grasp, psi, grasp.opening, exclude=(object_id,))
-            if not ok:
-                return self._fail("blocked", f"the open gripper at the grasp of {object_id} would {why}", object_id, t0)
+        ok, why = self.gripper_clear(p_grasp, psi, grasp.opening, exclude=(object_id,))
+        if not ok:
+            return self._fail("blocked", f"the open gripper at the grasp of {object_id} would {why}", object_id, t0)
         checks: dict[str, float] = {"executed": 1.0}
         try:
             if path:
@@ -541,83 +432,41 @@ class Executor:
                       ) -> tuple[bool, str]:
         """The pre-motion check: the open gripper at TCP ``tcp`` with tool yaw ``tool_yaw`` and
         jaw gap ``opening`` against the world's current object boxes (all but ``exclude`` and
-        the held object): the environment's ``gripper_check`` (the planner's gripper model),
-        else this executor's own footprint test (:func:`gripper_footprint_clear`, for an
-        executor driven without a planner) with margin ``check_margin``. Returns (clear, what
-        it would hit)."""
-        w = self.world
-        held = w.held_object()
-        if self.gripper_check is not None:
-            return self.gripper_check(tuple(float(v) for v in tcp), float(tool_yaw), float(opening),
-                                      tuple(exclude) + ((held,) if held else ()))
-        others = [o for o in w.object_ids if o not in exclude and o != w.held_object()]
-        if not others:
-            return True, ""
-        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
-        tops = np.array([w.object_z_range(o)[1] for o in others])
-        if gripper_footprint_clear(tuple(float(v) for v in tcp), float(tool_yaw), float(opening), rects, tops,
-                                   margin=self.config.check_margin):
-            return True, ""
-        near = min(others, key=lambda o: float(np.hypot(*(np.asarray(w.object_pose(o)[0][:2]) - np.asarray(tcp[:2])))))
-        return False, f"touch {near}"
+        the held object), by the environment's ``gripper_check`` (the planner's gripper model).
+        Returns (clear, what it would hit). No check given: :class:`ConfigError` -- the
+        executor does not move a gripper it cannot check."""
+        if self.gripper_check is None:
+            raise ConfigError("gripper_check", "picking or placing needs the pre-motion gripper check "
+                              "(the planner's gripper model, e.g. refguard.runtime.sim_env.world_gripper_check)")
+        held = self.world.held_object()
+        return self.gripper_check(tuple(float(v) for v in tcp), float(tool_yaw), float(opening),
+                                  tuple(exclude) + ((held,) if held else ()))
 
-    def place_at(self, position_xyz, *, yaw: float | None = None, release: ReleasePose | None = None
-                 ) -> ExecutionResult:
-        """Put the held object down with the centre of its bottom at ``position_xyz`` (a table
-        point (x, y, TABLE_TOP_Z) or a point on a surface); ``yaw`` is the object's final
-        heading, modulo pi (footprints are symmetric; None: a heading that keeps the open
-        fingers clear, else the current one). ``release``: the plan's release pose, executed
-        as is (``yaw`` is then only the plan's record). Success when it rests within 3 cm."""
+    def tip_below_tcp(self) -> float:
+        """How far the pads reach below the TCP now (m), from the MuJoCo model's pad boxes
+        (the gripper MJCF; no copy of its numbers)."""
+        m, d = self.world.model, self.world.data
+        low = math.inf
+        for name in PAD_GEOMS:
+            g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, name)
+            R = d.geom_xmat[g].reshape(3, 3)
+            low = min(low, float(d.geom_xpos[g][2] - np.abs(R[2]) @ m.geom_size[g]))
+        return float(self.world.tcp_pose()[0][2] - low)
+
+    def place_at(self, position_xyz, *, release: ReleasePose) -> ExecutionResult:
+        """Put the held object down on the table (or a surface) at ``position_xyz`` (the centre
+        of its bottom: the goal the placement check compares with) by the plan's ``release``,
+        executed as is. Success when it rests within 3 cm."""
         p = np.asarray(position_xyz, dtype=float)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise SceneError("position_xyz", f"expected three finite numbers, got {position_xyz!r}")
-        if yaw is None and release is None:
-            yaw = self._clear_release_yaw(p)
-        return self._place(p[:2], float(p[2]), yaw=yaw, check=("point", p), release=release)
+        return self._place(p[:2], float(p[2]), check=("point", p), release=release)
 
-    def _clear_release_yaw(self, p: np.ndarray) -> float | None:
-        """A final object yaw at which both the object and the open fingers clear the
-        neighbours when the object is put down at ``p``: the current heading, else the
-        heading turned by 90 / 45 / -45 degrees (the jaw line turns with it), else None
-        (keep the heading; the motion's own collision check has the last word)."""
-        w = self.world
-        held = w.held_object()
-        if held is None:
-            return None
-        tcp, R_tool = w.tcp_pose()
-        obj_pos, obj_yaw = w.object_pose(held)
-        tool_yaw = yaw_of_matrix(R_tool)
-        others = [o for o in w.object_ids if o != held]
-        if not others:
-            return None
-        rects = np.array([w.object_rect(o) for o in others], dtype=float).reshape(-1, 5)
-        tops = np.array([w.object_z_range(o)[1] for o in others])
-        spec = w.spec(held)
-        z_lo, _ = w.object_z_range(held)
-        opening = min(2 * FINGER_TRAVEL, w.gripper_opening() + 0.025)  # the jaws open on release
-        offset_tool = R_tool.T @ (obj_pos - tcp)
-        z_tcp = float(p[2]) + self.config.release_clearance + float(tcp[2] - z_lo)
-        for turn in (0.0, math.pi / 2, math.pi / 4, -math.pi / 4):
-            new_tool = tool_yaw + turn
-            obj_off = top_down_rotation(new_tool) @ offset_tool
-            tcp_xy = (float(p[0] - obj_off[0]), float(p[1] - obj_off[1]))
-            body = spec_rect(spec, xy=(float(p[0]), float(p[1])), yaw=obj_yaw + turn)
-            if overlaps_any(np.array([body]), rects, margin=0.004).any():
-                continue
-            if gripper_footprint_clear((tcp_xy[0], tcp_xy[1], z_tcp), new_tool, opening, rects, tops):
-                logger.debug("release of %s at %s: turn %.0f deg keeps the fingers clear", held,
-                            np.round(p, 3).tolist(), math.degrees(turn))
-                return None if turn == 0.0 else float(obj_yaw + turn)
-        logger.debug("release of %s at %s: no heading keeps the fingers clear", held, np.round(p, 3).tolist())
-        return None
-
-    def place_in(self, receptacle_id: str, *, at=None, yaw: float | None = None,
-                 release: ReleasePose | None = None) -> ExecutionResult:
-        """Lower the held object into a receptacle (bowl, cup, container, ...) and release it
-        above the floor; success when its centre rests inside the receptacle's opening and
-        below the rim. ``at`` (x, y): where in the opening (default its centre); ``yaw`` the
-        object's final heading (default: in a rectangular receptacle the object's long axis
-        along the opening's long axis); ``release``: the plan's release pose, executed as is."""
+    def place_in(self, receptacle_id: str, *, release: ReleasePose, at=None) -> ExecutionResult:
+        """Lower the held object into a receptacle (bowl, cup, container, ...) by the plan's
+        ``release`` (executed as is); success when its centre rests inside the receptacle's
+        opening and below the rim. ``at`` (x, y): the goal point in the opening (default its
+        centre)."""
         w = self.world
         spec = w.spec(receptacle_id)
         interior = catalog.receptacle_interior(spec)
@@ -629,14 +478,13 @@ class Executor:
         cx = pos[0] + c * interior.center[0] - s * interior.center[1]
         cy = pos[1] + s * interior.center[0] + c * interior.center[1]
         xy = np.array([cx, cy]) if at is None else np.asarray(at, dtype=float)[:2]
-        return self._place(xy, z_lo + interior.floor, yaw=yaw, check=("in", receptacle_id),
+        return self._place(xy, z_lo + interior.floor, check=("in", receptacle_id),
                            receptacle=(receptacle_id, interior, z_lo + interior.rim, yaw_r), release=release)
 
-    def place_on(self, support_id: str, *, at=None, yaw: float | None = None,
-                 release: ReleasePose | None = None) -> ExecutionResult:
-        """Put the held object on top of another object (a plate, a container lid, ...) at
-        ``at`` (x, y; default its centre) with final heading ``yaw`` (None: keep); success
-        when it rests on the support's footprint. ``release``: the plan's release pose."""
+    def place_on(self, support_id: str, *, release: ReleasePose, at=None) -> ExecutionResult:
+        """Put the held object on top of another object (a plate, a container lid, ...) by the
+        plan's ``release`` (executed as is); success when it rests on the support's footprint.
+        ``at`` (x, y): the goal point (default the support's centre)."""
         w = self.world
         spec = w.spec(support_id)
         pos, _ = w.object_pose(support_id)
@@ -645,7 +493,7 @@ class Executor:
         if interior is not None and spec.shape == "plate":
             z_top = z_lo + interior.floor  # onto the plate's flat, inside the rim
         xy = np.asarray(pos[:2]) if at is None else np.asarray(at, dtype=float)[:2]
-        return self._place(xy, z_top, yaw=yaw, check=("on", support_id), release=release, support=support_id)
+        return self._place(xy, z_top, check=("on", support_id), release=release, support=support_id)
 
     def move_wrist_camera_to(self, look_at_point, distance: float = 0.4, elevation: float = math.radians(60),
                              azimuth: float = math.pi) -> ExecutionResult:
@@ -718,80 +566,41 @@ class Executor:
     def _held_now(self) -> str | None:
         return self.world.held_object()
 
-    def _place(self, target_xy: np.ndarray, support_z: float, *, yaw: float | None, check: tuple,
-               receptacle: tuple | None = None, release: ReleasePose | None = None,
-               support: str | None = None) -> ExecutionResult:
+    def _place(self, target_xy: np.ndarray, support_z: float, *, check: tuple, release: ReleasePose,
+               receptacle: tuple | None = None, support: str | None = None) -> ExecutionResult:
         w, cfg = self.world, self.config
         t0 = w.data.time
+        if not isinstance(release, ReleasePose):
+            raise ConfigError("release", f"expected a ReleasePose (a planned release), got {type(release).__name__}")
         held = w.held_object()
         if held is None:
             if self._holding is not None:
                 lost, self._holding = self._holding, None
                 return self._fail("slipped", f"{lost} is no longer in the gripper", lost, t0)
             return self._fail("missed", "nothing is held", None, t0)
-        tcp, R_tool = w.tcp_pose()
-        obj_pos, obj_yaw = w.object_pose(held)
-        tool_yaw = yaw_of_matrix(R_tool)
         opening = w.gripper_opening()
         dest = receptacle[0] if receptacle is not None else support
-        if release is not None:
-            # the plan's release, executed as is
-            R = top_down_rotation(float(release.tool_yaw))
-            p_release = np.asarray(release.tcp, dtype=float)
-            pts = [np.asarray(p, dtype=float) for p in release.path]
-            if pts:
-                k = min(range(len(pts)), key=lambda i: float(np.linalg.norm(pts[i] - p_release)))
-                via = pts[:max(k - 1, 0)]
-                p_above = pts[k - 1] if k >= 1 else p_release + np.array([0, 0, cfg.pre_grasp_height])
-                retreat = pts[k + 1:]
-            else:
-                via, retreat = [], []
-                p_above = p_release.copy()
-                p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
-            open_to = float(release.opening) if release.opening is not None else opening + cfg.release_open
-            if receptacle is not None:
-                short = sorted(w.spec(held).size[:2])[0]
-                if short > min(receptacle[1].opening) - 0.004:
-                    return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
-                                      f"{receptacle[0]} ({min(receptacle[1].opening) * 1000:.0f} mm opening)", held, t0)
+        # the plan's release, executed as is
+        R = top_down_rotation(float(release.tool_yaw))
+        p_release = np.asarray(release.tcp, dtype=float)
+        pts = [np.asarray(p, dtype=float) for p in release.path]
+        if pts:
+            k = min(range(len(pts)), key=lambda i: float(np.linalg.norm(pts[i] - p_release)))
+            via = pts[:max(k - 1, 0)]
+            p_above = pts[k - 1] if k >= 1 else p_release + np.array([0, 0, cfg.pre_grasp_height])
+            retreat = pts[k + 1:]
         else:
-            if yaw is None and receptacle is not None and receptacle[1].opening[0] != receptacle[1].opening[1]:
-                # a rectangular receptacle: lay the object's long axis along the opening's long axis
-                a_r = receptacle[3] + (0.0 if receptacle[1].opening[0] >= receptacle[1].opening[1] else math.pi / 2)
-                a_o = 0.0 if spec_size_x_long(w.spec(held)) else math.pi / 2
-                # obj_yaw' + a_o = a_r (mod pi), the turn of least magnitude
-                yaw = obj_yaw + wrap_angle(2.0 * (a_r - a_o - obj_yaw)) / 2.0
-            if yaw is None:
-                new_tool_yaw = tool_yaw
-            else:
-                new_tool_yaw = self._wrist_yaw(tool_yaw + wrap_angle(float(yaw) - obj_yaw), target_xy)
-            R = top_down_rotation(new_tool_yaw)
-            offset_tool = R_tool.T @ (obj_pos - tcp)
-            z_lo, _ = w.object_z_range(held)
-            below = float(tcp[2] - z_lo)  # TCP height above the object's lowest point
-            obj_off = R @ offset_tool
-            p_release = np.array([target_xy[0] - obj_off[0], target_xy[1] - obj_off[1],
-                                  support_z + cfg.release_clearance + below])
-            spec = w.spec(held)
-            open_to = opening + cfg.release_open
-            if receptacle is not None:
-                rid, interior, rim_z, r_yaw = receptacle
-                short, long_ = sorted(spec.size[:2])
-                if short > min(interior.opening) - 0.004:
-                    return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
-                                      f"{rid} ({min(interior.opening) * 1000:.0f} mm opening)", held, t0)
-                jaw_span = open_to + 2 * PAD_THICKNESS + 0.006
-                if jaw_span > min(interior.opening) or 2 * PAD_HALF_WIDTH + 0.006 > min(interior.opening):
-                    # fingers cannot go inside: release with the fingertips above the rim
-                    p_release[2] = max(p_release[2], rim_z + 0.012 + TCP_TO_TIP)
-                if long_ > max(interior.opening):
-                    # too long to lie flat inside: let it down onto the rim / wall
-                    p_release[2] = max(p_release[2], rim_z + cfg.release_clearance + below)
             via, retreat = [], []
             p_above = p_release.copy()
             p_above[2] = max(p_release[2] + cfg.pre_grasp_height, cfg.travel_height)
+        open_to = float(release.opening) if release.opening is not None else opening + cfg.release_open
+        if receptacle is not None:
+            short = sorted(w.spec(held).size[:2])[0]
+            if short > min(receptacle[1].opening) - 0.004:
+                return self._fail("infeasible", f"{held} ({short * 1000:.0f} mm across) does not fit into "
+                                  f"{receptacle[0]} ({min(receptacle[1].opening) * 1000:.0f} mm opening)", held, t0)
         open_to = float(min(2 * FINGER_TRAVEL, max(open_to, opening)))
-        if release is not None and release.object_width is not None:
+        if release.object_width is not None:
             wide = float(min(2 * FINGER_TRAVEL, release.object_width + cfg.release_open))
             if wide > open_to and self.gripper_clear(p_release, float(release.tool_yaw), wide,
                                                      exclude=(held,))[0]:
@@ -801,27 +610,22 @@ class Executor:
             if not within_reach(p, R[:, 2]):
                 return self._fail("unreachable", f"{name} pose {np.round(p, 3).tolist()} is out of the arm's reach",
                                   held, t0)
-        if release is not None:
-            ok, why = self.gripper_clear(p_release, float(release.tool_yaw), open_to,
-                                         exclude=(held,))
-            if not ok:
-                return self._fail("blocked", f"the opening gripper at the release of {held} would {why}", held, t0)
+        ok, why = self.gripper_clear(p_release, float(release.tool_yaw), open_to, exclude=(held,))
+        if not ok:
+            return self._fail("blocked", f"the opening gripper at the release of {held} would {why}", held, t0)
         checks: dict[str, float] = {}
         try:
-            if via or release is not None:
-                for q in via + [p_above]:
-                    self._line(q, R, speed=cfg.linear_speed, held=held)
-            else:
-                self._transfer_to(p_above, R, held=held)
+            for q in via + [p_above]:
+                self._line(q, R, speed=cfg.linear_speed, held=held)
             before = {o: w.object_pose(o)[0] for o in w.object_ids if o != held}
             stopped = self._line(p_release, R, speed=cfg.approach_speed, held=held, stop_on_contact=held)
-            if not stopped and release is not None and receptacle is None:
+            if not stopped and receptacle is None:
                 # at the planned height and still in the air (the plan's box bottom is conservative):
                 # go on down slowly until it touches down (only if it hangs below the fingertips;
                 # never into a receptacle, whose flared walls the box model does not follow)
                 below_now = float(w.tcp_pose()[0][2] - w.object_z_range(held)[0])
                 extra = 0.0
-                if below_now > TCP_TO_TIP + 0.003:
+                if below_now > self.tip_below_tcp() + 0.003:
                     # as far down as the gripper check allows, held and opened (the plan checked
                     # only the planned pose)
                     for e in (cfg.release_extra, cfg.release_extra / 2, cfg.release_extra / 4):
