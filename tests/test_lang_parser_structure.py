@@ -379,3 +379,39 @@ def test_a_partial_hedge_keeps_its_relation_and_is_reported():
     assert p["anchors"][0]["category"] == "cup" and p["anchors"][0]["relation"] == "in" and spans(p) == ["partly"]
     p = one("the fork that is almost in the cup")  # not in the cup: the relation is reported
     assert p["anchors"] == [] and spans(p) == ["almost in the cup"]
+
+
+def test_one_in_a_destination_is_the_previous_destinations_noun():
+    d = prog("black cup to the front tray, white cup to the back one")
+    assert [(q["target"]["attributes"]["color"], q["anchors"][0]["category"]) for q in d["primitives"]] == [
+        ("black", "tray"), ("white", "tray")]
+    assert [q["anchor_free"] for q in d["primitives"]] == [[{"relation": "frontmost"}], [{"relation": "backmost"}]]
+
+
+def test_the_relation_said_again_without_its_object_is_the_previous_destination():
+    d = prog("put the pen in the cup and the pencil also inside")
+    assert d["primitives"][1]["anchors"][0] == {"ref": "destination", "relation": "in", "relates": "target"}
+    assert spans(d) == []
+    d = prog("put the pen in the cup and the pencil on")  # another relation, no object: reported
+    assert spans(d) == ["on"]
+
+
+def test_a_telegraphic_first_clause_before_a_verb_clause_is_a_place():
+    d = prog("plate onto the tray, and then set the fork beside it")
+    assert [(q["action"], q["target"]["category"]) for q in d["primitives"]] == [("place", "plate"), ("place", "fork")]
+    assert d["primitives"][1]["anchors"][0]["ref"] == "destination"
+
+
+@pytest.mark.parametrize("text, count", [("put the forks, both of them, in the drawer", 2),
+                                         ("put the cups, all three of them, in the sink", 3),
+                                         ("put the spoons, all of them, in the jar", "all")])
+def test_a_quantifier_apposition_gives_the_count(text, count):
+    d = prog(text)
+    assert d["primitives"][0]["target"]["count"] == count and spans(d) == []
+    lossless(text)
+
+
+def test_a_typed_extra_letter_never_makes_a_relation_word():
+    p = one("move the lamp to the bedside table")
+    assert p["anchors"][0]["category"] == "bedside table"
+    assert one("put the cup besidde the plate")["anchors"][0]["relation"] == "next_to"  # a doubled letter is

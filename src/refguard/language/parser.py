@@ -514,6 +514,11 @@ def _correct(word: str, tables: _Tables) -> str:
                 len(c) != len(word) or sorted(c) != sorted(word))) or (
                 tok is not None and tok.kind == ADJ and tok.value[0] not in ("color", "size", "material")):
             continue  # never into a word read silently or reported anyway ("sticker", "cracker")
+        one = t.phrases.get((c,))
+        if one is not None and one.kind in (REL, AF, SEQ, FILLER, MARKER, CUE) and len(word) > len(c):
+            i = next((j for j in range(len(c)) if c[j] != word[j]), len(c))
+            if not ((i > 0 and word[i] == word[i - 1]) or (i + 1 < len(word) and word[i] == word[i + 1])):
+                continue  # a typed extra letter makes no relation word ("bedside" is no "beside"; "besidde" is)
         content = 0 if tok is None or tok.kind in (VERB, NOUN, ADJ, AF) else 1
         plural = 0 if t.lex.singular(c) == c else 1  # "tomatoe" -> "tomato", not "tomatos"
         key = (dist, 0 if c[0] == word[0] else 1, content, plural, abs(len(c) - len(word)), c)
@@ -1127,6 +1132,8 @@ class _Chunker:
         self.lex = lex
         #: the clause's verb places: its first relation may be the destination
         self.placing = placing
+        #: in / on said without an object at the clause end ("... and the banana also inside")
+        self.stranded: list[Token] = []
 
     def peek(self, k: int = 0) -> Token | None:
         j = self.i + k
@@ -1298,6 +1305,11 @@ class _Chunker:
                 else:
                     break  # "on the left": a chain phrase, not a modifier
                 self.i += 1
+            elif ((k == WORD and tok.text == "non") or (k == STOP and tok.text == "not" and np.det)) \
+                    and not head_toks and (a1 := self.peek(1)) is not None and a1.kind == ADJ \
+                    and a1.value[0] in ("color", "size", "material"):
+                np.exclude.append(_NP(attrs={a1.value[0]: a1.value[1]}, idx=[tok.idx, a1.idx]))
+                self.i += 2  # "the non-red cup", "a not blue bowl": that attribute is excluded
             elif k == WORD and tok.text == "remaining" and not head_toks:
                 np.other = True  # "the remaining cup": the one not yet named, as "the other cup"
                 np.idx.append(tok.idx)
@@ -1748,6 +1760,12 @@ class _Chunker:
                     pass  # "not bigger than": handled as a negated relation below
                 else:
                     ex = self.np()
+                    if ex is not None and ex.one and ex.head is None and not ex.attrs and not ex.exclude \
+                            and ex.rank is None and not ex.af and not ex.other and self._rel_ahead(0) \
+                            and next((t.kind for t in self.t[self.i:] if t.kind not in (MARKER, DET, THAT)), None) == REL:
+                        # "any spoon except the one in the cup": the relation after "one" is negated (a side,
+                        # "except the one on the left", has no negated form: it stays reported)
+                        continue
                     if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron:
                         ex.idx.append(neg.idx)
                         if but_idx is not None:
@@ -1841,7 +1859,9 @@ class _Chunker:
             if k == ORD and owner is not None and owner.rank is None and not links and before and (
                     before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])
                     or _side_ahead(self.t, self.i + 1) or isinstance(tok.value, int)):  # "cup number two, left"
-                self._ordinal(owner, tok)  # "the cup that is second from the right"
+                if neg is None:
+                    self._ordinal(owner, tok)  # "the cup that is second from the right"
+                # ("not second from the left": no negated rank; the negation stays for the end it names)
                 self.i += 1
                 continue
             if k in (MARKER, FILLER, PARTICLE, STOP, SHADE, POSS, UNREP) or (k == THAT and self._rel_ahead(1)) \
@@ -1869,6 +1889,10 @@ class _Chunker:
                     and not links and self.i > 0 and self.t[self.i - 1].kind in (MARKER, THAT) \
                     and (self.peek(1) is None or self.at(PUNCT, AND, SEQ, k=1)):
                 self.i += 1  # "the cup that's left": the remaining one or the one on the left? (reported)
+                continue
+            if k == AF and isinstance(tok.value, str) and neg is not None:
+                neg = None  # "the cup not on the left": no negated side in a program; "not" and the side
+                self.i += 1  # words stay unrepresented (reported), never the side alone
                 continue
             if k == AF and isinstance(tok.value, str):
                 nxt = self.peek(1)
@@ -1906,6 +1930,10 @@ class _Chunker:
                 self.i += 1
                 if self.placing and tok.text.split()[0] in ("more", "further", "farther"):
                     continue  # "put the cup further left": a move from where it is, not carried (reported)
+                if neg is not None and not spec.drops_object:
+                    neg = None  # "the cup not in the middle": no negated anchor-free constraint (reported)
+                    continue
+                af_neg, neg = neg, None  # "not in the middle of the table": a negated region anchor
                 if spec.drops_object:
                     save = self.i
                     first = self.np()
@@ -1933,8 +1961,12 @@ class _Chunker:
                         if _is_table(first.head):
                             first.region = first.region or _region_name([spec.af])
                             self._region(first, links, conj, [tok.idx], used)
+                            self._negate(links, af_neg)
                             continue
                         self._region(first, links, conj, [tok.idx], used)
+                        self._negate(links, af_neg)
+                if af_neg is not None:
+                    continue  # a negated anchor-free constraint is not carried (reported)
                 if spec.frame:
                     cues.append(spec.frame)
                 if owner is not None and not links and not owner.pron and owner.ref is None:
@@ -1962,6 +1994,11 @@ class _Chunker:
                 used += [tok.idx, nxt_tok.idx]
                 self.i += 1  # "bring the cup to me": the recipient of a giving verb, not a place
                 continue
+            if nxt_tok is not None and spec.relation in _SELF_RELATIONS and neg is not None and (
+                    nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)):
+                neg = None  # "the cup not nearest to me": no negated anchor-free constraint (reported)
+                self.i += 1
+                continue
             if nxt_tok is not None and spec.relation in _SELF_RELATIONS and (
                     nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)):
                 viewer = "user" if nxt_tok.kind == ME else "robot"
@@ -1980,6 +2017,9 @@ class _Chunker:
                     used.append(tok.idx)  # "hand the apple over", "pass it over": a particle of the verb
                 elif spec.dest and self._rel_ahead(0):
                     used.append(tok.idx)  # "over to the left side of the table": the phrase after says where
+                elif spec.relation in ("in", "on") and not spec.source and (
+                        self.peek() is None or self.at(PUNCT, AND, SEQ, FILLER)):
+                    self.stranded.append(tok)  # "... and the banana also inside": the same destination?
                 log.debug("relation %r without an object", tok.text)
                 continue
             lidx = [tok.idx] + ([neg.idx] if neg is not None else [])
@@ -1993,11 +2033,12 @@ class _Chunker:
                 if second is None and first.plural and first.head is not None:
                     if first.count == 2:
                         first.count = None
-                    links.append(_Link("between", [first, first], attach, spec, idx=lidx))  # "between the two cups"
+                    links.append(_Link("between", [first, first], attach, spec, idx=lidx,
+                                       negated=negated))  # "between the two cups"
                 elif second is None or second.pron or first.pron:
                     links.append(_Link("near", [first], attach, spec, idx=[]))
                 else:
-                    links.append(_Link("between", [first, second], attach, spec, idx=lidx))
+                    links.append(_Link("between", [first, second], attach, spec, idx=lidx, negated=negated))
                 self._frame(spec, cues, used, tok)
                 continue
             if first.pron and spec.relation not in (None, "between"):
@@ -2011,6 +2052,9 @@ class _Chunker:
                 # nothing more, as in "from the left side"
                 first.af_idx = first.af_idx + first.idx
                 first.head = None
+            if negated and (first.pron or (first.head is None and not first.one)) and not (
+                    first.pron and spec.relation not in (None, "between")):
+                continue  # "not on the left", "not from the right": no negated side (reported)
             if first.pron or (first.head is None and not first.one):
                 host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
                 if first.af and host is not None and spec.source and host.ref is None:
@@ -2039,6 +2083,10 @@ class _Chunker:
                     self._frame(spec, cues, used, tok)
                 continue
             host = links[-1].nps[-1] if links and not links[-1].nps[-1].pron else owner
+            if negated and (first.head in _POSITION_NOUNS or first.head == "end" or first.bare_region
+                            or first.head in V.GROUP_NOUNS or (first.head in V.SURFACE_NOUNS
+                                                               and not _is_table(first.head))):
+                continue  # "not in second position", "not at the end of the row": not carried (reported)
             if first.head in _POSITION_NOUNS and not first.attrs and not first.af and first.part_of is None \
                     and not spec.source and spec.relation in ("in", "near", "on") and host is not None \
                     and host.rank is None and host.ref is None and not host.pron:
@@ -2083,7 +2131,7 @@ class _Chunker:
                     # "... and the fork on its other side": beside the previous destination; what
                     # "other side" adds is reported
                     links.append(_Link("next_to", [_NP(ref="destination", idx=[first.its])], attach,
-                                       V.RelSpec(relation="next_to"), idx=lidx))
+                                       V.RelSpec(relation="next_to"), idx=lidx, negated=negated))
                     continue
                 if self.at(OF) and (
                         spec.by_kind or spec.relation in ("on", "in", "near")):
@@ -2094,7 +2142,7 @@ class _Chunker:
                         # "in the corner of the table": on the table; which corner is reported
                         surface.head = "table"
                         links.append(_Link("on", [surface], attach, V.RelSpec(relation="on", by_kind=True),
-                                           idx=lidx))
+                                           idx=lidx, negated=negated))
                         continue
                     self.i = save
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
@@ -2116,6 +2164,8 @@ class _Chunker:
                 first.region = first.region or {"left_of": "left", "right_of": "right", "in_front_of": "front",
                                                  "behind": "back"}[relation]
                 self._region(first, links, conj, lidx, used)
+                if negated:
+                    links[-1].negated = True  # "the bowl that is not on the left side of the table"
                 self._frame(spec, cues, used, tok)
                 continue
             if relation in DIRECTIONAL and first.head in V.SURFACE_NOUNS and not first.attrs:
@@ -2135,6 +2185,12 @@ class _Chunker:
                 link.idx += owner.rank_idx
             links.append(link)
             self._frame(spec, cues, used, tok)
+
+    def _negate(self, links: list[_Link], neg: Token | None) -> None:
+        """A pending negation ("not in the middle of the table") negates the link just made."""
+        if neg is not None and links:
+            links[-1].negated = True
+            links[-1].idx.append(neg.idx)
 
     def _frame(self, spec: V.RelSpec, cues: list[str], used: list[int], tok: Token) -> None:
         if spec.frame:
@@ -2358,6 +2414,22 @@ def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
     return []
 
 
+def _quantifier_apposition(c: "_Clause") -> int | str | None:
+    """The count a clause such as "both of them", "all of them", "all three of them" says of
+    the plural before it (None when it is something else)."""
+    words = [t.text for t in c.toks if t.kind not in (PUNCT, FILLER)]
+    if len(words) < 3 or words[-2:] not in (["of", "them"], ["of", "these"], ["of", "those"]):
+        return None
+    head = words[:-2]
+    if head == ["both"]:
+        return 2
+    if head in (["all"], ["each"], ["every", "one"]):
+        return "all"
+    if len(head) == 2 and head[0] == "all" and head[1] in _NUMBER_VALUE:
+        return _NUMBER_VALUE[head[1]]
+    return None
+
+
 def _opens_with_and(c: "_Clause") -> bool:
     """Is the clause's first word a coordinating "and" ("..., and the other one on the plate"):
     a further action, not an apposition?"""
@@ -2404,7 +2476,7 @@ def _destination_link(c: "_Clause") -> bool:
         return False
     l0 = c.links[0]
     if l0.attach != "target" or l0.marked or l0.negated or l0.spec.source or not l0.nps or l0.nps[0].head is None \
-            and l0.nps[0].ref is None and not l0.nps[0].pron:
+            and l0.nps[0].ref is None and not l0.nps[0].pron and not l0.nps[0].one:
         return False
     said = next((t.text for t in c.toks if l0.idx and t.idx == l0.idx[0]), "")
     return l0.relation in ("in", "on") or l0.spec.dest or (l0.relation in DIRECTIONAL and said.startswith("to "))
@@ -2509,6 +2581,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         c.target = ch.np()
         np_end = ch.i
         ch.chain(c.links, c.af, c.cues, c.target, c.idx)
+        c.stranded = ch.stranded
         c.absolute = boundary == "comma" and c.target is not None and not c.target.det and not c.links \
             and c.target.head is not None and _absolute_tail(body[np_end:])
         return c
@@ -2832,15 +2905,20 @@ class OfflineParser:
                         else:
                             c.links = [_Link(_AF_TO_REL[dirs[0]], [_NP(ref="destination")], "target",
                                              V.RelSpec(relation=_AF_TO_REL[dirs[0]], dest=True))]
-                    elif prev_place and c.too and not c.links and last_links:
+                    elif prev_place and (c.too or c.stranded) and not c.links and last_links:
                         # "put the apple in the bowl. the orange too": the same relation to the destination
                         rel = prims[-1][0].anchors[0].relation
                         c.links = [_Link(rel, [_NP(ref="destination")], "target", V.RelSpec(relation=rel, dest=True))]
                         if c.there is not None:
                             c.idx.append(c.there)  # "and the spoon there too"
+                        # "... and the banana also inside": the relation said again, without its object
+                        c.idx += [t.idx for t in c.stranded if isinstance(t.value, V.RelSpec) and t.value.relation == rel]
                     elif last_links and not any(not l.spec.source for l in c.links) and (
                             last_verb.value == "place" or any(l.spec.dest for l in last_links)):
                         c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
+                elif c.target is not None and c.target.head and not prims and last_verb is None \
+                        and not c.target.article and not c.negated and _destination_link(c):
+                    c.verb = Token(VERB, "", "place")  # "cup onto the saucer, and then lay the spoon ...": telegraphic
                 elif c.target is not None and (c.target.head or c.target.one):
                     errors.append(f"no action verb found in '{c.text}'" if any_verb else "no action verb found")
                     continue
@@ -2862,6 +2940,12 @@ class OfflineParser:
                 # "put the cup, not the red one, next to the plate": the destination follows the aside
                 for j in range(idx + 1, len(clauses)):
                     d = clauses[j]
+                    n = _quantifier_apposition(d)
+                    if n is not None and c.target.plural and c.target.count in (None, "all"):
+                        c.target.count = n  # "put the moka pots, both of them, on the stove"
+                        c.idx += [t.idx for t in d.toks]
+                        merged_into[order[id(d)]] = order[id(c)]
+                        continue
                     if _aside(d) and not d.cues and not d.negated:
                         continue  # "all the spoons, um, into the cup"
                     apposition = d.target is not None and d.target.one and not d.target.head \
@@ -3410,6 +3494,16 @@ class OfflineParser:
         # anchor-free phrases after the destination describe the destination region
         prev_dest = next((p.anchors[0].phrase for p, _ in reversed(prims) if p.action == "place" and p.anchors
                           and p.anchors[0].phrase.category), None)
+        if dest_np.one and dest_np.head is None and prev_dest is not None and prev_dest.category:
+            # "white mug to the left plate, red mug to the right one": "one" is the previous
+            # destination's noun (not the object's), and "to" is read by that noun's kind
+            dest_np.head, dest_np.one = prev_dest.category, False
+            l0 = dest_chain[0]
+            if l0.spec.by_kind:
+                kind = "in" if self._t.lex.is_container(dest_np.head) else "on" if self._t.lex.is_support(
+                    dest_np.head) else None
+                if kind is not None:
+                    l0.relation = kind
         anchors = tuple(self._anchors(dest_chain, used, one=one, pron=pron, has_dest=has_dest,
                                       pron_dest=after_place,
                                       same_dest=prev_dest.category if prev_dest is not None else None))
