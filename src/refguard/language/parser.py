@@ -1890,7 +1890,7 @@ class _Chunker:
                     and (self.peek(1) is None or self.at(PUNCT, AND, SEQ, k=1)):
                 self.i += 1  # "the cup that's left": the remaining one or the one on the left? (reported)
                 continue
-            if k == AF and isinstance(tok.value, str) and neg is not None:
+            if k == AF and isinstance(tok.value, str) and neg is not None and neg.text != "but":
                 neg = None  # "the cup not on the left": no negated side in a program; "not" and the side
                 self.i += 1  # words stay unrepresented (reported), never the side alone
                 continue
