@@ -19,8 +19,8 @@ from refguard.errors import ConfigError  # noqa: E402
 from refguard.scene import parse_scene  # noqa: E402
 from refguard.sim.camera import world_from_camera  # noqa: E402
 from refguard.sim.detector import NoiseConfig  # noqa: E402
-from refguard.sim.perception import (Perception, canonical_rectangle, fit_box, min_area_rectangle,  # noqa: E402
-                                     perceive)
+from refguard.sim.perception import (Perception, canonical_rectangle, complete_round_box, fit_box,  # noqa: E402
+                                     min_area_rectangle, perceive)
 
 pytestmark = pytest.mark.sim
 
@@ -126,6 +126,31 @@ def test_noisy_round_trip_stays_within_the_documented_bound(standard):
             assert err < NOISY_CENTER_BOUND, (k, o.id, err)
             assert 0.0 <= o.confidence <= 1.0 and 0.0 <= o.visibility <= 1.0
     assert n_found >= 0.9 * 4 * len(specs)
+
+
+def test_a_round_objects_hidden_far_side_is_completed():
+    # the near half of a sphere of radius 4 cm at (0.5, 0.1), cameras toward -x: the plain
+    # fit is 4 cm deep and centred 2 cm toward the cameras; the completion restores the disc
+    rng = np.random.default_rng(5)
+    r = 0.04
+    th, z = rng.uniform(math.pi / 2, 3 * math.pi / 2, 4000), rng.uniform(0.0, 0.08, 4000)
+    rho = r * np.sqrt(np.clip(1 - ((z - r) / r) ** 2, 0, 1))
+    pts = np.column_stack([0.5 + rho * np.cos(th), 0.1 + rho * np.sin(th), z])
+    plain = fit_box(pts, support_z=0.0, yaw=0.0)
+    assert min(plain.size[:2]) == pytest.approx(r, abs=0.002) and plain.center[0] == pytest.approx(0.5 - r / 2, abs=0.002)
+    done = complete_round_box(plain, pts, np.array([-1.0, 0.0]))
+    assert done.yaw == 0.0 and done.size[:2] == pytest.approx((2 * r, 2 * r), abs=0.002)
+    assert done.center[:2] == pytest.approx((0.5, 0.1), abs=0.002) and done.size[2] == plain.size[2]
+    # seen along another direction the same rule holds
+    ang = 2.2
+    R = np.array([[math.cos(ang), -math.sin(ang)], [math.sin(ang), math.cos(ang)]])
+    turned = pts.copy()
+    turned[:, :2] = (pts[:, :2] - [0.5, 0.1]) @ R.T + [0.5, 0.1]
+    d = R @ np.array([-1.0, 0.0])
+    done2 = complete_round_box(fit_box(turned, support_z=0.0), turned, d)
+    assert done2.center[:2] == pytest.approx((0.5, 0.1), abs=0.002) and done2.size[0] == pytest.approx(2 * r, abs=0.002)
+    # unknown viewing direction: the square about the fitted centre
+    assert complete_round_box(plain, pts, np.zeros(2)).center == plain.center
 
 
 def test_noisy_footprints_are_not_systematically_small(standard):

@@ -42,6 +42,22 @@ def test_perceiving_a_random_world(seed):
                 assert o.confidence == 1.0 or obs.visibility[o.id] < 0.5
 
 
+def test_round_produce_is_completed_from_the_side_the_camera_sees():
+    # seen from one oblique side a fruit's far half is hidden; the completed box is the
+    # disc's axis-aligned square, centred within a few mm of the truth
+    world = world_mod.World.from_layout([("apple", "red", 0.45, 0.12, 0.0), ("bell_pepper", "green", 0.62, -0.08, 0.0),
+                                         ("tomato", "red", 0.40, -0.18, 0.0), ("carrot", "orange", 0.58, 0.2, 0.5)])
+    gt = world.ground_truth_scene(cameras=())
+    for noise, bound in ((NoiseConfig.zero(), 0.004), (NoiseConfig(miss_probability=0.0), 0.007)):
+        scene = Perception(world.model, noise=noise, seed=2).perceive(world.data, world.object_specs)
+        for oid in ("apple_1", "bell_pepper_1", "tomato_1"):
+            o, t = scene.get(oid), gt.get(oid)
+            assert o.yaw == 0.0 and o.size[0] == o.size[1], oid
+            assert np.hypot(o.position[0] - t.position[0], o.position[1] - t.position[1]) < bound, (oid, noise)
+            assert abs(o.size[0] - t.size[0]) / 2 < bound, oid
+        assert scene.get("carrot_1").yaw != 0.0  # not round: its own heading
+
+
 def test_colours_and_flags_on_the_world():
     world = world_mod.World.from_layout([("bowl", "blue", 0.40, 0.15, 0.0), ("apple", "red", 0.55, -0.10, 0.0),
                                          ("banana", "yellow", 0.38, -0.22, 0.6), ("cup", "white", 0.60, 0.15, 0.0)])

@@ -190,6 +190,19 @@ def test_ground_truth_scene_is_valid_scene_json():
     assert again.held is None
 
 
+def test_round_objects_are_stated_axis_aligned_whatever_their_body_yaw():
+    # a disc's footprint has no heading: the ground truth states it at yaw 0 (as spec_rect
+    # does), so the judge and the executor's check see the box perception reports
+    w = W.World.from_layout(LAYOUT)
+    w.set_object_pose("bowl_1", (0.60, 0.15, w.object_pose("bowl_1")[0][2]), yaw=0.7)
+    w.set_object_pose("banana_1", (0.38, 0.26, w.object_pose("banana_1")[0][2]), yaw=0.7)
+    assert abs(w.object_pose("bowl_1")[1] - 0.7) < 1e-6  # the body did turn
+    gt = w.ground_truth_scene(cameras=())
+    assert gt.get("bowl_1").yaw == 0.0 and gt.get("bell_pepper_1").yaw == 0.0
+    assert gt.get("banana_1").yaw == pytest.approx(0.7, abs=1e-6)  # elongated: its heading counts
+    assert W.spec_rect(w.spec("bowl_1"))[2] == 0.0
+
+
 def test_editing_recompiles_and_carries_state_over():
     w = W.World.from_layout(LAYOUT)
     w.set_arm_qpos([0.2, 0.3, -0.9, 0.1, -0.9, 0.4])

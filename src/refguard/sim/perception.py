@@ -32,6 +32,8 @@ Pipeline for one observation (:meth:`Perception.observe`):
    object, because the underside is never seen: the table (z = 0) or, when the object
    sits inside another detected object's footprint (a plate, a bowl), that object's
    height around it (:func:`support_height`); the held object keeps its lowest seen point as bottom.
+   A round object (by its label: fruit, bowl, cup, can) is completed to its disc from the
+   near side the cameras see (:func:`complete_round_box`): an axis-aligned square.
 
 Object ids in the scene are the sim body ids (``obj_<id>`` -> ``<id>``), so perception can
 be matched to ground truth; the category is the detector's label and may be wrong.
@@ -207,6 +209,35 @@ def fit_box(points: np.ndarray, *, support_z: float = TABLE_TOP_Z, quantile: flo
     return BoxFit((float(cx), float(cy), 0.5 * (bottom + top)), (float(a), float(b), top - bottom), yaw2)
 
 
+def complete_round_box(box: BoxFit, points: np.ndarray, toward: np.ndarray) -> BoxFit:
+    """The footprint of a round object (a disc: fruit, bowls, cups, cans) from a partial view.
+
+    From where the cameras stand only the near side of a round object is seen: the points'
+    extent across the line of sight is its diameter (the silhouette), but along it the far
+    half is hidden, so a plain fit is short on that side and its centre is pulled toward
+    the cameras (measured in the sim: up to 19 mm short, centres 7-10 mm off for
+    peppers, apples and tomatoes). With ``toward`` the horizontal direction from the object to
+    the cameras that saw it, the diameter is ``D = max`` of the points' extents across and
+    along it, the centre sits ``D / 2`` behind the nearest point along it and at the middle of
+    the extent across, and the box is the disc's bounding square, axis-aligned (yaw 0: a
+    disc has no heading; the world states round objects the same way, see
+    :func:`refguard.sim.world.spec_rect`). Height is kept. ``toward`` of zero length: the
+    square about the fitted centre.
+    """
+    P = np.asarray(points, dtype=float).reshape(-1, 3)[:, :2]
+    d = np.asarray(toward, dtype=float)[:2]
+    n = float(np.linalg.norm(d))
+    if n < 1e-9 or len(P) == 0:
+        D = max(box.size[0], box.size[1])
+        return BoxFit(box.center, (D, D, box.size[2]), 0.0)
+    d = d / n
+    q = np.array([-d[1], d[0]])
+    t, v = P @ d, P @ q
+    D = max(float(t.max() - t.min()), float(v.max() - v.min()), box.size[1])
+    c = (float(t.max()) - D / 2) * d + 0.5 * (float(v.max()) + float(v.min())) * q
+    return BoxFit((float(c[0]), float(c[1]), box.center[2]), (D, D, box.size[2]), 0.0)
+
+
 def _inside_rectangle(xy: np.ndarray, center, size, yaw: float, *, margin: float = 0.0) -> np.ndarray:
     c, s = math.cos(yaw), math.sin(yaw)
     d = np.atleast_2d(xy) - np.asarray(center)
@@ -361,6 +392,16 @@ def catalog_labels() -> dict[str, str]:
     return {name: c.label for name, c in catalog.CATEGORIES.items()}
 
 
+def catalog_round_labels() -> frozenset[str]:
+    """Detector labels of the catalogue's round categories (:data:`catalog.ROUND_SHAPES`;
+    empty if the catalogue is unavailable)."""
+    try:
+        from . import catalog
+    except ImportError:  # pragma: no cover - the catalogue ships with the sim
+        return frozenset()
+    return frozenset(catalog.CATEGORIES[c].label for c in catalog.ROUND_SHAPES)
+
+
 _RENDERERS: "OrderedDict[tuple, CameraRenderer]" = OrderedDict()
 _RENDERER_CACHE_SIZE = 4
 
@@ -438,6 +479,7 @@ class Observation:
 @dataclass
 class _Evidence:
     points: list = field(default_factory=list)
+    cams: list = field(default_factory=list)
     colors: list = field(default_factory=list)
     visibility: float = 0.0
     pixels: int = 0
@@ -463,6 +505,9 @@ class Perception:
     - ``color_samples`` = 400: pixels per object and view used to name its colour;
     - ``association_radius`` = 0.05 m and ``overlap_fraction`` = 0.2: cross-view merging
       of masks from segmenters that give no ids (see ``_associate``);
+    - ``round_labels``: labels of round objects (default: the catalogue's round categories,
+      :func:`catalog_round_labels`), whose footprint is completed as a disc's axis-aligned
+      bounding square from the partial view (:func:`complete_round_box`);
     - ``category_labels``: spec category -> the label a perfect detector reports
       (default: the sim catalogue's, e.g. ``bell_pepper`` -> ``pepper``, see
       :func:`catalog_labels`; categories not listed are their own label).
@@ -475,7 +520,8 @@ class Perception:
                  edge_trim: int | None = None,
                  points_per_view: int = 1500, color_samples: int = 400,
                  association_radius: float = 0.05, overlap_fraction: float = 0.2,
-                 category_labels: Mapping[str, str] | None = None, table_z: float = TABLE_TOP_Z):
+                 category_labels: Mapping[str, str] | None = None, table_z: float = TABLE_TOP_Z,
+                 round_labels: Sequence[str] | None = None):
         if not cameras:
             raise ConfigError("cameras", "at least one camera is needed")
         if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
@@ -517,6 +563,8 @@ class Perception:
         self.category_labels = {k.lower(): v.strip().lower() for k, v in
                                 (catalog_labels() if category_labels is None else category_labels).items()}
         self.table_z = float(table_z)
+        self.round_labels = frozenset(x.strip().lower() for x in (catalog_round_labels() if round_labels is None
+                                                                   else round_labels))
         self._count = 0
 
     def _bind(self, model, renderer: CameraRenderer | None = None) -> None:
@@ -626,6 +674,7 @@ class Perception:
             if m.instance_id is not None and m.instance_id in geo.ids:
                 ev = evidence.setdefault(m.instance_id, _Evidence())
                 ev.points.append(pts)
+                ev.cams.append(T[:3, 3].copy())
                 ev.colors.append(cols)
                 ev.visibility = max(ev.visibility, vis.get(m.instance_id, 0.0))
                 ev.pixels = max(ev.pixels, m.area)
@@ -752,6 +801,8 @@ class Perception:
                 others = [(pts[o], rects[o]) for o in pts if o != d.instance_id]
                 support = support_height(center, size, yaw, z_low, others, table_z=self.table_z)
             box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2], edge_trim=self.edge_trim)
+            if d.label in self.round_labels and d.instance_id != held:
+                box = complete_round_box(box, P, self._toward_cameras(evidence[d.instance_id], box.center))
             spec = specs.get(d.instance_id)
             if spec is not None and self.true_label(spec) == d.label:
                 graspable, receptacle = spec.graspable, spec.receptacle
@@ -765,6 +816,20 @@ class Perception:
             nodes.append(self._held_from_gripper(data, specs[held], evidence.get(held)))
         nodes.sort(key=lambda n: n.id)
         return Scene(objects=tuple(nodes), cameras=cameras, user=None, held=held)
+
+    @staticmethod
+    def _toward_cameras(ev: _Evidence, center) -> np.ndarray:
+        """Horizontal direction from ``center`` to the cameras that saw the object, each
+        weighted by its number of points (zero when unknown)."""
+        out = np.zeros(2)
+        if len(ev.cams) != len(ev.points):
+            return out
+        for eye, pts in zip(ev.cams, ev.points):
+            d = np.asarray(eye[:2], dtype=float) - np.asarray(center[:2], dtype=float)
+            n = float(np.linalg.norm(d))
+            if n > 1e-9:
+                out += len(pts) * d / n
+        return out
 
     def _held_from_gripper(self, data, spec: ObjectSpec, ev) -> ObjectNode:
         """The held object when no camera reports it: body pose (origin = box centre) and

@@ -869,11 +869,16 @@ class World:
     def ground_truth_scene(self, *, cameras: Sequence[str] = (EXTERNAL_CAMERA, WRIST_CAMERA)) -> Scene:
         """The true scene as ``refguard.scene/v1`` would state it: every object's box centre,
         size, yaw, label (lexicon name) and colour, confidence and visibility 1, the two
-        cameras' extrinsics / intrinsics, and the physically held object."""
+        cameras' extrinsics / intrinsics, and the physically held object. A round object
+        (:data:`catalog.ROUND_SHAPES`: a disc's footprint, which has no heading) is stated
+        axis-aligned, yaw 0, whatever its body turned to -- the same box as :func:`spec_rect`
+        and the sim perception's (:func:`refguard.sim.perception.complete_round_box`)."""
         nodes = []
         for oid in self._obj_ids:
             s = self._specs[oid]
             pos, yaw = self.object_pose(oid)
+            if s.shape in catalog.ROUND_SHAPES:
+                yaw = 0.0
             attrs = (("color", s.color),) if s.color else ()
             nodes.append(ObjectNode(id=oid, category=catalog.scene_label(s.category),
                                     position=(float(pos[0]), float(pos[1]), float(pos[2])),
