@@ -415,3 +415,16 @@ def test_a_typed_extra_letter_never_makes_a_relation_word():
     p = one("move the lamp to the bedside table")
     assert p["anchors"][0]["category"] == "bedside table"
     assert one("put the cup besidde the plate")["anchors"][0]["relation"] == "next_to"  # a doubled letter is
+
+
+def test_a_verb_of_avoidance_is_reported_on_the_action_asked_for():
+    d = prog("Please avoid touching the kettle; instead, fetch the teapot.")
+    assert [q["target"]["category"] for q in d["primitives"]] == ["teapot"]
+    assert spans(d["primitives"][0]) == ["avoid touching the kettle"]  # the pick clarifies, never executes
+    assert parse("refrain from touching the glass").primitives == ()
+
+
+def test_x_is_where_y_goes_is_a_place_of_y_in_x():
+    p = one("the top shelf is where the jar goes")
+    assert p["action"] == "place" and p["target"]["category"] == "jar"
+    assert p["anchors"][0]["category"] == "shelf" and spans(p) == []

@@ -366,6 +366,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "right in the middle of the table": an intensifier, no side
         if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
             continue  # "the last but one": an ordinal
+        if w == "instead" and not re.match(r"\s+of\b", after):
+            continue  # "...; instead, retrieve the mug": a discourse marker ("instead of" excludes)
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):
             continue  # "but not the one on the plate": one negation
         if w in ("you", "u", "robot") and re.match(

@@ -977,6 +977,9 @@ class _Clause:
     pre_links: int = 0
     #: relation words said without an object at the clause end ("... and the banana also inside")
     stranded: list[Token] = field(default_factory=list)
+    #: opened by a verb of avoidance ("refrain from touching the glass"): a constraint on the
+    #: next action, reported on it
+    avoid: bool = False
     #: a verbless absolute phrase on how the object ends up ("..., mesh side up", "..., label
     #: facing outward"): no object of its own; its words are reported on the primitive before
     absolute: bool = False
@@ -1048,6 +1051,9 @@ _ORIENTATION_WORDS = ("up", "down", "upward", "upwards", "downward", "downwards"
 #: Prepositions said without an object at the end of a clause ("hand it over", "bring the cup
 #: over", "take it out"): particles of the verb, which carry nothing the program needs.
 _STRANDED = ("over", "up", "down", "out", "along", "around", "across")
+#: Verbs of avoidance opening a clause ("refrain from touching the glass"): a constraint on how
+#: to act that no primitive carries.
+_AVOID_VERBS = ("refrain", "avoid", "abstain")
 #: States an action leaves its object in that no pick / place makes ("pull the drawer open",
 #: "slide the door shut"): the clause is an unsupported action.
 _RESULT_STATES = ("open", "opened", "closed", "shut", "ajar")
@@ -2546,6 +2552,21 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP)
                     and t.text in ("there", "here", "in there", "over there", "over here")), None)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
+    w = next((k for k, t in enumerate(body) if t.kind == STOP and t.text == "where"), None)
+    if v is None and w is not None and w > 1 and body[w - 1].text in ("is", "are") \
+            and body[-1].text in ("goes", "go", "belongs", "belong") and body[-1].kind in (FILLER, VERB, WORD):
+        # "the bottom drawer is where the black bowl goes": the object goes into the place named first
+        place = _Chunker(body[:w - 1], lex).np()
+        obj_ch = _Chunker(body[w + 1:-1], lex)
+        obj = obj_ch.np()
+        if place is not None and obj is not None and place.head is not None and obj.head is not None \
+                and obj_ch.i == len(obj_ch.t):
+            rel = "in" if lex.is_container(place.head) else "on" if lex.is_support(place.head) else "near"
+            c.verb = Token(VERB, "", "place")
+            c.target = obj
+            c.links = [_Link(rel, [place], "target", V.RelSpec(relation=rel, dest=True, by_kind=True))]
+            c.idx += [body[w - 1].idx, body[w].idx, body[-1].idx]
+            return c
     if v is None:
         ch = _Chunker(body, lex)
         while (t0 := ch.peek()) is not None and (t0.kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME) or (
@@ -2563,6 +2584,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 c.idx.append(t0.idx)  # "the cup on my left, but on your left too": one more constraint
             ch.i += 1
         head = ch.peek()
+        if head is not None and head.text in _AVOID_VERBS:
+            # "refrain from touching the glass; instead, retrieve the mug": how (not) to act, which
+            # the program cannot carry: reported on the action asked for (it then clarifies)
+            c.unknown_verb = c.avoid = True
+            return c
         pose = head is not None and head.kind == WORD and boundary == "comma" \
             and head.text not in V.UNSUPPORTED_VERBS and _absolute_tail(body[ch.i + 1:])
         if head is not None and not pose and (head.kind == WORD or (
@@ -2743,6 +2769,7 @@ class OfflineParser:
         owner: dict[int, list[int]] = {}  # clause position -> indices of the primitives it gave
         distribute: set[int] = set()  # place primitives of "... and put them in the basket"
         merged_into: dict[int, int] = {}  # clause position -> the clause that took its phrase
+        avoided: list[int] = []  # clauses of a verb of avoidance (reported on the next action)
         order = {id(c): k for k, c in enumerate(clauses)}
         sentence_cue = next((cue for c in clauses for cue in c.cues), None)
         global_cues: list[str] = []
@@ -2752,6 +2779,9 @@ class OfflineParser:
         last_links: list[_Link] = []
         errors: list[str] = []
         for idx, c in enumerate(clauses):
+            if c.verb is None and c.avoid and any(d.verb is not None for d in clauses[idx + 1:]):
+                avoided.append(order[id(c)])
+                continue
             if c.verb is None and c.unknown_verb:
                 if not prims:
                     raise ParseFailure("no action verb found" if not any_verb
@@ -2991,6 +3021,8 @@ class OfflineParser:
                 distribute.add(len(prims) - 1)
         for a, b in merged_into.items():
             owner[a] = owner.get(b, [])
+        for a in avoided:  # "refrain from touching the glass; instead, retrieve the mug": on the next action
+            owner[a] = next((owner[b][:1] for b in sorted(owner) if b > a and owner[b]), [])
         if errors:
             raise ParseFailure(errors[0])
         if not prims:
@@ -3151,7 +3183,14 @@ class OfflineParser:
     def _append(self, prim: PrimitiveQuery, c: _Clause, used: set[int]) -> PrimitiveQuery:
         """An appositive clause ("..., the red one near the plate") adds to the previous
         primitive's referent: the target of a pick, the destination of a place. A negated
-        one ("..., not the red one") adds an exclusion instead."""
+        one ("..., not the red one") adds an exclusion instead; a negated side or other
+        anchor-free word ("..., but not on the left") has no negated form: the clause is
+        reported whole, never added as the side."""
+        if c.negated and not c.links and (c.af or (c.target is not None and (
+                c.target.af or c.target.rank is not None))) and (
+                c.target is None or (c.target.head is None and not c.target.attrs)):
+            c.cues = []  # ("..., not the one closest to me": its viewer is no cue of the primitive either)
+            return prim
         used.update(c.idx)
         np = c.target
         af = list(prim.anchor_free)
@@ -3177,6 +3216,16 @@ class OfflineParser:
             phrase = replace(phrase, other=True)
             np = None
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
+            if c.negated and (np.rank is not None or np.af):
+                # "not the second cup, the third one": an exclusion cannot carry a rank or side; the
+                # negated phrase is reported whole (its noun still names what "one" is)
+                used.difference_update(t.idx for t in c.toks if t.kind == STOP and t.text in _NEGATIONS + ("but",))
+                if phrase.category == "object" and np.head is not None and not np.generic:
+                    phrase = replace(phrase, category=np.head)
+                    return _replace(prim, anchors=tuple(
+                        AnchorPhrase(phrase, a.relation, a.relates, a.negated, a.rank) if k == 0 and place else a
+                        for k, a in enumerate(anchors))) if place else _replace(prim, target=phrase)
+                return prim
             if c.negated:
                 ex = self._exclusion(np, phrase.category)
                 if ex is not None and not ex.attributes and ex.category is not None \
