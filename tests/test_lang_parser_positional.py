@@ -400,3 +400,74 @@ def test_a_comparative_side_on_a_place_is_a_move_never_a_region(text):
     for q in p.to_json()["primitives"]:
         assert all(a.get("region") in (None, "center") for a in q["anchors"]) and not q["anchor_free"]
     assert p.error is not None or any(spans(q) for q in p.to_json()["primitives"])
+
+
+# ------------------------------------------------------------------------------ negated positions and relations
+
+@pytest.mark.parametrize("text", [
+    "the jar that is not on the left", "the cup not nearest to me", "the mug not in the middle",
+    "the bowl which is not second from the right", "the cup not at the left end of the row",
+    "the vase not in third position", "the cup, but not on the left", "grab the bowl, not the one in the middle",
+])
+def test_a_negated_side_rank_or_middle_is_reported_never_carried_positively(text):
+    # none of these has a negated form in a program: the side / rank must not appear, and "not" is reported
+    p = one(text)
+    assert af(p) == [] and any("not" in s.split() for s in spans(p)), (af(p), spans(p))
+
+
+@pytest.mark.parametrize("text, rel, region", [
+    ("the plate not at the front of the table", "on", "front"),
+    ("the bowl that is not on the left side of the table", "on", "left"),
+    ("the cup not in the middle of the table", "on", "center"),
+    ("the spoon that isn't between the plates", "between", None),
+])
+def test_a_negated_region_or_between_is_a_negated_anchor(text, rel, region):
+    p = one(text)
+    assert p["anchors"] and all(a["relation"] == rel and a.get("negated") for a in p["anchors"])
+    assert p["anchors"][0].get("region") == region and not spans(p)
+
+
+@pytest.mark.parametrize("text, rel, anchor", [
+    ("give me any spoon except the one in the cup", "in", "cup"),
+    ("the bowl other than the one on the tray", "on", "tray"),
+    ("any fork but the one that is next to the sink", "next_to", "sink"),
+])
+def test_except_the_one_plus_a_relation_negates_the_relation(text, rel, anchor):
+    p = one(text)
+    assert [(a["category"], a["relation"], a.get("negated")) for a in p["anchors"]] == [(anchor, rel, True)]
+
+
+def test_except_the_one_plus_a_side_is_reported():
+    p = one("any bowl except the one on the left")
+    assert af(p) == [] and p["anchors"] == [] and spans(p) == ["except the one on the left"]
+
+
+@pytest.mark.parametrize("text, key, value", [
+    ("the non-red cup", "color", "red"), ("grab a not blue bowl", "color", "blue"),
+    ("the non metal spoon", "material", "metal"),
+])
+def test_a_negated_attribute_inside_the_phrase_is_an_exclusion(text, key, value):
+    p = one(text)
+    assert key not in p["target"]["attributes"] and p["target"]["exclude"] == [{"category": None,
+                                                                               "attributes": {key: value}}]
+
+
+def test_property_not_never_vanishes_from_a_positional_phrase():
+    # every "not" is either carried (an exclusion / a negated anchor) or inside a reported span
+    sides = ("on the left", "on the right", "in the middle", "at the back", "nearest to me", "second from the left",
+             "in front of the bowl", "between the plates", "on the left side of the table", "next to the jar")
+    for side, lead in itertools.product(sides, ("the cup that is not {s}", "the cup not {s}", "the cup, but not {s}",
+                                                "grab the cup, not the one {s}")):
+        text = lead.format(s=side)
+        p = one(text)
+        negated = any(a.get("negated") for a in p["anchors"]) or p["target"].get("exclude")
+        reported = any("not" in s.split() for s in spans(p))
+        assert negated or reported, (text, p)
+        if not negated:
+            assert af(p) == [] or all(r not in text for r, _ in af(p)), text
+
+
+def test_a_negated_ranked_phrase_is_reported_and_still_names_the_noun():
+    p = one("not the second jar, the fourth one")
+    assert p["target"] == {"category": "jar", "attributes": {}} and af(p) == [("first", 4)]
+    assert spans(p) == ["not the second jar"]  # never an exclusion of every jar
