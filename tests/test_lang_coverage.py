@@ -293,9 +293,9 @@ def test_content_words_offsets():
 # ---- every corpus the project has ---------------------------------------------------------
 
 #: Corpus files the tests never parse: ``heldout2.jsonl`` is the untouched split (session 4: read
-#: by its author only, scored by the lead at the end); ``heldout.jsonl`` is no longer held out but
-#: still has known losses that are being fixed.
-_NOT_PARSED = ("heldout.jsonl", "heldout2.jsonl")
+#: by its author only, scored by the lead at the end). ``heldout.jsonl`` has been tuned on since
+#: session 4, so it is checked like dev and test.
+_NOT_PARSED = ("heldout2.jsonl",)
 
 
 def _corpora():
@@ -469,3 +469,28 @@ def test_parse_guard_reports_a_word_the_parser_dropped(monkeypatch):
     # a program that loses nothing comes back unchanged
     monkeypatch.undo()
     assert L.parse("pick the red cup") == L.parse("pick the red cup", guard=False)
+
+
+# ---- session 4 (PB): words the structure fixes explain ------------------------------------
+
+def test_a_misspelt_plural_is_near_its_singular():
+    instr = "take both cupps"
+    assert check(instr, _pick(instr, ObjectPhrase("cup", count=2))).ok
+    assert not check(instr, _pick(instr, ObjectPhrase("bowl", count=2))).ok
+
+
+def test_chat_two_as_to_and_a_count_two():
+    place = PrimitiveQuery("place", CUP, (AnchorPhrase(ObjectPhrase("sink"), "in"),), (), "unspecified",
+                           ("containment",))
+    instr = "cup 2 sink"
+    assert check(instr, Program(instr, (place,), None)).ok
+    instr = "the 2 cups"
+    assert not check(instr, _pick(instr, ObjectPhrase("cup", count="all"))).ok  # the count is lost
+
+
+def test_discourse_instead_and_request_frames_are_not_content():
+    for instr in ("instead, take the cup", "would you be able to take the cup",
+                  "what I want is the cup", "Step 2: take the cup."):
+        assert check(instr, _pick(instr, CUP)).ok, instr
+    instr = "take the cup instead of the mug"
+    assert not check(instr, _pick(instr, CUP)).ok  # "instead of" excludes: the mug must be carried

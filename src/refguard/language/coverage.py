@@ -158,6 +158,7 @@ _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir"
 _add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
 _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
+_add("toward towards", "rel:near", "anyregion", "anydir")  # "toward the front of the table"
 _add("under underneath below beneath bottom", "rel:under", "af:frontmost")
 _add("between among amid amidst", "rel:between", "af:middle")
 _add("among amongst", "anyaf")  # "the largest cup among the blue ones": the set a superlative ranks
@@ -827,8 +828,9 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
         if hits == ["anyside"]:
             hits = []  # a restated side needs the side itself to be represented
         if not hits and not _known_word(w, lex):  # a misspelling of a supplied word ("cupp", "yelow", "pik")
+            forms = {w, lex.singular(w)}  # "lemmons": the plural of a misspelt "lemon"
             for t in _spelling_vocabulary(supplied_words, lex):
-                if _near_spelling(w, t):
+                if any(_near_spelling(f, t) for f in forms):
                     tkeys, tcls = word_keys(t, lex)
                     hits += [k for k in tkeys if supply.get(k, 0) > 0]
                     cls = tcls if hits else cls
