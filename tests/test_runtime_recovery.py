@@ -120,6 +120,11 @@ def test_a_blocked_release_is_retried_with_the_object_still_held():
     assert rec.outcome == "C", [(p.outcome, p.detail) for p in rec.primitives]
     v = [e for e in rec.events_of("recover") if e["verdict"] == "retry"]
     assert len(v) == 1 and "still held" in v[0]["detail"]
+    # the refusal says the true boxes are bigger than seen: the retry plans with them grown by sigma
+    grown = [e for e in rec.events_of("recover") if e["verdict"] == "inflate"]
+    assert env.position_sigma > 0 and len(grown) == 1 and grown[0]["inflation"] == pytest.approx(env.position_sigma)
+    assert [e.get("inflation") for e in rec.events_of("plan") if e["step"] == 1][-1] == pytest.approx(env.position_sigma)
+    assert rec.phases["retried"] == 1 and rec.phases["recovered_by_retry"] == 1
     assert [e["outcome"]["reason"] for e in rec.events_of("motion") if e["step"] == 1] == ["blocked", "ok"]
 
 

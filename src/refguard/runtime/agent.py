@@ -310,6 +310,7 @@ class _Episode:
         self.relations: dict[int, str] = {}
         self.program: _Program | None = None  # set by each loop (grounding context, plural expansion)
         self.last_plan: Plan | None = None  # the plan of the last motion (an implicit pick's too)
+        self.inflation = 0.0  # box growth (m per side) while retrying a blocked / colliding motion
 
     # ------------------------------------------------------------------ helpers
     def observe(self, step: int | None, why: str, viewpoint=None) -> Scene:
@@ -353,6 +354,14 @@ class _Episode:
             self.memory.release()
         return out
 
+    def state(self) -> PlanningState:
+        """The env's :class:`PlanningState`; during the retry of a motion refused as
+        ``blocked`` (or stopped by a ``collision``) the neighbours' boxes are grown by
+        :attr:`inflation` (the env's perception sigma): the refusal says the true boxes
+        there are larger than the perceived ones."""
+        s = planning_state(self.env)
+        return replace(s, box_inflation=s.box_inflation + self.inflation) if self.inflation > 0 else s
+
     def _oracle_state(self) -> PlanningState:
         """The oracle plans on the true poses: the env's hold, no perception noise."""
         return PlanningState(planning_state(self.env).held, 0.0)
@@ -379,7 +388,7 @@ class _Episode:
             return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
         assert contract.target is not None  # an executing place names the object it places
         pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                       state=planning_state(self.env))
+                       state=self.state())
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
         if pr.plan is None:  # = not pr.ok
             return pr
@@ -391,8 +400,15 @@ class _Episode:
 
     def plan(self, step: int, contract: TaskContract, scene: Scene) -> PlanResult:
         pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner,
-                     state=planning_state(self.env))
-        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
+                     state=self.state())
+        if not pr.ok and self.inflation > 0:
+            # no room with the grown boxes: plan as usual (the retry stays a retry, not a deferral)
+            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), inflation=self.inflation)
+            self.inflation = 0.0
+            pr = make_plan(contract, scene, kinematics=self.env.kinematics, config=self.cfg.planner,
+                           state=self.state())
+        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(),
+                     **({"inflation": self.inflation} if self.inflation > 0 else {}))
         return pr
 
     # ------------------------------------------------------------------ after a failed motion
@@ -455,11 +471,24 @@ class _Episode:
             return replace(f, recovery=(a,), recovered=True)
         if a.verdict == "stop" or (a.verdict == "done" and budget <= 0):
             return replace(f, recovery=(a,))
-        # retry (an implicit pick that held after all continues with the place)
+        # retry (an implicit pick that held after all continues with the place); a blocked or
+        # colliding motion is re-planned with the boxes grown by the perception's sigma
+        if a.failure in ("blocked", "collision"):
+            self.inflation = float(getattr(self.env, "position_sigma", 0.0) or 0.0)
+            self.rec.log("recover", step, attempt=budget, plan_kind=plan.kind, verdict="inflate", failure=a.failure,
+                         detail=f"re-planning with boxes grown by {self.inflation * 1000:.0f} mm per side",
+                         inflation=self.inflation)
+        try:
+            return self._retry(step, q, f, plan, a, budget)
+        finally:
+            self.inflation = 0.0
+
+    def _retry(self, step: int, q: PrimitiveQuery, f: _Final, plan: Plan, a: Assessment, budget: int) -> _Final:
+        """The one retry of :meth:`recover`."""
         if f.contract is not None and plan.kind == "place" and self.memory.held != plan.object_id:
             scene = self.memory.scene()
             pr = plan_pick(scene, plan.object_id, kinematics=self.env.kinematics, config=self.cfg.planner,
-                           state=planning_state(self.env))
+                           state=self.state())
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True, recovery=True)
             if pr.plan is None:
                 a2 = Assessment("stop", a.failure, f"no feasible grasp to pick {plan.object_id} up again: {pr.detail}")
@@ -537,7 +566,7 @@ class _Episode:
                         fresh = self.observe(step, "verify")
                         vr = verify(c, plan, scene, fresh, grounding=self.gcfg, config=cfg.verify,
                                     memory=cfg.memory, planner=cfg.planner, kinematics=self.env.kinematics,
-                                    state=planning_state(self.env),
+                                    state=self.state(),
                                     matcher=self.agent.matcher,
                                     context=self.program.context if self.program is not None else None)
                         self.rec.log("verify", step, {"result": vr}, result=vr.to_json())
