@@ -10,8 +10,8 @@ H = "heldout2"
 
 sec(H, "attribute", "crowd")
 mugs3 = [o("mug_1", 0.45, 0.25, "white"), o("mug_2", 0.45, 0.0, "black"), o("mug_3", 0.45, -0.25, "white")]
-I("the only black mug", pick(O("mug", "black")), scene=S(*mugs3), out=["mug_2"],
-  note="'only' adds nothing the program lacks: a unique black mug")
+I("the black mug of the three", pick(O("mug", "black")), scene=S(*mugs3), out=["mug_2"],
+  note="'of the three' adds no count; one black mug between two white ones")
 I("grab the brown bottle, not the green ones", pick(O("bottle", "brown", ex=[X("green")])),
   scene=S(o("bottle_1", 0.45, 0.25, "green"), o("bottle_2", 0.45, 0.0, "brown"), o("bottle_3", 0.45, -0.25, "green")),
   out=["bottle_2"], note="colour plus an exclusion that agrees with it")
