@@ -471,3 +471,41 @@ def test_a_negated_ranked_phrase_is_reported_and_still_names_the_noun():
     p = one("not the second jar, the fourth one")
     assert p["target"] == {"category": "jar", "attributes": {}} and af(p) == [("first", 4)]
     assert spans(p) == ["not the second jar"]  # never an exclusion of every jar
+
+
+# ------------------------------------------------------------------------------ grades the schema has no relation for
+
+@pytest.mark.parametrize("text, cat, word", [
+    ("grab the heaviest crate", "crate", "heaviest"), ("the longer spoon", "spoon", "longer"),
+    ("pick the reddest tomato", "tomato", "reddest"), ("the emptiest jar", "jar", "emptiest"),
+    ("the thinnest book", "book", "thinnest"), ("the widest of the bowls", "bowl", "widest"),
+])
+def test_a_grade_without_a_relation_is_reported_never_part_of_the_name(text, cat, word):
+    p = one(text)
+    assert p["target"]["category"] == cat and spans(p) == [word] and "count" not in p["target"]
+
+
+@pytest.mark.parametrize("text, cat", [("pick up the dryer sheet", "dryer sheet"), ("grab the cooler", "cooler"),
+                                       ("the water jug", "water jug")])
+def test_names_ending_like_a_grade_keep_their_words(text, cat):
+    assert one(text)["target"]["category"] == cat
+
+
+def test_a_size_grade_is_still_the_size_relation():
+    assert af(one("the bigger crate")) == [("largest", 1)] and af(one("the tallest lamp")) == [("tallest", 1)]
+
+
+def test_a_verbless_superlatives_anchor_is_no_destination():
+    for text in ("the closest of the mugs to the kettle", "the nearest jar to the sink"):
+        p = one(text)
+        assert p["action"] == "pick" and p["anchors"][0]["relation"] == "closest_to", text
+
+
+def test_among_never_joins_the_name():
+    p = one("the cup among the plates")
+    assert p["target"]["category"] == "cup" and spans(p) == ["among the plates"]
+
+
+@pytest.mark.parametrize("text", ["the broom against the wall", "put the board up against the shelf"])
+def test_against_is_next_to(text):
+    assert prims(text)[-1]["anchors"][0]["relation"] == "next_to"

@@ -341,7 +341,7 @@ _rel(["towards", "toward", "over towards/toward"], relation="near", dest=True)
 _rel(["next to", "beside", "besides", "alongside", "along side", "adjacent to", "adjacent", "by the side of",
       "at/to/on the side of", "side by side with", "neighbouring", "neighboring", "flanking",
       "right next to", "right beside", "immediately next to", "directly next to", "just next to",
-      "next door to"], relation="next_to")
+      "next door to", "against", "up against", "right up against", "flush against"], relation="next_to")
 _rel(["closest to", "nearest to", "nearest", "closest", "most near to", "the closest to", "the nearest to",
       "closest by"], relation="closest_to")
 _rel(["farthest from", "furthest from", "farthest away from", "furthest away from", "most distant from",

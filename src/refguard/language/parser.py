@@ -1086,6 +1086,35 @@ def _absolute_tail(toks: list[Token]) -> bool:
     return tail[0].text in _POSE_PARTICIPLES or all(t.text in _ORIENTATION_WORDS for t in tail)
 
 
+#: Adjectives whose comparative / superlative the schema has no relation for ("the heaviest box",
+#: "the longer spoon"): reported, never glued to the noun. Besides these, a grade of any colour,
+#: size, material or other adjective word of the lexicon counts ("the reddest apple").
+_GRADABLE = ("heavy", "light", "long", "wide", "narrow", "thin", "thick", "deep", "shallow", "dark", "bright",
+             "pale", "soft", "hard", "warm", "cold", "hot", "cool", "new", "old", "clean", "dirty", "full", "empty",
+             "fresh", "ripe", "flat", "round", "smooth", "rough", "shiny", "dull", "wet", "dry", "broad", "slim",
+             "young", "cheap", "pretty", "ugly", "nice", "sticky", "dusty", "messy", "fat", "huge", "tiny")
+
+
+#: "-er" words of a gradable stem that name things ("the dryer sheet", "a lighter"): never a grade.
+_ER_NOUNS = ("dryer", "drier", "lighter", "cooler", "cleaner", "warmer", "heater", "roller", "opener")
+
+
+def _graded(w: str, lex: Lexicon) -> bool:
+    """Is ``w`` a comparative or superlative ("-er" / "-est") of a known adjective the schema
+    has no relation for? (The size grades "bigger" / "tallest" are lexicon words, never here.)"""
+    for suffix in ("est", "er"):
+        if not w.endswith(suffix) or len(w) < len(suffix) + 3:
+            continue
+        base = w[:-len(suffix)]
+        cands = {base, base + "e", base[:-1] + "y" if base.endswith("i") else base}
+        if len(base) > 2 and base[-1] == base[-2]:
+            cands.add(base[:-1])  # "reddest", "thinnest"
+        known = set(_GRADABLE).union(*V.OTHER_ADJECTIVES.values(), lex.color_words, lex.size_words)
+        if cands & known and w not in _ER_NOUNS:
+            return True
+    return False
+
+
 def _adjective_like(w: str) -> bool:
     """An unknown word shaped like a participle or adjective ("chipped", "dented",
     "half-eaten", "useless"), as opposed to a name modifier ("alphabet", "bbq", "teddy",
@@ -1198,6 +1227,7 @@ class _Chunker:
         partitive = False  # "the bigger of the two bowls": the number is the comparison set
         quant: Token | None = None  # "both" / "all" / "every" / "each"
         quant_det = False
+        graded = False  # a grade the program cannot carry was said ("the heaviest of the boxes")
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k in (DET, THAT, NUM, SHADE, ORD):
@@ -1316,14 +1346,18 @@ class _Chunker:
                     and a1.value[0] in ("color", "size", "material"):
                 np.exclude.append(_NP(attrs={a1.value[0]: a1.value[1]}, idx=[tok.idx, a1.idx]))
                 self.i += 2  # "the non-red cup", "a not blue bowl": that attribute is excluded
+            elif k == WORD and not head_toks and _graded(tok.text, self.lex) and self.at(NOUN, WORD, ONE, OF, ADJ, k=1):
+                graded = True
+                self.i += 1  # "the heaviest box", "the darker mug": a grade no program carries (reported)
             elif k == WORD and tok.text == "remaining" and not head_toks:
                 np.other = True  # "the remaining cup": the one not yet named, as "the other cup"
                 np.idx.append(tok.idx)
                 self.i += 1
-            elif k == WORD and tok.text in _SET_WORDS and head_toks and (np.af or np.rank is not None or np.sup):
-                # "the tallest vase among the white ones": the set; "the biggest cup among the plates": no
-                # set the phrase can carry (its words are reported)
-                self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1)
+            elif k == WORD and tok.text in _SET_WORDS and head_toks:
+                # "the tallest vase among the white ones": the set; "the biggest cup among the plates", "the
+                # cup among the plates": no set the phrase can carry (reported); never a word of the name
+                if np.af or np.rank is not None or np.sup:
+                    self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1)
                 break
             elif k == REL and not head_toks and tok.value.relation in ("closest_to", "farthest_from") \
                     and " " not in tok.text:
@@ -1382,7 +1416,7 @@ class _Chunker:
                     else:
                         self.i = save
                     break
-                if not head_toks and (np.af or np.rank is not None or np.sup
+                if not head_toks and (np.af or np.rank is not None or np.sup or graded
                                       or any(t.kind == REGION for t in pos_toks)) and not np.one:
                     self.i += 1  # "the second of the cups", "the biggest of the bowls"
                     partitive = True
@@ -3115,8 +3149,11 @@ class OfflineParser:
         if first is None or any(c.unknown_verb for c in clauses):
             return clauses
         first.verb = Token(VERB, "", "pick")
+        sup_anchor = first.target is not None and first.target.sup is not None and bool(first.links) \
+            and first.links[0].spec.by_kind  # "the closest of the cups to the plate": the superlative's anchor
         if self._terse_place(first, clauses) or _fronted_place(first, clauses) or any(
-                l.spec.dest and not l.spec.source and l.attach == "target" for l in first.links):
+                l.spec.dest and not l.spec.source and l.attach == "target" and not (sup_anchor and k == 0)
+                for k, l in enumerate(first.links)):
             first.verb = Token(VERB, "", "place")
         for c in clauses[clauses.index(first) + 1:]:
             if first.verb.value == "place" and c.boundary == "comma" and c.target is not None \
