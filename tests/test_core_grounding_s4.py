@@ -207,3 +207,19 @@ def test_a_question_names_differently_labelled_options_by_label():
     c = ground(sc, "grab the cup").primitives[0]
     assert c.decision == "clarify"
     assert "the tea cup" in c.question and "the cup" in c.question and "the one" not in c.question
+
+
+# ---- the agent: the "other" question is answered and the primitive goes on -------------------
+
+def test_agent_asks_about_an_uncontrasted_other_and_acts_on_the_answer():
+    from refguard.runtime.agent import Agent, AgentConfig
+    from refguard.runtime.users import ScriptedUser
+    from test_runtime_kit import env_for, o, world
+    w = world(o("jug_1", "cup", 0.40, 0.15, "green"), o("jug_2", "cup", 0.38, -0.12, "yellow"),
+              o("plate_1", "plate", 0.58, -0.22))
+    rec = Agent(AgentConfig.for_method("refguard")).run("grab the other cup", env_for(w), ScriptedUser(["the yellow one"]))
+    assert rec.counts["questions"] == 1
+    assert [(p.decision, p.acted_on) for p in rec.primitives] == [("execute", "jug_2")]
+    # without an answer nothing moves
+    rec = Agent(AgentConfig.for_method("refguard")).run("grab the other cup", env_for(w), ScriptedUser(["I don't know"] * 3))
+    assert rec.counts["motions"] == 0

@@ -560,19 +560,18 @@ def unparsed_question(t: HypothesisTable, spans: tuple[Span, ...], *, instructio
     shown = objs[:max_options]
     names = [_name(g.scene.objects[k]) for k in shown]
     view = ""
+    labels = [f"the {n}" for n in names]  # the options' descriptions
     if len(set(names)) < len(names):  # the same name twice: tell them apart by position
         frame = question_frame(t)
-        spots = _describe_set(t, shown, frame)
-        descs = [f"the {n} {w}" + ("" if g.ids[k] in w else f" ({g.ids[k]})") for n, w, k in zip(names, spots, shown)]
+        labels = [f"the {n} {w}" for n, w in zip(names, _describe_set(t, shown, frame))]
         view = f" ({view_phrase(frame, q.frame_cue)})"
-    else:
-        descs = [f"the {n} ({g.ids[k]})" for n, k in zip(names, shown)]
+    descs = [lab if g.ids[k] in lab else f"{lab} ({g.ids[k]})" for lab, k in zip(labels, shown)]
     more = len(objs) - len(shown)
     listed = _or_list(descs) if not more else ", ".join(descs) + f", or one of the {number_word(more)} others"
     noun = _var_noun(t, ref, shown[0])
     verb = f"should I put it {RELATION_TEXT.get(q.anchors[0].relation, 'at')}" if ref == 1 else "do you mean"
     return (f"I did not understand {words}. Which {noun} {verb}: {listed}{view}?",
-            tuple(Option(kind, g.ids[k], f"the {n}", aidx) for k, n in zip(shown, names)))
+            tuple(Option(kind, g.ids[k], lab, aidx) for k, lab in zip(shown, labels)))
 
 
 # ---- plural referents --------------------------------------------------------------------
