@@ -509,3 +509,30 @@ def test_among_never_joins_the_name():
 @pytest.mark.parametrize("text", ["the broom against the wall", "put the board up against the shelf"])
 def test_against_is_next_to(text):
     assert prims(text)[-1]["anchors"][0]["relation"] == "next_to"
+
+
+# ------------------------------------------------------------------------------ viewpoints no frame names
+
+@pytest.mark.parametrize("text, span", [
+    ("viewed from the front, grab the left jar", "viewed from the front"),
+    ("seen from above, the cup on the right", "seen from above"),
+])
+def test_a_viewpoint_no_frame_names_is_reported_whole_never_a_side(text, span):
+    p = one(text)
+    assert spans(p) == [span] and p["frame_cue"] == "unspecified"
+    assert af(p) in ([("leftmost", 1)], [("rightmost", 1)])  # "from the front" is no frontmost
+
+
+@pytest.mark.parametrize("text, cue", [
+    ("the mug on the right from the camera's view, not mine", "camera"),
+    ("the left bowl, my left not yours", "user"),
+])
+def test_a_viewpoint_restated_by_contrast_keeps_the_chosen_cue(text, cue):
+    p = one(text)
+    assert p["frame_cue"] == cue and not p.get("frame_conflict") and not spans(p)
+    assert not p["target"].get("exclude")  # "not mine" excludes no object called "mine"
+
+
+def test_an_owner_is_never_an_excluded_category():
+    p = one("grab the cup that is not yours")
+    assert not p["target"].get("exclude") and spans(p) == ["not yours"]

@@ -797,6 +797,9 @@ _SIDE_OWNERS: dict[tuple[str, ...], str] = {
     ("the", "human", "'s"): "user", ("human", "'s"): "user"}
 #: Words joining a second viewer to a first ("and", "as well as", "or").
 _CUE_JOINERS = ("and", "as well as", "and also", "or", "plus", "but also")
+#: Verbs of looking that, before "from", open a viewpoint ("viewed from the front"); when no cue
+#: pattern names its viewer the phrase is reported whole.
+_VIEW_VERBS = ("viewed", "viewing", "seen", "looking", "looked", "watching", "watched", "observed")
 #: Words that may close a joined viewer ("... and yours too").
 _CUE_CLOSERS = ("too", "also", "as well", "both")
 
@@ -834,6 +837,21 @@ def _viewpoints(toks: list[Token]) -> list[Token]:
             k += n + 1
             continue
         prev = next((t for t in reversed(out) if t.kind not in (FILLER, PUNCT)), None)
+        if tok.text in _VIEW_VERBS and k + 1 < len(toks) and toks[k + 1].kind == REL \
+                and isinstance(toks[k + 1].value, V.RelSpec) and toks[k + 1].value.source:
+            e = k + 1  # "viewed from the front, ...": a viewpoint no frame names (reported whole)
+            while e < len(toks) and toks[e].kind not in (PUNCT, VERB, CUE):
+                e += 1
+            out.append(Token(UNREP, " ".join(t.text for t in toks[k:e]), None, tok.start, toks[e - 1].end))
+            k = e
+            continue
+        if tok.kind == STOP and tok.text == "not" and prev is not None and _states_frame(prev):
+            n, cue = _words_at(toks, k + 1, _VIEWER_WORDS)
+            if cue is not None and (k + 1 + n >= len(toks) or toks[k + 1 + n].kind == PUNCT):
+                # "from the robot's perspective, not mine": the viewpoint chosen, said again by contrast
+                out.extend(t.again(FILLER) for t in toks[k:k + 1 + n])
+                k += 1 + n
+                continue
         if tok.text in _CUE_JOINERS and tok.kind in (AND, SEQ, STOP) and prev is not None and _states_frame(prev):
             j = k + 1
             while j < len(toks) and toks[j].kind in (FILLER, PUNCT) and toks[j].text not in _CUE_CLOSERS \
@@ -1014,6 +1032,8 @@ _COMPARATIVE_SUPERLATIVE = {"larger_than": "largest", "smaller_than": "smallest"
 #: Comparatives of "near" ("the bowl closer to the plate", "more near to"): describing a referent they
 #: pick the one of the candidates that is closer (``closest_to``); as a destination they say "near".
 _NEARER = ("closer to", "nearer to", "closer", "nearer")
+#: Owners said as a phrase ("not mine", "the one that's yours"): no category.
+_POSSESSIVE_PRONOUNS = ("mine", "yours", "ours", "his", "hers", "theirs")
 #: Words that name the set a superlative ranks when no "of" is said ("the smallest among the red ones").
 _SET_WORDS = ("among", "amongst")
 #: Nouns of a place in an order ("the cup in second position", "the mug at position 3").
@@ -1806,7 +1826,8 @@ class _Chunker:
                         # "any spoon except the one in the cup": the relation after "one" is negated (a side,
                         # "except the one on the left", has no negated form: it stays reported)
                         continue
-                    if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron:
+                    if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron \
+                            and ex.head not in _POSSESSIVE_PRONOUNS:
                         ex.idx.append(neg.idx)
                         if but_idx is not None:
                             ex.idx.append(but_idx)
@@ -3318,8 +3339,9 @@ class OfflineParser:
 
     def _exclusion(self, np: _NP, category: str | None) -> ObjectPhrase | None:
         """An exclusion entry: category only when it names something ("not the lemon"),
-        None for "one" ("not the red one")."""
-        if np.pron or np.ref is not None:
+        None for "one" ("not the red one") and for an owner ("not mine": whose object is no
+        category; its words stay reported)."""
+        if np.pron or np.ref is not None or np.head in _POSSESSIVE_PRONOUNS:
             return None
         head = np.head if np.head is not None and not np.generic else None
         if head is None and not np.attrs:
