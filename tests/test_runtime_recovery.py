@@ -170,6 +170,16 @@ def test_the_oracle_recovers_the_same_way_on_the_true_world():
     assert rec.outcome == "F" and _verdicts(rec)[-1] == (0, "slipped", "stop")
 
 
+def test_locked_binding_recovers_its_bound_motions_too():
+    rec, _ = _run({}, method="locked-binding")
+    assert rec.outcome == "C"
+    rec, _ = _run({1: "report-disturbed"}, method="locked-binding")
+    assert rec.outcome == "C" and _verdicts(rec) == [(1, "disturbed", "done")]
+    rec, _ = _run({2: "slip"}, method="locked-binding")
+    assert rec.outcome == "C" and _verdicts(rec) == [(2, "slipped", "retry"), (2, "slipped", "recovered")]
+    assert sum(p.questions for p in rec.primitives) == rec.counts["questions"]
+
+
 # ---------------------------------------------------------------------------- the pure rules
 
 def _place_plan(obj="lemon_1", dest="bowl_1", relation="in"):

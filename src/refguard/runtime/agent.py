@@ -454,13 +454,15 @@ class _Episode:
             and len(rows[0].anchors) > max(bk) else None
         return rows, between
 
-    def recover(self, step: int, q: PrimitiveQuery, f: _Final) -> _Final:
+    def recover(self, step: int, q: PrimitiveQuery, f: _Final,
+                redo: Callable[[], _Final] | None = None) -> _Final:
         """After the failed motion of primitive ``q`` (module :mod:`refguard.runtime.recovery`):
         done when the fresh view shows its goal; else, when recoverable, one retry from the
         fresh view (a place whose object fell is picked up again first, by its memory track);
-        a retry that fails again gets the goal check only. The returned final keeps every
-        assessment, the failed outcome of a primitive whose goal held, and the questions and
-        reobservations of both attempts."""
+        a retry that fails again gets the goal check only. ``redo``: the retry itself (default:
+        the primitive again, re-grounded on the fresh view; locked binding re-plans its bound
+        contract). The returned final keeps every assessment, the failed outcome of a
+        primitive whose goal held, and the questions and reobservations of both attempts."""
         plan = f.plan if f.plan is not None else self.last_plan
         assert f.outcome is not None  # called on a failed motion
         if plan is None:
@@ -479,11 +481,13 @@ class _Episode:
                          detail=f"re-planning with boxes grown by {self.inflation * 1000:.0f} mm per side",
                          inflation=self.inflation)
         try:
-            return self._retry(step, q, f, plan, a, budget)
+            return self._retry(step, q, f, plan, a, budget,
+                               redo if redo is not None else (lambda: self.primitive(step, q, retry=True)))
         finally:
             self.inflation = 0.0
 
-    def _retry(self, step: int, q: PrimitiveQuery, f: _Final, plan: Plan, a: Assessment, budget: int) -> _Final:
+    def _retry(self, step: int, q: PrimitiveQuery, f: _Final, plan: Plan, a: Assessment, budget: int,
+               redo: Callable[[], _Final]) -> _Final:
         """The one retry of :meth:`recover`."""
         if f.contract is not None and plan.kind == "place" and self.memory.held != plan.object_id:
             scene = self.memory.scene()
@@ -501,7 +505,7 @@ class _Episode:
                 return _Final("execute", f.reason, out.detail, f.contract, None, out, f.questions, f.reobservations,
                               recovery=(a, a2))
             self.observe(step, "scene-update")
-        f2 = self.primitive(step, q, retry=True)
+        f2 = redo()
         f2 = replace(f2, questions=f.questions + f2.questions, reobservations=f.reobservations + f2.reobservations,
                      recovery=(a,))
         if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
@@ -735,34 +739,44 @@ class _Episode:
             staged_scene = _stage_held(staged_scene, f.contract)  # type: ignore[arg-type]
             step += 1
         finals = []
+        steps = self.program.steps
         for step, f in enumerate(bound):
             if f.decision != "execute":
                 finals.append(f)
                 break
-            c = f.contract
-            assert c is not None and c.target is not None  # a bound (execute) primitive names its target
-            scene = self.memory.scene()
-            if c.action == "pick":
-                pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                               state=planning_state(self.env))
-            else:
-                rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
-                assert c.referent is not None and c.query is not None  # a bound place has its destination
-                pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,
-                                     kinematics=self.env.kinematics, config=self.cfg.planner,
-                                     state=planning_state(self.env))
-            self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
-            if pr.plan is None:  # = not pr.ok
-                finals.append(_Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
-                                     reobservations=f.reobservations))
+            f2 = self._locked_motion(step, f, hook=True)
+            if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
+                def redo(step: int = step, f: _Final = f) -> _Final:  # the bind's questions are counted once
+                    return replace(self._locked_motion(step, f), questions=0, reobservations=0)
+                f2 = self.recover(step, steps[step], f2, redo=redo)
+            finals.append(f2)
+            if not f2.done:
                 break
-            self.hook("after_grounding", step, c, scene)
-            out = self.execute(step, c, pr.plan)
-            finals.append(_Final("execute", c.reason, out.detail, c, pr.plan, out, f.questions, f.reobservations))
-            if not out.ok:
-                break
-            self.after_primitive(step, c, True)
+            self.after_primitive(step, f.contract, True)  # type: ignore[arg-type]
         return finals
+
+    def _locked_motion(self, step: int, f: _Final, *, hook: bool = False) -> _Final:
+        """Plan the bound contract of ``f`` on the memory's current scene and execute it."""
+        c = f.contract
+        assert c is not None and c.target is not None  # a bound (execute) primitive names its target
+        scene = self.memory.scene()
+        if c.action == "pick":
+            pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                           state=self.state())
+        else:
+            rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
+            assert c.referent is not None and c.query is not None  # a bound place has its destination
+            pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,
+                                 kinematics=self.env.kinematics, config=self.cfg.planner,
+                                 state=self.state())
+        self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
+        if pr.plan is None:  # = not pr.ok
+            return _Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
+                          reobservations=f.reobservations)
+        if hook:
+            self.hook("after_grounding", step, c, scene)
+        out = self.execute(step, c, pr.plan)
+        return _Final("execute", c.reason, out.detail, c, pr.plan, out, f.questions, f.reobservations)
 
     def _bind(self, step: int, q: PrimitiveQuery, staged: Scene) -> tuple[_Final, Scene]:
         """The refguard decision loop for one primitive on the staged initial scene; returns
