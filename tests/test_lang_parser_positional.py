@@ -536,3 +536,21 @@ def test_a_viewpoint_restated_by_contrast_keeps_the_chosen_cue(text, cue):
 def test_an_owner_is_never_an_excluded_category():
     p = one("grab the cup that is not yours")
     assert not p["target"].get("exclude") and spans(p) == ["not yours"]
+
+
+def test_a_position_word_that_names_no_table_region_is_reported():
+    # "upper" / "top" on a table are frame words no region carries: never silently part of "left"
+    p = prims("place the box in the upper-left corner of the work surface")[-1]
+    assert p["anchors"][0]["region"] == "left" and spans(p) == ["upper", "corner"]
+
+
+@pytest.mark.parametrize("text, rel", [("take the cup from next to the bowl", "next_to"),
+                                       ("remove the mug from behind the kettle", "behind")])
+def test_a_source_followed_by_a_relation_is_that_relation(text, rel):
+    p = one(text)
+    assert p["anchors"][0]["relation"] == rel and not spans(p)
+
+
+def test_a_source_region_of_the_table_is_the_pick_anchor():
+    p = one("remove the jar from the right side of the counter")
+    assert p["anchors"][0]["region"] == "right" and not spans(p)

@@ -1716,8 +1716,8 @@ class _Chunker:
                 k = np.af_idx.index(t.idx)
                 np.af_idx.pop(k)
                 np.af.pop(k)
-            if t.idx not in np.idx:
-                np.idx.append(t.idx)
+            if t.idx not in np.idx and (t.kind == REGION or t.text in _REGION_WORDS):
+                np.idx.append(t.idx)  # ("the upper left corner": "upper" names no region; reported)
         np.head, np.region = "table", region
 
     def _region_after_head(self, np: _NP) -> bool:
@@ -2076,8 +2076,9 @@ class _Chunker:
                         and self.i >= 2 and (self.t[self.i - 2].kind == PRON or (
                             owner is not None and owner.det and self.t[self.i - 2].idx in owner.idx)):
                     used.append(tok.idx)  # "hand the apple over", "pass it over": a particle of the verb
-                elif spec.dest and self._rel_ahead(0):
+                elif (spec.dest or spec.source) and self._rel_ahead(0):
                     used.append(tok.idx)  # "over to the left side of the table": the phrase after says where
+                    # (a source alike: "from the right side of the counter", "from next to the bowl")
                 elif spec.relation in ("in", "on") and not spec.source and (
                         self.peek() is None or self.at(PUNCT, AND, SEQ, FILLER)):
                     self.stranded.append(tok)  # "... and the banana also inside": the same destination?
