@@ -67,12 +67,12 @@ Documented choices (where the spec is silent):
 - "one" as head ("then pick the blue one") takes the category of the latest explicit
   target; with no antecedent it is the generic category ``object``.
 - Negation: "not the red one" / "except" / "but" / "other than" / "that isn't a lemon"
-  -> ``exclude`` entries; "not in the bowl" -> a negated anchor; "not that bowl, the other
-  one" -> ``other``; "the other bowl, not the black one" keeps only the exclusion.
+  -> ``exclude`` entries; "not in the bowl" -> a negated anchor; "not that jar, the other
+  one" -> ``other``; "the other mug, not the white one" keeps only the exclusion.
 - Ellipsis after a place: "... and the spoon to the left" / "to its right" / "beside it"
   / "the orange too" -> the previous destination ``{"ref": "destination"}``; "... and put
   them in the basket" after a list of picks repeats the place after each pick.
-- A verbless instruction ("second mug from my right please", "not the red cup, the other
+- A verbless instruction ("third jar from my left please", "not the green mug, the other
   one") is a pick of the phrase it names; one starting with an unknown word before a
   determiner ("blorp the banana", "open the drawer") is an unknown verb: no program.
 - Contradicting frame cues for one primitive (its own, or its own against a
@@ -3271,7 +3271,7 @@ class OfflineParser:
             np = None
         elif c.negated and np is not None and np.pron and np.ref is None and not np.attrs and not c.links \
                 and not phrase.is_held_ref and phrase.ref is None:
-            # "not this one, the red mug": not the object just indicated
+            # "not this one, the blue jar": not the object just indicated
             phrase = replace(phrase, other=True)
             np = None
         if np is not None and not phrase.is_held_ref and phrase.ref is None:
@@ -3290,7 +3290,7 @@ class OfflineParser:
                 if ex is not None and not ex.attributes and ex.category is not None \
                         and (phrase.category == ex.category or (phrase.category == "object" and phrase.other)) \
                         and np.pron_text is None and (np.det or np.one):
-                    # "not that bowl, the other one" ("one item, excluding the bottle" is an exclusion)
+                    # "not that jar, the other one" ("any thing, excluding the knife" is an exclusion)
                     phrase = replace(phrase, other=True, category=ex.category or phrase.category)
                     used.update(np.all_idx())
                     ex = None
@@ -3298,7 +3298,7 @@ class OfflineParser:
                     # "the other bowl, not the black one": "other" only marks the contrast
                     phrase = replace(phrase, exclude=phrase.exclude + (ex,), other=False)
                     if phrase.category == "object" and ex.category and ex.attributes:
-                        phrase = replace(phrase, category=ex.category)  # "not the red cup, the other one"
+                        phrase = replace(phrase, category=ex.category)  # "not the green mug, the other one"
                     used.update(np.all_idx())
             else:
                 said = dict(phrase.attributes)
@@ -3307,7 +3307,7 @@ class OfflineParser:
                         or any(k in said and said[k] != v for k, v in np.attrs.items()):
                     return prim  # another object, or a clashing colour: not merged (its words are reported)
                 if np.head is not None and not np.generic and phrase.category in ("object", None):
-                    phrase = replace(phrase, category=np.head)  # "uh the second one from the left. the cup"
+                    phrase = replace(phrase, category=np.head)  # "um the third one from the right. the jar"
                 if np.ref is not None and c.fragment:
                     phrase = ObjectPhrase(ref=np.ref)
                 for k, v in np.attrs.items():
@@ -3706,7 +3706,7 @@ def _silent(t: Token) -> bool:
 
 def _add_af(af: list[str], ranks: list[int], r: str, n: int) -> None:
     """Add anchor-free ``r`` (rank ``n``) in place. A side said after an unanchored rank
-    ("second cup, left") names the end that rank counts from: ``first`` / ``last`` rank k
+    ("third jar, right") names the end that rank counts from: ``first`` / ``last`` rank k
     becomes that side rank k."""
     if r in _SIDE_AF and n == 1 and any(x in ("first", "last") for x in af):
         j = next(j for j, x in enumerate(af) if x in ("first", "last"))
