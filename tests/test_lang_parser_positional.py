@@ -554,3 +554,32 @@ def test_a_source_followed_by_a_relation_is_that_relation(text, rel):
 def test_a_source_region_of_the_table_is_the_pick_anchor():
     p = one("remove the jar from the right side of the counter")
     assert p["anchors"][0]["region"] == "right" and not spans(p)
+
+
+# ------------------------------------------------------------------------------ a set is never ranked as one
+
+@pytest.mark.parametrize("text, words", [
+    ("put the two rightmost jars in the box", ["rightmost"]), ("grab both mugs on the left", ["on the left"]),
+    ("the three biggest apples", ["biggest"]), ("the first two plates from the right", ["first", "from the right"]),
+    ("all the spoons in the middle", ["in the middle"]), ("the last two bowls", ["last"]),
+])
+def test_an_extreme_or_rank_of_a_plural_is_reported_never_applied_per_member(text, words):
+    ps = prims(text)
+    assert ps[0]["target"].get("count") and ps[0]["anchor_free"] == [] and spans(ps[0]) == words
+
+
+def test_a_destination_side_after_a_plural_is_still_carried():
+    ps = prims("put all the forks in the left basket")
+    assert ps[0]["target"]["count"] == "all" and af(ps[-1]) == [("leftmost", 1)] and not spans(ps[-1])
+
+
+def test_property_a_plural_with_an_extreme_never_executes():
+    from scene_kit import obj, scene
+
+    from refguard.grounding import ground_program
+
+    sc = scene(*(obj(f"cup_{j}", "cup", 0.45, 0.3 - 0.15 * j) for j in range(4)), obj("bowl_1", "bowl", 0.3, -0.3))
+    for n, side in itertools.product(("two", "both", "all the", "three"), ("leftmost", "rightmost", "frontmost")):
+        text = f"put {n} {side} cups in the bowl"
+        r = ground_program(sc, parse(text))
+        assert not any(c.executed for c in r.primitives), (text, [(c.decision, c.target) for c in r.primitives])

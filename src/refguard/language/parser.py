@@ -3542,6 +3542,13 @@ class OfflineParser:
                 target_np = replace(target_np, count="all")  # "put the apples in the basket": all of them
             target = self._phrase(target_np, last_target, used)
             last_target = target
+        if target.is_plural and (target_np.af or target_np.rank is not None or (af and not is_place)):
+            # "the two rightmost cups", "all the bowls on the left": an anchor-free constraint or a rank
+            # picks one object, never a set of them; the words are reported, never applied per member
+            used.difference_update(t.idx for t in c.toks if t.kind == AF or t.idx in target_np.af_idx)
+            target_np = replace(target_np, af=[], af_idx=[], rank=None, rank_idx=[], phrase_af=[])
+            if not is_place:
+                af = []
         target_af, target_rank = self._ranked(list(target_np.af) + ([] if is_place else af), target_np, used)
         used.update(target_np.af_idx)
         one = target.category if target.category else (last_target.category if last_target else None)
