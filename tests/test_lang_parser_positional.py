@@ -583,3 +583,19 @@ def test_property_a_plural_with_an_extreme_never_executes():
         text = f"put {n} {side} cups in the bowl"
         r = ground_program(sc, parse(text))
         assert not any(c.executed for c in r.primitives), (text, [(c.decision, c.target) for c in r.primitives])
+
+
+@pytest.mark.parametrize("text, want", [
+    ("the plate nearest the front edge", [("frontmost", 1)]),
+    ("grab the pear closest to the left edge of the table", [("leftmost", 1)]),
+    ("the jar farthest from the right side", [("leftmost", 1)]),
+    ("the second tin closest to the back edge", [("backmost", 2)]),
+])
+def test_closest_to_a_side_of_the_table_is_the_extreme_toward_it(text, want):
+    p = one(text)
+    assert af(p) == want and p["anchors"] == [] and not spans(p)
+
+
+def test_closest_to_a_side_as_a_destination_is_that_region():
+    p = prims("put the lamp closest to the back edge")[-1]
+    assert p["action"] == "place" and p["anchors"][0]["region"] == "back"

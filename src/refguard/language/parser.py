@@ -2221,6 +2221,20 @@ class _Chunker:
             relation = self._resolve(spec, first)
             if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
                 relation = "closest_to"  # "the bowl nearer to the plate": the one of them closer to it
+            if relation in ("closest_to", "farthest_from") and _is_table(first.head) and first.region in _REGION_AF \
+                    and not first.attrs and not negated and not (self.placing and not links and not marked):
+                # "the plate nearest the front edge", "the cup farthest from the left side of the table": the
+                # extreme toward (or away from) that side, as "the frontmost plate"
+                end = _REGION_AF[first.region]
+                end = end if relation == "closest_to" else _OPPOSITE_END[end]
+                if owner is not None and not links and not owner.pron and owner.ref is None:
+                    owner.af.append(end)
+                    owner.af_idx.extend(first.idx + lidx)
+                else:
+                    af.append(end)
+                    used.extend(first.idx + lidx)
+                self._frame(spec, cues, used, tok)
+                continue
             if relation in DIRECTIONAL and _is_table(first.head) and not first.attrs:
                 # "on the left side of the table": the table's left region
                 first.region = first.region or {"left_of": "left", "right_of": "right", "in_front_of": "front",
