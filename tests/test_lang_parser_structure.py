@@ -73,7 +73,7 @@ def test_a_participle_after_the_noun_describes_it_and_is_reported(text, noun, sp
 
 @pytest.mark.parametrize("text, dest, span", [
     ("set the book on the shelf, spine facing out", "shelf", "spine facing out"),
-    ("put the mug in the sink, handle down", "sink", "handle down"),
+    ("put the pan in the sink, handle down", "sink", "handle down"),
     ("lay the knife on the board, blade pointing away", "board", "blade pointing away"),
 ])
 def test_an_absolute_phrase_after_a_place_is_reported_on_that_place(text, dest, span):
@@ -84,8 +84,8 @@ def test_an_absolute_phrase_after_a_place_is_reported_on_that_place(text, dest, 
 
 
 def test_a_result_state_after_so_that_is_reported():
-    p = one("put the bowl on the tray so that it is stacked")
-    assert p["action"] == "place" and p["anchors"][0]["category"] == "tray"
+    p = one("set the vase on the shelf so that it is stacked")
+    assert p["action"] == "place" and p["anchors"][0]["category"] == "shelf"
     assert spans(p) == ["stacked"]
 
 
@@ -99,17 +99,17 @@ def test_a_relative_clause_with_its_own_subject_is_reported_whole():
 
 # ----------------------------------------------------------------------------------- verbs
 
-@pytest.mark.parametrize("text", ["slide the lid shut", "pull the cupboard door open",
-                                  "push the drawer closed"])
+@pytest.mark.parametrize("text", ["slide the lid shut", "yank the cupboard door open",
+                                  "push the hatch closed"])
 def test_opening_or_closing_by_a_result_state_is_an_unsupported_action(text):
     p = parse(text)
     assert p.primitives == () and p.error
 
 
 def test_a_result_state_clause_after_a_supported_one_is_a_top_level_span():
-    d = prog("put the apple in the bowl and pull the drawer open")
+    d = prog("put the apple in the bowl and pull the cupboard door open")
     assert [q["action"] for q in d["primitives"]] == ["place"] and spans(d["primitives"][0]) == []
-    assert spans(d) == ["pull the drawer open"]
+    assert spans(d) == ["pull the cupboard door open"]
 
 
 @pytest.mark.parametrize("text, noun", [

@@ -158,7 +158,7 @@ _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir"
 _add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
 _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
-_add("toward towards", "rel:near", "anyregion", "anydir")  # "toward the front of the table"
+_add("toward towards", "rel:near", "anyregion", "anydir")  # "towards the back of the counter"
 _add("under underneath below beneath bottom", "rel:under", "af:frontmost")
 _add("between among amid amidst", "rel:between", "af:middle")
 _add("among amongst", "anyaf")  # "the largest cup among the blue ones": the set a superlative ranks
@@ -364,7 +364,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "in the exact middle": the middle itself
         if w in ("right", "smack", "dead", "exactly", "bang", "slap") and re.match(
                 r"\s+(?:in|at)\s+(?:the\s+)?(?:very\s+|exact\s+)?(?:middle|center|centre)\b", after):
-            continue  # "right in the middle of the table": an intensifier, no side
+            continue  # "smack in the middle of the tray": an intensifier, no side
         if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
             continue  # "the last but one": an ordinal
         if w == "instead" and not re.match(r"\s+of\b", after):
@@ -387,7 +387,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                 r"\b(?:the|a|my|your|its|their|far)\s+$", masked[max(0, s - 8):s]):
             continue  # "put it back": a particle
         if w in ("end", "ends", "ended", "ending") and re.match(r"\s+up\b", after):
-            out.append(("end-up", s, e))  # "the cups should all end up in the basket": the place itself
+            out.append(("end-up", s, e))  # "the pears should end up in the crate": the place itself
             continue
         if w in ("standing", "sitting", "stands", "sits", "stand", "sit") and not re.search(
                 r"\b(?:i|i'm|i am|we|we're|we are|you|you're|you are|u)\s*$", masked[max(0, s - 12):s]):

@@ -547,8 +547,8 @@ FILLER_PHRASES = (
     "let me think", "let me see", "probably", "i suppose", "i reckon", "i believe",
     "do the needful and", "do the needful",
     # ability questions, formal requests and wishes that ask for the action after them: "would you be
-    # able to ...", "would you be so good as to ...", "it would be great if the bowl ended up ...",
-    # "what I want is the mug ...", non-native "I want that you put ..."
+    # able to pass ...", "could you be so good as to fetch ...", "it would be nice if the jar ended up ...",
+    # "what I need is the colander", non-native "I want that you place ..."
     "would you be able to", "could you be able to", "will you be able to", "are you able to", "be able to",
     "would you be so good as to", "be so good as to", "would you be good enough to", "be good enough to",
     *(f"it would {adj} if" for adj in ("be great", "be nice", "be lovely", "be helpful", "be wonderful",
@@ -587,7 +587,7 @@ HELD_PHRASES = HELD_PHRASES + tuple(
     for a in ("", "currently ", "now ", "being ", "that is ", "which is ", "that is currently ", "which is currently ",
               "that is being ", "you have ", "i gave you ")
     for v in ("held", "grasped", "gripped", "carried", "in hand", "in your hand", "in the gripper", "in your gripper"))
-HELD_PHRASES = HELD_PHRASES + tuple(  # "whatever you've got in your hand"
+HELD_PHRASES = HELD_PHRASES + tuple(  # "the thing you have in your hand"
     f"{w} you {v} in your {g}" for w in ("the one", "the object", "the item", "the thing", "what", "whatever",
                                          "that one", "this one")
     for v in ("have", "have got", "got", "are holding", "hold", "are carrying") for g in ("hand", "hands", "gripper"))
@@ -598,7 +598,7 @@ PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that on
 UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
                    "diagonally", "tilted", "rotated",
-                   # a degree before a reported state ("which is little bit rotten"): never a size
+                   # a degree before a reported state ("which is little bit bruised"): never a size
                    "little bit", "tiny bit",
                    "vertically", "horizontally", "at an angle",
                    # spatial words no relation of the schema carries: reported with their landmark
@@ -664,7 +664,7 @@ OTHER_ADJECTIVES = {
               "real", "plastic-wrapped", "lidded", "capped", "uncapped", "labelled", "labeled", "unlabelled",
               "unlabeled", "decorated", "painted", "sliced-up", "ugly", "pretty", "nice", "lucky", "funny",
               "topmost", "uppermost", "bottommost", "lowermost",
-              # evaluative and condition words ("the yucky banana", "the smelly sock"): no attribute key
+              # evaluative and condition words ("the icky sponge", "the smelly sock"): no attribute key
               "yucky", "icky", "gross", "stinky", "smelly", "mushy", "bruised", "wilted", "grimy", "filthy",
               "spotless", "brand new", "worn out", "beat up", "banged up", "half eaten", "half full",
               "half empty", "weird", "strange", "odd"),

@@ -567,7 +567,7 @@ def tag(words: list[str], tables: _Tables | None = None,
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
-                    continue  # "needs to go on the plate": "go" + "on the plate", not the filler "go on"
+                    continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
                 hit = (cand, L)
                 break
         if hit is None and (w,) in t.phrases and w not in t.words:
@@ -713,7 +713,7 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(WORD, tok.text))  # "the knife sticking out of the drawer": describes (reported)
         elif tok.kind == VERB and tok.text in _PAST_FORMS and prev is not None and prev.kind == FILLER \
                 and prev.text.split()[-1] in ("is", "are", "be") and not (nxt is not None and nxt.kind == REL):
-            out.append(tok.again(WORD))  # "so that it is centred": a resulting state, not a command (reported)
+            out.append(tok.again(WORD))  # "so that it is stacked": a resulting state, not a command (reported)
         elif tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
@@ -737,7 +737,7 @@ def _context(toks: list[Token]) -> list[Token]:
                                          or (nxt.kind == AF and isinstance(nxt.value, str))) \
                 and not (len(out) > 1 and out[-2].kind in (DET, NUM)):
             out.append(Token(REL, tok.text, _tables().phrases[("to",)].value, tok.start, tok.end, tok.idx))
-            # chat "bowl 2 back left corner", "cup 2 sink": "to", not a count (one comes before its noun)
+            # chat "jar 2 front right corner", "spoon 2 tray": "to", not a count (one comes before its noun)
         elif tok.kind == NUM and tok.text == "1" and prev is not None and (
                 prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
                                                                                   "this", "same"))):
@@ -759,7 +759,7 @@ def _context(toks: list[Token]) -> list[Token]:
                 and prev.value[0] in ("color", "material")) and not (  # "the cup red take": a postposed colour
                 prev is not None and prev.text in ("both", "all", "each") and len(out) > 1
                 and out[-2].kind in (NOUN, WORD) and nxt is not None and nxt.kind in (REL, PARTICLE)):
-            # ("the soup and the ketchup both go in the basket": a floating quantifier, then the verb)
+            # ("the jam and the honey both go in the crate": a floating quantifier, then the verb)
             out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
             out.append(tok.again(ORD))
@@ -989,13 +989,13 @@ class _Clause:
     #: first token of the destination when the clause gave pick + place (spans before it
     #: belong to the pick)
     split_at: int | None = None
-    #: the target was said before the verb ("the bowl by the ramekin needs to go on the plate"):
+    #: the target was said before the verb ("the mug by the kettle has to go on the tray"):
     #: the first ``pre_links`` links describe it (never its destination)
     subject: bool = False
     pre_links: int = 0
-    #: relation words said without an object at the clause end ("... and the banana also inside")
+    #: relation words said without an object at the clause end ("... and the pencil also inside")
     stranded: list[Token] = field(default_factory=list)
-    #: opened by a verb of avoidance ("refrain from touching the glass"): a constraint on the
+    #: opened by a verb of avoidance ("avoid touching the kettle"): a constraint on the
     #: next action, reported on it
     avoid: bool = False
     #: a verbless absolute phrase on how the object ends up ("..., mesh side up", "..., label
@@ -1071,10 +1071,10 @@ _ORIENTATION_WORDS = ("up", "down", "upward", "upwards", "downward", "downwards"
 #: Prepositions said without an object at the end of a clause ("hand it over", "bring the cup
 #: over", "take it out"): particles of the verb, which carry nothing the program needs.
 _STRANDED = ("over", "up", "down", "out", "along", "around", "across")
-#: Verbs of avoidance opening a clause ("refrain from touching the glass"): a constraint on how
+#: Verbs of avoidance opening a clause ("avoid touching the kettle"): a constraint on how
 #: to act that no primitive carries.
 _AVOID_VERBS = ("refrain", "avoid", "abstain")
-#: States an action leaves its object in that no pick / place makes ("pull the drawer open",
+#: States an action leaves its object in that no pick / place makes ("yank the cupboard open",
 #: "slide the door shut"): the clause is an unsupported action.
 _RESULT_STATES = ("open", "opened", "closed", "shut", "ajar")
 #: Subject pronouns that open a reduced relative clause after a noun ("the mug she left on the
@@ -1086,7 +1086,7 @@ def _participle_after_head(tok: Token, nxt: Token | None) -> bool:
     """Is the unknown word ``tok``, said right after a noun, a participle that describes the
     noun rather than a further word of its name? A pose participle always is ("the label
     facing outward"); another -ing word when an orientation, pronoun or determiner follows
-    ("the end sticking out"), an -ed word always ("the mug turned on its side"; "alphabet
+    ("the end sticking out"), an -ed word always ("the jug knocked on its side"; "alphabet
     soup", "salad dressing" keep their words)."""
     w = tok.text
     if w in _POSE_PARTICIPLES or w in _RESULT_STATES:
@@ -1187,7 +1187,7 @@ class _Chunker:
         self.lex = lex
         #: the clause's verb places: its first relation may be the destination
         self.placing = placing
-        #: in / on said without an object at the clause end ("... and the banana also inside")
+        #: in / on said without an object at the clause end ("... and the pencil also inside")
         self.stranded: list[Token] = []
 
     def peek(self, k: int = 0) -> Token | None:
@@ -1285,6 +1285,8 @@ class _Chunker:
                         np.idx.append(tok.idx)  # "dark blue": the shade refines the colour
                 self.i += 1
             elif k == ADJ:
+                if head_toks and tok.text in _RESULT_STATES and (self.peek(1) is None or self.at(PUNCT, AND, SEQ, k=1)):
+                    break  # "pull the hatch open": the state the action leaves it in, not a modifier
                 if head_toks and head_known:
                     nxt = self.peek(1)
                     if tok.value[0] in ("color", "material") and tok.value[1] not in np.attrs.values() \
@@ -1392,7 +1394,7 @@ class _Chunker:
                 if head_known and tok.text.endswith("ly"):
                     break  # "the cup quickly": an adverb, not a compound head
                 if head_toks and _participle_after_head(tok, self.peek(1)):
-                    break  # "the mug turned on its side", "the label facing out": describes (reported)
+                    break  # "the jug knocked on its side", "the label facing out": describes (reported)
                 if tok.text in _PART_POSITIONS and not head_toks:
                     pos_toks.append(tok)  # "top" / "bottom": only inside a part name
                     self.i += 1
@@ -1421,7 +1423,7 @@ class _Chunker:
                 if head_toks and col is not None and col.kind == ADJ and col.value[0] == "color" \
                         and "color" not in np.attrs and noun is not None \
                         and noun.text in ("color", "colour", "colored", "coloured"):
-                    np.attrs["color"] = col.value[1]  # "the cup of red color", "a mug of a blue colour"
+                    np.attrs["color"] = col.value[1]  # "the bowl of green colour", "a mug of a blue color"
                     np.idx += [col.idx, noun.idx]
                     self.i += j + 2
                     break
@@ -1793,7 +1795,7 @@ class _Chunker:
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k == STOP and tok.text in _CLAUSE_SUBJECTS and owner is not None:
-                break  # "the mug she left half full": a relative clause with a verb of its own (reported)
+                break  # "the plate he left on the chair": a relative clause with a verb of its own (reported)
             if k == STOP and tok.text in _NEGATIONS or (k == STOP and tok.text == "but" and self._neg_ahead(1)):
                 if tok.text == "but":
                     but_idx = tok.idx  # "but not the red one"
@@ -2075,13 +2077,13 @@ class _Chunker:
                 elif tok.text in _STRANDED and (self.peek() is None or self.at(PUNCT, AND, SEQ, FILLER)) \
                         and self.i >= 2 and (self.t[self.i - 2].kind == PRON or (
                             owner is not None and owner.det and self.t[self.i - 2].idx in owner.idx)):
-                    used.append(tok.idx)  # "hand the apple over", "pass it over": a particle of the verb
+                    used.append(tok.idx)  # "pass the salt over", "hand it over": a particle of the verb
                 elif (spec.dest or spec.source) and self._rel_ahead(0):
-                    used.append(tok.idx)  # "over to the left side of the table": the phrase after says where
+                    used.append(tok.idx)  # "across to the right side of the counter": the phrase after says where
                     # (a source alike: "from the right side of the counter", "from next to the bowl")
                 elif spec.relation in ("in", "on") and not spec.source and (
                         self.peek() is None or self.at(PUNCT, AND, SEQ, FILLER)):
-                    self.stranded.append(tok)  # "... and the banana also inside": the same destination?
+                    self.stranded.append(tok)  # "... and the pencil also inside": the same destination?
                 log.debug("relation %r without an object", tok.text)
                 continue
             lidx = [tok.idx] + ([neg.idx] if neg is not None else [])
@@ -2380,7 +2382,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                 cur.append(tok)  # "yellow and white", "blue and light blue"
                 continue
             if not has_verb and any(t.kind in (NOUN, WORD) for t in cur) and _subject_ahead(toks, k + 1):
-                flush("gap")  # "the soup and the ketchup (both) go in the basket": coordinated subjects
+                flush("gap")  # "the jam and the honey (both) go in the crate": coordinated subjects
                 continue
             listing = not has_verb and (boundary in ("comma", "gap", "seq") or (boundary == "start" and not verbs)) \
                 and any(t.kind in (NOUN, WORD) for t in cur)
@@ -2559,7 +2561,7 @@ def _destination_link(c: "_Clause") -> bool:
 
 
 def _fronted_place(first: "_Clause", clauses: list["_Clause"]) -> bool:
-    """"all the spoons, um, into the cup", "both of the mugs, yeah, on the tray": a verbless
+    """"all the pencils, uh, into the mug", "both of the mugs, yeah, on the tray": a verbless
     phrase followed, in a clause of its own, by only a destination phrase (a strong one:
     into / onto / to; or in / on after a plural) is a place, not a pick described by it."""
     t = first.target
@@ -2592,7 +2594,7 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
         return True  # "... and the spoon goes next to it": the phrase is the subject of its own clause
     there = k
     while k < len(toks) and toks[k].text in ("there", "here", "in there", "in here", "over there", "over here"):
-        k += 1  # "... and the spoon there too", "... and the frog in there"
+        k += 1  # "... and the spoon there too", "... and the pencil in there"
     if k < len(toks) and toks[k].kind == FILLER and toks[k].text in _TOO_WORDS:
         return True
     if k > there and (k >= len(toks) or toks[k].kind in (PUNCT, AND, SEQ)):
@@ -2625,7 +2627,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     w = next((k for k, t in enumerate(body) if t.kind == STOP and t.text == "where"), None)
     if v is None and w is not None and w > 1 and body[w - 1].text in ("is", "are") \
             and body[-1].text in ("goes", "go", "belongs", "belong") and body[-1].kind in (FILLER, VERB, WORD):
-        # "the bottom drawer is where the black bowl goes": the object goes into the place named first
+        # "the top shelf is where the jar goes": the object goes into the place named first
         place = _Chunker(body[:w - 1], lex).np()
         obj_ch = _Chunker(body[w + 1:-1], lex)
         obj = obj_ch.np()
@@ -2655,7 +2657,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             ch.i += 1
         head = ch.peek()
         if head is not None and head.text in _AVOID_VERBS:
-            # "refrain from touching the glass; instead, retrieve the mug": how (not) to act, which
+            # "avoid touching the kettle; instead, fetch the teapot": how (not) to act, which
             # the program cannot carry: reported on the action asked for (it then clarifies)
             c.unknown_verb = c.avoid = True
             return c
@@ -2683,7 +2685,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         return c
     neg = next((t for t in reversed(body[:v]) if t.kind != FILLER), None)
     if body[v].value == "want" and neg is not None and neg.kind == STOP and neg.text in _PROHIBITING:
-        # "I don't want the red one, give me ...": a rejected description, as "not the red one"
+        # "I don't want the green mug, hand me ...": a rejected description, as "not the green mug"
         ch = _Chunker(body[v + 1:], lex)
         c.negated = True
         c.idx += [neg.idx, body[v].idx]
@@ -2720,7 +2722,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             c.target = late
     rest = [t for t in ch.t[ch.i:] if t.kind not in (PUNCT, FILLER)]
     if c.target is not None and not c.links and len(rest) == 1 and rest[0].text in _RESULT_STATES:
-        # "pull the drawer open", "push the lid shut": the action is opening / closing, not a pick
+        # "yank the cupboard open", "push the lid shut": the action is opening / closing, not a pick
         c.verb, c.unknown_verb = None, True
         return c
     if pre_np is not None and not pre_np.pron and (c.target is None or c.target.empty or c.target.pron):
@@ -2729,7 +2731,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         c.idx += pre_idx
         c.subject, c.pre_links = True, len(pre_links)
         if (q := pre.peek()) is not None and q.kind == DET and q.text in ("both", "all", "each"):
-            c.idx.append(q.idx)  # "the soup and the ketchup both go in the basket": a floating quantifier
+            c.idx.append(q.idx)  # "the jam and the honey both go in the crate": a floating quantifier
     return c
 
 
@@ -2760,7 +2762,7 @@ def _refuse_prohibitions(toks: list[Token]) -> None:
         while j >= 0 and toks[j].kind == FILLER:
             j -= 1
         if tok.value == "want":
-            continue  # "I don't want the red one, ...": a rejected object, no forbidden action
+            continue  # "I don't want the green mug, ...": a rejected object, no forbidden action
         if j >= 0 and toks[j].text in _PROHIBITING and toks[j].kind in (STOP, WORD, FILLER):
             raise ParseFailure(f"a prohibition asks for no action: {toks[j].text!r} before {tok.text!r}")
 
@@ -2841,7 +2843,22 @@ class OfflineParser:
         merged_into: dict[int, int] = {}  # clause position -> the clause that took its phrase
         avoided: list[int] = []  # clauses of a verb of avoidance (reported on the next action)
         order = {id(c): k for k, c in enumerate(clauses)}
-        sentence_cue = next((cue for c in clauses for cue in c.cues), None)
+        step_cued: set[int] = set()
+        for k, c in enumerate(clauses):
+            # "grab the left cup, then, from the camera's view, put it behind the bowl": a cue-only
+            # clause right after a sequence marker belongs to the step it opens, not to the sentence
+            j = c.toks[0].idx - 1 if c.toks else -1
+            while j >= 0 and toks[j].kind in (PUNCT, FILLER):
+                j -= 1
+            nxt_c = clauses[k + 1] if k + 1 < len(clauses) else None
+            if c.verb is None and c.target is None and not c.links and not c.af and c.cues and j >= 0 \
+                    and toks[j].kind == SEQ and any(d.verb is not None for d in clauses[:k]) \
+                    and nxt_c is not None and nxt_c.verb is not None and not nxt_c.cues:
+                nxt_c.cues = list(c.cues)
+                nxt_c.idx += [t.idx for t in c.toks if t.kind == CUE]
+                c.cues = []
+                step_cued.add(id(nxt_c))
+        sentence_cue = next((cue for c in clauses if id(c) not in step_cued for cue in c.cues), None)
         global_cues: list[str] = []
         last_target: ObjectPhrase | None = None
         pending: _Clause | None = None
@@ -2902,7 +2919,7 @@ class OfflineParser:
                 if c.negated and not prims and c.target is not None and not c.links and not c.target.pron \
                         and (c.target.head or c.target.attrs or c.target.one) and later is not None \
                         and later.target is not None and not later.target.pron and later.target.ref is None:
-                    # "not the red one, give me the blue cup", "I don't want the red one, give me a
+                    # "not the spoon, give me the fork", "I don't want the green mug, hand me a
                     # different cup": an exclusion of the object asked for next; its contrast word
                     # ("different", "other") only marks the contrast
                     later.target.exclude.append(c.target)
@@ -2948,7 +2965,7 @@ class OfflineParser:
                     and prims[-1][0].anchors else (prims[-1][0].target if prims else None)
                 subj = _coordinated_subject(clauses, idx)
                 if subj is not None and c.target is not None and c.target.head and not c.links:
-                    # "the soup and the ketchup both go in the basket": each subject goes there
+                    # "the jam and the honey both go in the crate": each subject goes there
                     shared = subj.verb
                     assert shared is not None  # _coordinated_subject returns a clause with a verb
                     c.verb = shared
@@ -2978,7 +2995,7 @@ class OfflineParser:
                                 and prims and prims[-1][0].action == "place" and prims[-1][0].anchors \
                                 and (prims[-1][0].anchors[0].phrase.category or "").split()[-1:] \
                                 == dt.head.split()[-1:]:
-                            # "... then the orange, same bowl": the previous destination again
+                            # "... then the pencil, same cup": the previous destination again
                             c.too = True
                             c.idx += dt.all_idx() + [dt.same]
                             d.target = None
@@ -3011,14 +3028,14 @@ class OfflineParser:
                         c.links = [_Link(rel, [_NP(ref="destination")], "target", V.RelSpec(relation=rel, dest=True))]
                         if c.there is not None:
                             c.idx.append(c.there)  # "and the spoon there too"
-                        # "... and the banana also inside": the relation said again, without its object
+                        # "... and the pencil also inside": the relation said again, without its object
                         c.idx += [t.idx for t in c.stranded if isinstance(t.value, V.RelSpec) and t.value.relation == rel]
                     elif last_links and not any(not l.spec.source for l in c.links) and (
                             last_verb.value == "place" or any(l.spec.dest for l in last_links)):
                         c.links = c.links + last_links  # "put the carrot in the pot, then the potato"
                 elif c.target is not None and c.target.head and not prims and last_verb is None \
                         and not c.target.article and not c.negated and _destination_link(c):
-                    c.verb = Token(VERB, "", "place")  # "cup onto the saucer, and then lay the spoon ...": telegraphic
+                    c.verb = Token(VERB, "", "place")  # "plate onto the tray, then set the fork ...": telegraphic
                 elif c.target is not None and (c.target.head or c.target.one):
                     errors.append(f"no action verb found in '{c.text}'" if any_verb else "no action verb found")
                     continue
@@ -3042,12 +3059,12 @@ class OfflineParser:
                     d = clauses[j]
                     n = _quantifier_apposition(d)
                     if n is not None and c.target.plural and c.target.count in (None, "all"):
-                        c.target.count = n  # "put the moka pots, both of them, on the stove"
+                        c.target.count = n  # "put the forks, both of them, in the drawer"
                         c.idx += [t.idx for t in d.toks]
                         merged_into[order[id(d)]] = order[id(c)]
                         continue
                     if _aside(d) and not d.cues and not d.negated:
-                        continue  # "all the spoons, um, into the cup"
+                        continue  # "all the pencils, uh, into the mug"
                     apposition = d.target is not None and d.target.one and not d.target.head \
                         and d.boundary == "comma" and not d.negated
                     if d.verb is not None or not (d.negated or apposition
@@ -3091,7 +3108,7 @@ class OfflineParser:
                 distribute.add(len(prims) - 1)
         for a, b in merged_into.items():
             owner[a] = owner.get(b, [])
-        for a in avoided:  # "refrain from touching the glass; instead, retrieve the mug": on the next action
+        for a in avoided:  # "avoid touching the kettle; instead, fetch the teapot": on the next action
             owner[a] = next((owner[b][:1] for b in sorted(owner) if b > a and owner[b]), [])
         if errors:
             raise ParseFailure(errors[0])
@@ -3194,12 +3211,12 @@ class OfflineParser:
         for c in clauses[clauses.index(first) + 1:]:
             if first.verb.value == "place" and c.boundary == "comma" and c.target is not None \
                     and c.target.head is not None and not c.target.article and not c.negated and _destination_link(c):
-                c.verb = first.verb  # "butter onto the plate, milk into the basket": a list of places
+                c.verb = first.verb  # "jam onto the tray, bread into the box": a list of places
                 continue
             if c.boundary not in ("gap", "seq") or c.target is None or c.target.head is None or c.negated:
                 break
             if first.verb.value == "place" and not c.links:
-                continue  # "the apple into the bowl, then the orange": it takes the destination said before
+                continue  # "the pen into the cup, then the pencil": it takes the destination said before
             c.verb = first.verb  # "jam and crackers, box": each into the box
         rest = [c for c in clauses if c is not first]
         for c in rest:
@@ -3461,7 +3478,7 @@ class OfflineParser:
                     continue
                 if np.same is not None and has_dest and same_dest is not None and np.head is not None \
                         and not np.attrs and np.head.split()[-1] == same_dest.split()[-1]:
-                    # "put the cross in the box, then the ring into the same box"
+                    # "put the pen in the cup, then the pencil into the same cup"
                     out.append(AnchorPhrase(ObjectPhrase(ref="destination"), relation, relates, negated, rank))
                     marks += np.all_idx() + [np.same]
                     continue
@@ -3545,7 +3562,7 @@ class OfflineParser:
                 if last_target is None:
                     raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
                 if held_prev and not links and not af and not target_np.af and target_np.rank is None:
-                    # "pick up the doll and give it to me", "locate the jar and remove it": the
+                    # "grab the teddy and hand it to me", "find the can and take it": the
                     # object just picked is in the gripper; a second pick of "it" would re-ground
                     # the bare category (another jar) instead of keeping the one picked
                     return [], last_target
@@ -3579,7 +3596,7 @@ class OfflineParser:
         # place: split the chain into target locatives / sources and the destination chain
         if any(not l.surface for l in links if not l.spec.source):
             links = [l for l in links if not l.surface]
-        skip = c.pre_links if target_np is c.target else 0  # "the bowl by the ramekin needs to go on the plate"
+        skip = c.pre_links if target_np is c.target else 0  # "the mug by the kettle has to go on the tray"
         dest_i = next((k for k, l in enumerate(links) if l.spec.dest and not l.spec.source and k >= skip), None)
         if dest_i is None:
             dest_i = next((k for k, l in enumerate(links) if not l.spec.source and k >= skip), None)
@@ -3625,7 +3642,7 @@ class OfflineParser:
         prev_dest = next((p.anchors[0].phrase for p, _ in reversed(prims) if p.action == "place" and p.anchors
                           and p.anchors[0].phrase.category), None)
         if dest_np.one and dest_np.head is None and prev_dest is not None and prev_dest.category:
-            # "white mug to the left plate, red mug to the right one": "one" is the previous
+            # "black cup to the front tray, white cup to the back one": "one" is the previous
             # destination's noun (not the object's), and "to" is read by that noun's kind
             dest_np.head, dest_np.one = prev_dest.category, False
             l0 = dest_chain[0]
