@@ -428,3 +428,17 @@ def test_x_is_where_y_goes_is_a_place_of_y_in_x():
     p = one("the top shelf is where the jar goes")
     assert p["action"] == "place" and p["target"]["category"] == "jar"
     assert p["anchors"][0]["category"] == "shelf" and spans(p) == []
+
+
+def test_a_leading_right_is_a_discourse_marker():
+    p = one("right, okay, could you pass me the ladle")
+    assert p["target"]["category"] == "ladle" and p["anchor_free"] == [] and spans(p) == []
+    lossless("right, okay, could you pass me the ladle")
+    assert one("the right one, grab it")["anchor_free"] == [{"relation": "rightmost"}]  # a side when it names
+
+
+def test_a_fronted_phrase_named_again_by_the_verb_is_one_object():
+    p = one("hmm, the blue kettle, yeah, grab the kettle")
+    assert p["target"] == {"category": "kettle", "attributes": {"color": "blue"}} and spans(p) == []
+    d = prog("the teapot, take the teapot and set it on the tray")
+    assert [q["action"] for q in d["primitives"]] == ["pick", "place"]

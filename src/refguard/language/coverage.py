@@ -367,6 +367,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "smack in the middle of the tray": an intensifier, no side
         if w == "but" and re.match(r"\s+one\b", after) and re.search(r"\blast\s+$", masked[max(0, s - 8):s]):
             continue  # "the last but one": an ordinal
+        if w == "right" and not masked[:s].strip() and re.match(r"\s*,", after):
+            continue  # "right, so, could you grab ...": a discourse marker at the start
         if w == "instead" and not re.match(r"\s+of\b", after):
             continue  # "...; instead, retrieve the mug": a discourse marker ("instead of" excludes)
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):

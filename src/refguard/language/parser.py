@@ -732,6 +732,8 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == NUM and prev is not None and prev.kind == FILLER and prev.text == "step" \
                 and nxt is not None and nxt.kind == PUNCT:
             out.append(tok.again(FILLER))
+        elif tok.kind == AF and tok.text == "right" and prev is None and nxt is not None and nxt.kind == PUNCT:
+            out.append(tok.again(FILLER))  # "right, so, could you grab ...": a discourse marker, no side
         elif tok.kind == NUM and tok.text == "2" and prev is not None and prev.kind in (NOUN, WORD) \
                 and nxt is not None and (nxt.kind in (DET, NOUN, WORD, REGION, ADJ, SHADE)
                                          or (nxt.kind == AF and isinstance(nxt.value, str))) \
@@ -2960,6 +2962,22 @@ class OfflineParser:
                             or (nxt.target is None and nxt.subject_pron)) \
                         and not c.negated and c.boundary != "gap":
                     pending = c  # "the orange near the bowl, grab it" / "bowl two from left. take"
+                    continue
+                nt = nxt.target if nxt is not None and nxt.verb is not None else None
+                if c.target is not None and c.target.head and nt is not None and nt.head == c.target.head \
+                        and not nt.pron and nt.ref is None and not c.negated and c.boundary != "gap" \
+                        and not any(k2 in nt.attrs and nt.attrs[k2] != v2 for k2, v2 in c.target.attrs.items()):
+                    # "the kettle, uh, grab the kettle": the fronted phrase is the object the verb names again
+                    assert nxt is not None
+                    for k2, v2 in c.target.attrs.items():
+                        nt.attrs.setdefault(k2, v2)
+                    nt.idx += c.target.all_idx()
+                    nt.af += c.target.af
+                    nt.af_idx += c.target.af_idx
+                    nxt.links, nxt.af, nxt.idx = c.links + nxt.links, c.af + nxt.af, nxt.idx + c.idx
+                    nxt.pre_links += len(c.links)
+                    nxt.cues = c.cues + nxt.cues
+                    merged_into[order[id(c)]] = order[id(nxt)]
                     continue
                 named = prims[-1][0].anchors[0].phrase if prims and prims[-1][0].action == "place" \
                     and prims[-1][0].anchors else (prims[-1][0].target if prims else None)
