@@ -223,3 +223,27 @@ def test_agent_asks_about_an_uncontrasted_other_and_acts_on_the_answer():
     # without an answer nothing moves
     rec = Agent(AgentConfig.for_method("refguard")).run("grab the other cup", env_for(w), ScriptedUser(["I don't know"] * 3))
     assert rec.counts["motions"] == 0
+
+
+# ---- a place of a named object judges the object to move as a pick judges its referent -------
+
+@pytest.mark.parametrize("said, objects", [
+    ("green cup", [obj("c1", "cup", 0.45, 0.2, attributes={"color": "green"}),
+                   obj("c2", "green and white cup", 0.45, -0.2)]),            # partial colour rival
+    ("lemon", [obj("l1", "lemon", 0.45, 0.2, confidence=0.9), obj("l2", "lime", 0.45, -0.2, confidence=0.5),
+               obj("x", "box", 0.35, 0.0, confidence=0.9)]),                     # doubtful look-alike
+    ("cup", [obj("c1", "cup", 0.45, 0.2), obj("c2", "cup", 0.45, -0.2)]),        # identical duplicates
+    ("cup", [obj("c1", "cup", 0.45, 0.2, confidence=0.9), obj("c2", "mug", 0.45, -0.2, confidence=0.3),
+             obj("x", "box", 0.35, 0.0, confidence=0.9)]),                        # a very doubtful mug
+])
+def test_place_of_a_named_object_decides_it_like_a_pick(said, objects):
+    tray = obj("tray_1", "tray", 0.66, 0.0, size=TRAY)
+    sc = scene(*objects, tray, cameras=False)
+    p = ground(sc, f"pick up the {said}").primitives[0]
+    c = ground(sc, f"put the {said} on the tray").primitives[0]
+    assert (p.decision == "execute") == (c.decision == "execute"), (p.detail, c.detail)
+    if p.decision == "execute":
+        assert c.target == p.referent and c.referent == "tray_1"
+    else:
+        assert (c.decision, c.reason) == (p.decision, p.reason)  # the same doubt, the same answer
+        assert {o.value for o in c.options} <= {o["id"] for o in objects}

@@ -930,6 +930,10 @@ class Diagnosis:
     top_candidates_weak: bool
     #: (variable, object index) when the top row fills a phrase only with a look-alike
     stand_in: tuple[int, int] | None = None
+    #: a place of a named object (not the held one) whose heavy top rows share the
+    #: destination but move different objects: the object to move is then judged by its own
+    #: marginal as a pick's referent is (:func:`refguard.policy.decide`), not as a goal split
+    moved_split: bool = False
 
 
 def place_goal(table: HypothesisTable, r: int) -> tuple[tuple[int, ...], np.ndarray | None]:
@@ -1017,9 +1021,21 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
     nae_reason: str | None = None
     nae_var: str | int | None = None
     heavy = [int(r) for r in top if table.weight[r] >= config.nae_min_weight]
-    by_ref: dict[int, list[int]] = {}
+    # a place of a named object: rows that move different objects to the same destination
+    # are a split of the object to move (judged by its marginal, like a pick's referent);
+    # the goal test compares the rows that move the same object
+    named_move = table.query.action == "place" and not table.query.target.is_held_ref
+    moved_split = False
+    by_ref: dict[tuple[int, int], list[int]] = {}
+    moved: dict[int, set[int]] = {}
     for r in heavy:
-        by_ref.setdefault(int(table.rows[r, ref]), []).append(r)
+        k = int(table.rows[r, ref])
+        mv = int(table.rows[r, 0]) if named_move else -1
+        by_ref.setdefault((k, mv), []).append(r)
+        moved.setdefault(k, set()).add(mv)
+    if named_move and any(len(v) > 1 for v in moved.values()):
+        moved_split = True
+        nae_reason, nae_var = "target-ambiguous", 0
     for rs in by_ref.values():
         goals = [place_goal(table, r) for r in rs]
         o0, p0 = goals[0]
@@ -1117,4 +1133,4 @@ def diagnose(table: HypothesisTable, config: TableConfig = TableConfig()) -> Dia
                 stand_in = (v, k)
                 break
     return Diagnosis(ambiguity, amb_var, ae, nae_reason, nae_var, weak, weak_detail, stale,
-                     tuple(int(r) for r in top), top_weak, stand_in)
+                     tuple(int(r) for r in top), top_weak, stand_in, moved_split)

@@ -8,6 +8,12 @@ The paper's rules (preset ``paper``)::
     clarify    if p1 - p2 < 0.15 or H_T > 1.50 or not action-equivalent
     execute    otherwise
 
+A place of a named object ("put the white mug on the plate") has the destination as its
+referent; when its heavy top rows move different objects to that destination, the object
+to move is judged by its own marginal with the same thresholds as a pick's referent
+(reobserve / clarify ``target-ambiguous``), so a rival that would not stop "pick the white
+mug" does not stop "put the white mug on the plate" either.
+
 The ``default`` preset keeps that structure but, when p1 or kappa is low and every
 candidate in H_top is well observed, routes to ``clarify`` with the ambiguity's reason:
 a split of mass among clearly seen objects is a question for the user, not for the
@@ -27,7 +33,7 @@ from dataclasses import asdict, dataclass, fields, replace
 from pathlib import Path
 
 from .errors import ConfigError
-from .hypotheses import BeliefStats, Diagnosis, HypothesisTable
+from .hypotheses import BeliefStats, Diagnosis, HypothesisTable, belief_stats
 
 from .vocab import DECISIONS, REASONS, DecisionCode, ReasonCode  # noqa: F401  (the vocabularies, re-exported)
 
@@ -143,6 +149,16 @@ def decide(table: HypothesisTable, stats: BeliefStats, diag: Diagnosis,
         return Decision(DecisionCode.CLARIFY, ambiguity, f"p1-p2={stats.p1 - stats.p2:.2f}, H={stats.entropy:.2f}")
     if not diag.action_equivalent:
         return Decision(DecisionCode.CLARIFY, diag.nae_reason or ambiguity, "top rows imply different physical goals")
+    if diag.moved_split:
+        # a place of a named object: the object to move passes the referent rules a pick's does
+        ms = belief_stats(table.marginal(0))
+        what = f"the object to move: p1={ms.p1:.2f}, p1-p2={ms.p1 - ms.p2:.2f}, kappa={ms.kappa:.2f}"
+        if ms.p1 < config.reobserve_p1 or ms.kappa < config.reobserve_kappa:
+            if config.split_to_clarify and not diag.top_candidates_weak:
+                return Decision(DecisionCode.CLARIFY, ReasonCode.TARGET_AMBIGUOUS, what)
+            return Decision(DecisionCode.REOBSERVE, ReasonCode.TARGET_AMBIGUOUS, what)
+        if ms.p1 - ms.p2 < config.clarify_margin or ms.entropy > config.clarify_entropy:
+            return Decision(DecisionCode.CLARIFY, ReasonCode.TARGET_AMBIGUOUS, what)
     if diag.stand_in is not None:
         # nothing of the named category is seen; a look-alike is: ask before acting on it
         v, k = diag.stand_in
