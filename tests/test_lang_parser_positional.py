@@ -599,3 +599,10 @@ def test_closest_to_a_side_of_the_table_is_the_extreme_toward_it(text, want):
 def test_closest_to_a_side_as_a_destination_is_that_region():
     p = prims("put the lamp closest to the back edge")[-1]
     assert p["action"] == "place" and p["anchors"][0]["region"] == "back"
+
+
+def test_a_cue_opening_a_later_step_belongs_to_that_step_only():
+    ps = prims("lift the left jar, then, from the camera's view, set it behind the kettle")
+    assert [p["frame_cue"] for p in ps] == ["unspecified", "camera"]
+    ps = prims("from the camera's view, lift the left jar, then set it behind the kettle")
+    assert [p["frame_cue"] for p in ps] == ["camera", "camera"]  # said first: the whole sentence
