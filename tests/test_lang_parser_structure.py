@@ -442,3 +442,25 @@ def test_a_fronted_phrase_named_again_by_the_verb_is_one_object():
     assert p["target"] == {"category": "kettle", "attributes": {"color": "blue"}} and spans(p) == []
     d = prog("the teapot, take the teapot and set it on the tray")
     assert [q["action"] for q in d["primitives"]] == ["pick", "place"]
+
+
+@pytest.mark.parametrize("text", ["could you possibly grab me the stapler", "any chance you could pass the tape",
+                                  "bring the mug over here"])
+def test_more_politeness_and_giving_words_are_consumed(text):
+    p = one(text)
+    assert p["action"] == "pick" and spans(p) == []
+    lossless(text)
+
+
+def test_over_there_after_a_place_verb_is_still_reported():
+    d = prog("put the mug over there")
+    assert "over there" in spans(d)  # a pointing the program cannot carry: never a guessed place
+
+
+@pytest.mark.parametrize("text", ["the pear goes in the bowl and so does the plum",
+                                  "put the pen in the cup, same goes for the pencil"])
+def test_so_does_and_same_goes_for_repeat_the_place(text):
+    d = prog(text)
+    assert len(d["primitives"]) == 2 and d["primitives"][1]["anchors"][0]["ref"] == "destination", d
+    assert spans(d) == []
+    lossless(text)

@@ -107,6 +107,7 @@ FILLER_PHRASES = (
     r"(?:would you )?be good enough to",
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
+    r"possibly", r"(?:by )?any chance(?: (?:you|u) (?:could|can))?", r"(?:and )?so (?:does|do)", r"(?:the )?same (?:goes for|for|with)",
     r"(?:^|(?<=[.;!?]))\s*step\s+(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?=[:.)])",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")

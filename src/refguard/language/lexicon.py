@@ -555,7 +555,8 @@ FILLER_PHRASES = (
                                        "be good", "be ideal", "help")),
     "what i want is", "what i need is", "what i would like is", "what i 'd like is", "what i d like is",
     "i want that you", "i would like that you", "i wish that you",
-    "instead",  # "...; instead, retrieve the mug" ("instead of" is an exclusion, a longer phrase)
+    "instead",  # "...; instead, fetch the teapot" ("instead of" is an exclusion, a longer phrase)
+    "possibly", "by any chance", "any chance you could", "any chance you can", "any chance", "so does", "so do", "the same goes for", "same goes for", "same for", "same with",
 )
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",

@@ -687,6 +687,19 @@ def _counting(toks: list[Token]) -> list[Token]:
     return out
 
 
+_GIVING = ("bring", "brings", "bringing", "fetch", "fetches", "hand", "hands", "pass", "passes", "give", "gives")
+
+
+def _giving_verb_before(out: list[Token]) -> bool:
+    """Is the latest verb of the clause so far a giving verb ("bring the mug over here")?"""
+    for t in reversed(out):
+        if t.kind == VERB:
+            return t.text in _GIVING
+        if t.kind in (PUNCT, SEQ, AND):
+            return False
+    return False
+
+
 def _noun_like(w: str, t: _Tables) -> bool:
     """Could ``w`` continue a noun phrase (noun, "one", attribute word, unknown word)?"""
     tok = t.words.get(w)
@@ -720,8 +733,10 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(MARKER))  # "the cup placed on the plate": describes, not a command
         elif tok.kind == FILLER and tok.text in ("here", "there", "over there", "over here", "right there",
                                                  "right here") and prev is not None \
-                and prev.kind in (NOUN, WORD, ONE) and (nxt is None or nxt.kind in (PUNCT, FILLER, AND, SEQ)):
+                and prev.kind in (NOUN, WORD, ONE) and (nxt is None or nxt.kind in (PUNCT, FILLER, AND, SEQ)) \
+                and not (tok.text in ("here", "over here", "right here") and _giving_verb_before(out)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
+            # ("bring the mug over here": to the speaker, the giving pick itself)
         elif tok.kind == DET and tok.text == "her" and (nxt is None or nxt.kind in (
                 REL, PUNCT, AND, SEQ, PARTICLE, ME, FILLER, AF, CUE)):
             out.append(tok.again(PRON))  # "give her to me" (the doll): an object pronoun, not a possessive
@@ -1575,7 +1590,7 @@ class _Chunker:
         (its words are represented by the superlative) and True; else nothing moves."""
         j = self.i + k
         toks = self.t
-        while j < len(toks) and toks[j].kind == DET and toks[j].text in ("the", "these", "those"):
+        while j < len(toks) and toks[j].kind in (DET, THAT) and toks[j].text in ("the", "these", "those"):
             j += 1
         if j >= len(toks) or not (toks[j].kind in (NUM, PRON) or toks[j].text in ("both", "all")):
             return False
@@ -1882,7 +1897,8 @@ class _Chunker:
                 self.i += 1
                 continue
             if k == ADJ and owner is not None and self.i > 0 and self.t[self.i - 1].kind in (MARKER, STOP, THAT) \
-                    and tok.value[0] in ("color", "size", "material"):
+                    and tok.value[0] in ("color", "size", "material") \
+                    and not (self.t[self.i - 1].text == "as" and self.text_at(1) == "as"):  # "as big as the bowl"
                 key, val = tok.value  # "the cup that is red": a predicate adjective
                 self.i += 1
                 if neg is not None:
@@ -2586,6 +2602,8 @@ def _fronted_place(first: "_Clause", clauses: list["_Clause"]) -> bool:
 def _relation_after_np(toks: list[Token], k: int) -> bool:
     """Does the noun phrase starting at ``toks[k]`` run into a relation phrase (or end
     the clause as an ellipsis: "... and the apple too")?"""
+    if k < len(toks) and toks[k].kind == FILLER and toks[k].text in _TOO_WORDS:
+        return True  # "... and so does the apple", "... and also the pear"
     while k < len(toks) and toks[k].kind in (DET, ADJ, NOUN, WORD, ONE, NUM, SHADE, ORD, THAT) or (
             k + 1 < len(toks) and toks[k].kind == AND and toks[k - 1].kind == ADJ and toks[k + 1].kind == ADJ) or (
             k < len(toks) and toks[k].kind == AF and isinstance(toks[k].value, str)):
@@ -2608,7 +2626,8 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
 
 #: Words closing an elliptic clause that repeat the previous destination.
 _SAME_WORDS = ("same", "similarly", "likewise")
-_TOO_WORDS = ("too", "as well", "also", "likewise", "similarly", "the same way", "in the same way")
+_TOO_WORDS = ("too", "as well", "also", "likewise", "similarly", "the same way", "in the same way", "so does", "so do",
+              "the same goes for", "same goes for", "same for", "same with")
 
 
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
