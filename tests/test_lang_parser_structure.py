@@ -464,3 +464,9 @@ def test_so_does_and_same_goes_for_repeat_the_place(text):
     assert len(d["primitives"]) == 2 and d["primitives"][1]["anchors"][0]["ref"] == "destination", d
     assert spans(d) == []
     lossless(text)
+
+
+def test_a_word_without_a_vowel_is_corrected_to_the_one_noun_a_vowel_away():
+    p = prims("drop the spoon in the bwl")[0]
+    assert p["anchors"][0]["category"] == "bowl"
+    assert one("grab the xq")["target"]["category"] == "xq"  # no noun one vowel away: kept as said

@@ -496,6 +496,13 @@ def _correct(word: str, tables: _Tables) -> str:
     (ties: same first letter, then content words before function words, then the same
     length, then alphabetical), or ``word`` itself."""
     t = tables or _tables()
+    if 3 <= len(word) <= 6 and word not in t.known and _WORD_CHARS.match(word) and not set(word) & set("aeiouy"):
+        # a word without a vowel is no English word: chat spelling with its vowel left out
+        # ("bwl" -> bowl), corrected only to the one lexicon noun one inserted vowel away
+        nouns = {w for w in (word[:i] + v + word[i:] for i in range(1, len(word) + 1) for v in "aeiou")
+                 if (tok := t.words.get(w)) is not None and tok.kind == NOUN}
+        if len(nouns) == 1:
+            return nouns.pop()
     # a word past MAX_WORD_CHARS is longer than any vocabulary word plus one edit: it has
     # no correction, and its deletes would cost the square of its length (H1, issue 12)
     if word in t.known or len(word) < 4 or len(word) > MAX_WORD_CHARS or not _WORD_CHARS.match(word):
