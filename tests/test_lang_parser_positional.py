@@ -606,3 +606,16 @@ def test_a_cue_opening_a_later_step_belongs_to_that_step_only():
     assert [p["frame_cue"] for p in ps] == ["unspecified", "camera"]
     ps = prims("from the camera's view, lift the left jar, then set it behind the kettle")
     assert [p["frame_cue"] for p in ps] == ["camera", "camera"]  # said first: the whole sentence
+
+
+# ------------------------------------------------------------------------------ comparisons the schema lacks
+
+@pytest.mark.parametrize("text", ["the jar as big as the bowl", "the cup that is as tall as the vase"])
+def test_an_equality_comparison_is_reported_never_an_attribute(text):
+    p = one(text)
+    assert "size" not in p["target"]["attributes"] and p["anchors"] == [] and spans(p)
+
+
+def test_a_comparison_set_said_with_a_demonstrative_is_consumed():
+    p = one("the smaller jar of these two")
+    assert af(p) == [("smallest", 1)] and not spans(p)
