@@ -247,3 +247,28 @@ def test_place_of_a_named_object_decides_it_like_a_pick(said, objects):
     else:
         assert (c.decision, c.reason) == (p.decision, p.reason)  # the same doubt, the same answer
         assert {o.value for o in c.options} <= {o["id"] for o in objects}
+
+
+# ---- a near colour beside a whole fit -----------------------------------------------------
+
+def test_a_near_colour_beside_a_whole_fit_is_a_weaker_rival():
+    B = (0.05, 0.05, 0.05)
+    # one amber-ish yellow cube among red and several orange ones: "the yellow cube" is that one
+    cubes = [obj("cube_y", "cube", 0.40, 0.0, size=B, attributes={"color": "yellow"})]
+    cubes += [obj(f"cube_o{k}", "cube", 0.50, -0.3 + 0.15 * k, size=B, attributes={"color": "orange"}) for k in range(3)]
+    cubes += [obj(f"cube_r{k}", "cube", 0.60, -0.3 + 0.15 * k, size=B, attributes={"color": "red"}) for k in range(3)]
+    c = ground(scene(*cubes, cameras=False), "lift the yellow cube").primitives[0]
+    assert c.decision == "execute" and c.referent == "cube_y"
+    # no whole fit: the near colours stay full rivals (nothing is called yellow)
+    c = ground(scene(*cubes[1:], cameras=False), "lift the yellow cube").primitives[0]
+    assert c.decision != "execute"
+    # an anchor's near colour likewise: "next to the orange cube" is not the yellow one
+    sc = scene(obj("d1", "disc", 0.3, 0.2, size=B, attributes={"color": "blue"}),
+               obj("y1", "cube", 0.3, 0.12, size=B, attributes={"color": "yellow"}),
+               obj("d2", "disc", 0.55, -0.2, size=B, attributes={"color": "blue"}),
+               obj("o1", "cube", 0.55, -0.08, size=B, attributes={"color": "orange"}), cameras=False)
+    c = ground(sc, "pick up the blue disc next to the orange cube").primitives[0]
+    assert c.decision == "execute" and c.referent == "d2"
+    # two whole fits still split
+    two = [dict(x, attributes={"color": "yellow"}) if x["id"] == "cube_o1" else x for x in cubes]
+    assert ground(scene(*two, cameras=False), "lift the yellow cube").primitives[0].decision != "execute"

@@ -526,7 +526,9 @@ def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
     Beside such a candidate a partial multi-colour fit ("the white mug" for a yellow and
     white mug) scores its partial score x ``lookalike_weight``: a speaker who sees a white
     mug beside a yellow and white one calls the latter by both colours (the benchmark
-    language does: "the white mug" / "the yellow and white mug" in one scene)."""
+    language does: "the white mug" / "the yellow and white mug" in one scene). A near
+    value (orange for "yellow", dark green for "green") beside a whole fit likewise: a
+    speaker who sees a yellow block beside an orange one calls the orange one orange."""
     e = 0.0
     for key, qv in phrase.attributes:
         if key.endswith("_confidence"):
@@ -540,7 +542,7 @@ def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
         if am.relation == "contradict" and config.hard_attributes and key in HARD_ATTRIBUTES \
                 and not attribute_uncertain(o, key, config):
             return NEG_INF
-        score = am.score * config.lookalike_weight if am.relation == "partial" and key in full else am.score
+        score = am.score * config.lookalike_weight if am.relation in ("partial", "near") and key in full else am.score
         e += math.log(max(score, 1e-6))
     return e
 
