@@ -494,3 +494,18 @@ def test_discourse_instead_and_request_frames_are_not_content():
         assert check(instr, _pick(instr, CUP)).ok, instr
     instr = "take the cup instead of the mug"
     assert not check(instr, _pick(instr, CUP)).ok  # "instead of" excludes: the mug must be carried
+
+
+@pytest.mark.parametrize("instr", ["put the cup on the near side of the table", "put the cup on the other side of the bowl",
+                                   "put the cup a little to the left of the plate", "put the cup on the work surface",
+                                   "using your left and right, take the left cup",
+                                   "from your view, not mine, take the left cup", "put the cup directly behind the bowl",
+                                   "grab the cup and the bowl and put both in the sink"])
+def test_structure_words_the_parser_represents_are_explained(instr):
+    rep = check(instr, parse(instr, guard=False))
+    assert rep.ok, rep.describe()
+
+
+def test_a_little_is_still_a_size_before_a_noun():
+    instr = "take the little cup"
+    assert not check(instr, _pick(instr, CUP)).ok

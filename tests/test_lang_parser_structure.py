@@ -470,3 +470,12 @@ def test_a_word_without_a_vowel_is_corrected_to_the_one_noun_a_vowel_away():
     p = prims("drop the spoon in the bwl")[0]
     assert p["anchors"][0]["category"] == "bowl"
     assert one("grab the xq")["target"]["category"] == "xq"  # no noun one vowel away: kept as said
+
+
+@pytest.mark.parametrize("text", ["take the banana and the orange and then put both on the plate",
+                                  "grab the cup and the bowl and put all in the sink"])
+def test_both_or_all_after_a_place_verb_is_the_objects_just_picked(text):
+    d = prog(text)
+    assert [q["action"] for q in d["primitives"]] == ["pick", "place", "pick", "place"], d
+    assert spans(d) == []
+    lossless(text)

@@ -139,6 +139,7 @@ simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er
 most more s m re ll ve d t
 located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
+directly immediately slightly exactly
 """.split())
 
 #: Word -> meaning keys it may express. ``*`` keys are meta keys (see the module doc).
@@ -221,7 +222,7 @@ _add("viewed viewing seen", "anycue")
 _add("number counting counted starting beginning numbering", "anyaf", "anycount")
 _add("likewise similarly", "ref:destination", "multi")
 # regions and surfaces
-_add("table tabletop counter countertop desk surface workspace worktop", "w:table", "anyregion", "anydir",
+_add("table tabletop counter countertop desk surface workspace worktop work", "w:table", "anyregion", "anydir",
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
@@ -323,6 +324,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
+    skip_next = False
     for m in _TOKEN_RE.finditer(masked):
         w, s, e = m.group(0), m.start(), m.end()
         if w == "t" and s >= 2 and text[s - 1] == "'" and text[s - 2] == "n":  # is|n't
@@ -370,6 +372,31 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             continue  # "the last but one": an ordinal
         if w == "right" and not masked[:s].strip() and re.match(r"\s*,", after):
             continue  # "right, so, could you grab ...": a discourse marker at the start
+        if w in ("all", "both") and re.search(r"\b(?:put|place|set|drop|move|lay|stack|leave|toss)\s+$",
+                                             masked[max(0, s - 10):s]) and re.match(
+                r"\s+(?:in|on|into|onto|to|inside|next|beside|near|by|under|behind)\b", after):
+            out.append(("them", s, e))  # "... and then put both on the plate": the objects just named
+            continue
+        if w in ("near", "far", "other") and re.search(r"\bthe\s+$", masked[max(0, s - 5):s]) \
+                and re.match(r"\s+(?:side|end|edge)\b", after):
+            out.append(("front" if w == "near" else "behind", s, e))  # "on the near / far / other side of"
+            continue
+        if w in ("little", "bit") and re.search(r"\ba\s+(?:little\s+)?$", masked[max(0, s - 10):s]) and re.match(
+                r"\s+(?:bit\s+)?(?:more\s+)?(?:to|toward|towards|closer|nearer|further|farther|left|right|behind|"
+                r"in|on|above|below|under|next|away|forward|back)\b", after):
+            continue  # "a little to the left", "a bit closer to": a degree of the relation, no size
+        if w == "right" and re.search(r"\b(?:my|your|ur|our|robot's|robots|the\s+robot's)\s+left\s+and\s+$",
+                                      masked[max(0, s - 24):s]):
+            continue  # "using your left and right": the viewpoint's own words (its cue carries them)
+        if w == "not" and re.match(r"\s+(?:mine|yours|ours)\b", after) and re.search(
+                r"\b(?:my|your|ur|our|mine|yours|robot's|camera's|view|perspective|side|point of view)\W*$",
+                masked[max(0, s - 40):s]):
+            skip_next = True  # "from your view, not mine": the stated viewpoint, restated
+            continue
+        if skip_next and w in ("mine", "yours", "ours"):
+            skip_next = False
+            continue
+        skip_next = False
         if w == "instead" and not re.match(r"\s+of\b", after):
             continue  # "...; instead, retrieve the mug": a discourse marker ("instead of" excludes)
         if w == "but" and re.match(r"\s+(?:not|never)\b", after):

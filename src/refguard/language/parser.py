@@ -744,6 +744,9 @@ def _context(toks: list[Token]) -> list[Token]:
                 and not (tok.text in ("here", "over here", "right here") and _giving_verb_before(out)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
             # ("bring the mug over here": to the speaker, the giving pick itself)
+        elif tok.kind == DET and tok.text in ("both", "all") and prev is not None and prev.kind == VERB and (
+                nxt is None or nxt.kind in (REL, PUNCT, PARTICLE, AND, SEQ)):
+            out.append(tok.again(PRON))  # "... and then put both on the plate": the objects just named
         elif tok.kind == DET and tok.text == "her" and (nxt is None or nxt.kind in (
                 REL, PUNCT, AND, SEQ, PARTICLE, ME, FILLER, AF, CUE)):
             out.append(tok.again(PRON))  # "give her to me" (the doll): an object pronoun, not a possessive
@@ -772,6 +775,8 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == NOUN and tok.text in ("whatever", "whichever") and nxt is not None \
                 and nxt.kind in (NOUN, WORD, ADJ, SHADE, AF, ORD):
             out.append(tok.again(DET))  # "whatever fruit isn't the banana"
+        elif tok.kind == SEQ and tok.text in ("at the end", "in the end") and nxt is not None and nxt.kind == OF:
+            out.append(tok.again(UNREP))  # "the cup at the end of the row": which end? (reported), not "finally"
         elif tok.kind == VERB and tok.text in _POSITION_NOUNS and prev is not None and prev.kind == REL \
                 and prev.text in ("in", "at", "on"):
             out.append(tok.again(NOUN, tok.text))  # "the mug at position 2": a place in an order
@@ -3724,7 +3729,7 @@ _HEDGES = ("halfway", "half way", "partly", "partially", "almost", "nearly")
 #: Hedges that still assert their relation, in part ("halfway in the jar" is in the jar; "almost
 #: in the jar" is not).
 _PARTIAL_HEDGES = ("halfway", "half way", "partly", "partially")
-_PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "these ones", "those ones")
+_PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "all", "these ones", "those ones")
 #: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
 _NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
 
