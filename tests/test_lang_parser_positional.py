@@ -619,3 +619,28 @@ def test_an_equality_comparison_is_reported_never_an_attribute(text):
 def test_a_comparison_set_said_with_a_demonstrative_is_consumed():
     p = one("the smaller jar of these two")
     assert af(p) == [("smallest", 1)] and not spans(p)
+
+
+def test_the_end_of_a_group_is_reported_not_a_sequence_marker():
+    ps = prims("grab the mug at the end of the line")
+    assert len(ps) == 1 and ps[0]["target"]["category"] == "mug" and spans(ps[0]) == ["at the end of the line"]
+
+
+def test_a_relation_after_an_excluded_object_is_never_the_targets():
+    # "except the pudding on the tray": the tray describes the pudding, which an exclusion cannot carry
+    p = one("any dessert except the custard on the tray")
+    assert p["anchors"] == [] and spans(p) == ["on the tray"]
+    p = one("grab a cup that is not red on the tray")  # an attribute alone: the relation is the cup's
+    assert p["anchors"][0]["category"] == "tray"
+    ps = prims("put any jar except the blue one in the sink")  # a place: the destination
+    assert ps[-1]["anchors"][0]["category"] == "sink"
+
+
+def test_a_negated_participle_is_reported_never_an_excluded_category():
+    p = one("the cup not touching the plate")
+    assert not p["target"].get("exclude") and spans(p) == ["not touching the plate"]
+
+
+@pytest.mark.parametrize("text, rel", [("the plate furthest back", "backmost"), ("the mug farthest forward", "frontmost")])
+def test_furthest_back_or_forward_is_that_extreme(text, rel):
+    assert af(one(text)) == [(rel, 1)]

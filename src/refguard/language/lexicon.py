@@ -298,7 +298,8 @@ _rel(["in front of", "in {P} front of", "at {P} front of", "to {P} front of", "a
 _rel(["in front", "in {P} front", "at {P} front", "to {P} front", "frontmost", "front most", "foremost",
       "most front", "closest to {P} front", "at the front row", "in the front row", "on the near side",
       "at the near end", "furthest/farthest to/at/in/toward/towards the front",
-      "more/further/farther to/towards/toward the front", "more/further/farther forward", "more in front"],
+      "more/further/farther to/towards/toward the front", "more/further/farther forward", "more in front",
+      "furthest/farthest forward/front"],
      af="frontmost")
 _rel(["at/on/to the near end of", "at the near side of"], relation="in_front_of")
 _rel(["nearest/closest to me/us", "nearest/closest me/us", "near/close to me/us", "next to me/us",
@@ -311,7 +312,8 @@ _rel(["behind", "at/in/to {P} back of", "in back of", "at/to {P} rear of", "at/o
 _rel(["at/in/to {P} back", "at/in/to {P} rear", "backmost", "back most", "rearmost", "hindmost", "most back",
       "at/in the back row", "at the far end", "on the far side", "farthest/furthest away",
       "at/in the very back", "far back", "furthest/farthest to/at/in/toward/towards the back/rear",
-      "more/further/farther to/towards/toward the back/rear", "more/further/farther back"], af="backmost")
+      "more/further/farther to/towards/toward the back/rear", "more/further/farther back",
+      "furthest/farthest back"], af="backmost")
 _rel(["farthest/furthest from me/us", "farthest/furthest away from me/us", "far from me/us", "far away from me/us",
       "further/farther from me/us", "away from me/us"], af="backmost", frame="user")
 # the same superlatives read against the robot / camera viewpoint

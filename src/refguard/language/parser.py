@@ -1858,7 +1858,10 @@ class _Chunker:
                         # "except the one on the left", has no negated form: it stays reported)
                         continue
                     if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron \
-                            and ex.head not in _POSSESSIVE_PRONOUNS:
+                            and ex.head not in _POSSESSIVE_PRONOUNS and not (
+                                ex.head is not None and " " not in ex.head and ex.head.endswith("ing")
+                                and ex.head not in self.lex.category_words and not ex.det
+                                and self.at(DET, PRON, THAT, REL)):  # "not touching the plate": a verb, no object
                         ex.idx.append(neg.idx)
                         if but_idx is not None:
                             ex.idx.append(but_idx)
@@ -1876,6 +1879,14 @@ class _Chunker:
                             self.i += 1
                         else:
                             neg = None
+                        rel_tok = self.peek()
+                        if rel_tok is not None and rel_tok.kind == REL and not self.placing and (ex.head or ex.one) \
+                                and not (isinstance(rel_tok.value, V.RelSpec) and rel_tok.value.dest):
+                            # "any dessert except the pudding on the tray": the relation describes the
+                            # excluded object, which an exclusion cannot carry: reported, never the target's
+                            self.i += 1
+                            self.skip(MARKER)
+                            self.np()
                         continue
                     self.i = save
             if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.text_at(1) == "than":
