@@ -644,3 +644,19 @@ def test_a_negated_participle_is_reported_never_an_excluded_category():
 @pytest.mark.parametrize("text, rel", [("the plate furthest back", "backmost"), ("the mug farthest forward", "frontmost")])
 def test_furthest_back_or_forward_is_that_extreme(text, rel):
     assert af(one(text)) == [(rel, 1)]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("grab the very first jar", [("first", 1)]), ("the very last plate", [("last", 1)]),
+    ("the doll that's first", [("first", 1)]), ("the tallest one of all", [("tallest", 1)]),
+    ("the third one of the four", [("first", 3)]),
+])
+def test_a_rank_said_with_an_intensifier_or_as_a_predicate_is_kept(text, want):
+    # "first" / "last" there are ranks, never sequence markers that split the phrase
+    p = one(text)
+    assert af(p) == want and not spans(p)
+
+
+def test_the_middle_of_a_group_is_middle_with_the_group_reported():
+    p = one("the one in the middle of the others")
+    assert af(p) == [("middle", 1)] and p["anchors"] == [] and spans(p) == ["others"]

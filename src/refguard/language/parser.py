@@ -790,8 +790,12 @@ def _context(toks: list[Token]) -> list[Token]:
                 and out[-2].kind in (NOUN, WORD) and nxt is not None and nxt.kind in (REL, PARTICLE)):
             # ("the jam and the honey both go in the crate": a floating quantifier, then the verb)
             out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
-        elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and after_mod:
-            out.append(tok.again(ORD))
+        elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and (after_mod or (
+                prev is not None and prev.kind == STOP and prev.text == "very" and len(out) > 1
+                and out[-2].kind in (DET, POSS)) or (
+                prev is not None and prev.kind == MARKER and prev.text in ("that is", "which is", "that 's")
+                and (nxt is None or nxt.kind in (PUNCT, AND, REL, SEQ, FILLER)))):
+            out.append(tok.again(ORD))  # "the very first cup", "the teddy that's first": a rank, not "then"
         elif tok.kind in (SEQ, ORD) and tok.text == "last" and prev is not None and (
                 prev.kind == ORD or (prev.kind == REL and prev.text in ("to", "from") and len(out) > 1
                                      and out[-2].kind == ORD)):
@@ -1434,6 +1438,8 @@ class _Chunker:
             elif k == REGION and not head_toks:
                 pos_toks.append(tok)  # "the front left corner", "the back right burner"
                 self.i += 1
+            elif k == STOP and tok.text == "very" and not head_toks and np.det and self.at(ORD, AF, ADJ, k=1):
+                self.i += 1  # "the very first cup", "the very left one": an intensifier
             elif k == FILLER and not head_toks and np.det:
                 self.i += 1  # "the, um, third mug"
             elif k == UNREP and not head_toks:
@@ -1482,6 +1488,9 @@ class _Chunker:
                 if head_toks and (np.af or np.rank is not None or np.sup) \
                         and self._attribute_set(np, self.lex.singular(self._head_text(head_toks)), 1):
                     break  # "the smallest ball of the red ones": the set, by its attributes
+                if np.one and not head_toks and (np.af or np.rank is not None or np.sup) \
+                        and self._comparison_set(np, 1):
+                    continue  # "the biggest one of all", "the second one of the three"
                 if np.one or not head_toks or head_toks[-1].value in V.TRUE_QUANTITY:
                     self.i += 1  # "one of the cups", "a piece of cake": the complement is the head
                     partitive = partitive or bool(np.af or np.rank is not None or np.sup or np.one) or (
@@ -2336,6 +2345,8 @@ class _Chunker:
                 np.region = "center"
             np.head = "table"
             links.append(_Link("on", [np], attach, by_kind, idx=idx))
+        elif np.head in V.GROUP_NOUNS or np.head == "other":
+            pass  # "in the middle of the others": a group is no anchor, never a destination (reported)
         elif np.head in V.SURFACE_NOUNS:
             links.append(_Link("on", [np], attach, by_kind, surface=True))
         else:
