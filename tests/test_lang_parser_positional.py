@@ -660,3 +660,9 @@ def test_a_rank_said_with_an_intensifier_or_as_a_predicate_is_kept(text, want):
 def test_the_middle_of_a_group_is_middle_with_the_group_reported():
     p = one("the one in the middle of the others")
     assert af(p) == [("middle", 1)] and p["anchors"] == [] and spans(p) == ["others"]
+
+
+def test_a_position_word_that_is_also_a_verb_names_the_part():
+    p = one("take the fork out of the lower drawer")
+    assert p["anchors"][0]["part"] == "lower drawer" and p["anchors"][0]["category"] == "drawer"
+    assert prims("lower the jar into the basket")[-1]["anchors"][0]["category"] == "basket"  # still the verb

@@ -783,6 +783,9 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
                 and prev.kind in (NOUN, WORD, DET, POSS):
             out.append(tok.again(AF, "center"))  # "the table center"
+        elif tok.kind == VERB and after_mod and tok.text in _PART_POSITIONS and nxt is not None \
+                and nxt.kind in (NOUN, WORD):
+            out.append(tok.again(WORD, tok.text))  # "the lower drawer": a position word of a part, not "lower"
         elif tok.kind == VERB and after_mod and " " not in tok.text and not (
                 prev is not None and prev.kind == ADJ and len(out) > 1 and out[-2].kind in (NOUN, WORD)
                 and prev.value[0] in ("color", "material")) and not (  # "the cup red take": a postposed colour
