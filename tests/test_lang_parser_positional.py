@@ -666,3 +666,7 @@ def test_a_position_word_that_is_also_a_verb_names_the_part():
     p = one("take the fork out of the lower drawer")
     assert p["anchors"][0]["part"] == "lower drawer" and p["anchors"][0]["category"] == "drawer"
     assert prims("lower the jar into the basket")[-1]["anchors"][0]["category"] == "basket"  # still the verb
+
+
+def test_an_extreme_but_one_is_the_second_from_that_end():
+    assert af(one("grab the rightmost but one tin")) == [("rightmost", 2)]

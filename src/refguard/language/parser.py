@@ -1398,6 +1398,12 @@ class _Chunker:
                     pos_toks.append(tok)
                 else:
                     break  # "on the left": a chain phrase, not a modifier
+                b1, b2 = self.peek(1), self.peek(2)
+                if b1 is not None and b2 is not None and b1.text == "but" and b2.text == "one" \
+                        and np.rank is None and np.af and np.af[-1] in _SIDE_AF:
+                    np.rank = 2  # "the leftmost but one cup": second from the left
+                    np.rank_idx += [b1.idx, b2.idx]
+                    self.i += 2
                 self.i += 1
             elif ((k == WORD and tok.text == "non") or (k == STOP and tok.text == "not" and np.det)) \
                     and not head_toks and (a1 := self.peek(1)) is not None and a1.kind == ADJ \
