@@ -670,3 +670,20 @@ def test_a_position_word_that_is_also_a_verb_names_the_part():
 
 def test_an_extreme_but_one_is_the_second_from_that_end():
     assert af(one("grab the rightmost but one tin")) == [("rightmost", 2)]
+
+
+@pytest.mark.parametrize("text, rels", [
+    ("the jar in front and to the left of the kettle", {"left_of", "in_front_of"}),
+    ("the jar in front of and right of the kettle", {"right_of", "in_front_of"}),
+    ("the jar to the right and behind the kettle", {"right_of", "behind"}),
+])
+def test_two_relations_sharing_one_landmark_both_hold(text, rels):
+    p = one(text)
+    assert {a["relation"] for a in p["anchors"]} == rels and {a["category"] for a in p["anchors"]} == {"kettle"}
+    assert all(a["relates"] == "target" for a in p["anchors"]) and af(p) == [] and not spans(p)
+
+
+@pytest.mark.parametrize("word", ["immediate", "direct"])
+def test_an_immediate_side_of_is_that_relation(word):
+    p = one(f"the pear to the {word} left of the bowl")
+    assert p["action"] == "pick" and [(a["category"], a["relation"]) for a in p["anchors"]] == [("bowl", "left_of")]

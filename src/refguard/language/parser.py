@@ -1839,6 +1839,9 @@ class _Chunker:
         conj = False
         neg: Token | None = None
         but_idx: int | None = None
+        #: a relation said before "and" that shares the next relation's landmark ("in front and to
+        #: the left of the bowl", "in front of and left of the bowl"): (relation, its word positions)
+        shared: tuple[str, list[int]] | None = None
         while (tok := self.peek()) is not None:
             k = tok.kind
             if k == STOP and tok.text in _CLAUSE_SUBJECTS and owner is not None:
@@ -2055,6 +2058,13 @@ class _Chunker:
                 if neg is not None and not spec.drops_object:
                     neg = None  # "the cup not in the middle": no negated anchor-free constraint (reported)
                     continue
+                if spec.af in _AF_TO_REL and not spec.drops_object and not spec.frame and self.at(AND) \
+                        and tok.text.startswith(("in front", "to the", "in back", "behind")) \
+                        and (r2 := self.peek(1)) is not None and r2.kind == REL and isinstance(r2.value, V.RelSpec) \
+                        and r2.value.relation in DIRECTIONAL:
+                    shared = (_AF_TO_REL[spec.af], [tok.idx, self.t[self.i].idx])  # "in front and to the left of"
+                    self.i += 1
+                    continue
                 af_neg, neg = neg, None  # "not in the middle of the table": a negated region anchor
                 if spec.drops_object:
                     save = self.i
@@ -2130,6 +2140,12 @@ class _Chunker:
                 cues.append(viewer)
                 continue
             first = self.np()
+            if first is None and spec.relation in DIRECTIONAL and self.at(AND) \
+                    and (r2 := self.peek(1)) is not None and r2.kind == REL and isinstance(r2.value, V.RelSpec) \
+                    and r2.value.relation in DIRECTIONAL:
+                shared = (spec.relation, [tok.idx, self.t[self.i].idx])  # "in front of and left of the bowl"
+                self.i += 1
+                continue
             if first is None:
                 if self.at(AF) and spec.source:
                     used.append(tok.idx)  # "from your right": the anchor-free phrase follows
@@ -2321,6 +2337,10 @@ class _Chunker:
                 link.rank, owner.rank = owner.rank, None
                 link.idx += owner.rank_idx
             links.append(link)
+            if shared is not None and relation in DIRECTIONAL and not negated:
+                # the relation said first holds of the same landmark ("conj": relates as the link above)
+                links.append(_Link(shared[0], [first], "conj", V.RelSpec(relation=shared[0]), idx=shared[1]))
+            shared = None
             self._frame(spec, cues, used, tok)
 
     def _negate(self, links: list[_Link], neg: Token | None) -> None:
