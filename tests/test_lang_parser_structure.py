@@ -479,3 +479,12 @@ def test_both_or_all_after_a_place_verb_is_the_objects_just_picked(text):
     assert [q["action"] for q in d["primitives"]] == ["pick", "place", "pick", "place"], d
     assert spans(d) == []
     lossless(text)
+
+
+@pytest.mark.parametrize("text, noun, span", [("hold the cup above the bowl", "cup", "above the bowl"),
+                                              ("lift the jug over the sink", "jug", "over the sink")])
+def test_where_to_hold_an_object_is_reported_never_a_relation_of_the_target(text, noun, span):
+    p = one(text)  # not "the cup that is on the bowl": that could be another cup
+    assert p["action"] == "pick" and p["target"]["category"] == noun and p["anchors"] == []
+    assert spans(p) == [span]
+    assert one("lift the mug on the plate")["anchors"][0]["category"] == "plate"  # "on" still describes

@@ -1107,6 +1107,9 @@ _ORIENTATION_WORDS = ("up", "down", "upward", "upwards", "downward", "downwards"
 #: Prepositions said without an object at the end of a clause ("hand it over", "bring the cup
 #: over", "take it out"): particles of the verb, which carry nothing the program needs.
 _STRANDED = ("over", "up", "down", "out", "along", "around", "across")
+#: Verbs whose "above / over Y" says where to hold the object, not which one it is.
+_HOLDING_VERBS = ("hold", "holds", "holding", "raise", "raises", "raising", "lift", "lifts", "lifting", "keep",
+                  "keeps", "keeping", "dangle", "hover")
 #: Verbs of avoidance opening a clause ("avoid touching the kettle"): a constraint on how
 #: to act that no primitive carries.
 _AVOID_VERBS = ("refrain", "avoid", "abstain")
@@ -2099,6 +2102,12 @@ class _Chunker:
                         self._negate(links, af_neg)
                 if af_neg is not None:
                     continue  # a negated anchor-free constraint is not carried (reported)
+                if links and not conj and not self.placing and self.i >= 2 \
+                        and self.t[self.i - 2].kind in (MARKER, THAT):
+                    # "the block closest to the orange block that is closest to you": a relative clause
+                    # after a landmark is the landmark's own extreme, which an anchor cannot carry (reported),
+                    # never the target's
+                    continue
                 if spec.frame:
                     cues.append(spec.frame)
                 if owner is not None and not links and not owner.pron and owner.ref is None:
@@ -2130,6 +2139,11 @@ class _Chunker:
                     nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)):
                 neg = None  # "the cup not nearest to me": no negated anchor-free constraint (reported)
                 self.i += 1
+                continue
+            if nxt_tok is not None and spec.relation in _SELF_RELATIONS and (
+                    nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)) \
+                    and links and not conj and marked and not self.placing:
+                self.i += 1  # "... the bowl that is nearest to me": the anchor's own extreme (reported)
                 continue
             if nxt_tok is not None and spec.relation in _SELF_RELATIONS and (
                     nxt_tok.kind == ME or (nxt_tok.kind == FILLER and nxt_tok.text in _ADDRESSEE)):
@@ -2804,6 +2818,12 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         late = ch.np()  # "put in the basket the apple": the object said after its destination
         if late is not None and late.head is not None and not late.pron:
             c.target = late
+    if c.verb.text in _HOLDING_VERBS and c.links and c.target is not None and not c.target.pron:
+        said = next((t.text for t in c.toks if c.links[0].idx and t.idx == c.links[0].idx[0]), "")
+        if said in ("above", "over", "up over", "high above"):
+            # "hold the cup above the bowl": where to hold it, not which cup (the cup on the bowl);
+            # no primitive carries a held pose, so the phrase is reported (the pick clarifies)
+            c.links = []
     rest = [t for t in ch.t[ch.i:] if t.kind not in (PUNCT, FILLER)]
     if c.target is not None and not c.links and len(rest) == 1 and rest[0].text in _RESULT_STATES:
         # "yank the cupboard open", "push the lid shut": the action is opening / closing, not a pick
