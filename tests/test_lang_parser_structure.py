@@ -488,3 +488,8 @@ def test_where_to_hold_an_object_is_reported_never_a_relation_of_the_target(text
     assert p["action"] == "pick" and p["target"]["category"] == noun and p["anchors"] == []
     assert spans(p) == [span]
     assert one("lift the mug on the plate")["anchors"][0]["category"] == "plate"  # "on" still describes
+
+
+@pytest.mark.parametrize("text", ["move the book to the desk", "take the notebook from the workbench"])
+def test_a_work_surface_is_a_support_for_to_and_from(text):
+    assert prims(text)[-1]["anchors"][0]["relation"] == "on"

@@ -2409,8 +2409,8 @@ class _Chunker:
         if spec.by_kind:
             if self.lex.is_container(np.head):
                 return "in"
-            if self.lex.is_support(np.head):
-                return "on"
+            if self.lex.is_support(np.head) or _is_table(np.head):
+                return "on"  # ("move the book to the desk": a work surface is a support)
         return spec.relation or "near"
 
 
