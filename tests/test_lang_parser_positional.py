@@ -687,3 +687,19 @@ def test_two_relations_sharing_one_landmark_both_hold(text, rels):
 def test_an_immediate_side_of_is_that_relation(word):
     p = one(f"the pear to the {word} left of the bowl")
     assert p["action"] == "pick" and [(a["category"], a["relation"]) for a in p["anchors"]] == [("bowl", "left_of")]
+
+
+@pytest.mark.parametrize("text, words", [
+    ("the green block closest to the red block that is closest to you", "closest to you"),
+    ("grab the mug next to the jar which is nearest to me", "nearest to me"),
+    ("pick the cup beside the bowl that is on the left", "on the left"),
+])
+def test_a_landmarks_own_extreme_is_reported_never_given_to_the_target(text, words):
+    # an anchor cannot carry an anchor-free constraint; moving it to the target would switch the referent
+    p = one(text)
+    assert af(p) == [] and spans(p) == [words] and p["frame_cue"] == "unspecified"
+
+
+def test_a_destinations_own_extreme_is_carried_by_the_place():
+    p = prims("set the cup on whichever plate is nearest to you")[-1]
+    assert p["action"] == "place" and af(p) == [("frontmost", 1)] and p["frame_cue"] == "robot"
