@@ -500,7 +500,7 @@ def test_discourse_instead_and_request_frames_are_not_content():
                                    "put the cup a little to the left of the plate", "put the cup on the work surface",
                                    "using your left and right, take the left cup",
                                    "from your view, not mine, take the left cup", "put the cup directly behind the bowl",
-                                   "grab the cup and the bowl and put both in the sink"])
+                                   "grab the mug and the plate and put both in the sink"])
 def test_structure_words_the_parser_represents_are_explained(instr):
     rep = check(instr, parse(instr, guard=False))
     assert rep.ok, rep.describe()

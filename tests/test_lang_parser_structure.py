@@ -473,7 +473,7 @@ def test_a_word_without_a_vowel_is_corrected_to_the_one_noun_a_vowel_away():
 
 
 @pytest.mark.parametrize("text", ["take the banana and the orange and then put both on the plate",
-                                  "grab the cup and the bowl and put all in the sink"])
+                                  "grab the mug and the plate and put all in the sink"])
 def test_both_or_all_after_a_place_verb_is_the_objects_just_picked(text):
     d = prog(text)
     assert [q["action"] for q in d["primitives"]] == ["pick", "place", "pick", "place"], d
