@@ -19,8 +19,8 @@ from refguard.errors import ConfigError  # noqa: E402
 from refguard.scene import parse_scene  # noqa: E402
 from refguard.sim.camera import world_from_camera  # noqa: E402
 from refguard.sim.detector import NoiseConfig  # noqa: E402
-from refguard.sim.perception import (Perception, canonical_rectangle, complete_round_box, fit_box,  # noqa: E402
-                                     min_area_rectangle, perceive)
+from refguard.sim.perception import (Perception, canonical_rectangle, complete_round_box,  # noqa: E402
+                                     complete_symmetric_box, fit_box, min_area_rectangle, perceive)
 
 pytestmark = pytest.mark.sim
 
@@ -151,6 +151,37 @@ def test_a_round_objects_hidden_far_side_is_completed():
     assert done2.center[:2] == pytest.approx((0.5, 0.1), abs=0.002) and done2.size[0] == pytest.approx(2 * r, abs=0.002)
     # unknown viewing direction: the square about the fitted centre
     assert complete_round_box(plain, pts, np.zeros(2)).center == plain.center
+
+
+def test_a_symmetric_objects_hidden_half_is_mirrored_back():
+    # the near half of an ellipse footprint (a potato: 95 x 62 mm, yaw 0.6, centre (0.45, -0.1))
+    # seen from the direction d: the tangent points across d are seen, their midpoint is the
+    # centre, the mirrored half restores size and heading
+    rng = np.random.default_rng(9)
+    a, b, yaw, c = 0.0475, 0.031, 0.6, np.array([0.45, -0.1])
+    rho, th = np.sqrt(rng.uniform(0, 1, 20000)), rng.uniform(0, 2 * math.pi, 20000)
+    R = np.array([[math.cos(yaw), -math.sin(yaw)], [math.sin(yaw), math.cos(yaw)]])
+    xy = (np.column_stack([a * rho * np.cos(th), b * rho * np.sin(th)]) @ R.T) + c
+    d = np.array([math.cos(2.5), math.sin(2.5)])
+    q = np.array([-d[1], d[0]])
+    # the cameras see the footprint up to the line through its two tangent points across d
+    # (where the lines of sight graze it): the conjugate diameter, not the one across d
+    rim = (np.column_stack([a * np.cos(np.linspace(0, 2 * math.pi, 3600)),
+                            b * np.sin(np.linspace(0, 2 * math.pi, 3600))]) @ R.T) + c
+    t1, t0 = rim[np.argmax(rim @ q)], rim[np.argmin(rim @ q)]
+    n = np.array([-(t1 - t0)[1], (t1 - t0)[0]])
+    n = n if n @ d > 0 else -n
+    seen = xy[(xy - c) @ n >= 0]  # the half facing the cameras
+    pts = np.column_stack([seen, np.full(len(seen), 0.05)])
+    plain = fit_box(pts, support_z=0.0)
+    assert np.hypot(*(np.array(plain.center[:2]) - c)) > 0.008  # pulled toward the cameras
+    done = complete_symmetric_box(plain, pts, d)
+    # (the tangent points are where the samples are sparsest: a centre off by e moves the
+    # mirrored half by 2 e, hence the looser size bound)
+    assert np.hypot(*(np.array(done.center[:2]) - c)) < 0.003
+    assert done.size[:2] == pytest.approx((2 * a, 2 * b), abs=0.005) and _yaw_error(done.yaw, yaw) < math.radians(6)
+    assert min(plain.size[:2]) < 2 * b - 0.02  # the plain fit is a half
+    assert done.size[2] == plain.size[2] and complete_symmetric_box(plain, pts, np.zeros(2)) == plain
 
 
 def test_noisy_footprints_are_not_systematically_small(standard):

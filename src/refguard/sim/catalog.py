@@ -473,6 +473,10 @@ SHAPES = tuple(_BUILDERS)
 #: with yaw (the axis-aligned square bounding the disc is the same at every yaw).
 ROUND_SHAPES = frozenset({"bell_pepper", "apple", "orange", "tomato", "peach", "onion", "mushroom",
                           "bowl", "plate", "cup", "can"})
+#: Elongated categories whose footprint is centrally symmetric (a plain ellipsoid, one with
+#: the same tip or nub at both ends): the sim perception completes their hidden far side by
+#: mirroring the seen half (:func:`refguard.sim.perception.complete_symmetric_box`).
+SYMMETRIC_SHAPES = frozenset({"lemon", "lime", "potato"})
 
 
 def _cat(name, label, kind, size, colors, mass, *, graspable=True, receptacle=False):

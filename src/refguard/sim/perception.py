@@ -33,7 +33,9 @@ Pipeline for one observation (:meth:`Perception.observe`):
    sits inside another detected object's footprint (a plate, a bowl), that object's
    height around it (:func:`support_height`); the held object keeps its lowest seen point as bottom.
    A round object (by its label: fruit, bowl, cup, can) is completed to its disc from the
-   near side the cameras see (:func:`complete_round_box`): an axis-aligned square.
+   near side the cameras see (:func:`complete_round_box`): an axis-aligned square; a
+   centrally symmetric elongated one (potato, lemon, cucumber) by mirroring the seen half
+   through the midpoint of its silhouette's tangent points (:func:`complete_symmetric_box`).
 
 Object ids in the scene are the sim body ids (``obj_<id>`` -> ``<id>``), so perception can
 be matched to ground truth; the category is the detector's label and may be wrong.
@@ -238,6 +240,39 @@ def complete_round_box(box: BoxFit, points: np.ndarray, toward: np.ndarray) -> B
     return BoxFit((float(c[0]), float(c[1]), box.center[2]), (D, D, box.size[2]), 0.0)
 
 
+def complete_symmetric_box(box: BoxFit, points: np.ndarray, toward: np.ndarray, *, extreme: int = 5,
+                           edge_trim: int = 0) -> BoxFit:
+    """The footprint of a centrally symmetric object (an ellipsoid: a potato, a lemon, a
+    cucumber) from a partial view. Its far side is hidden from the cameras, so a plain fit is
+    short there, centred toward them and often turned. For a centrally symmetric convex
+    footprint the two points that stick out furthest across the line of sight (the
+    silhouette's tangent points, which the cameras see) are mirror images through the
+    centre, so the centre is their midpoint (each taken as the mean of the ``extreme``
+    outermost points); the seen points mirrored through it give the whole footprint, and the
+    box is fitted to both (:func:`min_area_rectangle`, extents with ``edge_trim``). Height
+    is kept; ``toward`` (the horizontal direction to the cameras) of zero length: ``box``.
+    """
+    P = np.asarray(points, dtype=float).reshape(-1, 3)[:, :2]
+    d = np.asarray(toward, dtype=float)[:2]
+    n = float(np.linalg.norm(d))
+    k = max(1, int(extreme))
+    if n < 1e-9 or len(P) < 2 * k + 3:
+        return box
+    d = d / n
+    v = P @ np.array([-d[1], d[0]])
+    order = np.argsort(v)
+    c = 0.5 * (P[order[:k]].mean(axis=0) + P[order[-k:]].mean(axis=0))
+    U = np.vstack([P, 2 * c - P])
+    _, _, yaw = min_area_rectangle(U)
+    cs, sn = math.cos(yaw), math.sin(yaw)
+    lx, ly = U[:, 0] * cs + U[:, 1] * sn, -U[:, 0] * sn + U[:, 1] * cs
+    x0, x1 = _trimmed_extent(lx, edge_trim)
+    y0, y1 = _trimmed_extent(ly, edge_trim)
+    cl = (0.5 * (x0 + x1), 0.5 * (y0 + y1))
+    a, b, yaw2 = canonical_rectangle((x1 - x0, y1 - y0), yaw)
+    return BoxFit((cl[0] * cs - cl[1] * sn, cl[0] * sn + cl[1] * cs, box.center[2]), (a, b, box.size[2]), yaw2)
+
+
 def _inside_rectangle(xy: np.ndarray, center, size, yaw: float, *, margin: float = 0.0) -> np.ndarray:
     c, s = math.cos(yaw), math.sin(yaw)
     d = np.atleast_2d(xy) - np.asarray(center)
@@ -392,6 +427,16 @@ def catalog_labels() -> dict[str, str]:
     return {name: c.label for name, c in catalog.CATEGORIES.items()}
 
 
+def catalog_symmetric_labels() -> frozenset[str]:
+    """Detector labels of the catalogue's centrally symmetric elongated categories
+    (:data:`catalog.SYMMETRIC_SHAPES`; empty if the catalogue is unavailable)."""
+    try:
+        from . import catalog
+    except ImportError:  # pragma: no cover - the catalogue ships with the sim
+        return frozenset()
+    return frozenset(catalog.CATEGORIES[c].label for c in catalog.SYMMETRIC_SHAPES)
+
+
 def catalog_round_labels() -> frozenset[str]:
     """Detector labels of the catalogue's round categories (:data:`catalog.ROUND_SHAPES`;
     empty if the catalogue is unavailable)."""
@@ -508,6 +553,8 @@ class Perception:
     - ``round_labels``: labels of round objects (default: the catalogue's round categories,
       :func:`catalog_round_labels`), whose footprint is completed as a disc's axis-aligned
       bounding square from the partial view (:func:`complete_round_box`);
+    - ``symmetric_labels``: labels of centrally symmetric elongated objects (default
+      :func:`catalog_symmetric_labels`), completed by mirroring (:func:`complete_symmetric_box`);
     - ``category_labels``: spec category -> the label a perfect detector reports
       (default: the sim catalogue's, e.g. ``bell_pepper`` -> ``pepper``, see
       :func:`catalog_labels`; categories not listed are their own label).
@@ -521,7 +568,7 @@ class Perception:
                  points_per_view: int = 1500, color_samples: int = 400,
                  association_radius: float = 0.05, overlap_fraction: float = 0.2,
                  category_labels: Mapping[str, str] | None = None, table_z: float = TABLE_TOP_Z,
-                 round_labels: Sequence[str] | None = None):
+                 round_labels: Sequence[str] | None = None, symmetric_labels: Sequence[str] | None = None):
         if not cameras:
             raise ConfigError("cameras", "at least one camera is needed")
         if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool):
@@ -565,6 +612,9 @@ class Perception:
         self.table_z = float(table_z)
         self.round_labels = frozenset(x.strip().lower() for x in (catalog_round_labels() if round_labels is None
                                                                    else round_labels))
+        self.symmetric_labels = frozenset(x.strip().lower() for x in (catalog_symmetric_labels()
+                                                                       if symmetric_labels is None
+                                                                       else symmetric_labels))
         self._count = 0
 
     def _bind(self, model, renderer: CameraRenderer | None = None) -> None:
@@ -803,6 +853,9 @@ class Perception:
             box = fit_box(P, support_z=support, quantile=q, yaw=rects[d.instance_id][2], edge_trim=self.edge_trim)
             if d.label in self.round_labels and d.instance_id != held:
                 box = complete_round_box(box, P, self._toward_cameras(evidence[d.instance_id], box.center))
+            elif d.label in self.symmetric_labels and d.instance_id != held:
+                box = complete_symmetric_box(box, P, self._toward_cameras(evidence[d.instance_id], box.center),
+                                             edge_trim=self.edge_trim)
             spec = specs.get(d.instance_id)
             if spec is not None and self.true_label(spec) == d.label:
                 graspable, receptacle = spec.graspable, spec.receptacle

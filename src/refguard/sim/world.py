@@ -69,7 +69,10 @@ HOME_QPOS = (0.0, 0.39, -0.72, 0.0, -1.11, 0.0)
 
 #: Physics step (s). 2 ms keeps 30-300 g objects stable between the pads.
 TIMESTEP = 0.002
-#: Object contact parameters: sliding, torsional, rolling friction.
+#: Object contact parameters: sliding, torsional, rolling friction. The object geoms use
+#: ``condim=3`` (sliding friction only), so MuJoCo reads just the first value; the other two
+#: take effect only with condim 4 / 6 (checked session 4: condim 6 with these values left
+#: S1/0013's potato, released tipped in the hand, rolling the same 49 mm).
 OBJECT_FRICTION = (1.0, 0.005, 0.0001)
 
 #: Default minimum gap between object footprints when placing (m).
