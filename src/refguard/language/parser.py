@@ -80,6 +80,17 @@ Documented choices (where the spec is silent):
   of mention.
 - "I want / need the X on the Y" (a want-verb with an unmarked in/on phrase) is a place;
   "I want the X that is on the Y" is a pick.
+- Words that describe without an attribute key are reported, never named or guessed: pattern,
+  texture and evaluative words ("the plaid mug"), a participle after the noun ("the spoon
+  pointing at the wall"), a relative clause with its own subject ("the plate he left on the
+  chair"), an absolute phrase after a place ("..., handle down": on that place), a result
+  state ("so that it is stacked"), where to hold an object ("hold the cup above the bowl"),
+  a verb of avoidance ("avoid touching the kettle; instead, fetch the teapot": on the action).
+- "his" / "her" / "their" are function words; "my" / "your" outside a frame cue are reported.
+- A second pick of "it" right after a pick ("grab the teddy and hand it to me") is that pick.
+- Telegraphic and chat structure: "->", "=>" and a "2" between a noun and its destination
+  are "to"; a manual's "Step 1:" is formatting; a verbless phrase followed by a destination
+  clause of its own ("all the pencils, uh, into the mug") is a place.
 """
 
 from __future__ import annotations
