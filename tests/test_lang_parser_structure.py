@@ -493,3 +493,11 @@ def test_where_to_hold_an_object_is_reported_never_a_relation_of_the_target(text
 @pytest.mark.parametrize("text", ["move the book to the desk", "take the notebook from the workbench"])
 def test_a_work_surface_is_a_support_for_to_and_from(text):
     assert prims(text)[-1]["anchors"][0]["relation"] == "on"
+
+
+@pytest.mark.parametrize("text, noun", [("get the glass full of water", "glass"), ("take the orange full of seeds", "orange"),
+                                        ("grab a cup full of coffee", "cup")])
+def test_full_of_x_describes_the_container_never_names_the_contents(text, noun):
+    p = one(text)
+    assert p["target"]["category"] == noun and p["target"]["attributes"] == {}
+    assert spans(p) and spans(p)[0].startswith("full of")

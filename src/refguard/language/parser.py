@@ -1367,6 +1367,18 @@ class _Chunker:
                     pos_toks.append(tok)  # "the topmost shelf": only inside a part name (else reported)
                     self.i += 1
                     continue
+                word = last_material or last_color
+                if key not in ("color", "size", "material") and not head_toks and word is not None \
+                        and word.idx + 1 == tok.idx and word.text in self.lex.category_words \
+                        and self.at(OF, k=1) and tok.text in ("full", "empty", "half full", "filled"):
+                    # "the glass full of water": the material word is the noun; "full of water" describes
+                    # it (reported), it does not name the water
+                    np.attrs.pop(word.value[0], None)
+                    if word.idx in np.idx:
+                        np.idx.remove(word.idx)
+                    head_toks = [word.again(NOUN, self.lex.singular(word.text))]
+                    head_known = True
+                    break
                 if key not in ("color", "size", "material"):
                     self.i += 1  # "the dirty plate", "the striped block": not carried (reported)
                     a, b = self.peek(), self.peek(1)
