@@ -278,7 +278,7 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"to/on/at/towards/toward/onto/in {{P}} {_d} hand side of",
           f"to/on/at/towards/toward/onto/in {{P}} {_d}hand side of",
           "{P} " + _d + " of", f"to/on/at/towards/toward/onto/in {_d} side/hand/end? of",
-          f"to/on/at the immediate/direct/near {_d} of"], relation=_rel_name)
+          f"to/on/at the immediate/direct {_d} of"], relation=_rel_name)
     _rel([f"of the {_d}", f"of the {_d} side"], af=_af)  # "the bowl of the left" (non-native "on the left")
     _rel([f"{_d}most", f"{_d} most", f"most {_d}", f"far {_d}", f"furthest/farthest/extreme {_d}",
           f"furthest/farthest to/on the {_d}", f"{_d}most side",
