@@ -385,7 +385,7 @@ def test_the_far_corner_is_the_back_with_which_corner_reported():
 
 @pytest.mark.parametrize("text, rel", [
     ("the vase more left", "leftmost"), ("grab the mug which is more to the right", "rightmost"),
-    ("the bottle further back", "backmost"), ("take the can more to the front", "frontmost"),
+    ("the bottle further back", "backmost"), ("take the bottle more to the front", "frontmost"),
 ])
 def test_a_comparative_side_describing_a_referent_is_that_extreme(text, rel):
     p = one(text)
