@@ -2666,8 +2666,8 @@ def _subject_ahead(toks: list[Token], k: int) -> bool:
 
 def _destination_link(c: "_Clause") -> bool:
     """Does a verbless clause's first link say where its object goes: an unmarked in / on /
-    into / onto / to phrase ("cup on the tray", "milk into the basket", "spoon to left of
-    bowl": a directional relation said with "to")?"""
+    into / onto / to phrase ("cup on the tray", "milk into the basket", "fork to right of
+    plate": a directional relation said with "to")?"""
     if not c.links:
         return False
     l0 = c.links[0]
@@ -2679,7 +2679,7 @@ def _destination_link(c: "_Clause") -> bool:
 
 
 def _fronted_place(first: "_Clause", clauses: list["_Clause"]) -> bool:
-    """"all the pencils, uh, into the mug", "both of the mugs, yeah, on the tray": a verbless
+    """"all the pencils, uh, into the mug", "both of the jars, hm, onto the shelf": a verbless
     phrase followed, in a clause of its own, by only a destination phrase (a strong one:
     into / onto / to; or in / on after a plural) is a place, not a pick described by it."""
     t = first.target
