@@ -271,3 +271,19 @@ def test_no_test_split_instruction_is_written_into_the_language_code():
     seen = [r["id"] for r in ROWS if r["split"] == "test" and len(r["instruction"].split()) >= 5
             and " ".join(r["instruction"].lower().split()) in text]
     assert not seen
+
+
+def test_no_heldout_instruction_is_written_into_the_language_code_or_its_tests():
+    """The same guard for ``heldout`` (tuned on from session 4): no instruction of it with four
+    or more words occurs verbatim in the language code, the lexicon or the parser's tests, which
+    are written with their own sentences of each class."""
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    src = root / "src" / "refguard"
+    files = sorted((src / "language").glob("*.py")) + [src / "data" / "lexicon.json"] + \
+        sorted((root / "tests").glob("test_lang_parser*.py")) + [root / "tests" / "test_core_grounding_s4.py"]
+    text = " ".join(" ".join(f.read_text(encoding="utf-8").lower().split()) for f in files if f.is_file())
+    rows = [json.loads(line) for line in (src / "data" / "corpus" / "heldout.jsonl").read_text().splitlines() if line]
+    seen = [r["id"] for r in rows if len(r["instruction"].split()) >= 4
+            and " ".join(r["instruction"].lower().split()) in text]
+    assert not seen
