@@ -1,4 +1,4 @@
-"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2}.jsonl from the hand-written items_*.py files.
+"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2,heldout3}.jsonl from the hand-written items_*.py files.
 
 Each items file calls :func:`sec` (split, class, source) and :func:`I` (one instruction
 with its hand-written expected program, optionally a scene and the expected outcome per
@@ -7,8 +7,10 @@ Span texts are located in the instruction here (``"word#2"`` = second occurrence
 offsets always recompute from the text.
 
 ``heldout`` (``items_heldout_*.py``) was written in session 3 and is tuned on from session 4.
-``heldout2`` (``items_heldout2_*.py``) is the untouched split written in session 4: nobody but
-its author reads those files or the heldout2.jsonl they build, and no change is tuned on it.
+``heldout2`` (``items_heldout2_*.py``) was written in session 4 and is tuned on from its first
+scored run (session 4). ``heldout3`` (``items_heldout3_*.py``) is the untouched split written late
+in session 4 (the second fresh split): nobody but its author reads those files or the
+heldout3.jsonl they build, and no change is tuned on it.
 """
 
 from __future__ import annotations
@@ -27,7 +29,7 @@ ITEMS: list[dict] = []
 _CUR = {"split": None, "class": None, "source": None}
 _COUNT: Counter = Counter()
 #: Splits written, in order (see data/corpus/README.md).
-SPLITS = ("dev", "test", "heldout", "heldout2")
+SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3")
 
 
 def sec(split: str, cls: str, source: str) -> None:
