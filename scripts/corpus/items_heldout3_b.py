@@ -175,7 +175,7 @@ sec(H, "region", "office")
 I("put the mug on the right side of the desk", put(O("mug"), on(O("desk", region="right"))),
   note="a region of a named desk")
 I("move the stapler to the back of the table", put(O("stapler"), on(T("back"))))
-I("grab the cup from the middle of the table", pick(O("cup"), on(T("center"))),
+I("fetch the tape dispenser from the middle of the table", pick(O("tape dispenser"), on(T("center"))),
   note="'the middle of the table' is a region phrase")
 
 sec(H, "region", "gardener")

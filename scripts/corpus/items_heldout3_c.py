@@ -186,9 +186,9 @@ I("water the seedlings", err=True)
 sec(H, "plain", "office")
 I("hand me the stapler", pick(O("stapler")),
   scene=S(o("stapler_1", 0.45, 0.1), o("tape_1", 0.45, -0.1)), out=["stapler_1"], note="one stapler")
-I("put the mug on the coaster", put(O("mug"), on(O("coaster"))),
+I("set my mug down on the coaster", put(O("mug"), on(O("coaster"))),
   scene=S(o("mug_1", 0.4, 0.2), o("coaster_1", 0.65, -0.2, size=(0.1, 0.1, 0.005), receptacle=True)),
-  out=["mug_1", "coaster_1"], note="unique mug, unique coaster")
+  out=["mug_1", "coaster_1"], note="unique mug, unique coaster; 'my' is a possessive determiner, 'set ... down on' = put on")
 sec(H, "plain", "gardener")
 I("move the pot onto the tray", put(O("pot"), on(O("tray"))),
   scene=S(o("pot_1", 0.4, 0.2), o("tray_1", 0.65, -0.2)), out=["pot_1", "tray_1"], note="plain put")
