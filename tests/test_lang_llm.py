@@ -473,7 +473,7 @@ def _all_instructions():
     if corpus.is_dir():
         for f in sorted(corpus.iterdir(), key=lambda x: x.name):
             # heldout2 is the untouched split (session 4): never parsed in tests; heldout stays out too
-            if f.name.endswith(".jsonl") and f.name not in ("heldout.jsonl", "heldout2.jsonl"):
+            if f.name.endswith(".jsonl") and f.name not in ("heldout.jsonl", "heldout2.jsonl", "heldout3.jsonl"):
                 rows += [json.loads(x)["instruction"] for x in f.read_text(encoding="utf-8").splitlines()
                          if x.strip()]
     return rows

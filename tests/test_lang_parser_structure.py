@@ -501,3 +501,42 @@ def test_full_of_x_describes_the_container_never_names_the_contents(text, noun):
     p = one(text)
     assert p["target"]["category"] == noun and p["target"]["attributes"] == {}
     assert spans(p) and spans(p)[0].startswith("full of")
+
+
+# -- spoken self-corrections without a comma, after an interjection, of a destination -------
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("fetch the yellow sponge no wait the pink sponge", "sponge", {"color": "pink"}),
+    ("fetch the yellow sponge wait no the pink one", "sponge", {"color": "pink"}),
+    ("Bring me the soup ladle, uh I mean the spatula", "spatula", {}),
+    ("Lift the kiwi, oh no, the plum.", "plum", {}),
+])
+def test_a_self_correction_replaces_the_phrase_and_retracts_its_words(text, cat, attrs):
+    p = parse(text)
+    ps = p.to_json()["primitives"]
+    assert len(ps) == 1, ps
+    assert ps[0]["target"]["category"] == cat and ps[0]["target"]["attributes"] == attrs
+    assert "exclude" not in ps[0]["target"]  # "wait no the pink one" is no exclusion
+    assert p.to_json()["unparsed"] == []     # the retracted words are neither kept nor reported
+    assert check(text, p.to_json()).lost == ()
+
+
+def test_a_self_correction_before_a_destination_keeps_the_destination():
+    ps = prims("drop the knife sorry the ladle into the sink")
+    assert [q["action"] for q in ps] == ["place"]
+    assert ps[0]["target"]["category"] == "ladle"
+    assert ps[0]["anchors"][0]["category"] == "sink"
+
+
+@pytest.mark.parametrize("text, old, new", [
+    ("set the crate on the shelf, sorry, on the trolley", "shelf", "trolley"),
+    ("set the crate on the shelf sorry on the trolley", "shelf", "trolley"),
+    ("put the pan in the oven, I mean in the cupboard", "oven", "cupboard"),
+])
+def test_a_corrected_destination_replaces_the_old_one(text, old, new):
+    p = parse(text)
+    ps = p.to_json()["primitives"]
+    assert len(ps) == 1, ps
+    cats = [a["category"] for a in ps[0]["anchors"]]
+    assert cats == [new], cats  # the retracted destination is no anchor and no second place
+    assert p.to_json()["unparsed"] == []

@@ -114,11 +114,19 @@ _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
 #: A spoken self-correction: the words of the phrase before the marker are retracted
 #: ("pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
 #: no, the blue block"); the phrase after it must then be represented.
+#: An interjection before the marker ("..., oh I mean ...", "..., ah no, ...") belongs to it;
+#: unpunctuated, only markers that cannot be part of a phrase open one ("the fork sorry the
+#: spoon", "the blue mug wait no the black one"); the new phrase may be a destination ("on
+#: the cart, sorry, on the pallet").
+_INTERJECTION = r"(?:(?:ah|oh|uh|um|er|erm|hmm)\s*[,;]?\s+)?"
 _CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
-    r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*(?:no(?:\s+wait)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|wait|"
-    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+(?:i\s+mean|i\s+meant|or\s+rather|sorry))"
-    r"\s*[,;.!?\u2014\u2013-]*\s*)(?P<new>(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
+    r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
+    + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
+    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+" + _INTERJECTION
+    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|scratch\s+that|oops))"
+    r"\s*[,;.!?\u2014\u2013-]*\s*)"
+    r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,

@@ -2472,8 +2472,14 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             flush("comma" if tok.text in ",:" else "stop")
             continue
         if tok.kind == FILLER and tok.text in _CORRECTIONS and cur and k + 1 < len(toks) \
-                and toks[k + 1].kind in (DET, ADJ, SHADE, NOUN):
-            flush("comma")  # "grab the blue I mean the green one": a self-correction opens a clause
+                and (toks[k + 1].kind in (DET, ADJ, SHADE, NOUN, REL)
+                     or toks[k + 1].kind == STOP and toks[k + 1].text == "no" and k + 2 < len(toks)
+                     and toks[k + 2].kind in (DET, ADJ, SHADE, NOUN)):
+            # "grab the blue I mean the green one", "... wait no the black one", "... sorry on the
+            # tray": a self-correction opens a clause; an interjection before it ("oh I mean")
+            # stays with it (a clause of fillers only is no phrase to correct)
+            if any(t.kind not in (FILLER, PUNCT) for t in cur):
+                flush("comma")
             cur.append(tok)
             continue
         if tok.kind == SEQ:
@@ -2559,14 +2565,26 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
                 and len(out) >= 2 and d.boundary in ("comma", "stop"):
             no, prev = prev, out[-2]  # "grab the red, no, the blue block", "get the mug, sorry, the cup"
         u = d.target
+        dest = prev.links[-1] if prev is not None and prev.links and not prev.links[-1].spec.source else None
+        if prev is not None and (marker or no is not None) and d.verb is None and not d.negated and u is None \
+                and prev.target is not None and dest is not None and len(d.links) == 1 and not d.af \
+                and not d.links[0].spec.source and d.links[0].nps and not d.links[0].nps[0].pron:
+            # "put the box on the cart, sorry, on the shelf": a new destination replaces the old one
+            prev.idx += dest.idx + [i for np in dest.nps for i in np.all_idx()] + (no.idx if no is not None else []) \
+                + d.idx
+            prev.links = prev.links[:-1] + d.links
+            prev.toks = prev.toks + ((no.toks if no is not None else []) + d.toks)
+            if no is not None:
+                out.pop()
+            k += 1
+            continue
         if prev is None or not (marker or no is not None) or d.verb is not None or d.negated or u is None \
                 or u.pron or u.ref is not None or not (u.head or u.one or u.attrs or u.rank is not None) \
-                or prev.target is None or d.links:
+                or prev.target is None or (d.links and (prev.links or u.head is None)):
             out.append(d)
             k += 1
             continue
         old_t = prev.target
-        dest = prev.links[-1] if prev.links and not prev.links[-1].spec.source else None
         on_dest = dest is not None and not (u.head is not None and u.head == old_t.head)
         if old_t.pron and not on_dest:
             out.append(d)
@@ -2589,6 +2607,7 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
         else:
             prev.target = u
             prev.af += d.af
+            prev.links = prev.links + d.links  # "put the fork, sorry, the spoon in the drawer"
         prev.toks = prev.toks + ((no.toks if no is not None else []) + d.toks)
         if no is not None:
             out.pop()  # the lone "no" is part of the correction
