@@ -272,3 +272,27 @@ def test_a_near_colour_beside_a_whole_fit_is_a_weaker_rival():
     # two whole fits still split
     two = [dict(x, attributes={"color": "yellow"}) if x["id"] == "cube_o1" else x for x in cubes]
     assert ground(scene(*two, cameras=False), "lift the yellow cube").primitives[0].decision != "execute"
+
+
+# ---- a neighbouring colour is no fit: ask, never act on the nearest fit ------------------
+
+def test_a_neighbouring_colour_alone_is_a_stand_in_to_ask_about():
+    # "the pink towel" where the one towel the colour does not contradict is red (pink ~ red)
+    sc = scene(obj("towel_1", "towel", 0.45, 0.2, attributes={"color": "red"}),
+               obj("towel_2", "towel", 0.45, -0.2, attributes={"color": "green"}), cameras=False)
+    c = ground(sc, "hand me the pink towel").primitives[0]
+    assert c.decision == "clarify" and c.reason == "missing-target", (c.decision, c.reason)
+    assert "towel_1" in {o.value for o in c.options}
+    # the same hue in another shade still fits, and a whole fit beside the neighbour executes
+    sc2 = scene(obj("towel_1", "towel", 0.45, 0.2, attributes={"color": "dark red"}),
+                obj("towel_2", "towel", 0.45, -0.2, attributes={"color": "green"}), cameras=False)
+    c2 = ground(sc2, "hand me the red towel").primitives[0]
+    assert c2.decision == "execute" and c2.referent == "towel_1"
+    sc3 = scene(obj("towel_1", "towel", 0.45, 0.2, attributes={"color": "red"}),
+                obj("towel_2", "towel", 0.45, -0.2, attributes={"color": "pink"}), cameras=False)
+    c3 = ground(sc3, "hand me the pink towel").primitives[0]
+    assert c3.decision == "execute" and c3.referent == "towel_2"
+    # a colour the detector is unsure of is no contradiction and no stand-in: it stays a fit
+    sc4 = scene(obj("towel_1", "towel", 0.45, 0.2, attributes={"color": "red", "color_confidence": 0.3}),
+                obj("towel_2", "towel", 0.45, -0.2, attributes={"color": "green"}), cameras=False)
+    assert ground(sc4, "hand me the pink towel").primitives[0].reason != "missing-target"

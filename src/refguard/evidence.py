@@ -517,6 +517,26 @@ def attribute_uncertain(o: ObjectNode, key: str, config: EvidenceConfig = Eviden
     return v is None or v < config.uncertain_below
 
 
+def attribute_stand_in(o: ObjectNode, phrase: ObjectPhrase, m: Matcher, config: EvidenceConfig = EvidenceConfig(),
+                       *, below: float = 0.6) -> bool:
+    """The object fills a hard attribute of the phrase only with a neighbouring value: the
+    object states the attribute, the detector is sure of it, and the match is ``near``
+    with a score under ``below`` (a listed neighbour such as purple ~ blue 0.3, not the
+    same hue in another shade, which scores the matcher's shade similarity 0.7). Such an
+    object is a stand-in to ask about ("I see no purple cup; do you mean the blue cup?"),
+    as a look-alike label is; a missing value is never one."""
+    for key, qv in phrase.attributes:
+        if key not in HARD_ATTRIBUTES:
+            continue
+        ov = object_value(o, key, m)
+        if ov is None or attribute_uncertain(o, key, config):
+            continue
+        am = _attribute_match(m, key, qv, ov, config)
+        if am.relation == "near" and am.score < below:
+            return True
+    return False
+
+
 def attribute_term(o: ObjectNode, phrase: ObjectPhrase, m: Matcher,
                    config: EvidenceConfig = EvidenceConfig(), full: frozenset[str] = frozenset()) -> float:
     """sum over the phrase's attributes of log m_a; -inf when one clearly contradicts (a

@@ -674,7 +674,10 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
     def lookalike(phrase, cand: np.ndarray) -> np.ndarray:
         if phrase.category is None or phrase.part is not None or phrase.is_region:
             return np.zeros(len(cand), dtype=bool)
-        return np.array([m.category_score(phrase.category, objs[k].category) < 0.999 for k in cand.tolist()],
+        # a look-alike label, or a neighbouring colour / material / size only ("the purple cup"
+        # for a blue one): a stand-in, asked about before acting on it
+        return np.array([m.category_score(phrase.category, objs[k].category) < 0.999
+                         or _evidence.attribute_stand_in(objs[k], phrase, m, ev) for k in cand.tolist()],
                         dtype=bool)
 
     held_target = len(t_cand) == 1 and held_idx is not None and int(t_cand[0]) == held_idx
