@@ -157,7 +157,7 @@ I("take the hose that's all tangled", pick(O("hose"), un=["all tangled"]),
   scene=S(o("hose_1", 0.45, 0.0, size=(0.2, 0.2, 0.08))), out=["defer"], note="a condition with no key is reported")
 
 sec(H, "unparsed", "office")
-I("grab the mug I left by the printer this morning", pick(O("mug"), near(O("printer")), un=["left", "this morning"]),
+I("grab the mug I left by the printer this morning", pick(O("mug"), near(O("printer")), un=["left", "morning"]),
   note="'I left' and the time phrase have no slot")
 I("take the folder with the coffee stain", pick(O("folder"), un=["coffee stain"]),
   scene=S(o("folder_1", 0.45, 0.2), o("folder_2", 0.45, -0.2)), out=["defer"], note="a stain is no attribute")
