@@ -1,13 +1,14 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl, heldout2.jsonl)
-and their plumbing.
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl, heldout2.jsonl,
+heldout3.jsonl) and their plumbing.
 
-``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` is the
-untouched split written in session 4. These tests check the splits' *shape* only: ids,
-split names, classes and sources, that every expected program and every scene loads, that
-spans sit inside the text and outcomes name objects of their scene. They never parse or
-ground a heldout2 instruction (no parser output for it may be seen: it is the untouched
-split). The bench plumbing is exercised on a temporary corpus whose heldout.jsonl and
-heldout2.jsonl are made of dev rows, and on synthetic bench items.
+``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
+in session 4 and is tuned on from its first scored run (session 4); ``heldout3`` is the
+untouched split written late in session 4 (the second fresh split). These tests check the
+splits' *shape* only: ids, split names, classes and sources, that every expected program and
+every scene loads, that spans sit inside the text and outcomes name objects of their scene.
+They never parse or ground a heldout3 instruction (no parser output for it may be seen: it
+is the untouched split). The bench plumbing is exercised on a temporary corpus whose
+heldout*.jsonl files are made of dev rows, and on synthetic bench items.
 """
 
 from __future__ import annotations
@@ -28,7 +29,8 @@ from refguard.scene import parse_scene
 
 HELD = load_corpus(("heldout",))
 HELD2 = load_corpus(("heldout2",))
-SPLITS = {"heldout": HELD, "heldout2": HELD2}
+HELD3 = load_corpus(("heldout3",))
+SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3}
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -39,6 +41,12 @@ SOURCES = {"crowd", "benchmark-paraphrase", "spoken", "typed", "terse", "non-nat
 #: heldout2's voices (data/corpus/README.md): crowd plus eight that no earlier split uses.
 SOURCES2 = {"crowd", "asr", "elderly", "teen-chat", "lab-tech", "kitchen", "warehouse", "second-language",
             "benchmark-paraphrase-2"}
+#: heldout3's voices: ten that no earlier split uses.
+SOURCES3 = {"surgeon-assistant", "gardener", "office", "retail-shelf", "craft-table", "toddler-parent",
+            "game-stream", "radio-protocol", "recipe", "museum"}
+#: The classes heldout3 must cover (the brief's list: every class that causes identity switches).
+CLASSES3 = {"ordinal", "superlative", "middle", "negation", "exclusion", "correction", "plural", "coordination",
+            "relation", "region", "part", "multiword", "attribute", "unparsed", "plain"}
 
 
 def _spans(expected):
@@ -62,7 +70,7 @@ def test_split_size_classes_and_sources():
 
 def test_heldout2_size_classes_and_sources():
     assert "heldout2" in CORPUS_SPLITS and "heldout2" not in DEFAULT_CORPUS_SPLITS
-    assert "heldout2" in UNTOUCHED_SPLITS and "heldout" not in UNTOUCHED_SPLITS
+    assert "heldout2" not in UNTOUCHED_SPLITS and "heldout" not in UNTOUCHED_SPLITS
     assert len(HELD2) >= 300
     assert sum("scene" in r for r in HELD2) >= 170
     # every class of the README (plus the self-corrections dev also tags)
@@ -77,6 +85,25 @@ def test_heldout2_size_classes_and_sources():
     assert not [r["id"] for r in HELD2 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD2)
     assert min(counts.values()) >= 3, counts
+
+
+def test_heldout3_size_classes_and_sources():
+    assert "heldout3" in CORPUS_SPLITS and "heldout3" in NAMED_ONLY_SPLITS and "heldout3" not in DEFAULT_CORPUS_SPLITS
+    assert UNTOUCHED_SPLITS == {"heldout3"}
+    assert len(HELD3) >= 180
+    assert sum("scene" in r for r in HELD3) >= 120
+    assert CLASSES3 <= {r["class"] for r in HELD3} <= CLASSES | {"correction"}
+    assert {r["source"] for r in HELD3} == SOURCES3
+    earlier = {r["source"] for s in ("dev", "test", "heldout", "heldout2") for r in load_corpus((s,))}
+    assert not SOURCES3 & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD3) >= 25
+    assert sum(not r["expected"]["primitives"] for r in HELD3) >= 3  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD3) >= 30
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD3) >= 80
+    # every scene item says why its outcome is what it is
+    assert not [r["id"] for r in HELD3 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD3)
+    assert min(counts.values()) >= 5, counts
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -98,7 +125,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -127,10 +154,10 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 
 def _temp_corpus(tmp_path, n=3):
-    """A corpus directory whose dev, heldout and heldout2 files hold the same dev rows,
-    renamed (no heldout2 text is ever parsed); test.jsonl is empty."""
+    """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
+    heldout3 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
-    for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev)):
+    for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -138,44 +165,54 @@ def _temp_corpus(tmp_path, n=3):
     return dev
 
 
-def test_default_runs_leave_both_heldout_splits_out_and_say_so(tmp_path):
+def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     _temp_corpus(tmp_path)
     assert {r["split"] for r in load_corpus(directory=tmp_path)} == {"dev"}
     for name in NAMED_ONLY_SPLITS:
         assert {r["split"] for r in load_corpus((name,), directory=tmp_path)} == {name}
-    # every heldout / heldout2 row's (class, source) is in dev here: no novel rows
+    # every heldout* row's (class, source) is in dev here: no novel rows
     assert not {i for i in novel_ids(tmp_path) if i.startswith("heldout")}
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    assert not_scored_note(("dev",)) in report and "heldout, heldout2: not scored" in report
+    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3: not scored" in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
-    assert "heldout, heldout2: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
+    assert "heldout, heldout2, heldout3: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
         directory=tmp_path, classes=("plain",)))
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout2_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout3_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
-    assert named.splits == ("heldout2",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout3",))
+    assert named.splits == ("heldout3",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout2"] in report and "untouched: written in session 4" in report
-    assert "heldout2: not scored" not in report and "heldout: not scored" in report
-    for i in named.items:  # the report never shows a heldout2 instruction
+    assert SPLIT_BANNERS["heldout3"] in report and "untouched: written in session 4 (second fresh split)" in report
+    assert "heldout3: not scored" not in report and "heldout, heldout2: not scored" in report
+    for i in named.items:  # the report never shows a heldout3 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout2", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout2", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
-    assert pres.splits == ("heldout2",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout3", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout3", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout3",))
+    assert pres.splits == ("heldout3",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout2"] in text
+    assert SPLIT_BANNERS["heldout3"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
+
+
+def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
+    _temp_corpus(tmp_path)
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
+    report = ground_bench.format_report(named)
+    assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
+    assert "heldout2: not scored" not in report and "heldout, heldout3: not scored" in report
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
+    assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
 
 def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
@@ -183,7 +220,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2: not scored" in report
+    assert "heldout2, heldout3: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -194,46 +231,52 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_heldout_misses_in_full_and_hides_heldout2_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout3_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
-             _pitem("heldout2-plain-002", "heldout2", True))
-    res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002"}))
-    assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel")
-    assert [i.id for i in res.split("heldout2-novel")] == ["heldout2-plain-002"]
+             _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
+             _pitem("heldout3-plain-002", "heldout3", True))
+    res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
+                                                          "heldout3-plain-002"}))
+    assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
+                          "heldout3-novel")
+    assert [i.id for i in res.split("heldout3-novel")] == ["heldout3-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
-    assert "secret heldout2" not in text and "MISS [heldout2-plain-001] (plain, crowd)" in text
-    assert SPLIT_BANNERS["heldout"] in text and SPLIT_BANNERS["heldout2"] in text and "not scored" not in text
+    assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
+    assert "secret heldout3" not in text and "MISS [heldout3-plain-001] (plain, crowd)" in text
+    assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
-    assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001"}
+    assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
-    assert set(fails["heldout2-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
+    assert set(fails["heldout3-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_heldout_misses_in_full_and_hides_heldout2_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout3_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
     items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
-             gitem("heldout2-plain-002", "heldout2", "C"))
+             gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout3-plain-002", "heldout3", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
-    assert "secret heldout-plain-001" in text and "secret heldout2" not in text
-    assert "[heldout2-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
+    assert "secret heldout3" not in text
+    assert "[heldout3-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
-    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001"}
-    assert misses["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
-    assert set(misses["heldout2-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001"}
+    assert misses["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
+    assert set(misses["heldout3-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
-    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2: not scored; scored only when named: "
-                                               "--split heldout / --split heldout2)")
-    assert "heldout2: not scored" in not_scored_note(("heldout",)) and "heldout," not in not_scored_note(("heldout",))
-    assert not_scored_note(("heldout", "heldout2")) is None
+    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3: not scored; scored only when "
+                                               "named: --split heldout / --split heldout2 / --split heldout3)")
+    assert "(heldout2, heldout3: not scored" in not_scored_note(("heldout",))
+    assert not_scored_note(("heldout", "heldout2", "heldout3")) is None
 
 
 def test_heldout_novel_ids_are_new_to_dev_and_test():
@@ -250,11 +293,18 @@ def test_heldout2_novel_ids_are_new_to_every_other_split():
     assert all((r["class"], r["source"]) in seen for r in HELD2 if r["id"] not in novel)
 
 
+def test_heldout3_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2}
+    novel = {i for i in novel_ids() if i.startswith("heldout3-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD3 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD3 if r["id"] not in novel)
+
+
 def test_bench_cli_knows_the_splits():
     for mod in (parse_bench, ground_bench):
         ap = __import__("argparse").ArgumentParser()
         mod.add_arguments(ap)
-        assert "heldout" in ap.format_help() and "heldout2" in ap.format_help()
+        assert "heldout" in ap.format_help() and "heldout2" in ap.format_help() and "heldout3" in ap.format_help()
     counts = Counter(r["class"] for r in HELD)
     assert min(counts.values()) >= 3, counts
 
@@ -264,26 +314,29 @@ def _code_text(paths):
 
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
-# status; the one below guards heldout2, the untouched split now.
+# status. heldout2 is tuned on from its first run (session 4) but keeps its guard (a quoted
+# corpus sentence is the mark of a one-case fix); heldout3 is the untouched split now.
 
 
-def test_no_heldout2_instruction_is_written_into_the_language_code_or_lexicon():
-    """The untouched split's guard: no heldout2 instruction (of any length) occurs verbatim
-    in ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none
-    of four or more words anywhere in the package outside data/corpus (ids only on failure)."""
+@pytest.mark.parametrize("split", ("heldout2", "heldout3"))
+def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
+    """No heldout2 / heldout3 instruction (of any length) occurs verbatim in
+    ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
+    four or more words anywhere in the package outside data/corpus (ids only on failure)."""
     from pathlib import Path
+    rows = SPLITS[split]
     src = Path(__file__).resolve().parents[1] / "src" / "refguard"
     near = sorted(src.joinpath("language").rglob("*.py")) + sorted(src.glob("*.py")) \
         + [src / "data" / "lexicon.json"]
     text = _code_text(near)
-    seen = [r["id"] for r in HELD2 if " ".join(r["instruction"].lower().split()) in text]
-    assert not seen, f"heldout2 instructions found verbatim in the language code / lexicon: {seen}"
+    seen = [r["id"] for r in rows if " ".join(r["instruction"].lower().split()) in text]
+    assert not seen, f"{split} instructions found verbatim in the language code / lexicon: {seen}"
     files = [f for f in src.rglob("*") if f.suffix in (".py", ".json", ".jsonl", ".md", ".txt")
              and "corpus" not in f.relative_to(src).parts]
     text = _code_text(files)
-    seen = [r["id"] for r in HELD2 if len(r["instruction"].split()) >= 4
+    seen = [r["id"] for r in rows if len(r["instruction"].split()) >= 4
             and " ".join(r["instruction"].lower().split()) in text]
-    assert not seen, f"heldout2 instructions found verbatim in src/refguard: {seen}"
+    assert not seen, f"{split} instructions found verbatim in src/refguard: {seen}"
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -337,3 +390,16 @@ def test_heldout2_scene_labels_agree_with_an_independent_recomputation():
         cat = r["expected"]["primitives"][0]["target"]["category"]
         assert cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
     assert len(differ) <= 5, [r["id"] for r in differ]
+
+
+def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
+    """The same recomputation on heldout3 (no parser, no grounder). The script has no rank
+    margin and matches categories exactly, so the only rows allowed to differ are a near tie
+    the hand label defers on (its note says so) or a target category that names no object
+    of the scene."""
+    checked, differ = _recompute(HELD3)
+    assert checked >= 80
+    for r in differ:
+        cat = r["expected"]["primitives"][0]["target"]["category"]
+        assert "near tie" in r.get("note", "") or cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
+    assert len(differ) <= 3, [r["id"] for r in differ]

@@ -305,14 +305,14 @@ def format_report(result: GroundBenchResult, *, show_misses: bool = True) -> str
 def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench ground``."""
     ap.add_argument("--split", default="all",
-                    help="corpus split: dev, test, heldout, heldout2, or all (default: dev + test; heldout and "
-                         "heldout2 only when named)")
+                    help="corpus split: dev, test, heldout, heldout2, heldout3, or all (default: dev + test; "
+                         "heldout, heldout2 and heldout3 only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None, help="only this class (repeatable)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to use")
     ap.add_argument("--strategy", default="refguard", choices=("refguard", "hard-af", "early-commit"),
                     help="grounding strategy (default refguard)")
     ap.add_argument("--corpus-dir", default=None,
-                    help="directory holding dev.jsonl / test.jsonl / heldout.jsonl / heldout2.jsonl "
+                    help="directory holding dev.jsonl / test.jsonl / heldout*.jsonl "
                          "(default: packaged)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     ap.add_argument("--quiet", action="store_true", help="do not list the misses")
