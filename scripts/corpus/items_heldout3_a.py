@@ -177,9 +177,9 @@ I("hand me the mug, not the white one", pick(O("mug", ex=[X("white")])),
   scene=S(o("mug_1", 0.45, 0.2, "white"), o("mug_2", 0.45, -0.1, "black")), out=["mug_2"], note="the white mug is excluded")
 I("get the stapler that's not on the desk", pick(O("stapler"), on(O("desk"), neg=True)))
 I("take the blue pen, not the one by the laptop", pick(O("pen", "blue"), near(O("laptop"), neg=True)),
-  scene=S(o("laptop_1", 0.6, 0.25, size=(0.3, 0.22, 0.02)), o("pen_1", 0.55, 0.05, "blue", size=(0.14, 0.01, 0.01)),
+  scene=S(o("laptop_1", 0.6, 0.25, size=(0.3, 0.22, 0.02)), o("pen_1", 0.55, 0.1, "blue", size=(0.14, 0.01, 0.01)),
           o("pen_2", 0.4, -0.3, "blue", size=(0.14, 0.01, 0.01))), out=["pen_2"],
-  note="'not the one by the laptop' negates the near anchor: pen_1 is beside the laptop")
+  note="'not the one by the laptop' negates the near anchor: pen_1 is 4 cm from the laptop's edge, pen_2 far")
 
 sec(H, "negation", "craft-table")
 I("grab the scissors, not the big ones", pick(O("scissors", ex=[X(s="large")])),

@@ -44,7 +44,7 @@ I("grab the middle trowel of the three", pick(O("trowel"), af=["middle"]),
 sec(H, "middle", "game-stream")
 I("bro take the orb in the middle", pick(O("orb"), af=["middle"]),
   scene=S(o("orb_1", 0.45, 0.25), o("orb_2", 0.45, 0.0), o("orb_3", 0.45, -0.25), o("orb_4", 0.65, 0.0)),
-  out=["defer"], note="four orbs not in a line: no single middle one")
+  out=["defer"], note="along y (the wider spread) orb_2 and orb_4 share the middle position: no single middle one")
 
 sec(H, "negation", "retail-shelf")
 I("take the bottle that isn't on the shelf", pick(O("bottle"), on(O("shelf"), neg=True)),
