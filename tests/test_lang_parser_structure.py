@@ -540,3 +540,21 @@ def test_a_corrected_destination_replaces_the_old_one(text, old, new):
     cats = [a["category"] for a in ps[0]["anchors"]]
     assert cats == [new], cats  # the retracted destination is no anchor and no second place
     assert p.to_json()["unparsed"] == []
+
+
+# -- a number written as its homophone (speech recognition) ---------------------------------
+
+@pytest.mark.parametrize("text, cat, count", [
+    ("move the too mugs onto the shelf", "mug", 2),
+    ("carry the to cans over to the bin", "can", 2),
+    ("grab the for spoons", "spoon", 4),
+])
+def test_a_number_homophone_before_a_plural_noun_is_the_number(text, cat, count):
+    t = prims(text)[0]["target"]
+    assert t["category"] == cat and t["count"] == count, t
+
+
+@pytest.mark.parametrize("text", ["give the cup to the boy", "put the spoon in the box too",
+                                  "move the mug to the plate for me"])
+def test_to_too_for_elsewhere_stay_what_they_are(text):
+    assert all(p["target"].get("count") in (None, "all") for p in prims(text) if "category" in p["target"])

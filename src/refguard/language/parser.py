@@ -490,6 +490,26 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     return False
 
 
+#: Spoken numbers a speech recogniser writes as their homophones ("the too cups", "the for
+#: plates"): read as the number only between a definite determiner and a plural noun, where
+#: the word itself can mean nothing else.
+_NUMBER_HOMOPHONES = {"to": "two", "too": "two", "for": "four"}
+_HOMOPHONE_DETS = frozenset({"the", "these", "those"})
+
+
+def _number_homophones(words: list[str], tables: _Tables) -> list[str]:
+    """``words`` with each number homophone between a definite determiner and a plural
+    noun read as the number (see :data:`_NUMBER_HOMOPHONES`)."""
+    out = list(words)
+    for i in range(1, len(out) - 1):
+        if out[i] not in _NUMBER_HOMOPHONES or out[i - 1] not in _HOMOPHONE_DETS:
+            continue
+        nxt = tables.words.get(out[i + 1])
+        if nxt is not None and nxt.kind in (NOUN, WORD) and isinstance(nxt.value, str) and nxt.value != out[i + 1]:
+            out[i] = _NUMBER_HOMOPHONES[out[i]]
+    return out
+
+
 def correct_word(word: str, tables: _Tables | None = None) -> str:
     """Spelling correction against the default tables (cached) or the given ones."""
     if tables is None or tables is _tables():
@@ -2957,7 +2977,8 @@ class OfflineParser:
                        if items[k][0] in (",", ".", ";", "!", "?", "and", "then")), default=self.max_words)
             log.warning("instruction has %d words; reading the first %d", len(items), cut)
             items = items[:cut]
-        return [correct_word(w, self._t) for w, _, _ in items], [(a, b) for _, a, b in items]
+        return _number_homophones([correct_word(w, self._t) for w, _, _ in items], self._t), \
+            [(a, b) for _, a, b in items]
 
     def _parse(self, instruction: str) -> Program:
         words, spans = self._words(instruction)
