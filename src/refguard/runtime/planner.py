@@ -291,7 +291,7 @@ def _path(kin: Kinematics, cfg: PlannerConfig, objs: Sequence[ObjectNode], low: 
     return None
 
 
-def _supports(node: ObjectNode, others: Sequence[ObjectNode]) -> set[str]:
+def supports(node: ObjectNode, others: Sequence[ObjectNode]) -> set[str]:
     """Ids of objects ``node`` rests on (their top within 1 cm of its bottom, footprints overlapping)."""
     out = set()
     for o in others:
@@ -376,7 +376,7 @@ def _grasp_set(scene: Scene, object_id: str, kinematics: Kinematics, config: Pla
     model = gripper_model()
     node = scene.get(object_id)  # the target as perceived: its fit in the jaws has its own slack
     others = [o for o in inflated(scene, state.box_inflation).objects if o.id != object_id and o.id != scene.held]
-    sup = _supports(node, others)
+    sup = supports(node, others)
     obst, obst_names = obstacle_boxes([o for o in others if o.id not in sup], wall=cfg.receptacle_wall,
                                       floor=cfg.receptacle_floor)
     sigma = cfg.sigma(state.position_sigma)
@@ -522,7 +522,7 @@ def check_grasp(scene: Scene, object_id: str, grasp: Grasp, *, config: PlannerCo
         return False, (f"{object_id} spans {ch[0] * 1000:.0f}..{ch[1] * 1000:.0f} mm between jaws open "
                        f"+-{o * 500:.0f} mm")
     others = [x for x in scene.objects if x.id != object_id and x.id != scene.held]
-    sup = _supports(node, others)
+    sup = supports(node, others)
     obst, names = obstacle_boxes([x for x in others if x.id not in sup], wall=config.receptacle_wall,
                                  floor=config.receptacle_floor)
     cl = gripper_clearance(model, grasp.position, psi, o, obst, margin=config.grip_margin_for(sigma),
@@ -704,8 +704,8 @@ def _candidates(scene: Scene, dest: ObjectNode, obj: ObjectNode, relation: str, 
     return out
 
 
-def _relation_p(g: SceneGraph, relation: str, S: np.ndarray, D: int, frame: str,
-                between_idx: tuple[int, int] | None = None) -> np.ndarray:
+def relation_p(g: SceneGraph, relation: str, S: np.ndarray, D: int, frame: str,
+               between_idx: tuple[int, int] | None = None) -> np.ndarray:
     """p of the goal relation for every sample (|S|,) under one frame."""
     cfg = rel.RelationConfig()
     if relation in DIRECTIONAL:
@@ -834,7 +834,7 @@ def plan_place_goal(scene: Scene, object_id: str, destination: str, relation: st
         S = np.arange(len(rest), len(rest) + len(ev))
         D = g.index[dest.id]
         bidx = (g.index[between_ids[0]], g.index[between_ids[1]]) if between is not None and between_ids else None
-        P[:, ev] = np.stack([_relation_p(g, relation, S, D, r.frame, bidx) for r in rows], axis=0)
+        P[:, ev] = np.stack([relation_p(g, relation, S, D, r.frame, bidx) for r in rows], axis=0)
     w = np.array([r.weight for r in rows])
     evaluated = np.zeros(K, dtype=bool)
     evaluated[ev] = True

@@ -34,7 +34,7 @@ from ..errors import ConfigError
 from ..graph import SceneGraph
 from ..scene import Scene
 from .motion import FailureCode, Outcome, Plan
-from .planner import GoalRow, _relation_p
+from .planner import GoalRow, relation_p
 
 #: Failure codes after which one retry from a fresh observation is worth it.
 RECOVERABLE = frozenset(c.value for c in (FailureCode.SLIPPED, FailureCode.NOTHING_GRASPED, FailureCode.BLOCKED,
@@ -96,7 +96,7 @@ def goal_holds(scene: Scene, object_id: str, destination: str, relation: str, ro
             bidx = (g.index[between_ids[0]], g.index[between_ids[1]])
         except KeyError as e:
             return False, f"{e.args[0]} is not in the fresh scene"
-    ps = [float(_relation_p(g, relation, S, g.index[dest.id], f, bidx)[0]) for f in frames]
+    ps = [float(relation_p(g, relation, S, g.index[dest.id], f, bidx)[0]) for f in frames]
     p = min(ps)
     if p >= accept_p:
         return True, f"{object_id} is {relation} {destination} on the fresh view (p {p:.2f})"

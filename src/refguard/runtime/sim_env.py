@@ -52,17 +52,17 @@ def world_gripper_check(world, *, margin: float = 1e-4, z_margin: float = 0.001)
     gripper would really touch a neighbour. The obstacles are the planner's for the same
     motion: every object but the ones acted on (``exclude``: the pick target, the held
     object) and what those rest on (a plate under the target: the fingertips stay above its
-    top by the grasp height rule, :func:`refguard.runtime.planner._supports`). Returns
+    top by the grasp height rule, :func:`refguard.runtime.planner.supports`). Returns
     ``check(tcp, tool_yaw, opening, exclude) -> (clear, what it would hit)``
     (:data:`refguard.sim.executor.GripperCheck`)."""
     from . import gripper as gm
-    from .planner import _supports
+    from .planner import supports
 
     def check(tcp, tool_yaw: float, opening: float, exclude: tuple) -> tuple[bool, str]:
         gt = world.ground_truth_scene(cameras=())
         nodes = [o for o in gt.objects if o.id not in exclude]
         acted = [o for o in gt.objects if o.id in exclude]
-        sup = set().union(*(_supports(o, nodes) for o in acted)) if acted else set()
+        sup = set().union(*(supports(o, nodes) for o in acted)) if acted else set()
         nodes = [o for o in nodes if o.id not in sup]
         if not nodes:
             return True, ""
