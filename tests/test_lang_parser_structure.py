@@ -558,3 +558,44 @@ def test_a_number_homophone_before_a_plural_noun_is_the_number(text, cat, count)
                                   "move the mug to the plate for me"])
 def test_to_too_for_elsewhere_stay_what_they_are(text):
     assert all(p["target"].get("count") in (None, "all") for p in prims(text) if "category" in p["target"])
+
+
+# -- "1" for "one" after a position word; endearment frames; measures; chat "youre" ------------
+
+@pytest.mark.parametrize("text, rel", [("take the middle 1", "middle"), ("lift the left 1 please", "leftmost")])
+def test_chat_1_after_a_position_word_is_the_pronoun_one(text, rel):
+    p = one(text)
+    assert p["target"]["category"] == "object" and "count" not in p["target"]
+    assert p["anchor_free"][0]["relation"] == rel
+
+
+def test_chat_1_after_an_attribute_before_a_side_is_no_second_rank():
+    p = one("lift the 3rd green 1 from ur left")
+    assert p["target"]["attributes"] == {"color": "green"}
+    assert p["anchor_free"] == [{"rank": 3, "relation": "leftmost"}]
+
+
+@pytest.mark.parametrize("text", ["Be a dear and fetch me the teapot", "would you be an angel and fetch me the teapot",
+                                  "Oh, could you be a darling and fetch me the teapot"])
+def test_an_endearment_frame_is_politeness(text):
+    p = parse(text)
+    assert p.error is None and p.to_json()["unparsed"] == []
+    assert [q["target"]["category"] for q in p.to_json()["primitives"]] == ["teapot"]
+
+
+@pytest.mark.parametrize("text, cat, span", [("pick up the 500 ml flask", "flask", "500 ml"),
+                                             ("fetch the 2 litre jug", "jug", "2 litre"),
+                                             ("grab the 10 mm bolt", "bolt", "10 mm")])
+def test_a_measure_is_reported_never_a_count(text, cat, span):
+    p = one(text)
+    assert p["target"]["category"] == cat and "count" not in p["target"]
+    assert [s["text"] for s in p["unparsed"]] == [span]
+
+
+def test_a_count_before_a_preposition_is_still_a_count():
+    assert prims("put the 2 cups in the box")[0]["target"]["count"] == 2
+
+
+def test_chat_youre_is_you():
+    p = parse("put the one youre carrying on the mat")
+    assert p.to_json()["unparsed"] == [] and check("put the one youre carrying on the mat", p.to_json()).lost == ()

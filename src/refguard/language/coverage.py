@@ -105,6 +105,7 @@ FILLER_PHRASES = (
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
     r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
     r"(?:would you )?be good enough to",
+    r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star)|an angel) and",
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
     r"possibly", r"(?:by )?any chance(?: (?:you|u) (?:could|can))?", r"(?:and )?so (?:does|do)", r"(?:the )?same (?:goes for|for|with)",
@@ -143,7 +144,7 @@ yeah yep yup sure alright wait somewhere anywhere subsequently currently present
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
-simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm maybe perhaps please also
+simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm oh ah maybe perhaps please also
 most more s m re ll ve d t
 located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
@@ -484,7 +485,7 @@ def _fold(text: str) -> str:
 #: Chat spellings read as the word they stand for ("ur" = your, "n" = and, "isnt" = not).
 _CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "n": "and", "w": "with",
          "frm": "from", "btwn": "between", "nxt": "next", "abt": "about", "bc": "because", "cuz": "because",
-         "1": "one", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
+         "1": "one", "youre": "you", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
          "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please",
          "btw": "between", "bw": "between", "blu": "blue", "grn": "green", "blk": "black", "wht": "white",
          "ylw": "yellow", "yllw": "yellow", "frnt": "front", "bck": "back", "nr": "near", "tbl": "table",

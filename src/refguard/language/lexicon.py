@@ -554,6 +554,10 @@ FILLER_PHRASES = (
     # "what I need is the colander", non-native "I want that you place ..."
     "would you be able to", "could you be able to", "will you be able to", "are you able to", "be able to",
     "would you be so good as to", "be so good as to", "would you be good enough to", "be good enough to",
+    # endearments that frame a request: "be a dear and pass me ...", "would you be a love and ..."
+    *(f"{lead}be {det} {word} and" for lead in ("", "would you ", "could you ", "will you ")
+      for det, word in (("a", "dear"), ("a", "love"), ("a", "darling"), ("a", "sweetheart"), ("a", "doll"),
+                        ("a", "pal"), ("a", "star"), ("an", "angel"))),
     *(f"it would {adj} if" for adj in ("be great", "be nice", "be lovely", "be helpful", "be wonderful",
                                        "be good", "be ideal", "help")),
     "what i want is", "what i need is", "what i would like is", "what i 'd like is", "what i d like is",

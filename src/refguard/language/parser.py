@@ -697,8 +697,9 @@ def _counting(toks: list[Token]) -> list[Token]:
                 and out[-1].text in ("number", "no", "num", "nr"):
             out.append(tok.again(ORD, val or 1))
             continue
-        if tok.kind == NUM and val is not None and _side_ahead(toks, k + 1):
-            out.append(tok.again(ORD, val))  # "the mug three from the right"
+        if tok.kind == NUM and val is not None and _side_ahead(toks, k + 1) \
+                and not (tok.text == "1" and out and out[-1].kind in (ADJ, SHADE, ORD, AF)):
+            out.append(tok.again(ORD, val))  # "the mug three from the right" (not "the 2nd red 1 from ...")
             continue
         if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
             out.append(tok.again(FILLER))
@@ -746,6 +747,14 @@ def _noun_like(w: str, t: _Tables) -> bool:
     return w not in t.known and _WORD_CHARS.match(w) is not None
 
 
+#: Units of a measure after a number ("the 500 ml flask", "the 2 litre jug", "a 10 mm bolt"):
+#: the measure is reported (the scene states no such value), never read as a count.
+#: (no one-letter unit and no "in": "put the 2 in the box" keeps its count)
+_UNITS = frozenset({"ml", "millilitre", "milliliter", "millilitres", "milliliters", "litre", "liter",
+                    "litres", "liters", "cl", "dl", "oz", "ounce", "ounces", "gram", "grams", "kg", "lb",
+                    "lbs", "mm", "cm", "inch", "inches", "ft", "volt", "volts", "watt", "watts", "mg"})
+
+
 def _context(toks: list[Token]) -> list[Token]:
     """Resolve word-class ambiguities from the neighbours."""
     out: list[Token] = []
@@ -775,6 +784,10 @@ def _context(toks: list[Token]) -> list[Token]:
                 and not (tok.text in ("here", "over here", "right here") and _giving_verb_before(out)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
             # ("bring the mug over here": to the speaker, the giving pick itself)
+        elif tok.kind == NUM and tok.text[:1].isdigit() and nxt is not None and nxt.text in _UNITS:
+            out.append(tok.again(UNREP))  # "the 500 ml flask": a measure the program cannot carry, no count
+        elif tok.text in _UNITS and prev is not None and prev.kind in (NUM, UNREP) and prev.text[:1].isdigit():
+            out.append(tok.again(UNREP))
         elif tok.kind == DET and tok.text in ("both", "all") and prev is not None and prev.kind == VERB and (
                 nxt is None or nxt.kind in (REL, PUNCT, PARTICLE, AND, SEQ)):
             out.append(tok.again(PRON))  # "... and then put both on the plate": the objects just named
@@ -798,8 +811,10 @@ def _context(toks: list[Token]) -> list[Token]:
             # chat "jar 2 front right corner", "spoon 2 tray": "to", not a count (one comes before its noun)
         elif tok.kind == NUM and tok.text == "1" and prev is not None and (
                 prev.kind in (ADJ, SHADE) or (prev.kind == DET and prev.text in ("the", "other", "another", "that",
-                                                                                  "this", "same"))):
-            out.append(tok.again(ONE))  # "the white 1", "the other 1"
+                                                                                  "this", "same"))
+                or (prev.kind in (AF, ORD) and len(out) > 1 and out[-2].kind == DET
+                    and (nxt is None or nxt.kind not in (NOUN, WORD, ADJ, SHADE, NUM)))):
+            out.append(tok.again(ONE))  # "the white 1", "the other 1", "the middle 1", "the third 1"
         elif tok.kind == PRON and tok.text in ("the same", "same") and nxt is not None \
                 and nxt.kind in (NOUN, WORD, ADJ, SHADE):
             out.append(tok.again(DET))  # "on the same plate"
