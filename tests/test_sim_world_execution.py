@@ -360,3 +360,14 @@ def test_a_neighbour_dragged_on_the_retreat_is_reported_disturbed():
     r = ex.place_in("bowl_1", release=rel)
     assert not r.ok and r.reason == "disturbed" and "bowl_1" in r.detail and "lifted 160 mm" in r.detail, r
     assert "disturbed" in E.REASONS
+
+
+def test_every_executor_failure_reason_is_a_failure_code():
+    """The sim executor's reasons reach the agent as :class:`FailureCode` values (``ik-failed``
+    was a reason no code named, so the recovery rules never saw it)."""
+    from refguard.runtime.motion import FAILURE_CODES
+    from refguard.runtime.recovery import RECOVERABLE
+    from refguard.runtime.sim_env import failure_code
+    assert {failure_code(r) for r in REASONS} <= set(FAILURE_CODES)
+    assert failure_code("missed") == "nothing-grasped" and failure_code(None) == "failed"
+    assert "ik-failed" in RECOVERABLE and "unreachable" not in RECOVERABLE

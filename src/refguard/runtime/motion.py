@@ -31,6 +31,9 @@ class FailureCode(StrEnum):
     TOO_WIDE = "too-wide"
     GRASP_FAILED = "grasp-failed"
     UNREACHABLE = "unreachable"
+    #: the arm could not follow the planned path (the IK did not track a segment within
+    #: tolerance or the joint speed limit), although every waypoint passed the reach check
+    IK_FAILED = "ik-failed"
     COLLISION = "collision"
     SLIPPED = "slipped"
     NOT_HOLDING = "not-holding"

@@ -13,7 +13,8 @@ fresh observation, with what the gripper reports (``holding``). The verdict:
   nudged a few mm, or "misplaced" for an object that still rests in the bowl);
 - ``retry``: the goal does not hold, the failure is recoverable (:data:`RECOVERABLE`: a slip,
   an empty grasp, a blocked grasp or release, a collision the executor stopped at, a drop,
-  a misplaced release, a disturbed neighbour) and the object to act on is still there to
+  a misplaced release, a disturbed neighbour, a path the IK could not follow: the plan made
+  from the fresh view differs) and the object to act on is still there to
   act on (a pick's target re-detected on the table; a place's object in the gripper or
   re-detected on the table, graspable), and a retry is left (``retries_left``, one per
   primitive by default);
@@ -39,7 +40,7 @@ from .planner import GoalRow, relation_p
 #: Failure codes after which one retry from a fresh observation is worth it.
 RECOVERABLE = frozenset(c.value for c in (FailureCode.SLIPPED, FailureCode.NOTHING_GRASPED, FailureCode.BLOCKED,
                                           FailureCode.COLLISION, FailureCode.DROPPED, FailureCode.MISPLACED,
-                                          FailureCode.DISTURBED))
+                                          FailureCode.DISTURBED, FailureCode.IK_FAILED))
 
 Verdict = Literal["done", "retry", "stop"]
 

@@ -44,6 +44,16 @@ log = logging.getLogger(__name__)
 SIM_POSITION_SIGMA = 0.008
 
 
+#: The sim executor's failure reasons (``refguard.sim.executor.REASONS``) that are named
+#: differently in :class:`~refguard.runtime.motion.FailureCode`; every other reason is a code as is.
+EXECUTOR_REASON_CODES = {"missed": "nothing-grasped"}
+
+
+def failure_code(reason: str | None) -> str:
+    """The :class:`~refguard.runtime.motion.FailureCode` value of a sim executor failure reason."""
+    return EXECUTOR_REASON_CODES.get(reason or "", reason or "failed")
+
+
 def world_gripper_check(world, *, margin: float = 1e-4, z_margin: float = 0.001):
     """The executor's pre-motion check on ``world``: the planner's gripper model and
     clearance test (:mod:`refguard.runtime.gripper`) on the world's true objects, margin
@@ -368,8 +378,7 @@ class SimEnv(EnvBase):
             self.held_grasp = hold
             return self._outcome(True, "ok", res.detail if res.ok else f"holding {held}", acted_on=held,
                                  gripper_position=tuple(float(v) for v in w.tcp_pose()[0]), checks=checks, held=hold)
-        reason = {"missed": "nothing-grasped"}.get(res.reason or "", res.reason or "failed")
-        return self._outcome(False, reason, res.detail, moved=moved, acted_on=None, checks=checks)
+        return self._outcome(False, failure_code(res.reason), res.detail, moved=moved, acted_on=None, checks=checks)
 
     def _held_grasp(self, held: str, measured, size=None):
         """The measured hold (:class:`~refguard.runtime.motion.HeldGrasp`) of the held object,
@@ -425,6 +434,6 @@ class SimEnv(EnvBase):
                 dest = o.id
                 break
         ok = bool(res.ok)  # the executor's own verdict; success is judged on the ground truth elsewhere
-        return self._outcome(ok, "ok" if ok else (res.reason or "failed"), res.detail, moved=moved,
+        return self._outcome(ok, "ok" if ok else failure_code(res.reason), res.detail, moved=moved,
                              acted_on=held, destination=dest,
                              gripper_position=tuple(float(v) for v in w.tcp_pose()[0]), checks=tuple(res.checks))
