@@ -599,3 +599,46 @@ def test_a_count_before_a_preposition_is_still_a_count():
 def test_chat_youre_is_you():
     p = parse("put the one youre carrying on the mat")
     assert p.to_json()["unparsed"] == [] and check("put the one youre carrying on the mat", p.to_json()).lost == ()
+
+
+# -- vocatives; lab vessel names; an unpunctuated "no the ..." correction ---------------------
+
+@pytest.mark.parametrize("text", ["I'd like the shortest of the jugs, dear", "pass me the red jug, my dear",
+                                  "grab the jug mate"])
+def test_a_vocative_is_no_object(text):
+    p = parse(text)
+    ps = p.to_json()["primitives"]
+    assert [q["target"]["category"] for q in ps] == ["jug"] and p.to_json()["unparsed"] == []
+
+
+def test_a_vocative_word_inside_a_phrase_is_reported():
+    p = one("put the dear figurine on the shelf")
+    assert [s["text"] for s in p["unparsed"]] == ["dear"]
+
+
+@pytest.mark.parametrize("text, cat", [("set the flask on the heating plate", "heating plate"),
+                                       ("lift the measuring cylinder", "measuring cylinder")])
+def test_lab_vessel_names_are_whole_names(text, cat):
+    ps = prims(text)
+    cats = [q["target"].get("category") for q in ps] + [a["category"] for q in ps for a in q["anchors"]]
+    assert cat in cats and all(q["unparsed"] == [] for q in ps)
+
+
+def test_a_beaker_is_a_container():
+    ps = prims("drop the stirring rod into the beaker")
+    assert ps[-1]["anchors"][0]["relation"] == "in"
+
+
+@pytest.mark.parametrize("text, want", [
+    ("lift the second mug from the right no the second from the left", {"rank": 2, "relation": "leftmost"}),
+    ("take the third tin from the left no the fourth", {"rank": 4, "relation": "leftmost"}),
+])
+def test_an_unpunctuated_no_before_a_phrase_is_a_self_correction(text, want):
+    p = parse(text)
+    assert p.to_json()["unparsed"] == [] and check(text, p.to_json()).lost == ()
+    assert one(text)["anchor_free"] == [want]
+
+
+def test_no_before_a_bare_noun_stays_a_negation():
+    t = one("grab the box with no lid")["target"]
+    assert t["category"] == "box" and t["exclude"][0]["category"] == "lid"

@@ -106,6 +106,7 @@ FILLER_PHRASES = (
     r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
     r"(?:would you )?be good enough to",
     r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star)|an angel) and",
+    r"my (?:dear|darling|friend)",
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
     r"possibly", r"(?:by )?any chance(?: (?:you|u) (?:could|can))?", r"(?:and )?so (?:does|do)", r"(?:the )?same (?:goes for|for|with)",
@@ -125,7 +126,7 @@ _CORRECTION_RE = re.compile(
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
     + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
     r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+" + _INTERJECTION
-    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|scratch\s+that|oops))"
+    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 
@@ -144,7 +145,7 @@ yeah yep yup sure alright wait somewhere anywhere subsequently currently present
 thats whats theres heres its
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
-simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm oh ah maybe perhaps please also
+simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm oh ah dear darling sweetie sweetheart buddy mate pal maybe perhaps please also
 most more s m re ll ve d t
 located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
@@ -437,13 +438,15 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
 
 
 def _word_class(w: str) -> str | None:
-    """The class a correction can replace: an attribute kind, an ordinal, or a noun."""
+    """The class a correction can replace: an attribute kind, an ordinal, a side, or a noun."""
     lex = load_lexicon()
     for kind, table in (("color", lex.color_words), ("size", lex.size_words), ("material", lex.material_words)):
         if w in table:
             return kind
     if any(k.startswith("rank:") or k == "af:first" or k == "af:last" for k in _TABLE.get(w, ())):
         return "rank"
+    if w in ("left", "right", "front", "back"):
+        return "side"  # "the second from the right, no, the second from the left": the side is replaced
     if w in STOP_WORDS or w in _TABLE:
         return None
     return "noun"

@@ -532,6 +532,8 @@ FILLER_PHRASES = (
     "the right one is", "the one i mean is", "the one i want is",
     "wait", "no wait", "sorry", "oops", "oh", "ah", "hold on", "scratch that", "my bad", "correction", "or rather",
     "i mean it", "nope", "no no", "i said",
+    # a vocative said to the robot ("the tallest of the jugs, dear"): no object
+    "dear", "my dear", "darling", "sweetie", "sweetheart", "buddy", "mate", "pal",
     "umm", "ummm", "uhh", "uhm", "ehm", "er", "hm", "mmm", "you are requested to", "you are asked to", "you are kindly asked to", "you are required to",
     "you are instructed to", "you are to", "the robot is to", "the robot is requested to", "the robot should",
     "the robot must", "the robot will", "the robot shall", "it is required that you", "it would be great if you could",

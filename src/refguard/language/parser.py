@@ -747,6 +747,8 @@ def _noun_like(w: str, t: _Tables) -> bool:
     return w not in t.known and _WORD_CHARS.match(w) is not None
 
 
+#: Vocatives the lexicon reads as fillers ("..., dear"); only outside a phrase.
+_VOCATIVES = frozenset({"dear", "darling", "sweetie", "sweetheart", "buddy", "mate", "pal"})
 #: Units of a measure after a number ("the 500 ml flask", "the 2 litre jug", "a 10 mm bolt"):
 #: the measure is reported (the scene states no such value), never read as a count.
 #: (no one-letter unit and no "in": "put the 2 in the box" keeps its count)
@@ -784,6 +786,8 @@ def _context(toks: list[Token]) -> list[Token]:
                 and not (tok.text in ("here", "over here", "right here") and _giving_verb_before(out)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
             # ("bring the mug over here": to the speaker, the giving pick itself)
+        elif tok.kind == FILLER and tok.text in _VOCATIVES and prev is not None and prev.kind in (DET, ADJ, SHADE):
+            out.append(tok.again(UNREP))  # "the dear figurine": inside a phrase it is no vocative (reported)
         elif tok.kind == NUM and tok.text[:1].isdigit() and nxt is not None and nxt.text in _UNITS:
             out.append(tok.again(UNREP))  # "the 500 ml flask": a measure the program cannot carry, no count
         elif tok.text in _UNITS and prev is not None and prev.kind in (NUM, UNREP) and prev.text[:1].isdigit():
@@ -2515,6 +2519,11 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             # stays with it (a clause of fillers only is no phrase to correct)
             if any(t.kind not in (FILLER, PUNCT) for t in cur):
                 flush("comma")
+            cur.append(tok)
+            continue
+        if tok.kind == STOP and tok.text == "no" and k + 1 < len(toks) and toks[k + 1].kind == DET \
+                and toks[k + 1].text in ("the", "a", "an") and any(t.kind in (NOUN, WORD, ONE) for t in cur):
+            flush("comma")  # "take the cup no the mug": an unpunctuated self-correction
             cur.append(tok)
             continue
         if tok.kind == SEQ:
