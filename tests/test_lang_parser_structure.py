@@ -9,6 +9,7 @@ the program or inside an ``unparsed`` span.
 
 from __future__ import annotations
 
+import json
 import random
 
 import pytest
@@ -642,3 +643,45 @@ def test_an_unpunctuated_no_before_a_phrase_is_a_self_correction(text, want):
 def test_no_before_a_bare_noun_stays_a_negation():
     t = one("grab the box with no lid")["target"]
     assert t["category"] == "box" and t["exclude"][0]["category"] == "lid"
+
+
+# -- colour / side homophones; chat "2" = "to"; "-ed over" states; conditions of politeness -----
+
+@pytest.mark.parametrize("text, attrs", [("lift the blew mug", {"color": "blue"}), ("take the read one", {"color": "red"})])
+def test_a_colour_homophone_after_a_determiner_is_the_colour(text, attrs):
+    p = parse(text)
+    assert p.to_json()["primitives"][0]["target"]["attributes"] == attrs
+    assert p.to_json()["unparsed"] == []
+
+
+@pytest.mark.parametrize("text", ["grab the third jar from the write", "take the pear from the write side of the table"])
+def test_a_side_homophone_after_a_determiner_is_the_side(text):
+    p = parse(text)
+    assert p.to_json()["unparsed"] == [], p.to_json()
+    q = p.to_json()["primitives"][0]
+    assert "right" in json.dumps(q)
+
+
+@pytest.mark.parametrize("text, rel", [("grab the jar closest 2 the sink", "closest_to"),
+                                       ("put the mug next 2 the plate", "next_to")])
+def test_chat_2_before_a_determiner_is_to(text, rel):
+    ps = prims(text)
+    assert ps[-1]["anchors"][0]["relation"] == rel and "count" not in ps[-1]["anchors"][0]
+    assert [q["action"] for q in ps] in (["pick"], ["place"]) and ps[0]["target"]["category"] in ("jar", "mug")
+
+
+@pytest.mark.parametrize("text, cat, span", [("pick up the knocked over glass", "glass", "knocked over"),
+                                             ("lift the folded up towel", "towel", "folded up")])
+def test_a_participle_with_a_particle_is_a_reported_state_not_a_relation(text, cat, span):
+    p = one(text)
+    assert p["target"]["category"] == cat and p["anchors"] == []
+    assert [s["text"] for s in p["unparsed"]] == [span]
+
+
+@pytest.mark.parametrize("text", ["If it's no trouble, I'd like the green mug",
+                                  "if it is not too much trouble could you fetch the green mug",
+                                  "when you get a chance grab the green mug"])
+def test_a_condition_of_politeness_is_no_exclusion(text):
+    p = parse(text)
+    t = p.to_json()["primitives"][0]["target"]
+    assert t == {"attributes": {"color": "green"}, "category": "mug"} and p.to_json()["unparsed"] == []

@@ -107,6 +107,8 @@ FILLER_PHRASES = (
     r"(?:would you )?be good enough to",
     r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star)|an angel) and",
     r"my (?:dear|darling|friend)",
+    r"if (?:it's|it is|its|it s) (?:no|not too much) (?:trouble|bother)", r"if it isn't too much (?:trouble|bother)",
+    r"(?:if|when) you get a chance",
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
     r"possibly", r"(?:by )?any chance(?: (?:you|u) (?:could|can))?", r"(?:and )?so (?:does|do)", r"(?:the )?same (?:goes for|for|with)",
@@ -488,7 +490,7 @@ def _fold(text: str) -> str:
 #: Chat spellings read as the word they stand for ("ur" = your, "n" = and, "isnt" = not).
 _CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "n": "and", "w": "with",
          "frm": "from", "btwn": "between", "nxt": "next", "abt": "about", "bc": "because", "cuz": "because",
-         "1": "one", "youre": "you", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
+         "1": "one", "youre": "you", "blew": "blue", "write": "right", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
          "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please",
          "btw": "between", "bw": "between", "blu": "blue", "grn": "green", "blk": "black", "wht": "white",
          "ylw": "yellow", "yllw": "yellow", "frnt": "front", "bck": "back", "nr": "near", "tbl": "table",

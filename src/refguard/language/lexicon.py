@@ -532,6 +532,10 @@ FILLER_PHRASES = (
     "the right one is", "the one i mean is", "the one i want is",
     "wait", "no wait", "sorry", "oops", "oh", "ah", "hold on", "scratch that", "my bad", "correction", "or rather",
     "i mean it", "nope", "no no", "i said",
+    # a condition of politeness: "if it's no trouble, I'd like the ...", "if it isn't too much trouble"
+    "if it 's no trouble", "if it is no trouble", "if it s no trouble", "if its no trouble", "if it isn't too much trouble",
+    "if it is not too much trouble", "if it 's not too much trouble", "if it 's not too much bother",
+    "if it 's no bother", "if it is no bother", "if you get a chance", "when you get a chance",
     # a vocative said to the robot ("the tallest of the jugs, dear"): no object
     "dear", "my dear", "darling", "sweetie", "sweetheart", "buddy", "mate", "pal",
     "umm", "ummm", "uhh", "uhm", "ehm", "er", "hm", "mmm", "you are requested to", "you are asked to", "you are kindly asked to", "you are required to",

@@ -497,16 +497,35 @@ _NUMBER_HOMOPHONES = {"to": "two", "too": "two", "for": "four"}
 _HOMOPHONE_DETS = frozenset({"the", "these", "those"})
 
 
+#: Colour and side words a speech recogniser writes as their homophones ("the blew cup",
+#: "the read block", "from the write side"): read as the word meant only right after a
+#: determiner, before a noun (a side word also at the end or before "side" / "of"), where
+#: the verb can stand in no sentence.
+_WORD_HOMOPHONES = {"blew": "blue", "read": "red", "write": "right"}
+_WORD_HOMOPHONE_DETS = frozenset({"the", "a", "your", "my", "ur", "this", "that"})
+
+
 def _number_homophones(words: list[str], tables: _Tables) -> list[str]:
     """``words`` with each number homophone between a definite determiner and a plural
-    noun read as the number (see :data:`_NUMBER_HOMOPHONES`)."""
+    noun read as the number (see :data:`_NUMBER_HOMOPHONES`), and each colour / side
+    homophone after a determiner read as the word meant (:data:`_WORD_HOMOPHONES`)."""
     out = list(words)
-    for i in range(1, len(out) - 1):
-        if out[i] not in _NUMBER_HOMOPHONES or out[i - 1] not in _HOMOPHONE_DETS:
-            continue
-        nxt = tables.words.get(out[i + 1])
-        if nxt is not None and nxt.kind in (NOUN, WORD) and isinstance(nxt.value, str) and nxt.value != out[i + 1]:
-            out[i] = _NUMBER_HOMOPHONES[out[i]]
+    for i in range(len(out) - 1):
+        if out[i] == "2" and out[i + 1] in _WORD_HOMOPHONE_DETS | {"an"}:
+            out[i] = "to"  # chat "closest 2 the plate", "next 2 ur cup": never a count before a determiner
+    for i in range(1, len(out)):
+        nxt = tables.words.get(out[i + 1]) if i + 1 < len(out) else None
+        noun_next = nxt is not None and nxt.kind in (NOUN, WORD)
+        if out[i] in _NUMBER_HOMOPHONES and out[i - 1] in _HOMOPHONE_DETS and i + 1 < len(out):
+            if noun_next and nxt is not None and isinstance(nxt.value, str) and nxt.value != out[i + 1]:
+                out[i] = _NUMBER_HOMOPHONES[out[i]]
+        elif out[i] in _WORD_HOMOPHONES and out[i - 1] in _WORD_HOMOPHONE_DETS:
+            meant = _WORD_HOMOPHONES[out[i]]
+            if meant == "right":
+                if i + 1 == len(out) or out[i + 1] in (",", ".", ";", "!", "?", "side", "of", "one", "1", "hand"):
+                    out[i] = meant
+            elif noun_next or (i + 1 < len(out) and out[i + 1] in ("one", "1")):
+                out[i] = meant
     return out
 
 
@@ -786,6 +805,14 @@ def _context(toks: list[Token]) -> list[Token]:
                 and not (tok.text in ("here", "over here", "right here") and _giving_verb_before(out)):
             out.append(tok.again(UNREP))  # "the cup over there": a pointing the program cannot carry
             # ("bring the mug over here": to the speaker, the giving pick itself)
+        elif tok.kind in (WORD, ADJ) and tok.text.endswith("ed") and prev is not None \
+                and prev.kind in (DET, ADJ, SHADE) and nxt is not None and nxt.kind in (REL, PARTICLE) \
+                and nxt.text in ("over", "up", "down", "out", "off") \
+                and k + 2 < len(toks) and toks[k + 2].kind in (NOUN, WORD, ADJ):
+            out.append(tok.again(UNREP))  # "the tipped over mug": a state the program cannot carry, no relation
+        elif tok.kind in (REL, PARTICLE) and tok.text in ("over", "up", "down", "out", "off") and prev is not None \
+                and prev.kind == UNREP and prev.text.endswith("ed") and nxt is not None and nxt.kind in (NOUN, WORD, ADJ):
+            out.append(tok.again(UNREP))
         elif tok.kind == FILLER and tok.text in _VOCATIVES and prev is not None and prev.kind in (DET, ADJ, SHADE):
             out.append(tok.again(UNREP))  # "the dear figurine": inside a phrase it is no vocative (reported)
         elif tok.kind == NUM and tok.text[:1].isdigit() and nxt is not None and nxt.text in _UNITS:
