@@ -685,3 +685,24 @@ def test_a_condition_of_politeness_is_no_exclusion(text):
     p = parse(text)
     t = p.to_json()["primitives"][0]["target"]
     assert t == {"attributes": {"color": "green"}, "category": "mug"} and p.to_json()["unparsed"] == []
+
+
+# -- an unpunctuated hesitation between two phrases restarts the phrase -----------------------
+
+@pytest.mark.parametrize("text, cat, af", [("lift the left one uh the left jar", "jar", [{"relation": "leftmost"}]),
+                                           ("fetch the big uh the biggest green bowl", "bowl", [{"relation": "largest"}])])
+def test_a_hesitation_restart_replaces_the_phrase(text, cat, af):
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["target"]["category"] == cat and q[0]["anchor_free"] == af
+    assert p.to_json()["unparsed"] == [] and check(text, p.to_json()).lost == ()
+
+
+def test_a_hesitation_restart_before_a_destination_keeps_it():
+    ps = prims("put the cup uh the mug in the sink")
+    assert ps[0]["target"]["category"] == "mug" and ps[-1]["anchors"][0]["category"] == "sink"
+
+
+def test_a_hesitation_between_commas_in_a_list_is_no_restart():
+    ps = prims("grab the cup, um, the plate and the fork")
+    assert [q["target"]["category"] for q in ps] == ["cup", "plate", "fork"]

@@ -128,7 +128,7 @@ _CORRECTION_RE = re.compile(
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
     + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
     r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+" + _INTERJECTION
-    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
+    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 

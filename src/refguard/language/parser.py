@@ -2548,6 +2548,15 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                 flush("comma")
             cur.append(tok)
             continue
+        last = next((t for t in reversed(cur) if t.kind != FILLER), None)
+        if tok.kind == FILLER and tok.text in _HESITATIONS and k + 1 < len(toks) and toks[k + 1].kind == DET \
+                and toks[k + 1].text in ("the", "a", "an") and last is not None \
+                and last.kind in (NOUN, WORD, ONE, ADJ, SHADE, AF) and any(t.kind == DET for t in cur):
+            # "grab the middle one uh the middle bottle": a restart, said without a pause mark,
+            # restates the phrase just said (with commas around it, "um" stays a hesitation)
+            flush("comma")
+            cur.append(tok.again(FILLER, _RESTART))
+            continue
         if tok.kind == STOP and tok.text == "no" and k + 1 < len(toks) and toks[k + 1].kind == DET \
                 and toks[k + 1].text in ("the", "a", "an") and any(t.kind in (NOUN, WORD, ONE) for t in cur):
             flush("comma")  # "take the cup no the mug": an unpunctuated self-correction
@@ -2606,6 +2615,10 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     return clauses
 
 
+#: Hesitations that, unpunctuated between two phrases, restart the phrase ("the small uh the
+#: smallest cup"); the splitter marks such a one with :data:`_RESTART` as its value.
+_HESITATIONS = ("uh", "um", "er", "erm", "uhm", "umm", "uhh")
+_RESTART = "restart"
 #: Spoken self-corrections: the phrase after one replaces the phrase before it.
 _CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait", "wait", "correction",
                 "scratch that", "my bad", "make that", "i said", "oops")
@@ -2628,7 +2641,8 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             if tk.kind not in (FILLER, PUNCT):
                 break
             lead.append(tk)
-        marker = d.correction or any(tk.kind == FILLER and tk.text in _CORRECTIONS for tk in lead)
+        marker = d.correction or any(tk.kind == FILLER and (tk.text in _CORRECTIONS or tk.value == _RESTART)
+                                     for tk in lead)
         prev = out[-1] if out else None
         no = None
         if prev is not None and prev.verb is None and prev.target is None and not prev.links and not prev.af \
