@@ -296,3 +296,17 @@ def test_a_neighbouring_colour_alone_is_a_stand_in_to_ask_about():
     sc4 = scene(obj("towel_1", "towel", 0.45, 0.2, attributes={"color": "red", "color_confidence": 0.3}),
                 obj("towel_2", "towel", 0.45, -0.2, attributes={"color": "green"}), cameras=False)
     assert ground(sc4, "hand me the pink towel").primitives[0].reason != "missing-target"
+
+
+# ---- a ladle is no spoon, a teapot no kettle -----------------------------------------------
+
+@pytest.mark.parametrize("said, exact, other", [("ladle", "ladle", "spoon"), ("teapot", "teapot", "kettle")])
+def test_distinct_kitchen_objects_are_distinct_categories(said, exact, other):
+    sc = scene(obj(f"{exact}_1", exact, 0.45, 0.2), obj(f"{other}_1", other, 0.45, -0.2),
+               obj("tray_1", "tray", 0.62, 0.0, size=TRAY))
+    p = _only(ground(sc, f"put the {said} on the tray"))[0]
+    assert p.decision == "execute" and p.target == f"{exact}_1"
+    # alone, the other one is not what was asked for: never executed
+    alone = scene(obj(f"{other}_1", other, 0.45, -0.2), obj("tray_1", "tray", 0.62, 0.0, size=TRAY))
+    p = _only(ground(alone, f"put the {said} on the tray"))[0]
+    assert p.decision in ("clarify", "abort") and p.reason == "missing-target"
