@@ -2552,7 +2552,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
         if tok.kind == FILLER and tok.text in _HESITATIONS and k + 1 < len(toks) and toks[k + 1].kind == DET \
                 and toks[k + 1].text in ("the", "a", "an") and last is not None \
                 and last.kind in (NOUN, WORD, ONE, ADJ, SHADE, AF) and any(t.kind == DET for t in cur):
-            # "grab the middle one uh the middle bottle": a restart, said without a pause mark,
+            # "lift the left one uh the left jar": a restart, said without a pause mark,
             # restates the phrase just said (with commas around it, "um" stays a hesitation)
             flush("comma")
             cur.append(tok.again(FILLER, _RESTART))
