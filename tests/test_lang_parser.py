@@ -15,17 +15,7 @@ import pytest
 from refguard.language import OfflineParser, Program, parse
 from refguard.language.query import RELATIONS
 
-
-def prims(text: str) -> list[dict]:
-    p = parse(text)
-    assert p.error is None, f"{text!r}: {p.error}"
-    return p.to_json()["primitives"]
-
-
-def one(text: str) -> dict:
-    ps = prims(text)
-    assert len(ps) == 1, ps
-    return ps[0]
+from lang_kit import one, prims
 
 
 def anchors(p: dict) -> list[tuple]:

@@ -13,26 +13,21 @@ import pytest
 
 from refguard.language import parse
 
+import lang_kit
+from lang_kit import spans
+
 
 def prims(text: str) -> list[dict]:
-    # the parser's own program (as `refguard bench parse` scores it), without the coverage net
-    p = parse(text, guard=False)
-    assert p.error is None, f"{text!r}: {p.error}"
-    return p.to_json()["primitives"]
+    """The parser's own program (as `refguard bench parse` scores it), without the coverage net."""
+    return lang_kit.prims(text, guard=False)
 
 
 def one(text: str) -> dict:
-    ps = prims(text)
-    assert len(ps) == 1, ps
-    return ps[0]
+    return lang_kit.one(text, guard=False)
 
 
 def af(p: dict) -> list[tuple[str, int]]:
     return [(a["relation"], a.get("rank", 1)) for a in p["anchor_free"]]
-
-
-def spans(p: dict) -> list[str]:
-    return [s["text"] for s in p.get("unparsed") or []]
 
 
 # ------------------------------------------------------------------------------ frame cues

@@ -17,25 +17,11 @@ import pytest
 from refguard.language import parse
 from refguard.language.coverage import check
 
+from lang_kit import one, prims, spans
+
 
 def prog(text: str) -> dict:
     return parse(text).to_json()
-
-
-def prims(text: str) -> list[dict]:
-    p = parse(text)
-    assert p.error is None, f"{text!r}: {p.error}"
-    return p.to_json()["primitives"]
-
-
-def one(text: str) -> dict:
-    ps = prims(text)
-    assert len(ps) == 1, ps
-    return ps[0]
-
-
-def spans(d: dict) -> list[str]:
-    return [s["text"] for s in d.get("unparsed") or []]
 
 
 def lossless(text: str) -> None:
