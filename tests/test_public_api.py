@@ -21,7 +21,7 @@ def test_import_is_light():
 
 def test_sim_and_runtime_exports_import():
     import pytest
-    pytest.importorskip("mujoco")
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
     import refguard.runtime as rt
     import refguard.sim as sim
     for mod in (sim, rt):

@@ -8,7 +8,8 @@ import json
 
 import pytest
 
-pytest.importorskip("mujoco")  # the layout comes from the sim's world builder
+# the layout comes from the sim's world builder
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 
 from refguard.runtime import cli as run_cli
 from refguard.runtime.record import load_record

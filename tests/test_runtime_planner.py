@@ -39,7 +39,7 @@ def test_model_is_read_from_the_mjcf():
 
 
 def test_model_agrees_with_the_compiled_mjcf():
-    mujoco = pytest.importorskip("mujoco")
+    mujoco = pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
     m = mujoco.MjModel.from_xml_path(str(GRIPPER_XML))
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
@@ -159,7 +159,7 @@ def test_grasp_height_keeps_palm_and_tips_clear():
 
 
 def test_every_waypoint_is_reachable_and_the_travel_clears_the_tallest_object():
-    mink = pytest.importorskip("mink")  # noqa: F841
+    mink = pytest.importorskip("mink", reason="the sim extra (mink) is not installed")  # noqa: F841
     from refguard.sim.ik import top_down_rotation, within_reach
 
     class Shell:

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-pytest.importorskip("mujoco")
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 
 from refguard.eval.rules import judge
 from refguard.runtime.agent import Agent, AgentConfig, Hooks

@@ -8,7 +8,7 @@ import json
 import numpy as np
 import pytest
 
-pytest.importorskip("mujoco")
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 
 from refguard.cli import main  # noqa: E402
 

@@ -155,7 +155,7 @@ def test_name_color_two_tone_and_empty():
 
 def test_name_color_from_rendered_pixels():
     """Objects rendered in the simulator get their colour names back from their pixels."""
-    pytest.importorskip("mujoco")
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
     from test_sim_percep_fixture import build, spec
 
     from refguard.sim.perception import Perception

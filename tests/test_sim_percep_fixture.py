@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
+mujoco = pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
 
 sys.path.insert(0, str(Path(__file__).parent))
 

@@ -181,7 +181,7 @@ class _AnonymousSegmenter:
 
 
 def test_perception_fuses_anonymous_masks_across_views():
-    pytest.importorskip("mujoco")
+    pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
     from test_sim_percep_fixture import build, standard_specs
 
     from refguard.sim.detector import NoiseConfig

@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("mujoco")
-pytest.importorskip("mink")
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+pytest.importorskip("mink", reason="the sim extra (mink) is not installed")
 
 from hypothesis import given, settings, strategies as st  # noqa: E402
 

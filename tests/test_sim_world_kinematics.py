@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-mujoco = pytest.importorskip("mujoco")
-pytest.importorskip("mink")
+mujoco = pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+pytest.importorskip("mink", reason="the sim extra (mink) is not installed")
 
 from refguard.frames import look_at  # noqa: E402
 from refguard.sim import ik as IK  # noqa: E402

@@ -8,8 +8,8 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("mujoco")
-pytest.importorskip("mink")
+pytest.importorskip("mujoco", reason="the sim extra (mujoco) is not installed")
+pytest.importorskip("mink", reason="the sim extra (mink) is not installed")
 
 from refguard.errors import SceneError  # noqa: E402
 from refguard.sim import perturb as P  # noqa: E402
