@@ -45,8 +45,9 @@ from typing import Callable
 
 import numpy as np
 
-from .contract import (OTHER_UNCONTRASTED, Option, TaskContract, build_question, count_question, fallback_question, frame_conflict_question,
-                       nearest_fit_question, other_question, report_rows, stand_in_question, unparsed_question)
+from .contract import (OTHER_UNCONTRASTED, Option, TaskContract, build_question, count_question, fallback_question,
+                       frame_conflict_question, nearest_fit_question, other_question, report_rows, stand_in_question,
+                       unparsed_question)
 from .errors import QueryError
 from .evidence import Matcher, default_matcher, object_evidence
 from .graph import SceneGraph
