@@ -1,14 +1,18 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl, heldout2.jsonl,
-heldout3.jsonl) and their plumbing.
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout4.jsonl)
+and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
-in session 4 and is tuned on from its first scored run (session 4); ``heldout3`` is the
-untouched split written late in session 4 (the second fresh split). These tests check the
-splits' *shape* only: ids, split names, classes and sources, that every expected program and
-every scene loads, that spans sit inside the text and outcomes name objects of their scene.
-They never parse or ground a heldout3 instruction (no parser output for it may be seen: it
-is the untouched split). The bench plumbing is exercised on a temporary corpus whose
-heldout*.jsonl files are made of dev rows, and on synthetic bench items.
+in session 4 and is tuned on from its first scored run (session 4); ``heldout3`` was written
+late in session 4 (the second fresh split) and is tuned on from its first scored run (session
+5); ``heldout4`` is the untouched split written in session 5. These tests check the splits'
+*shape* only: ids, split names, classes and sources, that every expected program and every
+scene loads, that spans sit inside the text and outcomes name objects of their scene. They
+never parse or ground a heldout4 instruction (no parser output for it may be seen: it is the
+untouched split). The bench plumbing is exercised on a temporary corpus whose heldout*.jsonl
+files are made of dev rows, and on synthetic bench items.
+
+While heldout4.jsonl is not built yet (its authors write it during session 5), the tests of
+its rows skip, saying so; its plumbing is tested either way.
 """
 
 from __future__ import annotations
@@ -20,9 +24,10 @@ import pytest
 
 from refguard.bench import ground_bench, parse_bench
 from refguard.bench.ground_bench import GroundBenchItem, GroundBenchResult
-from refguard.bench.parse_bench import (CORPUS_SPLITS, DEFAULT_CORPUS_SPLITS, NAMED_ONLY_SPLITS, SPLIT_BANNERS,
-                                        UNTOUCHED_SPLITS, CorpusParseResult, ParseBenchItem, format_corpus_report,
-                                        load_corpus, not_scored_note, novel_ids)
+from refguard.bench.parse_bench import (CORPUS_SPLITS, DEFAULT_CORPUS_SPLITS, NAMED_ONLY_SPLITS, NOVEL_VIEWS,
+                                        SPLIT_BANNERS, UNTOUCHED_SPLITS, CorpusParseResult, ParseBenchItem,
+                                        default_corpus_dir, format_corpus_report, load_corpus, not_scored_note,
+                                        novel_ids)
 from refguard.errors import ConfigError
 from refguard.language.query import Program
 from refguard.scene import parse_scene
@@ -30,7 +35,17 @@ from refguard.scene import parse_scene
 HELD = load_corpus(("heldout",))
 HELD2 = load_corpus(("heldout2",))
 HELD3 = load_corpus(("heldout3",))
-SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3}
+_HELD4_BUILT = (default_corpus_dir() / "heldout4.jsonl").is_file()
+HELD4 = load_corpus(("heldout4",)) if _HELD4_BUILT else []
+#: Skips a test of heldout4's rows only while the file does not exist yet.
+NEEDS_HELD4 = pytest.mark.skipif(not _HELD4_BUILT, reason="heldout4.jsonl is not built yet (written in session 5 "
+                                 "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
+SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, **({"heldout4": HELD4} if _HELD4_BUILT else {})}
+
+
+def _built(split):
+    """The rows of a split (none for heldout4 while its file is not built yet)."""
+    return HELD4 if split == "heldout4" else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -47,6 +62,12 @@ SOURCES3 = {"surgeon-assistant", "gardener", "office", "retail-shelf", "craft-ta
 #: The classes heldout3 must cover (the brief's list: every class that causes identity switches).
 CLASSES3 = {"ordinal", "superlative", "middle", "negation", "exclusion", "correction", "plural", "coordination",
             "relation", "region", "part", "multiword", "attribute", "unparsed", "plain"}
+#: heldout4's voices: six that no earlier split uses.
+SOURCES4 = {"hotel-housekeeping", "mechanic", "pharmacy", "classroom", "cafe-barista", "stage-crew"}
+#: The classes heldout4 must cover (session 5's brief: every class that causes identity
+#: switches, plus plain instructions and unsupported verbs).
+CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
+                       "verb-unsupported"}
 
 
 def _spans(expected):
@@ -89,7 +110,7 @@ def test_heldout2_size_classes_and_sources():
 
 def test_heldout3_size_classes_and_sources():
     assert "heldout3" in CORPUS_SPLITS and "heldout3" in NAMED_ONLY_SPLITS and "heldout3" not in DEFAULT_CORPUS_SPLITS
-    assert UNTOUCHED_SPLITS == {"heldout3"}
+    assert "heldout3" not in UNTOUCHED_SPLITS  # tuned on from session 5
     assert len(HELD3) >= 180
     assert sum("scene" in r for r in HELD3) >= 120
     assert CLASSES3 <= {r["class"] for r in HELD3} <= CLASSES | {"correction"}
@@ -106,12 +127,38 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
+def test_heldout4_is_the_untouched_split_scored_only_when_named():
+    assert CORPUS_SPLITS[-1] == "heldout4" and "heldout4" in NAMED_ONLY_SPLITS
+    assert "heldout4" not in DEFAULT_CORPUS_SPLITS
+    assert UNTOUCHED_SPLITS == {"heldout4"} and NOVEL_VIEWS["heldout4"] == "heldout4-novel"
+
+
+@NEEDS_HELD4
+def test_heldout4_size_classes_and_sources():
+    assert len(HELD4) >= 240
+    assert sum("scene" in r for r in HELD4) >= 190
+    assert CLASSES4 <= {r["class"] for r in HELD4} <= CLASSES | {"correction"}
+    assert {r["source"] for r in HELD4} == SOURCES4
+    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    assert not SOURCES4 & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD4) >= 25
+    assert sum(not r["expected"]["primitives"] for r in HELD4) >= 5  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD4) >= 50
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD4) >= 100
+    # every scene item says why its outcome is what it is
+    assert not [r["id"] for r in HELD4 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD4)
+    assert min(counts.values()) >= 3, counts
+    # the two authors' id ranges: 1-99 and 101-199 per class
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD4)
+
+
 @pytest.mark.parametrize("split", sorted(SPLITS))
 def test_ids_unique_and_split_names(split):
     rows = SPLITS[split]
     ids = [r["id"] for r in rows]
     assert len(set(ids)) == len(ids)
-    others = {r["id"] for s in CORPUS_SPLITS if s != split for r in load_corpus((s,))}
+    others = {r["id"] for s in CORPUS_SPLITS if s != split for r in _built(s)}
     assert not others & set(ids)
     for r in rows:
         assert r["split"] == split and r["id"].startswith(f"{split}-" + r["class"] + "-")
@@ -125,7 +172,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -155,9 +202,10 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout3 text is ever parsed); test.jsonl is empty."""
+    heldout4 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
-    for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev)):
+    for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
+                        ("heldout4", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -175,34 +223,45 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3: not scored" in report
+    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3, heldout4: not scored" in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
-    assert "heldout, heldout2, heldout3: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
+    assert "heldout, heldout2, heldout3, heldout4: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
         directory=tmp_path, classes=("plain",)))
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout3_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout4_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout3",))
-    assert named.splits == ("heldout3",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout4",))
+    assert named.splits == ("heldout4",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout3"] in report and "untouched: written in session 4 (second fresh split)" in report
-    assert "heldout3: not scored" not in report and "heldout, heldout2: not scored" in report
-    for i in named.items:  # the report never shows a heldout3 instruction
+    assert SPLIT_BANNERS["heldout4"] in report and "untouched: written in session 5" in report
+    assert "heldout4: not scored" not in report and "heldout, heldout2, heldout3: not scored" in report
+    for i in named.items:  # the report never shows a heldout4 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout3", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout3", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout3",))
-    assert pres.splits == ("heldout3",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout4", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout4", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout4",))
+    assert pres.splits == ("heldout4",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout3"] in text
+    assert SPLIT_BANNERS["heldout4"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
+
+
+def test_heldout3_is_tuned_on_now_and_its_report_says_so(tmp_path):
+    _temp_corpus(tmp_path)
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout3",))
+    report = ground_bench.format_report(named)
+    assert SPLIT_BANNERS["heldout3"] in report and "tuned on from session 5 (after its first run)" in report
+    assert "(misses listed in full)" in SPLIT_BANNERS["heldout3"]
+    assert "heldout3: not scored" not in report and "heldout, heldout2, heldout4: not scored" in report
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout3",))
+    assert SPLIT_BANNERS["heldout3"] in parse_bench.format_corpus_report(pres)
 
 
 def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
@@ -210,7 +269,7 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
-    assert "heldout2: not scored" not in report and "heldout, heldout3: not scored" in report
+    assert "heldout2: not scored" not in report and "heldout, heldout3, heldout4: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -220,7 +279,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3: not scored" in report
+    assert "heldout2, heldout3, heldout4: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -231,52 +290,59 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout3_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout4_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
-             _pitem("heldout3-plain-002", "heldout3", True))
+             _pitem("heldout3-plain-002", "heldout3", True), _pitem("heldout4-plain-001", "heldout4", False),
+             _pitem("heldout4-plain-002", "heldout4", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
-                                                          "heldout3-plain-002"}))
+                                                          "heldout3-plain-002", "heldout4-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
-                          "heldout3-novel")
-    assert [i.id for i in res.split("heldout3-novel")] == ["heldout3-plain-002"]
+                          "heldout3-novel", "heldout4", "heldout4-novel")
+    assert [i.id for i in res.split("heldout4-novel")] == ["heldout4-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
-    assert "secret heldout3" not in text and "MISS [heldout3-plain-001] (plain, crowd)" in text
+    assert "secret heldout3-plain-001" in text  # heldout3 is tuned on from session 5: in full
+    assert "secret heldout4" not in text and "MISS [heldout4-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
-    assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001"}
+    assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
+                          "heldout4-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
-    assert set(fails["heldout3-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
+    assert set(fails["heldout4-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout3_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout4_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
     items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
-             gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout3-plain-002", "heldout3", "C"))
+             gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
+             gitem("heldout4-plain-002", "heldout4", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
-    assert "secret heldout3" not in text
-    assert "[heldout3-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout3-plain-001" in text and "secret heldout4" not in text
+    assert "[heldout4-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
-    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001"}
-    assert misses["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
-    assert set(misses["heldout3-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001"}
+    assert misses["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
+    assert set(misses["heldout4-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
-    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3: not scored; scored only when "
-                                               "named: --split heldout / --split heldout2 / --split heldout3)")
-    assert "(heldout2, heldout3: not scored" in not_scored_note(("heldout",))
-    assert not_scored_note(("heldout", "heldout2", "heldout3")) is None
+    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4: not scored; scored only "
+                                               "when named: --split heldout / --split heldout2 / --split heldout3 / "
+                                               "--split heldout4)")
+    assert "(heldout2, heldout3, heldout4: not scored" in not_scored_note(("heldout",))
+    assert "(heldout4: not scored" in not_scored_note(("heldout", "heldout2", "heldout3"))
+    assert not_scored_note(("heldout", "heldout2", "heldout3", "heldout4")) is None
 
 
 def test_heldout_novel_ids_are_new_to_dev_and_test():
@@ -293,18 +359,26 @@ def test_heldout2_novel_ids_are_new_to_every_other_split():
     assert all((r["class"], r["source"]) in seen for r in HELD2 if r["id"] not in novel)
 
 
-def test_heldout3_novel_ids_are_new_to_every_other_split():
+def test_heldout3_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2}
     novel = {i for i in novel_ids() if i.startswith("heldout3-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD3 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD3 if r["id"] not in novel)
 
 
+@NEEDS_HELD4
+def test_heldout4_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3}
+    novel = {i for i in novel_ids() if i.startswith("heldout4-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD4 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD4 if r["id"] not in novel)
+
+
 def test_bench_cli_knows_the_splits():
     for mod in (parse_bench, ground_bench):
         ap = __import__("argparse").ArgumentParser()
         mod.add_arguments(ap)
-        assert "heldout" in ap.format_help() and "heldout2" in ap.format_help() and "heldout3" in ap.format_help()
+        assert all(s in ap.format_help() for s in NAMED_ONLY_SPLITS)
     counts = Counter(r["class"] for r in HELD)
     assert min(counts.values()) >= 3, counts
 
@@ -314,13 +388,14 @@ def _code_text(paths):
 
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
-# status. heldout2 is tuned on from its first run (session 4) but keeps its guard (a quoted
-# corpus sentence is the mark of a one-case fix); heldout3 is the untouched split now.
+# status. heldout2 (tuned on from session 4) and heldout3 (tuned on from session 5) keep
+# their guard (a quoted corpus sentence is the mark of a one-case fix); heldout4 is the
+# untouched split now.
 
 
-@pytest.mark.parametrize("split", ("heldout2", "heldout3"))
+@pytest.mark.parametrize("split", ("heldout2", "heldout3", pytest.param("heldout4", marks=NEEDS_HELD4)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 / heldout3 instruction (of any length) occurs verbatim in
+    """No heldout2 / heldout3 / heldout4 instruction (of any length) occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure)."""
     from pathlib import Path
@@ -403,3 +478,16 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
         cat = r["expected"]["primitives"][0]["target"]["category"]
         assert "near tie" in r.get("note", "") or cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
     assert len(differ) <= 3, [r["id"] for r in differ]
+
+
+@NEEDS_HELD4
+def test_heldout4_scene_labels_agree_with_an_independent_recomputation():
+    """The same recomputation on heldout4 (no parser, no grounder): the only rows allowed to
+    differ are a near tie the hand label defers on (its note says so) or a target category
+    that names no object of the scene."""
+    checked, differ = _recompute(HELD4)
+    assert checked >= 60
+    for r in differ:
+        cat = r["expected"]["primitives"][0]["target"]["category"]
+        assert "near tie" in r.get("note", "") or cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
+    assert len(differ) <= 5, [r["id"] for r in differ]

@@ -1,4 +1,4 @@
-"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2,heldout3}.jsonl from the hand-written items_*.py files.
+"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2,heldout3,heldout4}.jsonl from the hand-written items_*.py files.
 
 Each items file calls :func:`sec` (split, class, source) and :func:`I` (one instruction
 with its hand-written expected program, optionally a scene and the expected outcome per
@@ -8,9 +8,17 @@ offsets always recompute from the text.
 
 ``heldout`` (``items_heldout_*.py``) was written in session 3 and is tuned on from session 4.
 ``heldout2`` (``items_heldout2_*.py``) was written in session 4 and is tuned on from its first
-scored run (session 4). ``heldout3`` (``items_heldout3_*.py``) is the untouched split written late
-in session 4 (the second fresh split): nobody but its author reads those files or the
-heldout3.jsonl they build, and no change is tuned on it.
+scored run (session 4). ``heldout3`` (``items_heldout3_*.py``) was written late in session 4 (the
+second fresh split) and is tuned on from its first scored run (session 5). ``heldout4``
+(``items_heldout4_*.py``) is the untouched split written in session 5 by two authors: nobody
+but its authors reads those files or the heldout4.jsonl they build, and no change is tuned on
+it.
+
+Ids are ``<split>-<class>-NNN``, numbered per (split, class) in file order from the ``first``
+number of the :func:`sec` call (default 1); two authors of one split keep disjoint ranges
+with ``first`` (heldout4: part A-C 1-99, part D-F 101-199). A section's numbers may not
+run into the next hundred, and a repeated id stops the build. A split with no items is not
+written (its file, if any, is left as it is).
 """
 
 from __future__ import annotations
@@ -26,15 +34,18 @@ OUT = HERE.parents[1] / "src" / "refguard" / "data" / "corpus"
 sys.path.insert(0, str(HERE))
 
 ITEMS: list[dict] = []
-_CUR = {"split": None, "class": None, "source": None}
+_CUR: dict = {"split": None, "class": None, "source": None, "first": 1}
 _COUNT: Counter = Counter()
 #: Splits written, in order (see data/corpus/README.md).
-SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3")
+SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3", "heldout4")
 
 
-def sec(split: str, cls: str, source: str) -> None:
+def sec(split: str, cls: str, source: str, *, first: int = 1) -> None:
+    """Start a section: the following items' split, class and source; their ids count up
+    per (split, class) from ``first`` (a range of 99 numbers: 1-99, 101-199, ...)."""
     assert split in SPLITS, split
-    _CUR.update(split=split, **{"class": cls}, source=source)
+    assert first >= 1 and first % 100 == 1, f"first must be 1, 101, 201, ... (got {first})"
+    _CUR.update(split=split, **{"class": cls}, source=source, first=first)
 
 
 def _span(text: str, key: str, after: int = 0) -> dict:
@@ -65,9 +76,11 @@ def I(text: str, *prims, err: bool = False, top=(), scene=None, out=None, note=N
             "unparsed": [] if err else sorted(uniq.values(), key=lambda s: s["start"])}
     if err:
         assert not flat, text
-    split, c, s = _CUR["split"], cls or _CUR["class"], src or _CUR["source"]
-    _COUNT[(split, c)] += 1
-    row = {"id": f"{split}-{c}-{_COUNT[(split, c)]:03d}", "split": split, "class": c, "source": s,
+    split, c, s, first = _CUR["split"], cls or _CUR["class"], src or _CUR["source"], _CUR["first"]
+    _COUNT[(split, c, first)] += 1
+    num = first - 1 + _COUNT[(split, c, first)]
+    assert num < first + 99, f"{split}-{c}: more than 99 items from {first}"
+    row = {"id": f"{split}-{c}-{num:03d}", "split": split, "class": c, "source": s,
            "instruction": text, "expected": prog}
     if scene is not None:
         assert out is not None, text
@@ -83,9 +96,17 @@ def main() -> int:
     builtins.__dict__.setdefault("_corpus_build", sys.modules[__name__])
     for f in sorted(HERE.glob("items_*.py")):
         importlib.import_module(f.stem)
+    ids = Counter(r["id"] for r in ITEMS)
+    dup = sorted(i for i, n in ids.items() if n > 1)
+    if dup:
+        print(f"repeated ids: {', '.join(dup)}", file=sys.stderr)
+        return 1
     OUT.mkdir(parents=True, exist_ok=True)
     for split in SPLITS:
         rows = [r for r in ITEMS if r["split"] == split]
+        if not rows:
+            print(f"{split}: no items, not written")
+            continue
         with open(OUT / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 fh.write(json.dumps(r, ensure_ascii=False) + "\n")

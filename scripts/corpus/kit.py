@@ -8,8 +8,8 @@ spells the JSON out: phrase / anchor / primitive builders, span offsets found in
 default object sizes, the standard external camera (on the far side of the table, facing
 the robot: its left is the robot's right).
 
-Build: ``.venv/bin/python scripts/corpus/build.py`` (writes dev.jsonl, test.jsonl, heldout.jsonl, heldout2.jsonl and
-heldout3.jsonl).
+Build: ``.venv/bin/python scripts/corpus/build.py`` (writes dev.jsonl, test.jsonl, heldout.jsonl, heldout2.jsonl,
+heldout3.jsonl and heldout4.jsonl).
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Parse benchmark: program exact match on the language corpus and on ``parse_eval.jsonl``.
 
-**The language corpus** (``refguard/data/corpus/{dev,test,heldout,heldout2,heldout3}.jsonl``, issue 9; see
+**The language corpus** (``refguard/data/corpus/{dev,test,heldout,heldout2,heldout3,heldout4}.jsonl``, issue 9; see
 its README): hand-written instructions in the program schema of ``language/query.py``, with a
 ``class`` and a ``source`` tag per line. Scored with *strict* exact match
 (:func:`strict_match`): the whole program, new keys included:
@@ -304,27 +304,29 @@ def default_corpus_dir() -> Path:
 #: Corpus splits, in reporting order: ``dev`` (tuned on), ``test`` (seen and tuned on since
 #: session 3), ``heldout`` (written in session 3, tuned on from session 4), ``heldout2``
 #: (written in session 4, tuned on from session 4 after its first scored run), ``heldout3``
-#: (untouched: written in session 4 as the second fresh split, read by nobody but its author).
-CORPUS_SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3")
-#: The splits scored when none is named: ``heldout``, ``heldout2`` and ``heldout3`` are scored
-#: only when asked for by name (``--split heldout3``), so a routine bench run never shows their
-#: figures.
+#: (written in session 4 as the second fresh split, tuned on from session 5 after its first
+#: scored run), ``heldout4`` (untouched: written in session 5, read by nobody but its authors).
+CORPUS_SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3", "heldout4")
+#: The splits scored when none is named: the heldout splits are scored only when asked for
+#: by name (``--split heldout4``), so a routine bench run never shows their figures.
 DEFAULT_CORPUS_SPLITS = ("dev", "test")
 #: Scored only when named (in :data:`CORPUS_SPLITS` order).
-NAMED_ONLY_SPLITS = ("heldout", "heldout2", "heldout3")
+NAMED_ONLY_SPLITS = ("heldout", "heldout2", "heldout3", "heldout4")
 HELDOUT = "heldout"
 HELDOUT2 = "heldout2"
 HELDOUT3 = "heldout3"
+HELDOUT4 = "heldout4"
 #: The untouched splits: their misses are reported by id, class and source only (no text,
 #: no programs), so reading a bench report does not reveal them. ``heldout`` left this set
-#: in session 4 and ``heldout2`` after its first scored run (session 4): both are tuned on
-#: since, and their misses are listed in full like dev's.
-UNTOUCHED_SPLITS = frozenset({HELDOUT3})
+#: in session 4, ``heldout2`` after its first scored run (session 4) and ``heldout3`` after
+#: its first scored run (session 5): they are tuned on since, and their misses are listed in
+#: full like dev's.
+UNTOUCHED_SPLITS = frozenset({HELDOUT4})
 #: Derived views: the rows of a split whose (class, source) pair the earlier splits never
 #: use (test: not in dev; heldout: in neither dev nor test; heldout2: in none of dev, test,
-#: heldout; heldout3: in no other split).
+#: heldout; heldout3: in none of the splits before it; heldout4: in no other split).
 NOVEL_VIEWS = {"test": "test-novel", "heldout": "heldout-novel", "heldout2": "heldout2-novel",
-               "heldout3": "heldout3-novel"}
+               "heldout3": "heldout3-novel", "heldout4": "heldout4-novel"}
 
 
 class CorpusSplits:
@@ -386,8 +388,8 @@ def load_eval_set(path: str | Path | None = None) -> list[dict[str, Any]]:
 
 def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | None = None) -> list[dict[str, Any]]:
     """Rows of the language corpus (``dev.jsonl`` then ``test.jsonl``: the
-    :data:`DEFAULT_CORPUS_SPLITS`), or of the named splits (``heldout`` and ``heldout2``
-    only when named).
+    :data:`DEFAULT_CORPUS_SPLITS`), or of the named splits (the heldout splits only when
+    named).
     Each row has ``id``, ``split``, ``class``, ``source``, ``instruction``, ``expected`` and
     optionally ``scene`` + ``outcomes``."""
     d = Path(directory) if directory is not None else default_corpus_dir()
@@ -407,8 +409,9 @@ def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | 
 def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
     """Ids of the test rows whose (class, source) pair never occurs in dev, of the heldout
     rows whose pair occurs in neither dev nor test, of the heldout2 rows whose pair occurs
-    in none of dev, test, heldout, and of the heldout3 rows whose pair occurs in no other
-    split: the part of a split whose voice *and*
+    in none of dev, test, heldout, of the heldout3 rows whose pair occurs in none of the
+    splits before it, and of the heldout4 rows whose pair occurs in no other split: the part
+    of a split whose voice *and*
     construct are both new to it. A named-only split whose file the directory lacks is
     skipped (it then also counts as having no pairs)."""
     d = Path(directory) if directory is not None else default_corpus_dir()
@@ -568,7 +571,9 @@ SPLIT_BANNERS = {
     HELDOUT: "  ---- heldout: written in session 3, tuned on from session 4 (misses listed in full) ----",
     HELDOUT2: ("  ---- heldout2: written in session 4, tuned on from session 4 (after its first run) "
                "(misses listed in full) ----"),
-    HELDOUT3: ("  ---- heldout3: untouched: written in session 4 (second fresh split), never tuned on (misses "
+    HELDOUT3: ("  ---- heldout3: written in session 4 (second fresh split), tuned on from session 5 (after its "
+               "first run) (misses listed in full) ----"),
+    HELDOUT4: ("  ---- heldout4: untouched: written in session 5 (fresh split), never tuned on (misses "
                "listed by id, class and source only) ----"),
 }
 
@@ -631,9 +636,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
                          "(default: packaged)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
     ap.add_argument("--split", default="all",
-                    help="which split to score (corpus: dev, test, heldout, heldout2, heldout3; parse_eval: dev, "
-                         "test, test2..test5; default all = corpus dev + test and every parse_eval split; heldout, "
-                         "heldout2 and heldout3 only when named)")
+                    help="which split to score (corpus: dev, test, heldout, heldout2, heldout3, heldout4; "
+                         "parse_eval: dev, test, test2..test5; default all = corpus dev + test and every parse_eval "
+                         "split; heldout, heldout2, heldout3 and heldout4 only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None,
                     help="corpus: only this class (repeatable)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
