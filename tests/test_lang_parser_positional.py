@@ -698,3 +698,25 @@ def test_a_landmarks_own_extreme_is_reported_never_given_to_the_target(text, wor
 def test_a_destinations_own_extreme_is_carried_by_the_place():
     p = prims("set the cup on whichever plate is nearest to you")[-1]
     assert p["action"] == "place" and af(p) == [("frontmost", 1)] and p["frame_cue"] == "robot"
+
+
+# ------------------------------------------------------------------------------ negated modifiers the schema lacks
+
+@pytest.mark.parametrize("text, span", [
+    ("hand me the ladle, not the greasy one", "greasy"),
+    ("I need a jar but not the sticky ones", "sticky"),
+    ("any tin except the dented one please", "dented"),
+    ("the bucket which isn't scratched", "scratched"),
+    ("take the towel that is not soaked", "soaked"),
+    ("grab the wrench, not the dusty old one", "dusty old"),
+])
+def test_a_negated_modifier_the_schema_lacks_is_reported_alone_never_excluded(text, span):
+    # the exclusion cannot be carried, so nothing is excluded; the span is the modifier, the
+    # negation and the head "one" are its function words (the primitive clarifies on it)
+    p = one(text)
+    assert not p["target"].get("exclude") and spans(p) == [span]
+
+
+def test_a_negated_clause_with_a_verb_keeps_its_negation_in_the_span():
+    p = one("take the box that doesn't have a label")
+    assert spans(p) == ["doesn't have a label"] and not p["target"].get("exclude")

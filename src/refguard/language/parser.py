@@ -3390,6 +3390,8 @@ class OfflineParser:
             if first is None:
                 continue
             last = max((j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL), default=first)
+            prev_tok = next((t for t in toks if t.idx == run[0].idx - 1), None)
+            first, last = _negated_modifier(run, first, last, prev_tok)
             a, b = _lead(instruction, run[first]) or run[first].start, run[last].end
             sp = Span(instruction[a:b], a, b)
             all_spans.append(sp)
@@ -3988,6 +3990,29 @@ def _silent(t: Token) -> bool:
     if t.kind == REL:
         return t.text in ("to",)
     return False
+
+
+def _negated_modifier(run: list[Token], first: int, last: int, before: Token | None) -> tuple[int, int]:
+    """The bounds (first, last) of an unparsed span, narrowed for a negated phrase that
+    holds nothing but modifiers the program cannot carry ("not the rusty one", "except the
+    dented ones", "but the chipped one", "that isn't cracked"; ``before`` is the token
+    before the run, the negation itself when the parser consumed it): the modifiers are the
+    span; the negation word, the determiner and the head "one" are its function words. Any
+    other run (a negated clause with a verb: "doesn't have anything on it") keeps its bounds."""
+    def negation(t: Token | None) -> bool:
+        return t is not None and t.kind == STOP and t.text in (*_NEGATIONS, "but")
+
+    j = first
+    while j <= last and (run[j].kind == DET or negation(run[j])):
+        j += 1
+    if not (negation(run[first]) or negation(before) and all(t.kind == DET for t in run[:first])):
+        return first, last
+    mods = j
+    while j <= last and (run[j].kind in (ADJ, SHADE) or run[j].kind == WORD and _adjective_like(run[j].text)):
+        j += 1
+    if j == mods or any(t.kind != ONE for t in run[j:last + 1]):
+        return first, last
+    return mods, j - 1
 
 
 def _add_af(af: list[str], ranks: list[int], r: str, n: int) -> None:
