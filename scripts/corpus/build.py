@@ -91,8 +91,15 @@ def I(text: str, *prims, err: bool = False, top=(), scene=None, out=None, note=N
     ITEMS.append(row)
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
+    """Build every split into the package's corpus directory, or into ``--out DIR`` (a
+    dry run that leaves the packaged files alone)."""
+    import argparse
     import builtins
+    ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    ap.add_argument("--out", default=None, help="write the jsonl files here instead of the package")
+    args = ap.parse_args(argv)
+    out = Path(args.out) if args.out else OUT
     builtins.__dict__.setdefault("_corpus_build", sys.modules[__name__])
     for f in sorted(HERE.glob("items_*.py")):
         importlib.import_module(f.stem)
@@ -101,13 +108,13 @@ def main() -> int:
     if dup:
         print(f"repeated ids: {', '.join(dup)}", file=sys.stderr)
         return 1
-    OUT.mkdir(parents=True, exist_ok=True)
+    out.mkdir(parents=True, exist_ok=True)
     for split in SPLITS:
         rows = [r for r in ITEMS if r["split"] == split]
         if not rows:
             print(f"{split}: no items, not written")
             continue
-        with open(OUT / f"{split}.jsonl", "w", encoding="utf-8") as fh:
+        with open(out / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 fh.write(json.dumps(r, ensure_ascii=False) + "\n")
         print(f"{split}: {len(rows)} items, {sum('scene' in r for r in rows)} with scenes")
