@@ -720,3 +720,16 @@ def test_a_negated_modifier_the_schema_lacks_is_reported_alone_never_excluded(te
 def test_a_negated_clause_with_a_verb_keeps_its_negation_in_the_span():
     p = one("take the box that doesn't have a label")
     assert spans(p) == ["doesn't have a label"] and not p["target"].get("exclude")
+
+
+@pytest.mark.parametrize("text, want", [
+    ("fetch the third tin in from the left", [("leftmost", 3)]),
+    ("the second red one in from my right", [("rightmost", 2)]),
+    ("I'll take the folder second in from the back", [("backmost", 2)]),
+    ("grab the spoon three in from the right", [("rightmost", 3)]),
+    ("the fourth glass in from the end", [("last", 4)]),
+])
+def test_a_rank_counted_in_from_an_end_is_that_rank_from_that_end(text, want):
+    # "in from the left" counts from the left; the "in" is no containment and nothing is left over
+    p = one(text)
+    assert af(p) == want and p["anchors"] == [] and not spans(p)

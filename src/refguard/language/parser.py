@@ -667,6 +667,8 @@ def _side_ahead(toks: list[Token], k: int) -> bool:
     "from your right", "from left side")?"""
     while k < len(toks) and toks[k].kind == FILLER:
         k += 1  # "number two counting from the left"
+    if k + 1 < len(toks) and toks[k].kind == REL and toks[k].text == "in" and toks[k + 1].text.startswith("from"):
+        k += 1  # "the mug three in from the right": "in from" counts from that end
     if k < len(toks) and toks[k].kind == CUE and toks[k].text.startswith("from "):
         pass  # "from the robot's left": the cue phrase holds the "from"
     elif k >= len(toks) or not (toks[k].kind == REL and isinstance(toks[k].value, V.RelSpec)
@@ -683,6 +685,17 @@ def _side_ahead(toks: list[Token], k: int) -> bool:
         return v in _SIDE_AF
     return t.kind == REGION or (t.kind in (WORD, NOUN) and t.text == "end") \
         or (t.kind == PARTICLE and t.text == "back")  # "counting from the end", "from the back" (pre-context)
+
+
+def _ranked_before(out: list[Token]) -> bool:
+    """Do the last tokens read so far hold a rank of the current phrase ("the fourth jar",
+    "the second red one", "the jar second"): an ordinal, then only words of the phrase?"""
+    for t in reversed(out[-5:]):
+        if t.kind == ORD:
+            return True
+        if t.kind not in (NOUN, WORD, ADJ, SHADE, ONE):
+            return False
+    return False
 
 
 def _counting(toks: list[Token]) -> list[Token]:
@@ -722,6 +735,9 @@ def _counting(toks: list[Token]) -> list[Token]:
             continue
         if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
             out.append(tok.again(FILLER))
+            continue
+        if tok.kind == REL and tok.text == "in" and _side_ahead(toks, k) and _ranked_before(out):
+            out.append(tok.again(FILLER))  # "the fourth jar in from the right" = from the right
             continue
         j = k + 1
         while j < len(toks) and toks[j].kind in (DET, POSS):
