@@ -54,6 +54,7 @@ Conventions applied in parts D-F beyond data/corpus/README.md (each consistent w
 - "select / choose / find" in Sr3D / Nr3D-style referring tasks are not used; their
   referring phrases appear bare (a bare phrase is a pick).
 - A frame conflict lists the cues in the order they are said.
+- "the X by the Y" = near the Y.
 """
 # flake8: noqa
 from build import I, sec

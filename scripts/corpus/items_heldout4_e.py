@@ -147,7 +147,7 @@ I("the mug on the book", pick(O("mug"), on(O("book"))),
 
 sec(H, "relation", "librarian", first=F)
 I("grab the bookend next to the globe", pick(O("bookend"), nxt(O("globe"))),
-  scene=S(o("globe_1", 0.55, -0.2, size=(0.25, 0.25, 0.35)), o("bookend_1", 0.55, -0.03, size=(0.06, 0.12, 0.15)),
+  scene=S(o("globe_1", 0.55, -0.2, size=(0.25, 0.25, 0.35)), o("bookend_1", 0.55, 0.0, size=(0.06, 0.12, 0.15)),
           o("bookend_2", 0.45, 0.3, size=(0.06, 0.12, 0.15))), out=["bookend_1"], note="bookend_1 touches the globe's side")
 
 sec(H, "relation", "physio", first=F)
@@ -176,7 +176,7 @@ I("grab the spoon in front of the bowl period", pick(O("spoon"), front(O("bowl")
 sec(H, "relation", "hedging", first=F)
 I("the cup that's near the sink, I think", pick(O("cup"), near(O("sink"))),
   scene=S(o("sink_1", 0.6, -0.2, size=(0.35, 0.3, 0.15), receptacle=True), o("cup_1", 0.6, 0.0), o("cup_2", 0.35, 0.35)),
-  out=["cup_1"], note="cup_1 is 4 cm from the sink's edge")
+  out=["cup_1"], note="cup_1 stands 1 cm from the sink's edge, cup_2 half a metre away")
 
 # ----------------------------------------------------------------------------- regions
 sec(H, "region", "refexp", first=F)
