@@ -121,6 +121,10 @@ I("biggest apple", pick(O("apple"), af=["largest"]),
 I("cup closest to the kettle", pick(O("cup"), closest(O("kettle"))),
   scene=S(o("kettle_1", 0.55, -0.25, size=(0.2, 0.15, 0.2)), o("cup_1", 0.5, 0.25), o("cup_2", 0.5, -0.05),
           o("cup_3", 0.35, 0.1)), out=["cup_2"], note="centre distances to the kettle: cup_2 .21, cup_3 .40, cup_1 .50")
+I("cup nearest u", pick(O("cup"), af=["frontmost"], cue="robot"),
+  scene=S(*col("cup", 3, x0=0.32, dx=0.15)), out=["cup_1"], note="'u' = you: nearest the robot, robot cue")
+I("far right bottle", pick(O("bottle"), af=["rightmost"]),
+  scene=S(*row("bottle", 3), cam=False), out=["bottle_3"], note="'far right' = rightmost; robot frame only (-y)")
 I("smalest bowl", pick(O("bowl"), af=["smallest"]),
   scene=S(o("bowl_1", 0.45, 0.22, size=(0.16, 0.16, 0.07)), o("bowl_2", 0.45, 0.0, size=(0.1, 0.1, 0.05)),
           o("bowl_3", 0.45, -0.22, size=(0.13, 0.13, 0.06))), out=["bowl_2"], note="typo corrected: smallest")

@@ -145,6 +145,11 @@ I("the mug on the book", pick(O("mug"), on(O("book"))),
   scene=S(o("book_1", 0.45, 0.2), o("mug_1", 0.45, 0.2, z=0.08), o("mug_2", 0.45, -0.2)), out=["mug_1"],
   note="mug_1 stands on the book")
 
+I("green apple next to banana", pick(O("apple", "green"), nxt(O("banana"))),
+  scene=S(o("banana_1", 0.5, 0.2), o("apple_1", 0.5, 0.13, "green"), o("apple_2", 0.4, -0.3, "green"),
+          o("apple_3", 0.5, 0.27, "red")), out=["apple_1"],
+  note="missing article; apple_3 also touches the banana but is red")
+
 sec(H, "relation", "librarian", first=F)
 I("grab the bookend next to the globe", pick(O("bookend"), nxt(O("globe"))),
   scene=S(o("globe_1", 0.55, -0.2, size=(0.25, 0.25, 0.35)), o("bookend_1", 0.55, 0.0, size=(0.06, 0.12, 0.15)),
@@ -174,6 +179,9 @@ I("grab the spoon in front of the bowl period", pick(O("spoon"), front(O("bowl")
   note="robot front = spoon_1 (nearer the robot), the camera's front = spoon_2")
 
 sec(H, "relation", "hedging", first=F)
+I("um, I'm not sure, the bowl by the kettle maybe?", pick(O("bowl"), near(O("kettle"))),
+  scene=S(o("kettle_1", 0.55, -0.15, size=(0.2, 0.15, 0.2)), o("bowl_1", 0.55, 0.02), o("bowl_2", 0.35, 0.35)),
+  out=["bowl_1"], note="hedges consumed; 'by' = near; bowl_1 is 3 cm from the kettle's side")
 I("the cup that's near the sink, I think", pick(O("cup"), near(O("sink"))),
   scene=S(o("sink_1", 0.6, -0.2, size=(0.35, 0.3, 0.15), receptacle=True), o("cup_1", 0.6, 0.0), o("cup_2", 0.35, 0.35)),
   out=["cup_1"], note="cup_1 stands 1 cm from the sink's edge, cup_2 half a metre away")
