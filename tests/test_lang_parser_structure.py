@@ -692,3 +692,56 @@ def test_a_hesitation_restart_before_a_destination_keeps_it():
 def test_a_hesitation_between_commas_in_a_list_is_no_restart():
     ps = prims("grab the cup, um, the plate and the fork")
     assert [q["target"]["category"] for q in ps] == ["cup", "plate", "fork"]
+
+
+# -- session 5: the edges of a message (call signs, procedure words, interjections) ------------
+
+def _targets(text: str) -> list[dict]:
+    return [q["target"] for q in prims(text, guard=False)]
+
+
+@pytest.mark.parametrize("text, action, cat", [
+    ("Unit three, grab the blue wrench, over", "pick", "wrench"),
+    ("Control to rover two, put the sample tube in the rack, over and out", "place", "sample tube"),
+    ("Station alpha, take the left battery, copy that", "pick", "battery"),
+    ("Rover, this is control, lift the crate nearest you, over", "pick", "crate"),
+    ("Bay four, hand me the torch. Roger.", "pick", "torch"),
+])
+def test_a_radio_call_sign_and_procedure_words_are_formatting(text, action, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["action"] == action and q[0]["target"]["category"] == cat
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text", ["Arm one, pick it up", "Crate two, put it on the pallet"])
+def test_a_first_clause_the_pronoun_points_back_at_is_no_call_sign(text):
+    p = parse(text, guard=False)
+    words = " ".join([q["target"].get("category") or "" for q in p.to_json()["primitives"]]
+                     + spans(p.to_json()))
+    assert p.error is None and ("arm" in words.lower() or "crate" in words.lower())
+    assert check(text, p).ok
+
+
+def test_procedure_words_inside_a_phrase_stay_words():
+    q = one("put the cloth over the bowl", guard=False)
+    assert q["anchors"][0]["relation"] == "on" and q["anchors"][0]["category"] == "bowl"
+    q = one("fetch the super glue", guard=False)
+    assert q["target"]["category"] == "super glue"  # an interjection word after a determiner names
+
+
+@pytest.mark.parametrize("text, cat, extra", [
+    ("alright team, grab the cone on the left, let's go", "cone", {"anchor_free": [{"relation": "leftmost"}]}),
+    ("dude pass me the tape measure lol", "tape measure", {}),
+    ("whoa whoa, take the green bottle, yikes", "bottle", {}),
+    ("grab the second ball from the left guys", "ball", {"anchor_free": [{"relation": "leftmost", "rank": 2}]}),
+    ("omfg get the tallest trophy no way", "trophy", {"anchor_free": [{"relation": "tallest"}]}),
+    ("Perfect, now hand me the whisk, thanks chief", "whisk", {}),
+])
+def test_interjections_and_vocatives_at_the_edges_are_consumed(text, cat, extra):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["target"]["category"] == cat and q[0]["action"] == "pick"
+    for k, v in extra.items():
+        assert q[0][k] == v
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok

@@ -253,6 +253,11 @@ _USER_VIEW_RE = re.compile(r"\b(?:as i see it|the way i see it|(?:from )?where i
                            r"sitting|am)|from where i (?:stand|sit|am)|as seen by me|as i look at it)\b")
 _add("as-i-see-it", "cue:user")
 
+#: Negation words whose scope is the words right after them: before a reported span ("not the
+#: rusty one" -> ``rusty``, "isn't cracked", "except the dented ones") they go with it (the
+#: primitive carries the span, so it never executes on it).
+_SCOPING_NEGATIONS = frozenset(("not", "no", "never", "except", "excluding", "but", "without"))
+
 #: Words counted (the k-th occurrence needs k supplying phrases / constraints).
 COUNTED_CLASSES = ("color", "size", "material", "rank", "neg")
 
@@ -335,6 +340,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _mask_edges(masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
     skip_next = False
     for m in _TOKEN_RE.finditer(masked):
@@ -468,6 +474,124 @@ def _retract(m: re.Match) -> str:
                 out[i] = " "
     for i in range(m.start("marker") - base, m.end("marker") - base):
         out[i] = " "
+    return "".join(out)
+
+
+#: Interjections and addresses to an audience ("omg", "lol", "bro", "chat", "let's go", "no
+#: way"), content-free at the edges of a message only (:func:`_mask_edges`).
+_INTERJECTIONS = frozenset("""
+omg omfg lol lmao lmfao rofl haha hahaha hehe lolol xd ngl tbh fr ikr bro bruh brah dude fam guys folks chat
+everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo woohoo wooo yay yess yesss boom bam
+yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
+splendid super good ready understood
+team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo
+""".split())
+_INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
+                         "let's go", "lets go", "let us go", "here we go", "no way", "no cap", "for real",
+                         "y'all", "y all", "nice one", "right then", "alright then", "all right then", "okay then",
+                         "ok then", "got it", "and go", "go go go", "go go", "come on", "very good", "good good",
+                         "ladies and gentlemen", "boys and girls", "you guys", "my friend", "ma'am")
+#: Radio procedure words closing a message ("..., over", "..., how copy", "..., out").
+_PROCEDURE_PHRASES = ("over and out", "how do you copy", "how copy over", "how copy", "do you copy", "copy that",
+                      "copy over", "roger that", "roger over", "please acknowledge", "please confirm",
+                      "acknowledge over", "confirm over", "standing by", "stand by", "end of message",
+                      "message ends", "over", "out", "copy", "roger", "wilco", "break", "acknowledge", "confirm",
+                      "affirmative")
+#: Radio stations and codes of a call sign opening a message ("Arm one, ...", "Base to arm two, ...").
+_STATIONS = ("arm", "robot", "base", "unit", "station", "control", "command", "tower", "bot", "rover", "operator",
+             "dispatch", "crew", "cell", "bay", "team", "ground", "mobile", "manipulator", "gripper", "lab", "ops")
+_CODES = ("one two three four five six seven eight nine ten niner alpha bravo charlie delta echo foxtrot golf hotel "
+          "india juliet kilo lima mike november oscar papa quebec romeo sierra tango uniform victor whiskey xray "
+          "yankee zulu actual leader").split()
+_CALL = r"(?:{s})(?:\s+(?:{c}|\d+))?".format(s="|".join(_STATIONS), c="|".join(_CODES))
+_CALL_SIGN_RE = re.compile(r"^\s*(?:(?:hey|hi|hello|ok|okay|yo)\s+)?" + _CALL + r"(?:\s+to\s+" + _CALL + r")?\s*,"
+                           r"(?:\s*this\s+is\s+" + _CALL + r"\s*,)?")
+#: Words still open for a noun after them: a word at the end after one of these is no interjection.
+_OPEN_WORDS = frozenset("the a an this that these those my your our his her their its of with to from at in on "
+                        "into onto by near and or not no very is are was were than for".split())
+_EDGE_TRANSPARENT = frozenset("ok okay alright yo hey hi hello so now well um uh oh ah erm hmm yeah yep".split())
+
+
+def _edge_phrase(words: list[str], k: int, table: Iterable[str], singles: frozenset[str] = frozenset()) -> int:
+    """How many of ``words[k:]`` spell one phrase of ``table`` (or one word of ``singles``); 0 if none."""
+    best = 1 if k < len(words) and words[k] in singles else 0
+    for p in table:
+        ws = p.split()
+        if words[k:k + len(ws)] == ws:
+            best = max(best, len(ws))
+    return best
+
+
+def _mask_edges(text: str) -> str:
+    """Blank the content-free words at the edges of a message: a radio call sign before the
+    first comma when a command follows with no pronoun that could point back at it ("Arm one,
+    pick ..."); interjections at the start ("omg grab ...") or at the end after a complete
+    phrase ("... the wooden one lol"); and clauses made only of procedure words or
+    interjections between punctuation and the end ("..., over", "..., how copy", "..., out").
+    Inside a phrase the words stay ("the chat log", "hand it over")."""
+    out = list(text)
+
+    def blank(a: int, b: int) -> None:
+        for i in range(a, b):
+            out[i] = " "
+    m = _CALL_SIGN_RE.match(text)
+    if m is not None:
+        rest = text[m.end():]
+        if not re.search(r"\b(?:it|them|they|him|itself|that one|this one)\b", rest) and any(
+                _is_verb(w) for w in re.findall(r"[a-z]+", rest)):
+            blank(m.start(), m.end())
+    toks = [(t.group(0), t.start(), t.end()) for t in re.finditer(r"[a-z']+|[,.;!?:]", "".join(out))]
+    words = [w for w, _, _ in toks]
+    n = len(words)
+
+    def run(k: int) -> tuple[int, list[tuple[int, int]], bool]:
+        j, found, proc = k, [], False
+        while j < n and words[j] not in ",.;!?:":
+            mi = _edge_phrase(words, j, _INTERJECTION_PHRASES, _INTERJECTIONS)
+            mp = _edge_phrase(words, j, _PROCEDURE_PHRASES)
+            if mp > mi:
+                found.append((j, j + mp))
+                proc, j = True, j + mp
+            elif mi:
+                found.append((j, j + mi))
+                j += mi
+            elif words[j] in _EDGE_TRANSPARENT:
+                j += 1
+            else:
+                break
+        return j, found, proc
+    k = 0
+    while k < n:
+        if words[k] in ",.;!?:" or not (k == 0 or words[k - 1] in ",.;!?:"
+                                        or all(w in _EDGE_TRANSPARENT or w in ",.;!?:" for w in words[:k])):
+            k += 1
+            continue
+        j, found, proc = run(k)
+        closed = j >= n or words[j] in ",.;!?:"
+        nxt = words[j] if j < n else ""
+        if found and (closed or (not proc and (_is_verb(nxt) or nxt in STOP_WORDS))):
+            for a, b in found:
+                blank(toks[a][1], toks[b - 1][2])
+        k = max(j, k + 1)
+    end = n
+    while end > 0 and words[end - 1] in ",.;!?:":
+        end -= 1
+    j, found = end, []
+    while j > 0:
+        hit = max((m for m in range(1, 5) if j - m >= 0
+                   and _edge_phrase(words, j - m, _INTERJECTION_PHRASES, _INTERJECTIONS) == m), default=0)
+        if hit:
+            found.append((j - hit, j))
+            j -= hit
+        elif words[j - 1] in _EDGE_TRANSPARENT and found:
+            j -= 1
+        else:
+            break
+    lex = load_lexicon()
+    if found and j > 0 and words[j - 1] not in _OPEN_WORDS and words[j - 1] not in lex.color_words \
+            and words[j - 1] not in lex.size_words and words[j - 1] not in lex.material_words:
+        for a, b in found:
+            blank(toks[a][1], toks[b - 1][2])
     return "".join(out)
 
 
@@ -839,6 +963,10 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
     for w, s, e in words:
         if any(sp.start <= s and e <= sp.end for sp in spans):
             continue
+        if w in _SCOPING_NEGATIONS:
+            nxt_w = next((x for x in words if x[1] >= e), None)
+            if nxt_w is not None and any(sp.start <= nxt_w[1] and nxt_w[2] <= sp.end for sp in spans):
+                continue  # "not the rusty one" -> span 'rusty': the negation scopes over the reported words
         keys, cls = word_keys(w, lex)
         color = next((f"{kind}:{table[w]}" for kind, table in (("color", lex.color_words), ("size", lex.size_words),
                                                                 ("material", lex.material_words)) if w in table), None)

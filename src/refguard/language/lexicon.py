@@ -571,6 +571,44 @@ FILLER_PHRASES = (
     "instead",  # "...; instead, fetch the teapot" ("instead of" is an exclusion, a longer phrase)
     "possibly", "by any chance", "any chance you could", "any chance you can", "any chance", "so does", "so do", "the same goes for", "same goes for", "same for", "same with",
 )
+#: Interjections, exclamations and addresses to an audience of chatty, excited or streamed
+#: speech ("omg grab the crown", "... the wooden one lol", "... from the right chat", "bro take
+#: the orb"). They carry nothing, but several are words elsewhere ("the chat log", "no way to
+#: reach it"), so the parser reads them as fillers only at a clause edge: a run of them at the
+#: start or the end of the instruction, or between punctuation (``parser._edges``).
+EDGE_INTERJECTIONS = (
+    "omg", "omfg", "oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
+    "lol", "lmao", "lmfao", "rofl", "haha", "hahaha", "hehe", "lolol", "xd", "ngl", "tbh", "fr", "ikr",
+    "bro", "bruh", "brah", "dude", "fam", "guys", "folks", "chat", "everyone", "everybody", "y all", "yall",
+    "gg", "ggs", "ez", "pog", "poggers", "hype", "lets go", "let us go", "letsgo", "here we go", "no way",
+    "no cap", "for real", "wow", "whoa", "woah", "woo", "woohoo", "wooo", "yay", "yess", "yesss", "boom",
+    "bam", "yikes", "oof", "dang", "gosh", "geez", "jeez", "whew", "phew", "aha", "ooh", "ooo", "aww",
+    "great", "perfect", "cool", "awesome", "excellent", "lovely", "brilliant", "splendid", "super",
+    "good", "very good", "good good", "nice one", "right then", "alright then", "okay then", "ok then",
+    "all right then", "got it", "understood", "ready", "and go", "go go", "go go go", "come on",
+    # vocatives to an audience or a listener ("alright team, ...", "..., kids", "..., sir")
+    "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
+    "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
+    "partner", "champ", "kiddo",
+)
+#: Radio procedure words ("..., over", "..., how copy", "..., over and out", "Arm one, break,
+#: ..."): formatting of the message, read as fillers only after punctuation at the end of the
+#: instruction or between punctuation ("hand it over" keeps its particle).
+PROCEDURE_WORDS = (
+    "over", "out", "over and out", "copy", "how copy", "how do you copy", "do you copy", "copy that",
+    "copy over", "roger", "roger that", "roger over", "wilco", "break", "acknowledge", "please acknowledge",
+    "confirm", "please confirm", "acknowledge over", "confirm over", "standing by", "stand by",
+    "affirmative", "end of message", "message ends", "how copy over",
+)
+#: Station words of a radio call sign at the start of a message: "Arm one, ...", "Robot two,
+#: ...", "Base to arm two, ...", "Rover, this is control, ...": the addressee (and sender),
+#: consumed like "hey robot". A station is said bare or with a number / phonetic code.
+CALL_SIGN_STATIONS = ("arm", "robot", "base", "unit", "station", "control", "command", "tower", "bot", "rover",
+                      "operator", "dispatch", "crew", "cell", "bay", "team", "ground", "mobile", "manipulator",
+                      "gripper", "lab", "ops")
+CALL_SIGN_CODES = ("alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "golf", "hotel", "india", "juliet",
+                   "kilo", "lima", "mike", "november", "oscar", "papa", "quebec", "romeo", "sierra", "tango",
+                   "uniform", "victor", "whiskey", "xray", "x ray", "yankee", "zulu", "actual", "leader", "niner")
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
                "lastly", "subsequently", "once done", "when done", "once you are done", "when you are done",

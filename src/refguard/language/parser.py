@@ -412,6 +412,8 @@ def _tables() -> _Tables:
     for seq in phrases:
         known.update(seq)
     known.update(("a", "i", "'s", "number") + _COUNTING_WORDS)
+    for p in V.EDGE_INTERJECTIONS + V.PROCEDURE_WORDS + V.CALL_SIGN_STATIONS + V.CALL_SIGN_CODES:
+        known.update(p.split())  # never "corrected" into a vocabulary word ("folks" is no "forks")
     starts: dict[str, set[int]] = {}
     for seq in phrases:
         if len(seq) > 1:
@@ -648,7 +650,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_context(_counting(toks)))
+    out = _viewpoints(_edges(_context(_counting(toks))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -909,6 +911,146 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(FILLER))  # "go and pick": not "the apple goes in the bowl"
         else:
             out.append(tok)
+    return out
+
+
+def _phrase_at(toks: list[Token], k: int, table: frozenset[tuple[str, ...]]) -> int:
+    """How many tokens from ``toks[k]`` spell one phrase of ``table`` exactly (token edges
+    kept: "no way" is two tokens); 0 when none does. The longest phrase wins."""
+    words: tuple[str, ...] = ()
+    best = 0
+    for j in range(k, min(len(toks), k + 5)):
+        if toks[j].kind == PUNCT:
+            break
+        words += tuple(toks[j].text.split())
+        if words in table:
+            best = j - k + 1
+    return best
+
+
+def _edge_tables() -> tuple[frozenset[tuple[str, ...]], frozenset[tuple[str, ...]]]:
+    return (frozenset(tuple(p.split()) for p in V.EDGE_INTERJECTIONS),
+            frozenset(tuple(p.split()) for p in V.PROCEDURE_WORDS))
+
+
+#: Kinds after which a word at the end of the instruction still belongs to the phrase ("the
+#: chat", "the red good"): a trailing interjection follows a complete phrase only.
+_OPEN_KINDS = (DET, ADJ, SHADE, NUM, ORD, POSS, OF, WITH, REL, AND, STOP, MARKER, THAT, SEQ)
+
+
+def _call_sign(toks: list[Token], a: int) -> int:
+    """The end of a radio call sign clause starting at ``toks[a]`` ("arm one", "base to arm
+    two", "this is control", "robot"), i.e. the position of the comma closing it; -1 when the
+    clause is something else. Only station words (:data:`V.CALL_SIGN_STATIONS`) with a number
+    or phonetic code, joined by "to" or opened by "this is", make one."""
+    j, stations = a, 0
+    if j + 1 < len(toks) and toks[j].text == "this" and toks[j + 1].text == "is":
+        j += 2
+    while j < len(toks) and toks[j].kind != PUNCT:
+        t = toks[j]
+        if t.text in V.CALL_SIGN_STATIONS or t.text in ("the robot",):
+            stations += 1
+        elif t.text in V.CALL_SIGN_CODES or t.kind == NUM or t.kind == ONE or t.text.isdigit():
+            if stations == 0:
+                return -1
+        elif t.text == "to" and stations and j + 1 < len(toks) and toks[j + 1].text in V.CALL_SIGN_STATIONS:
+            pass  # "base to arm": sender to addressee
+        elif t.kind == FILLER and t.text in ("hey", "ok", "okay", "hi", "hello", "yo"):
+            pass
+        else:
+            return -1
+        j += 1
+    if stations == 0 or j >= len(toks) or toks[j].text != ",":
+        return -1
+    return j
+
+
+def _edges(toks: list[Token]) -> list[Token]:
+    """Content-free words at the edges of a message, read as fillers:
+
+    - a radio call sign before the first comma ("Arm one, pick ...", "Base to arm two, place
+      ...", "Rover, this is control, take ..."), when a command with a verb follows and no
+      pronoun in it could point back at the station as an object ("Tray two, put it ..." is no
+      call sign: there the first clause names the object);
+    - a run of interjections (:data:`V.EDGE_INTERJECTIONS`) at the start of the instruction
+      or of a clause after punctuation, or at its end after a complete phrase ("omg grab the
+      crown", "... the wooden one lol", "ok ok the third ball from the right chat");
+    - radio procedure words (:data:`V.PROCEDURE_WORDS`) that fill a clause between
+      punctuation and the end or more punctuation ("..., over", "..., how copy", "..., out").
+
+    Inside a phrase the same words stay words ("the chat log", "hand it over")."""
+    inter, proc = _edge_tables()
+    out = list(toks)
+    n = len(out)
+
+    def filler(a: int, b: int) -> None:
+        for j in range(a, b):
+            if out[j].kind != PUNCT:
+                out[j] = out[j].again(FILLER)
+    # call signs
+    k = 0
+    while k < n and out[k].kind == PUNCT:
+        k += 1
+    while True:
+        e = _call_sign(out, k)
+        if e < 0:
+            break
+        rest = out[e + 1:]
+        if not any(t.kind == VERB for t in rest) or any(t.kind == PRON and t.text not in V.HELD_PHRASES
+                                                         for t in rest):
+            break
+        filler(k, e)
+        k = e + 1
+        if not (k + 1 < n and out[k].text == "this" and out[k + 1].text == "is"):
+            break  # "Arm one, this is base, ...": the sender after the addressee
+    # interjection and procedure runs at clause edges
+    k = 0
+    while k < n:
+        at_edge = out[k - 1].kind == PUNCT if k else True
+        if out[k].kind == PUNCT or not (at_edge or all(t.kind in (FILLER, PUNCT) for t in out[:k])):
+            k += 1
+            continue
+        # a run of edge words from k
+        j, spans_, procedure = k, [], False
+        while j < n and out[j].kind != PUNCT:
+            m = _phrase_at(out, j, inter)
+            mp = _phrase_at(out, j, proc)
+            if mp > m:
+                spans_.append((j, j + mp))
+                procedure = True
+                j += mp
+            elif m:
+                spans_.append((j, j + m))
+                j += m
+            elif out[j].kind == FILLER:
+                j += 1
+            else:
+                break
+        closed = j >= n or out[j].kind == PUNCT
+        if spans_ and (closed or not procedure) and (closed or out[j].kind not in (NOUN, WORD, ONE, OF, POSS)):
+            for a, b in spans_:
+                filler(a, b)  # a leading run ("lol grab ...") or a clause of them ("..., over")
+        k = max(j, k + 1)
+    # a trailing run after a complete phrase ("... the wooden one lol", "... no way")
+    end = n
+    while end > 0 and out[end - 1].kind == PUNCT:
+        end -= 1
+    j, found = end, []
+    while j > 0:
+        hit = 0
+        for m in range(1, 5):
+            if j - m >= 0 and _phrase_at(out, j - m, inter) == m:
+                hit = m
+        if hit:
+            found.append((j - hit, j))
+            j -= hit
+        elif out[j - 1].kind == FILLER and found:
+            j -= 1
+        else:
+            break
+    if found and j > 0 and out[j - 1].kind not in _OPEN_KINDS:
+        for a, b in found:
+            filler(a, b)
     return out
 
 
@@ -2647,11 +2789,19 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
     when the clause before has one and the new noun is not the target's, else the target).
     A new noun replaces the old phrase; a "one" keeps its noun and replaces the attributes
     and anchor-free words it names. The corrected words count as said (retracted); the
-    clauses merge into the corrected one."""
+    clauses merge into the corrected one. A clause of hesitations only between the two ("...
+    the left pad, uh, I mean the right pad") is no phrase: it joins the clause before it."""
     out: list[_Clause] = []
     k = 0
     while k < len(clauses):
         d = clauses[k]
+        if out and d.verb is None and d.target is None and not d.links and not d.af and not d.cues \
+                and not d.negated and not d.correction and all(
+                    tk.kind == PUNCT or (tk.kind == FILLER and tk.text in _HESITATIONS) for tk in d.toks) \
+                and k + 1 < len(clauses) and clauses[k + 1].boundary in ("comma", "stop"):
+            out[-1].toks = out[-1].toks + d.toks  # "uh," between a phrase and its correction
+            k += 1
+            continue
         lead: list[Token] = []
         for tk in d.toks:
             if tk.kind not in (FILLER, PUNCT):
