@@ -23,8 +23,15 @@ Conventions applied here beyond data/corpus/README.md (each consistent with it):
   standing / from here" = the user cue; "as you see it" = the robot's view.
 - "the first X on the left / from the left" = leftmost (rank 1); "first" without a named
   end is the unanchored `first`.
-- A teacher's "let's" ("let's put the rulers away in the bin") and "boys and girls" /
-  "everyone" as an aside are request frames / vocatives, consumed.
+- A teacher's "let's" ("let's put the rulers away in the bin"), a request to the room
+  ("can somebody / can someone pass me ...") and "boys and girls" / "everyone" as an aside
+  are request frames / vocatives, consumed.
+- "any of the Xs" / "one of the Xs" is one X (no count): "take any of the towels except
+  the blue ones" = one towel, excluding blue.
+- A self-correction that restates only one word replaces that word and keeps the rest of
+  the phrase ("the second candle from the left, the third, sorry" = the third candle from
+  the left); "actually, make it ..." marks a correction like "sorry" / "I mean"; an
+  elided noun after it ("make it the blue one") is the retracted phrase's noun.
 - Measurements and doses ("10 mm", "500 milligram", "12 ounce", "size 4") have no
   attribute key: reported with the noun's other modifiers left out of the span (the
   span is the measurement: "the 10 mm socket" -> `10 mm`).
