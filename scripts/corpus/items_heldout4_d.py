@@ -55,6 +55,8 @@ Conventions applied in parts D-F beyond data/corpus/README.md (each consistent w
   referring phrases appear bare (a bare phrase is a pick).
 - A frame conflict lists the cues in the order they are said.
 - "the X by the Y" = near the Y.
+- Place verbs beyond the README's: "pop / drop / shelve / stack X in / on Y" = put X in / on Y;
+  "bring X over", "fetch me X", "lift X" = pick X.
 """
 # flake8: noqa
 from build import I, sec
@@ -115,7 +117,7 @@ sec(H, "superlative", "refexp", first=F)
 I("left most blue mug", pick(O("mug", "blue"), af=["leftmost"]),
   scene=S(*row("mug", 4, colors=["red", "blue", "blue", "red"]), cam=False), out=["mug_2"],
   note="'left most' = leftmost; the red mug_1 is further left but not blue")
-I("biggest apple", pick(O("apple"), af=["largest"]),
+I("apple thats the biggest", pick(O("apple"), af=["largest"]),
   scene=S(o("apple_1", 0.45, 0.2, size=(0.07, 0.07, 0.07)), o("apple_2", 0.45, 0.0, size=(0.1, 0.1, 0.1)),
           o("apple_3", 0.45, -0.2, size=(0.08, 0.08, 0.08))), out=["apple_2"], note="apple_2 is clearly the largest")
 I("cup closest to the kettle", pick(O("cup"), closest(O("kettle"))),
@@ -190,9 +192,9 @@ I("the middle cone please", pick(O("cone"), af=["middle"]),
 
 # ----------------------------------------------------------------------------- comparatives
 sec(H, "comparative", "refexp", first=F)
-I("bigger of the two bowls", pick(O("bowl"), af=["largest"]),
+I("bigger bowl of the 2", pick(O("bowl"), af=["largest"]),
   scene=S(o("bowl_1", 0.45, 0.2, size=(0.18, 0.18, 0.08)), o("bowl_2", 0.45, -0.15, size=(0.11, 0.11, 0.05))),
-  out=["bowl_1"], note="'the bigger of the two' = largest, no count")
+  out=["bowl_1"], note="'the bigger X of the 2' = largest, no count")
 I("the taller bottle", pick(O("bottle"), af=["tallest"]),
   scene=S(o("bottle_1", 0.45, 0.15, size=(0.07, 0.07, 0.18)), o("bottle_2", 0.45, -0.15, size=(0.07, 0.07, 0.26))),
   out=["bottle_2"], note="heights .18 vs .26")
@@ -268,9 +270,9 @@ I("the mug that is not next to the laptop", pick(O("mug"), nxt(O("laptop"), neg=
 
 # ----------------------------------------------------------------------------- exclusion
 sec(H, "exclusion", "refexp", first=F)
-I("any block but the green", pick(O("block", ex=[X("green")])),
+I("any block exept green", pick(O("block", ex=[X("green")])),
   scene=S(o("block_1", 0.45, 0.15, "green"), o("block_2", 0.45, -0.15, "yellow")), out=["block_2"],
-  note="'the green' = the green one")
+  note="typo: except; a bare colour after 'except' excludes that colour")
 
 sec(H, "exclusion", "librarian", first=F)
 I("put all the books except the red one on the cart", put(O("book", n="all", ex=[X("red")]), on(O("cart"))),

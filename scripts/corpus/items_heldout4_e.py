@@ -304,9 +304,10 @@ I("pick up the sponge and put it in the sink", pick(O("sponge")), place(HELD, in
   out=["sponge_1", "sink_1"], note="Open-X style")
 
 sec(H, "pronoun", "physio", first=F)
-I("put it in the basket", place(HELD, in_(O("basket"))),
-  scene=S(o("towel_1", 0.4, 0.0, size=(0.25, 0.15, 0.03), z=0.3), o("basket_1", 0.6, 0.2), held="towel_1"),
-  out=["basket_1"], note="'it' = the held towel: one place")
+I("just pop it in the laundry basket", place(HELD, in_(O("laundry basket"))),
+  scene=S(o("towel_1", 0.4, 0.0, size=(0.25, 0.15, 0.03), z=0.3), o("laundry-basket_1", 0.6, 0.2, size=(0.4, 0.3, 0.25)),
+          o("basket_1", 0.6, -0.25), held="towel_1"),
+  out=["laundry-basket_1"], note="'it' = the held towel: one place; 'pop X in Y' = put")
 
 sec(H, "pronoun", "librarian", first=F)
 I("take the red book and set it on the cart", pick(O("book", "red")), place(HELD, on(O("cart"))),

@@ -29,8 +29,8 @@ I("put the date stamp on the ink pad", put(O("date stamp"), on(O("ink pad"))),
           o("ink-pad_1", 0.65, 0.0, size=(0.1, 0.07, 0.015), receptacle=True)), out=["date-stamp_1", "ink-pad_1"])
 
 sec(H, "multiword", "refexp", first=F)
-I("coffee mug", pick(O("coffee mug")),
-  scene=S(o("coffee-mug_1", 0.45, 0.15), o("travel-mug_1", 0.45, -0.15, size=(0.08, 0.08, 0.18))), out=["coffee-mug_1"])
+I("coffe mug", pick(O("coffee mug")),
+  scene=S(o("coffee-mug_1", 0.45, 0.15), o("travel-mug_1", 0.45, -0.15, size=(0.08, 0.08, 0.18))), out=["coffee-mug_1"], note="typo corrected: coffee")
 
 sec(H, "multiword", "dictation", first=F)
 I("pick up the hot water bottle period", pick(O("hot water bottle")),
@@ -43,7 +43,7 @@ I("the, um, tennis ball I think?", pick(O("tennis ball")),
 
 # ----------------------------------------------------------------------------- attributes
 sec(H, "attribute", "refexp", first=F)
-I("white mug", pick(O("mug", "white")),
+I("mug thats white", pick(O("mug", "white")),
   scene=S(o("mug_1", 0.45, 0.15, "black"), o("mug_2", 0.45, -0.15, "white")), out=["mug_2"])
 I("big blue bowl", pick(O("bowl", "blue", "large")),
   scene=S(o("bowl_1", 0.45, 0.25, "blue", size_attr="large", size=(0.2, 0.2, 0.08)),
@@ -222,7 +222,7 @@ I("bowl with cereal in it", pick(O("bowl"), un=["cereal in it"]),
 
 # ----------------------------------------------------------------------------- plain
 sec(H, "plain", "refexp", first=F)
-I("banana", pick(O("banana")), scene=S(o("banana_1", 0.45, 0.15), o("apple_1", 0.45, -0.15)), out=["banana_1"])
+I("banana pls", pick(O("banana")), scene=S(o("banana_1", 0.45, 0.15), o("apple_1", 0.45, -0.15)), out=["banana_1"])
 
 sec(H, "plain", "benchmark-paraphrase-3", first=F)
 I("put the corn in the pan", put(O("corn"), in_(O("pan"))),
