@@ -106,6 +106,9 @@ I("pick up the second jar from the right period", pick(O("jar"), af=[("rightmost
   scene=S(*row("jar", 4)), out=["defer"],
   note="'period' is spoken punctuation; robot gives jar_3, the camera (right = +y) jar_2")
 
+I("grab the third cup from the left period", pick(O("cup"), af=[("leftmost", 3)]),
+  scene=S(*row("cup", 2), cam=False), out=["defer"], note="only two cups: there is no third")
+
 sec(H, "ordinal", "benchmark-paraphrase-3", first=F)
 I("put the second block from the left into the pan",
   put(O("block"), in_(O("pan")), af=[("leftmost", 2)]),
@@ -135,6 +138,10 @@ sec(H, "superlative", "physio", first=F)
 I("give me the smallest therapy ball", pick(O("therapy ball"), af=["smallest"]),
   scene=S(o("therapy-ball_1", 0.45, 0.25, size=(0.2, 0.2, 0.2)), o("therapy-ball_2", 0.4, 0.0, size=(0.12, 0.12, 0.12)),
           o("therapy-ball_3", 0.5, -0.25, size=(0.25, 0.25, 0.25))), out=["therapy-ball_2"], note="diameters .20 .12 .25")
+
+I("grab me the biggest medicine ball", pick(O("medicine ball"), af=["largest"]),
+  scene=S(o("medicine-ball_1", 0.45, 0.2, size=(0.2, 0.2, 0.2)), o("medicine-ball_2", 0.45, -0.15, size=(0.202, 0.202, 0.202))),
+  out=["defer"], note="diameters 20.0 vs 20.2 cm: a near tie, no confident rank")
 
 sec(H, "superlative", "librarian", first=F)
 I("grab the tallest book on the cart", pick(O("book"), on(O("cart")), af=["tallest"]),
@@ -241,6 +248,10 @@ sec(H, "negation", "librarian", first=F)
 I("the book that isn't on the cart", pick(O("book"), on(O("cart"), neg=True)),
   scene=S(o("cart_1", 0.5, 0.2, size=(0.3, 0.4, 0.1), receptacle=True), o("book_1", 0.5, 0.2, z=0.115),
           o("book_2", 0.45, -0.25)), out=["book_2"], note="book_1 lies on the cart")
+
+I("the book that isn't red", pick(O("book", ex=[X("red")])),
+  scene=S(o("book_1", 0.45, 0.25, "red"), o("book_2", 0.45, 0.0, "blue"), o("book_3", 0.45, -0.25, "green")),
+  out=["defer"], note="two books are not red: ambiguous")
 
 sec(H, "negation", "physio", first=F)
 I("not the blue band, the green band please", pick(O("band", "green", ex=[O("band", "blue")])),

@@ -64,7 +64,7 @@ sec(H, "coordination", "librarian", first=F)
 I("put the atlas and the dictionary on the cart", put(O("atlas"), on(O("cart"))), put(O("dictionary"), on(O("cart"))),
   scene=S(o("atlas_1", 0.35, 0.2, size=(0.3, 0.22, 0.03)), o("dictionary_1", 0.35, -0.15, size=(0.22, 0.15, 0.06)),
           o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
-  out=["atlas_1", "cart_1", "dictionary_1", "cart_1"])
+  out=["atlas_1", "cart_1", "dictionary_1", "cart_1"], note="one atlas, one dictionary, one cart: two pairs onto the same cart")
 
 sec(H, "coordination", "tailor", first=F)
 I("put the chalk and the pins in the tin", put(O("chalk"), in_(O("tin"))), put(O("pin", n="all"), in_(O("tin"))),
@@ -78,7 +78,13 @@ I("put the red band on the bench and the yellow band in the basket",
   put(O("band", "red"), on(O("bench"))), put(O("band", "yellow"), in_(O("basket"))),
   scene=S(o("band_1", 0.35, 0.2, "red", size=(0.15, 0.05, 0.02)), o("band_2", 0.35, -0.15, "yellow", size=(0.15, 0.05, 0.02)),
           o("bench_1", 0.7, 0.25, size=(0.2, 0.4, 0.1), receptacle=True), o("basket_1", 0.65, -0.25)),
-  out=["band_1", "bench_1", "band_2", "basket_1"])
+  out=["band_1", "bench_1", "band_2", "basket_1"], note="two pairs, each band to its own destination")
+
+I("put the yellow band and the green band in the basket", put(O("band", "yellow"), in_(O("basket"))),
+  put(O("band", "green"), in_(O("basket"))),
+  scene=S(o("band_1", 0.35, 0.2, "yellow", size=(0.15, 0.05, 0.02)), o("band_2", 0.35, -0.15, "red", size=(0.15, 0.05, 0.02)),
+          o("basket_1", 0.65, 0.0)), out=["band_1", "basket_1", "defer"],
+  note="there is no green band: the second pick must not take the red one")
 
 sec(H, "coordination", "dictation", first=F)
 I("put the mug on the tray comma and the plate in the sink period",
@@ -116,6 +122,12 @@ I("put the pins in the tin, and the thimble too", put(O("pin", n="all"), in_(O("
   out=[["pin_1", "pin_2"], "tin_1", ["pin_1", "pin_2"], "tin_1", "thimble_1", "tin_1"],
   note="the pins: two pairs; then the thimble into the same tin")
 
+I("put the chalk on the mat and the ruler next to it", put(O("chalk"), on(O("mat"))), put(O("ruler"), nxt(DEST)),
+  scene=S(o("chalk_1", 0.35, 0.2, size=(0.05, 0.05, 0.01)), o("ruler_1", 0.35, -0.1, size=(0.3, 0.03, 0.005)),
+          o("mat_1", 0.65, 0.25, size=(0.25, 0.25, 0.005), receptacle=True),
+          o("mat_2", 0.65, -0.25, size=(0.25, 0.25, 0.005), receptacle=True)),
+  out=["chalk_1", "defer"], note="two mats, nothing tells them apart: the first place already defers")
+
 sec(H, "ellipsis", "physio", first=F)
 I("put the towel on the chair and the ice pack to its left", put(O("towel"), on(O("chair"))), put(O("ice pack"), left(DEST)),
   scene=S(o("towel_1", 0.35, 0.25, size=(0.25, 0.15, 0.03)), o("ice-pack_1", 0.35, -0.15, size=(0.2, 0.15, 0.03)),
@@ -126,7 +138,7 @@ sec(H, "ellipsis", "dictation", first=F)
 I("put the red cup on the tray and the blue cup next to it period", put(O("cup", "red"), on(O("tray"))),
   put(O("cup", "blue"), nxt(DEST)),
   scene=S(o("cup_1", 0.35, 0.2, "red"), o("cup_2", 0.35, -0.15, "blue"), o("tray_1", 0.65, 0.0)),
-  out=["cup_1", "tray_1", "cup_2", "tray_1"])
+  out=["cup_1", "tray_1", "cup_2", "tray_1"], note="'next to it' right after a place = next to the tray")
 
 sec(H, "ellipsis", "hedging", first=F)
 I("put the apple in the bowl, and maybe the pear as well?", put(O("apple"), in_(O("bowl"))), put(O("pear"), in_(DEST)),
@@ -150,10 +162,18 @@ I("green apple next to banana", pick(O("apple", "green"), nxt(O("banana"))),
           o("apple_3", 0.5, 0.27, "red")), out=["apple_1"],
   note="missing article; apple_3 also touches the banana but is red")
 
+I("cup near plate", pick(O("cup"), near(O("plate"))),
+  scene=S(o("plate_1", 0.5, 0.0), o("cup_1", 0.5, 0.17), o("cup_2", 0.5, -0.17)), out=["defer"],
+  note="both cups stand 7 cm from the plate's edge, on either side")
+
 sec(H, "relation", "librarian", first=F)
 I("grab the bookend next to the globe", pick(O("bookend"), nxt(O("globe"))),
   scene=S(o("globe_1", 0.55, -0.2, size=(0.25, 0.25, 0.35)), o("bookend_1", 0.55, 0.0, size=(0.06, 0.12, 0.15)),
           o("bookend_2", 0.45, 0.3, size=(0.06, 0.12, 0.15))), out=["bookend_1"], note="bookend_1 touches the globe's side")
+
+I("the book next to the lamp", pick(O("book"), nxt(O("lamp"))),
+  scene=S(o("book_1", 0.45, 0.2), o("book_2", 0.45, -0.2), o("globe_1", 0.6, 0.0, size=(0.25, 0.25, 0.35))),
+  out=["defer"], note="there is no lamp: the anchor is missing, never grounded on the globe")
 
 sec(H, "relation", "physio", first=F)
 I("the dumbbell by the mat", pick(O("dumbbell"), near(O("mat"))),
@@ -226,10 +246,10 @@ BOOKCASE = (o("bookcase_1", 0.7, 0.0, size=(0.3, 0.6, 0.6), graspable=False, rec
 
 sec(H, "part", "librarian", first=F)
 I("put the atlas on the top shelf", put(O("atlas"), on(O("shelf", part="top shelf"))),
-  scene=S(*BOOKCASE, o("atlas_1", 0.35, 0.1, size=(0.3, 0.22, 0.03))), out=["atlas_1", "shelf_top"])
+  scene=S(*BOOKCASE, o("atlas_1", 0.35, 0.1, size=(0.3, 0.22, 0.03))), out=["atlas_1", "shelf_top"], note="the bookcase declares a top and a bottom shelf; the top one is meant")
 I("put the magazine on the bottom shelf of the bookcase",
   put(O("magazine"), on(O("shelf", part="bottom shelf", of=O("bookcase")))),
-  scene=S(*BOOKCASE, o("magazine_1", 0.35, -0.1, size=(0.28, 0.21, 0.01))), out=["magazine_1", "shelf_bottom"])
+  scene=S(*BOOKCASE, o("magazine_1", 0.35, -0.1, size=(0.28, 0.21, 0.01))), out=["magazine_1", "shelf_bottom"], note="part with its parent named")
 
 CABINET = (o("sewing-cabinet_1", 0.7, 0.2, size=(0.3, 0.35, 0.4), graspable=False, receptacle=False),
            o("drawer_top", 0.56, 0.2, size=(0.04, 0.3, 0.1), z=0.32, cat="drawer", part_of="sewing-cabinet_1",
@@ -240,7 +260,7 @@ CABINET = (o("sewing-cabinet_1", 0.7, 0.2, size=(0.3, 0.35, 0.4), graspable=Fals
 sec(H, "part", "tailor", first=F)
 I("put the chalk in the bottom drawer of the sewing cabinet",
   put(O("chalk"), in_(O("drawer", part="bottom drawer", of=O("sewing cabinet")))),
-  scene=S(*CABINET, o("chalk_1", 0.35, -0.1, size=(0.05, 0.05, 0.01))), out=["chalk_1", "drawer_bottom"])
+  scene=S(*CABINET, o("chalk_1", 0.35, -0.1, size=(0.05, 0.05, 0.01))), out=["chalk_1", "drawer_bottom"], note="the cabinet declares a top and a bottom drawer")
 I("put the needles in the left compartment", put(O("needle", n="all"), in_(O("compartment", part="left compartment"))),
   scene=S(o("sewing-box_1", 0.65, 0.0, size=(0.3, 0.2, 0.08), graspable=False, receptacle=False),
           o("compartment_left", 0.65, 0.07, size=(0.28, 0.09, 0.06), cat="compartment", part_of="sewing-box_1",
@@ -276,7 +296,7 @@ I("the red mug, no wait, the blue mug", pick(O("mug", "blue")),
 
 sec(H, "correction", "dictation", first=F)
 I("pick up the fork comma sorry the spoon period", pick(O("spoon")),
-  scene=S(o("fork_1", 0.45, 0.15), o("spoon_1", 0.45, -0.15)), out=["spoon_1"])
+  scene=S(o("fork_1", 0.45, 0.15), o("spoon_1", 0.45, -0.15)), out=["spoon_1"], note="'sorry' retracts the fork; the spoon is meant")
 
 sec(H, "correction", "physio", first=F)
 I("hand me the three kilo, sorry, the yellow dumbbell", pick(O("dumbbell", "yellow")),
@@ -291,7 +311,7 @@ I("put the atlas in the bin, I mean in the box", put(O("atlas"), in_(O("box"))),
 sec(H, "correction", "tailor", first=F)
 I("pass the green, no, the purple thread", pick(O("thread", "purple")),
   scene=S(o("thread_1", 0.45, 0.2, "green"), o("thread_2", 0.45, 0.0, "purple"), o("thread_3", 0.45, -0.2, "white")),
-  out=["thread_2"])
+  out=["thread_2"], note="the colour is corrected: purple thread_2")
 
 sec(H, "correction", "refexp", first=F)
 I("left cup i mean right cup", pick(O("cup"), af=["rightmost"]),
@@ -312,7 +332,7 @@ I("just pop it in the laundry basket", place(HELD, in_(O("laundry basket"))),
 sec(H, "pronoun", "librarian", first=F)
 I("take the red book and set it on the cart", pick(O("book", "red")), place(HELD, on(O("cart"))),
   scene=S(o("book_1", 0.35, 0.2, "red"), o("book_2", 0.35, -0.1, "green"), o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
-  out=["book_1", "cart_1"])
+  out=["book_1", "cart_1"], note="'it' = the red book just picked")
 
 sec(H, "pronoun", "tailor", first=F)
 I("the one you're holding goes in the tin", place(HELD, in_(O("tin"))),

@@ -18,6 +18,10 @@ I("hand me the pinking shears", pick(O("pinking shears")),
   scene=S(o("pinking-shears_1", 0.45, 0.2, size=(0.22, 0.08, 0.02)), o("scissors_1", 0.45, -0.15)),
   out=["pinking-shears_1"], note="'pinking shears' is one name; the plain scissors are another tool")
 
+I("pass me the shears", pick(O("shears")),
+  scene=S(o("pinking-shears_1", 0.45, 0.2, size=(0.22, 0.08, 0.02)), o("kitchen-shears_1", 0.45, -0.15, size=(0.2, 0.07, 0.02))),
+  out=["defer"], note="two kinds of shears: the head noun alone does not choose")
+
 sec(H, "multiword", "physio", first=F)
 I("pass me the foam roller", pick(O("foam roller")),
   scene=S(o("foam-roller_1", 0.45, 0.2, size=(0.3, 0.12, 0.12)), o("paint-roller_1", 0.45, -0.2, size=(0.22, 0.06, 0.05))),
@@ -26,7 +30,7 @@ I("pass me the foam roller", pick(O("foam roller")),
 sec(H, "multiword", "librarian", first=F)
 I("put the date stamp on the ink pad", put(O("date stamp"), on(O("ink pad"))),
   scene=S(o("date-stamp_1", 0.35, 0.2, size=(0.05, 0.05, 0.1)), o("stamp_1", 0.35, -0.1, size=(0.04, 0.04, 0.08)),
-          o("ink-pad_1", 0.65, 0.0, size=(0.1, 0.07, 0.015), receptacle=True)), out=["date-stamp_1", "ink-pad_1"])
+          o("ink-pad_1", 0.65, 0.0, size=(0.1, 0.07, 0.015), receptacle=True)), out=["date-stamp_1", "ink-pad_1"], note="'date stamp' is one name; the plain stamp is another object")
 
 sec(H, "multiword", "refexp", first=F)
 I("coffe mug", pick(O("coffee mug")),
@@ -39,37 +43,45 @@ I("pick up the hot water bottle period", pick(O("hot water bottle")),
 
 sec(H, "multiword", "hedging", first=F)
 I("the, um, tennis ball I think?", pick(O("tennis ball")),
-  scene=S(o("tennis-ball_1", 0.45, 0.15), o("stress-ball_1", 0.45, -0.15)), out=["tennis-ball_1"])
+  scene=S(o("tennis-ball_1", 0.45, 0.15), o("stress-ball_1", 0.45, -0.15)), out=["tennis-ball_1"], note="'tennis ball' is one name; the stress ball is another ball")
 
 # ----------------------------------------------------------------------------- attributes
 sec(H, "attribute", "refexp", first=F)
 I("mug thats white", pick(O("mug", "white")),
-  scene=S(o("mug_1", 0.45, 0.15, "black"), o("mug_2", 0.45, -0.15, "white")), out=["mug_2"])
+  scene=S(o("mug_1", 0.45, 0.15, "black"), o("mug_2", 0.45, -0.15, "white")), out=["mug_2"], note="'thats' = that's; one white mug")
 I("big blue bowl", pick(O("bowl", "blue", "large")),
   scene=S(o("bowl_1", 0.45, 0.25, "blue", size_attr="large", size=(0.2, 0.2, 0.08)),
           o("bowl_2", 0.45, 0.0, "blue", size_attr="small", size=(0.1, 0.1, 0.05)),
           o("bowl_3", 0.45, -0.25, "red", size_attr="large", size=(0.2, 0.2, 0.08))), out=["bowl_1"],
   note="'big' = large; colour and size both count")
 
+I("black bowl", pick(O("bowl", "black")),
+  scene=S(o("bowl_1", 0.45, 0.15, "blue"), o("bowl_2", 0.45, -0.15, "white")), out=["defer"],
+  note="no bowl is black: never the nearest fit")
+
 sec(H, "attribute", "tailor", first=F)
 I("the wooden ruler", pick(O("ruler", m="wood")),
   scene=S(o("ruler_1", 0.45, 0.15, material="metal", size=(0.3, 0.03, 0.005)),
-          o("ruler_2", 0.45, -0.15, material="wood", size=(0.3, 0.03, 0.005))), out=["ruler_2"])
+          o("ruler_2", 0.45, -0.15, material="wood", size=(0.3, 0.03, 0.005))), out=["ruler_2"], note="wooden = material wood; the other ruler is metal")
 
 sec(H, "attribute", "librarian", first=F)
 I("the small green notebook", pick(O("notebook", "green", "small")),
   scene=S(o("notebook_1", 0.45, 0.25, "green", size_attr="large", size=(0.3, 0.21, 0.02)),
           o("notebook_2", 0.45, 0.0, "green", size_attr="small", size=(0.15, 0.1, 0.01)),
-          o("notebook_3", 0.45, -0.25, "red", size_attr="small", size=(0.15, 0.1, 0.01))), out=["notebook_2"])
+          o("notebook_3", 0.45, -0.25, "red", size_attr="small", size=(0.15, 0.1, 0.01))), out=["notebook_2"], note="colour and size both count: notebook_1 is large, notebook_3 red")
 
 sec(H, "attribute", "hedging", first=F)
 I("not sure, the blue-ish cup", pick(O("cup", "blue")),
   scene=S(o("cup_1", 0.45, 0.15, "red"), o("cup_2", 0.45, -0.15, "blue")), out=["cup_2"],
   note="'not sure' is a hedge, not a negation; 'blue-ish' = blue")
 
+I("the blue-ish one, I think", pick(O("object", "blue")),
+  scene=S(o("cup_1", 0.45, 0.2, "blue"), o("mug_1", 0.45, 0.0, "blue"), o("plate_1", 0.45, -0.2, "white")),
+  out=["defer"], note="two blue objects (a cup and a mug): ambiguous")
+
 sec(H, "attribute", "dictation", first=F)
 I("grab the metal spoon period", pick(O("spoon", m="metal")),
-  scene=S(o("spoon_1", 0.45, 0.15, material="plastic"), o("spoon_2", 0.45, -0.15, material="metal")), out=["spoon_2"])
+  scene=S(o("spoon_1", 0.45, 0.15, material="plastic"), o("spoon_2", 0.45, -0.15, material="metal")), out=["spoon_2"], note="one metal spoon, one plastic")
 
 sec(H, "attribute", "benchmark-paraphrase-3", first=F)
 I("put the gray block in the yellow bowl", put(O("block", "gray"), in_(O("bowl", "yellow"))),
@@ -118,7 +130,7 @@ I("cup on my left from the robots view", pick(O("cup"), af=["leftmost"], conflic
 sec(H, "frame-conflict", "physio", first=F)
 I("pass me the towel on your left from my point of view", pick(O("towel"), af=["leftmost"], conflict=("robot", "user")),
   scene=S(o("towel_1", 0.45, 0.2, size=(0.25, 0.15, 0.03)), o("towel_2", 0.45, -0.2, size=(0.25, 0.15, 0.03)), user=True),
-  out=["defer"])
+  out=["defer"], note="'your left' (robot) and 'my point of view' (user) contradict: clarify")
 
 sec(H, "frame-conflict", "tailor", first=F)
 I("the spool on my right, from where you are", pick(O("spool"), af=["rightmost"], conflict=("user", "robot")),
@@ -127,7 +139,7 @@ I("the spool on my right, from where you are", pick(O("spool"), af=["rightmost"]
 sec(H, "frame-conflict", "dictation", first=F)
 I("the red cup on my left comma from the robot's view period",
   pick(O("cup", "red"), af=["leftmost"], conflict=("user", "robot")),
-  scene=S(o("cup_1", 0.45, 0.2, "red"), o("cup_2", 0.45, -0.2, "red"), o("cup_3", 0.45, 0.0, "blue")), out=["defer"])
+  scene=S(o("cup_1", 0.45, 0.2, "red"), o("cup_2", 0.45, -0.2, "red"), o("cup_3", 0.45, 0.0, "blue")), out=["defer"], note="'my left' and 'the robot's view' contradict: clarify the frame")
 
 # ----------------------------------------------------------------------------- verbs
 sec(H, "verb", "benchmark-paraphrase-3", first=F)
@@ -191,7 +203,7 @@ I("the two kilo weight please", pick(O("weight"), un=["two kilo"]),
 
 sec(H, "unparsed", "librarian", first=F)
 I("the overdue book", pick(O("book"), un=["overdue"]),
-  scene=S(o("book_1", 0.45, 0.15), o("book_2", 0.45, -0.15)), out=["defer"])
+  scene=S(o("book_1", 0.45, 0.15), o("book_2", 0.45, -0.15)), out=["defer"], note="'overdue' has no attribute key: reported, never executes")
 I("grab the book with the torn cover", pick(O("book"), un=["torn cover"]),
   scene=S(o("book_1", 0.45, 0.15), o("book_2", 0.45, -0.15)), out=["defer"], note="span from its first content word")
 
@@ -214,39 +226,43 @@ I("the cup I used earlier, I think", pick(O("cup"), un=["used earlier"]),
 
 sec(H, "unparsed", "dictation", first=F)
 I("take the half empty bottle period", pick(O("bottle"), un=["half empty"]),
-  scene=S(o("bottle_1", 0.45, 0.15), o("bottle_2", 0.45, -0.15)), out=["defer"])
+  scene=S(o("bottle_1", 0.45, 0.15), o("bottle_2", 0.45, -0.15)), out=["defer"], note="a fill level has no attribute key: reported")
 
 sec(H, "unparsed", "refexp", first=F)
 I("bowl with cereal in it", pick(O("bowl"), un=["cereal in it"]),
-  scene=S(o("bowl_1", 0.45, 0.15), o("bowl_2", 0.45, -0.15)), out=["defer"])
+  scene=S(o("bowl_1", 0.45, 0.15), o("bowl_2", 0.45, -0.15)), out=["defer"], note="contents have no slot: reported")
 
 # ----------------------------------------------------------------------------- plain
 sec(H, "plain", "refexp", first=F)
-I("banana pls", pick(O("banana")), scene=S(o("banana_1", 0.45, 0.15), o("apple_1", 0.45, -0.15)), out=["banana_1"])
+I("banana pls", pick(O("banana")), scene=S(o("banana_1", 0.45, 0.15), o("apple_1", 0.45, -0.15)), out=["banana_1"], note="'pls' = please; one banana")
 
 sec(H, "plain", "benchmark-paraphrase-3", first=F)
 I("put the corn in the pan", put(O("corn"), in_(O("pan"))),
   scene=S(o("corn_1", 0.35, 0.1, size=(0.18, 0.05, 0.05)), o("pan_1", 0.65, -0.1, size=(0.25, 0.25, 0.05), receptacle=True)),
-  out=["corn_1", "pan_1"])
+  out=["corn_1", "pan_1"], note="one corn, one pan")
+
+I("place the mug onto the plate", put(O("mug"), on(O("plate"))),
+  scene=S(o("mug_1", 0.35, 0.0), o("plate_1", 0.65, 0.25), o("plate_2", 0.65, -0.25)), out=["mug_1", "defer"],
+  note="Open-X style; one mug, two plates: the place must not choose one")
 
 sec(H, "plain", "physio", first=F)
 I("can you pass me the water bottle", pick(O("water bottle")),
-  scene=S(o("water-bottle_1", 0.45, 0.15), o("towel_1", 0.45, -0.2, size=(0.25, 0.15, 0.03))), out=["water-bottle_1"])
+  scene=S(o("water-bottle_1", 0.45, 0.15), o("towel_1", 0.45, -0.2, size=(0.25, 0.15, 0.03))), out=["water-bottle_1"], note="question = the request; one water bottle")
 
 sec(H, "plain", "tailor", first=F)
 I("put the thimble in the tin", put(O("thimble"), in_(O("tin"))),
   scene=S(o("thimble_1", 0.35, 0.1, size=(0.02, 0.02, 0.03)), o("tin_1", 0.65, -0.1, size=(0.15, 0.15, 0.06), receptacle=True)),
-  out=["thimble_1", "tin_1"])
+  out=["thimble_1", "tin_1"], note="one thimble, one tin")
 
 sec(H, "plain", "dictation", first=F)
 I("pick up the stapler period", pick(O("stapler")),
-  scene=S(o("stapler_1", 0.45, 0.15), o("pen_1", 0.45, -0.15, size=(0.14, 0.01, 0.01))), out=["stapler_1"])
+  scene=S(o("stapler_1", 0.45, 0.15), o("pen_1", 0.45, -0.15, size=(0.14, 0.01, 0.01))), out=["stapler_1"], note="one stapler")
 
 sec(H, "plain", "hedging", first=F)
 I("the, um, the scissors I guess?", pick(O("scissors")),
-  scene=S(o("scissors_1", 0.45, 0.15), o("tape_1", 0.45, -0.15, size=(0.06, 0.06, 0.03))), out=["scissors_1"])
+  scene=S(o("scissors_1", 0.45, 0.15), o("tape_1", 0.45, -0.15, size=(0.06, 0.06, 0.03))), out=["scissors_1"], note="restart and hedge consumed; one pair of scissors")
 
 sec(H, "plain", "librarian", first=F)
 I("put the magazine on the cart", put(O("magazine"), on(O("cart"))),
   scene=S(o("magazine_1", 0.35, 0.1, size=(0.28, 0.21, 0.01)), o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
-  out=["magazine_1", "cart_1"])
+  out=["magazine_1", "cart_1"], note="one magazine, one cart")
