@@ -71,6 +71,9 @@ def add_bench_subcommands(bench_subparsers) -> None:
     p = bench_subparsers.add_parser("procedural", help="procedural LIBERO-style suite (3,200 episodes)")
     _common(p, "procedural")
     p.add_argument("--levels", default=None, help="comma-separated clutter levels (default 5,10,15,20)")
+    p.add_argument("--ids", default=None,
+                   help="comma-separated episode ids to run alone, as the reports name them "
+                        "(hn@20/0045,solvable@5/0003); each is generated as in the full run")
     p.set_defaults(func=lambda a: _run(a, "procedural"))
     p = bench_subparsers.add_parser("sequential", help="sequences L=2/4/6/10, held-out categories, checkpoints, "
                                                        "parse evaluation")
@@ -105,6 +108,8 @@ def suite_config(args, suite: str, *, out: Path | None = None):
         kw["settings"] = tuple(s.strip() for s in args.settings.split(",") if s.strip())
     if suite == "procedural" and getattr(args, "levels", None):
         kw["levels"] = _ints(args.levels, "--levels")
+    if suite == "procedural" and getattr(args, "ids", None) is not None:
+        kw["episode_ids"] = tuple(t.strip() for t in args.ids.split(",") if t.strip())
     if suite == "sequential":
         if getattr(args, "lengths", None):
             kw["lengths"] = _ints(args.lengths, "--lengths")

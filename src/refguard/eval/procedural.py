@@ -14,6 +14,7 @@ unspecified frame, a missing target and a missing anchor. Ground truth is the cr
 
 from __future__ import annotations
 
+import re
 from typing import Sequence
 
 from ..errors import ConfigError
@@ -77,14 +78,46 @@ def procedural_episode(clutter: int, index: int, *, hard_negative: bool, seed: i
                          max_large=MAX_LARGE[clutter])
 
 
-def procedural_specs(*, per_level: int = SOLVABLE_PER_LEVEL + HARD_NEGATIVE_PER_LEVEL,
-                     levels: Sequence[int] = CLUTTER_LEVELS) -> list[tuple[int, int, bool]]:
-    """(clutter, index, hard_negative) of every episode, in suite order."""
+_EPISODE_ID = re.compile(r"(?:procedural/)?(solvable|hn)@(\d+)/(\d+)")
+
+
+def parse_episode_id(text: str, *, per_level: int = SOLVABLE_PER_LEVEL + HARD_NEGATIVE_PER_LEVEL,
+                     levels: Sequence[int] = CLUTTER_LEVELS) -> tuple[int, int, bool]:
+    """``(clutter, index, hard_negative)`` of an episode id as the reports write it,
+    ``procedural/hn@20/0045`` (the ``procedural/`` prefix optional). The episode must be one
+    the suite of ``per_level`` episodes per level over ``levels`` contains, so running it
+    alone generates the same episode (same seed, same layout) as the full run."""
+    m = _EPISODE_ID.fullmatch(text.strip()) if isinstance(text, str) else None
+    if m is None:
+        raise ConfigError("--ids", f"expected an episode id like hn@20/0045 or solvable@5/0003, got {text!r}")
+    kind, clutter, index = m.group(1), int(m.group(2)), int(m.group(3))
+    if clutter not in levels:
+        raise ConfigError("--ids", f"{text.strip()}: clutter {clutter} is not a level of this run "
+                                   f"({', '.join(map(str, levels))})")
     n_s, n_h = split_counts(per_level)
-    out = []
+    n = n_h if kind == "hn" else n_s
+    if index >= n:
+        raise ConfigError("--ids", f"{text.strip()}: the suite has {n} {kind} episodes per level "
+                                   f"(indices 0-{n - 1})")
+    return clutter, index, kind == "hn"
+
+
+def procedural_specs(*, per_level: int = SOLVABLE_PER_LEVEL + HARD_NEGATIVE_PER_LEVEL,
+                     levels: Sequence[int] = CLUTTER_LEVELS,
+                     ids: Sequence[str] | None = None) -> list[tuple[int, int, bool]]:
+    """(clutter, index, hard_negative) of every episode, in suite order; with ``ids``
+    (:func:`parse_episode_id`) only those episodes, in the order given, each once."""
+    n_s, n_h = split_counts(per_level)
     for c in levels:
         if c not in MAX_LARGE:
             raise ConfigError("levels", f"unknown clutter level {c!r}; known: {', '.join(map(str, CLUTTER_LEVELS))}")
+    if ids is not None:
+        picked = [parse_episode_id(i, per_level=per_level, levels=levels) for i in ids]
+        if not picked:
+            raise ConfigError("--ids", "no episode id given")
+        return list(dict.fromkeys(picked))
+    out = []
+    for c in levels:
         out += [(c, i, False) for i in range(n_s)] + [(c, i, True) for i in range(n_h)]
     return out
 

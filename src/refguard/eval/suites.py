@@ -36,7 +36,8 @@ class SuiteConfig:
     """A suite run. ``episodes``: per stress setting (default 30), per procedural clutter
     level (default 800 = 600 solvable + 200 hard negatives), per sequence length (default
     10); None uses the default. ``levels`` / ``settings`` / ``lengths`` restrict the
-    suite."""
+    suite; ``episode_ids`` (procedural only) runs just those episodes, generated as in the
+    full run (:func:`refguard.eval.procedural.parse_episode_id`)."""
 
     suite: str
     seed: int = 0
@@ -51,6 +52,7 @@ class SuiteConfig:
     settings: tuple[str, ...] | None = None
     levels: tuple[int, ...] | None = None
     lengths: tuple[int, ...] | None = None
+    episode_ids: tuple[str, ...] | None = None
     held_out: int | None = None
     checkpoints: int | None = None
     plots: bool = True
@@ -63,6 +65,8 @@ class SuiteConfig:
         if self.episodes is not None and (isinstance(self.episodes, bool) or not isinstance(self.episodes, int)
                                           or self.episodes < 1):
             raise ConfigError("--episodes", f"must be a positive integer, got {self.episodes!r}")
+        if self.episode_ids is not None and self.suite != "procedural":
+            raise ConfigError("--ids", f"only the procedural suite selects episodes by id, not {self.suite}")
 
 
 def suite_specs(cfg: SuiteConfig) -> list[EpisodeSpec]:
@@ -80,7 +84,8 @@ def suite_specs(cfg: SuiteConfig) -> list[EpisodeSpec]:
         from .procedural import CLUTTER_LEVELS, HARD_NEGATIVE_PER_LEVEL, SOLVABLE_PER_LEVEL, procedural_specs
         per_level = cfg.episodes or (SOLVABLE_PER_LEVEL + HARD_NEGATIVE_PER_LEVEL)
         return [EpisodeSpec("procedural", a, seed)
-                for a in procedural_specs(per_level=per_level, levels=cfg.levels or CLUTTER_LEVELS)]
+                for a in procedural_specs(per_level=per_level, levels=cfg.levels or CLUTTER_LEVELS,
+                                          ids=cfg.episode_ids)]
     from .sequential import CHECKPOINTS, EPISODES_PER_LENGTH, HELD_OUT_EPISODES, LENGTHS
     n = cfg.episodes or EPISODES_PER_LENGTH
     specs = [EpisodeSpec("sequence", (L, i), seed) for L in (cfg.lengths or LENGTHS) for i in range(n)]
