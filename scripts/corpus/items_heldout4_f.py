@@ -55,7 +55,7 @@ I("big blue bowl", pick(O("bowl", "blue", "large")),
           o("bowl_3", 0.45, -0.25, "red", size_attr="large", size=(0.2, 0.2, 0.08))), out=["bowl_1"],
   note="'big' = large; colour and size both count")
 
-I("black bowl", pick(O("bowl", "black")),
+I("black bowl pls", pick(O("bowl", "black")),
   scene=S(o("bowl_1", 0.45, 0.15, "blue"), o("bowl_2", 0.45, -0.15, "white")), out=["defer"],
   note="no bowl is black: never the nearest fit")
 
