@@ -232,6 +232,29 @@ sec(H, "unparsed", "refexp", first=F)
 I("bowl with cereal in it", pick(O("bowl"), un=["cereal in it"]),
   scene=S(o("bowl_1", 0.45, 0.15), o("bowl_2", 0.45, -0.15)), out=["defer"], note="contents have no slot: reported")
 
+sec(H, "unparsed", "tailor", first=F)
+I("the scissors with the orange handles", pick(O("scissors"), un=["orange handles"]),
+  scene=S(o("scissors_1", 0.45, 0.15), o("scissors_2", 0.45, -0.15)), out=["defer"],
+  note="a colour of a part is reported with its noun, not an attribute of the scissors (README)")
+
+sec(H, "unparsed", "librarian", first=F)
+I("the book with the yellow sticky note on it", pick(O("book"), un=["yellow sticky note on it"]),
+  scene=S(o("book_1", 0.45, 0.15), o("book_2", 0.45, -0.15)), out=["defer"],
+  note="what is stuck on the book has no slot: the whole modifier is reported")
+
+sec(H, "unparsed", "hedging", first=F)
+I("the mug, the one with the crack, I think", pick(O("mug"), un=["crack"]),
+  scene=S(o("mug_1", 0.45, 0.15), o("mug_2", 0.45, -0.15)), out=["defer"], note="a crack (condition) has no attribute key")
+
+sec(H, "unparsed", "dictation", first=F)
+I("grab the cup with the lid on period", pick(O("cup"), un=["lid on"]),
+  scene=S(o("cup_1", 0.45, 0.15), o("cup_2", 0.45, -0.15)), out=["defer"], note="'period' is punctuation; 'lid on' is reported")
+
+sec(H, "unparsed", "physio", first=F)
+I("pass me the band that's worn out", pick(O("band"), un=["worn out"]),
+  scene=S(o("band_1", 0.45, 0.15, size=(0.15, 0.05, 0.02)), o("band_2", 0.45, -0.15, size=(0.15, 0.05, 0.02))), out=["defer"],
+  note="wear (condition) has no attribute key: the modifier after \"that's\" is reported")
+
 # ----------------------------------------------------------------------------- plain
 sec(H, "plain", "refexp", first=F)
 I("banana pls", pick(O("banana")), scene=S(o("banana_1", 0.45, 0.15), o("apple_1", 0.45, -0.15)), out=["banana_1"], note="'pls' = please; one banana")
