@@ -51,7 +51,7 @@ def test_lexicon_synonyms_are_exact():
     assert category_level("bell pepper", "capsicum") == EXACT
     assert category_level("bbq sauce", "barbecue sauce") == EXACT
     assert category_level("cabinet", "cupboard") == EXACT
-    assert category_level("mug", "coffee mug") == EXACT
+    assert category_level("bin", "trash can") == EXACT  # ("mug" ~ "coffee mug": a subtype, general)
 
 
 def test_a_less_specific_phrase_is_a_full_match():

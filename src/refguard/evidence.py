@@ -20,6 +20,13 @@ open-vocabulary detector), by level:
 - none 0: different modifiers on both sides ("bbq sauce" / "tomato sauce"), different
   heads ("pepper shaker" is not a pepper, "cream cheese box" is not cheese).
 
+A lexicon ``subtypes`` name (mug: "coffee mug", "tea mug") is a category of its own below
+its key: the key and its other names match it at ``general`` ("mug" for a "coffee mug"), it
+matches them at ``weak-head`` with score 1.0 ("coffee mug" for a "mug": the label does not say
+which kind, nor contradict it, so a full candidate that beside a "coffee mug" label is a rival
+only by its doubt), a sibling subtype not at all ("coffee mug" / "tea mug"); it keeps the
+key's look-alikes and confusions (cup ~ coffee mug).
+
 Colour words inside a label ("yellow and white mug", "black bowl") are the label's colour
 when the object has no colour attribute.
 
@@ -232,6 +239,16 @@ class LexiconMatcher:
         for name in cats:
             c = normalise_words(name)
             self._canon.setdefault(c, c)
+        #: subtype -> its category: a ``subtypes`` name is its own category for label matching
+        #: ("coffee mug" is a mug, "tea mug" another mug, neither the other), see _category_match
+        self._parent: dict[str, str] = {}
+        for name, entry in cats.items():
+            c = normalise_words(name)
+            for sub in entry.get("subtypes", []) or []:
+                sc = normalise_words(sub)
+                if sc != c:
+                    self._parent[sc] = c
+                    self._canon.setdefault(sc, sc)
         for name, entry in cats.items():
             c = normalise_words(name)
             for syn in entry.get("synonyms", []) or []:
@@ -292,6 +309,12 @@ class LexiconMatcher:
             hit = self._canonical_cache[category] = self._canonical_exact(self.split_label(category)[0])
         return hit
 
+    def _family(self, category: str) -> str:
+        """The canonical category, a subtype's own category for look-alike rates ("coffee
+        mug" confuses with a cup as a mug does)."""
+        c = self.canonical(category)
+        return self._parent.get(c, c)
+
     def knows(self, category: str) -> bool:
         """True when the lexicon lists the category (canonically or as a synonym)."""
         return self.canonical(category) in self._canon
@@ -335,7 +358,7 @@ class LexiconMatcher:
         rate when listed, else the ``near`` similarity (0 when neither lists them)."""
         hit = self._rate_cache.get((phrase, label))
         if hit is None:
-            a, b = self.canonical(phrase), self.canonical(label)
+            a, b = self._family(phrase), self._family(label)
             key = (min(a, b), max(a, b))
             hit = self._rate[key] if key in self._rate else self._near.get(key, 0.0)
             self._rate_cache[(phrase, label)] = hit
@@ -344,14 +367,14 @@ class LexiconMatcher:
     def confusable(self, phrase: str, label: str) -> bool:
         """True when the lexicon's ``confusions`` say a detector may label a ``phrase``
         object as ``label``: a duplicate so mislabelled stays a rival of the phrase."""
-        return self.canonical(phrase) in self._confusable.get(self.canonical(label), {})
+        return self._family(phrase) in self._confusable.get(self._family(label), {})
 
     def lookalike_share(self, phrase: str, label: str) -> float:
         """P(the object is a ``phrase`` | the detector's label ``label`` is wrong): the
         pair's rate over the rates of every category ``label`` may really be (the
         ``confusions`` entry of the label; 0 when the pair is not listed)."""
-        alts = self._confusable.get(self.canonical(label), {})
-        r = alts.get(self.canonical(phrase), 0.0)
+        alts = self._confusable.get(self._family(label), {})
+        r = alts.get(self._family(phrase), 0.0)
         return r / sum(alts.values()) if r > 0.0 else 0.0
 
     def _tail_start(self, words: list[str], other: str) -> int:
@@ -372,8 +395,21 @@ class LexiconMatcher:
             return CategoryMatch(0.0, None)
         if a == b:
             return CategoryMatch(1.0, EXACT)
+        pa, pb = self._parent.get(a, a), self._parent.get(b, b)
+        if pa == pb:  # a subtype and its category (or a sibling subtype)
+            if a in self._parent and b in self._parent:
+                return CategoryMatch(0.0, None)  # "coffee mug" / "tea mug": different kinds
+            if a in self._parent:
+                # the phrase is the more specific ("coffee mug" for a "mug"): the label does not
+                # say which kind, nor contradict it, so a full candidate; beside a label naming
+                # the kind, a rival only as far as its label is in doubt (the weak-head rule)
+                return CategoryMatch(1.0, WEAK_HEAD)
+            return CategoryMatch(1.0, GENERAL)  # "mug" for a "coffee mug"
         key = (min(a, b), max(a, b))
         if key in self._near:
+            return CategoryMatch(self._near[key], LOOKALIKE)
+        key = (min(pa, pb), max(pa, pb))
+        if key in self._near:  # a subtype inherits its category's look-alikes: cup ~ coffee mug
             return CategoryMatch(self._near[key], LOOKALIKE)
         # head rules on the words as said / detected (a synonym's canonical name is not
         # the head: "cream cheese box" names a box, not cheese)

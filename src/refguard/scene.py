@@ -32,15 +32,20 @@ DEFAULT_RECEPTACLES = frozenset({"bowl", "cup", "mug", "container", "box", "bask
                                  "pan", "tray", "bin", "jar", "bucket", "plate", "dish"})
 
 
+@lru_cache(maxsize=4096)
 def default_receptacle(category: str) -> bool:
     """Whether a category is a receptacle when a scene file does not say: the category or
     its head noun (its last word: an open-vocabulary label "fruit bowl", "storage-box" is
-    a bowl, a box) is in :data:`DEFAULT_RECEPTACLES`."""
+    a bowl, a box) is in :data:`DEFAULT_RECEPTACLES`, or the lexicon's kind of the label
+    (or of its head noun) is ``container`` (a tin, a vase, a drawer, a sink)."""
     c = category.strip().lower()
     if c in DEFAULT_RECEPTACLES:
         return True
-    words = c.replace("-", " ").split()
-    return len(words) > 1 and words[-1] in DEFAULT_RECEPTACLES
+    words = c.replace("-", " ").replace("_", " ").split()
+    if len(words) > 1 and words[-1] in DEFAULT_RECEPTACLES:
+        return True
+    from .language.lexicon import load_lexicon  # data only; the lexicon imports no grounder
+    return bool(words) and load_lexicon().is_container(" ".join(words))
 
 
 @lru_cache(maxsize=256)

@@ -1,0 +1,96 @@
+"""Grounding classes the session-5 heldout3 / heldout2 sweep showed (RL, issue 9), each with
+new scenes and sentences of its own (none from a corpus): lexicon subtypes that are kinds of
+a category rather than other names for it, ...
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from refguard.evidence import GENERAL, WEAK_HEAD, LexiconMatcher, category_level
+from refguard.grounding import ground
+
+from scene_kit import obj, scene
+
+M = LexiconMatcher()
+
+
+def _prims(result):
+    assert result.error is None, result.error
+    return result.primitives
+
+
+def _one(result):
+    prims = _prims(result)
+    assert len(prims) == 1, prims
+    return prims[0]
+
+
+# ---- subtypes: a kind of a category is not another name for it ------------------------------
+
+@pytest.mark.parametrize("said, label", [("coffee mug", "tea mug"), ("tea mugs", "coffee mug"),
+                                         ("paper bag", "plastic bag"), ("serving tray", "baking tray"),
+                                         ("utensil caddy", "desk caddy")])
+def test_sibling_subtypes_do_not_match(said, label):
+    assert M.category_score(said, label) == 0.0 and category_level(said, label) is None
+
+
+def test_a_subtype_and_its_category_match_by_specificity():
+    assert category_level("mug", "coffee mug") == GENERAL and M.category_score("mugs", "tea mug") == 1.0
+    assert category_level("coffee mug", "mug") == WEAK_HEAD and M.category_score("coffee mug", "mug") == 1.0
+    # another (non-subtype) name of the category counts as the category: a baking sheet is a tray
+    assert category_level("tray", "baking tray") == GENERAL and category_level("baking tray", "baking sheet") == WEAK_HEAD
+    # look-alikes and confusions of the category carry over to its subtypes
+    assert M.category_match("cup", "tea mug").level == "look-alike" and M.confusable("cup", "coffee mug")
+
+
+def test_the_named_subtype_is_chosen_beside_its_sibling_and_missing_it_asks():
+    sc = scene(obj("m1", "tea mug", 0.45, 0.2), obj("m2", "coffee mug", 0.45, -0.2), obj("s1", "saucer", 0.6, 0.0))
+    c = _one(ground(sc, "hand me the tea mug"))
+    assert c.decision == "execute" and c.referent == "m1"
+    # "the mug" names both kinds: a question between them, never a pick of either
+    c = _one(ground(sc, "grab the mug"))
+    assert c.decision == "clarify" and {o.value for o in c.options} == {"m1", "m2"}
+    # the sibling is no stand-in for the kind that is not on the table
+    lone = scene(obj("m2", "coffee mug", 0.45, -0.2), obj("s1", "saucer", 0.6, 0.0))
+    c = _one(ground(lone, "hand me the tea mug"))
+    assert c.decision != "execute"
+    # a plain "mug" label does not say which kind: the only mug is the coffee mug asked for
+    plain = scene(obj("m3", "mug", 0.45, 0.1), obj("s1", "saucer", 0.6, 0.0))
+    c = _one(ground(plain, "pick up the coffee mug"))
+    assert c.decision == "execute" and c.referent == "m3"
+    # beside a label naming the kind, a sure plain "mug" is no rival; a doubtful one is
+    both = scene(obj("m3", "mug", 0.45, 0.1), obj("m2", "coffee mug", 0.45, -0.2), obj("s1", "saucer", 0.6, 0.0))
+    c = _one(ground(both, "pick up the coffee mug"))
+    assert c.decision == "execute" and c.referent == "m2"
+    doubt = scene(obj("m3", "mug", 0.45, 0.1, confidence=0.3), obj("m2", "coffee mug", 0.45, -0.2),
+                  obj("s1", "saucer", 0.6, 0.0))
+    assert _one(ground(doubt, "pick up the coffee mug")).decision != "execute"
+
+
+# ---- containers by the lexicon's kind: the receptacle default and new container words -------
+
+@pytest.mark.parametrize("label", ["tin", "cookie tin", "vase", "glass vase", "jug", "pitcher", "canister", "tote",
+                                   "toolbox", "planter", "vial", "drawer", "kitchen sink", "sack", "pouch", "tub"])
+def test_a_lexicon_container_label_is_a_receptacle_by_default(label):
+    from refguard.scene import default_receptacle
+    assert default_receptacle(label)
+
+
+@pytest.mark.parametrize("label", ["can", "soda can", "pedestal", "apple", "screwdriver", "bead"])
+def test_other_labels_are_no_receptacle_by_default(label):
+    from refguard.scene import default_receptacle
+    assert not default_receptacle(label)
+
+
+def test_a_place_into_a_container_the_old_list_lacked_executes():
+    sc = scene(obj("bead_1", "bead", 0.40, 0.05, size=(0.02, 0.02, 0.02)),
+               obj("tin_1", "tin", 0.62, 0.18, attributes={"color": "green"}),
+               obj("tin_2", "tin", 0.62, -0.18, attributes={"color": "silver"}),
+               obj("vase_1", "vase", 0.30, -0.30, size=(0.10, 0.10, 0.22)))
+    for text, dest in [("drop the bead into the silver tin", "tin_2"), ("put the bead in the vase", "vase_1")]:
+        prims = _prims(ground(sc, text))
+        assert all(p.decision == "execute" for p in prims) and prims[-1].referent == dest, text
+    # a tin is no can any more: "the can" finds only look-alikes and asks
+    c = _prims(ground(sc, "grab the can"))[0]
+    assert c.decision == "clarify"
