@@ -192,9 +192,10 @@ I("the bead that's not red", pick(O("bead", ex=[X("red")])),
   note="two beads are not red (yellow, blue): ambiguous")
 
 sec(H, "negation", "toddler-parent")
-I("no not the rattle, the teether", pick(O("teether")),
+I("no not the rattle, the teether", pick(O("teether", ex=[O("rattle")])),
   scene=S(o("rattle_1", 0.45, 0.15), o("teether_1", 0.45, -0.15)), out=["teether_1"],
-  cls="correction", note="a correction: 'no not the rattle' retracts it and 'the teether' replaces it")
+  cls="correction", note="a correction marked by 'not' stays an exclusion (README, session 3); relabelled in "
+  "session 5 (the first label had no exclude)")
 I("give her the cup that's not pink", pick(O("cup", ex=[X("pink")])),
   scene=S(o("cup_1", 0.45, 0.15, "pink"), o("cup_2", 0.45, -0.15, "purple")), out=["cup_2"], note="only one cup is not pink")
 

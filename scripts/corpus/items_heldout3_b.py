@@ -69,7 +69,8 @@ I("put all the beads in the jar", pick(O("bead", n="all")), place(HELD, in_(O("j
   out=[["bead_1", "bead_2"], "jar_1", ["bead_1", "bead_2"], "jar_1"], note="every bead, whatever its colour")
 I("grab both glue sticks", pick(O("glue stick", n=2)),
   scene=S(o("glue-stick_1", 0.45, 0.15, size=(0.03, 0.03, 0.1)), o("glue-stick_2", 0.45, -0.15, size=(0.03, 0.03, 0.1))),
-  out=[["glue-stick_1", "glue-stick_2"], ["glue-stick_1", "glue-stick_2"]], note="exactly two glue sticks: both picked")
+  out=[["glue-stick_1", "glue-stick_2"], "defer"], note="exactly two glue sticks; one gripper: the second pick with "
+  "nothing placed defers (README one-gripper rule; relabelled in session 5, the first label executed both)")
 
 sec(H, "plural", "toddler-parent")
 I("put the blocks back in the bin", pick(O("block", n="all")), place(HELD, in_(O("bin"))),
@@ -98,7 +99,7 @@ I("move the mug to the coaster and the pen to the cup", put(O("mug"), on(O("coas
 sec(H, "coordination", "recipe")
 I("now the garlic goes in the pan and the parsley on the board",
   put(O("garlic"), in_(O("pan"))), put(O("parsley"), on(O("board"))),
-  scene=S(o("garlic_1", 0.4, 0.2), o("parsley_1", 0.4, 0.0), o("pan_1", 0.65, 0.2, receptacle=True),
+  scene=S(o("garlic_1", 0.4, 0.2), o("parsley_1", 0.4, 0.0), o("pan_1", 0.65, 0.2, size=(0.25, 0.25, 0.05), receptacle=True),
           o("board_1", 0.65, -0.2, size=(0.3, 0.2, 0.02), receptacle=True)),
   out=["garlic_1", "pan_1", "parsley_1", "board_1"], note="'X goes in Y' = put; gapped second clause")
 I("pop the lemon in the jug, and the lime too", put(O("lemon"), in_(O("jug"))), pick(O("lime")), place(HELD, in_(DEST)),
@@ -121,8 +122,9 @@ I("Arm one, move the red canister to the pad, then the blue canister to the pad,
 
 sec(H, "coordination", "toddler-parent")
 I("give me the spoon and the bib", pick(O("spoon")), pick(O("bib")),
-  scene=S(o("spoon_1", 0.45, 0.15), o("bib_1", 0.45, -0.15, size=(0.2, 0.2, 0.01))), out=["spoon_1", "bib_1"],
-  note="two handovers = two picks")
+  scene=S(o("spoon_1", 0.45, 0.15), o("bib_1", 0.45, -0.15, size=(0.2, 0.2, 0.01))), out=["spoon_1", "defer"],
+  note="two handovers = two picks; one gripper: the second pick with nothing placed defers (README; relabelled in "
+  "session 5)")
 
 sec(H, "coordination", "museum")
 I("Place the bowl on the plinth and the lid beside it.", put(O("bowl"), on(O("plinth"))),

@@ -34,7 +34,7 @@ I("take the glue stick that's not next to the scissors", pick(O("glue stick"), n
 sec(H, "negation", "museum")
 I("Take the vase, not the one on the pedestal.", pick(O("vase"), on(O("pedestal"), neg=True)),
   scene=S(o("pedestal_1", 0.55, 0.2, size=(0.15, 0.15, 0.3), receptacle=True, graspable=False),
-          o("vase_1", 0.55, 0.2, z=0.42), o("vase_2", 0.45, -0.2)), out=["vase_2"],
+          o("vase_1", 0.55, 0.2, z=0.34), o("vase_2", 0.45, -0.2)), out=["vase_2"],
   note="'not the one on the pedestal' negates the on anchor")
 
 sec(H, "correction", "museum")
