@@ -733,3 +733,35 @@ def test_a_rank_counted_in_from_an_end_is_that_rank_from_that_end(text, want):
     # "in from the left" counts from the left; the "in" is no containment and nothing is left over
     p = one(text)
     assert af(p) == want and p["anchors"] == [] and not spans(p)
+
+
+# ------------------------------------------------------------------------------ "of" after a ranked noun: part or contents
+
+@pytest.mark.parametrize("text, cat, want, span", [
+    ("hand me the third spool of twine from the right", "spool", [("rightmost", 3)], "twine"),
+    ("the leftmost skein of yarn", "skein", [("leftmost", 1)], "yarn"),
+    ("grab the second reel of film", "reel", [("first", 2)], "film"),
+])
+def test_the_contents_after_a_ranked_noun_are_reported_never_a_whole_it_is_part_of(text, cat, want, span):
+    # a spool is no part of the twine: "of <contents>" is reported, the rank and its end are kept
+    p = one(text)
+    assert p["target"]["category"] == cat and not p["target"].get("part_of")
+    assert af(p) == want and spans(p) == [span]
+
+
+@pytest.mark.parametrize("text, part, whole", [
+    ("put the stapler in the lower tray of the cabinet", "lower tray", "cabinet"),
+    ("drop the brush into the top basket of the trolley", "top basket", "trolley"),
+    ("set the file in the middle bin of the organizer", "middle bin", "organizer"),
+])
+def test_a_position_before_a_receptacle_of_a_furnishing_names_its_part(text, part, whole):
+    a = prims(text)[-1]["anchors"][0]
+    assert a["part"] == part and a["category"] == part.split()[-1] and a["part_of"]["category"] == whole
+    assert not spans(prims(text)[-1])
+
+
+def test_a_ranked_vessel_of_contents_keeps_the_vessel_reading_of_its_unranked_form():
+    # "the left jar of jam" is named like "the jar of jam"; the rank stays a rank
+    p, q = one("the left jar of jam"), one("the jar of jam")
+    assert p["target"]["category"] == q["target"]["category"] and af(p) == [("leftmost", 1)]
+    assert not p["target"].get("part_of")

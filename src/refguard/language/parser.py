@@ -1314,6 +1314,12 @@ _PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centr
                    "left", "right", "inner", "outer", "first", "second", "third", "near", "far", "fourth", "fifth",
                    "1st", "2nd", "3rd", "4th", "5th", "topmost", "uppermost", "highest", "lowest", "bottommost",
                    "lowermost")
+#: Wholes whose pieces a position word names ("the top tray of the dresser"), besides the
+#: lexicon's containers and supports.
+_HAS_PARTS = ("cabinet", "cupboard", "dresser", "bookcase", "bookshelf", "shelving", "shelf", "stove", "oven",
+              "fridge", "refrigerator", "freezer", "microwave", "dishwasher", "desk", "caddy", "organizer",
+              "organiser", "toolbox", "chest", "wardrobe", "sideboard", "hutch", "rack", "cart", "trolley",
+              "locker", "cabinetry", "workbench", "bench", "stand")
 #: Table regions by their words; "corner" alone is ambiguous (reported).
 _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "left": "left", "right": "right",
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
@@ -1759,16 +1765,24 @@ class _Chunker:
                     np.one = False
                     head_toks, head_known = [], False
                     continue
-                if head_toks[-1].value in V.PART_NOUNS or (pos_toks and self._part_words(pos_toks)):
+                part_head = head_toks[-1].value in V.PART_NOUNS
+                if part_head or (pos_toks and self._part_words(pos_toks)):
                     if allow_of:
                         save = self.i
                         self.i += 1
                         parent = self.np(allow_of=False)
-                        if parent is not None and parent.head is not None and parent.head not in V.GROUP_NOUNS:
-                            np.part_of = parent
-                        else:
-                            self.i = save  # "the middle cup of the row": no part of a row (reported)
-                    break
+                        whole = parent is not None and parent.head is not None and parent.head not in V.GROUP_NOUNS
+                        if whole and parent is not None and (part_head or self._has_parts(parent) or parent.det):
+                            np.part_of = parent  # ("the front cup of the tray": as said, "on" not guessed)
+                            break
+                        if whole and head_toks[-1].value not in V.QUANTITY_NOUNS:
+                            break  # "the second spool of thread": contents, skipped (their words are reported)
+                        self.i = save  # "the middle cup of the row": no part of a row (reported)
+                        if not whole:
+                            break
+                    else:
+                        break
+                # "a box of cereal", "the left jar of jam": a quantity of its contents
                 if head_toks[-1].value in V.QUANTITY_NOUNS and allow_of and nxt is not None:
                     save = self.i
                     self.i += 1
@@ -1952,16 +1966,29 @@ class _Chunker:
                 np.rank_idx += [nxt.idx, nxt2.idx]
                 self.i += 2
 
+    def _has_parts(self, parent: _NP) -> bool:
+        """Is ``parent`` (the complement of "the top tray of the Y") a whole that has parts --
+        furniture, an appliance, a holder -- rather than contents ("the second spool of
+        thread", "the left jar of jam", "the front cup of the tray")? Furniture words, and
+        lexicon containers that are no vessel of a quantity ("a box of ...", "a jar of ...")."""
+        assert parent.head is not None
+        head = parent.head.split()[-1]
+        return head in _HAS_PARTS or (self.lex.kind(head) == "container" and head not in V.QUANTITY_NOUNS)
+
     def _part_words(self, pos_toks: list[Token]) -> bool:
         return any(t.text in _PART_POSITIONS or t.kind == REGION for t in pos_toks)
 
     def _part(self, np: _NP, pos_toks: list[Token]) -> None:
         """A head that is a part noun: position words before it join the part name and
-        leave ``af`` ("the top drawer" -> part "top drawer", category "drawer")."""
+        leave ``af`` ("the top drawer" -> part "top drawer", category "drawer"). Any noun
+        does so with a whole that has parts after it ("the top tray of the cabinet" -> part
+        "top tray", category "tray")."""
         last = np.head.split()[-1] if np.head else None
-        if last not in V.PART_NOUNS:
-            return
         pos = [t for t in pos_toks if t.text in _PART_POSITIONS or t.kind == REGION]
+        if last not in V.PART_NOUNS and not (pos and np.part_of is not None and np.part_of.head is not None
+                                             and self._has_parts(np.part_of)
+                                             and self.lex.kind(last) in ("container", "support")):
+            return
         if not pos and np.part_of is None:
             return
         for t in pos:
