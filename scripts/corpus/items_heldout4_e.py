@@ -71,7 +71,8 @@ I("put the chalk and the pins in the tin", put(O("chalk"), in_(O("tin"))), put(O
   note="'the pins' is a bare plural (count all); the tin is repeated for each")
 I("pass me the seam ripper and the tape measure", pick(O("seam ripper")), pick(O("tape measure")),
   scene=S(o("seam-ripper_1", 0.45, 0.2, size=(0.12, 0.02, 0.02)), o("tape-measure_1", 0.45, -0.15, size=(0.07, 0.07, 0.03))),
-  out=["seam-ripper_1", "tape-measure_1"], note="two hand-overs, one per named object")
+  out=["seam-ripper_1", "defer"],
+  note="two picks with nothing placed in between: one gripper, so the second must not execute (lead's rule, 05:57)")
 
 sec(H, "coordination", "physio", first=F)
 I("put the red band on the bench and the yellow band in the basket",
@@ -252,9 +253,9 @@ I("put the magazine on the bottom shelf of the bookcase",
   scene=S(*BOOKCASE, o("magazine_1", 0.35, -0.1, size=(0.28, 0.21, 0.01))), out=["magazine_1", "shelf_bottom"], note="part with its parent named")
 
 CABINET = (o("sewing-cabinet_1", 0.7, 0.2, size=(0.3, 0.35, 0.4), graspable=False, receptacle=False),
-           o("drawer_top", 0.56, 0.2, size=(0.04, 0.3, 0.1), z=0.32, cat="drawer", part_of="sewing-cabinet_1",
+           o("drawer_top", 0.7, 0.2, size=(0.26, 0.3, 0.1), z=0.32, cat="drawer", part_of="sewing-cabinet_1",
              part="top drawer", graspable=False, receptacle=True),
-           o("drawer_bottom", 0.56, 0.2, size=(0.04, 0.3, 0.1), z=0.1, cat="drawer", part_of="sewing-cabinet_1",
+           o("drawer_bottom", 0.7, 0.2, size=(0.26, 0.3, 0.1), z=0.1, cat="drawer", part_of="sewing-cabinet_1",
              part="bottom drawer", graspable=False, receptacle=True))
 
 sec(H, "part", "tailor", first=F)
@@ -274,7 +275,7 @@ I("put the needles in the left compartment", put(O("needle", n="all"), in_(O("co
 sec(H, "part", "physio", first=F)
 I("put the gel pack in the top drawer", put(O("gel pack"), in_(O("drawer", part="top drawer"))),
   scene=S(o("cabinet_1", 0.7, 0.2, size=(0.3, 0.35, 0.2), graspable=False, receptacle=False),
-          o("drawer_bottom", 0.56, 0.2, size=(0.04, 0.3, 0.1), z=0.1, cat="drawer", part_of="cabinet_1",
+          o("drawer_bottom", 0.7, 0.2, size=(0.26, 0.3, 0.1), z=0.1, cat="drawer", part_of="cabinet_1",
             part="bottom drawer", graspable=False, receptacle=True),
           o("gel-pack_1", 0.35, -0.1, size=(0.15, 0.1, 0.02))), out=["gel-pack_1", "defer"],
   note="the cabinet has only a bottom drawer: the place aborts (missing part), never on the look-alike")
