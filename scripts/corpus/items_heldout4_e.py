@@ -62,7 +62,7 @@ I("put the spoon and the fork into the pot", put(O("spoon"), in_(O("pot"))), put
 
 sec(H, "coordination", "librarian", first=F)
 I("put the atlas and the dictionary on the cart", put(O("atlas"), on(O("cart"))), put(O("dictionary"), on(O("cart"))),
-  scene=S(o("atlas_1", 0.35, 0.2, size=(0.3, 0.22, 0.03)), o("dictionary_1", 0.35, -0.15, size=(0.22, 0.15, 0.06)),
+  scene=S(o("atlas_1", 0.35, 0.2, size=(0.25, 0.18, 0.03)), o("dictionary_1", 0.35, -0.15, size=(0.22, 0.15, 0.06)),
           o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
   out=["atlas_1", "cart_1", "dictionary_1", "cart_1"], note="one atlas, one dictionary, one cart: two pairs onto the same cart")
 
@@ -78,7 +78,7 @@ sec(H, "coordination", "physio", first=F)
 I("put the red band on the bench and the yellow band in the basket",
   put(O("band", "red"), on(O("bench"))), put(O("band", "yellow"), in_(O("basket"))),
   scene=S(o("band_1", 0.35, 0.2, "red", size=(0.15, 0.05, 0.02)), o("band_2", 0.35, -0.15, "yellow", size=(0.15, 0.05, 0.02)),
-          o("bench_1", 0.7, 0.25, size=(0.2, 0.4, 0.1), receptacle=True), o("basket_1", 0.65, -0.25)),
+          o("bench_1", 0.7, 0.25, size=(0.3, 0.45, 0.1), receptacle=True), o("basket_1", 0.65, -0.25)),
   out=["band_1", "bench_1", "band_2", "basket_1"], note="two pairs, each band to its own destination")
 
 I("put the yellow band and the green band in the basket", put(O("band", "yellow"), in_(O("basket"))),
@@ -247,10 +247,10 @@ BOOKCASE = (o("bookcase_1", 0.7, 0.0, size=(0.3, 0.6, 0.6), graspable=False, rec
 
 sec(H, "part", "librarian", first=F)
 I("put the atlas on the top shelf", put(O("atlas"), on(O("shelf", part="top shelf"))),
-  scene=S(*BOOKCASE, o("atlas_1", 0.35, 0.1, size=(0.3, 0.22, 0.03))), out=["atlas_1", "shelf_top"], note="the bookcase declares a top and a bottom shelf; the top one is meant")
+  scene=S(*BOOKCASE, o("atlas_1", 0.35, 0.1, size=(0.25, 0.18, 0.03))), out=["atlas_1", "shelf_top"], note="the bookcase declares a top and a bottom shelf; the top one is meant")
 I("put the magazine on the bottom shelf of the bookcase",
   put(O("magazine"), on(O("shelf", part="bottom shelf", of=O("bookcase")))),
-  scene=S(*BOOKCASE, o("magazine_1", 0.35, -0.1, size=(0.28, 0.21, 0.01))), out=["magazine_1", "shelf_bottom"], note="part with its parent named")
+  scene=S(*BOOKCASE, o("magazine_1", 0.35, -0.1, size=(0.24, 0.18, 0.01))), out=["magazine_1", "shelf_bottom"], note="part with its parent named")
 
 CABINET = (o("sewing-cabinet_1", 0.7, 0.2, size=(0.3, 0.35, 0.4), graspable=False, receptacle=False),
            o("drawer_top", 0.7, 0.2, size=(0.26, 0.3, 0.1), z=0.32, cat="drawer", part_of="sewing-cabinet_1",
@@ -306,7 +306,7 @@ I("hand me the three kilo, sorry, the yellow dumbbell", pick(O("dumbbell", "yell
 
 sec(H, "correction", "librarian", first=F)
 I("put the atlas in the bin, I mean in the box", put(O("atlas"), in_(O("box"))),
-  scene=S(o("atlas_1", 0.35, 0.1, size=(0.3, 0.22, 0.03)), o("bin_1", 0.65, 0.25, size=(0.3, 0.25, 0.15), receptacle=True),
+  scene=S(o("atlas_1", 0.35, 0.1, size=(0.25, 0.18, 0.03)), o("bin_1", 0.65, 0.25, size=(0.3, 0.25, 0.15), receptacle=True),
           o("box_1", 0.65, -0.2, size=(0.35, 0.3, 0.12))), out=["atlas_1", "box_1"], note="the destination is corrected")
 
 sec(H, "correction", "tailor", first=F)

@@ -180,7 +180,7 @@ I("open the drawer halfway", err=True, note="ARNOLD-style articulation")
 
 sec(H, "verb-unsupported", "physio", first=F)
 I("put the ice pack on the bench and switch the fan on", put(O("ice pack"), on(O("bench"))), top=["switch the fan on"],
-  scene=S(o("ice-pack_1", 0.35, 0.1, size=(0.2, 0.15, 0.03)), o("bench_1", 0.65, 0.0, size=(0.2, 0.4, 0.1), receptacle=True),
+  scene=S(o("ice-pack_1", 0.35, 0.1, size=(0.2, 0.15, 0.03)), o("bench_1", 0.65, 0.0, size=(0.3, 0.45, 0.1), receptacle=True),
           o("fan_1", 0.7, -0.35, size=(0.2, 0.2, 0.3))),
   out=["ice-pack_1", "bench_1"], note="the unsupported clause after a supported put is a top-level span; the put does not depend on it")
 
@@ -287,5 +287,5 @@ I("the, um, the scissors I guess?", pick(O("scissors")),
 
 sec(H, "plain", "librarian", first=F)
 I("put the magazine on the cart", put(O("magazine"), on(O("cart"))),
-  scene=S(o("magazine_1", 0.35, 0.1, size=(0.28, 0.21, 0.01)), o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
+  scene=S(o("magazine_1", 0.35, 0.1, size=(0.24, 0.18, 0.01)), o("cart_1", 0.7, 0.0, size=(0.25, 0.6, 0.1), receptacle=True)),
   out=["magazine_1", "cart_1"], note="one magazine, one cart")
