@@ -84,8 +84,8 @@ I("pull the fourth book from the right off the cart", pick(O("book"), on(O("cart
           *row("book", 5, y0=0.2, dy=-0.1, size=(0.15, 0.03, 0.22), z=0.21), cam=False),
   out=["book_2"], note="'off the cart' = on the cart (support); from the robot's right book_5, 4, 3, 2")
 I("the last book on the shelf", pick(O("book"), on(O("shelf")), af=["last"]),
-  scene=S(o("shelf_1", 0.6, 0.0, size=(0.25, 0.7, 0.02), z=0.15, receptacle=True),
-          *row("book", 4, x=0.6, y0=0.24, dy=-0.16, size=(0.15, 0.03, 0.22), z=0.27), cam=False),
+  scene=S(o("shelf_1", 0.6, 0.0, size=(0.25, 0.7, 0.02), receptacle=True),
+          *row("book", 4, x=0.6, y0=0.24, dy=-0.16, size=(0.15, 0.03, 0.22), z=0.13), cam=False),
   out=["defer"], note="'last' with no end named: either end of the row, so no confident referent")
 
 sec(H, "ordinal", "physio", first=F)

@@ -178,7 +178,7 @@ I("the book next to the lamp", pick(O("book"), nxt(O("lamp"))),
 
 sec(H, "relation", "physio", first=F)
 I("the dumbbell by the mat", pick(O("dumbbell"), near(O("mat"))),
-  scene=S(o("mat_1", 0.6, 0.2, size=(0.3, 0.3, 0.01), receptacle=True), o("dumbbell_1", 0.4, 0.2, size=(0.2, 0.08, 0.08)),
+  scene=S(o("mat_1", 0.6, 0.2, size=(0.3, 0.3, 0.01), receptacle=True), o("dumbbell_1", 0.32, 0.2, size=(0.2, 0.08, 0.08)),
           o("dumbbell_2", 0.4, -0.3, size=(0.2, 0.08, 0.08))), out=["dumbbell_1"], note="'by' = near")
 
 sec(H, "relation", "tailor", first=F)
