@@ -62,8 +62,9 @@ SOURCES3 = {"surgeon-assistant", "gardener", "office", "retail-shelf", "craft-ta
 #: The classes heldout3 must cover (the brief's list: every class that causes identity switches).
 CLASSES3 = {"ordinal", "superlative", "middle", "negation", "exclusion", "correction", "plural", "coordination",
             "relation", "region", "part", "multiword", "attribute", "unparsed", "plain"}
-#: heldout4's voices: six that no earlier split uses.
-SOURCES4 = {"hotel-housekeeping", "mechanic", "pharmacy", "classroom", "cafe-barista", "stage-crew"}
+#: heldout4's voices, none used by an earlier split: part A-C's six and part D-F's seven.
+SOURCES4 = {"hotel-housekeeping", "mechanic", "pharmacy", "classroom", "cafe-barista", "stage-crew",
+            "refexp", "benchmark-paraphrase-3", "physio", "librarian", "tailor", "hedging", "dictation"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",

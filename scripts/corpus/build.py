@@ -18,7 +18,8 @@ Ids are ``<split>-<class>-NNN``, numbered per (split, class) in file order from 
 number of the :func:`sec` call (default 1); two authors of one split keep disjoint ranges
 with ``first`` (heldout4: part A-C 1-99, part D-F 101-199). A section's numbers may not
 run into the next hundred, and a repeated id stops the build. A split with no items is not
-written (its file, if any, is left as it is).
+written (its file, if any, is left as it is). ``--split NAME`` writes only that split (the
+others' files stay as they are), ``--out DIR`` writes elsewhere (a dry run).
 """
 
 from __future__ import annotations
@@ -98,6 +99,8 @@ def main(argv: list[str] | None = None) -> int:
     import builtins
     ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     ap.add_argument("--out", default=None, help="write the jsonl files here instead of the package")
+    ap.add_argument("--split", action="append", choices=SPLITS, default=None,
+                    help="write only this split (repeatable; default: every split)")
     args = ap.parse_args(argv)
     out = Path(args.out) if args.out else OUT
     builtins.__dict__.setdefault("_corpus_build", sys.modules[__name__])
@@ -109,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"repeated ids: {', '.join(dup)}", file=sys.stderr)
         return 1
     out.mkdir(parents=True, exist_ok=True)
-    for split in SPLITS:
+    for split in args.split or SPLITS:
         rows = [r for r in ITEMS if r["split"] == split]
         if not rows:
             print(f"{split}: no items, not written")

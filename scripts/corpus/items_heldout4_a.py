@@ -12,7 +12,12 @@ standard camera, and the user when posed, stand across the table (their left = -
 front = large x). Without a cue a directional word is read in every viewer frame the scene
 offers; frames that disagree make the label "defer".
 
-Conventions applied here beyond data/corpus/README.md (each consistent with it):
+Conventions applied here beyond data/corpus/README.md (each consistent with it; parts D-F,
+by the second author, state theirs in items_heldout4_d.py's docstring: the two sets were
+compared and agree where they overlap -- a restated destination is repeated, DEST only for
+"too" / "as well" / "next to it"; table regions take `on`; "not the X, the Y" keeps the
+excluded noun; frame conflicts in the order said; a part's name as said, part_of only when
+the parent is named):
 
 - Stage calls are procedure words, consumed like radio procedure words: "stand by",
   "standby", "props" / "crew" as a vocative at the start, "go" / "and go" as the cue call

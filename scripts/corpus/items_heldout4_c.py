@@ -250,6 +250,35 @@ I("Take the lantern from stage left.", pick(O("lantern"), un=["stage left"]),
   scene=S(*row("lantern", 2, y0=0.15, dy=-0.3, size=(0.1, 0.1, 0.2)), cam=False), out=["defer"],
   note="'stage left' is a stage frame the program has no cue for: reported")
 
+sec(H, "unparsed", "hotel-housekeeping")
+I("Grab the towel that's still damp.", pick(O("towel"), un=["still damp"]),
+  scene=S(*row("towel", 3, colors=["white", "white", "white"], size=(0.2, 0.1, 0.04))), out=["defer"],
+  note="a degree word belongs to the reported modifier; 'that's' is not part of the span")
+
+sec(H, "unparsed", "mechanic")
+I("Grab the wrench with the red handle.", pick(O("wrench"), un=["red handle"]),
+  scene=S(*row("wrench", 2, y0=0.15, dy=-0.3, size=(0.2, 0.04, 0.02))), out=["defer"],
+  note="the colour of a part is reported with its noun")
+
+sec(H, "unparsed", "pharmacy")
+I("Take the bottle with the childproof cap.", pick(O("bottle"), un=["childproof cap"]),
+  scene=S(*row("bottle", 2, y0=0.15, dy=-0.3)), out=["defer"], note="a 'with' modifier the program cannot carry")
+
+sec(H, "unparsed", "classroom")
+I("Pass me a marker that still works.", pick(O("marker"), un=["still works"]),
+  scene=S(*row("marker", 3, colors=["black", "black", "black"])), out=["defer"],
+  note="a relative clause the program cannot carry: reported from its first content word")
+
+sec(H, "unparsed", "cafe-barista")
+I("grab the pitcher that's half full", pick(O("pitcher"), un=["half full"]),
+  scene=S(o("pitcher_1", 0.5, 0.15, size=(0.1, 0.1, 0.15)), o("pitcher_2", 0.5, -0.15, size=(0.1, 0.1, 0.15))),
+  out=["defer"], note="fill level has no attribute key")
+
+sec(H, "unparsed", "stage-crew")
+I("Take the sword from upstage.", pick(O("sword"), un=["upstage"]),
+  scene=S(o("sword_1", 0.3, 0.0, size=(0.06, 0.5, 0.03)), o("sword_2", 0.7, 0.0, size=(0.06, 0.5, 0.03)), cam=False),
+  out=["defer"], note="'upstage' names the stage frame: reported, though a reader might guess 'the back'")
+
 # --------------------------------------------------------------- unsupported verbs
 sec(H, "verb-unsupported", "hotel-housekeeping")
 I("Fold the towels on the bed.", err=True,
