@@ -745,3 +745,76 @@ def test_interjections_and_vocatives_at_the_edges_are_consumed(text, cat, extra)
     for k, v in extra.items():
         assert q[0][k] == v
     assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+# -- a recipient or beneficiary is no object ------------------------------------------------------
+
+@pytest.mark.parametrize("text, cat", [
+    ("get her the blue scarf", "scarf"),
+    ("pass them the salt shaker", "salt shaker"),
+    ("give us the second cone from the left", "cone"),
+    ("hand the towel to him", "towel"),
+    ("grab the juice box for my daughter", "juice box"),
+    ("fetch him the tallest glass", "glass"),
+])
+def test_a_person_handed_to_is_no_object(text, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["action"] == "pick" and q[0]["target"]["category"] == cat
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+def test_for_a_thing_is_no_beneficiary():
+    q = one("grab the knife for the bread", guard=False)
+    assert q["target"]["category"] == "knife" and spans(q) == ["bread"]
+
+
+# -- a verb word as the last word of a name -------------------------------------------------------
+
+@pytest.mark.parametrize("text, cat", [
+    ("put the spoon rest on the counter", "spoon rest"),
+    ("hand me the guitar pick", "guitar pick"),
+    ("grab the chess set", "chess set"),
+    ("fetch the memory stick with the red cap", "memory stick"),
+    ("the glue stick, grab it", "glue stick"),
+])
+def test_a_verb_word_ending_a_name_is_its_noun(text, cat):
+    q = prims(text, guard=False)[0]
+    assert q["target"]["category"] == cat
+    assert check(text, parse(text, guard=False)).ok
+
+
+def test_a_second_verb_with_an_object_stays_a_verb():
+    ps = prims("pick up the cup drop it in the bowl", guard=False)
+    assert [q["action"] for q in ps] == ["pick", "place"] and ps[0]["target"]["category"] == "cup"
+    ps = prims("The green mug take, then the red mug take.", guard=False)
+    assert [q["target"].get("category") for q in ps] == ["mug", "mug"]
+
+
+# -- names said in the plural only; plurals of misspelt words ------------------------------------
+
+@pytest.mark.parametrize("text, cat, count", [
+    ("hand me the binoculars", "binoculars", None),
+    ("take the goggles", "goggles", None),
+    ("put both pliers in the toolbox", "pliers", 2),
+    ("grab the three forceps", "forceps", 3),
+])
+def test_a_plural_only_name_is_one_object_unless_counted(text, cat, count):
+    t = prims(text, guard=False)[0]["target"]
+    assert t["category"] == cat and t.get("count") == count
+
+
+def test_a_plural_is_corrected_as_its_singular_would_be():
+    assert prims("put the beads in the cup", guard=False)[0]["target"]["category"] == "bead"  # no "bread"
+    assert prims("grab the baskts", guard=False)[0]["target"]["category"] == "basket"
+
+
+@pytest.mark.parametrize("text, dest, extra", [
+    ("put it in the red bin, uh, sorry, the green bin", {"category": "bin", "attributes": {"color": "green"}}, []),
+    ("set it on the left tray, er, I mean the right tray", {"category": "tray", "attributes": {}},
+     [{"relation": "rightmost"}]),
+])
+def test_a_hesitation_between_a_phrase_and_its_correction_is_no_phrase(text, dest, extra):
+    q = one(text, guard=False)  # one place (was a second, confident place "to the right of it")
+    assert q["action"] == "place" and {k: q["anchors"][0][k] for k in dest} == dest
+    assert q["anchor_free"] == extra

@@ -115,6 +115,15 @@ FILLER_PHRASES = (
     r"(?:^|(?<=[.;!?]))\s*step\s+(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?=[:.)])",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
+#: People an object is meant for, at the end of a clause ("... for the baby", "... for my son"):
+#: a beneficiary, no object of the action.
+_PERSONS = ("baby babies kid kids child children toddler son daughter boy girl mom mum mommy mummy mother dad "
+            "daddy father grandma grandpa granny nana grandmother grandfather brother sister guest guests customer "
+            "customers patient patients doctor surgeon nurse visitor visitors chef teacher student students client "
+            "clients friend friends wife husband neighbour neighbor colleague coworker lady gentleman people "
+            "everyone everybody team player players coach caller shopper diner diners owner him her them us").split()
+_BENEFACTIVE_RE = re.compile(r"\bfor\s+(?:(?:the|my|your|our|his|her|their|this|that)\s+)?(?:"
+                             + "|".join(_PERSONS) + r")\b(?=\s*(?:[.,;!?]|$|(?:and|then)\b))")
 #: A spoken self-correction: the words of the phrase before the marker are retracted
 #: ("pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
 #: no, the blue block"); the phrase after it must then be represented.
@@ -340,6 +349,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _mask_edges(masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
     skip_next = False
@@ -985,7 +995,7 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
             keys = keys + ["anyside"]
             if w in _OPPOSITE and re.search(r"\b(?:last|penultimate)\b[\w\s-]{0,24}$", instruction[:s].lower()):
                 keys = keys + [_OPPOSITE[w]]  # "the second-to-last cup from the left" = 2nd from the right
-        if w == "me":
+        if w in ("me", "us"):
             before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
             giving = bool(before) and any(b in ("hand", "give", "bring", "get", "fetch", "pass", "grab", "find",
                                                 "pick", "take", "show", "toss", "throw")
@@ -993,7 +1003,7 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
             if before == ["to"] and re.search(r"\b(?:hand|handed|give|gave|bring|brought|pass|deliver|fetch|take|get)"
                                               r"\b(?:\W+\w+){0,6}\W+to\s*$", instruction[:s].lower()):
                 giving = True  # "bring the cup to me": the recipient
-            keys = [k for k in keys if not k.startswith("act:")] if not giving else keys
+            keys = [k for k in keys if not k.startswith("act:")] if not giving else keys + ["act:pick", "act:place"]
         if w in ("you", "your", "yours") and _HOLDING_AFTER.match(instruction[e:].lower()):
             keys, cls = ["ref:held"], "ref"  # "the one you are holding", "what's in your gripper"
         hits = [k for k in keys if supply.get(k, 0) > 0]

@@ -53,9 +53,21 @@ _NOT_PLURAL = {
     "glass", "grass", "brass", "class", "mass", "bus", "lens", "gas", "chess", "dress", "press",
     "hummus", "asparagus", "cactus", "octopus", "virus", "hibiscus", "citrus", "couscous",
     "scissors", "chopsticks", "tongs", "pliers", "tweezers", "jeans", "pants",
+    # tools and garments named in the plural only (one pair is one object): PLURALIA_TANTUM below
     "series", "species", "news", "this", "its", "his", "hers", "yours", "ours", "theirs", "is",
     "was", "has", "does", "plus", "us", "yes", "always", "perhaps", "nevertheless",
 }
+
+
+#: Tools and garments named in the plural only ("the shears", "the forceps"): one pair is one
+#: object, so the word is singular; a count word still makes it plural ("both shears").
+PLURALIA_TANTUM = frozenset({
+    "scissors", "chopsticks", "tongs", "pliers", "tweezers", "jeans", "pants",
+    "shears", "forceps", "clippers", "loppers", "secateurs", "pincers", "snips", "nippers", "crimpers",
+    "calipers", "callipers", "binoculars", "goggles", "sunglasses", "eyeglasses", "spectacles", "headphones",
+    "earphones", "trousers", "shorts", "leggings", "tights", "pajamas", "pyjamas", "overalls", "handcuffs",
+    "suspenders"})
+_NOT_PLURAL |= PLURALIA_TANTUM
 
 
 @dataclass(frozen=True)
@@ -609,6 +621,17 @@ CALL_SIGN_STATIONS = ("arm", "robot", "base", "unit", "station", "control", "com
 CALL_SIGN_CODES = ("alpha", "bravo", "charlie", "delta", "echo", "foxtrot", "golf", "hotel", "india", "juliet",
                    "kilo", "lima", "mike", "november", "oscar", "papa", "quebec", "romeo", "sierra", "tango",
                    "uniform", "victor", "whiskey", "xray", "x ray", "yankee", "zulu", "actual", "leader", "niner")
+#: People an object is handed to or meant for ("give him the spoon", "pass me the bottle for
+#: the baby", "hand it to the patient"): a recipient or beneficiary is no object of the action.
+PERSON_NOUNS = ("baby", "babies", "kid", "kids", "child", "children", "toddler", "son", "daughter", "boy", "girl",
+                "mom", "mum", "mommy", "mummy", "mother", "dad", "daddy", "father", "grandma", "grandpa", "granny",
+                "nana", "grandmother", "grandfather", "brother", "sister", "guest", "guests", "customer",
+                "customers", "patient", "patients", "doctor", "surgeon", "nurse", "visitor", "visitors", "chef",
+                "teacher", "student", "students", "client", "clients", "friend", "friends", "wife", "husband",
+                "neighbour", "neighbor", "colleague", "coworker", "lady", "gentleman", "people", "everyone",
+                "everybody", "team", "player", "players", "coach", "caller", "shopper", "diner", "diners", "owner")
+#: Object pronouns of a third person as recipients ("give him the spoon", "for her", "to them").
+PERSON_PRONOUNS = ("him", "her", "them", "us")
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
                "lastly", "subsequently", "once done", "when done", "once you are done", "when you are done",

@@ -473,6 +473,10 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     n = len(word)
     if n < 4 or dist != 1:
         return False
+    if n >= 5 and word.endswith("s") and cand.endswith("s") and len(cand) > 4 and word[-2] == cand[-2]:
+        # a plural is corrected as its singular would be ("beads" is no "breads": "bead" is no
+        # "bread"; "baskts" is "baskets" as "baskt" is "basket")
+        return _allowed(word[:-1], cand[:-1], _dl_distance(word[:-1], cand[:-1]))
     if len(cand) == n and cand[0] != word[0] and cand[1:] == word[1:]:
         return False  # a different first letter is a different word ("toaster" / "coaster")
     if len(cand) == n and sorted(cand) == sorted(word):
@@ -650,7 +654,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_context(_counting(toks))))
+    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_counting(toks))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -911,6 +915,99 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(FILLER))  # "go and pick": not "the apple goes in the bowl"
         else:
             out.append(tok)
+    return out
+
+
+#: Kinds that may stand before the noun words of a phrase (its determiner or modifiers).
+_PHRASE_OPENERS = (DET, POSS, NUM, ORD, THAT, ADJ, SHADE, AF, ME)
+#: Kinds that can follow a compound's last word without making it a verb with an object.
+_AFTER_HEAD = (PUNCT, AND, SEQ, MARKER, WITH, FILLER, STOP, PARTICLE)
+
+
+#: Verbs said after their object in verb-final speech ("the green apple take, then ..."): never
+#: a name's last word without a verb before them.
+_VERB_FINAL = ("take", "takes", "put", "puts", "pick", "grab", "place", "give", "bring", "get", "fetch", "hand",
+               "move", "lift", "pass", "go", "goes")
+
+
+def _compound_heads(toks: list[Token]) -> list[Token]:
+    """A verb word said as the last word of a noun's name is a noun: "the glue stick", "both
+    glue sticks", "the spoon rest", "the guitar pick", "the chess set". It is one when it
+    follows the noun words of a phrase (after a determiner or modifier) and takes no object
+    itself: the clause ends or goes on with a describing word ("the glue stick that's ...",
+    "the glue stick with the cap off"), or a relation follows while the clause already has
+    its verb ("put the spoon rest on the counter"). "pick up the cup drop it in the bowl"
+    keeps its second verb (it has an object)."""
+    lex = _tables().lex
+    out = list(toks)
+    clause_verb = False
+    for k, tok in enumerate(out):
+        prev = out[k - 1] if k else None
+        nxt = out[k + 1] if k + 1 < len(out) else None
+        if tok.kind in (PUNCT, SEQ, AND):
+            clause_verb = False  # ("the mug goes on the plate and the spoon goes next to it")
+        if tok.kind != VERB:
+            continue
+        j = k - 1
+        while j >= 0 and out[j].kind in (NOUN, WORD):
+            j -= 1
+        compound = " " not in tok.text and not tok.text.endswith("ing") and tok.text not in _PAST_FORMS \
+            and tok.text not in ("go", "goes", "belong", "belongs", "fit", "fits") \
+            and prev is not None and prev.kind in (NOUN, WORD) and j >= 0 and out[j].kind in _PHRASE_OPENERS \
+            and (nxt is None or nxt.kind in _AFTER_HEAD or (nxt.kind == REL and clause_verb)) \
+            and not (nxt is not None and nxt.kind == STOP and nxt.text in ("not", "no", "never"))
+        if compound and (clause_verb or ((nxt is None or nxt.kind == PUNCT) and tok.text not in _VERB_FINAL)):
+            out[k] = tok.again(NOUN, lex.singular(tok.text))  # "the glue stick", "both glue sticks"
+            continue
+        clause_verb = True
+    return out
+
+
+#: Verbs that hand an object to someone ("give him the spoon", "show her the cup").
+_HANDING = _GIVING + ("show", "shows", "toss", "tosses", "throw", "throws", "get", "gets", "grab", "grabs", "find",
+                      "finds", "pour", "pours", "slide", "slides", "chuck", "chucks", "pick")
+#: Token kinds a noun phrase can open with (a recipient pronoun stands before one).
+_NP_OPENERS = (DET, ADJ, SHADE, NOUN, WORD, NUM, ORD, THAT, ONE)
+
+
+def _clause_end(toks: list[Token], k: int) -> bool:
+    """Is ``toks[k]`` past the end of its clause (end, punctuation, "then", "and" + verb)?"""
+    while k < len(toks) and toks[k].kind == FILLER:
+        k += 1
+    if k >= len(toks) or toks[k].kind in (PUNCT, SEQ):
+        return True
+    return toks[k].kind == AND and k + 1 < len(toks) and toks[k + 1].kind in (VERB, SEQ)
+
+
+def _recipients(toks: list[Token]) -> list[Token]:
+    """A person an object is handed to or meant for is no object of the action: a third-person
+    pronoun between a handing verb and the object ("give him the littlest spoon", "pass them
+    the plates") is the recipient, like "me" in "hand me"; "for" + a person at the end of a
+    clause ("... for the baby", "... for her", "... for my son") and "to" + a person pronoun
+    after the object of a handing verb ("give the rattle to him") are fillers, like "for me" /
+    "to me". A noun that is no person ("for the bread") stays a word (reported)."""
+    out = list(toks)
+    verb: Token | None = None
+    for k, tok in enumerate(out):
+        if tok.kind == VERB:
+            verb = tok  # (a gapped clause keeps it: "..., then the plate for grandma")
+        prev = out[k - 1] if k else None
+        nxt = out[k + 1] if k + 1 < len(out) else None
+        if tok.text in V.PERSON_PRONOUNS and tok.kind in (PRON, DET) and prev is not None and prev.kind == VERB \
+                and prev.text in _HANDING and nxt is not None and nxt.kind in _NP_OPENERS:
+            out[k] = tok.again(ME)  # "give him the spoon": the one it is handed to
+            continue
+        if tok.kind in (STOP, REL) and tok.text in ("for", "to") and verb is not None and k > 0:
+            j = k + 1
+            if tok.text == "for":
+                while j < len(out) and out[j].kind in (DET, POSS) and out[j].text not in ("all", "both", "each"):
+                    j += 1
+            if j < len(out) and (out[j].text in V.PERSON_PRONOUNS or (
+                    tok.text == "for" and out[j].text in V.PERSON_NOUNS)) and _clause_end(out, j + 1) \
+                    and (tok.text == "for" or verb.text in _HANDING) and prev is not None \
+                    and prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, ME):
+                for i in range(k, j + 1):
+                    out[i] = out[i].again(FILLER)  # "... for the baby", "give it to him"
     return out
 
 
@@ -1844,6 +1941,9 @@ class _Chunker:
             np.head = name or self._head_text(head_toks)
             np.generic = np.head == "object"
             last = head_toks[-1]
+            if last.text.split()[-1] in V.PLURALIA_TANTUM and (number is not None or (
+                    quant is not None and quant.text in ("both", "all"))):
+                np.plural = True  # "both shears", "the two forceps": pairs counted
             np.plural = np.plural or (last.text in V.GENERIC_PLURALS if np.generic
                                       else last.text.split()[-1] != str(last.value).split()[-1])
             np.idx += [t.idx for t in head_toks if t.idx >= 0]
