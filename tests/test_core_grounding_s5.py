@@ -94,3 +94,39 @@ def test_a_place_into_a_container_the_old_list_lacked_executes():
     # a tin is no can any more: "the can" finds only look-alikes and asks
     c = _prims(ground(sc, "grab the can"))[0]
     assert c.decision == "clarify"
+
+
+# ---- a superlative ranks over the candidates its qualifiers leave -----------------------------
+
+def _basket_scene():
+    # a basket with two apples in it; a third, bigger apple on the table beside it
+    return scene(obj("basket_1", "basket", 0.55, 0.15, size=(0.30, 0.24, 0.10)),
+                 obj("apple_1", "apple", 0.50, 0.10, z=0.045, size=(0.07, 0.07, 0.07)),
+                 obj("apple_2", "apple", 0.60, 0.20, z=0.05, size=(0.09, 0.09, 0.08)),
+                 obj("apple_3", "apple", 0.40, -0.25, size=(0.16, 0.16, 0.15)),
+                 obj("shelf_1", "shelf", 0.55, -0.30, size=(0.20, 0.30, 0.15), graspable=False),
+                 obj("jar_1", "jar", 0.52, -0.25, z=0.19, size=(0.06, 0.06, 0.08)),
+                 obj("jar_2", "jar", 0.58, -0.36, z=0.20, size=(0.08, 0.08, 0.10)),
+                 obj("jar_3", "jar", 0.30, 0.30, size=(0.03, 0.03, 0.04)))
+
+
+@pytest.mark.parametrize("text, want", [("grab the biggest apple in the basket", "apple_2"),
+                                        ("take the smallest apple in the basket", "apple_1"),
+                                        ("pick up the biggest apple", "apple_3"),
+                                        ("hand me the smallest jar on the shelf", "jar_1"),
+                                        ("get the largest jar on the shelf", "jar_2"),
+                                        ("get the smallest jar", "jar_3")])
+def test_a_superlative_ranks_among_the_objects_its_relation_leaves(text, want):
+    c = _one(ground(_basket_scene(), text))
+    assert c.decision == "execute" and c.referent == want, (text, c.decision, c.reason, c.referent)
+
+
+def test_a_rank_beyond_the_qualified_objects_does_not_execute():
+    sc = _basket_scene()
+    # two apples are in the basket: a third one in it is not there to take
+    assert _one(ground(sc, "take the third biggest apple in the basket")).decision != "execute"
+    # with one apple in the basket, its "second smallest" is nothing to act on
+    one_in = scene(obj("basket_1", "basket", 0.55, 0.15, size=(0.30, 0.24, 0.10)),
+                   obj("apple_1", "apple", 0.50, 0.10, z=0.045, size=(0.07, 0.07, 0.07)),
+                   obj("apple_3", "apple", 0.40, -0.25, size=(0.12, 0.12, 0.11)))
+    assert _one(ground(one_in, "take the second smallest apple in the basket")).decision != "execute"

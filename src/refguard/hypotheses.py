@@ -542,6 +542,40 @@ def _anchor_free_term(g: SceneGraph, relation: str, rank: int, cand: np.ndarray,
     return np.log(np.clip(p, rel.P_FLOOR, 1.0))
 
 
+#: relations whose fit restricts the set an anchor-free superlative ranks over
+SCOPE_RELATIONS = frozenset({"on", "in", "under", "near", "next_to"})
+
+
+def _qualifier_fit(g: SceneGraph, query: PrimitiveQuery, af_var: int, cand: np.ndarray,
+                   variables: Sequence["Variable"], rc: rel.RelationConfig, *, member: float = 0.5) -> np.ndarray:
+    """How far each candidate of the anchor-free phrase belongs to the set its superlative
+    ranks over, by the phrase's frame-free qualifiers: "the smallest carton on the shelf" is
+    the smallest of the cartons on the shelf, not the smallest carton (which may lie on the
+    table). For each anchor that qualifies the phrase (relates to the pick target, or to a
+    place's destination beyond its goal relation) with a relation of
+    :data:`SCOPE_RELATIONS`, not negated, not a region: q_c = max_b p(c, b) over the anchor's
+    candidates b, relative to the best candidate's (q_c / max q). A candidate at ``member``
+    or above is a full member (1); one below keeps q_c, so it joins the ranking only as an
+    uncertain member (:func:`_anchor_free_term`). The product over such anchors; all ones
+    when the phrase has none."""
+    fit = np.ones(len(cand))
+    for k, a in enumerate(query.anchors):
+        qualifies = a.relates == "target" and (af_var == 0 or k > 0)
+        if not qualifies or a.negated or a.relation not in SCOPE_RELATIONS or a.phrase.is_region \
+                or a.phrase.ref is not None or len(cand) < 2:
+            continue
+        b = variables[k + 1].candidates
+        if len(b) == 0:
+            continue
+        q = np.exp(rel.topological(g, a.relation, cand, b, rc)[0]).max(axis=1)
+        top = float(q.max())
+        if top <= 0.0:
+            continue
+        q = q / top
+        fit = fit * np.where(q >= member, 1.0, q)
+    return fit
+
+
 def holding_detail(held: ObjectNode, query: PrimitiveQuery, *, matcher: Matcher | None = None,
                    config: EvidenceConfig = EvidenceConfig()) -> str:
     """Why ``query`` cannot run while ``held`` is in the gripper (the ``infeasible`` detail):
@@ -720,6 +754,8 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         af_fit = np.ones(len(af_cand))
     else:
         af_fit = np.minimum(np.exp(variables[af_var].unary - perc[af_cand]), 1.0)
+    if query.anchor_free_items:
+        af_fit = np.minimum(af_fit, _qualifier_fit(g, query, af_var, af_cand, variables, rc))
     # ---- ranks beyond the candidates ("the third cup" with two cups; "the second yellow
     # block" with one yellow block and an orange one that fits only as a near colour)
     for r, n in query.anchor_free_items:
