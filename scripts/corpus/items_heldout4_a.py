@@ -31,6 +31,9 @@ the parent is named):
 - A teacher's "let's" ("let's put the rulers away in the bin"), a request to the room
   ("can somebody / can someone pass me ...") and "boys and girls" / "everyone" as an aside
   are request frames / vocatives, consumed.
+- Nouns that are plural in form but name one object (scissors, pliers, tongs, tweezers)
+  are one object: category "scissors", no count.
+- "go to X and pick it up" = pick X.
 - "any of the Xs" / "one of the Xs" is one X (no count): "take any of the towels except
   the blue ones" = one towel, excluding blue.
 - A self-correction that restates only one word replaces that word and keeps the rest of
