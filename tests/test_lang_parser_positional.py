@@ -765,3 +765,29 @@ def test_a_ranked_vessel_of_contents_keeps_the_vessel_reading_of_its_unranked_fo
     p, q = one("the left jar of jam"), one("the jar of jam")
     assert p["target"]["category"] == q["target"]["category"] and af(p) == [("leftmost", 1)]
     assert not p["target"].get("part_of")
+
+
+# ------------------------------------------------------------------------------ "left" as the past of "leave"
+
+@pytest.mark.parametrize("text, anchor, want", [
+    ("fetch the scarf you left on the bench", ("bench", "on"), []),
+    ("the thermos we left by the sink, grab it", ("sink", "near"), []),
+    ("pick up the toy u left in the box", ("box", "in"), []),
+    ("grab the notebook I left on the right", None, [("rightmost", 1)]),
+    ("bring the tray left on the stool", ("stool", "on"), []),
+])
+def test_left_after_a_subject_or_before_a_place_is_a_verb_reported_never_a_side(text, anchor, want):
+    # read as a side, "left" would rank the objects and pick the leftmost one: a confident wrong referent
+    p = prims(text)[0]
+    assert af(p) == want and "left" in spans(p)
+    if anchor is not None:
+        assert [(a["category"], a["relation"]) for a in p["anchors"]] == [anchor]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("hand me the glass left of the jug", "left_of"), ("the plate on the left", "leftmost"),
+    ("grab the left mug on the tray", "leftmost"),
+])
+def test_left_as_a_side_stays_a_side(text, want):
+    p = one(text)
+    assert want in [a["relation"] for a in p["anchors"]] + [r for r, _ in af(p)] and "left" not in spans(p)

@@ -798,6 +798,25 @@ _UNITS = frozenset({"ml", "millilitre", "milliliter", "millilitres", "milliliter
                     "lbs", "mm", "cm", "inch", "inches", "ft", "volt", "volts", "watt", "watts", "mg"})
 
 
+#: Subjects before which "left" is the past of "leave" ("the cup you left on the tray").
+_LEAVERS = ("i", "you", "we", "they", "u", "ya", "someone", "somebody")
+
+
+def _left_as_verb(prev: Token, nxt: Token | None, out: list[Token]) -> bool:
+    """Is "left" here the past of "leave", not a side? After a subject pronoun that follows
+    a noun ("the jar I left on the right", "the mug we left there"), or right after a noun
+    when a place or an end of the clause follows ("the bowl left on the table", "the apple
+    left in the basket"; "the cup left of the bowl" stays a side, so do "the cup on the
+    left" and "the left cup"). Read as a side it would rank the objects (a confident wrong
+    referent); read as a verb it is reported."""
+    before = out[-2] if len(out) >= 2 else None
+    if prev.text in _LEAVERS and prev.kind in (FILLER, PRON, ME) and before is not None \
+            and before.kind in (NOUN, WORD, ONE):
+        return True
+    return prev.kind in (NOUN, WORD) and nxt is not None and nxt.kind == REL and nxt.text not in ("of", "to") \
+        and not (isinstance(nxt.value, V.RelSpec) and nxt.value.af is not None)
+
+
 def _context(toks: list[Token]) -> list[Token]:
     """Resolve word-class ambiguities from the neighbours."""
     out: list[Token] = []
@@ -835,6 +854,8 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind in (REL, PARTICLE) and tok.text in ("over", "up", "down", "out", "off") and prev is not None \
                 and prev.kind == UNREP and prev.text.endswith("ed") and nxt is not None and nxt.kind in (NOUN, WORD, ADJ):
             out.append(tok.again(UNREP))
+        elif tok.kind == AF and tok.text == "left" and prev is not None and _left_as_verb(prev, nxt, out):
+            out.append(tok.again(UNREP))  # "the mug I left by the printer": the past of "leave" (reported)
         elif tok.kind == FILLER and tok.text in _VOCATIVES and prev is not None and prev.kind in (DET, ADJ, SHADE):
             out.append(tok.again(UNREP))  # "the dear figurine": inside a phrase it is no vocative (reported)
         elif tok.kind == NUM and tok.text[:1].isdigit() and nxt is not None and nxt.text in _UNITS:
