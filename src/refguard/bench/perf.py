@@ -259,15 +259,8 @@ def machine_info() -> dict[str, Any]:
     """CPU model (``model name`` of /proc/cpuinfo, as ``lscpu`` shows it), logical cores,
     Python and numpy versions, the platform string, and the 1-minute load average when the
     report is made (other processes on the machine inflate the figures)."""
-    model = platform.processor() or platform.machine()
-    try:
-        with open("/proc/cpuinfo", encoding="utf-8") as fh:
-            for line in fh:
-                if line.lower().startswith("model name"):
-                    model = line.split(":", 1)[1].strip()
-                    break
-    except OSError:
-        pass
+    from ..eval.report import cpu_model
+    model = cpu_model() or platform.processor() or platform.machine()
     try:
         usable = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):

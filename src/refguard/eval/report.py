@@ -44,16 +44,26 @@ def _group(outcomes: Iterable[EpisodeOutcome], key) -> dict[Any, list[EpisodeOut
     return out
 
 
-def machine() -> dict[str, Any]:
-    """CPU model (lscpu's "Model name"), cores, Python and the git commit."""
-    model = None
+def _rates_by(outcomes: Iterable[EpisodeOutcome], key) -> dict[Any, dict[str, Any]]:
+    """All the rates of each group of ``outcomes`` by ``key``, groups in sorted order."""
+    return {k: _rates(Counts.of(v)) for k, v in sorted(_group(outcomes, key).items())}
+
+
+def cpu_model() -> str | None:
+    """The CPU model: the first ``model name`` of /proc/cpuinfo (lscpu's "Model name");
+    None where there is none (no such file, no such line). The benchmark reports share it."""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.lower().startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
+                return line.split(":", 1)[1].strip()
     except OSError:
         pass
+    return None
+
+
+def machine() -> dict[str, Any]:
+    """CPU model (:func:`cpu_model`), cores, Python and the git commit."""
+    model = cpu_model()
     try:
         commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                                 timeout=5, cwd=Path(__file__).resolve().parent).stdout.strip() or None
@@ -82,13 +92,11 @@ def stress_results(outcomes: Sequence[EpisodeOutcome]) -> dict[str, Any]:
             d.update(per_episode(so))
             if s == "S5":
                 d["recovery"] = _v(recovery(c))
-                d["by_perturbation"] = {k: _rates(Counts.of(v)) for k, v in
-                                        sorted(_group(so, lambda o: o.perturbation or o.condition).items())}
+                d["by_perturbation"] = _rates_by(so, lambda o: o.perturbation or o.condition)
             if s == "S6":
                 d["CDR"] = _v(cdr(c))
-                d["by_condition"] = {k: _rates(Counts.of(v)) for k, v in sorted(_group(so, lambda o: o.condition).items())}
-            if s in ("S4", "S3", "S2", "S1"):
-                d["by_condition"] = {k: _rates(Counts.of(v)) for k, v in sorted(_group(so, lambda o: o.condition).items())}
+            if s in ("S6", "S4", "S3", "S2", "S1"):
+                d["by_condition"] = _rates_by(so, lambda o: o.condition)
             settings[s] = d
         core = [o for o in outs if o.setting in ("S2", "S3", "S4")]
         methods[m] = {"settings": settings, "S2-S4": _rates(Counts.of(core)), "phases": phase_totals(outs),
@@ -135,7 +143,8 @@ def stress_markdown(res: dict[str, Any], meta: dict[str, Any]) -> str:
         st = d["settings"]
         cells = ["/".join(str(st[s]["counts"][k]) for k in "CIFD") if s in st else "-" for s in ("S2", "S3", "S4")]
         c = Counts(**d["S2-S4"]["counts"])
-        lines.append(f"| {m} (ours) | " + " | ".join(cells) + f" | {cov(c).text()} | {ce(c).text()} | {isr(c).text()} |")
+        lines.append(f"| {m} (ours) | " + " | ".join(cells)
+                     + f" | {cov(c).text()} | {ce(c).text()} | {isr(c).text()} |")
     for name, row in paper.TABLE_II.items():
         cells = ["/".join(map(str, row[s])) for s in ("S2", "S3", "S4")]
         lines.append(f"| {name} (paper) | " + " | ".join(cells) +
@@ -248,7 +257,8 @@ def losses_markdown(res: dict[str, Any]) -> list[str]:
             out += [f"- {x['episode']} ({x['setting']}, #{x['primitive']} {x['action']}): {x['failure']}"
                     for x in fl["manipulation"]]
         if fl.get("not_scored"):
-            out += ["", f"Not scored to the end ({m}: every scored primitive correct, the episode stopped earlier):", ""]
+            out += ["", f"Not scored to the end ({m}: every scored primitive correct, the episode stopped "
+                        "earlier):", ""]
             out += [f"- {x['episode']} ({x['setting']}): {x['scored']} of {x['of']} primitives scored"
                     for x in fl["not_scored"]]
     return out
@@ -295,7 +305,7 @@ def procedural_results(outcomes: Sequence[EpisodeOutcome]) -> dict[str, Any]:
             by_clutter[str(n)] = {"CE": _v(ce(s)), "ISR": _v(isr(s)), "solvable_defer": _v(dr(s)),
                                   "hard_negative_safe_defer": _v(cdr(h)), "counts": s.to_json(),
                                   "hard_negative_counts": h.to_json()}
-        by_condition = {k: _rates(Counts.of(v)) for k, v in sorted(_group(outs, lambda o: o.condition).items())}
+        by_condition = _rates_by(outs, lambda o: o.condition)
         methods[m] = {"CE": _v(ce(cs)), "ISR": _v(isr(cs)), "solvable_defer": _v(dr(cs)),
                       "hard_negative_safe_defer": _v(cdr(ch)), "by_clutter": by_clutter,
                       "counts": cs.to_json(), "hard_negative_counts": ch.to_json(),
