@@ -104,6 +104,10 @@ def test_one_episode_at_a_time_timeout_and_bad_input(server):
     with pytest.raises(ServiceError) as e:
         c.request("POST", f"/v1/sim/episodes/{ep['id']}/answer", {"option": 0})
     assert (e.value.status, e.value.field) == (409, "episode")
+    for body, field in (({"option": True}, "option"), ({"option": 0, "reply": "x"}, "reply"), ({}, "reply")):
+        with pytest.raises(ServiceError) as e:  # the session answer's rule (serve.app.reply_or_option)
+            c.request("POST", f"/v1/sim/episodes/{ep['id']}/answer", body)
+        assert (e.value.status, e.value.field) == (422, field)
     for body, field in (({"instruction": "pick the can", "env": "real"}, "env"),
                         ({"instruction": "pick the can", "seed": -1}, "seed"),
                         ({"instruction": "pick the can", "objects": {"dragon": 1}}, "objects"),

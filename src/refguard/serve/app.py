@@ -144,6 +144,18 @@ async def read_json(request: Request, config: ServeConfig) -> dict[str, Any]:
     return core.decode_body(b"".join(chunks), config)
 
 
+def reply_or_option(body: dict[str, Any], config: ServeConfig) -> tuple[str | None, int | None]:
+    """An answer's ``(reply, option)``: exactly one of a reply text (at most
+    ``max_reply_chars``) or an option index (an integer); 422 naming the field otherwise."""
+    reply = core.text_field(body, "reply", config.max_reply_chars, required=False)
+    option = body.get("option")
+    if option is not None and (isinstance(option, bool) or not isinstance(option, int)):
+        raise ServiceError(422, "option", f"expected an integer index, got {core._show(option)}")
+    if (reply is None) == (option is None):
+        raise ServiceError(422, "reply", "give exactly one of 'reply' (text) or 'option' (index)")
+    return reply, option
+
+
 def _schema(props: dict[str, Any], required: list[str]) -> dict[str, Any]:
     return {"requestBody": {"required": True, "content": {"application/json": {"schema": {
         "type": "object", "properties": props, "required": required}}}}}
@@ -272,12 +284,7 @@ def create_app(config: ServeConfig = ServeConfig()) -> FastAPI:
             return out
 
     def _answer(session_id: str, body):
-        reply = core.text_field(body, "reply", config.max_reply_chars, required=False)
-        option = body.get("option")
-        if option is not None and (isinstance(option, bool) or not isinstance(option, int)):
-            raise ServiceError(422, "option", f"expected an integer index, got {core._show(option)}")
-        if (reply is None) == (option is None):
-            raise ServiceError(422, "reply", "give exactly one of 'reply' (text) or 'option' (index)")
+        reply, option = reply_or_option(body, config)
         s = store.get(session_id)
         with s.lock:
             notice = s.answer(reply, option)

@@ -281,15 +281,10 @@ def add_routes(app: FastAPI, config: ServeConfig) -> None:
 
     @app.post("/v1/sim/episodes/{eid}/answer")
     async def episode_answer(eid: str, request: Request):
-        from .app import read_json
+        from .app import read_json, reply_or_option
         body = await read_json(request, config)
         ep = _get(eid)
-        reply = core.text_field(body, "reply", config.max_reply_chars, required=False)
-        option = body.get("option")
-        if option is not None and (isinstance(option, bool) or not isinstance(option, int)):
-            raise ServiceError(422, "option", f"expected an integer index, got {core._show(option)}")
-        if (reply is None) == (option is None):
-            raise ServiceError(422, "reply", "give exactly one of 'reply' (text) or 'option' (index)")
+        reply, option = reply_or_option(body, config)
         with ep.lock:
             q = ep.question
         if q is None:
