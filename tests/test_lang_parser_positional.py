@@ -791,3 +791,43 @@ def test_left_after_a_subject_or_before_a_place_is_a_verb_reported_never_a_side(
 def test_left_as_a_side_stays_a_side(text, want):
     p = one(text)
     assert want in [a["relation"] for a in p["anchors"]] + [r for r, _ in af(p)] and "left" not in spans(p)
+
+
+# ------------------------------------------------------------------------------ negated bare predicates, "nearest X to me"
+
+@pytest.mark.parametrize("text, key, value", [
+    ("hand me the tumbler that isn't plastic", "material", "plastic"),
+    ("the spoons that are not metal", "material", "metal"),
+    ("fetch the bin which isn't glass", "material", "glass"),
+])
+def test_a_negated_bare_material_is_an_excluded_attribute_never_a_category(text, key, value):
+    p = prims(text)[0]
+    assert [e.get("category") for e in p["target"]["exclude"]] == [None]
+    assert p["target"]["exclude"][0]["attributes"] == {key: value} and not spans(p)
+
+
+@pytest.mark.parametrize("text, word", [
+    ("pass me the chisel that is not blunt", "blunt"),
+    ("grab the shears that aren't sharp", "sharp"),
+    ("the kettle which isn't hot", "hot"),
+])
+def test_a_negated_unknown_quality_is_reported_never_an_excluded_category(text, word):
+    # an excluded category "blunt" excludes nothing: the constraint would be lost silently
+    p = one(text)
+    assert not p["target"].get("exclude") and spans(p) == [word]
+
+
+def test_a_negated_predicate_noun_is_still_an_excluded_category():
+    assert [e["category"] for e in one("pick the fruit that is not an orange")["target"]["exclude"]] == ["orange"]
+
+
+@pytest.mark.parametrize("text, rel, cue", [
+    ("fetch the nearest towel to me", "frontmost", "user"),
+    ("hand over the closest mug to me please", "frontmost", "user"),
+    ("grab the farthest jar to me", "backmost", "user"),
+    ("bring the nearest one to you", "frontmost", "robot"),
+])
+def test_the_superlative_x_to_me_names_the_speaker_as_landmark_and_frame(text, rel, cue):
+    # read as the recipient of a giving verb, "to me" lost the frame: frontmost in an unspecified frame
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["frame_cue"] == cue and p["anchors"] == [] and not spans(p)

@@ -2264,7 +2264,7 @@ class _Chunker:
                 self.i += 2
                 continue
             if neg is not None and owner is not None and k in (ADJ, DET, NOUN, WORD, ONE, SHADE, THAT) \
-                    and not self._rel_ahead(0):
+                    and not self._rel_ahead(0) and not self._bare_predicate(neg):
                 save = self.i
                 if k == ADJ and tok.text in _SIZE_COMPARATIVE:
                     pass  # "not bigger than": handled as a negated relation below
@@ -2526,7 +2526,8 @@ class _Chunker:
             self.skip(MARKER)
             nxt_tok = self.peek()
             if nxt_tok is not None and nxt_tok.kind == ME and tok.text in ("to", "over to", "back to") \
-                    and spec.dest:
+                    and spec.dest and not (owner is not None and owner.sup and not links):
+                # ("the nearest cup to me": the landmark of the superlative, the speaker's frame)
                 used += [tok.idx, nxt_tok.idx]
                 self.i += 1  # "bring the cup to me": the recipient of a giving verb, not a place
                 continue
@@ -2545,7 +2546,8 @@ class _Chunker:
                 viewer = "user" if nxt_tok.kind == ME else "robot"
                 used += [tok.idx, nxt_tok.idx]
                 self.i += 1  # "(that is) closest to me" / "the nearest cup to you": the viewer
-                af.append(_SELF_RELATIONS[spec.relation])
+                far = owner is not None and owner.sup == "farthest_from" and not links  # "the farthest cup to me"
+                af.append("backmost" if far else _SELF_RELATIONS[spec.relation])
                 cues.append(viewer)
                 continue
             first = self.np()
@@ -2751,6 +2753,22 @@ class _Chunker:
                 links.append(_Link(shared[0], [first], "conj", V.RelSpec(relation=shared[0]), idx=shared[1]))
             shared = None
             self._frame(spec, cues, used, tok)
+
+    def _bare_predicate(self, neg: Token) -> bool:
+        """Is the word at the cursor a bare predicate adjective negated by ``neg`` ("the cup
+        that isn't plastic", "the knife that is not sharp"), not the head of an excluded
+        phrase ("that isn't a lemon", "that are not lemons")? A colour / size / material word
+        is then an excluded attribute (never a category "plastic"); an unknown word is a
+        quality the program cannot carry (reported, never an excluded category "sharp")."""
+        tok = self.peek()
+        if tok is None or self.i < 2 or self.t[self.i - 1] is not neg or self.t[self.i - 2].kind not in (MARKER, THAT):
+            return False
+        if self.at(NOUN, WORD, ONE, ADJ, SHADE, k=1):
+            return False  # "that is not plastic wrap", "that isn't red plastic": a phrase follows
+        if tok.kind == ADJ:
+            return tok.value[0] in ("color", "size", "material")
+        return tok.kind == WORD and tok.text not in self.lex.category_words \
+            and self.lex.singular(tok.text) not in self.lex.category_words
 
     def _negate(self, links: list[_Link], neg: Token | None) -> None:
         """A pending negation ("not in the middle of the table") negates the link just made."""
@@ -4309,10 +4327,11 @@ def _silent(t: Token) -> bool:
 def _negated_modifier(run: list[Token], first: int, last: int, before: Token | None) -> tuple[int, int]:
     """The bounds (first, last) of an unparsed span, narrowed for a negated phrase that
     holds nothing but modifiers the program cannot carry ("not the rusty one", "except the
-    dented ones", "but the chipped one", "that isn't cracked"; ``before`` is the token
-    before the run, the negation itself when the parser consumed it): the modifiers are the
-    span; the negation word, the determiner and the head "one" are its function words. Any
-    other run (a negated clause with a verb: "doesn't have anything on it") keeps its bounds."""
+    dented ones", "but the chipped one", "that isn't cracked", "that is not sharp";
+    ``before`` is the token before the run, the negation itself when the parser consumed
+    it): the modifiers are the span; the negation word, the determiner and the head "one"
+    are its function words. Any other run (a negated clause with a verb: "doesn't have
+    anything on it") keeps its bounds."""
     def negation(t: Token | None) -> bool:
         return t is not None and t.kind == STOP and t.text in (*_NEGATIONS, "but")
 
@@ -4322,7 +4341,8 @@ def _negated_modifier(run: list[Token], first: int, last: int, before: Token | N
     if not (negation(run[first]) or negation(before) and all(t.kind == DET for t in run[:first])):
         return first, last
     mods = j
-    while j <= last and (run[j].kind in (ADJ, SHADE) or run[j].kind == WORD and _adjective_like(run[j].text)):
+    while j <= last and (run[j].kind in (ADJ, SHADE) or run[j].kind == WORD and run[j].text not in
+                         _POSSESSIVE_PRONOUNS):  # ("that isn't sharp": "sharp"; "that is not yours" stays whole)
         j += 1
     if j == mods or any(t.kind != ONE for t in run[j:last + 1]):
         return first, last
