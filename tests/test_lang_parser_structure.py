@@ -818,3 +818,31 @@ def test_a_hesitation_between_a_phrase_and_its_correction_is_no_phrase(text, des
     q = one(text, guard=False)  # one place (was a second, confident place "to the right of it")
     assert q["action"] == "place" and {k: q["anchors"][0][k] for k in dest} == dest
     assert q["anchor_free"] == extra
+
+
+# -- an object called for by its name alone ("Wrench.") -------------------------------------------
+
+@pytest.mark.parametrize("text, cat, exclude, span", [
+    ("Wrench.", "wrench", None, []),
+    ("Mallet!", "mallet", None, []),
+    ("Spatula, not the plastic one.", "spatula", [{"attributes": {"material": "plastic"}, "category": None}], []),
+    ("Torque wrench, handle toward you.", "torque wrench", None, ["handle toward you"]),
+    ("Tape. No, glue.", "glue", None, []),
+])
+def test_a_noun_said_alone_as_a_sentence_is_called_for(text, cat, exclude, span):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["action"] == "pick" and q[0]["target"]["category"] == cat
+    assert q[0]["target"].get("exclude") == exclude and spans(p.to_json()) == span
+    assert q[0]["frame_cue"] == "unspecified"  # "toward you" of the pose is no viewpoint
+    assert check(text, p).ok
+
+
+@pytest.mark.parametrize("text", ["blah", "Sterilize."])
+def test_a_stray_word_or_a_verb_alone_is_still_no_program(text):
+    assert parse(text, guard=False).error is not None
+
+
+def test_a_word_known_only_as_the_end_of_a_compound_is_a_noun_after_a_side():
+    q = one("set the cap on the left cylinder", guard=False)  # not the table's left + 'cylinder' reported
+    assert q["anchors"][0]["category"] == "cylinder" and q["anchor_free"] == [{"relation": "leftmost"}]

@@ -141,6 +141,13 @@ _CORRECTION_RE = re.compile(
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 
+#: A bare object called for and corrected, as the whole instruction ("Scissors. No, forceps.",
+#: "Clamp, sorry, retractor"): the first object is retracted.
+_CALL_CORRECTION_RE = re.compile(
+    r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2})"
+    r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*)"
+    r"(?P<new>[a-z'-]+(?:\s+[a-z'-]+){0,3})(?=\s*[.!?]*\s*$)")
+
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,
 #: fillers and manner words.
@@ -347,6 +354,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text = _fold(instruction)
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
+    text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Scissors. No, forceps.": a called object, corrected
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
@@ -603,6 +611,13 @@ def _mask_edges(text: str) -> str:
         for a, b in found:
             blank(toks[a][1], toks[b - 1][2])
     return "".join(out)
+
+
+def _retract_call(m: re.Match) -> str:
+    """:func:`_retract` for a bare called object only (no determiner, no verb among its words)."""
+    if any(w in STOP_WORDS or _is_verb(w) for w in m.group("old").split()):
+        return m.group(0)
+    return _retract(m)
 
 
 def _fold(text: str) -> str:
