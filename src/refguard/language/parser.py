@@ -785,7 +785,11 @@ def _noun_like(w: str, t: _Tables) -> bool:
     tok = t.words.get(w)
     if tok is not None:
         return tok.kind in (NOUN, ONE, ADJ, SHADE)
-    return w not in t.known and _WORD_CHARS.match(w) is not None
+    if w in t.known:  # known only from phrases: a noun when it ends a compound name ("pad" of "hot pad")
+        if "noun_tails" not in t.lazy:
+            t.lazy["noun_tails"] = frozenset(seq[-1] for seq, tk in t.phrases.items() if tk.kind == NOUN)
+        return w in t.lazy["noun_tails"]
+    return _WORD_CHARS.match(w) is not None
 
 
 #: Vocatives the lexicon reads as fillers ("..., dear"); only outside a phrase.
@@ -1501,7 +1505,10 @@ def _absolute_tail(toks: list[Token]) -> bool:
     tail = [t for t in toks if t.kind not in (PUNCT, FILLER)]
     if not tail:
         return False
-    return tail[0].text in _POSE_PARTICIPLES or all(t.text in _ORIENTATION_WORDS for t in tail)
+    return tail[0].text in _POSE_PARTICIPLES or all(t.text in _ORIENTATION_WORDS for t in tail) or (
+        tail[0].text in _ORIENTATION_WORDS and len(tail) > 1 and all(
+            t.text in _ORIENTATION_WORDS or t.kind == ME or t.text in ("you", "from", "the robot", "him", "her", "them")
+            for t in tail[1:]))  # "..., handle toward me", "..., blade away from you"
 
 
 #: Adjectives whose comparative / superlative the schema has no relation for ("the heaviest box",
@@ -3399,7 +3406,7 @@ class OfflineParser:
                 c.too = True
         any_verb = any(c.verb is not None for c in clauses)
         if not any_verb:
-            clauses = self._fragment(clauses)
+            clauses = self._fragment(clauses, closed=bool(toks) and toks[-1].kind == PUNCT and toks[-1].text in ".!")
         used: set[int] = set()
         prims: list[tuple[PrimitiveQuery, list[str]]] = []
         owner: dict[int, list[int]] = {}  # clause position -> indices of the primitives it gave
@@ -3422,7 +3429,7 @@ class OfflineParser:
                 nxt_c.idx += [t.idx for t in c.toks if t.kind == CUE]
                 c.cues = []
                 step_cued.add(id(nxt_c))
-        sentence_cue = next((cue for c in clauses if id(c) not in step_cued for cue in c.cues), None)
+        sentence_cue = next((cue for c in clauses if id(c) not in step_cued and not c.absolute for cue in c.cues), None)
         global_cues: list[str] = []
         last_target: ObjectPhrase | None = None
         pending: _Clause | None = None
@@ -3721,7 +3728,8 @@ class OfflineParser:
                          None)
             if first is None:
                 continue
-            last = max((j for j, t in enumerate(run) if j >= first and t.kind not in _NO_TRAIL), default=first)
+            last = max((j for j, t in enumerate(run) if j >= first and (
+                t.kind not in _NO_TRAIL or (t.kind == FILLER and t.text in _VIEWER_FILLERS))), default=first)
             prev_tok = next((t for t in toks if t.idx == run[0].idx - 1), None)
             first, last = _negated_modifier(run, first, last, prev_tok)
             a, b = _lead(instruction, run[first]) or run[first].start, run[last].end
@@ -3762,7 +3770,7 @@ class OfflineParser:
                or q.unparsed]
         return Program(instruction, tuple(out), None, tuple(sorted(set(all_spans), key=lambda s: (s.start, s.end))))
 
-    def _fragment(self, clauses: list[_Clause]) -> list[_Clause]:
+    def _fragment(self, clauses: list[_Clause], *, closed: bool = False) -> list[_Clause]:
         """An instruction without any verb ("the second mug from my right please", "not
         the red cup, the other one") names the object to pick: the first positive phrase
         is the target of a ``pick``, every other clause describes it (negated ones as
@@ -3770,11 +3778,23 @@ class OfflineParser:
         banana") it is an unknown verb instead: no program."""
         body = [c for c in clauses if c.target is not None or c.links or c.af]
 
+        def called(k: int) -> bool:
+            """A noun said alone as a sentence or before a comma ("Suture.", "Clamp, not the small
+            one.", "Needle holder, tip down."): an object called for, as an instrument is."""
+            c, t = clauses[k], clauses[k].target
+            words = [x for x in c.toks if x.kind not in (FILLER, PUNCT)]
+            after = clauses[k + 1].boundary if k + 1 < len(clauses) else ("stop" if closed else "end")
+            return t is not None and t.head is not None and not t.det and not t.pron and t.ref is None \
+                and t.rank is None and not t.af and not c.links and bool(words) \
+                and words[0].kind in (NOUN, WORD, ADJ, SHADE) and len(t.head.split()) <= 3 \
+                and after in ("comma", "stop") and not t.head.endswith(("ize", "ise", "ify")) and k == next(
+                    (j for j, d in enumerate(clauses) if any(x.kind not in (FILLER, PUNCT) for x in d.toks)), -1)
+
         def names(k: int) -> bool:
             c = clauses[k]
             if c.negated or c.target is None or c.unknown_verb or not (c.target.head or c.target.one or c.target.ref):
                 return False
-            if _phrase_like(c.target, self._t.lex) or c.links:
+            if _phrase_like(c.target, self._t.lex) or c.links or called(k):
                 return True
             # "jam and crackers, box": words coordinated with "and" are nouns
             nxt_c = clauses[k + 1] if k + 1 < len(clauses) else None
@@ -4265,6 +4285,8 @@ _PARTIAL_HEDGES = ("halfway", "half way", "partly", "partially")
 _PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "all", "these ones", "those ones")
 #: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
 _NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
+#: Filler words that name a viewer: a span may end on them ("handle toward you").
+_VIEWER_FILLERS = ("you", "the robot", "robot")
 
 
 def _distribute(prims: list[PrimitiveQuery], places: set[int]) -> list[PrimitiveQuery]:
