@@ -831,3 +831,19 @@ def test_the_superlative_x_to_me_names_the_speaker_as_landmark_and_frame(text, r
     # read as the recipient of a giving verb, "to me" lost the frame: frontmost in an unspecified frame
     p = one(text)
     assert af(p) == [(rel, 1)] and p["frame_cue"] == cue and p["anchors"] == [] and not spans(p)
+
+
+# ------------------------------------------------------------------------------ vague hedges on a place
+
+@pytest.mark.parametrize("text, span", [
+    ("hand me the stapler kinda by the printer", "kinda by the printer"),
+    ("the towel sort of in the middle", "sort of in the middle"),
+    ("grab the pan more or less on the right", "more or less on the right"),
+    ("the pillow that's roughly behind the lamp", "roughly behind the lamp"),
+])
+def test_a_vaguely_hedged_place_is_reported_with_its_hedge_never_a_name_or_landmark(text, span):
+    # read literally the hedge became a word of the name ("stapler kinda") or the place was
+    # taken as stated; the hedged place is reported, so the robot asks
+    p = one(text)
+    assert spans(p) == [span] and p["anchors"] == [] and af(p) == []
+    assert " " not in p["target"]["category"]

@@ -654,7 +654,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_counting(toks))))))
+    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_vague_hedges(_counting(toks)))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -691,6 +691,38 @@ def _side_ahead(toks: list[Token], k: int) -> bool:
         return v in _SIDE_AF
     return t.kind == REGION or (t.kind in (WORD, NOUN) and t.text == "end") \
         or (t.kind == PARTICLE and t.text == "back")  # "counting from the end", "from the back" (pre-context)
+
+
+#: Vagueness hedges said before a position or relation ("kinda by the kettle", "sort of in the
+#: middle", "more or less on the left"): the hedged place is not the place (reported with it,
+#: as "halfway off the edge" is), never a word of a name ("cup kinda") or a landmark.
+_VAGUE_HEDGES = {("kinda",): "kinda", ("sorta",): "sorta", ("kind", "of"): "kind of", ("sort", "of"): "sort of",
+                 ("more", "or", "less"): "more or less", ("roughly",): "roughly", ("somewhat",): "somewhat",
+                 ("approximately",): "approximately", ("vaguely",): "vaguely", ("kinda", "sorta"): "kinda sorta"}
+
+
+def _vague_hedges(toks: list[Token]) -> list[Token]:
+    """A hedge right before a relation or a side ("the jar kind of in the middle", "the cup
+    kinda by the kettle") becomes one unrepresentable hedge token (see :data:`_VAGUE_HEDGES`),
+    which the chunker reports together with the place it hedges."""
+    out: list[Token] = []
+    k = 0
+    while k < len(toks):
+        hit = None
+        for words, name in _VAGUE_HEDGES.items():
+            n = len(words)
+            if tuple(t.text for t in toks[k:k + n]) == words and k + n < len(toks) \
+                    and toks[k + n].kind in (REL, AF) and toks[k].start >= 0:
+                if hit is None or n > hit[0]:
+                    hit = (n, name)
+        if hit is None:
+            out.append(toks[k])
+            k += 1
+            continue
+        n, name = hit
+        out.append(Token(UNREP, name, None, toks[k].start, toks[k + n - 1].end, toks[k].idx))
+        k += n
+    return out
 
 
 def _ranked_before(out: list[Token]) -> bool:
@@ -2362,7 +2394,12 @@ class _Chunker:
                     owner.attrs.setdefault(key, val)
                     owner.idx.append(tok.idx)
                 continue
-            if k == UNREP and tok.text in _HEDGES and (rel_tok := self.peek(1)) is not None and rel_tok.kind == REL \
+            if k == UNREP and tok.text in _VAGUE_HEDGES.values() and self.at(AF, k=1) \
+                    and not (self.placing and not links):
+                self.i += 2  # "the jar kind of in the middle": a hedged side is not the side (reported)
+                continue
+            if k == UNREP and (tok.text in _HEDGES or tok.text in _VAGUE_HEDGES.values()) \
+                    and (rel_tok := self.peek(1)) is not None and rel_tok.kind == REL \
                     and not (self.placing and not links) and not rel_tok.value.dest:
                 if tok.text in _PARTIAL_HEDGES and rel_tok.value.relation in ("in", "on") and not rel_tok.value.source:
                     save = self.i
