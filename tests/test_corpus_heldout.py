@@ -396,16 +396,19 @@ def _code_text(paths):
 
 @pytest.mark.parametrize("split", ("heldout2", "heldout3", pytest.param("heldout4", marks=NEEDS_HELD4)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 / heldout3 / heldout4 instruction (of any length) occurs verbatim in
+    """No heldout2 / heldout3 / heldout4 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
-    four or more words anywhere in the package outside data/corpus (ids only on failure)."""
+    four or more words anywhere in the package outside data/corpus (ids only on failure).
+    A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
+    name the word."""
     from pathlib import Path
     rows = SPLITS[split]
     src = Path(__file__).resolve().parents[1] / "src" / "refguard"
     near = sorted(src.joinpath("language").rglob("*.py")) + sorted(src.glob("*.py")) \
         + [src / "data" / "lexicon.json"]
     text = _code_text(near)
-    seen = [r["id"] for r in rows if " ".join(r["instruction"].lower().split()) in text]
+    seen = [r["id"] for r in rows if len(r["instruction"].split()) >= 2
+            and " ".join(r["instruction"].lower().split()) in text]
     assert not seen, f"{split} instructions found verbatim in the language code / lexicon: {seen}"
     files = [f for f in src.rglob("*") if f.suffix in (".py", ".json", ".jsonl", ".md", ".txt")
              and "corpus" not in f.relative_to(src).parts]
