@@ -847,3 +847,21 @@ def test_a_vaguely_hedged_place_is_reported_with_its_hedge_never_a_name_or_landm
     p = one(text)
     assert spans(p) == [span] and p["anchors"] == [] and af(p) == []
     assert " " not in p["target"]["category"]
+
+
+# ------------------------------------------------------------------------------ ranks from a vertical end
+
+@pytest.mark.parametrize("text, want", [
+    ("hand me the third plate from the bottom of the stack", ["third", "bottom of the stack"]),
+    ("the crate second from the top", ["second from the top"]),
+    ("fetch the fifth towel from the top", ["fifth", "top"]),
+])
+def test_a_rank_from_the_top_or_bottom_is_reported_never_a_rank_from_an_unnamed_end(text, want):
+    # the schema ranks along the table only: "first" rank k would count along some row instead
+    p = one(text)
+    assert af(p) == [] and p["anchors"] == [] and spans(p) == want
+
+
+def test_a_top_or_bottom_part_after_a_rank_stays_a_part():
+    p = one("grab the second jar from the bottom shelf")
+    assert p["anchors"][0]["part"] == "bottom shelf" and af(p) == [("first", 2)] and not spans(p)

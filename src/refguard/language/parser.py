@@ -654,7 +654,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_vague_hedges(_counting(toks)))))))
+    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_vague_hedges(_vertical_ranks(_counting(toks))))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -723,6 +723,61 @@ def _vague_hedges(toks: list[Token]) -> list[Token]:
         out.append(Token(UNREP, name, None, toks[k].start, toks[k + n - 1].end, toks[k].idx))
         k += n
     return out
+
+
+#: Vertical ends a rank may count from ("the second box from the top"): the schema ranks along
+#: the table's axes only, so such a rank is reported, never a rank from an unnamed end.
+_VERTICAL_ENDS = ("top", "bottom", "topmost", "bottommost", "uppermost", "lowermost", "highest", "lowest")
+
+
+def _vertical_ranks(toks: list[Token]) -> list[Token]:
+    """A rank counted from a vertical end ("the second block from the bottom of the tower",
+    "the jar third from the top", "the fourth box from the top of the stack"): the ordinal
+    and the end (with the stack or pile it names) become unrepresentable tokens, reported;
+    "from" and its determiners are function words. A rank that names a part ("the second
+    shelf from the top") is left to the part reading."""
+    out = list(toks)
+    for k, tok in enumerate(toks):
+        if tok.kind != ORD:
+            continue
+        j = k + 1
+        while j < len(toks) and j <= k + 4 and toks[j].kind in (NOUN, WORD, ADJ, SHADE, ONE):
+            j += 1
+        if j >= len(toks) or toks[j].kind != REL or any(t.text in V.PART_NOUNS or str(t.value) in V.PART_NOUNS
+                                                        for t in toks[k + 1:j]):
+            continue
+        rel = toks[j]
+        words = rel.text.split()
+        if words[:1] != ["from"]:
+            continue
+        if len(words) > 1:  # one relation token: "from the top of"
+            if not (set(words[1:]) & set(_VERTICAL_ENDS)):
+                continue
+            end, e = j, j
+        else:
+            e = j + 1
+            while e < len(toks) and toks[e].kind == DET:
+                e += 1
+            if e >= len(toks) or toks[e].text not in _VERTICAL_ENDS or (
+                    e + 1 < len(toks) and toks[e + 1].kind in (NOUN, WORD, ADJ)):
+                continue  # ("the third can from the top shelf": a part the can is on, no end)
+            end = e
+        last = end
+        if last + 1 < len(toks) and (toks[last + 1].kind == OF or rel.text.endswith(" of")):
+            m = last + 1 if toks[last + 1].kind == OF else last
+            m += 1
+            while m < len(toks) and (toks[m].kind in (DET, ADJ, SHADE, NOUN, WORD)
+                                     or toks[m].kind == VERB and toks[m].text in V.GROUP_NOUNS):
+                m += 1
+            last = m - 1  # "... of the tower", "... of the stack": the stack or pile it counts in
+        out[k] = tok.again(UNREP)
+        for x in range(j, end):
+            out[x] = toks[x].again(FILLER)  # "from the": function words
+        out[end] = Token(UNREP, " ".join(t.text for t in toks[end:last + 1]), None, toks[end].start,
+                         toks[last].end, toks[end].idx)
+        for x in range(end + 1, last + 1):
+            out[x] = Token(FILLER, "", None, -1, -1, toks[x].idx)  # covered by the token above
+    return [t for t in out if not (t.kind == FILLER and t.start < 0 and t.text == "")]
 
 
 def _ranked_before(out: list[Token]) -> bool:
