@@ -33,7 +33,8 @@ the parent is named):
   are request frames / vocatives, consumed.
 - Nouns that are plural in form but name one object (scissors, pliers, tongs, tweezers)
   are one object: category "scissors", no count.
-- "go to X and pick it up" = pick X.
+- "go to X and pick it up" = pick X; "pop X in / into / on Y" = put; "toss me X" = hand me X
+  (pick); a greeting ("hi there", "hey") is politeness.
 - "any of the Xs" / "one of the Xs" is one X (no count): "take any of the towels except
   the blue ones" = one towel, excluding blue.
 - A self-correction that restates only one word replaces that word and keeps the rest of
@@ -48,6 +49,7 @@ the parent is named):
 - A table region as a destination takes `on` whatever the preposition ("in the middle of
   the table", "at the back of the table"), as the README's landmark rule gives for a
   support; as a source likewise `on`.
+- "wooden" = material wood, "metal" / "metallic" = metal; "furthest" = farthest.
 - Product types that are not colours, sizes or materials stay in the name: "hot cup",
   "cold cup", "oat milk", "to-go lid", "spark plug", "blister pack"; "paper" / "metal" /
   "glass" / "plastic" / "wooden" before a noun are materials ("the paper cup").
@@ -111,6 +113,17 @@ I("Stand by props. Take the second lantern from the right.", pick(O("lantern"), 
   scene=S(*row("lantern", 3, size=(0.1, 0.1, 0.2)), cam=False), out=["lantern_2"],
   note="'stand by props' is a stage call (procedure words); of three the second from the right is the middle")
 
+sec(H, "ordinal", "stage-crew")
+I("Can I get the skull from the shelf, the second one from the right?",
+  pick(O("skull"), on(O("shelf")), af=[("rightmost", 2)]),
+  scene=S(o("shelf_1", 0.65, 0.0, size=(0.25, 0.6, 0.2), graspable=False, receptacle=True),
+          o("skull_1", 0.65, 0.2, "white", size=(0.12, 0.12, 0.15), z=0.275),
+          o("skull_2", 0.65, 0.0, "white", size=(0.12, 0.12, 0.15), z=0.275),
+          o("skull_3", 0.65, -0.2, "white", size=(0.12, 0.12, 0.15), z=0.275),
+          o("skull_4", 0.35, -0.4, "white", size=(0.12, 0.12, 0.15)), cam=False),
+  out=["skull_2"], note="the rank counts the skulls on the shelf only (1-3): from the right 3, 2; counting skull_4 on "
+                        "the table would give skull_3; robot only")
+
 # --------------------------------------------------------------- superlatives
 sec(H, "superlative", "hotel-housekeeping")
 I("grab the towel closest to the sink", pick(O("towel"), closest(O("sink"))),
@@ -126,6 +139,12 @@ I("Could you get the second closest water bottle to the ice bucket?",
           o("water-bottle_2", 0.5, -0.3, size=(0.07, 0.07, 0.22)),
           o("water-bottle_3", 0.75, 0.35, size=(0.07, 0.07, 0.22))), out=["water-bottle_2"],
   note="distances to the bucket: 1: 0.15, 2: 0.30, 3: 0.43; the second closest is 2")
+
+I("Grab whichever towel's furthest from the lamp.", pick(O("towel"), farthest(O("lamp"))),
+  scene=S(o("lamp_1", 0.7, 0.35, size=(0.15, 0.15, 0.35), graspable=False),
+          o("towel_1", 0.5, 0.1, "white", size=(0.2, 0.1, 0.04)), o("towel_2", 0.4, -0.3, "white", size=(0.2, 0.1, 0.04)),
+          o("towel_3", 0.6, -0.05, "white", size=(0.2, 0.1, 0.04))), out=["towel_2"],
+  note="'furthest' = farthest; towel_2 is 0.72 m from the lamp, towel_3 0.41 m, towel_1 0.32 m")
 
 sec(H, "superlative", "mechanic")
 I("Hand me the bolt nearest the drain pan.", pick(O("bolt"), closest(O("drain pan"))),
@@ -247,6 +266,11 @@ I("Get the socket behind the ratchet, from where you are.", pick(O("socket"), be
           o("socket_2", 0.35, 0.0, size=(0.03, 0.03, 0.04))), out=["socket_1"],
   note="'from where you are' = robot cue: behind = farther from the robot (x 0.65)")
 
+I("Yo, toss me that rag by the jack.", pick(O("rag"), near(O("jack"))),
+  scene=S(o("jack_1", 0.6, 0.2, "red", size=(0.3, 0.15, 0.12), graspable=False),
+          o("rag_1", 0.6, 0.06, "blue", size=(0.15, 0.12, 0.02)), o("rag_2", 0.35, -0.3, "blue", size=(0.15, 0.12, 0.02))),
+  out=["rag_1"], note="'toss me' = hand me (pick); 'by the Y' = near; rag_1 lies half a centimetre from the jack")
+
 sec(H, "relation", "pharmacy")
 I("Pick up the pill bottle between the scale and the register.",
   pick(O("pill bottle"), *between(O("scale"), O("register"))),
@@ -261,6 +285,11 @@ I("Robot, grab the glue stick in front of the pencil case.", pick(O("glue stick"
           o("glue-stick_2", 0.5, -0.35, size=(0.03, 0.03, 0.1))), out=["glue-stick_1"],
   note="robot frame: glue-stick_1 is in front (nearer the robot); from the camera nothing is in front of the "
        "case (glue-stick_2 is beside it, 90 degrees off the axis), so the only reading with a referent is glue-stick_1")
+
+I("Robot, can you hand me the eraser that's next to the globe, please?", pick(O("eraser"), nxt(O("globe"))),
+  scene=S(o("globe_1", 0.55, 0.2, size=(0.2, 0.2, 0.3), graspable=False),
+          o("eraser_1", 0.55, 0.06, size=(0.12, 0.05, 0.03)), o("eraser_2", 0.4, -0.3, size=(0.12, 0.05, 0.03))),
+  out=["eraser_1"], note="eraser_1 is 1.5 cm from the globe's box, eraser_2 over 0.4 m away")
 
 sec(H, "relation", "cafe-barista")
 I("Take the cup near the espresso machine", pick(O("cup"), near(O("espresso machine"))),
@@ -307,6 +336,22 @@ I("Take the globe off the right side of the table.", pick(O("globe"), on(T("righ
   scene=S(table(), o("globe_1", 0.5, 0.3, size=(0.15, 0.15, 0.2)), o("globe_2", 0.5, -0.3, size=(0.15, 0.15, 0.2)),
           cam=False), out=["globe_2"], note="robot frame only: the right half is -y")
 
+sec(H, "region", "cafe-barista")
+I("Slide the tray to the back of the counter.", put(O("tray"), on(T("back"))),
+  scene=S(table(), o("tray_1", 0.3, 0.0), o("cup_1", 0.3, 0.35), cam=False), out=["tray_1", "table_1"],
+  note="the counter is the work surface (the table); robot only: back = large x")
+
+sec(H, "region", "hotel-housekeeping")
+I("Grab the cup from the front left corner of the table, from where I'm standing.",
+  pick(O("cup"), on(T("front_left")), cue="user"),
+  scene=S(table(), o("cup_1", 0.8, -0.3), o("cup_2", 0.2, 0.3), o("cup_3", 0.8, 0.3), user=True), out=["cup_1"],
+  note="user across the table: their front is large x, their left -y: cup_1; the robot's front left would be cup_2")
+
+sec(H, "region", "stage-crew")
+I("Put the lantern at the back of the table, from the camera's view.", put(O("lantern"), on(T("back")), cue="camera"),
+  scene=S(table(), o("lantern_1", 0.6, 0.2, size=(0.1, 0.1, 0.2))), out=["lantern_1", "table_1"],
+  note="one lantern; the camera's back half is small x; 'at the back of the table' as a destination = on region back")
+
 # --------------------------------------------------------------- cue scope
 sec(H, "cue-scope", "pharmacy")
 I("From my side: grab the left bottle and put it in the right basket.",
@@ -343,6 +388,11 @@ sec(H, "frame-conflict", "cafe-barista")
 I("Grab the cup on my left, the robot's left.", pick(O("cup"), af=["leftmost"], conflict=("user", "robot")),
   scene=S(*row("cup", 2, y0=0.2, dy=-0.4), user=True), out=["defer"],
   note="the user's left is cup_2 (-y), the robot's cup_1: the named frames disagree")
+
+sec(H, "frame-conflict", "mechanic")
+I("Grab the socket on your left, from my side.", pick(O("socket"), af=["leftmost"], conflict=("robot", "user")),
+  scene=S(*row("socket", 2, y0=0.15, dy=-0.3, size=(0.03, 0.03, 0.04)), user=True), out=["defer"],
+  note="'your left' (robot: socket_1) against 'from my side' (user: socket_2)")
 
 sec(H, "frame-conflict", "stage-crew")
 I("Second candle from my left as you see it.", pick(O("candle"), af=[("leftmost", 2)], conflict=("user", "robot")),

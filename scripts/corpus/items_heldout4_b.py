@@ -18,6 +18,11 @@ I("Bring me the pillow that's not on the bed.", pick(O("pillow"), on(O("bed"), n
           o("pillow_1", 0.7, 0.1, size=(0.15, 0.1, 0.06), z=0.13), o("pillow_2", 0.35, -0.3, size=(0.15, 0.1, 0.06))),
   out=["pillow_2"], note="pillow_1 lies on the bed (bottom at 0.10 m), pillow_2 on the table")
 
+I("Hand me a hanger, but not one of the wooden ones.", pick(O("hanger", ex=[X(m="wood")])),
+  scene=S(o("hanger_1", 0.5, 0.25, material="wood", size=(0.4, 0.02, 0.2)), o("hanger_2", 0.5, 0.0, material="wood", size=(0.4, 0.02, 0.2)),
+          o("hanger_3", 0.5, -0.25, material="plastic", size=(0.4, 0.02, 0.2))), out=["hanger_3"],
+  note="'wooden' = material wood; only the plastic hanger is left")
+
 sec(H, "negation", "mechanic")
 I("Hand me the socket that isn't in the tray.", pick(O("socket"), in_(O("tray"), neg=True)),
   scene=S(o("tray_1", 0.5, 0.2), o("socket_1", 0.5, 0.2, size=(0.03, 0.03, 0.04), z=0.05),
@@ -44,6 +49,10 @@ I("Grab the lid that's not on a cup.", pick(O("lid"), on(O("cup"), neg=True)),
   scene=S(o("cup_1", 0.5, 0.2), o("lid_1", 0.5, 0.2, size=(0.09, 0.09, 0.01), z=0.105),
           o("lid_2", 0.45, -0.2, size=(0.09, 0.09, 0.01))), out=["lid_2"],
   note="lid_1 sits on cup_1 (bottom at its rim, 0.10 m); lid_2 lies on the table")
+
+I("grab the milk jug that isn't empty", pick(O("milk jug"), un=["empty"]),
+  scene=S(o("milk-jug_1", 0.5, 0.15, size=(0.1, 0.1, 0.15)), o("milk-jug_2", 0.5, -0.15, size=(0.1, 0.1, 0.15))),
+  out=["defer"], note="a negated modifier the program cannot carry: the modifier is reported, the jug never executes")
 
 sec(H, "negation", "stage-crew")
 I("Crew, the crown that's not on the cushion, please.", pick(O("crown"), on(O("cushion"), neg=True)),
@@ -73,6 +82,10 @@ sec(H, "exclusion", "classroom")
 I("Pass me any marker except the black ones.", pick(O("marker", ex=[X("black")])),
   scene=S(*row("marker", 3, colors=["black", "black", "red"])), out=["marker_3"], note="marker_3 is the only non-black one")
 
+I("Pass me a book, anything but the dictionary.", pick(O("book", ex=[O("dictionary")])),
+  scene=S(o("book_1", 0.5, 0.15, "red"), o("dictionary_1", 0.5, -0.15, "blue", size=(0.25, 0.18, 0.06))),
+  out=["book_1"], note="'anything but' = except; the book is the one that is not the dictionary")
+
 sec(H, "exclusion", "cafe-barista")
 I("grab any cup besides the paper one", pick(O("cup", ex=[X(m="paper")])),
   scene=S(o("cup_1", 0.5, 0.15, "white", material="paper"), o("cup_2", 0.5, -0.15, "white", material="ceramic")),
@@ -100,6 +113,12 @@ I("Put the oil filter in the box, then put the other filter on the shelf.",
           o("shelf_1", 0.75, -0.3, size=(0.2, 0.4, 0.2), graspable=False, receptacle=True)),
   out=["oil-filter_1", "box_1", "air-filter_1", "shelf_1"],
   note="'the other filter' = a filter other than the oil filter: the air filter")
+
+I("Take the jack stand on the left and put it next to the other jack stand.",
+  put(O("jack stand"), nxt(O("jack stand", other=True)), af=["leftmost"]),
+  scene=S(o("jack-stand_1", 0.45, 0.25, size=(0.12, 0.12, 0.2)), o("jack-stand_2", 0.45, -0.25, size=(0.12, 0.12, 0.2)),
+          cam=False), out=["jack-stand_1", "jack-stand_2"],
+  note="robot only: the left one is jack-stand_1; the other jack stand (the destination) is jack-stand_2")
 
 sec(H, "other", "pharmacy")
 I("The blue inhaler goes in the bag, the other one on the tray.",
@@ -148,6 +167,10 @@ I("Put the bottle on the left tray, I mean the right tray.", put(O("bottle"), on
 I("The bottle on my left, no, your left.", pick(O("bottle"), af=["leftmost"], cue="robot"),
   scene=S(*row("bottle", 3), user=True), out=["bottle_1"], note="the cue is corrected to the robot's; robot left = +y")
 
+I("Grab the blue bottle, wait, no, the green one.", pick(O("bottle", "green")),
+  scene=S(*row("bottle", 3, colors=["blue", "green", "white"])), out=["bottle_2"],
+  note="'wait, no' marks the correction; 'one' = bottle")
+
 sec(H, "correction", "classroom")
 I("Bring me the red crayon, actually, make it the blue one.", pick(O("crayon", "blue")),
   scene=S(*row("crayon", 3, colors=["red", "blue", "green"], size=(0.09, 0.01, 0.01))), out=["crayon_2"],
@@ -157,6 +180,11 @@ sec(H, "correction", "cafe-barista")
 I("grab the oat milk, uh, no, the almond milk", pick(O("almond milk")),
   scene=S(o("oat-milk_1", 0.5, 0.15, size=(0.07, 0.07, 0.2)), o("almond-milk_1", 0.5, -0.15, size=(0.07, 0.07, 0.2))),
   out=["almond-milk_1"], note="'uh' is a filler; the almond milk replaces the oat milk")
+
+I("Can I get the oat milk, actually no, the whole milk, sorry.", pick(O("whole milk")),
+  scene=S(o("oat-milk_1", 0.5, 0.25, size=(0.07, 0.07, 0.2)), o("whole-milk_1", 0.5, 0.0, size=(0.07, 0.07, 0.2)),
+          o("almond-milk_1", 0.5, -0.25, size=(0.07, 0.07, 0.2))), out=["whole-milk_1"],
+  note="'actually no' marks the correction; the whole milk replaces the oat milk")
 
 sec(H, "correction", "stage-crew")
 I("Take the second candle from the left, the third, sorry.", pick(O("candle"), af=[("leftmost", 3)]),

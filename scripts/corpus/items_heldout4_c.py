@@ -24,6 +24,15 @@ I("Put all the towels in the hamper.", put(O("towel", n="all"), in_(O("hamper"))
   scene=S(*row("towel", 3, x=0.35, size=(0.2, 0.1, 0.04)), dest("hamper_1", 0.75, 0.0, (0.35, 0.35, 0.3))),
   out=[["towel_1", "towel_2", "towel_3"], "hamper_1"] * 3, note="every towel, one pair per towel")
 
+I("Hi there, could you pop the little shampoo bottles into the caddy for me?",
+  put(O("shampoo bottle", s="small", n="all"), in_(O("caddy"))),
+  scene=S(o("shampoo-bottle_1", 0.35, 0.25, size=(0.04, 0.04, 0.09), size_attr="small"),
+          o("shampoo-bottle_2", 0.35, 0.05, size=(0.04, 0.04, 0.09), size_attr="small"),
+          o("shampoo-bottle_3", 0.35, -0.2, size=(0.07, 0.07, 0.2), size_attr="large"),
+          dest("caddy_1", 0.7, 0.0, (0.3, 0.15, 0.1))),
+  out=[["shampoo-bottle_1", "shampoo-bottle_2"], "caddy_1"] * 2,
+  note="'pop X into Y' = put; 'little' = small; a bare plural = all the small ones (two), not the large bottle")
+
 sec(H, "plural", "mechanic")
 I("Put the three sockets in the tray.", put(O("socket", n=3), in_(O("tray"))),
   scene=S(*row("socket", 4, x=0.35, dy=-0.15, size=(0.03, 0.03, 0.04)), dest("tray_1", 0.7, 0.0, (0.3, 0.22, 0.03))),
@@ -91,6 +100,12 @@ I("Put the mug and the saucer in the sink.", put(O("mug"), in_(O("sink"))), put(
   out=["mug_1", "sink_1", "defer"], note="the mug goes first; then two saucers: 'the saucer' is ambiguous")
 
 sec(H, "coordination", "stage-crew")
+I("Thanks crew. Lantern goes on the stool and the crown on the cushion, go.",
+  put(O("lantern"), on(O("stool"))), put(O("crown"), on(O("cushion"))),
+  scene=S(o("lantern_1", 0.35, 0.2, size=(0.1, 0.1, 0.2)), o("crown_1", 0.35, -0.15, "gold", size=(0.15, 0.15, 0.1)),
+          dest("stool_1", 0.75, 0.3, (0.25, 0.25, 0.3)), dest("cushion_1", 0.75, -0.25, (0.3, 0.3, 0.08), color="red")),
+  out=["lantern_1", "stool_1", "crown_1", "cushion_1"],
+  note="'thanks crew' and the closing 'go' are stage calls; 'X goes on Y' = put; the article-less 'Lantern' is the lantern")
 I("Put the crown on the cushion and the sword on the rack.",
   put(O("crown"), on(O("cushion"))), put(O("sword"), on(O("rack"))),
   scene=S(o("crown_1", 0.35, 0.15, "gold", size=(0.15, 0.15, 0.1)), o("sword_1", 0.35, -0.2, size=(0.06, 0.5, 0.03)),
@@ -204,6 +219,10 @@ I("bring me the tamper", pick(O("tamper")),
   scene=S(o("tamper_1", 0.5, 0.1, size=(0.06, 0.06, 0.09)), o("portafilter_1", 0.5, -0.2, size=(0.25, 0.08, 0.06))),
   out=["tamper_1"], note="bring me = pick")
 
+I("Pop the lid on the cup.", put(O("lid"), on(O("cup"))),
+  scene=S(o("lid_1", 0.35, 0.15, size=(0.09, 0.09, 0.01)), o("cup_1", 0.6, -0.1), o("pitcher_1", 0.6, 0.3, size=(0.1, 0.1, 0.15))),
+  out=["lid_1", "cup_1"], note="'pop X on Y' = put")
+
 sec(H, "verb", "stage-crew")
 I("Set the skull on the desk.", put(O("skull"), on(O("desk"))),
   scene=S(o("skull_1", 0.35, 0.15, "white", size=(0.12, 0.15, 0.15)), dest("desk_1", 0.75, -0.1, (0.3, 0.4, 0.05))),
@@ -225,6 +244,10 @@ I("Grab the greasy rag and toss it in the bin.", put(O("rag"), in_(O("bin")), un
   scene=S(o("rag_1", 0.35, 0.15, "red", size=(0.2, 0.2, 0.02)), o("rag_2", 0.35, -0.15, "red", size=(0.2, 0.2, 0.02)),
           dest("bin_1", 0.7, 0.0, (0.25, 0.35, 0.25))), out=["defer"],
   note="'greasy' is reported on the pick: it never executes")
+
+I("Grab the 3/8 ratchet.", pick(O("ratchet"), un=["3/8"]),
+  scene=S(*row("ratchet", 2, y0=0.15, dy=-0.3, size=(0.22, 0.04, 0.03))), out=["defer"],
+  note="a drive size is a measurement: reported")
 
 sec(H, "unparsed", "pharmacy")
 I("Take the expired bottle.", pick(O("bottle"), un=["expired"]),
@@ -332,6 +355,11 @@ I("Put the prescription bag in the basket.", put(O("prescription bag"), in_(O("b
   scene=S(o("prescription-bag_1", 0.35, 0.1, "white", size=(0.15, 0.08, 0.2)), dest("basket_1", 0.7, -0.1, (0.3, 0.22, 0.12))),
   out=["prescription-bag_1", "basket_1"], note="one of each")
 
+I("Put the amoxicillin on the counting tray.", put(O("amoxicillin"), on(O("counting tray"))),
+  scene=S(o("amoxicillin_1", 0.35, 0.15, size=(0.05, 0.05, 0.09)), o("ibuprofen_1", 0.35, -0.15, size=(0.05, 0.05, 0.09)),
+          dest("counting-tray_1", 0.7, 0.0, (0.2, 0.12, 0.02))),
+  out=["amoxicillin_1", "counting-tray_1"], note="a drug's name is the category the detector reads off the label")
+
 sec(H, "plain", "classroom")
 I("Put the globe on the shelf, please.", put(O("globe"), on(O("shelf"))),
   scene=S(o("globe_1", 0.35, 0.1, size=(0.15, 0.15, 0.2)), dest("shelf_1", 0.75, -0.1, (0.3, 0.4, 0.2))),
@@ -349,6 +377,9 @@ I("grab the tamper for me", pick(O("tamper")),
   note="'for me' is politeness")
 
 sec(H, "plain", "stage-crew")
+I("Could someone hand me the rose?", pick(O("rose")),
+  scene=S(o("rose_1", 0.5, 0.15, "red", size=(0.3, 0.03, 0.03)), o("fan_1", 0.5, -0.15, "red", size=(0.25, 0.03, 0.02))),
+  out=["rose_1"], note="a request to the room is a request to the robot")
 I("Grab the fan.", pick(O("fan")),
   scene=S(o("fan_1", 0.5, 0.15, "red", size=(0.25, 0.03, 0.02)), o("goblet_1", 0.5, -0.15, size=(0.08, 0.08, 0.15))),
   out=["fan_1"], note="one hand fan")
