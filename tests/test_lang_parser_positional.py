@@ -865,3 +865,16 @@ def test_a_rank_from_the_top_or_bottom_is_reported_never_a_rank_from_an_unnamed_
 def test_a_top_or_bottom_part_after_a_rank_stays_a_part():
     p = one("grab the second jar from the bottom shelf")
     assert p["anchors"][0]["part"] == "bottom shelf" and af(p) == [("first", 2)] and not spans(p)
+
+
+@pytest.mark.parametrize("text, want", [
+    ("pass me the far left spatula", [("leftmost", 1)]), ("far right tin", [("rightmost", 1)]),
+    ("grab the extreme right one", [("rightmost", 1)]),
+])
+def test_far_or_extreme_before_a_side_intensifies_it(text, want):
+    p = one(text)
+    assert af(p) == want and not spans(p)
+
+
+def test_far_without_a_side_is_reported():
+    assert spans(one("take the far mug")) == ["far"]

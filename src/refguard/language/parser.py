@@ -829,6 +829,11 @@ def _counting(toks: list[Token]) -> list[Token]:
         if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
             out.append(tok.again(FILLER))
             continue
+        if tok.kind == WORD and tok.text in ("far", "extreme") and nxt is not None and nxt.kind == AF \
+                and nxt.text in _DIR_WORDS and not (k + 2 < len(toks) and toks[k + 2].text in _REGION_NOUNS):
+            # ("the far right corner of the table": "far" is the back there)
+            out.append(tok.again(FILLER))  # "the far left cup", "the extreme right one": the side, intensified
+            continue
         if tok.kind == REL and tok.text == "in" and _side_ahead(toks, k) and _ranked_before(out):
             out.append(tok.again(FILLER))  # "the fourth jar in from the right" = from the right
             continue
