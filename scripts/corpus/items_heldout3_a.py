@@ -76,8 +76,10 @@ I("Robot two, take the third crate from the front, how copy", pick(O("crate"), a
   note="no cue, camera across: robot front gives crate_3, the camera's front gives crate_2")
 
 sec(H, "ordinal", "craft-table")
-I("pass me the second spool of thread from the left", pick(O("spool"), af=[("leftmost", 2)], un=["thread"]),
-  scene=S(*row("spool", 3), cam=False), out=["defer"], note="'of thread' (contents) has no slot: reported, never executes")
+I("pass me the second spool of thread from the left", pick(O("thread spool"), af=[("leftmost", 2)]),
+  scene=S(*row("spool", 3), cam=False), out=["defer"],
+  note="'a spool of thread' names the vessel by its contents ('thread spool', README session 5); the scene says only "
+  "'spool': the head noun alone is not unique, so it asks (relabelled in session 5)")
 
 # --------------------------------------------------------------- superlatives
 sec(H, "superlative", "gardener")
@@ -134,8 +136,10 @@ I("Retrieve the tallest figurine, please.", pick(O("figurine"), af=["tallest"]),
 
 # --------------------------------------------------------------- middle
 sec(H, "middle", "retail-shelf")
-I("grab the middle bottle of shampoo", pick(O("bottle"), af=["middle"], un=["shampoo"]),
-  scene=S(*row("bottle", 3), cam=False), out=["defer"], note="'of shampoo' (contents) has no slot")
+I("grab the middle bottle of shampoo", pick(O("shampoo bottle"), af=["middle"]),
+  scene=S(*row("bottle", 3), cam=False), out=["defer"],
+  note="'a bottle of shampoo' names the vessel by its contents (README, session 5: 'shampoo bottle'); the scene "
+  "says only 'bottle' three times: the head noun alone is not unique, so it asks (relabelled in session 5)")
 I("take the can in the middle", pick(O("can"), af=["middle"]),
   scene=S(*row("can", 3)), out=["can_2"], note="the middle of three in a row is the same in every frame")
 I("pull the middle box", pick(O("box"), af=["middle"]),

@@ -174,8 +174,8 @@ I("Sponge from the tray.", pick(O("sponge"), on(O("tray"))),
 
 # --------------------------------------------------------------- regions
 sec(H, "region", "office")
-I("put the mug on the right side of the desk", put(O("mug"), on(O("desk", region="right"))),
-  note="a region of a named desk")
+I("put the mug on the right side of the desk", put(O("mug"), on(T("right"))),
+  note="a region of the work surface: query.py's regions are table regions (relabelled in session 5)")
 I("move the stapler to the back of the table", put(O("stapler"), on(T("back"))))
 I("fetch the tape dispenser from the middle of the table", pick(O("tape dispenser"), on(T("center"))),
   note="'the middle of the table' is a region phrase")
@@ -185,7 +185,8 @@ I("set the pot in the front left corner of the table", put(O("pot"), on(T("front
 I("put the seed tray on the left side of the table", put(O("seed tray"), on(T("left"))))
 
 sec(H, "region", "recipe")
-I("and we slide the board to the front of the counter", put(O("board"), on(O("counter", region="front"))))
+I("and we slide the board to the front of the counter", put(O("board"), on(T("front"))),
+  note="a region of the work surface is a table region (query.py; relabelled in session 5)")
 I("pop the bowl in the center of the table", put(O("bowl"), on(T("center"))))
 
 sec(H, "region", "museum")
