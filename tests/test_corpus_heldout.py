@@ -495,3 +495,22 @@ def test_heldout4_scene_labels_agree_with_an_independent_recomputation():
         cat = r["expected"]["primitives"][0]["target"]["category"]
         assert "near tie" in r.get("note", "") or cat not in {o["category"] for o in r["scene"]["objects"]}, r["id"]
     assert len(differ) <= 5, [r["id"] for r in differ]
+
+
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_plural_scene_labels_agree_with_an_independent_recomputation(split):
+    """check_labels.plural_first recomputes a plural pick's members from the scene alone
+    (exact category, attributes, exclusions; the stated count must match, "all" takes every
+    fit): every such hand label of the heldout splits agrees."""
+    mod = _check_labels()
+    checked, differ = 0, []
+    for r in SPLITS[split]:
+        want = mod.plural_first(r)
+        if want is None:
+            continue
+        checked += 1
+        first = r["outcomes"][0]
+        got = frozenset(first) if isinstance(first, list) else frozenset([first]) if first != "defer" else first
+        if got != want:
+            differ.append(r["id"])
+    assert checked >= 5 and not differ, (checked, differ)

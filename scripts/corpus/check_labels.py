@@ -4,7 +4,9 @@ directional anchor-free rank, one size superlative, one closest / farthest ancho
 unique anchor, or nothing (attributes / exclusions only). Exact category match; robot frame
 left = +y, front = nearer the robot; every camera / user here stands across the table, so
 its left is -y and its front is +x; unspecified cue = both frames, disagreement = defer.
-Prints mismatches; plurals, head-noun matches and place-step deferrals are out of scope.
+Plural picks (``count``) without anchors are recomputed as the set of fitting objects (exactly
+the stated number, or at least one for "all"; else defer). Prints mismatches; head-noun
+matches and place-step deferrals are out of scope.
 """
 
 from __future__ import annotations
@@ -76,6 +78,27 @@ def expected_first(row):
     return None
 
 
+def plural_first(row):
+    """The first outcome of a scene row whose first primitive is a plural pick (``count``)
+    with no anchors and no anchor-free constraints: the set of fitting objects when there
+    are exactly ``count`` of them (or, for ``"all"``, at least one: "all" with one member is a
+    single pair), else "defer"; None when
+    out of scope (no object of the exact category, held target, other primitives first)."""
+    ps = row["expected"]["primitives"]
+    if "scene" not in row or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] \
+            or ps[0]["anchors"] or ps[0]["anchor_free"] or "count" not in ps[0]["target"]:
+        return None
+    sc = row["scene"]
+    objs = [o for o in sc["objects"] if o["id"] != sc.get("held")]
+    t = ps[0]["target"]
+    if not any(o["category"] == t["category"] for o in objs):
+        return None
+    cs = sorted(o["id"] for o in objs if _fits(o, t))
+    n = t["count"]
+    ok = len(cs) >= 1 if n == "all" else len(cs) == n
+    return frozenset(cs) if ok else "defer"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Recompute dev and test (default), or the splits named on the command line
     (``check_labels.py heldout``)."""
@@ -93,6 +116,18 @@ def main(argv: list[str] | None = None) -> int:
             if first != want and not (want == "defer" and len(r["outcomes"]) == 1 and first == "defer"):
                 bad += 1
                 print(f"{r['id']}: {r['instruction']!r} label {first} recomputed {want}")
+        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
+            r = json.loads(line)
+            want = plural_first(r)
+            if want is None:
+                continue
+            first = r["outcomes"][0]
+            n += 1
+            got = frozenset(first) if isinstance(first, list) else frozenset([first]) if first != "defer" else first
+            if got != want:
+                bad += 1
+                print(f"{r['id']}: {r['instruction']!r} label {first} recomputed "
+                      f"{sorted(want) if isinstance(want, frozenset) else want}")
     print(f"{n} items recomputed, {bad} differ")
     return 0
 
