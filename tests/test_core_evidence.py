@@ -79,9 +79,13 @@ def test_different_modifiers_on_both_sides_do_not_match():
 
 
 def test_different_heads_never_match_through_a_shared_word():
-    for said, label in [("pepper shaker", "pepper"), ("pepper", "pepper shaker"), ("cream cheese box", "cheese"),
-                        ("orange juice", "orange"), ("orange", "orange juice")]:
+    for said, label in [("pepper shaker", "pepper"), ("cream cheese box", "cheese"), ("orange juice", "orange")]:
         assert M.category_score(said, label) == 0.0, (said, label)
+    # a phrase naming only the label's modifiers (its contents, its brand) is at most a stand-in,
+    # asked about before acting on it (session 5), never a match that executes
+    for said, label in [("pepper", "pepper shaker"), ("orange", "orange juice")]:
+        cm = M.category_match(said, label)
+        assert cm.level == LOOKALIKE and cm.score < 0.999, (said, label)
 
 
 def test_compound_tail_comes_only_from_explicit_synonyms():

@@ -130,3 +130,70 @@ def test_a_rank_beyond_the_qualified_objects_does_not_execute():
                    obj("apple_1", "apple", 0.50, 0.10, z=0.045, size=(0.07, 0.07, 0.07)),
                    obj("apple_3", "apple", 0.40, -0.25, size=(0.12, 0.12, 0.11)))
     assert _one(ground(one_in, "take the second smallest apple in the basket")).decision != "execute"
+
+
+# ---- free-text labels: "X of Y", contents / brand words, materials, the words as detected -----
+
+def _kitchen_drawer():
+    return scene(obj("b1", "jar of pickles", 0.45, 0.22, size=(0.08, 0.08, 0.12)),
+                 obj("b2", "mustard jar", 0.45, 0.02, size=(0.07, 0.07, 0.10)),
+                 obj("r1", "roll of twine", 0.40, -0.18, size=(0.06, 0.06, 0.05)),
+                 obj("k1", "lipton tea box", 0.62, -0.05, size=(0.14, 0.07, 0.07)),
+                 obj("p1", "porcelain vase", 0.65, 0.25, size=(0.10, 0.10, 0.20)),
+                 obj("p2", "steel vase", 0.65, -0.30, size=(0.10, 0.10, 0.20)))
+
+
+def test_an_x_of_y_label_is_an_x_and_fits_its_contents_too():
+    sc = _kitchen_drawer()
+    # "the jar" fits the jar of pickles as much as the mustard jar: a question, never one of them
+    c = _one(ground(sc, "grab the jar"))
+    assert c.decision == "clarify" and {o.value for o in c.options} == {"b1", "b2"}
+    assert M.category_match("pickle jar", "jar of pickles").level == "exact"
+    assert _one(ground(sc, "grab the pickle jar")).referent == "b1"
+    assert _one(ground(sc, "hand me the twine")).referent == "r1"
+    assert _one(ground(sc, "hand me the roll")).referent == "r1"
+
+
+def test_a_phrase_naming_only_a_labels_modifiers_is_offered_never_taken():
+    sc = _kitchen_drawer()
+    c = _one(ground(sc, "pass me the lipton"))  # a brand: the tea box is asked about
+    assert c.decision == "clarify" and c.reason == "missing-target" and [o.value for o in c.options] == ["k1"]
+    assert "lipton tea box" in c.question
+    c = _one(ground(sc, "pick up the mustard"))  # the contents of the mustard jar
+    assert c.decision == "clarify" and [o.value for o in c.options] == ["b2"]
+    # beside an object the phrase names itself, the modifier reading is no rival
+    with_mustard = scene(obj("b2", "mustard jar", 0.45, 0.02, size=(0.07, 0.07, 0.10)),
+                         obj("m1", "mustard", 0.50, -0.25, size=(0.05, 0.05, 0.15)))
+    c = _one(ground(with_mustard, "pick up the mustard"))
+    assert c.decision == "execute" and c.referent == "m1"
+
+
+def test_a_material_word_of_the_label_is_its_material():
+    sc = _kitchen_drawer()
+    assert M.label_material("porcelain vase") == "ceramic" and M.label_material("vase") is None
+    for text, want in [("grab the ceramic vase", "p1"), ("grab the metal vase", "p2"), ("grab the steel vase", "p2")]:
+        c = _one(ground(sc, text))
+        assert c.decision == "execute" and c.referent == want, text
+    c = _one(ground(sc, "grab the glass vase"))  # neither is glass: nothing is taken
+    assert c.decision != "execute"
+
+
+def test_a_compound_nothing_fits_offers_the_nearest_object_by_its_head():
+    sc = scene(obj("c1", "matchbox car", 0.45, 0.1, size=(0.07, 0.03, 0.02)), obj("d1", "doll", 0.5, -0.2))
+    c = _one(ground(sc, "pick up the race car"))
+    assert c.decision == "clarify" and c.reason == "missing-target" and [o.value for o in c.options] == ["c1"]
+    assert "the matchbox car" in c.question  # the label as the detector wrote it
+
+
+def test_the_question_names_labels_as_written_not_normalised():
+    sc = scene(obj("g1", "hot wheels truck", 0.45, 0.2, size=(0.08, 0.04, 0.03)),
+               obj("g2", "tonka truck", 0.45, -0.2, size=(0.08, 0.04, 0.03)))
+    c = _one(ground(sc, "hand me the truck"))
+    assert c.decision == "clarify" and "hot wheels truck" in c.question and "hot wheel " not in c.question
+
+
+def test_a_holder_is_a_container():
+    sc = scene(obj("pen_1", "pen", 0.40, 0.1, size=(0.14, 0.01, 0.01)),
+               obj("h1", "pencil holder", 0.6, -0.1, size=(0.08, 0.08, 0.10)))
+    prims = _prims(ground(sc, "put the pen in the pencil holder"))
+    assert all(p.decision == "execute" for p in prims) and prims[-1].referent == "h1"

@@ -343,6 +343,17 @@ class LexiconMatcher:
     def label_colour(self, label: str) -> str | None:
         return self.split_label(label)[1]
 
+    def label_material(self, label: str) -> str | None:
+        """The material a label states by its leading word(s) ("terracotta pot" -> ceramic,
+        "plastic plant pot" -> plastic, "stainless steel bowl" -> metal), colour words
+        aside; None when the label is that word alone or states none."""
+        words = self.split_label(label)[0].split()
+        table = self._attr_canon.get("material", {})
+        for n in (2, 1):
+            if len(words) > n and " ".join(words[:n]) in table:
+                return table[" ".join(words[:n])]
+        return None
+
     def category_score(self, phrase: str, label: str) -> float:
         return self.category_match(phrase, label).score
 
@@ -387,7 +398,32 @@ class LexiconMatcher:
                                                             default=1)
         return max(1, len(words) - max(longest, len(other.split())))
 
+    @staticmethod
+    def _of_forms(text: str) -> tuple[str, ...]:
+        """The text, and for "X of Y" ("box of bandages", "spool of thread") also "Y X" (the
+        compound a parser makes of it, whose head is X: "bandage box", "thread spool")."""
+        words = normalise_words(text).split()
+        if "of" in words[1:-1]:
+            i = words.index("of", 1)
+            return text, " ".join(words[i + 1:] + words[:i])
+        return (text,)
+
     def _category_match(self, phrase: str, label: str) -> CategoryMatch:
+        """The best level over the phrase's and the label's "X of Y" forms (:meth:`_of_forms`):
+        "the box" and "the thread" both fit a "box of thread", "bandage box" fits a "box of
+        bandages"."""
+        best = self._category_match_one(phrase, label)
+        rank = {EXACT: 4, GENERAL: 3, WEAK_HEAD: 2, LOOKALIKE: 1, None: 0}
+        for p in self._of_forms(phrase):
+            for lab in self._of_forms(label):
+                if (p, lab) == (phrase, label) or best.level == EXACT:
+                    continue
+                cm = self._category_match_one(p, lab)
+                if (cm.score, rank[cm.level]) > (best.score, rank[best.level]):
+                    best = cm
+        return best
+
+    def _category_match_one(self, phrase: str, label: str) -> CategoryMatch:
         if normalise_words(phrase) in GENERIC_CATEGORIES:
             return CategoryMatch(1.0, EXACT)  # "the thing", "the object": any detected object
         a, b = self.canonical(phrase), self.canonical(label)
@@ -428,6 +464,11 @@ class LexiconMatcher:
                 return CategoryMatch(self.weak_head, WEAK_HEAD)
         if self._canonical_exact(pw[-1]) == self._canonical_exact(lw[-1]):
             return CategoryMatch(0.0, None)  # same head, different modifiers: not the same thing
+        if len(lw) > len(pw) and lw[:len(pw)] == pw:
+            # the phrase names the label's modifiers only, its contents or brand ("the cough
+            # syrup" for a "cough syrup box", "the sensodyne" for a "sensodyne toothpaste"; but
+            # "pepper shaker" is no pepper): a stand-in, asked about before acting on it
+            return CategoryMatch(self.weak_head, LOOKALIKE)
         if self.fallback is not None and (pw[-1] not in self._vocab or lw[-1] not in self._vocab):
             s = float(self.fallback(a, b))
             if s >= self.fallback_min:
@@ -531,12 +572,17 @@ def _attribute_match(m: Matcher, key: str, qv: str, ov: str, config: EvidenceCon
 
 def object_value(o: ObjectNode, key: str, m: Matcher) -> str | None:
     """The object's value of an attribute: its own, else (colour) the colour words of its
-    label ("yellow and white mug")."""
+    label ("yellow and white mug"), (material) the material word its label starts with
+    ("terracotta pot")."""
     v = o.attr(key)
     if v is None and key == "color":
         split = getattr(m, "split_label", None)
         if split is not None:
             v = split(o.category)[1]
+    elif v is None and key == "material":
+        mat = getattr(m, "label_material", None)
+        if mat is not None:
+            v = mat(o.category)
     return v
 
 
@@ -1017,10 +1063,16 @@ class PhraseMatch:
 
 
 def describe_object(o: ObjectNode, m: Matcher | None = None) -> str:
-    """"blue bowl" from an object's colour and label (label colour words kept once)."""
+    """"blue bowl" from an object's colour and label (label colour words kept once); the
+    label's other words as the detector wrote them ("hot wheels car", not the normalised
+    "hot wheel car")."""
     m = m if m is not None else default_matcher()
     split = getattr(m, "split_label", None)
     core, lc = split(o.category) if split is not None else (o.category, None)
+    said = re.findall(r"[A-Za-z0-9']+", o.category.lower().replace("_", " "))
+    n_colour = len(lc.split()) if lc else 0
+    if len(said) == n_colour + len(core.split()):
+        core = " ".join(said[n_colour:])
     colour = o.attr("color") or lc
     words = [v for v in (o.attr("size"), colour, o.attr("material")) if v]
     return " ".join(words + [core.replace("_", " ")])
@@ -1062,6 +1114,18 @@ def _nearest_fit(objects, phrase: ObjectPhrase, m: Matcher, config: EvidenceConf
             bad = tuple(key for key, qv in phrase.attributes if (ov := object_value(o, key, m)) is not None
                         and _attribute_match(m, key, qv, ov, config).relation != "same")
             return NearestFit(k, o.id, "category", describe_object(o, m), bad)
+        words = normalise_words(phrase.category).split()
+        if len(words) > 1 and words[-1] not in GENERIC_CATEGORIES:
+            # a compound nothing fits: the nearest fit by its head ("the toy car": the hot wheels
+            # car; "the torx screwdriver": a phillips screwdriver), offered, never taken
+            e = object_evidence(objects, replace(bare, category=words[-1]), matcher=m, config=config,
+                                perception=perc, eligible=ok)
+            if np.isfinite(e).any():
+                k = int(np.argmax(e))
+                o = objects[k]
+                bad = tuple(key for key, qv in phrase.attributes if (ov := object_value(o, key, m)) is not None
+                            and _attribute_match(m, key, qv, ov, config).relation != "same")
+                return NearestFit(k, o.id, "category", describe_object(o, m), bad)
     if phrase.attributes:
         anyc = replace(phrase, category="object", part=None, part_of=None, exclude=())
         e = object_evidence(objects, anyc, matcher=m, config=config, perception=perc, eligible=ok)
