@@ -135,8 +135,11 @@ def test_third_person_possessives_are_function_words():
     lossless("put his mug on her tray")
 
 
-def test_the_speakers_possessive_is_still_reported():
-    assert spans(one("take my mug")) == ["my"]
+def test_the_speakers_possessive_before_a_noun_is_an_owner_no_scene_states():
+    # session 5: "my mug" is the mug (two mugs clarify as any two would); before a side it is a viewpoint
+    assert spans(one("take my mug")) == [] and one("take my mug")["target"]["category"] == "mug"
+    assert spans(one("grab your left cup", guard=False)) == ["your"]
+    assert spans(one("the mug my son gave me, please", guard=False)) == ["my son gave me"]  # a clause
 
 
 # ------------------------------------------------------------------------------ properties
@@ -846,3 +849,58 @@ def test_a_stray_word_or_a_verb_alone_is_still_no_program(text):
 def test_a_word_known_only_as_the_end_of_a_compound_is_a_noun_after_a_side():
     q = one("set the cap on the left cylinder", guard=False)  # not the table's left + 'cylinder' reported
     assert q["anchors"][0]["category"] == "cylinder" and q["anchor_free"] == [{"relation": "leftmost"}]
+
+
+# -- narration and plan frames, apologies that correct, span starts, supply names ----------------
+
+@pytest.mark.parametrize("text, action, cat", [
+    ("okay so now we're gonna lift the blue crate", "pick", "crate"),
+    ("we are going to place the trophy on the shelf", "place", "trophy"),
+    ("the next step is to put the lid on the pot", "place", "lid"),
+    ("all you have to do is hand me the towel", "pick", "towel"),
+    ("what we want to do is grab the ladle", "pick", "ladle"),
+])
+def test_a_narration_or_plan_frame_is_the_action_it_announces(text, action, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert q[0]["target"].get("category", q[-1]["target"].get("category")) in (cat, None)
+    assert q[-1]["action"] == action and cat in [x["target"].get("category") for x in q]
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("Pass the salt, pardon me, the pepper.", "pepper", {}),
+    ("take the spade, no hold on, the fork", "fork", {}),
+    ("grab the red marker, excuse me, the green marker", "marker", {"color": "green"}),
+])
+def test_an_apology_or_pause_opens_a_self_correction(text, cat, attrs):
+    p = parse(text, guard=False)
+    q = one(text, guard=False)
+    assert q["target"] == {"category": cat, "attributes": attrs}
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+def test_an_apology_can_correct_a_destination():
+    q = one("put it on the cart, strike that, on the shelf", guard=False)
+    assert q["anchors"][0]["category"] == "shelf"
+
+
+@pytest.mark.parametrize("text, span", [
+    ("Carry the painting by its frame.", "frame"),
+    ("hold the tray with both hands", "both hands"),
+    ("take the cable that's all knotted", "all knotted"),
+])
+def test_a_span_starts_at_its_first_content_word(text, span):
+    p = parse(text, guard=False)
+    assert spans(p.to_json()) == [span] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat, count", [
+    ("hand me the paper clips", "paper clip", "all"),
+    ("grab the rubber band", "rubber band", None),
+    ("pass the cotton swab", "cotton swab", None),
+    ("take the masking tape", "masking tape", None),
+])
+def test_a_supply_named_by_a_material_or_state_word_is_one_name(text, cat, count):
+    t = one(text, guard=False)["target"]
+    assert t["category"] == cat and t.get("count") == count and t["attributes"] == {}

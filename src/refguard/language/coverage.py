@@ -88,6 +88,11 @@ FILLER_PHRASES = (
     r"real quick", r"right (?:now|away)", r"at once", r"as well", r"if (?:you can|you could|possibly|possible)",
     r"when you can", r"go ahead and", r"go on and", r"try to", r"try and", r"make sure (?:to|you)",
     r"help me(?: to)?", r"let(?:'s| us)", r"one more time", r"once more", r"be careful", r"with care",
+    r"(?:the|our|your) next (?:step|thing(?: to do)?|job|move) is(?: to)?", r"all (?:i|we|you) (?:need|have|want|got) to do is",
+    r"(?:your|our|the) (?:job|plan|idea|goal|task here) is to", r"next up", r"up next", r"here we go",
+    r"what (?:i|we|you) do (?:next|now) is",
+    r"(?:i )?beg your pardon", r"pardon me", r"excuse me", r"(?:no )?(?:hang|hold) on(?: a second)?(?= *[,.;!?])",
+    r"(?:strike|disregard|belay|cancel) that", r"on second thoughts?", r"let me rephrase", r"silly me", r"whoops",
     r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)",
     r"(?:hey|hi|hello|ok|okay|yo)?\s*robot\s*(?=,)",
     r"^\s*(?:hey|hi|hello|ok|okay|yo)\s+robot\b", r"looking at it",
@@ -132,11 +137,16 @@ _BENEFACTIVE_RE = re.compile(r"\bfor\s+(?:(?:the|my|your|our|his|her|their|this|
 #: spoon", "the blue mug wait no the black one"); the new phrase may be a destination ("on
 #: the cart, sorry, on the pallet").
 _INTERJECTION = r"(?:(?:ah|oh|uh|um|er|erm|hmm)\s*[,;]?\s+)?"
+#: Apologies and pauses that open a self-correction ("the cup, I beg your pardon, the saucer",
+#: "the rake, no hang on, the hoe").
+_APOLOGY = (r"(?:i\s+)?beg\s+your\s+pardon|pardon(?:\s+me)?|excuse\s+me|(?:no\s+)?(?:hang|hold)\s+on(?:\s+a\s+second)?|"
+            r"strike\s+that|disregard\s+that|belay\s+that|cancel\s+that|on\s+second\s+thoughts?|"
+            r"let\s+me\s+rephrase|silly\s+me|whoops|no\s+sorry")
 _CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
     + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
-    r"correction|scratch\s+that|my\s+bad|make\s+that|oops)|\s+" + _INTERJECTION
+    r"correction|scratch\s+that|my\s+bad|make\s+that|oops|" + _APOLOGY + r")|\s+" + _INTERJECTION
     + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
@@ -160,7 +170,7 @@ could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
 one ones thing things object objects item items stuff piece whichever whatever anything something
 yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile after own
-thats whats theres heres its
+thats whats theres heres its gonna gotta wanna
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
 simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm oh ah dear darling sweetie sweetheart buddy mate pal maybe perhaps please also
@@ -383,6 +393,11 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w in STOP_WORDS or _stop_typo(w):
             continue
         after = masked[e:]
+        if w in ("my", "your", "our") and re.match(r"\s+(?!(?:own|left|right|front|back|rear|side|view|perspective|"
+                                                  r"point|pov|eyes|angle|frame|standpoint|vantage|position|end|"
+                                                  r"hand|gripper|grip|grasp|far|very|extreme)\b)[a-z]", after) \
+                and not re.search(r"\b(?:the|a|an)\s+[a-z]+\s+$", masked[max(0, s - 30):s]):
+            continue  # "set my mug down": an owner, which no scene states ("your left cup" is a viewpoint)
         if w == "right" and re.match(r"\s+(?:next|behind|beside|by|on|under|above|over|near|between|against|up|"
                                      r"there|here|away|now|in\s+front|at)\b", after):
             continue  # "right next to": an intensifier

@@ -538,6 +538,20 @@ FILLER_PHRASES = (
     "so that it sits", "so that it ends up", "so it ends up", "where it is", "where it will be",
     "needs to", "need to", "has to", "have to", "ought to", "is to", "are to", "supposed to",
     "yeah", "yes", "yep", "looking at it", "looking at this", "looking at the table", "looking at them",
+    # narration and plan frames that announce the action ("what we want to do is grab ...", "the next
+    # step is to ...", "all you have to do is ..."; "we're going to take ..." is read by the parser)
+    *(f"what {s} {v} to do is" for s in ("i", "we", "you") for v in (
+        "want", "need", "have", "would like", "are going", "am going", "will have", "are trying", "wanna")),
+    *(f"what {s} do next is" for s in ("i", "we", "you")), "what we do now is", "what we do next is",
+    *(f"{d} next {n} is{t}" for d in ("the", "our", "your") for n in ("step", "thing", "thing to do", "job", "move")
+      for t in ("", " to")),
+    *(f"all {s} {v} to do is" for s in ("i", "we", "you") for v in ("need", "have", "want", "got")),
+    *(f"{d} {n} is to" for d in ("your", "our", "the") for n in ("job", "plan", "idea", "goal", "task here")),
+    "next up", "up next", "here we go", "and now", "okay so", "so now",
+    # self-corrections said as apologies or pauses ("the cup, I beg your pardon, the saucer", "no hang on")
+    "i beg your pardon", "beg your pardon", "pardon me", "pardon", "excuse me", "hang on", "no hang on",
+    "hang on a second", "hold on a second", "strike that", "disregard that", "belay that", "cancel that",
+    "on second thought", "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry",
     "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
     "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
     "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
@@ -702,7 +716,11 @@ NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper",
                   "white chocolate", "green beans", "black beans", "red onion", "white board", "black board",
                   "hot sauce", "hot dog", "hot chocolate", "hot water bottle", "hot pad", "sweet potato",
                   "sweet corn", "soft drink", "hard drive", "hard hat", "dry erase marker", "wet wipe", "wet wipes",
-                  "cold pack")
+                  "cold pack",
+                  # office and craft supplies whose first word is a material or a state word
+                  "paper clip", "sticky note", "sticky tape", "rubber band",
+                  "rubber stamp", "cotton ball", "cotton swab", "cotton bud", "steel wool", "glass cleaner",
+                  "wood glue", "hot glue gun", "clear tape", "masking tape", "tin opener", "paper towel roll")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",

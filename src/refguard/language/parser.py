@@ -324,7 +324,11 @@ def _tables() -> _Tables:
             if "of" in parts[1:-1]:
                 sing = lex.category_words[w]  # "the bottle of ketchup" is the ketchup (a lexicon name)
             add(parts, Token(NOUN, w, sing))
-            for pl in (parts[-1] + "s", parts[-1] + "es"):
+            # the regular plural only (a made-up "-es" form would be a spelling-correction target:
+            # "packets" read as "packes")
+            end = parts[-1]
+            for pl in ((end + "es",) if end.endswith(("s", "x", "z", "ch", "sh")) else (end + "s", end + "es")
+                       if end.endswith("o") else (end + "s",)):
                 add(parts[:-1] + [pl], Token(NOUN, " ".join(parts[:-1] + [pl]), sing))
     for table, key in ((lex.color_words, "color"), (lex.size_words, "size"), (lex.material_words, "material")):
         for w, v in table.items():
@@ -338,6 +342,10 @@ def _tables() -> _Tables:
         add(p.split(), Token(STOP, "except"))
     for p in V.NAME_COMPOUNDS:
         add(p.split(), Token(NOUN, p, p))
+    for p in V.NAME_COMPOUNDS:  # their plurals, unless listed ("sticky notes": plural of "sticky note")
+        parts = p.split()
+        pl = parts[-1] + ("es" if parts[-1].endswith(("s", "x", "z", "ch", "sh")) else "s")
+        add(parts[:-1] + [pl], Token(NOUN, " ".join(parts[:-1] + [pl]), p))
     for p in V.REL_MARKERS:
         add(p.split(), Token(MARKER, p))
     for p in V.PARTICLES:
@@ -629,6 +637,8 @@ def tag(words: list[str], tables: _Tables | None = None,
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
+                if cand.kind == REL and _inside_a_side(key, words[i + L:], t):
+                    continue  # "in the back of the drawer" is in the drawer, not behind it
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
                     continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
                 hit = (cand, L)
@@ -654,7 +664,7 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_recipients(_compound_heads(_context(_vague_hedges(_vertical_ranks(_counting(toks))))))))
+    out = _viewpoints(_edges(_recipients(_future_frames(_compound_heads(_context(_vague_hedges(_vertical_ranks(_counting(toks)))))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -723,6 +733,18 @@ def _vague_hedges(toks: list[Token]) -> list[Token]:
         out.append(Token(UNREP, name, None, toks[k].start, toks[k + n - 1].end, toks[k].idx))
         k += n
     return out
+
+
+def _inside_a_side(key: tuple[str, ...], rest: list[str], t: _Tables) -> bool:
+    """Is the relation phrase ``key`` ("in the back of", "inside the left side of") a side
+    of a container's inside, said before that container ("... the drawer", "... the box")?
+    Then the object is in the container (the side words are reported), never behind it or
+    left of it."""
+    if key[0] not in ("in", "inside", "into") or key[-1] != "of" or len(key) < 3 \
+            or not set(key) & {"back", "front", "rear", "side", "end", "corner", "half", "left", "right"}:
+        return False
+    rest = [w for w in rest[:3] if w not in V.DETERMINERS]
+    return bool(rest) and t.lex.is_container(rest[0]) and not _is_table(rest[0])
 
 
 #: Vertical ends a rank may count from ("the second box from the top"): the schema ranks along
@@ -1096,6 +1118,25 @@ def _clause_end(toks: list[Token], k: int) -> bool:
     return toks[k].kind == AND and k + 1 < len(toks) and toks[k + 1].kind in (VERB, SEQ)
 
 
+#: Possessive determiners of the speaker or the robot: before a noun ("my mug", "your cup") an owner,
+#: which no scene states (a function word like "his" / "her"); before a side a viewpoint ("your left cup").
+_OWNERS = ("my", "your", "our")
+#: Auxiliaries of the future said before the action ("we're going to take ...", "I'm about to").
+_FUTURE = ("going", "about", "fixing", "fixin")
+
+
+def _future_frames(toks: list[Token]) -> list[Token]:
+    """"now we're going to take the onion", "I'm about to grab ...": the future of the action
+    is the action asked for; "going to" / "about to" right before a verb is a filler (never a
+    place verb "go" with the destination "to")."""
+    out = list(toks)
+    for k in range(len(out) - 2):
+        a, b, c = out[k], out[k + 1], out[k + 2]
+        if a.text in _FUTURE and b.text == "to" and b.kind == REL and c.kind == VERB:
+            out[k], out[k + 1] = a.again(FILLER), b.again(FILLER)
+    return out
+
+
 def _recipients(toks: list[Token]) -> list[Token]:
     """A person an object is handed to or meant for is no object of the action: a third-person
     pronoun between a handing verb and the object ("give him the littlest spoon", "pass them
@@ -1113,6 +1154,11 @@ def _recipients(toks: list[Token]) -> list[Token]:
         if tok.text in V.PERSON_PRONOUNS and tok.kind in (PRON, DET) and prev is not None and prev.kind == VERB \
                 and prev.text in _HANDING and nxt is not None and nxt.kind in _NP_OPENERS:
             out[k] = tok.again(ME)  # "give him the spoon": the one it is handed to
+            continue
+        if tok.kind == DET and tok.text in _OWNERS and nxt is not None and nxt.kind in (NOUN, WORD, ADJ, SHADE) \
+                and not any(t.kind in (AF, REGION, CUE) for t in out[k + 1:k + 4]) \
+                and not (prev is not None and prev.kind in (NOUN, WORD, ONE)):  # ("the mug my son gave me")
+            out[k] = tok.again(DET, "owner")  # "set my mug down": whose it is names no object the scene knows
             continue
         if tok.kind in (STOP, REL) and tok.text in ("for", "to") and verb is not None and k > 0:
             j = k + 1
@@ -3049,7 +3095,10 @@ _HESITATIONS = ("uh", "um", "er", "erm", "uhm", "umm", "uhh")
 _RESTART = "restart"
 #: Spoken self-corrections: the phrase after one replaces the phrase before it.
 _CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait", "wait", "correction",
-                "scratch that", "my bad", "make that", "i said", "oops")
+                "scratch that", "my bad", "make that", "i said", "oops", "i beg your pardon", "beg your pardon",
+                "pardon me", "pardon", "excuse me", "hang on", "no hang on", "hang on a second", "hold on",
+                "hold on a second", "strike that", "disregard that", "belay that", "cancel that", "on second thought",
+                "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry")
 
 
 def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]:
@@ -3821,8 +3870,7 @@ class OfflineParser:
         per_prim: list[list[Span]] = [[] for _ in prims]
         all_spans: list[Span] = []
         for run in runs:
-            first = next((j for j, t in enumerate(run) if not _silent(t) and _lead(instruction, t) is not None),
-                         None)
+            first = next((j for j in range(len(run)) if _opens_span(instruction, run, j)), None)
             if first is None:
                 continue
             last = max((j for j, t in enumerate(run) if j >= first and (
@@ -4428,10 +4476,25 @@ def _lead(instruction: str, t: Token) -> int | None:
     return None
 
 
+def _opens_span(instruction: str, run: list[Token], j: int) -> bool:
+    """Does an unparsed span start at ``run[j]``? At its first content word: a quantifier
+    that belongs to the words after it does ("with both hands", "that's all tangled"), a
+    preposition of means before more content does not ("by its edges" -> ``edges``; a relation
+    word stays: "over the sink")."""
+    t = run[j]
+    more = any(not _silent(u) for u in run[j + 1:])
+    if t.kind == DET and t.text in ("both", "all", "every") and more:
+        return True
+    if _silent(t) or _lead(instruction, t) is None:
+        return False
+    return not (t.kind == REL and more and t.text in ("by", "at", "via", "through"))
+
+
 def _silent(t: Token) -> bool:
     """Function words, fillers and politeness: never reported as unparsed."""
-    if t.kind == DET and t.text in ("my", "your", "same", "the same", "other", "another", "different"):
-        return False  # "my mug": the speaker's or the robot's, not carried; "the same plate" (reported)
+    if t.kind == DET and t.text in ("my", "your", "our", "same", "the same", "other", "another", "different") \
+            and t.value != "owner":
+        return False  # "your left one": a viewpoint not carried; "the same plate" (reported); "my mug" is silent
     if t.kind in _SILENT_KINDS:
         return True
     if t.kind == STOP:
