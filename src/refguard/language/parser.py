@@ -637,8 +637,6 @@ def tag(words: list[str], tables: _Tables | None = None,
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
-                if cand.kind == REL and _inside_a_side(key, words[i + L:], t):
-                    continue  # "in the back of the drawer" is in the drawer, not behind it
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
                     continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
                 hit = (cand, L)
@@ -733,18 +731,6 @@ def _vague_hedges(toks: list[Token]) -> list[Token]:
         out.append(Token(UNREP, name, None, toks[k].start, toks[k + n - 1].end, toks[k].idx))
         k += n
     return out
-
-
-def _inside_a_side(key: tuple[str, ...], rest: list[str], t: _Tables) -> bool:
-    """Is the relation phrase ``key`` ("in the back of", "inside the left side of") a side
-    of a container's inside, said before that container ("... the drawer", "... the box")?
-    Then the object is in the container (the side words are reported), never behind it or
-    left of it."""
-    if key[0] not in ("in", "inside", "into") or key[-1] != "of" or len(key) < 3 \
-            or not set(key) & {"back", "front", "rear", "side", "end", "corner", "half", "left", "right"}:
-        return False
-    rest = [w for w in rest[:3] if w not in V.DETERMINERS]
-    return bool(rest) and t.lex.is_container(rest[0]) and not _is_table(rest[0])
 
 
 #: Vertical ends a rank may count from ("the second box from the top"): the schema ranks along
