@@ -514,3 +514,13 @@ def test_plural_scene_labels_agree_with_an_independent_recomputation(split):
         if got != want:
             differ.append(r["id"])
     assert checked >= 5 and not differ, (checked, differ)
+
+
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_on_in_scene_labels_agree_with_an_independent_recomputation(split):
+    """check_labels.relation_first recomputes a pick with one on / in anchor (negated or
+    not) from crisp box support / containment: every such hand label agrees."""
+    mod = _check_labels()
+    rows = [(r, mod.relation_first(r)) for r in SPLITS[split]]
+    rows = [(r, w) for r, w in rows if w is not None]
+    assert len(rows) >= 5 and not [r["id"] for r, w in rows if r["outcomes"][0] != w]

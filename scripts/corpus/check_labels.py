@@ -4,7 +4,8 @@ directional anchor-free rank, one size superlative, one closest / farthest ancho
 unique anchor, or nothing (attributes / exclusions only). Exact category match; robot frame
 left = +y, front = nearer the robot; every camera / user here stands across the table, so
 its left is -y and its front is +x; unspecified cue = both frames, disagreement = defer.
-Plural picks (``count``) without anchors are recomputed as the set of fitting objects (exactly
+Single picks with one on / in anchor (negated or not) are recomputed from crisp box
+support / containment. Plural picks (``count``) without anchors are recomputed as the set of fitting objects (exactly
 the stated number, or at least one for "all"; else defer). Prints mismatches; head-noun
 matches and place-step deferrals are out of scope.
 """
@@ -99,6 +100,44 @@ def plural_first(row):
     return frozenset(cs) if ok else "defer"
 
 
+def _rests(o, a, rel) -> bool:
+    """Crisp support / containment from the boxes (yaw ignored): o's centre lies within a's
+    footprint, and o's bottom is at a's top (on, 2 cm) or between a's bottom and 2 cm above
+    its top (in: a shallow tray's contents may stand on its top face)."""
+    (ox, oy, oz), (ax, ay, az) = o["position"], a["position"]
+    (_, _, oh), (aw, ad, ah) = o["size"], a["size"]
+    if abs(ox - ax) > aw / 2 or abs(oy - ay) > ad / 2:
+        return False
+    bottom, a_bottom, a_top = oz - oh / 2, az - ah / 2, az + ah / 2
+    if rel == "on":
+        return abs(bottom - a_top) <= 0.02
+    return a_bottom - 0.01 <= bottom <= a_top + 0.02
+
+
+def relation_first(row):
+    """The first outcome of a scene row whose first primitive is a single pick with one
+    ``on`` / ``in`` anchor (negated or not) and no anchor-free constraint, when the anchor
+    phrase fits exactly one object: the one fitting target that rests on / in it (or, negated,
+    the one that does not), else "defer"; None when out of scope."""
+    ps = row["expected"]["primitives"]
+    if "scene" not in row or not ps or ps[0]["action"] != "pick" or ps[0]["unparsed"] or ps[0]["anchor_free"] \
+            or len(ps[0]["anchors"]) != 1 or ps[0]["anchors"][0]["relation"] not in ("on", "in") \
+            or "count" in ps[0]["target"] or "ref" in ps[0]["target"] or isinstance(row["outcomes"][0], list):
+        return None
+    an = ps[0]["anchors"][0]
+    if an.get("region") or an.get("part") or an.get("ref") or an.get("count"):
+        return None
+    sc = row["scene"]
+    objs = [o for o in sc["objects"] if o["id"] != sc.get("held")]
+    t = ps[0]["target"]
+    anc = [o for o in objs if o["category"] == an["category"] and _fits(o, an)]
+    if len(anc) != 1 or not any(o["category"] == t["category"] for o in objs):
+        return None
+    cs = [o for o in objs if _fits(o, t) and o["id"] != anc[0]["id"]
+          and _rests(o, anc[0], an["relation"]) != bool(an.get("negated"))]
+    return cs[0]["id"] if len(cs) == 1 else "defer"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Recompute dev and test (default), or the splits named on the command line
     (``check_labels.py heldout``)."""
@@ -128,6 +167,15 @@ def main(argv: list[str] | None = None) -> int:
                 bad += 1
                 print(f"{r['id']}: {r['instruction']!r} label {first} recomputed "
                       f"{sorted(want) if isinstance(want, frozenset) else want}")
+        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
+            r = json.loads(line)
+            want = relation_first(r)
+            if want is None:
+                continue
+            n += 1
+            if r["outcomes"][0] != want:
+                bad += 1
+                print(f"{r['id']}: {r['instruction']!r} label {r['outcomes'][0]} recomputed {want}")
     print(f"{n} items recomputed, {bad} differ")
     return 0
 
