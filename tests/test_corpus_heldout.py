@@ -524,3 +524,26 @@ def test_on_in_scene_labels_agree_with_an_independent_recomputation(split):
     rows = [(r, mod.relation_first(r)) for r in SPLITS[split]]
     rows = [(r, w) for r, w in rows if w is not None]
     assert len(rows) >= 5 and not [r["id"] for r, w in rows if r["outcomes"][0] != w]
+
+
+def test_check_labels_flags_a_place_the_receptacle_rule_forbids():
+    mod = _check_labels()
+    row = {"expected": {"primitives": [{"action": "place", "target": {"category": "garlic", "attributes": {}},
+                                        "anchors": [{"category": "pan", "attributes": {}, "relation": "in",
+                                                     "relates": "target"}]}]},
+           "scene": {"objects": [{"id": "garlic_1", "category": "garlic", "position": [0.3, 0, 0.04],
+                                  "size": [0.07, 0.07, 0.08]},
+                                 {"id": "pan_1", "category": "pan", "position": [0.6, 0, 0.04],
+                                  "size": [0.07, 0.07, 0.08]}]},
+           "outcomes": ["garlic_1", "pan_1"]}
+    assert mod.fit_problems(row) == ["garlic_1 in pan_1: does not fit"]
+    row["scene"]["objects"][1]["size"] = [0.25, 0.25, 0.05]
+    assert mod.fit_problems(row) == []
+
+
+@pytest.mark.parametrize("split", sorted(SPLITS))
+def test_every_expected_place_is_feasible_by_the_receptacle_rule(split):
+    """No scene item expects a place the grounder's receptacle rule forbids (an object that
+    does not fit its container, a support too small): such a label is a scene defect."""
+    mod = _check_labels()
+    assert not [(r["id"], p) for r in SPLITS[split] for p in mod.fit_problems(r)]

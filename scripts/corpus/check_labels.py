@@ -4,7 +4,8 @@ directional anchor-free rank, one size superlative, one closest / farthest ancho
 unique anchor, or nothing (attributes / exclusions only). Exact category match; robot frame
 left = +y, front = nearer the robot; every camera / user here stands across the table, so
 its left is -y and its front is +x; unspecified cue = both frames, disagreement = defer.
-Single picks with one on / in anchor (negated or not) are recomputed from crisp box
+Every executed place step is checked against the receptacle rule of docs/grounding.md
+(fit in, support on). Single picks with one on / in anchor (negated or not) are recomputed from crisp box
 support / containment. Plural picks (``count``) without anchors are recomputed as the set of fitting objects (exactly
 the stated number, or at least one for "all"; else defer). Prints mismatches; head-noun
 matches and place-step deferrals are out of scope.
@@ -138,6 +139,42 @@ def relation_first(row):
     return cs[0]["id"] if len(cs) == 1 else "defer"
 
 
+def fit_problems(row) -> list[str]:
+    """Executed place steps of a scene row that the receptacle rule of docs/grounding.md
+    forbids: an ``in`` whose object's smaller horizontal side exceeds 0.95 x the
+    receptacle's, an ``on`` whose support's top covers under 30 % of the object's footprint,
+    or a destination marked ``receptacle: false``. Steps follow the ground bench's
+    flattening (a place of a named object is its pick, then the place)."""
+    if "scene" not in row or not row["expected"]["primitives"]:
+        return []
+    objs = {o["id"]: o for o in row["scene"]["objects"]}
+    steps = []
+    for p in row["expected"]["primitives"]:
+        if p["action"] == "place" and "ref" not in p["target"]:
+            steps.append(("pick", p))
+        steps.append((p["action"], p))
+    held, out = row["scene"].get("held"), []
+    for (kind, p), want in zip(steps, row["outcomes"]):
+        if want == "defer":
+            break
+        if kind == "pick":
+            held = want[0] if isinstance(want, list) else want
+            continue
+        rel = p["anchors"][0]["relation"]
+        if held not in objs or not isinstance(want, str) or want not in objs:
+            continue
+        d, ob = objs[want], objs[held]
+        if d.get("receptacle") is False and rel in ("in", "on"):
+            out.append(f"{held} {rel} {want}: not a receptacle")
+        elif rel == "in" and min(ob["size"][:2]) > 0.95 * min(d["size"][:2]):
+            out.append(f"{held} in {want}: does not fit")
+        elif rel == "on" and d["category"] != "table" and d.get("part") is None \
+                and min(d["size"][0], ob["size"][0]) * min(d["size"][1], ob["size"][1]) < 0.3 * ob["size"][0] * ob["size"][1] \
+                and min(d["size"][0], ob["size"][1]) * min(d["size"][1], ob["size"][0]) < 0.3 * ob["size"][0] * ob["size"][1]:
+            out.append(f"{held} on {want}: the top is too small")
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     """Recompute dev and test (default), or the splits named on the command line
     (``check_labels.py heldout``)."""
@@ -176,7 +213,12 @@ def main(argv: list[str] | None = None) -> int:
             if r["outcomes"][0] != want:
                 bad += 1
                 print(f"{r['id']}: {r['instruction']!r} label {r['outcomes'][0]} recomputed {want}")
-    print(f"{n} items recomputed, {bad} differ")
+        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
+            r = json.loads(line)
+            for problem in fit_problems(r):
+                bad += 1
+                print(f"{r['id']}: {r['instruction']!r} place step infeasible: {problem}")
+    print(f"{n} items recomputed, {bad} differ or cannot execute")
     return 0
 
 
