@@ -547,3 +547,42 @@ def test_every_expected_place_is_feasible_by_the_receptacle_rule(split):
     does not fit its container, a support too small): such a label is a scene defect."""
     mod = _check_labels()
     assert not [(r["id"], p) for r in SPLITS[split] for p in mod.fit_problems(r)]
+
+
+def _interpenetrating(scene):
+    """Pairs of scene objects whose boxes (yaw ignored) share over 5 % of the smaller one's
+    volume while neither centre lies over the other's footprint (contents of a container,
+    a part and its parent, an object on a support are not counted); the table is skipped."""
+    def box(o):
+        (x, y, z), (w, d, h) = o["position"], o["size"]
+        return (x - w / 2, x + w / 2), (y - d / 2, y + d / 2), (z - h / 2, z + h / 2)
+
+    def over(o, a):
+        return abs(o["position"][0] - a["position"][0]) <= a["size"][0] / 2 \
+            and abs(o["position"][1] - a["position"][1]) <= a["size"][1] / 2
+
+    objs = [o for o in scene["objects"] if o["category"] != "table"]
+    out = []
+    for i, a in enumerate(objs):
+        for b in objs[i + 1:]:
+            if a.get("part_of") in (b["id"], b.get("part_of") or "-") or b.get("part_of") == a["id"] \
+                    or over(a, b) or over(b, a):
+                continue
+            inter = 1.0
+            for (lo1, hi1), (lo2, hi2) in zip(box(a), box(b)):
+                inter *= max(0.0, min(hi1, hi2) - max(lo1, lo2))
+            if inter > 0.05 * min(a["size"][0] * a["size"][1] * a["size"][2], b["size"][0] * b["size"][1] * b["size"][2]):
+                out.append((a["id"], b["id"]))
+    return out
+
+
+def test_interpenetration_check_sees_two_boxes_in_one_place():
+    a = {"id": "a", "category": "pot", "position": [0.5, 0.0, 0.1], "size": [0.2, 0.2, 0.2]}
+    b = dict(a, id="b", position=[0.5, 0.12, 0.1])
+    assert _interpenetrating({"objects": [a, b]}) == [("a", "b")]
+    assert _interpenetrating({"objects": [a, dict(b, position=[0.5, 0.25, 0.1])]}) == []
+
+
+@NEEDS_HELD4
+def test_heldout4_scene_boxes_do_not_interpenetrate():
+    assert not [(r["id"], p) for r in HELD4 if "scene" in r for p in _interpenetrating(r["scene"])]
