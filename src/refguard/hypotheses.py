@@ -567,7 +567,9 @@ def _qualifier_fit(g: SceneGraph, query: PrimitiveQuery, af_var: int, cand: np.n
         b = variables[k + 1].candidates
         if len(b) == 0:
             continue
-        q = np.exp(rel.topological(g, a.relation, cand, b, rc)[0]).max(axis=1)
+        p = np.exp(rel.topological(g, a.relation, cand, b, rc)[0])
+        p[cand[:, None] == b[None, :]] = 0.0  # an object does not qualify itself
+        q = p.max(axis=1)
         top = float(q.max())
         if top <= 0.0:
             continue

@@ -30,7 +30,10 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
   phrase's candidates mix full matches and partial ones (fit = exp(E_obj - perception) <
   0.999: a look-alike, a near colour), a full match's p is (1 - rho) p(among the full
   matches) + rho p(among all), rho = the largest partial fit; a partial one keeps
-  p(among all). ``center``
+  p(among all). A candidate's fit also counts the phrase's frame-free qualifiers (anchors
+  with ``on`` / ``in`` / ``under`` / ``near`` / ``next_to`` that qualify it, not negated):
+  q = the best p over the anchor's candidates (itself left out) over the best candidate's,
+  1 from 0.5 on, else q ("the smallest carton on the shelf" ranks the cartons on the shelf). ``center``
   is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
   objects if none is).
 - An unspecified frame cue spreads pi_F uniformly over the robot frame and the human view
@@ -50,7 +53,7 @@ from typing import Callable, Sequence
 
 from ..evidence import Matcher, object_evidence, perception_term
 from ..frames import ROBOT, USER
-from ..hypotheses import TableConfig
+from ..hypotheses import SCOPE_RELATIONS, TableConfig
 from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, PrimitiveQuery
 from ..relations import RelationConfig
 from ..scene import ObjectNode, Scene
@@ -455,12 +458,25 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     held_only = len(variables[af_var0]) == 1 and variables[af_var0][0][0] == held_idx
     perc = perception_term([o.confidence for o in objs], [o.visibility for o in objs], config=ev)
     fit = {k: 1.0 if confirmed or held_only else min(1.0, math.exp(u - float(perc[k]))) for k, u in variables[af_var0]}
+    geo = PairGeometry(scene, cache=cache_pairs)
+    if query.anchor_free and len(variables[af_var0]) >= 2:
+        for k, a in enumerate(query.anchors):
+            if a.relates != "target" or (af_var0 == 1 and k == 0) or a.negated or a.phrase.is_region \
+                    or a.phrase.ref is not None or a.relation not in SCOPE_RELATIONS:
+                continue
+            q = {c: max((relation_p(geo, a.relation, c, j, [], None, rc) for j, _ in variables[k + 1] if j != c),
+                        default=0.0) for c, _ in variables[af_var0]}
+            top_q = max(q.values())
+            if top_q <= 0.0:
+                continue
+            for c in q:
+                r = q[c] / top_q
+                fit[c] = fit[c] * (1.0 if r >= 0.5 else r)
     la = {k: f < 0.999 for k, f in fit.items()}
     exact_rivals = [k for k, _ in variables[af_var0] if not la[k]]
     mix = bool(query.anchor_free) and any(la.values()) and bool(exact_rivals)
     rho = max((f for k, f in fit.items() if la[k]), default=0.0)
 
-    geo = PairGeometry(scene, cache=cache_pairs)
     is_place = query.action == "place"
     anchors = query.anchors
     rivals = [[k for k, _ in v] for v in variables]
