@@ -509,9 +509,7 @@ def test_plural_scene_labels_agree_with_an_independent_recomputation(split):
         if want is None:
             continue
         checked += 1
-        first = r["outcomes"][0]
-        got = frozenset(first) if isinstance(first, list) else frozenset([first]) if first != "defer" else first
-        if got != want:
+        if mod.as_members(r["outcomes"][0]) != want:
             differ.append(r["id"])
     assert checked >= 5 and not differ, (checked, differ)
 

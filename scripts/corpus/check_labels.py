@@ -175,6 +175,37 @@ def fit_problems(row) -> list[str]:
     return out
 
 
+def as_members(first):
+    """A first outcome as ``plural_first`` states it: a list or a single id as a set of ids;
+    "defer" as it is."""
+    return first if first == "defer" else frozenset(first if isinstance(first, list) else [first])
+
+
+def label_problems(row) -> tuple[int, list[str]]:
+    """(how many recomputations apply to the row, what disagrees): the simple first outcome,
+    the plural members, the on / in anchor, and the receptacle rule of every place."""
+    checked, out = 0, []
+    first = row["outcomes"][0] if row.get("outcomes") else None
+    if recomputable(row):
+        want = expected_first(row)
+        if want is not None:
+            checked += 1
+            if first != want and not (want == "defer" and row["outcomes"] == ["defer"]):
+                out.append(f"label {first} recomputed {want}")
+    members = plural_first(row)
+    if members is not None:
+        checked += 1
+        if as_members(first) != members:
+            out.append(f"label {first} recomputed {sorted(members) if members != 'defer' else members}")
+    rel = relation_first(row)
+    if rel is not None:
+        checked += 1
+        if first != rel:
+            out.append(f"label {first} recomputed {rel}")
+    out += [f"place step infeasible: {p}" for p in fit_problems(row)]
+    return checked, out
+
+
 def main(argv: list[str] | None = None) -> int:
     """Recompute dev and test (default), or the splits named on the command line
     (``check_labels.py heldout``)."""
@@ -182,42 +213,11 @@ def main(argv: list[str] | None = None) -> int:
     for split in (argv or ["dev", "test"]):
         for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
             r = json.loads(line)
-            if not recomputable(r):
-                continue
-            want = expected_first(r)
-            if want is None:
-                continue
-            first = r["outcomes"][0]
-            n += 1
-            if first != want and not (want == "defer" and len(r["outcomes"]) == 1 and first == "defer"):
-                bad += 1
-                print(f"{r['id']}: {r['instruction']!r} label {first} recomputed {want}")
-        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
-            r = json.loads(line)
-            want = plural_first(r)
-            if want is None:
-                continue
-            first = r["outcomes"][0]
-            n += 1
-            got = frozenset(first) if isinstance(first, list) else frozenset([first]) if first != "defer" else first
-            if got != want:
-                bad += 1
-                print(f"{r['id']}: {r['instruction']!r} label {first} recomputed "
-                      f"{sorted(want) if isinstance(want, frozenset) else want}")
-        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
-            r = json.loads(line)
-            want = relation_first(r)
-            if want is None:
-                continue
-            n += 1
-            if r["outcomes"][0] != want:
-                bad += 1
-                print(f"{r['id']}: {r['instruction']!r} label {r['outcomes'][0]} recomputed {want}")
-        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
-            r = json.loads(line)
-            for problem in fit_problems(r):
-                bad += 1
-                print(f"{r['id']}: {r['instruction']!r} place step infeasible: {problem}")
+            checked, problems = label_problems(r)
+            n += checked
+            bad += len(problems)
+            for p in problems:
+                print(f"{r['id']}: {r['instruction']!r} {p}")
     print(f"{n} items recomputed, {bad} differ or cannot execute")
     return 0
 
