@@ -470,8 +470,8 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
             if top_q <= 0.0:
                 continue
             for c in q:
-                r = q[c] / top_q
-                fit[c] = fit[c] * (1.0 if r >= 0.5 else r)
+                rel_fit = q[c] / top_q
+                fit[c] = fit[c] * (1.0 if rel_fit >= 0.5 else rel_fit)
     la = {k: f < 0.999 for k, f in fit.items()}
     exact_rivals = [k for k, _ in variables[af_var0] if not la[k]]
     mix = bool(query.anchor_free) and any(la.values()) and bool(exact_rivals)
