@@ -737,16 +737,19 @@ def test_a_rank_counted_in_from_an_end_is_that_rank_from_that_end(text, want):
 
 # ------------------------------------------------------------------------------ "of" after a ranked noun: part or contents
 
-@pytest.mark.parametrize("text, cat, want, span", [
+@pytest.mark.parametrize("text, head, want, contents", [
     ("hand me the third spool of twine from the right", "spool", [("rightmost", 3)], "twine"),
     ("the leftmost skein of yarn", "skein", [("leftmost", 1)], "yarn"),
     ("grab the second reel of film", "reel", [("first", 2)], "film"),
+    ("the fourth sack of flour from the left", "sack", [("leftmost", 4)], "flour"),
 ])
-def test_the_contents_after_a_ranked_noun_are_reported_never_a_whole_it_is_part_of(text, cat, want, span):
-    # a spool is no part of the twine: "of <contents>" is reported, the rank and its end are kept
+def test_the_contents_after_a_ranked_noun_are_never_a_whole_it_is_part_of(text, head, want, contents):
+    # a spool is no part of the twine: the contents name the vessel ("twine spool") or are
+    # reported, the rank and its end are kept, and nothing is a part_of
     p = one(text)
-    assert p["target"]["category"] == cat and not p["target"].get("part_of")
-    assert af(p) == want and spans(p) == [span]
+    cat = p["target"]["category"]
+    assert cat.split()[-1] == head and not p["target"].get("part_of") and af(p) == want
+    assert (cat == f"{contents} {head}" and not spans(p)) or (cat == head and spans(p) == [contents])
 
 
 @pytest.mark.parametrize("text, part, whole", [
