@@ -136,20 +136,20 @@ def test_heldout4_is_the_untouched_split_scored_only_when_named():
 
 @NEEDS_HELD4
 def test_heldout4_size_classes_and_sources():
-    assert len(HELD4) >= 240
-    assert sum("scene" in r for r in HELD4) >= 190
+    assert len(HELD4) >= 370
+    assert sum("scene" in r for r in HELD4) >= 350
     assert CLASSES4 <= {r["class"] for r in HELD4} <= CLASSES | {"correction"}
     assert {r["source"] for r in HELD4} == SOURCES4
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not SOURCES4 & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD4) >= 25
-    assert sum(not r["expected"]["primitives"] for r in HELD4) >= 5  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD4) >= 50
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD4) >= 100
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD4) >= 35
+    assert sum(not r["expected"]["primitives"] for r in HELD4) >= 10  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD4) >= 85
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD4) >= 250
     # every scene item says why its outcome is what it is
     assert not [r["id"] for r in HELD4 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD4)
-    assert min(counts.values()) >= 3, counts
+    assert min(counts.values()) >= 8, counts
     # the two authors' id ranges: 1-99 and 101-199 per class
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD4)
 
