@@ -904,3 +904,33 @@ def test_a_span_starts_at_its_first_content_word(text, span):
 def test_a_supply_named_by_a_material_or_state_word_is_one_name(text, cat, count):
     t = one(text, guard=False)["target"]
     assert t["category"] == cat and t.get("count") == count and t["attributes"] == {}
+
+
+# -- holders named by their contents, late correction markers, remarks of ownership, gold ---------
+
+@pytest.mark.parametrize("text, cat", [("hand me the reel of fishing line", "fishing line reel"),
+                                       ("pass the vial of saline", "saline vial")])
+def test_a_holder_of_contents_is_named_by_them(text, cat):
+    q = one(text, guard=False)
+    assert q["target"]["category"] == cat and not spans(q)
+
+
+@pytest.mark.parametrize("text, attrs", [("hand me the large wrench, the small one I mean", {"size": "small"}),
+                                         ("fetch the green bucket, the blue one sorry", {"color": "blue"})])
+def test_a_correction_marker_after_the_new_phrase(text, attrs):
+    p = parse(text, guard=False)
+    q = one(text, guard=False)
+    assert q["target"]["attributes"] == attrs and p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+def test_a_remark_of_ownership_before_the_command_is_no_restriction():
+    p = parse("the red scarf is mine, pass it over", guard=False)
+    q = p.to_json()["primitives"]
+    assert len(q) == 1 and q[0]["target"] == {"category": "scarf", "attributes": {"color": "red"}}
+    assert p.to_json()["unparsed"] == [] and check("the red scarf is mine, pass it over", p).ok
+    assert spans(one("take the mug that's hers", guard=False)) == ["hers"]  # a restriction: reported
+
+
+def test_gold_is_a_colour_of_its_own_near_yellow():
+    assert one("grab the gold medal", guard=False)["target"]["attributes"] == {"color": "gold"}
+    assert one("grab the golden medal", guard=False)["target"]["attributes"] == {"color": "gold"}

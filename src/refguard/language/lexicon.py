@@ -731,6 +731,8 @@ REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located
                "laying", "sat", "left over", "that you see", "you can see", "i can see", "that i see")
 QUANTITY_NOUNS = ("bunch", "piece", "slice", "pair", "handful", "cluster", "couple", "set", "stack", "pile",
                   "bag", "pack", "packet", "box", "carton", "bottle", "can", "jar", "cup", "bowl", "plate", "kind",
+                  # holders named by what they hold ("the spool of thread" is the thread spool)
+                  "spool", "reel", "roll", "tube", "vial", "bar", "sack",
                   "type", "sort", "one", "ones", "each", "any", "some", "all", "both", "either", "lot", "few",
                   "group", "row", "half", "rest")
 #: Quantity nouns that are containers of their complement only loosely ("a box of cereal"

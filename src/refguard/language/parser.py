@@ -1146,6 +1146,13 @@ def _recipients(toks: list[Token]) -> list[Token]:
                 and not (prev is not None and prev.kind in (NOUN, WORD, ONE)):  # ("the mug my son gave me")
             out[k] = tok.again(DET, "owner")  # "set my mug down": whose it is names no object the scene knows
             continue
+        if tok.kind == MARKER and tok.text in ("is", "are") and nxt is not None and nxt.text in _POSSESSIVE_PRONOUNS \
+                and prev is not None and prev.kind in (NOUN, WORD, ONE, AF) and _clause_end(out, k + 2) \
+                and any(t.kind == VERB for t in out[k + 2:]):
+            # "the last mug on the right is mine, bring it over": a remark on the phrase before the
+            # command ("the mug that is mine", a restriction, stays reported)
+            out[k], out[k + 1] = tok.again(FILLER), nxt.again(FILLER)
+            continue
         if tok.kind in (STOP, REL) and tok.text in ("for", "to") and verb is not None and k > 0:
             j = k + 1
             if tok.text == "for":
@@ -3087,6 +3094,10 @@ _CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait"
                 "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry")
 
 
+#: Correction markers that may also close the corrected phrase ("..., the red one I mean").
+_AFTER_CORRECTIONS = ("i mean", "i meant", "sorry", "or rather", "rather", "i should say")
+
+
 def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]:
     """"pick the red cup, I mean the blue one", "get the mug, sorry, the cup", "grab the red,
     no, the blue block", "put it in the bowl, actually the basket": a verbless clause opened by
@@ -3114,6 +3125,10 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             lead.append(tk)
         marker = d.correction or any(tk.kind == FILLER and (tk.text in _CORRECTIONS or tk.value == _RESTART)
                                      for tk in lead)
+        tail = [tk for tk in d.toks if tk.kind != PUNCT][-1:]
+        if tail and tail[0].kind == FILLER and tail[0].text in _AFTER_CORRECTIONS and d.boundary == "comma" \
+                and len([tk for tk in d.toks if tk.kind not in (PUNCT, FILLER)]) >= 1:
+            marker = True  # "grab the black folder, the red one I mean": the marker said after the phrase
         prev = out[-1] if out else None
         no = None
         if prev is not None and prev.verb is None and prev.target is None and not prev.links and not prev.af \
