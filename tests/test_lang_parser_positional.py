@@ -881,3 +881,30 @@ def test_far_or_extreme_before_a_side_intensifies_it(text, want):
 
 def test_far_without_a_side_is_reported():
     assert spans(one("take the far mug")) == ["far"]
+
+
+@pytest.mark.parametrize("text, excluded", [
+    ("hand me any towel besides the striped one", None), ("take every cup besides the blue one", "blue"),
+    ("grab anything besides the kettle", "kettle"),
+])
+def test_besides_after_a_quantifier_excludes_never_a_next_to_anchor(text, excluded):
+    p = one(text)
+    assert p["anchors"] == []
+    if excluded == "blue":
+        assert p["target"]["exclude"][0]["attributes"] == {"color": "blue"}
+    elif excluded is not None:
+        assert p["target"]["exclude"][0]["category"] == excluded
+    else:
+        assert spans(p) == ["striped"]
+
+
+def test_besides_without_a_quantifier_is_still_beside():
+    assert [a["relation"] for a in one("the jug besides the toaster")["anchors"]] == ["next_to"]
+
+
+@pytest.mark.parametrize("text", ["fetch the one just left of the middle", "the tin to the right of the leftmost"])
+def test_a_side_of_a_landmark_named_only_by_its_place_is_reported_never_the_targets_place(text):
+    # the landmark "the middle (one)" is an anchor with an anchor-free constraint, which the
+    # schema cannot carry; giving "middle" to the target would pick the middle one itself
+    p = one(text)
+    assert af(p) == [] and p["anchors"] == [] and len(spans(p)) == 1

@@ -2390,6 +2390,10 @@ class _Chunker:
                 neg = tok  # the next relation / adjective / phrase is negated
                 self.i += 1
                 continue
+            if k == REL and tok.text == "besides" and owner is not None and not links and self._quantified():
+                neg = tok  # "any bowl besides the blue one", "everything besides the apple": except
+                self.i += 1
+                continue
             if k == STOP and tok.text == "but" and owner is not None and self.at(DET, ADJ, ONE, NOUN, k=1):
                 neg = tok  # "any block but the green one"
                 self.i += 1
@@ -2770,6 +2774,8 @@ class _Chunker:
                             host.af.append(ends[-1])
                             self.i += 1
                     self._frame(spec, cues, used, tok)
+                elif first.af and spec.relation in DIRECTIONAL + ("between",):
+                    pass  # "the one just right of the middle": a landmark named by its place alone (reported)
                 elif first.af:
                     af.extend(first.af)  # "the cup on the left"
                     used += first.af_idx + [tok.idx]
@@ -2896,6 +2902,17 @@ class _Chunker:
                 links.append(_Link(shared[0], [first], "conj", V.RelSpec(relation=shared[0]), idx=shared[1]))
             shared = None
             self._frame(spec, cues, used, tok)
+
+    def _quantified(self) -> bool:
+        """Was the phrase before the cursor said with a free-choice or universal quantifier
+        ("any bowl", "all the cups", "every plate", "everything")? After one, "besides"
+        excludes; elsewhere it is the common spelling of "beside" ("the mug besides the kettle")."""
+        j = self.i - 1
+        while j >= 0 and self.t[j].kind in (NOUN, WORD, ADJ, SHADE, DET, ONE, NUM):
+            if self.t[j].text in ("any", "every", "each", "all", "anything", "everything", "anyone", "whichever"):
+                return True
+            j -= 1
+        return False
 
     def _bare_predicate(self, neg: Token) -> bool:
         """Is the word at the cursor a bare predicate adjective negated by ``neg`` ("the cup
@@ -4516,7 +4533,7 @@ def _negated_modifier(run: list[Token], first: int, last: int, before: Token | N
     are its function words. Any other run (a negated clause with a verb: "doesn't have
     anything on it") keeps its bounds."""
     def negation(t: Token | None) -> bool:
-        return t is not None and t.kind == STOP and t.text in (*_NEGATIONS, "but")
+        return t is not None and (t.kind == STOP and t.text in (*_NEGATIONS, "but") or t.text == "besides")
 
     j = first
     while j <= last and (run[j].kind == DET or negation(run[j])):
