@@ -197,3 +197,37 @@ def test_a_holder_is_a_container():
                obj("h1", "pencil holder", 0.6, -0.1, size=(0.08, 0.08, 0.10)))
     prims = _prims(ground(sc, "put the pen in the pencil holder"))
     assert all(p.decision == "execute" for p in prims) and prims[-1].referent == "h1"
+
+
+# ---- one gripper: a plural pick with no place; trailing unsupported actions ----------------------
+
+def test_a_plural_pick_without_a_place_picks_one_and_refuses_the_next():
+    from refguard.grounding import ground_program
+    from refguard.language import parse
+    sc = scene(obj("k1", "key", 0.45, 0.15, size=(0.06, 0.02, 0.01)), obj("k2", "key", 0.45, -0.15, size=(0.06, 0.02, 0.01)),
+               obj("t1", "tray", 0.65, 0.0, size=(0.3, 0.2, 0.02)))
+    for text in ("grab both keys", "pick up all the keys"):
+        prims = _prims(ground_program(sc, parse(text)))
+        assert [p.decision for p in prims] == ["execute", "abort"] and prims[1].reason == "infeasible", text
+        assert prims[0].referent in ("k1", "k2") and "holds" in prims[1].detail
+    # with a place after it, every member is moved
+    prims = _prims(ground(sc, "pick up both keys and put them on the tray"))
+    assert [p.decision for p in prims] == ["execute"] * 4 and {prims[0].referent, prims[2].referent} == {"k1", "k2"}
+
+
+def test_a_trailing_unsupported_action_does_not_block_the_put_before_it():
+    from refguard.grounding import trailing_actions
+    from refguard.language import parse
+    sc = scene(obj("j1", "jar", 0.45, 0.15), obj("s1", "shelf", 0.65, -0.1, size=(0.25, 0.5, 0.02), graspable=False),
+               obj("w1", "window", 0.8, 0.3, graspable=False))
+    for text in ("put the jar on the shelf and close the window", "put the jar on the shelf, then wipe the window please."):
+        r = ground(sc, text)
+        prims = _prims(r)
+        assert all(p.decision == "execute" for p in prims) and prims[-1].referent == "s1", text
+        assert len(r.notes) == 1 and r.notes[0].startswith("not done: '") and len(trailing_actions(parse(text))) == 1
+    # an unsupported word inside the put, or a trailing clause that is no action, still blocks
+    for text in ("put the jar on the shelf upside down", "put the jar on the shelf and the window"):
+        c = _prims(ground(sc, text))[0]
+        assert c.decision != "execute", text
+    # the action first: the put depends on it (the parser refuses it)
+    assert ground(sc, "open the window and put the jar on the shelf").primitives == ()

@@ -107,6 +107,8 @@ def _print_result_table(result, scene) -> None:
         con.print(line)
         if c.question:
             con.print(f"[yellow]question:[/yellow] {escape(c.question)}")
+    for note in result.notes:
+        con.print(f"[blue]note:[/blue] {escape(note)}")
 
 
 def _interactive(scene, instruction: str, cfg, parser: str, *, ask: Callable[[str], str] = input,

@@ -40,6 +40,7 @@ the same category and the options the user rejected.
 from __future__ import annotations
 
 import logging
+import re
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
@@ -52,7 +53,7 @@ from .errors import QueryError
 from .evidence import Matcher, default_matcher, object_evidence
 from .graph import SceneGraph
 from .hypotheses import BeliefStats, HypothesisTable, TableConfig, belief_stats, build_table, diagnose, frame_prior
-from .language.query import ObjectPhrase, PrimitiveQuery, Program
+from .language.query import ObjectPhrase, PrimitiveQuery, Program, Span
 from .policy import Decision, PolicyConfig, decide
 from .scene import Scene
 from .vocab import DecisionCode, ReasonCode
@@ -589,7 +590,9 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
     ("put all the red blocks in the bowl") becomes the same pairs with the place's
     destination. Each pick keeps the phrase (singular) and is restricted to its member.
     Returns (primitives, whether ``follow`` was consumed). A plural pick with no place
-    after it stays a single pick of the first member (one gripper holds one object).
+    after it ("grab both glue sticks") becomes one pick per member, like coordinated picks:
+    the first executes and the second, with the first still in the gripper, is refused
+    (abort / infeasible: one gripper holds one object), so nothing is dropped silently.
     """
     tgt = _singular(query.target)
     if query.action == "place":
@@ -606,20 +609,63 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
         for m in members:
             out += [replace(pick, restrict_referents=frozenset({m})), follow]
         return tuple(out), True
-    return (replace(pick, restrict_referents=frozenset({members[0]})),), False
+    return tuple(replace(pick, restrict_referents=frozenset({m})) for m in members), False
+
+
+#: what may stand between trailing action clauses and after the last one
+_CLAUSE_GLUE = re.compile(r"^(?:[^A-Za-z0-9]|\b(?:and|then|also|please|thanks|thank you)\b)*$", re.I)
+
+
+def _action_words() -> frozenset[str]:
+    from .language.lexicon import UNSUPPORTED_VERBS, verb_forms
+    return frozenset(f for v in UNSUPPORTED_VERBS for f in verb_forms(v))
+
+
+def trailing_actions(program: Program) -> tuple[Span, ...]:
+    """Top-level unparsed spans that are actions refguard does not perform, asked for after
+    every pick / place of the program ("put the mug on the coaster and turn off the lamp"):
+    spans no primitive carries, opening with an unsupported-action verb, with nothing but
+    "and" / "then" / punctuation / politeness after them up to the end of the instruction (or
+    the next such span). The parser makes an instruction whose supported part depends on such
+    a clause an error ("turn on the stove and put the pot on it"), so the primitives before
+    these do not depend on them: they do not block the program (reported in its notes)."""
+    if not program.primitives or not program.unparsed:
+        return ()
+    carried = {(u.start, u.end) for p in program.primitives for u in p.unparsed}
+    text = program.instruction or ""
+    verbs = _action_words()
+    out: list[Span] = []
+    end = len(text)
+    for u in sorted(program.unparsed, key=lambda u: u.start, reverse=True):
+        words = u.text.lower().split()
+        if (u.start, u.end) in carried or not words or words[0] not in verbs or u.end > end \
+                or text[u.start:u.end] != u.text or not _CLAUSE_GLUE.match(text[u.end:end]):
+            break
+        out.append(u)
+        end = u.start
+    return tuple(reversed(out))
 
 
 def program_queue(program: Program) -> list[PrimitiveQuery]:
     """The primitives to ground, in order: the program's, with the unparsed words that no
     primitive carries added to the first one (words outside every primitive block the
-    program before its first motion). Used by :func:`ground_program` and the runtime agent."""
+    program before its first motion), except :func:`trailing_actions` (unsupported actions
+    asked for after the last pick / place: not done, reported, not blocking). Used by
+    :func:`ground_program`, the runtime agent and the service sessions."""
     queue = list(program.primitives)
     if queue:
         carried = {(u.start, u.end) for p in queue for u in p.unparsed}
-        orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried)
+        trailing = {(u.start, u.end) for u in trailing_actions(program)}
+        orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried | trailing)
         if orphans:
             queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
     return queue
+
+
+def trailing_action_notes(program: Program) -> tuple[str, ...]:
+    """The notes a result carries for :func:`trailing_actions`."""
+    return tuple(f"not done: '{u.text}' ({u.start}-{u.end}) is an action refguard does not perform; "
+                 f"the rest of the instruction does not depend on it" for u in trailing_actions(program))
 
 
 def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = GroundingConfig(),
@@ -664,7 +710,7 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
             break
         current = apply_execution(current, c)
         ctx = ctx.after(c)
-    return GroundingResult(program.instruction, tuple(out), None, program.notes)
+    return GroundingResult(program.instruction, tuple(out), None, program.notes + trailing_action_notes(program))
 
 
 def plural_step(q: PrimitiveQuery, c: TaskContract, queue: list,
