@@ -180,6 +180,32 @@ def test_locked_binding_recovers_its_bound_motions_too():
     assert sum(p.questions for p in rec.primitives) == rec.counts["questions"]
 
 
+CONTROLS = ("refguard", "locked-binding", "oracle")
+
+
+def _recovery_trace(rec):
+    """What a recovery did, as every control must agree on it: the outcome, each assessment
+    (step, failure, verdict, attempt, plan kind; box growth aside: the oracle plans on the true
+    boxes), the recovery counters, the fields of the recover events."""
+    events = [e for e in rec.events_of("recover") if e["verdict"] != "inflate"]
+    return (rec.outcome, [(e["step"], e["failure"], e["verdict"], e["attempt"], e["plan_kind"]) for e in events],
+            {k: rec.phases[k] for k in ("motion_failed", "recovered_in_view", "retried", "recovered_by_retry")},
+            {tuple(sorted(set(e) - {"oracle"})) for e in events})
+
+
+@pytest.mark.parametrize("faults,retries", [
+    ({0: "slip"}, 1), ({1: "block"}, 1), ({1: "drop"}, 1), ({0: "unreachable"}, 1), ({0: "slip", 1: "slip"}, 1),
+    ({1: "drop", 2: "slip"}, 1), ({0: "block", 1: "block"}, 1), ({1: "report-disturbed"}, 0), ({1: "drop"}, 2)])
+def test_every_control_recovers_on_the_one_path(faults, retries):
+    """refguard, locked-binding and the oracle share one recovery path (their views and
+    retries differ, the bookkeeping does not): on the same faults they reach the same verdicts,
+    counts and event fields -- a copy of the bookkeeping that drifts for one control fails here."""
+    traces = {m: _recovery_trace(_run(faults, method=m, recovery=RecoveryConfig(retries=retries))[0])
+              for m in CONTROLS}
+    assert traces["refguard"][1], "the faults must reach the recovery path"
+    assert traces["locked-binding"] == traces["refguard"] == traces["oracle"], traces
+
+
 # ---------------------------------------------------------------------------- the pure rules
 
 def _place_plan(obj="lemon_1", dest="bowl_1", relation="in"):

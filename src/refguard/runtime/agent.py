@@ -34,7 +34,7 @@ from __future__ import annotations
 import logging
 import time
 from dataclasses import dataclass, field, replace
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, NamedTuple, Sequence
 
 from ..clarify import Rejected, Unclear, apply_answer
 from ..contract import TaskContract
@@ -165,6 +165,41 @@ class _Final:
     def done(self) -> bool:
         """The primitive's motion succeeded, or its goal held on the view after a failure."""
         return self.decision == "execute" and self.outcome is not None and (self.outcome.ok or self.recovered)
+
+    @property
+    def failed(self) -> bool:
+        """The primitive ended on a motion the environment reported as failed."""
+        return self.decision == "execute" and self.outcome is not None and not self.outcome.ok
+
+
+class _View(NamedTuple):
+    """The fresh view after a failed motion, as :func:`refguard.runtime.recovery.assess`
+    takes it: the scene, whether the gripper holds an object, a place's heavy rows and its
+    ``between`` anchors."""
+
+    scene: Scene
+    holding: bool
+    rows: Sequence[GoalRow] = ()
+    between: tuple[str, str] | None = None
+
+
+@dataclass(frozen=True)
+class _Control:
+    """What one method brings to the one recovery path (:meth:`_Episode.recover`, internal);
+    the rest -- verdict, retry budget, box growth, picking a fallen object up again, the
+    second assessment and every ``recover`` event -- is that path's alone.
+
+    ``view(step, plan, outcome, contract)``: the fresh view after the failed motion (the
+    memory re-observed, :meth:`_Episode.observed_view`; the oracle's: the true world).
+    ``redo()``: the retry of the primitive. ``inflate``: a blocked / colliding retry plans
+    with the neighbours' boxes grown by the perception sigma (the oracle plans on the true
+    boxes: False). ``tag``: extra fields of its ``recover`` events.
+    """
+
+    view: Callable[[int, Plan, Outcome, TaskContract | None], _View]
+    redo: Callable[[], "_Final"]
+    inflate: bool = True
+    tag: tuple[tuple[str, Any], ...] = ()
 
 
 @dataclass
@@ -339,12 +374,10 @@ class _Episode:
         fn(HookContext(self.env, step, contract, self.truth, scene, record))
 
     def execute(self, step: int, contract: TaskContract, plan: Plan) -> Outcome:
+        """:meth:`move` for a grounded contract: the intent is noted for scoring, and the
+        memory follows the outcome (picked, placed, or released)."""
         self.intents_at_motion[step] = self.truth.intent(step) if self.truth else None
-        self.last_plan = plan
-        out = self.env_execute(step, plan)
-        if out.moved:
-            self.counts.motions += 1
-        self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
+        out = self.move(step, plan)
         if out.ok:
             if plan.kind == "pick":
                 self.memory.mark_picked(plan.object_id, out.gripper_position)
@@ -362,9 +395,31 @@ class _Episode:
         s = planning_state(self.env)
         return replace(s, box_inflation=s.box_inflation + self.inflation) if self.inflation > 0 else s
 
+    def _pick_plan(self, scene: Scene, target: str, state: PlanningState | None = None) -> PlanResult:
+        """A pick of ``target`` planned on ``scene`` for the env's arm (``state`` None: :meth:`state`)."""
+        return plan_pick(scene, target, kinematics=self.env.kinematics, config=self.cfg.planner,
+                         state=state if state is not None else self.state())
+
+    def _place_plan(self, scene: Scene, target: str, destination: str, relation: str, rows: list[GoalRow],
+                    state: PlanningState | None = None) -> PlanResult:
+        """A place of ``target`` ``relation`` ``destination`` under ``rows``, planned on
+        ``scene`` for the env's arm (``state`` None: :meth:`state`)."""
+        return plan_place_goal(scene, target, destination, relation, rows, kinematics=self.env.kinematics,
+                               config=self.cfg.planner, state=state if state is not None else self.state())
+
     def _oracle_state(self) -> PlanningState:
         """The oracle plans on the true poses: the env's hold, no perception noise."""
         return PlanningState(planning_state(self.env).held, 0.0)
+
+    def move(self, step: int, plan: Plan) -> Outcome:
+        """Every motion of every method: executed (:meth:`env_execute`), kept as the last
+        plan, counted when the arm moved, logged as a ``motion`` event."""
+        out = self.env_execute(step, plan)
+        self.last_plan = plan
+        if out.moved:
+            self.counts.motions += 1
+        self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
+        return out
 
     def env_execute(self, step: int, plan: Plan) -> Outcome:
         """``env.execute`` with the true world kept before and after (scoring only: the
@@ -387,8 +442,7 @@ class _Episode:
         if scene.held is not None:
             return Outcome(False, "already-holding", f"the gripper holds {scene.held}", moved=False)
         assert contract.target is not None  # an executing place names the object it places
-        pr = plan_pick(scene, contract.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                       state=self.state())
+        pr = self._pick_plan(scene, contract.target)
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True)
         if pr.plan is None:  # = not pr.ok
             return pr
@@ -412,13 +466,11 @@ class _Episode:
         return pr
 
     # ------------------------------------------------------------------ after a failed motion
-    def after_failure(self, step: int, plan: Plan, out: Outcome, contract: TaskContract | None, *,
-                      retries_left: int) -> Assessment:
-        """Re-observe after the failed motion ``out`` of ``plan`` and assess the fresh scene
-        (:func:`refguard.runtime.recovery.assess`). The gripper's own report (the env's
-        ``held_grasp``: set while it holds an object) says whether the object is in the hand;
-        the memory follows it before the observation is fused (a released object is expected
-        near the release pose)."""
+    def observed_view(self, step: int, plan: Plan, out: Outcome, contract: TaskContract | None) -> _View:
+        """Re-observe after the failed motion ``out`` of ``plan`` (the view of every method
+        but the oracle). The gripper's own report (the env's ``held_grasp``: set while it
+        holds an object) says whether the object is in the hand; the memory follows it before
+        the observation is fused (a released object is expected near the release pose)."""
         holding = getattr(self.env, "held_grasp", None) is not None
         mem = self.memory
         if holding:
@@ -431,11 +483,27 @@ class _Episode:
                 mem.mark_placed(plan.object_id, plan.position, plan.yaw)
         scene = self.observe(step, "after-failure")
         rows, between = self._goal_rows(contract)
-        a = assess(plan, out, scene, holding=holding, rows=rows, accept_p=self._accept_p(), retries_left=retries_left,
-                   between_ids=between)
-        self.rec.log("recover", step, attempt=self.cfg.recovery.retries - retries_left, plan_kind=plan.kind,
-                     **a.to_json())
+        return _View(scene, holding, rows, between)
+
+    def true_view(self, step: int, plan: Plan, out: Outcome, contract: TaskContract | None) -> _View:
+        """The oracle's fresh view: the true world, the env's held object, the intent's goal row."""
+        gt = self.env.ground_truth()
+        intent = self.truth.intent(step) if self.truth else None
+        return _View(gt, gt.held is not None, self._oracle_rows(intent, gt) if intent is not None else [])
+
+    def assessed(self, step: int, plan: Plan, out: Outcome, contract: TaskContract | None, how: _Control, *,
+                 retries_left: int) -> Assessment:
+        """The fresh view of ``how`` after the failed motion ``out`` of ``plan``, assessed
+        (:func:`refguard.runtime.recovery.assess`) and logged as a ``recover`` event."""
+        v = how.view(step, plan, out, contract)
+        a = assess(plan, out, v.scene, holding=v.holding, rows=v.rows, accept_p=self._accept_p(),
+                   retries_left=retries_left, between_ids=v.between)
+        self._note(step, how, self.cfg.recovery.retries - retries_left, plan.kind, **a.to_json())
         return a
+
+    def _note(self, step: int, how: _Control, attempt: int, plan_kind: str, **data: Any) -> None:
+        """One ``recover`` event: the attempt, the kind of motion, the control's tag, ``data``."""
+        self.rec.log("recover", step, attempt=attempt, plan_kind=plan_kind, **dict(how.tag), **data)
 
     def _accept_p(self) -> float:
         r = self.cfg.recovery.accept_p
@@ -454,68 +522,71 @@ class _Episode:
             and len(rows[0].anchors) > max(bk) else None
         return rows, between
 
-    def recover(self, step: int, q: PrimitiveQuery, f: _Final,
-                redo: Callable[[], _Final] | None = None) -> _Final:
-        """After the failed motion of primitive ``q`` (module :mod:`refguard.runtime.recovery`):
-        done when the fresh view shows its goal; else, when recoverable, one retry from the
-        fresh view (a place whose object fell is picked up again first, by its memory track);
-        a retry that fails again gets the goal check only. ``redo``: the retry itself (default:
-        the primitive again, re-grounded on the fresh view; locked binding re-plans its bound
-        contract). The returned final keeps every assessment, the failed outcome of a
-        primitive whose goal held, and the questions and reobservations of both attempts."""
+    def recover(self, step: int, q: PrimitiveQuery, f: _Final, how: _Control) -> _Final:
+        """The one recovery path of every method (module :mod:`refguard.runtime.recovery`):
+        ``f`` as it is unless its motion failed; else assess the fresh view of ``how`` --
+        done when it shows the goal of ``q``; else, when recoverable, one retry
+        (``how.redo``: the refguard loop re-grounds ``q`` on the fresh view, locked binding
+        re-plans its bound contract, the oracle re-plans on the true world; a place whose
+        object fell is picked up again first, by its memory track); a retry that fails again
+        gets the goal check only. The returned final keeps every assessment, the failed
+        outcome of a primitive whose goal held, and the questions and reobservations of both
+        attempts."""
+        if not f.failed:
+            return f
         plan = f.plan if f.plan is not None else self.last_plan
-        assert f.outcome is not None  # called on a failed motion
+        assert f.outcome is not None  # f.failed
         if plan is None:
             return f
         budget = self.cfg.recovery.retries
-        a = self.after_failure(step, plan, f.outcome, f.contract, retries_left=budget)
+        a = self.assessed(step, plan, f.outcome, f.contract, how, retries_left=budget)
         if a.verdict == "done" and plan.kind == q.action:
             return replace(f, recovery=(a,), recovered=True)
         if a.verdict == "stop" or (a.verdict == "done" and budget <= 0):
             return replace(f, recovery=(a,))
         # retry (an implicit pick that held after all continues with the place); a blocked or
         # colliding motion is re-planned with the boxes grown by the perception's sigma
-        if a.failure in ("blocked", "collision"):
+        if how.inflate and a.failure in ("blocked", "collision"):
             self.inflation = float(getattr(self.env, "position_sigma", 0.0) or 0.0)
-            self.rec.log("recover", step, attempt=budget, plan_kind=plan.kind, verdict="inflate", failure=a.failure,
-                         detail=f"re-planning with boxes grown by {self.inflation * 1000:.0f} mm per side",
-                         inflation=self.inflation)
+            self._note(step, how, budget, plan.kind, verdict="inflate", failure=a.failure,
+                       detail=f"re-planning with boxes grown by {self.inflation * 1000:.0f} mm per side",
+                       inflation=self.inflation)
         try:
-            return self._retry(step, q, f, plan, a, budget,
-                               redo if redo is not None else (lambda: self.primitive(step, q, retry=True)))
+            return self._retry(step, q, f, plan, a, budget, how)
         finally:
             self.inflation = 0.0
 
     def _retry(self, step: int, q: PrimitiveQuery, f: _Final, plan: Plan, a: Assessment, budget: int,
-               redo: Callable[[], _Final]) -> _Final:
-        """The one retry of :meth:`recover`."""
+               how: _Control) -> _Final:
+        """The one retry of :meth:`recover` (the oracle has no contract: its redo picks a
+        fallen object up from the true world itself)."""
         if f.contract is not None and plan.kind == "place" and self.memory.held != plan.object_id:
             scene = self.memory.scene()
-            pr = plan_pick(scene, plan.object_id, kinematics=self.env.kinematics, config=self.cfg.planner,
-                           state=self.state())
+            pr = self._pick_plan(scene, plan.object_id)
             self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), implicit_pick=True, recovery=True)
             if pr.plan is None:
                 a2 = Assessment("stop", a.failure, f"no feasible grasp to pick {plan.object_id} up again: {pr.detail}")
-                self.rec.log("recover", step, attempt=budget, plan_kind="pick", **a2.to_json())
+                self._note(step, how, budget, "pick", **a2.to_json())
                 return replace(f, recovery=(a, a2))
             pick_c = replace(f.contract, action="pick", referent=plan.object_id, target=plan.object_id)
             out = self.execute(step, pick_c, pr.plan)
             if not out.ok:
-                a2 = self.after_failure(step, pr.plan, out, pick_c, retries_left=0)
+                a2 = self.assessed(step, pr.plan, out, pick_c, how, retries_left=0)
                 return _Final("execute", f.reason, out.detail, f.contract, None, out, f.questions, f.reobservations,
                               recovery=(a, a2))
             self.observe(step, "scene-update")
-        f2 = redo()
+        f2 = how.redo()
         f2 = replace(f2, questions=f.questions + f2.questions, reobservations=f.reobservations + f2.reobservations,
                      recovery=(a,))
-        if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
+        if f2.failed:
             p2 = f2.plan if f2.plan is not None else self.last_plan
             if p2 is not None:
-                a2 = self.after_failure(step, p2, f2.outcome, f2.contract, retries_left=0)
+                assert f2.outcome is not None  # f2.failed
+                a2 = self.assessed(step, p2, f2.outcome, f2.contract, how, retries_left=0)
                 f2 = replace(f2, recovery=(a, a2), recovered=a2.verdict == "done" and p2.kind == q.action)
         elif f2.done:
-            self.rec.log("recover", step, attempt=budget, plan_kind=q.action, verdict="recovered", failure=a.failure,
-                         detail="the retry succeeded")
+            self._note(step, how, budget, q.action, verdict="recovered", failure=a.failure,
+                       detail="the retry succeeded")
         return f2
 
     # ------------------------------------------------------------------ refguard-style loop
@@ -527,8 +598,8 @@ class _Episode:
         while (q := prog.next()) is not None:
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
             f = self.primitive(step, q)
-            if f.decision == "execute" and f.outcome is not None and not f.outcome.ok:
-                f = self.recover(step, prog.steps[-1], f)
+            q = prog.steps[-1]  # the step as grounded (a plural referent: its first member's pick)
+            f = self.recover(step, q, f, _Control(self.observed_view, lambda: self.primitive(step, q, retry=True)))
             finals.append(f)
             if not f.done:
                 break
@@ -744,11 +815,10 @@ class _Episode:
             if f.decision != "execute":
                 finals.append(f)
                 break
-            f2 = self._locked_motion(step, f, hook=True)
-            if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
-                def redo(step: int = step, f: _Final = f) -> _Final:  # the bind's questions are counted once
-                    return replace(self._locked_motion(step, f), questions=0, reobservations=0)
-                f2 = self.recover(step, steps[step], f2, redo=redo)
+            def redo(step: int = step, f: _Final = f) -> _Final:  # the bind's questions are counted once
+                return replace(self._locked_motion(step, f), questions=0, reobservations=0)
+            f2 = self.recover(step, steps[step], self._locked_motion(step, f, hook=True),
+                              _Control(self.observed_view, redo))
             finals.append(f2)
             if not f2.done:
                 break
@@ -761,14 +831,11 @@ class _Episode:
         assert c is not None and c.target is not None  # a bound (execute) primitive names its target
         scene = self.memory.scene()
         if c.action == "pick":
-            pr = plan_pick(scene, c.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                           state=self.state())
+            pr = self._pick_plan(scene, c.target)
         else:
             rows = [GoalRow(1.0, h.frame, h.anchors) for h in c.retained_rows()[:1]]
             assert c.referent is not None and c.query is not None  # a bound place has its destination
-            pr = plan_place_goal(scene, c.target, c.referent, c.query.anchors[0].relation, rows,
-                                 kinematics=self.env.kinematics, config=self.cfg.planner,
-                                 state=self.state())
+            pr = self._place_plan(scene, c.target, c.referent, c.query.anchors[0].relation, rows)
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json(), locked=True)
         if pr.plan is None:  # = not pr.ok
             return _Final(pr.route or "abort", pr.reason, pr.detail, c, questions=f.questions,
@@ -827,13 +894,14 @@ class _Episode:
     # ------------------------------------------------------------------ oracle
     def run_oracle(self, program: Program) -> list[_Final]:
         """The intended objects from the truth, planned and executed on the true poses; after a
-        failed motion the true world is the oracle's fresh view (:meth:`_oracle_recover`)."""
+        failed motion the true world is the oracle's fresh view (:meth:`true_view`, the rest
+        of the recovery is :meth:`recover`'s)."""
         finals = []
         for step, q in enumerate(program.primitives):
             self.relations[step] = q.anchors[0].relation if q.anchors else ""
-            f = self._oracle_step(step, q, hook=True)
-            if f.decision == "execute" and f.outcome is not None and not f.outcome.ok:
-                f = self._oracle_recover(step, q, f)
+            control = _Control(self.true_view, lambda: self._oracle_step(step, q, hook=False), inflate=False,
+                               tag=(("oracle", True),))
+            f = self.recover(step, q, self._oracle_step(step, q, hook=True), control)
             finals.append(f)
             if not f.done:
                 break
@@ -853,78 +921,33 @@ class _Episode:
         self.rec.log("ground", step, why="oracle", intent=intent.to_json())
         if q.action == "pick":
             assert intent.target is not None  # checked above
-            pr = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                           state=self._oracle_state())
+            pr = self._pick_plan(gt, intent.target, self._oracle_state())
         else:
             if gt.held is None and intent.target is not None:
                 # the object to place is not held yet: pick the intended one first
-                pk = plan_pick(gt, intent.target, kinematics=self.env.kinematics, config=self.cfg.planner,
-                               state=self._oracle_state())
+                pk = self._pick_plan(gt, intent.target, self._oracle_state())
                 self.rec.log("plan", step, {"plan": pk.plan}, result=pk.to_json(), implicit_pick=True)
                 if pk.plan is None:  # = not pk.ok
                     return _Final(pk.route or "abort", pk.reason, pk.detail)
-                pout = self._oracle_motion(step, pk.plan)
+                pout = self.move(step, pk.plan)
                 if not pout.ok:
                     return _Final("execute", "oracle", pout.detail, None, pk.plan, pout)
                 gt = self.env.ground_truth()
             rows = self._oracle_rows(intent, gt)
             assert intent.referent is not None  # checked above
-            pr = plan_place_goal(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
-                                 kinematics=self.env.kinematics, config=self.cfg.planner,
-                                 state=self._oracle_state())
+            pr = self._place_plan(gt, gt.held or intent.target or "", intent.referent, q.anchors[0].relation, rows,
+                                  self._oracle_state())
         self.rec.log("plan", step, {"plan": pr.plan}, result=pr.to_json())
         if pr.plan is None:  # = not pr.ok
             return _Final(pr.route or "abort", pr.reason, pr.detail)
         self.intents_at_motion[step] = intent
-        out = self._oracle_motion(step, pr.plan)
+        out = self.move(step, pr.plan)
         return _Final("execute", "oracle", out.detail, None, pr.plan, out)
 
     @staticmethod
     def _oracle_rows(intent, gt: Scene) -> list[GoalRow]:
         frame = intent.frame or "robot"
         return [GoalRow(1.0, frame if frame in gt.frames() else "robot", ())]
-
-    def _oracle_motion(self, step: int, plan: Plan) -> Outcome:
-        out = self.env_execute(step, plan)
-        self.last_plan = plan
-        if out.moved:
-            self.counts.motions += 1
-        self.rec.log("motion", step, {"plan": plan, "outcome": out}, plan=plan.to_json(), outcome=out.to_json())
-        return out
-
-    def _oracle_assess(self, step: int, q: PrimitiveQuery, plan: Plan, out: Outcome, retries_left: int) -> Assessment:
-        gt = self.env.ground_truth()
-        intent = self.truth.intent(step) if self.truth else None
-        rows = self._oracle_rows(intent, gt) if intent is not None else []
-        a = assess(plan, out, gt, holding=gt.held is not None, rows=rows, accept_p=self._accept_p(),
-                   retries_left=retries_left)
-        self.rec.log("recover", step, attempt=self.cfg.recovery.retries - retries_left, plan_kind=plan.kind,
-                     oracle=True, **a.to_json())
-        return a
-
-    def _oracle_recover(self, step: int, q: PrimitiveQuery, f: _Final) -> _Final:
-        """The oracle's recovery (as :meth:`recover`, on the true world): done when the goal
-        holds there, else one retry of the whole primitive when the failure is recoverable."""
-        plan = f.plan if f.plan is not None else self.last_plan
-        assert f.outcome is not None  # called on a failed motion
-        if plan is None:
-            return f
-        budget = self.cfg.recovery.retries
-        a = self._oracle_assess(step, q, plan, f.outcome, budget)
-        if a.verdict == "done" and plan.kind == q.action:
-            return replace(f, recovery=(a,), recovered=True)
-        if a.verdict == "stop" or (a.verdict == "done" and budget <= 0):
-            return replace(f, recovery=(a,))
-        f2 = replace(self._oracle_step(step, q, hook=False), recovery=(a,))
-        if f2.decision == "execute" and f2.outcome is not None and not f2.outcome.ok:
-            p2 = f2.plan if f2.plan is not None else self.last_plan
-            if p2 is not None:
-                a2 = self._oracle_assess(step, q, p2, f2.outcome, 0)
-                f2 = replace(f2, recovery=(a, a2), recovered=a2.verdict == "done" and p2.kind == q.action)
-        elif f2.done:
-            self.rec.log("recover", step, attempt=budget, plan_kind=q.action, oracle=True, verdict="recovered",
-                         failure=a.failure, detail="the retry succeeded")
-        return f2
 
     # ------------------------------------------------------------------ results
     def results(self, program: Program, finals: list[_Final]) -> list[PrimitiveResult]:

@@ -1,8 +1,9 @@
 """After a motion the environment reports as failed: re-observe, then judge from the
 observation what state the world is in (the paper re-observes after every primitive).
 
-The agent (:mod:`refguard.runtime.agent`) calls :func:`assess` on the scene fused from a
-fresh observation, with what the gripper reports (``holding``). The verdict:
+The agent (:mod:`refguard.runtime.agent`: one recovery path for every method) calls
+:func:`assess` on the scene fused from a fresh observation (the oracle's: the true world),
+with what the gripper reports (``holding``). The verdict:
 
 - ``done``: the primitive's goal holds on the fresh scene after all -- a pick: the gripper
   holds the planned object; a place: the gripper is empty and the placed object, re-detected,
