@@ -908,3 +908,39 @@ def test_a_side_of_a_landmark_named_only_by_its_place_is_reported_never_the_targ
     # schema cannot carry; giving "middle" to the target would pick the middle one itself
     p = one(text)
     assert af(p) == [] and p["anchors"] == [] and len(spans(p)) == 1
+
+
+@pytest.mark.parametrize("text, want", [
+    ("hand me the dumbbell second heaviest", None), ("the candle third tallest", [("tallest", 3)]),
+    ("pick the pot that is second smallest", [("smallest", 2)]), ("the tin which is the fourth largest", [("largest", 4)]),
+])
+def test_an_ordinal_before_a_size_superlative_after_the_noun_ranks_that_superlative(text, want):
+    p = one(text)
+    if want is None:  # a grade with no relation: reported with its rank, never a rank from an unnamed end
+        assert af(p) == [] and spans(p) == ["second heaviest"] and p["target"]["category"] == "dumbbell"
+    else:
+        assert af(p) == want and not spans(p)
+
+
+@pytest.mark.parametrize("text, span", [
+    ("move the lamp a bit to the left", None), ("slide the tray slightly right", None),
+    ("nudge the jar a few inches back", None),
+])
+def test_a_move_by_an_amount_is_never_a_place_in_a_table_region(text, span):
+    # "a bit to the left" is relative to where the object stands: no region, no side is the goal
+    p = parse(text, guard=False)
+    places = [q for q in p.to_json()["primitives"] if q["action"] == "place"]
+    assert p.error is not None or all(spans(q) and not any(a.get("region") for a in q["anchors"]) for q in places)
+
+
+def test_an_amount_before_a_relation_with_a_landmark_keeps_the_relation():
+    p = prims("put the cup a bit to the left of the plate")[-1]
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("plate", "left_of")]
+
+
+@pytest.mark.parametrize("text, span", [
+    ("grab the third longest ruler", "third longest"), ("the second darkest mug", "second darkest"),
+])
+def test_a_rank_of_a_grade_the_schema_lacks_is_reported_with_the_grade(text, span):
+    p = one(text)
+    assert af(p) == [] and spans(p) == [span]

@@ -730,6 +730,32 @@ def _vague_hedges(toks: list[Token]) -> list[Token]:
         n, name = hit
         out.append(Token(UNREP, name, None, toks[k].start, toks[k + n - 1].end, toks[k].idx))
         k += n
+    return _offsets(out)
+
+
+#: Amounts said before a bare direction ("move the cup a bit to the left", "slide it slightly
+#: right", "a few inches back"): a move relative to where the object is, which no place goal
+#: of the schema carries (never the table's left region).
+_OFFSETS = (("a bit",), ("a little",), ("slightly",), ("a little bit",), ("a", "bit"), ("a", "tad"), ("a", "touch"),
+            ("just", "a", "bit"), ("a", "few", "inches"), ("an", "inch"), ("a", "few", "centimeters"),
+            ("a", "few", "centimetres"), ("a", "few", "cm"), ("a", "smidge"), ("an", "inch", "or", "two"))
+
+
+def _offsets(toks: list[Token]) -> list[Token]:
+    """An amount right before a bare direction (see :data:`_OFFSETS`) and that direction
+    become unrepresentable tokens: reported together, never a region or a side."""
+    out = list(toks)
+    for k in range(len(toks)):
+        for words in _OFFSETS:
+            n = len(words)
+            if tuple(t.text for t in toks[k:k + n]) != words or k + n >= len(toks):
+                continue
+            d = toks[k + n]
+            if d.kind != AF or d.start < 0 or toks[k].start < 0:
+                continue
+            for x in range(k, k + n + 1):
+                out[x] = toks[x].again(UNREP)
+            break
     return out
 
 
@@ -747,6 +773,12 @@ def _vertical_ranks(toks: list[Token]) -> list[Token]:
     out = list(toks)
     for k, tok in enumerate(toks):
         if tok.kind != ORD:
+            continue
+        if k + 1 < len(toks) and toks[k + 1].kind in (WORD, ADJ) and toks[k + 1].text not in _SIZE_SUPERLATIVE \
+                and toks[k + 1].text not in _SIZE_COMPARATIVE and _graded(toks[k + 1].text, load_lexicon()):
+            # "the second heaviest dumbbell", "the rod third longest": a rank of a grade the schema
+            # has no relation for is reported with it, never a rank from an unnamed end
+            out[k], out[k + 1] = tok.again(UNREP), toks[k + 1].again(UNREP)
             continue
         j = k + 1
         while j < len(toks) and j <= k + 4 and toks[j].kind in (NOUN, WORD, ADJ, SHADE, ONE):
@@ -2526,11 +2558,23 @@ class _Chunker:
                 self.i += 1  # "that's the third from the left"
                 continue
             before = [t.kind for t in self.t[max(0, self.i - 3):self.i] if t.kind != FILLER][-2:]
+            if k == ADJ and tok.text in _SIZE_SUPERLATIVE and owner is not None and owner.rank is not None \
+                    and not owner.from_end and not owner.af and self.i > 0 and self.t[self.i - 1].idx in owner.rank_idx:
+                owner.af.append(_SIZE_SUPERLATIVE[tok.text])  # "the vase second tallest": the rank is its
+                owner.af_idx.append(tok.idx)
+                self.i += 1
+                continue
+            graded = (sup_tok := self.peek(1)) is not None and sup_tok.kind == ADJ and sup_tok.text in _SIZE_SUPERLATIVE
             if k == ORD and owner is not None and owner.rank is None and not links and before and (
                     before[-1] in (MARKER, THAT, STOP) or before[-2:] in ([MARKER, DET], [THAT, DET])
-                    or _side_ahead(self.t, self.i + 1) or isinstance(tok.value, int)):  # "cup number two, left"
+                    or _side_ahead(self.t, self.i + 1) or isinstance(tok.value, int) or graded):  # "cup number two, left"
                 if neg is None:
                     self._ordinal(owner, tok)  # "the cup that is second from the right"
+                    if graded and sup_tok is not None and not owner.from_end:
+                        # "the vase second tallest", "the bowl that is third smallest": a ranked size superlative
+                        owner.af.append(_SIZE_SUPERLATIVE[sup_tok.text])
+                        owner.af_idx.append(sup_tok.idx)
+                        self.i += 1
                 # ("not second from the left": no negated rank; the negation stays for the end it names)
                 self.i += 1
                 continue
