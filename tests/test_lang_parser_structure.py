@@ -934,3 +934,69 @@ def test_a_remark_of_ownership_before_the_command_is_no_restriction():
 def test_gold_is_a_colour_of_its_own_near_yellow():
     assert one("grab the gold medal", guard=False)["target"]["attributes"] == {"color": "gold"}
     assert one("grab the golden medal", guard=False)["target"]["attributes"] == {"color": "gold"}
+
+
+# -- fresh voices: smart speakers, film sets, coaches, service desks, handing to people ---------
+
+@pytest.mark.parametrize("text, action, cat", [
+    ("Alexa, put the remote on the shelf", "place", "remote"),
+    ("hey Google pass me the charger", "pick", "charger"),
+    ("computer, lift the green box", "pick", "box"),
+    ("Nurse here: hand me the gauze", "pick", "gauze"),
+    ("Thanks for waiting. Please set the parcel on the counter.", "place", "parcel"),
+    ("Great job! Now grab the cone nearest you.", "pick", "cone"),
+    ("Places everyone! Hand me the clapperboard.", "pick", "clapperboard"),
+])
+def test_an_addressee_or_a_formula_of_its_own_is_no_object(text, action, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert q[-1]["action"] == action and q[0]["target"]["category"] == cat
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text", ["Tray, put it on the shelf", "Mugs: take the red one"])
+def test_a_fronted_noun_the_command_points_back_at_is_no_addressee(text):
+    p = parse(text, guard=False)
+    d = p.to_json()
+    named = [q["target"].get("category") for q in d["primitives"]] + spans(d)
+    assert p.error is not None or any(w and ("tray" in w or "mug" in w) for w in named)
+
+
+def test_a_call_that_is_also_a_verb_keeps_its_verb_before_an_object():
+    assert parse("Cut the bread", guard=False).error is not None  # no pick of the bread
+
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("Give the patient the blue cup", "cup", {"color": "blue"}),
+    ("Pass the salt to the lady on the right", "salt", {}),
+    ("Toss the ball to the player at the back", "ball", {}),
+])
+def test_a_person_handed_to_with_what_tells_them_apart_is_no_destination(text, cat, attrs):
+    p = parse(text, guard=False)
+    q = one(text, guard=False)
+    assert q["action"] == "pick" and q["target"] == {"category": cat, "attributes": attrs}
+    assert not q["anchors"] and not q["anchor_free"]  # "on the right" is the lady's, not the salt's
+    assert check(text, p).ok
+
+
+def test_a_past_participle_before_the_noun_describes_it():
+    q = one("Grab the stacked plates", guard=False)
+    assert q["target"]["category"] == "plate" and spans(q) == ["stacked"]
+
+
+@pytest.mark.parametrize("text, action, cat", [
+    ("hand me the remote thing", "pick", "remote"),
+    ("shelve the atlas on the bottom shelf", "place", "atlas"),
+    ("file the report in the drawer", "place", "report"),
+    ("slip the card into the envelope", "place", "card"),
+    ("bring over the ladder", "pick", "ladder"),
+])
+def test_verbs_and_heads_of_everyday_speech(text, action, cat):
+    ps = prims(text, guard=False)
+    assert ps[-1]["action"] == action and ps[0]["target"]["category"] == cat
+    assert check(text, parse(text, guard=False)).ok
+
+
+def test_how_an_object_is_handed_is_reported_not_a_next_step():
+    p = parse("Pass me the knife, handle first", guard=False)
+    assert len(p.primitives) == 1 and spans(p.to_json()) == ["handle first"]

@@ -91,6 +91,7 @@ FILLER_PHRASES = (
     r"(?:the|our|your) next (?:step|thing(?: to do)?|job|move) is(?: to)?", r"all (?:i|we|you) (?:need|have|want|got) to do is",
     r"(?:your|our|the) (?:job|plan|idea|goal|task here) is to", r"next up", r"up next", r"here we go",
     r"what (?:i|we|you) do (?:next|now) is",
+    r"(?:(?:do|would|did) )?you (?:want|need|would like|'d like) me to", r"(?:shall|should) i", r"(?:want|need) me to",
     r"(?:i )?beg your pardon", r"pardon me", r"excuse me", r"(?:no )?(?:hang|hold) on(?: a second)?(?= *[,.;!?])",
     r"(?:strike|disregard|belay|cancel) that", r"on second thoughts?", r"let me rephrase", r"silly me", r"whoops",
     r"i mean", r"i meant", r"i think", r"i guess", r"(?:i was |i am |i'm )?(?:referring to|talking about|thinking of)",
@@ -269,6 +270,7 @@ _add("table tabletop counter countertop desk surface workspace worktop work", "w
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
+               "slide toss throw chuck "  # handed to someone: "slide the coaster to the guest"
                "head "
                "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
                "scoop clutch grasp procure secure acquire catch snatch navigate proceed travel drive approach "
@@ -276,7 +278,7 @@ _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve col
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
-                "release pile drag deposit get carry belong fit end-up")
+                "release pile drag deposit get carry belong fit end-up shelve file slip hook")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
@@ -374,6 +376,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _RECIPIENT_RE.sub(_blank_recipient, masked)
     masked = _mask_edges(masked)
     out: list[tuple[str, int, int]] = [("as-i-see-it", s, e) for s, e in cues]
     skip_next = False
@@ -520,6 +523,22 @@ def _retract(m: re.Match) -> str:
     return "".join(out)
 
 
+#: A person handed to ("pass the glue to the girl at the end of the table", "hand the kid the crayons"):
+#: the recipient (group ``r``), with what tells them apart, is no destination and no object.
+_HANDERS = r"(?:hand|give|pass|bring|fetch|toss|throw|slide|chuck|deliver|get|show|pour)(?:s|ed|ing)?"
+_RECIPIENT_RE = re.compile(
+    r"\b" + _HANDERS + r"\b[^.,;!?]*?(?P<r>\bto\s+(?:(?:the|my|your|our|his|her|their|this|that|a)\s+)?"
+    r"(?:[a-z]+\s+)?(?:" + "|".join(_PERSONS) + r")\b[^.,;!?]*?)(?=\s*(?:[.,;!?]|$|\b(?:and|then)\b))"
+    r"|\b" + _HANDERS + r"\s+(?P<r2>(?:the|my|your|our|his|her|their|this|that|a)\s+(?:" + "|".join(_PERSONS)
+    + r"))\b(?=\s+(?:the|a|an|some|my|your|this|that|those|these)\b)")
+
+def _blank_recipient(m: re.Match) -> str:
+    g = "r" if m.group("r") is not None else "r2"
+    a, b = m.start(g) - m.start(), m.end(g) - m.start()
+    t = m.group(0)
+    return t[:a] + " " * (b - a) + t[b:]
+
+
 #: Interjections and addresses to an audience ("omg", "lol", "bro", "chat", "let's go", "no
 #: way"), content-free at the edges of a message only (:func:`_mask_edges`).
 _INTERJECTIONS = frozenset("""
@@ -539,7 +558,19 @@ _PROCEDURE_PHRASES = ("over and out", "how do you copy", "how copy over", "how c
                       "copy over", "roger that", "roger over", "please acknowledge", "please confirm",
                       "acknowledge over", "confirm over", "standing by", "stand by", "end of message",
                       "message ends", "over", "out", "copy", "roger", "wilco", "break", "acknowledge", "confirm",
-                      "affirmative")
+                      "affirmative", "for calling", "for waiting") + (
+    # formulas that fill a whole clause (service desk, coach, film set): "Thank you for calling.", "Cut!"
+    "thank you for calling", "thanks for calling", "thank you for waiting", "thanks for waiting",
+    "is there anything else", "anything else", "will that be all", "i'd be happy to help", "i would be happy to help",
+    "happy to help", "i can help with that", "just to confirm", "to confirm", "let me confirm", "one moment please",
+    "one moment", "no problem", "of course", "certainly", "sure thing", "absolutely", "you got it", "my pleasure",
+    "sounds good", "all set", "no worries", "good question", "everybody listen up", "everyone listen up",
+    "listen up", "listen", "attention please", "attention", "heads up", "look here", "look", "quiet on set",
+    "quiet please", "quiet", "and action", "action", "cut", "camera rolling", "rolling", "speed", "places everyone",
+    "places", "good hustle", "nice hustle", "nice work", "great job", "good job", "well done", "nice job",
+    "keep it up", "good work", "great work", "nice try", "good try", "let's do this", "let us do this", "huddle up",
+    "bring it in", "time out", "on my whistle", "whistle", "ready set go", "on three", "easy does it", "easy now",
+    "steady now", "steady", "careful now", "careful", "be careful", "watch out", "mind out")
 #: Radio stations and codes of a call sign opening a message ("Arm one, ...", "Base to arm two, ...").
 _STATIONS = ("arm", "robot", "base", "unit", "station", "control", "command", "tower", "bot", "rover", "operator",
              "dispatch", "crew", "cell", "bay", "team", "ground", "mobile", "manipulator", "gripper", "lab", "ops")
@@ -549,6 +580,12 @@ _CODES = ("one two three four five six seven eight nine ten niner alpha bravo ch
 _CALL = r"(?:{s})(?:\s+(?:{c}|\d+))?".format(s="|".join(_STATIONS), c="|".join(_CODES))
 _CALL_SIGN_RE = re.compile(r"^\s*(?:(?:hey|hi|hello|ok|okay|yo)\s+)?" + _CALL + r"(?:\s+to\s+" + _CALL + r")?\s*,"
                            r"(?:\s*this\s+is\s+" + _CALL + r"\s*,)?")
+#: A wake word first ("Alexa, ...", "hey Google ...") and a name the message is addressed to ("Props,
+#: move the lamp ...", "Coach here: ...", "Right, lads, grab ..."): the addressee.
+_WAKE_RE = re.compile(r"^\s*(?:(?:hey|ok|okay|hi|hello|yo)\s+)?(?P<w>alexa|siri|google|cortana|bixby|jarvis|computer|"
+                      r"assistant|echo)\b")
+_VOCATIVE_RE = re.compile(r"^\s*(?:(?:right|ok|okay|alright|so|now|hey|hi|hello)\s*,?\s*)?(?P<w>[a-z]+)"
+                          r"(?:\s+here)?\s*[,:!]")
 #: Words still open for a noun after them: a word at the end after one of these is no interjection.
 _OPEN_WORDS = frozenset("the a an this that these those my your our his her their its of with to from at in on "
                         "into onto by near and or not no very is are was were than for".split())
@@ -577,6 +614,21 @@ def _mask_edges(text: str) -> str:
     def blank(a: int, b: int) -> None:
         for i in range(a, b):
             out[i] = " "
+    m = _WAKE_RE.match(text) or _VOCATIVE_RE.match(text)
+    if m is not None:
+        rest = text[m.end():]
+        verb = next((x for x in re.finditer(r"[a-z]+", rest) if _is_verb(x.group(0))), None)
+        obj = re.match(r"(?:\s+(?:up|down|out|over|me|us|please|the|a|an|this|that|my|your|[a-z]+est|"
+                       r"first|second|third|last|big|small|red|blue|green|black|white|yellow))*\s+([a-z]+)",
+                       rest[verb.end():]) if verb is not None else None
+        wake = m.re is _WAKE_RE
+        word = m.group("w")
+        lex = load_lexicon()
+        if verb is not None and (wake or (word not in lex.category_words and lex.singular(word) not in lex.category_words
+                                          and not _is_verb(word) and obj is not None
+                                          and obj.group(1) not in ("it", "them", "one", "ones", "this", "that"))):
+            for i in range(m.start("w"), m.end("w")):
+                out[i] = " "
     m = _CALL_SIGN_RE.match(text)
     if m is not None:
         rest = text[m.end():]

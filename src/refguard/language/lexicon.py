@@ -54,7 +54,7 @@ _NOT_PLURAL = {
     "hummus", "asparagus", "cactus", "octopus", "virus", "hibiscus", "citrus", "couscous",
     "scissors", "chopsticks", "tongs", "pliers", "tweezers", "jeans", "pants",
     # tools and garments named in the plural only (one pair is one object): PLURALIA_TANTUM below
-    "series", "species", "news", "this", "its", "his", "hers", "yours", "ours", "theirs", "is",
+    "series", "species", "news", "atlas", "canvas", "alias", "bias", "this", "its", "his", "hers", "yours", "ours", "theirs", "is",
     "was", "has", "does", "plus", "us", "yes", "always", "perhaps", "nevertheless",
 }
 
@@ -445,7 +445,7 @@ PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "p
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
                "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
                "reposition", "replace", "center", "centre", "nest", "perch",
-               "keep", "chuck", "bung")  # "kindly keep the tumbler in the bowl" (Indian English), "chuck it in the bin"
+               "keep", "chuck", "bung", "shelve", "file", "slip", "hook", "plonk")  # "kindly keep the tumbler in the bowl" (Indian English), "chuck it in the bin"
 WANT_VERBS = ("need", "want", "require")
 #: Verbs of moving oneself to a place ("head over to the red cup and lift it").
 MOTION_VERBS = ("walk", "head", "navigate", "proceed", "travel", "drive", "approach")
@@ -453,7 +453,7 @@ PICK_PHRASES = ("pick up", "pick out", "pick off", "take out", "take up", "get o
                 "grab hold of", "get hold of", "take hold of", "scoop up", "pull out", "fish out", "hand over",
                 "pass over", "would like", "'d like", "d like", "would love", "'d love", "i ll take", "i will take",
                 "i 'll take", "go get", "go grab", "go fetch", "pick up and hold", "look for", "search for",
-                "take away", "reach for", "reach out for", "reach over for", "be picked up", "be picked", "be grabbed", "be lifted", "be taken", "be fetched",
+                "take away", "bring over", "bring up", "bring down", "get down", "fetch over", "reach for", "reach out for", "reach over for", "be picked up", "be picked", "be grabbed", "be lifted", "be taken", "be fetched",
                 "be removed", "get picked up")
 PLACE_PHRASES = ("put down", "set down", "lay down", "place down", "drop off", "put back", "place back",
                  "set back", "put away", "put it down", "drop down", "lower down", "be placed", "be put", "be moved",
@@ -548,6 +548,9 @@ FILLER_PHRASES = (
     *(f"all {s} {v} to do is" for s in ("i", "we", "you") for v in ("need", "have", "want", "got")),
     *(f"{d} {n} is to" for d in ("your", "our", "the") for n in ("job", "plan", "idea", "goal", "task here")),
     "next up", "up next", "here we go", "and now", "okay so", "so now",
+    # the request said as an offer or a read-back ("you want me to take the green folder?", "shall I ...")
+    *(f"{q}you {v} me to" for q in ("", "do ", "would ", "did ") for v in ("want", "need", "would like", "'d like")),
+    "shall i", "should i", "want me to", "need me to",
     # self-corrections said as apologies or pauses ("the cup, I beg your pardon, the saucer", "no hang on")
     "i beg your pardon", "beg your pardon", "pardon me", "pardon", "excuse me", "hang on", "no hang on",
     "hang on a second", "hold on a second", "strike that", "disregard that", "belay that", "cancel that",
@@ -626,6 +629,26 @@ PROCEDURE_WORDS = (
     "confirm", "please confirm", "acknowledge over", "confirm over", "standing by", "stand by",
     "affirmative", "end of message", "message ends", "how copy over",
 )
+#: Formulas that fill a whole sentence or clause of their own and ask for nothing: service-desk
+#: scripts, a coach's or a film set's calls, a smart speaker's small talk ("Thank you for calling.",
+#: "Quiet on set!", "Good hustle!", "Just to confirm, ..."). Read as fillers only as a whole clause
+#: between punctuation (``parser._edges``: "cut the bread" keeps its verb, "Cut!" is a call).
+CLAUSE_FORMULAS = (
+    "thank you for calling", "thanks for calling", "thank you for waiting", "thanks for waiting",
+    "is there anything else", "anything else", "will that be all", "i would be happy to help",
+    "happy to help", "i can help with that", "just to confirm", "to confirm", "let me confirm", "one moment",
+    "one moment please", "no problem", "of course", "certainly", "sure thing", "absolutely", "you got it",
+    "my pleasure", "sounds good", "all set", "no worries", "good question", "listen up", "everybody listen up",
+    "everyone listen up", "listen", "attention", "attention please", "heads up", "look", "look here", "quiet",
+    "quiet on set", "quiet please", "action", "and action", "cut", "rolling", "camera rolling", "speed",
+    "places", "places everyone", "good hustle", "nice hustle", "nice work", "great job", "good job", "well done",
+    "nice job", "keep it up", "good work", "great work", "nice try", "good try", "let us do this", "huddle up",
+    "bring it in", "time out", "whistle", "on my whistle", "ready set go", "on three", "easy does it",
+    "easy now", "steady", "steady now", "careful", "careful now", "be careful", "watch out", "mind out",
+)
+#: Wake words and names of voice assistants said first ("Alexa, ...", "hey Google, ...", "OK
+#: computer, ..."): the addressee, like "hey robot".
+WAKE_WORDS = ("alexa", "siri", "google", "cortana", "bixby", "jarvis", "computer", "assistant", "echo")
 #: Station words of a radio call sign at the start of a message: "Arm one, ...", "Robot two,
 #: ...", "Base to arm two, ...", "Rover, this is control, ...": the addressee (and sender),
 #: consumed like "hey robot". A station is said bare or with a number / phonetic code.
@@ -713,7 +736,7 @@ NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper",
                   "aluminium foil", "tin foil", "cream cheese", "orange juice", "green tea", "black pepper", "brown sugar", "red bull",
                   "ice cream", "sour cream", "whipped cream", "cream soda", "hand cream", "shaving cream",
                   "red wine", "white wine", "brown rice", "white rice", "black tea", "blue cheese",
-                  "white chocolate", "green beans", "black beans", "red onion", "white board", "black board",
+                  "white chocolate", "green beans", "black beans", "white board", "black board",
                   "hot sauce", "hot dog", "hot chocolate", "hot water bottle", "hot pad", "sweet potato",
                   "sweet corn", "soft drink", "hard drive", "hard hat", "dry erase marker", "wet wipe", "wet wipes",
                   "cold pack",

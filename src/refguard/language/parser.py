@@ -420,7 +420,8 @@ def _tables() -> _Tables:
     for seq in phrases:
         known.update(seq)
     known.update(("a", "i", "'s", "number") + _COUNTING_WORDS)
-    for p in V.EDGE_INTERJECTIONS + V.PROCEDURE_WORDS + V.CALL_SIGN_STATIONS + V.CALL_SIGN_CODES:
+    for p in V.EDGE_INTERJECTIONS + V.PROCEDURE_WORDS + V.CALL_SIGN_STATIONS + V.CALL_SIGN_CODES + V.CLAUSE_FORMULAS \
+            + V.PERSON_NOUNS + _POSE_PARTICIPLES + _PARTICIPLES + _GRADABLE + _RESULT_STATES + _ER_NOUNS:
         known.update(p.split())  # never "corrected" into a vocabulary word ("folks" is no "forks")
     starts: dict[str, set[int]] = {}
     for seq in phrases:
@@ -972,6 +973,12 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and tok.text in _PAST_FORMS and prev is not None and prev.kind == FILLER \
                 and prev.text.split()[-1] in ("is", "are", "be") and not (nxt is not None and nxt.kind == REL):
             out.append(tok.again(WORD))  # "so that it is stacked": a resulting state, not a command (reported)
+        elif tok.kind in (SEQ, ORD) and tok.text in ("first", "last") and prev is not None and prev.kind in (NOUN, WORD) \
+                and len(out) > 1 and out[-2].kind == PUNCT and all(t.kind == PUNCT for t in toks[k + 1:]):
+            out.append(tok.again(UNREP))  # "..., handle first": how it is handed (an absolute phrase), no step
+        elif tok.kind == VERB and tok.text in _PAST_FORMS and prev is not None and prev.kind in (DET, ADJ, SHADE) \
+                and nxt is not None and nxt.kind in (NOUN, WORD, ADJ, SHADE):
+            out.append(tok.again(WORD, tok.text))  # "the returned books", "the stacked plates": a state (reported)
         elif tok.kind == VERB and tok.text in _PAST_FORMS and (
                 prev is None or prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, REL, MARKER, DET, THAT, AND, PUNCT)
                 or (nxt is not None and nxt.kind == REL)):
@@ -1196,6 +1203,27 @@ def _recipients(toks: list[Token]) -> list[Token]:
                     and prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF, ME):
                 for i in range(k, j + 1):
                     out[i] = out[i].again(FILLER)  # "... for the baby", "give it to him"
+                continue
+        if tok.kind == REL and tok.text == "to" and verb is not None and verb.text in _HANDING and k > 0 \
+                and prev is not None and prev.kind in (NOUN, WORD, ONE, PRON, ADJ, AF):
+            j = k + 1
+            while j < len(out) and out[j].kind in (DET, POSS, ADJ, SHADE) and out[j].text not in ("all", "both"):
+                j += 1
+            if j < len(out) and out[j].text in V.PERSON_NOUNS:
+                # "pass the glue to the girl at the end of the table", "slide the coaster to the guest
+                # on the left": a person handed to, with what tells them apart, is no destination
+                e = j + 1
+                while not _clause_end(out, e):
+                    e += 1
+                for i in range(k, e):
+                    out[i] = out[i].again(FILLER)
+                vi = out.index(verb)
+                if verb.value == "place":
+                    out[vi] = verb.again(VERB, "pick")  # handing over is the pick itself
+                continue
+        if tok.kind == VERB and tok.text in _HANDING and nxt is not None and nxt.kind in (DET, POSS) \
+                and k + 3 < len(out) and out[k + 2].text in V.PERSON_NOUNS and out[k + 3].kind in _NP_OPENERS:
+            out[k + 1], out[k + 2] = out[k + 1].again(FILLER), out[k + 2].again(FILLER)  # "hand the kid the crayons"
     return out
 
 
@@ -1215,7 +1243,7 @@ def _phrase_at(toks: list[Token], k: int, table: frozenset[tuple[str, ...]]) -> 
 
 def _edge_tables() -> tuple[frozenset[tuple[str, ...]], frozenset[tuple[str, ...]]]:
     return (frozenset(tuple(p.split()) for p in V.EDGE_INTERJECTIONS),
-            frozenset(tuple(p.split()) for p in V.PROCEDURE_WORDS))
+            frozenset(tuple(p.split()) for p in V.PROCEDURE_WORDS + V.CLAUSE_FORMULAS))
 
 
 #: Kinds after which a word at the end of the instruction still belongs to the phrase ("the
@@ -1248,6 +1276,28 @@ def _call_sign(toks: list[Token], a: int) -> int:
     if stations == 0 or j >= len(toks) or toks[j].text != ",":
         return -1
     return j
+
+
+def _addressed(toks: list[Token], a: int) -> bool:
+    """Is the first clause (from ``toks[a]`` to a comma, colon or "!") a name the message is
+    addressed to ("Props, move the lamp ...", "Lads, grab ...", "Coach here: take ...")? One or
+    two bare words, no lexicon noun (that would be the object: "Tray, put the cup on it"), and
+    a command follows whose first clause names its own object (no pronoun that could point
+    back at the name, no bare "one")."""
+    e = a
+    while e < len(toks) and toks[e].kind != PUNCT:
+        e += 1
+    words = [t for t in toks[a:e] if not (t.kind in (FILLER, UNREP) and t.text == "here")]
+    if not words or len(words) > 2 or e >= len(toks) or toks[e].text not in (",", ":", "!") \
+            or not all(t.kind == WORD for t in words):
+        return False
+    rest = toks[e + 1:]
+    v = next((i for i, t in enumerate(rest) if t.kind == VERB), None)
+    if v is None:
+        return False
+    head = next((t for t in rest[v + 1:] if t.kind not in (FILLER, PARTICLE, ME, DET, ADJ, SHADE, NUM, ORD, AF)),
+                None)  # the command's own object: "move the lamp", not "put it" / "take the red one"
+    return head is not None and head.kind in (NOUN, WORD)
 
 
 def _edges(toks: list[Token]) -> list[Token]:
@@ -1288,6 +1338,15 @@ def _edges(toks: list[Token]) -> list[Token]:
         k = e + 1
         if not (k + 1 < n and out[k].text == "this" and out[k + 1].text == "is"):
             break  # "Arm one, this is base, ...": the sender after the addressee
+    # a wake word or a name the message is addressed to ("Alexa, grab ...", "siri please pass ...",
+    # "Props, move the lamp ...", "Coach here: take ..."), before a command that names its own object
+    j = k
+    while j < n and (out[j].kind == FILLER or (out[j].kind == PUNCT and j > k)):
+        j += 1  # ("Right, lads, grab ...")
+    if j < n and out[j].text in V.WAKE_WORDS and j + 1 < n and out[j + 1].kind in (PUNCT, VERB, FILLER):
+        filler(j, j + 1)
+    elif _addressed(out, j):
+        filler(j, next(i for i in range(j, n) if out[i].kind == PUNCT))
     # interjection and procedure runs at clause edges
     k = 0
     while k < n:
@@ -2125,8 +2184,8 @@ class _Chunker:
                       default=0)
             head_toks = head_toks[cut:]
         if len(head_toks) > 1 and head_toks[-1].kind == NOUN and head_toks[-1].value == "object" \
-                and head_toks[-2].kind == NOUN and head_toks[-1].text in ("thing", "object", "item", "one"):
-            np.idx.append(head_toks[-1].idx)  # "the red mug thing": the mug
+                and head_toks[-2].kind in (NOUN, WORD) and head_toks[-1].text in ("thing", "object", "item", "one"):
+            np.idx.append(head_toks[-1].idx)  # "the red mug thing", "the charger thing": the mug, the charger
             head_toks = head_toks[:-1]
         if head_toks:
             np.head = name or self._head_text(head_toks)
