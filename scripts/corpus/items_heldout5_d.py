@@ -43,6 +43,12 @@ Conventions applied in parts D-F beyond data/corpus/README.md (each consistent w
   the previous destination.
 - "the same X as before" and other references to an earlier episode are not representable
   in one program: reported.
+- Formal relation wording ("situated to the left of", "located in", "positioned on", "that
+  lies between") is the relation itself, consumed like "that is"; "quadrant" of the work
+  surface = its corner region; "upon" = on, "within" = in, "adjacent to" = next_to.
+- "do the same with the Y" after a put repeats the put for Y with the previous destination
+  (like "the Y too"); "having grasped the X, deposit it ..." = pick X, place it.
+- "each of the X" = count all (like README's "every X").
 """
 # flake8: noqa
 from build import I, sec
