@@ -1000,3 +1000,44 @@ def test_verbs_and_heads_of_everyday_speech(text, action, cat):
 def test_how_an_object_is_handed_is_reported_not_a_next_step():
     p = parse("Pass me the knife, handle first", guard=False)
     assert len(p.primitives) == 1 and spans(p.to_json()) == ["handle first"]
+
+
+# -- real words the vocabulary lacks are not "corrected" into others -----------------------------
+
+@pytest.mark.parametrize("text, cat", [("Lift the painting off the hook", "painting"),
+                                       ("set the muffins on the cooling rack, ta", "muffin"),
+                                       ("put the hay bale by the gate", "hay bale")])
+def test_an_inflected_or_transposed_real_word_is_kept(text, cat):
+    ps = prims(text, guard=False)
+    assert ps[0]["target"]["category"] == cat
+    if "rack" in text:
+        assert ps[-1]["anchors"][0]["category"] == "cooling rack"  # not "cooking rack"
+    assert check(text, parse(text, guard=False)).ok
+
+
+# -- an apposition restating the object just named -------------------------------------------
+
+def test_an_apposition_with_the_same_noun_restates_it():
+    ps = prims("I'll need the ruler and the pencil, the red pencil", guard=False)
+    assert [q["target"] for q in ps] == [{"category": "ruler", "attributes": {}},
+                                         {"category": "pencil", "attributes": {"color": "red"}}]
+    q = one("put the jug on the stool, the tall stool", guard=False)
+    assert q["anchors"][0]["category"] == "stool" and q["anchors"][0]["attributes"] == {"size": "large"}
+    ps = prims("grab the red mug, the blue mug", guard=False)  # a clash is another object, as before
+    assert [q["target"]["attributes"] for q in ps] == [{"color": "red"}, {"color": "blue"}]
+
+
+def test_a_one_apposition_before_and_then_a_verb_is_the_object_picked():
+    ps = prims("Take the ladle, the small one, and put it in the drawer", guard=False)
+    assert ps[0]["target"] == {"category": "ladle", "attributes": {"size": "small"}}
+    assert ps[1]["action"] == "place" and ps[1]["target"] == {"ref": "held"}
+
+
+def test_back_after_a_material_noun_is_the_particle():
+    q = one("put the glass back in the cupboard", guard=False)
+    assert q["target"]["category"] == "glass" and q["anchor_free"] == [] and q["anchors"][0]["category"] == "cupboard"
+
+
+def test_a_container_of_contents_is_named_by_them():
+    ps = prims("carry the basket of eggs to the counter", guard=False)
+    assert ps[0]["target"]["category"] == "egg basket" and ps[-1]["anchors"][0]["category"] == "counter"

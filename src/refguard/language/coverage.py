@@ -546,7 +546,7 @@ omg omfg lol lmao lmfao rofl haha hahaha hehe lolol xd ngl tbh fr ikr bro bruh b
 everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo woohoo wooo yay yess yesss boom bam
 yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
 splendid super good ready understood
-team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo
+team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo ta
 """.split())
 _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
                          "let's go", "lets go", "let us go", "here we go", "no way", "no cap", "for real",

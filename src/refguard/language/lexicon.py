@@ -618,7 +618,7 @@ EDGE_INTERJECTIONS = (
     # vocatives to an audience or a listener ("alright team, ...", "..., kids", "..., sir")
     "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
     "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
-    "partner", "champ", "kiddo",
+    "partner", "champ", "kiddo", "ta", "ta very much", "ta love",
 )
 #: Radio procedure words ("..., over", "..., how copy", "..., over and out", "Arm one, break,
 #: ..."): formatting of the message, read as fillers only after punctuation at the end of the

@@ -473,6 +473,10 @@ def _dl_distance(a: str, b: str) -> int:
     return prev[lb]
 
 
+#: Endings of inflected and derived words (see :func:`_allowed`).
+_INFLECTIONS = ("ing", "ings", "ed", "er", "ers", "est", "ly", "tion", "tions", "ment", "ments", "ness", "able")
+
+
 def _allowed(word: str, cand: str, dist: int) -> bool:
     """Which single edits count as typos. Real words one edit from the vocabulary are
     common ("sauce"/"saucer", "cable"/"table"), so below 7 letters only a swap of
@@ -489,7 +493,11 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
     if len(cand) == n and cand[0] != word[0] and cand[1:] == word[1:]:
         return False  # a different first letter is a different word ("toaster" / "coaster")
     if len(cand) == n and sorted(cand) == sorted(word):
-        return True  # a swap
+        return cand[0] == word[0]  # a swap ("pikc"); one that moves the first letter makes a word ("bale"/"able")
+    if n >= 7 and len(cand) == n and word.endswith(_INFLECTIONS):
+        # a one-letter change inside an inflected word is most often another real word the
+        # vocabulary lacks ("painting" / "pointing", "cooling" / "cooking"): never corrected
+        return False
     if n >= 7:
         return True
     if len(cand) == n - 1:  # the typo has an extra letter: it must repeat a neighbour
@@ -1071,7 +1079,9 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.text in ("after", "later", "afterwards", "thereafter") and tok.kind in (WORD, STOP, FILLER) \
                 and nxt is not None and nxt.kind == VERB:
             out.append(tok.again(SEQ))  # "first put ..., after put the other apple in the basket"
-        elif tok.kind == PARTICLE and tok.text == "back" and after_mod:
+        elif tok.kind == PARTICLE and tok.text == "back" and after_mod and not (
+                prev is not None and prev.kind == ADJ and (nxt is None or nxt.kind in (REL, PUNCT, AND, SEQ))):
+            # ("put the glass back on the tray": the material word is the noun, "back" the particle)
             out.append(tok.again(AF, "backmost"))
         elif tok.kind == VERB and (tok.text in ("go", "goes", "going", "fit", "fits", "belong", "belongs")
                                    or tok.text in _MOTION_FORMS) and not (
@@ -2129,11 +2139,15 @@ class _Chunker:
                             break
                     else:
                         break
-                # "a box of cereal", "the left jar of jam": a quantity of its contents
-                if head_toks[-1].value in V.QUANTITY_NOUNS and allow_of and nxt is not None:
+                # "a box of cereal", "the left jar of jam", "the bucket of feed": a quantity of its contents
+                if (head_toks[-1].value in V.QUANTITY_NOUNS or self.lex.is_container(head_toks[-1].value)) \
+                        and allow_of and nxt is not None:
                     save = self.i
                     self.i += 1
                     inner = self.np(allow_of=False)
+                    if inner is not None and inner.head is not None and not inner.one \
+                            and any(k in ("color", "material") for k in inner.attrs):
+                        break  # "the spool of red thread": the colour is the contents' (reported with them)
                     if inner is not None and inner.head is not None and not inner.one:
                         # "a box of cereal" -> "cereal box"; the complement names the contents
                         name = inner.head + " " + self._head_text(head_toks)
@@ -3306,6 +3320,21 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
     return out
 
 
+def _restates(c: "_Clause", named: ObjectPhrase | None) -> bool:
+    """Is verbless ``c`` an apposition that names the object just named again, more exactly
+    ("the clipboard and the pen, the black pen", "put the glass on the tray, the round tray")?
+    Same noun, after a comma, with a colour / size / material, a quality or a relation more
+    and none that clashes (a clash is another object: "the red mug, the blue mug")."""
+    t = c.target
+    if t is None or named is None or t.head is None or t.generic or t.pron or t.ref is not None or c.too \
+            or c.boundary != "comma" or c.negated or c.af or t.count is not None or _opens_with_and(c):
+        return False
+    said = dict(named.attributes)
+    more = len([x for x in c.toks if x.kind in (ADJ, SHADE, WORD, NOUN)]) > len(t.head.split())
+    return t.head == named.category and bool(t.attrs or c.links or more) \
+        and not any(k in said and said[k] != v for k, v in t.attrs.items())
+
+
 def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
     """"put the fork, the knife and the spoon in the drawer": the destination of a list of
     objects is said once, after the last; the links of the first later clause in the list
@@ -3792,6 +3821,7 @@ class OfflineParser:
                     merged_into[order[id(c)]] = order[id(nxt)]
                     continue
                 if c.target is not None and (c.target.head or c.target.one) and nxt is not None \
+                        and not (prims and c.target.one and not c.target.head and c.boundary == "comma") \
                         and nxt.verb is not None and (
                             (nxt.target is not None and nxt.target.pron and nxt.target.ref is None)
                             or (nxt.target is None and not nxt.links and not nxt.af)
@@ -3831,6 +3861,7 @@ class OfflineParser:
                                   and c.boundary in ("comma", "stop") and not c.links and not c.af
                                   and named is not None and named.category == "object" and not c.too
                                   and not c.target.pron and c.target.ref is None)
+                              or _restates(c, named)
                               or (c.target is None and (c.links or c.af))):
                     prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
                     owner[order[id(c)]] = [len(prims) - 1]
