@@ -944,3 +944,25 @@ def test_an_amount_before_a_relation_with_a_landmark_keeps_the_relation():
 def test_a_rank_of_a_grade_the_schema_lacks_is_reported_with_the_grade(text, span):
     p = one(text)
     assert af(p) == [] and spans(p) == [span]
+
+
+@pytest.mark.parametrize("text", ["hand me the bowl in the middle of the four", "the kettle in the middle of those three"])
+def test_the_middle_of_a_counted_set_is_middle_with_the_set_consumed(text):
+    p = one(text)
+    assert af(p) == [("middle", 1)] and p["anchors"] == [] and not spans(p)
+
+
+@pytest.mark.parametrize("text, head, span", [
+    ("fetch the jar of green olives", "jar", "green olives"), ("the tin of red paint", "tin", "red paint"),
+])
+def test_a_colour_of_the_contents_is_reported_with_them_never_the_vessels(text, head, span):
+    p = one(text)
+    assert p["target"]["category"] == head and not p["target"]["attributes"] and spans(p) == [span]
+
+
+@pytest.mark.parametrize("text, order", [
+    ("hand me the scarf on your left from my side", ["robot", "user"]),
+    ("pass me the plate on my right from the robot's view", ["user", "robot"]),
+])
+def test_a_recipient_me_is_no_viewer_in_the_order_of_a_conflict(text, order):
+    assert one(text).get("frame_conflict") == order

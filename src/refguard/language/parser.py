@@ -2728,6 +2728,11 @@ class _Chunker:
                     self.i += 1
                     continue
                 af_neg, neg = neg, None  # "not in the middle of the table": a negated region anchor
+                if spec.drops_object and spec.af == "middle" and owner is not None and af_neg is None \
+                        and self._comparison_set(owner, 0):
+                    owner.af.append(spec.af)  # "the goblet in the middle of the three": the set it ranks
+                    owner.af_idx.append(tok.idx)
+                    continue
                 if spec.drops_object:
                     save = self.i
                     first = self.np()
@@ -4048,7 +4053,8 @@ class OfflineParser:
         for tk in toks:
             cue = tk.value if tk.kind == CUE else (tk.value.frame if tk.kind in (REL, AF) and isinstance(
                 tk.value, V.RelSpec) and tk.value.frame else ("user" if tk.kind == ME else None))
-            if cue is not None:
+            if cue is not None and not (tk.kind == ME and tk.idx not in used):
+                # (a "me" no primitive uses -- "pass me the towel on your left" -- names no viewer)
                 pos.setdefault(cue, tk.idx)
         out: list[PrimitiveQuery] = []
         for k, (p, cues) in enumerate(prims):
