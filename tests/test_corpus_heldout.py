@@ -1,17 +1,18 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout4.jsonl)
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout5.jsonl)
 and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
 in session 4 and is tuned on from its first scored run (session 4); ``heldout3`` was written
 late in session 4 (the second fresh split) and is tuned on from its first scored run (session
-5); ``heldout4`` is the untouched split written in session 5. These tests check the splits'
-*shape* only: ids, split names, classes and sources, that every expected program and every
-scene loads, that spans sit inside the text and outcomes name objects of their scene. They
-never parse or ground a heldout4 instruction (no parser output for it may be seen: it is the
-untouched split). The bench plumbing is exercised on a temporary corpus whose heldout*.jsonl
-files are made of dev rows, and on synthetic bench items.
+5); ``heldout4`` was written in session 5 and is tuned on from its first scored run (session
+5); ``heldout5`` is the untouched split, the second fresh split of session 5. These tests
+check the splits' *shape* only: ids, split names, classes and sources, that every expected
+program and every scene loads, that spans sit inside the text and outcomes name objects of
+their scene. They never parse or ground a heldout5 instruction (no parser output for it may
+be seen: it is the untouched split). The bench plumbing is exercised on a temporary corpus
+whose heldout*.jsonl files are made of dev rows, and on synthetic bench items.
 
-While heldout4.jsonl is not built yet (its authors write it during session 5), the tests of
+While heldout5.jsonl is not built yet (its authors write it during session 5), the tests of
 its rows skip, saying so; its plumbing is tested either way.
 """
 
@@ -35,17 +36,19 @@ from refguard.scene import parse_scene
 HELD = load_corpus(("heldout",))
 HELD2 = load_corpus(("heldout2",))
 HELD3 = load_corpus(("heldout3",))
-_HELD4_BUILT = (default_corpus_dir() / "heldout4.jsonl").is_file()
-HELD4 = load_corpus(("heldout4",)) if _HELD4_BUILT else []
-#: Skips a test of heldout4's rows only while the file does not exist yet.
-NEEDS_HELD4 = pytest.mark.skipif(not _HELD4_BUILT, reason="heldout4.jsonl is not built yet (written in session 5 "
+HELD4 = load_corpus(("heldout4",))
+_HELD5_BUILT = (default_corpus_dir() / "heldout5.jsonl").is_file()
+HELD5 = load_corpus(("heldout5",)) if _HELD5_BUILT else []
+#: Skips a test of heldout5's rows only while the file does not exist yet.
+NEEDS_HELD5 = pytest.mark.skipif(not _HELD5_BUILT, reason="heldout5.jsonl is not built yet (written in session 5 "
                                  "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
-SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, **({"heldout4": HELD4} if _HELD4_BUILT else {})}
+SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, "heldout4": HELD4,
+          **({"heldout5": HELD5} if _HELD5_BUILT else {})}
 
 
 def _built(split):
-    """The rows of a split (none for heldout4 while its file is not built yet)."""
-    return HELD4 if split == "heldout4" else load_corpus((split,))
+    """The rows of a split (none for heldout5 while its file is not built yet)."""
+    return HELD5 if split == "heldout5" else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -128,19 +131,18 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
-def test_heldout4_is_the_untouched_split_scored_only_when_named():
-    assert CORPUS_SPLITS[-1] == "heldout4" and "heldout4" in NAMED_ONLY_SPLITS
-    assert "heldout4" not in DEFAULT_CORPUS_SPLITS
-    assert UNTOUCHED_SPLITS == {"heldout4"} and NOVEL_VIEWS["heldout4"] == "heldout4-novel"
+def test_heldout5_is_the_untouched_split_scored_only_when_named():
+    assert CORPUS_SPLITS[-1] == "heldout5" and "heldout5" in NAMED_ONLY_SPLITS
+    assert "heldout5" not in DEFAULT_CORPUS_SPLITS and "heldout4" not in DEFAULT_CORPUS_SPLITS
+    assert UNTOUCHED_SPLITS == {"heldout5"} and NOVEL_VIEWS["heldout5"] == "heldout5-novel"
 
 
-@NEEDS_HELD4
 def test_heldout4_size_classes_and_sources():
     assert len(HELD4) >= 370
     assert sum("scene" in r for r in HELD4) >= 350
     assert CLASSES4 <= {r["class"] for r in HELD4} <= CLASSES | {"correction"}
     assert {r["source"] for r in HELD4} == SOURCES4
-    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    earlier = {r["source"] for s in CORPUS_SPLITS[:CORPUS_SPLITS.index("heldout4")] for r in load_corpus((s,))}
     assert not SOURCES4 & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD4) >= 35
     assert sum(not r["expected"]["primitives"] for r in HELD4) >= 10  # unsupported verbs: errors
@@ -152,6 +154,24 @@ def test_heldout4_size_classes_and_sources():
     assert min(counts.values()) >= 8, counts
     # the two authors' id ranges: 1-99 and 101-199 per class
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD4)
+
+
+@NEEDS_HELD5
+def test_heldout5_size_classes_and_sources():
+    assert len(HELD5) >= 150
+    assert sum("scene" in r for r in HELD5) >= 110
+    assert CLASSES4 <= {r["class"] for r in HELD5} <= CLASSES | {"correction"}
+    # its voices are new: none used by an earlier split
+    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    assert not {r["source"] for r in HELD5} & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD5) >= 15
+    assert sum(not r["expected"]["primitives"] for r in HELD5) >= 3  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD5) >= 25
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD5) >= 60
+    assert not [r["id"] for r in HELD5 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD5)
+    assert min(counts.values()) >= 3, counts
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD5)
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -173,7 +193,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -203,10 +223,10 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout4 text is ever parsed); test.jsonl is empty."""
+    heldout5 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
     for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
-                        ("heldout4", dev)):
+                        ("heldout4", dev), ("heldout5", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -224,45 +244,47 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3, heldout4: not scored" in report
+    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3, heldout4, heldout5: not scored" in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
-    assert "heldout, heldout2, heldout3, heldout4: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
+    assert "heldout, heldout2, heldout3, heldout4, heldout5: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
         directory=tmp_path, classes=("plain",)))
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout4_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout5_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout4",))
-    assert named.splits == ("heldout4",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout5",))
+    assert named.splits == ("heldout5",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout4"] in report and "untouched: written in session 5" in report
-    assert "heldout4: not scored" not in report and "heldout, heldout2, heldout3: not scored" in report
-    for i in named.items:  # the report never shows a heldout4 instruction
+    assert SPLIT_BANNERS["heldout5"] in report and "untouched: written in session 5 (second fresh split)" in report
+    assert "heldout5: not scored" not in report and "heldout, heldout2, heldout3, heldout4: not scored" in report
+    for i in named.items:  # the report never shows a heldout5 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout4", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout4", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout4",))
-    assert pres.splits == ("heldout4",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout5", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout5", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout5",))
+    assert pres.splits == ("heldout5",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout4"] in text
+    assert SPLIT_BANNERS["heldout5"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
 
 
-def test_heldout3_is_tuned_on_now_and_its_report_says_so(tmp_path):
+@pytest.mark.parametrize("split,others", (("heldout3", "heldout, heldout2, heldout4, heldout5"),
+                                          ("heldout4", "heldout, heldout2, heldout3, heldout5")))
+def test_heldout3_and_heldout4_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout3",))
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout3"] in report and "tuned on from session 5 (after its first run)" in report
-    assert "(misses listed in full)" in SPLIT_BANNERS["heldout3"]
-    assert "heldout3: not scored" not in report and "heldout, heldout2, heldout4: not scored" in report
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout3",))
-    assert SPLIT_BANNERS["heldout3"] in parse_bench.format_corpus_report(pres)
+    assert SPLIT_BANNERS[split] in report and "tuned on from session 5 (after its first run)" in report
+    assert "(misses listed in full)" in SPLIT_BANNERS[split]
+    assert f"{split}: not scored" not in report and f"{others}: not scored" in report
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=(split,))
+    assert SPLIT_BANNERS[split] in parse_bench.format_corpus_report(pres)
 
 
 def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
@@ -270,7 +292,7 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
-    assert "heldout2: not scored" not in report and "heldout, heldout3, heldout4: not scored" in report
+    assert "heldout2: not scored" not in report and "heldout, heldout3, heldout4, heldout5: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -280,7 +302,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3, heldout4: not scored" in report
+    assert "heldout2, heldout3, heldout4, heldout5: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -291,59 +313,65 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout4_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout5_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
              _pitem("heldout3-plain-002", "heldout3", True), _pitem("heldout4-plain-001", "heldout4", False),
-             _pitem("heldout4-plain-002", "heldout4", True))
+             _pitem("heldout4-plain-002", "heldout4", True), _pitem("heldout5-plain-001", "heldout5", False),
+             _pitem("heldout5-plain-002", "heldout5", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
-                                                          "heldout3-plain-002", "heldout4-plain-002"}))
+                                                          "heldout3-plain-002", "heldout4-plain-002",
+                                                          "heldout5-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
-                          "heldout3-novel", "heldout4", "heldout4-novel")
-    assert [i.id for i in res.split("heldout4-novel")] == ["heldout4-plain-002"]
+                          "heldout3-novel", "heldout4", "heldout4-novel", "heldout5", "heldout5-novel")
+    assert [i.id for i in res.split("heldout5-novel")] == ["heldout5-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
     assert "secret heldout3-plain-001" in text  # heldout3 is tuned on from session 5: in full
-    assert "secret heldout4" not in text and "MISS [heldout4-plain-001] (plain, crowd)" in text
+    assert "secret heldout4-plain-001" in text  # heldout4 is tuned on from session 5: in full
+    assert "secret heldout5" not in text and "MISS [heldout5-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
     assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
-                          "heldout4-plain-001"}
+                          "heldout4-plain-001", "heldout5-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
     assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
-    assert set(fails["heldout4-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
+    assert set(fails["heldout5-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout4_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout5_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
     items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
              gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
-             gitem("heldout4-plain-002", "heldout4", "C"))
+             gitem("heldout5-plain-001", "heldout5", "I"), gitem("heldout5-plain-002", "heldout5", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
-    assert "secret heldout3-plain-001" in text and "secret heldout4" not in text
-    assert "[heldout4-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout3-plain-001" in text and "secret heldout4-plain-001" in text
+    assert "secret heldout5" not in text
+    assert "[heldout5-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
-    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001"}
-    assert misses["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
-    assert set(misses["heldout4-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001",
+                           "heldout5-plain-001"}
+    assert misses["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
+    assert set(misses["heldout5-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
-    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4: not scored; scored only "
-                                               "when named: --split heldout / --split heldout2 / --split heldout3 / "
-                                               "--split heldout4)")
-    assert "(heldout2, heldout3, heldout4: not scored" in not_scored_note(("heldout",))
-    assert "(heldout4: not scored" in not_scored_note(("heldout", "heldout2", "heldout3"))
-    assert not_scored_note(("heldout", "heldout2", "heldout3", "heldout4")) is None
+    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5: not scored; "
+                                               "scored only when named: --split heldout / --split heldout2 / "
+                                               "--split heldout3 / --split heldout4 / --split heldout5)")
+    assert "(heldout2, heldout3, heldout4, heldout5: not scored" in not_scored_note(("heldout",))
+    assert "(heldout5: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4"))
+    assert not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5")) is None
 
 
 def test_heldout_novel_ids_are_new_to_dev_and_test():
@@ -367,12 +395,19 @@ def test_heldout3_novel_ids_are_new_to_the_splits_before_it():
     assert all((r["class"], r["source"]) in seen for r in HELD3 if r["id"] not in novel)
 
 
-@NEEDS_HELD4
-def test_heldout4_novel_ids_are_new_to_every_other_split():
+def test_heldout4_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3}
     novel = {i for i in novel_ids() if i.startswith("heldout4-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD4 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD4 if r["id"] not in novel)
+
+
+@NEEDS_HELD5
+def test_heldout5_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4}
+    novel = {i for i in novel_ids() if i.startswith("heldout5-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD5 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD5 if r["id"] not in novel)
 
 
 def test_bench_cli_knows_the_splits():
@@ -389,14 +424,14 @@ def _code_text(paths):
 
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
-# status. heldout2 (tuned on from session 4) and heldout3 (tuned on from session 5) keep
-# their guard (a quoted corpus sentence is the mark of a one-case fix); heldout4 is the
-# untouched split now.
+# status. heldout2 (tuned on from session 4), heldout3 and heldout4 (tuned on from session
+# 5) keep their guard (a quoted corpus sentence is the mark of a one-case fix); heldout5 is
+# the untouched split now.
 
 
-@pytest.mark.parametrize("split", ("heldout2", "heldout3", pytest.param("heldout4", marks=NEEDS_HELD4)))
+@pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", pytest.param("heldout5", marks=NEEDS_HELD5)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 / heldout3 / heldout4 instruction of two or more words occurs verbatim in
+    """No heldout2 .. heldout5 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure).
     A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
@@ -484,12 +519,12 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
     assert len(differ) <= 3, [r["id"] for r in differ]
 
 
-@NEEDS_HELD4
-def test_heldout4_scene_labels_agree_with_an_independent_recomputation():
-    """The same recomputation on heldout4 (no parser, no grounder): the only rows allowed to
-    differ are a near tie the hand label defers on (its note says so) or a target category
-    that names no object of the scene."""
-    checked, differ = _recompute(HELD4)
+@pytest.mark.parametrize("split", ("heldout4", pytest.param("heldout5", marks=NEEDS_HELD5)))
+def test_fresh_split_scene_labels_agree_with_an_independent_recomputation(split):
+    """The same recomputation on heldout4 / heldout5 (no parser, no grounder): the only rows
+    allowed to differ are a near tie the hand label defers on (its note says so) or a target
+    category that names no object of the scene."""
+    checked, differ = _recompute(SPLITS.get(split, []))
     assert checked >= 60
     for r in differ:
         cat = r["expected"]["primitives"][0]["target"]["category"]
@@ -581,6 +616,6 @@ def test_interpenetration_check_sees_two_boxes_in_one_place():
     assert _interpenetrating({"objects": [a, dict(b, position=[0.5, 0.25, 0.1])]}) == []
 
 
-@NEEDS_HELD4
-def test_heldout4_scene_boxes_do_not_interpenetrate():
-    assert not [(r["id"], p) for r in HELD4 if "scene" in r for p in _interpenetrating(r["scene"])]
+@pytest.mark.parametrize("split", ("heldout4", pytest.param("heldout5", marks=NEEDS_HELD5)))
+def test_fresh_split_scene_boxes_do_not_interpenetrate(split):
+    assert not [(r["id"], p) for r in SPLITS.get(split, []) if "scene" in r for p in _interpenetrating(r["scene"])]

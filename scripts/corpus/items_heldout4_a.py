@@ -1,6 +1,6 @@
-"""Heldout4 split (session 5, the untouched fresh split), part A (author F4): ordinals,
-superlatives, middle / centre, comparatives, spatial relations, table regions, the cue's
-scope and contradictory cues.
+"""Heldout4 split (session 5's first fresh split; scored once untouched at e8894d0, tuned on
+since), part A (author F4): ordinals, superlatives, middle / centre, comparatives, spatial
+relations, table regions, the cue's scope and contradictory cues.
 
 Voices new to the corpus: hotel-housekeeping, mechanic (garage / workbench), pharmacy
 (pills, bottles, trays), classroom (a teacher to a classroom robot), cafe-barista,
@@ -12,47 +12,9 @@ standard camera, and the user when posed, stand across the table (their left = -
 front = large x). Without a cue a directional word is read in every viewer frame the scene
 offers; frames that disagree make the label "defer".
 
-Conventions applied here beyond data/corpus/README.md (each consistent with it; parts D-F,
-by the second author, state theirs in items_heldout4_d.py's docstring: the two sets were
-compared and agree where they overlap -- a restated destination is repeated, DEST only for
-"too" / "as well" / "next to it"; table regions take `on`; "not the X, the Y" keeps the
-excluded noun; frame conflicts in the order said; a part's name as said, part_of only when
-the parent is named):
-
-- Stage calls are procedure words, consumed like radio procedure words: "stand by",
-  "standby", "props" / "crew" as a vocative at the start, "go" / "and go" as the cue call
-  at the end of a call, "thank you" / "thanks".
-- "stage left" / "stage right" / "upstage" / "downstage" name a stage frame the program has
-  no cue for: reported as a span (the primitive never executes).
-- "from where you are / from where you're standing / from your side" = the robot cue; "from my side / from where I'm
-  standing / from here" = the user cue; "as you see it" = the robot's view.
-- "the first X on the left / from the left" = leftmost (rank 1); "first" without a named
-  end is the unanchored `first`.
-- A teacher's "let's" ("let's put the rulers away in the bin"), a request to the room
-  ("can somebody / can someone pass me ...") and "boys and girls" / "everyone" as an aside
-  are request frames / vocatives, consumed.
-- Nouns that are plural in form but name one object (scissors, pliers, tongs, tweezers)
-  are one object: category "scissors", no count.
-- "go to X and pick it up" = pick X; "pop X in / into / on Y" = put; "toss me X" = hand me X
-  (pick); a greeting ("hi there", "hey") is politeness.
-- "any of the Xs" / "one of the Xs" is one X (no count): "take any of the towels except
-  the blue ones" = one towel, excluding blue.
-- A self-correction that restates only one word replaces that word and keeps the rest of
-  the phrase ("the second candle from the left, the third, sorry" = the third candle from
-  the left); "actually, make it ..." marks a correction like "sorry" / "I mean"; an
-  elided noun after it ("make it the blue one") is the retracted phrase's noun.
-- Measurements and doses ("10 mm", "500 milligram", "12 ounce", "size 4") have no
-  attribute key: reported with the noun's other modifiers left out of the span (the
-  span is the measurement: "the 10 mm socket" -> `10 mm`).
-- A work surface named by its trade ("the workbench", "the bench", "the counter" when no
-  counter object is meant) is the table: "the back of the workbench" is region back.
-- A table region as a destination takes `on` whatever the preposition ("in the middle of
-  the table", "at the back of the table"), as the README's landmark rule gives for a
-  support; as a source likewise `on`.
-- "wooden" = material wood, "metal" / "metallic" = metal; "furthest" = farthest.
-- Product types that are not colours, sizes or materials stay in the name: "hot cup",
-  "cold cup", "oat milk", "to-go lid", "spark plug", "blister pack"; "paper" / "metal" /
-  "glass" / "plastic" / "wooden" before a noun are materials ("the paper cup").
+The conventions parts A-C applied beyond the README of the time (and those of parts D-F)
+moved into data/corpus/README.md ("Added in session 5 (heldout4 ...)") after the split's
+first run.
 """
 
 from build import I, sec

@@ -1,6 +1,6 @@
-"""Heldout4 split (session 5, untouched), part B (author F4): negation, exclusion, "the
-other", self-corrections, attributes, multi-word names, object parts. Conventions: see the
-docstring of items_heldout4_a.py and data/corpus/README.md."""
+"""Heldout4 split (session 5; tuned on after its first run), part B (author F4): negation,
+exclusion, "the other", self-corrections, attributes, multi-word names, object parts.
+Conventions: data/corpus/README.md."""
 
 from build import I, sec
 from kit import *

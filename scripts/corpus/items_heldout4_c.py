@@ -1,7 +1,6 @@
-"""Heldout4 split (session 5, untouched), part C (author F4): plurals, coordination,
-ellipsis, pronouns and the held object, verbs, unparsed modifiers, unsupported verbs and
-plain everyday instructions. Conventions: see the docstring of items_heldout4_a.py and
-data/corpus/README.md."""
+"""Heldout4 split (session 5; tuned on after its first run), part C (author F4): plurals,
+coordination, ellipsis, pronouns and the held object, verbs, unparsed modifiers,
+unsupported verbs and plain everyday instructions. Conventions: data/corpus/README.md."""
 
 from build import I, sec
 from kit import *
