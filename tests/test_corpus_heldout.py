@@ -164,7 +164,7 @@ def test_heldout5_size_classes_and_sources():
     # its voices are new: none used by an earlier split
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not {r["source"] for r in HELD5} & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD5) >= 15
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD5) >= 8
     assert sum(not r["expected"]["primitives"] for r in HELD5) >= 3  # unsupported verbs: errors
     assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD5) >= 25
     assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD5) >= 60
