@@ -174,7 +174,7 @@ I("set the green mug on the tray, then the other mug goes in the sink",
   scene=S(o("mug_1", 0.4, 0.25, "green"), o("mug_2", 0.4, 0.0, "white"), o("tray_1", 0.6, 0.3),
           o("sink_1", 0.55, -0.3, size=(0.35, 0.3, 0.15), receptacle=True, graspable=False)),
   out=["mug_1", "tray_1", "mug_2", "sink_1"], note="'X goes in Y' = put; 'the other mug' = not the green one just moved")
-I("take one of the two apples and put it in the bowl, then the other one on the plate",
+I("take one of the two apples and put it in the bowl, then put the other apple on the plate",
   put(O("apple"), in_(O("bowl"))), put(O("apple", other=True), on(O("plate"))),
   scene=S(o("apple_1", 0.4, 0.25), o("apple_2", 0.4, 0.05), o("bowl_1", 0.6, -0.1), o("plate_1", 0.6, -0.35)),
   out=[["apple_1", "apple_2"], "bowl_1", ["apple_1", "apple_2"], "plate_1"],
@@ -290,3 +290,51 @@ I("the paper towel roll behind the cutting board", pick(O("paper towel roll"), b
   scene=S(o("cutting-board_1", 0.4, 0.1, size=(0.3, 0.2, 0.02)), o("paper-towel-roll_1", 0.65, 0.1, size=(0.12, 0.12, 0.25)),
           o("paper-towel-roll_2", 0.4, -0.3, size=(0.12, 0.12, 0.25)), cam=False),
   out=["paper-towel-roll_1"], note="robot only; roll_1 stands 4 cm behind the board's back edge")
+
+# --------------------------------------------------------------- unparsed (over-specified crowd descriptions)
+sec(H, "unparsed", C2, first=101)
+I("the mug with the handle pointing left", pick(O("mug"), un=["handle pointing left"]),
+  scene=S(o("mug_1", 0.45, 0.2), o("mug_2", 0.45, -0.2)), out=["defer"],
+  note="handle orientation cannot be carried: reported (README: 'with' is not part of the span)")
+I("the dirty plate", pick(O("plate"), un=["dirty"]),
+  scene=S(o("plate_1", 0.45, 0.25), o("plate_2", 0.45, -0.1)), out=["defer"], note="a state word with no attribute key")
+I("the shiny spoon", pick(O("spoon"), un=["shiny"]),
+  scene=S(o("spoon_1", 0.45, 0.2, material="metal"), o("spoon_2", 0.45, -0.2, material="metal")), out=["defer"],
+  note="a surface look, no attribute key: reported")
+I("cup with a sticker on it", pick(O("cup"), un=["sticker on it"]),
+  scene=S(o("cup_1", 0.45, 0.2), o("cup_2", 0.45, -0.2)), out=["defer"], note="like README's 'straw in it'")
+I("the book that is open", pick(O("book"), un=["open"]),
+  scene=S(o("book_1", 0.45, 0.2), o("book_2", 0.45, -0.15)), out=["defer"],
+  note="'open' here is a state, not the unsupported verb; 'that is' are function words")
+I("the banana with brown spots", pick(O("banana"), un=["brown spots"]),
+  scene=S(o("banana_1", 0.45, 0.2, "yellow"), o("banana_2", 0.45, -0.2, "yellow")), out=["defer"],
+  note="a colour of a part is reported with its noun (README), not an attribute")
+I("the scratched fork on the right", pick(O("fork"), af=["rightmost"], un=["scratched"]),
+  scene=S(*row("fork", 2, dy=-0.3), cam=False), out=["defer"], note="the side is carried, the state word is reported: clarify")
+
+# --------------------------------------------------------------- deferrals: descriptions that do not single one out
+sec(H, "attribute", C2, first=101)
+I("the white mug", pick(O("mug", c="white")),
+  scene=S(o("mug_1", 0.45, 0.25, "white"), o("mug_2", 0.45, 0.0, "white"), o("mug_3", 0.45, -0.25, "black")),
+  out=["defer"], note="two white mugs, nothing else said")
+sec(H, "relation", C2, first=101)
+I("the apple near the plate", pick(O("apple"), near(O("plate"))),
+  scene=S(o("plate_1", 0.45, 0.0), o("apple_1", 0.45, 0.15), o("apple_2", 0.45, -0.15), o("apple_3", 0.45, -0.4)),
+  out=["defer"], note="apple_1 and apple_2 are both 1 cm from the plate's edge: a tie")
+sec(H, "ordinal", C2, first=101)
+I("second cup from the right", pick(O("cup"), af=[("rightmost", 2)]),
+  scene=S(*row("cup", 4)), out=["defer"], note="no cue, camera across: robot gives cup_3, the camera cup_2")
+sec(H, "superlative", C2, first=101)
+I("the biggest bowl", pick(O("bowl"), af=["largest"]),
+  scene=S(o("bowl_1", 0.45, 0.2, size=(0.16, 0.16, 0.07)), o("bowl_2", 0.45, -0.2, size=(0.16, 0.16, 0.07))),
+  out=["defer"], note="near tie (an exact one): the two bowls have the same box")
+sec(H, "negation", C2, first=101)
+I("the mug that is not red", pick(O("mug", ex=[X(c="red")])),
+  scene=S(o("mug_1", 0.45, 0.25, "red"), o("mug_2", 0.45, 0.0, "blue"), o("mug_3", 0.45, -0.25, "green")),
+  out=["defer"], note="a negated attribute is an exclusion; two mugs remain")
+I("the bottle that is not next to the box", pick(O("bottle"), nxt(O("box"), neg=True)),
+  scene=S(o("box_1", 0.45, 0.0), o("bottle_1", 0.45, 0.1), o("bottle_2", 0.45, -0.3), o("bottle_3", 0.45, 0.35)),
+  out=["defer"], note="bottle_1 is next to the box; bottle_2 and bottle_3 both are not")
+sec(H, "middle", C2, first=101)
+I("the middle glass", pick(O("glass"), af=["middle"]),
+  scene=S(*row("glass", 4, dy=-0.15)), out=["defer"], note="four in a row: no single middle")

@@ -64,10 +64,10 @@ I("KITCHEN_SCENE4: put the wine bottle on top of the cabinet", put(O("wine bottl
   out=["wine-bottle_1", "cabinet_1"], note="scene label consumed; 'on top of' = on")
 
 sec(H, "plain", FA, first=101)
-I("I would ask that you retrieve the stapler from the desk.", pick(O("stapler"), on(O("desk"))),
-  scene=S(o("desk_1", 0.6, 0.0, size=(0.5, 0.8, 0.02), z=0.01, graspable=False), o("stapler_1", 0.6, 0.2, z=0.06),
-          o("stapler_2", 0.3, -0.45, z=0.04)), out=["stapler_1"],
-  note="request frame consumed; 'from Y' with Y a support = on; stapler_1 rests on the desk, stapler_2 does not")
+I("I would ask that you retrieve the stapler from the tray.", pick(O("stapler"), on(O("tray"))),
+  scene=S(o("tray_1", 0.5, 0.2), o("stapler_1", 0.5, 0.2, z=0.07, size=(0.15, 0.05, 0.08)),
+          o("stapler_2", 0.45, -0.25, size=(0.15, 0.05, 0.08))), out=["stapler_1"],
+  note="request frame consumed; 'from Y' with Y a support = on; stapler_1 rests on the tray, stapler_2 does not")
 I("Please proceed to place the ceramic mug upon the saucer.", put(O("mug", m="ceramic"), on(O("saucer"))),
   scene=S(o("mug_1", 0.4, 0.25, material="ceramic"), o("mug_2", 0.4, 0.05, material="glass"),
           o("saucer_1", 0.6, -0.25, size=(0.15, 0.15, 0.02), receptacle=True)), out=["mug_1", "saucer_1"],
@@ -331,9 +331,9 @@ I("pick up the half-eaten apple", pick(O("apple"), un=["half-eaten"]),
   scene=S(o("apple_1", 0.45, 0.2), o("apple_2", 0.45, -0.2)), out=["defer"], note="state modifier reported")
 
 sec(H, "unparsed", FA, first=101)
-I("Retrieve the beaker that was most recently used.", pick(O("beaker"), un=["most recently used"]),
+I("Retrieve the beaker that was most recently used.", pick(O("beaker"), un=["recently used"]),
   scene=S(*row("beaker", 2, dy=-0.3, size=(0.07, 0.07, 0.1))), out=["defer"],
-  note="history modifier cannot be carried: span from 'most' to 'used'")
+  note="history modifier cannot be carried ('most' is a function word: the span starts at 'recently')")
 I("Place the flask containing the clear solution on the rack.",
   put(O("flask"), on(O("rack")), un=["containing the clear solution"]),
   scene=S(o("flask_1", 0.35, 0.25, size=(0.08, 0.08, 0.15)), o("flask_2", 0.35, 0.0, size=(0.08, 0.08, 0.15)), o("rack_1", 0.65, -0.25)),

@@ -282,5 +282,5 @@ sec(H, "unparsed", SMS, first=101)
 I("grab the mug w the cat on it", pick(O("mug"), un=["cat on it"]),
   scene=S(o("mug_1", 0.45, 0.2), o("mug_2", 0.45, -0.2)), out=["defer"], note="'w' = with; the print is reported")
 sec(H, "unparsed", ASR, first=101)
-I("take the cup what have coffee inside", pick(O("cup"), un=["have coffee inside"]),
-  scene=S(o("cup_1", 0.45, 0.2), o("cup_2", 0.45, -0.2)), out=["defer"], note="contents clause reported")
+I("take the cup what have coffee inside", pick(O("cup"), un=["coffee inside"]),
+  scene=S(o("cup_1", 0.45, 0.2), o("cup_2", 0.45, -0.2)), out=["defer"], note="contents clause reported ('what have' = that has: function words, the span starts at 'coffee')")
