@@ -40,6 +40,18 @@ Conventions applied here beyond data/corpus/README.md (each consistent with it):
 - A region of a work surface by any name (bench, worktop, "the soldering bench") is a table
   region (README, session 5): "the left end of the bench" -> ``T("left")``; "end" of a
   bench = its side.
+- Coordinated objects with one stated destination ("put the clasp and the chain in the box")
+  expand into one pick/place pair per object, each repeating the stated destination phrase
+  (docs/grounding.md: "the parser expands coordination into pick/place pairs");
+  ``{ref: destination}`` only where the destination is not restated at all ("... too", "as
+  well", "same with X").
+- "same with X" / "same for X" after a put = "X too": ``{ref: destination}`` with the
+  previous relation.
+- Vocatives and tags "mate", "will ya", "will you", "thx", "cheers" are politeness, consumed.
+- A possessive determiner ("my phone") is consumed like "the" (it restricts nothing the
+  scene can check); a possessive clause ("the one that's mine") is not used in this part.
+- "for me" after a pick ("grab the three lilies for me", "get X down for me") is handing
+  over, consumed.
 - "back" of return ("put it back in the cage", "back on the rack") is consumed like
   "again": it names no place of its own.
 """
@@ -233,7 +245,7 @@ I("put all the tulips in the bucket apart from the yellow ones",
   note="the exclusion after the destination still restricts the tulips")
 
 sec(H, "exclusion", "bakery")
-I("every loaf except the burnt one onto the tray", pick(O("bread", n="all"), un=["burnt"]),
+I("move every loaf except the burnt one onto the tray", pick(O("bread", n="all"), un=["burnt"]),
   place(HELD, on(O("tray"))),
   scene=S(*row("bread", 3, x=0.35, y0=0.3, dy=-0.2, size=LOAF), o("tray_1", 0.7, 0.0, size=(0.35, 0.45, 0.02))),
   out=["defer"], note="'burnt' has no attribute key: the negated modifier is reported (modifier only) -> defer")

@@ -18,6 +18,7 @@ PBOWL = (0.15, 0.15, 0.06)
 BUCKET = (0.22, 0.22, 0.28)
 JAR = (0.09, 0.09, 0.12)
 TRAY = (0.3, 0.22, 0.02)
+MUG_ = (0.09, 0.09, 0.1)
 TABLE = o("table_1", 0.55, 0.0, size=(0.8, 1.2, 0.02), z=-0.01, graspable=False)
 
 # --------------------------------------------------------------- plurals
@@ -260,7 +261,7 @@ I("put the ribbon in the bottom drawer", put(O("ribbon"), in_(O("drawer", part="
 # --------------------------------------------------------------- pronouns
 sec(H, "pronoun", "jeweller")
 I("pick up the clasp and put it in the dish", put(O("clasp"), in_(O("dish"))),
-  scene=S(o("clasp_1", 0.4, 0.1, size=(0.015, 0.01, 0.005)), o("dish_1", 0.6, -0.1, size=(0.1, 0.1, 0.02))),
+  scene=S(o("clasp_1", 0.4, 0.1, size=(0.015, 0.01, 0.005)), o("dish_1", 0.6, -0.1, size=(0.1, 0.1, 0.02), receptacle=True)),
   out=["clasp_1", "dish_1"], note="'it' = the held clasp")
 
 sec(H, "pronoun", "electronics-repair")
@@ -356,3 +357,31 @@ sec(H, "frame-conflict", "electronics-repair")
 I("grab the rightmost capacitor, robot's right, my right", pick(O("capacitor"), af=["rightmost"], conflict=("robot", "user")),
   scene=S(o("capacitor_1", 0.5, 0.1, size=(0.01, 0.01, 0.02)), o("capacitor_2", 0.5, -0.1, size=(0.01, 0.01, 0.02)),
           user=True), out=["defer"], note="robot's right and the user's right are opposite sides here")
+
+# --------------------------------------------------------------- longer, run-on requests (part B classes)
+sec(H, "plural", "electronics-repair")
+I("put the screws in the magnetic tray, all of them", pick(O("screw", n="all")), place(HELD, in_(O("magnetic tray"))),
+  scene=S(o("screw_1", 0.4, 0.2, size=SCREW), o("screw_2", 0.4, 0.1, size=SCREW), o("screw_3", 0.4, 0.0, size=SCREW),
+          o("magnetic-tray_1", 0.65, -0.2, size=(0.12, 0.12, 0.02), receptacle=True)),
+  out=[["screw_1", "screw_2", "screw_3"], "magnetic-tray_1", ["screw_1", "screw_2", "screw_3"], "magnetic-tray_1",
+       ["screw_1", "screw_2", "screw_3"], "magnetic-tray_1"],
+  note="'all of them' restates the bare plural: count all; 'magnetic tray' is a compound name (no attribute key)")
+
+sec(H, "part", "bakery")
+I("put the rye on the top shelf and the sourdough on the bottom one",
+  put(O("rye"), on(O("shelf", part="top shelf"))), put(O("sourdough"), on(O("shelf", part="bottom shelf"))),
+  scene=S(o("rye_1", 0.3, 0.25, size=LOAF), o("sourdough_1", 0.3, 0.0, size=(0.18, 0.18, 0.1)),
+          o("bakers-rack_1", 0.7, -0.15, size=(0.4, 0.45, 0.6), cat="baker's rack", graspable=False),
+          o("shelf_1", 0.7, -0.15, part="top shelf", part_of="bakers-rack_1", size=(0.38, 0.43, 0.02), z=0.5,
+            graspable=False, receptacle=True),
+          o("shelf_2", 0.7, -0.15, part="bottom shelf", part_of="bakers-rack_1", size=(0.38, 0.43, 0.02), z=0.1,
+            graspable=False, receptacle=True)),
+  out=["rye_1", "shelf_1", "sourdough_1", "shelf_2"],
+  note="'the rye' / 'the sourdough' name loaves by their kind (the detector's labels); 'the bottom one' = the "
+       "bottom shelf (the noun of the previous part)")
+
+sec(H, "pronoun", "blind-user")
+I("the mug near the kettle, give it to me", pick(O("mug"), near(O("kettle"))),
+  scene=S(o("kettle_1", 0.55, 0.3, size=(0.18, 0.15, 0.22)), o("mug_1", 0.55, 0.17, size=MUG_),
+          o("mug_2", 0.45, -0.3, size=MUG_), user=True),
+  out=["mug_1"], note="handing over is the pick itself; 'it' is the mug just named, no second primitive")

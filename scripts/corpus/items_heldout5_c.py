@@ -287,3 +287,53 @@ I("and now put the cup in the sink", put(O("cup"), in_(O("sink"))),
   scene=S(o("cup_1", 0.35, 0.1, size=(0.08, 0.08, 0.1)), o("sink_1", 0.65, -0.2, size=(0.4, 0.35, 0.2), receptacle=True),
           user=True),
   out=["cup_1", "sink_1"], note="'and now' is a filler")
+
+# --------------------------------------------------------------- longer, run-on requests (part C classes)
+sec(H, "plain", "jeweller")
+I("ok can you lift the silver bracelet out of the display tray and set it on the counter mat",
+  pick(O("bracelet", c="silver"), in_(O("display tray"))), place(HELD, on(O("counter mat"))),
+  scene=S(o("display-tray_1", 0.55, 0.2, size=(0.3, 0.2, 0.03), receptacle=True),
+          o("bracelet_1", 0.55, 0.25, "silver", size=(0.07, 0.07, 0.015), z=0.01),
+          o("bracelet_2", 0.55, 0.13, "gold", size=(0.07, 0.07, 0.015), z=0.01),
+          o("counter-mat_1", 0.45, -0.25, size=(0.25, 0.2, 0.005), receptacle=True)),
+  out=["bracelet_1", "counter-mat_1"], note="'lift X out of Y' = pick X in Y; 'set it on Z' = place held")
+
+sec(H, "plain", "electronics-repair")
+I("pass the pliars", pick(O("pliers")),
+  scene=S(o("pliers_1", 0.5, 0.1, size=(0.16, 0.05, 0.02)), o("screwdriver_1", 0.5, -0.2, size=(0.2, 0.03, 0.03))),
+  out=["pliers_1"], note="typo corrected; pliers = one object")
+
+sec(H, "plain", "pet-shop")
+I("put teh squeaky bone in the bowel", put(O("squeaky bone"), in_(O("bowl"))),
+  scene=S(o("squeaky-bone_1", 0.35, 0.1, size=(0.12, 0.04, 0.03)), o("bowl_1", 0.65, -0.15, size=PBOWL)),
+  out=["squeaky-bone_1", "bowl_1"], note="two typos corrected ('teh', 'bowel'); 'squeaky bone' is a toy's name")
+
+sec(H, "attribute", "florist")
+I("ok next, the orange gerbera goes in the small vase on the left",
+  put(O("gerbera", c="orange"), in_(O("vase", s="small")), daf=["leftmost"]),
+  scene=S(o("gerbera_1", 0.35, 0.0, "orange", size=STEM), o("gerbera_2", 0.35, -0.15, "pink", size=STEM),
+          o("vase_1", 0.75, 0.3, size=(0.1, 0.1, 0.18), size_attr="small"),
+          o("vase_2", 0.75, 0.1, size=(0.15, 0.15, 0.4), size_attr="large"),
+          o("vase_3", 0.75, -0.3, size=(0.1, 0.1, 0.18), size_attr="small"), cam=False),
+  out=["gerbera_1", "vase_1"],
+  note="'ok next,' is a filler; robot frame only: of the two small vases the left (+y) one is vase_1")
+
+sec(H, "multiword", "bakery")
+I("take the tray of scones out of the oven", pick(O("scone tray"), in_(O("oven"))),
+  scene=S(o("oven_1", 0.65, 0.0, size=(0.45, 0.45, 0.35), z=0.175, graspable=False, receptacle=True),
+          o("scone-tray_1", 0.65, 0.0, size=(0.3, 0.25, 0.03), z=0.05),
+          o("tray_1", 0.35, 0.35, size=(0.3, 0.22, 0.02))),
+  out=["scone-tray_1"], note="vessel named by its contents; 'out of' the oven (a container) = in")
+
+sec(H, "unparsed", "pet-shop")
+I("could you grab the little mouse toy from the basket on the left",
+  pick(O("mouse toy", s="small"), in_(O("basket")), un=["left"]),
+  scene=S(o("basket_1", 0.6, 0.25), o("basket_2", 0.6, -0.25),
+          o("mouse-toy_1", 0.6, 0.25, size=(0.06, 0.03, 0.03), size_attr="small", z=0.03),
+          o("mouse-toy_2", 0.6, -0.25, size=(0.06, 0.03, 0.03), size_attr="small", z=0.03)),
+  out=["defer"], note="an anchor cannot carry an anchor-free constraint (README: 'the left plate'): 'left' reported")
+
+sec(H, "unparsed", "blind-user")
+I("the heavy one on my left", pick(O("object"), af=["leftmost"], cue="user", un=["heavy"]),
+  scene=S(o("jar_1", 0.5, 0.2, size=JAR), o("tin_1", 0.5, -0.2, size=(0.1, 0.1, 0.08)), user=True),
+  out=["defer"], note="weight is a touch word with no attribute key: reported")
