@@ -196,9 +196,9 @@ I("pick up the screw that isnt in the parts bin", pick(O("screw"), in_(O("parts 
   out=["screw_2"], note="'isnt' = isn't; screw_1 lies inside the bin")
 
 sec(H, "negation", "florist")
-I("not the red rose, the other one", pick(O("rose", ex=[X("red")])),
+I("not the red rose, the other one", pick(O("rose", ex=[O("rose", "red")])),
   scene=S(o("rose_1", 0.45, 0.15, "red", size=STEM), o("rose_2", 0.45, -0.1, "white", size=STEM)),
-  out=["rose_2"], note="README: one phrase with exclude; the contrast word 'other' adds no other flag")
+  out=["rose_2"], note="README: one phrase, the exclude entry keeps its noun ({rose, red}); the contrast word 'other' adds no other flag")
 
 sec(H, "negation", "bakery")
 I("hand me the loaf that's not sitting on the board", pick(O("bread"), on(O("board"), neg=True)),

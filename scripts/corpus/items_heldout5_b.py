@@ -265,7 +265,7 @@ I("pick up the clasp and put it in the dish", put(O("clasp"), in_(O("dish"))),
   out=["clasp_1", "dish_1"], note="'it' = the held clasp")
 
 sec(H, "pronoun", "electronics-repair")
-I("put it in the bin", place(HELD, in_(O("bin"))),
+I("ok drop it in the bin now", place(HELD, in_(O("bin"))),
   scene=S(o("screw_1", 0.35, 0.0, size=SCREW, z=0.3), o("bin_1", 0.6, -0.2, size=(0.15, 0.12, 0.07)),
           o("tray_1", 0.6, 0.2, size=TRAY), held="screw_1"), out=["bin_1"],
   note="'it' = the held screw (scene held); one bin")
