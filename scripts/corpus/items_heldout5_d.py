@@ -209,9 +209,9 @@ I("small white mug", pick(O("mug", c="white", s="small")),
 I("the metal spoon", pick(O("spoon", m="metal")),
   scene=S(o("spoon_1", 0.45, 0.2, material="plastic"), o("spoon_2", 0.45, -0.2, material="metal")), out=["spoon_2"],
   note="material")
-I("the purple cup", pick(O("cup", c="purple")),
+I("the cup thats purple", pick(O("cup", c="purple")),
   scene=S(o("cup_1", 0.45, 0.2, "purple"), o("cup_2", 0.45, 0.0, "pink"), o("cup_3", 0.45, -0.2, "blue")),
-  out=["cup_1"], note="colour")
+  out=["cup_1"], note="colour in a relative clause ('thats' = that's)")
 I("the black mug, the one on the right in the photo", pick(O("mug", c="black"), af=["rightmost"], cue="camera"),
   scene=S(o("mug_1", 0.45, 0.25, "black"), o("mug_2", 0.45, 0.0, "white"), o("mug_3", 0.45, -0.25, "black")),
   out=["mug_1"], note="'in the photo' with a side = camera cue; camera right = robot left (+y): of the black mugs mug_1")

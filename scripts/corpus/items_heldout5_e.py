@@ -130,7 +130,7 @@ CADDY = [o("caddy_1", 0.6, -0.2, size=(0.44, 0.22, 0.1), graspable=False),
            graspable=False, receptacle=True),
          o("compartment_2", 0.7, -0.2, part="back compartment", part_of="caddy_1", size=(0.2, 0.2, 0.09), z=0.05,
            graspable=False, receptacle=True)]
-I("pick up the book and place it in the back compartment of the caddy",
+I("pick the book up and put it in the back compartment of the caddy",
   put(O("book"), in_(O("compartment", part="back compartment", of=O("caddy")))),
   scene=S(o("book_1", 0.4, 0.25), *CADDY), out=["book_1", "compartment_2"],
   note="book .14 wide fits the .2 compartment")
@@ -306,7 +306,7 @@ I("pick the front block from the camera view, robot view", pick(O("block"), af=[
 
 # --------------------------------------------------------------- verb-unsupported
 sec(H, "verb-unsupported", BP, first=101)
-I("open the top drawer of the cabinet", err=True, scene=S(*CAB), out=["defer"], note="open is unsupported; nothing else asked")
+I("open up the cabinet's top drawer", err=True, scene=S(*CAB), out=["defer"], note="open is unsupported; nothing else asked")
 I("switch the burner on and set the kettle on it", err=True,
   scene=S(o("kettle_1", 0.35, 0.3, size=(0.16, 0.16, 0.2)), *STOVE), out=["defer"],
   note="the put depends on the unsupported action: the whole instruction is an error")
