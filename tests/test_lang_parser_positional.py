@@ -966,3 +966,21 @@ def test_a_colour_of_the_contents_is_reported_with_them_never_the_vessels(text, 
 ])
 def test_a_recipient_me_is_no_viewer_in_the_order_of_a_conflict(text, order):
     assert one(text).get("frame_conflict") == order
+
+
+@pytest.mark.parametrize("text, side", [
+    ("set the left vase on the shelf, my left", "leftmost"), ("move the right lamp onto the desk, your right", "rightmost"),
+])
+def test_a_side_restated_with_its_viewer_is_a_cue_never_a_second_side_on_the_destination(text, side):
+    pick, place = prims(text)
+    assert af(pick) == [(side, 1)] and af(place) == [] and pick["frame_cue"] != "unspecified"
+
+
+@pytest.mark.parametrize("text, span", [
+    ("fetch the chair from stage right", "stage right"), ("hand me the mask from downstage", "downstage"),
+    ("grab the flag at centre stage", "centre stage"),
+])
+def test_a_stage_direction_is_reported_never_a_side_or_a_stage_landmark(text, span):
+    # "stage right" is the performers' right facing the audience: no frame of the scene
+    p = one(text)
+    assert af(p) == [] and p["anchors"] == [] and spans(p) == [span]

@@ -765,6 +765,37 @@ def _offsets(toks: list[Token]) -> list[Token]:
             for x in range(k, k + n + 1):
                 out[x] = toks[x].again(UNREP)
             break
+    return _stage_directions(out)
+
+
+#: Stage directions: places in the performers' frame facing the audience ("stage left" is the
+#: audience's right), which no frame of the scene is: reported, never "left" or a "stage" landmark.
+_STAGE_WORDS = ("upstage", "downstage", "offstage", "backstage", "onstage")
+
+
+def _stage_directions(toks: list[Token]) -> list[Token]:
+    """"stage left / right", "center stage", "upstage (left)", "downstage center" become one
+    unrepresentable token (reported)."""
+    out: list[Token] = []
+    k = 0
+    while k < len(toks):
+        t = toks[k]
+        nxt = toks[k + 1] if k + 1 < len(toks) else None
+        n = 0
+        if t.text == "stage" and nxt is not None and nxt.text in ("left", "right"):
+            n = 2
+        elif t.text in ("center", "centre") and nxt is not None and nxt.text == "stage":
+            n = 2
+        elif t.text in _STAGE_WORDS:
+            n = 2 if nxt is not None and nxt.text in ("left", "right", "center", "centre") else 1
+        if n == 0 or t.start < 0 or toks[k + n - 1].start < 0:
+            out.append(t)
+            k += 1
+            continue
+        if out and out[-1].kind == REL and out[-1].text in ("from", "at", "to", "on", "in"):
+            out[-1] = out[-1].again(FILLER)  # "from stage left": the preposition is a function word of it
+        out.append(Token(UNREP, " ".join(x.text for x in toks[k:k + n]), None, t.start, toks[k + n - 1].end, t.idx))
+        k += n
     return out
 
 
@@ -3325,6 +3356,17 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
     return out
 
 
+def _restated_side(c: "_Clause", prims: list[PrimitiveQuery]) -> bool:
+    """Is the verbless clause ``c`` only a side already said, now with its viewer (", your
+    left", ", my right")? Its sides must all be on one earlier primitive and it must name a
+    viewer; then it adds that viewer only."""
+    if c.verb is not None or c.target is not None or c.links or c.negated or not c.af or not c.cues:
+        return False
+    if not all(r in _SIDE_AF for r in c.af):
+        return False
+    return any(set(c.af) <= set(p.anchor_free) for p in prims)
+
+
 def _restates(c: "_Clause", named: ObjectPhrase | None) -> bool:
     """Is verbless ``c`` an apposition that names the object just named again, more exactly
     ("the clipboard and the pen, the black pen", "put the glass on the tray, the round tray")?
@@ -3859,6 +3901,14 @@ class OfflineParser:
                     assert shared is not None  # _coordinated_subject returns a clause with a verb
                     c.verb = shared
                     c.links = [l for l in subj.links[subj.pre_links:] if not l.spec.source]
+                elif prims and _restated_side(c, [p for p, _ in prims]):
+                    # "put the left pillow on the bed, your left": the side said before, now with its
+                    # viewer: a cue of the primitive that has that side, never a second side elsewhere
+                    used.update(c.idx)
+                    k_side = max(k for k, (p, _) in enumerate(prims) if set(c.af) <= set(p.anchor_free))
+                    prims[k_side] = (prims[k_side][0], prims[k_side][1] + c.cues)
+                    owner[order[id(c)]] = [k_side]
+                    continue
                 elif prims and (c.starts_with_rel or c.negated or c.fragment
                               or (c.target is not None and c.target.one and c.boundary in ("comma", "stop")
                                   and not _opens_with_and(c))
