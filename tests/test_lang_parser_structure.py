@@ -1041,3 +1041,24 @@ def test_back_after_a_material_noun_is_the_particle():
 def test_a_container_of_contents_is_named_by_them():
     ps = prims("carry the basket of eggs to the counter", guard=False)
     assert ps[0]["target"]["category"] == "egg basket" and ps[-1]["anchors"][0]["category"] == "counter"
+
+
+# -- punctuation said aloud (dictation) -----------------------------------------------------------
+
+@pytest.mark.parametrize("text, cats, actions", [
+    ("put the ladle in the drawer period", ["ladle"], ["place"]),
+    ("grab the green towel comma then the red towel full stop", ["towel", "towel"], ["pick", "pick"]),
+    ("hand me the tape question mark", ["tape"], ["pick"]),
+    ("move the mug to the shelf semicolon then grab the spoon", ["mug", "spoon"], ["place", "pick"]),
+])
+def test_dictated_punctuation_is_punctuation(text, cats, actions):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert [x["target"].get("category") for x in q if not x["target"].get("ref")] == cats
+    assert [x["action"] for x in q if not x["target"].get("ref")] == actions
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+def test_a_punctuation_word_after_a_determiner_is_a_word():
+    q = one("grab the sticker on the comma key", guard=False)
+    assert q["anchors"][0]["category"] == "comma key"

@@ -375,6 +375,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the black folder, the red one I mean"
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _SPOKEN_MARK_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _RECIPIENT_RE.sub(_blank_recipient, masked)
     masked = _mask_edges(masked)
@@ -531,6 +532,14 @@ _RECIPIENT_RE = re.compile(
     r"(?:[a-z]+\s+)?(?:" + "|".join(_PERSONS) + r")\b[^.,;!?]*?)(?=\s*(?:[.,;!?]|$|\b(?:and|then)\b))"
     r"|\b" + _HANDERS + r"\s+(?P<r2>(?:the|my|your|our|his|her|their|this|that|a)\s+(?:" + "|".join(_PERSONS)
     + r"))\b(?=\s+(?:the|a|an|some|my|your|this|that|those|these)\b)")
+
+#: Punctuation said aloud in dictation ("... the jar period", "... tray comma and ..."), not after a
+#: determiner or preposition ("the comma key", "a period of").
+_SPOKEN_MARK_RE = re.compile(r"(?<!\bthe )(?<!\ba )(?<!\ban )(?<!\bthis )(?<!\bthat )(?<!\bmy )(?<!\byour )"
+                             r"(?<!\bof )(?<!\bfor )(?<!\bper )"
+                             r"\b(?:comma|period|full\s+stop|fullstop|question\s+mark|exclamation\s+(?:mark|point)|"
+                             r"semi\s*colon|new\s+line|new\s+paragraph|next\s+line)\b")
+
 
 def _blank_recipient(m: re.Match) -> str:
     g = "r" if m.group("r") is not None else "r2"

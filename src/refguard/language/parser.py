@@ -249,7 +249,38 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
             out.append((_PERIPHRASTIC[w][0 if pw == "most" else 1], pa, b))
         else:
             out.append((w, a, b))
-    return [t for t in out if t[0]]
+    return _spoken_punctuation([t for t in out if t[0]])
+
+
+#: Punctuation said aloud in dictation ("pick up the jar period", "on the tray comma and ...",
+#: "the middle spoon full stop"): the mark itself, on the spoken word's span.
+_SPOKEN_MARKS = {("comma",): ",", ("period",): ".", ("full", "stop"): ".", ("fullstop",): ".",
+                 ("question", "mark"): "?", ("exclamation", "mark"): "!", ("exclamation", "point"): "!",
+                 ("semicolon",): ";", ("semi", "colon"): ";", ("new", "line"): ".", ("new", "paragraph"): ".",
+                 ("next", "line"): "."}
+_MARK_BLOCKERS = ("the", "a", "an", "this", "that", "my", "your", "each", "every", "one", "per", "of", "for")
+
+
+def _spoken_punctuation(items: list[tuple[str, int, int]]) -> list[tuple[str, int, int]]:
+    """Dictated punctuation words become their mark (see :data:`_SPOKEN_MARKS`), except after a
+    determiner or preposition, where they are nouns ("the comma key", "a period of time")."""
+    out: list[tuple[str, int, int]] = []
+    k = 0
+    while k < len(items):
+        hit = None
+        for n in (2, 1):
+            key = tuple(w for w, _, _ in items[k:k + n])
+            if len(key) == n and key in _SPOKEN_MARKS and not (out and out[-1][0] in _MARK_BLOCKERS):
+                hit = (n, _SPOKEN_MARKS[key])
+                break
+        if hit is None:
+            out.append(items[k])
+            k += 1
+            continue
+        n, mark = hit
+        out.append((mark, items[k][1], items[k + n - 1][2]))
+        k += n
+    return out
 
 
 # ----------------------------------------------------------------------------------------
