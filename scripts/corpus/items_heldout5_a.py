@@ -118,6 +118,11 @@ I("give me the jar that's second from my right", pick(O("jar"), af=[("rightmost"
   scene=S(*row("jar", 4, dy=-0.18, size=JAR), user=True), out=["jar_2"],
   note="user across: their right = +y: jar_1, jar_2")
 
+sec(H, "ordinal", "jeweller")
+I("hand me the 3rd bead from the right", pick(O("bead"), af=[("rightmost", 3)]),
+  scene=S(*row("bead", 4, dy=-0.05, size=BEAD), cam=False), out=["bead_2"],
+  note="digit ordinal; robot frame only: from -y bead_4, bead_3, bead_2")
+
 # --------------------------------------------------------------- superlatives
 sec(H, "superlative", "jeweller")
 I("can I have the littlest of the beads", pick(O("bead"), af=["smallest"]),
@@ -159,6 +164,11 @@ sec(H, "superlative", "blind-user")
 I("hand me the bigger of the two mugs", pick(O("mug"), af=["largest"]),
   scene=S(o("mug_1", 0.5, 0.15, size=(0.08, 0.08, 0.09)), o("mug_2", 0.5, -0.15, size=(0.11, 0.11, 0.12)), user=True),
   out=["mug_2"], note="'the bigger of the two' = largest (query.py); 'of the two' adds no count")
+
+sec(H, "superlative", "blind-user")
+I("pass me the cup nearest me", pick(O("cup"), af=["frontmost"], cue="user"),
+  scene=S(o("cup_1", 0.35, 0.1, size=(0.08, 0.08, 0.1)), o("cup_2", 0.7, -0.1, size=(0.08, 0.08, 0.1)), user=True),
+  out=["cup_2"], note="'nearest me' = frontmost + user cue; the user stands across the table (x 1.3): cup_2")
 
 # --------------------------------------------------------------- middle
 sec(H, "middle", "florist")

@@ -385,3 +385,15 @@ I("the mug near the kettle, give it to me", pick(O("mug"), near(O("kettle"))),
   scene=S(o("kettle_1", 0.55, 0.3, size=(0.18, 0.15, 0.22)), o("mug_1", 0.55, 0.17, size=MUG_),
           o("mug_2", 0.45, -0.3, size=MUG_), user=True),
   out=["mug_1"], note="handing over is the pick itself; 'it' is the mug just named, no second primitive")
+
+sec(H, "relation", "electronics-repair")
+I("grab the resistor that's sitting on the board", pick(O("resistor"), on(O("board"))),
+  scene=S(o("board_1", 0.5, 0.2, size=(0.15, 0.1, 0.015)), o("resistor_1", 0.5, 0.2, size=(0.02, 0.005, 0.005), z=0.0175),
+          o("resistor_2", 0.45, -0.2, size=(0.02, 0.005, 0.005))),
+  out=["resistor_1"], note="'sitting on' = on; resistor_2 lies on the bench")
+
+sec(H, "relation", "pet-shop")
+I("the water bowl by the cage", pick(O("water bowl"), near(O("cage"))),
+  scene=S(o("cage_1", 0.65, 0.25, size=(0.35, 0.3, 0.25), receptacle=True),
+          o("water-bowl_1", 0.65, 0.01, size=PBOWL), o("water-bowl_2", 0.35, -0.35, size=PBOWL)),
+  out=["water-bowl_1"], note="'the X by the Y' = near the Y (README); water-bowl_1 stands 1.5 cm from the cage")

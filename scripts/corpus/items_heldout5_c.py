@@ -337,3 +337,14 @@ sec(H, "unparsed", "blind-user")
 I("the heavy one on my left", pick(O("object"), af=["leftmost"], cue="user", un=["heavy"]),
   scene=S(o("jar_1", 0.5, 0.2, size=JAR), o("tin_1", 0.5, -0.2, size=(0.1, 0.1, 0.08)), user=True),
   out=["defer"], note="weight is a touch word with no attribute key: reported")
+
+sec(H, "multiword", "florist")
+I("can you grab me the bucket of roses", pick(O("rose bucket")),
+  scene=S(o("rose-bucket_1", 0.5, 0.2, size=BUCKET), o("bucket_1", 0.5, -0.15, size=BUCKET)),
+  out=["rose-bucket_1"], note="'a <vessel> of <contents>' = the vessel named by its contents (README)")
+
+sec(H, "multiword", "bakery")
+I("um, pass me the bread knife please", pick(O("bread knife")),
+  scene=S(o("bread-knife_1", 0.5, 0.15, size=(0.3, 0.03, 0.02)), o("knife_1", 0.5, -0.1, size=(0.2, 0.03, 0.02)),
+          o("bread_1", 0.45, -0.35, size=LOAF)),
+  out=["bread-knife_1"], note="a bread knife is neither bread nor any knife here: the compound name")
