@@ -11,6 +11,7 @@ Conventions: see items_heldout5_d.py's docstring (and the README); besides:
 - "also" after a coordinated object = too ("... then the knife also").
 - "the both X" = both X (count 2); a singular head after a count ("both glass") is the
   same noun.
+- "4 me" = for me (a chat spelling after a handing verb, not a count).
 """
 # flake8: noqa
 from build import I, sec
@@ -284,3 +285,40 @@ I("grab the mug w the cat on it", pick(O("mug"), un=["cat on it"]),
 sec(H, "unparsed", ASR, first=101)
 I("take the cup what have coffee inside", pick(O("cup"), un=["coffee inside"]),
   scene=S(o("cup_1", 0.45, 0.2), o("cup_2", 0.45, -0.2)), out=["defer"], note="contents clause reported ('what have' = that has: function words, the span starts at 'coffee')")
+
+# --------------------------------------------------------------- more everyday plain requests
+sec(H, "plain", SMS, first=101)
+I("plz hand me the green apple ty", pick(O("apple", c="green")),
+  scene=S(o("apple_1", 0.45, 0.2, "red"), o("apple_2", 0.45, -0.2, "green")), out=["apple_2"], note="plz / ty consumed")
+I("put the bread on the plate xx", put(O("bread"), on(O("plate"))),
+  scene=S(o("bread_1", 0.4, 0.25, size=(0.12, 0.1, 0.05)), o("plate_1", 0.6, -0.2)), out=["bread_1", "plate_1"],
+  note="'xx' is a sign-off, consumed")
+I("can u grab the water bottle 4 me", pick(O("water bottle")),
+  scene=S(o("water-bottle_1", 0.45, 0.2, size=(0.07, 0.07, 0.24)), o("mug_1", 0.45, -0.2)), out=["water-bottle_1"],
+  note="'4 me' = for me (a chat spelling, not a count): bring me X")
+I("throw the banana peel in the trash", put(O("banana peel"), in_(O("trash"))),
+  scene=S(o("banana-peel_1", 0.4, 0.25, size=(0.15, 0.06, 0.02)), o("trash_1", 0.6, -0.25, size=(0.3, 0.3, 0.35), receptacle=True, graspable=False)),
+  out=["banana-peel_1", "trash_1"], note="throw ... in = toss in = put")
+sec(H, "plain", ASR, first=101)
+I("put the orange in basket please", put(O("orange"), in_(O("basket"))),
+  scene=S(o("orange_1", 0.4, 0.25), o("basket_1", 0.6, -0.25, receptacle=True)), out=["orange_1", "basket_1"],
+  note="dropped article")
+I("take the knife and put in drawer", put(O("knife"), in_(O("drawer"))),
+  scene=S(o("knife_1", 0.4, 0.25), o("drawer_1", 0.6, -0.2, receptacle=True, graspable=False)), out=["knife_1", "drawer_1"],
+  note="the dropped object pronoun of 'put in drawer' is the held knife")
+I("give me the green lime", pick(O("lime", c="green")),
+  scene=S(o("lime_1", 0.45, 0.2, "green"), o("lime_2", 0.45, -0.2, "yellow")), out=["lime_1"], note="colour")
+sec(H, "plain", "benchmark-paraphrase-4", first=101)
+I("move the yellow sponge onto the blue towel", put(O("sponge", c="yellow"), on(O("towel", c="blue"))),
+  scene=S(o("sponge_1", 0.35, 0.3, "yellow"), o("sponge_2", 0.35, 0.1, "green"),
+          o("towel_1", 0.65, -0.25, "blue", size=(0.3, 0.2, 0.01), receptacle=True), o("towel_2", 0.65, 0.2, "white", size=(0.3, 0.2, 0.01), receptacle=True)),
+  out=["sponge_1", "towel_1"], note="colours pick both the object and the destination")
+I("put the corn in the pot", put(O("corn"), in_(O("pot"))),
+  scene=S(o("corn_1", 0.4, 0.25, size=(0.15, 0.05, 0.05)), o("pot_1", 0.6, -0.2, receptacle=True)), out=["corn_1", "pot_1"],
+  note="corn .05 wide fits the .2 pot")
+I("place the bowl on the stove", put(O("bowl"), on(O("stove"))),
+  scene=S(o("bowl_1", 0.35, 0.3), o("stove_1", 0.6, -0.2, graspable=False)), out=["bowl_1", "stove_1"], note="plain put")
+sec(H, "plain", "crowd-2", first=101)
+I("the red can please", pick(O("can", c="red")),
+  scene=S(o("can_1", 0.45, 0.25, "silver"), o("can_2", 0.45, 0.0, "red"), o("can_3", 0.45, -0.25, "green")),
+  out=["can_2"], note="bare phrase with politeness")
