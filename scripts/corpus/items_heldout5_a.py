@@ -27,16 +27,19 @@ Conventions applied here beyond data/corpus/README.md (each consistent with it):
   span runs from its first content word ("mentioned", "handed you before", "put down").
 - "from where I'm standing" / "on my side" / "from here" (the user speaking) = frame cue
   ``user``, like "from my view".
-- "the one nearest me" / "closest to me" with no other landmark = anchor-free
-  ``frontmost`` + cue ``user`` (the README's "closest to me"); "nearest my hand" is the
-  same (the hand is the user's).
-- "longest" / "shortest" of lying stems or screws: "longest" has no anchor-free key, so it
-  is reported; "shortest" is the height superlative only for standing things (vases,
-  buckets), and is used only there.
-- A purpose aside ("for the clasp", "for the bride's table") is a modifier the program
-  cannot carry: reported from its first content word.
+- "the X nearest me" with no other landmark = anchor-free ``frontmost`` + cue ``user``
+  (the README's "closest to me"); the user stands across the table, so it is the X with the
+  largest x.
+- A purpose aside ("second biggest ring, the one for the display") is a modifier the
+  program cannot carry: reported from its first content word ("display").
+- Sentence-initial fillers "um,", "ok so", "ok next,", "right," and a trailing "now" are
+  consumed; "sitting on" = on.
+- Loaves named by their kind ("the rye", "the sourdough") are categories as said (the
+  detector's labels); "the bottom one" right after "the top shelf" = the part "bottom
+  shelf" (the elided noun is the previous part's).
 - Shop nouns that are compound names stay whole: "chew toy", "circuit board", "parts bin",
-  "cooling rack", "loaf tin", "ring dish", "bead tray", "water bowl" (like "pepper shaker").
+  "cooling rack", "ring dish", "magnetic tray", "water bowl", "bread knife" (like "pepper
+  shaker"); "magnetic" has no attribute key, so it stays in the name.
 - A region of a work surface by any name (bench, worktop, "the soldering bench") is a table
   region (README, session 5): "the left end of the bench" -> ``T("left")``; "end" of a
   bench = its side.
