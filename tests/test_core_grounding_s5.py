@@ -231,3 +231,37 @@ def test_a_trailing_unsupported_action_does_not_block_the_put_before_it():
         assert c.decision != "execute", text
     # the action first: the put depends on it (the parser refuses it)
     assert ground(sc, "open the window and put the jar on the shelf").primitives == ()
+
+
+# ---- closed compounds; size words no object states -------------------------------------------
+
+def test_a_closed_compound_is_offered_for_its_last_word_never_taken():
+    sc = scene(obj("w1", "stopwatch", 0.45, 0.1, size=(0.05, 0.05, 0.02)), obj("p1", "pineapple", 0.5, -0.2))
+    for text, want in [("hand me the watch", "w1"), ("grab the apple", "p1")]:
+        c = _one(ground(sc, text))
+        assert c.decision == "clarify" and c.reason == "missing-target" and [o.value for o in c.options] == [want]
+    # beside the object the word names, the compound is no rival
+    sc2 = scene(obj("w1", "stopwatch", 0.45, 0.1, size=(0.05, 0.05, 0.02)), obj("w2", "watch", 0.5, -0.2))
+    c = _one(ground(sc2, "hand me the watch"))
+    assert c.decision == "execute" and c.referent == "w2"
+
+
+def _torches(a=0.14, b=0.22):
+    return scene(obj("t1", "torch", 0.40, 0.15, size=(a, 0.045, 0.045)), obj("t2", "torch", 0.40, -0.15, size=(b, 0.045, 0.045)),
+                 obj("bx", "crate", 0.65, 0.0, size=(0.35, 0.30, 0.20)))
+
+
+@pytest.mark.parametrize("text, want", [("grab the small torch", "t1"), ("grab the tiny torch", "t1"),
+                                        ("grab the big torch", "t2"), ("put the large torch in the crate", "t2")])
+def test_a_size_word_no_object_states_reads_relative_to_the_candidates(text, want):
+    prims = _prims(ground(_torches(), text))
+    assert prims[0].decision == "execute" and (prims[0].target if prims[0].action == "place" else prims[0].referent) == want
+
+
+def test_a_size_word_between_two_alike_objects_or_against_a_stated_size_is_no_guess():
+    assert _one(ground(_torches(0.20, 0.20), "grab the small torch")).decision != "execute"
+    # a stated size is matched as an attribute: the box sizes do not override it
+    stated = scene(obj("t1", "torch", 0.40, 0.15, size=(0.14, 0.04, 0.04), attributes={"size": "large"}),
+                   obj("t2", "torch", 0.40, -0.15, size=(0.22, 0.05, 0.05), attributes={"size": "small"}))
+    c = _one(ground(stated, "grab the small torch"))
+    assert c.decision == "execute" and c.referent == "t2"

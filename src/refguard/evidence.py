@@ -469,6 +469,10 @@ class LexiconMatcher:
             # syrup" for a "cough syrup box", "the sensodyne" for a "sensodyne toothpaste"; but
             # "pepper shaker" is no pepper): a stand-in, asked about before acting on it
             return CategoryMatch(self.weak_head, LOOKALIKE)
+        if len(pw) == 1 and len(pw[0]) >= 4 and len(lw[-1]) >= len(pw[0]) + 3 and lw[-1].endswith(pw[0]):
+            # a closed compound ending in the phrase's word ("the watch" for a "wristwatch",
+            # "the brush" for "paintbrushes"; but "the apple" and a "pineapple"): a stand-in
+            return CategoryMatch(self.weak_head, LOOKALIKE)
         if self.fallback is not None and (pw[-1] not in self._vocab or lw[-1] not in self._vocab):
             s = float(self.fallback(a, b))
             if s >= self.fallback_min:
@@ -476,6 +480,10 @@ class LexiconMatcher:
         return CategoryMatch(0.0, None)
 
     # -- attributes ------------------------------------------------------------------
+    def canonical_attribute(self, key: str, value: str) -> str:
+        """The lexicon's value for an attribute word ("tiny" -> "small", "crimson" -> "red")."""
+        return self._canon_attr(key, value)
+
     def _canon_attr(self, key: str, value: str) -> str:
         table = self._attr_canon.get(key, {})
         v = value.strip().lower()

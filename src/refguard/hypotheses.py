@@ -542,6 +542,33 @@ def _anchor_free_term(g: SceneGraph, relation: str, rank: int, cand: np.ndarray,
     return np.log(np.clip(p, rel.P_FLOOR, 1.0))
 
 
+#: size words read relative to the phrase's candidates when none of them states a size
+RELATIVE_SIZES = {"small": "smallest", "large": "largest"}
+
+
+def relative_sizes(query: PrimitiveQuery, candidates: Sequence[Sequence[int]], objects: Sequence[ObjectNode],
+                   m: Matcher) -> list[tuple[int, str]]:
+    """(variable, size superlative) for each phrase whose size word ("small", "big", "tiny")
+    no candidate states (no ``size`` attribute): with two or more candidates the word is read
+    relative to them, as its superlative ("the small flashlight" of a 15 and a 20 cm one is
+    the 15 cm one; two alike stay a split). A stated size is matched as an attribute instead."""
+    canon = getattr(m, "canonical_attribute", None)
+    out = []
+    for v, ph in enumerate(query.phrases()):
+        if v >= len(candidates) or ph.category is None or ph.ref is not None or ph.is_region:
+            continue
+        said = ph.attr("size")
+        if said is None:
+            continue
+        sup = RELATIVE_SIZES.get(canon("size", said) if canon is not None else said.lower())
+        cand = candidates[v]
+        if sup is None or len(cand) < 2 or any(_evidence.object_value(objects[int(k)], "size", m)
+                                               is not None for k in cand):
+            continue
+        out.append((v, sup))
+    return out
+
+
 #: relations whose fit restricts the set an anchor-free superlative ranks over
 SCOPE_RELATIONS = frozenset({"on", "in", "under", "near", "next_to"})
 
@@ -883,6 +910,12 @@ def build_table(graph: SceneGraph, query: PrimitiveQuery, *, held: str | None = 
         lp_b = _place_at(D, axes, lp if len(axes) == 2 else lp[0])
         total = total + lp_b
         valid = valid & (lp_b >= log_imp)
+
+    # a size word no candidate states ("the small flashlight" with two unlabelled ones) reads
+    # relative to the phrase's other candidates, like its superlative
+    for v, r in relative_sizes(query, [var.candidates.tolist() for var in variables], g.scene.objects, m):
+        lp = rel.anchor_free(g, r, variables[v].candidates, frames, rc)[0]
+        total = total + _place_at(D, [v + 1], lp)
 
     # every term is finite (unaries only for candidates, log-probabilities clipped), so the
     # valid rows are exactly the True cells of the broadcast mask

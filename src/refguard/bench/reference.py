@@ -33,7 +33,9 @@ Semantics taken from the core's documentation (``hypotheses.py``, ``relations.py
   p(among all). A candidate's fit also counts the phrase's frame-free qualifiers (anchors
   with ``on`` / ``in`` / ``under`` / ``near`` / ``next_to`` that qualify it, not negated):
   q = the best p over the anchor's candidates (itself left out) over the best candidate's,
-  1 from 0.5 on, else q ("the smallest carton on the shelf" ranks the cartons on the shelf). ``center``
+  1 from 0.5 on, else q ("the smallest carton on the shelf" ranks the cartons on the shelf). A
+  size word ("small", "big") that no candidate of its phrase states scores as its superlative
+  among them (``hypotheses.relative_sizes``). ``center``
   is the centroid of the objects within ``RelationConfig.reach`` of the robot base (all
   objects if none is).
 - An unspecified frame cue spreads pi_F uniformly over the robot frame and the human view
@@ -51,9 +53,9 @@ import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
-from ..evidence import Matcher, object_evidence, perception_term
+from ..evidence import Matcher, default_matcher, object_evidence, perception_term
 from ..frames import ROBOT, USER
-from ..hypotheses import SCOPE_RELATIONS, TableConfig
+from ..hypotheses import SCOPE_RELATIONS, TableConfig, relative_sizes
 from ..language.query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, PrimitiveQuery
 from ..relations import RelationConfig
 from ..scene import ObjectNode, Scene
@@ -277,6 +279,16 @@ def anchor_free_p(geo: PairGeometry, relation: str, i: int, rivals: Sequence[int
     centroid of the objects within ``cfg.reach`` of the robot base (all objects if none).
     """
     b = geo.boxes
+    if relation in ("largest", "smallest", "tallest", "shortest"):
+        # exp(-(max_r s x_r - s x_i) / size_scale), x = log volume (log height for tall / short)
+        sign = 1.0 if relation in ("largest", "tallest") else -1.0
+
+        def key(r: int) -> float:
+            h = 2.0 * b[r].hz
+            vol = (2.0 * b[r].hx) * (2.0 * b[r].hy) * h
+            return sign * math.log(max(vol, 1e-12) if relation in ("largest", "smallest") else max(h, 1e-6))
+
+        return math.exp(-(max(key(r) for r in rivals) - key(i)) / cfg.size_scale)
     if relation == "center":
         pool = [o for o in b if math.hypot(o.cx, o.cy) <= cfg.reach] or list(b)
         cx = sum(o.cx for o in pool) / len(pool)
@@ -480,6 +492,7 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
     is_place = query.action == "place"
     anchors = query.anchors
     rivals = [[k for k, _ in v] for v in variables]
+    rel_sizes = relative_sizes(query, rivals, objs, matcher if matcher is not None else default_matcher())
 
     def qualified(k: int) -> int:
         """Variable index x_k that anchor k qualifies."""
@@ -534,6 +547,8 @@ def reference_table(scene: Scene, query: PrimitiveQuery, *, config: TableConfig 
                 if lp < log_p_imp:
                     continue
                 s += lp
+            for v_rs, r_rs in rel_sizes:  # a size word no candidate states: its superlative
+                s += _log_p(anchor_free_p(geo, r_rs, objs_row[v_rs], rivals[v_rs], None, rc))
             for r in query.anchor_free:
                 ax = axes_af if r in ANCHOR_FREE_DIRECTIONAL else None
                 i = objs_row[af_var]
