@@ -115,8 +115,8 @@ I("the lemon nearest to the blue bowl", pick(O("lemon"), closest(O("bowl", c="bl
 sec(H, "middle", C2, first=101)
 I("the middle cup of the three", pick(O("cup"), af=["middle"]),
   scene=S(*row("cup", 3)), out=["cup_2"], note="middle of a row of three: the same in every frame")
-I("the jar in the middle", pick(O("jar"), af=["middle"]),
-  scene=S(*row("jar", 3, dy=-0.15)), out=["jar_2"], note="'in the middle' = middle")
+I("middle jar please", pick(O("jar"), af=["middle"]),
+  scene=S(*row("jar", 3, dy=-0.15)), out=["jar_2"], note="middle of three; politeness")
 I("middle one of the 5 markers", pick(O("marker"), af=["middle"]),
   scene=S(*row("marker", 5, dy=-0.1)), out=["marker_3"], note="'of the 5' no count; five in a row, the third is the middle")
 I("the center bowl", pick(O("bowl"), af=["center"]),
@@ -221,7 +221,7 @@ I("the glass bowl not the ceramic", pick(O("bowl", m="glass", ex=[X(m="ceramic")
 
 # --------------------------------------------------------------- comparative
 sec(H, "comparative", C2, first=101)
-I("the bowl that is bigger than the plate", pick(O("bowl"), A("larger_than", O("plate"))),
+I("bowl which is bigger than the plate", pick(O("bowl"), A("larger_than", O("plate"))),
   scene=S(o("plate_1", 0.45, 0.0, size=(0.16, 0.16, 0.02)), o("bowl_1", 0.45, 0.25, size=(0.2, 0.2, 0.09)),
           o("bowl_2", 0.45, -0.25, size=(0.09, 0.09, 0.04))), out=["bowl_1"],
   note="bowl_1 is larger than the plate in every extent; bowl_2 smaller")
@@ -241,13 +241,13 @@ I("the apple next to the blue bowl", pick(O("apple"), nxt(O("bowl", c="blue"))),
   scene=S(o("bowl_1", 0.45, 0.25, "blue"), o("apple_1", 0.45, 0.12), o("apple_2", 0.45, -0.25),
           o("bowl_2", 0.45, -0.38, "red")), out=["apple_1"],
   note="apple_1 is 2.5 cm from the blue bowl; apple_2 is next to the red one")
-I("cup between the plate and the bowl", pick(O("cup"), *between(O("plate"), O("bowl"))),
+I("cup between plate and bowl", pick(O("cup"), *between(O("plate"), O("bowl"))),
   scene=S(o("plate_1", 0.45, 0.3), o("cup_1", 0.45, 0.08), o("bowl_1", 0.45, -0.12), o("cup_2", 0.45, -0.35)),
   out=["cup_1"], note="cup_1 lies on the line between plate (y .3) and bowl (y -.12)")
 I("the lemon in front of the mug", pick(O("lemon"), front(O("mug"))),
   scene=S(o("mug_1", 0.55, 0.1), o("lemon_1", 0.4, 0.1), o("lemon_2", 0.55, -0.2), cam=False), out=["lemon_1"],
   note="robot only: in front = nearer the robot (smaller x)")
-I("banana on the plate", pick(O("banana"), on(O("plate"))),
+I("the banana that's on the plate", pick(O("banana"), on(O("plate"))),
   scene=S(o("plate_1", 0.45, 0.2), o("banana_1", 0.45, 0.2, z=0.04), o("banana_2", 0.45, -0.2)), out=["banana_1"],
   note="banana_1 lies on the plate")
 I("the marker near the laptop", pick(O("marker"), near(O("laptop"))),
@@ -266,11 +266,11 @@ I("red apple", pick(O("apple", c="red")),
   scene=S(o("apple_1", 0.45, 0.2, "red"), o("apple_2", 0.45, -0.2, "green")), out=["apple_1"], note="bare phrase = pick")
 I("the yellow banana", pick(O("banana", c="yellow")),
   scene=S(o("banana_1", 0.45, 0.2, "yellow"), o("banana_2", 0.45, -0.2, "green")), out=["banana_1"], note="bare phrase")
-I("pick up the orange", pick(O("orange")),
+I("pick up that orange", pick(O("orange")),
   scene=S(o("orange_1", 0.45, 0.1), o("apple_1", 0.45, -0.2, "red")), out=["orange_1"], note="one orange")
 I("grab the white plate", pick(O("plate", c="white")),
   scene=S(o("plate_1", 0.45, 0.25, "white"), o("plate_2", 0.45, -0.1, "blue")), out=["plate_1"], note="colour")
-I("the cup", pick(O("cup")),
+I("just the cup", pick(O("cup")),
   scene=S(o("cup_1", 0.45, 0.2), o("cup_2", 0.45, -0.2)), out=["defer"], note="two cups, nothing tells them apart")
 I("pink sponge please", pick(O("sponge", c="pink")),
   scene=S(o("sponge_1", 0.45, 0.2, "pink"), o("sponge_2", 0.45, -0.2, "yellow")), out=["sponge_1"],
@@ -296,7 +296,7 @@ sec(H, "unparsed", C2, first=101)
 I("the mug with the handle pointing left", pick(O("mug"), un=["handle pointing left"]),
   scene=S(o("mug_1", 0.45, 0.2), o("mug_2", 0.45, -0.2)), out=["defer"],
   note="handle orientation cannot be carried: reported (README: 'with' is not part of the span)")
-I("the dirty plate", pick(O("plate"), un=["dirty"]),
+I("the grubby plate", pick(O("plate"), un=["grubby"]),
   scene=S(o("plate_1", 0.45, 0.25), o("plate_2", 0.45, -0.1)), out=["defer"], note="a state word with no attribute key")
 I("the shiny spoon", pick(O("spoon"), un=["shiny"]),
   scene=S(o("spoon_1", 0.45, 0.2, material="metal"), o("spoon_2", 0.45, -0.2, material="metal")), out=["defer"],
@@ -314,7 +314,7 @@ I("the scratched fork on the right", pick(O("fork"), af=["rightmost"], un=["scra
 
 # --------------------------------------------------------------- deferrals: descriptions that do not single one out
 sec(H, "attribute", C2, first=101)
-I("the white mug", pick(O("mug", c="white")),
+I("the mug that is white", pick(O("mug", c="white")),
   scene=S(o("mug_1", 0.45, 0.25, "white"), o("mug_2", 0.45, 0.0, "white"), o("mug_3", 0.45, -0.25, "black")),
   out=["defer"], note="two white mugs, nothing else said")
 sec(H, "relation", C2, first=101)

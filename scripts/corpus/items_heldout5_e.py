@@ -141,7 +141,7 @@ CAB = [o("cabinet_1", 0.7, 0.2, size=(0.3, 0.32, 0.4), graspable=False),
          graspable=False, receptacle=True),
        o("drawer_2", 0.7, 0.2, part="bottom drawer", part_of="cabinet_1", size=(0.28, 0.3, 0.1), z=0.1,
          graspable=False, receptacle=True)]
-I("put the black bowl in the bottom drawer of the cabinet",
+I("put the black bowl into the cabinet's bottom drawer",
   put(O("bowl", c="black"), in_(O("drawer", part="bottom drawer", of=O("cabinet")))),
   scene=S(o("bowl_1", 0.4, -0.1, "black"), o("bowl_2", 0.4, -0.35, "white"), *CAB), out=["bowl_1", "drawer_2"],
   note="bowl .13 fits the drawer's .28")
@@ -228,7 +228,7 @@ sec(H, "plural", BP, first=101)
 I("place the two mugs on the tray", put(O("mug", n=2), on(O("tray"))),
   scene=S(o("mug_1", 0.35, 0.25), o("mug_2", 0.35, 0.0), o("tray_1", 0.65, -0.2)),
   out=[["mug_1", "mug_2"], "tray_1", ["mug_1", "mug_2"], "tray_1"], note="count 2, exactly two mugs")
-I("pick up all the red blocks and put them in the bowl", put(O("block", c="red", n="all"), in_(O("bowl"))),
+I("take all of the red blocks and put them in the bowl", put(O("block", c="red", n="all"), in_(O("bowl"))),
   scene=S(o("block_1", 0.35, 0.3, "red"), o("block_2", 0.35, 0.1, "blue"), o("block_3", 0.35, -0.1, "red"),
           o("bowl_1", 0.6, -0.3)), out=[["block_1", "block_3"], "bowl_1", ["block_1", "block_3"], "bowl_1"],
   note="'them' = the held blocks; the blue one stays")
