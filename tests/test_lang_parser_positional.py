@@ -984,3 +984,17 @@ def test_a_stage_direction_is_reported_never_a_side_or_a_stage_landmark(text, sp
     # "stage right" is the performers' right facing the audience: no frame of the scene
     p = one(text)
     assert af(p) == [] and p["anchors"] == [] and spans(p) == [span]
+
+
+@pytest.mark.parametrize("text, cat, excluded", [
+    ("fetch me a spoon, anything but the ladle", "spoon", "ladle"),
+    ("grab a magazine, anything except the newspaper", "magazine", "newspaper"),
+])
+def test_an_appositive_anything_but_narrows_the_phrase_before_it(text, cat, excluded):
+    # not a second pick of "anything": the one object asked for, minus the excluded one
+    p = one(text)
+    assert p["target"]["category"] == cat and [e["category"] for e in p["target"]["exclude"]] == [excluded]
+
+
+def test_anything_but_after_a_sequence_word_is_its_own_pick():
+    assert len(prims("take the cup, then anything but the plate")) == 2

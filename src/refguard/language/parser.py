@@ -3948,7 +3948,11 @@ class OfflineParser:
                                   and named is not None and named.category == "object" and not c.too
                                   and not c.target.pron and c.target.ref is None)
                               or _restates(c, named)
-                              or (c.target is None and (c.links or c.af))):
+                              or (c.target is None and (c.links or c.af))
+                              or (c.verb is None and c.target is not None and c.target.generic and c.target.exclude
+                                  and c.boundary in ("comma", "stop") and not c.links and not c.af
+                                  and c.target.count is None)):
+                    # (the last: "pass me a book, anything but the dictionary": the exclusion narrows it)
                     prims[-1] = (self._append(prims[-1][0], c, used), prims[-1][1] + c.cues)
                     owner[order[id(c)]] = [len(prims) - 1]
                     continue
