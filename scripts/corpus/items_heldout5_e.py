@@ -107,7 +107,7 @@ I("Retrieve the pen that lies between the notebook and the laptop.", pick(O("pen
 sec(H, "region", BP, first=101)
 I("pick up the mug from the table center", pick(O("mug"), on(T("center"))),
   scene=S(table(), o("mug_1", 0.5, 0.0), o("mug_2", 0.2, 0.45)), out=["mug_1"],
-  note="table centre third: x .33-.67, y -.2..2; mug_1 in it")
+  note="table centre third: x 0.33..0.67, y -0.2..0.2; mug_1 in it, mug_2 not")
 I("move the banana to the right side of the table", put(O("banana"), on(T("right"))),
   scene=S(table(), o("banana_1", 0.45, 0.3), cam=False), out=["banana_1", "table_1"],
   note="robot only; the region destination is the table")
