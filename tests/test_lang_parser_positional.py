@@ -998,3 +998,13 @@ def test_an_appositive_anything_but_narrows_the_phrase_before_it(text, cat, excl
 
 def test_anything_but_after_a_sequence_word_is_its_own_pick():
     assert len(prims("take the cup, then anything but the plate")) == 2
+
+
+@pytest.mark.parametrize("text, part, cat", [
+    ("put the vitamin in the Tuesday compartment", "tuesday compartment", "compartment"),
+    ("drop the ladle in the utensil drawer", "utensil drawer", "drawer"),
+    ("put the receipt in the tax section", "tax section", "section"),
+])
+def test_a_part_noun_named_by_a_word_is_that_part_as_said(text, part, cat):
+    a = prims(text)[-1]["anchors"][0]
+    assert a["part"] == part and a["category"] == cat and not a.get("part_of")

@@ -1730,6 +1730,9 @@ _PART_POSITIONS = ("top", "bottom", "upper", "lower", "middle", "center", "centr
                    "left", "right", "inner", "outer", "first", "second", "third", "near", "far", "fourth", "fifth",
                    "1st", "2nd", "3rd", "4th", "5th", "topmost", "uppermost", "highest", "lowest", "bottommost",
                    "lowermost")
+#: Part nouns that are a piece of something else even when named by a word that is no position
+#: ("the Monday compartment", "the spice drawer", "the morning slot"): the part, as said.
+_NAMED_PARTS = ("compartment", "drawer", "burner", "slot", "tier", "cubby", "section")
 #: Wholes whose pieces a position word names ("the top tray of the dresser"), besides the
 #: lexicon's containers and supports.
 _HAS_PARTS = ("cabinet", "cupboard", "dresser", "bookcase", "bookshelf", "shelving", "shelf", "stove", "oven",
@@ -2416,6 +2419,9 @@ class _Chunker:
                                              and self.lex.kind(last) in ("container", "support")):
             return
         if not pos and np.part_of is None:
+            assert np.head is not None  # its last word is a part noun
+            if last in _NAMED_PARTS and " " in np.head and np.head not in self.lex.category_words:
+                np.part, np.head = np.head, last  # "the Monday compartment", "the spice drawer": a part, as said
             return
         for t in pos:
             if t.idx in np.af_idx:
