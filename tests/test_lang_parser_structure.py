@@ -1062,3 +1062,50 @@ def test_dictated_punctuation_is_punctuation(text, cats, actions):
 def test_a_punctuation_word_after_a_determiner_is_a_word():
     q = one("grab the sticker on the comma key", guard=False)
     assert q["anchors"][0]["category"] == "comma key"
+
+
+# -- session 5, after heldout4's first run: crews, someone asked, hedges, handing, corrections --
+
+@pytest.mark.parametrize("text, cat", [
+    ("Stand by lights. Take the third lamp from the left.", "lamp"),
+    ("Thanks crew. The mirror goes on the dresser.", "mirror"),
+    ("Wardrobe, the scarf that's not on the hanger, please.", "scarf"),
+    ("Could somebody hand me the tongs?", "tongs"),
+    ("Can anyone pass me the ladle", "ladle"),
+    ("hmm, I'm not sure, the cup by the toaster maybe?", "cup"),
+    ("Grab this one for me.", "object"),
+])
+def test_crews_someone_asked_and_hedges_are_no_object(text, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert q[0]["target"].get("category") == cat and not q[0]["target"].get("exclude")
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text", ["chuck me the towel", "Throw me that ball by the door", "slide me the salt"])
+def test_a_place_verb_with_me_hands_over(text):
+    q = one(text, guard=False)
+    assert q["action"] == "pick" and check(text, parse(text, guard=False)).ok
+
+
+@pytest.mark.parametrize("text, target", [
+    ("Fetch the red bowl, wait, no, the yellow one.", {"category": "bowl", "attributes": {"color": "yellow"}}),
+    ("Pass me the small brush, actually, make it the big one.",
+     {"category": "brush", "attributes": {"size": "large"}}),
+    ("Hand me the breaker bar", {"category": "breaker bar", "attributes": {}}),
+    ("grab the whole milk", {"category": "whole milk", "attributes": {}}),
+])
+def test_stacked_markers_and_make_it_correct_the_phrase(text, target):
+    p = parse(text, guard=False)
+    assert one(text, guard=False)["target"] == target and check(text, p).ok
+
+
+def test_a_marker_clause_after_the_new_phrase_corrects_it():
+    q = one("Take the fourth plate from the right, the fifth, sorry.", guard=False)
+    assert q["anchor_free"] == [{"relation": "rightmost", "rank": 5}]
+    assert parse("make it stand on the shelf", guard=False).error is not None  # no correction there
+
+
+def test_a_gapped_list_member_ending_in_a_verb_word_is_a_noun():
+    ps = prims("put the bowl on the mat and the ice pack to its right", guard=False)
+    assert ps[-1]["target"].get("category") == "ice pack" or ps[-2]["target"].get("category") == "ice pack"

@@ -91,6 +91,9 @@ FILLER_PHRASES = (
     r"(?:the|our|your) next (?:step|thing(?: to do)?|job|move) is(?: to)?", r"all (?:i|we|you) (?:need|have|want|got) to do is",
     r"(?:your|our|the) (?:job|plan|idea|goal|task here) is to", r"next up", r"up next", r"here we go",
     r"what (?:i|we|you) do (?:next|now) is",
+    r"(?:can|could|would|will) (?:somebody|someone|anyone|anybody)",
+    r"(?:i'm |i am )?not (?:sure|certain)", r"i (?:don't|do not) know", r"i dunno", r"dunno", r"no idea",
+    r"i'm guessing", r"i am guessing", r"if i remember right", r"i believe so",
     r"(?:(?:do|would|did) )?you (?:want|need|would like|'d like) me to", r"(?:shall|should) i", r"(?:want|need) me to",
     r"(?:i )?beg your pardon", r"pardon me", r"excuse me", r"(?:no )?(?:hang|hold) on(?: a second)?(?= *[,.;!?])",
     r"(?:strike|disregard|belay|cancel) that", r"on second thoughts?", r"let me rephrase", r"silly me", r"whoops",
@@ -147,7 +150,8 @@ _CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
     + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
-    r"correction|scratch\s+that|my\s+bad|make\s+that|oops|" + _APOLOGY + r")|\s+" + _INTERJECTION
+    r"correction|scratch\s+that|my\s+bad|make\s+that|make\s+it|oops|" + _APOLOGY + r")"
+    r"(?:\s*[,;.!?]*\s*(?:no|wait|sorry|actually|make\s+it|i\s+mean|correction|oops)\b)*|\s+" + _INTERJECTION
     + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
@@ -156,7 +160,7 @@ _CORRECTION_RE = re.compile(
 _LATE_CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)\s*[,;]\s*"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4}?)"
-    r"(?P<marker>\s+(?:i\s+mean|i\s+meant|sorry|or\s+rather))(?=\s*[.!?]*\s*$)")
+    r"(?P<marker>\s*,?\s+(?:i\s+mean|i\s+meant|sorry|or\s+rather))(?=\s*[.!?]*\s*$)")
 #: A bare object called for and corrected, as the whole instruction ("Scissors. No, forceps.",
 #: "Clamp, sorry, retractor"): the first object is retracted.
 _CALL_CORRECTION_RE = re.compile(
@@ -176,7 +180,7 @@ could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
 one ones thing things object objects item items stuff piece whichever whatever anything something
 yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile after own
-thats whats theres heres its gonna gotta wanna
+thats whats theres heres its gonna gotta wanna ish
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
 carefully gently slowly quickly fast quick softly firmly properly neatly safely now just
 simply really very actually basically well um uh erm hmm umm ummm uhh uhm ehm er hm mmm oh ah dear darling sweetie sweetheart buddy mate pal maybe perhaps please also
@@ -278,7 +282,7 @@ _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve col
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
-                "release pile drag deposit get carry belong fit end-up shelve file slip hook")
+                "release pile drag deposit get carry belong fit end-up shelve file slip hook pack")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
@@ -289,7 +293,7 @@ _add("as-i-see-it", "cue:user")
 #: Negation words whose scope is the words right after them: before a reported span ("not the
 #: rusty one" -> ``rusty``, "isn't cracked", "except the dented ones") they go with it (the
 #: primitive carries the span, so it never executes on it).
-_SCOPING_NEGATIONS = frozenset(("not", "no", "never", "except", "excluding", "but", "without"))
+_SCOPING_NEGATIONS = frozenset(("not", "no", "never", "except", "excluding", "but", "without", "besides"))
 
 #: Words counted (the k-th occurrence needs k supplying phrases / constraints).
 COUNTED_CLASSES = ("color", "size", "material", "rank", "neg")
@@ -556,6 +560,7 @@ everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo wooh
 yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
 splendid super good ready understood
 team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo ta
+crew props cast stagehands lights sound wardrobe
 """.split())
 _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
                          "let's go", "lets go", "let us go", "here we go", "no way", "no cap", "for real",
@@ -598,7 +603,8 @@ _VOCATIVE_RE = re.compile(r"^\s*(?:(?:right|ok|okay|alright|so|now|hey|hi|hello)
 #: Words still open for a noun after them: a word at the end after one of these is no interjection.
 _OPEN_WORDS = frozenset("the a an this that these those my your our his her their its of with to from at in on "
                         "into onto by near and or not no very is are was were than for".split())
-_EDGE_TRANSPARENT = frozenset("ok okay alright yo hey hi hello so now well um uh oh ah erm hmm yeah yep".split())
+_EDGE_TRANSPARENT = frozenset("ok okay alright yo hey hi hello so now well um uh oh ah erm hmm yeah yep thanks thank "
+                              "please cheers".split())
 
 
 def _edge_phrase(words: list[str], k: int, table: Iterable[str], singles: frozenset[str] = frozenset()) -> int:
@@ -1099,7 +1105,8 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
         if w in ("me", "us"):
             before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
             giving = bool(before) and any(b in ("hand", "give", "bring", "get", "fetch", "pass", "grab", "find",
-                                                "pick", "take", "show", "toss", "throw")
+                                                "pick", "take", "show", "toss", "throw", "chuck", "slide",
+                                                "pour", "deliver")
                                           for b in _verb_base(before[0]))
             if before == ["to"] and re.search(r"\b(?:hand|handed|give|gave|bring|brought|pass|deliver|fetch|take|get)"
                                               r"\b(?:\W+\w+){0,6}\W+to\s*$", instruction[:s].lower()):

@@ -445,7 +445,7 @@ PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "p
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
                "release", "store", "put+away", "pile", "stash", "stow", "drag", "go", "belong", "fit",
                "reposition", "replace", "center", "centre", "nest", "perch",
-               "keep", "chuck", "bung", "shelve", "file", "slip", "hook", "plonk")  # "kindly keep the tumbler in the bowl" (Indian English), "chuck it in the bin"
+               "keep", "chuck", "bung", "shelve", "file", "slip", "hook", "plonk", "pack")  # "kindly keep the tumbler in the bowl" (Indian English), "chuck it in the bin"
 WANT_VERBS = ("need", "want", "require")
 #: Verbs of moving oneself to a place ("head over to the red cup and lift it").
 MOTION_VERBS = ("walk", "head", "navigate", "proceed", "travel", "drive", "approach")
@@ -551,10 +551,15 @@ FILLER_PHRASES = (
     # the request said as an offer or a read-back ("you want me to take the green folder?", "shall I ...")
     *(f"{q}you {v} me to" for q in ("", "do ", "would ", "did ") for v in ("want", "need", "would like", "'d like")),
     "shall i", "should i", "want me to", "need me to",
+    # someone asked ("can somebody pass me ...", "could someone hand me ...")
+    *(f"{q} {w}" for q in ("can", "could", "would", "will") for w in ("somebody", "someone", "anyone", "anybody")),
+    # hedges of an uncertain speaker ("um, I'm not sure, the bowl by the kettle maybe?")
+    "i am not sure", "not sure", "i do not know", "i dunno", "dunno", "no idea", "i am not certain",
+    "not certain", "i am guessing", "if i remember right", "i believe so",
     # self-corrections said as apologies or pauses ("the cup, I beg your pardon, the saucer", "no hang on")
     "i beg your pardon", "beg your pardon", "pardon me", "pardon", "excuse me", "hang on", "no hang on",
     "hang on a second", "hold on a second", "strike that", "disregard that", "belay that", "cancel that",
-    "on second thought", "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry",
+    "on second thought", "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry", "make it",
     "i mean", "i meant", "mean", "meant", "i am talking about", "i was talking about", "i am referring to",
     "i was referring to", "referring to", "talking about", "i was thinking of", "i think it is", "it should be",
     "it was", "it must be", "that would be", "that will be", "i would say", "i 'd say", "the correct one is",
@@ -619,6 +624,8 @@ EDGE_INTERJECTIONS = (
     "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
     "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
     "partner", "champ", "kiddo", "ta", "ta very much", "ta love",
+    # a stage or film crew called by department ("Crew, the crown ...", "Thanks crew.", "Stand by props.")
+    "crew", "props", "cast", "stagehands", "stage crew", "lights", "sound", "wardrobe",
 )
 #: Radio procedure words ("..., over", "..., how copy", "..., over and out", "Arm one, break,
 #: ..."): formatting of the message, read as fillers only after punctuation at the end of the
@@ -743,7 +750,8 @@ NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper",
                   # office and craft supplies whose first word is a material or a state word
                   "paper clip", "sticky note", "sticky tape", "rubber band",
                   "rubber stamp", "cotton ball", "cotton swab", "cotton bud", "steel wool", "glass cleaner",
-                  "wood glue", "hot glue gun", "clear tape", "masking tape", "tin opener", "paper towel roll")
+                  "wood glue", "hot glue gun", "clear tape", "masking tape", "tin opener", "paper towel roll",
+                  "whole milk", "top hat", "foam roller", "foam finger", "whole wheat bread")
 PARTICLES = ("up", "down", "out", "over", "back", "away", "aside", "along", "in there", "there")
 REL_MARKERS = ("that is", "which is", "that are", "which are", "which", "located", "sitting", "lying",
                "placed", "positioned", "standing", "resting", "situated", "kept", "found", "is", "are", "being",

@@ -525,12 +525,13 @@ def _allowed(word: str, cand: str, dist: int) -> bool:
         return False  # a different first letter is a different word ("toaster" / "coaster")
     if len(cand) == n and sorted(cand) == sorted(word):
         return cand[0] == word[0]  # a swap ("pikc"); one that moves the first letter makes a word ("bale"/"able")
-    if n >= 7 and len(cand) == n and word.endswith(_INFLECTIONS):
-        # a one-letter change inside an inflected word is most often another real word the
-        # vocabulary lacks ("painting" / "pointing", "cooling" / "cooking"): never corrected
-        return False
-    if n >= 7:
+    if n >= 7 and not word.endswith(_INFLECTIONS):
         return True
+    if n >= 7 and len(cand) == n:
+        # a one-letter change inside an inflected word is most often another real word the
+        # vocabulary lacks ("painting" / "pointing", "cooling" / "cooking"): never corrected;
+        # a letter more or less only as in shorter words ("breaker" is no "beaker")
+        return False
     if len(cand) == n - 1:  # the typo has an extra letter: it must repeat a neighbour
         i = next((k for k in range(len(cand)) if cand[k] != word[k]), len(cand))
         return (i > 0 and word[i] == word[i - 1]) or (i + 1 < n and word[i] == word[i + 1])
@@ -679,6 +680,8 @@ def tag(words: list[str], tables: _Tables | None = None,
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
                     continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
+                if cand.kind == FILLER and key == ("make", "it") and not (i + L < n and words[i + L] in ("the", "a", "an")):
+                    continue  # "make it the blue one" corrects; "make it stand" is no correction
                 hit = (cand, L)
                 break
         if hit is None and (w,) in t.phrases and w not in t.words:
@@ -1176,12 +1179,14 @@ def _compound_heads(toks: list[Token]) -> list[Token]:
     keeps its second verb (it has an object)."""
     lex = _tables().lex
     out = list(toks)
-    clause_verb = False
+    clause_verb = gapped = seen_verb = False
     for k, tok in enumerate(out):
         prev = out[k - 1] if k else None
         nxt = out[k + 1] if k + 1 < len(out) else None
         if tok.kind in (PUNCT, SEQ, AND):
             clause_verb = False  # ("the mug goes on the plate and the spoon goes next to it")
+            # "... and the ice pack to its left": a list after a verb, whose member takes no verb
+            gapped = seen_verb and tok.kind == AND and nxt is not None and nxt.kind == DET
         if tok.kind != VERB:
             continue
         j = k - 1
@@ -1190,12 +1195,13 @@ def _compound_heads(toks: list[Token]) -> list[Token]:
         compound = " " not in tok.text and not tok.text.endswith("ing") and tok.text not in _PAST_FORMS \
             and tok.text not in ("go", "goes", "belong", "belongs", "fit", "fits") \
             and prev is not None and prev.kind in (NOUN, WORD) and j >= 0 and out[j].kind in _PHRASE_OPENERS \
-            and (nxt is None or nxt.kind in _AFTER_HEAD or (nxt.kind == REL and clause_verb)) \
+            and (nxt is None or nxt.kind in _AFTER_HEAD or (nxt.kind in (REL, ITS) and (clause_verb or gapped))) \
             and not (nxt is not None and nxt.kind == STOP and nxt.text in ("not", "no", "never"))
-        if compound and (clause_verb or ((nxt is None or nxt.kind == PUNCT) and tok.text not in _VERB_FINAL)):
+        if compound and (clause_verb or gapped or ((nxt is None or nxt.kind == PUNCT) and tok.text not in _VERB_FINAL)):
             out[k] = tok.again(NOUN, lex.singular(tok.text))  # "the glue stick", "both glue sticks"
             continue
-        clause_verb = True
+        clause_verb = seen_verb = True
+        gapped = False
     return out
 
 
@@ -1248,6 +1254,10 @@ def _recipients(toks: list[Token]) -> list[Token]:
             verb = tok  # (a gapped clause keeps it: "..., then the plate for grandma")
         prev = out[k - 1] if k else None
         nxt = out[k + 1] if k + 1 < len(out) else None
+        if tok.kind == ME and prev is not None and prev.kind == VERB and prev.value == "place" and prev.text in _HANDING:
+            out[k - 1] = prev.again(VERB, "pick")  # "toss me that rag": handing over is the pick itself
+            verb = out[k - 1]
+            continue
         if tok.text in V.PERSON_PRONOUNS and tok.kind in (PRON, DET) and prev is not None and prev.kind == VERB \
                 and prev.text in _HANDING and nxt is not None and nxt.kind in _NP_OPENERS:
             out[k] = tok.again(ME)  # "give him the spoon": the one it is handed to
@@ -3298,7 +3308,16 @@ _CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait"
                 "scratch that", "my bad", "make that", "i said", "oops", "i beg your pardon", "beg your pardon",
                 "pardon me", "pardon", "excuse me", "hang on", "no hang on", "hang on a second", "hold on",
                 "hold on a second", "strike that", "disregard that", "belay that", "cancel that", "on second thought",
-                "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry")
+                "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry", "make it", "no no")
+
+
+def _marker_only(c: "_Clause") -> bool:
+    """A clause of correction words only ("wait", "no", "sorry", "actually no")."""
+    if c.verb is not None or c.target is not None or c.links or c.af or c.cues:
+        return False
+    words = [t for t in c.toks if t.kind != PUNCT]
+    return bool(words) and all((t.kind == FILLER and (t.text in _CORRECTIONS or t.text in _HESITATIONS))
+                               or (t.kind == STOP and t.text == "no") for t in words)
 
 
 #: Correction markers that may also close the corrected phrase ("..., the red one I mean").
@@ -3325,6 +3344,12 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             out[-1].toks = out[-1].toks + d.toks  # "uh," between a phrase and its correction
             k += 1
             continue
+        if out and _marker_only(d) and _marker_only(out[-1]) and len(out) >= 2:
+            out[-1].toks = out[-1].toks + d.toks  # "..., wait, no, the green one": one marker
+            out[-1].idx = out[-1].idx + d.idx
+            out[-1].negated = out[-1].negated or d.negated
+            k += 1
+            continue
         lead: list[Token] = []
         for tk in d.toks:
             if tk.kind not in (FILLER, PUNCT):
@@ -3336,6 +3361,11 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
         if tail and tail[0].kind == FILLER and tail[0].text in _AFTER_CORRECTIONS and d.boundary == "comma" \
                 and len([tk for tk in d.toks if tk.kind not in (PUNCT, FILLER)]) >= 1:
             marker = True  # "grab the black folder, the red one I mean": the marker said after the phrase
+        after = clauses[k + 1] if k + 1 < len(clauses) else None
+        if after is not None and d.boundary == "comma" and after.boundary in ("comma", "stop") \
+                and _marker_only(after) and not after.negated and any(
+                    tk.kind == FILLER and tk.text in _AFTER_CORRECTIONS for tk in after.toks):
+            marker = True  # "the second candle from the left, the third, sorry": the marker after it
         prev = out[-1] if out else None
         no = None
         if prev is not None and prev.verb is None and prev.target is None and not prev.links and not prev.af \
@@ -4555,6 +4585,8 @@ class OfflineParser:
                 else:
                     target = ObjectPhrase(ref="held")
             else:
+                if last_target is None and target_np.pron_text in _POINTING_PRONOUNS:
+                    last_target = ObjectPhrase("object")  # "grab that one for me": the thing pointed at (README)
                 if last_target is None:
                     raise ParseFailure("no target object found (the pronoun has nothing to refer to)")
                 if held_prev and not links and not af and not target_np.af and target_np.rank is None:
@@ -4677,6 +4709,9 @@ _HEDGES = ("halfway", "half way", "partly", "partially", "almost", "nearly")
 #: in the jar" is not).
 _PARTIAL_HEDGES = ("halfway", "half way", "partly", "partially")
 _PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "all", "these ones", "those ones")
+#: Demonstratives that point at an object ("grab that one", "this one"): with nothing named before
+#: they are the generic ``object`` (the corpus convention), never an error.
+_POINTING_PRONOUNS = ("that one", "this one", "that", "this", "that thing", "this thing")
 #: Kinds a span does not end on ("with the handle facing me" ends on "me", not on a trailing "and").
 _NO_TRAIL = (PUNCT, AND, SEQ, FILLER, DET, MARKER, OF, POSS)
 #: Filler words that name a viewer: a span may end on them ("handle toward you").
