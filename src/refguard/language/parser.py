@@ -2222,7 +2222,7 @@ class _Chunker:
                     inner = self.np(allow_of=False)
                     if inner is not None and inner.head is not None and not inner.one \
                             and any(k in ("color", "material") for k in inner.attrs):
-                        break  # "the spool of red thread": the colour is the contents' (reported with them)
+                        break  # "a reel of blue yarn": the colour is the contents' (reported with them)
                     if inner is not None and inner.head is not None and not inner.one:
                         # "a box of cereal" -> "cereal box"; the complement names the contents
                         name = inner.head + " " + self._head_text(head_toks)
