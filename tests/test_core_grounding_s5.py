@@ -265,3 +265,11 @@ def test_a_size_word_between_two_alike_objects_or_against_a_stated_size_is_no_gu
                    obj("t2", "torch", 0.40, -0.15, size=(0.22, 0.05, 0.05), attributes={"size": "small"}))
     c = _one(ground(stated, "grab the small torch"))
     assert c.decision == "execute" and c.referent == "t2"
+
+
+def test_an_unparsed_word_found_in_a_label_puts_that_candidate_first_in_the_question():
+    sc = scene(obj("l1", "rye loaf", 0.40, 0.2, size=(0.2, 0.1, 0.08)), obj("l2", "baguette", 0.40, 0.0, size=(0.4, 0.06, 0.06)),
+               obj("l3", "sourdough loaf", 0.45, -0.25, size=(0.2, 0.12, 0.09)), obj("l4", "bagel", 0.6, 0.1))
+    c = _one(ground(sc, "grab the sourdough one"))
+    assert c.decision == "clarify" and c.reason == "unparsed-words"  # the word is not understood: never taken
+    assert c.options[0].value == "l3" and c.question.split(":", 1)[1].lstrip().startswith("the sourdough loaf")

@@ -551,6 +551,13 @@ def unparsed_question(t: HypothesisTable, spans: tuple[Span, ...], *, instructio
     if not objs:
         noun = phrase.describe()
         return f"I did not understand {words}, and I see no {noun}. Could you say it another way?", ()
+    # candidates whose label holds a word not understood come first ("the chocolate one":
+    # the chocolate muffin is offered before the croissants); otherwise by mass
+    from .evidence import normalise_words
+    said = {w for sp in spans for w in normalise_words(sp.text).split()}
+    hits = [len(said & set(normalise_words(g.scene.objects[k].category).split())) for k in objs]
+    if any(hits):
+        objs = [k for _, k in sorted(zip(hits, objs), key=lambda hk: -hk[0])]
     if len(objs) == 1:
         o = g.scene.objects[objs[0]]
         ctx = quote_context(instruction, spans[0], head) if len(spans) == 1 else ""
