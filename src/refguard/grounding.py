@@ -590,7 +590,7 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
     ("put all the red blocks in the bowl") becomes the same pairs with the place's
     destination. Each pick keeps the phrase (singular) and is restricted to its member.
     Returns (primitives, whether ``follow`` was consumed). A plural pick with no place
-    after it ("grab both glue sticks") becomes one pick per member, like coordinated picks:
+    after it ("take both spoons") becomes one pick per member, like coordinated picks:
     the first executes and the second, with the first still in the gripper, is refused
     (abort / infeasible: one gripper holds one object), so nothing is dropped silently.
     """
@@ -623,7 +623,7 @@ def _action_words() -> frozenset[str]:
 
 def trailing_actions(program: Program) -> tuple[Span, ...]:
     """Top-level unparsed spans that are actions refguard does not perform, asked for after
-    every pick / place of the program ("put the mug on the coaster and turn off the lamp"):
+    every pick / place of the program ("set the jug on the shelf and then close the window"):
     spans no primitive carries, opening with an unsupported-action verb, with nothing but
     "and" / "then" / punctuation / politeness after them up to the end of the instruction (or
     the next such span). The parser makes an instruction whose supported part depends on such
