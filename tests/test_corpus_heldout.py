@@ -68,6 +68,9 @@ CLASSES3 = {"ordinal", "superlative", "middle", "negation", "exclusion", "correc
 #: heldout4's voices, none used by an earlier split: part A-C's six and part D-F's seven.
 SOURCES4 = {"hotel-housekeeping", "mechanic", "pharmacy", "classroom", "cafe-barista", "stage-crew",
             "refexp", "benchmark-paraphrase-3", "physio", "librarian", "tailor", "hedging", "dictation"}
+#: heldout5's voices, none used by an earlier split: part A-C's six and part D-F's five.
+SOURCES5 = {"jeweller", "electronics-repair", "florist", "bakery", "pet-shop", "blind-user",
+            "crowd-2", "benchmark-paraphrase-4", "formal-academic", "sms", "accented-asr"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -158,19 +161,20 @@ def test_heldout4_size_classes_and_sources():
 
 @NEEDS_HELD5
 def test_heldout5_size_classes_and_sources():
-    assert len(HELD5) >= 150
-    assert sum("scene" in r for r in HELD5) >= 110
+    assert len(HELD5) >= 395
+    assert sum("scene" in r for r in HELD5) >= 385
     assert CLASSES4 <= {r["class"] for r in HELD5} <= CLASSES | {"correction"}
     # its voices are new: none used by an earlier split
+    assert {r["source"] for r in HELD5} == SOURCES5
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
-    assert not {r["source"] for r in HELD5} & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD5) >= 8
-    assert sum(not r["expected"]["primitives"] for r in HELD5) >= 3  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD5) >= 25
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD5) >= 60
+    assert not SOURCES5 & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD5) >= 25
+    assert sum(not r["expected"]["primitives"] for r in HELD5) >= 10  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD5) >= 55
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD5) >= 320
     assert not [r["id"] for r in HELD5 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD5)
-    assert min(counts.values()) >= 3, counts
+    assert min(counts.values()) >= 6, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD5)
 
 
