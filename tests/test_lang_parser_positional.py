@@ -1008,3 +1008,30 @@ def test_anything_but_after_a_sequence_word_is_its_own_pick():
 def test_a_part_noun_named_by_a_word_is_that_part_as_said(text, part, cat):
     a = prims(text)[-1]["anchors"][0]
     assert a["part"] == part and a["category"] == cat and not a.get("part_of")
+
+
+@pytest.mark.parametrize("text, landmark, rank", [
+    ("grab the second stool from the door", "door", 2), ("the third lamp from the piano", "piano", 3),
+    ("fetch the fourth chair counting from the heater", "heater", 4),
+])
+def test_a_rank_counted_from_a_landmark_is_the_ranked_distance_to_it(text, landmark, rank):
+    # "first" rank k along an unnamed end plus "near the door" would rank some row instead
+    p = one(text)
+    assert [(a["category"], a["relation"], a.get("rank", 1)) for a in p["anchors"]] == [(landmark, "closest_to", rank)]
+    assert af(p) == [] and " " not in p["target"]["category"]
+
+
+def test_a_rank_from_a_receptacle_stays_a_source():
+    p = one("take the second mug from the crate")
+    assert [a["relation"] for a in p["anchors"]] == ["in"] and af(p) == [("first", 2)]
+
+
+@pytest.mark.parametrize("text, span, dest", [
+    ("move all crates except the dented one to the dock", "dented", "dock"),
+    ("put any towel but the stained one in the hamper", "stained", "hamper"),
+])
+def test_an_exclusion_the_schema_lacks_never_negates_the_destination_after_it(text, span, dest):
+    ps = prims(text)
+    place = ps[-1]
+    assert place["anchors"][0]["category"] == dest and not place["anchors"][0].get("negated")
+    assert span in [s for p in ps for s in spans(p)]

@@ -940,7 +940,9 @@ def _counting(toks: list[Token]) -> list[Token]:
                 and not (tok.text == "1" and out and out[-1].kind in (ADJ, SHADE, ORD, AF)):
             out.append(tok.again(ORD, val))  # "the mug three from the right" (not "the 2nd red 1 from ...")
             continue
-        if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and _side_ahead(toks, k + 1):
+        if tok.kind in (WORD, STOP, FILLER, VERB) and tok.text in _COUNTING_WORDS and (
+                _side_ahead(toks, k + 1) or (nxt is not None and nxt.kind == REL and nxt.text == "from"
+                                             and _ranked_before(out))):  # ("... counting from the kettle")
             out.append(tok.again(FILLER))
             continue
         if tok.kind == WORD and tok.text in ("far", "extreme") and nxt is not None and nxt.kind == AF \
@@ -2597,7 +2599,8 @@ class _Chunker:
                     ex = self.np()
                     if ex is not None and ex.one and ex.head is None and not ex.attrs and not ex.exclude \
                             and ex.rank is None and not ex.af and not ex.other and self._rel_ahead(0) \
-                            and next((t.kind for t in self.t[self.i:] if t.kind not in (MARKER, DET, THAT)), None) == REL:
+                            and next((t.kind for t in self.t[self.i:] if t.kind not in (MARKER, DET, THAT)), None) == REL \
+                            and not self._unsaid_one_before_destination(save):
                         # "any spoon except the one in the cup": the relation after "one" is negated (a side,
                         # "except the one on the left", has no negated form: it stays reported)
                         continue
@@ -2632,6 +2635,9 @@ class _Chunker:
                             self.skip(MARKER)
                             self.np()
                         continue
+                    if ex is not None and ex.one and not ex.pron and self._unsaid_one_before_destination(save):
+                        neg = None  # "all parcels except the damaged one to the bin": the negated phrase
+                        continue  # is skipped (its words reported); the destination after it is no negated one
                     self.i = save
             if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.text_at(1) == "than":
                 comparative = _SIZE_COMPARATIVE[tok.text]
@@ -3058,6 +3064,17 @@ class _Chunker:
             relation = self._resolve(spec, first)
             if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
                 relation = "closest_to"  # "the bowl nearer to the plate": the one of them closer to it
+            if relation == "near" and spec.source and owner is not None and owner.rank is not None \
+                    and not owner.from_end and not owner.af and owner.sup is None and not links and not negated \
+                    and first.head is not None and not first.pron and first.region is None:
+                # "the second book from the window": counted from a landmark that holds nothing, the
+                # rank is the distance's ("from the sink / the shelf" stays a source: where it is)
+                link = _Link("closest_to", [first], attach, V.RelSpec(relation="closest_to"), marked=marked,
+                             idx=lidx + owner.rank_idx, rank=owner.rank)
+                owner.rank, owner.rank_idx = None, []
+                links.append(link)
+                self._frame(spec, cues, used, tok)
+                continue
             if relation in ("closest_to", "farthest_from") and _is_table(first.head) and first.region in _REGION_AF \
                     and not first.attrs and not negated and not (self.placing and not links and not marked):
                 # "the plate nearest the front edge", "the cup farthest from the left side of the table": the
@@ -3102,6 +3119,16 @@ class _Chunker:
                 links.append(_Link(shared[0], [first], "conj", V.RelSpec(relation=shared[0]), idx=shared[1]))
             shared = None
             self._frame(spec, cues, used, tok)
+
+    def _unsaid_one_before_destination(self, start: int) -> bool:
+        """Did the negated "the ... one" just read (from ``start``) hold a modifier the program
+        cannot carry, with a destination after it ("all parcels except the damaged one to the
+        bin")? Then the destination is the place's, never a negated relation of the excluded
+        one; the modifier is reported."""
+        rel = self.peek()
+        words = [t for t in self.t[start:self.i] if t.kind not in (DET, ONE)]
+        return bool(words) and rel is not None and rel.kind == REL and isinstance(rel.value, V.RelSpec) \
+            and (rel.value.dest or (self.placing and rel.value.relation in ("in", "on") and not rel.value.source))
 
     def _quantified(self) -> bool:
         """Was the phrase before the cursor said with a free-choice or universal quantifier
