@@ -2,9 +2,8 @@
 of BridgeData V2 / DROID / Open-X, SayCan, TEACh, RoboVQA and LIBERO-90's long scenes,
 reworded by hand) and the formal-academic voice (a researcher writing a precise,
 long-winded instruction). Conventions: see items_heldout5_d.py's docstring (and the
-README). A region anchor's relation is the preposition said ("on the left side of the
-table" = on, "in the back right corner" = in, "from the table center" = on: the table is
-a support).
+README: a table region as a source or a destination takes `on` whatever the preposition,
+"in the back left corner" included).
 """
 # flake8: noqa
 from build import I, sec
@@ -114,12 +113,12 @@ I("move the banana to the right side of the table", put(O("banana"), on(T("right
 I("grab the bottle on the left side of the table", pick(O("bottle"), on(T("left"))),
   scene=S(table(), o("bottle_1", 0.5, 0.35), o("bottle_2", 0.5, -0.35)), out=["defer"],
   note="no cue, camera across: the robot's left half holds bottle_1, the camera's bottle_2")
-I("put the lemon in the back left corner of the table", put(O("lemon"), in_(T("back_left"))),
+I("put the lemon in the back left corner of the table", put(O("lemon"), on(T("back_left"))),
   scene=S(table(), o("lemon_1", 0.3, -0.2), cam=False), out=["lemon_1", "table_1"], note="robot only")
 
 sec(H, "region", FA, first=101)
 I("Please retrieve the block located in the front right quadrant of the workbench, as seen from the robot.",
-  pick(O("block"), in_(T("front_right")), cue="robot"),
+  pick(O("block"), on(T("front_right")), cue="robot"),
   scene=S(table(), o("block_1", 0.2, -0.35), o("block_2", 0.8, -0.35), o("block_3", 0.2, 0.35)), out=["block_1"],
   note="a workbench region is a table region; 'quadrant' = corner; robot front-right = small x, -y")
 

@@ -200,7 +200,7 @@ I("put the phone on the right side of the table", put(O("phone"), on(T("right"))
   scene=S(table(), o("phone_1", 0.45, 0.3, size=(0.15, 0.07, 0.01)), cam=False), out=["phone_1", "table_1"],
   note="robot only; region destination = the table")
 sec(H, "region", ASR, first=101)
-I("put the cup in centre of table", put(O("cup"), in_(T("center"))),
+I("put the cup in centre of table", put(O("cup"), on(T("center"))),
   scene=S(table(), o("cup_1", 0.2, 0.4)), out=["cup_1", "table_1"], note="'centre of table' = region center (frame-free)")
 
 # --------------------------------------------------------------- coordination
