@@ -1109,3 +1109,48 @@ def test_a_marker_clause_after_the_new_phrase_corrects_it():
 def test_a_gapped_list_member_ending_in_a_verb_word_is_a_noun():
     ps = prims("put the bowl on the mat and the ice pack to its right", guard=False)
     assert ps[-1]["target"].get("category") == "ice pack" or ps[-2]["target"].get("category") == "ice pack"
+
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("Pass me the 5/16 wrench.", "wrench", ["5/16"]),
+    ("grab the 2x4 plank on the left", "plank", ["2x4"]),
+    ("Hand me the 250 gram jar.", "jar", ["250 gram"]),
+    ("fetch the ten pound weight", "weight", ["ten pound"]),
+])
+def test_a_measure_before_the_noun_is_reported_never_a_count(text, cat, span):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"][0]
+    assert q["target"].get("count") is None
+    if cat is not None:
+        assert q["target"]["category"] == cat and spans(p.to_json()) == span
+    assert check(text, p).ok
+
+
+def test_a_measure_ending_the_phrase_before_a_correction_is_corrected_away():
+    q = one("pass me the five kilo, sorry, the red kettlebell", guard=False)
+    assert q["target"] == {"category": "kettlebell", "attributes": {"color": "red"}}
+
+
+@pytest.mark.parametrize("text, target", [
+    ("grab the greenish-ish bottle", None),
+    ("hand me the red-ish mug", {"category": "mug", "attributes": {"color": "red"}}),
+    ("any cup exept the blue one", {"category": "cup", "attributes": {},
+                                    "exclude": [{"category": None, "attributes": {"color": "blue"}}]}),
+    ("could you fetch the plum", {"category": "plum", "attributes": {}}),
+    ("top drawer I mean bottom drawer", None),
+])
+def test_suffixes_typos_of_negations_and_colour_nouns(text, target):
+    p = parse(text, guard=False)
+    if target is not None:
+        assert one(text, guard=False)["target"] == target
+    assert check(text, p).ok
+
+
+def test_an_unpunctuated_correction_before_a_side():
+    q = one("left mug i mean right mug", guard=False)
+    assert q["target"]["category"] == "mug" and q["anchor_free"] == [{"relation": "rightmost"}]
+
+
+def test_a_with_phrase_ending_on_the_object_itself_is_reported_whole():
+    q = one("tray with cups on it", guard=False)
+    assert q["action"] == "pick" and q["target"]["category"] == "tray" and spans(q) == ["cups on it"]

@@ -165,7 +165,8 @@ _LATE_CORRECTION_RE = re.compile(
 #: "Clamp, sorry, retractor"): the first object is retracted.
 _CALL_CORRECTION_RE = re.compile(
     r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2})"
-    r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*)"
+    r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*"
+    r"|\s+(?:i\s+mean|i\s+meant|sorry|no\s+wait)\s+)"
     r"(?P<new>[a-z'-]+(?:\s+[a-z'-]+){0,3})(?=\s*[.!?]*\s*$)")
 
 #: Single words that carry no referent information: determiners, prepositions,

@@ -676,6 +676,13 @@ PERSON_NOUNS = ("baby", "babies", "kid", "kids", "child", "children", "toddler",
                 "everybody", "team", "player", "players", "coach", "caller", "shopper", "diner", "diners", "owner")
 #: Object pronouns of a third person as recipients ("give him the spoon", "for her", "to them").
 PERSON_PRONOUNS = ("him", "her", "them", "us")
+#: Colour words that are also names of things ("hand me the rose", "the peach"): said with no noun
+#: after them they are the thing ("the red" stays a colour with its noun left out).
+COLOUR_NOUNS = frozenset(("rose", "peach", "plum", "cherry", "olive", "lavender", "coral", "salmon", "chocolate",
+                          "cream", "mint", "sand", "ivory", "honey", "wine", "coffee", "caramel", "mustard", "pearl",
+                          "jade", "amber", "ruby", "emerald", "sapphire", "rust", "charcoal", "slate", "copper",
+                          "bronze", "brass", "wheat", "cinnamon", "ginger", "pumpkin", "tomato", "banana", "lilac",
+                          "violet", "tangerine", "apricot", "burgundy", "denim", "khaki", "walnut", "mahogany"))
 #: Sequence markers: a new primitive starts after them.
 SEQ_PHRASES = ("then", "and then", "and after that", "after that", "afterwards", "afterward", "next", "finally",
                "lastly", "subsequently", "once done", "when done", "once you are done", "when you are done",

@@ -210,6 +210,7 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
                 chars.append(c)
                 origin.append(i)
         s = "".join(chars)
+    s = re.sub(r"(?<=\d)/(?=\d)", "x", s)  # "3/8": one size token (same length: offsets hold)
     s = s.translate(_CHAR_MAP)
     s = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", s)
     s = re.sub(r"(?<=\s)-+(?=\s)", lambda m: "," * len(m.group(0)), s)  # a dash between words breaks the clause
@@ -623,7 +624,7 @@ def _correct(word: str, tables: _Tables) -> str:
             continue
         tok = t.words.get(c)
         if c in _PAST_FORMS or (tok is not None and tok.kind in (FILLER, MARKER, STOP, PARTICLE) and (
-                len(c) != len(word) or sorted(c) != sorted(word))) or (
+                len(c) != len(word) or sorted(c) != sorted(word)) and c not in ("except", "without")) or (
                 tok is not None and tok.kind == ADJ and tok.value[0] not in ("color", "size", "material")):
             continue  # never into a word read silently or reported anyway ("sticker", "cracker")
         one = t.phrases.get((c,))
@@ -1007,7 +1008,13 @@ _VOCATIVES = frozenset({"dear", "darling", "sweetie", "sweetheart", "buddy", "ma
 #: (no one-letter unit and no "in": "put the 2 in the box" keeps its count)
 _UNITS = frozenset({"ml", "millilitre", "milliliter", "millilitres", "milliliters", "litre", "liter",
                     "litres", "liters", "cl", "dl", "oz", "ounce", "ounces", "gram", "grams", "kg", "lb",
-                    "lbs", "mm", "cm", "inch", "inches", "ft", "volt", "volts", "watt", "watts", "mg"})
+                    "lbs", "mm", "cm", "inch", "inches", "ft", "volt", "volts", "watt", "watts", "mg",
+                    "milligram", "milligrams", "kilo", "kilos", "kilogram", "kilograms", "gallon", "gallons",
+                    "quart", "quarts", "pint", "pints", "metre", "metres", "meter", "meters", "centimetre",
+                    "centimetres", "centimeter", "centimeters", "millimetre", "millimetres", "millimeter",
+                    "millimeters", "pound", "pounds", "amp", "amps", "gig", "gb", "tb", "mb", "ply", "gauge"})
+#: A size said as a fraction or a product ("3/8", "2x4"), written by the normaliser as digits x digits.
+_MEASURE_RE = re.compile(r"^\d+x\d+$")
 
 
 #: Subjects before which "left" is the past of "leave" ("the cup you left on the tray").
@@ -1076,10 +1083,16 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(UNREP))  # "the mug I left by the printer": the past of "leave" (reported)
         elif tok.kind == FILLER and tok.text in _VOCATIVES and prev is not None and prev.kind in (DET, ADJ, SHADE):
             out.append(tok.again(UNREP))  # "the dear figurine": inside a phrase it is no vocative (reported)
-        elif tok.kind == NUM and tok.text[:1].isdigit() and nxt is not None and nxt.text in _UNITS:
-            out.append(tok.again(UNREP))  # "the 500 ml flask": a measure the program cannot carry, no count
-        elif tok.text in _UNITS and prev is not None and prev.kind in (NUM, UNREP) and prev.text[:1].isdigit():
+        elif tok.kind == NUM and nxt is not None and nxt.text in _UNITS and (tok.text[:1].isdigit() or (
+                tok.text in _NUMBER_VALUE and k + 2 < len(toks) and toks[k + 2].kind in (NOUN, WORD))):
+            out.append(tok.again(UNREP))  # "the 500 ml flask", "the two kilo weight": a measure, no count
+        elif tok.text in _UNITS and prev is not None and (prev.kind == UNREP or (
+                prev.kind == NUM and prev.text[:1].isdigit())) and (prev.text[:1].isdigit() or prev.text in _NUMBER_VALUE):
             out.append(tok.again(UNREP))
+        elif tok.kind == WORD and _MEASURE_RE.match(tok.text) and nxt is not None and nxt.kind in (NOUN, WORD, ADJ):
+            out.append(tok.again(UNREP))  # "the 3/8 ratchet", "the 2x4": a size the program cannot carry
+        elif tok.kind == WORD and tok.text == "ish" and prev is not None and prev.kind in (ADJ, SHADE):
+            out.append(tok.again(FILLER))  # "the blue-ish cup": roughly blue
         elif tok.kind == DET and tok.text in ("both", "all") and prev is not None and prev.kind == VERB and (
                 nxt is None or nxt.kind in (REL, PUNCT, PARTICLE, AND, SEQ)):
             out.append(tok.again(PRON))  # "... and then put both on the plate": the objects just named
@@ -2263,7 +2276,8 @@ class _Chunker:
             # "the orange" / "the glass": a colour or material word that is also a noun
             for word, key in ((last_color, "color"), (last_material, "material")):
                 if word is not None and (word.text in self.lex.category_words or (
-                        key == "material" and word.text == np.attrs.get(key))) and key in np.attrs \
+                        key == "material" and word.text == np.attrs.get(key)) or (
+                        key == "color" and word.text in V.COLOUR_NOUNS)) and key in np.attrs \
                         and " and " not in np.attrs[key]:  # "the glass", "the stone"
                     head_toks = [word.again(NOUN, self.lex.singular(word.text))]
                     np.attrs.pop(key, None)
@@ -2541,6 +2555,9 @@ class _Chunker:
                     or tok.value.dest or tok.value.source:
                 return
             j = self.i + 1
+            if j < len(self.t) and self.t[j].kind == PRON and self.t[j].text in ("it", "them"):
+                self.i = j + 1  # "with cereal in it", "with flowers on it": in / on the object itself
+                return
             while j < len(self.t) and self.t[j].kind in (DET, ADJ, SHADE):
                 j += 1
             if j >= len(self.t) or self.t[j].text not in _OBJECT_SURFACES:
@@ -3249,7 +3266,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             flush("comma" if tok.text in ",:" else "stop")
             continue
         if tok.kind == FILLER and tok.text in _CORRECTIONS and cur and k + 1 < len(toks) \
-                and (toks[k + 1].kind in (DET, ADJ, SHADE, NOUN, REL)
+                and (toks[k + 1].kind in (DET, ADJ, SHADE, NOUN, REL, AF, ORD)
                      or toks[k + 1].kind == STOP and toks[k + 1].text == "no" and k + 2 < len(toks)
                      and toks[k + 2].kind in (DET, ADJ, SHADE, NOUN)):
             # "grab the blue I mean the green one", "... wait no the black one", "... sorry on the
