@@ -10,7 +10,7 @@ from __future__ import annotations
 import random
 import string
 
-from refguard.language import OfflineParser, Program, parse_reply
+from refguard.language import OfflineParser, Program, parse, parse_reply
 from refguard.language.lexicon import REL_PATTERNS, load_lexicon
 from refguard.language.query import Answer
 
@@ -66,5 +66,8 @@ def test_fuzz_10000_random_inputs():
 
 def test_huge_input_is_bounded():
     text = "pick the red cup near the bowl and put it on the plate, " * 2000
-    p = _PARSER.parse(text)  # speed is measured by `refguard bench parse`, not asserted here
-    assert p.error and "reading the first" in p.error, p.error  # the parser reads a bounded prefix and says so
+    # speed is measured by `refguard bench parse`, not asserted here; the bound is the input limit
+    p = parse(text)
+    assert p.primitives == () and "MAX_INSTRUCTION_CHARS" in (p.error or ""), p.error
+    inner = _PARSER.parse(text)  # the offline parser alone reads a bounded prefix of its words
+    assert len(inner.instruction) == len(text) and (inner.ok or inner.error)
