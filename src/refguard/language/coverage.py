@@ -245,7 +245,7 @@ for _k, _ws in {2: "second 2nd", 3: "third 3rd", 4: "fourth 4th", 5: "fifth 5th"
                 7: "seventh 7th", 8: "eighth 8th", 9: "ninth 9th", 10: "tenth 10th"}.items():
     _add(_ws, f"rank:{_k}")
 # negation / exclusion / other
-_add("not no never neither except excluding but without rather instead exception excepting apart aside", "neg")
+_add("not no never neither except excluding but without rather instead exception excepting apart aside besides", "neg")
 _add("but however whereas", "anyconflict")  # "on my left side but for you the left": contrasted cues
 _add("same", "multi", "ref:destination")
 _add("other another else different", "other", "neg")
@@ -271,7 +271,8 @@ _add("viewed viewing seen", "anycue")
 _add("number counting counted starting beginning numbering", "anyaf", "anycount")
 _add("likewise similarly", "ref:destination", "multi")
 # regions and surfaces
-_add("table tabletop counter countertop desk surface workspace worktop work", "w:table", "anyregion", "anydir",
+_add("table tabletop counter countertop desk surface workspace worktop work workbench bench worktable", "w:table",
+     "anyregion", "anydir",
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
