@@ -121,10 +121,22 @@ def test_the_other_cup_with_ground_once_and_locked_binding():
               o("plate_1", "plate", 0.55, -0.20), o("bowl_1", "bowl", 0.65, 0.15))
     rec = agent_run("put the red cup on the plate and the other cup in the bowl", env_for(w), method="llm")
     assert [p.acted_on for p in rec.primitives] == ["cup_1", "cup_2"], rec.primitives
-    # the locked binding plans places of held objects only: pick/place pairs
     rec = agent_run("pick up the red cup and put it on the plate, then pick up the other cup and put it in the bowl",
                     env_for(w), method="locked-binding")
     assert [p.acted_on for p in rec.primitives] == ["cup_1", "cup_1", "cup_2", "cup_2"], rec.primitives
+
+
+@pytest.mark.parametrize("method", ["refguard", "locked-binding", "llm", "hard-af"])
+def test_a_place_with_nothing_held_picks_first_for_every_method(method):
+    # every method picks the object to place first (locked binding did not: its place failed not-holding)
+    w = world(o("cup_1", "cup", 0.40, 0.15, "red"), o("cup_2", "cup", 0.38, -0.05, "blue"),
+              o("plate_1", "plate", 0.55, -0.20), o("bowl_1", "bowl", 0.65, 0.15))
+    env = env_for(w)
+    rec = agent_run("put the red cup on the plate and the blue cup in the bowl", env, method=method)
+    assert [(p.acted_on, p.destination, p.outcome) for p in rec.primitives] == \
+        [("cup_1", "plate_1", "executed"), ("cup_2", "bowl_1", "executed")], rec.primitives
+    gt = env.ground_truth()
+    assert inside(gt, "cup_1", "plate_1") and inside(gt, "cup_2", "bowl_1")
 
 
 def test_a_plural_count_question_is_answered_and_the_program_goes_on():

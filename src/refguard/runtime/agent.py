@@ -842,6 +842,17 @@ class _Episode:
                           reobservations=f.reobservations)
         if hook:
             self.hook("after_grounding", step, c, scene)
+        if c.action == "place" and c.target != scene.held:
+            # "put the lemon in the bowl" with nothing held: pick the bound target first, as every
+            # other method does (the place still uses the initial binding)
+            pick_out = self.implicit_pick(step, c, scene)
+            if isinstance(pick_out, PlanResult):  # no feasible pick: route like a planning failure
+                return _Final(pick_out.route or "abort", pick_out.reason,
+                              f"the object to place cannot be picked: {pick_out.detail}", c,
+                              questions=f.questions, reobservations=f.reobservations)
+            if not pick_out.ok:
+                return _Final("execute", c.reason, pick_out.detail, c, None, pick_out, f.questions,
+                              f.reobservations)
         out = self.execute(step, c, pr.plan)
         return _Final("execute", c.reason, out.detail, c, pr.plan, out, f.questions, f.reobservations)
 
