@@ -1035,3 +1035,18 @@ def test_an_exclusion_the_schema_lacks_never_negates_the_destination_after_it(te
     place = ps[-1]
     assert place["anchors"][0]["category"] == dest and not place["anchors"][0].get("negated")
     assert span in [s for p in ps for s in spans(p)]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("grab the flask behind the others", [("backmost", 1)]), ("the jug left of the others", [("leftmost", 1)]),
+    ("the tin next to the others", []),
+])
+def test_the_others_are_a_group_never_an_anchor_category(text, want):
+    # "the others" names the rest of the set: its side is the phrase's extreme, the group is reported
+    p = one(text)
+    assert p["anchors"] == [] and af(p) == want and spans(p) == ["others"]
+
+
+def test_apart_from_the_others_excludes_no_category():
+    p = one("fetch the one apart from the others")
+    assert not p["target"].get("exclude") and spans(p) == ["others"]

@@ -2622,7 +2622,8 @@ class _Chunker:
                         # "except the one on the left", has no negated form: it stays reported)
                         continue
                     if ex is not None and (ex.head is not None or ex.attrs) and not ex.pron \
-                            and ex.head not in _POSSESSIVE_PRONOUNS and not (
+                            and ex.head not in _POSSESSIVE_PRONOUNS and not (ex.head == "other" and ex.plural) \
+                            and not (  # ("apart from the others": no category "other" to exclude; reported)
                                 ex.head is not None and " " not in ex.head and ex.head.endswith("ing")
                                 and ex.head not in self.lex.category_words and not ex.det
                                 and self.at(DET, PRON, THAT, REL)):  # "not touching the plate": a verb, no object
@@ -3068,10 +3069,11 @@ class _Chunker:
                         continue
                     self.i = save
                 continue  # "on its other side", "at the edge": a place on something unnamed (reported)
-            if first.head in V.GROUP_NOUNS and not first.attrs:
+            others = first.head == "other" and first.plural and not first.one  # "behind the others"
+            if (first.head in V.GROUP_NOUNS or others) and not first.attrs:
                 used.append(tok.idx)  # "the last cup in the row": the row is reported, not an anchor
                 if spec.relation in ("left_of", "right_of") or (spec.relation in ("behind", "in_front_of")
-                                                                  and "end" in tok.text.split()):
+                                                                  and ("end" in tok.text.split() or others)):
                     # "the apple at the left end of the row", "at the far end of the line": the end of
                     # the group is the phrase's extreme, in its own frame
                     af.append({"left_of": "leftmost", "right_of": "rightmost", "behind": "backmost",
