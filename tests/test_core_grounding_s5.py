@@ -273,3 +273,13 @@ def test_an_unparsed_word_found_in_a_label_puts_that_candidate_first_in_the_ques
     c = _one(ground(sc, "grab the sourdough one"))
     assert c.decision == "clarify" and c.reason == "unparsed-words"  # the word is not understood: never taken
     assert c.options[0].value == "l3" and c.question.split(":", 1)[1].lstrip().startswith("the sourdough loaf")
+
+
+def test_a_compound_label_whose_head_is_a_look_alike_is_a_stand_in():
+    sc = scene(obj("m1", "enamel mug", 0.45, 0.1, size=(0.09, 0.09, 0.09)), obj("p1", "plate", 0.6, -0.2, size=(0.22, 0.22, 0.02)))
+    c = _one(ground(sc, "grab the cup"))  # cup ~ mug: asked about, as for a plain "mug" label
+    assert c.decision == "clarify" and c.reason == "missing-target" and [o.value for o in c.options] == ["m1"]
+    both = scene(obj("m1", "enamel mug", 0.45, 0.1, size=(0.09, 0.09, 0.09)), obj("c1", "cup", 0.45, -0.2))
+    c = _one(ground(both, "grab the cup"))
+    assert c.decision == "execute" and c.referent == "c1"
+    assert M.category_match("bbq sauce", "tomato sauce").level is None  # same head, both modified: still none

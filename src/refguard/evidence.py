@@ -462,8 +462,13 @@ class LexiconMatcher:
         for k in range(self._tail_start(pw, b), len(pw)):
             if self._canonical_exact(" ".join(pw[k:])) == b and (bare_l or lw == pw[k:]):
                 return CategoryMatch(self.weak_head, WEAK_HEAD)
-        if self._canonical_exact(pw[-1]) == self._canonical_exact(lw[-1]):
+        hp, hl = self._canonical_exact(pw[-1]), self._canonical_exact(lw[-1])
+        if hp == hl:
             return CategoryMatch(0.0, None)  # same head, different modifiers: not the same thing
+        if (bare_p or bare_l) and (min(hp, hl), max(hp, hl)) in self._near:
+            # a compound whose head is a look-alike of the other side: "cup" ~ "enamel mug" as
+            # cup ~ mug (but "wine glass" / "coffee mug" have modifiers on both sides)
+            return CategoryMatch(self._near[(min(hp, hl), max(hp, hl))], LOOKALIKE)
         if len(lw) > len(pw) and lw[:len(pw)] == pw:
             # the phrase names the label's modifiers only, its contents or brand ("the cough
             # syrup" for a "cough syrup box", "the sensodyne" for a "sensodyne toothpaste"; but
