@@ -1154,3 +1154,42 @@ def test_an_unpunctuated_correction_before_a_side():
 def test_a_with_phrase_ending_on_the_object_itself_is_reported_whole():
     q = one("tray with cups on it", guard=False)
     assert q["action"] == "pick" and q["target"]["category"] == "tray" and spans(q) == ["cups on it"]
+
+
+# -- fresh voices, third pass: kitchens, shops, farms, children --------------------------------
+
+@pytest.mark.parametrize("text, cat", [
+    ("Hey there! Would you mind grabbing the rake for me? Thanks a bunch!", "rake"),
+    ("Okey dokey, lift the blue crate", "crate"),
+    ("Yes chef! Hand me the tongs.", "tongs"),
+    ("Chef, the wooden spoon, quick!", "spoon"),
+    ("Till three, grab the receipt from the printer", "receipt"),
+    ("Attention shoppers, please take the trolley", "trolley"),
+    ("Pweese can you get my teddy", "teddy"),
+    ("Can ya fetch the watering can", "watering can"),
+])
+def test_greetings_calls_and_names_before_the_request(text, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert q[0]["target"]["category"] == cat
+    assert p.to_json()["unparsed"] == [] and check(text, p).ok
+
+
+def test_an_owner_named_by_a_possessive_is_reported_and_the_object_kept():
+    ps = prims("Put the kitten's bowl next to the sofa", guard=False)
+    assert ps[0]["target"]["category"] == "bowl" and "kitten" in spans(parse("Put the kitten's bowl next to the sofa",
+                                                                             guard=False).to_json())
+    assert one("grab the cabinet's top drawer", guard=False)["target"]["part"] == "top drawer"  # a part, as before
+
+
+@pytest.mark.parametrize("text, cat, dest", [
+    ("Take the fish out of the tank", "fish", "tank"),
+    ("Lower the bucket into the well", "bucket", "well"),
+])
+def test_a_phrase_word_after_a_determiner_is_a_noun(text, cat, dest):
+    ps = prims(text, guard=False)
+    assert ps[0]["target"]["category"] == cat and ps[-1]["anchors"][0]["category"] == dest
+
+
+def test_a_noun_used_as_an_unknown_verb_is_no_object():
+    assert parse("Wash and box the apples", guard=False).error is not None  # never a pick of a 'box'

@@ -284,7 +284,7 @@ _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve col
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
-                "release pile drag deposit get carry belong fit end-up shelve file slip hook pack")
+                "release pile drag deposit get carry belong fit end-up shelve file slip hook pack deliver")
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
@@ -562,13 +562,20 @@ everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo wooh
 yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
 splendid super good ready understood
 team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo ta
+chef shoppers pweese pwease pleeease pleaseee heard behind morning hiya howdy
 crew props cast stagehands lights sound wardrobe
 """.split())
 _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
                          "let's go", "lets go", "let us go", "here we go", "no way", "no cap", "for real",
                          "y'all", "y all", "nice one", "right then", "alright then", "all right then", "okay then",
                          "ok then", "got it", "and go", "go go go", "go go", "come on", "very good", "good good",
-                         "ladies and gentlemen", "boys and girls", "you guys", "my friend", "ma'am")
+                         "ladies and gentlemen", "boys and girls", "you guys", "my friend", "ma'am",
+                         "thanks a bunch", "thanks a lot", "thanks so much", "thank you so much", "much appreciated",
+                         "appreciate it", "first things first", "okey dokey", "okie dokie", "uh huh", "uh-huh",
+                         "hey there", "hey you", "yes chef", "oui chef", "heard chef", "behind you",
+                         "coming through", "attention shoppers", "attention everyone", "quick quick",
+                         "i'm begging you", "i am begging you", "i beg you", "pretty please", "bless you",
+                         "good morning", "good afternoon", "good evening", "g'day", "hey hey")
 #: Radio procedure words closing a message ("..., over", "..., how copy", "..., out").
 _PROCEDURE_PHRASES = ("over and out", "how do you copy", "how copy over", "how copy", "do you copy", "copy that",
                       "copy over", "roger that", "roger over", "please acknowledge", "please confirm",
@@ -600,7 +607,8 @@ _CALL_SIGN_RE = re.compile(r"^\s*(?:(?:hey|hi|hello|ok|okay|yo)\s+)?" + _CALL + 
 #: move the lamp ...", "Coach here: ...", "Right, lads, grab ..."): the addressee.
 _WAKE_RE = re.compile(r"^\s*(?:(?:hey|ok|okay|hi|hello|yo)\s+)?(?P<w>alexa|siri|google|cortana|bixby|jarvis|computer|"
                       r"assistant|echo)\b")
-_VOCATIVE_RE = re.compile(r"^\s*(?:(?:right|ok|okay|alright|so|now|hey|hi|hello)\s*,?\s*)?(?P<w>[a-z]+)"
+_VOCATIVE_RE = re.compile(r"^\s*(?:(?:right|ok|okay|alright|so|now|hey|hi|hello)\s*,?\s*)?(?P<w>[a-z]+"
+                          r"(?:\s+(?:one|two|three|four|five|six|seven|eight|nine|ten|\d+))?)"
                           r"(?:\s+here)?\s*[,:!]")
 #: Words still open for a noun after them: a word at the end after one of these is no interjection.
 _OPEN_WORDS = frozenset("the a an this that these those my your our his her their its of with to from at in on "
@@ -639,7 +647,7 @@ def _mask_edges(text: str) -> str:
                        r"first|second|third|last|big|small|red|blue|green|black|white|yellow))*\s+([a-z]+)",
                        rest[verb.end():]) if verb is not None else None
         wake = m.re is _WAKE_RE
-        word = m.group("w")
+        word = m.group("w").split()[0]
         lex = load_lexicon()
         if verb is not None and (wake or (word not in lex.category_words and lex.singular(word) not in lex.category_words
                                           and not _is_verb(word) and obj is not None
@@ -1108,7 +1116,7 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
             before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
             giving = bool(before) and any(b in ("hand", "give", "bring", "get", "fetch", "pass", "grab", "find",
                                                 "pick", "take", "show", "toss", "throw", "chuck", "slide",
-                                                "pour", "deliver")
+                                                "pour", "deliver", "snag", "nab", "buy", "lend")
                                           for b in _verb_base(before[0]))
             if before == ["to"] and re.search(r"\b(?:hand|handed|give|gave|bring|brought|pass|deliver|fetch|take|get)"
                                               r"\b(?:\W+\w+){0,6}\W+to\s*$", instruction[:s].lower()):

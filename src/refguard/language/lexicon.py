@@ -623,7 +623,8 @@ EDGE_INTERJECTIONS = (
     # vocatives to an audience or a listener ("alright team, ...", "..., kids", "..., sir")
     "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
     "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
-    "partner", "champ", "kiddo", "ta", "ta very much", "ta love",
+    "partner", "champ", "kiddo", "ta", "ta very much", "ta love", "chef", "shoppers", "buddy boy", "pweese",
+    "pwease", "pleeease", "pleaseee",
     # a stage or film crew called by department ("Crew, the crown ...", "Thanks crew.", "Stand by props.")
     "crew", "props", "cast", "stagehands", "stage crew", "lights", "sound", "wardrobe",
 )
@@ -652,6 +653,11 @@ CLAUSE_FORMULAS = (
     "nice job", "keep it up", "good work", "great work", "nice try", "good try", "let us do this", "huddle up",
     "bring it in", "time out", "whistle", "on my whistle", "ready set go", "on three", "easy does it",
     "easy now", "steady", "steady now", "careful", "careful now", "be careful", "watch out", "mind out",
+    "thanks a bunch", "thanks a lot", "thanks so much", "thank you so much", "much appreciated", "appreciate it",
+    "first things first", "okey dokey", "okie dokie", "uh huh", "hey there", "hey you", "yes chef", "oui chef",
+    "heard", "heard chef", "behind", "behind you", "coming through", "attention shoppers", "attention everyone",
+    "quick quick", "i am begging you", "i beg you", "pretty please", "bless you", "good morning", "morning",
+    "good afternoon", "good evening", "hiya", "howdy", "g day", "hey hey",
 )
 #: Wake words and names of voice assistants said first ("Alexa, ...", "hey Google, ...", "OK
 #: computer, ..."): the addressee, like "hey robot".

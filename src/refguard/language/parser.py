@@ -166,7 +166,7 @@ _CONTRACTIONS = {
     "thx": "thanks", "thats": "that is", "whats": "what is", "theres": "there is", "heres": "here is",
     "dont": "do not", "cant": "can not", "isnt": "is not", "arent": "are not", "doesnt": "does not",
     "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick",
-    "ive": "i have", "itll": "it will", "youll": "you will",
+    "ive": "i have", "itll": "it will", "youll": "you will", "ya": "you",
 }
 _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|->|=>|[,;.!?:&]")
 _CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
@@ -681,6 +681,9 @@ def tag(words: list[str], tables: _Tables | None = None,
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
                     continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
+                if cand.kind == VERB and toks and (toks[-1].kind in (ADJ, SHADE, ORD) or (
+                        toks[-1].kind == DET and toks[-1].text not in ("all", "both", "each", "every"))):
+                    continue  # "take the fish out of the tank": a noun after a determiner, not "fish out"
                 if cand.kind == FILLER and key == ("make", "it") and not (i + L < n and words[i + L] in ("the", "a", "an")):
                     continue  # "make it the blue one" corrects; "make it stand" is no correction
                 hit = (cand, L)
@@ -1091,6 +1094,8 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(UNREP))
         elif tok.kind == WORD and _MEASURE_RE.match(tok.text) and nxt is not None and nxt.kind in (NOUN, WORD, ADJ):
             out.append(tok.again(UNREP))  # "the 3/8 ratchet", "the 2x4": a size the program cannot carry
+        elif tok.kind == FILLER and tok.text in ("well", "like", "fine") and prev is not None and prev.kind == DET:
+            out.append(tok.again(WORD, tok.text))  # "lower the bucket into the well": a noun after a determiner
         elif tok.kind == WORD and tok.text == "ish" and prev is not None and prev.kind in (ADJ, SHADE):
             out.append(tok.again(FILLER))  # "the blue-ish cup": roughly blue
         elif tok.kind == DET and tok.text in ("both", "all") and prev is not None and prev.kind == VERB and (
@@ -1386,12 +1391,15 @@ def _addressed(toks: list[Token], a: int) -> bool:
         e += 1
     words = [t for t in toks[a:e] if not (t.kind in (FILLER, UNREP) and t.text == "here")]
     if not words or len(words) > 2 or e >= len(toks) or toks[e].text not in (",", ":", "!") \
-            or not all(t.kind == WORD for t in words):
-        return False
+            or words[0].kind != WORD or not all(t.kind in (WORD, NUM, ONE) for t in words):
+        return False  # ("Register two, grab ..."; a lexicon noun is the object: "Tray, put the cup on it")
     rest = toks[e + 1:]
     v = next((i for i, t in enumerate(rest) if t.kind == VERB), None)
-    if v is None:
-        return False
+    if v is None:  # "Chef, the small whisk, quick!": a phrase called for after the name
+        first = next((t for t in rest if t.kind not in (FILLER, PUNCT)), None)
+        head = next((t for t in rest if t.kind in (NOUN, WORD, ONE, PUNCT)), None)
+        return first is not None and first.kind == DET and first.text in ("the", "a", "an", "that", "this") \
+            and head is not None and head.kind in (NOUN, WORD)  # ("Retractor, the one with ...": an apposition)
     head = next((t for t in rest[v + 1:] if t.kind not in (FILLER, PARTICLE, ME, DET, ADJ, SHADE, NUM, ORD, AF)),
                 None)  # the command's own object: "move the lamp", not "put it" / "take the red one"
     return head is not None and head.kind in (NOUN, WORD)
@@ -2258,6 +2266,11 @@ class _Chunker:
                     owned.part_of = parent
                     owned.part = owned.part or owned.head
                     return owned
+                if owned is not None and owned.head is not None and not owned.pron and owned.ref is None \
+                        and not owned.generic and head_toks[-1].text not in V.TABLE_NOUNS and owned.region is None \
+                        and not _is_table(owned.head) and not owned.af and head_toks[-1].text not in (
+                            "robot", "camera", "user", "human", "person", "operator"):
+                    return owned  # "the puppy's ball": the ball; whose it is (the owner's words) is reported
                 self.i = save + 1
                 if head_toks[-1].text in V.TABLE_NOUNS and self._region_after_head(np):
                     continue  # "the table's center"
@@ -3683,7 +3696,12 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             return c
         pose = head is not None and head.kind == WORD and boundary == "comma" \
             and head.text not in V.UNSUPPORTED_VERBS and _absolute_tail(body[ch.i + 1:])
-        if head is not None and not pose and (head.kind == WORD or (
+        if head is not None and head.kind == NOUN and " " not in head.text and ch.i + 1 < len(body) \
+                and body[ch.i + 1].kind in (DET, PRON) and body[ch.i + 1].text in ("the", "a", "an", "it", "them") \
+                and boundary in ("and", "gap", "seq") and ch.i == 0:
+            c.unknown_verb = True  # "scan and bag the apples": a noun used as a verb the robot does not know
+            ch.i += 1
+        elif head is not None and not pose and (head.kind == WORD or (
                 head.kind == ADJ and head.value[0] not in ("color", "size", "material"))) \
                 and (((h1 := ch.peek(1)) is not None and (h1.kind in (DET, THAT, PRON, PARTICLE) or (
                     h1.kind == REL and h1.text in ("off", "on", "up", "down", "out", "over")
