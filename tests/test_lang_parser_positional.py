@@ -1050,3 +1050,17 @@ def test_the_others_are_a_group_never_an_anchor_category(text, want):
 def test_apart_from_the_others_excludes_no_category():
     p = one("fetch the one apart from the others")
     assert not p["target"].get("exclude") and spans(p) == ["others"]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("hand me the jug more big", [("largest", 1)]), ("the candle more tall, please", [("tallest", 1)]),
+    ("grab the tin smaller", [("smallest", 1)]),
+])
+def test_a_bare_comparative_after_the_noun_ranks_the_set(text, want):
+    # "the jug more big" (no "than"): the bigger one of them, as "the bigger jug"
+    p = one(text)
+    assert af(p) == want and not spans(p) and p["anchors"] == []
+
+
+def test_a_comparative_after_the_noun_with_than_is_still_the_comparison():
+    assert [a["relation"] for a in one("the jug more big than the kettle")["anchors"]] == ["larger_than"]

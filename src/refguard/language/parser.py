@@ -2691,8 +2691,11 @@ class _Chunker:
                     and self.text_at(1) in _SIZE_SUPERLATIVE and not self.at(NOUN, k=2):
                 self.i += 1  # "the bowl which is the biggest"
                 continue
+            after_head = self.i > 0 and self.t[self.i - 1].idx in owner.idx and not links \
+                and (self.peek(1) is None or self.at(PUNCT, AND, SEQ, FILLER, k=1)) if owner is not None else False
             if k == ADJ and owner is not None and self.i > 0 and (self.t[self.i - 1].kind in (MARKER, THAT) or (
-                    self.i > 1 and self.t[self.i - 1].text == "the" and self.t[self.i - 2].kind in (MARKER, THAT))) \
+                    self.i > 1 and self.t[self.i - 1].text == "the" and self.t[self.i - 2].kind in (MARKER, THAT))
+                    or (after_head and tok.text in _SIZE_COMPARATIVE and not owner.af)) \
                     and neg is None and (tok.text in _SIZE_SUPERLATIVE or (
                         tok.text in _SIZE_COMPARATIVE and self.text_at(1) != "than")):
                 # "whichever of the two bottles is taller", "the bowl that is the biggest": ranks the set
