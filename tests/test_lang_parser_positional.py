@@ -1064,3 +1064,14 @@ def test_a_bare_comparative_after_the_noun_ranks_the_set(text, want):
 
 def test_a_comparative_after_the_noun_with_than_is_still_the_comparison():
     assert [a["relation"] for a in one("the jug more big than the kettle")["anchors"]] == ["larger_than"]
+
+
+@pytest.mark.parametrize("text, anchor, want", [
+    ("set the pear on the left of the two plates", "plate", "leftmost"),
+    ("place the jar on the right of the three shelves", "shelf", "rightmost"),
+])
+def test_on_a_side_of_a_counted_set_is_on_that_end_one(text, anchor, want):
+    # the pear goes on the left plate, never beside both plates
+    p = prims(text)[-1]
+    assert [(a["category"], a["relation"], a.get("count")) for a in p["anchors"]] == [(anchor, "on", None)]
+    assert af(p) == [(want, 1)]

@@ -3099,6 +3099,16 @@ class _Chunker:
             relation = self._resolve(spec, first)
             if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
                 relation = "closest_to"  # "the bowl nearer to the plate": the one of them closer to it
+            if relation in _AF_REL_SIDES and self.placing and not links and not negated \
+                    and tok.text.startswith("on the ") and isinstance(first.count, int) and first.head is not None:
+                # "put the cup on the left of the two plates": on the left one of them (a place's
+                # anchor-free side qualifies its destination), never left of both
+                first.count = None
+                links.append(_Link(self._resolve(V.RelSpec(relation="on", by_kind=True), first), [first], attach,
+                                   V.RelSpec(relation="on", by_kind=True), marked=marked, idx=lidx))
+                af.append(_AF_REL_SIDES[relation])
+                self._frame(spec, cues, used, tok)
+                continue
             if relation == "near" and spec.source and owner is not None and owner.rank is not None \
                     and not owner.from_end and not owner.af and owner.sup is None and not links and not negated \
                     and first.head is not None and not first.pron and first.region is None:
@@ -4811,6 +4821,8 @@ def _distribute(prims: list[PrimitiveQuery], places: set[int]) -> list[Primitive
 _AF_REGION = {"leftmost": "left", "rightmost": "right", "frontmost": "front", "backmost": "back",
               "center": "center", "middle": "center"}
 _AF_TO_REL = {"leftmost": "left_of", "rightmost": "right_of", "frontmost": "in_front_of", "backmost": "behind"}
+#: The side a directional relation names ("on the left of the two plates": the leftmost of them).
+_AF_REL_SIDES = {v: k for k, v in _AF_TO_REL.items()}
 #: Token kinds that carry no content of their own (consumed silently when unused).
 _SILENT_KINDS = (FILLER, DET, PUNCT, MARKER, PARTICLE, AND, OF, SEQ, THAT, PRON, ME, POSS, ONE, WITH)
 
