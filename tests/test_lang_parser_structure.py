@@ -1193,3 +1193,26 @@ def test_a_phrase_word_after_a_determiner_is_a_noun(text, cat, dest):
 
 def test_a_noun_used_as_an_unknown_verb_is_no_object():
     assert parse("Wash and box the apples", guard=False).error is not None  # never a pick of a 'box'
+
+
+@pytest.mark.parametrize("text, dest", [
+    ("Put the jug back, no wait, put it in the fridge", "fridge"),
+    ("move the plant to the window, sorry, put it on the shelf", "shelf"),
+])
+def test_an_action_said_again_for_the_same_object_replaces_the_first(text, dest):
+    p = parse(text, guard=False)
+    q = one(text, guard=False)
+    assert q["action"] == "place" and q["anchors"][0]["category"] == dest and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("Team, gather the cones and put them in the bag", "cone"),
+    ("Put the teapot on the tray, love", "teapot"),
+    ("grab the thing, you know, the thingy by the sink", "object"),
+    ("Let me check that for you. Please hand me the voucher.", "voucher"),
+])
+def test_more_everyday_fillers_and_generic_heads(text, cat):
+    p = parse(text, guard=False)
+    q = p.to_json()["primitives"]
+    assert q[0]["target"]["category"] == cat and p.to_json()["unparsed"] == [] and check(text, p).ok
+    assert len([x for x in q if x["target"].get("category")]) == 1  # no second object 'love' / 'thingy'

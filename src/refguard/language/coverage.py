@@ -91,7 +91,8 @@ FILLER_PHRASES = (
     r"(?:the|our|your) next (?:step|thing(?: to do)?|job|move) is(?: to)?", r"all (?:i|we|you) (?:need|have|want|got) to do is",
     r"(?:your|our|the) (?:job|plan|idea|goal|task here) is to", r"next up", r"up next", r"here we go",
     r"what (?:i|we|you) do (?:next|now) is",
-    r"(?:can|could|would|will) (?:somebody|someone|anyone|anybody)",
+    r"(?:can|could|would|will) (?:somebody|someone|anyone|anybody)", r"you know(?: what)?", r"y'know",
+    r"no,? wait(?:,? no)?", r"wait,? no",
     r"(?:i'm |i am )?not (?:sure|certain)", r"i (?:don't|do not) know", r"i dunno", r"dunno", r"no idea",
     r"i'm guessing", r"i am guessing", r"if i remember right", r"i believe so",
     r"(?:(?:do|would|did) )?you (?:want|need|would like|'d like) me to", r"(?:shall|should) i", r"(?:want|need) me to",
@@ -179,7 +180,8 @@ and or nor so yet if when while because then afterwards afterward finally also t
 is are was were be been being am do does did done has have had will would shall should can
 could may might must need needs want wants like would let lets
 i we he she they who what which where there here whose whom
-one ones thing things object objects item items stuff piece whichever whatever anything something
+one ones thing things object objects item items stuff piece whichever whatever anything something thingy thingie
+thingamajig thingamabob whatsit doodad doohickey whatchamacallit
 yeah yep yup sure alright wait somewhere anywhere subsequently currently presently later meanwhile after own
 thats whats theres heres its gonna gotta wanna ish
 please kindly thanks thank cheers pls plz sorry hey hi hello yo okay ok alright
@@ -276,6 +278,7 @@ _add("table tabletop counter countertop desk surface workspace worktop work work
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
+               "gather "
                "slide toss throw chuck "  # handed to someone: "slide the coaster to the guest"
                "head "
                "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
@@ -379,6 +382,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Scissors. No, forceps.": a called object, corrected
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the black folder, the red one I mean"
+    text_c = _REDO_RE.sub(_retract_redo, text_c)  # "take the cup to the sink, sorry, put it on the tray"
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _SPOKEN_MARK_RE.sub(lambda m: " " * len(m.group(0)), masked)
@@ -562,7 +566,7 @@ everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo wooh
 yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
 splendid super good ready understood
 team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo ta
-chef shoppers pweese pwease pleeease pleaseee heard behind morning hiya howdy
+chef shoppers pweese pwease pleeease pleaseee heard behind morning hiya howdy love hun luv
 crew props cast stagehands lights sound wardrobe
 """.split())
 _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
@@ -575,7 +579,9 @@ _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", 
                          "hey there", "hey you", "yes chef", "oui chef", "heard chef", "behind you",
                          "coming through", "attention shoppers", "attention everyone", "quick quick",
                          "i'm begging you", "i am begging you", "i beg you", "pretty please", "bless you",
-                         "good morning", "good afternoon", "good evening", "g'day", "hey hey")
+                         "good morning", "good afternoon", "good evening", "g'day", "hey hey", "my love",
+                         "let me check that for you", "let me check", "let me look", "let me see what i can do",
+                         "one second", "just a second", "just a moment")
 #: Radio procedure words closing a message ("..., over", "..., how copy", "..., out").
 _PROCEDURE_PHRASES = ("over and out", "how do you copy", "how copy over", "how copy", "do you copy", "copy that",
                       "copy over", "roger that", "roger over", "please acknowledge", "please confirm",
@@ -713,6 +719,20 @@ def _mask_edges(text: str) -> str:
         for a, b in found:
             blank(toks[a][1], toks[b - 1][2])
     return "".join(out)
+
+
+_ACTS = r"(?:put|place|move|set|take|bring|drop|stick|lay|hand|give|pop|toss|slide)"
+#: An action said again for the same object after a correction marker: the first destination
+#: (group ``old`` from its first preposition on) and the marker are retracted.
+_REDO_RE = re.compile(r"\b(?P<old>" + _ACTS + r"\b[^,;.!?]*?)(?P<marker>\s*[,;.!]+\s*(?:no\s+wait|sorry|i\s+mean|actually|"
+                      r"wait|no|correction)\s*[,;.!]*\s*)(?=" + _ACTS + r"\s+(?:it|that|this)\b)")
+
+
+def _retract_redo(m: re.Match) -> str:
+    old = m.group("old")
+    cut = re.search(r"\b(?:to|in|into|on|onto|next|beside|near|under|behind|back|inside|over)\b", old)
+    keep = old[:cut.start()] if cut is not None else old
+    return keep + " " * (len(old) - len(keep)) + " " * len(m.group("marker"))
 
 
 def _retract_call(m: re.Match) -> str:

@@ -439,7 +439,7 @@ CUE_PATTERNS += [
 PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "snatch", "collect", "seize", "obtain",
               "pluck", "select", "choose", "nab", "hold", "remove", "pull", "get", "take", "bring", "carry", "hand",
               "give", "pass", "acquire", "raise", "scoop", "catch", "extract", "clutch", "deliver", "find", "locate",
-              "snag", "yank", "grasp", "procure", "secure")
+              "snag", "yank", "grasp", "procure", "secure", "gather")
 PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",
@@ -554,7 +554,7 @@ FILLER_PHRASES = (
     # someone asked ("can somebody pass me ...", "could someone hand me ...")
     *(f"{q} {w}" for q in ("can", "could", "would", "will") for w in ("somebody", "someone", "anyone", "anybody")),
     # hedges of an uncertain speaker ("um, I'm not sure, the bowl by the kettle maybe?")
-    "i am not sure", "not sure", "i do not know", "i dunno", "dunno", "no idea", "i am not certain",
+    "you know", "y know", "you know what", "i am not sure", "not sure", "i do not know", "i dunno", "dunno", "no idea", "i am not certain",
     "not certain", "i am guessing", "if i remember right", "i believe so",
     # self-corrections said as apologies or pauses ("the cup, I beg your pardon, the saucer", "no hang on")
     "i beg your pardon", "beg your pardon", "pardon me", "pardon", "excuse me", "hang on", "no hang on",
@@ -624,7 +624,7 @@ EDGE_INTERJECTIONS = (
     "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
     "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
     "partner", "champ", "kiddo", "ta", "ta very much", "ta love", "chef", "shoppers", "buddy boy", "pweese",
-    "pwease", "pleeease", "pleaseee",
+    "pwease", "pleeease", "pleaseee", "love", "my love", "hun", "luv",
     # a stage or film crew called by department ("Crew, the crown ...", "Thanks crew.", "Stand by props.")
     "crew", "props", "cast", "stagehands", "stage crew", "lights", "sound", "wardrobe",
 )
@@ -657,7 +657,8 @@ CLAUSE_FORMULAS = (
     "first things first", "okey dokey", "okie dokie", "uh huh", "hey there", "hey you", "yes chef", "oui chef",
     "heard", "heard chef", "behind", "behind you", "coming through", "attention shoppers", "attention everyone",
     "quick quick", "i am begging you", "i beg you", "pretty please", "bless you", "good morning", "morning",
-    "good afternoon", "good evening", "hiya", "howdy", "g day", "hey hey",
+    "good afternoon", "good evening", "hiya", "howdy", "g day", "hey hey", "let me check that for you",
+    "let me check", "let me look", "let me see what i can do", "one second", "just a second", "just a moment",
 )
 #: Wake words and names of voice assistants said first ("Alexa, ...", "hey Google, ...", "OK
 #: computer, ..."): the addressee, like "hey robot".
@@ -787,7 +788,9 @@ TRUE_QUANTITY = ("bunch", "piece", "slice", "pair", "handful", "cluster", "coupl
 #: Generic nouns that stand for "some object".
 GENERIC_NOUNS = {"thing": "object", "things": "object", "object": "object", "objects": "object", "item": "object",
                  "items": "object", "stuff": "object", "something": "object", "anything": "object",
-                 "everything": "object", "whatever": "object"}
+                 "everything": "object", "whatever": "object", "thingy": "object", "thingie": "object",
+                 "thingamajig": "object", "thingamabob": "object", "whatsit": "object", "doodad": "object",
+                 "doohickey": "object", "whatchamacallit": "object", "gizmo": "object"}
 #: Generic nouns that are plural ("everything on the tray", "the things in the box").
 GENERIC_PLURALS = ("things", "objects", "items", "everything")
 #: Adjectives other than colour / size / material, by attribute key.

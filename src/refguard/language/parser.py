@@ -3445,6 +3445,21 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
                 and len(out) >= 2 and d.boundary in ("comma", "stop"):
             no, prev = prev, out[-2]  # "grab the red, no, the blue block", "get the mug, sorry, the cup"
         u = d.target
+        if d.verb is not None and prev is not None and prev.verb is not None and prev.target is not None \
+                and not prev.target.pron and (marker or no is not None) and u is not None and u.pron \
+                and u.ref is None and u.pron_text in ("it", "that", "this", "that one"):
+            # "put the bowl back, no wait, put it in the sink": the action is said again for the same
+            # object; the first saying is retracted (its words count as said)
+            d.target = prev.target
+            d.idx += [tk.idx for tk in prev.toks] + (no.idx + [tk.idx for tk in no.toks] if no is not None else [])
+            d.toks = prev.toks + ((no.toks if no is not None else []) + d.toks)
+            d.boundary = prev.boundary
+            if no is not None:
+                out.pop()
+            out.pop()
+            out.append(d)
+            k += 1
+            continue
         dest = prev.links[-1] if prev is not None and prev.links and not prev.links[-1].spec.source else None
         if prev is not None and (marker or no is not None) and d.verb is None and not d.negated and u is None \
                 and prev.target is not None and dest is not None and len(d.links) == 1 and not d.af \
@@ -3512,7 +3527,8 @@ def _restates(c: "_Clause", named: ObjectPhrase | None) -> bool:
     Same noun, after a comma, with a colour / size / material, a quality or a relation more
     and none that clashes (a clash is another object: "the red mug, the blue mug")."""
     t = c.target
-    if t is None or named is None or t.head is None or t.generic or t.pron or t.ref is not None or c.too \
+    if t is None or named is None or t.head is None or (t.generic and named.category != "object") or t.pron \
+            or t.ref is not None or c.too \
             or c.boundary != "comma" or c.negated or c.af or t.count is not None or _opens_with_and(c):
         return False
     said = dict(named.attributes)
