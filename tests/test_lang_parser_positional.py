@@ -1075,3 +1075,9 @@ def test_on_a_side_of_a_counted_set_is_on_that_end_one(text, anchor, want):
     p = prims(text)[-1]
     assert [(a["category"], a["relation"], a.get("count")) for a in p["anchors"]] == [(anchor, "on", None)]
     assert af(p) == [(want, 1)]
+
+
+def test_the_middle_of_two_named_objects_is_between_them():
+    p = one("grab the sponge in the middle of the two buckets")
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("bucket", "between")] * 2
+    assert not p["anchors"][0].get("count") and af(p) == [] and not spans(p)

@@ -2864,6 +2864,12 @@ class _Chunker:
                             continue
                         self.i = save
                         first = self.np()
+                    if first is not None and spec.af in ("middle", "center") and first.count == 2 \
+                            and first.head is not None and not first.pron and not _is_table(first.head):
+                        first.count = None  # "the cup in the middle of the two plates": between them
+                        links.append(_Link("between", [first, first], "conj" if conj or links else "target",
+                                           V.RelSpec(relation="between"), idx=[tok.idx]))
+                        continue
                     if first is not None and spec.af == "middle" and owner is not None and not links \
                             and owner.head is not None:
                         set_end, self.i = self.i, save  # "the jar in the middle of the blue ones": its set
