@@ -157,12 +157,12 @@ _CORRECTION_RE = re.compile(
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
 
-#: A self-correction whose marker closes the new phrase ("grab the black folder, the red one I mean").
+#: A self-correction whose marker closes the new phrase ("fetch the green jug, the white one I mean").
 _LATE_CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)\s*[,;]\s*"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4}?)"
     r"(?P<marker>\s*,?\s+(?:i\s+mean|i\s+meant|sorry|or\s+rather))(?=\s*[.!?]*\s*$)")
-#: A bare object called for and corrected, as the whole instruction ("Scissors. No, forceps.",
+#: A bare object called for and corrected, as the whole instruction ("Spatula. No, ladle.",
 #: "Clamp, sorry, retractor"): the first object is retracted.
 _CALL_CORRECTION_RE = re.compile(
     r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2})"
@@ -380,8 +380,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text = _fold(instruction)
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
-    text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Scissors. No, forceps.": a called object, corrected
-    text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the black folder, the red one I mean"
+    text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Spatula. No, ladle.": a called object, corrected
+    text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the green jug, the white one I mean"
     text_c = _REDO_RE.sub(_retract_redo, text_c)  # "take the cup to the sink, sorry, put it on the tray"
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
@@ -416,7 +416,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w in ("mine", "yours", "ours", "his", "hers", "theirs") and re.match(r"\s*[,;.]", after) \
                 and re.search(r"(?<!that )(?<!which )(?<!that's )\b(?:is|are)\s+$", masked[max(0, s - 12):s]) \
                 and any(_is_verb(x) for x in re.findall(r"[a-z]+", after)):
-            continue  # "the last mug on the right is mine, bring it over": a remark, then the command
+            continue  # "the red scarf is mine, pass it over": a remark, then the command
         if w in ("my", "your", "our") and re.match(r"\s+(?!(?:own|left|right|front|back|rear|side|view|perspective|"
                                                   r"point|pov|eyes|angle|frame|standpoint|vantage|position|end|"
                                                   r"hand|gripper|grip|grasp|far|very|extreme)\b)[a-z]", after) \

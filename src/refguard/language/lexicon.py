@@ -553,7 +553,7 @@ FILLER_PHRASES = (
     "shall i", "should i", "want me to", "need me to",
     # someone asked ("can somebody pass me ...", "could someone hand me ...")
     *(f"{q} {w}" for q in ("can", "could", "would", "will") for w in ("somebody", "someone", "anyone", "anybody")),
-    # hedges of an uncertain speaker ("um, I'm not sure, the bowl by the kettle maybe?")
+    # hedges of an uncertain speaker ("hmm, not sure, the jar near the oven perhaps")
     "you know", "y know", "you know what", "i am not sure", "not sure", "i do not know", "i dunno", "dunno", "no idea", "i am not certain",
     "not certain", "i am guessing", "if i remember right", "i believe so",
     # self-corrections said as apologies or pauses ("the cup, I beg your pardon, the saucer", "no hang on")

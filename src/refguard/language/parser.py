@@ -1262,7 +1262,7 @@ def _future_frames(toks: list[Token]) -> list[Token]:
 
 def _recipients(toks: list[Token]) -> list[Token]:
     """A person an object is handed to or meant for is no object of the action: a third-person
-    pronoun between a handing verb and the object ("give him the littlest spoon", "pass them
+    pronoun between a handing verb and the object ("give him the blue towel", "pass them
     the plates") is the recipient, like "me" in "hand me"; "for" + a person at the end of a
     clause ("... for the baby", "... for her", "... for my son") and "to" + a person pronoun
     after the object of a handing verb ("give the rattle to him") are fillers, like "for me" /
@@ -1290,7 +1290,7 @@ def _recipients(toks: list[Token]) -> list[Token]:
         if tok.kind == MARKER and tok.text in ("is", "are") and nxt is not None and nxt.text in _POSSESSIVE_PRONOUNS \
                 and prev is not None and prev.kind in (NOUN, WORD, ONE, AF) and _clause_end(out, k + 2) \
                 and any(t.kind == VERB for t in out[k + 2:]):
-            # "the last mug on the right is mine, bring it over": a remark on the phrase before the
+            # "the red scarf is mine, pass it over": a remark on the phrase before the
             # command ("the mug that is mine", a restriction, stays reported)
             out[k], out[k + 1] = tok.again(FILLER), nxt.again(FILLER)
             continue
@@ -1414,7 +1414,7 @@ def _edges(toks: list[Token]) -> list[Token]:
       call sign: there the first clause names the object);
     - a run of interjections (:data:`V.EDGE_INTERJECTIONS`) at the start of the instruction
       or of a clause after punctuation, or at its end after a complete phrase ("omg grab the
-      crown", "... the wooden one lol", "ok ok the third ball from the right chat");
+      crown", "... the wooden one lol", "... the second lamp from the left chat");
     - radio procedure words (:data:`V.PROCEDURE_WORDS`) that fill a clause between
       punctuation and the end or more punctuation ("..., over", "..., how copy", "..., out").
 
@@ -3398,7 +3398,7 @@ def _marker_only(c: "_Clause") -> bool:
                                or (t.kind == STOP and t.text == "no") for t in words)
 
 
-#: Correction markers that may also close the corrected phrase ("..., the red one I mean").
+#: Correction markers that may also close the corrected phrase ("..., the white one I mean").
 _AFTER_CORRECTIONS = ("i mean", "i meant", "sorry", "or rather", "rather", "i should say")
 
 
@@ -3438,7 +3438,7 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
         tail = [tk for tk in d.toks if tk.kind != PUNCT][-1:]
         if tail and tail[0].kind == FILLER and tail[0].text in _AFTER_CORRECTIONS and d.boundary == "comma" \
                 and len([tk for tk in d.toks if tk.kind not in (PUNCT, FILLER)]) >= 1:
-            marker = True  # "grab the black folder, the red one I mean": the marker said after the phrase
+            marker = True  # "fetch the green jug, the white one I mean": the marker said after the phrase
         after = clauses[k + 1] if k + 1 < len(clauses) else None
         if after is not None and d.boundary == "comma" and after.boundary in ("comma", "stop") \
                 and _marker_only(after) and not after.negated and any(
@@ -4302,8 +4302,8 @@ class OfflineParser:
         body = [c for c in clauses if c.target is not None or c.links or c.af]
 
         def called(k: int) -> bool:
-            """A noun said alone as a sentence or before a comma ("Suture.", "Clamp, not the small
-            one.", "Needle holder, tip down."): an object called for, as an instrument is."""
+            """A noun said alone as a sentence or before a comma ("Wrench.", "Spatula, not the plastic
+            one.", "Torque wrench, handle toward you."): an object called for, as an instrument is."""
             c, t = clauses[k], clauses[k].target
             words = [x for x in c.toks if x.kind not in (FILLER, PUNCT)]
             after = clauses[k + 1].boundary if k + 1 < len(clauses) else ("stop" if closed else "end")
