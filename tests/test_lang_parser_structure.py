@@ -1210,6 +1210,8 @@ def test_an_action_said_again_for_the_same_object_replaces_the_first(text, dest)
     ("Put the teapot on the tray, love", "teapot"),
     ("grab the thing, you know, the thingy by the sink", "object"),
     ("Let me check that for you. Please hand me the voucher.", "voucher"),
+    ("Bring the frisbee, good girl", "frisbee"),
+    ("Oi, pass the pepper grinder", "pepper grinder"),
 ])
 def test_more_everyday_fillers_and_generic_heads(text, cat):
     p = parse(text, guard=False)

@@ -566,7 +566,7 @@ everyone everybody yall gg ggs ez pog poggers hype letsgo wow whoa woah woo wooh
 yikes oof dang gosh geez jeez whew phew aha ooh ooo aww great perfect cool awesome excellent lovely brilliant
 splendid super good ready understood
 team kids class boys girls ladies gentlemen friends sir maam madam boss chief captain coach partner champ kiddo ta
-chef shoppers pweese pwease pleeease pleaseee heard behind morning hiya howdy love hun luv
+chef shoppers pweese pwease pleeease pleaseee heard behind morning hiya howdy love hun luv oi
 crew props cast stagehands lights sound wardrobe
 """.split())
 _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", "oh man", "my god", "my gosh",
@@ -581,7 +581,8 @@ _INTERJECTION_PHRASES = ("oh my god", "oh my gosh", "oh my goodness", "oh boy", 
                          "i'm begging you", "i am begging you", "i beg you", "pretty please", "bless you",
                          "good morning", "good afternoon", "good evening", "g'day", "hey hey", "my love",
                          "let me check that for you", "let me check", "let me look", "let me see what i can do",
-                         "one second", "just a second", "just a moment")
+                         "one second", "just a second", "just a moment", "good boy", "good girl", "good dog",
+                         "good kitty")
 #: Radio procedure words closing a message ("..., over", "..., how copy", "..., out").
 _PROCEDURE_PHRASES = ("over and out", "how do you copy", "how copy over", "how copy", "do you copy", "copy that",
                       "copy over", "roger that", "roger over", "please acknowledge", "please confirm",

@@ -624,7 +624,8 @@ EDGE_INTERJECTIONS = (
     "team", "kids", "class", "boys", "girls", "ladies", "gentlemen", "ladies and gentlemen", "boys and girls",
     "you guys", "friends", "my friend", "sir", "ma am", "maam", "madam", "boss", "chief", "captain", "coach",
     "partner", "champ", "kiddo", "ta", "ta very much", "ta love", "chef", "shoppers", "buddy boy", "pweese",
-    "pwease", "pleeease", "pleaseee", "love", "my love", "hun", "luv",
+    "pwease", "pleeease", "pleaseee", "love", "my love", "hun", "luv", "good boy", "good girl", "good dog",
+    "good kitty", "oi",
     # a stage or film crew called by department ("Crew, the crown ...", "Thanks crew.", "Stand by props.")
     "crew", "props", "cast", "stagehands", "stage crew", "lights", "sound", "wardrobe",
 )
