@@ -283,3 +283,12 @@ def test_a_compound_label_whose_head_is_a_look_alike_is_a_stand_in():
     c = _one(ground(both, "grab the cup"))
     assert c.decision == "execute" and c.referent == "c1"
     assert M.category_match("bbq sauce", "tomato sauce").level is None  # same head, both modified: still none
+
+
+def test_a_pad_is_a_support_so_to_the_pad_is_on_it():
+    from refguard.language import parse
+    p = parse("move the phone to the pad")
+    assert [a.relation for a in p.primitives[-1].anchors] == ["on"]
+    sc = scene(obj("ph1", "phone", 0.40, 0.1, size=(0.15, 0.07, 0.01)), obj("pad1", "charging pad", 0.6, -0.15, size=(0.2, 0.2, 0.01)))
+    prims = _prims(ground(sc, "move the phone to the pad"))
+    assert all(c.decision == "execute" for c in prims) and prims[-1].referent == "pad1"
