@@ -1081,3 +1081,35 @@ def test_the_middle_of_two_named_objects_is_between_them():
     p = one("grab the sponge in the middle of the two buckets")
     assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("bucket", "between")] * 2
     assert not p["anchors"][0].get("count") and af(p) == [] and not spans(p)
+
+
+@pytest.mark.parametrize("text, region", [
+    ("grab the pliers from the back of the bench", "back"),
+    ("set the vise down in the middle of the worktop", "center"),
+    ("pick the nut from the back right corner of the bench", "back_right"),
+    ("put the mug on the left side of the work top", "left"),
+])
+def test_regions_of_a_bench_or_worktop_are_table_regions(text, region):
+    # README (session 5): a region of the work surface, by whatever name, is a table region
+    p = prims(text)[-1]
+    assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", region, "on")]
+    assert not spans(p)
+
+
+def test_a_bench_without_a_region_stays_a_bench():
+    assert [a["category"] for a in prims("put the cushion on the bench")[-1]["anchors"]] == ["bench"]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("grab the smallest jar out of the three", [("smallest", 1)]),
+    ("pick the leftmost pen out of them all", [("leftmost", 1)]),
+    ("the second box out of the five, please", [("first", 2)]),
+])
+def test_out_of_a_counted_set_is_the_set_a_rank_ranks(text, want):
+    p = one(text)
+    assert af(p) == want and not spans(p) and p["anchors"] == []
+
+
+def test_out_of_a_named_container_is_still_a_source():
+    p = one("take the biggest cup out of the box")
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("box", "in")]

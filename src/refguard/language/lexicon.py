@@ -831,7 +831,7 @@ SURFACE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "des
                  "grid")
 #: The work surface whose regions can be named ("the table center", "the left side of the table").
 TABLE_NOUNS = ("table", "tabletop", "table top", "counter", "countertop", "desk", "workspace", "work surface",
-               "surface", "workbench")
+               "surface", "workbench", "bench", "benchtop", "worktop", "work top", "worktable")
 #: Words that name a group of objects, not an object ("the last cup in the row"): never an anchor.
 GROUP_NOUNS = ("row", "line", "group", "bunch", "lot", "set", "others", "ones", "rest", "pile", "picture", "image",
                "screen", "frame", "view", "scene", "area", "space", "lineup", "stack", "cluster", "bunch", "column",

@@ -2171,6 +2171,9 @@ class _Chunker:
                 head_toks = []
                 np.idx.append(tok.idx)
                 self.i += 1
+            elif k == REL and tok.text == "out of" and (np.af or np.rank is not None or np.sup) \
+                    and self._comparison_set(np, 1):
+                continue  # "the heaviest-looking jar out of the five": the set it ranks, like "of the five"
             elif k == OF:
                 nxt = self.peek(1)
                 j = 2 if nxt is not None and nxt.kind == DET and nxt.text in ("a", "an") else 1
