@@ -830,7 +830,10 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
     out = np.full(n, NEG_INF)
     if n == 0 or phrase.category is None and phrase.part is None:
         return out
-    phrase = _phrase_core(phrase, m)
+    cored = _phrase_core(phrase, m)
+    # the phrase's name as said when it carries colour words (None otherwise)
+    said = normalise_words(phrase.category) if cored is not phrase and phrase.category is not None else None
+    phrase = cored
     if perception is None:
         perception = perception_term([o.confidence for o in objects], [o.visibility for o in objects],
                                      config=config)
@@ -874,7 +877,34 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
     out = out + perception
     if exact:
         _lookalike_confidence(out, objects, phrase, m, config, eligible)
+        if said is not None:
+            _named_colour_rivals(out, objects, said, m, config, eligible)
     return out
+
+
+def _named_colour_rivals(out: np.ndarray, objects: Sequence[ObjectNode], said: str, m: Matcher,
+                         config: EvidenceConfig, eligible: Sequence[bool] | np.ndarray | None) -> None:
+    """A colour word inside the phrase's own name ("the rose bucket", "the lime crate") is
+    read as its colour (:func:`_phrase_core`), so a plain "bucket" label, whose colour is
+    unknown, fits it as fully as a "rose bucket" label does. Beside an object labelled with
+    the phrase's words as said, such a label is the less specific one and follows the
+    weak-head rule (:func:`_lookalike_confidence`): a rival only by its label's doubt,
+    doubt(c) x weak_head. An object that states a colour (its own or in its label) is
+    judged by that colour as before. In place, on ``out`` (log domain)."""
+    labels = [normalise_words(o.category) for o in objects]
+    if not any(lab == said and (eligible is None or eligible[k]) and np.isfinite(out[k])
+               for k, lab in enumerate(labels)):
+        return
+    weak = float(getattr(m, "weak_head", 0.5))
+    c_typ = float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
+    for k, o in enumerate(objects):
+        if (eligible is not None and not eligible[k]) or not np.isfinite(out[k]) or labels[k] == said:
+            continue
+        if object_value(o, "color", m) is not None:
+            continue
+        c = min(max(float(o.confidence), 1e-6), 1.0)
+        alt = max(0.0, 1.0 - c / c_typ) * weak
+        out[k] = out[k] + math.log(alt) if alt > 0.0 else NEG_INF
 
 
 def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase: ObjectPhrase, m: Matcher,
