@@ -292,3 +292,46 @@ def test_a_pad_is_a_support_so_to_the_pad_is_on_it():
     sc = scene(obj("ph1", "phone", 0.40, 0.1, size=(0.15, 0.07, 0.01)), obj("pad1", "charging pad", 0.6, -0.15, size=(0.2, 0.2, 0.01)))
     prims = _prims(ground(sc, "move the phone to the pad"))
     assert all(c.decision == "execute" for c in prims) and prims[-1].referent == "pad1"
+
+
+# ---- a colour word inside the phrase's own name ("the X of <flower>") ----------------------
+
+def test_a_label_with_the_phrases_colour_word_beats_a_plain_label_of_unknown_colour():
+    from refguard.language.query import ObjectPhrase
+    from refguard.evidence import object_evidence
+    from refguard.scene import parse_scene
+    import numpy as np
+    # "the crate of lavender" names a "lavender crate": the parser keeps the flower in the name
+    sc = scene(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12)),
+               obj("c2", "lavender crate", 0.45, -0.2, size=(0.2, 0.15, 0.12)))
+    c = _one(ground(sc, "fetch the crate of lavender"))
+    assert c.decision == "execute" and c.referent == "c2"
+    ev = object_evidence(sc.objects, ObjectPhrase(category="lavender crate"), matcher=M)
+    assert np.isfinite(ev[1]) and not np.isfinite(ev[0])
+    # a plain crate that states another colour is no candidate; one stating the colour is
+    purple = scene(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12), attributes={"color": "purple"}),
+                   obj("c2", "lavender crate", 0.45, -0.2, size=(0.2, 0.15, 0.12)))
+    ev = object_evidence(purple.objects, ObjectPhrase(category="lavender crate"), matcher=M)
+    assert np.isfinite(ev).all()
+    # a doubtful plain label stays a rival (its doubt), so no confident pick of either
+    doubt = parse_scene({"schema": "refguard.scene/v1", "objects": [
+        dict(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12)), confidence=0.3),
+        dict(obj("c2", "lavender crate", 0.45, -0.2, size=(0.2, 0.15, 0.12)), confidence=0.9),
+        dict(obj("b1", "bowl", 0.6, 0.0), confidence=0.9)], "held": None})
+    ev = object_evidence(doubt.objects, ObjectPhrase(category="lavender crate"), matcher=M)
+    assert np.isfinite(ev[0]) and ev[0] < ev[1]
+    # with no label naming the flower, the plain crate is still the crate asked for
+    lone = scene(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12)), obj("b1", "bowl", 0.6, 0.0))
+    c = _one(ground(lone, "fetch the crate of lavender"))
+    assert c.decision == "execute" and c.referent == "c1"
+
+
+def test_floral_foam_is_a_lexicon_category_not_a_material():
+    from refguard.language import parse
+    prog = parse("drop the flower foam into the pail")
+    assert prog.error is None and prog.primitives[0].target.category == "flower foam"
+    sc = scene(obj("f1", "floral foam", 0.45, 0.2, size=(0.08, 0.05, 0.05)),
+               obj("s1", "sponge", 0.45, -0.1, size=(0.08, 0.05, 0.03)),
+               obj("p1", "pail", 0.6, 0.1, size=(0.25, 0.25, 0.25)))
+    prims = _prims(ground(sc, "drop the flower foam into the pail"))
+    assert [(p.action, p.decision, p.target, p.referent) for p in prims] == [("place", "execute", "f1", "p1")]
