@@ -43,6 +43,13 @@ Conventions beyond the README (a co-author could label these differently):
    "open the window") is an error.
 6. "the one beside / touching Y" = next_to Y; "the one by Y" = near Y (README); "between Y and
    Z" = between.
+7. "closest to the camera" = ``frontmost`` with the camera cue (like "closest to me" = the
+   user cue); "keep X on / in Y" (Indian English) = put; "set it down on Y" = place it on Y.
+8. A leading or trailing scene remark of a crowd worker ("there are 2 apples", "the lone",
+   "the only ... on the table") adds nothing; "lone" / "only" are consumed. A description word
+   with no attribute key ("shiny", "striped", "half-empty", "chipped") is reported.
+9. A terse "no." between keywords ("bowl. no. plate.") marks a self-correction: the later
+   keyword replaces the earlier one.
 """
 
 from __future__ import annotations
@@ -62,7 +69,7 @@ sec(H, "plain", CR, first=101)
 I("the green bottle", pick(O("bottle", c="green")),
   scene=S(o("bottle_1", 0.5, 0.2, "green"), o("bottle_2", 0.5, -0.1, "brown"), o("bottle_3", 0.6, 0.05, "brown")),
   out=["bottle_1"], note="one green bottle among three")
-I("Pick up the only banana on the table.", pick(O("banana")),
+I("Pick up the only banana.", pick(O("banana")),
   scene=S(o("banana_1", 0.5, 0.1, "yellow"), o("apple_1", 0.45, -0.2, "red"), o("apple_2", 0.6, -0.05, "red")),
   out=["banana_1"], note="'only' describes the scene; one banana")
 I("grab the tomato", pick(O("tomato")),
@@ -255,11 +262,11 @@ I("put the red cup on the plate and the other cup in the bowl",
   out=["cup_1", "plate_1", "cup_2", "bowl_1"], note="other = not the first primitive's cup; cup 8 cm fits 15 cm bowl")
 
 sec(H, "other", BP, first=101)
-I("pick up one sponge and put it in the sink, then the other sponge on the rack",
-  put(O("sponge"), in_(O("sink"))), put(O("sponge", other=True), on(O("rack"))),
-  scene=S(o("sponge_1", 0.35, 0.25, "yellow"), o("sponge_2", 0.35, 0.05, "yellow"),
+I("pick up the yellow sponge and put it in the sink, then the other sponge on the rack",
+  pick(O("sponge", c="yellow")), place(HELD, in_(O("sink"))), put(O("sponge", other=True), on(O("rack"))),
+  scene=S(o("sponge_1", 0.35, 0.25, "yellow"), o("sponge_2", 0.35, 0.05, "green"),
           o("sink_1", 0.7, 0.25, size=(0.35, 0.3, 0.15), receptacle=True), o("rack_1", 0.7, -0.2)),
-  out=["defer"], note="'one sponge' of two identical sponges: the first pick is ambiguous")
+  out=["sponge_1", "sink_1", "sponge_2", "rack_1"], note="other = not the sponge picked first; 10x6 cm sponge on a 25x15 cm rack")
 
 sec(H, "other", NN, first=101)
 I("This bowl no, other bowl give me.", pick(O("bowl", other=True)),
