@@ -164,7 +164,7 @@ I("pick up the fourth block from the left and place it in the bin",
 
 # ============================================================================ superlative
 sec(H, "superlative", CR, first=101)
-I("the biggest of the three bowls", pick(O("bowl"), af=("largest",)),
+I("biggest one of the 3 bowls", pick(O("bowl"), af=("largest",)),
   scene=S(o("bowl_1", 0.5, 0.3, "white", size=(0.1, 0.1, 0.05)), o("bowl_2", 0.5, 0.05, "white", size=(0.18, 0.18, 0.08)),
           o("bowl_3", 0.5, -0.2, "white", size=(0.12, 0.12, 0.06))),
   out=["bowl_2"], note="clearly largest bowl_2; 'of the three' no count")
@@ -255,8 +255,8 @@ I("All the fruits you take, only banana leave.", pick(O("fruit", n="all", ex=[O(
 
 # ============================================================================ other
 sec(H, "other", CR, first=101)
-I("put the red cup on the plate and the other cup in the bowl",
-  put(O("cup", c="red"), on(O("plate"))), put(O("cup", other=True), in_(O("bowl"))),
+I("put the red cup on the white plate and then the other cup in the bowl",
+  put(O("cup", c="red"), on(O("plate", c="white"))), put(O("cup", other=True), in_(O("bowl"))),
   scene=S(o("cup_1", 0.35, 0.25, "red"), o("cup_2", 0.35, 0.0, "white"), o("plate_1", 0.65, 0.2, "white"),
           o("bowl_1", 0.65, -0.15, "blue", size=(0.15, 0.15, 0.07), receptacle=True)),
   out=["cup_1", "plate_1", "cup_2", "bowl_1"], note="other = not the first primitive's cup; cup 8 cm fits 15 cm bowl")
@@ -399,8 +399,8 @@ I("apple between the two bowls", pick(O("apple"), *between(O("bowl"), O("bowl"))
   out=["apple_1"], note="apple_1 between the bowls, apple_2 outside")
 
 sec(H, "relation", BP, first=101)
-I("move the coke can near the apple", put(O("coke can"), near(O("apple"))),
-  scene=S(o("coke-can_1", 0.35, 0.2, "red", size=(0.066, 0.066, 0.12)), o("apple_1", 0.65, -0.1, "red")),
+I("move the coke can near the green apple", put(O("coke can"), near(O("apple", c="green"))),
+  scene=S(o("coke-can_1", 0.35, 0.2, "red", size=(0.066, 0.066, 0.12)), o("apple_1", 0.65, -0.1, "green")),
   out=["coke-can_1", "apple_1"], note="RT-2 style move near = put near (placeable)")
 I("take the pear that is closest to the bowl", pick(O("pear"), closest(O("bowl"))),
   scene=S(o("bowl_1", 0.5, 0.0, "white"), o("pear_1", 0.5, 0.15, "green"), o("pear_2", 0.5, -0.35, "green")),
