@@ -128,6 +128,9 @@ I("Put the flashlight in the backpack.", put(O("flashlight"), in_(O("backpack"))
 I("Put the pot on the stove.", put(O("pot"), on(O("stove"))),
   scene=S(q("pot_1", 0.35, 0.25), R("stove_1", 0.65, -0.2)), out=["pot_1", "stove_1"],
   note="camp stove 0.3 m top holds the 0.2 m pot")
+I("Put the kettle on the cooler.", put(O("kettle"), on(O("cooler"))),
+  scene=S(q("kettle_1", 0.3, 0.3), R("cooler_1", 0.65, -0.15)), out=["kettle_1", "cooler_1"],
+  note="cooler lid holds the kettle")
 sec(H, "plain", "hardware-store")
 I("Can you put the hammer in the bin?", put(O("hammer"), in_(O("bin"))),
   scene=S(q("hammer_1", 0.35, 0.25), R("bin_1", 0.65, -0.2)), out=["hammer_1", "bin_1"],
@@ -154,6 +157,9 @@ sec(H, "plain", "grandparent")
 I("Pick up my phone.", pick(O("phone")),
   scene=S(q("phone_1", 0.45, 0.1), q("vase_1", 0.65, -0.25)), out=["phone_1"],
   note="possessive 'my' consumed like 'the'")
+I("Put the phone on the book, please.", put(O("phone"), on(O("book"))),
+  scene=S(q("phone_1", 0.35, 0.25), R("book_1", 0.65, -0.15)), out=["phone_1", "book_1"],
+  note="the book's 0.2 x 0.14 top holds the phone")
 I("Put the teacup on the saucer.", put(O("teacup"), on(O("saucer"))),
   scene=S(q("teacup_1", 0.35, 0.2), R("saucer_1", 0.6, -0.2)), out=["teacup_1", "saucer_1"],
   note="saucer 0.15 m top covers the 0.09 m cup")
@@ -179,7 +185,7 @@ I("On my screen, it's the first mug on the left.", pick(O("mug"), af=["leftmost"
   note="camera cue (video call); camera left is -y, so the first on the left is mug_3")
 sec(H, "ordinal", "plumber")
 I("Second bucket from the left.", pick(O("bucket"), af=[("leftmost", 2)]),
-  scene=S(*row("bucket", 4, x=0.55, y0=0.48, dy=-0.32, size=SZ["bucket"])), out=["defer"],
+  scene=S(*row("bucket", 4, x=0.55, y0=0.45, dy=-0.3, size=SZ["bucket"])), out=["defer"],
   note="no cue with a camera: robot reads bucket_2, camera reads bucket_3: frames disagree")
 
 # ============================================================================ superlative
@@ -208,6 +214,10 @@ I("Hand me the middle flashlight.", pick(O("flashlight"), af=["middle"]),
 sec(H, "middle", "grandparent")
 I("The cup in the middle, love.", pick(O("cup"), af=["middle"]),
   scene=S(*row("cup", 3, x=0.45, y0=0.2, dy=-0.2)), out=["cup_2"], note="'love' a vocative; middle cup")
+sec(H, "middle", "dj-booth")
+I("Grab the middle one of the three crates.", pick(O("crate"), af=["middle"]),
+  scene=S(*row("crate", 3, x=0.55, y0=0.4, dy=-0.4, size=SZ["crate"])), out=["crate_2"],
+  note="'one of the three crates' = crate, no count; the middle of a row is frame-free")
 
 # ============================================================================ negation
 sec(H, "negation", "plumber")
@@ -314,11 +324,17 @@ I("Put the small washer in the cup, and the big one in the bucket.",
   scene=S(q("washer_1", 0.3, 0.25, size_attr="small"), q("washer_2", 0.3, 0.05, size_attr="large", size=(0.05, 0.05, 0.006)),
           R("cup_1", 0.65, 0.25), R("bucket_1", 0.65, -0.2)),
   out=["washer_1", "cup_1", "washer_2", "bucket_1"], note="elided noun = washer; big = large")
+sec(H, "ellipsis", "grandparent")
+I("Put the blue mug on the tray, and the red one on the saucer.",
+  put(O("mug", "blue"), on(O("tray"))), put(O("mug", "red"), on(O("saucer"))),
+  scene=S(q("mug_1", 0.3, 0.25, "blue"), q("mug_2", 0.3, 0.0, "red"), R("tray_1", 0.65, 0.25),
+          R("saucer_1", 0.65, -0.2)),
+  out=["mug_1", "tray_1", "mug_2", "saucer_1"], note="elided noun = mug; each its own destination")
 
 # ============================================================================ region
 sec(H, "region", "hardware-store")
 I("Take the level from the back of the counter.", pick(O("level"), on(T("back"))),
-  scene=NC(TABLE, q("level_1", 0.85, 0.1), q("level_2", 0.25, -0.1)), out=["level_1"],
+  scene=NC(TABLE, q("level_1", 0.78, 0.1), q("level_2", 0.25, -0.1)), out=["level_1"],
   note="counter = the table; back (robot frame, no camera) = far from the robot")
 sec(H, "region", "camping")
 I("Put the mug on the left side of the table.", put(O("mug"), on(T("left"))),
@@ -343,9 +359,17 @@ sec(H, "part", "camping")
 I("Put the matches in the front pocket of the backpack.",
   put(O("matches"), in_(O("pocket", part="front pocket", of=O("backpack")))),
   scene=S(q("matches_1", 0.35, 0.2), q("backpack_1", 0.65, -0.2, receptacle=True),
-          q("pocket_front", 0.54, -0.2, cat="pocket", z=0.1, part="front pocket", part_of="backpack_1",
+          q("pocket_front", 0.475, -0.2, cat="pocket", z=0.1, size=(0.05, 0.2, 0.15), part="front pocket", part_of="backpack_1",
             receptacle=True)),
   out=["matches_1", "pocket_front"], note="0.035 m box fits the 0.05 m pocket; the pocket is a declared part")
+
+sec(H, "part", "plumber")
+I("Put the washer in the left compartment of the toolbox.",
+  put(O("washer"), in_(O("compartment", part="left compartment", of=O("toolbox")))),
+  scene=S(q("washer_1", 0.3, 0.3), q("toolbox_1", 0.6, 0.0, size=(0.2, 0.4, 0.2)),
+          q("compartment_l", 0.6, 0.1, z=0.16, part="left compartment", part_of="toolbox_1", receptacle=True),
+          q("compartment_r", 0.6, -0.1, z=0.16, part="right compartment", part_of="toolbox_1", receptacle=True)),
+  out=["washer_1", "compartment_l"], note="a part's name as said; the 0.03 m washer fits the 0.1 m compartment")
 
 # ============================================================================ relation
 sec(H, "relation", "art-studio")
@@ -407,6 +431,10 @@ I("Pass me the right microphone, your right, my right.",
   pick(O("microphone"), af=["rightmost"], conflict=("robot", "user")),
   scene=S(q("microphone_1", 0.45, 0.2), q("microphone_2", 0.45, -0.2), user=True), out=["defer"],
   note="robot and user frames disagree; both stated")
+sec(H, "frame-conflict", "camping")
+I("The left flashlight, your left and my left.", pick(O("flashlight"), af=["leftmost"], conflict=("robot", "user")),
+  scene=S(q("flashlight_1", 0.45, 0.2), q("flashlight_2", 0.45, -0.2), user=True), out=["defer"],
+  note="two viewers named for one side: conflict, in the order said")
 
 # ============================================================================ politeness
 sec(H, "politeness", "grandparent")
@@ -455,6 +483,14 @@ sec(H, "unparsed", "grandparent")
 I("Pass me the mug Grandpa always uses.", pick(O("mug"), un=["Grandpa always uses"]),
   scene=S(q("mug_1", 0.45, 0.2), q("mug_2", 0.45, -0.2)), out=["defer"],
   note="a habit / owner clause: reported from its first content word")
+sec(H, "unparsed", "hardware-store")
+I("Grab the paint can with the dented lid.", pick(O("paint can"), un=["dented lid"]),
+  scene=S(q("paint-can_1", 0.45, 0.2), q("paint-can_2", 0.45, -0.2)), out=["defer"],
+  note="a part's condition: reported")
+sec(H, "unparsed", "dj-booth")
+I("Grab the record I played last.", pick(O("record"), un=["played last"]),
+  scene=S(q("record_1", 0.45, 0.25), q("record_2", 0.45, -0.25)), out=["defer"],
+  note="what the speaker did earlier: a relative clause the program cannot carry")
 
 # ============================================================================ verb
 sec(H, "verb", "hardware-store")
