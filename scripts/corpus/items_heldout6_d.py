@@ -75,9 +75,9 @@ I("Pick up the only banana.", pick(O("banana")),
 I("grab the tomato", pick(O("tomato")),
   scene=S(o("tomato_1", 0.45, 0.0, "red"), o("tomato_2", 0.6, 0.2, "red")),
   out=["defer"], note="under-specified: two identical tomatoes")
-I("the mug", pick(O("mug")),
-  scene=S(o("mug_1", 0.5, 0.1, "blue"), o("mug_2", 0.5, -0.15, "white")),
-  out=["defer"], note="two mugs, nothing tells them apart")
+I("mug on the table, that one", pick(O("mug"), on(O("table"))),
+  scene=S(o("table_1", 0.5, 0.0, z=-0.01), o("mug_1", 0.5, 0.1, "blue"), o("mug_2", 0.5, -0.15, "white")),
+  out=["defer"], note="under-specified: both mugs stand on the table")
 I("Please the spoon.", pick(O("spoon")),
   scene=S(o("spoon_1", 0.45, 0.1), o("fork_1", 0.45, -0.1), o("knife_1", 0.6, 0.0)),
   out=["spoon_1"], note="clumsy crowd phrase, bare phrase = pick; one spoon")
@@ -89,10 +89,10 @@ I("pick up the coke can", pick(O("coke can")),
 I("lift the sponge off the table", pick(O("sponge"), on(O("table"))),
   scene=S(o("table_1", 0.5, 0.0, z=-0.01), o("sponge_1", 0.5, 0.1, "yellow"), o("bowl_1", 0.5, -0.2, "white")),
   out=["sponge_1"], note="'off the table' = on the table (a support); one sponge")
-I("put the carrot in the pot", put(O("carrot"), in_(O("pot"))),
-  scene=S(o("carrot_1", 0.4, 0.2, "orange"), o("pot_1", 0.6, -0.1, "silver", receptacle=True)),
-  out=["carrot_1", "pot_1"], note="carrot 3 cm wide fits the 20 cm pot")
-I("place the apple onto the plate", put(O("apple"), on(O("plate"))),
+I("put the carrot inside the cooking pot", put(O("carrot"), in_(O("cooking pot"))),
+  scene=S(o("carrot_1", 0.4, 0.2, "orange"), o("cooking-pot_1", 0.6, -0.1, "silver", size=(0.2, 0.2, 0.12), receptacle=True)),
+  out=["carrot_1", "cooking-pot_1"], note="carrot 3 cm wide fits the 20 cm pot")
+I("set the red apple down onto the plate", put(O("apple", c="red"), on(O("plate"))),
   scene=S(o("apple_1", 0.4, 0.2, "red"), o("plate_1", 0.6, -0.1, "white")),
   out=["apple_1", "plate_1"], note="one apple, one plate")
 
@@ -195,7 +195,7 @@ sec(H, "middle", CR, first=101)
 I("the middle one of the three yellow cups", pick(O("cup", c="yellow"), af=("middle",)),
   scene=S(*row("cup", 3, colors=["yellow"] * 3), o("cup_4", 0.75, 0.0, "red")),
   out=["cup_2"], note="middle of the three yellow cups; same in both frames")
-I("cup in the middle", pick(O("cup"), af=("middle",)),
+I("grab the cup thats in the middle", pick(O("cup"), af=("middle",)),
   scene=S(*row("cup", 4, colors=["white"] * 4)),
   out=["defer"], note="four in a row: no single middle cup")
 
