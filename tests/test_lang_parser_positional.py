@@ -1113,3 +1113,20 @@ def test_out_of_a_counted_set_is_the_set_a_rank_ranks(text, want):
 def test_out_of_a_named_container_is_still_a_source():
     p = one("take the biggest cup out of the box")
     assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("box", "in")]
+
+
+@pytest.mark.parametrize("text, target, excluded", [
+    ("grab the wooden spoon not the metal", "spoon", "metal"),
+    ("pass me the paper plate, not the plastic", "plate", "plastic"),
+    ("the steel pan not the porcelain please", "pan", "ceramic"),
+    ("any plate except the paper", "plate", "paper"),
+])
+def test_a_bare_material_word_after_a_negation_is_the_excluded_ones_material(text, target, excluded):
+    # the noun is elided ("not the metal one"): the exclusion names a material, no category
+    p = one(text)
+    assert p["target"]["category"] == target
+    assert p["target"]["exclude"] == [{"category": None, "attributes": {"material": excluded}}]
+
+
+def test_a_bare_material_word_as_the_target_is_still_a_noun():
+    assert one("take the plastic")["target"]["category"] == "plastic"

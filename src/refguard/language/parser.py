@@ -4506,6 +4506,12 @@ class OfflineParser:
         head = np.head if np.head is not None and not np.generic else None
         if head is None and not np.attrs:
             return None
+        if head is not None and head != category and category not in (None, "object") and "material" not in np.attrs \
+                and head in self._t.lex.material_words and head not in self._t.lex.category_words:
+            # "the steel pan, not the ceramic": a bare material word (no lexicon noun) names the
+            # excluded one by its material, the noun elided
+            material = self._t.lex.material_words[head]
+            return ObjectPhrase(None, tuple(sorted({**np.attrs, "material": material}.items())))
         return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
 
     def _phrase(self, np: _NP, last_target: ObjectPhrase | None, used: set[int] | None = None) -> ObjectPhrase:
