@@ -63,3 +63,24 @@ I("Please put the apple in basket.", put(O("apple"), in_(O("basket"))),
 I("Bring for me the lemon.", pick(O("lemon")),
   scene=S(o("lemon_1", 0.5, 0.1, "yellow"), o("cup_1", 0.5, -0.2, "white")),
   out=["lemon_1"], note="Portuguese order 'traga para mim'; bring for me = pick (README)")
+
+# ============================================================================ benchmark chains
+sec(H, "pronoun", BP, first=101)
+I("grasp the blue block, stack it on top of the red block, then take the pink block and drop it in the drawer",
+  pick(O("block", c="blue")), place(HELD, on(O("block", c="red"))),
+  pick(O("block", c="pink")), place(HELD, in_(O("drawer"))),
+  scene=S(o("block_1", 0.35, 0.25, "blue"), o("block_2", 0.6, 0.2, "red"), o("block_3", 0.35, -0.05, "pink"),
+          o("drawer_1", 0.7, -0.2, receptacle=True)),
+  out=["block_1", "block_2", "block_3", "drawer_1"], note="CALVIN-style chain of two puts; 'it' = the block just picked")
+
+sec(H, "verb-unsupported", BP, first=101)
+I("pick up the yellow block from the tray, place it in the drawer and then turn on the light",
+  pick(O("block", c="yellow"), on(O("tray"))), place(HELD, in_(O("drawer"))), top=("turn on the light",),
+  scene=S(o("tray_1", 0.4, 0.15, size=(0.3, 0.22, 0.03)), o("block_1", 0.4, 0.15, "yellow", z=0.055),
+          o("block_2", 0.4, -0.2, "yellow"), o("drawer_1", 0.72, -0.1, receptacle=True)),
+  out=["block_1", "drawer_1"], note="the yellow block on the tray (the other is on the table); trailing unsupported step is a top-level span")
+
+sec(H, "relation", BP, first=101)
+I("move the apple to the left of the can", put(O("apple"), left(O("can"))),
+  scene=S(o("apple_1", 0.35, 0.2, "red"), o("can_1", 0.65, -0.1, "red")),
+  out=["apple_1", "defer"], note="directional destination with no cue: robot left and camera left are opposite sides of the can")
