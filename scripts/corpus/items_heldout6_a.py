@@ -177,10 +177,10 @@ I("Grab the third paint can from the left.", pick(O("paint can"), af=[("leftmost
   scene=NC(*row("paint can", 4, y0=0.36, dy=-0.24, size=SZ["paint can"])), out=["paint-can_3"],
   note="no camera: robot frame only; robot-left is +y, so third from the left is paint-can_3")
 sec(H, "ordinal", "dj-booth")
-I("The second record from the right, from where you're standing.",
-  pick(O("record"), af=[("rightmost", 2)], cue="robot"),
-  scene=S(*row("record", 3, x=0.45, y0=0.36, dy=-0.36, size=SZ["record"])), out=["record_2"],
-  note="robot cue; robot right is -y: record_3 then record_2")
+I("The second cable from the right, from where you're standing.",
+  pick(O("cable"), af=[("rightmost", 2)], cue="robot"),
+  scene=S(*row("cable", 4, x=0.45, y0=0.36, dy=-0.24, size=SZ["cable"])), out=["cable_3"],
+  note="robot cue; robot right is -y: cable_4 then cable_3 (the camera would read cable_2)")
 sec(H, "ordinal", "grandparent")
 I("On my screen, it's the first mug on the left.", pick(O("mug"), af=["leftmost"], cue="camera"),
   scene=S(*row("mug", 3, y0=0.25, dy=-0.25)), out=["mug_3"],
