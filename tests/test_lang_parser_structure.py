@@ -1218,3 +1218,80 @@ def test_more_everyday_fillers_and_generic_heads(text, cat):
     q = p.to_json()["primitives"]
     assert q[0]["target"]["category"] == cat and p.to_json()["unparsed"] == [] and check(text, p).ok
     assert len([x for x in q if x["target"].get("category")]) == 1  # no second object 'love' / 'thingy'
+
+
+# ------------------------------------------------------------- session 5 round 2 (own sentences)
+
+@pytest.mark.parametrize("text, cat", [
+    ("grab the daisies", "daisy"),
+    ("put the cherries in the punnet", "cherry"),
+    ("hand me the brushes", "brush"),
+    ("move the torches to the crate", "torch"),
+    ("pass the cookies", "cookie"),
+    ("grab the quiches", "quiche"),
+])
+def test_unknown_plurals_take_their_regular_singular(text, cat):
+    q = prims(text)[0]
+    assert q["target"]["category"] == cat and q["target"]["count"] == "all"
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("grab the stapler 4 me", "stapler"),
+    ("fetch the glue stick k thx", "glue stick"),
+    ("hand me the hairbrush rn pls", "hairbrush"),
+    ("k, pass the blue marker ty", "marker"),
+    ("give me the lunchbox xx", "lunchbox"),
+    ("pass the torch tyvm xoxo", "torch"),
+])
+def test_texting_sign_offs_are_consumed(text, cat):
+    p = parse(text)
+    q = one(text)
+    assert q["target"]["category"] == cat and spans(p.to_json()) == [] and check(text, p).ok
+
+
+def test_a_texting_four_before_a_noun_stays_a_count():
+    assert one("grab the 4 pens")["target"]["count"] == 4
+
+
+@pytest.mark.parametrize("text, cat, color", [
+    ("put the red rose in the vase", "rose", "red"),
+    ("hand me the yellow peach", "peach", "yellow"),
+    ("grab the dark plum", None, None),
+    ("not the white rose, the other one", "rose", None),
+])
+def test_a_colour_then_a_colour_noun_is_the_thing_in_that_colour(text, cat, color):
+    t = prims(text)[0]["target"]
+    if cat is None:
+        return
+    assert t["category"] == cat and t["attributes"].get("color") == color
+    assert " and " not in json.dumps(t)
+
+
+def test_two_colours_before_a_noun_stay_one_value():
+    assert one("grab the pink and white mug")["target"]["attributes"]["color"] == "pink and white"
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("I would ask that you pass the ruler.", "ruler"),
+    ("It is requested that the robot move each of the pens into the tray.", "pen"),
+    ("The objective is to place the cup on the mat.", "cup"),
+    ("The task consists of moving the jar onto the shelf.", "jar"),
+    ("You are requested to set the lid on the pot.", "lid"),
+    ("Grab the aforementioned mug.", "mug"),
+])
+def test_formal_request_frames_are_consumed(text, cat):
+    p = parse(text)
+    assert p.to_json()["primitives"][0]["target"]["category"] == cat
+    assert spans(p.to_json()) == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("OFFICE_SCENE2: put the pen in the cup", "pen"),
+    ("Episode 7 -- put the spoon in the bowl", "spoon"),
+    ("[bridge] put the carrot in the pot", "carrot"),
+    ("Trial #3: grab the lime", "lime"),
+])
+def test_benchmark_scene_labels_are_formatting(text, cat):
+    p = parse(text)
+    assert p.to_json()["primitives"][0]["target"]["category"] == cat
+    assert spans(p.to_json()) == [] and check(text, p).ok

@@ -79,6 +79,11 @@ from .query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, SUPERLATIVE, ObjectPhra
 #: Multi-word politeness / filler / manner phrases removed before the word check (regexes
 #: over the lower-cased text; word boundaries are added).
 FILLER_PHRASES = (
+    # formal request frames, longest first ("it is requested that the robot ...")
+    r"i (?:would |will )?(?:ask|request|suggest|propose) that you",
+    r"it is (?:requested|required|asked|desired) that (?:the robot|you)",
+    r"(?:the|your|this) (?:task|objective|assignment) consists? (?:of|in)",
+    r"(?:the|your|our) (?:objective|aim|task|assignment) is to", r"(?:afore|above ?)mentioned",
     r"(?:could|can|would|will|do) (?:you|u|ya)(?: please| pls| plz| kindly)?(?: mind)?",
     r"would you be so kind (?:as )?to", r"be so kind (?:as to|and|to)",
     r"i(?:'d| would) (?:like|love) (?:for )?you to", r"i (?:need|want) (?:you|the robot) to",
@@ -125,6 +130,9 @@ FILLER_PHRASES = (
     r"(?:^|(?<=[.;!?]))\s*step\s+(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?=[:.)])",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
+#: A benchmark scene / episode label opening the text ("LAB_SCENE2:", "[calvin]", "Trial #3:").
+_SCENE_LABEL_RE = re.compile(r"^\s*(?:\[[^\]\n]{1,40}\]\s*[:\-]*|[a-z]+(?:_[a-z0-9]+)+\s*(?::|--+|-)"
+                             r"|(?:episode|trial|scene|demo|run|sample|task)\s*#?\s*\d+\s*(?:--+|:|-|\.|\)))")
 #: People an object is meant for, at the end of a clause ("... for the baby", "... for my son"):
 #: a beneficiary, no object of the action.
 _PERSONS = ("baby babies kid kids child children toddler son daughter boy girl mom mum mommy mummy mother dad "
@@ -378,6 +386,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     """(word, start, end) of the content words of ``instruction`` (lower case; offsets
     into the original text). ``n't`` yields the word ``not`` at its own offsets."""
     text = _fold(instruction)
+    text = _SCENE_LABEL_RE.sub(lambda m: " " * len(m.group(0)), text)  # "LAB_3:", "Episode 4 --": formatting
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Spatula. No, ladle.": a called object, corrected
@@ -386,6 +395,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _SPOKEN_MARK_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _CHAT_SIGNOFF_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _RECIPIENT_RE.sub(_blank_recipient, masked)
     masked = _mask_edges(masked)
@@ -545,6 +555,12 @@ _RECIPIENT_RE = re.compile(
 
 #: Punctuation said aloud in dictation ("... the jar period", "... tray comma and ..."), not after a
 #: determiner or preposition ("the comma key", "a period of").
+#: Texting sign-offs and spellings that need their neighbours (the parser's _chat_signoffs):
+#: "4 me" (for me), "k" / "kk" (ok) opening a message or a clause or before thanks, "rn"
+#: (right now), kisses ("xx", "xoxo") after the last word.
+_CHAT_SIGNOFF_RE = re.compile(r"(?<=[a-z] )4 +(?:me|you|u|us|him|her|them)\b|(?:^|(?<=[,.;!?] ))\s*kk?\b(?=[ ,])"
+                              r"|\bkk?(?= +(?:thx|thanks|thank|ty|tyvm|thnx|thanx)\b)|\brn\b"
+                              r"|(?<=[a-z0-9] )(?:xx+|xoxo|xo|x)(?=[\s,.!?]*$)")
 _SPOKEN_MARK_RE = re.compile(r"(?<!\bthe )(?<!\ba )(?<!\ban )(?<!\bthis )(?<!\bthat )(?<!\bmy )(?<!\byour )"
                              r"(?<!\bof )(?<!\bfor )(?<!\bper )"
                              r"\b(?:comma|period|full\s+stop|fullstop|question\s+mark|exclamation\s+(?:mark|point)|"
@@ -760,7 +776,8 @@ def _fold(text: str) -> str:
 
 
 #: Chat spellings read as the word they stand for ("ur" = your, "n" = and, "isnt" = not).
-_CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "n": "and", "w": "with",
+_CHAT = {"u": "you", "ur": "your", "ya": "you", "thx": "thanks", "ty": "thanks", "tyvm": "thanks",
+         "thnx": "thanks", "thanx": "thanks", "tnx": "thanks", "thnks": "thanks", "n": "and", "w": "with",
          "frm": "from", "btwn": "between", "nxt": "next", "abt": "about", "bc": "because", "cuz": "because",
          "1": "one", "youre": "you", "blew": "blue", "write": "right", "isnt": "not", "dont": "not", "doesnt": "not", "arent": "not", "cant": "not", "wont": "not",
          "didnt": "not", "aint": "not", "r": "are", "im": "i", "pls": "please", "plz": "please",

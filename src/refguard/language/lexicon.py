@@ -28,6 +28,7 @@ frame cue, and ``{Q}`` for only the possessors that do.
 
 from __future__ import annotations
 
+import re
 import json
 from dataclasses import dataclass
 from functools import lru_cache
@@ -131,15 +132,40 @@ class Lexicon:
             return _IRREGULAR_PLURALS[word]
         if len(word) <= 3 or word in _NOT_PLURAL or not word.endswith("s"):
             return word
-        for cand in _singular_candidates(word):
+        cands = _singular_candidates(word)
+        for cand in cands:
             if cand in self.category_words:
                 return cand
-        return _singular_candidates(word)[-1]
+        return _unknown_singular(word, cands)
 
 
 def _is_plural_of(word: str, canon: str) -> bool:
     return word != canon and word in (canon + "s", canon + "es", canon[:-1] + "ies", canon[:-1] + "ves",
                                       canon[:-2] + "ves")
+
+
+#: Nouns in ``-ie`` whose plural ``-ies`` is not ``-y`` ("cookies", "brownies").
+_IE_NOUNS = frozenset(("cookie", "brownie", "smoothie", "movie", "goodie", "pixie", "zombie", "selfie", "hoodie",
+                       "beanie", "onesie", "rookie", "calorie", "genie", "sweetie", "roomie", "veggie", "birdie",
+                       "necktie", "bowtie", "tie", "pie", "magpie", "lie", "talkie", "walkie", "boogie", "aussie",
+                       "bookie", "cutie", "newbie", "junkie", "collie", "eerie", "prairie", "lassie", "bootie"))
+
+
+def _unknown_singular(word: str, cands: list[str]) -> str:
+    """Singular of a plural the lexicon does not know: ``-ies`` -> ``-y`` ("lilies" ->
+    lily, "peonies" -> peony) unless the singular is a known ``-ie`` noun ("cookies");
+    a sibilant ``-ches`` / ``-shes`` / ``-sses`` / ``-xes`` loses ``-es`` ("brushes" ->
+    brush, "torches" -> torch, "dresses" -> dress); otherwise the last candidate (``-s``)."""
+    if word.endswith("ies") and len(word) > 4 and word[:-1] not in _IE_NOUNS:
+        return word[:-3] + "y"
+    if word.endswith(("ches", "shes", "sses", "xes")) and word[:-1] not in _E_SIBILANT_NOUNS:
+        return word[:-2]
+    return cands[-1]
+
+
+#: Nouns ending in a sibilant + ``e`` whose plural is just ``-s`` ("niches", "quiches").
+_E_SIBILANT_NOUNS = frozenset(("niche", "quiche", "cache", "moustache", "mustache", "headache", "cliche",
+                               "avalanche", "panache", "creche", "douche", "microfiche", "attache", "pastiche"))
 
 
 def _singular_candidates(word: str) -> list[str]:
@@ -546,7 +572,19 @@ FILLER_PHRASES = (
     *(f"{d} next {n} is{t}" for d in ("the", "our", "your") for n in ("step", "thing", "thing to do", "job", "move")
       for t in ("", " to")),
     *(f"all {s} {v} to do is" for s in ("i", "we", "you") for v in ("need", "have", "want", "got")),
-    *(f"{d} {n} is to" for d in ("your", "our", "the") for n in ("job", "plan", "idea", "goal", "task here")),
+    *(f"{d} {n} is to" for d in ("your", "our", "the") for n in ("job", "plan", "idea", "goal", "task here",
+                                                                  "objective", "aim", "task", "assignment")),
+    # formal request frames ("I would ask that you ...", "it is requested that the robot ...",
+    # "the task consists of ...", "please proceed to ...")
+    *(f"i {m}{v} that you" for m in ("", "would ", "will ") for v in ("ask", "request", "suggest", "propose")),
+    *(f"it is {v} that {w}" for v in ("requested", "required", "asked", "desired") for w in ("the robot", "you")),
+    *(f"{d} {n} {v} of" for d in ("the", "your", "this") for n in ("task", "objective", "assignment")
+      for v in ("consists", "consist")),
+    *(f"{d} {n} {v} in" for d in ("the", "your", "this") for n in ("task", "objective", "assignment")
+      for v in ("consists", "consist")),
+    "proceed to", "kindly proceed to", "you are to", "you are asked to", "you are requested to",
+    "the robot is to", "the robot is asked to", "the robot is requested to", "the robot should",
+    "aforementioned", "abovementioned", "above mentioned",
     "next up", "up next", "here we go", "and now", "okay so", "so now",
     # the request said as an offer or a read-back ("you want me to take the green folder?", "shall I ...")
     *(f"{q}you {v} me to" for q in ("", "do ", "would ", "did ") for v in ("want", "need", "would like", "'d like")),
@@ -847,6 +885,11 @@ UNSUPPORTED_VERBS = ("open", "close", "shut", "turn", "switch", "flip", "rotate"
                      "wash", "rinse", "push", "pour", "knock", "press", "poke", "shake", "stir", "cut", "slice",
                      "chop", "peel", "fold", "unfold", "unplug", "boil", "kick", "squeeze", "unlock", "unscrew",
                      "sweep", "mop", "scrub", "smash", "crush", "flatten")
+#: A benchmark's scene / episode label opening an instruction ("LAB_SCENE2:", "Episode 4 --",
+#: "[calvin]", "Trial #3:"): formatting, like a manual's step label. Matched on lower-cased text.
+SCENE_LABEL_RE = re.compile(r"^\s*(?:\[[^\]\n]{1,40}\]\s*[:\-]*"
+                            r"|[a-z]+(?:_[a-z0-9]+)+\s*(?::|--+|-)"
+                            r"|(?:episode|trial|scene|demo|run|sample|task)\s*#?\s*\d+\s*(?:--+|:|-|\.|\)))")
 #: Chat abbreviations read as the word they stand for.
 ABBREVIATIONS = {"frm": "from", "w": "with", "n": "and", "thru": "through", "abt": "about", "nxt": "next",
                  "bttm": "bottom", "lft": "left", "rght": "right", "rite": "right", "plz": "please",

@@ -167,6 +167,8 @@ _CONTRACTIONS = {
     "dont": "do not", "cant": "can not", "isnt": "is not", "arent": "are not", "doesnt": "does not",
     "didnt": "did not", "youre": "you are", "teh": "the", "hte": "the", "tge": "the", "pik": "pick",
     "ive": "i have", "itll": "it will", "youll": "you will", "ya": "you",
+    "ty": "thanks", "tyvm": "thanks", "thnx": "thanks", "thanx": "thanks", "tnx": "thanks", "thnks": "thanks",
+    "rn": "right now",
 }
 _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|->|=>|[,;.!?:&]")
 _CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
@@ -210,6 +212,7 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
                 chars.append(c)
                 origin.append(i)
         s = "".join(chars)
+    s = V.SCENE_LABEL_RE.sub(lambda m: " " * len(m.group(0)), s)  # "KITCHEN_2:", "Episode 3 --"
     s = re.sub(r"(?<=\d)/(?=\d)", "x", s)  # "3/8": one size token (same length: offsets hold)
     s = s.translate(_CHAR_MAP)
     s = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", s)
@@ -250,7 +253,33 @@ def normalise_spans(text: str) -> list[tuple[str, int, int]]:
             out.append((_PERIPHRASTIC[w][0 if pw == "most" else 1], pa, b))
         else:
             out.append((w, a, b))
-    return _spoken_punctuation([t for t in out if t[0]])
+    return _spoken_punctuation(_chat_signoffs([t for t in out if t[0]]))
+
+
+#: Texting sign-offs (kisses) dropped at the end of a message ("... on the shelf xx").
+_KISSES = frozenset(("x", "xx", "xxx", "xoxo", "xo"))
+_CHAT_OBJECTS = frozenset(("me", "you", "us", "him", "her", "them"))
+
+
+def _chat_signoffs(items: list[tuple[str, int, int]]) -> list[tuple[str, int, int]]:
+    """Texting spellings that need their neighbours: "4" before a person is "for" ("grab
+    the cup 4 me"; "4 cups" stays a number); "k" / "kk" opening a message or a clause, or
+    before thanks, is "ok"; kisses ("xx", "xoxo") after the last word are dropped."""
+    out: list[tuple[str, int, int]] = []
+    n = len(items)
+    for k, (w, a, b) in enumerate(items):
+        nxt = items[k + 1][0] if k + 1 < n else None
+        prev = out[-1][0] if out else None
+        if w == "4" and nxt in _CHAT_OBJECTS and prev is not None and prev not in _MARK_BLOCKERS:
+            out.append(("for", a, b))
+        elif w in ("k", "kk") and (prev is None or prev in (",", ".", ";", "!", "?") or nxt in ("thanks", "thank")):
+            out.append(("ok", a, b))
+        elif w in _KISSES and prev is not None and prev not in _MARK_BLOCKERS \
+                and all(t[0] in (",", ".", "!", "?") or t[0] in _KISSES for t in items[k + 1:]):
+            continue
+        else:
+            out.append((w, a, b))
+    return out
 
 
 #: Punctuation said aloud in dictation ("pick up the jar period", "on the tray comma and ...",
@@ -2288,6 +2317,14 @@ class _Chunker:
             np.attrs.pop("color", None)
             np.idx.remove(last_color.idx)
             head_toks.insert(0, last_color)
+        col_before = next((t for t in self.t if t.idx == last_color.idx - 1), None) if last_color is not None else None
+        if not head_toks and not np.one and last_color is not None and last_color.text in V.COLOUR_NOUNS \
+                and col_before is not None and col_before.kind == ADJ and col_before.value[0] == "color" \
+                and np.attrs.get("color", "").endswith(" and " + str(last_color.value[1])):
+            # "the white rose", "a red plum": a colour, then a colour word that names a thing with
+            # no noun after it -- the thing in that colour (not one two-colour value)
+            np.attrs["color"] = np.attrs["color"].rsplit(" and ", 1)[0]
+            head_toks = [last_color.again(NOUN, self.lex.singular(last_color.text))]
         if not head_toks and not np.one:
             # "the orange" / "the glass": a colour or material word that is also a noun
             for word, key in ((last_color, "color"), (last_material, "material")):
