@@ -214,9 +214,9 @@ sec(H, "negation", CR, first=101)
 I("the mug that is not white", pick(O("mug", ex=[X(c="white")])),
   scene=S(o("mug_1", 0.5, 0.2, "white"), o("mug_2", 0.5, 0.0, "white"), o("mug_3", 0.5, -0.2, "black")),
   out=["mug_3"], note="two white, one black")
-I("Not the blue block, the other block", pick(O("block", ex=[X(c="blue")])),
+I("Not the blue block, the other block", pick(O("block", ex=[O("block", c="blue")])),
   scene=S(o("block_1", 0.5, 0.15, "blue"), o("block_2", 0.5, -0.1, "green")),
-  out=["block_2"], note="README: contrast 'other' with a negation adds no other flag")
+  out=["block_2"], note="README: contrast 'other' with a negation adds no other flag; the exclude entry keeps its noun")
 I("the apple not in the bowl", pick(O("apple"), in_(O("bowl"), neg=True)),
   scene=S(o("bowl_1", 0.5, 0.2, "white", receptacle=True), o("apple_1", 0.5, 0.2, "red", z=0.05), o("apple_2", 0.5, -0.15, "red")),
   out=["apple_2"], note="apple_1 sits in the bowl (bottom 1 cm)")
