@@ -1130,3 +1130,18 @@ def test_a_bare_material_word_after_a_negation_is_the_excluded_ones_material(tex
 
 def test_a_bare_material_word_as_the_target_is_still_a_noun():
     assert one("take the plastic")["target"]["category"] == "plastic"
+
+
+@pytest.mark.parametrize("text, anchor, relation", [
+    ("set the jug at the tray", "tray", "on"),
+    ("put the lemon at the bowl", "bowl", "in"),
+    ("place the book at the lamp", "lamp", "near"),
+])
+def test_a_destination_said_with_at_is_read_by_the_landmarks_kind(text, anchor, relation):
+    # README: a non-native / misheard destination preposition is read by the landmark's kind
+    p = prims(text)[-1]
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [(anchor, relation)]
+
+
+def test_at_in_a_pick_stays_near():
+    assert [a["relation"] for a in one("take the cup at the tray")["anchors"]] == ["near"]

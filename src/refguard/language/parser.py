@@ -3143,6 +3143,10 @@ class _Chunker:
                     self._frame(spec, cues, used, tok)
                 continue
             relation = self._resolve(spec, first)
+            if tok.text == "at" and self.placing and not links and not marked and not negated:
+                # "set the jug at the tray": a place's destination said with a loose "at" is read by the
+                # landmark's kind like "to" (on a support, in a container; else near)
+                relation = self._resolve(V.RelSpec(relation="near", by_kind=True), first)
             if relation == "near" and tok.text in _NEARER and not (self.placing and not links and not marked):
                 relation = "closest_to"  # "the bowl nearer to the plate": the one of them closer to it
             if relation in _AF_REL_SIDES and self.placing and not links and not negated \
