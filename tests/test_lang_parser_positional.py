@@ -1145,3 +1145,16 @@ def test_a_destination_said_with_at_is_read_by_the_landmarks_kind(text, anchor, 
 
 def test_at_in_a_pick_stays_near():
     assert [a["relation"] for a in one("take the cup at the tray")["anchors"]] == ["near"]
+
+
+@pytest.mark.parametrize("text", [
+    "put the jar in centre of table",
+    "set the bowl in middle of table",
+    "put the jar in the centre of table",
+    "put the jar in center of the desk",
+])
+def test_a_table_centre_said_without_articles_is_the_table_centre(text):
+    # telegraphic / second-language wording drops the articles; the region is the same
+    p = prims(text)[-1]
+    assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", "center", "on")]
+    assert not spans(p)

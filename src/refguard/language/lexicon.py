@@ -365,11 +365,11 @@ for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "c
 
 _rel(["in/at {P} middle", "in/at {P} very/exact/dead/true middle", "middle", "midmost", "in/at {P} middle row",
       "right/smack/dead in the middle"], af="middle")
-_rel(["in/at {P} middle of", "in/at {P} very/exact/dead/true middle of",
+_rel(["in/at {P} middle of", "in/at {P} very/exact/dead/true middle of", "in/at middle of",
       "right/smack/dead/just/exactly in/at the middle of"], af="middle", drops_object=True)
 _rel(["in/at {P} center/centre", "in/at {P} very/exact/dead/true center/centre", "central", "centered", "centred",
       "center/centre most", "dead center/centre"], af="center")
-_rel(["in/at {P} center/centre of", "in/at {P} very center/centre of",
+_rel(["in/at {P} center/centre of", "in/at {P} very center/centre of", "in/at center/centre of",
       "right/smack/dead/just/exactly in/at the center/centre of"], af="center", drops_object=True)
 
 _rel(["between", "in between", "in-between", "betwixt", "midway between", "halfway between",

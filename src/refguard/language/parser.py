@@ -701,7 +701,7 @@ def tag(words: list[str], tables: _Tables | None = None,
             key = tuple(words[i:i + L])
             if key in t.phrases:
                 cand = t.phrases[key]
-                if cand.kind == AF and i + L < n and (
+                if cand.kind == AF and i + L < n and key[-1] != "of" and (  # ("in centre of table": its noun)
                         _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS
                         or (words[i + L] in _DIR_WORDS and i + L + 1 < n
                             and (words[i + L - 1] in _DIR_WORDS or words[i + L - 1] == "back")
