@@ -1295,3 +1295,43 @@ def test_benchmark_scene_labels_are_formatting(text, cat):
     p = parse(text)
     assert p.to_json()["primitives"][0]["target"]["category"] == cat
     assert spans(p.to_json()) == [] and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("the cup I gave you earlier", "cup", "gave you earlier"),
+    ("the jar I brought in first", "jar", "brought in first"),
+    ("grab the towel you dropped", "towel", "dropped"),
+    ("the spoon we put down", "spoon", "put down"),
+    ("pass the pen I handed you yesterday", "pen", "handed you yesterday"),
+])
+def test_a_story_of_what_someone_did_earlier_is_reported(text, cat, span):
+    p = parse(text)
+    q = p.to_json()["primitives"][0]
+    assert q["target"]["category"] == cat and span in spans(q) and check(text, p).ok
+
+
+def test_a_story_clause_ends_before_the_destination_of_a_put():
+    q = prims("put the plate I washed on the rack")
+    assert q[-1]["anchors"][0]["category"] == "rack" and "washed" in spans(q[0])
+    assert all(s == "washed" for x in q for s in spans(x))
+
+
+@pytest.mark.parametrize("text, cat, dest", [
+    ("Having lifted the jar, set it on the tray.", "jar", "tray"),
+    ("having picked up the red block, place it on the plate", "block", "plate"),
+    ("Having grabbed the sponge, drop it into the bucket.", "sponge", "bucket"),
+])
+def test_a_perfect_participle_clause_is_the_pick(text, cat, dest):
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert q[0]["action"] == "pick" and q[0]["target"]["category"] == cat
+    assert q[-1]["anchors"][0]["category"] == dest and check(text, p).ok
+
+
+@pytest.mark.parametrize("text", [
+    "need the stapler asap",
+    "The mug ought to be moved to the tray.",
+    "Select the leftmost cup relative to my perspective.",
+])
+def test_coverage_knows_more_formal_and_chat_fillers(text):
+    lossless(text)

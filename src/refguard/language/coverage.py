@@ -84,6 +84,8 @@ FILLER_PHRASES = (
     r"it is (?:requested|required|asked|desired) that (?:the robot|you)",
     r"(?:the|your|this) (?:task|objective|assignment) consists? (?:of|in)",
     r"(?:the|your|our) (?:objective|aim|task|assignment) is to", r"(?:afore|above ?)mentioned",
+    r"asap", r"ought to(?: be)?", r"(?:^|(?<=[,.;!?] ))\s*having(?= [a-z]+(?:ed|ught|ook|ot|ut)\b)", r"relative to(?= (?:my|your|the robot's|the robots|its|the camera's) (?:own )?"
+    r"(?:frame|perspective|view|viewpoint|point of view|side|position))",
     r"(?:could|can|would|will|do) (?:you|u|ya)(?: please| pls| plz| kindly)?(?: mind)?",
     r"would you be so kind (?:as )?to", r"be so kind (?:as to|and|to)",
     r"i(?:'d| would) (?:like|love) (?:for )?you to", r"i (?:need|want) (?:you|the robot) to",

@@ -738,7 +738,8 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_recipients(_future_frames(_compound_heads(_context(_vague_hedges(_vertical_ranks(_counting(toks)))))))))
+    out = _viewpoints(_edges(_recipients(_future_frames(_compound_heads(_told_before(
+        _context(_having_done(_vague_hedges(_vertical_ranks(_counting(toks)))))))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -1066,6 +1067,62 @@ def _left_as_verb(prev: Token, nxt: Token | None, out: list[Token]) -> bool:
         return True
     return prev.kind in (NOUN, WORD) and nxt is not None and nxt.kind == REL and nxt.text not in ("of", "to") \
         and not (isinstance(nxt.value, V.RelSpec) and nxt.value.af is not None)
+
+
+def _having_done(toks: list[Token]) -> list[Token]:
+    """A perfect participle opening a clause ("Having lifted the jar, set it on the tray") is
+    the step itself: "having" is a function word and its past form the verb, so the phrase
+    is picked and the next clause's "it" is the held object."""
+    out = list(toks)
+    for k in range(len(out) - 1):
+        t, nxt = out[k], out[k + 1]
+        if t.text == "having" and t.kind == WORD and (k == 0 or out[k - 1].kind in (PUNCT, FILLER, SEQ)) \
+                and nxt.kind == VERB and nxt.text in _PAST_FORMS:
+            out[k] = t.again(FILLER)
+    return out
+
+
+#: Subjects of a contact clause about what someone did earlier ("the cup I gave you").
+_TELLERS = frozenset(("i", "we", "you", "they", "u", "someone", "somebody"))
+#: Verbs after such a subject that are no story of the object: a request or a correction
+#: ("the cup I want", "the one I mean"), or "left" (read by :func:`_left_as_verb`).
+_NO_STORY_VERBS = frozenset(("want", "wanted", "need", "needed", "like", "mean", "meant", "said", "think", "thought",
+                             "guess", "left", "would", "will", "can", "could", "should", "must", "want to"))
+
+
+def _told_before(toks: list[Token]) -> list[Token]:
+    """A contact clause after a noun telling what someone did with the object earlier ("the
+    cup I gave you earlier", "the jar we brought in first", "the towel you dropped") is a
+    modifier the program cannot carry: from its verb to the end of the clause its words are
+    reported (``UNREP``); the subject and a leading "just" / "already" stay function words.
+    It ends at punctuation, "and", a sequence word, or a place phrase ("on the rack") when
+    its verb is a placing one was said before it ("put the plate you washed on the rack")."""
+    out = list(toks)
+    n = len(out)
+    k = 1
+    while k < n - 1:
+        head, subj = out[k - 1], out[k]
+        if not (head.kind in (NOUN, WORD, ONE) and subj.text in _TELLERS and subj.kind in (FILLER, PRON, ME)):
+            k += 1
+            continue
+        j = k + 1
+        while j < n and out[j].kind == FILLER and out[j].text in ("just", "already", "earlier", "recently"):
+            j += 1
+        if j >= n or out[j].text in _NO_STORY_VERBS or not (
+                out[j].kind in (VERB, MARKER) or (out[j].kind in (WORD, ADJ) and out[j].text.endswith("ed"))):
+            k += 1
+            continue
+        placing = any(t.kind == VERB for t in out[:k - 1])
+        e = j + 1
+        while e < n and (out[e].kind not in (PUNCT, AND, SEQ) or (
+                out[e].kind == SEQ and (e + 1 == n or out[e + 1].kind == PUNCT))) and not (
+                placing and out[e].kind == REL and e + 1 < n and out[e + 1].kind in (DET, ITS)):
+            e += 1  # (a sequence word ending the clause is the story's: "the jar I opened first")
+        for x in range(j, e):
+            t = out[x]
+            out[x] = Token(UNREP, t.text, t.text, t.start, t.end, t.idx)
+        k = e
+    return out
 
 
 def _context(toks: list[Token]) -> list[Token]:
