@@ -320,6 +320,11 @@ def test_a_label_with_the_phrases_colour_word_beats_a_plain_label_of_unknown_col
         dict(obj("b1", "bowl", 0.6, 0.0), confidence=0.9)], "held": None})
     ev = object_evidence(doubt.objects, ObjectPhrase(category="lavender crate"), matcher=M)
     assert np.isfinite(ev[0]) and ev[0] < ev[1]
+    # a label naming it as "X of Y" is the one named too
+    of_form = scene(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12)),
+                    obj("c2", "crate of lavender", 0.45, -0.2, size=(0.2, 0.15, 0.12)))
+    c = _one(ground(of_form, "fetch the crate of lavender"))
+    assert c.decision == "execute" and c.referent == "c2"
     # with no label naming the flower, the plain crate is still the crate asked for
     lone = scene(obj("c1", "crate", 0.45, 0.2, size=(0.2, 0.15, 0.12)), obj("b1", "bowl", 0.6, 0.0))
     c = _one(ground(lone, "fetch the crate of lavender"))

@@ -884,21 +884,22 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
 
 def _named_colour_rivals(out: np.ndarray, objects: Sequence[ObjectNode], said: str, m: Matcher,
                          config: EvidenceConfig, eligible: Sequence[bool] | np.ndarray | None) -> None:
-    """A colour word inside the phrase's own name ("the rose bucket", "the lime crate") is
-    read as its colour (:func:`_phrase_core`), so a plain "bucket" label, whose colour is
-    unknown, fits it as fully as a "rose bucket" label does. Beside an object labelled with
-    the phrase's words as said, such a label is the less specific one and follows the
-    weak-head rule (:func:`_lookalike_confidence`): a rival only by its label's doubt,
+    """A colour word inside the phrase's own name ("rose bucket" from "the bucket of roses",
+    "coral box") is read as its colour (:func:`_phrase_core`), so a plain "bucket" label,
+    whose colour is unknown, fits it as fully as a "rose bucket" label does. Beside an object
+    labelled with the phrase's words as said (or so in its "X of Y" form, "bucket of
+    roses"), such a label is the less specific one and follows the weak-head rule (:func:`_lookalike_confidence`): a rival only by its label's doubt,
     doubt(c) x weak_head. An object that states a colour (its own or in its label) is
     judged by that colour as before. In place, on ``out`` (log domain)."""
-    labels = [normalise_words(o.category) for o in objects]
-    if not any(lab == said and (eligible is None or eligible[k]) and np.isfinite(out[k])
-               for k, lab in enumerate(labels)):
+    forms = getattr(m, "_of_forms", lambda t: (t,))
+    # a label names the words as said directly or as its "X of Y" form ("bucket of roses")
+    names = [said in {normalise_words(f) for f in forms(o.category)} for o in objects]
+    if not any(hit and (eligible is None or eligible[k]) and np.isfinite(out[k]) for k, hit in enumerate(names)):
         return
     weak = float(getattr(m, "weak_head", 0.5))
     c_typ = float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
     for k, o in enumerate(objects):
-        if (eligible is not None and not eligible[k]) or not np.isfinite(out[k]) or labels[k] == said:
+        if (eligible is not None and not eligible[k]) or not np.isfinite(out[k]) or names[k]:
             continue
         if object_value(o, "color", m) is not None:
             continue
