@@ -1,7 +1,8 @@
 """Independent recomputation of the expected outcome of simple scene items (a cross-check of
 the hand labels, written without the grounder): single picks whose only constraint is one
 directional anchor-free rank, one size superlative, one closest / farthest anchor with a
-unique anchor, or nothing (attributes / exclusions only). Exact category match; robot frame
+unique anchor, or nothing (attributes / exclusions only). Exact category match, or two names
+the lexicon lists as synonyms (data only: "loaf" for a "bread" label); robot frame
 left = +y, front = nearer the robot; every camera / user here stands across the table, so
 its left is -y and its front is +x; unspecified cue = both frames, disagreement = defer.
 Every executed place step is checked against the receptacle rule of docs/grounding.md
@@ -21,8 +22,23 @@ from pathlib import Path
 CORPUS = Path(__file__).resolve().parents[2] / "src" / "refguard" / "data" / "corpus"
 
 
+_SYNONYMS: dict[str, str] = {}
+
+
+def _same(label: str, said: str | None) -> bool:
+    """A scene label and a phrase's category name the same thing: equal, or one is a lexicon
+    category and the other one of its listed ``synonyms`` (data/lexicon.json; subtypes and
+    near categories are not the same thing)."""
+    if said is None or label == said:
+        return label == said
+    if not _SYNONYMS:
+        cats = json.loads((CORPUS.parent / "lexicon.json").read_text(encoding="utf-8"))["categories"]
+        _SYNONYMS.update({w: key for key, entry in cats.items() for w in entry.get("synonyms", ())})
+    return _SYNONYMS.get(said) == label or _SYNONYMS.get(label) == said
+
+
 def _fits(o, t):
-    if t.get("category") not in (None, "object") and o["category"] != t["category"]:
+    if t.get("category") not in (None, "object") and not _same(o["category"], t["category"]):
         return False
     if any(o["attributes"].get(k) != v for k, v in (t.get("attributes") or {}).items()):
         return False
@@ -93,7 +109,7 @@ def plural_first(row):
     sc = row["scene"]
     objs = [o for o in sc["objects"] if o["id"] != sc.get("held")]
     t = ps[0]["target"]
-    if not any(o["category"] == t["category"] for o in objs):
+    if not any(_same(o["category"], t["category"]) for o in objs):
         return None
     cs = sorted(o["id"] for o in objs if _fits(o, t))
     n = t["count"]
@@ -131,8 +147,8 @@ def relation_first(row):
     sc = row["scene"]
     objs = [o for o in sc["objects"] if o["id"] != sc.get("held")]
     t = ps[0]["target"]
-    anc = [o for o in objs if o["category"] == an["category"] and _fits(o, an)]
-    if len(anc) != 1 or not any(o["category"] == t["category"] for o in objs):
+    anc = [o for o in objs if _same(o["category"], an["category"]) and _fits(o, an)]
+    if len(anc) != 1 or not any(_same(o["category"], t["category"]) for o in objs):
         return None
     cs = [o for o in objs if _fits(o, t) and o["id"] != anc[0]["id"]
           and _rests(o, anc[0], an["relation"]) != bool(an.get("negated"))]

@@ -96,7 +96,7 @@ I("the last board on the right", pick(O("circuit board"), af=["rightmost"]),
        "says circuit-board_3, the camera circuit-board_1 -> frame-ambiguous")
 
 sec(H, "ordinal", "bakery")
-I("take the first loaf on the left off the rack", pick(O("bread"), on(O("rack")), af=["leftmost"]),
+I("take the first loaf on the left off the rack", pick(O("loaf"), on(O("rack")), af=["leftmost"]),
   scene=S(o("rack_1", 0.5, 0.0, size=(0.3, 0.7, 0.04)),
           *row("bread", 3, y0=0.2, dy=-0.2, size=LOAF, z=0.085), cam=False), out=["bread_1"],
   note="loaf = bread (lexicon); three loaves on the rack, robot frame only; leftmost = +y = bread_1")
@@ -143,7 +143,7 @@ I("hand me the tallest of those vases", pick(O("vase"), af=["tallest"]),
           o("vase_3", 0.55, -0.25, size=(0.14, 0.14, 0.3))), out=["vase_2"], note="tallest = greatest height")
 
 sec(H, "superlative", "bakery")
-I("biggest loaf goes on the cooling rack", put(O("bread"), on(O("cooling rack")), af=["largest"]),
+I("biggest loaf goes on the cooling rack", put(O("loaf"), on(O("cooling rack")), af=["largest"]),
   scene=S(o("bread_1", 0.4, 0.3, size=(0.2, 0.1, 0.08)), o("bread_2", 0.4, 0.05, size=(0.28, 0.13, 0.11)),
           o("bread_3", 0.4, -0.2, size=(0.22, 0.11, 0.09)),
           o("cooling-rack_1", 0.7, 0.0, size=(0.3, 0.45, 0.03), receptacle=True)),
@@ -214,7 +214,7 @@ I("not the red rose, the other one", pick(O("rose", ex=[O("rose", "red")])),
   out=["rose_2"], note="README: one phrase, the exclude entry keeps its noun ({rose, red}); the contrast word 'other' adds no other flag")
 
 sec(H, "negation", "bakery")
-I("hand me the loaf that's not sitting on the board", pick(O("bread"), on(O("board"), neg=True)),
+I("hand me the loaf that's not sitting on the board", pick(O("loaf"), on(O("board"), neg=True)),
   scene=S(o("board_1", 0.5, 0.2, size=(0.35, 0.25, 0.02)), o("bread_1", 0.5, 0.2, size=LOAF, z=0.065),
           o("bread_2", 0.5, -0.2, size=LOAF)), out=["bread_2"],
   note="'sitting on' = on; bread_1 rests on the board")
@@ -258,7 +258,7 @@ I("put all the tulips in the bucket apart from the yellow ones",
   note="the exclusion after the destination still restricts the tulips")
 
 sec(H, "exclusion", "bakery")
-I("move every loaf except the burnt one onto the tray", pick(O("bread", n="all"), un=["burnt"]),
+I("move every loaf except the burnt one onto the tray", pick(O("loaf", n="all"), un=["burnt"]),
   place(HELD, on(O("tray"))),
   scene=S(*row("bread", 3, x=0.35, y0=0.3, dy=-0.2, size=LOAF), o("tray_1", 0.7, 0.0, size=(0.35, 0.45, 0.02))),
   out=["defer"], note="'burnt' has no attribute key: the negated modifier is reported (modifier only) -> defer")
@@ -287,7 +287,7 @@ I("move the white rose to the tall vase and the other rose into the bucket",
 
 sec(H, "other", "bakery")
 I("put the brown loaf in the bag and the other loaf on the rack",
-  put(O("bread", c="brown"), in_(O("bag"))), put(O("bread", other=True), on(O("rack"))),
+  put(O("loaf", c="brown"), in_(O("bag"))), put(O("loaf", other=True), on(O("rack"))),
   scene=S(o("bread_1", 0.35, 0.2, "brown", size=LOAF), o("bread_2", 0.35, -0.1, "white", size=LOAF),
           o("bag_1", 0.7, 0.25, size=(0.3, 0.18, 0.05)), o("rack_1", 0.7, -0.2, size=(0.3, 0.3, 0.04))),
   out=["bread_1", "bag_1", "bread_2", "rack_1"], note="the bag (0.18) holds the loaf's 0.11 side")
@@ -318,7 +318,7 @@ I("put the tulip in the blue bucket, wait, the green bucket", put(O("tulip"), in
   note="the correction replaces the destination only")
 
 sec(H, "correction", "bakery")
-I("take the wholemeal, actually no, the white loaf", pick(O("bread", c="white")),
+I("take the wholemeal, actually no, the white loaf", pick(O("loaf", c="white")),
   scene=S(o("bread_1", 0.45, 0.2, "brown", size=LOAF), o("bread_2", 0.45, -0.2, "white", size=LOAF)),
   out=["bread_2"], note="'actually no' retracts 'the wholemeal' (neither represented nor reported)")
 
@@ -346,7 +346,7 @@ I("grab the bowl that's bigger than the green one", pick(O("bowl"), A("larger_th
   note="'the green one' = the green bowl as anchor; bowl_3 is the only larger one")
 
 sec(H, "comparative", "bakery")
-I("any loaf thats taller than the baguette", pick(O("bread"), A("taller_than", O("baguette"))),
+I("any loaf thats taller than the baguette", pick(O("loaf"), A("taller_than", O("baguette"))),
   scene=S(o("baguette_1", 0.4, 0.3, size=(0.6, 0.07, 0.07)), o("bread_1", 0.55, 0.0, size=(0.22, 0.12, 0.12)),
           o("bread_2", 0.55, -0.25, size=(0.2, 0.1, 0.05))), out=["bread_1"],
   note="'any' keeps one pick; only bread_1 (12 cm high) is taller than the baguette (7 cm); 'thats' = that's")

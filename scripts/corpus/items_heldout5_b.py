@@ -89,7 +89,7 @@ I("put the rose and the fern in the tall bucket", put(O("rose"), in_(O("bucket",
   out=["rose_1", "bucket_1", "fern_1", "bucket_1"], note="'tall' = large (lexicon)")
 
 sec(H, "coordination", "bakery")
-I("loaf goes on the tray and the tin in the sink please", put(O("bread"), on(O("tray"))), put(O("tin"), in_(O("sink"))),
+I("loaf goes on the tray and the tin in the sink please", put(O("loaf"), on(O("tray"))), put(O("tin"), in_(O("sink"))),
   scene=S(o("bread_1", 0.35, 0.3, size=LOAF), o("tin_1", 0.35, 0.0, size=(0.24, 0.13, 0.08)),
           o("tray_1", 0.7, 0.3, size=(0.35, 0.25, 0.02)), o("sink_1", 0.65, -0.3, size=(0.4, 0.35, 0.2), z=0.1, receptacle=True)),
   out=["bread_1", "tray_1", "tin_1", "sink_1"],
@@ -167,7 +167,7 @@ I("the vase behind the bucket", pick(O("vase"), behind(O("bucket"))),
   note="robot frame only: behind = farther from the robot along x; vase_2 is beside it")
 
 sec(H, "relation", "bakery")
-I("take the bun in front of the big tin", pick(O("bread"), front(O("tin", s="large"))),
+I("take the bun in front of the big tin", pick(O("bun"), front(O("tin", s="large"))),
   scene=S(o("tin_1", 0.65, 0.0, size=(0.25, 0.14, 0.08), size_attr="large"),
           o("tin_2", 0.65, 0.35, size=(0.12, 0.1, 0.05), size_attr="small"),
           o("bread_1", 0.4, 0.0, size=(0.08, 0.08, 0.05)), o("bread_2", 0.4, 0.35, size=(0.08, 0.08, 0.05)), cam=False),
@@ -287,7 +287,7 @@ I("tuck the fern into the vase", put(O("fern"), in_(O("vase"))),
   out=["fern_1", "vase_1"], note="'tuck X into Y' = put")
 
 sec(H, "verb", "bakery")
-I("transfer the buns onto the cooling rack", pick(O("bread", n="all")), place(HELD, on(O("cooling rack"))),
+I("transfer the buns onto the cooling rack", pick(O("bun", n="all")), place(HELD, on(O("cooling rack"))),
   scene=S(o("bread_1", 0.35, 0.15, size=(0.08, 0.08, 0.05)), o("bread_2", 0.35, 0.0, size=(0.08, 0.08, 0.05)),
           o("cooling-rack_1", 0.65, -0.15, size=(0.3, 0.4, 0.03), receptacle=True)),
   out=[["bread_1", "bread_2"], "cooling-rack_1", ["bread_1", "bread_2"], "cooling-rack_1"],

@@ -108,7 +108,7 @@ I("the rose that's starting to wilt", pick(O("rose"), un=["starting to wilt"]),
   note="'that's' is a leading function word (README); the clause is reported")
 
 sec(H, "unparsed", "bakery")
-I("the loaf I took out first", pick(O("bread"), un=["took out first"]),
+I("the loaf I took out first", pick(O("loaf"), un=["took out first"]),
   scene=S(o("bread_1", 0.45, 0.15, size=LOAF), o("bread_2", 0.45, -0.15, size=LOAF)), out=["defer"],
   note="what the speaker did earlier: reported from its first content word ('I' is a function word)")
 
@@ -133,7 +133,7 @@ sec(H, "verb-unsupported", "electronics-repair")
 I("solder the red wire to the board", err=True, note="soldering is no pick/place action")
 
 sec(H, "verb-unsupported", "bakery")
-I("put the loaf in the bag and then slice the baguette", put(O("bread"), in_(O("bag"))), top=["slice the baguette"],
+I("put the loaf in the bag and then slice the baguette", put(O("loaf"), in_(O("bag"))), top=["slice the baguette"],
   scene=S(o("bread_1", 0.35, 0.2, size=LOAF), o("baguette_1", 0.35, -0.1, size=(0.6, 0.07, 0.07)),
           o("bag_1", 0.7, 0.2, size=(0.3, 0.18, 0.05), receptacle=True)),
   out=["bread_1", "bag_1"],
@@ -204,7 +204,7 @@ I("grab me the scissors", pick(O("scissors")),
 I("the pink carnation, please", pick(O("carnation", c="pink")),
   scene=S(o("carnation_1", 0.45, 0.15, "pink", size=STEM), o("carnation_2", 0.45, -0.05, "white", size=STEM)),
   out=["carnation_1"], note="bare phrase = pick")
-I("move the flowerpot onto the windowsill", put(O("planter"), on(O("windowsill"))),
+I("move the flowerpot onto the windowsill", put(O("flowerpot"), on(O("windowsill"))),
   scene=S(o("planter_1", 0.35, 0.0, size=(0.12, 0.12, 0.12)), o("windowsill_1", 0.75, 0.0, size=(0.15, 0.8, 0.02), z=0.2)),
   out=["planter_1", "windowsill_1"], note="flowerpot = planter (lexicon); the sill is 15 cm deep, the pot 12")
 I("pop the peonies in teh vase", pick(O("peony", n="all")), place(HELD, in_(O("vase"))),
@@ -227,14 +227,14 @@ I("grab the rolling pin", pick(O("rolling pin")),
 I("move the muffin tray onto the rack", put(O("muffin tray"), on(O("rack"))),
   scene=S(o("muffin-tray_1", 0.35, 0.2, size=(0.3, 0.2, 0.03)), o("rack_1", 0.7, -0.15, size=(0.35, 0.4, 0.04))),
   out=["muffin-tray_1", "rack_1"], note="the rack top holds the tray's footprint")
-I("slide the loaf into the bag please", put(O("bread"), in_(O("bag"))),
+I("slide the loaf into the bag please", put(O("loaf"), in_(O("bag"))),
   scene=S(o("bread_1", 0.35, 0.15, size=LOAF), o("bag_1", 0.65, -0.2, size=(0.3, 0.18, 0.05), receptacle=True)),
   out=["bread_1", "bag_1"], note="loaf = bread; the loaf's 0.11 side fits the bag's 0.18")
 I("pass me the tongs", pick(O("tongs")),
   scene=S(o("tongs_1", 0.5, 0.0, size=(0.25, 0.04, 0.03))), out=["tongs_1"], note="pluralia tantum: one object")
-I("right, doughnut goes on the napkin", put(O("donut"), on(O("napkin"))),
+I("right, doughnut goes on the napkin", put(O("doughnut"), on(O("napkin"))),
   note="doughnut = donut (lexicon); 'right,' is a filler; 'X goes on Y' = put")
-I("put the white loaf on the board thanks", put(O("bread", c="white"), on(O("board"))),
+I("put the white loaf on the board thanks", put(O("loaf", c="white"), on(O("board"))),
   scene=S(o("bread_1", 0.35, 0.2, "white", size=LOAF), o("bread_2", 0.35, -0.05, "brown", size=LOAF),
           o("board_1", 0.7, -0.15, size=(0.35, 0.25, 0.02))),
   out=["bread_1", "board_1"], note="'thanks' is politeness")

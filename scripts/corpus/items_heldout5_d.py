@@ -177,8 +177,9 @@ I("set the green mug on the tray, then the other mug goes in the sink",
 I("take one of the two apples and put it in the bowl, then put the other apple on the plate",
   put(O("apple"), in_(O("bowl"))), put(O("apple", other=True), on(O("plate"))),
   scene=S(o("apple_1", 0.4, 0.25), o("apple_2", 0.4, 0.05), o("bowl_1", 0.6, -0.1), o("plate_1", 0.6, -0.35)),
-  out=[["apple_1", "apple_2"], "bowl_1", ["apple_1", "apple_2"], "plate_1"],
-  note="'one of the two' = any apple (either is right); 'the other one' is the remaining apple; each at most once")
+  out=["defer"],
+  note="'one of the two' = either apple, but the program has no 'any one of' marker, so grounding asks (as for "
+  "heldout's 'one of the pears'; relabelled by the lead in session 5, the first label executed either)")
 I("move the left bottle next to the box and the other bottle behind it",
   put(O("bottle"), nxt(O("box")), af=["leftmost"]), put(O("bottle", other=True), behind(DEST)),
   scene=S(o("bottle_1", 0.35, 0.25), o("bottle_2", 0.35, -0.05), o("box_1", 0.55, -0.3), cam=False),
