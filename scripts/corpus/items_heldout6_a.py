@@ -27,10 +27,11 @@ Conventions applied here beyond data/corpus/README.md (each consistent with it):
   "would you be a dear and" is a request frame like "be a love and".
 - Nouns plural in form that name one object (headphones, pliers) are one object: the
   category as said, no count.
-- "a roll of tape" names the vessel by its contents like "a spool of thread" ("tape
-  roll"), which the lexicon lists under ``tape``: labelled ``tape`` (README: synonyms get
-  the canonical name; likewise teacup = ``cup``, saucer = ``plate``, crate = ``box``, and
-  the scene's detector labels use the same names).
+- "a roll of tape" names the vessel by its contents like "a spool of thread": category
+  ``tape roll``. Categories are the noun phrase as said (lead 07:20, issue 9: "teacup",
+  "saucer", "crate" stay as said; the matcher knows the lexicon's synonyms); only attribute
+  values take the lexicon's canonical word ("grey" -> gray, "wooden" -> wood, "big" ->
+  large).
 - DJ / crew openers "yo", "alright", and a closing "cheers" / "thanks a lot" are
   politeness / fillers, consumed; "do me a favour and" is a request frame.
 - Verbs: "stow / tuck X in / into Y" = put (like "pop / stack"); "hand me / pass me /
@@ -115,9 +116,9 @@ I("Put the record on the turntable.", put(O("record"), on(O("turntable"))),
   note="the 0.3 m turntable top covers the record's footprint")
 I("Pick up the microphone.", pick(O("microphone")),
   scene=S(q("microphone_1", 0.4, -0.1), q("headphones_1", 0.6, 0.25)), out=["microphone_1"], note="one microphone")
-I("Put the USB stick in the crate.", put(O("usb stick"), in_(O("box"))),
-  scene=S(q("usb-stick_1", 0.35, 0.2), R("box_1", 0.65, -0.2, size=SZ["crate"])), out=["usb-stick_1", "box_1"],
-  note="category lower case; crate = box (lexicon synonym, labelled canonically); the stick fits")
+I("Put the USB stick in the crate.", put(O("usb stick"), in_(O("crate"))),
+  scene=S(q("usb-stick_1", 0.35, 0.2), R("crate_1", 0.65, -0.2)), out=["usb-stick_1", "crate_1"],
+  note="category lower case, as said; the stick fits the crate")
 sec(H, "plain", "camping")
 I("Grab the lantern.", pick(O("lantern")),
   scene=S(q("lantern_1", 0.5, 0.2), q("cooler_1", 0.6, -0.25)), out=["lantern_1"], note="one lantern")
@@ -162,9 +163,9 @@ I("Pick up my phone.", pick(O("phone")),
 I("Put the phone on the book, please.", put(O("phone"), on(O("book"))),
   scene=S(q("phone_1", 0.35, 0.25), R("book_1", 0.65, -0.15)), out=["phone_1", "book_1"],
   note="the book's 0.2 x 0.14 top holds the phone")
-I("Put the teacup on the saucer.", put(O("cup"), on(O("plate"))),
-  scene=S(q("cup_1", 0.35, 0.2, size=SZ["teacup"]), R("plate_1", 0.6, -0.2, size=SZ["saucer"])), out=["cup_1", "plate_1"],
-  note="lexicon synonyms labelled canonically (teacup = cup, saucer = plate); the 0.15 m saucer covers the 0.09 m cup")
+I("Put the teacup on the saucer.", put(O("teacup"), on(O("saucer"))),
+  scene=S(q("teacup_1", 0.35, 0.2), R("saucer_1", 0.6, -0.2)), out=["teacup_1", "saucer_1"],
+  note="categories as said; the 0.15 m saucer covers the 0.09 m teacup")
 I("Bring me the remote.", pick(O("remote")),
   scene=S(q("remote_1", 0.4, -0.1), q("vase_1", 0.65, 0.2)), out=["remote_1"], note="bring me = pick")
 I("Put the pill box on the tray.", put(O("pill box"), on(O("tray"))),
@@ -217,8 +218,8 @@ sec(H, "middle", "grandparent")
 I("The cup in the middle, love.", pick(O("cup"), af=["middle"]),
   scene=S(*row("cup", 3, x=0.45, y0=0.2, dy=-0.2)), out=["cup_2"], note="'love' a vocative; middle cup")
 sec(H, "middle", "dj-booth")
-I("Grab the middle one of the three crates.", pick(O("box"), af=["middle"]),
-  scene=S(*row("box", 3, x=0.55, y0=0.4, dy=-0.4, size=SZ["crate"])), out=["box_2"],
+I("Grab the middle one of the three crates.", pick(O("crate"), af=["middle"]),
+  scene=S(*row("crate", 3, x=0.55, y0=0.4, dy=-0.4, size=SZ["crate"])), out=["crate_2"],
   note="'one of the three crates' = crate, no count; the middle of a row is frame-free")
 
 # ============================================================================ negation
@@ -275,7 +276,7 @@ I("Hand me the pliers, no wait, the wrench.", pick(O("wrench")),
   note="the later phrase replaces the retracted one")
 sec(H, "correction", "dj-booth")
 I("Put the record in the crate, sorry, on the turntable.", put(O("record"), on(O("turntable"))),
-  scene=S(q("record_1", 0.3, 0.3), R("box_1", 0.7, 0.3, size=SZ["crate"]), R("turntable_1", 0.65, -0.2)),
+  scene=S(q("record_1", 0.3, 0.3), R("crate_1", 0.7, 0.3), R("turntable_1", 0.65, -0.2)),
   out=["record_1", "turntable_1"], note="the destination is corrected to the turntable")
 sec(H, "correction", "grandparent")
 I("The blue cup, I mean the green cup.", pick(O("cup", "green")),
@@ -328,10 +329,10 @@ I("Put the small washer in the cup, and the big one in the bucket.",
   out=["washer_1", "cup_1", "washer_2", "bucket_1"], note="elided noun = washer; big = large")
 sec(H, "ellipsis", "grandparent")
 I("Put the blue mug on the tray, and the red one on the saucer.",
-  put(O("mug", "blue"), on(O("tray"))), put(O("mug", "red"), on(O("plate"))),
+  put(O("mug", "blue"), on(O("tray"))), put(O("mug", "red"), on(O("saucer"))),
   scene=S(q("mug_1", 0.3, 0.25, "blue"), q("mug_2", 0.3, 0.0, "red"), R("tray_1", 0.65, 0.25),
-          R("plate_1", 0.65, -0.2, size=SZ["saucer"])),
-  out=["mug_1", "tray_1", "mug_2", "plate_1"], note="elided noun = mug; each its own destination")
+          R("saucer_1", 0.65, -0.2)),
+  out=["mug_1", "tray_1", "mug_2", "saucer_1"], note="elided noun = mug; each its own destination")
 
 # ============================================================================ region
 sec(H, "region", "hardware-store")
@@ -409,10 +410,9 @@ I("Grab the pot that's smaller than the pan.", pick(O("pot"), A("smaller_than", 
 # ============================================================================ cue-scope
 sec(H, "cue-scope", "grandparent")
 I("From my side, put the left cup on the right saucer.",
-  put(O("cup"), on(O("plate")), af=["leftmost"], daf=["rightmost"], cue="user"),
-  scene=S(q("cup_1", 0.35, 0.2), q("cup_2", 0.35, -0.2), R("plate_1", 0.65, 0.25, size=SZ["saucer"]),
-          R("plate_2", 0.65, -0.25, size=SZ["saucer"])),
-  out=["cup_2", "plate_1"],
+  put(O("cup"), on(O("saucer")), af=["leftmost"], daf=["rightmost"], cue="user"),
+  scene=S(q("cup_1", 0.35, 0.2), q("cup_2", 0.35, -0.2), R("saucer_1", 0.65, 0.25), R("saucer_2", 0.65, -0.25)),
+  out=["cup_2", "saucer_1"],
   note="the sentence-level user cue covers both primitives; no user pose, so the camera view: its left is -y, its right +y")
 sec(H, "cue-scope", "dj-booth")
 I("Grab the leftmost record and put it on the right turntable, from where you are.",
@@ -539,10 +539,9 @@ I("Take the phone and give it to me.", pick(O("phone")),
 
 # ============================================================================ multiword
 sec(H, "multiword", "plumber")
-I("Take the roll of tape out of the toolbox.", pick(O("tape"), in_(O("toolbox"))),
-  scene=S(R("toolbox_1", 0.6, 0.2), q("tape_1", 0.6, 0.2, z=0.03, size=SZ["tape roll"]),
-          q("tape_2", 0.35, -0.25, size=SZ["tape roll"])),
-  out=["tape_1"], note="a roll of tape = tape roll, a lexicon synonym of tape (labelled canonically); the one in the toolbox")
+I("Take the roll of tape out of the toolbox.", pick(O("tape roll"), in_(O("toolbox"))),
+  scene=S(R("toolbox_1", 0.6, 0.2), q("tape-roll_1", 0.6, 0.2, z=0.03), q("tape-roll_2", 0.35, -0.25)),
+  out=["tape-roll_1"], note="a roll of tape = the multi-word name 'tape roll' (vessel-of rule); the one in the toolbox")
 sec(H, "multiword", "hardware-store")
 I("Grab the claw hammer.", pick(O("claw hammer")),
   scene=S(q("claw-hammer_1", 0.45, 0.25), q("sledgehammer_1", 0.45, -0.2)), out=["claw-hammer_1"],
@@ -570,7 +569,6 @@ I("Grab the grey bucket.", pick(O("bucket", "gray")),
   scene=S(q("bucket_1", 0.55, 0.25, "gray"), q("bucket_2", 0.55, -0.25, "white")), out=["bucket_1"],
   note="grey labelled with the canonical 'gray'")
 sec(H, "attribute", "dj-booth")
-I("Grab the wooden crate.", pick(O("box", m="wood")),
-  scene=S(q("box_1", 0.55, 0.25, material="wood", size=SZ["crate"]),
-          q("box_2", 0.55, -0.25, material="plastic", size=SZ["crate"])),
-  out=["box_1"], note="wooden = material wood; crate = box (lexicon synonym)")
+I("Grab the wooden crate.", pick(O("crate", m="wood")),
+  scene=S(q("crate_1", 0.55, 0.25, material="wood"), q("crate_2", 0.55, -0.25, material="plastic")),
+  out=["crate_1"], note="wooden = material wood (attribute values canonical); the category as said")
