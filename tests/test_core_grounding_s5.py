@@ -340,3 +340,14 @@ def test_floral_foam_is_a_lexicon_category_not_a_material():
                obj("p1", "pail", 0.6, 0.1, size=(0.25, 0.25, 0.25)))
     prims = _prims(ground(sc, "drop the flower foam into the pail"))
     assert [(p.action, p.decision, p.target, p.referent) for p in prims] == [("place", "execute", "f1", "p1")]
+
+
+def test_a_drinking_straw_is_an_object_and_a_straw_basket_still_wicker():
+    from refguard.language import parse
+    assert parse("hand over the straw").primitives[0].target.category == "straw"
+    basket = parse("lift the straw basket").primitives[0].target
+    assert basket.category == "basket" and basket.attr("material") == "wicker"
+    sc = scene(obj("s1", "drinking straw", 0.45, 0.2, size=(0.2, 0.01, 0.01)),
+               obj("g1", "glass", 0.5, -0.1, size=(0.07, 0.07, 0.12)))
+    c = _one(ground(sc, "hand over the straw"))
+    assert c.decision == "execute" and c.referent == "s1"
