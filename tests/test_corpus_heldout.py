@@ -72,9 +72,10 @@ SOURCES4 = {"hotel-housekeeping", "mechanic", "pharmacy", "classroom", "cafe-bar
 #: heldout5's voices, none used by an earlier split: part A-C's six and part D-F's five.
 SOURCES5 = {"jeweller", "electronics-repair", "florist", "bakery", "pet-shop", "blind-user",
             "crowd-2", "benchmark-paraphrase-4", "formal-academic", "sms", "accented-asr"}
-#: heldout6's voices of parts A-C (author F8), none used by an earlier split; parts D-F
-#: (author F9) add voices of their own, also new.
+#: heldout6's voices, none used by an earlier split: parts A-C's six (author F8) and parts
+#: D-F's four (author F9).
 SOURCES6_A = {"plumber", "dj-booth", "camping", "hardware-store", "art-studio", "grandparent"}
+SOURCES6 = SOURCES6_A | {"crowd-3", "benchmark-paraphrase-5", "non-native-2", "terse-command"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -184,22 +185,22 @@ def test_heldout5_size_classes_and_sources():
 
 @NEEDS_HELD6
 def test_heldout6_size_classes_and_sources():
-    assert len(HELD6) >= 150
-    assert sum("scene" in r for r in HELD6) >= 120
+    assert len(HELD6) >= 250
+    assert sum("scene" in r for r in HELD6) >= 245
     assert CLASSES4 <= {r["class"] for r in HELD6} <= CLASSES | {"correction"}
     # its voices are new: none used by an earlier split; parts A-C use exactly their six
     sources = {r["source"] for r in HELD6}
-    assert SOURCES6_A <= sources
+    assert sources == SOURCES6
     assert {r["source"] for r in HELD6 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES6_A
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not sources & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD6) >= 15
     assert sum(not r["expected"]["primitives"] for r in HELD6) >= 5  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD6) >= 25
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD6) >= 80
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD6) >= 40
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD6) >= 200
     assert not [r["id"] for r in HELD6 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD6)
-    assert min(counts.values()) >= 2, counts
+    assert min(counts.values()) >= 5, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD6)
 
 
