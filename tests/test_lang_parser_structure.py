@@ -1335,3 +1335,29 @@ def test_a_perfect_participle_clause_is_the_pick(text, cat, dest):
 ])
 def test_coverage_knows_more_formal_and_chat_fillers(text):
     lossless(text)
+
+
+@pytest.mark.parametrize("text, second, rel", [
+    ("put the fork in the jar, then do the same with the knife", "knife", "in"),
+    ("Put the lid on the box; subsequently, do the same thing with the cap.", "cap", "on"),
+    ("put the pen in the cup, repeat with the pencil", "pencil", "in"),
+    ("set the mug on the mat and do likewise for the glass", "glass", "on"),
+])
+def test_do_the_same_with_x_sends_x_to_the_same_destination(text, second, rel):
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert q[-1]["target"].get("category") == second or any(x["target"].get("category") == second for x in q)
+    assert q[-1]["anchors"][0] == {"ref": "destination", "relation": rel, "relates": "target"}
+    assert check(text, p).ok
+
+
+@pytest.mark.parametrize("text, side, cue", [
+    ("the cup on the left, no, on the right", "rightmost", "unspecified"),
+    ("the jar on my left, I mean on my right", "rightmost", "user"),
+    ("the one on my left, no, on your left", "leftmost", "robot"),
+    ("the tin on the right, sorry, on the left", "leftmost", "unspecified"),
+])
+def test_a_side_said_again_after_a_marker_replaces_the_side(text, side, cue):
+    p = parse(text)
+    q = one(text)
+    assert q["anchor_free"] == [{"relation": side}] and q["frame_cue"] == cue and check(text, p).ok

@@ -129,6 +129,8 @@ FILLER_PHRASES = (
     r"it would (?:be (?:great|nice|lovely|helpful|wonderful|good|ideal)|help) if(?: you could)?",
     r"what i (?:want|need|would like|'d like) is", r"i (?:want|would like|wish) that you",
     r"possibly", r"(?:by )?any chance(?: (?:you|u) (?:could|can))?", r"(?:and )?so (?:does|do)", r"(?:the )?same (?:goes for|for|with)",
+    r"(?:do (?:the same(?: thing)?|likewise)|the same(?: thing)?|repeat(?: that| this)?) (?:with|for)"
+    r"(?= (?:the|a|an|my|your|this|that|those|these)\b)",
     r"(?:^|(?<=[.;!?]))\s*step\s+(?:\d+|one|two|three|four|five|six|seven|eight|nine|ten)\s*(?=[:.)])",
 )
 _FILLER_RE = re.compile(r"\b(?:" + "|".join(FILLER_PHRASES) + r")\b")
@@ -165,7 +167,8 @@ _CORRECTION_RE = re.compile(
     r"(?:\s*[,;.!?]*\s*(?:no|wait|sorry|actually|make\s+it|i\s+mean|correction|oops)\b)*|\s+" + _INTERJECTION
     + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
-    r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4})")
+    r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4}"
+    r"|(?:on|to|at)\s+(?:my|your|the\s+robot's)\s+(?:left|right|far\s+left|far\s+right)\b)")
 
 #: A self-correction whose marker closes the new phrase ("fetch the green jug, the white one I mean").
 _LATE_CORRECTION_RE = re.compile(

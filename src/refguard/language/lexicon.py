@@ -536,6 +536,11 @@ def verb_forms(v: str) -> tuple[str, ...]:
 # Function words, fillers
 # ----------------------------------------------------------------------------------------
 
+#: "do the same with X" after a put: X goes to the same destination ("X too").
+SAME_WITH_PHRASES = tuple(f"{d}{t} {p}" for d in ("do the same", "the same", "do likewise", "repeat that", "repeat this",
+                                                  "repeat")
+                          for t in ("", " thing") if not (t and d.startswith(("do likewise", "repeat")))
+                          for p in ("with", "for"))
 #: Phrases dropped wherever they occur (politeness, hedges, discourse markers).
 FILLER_PHRASES = (
     "please", "pls", "plz", "kindly", "could you", "can you", "would you", "will you", "could u", "can u",
@@ -642,6 +647,7 @@ FILLER_PHRASES = (
     "i want that you", "i would like that you", "i wish that you",
     "instead",  # "...; instead, fetch the teapot" ("instead of" is an exclusion, a longer phrase)
     "possibly", "by any chance", "any chance you could", "any chance you can", "any chance", "so does", "so do", "the same goes for", "same goes for", "same for", "same with",
+    *SAME_WITH_PHRASES,
 )
 #: Interjections, exclamations and addresses to an audience of chatty, excited or streamed
 #: speech ("omg grab the crown", "... the wooden one lol", "... from the right chat", "bro take

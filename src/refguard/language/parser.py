@@ -3580,6 +3580,22 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
                 out.pop()
             k += 1
             continue
+        if prev is not None and (marker or no is not None) and d.verb is None and not d.negated and u is None \
+                and not d.links and d.af and all(r in _SIDE_AF for r in d.af) and prev.target is not None \
+                and any(r in _SIDE_AF for r in prev.af + prev.target.af):
+            # "the jar on my left, no, on my right": a side said again replaces the side said (and
+            # its viewer, when the new one names one); it is no second side of the same phrase
+            prev.af = [r for r in prev.af if r not in _SIDE_AF] + d.af
+            prev.target.af = [r for r in prev.target.af if r not in _SIDE_AF]
+            if d.cues:
+                prev.cues = list(d.cues)
+            prev.idx += (no.idx + [tk.idx for tk in no.toks] if no is not None else []) + d.idx \
+                + [tk.idx for tk in d.toks]
+            prev.toks = prev.toks + ((no.toks if no is not None else []) + d.toks)
+            if no is not None:
+                out.pop()
+            k += 1
+            continue
         if prev is None or not (marker or no is not None) or d.verb is not None or d.negated or u is None \
                 or u.pron or u.ref is not None or not (u.head or u.one or u.attrs or u.rank is not None) \
                 or prev.target is None or (d.links and (prev.links or u.head is None)):
@@ -3775,7 +3791,7 @@ def _relation_after_np(toks: list[Token], k: int) -> bool:
 #: Words closing an elliptic clause that repeat the previous destination.
 _SAME_WORDS = ("same", "similarly", "likewise")
 _TOO_WORDS = ("too", "as well", "also", "likewise", "similarly", "the same way", "in the same way", "so does", "so do",
-              "the same goes for", "same goes for", "same for", "same with")
+              "the same goes for", "same goes for", "same for", "same with", *V.SAME_WITH_PHRASES)
 
 
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
