@@ -1158,3 +1158,18 @@ def test_a_table_centre_said_without_articles_is_the_table_centre(text):
     p = prims(text)[-1]
     assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", "center", "on")]
     assert not spans(p)
+
+
+@pytest.mark.parametrize("text, part", [
+    ("put the rye on the top shelf and the sourdough on the bottom one", "bottom shelf"),
+    ("put the towel on the bottom shelf and the soap on the top one", "top shelf"),
+    ("set the mug on the top rack, then the bowl on the bottom one", "bottom rack"),
+])
+def test_a_position_before_one_names_the_borrowed_part(text, part):
+    # "the bottom one" after "the top shelf": the other part of the same kind, named as said
+    p = prims(text)[-1]
+    assert [a.get("part") for a in p["anchors"]] == [part] and not spans(p)
+
+
+def test_a_position_before_one_with_nothing_to_borrow_is_reported():
+    assert spans(one("grab the bottom one")) == ["bottom"]

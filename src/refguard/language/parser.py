@@ -1706,6 +1706,9 @@ class _NP:
     count: int | str | None = None
     other: bool = False
     part: str | None = None
+    #: position words before "one" ("the bottom one"): a part's name when "one" borrows a part noun
+    one_part: str | None = None
+    one_part_idx: list[int] = field(default_factory=list)
     part_of: "_NP | None" = None
     region: str | None = None
     #: descriptions the referent must not fit ("not the red one")
@@ -2254,6 +2257,9 @@ class _Chunker:
                 break  # "in position one": the number of the position
             elif k == ONE:
                 np.one = True
+                if not head_toks and pos_toks and all(t.kind == WORD and t.text in _PART_POSITIONS for t in pos_toks):
+                    np.one_part = " ".join(t.text for t in pos_toks)  # "the bottom one" (of the shelves)
+                    np.one_part_idx = [t.idx for t in pos_toks]
                 head_toks = []
                 np.idx.append(tok.idx)
                 self.i += 1
@@ -4733,7 +4739,11 @@ class OfflineParser:
                 head = np.head if np.head is not None else (one if np.one else None)
                 if head is None:
                     continue  # "on top of the red one" with no category to borrow
-                phrase = self._phrase(replace(np, head=head, one=False, pron=False), None)
+                part = np.part
+                if np.one_part is not None and part is None and head in V.PART_NOUNS:
+                    part = f"{np.one_part} {head}"  # "on the top shelf and ... on the bottom one": a part, named
+                    marks += np.one_part_idx
+                phrase = self._phrase(replace(np, head=head, one=False, pron=False, part=part), None)
                 out.append(AnchorPhrase(phrase, relation, relates, negated, rank))
                 marks += np.all_idx()
             if relation == "between":
