@@ -1361,3 +1361,23 @@ def test_a_side_said_again_after_a_marker_replaces_the_side(text, side, cue):
     p = parse(text)
     q = one(text)
     assert q["anchor_free"] == [{"relation": side}] and q["frame_cue"] == cue and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("fish the ring out of the jar", "ring"),
+    ("fish out the key from the drawer", "key"),
+    ("grab the fish", "fish"),
+    ("put the rubber fish in the tub", "fish"),
+])
+def test_fish_out_is_a_pick_and_the_fish_stays_a_noun(text, cat):
+    p = parse(text)
+    assert p.to_json()["primitives"][0]["target"]["category"] == cat and check(text, p).ok
+
+
+@pytest.mark.parametrize("text", [
+    "take one of the three pears and put it on the plate",
+    "pick either of the two cups",
+])
+def test_a_partitive_number_restates_the_set(text):
+    p = parse(text)
+    assert "count" not in p.to_json()["primitives"][0]["target"] and check(text, p).ok

@@ -291,7 +291,7 @@ _add("table tabletop counter countertop desk surface workspace worktop work work
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
 _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve collect seize obtain snatch walk come "
-               "gather "
+               "gather fish "
                "slide toss throw chuck "  # handed to someone: "slide the coaster to the guest"
                "head "
                "remove raise hold give pass go find choose select reach deposit pull pluck nab snag yank extract "
@@ -401,6 +401,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _SPOKEN_MARK_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _CHAT_SIGNOFF_RE.sub(lambda m: " " * len(m.group(0)), masked)
+    masked = _PARTITIVE_N_RE.sub(lambda m: m.group(1) + " " * len(m.group(2)), masked)
     masked = _BENEFACTIVE_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _RECIPIENT_RE.sub(_blank_recipient, masked)
     masked = _mask_edges(masked)
@@ -560,6 +561,10 @@ _RECIPIENT_RE = re.compile(
 
 #: Punctuation said aloud in dictation ("... the jar period", "... tray comma and ..."), not after a
 #: determiner or preposition ("the comma key", "a period of").
+#: The number of a partitive restates the set ("one of the two apples", "either of the three"):
+#: no count (the parser keeps none).
+_PARTITIVE_N_RE = re.compile(r"\b((?:one|any|either|each|which|whichever|neither|none) of (?:the|these|those) )"
+                             r"(two|three|four|five|six|seven|eight|nine|ten|\d+)\b")
 #: Texting sign-offs and spellings that need their neighbours (the parser's _chat_signoffs):
 #: "4 me" (for me), "k" / "kk" (ok) opening a message or a clause or before thanks, "rn"
 #: (right now), kisses ("xx", "xoxo") after the last word.

@@ -466,6 +466,8 @@ PICK_VERBS = ("pick", "grab", "grasp", "grip", "lift", "fetch", "retrieve", "sna
               "pluck", "select", "choose", "nab", "hold", "remove", "pull", "get", "take", "bring", "carry", "hand",
               "give", "pass", "acquire", "raise", "scoop", "catch", "extract", "clutch", "deliver", "find", "locate",
               "snag", "yank", "grasp", "procure", "secure", "gather")
+#: Pick verbs whose -ing form names a thing ("fishing line", "fishing rod"): only these forms are verbs.
+PICK_VERB_WORDS = ("fish", "fishes", "fished")
 PLACE_VERBS = ("place", "put", "drop", "set", "stack", "stick", "pop", "lay", "position", "deposit", "insert",
                "leave", "rest", "load", "toss", "throw", "slide", "arrange", "hang", "park", "settle", "lower",
                "return", "move", "relocate", "shift", "transfer", "transport", "slot", "tuck", "plop", "dump",

@@ -422,6 +422,8 @@ def _tables() -> _Tables:
     for v in V.PICK_VERBS:
         for f in V.verb_forms(v):
             addw(f, Token(VERB, f, "pick"))
+    for f in V.PICK_VERB_WORDS:
+        addw(f, Token(VERB, f, "pick"))
     for v in V.PLACE_VERBS:
         for f in V.verb_forms(v.replace("+", " ")):
             addw(f, Token(VERB, f, "place"))
