@@ -27,13 +27,14 @@ _SYNONYMS: dict[str, str] = {}
 
 def _same(label: str, said: str | None) -> bool:
     """A scene label and a phrase's category name the same thing: equal, or one is a lexicon
-    category and the other one of its listed ``synonyms`` (data/lexicon.json; subtypes and
-    near categories are not the same thing)."""
+    category and the other one of its listed one-word ``synonyms`` (data/lexicon.json: "loaf"
+    for "bread"; a listed compound such as "soda can" names a kind, and subtypes and near
+    categories are not the same thing)."""
     if said is None or label == said:
         return label == said
     if not _SYNONYMS:
         cats = json.loads((CORPUS.parent / "lexicon.json").read_text(encoding="utf-8"))["categories"]
-        _SYNONYMS.update({w: key for key, entry in cats.items() for w in entry.get("synonyms", ())})
+        _SYNONYMS.update({w: key for key, entry in cats.items() for w in entry.get("synonyms", ()) if " " not in w})
     return _SYNONYMS.get(said) == label or _SYNONYMS.get(label) == said
 
 
