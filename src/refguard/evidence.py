@@ -1151,25 +1151,26 @@ def _nearest_fit(objects, phrase: ObjectPhrase, m: Matcher, config: EvidenceConf
     ok = np.ones(len(objects), dtype=bool) if eligible is None else np.asarray(eligible, dtype=bool)
     if phrase.category is not None:
         bare = replace(phrase, attributes=(), exclude=())
-        e = object_evidence(objects, bare, matcher=m, config=config, perception=perc, eligible=ok)
-        if np.isfinite(e).any():
+
+        def by_category(p: ObjectPhrase) -> NearestFit | None:
+            """The best object by category alone, with the phrase's attributes it contradicts."""
+            e = object_evidence(objects, p, matcher=m, config=config, perception=perc, eligible=ok)
+            if not np.isfinite(e).any():
+                return None
             k = int(np.argmax(e))
             o = objects[k]
             bad = tuple(key for key, qv in phrase.attributes if (ov := object_value(o, key, m)) is not None
                         and _attribute_match(m, key, qv, ov, config).relation != "same")
             return NearestFit(k, o.id, "category", describe_object(o, m), bad)
+
+        if (fit := by_category(bare)) is not None:
+            return fit
         words = normalise_words(phrase.category).split()
         if len(words) > 1 and words[-1] not in GENERIC_CATEGORIES:
             # a compound nothing fits: the nearest fit by its head ("the toy car": the hot wheels
             # car; "the torx screwdriver": a phillips screwdriver), offered, never taken
-            e = object_evidence(objects, replace(bare, category=words[-1]), matcher=m, config=config,
-                                perception=perc, eligible=ok)
-            if np.isfinite(e).any():
-                k = int(np.argmax(e))
-                o = objects[k]
-                bad = tuple(key for key, qv in phrase.attributes if (ov := object_value(o, key, m)) is not None
-                            and _attribute_match(m, key, qv, ov, config).relation != "same")
-                return NearestFit(k, o.id, "category", describe_object(o, m), bad)
+            if (fit := by_category(replace(bare, category=words[-1]))) is not None:
+                return fit
     if phrase.attributes:
         anyc = replace(phrase, category="object", part=None, part_of=None, exclude=())
         e = object_evidence(objects, anyc, matcher=m, config=config, perception=perc, eligible=ok)
