@@ -882,14 +882,25 @@ def object_evidence(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *,
     return out
 
 
+def _typical_confidence(objects: Sequence[ObjectNode]) -> float:
+    """c_typ: the median detector confidence of the observation (clipped to (0, 1])."""
+    return float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
+
+
+def _label_doubt(o: ObjectNode, c_typ: float) -> float:
+    """doubt(c) = max(0, 1 - c / c_typ): how much less sure the detector is of this label than
+    of the rest (scores are not calibrated, so a label as sure as the rest has no doubt)."""
+    return max(0.0, 1.0 - min(max(float(o.confidence), 1e-6), 1.0) / c_typ)
+
+
 def _named_colour_rivals(out: np.ndarray, objects: Sequence[ObjectNode], said: str, m: Matcher,
                          config: EvidenceConfig, eligible: Sequence[bool] | np.ndarray | None) -> None:
     """A colour word inside the phrase's own name ("rose bucket" from "the bucket of roses",
     "coral box") is read as its colour (:func:`_phrase_core`), so a plain "bucket" label,
     whose colour is unknown, fits it as fully as a "rose bucket" label does. Beside an object
     labelled with the phrase's words as said (or so in its "X of Y" form, "bucket of
-    roses"), such a label is the less specific one and follows the weak-head rule (:func:`_lookalike_confidence`): a rival only by its label's doubt,
-    doubt(c) x weak_head. An object that states a colour (its own or in its label) is
+    roses"), such a label is the less specific one and follows the weak-head rule
+    (:func:`_lookalike_confidence`): a rival only by its label's doubt, doubt(c) x weak_head. An object that states a colour (its own or in its label) is
     judged by that colour as before. In place, on ``out`` (log domain)."""
     forms = getattr(m, "_of_forms", lambda t: (t,))
     # a label names the words as said directly or as its "X of Y" form ("bucket of roses")
@@ -897,14 +908,13 @@ def _named_colour_rivals(out: np.ndarray, objects: Sequence[ObjectNode], said: s
     if not any(hit and (eligible is None or eligible[k]) and np.isfinite(out[k]) for k, hit in enumerate(names)):
         return
     weak = float(getattr(m, "weak_head", 0.5))
-    c_typ = float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
+    c_typ = _typical_confidence(objects)
     for k, o in enumerate(objects):
         if (eligible is not None and not eligible[k]) or not np.isfinite(out[k]) or names[k]:
             continue
         if object_value(o, "color", m) is not None:
             continue
-        c = min(max(float(o.confidence), 1e-6), 1.0)
-        alt = max(0.0, 1.0 - c / c_typ) * weak
+        alt = _label_doubt(o, c_typ) * weak
         out[k] = out[k] + math.log(alt) if alt > 0.0 else NEG_INF
 
 
@@ -961,11 +971,11 @@ def _lookalike_confidence(out: np.ndarray, objects: Sequence[ObjectNode], phrase
         if hit is None:
             continue
         if c_typ is None:
-            c_typ = float(np.median([min(max(float(x.confidence), 1e-6), 1.0) for x in objects]))
+            c_typ = _typical_confidence(objects)
         r, s = hit
         c = min(max(float(o.confidence), 1e-6), 1.0)
         base = r * c ** config.beta_conf
-        alt = max(0.0, 1.0 - c / c_typ) * s
+        alt = _label_doubt(o, c_typ) * s
         out[k] = out[k] + math.log(alt) - math.log(base) if alt > 0.0 else NEG_INF
 
 
