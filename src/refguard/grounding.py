@@ -42,6 +42,7 @@ from __future__ import annotations
 import logging
 import re
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
@@ -616,6 +617,7 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
 _CLAUSE_GLUE = re.compile(r"^(?:[^A-Za-z0-9]|\b(?:and|then|also|please|thanks|thank you)\b)*$", re.I)
 
 
+@lru_cache(maxsize=1)
 def _action_words() -> frozenset[str]:
     from .language.lexicon import UNSUPPORTED_VERBS, verb_forms
     return frozenset(f for v in UNSUPPORTED_VERBS for f in verb_forms(v))
