@@ -1,18 +1,20 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout6.jsonl)
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout7.jsonl)
 and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
 in session 4 and is tuned on from its first scored run (session 4); ``heldout3`` was written
 late in session 4 (the second fresh split) and is tuned on from its first scored run (session
 5); ``heldout4`` and ``heldout5`` were written in session 5 and are tuned on from their first
-scored runs (session 5); ``heldout6`` is the untouched split, the third fresh split of session
-5. These tests check the splits' *shape* only: ids, split names, classes and sources, that
-every expected program and every scene loads, that spans sit inside the text and outcomes
-name objects of their scene. They never parse or ground a heldout6 instruction (no parser
-output for it may be seen: it is the untouched split). The bench plumbing is exercised on a temporary corpus
-whose heldout*.jsonl files are made of dev rows, and on synthetic bench items.
+scored runs (session 5); ``heldout6`` was written in session 5 (its third fresh split) and is
+tuned on from its first scored run (session 6); ``heldout7`` is the untouched split, the first
+fresh split of session 6. These tests check the splits' *shape* only: ids, split names,
+classes and sources, that every expected program and every scene loads, that spans sit inside
+the text and outcomes name objects of their scene. They never parse or ground a heldout7
+instruction (no parser output for it may be seen: it is the untouched split). The bench
+plumbing is exercised on a temporary corpus whose heldout*.jsonl files are made of dev rows,
+and on synthetic bench items.
 
-While heldout6.jsonl is not built yet (its authors write it during session 5), the tests of
+While heldout7.jsonl is not built yet (its authors write it during session 6), the tests of
 its rows skip, saying so; its plumbing is tested either way.
 """
 
@@ -38,18 +40,19 @@ HELD2 = load_corpus(("heldout2",))
 HELD3 = load_corpus(("heldout3",))
 HELD4 = load_corpus(("heldout4",))
 HELD5 = load_corpus(("heldout5",))
-_HELD6_BUILT = (default_corpus_dir() / "heldout6.jsonl").is_file()
-HELD6 = load_corpus(("heldout6",)) if _HELD6_BUILT else []
-#: Skips a test of heldout6's rows only while the file does not exist yet.
-NEEDS_HELD6 = pytest.mark.skipif(not _HELD6_BUILT, reason="heldout6.jsonl is not built yet (written in session 5 "
+HELD6 = load_corpus(("heldout6",))
+_HELD7_BUILT = (default_corpus_dir() / "heldout7.jsonl").is_file()
+HELD7 = load_corpus(("heldout7",)) if _HELD7_BUILT else []
+#: Skips a test of heldout7's rows only while the file does not exist yet.
+NEEDS_HELD7 = pytest.mark.skipif(not _HELD7_BUILT, reason="heldout7.jsonl is not built yet (written in session 6 "
                                  "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
 SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, "heldout4": HELD4, "heldout5": HELD5,
-          **({"heldout6": HELD6} if _HELD6_BUILT else {})}
+          "heldout6": HELD6, **({"heldout7": HELD7} if _HELD7_BUILT else {})}
 
 
 def _built(split):
-    """The rows of a split (none for heldout6 while its file is not built yet)."""
-    return HELD6 if split == "heldout6" else load_corpus((split,))
+    """The rows of a split (none for heldout7 while its file is not built yet)."""
+    return HELD7 if split == "heldout7" else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -76,6 +79,10 @@ SOURCES5 = {"jeweller", "electronics-repair", "florist", "bakery", "pet-shop", "
 #: D-F's four (author F9).
 SOURCES6_A = {"plumber", "dj-booth", "camping", "hardware-store", "art-studio", "grandparent"}
 SOURCES6 = SOURCES6_A | {"crowd-3", "benchmark-paraphrase-5", "non-native-2", "terse-command"}
+#: heldout7's voices, none used by an earlier split: parts A-C's six (author F10) and parts
+#: D-F's four (author F11).
+SOURCES7_A = {"bike-workshop", "veterinary", "cocktail-bar", "photo-studio", "board-games", "garage-sale"}
+SOURCES7 = SOURCES7_A | {"crowd-4", "benchmark-paraphrase-6", "non-native-3", "rambling"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -139,10 +146,10 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
-def test_heldout6_is_the_untouched_split_scored_only_when_named():
-    assert CORPUS_SPLITS[-1] == "heldout6" and "heldout6" in NAMED_ONLY_SPLITS
-    assert not {"heldout4", "heldout5", "heldout6"} & set(DEFAULT_CORPUS_SPLITS)
-    assert UNTOUCHED_SPLITS == {"heldout6"} and NOVEL_VIEWS["heldout6"] == "heldout6-novel"
+def test_heldout7_is_the_untouched_split_scored_only_when_named():
+    assert CORPUS_SPLITS[-1] == "heldout7" and "heldout7" in NAMED_ONLY_SPLITS
+    assert not {"heldout4", "heldout5", "heldout6", "heldout7"} & set(DEFAULT_CORPUS_SPLITS)
+    assert UNTOUCHED_SPLITS == {"heldout7"} and NOVEL_VIEWS["heldout7"] == "heldout7-novel"
 
 
 def test_heldout4_size_classes_and_sources():
@@ -183,8 +190,8 @@ def test_heldout5_size_classes_and_sources():
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD5)
 
 
-@NEEDS_HELD6
 def test_heldout6_size_classes_and_sources():
+    assert "heldout6" not in UNTOUCHED_SPLITS  # tuned on from session 6
     assert len(HELD6) >= 250
     assert sum("scene" in r for r in HELD6) >= 245
     assert CLASSES4 <= {r["class"] for r in HELD6} <= CLASSES | {"correction"}
@@ -192,7 +199,7 @@ def test_heldout6_size_classes_and_sources():
     sources = {r["source"] for r in HELD6}
     assert sources == SOURCES6
     assert {r["source"] for r in HELD6 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES6_A
-    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    earlier = {r["source"] for s in CORPUS_SPLITS[:CORPUS_SPLITS.index("heldout6")] for r in load_corpus((s,))}
     assert not sources & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD6) >= 15
     assert sum(not r["expected"]["primitives"] for r in HELD6) >= 5  # unsupported verbs: errors
@@ -202,6 +209,27 @@ def test_heldout6_size_classes_and_sources():
     counts = Counter(r["class"] for r in HELD6)
     assert min(counts.values()) >= 5, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD6)
+
+
+@NEEDS_HELD7
+def test_heldout7_size_classes_and_sources():
+    assert len(HELD7) >= 200
+    assert sum("scene" in r for r in HELD7) >= 180
+    assert CLASSES4 <= {r["class"] for r in HELD7} <= CLASSES | {"correction"}
+    # its voices are new: none used by an earlier split; parts A-C use exactly their six
+    sources = {r["source"] for r in HELD7}
+    assert sources == SOURCES7
+    assert {r["source"] for r in HELD7 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES7_A
+    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    assert not sources & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD7) >= 15
+    assert sum(not r["expected"]["primitives"] for r in HELD7) >= 5  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD7) >= 30
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD7) >= 100
+    assert not [r["id"] for r in HELD7 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD7)
+    assert min(counts.values()) >= 3, counts
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD7)
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -223,7 +251,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -253,10 +281,10 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout6 text is ever parsed); test.jsonl is empty."""
+    heldout7 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
     for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
-                        ("heldout4", dev), ("heldout5", dev), ("heldout6", dev)):
+                        ("heldout4", dev), ("heldout5", dev), ("heldout6", dev), ("heldout7", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -274,44 +302,47 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    assert not_scored_note(("dev",)) in report and "heldout, heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in report
+    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored"
+    assert not_scored_note(("dev",)) in report and every in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
-    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in format_corpus_report(parse_bench.run_corpus_parse_bench(
-        directory=tmp_path, classes=("plain",)))
+    assert every in format_corpus_report(parse_bench.run_corpus_parse_bench(directory=tmp_path, classes=("plain",)))
     with pytest.raises(ConfigError):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout6_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout7_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout6",))
-    assert named.splits == ("heldout6",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout7",))
+    assert named.splits == ("heldout7",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout6"] in report and "untouched: written in session 5 (third fresh split)" in report
-    assert "heldout6: not scored" not in report and "heldout, heldout2, heldout3, heldout4, heldout5: not scored" in report
-    for i in named.items:  # the report never shows a heldout6 instruction
+    assert SPLIT_BANNERS["heldout7"] in report and "untouched: written in session 6 (first fresh split)" in report
+    assert "heldout7: not scored" not in report
+    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in report
+    for i in named.items:  # the report never shows a heldout7 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout6", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout6", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout6",))
-    assert pres.splits == ("heldout6",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout7", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout7", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout7",))
+    assert pres.splits == ("heldout7",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout6"] in text
+    assert SPLIT_BANNERS["heldout7"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
 
 
-@pytest.mark.parametrize("split,others", (("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6"),
-                                          ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6"),
-                                          ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6")))
-def test_heldout3_to_heldout5_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others):
+@pytest.mark.parametrize("split,others,since", (
+    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7", 5),
+    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7", 5),
+    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7", 5),
+    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7", 6)))
+def test_heldout3_to_heldout6_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
     _temp_corpus(tmp_path)
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS[split] in report and "tuned on from session 5 (after its first run)" in report
+    assert SPLIT_BANNERS[split] in report and f"tuned on from session {since} (after its first run)" in report
     assert "(misses listed in full)" in SPLIT_BANNERS[split]
     assert f"{split}: not scored" not in report and f"{others}: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=(split,))
@@ -323,7 +354,8 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout2",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
-    assert "heldout2: not scored" not in report and "heldout, heldout3, heldout4, heldout5, heldout6: not scored" in report
+    assert "heldout2: not scored" not in report
+    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -333,7 +365,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in report
+    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -344,72 +376,79 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout6_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
              _pitem("heldout3-plain-002", "heldout3", True), _pitem("heldout4-plain-001", "heldout4", False),
              _pitem("heldout4-plain-002", "heldout4", True), _pitem("heldout5-plain-001", "heldout5", False),
              _pitem("heldout5-plain-002", "heldout5", True), _pitem("heldout6-plain-001", "heldout6", False),
-             _pitem("heldout6-plain-002", "heldout6", True))
+             _pitem("heldout6-plain-002", "heldout6", True), _pitem("heldout7-plain-001", "heldout7", False),
+             _pitem("heldout7-plain-002", "heldout7", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
                                                           "heldout3-plain-002", "heldout4-plain-002",
-                                                          "heldout5-plain-002", "heldout6-plain-002"}))
+                                                          "heldout5-plain-002", "heldout6-plain-002",
+                                                          "heldout7-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
                           "heldout3-novel", "heldout4", "heldout4-novel", "heldout5", "heldout5-novel",
-                          "heldout6", "heldout6-novel")
-    assert [i.id for i in res.split("heldout6-novel")] == ["heldout6-plain-002"]
+                          "heldout6", "heldout6-novel", "heldout7", "heldout7-novel")
+    assert [i.id for i in res.split("heldout7-novel")] == ["heldout7-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
     assert "secret heldout3-plain-001" in text  # heldout3 is tuned on from session 5: in full
     assert "secret heldout4-plain-001" in text  # heldout4 is tuned on from session 5: in full
     assert "secret heldout5-plain-001" in text  # heldout5 is tuned on from session 5: in full
-    assert "secret heldout6" not in text and "MISS [heldout6-plain-001] (plain, crowd)" in text
+    assert "secret heldout6-plain-001" in text  # heldout6 is tuned on from session 6: in full
+    assert "secret heldout7" not in text and "MISS [heldout7-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
     assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
-                          "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001"}
+                          "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
     assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
     assert fails["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert fails["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
-    assert set(fails["heldout6-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
+    assert set(fails["heldout7-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout6_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
     items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
              gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
              gitem("heldout5-plain-001", "heldout5", "I"), gitem("heldout6-plain-001", "heldout6", "I"),
-             gitem("heldout6-plain-002", "heldout6", "C"))
+             gitem("heldout7-plain-001", "heldout7", "I"), gitem("heldout7-plain-002", "heldout7", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
     assert "secret heldout3-plain-001" in text and "secret heldout4-plain-001" in text
-    assert "secret heldout5-plain-001" in text and "secret heldout6" not in text
-    assert "[heldout6-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout5-plain-001" in text and "secret heldout6-plain-001" in text
+    assert "secret heldout7" not in text
+    assert "[heldout7-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
     assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001",
-                           "heldout5-plain-001", "heldout6-plain-001"}
+                           "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001"}
     assert misses["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert misses["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
-    assert set(misses["heldout6-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert misses["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
+    assert set(misses["heldout7-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
-    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5, heldout6: not "
-                                               "scored; scored only when named: --split heldout / --split heldout2 / "
-                                               "--split heldout3 / --split heldout4 / --split heldout5 / "
-                                               "--split heldout6)")
-    assert "(heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in not_scored_note(("heldout",))
-    assert "(heldout6: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5"))
-    assert not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6")) is None
+    assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5, heldout6, "
+                                               "heldout7: not scored; scored only when named: --split heldout / "
+                                               "--split heldout2 / --split heldout3 / --split heldout4 / "
+                                               "--split heldout5 / --split heldout6 / --split heldout7)")
+    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in not_scored_note(("heldout",))
+    assert "(heldout7: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
+                                                        "heldout6"))
+    assert not_scored_note(NAMED_ONLY_SPLITS) is None
 
 
 def test_heldout_novel_ids_are_new_to_dev_and_test():
@@ -447,12 +486,19 @@ def test_heldout5_novel_ids_are_new_to_the_splits_before_it():
     assert all((r["class"], r["source"]) in seen for r in HELD5 if r["id"] not in novel)
 
 
-@NEEDS_HELD6
-def test_heldout6_novel_ids_are_new_to_every_other_split():
+def test_heldout6_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5}
     novel = {i for i in novel_ids() if i.startswith("heldout6-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD6 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD6 if r["id"] not in novel)
+
+
+@NEEDS_HELD7
+def test_heldout7_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6}
+    novel = {i for i in novel_ids() if i.startswith("heldout7-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD7 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD7 if r["id"] not in novel)
 
 
 def test_bench_cli_knows_the_splits():
@@ -470,14 +516,14 @@ def _code_text(paths):
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
 # status. heldout2 (tuned on from session 4), heldout3, heldout4 and heldout5 (tuned on from
-# session 5) keep their guard (a quoted corpus sentence is the mark of a one-case fix);
-# heldout6 is the untouched split now.
+# session 5) and heldout6 (tuned on from session 6) keep their guard (a quoted corpus
+# sentence is the mark of a one-case fix); heldout7 is the untouched split now.
 
 
-@pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5",
-                                   pytest.param("heldout6", marks=NEEDS_HELD6)))
+@pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5", "heldout6",
+                                   pytest.param("heldout7", marks=NEEDS_HELD7)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 .. heldout6 instruction of two or more words occurs verbatim in
+    """No heldout2 .. heldout7 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure).
     A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
@@ -565,9 +611,9 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
     assert len(differ) <= 3, [r["id"] for r in differ]
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", pytest.param("heldout6", marks=NEEDS_HELD6)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", pytest.param("heldout7", marks=NEEDS_HELD7)))
 def test_fresh_split_scene_labels_agree_with_an_independent_recomputation(split):
-    """The same recomputation on heldout4 .. heldout6 (no parser, no grounder): the only rows
+    """The same recomputation on heldout4 .. heldout7 (no parser, no grounder): the only rows
     allowed to differ are a near tie the hand label defers on (its note says so) or a target
     category that names no object of the scene."""
     checked, differ = _recompute(SPLITS.get(split, []))
@@ -662,6 +708,6 @@ def test_interpenetration_check_sees_two_boxes_in_one_place():
     assert _interpenetrating({"objects": [a, dict(b, position=[0.5, 0.25, 0.1])]}) == []
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", pytest.param("heldout6", marks=NEEDS_HELD6)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", pytest.param("heldout7", marks=NEEDS_HELD7)))
 def test_fresh_split_scene_boxes_do_not_interpenetrate(split):
     assert not [(r["id"], p) for r in SPLITS.get(split, []) if "scene" in r for p in _interpenetrating(r["scene"])]

@@ -292,11 +292,13 @@ def test_content_words_offsets():
 
 # ---- every corpus the project has ---------------------------------------------------------
 
-#: Corpus files the tests never parse: ``heldout6.jsonl`` is the untouched split (session 5, read only by
-#: its two authors, scored by the lead at the end); ``heldout2.jsonl`` (tuned on from session 4),
-#: ``heldout3.jsonl``, ``heldout4.jsonl`` and ``heldout5.jsonl`` (tuned on from session 5) are not yet
-#: clean. ``heldout.jsonl`` has been tuned on since session 4, so it is checked like dev and test.
-_NOT_PARSED = ("heldout2.jsonl", "heldout3.jsonl", "heldout4.jsonl", "heldout5.jsonl", "heldout6.jsonl")
+#: Corpus files the tests never parse: ``heldout7.jsonl`` is the untouched split (session 6, read only by
+#: its two authors, scored by the lead); ``heldout2.jsonl`` (tuned on from session 4), ``heldout3.jsonl``,
+#: ``heldout4.jsonl``, ``heldout5.jsonl`` (tuned on from session 5) and ``heldout6.jsonl`` (tuned on from
+#: session 6) are not yet clean. ``heldout.jsonl`` has been tuned on since session 4, so it is checked like
+#: dev and test.
+_NOT_PARSED = ("heldout2.jsonl", "heldout3.jsonl", "heldout4.jsonl", "heldout5.jsonl", "heldout6.jsonl",
+               "heldout7.jsonl")
 
 
 def _corpora():
