@@ -1173,3 +1173,54 @@ def test_a_position_before_one_names_the_borrowed_part(text, part):
 
 def test_a_position_before_one_with_nothing_to_borrow_is_reported():
     assert spans(one("grab the bottom one")) == ["bottom"]
+
+
+# ------------------------------------------------------------------ session 6 (PA3)
+
+@pytest.mark.parametrize("text, af_", [
+    ("on my screen the rightmost kettle please", [("rightmost", 1)]),
+    ("grab the third jar from the left in this photo", [("leftmost", 3)]),
+    ("in picture, the frontmost tin", [("frontmost", 1)]),
+    ("the spatula left of the pan, on your screen", []),
+])
+def test_a_screen_or_photo_without_its_article_is_the_camera_view(text, af_):
+    # a remote user's screen shows the external camera's image: the camera cue, nothing reported
+    p = one(text)
+    assert p["frame_cue"] == "camera" and af(p) == af_ and not spans(p)
+
+
+@pytest.mark.parametrize("text, side", [
+    ("the left side kettle", "leftmost"),
+    ("hand me the right hand spatula", "rightmost"),
+    ("take the left hand side tin please", "leftmost"),
+    ("lift the right-hand side jar", "rightmost"),
+    ("grab the left side one", "leftmost"),
+])
+def test_a_side_said_as_a_noun_before_the_head_is_the_side(text, side):
+    p = one(text)
+    assert af(p) == [(side, 1)] and "side" not in p["target"]["category"] \
+        and "hand" not in p["target"]["category"] and not spans(p)
+
+
+def test_a_side_noun_before_a_part_noun_stays_the_parts_name():
+    p = one("grab the left side drawer")
+    assert p["target"]["category"] == "drawer" and p["target"].get("part") == "left side drawer"
+
+
+@pytest.mark.parametrize("text, cat, key, kept, gone", [
+    ("not the red kettle, grab the white one", "kettle", "color", "white", "red"),
+    ("Not the small tin, pass me the big one.", "tin", "size", "large", "small"),
+    ("not the plastic spoon, hand me the wooden one", "spoon", "material", "wood", "plastic"),
+])
+def test_one_after_a_negated_phrase_told_by_a_modifier_is_the_same_kind(text, cat, key, kept, gone):
+    # the negated phrase and the asked one differ only by the modifier: "one" is the negated noun
+    p = one(text)
+    t = p["target"]
+    assert t["category"] == cat and t["attributes"] == {key: kept}
+    assert t["exclude"] == [{"category": cat, "attributes": {key: gone}}] and not spans(p)
+
+
+def test_one_after_a_negated_bare_noun_borrows_nothing():
+    # "not the spoon, give me the other one": nothing tells the kinds apart, so no noun is guessed
+    p = one("not the ladle, bring me the other one")
+    assert p["target"]["category"] != "ladle"

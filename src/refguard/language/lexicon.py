@@ -450,6 +450,9 @@ CUE_PATTERNS += [
     ("in the robot frame", "robot"), ("in the robot base frame", "robot"), ("in the base frame", "robot"),
     ("robot frame/view/perspective/side", "robot"), ("in robot frame/coordinates", "robot"),
     ("in/from/on the image/picture/photo/photograph/screen/frame/display/footage", "camera"),
+    # the screen a remote user watches shows the external camera's image ("on my screen", "in photo")
+    ("in/from/on my/our/your/this image/picture/photo/photograph/screen/display/footage", "camera"),
+    ("in/on image/picture/photo/photograph/screen/display/footage", "camera"),
     ("in/from/on the camera image/picture/feed/view/frame/footage/stream", "camera"),
     ("as seen by/from/in/through the camera", "camera"), ("seen by/from/through the camera", "camera"),
     ("as the camera sees it", "camera"), ("from the camera", "camera"), ("from the external camera", "camera"),

@@ -2206,6 +2206,10 @@ class _Chunker:
                     np.rank = 2  # "the leftmost but one cup": second from the left
                     np.rank_idx += [b1.idx, b2.idx]
                     self.i += 2
+                side = self._side_noun(np)
+                if side:  # "the left side cup", "the right hand side bowl": the side, said as a noun
+                    np.af_idx += [t.idx for t in self.t[self.i + 1:self.i + 1 + side]]
+                    self.i += side
                 self.i += 1
             elif ((k == WORD and tok.text == "non") or (k == STOP and tok.text == "not" and np.det)) \
                     and not head_toks and (a1 := self.peek(1)) is not None and a1.kind == ADJ \
@@ -2468,6 +2472,44 @@ class _Chunker:
             end += 1  # "of the two ones", "of them all"
         if end < len(toks) and toks[end].kind not in (PUNCT, REL, AF, FILLER, AND, SEQ, VERB, STOP, MARKER):
             return False
+        np.idx += [t.idx for t in toks[self.i:end]]
+        self.i = end
+        return True
+
+    def _side_noun(self, np: _NP) -> int:
+        """Right after a side word at ``self.i`` that ``np`` just took ("left"): how many of the next
+        tokens restate it as a noun before the head ("the left side cup", "the right hand bowl",
+        "the left hand side jar"): "side" / "hand" / "hand side", then a head that is neither a
+        region nor a part noun ("the left side drawer" stays a part name). 0 when none."""
+        if not np.af or np.af[-1] not in _SIDE_AF:
+            return 0
+        j = self.i + 1
+        if j < len(self.t) and self.t[j].text == "hand":
+            j += 1
+        if j < len(self.t) and self.t[j].text == "side":
+            j += 1
+        head = self.t[j] if j < len(self.t) else None
+        if j == self.i + 1 or head is None or head.kind not in (NOUN, WORD, ONE) \
+                or head.text in _REGION_NOUNS or head.text in V.PART_NOUNS or head.text in V.TABLE_NOUNS:
+            return 0
+        return j - self.i - 1
+
+    def _others_set(self, np: _NP) -> bool:
+        """After "between": "the other two", "the others", "the other ones", "the rest" closing
+        the phrase name the objects beside it, not a landmark: consumed into ``np`` and True
+        (the caller reads the whole as ``middle``); else nothing moves."""
+        toks, j = self.t, self.i
+        if j < len(toks) and toks[j].kind == DET and toks[j].text == "the":
+            j += 1
+        if j < len(toks) and toks[j].text in ("others", "rest"):
+            end = j + 1
+        elif j < len(toks) and toks[j].text == "other" and j + 1 < len(toks) \
+                and (toks[j + 1].text in ("two", "2", "ones") or toks[j + 1].kind == ONE):
+            end = j + 2
+        else:
+            return False
+        if end < len(toks) and toks[end].kind not in (PUNCT, FILLER, AND, SEQ, VERB, STOP, MARKER):
+            return False  # "between the other two candles": named landmarks (read as anchors)
         np.idx += [t.idx for t in toks[self.i:end]]
         self.i = end
         return True
@@ -4129,6 +4171,11 @@ class OfflineParser:
                     # ("different", "other") only marks the contrast
                     later.target.exclude.append(c.target)
                     later.target.other = False
+                    if later.target.one and later.target.head is None and c.target.head is not None \
+                            and not c.target.generic and c.target.attrs:
+                        # "not the red cable, grab the black one": told apart by a modifier, so "one" is
+                        # the same kind (as "not the red cable, the black one")
+                        later.target.head = c.target.head
                     later.idx += c.idx
                     merged_into[order[id(c)]] = order[id(later)]
                     continue
