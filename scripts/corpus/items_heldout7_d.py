@@ -32,7 +32,29 @@ Conventions applied in parts D-F beyond data/corpus/README.md (each consistent w
   the blue mug") keeps only the restarted request; asides that name no object and give no
   constraint ("it's been a long day", "don't ask why") are fillers, consumed. An aside that
   states a condition or a purpose of the object the program cannot carry ("the one I was
-  drinking from") is reported from its first content word.
+  drinking from") is reported from its first content word. Fillers of this kind used here:
+  "where was I", "what's it called", "no rush", "whenever you're ready", "nothing fancy",
+  "it's been a long day honestly", "and this is kind of a weird one", "I always mix that
+  up"; hedges "I think", "I guess", "maybe", "I was thinking". A word search settling on a
+  name ("the stapler thing, yeah, the stapler") is the settled name.
+- A frame corrected in passing ("on my left, well, your left actually") is a correction:
+  only the later cue holds (robot here), no frame conflict. Two cues stated together for
+  one word ("left from my side and left from the robots side too") are a frame conflict.
+- Learner forms: "X of plastic" = plastic X (material); "more big than" = larger than;
+  "more big" / "the smaller X" without "than" = the size superlative over the candidates;
+  "near of" / "behind of" / "on left of" = near / behind / left of; "the X of middle" = in
+  the middle; "the singular slip 'scissor'" = scissors (corrected like a typo); request
+  frames "you can", "can you to", "I need that you", "I want"; "give me" at the end of an
+  object-first sentence is the pick.
+- Verbs: "lift X onto Y", "get X into Y", "slip X into Y", "set X down on / beside Y",
+  "drop X in Y" = put; "beside" = next_to. "you've got the X now, put it on Y" = the held X:
+  only a place. "pick it" / "hand it over" after the phrase name the same object (one pick).
+- "the front X" = frontmost like "the left X"; "the X, the one by the Y" on a destination:
+  the Y relates to that destination anchor (``relates`` = its index).
+- "both of those" after a coordinated list restates the conjuncts (no count).
+- "one X in A and the other X in B" with two identical X defers, like the lead's rule for
+  "one of the two X ... the other X". A count the scene does not hold ("the three blocks"
+  with two) defers.
 """
 
 from build import I, sec
