@@ -100,7 +100,7 @@ I("take the red block and put it on blue plate", pick(O("block", "red")), place(
 sec(H, "verb-unsupported", N, first=101)
 I("please open the box for me", err=True, note="open is unsupported")
 sec(H, "unparsed", N, first=101)
-I("give me the cup which I was drinking before", pick(O("cup"), un=["drinking before"]),
+I("give me the cup which I drank from before", pick(O("cup"), un=["drank from before"]),
   scene=S(o("cup_1", 0.5, 0.2), o("cup_2", 0.5, -0.2)), out=["defer"],
   note="what the speaker did earlier is reported (README); the pick defers")
 sec(H, "politeness", N, first=101)
