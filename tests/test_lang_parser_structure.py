@@ -1381,3 +1381,103 @@ def test_fish_out_is_a_pick_and_the_fish_stays_a_noun(text, cat):
 def test_a_partitive_number_restates_the_set(text):
     p = parse(text)
     assert "count" not in p.to_json()["primitives"][0]["target"] and check(text, p).ok
+
+
+# ------------------------------------------------------------- session 6: verb-final order
+
+def _pick_place(text: str) -> tuple[dict, dict]:
+    """The (pick, place) pair of a one-object put: a place of a named object stands for both."""
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert check(text, p).ok, check(text, p).describe()
+    if len(q) == 1 and q[0]["action"] == "place" and "ref" not in q[0]["target"]:
+        return {"action": "pick", "target": q[0]["target"]}, {**q[0], "target": {"ref": "held"}}
+    assert [x["action"] for x in q] == ["pick", "place"], q
+    return q[0], q[1]
+
+
+@pytest.mark.parametrize("text, obj, dest, rel", [
+    ("Pear, the box into please put.", "pear", "box", "in"),
+    ("the spoon, drawer inside put", "spoon", "drawer", "in"),
+    ("Mug, tray on top place.", "mug", "tray", "on"),
+    ("the towel, under the sink put", "towel", "sink", "under"),
+    ("the marker, in the cup put please", "marker", "cup", "in"),
+])
+def test_a_fronted_object_and_a_postposed_destination_before_a_final_verb(text, obj, dest, rel):
+    pick, place = _pick_place(text)
+    assert pick["target"]["category"] == obj and place["target"] == {"ref": "held"}
+    assert place["anchors"][0]["category"] == dest and place["anchors"][0]["relation"] == rel
+
+
+@pytest.mark.parametrize("text, obj, dest", [
+    ("Lemon take, then it bowl inside put.", "lemon", "bowl"),
+    ("the jar grab, then it shelf on top place", "jar", "shelf"),
+])
+def test_a_pronoun_object_before_a_postposed_destination(text, obj, dest):
+    pick, place = _pick_place(text)
+    assert pick["target"]["category"] == obj and place["anchors"][0]["category"] == dest
+
+
+@pytest.mark.parametrize("text, obj, dest", [
+    ("The pens, all, into the mug put.", "pen", "mug"),
+    ("the forks, all, in the drawer place", "fork", "drawer"),
+])
+def test_a_fronted_plural_with_a_floating_all_before_a_final_verb(text, obj, dest):
+    pick, place = _pick_place(text)
+    assert pick["target"] == {"category": obj, "attributes": {}, "count": "all"}
+    assert place["anchors"][0]["category"] == dest
+
+
+@pytest.mark.parametrize("text, obj, dest", [
+    ("the kettle, put on the stove", "kettle", "stove"),
+    ("That stapler, put in the drawer please.", "stapler", "drawer"),
+])
+def test_a_fronted_object_of_a_verb_that_names_only_the_destination(text, obj, dest):
+    pick, place = _pick_place(text)
+    assert pick["target"]["category"] == obj and place["anchors"][0]["category"] == dest
+
+
+@pytest.mark.parametrize("text, attrs", [
+    ("the bowl white take please", {"color": "white"}),
+    ("the small green bottle grab", {"color": "green", "size": "small"}),
+])
+def test_a_plain_verb_final_pick_keeps_its_phrase(text, attrs):
+    q = one(text)
+    assert q["action"] == "pick" and q["target"]["attributes"] == attrs and not q["unparsed"]
+
+
+# ------------------------------------------------------------- request frames, "only", "wala"
+
+@pytest.mark.parametrize("text, cat", [
+    ("do me a favor and pass the scissors", "scissors"),
+    ("Hey, do me a favour, grab the torch.", "torch"),
+    ("if you wouldn't mind, hand me the ruler", "ruler"),
+    ("If that's alright, take the blue mug.", "mug"),
+    ("pick up the sponge when you get a minute, no hurry", "sponge"),
+])
+def test_favours_and_conditions_of_a_request_are_consumed(text, cat):
+    q = one(text)
+    assert q["target"]["category"] == cat and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("fetch the only spoon", "spoon", {}),
+    ("grab that lone red apple", "apple", {"color": "red"}),
+    ("take the sole green folder", "folder", {"color": "green"}),
+])
+def test_a_uniqueness_word_after_a_determiner_is_consumed(text, cat, attrs):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, attrs, af", [
+    ("biggest wala box please take", "box", {}, [{"relation": "largest"}]),
+    ("the blue wala lid", "lid", {"color": "blue"}, []),
+    ("hand me the green wala", "object", {"color": "green"}, []),
+])
+def test_a_wala_after_a_modifier_is_one(text, cat, attrs, af):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and q["anchor_free"] == af and not q["unparsed"]
+    lossless(text)

@@ -120,6 +120,12 @@ FILLER_PHRASES = (
     r"(?:would|is) it (?:be )?possible (?:for (?:you|u) )?to", r"i(?:'d| would) love it if you (?:could|would)",
     r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
+    r"do me a favou?r(?: and)?", r"if (?:you|u) (?:don't|do not|dont|wouldn't|would not|wouldnt) mind",
+    r"if (?:that's|that is|it's|it is|thats|its) (?:ok|okay|alright|all right|fine)",
+    r"(?:when|whenever) you (?:have|get) a (?:moment|minute|second|sec)", r"no (?:rush|hurry)",
+    r"whenever you(?: are|'re)? (?:can|ready)", r"at your convenience", r"w(?:a|aa)la|vala|wali|wale",
+    # "the only banana", "your lone blue plate": uniqueness is the scene's to decide (parser._uniqueness)
+    r"(?:(?<=\bthe )|(?<=\bmy )|(?<=\byour )|(?<=\bour )|(?<=\bthat )|(?<=\bthis ))(?:only|lone|sole|solitary)(?= [a-z])",
     r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
     r"(?:would you )?be good enough to",
     r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star)|an angel) and",
@@ -448,8 +454,9 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
         if w in ("farthest", "furthest", "far", "farther", "further", "extreme", "very") and re.match(
                 r"\s+(?:(?:to|on|at|towards?)\s+)?(?:the\s+|my\s+|your\s+)?(?:left|right|front|back)\b", after):
             continue  # "farthest to the left", "the far left": the side word carries it
-        if w == "top" and re.search(r"\b(?:on|onto|at)\s+(?:the\s+)?$", masked[max(0, s - 10):s]) and \
-                re.match(r"\s+of\b", after):
+        if w == "top" and re.search(r"\b(?:on|onto|at)\s+(?:the\s+)?$", masked[max(0, s - 10):s]) and (
+                re.match(r"\s+of\b", after) or _is_verb(_next_word(re.sub(r"^\s*(?:please|pls|plz|kindly)\b", "", after)))):
+            # ("it plate on top put": a postposition before a final verb, "on top" of the word before)
             out.append(("on-top-of", s, e))
             continue
         if w == "all" and re.search(r"\bof\s+(?:them|these|those|the\s+\w+)\s+$", masked[max(0, s - 24):s]):

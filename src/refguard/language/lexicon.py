@@ -637,6 +637,17 @@ FILLER_PHRASES = (
       for adj in ("brilliant", "great", "lovely", "perfect", "wonderful", "fantastic", "awesome", "amazing")),
     "let me think", "let me see", "probably", "i suppose", "i reckon", "i believe",
     "do the needful and", "do the needful",
+    # favours and conditions asked with the request: "do me a favour and grab ...", "if you don't mind,
+    # put ...", "... when you have a moment", "no rush"
+    *(f"do me a {f}{a}" for f in ("favour", "favor") for a in (" and", "")),
+    *(f"if you {m} mind" for m in ("do not", "dont", "would not", "wouldnt")),
+    *(f"if {s} {v} {a}" for s in ("that", "it") for v in ("is", "'s") for a in ("ok", "okay", "alright", "all right",
+                                                                            "fine")),
+    *(f"{w} you {h} a {m}" for w in ("when", "whenever") for h in ("have", "get") for m in (
+        "moment", "minute", "second", "sec")),
+    "no rush", "no hurry", "whenever you can", "at your convenience", "whenever you are ready",
+    # Hindi-English "wala" ("the smallest wala cup", "the red wala"): "the one", said around the phrase
+    "wala", "waala", "vala", "wali", "wale",
     # ability questions, formal requests and wishes that ask for the action after them: "would you be
     # able to pass ...", "could you be so good as to fetch ...", "it would be nice if the jar ended up ...",
     # "what I need is the colander", non-native "I want that you place ..."

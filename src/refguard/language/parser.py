@@ -741,8 +741,45 @@ def tag(words: list[str], tables: _Tables | None = None,
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
     out = _viewpoints(_edges(_recipients(_future_frames(_compound_heads(_told_before(
-        _context(_having_done(_vague_hedges(_vertical_ranks(_counting(toks)))))))))))
+        _context(_having_done(_vague_hedges(_vertical_ranks(_counting(_uniqueness(toks))))))))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
+
+
+#: Words saying the object is the one of its kind ("the only banana", "the lone blue plate").
+_UNIQUE_WORDS = ("only", "lone", "sole", "solitary")
+
+
+def _uniqueness(toks: list[Token]) -> list[Token]:
+    """A uniqueness word between a determiner and the phrase it opens ("the only banana", "that
+    lone blue plate") adds nothing: the program names the object, and whether it is the only one
+    is the scene's to say (one banana executes, two clarify). The token is left out (the phrase
+    reads on; the coverage checker consumes the word). Elsewhere ("only the red ones", "take
+    only the cup") the word keeps its tag."""
+    out = [t for k, t in enumerate(toks) if not (
+        0 < k < len(toks) - 1 and t.text in _UNIQUE_WORDS and toks[k - 1].kind in (DET, THAT)
+        and toks[k + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE, NUM))]
+    return _one_words(out)
+
+
+#: Words that stand for "one" after a modifier in Hindi-English ("the red wala", "smallest wala
+#: cup": "the smallest cup").
+_ONE_WORDS = ("wala", "waala", "vala", "wali", "wale")
+
+
+def _one_words(toks: list[Token]) -> list[Token]:
+    """A "one" word (:data:`_ONE_WORDS`) after a modifier is "one": before a noun it adds
+    nothing ("smallest wala cup" -> the smallest cup; the token is left out, the coverage
+    checker consumes the word), at the end of the phrase it is the head ("the red wala" ->
+    the red one). Elsewhere it stays a filler."""
+    out: list[Token] = []
+    for k, t in enumerate(toks):
+        if t.text in _ONE_WORDS and out and out[-1].kind in (ADJ, SHADE, AF, ORD, NUM):
+            nxt = toks[k + 1] if k + 1 < len(toks) else None
+            if nxt is not None and nxt.kind in (NOUN, WORD):
+                continue
+            t = t.again(ONE)
+        out.append(t)
+    return out
 
 
 #: Forms of the verbs of moving oneself ("head over to the red cup and lift it"): a
@@ -3844,6 +3881,58 @@ _TOO_WORDS = ("too", "as well", "also", "likewise", "similarly", "the same way",
               "the same goes for", "same goes for", "same for", "same with", *V.SAME_WITH_PHRASES)
 
 
+#: Relation words a verb-final clause says after their landmark ("the bowl inside put", "it plate
+#: on top put"): a postposition, read as the preposition before the landmark.
+_POSTPOSITIONS = ("inside", "in", "into", "on", "onto", "on top", "atop", "under", "underneath", "beneath", "behind",
+                  "beside", "next to", "near")
+#: Kinds a landmark said before its postposition is made of (a determiner opens it).
+_POSTPOSED_NP = (NOUN, WORD, ADJ, SHADE, NUM, ORD, POSS, THAT)
+
+
+def _verb_first(body: list[Token], v: int) -> list[Token]:
+    """A clause in verb-final order -- the object and the destination said before the verb, as
+    in learner English or a topic-first order ("the green apple take", "bowl inside please put",
+    "it plate on top put", "other bowl give me") -- in verb-first order: the verb (with a
+    recipient "me" or a particle right after it) moved before the words it follows, and a
+    postposition at the end of those words ("bowl inside", "plate on top") moved before its
+    landmark. The tokens keep their positions (``idx``, offsets), so spans and coverage read
+    the instruction as said. Only a clause that needs it moves: ``body[v]`` is the clause's
+    only verb, a pick or place verb with only punctuation and fillers after it, and the words
+    before it either open with a relation (the object said in an earlier clause) or end in a
+    postposition; any other order before the verb ("the plate white take", "the apple in the
+    bowl put") is read by the verb's rules for a phrase said before it."""
+    verb = body[v]
+    if verb.value not in ("pick", "place") or verb.text.split()[0] not in _VERB_FINAL:
+        return body
+    k = v + 1
+    while k < len(body) and body[k].kind in (ME, PARTICLE):
+        k += 1
+    if any(t.kind not in (PUNCT, FILLER) for t in body[k:]) or any(t.kind == VERB for t in body[:v]):
+        return body
+    lead = 0
+    while lead < v and body[lead].kind in (PUNCT, FILLER):
+        lead += 1
+    pre = body[lead:v]
+    if not pre:
+        return body
+    q = 1 if pre[0].kind == DET and pre[0].text in ("all", "both", "each") else 0
+    if q < len(pre) and pre[q].kind == REL and not pre[q].value.source:
+        return body[:lead] + body[v:k] + pre + body[k:]  # "(all) inside the basket put": no object said here
+    if pre[0].kind not in _NP_START:
+        return body
+    last = max(j for j, t in enumerate(pre) if t.kind not in (PUNCT, FILLER))
+    r = pre[last]
+    if r.kind == REL and r.text in _POSTPOSITIONS and last > 0 and pre[last - 1].kind in (NOUN, WORD):
+        s = last - 1
+        while s > 0 and pre[s - 1].kind in _POSTPOSED_NP + (DET,) and pre[s].kind != DET:
+            s -= 1
+        if s > 0 or pre[0].kind == DET or last == 1:
+            # the landmark opens after an earlier phrase or a determiner ("it plate on top", "the
+            # bowl inside"); two bare nouns ("apple bowl inside") may be one name: left as said
+            return body[:lead] + body[v:k] + pre[:s] + [r] + pre[s:last] + pre[last + 1:] + body[k:]
+    return body  # "the plate white take": read by the verb's own rules for a phrase before it
+
+
 def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c = _Clause(toks=toks, boundary=boundary)
     body = [t for t in toks if t.kind != CUE]
@@ -3859,6 +3948,9 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.there = next((t.idx for t in toks if t.kind in (FILLER, PARTICLE, UNREP)
                     and t.text in ("there", "here", "in there", "over there", "over here")), None)
     v = next((k for k, t in enumerate(body) if t.kind == VERB), None)
+    if v is not None and v > 0:
+        body = _verb_first(body, v)
+        v = next(k for k, t in enumerate(body) if t.kind == VERB)
     w = next((k for k, t in enumerate(body) if t.kind == STOP and t.text == "where"), None)
     if v is None and w is not None and w > 1 and body[w - 1].text in ("is", "are") \
             and body[-1].text in ("goes", "go", "belongs", "belong") and body[-1].kind in (FILLER, VERB, WORD):
@@ -4210,9 +4302,13 @@ class OfflineParser:
                         and nxt.verb is not None and (
                             (nxt.target is not None and nxt.target.pron and nxt.target.ref is None)
                             or (nxt.target is None and not nxt.links and not nxt.af)
-                            or (nxt.target is None and nxt.subject_pron)) \
+                            or (nxt.target is None and nxt.subject_pron)
+                            or (nxt.target is None and nxt.verb.value == "place" and nxt.links
+                                and not any(l.spec.source for l in nxt.links))) \
                         and not c.negated and c.boundary != "gap":
-                    pending = c  # "the orange near the bowl, grab it" / "bowl two from left. take"
+                    # "the orange near the bowl, grab it" / "bowl two from left. take" / "the pear, put
+                    # on the plate": the fronted phrase is the object of a verb that names none
+                    pending = c
                     continue
                 nt = nxt.target if nxt is not None and nxt.verb is not None else None
                 if c.target is not None and c.target.head and nt is not None and nt.head == c.target.head \
