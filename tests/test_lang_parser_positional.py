@@ -1224,3 +1224,38 @@ def test_one_after_a_negated_bare_noun_borrows_nothing():
     # "not the spoon, give me the other one": nothing tells the kinds apart, so no noun is guessed
     p = one("not the ladle, bring me the other one")
     assert p["target"]["category"] != "ladle"
+
+
+@pytest.mark.parametrize("text, side, rank", [
+    ("from the right, hand me the third spatula", "rightmost", 3),
+    ("counting from the left, take the second kettle", "leftmost", 2),
+    ("from right side, the fourth tin please", "rightmost", 4),
+    ("from the front the second jar, grab it", "frontmost", 2),
+    ("from right the third ladle please", "rightmost", 3),
+])
+def test_a_counting_end_said_before_the_ranked_phrase_is_its_end(text, side, rank):
+    # the end is fronted as a phrase of its own; it counts the ordinal that follows (never "first")
+    p = prims(text)[0]
+    assert af(p) == [(side, rank)] and p["anchors"] == [] and not spans(p)
+
+
+def test_a_fronted_end_keeps_its_viewer():
+    p = one("from my left the second kettle")
+    assert af(p) == [("leftmost", 2)] and p["frame_cue"] == "user"
+
+
+def test_a_fronted_side_without_an_ordinal_is_not_moved():
+    # "from the left, take the kettle": no rank to count, so nothing is made of the side silently
+    p = one("from the left, take the kettle")
+    assert af(p) != [("first", 1)] and (spans(p) or af(p) == [("leftmost", 1)])
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("take the tin of the middle", "middle"),
+    ("the kettle of the centre, please", "center"),
+    ("put the ladle on the tray of the middle", "middle"),
+])
+def test_of_the_middle_is_the_middle_one(text, rel):
+    # learner English "the X of the middle" = "the X in the middle" (as "of the left")
+    p = prims(text)[-1]
+    assert af(p) == [(rel, 1)] and not spans(p)

@@ -710,6 +710,8 @@ def tag(words: list[str], tables: _Tables | None = None,
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
                                  or _noun_like(words[i + L + 1], t)))):
                     continue  # "in the left bowl" is "in" + "the left bowl", not "in the left"
+                if cand.kind == AF and key[0] == "of" and i + L < n and words[i + L] == "of":
+                    continue  # "the pen of the middle of the desk": a region's "of", not "the pen of the middle"
                 if cand.kind == FILLER and key[-1] in ("on", "in") and i + L < n and words[i + L] in V.DETERMINERS:
                     continue  # "has to go on the tray": "go" + "on the tray", not the filler "go on"
                 if cand.kind == VERB and toks and (toks[-1].kind in (ADJ, SHADE, ORD) or (
@@ -3577,6 +3579,52 @@ _CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait"
                 "on second thoughts", "let me rephrase", "silly me", "whoops", "no sorry", "make it", "no no")
 
 
+def _fronted_side(body: list[Token], k: int) -> tuple[int, str, str | None] | None:
+    """``body[k:]`` opens with a counting end and then a new phrase ("from left the second apple",
+    "from my right the third jar"): (its token count, the side, the frame it states), else None."""
+    if k >= len(body) or body[k].kind != REL or body[k].text != "from":
+        return None
+    j = k + 1
+    while j < len(body) and body[j].kind in (DET, POSS):
+        j += 1
+    if j >= len(body) or body[j].kind != AF:
+        return None
+    v = body[j].value
+    side = v if isinstance(v, str) else v.af if isinstance(v, V.RelSpec) and not v.drops_object else None
+    frame = v.frame if isinstance(v, V.RelSpec) else None
+    if side not in _SIDE_AF:
+        return None
+    j += 1
+    if j < len(body) and body[j].text in ("side", "end", "hand"):
+        j += 1
+    if j >= len(body) or body[j].kind not in (DET, ORD):
+        return None  # "from left cup": no new phrase opens
+    return j - k, side, frame
+
+
+def _fronted_end(clauses: list["_Clause"]) -> None:
+    """A counting end said first as a phrase of its own ("from the left, take the second bowl",
+    "counting from the right, the third jar", "from left side, second one bowl ..."): the end of
+    the ordinal of the next clause, when that names none. The phrase's words move to that
+    ordinal's phrase (its side and positions), so the fronted clause yields nothing."""
+    for c, d in zip(clauses, clauses[1:]):
+        t = d.target
+        if c.verb is not None or c.target is not None or c.negated or c.cues or d.boundary != "comma" \
+                or t is None or t.rank is None or t.from_end or any(r in _SIDE_AF for r in t.af + d.af) \
+                or not _side_ahead(c.toks, 0) or any(x.text in V.TABLE_NOUNS for x in c.toks):
+            continue
+        if len(c.af) == 1 and c.af[0] in _SIDE_AF and not c.links:
+            side = c.af[0]  # "from the left"
+        elif not c.af and len(c.links) == 1 and len(c.links[0].nps) == 1 \
+                and c.links[0].nps[0].region in _REGION_AF:
+            side = _REGION_AF[c.links[0].nps[0].region or ""]  # "from left side" (read as a side of the table)
+        else:
+            continue
+        t.af.append(side)
+        t.af_idx += [x.idx for x in c.toks if x.kind not in (PUNCT, FILLER)]
+        c.af, c.links = [], []
+
+
 def _marker_only(c: "_Clause") -> bool:
     """A clause of correction words only ("wait", "no", "sorry", "actually no")."""
     if c.verb is not None or c.target is not None or c.links or c.af or c.cues:
@@ -4008,7 +4056,21 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             ch.i += 1  # "blorp the banana": an unknown verb or filler, not the head noun (reported)
         first = ch.peek()
         c.starts_with_rel = first is not None and first.kind in (REL, AF)
-        c.target = ch.np()
+        front = _fronted_side(body, ch.i)
+        if front is not None:
+            # "from left the second apple, take it": the counting end said before the ranked phrase
+            save, ch.i = ch.i, ch.i + front[0]
+            np0 = ch.np()
+            if np0 is not None and np0.rank is not None and not np0.from_end and not any(r in _SIDE_AF for r in np0.af):
+                np0.af.append(front[1])
+                np0.af_idx += [t.idx for t in body[save:save + front[0]]]
+                c.cues += [front[2]] if front[2] else []
+                c.starts_with_rel = False
+                c.target = np0
+            else:
+                ch.i = save
+        if c.target is None:
+            c.target = ch.np()
         np_end = ch.i
         ch.chain(c.links, c.af, c.cues, c.target, c.idx)
         c.stranded = ch.stranded
@@ -4161,6 +4223,7 @@ class OfflineParser:
         raw_clauses = _clause_tokens(toks)
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
         clauses = _self_corrections(clauses, self._t.lex)
+        _fronted_end(clauses)
         for c, d in zip(clauses, clauses[1:]):
             t, u = c.target, d.target
             if d.boundary == "gap" and t is not None and u is not None and t.head is None and not t.one \
