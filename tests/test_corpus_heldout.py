@@ -651,6 +651,23 @@ def test_on_in_scene_labels_agree_with_an_independent_recomputation(split):
     assert len(rows) >= 5 and not [r["id"] for r, w in rows if r["outcomes"][0] != w]
 
 
+def test_check_labels_cli_reads_a_corpus_dir_and_names_a_missing_split(tmp_path, capsys):
+    mod = _check_labels()
+    with pytest.raises(SystemExit) as e:
+        mod.main(["--help"])
+    assert e.value.code == 0 and "--corpus-dir" in capsys.readouterr().out
+    assert mod.main(["--corpus-dir", str(tmp_path), "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "split: no corpus file" in err and "nope.jsonl" in err
+    rows = [r for r in load_corpus(("dev",)) if "scene" in r][:5]
+    (tmp_path / "mini.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows), encoding="utf-8")
+    assert mod.main(["--corpus-dir", str(tmp_path), "mini"]) == 0
+    assert "items recomputed" in capsys.readouterr().out
+    (tmp_path / "bad.jsonl").write_text("{not json\n", encoding="utf-8")
+    assert mod.main(["--corpus-dir", str(tmp_path), "bad"]) == 2
+    assert "bad.jsonl:1: not valid JSON" in capsys.readouterr().err
+
+
 def test_check_labels_flags_a_place_the_receptacle_rule_forbids():
     mod = _check_labels()
     row = {"expected": {"primitives": [{"action": "place", "target": {"category": "garlic", "attributes": {}},

@@ -225,11 +225,32 @@ def label_problems(row) -> tuple[int, list[str]]:
 
 def main(argv: list[str] | None = None) -> int:
     """Recompute dev and test (default), or the splits named on the command line
-    (``check_labels.py heldout``)."""
+    (``check_labels.py heldout``), from the packaged corpus or ``--corpus-dir DIR`` (a dry
+    build's output). A split whose file the directory lacks is an error naming it (exit 2)."""
+    import argparse
+    ap = argparse.ArgumentParser(prog="check_labels.py", description="Recompute the simple scene labels of corpus splits "
+                                 "without the grounder (see the module docstring).")
+    ap.add_argument("splits", nargs="*", default=["dev", "test"], metavar="SPLIT",
+                    help="corpus splits to recompute (default: dev test)")
+    ap.add_argument("--corpus-dir", default=None,
+                    help=f"directory holding the <split>.jsonl files (default: {CORPUS})")
+    args = ap.parse_args(argv)
+    corpus = Path(args.corpus_dir) if args.corpus_dir else CORPUS
+    missing = [s for s in args.splits if not (corpus / f"{s}.jsonl").is_file()]
+    if missing:
+        print(f"error: split: no corpus file {corpus / (missing[0] + '.jsonl')} "
+              f"(have {', '.join(sorted(f.stem for f in corpus.glob('*.jsonl'))) or 'none'})", file=sys.stderr)
+        return 2
     n = bad = 0
-    for split in (argv or ["dev", "test"]):
-        for line in (CORPUS / f"{split}.jsonl").read_text().splitlines():
-            r = json.loads(line)
+    for split in args.splits:
+        for k, line in enumerate((corpus / f"{split}.jsonl").read_text(encoding="utf-8").splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError as e:
+                print(f"error: {split}.jsonl:{k}: not valid JSON ({e.msg})", file=sys.stderr)
+                return 2
             checked, problems = label_problems(r)
             n += checked
             bad += len(problems)
