@@ -1259,3 +1259,49 @@ def test_of_the_middle_is_the_middle_one(text, rel):
     # learner English "the X of the middle" = "the X in the middle" (as "of the left")
     p = prims(text)[-1]
     assert af(p) == [(rel, 1)] and not spans(p)
+
+
+@pytest.mark.parametrize("text, excluded", [
+    ("the jug that is not green and not white", [{"color": "green"}, {"color": "white"}]),
+    ("grab a tin thats not small and not metal", [{"size": "small"}, {"material": "metal"}]),
+])
+def test_two_negated_predicates_joined_by_and_exclude_both(text, excluded):
+    p = one(text)
+    assert [e["attributes"] for e in p["target"]["exclude"]] == excluded and not p["target"]["attributes"]
+    assert not spans(p)
+
+
+@pytest.mark.parametrize("text, excluded", [
+    ("any jug except the green and the white one", [{"color": "green"}, {"color": "white"}]),
+    ("every tin except the small and the large one", [{"size": "small"}, {"size": "large"}]),
+    ("pick any spatula but the wooden and the plastic spatula", [{"material": "wood"}, {"material": "plastic"}]),
+])
+def test_a_phrase_coordinated_after_an_exception_is_excluded_too(text, excluded):
+    # never the target's own colour: "except the green and the white one" must not ask for a white jug
+    p = one(text)
+    t = p["target"]
+    assert [e["attributes"] for e in t["exclude"]] == excluded and not t["attributes"] and not spans(p)
+
+
+def test_an_exception_list_keeps_the_places_destination():
+    ps = prims("move every tin except the red and the blue one onto the shelf")
+    assert [e["attributes"] for e in ps[0]["target"]["exclude"]] == [{"color": "red"}, {"color": "blue"}]
+    assert ps[-1]["anchors"][0]["category"] == "shelf" and len(ps) == 2
+
+
+def test_a_new_noun_after_an_exception_is_a_second_object():
+    ps = prims("take any jug except the green one and the ladle")
+    assert ps[0]["target"]["exclude"] == [{"category": None, "attributes": {"color": "green"}}]
+    assert ps[-1]["target"]["category"] == "ladle"
+
+
+@pytest.mark.parametrize("text, part, parent, rel", [
+    ("slip the card into the front pocket of the rucksack", "front pocket", "rucksack", "in"),
+    ("take the keys out of the side pocket of the jacket", "side pocket", "jacket", "in"),
+    ("grab the coin from the small pouch of the purse", "pouch", "purse", "in"),
+    ("fetch the pen from the top drawer of the desk", "top drawer", "desk", "in"),
+])
+def test_a_pocket_or_pouch_of_a_named_parent_is_a_part_that_holds_things(text, part, parent, rel):
+    p = prims(text)[-1]
+    a = p["anchors"][0]
+    assert a.get("part") == part and a["part_of"]["category"] == parent and a["relation"] == rel and not spans(p)

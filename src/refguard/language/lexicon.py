@@ -811,7 +811,7 @@ UNREPRESENTABLE_PLACES = tuple(f"{b}{w}" for b in ("", "back ") for w in (
 UNREPRESENTABLE = UNREPRESENTABLE + tuple(p for p in UNREPRESENTABLE_PLACES if p not in ("away", "back away"))
 #: Object parts a scene may declare ("the top drawer", "the back compartment").
 PART_NOUNS = ("drawer", "compartment", "burner", "shelf", "door", "lid", "handle", "knob", "rack", "cabinet door",
-              "section", "slot", "tier", "level", "bin", "cubby")
+              "section", "slot", "tier", "level", "bin", "cubby", "pocket", "pouch")
 #: Names whose first word is also an attribute word (a colour, a material, a state): one noun, not
 #: an attribute + noun ("hot sauce" is no hot sauce).
 NAME_COMPOUNDS = ("paper towel", "paper towels", "toilet paper", "tissue paper", "plastic wrap", "aluminum foil",

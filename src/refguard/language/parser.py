@@ -704,7 +704,7 @@ def tag(words: list[str], tables: _Tables | None = None,
             if key in t.phrases:
                 cand = t.phrases[key]
                 if cand.kind == AF and i + L < n and key[-1] != "of" and (  # ("in centre of table": its noun)
-                        _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS
+                        _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS or words[i + L] in V.PART_NOUNS
                         or (words[i + L] in _DIR_WORDS and i + L + 1 < n
                             and (words[i + L - 1] in _DIR_WORDS or words[i + L - 1] == "back")
                             and (words[i + L + 1] in _REGION_NOUNS or words[i + L + 1] == "of"
@@ -1907,6 +1907,8 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back", "far": "back"}  # "far" as in "on the far side of"
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+#: Parts that hold things inside them: "from the front pocket", "to the top drawer" read as ``in``.
+_HOLDING_PARTS = ("drawer", "compartment", "pocket", "pouch", "slot", "bin", "cubby")
 #: Parts of an object's own surface: "with the chip on the rim" stays inside the with-phrase.
 _OBJECT_SURFACES = ("rim", "lip", "edge", "handle", "lid", "top", "bottom", "base", "side", "sides", "front",
                     "back", "inside", "outside", "spout", "neck", "cap", "label", "surface", "corner")
@@ -2841,6 +2843,10 @@ class _Chunker:
                                 and self.at(ADJ, DET, NOUN, ONE, k=1):
                             neg = nxt  # "that isn't blue or green": both excluded
                             self.i += 1
+                        elif nxt is not None and nxt.kind == AND and (n2 := self.peek(1)) is not None \
+                                and n2.kind == STOP and n2.text in ("not", "nor") and self.at(ADJ, DET, NOUN, ONE, k=2):
+                            neg = n2  # "the cup that is not red and not blue": both excluded
+                            self.i += 2
                         else:
                             neg = None
                         rel_tok = self.peek()
@@ -2900,6 +2906,10 @@ class _Chunker:
                     if nxt is not None and nxt.kind == STOP and nxt.text in ("or", "nor"):
                         neg = nxt
                         self.i += 1
+                    elif nxt is not None and nxt.kind == AND and (n2 := self.peek(1)) is not None \
+                            and n2.kind == STOP and n2.text in ("not", "nor") and self.at(ADJ, k=2):
+                        neg = n2  # "the cup that is not red and not blue": both excluded
+                        self.i += 2
                     else:
                         neg = None
                 else:
@@ -3448,7 +3458,7 @@ class _Chunker:
 
     def _resolve(self, spec: V.RelSpec, np: _NP) -> str:
         if spec.by_kind:
-            if self.lex.is_container(np.head):
+            if self.lex.is_container(np.head) or np.head in _HOLDING_PARTS:
                 return "in"
             if self.lex.is_support(np.head) or _is_table(np.head):
                 return "on"  # ("move the book to the desk": a work surface is a support)
@@ -3600,6 +3610,30 @@ def _fronted_side(body: list[Token], k: int) -> tuple[int, str, str | None] | No
     if j >= len(body) or body[j].kind not in (DET, ORD):
         return None  # "from left cup": no new phrase opens
     return j - k, side, frame
+
+
+def _excluded_conjuncts(clauses: list["_Clause"]) -> list["_Clause"]:
+    """"any cup except the red and the blue one": a phrase coordinated right after an excluded one,
+    told only by its modifiers (no verb, no relation, no other noun), is excluded too; its clause
+    is folded into the exclusion (never read as a second object, nor as the target's colour)."""
+    out: list[_Clause] = []
+    for d in clauses:
+        c = out[-1] if out else None
+        t, u = (c.target if c is not None else None), d.target
+        if c is not None and t is not None and t.exclude and u is not None and d.boundary == "gap" \
+                and d.verb is None and not d.af and not d.negated and not u.pron \
+                and u.ref is None and u.attrs and not u.exclude and u.rank is None and not u.af \
+                and u.head in (None, t.head, t.exclude[-1].head) and (not d.links or (
+                    c.verb is not None and c.verb.value == "place" and not c.links)):
+            last = max((x.idx for x in c.toks if x.kind not in (PUNCT, FILLER, AND)), default=-1)
+            if last in t.exclude[-1].all_idx():
+                t.exclude.append(u)
+                c.idx += d.idx
+                c.links += d.links  # "put every cup except the red and the green one in the sink"
+                c.cues += d.cues
+                continue
+        out.append(d)
+    return out
 
 
 def _fronted_end(clauses: list["_Clause"]) -> None:
@@ -4224,6 +4258,7 @@ class OfflineParser:
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
         clauses = _self_corrections(clauses, self._t.lex)
         _fronted_end(clauses)
+        clauses = _excluded_conjuncts(clauses)
         for c, d in zip(clauses, clauses[1:]):
             t, u = c.target, d.target
             if d.boundary == "gap" and t is not None and u is not None and t.head is None and not t.one \
