@@ -30,6 +30,8 @@ Conventions applied in parts A-C beyond data/corpus/README.md (each consistent w
 - "the X farthest from you" (no other landmark) = anchor-free ``backmost`` with the robot cue,
   the mirror of the README's "closest to you"; "second-to-last" = ``last`` rank 2 (README:
   "second from the end"); "X there too" after a put = "X too" (``{ref: destination}``).
+- Spoken fillers "yeah", "okay" / "ok", "oh" and "and now" at the start are consumed like the
+  README's "ok so"; "mate" and "love" are vocatives.
 - Condition and age words ("old", "worn-out", "bent", "scratched", "cracked", "vintage") have
   no attribute key: reported (README: condition words); a price said of an object ("the two
   dollar one", "marked 5 bucks") is a measurement: reported, the span is the price.
