@@ -1481,3 +1481,53 @@ def test_a_wala_after_a_modifier_is_one(text, cat, attrs, af):
     q = one(text)
     assert q["target"] == {"category": cat, "attributes": attrs} and q["anchor_free"] == af and not q["unparsed"]
     lossless(text)
+
+
+# ------------------------------------------------------------- lists, ellipsis, unsupported actions
+
+def _puts(text: str) -> list[tuple[str, str, str]]:
+    """(object, relation, destination) of each put, from the compact place form."""
+    p = parse(text)
+    assert check(text, p).ok, check(text, p).describe()
+    q = p.to_json()["primitives"]
+    assert all(x["action"] == "place" and "ref" not in x["target"] for x in q), q
+    return [(x["target"]["category"], x["anchors"][0]["relation"],
+             x["anchors"][0].get("category") or x["anchors"][0].get("ref")) for x in q]
+
+
+@pytest.mark.parametrize("text, puts", [
+    ("cup, saucer, spoon -> sink", [("cup", "in", "sink"), ("saucer", "in", "sink"), ("spoon", "in", "sink")]),
+    ("pen, marker -> drawer", [("pen", "in", "drawer"), ("marker", "in", "drawer")]),
+    ("plate, bowl onto the tray", [("plate", "on", "tray"), ("bowl", "on", "tray")]),
+])
+def test_a_terse_comma_list_before_its_destination(text, puts):
+    assert _puts(text) == puts
+
+
+@pytest.mark.parametrize("text, puts", [
+    ("pen into the mug, pencil too", [("pen", "in", "mug"), ("pencil", "in", "destination")]),
+    ("lid on the jar. cap as well.", [("lid", "on", "jar"), ("cap", "on", "destination")]),
+])
+def test_a_terse_object_with_too_takes_the_same_destination(text, puts):
+    assert _puts(text) == puts
+
+
+@pytest.mark.parametrize("text, puts", [
+    ("Knife and fork, both in drawer put.", [("knife", "in", "drawer"), ("fork", "in", "drawer")]),
+    ("the cup and the plate, put both on the tray", [("cup", "on", "tray"), ("plate", "on", "tray")]),
+    ("the scarf and the hat, put them in the basket", [("scarf", "in", "basket"), ("hat", "in", "basket")]),
+])
+def test_a_fronted_list_is_the_object_of_the_verb_after_it(text, puts):
+    assert _puts(text) == puts
+
+
+@pytest.mark.parametrize("text, span", [
+    ("put the candle on the table and light it", "light it"),
+    ("take the kettle and fill it", "fill it"),
+    ("grab the pan and heat it up", "heat it up"),
+])
+def test_an_unsupported_action_after_a_supported_one_is_a_top_level_span(text, span):
+    p = parse(text)
+    d = p.to_json()
+    assert spans(d) == [span] and all(not x["unparsed"] for x in d["primitives"])
+    assert check(text, p).ok

@@ -906,7 +906,8 @@ NEGATION_PHRASES = ("with the exception of", "except for", "apart from", "aside 
 UNSUPPORTED_VERBS = ("open", "close", "shut", "turn", "switch", "flip", "rotate", "spin", "twist", "wipe", "clean",
                      "wash", "rinse", "push", "pour", "knock", "press", "poke", "shake", "stir", "cut", "slice",
                      "chop", "peel", "fold", "unfold", "unplug", "boil", "kick", "squeeze", "unlock", "unscrew",
-                     "sweep", "mop", "scrub", "smash", "crush", "flatten")
+                     "sweep", "mop", "scrub", "smash", "crush", "flatten", "ignite", "heat", "warm", "cook",
+                     "microwave", "fry", "bake", "fill", "refill", "tighten", "loosen")
 #: A benchmark's scene / episode label opening an instruction ("LAB_SCENE2:", "Episode 4 --",
 #: "[calvin]", "Trial #3:"): formatting, like a manual's step label. Matched on lower-cased text.
 SCENE_LABEL_RE = re.compile(r"^\s*(?:\[[^\]\n]{1,40}\]\s*[:\-]*"

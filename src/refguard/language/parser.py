@@ -747,7 +747,7 @@ def tag(words: list[str], tables: _Tables | None = None,
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
-#: Words saying the object is the one of its kind ("the only banana", "the lone blue plate").
+#: Words saying the object is the one of its kind ("the only pear", "the lone green mug").
 _UNIQUE_WORDS = ("only", "lone", "sole", "solitary")
 
 
@@ -3540,9 +3540,12 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                 flush("and")
                 continue
             j = k + 1
-            if nxt.kind == WORD and has_verb and j + 1 < len(toks) and toks[j].kind == WORD \
-                    and toks[j + 1].kind in (PRON, DET, PARTICLE, THAT):
-                flush("and")  # "... and close it": an action verb the parser does not know
+            if has_verb and j + 1 < len(toks) and toks[j] is nxt and (
+                    (nxt.kind == WORD and toks[j + 1].kind in (PRON, DET, PARTICLE, THAT))
+                    or (nxt.kind == SHADE and toks[j + 1].kind == PRON and toks[j + 1].text in ("it", "them"))):
+                # "... and close it", "... and light it": an action verb the parser does not know
+                # (a shade word before "it" can be nothing else: "the light one" stays a phrase)
+                flush("and")
                 continue
             if prev is not None and prev.kind in (ADJ, SHADE) and nxt.kind in (ADJ, SHADE):
                 cur.append(tok)  # "yellow and white", "blue and light blue"
@@ -3550,7 +3553,8 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             if not has_verb and any(t.kind in (NOUN, WORD) for t in cur) and _subject_ahead(toks, k + 1):
                 flush("gap")  # "the jam and the honey (both) go in the crate": coordinated subjects
                 continue
-            listing = not has_verb and (boundary in ("comma", "gap", "seq") or (boundary == "start" and not verbs)) \
+            listing = not has_verb and (boundary in ("comma", "gap", "seq") or (boundary == "start" and (
+                not verbs or (not any(t.kind == REL for t in cur) and _fronted_list(toks, k))))) \
                 and any(t.kind in (NOUN, WORD) for t in cur)
             if (has_verb and content_after_verb or listing) and nxt.kind in _NP_START and nxt.kind != PRON:
                 if seen_rel and not _relation_after_np(toks, k + 1):
@@ -3866,6 +3870,31 @@ def _opens_with_and(c: "_Clause") -> bool:
     return first is not None and first.kind == AND
 
 
+def _fronted_list(toks: list[Token], k: int) -> bool:
+    """Is the "and" at ``toks[k]`` inside a list of objects said before a comma and the clause
+    that acts on them ("the lemon and the lime, put them in the bowl", "Cup and saucer, both
+    into the sink put")? The words up to the comma are only noun-phrase words, and the clause
+    after it has a place verb with no object of its own (a plural pronoun or a floating
+    "both" / "all" at most)."""
+    j = k + 1
+    while j < len(toks) and toks[j].kind in (DET, ADJ, SHADE, NOUN, WORD, NUM, AND, FILLER):
+        j += 1
+    if j >= len(toks) or toks[j].kind != PUNCT or toks[j].text != ",":
+        return False
+    rest = []
+    for t in toks[j + 1:]:
+        if t.kind in (PUNCT, SEQ):
+            break
+        rest.append(t)
+    verb = next((t for t in rest if t.kind == VERB), None)
+    if verb is None or verb.value != "place":
+        return False
+    objects = [t for t in rest if t.kind in (NOUN, WORD, ONE, ADJ, SHADE)]
+    first_rel = next((i for i, t in enumerate(rest) if t.kind == REL), len(rest))
+    return not [t for t in objects if rest.index(t) < first_rel] and all(
+        t.kind in (FILLER, VERB, PARTICLE, REL) or t.text in _PLURAL_PRONOUNS for t in rest[:first_rel])
+
+
 def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None":
     """The clause whose verb a verbless clause ``idx`` shares as a coordinated subject ("the
     soup, the jam and the ketchup go in the basket"): the first later clause with a verb,
@@ -3878,8 +3907,19 @@ def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None"
             return None
         if d.boundary == "gap" and d.subject and d.verb.value == "place":
             return d
+        if d.boundary == "comma" and d.verb.value == "place" and _shares_verb(d) and idx + 1 < len(clauses) \
+                and (clauses[idx + 1] is d or clauses[idx + 1].boundary == "gap") and clauses[idx].boundary != "comma":
+            return d  # "the lemon and the lime, put them in the bowl": the list is the verb's object
         return None
     return None
+
+
+def _shares_verb(d: "_Clause") -> bool:
+    """Does the place clause ``d`` name no object of its own (none, a plural pronoun, or a
+    floating "both" / "all"), only where the objects said before it go?"""
+    t = d.target
+    return (t is None or (t.pron and t.ref is None and t.pron_text in _PLURAL_PRONOUNS)) \
+        and any(not l.spec.source for l in d.links)
 
 
 def _subject_ahead(toks: list[Token], k: int) -> bool:
@@ -4077,7 +4117,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 and boundary in ("and", "gap", "seq") and ch.i == 0:
             c.unknown_verb = True  # "scan and bag the apples": a noun used as a verb the robot does not know
             ch.i += 1
-        elif head is not None and not pose and (head.kind == WORD or (
+        elif head is not None and not pose and (head.kind == WORD or head.kind == SHADE and (h1 := ch.peek(1)) is not None
+                                                  and h1.kind == PRON and h1.text in ("it", "them") or (
                 head.kind == ADJ and head.value[0] not in ("color", "size", "material"))) \
                 and (((h1 := ch.peek(1)) is not None and (h1.kind in (DET, THAT, PRON, PARTICLE) or (
                     h1.kind == REL and h1.text in ("off", "on", "up", "down", "out", "over")
@@ -4302,7 +4343,13 @@ class OfflineParser:
         last_verb: Token | None = None
         last_links: list[_Link] = []
         errors: list[str] = []
+        shared: dict[int, int] = {}  # place clause whose verb a fronted list took -> its last member
         for idx, c in enumerate(clauses):
+            if id(c) in shared:
+                # "the lemon and the lime, put them in the bowl": each member got the verb and the destination
+                used.update(c.idx + (c.target.all_idx() if c.target is not None else []))
+                merged_into[order[id(c)]] = shared[id(c)]
+                continue
             if c.verb is None and c.avoid and any(d.verb is not None for d in clauses[idx + 1:]):
                 avoided.append(order[id(c)])
                 continue
@@ -4429,10 +4476,12 @@ class OfflineParser:
                 subj = _coordinated_subject(clauses, idx)
                 if subj is not None and c.target is not None and c.target.head and not c.links:
                     # "the jam and the honey both go in the crate": each subject goes there
-                    shared = subj.verb
-                    assert shared is not None  # _coordinated_subject returns a clause with a verb
-                    c.verb = shared
+                    verb = subj.verb
+                    assert verb is not None  # _coordinated_subject returns a clause with a verb
+                    c.verb = verb
                     c.links = [l for l in subj.links[subj.pre_links:] if not l.spec.source]
+                    if subj.boundary == "comma":
+                        shared[id(subj)] = order[id(c)]
                 elif prims and _restated_side(c, [p for p, _ in prims]):
                     # "put the left pillow on the bed, your left": the side said before, now with its
                     # viewer: a cue of the primitive that has that side, never a second side elsewhere
@@ -4704,6 +4753,11 @@ class OfflineParser:
                     and c.target.head is not None and not c.target.article and not c.negated and _destination_link(c):
                 c.verb = first.verb  # "jam onto the tray, bread into the box": a list of places
                 continue
+            if first.verb.value == "place" and c.boundary == "comma" and c.target is not None \
+                    and c.target.head is not None and not c.target.article and not c.negated and not c.links \
+                    and _gapped_destination(clauses, clauses.index(c)):
+                c.verb = first.verb  # "fork, spoon, knife -> tray": a member of the list before the destination
+                continue
             if c.boundary not in ("gap", "seq") or c.target is None or c.target.head is None or c.negated:
                 break
             if first.verb.value == "place" and not c.links:
@@ -4712,7 +4766,10 @@ class OfflineParser:
         rest = [c for c in clauses if c is not first]
         for c in rest:
             # after a telegraphic place, "then the saucer in front of it" is the next action
-            c.fragment = c.verb is None and not (first.verb.value == "place" and c.boundary == "seq")
+            # ("jar in box. can also.": an object said with "too" / "also" takes the same action)
+            c.fragment = c.verb is None and not (first.verb.value == "place" and c.boundary == "seq") \
+                and not (first.verb.value == "place" and c.too and c.target is not None and c.target.head is not None
+                         and not c.links and not c.negated)
         k = clauses.index(first)
         before = [c for c in clauses[:k] if c.target is None and not c.links and not c.af]
         return before + [first] + [c for c in rest if c not in before]
@@ -4727,10 +4784,14 @@ class OfflineParser:
         if t is None or t.article or t.head is None or first.negated:
             return False
         k = clauses.index(first) + 1
-        while not first.links and k < len(clauses) and clauses[k].boundary == "gap" \
+        while not first.links and k < len(clauses) and clauses[k].boundary in ("gap", "comma") \
                 and (k_target := clauses[k].target) is not None and not k_target.article:
-            if clauses[k].links:  # "apple and pear in bowl"
-                first = clauses[k]
+            if clauses[k].boundary == "comma" and (clauses[k].verb is not None or clauses[k].negated
+                                                   or k_target.head is None or k_target.pron):
+                break
+            if clauses[k].links:  # "apple and pear in bowl", "cup, lid -> box"
+                if clauses[k].boundary == "gap" or _destination_link(clauses[k]):
+                    first = clauses[k]
                 break
             k += 1
         if first.links:
