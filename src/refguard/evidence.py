@@ -253,6 +253,11 @@ class LexiconMatcher:
             c = normalise_words(name)
             for syn in entry.get("synonyms", []) or []:
                 self._canon.setdefault(normalise_words(syn), c)
+        #: class noun -> the canonical categories it names (a category's ``members``: "fruit"
+        #: names an apple, a lemon, ...), see :meth:`_class_match`
+        self._members: dict[str, frozenset[str]] = {
+            normalise_words(name): frozenset(self._canonical_exact(m) for m in entry["members"])
+            for name, entry in cats.items() if entry.get("members")}
         for name, entry in cats.items():
             c = normalise_words(name)
             for other, s in (entry.get("near") or {}).items():
@@ -398,6 +403,20 @@ class LexiconMatcher:
                                                             default=1)
         return max(1, len(words) - max(longest, len(other.split())))
 
+    def _in_class(self, cls: str, canon: str, text: str) -> bool:
+        """True when the canonical ``cls`` is a class noun (a lexicon entry with ``members``)
+        naming ``text`` (canonical ``canon``): the text, its category (a subtype's), or its head
+        (a tail of its words: "green apple", "granny smith apple") is a member. The head rule
+        is the label head rule of :meth:`_category_match_one`: "apple juice" is no fruit."""
+        members = self._members.get(cls)
+        if not members:
+            return False
+        if canon in members or self._parent.get(canon, canon) in members:
+            return True
+        words = self.split_label(text)[0].split()
+        return any(self._canonical_exact(" ".join(words[k:])) in members
+                   for k in range(self._tail_start(words, ""), len(words)))
+
     @staticmethod
     def _of_forms(text: str) -> tuple[str, ...]:
         """The text, and for "X of Y" ("box of bandages", "spool of thread") also "Y X" (the
@@ -441,6 +460,10 @@ class LexiconMatcher:
                 # the kind, a rival only as far as its label is in doubt (the weak-head rule)
                 return CategoryMatch(1.0, WEAK_HEAD)
             return CategoryMatch(1.0, GENERAL)  # "mug" for a "coffee mug"
+        if self._in_class(a, b, label):
+            return CategoryMatch(1.0, GENERAL)  # "the fruit" for an "apple" (a class noun)
+        if self._in_class(b, a, phrase):
+            return CategoryMatch(self.weak_head, WEAK_HEAD)  # "the apple" for a label "fruit"
         key = (min(a, b), max(a, b))
         if key in self._near:
             return CategoryMatch(self._near[key], LOOKALIKE)
