@@ -43,7 +43,7 @@ import logging
 import re
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -120,12 +120,16 @@ class GroundingContext:
     previous executed place's destination (``{"ref": "destination"}``). referents: ids of
     the objects earlier executed primitives acted on and referred to, in order (``other``
     excludes those of the phrase's category). rejected: option ids the user turned down.
+    put_destination: the destination phrase of the place that puts the current pick's object
+    down (the next primitive, a place of the held object; set by :meth:`ahead`): the pick's
+    object is not that destination (:func:`own_destination`).
     """
 
     instruction: str = ""
     destination: str | None = None
     referents: tuple[str, ...] = ()
     rejected: frozenset[str] = frozenset()
+    put_destination: ObjectPhrase | None = None
 
     def after(self, contract: TaskContract) -> "GroundingContext":
         """The context for the next primitive once ``contract`` was executed."""
@@ -133,7 +137,16 @@ class GroundingContext:
             return self
         refs = tuple(dict.fromkeys(self.referents + tuple(x for x in (contract.target, contract.referent) if x)))
         dest = contract.referent if contract.action == "place" else self.destination
-        return replace(self, destination=dest, referents=refs)
+        return replace(self, destination=dest, referents=refs, put_destination=None)
+
+    def ahead(self, queue: Sequence[PrimitiveQuery]) -> "GroundingContext":
+        """The context for a primitive whose successors are ``queue``: ``put_destination`` is
+        the first anchor phrase of ``queue[0]`` when that is a place of the held object
+        ("grab the red one and set it on the tray"), else None."""
+        nxt = queue[0] if queue else None
+        dest = nxt.anchors[0].phrase if nxt is not None and nxt.action == "place" and nxt.target.is_held_ref \
+            and nxt.anchors and not nxt.anchors[0].negated else None
+        return self if dest == self.put_destination else replace(self, put_destination=dest)
 
 
 def _commit_hard_af(graph: SceneGraph, query: PrimitiveQuery, held: str | None,
@@ -212,6 +225,29 @@ def other_ids(graph: SceneGraph, phrase: ObjectPhrase, context: GroundingContext
                 m.category_score(phrase.category, graph.scene.get(oid).category) >= 0.999:
             out.add(oid)
     return frozenset(x for x in out if x in graph.index)
+
+
+def own_destination(graph: SceneGraph, query: PrimitiveQuery, context: GroundingContext,
+                    matcher: Matcher | None = None, config: TableConfig = TableConfig()) -> frozenset[str]:
+    """The id a pick's object cannot be: the destination the same put names
+    (``context.put_destination``; "grab the red one and set it on the tray" is not
+    the tray, "... and the blue one too" not the previous destination). For a phrase that
+    is the one object fitting it by category (exact / general level) with no stated
+    attribute against it; with two such objects none is ruled out (a red tray may be the
+    one meant for the other tray), nor for parts and regions."""
+    ph = context.put_destination
+    if query.action != "pick" or ph is None:
+        return frozenset()
+    if ph.is_destination_ref:
+        return frozenset({context.destination}) if context.destination in graph.index else frozenset()
+    if ph.ref is not None or ph.is_region or ph.part is not None or ph.category is None or ph.is_plural:
+        return frozenset()
+    m = matcher if matcher is not None else default_matcher()
+    objs = graph.scene.objects
+    e = object_evidence(objs, ph, matcher=m, config=config.evidence)
+    fits = [k for k in np.flatnonzero(np.isfinite(e)).tolist()
+            if m.category_score(ph.category, objs[k].category) >= 0.999]
+    return frozenset({graph.ids[fits[0]]}) if len(fits) == 1 else frozenset()
 
 
 def uncontrasted_other(graph: SceneGraph, query: PrimitiveQuery, context: GroundingContext,
@@ -369,11 +405,15 @@ def _contract(query: PrimitiveQuery, table: HypothesisTable | None, dec: Decisio
 def _table(graph: SceneGraph, query: PrimitiveQuery, held, config: GroundingConfig, matcher,
            context: GroundingContext) -> HypothesisTable:
     """build_table with the strategy's commitments and the ids ``other`` phrases exclude
-    (build_table's ``excluded``: every phrase marked ``other`` loses them)."""
+    (build_table's ``excluded``: every phrase marked ``other`` loses them, the referent
+    phrase when none is marked), plus, for a pick target marked or with nothing marked, the
+    put's own destination (:func:`own_destination`)."""
     ids: set[str] = set()
     for ph in query.phrases():
         if ph.other:
             ids |= other_ids(graph, ph, context, matcher)
+    if query.target.other or not any(ph.other for ph in query.phrases()):
+        ids |= own_destination(graph, query, context, matcher, config.table)
     excluded = frozenset(ids) if ids else None  # None = build_table's default
     if config.strategy == "hard-af":
         fixed, frame = _commit_hard_af(graph, query, held, config, matcher)
@@ -614,7 +654,18 @@ def expand_plural(query: PrimitiveQuery, members: tuple[str, ...],
 
 
 #: what may stand between trailing action clauses and after the last one
-_CLAUSE_GLUE = re.compile(r"^(?:[^A-Za-z0-9]|\b(?:and|then|also|please|thanks|thank you)\b)*$", re.I)
+_CLAUSE_GLUE = re.compile(r"^(?:[^A-Za-z0-9]|\b(?:and|then|also|please|thanks|thank you|for me|for us|now|too|"
+                          r"after that|afterwards|cheers|ok|okay)\b)*$", re.I)
+#: the object pronouns of a command clause "<verb> it [up]" ("... and light it", "heat them up")
+_CLAUSE_OBJECTS = ("it", "them")
+#: what may follow that pronoun in such a clause: particles and time / politeness words
+_CLAUSE_TAIL = frozenset(("up", "down", "out", "off", "on", "in", "over", "back", "again", "too", "now", "afterwards",
+                          "afterward", "later", "after", "first", "please", "for", "me", "us", "thanks", "a", "bit"))
+#: words that cannot be the verb of such a clause: prepositions ("by it", "under it") besides
+#: the lexicon's relation words, determiners, stop words and numbers
+_NOT_CLAUSE_VERBS = ("about", "after", "before", "beyond", "during", "for", "inside", "outside", "past", "round",
+                     "since", "than", "through", "throughout", "till", "until", "unto", "versus", "beneath", "opposite",
+                     "facing", "touching", "and", "then", "also", "or", "is", "are", "let")
 
 
 @lru_cache(maxsize=1)
@@ -623,28 +674,63 @@ def _action_words() -> frozenset[str]:
     return frozenset(f for v in UNSUPPORTED_VERBS for f in verb_forms(v))
 
 
+@lru_cache(maxsize=1)
+def _non_verbs() -> frozenset[str]:
+    from .language.lexicon import (DETERMINERS, MOTION_VERBS, NUMBERS, PICK_VERBS, PLACE_VERBS, PRONOUNS, REL_PATTERNS,
+                                   STOP_WORDS, WANT_VERBS, verb_forms)
+    words = {w for pattern, _ in REL_PATTERNS for w in re.split(r"[\s/+]+", pattern) if w.isalpha()}
+    supported = {f for v in PICK_VERBS + PLACE_VERBS + WANT_VERBS + MOTION_VERBS for f in verb_forms(v)}
+    return frozenset(words | supported | set(DETERMINERS) | set(NUMBERS) | set(STOP_WORDS) | set(_NOT_CLAUSE_VERBS)
+                     | {p for p in PRONOUNS if " " not in p})
+
+
+def _is_action_clause(words: list[str], *, carried: bool = False) -> bool:
+    """An unsupported action asked for as a clause of its own: it opens with a verb of
+    ``UNSUPPORTED_VERBS`` ("close the window"), or it is "<verb> it / them" with only
+    particles or politeness after ("light it", "heat them up", "charge it for me"): a word
+    directly followed by an object pronoun is a verb (no noun, modifier or relation word
+    takes "it" as its object; prepositions, relation words and the verbs refguard performs,
+    which the parser reads itself, are ruled out by name). A span the parser hung on a
+    primitive (``carried``) counts only in the second form: "open end facing up" on a put
+    describes how to put it."""
+    if not words:
+        return False
+    if words[0] in _action_words() and not carried:
+        return True
+    if len(words) < 2 or words[1] not in _CLAUSE_OBJECTS or not all(w in _CLAUSE_TAIL for w in words[2:]):
+        return False
+    verb = words[0]
+    return verb.isalpha() and len(verb) > 1 and verb not in _non_verbs() and not verb.endswith(("ing", "ed"))
+
+
 def trailing_actions(program: Program) -> tuple[Span, ...]:
     """Top-level unparsed spans that are actions refguard does not perform, asked for after
-    every pick / place of the program ("set the jug on the shelf and then close the window"):
-    spans no primitive carries, opening with an unsupported-action verb, with nothing but
-    "and" / "then" / punctuation / politeness after them up to the end of the instruction (or
-    the next such span). The parser makes an instruction whose supported part depends on such
-    a clause an error ("turn on the stove and put the pot on it"), so the primitives before
-    these do not depend on them: they do not block the program (reported in its notes)."""
+    every pick / place of the program ("set the jug on the shelf and then close the window",
+    "put the pot on the stove and light it"): spans that are :func:`_is_action_clause`, with
+    nothing but "and" / "then" / punctuation / politeness after them up to the end of the
+    instruction (or the next such span), and carried by no primitive but possibly the last
+    (a parser may hang a "<verb> it" clause on the phrase before it). The parser makes an
+    instruction whose supported part depends on such a clause an error ("turn on the stove
+    and put the pot on it"), so the primitives before these do not depend on them: they do
+    not block the program (reported in its notes)."""
     if not program.primitives or not program.unparsed:
         return ()
-    carried = {(u.start, u.end) for p in program.primitives for u in p.unparsed}
+    last = program.primitives[-1]
+    carried = {(u.start, u.end) for p in program.primitives[:-1] for u in p.unparsed}
+    on_last = {(u.start, u.end) for u in last.unparsed}
     text = program.instruction or ""
-    verbs = _action_words()
     out: list[Span] = []
     end = len(text)
     for u in sorted(program.unparsed, key=lambda u: u.start, reverse=True):
-        words = u.text.lower().split()
-        if (u.start, u.end) in carried or not words or words[0] not in verbs or u.end > end \
+        words = re.findall(r"[a-z]+(?:'[a-z]+)?", u.text.lower())
+        if (u.start, u.end) in carried or not _is_action_clause(words, carried=(u.start, u.end) in on_last) \
+                or u.end > end \
                 or text[u.start:u.end] != u.text or not _CLAUSE_GLUE.match(text[u.end:end]):
             break
         out.append(u)
         end = u.start
+    if any(u.start >= end and (u.start, u.end) not in {(t.start, t.end) for t in out} for u in last.unparsed):
+        return ()  # the last primitive carries other words after the clause: not a clause of its own
     return tuple(reversed(out))
 
 
@@ -652,12 +738,16 @@ def program_queue(program: Program) -> list[PrimitiveQuery]:
     """The primitives to ground, in order: the program's, with the unparsed words that no
     primitive carries added to the first one (words outside every primitive block the
     program before its first motion), except :func:`trailing_actions` (unsupported actions
-    asked for after the last pick / place: not done, reported, not blocking). Used by
-    :func:`ground_program`, the runtime agent and the service sessions."""
+    asked for after the last pick / place: not done, reported, not blocking; taken off the
+    last primitive when the parser hung them on it). Used by :func:`ground_program`, the
+    runtime agent and the service sessions."""
     queue = list(program.primitives)
     if queue:
-        carried = {(u.start, u.end) for p in queue for u in p.unparsed}
         trailing = {(u.start, u.end) for u in trailing_actions(program)}
+        if trailing and any((u.start, u.end) in trailing for u in queue[-1].unparsed):
+            queue[-1] = replace(queue[-1], unparsed=tuple(u for u in queue[-1].unparsed
+                                                          if (u.start, u.end) not in trailing))
+        carried = {(u.start, u.end) for p in queue for u in p.unparsed}
         orphans = tuple(u for u in program.unparsed if (u.start, u.end) not in carried | trailing)
         if orphans:
             queue[0] = replace(queue[0], unparsed=queue[0].unparsed + orphans)
@@ -692,6 +782,7 @@ def ground_program(scene: Scene, program: Program, *, config: GroundingConfig = 
     queue = program_queue(program)
     while queue:
         q = queue.pop(0)
+        ctx = ctx.ahead(queue)
         c = ground_primitive(current, q, config=config, matcher=matcher, context=ctx)
         rounds = 0
         while c.decision == "clarify" and c.detail != PLURAL_PLACE_DETAIL and on_clarify is not None \

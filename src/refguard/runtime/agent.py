@@ -229,6 +229,7 @@ class _Program:
             return None
         q = self.queue.pop(0)
         self.steps.append(q)
+        self.context = self.context.ahead(self.queue)  # a pick's own put destination, as in ground_program
         return q
 
     def expand(self, q: PrimitiveQuery, c: TaskContract,

@@ -109,6 +109,7 @@ class Session:
         while queue:
             key = queue.pop(0)
             q = self._refined(key)
+            ctx = ctx.ahead(queue)  # a pick's own put destination (grounding.ground_program does the same)
             c = ground_primitive(current, q, config=cfg, context=ctx)
             if c.decision == "clarify" and c.detail != PLURAL_PLACE_DETAIL:
                 c = self._answered(key, c, current)

@@ -1,0 +1,174 @@
+"""Grounding classes the session-6 heldout6 sweep showed (RL3, issue 9), each with new scenes
+and sentences of its own (none from a corpus): an unsupported action asked for as a clause
+of its own ("... and heat it up"), class nouns ("a fruit", "any utensil"), and the pick of a
+put that is never its own destination ("pick up the red one and put it in the tray").
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from refguard.evidence import GENERAL, WEAK_HEAD, LexiconMatcher, category_level
+from refguard.grounding import ground, ground_program, program_queue, trailing_actions
+from refguard.language import parse
+
+from scene_kit import obj, scene
+
+M = LexiconMatcher()
+
+
+def _prims(result):
+    assert result.error is None, result.error
+    return result.primitives
+
+
+def _one(result):
+    prims = _prims(result)
+    assert len(prims) == 1, prims
+    return prims[0]
+
+
+# ---- an unsupported action as a clause of its own: "<verb> it [particle]" --------------------
+
+def _kitchen():
+    return scene(obj("kt", "kettle", 0.40, 0.15, size=(0.15, 0.12, 0.2)),
+                 obj("cd", "candle", 0.42, -0.2, size=(0.06, 0.06, 0.1)),
+                 obj("hob", "stove", 0.68, 0.05, size=(0.35, 0.35, 0.06), graspable=False, receptacle=True),
+                 obj("sh", "shelf", 0.65, -0.3, size=(0.3, 0.2, 0.02), graspable=False, receptacle=True))
+
+
+@pytest.mark.parametrize("text", [
+    "set the kettle on the stove and heat it up",
+    "put the kettle onto the stove, then warm it for me",
+    "could you put the kettle on the stove and boil it please",
+    "place the candle on the shelf and light it",
+    "pop the candle on the shelf and then light it up, thanks",
+])
+def test_a_trailing_verb_it_clause_does_not_block_the_put_before_it(text):
+    r = ground(_kitchen(), text)
+    prims = _prims(r)
+    assert prims and all(p.decision == "execute" for p in prims), (text, prims)
+    assert prims[-1].action == "place" and prims[-1].target in ("kt", "cd"), text
+    assert len(r.notes) == 1 and r.notes[0].startswith("not done: '"), (text, r.notes)
+    # the clause is no longer on any primitive the robot grounds
+    prog = parse(text)
+    spans = {(u.start, u.end) for u in trailing_actions(prog)}
+    assert spans and not any((u.start, u.end) in spans for q in program_queue(prog) for u in q.unparsed)
+
+
+@pytest.mark.parametrize("text", [
+    "put the candle on the shelf and the light one",     # a modifier, no pronoun: a phrase, not a clause
+    "put the kettle on the stove next to it",            # a relation word before 'it'
+    "put the kettle on the stove and the candle by it",  # a preposition before 'it'
+    "put the kettle on the stove and light the candle",  # '<word> the X' is no '<verb> it'
+    "put the kettle on the stove upside down",
+])
+def test_what_is_not_a_verb_it_clause_still_blocks_or_parses(text):
+    prog = parse(text)
+    assert not trailing_actions(prog), text
+    r = ground_program(_kitchen(), prog)
+    assert not r.notes or not any(n.startswith("not done") for n in r.notes)
+
+
+def test_a_verb_it_clause_before_the_put_is_not_trailing():
+    """Only after the last pick / place: a clause the put may depend on blocks it."""
+    prog = parse("heat it up and then put the kettle on the stove")
+    assert not trailing_actions(prog)
+    r = ground_program(_kitchen(), prog)
+    assert not r.primitives or r.primitives[0].decision != "execute"
+
+
+# ---- class nouns: "a fruit", "any vegetable", "a utensil", "the tool" ----------------------
+
+@pytest.mark.parametrize("said, label", [("fruit", "pear"), ("fruits", "green apple"), ("fruit", "tangerine"),
+                                         ("vegetable", "carrot"), ("veggies", "red bell pepper"),
+                                         ("utensil", "ladle"), ("cutlery", "teaspoon"), ("silverware", "fork"),
+                                         ("tool", "screwdriver"), ("tools", "pliers")])
+def test_a_class_noun_names_its_members_generally(said, label):
+    assert category_level(said, label) == GENERAL and M.category_score(said, label) == 1.0
+
+
+@pytest.mark.parametrize("said, label", [("fruit", "apple juice"), ("fruit", "carrot"), ("vegetable", "pear"),
+                                         ("tool", "toolbox"), ("utensil", "plate"), ("cutlery", "ladle")])
+def test_a_class_noun_does_not_name_what_is_not_its_member(said, label):
+    assert category_level(said, label) is None
+
+
+def test_a_member_for_a_class_label_is_only_a_weak_head():
+    """A detector that only says 'fruit': the phrase 'pear' fits it weakly (must be unique)."""
+    assert category_level("pear", "fruit") == WEAK_HEAD and M.category_score("pear", "fruit") < 1.0
+
+
+def _produce():
+    return scene(obj("pr", "pear", 0.40, 0.2, size=(0.07, 0.07, 0.09)),
+                 obj("kw", "kiwi", 0.45, -0.05, size=(0.05, 0.05, 0.05)),
+                 obj("cr", "carrot", 0.40, -0.25),
+                 obj("sp", "spatula", 0.55, 0.3, size=(0.25, 0.06, 0.02)),
+                 obj("bw", "bowl", 0.65, -0.1, receptacle=True))
+
+
+@pytest.mark.parametrize("text, want", [("hand me a fruit that is not the kiwi", "pr"),
+                                        ("grab the fruit, not the pear", "kw"),
+                                        ("pass me the vegetable", "cr"),
+                                        ("fetch the utensil", "sp")])
+def test_a_class_noun_grounds_to_its_one_member(text, want):
+    c = _one(ground(_produce(), text))
+    assert c.decision == "execute" and c.referent == want, (text, c.decision, c.reason, c.referent)
+
+
+def test_a_class_noun_with_two_members_asks_between_them_only():
+    c = _one(ground(_produce(), "pick up the fruit"))
+    assert c.decision == "clarify" and {o.value for o in c.options} == {"pr", "kw"}, (c.reason, c.options)
+
+
+# ---- a put's object is not its own destination ----------------------------------------------
+
+def _colours():
+    return scene(obj("ln", "lemon", 0.38, 0.18, attributes={"color": "yellow"}),
+                 obj("ap", "apple", 0.40, -0.12, attributes={"color": "red"}),
+                 obj("tr", "tray", 0.68, 0.0, size=(0.3, 0.2, 0.03), receptacle=True),  # colour unstated
+                 obj("mt", "mat", 0.62, 0.32, size=(0.2, 0.2, 0.01), attributes={"color": "green"}, receptacle=True))
+
+
+@pytest.mark.parametrize("text, want, dest", [
+    ("pick up the yellow one and put it on the tray", "ln", "tr"),
+    ("grab the red thing, then set it down on the tray", "ap", "tr"),
+    ("take the yellow object and place it onto the tray please", "ln", "tr"),
+])
+def test_the_pick_of_a_put_is_not_its_own_destination(text, want, dest):
+    prims = _prims(ground(_colours(), text))
+    assert [p.decision for p in prims] == ["execute", "execute"], (text, prims)
+    assert prims[0].referent == want and prims[1].referent == dest
+
+
+def test_without_the_put_the_colourless_destination_stays_a_rival():
+    """The same phrase alone: an object whose colour is unstated is unknown, not a mismatch."""
+    c = _one(ground(_colours(), "pick up the yellow one"))
+    assert c.decision == "clarify" and "tr" in {o.value for o in c.options}
+
+
+def test_the_previous_destination_is_not_the_next_pick():
+    """'... on the tray and the yellow one too': the second pick is not the tray."""
+    sc = scene(obj("b1", "box", 0.38, 0.2, attributes={"color": "red"}, size=(0.1, 0.1, 0.08)),
+               obj("b2", "box", 0.38, -0.15, attributes={"color": "yellow"}, size=(0.1, 0.1, 0.08)),
+               obj("tr", "tray", 0.68, 0.0, size=(0.3, 0.2, 0.03), receptacle=True))
+    from refguard.language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program
+    held = ObjectPhrase(ref="held")
+    prog = Program("put the red box on the tray and the yellow one too", (
+        PrimitiveQuery("pick", ObjectPhrase("box", (("color", "red"),)), constraints=("graspable",)),
+        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase("tray"), "on"),), constraints=("support",)),
+        PrimitiveQuery("pick", ObjectPhrase("object", (("color", "yellow"),)), constraints=("graspable",)),
+        PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase(ref="destination"), "on"),),
+                       constraints=("support",))))
+    prims = _prims(ground_program(sc, prog))
+    assert [p.decision for p in prims] == ["execute"] * 4 and prims[2].referent == "b2" and prims[3].referent == "tr"
+
+
+def test_two_fitting_destinations_rule_none_out():
+    """'... in the basket' with two baskets: the yellow basket may be the one meant for the
+    other, so it stays a rival of 'the yellow one' (asked, never guessed)."""
+    sc = scene(obj("ln", "lemon", 0.38, 0.18, attributes={"color": "yellow"}),
+               obj("k1", "basket", 0.62, -0.2, size=(0.2, 0.2, 0.1), attributes={"color": "yellow"}, receptacle=True),
+               obj("k2", "basket", 0.68, 0.25, size=(0.2, 0.2, 0.1), attributes={"color": "brown"}, receptacle=True))
+    prims = _prims(ground(sc, "lift the yellow one and drop it into the basket"))
+    assert prims[0].decision == "clarify" and {"ln", "k1"} <= {o.value for o in prims[0].options}
