@@ -1531,3 +1531,47 @@ def test_an_unsupported_action_after_a_supported_one_is_a_top_level_span(text, s
     d = p.to_json()
     assert spans(d) == [span] and all(not x["unparsed"] for x in d["primitives"])
     assert check(text, p).ok
+
+
+# ------------------------------------------------------------- attribute phrases, pointing, corrections
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("hand me the spoon of wood", "spoon", {"material": "wood"}),
+    ("fetch the bowl made of glass", "bowl", {"material": "glass"}),
+    ("the stool made from wood please", "stool", {"material": "wood"}),
+    ("the figure carved out of stone", "figure", {"material": "stone"}),
+    ("grab the mug of colour green", "mug", {"color": "green"}),
+])
+def test_an_attribute_said_after_the_noun_in_a_phrase(text, cat, attrs):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and not q["unparsed"]
+    lossless(text)
+
+
+def test_made_of_an_unknown_material_is_reported_not_a_name():
+    q = one("the cup made of gold")
+    assert q["target"]["category"] == "cup" and spans(q) == ["made of gold"]
+    lossless("the cup made of gold")
+
+
+@pytest.mark.parametrize("text, cat, anchor", [
+    ("jar on the shelf, that one", "jar", "shelf"),
+    ("cup on the tray, this one please", "cup", "tray"),
+])
+def test_a_terse_phrase_pointed_at_is_a_pick_it_describes(text, cat, anchor):
+    q = one(text)
+    assert q["action"] == "pick" and q["target"]["category"] == cat and q["anchors"][0]["category"] == anchor
+    assert q["anchors"][0]["relation"] == "on"
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, attrs, af", [
+    ("the left cup, sorry, take the right cup", "cup", {}, [{"relation": "rightmost"}]),
+    ("the spoon, no wait, give me the fork", "fork", {}, []),
+    ("the big jar, sorry, grab the small one", "jar", {"size": "small"}, []),
+    ("Red bowl, sorry, blue bowl take.", "bowl", {"color": "blue"}, []),
+])
+def test_a_phrase_retracted_before_the_action_with_its_own_object(text, cat, attrs, af):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and q["anchor_free"] == af and not q["unparsed"]
+    lossless(text)

@@ -124,6 +124,8 @@ FILLER_PHRASES = (
     r"if (?:that's|that is|it's|it is|thats|its) (?:ok|okay|alright|all right|fine)",
     r"(?:when|whenever) you (?:have|get) a (?:moment|minute|second|sec)", r"no (?:rush|hurry)",
     r"whenever you(?: are|'re)? (?:can|ready)", r"at your convenience", r"w(?:a|aa)la|vala|wali|wale",
+    # "the bowl made of glass": what it is made of is the material word after it
+    r"(?:made|crafted|built|carved|cast|moulded|molded|woven|sewn) (?:of|from|out of)(?= [a-z])",
     # "the only banana", "your lone blue plate": uniqueness is the scene's to decide (parser._uniqueness)
     r"(?:(?<=\bthe )|(?<=\bmy )|(?<=\byour )|(?<=\bour )|(?<=\bthat )|(?<=\bthis ))(?:only|lone|sole|solitary)(?= [a-z])",
     r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
@@ -183,6 +185,13 @@ _LATE_CORRECTION_RE = re.compile(
     r"(?P<marker>\s*,?\s+(?:i\s+mean|i\s+meant|sorry|or\s+rather))(?=\s*[.!?]*\s*$)")
 #: A bare object called for and corrected, as the whole instruction ("Spatula. No, ladle.",
 #: "Clamp, sorry, retractor"): the first object is retracted.
+#: A phrase said alone at the start of a sentence, retracted by a marker clause before the action
+#: with its own object ("the left cup, sorry, take the right cup"; parser._self_corrections): the
+#: phrase's words are retracted (only when the new clause opens with a verb: :func:`_retract_fronted`).
+_FRONTED_CORRECTION_RE = re.compile(
+    r"(?:^|(?<=[.;!?]\s))\s*(?:(?:the|a|an|that|this)\s+)?(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,3})"
+    r"(?P<marker>\s*[,;]\s*(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|actually|oops|my\s+bad|correction)\s*[,;]\s*)"
+    r"(?P<new>[a-z'-]+\s+(?:(?:me|us)\s+)?(?:the|a|an|that|this|my|your)\b(?:\s+[a-z0-9'-]+){1,4})")
 _CALL_CORRECTION_RE = re.compile(
     r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2})"
     r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*"
@@ -402,6 +411,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
     text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Spatula. No, ladle.": a called object, corrected
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the green jug, the white one I mean"
+    text_c = _FRONTED_CORRECTION_RE.sub(_retract_fronted, text_c)  # "the big jar, sorry, grab the small one"
     text_c = _REDO_RE.sub(_retract_redo, text_c)  # "take the cup to the sink, sorry, put it on the tray"
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
@@ -767,6 +777,13 @@ def _retract_redo(m: re.Match) -> str:
     cut = re.search(r"\b(?:to|in|into|on|onto|next|beside|near|under|behind|back|inside|over)\b", old)
     keep = old[:cut.start()] if cut is not None else old
     return keep + " " * (len(old) - len(keep)) + " " * len(m.group("marker"))
+
+
+def _retract_fronted(m: re.Match) -> str:
+    """:func:`_retract_call` when the new clause opens with an action verb."""
+    if not _is_verb(_next_word(m.group("new"))):
+        return m.group(0)
+    return _retract_call(m)
 
 
 def _retract_call(m: re.Match) -> str:

@@ -2045,6 +2045,13 @@ def _region_name(words: list[str]) -> str | None:
     return fb or lr or "center"
 
 
+#: Participles that name what an object is made of ("the bowl made of glass").
+_MADE_WORDS = ("made", "crafted", "built", "carved", "cast", "moulded", "molded", "woven", "sewn")
+#: Kinds that may follow a material said after "of" / "made of" (the phrase ends there: "the block
+#: of wood." / "... of wood on the left"; "a box of plastic forks" names contents instead).
+_MATERIAL_END = (PUNCT, AND, SEQ, REL, AF, FILLER, VERB, STOP, MARKER, CUE, WITH, THAT)
+
+
 class _Chunker:
     """Walks one clause's tokens; state is local to a single parse call."""
 
@@ -2279,6 +2286,15 @@ class _Chunker:
                 head_toks.append(tok)
                 head_known = True
                 self.i += 1
+            elif k == WORD and head_toks and tok.text in _MADE_WORDS and (n1 := self.peek(1)) is not None \
+                    and (n1.kind == OF or n1.text in ("from", "out of")):
+                n2, n3 = self.peek(2), self.peek(3)
+                if n2 is not None and n2.kind == ADJ and n2.value[0] == "material" and "material" not in np.attrs \
+                        and (n3 is None or n3.kind in _MATERIAL_END):
+                    np.attrs["material"] = n2.value[1]  # "the bowl made of glass", "a stool made from wood"
+                    np.idx += [tok.idx, n1.idx, n2.idx]
+                    self.i += 3
+                break  # ("the cup made of gold": no material the lexicon knows; the phrase ends, reported)
             elif k == WORD:
                 if head_known and tok.text.endswith("ly"):
                     break  # "the cup quickly": an adverb, not a compound head
@@ -2323,6 +2339,19 @@ class _Chunker:
                     np.attrs["color"] = col.value[1]  # "the bowl of green colour", "a mug of a blue color"
                     np.idx += [col.idx, noun.idx]
                     self.i += j + 2
+                    break
+                if head_toks and col is not None and col.kind == FILLER and col.text in ("color", "colour") \
+                        and noun is not None and noun.kind == ADJ and noun.value[0] == "color" \
+                        and "color" not in np.attrs:
+                    np.attrs["color"] = noun.value[1]  # "the mug of colour green": the colour named after its noun
+                    np.idx += [col.idx, noun.idx]
+                    self.i += j + 2
+                    break
+                if head_toks and j == 1 and col is not None and col.kind == ADJ and col.value[0] == "material" \
+                        and "material" not in np.attrs and (noun is None or noun.kind in _MATERIAL_END):
+                    np.attrs["material"] = col.value[1]  # "the spoon of wood": what it is made of
+                    np.idx.append(col.idx)
+                    self.i += 2
                     break
                 if head_toks and head_toks[-1].text in _REGION_NOUNS and allow_of \
                         and (_region_name([t.text for t in pos_toks]) is not None
@@ -3740,6 +3769,23 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             out.append(d)
             k += 1
             continue
+        if d.verb is not None and prev is not None and prev.verb is None and prev.target is not None \
+                and not prev.target.pron and prev.target.ref is None and not prev.negated and no is not None \
+                and u is not None and not u.pron and u.ref is None and (u.head or u.one) \
+                and d.toks[0].kind != PUNCT and d.boundary in ("comma", "stop"):
+            # "the left cup, sorry, take the right cup": a phrase said alone, then retracted by a marker
+            # clause, then the action with its own object: the first phrase is retracted whole (a "one"
+            # keeps its noun: "the big jar, sorry, grab the small one")
+            if u.head is None and u.one:
+                u.head = prev.target.head
+            d.idx += [tk.idx for tk in prev.toks + no.toks if tk.kind != PUNCT]
+            d.toks = prev.toks + no.toks + d.toks
+            d.boundary = prev.boundary
+            out.pop()
+            out.pop()
+            out.append(d)
+            k += 1
+            continue
         dest = prev.links[-1] if prev is not None and prev.links and not prev.links[-1].spec.source else None
         if prev is not None and (marker or no is not None) and d.verb is None and not d.negated and u is None \
                 and prev.target is not None and dest is not None and len(d.links) == 1 and not d.af \
@@ -4784,6 +4830,9 @@ class OfflineParser:
         if t is None or t.article or t.head is None or first.negated:
             return False
         k = clauses.index(first) + 1
+        if k < len(clauses) and (d0 := clauses[k]).verb is None and d0.target is not None and d0.target.pron \
+                and d0.target.pron_text in _POINTING_PRONOUNS and not d0.links and not d0.af:
+            return False  # "cup on the shelf, that one": pointed at, a description of the cup (a pick)
         while not first.links and k < len(clauses) and clauses[k].boundary in ("gap", "comma") \
                 and (k_target := clauses[k].target) is not None and not k_target.article:
             if clauses[k].boundary == "comma" and (clauses[k].verb is not None or clauses[k].negated
