@@ -1220,10 +1220,16 @@ def test_one_after_a_negated_phrase_told_by_a_modifier_is_the_same_kind(text, ca
     assert t["exclude"] == [{"category": cat, "attributes": {key: gone}}] and not spans(p)
 
 
-def test_one_after_a_negated_bare_noun_borrows_nothing():
-    # "not the spoon, give me the other one": nothing tells the kinds apart, so no noun is guessed
-    p = one("not the ladle, bring me the other one")
-    assert p["target"]["category"] != "ladle"
+@pytest.mark.parametrize("text, cat", [
+    ("not the ladle, bring me the other one", "ladle"),
+    ("not this tin, hand me the other tin", "tin"),
+    ("I don't want that jug, pass me a different jug", "jug"),
+])
+def test_the_other_one_after_a_negated_bare_noun_is_the_other_of_that_kind(text, cat):
+    # as "not that jar, the other one" (README): the other one of that kind, never an exclusion of the kind
+    p = one(text)
+    assert p["target"]["category"] == cat and p["target"].get("other") is True
+    assert not p["target"].get("exclude") and not spans(p)
 
 
 @pytest.mark.parametrize("text, side, rank", [
@@ -1305,3 +1311,49 @@ def test_a_pocket_or_pouch_of_a_named_parent_is_a_part_that_holds_things(text, p
     p = prims(text)[-1]
     a = p["anchors"][0]
     assert a.get("part") == part and a["part_of"]["category"] == parent and a["relation"] == rel and not spans(p)
+
+
+@pytest.mark.parametrize("text, cat, excluded", [
+    ("green one is not, yellow kettle take", "kettle", {"color": "green"}),
+    ("small tin no, the big tin please", "tin", {"size": "small"}),
+    ("the plastic ladle is not, hand me the wooden ladle", "ladle", {"material": "plastic"}),
+])
+def test_a_negation_said_after_its_phrase_excludes_it(text, cat, excluded):
+    # learner / terse order: "X no, Y" = "not X, Y"
+    p = prims(text)[0]
+    t = p["target"]
+    assert t["category"] == cat and [e["attributes"] for e in t["exclude"]] == [excluded] and not spans(p)
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("this jug no, other jug give me", "jug"),
+    ("that kettle no, the other kettle please", "kettle"),
+])
+def test_a_postposed_negation_of_this_one_asks_for_the_other(text, cat):
+    p = prims(text)[0]
+    assert p["target"]["category"] == cat and p["target"].get("other") is True and not spans(p)
+
+
+def test_a_lone_trailing_no_is_no_negated_phrase():
+    # "pick the spatula. no": a word alone, nothing moves to the front
+    p = prims("grab the spatula, no")[0]
+    assert p["target"]["category"] == "spatula" and not p["target"].get("exclude")
+
+
+@pytest.mark.parametrize("text", [
+    "take the ladle from center of table",
+    "grab the tin from centre of the counter",
+])
+def test_center_of_said_without_its_article_after_from_is_the_table_centre(text):
+    p = one(text)
+    assert [(a["category"], a.get("region")) for a in p["anchors"]] == [("table", "center")] and not spans(p)
+
+
+@pytest.mark.parametrize("text, part", [
+    ("put the spoon in drawer of the dresser, the top one", "top drawer"),
+    ("put the ladle into the drawer of the cabinet, the middle one", "middle drawer"),
+    ("set the jar on the shelf, the bottom one", "bottom shelf"),
+])
+def test_a_position_said_after_a_part_destination_names_the_part(text, part):
+    p = prims(text)[-1]
+    assert p["anchors"][0].get("part") == part and p["anchor_free"] == [] and not spans(p)

@@ -1264,8 +1264,8 @@ def _context(toks: list[Token]) -> list[Token]:
                 and prev.text in ("in", "at", "on"):
             out.append(tok.again(NOUN, tok.text))  # "the mug at position 2": a place in an order
         elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
-                and prev.kind in (NOUN, WORD, DET, POSS):
-            out.append(tok.again(AF, "center"))  # "the table center"
+                and (prev.kind in (NOUN, WORD, DET, POSS) or (prev.kind == REL and nxt is not None and nxt.kind == OF)):
+            out.append(tok.again(AF, "center"))  # "the table center", "from center of the table"
         elif tok.kind == VERB and after_mod and tok.text in _PART_POSITIONS and nxt is not None \
                 and nxt.kind in (NOUN, WORD):
             out.append(tok.again(WORD, tok.text))  # "the lower drawer": a position word of a part, not "lower"
@@ -3645,6 +3645,27 @@ def _fronted_side(body: list[Token], k: int) -> tuple[int, str, str | None] | No
     return j - k, side, frame
 
 
+def _postposed_negation(body: list[Token], boundary: str) -> list[Token]:
+    """A verbless clause that says its negation after the phrase, as a learner or a terse speaker
+    does ("this bowl no, ...", "red one is not, ...", "the mug, not"): read with the negation
+    first ("not this bowl"), so the negation rules apply; the tokens keep their positions. Only
+    a clause that opens the sentence or follows a comma, whose phrase has no negation of its own."""
+    content = [t for t in body if t.kind not in (PUNCT, FILLER)]
+    if boundary not in ("start", "comma", "stop") or len(content) < 2:
+        return body
+    neg = content[-1]
+    if neg.kind != STOP or neg.text not in ("no", "not"):
+        return body
+    rest = content[:-1]
+    while rest and rest[-1].kind == MARKER and rest[-1].text in ("is", "are"):
+        rest = rest[:-1]  # "red one is not"
+    if not rest or rest[0].kind not in (DET, THAT, ADJ, SHADE, NOUN, ONE, PRON, ORD) \
+            or any(t.kind == STOP and t.text in _NEGATIONS for t in rest) \
+            or any(t.kind in (REL, AF, VERB, AND, SEQ) for t in rest):
+        return body
+    return [neg] + [t for t in body if t is not neg]
+
+
 def _excluded_conjuncts(clauses: list["_Clause"]) -> list["_Clause"]:
     """"any cup except the red and the blue one": a phrase coordinated right after an excluded one,
     told only by its modifiers (no verb, no relation, no other noun), is excluded too; its clause
@@ -4135,6 +4156,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             c.idx += [body[w - 1].idx, body[w].idx, body[-1].idx]
             return c
     if v is None:
+        body = _postposed_negation(body, boundary)
         ch = _Chunker(body, lex)
         while (t0 := ch.peek()) is not None and (t0.kind in (FILLER, MARKER, STOP, AND, PARTICLE, ME) or (
                 t0.kind == DET and t0.text in ("any", "all")
@@ -4452,6 +4474,18 @@ class OfflineParser:
                     # "not the spoon, give me the fork", "I don't want the green mug, hand me a
                     # different cup": an exclusion of the object asked for next; its contrast word
                     # ("different", "other") only marks the contrast
+                    if c.target.head is not None and not c.target.attrs and not c.target.generic \
+                            and c.target.rank is None and not c.target.af and not c.target.exclude \
+                            and later.target.other and not later.target.attrs \
+                            and later.target.head in (None, c.target.head):
+                        # "not this bowl, give me the other bowl", "this jar no, the other one take": the
+                        # other one of that kind (as "not that jar, the other one"), never an exclusion of
+                        # every bowl
+                        later.target.head = c.target.head
+                        later.target.idx += c.target.all_idx()
+                        later.idx += c.idx
+                        merged_into[order[id(c)]] = order[id(later)]
+                        continue
                     later.target.exclude.append(c.target)
                     later.target.other = False
                     if later.target.one and later.target.head is None and c.target.head is not None \
@@ -4950,6 +4984,15 @@ class OfflineParser:
                 if np.other:
                     phrase = replace(phrase, other=True)
                 used.update(np.all_idx())
+                said_at = {t.idx: t.text for t in c.toks}
+                pos = [np.one_part] if np.one_part and not np.af else [said_at.get(k) for k in np.af_idx]
+                if place and np.one and np.head is None and np.rank is None and len(pos) == 1 \
+                        and pos[0] in _PART_POSITIONS and phrase.category in V.PART_NOUNS \
+                        and phrase.part in (None, phrase.category):
+                    # "put the bowl into drawer of cabinet, the middle one": the part's position, its name
+                    phrase = replace(phrase, part=f"{pos[0]} {phrase.category}")
+                    used.update(np.af_idx + np.one_part_idx)
+                    np = replace(np, af=[], af_idx=[])
                 a2, r2 = self._ranked(list(np.af), np, used)
                 used.update(np.af_idx)
                 for r, n in zip(a2, r2):
