@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from refguard.evidence import GENERAL, WEAK_HEAD, LexiconMatcher, category_level
+from refguard.evidence import WEAK_HEAD, LexiconMatcher, category_level
 from refguard.grounding import ground, ground_program, program_queue, trailing_actions
 from refguard.language import parse
 
@@ -83,15 +83,34 @@ def test_a_verb_it_clause_before_the_put_is_not_trailing():
 @pytest.mark.parametrize("said, label", [("fruit", "pear"), ("fruits", "green apple"), ("fruit", "tangerine"),
                                          ("vegetable", "carrot"), ("veggies", "red bell pepper"),
                                          ("utensil", "ladle"), ("cutlery", "teaspoon"), ("silverware", "fork"),
-                                         ("tool", "screwdriver"), ("tools", "pliers")])
-def test_a_class_noun_names_its_members_generally(said, label):
-    assert category_level(said, label) == GENERAL and M.category_score(said, label) == 1.0
+                                         ("tool", "screwdriver"), ("tools", "pliers"), ("beverage", "juice box"),
+                                         ("snacks", "granola bar"), ("gadget", "remote"), ("berries", "blueberry"),
+                                         ("food", "kiwi"), ("office supplies", "pencil"), ("toy", "rubber duck")])
+def test_a_class_noun_names_its_members_as_full_candidates(said, label):
+    """A full candidate (score 1), at the weak-head level: beside a label that is the class
+    noun itself it is a rival only by its doubt (next test)."""
+    assert category_level(said, label) == WEAK_HEAD and M.category_score(said, label) == 1.0
+
+
+def test_beside_a_label_that_is_the_class_noun_a_member_is_no_sure_rival():
+    sc = scene(obj("f1", "fruit", 0.40, 0.2, size=(0.07, 0.07, 0.09)), obj("pr", "pear", 0.45, -0.1),
+               obj("ct", "food container", 0.6, 0.2, size=(0.15, 0.15, 0.1), receptacle=True),
+               obj("jr", "jar", 0.65, -0.15, size=(0.1, 0.1, 0.12), receptacle=True))
+    c = _one(ground(sc, "grab the fruit"))
+    assert c.decision == "execute" and c.referent == "f1"
+    # a doubtful class-noun label: the member keeps mass, so it asks
+    sc2 = scene(obj("f1", "fruit", 0.40, 0.2, size=(0.07, 0.07, 0.09), confidence=0.3), obj("pr", "pear", 0.45, -0.1),
+                obj("jr", "jar", 0.65, -0.15, size=(0.1, 0.1, 0.12), receptacle=True),
+                obj("ap", "apricot", 0.35, -0.3, size=(0.05, 0.05, 0.05)))
+    c2 = _one(ground(sc2, "grab the fruit"))
+    assert c2.decision != "execute"
 
 
 @pytest.mark.parametrize("said, label", [("fruit", "apple juice"), ("fruit", "carrot"), ("vegetable", "pear"),
-                                         ("tool", "toolbox"), ("utensil", "plate"), ("cutlery", "ladle")])
+                                         ("tool", "toolbox"), ("utensil", "plate"), ("cutlery", "ladle"),
+                                         ("drink", "cup"), ("candy", "cookie"), ("citrus", "apple"), ("fruit", "fruit")])
 def test_a_class_noun_does_not_name_what_is_not_its_member(said, label):
-    assert category_level(said, label) is None
+    assert category_level(said, label) != WEAK_HEAD or M.category_score(said, label) < 1.0
 
 
 def test_a_member_for_a_class_label_is_only_a_weak_head():
@@ -108,17 +127,27 @@ def _produce():
 
 
 @pytest.mark.parametrize("text, want", [("hand me a fruit that is not the kiwi", "pr"),
+                                        ("put the veggie in the bowl", "cr"),
                                         ("grab the fruit, not the pear", "kw"),
                                         ("pass me the vegetable", "cr"),
                                         ("fetch the utensil", "sp")])
 def test_a_class_noun_grounds_to_its_one_member(text, want):
     c = _one(ground(_produce(), text))
-    assert c.decision == "execute" and c.referent == want, (text, c.decision, c.reason, c.referent)
+    got = c.target if c.action == "place" else c.referent
+    assert c.decision == "execute" and got == want, (text, c.decision, c.reason, got)
 
 
 def test_a_class_noun_with_two_members_asks_between_them_only():
     c = _one(ground(_produce(), "pick up the fruit"))
     assert c.decision == "clarify" and {o.value for o in c.options} == {"pr", "kw"}, (c.reason, c.options)
+
+
+def test_a_plural_class_noun_counts_its_members():
+    prims = _prims(ground(_produce(), "put both fruits in the bowl"))
+    assert [p.decision for p in prims] == ["execute"] * 4
+    assert {prims[0].referent, prims[2].referent} == {"pr", "kw"} and prims[1].referent == prims[3].referent == "bw"
+    c = _prims(ground(_produce(), "put the three fruits in the bowl"))[0]
+    assert c.decision == "clarify"
 
 
 # ---- a put's object is not its own destination ----------------------------------------------

@@ -17,6 +17,11 @@ open-vocabulary detector), by level:
   than the label ("bbq sauce" for a label "sauce"): a candidate that must be unique; beside
   an exact match it is a rival only as far as its label is in doubt (the look-alike doubt
   rule below);
+- class nouns: a lexicon entry with ``members`` ("fruit", "utensil", "drink", "toy") names
+  an object whose label, or the label's head, is a member ("the fruit" for a "green apple",
+  not for "apple juice") at ``weak-head`` with score 1.0: a full candidate, but beside a label
+  that is the class noun itself a rival only by its doubt; a member said for a label that is
+  the class noun ("apple" for a "fruit") is a ``weak-head`` candidate (must be unique);
 - none 0: different modifiers on both sides ("bbq sauce" / "tomato sauce"), different
   heads ("pepper shaker" is not a pepper, "cream cheese box" is not cheese).
 
@@ -253,11 +258,20 @@ class LexiconMatcher:
             c = normalise_words(name)
             for syn in entry.get("synonyms", []) or []:
                 self._canon.setdefault(normalise_words(syn), c)
-        #: class noun -> the canonical categories it names (a category's ``members``: "fruit"
-        #: names an apple, a lemon, ...), see :meth:`_class_match`
-        self._members: dict[str, frozenset[str]] = {
-            normalise_words(name): frozenset(self._canonical_exact(m) for m in entry["members"])
-            for name, entry in cats.items() if entry.get("members")}
+        #: class noun -> the canonical categories it names (a category's ``members``, a member
+        #: that is a class noun itself standing for its members: "food" names a fruit, so an
+        #: apple), see :meth:`_in_class`
+        direct = {normalise_words(name): [self._canonical_exact(m) for m in entry["members"]]
+                  for name, entry in cats.items() if entry.get("members")}
+        self._members: dict[str, frozenset[str]] = {}
+        for cls in direct:
+            seen, todo = {cls}, list(direct[cls])
+            while todo:
+                x = todo.pop()
+                if x not in seen:
+                    seen.add(x)
+                    todo.extend(direct.get(x, ()))
+            self._members[cls] = frozenset(seen - {cls})
         for name, entry in cats.items():
             c = normalise_words(name)
             for other, s in (entry.get("near") or {}).items():
@@ -461,7 +475,10 @@ class LexiconMatcher:
                 return CategoryMatch(1.0, WEAK_HEAD)
             return CategoryMatch(1.0, GENERAL)  # "mug" for a "coffee mug"
         if self._in_class(a, b, label):
-            return CategoryMatch(1.0, GENERAL)  # "the fruit" for an "apple" (a class noun)
+            # "the fruit" for an "apple" (a class noun): a full candidate, but beside a label
+            # that is the class noun itself (or has it as its head: "fruit", "plastic container")
+            # a rival only as far as its label is in doubt (the weak-head rule)
+            return CategoryMatch(1.0, WEAK_HEAD)
         if self._in_class(b, a, phrase):
             return CategoryMatch(self.weak_head, WEAK_HEAD)  # "the apple" for a label "fruit"
         key = (min(a, b), max(a, b))
