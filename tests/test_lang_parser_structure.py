@@ -1575,3 +1575,27 @@ def test_a_phrase_retracted_before_the_action_with_its_own_object(text, cat, att
     q = one(text)
     assert q["target"] == {"category": cat, "attributes": attrs} and q["anchor_free"] == af and not q["unparsed"]
     lossless(text)
+
+
+# ------------------------------------------------------------- typos of everyday object nouns
+
+@pytest.mark.parametrize("text, cat", [
+    ("pass the umbrela", "umbrella"),
+    ("grab the headphnes", "headphones"),
+    ("take the guitra", "guitar"),
+    ("set the recrod on the shelf", "record"),
+    ("pick up the plungr", "plunger"),
+    ("put teh lamp on the desk", "lamp"),
+])
+def test_a_typo_of_an_everyday_object_noun_is_corrected(text, cat):
+    assert prims(text)[0]["target"]["category"] == cat
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("take the hose", "hose"),  # one swap from the plural "hoes": a plural is no correction target
+    ("grab the boot", "boot"),
+    ("hand me the cable", "cable"),
+])
+def test_a_real_word_is_never_corrected(text, cat):
+    assert one(text)["target"]["category"] == cat

@@ -219,6 +219,7 @@ most more s m re ll ve d t
 located sits sit lying lies resting rests situated positioned found seen see looking
 is isn placed kept
 directly immediately slightly exactly
+teh hte adn taht thsi wiht jsut yuo fomr inot
 """.split())
 
 #: Word -> meaning keys it may express. ``*`` keys are meta keys (see the module doc).

@@ -928,4 +928,39 @@ STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "neith
               "per", "has", "have", "had", "was", "were", "be", "been", "am", "let", "make", "come",
               "he", "she")
 #: Number words (skipped inside noun phrases).
+#: Everyday object nouns the category lexicon does not list (the names of a kitchen, a bathroom, a
+#: desk, a workshop, a lab, a toy box, a wardrobe): words the spelling correction knows. A typo of
+#: one is corrected to it under the same rules as a lexicon word ("turntabel", "plungr"), and the
+#: word itself is never "corrected" into a lexicon word ("cable" is no "table"). They carry no
+#: category entry: the phrase's category is the word as said (open noun phrases).
+SPELLING_NOUNS = (
+    "adapter", "alarm", "ampoule", "apron", "ashtray", "backpack", "bagel", "balloon", "bandage", "batteries",
+    "battery", "belt", "binder", "blanket", "bleach", "blender", "blueberry", "boot", "briefcase", "broom",
+    "buckle", "burette", "burger", "button", "cabbage", "cable", "cake", "calculator", "calendar", "candle",
+    "canteen", "capsule", "carafe", "cartridge", "casserole", "cauliflower", "cereal", "chalice", "charger",
+    "checkers", "chess", "chisel", "clamp", "cleaver", "clipboard", "clock", "cologne", "comb", "compass",
+    "conditioner", "console", "controller", "corkscrew", "cracker", "croissant", "cupcake", "cushion", "decanter",
+    "deodorant", "detergent", "diary", "dice", "dishwasher", "doily", "domino", "dominoes", "drainer", "drill",
+    "drumstick", "dustpan", "duvet", "earbuds", "earphones", "envelope", "eraser", "faucet", "flashlight", "floss",
+    "flour", "flute", "folder", "forceps", "freezer", "fridge", "frisbee", "funnel", "gamepad", "gauze", "glove",
+    "gloves", "goblet", "goggles", "grater", "griddle", "guitar", "hacksaw", "hairbrush", "hairdryer", "hamper",
+    "handbag", "harmonica", "headphone", "headphones", "helmet", "hoe", "hole", "honey", "hose", "inhaler", "inkwell",
+    "jam", "jelly", "jigsaw", "journal", "joystick", "keyboard", "kite", "lamp", "lampshade", "lantern", "laptop",
+    "lettuce", "level", "lipstick", "lotion", "mallet", "mango", "marbles", "mascara", "matchbox", "matches",
+    "mattress", "mayonnaise", "measure", "microphone", "mirror", "mitt", "mitten", "mixer", "mop", "muffin",
+    "nail", "needle", "noodles", "notepad", "ointment", "packet", "painting", "pantry", "paperclip", "parcel",
+    "pasta", "pastry", "peeler", "perfume", "petri", "piano", "pie", "pill", "pillow", "pills", "pin", "pineapple",
+    "pipette", "pizza", "planner", "platter", "pliers", "plunger", "polish", "poster", "potholder", "pretzel",
+    "protractor", "pumpkin", "punch", "puppet", "purse", "puzzle", "quill", "quilt", "rake", "rasp", "raspberry",
+    "razor", "record", "ruler", "sandal", "saw", "scalpel", "scarf", "sculpture", "seed", "seeds", "shampoo",
+    "sharpener", "shoe", "shoes", "shovel", "sketchbook", "skewer", "slipper", "sock", "socks", "spade", "speaker",
+    "spectacles", "spool", "squeegee", "stapler", "staples", "statue", "stethoscope", "stopper", "suitcase",
+    "sunglasses", "syringe", "syrup", "tablecloth", "tablet", "taco", "tap", "teddy", "thermometer", "thermos",
+    "thimble", "thread", "tissues", "toaster", "tongs", "toothbrush", "toothpaste", "torch", "trowel", "turntable",
+    "tweezers", "ukulele", "umbrella", "urn", "violin", "vise", "wallet", "washcloth", "watering", "wrapper",
+    "yarn", "yogurt", "yoyo", "zipper"
+)
+#: Typos of function words, too short for the edit rules ("teh" = the): read as the word meant.
+FUNCTION_TYPOS = {"teh": "the", "hte": "the", "adn": "and", "taht": "that", "thsi": "this", "wiht": "with",
+                  "jsut": "just", "yuo": "you", "fomr": "from", "inot": "into"}
 NUMBERS = ("one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "single", "couple")

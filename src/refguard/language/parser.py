@@ -482,7 +482,8 @@ def _tables() -> _Tables:
     known = set(words)
     for seq in phrases:
         known.update(seq)
-    known.update(("a", "i", "'s", "number") + _COUNTING_WORDS)
+    known.update(("a", "i", "'s", "number") + _COUNTING_WORDS + V.SPELLING_NOUNS)
+    known.update(_SPELLING_PLURALS)
     for p in V.EDGE_INTERJECTIONS + V.PROCEDURE_WORDS + V.CALL_SIGN_STATIONS + V.CALL_SIGN_CODES + V.CLAUSE_FORMULAS \
             + V.PERSON_NOUNS + _POSE_PARTICIPLES + _PARTICIPLES + _GRADABLE + _RESULT_STATES + _ER_NOUNS:
         known.update(p.split())  # never "corrected" into a vocabulary word ("folks" is no "forks")
@@ -502,7 +503,7 @@ def _delete_index(t: _Tables) -> dict[str, tuple[str, ...]]:
         return t.lazy["deletes"]
     deletes: dict[str, list[str]] = {}
     for w in t.known:
-        if len(w) < 3 or not _WORD_CHARS.match(w):
+        if len(w) < 3 or not _WORD_CHARS.match(w) or w in _SPELLING_PLURALS:
             continue
         for d in _deletes(w, 1) | {w}:
             deletes.setdefault(d, []).append(w)
@@ -633,6 +634,8 @@ def _correct(word: str, tables: _Tables) -> str:
     (ties: same first letter, then content words before function words, then the same
     length, then alphabetical), or ``word`` itself."""
     t = tables or _tables()
+    if word in V.FUNCTION_TYPOS and word not in t.known:
+        return V.FUNCTION_TYPOS[word]  # "teh" = the: too short for the edit rules below
     if 3 <= len(word) <= 6 and word not in t.known and _WORD_CHARS.match(word) and not set(word) & set("aeiouy"):
         # a word without a vowel is no English word: chat spelling with its vowel left out
         # ("bwl" -> bowl), corrected only to the one lexicon noun one inserted vowel away
@@ -1063,12 +1066,20 @@ def _giving_verb_before(out: list[Token]) -> bool:
     return False
 
 
+#: The everyday object nouns the spelling correction knows (nouns, like an unknown word).
+_SPELLING = frozenset(V.SPELLING_NOUNS)
+#: Their regular plurals: known (never corrected), but no correction target ("hose" is no "hoes").
+_SPELLING_PLURALS = frozenset(w + ("es" if w.endswith(("s", "x", "z", "ch", "sh")) else "s")
+                              for w in V.SPELLING_NOUNS) - _SPELLING
+
+
 def _noun_like(w: str, t: _Tables) -> bool:
     """Could ``w`` continue a noun phrase (noun, "one", attribute word, unknown word)?"""
     tok = t.words.get(w)
     if tok is not None:
         return tok.kind in (NOUN, ONE, ADJ, SHADE)
-    if w in t.known:  # known only from phrases: a noun when it ends a compound name ("pad" of "hot pad")
+    if w in t.known and w not in _SPELLING and t.lex.singular(w) not in _SPELLING:
+        # known only from phrases: a noun when it ends a compound name ("pad" of "hot pad")
         if "noun_tails" not in t.lazy:
             t.lazy["noun_tails"] = frozenset(seq[-1] for seq, tk in t.phrases.items() if tk.kind == NOUN)
         return w in t.lazy["noun_tails"]
