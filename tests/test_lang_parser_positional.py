@@ -1357,3 +1357,29 @@ def test_center_of_said_without_its_article_after_from_is_the_table_centre(text)
 def test_a_position_said_after_a_part_destination_names_the_part(text, part):
     p = prims(text)[-1]
     assert p["anchors"][0].get("part") == part and p["anchor_free"] == [] and not spans(p)
+
+
+@pytest.mark.parametrize("text, kept, gone", [
+    ("not the green, the yellow", {"color": "yellow"}, {"color": "green"}),
+    ("hand me the big, not the small", {"size": "large"}, {"size": "small"}),
+    ("take the wooden, not the plastic", {"material": "wood"}, {"material": "plastic"}),
+])
+def test_a_modifier_said_with_its_article_and_no_noun_is_a_phrase(text, kept, gone):
+    # "the yellow" = "the yellow one": the contrast is kept, never 'no target'
+    p = one(text)
+    t = p["target"]
+    assert t["attributes"] == kept and [e["attributes"] for e in t["exclude"]] == [gone] and not spans(p)
+
+
+def test_an_elided_noun_after_a_negated_full_phrase_is_that_noun():
+    t = one("not the green kettle, the yellow")["target"]
+    assert t["category"] == "kettle" and t["attributes"] == {"color": "yellow"}
+
+
+@pytest.mark.parametrize("text, conflict", [
+    ("the rightmost jug from my view but your right", ["user", "robot"]),
+    ("grab the left tin from your pov but my left", ["robot", "user"]),
+])
+def test_but_before_a_second_viewers_side_is_the_conflict_not_a_lost_word(text, conflict):
+    p = one(text)
+    assert p.get("frame_conflict") == conflict and not spans(p)

@@ -4139,7 +4139,8 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
     c.cues = [t.value for t in toks if t.kind == CUE]
     c.idx = [t.idx for t in toks if t.kind == CUE]
     # "on my left side but for you the left": the contrast of two viewpoints is their conflict
-    c.idx += [t.idx for t, u in zip(toks, toks[1:]) if t.kind == STOP and t.text in ("but", "whereas") and u.kind == CUE]
+    c.idx += [t.idx for t, u in zip(toks, toks[1:]) if t.kind == STOP and t.text in ("but", "whereas") and (
+        u.kind == CUE or (u.kind == AF and isinstance(u.value, V.RelSpec) and u.value.frame))]  # ("... but your left")
     c.too = any(t.kind == FILLER and t.text in _TOO_WORDS for t in toks)
     content = [t for t in toks if t.kind not in (PUNCT, FILLER)]
     if len(content) > 1 and content[-1].text in _SAME_WORDS and content[-2].kind in (NOUN, WORD, DET):
@@ -4821,7 +4822,9 @@ class OfflineParser:
 
         def names(k: int) -> bool:
             c = clauses[k]
-            if c.negated or c.target is None or c.unknown_verb or not (c.target.head or c.target.one or c.target.ref):
+            if c.negated or c.target is None or c.unknown_verb or not (
+                    c.target.head or c.target.one or c.target.ref
+                    or (c.target.article and c.target.attrs and not c.target.plural)):  # "the blue, please"
                 return False
             if _phrase_like(c.target, self._t.lex) or c.links or called(k):
                 return True
@@ -5033,10 +5036,10 @@ class OfflineParser:
         head = np.head if np.head is not None and not np.generic else None
         if head is None and not np.attrs:
             return None
-        if head is not None and head != category and category not in (None, "object") and "material" not in np.attrs \
+        if head is not None and head != category and category is not None and "material" not in np.attrs \
                 and head in self._t.lex.material_words and head not in self._t.lex.category_words:
-            # "the steel pan, not the ceramic": a bare material word (no lexicon noun) names the
-            # excluded one by its material, the noun elided
+            # "the steel pan, not the ceramic", "the wooden, not the plastic": a bare material word (no
+            # lexicon noun) names the excluded one by its material, the noun elided
             material = self._t.lex.material_words[head]
             return ObjectPhrase(None, tuple(sorted({**np.attrs, "material": material}.items())))
         return ObjectPhrase(head, tuple(sorted(np.attrs.items())))
@@ -5049,8 +5052,9 @@ class OfflineParser:
         if np.pron:
             return ObjectPhrase(ref="held")
         head = np.head
-        if head is None and np.one:
-            # "then the blue one": the latest target's category; with none, a generic object
+        if head is None and (np.one or (np.article and np.attrs and not np.plural)):
+            # "then the blue one": the latest target's category; with none, a generic object (so is
+            # "take the blue, not the red": a modifier said with its article, the noun elided)
             head = last_target.category if last_target is not None and last_target.category else "object"
         if head is None:
             raise ParseFailure("no target object found")
