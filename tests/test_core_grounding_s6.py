@@ -201,3 +201,30 @@ def test_two_fitting_destinations_rule_none_out():
                obj("k2", "basket", 0.68, 0.25, size=(0.2, 0.2, 0.1), attributes={"color": "brown"}, receptacle=True))
     prims = _prims(ground(sc, "lift the yellow one and drop it into the basket"))
     assert prims[0].decision == "clarify" and {"ln", "k1"} <= {o.value for o in prims[0].options}
+
+
+# ---- shades: a hue said alone names every shade of it ----------------------------------------
+
+@pytest.mark.parametrize("hue, shades", [("blue", ("light blue", "navy", "dark blue", "blue")),
+                                         ("green", ("pale green", "dark green", "forest green")),
+                                         ("red", ("bright red", "deep red", "crimson"))])
+def test_a_hue_without_a_shade_fits_every_shade_of_it_alike(hue, shades):
+    scores = {M.attribute_score("color", hue, s) for s in shades}
+    assert scores == {1.0}, (hue, scores)
+
+
+def test_a_shade_said_prefers_that_shade():
+    assert M.attribute_score("color", "light blue", "light blue") > M.attribute_score("color", "light blue", "navy")
+    assert M.attribute_score("color", "dark green", "green") < 1.0
+
+
+def test_two_shades_of_the_named_hue_are_asked_about_never_guessed():
+    """The program keeps the hue ('light blue' -> blue): neither shade is the better fit."""
+    sc = scene(obj("k1", "kettle", 0.45, 0.18, attributes={"color": "navy"}),
+               obj("k2", "kettle", 0.45, -0.18, attributes={"color": "sky blue"}),
+               obj("k3", "kettle", 0.35, 0.0, attributes={"color": "white"}))
+    for text in ("hand me the blue kettle", "grab the light blue kettle", "pass the dark blue kettle"):
+        c = _one(ground(sc, text))
+        assert c.decision == "clarify" and {o.value for o in c.options} == {"k1", "k2"}, (text, c.decision, c.options)
+    c = _one(ground(sc, "grab the white kettle"))
+    assert c.decision == "execute" and c.referent == "k3"

@@ -215,9 +215,11 @@ class LexiconMatcher:
     score is capped at ``fallback_cap`` (below the exact / synonym levels) and counts from
     ``fallback_min`` on.
 
-    Colour: 1 for the same colour, the near-colour similarity for listed neighbours (a
+    Colour: 1 for the same colour, and for a hue said without a shade against any shade of
+    it ("blue" for "light blue"), the near-colour similarity for listed neighbours (a
     ``near`` relation, soft, from ``near_min`` = 0.25 on: red ~ orange 0.3; yellow ~ green
-    0.1 is a contradiction), 0.7 for the same hue in another shade, a partial score for
+    0.1 is a contradiction), 0.7 for a shade said against the same hue in another or no
+    shade ("dark green" for "green" or "light green"), a partial score for
     multi-colour values ("yellow and white" vs "yellow": 0.75), ``mismatch`` otherwise.
     """
 
@@ -576,6 +578,11 @@ class LexiconMatcher:
             return AttributeMatch(1.0, "same")
         qb, ob = {v for v, _ in q}, {v for v, _ in o}
         if qb == ob:
+            if key == "color" and not any(sh for _, sh in q):
+                # a hue said without a shade names every shade of it: "the blue mug" fits a
+                # light-blue and a navy mug alike (a parser that drops the shade of "light
+                # blue" must not make the navy one the better fit)
+                return AttributeMatch(1.0, "same")
             return AttributeMatch(self.shade, "near")  # same hues, another shade
         inter = qb & ob
         if inter:
