@@ -1599,3 +1599,54 @@ def test_a_typo_of_an_everyday_object_noun_is_corrected(text, cat):
 ])
 def test_a_real_word_is_never_corrected(text, cat):
     assert one(text)["target"]["category"] == cat
+
+
+# ------------------------------------------------------------- describing clauses: reported, never objects
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("hand me the cup my dad used", "cup", "my dad used"),
+    ("grab the toy the kid dropped", "toy", "kid dropped"),
+    ("fetch the bottle the baby drinks from", "bottle", "baby drinks from"),
+    ("take the mug she washed", "mug", "washed"),
+    ("pass the pen grandma always uses", "pen", "grandma always uses"),
+])
+def test_a_contact_clause_with_a_person_subject_is_reported(text, cat, span):
+    q = one(text)
+    assert q["target"]["category"] == cat and spans(q) == [span]
+    lossless(text)
+
+
+def test_a_contact_clause_ends_before_the_destination():
+    text = "put the plate my mom washed on the rack"
+    pick, place = _pick_place(text)
+    assert pick["target"]["category"] == "plate" and place["anchors"][0]["category"] == "rack"
+
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("grab the jar holding the buttons", "jar", "holding the buttons"),
+    ("take the pot full of soup", "pot", "full of soup"),
+    ("fetch the beaker containing the blue liquid", "beaker", "containing the blue liquid"),
+    ("the bowl that's got cereal in it", "bowl", "got cereal in it"),
+    ("the mug with its logo facing toward the window", "mug", "logo facing toward the window"),
+])
+def test_a_describing_clause_is_one_span_never_a_second_object(text, cat, span):
+    q = one(text)
+    assert q["target"]["category"] == cat and spans(q) == [span] and not q["anchors"]
+    lossless(text)
+
+
+def test_a_describing_clause_ends_before_the_destination():
+    text = "put the box filled with toys on the shelf"
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert q[-1]["anchors"][0]["category"] == "shelf" and spans(p.to_json()) == ["filled with toys"]
+
+
+@pytest.mark.parametrize("text", [
+    "grab the pear between the other two",
+    "take the cup between the others",
+    "Kindly hand me the stapler only.",
+    "the jug on my left, no, your left",
+])
+def test_coverage_explains_a_middle_set_a_final_only_and_a_restated_viewer(text):
+    lossless(text)

@@ -176,7 +176,8 @@ _CORRECTION_RE = re.compile(
     + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4}"
-    r"|(?:on|to|at)\s+(?:my|your|the\s+robot's)\s+(?:left|right|far\s+left|far\s+right)\b)")
+    r"|(?:(?:on|to|at)\s+)?(?:my|your|the\s+robot's)\s+(?:left|right|far\s+left|far\s+right)\b"
+    r"|(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|last)\b)")
 
 #: A self-correction whose marker closes the new phrase ("fetch the green jug, the white one I mean").
 _LATE_CORRECTION_RE = re.compile(
@@ -238,6 +239,7 @@ _add("closest nearest", "rel:closest_to", "af:frontmost")
 _add("farthest furthest", "rel:farthest_from", "af:backmost")
 _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
 _add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
+_add("middle-set", "af:middle", "af:center")  # "between the other two" (content_words)
 _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
 _add("toward towards", "rel:near", "anyregion", "anydir")  # "towards the back of the counter"
@@ -469,6 +471,12 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                 re.match(r"\s+of\b", after) or _is_verb(_next_word(re.sub(r"^\s*(?:please|pls|plz|kindly)\b", "", after)))):
             # ("it plate on top put": a postposition before a final verb, "on top" of the word before)
             out.append(("on-top-of", s, e))
+            continue
+        if w == "only" and re.match(r"\s*(?:[.!?,;]|$)", after) and re.search(r"[a-z]\s+$", masked[max(0, s - 3):s]):
+            continue  # "give me the marker only": just that object (the program names it)
+        if w in ("other", "others", "rest") and re.search(r"\bbetween\s+(?:the\s+)?$", masked[max(0, s - 14):s]) \
+                and (w != "other" or re.match(r"\s+(?:two|2|ones?)\b", after)):
+            out.append(("middle-set", s, e))  # "the one between the other two": the middle of them
             continue
         if w == "all" and re.search(r"\bof\s+(?:them|these|those|the\s+\w+)\s+$", masked[max(0, s - 24):s]):
             continue  # "the biggest of them all": the set a superlative ranks, not a count

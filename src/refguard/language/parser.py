@@ -1142,6 +1142,28 @@ _NO_STORY_VERBS = frozenset(("want", "wanted", "need", "needed", "like", "mean",
                              "guess", "left", "would", "will", "can", "could", "should", "must", "want to"))
 
 
+#: Adverbs of a story clause between its subject and verb ("the jar I just opened", "the mug
+#: grandpa always uses").
+_STORY_ADVERBS = ("just", "already", "earlier", "recently", "always", "usually", "often", "sometimes", "normally",
+                  "never", "last")
+#: Modal and auxiliary words that make no story ("the cup the kid can reach": the clause is a
+#: capability, left to the rules for unknown words).
+_MODALS = ("would", "will", "can", "could", "should", "must", "might", "may", "is", "are", "was", "were", "has",
+           "have", "had", "does", "did")
+_PERSON_WORDS = frozenset(V.PERSON_NOUNS) - {"people", "everyone", "everybody", "team"}
+
+
+def _person_subject(toks: list[Token], k: int) -> bool:
+    """Does a person noun ("grandpa", "the kid", "my mom") open a contact clause at ``toks[k]``
+    (right after a noun): the subject of what someone did with it? (A pronoun subject -- "I",
+    "you", "he", "she" -- is a function word: the span opens at the verb.)"""
+    t = toks[k]
+    if t.kind == DET and t.text in ("the", "my", "your", "our", "his", "her", "their") and k + 1 < len(toks):
+        t = toks[k + 1]
+        return t.text in _PERSON_WORDS
+    return t.text in _PERSON_WORDS
+
+
 def _told_before(toks: list[Token]) -> list[Token]:
     """A contact clause after a noun telling what someone did with the object earlier ("the
     cup I gave you earlier", "the jar we brought in first", "the towel you dropped") is a
@@ -1154,25 +1176,87 @@ def _told_before(toks: list[Token]) -> list[Token]:
     k = 1
     while k < n - 1:
         head, subj = out[k - 1], out[k]
-        if not (head.kind in (NOUN, WORD, ONE) and subj.text in _TELLERS and subj.kind in (FILLER, PRON, ME)):
+        person = _person_subject(out, k)
+        if not (head.kind in (NOUN, WORD, ONE) and (person or subj.text in _CLAUSE_SUBJECTS or (
+                subj.text in _TELLERS and subj.kind in (FILLER, PRON, ME)))):
             k += 1
             continue
-        j = k + 1
-        while j < n and out[j].kind == FILLER and out[j].text in ("just", "already", "earlier", "recently"):
+        j = k + 1 + (1 if person and subj.kind == DET else 0)
+        while j < n and (out[j].kind == FILLER or person) and out[j].text in _STORY_ADVERBS:
             j += 1
-        if j >= n or out[j].text in _NO_STORY_VERBS or not (
-                out[j].kind in (VERB, MARKER) or (out[j].kind in (WORD, ADJ) and out[j].text.endswith("ed"))):
+        if j >= n or (not person and out[j].text in _NO_STORY_VERBS) or out[j].text in _MODALS or not (
+                out[j].kind in (VERB, MARKER) or (out[j].kind in (WORD, ADJ) and out[j].text.endswith("ed"))
+                or (person and out[j].kind == WORD and out[j].text.endswith("s") and len(out[j].text) > 3)):
             k += 1
             continue
-        placing = any(t.kind == VERB for t in out[:k - 1])
-        e = j + 1
-        while e < n and (out[e].kind not in (PUNCT, AND, SEQ) or (
-                out[e].kind == SEQ and (e + 1 == n or out[e + 1].kind == PUNCT))) and not (
-                placing and out[e].kind == REL and e + 1 < n and out[e + 1].kind in (DET, ITS)):
-            e += 1  # (a sequence word ending the clause is the story's: "the jar I opened first")
+        if person:
+            # "the mug grandpa always uses", "the toy the kid dropped": a named person is content (the
+            # span opens at the noun; an article before it is a function word of the clause, a viewer's
+            # possessive is reported with it: "the cup my dad used" -> "my dad used")
+            if subj.kind == DET and subj.text not in _OWNERS:
+                out[k] = subj.again(FILLER)
+            j = k + 1 if subj.kind == DET and subj.text not in _OWNERS else k
+        e = _tail_end(out, j + 1, any(t.kind == VERB for t in out[:k - 1]))
         for x in range(j, e):
             t = out[x]
             out[x] = Token(UNREP, t.text, t.text, t.start, t.end, t.idx)
+        k = e
+    return _describing_clauses(out)
+
+
+def _tail_end(out: list[Token], e: int, placing: bool) -> int:
+    """Where a describing clause that runs from before ``out[e]`` ends: at punctuation, "and", a
+    sequence word (one that ends the instruction is the clause's: "the jar I opened first"), or,
+    when a verb was said before it (``placing``), at a relation word before a determiner (the
+    destination: "put the plate you washed on the rack")."""
+    n = len(out)
+    while e < n and (out[e].kind not in (PUNCT, AND, SEQ) or (
+            out[e].kind == SEQ and (e + 1 == n or out[e + 1].kind == PUNCT))) and not (
+            placing and out[e].kind == REL and e + 1 < n and out[e + 1].kind in (DET, ITS)):
+        e += 1
+    return e
+
+
+#: Participles after a noun that tell what the object holds ("the flask containing the clear
+#: solution", "the jar holding the buttons", "the cup having tea inside", "the pot full of soup").
+_CONTENT_WORDS = ("containing", "holding", "having", "carrying", "housing", "storing", "filled", "full", "packed",
+                  "stuffed", "loaded")
+#: Of those, the ones that take "of" / "with" ("full of soup", "filled with toys").
+_FULL_WORDS = ("filled", "full", "packed", "stuffed", "loaded")
+#: Words between the noun and such a participle ("the cup that's got coffee in it").
+_CONTENT_LINKS = ("that", "which", "thats", "that 's", "which 's", "that has", "which has", "has", "with")
+
+
+def _describing_clauses(toks: list[Token]) -> list[Token]:
+    """A describing clause the program cannot carry is reported from its first content word to
+    its end (:func:`_tail_end`), never read as another object or a destination: a participle of
+    contents after a noun ("the flask containing the clear solution", "the jar holding the
+    buttons" -- not a second pick --, "the cup that's got coffee in it": from "got"), and a pose
+    participle of a with-phrase with the relation after it ("the mug with its handle pointing
+    toward the camera": no destination "toward the camera")."""
+    out = list(toks)
+    n = len(out)
+    k = 1
+    while k < n:
+        t = out[k]
+        j = k - 1
+        while j > 0 and (out[j].kind in (THAT, MARKER, FILLER) or out[j].text in _CONTENT_LINKS) \
+                and out[j].kind not in (NOUN, WORD):
+            j -= 1
+        after_noun = out[j].kind in (NOUN, WORD, ONE) and j < k
+        nxt = out[k + 1] if k + 1 < n else None
+        content = after_noun and t.kind not in (NOUN, PUNCT) and nxt is not None and nxt.kind not in (PUNCT, AND, SEQ) \
+            and (t.text in _CONTENT_WORDS or (t.text == "got" and j < k - 1)) \
+            and (t.text not in _FULL_WORDS or nxt.kind in (OF, WITH))
+        pose = t.text in _POSE_PARTICIPLES and k + 1 < n and out[k + 1].kind in (REL, AF) and any(
+            u.kind == WITH for u in out[max(0, k - 4):k]) and not any(u.kind == PUNCT for u in out[max(0, k - 4):k])
+        if not (content or pose) or (t.text == "having" and (k < 2 or out[k - 1].kind == PUNCT)):
+            k += 1
+            continue
+        e = _tail_end(out, k + 1, any(u.kind == VERB and u.value == "place" for u in out[:j]))
+        for x in range(k, e):
+            u = out[x]
+            out[x] = Token(UNREP, u.text, u.text, u.start, u.end, u.idx)
         k = e
     return out
 
