@@ -1383,3 +1383,21 @@ def test_an_elided_noun_after_a_negated_full_phrase_is_that_noun():
 def test_but_before_a_second_viewers_side_is_the_conflict_not_a_lost_word(text, conflict):
     p = one(text)
     assert p.get("frame_conflict") == conflict and not spans(p)
+
+
+@pytest.mark.parametrize("text, rel, rank", [
+    ("hand me the second from the left", "leftmost", 2),
+    ("the third from your right, please", "rightmost", 3),
+    ("grab number 3 from the left", "leftmost", 3),
+])
+def test_an_ordinal_with_its_noun_elided_is_the_ranked_one(text, rel, rank):
+    # "the second from the left" = "the second one from the left" (never 'no target')
+    p = one(text)
+    assert af(p) == [(rel, rank)] and p["target"]["category"] == "object" and not spans(p)
+
+
+@pytest.mark.parametrize("text", ["grab the jug at the end", "the one at the end, please"])
+def test_at_the_end_after_a_phrase_is_reported_never_a_sequence_word(text):
+    # which end is not said: the words are reported (README: "the cup at the end of the row")
+    p = one(text)
+    assert any("end" in s for s in spans(p))

@@ -1355,6 +1355,9 @@ def _context(toks: list[Token]) -> list[Token]:
             out.append(tok.again(DET))  # "whatever fruit isn't the banana"
         elif tok.kind == SEQ and tok.text in ("at the end", "in the end") and nxt is not None and nxt.kind == OF:
             out.append(tok.again(UNREP))  # "the cup at the end of the row": which end? (reported), not "finally"
+        elif tok.kind == SEQ and tok.text == "at the end" and prev is not None and prev.kind in (ONE, NOUN, WORD) \
+                and (nxt is None or nxt.kind in (PUNCT, AND, FILLER)):
+            out.append(tok.again(UNREP))  # "the one at the end": which end? (reported), not "finally"
         elif tok.kind == VERB and tok.text in _POSITION_NOUNS and prev is not None and prev.kind == REL \
                 and prev.text in ("in", "at", "on"):
             out.append(tok.again(NOUN, tok.text))  # "the mug at position 2": a place in an order
@@ -2114,6 +2117,14 @@ def _aside(c: _Clause) -> bool:
     if c.target is None:
         return not c.links and not c.af
     return c.target.pron and c.target.ref is None and not c.links and not c.af
+
+
+def _elided_head(np: _NP) -> bool:
+    """A phrase whose noun is elided but which still picks one object out: a modifier said with its
+    article ("take the blue, not the red") or an ordinal ("the second from the left", "number 2
+    from the right"); it reads as "... one"."""
+    return np.head is None and not np.plural and not np.pron and np.ref is None and (
+        (np.article and bool(np.attrs)) or (np.rank is not None and (np.article or bool(np.rank_idx))))
 
 
 def _phrase_like(np: _NP, lex: Lexicon) -> bool:
@@ -4908,7 +4919,7 @@ class OfflineParser:
             c = clauses[k]
             if c.negated or c.target is None or c.unknown_verb or not (
                     c.target.head or c.target.one or c.target.ref
-                    or (c.target.article and c.target.attrs and not c.target.plural)):  # "the blue, please"
+                    or _elided_head(c.target)):  # "the blue, please", "the second from the left"
                 return False
             if _phrase_like(c.target, self._t.lex) or c.links or called(k):
                 return True
@@ -5136,7 +5147,7 @@ class OfflineParser:
         if np.pron:
             return ObjectPhrase(ref="held")
         head = np.head
-        if head is None and (np.one or (np.article and np.attrs and not np.plural)):
+        if head is None and (np.one or _elided_head(np)):
             # "then the blue one": the latest target's category; with none, a generic object (so is
             # "take the blue, not the red": a modifier said with its article, the noun elided)
             head = last_target.category if last_target is not None and last_target.category else "object"
