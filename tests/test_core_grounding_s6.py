@@ -228,3 +228,45 @@ def test_two_shades_of_the_named_hue_are_asked_about_never_guessed():
         assert c.decision == "clarify" and {o.value for o in c.options} == {"k1", "k2"}, (text, c.decision, c.options)
     c = _one(ground(sc, "grab the white kettle"))
     assert c.decision == "execute" and c.referent == "k3"
+
+
+# ---- a misspelt name: the one label a letter or two away is offered, never taken ------------
+
+def _workshop():
+    return scene(obj("w1", "wrench", 0.40, 0.2, size=(0.2, 0.04, 0.02)),
+                 obj("s1", "screwdriver", 0.42, -0.1, size=(0.18, 0.03, 0.03)),
+                 obj("t1", "tape measure", 0.5, 0.3, size=(0.07, 0.07, 0.04)),
+                 obj("k1", "kettle", 0.55, -0.3, size=(0.15, 0.12, 0.2)))
+
+
+def _ask(sc, name: str):
+    """Ground a pick of ``name`` as the parser left it (a typo the parser did not correct)."""
+    from refguard.grounding import ground_primitive
+    from scene_kit import pick
+    return ground_primitive(sc, pick(name))
+
+
+@pytest.mark.parametrize("name, want", [("wrensh", "w1"), ("scrwdriver", "s1"), ("screwdirver", "s1"),
+                                        ("tape meausre", "t1"), ("ketle", "k1")])
+def test_a_misspelt_name_is_asked_about_with_the_label_it_resembles(name, want):
+    c = _ask(_workshop(), name)
+    assert c.decision == "clarify" and c.reason == "missing-target", (name, c.decision, c.reason)
+    assert [o.value for o in c.options] == [want] and "do you mean" in c.question
+
+
+@pytest.mark.parametrize("name", ["wrist", "kite", "sledgehammer", "cat", "tape ruler"])
+def test_a_word_no_label_resembles_is_not_offered_one(name):
+    c = _ask(_workshop(), name)
+    assert c.decision == "abort" and c.reason == "missing-target" and not c.options, (name, c.options)
+
+
+def test_two_labels_equally_close_offer_neither():
+    sc = scene(obj("m1", "mitten", 0.40, 0.2), obj("m2", "mitted", 0.40, -0.2))
+    c = _ask(sc, "mittex")
+    assert c.decision == "abort" and not c.options
+
+
+def test_edit_distance_counts_a_transposition_once():
+    from refguard.evidence import edit_distance
+    assert edit_distance("recrod", "record") == 1 and edit_distance("plunger", "plungr") == 1
+    assert edit_distance("kettle", "kettle") == 0 and edit_distance("abc", "xyzuvw", cap=3) == 3

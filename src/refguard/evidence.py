@@ -1130,8 +1130,9 @@ class PhraseCandidate:
 @dataclass(frozen=True)
 class NearestFit:
     """The best object for a phrase nothing fits: ``by`` = ``category`` (fits the category,
-    an attribute contradicts: ``contradicted`` names the keys) or ``attribute`` (fits the
-    stated attributes, another category); ``description`` reads "blue bowl"."""
+    an attribute contradicts: ``contradicted`` names the keys), ``attribute`` (fits the
+    stated attributes, another category) or ``spelling`` (its label is the phrase's name
+    misspelt); ``description`` reads "blue bowl"."""
 
     index: int
     id: str
@@ -1177,6 +1178,53 @@ def describe_object(o: ObjectNode, m: Matcher | None = None) -> str:
     colour = o.attr("color") or lc
     words = [v for v in (o.attr("size"), colour, o.attr("material")) if v]
     return " ".join(words + [core.replace("_", " ")])
+
+
+def edit_distance(a: str, b: str, *, cap: int = 3) -> int:
+    """Optimal-string-alignment distance (insertions, deletions, substitutions, adjacent
+    transpositions) between ``a`` and ``b``, or ``cap`` when it is at least ``cap``."""
+    if abs(len(a) - len(b)) >= cap:
+        return cap
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i in range(1, len(a) + 1):
+        cur = [i] + [0] * len(b)
+        for j in range(1, len(b) + 1):
+            cost = 0 if a[i - 1] == b[j - 1] else 1
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+            if i > 1 and j > 1 and a[i - 1] == b[j - 2] and a[i - 2] == b[j - 1]:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        if min(cur) >= cap:
+            return cap
+        prev2, prev = prev, cur
+    return min(prev[-1], cap)
+
+
+def _spelling_fit(objects: Sequence[ObjectNode], words: list[str], ok: np.ndarray) -> int | None:
+    """The object whose label's last word is the phrase's last word misspelt (distance 1 for
+    a word of 4-6 letters, 2 from 7 on; same first letter, other words equal), when exactly
+    one label is that close and none is closer: "plungr" -> "plunger", "recrod" -> "record"."""
+    if not words or len(words[-1]) < 4 or not words[-1].isalpha():
+        return None
+    head, rest = words[-1], words[:-1]
+    allowed = 1 if len(head) < 7 else 2
+    best: dict[int, list[int]] = {}
+    labels: dict[str, int] = {}
+    for k, o in enumerate(objects):
+        if not ok[k]:
+            continue
+        lw = normalise_words(o.category).split()
+        if not lw or (rest and lw[:-1][-len(rest):] != rest) or lw[-1][0] != head[0]:
+            continue
+        d = labels.get(lw[-1])
+        if d is None:
+            d = labels[lw[-1]] = edit_distance(head, lw[-1], cap=allowed + 1)
+        if 0 < d <= allowed:
+            best.setdefault(d, []).append(k)
+    if not best:
+        return None
+    ks = best[min(best)]
+    return ks[0] if len({normalise_words(objects[k].category) for k in ks}) == 1 and len(ks) == 1 else None
 
 
 def match_phrase(objects: Sequence[ObjectNode], phrase: ObjectPhrase, *, matcher: Matcher | None = None,
@@ -1228,6 +1276,10 @@ def _nearest_fit(objects, phrase: ObjectPhrase, m: Matcher, config: EvidenceConf
             # car; "the torx screwdriver": a phillips screwdriver), offered, never taken
             if (fit := by_category(replace(bare, category=words[-1]))) is not None:
                 return fit
+        if not phrase.attributes and (k := _spelling_fit(objects, words, ok)) is not None:
+            # a misspelt name ("the plungr", "the turntabel"): the one label a letter or two
+            # away, offered, never taken
+            return NearestFit(k, objects[k].id, "spelling", describe_object(objects[k], m))
     if phrase.attributes:
         anyc = replace(phrase, category="object", part=None, part_of=None, exclude=())
         e = object_evidence(objects, anyc, matcher=m, config=config, perception=perc, eligible=ok)
