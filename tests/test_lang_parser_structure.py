@@ -1650,3 +1650,35 @@ def test_a_describing_clause_ends_before_the_destination():
 ])
 def test_coverage_explains_a_middle_set_a_final_only_and_a_restated_viewer(text):
     lossless(text)
+
+
+# ------------------------------------------------------------- floating quantifiers, side corrections, result states
+
+@pytest.mark.parametrize("text, objs, dest", [
+    ("grab the cup and the plate, all put on the tray", ["cup", "plate"], "tray"),
+    ("take the spoon and the fork, put both in the drawer", ["spoon", "fork"], "drawer"),
+    ("pick up the pen and the ruler, both into the box put", ["pen", "ruler"], "box"),
+])
+def test_a_floating_quantifier_after_a_pick_list_puts_each(text, objs, dest):
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert [x["action"] for x in q] == ["pick", "place"] * len(objs), q
+    assert [x["target"]["category"] for x in q[::2]] == objs
+    assert all(x["target"] == {"ref": "held"} and x["anchors"][0]["category"] == dest for x in q[1::2])
+    assert check(text, p).ok
+
+
+@pytest.mark.parametrize("text, side, cue", [
+    ("the jar on the left no on the right", "rightmost", "unspecified"),
+    ("take the bottle on my left no on your left", "leftmost", "robot"),
+    ("grab the cup on the right no wait on the left", "leftmost", "unspecified"),
+])
+def test_an_unpunctuated_correction_of_the_side(text, side, cue):
+    q = one(text)
+    assert q["anchor_free"] == [{"relation": side}] and q["frame_cue"] == cue and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text", ["glue the lid shut", "Tape the carton shut."])
+def test_a_noun_used_as_a_verb_with_a_result_state_is_no_pick(text):
+    assert parse(text).primitives == ()

@@ -168,12 +168,13 @@ _APOLOGY = (r"(?:i\s+)?beg\s+your\s+pardon|pardon(?:\s+me)?|excuse\s+me|(?:no\s+
             r"strike\s+that|disregard\s+that|belay\s+that|cancel\s+that|on\s+second\s+thoughts?|"
             r"let\s+me\s+rephrase|silly\s+me|whoops|no\s+sorry")
 _CORRECTION_RE = re.compile(
-    r"\b(?:the|a|an|that|this)\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
+    r"\b(?:the|a|an|that|this|on(?=\s+(?:left|right)\b))\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
     + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
     r"correction|scratch\s+that|my\s+bad|make\s+that|make\s+it|oops|" + _APOLOGY + r")"
     r"(?:\s*[,;.!?]*\s*(?:no|wait|sorry|actually|make\s+it|i\s+mean|correction|oops)\b)*|\s+" + _INTERJECTION
-    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
+    + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|"
+    r"no(?=\s+(?:(?:on|to|at)\s+)?(?:my|your|the)\s+(?:far\s+)?(?:left|right)\b)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
     r"(?P<new>(?:(?:on|in|into|onto|inside|to|under|behind|beside|near|next\s+to)\s+)?(?:the|a|an)(?:\s+[a-z0-9'-]+){1,4}"
     r"|(?:(?:on|to|at)\s+)?(?:my|your|the\s+robot's)\s+(?:left|right|far\s+left|far\s+right)\b"

@@ -1371,8 +1371,9 @@ def _context(toks: list[Token]) -> list[Token]:
                 prev is not None and prev.kind == ADJ and len(out) > 1 and out[-2].kind in (NOUN, WORD)
                 and prev.value[0] in ("color", "material")) and not (  # "the cup red take": a postposed colour
                 prev is not None and prev.text in ("both", "all", "each") and len(out) > 1
-                and out[-2].kind in (NOUN, WORD) and nxt is not None and nxt.kind in (REL, PARTICLE)):
-            # ("the jam and the honey both go in the crate": a floating quantifier, then the verb)
+                and out[-2].kind in (NOUN, WORD, PUNCT) and nxt is not None and nxt.kind in (REL, PARTICLE)):
+            # ("the jam and the honey both go in the crate", "..., both put in the drawer": a floating
+            # quantifier, then the verb)
             out.append(tok.again(NOUN, _tables().lex.singular(tok.text)))
         elif tok.kind in (SEQ, ORD) and tok.text in _ORDINALS and (after_mod or (
                 prev is not None and prev.kind == STOP and prev.text == "very" and len(out) > 1
@@ -3654,6 +3655,14 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
             flush("comma")
             cur.append(tok.again(FILLER, _RESTART))
             continue
+        if tok.kind == STOP and tok.text == "no" and k + 1 < len(toks) and toks[k + 1].kind == AF \
+                and toks[k + 1].value.af in _SIDE_AF and any(t.kind == AF for t in cur):
+            # "the bottle on my left no your left": an unpunctuated correction of the side, read as
+            # the punctuated one ("..., no, your left")
+            flush("comma")
+            cur.append(tok)
+            flush("comma")
+            continue
         if tok.kind == STOP and tok.text == "no" and k + 1 < len(toks) and toks[k + 1].kind == DET \
                 and toks[k + 1].text in ("the", "a", "an") and any(t.kind in (NOUN, WORD, ONE) for t in cur):
             flush("comma")  # "take the cup no the mug": an unpunctuated self-correction
@@ -4081,10 +4090,21 @@ def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None"
         if d.boundary == "gap" and d.subject and d.verb.value == "place":
             return d
         if d.boundary == "comma" and d.verb.value == "place" and _shares_verb(d) and idx + 1 < len(clauses) \
-                and (clauses[idx + 1] is d or clauses[idx + 1].boundary == "gap") and clauses[idx].boundary != "comma":
+                and (clauses[idx + 1] is d or clauses[idx + 1].boundary == "gap") and clauses[idx].boundary != "comma" \
+                and _verbless_list(clauses, idx):
             return d  # "the lemon and the lime, put them in the bowl": the list is the verb's object
         return None
     return None
+
+
+def _verbless_list(clauses: list["_Clause"], idx: int) -> bool:
+    """Is clause ``idx`` in a list of objects none of which has a verb (walking back over the
+    clauses opened by "and")? "take the spoon and the fork, put both in the drawer" is a pick
+    list the later put distributes over, not a fronted list."""
+    k = idx
+    while k > 0 and clauses[k].boundary == "gap":
+        k -= 1
+    return all(c.verb is None for c in clauses[k:idx + 1])
 
 
 def _shares_verb(d: "_Clause") -> bool:
@@ -4202,6 +4222,12 @@ def _verb_first(body: list[Token], v: int) -> list[Token]:
     k = v + 1
     while k < len(body) and body[k].kind in (ME, PARTICLE):
         k += 1
+    said = [i for i in range(v) if body[i].kind not in (PUNCT, FILLER)]
+    if len(said) == 1 and body[said[0]].kind == DET and body[said[0]].text in ("both", "all", "each") \
+            and k < len(body) and body[k].kind == REL:
+        # "..., both put in the drawer": a floating quantifier before the verb is its object
+        i = said[0]
+        return body[:i] + body[i + 1:v] + body[v:k] + [body[i].again(PRON)] + body[k:]
     if any(t.kind not in (PUNCT, FILLER) for t in body[k:]) or any(t.kind == VERB for t in body[:v]):
         return body
     lead = 0
@@ -4212,7 +4238,10 @@ def _verb_first(body: list[Token], v: int) -> list[Token]:
         return body
     q = 1 if pre[0].kind == DET and pre[0].text in ("all", "both", "each") else 0
     if q < len(pre) and pre[q].kind == REL and not pre[q].value.source:
-        return body[:lead] + body[v:k] + pre + body[k:]  # "(all) inside the basket put": no object said here
+        # "(all) inside the basket put": no object said here; a floating "both" / "all" is the object
+        # ("both of them") once the verb is before it
+        pre = [pre[0].again(PRON)] + pre[1:] if q else pre
+        return body[:lead] + body[v:k] + pre + body[k:]
     if pre[0].kind not in _NP_START:
         return body
     last = max(j for j, t in enumerate(pre) if t.kind not in (PUNCT, FILLER))
@@ -4289,8 +4318,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             and head.text not in V.UNSUPPORTED_VERBS and _absolute_tail(body[ch.i + 1:])
         if head is not None and head.kind == NOUN and " " not in head.text and ch.i + 1 < len(body) \
                 and body[ch.i + 1].kind in (DET, PRON) and body[ch.i + 1].text in ("the", "a", "an", "it", "them") \
-                and boundary in ("and", "gap", "seq") and ch.i == 0:
-            c.unknown_verb = True  # "scan and bag the apples": a noun used as a verb the robot does not know
+                and ch.i == 0 and (boundary in ("and", "gap", "seq") or (
+                    boundary in ("start", "stop") and body[-1].text in _RESULT_STATES)):
+            # "scan and bag the apples", "tape the box shut": a noun used as a verb the robot does not know
+            # (at the start only with a result state at the end: "Tape, the red one" stays an object)
+            c.unknown_verb = True
             ch.i += 1
         elif head is not None and not pose and (head.kind == WORD or head.kind == SHADE and (h1 := ch.peek(1)) is not None
                                                   and h1.kind == PRON and h1.text in ("it", "them") or (
