@@ -213,22 +213,25 @@ def test_heldout6_size_classes_and_sources():
 
 @NEEDS_HELD7
 def test_heldout7_size_classes_and_sources():
-    assert len(HELD7) >= 200
-    assert sum("scene" in r for r in HELD7) >= 180
-    assert CLASSES4 <= {r["class"] for r in HELD7} <= CLASSES | {"correction"}
+    # pinned to the build of session 6 (352 items, 345 with a scene, after 5 items were dropped:
+    # build.py DROPPED; 19 with spans, 14 errors, 57 scene items deferring, 288 executing;
+    # every class at least 7 times)
+    assert len(HELD7) >= 352
+    assert sum("scene" in r for r in HELD7) >= 345
+    assert {r["class"] for r in HELD7} == CLASSES | {"correction"}
     # its voices are new: none used by an earlier split; parts A-C use exactly their six
     sources = {r["source"] for r in HELD7}
     assert sources == SOURCES7
     assert {r["source"] for r in HELD7 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES7_A
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not sources & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD7) >= 15
-    assert sum(not r["expected"]["primitives"] for r in HELD7) >= 5  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD7) >= 30
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD7) >= 100
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD7) >= 19
+    assert sum(not r["expected"]["primitives"] for r in HELD7) >= 14  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD7) >= 57
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD7) >= 288
     assert not [r["id"] for r in HELD7 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD7)
-    assert min(counts.values()) >= 3, counts
+    assert min(counts.values()) >= 7, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD7)
 
 

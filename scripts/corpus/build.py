@@ -23,7 +23,8 @@ number of the :func:`sec` call (default 1); two authors of one split keep disjoi
 with ``first`` (heldout4 .. heldout7: parts A-C 1-99, parts D-F 101-199). A section's numbers may not
 run into the next hundred, and a repeated id stops the build. A split with no items is not
 written (its file, if any, is left as it is). ``--split NAME`` writes only that split (the
-others' files stay as they are), ``--out DIR`` writes elsewhere (a dry run).
+others' files stay as they are), ``--out DIR`` writes elsewhere (a dry run). Items listed in
+:data:`DROPPED` are not written (each with its reason).
 """
 
 from __future__ import annotations
@@ -43,6 +44,15 @@ _CUR: dict = {"split": None, "class": None, "source": None, "first": 1}
 _COUNT: Counter = Counter()
 #: Splits written, in order (see data/corpus/README.md).
 SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7")
+#: Items left out of the written split, with the reason (their authors had finished and the
+#: other author may not read them to fix them; lead 08:55, session 6). The ids stay taken.
+DROPPED = {
+    "heldout7-plain-102": "repeats an earlier split's instruction verbatim",
+    "heldout7-plain-103": "occurs verbatim in the language code / lexicon (committed before it was written)",
+    "heldout7-middle-102": "occurs verbatim in src/refguard outside the corpus (committed before it was written)",
+    "heldout7-typo-102": "scene boxes interpenetrate",
+    "heldout7-unparsed-107": "scene boxes interpenetrate",
+}
 
 
 def sec(split: str, cls: str, source: str, *, first: int = 1) -> None:
@@ -115,9 +125,16 @@ def main(argv: list[str] | None = None) -> int:
     if dup:
         print(f"repeated ids: {', '.join(dup)}", file=sys.stderr)
         return 1
+    unknown = sorted(set(DROPPED) - set(ids))
+    if unknown:
+        print(f"DROPPED names ids no items file has: {', '.join(unknown)}", file=sys.stderr)
+        return 1
     out.mkdir(parents=True, exist_ok=True)
     for split in args.split or SPLITS:
-        rows = [r for r in ITEMS if r["split"] == split]
+        rows = [r for r in ITEMS if r["split"] == split and r["id"] not in DROPPED]
+        gone = sum(r["split"] == split and r["id"] in DROPPED for r in ITEMS)
+        if gone:
+            print(f"{split}: {gone} items dropped (DROPPED)")
         if not rows:
             print(f"{split}: no items, not written")
             continue
