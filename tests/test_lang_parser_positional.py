@@ -1401,3 +1401,14 @@ def test_at_the_end_after_a_phrase_is_reported_never_a_sequence_word(text):
     # which end is not said: the words are reported (README: "the cup at the end of the row")
     p = one(text)
     assert any("end" in s for s in spans(p))
+
+
+@pytest.mark.parametrize("text, region", [
+    ("counter left side, the kettle, please take", "left"),
+    ("the ladle, table back side", "back"),
+    ("hand me the tin, front of the table", "front"),
+])
+def test_a_table_region_said_as_its_own_phrase_says_where_the_object_is(text, region):
+    p = one(text)
+    assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", region, "on")]
+    assert not spans(p)

@@ -2389,6 +2389,9 @@ class _Chunker:
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
                 np.af_idx.append(tok.idx)
                 self.i += 1
+            elif k == PARTICLE and tok.text == "back" and head_toks and head_toks[-1].text in V.TABLE_NOUNS \
+                    and self._region_after_head(np):
+                continue  # "the table back side"
             elif k == NOUN:
                 head_toks.append(tok)
                 head_known = True
@@ -2846,7 +2849,9 @@ class _Chunker:
         words: list[Token] = []
         j = self.i
         while j < len(self.t) and (self.t[j].kind == AF and isinstance(self.t[j].value, str)
-                                   or self.t[j].text in _REGION_NOUNS):
+                                   or self.t[j].text in _REGION_NOUNS
+                                   or (self.t[j].kind == PARTICLE and self.t[j].text == "back"  # "table back side"
+                                       and j + 1 < len(self.t) and self.t[j + 1].text in _REGION_NOUNS)):
             words.append(self.t[j])
             j += 1
         region = _region_name([t.text for t in words])
@@ -3781,6 +3786,30 @@ def _postposed_negation(body: list[Token], boundary: str) -> list[Token]:
     return [neg] + [t for t in body if t is not neg]
 
 
+def _region_aside(clauses: list["_Clause"]) -> list["_Clause"]:
+    """A table region said as a phrase of its own next to the object ("table right side, the banana,
+    take it", "the banana, table right side"): where that object is (``on`` the region), the same
+    as "the banana on the table's right side". Only beside a clause whose phrase has no relation yet."""
+    out = list(clauses)
+    for k, c in enumerate(clauses):
+        t = c.target
+        if c.verb is not None or c.negated or c.links or c.af or t is None or not _is_table(t.head) \
+                or t.region is None or t.pron or t.attrs or t.rank is not None or t.af:
+            continue
+        near = [d for d in (clauses[k + 1] if k + 1 < len(clauses) else None, clauses[k - 1] if k else None)
+                if d is not None and d.target is not None and d.target.head is not None and not _is_table(d.target.head)
+                and not d.links and not d.negated and d in out]
+        if not near or (near[0] is not clauses[k - 1] and c.boundary not in ("start", "comma")) \
+                or (k + 1 < len(clauses) and clauses[k + 1].boundary not in ("comma", "stop")):
+            continue
+        d = near[0]
+        t.head = "table"
+        d.links.append(_Link("on", [t], "target", V.RelSpec(relation="on", by_kind=True), idx=list(c.idx)))
+        d.cues += c.cues
+        out.remove(c)
+    return out
+
+
 def _excluded_conjuncts(clauses: list["_Clause"]) -> list["_Clause"]:
     """"any cup except the red and the blue one": a phrase coordinated right after an excluded one,
     told only by its modifiers (no verb, no relation, no other noun), is excluded too; its clause
@@ -4506,7 +4535,7 @@ class OfflineParser:
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
         clauses = _self_corrections(clauses, self._t.lex)
         _fronted_end(clauses)
-        clauses = _excluded_conjuncts(clauses)
+        clauses = _region_aside(_excluded_conjuncts(clauses))
         for c, d in zip(clauses, clauses[1:]):
             t, u = c.target, d.target
             if d.boundary == "gap" and t is not None and u is not None and t.head is None and not t.one \
