@@ -1682,3 +1682,53 @@ def test_an_unpunctuated_correction_of_the_side(text, side, cue):
 @pytest.mark.parametrize("text", ["glue the lid shut", "Tape the carton shut."])
 def test_a_noun_used_as_a_verb_with_a_result_state_is_no_pick(text):
     assert parse(text).primitives == ()
+
+
+# ------------------------------------------------------------- more request frames, states, quantified pronouns
+
+@pytest.mark.parametrize("text, cat", [
+    ("Could you do me a quick favour and pass the ladle?", "ladle"),
+    ("If it isn't any trouble, take the blue folder.", "folder"),
+    ("Whenever you are free, grab the sponge.", "sponge"),
+    ("I was wondering if you could fetch the torch.", "torch"),
+    ("would you mind terribly passing the stapler", "stapler"),
+])
+def test_more_request_frames_are_consumed(text, cat):
+    q = one(text)
+    assert q["target"]["category"] == cat and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("grab the blunt chisel", "chisel", "blunt"),
+    ("hand me the unsterile swab", "swab", "unsterile"),
+    ("take the scuffed shoe", "shoe", "scuffed"),
+])
+def test_a_condition_word_is_reported_not_part_of_the_name(text, cat, span):
+    q = one(text)
+    assert q["target"]["category"] == cat and spans(q) == [span]
+
+
+def test_a_plus_between_objects_is_and():
+    assert _puts("mug + bowl -> sink") == [("mug", "in", "sink"), ("bowl", "in", "sink")]
+
+
+@pytest.mark.parametrize("text, n", [
+    ("grab the two jars and put both of them on the shelf", 2),
+    ("pick up the three spoons and put all of them in the drawer", 3),
+])
+def test_both_of_them_is_the_plural_object(text, n):
+    p = parse(text)
+    q = p.to_json()["primitives"]
+    assert q[0]["target"]["count"] == n and q[1]["target"] == {"ref": "held"} and check(text, p).ok
+
+
+@pytest.mark.parametrize("text, cat, attrs, span", [
+    ("the crate which is made of wood", "crate", {"material": "wood"}, []),
+    ("a bowl of the colour yellow", "bowl", {"color": "yellow"}, []),
+    ("take the flask with the cap screwed on tightly", "flask", {}, ["cap screwed on tightly"]),
+])
+def test_more_attribute_and_with_phrases(text, cat, attrs, span):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and spans(q) == span and not q["anchors"]
+    lossless(text)

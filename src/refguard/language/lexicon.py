@@ -639,7 +639,15 @@ FILLER_PHRASES = (
     "do the needful and", "do the needful",
     # favours and conditions asked with the request: "do me a favour and grab ...", "if you don't mind,
     # put ...", "... when you have a moment", "no rush"
-    *(f"do me a {f}{a}" for f in ("favour", "favor") for a in (" and", "")),
+    *(f"do me a {q}{f}{a}" for q in ("", "quick ", "small ", "big ", "little ", "huge ") for f in ("favour", "favor")
+      for a in (" and", "")),
+    *(f"if {s} {v} not {a} {t}" for s in ("it", "that") for v in ("is", "'s") for a in ("any", "too much", "a")
+      for t in ("trouble", "bother", "problem")),
+    *(f"{w} you {v}" for w in ("when", "whenever", "if") for v in ("are free", "have time", "have a moment",
+                                                                   "have a minute", "get the chance")),
+    *(f"i {b} if you {m}" for b in ("was wondering", "am wondering", "wonder", "were wondering")
+      for m in ("could", "can", "would", "might")),
+    "would you mind terribly", "do you mind terribly",
     *(f"if you {m} mind" for m in ("do not", "dont", "would not", "wouldnt")),
     *(f"if {s} {v} {a}" for s in ("that", "it") for v in ("is", "'s") for a in ("ok", "okay", "alright", "all right",
                                                                             "fine")),
@@ -787,7 +795,7 @@ HELD_PHRASES = HELD_PHRASES + tuple(  # "the thing you have in your hand"
     for v in ("have", "have got", "got", "are holding", "hold", "are carrying") for g in ("hand", "hands", "gripper"))
 PRONOUNS = ("it", "them", "this", "that", "these", "those", "this one", "that one", "these ones", "those ones",
             "same one", "the same", "the same one", "the same thing", "the same object", "itself", "they", "him") \
-    + HELD_PHRASES
+    + HELD_PHRASES + tuple(f"{q} of {p}" for q in ("both", "all", "each") for p in ("them", "these", "those"))
 #: Modifiers the program cannot carry: tagged as one unit and reported as unparsed.
 UNREPRESENTABLE: tuple[str, ...] = ("upside down", "right side up", "the right way up", "standing up", "lying down",
                    "on its side", "halfway", "half way", "partly", "partially", "almost", "nearly", "sideways",
@@ -870,7 +878,11 @@ OTHER_ADJECTIVES = {
               # evaluative and condition words ("the icky sponge", "the smelly sock"): no attribute key
               "yucky", "icky", "gross", "stinky", "smelly", "mushy", "bruised", "wilted", "grimy", "filthy",
               "spotless", "brand new", "worn out", "beat up", "banged up", "half eaten", "half full",
-              "half empty", "weird", "strange", "odd"),
+              "half empty", "weird", "strange", "odd",
+              # conditions of tools, lab ware, library and shop stock ("the sharp knife", "the sterile pipette",
+              # "the overdue book", "the grubby plate")
+              "sharp", "blunt", "sterile", "unsterile", "grubby", "muddy", "overdue", "expired", "unused", "loose",
+              "fragile", "delicate", "precious", "faulty", "defective", "damaged", "scuffed", "tarnished"),
     "shape": ("round", "square", "rectangular", "cylindrical", "long", "flat", "oval", "circular", "curved",
               "triangular", "spherical", "thin", "thick", "narrow", "wide", "skinny", "fat", "cubic"),
     "pattern": ("striped", "dotted", "spotted", "checkered", "plain", "patterned", "shiny", "matte", "transparent",

@@ -171,7 +171,7 @@ _CONTRACTIONS = {
     "rn": "right now",
 }
 _TOKEN_SPAN_RE = re.compile(r"[a-z0-9]+(?:'[a-z]+)?|->|=>|[,;.!?:&]")
-_CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": " ", "\u2013": ",",
+_CHAR_MAP = str.maketrans({"\u2019": "'", "\u2018": "'", "`": "'", "/": " ", "+": "&", "\u2013": ",",
                            "\u2014": ","})
 _MOST_HEADS = ("left", "right", "front", "back", "rear", "center", "centre", "fore")
 #: Analytic superlatives / comparatives ("most near", "more big"), as said by non-native
@@ -763,12 +763,23 @@ def _uniqueness(toks: list[Token]) -> list[Token]:
     out = [t for k, t in enumerate(toks) if not (
         0 < k < len(toks) - 1 and t.text in _UNIQUE_WORDS and toks[k - 1].kind in (DET, THAT)
         and toks[k + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE, NUM))]
-    return _one_words(out)
+    return _made_of(_one_words(out))
 
 
 #: Words that stand for "one" after a modifier in Hindi-English ("the red wala", "smallest wala
 #: cup": "the smallest cup").
 _ONE_WORDS = ("wala", "waala", "vala", "wali", "wale")
+
+
+def _made_of(toks: list[Token]) -> list[Token]:
+    """A relative marker before "made of <material>" ("the box which is made of cardboard") is
+    left out: the phrase reads as "the box made of cardboard" (a material attribute); the
+    coverage checker consumes the marker's words."""
+    n = len(toks)
+    return [t for k, t in enumerate(toks) if not (
+        t.kind == MARKER and k + 3 < n and toks[k + 1].text in _MADE_WORDS
+        and (toks[k + 2].kind == OF or toks[k + 2].text in ("from", "out of"))
+        and toks[k + 3].kind == ADJ and toks[k + 3].value[0] == "material")]
 
 
 def _one_words(toks: list[Token]) -> list[Token]:
@@ -1232,8 +1243,9 @@ def _describing_clauses(toks: list[Token]) -> list[Token]:
     its end (:func:`_tail_end`), never read as another object or a destination: a participle of
     contents after a noun ("the flask containing the clear solution", "the jar holding the
     buttons" -- not a second pick --, "the cup that's got coffee in it": from "got"), and a pose
-    participle of a with-phrase with the relation after it ("the mug with its handle pointing
-    toward the camera": no destination "toward the camera")."""
+    or past participle of a with-phrase with the relation after it ("the mug with its handle
+    pointing toward the camera", "the jar with the lid screwed on tightly": no destination, no
+    anchor "tightly")."""
     out = list(toks)
     n = len(out)
     k = 1
@@ -1248,7 +1260,9 @@ def _describing_clauses(toks: list[Token]) -> list[Token]:
         content = after_noun and t.kind not in (NOUN, PUNCT) and nxt is not None and nxt.kind not in (PUNCT, AND, SEQ) \
             and (t.text in _CONTENT_WORDS or (t.text == "got" and j < k - 1)) \
             and (t.text not in _FULL_WORDS or nxt.kind in (OF, WITH))
-        pose = t.text in _POSE_PARTICIPLES and k + 1 < n and out[k + 1].kind in (REL, AF) and any(
+        participle = t.text in _POSE_PARTICIPLES or (t.kind in (WORD, MARKER) and len(t.text) >= 5
+                                                    and t.text.endswith("ed") and not t.text.endswith("eed"))
+        pose = participle and k + 1 < n and out[k + 1].kind in (REL, AF) and any(
             u.kind == WITH for u in out[max(0, k - 4):k]) and not any(u.kind == PUNCT for u in out[max(0, k - 4):k])
         if not (content or pose) or (t.text == "having" and (k < 2 or out[k - 1].kind == PUNCT)):
             k += 1
@@ -2078,7 +2092,8 @@ def _absolute_tail(toks: list[Token]) -> bool:
 _GRADABLE = ("heavy", "light", "long", "wide", "narrow", "thin", "thick", "deep", "shallow", "dark", "bright",
              "pale", "soft", "hard", "warm", "cold", "hot", "cool", "new", "old", "clean", "dirty", "full", "empty",
              "fresh", "ripe", "flat", "round", "smooth", "rough", "shiny", "dull", "wet", "dry", "broad", "slim",
-             "young", "cheap", "pretty", "ugly", "nice", "sticky", "dusty", "messy", "fat", "huge", "tiny")
+             "young", "cheap", "pretty", "ugly", "nice", "sticky", "dusty", "messy", "fat", "huge", "tiny", "sharp",
+             "blunt")
 
 
 #: "-er" words of a gradable stem that name things ("the dryer sheet", "a lighter"): never a grade.
@@ -2441,7 +2456,7 @@ class _Chunker:
                 continue  # "the heaviest-looking jar out of the five": the set it ranks, like "of the five"
             elif k == OF:
                 nxt = self.peek(1)
-                j = 2 if nxt is not None and nxt.kind == DET and nxt.text in ("a", "an") else 1
+                j = 2 if nxt is not None and nxt.kind == DET and nxt.text in ("a", "an", "the") else 1
                 col, noun = self.peek(j), self.peek(j + 1)
                 if head_toks and col is not None and col.kind == ADJ and col.value[0] == "color" \
                         and "color" not in np.attrs and noun is not None \
@@ -4061,7 +4076,7 @@ def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:
 def _quantifier_apposition(c: "_Clause") -> int | str | None:
     """The count a clause such as "both of them", "all of them", "all three of them" says of
     the plural before it (None when it is something else)."""
-    words = [t.text for t in c.toks if t.kind not in (PUNCT, FILLER)]
+    words = [w for t in c.toks if t.kind not in (PUNCT, FILLER) for w in t.text.split()]
     if len(words) < 3 or words[-2:] not in (["of", "them"], ["of", "these"], ["of", "those"]):
         return None
     head = words[:-2]
@@ -5507,7 +5522,8 @@ _HEDGES = ("halfway", "half way", "partly", "partially", "almost", "nearly")
 #: Hedges that still assert their relation, in part ("halfway in the jar" is in the jar; "almost
 #: in the jar" is not).
 _PARTIAL_HEDGES = ("halfway", "half way", "partly", "partially")
-_PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "all", "these ones", "those ones")
+_PLURAL_PRONOUNS = ("them", "they", "these", "those", "both", "all", "these ones", "those ones") \
+    + tuple(f"{q} of {p}" for q in ("both", "all", "each") for p in ("them", "these", "those"))
 #: Demonstratives that point at an object ("grab that one", "this one"): with nothing named before
 #: they are the generic ``object`` (the corpus convention), never an error.
 _POINTING_PRONOUNS = ("that one", "this one", "that", "this", "that thing", "this thing")
