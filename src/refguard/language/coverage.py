@@ -240,7 +240,8 @@ def _add(words: str, *keys: str) -> None:
 
 # relations and anchor-free constraints
 _add("near nearby close closer", "rel:near", "rel:next_to", "rel:closest_to", "af:frontmost")
-_add("beside besides adjacent alongside neighbouring neighboring next", "rel:next_to", "rel:near")
+_add("beside besides adjacent alongside neighbouring neighboring next touching touches touch contact", "rel:next_to",
+     "rel:near")
 _add("closest nearest", "rel:closest_to", "af:frontmost")
 _add("farthest furthest", "rel:farthest_from", "af:backmost")
 _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
@@ -264,7 +265,7 @@ _add("behind back rear beyond", "rel:behind", "af:backmost", "region:back", "reg
 _add("backmost rearmost hindmost", "af:backmost")
 _add("middle mid center centre central", "af:middle", "af:center", "region:center", "rel:between")
 _add("side sides edge end hand", "anydir", "anyregion", "anycue")
-_add("half part area section portion region", "anyregion")
+_add("half part area section portion region quadrant zone", "anyregion")
 _add("corner", "region:front_left", "region:front_right", "region:back_left", "region:back_right")
 _add("bigger larger greater", "rel:larger_than", "af:largest")
 _add("biggest largest greatest", "af:largest")
@@ -303,7 +304,7 @@ _add("robot robots robotic your yours you", "cue:robot")
 _add("me", "act:pick", "act:place")
 _add("my me mine user human person operator our us myself", "cue:user")
 _add("standing", "cue:user", "cue:robot", "anyrel")
-_add("camera cameras image picture photo screen", "cue:camera")
+_add("camera cameras image picture photo screen photograph display footage monitor", "cue:camera")
 _add("view perspective viewpoint point standpoint vantage angle eyes pov frame reference using stand stands sees "
      "sitting seated", "anycue", "anyrel")
 _add("viewed viewing seen", "anycue")
@@ -1174,13 +1175,17 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
     words = content_words(instruction)
     lost, classes = [], []
     prev_color: tuple[str | None, int] = (None, -1)  # the attribute word just before, and its end
+    negated_span = False  # a negation scoped over reported words was said before
     for w, s, e in words:
         if any(sp.start <= s and e <= sp.end for sp in spans):
             continue
         if w in _SCOPING_NEGATIONS:
             nxt_w = next((x for x in words if x[1] >= e), None)
             if nxt_w is not None and any(sp.start <= nxt_w[1] and nxt_w[2] <= sp.end for sp in spans):
+                negated_span = True
                 continue  # "not the rusty one" -> span 'rusty': the negation scopes over the reported words
+        if w in ("other", "another", "different") and negated_span:
+            continue  # "not the dusty one, the other jar": the contrast with a phrase told by reported words
         keys, cls = word_keys(w, lex)
         color = next((f"{kind}:{table[w]}" for kind, table in (("color", lex.color_words), ("size", lex.size_words),
                                                                 ("material", lex.material_words)) if w in table), None)
