@@ -1412,3 +1412,28 @@ def test_a_table_region_said_as_its_own_phrase_says_where_the_object_is(text, re
     p = one(text)
     assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", region, "on")]
     assert not spans(p)
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("hand me the closer kettle", "frontmost"),
+    ("the farther one, please", "backmost"),
+    ("take the further of the jugs", "backmost"),
+    ("grab the more distant tin", "backmost"),
+])
+def test_a_distance_comparative_before_the_noun_is_the_one_of_them_that_way(text, rel):
+    # as "the nearest cup" / "the bigger bowl": never a name ("farther tin") or a lost word
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["anchors"] == [] and " " not in p["target"]["category"] and not spans(p)
+
+
+def test_a_distance_comparative_with_its_landmark_stays_the_relation():
+    p = one("the closer jug to the kettle")
+    assert [(a["category"], a["relation"]) for a in p["anchors"]] == [("kettle", "closest_to")] and af(p) == []
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("take the biggest", "largest"), ("hand me the tallest, please", "tallest"), ("grab the leftmost", "leftmost"),
+])
+def test_a_superlative_with_its_noun_elided_is_the_extreme_one(text, rel):
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["target"]["category"] == "object" and not spans(p)

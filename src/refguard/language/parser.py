@@ -2020,6 +2020,9 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back", "far": "back"}  # "far" as in "on the far side of"
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+#: Comparatives of distance said before a noun ("the closer jar", "the farther one"): the superlative.
+_DISTANCE_COMPARATIVES = {"closer": "closest_to", "nearer": "closest_to", "farther": "farthest_from",
+                          "further": "farthest_from"}
 #: Parts that hold things inside them: "from the front pocket", "to the top drawer" read as ``in``.
 _HOLDING_PARTS = ("drawer", "compartment", "pocket", "pouch", "slot", "bin", "cubby")
 #: Parts of an object's own surface: "with the chip on the rim" stays inside the with-phrase.
@@ -2140,7 +2143,7 @@ def _elided_head(np: _NP) -> bool:
     article ("take the blue, not the red") or an ordinal ("the second from the left", "number 2
     from the right"); it reads as "... one"."""
     return np.head is None and not np.plural and not np.pron and np.ref is None and (
-        (np.article and bool(np.attrs)) or (np.rank is not None and (np.article or bool(np.rank_idx))))
+        (np.article and bool(np.attrs or np.af or np.sup)) or (np.rank is not None and (np.article or bool(np.rank_idx))))
 
 
 def _phrase_like(np: _NP, lex: Lexicon) -> bool:
@@ -2402,6 +2405,13 @@ class _Chunker:
             elif k == REL and not head_toks and tok.value.relation in ("closest_to", "farthest_from") \
                     and " " not in tok.text:
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
+                np.af_idx.append(tok.idx)
+                self.i += 1
+            elif k in (REL, WORD) and not head_toks and tok.text in _DISTANCE_COMPARATIVES and np.article \
+                    and self.at(NOUN, WORD, ONE, ADJ, OF, k=1) and np.sup is None:
+                # "the closer jar", "the nearer of the two cups", "the farther one": the one of them
+                # nearer / farther, as "the bigger bowl" is the bigger of them
+                np.sup = _DISTANCE_COMPARATIVES[tok.text]
                 np.af_idx.append(tok.idx)
                 self.i += 1
             elif k == PARTICLE and tok.text == "back" and head_toks and head_toks[-1].text in V.TABLE_NOUNS \
