@@ -1,4 +1,4 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout7.jsonl)
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout8.jsonl)
 and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
@@ -6,15 +6,16 @@ in session 4 and is tuned on from its first scored run (session 4); ``heldout3``
 late in session 4 (the second fresh split) and is tuned on from its first scored run (session
 5); ``heldout4`` and ``heldout5`` were written in session 5 and are tuned on from their first
 scored runs (session 5); ``heldout6`` was written in session 5 (its third fresh split) and is
-tuned on from its first scored run (session 6); ``heldout7`` is the untouched split, the first
-fresh split of session 6. These tests check the splits' *shape* only: ids, split names,
-classes and sources, that every expected program and every scene loads, that spans sit inside
-the text and outcomes name objects of their scene. They never parse or ground a heldout7
-instruction (no parser output for it may be seen: it is the untouched split). The bench
-plumbing is exercised on a temporary corpus whose heldout*.jsonl files are made of dev rows,
-and on synthetic bench items.
+tuned on from its first scored run (session 6); ``heldout7`` was written in session 6 (its
+first fresh split) and is tuned on from its first scored run (session 6); ``heldout8`` is the
+untouched split, the second fresh split of session 6. These tests check the splits' *shape*
+only: ids, split names, classes and sources, that every expected program and every scene
+loads, that spans sit inside the text and outcomes name objects of their scene. They never
+parse or ground a heldout8 instruction (no parser output for it may be seen: it is the
+untouched split). The bench plumbing is exercised on a temporary corpus whose heldout*.jsonl
+files are made of dev rows, and on synthetic bench items.
 
-While heldout7.jsonl is not built yet (its authors write it during session 6), the tests of
+While heldout8.jsonl is not built yet (its authors write it during session 6), the tests of
 its rows skip, saying so; its plumbing is tested either way.
 """
 
@@ -41,18 +42,19 @@ HELD3 = load_corpus(("heldout3",))
 HELD4 = load_corpus(("heldout4",))
 HELD5 = load_corpus(("heldout5",))
 HELD6 = load_corpus(("heldout6",))
-_HELD7_BUILT = (default_corpus_dir() / "heldout7.jsonl").is_file()
-HELD7 = load_corpus(("heldout7",)) if _HELD7_BUILT else []
-#: Skips a test of heldout7's rows only while the file does not exist yet.
-NEEDS_HELD7 = pytest.mark.skipif(not _HELD7_BUILT, reason="heldout7.jsonl is not built yet (written in session 6 "
+HELD7 = load_corpus(("heldout7",))
+_HELD8_BUILT = (default_corpus_dir() / "heldout8.jsonl").is_file()
+HELD8 = load_corpus(("heldout8",)) if _HELD8_BUILT else []
+#: Skips a test of heldout8's rows only while the file does not exist yet.
+NEEDS_HELD8 = pytest.mark.skipif(not _HELD8_BUILT, reason="heldout8.jsonl is not built yet (written in session 6 "
                                  "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
 SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, "heldout4": HELD4, "heldout5": HELD5,
-          "heldout6": HELD6, **({"heldout7": HELD7} if _HELD7_BUILT else {})}
+          "heldout6": HELD6, "heldout7": HELD7, **({"heldout8": HELD8} if _HELD8_BUILT else {})}
 
 
 def _built(split):
-    """The rows of a split (none for heldout7 while its file is not built yet)."""
-    return HELD7 if split == "heldout7" else load_corpus((split,))
+    """The rows of a split (none for heldout8 while its file is not built yet)."""
+    return HELD8 if split == "heldout8" else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -83,6 +85,10 @@ SOURCES6 = SOURCES6_A | {"crowd-3", "benchmark-paraphrase-5", "non-native-2", "t
 #: D-F's four (author F11).
 SOURCES7_A = {"bike-workshop", "veterinary", "cocktail-bar", "photo-studio", "board-games", "garage-sale"}
 SOURCES7 = SOURCES7_A | {"crowd-4", "benchmark-paraphrase-6", "non-native-3", "rambling"}
+#: heldout8's voices, none used by an earlier split: parts A-C's six (author F12) and parts
+#: D-F's four (author F13).
+SOURCES8_A = {"hospital-ward", "music-shop", "pottery", "sushi-counter", "toy-repair", "laundry"}
+SOURCES8 = SOURCES8_A | {"crowd-5", "benchmark-paraphrase-7", "non-native-4", "hesitant-novice"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -146,10 +152,11 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
-def test_heldout7_is_the_untouched_split_scored_only_when_named():
-    assert CORPUS_SPLITS[-1] == "heldout7" and "heldout7" in NAMED_ONLY_SPLITS
-    assert not {"heldout4", "heldout5", "heldout6", "heldout7"} & set(DEFAULT_CORPUS_SPLITS)
-    assert UNTOUCHED_SPLITS == {"heldout7"} and NOVEL_VIEWS["heldout7"] == "heldout7-novel"
+def test_heldout8_is_the_untouched_split_scored_only_when_named():
+    assert CORPUS_SPLITS[-1] == "heldout8" and "heldout8" in NAMED_ONLY_SPLITS and "heldout7" in NAMED_ONLY_SPLITS
+    assert not {"heldout4", "heldout5", "heldout6", "heldout7", "heldout8"} & set(DEFAULT_CORPUS_SPLITS)
+    assert UNTOUCHED_SPLITS == {"heldout8"} and NOVEL_VIEWS["heldout8"] == "heldout8-novel"
+    assert NOVEL_VIEWS["heldout7"] == "heldout7-novel"
 
 
 def test_heldout4_size_classes_and_sources():
@@ -211,11 +218,11 @@ def test_heldout6_size_classes_and_sources():
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD6)
 
 
-@NEEDS_HELD7
 def test_heldout7_size_classes_and_sources():
     # pinned to the build of session 6 (352 items, 345 with a scene, after 5 items were dropped:
     # build.py DROPPED; 19 with spans, 14 errors, 57 scene items deferring, 288 executing;
     # every class at least 7 times)
+    assert "heldout7" not in UNTOUCHED_SPLITS  # tuned on from session 6
     assert len(HELD7) >= 352
     assert sum("scene" in r for r in HELD7) >= 345
     assert {r["class"] for r in HELD7} == CLASSES | {"correction"}
@@ -223,7 +230,7 @@ def test_heldout7_size_classes_and_sources():
     sources = {r["source"] for r in HELD7}
     assert sources == SOURCES7
     assert {r["source"] for r in HELD7 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES7_A
-    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    earlier = {r["source"] for s in CORPUS_SPLITS[:CORPUS_SPLITS.index("heldout7")] for r in load_corpus((s,))}
     assert not sources & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD7) >= 19
     assert sum(not r["expected"]["primitives"] for r in HELD7) >= 14  # unsupported verbs: errors
@@ -233,6 +240,29 @@ def test_heldout7_size_classes_and_sources():
     counts = Counter(r["class"] for r in HELD7)
     assert min(counts.values()) >= 7, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD7)
+
+
+@NEEDS_HELD8
+def test_heldout8_size_classes_and_sources():
+    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
+    # items each, >= 120 with a scene each)
+    assert len(HELD8) >= 240
+    assert sum("scene" in r for r in HELD8) >= 230
+    assert {r["class"] for r in HELD8} == CLASSES | {"correction"}
+    # its voices are new: none used by an earlier split; parts A-C use exactly their six
+    sources = {r["source"] for r in HELD8}
+    assert sources == SOURCES8
+    assert {r["source"] for r in HELD8 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES8_A
+    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    assert not sources & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD8) >= 15
+    assert sum(not r["expected"]["primitives"] for r in HELD8) >= 8  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD8) >= 40
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD8) >= 170
+    assert not [r["id"] for r in HELD8 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD8)
+    assert min(counts.values()) >= 5, counts
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD8)
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -254,7 +284,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7 + HELD8, ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -284,10 +314,11 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout7 text is ever parsed); test.jsonl is empty."""
+    heldout8 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
     for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
-                        ("heldout4", dev), ("heldout5", dev), ("heldout6", dev), ("heldout7", dev)):
+                        ("heldout4", dev), ("heldout5", dev), ("heldout6", dev), ("heldout7", dev),
+                        ("heldout8", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -305,7 +336,7 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored"
+    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored"
     assert not_scored_note(("dev",)) in report and every in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
     assert every in format_corpus_report(parse_bench.run_corpus_parse_bench(directory=tmp_path, classes=("plain",)))
@@ -313,35 +344,36 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout7_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout8_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout7",))
-    assert named.splits == ("heldout7",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout8",))
+    assert named.splits == ("heldout8",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout7"] in report and "untouched: written in session 6 (first fresh split)" in report
-    assert "heldout7: not scored" not in report
-    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6: not scored" in report
-    for i in named.items:  # the report never shows a heldout7 instruction
+    assert SPLIT_BANNERS["heldout8"] in report and "untouched: written in session 6 (second fresh split)" in report
+    assert "heldout8: not scored" not in report
+    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
+    for i in named.items:  # the report never shows a heldout8 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout7", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout7", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout7",))
-    assert pres.splits == ("heldout7",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout8", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout8", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout8",))
+    assert pres.splits == ("heldout8",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout7"] in text
+    assert SPLIT_BANNERS["heldout8"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
 
 
 @pytest.mark.parametrize("split,others,since", (
-    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7", 5),
-    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7", 5),
-    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7", 5),
-    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7", 6)))
-def test_heldout3_to_heldout6_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
+    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7, heldout8", 5),
+    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7, heldout8", 5),
+    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7, heldout8", 5),
+    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7, heldout8", 6),
+    ("heldout7", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout8", 6)))
+def test_heldout3_to_heldout7_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
     _temp_corpus(tmp_path)
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
     report = ground_bench.format_report(named)
@@ -358,7 +390,7 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
     assert "heldout2: not scored" not in report
-    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
+    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -368,7 +400,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
+    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -379,7 +411,7 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
@@ -387,15 +419,16 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
              _pitem("heldout4-plain-002", "heldout4", True), _pitem("heldout5-plain-001", "heldout5", False),
              _pitem("heldout5-plain-002", "heldout5", True), _pitem("heldout6-plain-001", "heldout6", False),
              _pitem("heldout6-plain-002", "heldout6", True), _pitem("heldout7-plain-001", "heldout7", False),
-             _pitem("heldout7-plain-002", "heldout7", True))
+             _pitem("heldout7-plain-002", "heldout7", True), _pitem("heldout8-plain-001", "heldout8", False),
+             _pitem("heldout8-plain-002", "heldout8", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
                                                           "heldout3-plain-002", "heldout4-plain-002",
                                                           "heldout5-plain-002", "heldout6-plain-002",
-                                                          "heldout7-plain-002"}))
+                                                          "heldout7-plain-002", "heldout8-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
                           "heldout3-novel", "heldout4", "heldout4-novel", "heldout5", "heldout5-novel",
-                          "heldout6", "heldout6-novel", "heldout7", "heldout7-novel")
-    assert [i.id for i in res.split("heldout7-novel")] == ["heldout7-plain-002"]
+                          "heldout6", "heldout6-novel", "heldout7", "heldout7-novel", "heldout8", "heldout8-novel")
+    assert [i.id for i in res.split("heldout8-novel")] == ["heldout8-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
@@ -403,54 +436,61 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
     assert "secret heldout4-plain-001" in text  # heldout4 is tuned on from session 5: in full
     assert "secret heldout5-plain-001" in text  # heldout5 is tuned on from session 5: in full
     assert "secret heldout6-plain-001" in text  # heldout6 is tuned on from session 6: in full
-    assert "secret heldout7" not in text and "MISS [heldout7-plain-001] (plain, crowd)" in text
+    assert "secret heldout7-plain-001" in text  # heldout7 is tuned on from session 6: in full
+    assert "secret heldout8" not in text and "MISS [heldout8-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
     assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
-                          "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001"}
+                          "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001",
+                          "heldout8-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
     assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
     assert fails["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert fails["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
     assert fails["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
-    assert set(fails["heldout7-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
+    assert set(fails["heldout8-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout7_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
     items = (gitem("heldout-plain-001", "heldout", "I"), gitem("heldout2-plain-001", "heldout2", "I"),
              gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
              gitem("heldout5-plain-001", "heldout5", "I"), gitem("heldout6-plain-001", "heldout6", "I"),
-             gitem("heldout7-plain-001", "heldout7", "I"), gitem("heldout7-plain-002", "heldout7", "C"))
+             gitem("heldout7-plain-001", "heldout7", "I"), gitem("heldout8-plain-001", "heldout8", "I"),
+             gitem("heldout8-plain-002", "heldout8", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
     assert "secret heldout3-plain-001" in text and "secret heldout4-plain-001" in text
     assert "secret heldout5-plain-001" in text and "secret heldout6-plain-001" in text
-    assert "secret heldout7" not in text
-    assert "[heldout7-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout7-plain-001" in text and "secret heldout8" not in text
+    assert "[heldout8-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
     assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001",
-                           "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001"}
+                           "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001", "heldout8-plain-001"}
     assert misses["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert misses["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
     assert misses["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
-    assert set(misses["heldout7-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert misses["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
+    assert set(misses["heldout8-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
     assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5, heldout6, "
-                                               "heldout7: not scored; scored only when named: --split heldout / "
-                                               "--split heldout2 / --split heldout3 / --split heldout4 / "
-                                               "--split heldout5 / --split heldout6 / --split heldout7)")
-    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in not_scored_note(("heldout",))
-    assert "(heldout7: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
-                                                        "heldout6"))
+                                               "heldout7, heldout8: not scored; scored only when named: --split "
+                                               "heldout / --split heldout2 / --split heldout3 / --split heldout4 / "
+                                               "--split heldout5 / --split heldout6 / --split heldout7 / "
+                                               "--split heldout8)")
+    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" \
+        in not_scored_note(("heldout",))
+    assert "(heldout8: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
+                                                        "heldout6", "heldout7"))
     assert not_scored_note(NAMED_ONLY_SPLITS) is None
 
 
@@ -496,12 +536,19 @@ def test_heldout6_novel_ids_are_new_to_the_splits_before_it():
     assert all((r["class"], r["source"]) in seen for r in HELD6 if r["id"] not in novel)
 
 
-@NEEDS_HELD7
-def test_heldout7_novel_ids_are_new_to_every_other_split():
+def test_heldout7_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6}
     novel = {i for i in novel_ids() if i.startswith("heldout7-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD7 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD7 if r["id"] not in novel)
+
+
+@NEEDS_HELD8
+def test_heldout8_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7}
+    novel = {i for i in novel_ids() if i.startswith("heldout8-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD8 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD8 if r["id"] not in novel)
 
 
 def test_bench_cli_knows_the_splits():
@@ -519,14 +566,14 @@ def _code_text(paths):
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
 # status. heldout2 (tuned on from session 4), heldout3, heldout4 and heldout5 (tuned on from
-# session 5) and heldout6 (tuned on from session 6) keep their guard (a quoted corpus
-# sentence is the mark of a one-case fix); heldout7 is the untouched split now.
+# session 5), heldout6 and heldout7 (tuned on from session 6) keep their guard (a quoted
+# corpus sentence is the mark of a one-case fix); heldout8 is the untouched split now.
 
 
-@pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5", "heldout6",
-                                   pytest.param("heldout7", marks=NEEDS_HELD7)))
+@pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7",
+                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 .. heldout7 instruction of two or more words occurs verbatim in
+    """No heldout2 .. heldout8 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure).
     A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
@@ -614,9 +661,10 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
     assert len(differ) <= 3, [r["id"] for r in differ]
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", pytest.param("heldout7", marks=NEEDS_HELD7)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7",
+                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
 def test_fresh_split_scene_labels_agree_with_an_independent_recomputation(split):
-    """The same recomputation on heldout4 .. heldout7 (no parser, no grounder): the only rows
+    """The same recomputation on heldout4 .. heldout8 (no parser, no grounder): the only rows
     allowed to differ are a near tie the hand label defers on (its note says so) or a target
     category that names no object of the scene."""
     checked, differ = _recompute(SPLITS.get(split, []))
@@ -728,6 +776,7 @@ def test_interpenetration_check_sees_two_boxes_in_one_place():
     assert _interpenetrating({"objects": [a, dict(b, position=[0.5, 0.25, 0.1])]}) == []
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", pytest.param("heldout7", marks=NEEDS_HELD7)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7",
+                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
 def test_fresh_split_scene_boxes_do_not_interpenetrate(split):
     assert not [(r["id"], p) for r in SPLITS.get(split, []) if "scene" in r for p in _interpenetrating(r["scene"])]
