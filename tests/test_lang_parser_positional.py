@@ -632,8 +632,8 @@ def test_a_relation_after_an_excluded_object_is_never_the_targets():
 
 
 def test_a_negated_participle_is_reported_never_an_excluded_category():
-    p = one("the cup not touching the plate")
-    assert not p["target"].get("exclude") and spans(p) == ["not touching the plate"]
+    p = one("the cup not facing the plate")
+    assert not p["target"].get("exclude") and spans(p) == ["not facing the plate"]
 
 
 @pytest.mark.parametrize("text, rel", [("the plate furthest back", "backmost"), ("the mug farthest forward", "frontmost")])
@@ -1437,3 +1437,55 @@ def test_a_distance_comparative_with_its_landmark_stays_the_relation():
 def test_a_superlative_with_its_noun_elided_is_the_extreme_one(text, rel):
     p = one(text)
     assert af(p) == [(rel, 1)] and p["target"]["category"] == "object" and not spans(p)
+
+
+@pytest.mark.parametrize("text, region", [
+    ("fetch the tin from the back left quadrant of the counter", "back_left"),
+    ("put the kettle in the front zone of the desk", "front"),
+])
+def test_a_quadrant_or_zone_of_the_work_surface_is_its_region(text, region):
+    p = prims(text)[-1]
+    assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", region, "on")]
+    assert not spans(p)
+
+
+@pytest.mark.parametrize("text", [
+    "hand me the jug between the other two",
+    "take the spatula in between the others",
+    "grab the tin between the rest, please",
+])
+def test_between_the_others_is_the_middle_one(text):
+    # "the other two" / "the others" are the objects beside it, no landmark to relate to
+    p = one(text)
+    assert af(p) == [("middle", 1)] and p["anchors"] == [] and not spans(p)
+
+
+def test_between_two_named_others_stays_a_relation():
+    p = one("grab the kettle between the other two kettles")
+    assert [a["relation"] for a in p["anchors"]] == ["between", "between"]
+
+
+@pytest.mark.parametrize("text, cat, said", [
+    ("not the dusty one, the other kettle", "kettle", "dusty"),
+    ("the other tin, not the dented one", "tin", "dented"),
+])
+def test_other_after_a_negated_unrepresentable_modifier_adds_no_other_flag(text, cat, said):
+    # README: a contrast word inside the same request as a negation adds no `other` flag; the
+    # negated modifier is reported, so the grounder asks
+    p = one(text)
+    assert p["target"]["category"] == cat and not p["target"].get("other") and said in spans(p)
+
+
+@pytest.mark.parametrize("text", [
+    "the kettle touching the toaster",
+    "grab the jug that is touching the kettle",
+    "the tin in contact with the jar",
+])
+def test_touching_is_next_to(text):
+    p = one(text)
+    assert [a["relation"] for a in p["anchors"]] == ["next_to"] and not spans(p)
+
+
+def test_on_my_monitor_is_the_camera_view():
+    p = one("on my monitor, the leftmost kettle")
+    assert p["frame_cue"] == "camera" and af(p) == [("leftmost", 1)] and not spans(p)

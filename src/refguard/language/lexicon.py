@@ -382,7 +382,8 @@ _rel(["towards", "toward", "over towards/toward"], relation="near", dest=True)
 _rel(["next to", "beside", "besides", "alongside", "along side", "adjacent to", "adjacent", "by the side of",
       "at/to/on the side of", "side by side with", "neighbouring", "neighboring", "flanking",
       "right next to", "right beside", "immediately next to", "directly next to", "just next to",
-      "next door to", "against", "up against", "right up against", "flush against"], relation="next_to")
+      "next door to", "against", "up against", "right up against", "flush against",
+      "touching", "in contact with", "that touches", "which touches", "butting up against"], relation="next_to")
 _rel(["closest to", "nearest to", "nearest", "closest", "most near to", "the closest to", "the nearest to",
       "closest by"], relation="closest_to")
 _rel(["farthest from", "furthest from", "farthest away from", "furthest away from", "most distant from",
@@ -449,9 +450,9 @@ CUE_PATTERNS += [
     ("with respect to you/the+robot", "robot"), ("from the robot", "robot"), ("from you", "robot"),
     ("in the robot frame", "robot"), ("in the robot base frame", "robot"), ("in the base frame", "robot"),
     ("robot frame/view/perspective/side", "robot"), ("in robot frame/coordinates", "robot"),
-    ("in/from/on the image/picture/photo/photograph/screen/frame/display/footage", "camera"),
+    ("in/from/on the image/picture/photo/photograph/screen/frame/display/footage/monitor", "camera"),
     # the screen a remote user watches shows the external camera's image ("on my screen", "in photo")
-    ("in/from/on my/our/your/this image/picture/photo/photograph/screen/display/footage", "camera"),
+    ("in/from/on my/our/your/this image/picture/photo/photograph/screen/display/footage/monitor", "camera"),
     ("in/on image/picture/photo/photograph/screen/display/footage", "camera"),
     ("in/from/on the camera image/picture/feed/view/frame/footage/stream", "camera"),
     ("as seen by/from/in/through the camera", "camera"), ("seen by/from/through the camera", "camera"),

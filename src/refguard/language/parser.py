@@ -2019,7 +2019,7 @@ _HAS_PARTS = ("cabinet", "cupboard", "dresser", "bookcase", "bookshelf", "shelvi
 _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "left": "left", "right": "right",
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back", "far": "back"}  # "far" as in "on the far side of"
-_REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region")
+_REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region", "quadrant", "zone")
 #: Comparatives of distance said before a noun ("the closer jar", "the farther one"): the superlative.
 _DISTANCE_COMPARATIVES = {"closer": "closest_to", "nearer": "closest_to", "farther": "farthest_from",
                           "further": "farthest_from"}
@@ -3304,6 +3304,14 @@ class _Chunker:
                 far = owner is not None and owner.sup == "farthest_from" and not links  # "the farthest cup to me"
                 af.append("backmost" if far else _SELF_RELATIONS[spec.relation])
                 cues.append(viewer)
+                continue
+            if spec.relation == "between" and owner is not None and not links and neg is None \
+                    and not self.placing and self._others_set(owner):
+                if "middle" not in owner.af:  # "the pear between the other two": the middle one of them
+                    owner.af.append("middle")
+                    owner.af_idx.append(tok.idx)
+                else:
+                    owner.idx.append(tok.idx)  # "the middle jar, the one between the others": restated
                 continue
             first = self.np()
             if first is None and spec.relation in DIRECTIONAL and self.at(AND) \
@@ -5155,6 +5163,13 @@ class OfflineParser:
                     phrase = replace(phrase, other=True, category=ex.category or phrase.category)
                     used.update(np.all_idx())
                     ex = None
+                if ex is None and np.one and np.head is None and phrase.other \
+                        and phrase.category not in (None, "object") and any(
+                            t.kind == WORD or t.kind == ADJ and t.value[0] not in ("color", "size", "material")
+                            for t in c.toks):
+                    # "not the dusty one, the other jar": the negated one is told only by a modifier
+                    # the program cannot carry (reported); "other" is the contrast with it, no flag
+                    phrase = replace(phrase, other=False)
                 if ex is not None:
                     # "the other bowl, not the black one": "other" only marks the contrast
                     phrase = replace(phrase, exclude=phrase.exclude + (ex,), other=False)
