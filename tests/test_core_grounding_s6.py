@@ -270,3 +270,36 @@ def test_edit_distance_counts_a_transposition_once():
     from refguard.evidence import edit_distance
     assert edit_distance("recrod", "record") == 1 and edit_distance("plunger", "plungr") == 1
     assert edit_distance("kettle", "kettle") == 0 and edit_distance("abc", "xyzuvw", cap=3) == 3
+
+
+# ---- a pick whose put cannot be done does not execute ----------------------------------------
+
+def _desk():
+    return scene(obj("sp", "spoon", 0.40, 0.2, size=(0.15, 0.03, 0.02)),
+                 obj("p1", "plate", 0.65, 0.25, size=(0.22, 0.22, 0.02), receptacle=True),
+                 obj("p2", "plate", 0.65, -0.25, size=(0.22, 0.22, 0.02), receptacle=True))
+
+
+@pytest.mark.parametrize("text", ["pick up the spoon and put it in the drawer", "grab the spoon, then drop it into the sink",
+                                  "lift the spoon and set it down on the cutting board"])
+def test_a_pick_whose_destination_is_missing_aborts_before_moving(text):
+    prims = _prims(ground(_desk(), text))
+    assert len(prims) == 1 and prims[0].action == "pick" and prims[0].decision == "abort", (text, prims)
+    assert prims[0].reason == "missing-anchor" and prims[0].referent is None and "not picked up" in prims[0].detail
+
+
+def test_a_pick_whose_put_only_needs_an_answer_still_executes():
+    """'which plate?' is asked after the pick, as before; nothing impossible was asked for."""
+    prims = _prims(ground(_desk(), "pick up the spoon and put it on the plate"))
+    assert [p.decision for p in prims] == ["execute", "clarify"] and prims[0].referent == "sp"
+
+
+def test_the_look_ahead_follows_an_explicit_program_too():
+    from refguard.language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program
+    held = ObjectPhrase(ref="held")
+    for dest, want in [("plate", "execute"), ("bucket", "abort")]:
+        prog = Program("x", (PrimitiveQuery("pick", ObjectPhrase("spoon"), constraints=("graspable",)),
+                             PrimitiveQuery("place", held, (AnchorPhrase(ObjectPhrase(dest), "on"),), anchor_free=("leftmost",),
+                                            frame_cue="robot", constraints=("support",))))
+        prims = _prims(ground_program(_desk(), prog))
+        assert prims[0].decision == want, (dest, prims[0])

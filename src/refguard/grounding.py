@@ -120,16 +120,23 @@ class GroundingContext:
     previous executed place's destination (``{"ref": "destination"}``). referents: ids of
     the objects earlier executed primitives acted on and referred to, in order (``other``
     excludes those of the phrase's category). rejected: option ids the user turned down.
-    put_destination: the destination phrase of the place that puts the current pick's object
-    down (the next primitive, a place of the held object; set by :meth:`ahead`): the pick's
-    object is not that destination (:func:`own_destination`).
+    follow_place: the place that puts the current pick's object down (the next primitive, a
+    place of the held object; set by :meth:`ahead`): the pick's object is not its destination
+    (:func:`own_destination`), and a pick whose put cannot be done does not execute
+    (:func:`ground_primitive`).
     """
 
     instruction: str = ""
     destination: str | None = None
     referents: tuple[str, ...] = ()
     rejected: frozenset[str] = frozenset()
-    put_destination: ObjectPhrase | None = None
+    follow_place: PrimitiveQuery | None = None
+
+    @property
+    def put_destination(self) -> ObjectPhrase | None:
+        """The destination phrase of ``follow_place`` (its first anchor), None without one."""
+        f = self.follow_place
+        return f.anchors[0].phrase if f is not None and f.anchors and not f.anchors[0].negated else None
 
     def after(self, contract: TaskContract) -> "GroundingContext":
         """The context for the next primitive once ``contract`` was executed."""
@@ -137,16 +144,15 @@ class GroundingContext:
             return self
         refs = tuple(dict.fromkeys(self.referents + tuple(x for x in (contract.target, contract.referent) if x)))
         dest = contract.referent if contract.action == "place" else self.destination
-        return replace(self, destination=dest, referents=refs, put_destination=None)
+        return replace(self, destination=dest, referents=refs, follow_place=None)
 
     def ahead(self, queue: Sequence[PrimitiveQuery]) -> "GroundingContext":
-        """The context for a primitive whose successors are ``queue``: ``put_destination`` is
-        the first anchor phrase of ``queue[0]`` when that is a place of the held object
-        ("grab the red one and set it on the tray"), else None."""
+        """The context for a primitive whose successors are ``queue``: ``follow_place`` is
+        ``queue[0]`` when that is a place of the held object ("grab the red one and set it on
+        the tray"), else None."""
         nxt = queue[0] if queue else None
-        dest = nxt.anchors[0].phrase if nxt is not None and nxt.action == "place" and nxt.target.is_held_ref \
-            and nxt.anchors and not nxt.anchors[0].negated else None
-        return self if dest == self.put_destination else replace(self, put_destination=dest)
+        follow = nxt if nxt is not None and nxt.action == "place" and nxt.target.is_held_ref and nxt.anchors else None
+        return self if follow is self.follow_place else replace(self, follow_place=follow)
 
 
 def _commit_hard_af(graph: SceneGraph, query: PrimitiveQuery, held: str | None,
@@ -562,8 +568,29 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
         if question is None:
             question = fallback_question(table)
     out_query = query if members else original
-    return _contract(out_query, table, dec, config, stats=stats, target=target, referent=referent,
-                     question=question, options=options, plural=members)
+    out = _contract(out_query, table, dec, config, stats=stats, target=target, referent=referent,
+                    question=question, options=options, plural=members)
+    if deferring and out.executed and query.action == "pick" and ctx.follow_place is not None:
+        out = _put_feasible(graph.scene, out, ctx, config, matcher)
+    return out
+
+
+def _put_feasible(scene: Scene, pick: TaskContract, context: GroundingContext, config: GroundingConfig,
+                  matcher: Matcher | None) -> TaskContract:
+    """An executable pick whose put (``context.follow_place``) cannot be done on the scene
+    after it -- the place aborts: no such destination, no assignment satisfies it -- does
+    not execute either: it aborts with the place's reason (nothing is picked up that cannot
+    be put where it was asked to go: "put the cups near the bowl in the box" read as a put
+    near a bowl that is in the box, with no bowl in a box). A place that would clarify or
+    execute leaves the pick as it is."""
+    assert context.follow_place is not None
+    nxt = ground_primitive(apply_execution(scene, pick), context.follow_place, config=config, matcher=matcher,
+                           context=context.after(pick))
+    if nxt.decision != DecisionCode.ABORT:
+        return pick
+    return replace(pick, decision=str(DecisionCode.ABORT), reason=nxt.reason, target=None, referent=None,
+                   question=None, options=(), plural=(),
+                   detail=f"not picked up: the place after it cannot be done ({nxt.reason}: {nxt.detail})")
 
 
 def apply_execution(scene: Scene, contract: TaskContract) -> Scene:
