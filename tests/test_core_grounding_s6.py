@@ -303,3 +303,32 @@ def test_the_look_ahead_follows_an_explicit_program_too():
                                             frame_cue="robot", constraints=("support",))))
         prims = _prims(ground_program(_desk(), prog))
         assert prims[0].decision == want, (dest, prims[0])
+
+
+# ---- a one-option question accepts "yeah, that one" -----------------------------------------
+
+@pytest.mark.parametrize("reply", ["yeah, that one", "that's the one", "yup", "uh huh, thanks", "yes that is the one",
+                                   "That one please."])
+def test_a_pointer_or_yes_takes_the_single_option(reply):
+    from refguard.clarify import apply_answer
+    from refguard.grounding import ground_primitive
+    from refguard.language.replies import parse_reply
+    sc = _workshop()
+    c = _ask(sc, "wrensh")
+    assert len(c.options) == 1
+    q = apply_answer(c, parse_reply(reply, n_options=1), sc)
+    c2 = ground_primitive(sc, q)
+    assert c2.decision == "execute" and c2.referent == "w1", (reply, c2.decision, c2.reason)
+
+
+@pytest.mark.parametrize("reply", ["yes but the other one", "the other one", "sure thing maybe"])
+def test_a_reply_that_is_no_plain_yes_takes_nothing(reply):
+    from refguard.clarify import Rejected, Unclear, apply_answer
+    from refguard.language.replies import parse_reply
+    sc = _workshop()
+    c = _ask(sc, "wrensh")
+    try:
+        q = apply_answer(c, parse_reply(reply, n_options=1), sc)
+    except (Unclear, Rejected):
+        return
+    assert q.restrict_referents != frozenset({"w1"}), reply

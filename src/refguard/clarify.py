@@ -6,6 +6,7 @@ then re-grounded, and the rows inconsistent with the answer are gone from the ne
 
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -20,12 +21,31 @@ from .language.query import (SUPERLATIVE, AnchorFreeAnswer, Answer, AttributeAns
 
 
 _YES = frozenset({"yes", "yeah", "yep", "yup", "sure", "correct", "right", "exactly", "ok", "okay",
-                  "affirmative", "indeed", "that's right", "that is right", "yes please"})
+                  "affirmative", "indeed", "that's right", "that is right", "yes please", "uh huh", "mhm",
+                  "mm hmm", "absolutely", "definitely", "of course", "go ahead", "ya", "yea"})
+#: a reply that points at the one offered option without a yes ("that one", "that's the one")
+_THAT_ONE = frozenset({"that one", "this one", "that's the one", "that is the one", "the one", "that's it",
+                       "that is it", "that's right", "that is right", "it is", "that's correct", "that is correct",
+                       "that one please", "you got it"})
+#: words that may follow either without changing it ("yes please", "that one, thanks")
+_YES_TAIL = frozenset({"please", "thanks", "thank you", "thx", "ta", "cheers", "yes"})
 
 
 def _is_yes(text: str) -> bool:
-    t = text.strip().lower().rstrip(".!")
-    return t in _YES or t.split(",")[0].strip() in _YES
+    """A reply that accepts the one option a question offered: a yes word ("yes", "yup",
+    "uh huh"), a pointer at it ("that one", "that's the one"), or a yes word then a pointer
+    ("yeah, that one"), with politeness after; anything else ("yes but the other") is not."""
+    t = re.sub(r"[^a-z' ]+", " ", text.strip().lower().replace("\u2019", "'"))
+    t = " ".join(t.split())
+    for tail in sorted(_YES_TAIL, key=len, reverse=True):
+        if t.endswith(" " + tail) and t != tail:
+            t = t[: -len(tail) - 1]
+    if t in _YES or t in _THAT_ONE:
+        return True
+    for y in sorted(_YES, key=len, reverse=True):
+        if t.startswith(y + " ") and t[len(y) + 1:] in _THAT_ONE | _YES:
+            return True
+    return False
 
 
 class Rejected(Exception):
