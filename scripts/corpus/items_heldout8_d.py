@@ -155,8 +155,9 @@ I("its the banana in the middle of the 3",
 I("center one of the blue cups",
   pick(O("cup", "blue"), af=["center"]),
   scene=S(o("cup_1", 0.5, 0.25, "blue"), o("cup_2", 0.5, 0.0, "blue"), o("cup_3", 0.5, -0.25, "blue"),
-          o("cup_4", 0.5, -0.45, "red")), out=["cup_2"],
-  note="'the center X' = anchor-free center among the phrase's candidates (the blue cups): cup_2")
+          o("cup_4", 0.72, 0.0, "red")), out=["cup_2"],
+  note="'the center X' = anchor-free center among the phrase's candidates (the blue cups, in a row along y): "
+       "cup_2; the red cup stands behind it and is no candidate")
 
 sec(H, "negation", "crowd-5", first=101)
 I("the cup thats not red",
@@ -337,6 +338,31 @@ I("the keyboard",
   scene=S(b("keyboard_1", 0.45, 0.0, "black"), b("computer-mouse_1", 0.45, -0.35, "black", cat="computer mouse")),
   out=["keyboard_1"],
   note="one keyboard beside a mouse")
+
+I("the banana that is yellow",
+  pick(O("banana", "yellow")),
+  scene=S(*row("banana", 3, colors=["green", "yellow", "green"])), out=["banana_2"],
+  note="colour in a relative clause; one yellow banana among green ones")
+I("white computer mouse",
+  pick(O("computer mouse", "white")),
+  scene=S(b("computer-mouse_1", 0.5, 0.2, "black", cat="computer mouse"),
+          b("computer-mouse_2", 0.5, -0.2, "white", cat="computer mouse")),
+  out=["computer-mouse_2"],
+  note="the category as said; one white mouse")
+I("big blue ball",
+  pick(O("ball", "blue", "large")),
+  scene=S(o("ball_1", 0.5, 0.25, "blue", size=(0.1, 0.1, 0.1), size_attr="large"),
+          o("ball_2", 0.5, 0.0, "blue", size=(0.06, 0.06, 0.06), size_attr="small"),
+          o("ball_3", 0.5, -0.25, "red", size=(0.1, 0.1, 0.1), size_attr="large")),
+  out=["ball_1"],
+  note="'big' -> large; colour and size together leave ball_1")
+I("the little red toy car",
+  pick(O("toy car", "red", "small")),
+  scene=S(o("toy-car_1", 0.5, 0.25, "red", cat="toy car", size_attr="small"),
+          o("toy-car_2", 0.5, 0.0, "red", cat="toy car", size=(0.16, 0.08, 0.06), size_attr="large"),
+          o("toy-car_3", 0.5, -0.25, "blue", cat="toy car", size_attr="small")),
+  out=["toy-car_1"],
+  note="'little' -> small (README); the small red toy car")
 
 sec(H, "region", "crowd-5", first=101)
 I("cup sitting on the right side of the table",

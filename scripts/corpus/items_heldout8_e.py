@@ -267,6 +267,31 @@ I("pick up the white mug and place it on the coaster",
   out=["mug_1", "coaster_1"],
   note="one white mug; the coaster (a support) takes the mug's footprint")
 
+I("pick the milk carton up and put it in the basket",
+  put(O("milk carton"), in_(O("basket"))),
+  scene=S(o("milk-carton_1", 0.35, 0.15, cat="milk carton", size=(0.07, 0.07, 0.2)),
+          o("orange-juice-carton_1", 0.35, -0.1, cat="orange juice carton", size=(0.07, 0.07, 0.2)),
+          o("basket_1", 0.7, 0.0)),
+  out=["milk-carton_1", "basket_1"],
+  note="the category as said; the orange juice carton has another modifier")
+I("put the green block on the yellow block",
+  put(O("block", "green"), on(O("block", "yellow"))),
+  scene=S(o("block_1", 0.35, 0.2, "green", receptacle=True), o("block_2", 0.35, -0.05, "red", receptacle=True),
+          o("block_3", 0.6, 0.1, "yellow", receptacle=True), o("block_4", 0.6, -0.2, "blue", receptacle=True)),
+  out=["block_1", "block_3"],
+  note="a stack: one green block onto the one yellow block")
+I("set the white bowl down on the wooden tray",
+  put(O("bowl", "white"), on(O("tray", m="wood"))),
+  scene=S(o("bowl_1", 0.35, 0.2, "white"), o("bowl_2", 0.35, -0.05, "black"),
+          o("tray_1", 0.7, 0.2, material="wood"), o("tray_2", 0.7, -0.2, material="plastic")),
+  out=["bowl_1", "tray_1"],
+  note="'set X down on Y' = put on (README); the wooden tray is tray_1")
+I("move the banana into the blue basket",
+  put(O("banana"), in_(O("basket", "blue"))),
+  scene=S(o("banana_1", 0.35, 0.0, "yellow"), o("basket_1", 0.7, 0.22, "blue"), o("basket_2", 0.7, -0.22, "green")),
+  out=["banana_1", "basket_1"],
+  note="'move X into Y' = put in; the banana (18 x 5 cm) fits the basket's 22 cm side")
+
 sec(H, "correction", SRC, first=101)
 I("put the paper cup in the drawer, sorry, in the basket",
   put(O("cup", m="paper"), in_(O("basket"))),
