@@ -400,3 +400,33 @@ I("third plate from the left, no wait, the second",
   pick(O("plate"), af=[("leftmost", 2)]),
   scene=S(*row("plate", 4, y0=0.375, dy=-0.25), cam=False), out=["plate_2"],
   note="a restated ordinal replaces 'third' and keeps the rest (README): second from the left, robot frame")
+
+# ---------------------------------------------------------------------------- crowd-5: deferrals
+sec(H, "superlative", "crowd-5", first=101)
+I("mug furthest to the left",
+  pick(O("mug"), af=["leftmost"]),
+  scene=S(*row("mug", 3)), out=["defer"],
+  note="no cue and the camera is there: in the robot frame mug_1 is leftmost, in the camera's mug_3, so the "
+       "frame must be asked")
+sec(H, "ordinal", "crowd-5", first=101)
+I("2nd cup from left",
+  pick(O("cup"), af=[("leftmost", 2)]),
+  scene=S(*row("cup", 4)), out=["defer"],
+  note="four cups and the camera: second from the left is cup_2 for the robot, cup_3 for the camera; defer")
+sec(H, "attribute", "crowd-5", first=101)
+I("the black ceramic bowl",
+  pick(O("bowl", "black", m="ceramic")),
+  scene=S(o("bowl_1", 0.5, 0.2, "blue", material="ceramic"), o("bowl_2", 0.5, -0.2, "white", material="ceramic")),
+  out=["defer"],
+  note="no bowl is black: missing-target, never the nearest fit")
+sec(H, "plain", "crowd-5", first=101)
+I("that red one",
+  pick(O("object", "red")),
+  scene=S(o("mug_1", 0.5, 0.25, "red"), o("apple_1", 0.5, 0.0, "red"), o("bowl_1", 0.5, -0.25, "white")),
+  out=["defer"],
+  note="'one' without a noun = category object; a red mug and a red apple both fit: ask")
+sec(H, "relation", "crowd-5", first=101)
+I("mug beside the bottle",
+  pick(O("mug"), nxt(O("bottle"))),
+  scene=S(o("bottle_1", 0.5, 0.0), o("mug_1", 0.5, 0.1), o("mug_2", 0.5, -0.1)), out=["defer"],
+  note="'beside' = next_to; both mugs stand 2 cm from the bottle's edge, one on each side: a tie, ask")

@@ -346,3 +346,40 @@ I("put the can that is shorter than the bottle on the plate",
           o("plate_1", 0.7, 0.0)),
   out=["can_1", "plate_1"],
   note="the bottle is 22 cm; can_1 (12 cm) is shorter, can_2 (26 cm) is not")
+
+# ---------------------------------------------------------------------------- benchmark-paraphrase-7: deferrals
+sec(H, "plain", SRC, first=101)
+I("pick up the bowl and set it on the plate",
+  put(O("bowl"), on(O("plate"))),
+  scene=S(o("bowl_1", 0.35, 0.2, "white"), o("bowl_2", 0.35, -0.1, "white"), o("plate_1", 0.7, 0.0)),
+  out=["defer"],
+  note="two identical white bowls: the pick must ask")
+I("put the yellow block in the drawer",
+  put(O("block", "yellow"), in_(O("drawer"))),
+  scene=S(o("block_1", 0.35, 0.15, "yellow"), o("block_2", 0.35, -0.1, "red"), o("box_1", 0.7, 0.0, size=(0.25, 0.2, 0.12))),
+  out=["block_1", "defer"],
+  note="the scene holds no drawer (only a box): the place aborts missing-anchor after the pick")
+sec(H, "plural", SRC, first=101)
+I("place both mugs onto the tray",
+  put(O("mug", n=2), on(O("tray"))),
+  scene=S(*row("mug", 3, x=0.35, colors=["white", "white", "white"]), o("tray_1", 0.72, 0.0, size=(0.4, 0.3, 0.03))),
+  out=["defer"],
+  note="'both' = count 2 but the scene holds three mugs: clarify (README: the stated number must match)")
+sec(H, "relation", SRC, first=101)
+I("place the cup to the left of the plate",
+  put(O("cup"), left(O("plate"))),
+  scene=S(o("cup_1", 0.35, 0.0, "white"), o("plate_1", 0.7, 0.0)),
+  out=["cup_1", "defer"],
+  note="one cup; the place is directional with no cue and the camera is there: the robot's left and the "
+       "camera's left of the plate are on opposite sides, so the goal is not action-equivalent and the place asks")
+sec(H, "frame-conflict", SRC, first=101)
+I("pick up the leftmost block as seen from both the robot and the camera",
+  pick(O("block"), af=["leftmost"], conflict=("robot", "camera")),
+  scene=S(*row("block", 3)), out=["defer"],
+  note="two viewers named for one side: frame conflict robot / camera; their lefts are different blocks")
+sec(H, "correction", SRC, first=101)
+I("from the camera's perspective, no, from my perspective, pick up the leftmost block",
+  pick(O("block"), af=["leftmost"], cue="user"),
+  scene=S(*row("block", 3), user=True), out=["block_3"],
+  note="a frame corrected in passing: only the later cue holds (README), cue user; the user stands across the "
+       "table, so their left is -y: block_3")

@@ -364,3 +364,53 @@ I("first put the red mug on the tray. then, hmm, the other mug on the tray too?"
   out=["mug_1", "tray_1", "mug_2", "tray_1"],
   note="'the other mug' = not the one the first put moved; the destination is restated, so it is the tray "
        "phrase again (README), 'too' consumed")
+
+# ---------------------------------------------------------------------------- deferrals
+sec(H, "superlative", NN, first=101)
+I("take the cup of the left",
+  pick(O("cup"), af=["leftmost"]),
+  scene=S(*row("cup", 3, colors=["white", "white", "white"])), out=["defer"],
+  note="'the X of the left' = leftmost (README); no cue and the camera is there: the frames disagree, defer")
+sec(H, "plural", NN, first=101)
+I("put three apple in basket",
+  put(O("apple", n=3), in_(O("basket"))),
+  scene=S(o("apple_1", 0.35, 0.15, "red"), o("apple_2", 0.35, -0.1, "red"), o("basket_1", 0.7, 0.0)),
+  out=["defer"],
+  note="'three apple' = count 3 but the scene holds two apples: clarify")
+sec(H, "negation", NN, first=101)
+I("take the pen, not the black",
+  pick(O("pen", ex=[X("black")])),
+  scene=S(b("pen_1", 0.5, 0.25, "black"), b("pen_2", 0.5, 0.0, "red"), b("pen_3", 0.5, -0.25, "blue")),
+  out=["defer"],
+  note="the black pen is excluded but a red and a blue pen are left: ask")
+sec(H, "plain", HN, first=101)
+I("can you grab the cup? there's a few of them i think",
+  pick(O("cup")),
+  scene=S(*row("cup", 3, colors=["white", "white", "white"])), out=["defer"],
+  note="a scene remark adds no count (README); three identical cups: ask")
+sec(H, "superlative", HN, first=101)
+I("the mug, uh, the left one i guess",
+  pick(O("mug"), af=["leftmost"]),
+  scene=S(*row("mug", 2)), out=["defer"],
+  note="a restated head with 'left one' = leftmost mug; the camera is there and no cue: the frames disagree")
+sec(H, "attribute", HN, first=101)
+I("could you pick up the blue mug? i hope i'm saying it right",
+  pick(O("mug", "blue")),
+  scene=S(*row("mug", 2, colors=["red", "white"])), out=["defer"],
+  note="no mug is blue: missing-target; the remark about the talk is a filler")
+sec(H, "other", HN, first=101)
+I("is it ok if you take the other spoon?",
+  pick(O("spoon", other=True)),
+  scene=S(*row("spoon", 2)), out=["defer"],
+  note="'the other X' with no earlier primitive still sets other (README): nothing to contrast with, defer")
+sec(H, "pronoun", HN, first=101)
+I("um, can you just pick it up?",
+  pick(O("object")),
+  scene=S(o("mug_1", 0.5, 0.2, "white"), o("apple_1", 0.5, -0.2, "red")), out=["defer"],
+  note="'it' with nothing held and no noun = category object (README); two objects fit: ask")
+sec(H, "politeness", HN, first=101)
+I("if it's not too much trouble, could you put the lime in the glass bowl, thanks!",
+  put(O("lime"), in_(O("bowl", m="glass"))),
+  scene=S(o("lime_1", 0.35, 0.1, "green"), o("bowl_1", 0.7, 0.2, material="glass"), o("bowl_2", 0.7, -0.2, material="plastic")),
+  out=["lime_1", "bowl_1"],
+  note="politeness frames consumed; the glass bowl is bowl_1")
