@@ -10,7 +10,7 @@ docstring of ``items_heldout8_d.py``.
 from build import I, sec
 from kit import *
 
-from items_heldout8_d import b, inside, table, up
+from items_heldout8_d import inside, table
 
 H = "heldout8"
 SRC = "benchmark-paraphrase-7"

@@ -11,7 +11,7 @@ verb-final orders). ``hesitant-novice``: a first-time user unsure how to talk to
 from build import I, sec
 from kit import *
 
-from items_heldout8_d import b, inside, table, up
+from items_heldout8_d import b, table
 
 H = "heldout8"
 NN = "non-native-4"
@@ -320,7 +320,7 @@ I("pick up the black remot please, sorry im bad at typing",
 sec(H, "verb-unsupported", HN, first=101)
 I("can you open the jar? or is that not something you do", err=True,
   note="opening is unsupported and is the whole request: an error (the rest is a remark)")
-I("put the cup in the sink and, um, could you wash it too?",
+I("put the cup in the sink and then, um, could you wash it?",
   put(O("cup"), in_(O("sink"))), top=("wash it",),
   scene=S(o("cup_1", 0.35, 0.1, "white"), o("sink_1", 0.7, -0.1, size=(0.4, 0.3, 0.15), z=0.075)),
   out=["cup_1", "sink_1"],
