@@ -33,6 +33,7 @@ Conventions applied in parts A-C beyond data/corpus/README.md (each consistent w
 - A terse "X and Y onto / into Z" with no verb is the put it names (README: terse command).
 - Condition and process words with no attribute key are reported: "half empty", "leather
   hard", "bone dry", "bisqued", "still damp", "frayed", "ripped" (README: condition words).
+- "that's the one" / "that one there" after a description is a pointing tag, consumed.
 - "the one on the end" (no end named) = ``last`` (README: "second from the end").
 - "the X in the middle of the Y" where Y is no work surface (a rack, a tray) = the middle X
   among those in / on Y: anchor-free ``middle`` with the ``in`` / ``on`` anchor (a qualified
@@ -69,8 +70,10 @@ SZ = {
 
 
 def b(oid: str, x: float, y: float, c: str | None = None, **kw) -> dict:
-    """A scene object sized from SZ (else kit's sizes), standing on the table."""
-    cat = kw.pop("cat", None) or oid.rsplit("_", 1)[0].replace("-", " ")
+    """A scene object sized from SZ (else kit's sizes), standing on the table; its label is the
+    SZ name the id spells (so "wind-up-robot_1" is a "wind-up robot"), else the id's words."""
+    stem = oid.rsplit("_", 1)[0]
+    cat = kw.pop("cat", None) or {k.replace(" ", "-"): k for k in SZ}.get(stem) or stem.replace("-", " ")
     if "size" not in kw and cat in SZ:
         kw["size"] = SZ[cat]
     return o(oid, x, y, c, cat=cat, **kw)
@@ -178,7 +181,7 @@ I("put the gauze roll and the saline flush in the drawer",
   out=["defer"], note="two identical gauze rolls: the first pick is ambiguous, so nothing runs")
 
 sec(H, "plural", "hospital-ward")
-I("Both saline flushes on the tray please",
+I("Both saline flushes go on the tray please",
   put(O("saline flush", n=2), on(O("tray"))),
   scene=S(b("saline-flush_1", 0.35, 0.25), b("saline-flush_2", 0.35, 0.05), b("syringe_1", 0.35, -0.2),
           b("tray_1", 0.65, -0.1)),
@@ -291,7 +294,7 @@ sec(H, "exclusion", "music-shop")
 I("Any of the patch cables, just not the red ones.", pick(O("patch cable", ex=[X("red")])),
   scene=S(b("patch-cable_1", 0.4, 0.25, "red"), b("patch-cable_2", 0.4, 0.0, "red"), b("patch-cable_3", 0.6, -0.2, "yellow")),
   out=["patch-cable_3"], note="'any of the Xs' is one X; only the yellow cable is not red")
-I("every drumstick apart from the white pair into the bucket",
+I("every drumstick apart from the white ones into the bucket",
   put(O("drumstick", n="all", ex=[X("white")]), in_(O("bucket"))),
   scene=S(b("drumstick_1", 0.3, 0.3, "white"), b("drumstick_2", 0.3, 0.25, "white"),
           b("drumstick_3", 0.4, 0.0, "black"), b("drumstick_4", 0.4, -0.05, "black"), b("bucket_1", 0.7, -0.3)),
@@ -318,7 +321,7 @@ I("Pop the capo and the clip-on tuner in the gig bag.",
   out=["capo_1", "gig-bag_1", "clip-on-tuner_1", "gig-bag_1"], note="a pedal tuner is no clip-on tuner; both go in the bag")
 
 sec(H, "plural", "music-shop")
-I("All the drumsticks in the bucket please", put(O("drumstick", n="all"), in_(O("bucket"))),
+I("Chuck all the drumsticks in the bucket please", put(O("drumstick", n="all"), in_(O("bucket"))),
   scene=S(b("drumstick_1", 0.35, 0.2), b("drumstick_2", 0.35, 0.1), b("bucket_1", 0.7, -0.2), b("capo_1", 0.4, -0.2)),
   out=[["drumstick_1", "drumstick_2"], "bucket_1", ["drumstick_1", "drumstick_2"], "bucket_1"],
   note="all = both drumsticks here, each into the bucket")

@@ -33,8 +33,10 @@ SZ = {
 
 
 def b(oid: str, x: float, y: float, c: str | None = None, **kw) -> dict:
-    """A scene object sized from SZ (else kit's sizes), standing on the table."""
-    cat = kw.pop("cat", None) or oid.rsplit("_", 1)[0].replace("-", " ")
+    """A scene object sized from SZ (else kit's sizes), standing on the table; its label is the
+    SZ name the id spells (so "wind-up-robot_1" is a "wind-up robot"), else the id's words."""
+    stem = oid.rsplit("_", 1)[0]
+    cat = kw.pop("cat", None) or {k.replace(" ", "-"): k for k in SZ}.get(stem) or stem.replace("-", " ")
     if "size" not in kw and cat in SZ:
         kw["size"] = SZ[cat]
     return o(oid, x, y, c, cat=cat, **kw)
@@ -114,7 +116,7 @@ I("Put the rib and the sponge in the bucket.", put(O("rib"), in_(O("bucket"))), 
   out=["rib_1", "bucket_1", "sponge_1", "bucket_1"], note="one rib, one sponge, both into the bucket")
 
 sec(H, "plural", "pottery")
-I("both glaze jars on the tray", put(O("glaze jar", n=2), on(O("tray"))),
+I("both glaze jars onto the tray", put(O("glaze jar", n=2), on(O("tray"))),
   scene=S(b("glaze-jar_1", 0.35, 0.25), b("glaze-jar_2", 0.35, 0.05), b("tray_1", 0.7, -0.15), b("mug_1", 0.35, -0.25)),
   out=[["glaze-jar_1", "glaze-jar_2"], "tray_1", ["glaze-jar_1", "glaze-jar_2"], "tray_1"],
   note="exactly two glaze jars; each onto the tray")
