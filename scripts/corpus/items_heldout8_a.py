@@ -201,10 +201,11 @@ sec(H, "relation", "hospital-ward")
 I("the syringe next to the kidney dish", pick(O("syringe"), nxt(O("kidney dish"))),
   scene=S(b("kidney-dish_1", 0.5, 0.15), b("syringe_1", 0.5, 0.06), b("syringe_2", 0.5, -0.35)),
   out=["syringe_1"], note="syringe_1 lies 2 cm from the dish's side; syringe_2 is 0.4 m away")
-I("get me the pill cup between the water jug and the cup",
-  pick(O("pill cup"), *between(O("water jug"), O("cup"))),
-  scene=S(b("water-jug_1", 0.5, 0.3), b("cup_1", 0.5, -0.1), b("pill-cup_1", 0.5, 0.1), b("pill-cup_2", 0.5, -0.35)),
-  out=["pill-cup_1"], note="pill-cup_1 sits on the line between jug and cup; pill-cup_2 is beyond the cup")
+I("get me the pill cup between the water jug and the specimen pot",
+  pick(O("pill cup"), *between(O("water jug"), O("specimen pot"))),
+  scene=S(b("water-jug_1", 0.5, 0.3), b("specimen-pot_1", 0.5, -0.1), b("pill-cup_1", 0.5, 0.1),
+          b("pill-cup_2", 0.5, -0.35)),
+  out=["pill-cup_1"], note="pill-cup_1 sits on the line between jug and pot; pill-cup_2 is beyond the pot")
 
 sec(H, "region", "hospital-ward")
 I("Take the pill organiser from the back of the table.", pick(O("pill organiser"), on(T("back"))),
@@ -412,3 +413,28 @@ sec(H, "unparsed", "music-shop")
 I("the guitar pick with the skull on it", pick(O("guitar pick"), un=["skull on it"]),
   scene=S(*row("guitar pick", 3, y0=0.2, dy=-0.2, size=SZ["guitar pick"])),
   out=["defer"], note="a printed design has no slot: reported, nothing runs")
+
+# ================================================================ more plain requests (both voices)
+
+sec(H, "plain", "hospital-ward")
+I("Put the saline bag on the obs trolley.", put(O("saline bag"), on(O("obs trolley"))),
+  scene=S(b("saline-bag_1", 0.35, 0.25), b("iv-bag_1", 0.35, 0.0), b("iv-bag_2", 0.35, -0.25),
+          b("obs-trolley_1", 0.75, 0.0, receptacle=True)),
+  out=["saline-bag_1", "obs-trolley_1"], note="one saline bag; IV bags are another name")
+I("Can I get the pill organiser", pick(O("pill organiser")),
+  scene=S(b("pill-organiser_1", 0.45, 0.2), b("pill-organiser_2", 0.45, -0.2)),
+  out=["defer"], note="two identical pill organisers")
+I("Sharps bin, please, quickly.", pick(O("sharps bin")),
+  scene=S(b("sharps-bin_1", 0.5, 0.15), b("glove-box_1", 0.45, -0.2, "blue"), b("glove-box_2", 0.7, -0.25, "purple")),
+  out=["sharps-bin_1"], note="a single manner word is consumed; one sharps bin")
+
+sec(H, "plain", "music-shop")
+I("put the capo in the drawer, thanks", put(O("capo"), in_(O("drawer"))),
+  scene=S(b("capo_1", 0.35, 0.2), b("drawer_1", 0.7, -0.1), b("guitar-pick_1", 0.35, -0.2)),
+  out=["capo_1", "drawer_1"], note="one capo, one drawer")
+I("Can you grab me the drum key", pick(O("drum key")),
+  scene=S(b("drum-key_1", 0.5, 0.0), b("guitar-pick_1", 0.45, 0.25), b("guitar-pick_2", 0.45, -0.25)),
+  out=["drum-key_1"], note="one drum key")
+I("the ukulele", pick(O("ukulele")),
+  scene=S(b("ukulele_1", 0.45, 0.2), b("ukulele_2", 0.45, -0.2)),
+  out=["defer"], note="two identical ukuleles")

@@ -335,3 +335,27 @@ sec(H, "unparsed", "sushi-counter")
 I("Dozo, the green tea cup for table four.", pick(O("tea cup", "green"), un=["table four"]),
   scene=S(b("tea-cup_1", 0.45, 0.2, "green"), b("tea-cup_2", 0.45, -0.2, "white")),
   out=["defer"], note="who the cup is for has no slot: reported, the pick does not run")
+
+# ================================================================ more plain requests (both voices)
+
+sec(H, "plain", "pottery")
+I("Put the loop tool in the bucket.", put(O("loop tool"), in_(O("bucket"))),
+  scene=S(b("loop-tool_1", 0.35, 0.2), b("trimming-tool_1", 0.35, -0.1), b("bucket_1", 0.7, -0.15)),
+  out=["loop-tool_1", "bucket_1"], note="one loop tool")
+I("grab the spray bottle", pick(O("spray bottle")),
+  scene=S(b("spray-bottle_1", 0.5, 0.1), b("glaze-jar_1", 0.45, -0.2), b("glaze-jar_2", 0.6, -0.3)),
+  out=["spray-bottle_1"], note="one spray bottle")
+I("the teapot, please", pick(O("teapot")),
+  scene=S(b("teapot_1", 0.45, 0.2), b("teapot_2", 0.45, -0.2)),
+  out=["defer"], note="two identical teapots")
+
+sec(H, "plain", "sushi-counter")
+I("Rice paddle, onegai.", pick(O("rice paddle")),
+  scene=S(b("rice-paddle_1", 0.5, 0.1), b("sushi-knife_1", 0.45, -0.2)),
+  out=["rice-paddle_1"], note="one rice paddle")
+I("put the sake bottle on the tray", put(O("sake bottle"), on(O("tray"))),
+  scene=S(b("sake-bottle_1", 0.35, 0.2), b("sake-cup_1", 0.35, -0.1), b("tray_1", 0.7, -0.1)),
+  out=["sake-bottle_1", "tray_1"], note="one sake bottle; the tray takes it")
+I("The chopstick rest, please.", pick(O("chopstick rest")),
+  scene=S(b("chopstick-rest_1", 0.45, 0.2), b("chopstick-rest_2", 0.45, -0.2)),
+  out=["defer"], note="two identical chopstick rests")

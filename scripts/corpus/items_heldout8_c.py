@@ -56,10 +56,10 @@ I("the fourth tin soldier from the left", pick(O("tin soldier"), af=[("leftmost"
   out=["tin-soldier_4"], note="robot frame only: from the left (+y) _1 .. _4")
 
 sec(H, "superlative", "toy-repair")
-I("Pass me the smallest screwdriver, the tiny one.", pick(O("screwdriver"), af=["smallest"]),
+I("Pass me the smallest screwdriver, would you.", pick(O("screwdriver"), af=["smallest"]),
   scene=S(b("screwdriver_1", 0.45, 0.2, size=(0.2, 0.03, 0.03)), b("screwdriver_2", 0.45, 0.0, size=(0.1, 0.015, 0.015)),
           b("screwdriver_3", 0.45, -0.2, size=(0.15, 0.02, 0.02))),
-  out=["screwdriver_2"], note="'the tiny one' restates the same size; screwdriver_2 is the smallest")
+  out=["screwdriver_2"], note="screwdriver_2 is the smallest by volume")
 
 sec(H, "middle", "toy-repair")
 I("the middle teddy bear", pick(O("teddy bear"), af=["middle"]),
@@ -311,3 +311,27 @@ sec(H, "pronoun", "laundry")
 I("Pick up the stain remover and pop it back on the shelf.", put(O("stain remover"), on(O("shelf"))),
   scene=S(b("stain-remover_1", 0.35, 0.2), b("shelf_1", 0.7, -0.1), b("detergent-pod_1", 0.35, -0.2)),
   out=["stain-remover_1", "shelf_1"], note="'it' = the held stain remover; 'back' of return is consumed")
+
+# ================================================================ more plain requests (both voices)
+
+sec(H, "plain", "toy-repair")
+I("Put the music box on the shelf.", put(O("music box"), on(O("shelf"))),
+  scene=S(b("music-box_1", 0.35, 0.2), b("teddy-bear_1", 0.35, -0.1), b("shelf_1", 0.72, -0.1)),
+  out=["music-box_1", "shelf_1"], note="one music box")
+I("hand me the glue pot", pick(O("glue pot")),
+  scene=S(b("glue-pot_1", 0.5, -0.1), b("spring_1", 0.45, 0.2), b("spring_2", 0.6, 0.3)),
+  out=["glue-pot_1"], note="one glue pot")
+I("I need the spring", pick(O("spring")),
+  scene=S(b("spring_1", 0.45, 0.2), b("spring_2", 0.45, -0.2)),
+  out=["defer"], note="two identical springs")
+
+sec(H, "plain", "laundry")
+I("Put the detergent pod in the basket.", put(O("detergent pod"), in_(O("basket"))),
+  scene=S(b("detergent-pod_1", 0.35, 0.2), b("detergent-bottle_1", 0.35, -0.1), b("basket_1", 0.72, -0.1)),
+  out=["detergent-pod_1", "basket_1"], note="one pod; the bottle is another name")
+I("can you get me the fabric softener", pick(O("fabric softener")),
+  scene=S(b("fabric-softener_1", 0.5, 0.1), b("detergent-bottle_1", 0.45, -0.2)),
+  out=["fabric-softener_1"], note="one fabric softener")
+I("the lint roller please", pick(O("lint roller")),
+  scene=S(b("lint-roller_1", 0.45, 0.2), b("lint-roller_2", 0.45, -0.2)),
+  out=["defer"], note="two identical lint rollers")
