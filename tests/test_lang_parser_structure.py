@@ -1732,3 +1732,46 @@ def test_more_attribute_and_with_phrases(text, cat, attrs, span):
     q = one(text)
     assert q["target"] == {"category": cat, "attributes": attrs} and spans(q) == span and not q["anchors"]
     lossless(text)
+
+
+# ------------------------------------------------------------- real words keep their spelling; material / shade nouns
+
+@pytest.mark.parametrize("text, word", [
+    ("hand me the coupe", "coupe"),         # one edit from "couple": a real word, never corrected
+    ("grab the vintage clock", "vintage"),  # one edit from "vantage"
+    ("take the bowel scan print", "bowel"),
+])
+def test_a_real_word_keeps_its_spelling(text, word):
+    d = parse(text).to_json()
+    said = json.dumps(d)
+    assert word in said and not any(w in said for w in ("couple", "vantage", "\"bowl"))
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("pass the tripdo", "tripod"),
+    ("fetch the muddlr", "muddler"),
+    ("take the padlcok", "padlock"),
+    ("take the scissor", "scissors"),  # a form of the same word
+])
+def test_a_typo_of_a_known_everyday_noun_or_a_form_is_corrected(text, cat):
+    assert one(text)["target"]["category"] == cat
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("hand me the shot glass", "shot glass"),
+    ("grab the wine glass", "wine glass"),
+    ("pass the dish cloth", "dish cloth"),
+])
+def test_a_material_noun_ending_a_name_is_its_head(text, cat):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": {}} and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, attrs", [
+    ("grab a lighter", "lighter", {}),
+    ("put the lighter in the drawer", "lighter", {}),
+    ("the lighter blue cup", "cup", {"color": "blue"}),
+])
+def test_a_shade_word_that_names_a_thing_is_a_noun_at_the_phrase_end(text, cat, attrs):
+    assert prims(text)[0]["target"] == {"category": cat, "attributes": attrs}

@@ -942,36 +942,40 @@ STOP_WORDS = ("if", "when", "while", "because", "so", "but", "or", "nor", "neith
               "he", "she")
 #: Number words (skipped inside noun phrases).
 #: Everyday object nouns the category lexicon does not list (the names of a kitchen, a bathroom, a
-#: desk, a workshop, a lab, a toy box, a wardrobe): words the spelling correction knows. A typo of
-#: one is corrected to it under the same rules as a lexicon word ("turntabel", "plungr"), and the
-#: word itself is never "corrected" into a lexicon word ("cable" is no "table"). They carry no
-#: category entry: the phrase's category is the word as said (open noun phrases).
+#: desk, a workshop, a lab, a toy box, a wardrobe, a bar, a photo studio, a bike shop): words the spelling
+#: correction knows. A typo of one is corrected to it under the same rules as a lexicon word ("turntabel",
+#: "plungr"), and the word itself is never "corrected" into a lexicon word ("cable" is no "table"). They
+#: carry no category entry: the phrase's category is the word as said (open noun phrases).
 SPELLING_NOUNS = (
     "adapter", "alarm", "ampoule", "apron", "ashtray", "backpack", "bagel", "balloon", "bandage", "batteries",
-    "battery", "belt", "binder", "blanket", "bleach", "blender", "blueberry", "boot", "briefcase", "broom",
-    "buckle", "burette", "burger", "button", "cabbage", "cable", "cake", "calculator", "calendar", "candle",
-    "canteen", "capsule", "carafe", "cartridge", "casserole", "cauliflower", "cereal", "chalice", "charger",
-    "checkers", "chess", "chisel", "clamp", "cleaver", "clipboard", "clock", "cologne", "comb", "compass",
-    "conditioner", "console", "controller", "corkscrew", "cracker", "croissant", "cupcake", "cushion", "decanter",
-    "deodorant", "detergent", "diary", "dice", "dishwasher", "doily", "domino", "dominoes", "drainer", "drill",
-    "drumstick", "dustpan", "duvet", "earbuds", "earphones", "envelope", "eraser", "faucet", "flashlight", "floss",
-    "flour", "flute", "folder", "forceps", "freezer", "fridge", "frisbee", "funnel", "gamepad", "gauze", "glove",
-    "gloves", "goblet", "goggles", "grater", "griddle", "guitar", "hacksaw", "hairbrush", "hairdryer", "hamper",
-    "handbag", "harmonica", "headphone", "headphones", "helmet", "hoe", "hole", "honey", "hose", "inhaler", "inkwell",
-    "jam", "jelly", "jigsaw", "journal", "joystick", "keyboard", "kite", "lamp", "lampshade", "lantern", "laptop",
-    "lettuce", "level", "lipstick", "lotion", "mallet", "mango", "marbles", "mascara", "matchbox", "matches",
-    "mattress", "mayonnaise", "measure", "microphone", "mirror", "mitt", "mitten", "mixer", "mop", "muffin",
-    "nail", "needle", "noodles", "notepad", "ointment", "packet", "painting", "pantry", "paperclip", "parcel",
-    "pasta", "pastry", "peeler", "perfume", "petri", "piano", "pie", "pill", "pillow", "pills", "pin", "pineapple",
-    "pipette", "pizza", "planner", "platter", "pliers", "plunger", "polish", "poster", "potholder", "pretzel",
-    "protractor", "pumpkin", "punch", "puppet", "purse", "puzzle", "quill", "quilt", "rake", "rasp", "raspberry",
-    "razor", "record", "ruler", "sandal", "saw", "scalpel", "scarf", "sculpture", "seed", "seeds", "shampoo",
-    "sharpener", "shoe", "shoes", "shovel", "sketchbook", "skewer", "slipper", "sock", "socks", "spade", "speaker",
-    "spectacles", "spool", "squeegee", "stapler", "staples", "statue", "stethoscope", "stopper", "suitcase",
-    "sunglasses", "syringe", "syrup", "tablecloth", "tablet", "taco", "tap", "teddy", "thermometer", "thermos",
-    "thimble", "thread", "tissues", "toaster", "tongs", "toothbrush", "toothpaste", "torch", "trowel", "turntable",
-    "tweezers", "ukulele", "umbrella", "urn", "violin", "vise", "wallet", "washcloth", "watering", "wrapper",
-    "yarn", "yogurt", "yoyo", "zipper"
+    "battery", "belt", "binder", "blanket", "bleach", "blender", "blueberry", "bolt", "boot", "bracket",
+    "briefcase", "broom", "buckle", "burette", "burger", "button", "cabbage", "cable", "cake", "calculator",
+    "calendar", "candle", "canteen", "capsule", "carabiner", "carafe", "cartridge", "casserole", "cauliflower",
+    "cereal", "chain", "chalice", "chamois", "charger", "checkers", "chess", "chisel", "clamp", "cleaver",
+    "clipboard", "clock", "cologne", "comb", "compass", "conditioner", "console", "controller", "corkscrew",
+    "cracker", "croissant", "cupcake", "cushion", "decanter", "deodorant", "detergent", "diary", "dice",
+    "diffuser", "dishwasher", "doily", "domino", "dominoes", "drainer", "drill", "drumstick", "duster", "dustpan",
+    "duvet", "earbuds", "earphones", "envelope", "eraser", "faucet", "filter", "flashlight", "floss", "flour",
+    "flute", "folder", "forceps", "freezer", "fridge", "frisbee", "funnel", "gamepad", "gauze", "glove", "gloves",
+    "goblet", "goggles", "grater", "griddle", "guitar", "hacksaw", "hairbrush", "hairdryer", "hamper", "handbag",
+    "handlebar", "harmonica", "headphone", "headphones", "helmet", "hinge", "hoe", "hole", "honey", "hose",
+    "inhaler", "inkwell", "jam", "jelly", "jigger", "jigsaw", "journal", "joystick", "key", "keyboard", "keychain",
+    "keyring", "kite", "ladder", "lamp", "lampshade", "lantern", "lanyard", "laptop", "lens", "lettuce", "level",
+    "lipstick", "lock", "lotion", "mallet", "mango", "marbles", "mascara", "matchbox", "matches", "mattress",
+    "mayonnaise", "measure", "microphone", "mirror", "mitt", "mitten", "mixer", "mop", "muddler", "muffin", "nail",
+    "needle", "noodles", "notepad", "nut", "ointment", "packet", "padlock", "painting", "pantry", "paperclip",
+    "parcel", "pasta", "pastry", "pedal", "peeler", "perfume", "petri", "piano", "pie", "pill", "pillow", "pills",
+    "pin", "pineapple", "pipette", "pizza", "planner", "platter", "pliers", "plunger", "polish", "poster",
+    "potholder", "pretzel", "protractor", "pump", "pumpkin", "punch", "puppet", "purse", "puzzle", "quill",
+    "quilt", "rake", "rasp", "raspberry", "ratchet", "razor", "record", "reflector", "rivet", "ruler", "saddle",
+    "sandal", "saw", "scalpel", "scarf", "screw", "sculpture", "seed", "seeds", "shampoo", "sharpener", "shoe",
+    "shoes", "shovel", "sketchbook", "skewer", "slipper", "sock", "socket", "socks", "softbox", "spade", "speaker",
+    "spectacles", "spoke", "spool", "sprocket", "squeegee", "stapler", "staples", "statue", "stethoscope",
+    "stopper", "suitcase", "sunglasses", "syringe", "syrup", "tablecloth", "tablet", "taco", "tap", "teddy",
+    "thermometer", "thermos", "thimble", "thread", "tire", "tissues", "toaster", "tongs", "toothbrush",
+    "toothpaste", "torch", "tripod", "trowel", "turntable", "tweezers", "tyre", "ukulele", "umbrella", "urn",
+    "violin", "vise", "wallet", "washcloth", "washer", "watering", "wax", "wrapper", "yarn", "yogurt", "yoyo",
+    "zipper"
 )
 #: Typos of function words, too short for the edit rules ("teh" = the): read as the word meant.
 FUNCTION_TYPOS = {"teh": "the", "hte": "the", "adn": "and", "taht": "that", "thsi": "this", "wiht": "with",

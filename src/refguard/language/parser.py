@@ -632,7 +632,8 @@ def _correct_cached(word: str) -> str:
 def _correct(word: str, tables: _Tables) -> str:
     """The vocabulary word closest to an unknown ``word`` under the rules of :func:`_allowed`
     (ties: same first letter, then content words before function words, then the same
-    length, then alphabetical), or ``word`` itself."""
+    length, then alphabetical), or ``word`` itself; a real English word (the lemma tables of
+    :func:`_lemmas`) keeps its spelling unless the correction is a form of the same word."""
     t = tables or _tables()
     if word in V.FUNCTION_TYPOS and word not in t.known:
         return V.FUNCTION_TYPOS[word]  # "teh" = the: too short for the edit rules below
@@ -671,7 +672,41 @@ def _correct(word: str, tables: _Tables) -> str:
         key = (dist, 0 if c[0] == word[0] else 1, content, plural, abs(len(c) - len(word)), c)
         if best is None or key < best:
             best = key
+    if best is not None and _english(word) and not _lemmas(word) & _lemmas(best[-1]):
+        # a real word is never "corrected" ("vintage" is no "vantage", "bowel" no "bowl"); only a form
+        # of the same word is ("scissor" -> scissors)
+        return word
     return best[-1] if best else word
+
+
+@lru_cache(maxsize=1)
+def _lemmas_function() -> Any:
+    """``lemminflect.getAllLemmas`` (word -> {POS: lemmas}, {} for a non-word), imported on the
+    first word the vocabulary lacks (its tables load once, ~0.5 s); None without the package."""
+    try:
+        import lemminflect
+    except ImportError:  # pragma: no cover - a core dependency; without it no real-word knowledge
+        return None
+    return lemminflect.getAllLemmas
+
+
+@lru_cache(maxsize=8192)
+def _lemmas(word: str) -> frozenset[str]:
+    """The lemmas of an English ``word`` (any part of speech); empty for a non-word."""
+    f = _lemmas_function()
+    return frozenset(x for v in f(word).values() for x in v) if f is not None else frozenset()
+
+
+def _english(word: str) -> bool:
+    """Is ``word`` a real English word (one the lemma tables know)?"""
+    return bool(_lemmas(word))
+
+
+@lru_cache(maxsize=8192)
+def _parts_of_speech(word: str) -> frozenset[str]:
+    """The parts of speech the lemma tables know for ``word`` ("ADJ", "NOUN", "VERB", ...)."""
+    f = _lemmas_function()
+    return frozenset(f(word)) if f is not None else frozenset()
 
 
 # ----------------------------------------------------------------------------------------
@@ -763,12 +798,26 @@ def _uniqueness(toks: list[Token]) -> list[Token]:
     out = [t for k, t in enumerate(toks) if not (
         0 < k < len(toks) - 1 and t.text in _UNIQUE_WORDS and toks[k - 1].kind in (DET, THAT)
         and toks[k + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE, NUM))]
-    return _made_of(_one_words(out))
+    return _shade_nouns(_made_of(_one_words(out)))
 
 
 #: Words that stand for "one" after a modifier in Hindi-English ("the red wala", "smallest wala
 #: cup": "the smallest cup").
 _ONE_WORDS = ("wala", "waala", "vala", "wali", "wale")
+
+
+def _shade_nouns(toks: list[Token]) -> list[Token]:
+    """A shade word that names a thing ("lighter", "cooler": :data:`_ER_NOUNS`) ending its phrase
+    ("put the lighter in the bag", "grab a lighter") is the head noun; before a colour or
+    "one" ("the lighter blue cup", "the lighter one") it stays a shade."""
+    out = list(toks)
+    for k, t in enumerate(out):
+        if t.kind != SHADE or t.text not in _ER_NOUNS or k == 0 or out[k - 1].kind not in (DET, THAT, ADJ, POSS):
+            continue
+        nxt = out[k + 1] if k + 1 < len(out) else None
+        if nxt is None or nxt.kind in (PUNCT, REL, AND, SEQ, VERB, FILLER, WITH, MARKER, PARTICLE, CUE, AF):
+            out[k] = t.again(NOUN, t.text)
+    return out
 
 
 def _made_of(toks: list[Token]) -> list[Token]:
@@ -2123,7 +2172,9 @@ def _adjective_like(w: str) -> bool:
     """An unknown word shaped like a participle or adjective ("chipped", "dented",
     "half-eaten", "useless"), as opposed to a name modifier ("alphabet", "bbq", "teddy",
     "candy"). Deliberately narrow: a name modifier read as an adjective is reported
-    (safe), an adjective read as a name modifier is only a weaker category match."""
+    (safe), an adjective read as a name modifier is only a weaker category match. (The
+    lemma tables' parts of speech do not tell the two apart: "cereal", "olive", "nasal",
+    "magnetic" are adjectives there and name modifiers in "cereal box", "olive oil".)"""
     if len(w) >= 5 and w.endswith("ed") and not w.endswith("eed"):
         return True
     return (len(w) >= 6 and w.endswith(_ADJ_SUFFIXES)) or w.endswith(_PARTICIPLES)
@@ -2288,6 +2339,13 @@ class _Chunker:
                     break  # "pull the hatch open": the state the action leaves it in, not a modifier
                 if head_toks and head_known:
                     nxt = self.peek(1)
+                    if tok.value[0] == "material" and np.det and (nxt is None or nxt.kind not in (
+                            NOUN, WORD, ADJ, SHADE, ONE)) and "NOUN" in _parts_of_speech(tok.text):
+                        # "the dish cloth", "the tissue paper": after an article, a material noun ending the
+                        # phrase is the name's last word ("jar plastic, take": said after the noun, an attribute)
+                        head_toks.append(tok.again(NOUN, self.lex.singular(tok.text)))
+                        self.i += 1
+                        continue
                     if tok.value[0] in ("color", "material") and tok.value[1] not in np.attrs.values() \
                             and tok.value[0] not in np.attrs and (
                             nxt is None or nxt.kind in (PUNCT, VERB) or (not np.det and nxt.kind in (AND, SEQ, FILLER))):
@@ -2307,6 +2365,16 @@ class _Chunker:
                         break  # "bigger than the plate": a relation (read by the chain)
                     np.af.append(_COMPARATIVE_SUPERLATIVE[_SIZE_COMPARATIVE[tok.text]])
                     np.af_idx.append(tok.idx)  # "the bigger bowl": the bigger of them
+                    self.i += 1
+                    continue
+                nxt = self.peek(1)
+                if head_toks and tok.value[0] == "material" and (nxt is None or nxt.kind not in (
+                        NOUN, WORD, ADJ, SHADE, ONE)) and not any(
+                        t.kind == WORD and _adjective_like(t.text) for t in head_toks) \
+                        and "NOUN" in _parts_of_speech(tok.text):
+                    # "the highball glass", "the lens cloth", "the shot glass": a material word that is also a
+                    # noun, ending the phrase after a name's words, is the name's last word (no material)
+                    head_toks.append(tok.again(NOUN, self.lex.singular(tok.text)))
                     self.i += 1
                     continue
                 if head_toks:  # "the akita black bowl": the unknown words were modifiers (reported)
