@@ -25,7 +25,7 @@ Conventions applied in parts A-C beyond data/corpus/README.md (each consistent w
 - Abbreviations a trade says as names stay as said, lower case: "BP cuff" = category
   ``bp cuff``, "IV bag" = ``iv bag``, "obs trolley" = ``obs trolley``.
 - Request frames and closers consumed like politeness: "be a darling and", "when you get a
-  sec", "thanks ever so", "sorry to bother you", "if you would", "much appreciated"; the
+  sec", "thanks ever so", "hate to be a pain, but", "if you would", "much appreciated"; the
   sushi chef's "hai" / "onegai" / "onegaishimasu" / "dozo" are politeness words (please /
   yes / here you are); "my bad" marks a self-correction like "sorry".
 - Verbs: "stash X in Y", "pop X on Y", "park X on Y", "nestle X in Y", "tuck X into Y",

@@ -162,8 +162,8 @@ I("the metal rib", pick(O("rib", m="metal")),
 
 sec(H, "comparative", "pottery")
 I("the bowl that's bigger than the plate", pick(O("bowl"), A("larger_than", O("plate"))),
-  scene=S(b("plate_1", 0.6, 0.0), b("bowl_1", 0.4, 0.3, size=(0.25, 0.25, 0.1)), b("bowl_2", 0.4, -0.3, size=(0.1, 0.1, 0.05))),
-  out=["bowl_1"], note="by volume: bowl_1 6.3 l, plate 0.8 l, bowl_2 0.5 l")
+  scene=S(b("plate_1", 0.6, 0.0), b("bowl_1", 0.4, 0.3, size=(0.28, 0.28, 0.11)), b("bowl_2", 0.4, -0.3, size=(0.08, 0.08, 0.04))),
+  out=["bowl_1"], note="by volume: bowl_1 8.6 l, plate 0.8 l, bowl_2 0.26 l")
 
 sec(H, "typo", "pottery")
 I("hand me the bandng wheel", pick(O("banding wheel")),
@@ -295,9 +295,9 @@ I("the black soy dish", pick(O("soy dish", "black")),
 
 sec(H, "comparative", "sushi-counter")
 I("the plate smaller than the geta", pick(O("plate"), A("smaller_than", O("geta"))),
-  scene=S(b("geta_1", 0.65, 0.0, receptacle=True), b("plate_1", 0.4, 0.3, size=(0.12, 0.12, 0.02)),
-          b("plate_2", 0.4, -0.3, size=(0.35, 0.35, 0.03))),
-  out=["plate_1"], note="the geta is 1.8 l; plate_1 0.3 l, plate_2 3.7 l")
+  scene=S(b("geta_1", 0.65, 0.0, receptacle=True), b("plate_1", 0.4, 0.3, size=(0.1, 0.1, 0.015)),
+          b("plate_2", 0.35, -0.3, size=(0.4, 0.4, 0.03))),
+  out=["plate_1"], note="the geta is 1.8 l; plate_1 0.15 l, plate_2 4.8 l")
 
 sec(H, "cue-scope", "sushi-counter")
 I("From the camera's point of view, take the right sake cup and put it on the tray.",

@@ -287,7 +287,7 @@ I("pass me the detergant bottle", pick(O("detergent bottle")),
   out=["detergent-bottle_1"], note="'detergant' is a typo of detergent")
 
 sec(H, "politeness", "laundry")
-I("Sorry to bother you, but could you grab the laundry bag?", pick(O("laundry bag")),
+I("Hate to be a pain, but could you grab the laundry bag?", pick(O("laundry bag")),
   scene=S(b("laundry-bag_1", 0.55, 0.1), b("sock_1", 0.35, -0.2), b("sock_2", 0.35, -0.35)),
   out=["laundry-bag_1"], note="apology and request frame consumed; one laundry bag")
 
@@ -304,8 +304,8 @@ I("grab the grey hanger", pick(O("hanger", "gray")),
 sec(H, "comparative", "laundry")
 I("the towel bigger than the pillowcase", pick(O("towel"), A("larger_than", O("pillowcase"))),
   scene=S(b("pillowcase_1", 0.7, 0.0), b("towel_1", 0.35, 0.3, size=(0.4, 0.3, 0.06)),
-          b("towel_2", 0.35, -0.3, size=(0.15, 0.1, 0.02))),
-  out=["towel_1"], note="the pillowcase is 1.2 l; towel_1 7.2 l, towel_2 0.3 l")
+          b("towel_2", 0.35, -0.3, size=(0.1, 0.08, 0.02))),
+  out=["towel_1"], note="the pillowcase is 1.2 l; towel_1 7.2 l, towel_2 0.16 l")
 
 sec(H, "pronoun", "laundry")
 I("Pick up the stain remover and pop it back on the shelf.", put(O("stain remover"), on(O("shelf"))),
