@@ -332,3 +332,29 @@ def test_a_reply_that_is_no_plain_yes_takes_nothing(reply):
     except (Unclear, Rejected):
         return
     assert q.restrict_referents != frozenset({"w1"}), reply
+
+
+# ---- containers people name; a listed receptacle's synonym is a receptacle --------------------
+
+@pytest.mark.parametrize("label", ["ramekin", "soup tureen", "carafe", "picnic hamper", "rucksack", "lunch box",
+                                   "cool box", "casserole dish", "saucer", "serving platter", "blue saucer"])
+def test_containers_and_plate_synonyms_receive_objects_by_default(label):
+    from refguard.scene import default_receptacle
+    assert default_receptacle(label), label
+
+
+@pytest.mark.parametrize("label", ["table", "shelf", "apple", "hammer", "coaster"])
+def test_other_labels_stay_no_receptacle_unless_the_scene_says(label):
+    from refguard.scene import default_receptacle
+    assert not default_receptacle(label)
+
+
+@pytest.mark.parametrize("text, dest", [("put the olive in the ramekin", "rk"), ("drop the olive into the tureen", "tu"),
+                                        ("set the olive on the saucer", "sc")])
+def test_a_put_into_a_named_container_executes(text, dest):
+    sc = scene(obj("ol", "olive", 0.40, 0.2, size=(0.02, 0.02, 0.02)),
+               obj("rk", "ramekin", 0.62, 0.25, size=(0.08, 0.08, 0.04)),
+               obj("tu", "tureen", 0.65, -0.05, size=(0.25, 0.2, 0.15)),
+               obj("sc", "saucer", 0.5, -0.3, size=(0.14, 0.14, 0.015)))
+    prims = _prims(ground(sc, text))
+    assert all(p.decision == "execute" for p in prims) and prims[-1].referent == dest, (text, prims)

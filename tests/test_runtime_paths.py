@@ -161,9 +161,10 @@ def test_abort_missing_target():
 def test_abort_missing_anchor_stops_the_sequence():
     w = world(o("lemon_1", "lemon", 0.42, 0.15), o("bowl_1", "bowl", 0.60, -0.10))
     rec, env = run("Pick the lemon and put it on the plate.", w, intents(("lemon_1",), ("lemon_1", None)))
-    assert [p.outcome for p in rec.primitives] == ["correct", "defer"]
-    assert (rec.primitives[1].decision, rec.primitives[1].reason) == ("abort", "missing-anchor")
-    assert rec.outcome == "D"
+    # the put cannot be done (no plate), so the lemon is not picked up either (session 6)
+    assert [p.outcome for p in rec.primitives] == ["defer", "not-attempted"]
+    assert (rec.primitives[0].decision, rec.primitives[0].reason) == ("abort", "missing-anchor")
+    assert rec.outcome == "D" and rec.counts["motions"] == 0
 
 
 def test_abort_infeasible_pick():

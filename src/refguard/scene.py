@@ -29,15 +29,16 @@ SCHEMA = "refguard.scene/v1"
 
 #: Categories that are receptacles when a scene file does not say (documented default).
 DEFAULT_RECEPTACLES = frozenset({"bowl", "cup", "mug", "container", "box", "basket", "pot",
-                                 "pan", "tray", "bin", "jar", "bucket", "plate", "dish"})
+                                 "pan", "tray", "bin", "jar", "bucket", "plate", "dish", "platter"})
 
 
 @lru_cache(maxsize=4096)
 def default_receptacle(category: str) -> bool:
     """Whether a category is a receptacle when a scene file does not say: the category or
     its head noun (its last word: an open-vocabulary label "fruit bowl", "storage-box" is
-    a bowl, a box) is in :data:`DEFAULT_RECEPTACLES`, or the lexicon's kind of the label
-    (or of its head noun) is ``container`` (a tin, a vase, a drawer, a sink)."""
+    a bowl, a box), or the lexicon category either names ("saucer" is a plate), is in
+    :data:`DEFAULT_RECEPTACLES`, or the lexicon's kind of the label (or of its head noun) is
+    ``container`` (a tin, a vase, a drawer, a sink, a ramekin)."""
     c = category.strip().lower()
     if c in DEFAULT_RECEPTACLES:
         return True
@@ -45,7 +46,11 @@ def default_receptacle(category: str) -> bool:
     if len(words) > 1 and words[-1] in DEFAULT_RECEPTACLES:
         return True
     from .language.lexicon import load_lexicon  # data only; the lexicon imports no grounder
-    return bool(words) and load_lexicon().is_container(" ".join(words))
+    lex = load_lexicon()
+    for name in dict.fromkeys((" ".join(words), words[-1] if words else "")):
+        if name and lex.canonical_category(name) in DEFAULT_RECEPTACLES:
+            return True
+    return bool(words) and lex.is_container(" ".join(words))
 
 
 @lru_cache(maxsize=256)
