@@ -244,10 +244,12 @@ def test_heldout7_size_classes_and_sources():
 
 @NEEDS_HELD8
 def test_heldout8_size_classes_and_sources():
-    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
-    # items each, >= 120 with a scene each)
-    assert len(HELD8) >= 240
-    assert sum("scene" in r for r in HELD8) >= 230
+    # pinned to the build of session 6 (370 items, 365 with a scene: parts A-C 193 by F12, all
+    # with scenes; parts D-F 177 by F13; 19 with spans, 12 errors, 66 scene items deferring, 299
+    # executing; every class at least 7 times)
+    assert "heldout8" in UNTOUCHED_SPLITS
+    assert len(HELD8) >= 370
+    assert sum("scene" in r for r in HELD8) >= 365
     assert {r["class"] for r in HELD8} == CLASSES | {"correction"}
     # its voices are new: none used by an earlier split; parts A-C use exactly their six
     sources = {r["source"] for r in HELD8}
@@ -255,13 +257,13 @@ def test_heldout8_size_classes_and_sources():
     assert {r["source"] for r in HELD8 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES8_A
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not sources & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD8) >= 15
-    assert sum(not r["expected"]["primitives"] for r in HELD8) >= 8  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD8) >= 40
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD8) >= 170
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD8) >= 19
+    assert sum(not r["expected"]["primitives"] for r in HELD8) >= 12  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD8) >= 66
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD8) >= 299
     assert not [r["id"] for r in HELD8 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD8)
-    assert min(counts.values()) >= 5, counts
+    assert min(counts.values()) >= 7, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD8)
 
 
