@@ -412,6 +412,152 @@ class CorpusCoverage:
 _TOKEN_RE = re.compile(r"[a-z]+|\d+(?:st|nd|rd|th)?")
 
 
+# ----------------------------------------------------------------------------------------
+# Spoken discourse (asides, restarts, broken clefts): read as fillers, independently of the
+# parser's tag-level pass (its own word lists and rules over the text)
+# ----------------------------------------------------------------------------------------
+
+_SEGMENT_RE = re.compile(r"[^,;.!?:]+")
+_DISCOURSE_WORD_RE = re.compile(r"[a-z]+(?:'[a-z]+)?")
+_LEADING = frozenset("so and but well yeah yes yep okay ok alright um uh erm hmm oh ah right now".split())
+_ASKING = frozenset("want wants need needs like love wish require mean meant 'd would".split())
+_DEFINITES = frozenset("the this that these those my your our his her their its".split())
+_AUX = frozenset("is was were are am do did does 's has had".split())
+_JUDGING = frozenset("weird odd strange unusual silly funny tricky easy simple quick hard difficult tough crazy busy "
+                     "mad rough dumb stupid random bizarre awkward".split())
+_TIMING = frozenset("been going gonna sound sounds seem seems sounded seemed".split())
+_FORMULAS = frozenset("ask worry mind laugh judge panic fret".split())
+_ART = frozenset(("the", "a", "an"))
+_REQUEST_OPENERS = frozenset("could can would will please".split())
+_ACTION_VERBS = frozenset((_PICK_VERBS + " " + _PLACE_VERBS).split())
+
+
+def _seg_words(text: str, a: int, b: int) -> list[tuple[str, int, int]]:
+    return [(m.group(0), a + m.start(), a + m.end()) for m in _DISCOURSE_WORD_RE.finditer(text[a:b])]
+
+
+def _naming(words: list[str], lex: Lexicon, *, speaker: bool = False) -> bool:
+    """A word of ``words`` names an object, an attribute or a constraint: a category word, a
+    word of a meaning class (colour, side, rank, count, relation...), a word after a definite
+    determiner that is not a pronoun subject ("that's", "this is"), "the one" / "that one"."""
+    det = None
+    for k, w in enumerate(words):
+        nxt = words[k + 1] if k + 1 < len(words) else ""
+        if w in STOP_WORDS and w not in _DEFINITES and w not in ("one",):
+            continue
+        if w in _DEFINITES:
+            det = None if nxt in _AUX or nxt.startswith("'") else w
+            continue
+        if w == "one":
+            if det is not None and not (k and words[k - 1] == "which"):
+                return True
+            continue
+        if w.endswith("'s") or w.endswith("'re") or w.endswith("'m") or w.endswith("'ve") \
+                or w in ("you", "me", "us", "him", "her", "them", "it", "i", "we"):
+            continue  # a person or a pronoun ("sorry to bother you"): no object
+        cls = word_keys(w, lex)[1]
+        if speaker and cls == "negation":
+            continue  # "I never remember which is which": the speaker's own habit
+        if cls not in ("word", "action") or lex.category_words.get(w) or lex.category_words.get(lex.singular(w)):
+            return True
+        if det is not None and not w.endswith(("ly", "wards")):
+            return True
+    return False
+
+
+def _aside_words(words: list[str], lex: Lexicon) -> bool:
+    """The coverage reading of an aside: a clause that names nothing and asks for nothing."""
+    j = 0
+    while j < len(words) and (words[j] in _LEADING or (len(words[j]) > 4 and words[j].endswith("ly"))):
+        j += 1
+    ws = words[j:]
+    if not ws or (ws[0] == "right" and j == 0):
+        return False
+    first, rest = ws[0], ws[1:]
+    if first in ("i", "we", "i'm", "we're", "i've", "we've", "i'd"):
+        if any(w in _ASKING or w.endswith("'d") for w in ws):
+            return False  # "I want ...", "I'd like ...": a request
+        return bool(rest) and not _naming(rest, lex, speaker=True)
+    if first in ("what", "what's") and ws[-2:] in (["the", "word"], ["the", "name"]) and len(ws) <= 4:
+        return True  # "what's the word"
+    if _naming(ws, lex):
+        return False
+    if first in ("it", "it's", "this", "that", "that's", "this's") and (
+            first.endswith("'s") or (rest and rest[0] in _AUX | {"might", "may", "will", "would"})):
+        return any(w in _TIMING or w in _JUDGING for w in rest)
+    if first in ("where", "what", "how", "what's", "where's") and rest:
+        r = rest if "'" not in first else ["is"] + rest
+        return len(r) >= 2 and r[0] in _AUX and (r[1] in ("i", "we", "it", "you", "i'm") or (
+            r[1] == "the" and len(r) > 2 and r[2] in ("word", "name")))
+    if first == "nothing":
+        return True
+    if first == "sorry" and rest[:1] == ["to"]:
+        return True
+    if first in ("don't", "dont", "do") and (rest[:1] in (["not"], ["never"]) and rest[1:2] and rest[1] in _FORMULAS
+                                            or first != "do" and rest[:1] and rest[0] in _FORMULAS):
+        return True
+    return False
+
+
+def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
+    """Blank the spoken-discourse words of ``text`` (same length): the first copy of a
+    restarted request ("could you, um, could you pass ..."; "put it, put it next to ...";
+    a lone article: "the, uh, the plate"), asides that name nothing and ask nothing ("I was
+    thinking", "it's been a long day", "where was I", "nothing fancy", "sorry to bother you",
+    "don't ask me why") with a "but" opening the clause after one, a lone "right" after an
+    interjection ("oh right"), and the "what ... is" of a wh-cleft an aside interrupts."""
+    lex = lex or load_lexicon()
+    chars = list(text)
+
+    def blank(a: int, b: int) -> None:
+        for x in range(a, b):
+            chars[x] = " "
+    segs = [(m.start(), m.end()) for m in _SEGMENT_RE.finditer(text) if m.group(0).strip()]
+    words = [_seg_words(text, a, b) for a, b in segs]
+    for s in range(len(segs)):
+        t = s + 1
+        if t < len(segs) and all(w in ("um", "uh", "erm", "er", "uhm", "umm", "hmm") for w, _, _ in words[t]):
+            t += 1
+        if t >= len(segs):
+            continue
+        wa, wb = [w for w, _, _ in words[s]], [w for w, _, _ in words[t]]
+        for k in range(min(len(wa), len(wb) - 1), 0, -1):
+            if wa[-k:] != wb[:k]:
+                continue
+            head = wa[-k]
+            if (k == 1 and head in _ART) or head in _REQUEST_OPENERS or head in ("i", "we") \
+                    or head in _ACTION_VERBS:
+                blank(words[s][-k][1], words[t][0][1])
+                break
+    for s, ws in enumerate(words):
+        plain = [w for w, _, _ in ws]
+        if plain and _aside_words(plain, lex) and len(segs) > 1:
+            blank(ws[0][1], ws[-1][2])
+            if s + 1 < len(words):
+                nxt = [x for x in words[s + 1] if x[0] not in ("um", "uh", "so", "okay", "ok")]
+                if nxt and nxt[0][0] == "but":
+                    blank(nxt[0][1], nxt[0][2])
+        elif len(plain) >= 2 and plain[-1] == "right" and all(w in _LEADING for w in plain[:-1]) and s:
+            blank(ws[-1][1], ws[-1][2])
+        elif plain and s and all(w in _LEADING and w != "right" for w in plain):
+            blank(ws[0][1], ws[-1][2])  # "..., yes, the ladle": a word search settling
+    for s in range(len(words) - 1):
+        said = [w for w, _, _ in words[s]]
+        if len(said) >= 3 and said[-3] == "what" and said[-2] in ("i", "we") and said[-1] in ("need", "want", "like"):
+            t = s + 1
+            while t < len(words) and _aside_filler(words[t]):
+                t += 1
+            if t > s + 1 and t < len(words) and words[t] and words[t][0][0] in ("is", "was"):
+                blank(words[s][-3][1], words[s][-3][2])
+                blank(words[t][0][1], words[t][0][2])
+    return "".join(chars)
+
+
+def _aside_filler(ws: list[tuple[str, int, int]]) -> bool:
+    """A segment that is all filler once masked (an interrupting "if you don't mind")."""
+    return not any(w.strip() for w in _FILLER_RE.sub(" ", " ".join(w for w, _, _ in ws)).split())
+
+
 def content_words(instruction: str) -> list[tuple[str, int, int]]:
     """(word, start, end) of the content words of ``instruction`` (lower case; offsets
     into the original text). ``n't`` yields the word ``not`` at its own offsets."""
@@ -423,6 +569,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the green jug, the white one I mean"
     text_c = _FRONTED_CORRECTION_RE.sub(_retract_fronted, text_c)  # "the big jar, sorry, grab the small one"
     text_c = _REDO_RE.sub(_retract_redo, text_c)  # "take the cup to the sink, sorry, put it on the tray"
+    text_c = _mask_discourse(text_c)  # asides, restarts, broken clefts: spoken discourse, no content
     masked = _USER_VIEW_RE.sub(lambda m: " " * len(m.group(0)), text_c)
     masked = _FILLER_RE.sub(lambda m: " " * len(m.group(0)), masked)
     masked = _SPOKEN_MARK_RE.sub(lambda m: " " * len(m.group(0)), masked)

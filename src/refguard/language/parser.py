@@ -780,8 +780,8 @@ def tag(words: list[str], tables: _Tables | None = None,
         else:
             put(Token(WORD, w, t.lex.singular(w)), i, i + 1)
         i += 1
-    out = _viewpoints(_edges(_recipients(_future_frames(_compound_heads(_told_before(
-        _context(_having_done(_vague_hedges(_vertical_ranks(_counting(_uniqueness(toks))))))))))))
+    out = _viewpoints(_discourse(_edges(_recipients(_future_frames(_compound_heads(_told_before(
+        _context(_having_done(_vague_hedges(_vertical_ranks(_counting(_uniqueness(toks)))))))))))))
     return [Token(x.kind, x.text, x.value, x.start, x.end, k) for k, x in enumerate(out)]
 
 
@@ -3707,6 +3707,228 @@ class _Chunker:
         return spec.relation or "near"
 
 
+# ----------------------------------------------------------------------------------------
+# Spoken discourse: asides, restarts, wh-clefts (token passes run by ``tag``)
+# ----------------------------------------------------------------------------------------
+
+#: The speaker as the subject of a clause ("I always mix that up", "we were saying"): a
+#: remark about the speaker, unless its verb asks for something (want / need / would like).
+_SPEAKER_SUBJECTS = frozenset(("i", "we", "i am", "we are"))
+#: Verbs of discourse formulas said to the listener that ask for no action ("don't ask me
+#: why", "don't worry about it", "don't laugh").
+_FORMULA_VERBS = frozenset(("ask", "worry", "mind", "laugh", "judge", "panic", "fret"))
+#: Words that judge the request or the moment, never an object's look ("this is kind of a
+#: weird one", "it's a silly request"); a description word of an object is none of these.
+_EVALUATIVE = frozenset(("weird", "odd", "strange", "unusual", "silly", "funny", "tricky", "easy", "simple", "quick",
+                         "hard", "difficult", "tough", "crazy", "busy", "mad", "rough", "dumb", "stupid", "random",
+                         "bizarre", "awkward", "big ask"))
+#: Words of an "it / this" remark that place it in time or in the telling ("it's been a long
+#: day", "this is going to sound odd", "it may seem strange"), not in the scene.
+_REMARK_WORDS = frozenset(("been", "going", "gonna", "sound", "sounds", "seem", "seems", "sounded", "seemed"))
+#: Self-addressed questions of a word search or a lost thread: "where was I", "what's it
+#: called", "how do I say this" (a wh-word, an auxiliary, then a pronoun).
+_WH_WORDS = frozenset(("where", "what", "how"))
+_AUXILIARIES = frozenset(("is", "was", "were", "are", "am", "do", "did", "does", "'s"))
+_SELF_PRONOUNS = frozenset(("i", "we", "it", "you", "i am", "we are"))
+_DEFINITE = frozenset(("the", "this", "that", "these", "those", "my", "your", "our", "his", "her", "their", "its"))
+#: A request verb said by the speaker subject: the clause asks, it is no aside.
+_REQUEST_VERB_WORDS = ("want", "need", "like", "love", "wish", "require")
+
+
+def _segments(toks: list[Token]) -> list[tuple[int, int]]:
+    """(start, end) of each run of tokens between punctuation."""
+    out, a = [], 0
+    for k, t in enumerate(toks + [Token(PUNCT, ",")]):
+        if t.kind == PUNCT:
+            if k > a:
+                out.append((a, k))
+            a = k + 1
+    return out
+
+
+def _opening(seg: list[Token]) -> int:
+    """Index of the first token of ``seg`` past its leading discourse words ("so", "and",
+    "yeah", "honestly")."""
+    j = 0
+    while j < len(seg):
+        t = seg[j]
+        if t.kind == AND or (t.kind == STOP and t.text in ("so", "but", "and", "well")) \
+                or (t.kind == FILLER and t.text not in _SPEAKER_SUBJECTS and t.text not in _WH_WORDS
+                    and t.text not in ("sorry", "do", "it is", "it 's", "it was")) \
+                or (t.kind == WORD and len(t.text) > 4 and t.text.endswith("ly")):
+            j += 1
+            continue
+        break
+    return j
+
+
+def _names_something(seg: list[Token], *, speaker: bool = False) -> bool:
+    """Does ``seg`` name an object, an attribute or a constraint? A lexicon noun, a side, a
+    cue, an ordinal, a number, a relation with a phrase after it, a colour / size /
+    material, a description word (unless it judges the request, modifies a noun after "a"
+    -- "a long week" --, or the speaker talks of themself), a word after a definite
+    determiner ("the coupe"; not an adverb: "those backwards"), "the one" / "that one"."""
+    det: str | None = None
+    for j, t in enumerate(seg):
+        nxt = seg[j + 1] if j + 1 < len(seg) else None
+        if t.kind in (NOUN, AF, CUE, ORD, REGION, SHADE, NUM, POSS, ITS):
+            return True
+        if t.kind == UNREP and t.text not in ("here", "there"):
+            return True
+        if t.kind == REL and nxt is not None and nxt.kind in (DET, NOUN, ADJ, NUM, ORD, POSS, AF, REGION, SHADE, ONE):
+            return True
+        if t.kind == ADJ:
+            key = t.value[0] if isinstance(t.value, tuple) else None
+            if key in ("color", "size", "material") or not (
+                    speaker or t.text in _EVALUATIVE
+                    or (det in ("a", "an") and nxt is not None and nxt.kind == WORD)):
+                return True
+        if t.kind == DET or (t.kind == THAT and not (nxt is not None and nxt.kind in (MARKER, STOP, FILLER))):
+            det = t.text
+        elif t.kind == WORD and det in _DEFINITE and not t.text.endswith(("ly", "wards")):
+            return True
+        elif t.kind == ONE and det in _DEFINITE and not (j and seg[j - 1].text == "which"):
+            return True
+        elif t.kind == PRON and t.text in ("that one", "this one"):
+            return True
+    return False
+
+
+def _aside_segment(seg: list[Token]) -> bool:
+    """A clause that names no object and asks nothing: a remark about the speaker ("I was
+    thinking", "I always mix that up"), about the moment or the request ("it's been a long day",
+    "this is kind of a weird one"), a self-addressed question ("where was I", "what's it
+    called"), "nothing fancy", an apology for asking ("sorry to bother you"), a formula ("don't
+    ask me why"). Never when it names an object or a constraint (:func:`_names_something`)."""
+    j = _opening(seg)
+    if j >= len(seg):
+        return False
+    t, rest = seg[j], seg[j + 1:]
+    if t.kind == FILLER and t.text in _SPEAKER_SUBJECTS:
+        return bool(rest) and not _requests(rest) and not _names_something(rest, speaker=True)
+    if t.text in _WH_WORDS and len(rest) >= 3 and rest[0].text in _AUXILIARIES and rest[1].text == "the" \
+            and rest[2].text in ("word", "name") and len(rest) == 3:
+        return True  # "what's the word"
+    if _names_something(seg[j:]):
+        return False
+    if t.text in ("it is", "it 's", "it was") or (t.text in ("it", "this", "that") and rest
+                                                  and rest[0].text in _AUXILIARIES | {"has", "had", "might", "may",
+                                                                                      "will", "would"}):
+        return any(x.text in _REMARK_WORDS for x in rest) \
+            or any(x.kind == ADJ and x.text in _EVALUATIVE for x in rest)
+    if t.text in _WH_WORDS and len(rest) >= 2 and rest[0].text in _AUXILIARIES:
+        return rest[1].text in _SELF_PRONOUNS or (rest[1].text == "the" and len(rest) > 2
+                                                   and rest[2].text in ("word", "name"))
+    if t.text == "nothing":
+        return True
+    if t.text == "sorry" and rest and rest[0].text.split()[0] == "to":
+        return True  # "sorry to bother you, but ..."
+    if t.text == "do" and len(rest) >= 2 and rest[0].text in ("not", "never") and rest[1].text in _FORMULA_VERBS:
+        return True
+    return False
+
+
+def _requests(rest: list[Token]) -> bool:
+    """A request verb after the speaker subject ("I want ...", "I'd like ..."): the clause asks."""
+    return any(x.kind == VERB and (x.value == "want" or any(w in x.text for w in _REQUEST_VERB_WORDS))
+               or x.text in _REQUEST_VERB_WORDS for x in rest)
+
+
+def _speaker_story(seg: list[Token]) -> bool:
+    """A clause of what the speaker did or does that names an object ("I spilled tea on the
+    rug", "we used the big pan earlier"): no request, and the program cannot carry it, so it is
+    reported, never read as a second object to pick."""
+    j = _opening(seg)
+    if j >= len(seg) or seg[j].kind != FILLER or seg[j].text not in _SPEAKER_SUBJECTS:
+        return False
+    rest = seg[j + 1:]
+    return bool(rest) and rest[0].kind in (VERB, WORD, STOP, ADJ, MARKER) and not _requests(rest) \
+        and _names_something(rest, speaker=True)
+
+
+def _restart_copy(a: list[Token], b: list[Token]) -> int:
+    """How many tokens at the end of segment ``a`` the next segment ``b`` says again as its
+    start, when they are a request broken off and restarted ("could you, um, could you pass
+    ...", "put it, put it next to ...", "I want, I want the ..."; "the mug and the, uh, the
+    plate"): a copy that opens with a verb or a request frame, or a lone article; ``b`` goes
+    on past the copy. 0 when none."""
+    wa = [t.text for t in a]
+    wb = [t.text for t in b]
+    for k in range(min(len(wa), len(wb) - 1), 0, -1):
+        if wa[-k:] != wb[:k]:
+            continue
+        first = a[len(a) - k]
+        if first.kind == VERB or (first.kind == FILLER and first.text not in _HESITATIONS) \
+                or (k == 1 and first.kind == DET and first.text in ("the", "a", "an")):
+            return k
+    return 0
+
+
+def _discourse(toks: list[Token]) -> list[Token]:
+    """Spoken discourse read as fillers (the tokens keep their positions):
+
+    - a restart: the broken-off copy of a request said again after a pause ("could you,
+      um, could you pass the tape" reads "could you pass the tape"; :func:`_restart_copy`),
+      with the pause marks and hesitations between the two copies;
+    - an aside (:func:`_aside_segment`), with a "but" that opens the clause after it
+      ("this will sound odd, but put ...");
+    - a wh-cleft broken by an aside ("what I need, if that's all right, is the ..."): "what"
+      and "is" are the frame of the request verb, which stays.
+    """
+    out = list(toks)
+    segs = _segments(out)
+    # restarts: a segment, optionally a segment of hesitations only, then the copy
+    for s, (a0, a1) in enumerate(segs):
+        nxt = s + 1
+        if nxt < len(segs) and all(out[x].kind == FILLER and out[x].text in _HESITATIONS
+                                   for x in range(*segs[nxt])):
+            nxt += 1
+        if nxt >= len(segs):
+            continue
+        b0, b1 = segs[nxt]
+        k = _restart_copy(out[a0:a1], out[b0:b1])
+        if k:
+            for x in range(a1 - k, b0):
+                out[x] = out[x].again(FILLER)
+    segs = _segments(out)
+    for s, (a0, a1) in enumerate(segs):
+        seg = out[a0:a1]
+        if s and len(seg) >= 2 and seg[-1].kind == AF and seg[-1].text == "right" \
+                and all(t.kind == FILLER for t in seg[:-1]):
+            out[a1 - 1] = seg[-1].again(FILLER)  # "..., oh right, move the ...": the thread found again
+            continue
+        if s and _speaker_story(seg):
+            for x in range(a0, a1):
+                if out[x].kind not in (FILLER, PUNCT):
+                    out[x] = out[x].again(UNREP)
+            continue
+        if all(t.kind == FILLER for t in seg) or not _aside_segment(seg):
+            continue
+        if len(segs) == 1:
+            break  # nothing else is said: leave it to the parser's own error
+        for x in range(a0, a1):
+            out[x] = out[x].again(FILLER)
+        if s + 1 < len(segs):
+            b0 = segs[s + 1][0]
+            while b0 < segs[s + 1][1] and out[b0].kind == FILLER:
+                b0 += 1
+            if b0 < segs[s + 1][1] and out[b0].kind == STOP and out[b0].text == "but":
+                out[b0] = out[b0].again(FILLER)
+    # a cleft broken by an aside: "what I need, <aside>, is ..."
+    for k, t in enumerate(out):
+        if t.text != "what" or t.kind != FILLER or k + 2 >= len(out) or out[k + 1].text not in _SPEAKER_SUBJECTS \
+                or out[k + 2].kind != VERB:
+            continue
+        j = k + 3
+        while j < len(out) and (out[j].kind in (PUNCT, FILLER)):
+            j += 1
+        if j > k + 3 and j < len(out) and out[j].text in ("is", "was") and any(
+                out[x].kind == PUNCT for x in range(k + 3, j)):
+            for x in range(k + 3, j + 1):
+                out[x] = out[x].again(FILLER)
+    return out
+
+
 def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
     """Split the tag stream into clauses, each with the boundary that opened it."""
     clauses: list[tuple[list[Token], str]] = []
@@ -4132,17 +4354,18 @@ def _restated_side(c: "_Clause", prims: list[PrimitiveQuery]) -> bool:
 def _restates(c: "_Clause", named: ObjectPhrase | None) -> bool:
     """Is verbless ``c`` an apposition that names the object just named again, more exactly
     ("the clipboard and the pen, the black pen", "put the glass on the tray, the round tray")?
-    Same noun, after a comma, with a colour / size / material, a quality or a relation more
-    and none that clashes (a clash is another object: "the red mug, the blue mug")."""
+    Same noun, after a comma, with no colour / size / material that clashes (a clash is
+    another object: "the red mug, the blue mug"); a bare repeat names it again too ("the
+    corkscrew, what's the word, the corkscrew")."""
     t = c.target
     if t is None or named is None or t.head is None or (t.generic and named.category != "object") or t.pron \
             or t.ref is not None or c.too \
             or c.boundary != "comma" or c.negated or c.af or t.count is not None or _opens_with_and(c):
         return False
     said = dict(named.attributes)
-    more = len([x for x in c.toks if x.kind in (ADJ, SHADE, WORD, NOUN)]) > len(t.head.split())
-    return t.head == named.category and bool(t.attrs or c.links or more) \
-        and not any(k in said and said[k] != v for k, v in t.attrs.items())
+    # (a bare repeat is the same object too: a word search settling on the name, "the
+    # corkscrew thing, yes, the corkscrew")
+    return t.head == named.category and not any(k in said and said[k] != v for k, v in t.attrs.items())
 
 
 def _gapped_destination(clauses: list["_Clause"], idx: int) -> list["_Link"]:

@@ -1,0 +1,154 @@
+"""The offline parser on spoken discourse (issue 9): the frames people wrap a request in.
+
+Asides that name no object and ask nothing are consumed (never one that names an object or a
+constraint); a request broken off and restarted keeps the later copy; a wh-cleft an aside
+interrupts is still the request. Every sentence here is written for this file (none is a
+corpus line), in several voices and with several objects; each is also checked with the
+independent coverage checker (no content word lost).
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from refguard.language import parse
+from refguard.language.coverage import check
+
+from lang_kit import prims, spans
+
+
+def lossless(text: str) -> None:
+    rep = check(text, parse(text, guard=False))
+    assert rep.ok, f"{text!r}: {rep.describe()}"
+
+
+def summary(text: str) -> list[tuple]:
+    """(action, target category or ref, first anchor's relation and category) per primitive,
+    with the pick + held place pair read as one put (as the benches read it)."""
+    out: list[tuple] = []
+    for p in prims(text, guard=False):
+        t = p["target"]
+        a = p["anchors"][0] if p["anchors"] else None
+        row = (p["action"], t.get("category") or t.get("ref"),
+               (a["relation"], a.get("category") or a.get("ref")) if a else None)
+        if out and row[0] == "place" and row[1] == "held" and out[-1][0] == "pick" and out[-1][2] is None:
+            out[-1] = ("place", out[-1][1], row[2])
+            continue
+        out.append(row)
+    return out
+
+
+# ------------------------------------------------------------------ asides: consumed
+
+@pytest.mark.parametrize("text, want", [
+    ("it has been such a long week, hand me the stapler please", [("pick", "stapler", None)]),
+    ("honestly I'm exhausted today, um, just put the spoon in the drawer", [("place", "spoon", ("in", "drawer"))]),
+    ("so, I was wondering, could you pass me the scissors", [("pick", "scissors", None)]),
+    ("put the lid on the pot, don't ask me why", [("place", "lid", ("on", "pot"))]),
+    ("okay, this is going to sound odd, but put the sock in the bowl", [("place", "sock", ("in", "bowl"))]),
+    ("where were we, oh right, move the kettle onto the tray", [("place", "kettle", ("on", "tray"))]),
+    ("pass me the ruler, nothing urgent", [("pick", "ruler", None)]),
+    ("I'm so sorry, it's been a crazy morning, could you grab the remote", [("pick", "remote", None)]),
+    ("sorry to interrupt, could you hand me the pliers", [("pick", "pliers", None)]),
+    ("sorry to be a pain, but would you mind moving the vase onto the shelf", [("place", "vase", ("on", "shelf"))]),
+    ("drop the keyring into the bowl, we were chatting earlier", [("place", "keyring", ("in", "bowl"))]),
+    ("fetch me the corkscrew, what's the word, the corkscrew", [("pick", "corkscrew", None)]),
+])
+def test_an_aside_that_names_nothing_is_consumed(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, side", [
+    ("grab the jar on the right, I never remember which one is which", "rightmost"),
+    ("take the cup on the left, I always get those backwards", "leftmost"),
+])
+def test_a_remark_of_the_speaker_keeps_the_side_said_before_it(text, side):
+    p = prims(text, guard=False)
+    assert len(p) == 1 and p[0]["action"] == "pick"
+    assert [a["relation"] for a in p[0]["anchor_free"]] == [side] and not p[0]["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, attrs, af", [
+    ("grab the bottle, it is the green one", {"color": "green"}, []),
+    ("grab the mug, I think it's on the left", {}, ["leftmost"]),
+    ("take the jug, it's the big one", {"size": "large"}, []),
+])
+def test_a_clause_that_names_an_attribute_or_a_side_is_no_aside(text, attrs, af):
+    p = prims(text, guard=False)
+    assert len(p) == 1
+    assert p[0]["target"]["attributes"] == attrs
+    assert [a["relation"] for a in p[0]["anchor_free"]] == af
+
+
+@pytest.mark.parametrize("text, span", [
+    ("put the cup on the tray, the one I was drinking from", "drinking from"),
+    ("pass me the towel, I spilled tea on the rug", "spilled tea on the rug"),
+])
+def test_a_remark_that_names_an_object_or_describes_one_is_reported(text, span):
+    p = parse(text).to_json()
+    assert any(span in s for s in spans(p)), spans(p)
+
+
+def test_a_condition_said_of_the_object_is_never_consumed():
+    # "it's a bit cracked": a state of the object, not a remark on the request
+    text = "hand me the saucer, it's a bit cracked"
+    p = parse(text).to_json()
+    assert p["primitives"] and any("cracked" in s for s in spans(p))
+
+
+# ------------------------------------------------------------------ restarts: the later copy
+
+@pytest.mark.parametrize("text, want", [
+    ("can you, uh, can you hand me the tape", [("pick", "tape", None)]),
+    ("put the fork, put the fork in the sink", [("place", "fork", ("in", "sink"))]),
+    ("grab the book and set it, set it down on the shelf", [("place", "book", ("on", "shelf"))]),
+    ("I need, I need the blue folder", [("pick", "folder", None)]),
+    ("could you, could you please bring me the charger", [("pick", "charger", None)]),
+    ("move the, the kettle onto the stove", [("place", "kettle", ("on", "stove"))]),
+    ("would you, um, would you slide the coaster next to the lamp", [("place", "coaster", ("next_to", "lamp"))]),
+    ("drop the coin, er, drop the coin in the jar", [("place", "coin", ("in", "jar"))]),
+])
+def test_a_restarted_request_keeps_the_later_copy(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+def test_a_restart_keeps_the_attributes_said_once():
+    p = prims("I need, I need the blue folder", guard=False)
+    assert p[0]["target"]["attributes"] == {"color": "blue"}
+    lossless("I need, I need the blue folder")
+
+
+def test_a_restated_phrase_is_no_restart():
+    # an apposition repeats a noun phrase, not a request: its words stay words
+    from refguard.language.parser import FILLER, default_parser
+    toks = default_parser().tokens("put the mug on the plate, the plate by the window")
+    assert [t.text for t in toks if t.kind == FILLER] == []
+
+
+def test_a_word_search_settles_on_the_name():
+    for text in ("bring me the ladle thing, yes, the ladle", "fetch me the corkscrew, what's the word, the corkscrew"):
+        p = prims(text, guard=False)
+        assert len(p) == 1 and p[0]["target"]["category"] in ("ladle", "corkscrew")
+        lossless(text)
+
+
+def test_a_restart_inside_a_coordinated_list_keeps_both_objects():
+    text = "the pen and the, um, the pencil, both of those go in the cup"
+    assert summary(text) == [("place", "pen", ("in", "cup")), ("place", "pencil", ("in", "cup"))]
+    lossless(text)
+
+
+# ------------------------------------------------------------------ clefts broken by an aside
+
+@pytest.mark.parametrize("text, want", [
+    ("so what I need, if that's okay, is the two mugs on the tray", [("place", "mug", ("on", "tray"))]),
+    ("what I want, if you don't mind, is the stapler", [("pick", "stapler", None)]),
+])
+def test_a_cleft_interrupted_by_an_aside_is_the_request(text, want):
+    assert summary(text) == want
+    lossless(text)
