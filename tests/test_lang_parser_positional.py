@@ -1489,3 +1489,45 @@ def test_touching_is_next_to(text):
 def test_on_my_monitor_is_the_camera_view():
     p = one("on my monitor, the leftmost kettle")
     assert p["frame_cue"] == "camera" and af(p) == [("leftmost", 1)] and not spans(p)
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("centre kettle please", "center"),
+    ("center jug, take it", "center"),
+])
+def test_centre_opening_a_terse_phrase_is_the_centre_one(text, rel):
+    p = prims(text)[0]
+    assert af(p) == [(rel, 1)] and not spans(p)
+
+
+def test_centre_before_a_determiner_stays_the_verb():
+    p = prims("center the kettle on the tray")[-1]
+    assert p["anchors"][0]["category"] == "tray"
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("take the kettle of middle", "middle"), ("the jug of left", "leftmost"), ("grab the tin of centre", "center"),
+])
+def test_of_middle_without_its_article_is_the_middle_one(text, rel):
+    p = one(text)
+    assert af(p) == [(rel, 1)] and not spans(p)
+
+
+def test_a_size_superlative_the_lexicon_lacks_ranks_by_size():
+    p = one("tiniest jug out of the four")
+    assert af(p) == [("smallest", 1)] and not spans(p)
+
+
+def test_a_bin_of_contents_is_a_vessel_not_a_part():
+    assert one("grab the bin of bolts")["target"]["category"] == "bolt bin"
+    a = prims("put the nut in the bottom bin of the rack")[-1]["anchors"][0]
+    assert a.get("part") == "bottom bin" and a["part_of"]["category"] == "rack"
+
+
+@pytest.mark.parametrize("text, key, kept, gone", [
+    ("hand me the jug of plastic, not of glass", "material", "plastic", "glass"),
+    ("the tin of metal, not of wood", "material", "metal", "wood"),
+])
+def test_a_material_said_with_of_and_negated_is_excluded(text, key, kept, gone):
+    t = one(text)["target"]
+    assert t["attributes"] == {key: kept} and t["exclude"] == [{"category": None, "attributes": {key: gone}}]

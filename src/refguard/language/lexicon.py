@@ -317,7 +317,7 @@ for _d, (_rel_name, _af) in _DIR.items():
           f"to/on/at/towards/toward/onto/in {{P}} {_d}hand side of",
           "{P} " + _d + " of", f"to/on/at/towards/toward/onto/in {_d} side/hand/end? of",
           f"to/on/at the immediate/direct {_d} of"], relation=_rel_name)
-    _rel([f"of the {_d}", f"of the {_d} side"], af=_af)  # "the bowl of the left" (non-native "on the left")
+    _rel([f"of the {_d}", f"of the {_d} side", f"of {_d}", f"of {_d} side"], af=_af)  # "the bowl of (the) left"
     _rel([f"{_d}most", f"{_d} most", f"most {_d}", f"far {_d}", f"furthest/farthest/extreme {_d}",
           f"furthest/farthest to/on the {_d}", f"{_d}most side",
           f"to/on/at/towards/toward/in {{P}} {_d}", f"to/on/at/towards/toward/in {{P}} {_d} side/hand/end/edge",
@@ -364,11 +364,11 @@ for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "c
          af="backmost", frame=_frame)
 
 _rel(["in/at {P} middle", "in/at {P} very/exact/dead/true middle", "middle", "midmost", "in/at {P} middle row",
-      "right/smack/dead in the middle", "of the middle"], af="middle")  # "the cup of the middle" (non-native)
+      "right/smack/dead in the middle", "of the middle", "of middle"], af="middle")  # "the cup of (the) middle"
 _rel(["in/at {P} middle of", "in/at {P} very/exact/dead/true middle of", "in/at middle of",
       "right/smack/dead/just/exactly in/at the middle of"], af="middle", drops_object=True)
 _rel(["in/at {P} center/centre", "in/at {P} very/exact/dead/true center/centre", "central", "centered", "centred",
-      "center/centre most", "dead center/centre", "of the center/centre"], af="center")
+      "center/centre most", "dead center/centre", "of the center/centre", "of center/centre"], af="center")
 _rel(["in/at {P} center/centre of", "in/at {P} very center/centre of", "in/at center/centre of",
       "right/smack/dead/just/exactly in/at the center/centre of"], af="center", drops_object=True)
 

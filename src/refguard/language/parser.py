@@ -1324,6 +1324,16 @@ def _describing_clauses(toks: list[Token]) -> list[Token]:
     return out
 
 
+def _verb_in_clause(toks: list[Token], k: int) -> bool:
+    """Is there a verb in ``toks[k:]`` before the clause ends (punctuation, "and", a sequence word)?"""
+    for u in toks[k:]:
+        if u.kind in (PUNCT, AND, SEQ):
+            return False
+        if u.kind == VERB:
+            return True
+    return False
+
+
 def _context(toks: list[Token]) -> list[Token]:
     """Resolve word-class ambiguities from the neighbours."""
     out: list[Token] = []
@@ -1424,9 +1434,14 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and tok.text in _POSITION_NOUNS and prev is not None and prev.kind == REL \
                 and prev.text in ("in", "at", "on"):
             out.append(tok.again(NOUN, tok.text))  # "the mug at position 2": a place in an order
-        elif tok.kind == VERB and tok.text in ("center", "centre") and prev is not None \
-                and (prev.kind in (NOUN, WORD, DET, POSS) or (prev.kind == REL and nxt is not None and nxt.kind == OF)):
-            out.append(tok.again(AF, "center"))  # "the table center", "from center of the table"
+        elif tok.kind == VERB and tok.text in ("center", "centre") and (
+                (prev is not None and (prev.kind in (NOUN, WORD, DET, POSS)
+                                       or (prev.kind == REL and nxt is not None and nxt.kind == OF)))
+                or ((prev is None or prev.kind in (PUNCT, FILLER)) and nxt is not None and nxt.kind in (NOUN, ADJ, SHADE)
+                    and not _verb_in_clause(toks, k + 1))):
+            # "the table center", "from center of the table", "centre plate please" (no other verb: no
+            # "centre the cup")
+            out.append(tok.again(AF, "center"))
         elif tok.kind == VERB and after_mod and tok.text in _PART_POSITIONS and nxt is not None \
                 and nxt.kind in (NOUN, WORD):
             out.append(tok.again(WORD, tok.text))  # "the lower drawer": a position word of a part, not "lower"
@@ -2069,6 +2084,9 @@ _REGION_WORDS = {"center": "center", "centre": "center", "middle": "center", "le
                  "front": "front", "back": "back", "rear": "back", "leftmost": "left", "rightmost": "right",
                  "frontmost": "front", "backmost": "back", "far": "back"}  # "far" as in "on the far side of"
 _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "section", "portion", "region", "quadrant", "zone")
+#: Part nouns that are also vessels of contents ("the bin of screws" = a screw bin): a part only with a
+#: position word or a parent that has parts ("the top bin", "the bin of the rack").
+_VESSEL_PARTS = ("bin",)
 #: Comparatives of distance said before a noun ("the closer jar", "the farther one"): the superlative.
 _DISTANCE_COMPARATIVES = {"closer": "closest_to", "nearer": "closest_to", "farther": "farthest_from",
                           "further": "farthest_from"}
@@ -2457,6 +2475,10 @@ class _Chunker:
                     and a1.value[0] in ("color", "size", "material"):
                 np.exclude.append(_NP(attrs={a1.value[0]: a1.value[1]}, idx=[tok.idx, a1.idx]))
                 self.i += 2  # "the non-red cup", "a not blue bowl": that attribute is excluded
+            elif k == WORD and not head_toks and tok.text in _SIZE_SUPERLATIVE and tok.text not in _PART_POSITIONS:
+                np.af.append(_SIZE_SUPERLATIVE[tok.text])  # "the tiniest cup" (a size word the lexicon lacks)
+                np.af_idx.append(tok.idx)
+                self.i += 1
             elif k == WORD and not head_toks and _graded(tok.text, self.lex) and self.at(NOUN, WORD, ONE, OF, ADJ, k=1):
                 graded = True
                 self.i += 1  # "the heaviest box", "the darker mug": a grade no program carries (reported)
@@ -2594,7 +2616,9 @@ class _Chunker:
                     np.one = False
                     head_toks, head_known = [], False
                     continue
-                part_head = head_toks[-1].value in V.PART_NOUNS
+                part_head = head_toks[-1].value in V.PART_NOUNS and not (
+                    head_toks[-1].value in _VESSEL_PARTS and not pos_toks and not self._parent_has_parts(1))
+                # ("the bin of screws": a vessel of contents; "the bottom bin of the rack": a part)
                 if part_head or (pos_toks and self._part_words(pos_toks)):
                     if allow_of:
                         save = self.i
@@ -2854,6 +2878,14 @@ class _Chunker:
                 np.rank_idx += [nxt.idx, nxt2.idx]
                 self.i += 2
 
+    def _parent_has_parts(self, k: int) -> bool:
+        """Does the phrase ``k`` tokens ahead name a whole with parts ("... of the cart")? Nothing moves."""
+        save = self.i
+        self.i += k
+        parent = self.np(allow_of=False)
+        self.i = save
+        return parent is not None and parent.head is not None and self._has_parts(parent)
+
     def _has_parts(self, parent: _NP) -> bool:
         """Is ``parent`` (the complement of "the top tray of the Y") a whole that has parts --
         furniture, an appliance, a holder -- rather than contents ("the second spool of
@@ -3040,6 +3072,14 @@ class _Chunker:
                 owner_extra = than_tok.idx
                 if owner is not None:
                     owner.idx.append(owner_extra)
+                self.i += 2
+                continue
+            if neg is not None and owner is not None and k == OF and (a1 := self.peek(1)) is not None \
+                    and a1.kind == ADJ and a1.value[0] in ("material", "color") \
+                    and (self.peek(2) is None or self.at(PUNCT, AND, SEQ, FILLER, VERB, k=2)):
+                # "the plate of plastic, not of glass": the material (colour) said with "of", excluded
+                owner.exclude.append(_NP(attrs={a1.value[0]: a1.value[1]}, idx=[neg.idx, tok.idx, a1.idx]))
+                neg = None
                 self.i += 2
                 continue
             if neg is not None and owner is not None and k in (ADJ, DET, NOUN, WORD, ONE, SHADE, THAT) \
@@ -4661,6 +4701,11 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             elif t0.kind == STOP and t0.text == "but" and ch.at(REL, AF, k=1):
                 c.idx.append(t0.idx)  # "the cup on my left, but on your left too": one more constraint
             ch.i += 1
+        if c.negated and ch.at(OF) and (a1 := ch.peek(1)) is not None and a1.kind == ADJ \
+                and a1.value[0] in ("material", "color") and all(t.kind in (PUNCT, FILLER) for t in body[ch.i + 2:]):
+            # "..., not of glass": the material (colour) said with "of" ("the plate of plastic")
+            c.target = _NP(attrs={a1.value[0]: a1.value[1]}, idx=[body[ch.i].idx, a1.idx])
+            return c
         head = ch.peek()
         if head is not None and head.text in _AVOID_VERBS:
             # "avoid touching the kettle; instead, fetch the teapot": how (not) to act, which
