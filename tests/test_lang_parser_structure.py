@@ -1775,3 +1775,27 @@ def test_a_material_noun_ending_a_name_is_its_head(text, cat):
 ])
 def test_a_shade_word_that_names_a_thing_is_a_noun_at_the_phrase_end(text, cat, attrs):
     assert prims(text)[0]["target"] == {"category": cat, "attributes": attrs}
+
+
+# ------------------------------------------------------------- a set named first, the scene described
+
+@pytest.mark.parametrize("text, cat, attrs, af", [
+    ("the spoons, grab the biggest one", "spoon", {}, [{"relation": "largest"}]),
+    ("the jars, um, could you take the second one from the right", "jar", {}, [{"relation": "rightmost", "rank": 2}]),
+    ("there are three mugs here, take the blue one", "mug", {"color": "blue"}, []),
+    ("so there's a bunch of pencils, I want the red one", "pencil", {"color": "red"}, []),
+])
+def test_a_set_said_first_gives_the_noun_of_the_one_picked(text, cat, attrs, af):
+    q = one(text)
+    assert q["target"] == {"category": cat, "attributes": attrs} and q["anchor_free"] == af and not q["unparsed"]
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("there are two bowls, take the green bowl", "bowl"),
+    ("there is a sponge, pass it", "sponge"),
+])
+def test_a_scene_description_is_no_request(text, cat):
+    q = one(text)
+    assert q["target"]["category"] == cat and not q["unparsed"]
+    lossless(text)

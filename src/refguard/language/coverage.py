@@ -229,6 +229,10 @@ directly immediately slightly exactly
 teh hte adn taht thsi wiht jsut yuo fomr inot
 """.split())
 
+#: Words of a scene description "there are (like) four glasses here" that state no request.
+_SET_WORDS_OF_SCENE = frozenset("two three four five six seven eight nine ten several few couple bunch lot lots "
+                                "many some here there".split())
+
 #: Word -> meaning keys it may express. ``*`` keys are meta keys (see the module doc).
 _TABLE: dict[str, tuple[str, ...]] = {}
 
@@ -626,6 +630,10 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
             # ("it plate on top put": a postposition before a final verb, "on top" of the word before)
             out.append(("on-top-of", s, e))
             continue
+        if re.search(r"(?:^|[,.;!?]\s*)(?:so\s+|um\s+|uh\s+|ok\s+|okay\s+|well\s+)?there(?:'s|\s+is|\s+are|s)\s+"
+                     r"(?:(?:like|about|some|maybe|roughly|a\s+bunch\s+of|a\s+few|a\s+couple\s+of|a\s+lot\s+of|lots\s+of|"
+                     r"several|many|[a-z]+)\s+){0,3}$", masked[max(0, s - 48):s]) and w in _SET_WORDS_OF_SCENE:
+            continue  # "there are like four glasses, ...": the scene described (parser._existential)
         if w == "only" and re.match(r"\s*(?:[.!?,;]|$)", after) and re.search(r"[a-z]\s+$", masked[max(0, s - 3):s]):
             continue  # "give me the marker only": just that object (the program names it)
         if w in ("other", "others", "rest") and re.search(r"\bbetween\s+(?:the\s+)?$", masked[max(0, s - 14):s]) \

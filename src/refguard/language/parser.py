@@ -4490,6 +4490,17 @@ def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None"
     return None
 
 
+def _existential(c: "_Clause") -> bool:
+    """Does the clause open with "there is / are" ("there are like four glasses", "there's a
+    bunch of cups here"): the scene described, not a request?"""
+    for t in c.toks:
+        if t.kind == FILLER and t.text in ("there is", "there are", "there 's"):
+            return True
+        if t.kind not in (PUNCT, FILLER):
+            return False  # ("so, um, there's ...": fillers before it are the speaker's)
+    return False
+
+
 def _verbless_list(clauses: list["_Clause"], idx: int) -> bool:
     """Is clause ``idx`` in a list of objects none of which has a verb (walking back over the
     clauses opened by "and")? "take the spoon and the fork, put both in the drawer" is a pick
@@ -5039,6 +5050,24 @@ class OfflineParser:
                                      and (d.links or d.af) and d.boundary in ("comma", "stop"))
                             and not (d.verb is None and d.target is not None and d.target.one and not d.target.head
                                      and not d.negated and d.boundary == "comma")), None)
+                nt0 = nxt.target if nxt is not None and nxt.verb is not None else None
+                if c.target is not None and c.target.head and not c.negated and not c.links \
+                        and (c.target.plural or _existential(c)) and nt0 is not None and nt0.head is None \
+                        and not nt0.pron and nt0.ref is None \
+                        and (nt0.one or nt0.af or nt0.rank is not None or nt0.sup is not None):
+                    # "the candles, um, could you grab the tallest one", "there are four glasses, I want the
+                    # third one from my left": the set named first gives the noun the ranked one leaves out
+                    nt0.head = c.target.head
+                    used.update(c.idx + c.target.all_idx() + ([t.idx for t in c.toks] if _existential(c) else []))
+                    merged_into[order[id(c)]] = order[id(nxt)]
+                    continue
+                if c.target is not None and _existential(c) and not c.negated and not c.links \
+                        and not (nt0 is not None and nt0.pron) and any(d.verb is not None for d in clauses[idx + 1:]):
+                    # "there are three cups here, take the red cup": the scene described, no request (its
+                    # words are read; "there's a cup, take it" keeps the cup as the pronoun's antecedent)
+                    used.update(t.idx for t in c.toks)
+                    merged_into[order[id(c)]] = order[id(nxt)] if nxt is not None else order[id(c)]
+                    continue
                 if c.target is not None and c.target.head and not c.negated and nxt is not None \
                         and nxt.verb is not None and nxt.verb.value == "place" and nxt.there is not None \
                         and nxt.target is not None and not any(not l.spec.source for l in nxt.links):
