@@ -1,4 +1,4 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout8.jsonl)
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout9.jsonl)
 and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
@@ -7,15 +7,16 @@ late in session 4 (the second fresh split) and is tuned on from its first scored
 5); ``heldout4`` and ``heldout5`` were written in session 5 and are tuned on from their first
 scored runs (session 5); ``heldout6`` was written in session 5 (its third fresh split) and is
 tuned on from its first scored run (session 6); ``heldout7`` was written in session 6 (its
-first fresh split) and is tuned on from its first scored run (session 6); ``heldout8`` is the
-untouched split, the second fresh split of session 6. These tests check the splits' *shape*
-only: ids, split names, classes and sources, that every expected program and every scene
-loads, that spans sit inside the text and outcomes name objects of their scene. They never
-parse or ground a heldout8 instruction (no parser output for it may be seen: it is the
-untouched split). The bench plumbing is exercised on a temporary corpus whose heldout*.jsonl
-files are made of dev rows, and on synthetic bench items.
+first fresh split) and is tuned on from its first scored run (session 6); ``heldout8`` was
+written in session 6 (its second fresh split) and is tuned on from its first scored run
+(session 6); ``heldout9`` is the untouched split, the third fresh split of session 6. These
+tests check the splits' *shape* only: ids, split names, classes and sources, that every
+expected program and every scene loads, that spans sit inside the text and outcomes name
+objects of their scene. They never parse or ground a heldout9 instruction (no parser output
+for it may be seen: it is the untouched split). The bench plumbing is exercised on a
+temporary corpus whose heldout*.jsonl files are made of dev rows, and on synthetic bench items.
 
-While heldout8.jsonl is not built yet (its authors write it during session 6), the tests of
+While heldout9.jsonl is not built yet (its authors write it during session 6), the tests of
 its rows skip, saying so; its plumbing is tested either way.
 """
 
@@ -43,18 +44,19 @@ HELD4 = load_corpus(("heldout4",))
 HELD5 = load_corpus(("heldout5",))
 HELD6 = load_corpus(("heldout6",))
 HELD7 = load_corpus(("heldout7",))
-_HELD8_BUILT = (default_corpus_dir() / "heldout8.jsonl").is_file()
-HELD8 = load_corpus(("heldout8",)) if _HELD8_BUILT else []
-#: Skips a test of heldout8's rows only while the file does not exist yet.
-NEEDS_HELD8 = pytest.mark.skipif(not _HELD8_BUILT, reason="heldout8.jsonl is not built yet (written in session 6 "
+HELD8 = load_corpus(("heldout8",))
+_HELD9_BUILT = (default_corpus_dir() / "heldout9.jsonl").is_file()
+HELD9 = load_corpus(("heldout9",)) if _HELD9_BUILT else []
+#: Skips a test of heldout9's rows only while the file does not exist yet.
+NEEDS_HELD9 = pytest.mark.skipif(not _HELD9_BUILT, reason="heldout9.jsonl is not built yet (written in session 6 "
                                  "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
 SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, "heldout4": HELD4, "heldout5": HELD5,
-          "heldout6": HELD6, "heldout7": HELD7, **({"heldout8": HELD8} if _HELD8_BUILT else {})}
+          "heldout6": HELD6, "heldout7": HELD7, "heldout8": HELD8, **({"heldout9": HELD9} if _HELD9_BUILT else {})}
 
 
 def _built(split):
-    """The rows of a split (none for heldout8 while its file is not built yet)."""
-    return HELD8 if split == "heldout8" else load_corpus((split,))
+    """The rows of a split (none for heldout9 while its file is not built yet)."""
+    return HELD9 if split == "heldout9" else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -89,6 +91,10 @@ SOURCES7 = SOURCES7_A | {"crowd-4", "benchmark-paraphrase-6", "non-native-3", "r
 #: D-F's four (author F13).
 SOURCES8_A = {"hospital-ward", "music-shop", "pottery", "sushi-counter", "toy-repair", "laundry"}
 SOURCES8 = SOURCES8_A | {"crowd-5", "benchmark-paraphrase-7", "non-native-4", "hesitant-novice"}
+#: heldout9's voices, none used by an earlier split: parts A-C's six (author F14) and parts
+#: D-F's four (author F15).
+SOURCES9_A = {"aquarium-shop", "ski-rental", "dental-clinic", "flower-market", "print-shop", "picnic"}
+SOURCES9 = SOURCES9_A | {"crowd-6", "benchmark-paraphrase-8", "non-native-5", "busy-parent"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -152,11 +158,11 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
-def test_heldout8_is_the_untouched_split_scored_only_when_named():
-    assert CORPUS_SPLITS[-1] == "heldout8" and "heldout8" in NAMED_ONLY_SPLITS and "heldout7" in NAMED_ONLY_SPLITS
-    assert not {"heldout4", "heldout5", "heldout6", "heldout7", "heldout8"} & set(DEFAULT_CORPUS_SPLITS)
-    assert UNTOUCHED_SPLITS == {"heldout8"} and NOVEL_VIEWS["heldout8"] == "heldout8-novel"
-    assert NOVEL_VIEWS["heldout7"] == "heldout7-novel"
+def test_heldout9_is_the_untouched_split_scored_only_when_named():
+    assert CORPUS_SPLITS[-1] == "heldout9" and "heldout9" in NAMED_ONLY_SPLITS and "heldout8" in NAMED_ONLY_SPLITS
+    assert not {"heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9"} & set(DEFAULT_CORPUS_SPLITS)
+    assert UNTOUCHED_SPLITS == {"heldout9"} and NOVEL_VIEWS["heldout9"] == "heldout9-novel"
+    assert NOVEL_VIEWS["heldout7"] == "heldout7-novel" and NOVEL_VIEWS["heldout8"] == "heldout8-novel"
 
 
 def test_heldout4_size_classes_and_sources():
@@ -242,12 +248,11 @@ def test_heldout7_size_classes_and_sources():
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD7)
 
 
-@NEEDS_HELD8
 def test_heldout8_size_classes_and_sources():
     # pinned to the build of session 6 (370 items, 365 with a scene: parts A-C 193 by F12, all
     # with scenes; parts D-F 177 by F13; 19 with spans, 12 errors, 66 scene items deferring, 299
     # executing; every class at least 7 times)
-    assert "heldout8" in UNTOUCHED_SPLITS
+    assert "heldout8" not in UNTOUCHED_SPLITS  # tuned on from session 6
     assert len(HELD8) >= 370
     assert sum("scene" in r for r in HELD8) >= 365
     assert {r["class"] for r in HELD8} == CLASSES | {"correction"}
@@ -255,7 +260,7 @@ def test_heldout8_size_classes_and_sources():
     sources = {r["source"] for r in HELD8}
     assert sources == SOURCES8
     assert {r["source"] for r in HELD8 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES8_A
-    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    earlier = {r["source"] for s in CORPUS_SPLITS[:CORPUS_SPLITS.index("heldout8")] for r in load_corpus((s,))}
     assert not sources & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD8) >= 19
     assert sum(not r["expected"]["primitives"] for r in HELD8) >= 12  # unsupported verbs: errors
@@ -265,6 +270,30 @@ def test_heldout8_size_classes_and_sources():
     counts = Counter(r["class"] for r in HELD8)
     assert min(counts.values()) >= 7, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD8)
+
+
+@NEEDS_HELD9
+def test_heldout9_size_classes_and_sources():
+    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
+    # items each, >= 120 with a scene each)
+    assert "heldout9" in UNTOUCHED_SPLITS
+    assert len(HELD9) >= 240
+    assert sum("scene" in r for r in HELD9) >= 230
+    assert {r["class"] for r in HELD9} == CLASSES | {"correction"}
+    # its voices are new: none used by an earlier split; parts A-C use exactly their six
+    sources = {r["source"] for r in HELD9}
+    assert sources == SOURCES9
+    assert {r["source"] for r in HELD9 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES9_A
+    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    assert not sources & earlier
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD9) >= 15
+    assert sum(not r["expected"]["primitives"] for r in HELD9) >= 8  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD9) >= 40
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD9) >= 170
+    assert not [r["id"] for r in HELD9 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD9)
+    assert min(counts.values()) >= 5, counts
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD9)
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -286,7 +315,8 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7 + HELD8, ids=lambda r: r["id"])
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7 + HELD8 + HELD9,
+                         ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
     assert prog.instruction == row["instruction"]
@@ -316,11 +346,11 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout8 text is ever parsed); test.jsonl is empty."""
+    heldout9 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
     for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
                         ("heldout4", dev), ("heldout5", dev), ("heldout6", dev), ("heldout7", dev),
-                        ("heldout8", dev)):
+                        ("heldout8", dev), ("heldout9", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -338,7 +368,7 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored"
+    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored"
     assert not_scored_note(("dev",)) in report and every in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
     assert every in format_corpus_report(parse_bench.run_corpus_parse_bench(directory=tmp_path, classes=("plain",)))
@@ -346,36 +376,37 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout8_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+def test_heldout9_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout8",))
-    assert named.splits == ("heldout8",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout9",))
+    assert named.splits == ("heldout9",) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout8"] in report and "untouched: written in session 6 (second fresh split)" in report
-    assert "heldout8: not scored" not in report
-    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7: not scored" in report
-    for i in named.items:  # the report never shows a heldout8 instruction
+    assert SPLIT_BANNERS["heldout9"] in report and "untouched: written in session 6 (third fresh split)" in report
+    assert "heldout9: not scored" not in report
+    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
+    for i in named.items:  # the report never shows a heldout9 instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout8", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout8", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout8",))
-    assert pres.splits == ("heldout8",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout9", "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout9", "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout9",))
+    assert pres.splits == ("heldout9",)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout8"] in text
+    assert SPLIT_BANNERS["heldout9"] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
 
 
 @pytest.mark.parametrize("split,others,since", (
-    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7, heldout8", 5),
-    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7, heldout8", 5),
-    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7, heldout8", 5),
-    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7, heldout8", 6),
-    ("heldout7", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout8", 6)))
-def test_heldout3_to_heldout7_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
+    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9", 5),
+    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7, heldout8, heldout9", 5),
+    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7, heldout8, heldout9", 5),
+    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7, heldout8, heldout9", 6),
+    ("heldout7", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout8, heldout9", 6),
+    ("heldout8", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout9", 6)))
+def test_heldout3_to_heldout8_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
     _temp_corpus(tmp_path)
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
     report = ground_bench.format_report(named)
@@ -392,7 +423,7 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
     assert "heldout2: not scored" not in report
-    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
+    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -402,7 +433,7 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
+    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -413,7 +444,7 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
@@ -422,15 +453,18 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
              _pitem("heldout5-plain-002", "heldout5", True), _pitem("heldout6-plain-001", "heldout6", False),
              _pitem("heldout6-plain-002", "heldout6", True), _pitem("heldout7-plain-001", "heldout7", False),
              _pitem("heldout7-plain-002", "heldout7", True), _pitem("heldout8-plain-001", "heldout8", False),
-             _pitem("heldout8-plain-002", "heldout8", True))
+             _pitem("heldout8-plain-002", "heldout8", True), _pitem("heldout9-plain-001", "heldout9", False),
+             _pitem("heldout9-plain-002", "heldout9", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
                                                           "heldout3-plain-002", "heldout4-plain-002",
                                                           "heldout5-plain-002", "heldout6-plain-002",
-                                                          "heldout7-plain-002", "heldout8-plain-002"}))
+                                                          "heldout7-plain-002", "heldout8-plain-002",
+                                                          "heldout9-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
                           "heldout3-novel", "heldout4", "heldout4-novel", "heldout5", "heldout5-novel",
-                          "heldout6", "heldout6-novel", "heldout7", "heldout7-novel", "heldout8", "heldout8-novel")
-    assert [i.id for i in res.split("heldout8-novel")] == ["heldout8-plain-002"]
+                          "heldout6", "heldout6-novel", "heldout7", "heldout7-novel", "heldout8", "heldout8-novel",
+                          "heldout9", "heldout9-novel")
+    assert [i.id for i in res.split("heldout9-novel")] == ["heldout9-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
@@ -439,12 +473,13 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
     assert "secret heldout5-plain-001" in text  # heldout5 is tuned on from session 5: in full
     assert "secret heldout6-plain-001" in text  # heldout6 is tuned on from session 6: in full
     assert "secret heldout7-plain-001" in text  # heldout7 is tuned on from session 6: in full
-    assert "secret heldout8" not in text and "MISS [heldout8-plain-001] (plain, crowd)" in text
+    assert "secret heldout8-plain-001" in text  # heldout8 is tuned on from session 6: in full
+    assert "secret heldout9" not in text and "MISS [heldout9-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
     assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
                           "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001",
-                          "heldout8-plain-001"}
+                          "heldout8-plain-001", "heldout9-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
     assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
@@ -452,12 +487,13 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
     assert fails["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
     assert fails["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
     assert fails["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
-    assert set(fails["heldout8-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert fails["heldout8-plain-001"]["instruction"] == "secret heldout8-plain-001"
+    assert set(fails["heldout9-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
@@ -465,34 +501,37 @@ def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout8_texts():
              gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
              gitem("heldout5-plain-001", "heldout5", "I"), gitem("heldout6-plain-001", "heldout6", "I"),
              gitem("heldout7-plain-001", "heldout7", "I"), gitem("heldout8-plain-001", "heldout8", "I"),
-             gitem("heldout8-plain-002", "heldout8", "C"))
+             gitem("heldout9-plain-001", "heldout9", "I"), gitem("heldout9-plain-002", "heldout9", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
     assert "secret heldout3-plain-001" in text and "secret heldout4-plain-001" in text
     assert "secret heldout5-plain-001" in text and "secret heldout6-plain-001" in text
-    assert "secret heldout7-plain-001" in text and "secret heldout8" not in text
-    assert "[heldout8-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "secret heldout7-plain-001" in text and "secret heldout8-plain-001" in text
+    assert "secret heldout9" not in text
+    assert "[heldout9-plain-001] (plain, crowd)" in text and "not scored" not in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
     assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001",
-                           "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001", "heldout8-plain-001"}
+                           "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001", "heldout8-plain-001",
+                           "heldout9-plain-001"}
     assert misses["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert misses["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
     assert misses["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
     assert misses["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
-    assert set(misses["heldout8-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert misses["heldout8-plain-001"]["instruction"] == "secret heldout8-plain-001"
+    assert set(misses["heldout9-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
     assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5, heldout6, "
-                                               "heldout7, heldout8: not scored; scored only when named: --split "
-                                               "heldout / --split heldout2 / --split heldout3 / --split heldout4 / "
-                                               "--split heldout5 / --split heldout6 / --split heldout7 / "
-                                               "--split heldout8)")
-    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" \
+                                               "heldout7, heldout8, heldout9: not scored; scored only when named: "
+                                               "--split heldout / --split heldout2 / --split heldout3 / --split "
+                                               "heldout4 / --split heldout5 / --split heldout6 / --split heldout7 / "
+                                               "--split heldout8 / --split heldout9)")
+    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" \
         in not_scored_note(("heldout",))
-    assert "(heldout8: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
-                                                        "heldout6", "heldout7"))
+    assert "(heldout9: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
+                                                        "heldout6", "heldout7", "heldout8"))
     assert not_scored_note(NAMED_ONLY_SPLITS) is None
 
 
@@ -545,12 +584,20 @@ def test_heldout7_novel_ids_are_new_to_the_splits_before_it():
     assert all((r["class"], r["source"]) in seen for r in HELD7 if r["id"] not in novel)
 
 
-@NEEDS_HELD8
-def test_heldout8_novel_ids_are_new_to_every_other_split():
+def test_heldout8_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7}
     novel = {i for i in novel_ids() if i.startswith("heldout8-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD8 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD8 if r["id"] not in novel)
+
+
+@NEEDS_HELD9
+def test_heldout9_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7
+            + HELD8}
+    novel = {i for i in novel_ids() if i.startswith("heldout9-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD9 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD9 if r["id"] not in novel)
 
 
 def test_bench_cli_knows_the_splits():
@@ -568,14 +615,14 @@ def _code_text(paths):
 
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
 # status. heldout2 (tuned on from session 4), heldout3, heldout4 and heldout5 (tuned on from
-# session 5), heldout6 and heldout7 (tuned on from session 6) keep their guard (a quoted
-# corpus sentence is the mark of a one-case fix); heldout8 is the untouched split now.
+# session 5), heldout6, heldout7 and heldout8 (tuned on from session 6) keep their guard (a
+# quoted corpus sentence is the mark of a one-case fix); heldout9 is the untouched split now.
 
 
 @pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7",
-                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
+                                   "heldout8", pytest.param("heldout9", marks=NEEDS_HELD9)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 .. heldout8 instruction of two or more words occurs verbatim in
+    """No heldout2 .. heldout9 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure).
     A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
@@ -663,10 +710,10 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
     assert len(differ) <= 3, [r["id"] for r in differ]
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7",
-                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7", "heldout8",
+                                   pytest.param("heldout9", marks=NEEDS_HELD9)))
 def test_fresh_split_scene_labels_agree_with_an_independent_recomputation(split):
-    """The same recomputation on heldout4 .. heldout8 (no parser, no grounder): the only rows
+    """The same recomputation on heldout4 .. heldout9 (no parser, no grounder): the only rows
     allowed to differ are a near tie the hand label defers on (its note says so) or a target
     category that names no object of the scene."""
     checked, differ = _recompute(SPLITS.get(split, []))
@@ -778,7 +825,7 @@ def test_interpenetration_check_sees_two_boxes_in_one_place():
     assert _interpenetrating({"objects": [a, dict(b, position=[0.5, 0.25, 0.1])]}) == []
 
 
-@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7",
-                                   pytest.param("heldout8", marks=NEEDS_HELD8)))
+@pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7", "heldout8",
+                                   pytest.param("heldout9", marks=NEEDS_HELD9)))
 def test_fresh_split_scene_boxes_do_not_interpenetrate(split):
     assert not [(r["id"], p) for r in SPLITS.get(split, []) if "scene" in r for p in _interpenetrating(r["scene"])]
