@@ -1799,3 +1799,39 @@ def test_a_scene_description_is_no_request(text, cat):
     q = one(text)
     assert q["target"]["category"] == cat and not q["unparsed"]
     lossless(text)
+
+
+# ------------------------------------------------------------- held nouns, bare 'all', put after a pick list
+
+@pytest.mark.parametrize("text", ["put the held cup on the tray", "slide the grasped jar onto the shelf"])
+def test_the_grasped_noun_is_the_held_object(text):
+    q = one(text)
+    assert q["action"] == "place" and q["target"] == {"ref": "held"}
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat", [("grab all cup", "cup"), ("take all spoon from the drawer", "spoon")])
+def test_all_before_a_singular_noun_is_all_of_them(text, cat):
+    q = prims(text)[0]
+    assert q["target"]["category"] == cat and q["target"]["count"] == "all"
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, objs, dest", [
+    ("take the spoon and fork and put in the cup", ["spoon", "fork"], "cup"),
+    ("grab the cup and the plate and set on the tray", ["cup", "plate"], "tray"),
+])
+def test_a_put_with_no_object_after_a_coordinated_pick_puts_each(text, objs, dest):
+    q = prims(text)
+    assert [x["target"].get("category") for x in q[::2]] == objs
+    assert all(x["target"] == {"ref": "held"} and x["anchors"][0]["category"] == dest for x in q[1::2])
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("do us a favour and hand over the pliers, ta", "pliers"),
+    ("oh would you be a gem and pass me the tape", "tape"),
+])
+def test_favours_asked_for_us_and_endearments(text, cat):
+    assert one(text)["target"]["category"] == cat
+    lossless(text)

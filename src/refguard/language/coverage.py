@@ -120,7 +120,7 @@ FILLER_PHRASES = (
     r"(?:would|is) it (?:be )?possible (?:for (?:you|u) )?to", r"i(?:'d| would) love it if you (?:could|would)",
     r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
-    r"do me a (?:(?:quick|small|big|little|huge) )?favou?r(?: and)?",
+    r"do (?:me|us) a (?:(?:quick|small|big|little|huge) )?favou?r(?: and)?",
     r"if (?:you|u) (?:don't|do not|dont|wouldn't|would not|wouldnt) mind",
     r"if (?:it|that)(?:'s| is|s)? (?:not|n't) (?:any|too much|a) (?:trouble|bother|problem)",
     r"if (?:it|that) isn't (?:any|too much|a) (?:trouble|bother|problem)",
@@ -135,7 +135,8 @@ FILLER_PHRASES = (
     r"(?:(?<=\bthe )|(?<=\bmy )|(?<=\byour )|(?<=\bour )|(?<=\bthat )|(?<=\bthis ))(?:only|lone|sole|solitary)(?= [a-z])",
     r"(?:(?:would|could|will|are) (?:you|u) )?(?:be )?able to", r"(?:would you )?be so good as to",
     r"(?:would you )?be good enough to",
-    r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star)|an angel) and",
+    r"(?:(?:would|could|will) (?:you|u) )?be (?:a (?:dear|love|darling|sweetheart|doll|pal|star|sweetie|gem|treasure|"
+    r"honey|babe|champ|good sport)|an angel) and",
     r"my (?:dear|darling|friend)",
     r"if (?:it's|it is|its|it s) (?:no|not too much) (?:trouble|bother)", r"if it isn't too much (?:trouble|bother)",
     r"(?:if|when) you get a chance",
@@ -251,6 +252,7 @@ _add("farthest furthest", "rel:farthest_from", "af:backmost")
 _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
 _add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
 _add("middle-set", "af:middle", "af:center")  # "between the other two" (content_words)
+_add("held-noun", "ref:held")  # "the grasped beaker" (content_words)
 _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
 _add("toward towards", "rel:near", "anyregion", "anydir")  # "towards the back of the counter"
@@ -634,6 +636,9 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                      r"(?:(?:like|about|some|maybe|roughly|a\s+bunch\s+of|a\s+few|a\s+couple\s+of|a\s+lot\s+of|lots\s+of|"
                      r"several|many|[a-z]+)\s+){0,3}$", masked[max(0, s - 48):s]) and w in _SET_WORDS_OF_SCENE:
             continue  # "there are like four glasses, ...": the scene described (parser._existential)
+        if re.search(r"\b(?:the|that)\s+(?:grasped|held|gripped)\s+$", masked[max(0, s - 16):s]):
+            out.append(("held-noun", s, e))  # "the grasped block": the held object said with its noun
+            continue
         if w == "only" and re.match(r"\s*(?:[.!?,;]|$)", after) and re.search(r"[a-z]\s+$", masked[max(0, s - 3):s]):
             continue  # "give me the marker only": just that object (the program names it)
         if w in ("other", "others", "rest") and re.search(r"\bbetween\s+(?:the\s+)?$", masked[max(0, s - 14):s]) \

@@ -640,8 +640,8 @@ FILLER_PHRASES = (
     "do the needful and", "do the needful",
     # favours and conditions asked with the request: "do me a favour and grab ...", "if you don't mind,
     # put ...", "... when you have a moment", "no rush"
-    *(f"do me a {q}{f}{a}" for q in ("", "quick ", "small ", "big ", "little ", "huge ") for f in ("favour", "favor")
-      for a in (" and", "")),
+    *(f"do {m} a {q}{f}{a}" for m in ("me", "us") for q in ("", "quick ", "small ", "big ", "little ", "huge ")
+      for f in ("favour", "favor") for a in (" and", "")),
     *(f"if {s} {v} not {a} {t}" for s in ("it", "that") for v in ("is", "'s") for a in ("any", "too much", "a")
       for t in ("trouble", "bother", "problem")),
     *(f"{w} you {v}" for w in ("when", "whenever", "if") for v in ("are free", "have time", "have a moment",
@@ -665,7 +665,8 @@ FILLER_PHRASES = (
     # endearments that frame a request: "be a dear and pass me ...", "would you be a love and ..."
     *(f"{lead}be {det} {word} and" for lead in ("", "would you ", "could you ", "will you ")
       for det, word in (("a", "dear"), ("a", "love"), ("a", "darling"), ("a", "sweetheart"), ("a", "doll"),
-                        ("a", "pal"), ("a", "star"), ("an", "angel"))),
+                        ("a", "pal"), ("a", "star"), ("an", "angel"), ("a", "sweetie"), ("a", "gem"),
+                        ("a", "treasure"), ("a", "honey"), ("a", "babe"), ("a", "champ"), ("a", "good sport"))),
     *(f"it would {adj} if" for adj in ("be great", "be nice", "be lovely", "be helpful", "be wonderful",
                                        "be good", "be ideal", "help")),
     "what i want is", "what i need is", "what i would like is", "what i 'd like is", "what i d like is",

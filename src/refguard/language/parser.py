@@ -798,12 +798,35 @@ def _uniqueness(toks: list[Token]) -> list[Token]:
     out = [t for k, t in enumerate(toks) if not (
         0 < k < len(toks) - 1 and t.text in _UNIQUE_WORDS and toks[k - 1].kind in (DET, THAT)
         and toks[k + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE, NUM))]
-    return _shade_nouns(_made_of(_one_words(out)))
+    return _held_nouns(_shade_nouns(_made_of(_one_words(out))))
 
 
 #: Words that stand for "one" after a modifier in Hindi-English ("the red wala", "smallest wala
 #: cup": "the smallest cup").
 _ONE_WORDS = ("wala", "waala", "vala", "wali", "wale")
+
+
+#: Participles that say the object is in the gripper ("the grasped block").
+_HELD_WORDS = ("grasped", "held", "gripped")
+
+
+def _held_nouns(toks: list[Token]) -> list[Token]:
+    """"the grasped block", "that held cup": the object in the gripper, said with its noun, is
+    the held object like "the grasped object" (one pronoun token over the three words; what it
+    is called is what was picked, the held reference carries no category)."""
+    out: list[Token] = []
+    k = 0
+    while k < len(toks):
+        t = toks[k]
+        if t.kind in (DET, THAT) and t.text in ("the", "that") and k + 2 < len(toks) \
+                and toks[k + 1].text in _HELD_WORDS and toks[k + 2].kind in (NOUN, WORD) \
+                and (k + 3 >= len(toks) or toks[k + 3].kind not in (NOUN, WORD)):
+            out.append(Token(PRON, f"{t.text} {toks[k + 1].text} object", None, t.start, toks[k + 2].end))
+            k += 3
+            continue
+        out.append(t)
+        k += 1
+    return out
 
 
 def _shade_nouns(toks: list[Token]) -> list[Token]:
@@ -2332,7 +2355,9 @@ class _Chunker:
                 elif k == NUM:
                     np.idx.append(tok.idx)  # "a single cup"
                 elif tok.text in ("both", "all", "every", "each"):
-                    quant_det = had_det  # "the both apple" (not "both the soup and ...")
+                    # "the both apple", "all block" (not "both the soup and ...": a determiner after it)
+                    nxt_q = self.peek(1)
+                    quant_det = had_det or (tok.text == "all" and nxt_q is not None and nxt_q.kind in (NOUN, WORD))
                     quant = tok  # a count only with a plural head ("both moka pots", not "both the soup and")
                 elif tok.text in ("other", "another", "different"):
                     np.other = True
@@ -2735,10 +2760,10 @@ class _Chunker:
                 and np.count is None and not partitive:
             np.count = 2 if quant.text == "both" else "all"
             np.idx.append(quant.idx)
-        elif quant is not None and quant.text == "both" and not np.plural and (np.head or np.one) \
-                and np.count is None and not partitive and quant_det and not self.at(AND):
-            np.count = 2  # "take the both cup": a plural said with a singular noun
-            np.idx.append(quant.idx)
+        elif quant is not None and quant.text in ("both", "all") and not np.plural and (np.head or np.one) \
+                and np.count is None and not partitive and quant_det and not self.at(AND) and not np.generic:
+            np.count = 2 if quant.text == "both" else "all"  # "take the both cup", "take all block": a plural
+            np.idx.append(quant.idx)  # said with a singular noun
         elif quant is not None and quant.text in ("all", "both") and not np.plural:
             np.idx.append(quant.idx)  # "both the soup and the sauce": coordination (read by the clauses)
         if partitive and np.count == 2:
@@ -5274,9 +5299,10 @@ class OfflineParser:
                 owner[order[id(pending)]] = owner[order[id(c)]]
             pending = None
             prims.extend(built)
-            if c.target is not None and c.target.pron and c.target.pron_text in _PLURAL_PRONOUNS \
+            if ((c.target is not None and c.target.pron and c.target.pron_text in _PLURAL_PRONOUNS)
+                    or (c.target is None and idx > 0 and clauses[idx - 1].boundary == "gap")) \
                     and len(built) == 1 and built[0][0].action == "place" and built[0][0].target.is_held_ref:
-                distribute.add(len(prims) - 1)
+                distribute.add(len(prims) - 1)  # ("take the spoon and fork and put in the cup": both go)
         for a, b in merged_into.items():
             owner[a] = owner.get(b, [])
         for a in avoided:  # "avoid touching the kettle; instead, fetch the teapot": on the next action
