@@ -152,3 +152,43 @@ def test_a_restart_inside_a_coordinated_list_keeps_both_objects():
 def test_a_cleft_interrupted_by_an_aside_is_the_request(text, want):
     assert summary(text) == want
     lossless(text)
+
+
+# ------------------------------------------------------------------ copula destinations
+
+@pytest.mark.parametrize("text, want", [
+    ("the book goes on the shelf, and the pen goes in the cup",
+     [("place", "book", ("on", "shelf")), ("place", "pen", ("in", "cup"))]),
+    ("the mug belongs in the sink, and the plate belongs on the rack",
+     [("place", "mug", ("in", "sink")), ("place", "plate", ("on", "rack"))]),
+    ("the towel, that goes on the rack", [("place", "towel", ("on", "rack"))]),
+    ("the vase, this goes on the shelf", [("place", "vase", ("on", "shelf"))]),
+    ("the cup, that belongs in the sink", [("place", "cup", ("in", "sink"))]),
+    ("and, um, the scarf, that just goes in the drawer, nothing fancy", [("place", "scarf", ("in", "drawer"))]),
+])
+def test_x_goes_in_y_is_a_put(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("the pear goes in the bowl, and the lemon goes in there too", "in"),
+    ("put the cup on the tray, then set the saucer on there as well", "on"),
+    ("so, um, the plate goes on the rack, and then, uh, oh yeah the cup goes on there too", "on"),
+    ("put the pear in the bowl, then put the lemon there too", "in"),
+])
+def test_there_with_too_after_a_put_is_the_same_destination(text, rel):
+    p = prims(text, guard=False)
+    last = p[-1]
+    assert last["action"] == "place" and last["anchors"][0].get("ref") == "destination"
+    assert last["anchors"][0]["relation"] == rel and not last["unparsed"]
+    lossless(text)
+
+
+def test_there_without_too_is_not_guessed():
+    # no "too": "there" may point anywhere, so the place is reported, never executed on a guess
+    p = parse("put the pear in the bowl, then put the lemon in there").to_json()
+    last = p["primitives"][-1]
+    assert not (last["action"] == "place" and last["anchors"] and last["anchors"][0].get("ref") == "destination")
+    assert spans(p)

@@ -1468,7 +1468,7 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and after_mod and tok.text in _PART_POSITIONS and nxt is not None \
                 and nxt.kind in (NOUN, WORD):
             out.append(tok.again(WORD, tok.text))  # "the lower drawer": a position word of a part, not "lower"
-        elif tok.kind == VERB and after_mod and " " not in tok.text and not (
+        elif tok.kind == VERB and after_mod and " " not in tok.text and not _pointing_subject(out, tok, nxt) and not (
                 prev is not None and prev.kind == ADJ and len(out) > 1 and out[-2].kind in (NOUN, WORD)
                 and prev.value[0] in ("color", "material")) and not (  # "the cup red take": a postposed colour
                 prev is not None and prev.text in ("both", "all", "each") and len(out) > 1
@@ -3800,6 +3800,45 @@ _DEFINITE = frozenset(("the", "this", "that", "these", "those", "my", "your", "o
 _REQUEST_VERB_WORDS = ("want", "need", "like", "love", "wish", "require")
 
 
+def _and_subject(cur: list[Token], boundary: str, toks: list[Token], k: int) -> bool:
+    """An "and" opening a clause after a pause ("the book goes on the shelf, and the pen goes in
+    the cup"), followed by a subject and its place verb: the same coordination of clauses as
+    without the comma, so the "and" is no part of the subject's phrase."""
+    return not cur and boundary in ("comma", "stop") and _subject_ahead(toks, k + 1)
+
+
+def _deictic_destination(c: "_Clause", prims: list) -> "_Link | None":
+    """A place whose only destination is "there" / "in there" / "on there" said right after a place
+    with a destination, with "too" / "as well" ("the pear goes in the bowl, and the lemon goes in
+    there too", "put the cup on the tray, then put the saucer on there as well"): the place just
+    named ({ref: destination}), with the relation said ("in" / "on"), else the previous one.
+    Without "too" a "there" may point anywhere: reported as before."""
+    if c.there is None or not c.too or not prims or prims[-1][0].action != "place" or not prims[-1][0].anchors:
+        return None
+    said = next((t for t in c.toks if t.idx == c.there), None)
+    rel = "in" if said is not None and said.text.startswith("in ") else prims[-1][0].anchors[0].relation
+    idx = [c.there]
+    k = next((j for j, t in enumerate(c.toks) if t.idx == c.there), 0)
+    on = c.toks[k - 1] if k else None
+    if said is not None and said.kind == FILLER and on is not None and on.kind == REL \
+            and on.text in ("on", "onto", "in", "into"):
+        rel = "in" if on.text in ("in", "into") else "on"  # "on there"
+        idx.append(on.idx)
+    return _Link(rel, [_NP(ref="destination")], "target", V.RelSpec(relation=rel, dest=True), idx=idx)
+
+
+_COPULA_PLACES = ("go", "goes", "belong", "belongs", "fit", "fits")
+
+
+def _pointing_subject(out: list[Token], tok: Token, nxt: Token | None) -> bool:
+    """"the towel, that goes on the rack", "this belongs in the drawer": a demonstrative opening a
+    clause is its subject, and the place verb after it stays a verb (no noun "that goes")."""
+    prev = out[-1] if out else None
+    return prev is not None and prev.kind == THAT and prev.text in ("that", "this") \
+        and (len(out) < 2 or out[-2].kind in (PUNCT, AND, FILLER)) and tok.text in _COPULA_PLACES \
+        and nxt is not None and nxt.kind in (REL, PARTICLE)
+
+
 def _segments(toks: list[Token]) -> list[tuple[int, int]]:
     """(start, end) of each run of tokens between punctuation."""
     out, a = [], 0
@@ -3874,6 +3913,8 @@ def _aside_segment(seg: list[Token]) -> bool:
     if t.text in _WH_WORDS and len(rest) >= 3 and rest[0].text in _AUXILIARIES and rest[1].text == "the" \
             and rest[2].text in ("word", "name") and len(rest) == 3:
         return True  # "what's the word"
+    if t.text == "nothing":
+        return not _names_something(rest, speaker=True)  # "nothing fancy": of the request, no object
     if _names_something(seg[j:]):
         return False
     if t.text in ("it is", "it 's", "it was") or (t.text in ("it", "this", "that") and rest
@@ -4072,6 +4113,9 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
                 cur.append(tok)
                 continue
             if nxt is None:
+                continue
+            if _and_subject(cur, boundary, toks, k):
+                boundary = "gap"  # "..., and the pen goes in the cup": a clause with its own subject
                 continue
             if nxt.kind in (VERB, SEQ):
                 flush("and")
@@ -5876,6 +5920,9 @@ class OfflineParser:
                 target_rank.pop(k)
             links.append(_Link("on", [_NP(head="table", region=_AF_REGION[r])], "target",
                                V.RelSpec(relation="on", dest=True)))
+            dest_i = len(links) - 1
+        if dest_i is None and (back := _deictic_destination(c, prims)) is not None:
+            links.append(back)  # "..., and the apple goes in there too": the place just named
             dest_i = len(links) - 1
         if dest_i is None and (any(t.kind == UNREP and t.text in V.UNREPRESENTABLE_PLACES for t in c.toks)
                                or c.there is not None):
