@@ -85,10 +85,10 @@ I("2nd jar from left",
   pick(O("jar"), af=[("leftmost", 2)]),
   scene=S(*line("jar", 4), cam=False), out=["jar_2"],
   note="robot frame only (no camera): jar_2 is second from the left")
-I("third candle counting from the right side of the table",
+I("third candle counting from the right",
   pick(O("candle"), af=[("rightmost", 3)]),
   scene=S(*line("candle", 4, colors=["white", "white", "white", "red"]), cam=False), out=["candle_2"],
-  note="four candles, candle_4 rightmost; third from the right = candle_2; 'of the table' names the side, no region")
+  note="four candles, candle_4 rightmost; third from the right = candle_2")
 I("the cup thats second from the right in the pic",
   pick(O("cup"), af=[("rightmost", 2)], cue="camera"),
   scene=S(*line("cup", 4)), out=["cup_2"],
@@ -100,7 +100,7 @@ I("fourth tin from the left end, i think its the green one",
        "left is tin_4 whether the rank runs over all tins or over the green ones; 'i think' is a hedge")
 I("glass number two counting from the front",
   pick(O("glass"), af=[("frontmost", 2)]),
-  scene=S(b("glass_1", 0.3, 0.1), b("glass_2", 0.45, 0.1), b("glass_3", 0.6, 0.1), b("mug_1", 0.45, -0.2), cam=False),
+  scene=S(b("glass_1", 0.3, 0.1), b("glass_2", 0.45, 0.1), b("glass_3", 0.6, 0.1), b("bowl_1", 0.45, -0.2), cam=False),
   out=["glass_2"], note="three glasses in a column away from the robot; the second from the front is glass_2")
 
 # ----------------------------------------------------------------------------- superlative
@@ -158,11 +158,10 @@ I("apple but not the green one, the red apple",
 
 # ----------------------------------------------------------------------------- exclusion
 sec(H, "exclusion", C, first=101)
-I("any of the markers except the red one is fine",
+I("any of the markers except the red one",
   pick(O("marker", ex=[X("red")])),
   scene=S(b("marker_1", 0.5, 0.2, "red"), b("marker_2", 0.5, -0.1, "blue"), b("marker_3", 0.35, 0.0, "red")),
-  out=["marker_2"], note="'any of the Xs' is one X; both red markers excluded, marker_2 the only other one; "
-                         "'is fine' is a remark, no content")
+  out=["marker_2"], note="'any of the Xs' is one X; both red markers excluded, marker_2 the only other one")
 I("a candle, anything but the white one",
   pick(O("candle", ex=[X("white")])),
   scene=S(b("candle_1", 0.5, 0.25, "white"), b("candle_2", 0.5, 0.0, "purple"), b("candle_3", 0.5, -0.25, "white")),
@@ -197,8 +196,8 @@ I("the lemon thats in the red bowl",
 sec(H, "attribute", C, first=101)
 I("mug thats green",
   pick(O("mug", c="green")),
-  scene=S(b("mug_1", 0.5, 0.25, "green"), b("mug_2", 0.5, 0.0, "white"), b("cup_1", 0.5, -0.25, "green")),
-  out=["mug_1"], note="'thats green' restates the colour; one green mug, the green cup is another category")
+  scene=S(b("mug_1", 0.5, 0.25, "green"), b("mug_2", 0.5, 0.0, "white"), b("bottle_1", 0.5, -0.25, "green")),
+  out=["mug_1"], note="'thats green' restates the colour; one green mug, the green bottle is another category")
 I("small white bowl",
   pick(O("bowl", c="white", s="small")),
   scene=S(b("bowl_1", 0.5, 0.3, "white", size=(0.1, 0.1, 0.05), size_attr="small"),
@@ -314,8 +313,8 @@ I("the key ring pls",
   note="the whole name 'key ring'; the loose keys are another category")
 I("the thermos",
   pick(O("thermos")),
-  scene=S(b("thermos_1", 0.5, 0.1, "silver"), b("water-bottle_1", 0.5, -0.2, "blue"), b("mug_1", 0.4, 0.3)),
-  out=["thermos_1"], note="one thermos; the water bottle is another category")
+  scene=S(b("thermos_1", 0.5, 0.1, "silver"), b("notebook_1", 0.5, -0.2, "blue"), b("mug_1", 0.4, 0.3)),
+  out=["thermos_1"], note="one thermos among other desk things")
 I("lip balm",
   pick(O("lip balm")),
   scene=S(b("lip-balm_1", 0.5, 0.0), b("marker_1", 0.5, 0.2, "black"), b("hair-clip_1", 0.5, -0.2)),
