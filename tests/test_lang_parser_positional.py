@@ -1531,3 +1531,14 @@ def test_a_bin_of_contents_is_a_vessel_not_a_part():
 def test_a_material_said_with_of_and_negated_is_excluded(text, key, kept, gone):
     t = one(text)["target"]
     assert t["attributes"] == {key: kept} and t["exclude"] == [{"category": None, "attributes": {key: gone}}]
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("the kettle closest to the front of the table", "frontmost"),
+    ("grab the jug furthest to the left of the counter", "leftmost"),
+    ("the tin farthest to the back of the desk", "backmost"),
+])
+def test_an_extreme_said_with_of_the_work_surface_is_that_extreme(text, rel):
+    # "of the table" restates where the side is; it is no second landmark (never a reported 'table')
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["anchors"] == [] and not spans(p)

@@ -3391,15 +3391,26 @@ class _Chunker:
                     # after a landmark is the landmark's own extreme, which an anchor cannot carry (reported),
                     # never the target's
                     continue
+                surface_idx: list[int] = []
+                if not spec.drops_object and spec.af in _SIDE_AF and self.at(OF) and not self.placing:
+                    save = self.i
+                    self.i += 1
+                    surf = self.np(allow_of=False)
+                    if surf is not None and _is_table(surf.head) and not surf.attrs and surf.region is None:
+                        surface_idx = surf.idx  # "the bowl closest to the front of the table": the front, restated
+                    else:
+                        self.i = save
                 if spec.frame:
                     cues.append(spec.frame)
                 if owner is not None and not links and not owner.pron and owner.ref is None:
+                    owner.af_idx.extend(surface_idx)
                     owner.af.append(spec.af)  # "the black bowl at the front (on the ...)": the target's
                     owner.af_idx.append(tok.idx)
                     owner.phrase_af.append(spec.af)
                 else:
                     af.append(spec.af)
                     used.append(tok.idx)
+                    used.extend(surface_idx)
                 continue
             if k == WITH:
                 self._skip_with()
