@@ -364,7 +364,7 @@ for _who, _frame in (("you", "robot"), ("the robot", "robot"), ("the camera", "c
          af="backmost", frame=_frame)
 
 _rel(["in/at {P} middle", "in/at {P} very/exact/dead/true middle", "middle", "midmost", "in/at {P} middle row",
-      "right/smack/dead in the middle", "of the middle", "of middle"], af="middle")  # "the cup of (the) middle"
+      "right/smack/dead in the middle", "of the middle", "of middle"], af="middle")  # learner "the jug of (the) middle"
 _rel(["in/at {P} middle of", "in/at {P} very/exact/dead/true middle of", "in/at middle of",
       "right/smack/dead/just/exactly in/at the middle of"], af="middle", drops_object=True)
 _rel(["in/at {P} center/centre", "in/at {P} very/exact/dead/true center/centre", "central", "centered", "centred",

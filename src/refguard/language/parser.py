@@ -1462,7 +1462,7 @@ def _context(toks: list[Token]) -> list[Token]:
                                        or (prev.kind == REL and nxt is not None and nxt.kind == OF)))
                 or ((prev is None or prev.kind in (PUNCT, FILLER)) and nxt is not None and nxt.kind in (NOUN, ADJ, SHADE)
                     and not _verb_in_clause(toks, k + 1))):
-            # "the table center", "from center of the table", "centre plate please" (no other verb: no
+            # "the table center", "from center of the table", "centre kettle, quick" (no other verb: no
             # "centre the cup")
             out.append(tok.again(AF, "center"))
         elif tok.kind == VERB and after_mod and tok.text in _PART_POSITIONS and nxt is not None \
@@ -3102,7 +3102,7 @@ class _Chunker:
             if neg is not None and owner is not None and k == OF and (a1 := self.peek(1)) is not None \
                     and a1.kind == ADJ and a1.value[0] in ("material", "color") \
                     and (self.peek(2) is None or self.at(PUNCT, AND, SEQ, FILLER, VERB, k=2)):
-                # "the plate of plastic, not of glass": the material (colour) said with "of", excluded
+                # "the jug of metal, not of wood": the material (colour) said with "of", excluded
                 owner.exclude.append(_NP(attrs={a1.value[0]: a1.value[1]}, idx=[neg.idx, tok.idx, a1.idx]))
                 neg = None
                 self.i += 2
@@ -4210,7 +4210,7 @@ def _fronted_side(body: list[Token], k: int) -> tuple[int, str, str | None] | No
 
 def _postposed_negation(body: list[Token], boundary: str) -> list[Token]:
     """A verbless clause that says its negation after the phrase, as a learner or a terse speaker
-    does ("this bowl no, ...", "red one is not, ...", "the mug, not"): read with the negation
+    does ("that jug no, ...", "green one is not, ...", "the ladle, not"): read with the negation
     first ("not this bowl"), so the negation rules apply; the tokens keep their positions. Only
     a clause that opens the sentence or follows a comma, whose phrase has no negation of its own."""
     content = [t for t in body if t.kind not in (PUNCT, FILLER)]
@@ -4221,7 +4221,7 @@ def _postposed_negation(body: list[Token], boundary: str) -> list[Token]:
         return body
     rest = content[:-1]
     while rest and rest[-1].kind == MARKER and rest[-1].text in ("is", "are"):
-        rest = rest[:-1]  # "red one is not"
+        rest = rest[:-1]  # "yellow one is not"
     if not rest or rest[0].kind not in (DET, THAT, ADJ, SHADE, NOUN, ONE, PRON, ORD) \
             or any(t.kind == STOP and t.text in _NEGATIONS for t in rest) \
             or any(t.kind in (REL, AF, VERB, AND, SEQ) for t in rest):
@@ -4279,7 +4279,7 @@ def _excluded_conjuncts(clauses: list["_Clause"]) -> list["_Clause"]:
 
 def _fronted_end(clauses: list["_Clause"]) -> None:
     """A counting end said first as a phrase of its own ("from the left, take the second bowl",
-    "counting from the right, the third jar", "from left side, second one bowl ..."): the end of
+    "counting from the right, the third jar", "from right side, fourth jug ..."): the end of
     the ordinal of the next clause, when that names none. The phrase's words move to that
     ordinal's phrase (its side and positions), so the fronted clause yields nothing."""
     for c, d in zip(clauses, clauses[1:]):
@@ -4794,7 +4794,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
             ch.i += 1
         if c.negated and ch.at(OF) and (a1 := ch.peek(1)) is not None and a1.kind == ADJ \
                 and a1.value[0] in ("material", "color") and all(t.kind in (PUNCT, FILLER) for t in body[ch.i + 2:]):
-            # "..., not of glass": the material (colour) said with "of" ("the plate of plastic")
+            # "..., not of wood": the material (colour) said with "of" ("the jug of metal")
             c.target = _NP(attrs={a1.value[0]: a1.value[1]}, idx=[body[ch.i].idx, a1.idx])
             return c
         head = ch.peek()
@@ -4829,7 +4829,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
         c.starts_with_rel = first is not None and first.kind in (REL, AF)
         front = _fronted_side(body, ch.i)
         if front is not None:
-            # "from left the second apple, take it": the counting end said before the ranked phrase
+            # "from right the third kettle, grab it": the counting end said before the ranked phrase
             save, ch.i = ch.i, ch.i + front[0]
             np0 = ch.np()
             if np0 is not None and np0.rank is not None and not np0.from_end and not any(r in _SIDE_AF for r in np0.af):
@@ -5118,7 +5118,7 @@ class OfflineParser:
                     later.target.other = False
                     if later.target.one and later.target.head is None and c.target.head is not None \
                             and not c.target.generic and c.target.attrs:
-                        # "not the red cable, grab the black one": told apart by a modifier, so "one" is
+                        # "not the green hose, pass the grey one": told apart by a modifier, so "one" is
                         # the same kind (as "not the red cable, the black one")
                         later.target.head = c.target.head
                     later.idx += c.idx
@@ -5645,7 +5645,7 @@ class OfflineParser:
                 if place and np.one and np.head is None and np.rank is None and len(pos) == 1 \
                         and pos[0] in _PART_POSITIONS and phrase.category in V.PART_NOUNS \
                         and phrase.part in (None, phrase.category):
-                    # "put the bowl into drawer of cabinet, the middle one": the part's position, its name
+                    # "set the tin in drawer of the dresser, the lower one": the part's position, its name
                     phrase = replace(phrase, part=f"{pos[0]} {phrase.category}")
                     used.update(np.af_idx + np.one_part_idx)
                     np = replace(np, af=[], af_idx=[])
