@@ -19,23 +19,36 @@ primitive with an unparsed span defers.
 
 Conventions applied in parts D-F beyond data/corpus/README.md (each consistent with it):
 
-- A crowd description with no verb is a pick; a trailing "i think its the X one" / "(the X
-  one)" restating the head adds its modifiers to the one phrase; "the one u can see" and
-  "in the pic" without a side are framing, consumed; "in the pic" with a side or a rank is
-  the camera cue.
-- "the X, not the Y one" where the Y word is a colour / size / material: ``exclude`` entry
-  with that attribute and no category (query.py's example "the cup, not the red one").
-- "any X except / anything but / besides the Y one" = exclude, one X (no count).
-- "the X by / beside the Y" = near / next_to the Y (README); "on top of" = on.
-- Benchmark goal language "X should end up in / on Y", "make it so that X is in Y", "the
-  goal: X in Y" = put X in / on Y; "relocate", "transfer", "move X onto Y" = put; "lift X"
-  = pick X; "pick up X and place it ..." = put.
-- A learner's "take-put" verb-final or object-first order is the same command; "put to Y"
-  / "put at Y" by the landmark's kind (README); "which is" / "what is" relatives = "that is".
-- A busy speaker's broken-off phrase ending in "the, uh" followed by the named object keeps
-  the named object; "hang on" / "one sec" / "hold on" mid-sentence are fillers; a speaker
-  talking to someone else in the room ("no sweetie, not you", "Max, put that down") names
-  no task and is consumed when it names no object; when it names an object it is reported.
+- Crowd descriptions with no verb are a pick; a restated head adds its modifiers to the one
+  phrase ("fourth tin from the left end, i think its the green one"; "the small plate, the
+  little one"; "the middle plate. the one in the middle"); "pls", "lol", "just", a hedging "i
+  think" are consumed; "number two" = second; "counting from the right" = from the right; "out
+  of the 3 bowls" restates the set (no count); "in the pic" with a rank or a side = camera cue.
+- Negation / exclusion: "the X, not the Y one" with Y a colour or material = an ``exclude``
+  entry with that attribute and no category (query.py's own example); a negated phrase whose
+  noun is said keeps it ("the cup red, not the cup blue", "don't take the spoon of metal, take
+  the spoon of wood"); "any of the Xs except", "anything but", "except of" = exclude (one X
+  unless "every"); "which is not on" / "what is not in" = a negated anchor.
+- Relations: "by" = near; "on top of" = on; "near of" / "under of" = near / under.
+- Look-alike and synonym labels (lexicon: book ~ notebook, remote ~ phone, cup ~ mug) are kept
+  out of scenes meant to execute unless they differ by a stated attribute.
+- Benchmark wording: "X goes on Y", "X and Y both go into Z" = puts; "relocate", "transfer",
+  "carry X over to Y", "slide X over to Y", "stow X inside Y", "lay X in Y", "set it down
+  inside Y", "pick X up and drop it into Y", "stack X on top of Y" = put (a stacked-on block is
+  marked receptacle); "move over to X, then lift it" = pick X; "Task:" is a label; "the
+  cabinet's top drawer" = part ``top drawer`` with ``part_of`` the cabinet; "sitting at the
+  table center" = a source region; "the left part of the table" = the left region.
+- Learner English: adjectives after the noun are the same attributes ("the bottle green
+  small"); "more near to you" (no "than") = frontmost + robot cue; "more tall than" =
+  ``taller_than``; "him" for an object = it; "make X go inside Y" = put; "leave it on Y" after
+  the pick = place it on Y; "I want say" marks a self-correction like "I mean"; "First X you put
+  in Y, after also Z" = Z too; "you can ...?" is a request frame; "left of me and left of you"
+  for one word = frame conflict.
+- Busy parent: a request broken off with "- hang on -" and restarted keeps the restarted one;
+  "real quick" is a manner filler; "ugh, no" corrects the whole phrase (the elided noun is the
+  retracted one's); "same with X" after a put = X too; "the one you've got" = the held object;
+  "grab that" after a phrase names the same object; what a child did with an object ("he was
+  chewing on") is a relative clause the program cannot carry: reported.
 """
 
 from build import I, sec
@@ -319,3 +332,22 @@ I("lip balm",
   pick(O("lip balm")),
   scene=S(b("lip-balm_1", 0.5, 0.0), b("marker_1", 0.5, 0.2, "black"), b("hair-clip_1", 0.5, -0.2)),
   out=["lip-balm_1"], note="the one lip balm")
+
+# ----------------------------------------------------------------------------- plain (more)
+sec(H, "plain", C, first=101)
+I("that tape dispenser",
+  pick(O("tape dispenser")),
+  scene=S(b("tape-dispenser_1", 0.5, 0.1), b("stapler_1", 0.5, -0.15), b("eraser_1", 0.4, 0.3)),
+  out=["tape-dispenser_1"], note="'that' as a determiner; one tape dispenser")
+I("the computer mouse",
+  pick(O("computer mouse")),
+  scene=S(b("computer-mouse_1", 0.5, 0.05, "black", size=(0.11, 0.06, 0.04)), b("phone_1", 0.5, -0.2, "black")),
+  out=["computer-mouse_1"], note="the whole name as said; one mouse")
+I("headphone case",
+  pick(O("headphone case")),
+  scene=S(b("headphone-case_1", 0.5, 0.1), b("glasses-case_1", 0.5, -0.2)), out=["headphone-case_1"],
+  note="the whole name picks the headphone case over the glasses case")
+I("the sticky note pad",
+  pick(O("sticky note pad")),
+  scene=S(b("sticky-note-pad_1", 0.5, 0.1, "yellow"), b("notebook_1", 0.5, -0.2)), out=["sticky-note-pad_1"],
+  note="one sticky note pad")

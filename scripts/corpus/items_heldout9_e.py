@@ -251,3 +251,24 @@ I("Task: put the milk next to the butter",
   put(O("milk"), nxt(O("butter"))),
   scene=S(b("milk_1", 0.4, 0.25), b("orange-juice_1", 0.4, 0.05), b("butter_1", 0.7, -0.2)),
   out=["milk_1", "butter_1"], note="'Task:' is a benchmark label, formatting")
+
+# ----------------------------------------------------------------------------- plain (more)
+sec(H, "plain", B, first=101)
+I("place the white mug on the saucer",
+  put(O("mug", c="white"), on(O("saucer"))),
+  scene=S(b("mug_1", 0.4, 0.2, "white"), b("mug_2", 0.4, 0.0, "black"), b("saucer_1", 0.7, -0.2, size=(0.15, 0.15, 0.02))),
+  out=["mug_1", "saucer_1"], note="the white one of two mugs; a saucer is a plate-like support")
+I("move the sponge into the sink basin",
+  put(O("sponge"), in_(O("sink basin"))),
+  scene=S(b("sponge_1", 0.4, 0.2, "yellow"), b("dish-brush_1", 0.4, 0.0), b("sink-basin_1", 0.7, -0.2,
+          size=(0.4, 0.35, 0.15), receptacle=True)),
+  out=["sponge_1", "sink-basin_1"], note="one sponge; the sink basin holds it")
+I("grasp the spatula and lay it in the drawer",
+  put(O("spatula"), in_(O("drawer"))),
+  scene=S(b("spatula_1", 0.4, 0.2, size=(0.25, 0.06, 0.02)), b("ladle_1", 0.4, -0.05, size=(0.25, 0.07, 0.06)),
+          b("drawer_1", 0.75, -0.1, size=(0.3, 0.4, 0.1))),
+  out=["spatula_1", "drawer_1"], note="'lay X in Y' = put; the drawer's smaller side 0.3 m holds the 0.06 m spatula")
+I("pick the orange juice up and drop it into the basket",
+  put(O("orange juice"), in_(O("basket"))),
+  scene=S(b("orange-juice_1", 0.4, 0.2), b("milk_1", 0.4, 0.0), b("basket_1", 0.7, -0.2)),
+  out=["orange-juice_1", "basket_1"], note="'drop it into' after the pick = place in")

@@ -118,10 +118,10 @@ I("The cup is near of the bottle, this one give me.",
   pick(O("cup"), near(O("bottle"))),
   scene=S(b("bottle_1", 0.5, 0.25), b("cup_1", 0.5, 0.12), b("cup_2", 0.5, -0.3)), out=["cup_1"],
   note="'near of' = near; object-first with 'give me' at the end = pick; cup_1 stands by the bottle")
-I("Take the book what is under of the notebook.",
-  pick(O("book"), under(O("notebook"))),
-  scene=S(b("book_1", 0.5, 0.2), b("notebook_1", 0.5, 0.2, z=0.04), b("book_2", 0.5, -0.15)), out=["book_1"],
-  note="'under of' = under; the notebook lies on book_1")
+I("Take the book what is under of the magazine.",
+  pick(O("book"), under(O("magazine"))),
+  scene=S(b("book_1", 0.5, 0.2), b("magazine_1", 0.5, 0.2, z=0.035, size=(0.22, 0.16, 0.01)), b("book_2", 0.5, -0.15)),
+  out=["book_1"], note="'under of' = under; the magazine lies on book_1")
 
 sec(H, "region", N, first=101)
 I("Put the bottle in the left part of the table.",
@@ -293,3 +293,35 @@ sec(H, "middle", P, first=101)
 I("the middle plate. the one in the middle",
   pick(O("plate"), af=["middle"]),
   scene=S(*line("plate", 3, dy=-0.25), cam=False), out=["plate_2"], note="restated: the middle plate of three")
+
+# ============================================================================= more plain / frame-conflict
+sec(H, "plain", N, first=101)
+I("Give me the remote control, please.",
+  pick(O("remote control")),
+  scene=S(b("remote-control_1", 0.5, 0.1, size=(0.18, 0.05, 0.02)), b("key_1", 0.5, -0.2, size=(0.06, 0.02, 0.005))), out=["remote-control_1"],
+  note="one remote control")
+I("You can put the book on the shelf?",
+  put(O("book"), on(O("shelf"))),
+  scene=S(b("book_1", 0.4, 0.2), b("pen_1", 0.4, -0.05, size=(0.14, 0.015, 0.015)),
+          b("shelf_1", 0.75, -0.2, size=(0.4, 0.25, 0.02), receptacle=True)),
+  out=["book_1", "shelf_1"], note="a learner's 'you can ...?' request")
+
+sec(H, "frame-conflict", N, first=101)
+I("Take the cup of the left, left of me and left of you.",
+  pick(O("cup"), af=["leftmost"], conflict=("user", "robot")),
+  scene=S(*line("cup", 3), user=True), out=["defer"],
+  note="two viewpoints stated together for one 'left': frame conflict, clarify the frame")
+
+sec(H, "plain", P, first=101)
+I("pass me the wipes packet",
+  pick(O("wipes packet")),
+  scene=S(b("wipes-packet_1", 0.5, 0.1, size=(0.2, 0.12, 0.04)), b("bib_1", 0.5, -0.2, size=SZ_BIB)),
+  out=["wipes-packet_1"], note="'pass me' = pick; one wipes packet")
+I("ok, the banana. give me the banana",
+  pick(O("banana")),
+  scene=S(b("banana_1", 0.5, 0.1), b("apple_1", 0.5, -0.15, "red")), out=["banana_1"],
+  note="a bare repeat of the noun names the same object: one pick")
+I("bowl in the sink, please",
+  put(O("bowl"), in_(O("sink"))),
+  scene=S(b("bowl_1", 0.4, 0.2), b("spoon_1", 0.4, -0.05), b("sink_1", 0.7, -0.2, size=(0.4, 0.35, 0.15))),
+  out=["bowl_1", "sink_1"], note="a terse put with no verb")
