@@ -1835,3 +1835,21 @@ def test_a_put_with_no_object_after_a_coordinated_pick_puts_each(text, objs, des
 def test_favours_asked_for_us_and_endearments(text, cat):
     assert one(text)["target"]["category"] == cat
     lossless(text)
+
+
+# ------------------------------------------------------------- what the robot holds, said as a statement
+
+@pytest.mark.parametrize("text, dest", [
+    ("you are holding the cup, put it in the sink", "sink"),
+    ("you have the spoon now, drop it in the bowl", "bowl"),
+    ("ok so you've got the blue jar, set it on the shelf", "shelf"),
+])
+def test_a_statement_of_the_held_object_asks_for_no_pick(text, dest):
+    q = one(text)
+    assert q["action"] == "place" and q["target"] == {"ref": "held"} and q["anchors"][0]["category"] == dest
+    lossless(text)
+
+
+def test_a_fronted_list_after_a_filler_clause():
+    assert _puts("um, the cup and the, uh, the saucer, both of those go on the tray") == [
+        ("cup", "on", "tray"), ("saucer", "on", "tray")]

@@ -535,9 +535,18 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
                     or head in _ACTION_VERBS:
                 blank(words[s][-k][1], words[t][0][1])
                 break
+    aside_before = False
     for s, ws in enumerate(words):
         plain = [w for w, _, _ in ws]
+        was_aside, aside_before = aside_before, False
+        if plain == ["right"] and s and (was_aside or text[segs[s][1]:segs[s][1] + 1] == "?"):
+            blank(ws[0][1], ws[0][2])  # "where was I, right, ...", "..., right?": no side
+            continue
+        if plain and s + 1 < len(words) and _told_held(plain) and " it " in " " + text[segs[s][1]:] + " ":
+            blank(ws[0][1], ws[-1][2])  # "you've got the red block now, put it on ...": the held object
+            continue
         if plain and _aside_words(plain, lex) and len(segs) > 1:
+            aside_before = True
             blank(ws[0][1], ws[-1][2])
             if s + 1 < len(words):
                 nxt = [x for x in words[s + 1] if x[0] not in ("um", "uh", "so", "okay", "ok")]
@@ -557,6 +566,16 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
                 blank(words[s][-3][1], words[s][-3][2])
                 blank(words[t][0][1], words[t][0][2])
     return "".join(chars)
+
+
+_TOLD_HELD_RE = re.compile(r"^(?:(?:so|okay|ok|right|now|and|well)\s+)*(?:you|u)(?:'ve|'re|\s+have|\s+are)?"
+                           r"\s+(?:already\s+|now\s+)?(?:got|holding|have|hold|grabbed|picked|carrying)\s+"
+                           r"(?!.*\b(?:on|in|to|from|near|next|left|right|behind|front)\b)")
+
+
+def _told_held(words: list[str]) -> bool:
+    """"you've got the red block now", "you're holding the spoon": the robot told what it holds."""
+    return bool(_TOLD_HELD_RE.match(" ".join(words)))
 
 
 def _aside_filler(ws: list[tuple[str, int, int]]) -> bool:
@@ -636,7 +655,11 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                      r"(?:(?:like|about|some|maybe|roughly|a\s+bunch\s+of|a\s+few|a\s+couple\s+of|a\s+lot\s+of|lots\s+of|"
                      r"several|many|[a-z]+)\s+){0,3}$", masked[max(0, s - 48):s]) and w in _SET_WORDS_OF_SCENE:
             continue  # "there are like four glasses, ...": the scene described (parser._existential)
-        if re.search(r"\b(?:the|that)\s+(?:grasped|held|gripped)\s+$", masked[max(0, s - 16):s]):
+        if re.search(r"\b(?:the|that)\s+(?:grasped|held|gripped)\s+$", masked[max(0, s - 16):s]) or re.search(
+                r"(?:^|[,.;!?]\s*)(?:(?:so|ok|okay|right|now|um|uh)\s+)*you(?:'ve|\s+have|\s+are)?\s+"
+                r"(?:got|holding|carrying|gripping|have)\s+(?:the|a|an|this|that|your)\s+(?:[a-z'-]+\s+){0,3}$",
+                masked[max(0, s - 80):s]):
+            # ("you've got the red block now, put it ...": the held object, said as what the robot holds)
             out.append(("held-noun", s, e))  # "the grasped block": the held object said with its noun
             continue
         if w == "only" and re.match(r"\s*(?:[.!?,;]|$)", after) and re.search(r"[a-z]\s+$", masked[max(0, s - 3):s]):

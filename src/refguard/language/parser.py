@@ -4563,11 +4563,26 @@ def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None"
         if d.boundary == "gap" and d.subject and d.verb.value == "place":
             return d
         if d.boundary == "comma" and d.verb.value == "place" and _shares_verb(d) and idx + 1 < len(clauses) \
-                and (clauses[idx + 1] is d or clauses[idx + 1].boundary == "gap") and clauses[idx].boundary != "comma" \
-                and _verbless_list(clauses, idx):
+                and (clauses[idx + 1] is d or clauses[idx + 1].boundary == "gap") and _verbless_list(clauses, idx):
             return d  # "the lemon and the lime, put them in the bowl": the list is the verb's object
         return None
     return None
+
+
+def _holding_statement(c: "_Clause") -> bool:
+    """Does the clause say what the robot holds ("you've got the red block now", "you are
+    holding the cup", "you have the spoon")? "you" (or "you are"), then "have" / a holding
+    verb, then the object; no request frame ("could you hold ..." is a filler and a verb)."""
+    words = [t for t in c.toks if t.kind != PUNCT and t.text not in ("so", "ok", "okay", "right", "now", "um", "uh")]
+    if len(words) < 3 or words[0].text not in ("you", "you are"):
+        return False
+    k = 1
+    if words[k].text in ("have", "'ve") and words[0].text == "you":
+        k += 1
+        if words[k].kind != VERB:
+            return c.verb is None and c.target is not None and not c.target.pron  # "you have the spoon"
+    return words[k].kind == VERB and words[k].text in ("got", "holding", "carrying", "gripping") \
+        and c.target is not None and not c.target.pron
 
 
 def _existential(c: "_Clause") -> bool:
@@ -4582,13 +4597,16 @@ def _existential(c: "_Clause") -> bool:
 
 
 def _verbless_list(clauses: list["_Clause"], idx: int) -> bool:
-    """Is clause ``idx`` in a list of objects none of which has a verb (walking back over the
-    clauses opened by "and")? "take the spoon and the fork, put both in the drawer" is a pick
-    list the later put distributes over, not a fronted list."""
+    """Is clause ``idx`` in a list of objects that opens the instruction (after fillers only),
+    none of them with a verb (walking back over the clauses opened by "and")? "take the spoon
+    and the fork, put both in the drawer" is a pick list the later put distributes over, not a
+    fronted list."""
     k = idx
     while k > 0 and clauses[k].boundary == "gap":
         k -= 1
-    return all(c.verb is None for c in clauses[k:idx + 1])
+    # the list opens the instruction (a filler-only clause before it is the speaker's: "um, the mug and ...")
+    return all(c.verb is None for c in clauses[k:idx + 1]) and all(
+        c.verb is None and c.target is None and not c.links and not c.af for c in clauses[:k])
 
 
 def _shares_verb(d: "_Clause") -> bool:
@@ -5045,6 +5063,12 @@ class OfflineParser:
                 # "the lemon and the lime, put them in the bowl": each member got the verb and the destination
                 used.update(c.idx + (c.target.all_idx() if c.target is not None else []))
                 merged_into[order[id(c)]] = shared[id(c)]
+                continue
+            if _holding_statement(c) and any(d.verb is not None and d.verb.value == "place"
+                                             for d in clauses[idx + 1:]):
+                # "you've got the red block now, put it on the green one": what the robot holds, said as
+                # a statement, asks for nothing; the place after it moves the held object
+                used.update(t.idx for t in c.toks)
                 continue
             if c.verb is None and c.avoid and any(d.verb is not None for d in clauses[idx + 1:]):
                 avoided.append(order[id(c)])
