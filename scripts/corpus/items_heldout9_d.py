@@ -141,10 +141,10 @@ I("the bottle furthest away from the blue mug",
 
 # ----------------------------------------------------------------------------- middle
 sec(H, "middle", C, first=101)
-I("middle notebook",
+I("middle notebook :)",
   pick(O("notebook"), af=["middle"]),
   scene=S(*line("notebook", 3, dy=-0.25), cam=False), out=["notebook_2"],
-  note="three notebooks in a row; notebook_2 is the middle one along the row")
+  note="three notebooks in a row; notebook_2 is the middle one; the emoticon is consumed")
 I("the one in the middle of the three coasters",
   pick(O("coaster"), af=["middle"]),
   scene=S(*line("coaster", 3, colors=["brown", "brown", "black"]), cam=False), out=["coaster_2"],
@@ -211,12 +211,12 @@ I("mug thats green",
   pick(O("mug", c="green")),
   scene=S(b("mug_1", 0.5, 0.25, "green"), b("mug_2", 0.5, 0.0, "white"), b("bottle_1", 0.5, -0.25, "green")),
   out=["mug_1"], note="'thats green' restates the colour; one green mug, the green bottle is another category")
-I("small white bowl",
-  pick(O("bowl", c="white", s="small")),
+I("small white bowl, not the big one",
+  pick(O("bowl", c="white", s="small", ex=[X(s="large")])),
   scene=S(b("bowl_1", 0.5, 0.3, "white", size=(0.1, 0.1, 0.05), size_attr="small"),
           b("bowl_2", 0.5, 0.0, "white", size=(0.2, 0.2, 0.08), size_attr="large"),
           b("bowl_3", 0.5, -0.3, "red", size=(0.1, 0.1, 0.05), size_attr="small")),
-  out=["bowl_1"], note="only bowl_1 is both small and white")
+  out=["bowl_1"], note="only bowl_1 is both small and white; the big one is excluded too")
 I("the wood spoon not the metal one",
   pick(O("spoon", m="wood", ex=[X(m="metal")])),
   scene=S(b("spoon_1", 0.5, 0.2, material="metal"), b("spoon_2", 0.5, -0.1, material="wood")),
@@ -237,7 +237,7 @@ I("the glasses case on the right",
   pick(O("glasses case"), af=["rightmost"]),
   scene=S(b("glasses-case_1", 0.5, 0.2), b("glasses-case_2", 0.5, -0.2), b("glass_1", 0.5, -0.4), cam=False),
   out=["glasses-case_2"], note="robot frame only; the glass is another category; glasses-case_2 is the right one")
-I("hot sauce bottle",
+I("hot sauce bottle i think",
   pick(O("hot sauce bottle")),
   scene=S(b("hot-sauce-bottle_1", 0.5, 0.15, "red"), b("soy-sauce-bottle_1", 0.5, -0.15, "black"),
           b("bottle_1", 0.4, 0.0)),
@@ -324,14 +324,14 @@ I("the key ring pls",
   pick(O("key ring")),
   scene=S(b("key-ring_1", 0.5, 0.1), b("key_1", 0.5, -0.2), b("key_2", 0.4, 0.3)), out=["key-ring_1"],
   note="the whole name 'key ring'; the loose keys are another category")
-I("the thermos",
+I("its the thermos",
   pick(O("thermos")),
   scene=S(b("thermos_1", 0.5, 0.1, "silver"), b("notebook_1", 0.5, -0.2, "blue"), b("mug_1", 0.4, 0.3)),
-  out=["thermos_1"], note="one thermos among other desk things")
-I("lip balm",
+  out=["thermos_1"], note="a leading 'its' is a function word; one thermos among other desk things")
+I("lip balm, theres only one",
   pick(O("lip balm")),
   scene=S(b("lip-balm_1", 0.5, 0.0), b("marker_1", 0.5, 0.2, "black"), b("hair-clip_1", 0.5, -0.2)),
-  out=["lip-balm_1"], note="the one lip balm")
+  out=["lip-balm_1"], note="the one lip balm; the remark about the count adds nothing (no count)")
 
 # ----------------------------------------------------------------------------- plain (more)
 sec(H, "plain", C, first=101)
@@ -339,11 +339,11 @@ I("that tape dispenser",
   pick(O("tape dispenser")),
   scene=S(b("tape-dispenser_1", 0.5, 0.1), b("stapler_1", 0.5, -0.15), b("eraser_1", 0.4, 0.3)),
   out=["tape-dispenser_1"], note="'that' as a determiner; one tape dispenser")
-I("the computer mouse",
+I("the computer mouse thx",
   pick(O("computer mouse")),
   scene=S(b("computer-mouse_1", 0.5, 0.05, "black", size=(0.11, 0.06, 0.04)), b("phone_1", 0.5, -0.2, "black")),
   out=["computer-mouse_1"], note="the whole name as said; one mouse")
-I("headphone case",
+I("headphone case pls",
   pick(O("headphone case")),
   scene=S(b("headphone-case_1", 0.5, 0.1), b("glasses-case_1", 0.5, -0.2)), out=["headphone-case_1"],
   note="the whole name picks the headphone case over the glasses case")
