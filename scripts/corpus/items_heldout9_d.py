@@ -34,7 +34,8 @@ Conventions applied in parts D-F beyond data/corpus/README.md (each consistent w
   out of scenes meant to execute unless they differ by a stated attribute.
 - Benchmark wording: "X goes on Y", "X and Y both go into Z" = puts; "relocate", "transfer",
   "carry X over to Y", "slide X over to Y", "stow X inside Y", "lay X in Y", "set it down
-  inside Y", "pick X up and drop it into Y", "stack X on top of Y" = put (a stacked-on block is
+  inside Y", "pick X up and drop it into Y", "stack X on top of Y", "move X so it ends up left of Y" =
+  put (a stacked-on block is
   marked receptacle); "move over to X, then lift it" = pick X; "Task:" is a label; "the
   cabinet's top drawer" = part ``top drawer`` with ``part_of`` the cabinet; "sitting at the
   table center" = a source region; "the left part of the table" = the left region.
@@ -351,3 +352,20 @@ I("the sticky note pad",
   pick(O("sticky note pad")),
   scene=S(b("sticky-note-pad_1", 0.5, 0.1, "yellow"), b("notebook_1", 0.5, -0.2)), out=["sticky-note-pad_1"],
   note="one sticky note pad")
+
+# ----------------------------------------------------------------------------- deferring scenes
+sec(H, "ordinal", C, first=101)
+I("candle that's second from the left",
+  pick(O("candle"), af=[("leftmost", 2)]),
+  scene=S(*line("candle", 4)), out=["defer"],
+  note="no cue and the camera is in the scene: robot frame gives candle_2, the camera's candle_3; frames disagree")
+sec(H, "attribute", C, first=101)
+I("black bowl i think, should be just one",
+  pick(O("bowl", c="black")),
+  scene=S(b("bowl_1", 0.5, 0.2, "blue"), b("bowl_2", 0.5, -0.15, "white")), out=["defer"],
+  note="no bowl is black (both colours stated clearly): missing target, never the nearest fit; the count remark adds "
+       "nothing")
+I("the red apple pls",
+  pick(O("apple", c="red")),
+  scene=S(b("apple_1", 0.5, 0.25, "red"), b("apple_2", 0.5, -0.05, "red"), b("apple_3", 0.5, -0.3, "green")),
+  out=["defer"], note="two red apples and nothing else tells them apart: ambiguous")

@@ -272,3 +272,23 @@ I("pick the orange juice up and drop it into the basket",
   put(O("orange juice"), in_(O("basket"))),
   scene=S(b("orange-juice_1", 0.4, 0.2), b("milk_1", 0.4, 0.0), b("basket_1", 0.7, -0.2)),
   out=["orange-juice_1", "basket_1"], note="'drop it into' after the pick = place in")
+
+# ----------------------------------------------------------------------------- deferring scenes
+sec(H, "plural", B, first=101)
+I("put the two bowls into the sink",
+  put(O("bowl", n=2), in_(O("sink"))),
+  scene=S(b("bowl_1", 0.35, 0.3), b("bowl_2", 0.35, 0.1), b("bowl_3", 0.35, -0.1),
+          b("sink_1", 0.72, -0.2, size=(0.4, 0.35, 0.15))),
+  out=["defer"], note="'the two bowls' with three in the scene: the count does not match, clarify")
+sec(H, "plain", B, first=101)
+I("grab the ketchup and place it inside the basket",
+  put(O("ketchup"), in_(O("basket"))),
+  scene=S(b("ketchup_1", 0.35, 0.0), b("mustard_1", 0.35, -0.2, "yellow"), b("basket_1", 0.7, 0.3),
+          b("basket_2", 0.7, -0.3)),
+  out=["ketchup_1", "defer"], note="one ketchup, but two identical baskets: the place is ambiguous")
+sec(H, "relation", B, first=101)
+I("move the bowl so it ends up left of the plate",
+  put(O("bowl"), left(O("plate"))),
+  scene=S(b("bowl_1", 0.35, 0.3), b("cup_1", 0.35, 0.05), b("plate_1", 0.65, -0.1)),
+  out=["bowl_1", "defer"],
+  note="goal wording = put; no cue and the camera is in the scene: left of the plate differs between the frames")

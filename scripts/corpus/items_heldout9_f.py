@@ -325,3 +325,32 @@ I("bowl in the sink, please",
   put(O("bowl"), in_(O("sink"))),
   scene=S(b("bowl_1", 0.4, 0.2), b("spoon_1", 0.4, -0.05), b("sink_1", 0.7, -0.2, size=(0.4, 0.35, 0.15))),
   out=["bowl_1", "sink_1"], note="a terse put with no verb")
+
+# ============================================================================= deferring scenes
+sec(H, "attribute", N, first=101)
+I("Give me the knife of plastic.",
+  pick(O("knife", m="plastic")),
+  scene=S(b("knife_1", 0.5, 0.2, material="metal"), b("knife_2", 0.5, -0.1, material="metal"), b("fork_1", 0.4, 0.35,
+          material="plastic")),
+  out=["defer"], note="'X of plastic' = plastic X; both knives are stated metal: missing target (the plastic fork is "
+                      "another category)")
+sec(H, "plural", N, first=101)
+I("Take the three glass and put on tray.",
+  put(O("glass", n=3), on(O("tray"))),
+  scene=S(b("glass_1", 0.35, 0.25), b("glass_2", 0.35, 0.05), b("tray_1", 0.7, -0.2)), out=["defer"],
+  note="plural slip 'three glass' = count 3; the scene holds two glasses: the count does not match")
+sec(H, "plain", P, first=101)
+I("pass me his bottle, would you",
+  pick(O("bottle")),
+  scene=S(b("bottle_1", 0.5, 0.2, "white"), b("bottle_2", 0.5, -0.1, "white")), out=["defer"],
+  note="a possessive determiner is consumed like 'the'; two identical bottles: ambiguous")
+sec(H, "pronoun", P, first=101)
+I("ok put it in the bin",
+  place(HELD, in_(O("bin"))),
+  scene=S(b("bin_1", 0.7, -0.2, size=(0.25, 0.25, 0.3)), b("toy-car_1", 0.4, 0.2)), out=["defer"],
+  note="'it' with no earlier phrase = the held object, but the gripper is empty: nothing to place")
+sec(H, "attribute", P, first=101)
+I("grab the green cup for me",
+  pick(O("cup", c="green")),
+  scene=S(b("cup_1", 0.5, 0.2, "blue"), b("cup_2", 0.5, -0.1, "pink")), out=["defer"],
+  note="no green cup (both colours stated): missing target; 'for me' is the handing over, consumed")
