@@ -31,10 +31,16 @@ Language checks before the policy (every strategy with a defer interface, i.e.
 4. Plural referents (``count``): see :func:`plural_members`; a count the scene does not
    bear out clarifies, a match is expanded by :func:`ground_program` into one pick/place
    pair per member.
+5. After the policy: a pick that would execute while the place after it (the program's
+   next primitive, a place of the held object) aborts on the scene after the pick aborts
+   too, with the place's reason (:func:`_put_feasible`): nothing is picked up that cannot
+   be put where it was asked to go.
 
 Program context (:class:`GroundingContext`): ``{"ref": "destination"}`` resolves to the
 previous executed place's destination; ``other: true`` excludes the earlier referents of
-the same category and the options the user rejected.
+the same category and the options the user rejected; a pick's object is never the one
+object its own put's destination phrase names (:func:`own_destination`). Unsupported
+actions asked for after the last pick / place do not block it (:func:`trailing_actions`).
 """
 
 from __future__ import annotations
