@@ -192,3 +192,48 @@ def test_there_without_too_is_not_guessed():
     last = p["primitives"][-1]
     assert not (last["action"] == "place" and last["anchors"] and last["anchors"][0].get("ref") == "destination")
     assert spans(p)
+
+
+# ------------------------------------------------------------------ the thread found again, tags, held narration
+
+@pytest.mark.parametrize("text, want", [
+    ("hmm, where were we, right, the, uh, the blue jug, could you pass me that", [("pick", "jug", None)]),
+    ("where was I, right, drop the sponge in the bucket", [("place", "sponge", ("in", "bucket"))]),
+])
+def test_right_after_an_aside_is_no_side(text, want):
+    assert summary(text) == want
+    p = prims(text, guard=False)
+    assert all(not q["anchor_free"] for q in p)
+    lossless(text)
+
+
+def test_a_lone_right_is_still_a_side():
+    p = prims("the cup, right", guard=False)
+    assert [a["relation"] for a in p[0]["anchor_free"]] == ["rightmost"]
+
+
+@pytest.mark.parametrize("text, rel, dest", [
+    ("okay, so you've got the blue mug now, yeah? set it down on the tray", "on", "tray"),
+    ("now you have the pear, so pop it into the bowl please", "in", "bowl"),
+])
+def test_telling_the_robot_what_it_holds_is_no_pick(text, rel, dest):
+    # (PB3's _holding_statement; here with the tag question and the filler before it)
+    p = prims(text, guard=False)
+    assert len(p) == 1 and p[0]["action"] == "place" and p[0]["target"] == {"ref": "held"}
+    assert (p[0]["anchors"][0]["relation"], p[0]["anchors"][0]["category"]) == (rel, dest)
+    lossless(text)
+
+
+@pytest.mark.parametrize("text", [
+    "the jar that's, uh, not on the shelf, grab it",
+    "the bowl which is, um, next to the kettle, hand it over",
+])
+def test_a_pause_after_a_relative_marker_is_inside_the_clause(text):
+    p = prims(text, guard=False)
+    assert len(p) == 1 and p[0]["anchors"] and not p[0]["unparsed"]
+    lossless(text)
+
+
+def test_a_pause_after_a_relative_marker_keeps_the_negation():
+    p = prims("the jar that's, uh, not on the shelf, grab it", guard=False)
+    assert p[0]["anchors"][0]["category"] == "shelf" and p[0]["anchors"][0].get("negated") is True

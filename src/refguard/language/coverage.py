@@ -542,9 +542,6 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
         if plain == ["right"] and s and (was_aside or text[segs[s][1]:segs[s][1] + 1] == "?"):
             blank(ws[0][1], ws[0][2])  # "where was I, right, ...", "..., right?": no side
             continue
-        if plain and s + 1 < len(words) and _told_held(plain) and " it " in " " + text[segs[s][1]:] + " ":
-            blank(ws[0][1], ws[-1][2])  # "you've got the red block now, put it on ...": the held object
-            continue
         if plain and _aside_words(plain, lex) and len(segs) > 1:
             aside_before = True
             blank(ws[0][1], ws[-1][2])
@@ -566,16 +563,6 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
                 blank(words[s][-3][1], words[s][-3][2])
                 blank(words[t][0][1], words[t][0][2])
     return "".join(chars)
-
-
-_TOLD_HELD_RE = re.compile(r"^(?:(?:so|okay|ok|right|now|and|well)\s+)*(?:you|u)(?:'ve|'re|\s+have|\s+are)?"
-                           r"\s+(?:already\s+|now\s+)?(?:got|holding|have|hold|grabbed|picked|carrying)\s+"
-                           r"(?!.*\b(?:on|in|to|from|near|next|left|right|behind|front)\b)")
-
-
-def _told_held(words: list[str]) -> bool:
-    """"you've got the red block now", "you're holding the spoon": the robot told what it holds."""
-    return bool(_TOLD_HELD_RE.match(" ".join(words)))
 
 
 def _aside_filler(ws: list[tuple[str, int, int]]) -> bool:

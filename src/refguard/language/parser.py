@@ -4008,11 +4008,24 @@ def _discourse(toks: list[Token]) -> list[Token]:
             for x in range(a1 - k, b0):
                 out[x] = out[x].again(FILLER)
     segs = _segments(out)
+    for s in range(1, len(segs) - 1):
+        (a0, a1), (b0, b1) = segs[s - 1], segs[s]
+        if all(out[x].kind == FILLER and out[x].text in _HESITATIONS for x in range(b0, b1)) \
+                and out[a1 - 1].kind in (MARKER, OF, POSS):
+            # "the cup that's, uh, not on the saucer", "the lid of, um, the big pot": a pause after a
+            # word that cannot end a clause is a hesitation inside it (as after an article)
+            for x in range(a1, segs[s + 1][0]):
+                out[x] = out[x].again(FILLER)
+    segs = _segments(out)
+    aside_before = False
     for s, (a0, a1) in enumerate(segs):
         seg = out[a0:a1]
-        if s and len(seg) >= 2 and seg[-1].kind == AF and seg[-1].text == "right" \
-                and all(t.kind == FILLER for t in seg[:-1]):
-            out[a1 - 1] = seg[-1].again(FILLER)  # "..., oh right, move the ...": the thread found again
+        was_aside, aside_before = aside_before, False
+        if s and seg[-1].kind == AF and seg[-1].text == "right" and all(t.kind == FILLER for t in seg[:-1]) \
+                and (len(seg) >= 2 or was_aside or (a1 < len(out) and out[a1].text == "?")):
+            # "..., oh right, move the ...", "where was I, right, ...": the thread found again;
+            # "you're holding it now, right?": a tag question
+            out[a1 - 1] = seg[-1].again(FILLER)
             continue
         if s and _speaker_story(seg):
             for x in range(a0, a1):
@@ -4025,6 +4038,7 @@ def _discourse(toks: list[Token]) -> list[Token]:
             break  # nothing else is said: leave it to the parser's own error
         for x in range(a0, a1):
             out[x] = out[x].again(FILLER)
+        aside_before = True
         if s + 1 < len(segs):
             b0 = segs[s + 1][0]
             while b0 < segs[s + 1][1] and out[b0].kind == FILLER:
