@@ -115,7 +115,7 @@ I("could you put the fish net on the tray please",
   scene=S(ob("fish-net_1", 0.35, 0.2, "green"), ob("siphon_1", 0.35, -0.2), rec("tray_1", 0.65, 0.0)),
   out=["fish-net_1", "tray_1"],
   note="one fish net and one tray; the siphon is no net")
-I("bring me the java fern",
+I("Mate, can you bring me the java fern",
   pick(O("java fern")),
   scene=S(ob("java-fern_1", 0.45, 0.25), ob("java-fern_2", 0.45, -0.05), ob("anubias_1", 0.6, -0.3)),
   out=["defer"],
@@ -155,7 +155,7 @@ I("Stick the biggest castle ornament in the tank.",
           ob("castle-ornament_3", 0.38, -0.17, size=(0.14, 0.14, 0.16)), rec("tank_1", 0.7, 0.0)),
   out=["castle-ornament_3", "tank_1"],
   note="three castle ornaments of clearly different sizes: the largest (14 cm) fits the 25 cm tank")
-I("Grab the fish net closest to the tank.",
+I("Grab me the fish net that's closest to the tank, cheers.",
   pick(O("fish net"), closest(O("tank"))),
   scene=S(ob("fish-net_1", 0.45, 0.05), ob("fish-net_2", 0.4, -0.3), ob("tank_1", 0.65, 0.3)),
   out=["fish-net_1"],
@@ -227,7 +227,7 @@ I("the fish bag thats leaking a bit, can you grab that one",
   note="a leak is a condition with no attribute key: reported, the pick defers")
 
 sec(H, "typo", "aquarium-shop")
-I("put the heatr in the tank",
+I("put the heatr in the tank pls",
   put(O("heater"), in_(O("tank"))),
   scene=S(ob("heater_1", 0.35, 0.2), ob("air-stone_1", 0.35, -0.2), rec("tank_1", 0.68, 0.0)),
   out=["heater_1", "tank_1"],
@@ -317,11 +317,12 @@ I("Put the blue helmet in the bin and the goggles next to it.",
   note="blue helmet into the bin, then the one pair of goggles beside that bin")
 
 sec(H, "region", "ski-rental")
-I("Grab the helmet from the left side of the table.",
+I("Could you grab the helmet from the left side of the counter?",
   pick(O("helmet"), on(T("left"))),
   scene=S(table(), ob("helmet_1", 0.5, 0.3), ob("helmet_2", 0.5, -0.3), cam=False),
   out=["helmet_1"],
-  note="robot frame only: the left half of the table is +y, where helmet_1 is")
+  note="the counter is the work surface (a table region); robot frame only: its left half is +y, where "
+       "helmet_1 is")
 I("Put the ski wax in the middle of the table.",
   put(O("ski wax"), on(T("center"))),
   scene=S(table(), ob("ski-wax_1", 0.3, 0.35), ob("wax-tin_1", 0.3, -0.35)),
@@ -329,7 +330,7 @@ I("Put the ski wax in the middle of the table.",
   note="one ski wax; the table centre is frame-free")
 
 sec(H, "comparative", "ski-rental")
-I("Give me the bigger of the two helmets.",
+I("Okay, give me the bigger of the two helmets.",
   pick(O("helmet"), af=["largest"]),
   scene=S(ob("helmet_1", 0.45, 0.2, size=(0.19, 0.16, 0.13)), ob("helmet_2", 0.45, -0.15, size=(0.27, 0.23, 0.19))),
   out=["helmet_2"],
@@ -355,7 +356,7 @@ I("Put it in the boot bag.",
   note="'it' is the held goggles; one boot bag to put them in")
 
 sec(H, "verb", "ski-rental")
-I("Chuck the lift pass in the basket.",
+I("Chuck the lift pass in the basket for me, mate.",
   put(O("lift pass"), in_(O("basket"))),
   scene=S(ob("lift-pass_1", 0.35, 0.2), ob("beanie_1", 0.35, -0.15), rec("basket_1", 0.68, 0.0)),
   out=["lift-pass_1", "basket_1"],

@@ -209,7 +209,7 @@ I("Put the peony in the white vase.",
           rec("vase_2", 0.65, -0.15, "blue", size=(0.14, 0.14, 0.25))),
   out=["peony_1", "vase_1"],
   note="one peony; two vases, the white one is the destination")
-I("Could you grab the secateurs?",
+I("Could you grab the secateurs, love?",
   pick(O("secateurs")),
   scene=S(ob("secateurs_1", 0.45, 0.2), ob("scissors_1", 0.45, -0.15)),
   out=["secateurs_1"],
@@ -226,7 +226,7 @@ I("Pop the ribbon in the crate, cheers.",
   note="one ribbon, one crate")
 
 sec(H, "plural", "flower-market")
-I("Put all the tulips in the bucket.",
+I("All the tulips into the bucket, please.",
   put(O("tulip", n="all"), in_(O("bucket"))),
   scene=S(ob("tulip_1", 0.35, 0.3, "red"), ob("tulip_2", 0.35, 0.18, "yellow"), ob("tulip_3", 0.35, 0.06, "pink"),
           ob("rose_1", 0.35, -0.1), rec("bucket_1", 0.75, -0.2)),
@@ -322,7 +322,7 @@ I("put the tulip in the buckt",
   note="'buckt' = bucket (a typo)")
 
 sec(H, "attribute", "flower-market")
-I("Grab the purple tulip.",
+I("Right, grab the purple tulip.",
   pick(O("tulip", "purple")),
   scene=S(ob("tulip_1", 0.45, 0.2, "purple"), ob("tulip_2", 0.45, -0.05, "red"), ob("tulip_3", 0.45, -0.3, "red")),
   out=["tulip_1"],

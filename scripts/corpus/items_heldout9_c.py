@@ -57,7 +57,7 @@ I("Put the rubber stamp on the ink pad.",
   note="one stamp and one ink pad; the pad's top holds the stamp's footprint")
 
 sec(H, "ordinal", "print-shop")
-I("Take the fourth envelope from the left.",
+I("Take the 4th envelope from the left.",
   pick(O("envelope"), af=[("leftmost", 4)]),
   scene=S(*[ob(f"envelope_{i + 1}", 0.5, round(0.36 - 0.18 * i, 3)) for i in range(5)]),
   out=["defer"],
@@ -237,7 +237,7 @@ I("Put both plates on the blanket.",
   note="exactly two plates: each onto the blanket")
 
 sec(H, "coordination", "picnic")
-I("Put the cheese and the hummus in the cooler.",
+I("Cheese and hummus into the cooler, ta.",
   put(O("cheese"), in_(O("cooler"))), put(O("hummus"), in_(O("cooler"))),
   scene=S(ob("cheese_1", 0.35, 0.25), ob("hummus_1", 0.35, 0.05), rec("cooler_1", 0.7, -0.1)),
   out=["cheese_1", "cooler_1", "hummus_1", "cooler_1"],
@@ -288,7 +288,7 @@ I("The lemonade, can you put it in the cooler?",
   note="the fronted phrase names what 'it' is: the lemonade")
 
 sec(H, "verb", "picnic")
-I("Toss me the frisbee.",
+I("Toss me the frisbee, will ya?",
   pick(O("frisbee")),
   scene=S(ob("frisbee_1", 0.45, 0.2), ob("ball_1", 0.45, -0.2)),
   out=["frisbee_1"],
