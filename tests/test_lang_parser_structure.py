@@ -1853,3 +1853,35 @@ def test_a_statement_of_the_held_object_asks_for_no_pick(text, dest):
 def test_a_fronted_list_after_a_filler_clause():
     assert _puts("um, the cup and the, uh, the saucer, both of those go on the tray") == [
         ("cup", "on", "tray"), ("saucer", "on", "tray")]
+
+
+# ------------------------------------------------------------- restarted actions, late markers, progressive stories
+
+@pytest.mark.parametrize("text, cat, dest", [
+    ("put the pear, no wait, sorry, I meant the plum, put the plum in the bowl", "plum", "bowl"),
+    ("put the cup, put the cup on the shelf", "cup", "shelf"),
+    ("set the jar down, set it on the tray", "jar", "tray"),
+])
+def test_an_action_said_again_with_its_destination_is_one_put(text, cat, dest):
+    pick, place = _pick_place(text)
+    assert pick["target"]["category"] == cat and place["anchors"][0]["category"] == dest
+
+
+@pytest.mark.parametrize("text, side, cue", [
+    ("the plate on my left, well, your left actually", "leftmost", "robot"),
+    ("the mug on your right, well, my right actually", "rightmost", "user"),
+])
+def test_a_side_restated_with_well_and_a_late_actually(text, side, cue):
+    q = one(text)
+    assert q["anchor_free"] == [{"relation": side}] and q["frame_cue"] == cue and not q.get("frame_conflict")
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat, span", [
+    ("the glass the kid was drinking out of", "glass", "kid was drinking out of"),
+    ("the cup my son was using", "cup", "my son was using"),
+])
+def test_a_contact_clause_with_an_auxiliary(text, cat, span):
+    q = one(text)
+    assert q["target"]["category"] == cat and spans(q) == [span]
+    lossless(text)

@@ -176,9 +176,9 @@ _APOLOGY = (r"(?:i\s+)?beg\s+your\s+pardon|pardon(?:\s+me)?|excuse\s+me|(?:no\s+
 _CORRECTION_RE = re.compile(
     r"\b(?:the|a|an|that|this|on(?=\s+(?:left|right)\b))\s+(?P<old>(?:[a-z'-]+\s+){0,7}?[a-z'-]+)"
     r"(?P<marker>(?:\s*[,;.!?\u2014\u2013-]+\s*" + _INTERJECTION
-    + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|"
+    + r"(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|i\s+meant|actually|or\s+rather|well(?=\s*[,;])|"
     r"correction|scratch\s+that|my\s+bad|make\s+that|make\s+it|oops|" + _APOLOGY + r")"
-    r"(?:\s*[,;.!?]*\s*(?:no|wait|sorry|actually|make\s+it|i\s+mean|correction|oops)\b)*|\s+" + _INTERJECTION
+    r"(?:\s*[,;.!?]*\s*(?:no|wait|sorry|actually|make\s+it|i\s+mean|i\s+meant|correction|oops)\b)*|\s+" + _INTERJECTION
     + r"(?:i\s+mean|i\s+meant|or\s+rather|sorry|no\s+wait|wait(?:\s+no)?|no(?=\s+(?:the|a|an)\s)|"
     r"no(?=\s+(?:(?:on|to|at)\s+)?(?:my|your|the)\s+(?:far\s+)?(?:left|right)\b)|(?:uh|um|er|erm|uhm|umm|uhh)(?=\s+(?:the|a|an)\s)|scratch\s+that|oops))"
     r"\s*[,;.!?\u2014\u2013-]*\s*)"
@@ -429,6 +429,7 @@ _LEADING = frozenset("so and but well yeah yes yep okay ok alright um uh erm hmm
 _ASKING = frozenset("want wants need needs like love wish require mean meant 'd would".split())
 _DEFINITES = frozenset("the this that these those my your our his her their its".split())
 _AUX = frozenset("is was were are am do did does 's has had".split())
+_MODALS = frozenset("might may will would can could should must".split())
 _JUDGING = frozenset("weird odd strange unusual silly funny tricky easy simple quick hard difficult tough crazy busy "
                      "mad rough dumb stupid random bizarre awkward".split())
 _TIMING = frozenset("been going gonna sound sounds seem seems sounded seemed".split())
@@ -452,8 +453,11 @@ def _naming(words: list[str], lex: Lexicon, *, speaker: bool = False) -> bool:
         if w in STOP_WORDS and w not in _DEFINITES and w not in ("one",):
             continue
         if w in _DEFINITES:
-            det = None if nxt in _AUX or nxt.startswith("'") else w
-            continue
+            det = None if nxt in _AUX or nxt in _MODALS or nxt.startswith("'") or (
+                w in ("this", "that") and nxt.endswith("s") and "VERB" in _word_pos(nxt)) else w
+            continue  # ("this makes sense": a pronoun subject)
+        if w == "right" and k and words[k - 1] in ("is", "was", "be", "it's", "that's"):
+            continue  # "I hope this is right": correct, no side
         if w == "one":
             if det is not None and not (k and words[k - 1] == "which"):
                 return True
@@ -464,11 +468,23 @@ def _naming(words: list[str], lex: Lexicon, *, speaker: bool = False) -> bool:
         cls = word_keys(w, lex)[1]
         if speaker and cls == "negation":
             continue  # "I never remember which is which": the speaker's own habit
+        if cls == "relation" and k + 1 == len(words) and w not in ("left", "right", "front", "back", "middle"):
+            continue  # "I've done this before": no object after it, no relation
         if cls not in ("word", "action") or lex.category_words.get(w) or lex.category_words.get(lex.singular(w)):
             return True
-        if det is not None and not w.endswith(("ly", "wards")):
-            return True
+        if det is not None and not w.endswith(("ly", "wards")) and ("NOUN" in _word_pos(w) or not _word_pos(w)):
+            return True  # "the coupe" (not "this before": an adverb)
     return False
+
+
+@lru_cache(maxsize=4096)
+def _word_pos(w: str) -> frozenset[str]:
+    """The parts of speech English has for ``w`` (lemminflect's tables; empty for a non-word)."""
+    try:
+        import lemminflect
+    except ImportError:  # pragma: no cover - a core dependency
+        return frozenset()
+    return frozenset(lemminflect.getAllLemmas(w))
 
 
 def _aside_words(words: list[str], lex: Lexicon) -> bool:
@@ -480,7 +496,11 @@ def _aside_words(words: list[str], lex: Lexicon) -> bool:
     if not ws or (ws[0] == "right" and j == 0):
         return False
     first, rest = ws[0], ws[1:]
-    if first in ("i", "we", "i'm", "we're", "i've", "we've", "i'd"):
+    hedged = first in ("i'm", "i", "not") and len(ws) > 2 and " ".join(ws[:4]).startswith(
+        ("i'm not sure", "i am not sure", "i don't know", "i do not know", "not sure", "i'm not really sure"))
+    if hedged:  # "I'm not sure how this works, ...": a hedge of the speaker with its clause
+        return not any(w in _ASKING for w in ws) and not _naming(ws, lex, speaker=True)
+    if first in ("i", "we", "i'm", "we're", "i've", "we've", "i'd", "i'll", "we'll"):
         if any(w in _ASKING or w.endswith("'d") for w in ws):
             return False  # "I want ...", "I'd like ...": a request
         return bool(rest) and not _naming(rest, lex, speaker=True)
@@ -489,7 +509,7 @@ def _aside_words(words: list[str], lex: Lexicon) -> bool:
     if _naming(ws, lex):
         return False
     if first in ("it", "it's", "this", "that", "that's", "this's") and (
-            first.endswith("'s") or (rest and rest[0] in _AUX | {"might", "may", "will", "would"})):
+            first.endswith("'s") or (rest and rest[0] in _AUX | _MODALS)):
         return any(w in _TIMING or w in _JUDGING for w in rest)
     if first in ("where", "what", "how", "what's", "where's") and rest:
         r = rest if "'" not in first else ["is"] + rest

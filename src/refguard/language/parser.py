@@ -1260,15 +1260,22 @@ def _told_before(toks: list[Token]) -> list[Token]:
     while k < n - 1:
         head, subj = out[k - 1], out[k]
         person = _person_subject(out, k)
-        if not (head.kind in (NOUN, WORD, ONE) and (person or subj.text in _CLAUSE_SUBJECTS or (
+        if not ((head.kind in (NOUN, WORD, ONE) or (head.kind == ADJ and head.value[0] == "material"
+                                                     and k >= 2 and out[k - 2].kind == DET))
+                and (person or subj.text in _CLAUSE_SUBJECTS or (
                 subj.text in _TELLERS and subj.kind in (FILLER, PRON, ME)))):
             k += 1
             continue
         j = k + 1 + (1 if person and subj.kind == DET else 0)
         while j < n and (out[j].kind == FILLER or person) and out[j].text in _STORY_ADVERBS:
             j += 1
+        aux = j + 1 < n and out[j].text in ("was", "were", "is", "are", "had", "has") and (
+            out[j + 1].text.endswith(("ing", "ed")) or out[j + 1].kind == VERB)
+        if aux:
+            j += 1  # "the glass the kid was drinking out of", "the mug she had used": the verb after its auxiliary
         if j >= n or (not person and out[j].text in _NO_STORY_VERBS) or out[j].text in _MODALS or not (
                 out[j].kind in (VERB, MARKER) or (out[j].kind in (WORD, ADJ) and out[j].text.endswith("ed"))
+                or (aux and out[j].text.endswith("ing"))
                 or (person and out[j].kind == WORD and out[j].text.endswith("s") and len(out[j].text) > 3)):
             k += 1
             continue
@@ -4192,7 +4199,7 @@ def _clause_tokens(toks: list[Token]) -> list[tuple[list[Token], str]]:
 _HESITATIONS = ("uh", "um", "er", "erm", "uhm", "umm", "uhh")
 _RESTART = "restart"
 #: Spoken self-corrections: the phrase after one replaces the phrase before it.
-_CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait", "wait", "correction",
+_CORRECTIONS = ("i mean", "i meant", "sorry", "actually", "or rather", "no wait", "wait", "correction", "well",
                 "scratch that", "my bad", "make that", "i said", "oops", "i beg your pardon", "beg your pardon",
                 "pardon me", "pardon", "excuse me", "hang on", "no hang on", "hang on a second", "hold on",
                 "hold on a second", "strike that", "disregard that", "belay that", "cancel that", "on second thought",
@@ -4324,7 +4331,7 @@ def _marker_only(c: "_Clause") -> bool:
 
 
 #: Correction markers that may also close the corrected phrase ("..., the white one I mean").
-_AFTER_CORRECTIONS = ("i mean", "i meant", "sorry", "or rather", "rather", "i should say")
+_AFTER_CORRECTIONS = ("i mean", "i meant", "sorry", "or rather", "rather", "i should say", "actually")
 
 
 def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]:
@@ -4471,6 +4478,29 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
         if no is not None:
             out.pop()  # the lone "no" is part of the correction
         k += 1
+    return out
+
+
+def _restarted_actions(clauses: list["_Clause"]) -> list["_Clause"]:
+    """An action said again with more ("put the lemon, put the lemon in the basket", after a
+    correction: "put the orange, no wait, I meant the lemon, put the lemon in the basket"): a
+    clause followed by a clause of the same action on the same object that adds a destination
+    is a restart; the first saying is retracted (its words count as said by the second)."""
+    out: list[_Clause] = []
+    for k, c in enumerate(clauses):
+        d = clauses[k + 1] if k + 1 < len(clauses) else None
+        if d is not None and c.verb is not None and d.verb is not None and c.verb.value == d.verb.value == "place" \
+                and c.target is not None and d.target is not None and c.target.head is not None \
+                and (d.target.head == c.target.head or (d.target.pron and d.target.ref is None)) \
+                and not any(not l.spec.source for l in c.links) and any(not l.spec.source for l in d.links) \
+                and d.boundary in ("comma", "stop") and not c.negated and not d.negated:
+            if d.target.pron:
+                d.target = c.target
+            d.idx += [t.idx for t in c.toks if t.kind != PUNCT] + c.idx
+            d.toks = c.toks + d.toks
+            d.boundary = c.boundary
+            continue
+        out.append(c)
     return out
 
 
@@ -5025,7 +5055,7 @@ class OfflineParser:
         _refuse_prohibitions(toks)
         raw_clauses = _clause_tokens(toks)
         clauses = [_chunk_clause(ct, b, self._t.lex) for ct, b in raw_clauses]
-        clauses = _self_corrections(clauses, self._t.lex)
+        clauses = _restarted_actions(_self_corrections(clauses, self._t.lex))
         _fronted_end(clauses)
         clauses = _region_aside(_excluded_conjuncts(clauses))
         for c, d in zip(clauses, clauses[1:]):
