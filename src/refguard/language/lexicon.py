@@ -882,7 +882,7 @@ OTHER_ADJECTIVES = {
               "spotless", "brand new", "worn out", "beat up", "banged up", "half eaten", "half full",
               "half empty", "weird", "strange", "odd",
               # conditions of tools, lab ware, library and shop stock ("the sharp knife", "the sterile pipette",
-              # "the overdue book", "the grubby plate")
+              # "the expired voucher", "the muddy boot")
               "sharp", "blunt", "sterile", "unsterile", "grubby", "muddy", "overdue", "expired", "unused", "loose",
               "fragile", "delicate", "precious", "faulty", "defective", "damaged", "scuffed", "tarnished"),
     "shape": ("round", "square", "rectangular", "cylindrical", "long", "flat", "oval", "circular", "curved",

@@ -1272,7 +1272,7 @@ def _told_before(toks: list[Token]) -> list[Token]:
         aux = j + 1 < n and out[j].text in ("was", "were", "is", "are", "had", "has") and (
             out[j + 1].text.endswith(("ing", "ed")) or out[j + 1].kind == VERB)
         if aux:
-            j += 1  # "the glass the kid was drinking out of", "the mug she had used": the verb after its auxiliary
+            j += 1  # "the bottle the baby was sucking on", "the mug she had used": the verb after its auxiliary
         if j >= n or (not person and out[j].text in _NO_STORY_VERBS) or out[j].text in _MODALS or not (
                 out[j].kind in (VERB, MARKER) or (out[j].kind in (WORD, ADJ) and out[j].text.endswith("ed"))
                 or (aux and out[j].text.endswith("ing"))
@@ -1322,8 +1322,8 @@ def _describing_clauses(toks: list[Token]) -> list[Token]:
     its end (:func:`_tail_end`), never read as another object or a destination: a participle of
     contents after a noun ("the flask containing the clear solution", "the jar holding the
     buttons" -- not a second pick --, "the cup that's got coffee in it": from "got"), and a pose
-    or past participle of a with-phrase with the relation after it ("the mug with its handle
-    pointing toward the camera", "the jar with the lid screwed on tightly": no destination, no
+    or past participle of a with-phrase with the relation after it ("the kettle with its spout
+    turned toward the window", "the jar with the lid screwed on tightly": no destination, no
     anchor "tightly")."""
     out = list(toks)
     n = len(out)
@@ -4871,7 +4871,7 @@ def _chunk_clause(toks: list[Token], boundary: str, lex: Lexicon) -> _Clause:
                 and body[ch.i + 1].kind in (DET, PRON) and body[ch.i + 1].text in ("the", "a", "an", "it", "them") \
                 and ch.i == 0 and (boundary in ("and", "gap", "seq") or (
                     boundary in ("start", "stop") and body[-1].text in _RESULT_STATES)):
-            # "scan and bag the apples", "tape the box shut": a noun used as a verb the robot does not know
+            # "scan and bag the apples", "glue the lid shut": a noun used as a verb the robot does not know
             # (at the start only with a result state at the end: "Tape, the red one" stays an object)
             c.unknown_verb = True
             ch.i += 1
@@ -5425,7 +5425,7 @@ class OfflineParser:
             if ((c.target is not None and c.target.pron and c.target.pron_text in _PLURAL_PRONOUNS)
                     or (c.target is None and idx > 0 and clauses[idx - 1].boundary == "gap")) \
                     and len(built) == 1 and built[0][0].action == "place" and built[0][0].target.is_held_ref:
-                distribute.add(len(prims) - 1)  # ("take the spoon and fork and put in the cup": both go)
+                distribute.add(len(prims) - 1)  # ("grab the cup and plate and set on the tray": both go)
         for a, b in merged_into.items():
             owner[a] = owner.get(b, [])
         for a in avoided:  # "avoid touching the kettle; instead, fetch the teapot": on the next action
