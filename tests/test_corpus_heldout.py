@@ -274,11 +274,12 @@ def test_heldout8_size_classes_and_sources():
 
 @NEEDS_HELD9
 def test_heldout9_size_classes_and_sources():
-    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
-    # items each, >= 120 with a scene each)
+    # pinned to the build of session 6 (305 items, 295 with a scene: parts A-C 141 by F14, 135
+    # with scenes; parts D-F 164 by F15, 160 with scenes; 18 with spans, 10 errors, 41 scene
+    # items deferring, 254 executing; every class at least 5 times)
     assert "heldout9" in UNTOUCHED_SPLITS
-    assert len(HELD9) >= 240
-    assert sum("scene" in r for r in HELD9) >= 230
+    assert len(HELD9) >= 305
+    assert sum("scene" in r for r in HELD9) >= 295
     assert {r["class"] for r in HELD9} == CLASSES | {"correction"}
     # its voices are new: none used by an earlier split; parts A-C use exactly their six
     sources = {r["source"] for r in HELD9}
@@ -286,10 +287,10 @@ def test_heldout9_size_classes_and_sources():
     assert {r["source"] for r in HELD9 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES9_A
     earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
     assert not sources & earlier
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD9) >= 15
-    assert sum(not r["expected"]["primitives"] for r in HELD9) >= 8  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD9) >= 40
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD9) >= 170
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD9) >= 18
+    assert sum(not r["expected"]["primitives"] for r in HELD9) >= 10  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD9) >= 41
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD9) >= 254
     assert not [r["id"] for r in HELD9 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD9)
     assert min(counts.values()) >= 5, counts
