@@ -244,7 +244,7 @@ def _add(words: str, *keys: str) -> None:
 
 
 # relations and anchor-free constraints
-_add("near nearby close closer", "rel:near", "rel:next_to", "rel:closest_to", "af:frontmost")
+_add("near nearby close closer nearer", "rel:near", "rel:next_to", "rel:closest_to", "af:frontmost")
 _add("beside besides adjacent alongside neighbouring neighboring next touching touches touch contact", "rel:next_to",
      "rel:near")
 _add("closest nearest", "rel:closest_to", "af:frontmost")
@@ -252,6 +252,7 @@ _add("farthest furthest", "rel:farthest_from", "af:backmost")
 _add("far farther further distant", "rel:farthest_from", "af:backmost", "anydir")
 _add("atop upon above on-top-of", "rel:on", "rel:behind", "anyregion")
 _add("middle-set", "af:middle", "af:center")  # "between the other two" (content_words)
+_add("edge-extreme", "anyaf")  # "nearest the left edge", "farthest from the front side" (content_words)
 _add("held-noun", "ref:held")  # "the grasped beaker" (content_words)
 _add("top", "anyregion", "af:backmost", "region:back")
 _add("inside within", "rel:in")
@@ -317,7 +318,8 @@ _add("viewed viewing seen", "anycue")
 _add("number counting counted starting beginning numbering", "anyaf", "anycount")
 _add("likewise similarly", "ref:destination", "multi")
 # regions and surfaces
-_add("table tabletop counter countertop desk surface workspace worktop work workbench bench worktable", "w:table",
+_add("table tabletop counter countertop desk surface workspace worktop work workbench bench worktable bar island",
+     "w:table",
      "anyregion", "anydir",
      "af:center", "af:middle")
 # actions (base forms; inflections are derived in _verb_base)
@@ -663,11 +665,15 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
                      r"several|many|[a-z]+)\s+){0,3}$", masked[max(0, s - 48):s]) and w in _SET_WORDS_OF_SCENE:
             continue  # "there are like four glasses, ...": the scene described (parser._existential)
         if re.search(r"\b(?:the|that)\s+(?:grasped|held|gripped)\s+$", masked[max(0, s - 16):s]) or re.search(
-                r"(?:^|[,.;!?]\s*)(?:(?:so|ok|okay|right|now|um|uh)\s+)*you(?:'ve|\s+have|\s+are)?\s+"
+                r"(?:^|[,.;!?]\s*)(?:(?:so|ok|okay|right|now|um|uh)\s+)*you(?:'ve|'re|\s+have|\s+are)?\s+"
                 r"(?:got|holding|carrying|gripping|have)\s+(?:the|a|an|this|that|your)\s+(?:[a-z'-]+\s+){0,3}$",
                 masked[max(0, s - 80):s]):
             # ("you've got the red block now, put it ...": the held object, said as what the robot holds)
             out.append(("held-noun", s, e))  # "the grasped block": the held object said with its noun
+            continue
+        if w in ("closest", "nearest", "farthest", "furthest") and re.match(
+                r"\s+(?:(?:to|from)\s+)?(?:the\s+)?(?:left|right|front|back)(?:\s+(?:side|edge|end))?\b", after):
+            out.append(("edge-extreme", s, e))  # "the cup nearest the left edge": that side's extreme (PA3)
             continue
         if w == "only" and re.match(r"\s*(?:[.!?,;]|$)", after) and re.search(r"[a-z]\s+$", masked[max(0, s - 3):s]):
             continue  # "give me the marker only": just that object (the program names it)
@@ -1392,7 +1398,8 @@ def check(instruction: str, program: Program | Mapping[str, Any], *, lexicon: Le
                     prev_color = (f"{kind}:{table[pair]}", e + nxt.end())
         if w in _COUNTED_SIDES:
             keys = keys + ["anyside"]
-            if w in _OPPOSITE and re.search(r"\b(?:last|penultimate)\b[\w\s-]{0,24}$", instruction[:s].lower()):
+            if w in _OPPOSITE and re.search(r"\b(?:last|penultimate|farthest|furthest)\b[\w\s-]{0,24}$",
+                                            instruction[:s].lower()):
                 keys = keys + [_OPPOSITE[w]]  # "the second-to-last cup from the left" = 2nd from the right
         if w in ("me", "us"):
             before = re.findall(r"[a-z]+", instruction[:s].lower())[-1:]
