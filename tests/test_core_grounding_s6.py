@@ -358,3 +358,23 @@ def test_a_put_into_a_named_container_executes(text, dest):
                obj("sc", "saucer", 0.5, -0.3, size=(0.14, 0.14, 0.015)))
     prims = _prims(ground(sc, text))
     assert all(p.decision == "execute" for p in prims) and prims[-1].referent == dest, (text, prims)
+
+
+# ---- names whose first word the parser would read as a shade, rank, position or state ----------
+
+@pytest.mark.parametrize("text, name", [("hand me the light bulb", "light bulb"), ("grab the first aid kit", "first aid kit"),
+                                        ("pass the back scratcher", "back scratcher"),
+                                        ("put the flash drive in the drawer", "flash drive"),
+                                        ("fetch the soft box", "soft box"), ("grab the dry bag", "dry bag")])
+def test_a_lexicon_name_keeps_its_first_word(text, name):
+    p = parse(text)
+    q = p.primitives[0]
+    assert q.target.category == name and not q.anchor_free and not q.target.attributes and not p.unparsed, (text, q)
+
+
+def test_a_lexicon_name_grounds_beside_its_head_alone():
+    sc = scene(obj("lb", "light bulb", 0.40, 0.2, size=(0.06, 0.06, 0.11)), obj("b2", "bulb", 0.42, -0.15),
+               obj("k1", "first aid kit", 0.5, 0.3, size=(0.2, 0.12, 0.07)), obj("k2", "kit", 0.55, -0.3))
+    for text, want in [("grab the light bulb", "lb"), ("hand me the first aid kit", "k1")]:
+        c = _one(ground(sc, text))
+        assert c.decision == "execute" and c.referent == want, (text, c.decision, c.reason, c.referent)
