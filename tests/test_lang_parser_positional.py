@@ -1542,3 +1542,20 @@ def test_an_extreme_said_with_of_the_work_surface_is_that_extreme(text, rel):
     # "of the table" restates where the side is; it is no second landmark (never a reported 'table')
     p = one(text)
     assert af(p) == [(rel, 1)] and p["anchors"] == [] and not spans(p)
+
+
+@pytest.mark.parametrize("text, desc, dest", [
+    ("put the jug that is next to the kettle on the tray", ("kettle", "next_to"), ("tray", "on")),
+    ("set the tin that's in the crate on the shelf", ("crate", "in"), ("shelf", "on")),
+    ("put the jar that is taller than the vase in the sink", ("vase", "taller_than"), ("sink", "in")),
+    ("put the tin bigger than the jar in the crate", ("jar", "larger_than"), ("crate", "in")),
+    ("place the jug closest to the kettle on the tray", ("kettle", "closest_to"), ("tray", "on")),
+])
+def test_a_described_object_keeps_its_description_and_the_next_place_is_the_destination(text, desc, dest):
+    # the relative clause / comparison picks WHICH object; the place phrase after it says where it goes
+    # (was: the description's landmark became the destination and the object was chosen without it)
+    ps = prims(text)
+    assert ps[-1]["action"] == "place"
+    assert [(a["category"], a["relation"]) for a in ps[-1]["anchors"]][:1] == [dest]
+    if desc is not None:
+        assert [(a["category"], a["relation"]) for a in ps[0]["anchors"]] == [desc]

@@ -2117,6 +2117,8 @@ _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "secti
 #: Part nouns that are also vessels of contents ("the bin of screws" = a screw bin): a part only with a
 #: position word or a parent that has parts ("the top bin", "the bin of the rack").
 _VESSEL_PARTS = ("bin",)
+#: Relations that only describe an object, never say where to put it (comparisons, extremes).
+_NO_DESTINATION = ("larger_than", "smaller_than", "taller_than", "shorter_than", "closest_to", "farthest_from")
 #: Comparatives of distance said before a noun ("the closer jar", "the farther one"): the superlative.
 _DISTANCE_COMPARATIVES = {"closer": "closest_to", "nearer": "closest_to", "farther": "farthest_from",
                           "further": "farthest_from"}
@@ -3171,13 +3173,14 @@ class _Chunker:
             if k == ADJ and tok.text in _SIZE_COMPARATIVE and self.text_at(1) == "than":
                 comparative = _SIZE_COMPARATIVE[tok.text]
                 spec = V.RelSpec(relation=comparative)
+                marked = self.i > 0 and self.t[self.i - 1].kind in (MARKER, THAT, STOP)  # "that is bigger than"
                 self.i += 2
                 first = self.np()
                 if first is None or first.head is None and not first.one:
                     continue
                 attach = "target" if not links else ("conj" if conj else "prev")
                 conj = False
-                link = _Link(comparative, [first], attach, spec, idx=[tok.idx, self._than_idx(tok)])
+                link = _Link(comparative, [first], attach, spec, idx=[tok.idx, self._than_idx(tok)], marked=marked)
                 if neg is not None:
                     link.negated = True
                     link.idx.append(neg.idx)
@@ -5979,6 +5982,13 @@ class OfflineParser:
             links = [l for l in links if not l.surface]
         skip = c.pre_links if target_np is c.target else 0  # "the mug by the kettle has to go on the tray"
         dest_i = next((k for k, l in enumerate(links) if l.spec.dest and not l.spec.source and k >= skip), None)
+        if dest_i is None and links and links[0].attach == "target" and (
+                links[0].marked or links[0].relation in _NO_DESTINATION):
+            # "put the cup that is next to the jug on the tray", "put the tin bigger than the jar in the box":
+            # a relative clause or a comparison describes the object; the first place phrase after it is the
+            # destination (never the described landmark's own relation)
+            dest_i = next((k for k, l in enumerate(links) if not l.spec.source and k >= skip and not l.marked
+                           and k > 0 and l.relation not in _NO_DESTINATION), None)
         if dest_i is None:
             dest_i = next((k for k, l in enumerate(links) if not l.spec.source and k >= skip), None)
         if dest_i is None and af and has_dest and any(r in _AF_TO_REL for r in af):
