@@ -237,3 +237,55 @@ def test_a_pause_after_a_relative_marker_is_inside_the_clause(text):
 def test_a_pause_after_a_relative_marker_keeps_the_negation():
     p = prims("the jar that's, uh, not on the shelf, grab it", guard=False)
     assert p[0]["anchors"][0]["category"] == "shelf" and p[0]["anchors"][0].get("negated") is True
+
+
+# ------------------------------------------------------------------ hesitant speakers
+
+@pytest.mark.parametrize("text, want", [
+    ("um, sorry, I'm not sure how this works, but could you maybe pick up the red cup?", [("pick", "cup", None)]),
+    ("I've never done this before, so, uh, can you put the spoon in the bowl", [("place", "spoon", ("in", "bowl"))]),
+    ("I hope this is right, put the apple in the basket", [("place", "apple", ("in", "basket"))]),
+    ("I don't know if this makes sense, but could you hand me the stapler", [("pick", "stapler", None)]),
+    ("this might be a silly question, but can you pick up the sponge", [("pick", "sponge", None)]),
+    ("so the, um, the thing is, I need the ruler", [("pick", "ruler", None)]),
+    ("I'll be honest, I have no idea what this is, but pass me the whisk", [("pick", "whisk", None)]),
+])
+def test_a_hesitant_speaker_s_hedges_are_consumed(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+def test_a_hedge_keeps_the_colour_of_the_request():
+    p = prims("um, sorry, I'm not sure how this works, but could you maybe pick up the red cup?", guard=False)
+    assert p[0]["target"]["attributes"] == {"color": "red"}
+
+
+def test_a_phrase_said_whole_and_again_with_more_is_one_phrase():
+    for text, noun in (("the jar, um, the jar on the right, grab it", "jar"),
+                       ("the one, uh, the one on the right, hand it over", "object")):
+        p = prims(text, guard=False)
+        assert len(p) == 1 and p[0]["target"]["category"] == noun
+        assert [a["relation"] for a in p[0]["anchor_free"]] == ["rightmost"]
+        lossless(text)
+
+
+# ------------------------------------------------------------------ request frames that ask for a put
+
+@pytest.mark.parametrize("text, want", [
+    ("what I'd like is the kettle on the stove", [("place", "kettle", ("on", "stove"))]),
+    ("I'd like the lamp moved next to the vase", [("place", "lamp", ("next_to", "vase"))]),
+    ("I need the plate put on the rack", [("place", "plate", ("on", "rack"))]),
+    ("I want the cup placed in the sink", [("place", "cup", ("in", "sink"))]),
+    ("what I need is the colander", [("pick", "colander", None)]),
+])
+def test_a_request_frame_with_a_destination_is_a_put(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+def test_a_participle_that_describes_stays_a_description():
+    # no request verb before it: "the cup placed on the plate" tells which cup
+    p = prims("grab the cup placed on the plate", guard=False)
+    assert len(p) == 1 and p[0]["action"] == "pick" and p[0]["anchors"][0]["category"] == "plate"

@@ -3896,6 +3896,8 @@ def _names_something(seg: list[Token], *, speaker: bool = False) -> bool:
     det: str | None = None
     for j, t in enumerate(seg):
         nxt = seg[j + 1] if j + 1 < len(seg) else None
+        if t.kind == AF and t.text == "right" and j and seg[j - 1].text in ("is", "'s", "was", "be", "it is"):
+            continue  # "I hope this is right": correct, no side
         if t.kind in (NOUN, AF, CUE, ORD, REGION, SHADE, NUM, POSS, ITS):
             return True
         if t.kind == UNREP and t.text not in ("here", "there"):
@@ -3908,10 +3910,13 @@ def _names_something(seg: list[Token], *, speaker: bool = False) -> bool:
                     speaker or t.text in _EVALUATIVE
                     or (det in ("a", "an") and nxt is not None and nxt.kind == WORD)):
                 return True
-        if t.kind == DET or (t.kind == THAT and not (nxt is not None and nxt.kind in (MARKER, STOP, FILLER))):
-            det = t.text
-        elif t.kind == WORD and det in _DEFINITE and not t.text.endswith(("ly", "wards")):
-            return True
+        if t.kind == DET or (t.kind == THAT and not (nxt is not None and (
+                nxt.kind in (MARKER, STOP, FILLER)
+                or (nxt.kind == WORD and nxt.text.endswith("s") and "VERB" in _parts_of_speech(nxt.text))))):
+            det = t.text  # (not "this makes sense", "that works": a pronoun subject)
+        elif t.kind == WORD and det in _DEFINITE and not t.text.endswith(("ly", "wards")) \
+                and ("NOUN" in _parts_of_speech(t.text) or not _english(t.text)):
+            return True  # "the coupe" (not "this before": an adverb)
         elif t.kind == ONE and det in _DEFINITE and not (j and seg[j - 1].text == "which"):
             return True
         elif t.kind == PRON and t.text in ("that one", "this one"):
@@ -3929,6 +3934,11 @@ def _aside_segment(seg: list[Token]) -> bool:
     if j >= len(seg):
         return False
     t, rest = seg[j], seg[j + 1:]
+    if j and any(x.kind == FILLER and x.text.split()[0] in ("i", "we") and len(x.text.split()) > 1 for x in seg[:j]) \
+            and not (t.kind == FILLER and t.text in _SPEAKER_SUBJECTS):
+        # "I'm not sure how this works", "I don't know if this makes sense": a hedge of the speaker
+        # with its clause
+        return not _requests(seg[j:]) and not _names_something(seg[j:], speaker=True)
     if t.kind == FILLER and t.text in _SPEAKER_SUBJECTS:
         return bool(rest) and not _requests(rest) and not _names_something(rest, speaker=True)
     if t.text in _WH_WORDS and len(rest) >= 3 and rest[0].text in _AUXILIARIES and rest[1].text == "the" \
@@ -3936,13 +3946,14 @@ def _aside_segment(seg: list[Token]) -> bool:
         return True  # "what's the word"
     if t.text == "nothing":
         return not _names_something(rest, speaker=True)  # "nothing fancy": of the request, no object
+    if [x.text for x in seg[j:]] in (["the", "thing", "is"], ["thing", "is"]):
+        return True  # "so the, um, the thing is, ..."
     if _names_something(seg[j:]):
         return False
     if t.text in ("it is", "it 's", "it was") or (t.text in ("it", "this", "that") and rest
                                                   and rest[0].text in _AUXILIARIES | {"has", "had", "might", "may",
                                                                                       "will", "would"}):
-        return any(x.text in _REMARK_WORDS for x in rest) \
-            or any(x.kind == ADJ and x.text in _EVALUATIVE for x in rest)
+        return any(x.text in _REMARK_WORDS or x.text in _EVALUATIVE for x in rest)
     if t.text in _WH_WORDS and len(rest) >= 2 and rest[0].text in _AUXILIARIES:
         return rest[1].text in _SELF_PRONOUNS or (rest[1].text == "the" and len(rest) > 2
                                                    and rest[2].text in ("word", "name"))
@@ -3973,6 +3984,41 @@ def _speaker_story(seg: list[Token]) -> bool:
         and _names_something(rest, speaker=True)
 
 
+#: A wh-cleft said whole ("what I'd like is the kettle on the stove"): the request verb itself.
+_CLEFT_RE = re.compile(r"^what (?:i|we) (?:want|need|would like|would love|'d like|d like) is$")
+#: Past participles of a place verb after the object of a request ("I'd like the lamp moved next
+#: to the vase", "I need the plate put on the rack"): the put asked for.
+_PLACE_PARTICIPLES = frozenset(("moved", "put", "placed", "set", "dropped", "shifted", "transferred", "stacked",
+                                "stood", "popped", "tucked", "stowed", "relocated"))
+
+
+def _wanted_places(out: list[Token]) -> None:
+    """Request frames that ask for a put (in place): a wh-cleft before a phrase is the request
+    verb ("what I need is the towel in the basket" = "I need the towel in the basket", a put by the
+    README's convention); a request verb whose object is followed by a place participle and a
+    destination ("I'd like the lamp moved next to the vase") is that put: the participle is the
+    verb, the request verb a frame."""
+    for k, t in enumerate(out):
+        nxt = out[k + 1] if k + 1 < len(out) else None
+        if t.kind == FILLER and _CLEFT_RE.match(t.text) and nxt is not None \
+                and nxt.kind in (DET, NUM, ADJ, SHADE, NOUN, WORD, ORD, POSS, THAT, PRON) and nxt.text not in ("it",):
+            out[k] = t.again(VERB, "want")
+    for k, t in enumerate(out):
+        if not (t.kind == VERB and (t.value == "want" or any(w in t.text for w in _REQUEST_VERB_WORDS))):
+            continue
+        for j in range(k + 2, len(out) - 1):
+            x = out[j]
+            if x.kind in (PUNCT, VERB):
+                break
+            if x.text in _PLACE_PARTICIPLES and x.kind in (MARKER, NOUN, WORD) \
+                    and out[j - 1].kind in (NOUN, WORD, ONE) and out[j + 1].kind == REL:
+                # (a relation with its landmark only: "moved to the right side" after a described
+                # "that one" is left to the reading that reports it)
+                out[k] = t.again(FILLER)
+                out[j] = x.again(VERB, "place")
+                break
+
+
 def _restart_copy(a: list[Token], b: list[Token]) -> int:
     """How many tokens at the end of segment ``a`` the next segment ``b`` says again as its
     start, when they are a request broken off and restarted ("could you, um, could you pass
@@ -3986,8 +4032,10 @@ def _restart_copy(a: list[Token], b: list[Token]) -> int:
             continue
         first = a[len(a) - k]
         if first.kind == VERB or (first.kind == FILLER and first.text not in _HESITATIONS) \
-                or (k == 1 and first.kind == DET and first.text in ("the", "a", "an")):
-            return k
+                or (k == 1 and first.kind == DET and first.text in ("the", "a", "an")) \
+                or (k == len(a) and first.kind == DET and first.text in ("the", "a", "an")
+                    and not any(x.kind in (VERB, REL, AF, AND) for x in a)):
+            return k  # (the last: a phrase said whole and again with more: "the one, um, the one on the right")
     return 0
 
 
@@ -4055,6 +4103,7 @@ def _discourse(toks: list[Token]) -> list[Token]:
                 b0 += 1
             if b0 < segs[s + 1][1] and out[b0].kind == STOP and out[b0].text == "but":
                 out[b0] = out[b0].again(FILLER)
+    _wanted_places(out)
     # a cleft broken by an aside: "what I need, <aside>, is ..."
     for k, t in enumerate(out):
         if t.text != "what" or t.kind != FILLER or k + 2 >= len(out) or out[k + 1].text not in _SPEAKER_SUBJECTS \
