@@ -1,4 +1,4 @@
-"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout9.jsonl)
+"""The held-out splits of the language corpus (data/corpus/heldout.jsonl .. heldout10.jsonl)
 and their plumbing.
 
 ``heldout`` was written in session 3 and is tuned on from session 4; ``heldout2`` was written
@@ -9,15 +9,16 @@ scored runs (session 5); ``heldout6`` was written in session 5 (its third fresh 
 tuned on from its first scored run (session 6); ``heldout7`` was written in session 6 (its
 first fresh split) and is tuned on from its first scored run (session 6); ``heldout8`` was
 written in session 6 (its second fresh split) and is tuned on from its first scored run
-(session 6); ``heldout9`` is the untouched split, the third fresh split of session 6. These
-tests check the splits' *shape* only: ids, split names, classes and sources, that every
-expected program and every scene loads, that spans sit inside the text and outcomes name
-objects of their scene. They never parse or ground a heldout9 instruction (no parser output
-for it may be seen: it is the untouched split). The bench plumbing is exercised on a
-temporary corpus whose heldout*.jsonl files are made of dev rows, and on synthetic bench items.
+(session 6); ``heldout9`` and ``heldout10`` are the two untouched splits, the third and the
+fourth fresh split of session 6 (two disjoint pairs of authors). These tests check the
+splits' *shape* only: ids, split names, classes and sources, that every expected program and
+every scene loads, that spans sit inside the text and outcomes name objects of their scene.
+They never parse or ground a heldout9 or heldout10 instruction (no parser output for either
+may be seen: they are untouched). The bench plumbing is exercised on a temporary corpus whose
+heldout*.jsonl files are made of dev rows, and on synthetic bench items.
 
-While heldout9.jsonl is not built yet (its authors write it during session 6), the tests of
-its rows skip, saying so; its plumbing is tested either way.
+While heldout9.jsonl or heldout10.jsonl is not built yet (their authors write them during
+session 6), the tests of that split's rows skip, saying so; its plumbing is tested either way.
 """
 
 from __future__ import annotations
@@ -50,13 +51,20 @@ HELD9 = load_corpus(("heldout9",)) if _HELD9_BUILT else []
 #: Skips a test of heldout9's rows only while the file does not exist yet.
 NEEDS_HELD9 = pytest.mark.skipif(not _HELD9_BUILT, reason="heldout9.jsonl is not built yet (written in session 6 "
                                  "by its two authors; this skip ends when scripts/corpus/build.py writes it)")
+_HELD10_BUILT = (default_corpus_dir() / "heldout10.jsonl").is_file()
+HELD10 = load_corpus(("heldout10",)) if _HELD10_BUILT else []
+#: Skips a test of heldout10's rows only while the file does not exist yet.
+NEEDS_HELD10 = pytest.mark.skipif(not _HELD10_BUILT, reason="heldout10.jsonl is not built yet (written in session "
+                                  "6 by its two authors; this skip ends when scripts/corpus/build.py writes it)")
 SPLITS = {"heldout": HELD, "heldout2": HELD2, "heldout3": HELD3, "heldout4": HELD4, "heldout5": HELD5,
-          "heldout6": HELD6, "heldout7": HELD7, "heldout8": HELD8, **({"heldout9": HELD9} if _HELD9_BUILT else {})}
+          "heldout6": HELD6, "heldout7": HELD7, "heldout8": HELD8, **({"heldout9": HELD9} if _HELD9_BUILT else {}),
+          **({"heldout10": HELD10} if _HELD10_BUILT else {})}
 
 
 def _built(split):
-    """The rows of a split (none for heldout9 while its file is not built yet)."""
-    return HELD9 if split == "heldout9" else load_corpus((split,))
+    """The rows of a split (none for heldout9 / heldout10 while its file is not built yet)."""
+    untouched = {"heldout9": HELD9, "heldout10": HELD10}
+    return untouched[split] if split in untouched else load_corpus((split,))
 
 #: Every class issue 9 names (the README's class list).
 CLASSES = {"ordinal", "superlative", "middle", "negation", "exclusion", "other", "coordination", "plural",
@@ -95,6 +103,10 @@ SOURCES8 = SOURCES8_A | {"crowd-5", "benchmark-paraphrase-7", "non-native-4", "h
 #: D-F's four (author F15).
 SOURCES9_A = {"aquarium-shop", "ski-rental", "dental-clinic", "flower-market", "print-shop", "picnic"}
 SOURCES9 = SOURCES9_A | {"crowd-6", "benchmark-paraphrase-8", "non-native-5", "busy-parent"}
+#: heldout10's voices, none used by another split: parts A-C's six (author F16) and parts
+#: D-F's four (author F17).
+SOURCES10_A = {"hair-salon", "farm-stand", "chemistry-class", "woodshop", "tea-shop", "post-office"}
+SOURCES10 = SOURCES10_A | {"crowd-7", "benchmark-paraphrase-9", "non-native-6", "night-shift"}
 #: The classes heldout4 must cover (session 5's brief: every class that causes identity
 #: switches, plus plain instructions and unsupported verbs).
 CLASSES4 = CLASSES3 | {"other", "ellipsis", "comparative", "cue-scope", "frame-conflict", "pronoun", "verb",
@@ -158,10 +170,13 @@ def test_heldout3_size_classes_and_sources():
     assert min(counts.values()) >= 5, counts
 
 
-def test_heldout9_is_the_untouched_split_scored_only_when_named():
-    assert CORPUS_SPLITS[-1] == "heldout9" and "heldout9" in NAMED_ONLY_SPLITS and "heldout8" in NAMED_ONLY_SPLITS
-    assert not {"heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9"} & set(DEFAULT_CORPUS_SPLITS)
-    assert UNTOUCHED_SPLITS == {"heldout9"} and NOVEL_VIEWS["heldout9"] == "heldout9-novel"
+def test_heldout9_and_heldout10_are_the_untouched_splits_scored_only_when_named():
+    assert CORPUS_SPLITS[-2:] == ("heldout9", "heldout10")
+    assert {"heldout8", "heldout9", "heldout10"} <= set(NAMED_ONLY_SPLITS)
+    assert not {"heldout4", "heldout5", "heldout6", "heldout7", "heldout8", "heldout9", "heldout10"} \
+        & set(DEFAULT_CORPUS_SPLITS)
+    assert UNTOUCHED_SPLITS == {"heldout9", "heldout10"}
+    assert NOVEL_VIEWS["heldout9"] == "heldout9-novel" and NOVEL_VIEWS["heldout10"] == "heldout10-novel"
     assert NOVEL_VIEWS["heldout7"] == "heldout7-novel" and NOVEL_VIEWS["heldout8"] == "heldout8-novel"
 
 
@@ -285,7 +300,7 @@ def test_heldout9_size_classes_and_sources():
     sources = {r["source"] for r in HELD9}
     assert sources == SOURCES9
     assert {r["source"] for r in HELD9 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES9_A
-    earlier = {r["source"] for s in CORPUS_SPLITS[:-1] for r in load_corpus((s,))}
+    earlier = {r["source"] for s in CORPUS_SPLITS[:CORPUS_SPLITS.index("heldout9")] for r in load_corpus((s,))}
     assert not sources & earlier
     assert sum(any(True for _ in _spans(r["expected"])) for r in HELD9) >= 18
     assert sum(not r["expected"]["primitives"] for r in HELD9) >= 10  # unsupported verbs: errors
@@ -295,6 +310,30 @@ def test_heldout9_size_classes_and_sources():
     counts = Counter(r["class"] for r in HELD9)
     assert min(counts.values()) >= 5, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD9)
+
+
+@NEEDS_HELD10
+def test_heldout10_size_classes_and_sources():
+    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
+    # items each, >= 120 with a scene each)
+    assert "heldout10" in UNTOUCHED_SPLITS
+    assert len(HELD10) >= 240
+    assert sum("scene" in r for r in HELD10) >= 230
+    assert {r["class"] for r in HELD10} == CLASSES | {"correction"}
+    # its voices are new: no other split uses them; parts A-C use exactly their six
+    sources = {r["source"] for r in HELD10}
+    assert sources == SOURCES10
+    assert {r["source"] for r in HELD10 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES10_A
+    others = {r["source"] for s in CORPUS_SPLITS if s != "heldout10" for r in _built(s)}
+    assert not sources & others
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD10) >= 15
+    assert sum(not r["expected"]["primitives"] for r in HELD10) >= 8  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD10) >= 30
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD10) >= 170
+    assert not [r["id"] for r in HELD10 if "scene" in r and not r.get("note")]
+    counts = Counter(r["class"] for r in HELD10)
+    assert min(counts.values()) >= 5, counts
+    assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD10)
 
 
 @pytest.mark.parametrize("split", sorted(SPLITS))
@@ -316,7 +355,7 @@ def test_no_instruction_repeats_an_earlier_split(split):
     assert not [r["id"] for r in SPLITS[split] if r["instruction"].lower().strip() in seen]
 
 
-@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7 + HELD8 + HELD9,
+@pytest.mark.parametrize("row", HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7 + HELD8 + HELD9 + HELD10,
                          ids=lambda r: r["id"])
 def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objects(row):
     prog = Program.from_json(row["expected"])
@@ -347,11 +386,11 @@ def test_every_row_loads_its_spans_sit_in_the_text_and_outcomes_name_scene_objec
 
 def _temp_corpus(tmp_path, n=3):
     """A corpus directory whose dev and heldout* files hold the same dev rows, renamed (no
-    heldout9 text is ever parsed); test.jsonl is empty."""
+    heldout9 / heldout10 text is ever parsed); test.jsonl is empty."""
     dev = [r for r in load_corpus(("dev",)) if "scene" in r][:n]
     for split, rows in (("dev", dev), ("test", []), ("heldout", dev), ("heldout2", dev), ("heldout3", dev),
                         ("heldout4", dev), ("heldout5", dev), ("heldout6", dev), ("heldout7", dev),
-                        ("heldout8", dev), ("heldout9", dev)):
+                        ("heldout8", dev), ("heldout9", dev), ("heldout10", dev)):
         with open(tmp_path / f"{split}.jsonl", "w", encoding="utf-8") as fh:
             for r in rows:
                 r = dict(r, split=split, id=r["id"].replace("dev-", f"{split}-", 1))
@@ -369,7 +408,8 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
     default = ground_bench.run_ground_bench(directory=str(tmp_path))
     assert {i.split for i in default.items} == {"dev"}
     report = ground_bench.format_report(default)
-    every = "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored"
+    every = ("heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10: "
+             "not scored")
     assert not_scored_note(("dev",)) in report and every in report
     assert {i.split for i in parse_bench.run_corpus_parse_bench(directory=tmp_path).items} == {"dev"}
     assert every in format_corpus_report(parse_bench.run_corpus_parse_bench(directory=tmp_path, classes=("plain",)))
@@ -377,36 +417,40 @@ def test_default_runs_leave_the_heldout_splits_out_and_say_so(tmp_path):
         load_corpus(("nope",), directory=tmp_path)
 
 
-def test_heldout9_is_scored_when_named_and_its_report_hides_the_texts(tmp_path):
+@pytest.mark.parametrize("split,nth,others", (
+    ("heldout9", "third", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout10"),
+    ("heldout10", "fourth", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, "
+                            "heldout9")))
+def test_untouched_split_is_scored_when_named_and_its_report_hides_the_texts(tmp_path, split, nth, others):
     _temp_corpus(tmp_path)
-    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout9",))
-    assert named.splits == ("heldout9",) and len(named.items) == 3
+    named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
+    assert named.splits == (split,) and len(named.items) == 3
     report = ground_bench.format_report(named)
-    assert SPLIT_BANNERS["heldout9"] in report and "untouched: written in session 6 (third fresh split)" in report
-    assert "heldout9: not scored" not in report
-    assert "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8: not scored" in report
-    for i in named.items:  # the report never shows a heldout9 instruction
+    assert SPLIT_BANNERS[split] in report and f"untouched: written in session 6 ({nth} fresh split)" in report
+    assert f"{split}: not scored" not in report
+    assert f"{others}: not scored" in report
+    for i in named.items:  # the report never shows an untouched split's instruction
         assert i.instruction not in report
     js = named.to_json()
     assert all(set(m) <= {"id", "split", "class", "source", "untouched", "outcome"} for m in js["misses"])
-    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", "heldout9", "--quiet"]) == 0
-    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", "heldout9", "--quiet"]) == 0
-    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout9",))
-    assert pres.splits == ("heldout9",)
+    assert ground_bench.main(["--corpus-dir", str(tmp_path), "--split", split, "--quiet"]) == 0
+    assert parse_bench.main(["--set", "corpus", "--corpus-dir", str(tmp_path), "--split", split, "--quiet"]) == 0
+    pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=(split,))
+    assert pres.splits == (split,)
     text = parse_bench.format_corpus_report(pres)
-    assert SPLIT_BANNERS["heldout9"] in text
+    assert SPLIT_BANNERS[split] in text
     for i in pres.items:
         assert i.instruction not in text
     assert all("instruction" not in f for f in pres.to_json()["failures"])
 
 
 @pytest.mark.parametrize("split,others,since", (
-    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9", 5),
-    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7, heldout8, heldout9", 5),
-    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7, heldout8, heldout9", 5),
-    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7, heldout8, heldout9", 6),
-    ("heldout7", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout8, heldout9", 6),
-    ("heldout8", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout9", 6)))
+    ("heldout3", "heldout, heldout2, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10", 5),
+    ("heldout4", "heldout, heldout2, heldout3, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10", 5),
+    ("heldout5", "heldout, heldout2, heldout3, heldout4, heldout6, heldout7, heldout8, heldout9, heldout10", 5),
+    ("heldout6", "heldout, heldout2, heldout3, heldout4, heldout5, heldout7, heldout8, heldout9, heldout10", 6),
+    ("heldout7", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout8, heldout9, heldout10", 6),
+    ("heldout8", "heldout, heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout9, heldout10", 6)))
 def test_heldout3_to_heldout8_are_tuned_on_now_and_their_reports_say_so(tmp_path, split, others, since):
     _temp_corpus(tmp_path)
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=(split,))
@@ -424,7 +468,8 @@ def test_heldout2_is_tuned_on_now_and_its_report_says_so(tmp_path):
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout2"] in report and "tuned on from session 4 (after its first run)" in report
     assert "heldout2: not scored" not in report
-    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" in report
+    assert "heldout, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10: not scored" \
+        in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout2",))
     assert SPLIT_BANNERS["heldout2"] in parse_bench.format_corpus_report(pres)
 
@@ -434,7 +479,8 @@ def test_heldout_is_tuned_on_now_and_its_report_says_so(tmp_path):
     named = ground_bench.run_ground_bench(directory=str(tmp_path), splits=("heldout",))
     report = ground_bench.format_report(named)
     assert SPLIT_BANNERS["heldout"] in report and "tuned on from session 4" in report
-    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" in report
+    assert "heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10: not scored" \
+        in report
     pres = parse_bench.run_corpus_parse_bench(directory=tmp_path, splits=("heldout",))
     assert pres.splits == ("heldout",) and "tuned on from session 4" in parse_bench.format_corpus_report(pres)
 
@@ -445,7 +491,7 @@ def _pitem(iid, split, ok):
                           strict=ok, cls="plain", source="crowd")
 
 
-def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
+def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_and_heldout10_texts():
     items = (_pitem("dev-plain-001", "dev", False), _pitem("heldout-plain-001", "heldout", False),
              _pitem("heldout-plain-002", "heldout", True), _pitem("heldout2-plain-001", "heldout2", False),
              _pitem("heldout2-plain-002", "heldout2", True), _pitem("heldout3-plain-001", "heldout3", False),
@@ -455,17 +501,19 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
              _pitem("heldout6-plain-002", "heldout6", True), _pitem("heldout7-plain-001", "heldout7", False),
              _pitem("heldout7-plain-002", "heldout7", True), _pitem("heldout8-plain-001", "heldout8", False),
              _pitem("heldout8-plain-002", "heldout8", True), _pitem("heldout9-plain-001", "heldout9", False),
-             _pitem("heldout9-plain-002", "heldout9", True))
+             _pitem("heldout9-plain-002", "heldout9", True), _pitem("heldout10-plain-001", "heldout10", False),
+             _pitem("heldout10-plain-002", "heldout10", True))
     res = CorpusParseResult("offline", items, frozenset({"heldout-plain-002", "heldout2-plain-002",
                                                           "heldout3-plain-002", "heldout4-plain-002",
                                                           "heldout5-plain-002", "heldout6-plain-002",
                                                           "heldout7-plain-002", "heldout8-plain-002",
-                                                          "heldout9-plain-002"}))
+                                                          "heldout9-plain-002", "heldout10-plain-002"}))
     assert res.splits == ("dev", "heldout", "heldout-novel", "heldout2", "heldout2-novel", "heldout3",
                           "heldout3-novel", "heldout4", "heldout4-novel", "heldout5", "heldout5-novel",
                           "heldout6", "heldout6-novel", "heldout7", "heldout7-novel", "heldout8", "heldout8-novel",
-                          "heldout9", "heldout9-novel")
+                          "heldout9", "heldout9-novel", "heldout10", "heldout10-novel")
     assert [i.id for i in res.split("heldout9-novel")] == ["heldout9-plain-002"]
+    assert [i.id for i in res.split("heldout10-novel")] == ["heldout10-plain-002"]
     text = format_corpus_report(res)
     assert "secret dev-plain-001" in text and "secret heldout-plain-001" in text
     assert "secret heldout2-plain-001" in text  # heldout2 is tuned on: its misses in full
@@ -476,11 +524,12 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
     assert "secret heldout7-plain-001" in text  # heldout7 is tuned on from session 6: in full
     assert "secret heldout8-plain-001" in text  # heldout8 is tuned on from session 6: in full
     assert "secret heldout9" not in text and "MISS [heldout9-plain-001] (plain, crowd)" in text
+    assert "secret heldout10" not in text and "MISS [heldout10-plain-001] (plain, crowd)" in text
     assert all(SPLIT_BANNERS[s] in text for s in NAMED_ONLY_SPLITS) and "not scored" not in text
     fails = {f["id"]: f for f in res.to_json()["failures"]}
     assert set(fails) == {"dev-plain-001", "heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001",
                           "heldout4-plain-001", "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001",
-                          "heldout8-plain-001", "heldout9-plain-001"}
+                          "heldout8-plain-001", "heldout9-plain-001", "heldout10-plain-001"}
     assert fails["heldout-plain-001"]["instruction"] == "secret heldout-plain-001"
     assert fails["heldout2-plain-001"]["instruction"] == "secret heldout2-plain-001"
     assert fails["heldout3-plain-001"]["instruction"] == "secret heldout3-plain-001"
@@ -490,11 +539,12 @@ def test_parse_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
     assert fails["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
     assert fails["heldout8-plain-001"]["instruction"] == "secret heldout8-plain-001"
     assert set(fails["heldout9-plain-001"]) == {"id", "split", "class", "source", "untouched"}
+    assert set(fails["heldout10-plain-001"]) == {"id", "split", "class", "source", "untouched"}
     dev_only = CorpusParseResult("offline", items[:1], frozenset())
     assert not_scored_note(("dev",)) in format_corpus_report(dev_only)
 
 
-def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
+def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout9_and_heldout10_texts():
     def gitem(iid, split, outcome):
         return GroundBenchItem(iid, split, "plain", "crowd", f"secret {iid}", outcome, ("cup_1",),
                                (("pick", "cup_2", "execute", "ok"),))
@@ -502,37 +552,42 @@ def test_ground_report_lists_tuned_misses_in_full_and_hides_heldout9_texts():
              gitem("heldout3-plain-001", "heldout3", "I"), gitem("heldout4-plain-001", "heldout4", "I"),
              gitem("heldout5-plain-001", "heldout5", "I"), gitem("heldout6-plain-001", "heldout6", "I"),
              gitem("heldout7-plain-001", "heldout7", "I"), gitem("heldout8-plain-001", "heldout8", "I"),
-             gitem("heldout9-plain-001", "heldout9", "I"), gitem("heldout9-plain-002", "heldout9", "C"))
+             gitem("heldout9-plain-001", "heldout9", "I"), gitem("heldout9-plain-002", "heldout9", "C"),
+             gitem("heldout10-plain-001", "heldout10", "I"), gitem("heldout10-plain-002", "heldout10", "C"))
     res = GroundBenchResult("offline", "refguard", items, frozenset())
     text = ground_bench.format_report(res)
     assert "secret heldout-plain-001" in text and "secret heldout2-plain-001" in text
     assert "secret heldout3-plain-001" in text and "secret heldout4-plain-001" in text
     assert "secret heldout5-plain-001" in text and "secret heldout6-plain-001" in text
     assert "secret heldout7-plain-001" in text and "secret heldout8-plain-001" in text
-    assert "secret heldout9" not in text
+    assert "secret heldout9" not in text and "secret heldout10" not in text
     assert "[heldout9-plain-001] (plain, crowd)" in text and "not scored" not in text
+    assert "[heldout10-plain-001] (plain, crowd)" in text
     misses = {m["id"]: m for m in res.to_json()["misses"]}
     assert set(misses) == {"heldout-plain-001", "heldout2-plain-001", "heldout3-plain-001", "heldout4-plain-001",
                            "heldout5-plain-001", "heldout6-plain-001", "heldout7-plain-001", "heldout8-plain-001",
-                           "heldout9-plain-001"}
+                           "heldout9-plain-001", "heldout10-plain-001"}
     assert misses["heldout4-plain-001"]["instruction"] == "secret heldout4-plain-001"
     assert misses["heldout5-plain-001"]["instruction"] == "secret heldout5-plain-001"
     assert misses["heldout6-plain-001"]["instruction"] == "secret heldout6-plain-001"
     assert misses["heldout7-plain-001"]["instruction"] == "secret heldout7-plain-001"
     assert misses["heldout8-plain-001"]["instruction"] == "secret heldout8-plain-001"
     assert set(misses["heldout9-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
+    assert set(misses["heldout10-plain-001"]) == {"id", "split", "class", "source", "untouched", "outcome"}
 
 
 def test_not_scored_note_names_exactly_the_left_out_splits():
     assert not_scored_note(("dev", "test")) == ("  (heldout, heldout2, heldout3, heldout4, heldout5, heldout6, "
-                                               "heldout7, heldout8, heldout9: not scored; scored only when named: "
-                                               "--split heldout / --split heldout2 / --split heldout3 / --split "
-                                               "heldout4 / --split heldout5 / --split heldout6 / --split heldout7 / "
-                                               "--split heldout8 / --split heldout9)")
-    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9: not scored" \
+                                               "heldout7, heldout8, heldout9, heldout10: not scored; scored only "
+                                               "when named: --split heldout / --split heldout2 / --split heldout3 / "
+                                               "--split heldout4 / --split heldout5 / --split heldout6 / --split "
+                                               "heldout7 / --split heldout8 / --split heldout9 / --split heldout10)")
+    assert "(heldout2, heldout3, heldout4, heldout5, heldout6, heldout7, heldout8, heldout9, heldout10: not scored" \
         in not_scored_note(("heldout",))
-    assert "(heldout9: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
-                                                        "heldout6", "heldout7", "heldout8"))
+    assert "(heldout9, heldout10: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4",
+                                                                   "heldout5", "heldout6", "heldout7", "heldout8"))
+    assert "(heldout10: not scored" in not_scored_note(("heldout", "heldout2", "heldout3", "heldout4", "heldout5",
+                                                         "heldout6", "heldout7", "heldout8", "heldout9"))
     assert not_scored_note(NAMED_ONLY_SPLITS) is None
 
 
@@ -593,12 +648,21 @@ def test_heldout8_novel_ids_are_new_to_the_splits_before_it():
 
 
 @NEEDS_HELD9
-def test_heldout9_novel_ids_are_new_to_every_other_split():
+def test_heldout9_novel_ids_are_new_to_the_splits_before_it():
     seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7
             + HELD8}
     novel = {i for i in novel_ids() if i.startswith("heldout9-")}
     assert novel and all((r["class"], r["source"]) not in seen for r in HELD9 if r["id"] in novel)
     assert all((r["class"], r["source"]) in seen for r in HELD9 if r["id"] not in novel)
+
+
+@NEEDS_HELD10
+def test_heldout10_novel_ids_are_new_to_every_other_split():
+    seen = {(r["class"], r["source"]) for r in load_corpus() + HELD + HELD2 + HELD3 + HELD4 + HELD5 + HELD6 + HELD7
+            + HELD8 + HELD9}
+    novel = {i for i in novel_ids() if i.startswith("heldout10-")}
+    assert novel and all((r["class"], r["source"]) not in seen for r in HELD10 if r["id"] in novel)
+    assert all((r["class"], r["source"]) in seen for r in HELD10 if r["id"] not in novel)
 
 
 def test_bench_cli_knows_the_splits():
@@ -617,13 +681,15 @@ def _code_text(paths):
 # heldout is tuned on from session 4 (PLAN): its verbatim guard went with its untouched
 # status. heldout2 (tuned on from session 4), heldout3, heldout4 and heldout5 (tuned on from
 # session 5), heldout6, heldout7 and heldout8 (tuned on from session 6) keep their guard (a
-# quoted corpus sentence is the mark of a one-case fix); heldout9 is the untouched split now.
+# quoted corpus sentence is the mark of a one-case fix); heldout9 and heldout10 are the
+# untouched splits now.
 
 
 @pytest.mark.parametrize("split", ("heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7",
-                                   "heldout8", pytest.param("heldout9", marks=NEEDS_HELD9)))
+                                   "heldout8", pytest.param("heldout9", marks=NEEDS_HELD9),
+                                   pytest.param("heldout10", marks=NEEDS_HELD10)))
 def test_no_fresh_split_instruction_is_written_into_the_language_code_or_lexicon(split):
-    """No heldout2 .. heldout9 instruction of two or more words occurs verbatim in
+    """No heldout2 .. heldout10 instruction of two or more words occurs verbatim in
     ``src/refguard/language/``, ``src/refguard/*.py`` or ``data/lexicon.json``; and none of
     four or more words anywhere in the package outside data/corpus (ids only on failure).
     A one-word instruction ("Tweezers.") is no sentence to quote: the lexicon may well
@@ -712,9 +778,10 @@ def test_heldout3_scene_labels_agree_with_an_independent_recomputation():
 
 
 @pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7", "heldout8",
-                                   pytest.param("heldout9", marks=NEEDS_HELD9)))
+                                   pytest.param("heldout9", marks=NEEDS_HELD9),
+                                   pytest.param("heldout10", marks=NEEDS_HELD10)))
 def test_fresh_split_scene_labels_agree_with_an_independent_recomputation(split):
-    """The same recomputation on heldout4 .. heldout9 (no parser, no grounder): the only rows
+    """The same recomputation on heldout4 .. heldout10 (no parser, no grounder): the only rows
     allowed to differ are a near tie the hand label defers on (its note says so) or a target
     category that names no object of the scene."""
     checked, differ = _recompute(SPLITS.get(split, []))
@@ -827,6 +894,7 @@ def test_interpenetration_check_sees_two_boxes_in_one_place():
 
 
 @pytest.mark.parametrize("split", ("heldout4", "heldout5", "heldout6", "heldout7", "heldout8",
-                                   pytest.param("heldout9", marks=NEEDS_HELD9)))
+                                   pytest.param("heldout9", marks=NEEDS_HELD9),
+                                   pytest.param("heldout10", marks=NEEDS_HELD10)))
 def test_fresh_split_scene_boxes_do_not_interpenetrate(split):
     assert not [(r["id"], p) for r in SPLITS.get(split, []) if "scene" in r for p in _interpenetrating(r["scene"])]

@@ -292,13 +292,13 @@ def test_content_words_offsets():
 
 # ---- every corpus the project has ---------------------------------------------------------
 
-#: Corpus files the tests never parse: ``heldout9.jsonl`` is the untouched split (session 6, read only by
-#: its two authors, scored by the lead); ``heldout2.jsonl`` (tuned on from session 4), ``heldout3.jsonl``,
-#: ``heldout4.jsonl``, ``heldout5.jsonl`` (tuned on from session 5), ``heldout6.jsonl``, ``heldout7.jsonl``
-#: and ``heldout8.jsonl`` (tuned on from session 6) are not yet clean. ``heldout.jsonl`` has been tuned on since
-#: session 4, so it is checked like dev and test.
+#: Corpus files the tests never parse: ``heldout9.jsonl`` and ``heldout10.jsonl`` are the untouched splits
+#: (session 6, each read only by its two authors, scored by the lead); ``heldout2.jsonl`` (tuned on from
+#: session 4), ``heldout3.jsonl``, ``heldout4.jsonl``, ``heldout5.jsonl`` (tuned on from session 5),
+#: ``heldout6.jsonl``, ``heldout7.jsonl`` and ``heldout8.jsonl`` (tuned on from session 6) are not yet clean.
+#: ``heldout.jsonl`` has been tuned on since session 4, so it is checked like dev and test.
 _NOT_PARSED = ("heldout2.jsonl", "heldout3.jsonl", "heldout4.jsonl", "heldout5.jsonl", "heldout6.jsonl",
-               "heldout7.jsonl", "heldout8.jsonl", "heldout9.jsonl")
+               "heldout7.jsonl", "heldout8.jsonl", "heldout9.jsonl", "heldout10.jsonl")
 
 
 def _corpora():

@@ -472,12 +472,13 @@ def _all_instructions():
     corpus = resources.files("refguard").joinpath("data", "corpus")
     if corpus.is_dir():
         for f in sorted(corpus.iterdir(), key=lambda x: x.name):
-            # heldout9 is the untouched split (session 6): never parsed in tests; the earlier heldout
+            # heldout9 and heldout10 are the untouched splits (session 6): never parsed in tests; the earlier heldout
             # splits (tuned on since) stay out too
             if f.name.endswith(".jsonl") and f.name not in ("heldout.jsonl", "heldout2.jsonl", "heldout3.jsonl",
                                                             "heldout4.jsonl", "heldout5.jsonl",
                                                             "heldout6.jsonl", "heldout7.jsonl",
-                                                            "heldout8.jsonl", "heldout9.jsonl"):
+                                                            "heldout8.jsonl", "heldout9.jsonl",
+                                                            "heldout10.jsonl"):
                 rows += [json.loads(x)["instruction"] for x in f.read_text(encoding="utf-8").splitlines()
                          if x.strip()]
     return rows

@@ -1,4 +1,4 @@
-"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2..heldout9}.jsonl from the hand-written items_*.py files.
+"""Write src/refguard/data/corpus/{dev,test,heldout,heldout2..heldout10}.jsonl from the hand-written items_*.py files.
 
 Each items file calls :func:`sec` (split, class, source) and :func:`I` (one instruction
 with its hand-written expected program, optionally a scene and the expected outcome per
@@ -17,13 +17,14 @@ of session 5, is tuned on from its first scored run (session 5). ``heldout6``
 scored run (session 6). ``heldout7`` (``items_heldout7_*.py``), the first fresh split of
 session 6, is tuned on from its first scored run (session 6). ``heldout8``
 (``items_heldout8_*.py``), the second fresh split of session 6, is tuned on from its first
-scored run (session 6). ``heldout9`` (``items_heldout9_*.py``) is the untouched split, the
-third fresh split of session 6, by two more authors: nobody but its authors reads those files
-or the heldout9.jsonl they build, and no change is tuned on it.
+scored run (session 6). ``heldout9`` (``items_heldout9_*.py``) and ``heldout10``
+(``items_heldout10_*.py``) are the two untouched splits, the third and the fourth fresh split
+of session 6, each by two more authors: nobody but a split's own authors reads its items files
+or the jsonl they build, and no change is tuned on either.
 
 Ids are ``<split>-<class>-NNN``, numbered per (split, class) in file order from the ``first``
 number of the :func:`sec` call (default 1); two authors of one split keep disjoint ranges
-with ``first`` (heldout4 .. heldout9: parts A-C 1-99, parts D-F 101-199). A section's numbers may not
+with ``first`` (heldout4 .. heldout10: parts A-C 1-99, parts D-F 101-199). A section's numbers may not
 run into the next hundred, and a repeated id stops the build. A split with no items is not
 written (its file, if any, is left as it is). ``--split NAME`` writes only that split (the
 others' files stay as they are), ``--out DIR`` writes elsewhere (a dry run). Items listed in
@@ -47,7 +48,7 @@ _CUR: dict = {"split": None, "class": None, "source": None, "first": 1}
 _COUNT: Counter = Counter()
 #: Splits written, in order (see data/corpus/README.md).
 SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7",
-          "heldout8", "heldout9")
+          "heldout8", "heldout9", "heldout10")
 #: Items left out of the written split, with the reason (their authors had finished and the
 #: other author may not read them to fix them; lead 08:55, session 6). The ids stay taken.
 DROPPED = {

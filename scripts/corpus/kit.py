@@ -9,8 +9,8 @@ default object sizes, the standard external camera (on the far side of the table
 the robot: its left is the robot's right).
 
 Build: ``.venv/bin/python scripts/corpus/build.py`` (writes dev.jsonl, test.jsonl, heldout.jsonl, heldout2.jsonl,
-heldout3.jsonl, heldout4.jsonl, heldout5.jsonl, heldout6.jsonl, heldout7.jsonl, heldout8.jsonl and
-heldout9.jsonl).
+heldout3.jsonl, heldout4.jsonl, heldout5.jsonl, heldout6.jsonl, heldout7.jsonl, heldout8.jsonl,
+heldout9.jsonl and heldout10.jsonl).
 """
 
 from __future__ import annotations

@@ -306,8 +306,8 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     """Options of ``refguard bench ground``."""
     ap.add_argument("--split", default="all",
                     help="corpus split: dev, test, heldout, heldout2, heldout3, heldout4, heldout5, heldout6, "
-                         "heldout7, heldout8, heldout9, or all (default: dev + test; the heldout splits only when "
-                         "named)")
+                         "heldout7, heldout8, heldout9, heldout10, or all (default: dev + test; the heldout splits "
+                         "only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None, help="only this class (repeatable)")
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to use")
     ap.add_argument("--strategy", default="refguard", choices=("refguard", "hard-af", "early-commit"),

@@ -1,6 +1,6 @@
 """Parse benchmark: program exact match on the language corpus and on ``parse_eval.jsonl``.
 
-**The language corpus** (``refguard/data/corpus/{dev,test,heldout,heldout2..heldout9}.jsonl``, issue 9; see
+**The language corpus** (``refguard/data/corpus/{dev,test,heldout,heldout2..heldout10}.jsonl``, issue 9; see
 its README): hand-written instructions in the program schema of ``language/query.py``, with a
 ``class`` and a ``source`` tag per line. Scored with *strict* exact match
 (:func:`strict_match`): the whole program, new keys included:
@@ -311,16 +311,16 @@ def default_corpus_dir() -> Path:
 #: fresh split, tuned on from session 6 after its first scored run), ``heldout7`` (written in
 #: session 6 as its first fresh split, tuned on from session 6 after its first scored run),
 #: ``heldout8`` (written in session 6 as its second fresh split, tuned on from session 6 after
-#: its first scored run), ``heldout9`` (untouched: the third fresh split of session 6, read by
-#: nobody but its authors).
+#: its first scored run), ``heldout9`` and ``heldout10`` (both untouched: the third and the
+#: fourth fresh split of session 6, each read by nobody but its own two authors).
 CORPUS_SPLITS = ("dev", "test", "heldout", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7",
-                 "heldout8", "heldout9")
+                 "heldout8", "heldout9", "heldout10")
 #: The splits scored when none is named: the heldout splits are scored only when asked for
-#: by name (``--split heldout9``), so a routine bench run never shows their figures.
+#: by name (``--split heldout10``), so a routine bench run never shows their figures.
 DEFAULT_CORPUS_SPLITS = ("dev", "test")
 #: Scored only when named (in :data:`CORPUS_SPLITS` order).
 NAMED_ONLY_SPLITS = ("heldout", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6", "heldout7", "heldout8",
-                     "heldout9")
+                     "heldout9", "heldout10")
 HELDOUT = "heldout"
 HELDOUT2 = "heldout2"
 HELDOUT3 = "heldout3"
@@ -330,20 +330,22 @@ HELDOUT6 = "heldout6"
 HELDOUT7 = "heldout7"
 HELDOUT8 = "heldout8"
 HELDOUT9 = "heldout9"
+HELDOUT10 = "heldout10"
 #: The untouched splits: their misses are reported by id, class and source only (no text,
 #: no programs), so reading a bench report does not reveal them. ``heldout`` left this set
 #: in session 4, ``heldout2`` after its first scored run (session 4), ``heldout3``,
 #: ``heldout4`` and ``heldout5`` after their first scored runs (session 5), ``heldout6``,
 #: ``heldout7`` and ``heldout8`` after their first scored runs (session 6): they are tuned on
-#: since, and their misses are listed in full like dev's.
-UNTOUCHED_SPLITS = frozenset({HELDOUT9})
+#: since, and their misses are listed in full like dev's. Two splits are untouched at once
+#: (session 6): ``heldout9`` and ``heldout10``, written by two disjoint pairs of authors.
+UNTOUCHED_SPLITS = frozenset({HELDOUT9, HELDOUT10})
 #: Derived views: the rows of a split whose (class, source) pair the earlier splits never
 #: use (test: not in dev; heldout: in neither dev nor test; heldout2: in none of dev, test,
-#: heldout; heldout3 .. heldout8: in none of the splits before it; heldout9: in no other split).
+#: heldout; heldout3 .. heldout9: in none of the splits before it; heldout10: in no other split).
 NOVEL_VIEWS = {"test": "test-novel", "heldout": "heldout-novel", "heldout2": "heldout2-novel",
                "heldout3": "heldout3-novel", "heldout4": "heldout4-novel", "heldout5": "heldout5-novel",
                "heldout6": "heldout6-novel", "heldout7": "heldout7-novel", "heldout8": "heldout8-novel",
-               "heldout9": "heldout9-novel"}
+               "heldout9": "heldout9-novel", "heldout10": "heldout10-novel"}
 
 
 class CorpusSplits:
@@ -426,8 +428,8 @@ def load_corpus(splits: Sequence[str] | None = None, *, directory: str | Path | 
 def novel_ids(directory: str | Path | None = None) -> frozenset[str]:
     """Ids of the test rows whose (class, source) pair never occurs in dev, of the heldout
     rows whose pair occurs in neither dev nor test, of the heldout2 rows whose pair occurs
-    in none of dev, test, heldout, of the heldout3 .. heldout8 rows whose pair occurs in none
-    of the splits before it, and of the heldout9 rows whose pair occurs in no other split: the
+    in none of dev, test, heldout, of the heldout3 .. heldout9 rows whose pair occurs in none
+    of the splits before it, and of the heldout10 rows whose pair occurs in no other split: the
     part of a split whose voice *and*
     construct are both new to it. A named-only split whose file the directory lacks is
     skipped (it then also counts as having no pairs)."""
@@ -602,6 +604,8 @@ SPLIT_BANNERS = {
                "first run) (misses listed in full) ----"),
     HELDOUT9: ("  ---- heldout9: untouched: written in session 6 (third fresh split), never tuned on (misses "
                "listed by id, class and source only) ----"),
+    HELDOUT10: ("  ---- heldout10: untouched: written in session 6 (fourth fresh split), never tuned on (misses "
+                "listed by id, class and source only) ----"),
 }
 
 
@@ -664,9 +668,9 @@ def add_arguments(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--parser", default="offline", choices=("offline", "llm"), help="parser to score")
     ap.add_argument("--split", default="all",
                     help="which split to score (corpus: dev, test, heldout, heldout2, heldout3, heldout4, "
-                         "heldout5, heldout6, heldout7, heldout8, heldout9; parse_eval: dev, test, test2..test5; "
-                         "default all = corpus dev + test and every parse_eval split; the heldout splits only when "
-                         "named)")
+                         "heldout5, heldout6, heldout7, heldout8, heldout9, heldout10; parse_eval: dev, test, "
+                         "test2..test5; default all = corpus dev + test and every parse_eval split; the heldout "
+                         "splits only when named)")
     ap.add_argument("--class", dest="classes", action="append", default=None,
                     help="corpus: only this class (repeatable)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
