@@ -24,21 +24,28 @@ Any primitive with an unparsed span defers.
 
 Conventions applied in parts D-F beyond data/corpus/README.md (each consistent with it):
 
-- Crowd descriptions with no verb are a pick; a trailing "the X one" / "its the X one" /
-  "the one thats X" restating the head adds its modifiers to the one phrase; a leading
-  "its" / "it's" / "the one you want is" is framing, consumed. A crowd worker's scene remark
-  ("there are 4 of them", "theres a few") adds nothing.
-- "the one thats lighter / darker" (shade comparisons with no slot) is reported.
+- Crowd descriptions with no verb are a pick; a trailing "the X one" restating the head adds
+  its modifiers to the one phrase; a leading or inner "its" is framing, consumed ("out of the
+  four jars its the one third from the front"). "of the mugs, the one ..." / "the grey one of
+  the phones" supply the category of "one". "whichever X isnt the <colour> one" = exclude that
+  colour. A colour or feature of a part ("with orange handles", "green on top", "with the flip
+  lid") is reported, also when negated.
 - A benchmark's object name with an underscore or CamelCase is read as its words
-  ("ketchup_bottle" = ``ketchup bottle``); "the top drawer of the cabinet" keeps the part as
-  said; "the X region" / "the X area of the table" is a table region. "nudge", "flip",
-  "stir", "unplug", "hang", "sweep" are unsupported verbs (error alone, top-level span after a
-  supported put that does not depend on them).
-- Learner forms (non-native-6): "for put" / "to put" before the verb phrase is the command;
-  "which is more near to" = closest to; "the cup of colour red" = red cup; "in the up of" =
-  on; "behind from" = behind; "left side of you" = your left (cue robot).
-- Night-shift: "scratch that" and "nah" mark a self-correction like "sorry"; "whatever",
-  "done", "ugh", "right then", "last one" at the start or the end are fillers.
+  ("soda_can" = ``soda can``, "SaltShaker" = ``salt shaker``); names stay whole as said
+  ("wire basket", "salad dressing bottle", "orange juice carton"); "the top drawer of the
+  cabinet", "the left compartment of the utensil caddy", "the back burner" are parts
+  (``part`` as said, ``part_of`` only when the parent is named); "the front right area of the
+  table" is a table region. "push", "open", "stir", "unplug", "flip", "turn on", "switch off"
+  are unsupported (error alone, top-level span after a supported put that does not depend on
+  them). "leave X next to Y" with a destination = put.
+- Learner forms (non-native-6): "please you take", "I want that you", "can you to", "if is
+  possible, you put" are request frames; "after" between two verbs = then; "more near to you"
+  = nearest you (frontmost, robot cue); "on the left side from Y" = left_of Y; "near of" =
+  near; "the all forks" = all the forks; "in middle of three" = the middle one (no count);
+  "give" / "you take" at the end of an object-first sentence is the pick; "from on the book" =
+  a source on the book.
+- Night-shift: "scratch that" and "nah" mark a self-correction like "sorry" / "no"; "ugh.",
+  "whatever.", "last one.", "yeah", "just" are fillers; "X go(es) on / in Y" = put.
 """
 
 from build import I, sec
