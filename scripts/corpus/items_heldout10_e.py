@@ -231,12 +231,18 @@ I("plase the alphabet soup in teh basket",
   put(O("alphabet soup"), in_(O("basket"))),
   scene=S(o("alphabet-soup_1", 0.35, 0.3), o("soup-can_1", 0.35, 0.1), R("basket_1", 0.6, -0.2), cam=False),
   out=["alphabet-soup_1", "basket_1"], note="place, the corrected")
-I("put the blak bowl on the plat",
+I("put the blak bowl on the plaet",
   put(O("bowl", "black"), on(O("plate"))),
   scene=S(o("bowl_1", 0.35, 0.3, "black"), o("bowl_2", 0.35, 0.05, "white"), R("plate_1", 0.6, -0.2), cam=False),
-  out=["bowl_1", "plate_1"], note="black, plate corrected ('plat' is no word)")
+  out=["bowl_1", "plate_1"], note="black, plate corrected")
 sec(H, "correction", B, first=101)
 I("put the mustard, sorry the ketchup, in the basket",
   put(O("ketchup"), in_(O("basket"))),
   scene=S(o("mustard_1", 0.35, 0.3), o("ketchup_1", 0.35, 0.1), R("basket_1", 0.6, -0.2), cam=False),
   out=["ketchup_1", "basket_1"], note="the retracted mustard is not represented")
+sec(H, "politeness", B, first=101)
+I("Would you kindly pick up the milk carton and place it in the basket, thanks",
+  put(O("milk carton"), in_(O("basket"))),
+  scene=S(o("milk-carton_1", 0.35, 0.3, size=(0.07, 0.07, 0.2)), o("orange-juice_1", 0.35, 0.1),
+          R("basket_1", 0.6, -0.2), cam=False), out=["milk-carton_1", "basket_1"],
+  note="a human paraphrase of a pick-and-place task: politeness consumed")

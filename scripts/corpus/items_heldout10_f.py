@@ -130,6 +130,24 @@ I("The water bottle blue one, put in the lunch box please.",
           R("lunch-box_1", 0.65, -0.2, size=(0.25, 0.18, 0.1))),
   out=["water-bottle_1", "lunch-box_1"], note="'blue one' after the noun restates it; multi-word names as said")
 
+sec(H, "politeness", N, first=101)
+I("Please, sir, kindly give me the small spoon, thank you.",
+  pick(O("spoon", s="small")),
+  scene=S(o("spoon_1", 0.5, 0.2, size=(0.12, 0.03, 0.02), size_attr="small"),
+          o("spoon_2", 0.5, -0.2, size=(0.2, 0.04, 0.02), size_attr="large"), cam=False), out=["spoon_1"],
+  note="vocative and politeness consumed; the small spoon")
+sec(H, "frame-conflict", N, first=101)
+I("The cup on left, on my left and also the left of robot.",
+  pick(O("cup"), af=["leftmost"], conflict=("user", "robot")),
+  scene=S(*row("cup", 3, colors=["white", "white", "white"])), out=["defer"],
+  note="one side said for two viewers together, not a correction: frame conflict, defer")
+sec(H, "comparative", N, first=101)
+I("Take bottle more tall than the vase.",
+  pick(O("bottle"), A("taller_than", O("vase"))),
+  scene=S(o("vase_1", 0.5, 0.35, size=(0.1, 0.1, 0.2)), o("bottle_1", 0.5, 0.1, size=(0.07, 0.07, 0.3)),
+          o("bottle_2", 0.5, -0.2, size=(0.07, 0.07, 0.12)), cam=False), out=["bottle_1"],
+  note="'more tall than' = taller_than; only bottle_1 (30 cm) is taller than the 20 cm vase")
+
 # ============================================================================= night-shift
 sec(H, "correction", W, first=101)
 I("grab the red bin. no, the blue one",
@@ -239,3 +257,14 @@ I("cups go on the tray. saucers too",
   out=[["cup_1", "cup_2"], "tray_1", ["cup_1", "cup_2"], "tray_1",
        ["saucer_1", "saucer_2"], "tray_1", ["saucer_1", "saucer_2"], "tray_1"],
   note="bare plurals: X go on Y = put all; 'saucers too' = the same tray")
+sec(H, "politeness", W, first=101)
+I("please just stick the radio on the shelf. thanks",
+  put(O("radio"), on(O("shelf"))),
+  scene=S(o("radio_1", 0.3, 0.3, size=(0.2, 0.08, 0.12)), o("speaker_1", 0.3, -0.1), R("shelf_1", 0.65, -0.15, size=(0.3, 0.4, 0.02))),
+  out=["radio_1", "shelf_1"], note="stick X on Y = put; please / just / thanks consumed")
+sec(H, "coordination", W, first=101)
+I("stapler and tape into the drawer",
+  put(O("stapler"), in_(O("drawer"))), put(O("tape"), in_(O("drawer"))),
+  scene=S(o("stapler_1", 0.3, 0.3, size=(0.15, 0.04, 0.05)), o("tape_1", 0.3, 0.05, size=(0.08, 0.08, 0.04)),
+          R("drawer_1", 0.65, -0.2)), out=["stapler_1", "drawer_1", "tape_1", "drawer_1"],
+  note="a terse 'X and Y into Z' with no verb is the put it names, once per conjunct")
