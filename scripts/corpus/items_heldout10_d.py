@@ -216,6 +216,27 @@ I("the knife in front of the plate, the one with a black handle",
   scene=S(o("plate_1", 0.55, 0.2, "white"), o("knife_1", 0.3, 0.2), o("knife_2", 0.5, -0.3), cam=False),
   out=["defer"], note="the handle's colour describes a part: reported, so the pick defers")
 
+I("apple thats in the blue bowl",
+  pick(O("apple"), in_(O("bowl", "blue"))),
+  scene=S(o("bowl_1", 0.5, 0.25, "blue", size=(0.16, 0.16, 0.06)), o("apple_1", 0.5, 0.25, "red", z=0.04),
+          o("bowl_2", 0.5, -0.2, "white", size=(0.16, 0.16, 0.06)), o("apple_2", 0.5, -0.2, "red", z=0.04), cam=False),
+  out=["apple_1"], note="each bowl holds an apple; the one in the blue bowl is apple_1")
+I("the remote sitting on the red book",
+  pick(O("remote"), on(O("book", "red"))),
+  scene=S(o("book_1", 0.5, 0.25, "red"), o("remote_1", 0.5, 0.25, "black", size=(0.15, 0.05, 0.02), z=0.04),
+          o("book_2", 0.5, -0.2, "blue"), o("remote_2", 0.5, -0.2, "black", size=(0.15, 0.05, 0.02), z=0.04), cam=False),
+  out=["remote_1"], note="'sitting on' = on; remote_1 rests on the red book, remote_2 on the blue one")
+I("the spoon in the mug, the mug that is green",
+  pick(O("spoon"), in_(O("mug", "green"))),
+  scene=S(o("mug_1", 0.5, 0.25, "green"), o("spoon_1", 0.5, 0.25, "silver", size=(0.02, 0.02, 0.15), z=0.075),
+          o("mug_2", 0.5, -0.2, "white"), o("spoon_2", 0.5, -0.2, "silver", size=(0.02, 0.02, 0.15), z=0.075), cam=False),
+  out=["spoon_1"], note="the restated anchor head adds its colour to the one anchor phrase; spoon_1 stands in the green mug")
+I("the glass thats not on a coaster",
+  pick(O("glass"), on(O("coaster"), neg=True)),
+  scene=S(o("coaster_1", 0.5, 0.25, "brown", size=(0.1, 0.1, 0.01), receptacle=True), o("glass_1", 0.5, 0.25, z=0.07),
+          o("glass_2", 0.5, -0.2), cam=False),
+  out=["glass_2"], note="glass_1 stands on the coaster; the one not on it is glass_2")
+
 # ----------------------------------------------------------------------------- attribute
 sec(H, "attribute", C, first=101)
 I("small purple cup",
