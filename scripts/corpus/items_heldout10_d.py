@@ -358,7 +358,7 @@ I("the pink eraser",
   scene=S(o("eraser_1", 0.5, 0.2, "pink", size=(0.05, 0.02, 0.01)), o("eraser_2", 0.5, -0.2, "white", size=(0.05, 0.02, 0.01)),
           cam=False), out=["eraser_1"], note="only eraser_1 is pink")
 I("its the orange not the orange ball",
-  pick(O("orange", ex=[O("ball", "orange")])),
+  pick(O("orange", ex=[O("ball", "orange")])), cls="negation",
   scene=S(o("orange_1", 0.5, 0.2, "orange"), o("ball_1", 0.5, -0.2, "orange"), cam=False), out=["orange_1"],
   note="'its' framing; the fruit named orange, the orange ball excluded (it is no orange by category anyway)")
 
