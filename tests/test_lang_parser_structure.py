@@ -1885,3 +1885,36 @@ def test_a_contact_clause_with_an_auxiliary(text, cat, span):
     q = one(text)
     assert q["target"]["category"] == cat and spans(q) == [span]
     lossless(text)
+
+
+# ------------------------------------------------------------- heldout8 safety classes (own sentences)
+
+@pytest.mark.parametrize("text, cat", [("grab the toy robot", "toy robot"), ("pass me the tin robot", "tin robot")])
+def test_robot_ending_a_name_is_the_thing_not_the_addressee(text, cat):
+    assert one(text)["target"]["category"] == cat
+    lossless(text)
+
+
+@pytest.mark.parametrize("text", ["hey robot, grab the cup", "pass me the cup, robot"])
+def test_robot_as_the_addressee_stays_a_filler(text):
+    assert one(text)["target"]["category"] == "cup"
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("take the jar, sorry i am clumsy", "jar"),
+    ("grab the blue stapler please, sorry im terrible with names", "stapler"),
+])
+def test_an_apology_about_the_speaker_is_no_second_object(text, cat):
+    q = one(text)
+    assert q["target"]["category"] == cat
+    lossless(text)
+
+
+@pytest.mark.parametrize("text, cat", [
+    ("spoon rest nearest the sink", "spoon rest"),
+    ("soap dish closest to you", "soap dish"),
+])
+def test_a_bare_name_ending_in_a_verb_word_before_a_superlative(text, cat):
+    q = one(text)
+    assert q["action"] == "pick" and q["target"]["category"] == cat
+    lossless(text)

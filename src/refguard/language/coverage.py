@@ -121,6 +121,9 @@ FILLER_PHRASES = (
     r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
     r"do (?:me|us) a (?:(?:quick|small|big|little|huge) )?favou?r(?: and)?",
+    # "..., sorry im bad at typing": the speaker about themselves at the end, no object (parser._speaker_remark)
+    r"(?<=[,;] )(?:sorry,? )?(?:i'm|i am|im|we're|we are) (?:(?!(?:the|a|an|this|that|these|those|my|your)\b)"
+    r"[a-z']+ ?){1,5}(?=[.!?]*$)",
     r"if (?:you|u) (?:don't|do not|dont|wouldn't|would not|wouldnt) mind",
     r"if (?:it|that)(?:'s| is|s)? (?:not|n't) (?:any|too much|a) (?:trouble|bother|problem)",
     r"if (?:it|that) isn't (?:any|too much|a) (?:trouble|bother|problem)",

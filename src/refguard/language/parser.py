@@ -798,7 +798,7 @@ def _uniqueness(toks: list[Token]) -> list[Token]:
     out = [t for k, t in enumerate(toks) if not (
         0 < k < len(toks) - 1 and t.text in _UNIQUE_WORDS and toks[k - 1].kind in (DET, THAT)
         and toks[k + 1].kind in (NOUN, WORD, ADJ, SHADE, ONE, NUM))]
-    return _held_nouns(_shade_nouns(_made_of(_one_words(out))))
+    return _robot_nouns(_held_nouns(_shade_nouns(_made_of(_one_words(out)))))
 
 
 #: Words that stand for "one" after a modifier in Hindi-English ("the red wala", "smallest wala
@@ -826,6 +826,22 @@ def _held_nouns(toks: list[Token]) -> list[Token]:
             continue
         out.append(t)
         k += 1
+    return out
+
+
+def _robot_nouns(toks: list[Token]) -> list[Token]:
+    """"robot" read as the addressee (a filler) is a thing when it ends a name after the name's
+    words ("the wind-up robot", "the toy robot", "a robot figure"): after a noun, an unknown word
+    or a particle of a hyphenated modifier ("wind-up"), and not after "hey" / "ok" / a comma."""
+    out = list(toks)
+    for k in range(1, len(out)):
+        t, prev = out[k], out[k - 1]
+        if t.kind == FILLER and t.text == "robot" and prev.kind in (NOUN, WORD, PARTICLE, ADJ, SHADE) \
+                and prev.text not in ("hey", "ok", "okay", "hi", "hello", "yo") and k >= 2 \
+                and out[k - 2].kind in (DET, THAT, NOUN, WORD, ADJ, SHADE, NUM):
+            out[k] = t.again(NOUN, "robot")
+            if prev.kind == PARTICLE and out[k - 2].kind == WORD:
+                out[k - 1] = prev.again(WORD, prev.text)  # ("wind-up": the particle is part of the name)
     return out
 
 
@@ -1529,8 +1545,9 @@ def _compound_heads(toks: list[Token]) -> list[Token]:
     follows the noun words of a phrase (after a determiner or modifier) and takes no object
     itself: the clause ends or goes on with a describing word ("the glue stick that's ...",
     "the glue stick with the cap off"), or a relation follows while the clause already has
-    its verb ("put the spoon rest on the counter"). "pick up the cup drop it in the bowl"
-    keeps its second verb (it has an object)."""
+    its verb ("put the spoon rest on the counter"); said bare at the start, before a superlative
+    ("chopstick rest closest to me") or as the whole instruction ("soap dish"), too. "pick up the
+    cup drop it in the bowl" keeps its second verb (it has an object)."""
     lex = _tables().lex
     out = list(toks)
     clause_verb = gapped = seen_verb = False
@@ -1546,12 +1563,17 @@ def _compound_heads(toks: list[Token]) -> list[Token]:
         j = k - 1
         while j >= 0 and out[j].kind in (NOUN, WORD):
             j -= 1
+        bare = j < 0 and not clause_verb and tok.text not in _VERB_FINAL and (
+            nxt is None or (nxt.kind == REL and isinstance(nxt.value, V.RelSpec)
+                            and nxt.value.relation in ("closest_to", "farthest_from"))
+            or (nxt.kind == AF and nxt.text.split()[0] in ("closest", "nearest", "farthest", "furthest")))
         compound = " " not in tok.text and not tok.text.endswith("ing") and tok.text not in _PAST_FORMS \
             and tok.text not in ("go", "goes", "belong", "belongs", "fit", "fits") \
-            and prev is not None and prev.kind in (NOUN, WORD) and j >= 0 and out[j].kind in _PHRASE_OPENERS \
-            and (nxt is None or nxt.kind in _AFTER_HEAD or (nxt.kind in (REL, ITS) and (clause_verb or gapped))) \
+            and prev is not None and prev.kind in (NOUN, WORD) and (bare or (j >= 0 and out[j].kind in _PHRASE_OPENERS)) \
+            and (bare or nxt is None or nxt.kind in _AFTER_HEAD or (nxt.kind in (REL, ITS) and (clause_verb or gapped))) \
             and not (nxt is not None and nxt.kind == STOP and nxt.text in ("not", "no", "never"))
-        if compound and (clause_verb or gapped or ((nxt is None or nxt.kind == PUNCT) and tok.text not in _VERB_FINAL)):
+        if compound and (clause_verb or gapped or bare or ((nxt is None or nxt.kind == PUNCT)
+                                                          and tok.text not in _VERB_FINAL)):
             out[k] = tok.again(NOUN, lex.singular(tok.text))  # "the glue stick", "both glue sticks"
             continue
         clause_verb = seen_verb = True
@@ -4419,6 +4441,8 @@ def _self_corrections(clauses: list["_Clause"], lex: Lexicon) -> list["_Clause"]
             lead.append(tk)
         marker = d.correction or any(tk.kind == FILLER and (tk.text in _CORRECTIONS or tk.value == _RESTART)
                                      for tk in lead)
+        if marker and any(tk.text in ("i am", "i", "we are", "we", "i was") for tk in lead[1:]):
+            marker = False  # "..., sorry, I'm bad at typing": an apology about the speaker, nothing corrected
         tail = [tk for tk in d.toks if tk.kind != PUNCT][-1:]
         if tail and tail[0].kind == FILLER and tail[0].text in _AFTER_CORRECTIONS and d.boundary == "comma" \
                 and len([tk for tk in d.toks if tk.kind not in (PUNCT, FILLER)]) >= 1:
@@ -4663,6 +4687,17 @@ def _coordinated_subject(clauses: list["_Clause"], idx: int) -> "_Clause | None"
             return d  # "the lemon and the lime, put them in the bowl": the list is the verb's object
         return None
     return None
+
+
+def _speaker_remark(c: "_Clause", lex: Lexicon) -> bool:
+    """Is a verbless clause a remark of the speaker about themselves ("sorry, I'm bad at typing",
+    "I am useless with names")? Its first word (after apologies and correction words) is "I" /
+    "I am" / "we", and its phrase is no object: no determiner, no attribute, no lexicon noun."""
+    first = next((t for t in c.toks if t.kind != PUNCT and not (t.kind == FILLER and t.text in _CORRECTIONS)), None)
+    t = c.target
+    return first is not None and first.text in ("i am", "i", "we are", "we", "i was") and t is not None \
+        and t.head is not None and not t.det and not t.attrs and not c.negated \
+        and lex.canonical_category(t.head) is None and lex.canonical_category(t.head.split()[-1]) is None
 
 
 def _holding_statement(c: "_Clause") -> bool:
@@ -5164,6 +5199,10 @@ class OfflineParser:
                                              for d in clauses[idx + 1:]):
                 # "you've got the red block now, put it on the green one": what the robot holds, said as
                 # a statement, asks for nothing; the place after it moves the held object
+                used.update(t.idx for t in c.toks)
+                continue
+            if c.verb is None and prims and _speaker_remark(c, self._t.lex):
+                # "..., sorry, I'm bad at typing": the speaker about themselves names no object (no second pick)
                 used.update(t.idx for t in c.toks)
                 continue
             if c.verb is None and c.avoid and any(d.verb is not None for d in clauses[idx + 1:]):
