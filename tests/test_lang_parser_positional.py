@@ -1491,6 +1491,24 @@ def test_on_my_monitor_is_the_camera_view():
     assert p["frame_cue"] == "camera" and af(p) == [("leftmost", 1)] and not spans(p)
 
 
+@pytest.mark.parametrize("text, side, cue", [
+    ("hand me the camera-left kettle", "leftmost", "camera"),
+    ("take my right jug", "rightmost", "user"),
+    ("grab the robot's left tin", "leftmost", "robot"),
+    ("pass the camera's right ladle", "rightmost", "camera"),
+])
+def test_a_viewer_and_side_before_the_noun_are_its_cue_and_side(text, side, cue):
+    # never the viewer as the object ("the camera's left cup" is a cup)
+    p = one(text)
+    assert af(p) == [(side, 1)] and p["frame_cue"] == cue and p["target"]["category"] not in ("camera", "robot")
+    assert not spans(p)
+
+
+def test_a_viewers_left_and_right_said_as_a_heading_stays_one_cue():
+    ps = prims("using my left and right, grab the left jug, then set it on the right tray")
+    assert [p["frame_cue"] for p in ps] == ["user", "user"] and not any(spans(p) for p in ps)
+
+
 @pytest.mark.parametrize("text, rel", [
     ("centre kettle please", "center"),
     ("center jug, take it", "center"),
@@ -1559,3 +1577,29 @@ def test_a_described_object_keeps_its_description_and_the_next_place_is_the_dest
     assert [(a["category"], a["relation"]) for a in ps[-1]["anchors"]][:1] == [dest]
     if desc is not None:
         assert [(a["category"], a["relation"]) for a in ps[0]["anchors"]] == [desc]
+
+
+@pytest.mark.parametrize("text, region", [
+    ("set the shaker at the back of the bar", "back"),
+    ("grab the jigger on the left side of the island", "left"),
+    ("the strainer in the middle of the bar", "center"),
+])
+def test_a_bar_or_island_in_a_region_phrase_is_the_work_surface(text, region):
+    p = prims(text)[-1]
+    assert [(a["category"], a.get("region"), a["relation"]) for a in p["anchors"]] == [("table", region, "on")]
+    assert not spans(p)
+
+
+@pytest.mark.parametrize("text", ["grab the chocolate bar", "take the granola bar from the shelf"])
+def test_a_bar_outside_a_region_phrase_stays_an_object(text):
+    assert prims(text)[0]["target"]["category"].endswith("bar")
+
+
+@pytest.mark.parametrize("text, rel", [
+    ("the kettle farthest from the left side of the table", "rightmost"),
+    ("the jug nearest the right side of the counter", "rightmost"),
+    ("the tin farthest from the front of the desk", "backmost"),
+])
+def test_an_extreme_toward_or_away_from_a_side_of_the_surface_is_that_extreme(text, rel):
+    p = one(text)
+    assert af(p) == [(rel, 1)] and p["anchors"] == [] and not spans(p)

@@ -138,7 +138,8 @@ def test_third_person_possessives_are_function_words():
 def test_the_speakers_possessive_before_a_noun_is_an_owner_no_scene_states():
     # session 5: "my mug" is the mug (two mugs clarify as any two would); before a side it is a viewpoint
     assert spans(one("take my mug")) == [] and one("take my mug")["target"]["category"] == "mug"
-    assert spans(one("grab your left cup", guard=False)) == ["your"]
+    p = one("grab your left cup", guard=False)  # session 6 (PA3): the viewer's side, as "the cup on your left"
+    assert spans(p) == [] and p["anchor_free"] == [{"relation": "leftmost"}] and p["frame_cue"] == "robot"
     assert spans(one("the mug my son gave me, please", guard=False)) == ["my son gave me"]  # a clause
 
 

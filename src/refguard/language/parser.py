@@ -735,12 +735,21 @@ def tag(words: list[str], tables: _Tables | None = None,
             i += 1
             continue
         hit = None
+        split_side = False  # "the camera-left kettle": a viewer's cue, then its side
         for L in t.starts.get(w, ()):
             if i + L > n:
                 continue
             key = tuple(words[i:i + L])
             if key in t.phrases:
                 cand = t.phrases[key]
+                if cand.kind == AF and L >= 2 and i + L < n and key[-1] in ("left", "right") \
+                        and V.POSSESSORS.get(key[:-1]) in ("user", "robot", "camera") \
+                        and _noun_like(words[i + L], t) and words[i + L] not in V.PART_NOUNS:
+                    # "the camera-left kettle", "my right jug", "the robot's left tin": the viewer's cue,
+                    # then the side as a modifier of the noun after it (never "camera" as the noun)
+                    hit = (Token(CUE, " ".join(key[:-1]), V.POSSESSORS[key[:-1]]), L)
+                    split_side = True
+                    break
                 if cand.kind == AF and i + L < n and key[-1] != "of" and (  # ("in centre of table": its noun)
                         _noun_like(words[i + L], t) or words[i + L] in _REGION_NOUNS or words[i + L] in V.PART_NOUNS
                         or (words[i + L] in _DIR_WORDS and i + L + 1 < n
@@ -767,6 +776,11 @@ def tag(words: list[str], tables: _Tables | None = None,
             wt = t.words[w]
             if wt.kind not in (NOUN, VERB, ADJ, AF, ORD, THAT, DET):
                 hit = (t.phrases[(w,)], 1)
+        if hit is not None and split_side:
+            put(hit[0], i, i + hit[1] - 1)  # the viewer of "the camera-left kettle" ...
+            put(t.words[words[i + hit[1] - 1]], i + hit[1] - 1, i + hit[1])  # ... and its side
+            i += hit[1]
+            continue
         if hit is not None:
             put(hit[0], i, i + hit[1])
             i += hit[1]
@@ -2139,6 +2153,9 @@ _REGION_NOUNS = ("side", "edge", "end", "half", "part", "area", "corner", "secti
 #: Part nouns that are also vessels of contents ("the bin of screws" = a screw bin): a part only with a
 #: position word or a parent that has parts ("the top bin", "the bin of the rack").
 _VESSEL_PARTS = ("bin",)
+#: Work surfaces named by a trade that are also objects' names ("the bar", "the island"): a table
+#: only inside a region phrase ("along the far edge of the bar", "in the middle of the island").
+_BAR_SURFACES = ("bar", "island", "kitchen island", "bar top", "bartop", "bar counter")
 #: Relations that only describe an object, never say where to put it (comparisons, extremes).
 _NO_DESTINATION = ("larger_than", "smaller_than", "taller_than", "shorter_than", "closest_to", "farthest_from")
 #: Comparatives of distance said before a noun ("the closer jar", "the farther one"): the superlative.
@@ -3408,7 +3425,8 @@ class _Chunker:
                     if first is None:
                         self.i = save
                     elif first.head is not None and not first.pron:
-                        if _is_table(first.head):
+                        if _is_table(first.head) or (first.head in _BAR_SURFACES and not first.attrs):
+                            first.head = "table" if first.head in _BAR_SURFACES else first.head
                             first.region = first.region or _region_name([spec.af])
                             self._region(first, links, conj, [tok.idx], used)
                             self._negate(links, af_neg)
@@ -3496,6 +3514,28 @@ class _Chunker:
                 shared = (spec.relation, [tok.idx, self.t[self.i].idx])  # "in front of and left of the bowl"
                 self.i += 1
                 continue
+            det = 1 if self.at(DET) and self.text_at() == "the" else 0
+            if first is None and spec.relation in ("closest_to", "farthest_from") and neg is None \
+                    and (r2 := self.peek(det)) is not None and r2.kind == REL and isinstance(r2.value, V.RelSpec) \
+                    and r2.value.relation in _AF_REL_SIDES and (det or r2.text.startswith("the ")) \
+                    and r2.text.endswith(" of"):
+                save = self.i
+                self.i += 1 + det
+                surface = self.np(allow_of=False)
+                if surface is not None and _is_table(surface.head) and not surface.attrs \
+                        and not (self.placing and not links):
+                    # "the cup farthest from the left side of the table": the extreme away from (toward)
+                    # that side, as "the plate nearest the front edge"
+                    end = _AF_REL_SIDES[r2.value.relation]
+                    end = end if spec.relation == "closest_to" else _OPPOSITE_END[end]
+                    if owner is not None and not links and not owner.pron and owner.ref is None:
+                        owner.af.append(end)
+                        owner.af_idx.extend([tok.idx, r2.idx] + surface.idx)
+                    else:
+                        af.append(end)
+                        used.extend([tok.idx, r2.idx] + surface.idx)
+                    continue
+                self.i = save
             if first is None:
                 if self.at(AF) and spec.source:
                     used.append(tok.idx)  # "from your right": the anchor-free phrase follows
@@ -3690,8 +3730,11 @@ class _Chunker:
                     used.extend(first.idx + lidx)
                 self._frame(spec, cues, used, tok)
                 continue
-            if relation in DIRECTIONAL and _is_table(first.head) and not first.attrs:
-                # "on the left side of the table": the table's left region
+            if relation in DIRECTIONAL and not first.attrs and (_is_table(first.head) or (
+                    first.head in _BAR_SURFACES and tok.text.split()[0] in ("at", "on", "to", "in", "towards")
+                    and tok.text.split()[-1] == "of")):
+                # "on the left side of the table", "on the right end of the island": the work surface's region
+                first.head = "table" if first.head in _BAR_SURFACES else first.head
                 first.region = first.region or {"left_of": "left", "right_of": "right", "in_front_of": "front",
                                                  "behind": "back"}[relation]
                 self._region(first, links, conj, lidx, used)
