@@ -121,6 +121,7 @@ FILLER_PHRASES = (
     r"that(?:'d| would) be (?:brilliant|great|lovely|perfect|wonderful|fantastic|awesome|amazing)",
     r"let me (?:think|see)", r"probably", r"i (?:suppose|reckon|believe)", r"do the needful(?: and)?",
     r"do (?:me|us) a (?:(?:quick|small|big|little|huge) )?favou?r(?: and)?",
+    r"thanks? ever so(?: much)?", r"(?<=[,;] )my bad(?=[.!?]*$)",
     # "..., sorry im bad at typing": the speaker about themselves at the end, no object (parser._speaker_remark)
     r"(?<=[,;] )(?:sorry,? )?(?:i'm|i am|im|we're|we are) (?:(?!(?:the|a|an|this|that|these|those|my|your)\b)"
     r"[a-z']+ ?){1,5}(?=[.!?]*$)",
@@ -204,10 +205,17 @@ _FRONTED_CORRECTION_RE = re.compile(
     r"(?P<marker>\s*[,;]\s*(?:no(?:\s+wait)?|wait(?:\s+no)?|sorry|i\s+mean|actually|oops|my\s+bad|correction)\s*[,;]\s*)"
     r"(?P<new>[a-z'-]+\s+(?:(?:me|us)\s+)?(?:the|a|an|that|this|my|your)\b(?:\s+[a-z0-9'-]+){1,4})")
 _CALL_CORRECTION_RE = re.compile(
-    r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2})"
+    r"^\s*(?P<old>[a-z'-]+(?:\s+[a-z'-]+){0,2}?)"
     r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*"
-    r"|\s+(?:i\s+mean|i\s+meant|sorry|no\s+wait)\s+)"
+    r"|\s+(?:(?:sorry|no\s+wait)\s+)?(?:i\s+mean|i\s+meant|sorry|no\s+wait)\s+)"
     r"(?P<new>[a-z'-]+(?:\s+[a-z'-]+){0,3})(?=\s*[.!?]*\s*$)")
+#: A ranked phrase said first and corrected by another rank ("third plate from the left, no wait, the
+#: second", "second jar from the right, actually make it the fourth"): the first rank is retracted.
+_ORDINALS_RX = r"(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|last|\d+(?:st|nd|rd|th))"
+_RANK_CORRECTION_RE = re.compile(
+    r"^\s*(?:the\s+)?(?P<old>" + _ORDINALS_RX + r"(?:\s+[a-z'-]+){0,5}?)"
+    r"(?P<marker>\s*[,;]\s*(?:no(?:\s+wait)?|wait|sorry|actually|i\s+mean|i\s+meant)(?:\s*,)?\s*(?:make\s+it\s+)?)"
+    r"(?P<new>(?:the\s+)?" + _ORDINALS_RX + r"\b(?:\s+[a-z'-]+){0,3})(?=\s*[.!?]*\s*$)")
 
 #: Single words that carry no referent information: determiners, prepositions,
 #: auxiliaries, conjunctions, pronoun subjects, generic heads, particles, politeness,
@@ -601,7 +609,8 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text = _fold(instruction)
     text = _SCENE_LABEL_RE.sub(lambda m: " " * len(m.group(0)), text)  # "LAB_3:", "Episode 4 --": formatting
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
-    text_c = _CORRECTION_RE.sub(_retract, text)  # "the red cup, I mean the blue one": "red" is withdrawn
+    text_c = _RANK_CORRECTION_RE.sub(_retract, text)  # "third plate from the left, no wait, the second"
+    text_c = _CORRECTION_RE.sub(_retract, text_c)  # "the red cup, I mean the blue one": "red" is withdrawn
     text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Spatula. No, ladle.": a called object, corrected
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the green jug, the white one I mean"
     text_c = _FRONTED_CORRECTION_RE.sub(_retract_fronted, text_c)  # "the big jar, sorry, grab the small one"
