@@ -289,3 +289,43 @@ def test_a_participle_that_describes_stays_a_description():
     # no request verb before it: "the cup placed on the plate" tells which cup
     p = prims("grab the cup placed on the plate", guard=False)
     assert len(p) == 1 and p[0]["action"] == "pick" and p[0]["anchors"][0]["category"] == "plate"
+
+
+# ------------------------------------------------------------------ more frames of hesitant and busy speakers
+
+@pytest.mark.parametrize("text, want", [
+    ("hmm, what else, oh, the napkin goes in the basket too", [("place", "napkin", ("in", "basket"))]),
+    ("I was hoping you could put the spoon in the cup", [("place", "spoon", ("in", "cup"))]),
+    ("we're wondering if you could pass the salt shaker", [("pick", "salt shaker", None)]),
+    ("ok this is kinda hard to explain but the mug goes on the shelf", [("place", "mug", ("on", "shelf"))]),
+    ("it's been a long day but grab the cup", [("pick", "cup", None)]),
+    ("the kids made a mess, put the stapler in the box", [("place", "stapler", ("in", "box"))]),
+    ("I'm in a hurry, hand me the wallet", [("pick", "wallet", None)]),
+    ("okay, um, so, the cups, there's three of them, could you pass me the middle one", [("pick", "cup", None)]),
+    ("you see those jars, grab the one on the right", [("pick", "jar", None)]),
+])
+def test_frames_of_busy_and_hesitant_speakers(text, want):
+    assert summary(text) == want
+    assert not spans(parse(text, guard=False).to_json())
+    lossless(text)
+
+
+def test_a_restarted_put_whose_copy_says_it_keeps_the_object():
+    text = "put the lamp, um, put it next to the clock"
+    p = prims(text, guard=False)
+    assert summary(text) == [("place", "lamp", ("next_to", "clock"))] and not p[-1]["unparsed"]
+    lossless(text)
+
+
+def test_a_story_of_someone_else_naming_an_object_is_no_aside():
+    # "my son broke the vase": it names an object, so it is not consumed as filler
+    for text in ("my son broke the vase, hand me the broom", "hand me the broom, my son broke the vase"):
+        p = parse(text).to_json()
+        assert [q["target"].get("category") for q in p["primitives"]] == ["broom"]
+        assert any("broke the vase" in s for s in spans(p)), spans(p)
+
+
+def test_a_narrator_s_we_in_the_present_is_the_request():
+    # a cook's or a teacher's "we" + a present verb asks for the action; only a past story is reported
+    assert summary("and then we set the bowl on the mat") == [("place", "bowl", ("on", "mat"))]
+    assert summary("okay, now we grab the whisk") == [("pick", "whisk", None)]

@@ -443,6 +443,14 @@ _ASKING = frozenset("want wants need needs like love wish require mean meant 'd 
 _DEFINITES = frozenset("the this that these those my your our his her their its".split())
 _AUX = frozenset("is was were are am do did does 's has had".split())
 _MODALS = frozenset("might may will would can could should must".split())
+_PERSON_SUBJECTS = frozenset("kids kid children child baby son daughter husband wife partner boyfriend girlfriend mom "
+                             "mum dad mother father brother sister boss neighbour neighbor roommate flatmate".split())
+#: "I was hoping you could ...", "I'm wondering if you can ...": a request frame before "you".
+_HOPING_RE = re.compile(r"\b(?:i|we)(?:'m|'re|\s+am|\s+are|\s+was|\s+were)?(?:\s+(?:just|really))?\s+"
+                        r"(?:hoping|wondering|thinking)(?:\s+(?:that|if))?(?=\s+you\b)")
+#: "you see those jars, ...", "can you see the cups": an existential introduction of the set.
+_YOU_SEE_RE = re.compile(r"(?:^|(?<=[,.;!?]\s))\s*(?:(?:so|okay|ok|um|uh)\s+)*(?:do\s+|can\s+)?you\s+(?:can\s+)?see\b"
+                         r"(?=\s+(?:those|these|the|all|that)\b)")
 _JUDGING = frozenset("weird odd strange unusual silly funny tricky easy simple quick hard difficult tough crazy busy "
                      "mad rough dumb stupid random bizarre awkward".split())
 _TIMING = frozenset("been going gonna sound sounds seem seems sounded seemed".split())
@@ -517,6 +525,11 @@ def _aside_words(words: list[str], lex: Lexicon) -> bool:
         if any(w in _ASKING or w.endswith("'d") for w in ws):
             return False  # "I want ...", "I'd like ...": a request
         return bool(rest) and not _naming(rest, lex, speaker=True)
+    if first in ("where", "what", "how") and rest == ["else"]:
+        return True  # "hmm, what else, ..."
+    if first in ("the", "my", "our", "your") and rest and rest[0] in _PERSON_SUBJECTS and len(rest) > 1:
+        # "the kids made a mess": what someone else did, no object
+        return not any(w in _ASKING for w in rest) and not _naming(rest[1:], lex, speaker=True)
     if first in ("what", "what's") and ws[-2:] in (["the", "word"], ["the", "name"]) and len(ws) <= 4:
         return True  # "what's the word"
     if _naming(ws, lex):
@@ -551,6 +564,9 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
     def blank(a: int, b: int) -> None:
         for x in range(a, b):
             chars[x] = " "
+    for rx in (_HOPING_RE, _YOU_SEE_RE):
+        for m in rx.finditer(text):
+            blank(m.start(), m.end())
     segs = [(m.start(), m.end()) for m in _SEGMENT_RE.finditer(text) if m.group(0).strip()]
     words = [_seg_words(text, a, b) for a, b in segs]
     for s in range(len(segs)):
@@ -574,6 +590,10 @@ def _mask_discourse(text: str, lex: Lexicon | None = None) -> str:
         was_aside, aside_before = aside_before, False
         if plain == ["right"] and s and (was_aside or text[segs[s][1]:segs[s][1] + 1] == "?"):
             blank(ws[0][1], ws[0][2])  # "where was I, right, ...", "..., right?": no side
+            continue
+        but = plain.index("but") if "but" in plain[1:] else 0
+        if but and _aside_words(plain[:but], lex) and any(w in _ACTION_VERBS or w in ("goes", "go") for w in plain[but:]):
+            blank(ws[0][1], ws[but][2])  # "this is kinda hard to explain but the mug goes ..."
             continue
         if plain and _aside_words(plain, lex) and len(segs) > 1:
             aside_before = True

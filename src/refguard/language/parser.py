@@ -3967,8 +3967,9 @@ def _names_something(seg: list[Token], *, speaker: bool = False) -> bool:
             return True
         if t.kind == UNREP and t.text not in ("here", "there"):
             return True
-        if t.kind == REL and nxt is not None and nxt.kind in (DET, NOUN, ADJ, NUM, ORD, POSS, AF, REGION, SHADE, ONE):
-            return True
+        if t.kind == REL and nxt is not None and nxt.kind in (DET, NOUN, ADJ, NUM, ORD, POSS, AF, REGION, SHADE, ONE) \
+                and not (speaker and nxt.text in ("a", "an") and j + 2 < len(seg) and seg[j + 2].kind == WORD):
+            return True  # (not the speaker's "I'm in a hurry")
         if t.kind == ADJ:
             key = t.value[0] if isinstance(t.value, tuple) else None
             if key in ("color", "size", "material") or not (
@@ -4011,8 +4012,13 @@ def _aside_segment(seg: list[Token]) -> bool:
         return True  # "what's the word"
     if t.text == "nothing":
         return not _names_something(rest, speaker=True)  # "nothing fancy": of the request, no object
-    if [x.text for x in seg[j:]] in (["the", "thing", "is"], ["thing", "is"]):
-        return True  # "so the, um, the thing is, ..."
+    if [x.text for x in seg[j:]] in (["the", "thing", "is"], ["thing", "is"]) \
+            or (t.text in _WH_WORDS and [x.text for x in rest] == ["else"]):
+        return True  # "so the, um, the thing is, ...", "hmm, what else, ..."
+    if t.kind in (DET, POSS) and t.text in ("the", "my", "our", "your") and rest and rest[0].text in _PERSON_WORDS \
+            and len(rest) > 1 and rest[1].kind in (WORD, VERB, STOP, MARKER) and rest[1].kind != VERB:
+        # "the kids made a mess", "my husband is out": what someone else did or is, no object
+        return not _requests(rest[1:]) and not _names_something(rest[1:], speaker=True)
     if _names_something(seg[j:]):
         return False
     if t.text in ("it is", "it 's", "it was") or (t.text in ("it", "this", "that") and rest
@@ -4042,10 +4048,19 @@ def _speaker_story(seg: list[Token]) -> bool:
     rug", "we used the big pan earlier"): no request, and the program cannot carry it, so it is
     reported, never read as a second object to pick."""
     j = _opening(seg)
-    if j >= len(seg) or seg[j].kind != FILLER or seg[j].text not in _SPEAKER_SUBJECTS:
+    if j + 1 < len(seg) and seg[j].kind in (DET, POSS) and seg[j].text in ("the", "my", "our", "your") \
+            and seg[j + 1].text in _PERSON_WORDS:
+        j += 1  # "my son broke the vase": someone else's story
+    elif j >= len(seg) or seg[j].kind != FILLER or seg[j].text not in _SPEAKER_SUBJECTS:
         return False
     rest = seg[j + 1:]
-    return bool(rest) and rest[0].kind in (VERB, WORD, STOP, ADJ, MARKER) and not _requests(rest) \
+    # told in the past ("I spilled", "we were using", "my son broke"): a cook's "now we put the pan
+    # on the stove" is the request itself
+    told = next((x for x in rest if x.kind in (VERB, WORD, ADJ, MARKER)), None)
+    past = any(x.kind == STOP and x.text in ("was", "were", "had", "have", "'ve", "has") for x in rest[:2]) or (
+        told is not None and (told.text.endswith("ed") or told.text in _PAST_FORMS
+                              or told.text in ("broke", "made", "left", "took", "brought", "got", "saw", "found")))
+    return bool(rest) and past and rest[0].kind in (VERB, WORD, STOP, ADJ, MARKER) and not _requests(rest) \
         and _names_something(rest, speaker=True)
 
 
@@ -4082,6 +4097,37 @@ def _wanted_places(out: list[Token]) -> None:
                 out[k] = t.again(FILLER)
                 out[j] = x.again(VERB, "place")
                 break
+
+
+def _restated_count(seg: list[Token]) -> bool:
+    """"there's three of them", "there are like four of those": the set just named, counted again."""
+    words = [t for t in seg if not (t.kind == FILLER and t.text in ("like", "about", "so", "um", "uh", "and"))]
+    return len(words) == 4 and words[0].kind == FILLER and words[0].text in ("there is", "there are", "there 's") \
+        and words[1].kind in (NUM, ONE) and words[2].kind == OF and words[3].text in ("them", "those", "these")
+
+
+_HOPING = ("hoping", "wondering", "thinking")
+
+
+def _hoping_frames(out: list[Token]) -> None:
+    """"I was hoping you could put ...", "I'm wondering if you can ...": a request frame, like
+    "I was wondering if you could" (the speaker, a verb of hoping, "that" / "if", then "you
+    could / would / can"): the words before the request verb are fillers."""
+    for k, t in enumerate(out):
+        if t.kind != FILLER or t.text not in ("i", "i am", "we", "we are"):
+            continue
+        j = k + 1
+        while j < len(out) and out[j].kind == STOP and out[j].text in ("was", "am", "were", "just", "really", "'m"):
+            j += 1
+        if j >= len(out) or out[j].text not in _HOPING:
+            continue
+        e = j + 1
+        if e < len(out) and out[e].text in ("that", "if"):
+            e += 1
+        if e < len(out) and out[e].kind == FILLER and out[e].text.split()[0] in ("you", "if", "that") \
+                and "you" in out[e].text.split()[:2] and e + 1 < len(out) and out[e + 1].kind == VERB:
+            for x in range(k, e):
+                out[x] = out[x].again(FILLER)
 
 
 def _restart_copy(a: list[Token], b: list[Token]) -> int:
@@ -4130,6 +4176,7 @@ def _discourse(toks: list[Token]) -> list[Token]:
         if k:
             for x in range(a1 - k, b0):
                 out[x] = out[x].again(FILLER)
+    _hoping_frames(out)
     segs = _segments(out)
     for s in range(1, len(segs) - 1):
         (a0, a1), (b0, b1) = segs[s - 1], segs[s]
@@ -4139,6 +4186,11 @@ def _discourse(toks: list[Token]) -> list[Token]:
             # word that cannot end a clause is a hesitation inside it (as after an article)
             for x in range(a1, segs[s + 1][0]):
                 out[x] = out[x].again(FILLER)
+        elif out[a0].kind == VERB and b1 - b0 >= 3 and out[b0].kind == VERB and out[b0].text == out[a0].text \
+                and out[b0 + 1].kind == PRON and out[b0 + 1].text == "it" \
+                and not any(out[x].kind in (REL, AF, VERB) for x in range(a0 + 1, a1)) \
+                and any(out[x].kind in (NOUN, WORD) for x in range(a0 + 1, a1)):
+            out[a0] = out[a0].again(FILLER)  # "put the cup, um, put it in the sink": the object, then the put
     segs = _segments(out)
     aside_before = False
     for s, (a0, a1) in enumerate(segs):
@@ -4150,10 +4202,21 @@ def _discourse(toks: list[Token]) -> list[Token]:
             # "you're holding it now, right?": a tag question
             out[a1 - 1] = seg[-1].again(FILLER)
             continue
-        if s and _speaker_story(seg):
+        if (s or not any(x.kind == PRON for x in out[a1:])) and _speaker_story(seg):
+            # (first said, it may be the antecedent of a later "it": "we used the big pot, put it ...")
             for x in range(a0, a1):
-                if out[x].kind not in (FILLER, PUNCT):
+                if out[x].kind not in (FILLER, PUNCT, DET):
                     out[x] = out[x].again(UNREP)
+            continue
+        if _restated_count(seg):
+            for x in range(a0, a1):
+                out[x] = out[x].again(FILLER)  # "the cups, there's three of them, ...": the set restated
+            continue
+        but = next((x for x in range(1, len(seg)) if seg[x].kind == STOP and seg[x].text == "but"), None)
+        if but is not None and _aside_segment(seg[:but]) and any(
+                x.kind == VERB for x in seg[but + 1:]):
+            for x in range(a0, a0 + but + 1):
+                out[x] = out[x].again(FILLER)  # "this is kinda hard to explain but the mug goes ..."
             continue
         if all(t.kind == FILLER for t in seg) or not _aside_segment(seg):
             continue
