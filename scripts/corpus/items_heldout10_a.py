@@ -386,7 +386,7 @@ I("the egg carton on top of the crate",
   out=["egg-carton_1"], note="egg-carton_1 rests on the crate top (z 0.15 + 0.035)")
 
 sec(H, "region", SRC)
-I("put the pumpkin in the front right corner of the table",
+I("put the pumpkin at the front right of the table",
   put(O("pumpkin"), on(T("front_right"))),
   scene=sc(table(), ob("pumpkin_1", 0.7, 0.2), ob("melon_1", 0.5, -0.1)),
   out=["pumpkin_1", "table_1"], note="a table region as destination takes on")

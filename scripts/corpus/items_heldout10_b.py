@@ -166,7 +166,7 @@ I("the beaker that's smaller than the flask",
   out=["beaker_1"], note="beaker_1 is smaller than the flask, beaker_2 bigger")
 
 sec(H, "cue-scope", SRC)
-I("from my side of the bench, the flask on the far right",
+I("from my side, the flask on the far right",
   pick(O("flask"), af=["rightmost"], cue="user"),
   scene=sc(*row("flask", 3, x=0.5, y0=0.25, dy=-0.25), cam=True),
   out=["flask_1"], note="user cue with no posed user reads in the camera: its right is +y (flask_1)")
