@@ -314,11 +314,12 @@ def test_heldout9_size_classes_and_sources():
 
 @NEEDS_HELD10
 def test_heldout10_size_classes_and_sources():
-    # provisional minimums until the build of session 6 pins them (both authors' briefs: ~130
-    # items each, >= 120 with a scene each)
+    # pinned to the build of session 6 (332 items, 325 with a scene: parts A-C 174 by F16, all
+    # with scenes; parts D-F 158 by F17, 151 with scenes; 26 with spans, 14 errors, 45 scene
+    # items deferring, 280 executing; every class at least 6 times)
     assert "heldout10" in UNTOUCHED_SPLITS
-    assert len(HELD10) >= 240
-    assert sum("scene" in r for r in HELD10) >= 230
+    assert len(HELD10) >= 332
+    assert sum("scene" in r for r in HELD10) >= 325
     assert {r["class"] for r in HELD10} == CLASSES | {"correction"}
     # its voices are new: no other split uses them; parts A-C use exactly their six
     sources = {r["source"] for r in HELD10}
@@ -326,13 +327,13 @@ def test_heldout10_size_classes_and_sources():
     assert {r["source"] for r in HELD10 if int(r["id"].rsplit("-", 1)[1]) < 100} == SOURCES10_A
     others = {r["source"] for s in CORPUS_SPLITS if s != "heldout10" for r in _built(s)}
     assert not sources & others
-    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD10) >= 15
-    assert sum(not r["expected"]["primitives"] for r in HELD10) >= 8  # unsupported verbs: errors
-    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD10) >= 30
-    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD10) >= 170
+    assert sum(any(True for _ in _spans(r["expected"])) for r in HELD10) >= 26
+    assert sum(not r["expected"]["primitives"] for r in HELD10) >= 14  # unsupported verbs: errors
+    assert sum("scene" in r and r["outcomes"][-1] == "defer" for r in HELD10) >= 45
+    assert sum("scene" in r and r["outcomes"][-1] != "defer" for r in HELD10) >= 280
     assert not [r["id"] for r in HELD10 if "scene" in r and not r.get("note")]
     counts = Counter(r["class"] for r in HELD10)
-    assert min(counts.values()) >= 5, counts
+    assert min(counts.values()) >= 6, counts
     assert all(int(r["id"].rsplit("-", 1)[1]) % 100 for r in HELD10)
 
 
