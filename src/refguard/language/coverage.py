@@ -239,6 +239,7 @@ located sits sit lying lies resting rests situated positioned found seen see loo
 is isn placed kept
 directly immediately slightly exactly
 teh hte adn taht thsi wiht jsut yuo fomr inot
+hai dozo arigato arigatou domo onegai onegaishimasu sumimasen gracias merci danke bitte grazie prego
 """.split())
 
 #: Words of a scene description "there are (like) four glasses here" that state no request.
@@ -344,7 +345,8 @@ _PICK_VERBS = ("pick grab take lift get fetch bring hand grasp grip retrieve col
 _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert transfer return relocate take walk "
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
-                "release pile drag deposit get carry belong fit end-up shelve file slip hook pack deliver")
+                "release pile drag deposit get carry belong fit end-up shelve file slip hook pack deliver bung "
+                "lift")  # ("lift the bowl onto the cabinet": a place)
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
