@@ -3933,6 +3933,8 @@ def _segments(toks: list[Token]) -> list[tuple[int, int]]:
             if k > a:
                 out.append((a, k))
             a = k + 1
+    if len(toks) > a:
+        out.append((a, len(toks)))
     return out
 
 
@@ -4068,6 +4070,7 @@ def _speaker_story(seg: list[Token]) -> bool:
 _CLEFT_RE = re.compile(r"^what (?:i|we) (?:want|need|would like|would love|'d like|d like) is$")
 #: Past participles of a place verb after the object of a request ("I'd like the lamp moved next
 #: to the vase", "I need the plate put on the rack"): the put asked for.
+_REQUEST_VERB_RE = re.compile("|".join(_REQUEST_VERB_WORDS))
 _PLACE_PARTICIPLES = frozenset(("moved", "put", "placed", "set", "dropped", "shifted", "transferred", "stacked",
                                 "stood", "popped", "tucked", "stowed", "relocated"))
 
@@ -4084,7 +4087,7 @@ def _wanted_places(out: list[Token]) -> None:
                 and nxt.kind in (DET, NUM, ADJ, SHADE, NOUN, WORD, ORD, POSS, THAT, PRON) and nxt.text not in ("it",):
             out[k] = t.again(VERB, "want")
     for k, t in enumerate(out):
-        if not (t.kind == VERB and (t.value == "want" or any(w in t.text for w in _REQUEST_VERB_WORDS))):
+        if t.kind != VERB or not (t.value == "want" or _REQUEST_VERB_RE.search(t.text)):
             continue
         for j in range(k + 2, len(out) - 1):
             x = out[j]
@@ -4150,6 +4153,12 @@ def _restart_copy(a: list[Token], b: list[Token]) -> int:
     return 0
 
 
+#: Words that open a frame read without a pause before them ("... but ...", "I was hoping you
+#: could ...", "what I'd like is ..."): with none of them and no punctuation the pass has nothing to do.
+_UNPAUSED_CUES = frozenset(("but", "i", "we", "i am", "we are")) | frozenset(
+    p for p in V.FILLER_PHRASES if p.startswith("what "))
+
+
 def _discourse(toks: list[Token]) -> list[Token]:
     """Spoken discourse read as fillers (the tokens keep their positions):
 
@@ -4162,9 +4171,13 @@ def _discourse(toks: list[Token]) -> list[Token]:
       and "is" are the frame of the request verb, which stays.
     """
     out = list(toks)
-    segs = _segments(out)
+    paused = any(t.kind == PUNCT for t in out)
+    if not paused and not any(t.kind in (STOP, FILLER, VERB) and t.text in _UNPAUSED_CUES for t in out) \
+            and not any(t.kind == VERB and (t.value == "want" or _REQUEST_VERB_RE.search(t.text)) for t in out):
+        return out  # one clause with no frame word: nothing to read here
+    segs = _segments(out) if paused else [(0, len(out))]
     # restarts: a segment, optionally a segment of hesitations only, then the copy
-    for s, (a0, a1) in enumerate(segs):
+    for s, (a0, a1) in enumerate(segs if paused else ()):
         nxt = s + 1
         if nxt < len(segs) and all(out[x].kind == FILLER and out[x].text in _HESITATIONS
                                    for x in range(*segs[nxt])):
