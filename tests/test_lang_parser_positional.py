@@ -1603,3 +1603,18 @@ def test_a_bar_outside_a_region_phrase_stays_an_object(text):
 def test_an_extreme_toward_or_away_from_a_side_of_the_surface_is_that_extreme(text, rel):
     p = one(text)
     assert af(p) == [(rel, 1)] and p["anchors"] == [] and not spans(p)
+
+
+def test_centre_one_of_a_set_is_the_centre_one():
+    p = one("center one of the green jugs")
+    assert af(p) == [("center", 1)] and p["target"]["attributes"] == {"color": "green"} and not spans(p)
+
+
+@pytest.mark.parametrize("text, part", [
+    ("set the ladle inside the drawer of bottom", "bottom drawer"),
+    ("put the pan on the burner of front", "front burner"),
+])
+def test_a_part_noun_of_a_position_is_that_part(text, part):
+    # learner "the drawer of top" = the top drawer
+    p = prims(text)[-1]
+    assert p["anchors"][0].get("part") == part and not spans(p)

@@ -1497,7 +1497,7 @@ def _context(toks: list[Token]) -> list[Token]:
         elif tok.kind == VERB and tok.text in ("center", "centre") and (
                 (prev is not None and (prev.kind in (NOUN, WORD, DET, POSS)
                                        or (prev.kind == REL and nxt is not None and nxt.kind == OF)))
-                or ((prev is None or prev.kind in (PUNCT, FILLER)) and nxt is not None and nxt.kind in (NOUN, ADJ, SHADE)
+                or ((prev is None or prev.kind in (PUNCT, FILLER)) and nxt is not None and nxt.kind in (NOUN, ADJ, SHADE, ONE)
                     and not _verb_in_clause(toks, k + 1))):
             # "the table center", "from center of the table", "centre kettle, quick" (no other verb: no
             # "centre the cup")
@@ -2692,6 +2692,14 @@ class _Chunker:
                 part_head = head_toks[-1].value in V.PART_NOUNS and not (
                     head_toks[-1].value in _VESSEL_PARTS and not pos_toks and not self._parent_has_parts(1))
                 # ("the bin of screws": a vessel of contents; "the bottom bin of the rack": a part)
+                if part_head and not pos_toks and (p1 := self.peek(1)) is not None and p1.text in _PART_POSITIONS \
+                        and p1.kind in (WORD, ADJ, AF, ORD) and (self.peek(2) is None or self.at(PUNCT, AND, SEQ, FILLER,
+                                                                                              VERB, REL, k=2)):
+                    # learner "the drawer of top" = the top drawer (a part named by its position)
+                    np.part = f"{p1.text} {self._head_text(head_toks)}"
+                    np.idx.append(p1.idx)
+                    self.i += 2
+                    break
                 if part_head or (pos_toks and self._part_words(pos_toks)):
                     if allow_of:
                         save = self.i
