@@ -69,7 +69,7 @@ from functools import lru_cache
 from typing import Any, Iterable, Mapping
 
 from ..errors import QueryError
-from .lexicon import Lexicon, load_lexicon
+from .lexicon import Lexicon, english_pos, load_lexicon
 from .query import ANCHOR_FREE_DIRECTIONAL, DIRECTIONAL, SUPERLATIVE, ObjectPhrase, Program, Span
 
 # ----------------------------------------------------------------------------------------
@@ -209,8 +209,8 @@ _CALL_CORRECTION_RE = re.compile(
     r"(?P<marker>\s*[.,;!?]+\s*(?:no|sorry|i\s+mean|correction|wait|scratch\s+that|make\s+that|actually)\b\s*[,;.!?]*\s*"
     r"|\s+(?:(?:sorry|no\s+wait)\s+)?(?:i\s+mean|i\s+meant|sorry|no\s+wait)\s+)"
     r"(?P<new>[a-z'-]+(?:\s+[a-z'-]+){0,3})(?=\s*[.!?]*\s*$)")
-#: A ranked phrase said first and corrected by another rank ("third plate from the left, no wait, the
-#: second", "second jar from the right, actually make it the fourth"): the first rank is retracted.
+#: A ranked phrase said first and corrected by another rank ("fourth jar from the right, sorry, the
+#: fifth", "second bowl from the left, actually make it the third"): the first rank is retracted.
 _ORDINALS_RX = r"(?:first|second|third|fourth|fifth|sixth|seventh|eighth|ninth|tenth|last|\d+(?:st|nd|rd|th))"
 _RANK_CORRECTION_RE = re.compile(
     r"^\s*(?:the\s+)?(?P<old>" + _ORDINALS_RX + r"(?:\s+[a-z'-]+){0,5}?)"
@@ -346,7 +346,7 @@ _PLACE_VERBS = ("put place set drop move stack slide lay position deposit insert
                 "shift leave pop stick toss throw rest store keep load bring give hand go tuck plonk chuck hang perch "
                 "nest stow stash slot park dump plop lower settle arrange transport reposition replace center centre "
                 "release pile drag deposit get carry belong fit end-up shelve file slip hook pack deliver bung "
-                "lift")  # ("lift the bowl onto the cabinet": a place)
+                "lift")  # ("lift the jar onto the shelf": a place)
 _add(_PICK_VERBS, "act:pick")
 _add(_PLACE_VERBS, "act:place")
 #: Phrases that state the user's viewpoint without a cue word of their own.
@@ -502,12 +502,8 @@ def _naming(words: list[str], lex: Lexicon, *, speaker: bool = False) -> bool:
 
 @lru_cache(maxsize=4096)
 def _word_pos(w: str) -> frozenset[str]:
-    """The parts of speech English has for ``w`` (lemminflect's tables; empty for a non-word)."""
-    try:
-        import lemminflect
-    except ImportError:  # pragma: no cover - a core dependency
-        return frozenset()
-    return frozenset(lemminflect.getAllLemmas(w))
+    """The parts of speech English has for ``w`` (:func:`lexicon.english_pos`; empty for a non-word)."""
+    return english_pos(w)
 
 
 def _aside_words(words: list[str], lex: Lexicon) -> bool:
@@ -631,7 +627,7 @@ def content_words(instruction: str) -> list[tuple[str, int, int]]:
     text = _fold(instruction)
     text = _SCENE_LABEL_RE.sub(lambda m: " " * len(m.group(0)), text)  # "LAB_3:", "Episode 4 --": formatting
     cues = [(m.start(), m.end()) for m in _USER_VIEW_RE.finditer(text)]
-    text_c = _RANK_CORRECTION_RE.sub(_retract, text)  # "third plate from the left, no wait, the second"
+    text_c = _RANK_CORRECTION_RE.sub(_retract, text)  # "fourth jar from the right, sorry, the fifth"
     text_c = _CORRECTION_RE.sub(_retract, text_c)  # "the red cup, I mean the blue one": "red" is withdrawn
     text_c = _CALL_CORRECTION_RE.sub(_retract_call, text_c)  # "Spatula. No, ladle.": a called object, corrected
     text_c = _LATE_CORRECTION_RE.sub(_retract, text_c)  # "the green jug, the white one I mean"

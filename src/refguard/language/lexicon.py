@@ -217,6 +217,34 @@ def lexicon_from_dict(d: Mapping[str, Any]) -> Lexicon:
 
 
 @lru_cache(maxsize=1)
+def _lemma_tables() -> Any:
+    """``lemminflect.getAllLemmas`` (word -> {part of speech: lemmas}, {} for a non-word), imported
+    on the first call (its tables load once, ~0.5 s); None without the package."""
+    try:
+        import lemminflect
+    except ImportError:  # pragma: no cover - a core dependency; without it no real-word knowledge
+        return None
+    return lemminflect.getAllLemmas
+
+
+@lru_cache(maxsize=8192)
+def english_lemmas(word: str) -> frozenset[str]:
+    """The lemmas of an English ``word`` in any part of speech (lemminflect's tables); empty for a
+    non-word ("chian") or without the package. Used by the parser (real words keep their
+    spelling) and the coverage checker."""
+    f = _lemma_tables()
+    return frozenset(x for v in f(word).values() for x in v) if f is not None else frozenset()
+
+
+@lru_cache(maxsize=8192)
+def english_pos(word: str) -> frozenset[str]:
+    """The parts of speech English has for ``word`` ("ADJ", "NOUN", "VERB", ...); empty for a
+    non-word or without the package."""
+    f = _lemma_tables()
+    return frozenset(f(word)) if f is not None else frozenset()
+
+
+@lru_cache(maxsize=1)
 def load_lexicon() -> Lexicon:
     """The packaged lexicon (read once, cached)."""
     text = resources.files("refguard").joinpath("data", "lexicon.json").read_text(encoding="utf-8")

@@ -679,34 +679,19 @@ def _correct(word: str, tables: _Tables) -> str:
     return best[-1] if best else word
 
 
-@lru_cache(maxsize=1)
-def _lemmas_function() -> Any:
-    """``lemminflect.getAllLemmas`` (word -> {POS: lemmas}, {} for a non-word), imported on the
-    first word the vocabulary lacks (its tables load once, ~0.5 s); None without the package."""
-    try:
-        import lemminflect
-    except ImportError:  # pragma: no cover - a core dependency; without it no real-word knowledge
-        return None
-    return lemminflect.getAllLemmas
-
-
-@lru_cache(maxsize=8192)
 def _lemmas(word: str) -> frozenset[str]:
     """The lemmas of an English ``word`` (any part of speech); empty for a non-word."""
-    f = _lemmas_function()
-    return frozenset(x for v in f(word).values() for x in v) if f is not None else frozenset()
+    return V.english_lemmas(word)
 
 
 def _english(word: str) -> bool:
     """Is ``word`` a real English word (one the lemma tables know)?"""
-    return bool(_lemmas(word))
+    return bool(V.english_lemmas(word))
 
 
-@lru_cache(maxsize=8192)
 def _parts_of_speech(word: str) -> frozenset[str]:
     """The parts of speech the lemma tables know for ``word`` ("ADJ", "NOUN", "VERB", ...)."""
-    f = _lemmas_function()
-    return frozenset(f(word)) if f is not None else frozenset()
+    return V.english_pos(word)
 
 
 # ----------------------------------------------------------------------------------------
@@ -1560,7 +1545,7 @@ def _compound_heads(toks: list[Token]) -> list[Token]:
     itself: the clause ends or goes on with a describing word ("the glue stick that's ...",
     "the glue stick with the cap off"), or a relation follows while the clause already has
     its verb ("put the spoon rest on the counter"); said bare at the start, before a superlative
-    ("chopstick rest closest to me") or as the whole instruction ("soap dish"), too. "pick up the
+    ("dish rack nearest you") or as the whole instruction ("soap dish"), too. "pick up the
     cup drop it in the bowl" keeps its second verb (it has an object)."""
     lex = _tables().lex
     out = list(toks)
