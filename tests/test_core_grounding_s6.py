@@ -378,3 +378,23 @@ def test_a_lexicon_name_grounds_beside_its_head_alone():
     for text, want in [("grab the light bulb", "lb"), ("hand me the first aid kit", "k1")]:
         c = _one(ground(sc, text))
         assert c.decision == "execute" and c.referent == want, (text, c.decision, c.reason, c.referent)
+
+
+# ---- a place whose target is the held object places it: no pick of what is in the gripper -----
+
+def test_a_place_of_the_held_object_asks_for_no_pick():
+    from refguard.bench.ground_bench import contract_steps
+    from refguard.language.query import AnchorPhrase, ObjectPhrase, PrimitiveQuery, Program
+    sc = scene(obj("pr", "pear", 0.40, 0.2), obj("p2", "pear", 0.40, -0.2),
+               obj("pl", "plate", 0.65, -0.2, size=(0.22, 0.22, 0.02), receptacle=True), held="pr")
+    prog = Program("the pear you hold goes on the plate",
+                   (PrimitiveQuery("place", ObjectPhrase("pear"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
+                                   constraints=("support",)),))
+    prims = _prims(ground_program(sc, prog))
+    assert prims[0].decision == "execute" and prims[0].target == "pr" and prims[0].query.target.is_held_ref
+    assert [s[0] for s in contract_steps(prims)] == ["place"]  # the judge sees no extra pick
+    # a phrase the held object does not fit is refused, never swapped for another object
+    prog2 = Program("x", (PrimitiveQuery("place", ObjectPhrase("lemon"), (AnchorPhrase(ObjectPhrase("plate"), "on"),),
+                                         constraints=("support",)),))
+    c = _prims(ground_program(sc, prog2))[0]
+    assert c.decision == "abort" and c.target is None

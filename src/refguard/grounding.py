@@ -450,6 +450,7 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
     ctx = context or GroundingContext()
     held = graph.scene.held
     deferring = config.strategy in DEFERRING
+    query = _held_place(graph, query, matcher, config)
     original = query
     query, fail, why = resolve_references(graph, query, ctx)
     if fail is not None:
@@ -579,6 +580,22 @@ def ground_primitive(scene: Scene | SceneGraph, query: PrimitiveQuery, *,
     if deferring and out.executed and query.action == "pick" and ctx.follow_place is not None:
         out = _put_feasible(graph.scene, out, ctx, config, matcher)
     return out
+
+
+def _held_place(graph: SceneGraph, query: PrimitiveQuery, matcher: Matcher | None,
+                config: GroundingConfig) -> PrimitiveQuery:
+    """A place whose target phrase fits the object in the gripper places that object: its
+    target becomes ``{"ref": "held"}`` ("you have the pear now, put it on the plate" parsed
+    as "put the pear on the plate" while the pear is held), so no pick is asked for the
+    object already held (build_table commits such a target to the held object anyway; the
+    contract now says so, for the agent, the service and the bench's steps). A target the
+    held object does not fit stays as said (the table refuses it: one gripper)."""
+    held = graph.scene.held
+    if query.action != "place" or held is None or query.target.ref is not None or query.target.is_plural \
+            or held not in graph.index:
+        return query
+    e = object_evidence([graph.scene.get(held)], query.target, matcher=matcher, config=config.table.evidence)
+    return replace(query, target=ObjectPhrase(ref="held")) if np.isfinite(e[0]) else query
 
 
 def _put_feasible(scene: Scene, pick: TaskContract, context: GroundingContext, config: GroundingConfig,
