@@ -4182,7 +4182,11 @@ def _discourse(toks: list[Token]) -> list[Token]:
         if k:
             for x in range(a1 - k, b0):
                 out[x] = out[x].again(FILLER)
-    _hoping_frames(out)
+        elif out[a0].kind == VERB and b1 - b0 >= 3 and out[b0].kind == VERB and out[b0].text == out[a0].text \
+                and out[b0 + 1].kind == PRON and out[b0 + 1].text == "it" \
+                and not any(out[x].kind in (REL, AF, VERB) for x in range(a0 + 1, a1)) \
+                and any(out[x].kind in (NOUN, WORD) for x in range(a0 + 1, a1)):
+            out[a0] = out[a0].again(FILLER)  # "put the cup, um, put it in the sink": the object, then the put
     segs = _segments(out)
     for s in range(1, len(segs) - 1):
         (a0, a1), (b0, b1) = segs[s - 1], segs[s]
@@ -4192,11 +4196,7 @@ def _discourse(toks: list[Token]) -> list[Token]:
             # word that cannot end a clause is a hesitation inside it (as after an article)
             for x in range(a1, segs[s + 1][0]):
                 out[x] = out[x].again(FILLER)
-        elif out[a0].kind == VERB and b1 - b0 >= 3 and out[b0].kind == VERB and out[b0].text == out[a0].text \
-                and out[b0 + 1].kind == PRON and out[b0 + 1].text == "it" \
-                and not any(out[x].kind in (REL, AF, VERB) for x in range(a0 + 1, a1)) \
-                and any(out[x].kind in (NOUN, WORD) for x in range(a0 + 1, a1)):
-            out[a0] = out[a0].again(FILLER)  # "put the cup, um, put it in the sink": the object, then the put
+    _hoping_frames(out)
     segs = _segments(out)
     aside_before = False
     for s, (a0, a1) in enumerate(segs):
