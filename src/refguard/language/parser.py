@@ -3921,7 +3921,7 @@ def _pointing_subject(out: list[Token], tok: Token, nxt: Token | None) -> bool:
 def _segments(toks: list[Token]) -> list[tuple[int, int]]:
     """(start, end) of each run of tokens between punctuation."""
     out, a = [], 0
-    for k, t in enumerate(toks + [Token(PUNCT, ",")]):
+    for k, t in enumerate(toks):
         if t.kind == PUNCT:
             if k > a:
                 out.append((a, k))
@@ -4023,8 +4023,6 @@ def _aside_segment(seg: list[Token]) -> bool:
     if t.text in _WH_WORDS and len(rest) >= 2 and rest[0].text in _AUXILIARIES:
         return rest[1].text in _SELF_PRONOUNS or (rest[1].text == "the" and len(rest) > 2
                                                    and rest[2].text in ("word", "name"))
-    if t.text == "nothing":
-        return True
     if t.text == "sorry" and rest and rest[0].text.split()[0] == "to":
         return True  # "sorry to bother you, but ..."
     if t.text == "do" and len(rest) >= 2 and rest[0].text in ("not", "never") and rest[1].text in _FORMULA_VERBS:
