@@ -1618,3 +1618,25 @@ def test_a_part_noun_of_a_position_is_that_part(text, part):
     # learner "the drawer of top" = the top drawer
     p = prims(text)[-1]
     assert p["anchors"][0].get("part") == part and not spans(p)
+
+
+# --- session 6 (lead): a superlative right after a material / colour noun, its landmark said with an article ---
+
+@pytest.mark.parametrize("text, head, anchor, rel", [
+    ("the glass nearest the vase", "glass", "vase", "closest_to"),
+    ("hand me the paper closest the printer", "paper", "printer", "closest_to"),
+    ("grab the glass farthest the sink", "glass", "sink", "farthest_from"),
+    ("the orange nearest the kettle", "orange", "kettle", "closest_to"),
+])
+def test_material_noun_before_a_superlative_relation_is_the_head(text, head, anchor, rel):
+    """'the glass nearest the vase' is a glass near the vase: never a glass vase nearest the robot."""
+    prim = parse(text).primitives[0]
+    assert prim.target.category == head and not prim.target.attributes
+    assert [(a.phrase.category, a.relation) for a in prim.anchors] == [(anchor, rel)]
+    assert not prim.anchor_free
+
+
+@pytest.mark.parametrize("text", ["the glass closest too the vase", "the mug nearest too the kettle"])
+def test_superlative_then_too_then_landmark_is_reported_not_read_as_nearest_the_robot(text):
+    prim = parse(text).primitives[0]
+    assert prim.unparsed and not prim.anchor_free and not prim.anchors

@@ -2552,6 +2552,19 @@ class _Chunker:
                 break
             elif k == REL and not head_toks and tok.value.relation in ("closest_to", "farthest_from") \
                     and " " not in tok.text:
+                if self.at(DET, THAT, k=1) or (self.text_at(1) == "too" and self.at(DET, THAT, k=2)):
+                    # "the glass nearest the jug", "the paper closest the lamp": an article after the
+                    # superlative (or after 'too', a slip for 'to') opens its landmark, so the superlative
+                    # modifies no noun to come; a material / colour word said just before it that names a
+                    # thing is the noun (was: material 'glass' of the jug, 'nearest' = nearest the robot)
+                    word = last_material or last_color
+                    if word is not None and word.idx + 1 == tok.idx and word.text in self.lex.category_words:
+                        np.attrs.pop(word.value[0], None)
+                        if word.idx in np.idx:
+                            np.idx.remove(word.idx)
+                        head_toks = [word.again(NOUN, self.lex.singular(word.text))]
+                        head_known = True
+                    break
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
                 np.af_idx.append(tok.idx)
                 self.i += 1
