@@ -2466,10 +2466,7 @@ class _Chunker:
                         and self.at(OF, k=1) and tok.text in ("full", "empty", "half full", "filled"):
                     # "the glass full of water": the material word is the noun; "full of water" describes
                     # it (reported), it does not name the water
-                    np.attrs.pop(word.value[0], None)
-                    if word.idx in np.idx:
-                        np.idx.remove(word.idx)
-                    head_toks = [word.again(NOUN, self.lex.singular(word.text))]
+                    head_toks = [self._modifier_as_noun(np, word)]
                     head_known = True
                     break
                 if key not in ("color", "size", "material"):
@@ -2559,10 +2556,7 @@ class _Chunker:
                     # thing is the noun (was: material 'glass' of the jug, 'nearest' = nearest the robot)
                     word = last_material or last_color
                     if word is not None and word.idx + 1 == tok.idx and word.text in self.lex.category_words:
-                        np.attrs.pop(word.value[0], None)
-                        if word.idx in np.idx:
-                            np.idx.remove(word.idx)
-                        head_toks = [word.again(NOUN, self.lex.singular(word.text))]
+                        head_toks = [self._modifier_as_noun(np, word)]
                         head_known = True
                     break
                 np.sup = tok.value.relation  # "the nearest cup (to the plate)"
@@ -2830,6 +2824,15 @@ class _Chunker:
             self.i = start  # only determiners / numbers: not a noun phrase
             return None
         return np
+
+    def _modifier_as_noun(self, np: _NP, word: Token) -> Token:
+        """A material / colour word read as a modifier that turns out to name the thing ("the glass
+        full of water", "the glass nearest the jug"): its attribute and index leave ``np``; the
+        returned token is the head noun."""
+        np.attrs.pop(word.value[0], None)
+        if word.idx in np.idx:
+            np.idx.remove(word.idx)
+        return word.again(NOUN, self.lex.singular(word.text))
 
     def _comparison_set(self, np: _NP, k: int) -> bool:
         """At ``of``: "of the two", "of both", "of the three", "of them", "of all" closing the
