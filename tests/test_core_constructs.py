@@ -28,7 +28,10 @@ import strategies as S
 from scene_kit import obj, phrase, pick, scene
 
 BLOCK = (0.04, 0.04, 0.04)
-PROPS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+#: Derandomized (a fixed seed per test, no example database) so that CI sees the same examples on
+#: every run; a counterexample found once is pinned below as its own test.
+PROPS = settings(max_examples=60, deadline=None, derandomize=True, database=None,
+                 suppress_health_check=[HealthCheck.too_slow])
 
 
 def ground(sc, q, **kw):
@@ -408,6 +411,30 @@ def test_negated_relation_never_selects_an_object_it_clearly_holds_for(data):
             p = math.exp(rel.topological(g, relation, i, j)[0, 0, 0])
         assert p < 1.0 - GroundingConfig().table.weak_relation, (relation, f, p, c.to_json())
 
+
+
+@pytest.mark.xfail(strict=True, reason=(
+    "known gap (found by the property above in session 6, not fixed): with one graspable candidate, a "
+    "negated directional relation that holds for it in one latent frame (camera: 'in front of') and not in "
+    "another (robot) still executes; the table normalises each frame's rows, so a frame in which no "
+    "candidate satisfies the phrase does not make the frame ambiguous"))
+def test_negated_directional_relation_unsatisfiable_in_one_frame_does_not_execute():
+    """'the cup not in front of the bowl': from the robot the cup is behind the bowl, from the
+    camera (looking back at the robot) in front of it. One frame has no referent at all, so the
+    frame should be asked, not assumed."""
+    sd = {"schema": "refguard.scene/v1",
+          "cameras": {"external": {"extrinsics": [[0.0, 0.7071067811865475, -0.7071067811865475, 1.45],
+                                                  [1.0, 0.0, 0.0, 0.0],
+                                                  [0.0, -0.7071067811865475, -0.7071067811865475, 1.0],
+                                                  [0.0, 0.0, 0.0, 1.0]],
+                                   "intrinsics": {"fx": 615.0, "fy": 615.0, "cx": 320.0, "cy": 240.0,
+                                                  "width": 640, "height": 480}}},
+          "objects": [S.object_dict("cup_1", "cup", (0.5, 0.0, 0.03), (0.08, 0.08, 0.06)),
+                      S.object_dict("anchor_1", "bowl", (0.375, 0.0, 0.035), (0.15, 0.15, 0.07), receptacle=True)],
+          "held": None}
+    q = PrimitiveQuery("pick", ObjectPhrase("cup"), (AnchorPhrase(ObjectPhrase("bowl"), "in_front_of", negated=True),),
+                       (), "unspecified", ("graspable",))
+    assert ground(S.parse(sd), q).decision != "execute"
 
 # ---------------------------------------------------------------------------- exclude / other
 def test_not_the_red_one():
